@@ -1,0 +1,5 @@
+"""The `cips-verify` command (placeholder until the pipeline lands)."""
+
+
+def main() -> int:
+    return 0
