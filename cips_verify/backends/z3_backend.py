@@ -1,0 +1,124 @@
+"""The z3 backend: each query is solved in a worker process that can be killed.
+
+z3 does not always honour its own timeout on hard nonlinear queries, so a `--timeout` that
+must hold runs the query in a forked worker; a query that overruns is killed and reported
+`unknown`, never a pass. The worker is forked once and reused, so a spec with a dozen small
+queries pays for one fork. Nonlinear queries go first to the `qfnra-nlsat` tactic (about 3x
+faster than the default on small queries), then to the default solver with the time left.
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import time
+from multiprocessing.connection import Connection
+
+import z3
+
+from .base import Answer, Query
+from .z3_translate import Translator, is_nonlinear
+
+GRACE_S = 1.0  # time the worker may take beyond the solver timeout before it is killed
+
+
+def to_smt2(query: Query) -> str:
+    """The query as SMT-LIB2 benchmark text: the exact formula sent to the solver."""
+    translator = Translator()
+    solver = z3.Solver()
+    solver.add(translator.formula(query.formula))
+    return solver.to_smt2()
+
+
+def _value_text(value: z3.ExprRef) -> str:
+    if z3.is_rational_value(value):
+        return f"{value.numerator_as_long()}/{value.denominator_as_long()}"
+    if z3.is_algebraic_value(value):
+        return "~" + value.approx(40).as_decimal(40).rstrip("?")
+    return "~" + str(value)
+
+
+def _solve_text(smt2: str, timeout_ms: int, nonlinear: bool, names: tuple[str, ...]) -> tuple:
+    assertions = z3.parse_smt2_string(smt2)
+    attempts = []
+    if nonlinear:
+        attempts.append(("z3 qfnra-nlsat", lambda: z3.Tactic("qfnra-nlsat").solver()))
+    attempts.append(("z3 default", z3.Solver))
+    start = time.monotonic()
+    reason = ""
+    for engine, make in attempts:
+        left = timeout_ms - int((time.monotonic() - start) * 1000)
+        if left <= 0:
+            break
+        solver = make()
+        solver.set("timeout", left)
+        solver.add(assertions)
+        result = solver.check()
+        if result == z3.unsat:
+            return ("unsat", engine, (), "")
+        if result == z3.sat:
+            model = solver.model()
+            values = []
+            for name in names:
+                values.append((name, _value_text(model.eval(z3.Real(name), model_completion=True))))
+            return ("sat", engine, tuple(values), "")
+        reason = f"{engine}: {solver.reason_unknown()}"
+    return ("unknown", attempts[-1][0], (), reason or "timeout")
+
+
+def _worker(conn: Connection) -> None:
+    while True:
+        try:
+            job = conn.recv()
+        except EOFError:
+            return
+        if job is None:
+            return
+        try:
+            conn.send(_solve_text(*job))
+        except z3.Z3Exception as exc:  # a malformed formula is a bug of ours: report, not crash
+            conn.send(("error", "z3", (), str(exc)))
+
+
+class Z3Backend:
+    """Solve `Query`s with z3 in a killable worker process."""
+
+    name = "z3"
+
+    def __init__(self) -> None:
+        self._process: mp.Process | None = None
+        self._conn: Connection | None = None
+
+    def _ensure_worker(self) -> Connection:
+        if self._process is None or not self._process.is_alive():
+            parent, child = mp.get_context("fork").Pipe()
+            self._process = mp.get_context("fork").Process(target=_worker, args=(child,), daemon=True)
+            self._process.start()
+            self._conn = parent
+        assert self._conn is not None
+        return self._conn
+
+    def solve(self, query: Query, timeout_s: float) -> Answer:
+        smt2 = to_smt2(query)
+        nonlinear = query.nonlinear_hint if query.nonlinear_hint is not None else is_nonlinear(query.formula)
+        names = tuple(v.name for v in query.variables)
+        conn = self._ensure_worker()
+        start = time.monotonic()
+        conn.send((smt2, max(1, int(timeout_s * 1000)), nonlinear, names))
+        if not conn.poll(timeout_s + GRACE_S):
+            self._kill()
+            return Answer("unknown", time.monotonic() - start, smt2, "z3", (), f"timeout after {timeout_s:g} s (query killed)")
+        status, engine, model, reason = conn.recv()
+        return Answer(status, time.monotonic() - start, smt2, engine, model, reason)
+
+    def _kill(self) -> None:
+        if self._process is not None:
+            self._process.kill()
+            self._process.join()
+        self._process = None
+        self._conn = None
+
+    def close(self) -> None:
+        if self._conn is not None and self._process is not None and self._process.is_alive():
+            self._conn.send(None)
+            self._process.join(timeout=1)
+        self._kill()

@@ -1,0 +1,68 @@
+"""The main job: a Spec through model, quantities and obligations to a Report.
+
+This is the one place the stages meet, in pipeline order; each stage only reads the output of
+the one before it.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from .backends.base import Backend
+from .errors import ExitCode, SpecError
+from .model import Model, build
+from .numbers import show
+from .obligations import Context, Result, Verdict, run_all
+from .quantities import Quantities, derive
+from .spec.types import Spec
+
+
+@dataclass(frozen=True, slots=True)
+class Report:
+    spec: Spec
+    model: Model
+    quantities: Quantities
+    results: tuple[Result, ...]
+    seconds: float
+
+    @property
+    def verdict(self) -> Verdict:
+        """Proved only if every obligation is proved; a refutation outranks unknown."""
+        verdicts = {r.verdict for r in self.results}
+        for v in (Verdict.REFUTED, Verdict.ERROR, Verdict.UNKNOWN):
+            if v in verdicts:
+                return v
+        return Verdict.PROVED
+
+    @property
+    def exit_code(self) -> ExitCode:
+        return {
+            Verdict.PROVED: ExitCode.PROVED,
+            Verdict.REFUTED: ExitCode.REFUTED,
+            Verdict.UNKNOWN: ExitCode.UNKNOWN,
+            Verdict.ERROR: ExitCode.UNKNOWN,
+        }[self.verdict]
+
+
+def _feasible(model: Model, q: Quantities) -> None:
+    """Bad input, not a verdict: a latency that outlasts the horizon leaves no safe policy."""
+    if q.trigger_time is not None and q.trigger_time < 0:
+        raise SpecError(
+            f"the latency {show(model.effective_latency)} s exceeds the worst-case horizon "
+            f"tau* = {show(q.tau_star.crossing.exact)} s from the reset: even a request at the reset "
+            "instant lands after the certificate can have left A",
+            model.spec.location_of("timing.latency"),
+            "timing.latency",
+            "Reduce the latency, reset deeper inside A, or tighten the drift bound",
+        )
+
+
+def check(spec: Spec, backend: Backend, timeout_s: float, progress: Callable[[Result], None] | None = None) -> Report:
+    start = time.monotonic()
+    model = build(spec)
+    quantities = derive(model)
+    _feasible(model, quantities)
+    results = run_all(Context(model, quantities, backend, timeout_s), progress)
+    return Report(spec, model, quantities, tuple(results), time.monotonic() - start)

@@ -1,0 +1,88 @@
+"""Spec -> Model: exact numbers to sympy, shapes recognised, erosions prepared.
+
+Only checks that make the later stages meaningless are raised here as `SpecError` (a weight
+matrix that is not positive definite, an equality in A, a nonlinear domain); everything that is
+a property of the system is an obligation with a verdict.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import sympy
+
+from ..errors import SpecError
+from ..spec.types import Spec
+from .erosion import erode
+from .model import R, Model, Piece
+from .norms import Norm, is_positive_definite
+from .shapes import Halfspace, classify
+
+
+def rational(value: Fraction) -> sympy.Rational:
+    return sympy.Rational(value.numerator, value.denominator)
+
+
+def build(spec: Spec) -> Model:
+    symbols = spec.space.symbols
+    norm = Norm.from_spec(spec.space.norm, len(symbols))
+    if norm.kind == "weighted" and not is_positive_definite(norm.matrix):
+        raise SpecError(
+            "the weight matrix is not positive definite, so it does not define a norm",
+            spec.location_of("space.norm"),
+            "space.norm",
+            "Use a symmetric matrix whose leading principal minors are all positive, e.g. [[2, 0], [0, 1]]",
+        )
+    domain = []
+    for c in spec.space.domain:
+        if c.relation != ">=" or not isinstance(classify(c.expr, symbols), Halfspace):
+            raise SpecError(
+                f"'{c.text}' must be a linear inequality: the space is cut down by halfspaces only, "
+                "so that it stays convex and boundaries are relative to it",
+                c.location,
+                "space.domain",
+                "Write bounds such as 'e >= 0'",
+            )
+        domain.append(c.expr)
+    pieces = []
+    for index, entry in enumerate(spec.admissible):
+        c = entry.constraint
+        if c.relation == "==":
+            raise SpecError(
+                f"'{c.text}' is an equality: it leaves A without interior, so no robust region exists (ERRATA E6)",
+                c.location,
+                f"admissible[{index}]",
+                "Describe A by closed inequalities with '<=' or '>='",
+            )
+        drift = entry.drift or spec.drift
+        if drift is None:
+            raise SpecError(
+                "no drift bound applies to this constraint",
+                c.location,
+                f"admissible[{index}]",
+                "Add a top-level 'drift: {lipschitz: ...}' or give this entry its own drift",
+            )
+        shape = classify(c.expr, symbols)
+        pieces.append(Piece(index, c, shape, drift, erode(shape, norm, symbols, R)))
+    dt = rational(spec.timing.sample_period)
+    latency = rational(spec.timing.latency)
+    effective = latency
+    if spec.timing.takes_effect == "next_sample":
+        effective = dt * sympy.ceiling(latency / dt)
+    reset_point = None
+    if spec.reset.point is not None:
+        reset_point = tuple(rational(v) for v in spec.reset.point)
+    return Model(
+        spec=spec,
+        symbols=symbols,
+        norm=norm,
+        domain=tuple(domain),
+        pieces=tuple(pieces),
+        sample_period=dt,
+        latency=latency,
+        effective_latency=sympy.Rational(effective),
+        reset_point=reset_point,
+        reset_set=spec.reset.constraints if reset_point is None else (),
+        trajectory=spec.trajectory.components if spec.trajectory else None,
+        window=rational(spec.window),
+    )

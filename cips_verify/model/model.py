@@ -1,0 +1,98 @@
+"""The model: the spec turned into exact sympy objects the obligations reason about.
+
+One `Piece` per admissible constraint carries its shape, its own drift modulus (the global one
+unless the entry has its own, ERRATA E5) and its exact erosion with a symbolic radius `R`.
+The robust region is the conjunction of the pieces' erosions at r_i = w_i(dt + L_reg)
+(ERRATA E1); intersections erode constraint by constraint, exactly (ERRATA E7).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy
+
+from ..spec.types import Constraint, Drift, Spec
+from .erosion import Erosion, NotExact
+from .norms import Norm
+from .shapes import Shape
+
+R = sympy.Symbol("r", real=True)  # the symbolic erosion radius
+
+
+@dataclass(frozen=True, slots=True)
+class Piece:
+    """One admissible constraint `expr >= 0` with everything needed to erode and bound it."""
+
+    index: int
+    constraint: Constraint
+    shape: Shape
+    drift: Drift
+    erosion: Erosion | NotExact  # in the symbolic radius R
+
+    @property
+    def expr(self) -> sympy.Expr:
+        return self.constraint.expr
+
+    def modulus(self, elapsed: sympy.Expr) -> sympy.Expr:
+        """w_i(elapsed), exact."""
+        from ..spec.types import H
+
+        return self.drift.modulus.subs(H, elapsed)
+
+    def eroded(self, radius: sympy.Expr) -> tuple[sympy.Expr, ...] | None:
+        """The eroded constraints at a concrete radius, or None without an exact rule."""
+        if isinstance(self.erosion, NotExact):
+            return None
+        return tuple(sympy.expand(e.subs(R, radius)) for e in self.erosion.constraints)
+
+
+@dataclass(frozen=True, slots=True)
+class Model:
+    spec: Spec
+    symbols: tuple[sympy.Symbol, ...]
+    norm: Norm
+    domain: tuple[sympy.Expr, ...]  # closed constraints expr >= 0 defining the space itself
+    pieces: tuple[Piece, ...]
+    sample_period: sympy.Rational
+    latency: sympy.Rational  # L_reg as written
+    effective_latency: sympy.Rational  # ceil(L_reg/dt)*dt when R takes effect on the next sample
+    reset_point: tuple[sympy.Rational, ...] | None
+    reset_set: tuple[Constraint, ...]  # closed constraints when the reset is a set
+    trajectory: tuple[sympy.Expr, ...] | None  # C(s), in spec.types.S
+    window: sympy.Rational
+
+    @property
+    def name(self) -> str:
+        return self.spec.name
+
+    @property
+    def blind_time(self) -> sympy.Rational:
+        """dt + L_reg: the longest a non-triggering sample's certificate drifts unregenerated."""
+        return self.sample_period + self.effective_latency
+
+    def radius(self, piece: Piece) -> sympy.Expr:
+        """r_i = w_i(dt + L_reg) (ERRATA E1)."""
+        return piece.modulus(self.blind_time)
+
+    @property
+    def shared_drift(self) -> bool:
+        return len({p.drift.modulus for p in self.pieces}) == 1
+
+    def robust_region(self) -> tuple[sympy.Expr, ...] | None:
+        """A (-) w(dt + L_reg) as constraints >= 0, or None if some piece has no exact rule."""
+        out: list[sympy.Expr] = []
+        for piece in self.pieces:
+            eroded = piece.eroded(self.radius(piece))
+            if eroded is None:
+                return None
+            out.extend(e for e in eroded if e.free_symbols)
+        return tuple(out)
+
+    def in_domain(self, point: tuple[sympy.Expr, ...]) -> sympy.Boolean:
+        subs = dict(zip(self.symbols, point))
+        return sympy.And(*[d.subs(subs) >= 0 for d in self.domain])
+
+    def in_admissible(self, point: tuple[sympy.Expr, ...]) -> sympy.Boolean:
+        subs = dict(zip(self.symbols, point))
+        return sympy.And(*[p.expr.subs(subs) >= 0 for p in self.pieces])

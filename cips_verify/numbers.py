@@ -1,0 +1,88 @@
+"""Exact numbers, shown so a person can check them by hand.
+
+A terminating rational prints as a decimal (111/20 -> 5.55); any other exact value prints in
+exact form with its approximation (900/361 ~ 2.4931). Floats never enter a proof: they only
+appear here, for reading, and as the "value" field beside an exact one in JSON.
+"""
+
+from __future__ import annotations
+
+import sympy
+from sympy.printing.str import StrPrinter
+
+
+def is_terminating(q: sympy.Rational) -> bool:
+    d = int(q.q)
+    for p in (2, 5):
+        while d % p == 0:
+            d //= p
+    return d == 1
+
+
+def decimal(q: sympy.Rational) -> str:
+    """The exact decimal expansion of a terminating rational."""
+    sign = "-" if q < 0 else ""
+    q = abs(q)
+    whole, rest = divmod(int(q.p), int(q.q))
+    if rest == 0:
+        return f"{sign}{whole}"
+    digits = []
+    while rest:
+        rest *= 10
+        digit, rest = divmod(rest, int(q.q))
+        digits.append(str(digit))
+    return f"{sign}{whole}.{''.join(digits)}"
+
+
+class _Printer(StrPrinter):
+    """sympy's printer with terminating rationals as decimals: 'gap - 6.4', not 'gap - 32/5'."""
+
+    def _print_Rational(self, expr: sympy.Rational) -> str:
+        if is_terminating(expr) and len(str(expr.q)) <= 16:
+            return decimal(expr)
+        return super()._print_Rational(expr)
+
+
+def expr_text(expr: sympy.Basic) -> str:
+    return _Printer().doprint(expr)
+
+
+def show(value: sympy.Expr, digits: int = 6) -> str:
+    """'5.55', '900/361 (~2.49307)', '21249/7220 - 18*sqrt(5)/19 (~0.824695)'."""
+    if value is None:
+        return "inf"
+    if isinstance(value, sympy.Rational):
+        if is_terminating(value) and len(str(value.q)) <= 16:
+            return decimal(value)
+        return f"{value} (~{approx(value, digits)})"
+    return f"{expr_text(value)} (~{approx(value, digits)})"
+
+
+def approx(value: sympy.Expr, digits: int = 6) -> str:
+    return f"{float(sympy.N(value, 30)):.{digits}g}"
+
+
+def nearest_double(value: sympy.Expr | None) -> float | None:
+    """The double nearest the exact value, for the `value` field of JSON quantities."""
+    if value is None:
+        return None
+    return float(sympy.N(value, 40))
+
+
+def from_model(text: str) -> sympy.Expr:
+    """A model value from the backend: 'p/q' exactly, '~decimal' as the rational it spells."""
+    if text.startswith("~"):
+        return sympy.Rational(text[1:])
+    num, _, den = text.partition("/")
+    return sympy.Rational(int(num), int(den or 1))
+
+
+def constraint_text(expr: sympy.Expr, relation: str = ">=") -> str:
+    """'gap >= 6.4' from the normalised form gap - 6.4 >= 0: constants to the right."""
+    expr = sympy.expand(expr)
+    constant = expr.as_independent(*expr.free_symbols)[0] if expr.free_symbols else expr
+    lhs = expr - constant
+    if lhs.could_extract_minus_sign():
+        flipped = {">=": "<=", "==": "=="}[relation]
+        return f"{expr_text(-lhs)} {flipped} {expr_text(constant)}"
+    return f"{expr_text(lhs)} {relation} {expr_text(-constant)}"

@@ -1,0 +1,83 @@
+"""Claims: the numbers an engineer already uses, proved or refuted (ERRATA E1, Thm 4.8).
+
+  - a claimed robust region (a trigger threshold such as gap >= 5.55) is sound when no drift
+    from a sample inside it leaves A within dt + L_reg: the escape query of sampling safety
+    with the claimed region in place of the computed one. A refutation is a trace.
+  - a claimed trigger time T (request T seconds after each reset) is sound when the reset's
+    worst case stays in A until T + L_reg.
+"""
+
+from __future__ import annotations
+
+import sympy
+
+from ..numbers import show
+from ..spec.types import Claim
+from .erosion import region_text
+from .base import Context, Meta, Result, Verdict, discharge, result
+from .queries import displacement, escape, reach
+from .trace import escape_trace, point_text
+from .witness import model_values
+
+REGION = Meta("claims.robust_region", "the claimed trigger threshold is sound", "Alg 2 Phase 1, Lem 4.2", "E1", "lem-4.2")
+TRIGGER = Meta("claims.trigger_time", "the claimed open-loop trigger time is sound", "Thm 4.8", "E1, E10", "thm-4.8")
+
+
+def check(ctx: Context) -> list[Result]:
+    out = []
+    for claim in ctx.model.spec.claims:
+        out.append(_region(ctx, claim) if claim.kind == "robust_region" else _trigger(ctx, claim))
+    return out
+
+
+def _region(ctx: Context, claim: Claim) -> Result:
+    model = ctx.model
+    region = tuple(c.expr for c in claim.constraints)
+    written = ", ".join(c.text for c in claim.constraints)
+    queries = [escape(model, p, region, f"admissible[{p.index}] {p.constraint.text}") for p in model.pieces]
+    outcome = discharge(ctx.backend, queries, ctx.timeout_s)
+    if outcome.verdict is Verdict.PROVED:
+        return result(REGION, outcome, Verdict.PROVED, f"'{written}': no drift from a sample inside it leaves A before the regeneration lands",
+                      location=claim.location)
+    if outcome.verdict is not Verdict.REFUTED:
+        return result(REGION, outcome, outcome.verdict, f"could not decide '{written}'", location=claim.location)
+    query, answer = outcome.failed
+    piece = model.pieces[queries.index(query)]
+    clearest = ctx.backend.solve(escape(model, piece, region, query.name, clearest=region), ctx.timeout_s)
+    if clearest.status == "sat":
+        answer = clearest
+    text, witness = escape_trace(model, piece, answer, f"'{written}'", region, simplify=clearest.status != "sat")
+    robust = ctx.quantities.robust_region
+    sound = f"; the sound region is {region_text(robust)}" if robust is not None else ""
+    return result(REGION, outcome, Verdict.REFUTED, f"'{written}' is unsound{sound}", counterexample=text,
+                  witness=witness, location=claim.location)
+
+
+def _trigger(ctx: Context, claim: Claim) -> Result:
+    model, q = ctx.model, ctx.quantities
+    if model.reset_point is None:
+        return result(TRIGGER, None, Verdict.UNKNOWN, "a trigger time needs a reset point", location=claim.location)
+    value = sympy.Rational(claim.value.numerator, claim.value.denominator)
+    lands = value + model.effective_latency
+    queries = [reach(model, model.reset_point, p.modulus(lands), (p.expr,),
+                     f"admissible[{p.index}] holds until the request at {show(value)} s lands", "unsat") for p in model.pieces]
+    outcome = discharge(ctx.backend, queries, ctx.timeout_s)
+    latest = f"; the latest sound request is {show(q.trigger_time)} s" if q.trigger_time is not None else ""
+    if outcome.verdict is Verdict.PROVED:
+        return result(TRIGGER, outcome, Verdict.PROVED, f"a request {show(value)} s after each reset lands at {show(lands)} s, still in A{latest}",
+                      location=claim.location)
+    if outcome.verdict is not Verdict.REFUTED:
+        return result(TRIGGER, outcome, outcome.verdict, f"could not decide the trigger time {show(value)} s", location=claim.location)
+    query, answer = outcome.failed
+    piece = model.pieces[queries.index(query)]
+    full = ctx.backend.solve(reach(model, model.reset_point, piece.modulus(lands), (piece.expr,), query.name, "unsat", full=True),
+                             ctx.timeout_s)
+    if full.status == "sat":
+        answer = full
+    u = tuple(model_values(answer, displacement(model)).get(s, sympy.Integer(0)) for s in displacement(model))
+    y = tuple(a + b for a, b in zip(model.reset_point, u))
+    text = (f"reset to {point_text(model, model.reset_point)}; request at t = {show(value)} s lands at t = {show(lands)} s, "
+            f"when drift at the full bound can have reached {point_text(model, y)}: outside A"
+            f" ('{piece.constraint.text}' fails)")
+    return result(TRIGGER, outcome, Verdict.REFUTED, f"trigger time {show(value)} s is too late{latest}", counterexample=text,
+                  location=claim.location)

@@ -1,0 +1,119 @@
+"""Drift (Def 3.1(4) as corrected by ERRATA E3): the bound is a modulus of continuity, and an
+explicit trajectory obeys it.
+
+A modulus w must be non-decreasing, vanish at 0 and be subadditive: those three facts are
+what make A (-) w(dt + L_reg) sound (the triangle inequality over the blind time) and are each
+proved by the solver. A trajectory C(s) obeys the bound when |C(s2) - C(s1)| <= w(s2 - s1) for
+all 0 <= s1 <= s2 <= T; sigma*sqrt(s) with a claimed Lipschitz constant is refuted with a
+witness interval, as it must be (its slope is unbounded at 0).
+"""
+
+from __future__ import annotations
+
+import sympy
+
+from ..backends.base import Query
+from ..numbers import expr_text, show
+from ..spec.types import H, S
+from .base import Context, Meta, Result, Verdict, discharge, result
+from .witness import exactly, model_values, nicer
+
+MODULUS = Meta("drift.modulus", "the drift bound is a modulus of continuity", "Def 3.1(4)", "E3", "lem-4.2")
+TRAJECTORY = Meta("drift.trajectory", "the trajectory obeys the drift bound on [0, T]", "Def 3.1(4)", "E3")
+
+A, B = sympy.symbols("a b", real=True)
+S1, S2 = sympy.symbols("s1 s2", real=True)
+
+
+def _sqrt_arguments(expr: sympy.Expr) -> list[sympy.Expr]:
+    return [p.base for p in sympy.preorder_traversal(expr) if isinstance(p, sympy.Pow) and p.exp.q == 2 and p.base.free_symbols]
+
+
+def _defined(expr: sympy.Expr, var: sympy.Symbol, upper: sympy.Expr | None, what: str) -> list[Query]:
+    """Every sqrt argument is >= 0 where the expression is used (so the encoding is exact)."""
+    box = [var >= 0] + ([var <= upper] if upper is not None else [])
+    return [Query(f"{what}: sqrt({expr_text(arg)}) is defined", sympy.And(*box, arg < 0), "unsat", (var,))
+            for arg in _sqrt_arguments(expr)]
+
+
+def _at(traj: tuple[sympy.Expr, ...], t: sympy.Expr) -> tuple[sympy.Expr, ...]:
+    return tuple(c.subs(S, t) for c in traj)
+
+
+def check_modulus(ctx: Context) -> Result:
+    drifts = {p.drift.modulus: p.drift for p in ctx.model.pieces}
+    queries: list[Query] = []
+    zero_fails = []
+    for w, drift in drifts.items():
+        if w.subs(H, 0) != 0:
+            zero_fails.append(f"w(0) = {expr_text(w.subs(H, 0))} for w(h) = {expr_text(w)}")
+        label = f"w(h) = {expr_text(w)}"
+        queries += _defined(w, H, None, label)
+        queries.append(Query(f"{label} is non-decreasing",
+                             sympy.And(A >= 0, B >= A, w.subs(H, A) > w.subs(H, B)), "unsat", (A, B)))
+        queries.append(Query(f"{label} is subadditive",
+                             sympy.And(A >= 0, B >= 0, w.subs(H, A + B) > w.subs(H, A) + w.subs(H, B)), "unsat", (A, B)))
+    location = ctx.model.spec.location_of("drift")
+    if zero_fails:
+        text = "; ".join(zero_fails) + ": a modulus must vanish at 0"
+        return result(MODULUS, None, Verdict.REFUTED, text, counterexample=text, location=location)
+    outcome = discharge(ctx.backend, queries, ctx.timeout_s)
+    moduli = ", ".join(f"w(h) = {expr_text(w)}" for w in drifts)
+    if outcome.verdict is Verdict.PROVED:
+        return result(MODULUS, outcome, Verdict.PROVED, f"{moduli}: w(0) = 0, non-decreasing, subadditive", location=location)
+    if outcome.verdict is Verdict.REFUTED:
+        query, answer = outcome.failed
+        values = model_values(answer, query.variables)
+        cex = f"{query.name} fails at " + ", ".join(f"{k.name} = {show(v)}" for k, v in values.items())
+        return result(MODULUS, outcome, Verdict.REFUTED, f"not a modulus: {query.name} is false", counterexample=cex,
+                      witness=tuple((k.name, str(v)) for k, v in values.items()), location=location)
+    return result(MODULUS, outcome, outcome.verdict, f"could not decide whether {moduli} is a modulus", location=location)
+
+
+def check_trajectory(ctx: Context) -> Result | None:
+    model = ctx.model
+    if model.trajectory is None:
+        return None
+    location = model.spec.trajectory.location
+    traj = model.trajectory
+    queries: list[Query] = []
+    for component in traj:
+        queries += _defined(component, S, model.window, "C(s)")
+    drifts = {p.drift.modulus: p.drift for p in model.pieces}
+    bound_of: dict[str, sympy.Expr] = {}
+    for w in drifts:
+        diff = tuple(b - a for a, b in zip(_at(traj, S1), _at(traj, S2)))
+        formula = sympy.And(S1 >= 0, S2 >= S1, S2 <= model.window,
+                            sympy.Not(model.norm.within(diff, w.subs(H, S2 - S1))))
+        name = f"|C(s2) - C(s1)| <= w(s2 - s1) for w(h) = {expr_text(w)}"
+        bound_of[name] = w
+        queries.append(Query(name, formula, "unsat", (S1, S2)))
+    outcome = discharge(ctx.backend, queries, ctx.timeout_s)
+    described = "C(s) = (" + ", ".join(model.spec.trajectory.texts) + ")"
+    if outcome.verdict is Verdict.PROVED:
+        return result(TRAJECTORY, outcome, Verdict.PROVED, f"{described} obeys the drift bound on [0, {show(model.window)}]", location=location)
+    if outcome.verdict is not Verdict.REFUTED:
+        return result(TRAJECTORY, outcome, outcome.verdict, f"could not decide whether {described} obeys the drift bound", location=location)
+    query, answer = outcome.failed
+    if query.variables == (S,):
+        value = model_values(answer, (S,)).get(S)
+        text = f"{query.name.split(': ')[1]} fails at s = {show(value)}: C(s) is not real there"
+        return result(TRAJECTORY, outcome, Verdict.REFUTED, text, counterexample=text, location=location)
+    w = bound_of[query.name]
+
+    def violated(v: dict) -> bool:
+        d = tuple(b - a for a, b in zip(_at(traj, v[S1]), _at(traj, v[S2])))
+        return bool(v[S1] >= 0 and v[S2] > v[S1] and v[S2] <= model.window) and exactly(
+            sympy.Not(model.norm.within(d, w.subs(H, v[S2] - v[S1]))))
+
+    values = nicer(model_values(answer, (S1, S2)), violated)
+    s1, s2 = values[S1], values[S2]
+    moved = model.norm.value(tuple(b - a for a, b in zip(_at(traj, s1), _at(traj, s2))))
+    allowed = w.subs(H, s2 - s1)
+    bound = f"Lipschitz constant {show(drifts[w].lipschitz)}" if drifts[w].lipschitz is not None else f"w(h) = {expr_text(w)}"
+    cex = f"on [{show(s1)}, {show(s2)}] C moves {show(moved)} but the {bound} allows {show(allowed)}"
+    if drifts[w].lipschitz is not None and any(_sqrt_arguments(c) for c in traj):
+        cex += (" (ERRATA E3: a sqrt envelope has unbounded slope at 0, so no Lipschitz constant bounds it;"
+                " use a modulus such as max(L*h, sigma*sqrt(h)))")
+    return result(TRAJECTORY, outcome, Verdict.REFUTED, f"{described} violates the drift bound", counterexample=cex,
+                  witness=(("s1", str(s1)), ("s2", str(s2))), location=location)

@@ -1,0 +1,76 @@
+"""The robust region A (-) r with r = w(dt + L_reg) (Def 3.2 as corrected by ERRATA E1, E7).
+
+Each admissible constraint is eroded exactly by its shape's rule (model.erosion) and the
+result is proved sound by the solver, one query per constraint: no x in the eroded constraint
+and u with |u| <= r_i has x + u outside it. Erosion distributes over intersection exactly, so
+the robust region is sound when every piece is. ERRATA E6: the region must also have interior.
+"""
+
+from __future__ import annotations
+
+import sympy
+
+from ..backends.base import Query
+from ..model.erosion import NotExact
+from ..numbers import constraint_text, expr_text, show
+from .base import Context, Meta, Result, Verdict, discharge, result
+from .queries import displacement, holds, shifted
+from .witness import model_values
+
+SOUNDNESS = Meta("erosion.soundness", "the robust region A (-) w(dt + L_reg) is sound", "Def 3.2", "E1, E7", "lem-4.2")
+INTERIOR = Meta("erosion.interior", "the robust region has non-empty interior", "Axiom 1", "E6", "lem-4.2")
+
+
+def region_text(exprs: tuple[sympy.Expr, ...]) -> str:
+    return ", ".join(constraint_text(e) for e in exprs)
+
+
+def check_soundness(ctx: Context) -> Result:
+    model, q = ctx.model, ctx.quantities
+    queries, methods = [], []
+    for piece, radius in zip(model.pieces, q.radii):
+        if isinstance(piece.erosion, NotExact):
+            return result(SOUNDNESS, None, Verdict.UNKNOWN,
+                          f"admissible[{piece.index}] '{piece.constraint.text}': {piece.erosion.reason}",
+                          location=piece.constraint.location)
+        eroded = piece.eroded(radius)
+        x = model.symbols
+        u = displacement(model)
+        y = shifted(model, x, u)
+        formula = sympy.And(model.in_domain(x), holds(eroded, x, x), model.in_domain(y),
+                            model.norm.within(u, radius), piece.expr.subs(dict(zip(x, y))) < 0)
+        queries.append(Query(f"admissible[{piece.index}] {piece.constraint.text}", formula, "unsat", (*x, *u)))
+        methods.append(piece.erosion.method)
+    outcome = discharge(ctx.backend, queries, ctx.timeout_s)
+    radii = ", ".join(sorted({show(r) for r in q.radii}))
+    summary = f"r = {radii}; robust region {region_text(q.robust_region)}"
+    if outcome.verdict is Verdict.PROVED:
+        return result(SOUNDNESS, outcome, Verdict.PROVED, summary + f" ({'; '.join(sorted(set(methods)))})")
+    if outcome.verdict is Verdict.REFUTED:  # a wrong erosion rule: a bug of ours, shown plainly
+        query, answer = outcome.failed
+        values = model_values(answer, query.variables)
+        cex = ", ".join(f"{k.name} = {show(v)}" for k, v in values.items())
+        return result(SOUNDNESS, outcome, Verdict.REFUTED, f"{query.name}: the eroded constraint is unsound", counterexample=cex)
+    return result(SOUNDNESS, outcome, outcome.verdict, summary + "; the solver could not decide soundness")
+
+
+def check_interior(ctx: Context) -> Result:
+    model, q = ctx.model, ctx.quantities
+    if q.robust_region is None:
+        return result(INTERIOR, None, Verdict.UNKNOWN, "no exact robust region (needs SOS under-approximation)")
+    x = model.symbols
+    strict = sympy.And(model.in_domain(x), *[e > 0 for e in q.robust_region])
+    constants = [e for p, r in zip(model.pieces, q.radii) for e in (p.eroded(r) or ()) if not e.free_symbols]
+    query = Query("a point strictly inside every eroded constraint", sympy.And(strict, *[c > 0 for c in constants]), "sat", x)
+    outcome = discharge(ctx.backend, [query], ctx.timeout_s)
+    if outcome.verdict is Verdict.PROVED:
+        values = model_values(outcome.answers[0], x)
+        point = ", ".join(f"{s.name} = {show(values.get(s, sympy.Integer(0)))}" for s in x)
+        return result(INTERIOR, outcome, Verdict.PROVED, f"e.g. {point} is an interior point")
+    if outcome.verdict is Verdict.REFUTED:
+        radii = ", ".join(sorted({show(r) for r in q.radii}))
+        text = (f"A eroded by r = {radii} has empty interior ({region_text(q.robust_region) or 'empty'}): "
+                "no reset can lie inside it; sample faster, cut the latency, or tighten the drift bound")
+        return result(INTERIOR, outcome, Verdict.REFUTED, text, counterexample=text,
+                      location=model.spec.location_of("timing"))
+    return result(INTERIOR, outcome, outcome.verdict, "could not decide whether the robust region has interior")

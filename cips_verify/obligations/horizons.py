@@ -1,0 +1,167 @@
+"""Horizons from the reset, each exact and bracketed, each bracket proved (Def 3.4; ERRATA).
+
+  - tau* (continuous, worst case): the reset's ball of radius w(s) stays in A for s <= lo
+    (UNSAT) and can leave it at hi (SAT), so lo <= tau* <= hi.
+  - tau_dt (sampled): the first sample k*dt at which the worst case can be outside the robust
+    region: inside at (k - 1)*dt (UNSAT), outside possible at k*dt (SAT).
+  - trigger: tau* - L_reg is the latest sound open-loop request; its sample-grid version is
+    proved safe, and the next sample proved too late.
+  - an explicit trajectory's first exit from A: inside on [0, lo], outside at hi.
+  - composition (Thm 4.10(1), ERRATA E5): with several drift bounds, tau = min_i tau_i and the
+    binding constraint is named.
+"""
+
+from __future__ import annotations
+
+import sympy
+
+from ..backends.base import Query
+from ..numbers import show
+from ..spec.types import S
+from .base import Context, Meta, Result, Verdict, discharge, result
+from .queries import reach
+
+CONTINUOUS = Meta("horizon.continuous", "worst-case horizon tau*(reset)", "Def 3.4 (1), Thm 4.5 (1), Cor 4.6", "E8, E9", "thm-4.5")
+SAMPLED = Meta("horizon.sampled", "sampled horizon tau_dt(reset)", "Def 3.4, Thm 4.1", "E8", "thm-4.1")
+TRIGGER = Meta("horizon.trigger", "open-loop trigger time tau* - L_reg", "Thm 4.8", "E1, E10", "thm-4.8")
+TRAJECTORY = Meta("horizon.trajectory", "first exit of the trajectory from A", "Def 3.4 (1)", None, "thm-4.1")
+COMPOSITION = Meta("composition.binding", "composite horizon is the minimum, binding constraint named", "Thm 4.10 (1)", "E5", "thm-4.10.1")
+
+
+def _no_point(meta: Meta, ctx: Context) -> Result | None:
+    if ctx.model.reset_point is None:
+        return result(meta, None, Verdict.UNKNOWN, "horizons from a reset set are not computed yet; give a reset point",
+                      location=ctx.model.spec.reset.location)
+    return None
+
+
+def _bracket_queries(ctx: Context, lo: sympy.Expr, hi: sympy.Expr | None, binding: int | None,
+                     region_of) -> list[Query]:
+    """Safe at lo for every constraint (UNSAT); for the binding one, exit possible at hi (SAT)."""
+    model, x0 = ctx.model, ctx.model.reset_point
+    queries = [reach(model, x0, p.modulus(lo), region_of(p), f"admissible[{p.index}] holds up to {show(lo)}", "unsat")
+               for p in model.pieces]
+    if hi is not None and binding is not None:
+        p = model.pieces[binding]
+        queries.append(reach(model, x0, p.modulus(hi), region_of(p), f"admissible[{p.index}] can fail at {show(hi)}", "sat"))
+    return queries
+
+
+def _never(ctx: Context, region_of) -> list[Query]:
+    """For an infinite horizon: no drift ever leaves (UNSAT for every s >= 0)."""
+    model, x0 = ctx.model, ctx.model.reset_point
+    t = sympy.Symbol("t", real=True)
+    out = []
+    for p in model.pieces:
+        q = reach(model, x0, p.modulus(t), region_of(p), f"admissible[{p.index}] holds for all s >= 0", "unsat")
+        out.append(Query(q.name, sympy.And(t >= 0, q.formula), "unsat", (*q.variables, t)))
+    return out
+
+
+def _admissible(p):
+    return (p.expr,)
+
+
+def _outcome_result(meta, ctx, queries, proved_text, failed_text, location=None) -> Result:
+    outcome = discharge(ctx.backend, queries, ctx.timeout_s)
+    text = proved_text if outcome.verdict is Verdict.PROVED else failed_text(outcome)
+    return result(meta, outcome, outcome.verdict, text, location=location)
+
+
+def check_continuous(ctx: Context) -> Result:
+    if (missing := _no_point(CONTINUOUS, ctx)) is not None:
+        return missing
+    binding = ctx.quantities.tau_star
+    if binding is None:
+        return result(CONTINUOUS, None, Verdict.UNKNOWN, "no exact horizon: a constraint has no exact erosion rule or the modulus is outside the exact class")
+    c = binding.crossing
+    if c.infinite:
+        return _outcome_result(CONTINUOUS, ctx, _never(ctx, _admissible), "tau* = inf: no admissible drift from the reset ever leaves A",
+                               lambda o: "could not prove that the reset never leaves A")
+    name = ctx.model.pieces[binding.piece].constraint.text
+    text = f"tau* = {show(c.exact)} s (bracket [{show(c.lo)}, {show(c.hi)}]), binding '{name}'"
+    return _outcome_result(CONTINUOUS, ctx, _bracket_queries(ctx, c.lo, c.hi, binding.piece, _admissible), text,
+                           lambda o: f"the bracket for tau* = {show(c.exact)} s was not proved ({o.verdict})")
+
+
+def check_sampled(ctx: Context) -> Result:
+    if (missing := _no_point(SAMPLED, ctx)) is not None:
+        return missing
+    q, model = ctx.quantities, ctx.model
+    if q.tau_robust is None or q.robust_region is None:
+        return result(SAMPLED, None, Verdict.UNKNOWN, "no exact robust region or horizon")
+
+    def robust_of(p):
+        return tuple(e for e in p.eroded(q.radii[p.index]) if e.free_symbols) or (sympy.Integer(1),)
+
+    if q.tau_dt is None:
+        return _outcome_result(SAMPLED, ctx, _never(ctx, robust_of), "tau_dt = inf: the reset never leaves the robust region",
+                               lambda o: "could not prove that the reset never leaves the robust region")
+    k = int(q.tau_dt / model.sample_period)
+    queries = _bracket_queries(ctx, q.tau_dt - model.sample_period, q.tau_dt, q.tau_robust.piece, robust_of)
+    text = (f"tau_dt = {show(q.tau_dt)} s (sample {k}): the worst case leaves the robust region at "
+            f"{show(q.tau_robust.crossing.exact)} s")
+    return _outcome_result(SAMPLED, ctx, queries, text, lambda o: f"tau_dt = {show(q.tau_dt)} s was not proved ({o.verdict})")
+
+
+def check_trigger(ctx: Context) -> Result:
+    if (missing := _no_point(TRIGGER, ctx)) is not None:
+        return missing
+    q, model = ctx.quantities, ctx.model
+    if q.trigger_time is None:
+        kind = "no finite horizon, so no request is ever needed" if q.tau_star is not None else "no exact horizon"
+        verdict = Verdict.PROVED if q.tau_star is not None else Verdict.UNKNOWN
+        return result(TRIGGER, None, verdict, kind)
+    latency = model.effective_latency
+    lands = q.trigger_sample + latency
+    queries = [reach(model, model.reset_point, p.modulus(lands), (p.expr,),
+                     f"admissible[{p.index}]: a request at {show(q.trigger_sample)} s lands safely", "unsat") for p in model.pieces]
+    b = model.pieces[q.tau_star.piece]
+    late = q.trigger_sample + model.sample_period + latency
+    queries.append(reach(model, model.reset_point, b.modulus(late), (b.expr,),
+                         f"a request at the next sample {show(q.trigger_sample + model.sample_period)} s can land too late", "sat"))
+    text = (f"trigger = tau* - L_reg = {show(q.trigger_time)} s; latest sample {show(q.trigger_sample)} s "
+            f"(lands at {show(lands)} s; the next sample would be too late)")
+    return _outcome_result(TRIGGER, ctx, queries, text, lambda o: f"the trigger time was not proved ({o.verdict})")
+
+
+def check_trajectory(ctx: Context) -> Result | None:
+    model, q = ctx.model, ctx.quantities
+    if model.trajectory is None:
+        return None
+    location = model.spec.trajectory.location
+    if q.trajectory_exit is None:
+        return result(TRAJECTORY, None, Verdict.UNKNOWN, "no exact first-exit time for this trajectory", location=location)
+    subs = dict(zip(model.symbols, model.trajectory))
+    c, b = q.trajectory_exit.crossing, q.trajectory_exit.piece
+    upper = model.window if c.infinite else c.lo
+    queries = [Query(f"admissible[{p.index}] holds on [0, {show(upper)}]",
+                     sympy.And(S >= 0, S <= upper, p.expr.subs(subs) < 0), "unsat", (S,)) for p in model.pieces]
+    if c.infinite:
+        return _outcome_result(TRAJECTORY, ctx, queries, f"C(s) never leaves A (checked on the window [0, {show(model.window)}])",
+                               lambda o: "could not prove that the trajectory stays in A", location)
+    queries.append(Query(f"admissible[{b}] fails at {show(c.hi)}", model.pieces[b].expr.subs(subs).subs(S, c.hi) < 0, "sat"))
+    text = f"C(s) leaves A at s = {show(c.exact)} (bracket [{show(c.lo)}, {show(c.hi)}]), binding '{model.pieces[b].constraint.text}'"
+    return _outcome_result(TRAJECTORY, ctx, queries, text, lambda o: f"the exit time {show(c.exact)} was not proved ({o.verdict})", location)
+
+
+def check_composition(ctx: Context) -> Result | None:
+    model, q = ctx.model, ctx.quantities
+    if model.shared_drift or len(model.pieces) < 2:
+        return None
+    if (missing := _no_point(COMPOSITION, ctx)) is not None:
+        return missing
+    if any(c is None for c in q.tau_pieces):
+        return result(COMPOSITION, None, Verdict.UNKNOWN, "a constraint's horizon is not known exactly")
+    queries, parts = [], []
+    for p, c in zip(model.pieces, q.tau_pieces):
+        if c.infinite:
+            parts.append(f"'{p.constraint.text}': inf")
+            continue
+        parts.append(f"'{p.constraint.text}': {show(c.exact)} s")
+        queries.append(reach(model, model.reset_point, p.modulus(c.lo), (p.expr,), f"admissible[{p.index}] holds up to {show(c.lo)}", "unsat"))
+        queries.append(reach(model, model.reset_point, p.modulus(c.hi), (p.expr,), f"admissible[{p.index}] can fail at {show(c.hi)}", "sat"))
+    binding = q.tau_star
+    named = "none (every horizon is infinite)" if binding.piece is None else f"'{model.pieces[binding.piece].constraint.text}'"
+    text = f"tau_i: {'; '.join(parts)}; tau = min = {show(binding.crossing.exact)} s, binding {named}"
+    return _outcome_result(COMPOSITION, ctx, queries, text, lambda o: f"the per-constraint horizons were not proved ({o.verdict})")

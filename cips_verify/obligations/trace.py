@@ -1,0 +1,86 @@
+"""Counterexample traces a person can check by hand (the shape of ERRATA E1's V2V story).
+
+A solver model of an escape query gives a sample x (inside some region, so no request), a
+drift u and a time delta <= dt + L_reg with |u| <= w(delta) and x + u outside A. The trace is
+the admissible trajectory c(t) = x + u * min(1, w(t) / w(delta)) (admissible because w is
+non-decreasing and subadditive), read at the samples and at the instant the regeneration
+requested at the next sample lands. Every number is re-checked exactly before it is printed.
+"""
+
+from __future__ import annotations
+
+import sympy
+
+from ..backends.base import Answer
+from ..model import Model, Piece
+from ..numbers import show
+from .queries import DELTA, displacement
+from .witness import exactly, model_values, nicer
+
+
+def point_text(model: Model, point: tuple[sympy.Expr, ...]) -> str:
+    units = dict(model.spec.space.units)
+    if len(point) == 1:
+        unit = units.get(model.symbols[0].name, "")
+        return f"{model.symbols[0].name} {show(point[0])}{(' ' + unit) if unit else ''}"
+    names = ", ".join(s.name for s in model.symbols)
+    return f"({names}) = ({', '.join(show(v) for v in point)})"
+
+
+def escape_trace(model: Model, piece: Piece, answer: Answer, region_name: str,
+                 region: tuple[sympy.Expr, ...] | None = None, *, simplify: bool = True,
+                 ) -> tuple[str, tuple[tuple[str, str], ...]]:
+    """The trace text and the exact values behind it. `simplify=False` keeps the solver's
+    values (they were asked for on the region's boundary, the clearest case already)."""
+    x_syms, u_syms = model.symbols, displacement(model)
+    values = model_values(answer, (*x_syms, *u_syms, DELTA))
+    values.setdefault(DELTA, model.blind_time)
+    region = region if region is not None else ()
+
+    def escapes(v: dict) -> bool:
+        x = tuple(v[s] for s in x_syms)
+        u = tuple(v[s] for s in u_syms)
+        y = tuple(a + b for a, b in zip(x, u))
+        subs_x, subs_y = dict(zip(x_syms, x)), dict(zip(x_syms, y))
+        return bool(0 <= v[DELTA] <= model.blind_time) and exactly(sympy.And(
+            model.in_domain(x), *[e.subs(subs_x) >= 0 for e in region],
+            model.norm.within(u, piece.modulus(v[DELTA])), model.in_domain(y),
+            piece.expr.subs(subs_y) < 0))
+
+    if simplify and all(s in values for s in (*x_syms, *u_syms)) and escapes(values):
+        values = nicer(values, escapes)
+    x = tuple(values.get(s, sympy.Integer(0)) for s in x_syms)
+    u = tuple(values.get(s, sympy.Integer(0)) for s in u_syms)
+    delta = values[DELTA]
+    dt, latency = model.sample_period, model.effective_latency
+    full = piece.modulus(delta)
+
+    def at(t: sympy.Expr) -> tuple[sympy.Expr, ...]:
+        scale = sympy.Min(1, piece.modulus(t) / full) if full != 0 else 1
+        return tuple(sympy.expand(a + b * scale) for a, b in zip(x, u))
+
+    steps = []
+    t0 = sympy.Integer(0)
+    lipschitz = piece.drift.lipschitz is not None
+    if lipschitz and full != 0:
+        prior = tuple(a - b * dt / delta for a, b in zip(x, u))
+        subs = dict(zip(x_syms, prior))
+        if exactly(sympy.And(model.in_domain(prior), *[e.subs(subs) >= 0 for e in region])):
+            steps.append(f"{point_text(model, prior)} at t = 0")
+            t0 = dt
+    steps.append(f"{point_text(model, x)} at t = {show(t0)} (inside {region_name}: no request)")
+    y = tuple(a + b for a, b in zip(x, u))
+    if delta > dt:
+        z = at(dt)
+        subs = dict(zip(x_syms, z))
+        inside = exactly(sympy.And(*[e.subs(subs) >= 0 for e in region])) if region else False
+        note = "still inside: no request yet" if inside else "request sent"
+        steps.append(f"{point_text(model, z)} at t = {show(t0 + dt)} ({note})")
+        when = ", when the regeneration lands" if delta == dt + latency else (
+            f", before the regeneration lands at t = {show(t0 + dt + latency)}")
+        steps.append(f"{point_text(model, y)} at t = {show(t0 + delta)}{when}")
+    else:
+        steps.append(f"{point_text(model, y)} at t = {show(t0 + delta)}, before the next sample")
+    text = "; ".join(steps) + f": outside A ('{piece.constraint.text}' fails), with drift at the full bound"
+    witness = tuple((s.name, str(values[s])) for s in (*x_syms, *u_syms)) + (("delta", str(delta)),)
+    return text, witness
