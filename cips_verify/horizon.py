@@ -44,10 +44,12 @@ INFINITE = Crossing(None, None, None)
 
 
 def bracket(value: sympy.Expr) -> tuple[sympy.Rational, sympy.Rational]:
-    """Rationals lo <= value <= hi with hi - lo = 1e-13 (lo = value when value is rational)."""
-    if isinstance(value, sympy.Rational):
-        return value, value + BRACKET
-    approx = sympy.Float(value.evalf(PRECISION), PRECISION)
+    """Decimal rationals lo <= value <= hi, hi - lo = 1e-13, readable in reports.
+
+    The floor is taken from a 60-digit approximation and then checked exactly where sympy can
+    (rationals always); either way the bracket is proved by the solver before it is reported.
+    """
+    approx = value if isinstance(value, sympy.Rational) else sympy.Float(value.evalf(PRECISION), PRECISION)
     lo = sympy.Rational(math.floor(approx * 10**13), 10**13)
     return lo, lo + BRACKET
 

@@ -7,6 +7,8 @@ appear here, for reading, and as the "value" field beside an exact one in JSON.
 
 from __future__ import annotations
 
+from fractions import Fraction
+
 import sympy
 from sympy.printing.str import StrPrinter
 
@@ -35,7 +37,14 @@ def decimal(q: sympy.Rational) -> str:
 
 
 class _Printer(StrPrinter):
-    """sympy's printer with terminating rationals as decimals: 'gap - 6.4', not 'gap - 32/5'."""
+    """sympy's printer with terminating rationals as decimals ('gap - 6.4', not 'gap - 32/5')
+    and the spec language's own lower-case max and min."""
+
+    def _print_Max(self, expr: sympy.Max) -> str:
+        return "max(" + ", ".join(self._print(a) for a in sorted(expr.args, key=sympy.default_sort_key)) + ")"
+
+    def _print_Min(self, expr: sympy.Min) -> str:
+        return "min(" + ", ".join(self._print(a) for a in sorted(expr.args, key=sympy.default_sort_key)) + ")"
 
     def _print_Rational(self, expr: sympy.Rational) -> str:
         if is_terminating(expr) and len(str(expr.q)) <= 16:
@@ -51,6 +60,8 @@ def show(value: sympy.Expr, digits: int = 6) -> str:
     """'5.55', '900/361 (~2.49307)', '21249/7220 - 18*sqrt(5)/19 (~0.824695)'."""
     if value is None:
         return "inf"
+    if isinstance(value, Fraction):
+        value = sympy.Rational(value.numerator, value.denominator)
     if isinstance(value, sympy.Rational):
         if is_terminating(value) and len(str(value.q)) <= 16:
             return decimal(value)
@@ -79,8 +90,7 @@ def from_model(text: str) -> sympy.Expr:
 
 def constraint_text(expr: sympy.Expr, relation: str = ">=") -> str:
     """'gap >= 6.4' from the normalised form gap - 6.4 >= 0: constants to the right."""
-    expr = sympy.expand(expr)
-    constant = expr.as_independent(*expr.free_symbols)[0] if expr.free_symbols else expr
+    constant = expr.as_independent(*expr.free_symbols, as_Add=True)[0] if expr.free_symbols else expr
     lhs = expr - constant
     if lhs.could_extract_minus_sign():
         flipped = {">=": "<=", "==": "=="}[relation]

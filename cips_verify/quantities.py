@@ -79,7 +79,11 @@ def derive(model: Model) -> Quantities:
     dt = model.sample_period
     tau_dt = trigger = trigger_sample = min_gap = None
     if tau_robust is not None and not tau_robust.crossing.infinite:
-        tau_dt = dt * (_floor(tau_robust.crossing.exact / dt) + 1)
+        # the first sample k*dt with k*dt > tau_robust; sample 0 itself when the reset starts
+        # outside the robust region (Axiom 1 then fails and says so)
+        outside_at_reset = robust is not None and model.reset_point is not None and not all(
+            e.subs(dict(zip(model.symbols, model.reset_point))) >= 0 for e in robust)
+        tau_dt = sympy.Integer(0) if outside_at_reset else dt * (_floor(tau_robust.crossing.exact / dt) + 1)
         min_gap = dt * (_floor((model.effective_latency + tau_robust.crossing.exact) / dt) + 1)
     if tau_star is not None and not tau_star.crossing.infinite:
         trigger = sympy.expand(tau_star.crossing.exact - model.effective_latency)

@@ -44,7 +44,7 @@ class Piece:
         """The eroded constraints at a concrete radius, or None without an exact rule."""
         if isinstance(self.erosion, NotExact):
             return None
-        return tuple(sympy.expand(e.subs(R, radius)) for e in self.erosion.constraints)
+        return tuple(e.subs(R, radius) for e in self.erosion.constraints)
 
 
 @dataclass(frozen=True, slots=True)

@@ -46,9 +46,15 @@ class Norm:
         return self.kind in ("euclidean", "weighted")
 
     def quadratic(self, vector: tuple[sympy.Expr, ...]) -> sympy.Expr:
-        """v' M v for the norm's matrix M (the squared norm, for quadratic norms)."""
+        """v' M v for the norm's matrix M (the squared norm, for quadratic norms).
+
+        A diagonal M keeps the squares unexpanded, so '(x - 4)**2 + y**2' reads as written.
+        """
+        m = self.matrix
+        if m.is_diagonal():
+            return sympy.Add(*[m[i, i] * v**2 for i, v in enumerate(vector)])
         v = sympy.Matrix(vector)
-        return sympy.expand((v.T * self.matrix * v)[0, 0])
+        return sympy.expand((v.T * m * v)[0, 0])
 
     def within(self, vector: tuple[sympy.Expr, ...], bound: sympy.Expr) -> sympy.Boolean:
         """The closed condition |vector| <= bound, as a formula without sqrt."""

@@ -64,7 +64,9 @@ def _admissible(p):
 
 def _outcome_result(meta, ctx, queries, proved_text, failed_text, location=None) -> Result:
     outcome = discharge(ctx.backend, queries, ctx.timeout_s)
-    text = proved_text if outcome.verdict is Verdict.PROVED else failed_text(outcome)
+    text = proved_text
+    if outcome.verdict is not Verdict.PROVED:
+        text = f"{failed_text(outcome)}: '{outcome.failed[0].name}' is {outcome.failed[1].status}, expected {outcome.failed[0].expect}"
     return result(meta, outcome, outcome.verdict, text, location=location)
 
 
@@ -81,7 +83,7 @@ def check_continuous(ctx: Context) -> Result:
     name = ctx.model.pieces[binding.piece].constraint.text
     text = f"tau* = {show(c.exact)} s (bracket [{show(c.lo)}, {show(c.hi)}]), binding '{name}'"
     return _outcome_result(CONTINUOUS, ctx, _bracket_queries(ctx, c.lo, c.hi, binding.piece, _admissible), text,
-                           lambda o: f"the bracket for tau* = {show(c.exact)} s was not proved ({o.verdict})")
+                           lambda o: f"the bracket for tau* = {show(c.exact)} s was not proved")
 
 
 def check_sampled(ctx: Context) -> Result:
@@ -94,6 +96,9 @@ def check_sampled(ctx: Context) -> Result:
     def robust_of(p):
         return tuple(e for e in p.eroded(q.radii[p.index]) if e.free_symbols) or (sympy.Integer(1),)
 
+    if q.tau_dt == 0:
+        return result(SAMPLED, None, Verdict.REFUTED, "tau_dt = 0: the reset itself is outside the robust region (see regeneration.axiom)",
+                      counterexample="the sample at the reset instant already fails")
     if q.tau_dt is None:
         return _outcome_result(SAMPLED, ctx, _never(ctx, robust_of), "tau_dt = inf: the reset never leaves the robust region",
                                lambda o: "could not prove that the reset never leaves the robust region")
@@ -101,7 +106,7 @@ def check_sampled(ctx: Context) -> Result:
     queries = _bracket_queries(ctx, q.tau_dt - model.sample_period, q.tau_dt, q.tau_robust.piece, robust_of)
     text = (f"tau_dt = {show(q.tau_dt)} s (sample {k}): the worst case leaves the robust region at "
             f"{show(q.tau_robust.crossing.exact)} s")
-    return _outcome_result(SAMPLED, ctx, queries, text, lambda o: f"tau_dt = {show(q.tau_dt)} s was not proved ({o.verdict})")
+    return _outcome_result(SAMPLED, ctx, queries, text, lambda o: f"tau_dt = {show(q.tau_dt)} s was not proved")
 
 
 def check_trigger(ctx: Context) -> Result:
@@ -122,7 +127,7 @@ def check_trigger(ctx: Context) -> Result:
                          f"a request at the next sample {show(q.trigger_sample + model.sample_period)} s can land too late", "sat"))
     text = (f"trigger = tau* - L_reg = {show(q.trigger_time)} s; latest sample {show(q.trigger_sample)} s "
             f"(lands at {show(lands)} s; the next sample would be too late)")
-    return _outcome_result(TRIGGER, ctx, queries, text, lambda o: f"the trigger time was not proved ({o.verdict})")
+    return _outcome_result(TRIGGER, ctx, queries, text, lambda o: "the trigger time was not proved")
 
 
 def check_trajectory(ctx: Context) -> Result | None:
@@ -142,7 +147,7 @@ def check_trajectory(ctx: Context) -> Result | None:
                                lambda o: "could not prove that the trajectory stays in A", location)
     queries.append(Query(f"admissible[{b}] fails at {show(c.hi)}", model.pieces[b].expr.subs(subs).subs(S, c.hi) < 0, "sat"))
     text = f"C(s) leaves A at s = {show(c.exact)} (bracket [{show(c.lo)}, {show(c.hi)}]), binding '{model.pieces[b].constraint.text}'"
-    return _outcome_result(TRAJECTORY, ctx, queries, text, lambda o: f"the exit time {show(c.exact)} was not proved ({o.verdict})", location)
+    return _outcome_result(TRAJECTORY, ctx, queries, text, lambda o: f"the exit time {show(c.exact)} was not proved", location)
 
 
 def check_composition(ctx: Context) -> Result | None:
@@ -164,4 +169,4 @@ def check_composition(ctx: Context) -> Result | None:
     binding = q.tau_star
     named = "none (every horizon is infinite)" if binding.piece is None else f"'{model.pieces[binding.piece].constraint.text}'"
     text = f"tau_i: {'; '.join(parts)}; tau = min = {show(binding.crossing.exact)} s, binding {named}"
-    return _outcome_result(COMPOSITION, ctx, queries, text, lambda o: f"the per-constraint horizons were not proved ({o.verdict})")
+    return _outcome_result(COMPOSITION, ctx, queries, text, lambda o: "the per-constraint horizons were not proved")

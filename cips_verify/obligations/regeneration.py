@@ -55,8 +55,10 @@ def check_latency(ctx: Context) -> Result:
     location = model.spec.location_of("timing.latency")
     if q.tau_dt is None:
         return result(LATENCY, None, Verdict.UNKNOWN, "tau_dt(reset) is not known (see horizon.sampled)", location=location)
-    latency = model.latency
+    latency = model.effective_latency
     gap = f"; requests are at least {show(q.min_inter_request)} s apart in the closed loop" if q.min_inter_request else ""
+    if model.effective_latency != model.latency:
+        gap += f" (effective latency {show(latency)} s: regenerations take effect on the next sample)"
     if latency <= q.tau_dt:  # exact rational comparison
         return result(LATENCY, None, Verdict.PROVED, f"L_reg = {show(latency)} s <= tau_dt = {show(q.tau_dt)} s{gap}", location=location)
     text = (f"L_reg = {show(latency)} s exceeds tau_dt = {show(q.tau_dt)} s: a regeneration requested at the "

@@ -22,7 +22,7 @@ def point_text(model: Model, point: tuple[sympy.Expr, ...]) -> str:
     units = dict(model.spec.space.units)
     if len(point) == 1:
         unit = units.get(model.symbols[0].name, "")
-        return f"{model.symbols[0].name} {show(point[0])}{(' ' + unit) if unit else ''}"
+        return f"{model.symbols[0].name} = {show(point[0])}{(' ' + unit) if unit else ''}"
     names = ", ".join(s.name for s in model.symbols)
     return f"({names}) = ({', '.join(show(v) for v in point)})"
 

@@ -1,0 +1,64 @@
+"""The `--format json` report: a documented, stable schema (README, "JSON output").
+
+Keys are sorted and numbers exact, so two runs differ only in the `seconds` fields.
+"""
+
+from __future__ import annotations
+
+import json
+
+import z3
+
+from .. import __version__
+from ..check import Report
+from ..obligations import Result
+from .quantities import quantities
+
+SCHEMA = "cips-verify/check/1"
+
+
+def obligation(r: Result, with_formulas: bool) -> dict:
+    out = {
+        "id": r.id,
+        "title": r.title,
+        "verdict": str(r.verdict),
+        "paper": r.paper,
+        "erratum": r.erratum,
+        "proof": r.proof,
+        "seconds": round(r.seconds, 6),
+        "summary": r.summary,
+        "counterexample": r.counterexample,
+        "witness": dict(r.witness),
+        "location": str(r.location) if r.location else None,
+        "queries": [
+            {"name": s.name, "expect": s.expect, "status": s.status, "engine": s.engine,
+             "seconds": round(s.seconds, 6), "reason": s.reason, **({"smt2": s.smt2} if with_formulas else {})}
+            for s in r.sent
+        ],
+    }
+    return out
+
+
+def report_dict(report: Report, with_formulas: bool = True) -> dict:
+    return {
+        "schema": SCHEMA,
+        "tool": {"name": "cips-verify", "version": __version__, "z3": z3.get_version_string()},
+        "spec": {"file": report.spec.source, "name": report.spec.name},
+        "verdict": str(report.verdict),
+        "exit_code": int(report.exit_code),
+        "seconds": round(report.seconds, 6),
+        "obligations": [obligation(r, with_formulas) for r in report.results],
+        "quantities": quantities(report),
+    }
+
+
+def render(reports: list[Report]) -> str:
+    if len(reports) == 1:
+        data = report_dict(reports[0])
+    else:
+        from ..cli import combined
+
+        code = combined([r.exit_code for r in reports])
+        data = {"schema": SCHEMA, "exit_code": int(code),
+                "reports": [report_dict(r) for r in reports]}
+    return json.dumps(data, indent=2, sort_keys=True) + "\n"

@@ -1,0 +1,70 @@
+"""The quantities of a Report as plain data: exact strings sympy can parse, nearest doubles.
+
+Shared by the JSON report and the console table so both say the same numbers.
+"""
+
+from __future__ import annotations
+
+import sympy
+
+from ..check import Report
+from ..numbers import constraint_text, nearest_double, show
+
+
+def exact(value: sympy.Expr | None, unit: str | None = None) -> dict:
+    """{"exact": "900/361", "value": 2.4930747922437675}; infinity is "oo" with value null."""
+    out = {"exact": "oo" if value is None else sympy.sstr(value), "value": nearest_double(value)}
+    if unit:
+        out["unit"] = unit
+    return out
+
+
+def quantities(report: Report) -> dict:
+    q, model = report.quantities, report.model
+    units = dict(model.spec.space.units)
+    length = units.get(model.symbols[0].name) if len(model.symbols) == 1 else None
+    out: dict = {}
+    if len(set(q.radii)) == 1:
+        out["erosion_radius"] = exact(q.radii[0], length)
+    out["erosion_radii"] = [
+        {"constraint": p.constraint.text, **exact(r, length)} for p, r in zip(model.pieces, q.radii)
+    ]
+    if q.robust_region is not None:
+        out["robust_region"] = {
+            "constraints": [{"exact": f"{sympy.sstr(e)} >= 0", "text": constraint_text(e)} for e in q.robust_region]
+        }
+    if q.tau_star is not None:
+        out["tau_star"] = exact(q.tau_star.crossing.exact, "s")
+        if q.tau_star.piece is not None:
+            out["tau_star"]["binding"] = model.pieces[q.tau_star.piece].constraint.text
+    if q.tau_robust is not None:
+        out["tau_dt"] = exact(q.tau_dt, "s")
+    if q.trigger_time is not None:
+        out["trigger_time"] = exact(q.trigger_time, "s")
+        out["trigger_sample"] = exact(q.trigger_sample, "s")
+    if q.min_inter_request is not None:
+        out["min_inter_request"] = exact(q.min_inter_request, "s")
+    if q.trajectory_exit is not None:
+        out["trajectory_exit"] = exact(q.trajectory_exit.crossing.exact, "s")
+    return out
+
+
+def readable(report: Report) -> list[tuple[str, str]]:
+    """(label, text) rows for the console."""
+    q, model = report.quantities, report.model
+    units = dict(model.spec.space.units)
+    unit = f" {units[model.symbols[0].name]}" if len(model.symbols) == 1 and model.symbols[0].name in units else ""
+    rows = [("erosion radius r = w(dt + L_reg)", ", ".join(f"{show(r)}{unit}" for r in sorted(set(q.radii), key=sympy.default_sort_key)))]
+    if q.robust_region is not None:
+        rows.append(("robust region", ", ".join(constraint_text(e) for e in q.robust_region)))
+    if q.tau_star is not None:
+        rows.append(("tau* (worst case from reset)", f"{show(q.tau_star.crossing.exact)} s"))
+    if q.tau_robust is not None:
+        rows.append(("tau_dt (sampled)", f"{show(q.tau_dt)} s"))
+    if q.trigger_time is not None:
+        rows.append(("trigger time tau* - L_reg", f"{show(q.trigger_time)} s (latest sample {show(q.trigger_sample)} s)"))
+    if q.min_inter_request is not None:
+        rows.append(("min time between requests", f"{show(q.min_inter_request)} s"))
+    if q.trajectory_exit is not None:
+        rows.append(("trajectory leaves A at", f"{show(q.trajectory_exit.crossing.exact)} s"))
+    return rows
