@@ -2,6 +2,7 @@
 
     cips-verify check SPEC_OR_DIR... [--format text|json] [--output FILE] [--timeout S]
     cips-verify prove [--timeout S] [--write-smt2 DIR] [--only ID]
+    cips-verify simulate SPEC ...      cips-verify export SPEC --lang c -o DIR ...
 
 Exit codes (README): 0 every obligation proved; 1 something refuted; 2 unknown, timeout or
 internal error (never a pass); 3 invalid spec or usage. Bad input prints one line, never a
@@ -11,6 +12,7 @@ traceback.
 from __future__ import annotations
 
 import argparse
+import importlib
 import sys
 from pathlib import Path
 
@@ -35,9 +37,18 @@ def _parser() -> argparse.ArgumentParser:
     check.add_argument("--output", "-o", help="write the report to this file instead of stdout")
     check.add_argument("--timeout", type=float, default=10.0, help="seconds per solver query (default 10)")
     check.add_argument("--no-timings", action="store_true", help="omit seconds from the text report")
-    prove = sub.add_parser("prove", help="machine-check the paper's theorems (corrected and published forms)")
-    prove.add_argument("rest", nargs=argparse.REMAINDER)
+    for name, text in DELEGATED.items():
+        delegated = sub.add_parser(name, help=text[2], add_help=False)
+        delegated.add_argument("rest", nargs=argparse.REMAINDER)
     return parser
+
+
+# subcommands whose own argument parsing lives with their stage: (module, function, help)
+DELEGATED = {
+    "prove": ("cips_verify.theorems", "prove_main", "machine-check the paper's theorems (corrected and published forms)"),
+    "simulate": ("cips_verify.simulate.cli", "main", "run the runtime engine and baseline policies on scenarios"),
+    "export": ("cips_verify.export.cli", "main", "export a fully proved spec as C for embedded targets"),
+}
 
 
 def spec_files(paths: list[str]) -> list[Path]:
@@ -104,10 +115,9 @@ def combined(codes: list[ExitCode]) -> ExitCode:
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
-        if args.command == "prove":
-            from .theorems import prove_main
-
-            return prove_main(args.rest)
+        if args.command in DELEGATED:
+            module, function, _ = DELEGATED[args.command]
+            return int(getattr(importlib.import_module(module), function)(args.rest))
         return _check(args)
     except CipsError as exc:
         sys.stderr.write(f"cips-verify: {exc}\n")
