@@ -80,12 +80,17 @@ class Model:
         return len({p.drift.modulus for p in self.pieces}) == 1
 
     def robust_region(self) -> tuple[sympy.Expr, ...] | None:
-        """A (-) w(dt + L_reg) as constraints >= 0, or None if some piece has no exact rule."""
+        """A (-) w(dt + L_reg) as constraints >= 0, or None if some piece has no exact rule.
+
+        An empty region is the single constraint -1 >= 0, so every later query sees it empty.
+        """
         out: list[sympy.Expr] = []
         for piece in self.pieces:
             eroded = piece.eroded(self.radius(piece))
             if eroded is None:
                 return None
+            if any(not e.free_symbols and e < 0 for e in eroded):
+                return (sympy.Integer(-1),)  # a ball smaller than the radius: nothing is left
             out.extend(e for e in eroded if e.free_symbols)
         return tuple(out)
 

@@ -11,9 +11,14 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 from enum import StrEnum
+from typing import TYPE_CHECKING
 
 from ..backends.base import Answer, Backend, Query
 from ..errors import Location
+
+if TYPE_CHECKING:
+    from ..model import Model
+    from ..quantities import Quantities
 
 
 class Verdict(StrEnum):
@@ -75,7 +80,8 @@ class Outcome:
 
 
 def discharge(backend: Backend, queries: list[Query], timeout_s: float) -> Outcome:
-    """Run queries in order (cheapest first, as given) and combine their answers.
+    """Run queries in order (cheapest first, as given) within one time budget, and combine
+    their answers.
 
     A query whose answer is the opposite of what it expects refutes the obligation and stops
     the run: the model is the counterexample. Unknown and error answers are kept and make the
@@ -84,7 +90,11 @@ def discharge(backend: Backend, queries: list[Query], timeout_s: float) -> Outco
     start = time.monotonic()
     outcome = Outcome(Verdict.PROVED)
     for query in queries:
-        answer = backend.solve(query, timeout_s)
+        left = timeout_s - (time.monotonic() - start)  # the timeout is the obligation's budget
+        if left <= 0:
+            answer = Answer("unknown", 0.0, "", "none", (), f"the obligation's {timeout_s:g} s budget ran out")
+        else:
+            answer = backend.solve(query, left)
         outcome.answers.append(answer)
         outcome.sent.append(
             Sent(query.name, query.expect, answer.status, answer.engine, answer.seconds, answer.smt2, answer.reason)
@@ -125,11 +135,8 @@ def result(meta: Meta, outcome: Outcome | None, verdict: Verdict, summary: str, 
 class Context:
     """What every obligation may read: the model, its exact quantities and the backend."""
 
-    model: "Model"
-    quantities: "Quantities"
+    model: Model
+    quantities: Quantities
     backend: Backend
     timeout_s: float
 
-
-from ..model import Model  # noqa: E402  (after the dataclasses that name them)
-from ..quantities import Quantities  # noqa: E402

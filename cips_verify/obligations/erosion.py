@@ -22,6 +22,8 @@ INTERIOR = Meta("erosion.interior", "the robust region has non-empty interior", 
 
 
 def region_text(exprs: tuple[sympy.Expr, ...]) -> str:
+    if any(not e.free_symbols for e in exprs):
+        return "empty"
     return ", ".join(constraint_text(e) for e in exprs)
 
 
