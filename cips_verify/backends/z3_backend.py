@@ -22,9 +22,15 @@ GRACE_S = 1.0  # time the worker may take beyond the solver timeout before it is
 
 
 def to_smt2(query: Query) -> str:
-    """The query as SMT-LIB2 benchmark text: the exact formula sent to the solver."""
-    translator = Translator()
-    solver = z3.Solver()
+    """The query as SMT-LIB2 benchmark text: the exact formula sent to the solver.
+
+    A fresh z3 context per query: z3 names shared subterms (`?x26`) by AST id, so in a shared
+    context the text would depend on every query built before it in the process, and a spec's
+    certificate would change with the specs checked alongside it.
+    """
+    ctx = z3.Context()
+    translator = Translator(ctx)
+    solver = z3.Solver(ctx=ctx)
     solver.add(translator.formula(query.formula))
     return solver.to_smt2()
 
