@@ -41,7 +41,7 @@ class Constraint:
     text: str
     expr: sympy.Expr
     relation: Relation
-    location: Location
+    location: Location | None
 
 
 @dataclass(frozen=True, slots=True)
@@ -55,7 +55,7 @@ class Drift:
     modulus: sympy.Expr
     lipschitz: Fraction | None
     text: str
-    location: Location
+    location: Location | None
 
 
 @dataclass(frozen=True, slots=True)
@@ -94,7 +94,7 @@ class ResetSpec:
 
     point: tuple[Fraction, ...] | None
     constraints: tuple[Constraint, ...]
-    location: Location
+    location: Location | None
 
 
 @dataclass(frozen=True, slots=True)
@@ -103,7 +103,7 @@ class TrajectorySpec:
 
     components: tuple[sympy.Expr, ...]
     texts: tuple[str, ...]
-    location: Location
+    location: Location | None
 
 
 @dataclass(frozen=True, slots=True)
