@@ -1,0 +1,174 @@
+"""Exact identity certificates for the erosion rules of balls and halfspaces (any dimension).
+
+z3's nlsat stops answering "ball inside ball" from 3-D up (performance-anchors.md), yet the
+erosion of a ball or a halfspace has a one-line proof: the triangle (Cauchy-Schwarz)
+inequality, which for a quadratic norm N(v) = v'Wv is a polynomial identity. With
+a = rho - r (inside) or b = rho + r (outside):
+
+    a r (rho^2 - N(v + u)) = rho r (a^2 - N(v)) + rho a (r^2 - N(u)) + N(r v - a u)
+    b r (N(v + u) - rho^2) = rho r (N(v) - b^2) + rho b (r^2 - N(u)) + N(r v + b u)
+
+and for a halfspace a'x + beta >= 0 eroded by r d, d = |a|_* = sqrt(a' W^-1 a), p = W^-1 a:
+
+    2 r d (a'(x + u) + beta) = 2 r d (a'x + beta - r d) + d^2 (r^2 - N(u)) + N(r p + d u)
+
+(under the max norm it is linear: r |a|_1 + a'u = sum_i |a_i| (r + sign(a_i) u_i)). Each is
+written as a `Certificate` (constant multipliers, one PSD Gram block) and decided by the exact
+checker, in milliseconds in any dimension. The numbers must be rational; otherwise there is no
+certificate here and the solver's query stands.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+from math import isqrt
+
+import sympy
+
+from ..model.norms import Norm
+from ..model.shapes import Ellipsoid, Halfspace, Shape
+from .certificate import Block, Certificate, Claim, Multiplier
+from .polys import rational, to_terms
+
+ONE = Fraction(1)
+
+
+def identity_certificate(shape: Shape, norm: Norm, symbols: tuple[sympy.Symbol, ...], expr: sympy.Expr,
+                         eroded: tuple[sympy.Expr, ...], radius: sympy.Expr) -> Certificate | None:
+    """The certificate that `eroded` (the exact rule's constraints) is sound for `expr >= 0`."""
+    r = rational(radius)
+    region = tuple(e for e in eroded if e.free_symbols)  # constants are decided exactly elsewhere
+    g = to_terms(expr, symbols)
+    region_terms = tuple(to_terms(e, symbols) for e in region)
+    if r is None or r <= 0 or g is None or any(t is None for t in region_terms) or norm.kind == "sum":
+        return None
+    weights = _weights(norm)
+    if weights is None and norm.kind != "max":
+        return None
+    claim = Claim(tuple(s.name for s in symbols), g, region_terms, norm.kind, r,
+                  weights if norm.kind == "weighted" else None)
+    if isinstance(shape, Halfspace) and len(region) == 1:
+        return _halfspace(claim, shape, norm, weights, r)
+    if isinstance(shape, Ellipsoid) and norm.is_quadratic and len(region) == 1:
+        return _ball(claim, shape, weights, r)
+    return None
+
+
+def _weights(norm: Norm) -> tuple[tuple[Fraction, ...], ...] | None:
+    if not norm.is_quadratic:
+        return None
+    rows = [[rational(v) for v in row] for row in norm.matrix.tolist()]
+    if any(v is None for row in rows for v in row):
+        return None
+    return tuple(tuple(row) for row in rows)
+
+
+def _halfspace(claim: Claim, shape: Halfspace, norm: Norm, weights, r: Fraction) -> Certificate | None:
+    n = len(shape.normal)
+    a = [rational(v) for v in shape.normal]
+    if any(v is None for v in a):
+        return None
+    zero, center, half = (0,) * (2 * n), (Fraction(0),) * n, (ONE,) * n
+    if norm.kind == "max":  # premises after the region: r - u_i, r + u_i for each i
+        multipliers = [Multiplier((0,), (Block((zero,), ((ONE,),)),))]
+        for i, ai in enumerate(a):
+            if ai != 0:
+                premise = 1 + 2 * i + (1 if ai > 0 else 0)
+                multipliers.append(Multiplier((premise,), (Block((zero,), ((abs(ai),),)),)))
+        return Certificate(claim, center, half, ONE, ONE, tuple(multipliers), (), "exact identity: r |a|_1 + a.u as box premises")
+    normal = sympy.Matrix(shape.normal)
+    d = rational(sympy.sqrt((normal.T * sympy.Matrix(norm.matrix).inv() * normal)[0, 0]))  # |a|_*
+    if d is None or d == 0:
+        return None
+    basis = (zero,) + tuple(_unit(2 * n, n + i) for i in range(n))
+    gram = [[r * r * d * d] + [r * d * ai for ai in a]]
+    gram += [[r * d * a[i]] + [d * d * weights[i][j] for j in range(n)] for i in range(n)]
+    multipliers = (Multiplier((0,), (Block((zero,), ((2 * r * d,),)),)),
+                   Multiplier((1,), (Block((zero,), ((d * d,),)),)))
+    return Certificate(claim, center, half, ONE, 2 * r * d, multipliers, (Block(basis, _frozen(gram)),),
+                       "exact identity: Cauchy-Schwarz for a halfspace")
+
+
+def _ball(claim: Claim, shape: Ellipsoid, weights, r: Fraction) -> Certificate | None:
+    """g = sigma (rho^2 - N(x - c)) inside, sigma (N(x - c) - rho^2) outside; sigma, rho read off g."""
+    n = len(claim.coordinates)
+    center = [rational(c) for c in shape.center]
+    if any(c is None for c in center):
+        return None
+    sign = 1 if shape.inside else -1  # g = sign * sigma * (rho^2 - N)
+    norm_sq = _quadratic_form(weights, center)
+    g, e = dict(claim.constraint), dict(claim.region[0])
+    square = _unit(n, 0, 2)
+    sigma = -sign * g.get(square, Fraction(0)) / weights[0][0]
+    if sigma <= 0:
+        return None
+    rho = _sqrt(sign * _value(g, center) / sigma)
+    edge = None if rho is None else (rho - r if shape.inside else rho + r)  # a inside, b outside
+    kappa = -sign * e.get(square, Fraction(0)) / weights[0][0]
+    if rho is None or edge <= 0 or kappa <= 0:
+        return None
+    if not (_proportional(g, sign * sigma, rho * rho, norm_sq) and _proportional(e, sign * kappa, edge * edge, norm_sq)):
+        return None
+    twice = tuple(_unit(2 * n, i) for i in range(2 * n))
+    cross = -edge * r if shape.inside else edge * r  # N(r v -+ edge u)
+    gram = [[(r * r if i < n and j < n else edge * edge if i >= n and j >= n else cross) * weights[i % n][j % n]
+             for j in range(2 * n)] for i in range(2 * n)]
+    zero = (0,) * (2 * n)
+    multipliers = (Multiplier((0,), (Block((zero,), ((rho * r / kappa,),)),)),
+                   Multiplier((1,), (Block((zero,), ((rho * edge,),)),)))
+    what = "ball" if shape.inside else "ball complement"
+    return Certificate(claim, tuple(center), (ONE,) * n, ONE, edge * r / sigma, multipliers,
+                       (Block(twice, _frozen(gram)),), f"exact identity: triangle inequality for a {what} of the norm")
+
+
+def _quadratic_form(weights, center) -> dict:
+    """N(x - c) = (x - c)' W (x - c) as a coefficient dictionary over x."""
+    n = len(center)
+    out: dict = {}
+    for i in range(n):
+        for j in range(n):
+            w = weights[i][j]
+            if w == 0:
+                continue
+            for mono, coeff in ((_add(_unit(n, i, 1), _unit(n, j, 1)), w), (_unit(n, i, 1), -w * center[j]),
+                                (_unit(n, j, 1), -w * center[i]), ((0,) * n, w * center[i] * center[j])):
+                out[mono] = out.get(mono, Fraction(0)) + coeff
+    return out
+
+
+def _proportional(poly: dict, factor: Fraction, constant: Fraction, norm_sq: dict) -> bool:
+    """poly == factor * (constant - norm_sq), exactly."""
+    expected = {m: -factor * c for m, c in norm_sq.items()}
+    zero = (0,) * len(next(iter(norm_sq)))
+    expected[zero] = expected.get(zero, Fraction(0)) + factor * constant
+    keys = set(poly) | set(expected)
+    return all(poly.get(m, Fraction(0)) == expected.get(m, Fraction(0)) for m in keys)
+
+
+def _value(poly: dict, point) -> Fraction:
+    total = Fraction(0)
+    for mono, coeff in poly.items():
+        term = coeff
+        for x, e in zip(point, mono):
+            term *= x**e
+        total += term
+    return total
+
+
+def _sqrt(q: Fraction) -> Fraction | None:
+    if q <= 0:
+        return None
+    a, b = isqrt(q.numerator), isqrt(q.denominator)
+    return Fraction(a, b) if a * a == q.numerator and b * b == q.denominator else None
+
+
+def _add(a: tuple[int, ...], b: tuple[int, ...]) -> tuple[int, ...]:
+    return tuple(x + y for x, y in zip(a, b))
+
+
+def _unit(nvars: int, i: int, power: int = 1) -> tuple[int, ...]:
+    return tuple(power if j == i else 0 for j in range(nvars))
+
+
+def _frozen(rows) -> tuple[tuple[Fraction, ...], ...]:
+    return tuple(tuple(Fraction(v) for v in row) for row in rows)
