@@ -31,6 +31,7 @@ from .types import (
     NormSpec,
     ResetSpec,
     S,
+    SosSpec,
     SpaceSpec,
     Spec,
     TimingSpec,
@@ -45,10 +46,11 @@ MAX_DRIFT_SOURCES = 16
 NORMS = ("euclidean", "max", "sum")
 COMBINES = ("sum", "max", "orthogonal")
 TAKES_EFFECT = ("on_completion", "next_sample")
+SOS_DEGREES = (2, 4, 6, 8)  # beyond 8 the Gram matrices outgrow a 2-core machine
 
 _TOP_KEYS = (
     "cips", "name", "summary", "space", "admissible", "drift", "timing", "regeneration",
-    "trajectory", "window", "claims",
+    "trajectory", "window", "claims", "sos",
 )  # fmt: skip
 _TOP_REQUIRED = {
     "cips": f"cips: {FORMAT_VERSION}",
@@ -687,6 +689,51 @@ def _claims(node: YNode, variables: Mapping[str, sympy.Symbol], ctx: _Context) -
     return tuple(result)
 
 
+def _sos(node: YNode, coordinates: tuple[str, ...], ctx: _Context) -> SosSpec:
+    """`sos: {degree: 4, box: {x: [-3, 3], y: [-2, 2]}}`: the SOS path's degree and box X."""
+    box_example = "{" + ", ".join(f"{c}: [-1, 1]" for c in coordinates) + "}"
+    sos = _mapping(node, "sos", f"sos: {{degree: 4, box: {box_example}}}")
+    _check_keys(sos, "sos", ("degree", "box"), {"box": f"box: {box_example}"})
+    degree = 4
+    degree_node = _optional(sos, "degree")
+    if degree_node is not None:
+        ctx.visit("sos.degree", degree_node)
+        value, text = _number(degree_node, "sos.degree", "4")
+        if value not in SOS_DEGREES:
+            raise SpecError(
+                f"{_shown(text, value)} is not a supported SOS degree",
+                degree_node.location,
+                "sos.degree",
+                f"Write one of {', '.join(map(str, SOS_DEGREES))}; 4 is the usual choice, 6 is tighter and slower.",
+            )
+        degree = int(value)
+    box_node = _required(sos, "box", "sos.box", ctx)
+    box = _mapping(box_node, "sos.box", f"box: {box_example}")
+    _check_keys(box, "sos.box", coordinates, {c: f"{c}: [-1, 1]" for c in coordinates})
+    bounds = []
+    for coordinate in coordinates:
+        path = f"sos.box.{coordinate}"
+        pair = _sequence(_required(box, coordinate, path, ctx), path, "[-1, 1]")
+        if len(pair.items) != 2:
+            raise SpecError(
+                f"expected [lo, hi], found {len(pair.items)} values",
+                pair.location,
+                path,
+                "Write the interval of this coordinate as two numbers, e.g. [-1, 1].",
+            )
+        lo, lo_text = _number(pair.items[0], f"{path}[0]", "-1")
+        hi, hi_text = _number(pair.items[1], f"{path}[1]", "1")
+        if lo >= hi:
+            raise SpecError(
+                f"the interval [{_shown(lo_text, lo)}, {_shown(hi_text, hi)}] is empty or a point",
+                pair.location,
+                path,
+                "Write lo < hi; the box should contain the part of A you care about.",
+            )
+        bounds.append((lo, hi))
+    return SosSpec(degree, tuple(bounds), node.location)
+
+
 def build_spec(top: YMap, source: str) -> Spec:
     """Validate the located tree of one spec file and build the `Spec`."""
     ctx = _Context(source)
@@ -730,6 +777,11 @@ def build_spec(top: YMap, source: str) -> Spec:
     if claims_node is not None:
         ctx.visit("claims", claims_node)
         claims = _claims(claims_node, variables, ctx)
+    sos = None
+    sos_node = _optional(top, "sos")
+    if sos_node is not None:
+        ctx.visit("sos", sos_node)
+        sos = _sos(sos_node, space.coordinates, ctx)
     return Spec(
         version=version,
         name=name,
@@ -742,6 +794,7 @@ def build_spec(top: YMap, source: str) -> Spec:
         window=window,
         trajectory=trajectory,
         claims=claims,
+        sos=sos,
         source=source,
         locations=tuple(ctx.locations),
     )

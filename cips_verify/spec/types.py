@@ -117,6 +117,19 @@ class Claim:
 
 
 @dataclass(frozen=True, slots=True)
+class SosSpec:
+    """How to under-approximate constraints that have no exact erosion rule (issue 4).
+
+    The robust region of such a constraint becomes {x in box : q(x) >= 0}, where q is found by
+    an SOS program of this degree and accepted only after an exact certificate check.
+    """
+
+    degree: int  # the certificate's degree (even); the constraint's own degree if larger
+    box: tuple[tuple[Fraction, Fraction], ...]  # [lo, hi] per coordinate, in coordinate order
+    location: Location | None = None
+
+
+@dataclass(frozen=True, slots=True)
 class Spec:
     version: int
     name: str
@@ -129,6 +142,7 @@ class Spec:
     window: Fraction
     trajectory: TrajectorySpec | None = None
     claims: tuple[Claim, ...] = ()
+    sos: SosSpec | None = None  # the SOS path for non-convex constraints (issue 4)
     source: str = "<string>"  # file name as given on the command line
     locations: tuple[tuple[str, Location], ...] = field(default=())  # dotted key path -> place
 
