@@ -1,0 +1,132 @@
+"""Fixtures for the C export tests: the specs that prove, their plans, and compiled C.
+
+- `gcc`: the compiler, or a skip (the only reason any export test skips);
+- `report_of(name)`: the check Report of specs/<name>.yaml, computed once per session;
+- `PROVED`: the specs in specs/ that check fully proves (the ones that export);
+- `compile_library(plan, flags)`: the generated .c built into a shared library and loaded with
+  ctypes, cached per (spec, format, flags); its functions take and return plain Python values;
+- `exact_holds(expr, symbols, point)`: whether the exact constraint expr >= 0 holds at a point
+  of Fractions, decided exactly (radicals by the session's `exact` sign), never in floats.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import shutil
+import subprocess
+from collections.abc import Callable
+from fractions import Fraction
+from pathlib import Path
+
+import pytest
+import sympy
+
+from cips_verify.export import FORMATS, Plan, files, plan
+from cips_verify.spec import load_spec
+from cips_verify.check import check
+
+ROOT = Path(__file__).resolve().parents[2]
+STRICT = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic"]
+# the specs of specs/ that check fully proves; test_golden checks that this list is complete
+PROVED = ("box_max_norm", "composition", "disk_obstacle", "polytope_corridor", "uav_slam", "v2v_alg2_as_printed",
+          "v2v_platoon")
+
+
+@pytest.fixture(scope="session")
+def gcc() -> str:
+    path = shutil.which("gcc")
+    if path is None:
+        pytest.skip("gcc is not installed: the generated C cannot be compiled here")
+    return path
+
+
+@pytest.fixture(scope="session")
+def report_of(backend):
+    cache: dict[str, object] = {}
+
+    def get(name: str):
+        if name not in cache:
+            cache[name] = check(load_spec(ROOT / "specs" / f"{name}.yaml"), backend, 30.0)
+        return cache[name]
+
+    return get
+
+
+@pytest.fixture(scope="session")
+def plan_of(report_of) -> Callable[[str, str], Plan]:
+    cache: dict[tuple[str, str], Plan] = {}
+
+    def get(name: str, real: str = "double") -> Plan:
+        if (name, real) not in cache:
+            cache[(name, real)] = plan(report_of(name), FORMATS[real])
+        return cache[(name, real)]
+
+    return get
+
+
+def write(p: Plan, directory: Path) -> Path:
+    directory.mkdir(parents=True, exist_ok=True)
+    for name, text in files(p).items():
+        (directory / name).write_text(text)
+    return directory
+
+
+def run(command: list[str], **kwargs) -> subprocess.CompletedProcess:
+    done = subprocess.run(command, capture_output=True, text=True, timeout=120, **kwargs)
+    assert done.returncode == 0, f"{' '.join(command)} failed ({done.returncode}):\n{done.stdout[-3000:]}\n{done.stderr[-3000:]}"
+    return done
+
+
+class Library:
+    """The generated functions of one plan, callable from Python through ctypes."""
+
+    def __init__(self, p: Plan, path: Path) -> None:
+        self.plan = p
+        self.dll = ctypes.CDLL(str(path))
+        real = ctypes.c_double if p.fmt.c_type == "double" else ctypes.c_float
+        self.real = real
+        n = len(p.coordinates)
+        for test in ("admissible", "robust_region"):
+            f = getattr(self.dll, f"{p.names.prefix}_in_{test}")
+            f.argtypes, f.restype = [real] * n, ctypes.c_bool
+        self.state_type = type("State", (ctypes.Structure,), {"_fields_": [("pending", ctypes.c_bool),
+                                                                           ("wait", ctypes.c_uint32)]})
+        step = getattr(self.dll, f"{p.names.prefix}_engine_step")
+        step.argtypes, step.restype = [ctypes.POINTER(self.state_type)] + [real] * n, ctypes.c_bool
+        init = getattr(self.dll, f"{p.names.prefix}_engine_init")
+        init.argtypes, init.restype = [ctypes.POINTER(self.state_type)], None
+
+    def test(self, name: str, point: tuple[float, ...]) -> bool:
+        return bool(getattr(self.dll, f"{self.plan.names.prefix}_in_{name}")(*point))
+
+    def requests(self, samples: list[tuple[float, ...]]) -> list[int]:
+        """The sample indices at which the C engine requests a regeneration."""
+        state = self.state_type()
+        getattr(self.dll, f"{self.plan.names.prefix}_engine_init")(ctypes.byref(state))
+        step = getattr(self.dll, f"{self.plan.names.prefix}_engine_step")
+        return [k for k, x in enumerate(samples) if step(ctypes.byref(state), *x)]
+
+
+@pytest.fixture(scope="session")
+def compile_library(gcc, tmp_path_factory) -> Callable[..., Library]:
+    cache: dict[tuple, Library] = {}
+
+    def get(p: Plan, flags: tuple[str, ...] = ("-O2",)) -> Library:
+        key = (p.spec_name, p.fmt.c_type, p.input_bound, flags)
+        if key not in cache:
+            directory = write(p, tmp_path_factory.mktemp(p.names.prefix))
+            library = directory / f"lib{p.names.prefix}.so"
+            run([gcc, *STRICT, *flags, "-shared", "-fPIC", str(directory / f"{p.names.prefix}.c"), "-o", str(library)])
+            cache[key] = Library(p, library)
+        return cache[key]
+
+    return get
+
+
+@pytest.fixture(scope="session")
+def exact_holds(exact) -> Callable[[sympy.Expr, tuple[sympy.Symbol, ...], tuple[Fraction, ...]], bool]:
+    def holds(expr: sympy.Expr, symbols: tuple[sympy.Symbol, ...], point: tuple[Fraction, ...]) -> bool:
+        value = expr.subs({s: sympy.Rational(x.numerator, x.denominator) for s, x in zip(symbols, point)})
+        return exact.sign(sympy.expand(value)) >= 0
+
+    return holds
