@@ -1,0 +1,138 @@
+"""Deciding one theorem with z3: verdict, time, and the counterexample as exact text.
+
+unsat is "proved", sat is "refuted"; unknown (including a timeout) and any exception are reported
+as such and never count as the expected answer (STYLE.md section 3). For a sat answer the model is
+evaluated on every assertion once more: a model that does not satisfy its own formula is an error.
+"""
+
+from __future__ import annotations
+
+import time
+from fractions import Fraction
+
+import z3
+
+from .base import Theorem, TheoremResult, Verdict
+
+
+def value_text(v: z3.ExprRef) -> str:
+    """An exact, solver-independent rendering of a model value: `111/20`, `-3`, `true`."""
+    if z3.is_int_value(v):
+        return str(v.as_long())
+    if z3.is_rational_value(v):
+        return str(Fraction(v.numerator_as_long(), v.denominator_as_long()))
+    if z3.is_algebraic_value(v):
+        return v.sexpr()  # (root-obj p k): exact, the k-th real root of the polynomial p
+    if z3.is_true(v):
+        return "true"
+    if z3.is_false(v):
+        return "false"
+    return str(v)
+
+
+def _uninterpreted_apps(assertions: list[z3.BoolRef]) -> list[z3.ExprRef]:
+    """Constants and applications of uninterpreted functions, in order of first occurrence.
+
+    Terms under a quantifier that mention its bound variables are skipped (they have no value).
+    """
+    seen: set[int] = set()
+    found: list[z3.ExprRef] = []
+
+    def has_var(e: z3.ExprRef) -> bool:
+        if z3.is_var(e):
+            return True
+        if z3.is_quantifier(e):
+            return True
+        return z3.is_app(e) and any(has_var(ch) for ch in e.children())
+
+    def walk(e: z3.ExprRef) -> None:
+        key = e.get_id()
+        if key in seen:
+            return
+        seen.add(key)
+        if z3.is_quantifier(e):
+            walk(e.body())
+            return
+        if not z3.is_app(e):
+            return
+        for ch in e.children():
+            walk(ch)
+        if e.decl().kind() == z3.Z3_OP_UNINTERPRETED and not has_var(e):
+            found.append(e)
+
+    for a in assertions:
+        walk(a)
+    return found
+
+
+def extract_model(model: z3.ModelRef, assertions: list[z3.BoolRef]) -> dict[str, str]:
+    """Every constant and uninterpreted application of the formula, with its exact model value.
+
+    Keys are `name` for constants and `f(v1, v2)` for applications, the arguments evaluated in
+    the model, e.g. `{"c(3/10)": "111/20"}`.
+    """
+    out: dict[str, str] = {}
+    for term in _uninterpreted_apps(assertions):
+        decl = term.decl()
+        if decl.arity() == 0:
+            key = decl.name()
+        else:
+            args = ", ".join(
+                value_text(model.eval(arg, model_completion=True)) for arg in term.children()
+            )
+            key = f"{decl.name()}({args})"
+        out.setdefault(key, value_text(model.eval(term, model_completion=True)))
+    return out
+
+
+def _model_check(model: z3.ModelRef, assertions: list[z3.BoolRef]) -> str | None:
+    """None if every assertion is true in the model; else a description of the first failure."""
+    unchecked = 0
+    for a in assertions:
+        v = model.eval(a, model_completion=True)
+        if z3.is_false(v):
+            return f"model does not satisfy: {a}"
+        if not z3.is_true(v):
+            unchecked += 1
+    return f"{unchecked} assertion(s) not evaluable in the model" if unchecked else None
+
+
+def run_theorem(t: Theorem, timeout_s: float = 10.0) -> TheoremResult:
+    """Decide the negation of `t` with z3 and report the verdict."""
+    start = time.perf_counter()
+    counterexample: dict[str, str] | None = None
+    verdict: Verdict
+    try:
+        assertions = t.build()
+        solver = z3.Solver()
+        solver.set("timeout", max(1, int(timeout_s * 1000)))
+        solver.add(*assertions)
+        answer = solver.check()
+        if answer == z3.unsat:
+            verdict, detail = "proved", "unsat: no counterexample exists"
+        elif answer == z3.sat:
+            model = solver.model()
+            counterexample = extract_model(model, assertions)
+            problem = _model_check(model, assertions)
+            if problem is not None and problem.startswith("model does not satisfy"):
+                verdict, detail = "error", problem
+            else:
+                verdict = "refuted"
+                detail = "sat: the model is a counterexample" + (f" ({problem})" if problem else "")
+        else:
+            verdict, detail = "unknown", f"unknown: {solver.reason_unknown()}"
+    except Exception as exc:  # noqa: BLE001 - a failing build or solver is an "error" verdict, never a pass
+        verdict, detail = "error", f"{type(exc).__name__}: {exc}"
+    seconds = time.perf_counter() - start
+    if verdict in ("proved", "refuted") and seconds > timeout_s:
+        verdict, detail = "unknown", f"answered after the {timeout_s:g} s limit ({seconds:.2f} s)"
+    return TheoremResult(
+        id=t.id,
+        paper=t.paper,
+        form=t.form,
+        expected=t.expect,
+        verdict=verdict,
+        seconds=seconds,
+        counterexample=counterexample,
+        detail=detail,
+    )

@@ -1,0 +1,60 @@
+; cips-verify theorem thm-4.10.3
+; paper: Thm 4.10(3); erratum: none; form: corrected
+; scope: any metric space, any sets
+; expected: unsat: the statement is proved (its negation has no model)
+;
+; Thm 4.10(3), any metric space, any sets: if A1 is inside A2 then A1 (-) r is inside A2 (-) r, the
+; continuous first exit from A1 is <= that from A2, and so is the sampled one.
+; Proof idea: a ball inside A1 is inside A2; exits from A2 are exits from A1.
+; Solver: uninterpreted points, distance, sets, trajectory; the inclusion and the ball universals used
+; at the Skolem points. unsat.
+(set-logic ALL)
+(declare-sort Point 0)
+(declare-fun r () Real)
+(declare-fun inA2 (Point) Bool)
+(declare-fun x () Point)
+(declare-fun inA1 (Point) Bool)
+(declare-fun y () Point)
+(declare-fun c (Real) Point)
+(declare-fun exit_2 (Real) Real)
+(declare-fun tau_2 () Real)
+(declare-fun tau_1 () Real)
+(declare-fun finite_1 () Bool)
+(declare-fun c_tick (Int) Point)
+(declare-fun K2 () Int)
+(declare-fun y_k () Point)
+(declare-fun finite_2 () Bool)
+(declare-fun K1 () Int)
+(declare-fun d (Point Point) Real)
+; hypotheses (universal ones instantiated at the terms the proof uses)
+(assert (>= r 0.0))
+(assert (=> (inA1 x) (inA2 x)))
+(assert (=> (inA1 y) (inA2 y)))
+(assert (let ((a!1 (c (exit_2 (ite finite_1 (- tau_1 tau_2) 1.0)))))
+  (=> (inA1 a!1) (inA2 a!1))))
+(assert (=> (inA1 (c_tick K2)) (inA2 (c_tick K2))))
+(assert (=> (inA1 y_k) (inA2 y_k)))
+(assert (=> finite_2 (>= tau_2 0.0)))
+(assert (let ((a!1 (and finite_2 (> (ite finite_1 (- tau_1 tau_2) 1.0) 0.0)))
+      (a!2 (<= tau_2 (exit_2 (ite finite_1 (- tau_1 tau_2) 1.0))))
+      (a!3 (< (exit_2 (ite finite_1 (- tau_1 tau_2) 1.0))
+              (+ tau_2 (ite finite_1 (- tau_1 tau_2) 1.0))))
+      (a!4 (c (exit_2 (ite finite_1 (- tau_1 tau_2) 1.0)))))
+  (=> a!1 (and a!2 a!3 (not (inA2 a!4))))))
+(assert (=> finite_1 (>= tau_1 0.0)))
+(assert (let ((a!1 (>= (exit_2 (ite finite_1 (- tau_1 tau_2) 1.0)) 0.0))
+      (a!2 (< (exit_2 (ite finite_1 (- tau_1 tau_2) 1.0)) tau_1))
+      (a!3 (c (exit_2 (ite finite_1 (- tau_1 tau_2) 1.0)))))
+  (=> (and a!1 (or (not finite_1) a!2)) (not (not (inA1 a!3))))))
+(assert (>= K1 0))
+(assert (>= K2 0))
+(assert (let ((a!1 (and (<= (d (c_tick K2) y_k) r) (not (inA2 y_k)))))
+  (or (not (inA2 (c_tick K2))) a!1)))
+(assert (let ((a!1 (=> (<= (d (c_tick K2) y_k) r) (inA1 y_k))))
+  (=> (< K2 K1) (and (inA1 (c_tick K2)) a!1))))
+; negated conclusion
+(assert (let ((a!1 (or (not (inA2 x)) (and (<= (d x y) r) (not (inA2 y))))))
+(let ((a!2 (and (inA1 x) (=> (<= (d x y) r) (inA1 y)) a!1)))
+  (or a!2 (and finite_2 (or (not finite_1) (< tau_2 tau_1))) (< K2 K1)))))
+(check-sat)
+; expected answer: unsat
