@@ -113,12 +113,13 @@ def combined(codes: list[ExitCode]) -> ExitCode:
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = _parser().parse_args(argv)
+    argv = sys.argv[1:] if argv is None else list(argv)
     try:
-        if args.command in DELEGATED:
-            module, function, _ = DELEGATED[args.command]
-            return int(getattr(importlib.import_module(module), function)(args.rest))
-        return _check(args)
+        if argv and argv[0] in DELEGATED:
+            # handed over before argparse sees them: REMAINDER refuses options such as --only
+            module, function, _ = DELEGATED[argv[0]]
+            return int(getattr(importlib.import_module(module), function)(argv[1:]))
+        return _check(_parser().parse_args(argv))
     except CipsError as exc:
         sys.stderr.write(f"cips-verify: {exc}\n")
         return int(ExitCode.INVALID)
