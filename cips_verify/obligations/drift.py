@@ -3,7 +3,9 @@ explicit trajectory obeys it.
 
 A modulus w must be non-decreasing, vanish at 0 and be subadditive: those three facts are
 what make A (-) w(dt + L_reg) sound (the triangle inequality over the blind time) and are each
-proved by the solver. A trajectory C(s) obeys the bound when |C(s2) - C(s1)| <= w(s2 - s1) for
+proved by the solver. It must also tend to 0 at 0 (without that, the continuous part of
+Thm 4.1 fails: proofs/ thm-4.1.mutation-discontinuous-modulus); every expression of the spec
+language is continuous where it is defined, so w(0) = 0 gives it. A trajectory C(s) obeys the bound when |C(s2) - C(s1)| <= w(s2 - s1) for
 all 0 <= s1 <= s2 <= T; sigma*sqrt(s) with a claimed Lipschitz constant is refuted with a
 witness interval, as it must be (its slope is unbounded at 0).
 """
@@ -60,7 +62,7 @@ def check_modulus(ctx: Context) -> Result:
     outcome = discharge(ctx.backend, queries, ctx.timeout_s)
     moduli = ", ".join(f"w(h) = {expr_text(w)}" for w in drifts)
     if outcome.verdict is Verdict.PROVED:
-        return result(MODULUS, outcome, Verdict.PROVED, f"{moduli}: w(0) = 0, non-decreasing, subadditive", location=location)
+        return result(MODULUS, outcome, Verdict.PROVED, f"{moduli}: w(0) = 0, continuous, non-decreasing, subadditive", location=location)
     if outcome.verdict is Verdict.REFUTED:
         query, answer = outcome.failed
         values = model_values(answer, query.variables)
