@@ -1,0 +1,13 @@
+"""`cips-verify simulate`: the runtime engine of Alg 2 (ERRATA E2 fixed), the paper's scheduling
+policies and scenarios, and Table-1-shaped results.
+
+    harness  spec -> model, exact quantities, policies, one clock, runs
+    engine   the engine core `requests(...)` and the closed loop `run(...)`
+    policies periodic, heuristic, self-triggered, canonical, as published
+    scenarios worst case, adversary, trajectory (the UAV envelope), random, V2V braking
+    safety   clearance, violations and float ties of a run
+    table    results as text, Markdown and JSON;  plots  figures (matplotlib, optional)
+
+A simulation is evidence, not a proof: `cips-verify check` proves. The default exact mode is
+exact so that what it shows at a boundary is what the mathematics says there.
+"""

@@ -1,0 +1,65 @@
+"""Integer-tick time for the runtime engine (ERRATA E2: compare times exactly).
+
+In floats 0.9 - 0.6 < 0.3, so an engine that compares float times skips a sample. Every instant
+the engine acts on — samples, requests, completions, timer expiries, the end of the window — is
+an integer number of ticks of one exact quantum, chosen so that dt, the effective latency, the
+window and every policy's period are whole numbers of ticks.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable
+from dataclasses import dataclass
+from fractions import Fraction
+
+import sympy
+
+from ..model import Model
+from .arith import rational
+
+
+@dataclass(frozen=True, slots=True)
+class Clock:
+    quantum: Fraction  # seconds per tick
+    sample: int  # dt, in ticks
+    latency: int  # the effective L_reg (ceil(L_reg/dt)*dt when R takes effect on the next sample)
+    window: int  # T, in ticks: the run covers [0, T)
+
+    @staticmethod
+    def build(dt: Fraction, latency: Fraction, window: Fraction, extra: Iterable[Fraction] = ()) -> Clock:
+        values = [dt, latency, window, *extra]
+        quantum = Fraction(1, math.lcm(*(v.denominator for v in values)))
+        return Clock(quantum, int(dt / quantum), int(latency / quantum), int(window / quantum))
+
+    @staticmethod
+    def for_model(model: Model, extra: Iterable[Fraction] = (), window: Fraction | None = None) -> Clock:
+        return Clock.build(
+            rational(model.sample_period), rational(model.effective_latency),
+            window if window is not None else rational(model.window), extra,
+        )
+
+    def ticks(self, seconds: Fraction) -> int:
+        count = seconds / self.quantum
+        if count.denominator != 1:
+            raise ValueError(f"{seconds} s is not a whole number of {self.quantum} s ticks")
+        return int(count)
+
+    def ticks_at_most(self, seconds: sympy.Expr) -> int:
+        """The latest tick not after an exact instant (rounded down: an earlier request is safe)."""
+        value = sympy.sympify(seconds) / sympy.Rational(self.quantum.numerator, self.quantum.denominator)
+        return int(sympy.floor(value))
+
+    def seconds(self, tick: int) -> Fraction:
+        return tick * self.quantum
+
+    @property
+    def samples(self) -> int:
+        """Engine steps in [0, T): one per sample instant."""
+        return -(-self.window // self.sample)
+
+    def first_sample(self, tick: int) -> int:
+        """The index of the first sample at or after `tick` (a completion at a sample instant is
+        applied before that sample is read: ERRATA E2)."""
+        return -(-tick // self.sample)
+

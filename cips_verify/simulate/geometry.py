@@ -1,0 +1,143 @@
+"""Where a certificate stands: inside a region or not, and how far from the boundary of A.
+
+- `Region`: closed constraints `expr >= 0` (A itself, the robust region, a policy's threshold),
+  decided exactly in `EXACT` and with a tie band in `FLOAT`.
+- `Admissible`: A with the signed distance to the boundary of each constraint in the space's
+  norm (ERRATA E10: signed, so that depth outside A is measured too). The constraint's own
+  expression orders points exactly like its signed distance (it is the distance times a
+  positive constant for a halfspace, and a monotone function of it for a ball of the norm), so
+  the exact minimum is found on rational values and only one distance is computed per
+  constraint.
+- `exit_direction`: the fastest way out of one constraint from the reset point, as a rational
+  vector of norm at most 1: the direction the adversary and the worst case drive along.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import Any
+
+import numpy as np
+import sympy
+
+from ..errors import SpecError
+from ..model import Model, Piece
+from ..model.shapes import Ellipsoid, Halfspace
+from .arith import FLOAT, Arith, evaluate, exact_sign, rational
+
+_DIGITS = 12  # a direction that is not rational is rounded to this many digits, then shortened
+
+
+@dataclass(frozen=True, slots=True)
+class Region:
+    symbols: tuple[sympy.Symbol, ...]
+    constraints: tuple[sympy.Expr, ...]  # closed: every expression >= 0
+    scales: tuple[float, ...]  # 1 + |slack at the reset|: the scale of each float tie band
+
+    def slacks(self, values: tuple[Any, ...], arith: Arith) -> list[Any]:
+        env = dict(zip(self.symbols, values))
+        return [evaluate(c, env, arith) for c in self.constraints]
+
+    def inside(self, values: tuple[Any, ...], arith: Arith) -> np.ndarray:
+        """Membership: exact in EXACT, the plain float comparison in FLOAT."""
+        slacks = self.slacks(values, arith)
+        if arith.exact:
+            return np.logical_and.reduce([arith.sign(s) >= 0 for s in slacks])
+        return np.logical_and.reduce([np.asarray(s) >= 0 for s in slacks])
+
+    def near_tie(self, values: tuple[Any, ...]) -> np.ndarray:
+        """FLOAT values whose membership a rounding error could flip."""
+        slacks = self.slacks(values, FLOAT)
+        return np.logical_or.reduce(
+            [np.abs(s) <= FLOAT.tie_band * scale for s, scale in zip(slacks, self.scales)])
+
+
+def region(model: Model, constraints: tuple[sympy.Expr, ...]) -> Region:
+    reset = model.reset_point or tuple(sympy.Integer(0) for _ in model.symbols)
+    subs = dict(zip(model.symbols, reset))
+    scales = tuple(1 + abs(float(sympy.N(c.subs(subs), 20))) for c in constraints)
+    return Region(model.symbols, tuple(constraints), scales)
+
+
+@dataclass(frozen=True, slots=True)
+class Admissible:
+    """A, and the signed distance from a point to the boundary of each of its constraints."""
+
+    region: Region
+    distances: tuple[sympy.Expr, ...]
+    texts: tuple[str, ...]
+
+    def distance(self, index: int, point: tuple[Any, ...], arith: Arith) -> Any:
+        return evaluate(self.distances[index], dict(zip(self.region.symbols, point)), arith)
+
+
+def admissible(model: Model) -> Admissible:
+    distances = tuple(_signed_distance(model, p) for p in model.pieces)
+    return Admissible(region(model, tuple(p.expr for p in model.pieces)), distances,
+                      tuple(p.constraint.text for p in model.pieces))
+
+
+def _matches_norm(model: Model, shape: Ellipsoid) -> sympy.Expr | None:
+    """k with shape.matrix = k * the norm's matrix, or None (no closed-form distance then)."""
+    if not model.norm.is_quadratic:
+        return None
+    k = shape.matrix[0, 0] / model.norm.matrix[0, 0]
+    return k if (shape.matrix - k * model.norm.matrix).is_zero_matrix else None
+
+
+def _signed_distance(model: Model, piece: Piece) -> sympy.Expr:
+    x = model.symbols
+    shape = piece.shape
+    if isinstance(shape, Halfspace):
+        return piece.expr / model.norm.dual(shape.normal)
+    if isinstance(shape, Ellipsoid) and (k := _matches_norm(model, shape)) is not None:
+        offset = tuple(s - c for s, c in zip(x, shape.center))
+        radius = sympy.sqrt(shape.radius_squared)
+        norm = sympy.sqrt(model.norm.quadratic(offset) * k)
+        return (radius - norm if shape.inside else norm - radius) / sympy.sqrt(k)
+    raise SpecError(
+        f"'{piece.constraint.text}' has no closed-form distance to its boundary in the "
+        f"{model.norm.kind} norm, so the simulation cannot measure clearance",
+        piece.constraint.location, f"admissible[{piece.index}]",
+        "Simulate specs whose constraints are halfspaces, or balls of the space's own norm",
+    )
+
+
+def exit_direction(model: Model, piece: Piece) -> tuple[Fraction, ...]:
+    """A rational u with |u| <= 1 along which the reset point leaves `piece` fastest."""
+    x0 = model.reset_point
+    shape = piece.shape
+    norm = model.norm
+    if isinstance(shape, Halfspace):
+        a = sympy.Matrix(shape.normal)
+        if norm.kind == "max":
+            direction = [-sympy.sign(v) for v in a]
+        elif norm.kind == "sum":
+            j = max(range(len(a)), key=lambda i: abs(a[i]))
+            direction = [-sympy.sign(a[j]) if i == j else 0 for i in range(len(a))]
+        else:
+            direction = list(-(norm.matrix.inv() * a) / norm.dual(shape.normal))
+    else:
+        assert isinstance(shape, Ellipsoid)
+        away = [p - c for p, c in zip(x0, shape.center)]
+        if all(v == 0 for v in away):
+            away = [1] + [0] * (len(away) - 1)
+        if not shape.inside:
+            away = [-v for v in away]
+        length = norm.value(tuple(sympy.sympify(v) for v in away))
+        direction = [v / length for v in away]
+    return _rational_unit(model, [sympy.sympify(v) for v in direction])
+
+
+def _rational_unit(model: Model, direction: list[sympy.Expr]) -> tuple[Fraction, ...]:
+    """The direction itself when rational; else a rational approximation shortened to norm <= 1,
+    so that a drift along it stays admissible (slightly below the full bound)."""
+    if all(v.is_Rational for v in direction):
+        return tuple(rational(v) for v in direction)
+    scale = 10**_DIGITS
+    approx = [Fraction(round(float(sympy.N(v, 30)) * scale), scale) for v in direction]
+    length = model.norm.value(tuple(sympy.Rational(v.numerator, v.denominator) for v in approx))
+    bound = Fraction(int(sympy.ceiling(sympy.N(length, 30) * scale)) + 1, scale)
+    assert exact_sign(sympy.Rational(bound.numerator, bound.denominator) - length) >= 0
+    return tuple(v / bound for v in approx)

@@ -1,0 +1,117 @@
+"""The scheduling policies of the paper's experiments (Sec 7.3), each driven by the spec's exact
+quantities (`quantities.derive`), never by numbers typed in twice.
+
+- static periodic: a regeneration every `period`, whatever the certificate does ("degenerate
+  CIPS"); packets are independent, so several may be in flight (no pending flag);
+- heuristic event-triggered: the closed-loop engine against a static threshold region;
+- self-triggered (open loop, CIPS-STC): a timer set at every reset to tau* - L_reg, so the
+  regeneration lands exactly at tau* (Thm 4.8 as corrected by ERRATA E1, E10);
+- canonical closed loop: the engine against the sound robust region A (-) w(dt + L_reg) (E1);
+- as published: the engine against A (-) w(dt), Alg 2 Phase 1 as printed (L*dt), to show E1.
+
+`guaranteed` says whether the theory promises the policy never leaves A under any admissible
+drift: that is what the simulate command's exit code 1 checks.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+
+import sympy
+
+from ..errors import SpecError
+from ..model import Model
+from ..numbers import constraint_text, show
+from ..quantities import Quantities
+from .arith import exact_sign
+from .geometry import Region, region
+
+
+@dataclass(frozen=True, slots=True)
+class Periodic:
+    name: str
+    label: str
+    period: Fraction  # seconds between requests; the first at t = 0
+    guaranteed: bool
+
+
+@dataclass(frozen=True, slots=True)
+class SelfTriggered:
+    name: str
+    label: str
+    delay: sympy.Expr | None  # seconds from each reset to the next request; None: never needed
+    guaranteed: bool
+
+
+@dataclass(frozen=True, slots=True)
+class ClosedLoop:
+    name: str
+    label: str
+    region: Region  # a request is made at a sample outside it (Alg 2 Sub-step B)
+    guaranteed: bool
+
+
+Policy = Periodic | SelfTriggered | ClosedLoop
+
+
+def _tau_star(q: Quantities) -> sympy.Expr | None:
+    if q.tau_star is None or q.tau_star.crossing.infinite:
+        return None
+    return q.tau_star.crossing.exact
+
+
+def _at_most(a: sympy.Expr, b: sympy.Expr | None) -> bool:
+    return b is None or exact_sign(sympy.sympify(b) - sympy.sympify(a)) >= 0
+
+
+def _region_text(constraints: tuple[sympy.Expr, ...]) -> str:
+    return " and ".join(constraint_text(c) for c in constraints)
+
+
+def periodic(model: Model, q: Quantities, period: Fraction) -> Periodic:
+    """Safe when no object outlives tau*: the first lives L_reg, every later one `period`."""
+    rate = 1 / period
+    text = f"{show(sympy.Rational(rate.numerator, rate.denominator))} Hz" if rate.denominator == 1 else f"every {show(sympy.Rational(period.numerator, period.denominator))} s"
+    tau = _tau_star(q)
+    guaranteed = _at_most(sympy.Rational(period.numerator, period.denominator), tau) and _at_most(model.effective_latency, tau)
+    return Periodic("periodic", f"Static periodic ({text})", period, guaranteed)
+
+
+def self_triggered(model: Model, q: Quantities) -> SelfTriggered:
+    tau = _tau_star(q)
+    if tau is not None and q.trigger_time is None:
+        raise SpecError("the self-triggered policy needs tau* - L_reg, which could not be computed exactly")
+    delay = q.trigger_time if tau is not None else None
+    text = "never needed: tau* is infinite" if delay is None else f"tau* - L_reg = {show(delay)} s after each reset"
+    return SelfTriggered("self-triggered", f"Self-triggered ({text})", delay, True)
+
+
+def closed_loop(model: Model, name: str, label: str, constraints: tuple[sympy.Expr, ...], guaranteed: bool) -> ClosedLoop:
+    return ClosedLoop(name, f"{label} ({_region_text(constraints)})", region(model, constraints), guaranteed)
+
+
+def canonical(model: Model, q: Quantities) -> ClosedLoop:
+    """The sound region; guaranteed when the reset lies in it (Axiom 1, ERRATA E6)."""
+    if q.robust_region is None:
+        raise SpecError("the canonical policy needs an exact robust region, and this spec has none "
+                        "(some constraint needs SOS under-approximation)")
+    subs = dict(zip(model.symbols, model.reset_point))
+    axiom = all(exact_sign(c.subs(subs)) >= 0 for c in q.robust_region)
+    return closed_loop(model, "canonical", "Canonical closed loop", q.robust_region, axiom)
+
+
+def published(model: Model) -> ClosedLoop:
+    """A eroded by w(dt) only: Alg 2 Phase 1 as printed, unsound once L_reg > 0 (ERRATA E1)."""
+    constraints: list[sympy.Expr] = []
+    for piece in model.pieces:
+        eroded = piece.eroded(piece.modulus(model.sample_period))
+        if eroded is None:
+            raise SpecError(f"'{piece.constraint.text}' has no exact erosion rule", piece.constraint.location)
+        constraints.extend(e for e in eroded if e.free_symbols)
+    return closed_loop(model, "published", "As published, A (-) L*dt", tuple(constraints), False)
+
+
+def heuristic(model: Model, constraints: tuple[sympy.Expr, ...]) -> ClosedLoop:
+    """A static threshold; the simulation does not prove it (check's claims.robust_region does)."""
+    return closed_loop(model, "heuristic", "Heuristic ETC", constraints, False)

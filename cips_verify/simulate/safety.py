@@ -1,0 +1,168 @@
+"""How close a run came to the boundary of A, and how often and how deep it left it.
+
+The certificate is read at every sample, at every regeneration instant just before the
+regeneration takes effect (the left limit: where a late regeneration shows), at the end of the
+window, and at the scenario's own knots. Clearance is the signed distance to the boundary of A
+in the space's norm (ERRATA E10): negative outside, its depth. A violation is one excursion: a
+maximal run of consecutive readings outside A.
+
+In `EXACT` the minimum is found exactly (see geometry.Admissible); in `FLOAT` every reading
+within the tie band of a constraint is re-decided exactly and recorded as a `Tie`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from .arith import EXACT, Arith, exact_sign
+from .clock import Clock
+from .geometry import Admissible
+from .rationals import Rationals
+from .scenarios import Scenario
+
+_CHUNK = 1 << 18  # readings evaluated per numpy call in FLOAT
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class TieTable:
+    """FLOAT readings within the tie band, as arrays: whose life, when, and both decisions."""
+
+    owners: np.ndarray
+    ticks: np.ndarray
+    float_inside: np.ndarray
+    exact_inside: np.ndarray
+
+    @staticmethod
+    def empty() -> "TieTable":
+        none = np.zeros(0, dtype=np.int64)
+        return TieTable(none, none, none.astype(bool), none.astype(bool))
+
+    @staticmethod
+    def join(tables: list["TieTable"]) -> "TieTable":
+        if not tables:
+            return TieTable.empty()
+        return TieTable(*(np.concatenate([getattr(t, f) for t in tables]) for f in ("owners", "ticks", "float_inside", "exact_inside")))
+
+    def select(self, keep: np.ndarray) -> "TieTable":
+        return TieTable(self.owners[keep], self.ticks[keep], self.float_inside[keep], self.exact_inside[keep])
+
+    def unique(self) -> "TieTable":
+        _, first = np.unique(np.stack([self.owners, self.ticks]), axis=1, return_index=True)
+        return self.select(np.sort(first))
+
+
+@dataclass(frozen=True, slots=True)
+class Tie:
+    """A reading where doubles alone decide membership differently from exact arithmetic."""
+
+    tick: int
+    kind: str  # "request": the policy's region; "admissible": A
+    float_inside: bool
+
+
+@dataclass(frozen=True, slots=True)
+class Ties:
+    """What FLOAT re-decided exactly: how many readings, and where doubles would differ."""
+
+    near: int
+    differing: tuple[Tie, ...]
+
+    @staticmethod
+    def of(requests: TieTable, admissible: TieTable) -> "Ties":
+        differing = []
+        for kind, table in (("request", requests), ("admissible", admissible)):
+            odd = table.select(table.float_inside != table.exact_inside)
+            differing += [Tie(int(k), kind, bool(f)) for k, f in zip(odd.ticks, odd.float_inside)]
+        return Ties(len(requests.ticks) + len(admissible.ticks), tuple(sorted(differing, key=lambda t: t.tick)))
+
+
+@dataclass(frozen=True, slots=True)
+class Safety:
+    clearance: Any  # minimum signed distance to the boundary of A (exact in EXACT)
+    clearance_at: int  # tick of that reading
+    binding: int  # index of the admissible constraint it is measured to
+    violations: int  # excursions outside A
+    readings: int
+
+    @property
+    def depth(self) -> Any:
+        """The worst depth outside A (0 when A was never left)."""
+        return -self.clearance if self.violations else 0
+
+
+def readings(scenario: Scenario, clock: Clock, starts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(owner start, tick) of every reading, in time order; a left limit sorts before the
+    regeneration that ends it. Lives follow one another, so each source is already in order
+    and the three are merged, not sorted."""
+    ticks = np.arange(clock.samples, dtype=np.int64) * clock.sample
+    owner = starts[np.searchsorted(starts, ticks, side="right") - 1]
+    ends = np.minimum(np.append(starts[1:], clock.window), clock.window)
+    alive = starts < clock.window
+    knot_owner, knot_tick = scenario.knots(starts[alive], ends[alive])
+    owner, ticks = _merge((owner, ticks), (knot_owner, knot_tick), "right")
+    return _merge((owner, ticks), (starts[alive], ends[alive]), "left")
+
+
+def _merge(a: tuple[np.ndarray, np.ndarray], b: tuple[np.ndarray, np.ndarray], side: str) -> tuple[np.ndarray, np.ndarray]:
+    """Merge b into a (both in time order); at equal ticks b goes first with side='left'."""
+    at = np.searchsorted(a[1], b[1], side=side)
+    return np.insert(a[0], at, b[0]), np.insert(a[1], at, b[1])
+
+
+def assess(scenario: Scenario, a: Admissible, clock: Clock, starts: np.ndarray, arith: Arith) -> tuple[Safety, TieTable]:
+    owners, ticks = readings(scenario, clock, starts)
+    ties: list[TieTable] = []
+    if arith.exact:
+        values = scenario.positions(owners, ticks, arith)
+        slacks = a.region.slacks(values, arith)
+        outside = np.logical_or.reduce([arith.sign(s) < 0 for s in slacks])
+        clearance, index, binding = _exact_minimum(a, values, slacks, arith)
+        at = int(ticks[index])
+    else:
+        outside = np.zeros(len(ticks), dtype=bool)
+        best = (np.inf, 0, 0)
+        for lo in range(0, len(ticks), _CHUNK):
+            o, t = owners[lo:lo + _CHUNK], ticks[lo:lo + _CHUNK]
+            values = scenario.positions(o, t, arith)
+            out = ~a.region.inside(values, arith)
+            near = a.region.near_tie(values)
+            if near.any():
+                exact = a.region.inside(scenario.positions(o[near], t[near], EXACT), EXACT)
+                ties.append(TieTable(o[near], t[near], ~out[near], np.asarray(exact, dtype=bool)))
+                out[near] = ~exact
+            outside[lo:lo + _CHUNK] = out
+            distances = [np.broadcast_to(a.distance(j, values, arith), t.shape) for j in range(len(a.distances))]
+            stacked = np.vstack(distances)
+            j, i = np.unravel_index(np.argmin(stacked), stacked.shape)
+            if stacked[j, i] < best[0]:
+                best = (float(stacked[j, i]), int(t[i]), int(j))
+        clearance, at, binding = best
+    excursions = int(np.count_nonzero(outside & ~np.concatenate([[False], outside[:-1]])))
+    return Safety(clearance, at, binding, excursions, len(ticks)), TieTable.join(ties)
+
+
+def _exact_minimum(a: Admissible, values: tuple[Any, ...], slacks: list[Any], arith: Arith) -> tuple[Any, int, int]:
+    """The exact minimum signed distance: per constraint the reading with the least slack (the
+    slack orders readings like the distance does), then the least of those distances."""
+    shape = np.broadcast_shapes(*(np.shape(v) for v in values))
+    best: tuple[Any, int, int] | None = None
+    for j, slack in enumerate(slacks):
+        slack = arith.broadcast(slack, shape)
+        i = slack.argmin() if isinstance(slack, Rationals) else _argmin(slack)
+        point = tuple(arith.broadcast(v, shape)[np.unravel_index(i, shape)] for v in values)
+        d = a.distance(j, point, EXACT)
+        if best is None or exact_sign(best[0] - d) > 0:
+            best = (d, i, j)
+    return best
+
+
+def _argmin(values: np.ndarray) -> int:
+    flat = values.ravel()
+    index = 0
+    for i in range(1, len(flat)):
+        if exact_sign(flat[i] - flat[index]) < 0:
+            index = i
+    return index
