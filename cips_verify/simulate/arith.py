@@ -56,6 +56,9 @@ def exact_sign(value: Any) -> int:
     v = sympy.sympify(value)
     if v.is_Rational:
         return (v.p > 0) - (v.p < 0)
+    approx, scale = _estimate(v)
+    if abs(approx) > _CLEAR * (1 + scale):
+        return 1 if approx > 0 else -1
     for digits in (_TRUSTED_DIGITS, 4 * _TRUSTED_DIGITS, 16 * _TRUSTED_DIGITS):
         approx = sympy.re(v.evalf(digits))
         if approx != 0 and abs(approx) > sympy.Float(10) ** (-(digits // 2)):
@@ -65,6 +68,30 @@ def exact_sign(value: Any) -> int:
             if poly.degree() == 1:
                 return exact_sign(sympy.Rational(-poly.nth(0), poly.nth(1)))
     raise ArithmeticError(f"cannot separate {value} from zero")
+
+
+_CLEAR = 1e-9  # a double this far from zero, relative to the terms summed, has the right sign
+
+
+def _estimate(v: sympy.Expr) -> tuple[float, float]:
+    """A double approximation of a sum of products of rationals and square roots, and the
+    magnitude of what was summed: its rounding error is below 1e-14 of that magnitude, so a
+    value clear of zero by `_CLEAR` of it has its sign (a fast path for `exact_sign`)."""
+    if v.is_Rational:
+        return float(v), abs(float(v))
+    if isinstance(v, sympy.Add):
+        parts = [_estimate(a) for a in v.args]
+        return sum(p[0] for p in parts), sum(p[1] for p in parts)
+    if isinstance(v, sympy.Mul):
+        value, scale = 1.0, 1.0
+        for a in v.args:
+            x, m = _estimate(a)
+            value, scale = value * x, scale * m
+        return value, scale
+    if isinstance(v, sympy.Pow) and v.exp == sympy.Rational(1, 2):
+        x, m = _estimate(v.base)
+        return math.sqrt(max(x, 0.0)), math.sqrt(m)
+    return 0.0, math.inf  # anything else: no fast answer
 
 
 def _exact(value: Any) -> Any:

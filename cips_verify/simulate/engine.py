@@ -58,7 +58,7 @@ def requests(samples: Sequence[T], in_region: Callable[[T], bool], dt_ticks: int
 @dataclass(frozen=True, slots=True, eq=False)
 class Run:
     policy: Policy
-    scenario: str
+    scenario: Scenario
     clock: Clock
     arith: str
     requests: np.ndarray  # ticks at which a regeneration was requested, in [0, T)
@@ -195,5 +195,5 @@ def run(policy: Policy, scenario: Scenario, a: Admissible, clock: Clock, arith: 
     found, ties = schedule(policy, scenario, clock, arith)
     starts = np.concatenate([[0], found + clock.latency]).astype(np.int64)
     safety, more = assess(scenario, a, clock, starts, arith)
-    return Run(policy, scenario.name, clock, arith.name, found, starts, safety,
+    return Run(policy, scenario, clock, arith.name, found, starts, safety,
                Ties.of(ties, more), time.perf_counter() - began)

@@ -26,7 +26,7 @@ from .clock import Clock
 from .engine import Run, requests, run
 from .geometry import Admissible, admissible
 from .policies import ClosedLoop, Periodic, Policy, SelfTriggered, canonical, heuristic, periodic, published, self_triggered
-from .safety import assess
+from .safety import Ties, assess
 from .scenarios import Scenario, adversary, random_drift, trajectory, v2v, worst_case
 
 
@@ -124,5 +124,5 @@ def replay(setup: Setup, chosen: Sequence[Policy], samples: Sequence[tuple[Fract
         found = np.array(requests(samples, lambda x: bool(region.inside(x, EXACT)), clock.sample, clock.latency), dtype=np.int64)
         starts = np.concatenate([[0], found + clock.latency]).astype(np.int64)
         safety, _ = assess(trace, setup.admissible, clock, starts, EXACT)
-        out.append(Run(policy, name, clock, EXACT.name, found, starts, safety, (), time.perf_counter() - began))
+        out.append(Run(policy, trace, clock, EXACT.name, found, starts, safety, Ties(0, ()), time.perf_counter() - began))
     return out

@@ -1,0 +1,190 @@
+"""`cips-verify simulate SPEC [options]`: run the engine and the baseline policies on a scenario.
+
+    cips-verify simulate specs/v2v_platoon.yaml                       # adversary, exact
+    cips-verify simulate specs/v2v_platoon.yaml --scenario v2v --rate 25 --threshold "gap >= 6.2"
+    cips-verify simulate specs/uav_slam.yaml --scenario trajectory --period 0.35 --plot figures/
+    cips-verify simulate specs/v2v_platoon.yaml --scenario random --seeds 200 --mode float
+    cips-verify simulate specs/v2v_platoon.yaml --trace recorded.csv
+
+Exit codes: 0 the run is consistent with the theory; 1 a policy that must not leave A did —
+by default the policies the spec's quantities guarantee (canonical when the reset lies in the
+robust region, self-triggered, periodic when no object outlives tau*), or those named with
+--require-safe; 3 invalid spec, trace or options (one line on stderr, no traceback).
+A violation by the heuristic or the as-published policy is a finding, shown in the table, not a
+failure, unless --require-safe names it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from fractions import Fraction
+from pathlib import Path
+
+import sympy
+
+from ..errors import CipsError, ExitCode, UsageError
+from ..spec import load_spec, parse_constraint
+from .arith import EXACT, FLOAT
+from .engine import Run
+from .harness import SCENARIOS, Setup, policies, prepare, replay, simulate
+from .policies import ClosedLoop
+from .progress import Progress
+from .table import markdown, tabulate, text, to_json
+from .trace import read_trace
+
+POLICIES = ("periodic", "self-triggered", "heuristic", "canonical", "published")
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> None:  # argparse exits 2, which means "unknown" in this tool
+        self.print_usage(sys.stderr)
+        sys.stderr.write(f"cips-verify simulate: error: {message}\n")
+        raise SystemExit(ExitCode.INVALID)
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="cips-verify simulate", description="Run the CIPS runtime engine and the paper's "
+                "scheduling policies on a scenario; print a table in the shape of the paper's Table 1.")
+    p.add_argument("spec", help="a spec file")
+    source = p.add_mutually_exclusive_group()
+    source.add_argument("--scenario", choices=tuple(SCENARIOS), default="adversary",
+                        help="; ".join(f"{k}: {v[1]}" for k, v in SCENARIOS.items()))
+    source.add_argument("--trace", help="replay a recorded trace (CSV, one sample per line) on the closed-loop policies")
+    p.add_argument("--policies", help=f"comma-separated subset of {','.join(POLICIES)} (default: all; "
+                   "heuristic only with --threshold)")
+    rate = p.add_mutually_exclusive_group()
+    rate.add_argument("--rate", help="periodic policy: regenerations per second (default: one per sample period)")
+    rate.add_argument("--period", help="periodic policy: seconds between regenerations")
+    p.add_argument("--threshold", action="append", default=[], metavar="CONSTRAINT",
+                   help="heuristic ETC region, e.g. 'gap >= 6.2' (repeatable; enables the heuristic policy)")
+    p.add_argument("--window", help="simulate [0, WINDOW) seconds instead of the spec's window")
+    p.add_argument("--mode", choices=("exact", "float"), default="exact",
+                   help="exact rationals (default) or doubles, with ties re-decided exactly and reported")
+    p.add_argument("--seed", type=int, default=0, help="seed of the random and trajectory scenarios")
+    p.add_argument("--seeds", type=int, default=1, help="sweep this many seeds from --seed on")
+    p.add_argument("--severity", default="1", help="trajectory: scale each life by a factor drawn in [SEVERITY, 1]")
+    p.add_argument("--format", choices=("text", "markdown", "json"), default="text")
+    p.add_argument("--output", "-o", help="write the table to this file instead of stdout")
+    p.add_argument("--plot", metavar="DIR", help="write one figure per policy into DIR (needs matplotlib)")
+    p.add_argument("--plot-format", default="png,svg", help="png, svg or png,svg")
+    p.add_argument("--plot-until", type=float, default=20.0, help="seconds of each run to draw (default 20)")
+    p.add_argument("--require-safe", help="comma-separated policies that must not leave A (default: the guaranteed ones; 'none')")
+    p.add_argument("--progress", action="store_true", help="draw the sweep's progress bar even when stderr is not a terminal")
+    return p
+
+
+def _fraction(text: str, what: str, positive: bool = True) -> Fraction:
+    try:
+        value = Fraction(text)
+    except (ValueError, ZeroDivisionError):
+        raise UsageError(f"{what} {text!r} is not a number: give a decimal or a fraction such as 0.35 or 1/25") from None
+    if positive and value <= 0:
+        raise UsageError(f"{what} {text!r} must be positive")
+    return value
+
+
+def _period(args: argparse.Namespace, setup: Setup) -> Fraction:
+    if args.rate is not None:
+        return 1 / _fraction(args.rate, "--rate")
+    if args.period is not None:
+        return _fraction(args.period, "--period")
+    dt = setup.model.sample_period
+    return Fraction(int(dt.p), int(dt.q))
+
+
+def _thresholds(args: argparse.Namespace, setup: Setup) -> tuple[sympy.Expr, ...]:
+    names = {s.name: s for s in setup.model.symbols}
+    out = []
+    for text_ in args.threshold:
+        c = parse_constraint(text_, names, location=None, path="--threshold")
+        if c.relation != ">=":
+            raise UsageError(f"--threshold {text_!r}: a region is an inequality, not an equation")
+        out.append(c.expr)
+    return tuple(out)
+
+
+def _chosen(args: argparse.Namespace, setup: Setup) -> list:
+    if args.policies is None:
+        wanted = list(POLICIES)
+    else:
+        wanted = [w.strip() for w in args.policies.split(",") if w.strip()]
+        unknown = [w for w in wanted if w not in POLICIES]
+        if unknown or not wanted:
+            raise UsageError(f"--policies {args.policies!r}: choose from {', '.join(POLICIES)}")
+        if "heuristic" in wanted and not args.threshold:
+            raise UsageError("the heuristic policy needs its region: add --threshold, e.g. --threshold 'gap >= 6.2'")
+    every = policies(setup, _period(args, setup), _thresholds(args, setup))
+    return [p for p in every if p.name in wanted]
+
+
+def _required(args: argparse.Namespace, chosen: list) -> set[str]:
+    if args.require_safe is None:
+        return {p.name for p in chosen if p.guaranteed}
+    named = {w.strip() for w in args.require_safe.split(",") if w.strip()}
+    if named == {"none"}:
+        return set()
+    unknown = named - set(POLICIES)
+    if unknown:
+        raise UsageError(f"--require-safe {args.require_safe!r}: choose from {', '.join(POLICIES)} or none")
+    return named
+
+
+def _runs(args: argparse.Namespace, setup: Setup, chosen: list) -> list[list[Run]]:
+    if args.trace:
+        samples = read_trace(Path(args.trace), setup.model)
+        runs = replay(setup, chosen, samples, f"recorded trace {Path(args.trace).name}")
+        if not runs:
+            raise UsageError("a recorded trace does not react to regenerations, so only closed-loop "
+                             "policies (heuristic, canonical, published) can be replayed on it")
+        return [[r] for r in runs]
+    if args.seeds < 1:
+        raise UsageError(f"--seeds {args.seeds}: give at least 1")
+    window = _fraction(args.window, "--window") if args.window else None
+    severity = _fraction(args.severity, "--severity")
+    if severity > 1:
+        raise UsageError(f"--severity {args.severity}: a factor in (0, 1]")
+    arith = FLOAT if args.mode == "float" else EXACT
+    by_policy: list[list[Run]] = [[] for _ in chosen]
+    bar = Progress(args.seeds, "seeds", force=args.progress) if args.seeds > 1 else None
+    for seed in range(args.seed, args.seed + args.seeds):
+        for bucket, run in zip(by_policy, simulate(setup, chosen, args.scenario, arith, seed=seed, severity=severity, window=window)):
+            bucket.append(run)
+        if bar:
+            bar.advance()
+    if bar:
+        bar.close()
+    return by_policy
+
+
+def _main(argv: list[str]) -> int:
+    args = _parser().parse_args(argv)
+    setup = prepare(load_spec(args.spec))
+    chosen = _chosen(args, setup)
+    required = _required(args, chosen)
+    by_policy = _runs(args, setup, chosen)
+    table = tabulate(setup.model.name, by_policy)
+    rendered = {"text": text, "markdown": markdown}.get(args.format, lambda t: to_json([t]))(table)
+    if args.output:
+        Path(args.output).write_text(rendered, encoding="utf-8")
+    else:
+        sys.stdout.write(rendered)
+    if args.plot:
+        from . import plots
+
+        canonical = next((p.region for p in chosen if p.name == "canonical" and isinstance(p, ClosedLoop)), None)
+        plots.figures([runs[0] for runs in by_policy], setup.model, setup.admissible, canonical,
+                      Path(args.plot), plots.formats(args.plot_format), args.plot_until)
+    failed = [row.policy for row in table.rows if row.policy in required and row.violations]
+    for name in failed:
+        sys.stderr.write(f"cips-verify simulate: the {name} policy must not leave A, and it did\n")
+    return int(ExitCode.REFUTED if failed else ExitCode.PROVED)
+
+
+def main(argv: list[str]) -> int:
+    try:
+        return _main(argv)
+    except (CipsError, OSError) as exc:
+        sys.stderr.write(f"cips-verify simulate: {exc}\n")
+        return int(ExitCode.INVALID)
+
