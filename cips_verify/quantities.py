@@ -8,12 +8,17 @@ its own.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import sympy
 
 from .horizon import Crossing, first_crossing
 from .model import Model, Piece
+from .model.erosion import NotExact
 from .spec.types import S
+
+if TYPE_CHECKING:
+    from .sos.pieces import SosPiece
 
 
 @dataclass(frozen=True, slots=True)
@@ -27,7 +32,7 @@ class Binding:
 @dataclass(frozen=True, slots=True)
 class Quantities:
     radii: tuple[sympy.Expr, ...]  # r_i = w_i(dt + L_reg), per admissible constraint
-    robust_region: tuple[sympy.Expr, ...] | None  # constraints >= 0; None without exact rules
+    robust_region: tuple[sympy.Expr, ...] | None  # constraints >= 0; None if a piece has neither rule nor SOS set
     tau_star: Binding | None  # worst-case continuous horizon from the reset point
     tau_pieces: tuple[Crossing | None, ...]  # the same, per admissible constraint (ERRATA E5)
     tau_robust: Binding | None  # worst-case time to leave the robust region from the reset
@@ -36,6 +41,7 @@ class Quantities:
     trigger_sample: sympy.Rational | None  # the latest sample instant not after it
     min_inter_request: sympy.Rational | None  # closed loop: shortest time between two requests
     trajectory_exit: Binding | None  # exact first exit of the explicit trajectory from A
+    sos: tuple["SosPiece", ...] = ()  # SOS inner sets of the pieces without an exact rule (issue 4)
 
 
 def _earliest(candidates: list[tuple[Crossing, int]]) -> Binding | None:
@@ -68,9 +74,37 @@ def _horizon(model: Model, piece: Piece, radius_of_s: sympy.Expr) -> Crossing | 
     return min(finite, key=lambda c: c.exact.evalf(60))
 
 
+def _sos_pieces(model: Model, radii: tuple[sympy.Expr, ...]) -> tuple["SosPiece", ...]:
+    """Candidate inner sets for the pieces without an exact rule, when the spec asks for SOS.
+
+    Imported here: only such specs load the SOS path (and, through it, cvxpy).
+    """
+    pending = [p for p in model.pieces if isinstance(p.erosion, NotExact)]
+    if not pending or model.spec.sos is None:
+        return ()
+    from .sos.pieces import under_approximate
+
+    return tuple(under_approximate(model, p, radii[p.index]) for p in pending)
+
+
+def _robust_region(model: Model, sos: tuple["SosPiece", ...]) -> tuple[sympy.Expr, ...] | None:
+    """The exact erosions, and for the other pieces their certified SOS inner sets (Def 3.2, E7)."""
+    if not any(isinstance(p.erosion, NotExact) for p in model.pieces):
+        return model.robust_region()
+    inner = {s.index: s.constraints for s in sos}
+    out: list[sympy.Expr] = []
+    for piece in model.pieces:
+        eroded = piece.eroded(model.radius(piece)) if not isinstance(piece.erosion, NotExact) else inner.get(piece.index)
+        if not eroded:
+            return None
+        out.extend(e for e in eroded if e.free_symbols and e not in out)
+    return tuple(out)
+
+
 def derive(model: Model) -> Quantities:
     radii = tuple(model.radius(p) for p in model.pieces)
-    robust = model.robust_region()
+    sos = _sos_pieces(model, radii)
+    robust = _robust_region(model, sos)
     tau_pieces = tuple(_horizon(model, p, p.modulus(S)) for p in model.pieces)
     tau_star = _earliest([(c, p.index) for c, p in zip(tau_pieces, model.pieces)])
     tau_robust = _earliest(
@@ -94,7 +128,7 @@ def derive(model: Model) -> Quantities:
         exit_time = _earliest(
             [(first_crossing(sympy.expand(p.expr.subs(subs)), S), p.index) for p in model.pieces]
         )
-    return Quantities(radii, robust, tau_star, tau_pieces, tau_robust, tau_dt, trigger, trigger_sample, min_gap, exit_time)
+    return Quantities(radii, robust, tau_star, tau_pieces, tau_robust, tau_dt, trigger, trigger_sample, min_gap, exit_time, sos)
 
 
 def _floor(value: sympy.Expr) -> int:

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from . import claims, drift, erosion, horizons, regeneration, sampling, wellformed
+from . import claims, drift, erosion, horizons, regeneration, sampling, sos_erosion, wellformed
 from .base import Context, Result, Verdict
 
 OBLIGATIONS: tuple[Callable[[Context], Result | list[Result] | None], ...] = (
@@ -17,6 +17,7 @@ OBLIGATIONS: tuple[Callable[[Context], Result | list[Result] | None], ...] = (
     drift.check_modulus,
     drift.check_trajectory,
     erosion.check_soundness,
+    sos_erosion.check,
     erosion.check_interior,
     sampling.check,
     regeneration.check_axiom,

@@ -39,6 +39,7 @@ class Sent:
     seconds: float
     smt2: str
     reason: str = ""
+    certificate: str = ""  # JSON of the exact certificate that decided it without a solver (sos.certificate)
 
 
 @dataclass(frozen=True, slots=True)

@@ -2,7 +2,8 @@
 
 Each admissible constraint is eroded exactly by its shape's rule (model.erosion) and the
 result is proved sound by the solver, one query per constraint: no x in the eroded constraint
-and u with |u| <= r_i has x + u outside it. Erosion distributes over intersection exactly, so
+and u with |u| <= r_i has x + u outside it (above 2-D, by an exact identity certificate where
+one exists). Constraints without an exact rule are under-approximated by SOS (erosion.sos). Erosion distributes over intersection exactly, so
 the robust region is sound when every piece is. ERRATA E6: the region must also have interior.
 """
 
@@ -12,9 +13,9 @@ import sympy
 
 from ..backends.base import Query
 from ..model.erosion import NotExact
-from ..numbers import constraint_text, expr_text, show
+from ..numbers import constraint_text, show
 from .base import Context, Meta, Result, Verdict, discharge, result
-from .queries import displacement, holds, shifted
+from .sos_erosion import certified, evidence, inclusion
 from .witness import model_values
 
 SOUNDNESS = Meta("erosion.soundness", "the robust region A (-) w(dt + L_reg) is sound", "Def 3.2", "E1, E7", "lem-4.2")
@@ -27,23 +28,33 @@ def region_text(exprs: tuple[sympy.Expr, ...]) -> str:
     return ", ".join(constraint_text(e) for e in exprs)
 
 
-def check_soundness(ctx: Context) -> Result:
+def check_soundness(ctx: Context) -> Result | None:
+    """The exact pieces; pieces without an exact rule are `erosion.sos`'s (None if that is all).
+
+    Above 2-D, where nlsat times out on balls, a piece with an exact identity certificate
+    (triangle inequality, Cauchy-Schwarz) is decided by the exact checker instead of z3.
+    """
     model, q = ctx.model, ctx.quantities
-    queries, methods = [], []
+    queries, methods, exact = [], [], []
     for piece, radius in zip(model.pieces, q.radii):
         if isinstance(piece.erosion, NotExact):
-            return result(SOUNDNESS, None, Verdict.UNKNOWN,
-                          f"admissible[{piece.index}] '{piece.constraint.text}': {piece.erosion.reason}",
-                          location=piece.constraint.location)
+            continue
         eroded = piece.eroded(radius)
-        x = model.symbols
-        u = displacement(model)
-        y = shifted(model, x, u)
-        formula = sympy.And(model.in_domain(x), holds(eroded, x, x), model.in_domain(y),
-                            model.norm.within(u, radius), piece.expr.subs(dict(zip(x, y))) < 0)
-        queries.append(Query(f"admissible[{piece.index}] {piece.constraint.text}", formula, "unsat", (*x, *u)))
+        query = inclusion(ctx, piece, eroded, radius, f"admissible[{piece.index}] {piece.constraint.text}")
+        found = evidence(ctx, piece, radius)
+        if found is not None:
+            sent = certified(ctx, piece, query, *found, radius)
+            if sent.status == "unsat":
+                exact.append(sent)
+                methods.append(f"{piece.erosion.method}, {sent.engine}")
+                continue
+        queries.append(query)
         methods.append(piece.erosion.method)
+    if not methods:
+        return None
     outcome = discharge(ctx.backend, queries, ctx.timeout_s)
+    outcome.sent[:0] = exact
+    outcome.seconds += sum(s.seconds for s in exact)
     radii = ", ".join(sorted({show(r) for r in q.radii}))
     summary = f"r = {radii}; robust region {region_text(q.robust_region)}"
     if outcome.verdict is Verdict.PROVED:

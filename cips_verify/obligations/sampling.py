@@ -4,6 +4,8 @@ From any sample in the robust region (a sample that does not trigger), every adm
 stays in A for the whole blind time dt + L_reg: until the next sample, and then until a
 regeneration requested there takes effect. This is the formula with time in it: for every
 delta in [0, dt + L_reg] and |u| <= w(delta), x + u stays in each admissible constraint.
+Where z3 cannot decide it (balls above 2-D, SOS inner sets) an exact erosion certificate at
+r_i does, since the robust region lies in the certified region and w(delta) <= w(dt + L_reg).
 """
 
 from __future__ import annotations
@@ -11,8 +13,11 @@ from __future__ import annotations
 from ..numbers import show
 from .base import Context, Meta, Result, Verdict, discharge, result
 from .queries import escape
+from .sos_erosion import certified, evidence
 from .trace import escape_trace
 
+# why an erosion certificate at r_i = w_i(dt + L_reg) also covers every shorter drift
+MONOTONE = "; every delta <= dt + L_reg has w(delta) <= r_i since w is non-decreasing (drift.modulus)"
 SAFETY = Meta("sampling.latency_safety", "no drift leaves A before a requested regeneration lands", "Lem 4.2, Alg 2", "E1, E2", "lem-4.2")
 
 
@@ -20,14 +25,26 @@ def check(ctx: Context) -> Result:
     model, q = ctx.model, ctx.quantities
     if q.robust_region is None:
         return result(SAFETY, None, Verdict.UNKNOWN, "no exact robust region (needs SOS under-approximation)")
-    queries = [escape(model, p, q.robust_region, f"admissible[{p.index}] {p.constraint.text}") for p in model.pieces]
+    queries, pieces, exact = [], [], []
+    for p in model.pieces:
+        query = escape(model, p, q.robust_region, f"admissible[{p.index}] {p.constraint.text}")
+        found = evidence(ctx, p, q.radii[p.index])
+        if found is not None:  # the robust region lies in the certified region, and w(delta) <= r_i
+            sent = certified(ctx, p, query, *found, q.radii[p.index], MONOTONE)
+            if sent.status == "unsat":
+                exact.append(sent)
+                continue
+        queries.append(query)
+        pieces.append(p)
     outcome = discharge(ctx.backend, queries, ctx.timeout_s)
+    outcome.sent[:0] = exact
+    outcome.seconds += sum(s.seconds for s in exact)
     blind = f"dt + L_reg = {show(model.sample_period)} + {show(model.effective_latency)} s"
     if outcome.verdict is Verdict.PROVED:
         return result(SAFETY, outcome, Verdict.PROVED, f"from every non-triggering sample, A holds for the blind time {blind}")
     if outcome.verdict is Verdict.REFUTED:
         query, answer = outcome.failed
-        piece = model.pieces[queries.index(query)]
+        piece = pieces[queries.index(query)]
         text, witness = escape_trace(model, piece, answer, "the robust region")
         return result(SAFETY, outcome, Verdict.REFUTED, "a sample in the robust region can still leave A", counterexample=text, witness=witness)
     return result(SAFETY, outcome, outcome.verdict, f"could not decide safety over the blind time {blind}")

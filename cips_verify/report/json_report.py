@@ -32,7 +32,8 @@ def obligation(r: Result, with_formulas: bool) -> dict:
         "location": str(r.location) if r.location else None,
         "queries": [
             {"name": s.name, "expect": s.expect, "status": s.status, "engine": s.engine,
-             "seconds": round(s.seconds, 6), "reason": s.reason, **({"smt2": s.smt2} if with_formulas else {})}
+             "seconds": round(s.seconds, 6), "reason": s.reason, **({"smt2": s.smt2} if with_formulas else {}),
+             **({"certificate": json.loads(s.certificate)} if s.certificate else {})}
             for s in r.sent
         ],
     }

@@ -75,7 +75,7 @@ def _halfspace(claim: Claim, shape: Halfspace, norm: Norm, weights, r: Fraction)
             if ai != 0:
                 premise = 1 + 2 * i + (1 if ai > 0 else 0)
                 multipliers.append(Multiplier((premise,), (Block((zero,), ((abs(ai),),)),)))
-        return Certificate(claim, center, half, ONE, ONE, tuple(multipliers), (), "exact identity: r |a|_1 + a.u as box premises")
+        return Certificate(claim, center, half, ONE, ONE, tuple(multipliers), (), "identity r |a|_1 + a.u = sum |a_i| (r + sign(a_i) u_i)")
     normal = sympy.Matrix(shape.normal)
     d = rational(sympy.sqrt((normal.T * sympy.Matrix(norm.matrix).inv() * normal)[0, 0]))  # |a|_*
     if d is None or d == 0:
@@ -86,7 +86,7 @@ def _halfspace(claim: Claim, shape: Halfspace, norm: Norm, weights, r: Fraction)
     multipliers = (Multiplier((0,), (Block((zero,), ((2 * r * d,),)),)),
                    Multiplier((1,), (Block((zero,), ((d * d,),)),)))
     return Certificate(claim, center, half, ONE, 2 * r * d, multipliers, (Block(basis, _frozen(gram)),),
-                       "exact identity: Cauchy-Schwarz for a halfspace")
+                       "Cauchy-Schwarz identity for a halfspace")
 
 
 def _ball(claim: Claim, shape: Ellipsoid, weights, r: Fraction) -> Certificate | None:
@@ -118,7 +118,7 @@ def _ball(claim: Claim, shape: Ellipsoid, weights, r: Fraction) -> Certificate |
                    Multiplier((1,), (Block((zero,), ((rho * edge,),)),)))
     what = "ball" if shape.inside else "ball complement"
     return Certificate(claim, tuple(center), (ONE,) * n, ONE, edge * r / sigma, multipliers,
-                       (Block(twice, _frozen(gram)),), f"exact identity: triangle inequality for a {what} of the norm")
+                       (Block(twice, _frozen(gram)),), f"triangle-inequality identity for a {what} of the norm")
 
 
 def _quadratic_form(weights, center) -> dict:

@@ -1,0 +1,159 @@
+"""Erosion of the constraints without an exact rule, by certified SOS inner sets (issue 4).
+
+For each such constraint the robust region holds {x in box : q(x) >= 0} (quantities, via
+`sos.pieces`). It is proved sound only by the exact certificate check (`sos.verify`: a rational
+polynomial identity and exact PSD Gram matrices): no x in it and |u| <= r_i has x + u outside
+the constraint. An irrational r_i is replaced by a rational bound the certificate uses, and the
+solver proves the bound. Where nlsat can decide the same inclusion (2-D, within the timeout), z3
+is asked as well and both answers are reported; they must not disagree.
+
+`certified` is shared with `erosion.soundness`: balls and halfspaces above 2-D, where nlsat
+times out, are discharged by their exact identity certificates in the same way.
+"""
+
+from __future__ import annotations
+
+import time
+
+import sympy
+
+from ..backends.base import Query
+from ..backends.z3_backend import to_smt2
+from ..model.erosion import NotExact
+from ..numbers import show
+from ..sos.certificate import Certificate
+from ..sos.identity import identity_certificate
+from ..sos.polys import to_terms
+from ..sos.verify import failure
+from .base import Context, Meta, Outcome, Result, Sent, Verdict, result
+from .queries import displacement, holds, shifted
+
+SOS = Meta("erosion.sos", "the SOS inner sets of the non-convex constraints are sound", "Def 3.2", "E1, E7", "lem-4.2")
+NLSAT_DIMENSION = 2  # nlsat decides ball-in-ball inclusions up to 2-D and times out from 3-D (anchors)
+VOLUME_SAMPLES = 1000
+CROSS_CHECK_S = 5.0  # z3's second opinion on a verified certificate gets at most this budget
+
+
+def inclusion(ctx: Context, piece, region: tuple[sympy.Expr, ...], radius: sympy.Expr, name: str) -> Query:
+    """No x in `region` and |u| <= radius with x + u outside `piece`: the erosion query."""
+    model = ctx.model
+    x, u = model.symbols, displacement(model)
+    y = shifted(model, x, u)
+    formula = sympy.And(model.in_domain(x), holds(region, x, x), model.in_domain(y),
+                        model.norm.within(u, radius), piece.expr.subs(dict(zip(x, y))) < 0)
+    return Query(name, formula, "unsat", (*x, *u))
+
+
+def evidence(ctx: Context, piece, radius: sympy.Expr) -> tuple[Certificate, tuple[sympy.Expr, ...]] | None:
+    """The exact certificate of a piece's erosion at r_i and the region it covers, if there is one:
+    the SOS inner set of a piece without an exact rule, or above 2-D the identity certificate
+    of a ball or halfspace (where nlsat would time out)."""
+    if isinstance(piece.erosion, NotExact):
+        for sp in ctx.quantities.sos:
+            if sp.index == piece.index and sp.inner is not None and sp.inner.certificate is not None:
+                return sp.inner.certificate, sp.constraints
+        return None
+    if len(ctx.model.symbols) <= NLSAT_DIMENSION:
+        return None
+    eroded = piece.eroded(radius)
+    certificate = identity_certificate(piece.shape, ctx.model.norm, ctx.model.symbols, piece.expr, eroded, radius)
+    return None if certificate is None else (certificate, tuple(e for e in eroded if e.free_symbols))
+
+
+def certified(ctx: Context, piece, query: Query, certificate: Certificate, region: tuple[sympy.Expr, ...],
+              radius: sympy.Expr, note: str = "") -> Sent:
+    """The exact check of `certificate` for `query`, as the evidence of one query.
+
+    The claim is compared with the piece first (constraint, norm, region, a radius at least r),
+    so a certificate of some other statement cannot pass.
+    """
+    start = time.monotonic()
+    why = _mismatch(ctx, piece, certificate, region, radius) or failure(certificate)
+    return Sent(query.name, "unsat", "unsat" if why is None else "unknown", f"exact certificate: {certificate.method}{note}",
+                time.monotonic() - start, to_smt2(query), why or "", certificate.to_json())
+
+
+def _mismatch(ctx: Context, piece, certificate: Certificate, region, radius: sympy.Expr) -> str | None:
+    claim, model = certificate.claim, ctx.model
+    if claim.constraint != to_terms(piece.expr, model.symbols):
+        return "the certificate is for another constraint"
+    if claim.norm != model.norm.kind or claim.coordinates != tuple(s.name for s in model.symbols):
+        return "the certificate is for another space or norm"
+    if claim.region != tuple(to_terms(e, model.symbols) for e in region):
+        return "the certificate is for another region"
+    bound = sympy.Rational(claim.radius.numerator, claim.radius.denominator)
+    if radius.is_Rational and bound < radius:
+        return f"the certificate's radius {show(bound)} is below r = {show(radius)}"
+    return None
+
+
+def check(ctx: Context) -> Result | None:
+    model, q = ctx.model, ctx.quantities
+    pending = [p for p in model.pieces if isinstance(p.erosion, NotExact)]
+    if not pending:
+        return None
+    if model.spec.sos is None:
+        p = pending[0]
+        box = ", ".join(f"{s.name}: [-1, 1]" for s in model.symbols)
+        return result(SOS, None, Verdict.UNKNOWN,
+                      f"admissible[{p.index}] '{p.constraint.text}': {p.erosion.reason}; add e.g. "
+                      f"'sos: {{degree: 4, box: {{{box}}}}}' to the spec (a box around the part of A you use)",
+                      location=p.constraint.location)
+    start = time.monotonic()
+    outcome = Outcome(Verdict.PROVED)
+    parts = []
+    for sp in q.sos:
+        piece = model.pieces[sp.index]
+        name = f"admissible[{sp.index}] {piece.constraint.text}"
+        if sp.inner is None or sp.inner.certificate is None:
+            outcome.verdict = _worse(outcome.verdict, Verdict.UNKNOWN)
+            detail = f" ({sp.inner.describe()})" if sp.inner is not None else ""
+            parts.append(f"{name}: {sp.reason}{detail}")
+            continue
+        parts.append(_piece(ctx, sp, piece, name, outcome))
+    outcome.seconds = time.monotonic() - start
+    location = model.spec.location_of("sos")
+    return result(SOS, outcome, outcome.verdict, "; ".join(parts), location=location)
+
+
+def _piece(ctx: Context, sp, piece, name: str, outcome: Outcome) -> str:
+    """Prove one SOS piece into `outcome`; return its line of the summary."""
+    certificate = sp.inner.certificate
+    bound = sympy.Rational(sp.bound.numerator, sp.bound.denominator)
+    texts = []
+    if bound != sp.radius:  # an irrational radius: prove the rational bound the certificate uses
+        answer = ctx.backend.solve(Query(f"{name}: r <= {show(bound)}", sp.radius > bound, "unsat"), ctx.timeout_s)
+        outcome.sent.append(Sent(f"{name}: r = {show(sp.radius)} <= {show(bound)}", "unsat", answer.status, answer.engine,
+                                 answer.seconds, answer.smt2, answer.reason))
+        if answer.status != "unsat":
+            outcome.verdict = _worse(outcome.verdict, Verdict.UNKNOWN)
+        texts.append(f"r = {show(sp.radius)} rounded up to {show(bound)} (proved)")
+    query = inclusion(ctx, piece, sp.constraints, sp.radius, name)
+    exact = certified(ctx, piece, query, certificate, sp.constraints, sp.radius)
+    outcome.sent.append(exact)
+    if exact.status != "unsat":
+        outcome.verdict = _worse(outcome.verdict, Verdict.UNKNOWN)
+    inner = sp.inner
+    solved = sum(a.solve_seconds for a in inner.attempts)
+    texts.append(f"inner set {{x in box : q(x) >= 0}}, {inner.describe()}; SDP {solved:.2f} s, "
+                 f"exact check {exact.seconds:.2f} s: {'verified' if exact.status == 'unsat' else exact.reason}")
+    if len(ctx.model.symbols) <= NLSAT_DIMENSION:
+        answer = ctx.backend.solve(query, min(ctx.timeout_s, CROSS_CHECK_S))
+        outcome.sent.append(Sent(query.name, "unsat", answer.status, answer.engine, answer.seconds, answer.smt2, answer.reason))
+        if answer.status == "sat":  # a certificate the checker accepts cannot have a counterexample
+            outcome.verdict = _worse(outcome.verdict, Verdict.ERROR)
+            texts.append("z3 found a counterexample to a verified certificate: an internal error, please report it")
+        else:
+            texts.append("z3 agrees (unsat)" if answer.status == "unsat" else f"z3 cross-check: {answer.status} ({answer.reason})")
+    else:
+        texts.append(f"z3 not asked: nlsat does not decide such inclusions above {NLSAT_DIMENSION}-D")
+    if exact.status == "unsat":
+        from ..sos.volume import volume_ratio
+
+        texts.append(volume_ratio(certificate, samples=VOLUME_SAMPLES).describe())
+    return f"{name}: " + "; ".join(texts)
+
+
+def _worse(a: Verdict, b: Verdict) -> Verdict:
+    order = (Verdict.PROVED, Verdict.UNKNOWN, Verdict.ERROR, Verdict.REFUTED)
+    return max(a, b, key=order.index)
