@@ -8,8 +8,9 @@
 
 Exit codes: 0 the run is consistent with the theory; 1 a policy that must not leave A did —
 by default the policies the spec's quantities guarantee (canonical when the reset lies in the
-robust region, self-triggered, periodic when no object outlives tau*), or those named with
---require-safe; 3 invalid spec, trace or options (one line on stderr, no traceback).
+robust region, self-triggered, periodic when no object outlives tau*; none for a recorded
+trace, which does not react to regenerations), or those named with --require-safe; 3 invalid
+spec, trace or options (one line on stderr, no traceback).
 A violation by the heuristic or the as-published policy is a finding, shown in the table, not a
 failure, unless --require-safe names it.
 """
@@ -119,8 +120,8 @@ def _chosen(args: argparse.Namespace, setup: Setup) -> list:
 
 
 def _required(args: argparse.Namespace, chosen: list) -> set[str]:
-    if args.require_safe is None:
-        return {p.name for p in chosen if p.guaranteed}
+    if args.require_safe is None:  # a recording ignores the engine's regenerations: no guarantee
+        return set() if args.trace else {p.name for p in chosen if p.guaranteed}
     named = {w.strip() for w in args.require_safe.split(",") if w.strip()}
     if named == {"none"}:
         return set()

@@ -1,6 +1,7 @@
 """Integer-tick time for the runtime engine (ERRATA E2: compare times exactly).
 
-In floats 0.9 - 0.6 < 0.3, so an engine that compares float times skips a sample. Every instant
+Alg 2 advances t <- t + dt; in doubles 0.3 + 0.3 + 0.3 is 0.8999999999999999, and its test
+(t - t_last) >= dt against a request at 0.6 fails, so a float engine skips a sample. Every instant
 the engine acts on — samples, requests, completions, timer expiries, the end of the window — is
 an integer number of ticks of one exact quantum, chosen so that dt, the effective latency, the
 window and every policy's period are whole numbers of ticks.

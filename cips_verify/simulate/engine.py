@@ -11,7 +11,7 @@ completed by then was applied (E2: apply, then read; a stale value would re-trig
 regeneration is requested: at a sample outside the region, unless one is pending (E2: a
 pending flag, else L_reg > dt requests at every tick). A request at tick k completes at
 k + latency_ticks; it is no longer pending at a sample whose tick is at or after that. All time
-is integer ticks (E2: 0.9 - 0.6 < 0.3 in floats).
+is integer ticks (E2: with t accumulated in doubles, 0.3 + 0.3 + 0.3 - 0.6 < 0.3).
 
 `run(policy, scenario, clock, arith)` closes the loop: the certificate's path restarts at every
 regeneration (Axiom 1), so the request that follows a request at sample n depends on n alone.
@@ -88,7 +88,7 @@ class _Search:
         inside = np.array(np.broadcast_to(self.region.inside(values, self.arith), ticks.shape))
         if self.arith.exact:
             return inside
-        near = np.broadcast_to(self.region.near_tie(values), ticks.shape)
+        near = np.broadcast_to(self.region.near_tie(values, self.arith), ticks.shape)
         if near.any():
             owners = np.broadcast_to(starts, ticks.shape)[near]
             exact = self.region.inside(self.scenario.positions(owners, ticks[near], EXACT), EXACT)

@@ -24,7 +24,7 @@ import sympy
 from ..errors import SpecError
 from ..model import Model, Piece
 from ..model.shapes import Ellipsoid, Halfspace
-from .arith import FLOAT, Arith, evaluate, exact_sign, rational
+from .arith import Arith, evaluate, exact_sign, rational
 
 _DIGITS = 12  # a direction that is not rational is rounded to this many digits, then shortened
 
@@ -46,11 +46,11 @@ class Region:
             return np.logical_and.reduce([arith.sign(s) >= 0 for s in slacks])
         return np.logical_and.reduce([np.asarray(s) >= 0 for s in slacks])
 
-    def near_tie(self, values: tuple[Any, ...]) -> np.ndarray:
-        """FLOAT values whose membership a rounding error could flip."""
-        slacks = self.slacks(values, FLOAT)
+    def near_tie(self, values: tuple[Any, ...], arith: Arith) -> np.ndarray:
+        """Float values whose membership a rounding error could flip (none with a zero band)."""
+        slacks = self.slacks(values, arith)
         return np.logical_or.reduce(
-            [np.abs(s) <= FLOAT.tie_band * scale for s, scale in zip(slacks, self.scales)])
+            [np.abs(s) <= arith.tie_band * scale for s, scale in zip(slacks, self.scales)])
 
 
 def region(model: Model, constraints: tuple[sympy.Expr, ...]) -> Region:

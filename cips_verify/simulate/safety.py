@@ -128,7 +128,7 @@ def assess(scenario: Scenario, a: Admissible, clock: Clock, starts: np.ndarray, 
             o, t = owners[lo:lo + _CHUNK], ticks[lo:lo + _CHUNK]
             values = scenario.positions(o, t, arith)
             out = ~a.region.inside(values, arith)
-            near = a.region.near_tie(values)
+            near = a.region.near_tie(values, arith)
             if near.any():
                 exact = a.region.inside(scenario.positions(o[near], t[near], EXACT), EXACT)
                 ties.append(TieTable(o[near], t[near], ~out[near], np.asarray(exact, dtype=bool)))

@@ -162,7 +162,8 @@ def _sym(value: Fraction) -> sympy.Rational:
 def _severity(seed: int, starts: np.ndarray, arith: Arith, low: Fraction) -> Any:
     """A factor in [low, 1] per reset tick, from a counter-based hash (splitmix64) of the seed and
     the tick, so the same reset gets the same factor in both number kinds."""
-    z = (np.asarray(starts, dtype=np.uint64) + np.uint64(seed) * np.uint64(0x9E3779B97F4A7C15)) + np.uint64(0x9E3779B97F4A7C15)
+    golden = 0x9E3779B97F4A7C15
+    z = np.atleast_1d(np.asarray(starts, dtype=np.uint64)) + np.uint64((seed + 1) * golden % 2**64)  # arrays wrap silently
     z = (z ^ (z >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)
     z = (z ^ (z >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)
     bits = (z ^ (z >> np.uint64(31))) >> np.uint64(11)  # 53 bits: exact as a double too

@@ -1,0 +1,110 @@
+"""`cips-verify simulate`: tables, exit codes, plots, traces, and one-line errors."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from cips_verify.simulate.cli import main
+
+from .conftest import SPECS
+
+V2V = str(SPECS / "v2v_platoon.yaml")
+
+
+def test_text_table_in_the_shape_of_table_1(capsys):
+    assert main([V2V, "--rate", "25", "--threshold", "gap >= 6.2"]) == 0
+    out = capsys.readouterr().out
+    lines = out.splitlines()
+    assert lines[0] == "v2v-platoon: adversary, [0, 100) s, exact"
+    assert "Static periodic (25 Hz)" in lines[3] and " 2500 " in lines[3] and "baseline" in lines[3]
+    canonical = next(line for line in lines if line.startswith("Canonical closed loop (gap >= 6.4)"))
+    assert " 47 " in canonical and "98.12%" in canonical and " 0 " in canonical
+    heuristic = next(line for line in lines if line.startswith("Heuristic ETC (gap >= 6.2)"))
+    assert "47, depth 0.2" in heuristic  # ERRATA E1: 6.20 m is unsafe too
+
+
+def test_json_is_exact_and_machine_readable(capsys):
+    assert main([V2V, "--format", "json", "--window", "10", "--policies", "canonical,published"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["schema"] == "cips-verify/simulate/1"
+    rows = {r["policy"]: r for r in data["tables"][0]["policies"]}
+    assert rows["published"]["worst_depth"] == {"exact": "17/20", "value": 0.85}
+    assert rows["canonical"]["min_clearance"]["exact"] == "0" and rows["canonical"]["guaranteed"] is True
+
+
+def test_float_mode_reports_where_doubles_differ(capsys):
+    assert main([V2V, "--mode", "float", "--window", "10", "--policies", "heuristic", "--threshold", "gap >= 6.2",
+                 "--format", "markdown"]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("**v2v-platoon: adversary, [0, 10) s, float**")
+    assert "doubles alone decide 4 of them differently (first: the region at t = 1.8 s)" in out
+
+
+def test_exit_1_when_a_policy_required_to_be_safe_leaves_a(capsys):
+    assert main([V2V, "--window", "10", "--policies", "published", "--require-safe", "published"]) == 1
+    assert "the published policy must not leave A, and it did" in capsys.readouterr().err
+
+
+def test_exit_1_when_a_guaranteed_policy_leaves_a_because_the_drift_claim_is_false(capsys):
+    # uav_slam_published claims L = 0.55 for a sqrt envelope (ERRATA E3): the self-triggered
+    # schedule computed from that claim is overrun by the envelope itself
+    spec = str(SPECS / "uav_slam_published.yaml")
+    assert main([spec, "--scenario", "trajectory", "--window", "10", "--policies", "self-triggered"]) == 1
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--threshold", "gap > 6.2"], "strict inequality"),
+    (["--rate", "fast"], "--rate 'fast' is not a number"),
+    (["--policies", "magic"], "choose from periodic"),
+    (["--policies", "heuristic"], "needs its region"),
+    (["--scenario", "trajectory"], "needs a 'trajectory:' section"),
+    (["--severity", "2"], "a factor in (0, 1]"),
+])
+def test_bad_input_is_one_line_and_exit_3(capsys, argv, message):
+    assert main([V2V, *argv]) == 3
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
+
+
+def test_a_missing_spec_is_exit_3(capsys):
+    assert main([str(SPECS / "nope.yaml")]) == 3
+    assert "Traceback" not in capsys.readouterr().err
+
+
+def test_recorded_trace_replay(tmp_path, capsys):
+    trace = tmp_path / "recorded.csv"
+    trace.write_text("# an engine's readings\ngap\n20\n11.5\n6.4\n5.55\n19\n4\n2.5\n", encoding="utf-8")
+    assert main([V2V, "--trace", str(trace), "--format", "json"]) == 0
+    rows = {r["policy"]: r for r in json.loads(capsys.readouterr().out)["tables"][0]["policies"]}
+    # the packet requested at 1.5 s landed at 1.6 s, so the sample at 1.8 s may request again
+    assert rows["canonical"]["interventions"] == [3]  # 5.55 at 0.9 s, 4 at 1.5 s, 2.5 at 1.8 s
+    assert rows["published"]["interventions"] == [2]  # 6.4 and 5.55 are inside 'gap >= 5.55'
+    # a recording does not react to requests: its 2.5 m is outside A whatever the policy
+    assert rows["canonical"]["violations"] == 1 and rows["canonical"]["worst_depth"]["exact"] == "1/2"
+    assert "periodic" not in rows  # open-loop policies do not read a trace
+
+
+def test_a_bad_trace_line_is_located(tmp_path, capsys):
+    trace = tmp_path / "bad.csv"
+    trace.write_text("20\n1,2\n", encoding="utf-8")
+    assert main([V2V, "--trace", str(trace)]) == 3
+    assert f"{trace}:2: 2 values, the spec has 1 coordinates (gap)" in capsys.readouterr().err
+
+
+def test_plots_one_figure_per_policy_in_png_and_svg(tmp_path, capsys):
+    assert main([V2V, "--window", "8", "--policies", "canonical,published", "--plot", str(tmp_path)]) == 0
+    names = sorted(p.name for p in tmp_path.iterdir())
+    assert names == ["v2v-platoon-adversary-canonical.png", "v2v-platoon-adversary-canonical.svg",
+                     "v2v-platoon-adversary-published.png", "v2v-platoon-adversary-published.svg"]
+    assert (tmp_path / names[1]).read_text(encoding="utf-8").lstrip().startswith("<?xml")
+    assert (tmp_path / names[0]).read_bytes()[:4] == b"\x89PNG"
+
+
+def test_a_sweep_over_seeds_aggregates_and_draws_progress(capsys):
+    assert main([V2V, "--scenario", "random", "--seeds", "4", "--mode", "float", "--window", "30",
+                 "--policies", "canonical", "--progress"]) == 0
+    captured = capsys.readouterr()
+    assert "4/4 seeds" in captured.err
+    assert "random (seed 0), [0, 30) s, float, 4 runs" in captured.out
