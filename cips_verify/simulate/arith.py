@@ -239,8 +239,6 @@ def evaluate(expr: sympy.Expr, env: dict[sympy.Symbol, Any], arith: Arith) -> An
             return args[0] ** int(exponent)
         if exponent == sympy.Rational(1, 2):
             return arith.sqrt(args[0])
-        if exponent == sympy.Rational(-1, 2):
-            return 1 / arith.sqrt(args[0])
     if isinstance(expr, sympy.Max):
         return reduce(arith.maximum, args)
     if isinstance(expr, sympy.Min):

@@ -164,7 +164,7 @@ def _main(argv: list[str]) -> int:
     chosen = _chosen(args, setup)
     required = _required(args, chosen)
     by_policy = _runs(args, setup, chosen)
-    table = tabulate(setup.model.name, by_policy)
+    table = tabulate(setup.model.name, by_policy, setup.admissible.texts)
     rendered = {"text": text, "markdown": markdown}.get(args.format, lambda t: to_json([t]))(table)
     if args.output:
         Path(args.output).write_text(rendered, encoding="utf-8")

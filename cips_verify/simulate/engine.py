@@ -15,9 +15,9 @@ is integer ticks (E2: with t accumulated in doubles, 0.3 + 0.3 + 0.3 - 0.6 < 0.3
 
 `run(policy, scenario, clock, arith)` closes the loop: the certificate's path restarts at every
 regeneration (Axiom 1), so the request that follows a request at sample n depends on n alone.
-In FLOAT the engine computes those successors for thousands of candidate n at once with numpy,
-then walks from one request to the next; in EXACT it searches one life at a time in exact
-arithmetic. Both make exactly the decisions `requests` makes on the samples read (tested).
+The engine computes those successors for thousands of candidate n at once with numpy (float64
+arrays, or exact `Rationals`), then walks from one request to the next. It makes exactly the
+decisions `requests` makes on the samples it read (tested).
 """
 
 from __future__ import annotations
@@ -119,31 +119,27 @@ class _Search:
 def _closed_loop(search: _Search, clock: Clock) -> list[int]:
     """Request sample indices; a request at sample n starts a life at n*dt + latency.
 
-    EXACT searches one life at a time. FLOAT computes the successors of `_ROWS` candidate
-    requests per numpy batch: when the last two lives had the same length l, the candidates are
-    n, n + l, n + 2l, ... (a steady state, as under the adversary, costs about one evaluation per
-    sample); otherwise every sample from n on is a candidate. The walk then follows the computed
-    successors and starts a new batch where it leaves the known ones."""
+    The successors of `_ROWS` candidate requests are computed per numpy batch (in either number
+    kind): when the last two lives had the same length l, the candidates are n, n + l, n + 2l,
+    ... and the walk follows that steady state as far as it holds in one step (under the
+    adversary: about one evaluation per sample); otherwise every sample from n on is a
+    candidate in FLOAT, and only n in EXACT. A life longer than `_WIDTH` samples is searched on
+    its own."""
     lead = clock.first_sample(clock.latency)  # samples from a request to the first one after it lands
-    width = 8 if search.arith.exact else _WIDTH
-
-    def life(n: int, first: int, w: int) -> int | None:
-        return search.find(n * clock.sample + clock.latency, first, w)
-
     found: list[int] = []
-    hit = search.find(0, 0, width)
+    hit = search.find(0, 0, _WIDTH)
     known: dict[int, int] = {}
     lengths = (0, -1)
     while hit is not None:
         found.append(hit)
         n = hit
-        if search.arith.exact:
-            hit = life(n, n + lead, width)
-            continue
         if n not in known:
             stride = lengths[0] if lengths[0] == lengths[1] else 1
-            rows = n + stride * np.arange(min(_ROWS, (clock.samples - 1 - n) // stride + 1), dtype=np.int64)
-            successors = search.block(rows * clock.sample + clock.latency, rows + lead, width)
+            # speculating on every sample costs an evaluation per sample: cheap in doubles, not in
+            # exact arithmetic, which then searches the one life it needs
+            count = _ROWS if stride > 1 or not search.arith.exact else 1
+            rows = n + stride * np.arange(min(count, (clock.samples - 1 - n) // stride + 1), dtype=np.int64)
+            successors = search.block(rows * clock.sample + clock.latency, rows + lead, _WIDTH)
             if stride > 1:  # follow the steady state as far as it holds, in one step
                 broken = np.flatnonzero(successors[:-1] != rows[1:])
                 last = int(broken[0]) if len(broken) else len(rows) - 1
@@ -152,7 +148,7 @@ def _closed_loop(search: _Search, clock: Clock) -> list[int]:
             known = dict(zip(rows.tolist(), successors.tolist()))
         hit = known[n]
         if hit < 0:
-            hit = life(n, n + lead + width, 2 * width)
+            hit = search.find(n * clock.sample + clock.latency, n + lead + _WIDTH, 2 * _WIDTH)
         if hit is not None:
             lengths = (hit - n, lengths[0])
     return found

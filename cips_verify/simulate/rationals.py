@@ -49,9 +49,6 @@ class Rationals:
     def ndim(self) -> int:
         return self.num.ndim
 
-    def __len__(self) -> int:
-        return len(self.num)
-
     def __getitem__(self, index: Any) -> "Rationals | Fraction":
         part = self.num[index]
         if isinstance(part, np.ndarray):
@@ -117,9 +114,6 @@ class Rationals:
             sign = -1 if other < 0 else 1
             return Rationals(self.num * (sign * other.denominator), self.den * abs(other.numerator))
         return self.objects() / other
-
-    def __rtruediv__(self, other: Any) -> Any:
-        return other / self.objects()
 
     def __pow__(self, exponent: int) -> "Rationals":
         if exponent < 0:

@@ -108,8 +108,17 @@ def readings(scenario: Scenario, clock: Clock, starts: np.ndarray) -> tuple[np.n
 
 def _merge(a: tuple[np.ndarray, np.ndarray], b: tuple[np.ndarray, np.ndarray], side: str) -> tuple[np.ndarray, np.ndarray]:
     """Merge b into a (both in time order); at equal ticks b goes first with side='left'."""
-    at = np.searchsorted(a[1], b[1], side=side)
-    return np.insert(a[0], at, b[0]), np.insert(a[1], at, b[1])
+    if not len(b[1]):
+        return a
+    into = np.searchsorted(a[1], b[1], side=side) + np.arange(len(b[1]))
+    rest = np.ones(len(a[1]) + len(b[1]), dtype=bool)
+    rest[into] = False
+    out = []
+    for x, y in zip(a, b):
+        merged = np.empty(len(rest), dtype=np.int64)
+        merged[into], merged[rest] = y, x
+        out.append(merged)
+    return out[0], out[1]
 
 
 def assess(scenario: Scenario, a: Admissible, clock: Clock, starts: np.ndarray, arith: Arith) -> tuple[Safety, TieTable]:
@@ -126,22 +135,34 @@ def assess(scenario: Scenario, a: Admissible, clock: Clock, starts: np.ndarray, 
         best = (np.inf, 0, 0)
         for lo in range(0, len(ticks), _CHUNK):
             o, t = owners[lo:lo + _CHUNK], ticks[lo:lo + _CHUNK]
-            values = scenario.positions(o, t, arith)
-            out = ~a.region.inside(values, arith)
-            near = a.region.near_tie(values, arith)
-            if near.any():
-                exact = a.region.inside(scenario.positions(o[near], t[near], EXACT), EXACT)
-                ties.append(TieTable(o[near], t[near], ~out[near], np.asarray(exact, dtype=bool)))
-                out[near] = ~exact
+            out, stacked, tie = _float_chunk(scenario, a, o, t, arith)
+            ties += [tie] if tie is not None else []
             outside[lo:lo + _CHUNK] = out
-            distances = [np.broadcast_to(a.distance(j, values, arith), t.shape) for j in range(len(a.distances))]
-            stacked = np.vstack(distances)
             j, i = np.unravel_index(np.argmin(stacked), stacked.shape)
             if stacked[j, i] < best[0]:
                 best = (float(stacked[j, i]), int(t[i]), int(j))
         clearance, at, binding = best
     excursions = int(np.count_nonzero(outside & ~np.concatenate([[False], outside[:-1]])))
     return Safety(clearance, at, binding, excursions, len(ticks)), TieTable.join(ties)
+
+
+def _float_chunk(scenario: Scenario, a: Admissible, owners: np.ndarray, ticks: np.ndarray,
+                 arith: Arith) -> tuple[np.ndarray, np.ndarray, TieTable | None]:
+    """Outside-A flags and distances (one row per constraint) of some readings in doubles;
+    readings within the tie band get the exact decision and the exact distance, rounded."""
+    values = scenario.positions(owners, ticks, arith)
+    out = ~a.region.inside(values, arith)
+    stacked = np.vstack([np.broadcast_to(a.distance(j, values, arith), ticks.shape) for j in range(len(a.distances))])
+    near = a.region.near_tie(values, arith)
+    if not near.any():
+        return out, stacked, None
+    exact_values = scenario.positions(owners[near], ticks[near], EXACT)
+    inside = np.asarray(a.region.inside(exact_values, EXACT), dtype=bool)
+    tie = TieTable(owners[near], ticks[near], ~out[near], inside)
+    out[near] = ~inside
+    for j in range(len(a.distances)):
+        stacked[j, near] = EXACT.to_float(a.distance(j, exact_values, EXACT))
+    return out, stacked, tie
 
 
 def _exact_minimum(a: Admissible, values: tuple[Any, ...], slacks: list[Any], arith: Arith) -> tuple[Any, int, int]:

@@ -2,7 +2,8 @@
 against static periodic, minimum boundary clearance, violations (count and worst depth).
 
 One run per policy gives the paper's shape; several (a sweep over seeds) give the range of
-interventions, the worst clearance and the total of violations. Rendered as text, Markdown
+interventions, the worst clearance (with when, and against which constraint of A) and the
+total of violations. Rendered as text, Markdown
 or JSON (schema `cips-verify/simulate/1`: exact values as strings sympy can parse, beside the
 nearest double).
 """
@@ -32,6 +33,9 @@ class Row:
     interventions: tuple[int, ...]  # one per run
     reduction: Fraction | None  # 1 - mean interventions / periodic's, when a periodic row exists
     clearance: Any  # the least over runs: exact in exact mode
+    clearance_at: Fraction  # when (seconds into its run)
+    binding: str  # the admissible constraint it is measured to
+    readings: int  # certificate readings assessed, over all runs
     violations: int  # excursions outside A, over all runs
     violating_runs: int
     depth: Any  # the worst, 0 when A was never left
@@ -61,10 +65,10 @@ def _less(a: Any, b: Any) -> bool:
     return exact_sign(sympy.sympify(a) - sympy.sympify(b)) < 0
 
 
-def _least(values: list[Any]) -> Any:
+def _least(values: list[Any], key: Any = lambda v: v) -> Any:
     best = values[0]
     for v in values[1:]:
-        best = v if _less(v, best) else best
+        best = v if _less(key(v), key(best)) else best
     return best
 
 
@@ -75,7 +79,7 @@ def _greatest(values: list[Any]) -> Any:
     return best
 
 
-def tabulate(spec: str, runs_by_policy: list[list[Run]]) -> Table:
+def tabulate(spec: str, runs_by_policy: list[list[Run]], constraints: tuple[str, ...]) -> Table:
     """`runs_by_policy[i]` holds the runs of one policy (one per seed)."""
     baseline = next((runs for runs in runs_by_policy if runs[0].policy.name == "periodic"), None)
     base = Fraction(sum(r.interventions for r in baseline), len(baseline)) if baseline else None
@@ -83,11 +87,12 @@ def tabulate(spec: str, runs_by_policy: list[list[Run]]) -> Table:
     for runs in runs_by_policy:
         counts = tuple(r.interventions for r in runs)
         mean = Fraction(sum(counts), len(counts))
-        worst = _least([r.safety.clearance for r in runs])
+        worst = _least([r.safety for r in runs], key=lambda s: s.clearance)
         depths = [r.safety.depth for r in runs]
         rows.append(Row(
             runs[0].policy.name, runs[0].policy.label, runs[0].policy.guaranteed, counts,
-            (1 - mean / base) if base else None, worst,
+            (1 - mean / base) if base else None, worst.clearance, runs[0].clock.seconds(worst.clearance_at),
+            constraints[worst.binding], sum(r.safety.readings for r in runs),
             sum(r.safety.violations for r in runs), sum(1 for r in runs if r.safety.violations),
             _greatest(depths),
             sum(r.ties.near for r in runs), tuple(t for r in runs for t in r.ties.differing),
@@ -187,6 +192,8 @@ def to_json(tables: list[Table]) -> str:
                 "interventions": list(r.interventions),
                 "reduction": None if r.reduction is None else _json_number(sympy.Rational(r.reduction.numerator, r.reduction.denominator)),
                 "min_clearance": _json_number(r.clearance), "violations": r.violations,
+                "min_clearance_at": _json_number(sympy.Rational(r.clearance_at.numerator, r.clearance_at.denominator)),
+                "binding": r.binding, "readings": r.readings,
                 "violating_runs": r.violating_runs, "worst_depth": _json_number(r.depth),
                 "near_ties": r.near_ties,
                 "float_differs": [{"t": _json_number(sympy.Rational(d.tick) * sympy.Rational(t.quantum.numerator, t.quantum.denominator)),

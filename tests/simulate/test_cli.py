@@ -32,6 +32,8 @@ def test_json_is_exact_and_machine_readable(capsys):
     rows = {r["policy"]: r for r in data["tables"][0]["policies"]}
     assert rows["published"]["worst_depth"] == {"exact": "17/20", "value": 0.85}
     assert rows["canonical"]["min_clearance"]["exact"] == "0" and rows["canonical"]["guaranteed"] is True
+    # the first life's packet lands at 2.2 s exactly on the boundary of 'gap >= 3'
+    assert rows["canonical"]["min_clearance_at"]["exact"] == "11/5" and rows["canonical"]["binding"] == "gap >= 3"
 
 
 def test_float_mode_reports_where_doubles_differ(capsys):
