@@ -174,7 +174,9 @@ def _main(argv: list[str]) -> int:
         from . import plots
 
         canonical = next((p.region for p in chosen if p.name == "canonical" and isinstance(p, ClosedLoop)), None)
-        plots.figures([runs[0] for runs in by_policy], setup.model, setup.admissible, canonical,
+        radii = set(setup.quantities.radii)
+        margin = float(sympy.N(radii.pop(), 20)) if len(radii) == 1 else None
+        plots.figures([runs[0] for runs in by_policy], setup.model, setup.admissible, canonical, margin,
                       Path(args.plot), plots.formats(args.plot_format), args.plot_until)
     failed = [row.policy for row in table.rows if row.policy in required and row.violations]
     for name in failed:

@@ -12,6 +12,7 @@ import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
+from typing import Any
 
 import numpy as np
 import sympy
@@ -27,6 +28,7 @@ from .engine import Run, requests, run
 from .geometry import Admissible, admissible
 from .policies import ClosedLoop, Periodic, Policy, SelfTriggered, canonical, heuristic, periodic, published, self_triggered
 from .safety import Ties, assess
+from .rationals import Rationals
 from .scenarios import Scenario, adversary, random_drift, trajectory, v2v, worst_case
 
 
@@ -92,19 +94,25 @@ def simulate(setup: Setup, chosen: Sequence[Policy], scenario: str, arith: Arith
     return [run(p, make(setup, clock, p, seed, severity), setup.admissible, clock, arith) for p in chosen]
 
 
-@dataclass(frozen=True, slots=True)
+@dataclass(frozen=True, slots=True, eq=False)
 class Recorded:
     """A recorded trace: what the engine read at each sample, regenerations already applied.
     It does not react to requests, so only closed-loop policies are replayed on it."""
 
     name: str
-    samples: tuple[tuple[Fraction, ...], ...]
+    exact: Rationals  # samples x coordinates
+    floats: np.ndarray
     sample_ticks: int
 
-    def positions(self, starts: np.ndarray, at: np.ndarray, arith: Arith) -> tuple[np.ndarray, ...]:
-        index = np.minimum(np.asarray(at) // self.sample_ticks, len(self.samples) - 1)
-        table = np.array(self.samples, dtype=object if arith.exact else float)
-        return tuple(table[index, i] for i in range(table.shape[1]))
+    @staticmethod
+    def of(name: str, samples: Sequence[tuple[Fraction, ...]], sample_ticks: int) -> "Recorded":
+        exact = Rationals.of([list(s) for s in samples])
+        return Recorded(name, exact, exact.floats(), sample_ticks)
+
+    def positions(self, starts: np.ndarray, at: np.ndarray, arith: Arith) -> tuple[Any, ...]:
+        index = np.minimum(np.asarray(at) // self.sample_ticks, self.floats.shape[0] - 1)
+        table = self.exact if arith.exact else self.floats
+        return tuple(table[index, i] for i in range(self.floats.shape[1]))
 
     def knots(self, starts: np.ndarray, ends: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
@@ -114,7 +122,7 @@ def replay(setup: Setup, chosen: Sequence[Policy], samples: Sequence[tuple[Fract
     """Closed-loop policies on a recorded trace, exactly, through the engine core `requests`."""
     window = setup.model.sample_period * len(samples)
     clock = clock_for(setup, chosen, Fraction(int(window.p), int(window.q)))
-    trace = Recorded(name, tuple(samples), clock.sample)
+    trace = Recorded.of(name, samples, clock.sample)
     out = []
     for policy in chosen:
         if not isinstance(policy, ClosedLoop):

@@ -55,7 +55,7 @@ def _slug(text: str) -> str:
     return re.sub(r"[^a-z0-9]+", "-", text.lower()).strip("-")
 
 
-def figure(run: Run, model: Model, a: Admissible, sound: Region | None, until_s: float, path: Path) -> None:
+def figure(run: Run, model: Model, a: Admissible, sound: Region | None, margin: float | None, until_s: float, path: Path) -> None:
     """Write one figure; the format follows the file's suffix (.png or .svg)."""
     import matplotlib
 
@@ -64,7 +64,7 @@ def figure(run: Run, model: Model, a: Admissible, sound: Region | None, until_s:
 
     until = min(run.clock.window, int(until_s / float(run.clock.quantum)))
     one_d = len(model.symbols) == 1
-    fig, ax = pyplot.subplots(figsize=(9, 4.2))
+    fig, ax = pyplot.subplots(figsize=(10.5, 4.2))
     t, y = _curve(run, a, until, one_d)
     ax.plot(t, y, color="black", linewidth=1.2, label="certificate" if one_d else "distance to the boundary of A")
     q = float(run.clock.quantum)
@@ -79,6 +79,8 @@ def figure(run: Run, model: Model, a: Admissible, sound: Region | None, until_s:
                 ax.axhline(level, color="tab:orange", linestyle="--", label="policy's region" if i == 0 else None)
     else:
         ax.axhline(0, color="tab:red", linewidth=1.5, label="boundary of A")
+        if margin is not None:
+            ax.axhline(margin, color="tab:blue", linestyle=":", label="sound robust region (distance r)")
     if isinstance(run.policy, ClosedLoop):
         ticks = np.arange(0, until, run.clock.sample)
         owners = run.starts[np.searchsorted(run.starts, ticks, side="right") - 1]
@@ -94,15 +96,17 @@ def figure(run: Run, model: Model, a: Admissible, sound: Region | None, until_s:
     ax.set_xlabel("t (s)")
     ax.set_ylabel(f"{model.symbols[0].name}{f' ({unit})' if unit else ''}" if one_d else "signed distance to the boundary of A")
     ax.set_title(f"{model.name}: {run.policy.label}\n{run.scenario.name}, {run.interventions} interventions over the run", fontsize=10)
-    ax.legend(loc="best", fontsize=8)
+    ax.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), fontsize=8)
     ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(path)
     pyplot.close(fig)
 
 
-def figures(runs: list[Run], model: Model, a: Admissible, sound: Region | None, directory: Path,
-            formats: tuple[str, ...], until_s: float) -> list[Path]:
+def figures(runs: list[Run], model: Model, a: Admissible, sound: Region | None, margin: float | None,
+            directory: Path, formats: tuple[str, ...], until_s: float) -> list[Path]:
+    """One figure per run and format. `margin`: the erosion radius r, drawn as the robust region's
+    distance from the boundary of A when every constraint shares it (more than one dimension)."""
     try:
         import matplotlib  # noqa: F401
     except ImportError:
@@ -112,7 +116,7 @@ def figures(runs: list[Run], model: Model, a: Admissible, sound: Region | None, 
     for run in runs:
         stem = f"{_slug(model.name)}-{_slug(run.scenario.name)}-{run.policy.name}"
         for fmt in formats:
-            figure(run, model, a, sound, until_s, directory / f"{stem}.{fmt}")
+            figure(run, model, a, sound, margin, until_s, directory / f"{stem}.{fmt}")
             out.append(directory / f"{stem}.{fmt}")
     return out
 

@@ -116,8 +116,8 @@ def test_float_agrees_with_exact_and_doubles_alone_agree_away_from_ties(name, se
             assert np.array_equal(e.requests, p.requests) and e.safety.violations == p.safety.violations
 
 
-def test_doubles_alone_differ_at_the_adversary_ties_and_float_mode_says_where():
-    setup = example("box_max_norm")  # the adversary stops exactly on 0.95 = 1 - 0.2 * 0.25
+def test_doubles_alone_differ_at_exact_ties_and_float_mode_says_where():
+    setup = example("box_max_norm")  # the worst case reaches 0.99 = 1 - 0.2 * 0.05 exactly at a sample
     policy = published(setup.model)
     exact, fast, pure = (simulate(setup, [policy], "worst-case", a, window=F(60))[0] for a in (EXACT, FLOAT, PURE))
     assert np.array_equal(exact.requests, fast.requests)
