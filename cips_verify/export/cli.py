@@ -76,7 +76,11 @@ def _export(args: argparse.Namespace) -> int:
 
 def main(argv: list[str]) -> int:
     try:
-        return _export(_parser().parse_args(argv))
+        args = _parser().parse_args(argv)
+    except SystemExit as exc:  # usage errors (3, from the shared parser) and --help (0)
+        return int(exc.code or 0)
+    try:
+        return _export(args)
     except NotProved as exc:
         sys.stderr.write(f"cips-verify export: {exc}\n")
         return int(exc.exit_code)

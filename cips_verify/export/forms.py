@@ -6,6 +6,7 @@ at its critical point z it is a sum of squares with small rounding error. The co
 the right-hand side, where it is rounded once, toward the safe side, as the threshold tau.
 The coefficients are scaled to coprime integers (exact in any float format), with one term
 scaled to coefficient 1, so `gap >= 6.4` compares the input itself and does not round at all.
+Polynomials of another degree (the SOS path's inner sets) are kept expanded, as they come.
 """
 
 from __future__ import annotations
@@ -25,7 +26,7 @@ Relation = Literal[">=", "<="]
 
 @dataclass(frozen=True, slots=True)
 class Term:
-    """coefficient * product of t_v, t = x - z; variables are (i,), (i, i) or (i, j) with i < j."""
+    """coefficient * product of t_v over the sorted multiset `variables`, t = x - z: (i,), (i, i), (i, j)..."""
 
     coefficient: int
     variables: tuple[int, ...]
@@ -55,8 +56,6 @@ class Form:
 
 def form_of(expr: sympy.Expr, symbols: tuple[sympy.Symbol, ...]) -> Form:
     poly = sympy.Poly(sympy.expand(expr), *symbols)
-    if poly.total_degree() > 2:
-        raise ExportError(f"'{constraint_text(expr)}' has degree {poly.total_degree()}; the C export handles degree <= 2")
     centers = _center(poly, symbols)
     shifted = sympy.expand(expr.subs({s: s + z for s, z in zip(symbols, centers)}, simultaneous=True))
     moved = sympy.Poly(shifted, *symbols)
@@ -77,7 +76,7 @@ def form_of(expr: sympy.Expr, symbols: tuple[sympy.Symbol, ...]) -> Form:
 def _center(poly: sympy.Poly, symbols: tuple[sympy.Symbol, ...]) -> list[sympy.Expr]:
     """The critical point of a quadratic with an invertible Hessian; the origin otherwise."""
     zero = [sympy.Integer(0)] * len(symbols)
-    if poly.total_degree() < 2:
+    if poly.total_degree() != 2:
         return zero
     g = poly.as_expr()
     hessian = sympy.hessian(g, symbols)
@@ -100,6 +99,6 @@ def _normalised(expr: sympy.Expr, centers: tuple[sympy.Expr, ...], terms: list[t
     if 2 * negative > len(terms):
         scale, relation = -scale, "<="
     scaled = [(int(c / scale), vs) for c, vs in terms]
-    ordered = sorted(scaled, key=lambda t: (t[0] < 0, len(t[1]) == 1, t[1]))
+    ordered = sorted(scaled, key=lambda t: (t[0] < 0, -len(t[1]), t[1]))
     threshold = sympy.radsimp(sympy.expand(-constant / sympy.Rational(scale.numerator, scale.denominator)))
     return Form(expr, constraint_text(expr), centers, tuple(Term(c, vs) for c, vs in ordered), relation, threshold)

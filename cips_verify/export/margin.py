@@ -94,15 +94,18 @@ def _shifted_range(form: Form, box: Box, i: int) -> Interval:
 
 def _term_range(term: Term, t: dict[int, Interval]) -> Interval:
     c = Fraction(term.coefficient)
-    if len(term.variables) == 1:
-        return t[term.variables[0]].scale(c)
-    i, j = term.variables
-    if i == j:
-        square = t[i].square() if t[i].bounded else Interval(Fraction(0), None)
-        return square.scale(c)
-    if t[i].bounded and t[j].bounded:
-        return (t[i] * t[j]).scale(c)
-    return Interval(None, None)
+    factors = [t[v] for v in term.variables]
+    even_power = len(set(term.variables)) == 1 and len(factors) % 2 == 0
+    if not all(f.bounded for f in factors):
+        return (Interval(Fraction(0), None) if even_power else Interval(None, None)).scale(c)
+    if len(factors) == 2 and even_power:
+        return factors[0].square().scale(c)
+    value = factors[0]
+    for f in factors[1:]:
+        value = value * f
+    if even_power:  # x^4 and up: the product of intervals forgets the sign
+        value = value.intersect(Interval(Fraction(0), None))
+    return value.scale(c)
 
 
 def contract(form: Form, box: Box, target: Interval) -> Box | None:
@@ -126,7 +129,7 @@ def contract(form: Form, box: Box, target: Interval) -> Box | None:
         i = term.variables[0]
         if len(term.variables) == 1:
             narrowed = allowed
-        elif term.variables[1] == i and allowed.hi is not None:
+        elif term.variables == (i, i) and allowed.hi is not None:
             if allowed.hi < 0:
                 return None
             root = sqrt_up(allowed.hi, BITS)

@@ -64,8 +64,10 @@ def build(form: Form, fmt: FloatFormat) -> Node:
         leaves[i] = Input(i) if z == 0 else Shifted(i, literal(z, fmt))
 
     def term(t: Term) -> Node:
-        factors = [leaves[v] for v in t.variables]
-        node = factors[0] if len(factors) == 1 else Op("*", factors[0], factors[1])
+        first, *rest = [leaves[v] for v in t.variables]
+        node = first
+        for factor in rest:
+            node = Op("*", node, factor)
         size = abs(t.coefficient)
         return node if size == 1 else Op("*", literal(sympy.Integer(size), fmt), node)
 

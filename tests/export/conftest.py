@@ -28,8 +28,8 @@ from cips_verify.check import check
 ROOT = Path(__file__).resolve().parents[2]
 STRICT = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic"]
 # the specs of specs/ that check fully proves; test_golden checks that this list is complete
-PROVED = ("box_max_norm", "composition", "disk_obstacle", "polytope_corridor", "uav_slam", "v2v_alg2_as_printed",
-          "v2v_platoon")
+PROVED = ("ball_6d", "box_max_norm", "composition", "disk_obstacle", "polytope_corridor", "uav_slam",
+          "v2v_alg2_as_printed", "v2v_platoon")
 
 
 @pytest.fixture(scope="session")
@@ -95,9 +95,15 @@ class Library:
         step.argtypes, step.restype = [ctypes.POINTER(self.state_type)] + [real] * n, ctypes.c_bool
         init = getattr(self.dll, f"{p.names.prefix}_engine_init")
         init.argtypes, init.restype = [ctypes.POINTER(self.state_type)], None
+        if hasattr(self.dll, f"{p.names.prefix}_next_request_tick"):
+            schedule = getattr(self.dll, f"{p.names.prefix}_next_request_tick")
+            schedule.argtypes, schedule.restype = [ctypes.c_uint32], ctypes.c_uint32
 
     def test(self, name: str, point: tuple[float, ...]) -> bool:
         return bool(getattr(self.dll, f"{self.plan.names.prefix}_in_{name}")(*point))
+
+    def next_request_tick(self, reset_tick: int) -> int:
+        return int(getattr(self.dll, f"{self.plan.names.prefix}_next_request_tick")(reset_tick))
 
     def requests(self, samples: list[tuple[float, ...]]) -> list[int]:
         """The sample indices at which the C engine requests a regeneration."""

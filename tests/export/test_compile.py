@@ -5,11 +5,17 @@ struct; read-only data is the pool of float literals).
 
 from __future__ import annotations
 
+import itertools
 import os
+import random
 import shutil
 import subprocess
 
+from fractions import Fraction
+
 import pytest
+
+from cips_verify.export.floats import hex_literal, round_to
 
 from .conftest import PROVED, STRICT, run, write
 
@@ -27,13 +33,12 @@ HARNESS = """#include <float.h>
 int main(void)
 {{
     const {real} values[] = {{ {values} }};
-    const size_t count = sizeof values / sizeof values[0];
+    static const unsigned char picks[][{n}] = {{ {picks} }};
     unsigned long inside = 0, requests = 0;
     {prefix}_engine engine;
     size_t k;
     {prefix}_engine_init(&engine);
-    for (k = 0; k < {combinations}ul; ++k) {{
-        size_t rest = k;
+    for (k = 0; k < sizeof picks / sizeof picks[0]; ++k) {{
 {unpack}
         inside += {prefix}_in_admissible({args}) + {prefix}_in_robust_region({args});
         requests += {prefix}_engine_step(&engine, {args});
@@ -42,6 +47,7 @@ int main(void)
     return 0;
 }}
 """
+MAX_PICKS = 4000  # every combination in 1-D and 2-D; a fixed random sample of them above
 
 
 def _values(p) -> list[str]:
@@ -58,24 +64,34 @@ def _values(p) -> list[str]:
     return values
 
 
-def _harness(p) -> str:
+def _picks(count: int, n: int) -> list[tuple[int, ...]]:
+    if count**n <= MAX_PICKS:
+        return list(itertools.product(range(count), repeat=n))
+    rng = random.Random(n)
+    return [tuple(rng.randrange(count) for _ in range(n)) for _ in range(MAX_PICKS)]
+
+
+def _harness(p, reset) -> str:
     n = len(p.coordinates)
     values = _values(p)
-    unpack = "\n".join(f"        const {p.fmt.c_type} x{i} = values[rest % count]; rest /= count;" for i in range(n))
+    rows = _picks(len(values), n) + [tuple(range(len(values), len(values) + n))]  # and the reset point itself
+    values += [hex_literal(round_to(Fraction(int(r.p), int(r.q)), p.fmt, "nearest"), p.fmt) for r in reset]
+    picks = ", ".join("{" + ", ".join(map(str, row)) + "}" for row in rows)
+    unpack = "\n".join(f"        const {p.fmt.c_type} x{i} = values[picks[k][{i}]];" for i in range(n))
     schedule = ""
     if any(c.name == "TRIGGER_TICKS" for c in p.constants):
         schedule = f"    requests += {p.names.prefix}_next_request_tick(0xFFFFFFFFu) < {p.names.prefix}_next_request_tick(0u);\n"
-    return HARNESS.format(prefix=p.names.prefix, real=p.fmt.c_type, values=", ".join(values), combinations=len(values) ** n,
+    return HARNESS.format(prefix=p.names.prefix, real=p.fmt.c_type, values=", ".join(values), n=n, picks=picks,
                           unpack=unpack, args=", ".join(f"x{i}" for i in range(n)), schedule=schedule)
 
 
 @pytest.mark.parametrize("real", ["double", "float"])
 @pytest.mark.parametrize("name", PROVED)
-def test_builds_strictly_links_as_c99_inline_and_runs_under_sanitizers(name, real, gcc, plan_of, tmp_path):
+def test_builds_strictly_links_as_c99_inline_and_runs_under_sanitizers(name, real, gcc, report_of, plan_of, tmp_path):
     p = plan_of(name, real)
     directory = write(p, tmp_path)
     prefix = p.names.prefix
-    (directory / "main.c").write_text(_harness(p))
+    (directory / "main.c").write_text(_harness(p, report_of(name).model.reset_point))
     sources = [str(directory / "main.c"), str(directory / f"{prefix}.c")]
     flags = [*STRICT, *EXTRA]
     # -O0 inlines nothing: every call goes to the external definitions in <prefix>.c

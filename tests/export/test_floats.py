@@ -48,8 +48,9 @@ def test_float_rounding_brackets_the_value(q):
 def test_hex_literal_is_pythons_for_doubles(x):
     text = hex_literal(Fraction(x), DOUBLE)
     assert float.fromhex(text) == x
-    if x != 0:
-        assert text == x.hex()
+    if x != 0 and abs(x) >= 2.0**-1022:  # normal: float.hex's form, without its trailing zeros
+        mantissa, exponent = x.hex().split("p")
+        assert text == f"{mantissa.rstrip('0').rstrip('.')}p{exponent}"
 
 
 def test_threshold_6_4_rounds_up_and_5_55_would_have_rounded_down():

@@ -1,0 +1,93 @@
+"""`cips-verify export`: exit codes as for check, nothing written unless everything is proved, one
+line on stderr for bad input, and a manifest that states the margins and hashes the files."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from fractions import Fraction
+
+import pytest
+
+from cips_verify import cli
+from cips_verify.export.cli import main
+
+from .conftest import ROOT, STRICT, run
+
+SPECS = ROOT / "specs"
+
+
+def test_a_proved_spec_exports_header_source_and_manifest(tmp_path, capsys, gcc):
+    out = tmp_path / "out"
+    assert main([str(SPECS / "polytope_corridor.yaml"), "--lang", "c", "-o", str(out), "--input-bound", "100"]) == 0
+    assert sorted(p.name for p in out.iterdir()) == ["polytope_corridor.c", "polytope_corridor.h",
+                                                    "polytope_corridor.manifest.json"]
+    assert "exported polytope-corridor (double)" in capsys.readouterr().out
+    document = json.loads((out / "polytope_corridor.manifest.json").read_text())
+    assert document["schema"] == "cips-verify/export/1" and document["real"] == "double"
+    assert Fraction(document["input_bound"]["exact"]) == 100 and document["input_bound"]["used"]
+    for name, entry in document["files"].items():
+        assert hashlib.sha256((out / name).read_bytes()).hexdigest() == entry["sha256"]
+    robust = next(t for t in document["tests"] if t["function"] == "polytope_corridor_in_robust_region")
+    wall = next(c for c in robust["conjuncts"] if c["constraint"] == "3*x + 4*y <= 22.5")
+    margin = wall["margin"]
+    assert margin["box"]["x"] == ["-100", "100"] and Fraction(margin["error"]) > 0
+    # the threshold is tau - E rounded down: below 22.5 by at least the stated margin
+    assert Fraction(wall["threshold"]["exact"]) <= Fraction(45, 2) - Fraction(margin["error"])
+    assert "0x1.9p+6" in (out / "polytope_corridor.h").read_text()  # the bound 100, as the filter compares it
+    run([gcc, *STRICT, "-c", str(out / "polytope_corridor.c"), "-o", str(tmp_path / "corridor.o")])
+
+
+def test_float_export_declares_float_inputs(tmp_path):
+    assert main([str(SPECS / "v2v_platoon.yaml"), "-o", str(tmp_path), "--real", "float"]) == 0
+    header = (tmp_path / "v2v_platoon.h").read_text()
+    assert "inline bool v2v_platoon_in_robust_region(float gap)" in header
+    assert "#define V2V_PLATOON_ROBUST_0 0x1.99999ap+2f" in header  # 6.4 rounded up in binary32
+
+
+def test_a_refuted_spec_exports_nothing_and_exits_1_with_the_reason(tmp_path, capsys):
+    out = tmp_path / "out"
+    assert main([str(SPECS / "v2v_platoon_published.yaml"), "-o", str(out)]) == 1
+    err = capsys.readouterr().err
+    assert "nothing exported" in err and "claims.robust_region refuted" in err and "5.55" in err
+    assert not out.exists()
+
+
+def test_an_unknown_obligation_exports_nothing_and_exits_2(tmp_path, capsys, spec_text):
+    spec = tmp_path / "reset_set.yaml"
+    spec.write_text(spec_text(reset=["gap >= 19", "gap <= 20"]))  # horizons from a reset set are unknown
+    out = tmp_path / "out"
+    assert main([str(spec), "-o", str(out)]) == 2
+    assert "unknown" in capsys.readouterr().err
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["missing.yaml", "-o", "out"], "missing.yaml: no such file"),
+    (["{spec}", "-o", "out", "--input-bound", "-3"], "--input-bound '-3'"),
+    (["{spec}", "-o", "out", "--input-bound", "lots"], "--input-bound 'lots'"),
+    (["{spec}", "-o", "out", "--real", "half"], "invalid choice: 'half'"),
+    (["{spec}", "-o", "out", "--lang", "rust"], "invalid choice: 'rust'"),
+    (["{spec}"], "the following arguments are required: -o/--output"),
+])
+def test_bad_usage_exits_3_with_one_line(argv, message, tmp_path, capsys):
+    argv = [a.format(spec=SPECS / "v2v_platoon.yaml") for a in argv]
+    assert main(argv) == 3
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err
+    assert len([line for line in err.splitlines() if line.startswith("cips-verify")]) == 1
+
+
+def test_an_invalid_spec_exits_3_with_its_location(tmp_path, capsys):
+    spec = tmp_path / "bad.yaml"
+    spec.write_text((SPECS / "v2v_platoon.yaml").read_text().replace("- gap >= 3", "- gap > 3"))
+    assert main([str(spec), "-o", str(tmp_path / "out")]) == 3
+    err = capsys.readouterr().err.strip()
+    assert "bad.yaml:15:5:" in err and "strict" in err and len(err.splitlines()) == 1
+
+
+def test_the_top_level_command_delegates_with_the_same_exit_codes(tmp_path):
+    assert cli.main(["export", str(SPECS / "v2v_platoon.yaml"), "--lang", "c", "-o", str(tmp_path)]) == 0
+    assert (tmp_path / "v2v_platoon.h").exists()
+    assert cli.main(["export", str(SPECS / "v2v_platoon_published.yaml"), "-o", str(tmp_path / "no")]) == 1
+    assert cli.main(["export", str(tmp_path / "missing.yaml"), "-o", str(tmp_path)]) == 3

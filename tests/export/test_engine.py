@@ -1,0 +1,115 @@
+"""The generated runtime engine (Alg 2 with ERRATA E2 fixed) against the Python engine.
+
+`cips_verify.simulate.engine.requests` is the simulation's reference for the engine's decisions
+(integer ticks, pending flag, a completed regeneration applied before the sample is read). On
+the same trace the C step function must request at exactly the same samples:
+  - always, when both use the same membership answers (the engine mechanics are the same);
+  - with the Python engine on its own exact region, whenever the two membership tests agree on
+    every sample of the trace (they can only differ within the proven margin of a boundary).
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import pytest
+import sympy
+from hypothesis import given
+from hypothesis import strategies as st
+
+from cips_verify.export import FORMATS, plan
+from cips_verify.simulate.arith import EXACT
+from cips_verify.simulate.clock import Clock
+from cips_verify.simulate.engine import requests as python_requests
+from cips_verify.simulate.policies import canonical
+
+from .conftest import PROVED
+from .oracle import ExactConstraint
+from .points import boundary_points, to_format
+
+
+def python_samples(trace, in_region, model) -> list[int]:
+    """The sample indices at which the Python engine requests, on the same trace."""
+    clock = Clock.for_model(model)
+    return [tick // clock.sample for tick in python_requests(trace, in_region, clock.sample, clock.latency)]
+
+
+def draw_trace(data, report, p, real: str) -> list[tuple[float, ...]]:
+    model = report.model
+    reset = tuple(float(x) for x in model.reset_point)
+    domain = [ExactConstraint(d, model.symbols) for d in model.domain]
+    scale = 2 * (1 + max(abs(float(c.threshold)) for c in p.robust_region.conjuncts))
+    trace = []
+    for _ in range(data.draw(st.integers(1, 25), label="length")):
+        kind = data.draw(st.sampled_from(["reset", "far", "boundary"]), label="kind")
+        if kind == "boundary":
+            near = boundary_points(data, p.robust_region, model.symbols, model.reset_point, real)
+            trace.append(data.draw(st.sampled_from(near), label="point"))
+            continue
+        point = reset
+        if kind == "far":
+            point = tuple(to_format(Fraction(data.draw(st.floats(r - scale, r + scale))), real) for r in reset)
+            if not all(d.holds(tuple(Fraction(x) for x in point)) for d in domain):
+                point = reset  # the certificate space itself (the UAV's e >= 0) is never left
+        trace.append(tuple(to_format(Fraction(x), real) for x in point))
+    return trace
+
+
+@pytest.mark.parametrize("real", ["double", "float"])
+@pytest.mark.parametrize("name", PROVED)
+def test_c_step_and_python_engine_request_the_same_samples(name, real, report_of, plan_of, compile_library):
+    report, p = report_of(name), plan_of(name, real)
+    library = compile_library(p)
+    region = canonical(report.model, report.quantities).region
+    compared = []
+
+    def exact(x) -> bool:
+        return bool(region.inside(tuple(Fraction(v) for v in x), EXACT))
+
+    @given(st.data())
+    def check(data):
+        trace = draw_trace(data, report, p, real)
+        ours = library.requests(trace)
+        c_test = [library.test("robust_region", x) for x in trace]
+        assert python_samples(trace, dict(zip(trace, c_test)).__getitem__, report.model) == ours
+        if c_test == [exact(x) for x in trace]:
+            compared.append(len(trace))
+            assert python_samples(trace, exact, report.model) == ours
+
+    check()
+    assert compared, "no trace was compared with the Python engine's exact region"
+
+
+@pytest.fixture(scope="module")
+def slow_packets(run_check, spec_text, compile_library):
+    """V2V with L_reg = 0.7 s > dt = 0.3 s: a request takes effect three samples later."""
+    report = run_check(spec_text(name="slow-packets", latency="0.7"))
+    return report, compile_library(plan(report, FORMATS["double"]))
+
+
+def test_no_second_request_while_one_is_in_flight_and_completion_is_applied_before_the_read(slow_packets):
+    report, library = slow_packets
+    assert {c.name: c.value for c in library.plan.constants}["LATENCY_TICKS"] == 3
+    trace = [(4.0,)] * 10  # outside the robust region (gap >= 11.5) at every sample
+    # without a pending flag: every sample; testing before applying the completion: [0, 4, 8]
+    assert library.requests(trace) == [0, 3, 6, 9]
+    assert python_samples(trace, lambda x: x[0] >= 11.5, report.model) == [0, 3, 6, 9]
+    # a sample that sees the regeneration applied does not request
+    assert library.requests([(4.0,), (4.0,), (4.0,), (20.0,), (4.0,)]) == [0, 4]
+
+
+@pytest.mark.parametrize("name", PROVED)
+def test_open_loop_schedule_is_the_proved_trigger_sample(name, report_of, plan_of, compile_library):
+    report, p = report_of(name), plan_of(name)
+    library = compile_library(p)
+    model, q = report.model, report.quantities
+    ticks = {c.name: c.value for c in p.constants}
+    trigger = ticks["TRIGGER_TICKS"]
+    assert trigger * model.sample_period == q.trigger_sample  # horizon.trigger proved this one lands in time
+    for reset_tick in (0, 1, 12345, 2**32 - 1):
+        assert library.next_request_tick(reset_tick) == (reset_tick + trigger) % 2**32
+    # from a request at sample 0 to the next: the reset takes effect at L_eff, after sample
+    # RESET_DELAY_TICKS; the next request is then no later after the reset than the proved one
+    nxt = library.next_request_tick(ticks["RESET_DELAY_TICKS"])
+    assert nxt * model.sample_period - model.effective_latency <= q.trigger_sample
+    assert sympy.Rational(nxt) * model.sample_period <= q.tau_star.crossing.exact  # it lands by tau* after the reset
