@@ -15,6 +15,7 @@ from multiprocessing.connection import Connection
 
 import z3
 
+from ..errors import SolverError
 from .base import Answer, Query
 from .z3_translate import Translator, is_nonlinear
 
@@ -31,8 +32,23 @@ def to_smt2(query: Query) -> str:
     ctx = z3.Context()
     translator = Translator(ctx)
     solver = z3.Solver(ctx=ctx)
-    solver.add(translator.formula(query.formula))
+    solver.add(_standard(translator.formula(query.formula)))
     return solver.to_smt2()
+
+
+def _standard(formula: z3.BoolRef) -> z3.BoolRef:
+    """The formula without one-factor products: z3 prints `(* x)`, which is not SMT-LIB2 and
+    which other solvers (cvc5, used by `recheck`) reject."""
+    unary, seen, todo = [], set(), [formula]
+    while todo:
+        e = todo.pop()
+        if e.get_id() in seen or not z3.is_app(e):
+            continue
+        seen.add(e.get_id())
+        if e.decl().kind() == z3.Z3_OP_MUL and e.num_args() == 1:
+            unary.append((e, e.arg(0)))
+        todo.extend(e.children())
+    return z3.substitute(formula, *unary) if unary else formula
 
 
 def _value_text(value: z3.ExprRef) -> str:
@@ -104,16 +120,23 @@ class Z3Backend:
         return self._conn
 
     def solve(self, query: Query, timeout_s: float) -> Answer:
-        smt2 = to_smt2(query)
+        try:
+            smt2 = to_smt2(query)
+        except SolverError as exc:  # a formula z3 cannot take is an error answer, never a pass
+            return Answer("error", 0.0, "", "z3", (), str(exc))
         nonlinear = query.nonlinear_hint if query.nonlinear_hint is not None else is_nonlinear(query.formula)
         names = tuple(v.name for v in query.variables)
         conn = self._ensure_worker()
         start = time.monotonic()
-        conn.send((smt2, max(1, int(timeout_s * 1000)), nonlinear, names))
-        if not conn.poll(timeout_s + GRACE_S):
+        try:
+            conn.send((smt2, max(1, int(timeout_s * 1000)), nonlinear, names))
+            if not conn.poll(timeout_s + GRACE_S):
+                self._kill()
+                return Answer("unknown", time.monotonic() - start, smt2, "z3", (), f"timeout after {timeout_s:g} s (query killed)")
+            status, engine, model, reason = conn.recv()
+        except (EOFError, OSError) as exc:  # the worker died (crash, out of memory): not an answer
             self._kill()
-            return Answer("unknown", time.monotonic() - start, smt2, "z3", (), f"timeout after {timeout_s:g} s (query killed)")
-        status, engine, model, reason = conn.recv()
+            return Answer("error", time.monotonic() - start, smt2, "z3", (), f"the solver worker died: {exc!r}")
         return Answer(status, time.monotonic() - start, smt2, engine, model, reason)
 
     def _kill(self) -> None:

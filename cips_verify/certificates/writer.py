@@ -1,0 +1,106 @@
+"""A `check.Report` -> its certificate file (format in `format.py`).
+
+Everything is taken from the report as it stands; nothing that varies between runs (seconds,
+timestamps, the machine's paths) goes in, so the same spec gives the same bytes.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+import z3
+
+from .. import __version__
+from ..check import Report
+from ..errors import CipsError
+from ..obligations import Result
+from ..report.quantities import quantities
+from .evidence import exact_checks
+from .format import FORMAT, VERSION, digest, dumps, spec_sha256
+
+
+class CertificateError(CipsError):
+    """A certificate cannot be written (no spec file to hash, two specs with one file name)."""
+
+
+def spec_path(source: str) -> str:
+    """The spec's path as stored: as given, normalised, relative to the current directory when
+    it lies under it (so no machine path ends up in a certificate checked in with the repo)."""
+    path = Path(os.path.normpath(source))
+    if path.is_absolute():
+        try:
+            path = path.relative_to(Path.cwd())
+        except ValueError:
+            pass
+    return path.as_posix()
+
+
+def _exact(data):
+    """The report's quantities without their nearest doubles: exact strings only."""
+    if isinstance(data, dict):
+        return {k: _exact(v) for k, v in data.items() if k != "value"}
+    if isinstance(data, list):
+        return [_exact(v) for v in data]
+    return data
+
+
+def _witness(r: Result) -> dict | None:
+    """The recorded values and the query they satisfy: the one whose answer refuted."""
+    if not r.witness:
+        return None
+    refuting = [i for i, s in enumerate(r.sent) if s.status in ("sat", "unsat") and s.status != s.expect]
+    return {"query": refuting[0] if refuting and r.sent[refuting[0]].status == "sat" else None,
+            "values": dict(r.witness)}
+
+
+def obligation(r: Result, report: Report) -> dict:
+    queries = [
+        {"name": s.name, "expect": s.expect, "status": s.status, "engine": s.engine, "reason": s.reason, "smt2": s.smt2,
+         **({"certificate": json.loads(s.certificate)} if s.certificate else {})}
+        for s in r.sent
+    ]
+    return {
+        "id": r.id,
+        "title": r.title,
+        "paper": r.paper,
+        "erratum": r.erratum,
+        "proof": r.proof,
+        "verdict": str(r.verdict),
+        "summary": r.summary,
+        "counterexample": r.counterexample,
+        "location": {"line": r.location.line, "column": r.location.column} if r.location else None,
+        "witness": _witness(r),
+        "queries": queries or exact_checks(r, report),
+    }
+
+
+def certificate(report: Report) -> dict:
+    try:
+        raw = Path(report.spec.source).read_bytes()
+    except OSError as exc:
+        raise CertificateError(f"{report.spec.source}: cannot read the spec to hash it ({exc.strerror})") from None
+    obligations = [obligation(r, report) for r in report.results]
+    ids = [o["id"] for o in obligations]
+    if len(set(ids)) != len(ids):
+        raise CertificateError(f"{report.spec.source}: two obligations share an id; a certificate names each once")
+    body = {
+        "spec": {"file": spec_path(report.spec.source), "name": report.spec.name, "sha256": spec_sha256(raw)},
+        "tool": {"name": "cips-verify", "version": __version__, "z3": z3.get_version_string()},
+        "verdict": str(report.verdict),
+        "quantities": _exact(quantities(report)),
+        "manifest": {"count": len(obligations),
+                     "obligations": [{"id": o["id"], "digest": digest(o)} for o in obligations]},
+    }
+    return {"format": FORMAT, "version": VERSION, "digest": digest(body), "body": body, "obligations": obligations}
+
+
+def write(report: Report, path: Path) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(dumps(certificate(report)), encoding="utf-8")
+
+
+def default_path(source: str, directory: Path) -> Path:
+    """certificates/<spec file stem>.json"""
+    return directory / f"{Path(source).stem}.json"
