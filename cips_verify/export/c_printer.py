@@ -4,7 +4,8 @@ C99 `inline` (6.7.4) lets a caller that includes the header inline the membershi
 its sampling loop (the speed of a hand-written `d >= 6.4`), while `<name>.c` holds the one
 external definition of each function for callers that do not inline and for `size`. The
 printer decides nothing: every number comes from the plan, so what is printed is what was
-proved. No heap, no recursion, no libm, loops of fixed length only: none at all.
+proved. No heap, no recursion, no libm, no loops; the tests and the step evaluate everything and
+combine the answers without branching, so each takes the same time on every input.
 """
 
 from __future__ import annotations
@@ -48,27 +49,37 @@ def _approx(q: Fraction) -> str:
     return approx(sympy.Rational(q.numerator, q.denominator), 7)
 
 
-def expression(node: Node, plan: Plan, top: bool = True) -> str:
-    """The C expression of an evaluation tree, parenthesised so C evaluates it in tree order."""
+def _local(node: Shifted, k: int, plan: Plan) -> str:
+    """The local holding x_i - z_i for conjunct k (two conjuncts may centre x_i differently)."""
+    return f"{plan.names.locals[node.index]}{k}"
+
+
+def expression(node: Node, plan: Plan, top: bool = True, k: int = 0) -> str:
+    """The C expression of conjunct k's tree, parenthesised so C evaluates it in tree order."""
     if isinstance(node, Input):
         return plan.names.parameters[node.index]
     if isinstance(node, Shifted):
-        return plan.names.locals[node.index]
+        return _local(node, k, plan)
     if isinstance(node, Literal):
         return _number(node.value, plan)
-    text = f"{expression(node.left, plan, False)} {node.op} {expression(node.right, plan, False)}"
+    text = f"{expression(node.left, plan, False, k)} {node.op} {expression(node.right, plan, False, k)}"
     return text if top else f"({text})"
 
 
-def _macro(m: Membership, k: int, plan: Plan) -> str:
-    return plan.names.constant(f"{'ROBUST' if m.name == 'robust_region' else 'ADMISSIBLE'}_{k}")
+# per test: the word in its threshold macros, and the set it decides
+TESTS = {"space": ("SPACE", "the certificate space (space.domain)"), "admissible": ("ADMISSIBLE", "A"),
+         "robust_region": ("ROBUST", "the robust region A (-) w(dt + L_reg)")}
+
+
+def threshold_macro(m: Membership, k: int, plan: Plan) -> str:
+    return plan.names.constant(f"{TESTS[m.name][0]}_{k}")
 
 
 def _box_text(box, plan: Plan, variables) -> str:
     return ", ".join(f"{plan.coordinates[i]} in [{_approx(box[i].lo)}, {_approx(box[i].hi)}]" for i in variables)
 
 
-def _threshold_comment(c: Conjunct, plan: Plan) -> str:
+def _threshold_comment(c: Conjunct, k: int, plan: Plan) -> str:
     form = c.form
     side = "up" if form.relation == ">=" else "down"
     head = f"{form.text} ({c.source.label}, {c.source.proof}):"
@@ -79,7 +90,7 @@ def _threshold_comment(c: Conjunct, plan: Plan) -> str:
     where = (f"whose exact value is within {_upper(m.width)} of the boundary" if m.slab is not None
              else "(none of them is near the boundary)")
     shells = f"; {len(m.shells)} doubling shells out to the box-wide bound {_upper(m.box_error)} checked" if m.shells else ""
-    return (f"{head} C computes {expression(c.tree, plan)} with |computed - exact| <= E = {_upper(m.error)} for every "
+    return (f"{head} C computes {expression(c.tree, plan, k=k)} with |computed - exact| <= E = {_upper(m.error)} for every "
             f"input with {_box_text(m.box, plan, form.variables)} {where}{shells}. "
             f"Threshold tau {moved} E with tau = {show(form.threshold)}, rounded {side}.")
 
@@ -94,32 +105,27 @@ def _constant_block(c: Constant, plan: Plan) -> str:
     return f"{_comment(text)}\n#define {plan.names.constant(c.name)} {literal}"
 
 
-def _membership(m: Membership, plan: Plan, region: str) -> str:
-    n = plan.names
+def _membership(m: Membership, plan: Plan) -> str:
+    n, region = plan.names, TESTS[m.name][1]
     blocks = [_comment(f"{region}: " + ", ".join(c.form.text for c in m.conjuncts) + ".")]
-    blocks += [f"{_comment(_threshold_comment(c, plan))}\n#define {_macro(m, k, plan)} {hex_literal(c.threshold, plan.fmt)}"
+    blocks += [f"{_comment(_threshold_comment(c, k, plan))}\n#define {threshold_macro(m, k, plan)} {hex_literal(c.threshold, plan.fmt)}"
                for k, c in enumerate(m.conjuncts)]
-    body = []
+    body, terms = [], []
     for k, c in enumerate(m.conjuncts):
+        bound = n.constant("INPUT_BOUND")
         for i in c.filters:
-            p = n.parameters[i]
-            bound = n.constant("INPUT_BOUND")
-            body.append(f"    if (!({p} >= -{bound} && {p} <= {bound})) return false;")
-        test = f"{expression(c.tree, plan)} {c.form.relation} {_macro(m, k, plan)}"
-        locals_ = shifts(c.tree)
-        if not locals_:
-            body.append(f"    if (!({test})) return false;")
-            continue
-        body.append("    {")
-        for s in locals_:
-            body.append(f"        const {plan.fmt.c_type} {n.locals[s.index]} = {n.parameters[s.index]} - "
+            terms += [f"({n.parameters[i]} >= -{bound})", f"({n.parameters[i]} <= {bound})"]
+        for s in shifts(c.tree):
+            body.append(f"    const {plan.fmt.c_type} {_local(s, k, plan)} = {n.parameters[s.index]} - "
                         f"{_number(s.center.value, plan)};")
-        body.append(f"        if (!({test})) return false;")
-        body.append("    }")
+        terms.append(f"({expression(c.tree, plan, k=k)} {c.form.relation} {threshold_macro(m, k, plan)})")
+    body.append("    return " + "\n        & ".join(terms) + ";")
     signature = f"inline bool {n.prefix}_in_{m.name}({_parameters(plan)})"
     doc = _comment(f"true only if the exact point lies in {region}; false for NaN"
-                   + (" and for inputs beyond the input bound" if any(c.filters for c in m.conjuncts) else "") + ".")
-    blocks.append(f"{doc}\n{signature}\n{{\n" + "\n".join(body) + "\n    return true;\n}")
+                   + (" and for inputs beyond the input bound" if any(c.filters for c in m.conjuncts) else "") + "."
+                   + (" Every conjunct is evaluated (no branch) and the answers are and-ed: each margin assumes "
+                      "the conjuncts before it held, and its answer only counts when they did." if len(terms) > 1 else ""))
+    blocks.append(f"{doc}\n{signature}\n{{\n" + "\n".join(body) + "\n}")
     return "\n\n".join(blocks)
 
 
@@ -147,19 +153,17 @@ inline void {n.prefix}_engine_init({n.prefix}_engine *state)
 }}
 
 {_comment("Alg 2 with ERRATA E2 fixed. Call once per sample, with the certificate read at this sample after "
-          "every regeneration completed by now has been applied. Applies a completed regeneration first (clears "
-          "the pending flag LATENCY_TICKS samples after the request), then tests the sample. Returns true when a regeneration "
-          "must be requested now; never while one is pending.")}
+          "every regeneration completed by now has been applied. Applies a completed regeneration first (the "
+          "pending flag clears LATENCY_TICKS samples after the request), then tests the sample. Returns true when "
+          "a regeneration must be requested now; never while one is pending. Branch-free (request and waiting "
+          "exclude each other), so it takes the same time at every sample.")}
 inline bool {n.prefix}_engine_step({n.prefix}_engine *state, {_parameters(plan)})
 {{
-    if (state->pending) {{
-        state->wait -= 1u;
-        state->pending = state->wait != 0u;
-    }}
-    if (state->pending || {n.prefix}_in_robust_region({args})) return false;
-    state->pending = true;
-    state->wait = {n.constant("LATENCY_TICKS")};
-    return true;
+    const bool waiting = state->pending & (state->wait > 1u);
+    const bool request = !waiting & !{n.prefix}_in_robust_region({args});
+    state->wait = (uint32_t)request * {n.constant("LATENCY_TICKS")} + (uint32_t)waiting * (state->wait - 1u);
+    state->pending = waiting | request;
+    return request;
 }}"""
     if not _has(plan, "TRIGGER_TICKS"):
         return engine + "\n\n" + _comment("Open loop: tau* is infinite, so no request is ever needed after a reset.")
@@ -202,8 +206,7 @@ def header(plan: Plan) -> str:
                      f"#define {n.constant('INPUT_BOUND')} {hex_literal(plan.input_bound, fmt)}")
     parts += [
         "/* ---- Membership tests ---- */",
-        _membership(plan.admissible, plan, "A"),
-        _membership(plan.robust_region, plan, "the robust region A (-) w(dt + L_reg)"),
+        *[_membership(m, plan) for m in plan.tests],
         "/* ---- Runtime engine ---- */",
         _engine(plan),
         f"#endif /* {guard} */",
@@ -215,8 +218,7 @@ def source(plan: Plan) -> str:
     n = plan.names
     params = _parameters(plan)
     declarations = [
-        f"extern inline bool {n.prefix}_in_admissible({params});",
-        f"extern inline bool {n.prefix}_in_robust_region({params});",
+        *[f"extern inline bool {n.prefix}_in_{m.name}({params});" for m in plan.tests],
         f"extern inline void {n.prefix}_engine_init({n.prefix}_engine *state);",
         f"extern inline bool {n.prefix}_engine_step({n.prefix}_engine *state, {params});",
     ]

@@ -78,6 +78,6 @@ def manifest(plan: Plan, generated: dict[str, str]) -> str:
              "rounded": None if c.ticks else "down", "source": c.source}
             for c in plan.constants
         ],
-        "tests": [_membership(plan.admissible, plan), _membership(plan.robust_region, plan)],
+        "tests": [_membership(m, plan) for m in plan.tests],
     }
     return json.dumps(document, indent=2, sort_keys=True) + "\n"

@@ -1,11 +1,12 @@
 """Membership tests `<name>_in_admissible` and `<name>_in_robust_region` as proved conjunctions.
 
-A test is the conjunction of the space's domain and the region's constraints, evaluated in a
-fixed order with early exit: comparisons of a bare input first (they are exact), then the
-others. Each later conjunct may assume every earlier one held, which bounds the inputs it
-reads (the UAV's `e >= 0`, a disk's radius); an input still unbounded there is checked against
-the input bound first (a filter), because a rounding error is only bounded over a bounded box.
-A point outside the filter is reported outside: conservative, never unsafe.
+A test is the conjunction of a region's constraints (or of the space's domain), in a fixed
+order: comparisons of a bare input first (they are exact), then the others. The C code
+evaluates every conjunct and ands the answers, so a conjunct's answer only counts when every
+earlier one held: its margin may assume that, which bounds the inputs it reads (a corridor's
+`y <= 3.7`, a disk's radius). An input still unbounded there is compared with the input bound
+first (a filter), because a rounding error is only bounded over a bounded box. A point outside
+the filter is reported outside: conservative, never unsafe.
 
 Thresholds: an exact conjunct rounds tau itself toward the safe side; any other one rounds
 tau moved by its proven margin E (margin.py). So "C returns 1" implies that the exact point
@@ -48,7 +49,7 @@ class Conjunct:
 
 @dataclass(frozen=True, slots=True)
 class Membership:
-    name: str  # 'admissible' | 'robust_region'
+    name: str  # 'space' | 'admissible' | 'robust_region'
     conjuncts: tuple[Conjunct, ...]
 
 

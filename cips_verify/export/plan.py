@@ -1,7 +1,10 @@
 """A fully proved check Report -> the exact export Plan that the printers render.
 
 The gate is here: a spec with any obligation refuted, unknown or errored exports nothing, and
-the refusal carries the check's exit code. Everything the C code states is decided in this
+the refusal carries the check's exit code. The tests are the regions exactly as the check
+proved them, as sets of R^n; the space's own domain (the UAV's e >= 0) is a test of its own,
+because a certificate lies in the space by definition (and the simulation's engine, like the
+check, reads the robust region without it). Everything the C code states is decided in this
 stage, exactly: the constraints proved (taken from the quantities the obligations proved, not
 recomputed), their float thresholds and margins, the time constants and tick counts. The
 printers only format.
@@ -43,15 +46,25 @@ class Plan:
     coordinates: tuple[str, ...]
     fmt: FloatFormat
     input_bound: Fraction  # the float the filters compare with (the requested bound, rounded down)
-    admissible: Membership
-    robust_region: Membership
+    tests: tuple[Membership, ...]  # 'space' (when the spec has a domain), 'admissible', 'robust_region'
     constants: tuple[Constant, ...]
     proved: tuple[str, ...]  # the ids of the obligations the check proved
+
+    def test(self, name: str) -> Membership:
+        return next(m for m in self.tests if m.name == name)
+
+    @property
+    def admissible(self) -> Membership:
+        return self.test("admissible")
+
+    @property
+    def robust_region(self) -> Membership:
+        return self.test("robust_region")
 
     @property
     def filtered(self) -> bool:
         """Whether some test compares an input with the input bound."""
-        return any(c.filters for m in (self.admissible, self.robust_region) for c in m.conjuncts)
+        return any(c.filters for m in self.tests for c in m.conjuncts)
 
 
 def gate(report: Report) -> None:
@@ -71,9 +84,11 @@ def plan(report: Report, fmt: FloatFormat, input_bound: Fraction = DEFAULT_INPUT
         raise ExportError(f"--input-bound {input_bound}: give a positive bound on the inputs")
     bound = round_exact(input_bound, fmt, "down")
     domain = [Source(f"space.domain[{i}]", "given", d) for i, d in enumerate(model.domain)]
-    admissible = domain + [Source(f"admissible[{p.index}]", "given", p.expr) for p in model.pieces]
-    robust = domain + [Source(f"robust_region[{i}]", ROBUST_PROOF, e) for i, e in enumerate(q.robust_region)]
+    admissible = [Source(f"admissible[{p.index}]", "given", p.expr) for p in model.pieces]
+    robust = [Source(f"robust_region[{i}]", ROBUST_PROOF, e) for i, e in enumerate(q.robust_region)]
     robust_test = build_membership("robust_region", robust, model.symbols, fmt, bound)
+    tests = (build_membership("space", domain, model.symbols, fmt, bound),) if domain else ()
+    tests += (build_membership("admissible", admissible, model.symbols, fmt, bound), robust_test)
     if model.reset_point is not None and not accepts(robust_test, model.reset_point, fmt):
         raise ExportError(f"{model.name}: with {fmt.c_type} and the input bound {bound}, the rounding margins push the reset "
                           "point out of the exported robust region; the engine would request at every sample. "
@@ -86,8 +101,7 @@ def plan(report: Report, fmt: FloatFormat, input_bound: Fraction = DEFAULT_INPUT
         coordinates=report.spec.space.coordinates,
         fmt=fmt,
         input_bound=bound,
-        admissible=build_membership("admissible", admissible, model.symbols, fmt, bound),
-        robust_region=robust_test,
+        tests=tests,
         constants=timing_constants(model, q, fmt) + engine_constants(model),
         proved=tuple(r.id for r in report.results),
     )

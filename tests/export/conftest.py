@@ -86,8 +86,8 @@ class Library:
         real = ctypes.c_double if p.fmt.c_type == "double" else ctypes.c_float
         self.real = real
         n = len(p.coordinates)
-        for test in ("admissible", "robust_region"):
-            f = getattr(self.dll, f"{p.names.prefix}_in_{test}")
+        for test in p.tests:
+            f = getattr(self.dll, f"{p.names.prefix}_in_{test.name}")
             f.argtypes, f.restype = [real] * n, ctypes.c_bool
         self.state_type = type("State", (ctypes.Structure,), {"_fields_": [("pending", ctypes.c_bool),
                                                                            ("wait", ctypes.c_uint32)]})

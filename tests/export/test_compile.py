@@ -15,6 +15,7 @@ from fractions import Fraction
 
 import pytest
 
+from cips_verify.export.c_printer import threshold_macro
 from cips_verify.export.floats import hex_literal, round_to
 
 from .conftest import PROVED, STRICT, run, write
@@ -40,7 +41,7 @@ int main(void)
     {prefix}_engine_init(&engine);
     for (k = 0; k < sizeof picks / sizeof picks[0]; ++k) {{
 {unpack}
-        inside += {prefix}_in_admissible({args}) + {prefix}_in_robust_region({args});
+        inside += {tests};
         requests += {prefix}_engine_step(&engine, {args});
     }}
 {schedule}    printf("%lu %lu\\n", inside, requests);
@@ -54,9 +55,9 @@ def _values(p) -> list[str]:
     limits = {"double": ("DBL_MIN", "0x1p-1074", "DBL_MAX"), "float": ("FLT_MIN", "0x1p-149f", "FLT_MAX")}[p.fmt.c_type]
     suffix = "f" if p.fmt.c_type == "float" else ""
     values = [v.format(min=limits[0], true_min=limits[1], max=limits[2], suffix=suffix) for v in SPECIAL]
-    for m in (p.admissible, p.robust_region):
+    for m in p.tests:
         for k, _ in enumerate(m.conjuncts):
-            macro = p.names.constant(f"{'ROBUST' if m.name == 'robust_region' else 'ADMISSIBLE'}_{k}")
+            macro = threshold_macro(m, k, p)
             values += [macro, f"nextafter{suffix}({macro}, INFINITY)", f"nextafter{suffix}({macro}, -INFINITY)"]
     if p.filtered:
         bound = p.names.constant("INPUT_BOUND")
@@ -81,8 +82,10 @@ def _harness(p, reset) -> str:
     schedule = ""
     if any(c.name == "TRIGGER_TICKS" for c in p.constants):
         schedule = f"    requests += {p.names.prefix}_next_request_tick(0xFFFFFFFFu) < {p.names.prefix}_next_request_tick(0u);\n"
-    return HARNESS.format(prefix=p.names.prefix, real=p.fmt.c_type, values=", ".join(values), n=n, picks=picks,
-                          unpack=unpack, args=", ".join(f"x{i}" for i in range(n)), schedule=schedule)
+    args = ", ".join(f"x{i}" for i in range(n))
+    tests = " + ".join(f"(unsigned long){p.names.prefix}_in_{m.name}({args})" for m in p.tests)
+    return HARNESS.format(prefix=p.names.prefix, real=p.fmt.c_type, values=", ".join(values), n=n, picks=picks, tests=tests,
+                          unpack=unpack, args=args, schedule=schedule)
 
 
 @pytest.mark.parametrize("real", ["double", "float"])

@@ -30,9 +30,10 @@ FLAGS = {"strict": ("-O2", "-ffp-contract=off"), "fma": ("-O3", "-march=native",
 
 
 def exprs_of(report, test: str) -> list[sympy.Expr]:
+    """The exact constraints of a test, as the model and the check have them."""
     model, q = report.model, report.quantities
-    region = [p.expr for p in model.pieces] if test == "admissible" else list(q.robust_region)
-    return list(model.domain) + region
+    return {"space": list(model.domain), "admissible": [p.expr for p in model.pieces],
+            "robust_region": list(q.robust_region)}[test]
 
 
 def slack(c: Conjunct, point: tuple[Fraction, ...]) -> sympy.Expr:
@@ -49,8 +50,7 @@ def test_membership_is_sound_and_tight_at_every_boundary(name, real, flags, repo
     report, p = report_of(name), plan_of(name, real)
     library = compile_library(p, FLAGS[flags])
     symbols = report.model.symbols
-    tests = {test: (getattr(p, test), [ExactConstraint(e, symbols) for e in exprs_of(report, test)])
-             for test in ("admissible", "robust_region")}
+    tests = {m.name: (m, [ExactConstraint(e, symbols) for e in exprs_of(report, m.name)]) for m in p.tests}
 
     @given(st.data())
     def check_points(data):

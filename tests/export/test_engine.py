@@ -24,7 +24,6 @@ from cips_verify.simulate.engine import requests as python_requests
 from cips_verify.simulate.policies import canonical
 
 from .conftest import PROVED
-from .oracle import ExactConstraint
 from .points import boundary_points, to_format
 
 
@@ -37,7 +36,6 @@ def python_samples(trace, in_region, model) -> list[int]:
 def draw_trace(data, report, p, real: str) -> list[tuple[float, ...]]:
     model = report.model
     reset = tuple(float(x) for x in model.reset_point)
-    domain = [ExactConstraint(d, model.symbols) for d in model.domain]
     scale = 2 * (1 + max(abs(float(c.threshold)) for c in p.robust_region.conjuncts))
     trace = []
     for _ in range(data.draw(st.integers(1, 25), label="length")):
@@ -48,9 +46,7 @@ def draw_trace(data, report, p, real: str) -> list[tuple[float, ...]]:
             continue
         point = reset
         if kind == "far":
-            point = tuple(to_format(Fraction(data.draw(st.floats(r - scale, r + scale))), real) for r in reset)
-            if not all(d.holds(tuple(Fraction(x) for x in point)) for d in domain):
-                point = reset  # the certificate space itself (the UAV's e >= 0) is never left
+            point = tuple(data.draw(st.floats(r - scale, r + scale)) for r in reset)
         trace.append(tuple(to_format(Fraction(x), real) for x in point))
     return trace
 

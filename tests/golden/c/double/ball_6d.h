@@ -95,17 +95,26 @@
  */
 #define BALL_6D_ADMISSIBLE_0 0x1.fffffffffffe5p+1
 
-/* true only if the exact point lies in A; false for NaN and for inputs beyond the input bound. */
+/*
+ * true only if the exact point lies in A; false for NaN and for inputs beyond the input bound.
+ * Every conjunct is evaluated (no branch) and the answers are and-ed: each margin assumes the
+ * conjuncts before it held, and its answer only counts when they did.
+ */
 inline bool ball_6d_in_admissible(double px, double py, double pz, double ax, double ay, double az)
 {
-    if (!(px >= -BALL_6D_INPUT_BOUND && px <= BALL_6D_INPUT_BOUND)) return false;
-    if (!(py >= -BALL_6D_INPUT_BOUND && py <= BALL_6D_INPUT_BOUND)) return false;
-    if (!(pz >= -BALL_6D_INPUT_BOUND && pz <= BALL_6D_INPUT_BOUND)) return false;
-    if (!(ax >= -BALL_6D_INPUT_BOUND && ax <= BALL_6D_INPUT_BOUND)) return false;
-    if (!(ay >= -BALL_6D_INPUT_BOUND && ay <= BALL_6D_INPUT_BOUND)) return false;
-    if (!(az >= -BALL_6D_INPUT_BOUND && az <= BALL_6D_INPUT_BOUND)) return false;
-    if (!((((((px * px) + (py * py)) + (pz * pz)) + (ax * ax)) + (ay * ay)) + (az * az) <= BALL_6D_ADMISSIBLE_0)) return false;
-    return true;
+    return (px >= -BALL_6D_INPUT_BOUND)
+        & (px <= BALL_6D_INPUT_BOUND)
+        & (py >= -BALL_6D_INPUT_BOUND)
+        & (py <= BALL_6D_INPUT_BOUND)
+        & (pz >= -BALL_6D_INPUT_BOUND)
+        & (pz <= BALL_6D_INPUT_BOUND)
+        & (ax >= -BALL_6D_INPUT_BOUND)
+        & (ax <= BALL_6D_INPUT_BOUND)
+        & (ay >= -BALL_6D_INPUT_BOUND)
+        & (ay <= BALL_6D_INPUT_BOUND)
+        & (az >= -BALL_6D_INPUT_BOUND)
+        & (az <= BALL_6D_INPUT_BOUND)
+        & ((((((px * px) + (py * py)) + (pz * pz)) + (ax * ax)) + (ay * ay)) + (az * az) <= BALL_6D_ADMISSIBLE_0);
 }
 
 /* the robust region A (-) w(dt + L_reg): ax**2 + ay**2 + az**2 + px**2 + py**2 + pz**2 <= 3.24. */
@@ -123,18 +132,25 @@ inline bool ball_6d_in_admissible(double px, double py, double pz, double ax, do
 
 /*
  * true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN and for
- * inputs beyond the input bound.
+ * inputs beyond the input bound. Every conjunct is evaluated (no branch) and the answers are
+ * and-ed: each margin assumes the conjuncts before it held, and its answer only counts when they
+ * did.
  */
 inline bool ball_6d_in_robust_region(double px, double py, double pz, double ax, double ay, double az)
 {
-    if (!(px >= -BALL_6D_INPUT_BOUND && px <= BALL_6D_INPUT_BOUND)) return false;
-    if (!(py >= -BALL_6D_INPUT_BOUND && py <= BALL_6D_INPUT_BOUND)) return false;
-    if (!(pz >= -BALL_6D_INPUT_BOUND && pz <= BALL_6D_INPUT_BOUND)) return false;
-    if (!(ax >= -BALL_6D_INPUT_BOUND && ax <= BALL_6D_INPUT_BOUND)) return false;
-    if (!(ay >= -BALL_6D_INPUT_BOUND && ay <= BALL_6D_INPUT_BOUND)) return false;
-    if (!(az >= -BALL_6D_INPUT_BOUND && az <= BALL_6D_INPUT_BOUND)) return false;
-    if (!((((((px * px) + (py * py)) + (pz * pz)) + (ax * ax)) + (ay * ay)) + (az * az) <= BALL_6D_ROBUST_0)) return false;
-    return true;
+    return (px >= -BALL_6D_INPUT_BOUND)
+        & (px <= BALL_6D_INPUT_BOUND)
+        & (py >= -BALL_6D_INPUT_BOUND)
+        & (py <= BALL_6D_INPUT_BOUND)
+        & (pz >= -BALL_6D_INPUT_BOUND)
+        & (pz <= BALL_6D_INPUT_BOUND)
+        & (ax >= -BALL_6D_INPUT_BOUND)
+        & (ax <= BALL_6D_INPUT_BOUND)
+        & (ay >= -BALL_6D_INPUT_BOUND)
+        & (ay <= BALL_6D_INPUT_BOUND)
+        & (az >= -BALL_6D_INPUT_BOUND)
+        & (az <= BALL_6D_INPUT_BOUND)
+        & ((((((px * px) + (py * py)) + (pz * pz)) + (ax * ax)) + (ay * ay)) + (az * az) <= BALL_6D_ROBUST_0);
 }
 
 /* ---- Runtime engine ---- */
@@ -153,20 +169,18 @@ inline void ball_6d_engine_init(ball_6d_engine *state)
 
 /*
  * Alg 2 with ERRATA E2 fixed. Call once per sample, with the certificate read at this sample after
- * every regeneration completed by now has been applied. Applies a completed regeneration first
- * (clears the pending flag LATENCY_TICKS samples after the request), then tests the sample. Returns
- * true when a regeneration must be requested now; never while one is pending.
+ * every regeneration completed by now has been applied. Applies a completed regeneration first (the
+ * pending flag clears LATENCY_TICKS samples after the request), then tests the sample. Returns true
+ * when a regeneration must be requested now; never while one is pending. Branch-free (request and
+ * waiting exclude each other), so it takes the same time at every sample.
  */
 inline bool ball_6d_engine_step(ball_6d_engine *state, double px, double py, double pz, double ax, double ay, double az)
 {
-    if (state->pending) {
-        state->wait -= 1u;
-        state->pending = state->wait != 0u;
-    }
-    if (state->pending || ball_6d_in_robust_region(px, py, pz, ax, ay, az)) return false;
-    state->pending = true;
-    state->wait = BALL_6D_LATENCY_TICKS;
-    return true;
+    const bool waiting = state->pending & (state->wait > 1u);
+    const bool request = !waiting & !ball_6d_in_robust_region(px, py, pz, ax, ay, az);
+    state->wait = (uint32_t)request * BALL_6D_LATENCY_TICKS + (uint32_t)waiting * (state->wait - 1u);
+    state->pending = waiting | request;
+    return request;
 }
 
 /*

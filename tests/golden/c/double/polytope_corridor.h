@@ -98,14 +98,18 @@
  */
 #define POLYTOPE_CORRIDOR_ADMISSIBLE_2 0x1.7fffffffffffdp+4
 
-/* true only if the exact point lies in A; false for NaN and for inputs beyond the input bound. */
+/*
+ * true only if the exact point lies in A; false for NaN and for inputs beyond the input bound.
+ * Every conjunct is evaluated (no branch) and the answers are and-ed: each margin assumes the
+ * conjuncts before it held, and its answer only counts when they did.
+ */
 inline bool polytope_corridor_in_admissible(double x, double y)
 {
-    if (!(y >= POLYTOPE_CORRIDOR_ADMISSIBLE_0)) return false;
-    if (!(y <= POLYTOPE_CORRIDOR_ADMISSIBLE_1)) return false;
-    if (!(x >= -POLYTOPE_CORRIDOR_INPUT_BOUND && x <= POLYTOPE_CORRIDOR_INPUT_BOUND)) return false;
-    if (!((3.0 * x) + (4.0 * y) <= POLYTOPE_CORRIDOR_ADMISSIBLE_2)) return false;
-    return true;
+    return (y >= POLYTOPE_CORRIDOR_ADMISSIBLE_0)
+        & (y <= POLYTOPE_CORRIDOR_ADMISSIBLE_1)
+        & (x >= -POLYTOPE_CORRIDOR_INPUT_BOUND)
+        & (x <= POLYTOPE_CORRIDOR_INPUT_BOUND)
+        & ((3.0 * x) + (4.0 * y) <= POLYTOPE_CORRIDOR_ADMISSIBLE_2);
 }
 
 /* the robust region A (-) w(dt + L_reg): y >= 0.3, y <= 3.7, 3*x + 4*y <= 22.5. */
@@ -133,15 +137,17 @@ inline bool polytope_corridor_in_admissible(double x, double y)
 
 /*
  * true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN and for
- * inputs beyond the input bound.
+ * inputs beyond the input bound. Every conjunct is evaluated (no branch) and the answers are
+ * and-ed: each margin assumes the conjuncts before it held, and its answer only counts when they
+ * did.
  */
 inline bool polytope_corridor_in_robust_region(double x, double y)
 {
-    if (!(y >= POLYTOPE_CORRIDOR_ROBUST_0)) return false;
-    if (!(y <= POLYTOPE_CORRIDOR_ROBUST_1)) return false;
-    if (!(x >= -POLYTOPE_CORRIDOR_INPUT_BOUND && x <= POLYTOPE_CORRIDOR_INPUT_BOUND)) return false;
-    if (!((3.0 * x) + (4.0 * y) <= POLYTOPE_CORRIDOR_ROBUST_2)) return false;
-    return true;
+    return (y >= POLYTOPE_CORRIDOR_ROBUST_0)
+        & (y <= POLYTOPE_CORRIDOR_ROBUST_1)
+        & (x >= -POLYTOPE_CORRIDOR_INPUT_BOUND)
+        & (x <= POLYTOPE_CORRIDOR_INPUT_BOUND)
+        & ((3.0 * x) + (4.0 * y) <= POLYTOPE_CORRIDOR_ROBUST_2);
 }
 
 /* ---- Runtime engine ---- */
@@ -160,20 +166,18 @@ inline void polytope_corridor_engine_init(polytope_corridor_engine *state)
 
 /*
  * Alg 2 with ERRATA E2 fixed. Call once per sample, with the certificate read at this sample after
- * every regeneration completed by now has been applied. Applies a completed regeneration first
- * (clears the pending flag LATENCY_TICKS samples after the request), then tests the sample. Returns
- * true when a regeneration must be requested now; never while one is pending.
+ * every regeneration completed by now has been applied. Applies a completed regeneration first (the
+ * pending flag clears LATENCY_TICKS samples after the request), then tests the sample. Returns true
+ * when a regeneration must be requested now; never while one is pending. Branch-free (request and
+ * waiting exclude each other), so it takes the same time at every sample.
  */
 inline bool polytope_corridor_engine_step(polytope_corridor_engine *state, double x, double y)
 {
-    if (state->pending) {
-        state->wait -= 1u;
-        state->pending = state->wait != 0u;
-    }
-    if (state->pending || polytope_corridor_in_robust_region(x, y)) return false;
-    state->pending = true;
-    state->wait = POLYTOPE_CORRIDOR_LATENCY_TICKS;
-    return true;
+    const bool waiting = state->pending & (state->wait > 1u);
+    const bool request = !waiting & !polytope_corridor_in_robust_region(x, y);
+    state->wait = (uint32_t)request * POLYTOPE_CORRIDOR_LATENCY_TICKS + (uint32_t)waiting * (state->wait - 1u);
+    state->pending = waiting | request;
+    return request;
 }
 
 /*

@@ -5,6 +5,7 @@
 
 #include "uav_slam.h"
 
+extern inline bool uav_slam_in_space(double e);
 extern inline bool uav_slam_in_admissible(double e);
 extern inline bool uav_slam_in_robust_region(double e);
 extern inline void uav_slam_engine_init(uav_slam_engine *state);

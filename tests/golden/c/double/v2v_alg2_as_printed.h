@@ -84,8 +84,7 @@
 /* true only if the exact point lies in A; false for NaN. */
 inline bool v2v_alg2_as_printed_in_admissible(double gap)
 {
-    if (!(gap >= V2V_ALG2_AS_PRINTED_ADMISSIBLE_0)) return false;
-    return true;
+    return (gap >= V2V_ALG2_AS_PRINTED_ADMISSIBLE_0);
 }
 
 /* the robust region A (-) w(dt + L_reg): gap >= 8.1. */
@@ -99,8 +98,7 @@ inline bool v2v_alg2_as_printed_in_admissible(double gap)
 /* true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. */
 inline bool v2v_alg2_as_printed_in_robust_region(double gap)
 {
-    if (!(gap >= V2V_ALG2_AS_PRINTED_ROBUST_0)) return false;
-    return true;
+    return (gap >= V2V_ALG2_AS_PRINTED_ROBUST_0);
 }
 
 /* ---- Runtime engine ---- */
@@ -119,20 +117,18 @@ inline void v2v_alg2_as_printed_engine_init(v2v_alg2_as_printed_engine *state)
 
 /*
  * Alg 2 with ERRATA E2 fixed. Call once per sample, with the certificate read at this sample after
- * every regeneration completed by now has been applied. Applies a completed regeneration first
- * (clears the pending flag LATENCY_TICKS samples after the request), then tests the sample. Returns
- * true when a regeneration must be requested now; never while one is pending.
+ * every regeneration completed by now has been applied. Applies a completed regeneration first (the
+ * pending flag clears LATENCY_TICKS samples after the request), then tests the sample. Returns true
+ * when a regeneration must be requested now; never while one is pending. Branch-free (request and
+ * waiting exclude each other), so it takes the same time at every sample.
  */
 inline bool v2v_alg2_as_printed_engine_step(v2v_alg2_as_printed_engine *state, double gap)
 {
-    if (state->pending) {
-        state->wait -= 1u;
-        state->pending = state->wait != 0u;
-    }
-    if (state->pending || v2v_alg2_as_printed_in_robust_region(gap)) return false;
-    state->pending = true;
-    state->wait = V2V_ALG2_AS_PRINTED_LATENCY_TICKS;
-    return true;
+    const bool waiting = state->pending & (state->wait > 1u);
+    const bool request = !waiting & !v2v_alg2_as_printed_in_robust_region(gap);
+    state->wait = (uint32_t)request * V2V_ALG2_AS_PRINTED_LATENCY_TICKS + (uint32_t)waiting * (state->wait - 1u);
+    state->pending = waiting | request;
+    return request;
 }
 
 /*

@@ -96,14 +96,17 @@
  */
 #define BOX_MAX_NORM_ADMISSIBLE_3 -0x1p-1f
 
-/* true only if the exact point lies in A; false for NaN. */
+/*
+ * true only if the exact point lies in A; false for NaN. Every conjunct is evaluated (no branch)
+ * and the answers are and-ed: each margin assumes the conjuncts before it held, and its answer only
+ * counts when they did.
+ */
 inline bool box_max_norm_in_admissible(float ex, float ey)
 {
-    if (!(ex <= BOX_MAX_NORM_ADMISSIBLE_0)) return false;
-    if (!(ex >= BOX_MAX_NORM_ADMISSIBLE_1)) return false;
-    if (!(ey <= BOX_MAX_NORM_ADMISSIBLE_2)) return false;
-    if (!(ey >= BOX_MAX_NORM_ADMISSIBLE_3)) return false;
-    return true;
+    return (ex <= BOX_MAX_NORM_ADMISSIBLE_0)
+        & (ex >= BOX_MAX_NORM_ADMISSIBLE_1)
+        & (ey <= BOX_MAX_NORM_ADMISSIBLE_2)
+        & (ey >= BOX_MAX_NORM_ADMISSIBLE_3);
 }
 
 /* the robust region A (-) w(dt + L_reg): ex <= 0.95, ex >= -0.95, ey <= 0.45, ey >= -0.45. */
@@ -132,14 +135,17 @@ inline bool box_max_norm_in_admissible(float ex, float ey)
  */
 #define BOX_MAX_NORM_ROBUST_3 -0x1.ccccccp-2f
 
-/* true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. */
+/*
+ * true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. Every
+ * conjunct is evaluated (no branch) and the answers are and-ed: each margin assumes the conjuncts
+ * before it held, and its answer only counts when they did.
+ */
 inline bool box_max_norm_in_robust_region(float ex, float ey)
 {
-    if (!(ex <= BOX_MAX_NORM_ROBUST_0)) return false;
-    if (!(ex >= BOX_MAX_NORM_ROBUST_1)) return false;
-    if (!(ey <= BOX_MAX_NORM_ROBUST_2)) return false;
-    if (!(ey >= BOX_MAX_NORM_ROBUST_3)) return false;
-    return true;
+    return (ex <= BOX_MAX_NORM_ROBUST_0)
+        & (ex >= BOX_MAX_NORM_ROBUST_1)
+        & (ey <= BOX_MAX_NORM_ROBUST_2)
+        & (ey >= BOX_MAX_NORM_ROBUST_3);
 }
 
 /* ---- Runtime engine ---- */
@@ -158,20 +164,18 @@ inline void box_max_norm_engine_init(box_max_norm_engine *state)
 
 /*
  * Alg 2 with ERRATA E2 fixed. Call once per sample, with the certificate read at this sample after
- * every regeneration completed by now has been applied. Applies a completed regeneration first
- * (clears the pending flag LATENCY_TICKS samples after the request), then tests the sample. Returns
- * true when a regeneration must be requested now; never while one is pending.
+ * every regeneration completed by now has been applied. Applies a completed regeneration first (the
+ * pending flag clears LATENCY_TICKS samples after the request), then tests the sample. Returns true
+ * when a regeneration must be requested now; never while one is pending. Branch-free (request and
+ * waiting exclude each other), so it takes the same time at every sample.
  */
 inline bool box_max_norm_engine_step(box_max_norm_engine *state, float ex, float ey)
 {
-    if (state->pending) {
-        state->wait -= 1u;
-        state->pending = state->wait != 0u;
-    }
-    if (state->pending || box_max_norm_in_robust_region(ex, ey)) return false;
-    state->pending = true;
-    state->wait = BOX_MAX_NORM_LATENCY_TICKS;
-    return true;
+    const bool waiting = state->pending & (state->wait > 1u);
+    const bool request = !waiting & !box_max_norm_in_robust_region(ex, ey);
+    state->wait = (uint32_t)request * BOX_MAX_NORM_LATENCY_TICKS + (uint32_t)waiting * (state->wait - 1u);
+    state->pending = waiting | request;
+    return request;
 }
 
 /*

@@ -84,12 +84,15 @@
 /* c2 <= 5 (admissible[1], given): compares the input itself, exactly, with tau = 5 rounded down. */
 #define COMPOSITION_ADMISSIBLE_1 0x1.4p+2f
 
-/* true only if the exact point lies in A; false for NaN. */
+/*
+ * true only if the exact point lies in A; false for NaN. Every conjunct is evaluated (no branch)
+ * and the answers are and-ed: each margin assumes the conjuncts before it held, and its answer only
+ * counts when they did.
+ */
 inline bool composition_in_admissible(float c1, float c2)
 {
-    if (!(c1 >= COMPOSITION_ADMISSIBLE_0)) return false;
-    if (!(c2 <= COMPOSITION_ADMISSIBLE_1)) return false;
-    return true;
+    return (c1 >= COMPOSITION_ADMISSIBLE_0)
+        & (c2 <= COMPOSITION_ADMISSIBLE_1);
 }
 
 /* the robust region A (-) w(dt + L_reg): c1 >= 0.075, c2 <= 4.55. */
@@ -106,12 +109,15 @@ inline bool composition_in_admissible(float c1, float c2)
  */
 #define COMPOSITION_ROBUST_1 0x1.233332p+2f
 
-/* true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. */
+/*
+ * true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. Every
+ * conjunct is evaluated (no branch) and the answers are and-ed: each margin assumes the conjuncts
+ * before it held, and its answer only counts when they did.
+ */
 inline bool composition_in_robust_region(float c1, float c2)
 {
-    if (!(c1 >= COMPOSITION_ROBUST_0)) return false;
-    if (!(c2 <= COMPOSITION_ROBUST_1)) return false;
-    return true;
+    return (c1 >= COMPOSITION_ROBUST_0)
+        & (c2 <= COMPOSITION_ROBUST_1);
 }
 
 /* ---- Runtime engine ---- */
@@ -130,20 +136,18 @@ inline void composition_engine_init(composition_engine *state)
 
 /*
  * Alg 2 with ERRATA E2 fixed. Call once per sample, with the certificate read at this sample after
- * every regeneration completed by now has been applied. Applies a completed regeneration first
- * (clears the pending flag LATENCY_TICKS samples after the request), then tests the sample. Returns
- * true when a regeneration must be requested now; never while one is pending.
+ * every regeneration completed by now has been applied. Applies a completed regeneration first (the
+ * pending flag clears LATENCY_TICKS samples after the request), then tests the sample. Returns true
+ * when a regeneration must be requested now; never while one is pending. Branch-free (request and
+ * waiting exclude each other), so it takes the same time at every sample.
  */
 inline bool composition_engine_step(composition_engine *state, float c1, float c2)
 {
-    if (state->pending) {
-        state->wait -= 1u;
-        state->pending = state->wait != 0u;
-    }
-    if (state->pending || composition_in_robust_region(c1, c2)) return false;
-    state->pending = true;
-    state->wait = COMPOSITION_LATENCY_TICKS;
-    return true;
+    const bool waiting = state->pending & (state->wait > 1u);
+    const bool request = !waiting & !composition_in_robust_region(c1, c2);
+    state->wait = (uint32_t)request * COMPOSITION_LATENCY_TICKS + (uint32_t)waiting * (state->wait - 1u);
+    state->pending = waiting | request;
+    return request;
 }
 
 /*

@@ -94,24 +94,27 @@
 #define DISK_OBSTACLE_ADMISSIBLE_0 0x1.8ffff8p+6f
 
 /*
- * y**2 + (x - 4)**2 >= 4 (admissible[1], given): C computes (t_x * t_x) + (y * y) with |computed -
- * exact| <= E = 0x1.800001c000011p-20 for every input with x in [-10, 10], y in [-10, 10] whose
+ * y**2 + (x - 4)**2 >= 4 (admissible[1], given): C computes (t_x1 * t_x1) + (y * y) with |computed
+ * - exact| <= E = 0x1.800001c000011p-20 for every input with x in [-10, 10], y in [-10, 10] whose
  * exact value is within 0x1.800001c000011p-19 of the boundary; 5 doubling shells out to the
  * box-wide bound 0x1.ec00027e00019p-15 checked. Threshold tau + E with tau = 4, rounded up.
  */
 #define DISK_OBSTACLE_ADMISSIBLE_1 0x1.000008p+2f
 
-/* true only if the exact point lies in A; false for NaN and for inputs beyond the input bound. */
+/*
+ * true only if the exact point lies in A; false for NaN and for inputs beyond the input bound.
+ * Every conjunct is evaluated (no branch) and the answers are and-ed: each margin assumes the
+ * conjuncts before it held, and its answer only counts when they did.
+ */
 inline bool disk_obstacle_in_admissible(float x, float y)
 {
-    if (!(x >= -DISK_OBSTACLE_INPUT_BOUND && x <= DISK_OBSTACLE_INPUT_BOUND)) return false;
-    if (!(y >= -DISK_OBSTACLE_INPUT_BOUND && y <= DISK_OBSTACLE_INPUT_BOUND)) return false;
-    if (!((x * x) + (y * y) <= DISK_OBSTACLE_ADMISSIBLE_0)) return false;
-    {
-        const float t_x = x - 4.0f;
-        if (!((t_x * t_x) + (y * y) >= DISK_OBSTACLE_ADMISSIBLE_1)) return false;
-    }
-    return true;
+    const float t_x1 = x - 4.0f;
+    return (x >= -DISK_OBSTACLE_INPUT_BOUND)
+        & (x <= DISK_OBSTACLE_INPUT_BOUND)
+        & (y >= -DISK_OBSTACLE_INPUT_BOUND)
+        & (y <= DISK_OBSTACLE_INPUT_BOUND)
+        & ((x * x) + (y * y) <= DISK_OBSTACLE_ADMISSIBLE_0)
+        & ((t_x1 * t_x1) + (y * y) >= DISK_OBSTACLE_ADMISSIBLE_1);
 }
 
 /* the robust region A (-) w(dt + L_reg): x**2 + y**2 <= 90.25, y**2 + (x - 4)**2 >= 6.25. */
@@ -127,7 +130,7 @@ inline bool disk_obstacle_in_admissible(float x, float y)
 
 /*
  * y**2 + (x - 4)**2 >= 6.25 (robust_region[1], proved by erosion.soundness and
- * sampling.latency_safety): C computes (t_x * t_x) + (y * y) with |computed - exact| <= E =
+ * sampling.latency_safety): C computes (t_x1 * t_x1) + (y * y) with |computed - exact| <= E =
  * 0x1.2c00015e0000dp-19 for every input with x in [-9.5, 9.5], y in [-9.5, 9.5] whose exact value
  * is within 0x1.2c00015e0000dp-18 of the boundary; 4 doubling shells out to the box-wide bound
  * 0x1.c6c0024fe0017p-15 checked. Threshold tau + E with tau = 6.25, rounded up.
@@ -136,18 +139,19 @@ inline bool disk_obstacle_in_admissible(float x, float y)
 
 /*
  * true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN and for
- * inputs beyond the input bound.
+ * inputs beyond the input bound. Every conjunct is evaluated (no branch) and the answers are
+ * and-ed: each margin assumes the conjuncts before it held, and its answer only counts when they
+ * did.
  */
 inline bool disk_obstacle_in_robust_region(float x, float y)
 {
-    if (!(x >= -DISK_OBSTACLE_INPUT_BOUND && x <= DISK_OBSTACLE_INPUT_BOUND)) return false;
-    if (!(y >= -DISK_OBSTACLE_INPUT_BOUND && y <= DISK_OBSTACLE_INPUT_BOUND)) return false;
-    if (!((x * x) + (y * y) <= DISK_OBSTACLE_ROBUST_0)) return false;
-    {
-        const float t_x = x - 4.0f;
-        if (!((t_x * t_x) + (y * y) >= DISK_OBSTACLE_ROBUST_1)) return false;
-    }
-    return true;
+    const float t_x1 = x - 4.0f;
+    return (x >= -DISK_OBSTACLE_INPUT_BOUND)
+        & (x <= DISK_OBSTACLE_INPUT_BOUND)
+        & (y >= -DISK_OBSTACLE_INPUT_BOUND)
+        & (y <= DISK_OBSTACLE_INPUT_BOUND)
+        & ((x * x) + (y * y) <= DISK_OBSTACLE_ROBUST_0)
+        & ((t_x1 * t_x1) + (y * y) >= DISK_OBSTACLE_ROBUST_1);
 }
 
 /* ---- Runtime engine ---- */
@@ -166,20 +170,18 @@ inline void disk_obstacle_engine_init(disk_obstacle_engine *state)
 
 /*
  * Alg 2 with ERRATA E2 fixed. Call once per sample, with the certificate read at this sample after
- * every regeneration completed by now has been applied. Applies a completed regeneration first
- * (clears the pending flag LATENCY_TICKS samples after the request), then tests the sample. Returns
- * true when a regeneration must be requested now; never while one is pending.
+ * every regeneration completed by now has been applied. Applies a completed regeneration first (the
+ * pending flag clears LATENCY_TICKS samples after the request), then tests the sample. Returns true
+ * when a regeneration must be requested now; never while one is pending. Branch-free (request and
+ * waiting exclude each other), so it takes the same time at every sample.
  */
 inline bool disk_obstacle_engine_step(disk_obstacle_engine *state, float x, float y)
 {
-    if (state->pending) {
-        state->wait -= 1u;
-        state->pending = state->wait != 0u;
-    }
-    if (state->pending || disk_obstacle_in_robust_region(x, y)) return false;
-    state->pending = true;
-    state->wait = DISK_OBSTACLE_LATENCY_TICKS;
-    return true;
+    const bool waiting = state->pending & (state->wait > 1u);
+    const bool request = !waiting & !disk_obstacle_in_robust_region(x, y);
+    state->wait = (uint32_t)request * DISK_OBSTACLE_LATENCY_TICKS + (uint32_t)waiting * (state->wait - 1u);
+    state->pending = waiting | request;
+    return request;
 }
 
 /*

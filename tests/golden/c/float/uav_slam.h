@@ -76,42 +76,43 @@
 
 /* ---- Membership tests ---- */
 
-/* A: e >= 0, e <= 1.5. */
+/* the certificate space (space.domain): e >= 0. */
 
 /* e >= 0 (space.domain[0], given): compares the input itself, exactly, with tau = 0 rounded up. */
-#define UAV_SLAM_ADMISSIBLE_0 0x0p+0f
+#define UAV_SLAM_SPACE_0 0x0p+0f
+
+/* true only if the exact point lies in the certificate space (space.domain); false for NaN. */
+inline bool uav_slam_in_space(float e)
+{
+    return (e >= UAV_SLAM_SPACE_0);
+}
+
+/* A: e <= 1.5. */
 
 /*
  * e <= 1.5 (admissible[0], given): compares the input itself, exactly, with tau = 1.5 rounded down.
  */
-#define UAV_SLAM_ADMISSIBLE_1 0x1.8p+0f
+#define UAV_SLAM_ADMISSIBLE_0 0x1.8p+0f
 
 /* true only if the exact point lies in A; false for NaN. */
 inline bool uav_slam_in_admissible(float e)
 {
-    if (!(e >= UAV_SLAM_ADMISSIBLE_0)) return false;
-    if (!(e <= UAV_SLAM_ADMISSIBLE_1)) return false;
-    return true;
+    return (e <= UAV_SLAM_ADMISSIBLE_0);
 }
 
-/* the robust region A (-) w(dt + L_reg): e >= 0, e <= 1.5 - 57*sqrt(5)/200. */
-
-/* e >= 0 (space.domain[0], given): compares the input itself, exactly, with tau = 0 rounded up. */
-#define UAV_SLAM_ROBUST_0 0x0p+0f
+/* the robust region A (-) w(dt + L_reg): e <= 1.5 - 57*sqrt(5)/200. */
 
 /*
  * e <= 1.5 - 57*sqrt(5)/200 (robust_region[0], proved by erosion.soundness and
  * sampling.latency_safety): compares the input itself, exactly, with tau = 1.5 - 57*sqrt(5)/200
  * (~0.862721) rounded down.
  */
-#define UAV_SLAM_ROBUST_1 0x1.b9b684p-1f
+#define UAV_SLAM_ROBUST_0 0x1.b9b684p-1f
 
 /* true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. */
 inline bool uav_slam_in_robust_region(float e)
 {
-    if (!(e >= UAV_SLAM_ROBUST_0)) return false;
-    if (!(e <= UAV_SLAM_ROBUST_1)) return false;
-    return true;
+    return (e <= UAV_SLAM_ROBUST_0);
 }
 
 /* ---- Runtime engine ---- */
@@ -130,20 +131,18 @@ inline void uav_slam_engine_init(uav_slam_engine *state)
 
 /*
  * Alg 2 with ERRATA E2 fixed. Call once per sample, with the certificate read at this sample after
- * every regeneration completed by now has been applied. Applies a completed regeneration first
- * (clears the pending flag LATENCY_TICKS samples after the request), then tests the sample. Returns
- * true when a regeneration must be requested now; never while one is pending.
+ * every regeneration completed by now has been applied. Applies a completed regeneration first (the
+ * pending flag clears LATENCY_TICKS samples after the request), then tests the sample. Returns true
+ * when a regeneration must be requested now; never while one is pending. Branch-free (request and
+ * waiting exclude each other), so it takes the same time at every sample.
  */
 inline bool uav_slam_engine_step(uav_slam_engine *state, float e)
 {
-    if (state->pending) {
-        state->wait -= 1u;
-        state->pending = state->wait != 0u;
-    }
-    if (state->pending || uav_slam_in_robust_region(e)) return false;
-    state->pending = true;
-    state->wait = UAV_SLAM_LATENCY_TICKS;
-    return true;
+    const bool waiting = state->pending & (state->wait > 1u);
+    const bool request = !waiting & !uav_slam_in_robust_region(e);
+    state->wait = (uint32_t)request * UAV_SLAM_LATENCY_TICKS + (uint32_t)waiting * (state->wait - 1u);
+    state->pending = waiting | request;
+    return request;
 }
 
 /*

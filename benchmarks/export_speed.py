@@ -1,0 +1,118 @@
+"""Speed and size of the generated C for the V2V and UAV specs, next to the physical limit.
+
+For each spec: ns per membership test (`<name>_in_robust_region`, inlined from the header and
+called through its external definition), ns per engine step (`<name>_engine_step`), and a
+hand-written single comparison (`d >= 6.4` for V2V, `e <= 0.8627...` for UAV) as the floor. All
+at -O2 over 2^20 inputs drawn around the threshold, the best of 15 passes. Then bytes of code
+and static data of `<name>.o` (`size`) and of the engine state (sizeof). Target: the inlined
+test within 1.5x of the hand-written comparison.
+
+    .venv/bin/python benchmarks/export_speed.py
+"""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+from cips_verify.backends.z3_backend import Z3Backend
+from cips_verify.check import check
+from cips_verify.export import FORMATS, files, plan
+from cips_verify.spec import load_spec
+
+ROOT = Path(__file__).resolve().parent.parent
+SPECS = {"v2v_platoon": ("gap >= 6.4", "x >= 6.4"), "uav_slam": ("e <= 0.8627", "x <= 0.86272062641256")}
+FLAGS = ["-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", "-pedantic"]
+
+BENCH = r"""#define _POSIX_C_SOURCE 199309L
+#include <stdio.h>
+#include <time.h>
+#include "{prefix}.h"
+
+#define N (1u << 20)
+#define PASSES 15
+static double inputs[N];
+static volatile unsigned long sink;
+static bool (*volatile called)(double) = {prefix}_in_robust_region;
+
+static double now(void)
+{{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec * 1e9 + (double)t.tv_nsec;
+}}
+
+#define TIME(label, body) do {{ \
+        double best = 1e300; int pass; \
+        for (pass = 0; pass < PASSES; ++pass) {{ \
+            unsigned long count = 0; unsigned i; double start = now(); \
+            for (i = 0; i < N; ++i) {{ body; }} \
+            start = now() - start; sink += count; if (start < best) best = start; \
+        }} \
+        printf("%s %.3f\n", label, best / N); \
+    }} while (0)
+
+int main(void)
+{{
+    unsigned long state = 12345u;
+    unsigned i;
+    {prefix}_engine engine;
+    for (i = 0; i < N; ++i) {{
+        state = state * 6364136223846793005ul + 1442695040888963407ul;
+        inputs[i] = {scale} * (double)(state >> 11) / 9007199254740992.0;
+    }}
+    TIME("hand", count += inputs[i] {hand});
+    TIME("inline", count += {prefix}_in_robust_region(inputs[i]));
+    TIME("call", count += called(inputs[i]));
+    {prefix}_engine_init(&engine);
+    TIME("step", count += {prefix}_engine_step(&engine, inputs[i]));
+    printf("state %u\n", (unsigned)sizeof(engine));
+    return (int)(sink & 0u);
+}}
+"""
+
+
+def measure(name: str, hand: str, gcc: str, work: Path, backend: Z3Backend) -> dict[str, float]:
+    p = plan(check(load_spec(ROOT / "specs" / f"{name}.yaml"), backend, 30.0), FORMATS["double"])
+    for filename, text in files(p).items():
+        (work / filename).write_text(text)
+    threshold = float(hand.split()[-1])
+    (work / "bench.c").write_text(BENCH.format(prefix=p.names.prefix, hand=hand.split(" ", 1)[1], scale=2 * threshold))
+    obj = work / f"{p.names.prefix}.o"
+    subprocess.run([gcc, *FLAGS, "-c", str(work / f"{p.names.prefix}.c"), "-o", str(obj)], check=True)
+    subprocess.run([gcc, *FLAGS, str(work / "bench.c"), str(obj), "-o", str(work / "bench")], check=True)
+    out = dict(line.split() for line in subprocess.run([str(work / "bench")], capture_output=True, text=True,
+                                                       check=True).stdout.splitlines())
+    text, data, bss = subprocess.run(["size", str(obj)], capture_output=True, text=True, check=True).stdout.splitlines()[1].split()[:3]
+    return {**{k: float(v) for k, v in out.items()}, "text": int(text), "data": int(data), "bss": int(bss)}
+
+
+def main() -> int:
+    gcc = shutil.which("gcc")
+    if gcc is None:
+        print("gcc is not installed", file=sys.stderr)
+        return 1
+    backend = Z3Backend()
+    rows = []
+    try:
+        for name, (label, hand) in SPECS.items():
+            with tempfile.TemporaryDirectory() as tmp:
+                rows.append((name, label, measure(name, hand, gcc, Path(tmp), backend)))
+    finally:
+        backend.close()
+    print(f"{'spec':<13} {'hand-written':>20} {'in_robust_region':>17} {'ratio':>6} {'via call':>9} {'engine step':>12}"
+          f" {'code B':>7} {'data B':>7} {'state B':>8}")
+    for name, label, m in rows:
+        print(f"{name:<13} {label + ' ' + format(m['hand'], '.2f') + ' ns':>20} {m['inline']:>14.2f} ns {m['inline'] / m['hand']:>6.2f}"
+              f" {m['call']:>6.2f} ns {m['step']:>9.2f} ns {m['text']:>7} {m['data'] + m['bss']:>7} {int(m['state']):>8}")
+    worst = max(m["inline"] / m["hand"] for _, _, m in rows)
+    print(f"target: inlined test within 1.5x of the hand-written comparison: {'met' if worst <= 1.5 else 'NOT met'} "
+          f"(worst {worst:.2f}x)")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
