@@ -17,7 +17,7 @@ the spec file (for its hash), z3 and cvc5.
         "manifest": {"count": N, "obligations": [{"id": "...", "digest": "<sha256>"}, ...]}
       },
       "obligations": [                       # in the order check ran them
-        {"id", "title", "paper", "erratum", "proof", "verdict", "summary", "counterexample",
+        {"id", "title", "paper", "erratum", "proof", "verdict", "counterexample",
          "location": {"line", "column"} | null,
          "witness": {"query": i, "values": {"x": "111/20", ...}} | null,
          "queries": [{"name", "expect", "status", "engine", "reason", "smt2",

@@ -1,7 +1,9 @@
 """A `check.Report` -> its certificate file (format in `format.py`).
 
 Everything is taken from the report as it stands; nothing that varies between runs (seconds,
-timestamps, the machine's paths) goes in, so the same spec gives the same bytes.
+timestamps, the machine's paths) goes in, so the same spec gives the same bytes. The one-line
+summaries stay out too: they are for people (the text and JSON reports have them), and some
+quote timings or a solver's choice among equally good witness points.
 """
 
 from __future__ import annotations
@@ -68,7 +70,6 @@ def obligation(r: Result, report: Report) -> dict:
         "erratum": r.erratum,
         "proof": r.proof,
         "verdict": str(r.verdict),
-        "summary": r.summary,
         "counterexample": r.counterexample,
         "location": {"line": r.location.line, "column": r.location.column} if r.location else None,
         "witness": _witness(r),
