@@ -10,6 +10,7 @@ the same trace the C step function must request at exactly the same samples:
 
 from __future__ import annotations
 
+import dataclasses
 from fractions import Fraction
 
 import pytest
@@ -17,13 +18,14 @@ import sympy
 from hypothesis import given
 from hypothesis import strategies as st
 
-from cips_verify.export import FORMATS, plan
+from cips_verify.export import FORMATS, files, plan
+from cips_verify.obligations import Verdict
 from cips_verify.simulate.arith import EXACT
 from cips_verify.simulate.clock import Clock
 from cips_verify.simulate.engine import requests as python_requests
 from cips_verify.simulate.policies import canonical
 
-from .conftest import PROVED
+from .conftest import PROVED, STRICT, run, write
 from .points import boundary_points, to_format
 
 
@@ -109,3 +111,19 @@ def test_open_loop_schedule_is_the_proved_trigger_sample(name, report_of, plan_o
     nxt = library.next_request_tick(ticks["RESET_DELAY_TICKS"])
     assert nxt * model.sample_period - model.effective_latency <= q.trigger_sample
     assert sympy.Rational(nxt) * model.sample_period <= q.tau_star.crossing.exact  # it lands by tau* after the reset
+
+
+def test_an_infinite_horizon_exports_no_open_loop_schedule(run_check, spec_text, gcc, tmp_path):
+    # the drift saturates at 1 m: from 20 m the worst case never reaches 3 m, tau* = inf. check
+    # reports regeneration.latency unknown there (L_reg <= tau_dt = inf is not decided yet), so
+    # the report is taken as it will be once that obligation proves
+    report = run_check(spec_text(name="bounded-drift", drift={"modulus": "min(8.5*h, 1)"}))
+    assert report.quantities.tau_star.crossing.infinite
+    proved = tuple(dataclasses.replace(r, verdict=Verdict.PROVED) for r in report.results)
+    p = plan(dataclasses.replace(report, results=proved), FORMATS["double"])
+    assert {c.name for c in p.constants} >= {"DT_S", "L_REG_S", "LATENCY_TICKS"}
+    assert not {"TAU_STAR_S", "TRIGGER_TIME_S", "TRIGGER_TICKS"} & {c.name for c in p.constants}
+    header = files(p)["bounded_drift.h"]
+    assert "next_request_tick" not in header and "no request is ever needed" in header
+    directory = write(p, tmp_path)
+    run([gcc, *STRICT, "-c", str(directory / "bounded_drift.c"), "-o", str(tmp_path / "bounded_drift.o")])

@@ -171,3 +171,11 @@ def test_the_input_bound_changes_only_the_filtered_margins(report_of):
     assert wall_near.filters == wall_far.filters == (0,)
     assert wall_near.margin.box_error < wall_far.margin.box_error
     assert [c.threshold for c in near.robust_region.conjuncts[:-1]] == [c.threshold for c in far.robust_region.conjuncts[:-1]]
+
+
+def test_a_float_margin_that_pushes_the_reset_out_is_refused(run_check, spec_text):
+    # the reset 6.40000005 m is inside gap >= 6.4 exactly, but below 6.4 rounded up to a float
+    report = run_check(spec_text(name="tight-reset", reset={"gap": "6.40000005"}))
+    plan(report, DOUBLE)  # in double there is room
+    with pytest.raises(ExportError, match="push the reset point out of the exported robust region"):
+        plan(report, FLOAT)
