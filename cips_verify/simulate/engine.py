@@ -125,7 +125,9 @@ def _closed_loop(search: _Search, clock: Clock) -> list[int]:
     adversary: about one evaluation per sample); otherwise every sample from n on is a
     candidate in FLOAT, and only n in EXACT. A life longer than `_WIDTH` samples is searched on
     its own."""
-    lead = clock.first_sample(clock.latency)  # samples from a request to the first one after it lands
+    # samples from a request to the first one its regeneration is read at: the first at or after
+    # the landing (E2), and never the request's own sample again (as in `requests`)
+    lead = max(1, clock.first_sample(clock.latency))
     found: list[int] = []
     hit = search.find(0, 0, _WIDTH)
     known: dict[int, int] = {}

@@ -11,9 +11,9 @@ from cips_verify.simulate.arith import EXACT
 from cips_verify.simulate.clock import Clock
 from cips_verify.simulate.engine import requests, run
 from cips_verify.simulate.harness import SCENARIOS, clock_for, policies
-from cips_verify.simulate.policies import ClosedLoop
+from cips_verify.simulate.policies import ClosedLoop, heuristic
 
-from .conftest import example
+from .conftest import example, load_text, one_dim
 
 outside = lambda x: x < 5  # noqa: E731 - a region "x >= 5" for hand-made traces
 
@@ -65,6 +65,16 @@ def test_the_closed_loop_makes_exactly_the_core_decisions_on_what_it_read(name, 
         core = requests(read, lambda x: bool(policy.region.inside(x, EXACT)), clock.sample, clock.latency)
         assert core == r.requests.tolist()
         assert core or scenario == "random"  # the deterministic ones always drive it out
+
+
+def test_with_zero_latency_and_a_reset_outside_the_region_every_sample_requests_once():
+    setup = load_text(one_dim(bound="x >= 3", lipschitz=Fraction(1), dt=Fraction(1, 2), latency=Fraction(0),
+                              reset=Fraction(10), window=Fraction(5)))
+    policy = heuristic(setup.model, (setup.model.symbols[0] - 100,))  # the reset itself is outside
+    clock = clock_for(setup, [policy])
+    world = SCENARIOS["worst-case"][0](setup, clock, policy, 0, Fraction(1))
+    r = run(policy, world, setup.admissible, clock, EXACT)
+    assert r.requests.tolist() == requests([0] * clock.samples, lambda x: False, clock.sample, 0) == list(range(0, 10, 1))
 
 
 def test_periodic_packets_are_pipelined_and_counted_on_the_half_open_window():
