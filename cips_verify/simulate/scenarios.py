@@ -34,6 +34,7 @@ import numpy as np
 import sympy
 
 from ..errors import SpecError
+from ..horizon import first_crossing
 from ..model import Model
 from ..model.shapes import Halfspace
 from ..quantities import Quantities
@@ -137,8 +138,6 @@ def adversary(model: Model, q: Quantities, clock: Clock, policy: Policy) -> Wors
     path = ray(model, q)
     if not isinstance(policy, ClosedLoop):
         return WorstCase("adversary", clock, path)
-    from ..horizon import first_crossing
-
     lam = sympy.Symbol("lam", real=True)
     point = {x: o + lam * u for x, o, u in zip(model.symbols, map(_sym, path.origin), map(_sym, path.direction))}
     exits = [first_crossing(sympy.expand(c.subs(point)), lam) for c in policy.region.constraints]
