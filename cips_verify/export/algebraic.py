@@ -102,16 +102,3 @@ def compare(value: sympy.Expr, q: Fraction) -> int:
         return None
 
     return _refine(value, decide)
-
-
-def upper_bound(value: sympy.Expr) -> Fraction:
-    """A rational >= value, within 2^-128 of it (for magnitudes in the margin analysis)."""
-    value = sympy.expand(value)
-    exact = as_fraction(value)
-    return exact if exact is not None else enclose(value, START_BITS).hi
-
-
-def lower_bound(value: sympy.Expr) -> Fraction:
-    value = sympy.expand(value)
-    exact = as_fraction(value)
-    return exact if exact is not None else enclose(value, START_BITS).lo

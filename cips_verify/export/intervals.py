@@ -72,9 +72,6 @@ class Interval:
         return Interval(lo, hi)
 
 
-UNBOUNDED = Interval(None, None)
-
-
 def sqrt_down(q: Fraction, bits: int) -> Fraction:
     """A rational <= sqrt(q), within 2^-bits of it (q >= 0)."""
     scale = 4**bits
