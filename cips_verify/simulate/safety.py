@@ -2,7 +2,10 @@
 
 The certificate is read at every sample, at every regeneration instant just before the
 regeneration takes effect (the left limit: where a late regeneration shows), at the end of the
-window, and at the scenario's own knots. Clearance is the signed distance to the boundary of A
+window, and at the scenario's own knots. Between readings the built-in scenarios move along
+rays or straight segments, where halfspace and ball slacks are monotone or concave, so the least
+clearance is at a reading; only a ball complement (an obstacle) passed by a straight segment of
+the random drift could dip lower between two readings. Clearance is the signed distance to the boundary of A
 in the space's norm (ERRATA E10): negative outside, its depth. A violation is one excursion: a
 maximal run of consecutive readings outside A.
 
