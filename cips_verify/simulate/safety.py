@@ -2,11 +2,12 @@
 
 The certificate is read at every sample, at every regeneration instant just before the
 regeneration takes effect (the left limit: where a late regeneration shows), at the end of the
-window, and at the scenario's own knots. Between readings the built-in scenarios move along
-rays or straight segments, where halfspace and ball slacks are monotone or concave, so the least
-clearance is at a reading; only a ball complement (an obstacle) passed by a straight segment of
-the random drift could dip lower between two readings. Clearance is the signed distance to the boundary of A
-in the space's norm (ERRATA E10): negative outside, its depth. A violation is one excursion: a
+window, and at the scenario's own knots. Between readings the worst case and the adversary
+move out along a ray and the random drift along straight segments, where halfspace and ball
+slacks are monotone or concave, so the least clearance is at a reading (only an obstacle, a
+ball complement, passed by a random segment could dip lower in between); the V2V gap only
+falls within a life; a written trajectory is probed every dt/8 (its knots), and no more.
+Clearance is the signed distance to the boundary of A in the space's norm (ERRATA E10): negative outside, its depth. A violation is one excursion: a
 maximal run of consecutive readings outside A.
 
 In `EXACT` the minimum is found exactly (see geometry.Admissible); in `FLOAT` every reading
