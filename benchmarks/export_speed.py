@@ -4,8 +4,8 @@ For each spec: ns per membership test (`<name>_in_robust_region`, inlined from t
 called through its external definition), ns per engine step (`<name>_engine_step`), and a
 hand-written single comparison (`d >= 6.4` for V2V, `e <= 0.8627...` for UAV) as the floor. All
 at -O2 over 2^20 inputs drawn around the threshold, the best of 15 passes. Then bytes of code
-and static data of `<name>.o` (`size`) and of the engine state (sizeof). Target: the inlined
-test within 1.5x of the hand-written comparison.
+and static data of `<name>.o` (`size`) and of the engine state (sizeof), also for every other
+spec in specs/ that exports. Target: the inlined test within 1.5x of the hand-written comparison.
 
     .venv/bin/python benchmarks/export_speed.py
 """
@@ -20,7 +20,7 @@ from pathlib import Path
 
 from cips_verify.backends.z3_backend import Z3Backend
 from cips_verify.check import check
-from cips_verify.export import FORMATS, files, plan
+from cips_verify.export import FORMATS, NotProved, files, plan
 from cips_verify.spec import load_spec
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -90,6 +90,27 @@ def measure(name: str, hand: str, gcc: str, work: Path, backend: Z3Backend) -> d
     return {**{k: float(v) for k, v in out.items()}, "text": int(text), "data": int(data), "bss": int(bss)}
 
 
+def sizes(gcc: str, work: Path, backend: Z3Backend) -> list[tuple[str, int, int, int]]:
+    """(spec, code bytes, data bytes, state bytes) for every spec in specs/ that exports."""
+    rows = []
+    for path in sorted((ROOT / "specs").glob("*.yaml")):
+        try:
+            p = plan(check(load_spec(path), backend, 30.0), FORMATS["double"])
+        except NotProved:
+            continue
+        for filename, text in files(p).items():
+            (work / filename).write_text(text)
+        obj = work / f"{p.names.prefix}.o"
+        subprocess.run([gcc, *FLAGS, "-c", str(work / f"{p.names.prefix}.c"), "-o", str(obj)], check=True)
+        text, data, bss = subprocess.run(["size", str(obj)], capture_output=True, text=True, check=True).stdout.splitlines()[1].split()[:3]
+        (work / "state.c").write_text(f'#include <stdio.h>\n#include "{p.names.prefix}.h"\n'
+                                      f'int main(void) {{ printf("%u", (unsigned)sizeof({p.names.prefix}_engine)); return 0; }}\n')
+        subprocess.run([gcc, *FLAGS, str(work / "state.c"), str(obj), "-o", str(work / "state")], check=True)
+        state = int(subprocess.run([str(work / "state")], capture_output=True, text=True, check=True).stdout)
+        rows.append((path.stem, int(text), int(data) + int(bss), state))
+    return rows
+
+
 def main() -> int:
     gcc = shutil.which("gcc")
     if gcc is None:
@@ -101,6 +122,8 @@ def main() -> int:
         for name, (label, hand) in SPECS.items():
             with tempfile.TemporaryDirectory() as tmp:
                 rows.append((name, label, measure(name, hand, gcc, Path(tmp), backend)))
+        with tempfile.TemporaryDirectory() as tmp:
+            table = sizes(gcc, Path(tmp), backend)
     finally:
         backend.close()
     print(f"{'spec':<13} {'hand-written':>20} {'in_robust_region':>17} {'ratio':>6} {'via call':>9} {'engine step':>12}"
@@ -108,6 +131,9 @@ def main() -> int:
     for name, label, m in rows:
         print(f"{name:<13} {label + ' ' + format(m['hand'], '.2f') + ' ns':>20} {m['inline']:>14.2f} ns {m['inline'] / m['hand']:>6.2f}"
               f" {m['call']:>6.2f} ns {m['step']:>9.2f} ns {m['text']:>7} {m['data'] + m['bss']:>7} {int(m['state']):>8}")
+    print(f"\n{'spec (-O2, double)':<22} {'code B':>7} {'data B':>7} {'state B':>8}")
+    for name, code, data, state in table:
+        print(f"{name:<22} {code:>7} {data:>7} {state:>8}")
     worst = max(m["inline"] / m["hand"] for _, _, m in rows)
     print(f"target: inlined test within 1.5x of the hand-written comparison: {'met' if worst <= 1.5 else 'NOT met'} "
           f"(worst {worst:.2f}x)")
