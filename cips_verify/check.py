@@ -46,9 +46,13 @@ class Report:
         }[self.verdict]
 
 
-def _feasible(model: Model, q: Quantities) -> None:
-    """Bad input, not a verdict: a latency that outlasts the horizon leaves no safe policy."""
-    if q.trigger_time is not None and q.trigger_time < 0:
+def require_feasible(model: Model, q: Quantities) -> None:
+    """Bad input, not a verdict: a latency that outlasts the horizon leaves no safe policy.
+
+    A horizon of 0 (a reset outside A or on its boundary) is left to regeneration.axiom to
+    refute: that is a property of the reset, not of the latency.
+    """
+    if q.trigger_time is not None and q.trigger_time < 0 and q.tau_star.crossing.exact > 0:
         raise SpecError(
             f"the latency {show(model.effective_latency)} s exceeds the worst-case horizon "
             f"tau* = {show(q.tau_star.crossing.exact)} s from the reset: even a request at the reset "
@@ -63,6 +67,6 @@ def check(spec: Spec, backend: Backend, timeout_s: float, progress: Callable[[Re
     start = time.monotonic()
     model = build(spec)
     quantities = derive(model)
-    _feasible(model, quantities)
+    require_feasible(model, quantities)
     results = run_all(Context(model, quantities, backend, timeout_s), progress)
     return Report(spec, model, quantities, tuple(results), time.monotonic() - start)

@@ -53,6 +53,9 @@ def check_axiom(ctx: Context) -> Result:
 def check_latency(ctx: Context) -> Result:
     model, q = ctx.model, ctx.quantities
     location = model.spec.location_of("timing.latency")
+    if q.tau_dt is None and q.tau_robust is not None and q.tau_robust.crossing.infinite:
+        return result(LATENCY, None, Verdict.PROVED, "tau_dt = inf: the reset never leaves the robust region, so any latency fits",
+                      location=location)
     if q.tau_dt is None:
         return result(LATENCY, None, Verdict.UNKNOWN, "tau_dt(reset) is not known (see horizon.sampled)", location=location)
     latency = model.effective_latency

@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 import sympy
 
-from ..check import _feasible
+from ..check import require_feasible
 from ..errors import SpecError
 from ..model import Model, build
 from ..quantities import Quantities, derive
@@ -46,7 +46,7 @@ def prepare(spec: Spec) -> Setup:
                         "each regeneration puts the certificate", spec.reset.location, "regeneration.reset",
                         "Write the reset as a point, e.g. 'reset: {gap: 20}'")
     q = derive(model)
-    _feasible(model, q)
+    require_feasible(model, q)
     return Setup(model, q, admissible(model))
 
 
