@@ -127,3 +127,12 @@ def test_an_infinite_horizon_exports_no_open_loop_schedule(run_check, spec_text,
     assert "next_request_tick" not in header and "no request is ever needed" in header
     directory = write(p, tmp_path)
     run([gcc, *STRICT, "-c", str(directory / "bounded_drift.c"), "-o", str(tmp_path / "bounded_drift.o")])
+
+
+def test_zero_latency_takes_effect_at_once(run_check, spec_text, compile_library):
+    # L_reg = 0: the regeneration is applied by the next sample, which may request again
+    report = run_check(spec_text(name="instant", latency=0))
+    library = compile_library(plan(report, FORMATS["double"]))
+    assert {c.name: c.value for c in library.plan.constants}["LATENCY_TICKS"] == 1
+    trace = [(4.0,), (4.0,), (20.0,), (4.0,)]  # the robust region is gap >= 5.55
+    assert library.requests(trace) == python_samples(trace, lambda x: x[0] >= 5.55, report.model) == [0, 1, 3]
