@@ -145,7 +145,10 @@ def check_trajectory(ctx: Context) -> Result | None:
     if c.infinite:
         return _outcome_result(TRAJECTORY, ctx, queries, f"C(s) never leaves A (checked on the window [0, {show(model.window)}])",
                                lambda o: "could not prove that the trajectory stays in A", location)
-    queries.append(Query(f"admissible[{b}] fails at {show(c.hi)}", model.pieces[b].expr.subs(subs).subs(S, c.hi) < 0, "sat"))
+    # "out just after": some instant in (lo, hi] is outside A (a point query at hi could land
+    # back inside when two roots are closer than the bracket)
+    queries.append(Query(f"admissible[{b}] fails in ({show(c.lo)}, {show(c.hi)}]",
+                         sympy.And(S > c.lo, S <= c.hi, model.pieces[b].expr.subs(subs) < 0), "sat", (S,)))
     text = f"C(s) leaves A at s = {show(c.exact)} (bracket [{show(c.lo)}, {show(c.hi)}]), binding '{model.pieces[b].constraint.text}'"
     return _outcome_result(TRAJECTORY, ctx, queries, text, lambda o: f"the exit time {show(c.exact)} was not proved", location)
 

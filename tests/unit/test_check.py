@@ -103,8 +103,6 @@ def test_trajectory_exit_between_two_close_roots(run_check, spec_text):
     assert report.quantities.trajectory_exit.crossing.exact == 1
 
 
-@pytest.mark.xfail(strict=True, reason="horizon.trajectory proves the exit with a point query at hi = lo + 1e-13; "
-                   "a trajectory back in A at hi is refuted although it leaves A at 1 (obligations/horizons.py)")
 def test_trajectory_exit_between_two_close_roots_is_proved(run_check, spec_text):
     report = run_check(spec_text(coordinates=["x"], admissible=["x >= 0"], reset={"x": 30}, lipschitz=20,
                                  trajectory={"x": "(s - 1)*(s - 1 - 1e-15*1e-10)"}, window=5))
