@@ -21,8 +21,14 @@ import sys
 import time
 from pathlib import Path
 
+from typing import TYPE_CHECKING
+
 from . import __version__
 from .errors import CipsError, ExitCode, UsageError
+
+if TYPE_CHECKING:  # the pipeline is imported only by the subcommand that runs it
+    from .check import Report
+    from .gate import Manifest
 
 
 class _Parser(argparse.ArgumentParser):
@@ -111,7 +117,7 @@ def _certificate_paths(args: argparse.Namespace, files: list[Path]) -> dict[Path
     return targets
 
 
-def _spec_code(report, args: argparse.Namespace, manifest, path: Path) -> ExitCode:
+def _spec_code(report: "Report | None", args: argparse.Namespace, manifest: "Manifest | None", path: Path) -> ExitCode:
     """The exit code one spec contributes, under --fail-on or --expect."""
     if report is None:
         return ExitCode.INVALID

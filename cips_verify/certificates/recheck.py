@@ -245,7 +245,7 @@ def _query(pair: Pair, ob: dict, j: int, q: dict, timeout_s: float, out: Outcome
     answers = pair.solve(q["smt2"], timeout_s)
     decided = [a for a in answers if a.status in ("sat", "unsat")]
     said = ", ".join(f"{a.solver} {a.status}" + (f" ({a.reason})" if a.reason else "") for a in answers)
-    if decided and all(a.status != recorded for a in decided) and len(decided) == len(answers):
+    if len(decided) == len(answers) and all(a.status != recorded for a in decided):
         out.add(REFUTED, where, f"the certificate records {recorded}, but {said}")
         return
     if len({a.status for a in decided}) > 1:
@@ -289,8 +289,9 @@ def _witness(pair: Pair, ob: dict, timeout_s: float, out: Outcome) -> None:
             values[name] = Fraction(value)
         except (TypeError, ValueError, ZeroDivisionError):
             continue  # an approximate value ("~1.41"): left to the solvers below
-    if len(values) == len(script.constants):
-        if _exact_model(script, tuple(values.items())):
+    exact = _exact_model(script, tuple(values.items())) if len(values) == len(script.constants) else None
+    if exact is not None:
+        if exact:
             out.exact += 1
         else:
             out.add(REFUTED, where, f"{_show(values)} does not satisfy query {index} in exact arithmetic")
