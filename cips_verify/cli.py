@@ -31,17 +31,19 @@ if TYPE_CHECKING:  # the pipeline is imported only by the subcommand that runs i
     from .gate import Manifest
 
 
-class _Parser(argparse.ArgumentParser):
+class Parser(argparse.ArgumentParser):
+    """argparse with this tool's exit code for usage errors; every subcommand uses it."""
+
     def error(self, message: str) -> None:  # argparse would exit 2, which means "unknown" here
         self.print_usage(sys.stderr)
-        sys.stderr.write(f"cips-verify: error: {message}\n")
+        sys.stderr.write(f"{self.prog}: error: {message}\n")
         raise SystemExit(ExitCode.INVALID)
 
 
 def _parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="cips-verify", description="Prove the safety obligations of a CIPS spec.")
+    parser = Parser(prog="cips-verify", description="Prove the safety obligations of a CIPS spec.")
     parser.add_argument("--version", action="version", version=f"cips-verify {__version__}")
-    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=Parser)
     check = sub.add_parser("check", help="prove every obligation of one or more specs")
     check.add_argument("paths", nargs="+", help="spec files, or directories of *.yaml specs")
     check.add_argument("--format", choices=("text", "json", "junit", "sarif"), default="text")
@@ -166,18 +168,19 @@ def _check(args: argparse.Namespace) -> int:
                 state = done.report.verdict if done.report else "invalid"
                 sys.stderr.write(f"cips-verify: [{n}/{len(files)}] {done.path}: {state} ({time.monotonic() - start:.1f} s)\n")
         if reports and not screen:
-            out.write(_render(args.format, reports, strict=args.fail_on == "unknown"))
+            several = len(files) > 1
+            out.write(_render(args.format, reports, args.fail_on == "unknown", combined(codes), several))
     finally:
         if out is not sys.stdout:
             out.close()
     return int(combined(codes))
 
 
-def _render(fmt: str, reports: list, strict: bool) -> str:
+def _render(fmt: str, reports: list, strict: bool, code: ExitCode, several: bool) -> str:
     if fmt == "json":
         from .report import json_report
 
-        return json_report.render(reports)
+        return json_report.render(reports, int(code), several)
     module = importlib.import_module(f".report.{fmt}", __package__)
     return module.render(reports, strict)
 

@@ -13,7 +13,7 @@ import sys
 from fractions import Fraction
 from pathlib import Path
 
-from ..cli import _Parser
+from ..cli import Parser
 from ..errors import CipsError, ExitCode, UsageError
 from .c_printer import files
 from .floats import FORMATS
@@ -22,7 +22,7 @@ from .plan import DEFAULT_INPUT_BOUND, NotProved, plan
 
 
 def _parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="cips-verify export", description="Export a fully proved spec as C for embedded targets.")
+    parser = Parser(prog="cips-verify export", description="Export a fully proved spec as C for embedded targets.")
     parser.add_argument("spec", help="the spec file")
     parser.add_argument("--lang", choices=("c",), default="c", help="target language (only c)")
     parser.add_argument("-o", "--output", required=True, help="directory to write <name>.h, <name>.c and the manifest to")

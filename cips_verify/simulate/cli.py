@@ -32,20 +32,14 @@ from .harness import SCENARIOS, Setup, policies, prepare, replay, simulate
 from .policies import ClosedLoop
 from .progress import Progress
 from .table import markdown, tabulate, text, to_json
+from ..cli import Parser
 from .trace import read_trace
 
 POLICIES = ("periodic", "self-triggered", "heuristic", "canonical", "published")
 
 
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> None:  # argparse exits 2, which means "unknown" in this tool
-        self.print_usage(sys.stderr)
-        sys.stderr.write(f"cips-verify simulate: error: {message}\n")
-        raise SystemExit(ExitCode.INVALID)
-
-
 def _parser() -> argparse.ArgumentParser:
-    p = _Parser(prog="cips-verify simulate", description="Run the CIPS runtime engine and the paper's "
+    p = Parser(prog="cips-verify simulate", description="Run the CIPS runtime engine and the paper's "
                 "scheduling policies on a scenario; print a table in the shape of the paper's Table 1.")
     p.add_argument("spec", help="a spec file")
     source = p.add_mutually_exclusive_group()
