@@ -126,13 +126,15 @@ def _sorted_unique(values: list[sympy.Expr]) -> list[sympy.Expr]:
     for num, v in keyed:
         if num < -ZERO:
             continue
-        if out and abs(num - out[-1][0]) < ZERO:
+        if out and abs(num - out[-1][0]) < ZERO and not (v.is_Rational and out[-1][1].is_Rational and v != out[-1][1]):
             continue
         out.append((num, v))
     return [v for _, v in out]
 
 
 def _between(left: sympy.Expr, right: sympy.Expr | None) -> sympy.Rational:
+    if left.is_Rational and (right is None or right.is_Rational):  # exact: roots may be closer than 1e-60
+        return left + 1 if right is None else (left + right) / 2
     a = left.evalf(PRECISION)
     if right is None:
         return sympy.Rational(str(sympy.Float(a, PRECISION))) + 1
@@ -142,6 +144,8 @@ def _between(left: sympy.Expr, right: sympy.Expr | None) -> sympy.Rational:
 
 def _sign(g: sympy.Expr, at: sympy.Rational) -> int:
     value = g.subs(next(iter(g.free_symbols)), at) if g.free_symbols else g
+    if value.is_Rational:  # exact: a tiny non-zero value is not zero
+        return int(value.p > 0) - int(value.p < 0)
     num = sympy.N(value, PRECISION)
     if abs(num) < ZERO:
         return 0

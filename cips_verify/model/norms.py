@@ -73,7 +73,7 @@ class Norm:
             )
         if self.kind == "sum":
             return sympy.Eq(sympy.Add(*[sympy.Abs(c) for c in vector]), radius)
-        return sympy.Eq(self.quadratic(vector), radius**2)
+        return sympy.And(radius >= 0, sympy.Eq(self.quadratic(vector), radius**2))
 
     def value(self, vector: tuple[sympy.Expr, ...]) -> sympy.Expr:
         """|vector| as an exact expression (sqrt for quadratic norms)."""

@@ -73,4 +73,6 @@ def _quadric(poly: sympy.Poly, symbols: tuple[sympy.Symbol, ...]) -> Shape:
     center = matrix.inv() * linear / (2 * scale)
     # expr = scale * (rho^2 - (x-c)'M(x-c)): inside the ellipsoid when scale > 0, outside else
     radius_squared = sympy.expand(constant / scale + (center.T * matrix * center)[0, 0])
+    if not radius_squared.is_positive:  # no real ellipsoid: the set is empty, a point or everything
+        return Other("a quadric whose ellipsoid has no interior (radius^2 <= 0)")
     return Ellipsoid(matrix, tuple(center), radius_squared, bool(scale > 0))

@@ -1,0 +1,13 @@
+# expect: refuted
+# expect-obligation: wellformed.region=refuted
+# -x^2 - 1 >= 0 has no real point: A is empty.
+cips: 1
+name: corpus-empty-a
+space:
+  coordinates: [x]
+admissible: [-x**2 - 1 >= 0]
+drift: {lipschitz: 1}
+timing: {sample_period: 0.1, latency: 0}
+regeneration:
+  reset: {x: 0}
+window: 10

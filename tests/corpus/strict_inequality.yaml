@@ -1,0 +1,12 @@
+# expect: invalid
+# A must be closed: 'gap > 3' is refused.
+cips: 1
+name: corpus-strict
+space:
+  coordinates: [gap]
+admissible: [gap > 3]
+drift: {lipschitz: 8.5}
+timing: {sample_period: 0.3, latency: 0.1}
+regeneration:
+  reset: {gap: 20}
+window: 100

@@ -1,0 +1,11 @@
+# expect: invalid
+cips: 1
+name: corpus-unknown-key
+space:
+  coordinates: [gap]
+admissible: [gap >= 3]
+drift: {lipschitz: 8.5}
+timing: {sample_period: 0.3, latency: 0.1, jitter: 0.01}
+regeneration:
+  reset: {gap: 20}
+window: 100
