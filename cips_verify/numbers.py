@@ -40,6 +40,14 @@ class _Printer(StrPrinter):
     """sympy's printer with terminating rationals as decimals ('gap - 6.4', not 'gap - 32/5')
     and the spec language's own lower-case max and min."""
 
+    def _print_Pow(self, expr: sympy.Pow, rational: bool = False) -> str:
+        exp = expr.exp
+        if isinstance(exp, sympy.Rational) and not isinstance(exp, sympy.Integer) and exp != sympy.Rational(1, 2):
+            # an exponent reads as a fraction, never as a decimal that looks like a float
+            base = self.parenthesize(expr.base, sympy.printing.precedence.PRECEDENCE["Pow"])
+            return f"{base}**({exp.p}/{exp.q})"
+        return super()._print_Pow(expr, rational)
+
     def _print_Max(self, expr: sympy.Max) -> str:
         return "max(" + ", ".join(self._print(a) for a in sorted(expr.args, key=sympy.default_sort_key)) + ")"
 
