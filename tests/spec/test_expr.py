@@ -348,9 +348,13 @@ def test_other_malformed_constraints() -> None:
 FORBIDDEN = {"eval", "exec", "sympify", "parse_expr", "S", "__import__", "simplify", "lambdify"}
 
 
-def test_the_parser_never_calls_an_interpreter_of_strings() -> None:
+EXPR_SOURCES = sorted(Path(inspect.getfile(expr_module)).parent.glob("*.py"))
+
+
+@pytest.mark.parametrize("source", EXPR_SOURCES, ids=lambda path: path.name)
+def test_the_parser_never_calls_an_interpreter_of_strings(source: Path) -> None:
     """Look at the code, not the docstrings: no call or attribute named like an interpreter."""
-    tree = ast.parse(Path(inspect.getfile(expr_module)).read_text(encoding="utf-8"))
+    tree = ast.parse(source.read_text(encoding="utf-8"))
     used = {node.id for node in ast.walk(tree) if isinstance(node, ast.Name)}
     used |= {node.attr for node in ast.walk(tree) if isinstance(node, ast.Attribute)}
     imported = {
@@ -362,7 +366,7 @@ def test_the_parser_never_calls_an_interpreter_of_strings() -> None:
     assert not (used | imported) & FORBIDDEN
     names = {node.id for node in ast.walk(tree) if isinstance(node, ast.Name)}
     assert "compile" not in names  # re.compile is an attribute, the builtin would be a Name
-    assert "sympy.parsing" not in Path(inspect.getfile(expr_module)).read_text(encoding="utf-8")
+    assert "sympy.parsing" not in source.read_text(encoding="utf-8")
 
 
 def test_parsing_works_with_the_interpreters_disabled(monkeypatch: pytest.MonkeyPatch) -> None:

@@ -1,9 +1,4 @@
-"""A whitelisting parser for the expressions of a spec: text -> sympy, numbers kept exact.
-
-Why our own parser: `sympify` and `parse_expr` call `eval`, so a spec containing
-`__import__('os').system(...)` would run it, and they read `5.55` as a float. Here a tokenizer
-knows numbers, names, `+ - * / **`, parentheses, commas and the comparisons; a
-recursive-descent parser builds sympy objects directly from that grammar:
+"""Tokens -> sympy, by recursive descent over the grammar
 
     expr    := term (('+' | '-') term)*
     term    := unary (('*' | '/') unary)*
@@ -11,87 +6,29 @@ recursive-descent parser builds sympy objects directly from that grammar:
     power   := primary ('**' unary)?          # right-associative, binds tighter than unary -
     primary := NUMBER | NAME | FUNC '(' expr (',' expr)* ')' | '(' expr ')'
 
-Everything else is refused with the column of the offending character. Limits keep any input
-cheap (no RecursionError, no billion-digit integers): length, nesting depth, literal size,
-exponents, a bound on the polynomial degree and on the digits of constant powers.
-
-Constraints (`parse_constraint`) are closed and polynomial: `<=`, `>=`, `==` only, normalised to
-`expr >= 0` or `expr == 0`, because the regions of the paper (A, its erosion, the reset set)
-are closed sets and the backends decide polynomial arithmetic.
+Each step builds the sympy object directly (no string is ever handed to sympy) and is guarded:
+nesting depth, exponents, a bound on the polynomial degree and on the digits of constant powers.
 """
 
 from __future__ import annotations
 
 import difflib
-import re
 from collections.abc import Mapping
 from dataclasses import dataclass
 from fractions import Fraction
 
 import sympy
 
-from ..errors import Location, SpecError
-from .types import RESERVED_NAMES, Constraint
+from ...errors import Location, SpecError
+from .tokens import RELATIONS, Token, _origin, _Origin, _quote, number_value, tokenize
 
-MAX_LENGTH = 2000  # characters of one expression
 MAX_DEPTH = 50  # nesting of parentheses, calls, unary signs and powers
-MAX_SIGNIFICANT_DIGITS = 40
-MAX_MAGNITUDE = Fraction(10**15)
-MIN_MAGNITUDE = Fraction(1, 10**15)
 MAX_EXPONENT = 64
 MAX_DEGREE = 64  # polynomial degree bound (irrational constants count as degree 1)
 MAX_CONSTANT_BITS = 4096  # numerator/denominator size of a constant power such as 2**64
 MAX_MINMAX_ARGS = 16  # sympy's Max/Min compare their arguments pairwise
 
 FUNCTIONS = ("sqrt", "abs", "max", "min")
-RELATIONS = ("<=", ">=", "==", "<", ">", "!=", "=")
-
-_TOKEN = re.compile(
-    r"(?P<space>[ \t\r\n]+)"
-    r"|(?P<number>(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][+-]?[0-9]+)?)"
-    r"|(?P<name>[A-Za-z_][A-Za-z0-9_]*)"
-    r"|(?P<op>\*\*|<=|>=|==|!=|[-+*/(),<>=])"
-)
-_CHARACTER_HINTS = {
-    "^": "Write powers with '**', e.g. 'x**2'.",
-    "'": "Quotes are not part of an expression; write numbers and names only.",
-    '"': "Quotes are not part of an expression; write numbers and names only.",
-    "[": "Use parentheses '(' ')' for grouping.",
-    "]": "Use parentheses '(' ')' for grouping.",
-    "{": "Use parentheses '(' ')' for grouping.",
-    "}": "Use parentheses '(' ')' for grouping.",
-    ".": "Attribute access is not part of an expression; a decimal needs a digit, e.g. '0.5'.",
-    "\u2212": "Use the ASCII minus '-'.",
-    "\u2264": "Write '<='.",
-    "\u2265": "Write '>='.",
-    "\u00d7": "Write '*' for multiplication.",
-    "\u00b7": "Write '*' for multiplication.",
-    "%": "Write the fraction, e.g. '0.05' for 5%.",
-}
-
-
-@dataclass(frozen=True, slots=True)
-class Token:
-    kind: str  # "number", "name", "op", "end"
-    text: str
-    offset: int
-
-
-@dataclass(frozen=True, slots=True)
-class _Origin:
-    """Maps an offset in the text to a file location, for error messages."""
-
-    location: Location | None
-    exact: bool  # the text is a verbatim single-line copy of the file starting at `location`
-    path: str
-
-    def at(self, offset: int) -> Location | None:
-        if self.location is None or not self.exact:
-            return self.location
-        return Location(self.location.file, self.location.line, self.location.column + offset)
-
-    def error(self, message: str, offset: int, hint: str | None = None) -> SpecError:
-        return SpecError(message, self.at(offset), self.path or None, hint)
 
 
 @dataclass(frozen=True, slots=True)
@@ -128,184 +65,10 @@ def parse_expression(
     return value.expr
 
 
-def parse_constraint(
-    text: str,
-    variables: Mapping[str, sympy.Symbol],
-    *,
-    location: Location | None,
-    path: str,
-    exact_columns: bool = True,
-) -> Constraint:
-    """Parse a closed polynomial constraint `a <= b`, `a >= b` or `a == b`.
-
-    Normalised to `b - a >= 0`, `a - b >= 0` and `a - b == 0`. Strict comparisons and `!=` are
-    refused: the regions they describe are open, and the theory needs closed ones.
-    """
-    origin = _origin(text, location, path, exact_columns)
-    tokens = tokenize(text, origin)
-    relations = [i for i, t in enumerate(tokens) if t.kind == "op" and t.text in RELATIONS]
-    whole = location  # messages about the whole constraint point at its start
-    if not relations:
-        raise SpecError(
-            f"{_quote(text)} is not a constraint: it has no '>=', '<=' or '=='",
-            whole,
-            path or None,
-            "Write a comparison such as 'gap >= 3'.",
-        )
-    if len(relations) > 1:
-        raise SpecError(
-            f"{_quote(text)} chains {len(relations)} comparisons; a constraint has exactly one",
-            origin.at(tokens[relations[1]].offset),
-            path or None,
-            "Write one list item per comparison, e.g. '0 <= x' and 'x <= 1'.",
-        )
-    index = relations[0]
-    op = tokens[index]
-    _check_relation(text, op, whole, path)
-    left_tokens = tokens[:index] + [Token("end", "", op.offset)]
-    right_tokens = tokens[index + 1 :]
-    left = _Parser(left_tokens, text, variables, True, origin).parse_all(side="left", op=op.text)
-    right = _Parser(right_tokens, text, variables, True, origin).parse_all(side="right", op=op.text)
-    if op.text == "<=":
-        expr, relation = right.expr - left.expr, ">="
-    else:
-        expr, relation = left.expr - right.expr, (">=" if op.text == ">=" else "==")
-    if not expr.free_symbols:
-        allowed = ", ".join(sorted(variables)) or "(none)"
-        raise SpecError(
-            f"{_quote(text)} does not depend on any coordinate; it is always true or always "
-            "false",
-            whole,
-            path or None,
-            f"A constraint restricts the coordinates ({allowed}); remove it or fix the names.",
-        )
-    return Constraint(text=text.strip(), expr=expr, relation=relation, location=whole)
-
-
-def _region_name(path: str) -> str:
-    if path.startswith("admissible"):
-        return "the admissible region"
-    if path.startswith("space.domain"):
-        return "the domain of the space"
-    if path.startswith("claims.robust_region"):
-        return "the robust region"
-    if path.startswith("regeneration"):
-        return "the reset set"
-    return "a region given by constraints"
-
-
-def _check_relation(text: str, op: Token, where: Location | None, path: str) -> None:
-    """Refuse `<`, `>`, `!=` and `=` with a message that says why and what to write."""
-    written = text.strip()
-    region = _region_name(path)
-    if op.text in ("<", ">"):
-        fixed = (text[: op.offset] + op.text + "=" + text[op.offset + 1 :]).strip()
-        raise SpecError(
-            f"{_quote(written)} is a strict inequality; {region} must be closed",
-            where,
-            path or None,
-            f"Write {_quote(fixed)}.",
-        )
-    if op.text == "!=":
-        raise SpecError(
-            f"{_quote(written)} uses '!=', which describes an open set; {region} must be closed",
-            where,
-            path or None,
-            "Use '<=', '>=' or '==' (a closed region cannot leave out a single point).",
-        )
-    if op.text == "=":
-        fixed = (text[: op.offset] + "==" + text[op.offset + 1 :]).strip()
-        raise SpecError(
-            f"{_quote(written)} uses '=', which is not a comparison",
-            where,
-            path or None,
-            f"For equality write {_quote(fixed)}; for a bound write '<=' or '>='.",
-        )
-
-
-def _origin(text: object, location: Location | None, path: str, exact: bool) -> _Origin:
-    origin = _Origin(location, exact and isinstance(text, str) and "\n" not in text, path)
-    if not isinstance(text, str):
-        raise origin.error(f"expected an expression as text, got {type(text).__name__}", 0)
-    if len(text) > MAX_LENGTH:
-        raise origin.error(
-            f"the expression is {len(text)} characters long, more than {MAX_LENGTH}",
-            0,
-            "Simplify it; spec expressions are short formulas.",
-        )
-    return origin
-
-
-def _quote(text: str, limit: int = 60) -> str:
-    """Quote what was written for a message, cut if it is very long."""
-    text = text.strip()
-    return repr(text if len(text) <= limit else text[: limit - 3] + "...")
-
-
 def _short(value: object, limit: int = 40) -> str:
     """A value for a message: huge numbers and formulas cut to a readable length."""
     text = str(value)
     return text if len(text) <= limit else text[: limit - 3] + "..."
-
-
-def tokenize(text: str, origin: _Origin) -> list[Token]:
-    """Split `text` into tokens, refusing any character outside the grammar's alphabet."""
-    tokens: list[Token] = []
-    position = 0
-    while position < len(text):
-        match = _TOKEN.match(text, position)
-        if match is None:
-            char = text[position]
-            shown = repr(char) if char.isprintable() else f"U+{ord(char):04X}"
-            raise origin.error(
-                f"unexpected character {shown} in {_quote(text)}",
-                position,
-                _CHARACTER_HINTS.get(
-                    char, "Expressions use numbers, names, + - * / **, parentheses and commas."
-                ),
-            )
-        kind = match.lastgroup or ""
-        if kind != "space":
-            tokens.append(Token(kind, match.group(), position))
-        position = match.end()
-    tokens.append(Token("end", "", len(text)))
-    return tokens
-
-
-def number_value(literal: str, origin: _Origin, offset: int) -> Fraction:
-    """The exact value of a decimal literal such as `5.55` or `2.5E2`, within sane limits."""
-    mantissa, _, exponent_text = literal.lower().partition("e")
-    whole, _, fraction = mantissa.partition(".")
-    if len(exponent_text.lstrip("+-").lstrip("0")) > 4:
-        raise origin.error(
-            f"the number {_quote(literal)} has an absurd exponent",
-            offset,
-            "Use a unit that keeps numbers between 1e-15 and 1e15.",
-        )
-    digits = (whole + fraction).lstrip("0")
-    if not digits:
-        return Fraction(0)
-    if len(digits.rstrip("0")) > MAX_SIGNIFICANT_DIGITS:
-        raise origin.error(
-            f"the number {_quote(literal)} has more than {MAX_SIGNIFICANT_DIGITS} significant "
-            "digits",
-            offset,
-            "Round it; no measured quantity is known that precisely.",
-        )
-    exponent = int(exponent_text) if exponent_text else 0
-    order = len(digits) - 1 - len(fraction) + exponent  # floor(log10(value))
-    if order > 16 or order < -17:
-        value = None
-    else:
-        value = Fraction(int(whole + fraction)) * Fraction(10) ** (exponent - len(fraction))
-    if value is None or value > MAX_MAGNITUDE or value < MIN_MAGNITUDE:
-        size = "large (above 1e15)" if order > 0 else "small (below 1e-15)"
-        raise origin.error(
-            f"the number {_quote(literal)} is too {size}",
-            offset,
-            "Use a unit that keeps numbers between 1e-15 and 1e15.",
-        )
-    return value
 
 
 class _Parser:

@@ -1,0 +1,110 @@
+"""`drift`: a modulus of continuity w(h), as a Lipschitz constant, a formula in h, or a
+combination of sources (sum, max or orthogonal).
+"""
+
+from __future__ import annotations
+
+import difflib
+
+import sympy
+
+from ...errors import SpecError
+from ..types import Drift, H
+from ..yaml_nodes import YMap, YNode, quoted
+from .nodes import _check_keys, _Context, _mapping, _required, _scalar, _sequence
+from .values import _expression, _number, _shown
+
+MAX_DRIFT_SOURCES = 16
+COMBINES = ("sum", "max", "orthogonal")
+
+
+def _drift(node: YNode, path: str, ctx: _Context) -> Drift:
+    """A modulus of continuity w(h): `lipschitz`, `modulus` or a `combine` of sources."""
+    drift = _mapping(node, path, "drift: {lipschitz: 8.5}")
+    _check_keys(drift, path, ("lipschitz", "modulus", "combine", "sources"), {})
+    forms = [key for key in ("lipschitz", "modulus", "combine") if drift.get(key) is not None]
+    if len(forms) != 1:
+        found = "none of them" if not forms else " and ".join(repr(f) for f in forms)
+        raise SpecError(
+            "a drift bound gives exactly one of 'lipschitz', 'modulus' or 'combine', found "
+            f"{found}",
+            drift.location,
+            path,
+            "Write e.g. '{lipschitz: 8.5}' or '{modulus: \"max(0.55*h, 0.95*sqrt(h))\"}'.",
+        )
+    form = forms[0]
+    if form != "combine" and drift.get("sources") is not None:
+        raise SpecError(
+            "'sources' belongs to a combined drift",
+            drift.location,
+            f"{path}.sources",
+            "Write '{combine: sum, sources: [...]}' or remove 'sources'.",
+        )
+    value = _required(drift, form, f"{path}.{form}", ctx)
+    if form == "lipschitz":
+        constant, text = _number(value, f"{path}.lipschitz", "8.5")
+        if constant <= 0:
+            raise SpecError(
+                f"{_shown(text, constant)} is not a positive Lipschitz constant",
+                value.location,
+                f"{path}.lipschitz",
+                "Write the largest rate of change in the space's norm per second, e.g. 8.5.",
+            )
+        return Drift(sympy.Rational(constant.numerator, constant.denominator) * H, constant,
+                     f"lipschitz {text}", drift.location)  # fmt: skip
+    if form == "modulus":
+        modulus, text = _expression(value, f"{path}.modulus", {"h": H}, "max(0.55*h, 0.95*sqrt(h))")
+        if H not in modulus.free_symbols:
+            raise SpecError(
+                f"the modulus {quoted(text)} does not depend on h",
+                value.location,
+                f"{path}.modulus",
+                f"A modulus w(h) bounds the change over a time h; for a constant rate write "
+                f"'{{lipschitz: {text}}}'.",
+            )
+        return Drift(modulus, None, text, drift.location)
+    return _combined(drift, value, path, ctx)
+
+
+def _combined(drift: YMap, kind_node: YNode, path: str, ctx: _Context) -> Drift:
+    kind = _scalar(kind_node, f"{path}.combine", "sum").text.strip()
+    if kind not in COMBINES:
+        matches = difflib.get_close_matches(kind, COMBINES, n=1, cutoff=0.6)
+        guess = f"Did you mean {matches[0]!r}? " if matches else ""
+        raise SpecError(
+            f"unknown way to combine drifts {quoted(kind)}",
+            kind_node.location,
+            f"{path}.combine",
+            f"{guess}Write sum, max or orthogonal.",
+        )
+    sources_node = drift.get("sources")
+    if sources_node is None:
+        raise SpecError(
+            "a combined drift needs 'sources'",
+            drift.location,
+            path,
+            "Write e.g. '{combine: sum, sources: [{lipschitz: 1}, {lipschitz: 2}]}'.",
+        )
+    ctx.visit(f"{path}.sources", sources_node)
+    items = _sequence(sources_node, f"{path}.sources", "[{lipschitz: 1}, {lipschitz: 2}]").items
+    if not items or len(items) > MAX_DRIFT_SOURCES:
+        raise SpecError(
+            f"a combined drift needs 1 to {MAX_DRIFT_SOURCES} sources, found {len(items)}",
+            sources_node.location,
+            f"{path}.sources",
+            "Write e.g. 'sources: [{lipschitz: 1}, {lipschitz: 2}]'.",
+        )
+    sources = []
+    for i, item in enumerate(items):
+        item_path = f"{path}.sources[{i}]"
+        ctx.visit(item_path, item)
+        sources.append(_drift(item, item_path, ctx))
+    moduli = [source.modulus for source in sources]
+    if kind == "sum":
+        modulus = sympy.Add(*moduli)
+    elif kind == "max":
+        modulus = sympy.Max(*moduli)
+    else:
+        modulus = sympy.sqrt(sympy.Add(*(w**2 for w in moduli)))
+    text = f"{kind}({', '.join(source.text for source in sources)})"
+    return Drift(modulus, None, text, drift.location)
