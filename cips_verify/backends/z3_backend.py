@@ -60,11 +60,14 @@ def _value_text(value: z3.ExprRef) -> str:
 
 
 def _solve_text(smt2: str, timeout_ms: int, nonlinear: bool, names: tuple[str, ...]) -> tuple:
-    assertions = z3.parse_smt2_string(smt2)
+    """Solve in a fresh z3 context, so that models (and the counterexamples printed from them)
+    do not depend on which queries the worker answered before."""
+    ctx = z3.Context()
+    assertions = z3.parse_smt2_string(smt2, ctx=ctx)
     attempts = []
     if nonlinear:
-        attempts.append(("z3 qfnra-nlsat", lambda: z3.Tactic("qfnra-nlsat").solver()))
-    attempts.append(("z3 default", z3.Solver))
+        attempts.append(("z3 qfnra-nlsat", lambda: z3.Tactic("qfnra-nlsat", ctx).solver()))
+    attempts.append(("z3 default", lambda: z3.Solver(ctx=ctx)))
     start = time.monotonic()
     reason = ""
     for engine, make in attempts:
@@ -81,7 +84,7 @@ def _solve_text(smt2: str, timeout_ms: int, nonlinear: bool, names: tuple[str, .
             model = solver.model()
             values = []
             for name in names:
-                values.append((name, _value_text(model.eval(z3.Real(name), model_completion=True))))
+                values.append((name, _value_text(model.eval(z3.Real(name, ctx), model_completion=True))))
             return ("sat", engine, tuple(values), "")
         reason = f"{engine}: {solver.reason_unknown()}"
     return ("unknown", attempts[-1][0], (), reason or "timeout")

@@ -138,8 +138,10 @@ def _piece(ctx: Context, sp, piece, name: str, outcome: Outcome) -> str:
     texts.append(f"inner set {{x in box : q(x) >= 0}}, {inner.describe()}; SDP {solved:.2f} s, "
                  f"exact check {exact.seconds:.2f} s: {'verified' if exact.status == 'unsat' else exact.reason}")
     if len(ctx.model.symbols) <= NLSAT_DIMENSION:
+        # a second opinion, reported in the summary but not part of the evidence: the verdict
+        # rests on the exact certificate, and an answer that depends on the machine's speed
+        # (a timeout) must not make certificate files differ between machines
         answer = ctx.backend.solve(query, min(ctx.timeout_s, CROSS_CHECK_S))
-        outcome.sent.append(Sent(query.name, "unsat", answer.status, answer.engine, answer.seconds, answer.smt2, answer.reason))
         if answer.status == "sat":  # a certificate the checker accepts cannot have a counterexample
             outcome.verdict = _worse(outcome.verdict, Verdict.ERROR)
             texts.append("z3 found a counterexample to a verified certificate: an internal error, please report it")

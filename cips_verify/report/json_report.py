@@ -53,12 +53,11 @@ def report_dict(report: Report, with_formulas: bool = True) -> dict:
     }
 
 
-def render(reports: list[Report], exit_code: int | None = None, several: bool = False) -> str:
+def render(reports: list[Report], exit_code: int, several: bool) -> str:
     """One spec: its report object. Several paths (or a directory): `{exit_code, reports}`,
     where exit_code is the process's own (invalid specs, which have no report, count too)."""
     if len(reports) == 1 and not several:
         data = report_dict(reports[0])
     else:
-        code = exit_code if exit_code is not None else max(int(r.exit_code) for r in reports)
-        data = {"schema": SCHEMA, "exit_code": int(code), "reports": [report_dict(r) for r in reports]}
+        data = {"schema": SCHEMA, "exit_code": int(exit_code), "reports": [report_dict(r) for r in reports]}
     return json.dumps(data, indent=2, sort_keys=True) + "\n"

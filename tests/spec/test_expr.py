@@ -371,6 +371,7 @@ def test_the_parser_never_calls_an_interpreter_of_strings(source: Path) -> None:
 
 def test_parsing_works_with_the_interpreters_disabled(monkeypatch: pytest.MonkeyPatch) -> None:
     """sympy sympifies numbers internally; what must never happen is a *string* being read."""
+    parse("max(0.55*gap, 0.95*sqrt(e)) + 2**(1/2) - abs(-1)/3")  # let sympy finish its lazy imports first
     sympify_module = importlib.import_module("sympy.core.sympify")
     real_sympify = sympify_module.sympify
 
