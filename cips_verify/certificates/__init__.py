@@ -4,8 +4,8 @@
     writer.py   check.Report -> certificate file (`cips-verify check --certificate(s)`)
     evidence.py closed facts for obligations decided by exact arithmetic
     recheck.py  the independent re-checker (`cips-verify recheck`), with smtlib.py (exact
-                evaluation of SMT-LIB2 over the rationals) and solvers.py (z3 and cvc5 in
-                killable workers)
+                evaluation of SMT-LIB2 over the rationals), exact.py (its own exact checker of
+                SOS and identity certificates) and solvers.py (z3 and cvc5 in killable workers)
 
 This file imports nothing, so that importing the re-checker pulls in nothing else of
 cips_verify (STYLE principle 5; tests/certificates asserts it).

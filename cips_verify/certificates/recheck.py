@@ -19,7 +19,13 @@ refutation: it is then a re-verified refutation); 1 a certificate is refuted, ta
 stale; 2 a solver could not decide or the solvers disagreed; 3 not a readable certificate, or
 one from a newer format. With several files the worst wins: 3, then 1, then 2.
 
-This module imports nothing from cips_verify outside this package's format, smtlib and
+- every query decided by an exact SOS or identity certificate is re-verified by this package's
+  own exact checker (`exact`: the identity in exact rationals, exact PSD Gram matrices, a second
+  implementation independent of `cips_verify.sos.verify`), and its claim must cover the query
+  it is attached to (its constraint, region, norm and radius), so a certificate of another
+  claim is refused.
+
+This module imports nothing from cips_verify outside this package's format, smtlib, exact and
 solvers modules, which import nothing from cips_verify either (a test asserts it).
 """
 
@@ -33,7 +39,7 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 from pathlib import Path
 
-from . import smtlib
+from . import exact, smtlib
 from .format import FORMAT, STATUSES, VERDICTS, VERSION, digest, spec_sha256
 from .solvers import Pair
 
@@ -60,6 +66,7 @@ class Outcome:
     findings: list[Finding] = field(default_factory=list)
     solved: int = 0  # queries re-solved by both solvers with the recorded answer
     exact: int = 0  # sat models and counterexamples re-evaluated exactly
+    certified: int = 0  # queries decided by an exact certificate, re-verified by `exact`
     unchecked: list[str] = field(default_factory=list)  # decided without queries: nothing to re-solve
 
     @property
@@ -239,8 +246,7 @@ def _query(pair: Pair, ob: dict, j: int, q: dict, timeout_s: float, out: Outcome
             return
         out.exact += 1
     if q.get("certificate"):
-        out.add(UNDECIDED, where, f"decided by an exact certificate ({q['engine']}), which this re-checker does not "
-                "verify (format 1 re-solves SMT-LIB2 only; z3 and cvc5 do not decide such inclusions in time)")
+        _certified(pair, where, q, script, timeout_s, out)
         return
     answers = pair.solve(q["smt2"], timeout_s)
     decided = [a for a in answers if a.status in ("sat", "unsat")]
@@ -262,6 +268,46 @@ def _query(pair: Pair, ob: dict, j: int, q: dict, timeout_s: float, out: Outcome
                 return
             out.exact += exact is True
     out.solved += 1
+
+
+def _certified(pair: Pair, where: str, q: dict, script: smtlib.Script, timeout_s: float, out: Outcome) -> None:
+    """A query decided by an exact erosion certificate: check the certificate ourselves.
+
+    (b) `exact.failure`: its identity holds and its Gram matrices are PSD, in exact rationals,
+    with premises rebuilt from its claim; (a) `exact.cover`: the claim makes this very query
+    unsat (its g(x + u) < 0 atom is the claim's constraint, and the query entails each premise:
+    as an atom of its own, or by a small residual query both z3 and cvc5 must answer unsat).
+    Neither solver is asked the query itself: z3 and cvc5 do not decide such inclusions in time.
+    """
+    if q["status"] != "unsat" or q["expect"] != "unsat":
+        out.add(REFUTED, where, f"records {q['status']} from an exact certificate, which can only prove unsat")
+        return
+    try:
+        claim = exact.read(q["certificate"])
+    except exact.ExactError as exc:
+        out.add(INVALID, where, f"its exact certificate cannot be read: {exc}")
+        return
+    why = exact.failure(claim)
+    if why is not None:
+        out.add(REFUTED, where, f"its exact certificate ({q['engine']}) does not prove its claim: {why}")
+        return
+    covered = exact.cover(claim, script.constants, script.assertions)
+    if covered.mismatch is not None:
+        out.add(REFUTED, where, f"its exact certificate does not decide this query: {covered.mismatch}")
+        return
+    for premise, text in covered.residuals:
+        answers = pair.solve(text, timeout_s)
+        said = ", ".join(f"{a.solver} {a.status}" + (f" ({a.reason})" if a.reason else "") for a in answers)
+        if all(a.status == "unsat" for a in answers):
+            continue
+        if any(a.status == "sat" for a in answers) and not any(a.status == "unsat" for a in answers):
+            out.add(REFUTED, where, f"its exact certificate does not decide this query: the query does not imply "
+                    f"the claim's {premise} ({said}): it is a certificate of another claim (region, radius or norm)")
+        else:
+            out.add(UNDECIDED, where, f"the exact certificate verified, but not that the query implies the claim's "
+                    f"{premise}: {said}")
+        return
+    out.certified += 1
 
 
 def _witness(pair: Pair, ob: dict, timeout_s: float, out: Outcome) -> None:
@@ -351,6 +397,8 @@ def describe(out: Outcome) -> str:
     if out.spec:
         head += f"  {out.spec}, verdict {out.verdict}; {out.solved} queries re-solved by z3 and cvc5, {out.exact} models " \
                 f"and counterexamples re-evaluated exactly"
+        if out.certified:
+            head += f", {out.certified} exact certificates re-verified"
         if out.unchecked:
             head += f"; no queries to re-solve: {', '.join(out.unchecked)}"
     lines = [head] + [f"  {LABEL[f.code]:11} {f.where}: {f.message}" for f in out.findings]

@@ -10,7 +10,7 @@ from pathlib import Path
 from .conftest import ROOT
 
 PACKAGE = ROOT / "cips_verify" / "certificates"
-TRUSTED = ("recheck", "format", "smtlib", "solvers")  # the re-checker and what it may import
+TRUSTED = ("recheck", "format", "smtlib", "exact", "solvers")  # the re-checker and what it may import
 STDLIB = set(sys.stdlib_module_names)
 
 
@@ -50,7 +50,7 @@ class Block(importlib.abc.MetaPathFinder):
         return None
 sys.meta_path.insert(0, Block())
 from cips_verify.certificates import recheck
-code = recheck.main(["certificates/v2v_platoon_published.json"])
+code = recheck.main(["certificates/v2v_platoon_published.json", "certificates/cassini_peanut.json"])
 loaded = sorted(m for m in sys.modules if m.startswith("cips_verify"))
 print(loaded)
 raise SystemExit(code)
@@ -60,6 +60,7 @@ raise SystemExit(code)
 def test_recheck_runs_with_the_rest_of_the_package_unimportable():
     done = subprocess.run([sys.executable, "-c", BLOCKER % (TRUSTED,)], cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stdout + done.stderr
-    assert "RE-VERIFIED" in done.stdout
+    assert done.stdout.count("RE-VERIFIED") == 2
+    assert "2 exact certificates re-verified" in done.stdout  # the SOS certificates, by exact.py alone
     loaded = eval(done.stdout.strip().splitlines()[-1])  # the list printed above
     assert set(loaded) <= {"cips_verify", "cips_verify.certificates", *(f"cips_verify.certificates.{m}" for m in TRUSTED)}

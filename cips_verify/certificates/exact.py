@@ -1,0 +1,515 @@
+"""The re-checker's own exact checker of erosion (SOS and identity) certificates.
+
+A query that `check` decided by an exact certificate (`erosion.sos`, and above 2-D the identity
+certificates of `erosion.soundness` and `sampling.latency_safety`) carries the certificate in
+the certificate file: a claim
+
+    for every x with region_k(x) >= 0 (all k) and every u in the closed ball |u| <= radius
+    of the claim's norm:  constraint(x + u) >= 0
+
+and its evidence, an identity in scaled variables x = center + halfwidth * y, u = displacement * w,
+
+    scale * constraint(x + u) = sum_m prod(premises of m) * SOS_m + SOS_0,
+
+each SOS given by exact Gram matrices over monomial bases. `failure` decides, with
+`fractions.Fraction` only, that the identity holds coefficient by coefficient and that every
+Gram matrix is positive semidefinite; the premises (the region's polynomials, then the
+displacement ball: 2n halfspaces for the max norm, u' W u <= r^2 for the weighted norm, and the
+euclidean ball for the euclidean and the sum norms: the sum-norm ball lies inside it) are
+rebuilt here from the claim, never read from the certificate. The claim is then a theorem.
+
+`instance` states the claim at the query's own constants, as an SMT-LIB2 assertion, so the
+re-checker can ask z3 and cvc5 that the query AND the claim instance is unsat: since the claim
+is true everywhere, that proves the query unsat, whatever the query is. This is what ties a
+certificate to the query it is attached to: one for another constraint, region, radius or norm
+leaves the conjunction satisfiable (or undecided) and is not accepted.
+
+This deliberately duplicates `cips_verify/sos/verify.py`: it is a second, independent
+implementation (its own polynomial arithmetic and its own PSD test, an exact LDL^T rather than
+fraction-free Bareiss elimination), so that a bug in the code that produced or first checked a
+certificate does not also pass here (STYLE principle 5). It imports only the standard library.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+
+FORMAT = "cips-verify/erosion-certificate/1"
+NORMS = ("euclidean", "weighted", "max", "sum")
+
+Mono = tuple[int, ...]
+Poly = dict[Mono, Fraction]
+
+
+class ExactError(ValueError):
+    """The embedded certificate is not one this checker can read."""
+
+
+@dataclass(frozen=True, slots=True)
+class Gram:
+    basis: tuple[Mono, ...]
+    matrix: tuple[tuple[Fraction, ...], ...]
+
+
+@dataclass(frozen=True, slots=True)
+class Embedded:
+    """An erosion certificate as read from the certificate file (all numbers exact)."""
+
+    coordinates: tuple[str, ...]
+    constraint: Poly
+    region: tuple[Poly, ...]
+    norm: str
+    radius: Fraction
+    weights: tuple[tuple[Fraction, ...], ...] | None
+    center: tuple[Fraction, ...]
+    halfwidth: tuple[Fraction, ...]
+    displacement: Fraction
+    scale: Fraction
+    multipliers: tuple[tuple[tuple[int, ...], tuple[Gram, ...]], ...]
+    sigma: tuple[Gram, ...]
+
+
+# -- reading ----------------------------------------------------------------------------------
+
+
+def _q(value: object) -> Fraction:
+    if not isinstance(value, str | int) or isinstance(value, bool):
+        raise ExactError(f"{value!r} is not an exact number (a string like '3/5')")
+    try:
+        return Fraction(value)
+    except (ValueError, ZeroDivisionError):
+        raise ExactError(f"{value!r} is not an exact number") from None
+
+
+def _mono(data: object, size: int) -> Mono:
+    if not isinstance(data, list) or len(data) != size or any(type(e) is not int or e < 0 for e in data):
+        raise ExactError(f"{data!r} is not a monomial of {size} non-negative integer exponents")
+    return tuple(data)
+
+
+def _poly(data: object, size: int) -> Poly:
+    if not isinstance(data, list):
+        raise ExactError("a polynomial is not a list of [exponents, coefficient]")
+    out: Poly = {}
+    for term in data:
+        if not isinstance(term, list) or len(term) != 2:
+            raise ExactError(f"{term!r} is not a term [exponents, coefficient]")
+        mono = _mono(term[0], size)
+        out[mono] = out.get(mono, Fraction(0)) + _q(term[1])
+    return {m: c for m, c in out.items() if c}
+
+
+def _matrix(data: object, size: int) -> tuple[tuple[Fraction, ...], ...]:
+    if not isinstance(data, list) or len(data) != size or any(not isinstance(r, list) or len(r) != size for r in data):
+        raise ExactError(f"a matrix is not {size} x {size}")
+    return tuple(tuple(_q(v) for v in row) for row in data)
+
+
+def _grams(data: object, nvars: int) -> tuple[Gram, ...]:
+    if not isinstance(data, list):
+        raise ExactError("Gram blocks are not a list")
+    out = []
+    for block in data:
+        if not isinstance(block, dict) or not isinstance(block.get("basis"), list):
+            raise ExactError("a Gram block has no basis")
+        basis = tuple(_mono(m, nvars) for m in block["basis"])
+        out.append(Gram(basis, _matrix(block.get("gram"), len(basis))))
+    return tuple(out)
+
+
+def read(data: object) -> Embedded:
+    """The certificate embedded in a query, validated in shape (not yet in substance)."""
+    if not isinstance(data, dict) or data.get("format") != FORMAT:
+        raise ExactError(f"not an erosion certificate of format {FORMAT!r}")
+    try:
+        claim = data["claim"]
+        coordinates = claim["coordinates"]
+        if not isinstance(coordinates, list) or not coordinates or any(not isinstance(c, str) for c in coordinates):
+            raise ExactError("claim.coordinates is not a non-empty list of names")
+        n = len(coordinates)
+        if claim["norm"] not in NORMS:
+            raise ExactError(f"unknown norm {claim['norm']!r}")
+        weights = None if claim.get("weights") is None else _matrix(claim["weights"], n)
+        if claim["norm"] == "weighted" and weights is None:
+            raise ExactError("the weighted norm needs its weight matrix")
+        multipliers = []
+        for m in data["multipliers"]:
+            premises = m["premises"]
+            if not isinstance(premises, list) or any(type(p) is not int for p in premises):
+                raise ExactError("a multiplier's premises are not a list of indices")
+            multipliers.append((tuple(premises), _grams(m["blocks"], 2 * n)))
+        center, halfwidth = data["center"], data["halfwidth"]
+        if not isinstance(center, list) or not isinstance(halfwidth, list) or len(center) != n or len(halfwidth) != n:
+            raise ExactError("the change of variables does not match the coordinates")
+        return Embedded(
+            coordinates=tuple(coordinates),
+            constraint=_poly(claim["constraint"], n),
+            region=tuple(_poly(r, n) for r in claim["region"]),
+            norm=claim["norm"],
+            radius=_q(claim["radius"]),
+            weights=weights,
+            center=tuple(_q(v) for v in center),
+            halfwidth=tuple(_q(v) for v in halfwidth),
+            displacement=_q(data["displacement"]),
+            scale=_q(data["scale"]),
+            multipliers=tuple(multipliers),
+            sigma=_grams(data["sigma"], 2 * n),
+        )
+    except (KeyError, TypeError) as exc:
+        raise ExactError(f"a part of the certificate is missing or malformed ({exc!r})") from None
+
+
+# -- polynomials over the rationals: {exponents: coefficient} -----------------------------------
+
+
+def _times(a: Poly, b: Poly) -> Poly:
+    out: Poly = {}
+    for ma, ca in a.items():
+        for mb, cb in b.items():
+            m = tuple(i + j for i, j in zip(ma, mb))
+            out[m] = out.get(m, Fraction(0)) + ca * cb
+    return out
+
+
+def _plus(a: Poly, b: Poly, k: Fraction = Fraction(1)) -> Poly:
+    out = dict(a)
+    for m, c in b.items():
+        out[m] = out.get(m, Fraction(0)) + k * c
+    return out
+
+
+def _const(nvars: int, c: Fraction) -> Poly:
+    return {(0,) * nvars: Fraction(c)}
+
+
+def _var(nvars: int, i: int, c: Fraction = Fraction(1)) -> Poly:
+    return {tuple(int(j == i) for j in range(nvars)): Fraction(c)}
+
+
+def _compose(p: Poly, images: list[Poly], nvars: int) -> Poly:
+    """p(images): each variable of p replaced by a polynomial in `nvars` variables."""
+    cache: dict[tuple[int, int], Poly] = {}
+
+    def power(i: int, e: int) -> Poly:
+        if e == 0:
+            return _const(nvars, Fraction(1))
+        if (i, e) not in cache:
+            cache[(i, e)] = _times(power(i, e - 1), images[i])
+        return cache[(i, e)]
+
+    out: Poly = {}
+    for mono, coeff in p.items():
+        term = _const(nvars, coeff)
+        for i, e in enumerate(mono):
+            if e:
+                term = _times(term, power(i, e))
+        out = _plus(out, term)
+    return out
+
+
+def _sos(blocks: tuple[Gram, ...], nvars: int) -> Poly:
+    """sum over blocks of basis' G basis."""
+    out: Poly = {}
+    for b in blocks:
+        for i, mi in enumerate(b.basis):
+            for j, mj in enumerate(b.basis):
+                if b.matrix[i][j]:
+                    m = tuple(p + q for p, q in zip(mi, mj))
+                    out[m] = out.get(m, Fraction(0)) + b.matrix[i][j]
+    return out
+
+
+def psd(matrix: tuple[tuple[Fraction, ...], ...]) -> bool:
+    """Exact positive semidefiniteness of a symmetric rational matrix, by LDL^T in Fractions.
+
+    Eliminate one index at a time: a negative diagonal entry refutes; a zero diagonal entry is
+    allowed only when the rest of its row is zero (the index then drops out); a positive one is
+    pivoted on, leaving the Schur complement, which is PSD exactly when the matrix is.
+    """
+    a = [list(row) for row in matrix]
+    n = len(a)
+    if any(a[i][j] != a[j][i] for i in range(n) for j in range(i)):
+        return False
+    live = list(range(n))
+    while live:
+        k = live.pop(0)
+        pivot = a[k][k]
+        if pivot < 0:
+            return False
+        if pivot == 0:
+            if any(a[k][j] != 0 for j in live):
+                return False
+            continue
+        for i in live:
+            factor = a[i][k] / pivot
+            if factor:
+                for j in live:
+                    a[i][j] -= factor * a[k][j]
+    return True
+
+
+# -- the checks -------------------------------------------------------------------------------
+
+
+def premises(c: Embedded) -> list[Poly]:
+    """The claim's premises in the scaled variables (y_1..y_n, w_1..w_n), rebuilt from the claim."""
+    n = len(c.coordinates)
+    nv = 2 * n
+    x = [_plus(_const(nv, c.center[i]), _var(nv, i, c.halfwidth[i])) for i in range(n)]
+    out = [_compose(r, x, nv) for r in c.region]
+    u = [_var(nv, n + i, c.displacement) for i in range(n)]
+    if c.norm == "max":
+        for i in range(n):
+            out.append(_plus(_const(nv, c.radius), u[i], Fraction(-1)))  # r - u_i >= 0
+            out.append(_plus(_const(nv, c.radius), u[i]))  # r + u_i >= 0
+        return out
+    weights = c.weights if c.norm == "weighted" else None
+    ball = _const(nv, c.radius * c.radius)
+    for i in range(n):
+        for j in range(n):
+            wij = (weights[i][j] if weights is not None else Fraction(int(i == j)))
+            if wij:
+                ball = _plus(ball, _times(u[i], u[j]), -wij)
+    out.append(ball)
+    return out
+
+
+def failure(c: Embedded) -> str | None:
+    """Why the certificate does not prove its claim, or None when it does (exactly)."""
+    n = len(c.coordinates)
+    nv = 2 * n
+    if any(len(m) != n for p in (c.constraint, *c.region) for m in p):
+        return "a polynomial of the claim has the wrong number of variables"
+    if c.radius < 0:
+        return f"the radius {c.radius} is negative"
+    if c.scale <= 0:
+        return f"the scale {c.scale} is not positive"
+    if c.displacement == 0 or any(h == 0 for h in c.halfwidth):
+        return "the change of variables is not invertible (a zero scale factor)"
+    if c.norm == "weighted" and not psd(c.weights):
+        return "the weight matrix of the norm is not positive semidefinite"
+    facts = premises(c)
+    shifted = [_plus(_plus(_const(nv, c.center[i]), _var(nv, i, c.halfwidth[i])), _var(nv, n + i, c.displacement))
+               for i in range(n)]
+    difference = {m: v * c.scale for m, v in _compose(c.constraint, shifted, nv).items()}
+    for index, (used, blocks) in enumerate(c.multipliers):
+        if any(not 0 <= p < len(facts) for p in used):
+            return f"multiplier {index} names premise {used}, but the claim has {len(facts)} premises"
+        product = _const(nv, Fraction(1))
+        for p in used:
+            product = _times(product, facts[p])
+        difference = _plus(difference, _times(product, _sos(blocks, nv)), Fraction(-1))
+    difference = _plus(difference, _sos(c.sigma, nv), Fraction(-1))
+    residue = sorted(m for m, v in difference.items() if v)
+    if residue:
+        return (f"the polynomial identity fails at {len(residue)} monomials (e.g. exponents {list(residue[0])}: "
+                f"the two sides differ by {difference[residue[0]]})")
+    grams = [(f"multiplier {i} block {j}", b) for i, (_, bs) in enumerate(c.multipliers) for j, b in enumerate(bs)]
+    grams += [(f"sigma block {j}", b) for j, b in enumerate(c.sigma)]
+    for where, b in grams:
+        if not psd(b.matrix):
+            return f"the Gram matrix of {where} (size {len(b.basis)}) is not positive semidefinite"
+    return None
+
+
+# -- the claim at the query's constants --------------------------------------------------------
+
+
+def _lit(v: Fraction) -> str:
+    body = f"(/ {abs(v.numerator)}.0 {v.denominator}.0)" if v.denominator != 1 else f"{abs(v.numerator)}.0"
+    return f"(- {body})" if v < 0 else body
+
+
+def _smt(p: Poly, args: list[str]) -> str:
+    """A polynomial of the coordinates, evaluated at SMT-LIB2 terms `args`."""
+    terms = []
+    for mono, coeff in sorted(p.items()):
+        factors = [_lit(coeff)] + [a for a, e in zip(args, mono) for _ in range(e)]
+        terms.append(factors[0] if len(factors) == 1 else f"(* {' '.join(factors)})")
+    if not terms:
+        return "0.0"
+    return terms[0] if len(terms) == 1 else f"(+ {' '.join(terms)})"
+
+
+def instance(c: Embedded, x: list[str], u: list[str]) -> str:
+    """The claim at the points x and u (SMT-LIB2 constant names): premises imply g(x + u) >= 0.
+
+    The displacement premise is the one `failure` used (for the sum norm, the euclidean ball
+    that contains the sum-norm ball), so the assertion is exactly what was proved.
+    """
+    n = len(c.coordinates)
+    parts = [f"(>= {_smt(r, x)} 0.0)" for r in c.region]
+    if c.norm == "max":
+        parts += [f"(<= (- {c_u}) {_lit(c.radius)})" for c_u in u] + [f"(<= {c_u} {_lit(c.radius)})" for c_u in u]
+    else:
+        squares = []
+        for i in range(n):
+            for j in range(n):
+                wij = c.weights[i][j] if c.norm == "weighted" else Fraction(int(i == j))
+                if wij:
+                    squares.append(f"(* {_lit(wij)} {u[i]} {u[j]})")
+        ball = squares[0] if len(squares) == 1 else f"(+ {' '.join(squares)})"
+        parts.append(f"(<= {ball} {_lit(c.radius * c.radius)})")
+    shifted = [f"(+ {a} {b})" for a, b in zip(x, u)]
+    hypothesis = parts[0] if len(parts) == 1 else f"(and {' '.join(parts)})"
+    return f"(assert (=> {hypothesis} (>= {_smt(c.constraint, shifted)} 0.0)))\n"
+
+
+# -- does the proved claim cover the query it is attached to? ---------------------------------
+#
+# The query is read as a conjunction of polynomial atoms `P > 0` / `P >= 0` over its constants
+# (lets expanded; any other top-level conjunct is set aside, which only weakens the query, so
+# it is sound). With x the claim's coordinates and u their `u_` displacements, the claim makes
+# the query unsat when (1) one atom is g(x + u) < 0 (a positive multiple of -g(x+u) > 0) and
+# (2) the query entails every premise at x and u. A premise that is an atom of the query (up to
+# a positive factor) is entailed outright; any other is left to z3 and cvc5 as a small residual
+# query: the query's atoms over x alone (for a region premise) or without x (for the ball),
+# and the premise negated, which must be unsat.
+
+Atom = tuple[Poly, str]  # (P, ">") or (P, ">="): P > 0, P >= 0
+
+
+def _as_poly(term, env: dict, index: dict[str, int], nv: int) -> Poly | None:
+    if isinstance(term, Fraction):
+        return _const(nv, term) if term else {}
+    if isinstance(term, str):
+        if term in env:
+            value = env[term]
+            return value if isinstance(value, dict) else None
+        return _var(nv, index[term]) if term in index else None
+    head, args = term[0], term[1:]
+    if head == "let":
+        return _as_poly(args[1], _bind(args[0], env, index, nv), index, nv)
+    values = [_as_poly(a, env, index, nv) for a in args]
+    if any(v is None for v in values) or not values:
+        return None
+    if head == "+":
+        out: Poly = {}
+        for v in values:
+            out = _plus(out, v)
+        return out
+    if head == "-":
+        if len(values) == 1:
+            return {m: -c for m, c in values[0].items()}
+        out = values[0]
+        for v in values[1:]:
+            out = _plus(out, v, Fraction(-1))
+        return out
+    if head == "*":
+        out = _const(nv, Fraction(1))
+        for v in values:
+            out = _times(out, v)
+        return out
+    if head == "/":
+        out = values[0]
+        for v in values[1:]:
+            if set(v) - {(0,) * nv} or not v:
+                return None  # division by a non-constant or by zero: not a polynomial
+            out = {m: c / v[(0,) * nv] for m, c in out.items()}
+        return out
+    return None
+
+
+def _bind(bindings, env: dict, index: dict[str, int], nv: int) -> dict:
+    inner = dict(env)
+    for name, bound in bindings:  # parallel binding
+        value = _as_poly(bound, env, index, nv)
+        inner[name] = value if value is not None else _as_atoms(bound, env, index, nv)
+    return inner
+
+
+_REL = {">": (">", 1), ">=": (">=", 1), "<": (">", -1), "<=": (">=", -1)}
+
+
+def _as_atoms(term, env: dict, index: dict[str, int], nv: int) -> list[Atom]:
+    """The atoms a conjunct asserts (an unreadable conjunct asserts none we use)."""
+    if isinstance(term, str):
+        value = env.get(term)
+        return value if isinstance(value, list) else []
+    if not isinstance(term, tuple) or not term:
+        return []
+    head, args = term[0], term[1:]
+    if head == "let":
+        return _as_atoms(args[1], _bind(args[0], env, index, nv), index, nv)
+    if head == "and":
+        return [a for arg in args for a in _as_atoms(arg, env, index, nv)]
+    if head in _REL and len(args) >= 2:
+        rel, sign = _REL[head]
+        sides = [_as_poly(a, env, index, nv) for a in args]
+        if any(s is None for s in sides):
+            return []
+        return [({m: c * sign for m, c in _plus(a, b, Fraction(-1)).items() if c}, rel) for a, b in zip(sides, sides[1:])]
+    return []
+
+
+def _multiple(p: Poly, q: Poly) -> bool:
+    """p = lambda * q for some lambda > 0 (both nonzero)."""
+    p = {m: c for m, c in p.items() if c}
+    q = {m: c for m, c in q.items() if c}
+    if not q or set(p) != set(q):
+        return False
+    m0 = next(iter(q))
+    ratio = p[m0] / q[m0]
+    return ratio > 0 and all(p[m] == ratio * q[m] for m in q)
+
+
+def _smt_over(p: Poly, names: tuple[str, ...]) -> str:
+    return _smt(p, list(names))
+
+
+@dataclass(frozen=True, slots=True)
+class Cover:
+    mismatch: str | None  # the certificate is for another claim (or the query cannot be read)
+    residuals: tuple[tuple[str, str], ...]  # (premise, SMT-LIB2 text that must be unsat)
+
+
+def cover(c: Embedded, constants: tuple[str, ...], assertions: tuple) -> Cover:
+    """How the proved claim makes the query (its parsed SMT-LIB2) unsat, or why it does not."""
+    index = {name: i for i, name in enumerate(constants)}
+    nv = len(constants)
+    n = len(c.coordinates)
+    xs, us = list(c.coordinates), [f"u_{name}" for name in c.coordinates]
+    missing = [name for name in xs + us if name not in index]
+    if missing:
+        return Cover(f"the certificate's claim is over {', '.join(xs)} (and displacements u_...), but the query "
+                     f"has no constant {', '.join(missing)}: it is a certificate of another claim", ())
+    atoms = [a for t in assertions for a in _as_atoms(t, {}, index, nv)]
+    x = [_var(nv, index[name]) for name in xs]
+    u = [_var(nv, index[name]) for name in us]
+    target = _compose(c.constraint, [_plus(a, b) for a, b in zip(x, u)], nv)
+    negated = {m: -v for m, v in target.items()}
+    if not any(rel == ">" and _multiple(p, negated) for p, rel in atoms):
+        return Cover("the query asks for no point with g(x + u) < 0 for the certificate's constraint g: it is a "
+                     "certificate of another constraint (or space)", ())
+    wanted: list[tuple[str, Poly, bool]] = [(f"region premise {k}", _compose(r, x, nv), True) for k, r in enumerate(c.region)]
+    if c.norm == "max":
+        for i in range(n):
+            wanted.append((f"|u_{xs[i]}| <= {c.radius}", _plus(_const(nv, c.radius), u[i], Fraction(-1)), False))
+            wanted.append((f"|u_{xs[i]}| <= {c.radius}", _plus(_const(nv, c.radius), u[i]), False))
+    else:
+        ball = _const(nv, c.radius * c.radius)
+        for i in range(n):
+            for j in range(n):
+                wij = c.weights[i][j] if c.norm == "weighted" else Fraction(int(i == j))
+                if wij:
+                    ball = _plus(ball, _times(u[i], u[j]), -wij)
+        wanted.append((f"|u| <= {c.radius} ({'weighted' if c.norm == 'weighted' else 'euclidean'} ball)", ball, False))
+    xvars = {index[name] for name in xs}
+    residuals = []
+    for label, premise, over_x in wanted:
+        premise = {m: v for m, v in premise.items() if v}
+        if not premise or (set(premise) == {(0,) * nv} and premise[(0,) * nv] > 0) or any(
+                _multiple(p, premise) for p, _ in atoms):
+            continue  # trivially true, or an atom of the query
+        def uses_x(p: Poly) -> bool:
+            return any(m[i] for m in p for i in xvars)
+        def only_x(p: Poly) -> bool:
+            return all(m[i] == 0 for m in p for i in range(nv) if i not in xvars)
+        kept = [(p, rel) for p, rel in atoms if (only_x(p) if over_x else not uses_x(p))]
+        used = sorted({i for p, _ in kept + [(premise, "")] for m in p for i in range(nv) if m[i]})
+        lines = [f"(declare-fun {constants[i]} () Real)" for i in used]
+        lines += [f"(assert ({rel} {_smt_over(p, constants)} 0.0))" for p, rel in kept]
+        lines += [f"(assert (< {_smt_over(premise, constants)} 0.0))", "(check-sat)"]
+        residuals.append((label, "\n".join(lines) + "\n"))
+    return Cover(None, tuple(residuals))
