@@ -43,6 +43,14 @@ def rational(value: Any) -> Fraction:
     raise TypeError(f"{value!r} is not rational")
 
 
+def number(value: Any) -> sympy.Expr:
+    """An internal number (int, Fraction, numpy integer, sympy value) as sympy.
+
+    `strict=True`: sympy refuses strings here, so no text can ever be parsed on this path.
+    """
+    return sympy.sympify(value, strict=True)
+
+
 def exact_sign(value: Any) -> int:
     """The sign of a real algebraic number, exactly.
 
@@ -53,7 +61,7 @@ def exact_sign(value: Any) -> int:
     """
     if isinstance(value, (int, np.integer, Fraction)):
         return int(value > 0) - int(value < 0)
-    v = sympy.sympify(value)
+    v = number(value)
     if v.is_Rational:
         return (v.p > 0) - (v.p < 0)
     approx, scale = _estimate(v)
@@ -100,7 +108,7 @@ def _exact(value: Any) -> Any:
         return value
     if isinstance(value, numbers.Integral):
         return Fraction(int(value))
-    v = sympy.sympify(value)
+    v = number(value)
     return rational(v) if v.is_Rational else v
 
 
@@ -109,7 +117,7 @@ def _exact_sqrt(value: Any) -> Any:
         n, d = math.isqrt(value.numerator), math.isqrt(value.denominator)
         if n * n == value.numerator and d * d == value.denominator:
             return Fraction(n, d)
-    return _exact(sympy.sqrt(sympy.sympify(value)))
+    return _exact(sympy.sqrt(number(value)))
 
 
 def _exact_min(a: Any, b: Any) -> Any:

@@ -17,7 +17,7 @@ from fractions import Fraction
 import sympy
 
 from ..model import Model
-from .arith import rational
+from .arith import rational, number
 
 
 @dataclass(frozen=True, slots=True)
@@ -48,7 +48,7 @@ class Clock:
 
     def ticks_at_most(self, seconds: sympy.Expr) -> int:
         """The latest tick not after an exact instant (rounded down: an earlier request is safe)."""
-        value = sympy.sympify(seconds) / sympy.Rational(self.quantum.numerator, self.quantum.denominator)
+        value = number(seconds) / sympy.Rational(self.quantum.numerator, self.quantum.denominator)
         return int(sympy.floor(value))
 
     def seconds(self, tick: int) -> Fraction:

@@ -24,7 +24,7 @@ import sympy
 from ..errors import SpecError
 from ..model import Model, Piece
 from ..model.shapes import Ellipsoid, Halfspace
-from .arith import Arith, evaluate, exact_sign, rational
+from .arith import Arith, evaluate, exact_sign, rational, number
 
 _DIGITS = 12  # a direction that is not rational is rounded to this many digits, then shortened
 
@@ -125,9 +125,9 @@ def exit_direction(model: Model, piece: Piece) -> tuple[Fraction, ...]:
             away = [1] + [0] * (len(away) - 1)
         if not shape.inside:
             away = [-v for v in away]
-        length = norm.value(tuple(sympy.sympify(v) for v in away))
+        length = norm.value(tuple(number(v) for v in away))
         direction = [v / length for v in away]
-    return _rational_unit(model, [sympy.sympify(v) for v in direction])
+    return _rational_unit(model, [number(v) for v in direction])
 
 
 def _rational_unit(model: Model, direction: list[sympy.Expr]) -> tuple[Fraction, ...]:

@@ -24,7 +24,7 @@ from ..errors import SpecError
 from ..model import Model
 from ..numbers import constraint_text, show
 from ..quantities import Quantities
-from .arith import exact_sign
+from .arith import exact_sign, number
 from .geometry import Region, region
 
 
@@ -62,7 +62,7 @@ def _tau_star(q: Quantities) -> sympy.Expr | None:
 
 
 def _at_most(a: sympy.Expr, b: sympy.Expr | None) -> bool:
-    return b is None or exact_sign(sympy.sympify(b) - sympy.sympify(a)) >= 0
+    return b is None or exact_sign(number(b) - number(a)) >= 0
 
 
 def _region_text(constraints: tuple[sympy.Expr, ...]) -> str:

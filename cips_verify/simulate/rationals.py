@@ -133,7 +133,7 @@ class Rationals:
 
     def sqrt(self) -> "Rationals | None":
         """The exact square root when every element is the square of a rational, else None."""
-        num, den = self.num * self.den, self.den * self.den  # sqrt(n/d) = sqrt(n d) / d
+        num = self.num * self.den  # sqrt(n/d) = sqrt(n d) / d
         roots = np.frompyfunc(lambda v: math.isqrt(v) if v >= 0 else -1, 1, 1)(num)
         if np.all(roots * roots == num):
             return Rationals(roots, self.den)

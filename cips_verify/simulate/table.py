@@ -18,7 +18,7 @@ from typing import Any
 import sympy
 
 from ..numbers import nearest_double, show
-from .arith import exact_sign
+from .arith import exact_sign, number
 from .engine import Run
 from .safety import Tie
 
@@ -62,7 +62,7 @@ def _less(a: Any, b: Any) -> bool:
     """a < b: exactly, unless the run was in float mode."""
     if isinstance(a, float) or isinstance(b, float):
         return float(a) < float(b)
-    return exact_sign(sympy.sympify(a) - sympy.sympify(b)) < 0
+    return exact_sign(number(a) - number(b)) < 0
 
 
 def _least(values: list[Any], key: Any = lambda v: v) -> Any:
@@ -105,7 +105,7 @@ def tabulate(spec: str, runs_by_policy: list[list[Run]], constraints: tuple[str,
 def _number(value: Any, digits: int = 4) -> str:
     if isinstance(value, float):
         return f"{value:+.{digits}g}" if value else "0"
-    v = sympy.sympify(value)
+    v = number(value)
     return ("+" if exact_sign(v) > 0 else "") + show(v, digits)
 
 
@@ -178,7 +178,7 @@ def markdown(table: Table) -> str:
 def _json_number(value: Any) -> dict[str, Any]:
     if isinstance(value, float):
         return {"exact": None, "value": value}
-    v = sympy.sympify(value)
+    v = number(value)
     return {"exact": str(v), "value": nearest_double(v)}
 
 

@@ -71,7 +71,7 @@ def extract_model(model: z3.ModelRef, assertions: list[z3.BoolRef]) -> dict[str,
     Keys are `name` for constants and `f(v1, v2)` for applications, the arguments evaluated in
     the model, e.g. `{"c(3/10)": "111/20"}`.
     """
-    out: dict[str, str] = {}
+    out: dict[str, str] = {}  # model.eval is z3's evaluation of a term in a model, not Python's eval
     for term in _uninterpreted_apps(assertions):
         decl = term.decl()
         if decl.arity() == 0:
