@@ -84,8 +84,7 @@ def _solve_text(smt2: str, timeout_ms: int, nonlinear: bool, names: tuple[str, .
             model = solver.model()
             values = []
             for name in names:
-                # z3's model evaluation of a variable, not Python's eval
-                values.append((name, _value_text(model.eval(z3.Real(name, ctx), model_completion=True))))
+                values.append((name, _value_text(model.eval(z3.Real(name, ctx), model_completion=True))))  # z3, not eval
             return ("sat", engine, tuple(values), "")
         reason = f"{engine}: {solver.reason_unknown()}"
     return ("unknown", attempts[-1][0], (), reason or "timeout")

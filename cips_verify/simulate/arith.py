@@ -48,7 +48,7 @@ def number(value: Any) -> sympy.Expr:
 
     `strict=True`: sympy refuses strings here, so no text can ever be parsed on this path.
     """
-    return sympy.sympify(value, strict=True)
+    return sympy.sympify(value, strict=True)  # strict: never parses a string (see docstring)
 
 
 def exact_sign(value: Any) -> int:

@@ -78,10 +78,10 @@ def extract_model(model: z3.ModelRef, assertions: list[z3.BoolRef]) -> dict[str,
             key = decl.name()
         else:
             args = ", ".join(
-                value_text(model.eval(arg, model_completion=True)) for arg in term.children()
+                value_text(model.eval(arg, model_completion=True)) for arg in term.children()  # z3 model.eval
             )
             key = f"{decl.name()}({args})"
-        out.setdefault(key, value_text(model.eval(term, model_completion=True)))
+        out.setdefault(key, value_text(model.eval(term, model_completion=True)))  # z3, not Python eval
     return out
 
 
@@ -89,7 +89,7 @@ def _model_check(model: z3.ModelRef, assertions: list[z3.BoolRef]) -> str | None
     """None if every assertion is true in the model; else a description of the first failure."""
     unchecked = 0
     for a in assertions:
-        v = model.eval(a, model_completion=True)
+        v = model.eval(a, model_completion=True)  # z3's model evaluation, not Python's eval
         if z3.is_false(v):
             return f"model does not satisfy: {a}"
         if not z3.is_true(v):

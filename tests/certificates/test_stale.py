@@ -7,6 +7,8 @@ specs in a run (here two parallel processes, as `--jobs 2`).
 
 from __future__ import annotations
 
+import re
+
 import pytest
 
 from .conftest import CERTIFICATES, REGENERATE, SPECS, cli, load
@@ -37,10 +39,15 @@ def test_regeneration_covers_every_spec(regenerated):
     assert specs == {p.stem for p in regenerated.glob("*.json")}
 
 
+# an absolute path with at least one directory: "/a/b"; SMT-LIB2 division "(/ 32 5)", rationals
+# "111/20" and units such as "m/s" do not match
+ABSOLUTE_PATH = re.compile(r"(?<![\w.])/[A-Za-z_][\w.-]*/")
+
+
 def test_certificates_carry_no_machine_path_or_float():
     for path in CERTIFICATES.glob("*.json"):
         text = path.read_text()
-        assert "/work/" not in text and "/home/" not in text and "/tmp/" not in text, path.name
+        assert not ABSOLUTE_PATH.search(text), (path.name, ABSOLUTE_PATH.search(text))
         data = load(path.name)
         assert not data["body"]["spec"]["file"].startswith("/"), path.name
 

@@ -7,6 +7,8 @@ checker decides).
 
 from __future__ import annotations
 
+import re
+
 import time
 from collections.abc import Callable
 from fractions import Fraction
@@ -358,7 +360,7 @@ def test_readme_is_up_to_date_and_covers_every_result() -> None:
     assert text == render_readme(), "regenerate with: python -m cips_verify.theorems.readme proofs/README.md"
     for t in THEOREMS:
         assert f"`{t.id}`" in text
-    assert "/work/" not in text and "/tmp/" not in text
+    assert not re.search(r"(?<![\w.])/[A-Za-z_][\w.-]*/", text), "the notes name an absolute path"
 
 
 # ---------------------------------------------------------------- runner and CLI
