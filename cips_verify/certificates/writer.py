@@ -21,6 +21,7 @@ from ..obligations import Result
 from ..report.quantities import quantities
 from .evidence import exact_checks
 from .format import FORMAT, VERSION, digest, dumps, spec_sha256
+from .meaning import still_fresh
 
 
 class CertificateError(CipsError):
@@ -57,6 +58,19 @@ def _witness(r: Result) -> dict | None:
             "values": dict(r.witness)}
 
 
+def _quantities(report: Report) -> dict:
+    """The exact quantities; a robust-region constraint that is an SOS inner set (numeric
+    evidence: its coefficients come from an SDP) is marked `"inner": "admissible[k]"`, so the
+    certificate's meaning (`meaning.statement`) does not depend on its last bits."""
+    out = _exact(quantities(report))
+    inner = {s.constraints[0]: s.index for s in report.quantities.sos if s.constraints}
+    region = report.quantities.robust_region or ()
+    for entry, expr in zip(out.get("robust_region", {}).get("constraints", []), region):
+        if expr in inner:
+            entry["inner"] = f"admissible[{inner[expr]}]"
+    return out
+
+
 def obligation(r: Result, report: Report) -> dict:
     queries = [
         {"name": s.name, "expect": s.expect, "status": s.status, "engine": s.engine, "reason": s.reason, "smt2": s.smt2,
@@ -90,16 +104,30 @@ def certificate(report: Report) -> dict:
         "spec": {"file": spec_path(report.spec.source), "name": report.spec.name, "sha256": spec_sha256(raw)},
         "tool": {"name": "cips-verify", "version": __version__, "z3": z3.get_version_string()},
         "verdict": str(report.verdict),
-        "quantities": _exact(quantities(report)),
+        "quantities": _quantities(report),
         "manifest": {"count": len(obligations),
                      "obligations": [{"id": o["id"], "digest": digest(o)} for o in obligations]},
     }
     return {"format": FORMAT, "version": VERSION, "digest": digest(body), "body": body, "obligations": obligations}
 
 
+def content(report: Report, path: Path) -> str:
+    """The file's text: the existing file's when it states the same and is still intact
+    (`meaning.still_fresh`: only evidence such as SOS Gram entries may differ between machines),
+    so `check --certificates` does not rewrite fresh certificates; else the new certificate."""
+    new = certificate(report)
+    try:
+        existing = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, ValueError):
+        existing = None
+    if isinstance(existing, dict) and still_fresh(existing, new):
+        return path.read_text(encoding="utf-8")
+    return dumps(new)
+
+
 def write(report: Report, path: Path) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(dumps(certificate(report)), encoding="utf-8")
+    path.write_text(content(report, path), encoding="utf-8")
 
 
 def default_path(source: str, directory: Path) -> Path:
