@@ -16,6 +16,7 @@ from multiprocessing.connection import Connection
 import z3
 
 from ..errors import SolverError
+from ..names import smt_name
 from .base import Answer, Query
 from .z3_translate import Translator, is_nonlinear
 
@@ -128,7 +129,7 @@ class Z3Backend:
         except SolverError as exc:  # a formula z3 cannot take is an error answer, never a pass
             return Answer("error", 0.0, "", "z3", (), str(exc))
         nonlinear = query.nonlinear_hint if query.nonlinear_hint is not None else is_nonlinear(query.formula)
-        names = tuple(v.name for v in query.variables)
+        names = tuple(smt_name(v) for v in query.variables)
         conn = self._ensure_worker()
         start = time.monotonic()
         try:

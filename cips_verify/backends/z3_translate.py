@@ -13,6 +13,7 @@ import sympy
 import z3
 
 from ..errors import SolverError
+from ..names import smt_name
 
 
 class Translator:
@@ -23,7 +24,7 @@ class Translator:
         self._roots: dict[sympy.Expr, z3.ArithRef] = {}
 
     def var(self, symbol: sympy.Symbol) -> z3.ArithRef:
-        name = symbol.name
+        name = smt_name(symbol)  # coordinates and internal symbols never share a z3 name
         if name not in self.variables:
             self.variables[name] = z3.Real(name, self.ctx)
         return self.variables[name]

@@ -13,6 +13,7 @@ import sympy
 
 from ..backends.base import Answer
 from ..model import Model, Piece
+from ..names import smt_name
 from ..numbers import show
 from .queries import DELTA, displacement
 from .witness import exactly, model_values, nicer
@@ -82,5 +83,5 @@ def escape_trace(model: Model, piece: Piece, answer: Answer, region_name: str,
     else:
         steps.append(f"{point_text(model, y)} at t = {show(t0 + delta)}, before the next sample")
     text = "; ".join(steps) + f": outside A ('{piece.constraint.text}' fails), with drift at the full bound"
-    witness = tuple((s.name, str(values[s])) for s in (*x_syms, *u_syms)) + (("delta", str(delta)),)
+    witness = tuple((smt_name(s), str(values[s])) for s in (*x_syms, *u_syms)) + ((smt_name(DELTA), str(delta)),)
     return text, witness

@@ -12,13 +12,14 @@ from collections.abc import Callable
 import sympy
 
 from ..backends.base import Answer
+from ..names import smt_name
 from ..numbers import from_model
 
 
 def model_values(answer: Answer, symbols: tuple[sympy.Symbol, ...]) -> dict[sympy.Symbol, sympy.Expr]:
     out = {}
     for s in symbols:
-        text = answer.value(s.name)
+        text = answer.value(smt_name(s))
         if text is not None:
             out[s] = from_model(text)
     return out

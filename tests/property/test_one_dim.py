@@ -188,10 +188,10 @@ def test_claims_at_the_bound_are_proved_and_just_below_refuted(p, extra, run_che
     # the threshold's witness, re-checked exactly: a non-triggering sample, an admissible
     # drift over at most the blind time, and a point outside A
     w = {k: sympy.Rational(v) for k, v in claims["claims.robust_region"].witness}
-    assert w["gap"] >= q(theta_c)
+    assert w["c!gap"] >= q(theta_c)
     assert 0 <= w["delta"] <= q(p.dt + p.latency)
     assert abs(w["u_gap"]) <= q(p.L) * w["delta"]
-    assert w["gap"] + w["u_gap"] < q(p.d_min)
+    assert w["c!gap"] + w["u_gap"] < q(p.d_min)
     # the trigger's counterexample: where the full drift can be when the request lands
     (reached,) = WITNESS_Y.findall(claims["claims.trigger_time"].counterexample)
     y = sympy.Rational(reached)

@@ -87,10 +87,10 @@ def test_v2v_published_threshold_is_refuted_with_the_errata_trace(paper):
     assert trace[3][0] < d_min  # outside A when it lands
     # the exact witness behind it: a sample in the claimed region, a drift within w(delta)
     w = {k: Q(v) for k, v in claim.witness}
-    assert w["gap"] >= threshold
+    assert w["c!gap"] >= threshold
     assert 0 <= w["delta"] <= Q(3, 10) + Q(1, 10)
     assert abs(w["u_gap"]) <= L * w["delta"]
-    assert w["gap"] + w["u_gap"] < d_min
+    assert w["c!gap"] + w["u_gap"] < d_min
 
 
 def test_v2v_alg2_as_printed_needs_8_1(paper):

@@ -6,9 +6,9 @@ import difflib
 import re
 from fractions import Fraction
 
-import sympy
 
 from ...errors import SpecError
+from ...names import Coordinate
 from ..types import RESERVED_NAMES, Constraint, NormSpec, SpaceSpec
 from ..yaml_nodes import YMap, YNode, YScalar, quoted
 from .nodes import _check_keys, _Context, _mapping, _optional, _required, _scalar, _sequence
@@ -162,7 +162,7 @@ def _space(node: YNode, ctx: _Context) -> SpaceSpec:
         {"coordinates": "coordinates: [gap]"},
     )
     coordinates = _coordinates(_required(space, "coordinates", "space.coordinates", ctx), ctx)
-    symbols = tuple(sympy.Symbol(name, real=True) for name in coordinates)
+    symbols = tuple(Coordinate(name) for name in coordinates)
     variables = dict(zip(coordinates, symbols))
     units = _units(space, coordinates, ctx)
     norm = _norm(space, coordinates, ctx)

@@ -1,0 +1,148 @@
+"""Hygiene: a coordinate's name can never become one of the tool's own solver names.
+
+Two halves. First, every internal symbol the package declares is listed here: a new
+`sympy.Symbol("...")`, `sympy.symbols(...)`, `z3.Real(...)` or casadi symbol that is not in
+`DECLARED` fails the test, so whoever adds one must also add it to the property below. Second,
+the property: a spec whose coordinates are named like those internal symbols (or like SMT-LIB's
+reserved words and Core operators) gets exactly the verdicts, quantities and witness values of
+the same spec with neutral names. The issue's own example is among the cases: coordinates
+[x, u_x] with the unsound claim x >= 5.55 was PROVED while u_x was the displacement of x.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import re
+from pathlib import Path
+
+import pytest
+import sympy
+
+from cips_verify.names import COORDINATE_PREFIX, SMT_WORDS, Coordinate, smt_name
+from cips_verify.errors import SolverError
+from cips_verify.obligations import Verdict
+
+PACKAGE = Path(__file__).resolve().parents[2] / "cips_verify"
+# cips_verify/theorems builds its own z3 formulas over fixed symbols and never reads a spec.
+SKIP = ("theorems",)
+DECLARATION = re.compile(
+    r"""(?:Symbol|symbols|Dummy|z3\.Reals?|SX\.sym)\(\s*f?(["'])(?P<text>[^"']*)\1""")
+
+# Every internal name (or name pattern: {..} is filled from a coordinate or a counter) the
+# package declares, with where it lives.
+DECLARED = {
+    "r",  # model.model.R: the symbolic erosion radius
+    "s", "h",  # spec.types: time since the reset, elapsed time (refused as coordinates)
+    "lam",  # simulate.scenarios: a line search parameter
+    "x_sign",  # simulate.arith: sign tests
+    "u",  # horizon.py (distance), sos.volume (casadi)
+    "p",  # sos.volume (casadi)
+    "u0:{n}", "y0:{n}", "w0:{n}", "x0:{n}",  # sos: scaled variables over exponent tuples
+    "sqrt!{n}",  # backends.z3_translate: roots introduced for sqrt
+    "t",  # obligations.horizons: time
+    "delta",  # obligations.queries: the blind time
+    "u_{coordinate}",  # obligations.queries: the displacement of a coordinate
+    "a b", "s1 s2",  # obligations.drift: interval ends
+}
+
+
+def _declared() -> set[str]:
+    found = set()
+    for path in PACKAGE.rglob("*.py"):
+        if any(part in SKIP for part in path.relative_to(PACKAGE).parts) or path.name == "names.py":
+            continue
+        for match in DECLARATION.finditer(path.read_text()):
+            text = re.sub(r"\{[^}]*\}", lambda m: "{coordinate}" if "name" in m.group() else "{n}", match["text"])
+            found.add(text)
+    return found
+
+
+def test_every_internal_name_is_listed():
+    unlisted = _declared() - DECLARED
+    assert not unlisted, (
+        f"new internal symbol name(s) {sorted(unlisted)}: add them to DECLARED and make sure "
+        "the hygiene property below covers them")
+
+
+def _candidates() -> list[tuple[str, str]]:
+    """Coordinate pairs that would collide with internal or SMT-LIB names."""
+    pairs = [("x", "u_x"), ("gap", "u_gap"), ("u_y", "y")]
+    for text in sorted(DECLARED):
+        for name in text.split():
+            name = name.replace("{n}", "1").replace(":", "")
+            if name in {"s", "h"} or "!" in name or "{" in name:
+                continue  # s and h are words of the expression language; '!' is no identifier
+            pairs.append((name, "y" if name != "y" else "z"))
+    pairs += [(w, "y") for w in sorted(SMT_WORDS) if re.fullmatch(r"[a-z][a-z_]*", w)]
+    return pairs
+
+
+SPEC = """\
+cips: 1
+name: hygiene
+space:
+  coordinates: ["{a}", "{b}"]  # quoted: YAML would read true/false as booleans
+  norm: {norm}
+admissible:
+  - "{a} >= 3"
+  - "{b} >= 0"
+drift:
+  lipschitz: 8.5
+timing:
+  sample_period: 0.3
+  latency: 0.1
+regeneration:
+  reset: {{"{a}": 20, "{b}": 20}}
+window: 100
+claims:
+  robust_region: ["{a} >= {threshold}", "{b} >= 3.4"]
+"""
+
+
+def _fingerprint(report, names: tuple[str, str]) -> tuple:
+    """Verdicts, quantities and witness values with the coordinates renamed by position."""
+    neutral = {c: sympy.Symbol(f"X{i}", real=True) for i, c in enumerate(report.model.symbols)}
+    keys = {smt_name(c): f"X{i}" for i, c in enumerate(report.model.symbols)}
+    keys |= {f"u_{n}": f"U{i}" for i, n in enumerate(names)}
+
+    def plain(value):
+        if dataclasses.is_dataclass(value):
+            return tuple(plain(getattr(value, f.name)) for f in dataclasses.fields(value))
+        if isinstance(value, tuple):
+            return tuple(plain(v) for v in value)
+        if isinstance(value, sympy.Basic):
+            return sympy.srepr(value.xreplace(neutral))
+        return value
+
+    return (
+        tuple((r.id, r.verdict) for r in report.results),
+        plain(report.quantities),
+        tuple((r.id, tuple((keys.get(k, k), v) for k, v in r.witness)) for r in report.results),
+    )
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("threshold", ["5.55", "6.4"])
+@pytest.mark.parametrize("norm", ["euclidean", "max"])
+def test_names_like_internal_symbols_change_nothing(run_check, threshold, norm):
+    def run(a: str, b: str):
+        return run_check(SPEC.format(a=a, b=b, norm=norm, threshold=threshold), source="hygiene.yaml")
+
+    reference = _fingerprint(run("p_one", "p_two"), ("p_one", "p_two"))
+    expected = Verdict.REFUTED if threshold == "5.55" else Verdict.PROVED
+    assert dict(reference[0])["claims.robust_region"] is expected
+    for a, b in _candidates():
+        assert _fingerprint(run(a, b), (a, b)) == reference, (a, b)
+
+
+def test_coordinates_and_internal_symbols_are_distinct_at_every_level():
+    coordinate, internal = Coordinate("u_x"), sympy.Symbol("u_x", real=True)
+    assert coordinate != internal and hash(coordinate) != hash(internal)
+    assert (coordinate - internal).free_symbols == {coordinate, internal}
+    assert smt_name(coordinate) == COORDINATE_PREFIX + "u_x" != smt_name(internal)
+    for word in ("and", "let", "true", "ite"):
+        assert smt_name(Coordinate(word)) == COORDINATE_PREFIX + word
+        with pytest.raises(SolverError):
+            smt_name(sympy.Symbol(word))  # an internal name may never be an SMT-LIB word
+    with pytest.raises(SolverError):
+        smt_name(sympy.Symbol(COORDINATE_PREFIX + "x"))  # nor look like a coordinate
