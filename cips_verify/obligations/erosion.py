@@ -4,7 +4,8 @@ Each admissible constraint is eroded exactly by its shape's rule (model.erosion)
 result is proved sound by the solver, one query per constraint: no x in the eroded constraint
 and u with |u| <= r_i has x + u outside it (above 2-D, by an exact identity certificate where
 one exists). Constraints without an exact rule are under-approximated by SOS (erosion.sos). Erosion distributes over intersection exactly, so
-the robust region is sound when every piece is. ERRATA E6: the region must also have interior.
+the robust region is sound when every piece is. ERRATA E6: the region must also have interior;
+only the exact rules can show it has none (an SOS inner set is smaller than A (-) r).
 """
 
 from __future__ import annotations
@@ -15,7 +16,10 @@ from ..backends.base import Query
 from ..model.erosion import NotExact
 from ..numbers import constraint_text, show
 from .base import Context, Meta, Result, Verdict, discharge, result
+from .refutation import Witness, absence, decide, refuted
+from .regeneration import reset_interior
 from .sos_erosion import certified, evidence, inclusion
+from .trace import point_text
 from .witness import model_values
 
 SOUNDNESS = Meta("erosion.soundness", "the robust region A (-) w(dt + L_reg) is sound", "Def 3.2", "E1, E7", "lem-4.2")
@@ -61,29 +65,54 @@ def check_soundness(ctx: Context) -> Result | None:
         return result(SOUNDNESS, outcome, Verdict.PROVED, summary + f" ({'; '.join(sorted(set(methods)))})")
     if outcome.verdict is Verdict.REFUTED:  # a wrong erosion rule: a bug of ours, shown plainly
         query, answer = outcome.failed
-        values = model_values(answer, query.variables)
-        cex = ", ".join(f"{k.name} = {show(v)}" for k, v in values.items())
-        return result(SOUNDNESS, outcome, Verdict.REFUTED, f"{query.name}: the eroded constraint is unsound", counterexample=cex)
+        decision = decide(query.formula, model_values(answer, query.variables))
+
+        def text(w: Witness) -> str:
+            values = ", ".join(f"{k.name} = {show(v)}" for k, v in w.values)
+            return f"{query.name}: the eroded constraint is unsound: {values} (x in it, |u| <= r, x + u outside A)"
+
+        return refuted(SOUNDNESS, outcome, decision, text, f"{query.name}: the solver says the eroded constraint is unsound")
     return result(SOUNDNESS, outcome, outcome.verdict, summary + "; the solver could not decide soundness")
 
 
 def check_interior(ctx: Context) -> Result:
+    """Proved by a point strictly inside the robust region (it lies in the true erosion), or
+    directly by the reset (`regeneration.reset_interior`). Refuted only when every piece has an
+    exact rule, so that the robust region IS the true erosion; an SOS inner set with no interior
+    is an under-approximation, which refutes nothing."""
     model, q = ctx.model, ctx.quantities
-    if q.robust_region is None:
-        return result(INTERIOR, None, Verdict.UNKNOWN, "no exact robust region (needs SOS under-approximation)")
     x = model.symbols
-    strict = sympy.And(model.in_domain(x), *[e > 0 for e in q.robust_region])
-    constants = [e for p, r in zip(model.pieces, q.radii) for e in (p.eroded(r) or ()) if not e.free_symbols]
-    query = Query("a point strictly inside every eroded constraint", sympy.And(strict, *[c > 0 for c in constants]), "sat", x)
-    outcome = discharge(ctx.backend, [query], ctx.timeout_s)
-    if outcome.verdict is Verdict.PROVED:
-        values = model_values(outcome.answers[0], x)
-        point = ", ".join(f"{s.name} = {show(values.get(s, sympy.Integer(0)))}" for s in x)
-        return result(INTERIOR, outcome, Verdict.PROVED, f"e.g. {point} is an interior point")
-    if outcome.verdict is Verdict.REFUTED:
-        radii = ", ".join(sorted({show(r) for r in q.radii}))
-        text = (f"A eroded by r = {radii} has empty interior ({region_text(q.robust_region) or 'empty'}): "
-                "no reset can lie inside it; sample faster, cut the latency, or tighten the drift bound")
-        return result(INTERIOR, outcome, Verdict.REFUTED, text, counterexample=text,
-                      location=model.spec.location_of("timing"))
-    return result(INTERIOR, outcome, outcome.verdict, "could not decide whether the robust region has interior")
+    outcome = None
+    if q.robust_region is not None:
+        strict = sympy.And(model.in_domain(x), *[e > 0 for e in q.robust_region])
+        constants = [e for p, r in zip(model.pieces, q.radii) for e in (p.eroded(r) or ()) if not e.free_symbols]
+        query = Query("a point strictly inside every eroded constraint", sympy.And(strict, *[c > 0 for c in constants]), "sat", x)
+        outcome = discharge(ctx.backend, [query], ctx.timeout_s)
+        if outcome.verdict is Verdict.PROVED:
+            values = model_values(outcome.answers[0], x)
+            point = ", ".join(f"{s.name} = {show(values.get(s, sympy.Integer(0)))}" for s in x)
+            return result(INTERIOR, outcome, Verdict.PROVED, f"e.g. {point} is an interior point")
+        exact = not any(isinstance(p.erosion, NotExact) for p in model.pieces)
+        if outcome.verdict is Verdict.REFUTED and exact:  # exact rules: the robust region is A (-) r itself
+            radii = ", ".join(sorted({show(r) for r in q.radii}))
+            return absence(INTERIOR, outcome,
+                           f"A eroded by r = {radii} has empty interior ({region_text(q.robust_region) or 'empty'}): "
+                           "no reset can lie inside it; sample faster, cut the latency, or tighten the drift bound",
+                           location=model.spec.location_of("timing"))
+    if model.reset_point is not None:
+        direct = reset_interior(ctx)
+        if direct.verdict is Verdict.PROVED:
+            return result(INTERIOR, direct.outcome, Verdict.PROVED,
+                          f"the reset {point_text(model, model.reset_point)} is an interior point: every point within "
+                          f"r of it is strictly inside A (see regeneration.axiom)")
+    if outcome is None:
+        why = "no exact robust region (needs SOS under-approximation)"
+    elif outcome.verdict is Verdict.REFUTED:
+        why = ("the SOS inner set has no interior point, but it under-approximates A (-) r, "
+               "so this refutes nothing about A (-) r itself")
+    else:
+        why = "could not decide whether the robust region has interior"
+    if model.reset_point is not None:
+        why += "; nor is the reset a proved interior point"
+    verdict = Verdict.ERROR if outcome is not None and outcome.verdict is Verdict.ERROR else Verdict.UNKNOWN
+    return result(INTERIOR, outcome, verdict, why)

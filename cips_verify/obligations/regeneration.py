@@ -3,15 +3,27 @@
 Axiom 1, corrected: every reset lies in the relative interior of A (-) w(dt + L_reg), i.e.
 strictly inside every eroded admissible constraint (the space's own domain constraints need
 only hold). Thm 4.8 also needs L_reg <= tau_dt(reset), which does not follow from the axiom.
+
+The robust region we computed decides the axiom only one way: it lies inside the true erosion
+(erosion.soundness, erosion.sos), so a reset strictly inside it is proved, but a reset outside
+an SOS inner set refutes nothing. The true semantics is asked directly (`reset_interior`): the
+interior of A (-) r is {x : dist(x, outside A) > r}, so a reset whose closed r_i-ball stays
+strictly inside every constraint (UNSAT, one query per constraint) is proved by compactness,
+and a drift |u| <= r_i reaching a point outside A, or its boundary, is a witness, re-checked
+exactly (`refutation`) before REFUTED is printed.
 """
 
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 import sympy
 
 from ..backends.base import Query
 from ..numbers import show
-from .base import Context, Meta, Result, Verdict, discharge, result
+from .base import Context, Meta, Outcome, Result, Verdict, discharge, result
+from .queries import displacement, shifted
+from .refutation import Decision, Witness, absence, decide, reaches, refuted
 from .trace import point_text
 from .witness import model_values
 
@@ -19,35 +31,154 @@ AXIOM = Meta("regeneration.axiom", "every reset lies in the relative interior of
 LATENCY = Meta("regeneration.latency", "the latency fits the sampled horizon: L_reg <= tau_dt(reset)", "Thm 4.8 (5)", "E6", "thm-4.8")
 
 
+@dataclass(frozen=True, slots=True)
+class Probe:
+    """One question about the true semantics: `query` (UNSAT proves its part of the claim), the
+    `predicate` a counterexample must satisfy exactly, and `strict`, the same question asked
+    for a point strictly outside A (its models round to rationals more often)."""
+
+    query: Query
+    predicate: sympy.Boolean
+    strict: Query | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class Direct:
+    """The reset against the true erosion: PROVED, REFUTED with a decided witness, or not known."""
+
+    verdict: Verdict
+    outcome: Outcome
+    probe: Probe | None = None  # the probe that failed
+    decision: Decision | None = None  # for a sat answer: the exact re-check of its model
+
+
+def _reset(ctx: Context) -> tuple[tuple[sympy.Expr, ...], tuple[sympy.Symbol, ...], sympy.Boolean]:
+    """The reset as a start point, its free variables and its membership condition."""
+    model = ctx.model
+    if model.reset_point is not None:
+        return model.reset_point, (), sympy.true
+    x = model.symbols
+    member = sympy.And(*[(c.expr >= 0) if c.relation == ">=" else sympy.Eq(c.expr, 0) for c in model.reset_set])
+    return x, x, member
+
+
+def _probes(ctx: Context) -> list[Probe]:
+    model = ctx.model
+    start, free, member = _reset(ctx)
+    u = displacement(model)
+    y = shifted(model, start, u)
+    probes = []
+    if model.domain:
+        formula = sympy.And(member, sympy.Not(model.in_domain(start)))
+        probes.append(Probe(Query("the reset lies in the space's domain", formula, "unsat", free), formula))
+    for p, radius in zip(model.pieces, ctx.quantities.radii):
+        near = sympy.And(member, model.norm.within(u, radius), model.in_domain(y))
+        g = p.expr.subs(dict(zip(model.symbols, y)))
+        name = f"admissible[{p.index}]: no drift of at most r = {show(radius)} from the reset reaches '{p.constraint.text}''s boundary"
+        probes.append(Probe(Query(name, sympy.And(near, g <= 0), "unsat", (*free, *u)),
+                            sympy.And(member, reaches(model, p, start, u, radius)),
+                            Query(name + " (strictly outside)", sympy.And(near, g < 0), "unsat", (*free, *u))))
+    return probes
+
+
+def reset_interior(ctx: Context) -> Direct:
+    """Is every reset in the relative interior of the TRUE erosion A (-) r, by the spec's own A,
+    norm and drift? Shared with erosion.interior, for which a proved reset is an interior point."""
+    probes = _probes(ctx)
+    outcome = discharge(ctx.backend, [p.query for p in probes], ctx.timeout_s)
+    if outcome.verdict is not Verdict.REFUTED:
+        return Direct(outcome.verdict, outcome)
+    query, answer = outcome.failed
+    probe = next(p for p in probes if p.query is query)
+    if probe.strict is not None:
+        clearer = ctx.backend.solve(probe.strict, max(ctx.timeout_s - outcome.seconds, 1.0))
+        answer = clearer if clearer.status == "sat" else answer
+    decision = decide(probe.predicate, model_values(answer, query.variables))
+    return Direct(Verdict.REFUTED if decision.witness else Verdict.UNKNOWN, outcome, probe, decision)
+
+
+def _joined(*outcomes: Outcome | None) -> Outcome:
+    out = Outcome(Verdict.UNKNOWN)
+    for o in outcomes:
+        if o is not None:
+            out.sent += o.sent
+            out.answers += o.answers
+            out.seconds += o.seconds
+    return out
+
+
+def _refutation_text(ctx: Context, witness: Witness) -> str:
+    model = ctx.model
+    start = model.reset_point or witness.point(model.symbols)
+    who = point_text(model, start) if model.reset_point is not None else f"the reset {point_text(model, start)} of the reset set"
+    u = displacement(model)
+    if not all(s in dict(witness.values) for s in u):  # the domain probe: no drift involved
+        return f"{who} is outside the space's domain"
+    drift = witness.point(u)
+    y = tuple(a + b for a, b in zip(start, drift))
+    failing = [(p, r) for p, r in zip(model.pieces, ctx.quantities.radii) if p.expr.subs(dict(zip(model.symbols, y))) <= 0]
+    p, r = failing[0]
+    where = (f"outside A ('{p.constraint.text}' fails)" if p.expr.subs(dict(zip(model.symbols, y))) < 0 else
+             f"the boundary of A ('{p.constraint.text}' holds with equality and its gradient is not zero there, "
+             "so points just beyond it are outside A)")
+    shown = ", ".join(show(v) for v in drift)
+    return (f"{who} is not in the interior of A (-) r: the drift u = ({shown}), of norm at most r = {show(r)}, "
+            f"reaches {point_text(model, y)}, {where}; a reset there may have to request again at the first sample")
+
+
 def check_axiom(ctx: Context) -> Result:
     model, q = ctx.model, ctx.quantities
     location = model.spec.reset.location
-    if q.robust_region is None:
-        return result(AXIOM, None, Verdict.UNKNOWN, "no exact robust region (needs SOS under-approximation)", location=location)
     x = model.symbols
-    outside = sympy.Or(sympy.Not(model.in_domain(x)), *[e <= 0 for e in q.robust_region])
-    if model.reset_point is not None:
-        at = dict(zip(x, model.reset_point))
-        queries = [Query("the reset point", outside.subs(at), "unsat")]
-        where = point_text(model, model.reset_point)
-    else:
-        inside_set = sympy.And(*[(c.expr >= 0) if c.relation == ">=" else sympy.Eq(c.expr, 0) for c in model.reset_set])
-        queries = [Query("the reset set is non-empty", inside_set, "sat", x),
-                   Query("every point of the reset set", sympy.And(inside_set, outside), "unsat", x)]
-        where = "every point of the reset set"
-    outcome = discharge(ctx.backend, queries, ctx.timeout_s)
-    if outcome.verdict is Verdict.PROVED:
-        return result(AXIOM, outcome, Verdict.PROVED, f"{where} is strictly inside the robust region", location=location)
-    if outcome.verdict is Verdict.REFUTED:
-        query, answer = outcome.failed
-        if query.expect == "sat":
-            text = "the reset set is empty"
+    start, _, member = _reset(ctx)
+    where = point_text(model, model.reset_point) if model.reset_point is not None else "every point of the reset set"
+    nonempty = None
+    if model.reset_point is None:
+        nonempty = discharge(ctx.backend, [Query("the reset set is non-empty", member, "sat", x)], ctx.timeout_s)
+        if nonempty.verdict is Verdict.REFUTED:
+            return absence(AXIOM, nonempty, "the reset set is empty", location=location)
+    inner = None
+    if q.robust_region is not None:  # cheap, and a proof only: the robust region lies in the true erosion
+        outside = sympy.Or(sympy.Not(model.in_domain(x)), *[e <= 0 for e in q.robust_region])
+        if model.reset_point is not None:
+            inner = discharge(ctx.backend, [Query("the reset point", outside.subs(dict(zip(x, start))), "unsat")], ctx.timeout_s)
         else:
-            bad = model.reset_point or tuple(model_values(answer, x).get(s, sympy.Integer(0)) for s in x)
-            text = (f"{point_text(model, bad)} is not strictly inside the robust region: after such a reset the "
-                    "first sample may already request again (Axiom 1 needs the interior)")
-        return result(AXIOM, outcome, Verdict.REFUTED, text, counterexample=text, location=location)
-    return result(AXIOM, outcome, outcome.verdict, "could not decide whether the reset is inside the robust region", location=location)
+            inner = discharge(ctx.backend, [Query("every point of the reset set", sympy.And(member, outside), "unsat", x)], ctx.timeout_s)
+        if inner.verdict is Verdict.PROVED:
+            return result(AXIOM, _joined(nonempty, inner), Verdict.PROVED, f"{where} is strictly inside the robust region",
+                          location=location)
+    direct = reset_interior(ctx)
+    radii = ", ".join(sorted({show(r) for r in q.radii}))
+    if direct.verdict is Verdict.PROVED:
+        note = ("" if q.robust_region is None else
+                "; it is not inside the robust region we computed (an under-approximation), so the runtime "
+                "requests again at the first sample")
+        return result(AXIOM, _joined(nonempty, direct.outcome), Verdict.PROVED,
+                      f"{where}: every point within r = {radii} of it is strictly inside A, so it lies in the "
+                      f"interior of A (-) r{note}", location=location)
+    if direct.decision is not None:
+        return refuted(AXIOM, _joined(nonempty, direct.outcome), direct.decision, lambda w: _refutation_text(ctx, w),
+                       f"the reset may not be inside A (-) r = {radii}", location=location)
+    return result(AXIOM, _joined(nonempty, inner, direct.outcome), direct.verdict,
+                  "could not decide whether the reset is inside the robust region"
+                  + (" (it is outside the robust region we computed, which is only an under-approximation when "
+                     "it comes from SOS)" if inner is not None else ""), location=location)
+
+
+def _latency_probes(ctx: Context, tau_dt: sympy.Rational) -> list[Query]:
+    """At the sample tau_dt the worst case can be outside A (-) r, by the true semantics: a drift
+    |u| <= w_i(tau_dt) to y = reset + u and a further |v| <= r_i taking y strictly outside
+    constraint i, so y is not in A (-) r. One query per constraint; a model is the witness."""
+    model, q = ctx.model, ctx.quantities
+    u = displacement(model)
+    v = tuple(sympy.Symbol(f"v_{s.name}", real=True) for s in model.symbols)
+    y = shifted(model, model.reset_point, u)
+    z = shifted(model, y, v)
+    return [Query(f"admissible[{p.index}]: the worst case is still in A (-) r at the sample {show(tau_dt)} s",
+                  sympy.And(model.norm.within(u, p.modulus(tau_dt)), model.in_domain(y),
+                            model.norm.within(v, q.radii[p.index]), model.in_domain(z),
+                            p.expr.subs(dict(zip(model.symbols, z))) < 0), "unsat", (*u, *v))
+            for p in model.pieces]
 
 
 def check_latency(ctx: Context) -> Result:
@@ -64,6 +195,21 @@ def check_latency(ctx: Context) -> Result:
         gap += f" (effective latency {show(latency)} s: regenerations take effect on the next sample)"
     if latency <= q.tau_dt:  # exact rational comparison
         return result(LATENCY, None, Verdict.PROVED, f"L_reg = {show(latency)} s <= tau_dt = {show(q.tau_dt)} s{gap}", location=location)
-    text = (f"L_reg = {show(latency)} s exceeds tau_dt = {show(q.tau_dt)} s: a regeneration requested at the "
-            "first failing sample lands after the reset could have left the robust region")
-    return result(LATENCY, None, Verdict.REFUTED, text, counterexample=text, location=location)
+    outcome = discharge(ctx.backend, _latency_probes(ctx, q.tau_dt), ctx.timeout_s)
+    if outcome.verdict is Verdict.REFUTED:
+        query, answer = outcome.failed
+        decision = decide(query.formula, model_values(answer, query.variables))
+    else:
+        decision = Decision(None, "the solver found no drift outside the robust region at that sample "
+                                  f"({', '.join(f'{a.status}' for a in outcome.answers)})")
+
+    def text(w: Witness) -> str:
+        u = w.point(displacement(model))
+        y = tuple(a + b for a, b in zip(model.reset_point, u))
+        return (f"L_reg = {show(latency)} s exceeds tau_dt = {show(q.tau_dt)} s: at the sample {show(q.tau_dt)} s "
+                f"the drift u = ({', '.join(show(c) for c in u)}) from the reset reaches {point_text(model, y)}, outside "
+                "the robust region (a further drift of at most r leaves A), so a regeneration requested there lands "
+                f"{show(latency - q.tau_dt)} s later than the horizon allows")
+
+    return refuted(LATENCY, outcome, decision, text, f"L_reg = {show(latency)} s exceeds tau_dt = {show(q.tau_dt)} s, "
+                   "but no exact witness of the worst case at that sample was found", location=location)

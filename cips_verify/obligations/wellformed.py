@@ -3,7 +3,8 @@ has a non-empty boundary (Thm 4.5 needs it).
 
 Closedness holds by construction: the parser admits only `<=`, `>=` and `==` between
 polynomials, and the model refuses equalities in A. The solver supplies witnesses: a point of
-A and a point of the space outside A.
+A and a point of the space outside A. Their failures are universal (no point at all), so a
+refutation here is an `absence`: UNSAT of a query that is the spec's own definition of A.
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ import sympy
 from ..backends.base import Query
 from ..numbers import expr_text
 from .base import Context, Meta, Result, Verdict, discharge, result
+from .refutation import absence
 from .witness import model_values
 
 SPACE = Meta("wellformed.space", "space and norm are consistent", "Def 3.1(2)")
@@ -30,14 +32,14 @@ def check_space(ctx: Context) -> Result:
         return result(SPACE, None, Verdict.PROVED, f"{norm}; the space is all of R^{len(model.symbols)}")
     interior = Query("domain interior", sympy.And(*[d > 0 for d in model.domain]), "sat", model.symbols)
     outcome = discharge(ctx.backend, [interior], ctx.timeout_s)
+    location = ctx.model.spec.location_of("space.domain")
     if outcome.verdict is Verdict.PROVED:
         values = model_values(outcome.answers[0], model.symbols)
         return result(SPACE, outcome, Verdict.PROVED, f"{norm}; the domain has interior points, e.g. {_point(model, values)}")
-    return result(
-        SPACE, outcome, outcome.verdict,
-        "the domain constraints leave no interior: boundaries relative to it are meaningless",
-        location=ctx.model.spec.location_of("space.domain"),
-    )
+    if outcome.verdict is Verdict.REFUTED:
+        return absence(SPACE, outcome, "the domain constraints leave no interior: boundaries relative to it are meaningless",
+                       location=location)
+    return result(SPACE, outcome, outcome.verdict, "the solver could not decide whether the domain has interior", location=location)
 
 
 def check_region(ctx: Context) -> Result:
@@ -59,5 +61,5 @@ def check_region(ctx: Context) -> Result:
         failed = outcome.failed[0].name
         why = "A is empty: no point satisfies every constraint" if failed == queries[0].name else (
             "A is the whole space: it has no boundary, so no horizon is finite")
-        return result(REGION, outcome, Verdict.REFUTED, why, counterexample=why, location=location)
+        return absence(REGION, outcome, why, location=location)
     return result(REGION, outcome, outcome.verdict, "the solver could not decide whether A is non-empty", location=location)
