@@ -1,34 +1,44 @@
 """The `cips-verify` command line.
 
-    cips-verify check SPEC_OR_DIR... [--format text|json|junit|sarif] [--output FILE]
+    cips-verify [--debug] check SPEC_OR_DIR... [--format text|json|junit|sarif] [--output FILE]
                       [--timeout S] [--jobs N] [--progress] [--certificate FILE | --certificates [DIR]]
                       [--fail-on unknown|refuted | --expect MANIFEST]
     cips-verify recheck CERTIFICATE... [--timeout S] [--root DIR] [--expect MANIFEST]
     cips-verify prove [--timeout S] [--write-smt2 DIR] [--only ID]
     cips-verify simulate SPEC ...      cips-verify export SPEC --lang c -o DIR ...
 
-Exit codes (README): 0 every obligation proved; 1 something refuted; 2 unknown, timeout or
-internal error (never a pass); 3 invalid spec or usage. `recheck`: 0 re-verified, 1 refuted,
-tampered or stale, 2 a solver could not decide or the solvers disagreed, 3 not a certificate.
-Bad input prints one line, never a traceback.
+Exit codes (README, "Exit codes"): 0 every obligation proved; 1 something refuted; 2 unknown,
+timeout or an obligation's solver error (never a pass); 3 invalid spec, input file or usage;
+4 internal error (an unexpected exception inside cips-verify: one line naming the spec and the
+failure, the traceback only with `--debug`); 130 interrupted (Ctrl-C), 143 terminated
+(SIGTERM), with every worker process ended. Several specs: the worst code, 4 over 3 over 1 over
+2 over 0; a spec that fails never stops the others, and every report lists it. `recheck`: 0
+re-verified, 1 refuted, tampered or stale, 2 a solver could not decide or the solvers
+disagreed, 3 not a certificate. Bad input prints one line, never a traceback; no output file
+is ever one of the inputs, and reports and certificates are written whole or not at all.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib
+import math
+import os
+import stat
 import sys
 import time
+from collections.abc import Iterator
 from pathlib import Path
+from typing import TYPE_CHECKING, TextIO
 
-from typing import TYPE_CHECKING
-
-from . import __version__
-from .errors import CipsError, ExitCode, UsageError
+from . import __version__, files as io
+from .errors import WORST_FIRST, CipsError, ExitCode, InternalError, UsageError
+from .interrupts import Stopped, fenced
 
 if TYPE_CHECKING:  # the pipeline is imported only by the subcommand that runs it
-    from .check import Report
     from .gate import Manifest
+    from .runner import Checked
 
 
 class Parser(argparse.ArgumentParser):
@@ -40,15 +50,31 @@ class Parser(argparse.ArgumentParser):
         raise SystemExit(ExitCode.INVALID)
 
 
+MAX_TIMEOUT_S = 86400.0
+
+
+def seconds(text: str, limit: float = MAX_TIMEOUT_S) -> float:
+    """An argparse type: a finite number of seconds in (0, limit]; NaN, inf, 0 and negatives are
+    usage errors (exit 3), not a crash in the solver's timeout arithmetic."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number of seconds") from None
+    if not (math.isfinite(value) and 0 < value <= limit):
+        raise argparse.ArgumentTypeError(f"{text!r}: give a number of seconds above 0 and at most {limit:g}")
+    return value
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = Parser(prog="cips-verify", description="Prove the safety obligations of a CIPS spec.")
     parser.add_argument("--version", action="version", version=f"cips-verify {__version__}")
+    parser.add_argument("--debug", action="store_true", help="print the traceback of an internal error (exit 4)")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=Parser)
     check = sub.add_parser("check", help="prove every obligation of one or more specs")
     check.add_argument("paths", nargs="+", help="spec files, or directories of *.yaml specs")
     check.add_argument("--format", choices=("text", "json", "junit", "sarif"), default="text")
     check.add_argument("--output", "-o", help="write the report to this file instead of stdout")
-    check.add_argument("--timeout", type=float, default=10.0, help="seconds per solver query (default 10)")
+    check.add_argument("--timeout", type=seconds, default=10.0, help="seconds per obligation's solver queries (default 10)")
     check.add_argument("--no-timings", action="store_true", help="omit seconds from the text report")
     check.add_argument("--jobs", "-j", type=int, default=1, help="check specs in N parallel processes (default 1)")
     check.add_argument("--progress", action="store_true", help="show progress on stderr (default: when it is a terminal)")
@@ -62,7 +88,7 @@ def _parser() -> argparse.ArgumentParser:
     gate.add_argument("--expect", metavar="MANIFEST", help="pass when every verdict is the one MANIFEST lists (unlisted: proved)")
     recheck = sub.add_parser("recheck", help="re-verify certificates with z3 and cvc5, without the code that wrote them")
     recheck.add_argument("files", nargs="+", help="certificate files (e.g. certificates/*.json)")
-    recheck.add_argument("--timeout", type=float, default=20.0, help="seconds per solver per query (default 20)")
+    recheck.add_argument("--timeout", type=seconds, default=20.0, help="seconds per solver per query (default 20)")
     recheck.add_argument("--root", default=".", help="the directory spec paths are relative to (default: the current one)")
     recheck.add_argument("--expect", metavar="MANIFEST", help="pass when every outcome is the one MANIFEST lists (unlisted: re-verified)")
     for name, text in DELEGATED.items():
@@ -94,11 +120,9 @@ def spec_files(paths: list[str]) -> list[Path]:
 
 
 def combined(codes: list[ExitCode]) -> ExitCode:
-    """Invalid input outranks a refutation, which outranks unknown; all proved is 0."""
-    for code in (ExitCode.INVALID, ExitCode.REFUTED, ExitCode.UNKNOWN):
-        if code in codes:
-            return code
-    return ExitCode.PROVED
+    """An internal error outranks invalid input, which outranks a refutation, which outranks
+    unknown; all proved is 0."""
+    return next((code for code in WORST_FIRST if code in codes), ExitCode.PROVED)
 
 
 def _certificate_paths(args: argparse.Namespace, files: list[Path]) -> dict[Path, Path]:
@@ -107,10 +131,14 @@ def _certificate_paths(args: argparse.Namespace, files: list[Path]) -> dict[Path
     if args.certificate:
         if len(files) != 1:
             raise UsageError(f"--certificate FILE takes one spec, got {len(files)}: use --certificates DIR for several")
-        return {files[0]: Path(args.certificate)}
+        target = Path(args.certificate)
+        io.require_parent(target, "--certificate")
+        return {files[0]: target}
     if args.certificates is None:
         return {}
-    targets = {path: default_path(str(path), Path(args.certificates)) for path in files}
+    directory = Path(args.certificates)
+    io.ensure_directory(directory, "--certificates")
+    targets = {path: default_path(str(path), directory) for path in files}
     seen: dict[Path, Path] = {}
     for spec, target in targets.items():
         if target in seen:
@@ -119,15 +147,16 @@ def _certificate_paths(args: argparse.Namespace, files: list[Path]) -> dict[Path
     return targets
 
 
-def _spec_code(report: "Report | None", args: argparse.Namespace, manifest: "Manifest | None", path: Path) -> ExitCode:
+def _spec_code(done: "Checked", args: argparse.Namespace, manifest: "Manifest | None") -> ExitCode:
     """The exit code one spec contributes, under --fail-on or --expect."""
+    report = done.report
     if report is None:
-        return ExitCode.INVALID
+        return done.failure.exit_code
     if manifest is not None:
-        expected = manifest.expected(path)
+        expected = manifest.expected(done.path)
         if str(report.verdict) == expected.check:
             return ExitCode.PROVED
-        sys.stderr.write(f"cips-verify: {path}: expected {expected.check} ({expected.where}), got {report.verdict}; "
+        sys.stderr.write(f"cips-verify: {done.path}: expected {expected.check} ({expected.where}), got {report.verdict}; "
                          "fix the spec, or update the manifest if the change is intended\n")
         return report.exit_code if report.exit_code != ExitCode.PROVED else ExitCode.REFUTED
     if args.fail_on == "refuted" and report.exit_code == ExitCode.UNKNOWN:
@@ -135,48 +164,82 @@ def _spec_code(report: "Report | None", args: argparse.Namespace, manifest: "Man
     return report.exit_code
 
 
-def _check(args: argparse.Namespace) -> int:
-    from . import gate, runner
-    from .report import console
+@contextlib.contextmanager
+def _report_stream(output: str | None) -> Iterator[TextIO]:
+    """stdout, or the --output file written atomically when the run ends (not on Ctrl-C)."""
+    if output is None:
+        yield sys.stdout
+        return
+    try:
+        with io.atomic(Path(output), "--output") as handle:
+            yield handle
+    except OSError as exc:
+        raise UsageError(f"--output {output}: cannot write the report ({exc.strerror or exc})") from None
 
-    if args.timeout <= 0 or args.timeout > 86400:
-        raise UsageError(f"--timeout {args.timeout:g}: give seconds per query between 0 and 86400")
+
+def _check(args: argparse.Namespace) -> int:
+    from . import gate
+
     if args.jobs < 1:
         raise UsageError(f"--jobs {args.jobs}: give a number of processes, 1 or more")
     files = spec_files(args.paths)
     certificates = _certificate_paths(args, files)
     manifest = gate.load(args.expect) if args.expect else None
-    out = open(args.output, "w", encoding="utf-8") if args.output else sys.stdout
+    outputs = [("--output", Path(args.output))] if args.output else []
+    option = "--certificate" if args.certificate else "--certificates"
+    outputs += [(option, target) for target in certificates.values()]
+    io.refuse_inputs(outputs, [*files, *([Path(args.expect)] if args.expect else [])])
+    if args.output:
+        io.require_parent(Path(args.output), "--output")
+    with _report_stream(args.output) as out:
+        return int(_run(args, files, certificates, manifest, out))
+
+
+def _run(args: argparse.Namespace, files: list[Path], certificates: dict[Path, Path],
+         manifest: "Manifest | None", out: TextIO) -> ExitCode:
+    from . import runner
+    from .report import console
+
     screen = console.Console(out, timings=not args.no_timings) if args.format == "text" else None
     listener = runner.Listener(lambda path, name: screen.header(str(path), name), screen.obligation) if screen else runner.Listener()
     progress = args.progress or sys.stderr.isatty()
-    reports, codes, start = [], [], time.monotonic()
-    try:
-        for n, done in enumerate(runner.run(files, args.timeout, args.jobs, listener), 1):
-            if done.report is None:
-                sys.stderr.write(f"{done.error}\n")
-            else:
-                if screen:
-                    screen.footer(done.report)
-                reports.append(done.report)
-                if done.path in certificates:
-                    from .certificates.writer import write
+    outcomes, codes, start = [], [], time.monotonic()
+    for n, done in enumerate(runner.run(files, args.timeout, args.jobs, listener), 1):
+        outcomes.append(done.outcome)
+        codes.append(_spec_code(done, args, manifest))
+        if done.report is None:
+            sys.stderr.write(f"{done.failure.message}\n")
+            if args.debug and done.trace:
+                sys.stderr.write(done.trace)
+            if screen:
+                screen.unchecked(done.failure)
+        else:
+            if screen:
+                screen.footer(done.report)
+            if done.path in certificates:
+                codes.append(_certify(done, certificates[done.path]))
+        if progress:
+            sys.stderr.write(f"cips-verify: [{n}/{len(files)}] {done.path}: {done.outcome.verdict} "
+                             f"({time.monotonic() - start:.1f} s)\n")
+    if not screen:
+        out.write(_render(args.format, outcomes, args.fail_on == "unknown", combined(codes), len(files) > 1))
+    return combined(codes)
 
-                    write(done.report, certificates[done.path])
-            codes.append(_spec_code(done.report, args, manifest, done.path))
-            if progress:
-                state = done.report.verdict if done.report else "invalid"
-                sys.stderr.write(f"cips-verify: [{n}/{len(files)}] {done.path}: {state} ({time.monotonic() - start:.1f} s)\n")
-        if reports and not screen:
-            several = len(files) > 1
-            out.write(_render(args.format, reports, args.fail_on == "unknown", combined(codes), several))
-    finally:
-        if out is not sys.stdout:
-            out.close()
-    return int(combined(codes))
+
+def _certify(done: "Checked", target: Path) -> ExitCode:
+    """Write one certificate; a failure is reported and counted, and the other specs go on."""
+    from .certificates.writer import write
+
+    try:
+        write(done.report, target)
+    except CipsError as exc:
+        sys.stderr.write(f"cips-verify: {exc}\n")
+        return ExitCode.INVALID
+    return ExitCode.PROVED
 
 
 def _render(fmt: str, reports: list, strict: bool, code: ExitCode, several: bool) -> str:
+    """The whole report of a json, junit or sarif run; unchecked specs are listed too."""
     if fmt == "json":
         from .report import json_report
 
@@ -189,8 +252,10 @@ def _recheck(args: argparse.Namespace) -> int:
     from . import gate
     from .certificates import recheck
 
-    if not 0 < args.timeout <= 86400:
-        raise UsageError(f"--timeout {args.timeout:g}: give seconds per query between 0 and 86400")
+    for name in args.files:  # a FIFO would block the re-checker forever, before it says a word
+        with contextlib.suppress(FileNotFoundError):  # the re-checker reports a missing file itself
+            if not stat.S_ISREG(os.stat(name).st_mode):
+                raise UsageError(f"{name}: not a regular file: give the path of a certificate (.json)")
     if not args.expect:
         return recheck.run(args.files, args.root, args.timeout)
     manifest = gate.load(args.expect)
@@ -210,19 +275,38 @@ def _recheck(args: argparse.Namespace) -> int:
 
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
+    debug = bool(argv) and argv[0] == "--debug"
     try:
-        if argv and argv[0] in DELEGATED:
-            # handed over before argparse sees them: REMAINDER refuses options such as --only
-            module, function, _ = DELEGATED[argv[0]]
-            return int(getattr(importlib.import_module(module), function)(argv[1:]))
-        args = _parser().parse_args(argv)
-        return _recheck(args) if args.command == "recheck" else _check(args)
+        with fenced():
+            return _dispatch(argv, debug)
+    except Stopped as stop:
+        sys.stderr.write(f"cips-verify: {stop.message}; every worker process was ended\n")
+        return int(stop.exit_code)
     except CipsError as exc:
         sys.stderr.write(f"cips-verify: {exc}\n")
         return int(ExitCode.INVALID)
-    except KeyboardInterrupt:
-        sys.stderr.write("cips-verify: interrupted\n")
-        return int(ExitCode.UNKNOWN)
+    except Exception as exc:  # noqa: BLE001 - a bug of ours is one line and exit 4, never "refuted"
+        if debug:
+            import traceback
+
+            traceback.print_exc()
+        line = str(exc) if isinstance(exc, InternalError) else str(InternalError(_command(argv), exc))
+        sys.stderr.write(f"cips-verify: {line}\n")
+        return int(ExitCode.INTERNAL)
+
+
+def _command(argv: list[str]) -> str:
+    return next((word for word in argv if not word.startswith("-")), "cips-verify")
+
+
+def _dispatch(argv: list[str], debug: bool) -> int:
+    command = argv[1:] if debug else argv
+    if command and command[0] in DELEGATED:
+        # handed over before argparse sees them: REMAINDER refuses options such as --only
+        module, function, _ = DELEGATED[command[0]]
+        return int(getattr(importlib.import_module(module), function)(command[1:]))
+    args = _parser().parse_args(argv)
+    return _recheck(args) if args.command == "recheck" else _check(args)
 
 
 if __name__ == "__main__":

@@ -3,11 +3,17 @@
 `--jobs N` runs each spec in a worker process (forked) with its own z3 backend; reports come
 back (they pickle) and are shown in the order the specs were given, so the output of
 `--jobs 2` is the output of `--jobs 1` but for timings.
+
+A spec that cannot be checked never stops the others: invalid input becomes an `Unchecked`
+with exit code 3, any other exception that escapes the pipeline (a bug of ours) one with exit
+code 4 and its traceback kept for `--debug`, in the worker that hit it, so a crash in one
+process is reported like a crash in the main one.
 """
 
 from __future__ import annotations
 
 import multiprocessing as mp
+import traceback
 from collections.abc import Callable, Iterator
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
@@ -15,8 +21,9 @@ from pathlib import Path
 
 from .backends.z3_backend import Z3Backend
 from .check import Report, check
-from .errors import CipsError
+from .errors import CipsError, ExitCode, InternalError, SolverError, SpecError
 from .obligations import Result
+from .report.unchecked import Unchecked
 from .spec import load_spec
 
 
@@ -24,7 +31,12 @@ from .spec import load_spec
 class Checked:
     path: Path
     report: Report | None
-    error: str | None = None  # one line: why the spec could not be checked
+    failure: Unchecked | None = None  # why the spec has no report
+    trace: str | None = None  # an internal error's traceback, shown with --debug
+
+    @property
+    def outcome(self) -> Report | Unchecked:
+        return self.report if self.report is not None else self.failure
 
 
 @dataclass(frozen=True, slots=True)
@@ -35,13 +47,33 @@ class Listener:
     obligation: Callable[[Result], None] = lambda result: None
 
 
+def _naming(path: Path, message: str) -> str:
+    """The message, prefixed with the spec's path unless it already starts with it."""
+    line = " ".join(message.split())
+    return line if line.startswith(str(path)) else f"{path}: {line}"
+
+
+def invalid(path: Path, exc: CipsError) -> Checked:
+    location = exc.location if isinstance(exc, SpecError) else None
+    return Checked(path, None, Unchecked(str(path), _naming(path, str(exc)), ExitCode.INVALID, location))
+
+
+def internal(path: Path, exc: BaseException) -> Checked:
+    message = str(InternalError(str(path), exc))
+    return Checked(path, None, Unchecked(str(path), message, ExitCode.INTERNAL), traceback.format_exc())
+
+
 def _one(path: Path, backend: Z3Backend, timeout_s: float, listener: Listener) -> Checked:
     try:
         spec = load_spec(path)
         listener.started(path, spec.name)
         return Checked(path, check(spec, backend, timeout_s, listener.obligation))
+    except SolverError as exc:  # a formula we built that the solver cannot take: ours, not the spec's
+        return internal(path, exc)
     except CipsError as exc:
-        return Checked(path, None, str(exc))
+        return invalid(path, exc)
+    except Exception as exc:  # noqa: BLE001 - any other failure is reported, and the next spec runs
+        return internal(path, exc)
 
 
 def _isolated(path: Path, timeout_s: float) -> Checked:
@@ -61,10 +93,14 @@ def run(files: list[Path], timeout_s: float, jobs: int, listener: Listener) -> I
         finally:
             backend.close()
         return
-    with ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("fork")) as pool:
+    workers = min(jobs, len(files))
+    with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("fork")) as pool:
         futures = [pool.submit(_isolated, path, timeout_s) for path in files]
-        for future in futures:
-            done = future.result()
+        for path, future in zip(files, futures):
+            try:
+                done = future.result()
+            except Exception as exc:  # noqa: BLE001 - a worker that died (killed, out of memory)
+                done = internal(path, exc)
             if done.report is not None:  # replay, in input order, what a sequential run streams
                 listener.started(done.path, done.report.spec.name)
                 for result in done.report.results:

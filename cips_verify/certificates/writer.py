@@ -17,6 +17,7 @@ import z3
 from .. import __version__
 from ..check import Report
 from ..errors import CipsError
+from ..files import write_text
 from ..obligations import Result
 from ..report.quantities import quantities
 from .evidence import exact_checks

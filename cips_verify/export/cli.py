@@ -2,8 +2,11 @@
 
 Checks the spec first, exactly as `cips-verify check` does, and writes nothing unless every
 obligation is proved: the exit code is then the check's (1 refuted, 2 unknown), with the
-obligations that failed on stderr. Invalid input or usage is 3 with one line, no traceback.
-On success it writes DIR/<name>.h, DIR/<name>.c and DIR/<name>.manifest.json and exits 0.
+obligations that failed on stderr. Invalid input or usage is 3 with one line, no traceback;
+an internal error is 4, one line naming the spec (the traceback with `cips-verify --debug`).
+On success it writes DIR/<name>.h, DIR/<name>.c and DIR/<name>.manifest.json and exits 0,
+each file atomically; DIR is created if missing (its parent must exist), and a generated
+file that would be the spec itself is refused before anything is written.
 """
 
 from __future__ import annotations
@@ -13,8 +16,9 @@ import sys
 from fractions import Fraction
 from pathlib import Path
 
-from ..cli import Parser
-from ..errors import CipsError, ExitCode, UsageError
+from .. import files as io
+from ..cli import Parser, seconds
+from ..errors import CipsError, ExitCode, InternalError, UsageError
 from .c_printer import files
 from .floats import FORMATS
 from .manifest import manifest
@@ -30,7 +34,7 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--input-bound", default=str(DEFAULT_INPUT_BOUND),
                         help="|x| bound for coordinates the region leaves unbounded, as a decimal "
                              f"(default {DEFAULT_INPUT_BOUND}); inputs beyond it are reported outside")
-    parser.add_argument("--timeout", type=float, default=10.0, help="seconds per solver query (default 10)")
+    parser.add_argument("--timeout", type=seconds, default=10.0, help="seconds per obligation's solver queries (default 10)")
     return parser
 
 
@@ -49,11 +53,9 @@ def _export(args: argparse.Namespace) -> int:
     from ..check import check
     from ..spec import load_spec
 
-    if args.timeout <= 0 or args.timeout > 86400:
-        raise UsageError(f"--timeout {args.timeout:g}: give seconds per query between 0 and 86400")
     bound = _bound(args.input_bound)
-    if not Path(args.spec).is_file():
-        raise UsageError(f"{args.spec}: no such file")
+    out = Path(args.output)
+    io.require_parent(out, "-o/--output")  # before the proofs: a typo should not cost a check
     spec = load_spec(args.spec)
     backend = Z3Backend()
     try:
@@ -63,13 +65,10 @@ def _export(args: argparse.Namespace) -> int:
     exported = plan(report, FORMATS[args.real], bound)
     generated = files(exported)
     generated[f"{exported.names.prefix}.manifest.json"] = manifest(exported, generated)
-    out = Path(args.output)
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-        for name, text in generated.items():
-            (out / name).write_text(text, encoding="utf-8")
-    except OSError as exc:
-        raise UsageError(f"{out}: cannot write the export there: {exc.strerror}") from None
+    io.ensure_directory(out, "-o/--output")
+    io.refuse_inputs([("-o/--output", out / name) for name in generated], [Path(args.spec)])
+    for name, text in generated.items():
+        io.write_text(out / name, text, "-o/--output")
     print(f"exported {spec.name} ({args.real}): " + ", ".join(str(out / name) for name in generated))
     return int(ExitCode.PROVED)
 
@@ -87,3 +86,5 @@ def main(argv: list[str]) -> int:
     except CipsError as exc:
         sys.stderr.write(f"cips-verify export: {exc}\n")
         return int(ExitCode.INVALID)
+    except Exception as exc:  # noqa: BLE001 - a bug of ours: one line naming the spec, exit 4
+        raise InternalError(args.spec, exc) from exc

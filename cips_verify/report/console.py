@@ -2,7 +2,8 @@
 failure, then the key quantities with units and the verdict.
 
 Lines are streamed (a long run shows progress as it goes); colour only on a terminal that
-wants it (NO_COLOR unset).
+wants it (NO_COLOR unset). A spec that could not be checked gets its error line and an
+INVALID or INTERNAL-ERROR verdict, so a saved report lists every spec of the run.
 """
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ from typing import TextIO
 from ..check import Report
 from ..obligations import Result, Verdict
 from .quantities import readable
+from .unchecked import Unchecked
 
 COLOURS = {Verdict.PROVED: "32", Verdict.REFUTED: "31", Verdict.UNKNOWN: "33", Verdict.ERROR: "35"}
 
@@ -57,4 +59,8 @@ class Console:
         tally = ", ".join(f"{n} {v}" for v, n in counts.items() if n)
         secs = f" in {report.seconds:.2f} s" if self.timings else ""
         self.stream.write(f"  verdict: {self._verdict(report.verdict).strip()} ({tally}){secs}\n\n")
+        self.stream.flush()
+
+    def unchecked(self, u: Unchecked) -> None:
+        self.stream.write(f"{u.message}\n  verdict: {u.verdict.upper()} (not checked)\n\n")
         self.stream.flush()

@@ -13,6 +13,7 @@ from .. import __version__
 from ..check import Report
 from ..obligations import Result
 from .quantities import quantities
+from .unchecked import Unchecked
 
 SCHEMA = "cips-verify/check/1"
 
@@ -40,10 +41,24 @@ def obligation(r: Result, with_formulas: bool) -> dict:
     return out
 
 
+def _tool() -> dict:
+    return {"name": "cips-verify", "version": __version__, "z3": z3.get_version_string()}
+
+
+def unchecked_dict(u: Unchecked) -> dict:
+    """The keys of a report, with verdict `invalid` or `internal-error`, no obligations and no
+    quantities, and `error` saying why."""
+    return {
+        "schema": SCHEMA, "tool": _tool(), "spec": {"file": u.source, "name": None}, "verdict": u.verdict,
+        "exit_code": int(u.exit_code), "seconds": 0.0, "obligations": [], "quantities": {},
+        "error": {"message": u.message, "location": str(u.location) if u.location else None},
+    }
+
+
 def report_dict(report: Report, with_formulas: bool = True) -> dict:
     return {
         "schema": SCHEMA,
-        "tool": {"name": "cips-verify", "version": __version__, "z3": z3.get_version_string()},
+        "tool": _tool(),
         "spec": {"file": report.spec.source, "name": report.spec.name},
         "verdict": str(report.verdict),
         "exit_code": int(report.exit_code),
@@ -53,11 +68,15 @@ def report_dict(report: Report, with_formulas: bool = True) -> dict:
     }
 
 
-def render(reports: list[Report], exit_code: int, several: bool) -> str:
+def _dict(outcome: Report | Unchecked) -> dict:
+    return unchecked_dict(outcome) if isinstance(outcome, Unchecked) else report_dict(outcome)
+
+
+def render(reports: list[Report | Unchecked], exit_code: int, several: bool) -> str:
     """One spec: its report object. Several paths (or a directory): `{exit_code, reports}`,
-    where exit_code is the process's own (invalid specs, which have no report, count too)."""
+    where exit_code is the process's own; an invalid or crashed spec is listed too."""
     if len(reports) == 1 and not several:
-        data = report_dict(reports[0])
+        data = _dict(reports[0])
     else:
-        data = {"schema": SCHEMA, "exit_code": int(exit_code), "reports": [report_dict(r) for r in reports]}
+        data = {"schema": SCHEMA, "exit_code": int(exit_code), "reports": [_dict(r) for r in reports]}
     return json.dumps(data, indent=2, sort_keys=True) + "\n"

@@ -5,6 +5,8 @@ file:line: the obligation's own location when it has one, else the key of the sp
 about (an erosion result points at `admissible`, a horizon at the reset). A refutation is
 kind `fail`, level `error`; an unknown or error is a `fail` too (level `error`, or `warning`
 with `--fail-on refuted`); a proof is kind `pass`, level `none` (SARIF 2.1.0 section 3.27.9).
+A spec that could not be checked is one `fail` result at level `error` (rule `spec.invalid`
+or `cips-verify.internal-error`), at the error's line when it has one, else at the file.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ from .. import __version__
 from ..check import Report
 from ..errors import Location
 from ..obligations import Result, Verdict
+from .unchecked import Unchecked
 
 SCHEMA_URI = "https://json.schemastore.org/sarif-2.1.0.json"
 
@@ -44,6 +47,28 @@ def _message(r: Result) -> str:
     return text
 
 
+def _physical(file: str, where: Location | None) -> dict:
+    physical: dict = {"artifactLocation": {"uri": file.replace("\\", "/")}}
+    if where is not None:
+        physical["region"] = {"startLine": where.line, "startColumn": where.column}
+    return {"physicalLocation": physical}
+
+
+def _unchecked(u: Unchecked, index: int) -> dict:
+    return {
+        "ruleId": u.rule, "ruleIndex": index, "kind": "fail", "level": "error",
+        "message": {"text": u.message},
+        "properties": {"verdict": u.verdict, "spec": u.source},
+        "locations": [_physical(u.location.file if u.location else u.source, u.location)],
+    }
+
+
+UNCHECKED_RULES = {
+    "spec.invalid": "The spec could not be read or is not a valid spec (exit code 3)",
+    "cips-verify.internal-error": "cips-verify failed with an internal error on this spec (exit code 4)",
+}
+
+
 def _result(r: Result, report: Report, index: int, strict: bool) -> dict:
     kind, level = _level(r, strict)
     out = {
@@ -54,16 +79,19 @@ def _result(r: Result, report: Report, index: int, strict: bool) -> dict:
     }
     where = _location(r, report)
     if where is not None:
-        out["locations"] = [{"physicalLocation": {
-            "artifactLocation": {"uri": where.file.replace("\\", "/")},
-            "region": {"startLine": where.line, "startColumn": where.column},
-        }}]
+        out["locations"] = [_physical(where.file, where)]
     return out
 
 
-def render(reports: list[Report], strict: bool = True) -> str:
+def render(reports: list[Report | Unchecked], strict: bool = True) -> str:
     rules: dict[str, dict] = {}
     for report in reports:
+        if isinstance(report, Unchecked):
+            text = UNCHECKED_RULES[report.rule]
+            rules.setdefault(report.rule, {"id": report.rule, "name": report.rule.replace(".", "_"),
+                                           "shortDescription": {"text": text}, "fullDescription": {"text": text},
+                                           "defaultConfiguration": {"level": "error"}})
+            continue
         for r in report.results:
             rules.setdefault(r.id, {
                 "id": r.id, "name": r.id.replace(".", "_"),
@@ -72,7 +100,12 @@ def render(reports: list[Report], strict: bool = True) -> str:
                 "defaultConfiguration": {"level": "error"},
             })
     index = {rule_id: i for i, rule_id in enumerate(rules)}
-    results = [_result(r, report, index[r.id], strict) for report in reports for r in report.results]
+    results = []
+    for report in reports:
+        if isinstance(report, Unchecked):
+            results.append(_unchecked(report, index[report.rule]))
+        else:
+            results.extend(_result(r, report, index[r.id], strict) for r in report.results)
     log = {
         "$schema": SCHEMA_URI,
         "version": "2.1.0",

@@ -10,7 +10,9 @@ Exit codes: 0 the run is consistent with the theory; 1 a policy that must not le
 by default the policies the spec's quantities guarantee (canonical when the reset lies in the
 robust region, self-triggered, periodic when no object outlives tau*; none for a recorded
 trace, which does not react to regenerations), or those named with --require-safe; 3 invalid
-spec, trace or options (one line on stderr, no traceback).
+spec, trace or options (one line on stderr, no traceback: a FIFO or device as the spec or trace,
+a window of more than `harness.MAX_SAMPLES` samples, an --output that is an input included);
+4 an internal error (one line naming the spec; the traceback with `cips-verify --debug`).
 A violation by the heuristic or the as-published policy is a finding, shown in the table, not a
 failure, unless --require-safe names it.
 """
@@ -18,13 +20,15 @@ failure, unless --require-safe names it.
 from __future__ import annotations
 
 import argparse
+import functools
 import sys
 from fractions import Fraction
 from pathlib import Path
 
 import sympy
 
-from ..errors import CipsError, ExitCode, UsageError
+from .. import files as io
+from ..errors import CipsError, ExitCode, InternalError, UsageError
 from ..spec import load_spec, parse_constraint
 from .arith import EXACT, FLOAT
 from .engine import Run
@@ -32,10 +36,11 @@ from .harness import SCENARIOS, Setup, policies, prepare, replay, simulate
 from .policies import ClosedLoop
 from .progress import Progress
 from .table import markdown, tabulate, text, to_json
-from ..cli import Parser
+from ..cli import Parser, seconds
 from .trace import read_trace
 
 POLICIES = ("periodic", "self-triggered", "heuristic", "canonical", "published")
+MAX_TRACE_BYTES = 10_000_000  # a recorded trace of about a million samples
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -63,7 +68,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--output", "-o", help="write the table to this file instead of stdout")
     p.add_argument("--plot", metavar="DIR", help="write one figure per policy into DIR (needs matplotlib)")
     p.add_argument("--plot-format", default="png,svg", help="png, svg or png,svg")
-    p.add_argument("--plot-until", type=float, default=20.0, help="seconds of each run to draw (default 20)")
+    p.add_argument("--plot-until", type=functools.partial(seconds, limit=1e9), default=20.0,
+                   help="seconds of each run to draw (default 20)")
     p.add_argument("--require-safe", help="comma-separated policies that must not leave A (default: the guaranteed ones; 'none')")
     p.add_argument("--progress", action="store_true", help="draw the sweep's progress bar even when stderr is not a terminal")
     return p
@@ -127,6 +133,7 @@ def _required(args: argparse.Namespace, chosen: list) -> set[str]:
 
 def _runs(args: argparse.Namespace, setup: Setup, chosen: list) -> list[list[Run]]:
     if args.trace:
+        io.require_regular(args.trace, MAX_TRACE_BYTES, "trace")  # a FIFO would block the reader forever
         samples = read_trace(Path(args.trace), setup.model)
         runs = replay(setup, chosen, samples, f"recorded trace {Path(args.trace).name}")
         if not runs:
@@ -152,8 +159,28 @@ def _runs(args: argparse.Namespace, setup: Setup, chosen: list) -> list[list[Run
     return by_policy
 
 
+def _outputs(args: argparse.Namespace) -> None:
+    """Before any work: the table's file is not an input and has a directory; --plot's is made."""
+    inputs = [Path(args.spec), *([Path(args.trace)] if args.trace else [])]
+    if args.output:
+        io.refuse_inputs([("--output", Path(args.output))], inputs)
+        io.require_parent(Path(args.output), "--output")
+    if args.plot:
+        io.ensure_directory(Path(args.plot), "--plot")
+
+
 def _main(argv: list[str]) -> int:
     args = _parser().parse_args(argv)
+    _outputs(args)
+    try:
+        return _simulate(args)
+    except (CipsError, OSError):
+        raise
+    except Exception as exc:  # noqa: BLE001 - a bug of ours: one line naming the spec, exit 4
+        raise InternalError(args.spec, exc) from exc
+
+
+def _simulate(args: argparse.Namespace) -> int:
     setup = prepare(load_spec(args.spec))
     chosen = _chosen(args, setup)
     required = _required(args, chosen)
@@ -161,7 +188,7 @@ def _main(argv: list[str]) -> int:
     table = tabulate(setup.model.name, by_policy, setup.admissible.texts)
     rendered = {"text": text, "markdown": markdown}.get(args.format, lambda t: to_json([t]))(table)
     if args.output:
-        Path(args.output).write_text(rendered, encoding="utf-8")
+        io.write_text(Path(args.output), rendered, "--output")
     else:
         sys.stdout.write(rendered)
     if args.plot:

@@ -18,7 +18,7 @@ import numpy as np
 import sympy
 
 from ..check import require_feasible
-from ..errors import SpecError
+from ..errors import SpecError, UsageError
 from ..model import Model, build
 from ..quantities import Quantities, derive
 from ..spec.types import Spec
@@ -60,11 +60,23 @@ def policies(setup: Setup, period: Fraction, thresholds: tuple[sympy.Expr, ...] 
     return out
 
 
+MAX_SAMPLES = 1_000_000  # per run: about 0.4 GB and 4 s for a 1-D spec in exact mode
+
+
 def clock_for(setup: Setup, chosen: Sequence[Policy], window: Fraction | None = None) -> Clock:
-    """One quantum for all: dt, the latency, the window, periods, and rational timer delays."""
+    """One quantum for all: dt, the latency, the window, periods, and rational timer delays.
+
+    A window of more than `MAX_SAMPLES` sample instants is refused before anything is
+    allocated (the float engine holds a few arrays of one entry per sample: `--window 1e12`
+    asked for 24 TiB)."""
     extra = [p.period for p in chosen if isinstance(p, Periodic)]
     extra += [_fraction(p.delay) for p in chosen if isinstance(p, SelfTriggered) and p.delay is not None and p.delay.is_Rational]
-    return Clock.for_model(setup.model, extra, window)
+    clock = Clock.for_model(setup.model, extra, window)
+    if clock.samples > MAX_SAMPLES:
+        seconds = clock.seconds(clock.window)
+        raise UsageError(f"a window of {float(seconds):g} s is {clock.samples} samples of {float(clock.seconds(clock.sample)):g} s, "
+                         f"more than the {MAX_SAMPLES} one run may hold: give a shorter --window (or spec window)")
+    return clock
 
 
 def _fraction(value: sympy.Rational) -> Fraction:

@@ -1,15 +1,17 @@
 """Read a spec file: bytes -> text -> located YAML tree -> validated `Spec`.
 
-The only exception that leaves this module is `SpecError`; a missing file, a non-UTF-8 byte or
-a broken YAML line all become one line with the place and a fix, so the command line can print
-it and exit with `ExitCode.INVALID`.
+The only exception that leaves this module is `SpecError`; a missing file, a FIFO or device
+(refused before it is read: it would block forever), a file over `MAX_SPEC_BYTES`, a non-UTF-8
+byte or a broken YAML line all become one line with the place and a fix, so the command line
+can print it and exit with `ExitCode.INVALID`.
 """
 
 from __future__ import annotations
 
 import os
 
-from ..errors import Location, SpecError
+from ..errors import Location, SpecError, UsageError
+from ..files import read_bytes
 from .schema import build_spec
 from .types import Spec
 from .yaml_nodes import compose
@@ -40,28 +42,9 @@ def load_spec(path: str | os.PathLike[str]) -> Spec:
     """Read the spec file at `path` (UTF-8) and validate it."""
     source = os.fsdecode(os.fspath(path))
     try:
-        with open(path, "rb") as handle:
-            data = handle.read(MAX_SPEC_BYTES + 1)
-    except FileNotFoundError:
-        raise SpecError("no such file", None, None, f"Check the path {source!r}.") from None
-    except IsADirectoryError:
-        raise SpecError(
-            "is a directory, not a spec file", None, None, "Give the path of a .yaml file."
-        ) from None
-    except OSError as error:
-        raise SpecError(
-            f"cannot read the file: {error.strerror or error}",
-            None,
-            None,
-            "Check the path and its permissions.",
-        ) from None
-    if len(data) > MAX_SPEC_BYTES:
-        raise SpecError(
-            f"the file is larger than {MAX_SPEC_BYTES} bytes",
-            Location(source, 1, 1),
-            None,
-            "A spec is a short YAML file; check that this is the right file.",
-        )
+        data = read_bytes(path, MAX_SPEC_BYTES, "spec file")
+    except UsageError as error:  # a FIFO, a device, a missing or oversized file: one line
+        raise SpecError(str(error)) from None
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError as error:
