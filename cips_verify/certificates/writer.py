@@ -127,8 +127,10 @@ def content(report: Report, path: Path) -> str:
 
 
 def write(report: Report, path: Path) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(content(report, path), encoding="utf-8")
+    """Write atomically (a temporary file renamed over `path`): a concurrent reader, such as a
+    `recheck` running beside a regenerating `check`, sees the old certificate or the new one,
+    never an empty file. The directory must exist: a typo does not create directories."""
+    write_text(path, content(report, path), "--certificate")
 
 
 def default_path(source: str, directory: Path) -> Path:
