@@ -15,7 +15,7 @@ import sympy
 
 from ..check import Report
 from ..obligations import Result, Verdict
-from .smtlib import literal
+from ..kernel.smtlib import literal
 
 
 def _fraction(value: sympy.Rational) -> Fraction:

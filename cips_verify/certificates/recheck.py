@@ -32,14 +32,18 @@ solvers modules, which import nothing from cips_verify either (a test asserts it
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import json
+import stat
 import sys
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from fractions import Fraction
 from pathlib import Path
 
-from . import exact, smtlib
+from ..kernel import smtlib
+from ..kernel.judge import judge as kernel_judge
+from ..kernel import sos as exact
 from .format import FORMAT, STATUSES, VERDICTS, VERSION, digest, spec_sha256
 from .solvers import Pair
 
@@ -68,6 +72,7 @@ class Outcome:
     exact: int = 0  # sat models and counterexamples re-evaluated exactly
     certified: int = 0  # queries decided by an exact certificate, re-verified by `exact`
     unchecked: list[str] = field(default_factory=list)  # decided without queries: nothing to re-solve
+    rederived: list[str] = field(default_factory=list)  # statements the kernel built and decided from the spec
 
     @property
     def code(self) -> int:
@@ -96,7 +101,11 @@ def _need(obj: dict, key: str, kind: type | tuple, where: str):
 
 def load(path: Path) -> dict:
     try:
+        if not stat.S_ISREG(path.stat().st_mode):
+            raise InvalidCertificate("not a regular file (a FIFO, device or directory is not read)")
         data = json.loads(path.read_text(encoding="utf-8"))
+    except RecursionError:
+        raise InvalidCertificate("JSON nested too deeply to be a certificate") from None
     except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
         raise InvalidCertificate(f"not a readable JSON file ({exc})") from None
     if not isinstance(data, dict) or data.get("format") != FORMAT:
@@ -167,20 +176,40 @@ def _integrity(data: dict, out: Outcome) -> None:
             out.add(REFUTED, name, "is not in the signed manifest (added after the certificate was written)")
 
 
-def _spec(data: dict, path: str, root: Path, out: Outcome) -> None:
+def _spec(data: dict, path: str, root: Path, given: Path | None, out: Outcome) -> str | None:
+    """The spec's text (None when it cannot be read): the recorded relative path, or `given`."""
     spec = data["body"]["spec"]
     regenerate = f"regenerate it with: cips-verify check {spec['file']} --certificate {path}"
-    file = root / spec["file"]
+    file = given if given is not None else root / spec["file"]
     try:
+        if not stat.S_ISREG(file.stat().st_mode):
+            raise OSError
         raw = file.read_bytes()
     except OSError:
-        out.add(REFUTED, "spec", f"{spec['file']} (relative to {root}) is not there: the certificate is stale or "
-                f"re-checked from the wrong directory (pass --root DIR, the directory check ran in); {regenerate}")
-        return
+        out.add(REFUTED, "spec", f"{file} is not there (or not a regular file): the certificate is stale or "
+                f"re-checked from the wrong directory (pass --root DIR, the directory check ran in, or --spec "
+                f"SPEC); {regenerate}")
+        return None
     actual = spec_sha256(raw)
     if actual != spec["sha256"]:
-        out.add(REFUTED, "spec", f"{spec['file']} changed since the certificate was written (sha256 {actual[:12]} on "
+        out.add(REFUTED, "spec", f"{file} changed since the certificate was written (sha256 {actual[:12]} on "
                 f"disk, {spec['sha256'][:12]} certified): the certificate is stale; {regenerate}")
+    try:
+        return raw.decode("utf-8-sig")
+    except UnicodeDecodeError:
+        out.add(INVALID, "spec", f"{file} is not UTF-8 text")
+        return None
+
+
+def _kernel(data: dict, text: str, out: Outcome) -> set[str]:
+    """The kernel's judgement (`cips_verify.kernel`): the obligations it re-derived from the spec."""
+    verdict = kernel_judge(data, text)
+    for where, why in verdict.refused:
+        out.add(REFUTED, where, f"does not follow from the spec: {why}")
+    for where, why in verdict.undecided:
+        out.add(UNDECIDED, where, why)
+    out.rederived = list(verdict.rederived)
+    return set(verdict.rederived)
 
 
 def answered(queries: list[dict]) -> list[tuple[str, str]]:
@@ -357,7 +386,8 @@ def _show(values: dict[str, Fraction]) -> str:
     return ", ".join(f"{k} = {v}" for k, v in sorted(values.items()))
 
 
-def recheck(path: Path, root: Path, timeout_s: float, pair: Pair, shown: str | None = None) -> Outcome:
+def recheck(path: Path, root: Path, timeout_s: float, pair: Pair, shown: str | None = None,
+            spec: Path | None = None) -> Outcome:
     out = Outcome(shown or str(path))
     try:
         data = load(path)
@@ -366,7 +396,8 @@ def recheck(path: Path, root: Path, timeout_s: float, pair: Pair, shown: str | N
         return out
     out.spec, out.verdict = data["body"]["spec"]["file"], data["body"]["verdict"]
     _integrity(data, out)
-    _spec(data, out.path, root, out)
+    text = _spec(data, out.path, root, spec, out)
+    rederived = _kernel(data, text, out) if text is not None else set()
     verdicts = []
     for ob in data["obligations"]:
         implied = expected_verdict(ob["queries"])
@@ -375,6 +406,9 @@ def recheck(path: Path, root: Path, timeout_s: float, pair: Pair, shown: str | N
         elif implied != ob["verdict"]:
             out.add(REFUTED, ob["id"], f"records the verdict {ob['verdict']}, but its queries' answers give {implied}")
         verdicts.append(ob["verdict"])
+        if ob["id"] in rederived:  # decided by the kernel from the spec: its queries are only hints
+            _witness(pair, ob, timeout_s, out)
+            continue
         seen = set()
         for j, q in enumerate(ob["queries"]):
             if q["status"] in ("sat", "unsat") and q["smt2"] not in seen:
@@ -399,6 +433,7 @@ def describe(out: Outcome) -> str:
                 f"and counterexamples re-evaluated exactly"
         if out.certified:
             head += f", {out.certified} exact certificates re-verified"
+        head += f"; {len(out.rederived)} obligations re-derived from the spec by the kernel"
         if out.unchecked:
             head += f"; no queries to re-solve: {', '.join(out.unchecked)}"
     lines = [head] + [f"  {LABEL[f.code]:11} {f.where}: {f.message}" for f in out.findings]
@@ -411,17 +446,27 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("files", nargs="+", help="certificate files (certificates/*.json)")
     p.add_argument("--timeout", type=float, default=20.0, help="seconds per solver per query (default 20)")
     p.add_argument("--root", default=".", help="the directory spec paths are relative to (default: the current one)")
+    p.add_argument("--spec", default=None, help="the spec to hold the (one) certificate against, instead of its recorded path")
     return p
 
 
+INSTALL = "pip install 'cips-verify[recheck]'"
+
+
 def run(files: list[str], root: str, timeout_s: float, stream=sys.stdout,
-        judge: Callable[[Outcome], int] = lambda outcome: outcome.code) -> int:
+        judge: Callable[[Outcome], int] = lambda outcome: outcome.code, spec: str | None = None) -> int:
     """Re-check each file in turn, print what was found, and return the worst judged code."""
+    if importlib.util.find_spec("cvc5") is None:
+        sys.stderr.write(f"cips-verify recheck: cvc5 is not installed; the second solver is needed: {INSTALL}\n")
+        return INVALID
+    if spec is not None and len(files) != 1:
+        sys.stderr.write(f"cips-verify recheck: --spec takes one certificate, got {len(files)}\n")
+        return INVALID
     pair = Pair()
     codes = []
     try:
         for name in files:
-            out = recheck(Path(name), Path(root), timeout_s, pair, name)
+            out = recheck(Path(name), Path(root), timeout_s, pair, name, Path(spec) if spec else None)
             stream.write(describe(out))
             stream.flush()
             codes.append(judge(out))
@@ -435,7 +480,7 @@ def main(argv: list[str] | None = None) -> int:
     if not 0 < args.timeout <= 86400:
         sys.stderr.write(f"cips-verify recheck: --timeout {args.timeout:g}: give seconds per query between 0 and 86400\n")
         return INVALID
-    return run(args.files, args.root, args.timeout)
+    return run(args.files, args.root, args.timeout, spec=args.spec)
 
 
 if __name__ == "__main__":

@@ -8,7 +8,9 @@ from pathlib import Path
 
 import pytest
 
-from cips_verify.certificates import exact, recheck, smtlib
+from cips_verify.certificates import recheck
+from cips_verify.kernel import smtlib
+from cips_verify.kernel import sos as exact
 from cips_verify.certificates import format as fmt
 
 from .conftest import ROOT, load, obligation, resign

@@ -10,7 +10,9 @@ from pathlib import Path
 from .conftest import ROOT
 
 PACKAGE = ROOT / "cips_verify" / "certificates"
-TRUSTED = ("recheck", "format", "smtlib", "exact", "solvers")  # the re-checker and what it may import
+KERNEL = ROOT / "cips_verify" / "kernel"
+TRUSTED = ("recheck", "format", "meaning", "solvers")  # the re-checker and what it may import, besides the kernel
+KERNEL_MODULES = tuple(sorted(p.stem for p in KERNEL.glob("*.py") if p.stem != "__init__"))
 STDLIB = set(sys.stdlib_module_names)
 
 
@@ -33,7 +35,19 @@ def test_trusted_modules_import_only_the_stdlib_the_solvers_and_each_other():
             if level == 0:
                 assert top in STDLIB or top in ("z3", "cvc5"), f"{name}.py imports {module}"
             else:
-                assert level == 1 and top in TRUSTED, f"{name}.py imports {'.' * level}{module}"
+                assert (level == 1 and top in TRUSTED) or (level == 2 and module.startswith("kernel")), \
+                    f"{name}.py imports {'.' * level}{module}"
+
+
+def test_the_kernel_imports_only_the_stdlib_pyyaml_and_itself():
+    for name in KERNEL_MODULES:
+        for level, module in _imports(KERNEL / f"{name}.py"):
+            top = module.split(".")[0]
+            if level == 0:
+                assert top in STDLIB or top == "yaml", f"kernel/{name}.py imports {module}"
+            else:
+                assert level == 1 and top in KERNEL_MODULES, f"kernel/{name}.py imports {'.' * level}{module}"
+    assert _imports(KERNEL / "__init__.py") == []
 
 
 def test_the_package_init_imports_nothing():
@@ -42,10 +56,11 @@ def test_the_package_init_imports_nothing():
 
 BLOCKER = """
 import importlib.abc, sys
-ALLOWED = {"cips_verify", "cips_verify.certificates", *(f"cips_verify.certificates.{m}" for m in %r)}
+ALLOWED = {"cips_verify", "cips_verify.certificates", "cips_verify.kernel",
+           *(f"cips_verify.certificates.{m}" for m in %r), *(f"cips_verify.kernel.{m}" for m in %r)}
 class Block(importlib.abc.MetaPathFinder):
     def find_spec(self, name, path=None, target=None):
-        if name.split(".")[0] in ("cips_verify", "sympy", "yaml", "numpy") and name not in ALLOWED:
+        if name.split(".")[0] in ("cips_verify", "sympy", "numpy") and name not in ALLOWED:
             raise ImportError(f"the re-checker tried to import {name}")
         return None
 sys.meta_path.insert(0, Block())
@@ -58,9 +73,11 @@ raise SystemExit(code)
 
 
 def test_recheck_runs_with_the_rest_of_the_package_unimportable():
-    done = subprocess.run([sys.executable, "-c", BLOCKER % (TRUSTED,)], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    done = subprocess.run([sys.executable, "-c", BLOCKER % (TRUSTED, KERNEL_MODULES)], cwd=ROOT, capture_output=True,
+                          text=True, timeout=300)
     assert done.returncode == 0, done.stdout + done.stderr
     assert done.stdout.count("RE-VERIFIED") == 2
-    assert "2 exact certificates re-verified" in done.stdout  # the SOS certificates, by exact.py alone
-    loaded = eval(done.stdout.strip().splitlines()[-1])  # the list printed above
-    assert set(loaded) <= {"cips_verify", "cips_verify.certificates", *(f"cips_verify.certificates.{m}" for m in TRUSTED)}
+    assert done.stdout.count("re-derived from the spec by the kernel") == 2
+    loaded = ast.literal_eval(done.stdout.strip().splitlines()[-1])  # the list printed above
+    assert set(loaded) <= {"cips_verify", "cips_verify.certificates", "cips_verify.kernel",
+                           *(f"cips_verify.certificates.{m}" for m in TRUSTED), *(f"cips_verify.kernel.{m}" for m in KERNEL_MODULES)}

@@ -20,7 +20,8 @@ from fractions import Fraction
 
 import pytest
 
-from cips_verify.certificates import exact, meaning
+from cips_verify.certificates import meaning
+from cips_verify.kernel import sos as exact
 
 from .conftest import CERTIFICATES, REGENERATE, ROOT, SPECS, cli, load
 

@@ -469,7 +469,8 @@ def cover(c: Embedded, constants: tuple[str, ...], assertions: tuple) -> Cover:
     index = {name: i for i, name in enumerate(constants)}
     nv = len(constants)
     n = len(c.coordinates)
-    xs, us = list(c.coordinates), [f"u_{name}" for name in c.coordinates]
+    # a coordinate `x` is the constant c!x in every query, its displacement u_x (cips_verify.names)
+    xs, us = [f"c!{name}" for name in c.coordinates], [f"u_{name}" for name in c.coordinates]
     missing = [name for name in xs + us if name not in index]
     if missing:
         return Cover(f"the certificate's claim is over {', '.join(xs)} (and displacements u_...), but the query "

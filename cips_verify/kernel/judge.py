@@ -1,0 +1,197 @@
+"""Hold a certificate against the statements the kernel builds from the spec.
+
+What a certificate claims (its spec's name, the obligations it lists, their verdicts, the
+radii, the robust region, tau*, tau_dt, the trigger) must be what the kernel derives from the
+spec text; what it supplies is only evidence: SOS certificates (used by `statements.share`,
+after their own exact check) and its queries, which must at least be about the statement they
+are filed under (`relevant`: a safety or horizon query of constraint k has the atom
+g_k(z) < 0 or share_k(z) < 0 at the shifted point z = x + u or reset + u). A certificate
+cannot change what is proved: an edited threshold, horizon or trigger, a dropped obligation,
+a flipped verdict or a certificate moved to another spec is refused with the statement that
+does not follow. Where the kernel builds no statement, the obligation is `not re-derived`
+(undecided, never re-verified), unless the certificate claims nothing for it (unknown).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from fractions import Fraction
+
+from . import smtlib, sos
+from .reader import Poly, Spec, Unsupported, constraint, polynomial, read
+from .statements import Derived, _positive_multiple, derive, same_region
+
+
+@dataclass(slots=True)
+class Judgement:
+    refused: list[tuple[str, str]] = field(default_factory=list)  # (statement, why it does not follow)
+    undecided: list[tuple[str, str]] = field(default_factory=list)  # (obligation, why not re-derived)
+    rederived: list[str] = field(default_factory=list)  # obligations whose claim the kernel derived
+
+
+def expected(spec: Spec, derived: Derived) -> list[str]:
+    """The obligations this spec has, in check's order (Def 3.1 .. Thm 4.10, claims last)."""
+    ids = ["wellformed.space", "wellformed.region", "drift.modulus"]
+    ids += ["drift.trajectory"] if spec.has_trajectory else []
+    kinds = [_exact_rule(spec, k) for k in range(len(spec.constraints))]
+    ids += ["erosion.soundness"] if any(kinds) or derived.radii == [] else []
+    ids += ["erosion.sos"] if not all(kinds) and spec.sos else []
+    ids += ["erosion.interior", "sampling.latency_safety", "regeneration.axiom", "horizon.continuous",
+            "horizon.sampled", "regeneration.latency", "horizon.trigger"]
+    ids += ["horizon.trajectory"] if spec.has_trajectory else []
+    ids += ["composition.binding"] if spec.several_drifts else []
+    ids += ["claims.robust_region"] if spec.claimed_region is not None else []
+    ids += ["claims.trigger_time"] if spec.claimed_trigger is not None else []
+    return ids
+
+
+def _exact_rule(spec: Spec, k: int) -> bool:
+    from .statements import ball, linear  # the shapes with an exact rule
+
+    n, g = len(spec.coordinates), spec.constraints[k].g
+    shape = ball(g, n)
+    return linear(g, n) is not None or (shape is not None and (spec.norm == "euclidean" or
+                                                               (shape[0] and spec.norm in ("max", "sum"))))
+
+
+def _claims(certificate: dict) -> dict[int, sos.Embedded]:
+    out = {}
+    for ob in certificate.get("obligations", []):
+        for q in ob.get("queries", []):
+            index = _index(q.get("name", ""))
+            if q.get("certificate") and ob.get("id") == "erosion.sos" and index is not None:
+                try:
+                    out[index] = sos.read(q["certificate"])
+                except sos.ExactError:
+                    continue
+    return out
+
+
+def _index(name: str) -> int | None:
+    match = re.match(r"admissible\[(\d+)\]", name)
+    return int(match.group(1)) if match else None
+
+
+def _number(data: dict, key: str) -> Fraction | None:
+    value = data.get(key)
+    if not isinstance(value, dict) or not isinstance(value.get("exact"), str):
+        return None
+    return Fraction(polynomial(value["exact"], ()).get((), Fraction(0)))
+
+
+def _quantities(spec: Spec, derived: Derived, q: dict, out: Judgement) -> None:
+    radii = q.get("erosion_radii", [])
+    if derived.radii:
+        recorded = [polynomial(r.get("exact", ""), ()).get((), Fraction(0)) for r in radii]
+        if recorded != derived.radii:
+            out.refused.append(("quantities.erosion_radii", f"the certificate says r = {', '.join(map(str, recorded))}; "
+                                f"from the spec r = w(dt + L_reg) = {', '.join(map(str, derived.radii))}"))
+    if not derived.unshared and derived.radii:
+        texts = [c.get("exact", "") for c in q.get("robust_region", {}).get("constraints", [])]
+        try:
+            recorded = [constraint(t, spec.coordinates) for t in texts]
+        except Unsupported as exc:
+            out.refused.append(("quantities.robust_region", f"cannot be read: {exc}"))
+            recorded = None
+        if recorded is not None and not same_region(recorded, [p for p, _ in derived.region]):
+            out.refused.append(("quantities.robust_region", f"the certificate says {' and '.join(texts) or 'nothing'}; "
+                                f"the spec gives {' and '.join(_show(p, spec) for p, _ in derived.region)}"))
+    for key, value in derived.quantities.items():
+        try:
+            recorded = _number(q, key)
+        except Unsupported:
+            recorded = None
+        if recorded != value:
+            out.refused.append((f"quantities.{key}", f"the certificate says {recorded if recorded is not None else 'nothing'}; "
+                                f"from the spec {key} = {value}"))
+    binding = q.get("tau_star", {}).get("binding")
+    if derived.binding is not None and len(spec.constraints) > 1 and binding != derived.binding:
+        out.refused.append(("quantities.tau_star.binding", f"the certificate names {binding!r}; the spec's binding "
+                            f"constraint is {derived.binding!r}"))
+
+
+def _show(p: Poly, spec: Spec) -> str:
+    terms = []
+    for mono, c in sorted(p.items(), reverse=True):
+        names = "*".join(f"{n}**{e}" if e > 1 else n for n, e in zip(spec.coordinates, mono) if e)
+        terms.append(f"{c}*{names}" if names else str(c))
+    return " + ".join(terms) + " >= 0"
+
+
+SHIFTED = ("erosion.soundness", "sampling.latency_safety", "claims.robust_region", "horizon.continuous",
+           "horizon.sampled", "horizon.trigger", "claims.trigger_time", "composition.binding")
+
+
+def relevant(spec: Spec, derived: Derived, k: int, text: str) -> bool:
+    """Does this query state a bad event of constraint k: g_k(z) < 0 or share_k(z) < 0, z shifted?"""
+    try:
+        script = smtlib.parse(text)
+    except smtlib.SmtError:
+        return False
+    index = {name: i for i, name in enumerate(script.constants)}
+    nv = len(script.constants)
+    atoms = [a for t in script.assertions for a in sos._as_atoms(t, {}, index, nv)]
+    n = len(spec.coordinates)
+
+    def var(name: str) -> Poly:
+        return sos._var(nv, index[name]) if name in index else {}
+
+    def point(i: int, base: str) -> Poly:
+        coordinate = next((var(p) for p in (spec.coordinates[i], f"c!{spec.coordinates[i]}") if p in index), {})
+        shift = next((var(p) for p in (f"u_{spec.coordinates[i]}", f"u!{spec.coordinates[i]}") if p in index), {})
+        start = coordinate if base == "x" else (sos._const(nv, spec.reset[i]) if spec.reset else {})
+        return sos._plus(start, shift)
+
+    shapes = [spec.constraints[k].g] + [p for p, _ in derived.region] if k < len(spec.constraints) else []
+    for base in ("x", "reset"):
+        z = [point(i, base) for i in range(n)]
+        for g in shapes:
+            target = {m: -c for m, c in sos._compose(g, z, nv).items() if c}
+            if target and any(rel == ">" and _positive_multiple(p, target) for p, rel in atoms):
+                return True
+    return False
+
+
+def judge(certificate: dict, spec_text: str) -> Judgement:
+    out = Judgement()
+    try:
+        spec = read(spec_text)
+        derived = derive(spec, _claims(certificate))
+    except (Unsupported, KeyError, TypeError, ValueError) as exc:
+        out.undecided.append(("spec", f"the kernel cannot build the statements of this spec: {exc}"))
+        return out
+    body = certificate.get("body", {})
+    if body.get("spec", {}).get("name") != spec.name:
+        out.refused.append(("spec.name", f"the certificate is of {body.get('spec', {}).get('name')!r}, the spec is "
+                            f"{spec.name!r}: it was moved to another spec"))
+    obligations = {ob.get("id"): ob for ob in certificate.get("obligations", [])}
+    wanted = expected(spec, derived)
+    for oid in wanted:
+        if oid not in obligations:
+            out.refused.append((oid, "is an obligation of this spec, but the certificate does not have it (dropped)"))
+    for oid in obligations:
+        if oid not in wanted:
+            out.refused.append((oid, "is not an obligation of this spec"))
+    _quantities(spec, derived, body.get("quantities", {}), out)
+    for oid, ob in obligations.items():
+        if oid not in wanted:
+            continue
+        decision = derived.decisions.get(oid)
+        claimed = ob.get("verdict")
+        if decision is None or decision.verdict is None:
+            if claimed in ("proved", "refuted"):
+                out.undecided.append((oid, "not re-derived: " + (decision.reason if decision else "no statement built")))
+            continue
+        if claimed in ("proved", "refuted") and claimed != decision.verdict:
+            out.refused.append((oid, f"the certificate records {claimed}, but from the spec it is {decision.verdict}: "
+                                f"{decision.reason}"))
+            continue
+        bad = [q.get("name", "") for q in ob.get("queries", []) if oid in SHIFTED and _index(q.get("name", "")) is not None
+               and q.get("status") == "unsat" and not relevant(spec, derived, _index(q["name"]), q.get("smt2", ""))]
+        if bad:
+            out.refused.append((oid, f"query '{bad[0]}' does not state the spec's statement (no bad event of "
+                                f"{bad[0].split(' ')[0]} in it)"))
+            continue
+        out.rederived.append(oid)
+    return out

@@ -1,0 +1,245 @@
+"""The kernel's own reader of a spec: YAML text -> `Spec`, exact numbers, polynomials.
+
+Independent of `cips_verify.spec` on purpose (a second reading, STYLE principle 10): pyyaml's
+BaseLoader gives every scalar as the text the user wrote, so `5.55` becomes Fraction(111, 20)
+without a float ever existing; expressions are read by a small whitelisting parser of this
+module (numbers, coordinate names, `+ - * /` with division by numbers, `**` with a
+non-negative integer exponent, parentheses) into polynomials over the rationals. Anything
+else (sqrt, max, a modulus of continuity, an equality constraint, a reset set) raises
+`Unsupported`: the kernel then says which statements it cannot build, never guesses.
+
+A polynomial is {exponents: coefficient}, one exponent per coordinate; the names of the
+spec are data here, never identifiers of the kernel.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from fractions import Fraction
+
+import yaml
+
+Mono = tuple[int, ...]
+Poly = dict[Mono, Fraction]
+
+
+class Unsupported(ValueError):
+    """A part of the spec the kernel does not read (it then builds no statement from it)."""
+
+
+_TOKEN = re.compile(r"\s*(?:(\d+(?:\.\d*)?|\.\d+)|([A-Za-z_][A-Za-z_0-9]*)|(\*\*|<=|>=|==|[-+*/()]))")
+
+
+def number(text: object) -> Fraction:
+    """A YAML scalar as an exact rational: '5.55' -> 111/20 (never through a float)."""
+    if not isinstance(text, str) or not re.fullmatch(r"[-+]?(\d+(\.\d*)?|\.\d+)([eE][-+]?\d+)?", text.strip()):
+        raise Unsupported(f"{text!r} is not a number")
+    return Fraction(text.strip())
+
+
+def _tokens(text: str) -> list[str]:
+    out, pos = [], 0
+    text = text.strip()
+    while pos < len(text):
+        match = _TOKEN.match(text, pos)
+        if match is None or match.end() == pos:
+            raise Unsupported(f"cannot read {text!r} at {text[pos:]!r}")
+        out.append(match.group(match.lastindex))
+        pos = match.end()
+    return out
+
+
+class _Parser:
+    """expr := term (('+'|'-') term)*; term := unary (('*'|'/') unary)*;
+    unary := '-' unary | power; power := atom ('**' integer)?; atom := number | name | '(' expr ')'."""
+
+    def __init__(self, text: str, names: tuple[str, ...]):
+        self.tokens, self.at, self.names = _tokens(text), 0, names
+
+    def peek(self) -> str | None:
+        return self.tokens[self.at] if self.at < len(self.tokens) else None
+
+    def take(self) -> str:
+        token = self.peek()
+        if token is None:
+            raise Unsupported("the expression ends early")
+        self.at += 1
+        return token
+
+    def expr(self) -> Poly:
+        out = self.term()
+        while self.peek() in ("+", "-"):
+            sign = Fraction(1 if self.take() == "+" else -1)
+            out = plus(out, self.term(), sign)
+        return out
+
+    def term(self) -> Poly:
+        out = self.unary()
+        while self.peek() in ("*", "/"):
+            if self.take() == "*":
+                out = times(out, self.unary())
+            else:
+                divisor = self.unary()
+                if set(divisor) - {self.zero} or not divisor:
+                    raise Unsupported("division by something other than a non-zero number")
+                out = {m: c / divisor[self.zero] for m, c in out.items()}
+        return out
+
+    @property
+    def zero(self) -> Mono:
+        return (0,) * len(self.names)
+
+    def unary(self) -> Poly:
+        if self.peek() == "-":
+            self.take()
+            return {m: -c for m, c in self.unary().items()}
+        return self.power()
+
+    def power(self) -> Poly:
+        base = self.atom()
+        if self.peek() == "**":
+            self.take()
+            exponent = self.take()
+            if not exponent.isdigit():
+                raise Unsupported(f"the exponent {exponent!r} is not a non-negative integer")
+            out = {self.zero: Fraction(1)}
+            for _ in range(int(exponent)):
+                out = times(out, base)
+            return out
+        return base
+
+    def atom(self) -> Poly:
+        token = self.take()
+        if token == "(":
+            out = self.expr()
+            if self.take() != ")":
+                raise Unsupported("a '(' is not closed")
+            return out
+        if token[0].isdigit() or token[0] == ".":
+            return {self.zero: Fraction(token)} if Fraction(token) else {}
+        if token in self.names:
+            return {tuple(int(n == token) for n in self.names): Fraction(1)}
+        raise Unsupported(f"{token!r} is not a coordinate, a number or an operator the kernel reads")
+
+
+def polynomial(text: str, names: tuple[str, ...]) -> Poly:
+    parser = _Parser(text, names)
+    out = parser.expr()
+    if parser.peek() is not None:
+        raise Unsupported(f"unexpected {parser.peek()!r} in {text!r}")
+    return {m: c for m, c in out.items() if c}
+
+
+def constraint(text: str, names: tuple[str, ...]) -> Poly:
+    """'lhs <= rhs' or 'lhs >= rhs' as g with the constraint g >= 0."""
+    for op, sign in (("<=", -1), (">=", 1)):
+        if text.count(op) == 1 and "==" not in text:
+            lhs, rhs = text.split(op)
+            return {m: c * sign for m, c in plus(polynomial(lhs, names), polynomial(rhs, names), Fraction(-1)).items() if c}
+    raise Unsupported(f"{text!r} is not one closed inequality")
+
+
+def plus(a: Poly, b: Poly, k: Fraction = Fraction(1)) -> Poly:
+    out = dict(a)
+    for m, c in b.items():
+        out[m] = out.get(m, Fraction(0)) + k * c
+    return {m: c for m, c in out.items() if c}
+
+
+def times(a: Poly, b: Poly) -> Poly:
+    out: Poly = {}
+    for ma, ca in a.items():
+        for mb, cb in b.items():
+            m = tuple(i + j for i, j in zip(ma, mb))
+            out[m] = out.get(m, Fraction(0)) + ca * cb
+    return {m: c for m, c in out.items() if c}
+
+
+def evaluate(p: Poly, point: tuple[Fraction, ...]) -> Fraction:
+    total = Fraction(0)
+    for mono, coeff in p.items():
+        term = coeff
+        for x, e in zip(point, mono):
+            term *= x ** e
+        total += term
+    return total
+
+
+@dataclass(frozen=True, slots=True)
+class Constraint:
+    text: str
+    g: Poly  # the constraint is g >= 0
+    lipschitz: Fraction | None  # its own drift bound (ERRATA E5), else the spec's
+
+
+@dataclass(frozen=True, slots=True)
+class Spec:
+    name: str
+    coordinates: tuple[str, ...]
+    norm: str  # euclidean | max | sum | weighted
+    weights: tuple[tuple[Fraction, ...], ...] | None
+    domain: tuple[Poly, ...]
+    constraints: tuple[Constraint, ...]
+    lipschitz: Fraction | None  # None: a modulus or several sources (not read by the kernel)
+    several_drifts: bool
+    dt: Fraction
+    latency: Fraction
+    next_sample: bool
+    reset: tuple[Fraction, ...] | None
+    trajectory: tuple[Poly, ...] | None  # each coordinate as a polynomial in s (one variable)
+    has_trajectory: bool
+    claimed_region: tuple[str, ...] | None
+    claimed_trigger: Fraction | None
+    sos: bool
+
+
+def _lipschitz(drift: object) -> Fraction | None:
+    if isinstance(drift, dict) and set(drift) == {"lipschitz"}:
+        return number(drift["lipschitz"])
+    return None
+
+
+def read(text: str) -> Spec:
+    """The spec's text as the kernel reads it (raises Unsupported or ValueError on what it cannot)."""
+    data = yaml.load(text, Loader=yaml.BaseLoader)
+    if not isinstance(data, dict):
+        raise Unsupported("the spec is not a mapping")
+    space = data["space"]
+    names = tuple(space["coordinates"])
+    norm, weights = space.get("norm", "euclidean"), None
+    if isinstance(norm, dict) and set(norm) == {"weighted"}:
+        weights = tuple(tuple(number(v) for v in row) for row in norm["weighted"])
+        norm = "weighted"
+    if norm not in ("euclidean", "max", "sum", "weighted"):
+        raise Unsupported(f"the norm {norm!r}")
+    constraints = []
+    for entry in data["admissible"]:
+        if isinstance(entry, dict):
+            constraints.append(Constraint(entry["constraint"], constraint(entry["constraint"], names),
+                                          _lipschitz(entry.get("drift")) if "drift" in entry else None))
+        else:
+            constraints.append(Constraint(entry, constraint(entry, names), None))
+    timing = data["timing"]
+    reset = data["regeneration"]["reset"]
+    trajectory, has_trajectory = None, "trajectory" in data
+    if has_trajectory:
+        try:
+            trajectory = tuple(polynomial(data["trajectory"][n], ("s",)) for n in names)
+        except Unsupported:
+            trajectory = None
+    claims = data.get("claims", {}) or {}
+    return Spec(
+        name=data["name"], coordinates=names, norm=norm, weights=weights,
+        domain=tuple(constraint(c, names) for c in space.get("domain", []) or []),
+        constraints=tuple(constraints),
+        lipschitz=_lipschitz(data["drift"]) if "drift" in data else None,
+        several_drifts=any(c.lipschitz is not None for c in constraints) or "drift" not in data,
+        dt=number(timing["sample_period"]), latency=number(timing["latency"]),
+        next_sample=timing.get("takes_effect", "on_completion") == "next_sample",
+        reset=tuple(number(reset[n]) for n in names) if isinstance(reset, dict) else None,
+        trajectory=trajectory, has_trajectory=has_trajectory,
+        claimed_region=tuple(claims["robust_region"]) if "robust_region" in claims else None,
+        claimed_trigger=number(claims["trigger_time"]) if "trigger_time" in claims else None,
+        sos="sos" in data,
+    )

@@ -1,0 +1,400 @@
+"""The kernel builds every obligation's statement from the spec, and decides it exactly.
+
+From the kernel's own reading of the spec (`reader`) and nothing a certificate says:
+
+- r_k = L_k (dt + L_eff), L_eff = L_reg when a regeneration takes effect on completion and
+  ceil(L_reg / dt) dt when it takes effect on the next sample (ERRATA E1; Def 3.2);
+- each constraint's share of the robust region A (-) r by an exact rule whose soundness is a
+  closed argument (Def 3.2, E7): a halfspace a.x + c >= 0 moves by r ||a||_* (Hoelder's
+  inequality, the dual norm with exact coefficients); a ball or ball complement of the
+  space's own euclidean norm has radius rho - r or rho + r (triangle inequality); a euclidean
+  ball under the max or sum norm keeps every vertex of the polyhedral r-ball inside (a finite
+  check: the ball is convex). A constraint without a rule gets the region of an SOS
+  certificate the certificate supplies (evidence), accepted only when its claim is about this
+  very constraint, this norm and a radius >= r_k, and `sos.failure` finds it exact;
+- tau* = min_k d_k / L_k with d_k the exact distance from the reset to the complement of the
+  constraint (Def 3.4, Thm 4.5(1), E8, E9), tau_dt = the first sample k dt with L k dt beyond
+  the distance to the complement of the robust share, the trigger tau* - L_reg (on
+  completion) or floor(tau*/dt) dt - L_reg (next sample), the trigger sample on the grid
+  below it, and when a request takes effect (Thm 4.8, E1, E10).
+
+A `Decision` is proved, refuted, or None: the kernel has no rule for this statement and says
+why (never a guess). Only Lipschitz drift bounds are read; a modulus of continuity is not.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from fractions import Fraction
+
+from . import sos
+from .reader import Constraint, Poly, Spec, Unsupported, constraint, evaluate, plus, times
+
+
+@dataclass(frozen=True, slots=True)
+class Decision:
+    verdict: str | None  # "proved", "refuted", or None: not re-derived
+    reason: str
+
+
+@dataclass(slots=True)
+class Derived:
+    radii: list[Fraction | None] = field(default_factory=list)
+    region: list[tuple[Poly, str]] = field(default_factory=list)  # (share >= 0, where from)
+    quantities: dict[str, Fraction] = field(default_factory=dict)
+    binding: str | None = None
+    decisions: dict[str, Decision] = field(default_factory=dict)
+    unshared: list[int] = field(default_factory=list)  # constraints without a robust share
+
+
+def sqrt_exact(value: Fraction) -> Fraction | None:
+    """sqrt(value) when it is rational, else None."""
+    if value < 0:
+        return None
+    n, d = math.isqrt(value.numerator), math.isqrt(value.denominator)
+    return Fraction(n, d) if n * n == value.numerator and d * d == value.denominator else None
+
+
+def _unit(n: int, i: int) -> tuple[int, ...]:
+    return tuple(int(j == i) for j in range(n))
+
+
+def linear(g: Poly, n: int) -> tuple[list[Fraction], Fraction] | None:
+    """g = a.x + c, or None when g has a term of degree 2 or more."""
+    if any(sum(m) > 1 for m in g):
+        return None
+    return [g.get(_unit(n, i), Fraction(0)) for i in range(n)], g.get((0,) * n, Fraction(0))
+
+
+def ball(g: Poly, n: int) -> tuple[bool, list[Fraction], Fraction] | None:
+    """g = lam (rho^2 - |x - c|^2) (a ball, True) or lam (|x - c|^2 - rho^2) (complement, False), lam > 0."""
+    if any(sum(m) > 2 for m in g):
+        return None
+    squares = [g.get(tuple(2 * e for e in _unit(n, i)), Fraction(0)) for i in range(n)]
+    cross = [m for m in g if sum(m) == 2 and max(m) == 1]
+    if cross or len(set(squares)) != 1 or squares[0] == 0:
+        return None
+    lam = squares[0]
+    inside = lam < 0
+    h = {m: c / abs(lam) for m, c in g.items()}
+    b = [h.get(_unit(n, i), Fraction(0)) for i in range(n)]
+    k = h.get((0,) * n, Fraction(0))
+    if inside:  # -|x|^2 + b.x + k = rho^2 - |x - b/2|^2
+        center = [v / 2 for v in b]
+        rho2 = k + sum(c * c for c in center)
+    else:  # |x|^2 + b.x + k = |x + b/2|^2 - rho^2
+        center = [-v / 2 for v in b]
+        rho2 = sum(c * c for c in center) - k
+    return (inside, center, rho2) if rho2 > 0 else None
+
+
+def dual(a: list[Fraction], spec: Spec) -> Fraction | None:
+    """||a||_* of the space's norm, exactly (None: irrational, or a weighted norm)."""
+    if spec.norm == "max":
+        return sum(abs(v) for v in a)
+    if spec.norm == "sum":
+        return max(abs(v) for v in a)
+    if spec.norm == "euclidean":
+        return sqrt_exact(sum(v * v for v in a))
+    return None
+
+
+def sphere(center: list[Fraction], rho2: Fraction, sign: int, n: int, shift: list[Fraction] | None = None) -> Poly:
+    """sign (rho^2 - |x + shift - center|^2) as a polynomial."""
+    out: Poly = {(0,) * n: rho2}
+    for i in range(n):
+        offset = (shift[i] if shift else Fraction(0)) - center[i]
+        term = {_unit(n, i): Fraction(1), (0,) * n: offset} if offset else {_unit(n, i): Fraction(1)}
+        out = plus(out, times(term, term), Fraction(-1))
+    return {m: c * sign for m, c in out.items() if c}
+
+
+def vertices(r: Fraction, spec: Spec) -> list[list[Fraction]]:
+    n = len(spec.coordinates)
+    if spec.norm == "max":
+        return [[r if (k >> i) & 1 else -r for i in range(n)] for k in range(2 ** n)]
+    return [[s * r if j == i else Fraction(0) for j in range(n)] for i in range(n) for s in (1, -1)]
+
+
+@dataclass(frozen=True, slots=True)
+class Share:
+    polys: tuple[Poly, ...]
+    rule: str
+    distance: Fraction | None  # from the reset to the complement of A_k (None: not exact here)
+    robust_distance: Fraction | None  # from the reset to the complement of the share
+
+
+def share(k: int, c: Constraint, r: Fraction, spec: Spec, claims: dict[int, sos.Embedded]) -> Share | None:
+    n = len(spec.coordinates)
+    x0 = spec.reset
+    lin = linear(c.g, n)
+    if lin is not None:
+        a, _ = lin
+        norm = dual(a, spec)
+        if norm is None or norm == 0:
+            return None
+        eroded = plus(c.g, {(0,) * n: r * norm}, Fraction(-1))
+        d = evaluate(c.g, x0) / norm if x0 else None
+        return Share((eroded,), "halfspace, dual norm", d, None if d is None else d - r)
+    shape = ball(c.g, n)
+    if shape is not None and (spec.norm == "euclidean" or (shape[0] and spec.norm in ("max", "sum"))):
+        inside, center, rho2 = shape
+        rho = sqrt_exact(rho2)
+        gap = None if x0 is None else sqrt_exact(sum((p - q) ** 2 for p, q in zip(x0, center)))
+        if spec.norm == "euclidean" and rho is not None:
+            if inside and rho - r > 0:
+                d = None if gap is None else rho - gap
+                return Share((sphere(center, (rho - r) ** 2, 1, n),), "ball, triangle inequality", d,
+                             None if d is None else d - r)
+            if not inside:
+                d = None if gap is None else gap - rho
+                return Share((sphere(center, (rho + r) ** 2, -1, n),), "ball complement, triangle inequality", d,
+                             None if d is None else d - r)
+            return None
+        if inside and spec.norm in ("max", "sum"):
+            polys = tuple(sphere(center, rho2, 1, n, v) for v in vertices(r, spec))
+            return Share(polys, "euclidean ball, every vertex of the norm's ball inside", None, None)
+        return None
+    claim = claims.get(k)
+    if claim is None or not spec.sos:
+        return None
+    if claim.coordinates != spec.coordinates or claim.norm != spec.norm or claim.radius < r:
+        raise Unsupported(f"admissible[{k}]: the SOS certificate is for another space, norm or a radius below {r}")
+    if not _positive_multiple(claim.constraint, c.g):
+        raise Unsupported(f"admissible[{k}]: the SOS certificate is about another constraint than {c.text!r}")
+    why = sos.failure(claim)
+    if why is not None:
+        raise Unsupported(f"admissible[{k}]: the SOS certificate does not prove its claim: {why}")
+    return Share(claim.region, "certified SOS inner set", None, None)
+
+
+def _positive_multiple(p: Poly, q: Poly) -> bool:
+    p, q = {m: c for m, c in p.items() if c}, {m: c for m, c in q.items() if c}
+    if not q or set(p) != set(q):
+        return False
+    m0 = next(iter(q))
+    ratio = p[m0] / q[m0]
+    return ratio > 0 and all(p[m] == ratio * q[m] for m in q)
+
+
+def same_region(a: list[Poly], b: list[Poly]) -> bool:
+    return all(any(_positive_multiple(p, q) for q in b) for p in a) and all(any(_positive_multiple(q, p) for p in a) for q in b)
+
+
+def effective_latency(spec: Spec) -> Fraction:
+    return math.ceil(spec.latency / spec.dt) * spec.dt if spec.next_sample else spec.latency
+
+
+def takes_effect(t: Fraction, spec: Spec) -> Fraction:
+    """When a request at t takes effect (ERRATA E1): on completion, or at the next sample."""
+    return math.ceil((t + spec.latency) / spec.dt) * spec.dt if spec.next_sample else t + spec.latency
+
+
+def _norm(v: list[Fraction], spec: Spec) -> tuple[Fraction, bool]:
+    """||v|| as (value, squared?): the euclidean norm is compared by its square."""
+    if spec.norm == "max":
+        return max(abs(x) for x in v), False
+    if spec.norm == "sum":
+        return sum(abs(x) for x in v), False
+    if spec.norm == "euclidean":
+        return sum(x * x for x in v), True
+    raise Unsupported("a weighted norm of a trajectory's velocity")
+
+
+def derive(spec: Spec, claims: dict[int, sos.Embedded]) -> Derived:
+    """Every statement the kernel can build for this spec, decided; None where it cannot."""
+    out = Derived()
+    n = len(spec.coordinates)
+    no = lambda why: Decision(None, why)  # noqa: E731
+    drift = [c.lipschitz if c.lipschitz is not None else spec.lipschitz for c in spec.constraints]
+    if any(L is None for L in drift):
+        for oid in ("erosion.soundness", "erosion.sos", "sampling.latency_safety", "erosion.interior",
+                    "horizon.continuous", "horizon.sampled", "regeneration.latency", "horizon.trigger",
+                    "drift.modulus", "drift.trajectory", "horizon.trajectory", "claims.robust_region",
+                    "claims.trigger_time", "composition.binding", "regeneration.axiom"):
+            out.decisions[oid] = no("the drift is a modulus of continuity or a combination of sources: the kernel "
+                                    "reads Lipschitz bounds only")
+        out.decisions.update(_wellformed(spec))
+        return out
+    latency = effective_latency(spec)
+    out.radii = [L * (spec.dt + latency) for L in drift]
+    shares = [share(k, c, r, spec, claims) for k, (c, r) in enumerate(zip(spec.constraints, out.radii))]
+    out.unshared = [k for k, s in enumerate(shares) if s is None]
+    for k, s in enumerate(shares):
+        if s is not None:
+            out.region += [(p, s.rule) for p in s.polys]
+    out.decisions.update(_wellformed(spec))
+    out.decisions["drift.modulus"] = (Decision("proved", "w(h) = L h with L >= 0 is non-decreasing and additive")
+                                      if all(L >= 0 for L in drift) else Decision("refuted", "a negative Lipschitz bound"))
+    exact_rule = [k for k, s in enumerate(shares) if s is not None and s.rule != "certified SOS inner set"]
+    sos_rule = [k for k, s in enumerate(shares) if s is not None and s.rule == "certified SOS inner set"]
+    if out.unshared:
+        missing = ", ".join(f"admissible[{k}]" for k in out.unshared)
+        for oid in ("sampling.latency_safety", "erosion.interior", "regeneration.axiom", "horizon.sampled",
+                    "regeneration.latency", "horizon.trigger", "claims.robust_region"):
+            out.decisions[oid] = no(f"no exact erosion rule or verified SOS certificate for {missing}")
+    else:
+        out.decisions["sampling.latency_safety"] = Decision("proved", "each share lies in A_k (-) r_k (its rule)")
+        inside = all(evaluate(p, spec.reset) > 0 for p, _ in out.region) if spec.reset else False
+        out.decisions["erosion.interior"] = (Decision("proved", "the reset is strictly inside every share") if inside
+                                             else no("no interior point found"))
+        if spec.reset:
+            outside = [i for i, (p, _) in enumerate(out.region) if evaluate(p, spec.reset) <= 0]
+            out.decisions["regeneration.axiom"] = (
+                Decision("proved", "every share is positive at the reset") if not outside else
+                Decision("refuted", f"the reset is not in the interior of robust-region constraint {outside[0]}"))
+    if exact_rule:
+        out.decisions["erosion.soundness"] = Decision("proved", "by the exact rules: " + ", ".join(
+            sorted({shares[k].rule for k in exact_rule})))
+    if sos_rule:
+        out.decisions["erosion.sos"] = Decision("proved", "the SOS certificates are exact and about these constraints")
+    _horizons(spec, shares, drift, out)
+    _trajectory(spec, drift, out)
+    _claims(spec, shares, drift, out)
+    return out
+
+
+def _wellformed(spec: Spec) -> dict[str, Decision]:
+    out = {}
+    n = len(spec.coordinates)
+    if spec.norm == "weighted":
+        w = spec.weights
+        ok = w is not None and len(w) == n and sos.psd(w) and all(w[i][i] > 0 for i in range(n))
+        out["wellformed.space"] = Decision("proved" if ok else None, "weights symmetric positive semidefinite "
+                                           "(definiteness: not re-derived)" if ok else "weights not read")
+        if ok:
+            out["wellformed.space"] = Decision(None, "positive definiteness of the weights is not re-derived")
+    elif not spec.domain:
+        out["wellformed.space"] = Decision("proved", "a standard norm on all of R^n")
+    else:
+        point = _search(spec, lambda x: all(evaluate(d, x) > 0 for d in spec.domain))
+        out["wellformed.space"] = (Decision("proved", f"the domain has the interior point {point}") if point
+                                   else Decision(None, "no interior point of the domain found"))
+    if spec.reset and all(evaluate(c.g, spec.reset) >= 0 for c in spec.constraints):
+        outside = _search(spec, lambda x: any(evaluate(c.g, x) < 0 for c in spec.constraints)
+                          and all(evaluate(d, x) >= 0 for d in spec.domain))
+        out["wellformed.region"] = (Decision("proved", f"the reset is in A; {outside} is not") if outside
+                                    else Decision(None, "no point outside A found"))
+    else:
+        out["wellformed.region"] = Decision(None, "the reset is not a point of A")
+    return out
+
+
+def _search(spec: Spec, wanted) -> tuple[Fraction, ...] | None:
+    """A witness point near the reset, along an axis (a finite, exact search)."""
+    if spec.reset is None:
+        return None
+    for size in (Fraction(1, 1000), Fraction(1), Fraction(1000), Fraction(10 ** 6)):
+        for i in range(len(spec.reset)):
+            for sign in (1, -1):
+                x = tuple(v + sign * size if j == i else v for j, v in enumerate(spec.reset))
+                if wanted(x):
+                    return x
+    return None
+
+
+def _horizons(spec: Spec, shares: list[Share | None], drift: list[Fraction], out: Derived) -> None:
+    no = lambda why: Decision(None, why)  # noqa: E731
+    if spec.reset is None or any(s is None or s.distance is None or L <= 0 for s, L in zip(shares, drift)):
+        for oid in ("horizon.continuous", "horizon.sampled", "regeneration.latency", "horizon.trigger",
+                    "composition.binding", "claims.trigger_time"):
+            out.decisions.setdefault(oid, no("the distance from the reset to a constraint's complement is not "
+                                             "exact here (an SOS set, a vertex rule or an irrational distance)"))
+        return
+    times_k = [s.distance / L for s, L in zip(shares, drift)]
+    tau = min(times_k)
+    binding = times_k.index(tau)
+    out.quantities["tau_star"], out.binding = tau, spec.constraints[binding].text
+    out.decisions["horizon.continuous"] = Decision("proved", f"tau* = min_k d_k / L_k = {tau}")
+    if spec.several_drifts:
+        out.decisions["composition.binding"] = Decision("proved", f"binding: {out.binding}")
+    samples = [(math.floor(s.robust_distance / (L * spec.dt)) + 1) * spec.dt if s.robust_distance >= 0 else Fraction(0)
+               for s, L in zip(shares, drift)]
+    tau_dt = min(samples)
+    out.quantities["tau_dt"] = tau_dt
+    out.decisions["horizon.sampled"] = Decision("proved", f"tau_dt = {tau_dt}")
+    latency = effective_latency(spec)
+    out.decisions["regeneration.latency"] = Decision("proved" if latency <= tau_dt else "refuted",
+                                                     f"L_reg = {latency} {'<=' if latency <= tau_dt else '>'} tau_dt = {tau_dt}")
+    base = math.floor(tau / spec.dt) * spec.dt if spec.next_sample else tau
+    trigger = base - spec.latency
+    sample = math.floor(trigger / spec.dt) * spec.dt
+    out.quantities["trigger_time"], out.quantities["trigger_sample"] = trigger, sample
+    lands, late = takes_effect(sample, spec) <= tau, takes_effect(sample + spec.dt, spec) > tau
+    out.decisions["horizon.trigger"] = Decision("proved" if lands and late else "refuted",
+                                                f"a request at {sample} takes effect at {takes_effect(sample, spec)}, "
+                                                f"the next sample's at {takes_effect(sample + spec.dt, spec)}; tau* = {tau}")
+    if spec.claimed_trigger is not None:
+        at = takes_effect(spec.claimed_trigger, spec)
+        out.decisions["claims.trigger_time"] = Decision("proved" if at <= tau else "refuted",
+                                                        f"a request at {spec.claimed_trigger} takes effect at {at}; tau* = {tau}")
+
+
+def _trajectory(spec: Spec, drift: list[Fraction], out: Derived) -> None:
+    if not spec.has_trajectory:
+        return
+    lines = None if spec.trajectory is None else [linear(p, 1) for p in spec.trajectory]
+    if lines is None or any(line is None for line in lines) or len(set(drift)) != 1:
+        out.decisions["drift.trajectory"] = Decision(None, "the trajectory is not linear in s (or several drifts)")
+        out.decisions["horizon.trajectory"] = Decision(None, "the trajectory is not linear in s")
+        return
+    velocity, start = [a[0] for a, _ in lines], [c for _, c in lines]
+    size, squared = _norm(velocity, spec)
+    bound = drift[0] ** 2 if squared else drift[0]
+    out.decisions["drift.trajectory"] = Decision("proved" if size <= bound else "refuted",
+                                                 f"||C'|| {'<=' if size <= bound else '>'} L (C is linear)")
+    exits = []
+    for c in spec.constraints:
+        lin = linear(c.g, len(spec.coordinates))
+        if lin is None:
+            out.decisions["horizon.trajectory"] = Decision(None, "a trajectory's exit from a non-linear constraint")
+            return
+        a, const = lin
+        slope = sum(p * q for p, q in zip(a, velocity))
+        value = sum(p * q for p, q in zip(a, start)) + const
+        if slope < 0:
+            exits.append(-value / slope)
+    if exits:
+        out.quantities["trajectory_exit"] = min(exits)
+    out.decisions["horizon.trajectory"] = Decision("proved", "the first root of a linear function")
+
+
+def _claims(spec: Spec, shares: list[Share | None], drift: list[Fraction], out: Derived) -> None:
+    if spec.claimed_region is None:
+        return
+    n = len(spec.coordinates)
+    try:
+        claimed = [constraint(text, spec.coordinates) for text in spec.claimed_region]
+    except Unsupported as exc:
+        out.decisions["claims.robust_region"] = Decision(None, f"the claimed region is not read: {exc}")
+        return
+    if n != 1 or any(linear(g, 1) is None for g in claimed) or any(s is None or len(s.polys) != 1 for s in shares):
+        out.decisions["claims.robust_region"] = Decision(None, "a claimed region is decided in 1-D only")
+        return
+    lo, hi = _interval(claimed)
+    for s, c in zip(shares, spec.constraints):
+        slo, shi = _interval([s.polys[0]])
+        if (slo is not None and (lo is None or lo < slo)) or (shi is not None and (hi is None or hi > shi)):
+            point = lo if slo is not None and (lo is None or lo < slo) else hi
+            out.decisions["claims.robust_region"] = Decision(
+                "refuted", f"{', '.join(spec.claimed_region)!s} is not inside A (-) r for {c.text!r}: "
+                f"{spec.coordinates[0]} = {point} is claimed, the sound region is {_show_interval(slo, shi)}")
+            return
+    out.decisions["claims.robust_region"] = Decision("proved", "the claimed interval lies inside every share")
+
+
+def _interval(polys: list[Poly]) -> tuple[Fraction | None, Fraction | None]:
+    """The interval {x : p(x) >= 0 for all p} of linear 1-D polynomials (None: unbounded)."""
+    lo = hi = None
+    for p in polys:
+        a, c = p.get((1,), Fraction(0)), p.get((0,), Fraction(0))
+        if a > 0:
+            lo = -c / a if lo is None else max(lo, -c / a)
+        elif a < 0:
+            hi = -c / a if hi is None else min(hi, -c / a)
+    return lo, hi
+
+
+def _show_interval(lo: Fraction | None, hi: Fraction | None) -> str:
+    return f"[{lo if lo is not None else '-oo'}, {hi if hi is not None else 'oo'}]"
