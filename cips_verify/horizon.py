@@ -12,10 +12,12 @@ roots are hints only: every bracket is then proved by the solver before anything
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass
 
 import sympy
+from sympy.solvers.simplex import InfeasibleLPError, UnboundedLPError, lpmin
 
 PRECISION = 60  # digits used to order candidate roots (a hint; brackets are proved by z3)
 ZERO = sympy.Rational(1, 10**45)
@@ -150,3 +152,106 @@ def _sign(g: sympy.Expr, at: sympy.Rational) -> int:
     if abs(num) < ZERO:
         return 0
     return 1 if num > 0 else -1
+
+
+# -- distances to polyhedra: horizons inside a domain -------------------------------------------
+
+Row = tuple[tuple[sympy.Expr, ...], sympy.Expr]  # normal . y + offset >= 0
+
+
+class InexactDistance(Exception):
+    """A distance this module cannot compute exactly; the message says why."""
+
+
+def exact_sign(value: sympy.Expr) -> int:
+    """The sign of a closed-form number: exact for rationals, from 60 digits otherwise (a value
+    within 1e-45 of 0 counts as 0, which every caller treats as the conservative case)."""
+    value = sympy.nsimplify(value) if isinstance(value, sympy.Float) else value
+    if value.is_Rational:
+        return int(value.p > 0) - int(value.p < 0)
+    num = sympy.N(value, PRECISION)
+    if not num.is_real:
+        raise InexactDistance(f"{value} is not a real number")
+    if abs(num) < ZERO:
+        return 0
+    return 1 if num > 0 else -1
+
+
+def polyhedron_distance(norm, x0: tuple[sympy.Expr, ...], rows: list[Row]) -> sympy.Expr:
+    """min |y - x0| over the polyhedron {y : normal . y + offset >= 0 for every row}, exactly;
+    `sympy.oo` when the polyhedron is empty.
+
+    A quadratic norm (x' M x) is minimised by enumerating active sets: the minimiser is the
+    unique KKT point, M z = C_S' mu with mu >= 0, C_S (x0 + z) = b_S and every row feasible,
+    for some set S of independent rows; then |z|^2 = mu . (b_S - C_S x0). A polyhedral norm
+    (max, sum) is a linear program over the unit ball's vertices V: min sum(nu) with nu >= 0 and
+    x0 + V nu in the polyhedron, solved by sympy's exact simplex (rational data only).
+    """
+    if norm.is_quadratic:
+        return _quadratic_distance(norm.matrix, x0, rows)
+    return _polyhedral_distance(norm.unit_ball_vertices(), x0, rows)
+
+
+def _quadratic_distance(m: sympy.ImmutableMatrix, x0: tuple[sympy.Expr, ...], rows: list[Row]) -> sympy.Expr:
+    n = len(x0)
+    inverse = m.inv()
+    point = sympy.Matrix(x0)
+    for size in range(0, min(n, len(rows)) + 1):
+        for active in itertools.combinations(range(len(rows)), size):
+            if not active:
+                if all(exact_sign(row_value(r, x0)) >= 0 for r in rows):
+                    return sympy.Integer(0)
+                continue
+            c = sympy.Matrix([list(rows[i][0]) for i in active])
+            b = sympy.Matrix([-rows[i][1] for i in active])
+            gram = c * inverse * c.T
+            if gram.det() == 0:
+                continue
+            slack = b - c * point
+            mu = gram.LUsolve(slack).applyfunc(sympy.radsimp)
+            if any(exact_sign(v) < 0 for v in mu):
+                continue
+            y = tuple(point + inverse * c.T * mu)
+            if all(exact_sign(row_value(r, y)) >= 0 for r in rows):
+                return sympy.sqrtdenest(sympy.sqrt(sympy.radsimp(sympy.expand((mu.T * slack)[0, 0]))))
+    return sympy.oo
+
+
+def _polyhedral_distance(vertices, x0: tuple[sympy.Expr, ...], rows: list[Row]) -> sympy.Expr:
+    if vertices is None:
+        raise InexactDistance("the norm's unit ball has too many vertices for an exact linear program")
+    numbers = [v for normal, offset in rows for v in (*normal, offset)] + list(x0)
+    if not all(sympy.sympify(v).is_Rational for v in numbers):
+        raise InexactDistance("an irrational bound under a polyhedral norm is outside sympy's exact simplex")
+    nu = sympy.symbols(f"nu0:{len(vertices)}", real=True, cls=sympy.Dummy)
+    y = tuple(x + sum(n * v[i] for n, v in zip(nu, vertices)) for i, x in enumerate(x0))
+    constraints = [n >= 0 for n in nu] + [row_value(r, y) >= 0 for r in rows]
+    try:
+        value, _ = lpmin(sympy.Add(*nu), constraints)
+    except InfeasibleLPError:
+        return sympy.oo
+    return sympy.Rational(value)
+
+
+def row_value(row: Row, point: tuple[sympy.Expr, ...]) -> sympy.Expr:
+    normal, offset = row
+    return sympy.expand(sum(a * p for a, p in zip(normal, point)) + offset)
+
+
+def meets_open(rows: list[Row], strict: Row) -> bool:
+    """Whether {rows} n {strict < 0} is non-empty; then the closure of that set is
+    {rows} n {strict <= 0} (a convex set meeting an open halfspace), so distances to the closed
+    set are distances to the open one."""
+    normal, offset = strict
+    if not all(sympy.sympify(v).is_Rational for r in rows for v in (*r[0], r[1])) or not all(
+            sympy.sympify(a).is_Rational for a in normal):
+        raise InexactDistance("a domain or normal with irrational coefficients")
+    y = sympy.symbols(f"y0:{len(normal)}", real=True, cls=sympy.Dummy)
+    objective = sum(a * v for a, v in zip(normal, y))
+    try:
+        low, _ = lpmin(objective, [row_value(r, y) >= 0 for r in rows])
+    except UnboundedLPError:
+        return True
+    except InfeasibleLPError:
+        return False
+    return exact_sign(low + offset) < 0

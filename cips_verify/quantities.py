@@ -12,9 +12,13 @@ from typing import TYPE_CHECKING
 
 import sympy
 
-from .horizon import Crossing, first_crossing
+from .horizon import (INFINITE, Crossing, InexactDistance, Row, exact_sign, first_crossing, meets_open,
+                      polyhedron_distance, row_value)
 from .model import Model, Piece
-from .model.erosion import NotExact
+from .model import erosion
+from .model.shapes import Halfspace
+from .errors import SpecError
+from .numbers import show
 from .spec.types import S
 
 if TYPE_CHECKING:
@@ -37,11 +41,12 @@ class Quantities:
     tau_pieces: tuple[Crossing | None, ...]  # the same, per admissible constraint (ERRATA E5)
     tau_robust: Binding | None  # worst-case time to leave the robust region from the reset
     tau_dt: sympy.Rational | None  # first sample at which the reset can have left the robust region
-    trigger_time: sympy.Expr | None  # tau_star - L_reg: the latest sound open-loop request
+    trigger_time: sympy.Expr | None  # the latest t_r with e(t_r) <= tau* (`latest_request`)
     trigger_sample: sympy.Rational | None  # the latest sample instant not after it
     min_inter_request: sympy.Rational | None  # closed loop: shortest time between two requests
     trajectory_exit: Binding | None  # exact first exit of the explicit trajectory from A
     sos: tuple["SosPiece", ...] = ()  # SOS inner sets of the pieces without an exact rule (issue 4)
+    notes: tuple[str, ...] = ()  # why a horizon is not known exactly (shown where it is reported unknown)
 
 
 def _earliest(candidates: list[tuple[Crossing, int]]) -> Binding | None:
@@ -57,21 +62,95 @@ def _earliest(candidates: list[tuple[Crossing, int]]) -> Binding | None:
     return best
 
 
-def _horizon(model: Model, piece: Piece, radius_of_s: sympy.Expr) -> Crossing | None:
-    """inf{s : the reset point is outside piece (-) radius(s)}: its worst-case exit time."""
+@dataclass(frozen=True, slots=True)
+class Undetermined:
+    """A horizon that is not computed exactly, and why (the obligations then say unknown)."""
+
+    reason: str
+
+
+def _horizon(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing | Undetermined:
+    """inf{s : the worst case from the reset can be outside piece (-) offset}: with offset 0 the
+    piece's worst-case exit time, with offset r_i its exit from the piece's robust region.
+
+    The worst case moves inside the space: with a domain, the reachable set at time s is
+    {y in domain : |y - reset| <= w(s)}, so the exit time is sup{s : w(s) <= d} for d the
+    distance from the reset to the points of the domain outside the set (ERRATA semantics:
+    interior and boundary are relative to the space).
+    """
     if model.reset_point is None:
-        return None
+        return Undetermined("horizons from a reset set are not computed")
+    free = _free_horizon(model, piece, offset)
+    if not model.domain or isinstance(free, Undetermined) or free.infinite:
+        return free  # the domain only removes reachable points: an infinite horizon stays so
+    try:
+        if isinstance(piece.shape, Halfspace):
+            return _domain_horizon(model, piece, offset)
+        if _ball_inside_domain(model, piece.modulus(free.exact)):
+            return free
+    except InexactDistance as why:
+        return Undetermined(f"the horizon of '{piece.constraint.text}' inside the domain: {why}")
+    return Undetermined(
+        f"the domain cuts the reachable ball before it leaves '{piece.constraint.text}', and the "
+        "distance to a non-linear constraint within a domain is not computed exactly")
+
+
+def _free_horizon(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing | Undetermined:
+    """The exit time in all of R^n: the reset's slack in piece (-) (offset + w(s))."""
     subs = dict(zip(model.symbols, model.reset_point))
-    eroded = piece.eroded(radius_of_s)
+    eroded = piece.eroded(offset + piece.modulus(S))
     if eroded is None:
-        return None
+        return Undetermined(f"'{piece.constraint.text}' has no exact erosion rule")
     crossings = [first_crossing(sympy.expand(e.subs(subs)), S) for e in eroded]
     if any(c is None for c in crossings):
-        return None
+        return Undetermined(f"the worst-case exit from '{piece.constraint.text}' is outside the exact class "
+                            "(polynomials, sqrt(s), max, min, abs)")
     finite = [c for c in crossings if not c.infinite]
     if not finite:
-        return Crossing(None, None, None)
+        return INFINITE
     return min(finite, key=lambda c: c.exact.evalf(60))
+
+
+def _rows(model: Model, exprs: tuple[sympy.Expr, ...]) -> list[Row]:
+    out = []
+    for e in exprs:
+        poly = sympy.Poly(e, *model.symbols)
+        if poly.total_degree() > 1:
+            raise InexactDistance(f"'{e}' is not linear")
+        out.append((tuple(poly.coeff_monomial(x) for x in model.symbols), poly.coeff_monomial(1)))
+    return out
+
+
+def _domain_horizon(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing:
+    """A halfspace piece inside the domain: d = the distance from the reset to
+    domain n {eroded constraint <= 0}, exactly (a polyhedron), if the open part is non-empty."""
+    domain = _rows(model, model.domain)
+    distance = sympy.oo
+    for row in _rows(model, tuple(e for e in piece.eroded(offset) if e.free_symbols)):
+        if meets_open(domain, row):
+            flipped = (tuple(-a for a in row[0]), -row[1])
+            distance = sympy.Min(distance, polyhedron_distance(model.norm, model.reset_point, [*domain, flipped]))
+    if distance == sympy.oo:
+        return INFINITE
+    found = first_crossing(sympy.expand(distance - piece.modulus(S)), S)
+    if found is None:
+        raise InexactDistance("the modulus is outside the exact class")
+    return found
+
+
+def _ball_inside_domain(model: Model, radius: sympy.Expr) -> bool:
+    """The reset's closed ball of this radius lies in the interior of the domain, so the domain
+    removes nothing the worst case reaches before that radius (each face: slack > r |a|_*)."""
+    return all(exact_sign(sympy.expand(row_value(row, model.reset_point) - radius * model.norm.dual(row[0]))) > 0
+               for row in _rows(model, model.domain))
+
+
+def _note(found: Crossing | Undetermined, notes: list[str]) -> Crossing | None:
+    if isinstance(found, Undetermined):
+        if found.reason not in notes:
+            notes.append(found.reason)
+        return None
+    return found
 
 
 def _sos_pieces(model: Model, radii: tuple[sympy.Expr, ...]) -> tuple["SosPiece", ...]:
@@ -79,7 +158,7 @@ def _sos_pieces(model: Model, radii: tuple[sympy.Expr, ...]) -> tuple["SosPiece"
 
     Imported here: only such specs load the SOS path (and, through it, cvxpy).
     """
-    pending = [p for p in model.pieces if isinstance(p.erosion, NotExact)]
+    pending = [p for p in model.pieces if isinstance(p.erosion, erosion.NotExact)]
     if not pending or model.spec.sos is None:
         return ()
     from .sos.pieces import under_approximate
@@ -89,27 +168,55 @@ def _sos_pieces(model: Model, radii: tuple[sympy.Expr, ...]) -> tuple["SosPiece"
 
 def _robust_region(model: Model, sos: tuple["SosPiece", ...]) -> tuple[sympy.Expr, ...] | None:
     """The exact erosions, and for the other pieces their certified SOS inner sets (Def 3.2, E7)."""
-    if not any(isinstance(p.erosion, NotExact) for p in model.pieces):
+    if not any(isinstance(p.erosion, erosion.NotExact) for p in model.pieces):
         return model.robust_region()
     inner = {s.index: s.constraints for s in sos}
     out: list[sympy.Expr] = []
     for piece in model.pieces:
-        eroded = piece.eroded(model.radius(piece)) if not isinstance(piece.erosion, NotExact) else inner.get(piece.index)
+        eroded = piece.eroded(model.radius(piece)) if not isinstance(piece.erosion, erosion.NotExact) else inner.get(piece.index)
         if not eroded:
             return None
         out.extend(e for e in eroded if e.free_symbols and e not in out)
     return tuple(out)
 
 
+def takes_effect(model: Model, request: sympy.Expr) -> sympy.Expr:
+    """e(t_r): when a regeneration requested at t_r (seconds after the last one took effect)
+    takes effect. On completion, t_r + L_reg; with `next_sample`, the first sample at or after
+    the completion, ceil((t_r + L_reg)/dt)*dt: samples are the multiples of dt since the last
+    regeneration took effect (ERRATA E1; README, "timing")."""
+    done = request + model.latency
+    if model.spec.timing.takes_effect == "next_sample":
+        return model.sample_period * _ceiling(done / model.sample_period)
+    return done
+
+
+def latest_request(model: Model, tau: sympy.Expr) -> sympy.Expr:
+    """The largest t_r with e(t_r) <= tau (the worst case is still in the closed A when the
+    regeneration takes effect): tau - L_reg on completion, floor(tau/dt)*dt - L_reg with
+    `next_sample` (Thm 4.8 as corrected by ERRATA E1, E10)."""
+    if model.spec.timing.takes_effect == "next_sample":
+        return model.sample_period * _floor(tau / model.sample_period) - model.latency
+    return sympy.expand(tau - model.latency)
+
+
+def trigger_rule(model: Model) -> str:
+    """`latest_request` as reports write it."""
+    if model.spec.timing.takes_effect == "next_sample":
+        return "floor(tau*/dt)*dt - L_reg"
+    return "tau* - L_reg"
+
+
 def derive(model: Model) -> Quantities:
+    _require_start_at_reset(model)
     radii = tuple(model.radius(p) for p in model.pieces)
+    _require_real(model, radii)
     sos = _sos_pieces(model, radii)
     robust = _robust_region(model, sos)
-    tau_pieces = tuple(_horizon(model, p, p.modulus(S)) for p in model.pieces)
+    notes: list[str] = []
+    tau_pieces = tuple(_note(_horizon(model, p, sympy.Integer(0)), notes) for p in model.pieces)
     tau_star = _earliest([(c, p.index) for c, p in zip(tau_pieces, model.pieces)])
-    tau_robust = _earliest(
-        [(_horizon(model, p, radii[p.index] + p.modulus(S)), p.index) for p in model.pieces]
-    )
+    tau_robust = _earliest([(_note(_horizon(model, p, radii[p.index]), notes), p.index) for p in model.pieces])
     dt = model.sample_period
     tau_dt = trigger = trigger_sample = min_gap = None
     if tau_robust is not None and not tau_robust.crossing.infinite:
@@ -120,7 +227,7 @@ def derive(model: Model) -> Quantities:
         tau_dt = sympy.Integer(0) if outside_at_reset else dt * (_floor(tau_robust.crossing.exact / dt) + 1)
         min_gap = dt * (_floor((model.effective_latency + tau_robust.crossing.exact) / dt) + 1)
     if tau_star is not None and not tau_star.crossing.infinite:
-        trigger = sympy.expand(tau_star.crossing.exact - model.effective_latency)
+        trigger = latest_request(model, tau_star.crossing.exact)
         trigger_sample = dt * _floor(trigger / dt)
     exit_time = None
     if model.trajectory is not None:
@@ -128,7 +235,68 @@ def derive(model: Model) -> Quantities:
         exit_time = _earliest(
             [(first_crossing(sympy.expand(p.expr.subs(subs)), S), p.index) for p in model.pieces]
         )
-    return Quantities(radii, robust, tau_star, tau_pieces, tau_robust, tau_dt, trigger, trigger_sample, min_gap, exit_time, sos)
+    return Quantities(radii=radii, robust_region=robust, tau_star=tau_star, tau_pieces=tau_pieces,
+                      tau_robust=tau_robust, tau_dt=tau_dt, trigger_time=trigger, trigger_sample=trigger_sample,
+                      min_inter_request=min_gap, trajectory_exit=exit_time, sos=sos, notes=tuple(notes))
+
+
+def _require_real(model: Model, radii: tuple[sympy.Expr, ...]) -> None:
+    """A modulus the spec stage could not test for all h (a sqrt of a sqrt) may still be
+    undefined at the blind time; then no erosion radius exists, and that is bad input."""
+    for piece, radius in zip(model.pieces, radii):
+        if radius.is_real is False or radius.has(sympy.I, sympy.zoo, sympy.nan):
+            raise SpecError(
+                f"w(dt + L_reg) = w({show(model.blind_time)}) = {radius} is not a real number, so "
+                f"'{piece.constraint.text}' has no erosion radius",
+                piece.drift.location,
+                "drift",
+                "A modulus must be defined for every h >= 0; write e.g. 'max(0.55*h, 0.95*sqrt(h))'",
+            )
+
+
+def _require_start_at_reset(model: Model) -> None:
+    """A trajectory is C(s) with s the time since the reset, so C(0) is the reset (a point of
+    the reset set). One that starts elsewhere describes another life: its exit time would sit
+    beside horizons and trigger claims it does not bound, so it is refused."""
+    if model.trajectory is None:
+        return
+    start = tuple(sympy.radsimp(c.subs(S, 0)) for c in model.trajectory)
+    if any(v.is_real is not True for v in start):
+        return  # C is not real at 0: drift.trajectory refutes it with that instant
+    shown = ", ".join(f"{x.name} = {show(v)}" for x, v in zip(model.symbols, start))
+    if model.reset_point is not None:
+        if all(sympy.simplify(a - b) == 0 for a, b in zip(start, model.reset_point)):
+            return
+        reset = ", ".join(f"{x.name} = {show(v)}" for x, v in zip(model.symbols, model.reset_point))
+        wanted = f"the reset {reset}"
+        example = f"{model.symbols[0].name}: {show(model.reset_point[0])} + (a displacement that is 0 at s = 0)"
+    else:
+        subs = dict(zip(model.symbols, start))
+        if all(_holds_exactly(c.expr.subs(subs), c.relation) for c in model.reset_set):
+            return
+        wanted = "a point of the reset set"
+        example = "a C(s) whose value at s = 0 satisfies every reset constraint"
+    raise SpecError(
+        f"C(0) is {shown}, not {wanted}: s is the time since the reset, so a trajectory starts there",
+        model.spec.trajectory.location,
+        "trajectory",
+        f"Write it from the reset, e.g. '{example}', or remove 'trajectory'",
+    )
+
+
+def _holds_exactly(value: sympy.Expr, relation: str) -> bool:
+    """`value >= 0` or `value == 0`, decided exactly; undecidable or not real counts as false."""
+    value = sympy.simplify(value)
+    if value == 0:
+        return True
+    try:
+        return relation == ">=" and exact_sign(value) > 0
+    except InexactDistance:
+        return False
+
+
+def _ceiling(value: sympy.Expr) -> int:
+    return -_floor(-value)
 
 
 def _floor(value: sympy.Expr) -> int:

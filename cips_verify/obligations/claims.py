@@ -4,7 +4,8 @@
     from a sample inside it leaves A within dt + L_reg: the escape query of sampling safety
     with the claimed region in place of the computed one. A refutation is a trace.
   - a claimed trigger time T (request T seconds after each reset) is sound when the reset's
-    worst case stays in A until T + L_reg.
+    worst case is still in A when the regeneration takes effect: at T + L_reg, or with
+    `next_sample` at the first sample at or after it.
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ from __future__ import annotations
 import sympy
 
 from ..numbers import show
+from ..quantities import takes_effect
 from ..spec.types import Claim
 from .erosion import region_text
 from .base import Context, Meta, Result, Verdict, discharge, result
@@ -54,17 +56,22 @@ def _region(ctx: Context, claim: Claim) -> Result:
 
 
 def _trigger(ctx: Context, claim: Claim) -> Result:
+    """A request at T takes effect at e(T) (`quantities.takes_effect`): T is sound iff the worst
+    case from the reset is still in the closed A at e(T), on or off the sample grid."""
     model, q = ctx.model, ctx.quantities
     if model.reset_point is None:
         return result(TRIGGER, None, Verdict.UNKNOWN, "a trigger time needs a reset point", location=claim.location)
     value = sympy.Rational(claim.value.numerator, claim.value.denominator)
-    lands = value + model.effective_latency
+    lands = takes_effect(model, value)
+    when = f"takes effect at {show(lands)} s"
+    if lands != value + model.latency:
+        when = f"completes at {show(value + model.latency)} s and takes effect at the next sample, {show(lands)} s"
     queries = [reach(model, model.reset_point, p.modulus(lands), (p.expr,),
-                     f"admissible[{p.index}] holds until the request at {show(value)} s lands", "unsat") for p in model.pieces]
+                     f"admissible[{p.index}] holds until the request at {show(value)} s takes effect", "unsat") for p in model.pieces]
     outcome = discharge(ctx.backend, queries, ctx.timeout_s)
     latest = f"; the latest sound request is {show(q.trigger_time)} s" if q.trigger_time is not None else ""
     if outcome.verdict is Verdict.PROVED:
-        return result(TRIGGER, outcome, Verdict.PROVED, f"a request {show(value)} s after each reset lands at {show(lands)} s, still in A{latest}",
+        return result(TRIGGER, outcome, Verdict.PROVED, f"a request {show(value)} s after each reset {when}, still in A{latest}",
                       location=claim.location)
     if outcome.verdict is not Verdict.REFUTED:
         return result(TRIGGER, outcome, outcome.verdict, f"could not decide the trigger time {show(value)} s", location=claim.location)
@@ -76,8 +83,9 @@ def _trigger(ctx: Context, claim: Claim) -> Result:
         answer = full
     u = tuple(model_values(answer, displacement(model)).get(s, sympy.Integer(0)) for s in displacement(model))
     y = tuple(a + b for a, b in zip(model.reset_point, u))
-    text = (f"reset to {point_text(model, model.reset_point)}; request at t = {show(value)} s lands at t = {show(lands)} s, "
+    text = (f"reset to {point_text(model, model.reset_point)}; request at t = {show(value)} s {when}, "
             f"when drift at the full bound can have reached {point_text(model, y)}: outside A"
             f" ('{piece.constraint.text}' fails)")
+    witness = (("t_request", str(value)), ("t_effect", str(lands)), *((x.name, str(v)) for x, v in zip(model.symbols, y)))
     return result(TRIGGER, outcome, Verdict.REFUTED, f"trigger time {show(value)} s is too late{latest}", counterexample=text,
-                  location=claim.location)
+                  witness=witness, location=claim.location)

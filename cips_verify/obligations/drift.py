@@ -6,17 +6,20 @@ what make A (-) w(dt + L_reg) sound (the triangle inequality over the blind time
 proved by the solver. It must also tend to 0 at 0 (without that, the continuous part of
 Thm 4.1 fails: proofs/ thm-4.1.mutation-discontinuous-modulus); every expression of the spec
 language is continuous where it is defined, so w(0) = 0 gives it. A trajectory C(s) obeys the bound when |C(s2) - C(s1)| <= w(s2 - s1) for
-all 0 <= s1 <= s2 <= T; sigma*sqrt(s) with a claimed Lipschitz constant is refuted with a
+all 0 <= s1 <= s2 <= T (per constraint with its own bound: `_Bound`); sigma*sqrt(s) with a claimed Lipschitz constant is refuted with a
 witness interval, as it must be (its slope is unbounded at 0).
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import sympy
 
 from ..backends.base import Query
+from ..model.norms import Norm
 from ..numbers import expr_text, show
-from ..spec.types import H, S
+from ..spec.types import Drift, H, S
 from .base import Context, Meta, Result, Verdict, discharge, result
 from .witness import exactly, model_values, nicer
 
@@ -36,10 +39,6 @@ def _defined(expr: sympy.Expr, var: sympy.Symbol, upper: sympy.Expr | None, what
     box = [var >= 0] + ([var <= upper] if upper is not None else [])
     return [Query(f"{what}: sqrt({expr_text(arg)}) is defined", sympy.And(*box, arg < 0), "unsat", (var,))
             for arg in _sqrt_arguments(expr)]
-
-
-def _at(traj: tuple[sympy.Expr, ...], t: sympy.Expr) -> tuple[sympy.Expr, ...]:
-    return tuple(c.subs(S, t) for c in traj)
 
 
 def check_modulus(ctx: Context) -> Result:
@@ -72,6 +71,59 @@ def check_modulus(ctx: Context) -> Result:
     return result(MODULUS, outcome, outcome.verdict, f"could not decide whether {moduli} is a modulus", location=location)
 
 
+@dataclass(frozen=True, slots=True)
+class _Bound:
+    """One drift bound a trajectory must obey: w, and the part of C it bounds.
+
+    The top-level `drift` bounds the whole certificate in the space's norm. A constraint with
+    its own drift (ERRATA E5) bounds only what that constraint can see: C's change on the
+    coordinates the constraint reads, in the quotient norm |v|_S = min{|u| : u_S = v_S}. That
+    is exactly what its erosion uses (a ball of radius w_i in the full norm, tested against
+    that one constraint, which cannot tell u from any u' with u'_S = u_S); for the max, sum
+    and diagonal norms it is the norm of v_S alone, for a weighted norm M the form
+    ((M^-1)_SS)^-1.
+    """
+
+    name: str
+    modulus: sympy.Expr
+    drift: Drift
+    coordinates: tuple[int, ...]
+    norm: Norm
+    owner: str | None  # the constraint whose own bound it is; None for the top-level drift
+
+
+def _bounds(model) -> list[_Bound]:
+    out: list[_Bound] = []
+    everything = tuple(range(len(model.symbols)))
+    for p in model.pieces:
+        own = model.spec.admissible[p.index].drift is not None
+        read = tuple(i for i, x in enumerate(model.symbols) if x in p.expr.free_symbols) if own else everything
+        key = (p.drift.modulus, read, p.constraint.text if own else None)
+        if any((b.modulus, b.coordinates, b.owner) == key for b in out):
+            continue
+        w = expr_text(p.drift.modulus)
+        if own:
+            seen = ", ".join(model.symbols[i].name for i in read)
+            name = f"'{p.constraint.text}': C's change in ({seen}) <= w(s2 - s1) for w(h) = {w}"
+        else:
+            name = f"|C(s2) - C(s1)| <= w(s2 - s1) for w(h) = {w}"
+        out.append(_Bound(name, p.drift.modulus, p.drift, read, _quotient(model.norm, read), p.constraint.text if own else None))
+    return out
+
+
+def _quotient(norm: Norm, read: tuple[int, ...]) -> Norm:
+    if len(read) == norm.dimension:
+        return norm
+    if not norm.is_quadratic:
+        return Norm(norm.kind, len(read))
+    inverse = norm.matrix.inv()
+    return Norm("weighted", len(read), sympy.ImmutableMatrix(inverse.extract(list(read), list(read)).inv()))
+
+
+def _change(traj, bound: _Bound, s1, s2) -> tuple[sympy.Expr, ...]:
+    return tuple(traj[i].subs(S, s2) - traj[i].subs(S, s1) for i in bound.coordinates)
+
+
 def check_trajectory(ctx: Context) -> Result | None:
     model = ctx.model
     if model.trajectory is None:
@@ -81,19 +133,17 @@ def check_trajectory(ctx: Context) -> Result | None:
     queries: list[Query] = []
     for component in traj:
         queries += _defined(component, S, model.window, "C(s)")
-    drifts = {p.drift.modulus: p.drift for p in model.pieces}
-    bound_of: dict[str, sympy.Expr] = {}
-    for w in drifts:
-        diff = tuple(b - a for a, b in zip(_at(traj, S1), _at(traj, S2)))
+    bounds = {b.name: b for b in _bounds(model)}
+    for b in bounds.values():
         formula = sympy.And(S1 >= 0, S2 >= S1, S2 <= model.window,
-                            sympy.Not(model.norm.within(diff, w.subs(H, S2 - S1))))
-        name = f"|C(s2) - C(s1)| <= w(s2 - s1) for w(h) = {expr_text(w)}"
-        bound_of[name] = w
-        queries.append(Query(name, formula, "unsat", (S1, S2)))
+                            sympy.Not(b.norm.within(_change(traj, b, S1, S2), b.modulus.subs(H, S2 - S1))))
+        queries.append(Query(b.name, formula, "unsat", (S1, S2)))
     outcome = discharge(ctx.backend, queries, ctx.timeout_s)
     described = "C(s) = (" + ", ".join(model.spec.trajectory.texts) + ")"
+    per = " (each constraint's own bound on what it reads)" if any(b.owner for b in bounds.values()) else ""
     if outcome.verdict is Verdict.PROVED:
-        return result(TRAJECTORY, outcome, Verdict.PROVED, f"{described} obeys the drift bound on [0, {show(model.window)}]", location=location)
+        return result(TRAJECTORY, outcome, Verdict.PROVED, f"{described} obeys the drift bound{per} on [0, {show(model.window)}]",
+                      location=location)
     if outcome.verdict is not Verdict.REFUTED:
         return result(TRAJECTORY, outcome, outcome.verdict, f"could not decide whether {described} obeys the drift bound", location=location)
     query, answer = outcome.failed
@@ -101,20 +151,21 @@ def check_trajectory(ctx: Context) -> Result | None:
         value = model_values(answer, (S,)).get(S)
         text = f"{query.name.split(': ')[1]} fails at s = {show(value)}: C(s) is not real there"
         return result(TRAJECTORY, outcome, Verdict.REFUTED, text, counterexample=text, location=location)
-    w = bound_of[query.name]
+    b = bounds[query.name]
 
     def violated(v: dict) -> bool:
-        d = tuple(b - a for a, b in zip(_at(traj, v[S1]), _at(traj, v[S2])))
         return bool(v[S1] >= 0 and v[S2] > v[S1] and v[S2] <= model.window) and exactly(
-            sympy.Not(model.norm.within(d, w.subs(H, v[S2] - v[S1]))))
+            sympy.Not(b.norm.within(_change(traj, b, v[S1], v[S2]), b.modulus.subs(H, v[S2] - v[S1]))))
 
     values = nicer(model_values(answer, (S1, S2)), violated)
     s1, s2 = values[S1], values[S2]
-    moved = model.norm.value(tuple(b - a for a, b in zip(_at(traj, s1), _at(traj, s2))))
-    allowed = w.subs(H, s2 - s1)
-    bound = f"Lipschitz constant {show(drifts[w].lipschitz)}" if drifts[w].lipschitz is not None else f"w(h) = {expr_text(w)}"
-    cex = f"on [{show(s1)}, {show(s2)}] C moves {show(moved)} but the {bound} allows {show(allowed)}"
-    if drifts[w].lipschitz is not None and any(_sqrt_arguments(c) for c in traj):
+    moved = b.norm.value(_change(traj, b, s1, s2))
+    allowed = b.modulus.subs(H, s2 - s1)
+    kind = f"Lipschitz constant {show(b.drift.lipschitz)}" if b.drift.lipschitz is not None else f"w(h) = {expr_text(b.modulus)}"
+    whose = f"the {kind} of '{b.owner}'" if b.owner else f"the {kind}"
+    seen = "" if not b.owner else f" in ({', '.join(model.symbols[i].name for i in b.coordinates)})"
+    cex = f"on [{show(s1)}, {show(s2)}] C moves {show(moved)}{seen}, but {whose} allows {show(allowed)}"
+    if b.drift.lipschitz is not None and any(_sqrt_arguments(c) for c in traj):
         cex += (" (ERRATA E3: a sqrt envelope has unbounded slope at 0, so no Lipschitz constant bounds it;"
                 " use a modulus such as max(L*h, sigma*sqrt(h)))")
     return result(TRAJECTORY, outcome, Verdict.REFUTED, f"{described} violates the drift bound", counterexample=cex,

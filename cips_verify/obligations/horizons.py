@@ -4,8 +4,9 @@
     (UNSAT) and can leave it at hi (SAT), so lo <= tau* <= hi.
   - tau_dt (sampled): the first sample k*dt at which the worst case can be outside the robust
     region: inside at (k - 1)*dt (UNSAT), outside possible at k*dt (SAT).
-  - trigger: tau* - L_reg is the latest sound open-loop request; its sample-grid version is
-    proved safe, and the next sample proved too late.
+  - trigger: the latest request t_r that takes effect by tau* (tau* - L_reg on completion,
+    floor(tau*/dt)*dt - L_reg with next_sample); its sample-grid version is proved safe, and
+    the next sample proved too late.
   - an explicit trajectory's first exit from A: inside on [0, lo], outside at hi.
   - composition (Thm 4.10(1), ERRATA E5): with several drift bounds, tau = min_i tau_i and the
     binding constraint is named.
@@ -17,13 +18,14 @@ import sympy
 
 from ..backends.base import Query
 from ..numbers import show
+from ..quantities import takes_effect, trigger_rule
 from ..spec.types import S
 from .base import Context, Meta, Result, Verdict, discharge, result
 from .queries import reach
 
 CONTINUOUS = Meta("horizon.continuous", "worst-case horizon tau*(reset)", "Def 3.4 (1), Thm 4.5 (1), Cor 4.6", "E8, E9", "thm-4.5")
 SAMPLED = Meta("horizon.sampled", "sampled horizon tau_dt(reset)", "Def 3.4, Thm 4.1", "E8", "thm-4.1")
-TRIGGER = Meta("horizon.trigger", "open-loop trigger time tau* - L_reg", "Thm 4.8", "E1, E10", "thm-4.8")
+TRIGGER = Meta("horizon.trigger", "open-loop trigger time: the latest request that takes effect by tau*", "Thm 4.8", "E1, E10", "thm-4.8")
 TRAJECTORY = Meta("horizon.trajectory", "first exit of the trajectory from A", "Def 3.4 (1)", None, "thm-4.1")
 COMPOSITION = Meta("composition.binding", "composite horizon is the minimum, binding constraint named", "Thm 4.10 (1)", "E5", "thm-4.10.1")
 
@@ -75,7 +77,7 @@ def check_continuous(ctx: Context) -> Result:
         return missing
     binding = ctx.quantities.tau_star
     if binding is None:
-        return result(CONTINUOUS, None, Verdict.UNKNOWN, "no exact horizon: a constraint has no exact erosion rule or the modulus is outside the exact class")
+        return result(CONTINUOUS, None, Verdict.UNKNOWN, _unknown_why(ctx.quantities))
     c = binding.crossing
     if c.infinite:
         return _outcome_result(CONTINUOUS, ctx, _never(ctx, _admissible), "tau* = inf: no admissible drift from the reset ever leaves A",
@@ -91,7 +93,7 @@ def check_sampled(ctx: Context) -> Result:
         return missing
     q, model = ctx.quantities, ctx.model
     if q.tau_robust is None or q.robust_region is None:
-        return result(SAMPLED, None, Verdict.UNKNOWN, "no exact robust region or horizon")
+        return result(SAMPLED, None, Verdict.UNKNOWN, "no exact robust region" if q.robust_region is None else _unknown_why(q))
 
     def robust_of(p):
         return tuple(e for e in p.eroded(q.radii[p.index]) if e.free_symbols) or (sympy.Integer(1),)
@@ -110,24 +112,43 @@ def check_sampled(ctx: Context) -> Result:
 
 
 def check_trigger(ctx: Context) -> Result:
+    """The derived trigger is the largest safe request time: a request at t_r takes effect at
+    e(t_r) (`quantities.takes_effect`) and is safe iff e(t_r) <= tau*. Proved: the latest
+    sample not after it is safe and the next sample is not; with `next_sample`, also the
+    trigger itself (it takes effect at floor(tau*/dt)*dt) and that any later request takes
+    effect one sample later, when the worst case can be outside A."""
     if (missing := _no_point(TRIGGER, ctx)) is not None:
         return missing
     q, model = ctx.quantities, ctx.model
     if q.trigger_time is None:
-        kind = "no finite horizon, so no request is ever needed" if q.tau_star is not None else "no exact horizon"
+        kind = "no finite horizon, so no request is ever needed" if q.tau_star is not None else _unknown_why(q)
         verdict = Verdict.PROVED if q.tau_star is not None else Verdict.UNKNOWN
         return result(TRIGGER, None, verdict, kind)
-    latency = model.effective_latency
-    lands = q.trigger_sample + latency
-    queries = [reach(model, model.reset_point, p.modulus(lands), (p.expr,),
-                     f"admissible[{p.index}]: a request at {show(q.trigger_sample)} s lands safely", "unsat") for p in model.pieces]
-    b = model.pieces[q.tau_star.piece]
-    late = q.trigger_sample + model.sample_period + latency
-    queries.append(reach(model, model.reset_point, b.modulus(late), (b.expr,),
-                         f"a request at the next sample {show(q.trigger_sample + model.sample_period)} s can land too late", "sat"))
-    text = (f"trigger = tau* - L_reg = {show(q.trigger_time)} s; latest sample {show(q.trigger_sample)} s "
-            f"(lands at {show(lands)} s; the next sample would be too late)")
+    dt, b = model.sample_period, model.pieces[q.tau_star.piece]
+
+    def safe(at, what):
+        lands = takes_effect(model, at)
+        return [reach(model, model.reset_point, p.modulus(lands), (p.expr,),
+                      f"admissible[{p.index}]: a request at {what} takes effect at {show(lands)} s, still in A", "unsat")
+                for p in model.pieces]
+
+    def late(lands, what):
+        return reach(model, model.reset_point, b.modulus(lands), (b.expr,),
+                     f"a request at {what} takes effect at {show(lands)} s, too late", "sat")
+
+    queries = safe(q.trigger_sample, f"{show(q.trigger_sample)} s")
+    queries.append(late(takes_effect(model, q.trigger_sample + dt), f"the next sample {show(q.trigger_sample + dt)} s"))
+    if model.spec.timing.takes_effect == "next_sample" and q.trigger_time != q.trigger_sample:
+        # every request after the trigger completes after the sample it takes effect at
+        queries += safe(q.trigger_time, f"{show(q.trigger_time)} s")
+        queries.append(late(takes_effect(model, q.trigger_time) + dt, f"any instant after {show(q.trigger_time)} s"))
+    text = (f"trigger = {trigger_rule(model)} = {show(q.trigger_time)} s; latest sample {show(q.trigger_sample)} s "
+            f"(takes effect at {show(takes_effect(model, q.trigger_sample))} s; the next sample would be too late)")
     return _outcome_result(TRIGGER, ctx, queries, text, lambda o: "the trigger time was not proved")
+
+
+def _unknown_why(q) -> str:
+    return "no exact horizon: " + ("; ".join(q.notes) if q.notes else "a constraint's exit time is not known exactly")
 
 
 def check_trajectory(ctx: Context) -> Result | None:

@@ -9,6 +9,7 @@ import sympy
 
 from ..check import Report
 from ..numbers import constraint_text, nearest_double, show
+from ..quantities import trigger_rule
 
 
 def exact(value: sympy.Expr | None, unit: str | None = None) -> dict:
@@ -62,7 +63,7 @@ def readable(report: Report) -> list[tuple[str, str]]:
     if q.tau_robust is not None:
         rows.append(("tau_dt (sampled)", f"{show(q.tau_dt)} s"))
     if q.trigger_time is not None:
-        rows.append(("trigger time tau* - L_reg", f"{show(q.trigger_time)} s (latest sample {show(q.trigger_sample)} s)"))
+        rows.append((f"trigger time {trigger_rule(model)}", f"{show(q.trigger_time)} s (latest sample {show(q.trigger_sample)} s)"))
     if q.min_inter_request is not None:
         rows.append(("min time between requests", f"{show(q.min_inter_request)} s"))
     if q.trajectory_exit is not None:

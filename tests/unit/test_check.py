@@ -96,17 +96,21 @@ def test_a_reset_set_partly_outside_the_robust_region_is_refuted(run_check, spec
     assert verdicts(report)["regeneration.axiom"] is Verdict.REFUTED
 
 
+# C(s) = 30 (s - 1)(s - 1 - 1e-25) / (1 + 1e-25) starts at the reset 30 and is negative only on
+# (1, 1 + 1e-25): it leaves A at 1; its slope on [0, 2] is at most 30 * 2 / (1 + 1e-25) < 60
+CLOSE_ROOTS = dict(coordinates=["x"], admissible=["x >= 0"], reset={"x": 30}, lipschitz=60,
+                   trajectory={"x": "30*(s - 1)*(s - 1 - 1e-15*1e-10)/(1 + 1e-15*1e-10)"}, window=2)
+
+
 def test_trajectory_exit_between_two_close_roots(run_check, spec_text):
-    # C(s) = (s - 1)(s - 1 - 1e-25) is negative only on (1, 1 + 1e-25): it leaves A at 1
-    report = run_check(spec_text(coordinates=["x"], admissible=["x >= 0"], reset={"x": 30}, lipschitz=20,
-                                 trajectory={"x": "(s - 1)*(s - 1 - 1e-15*1e-10)"}, window=5))
+    report = run_check(spec_text(**CLOSE_ROOTS))
     assert report.quantities.trajectory_exit.crossing.exact == 1
 
 
 def test_trajectory_exit_between_two_close_roots_is_proved(run_check, spec_text):
-    report = run_check(spec_text(coordinates=["x"], admissible=["x >= 0"], reset={"x": 30}, lipschitz=20,
-                                 trajectory={"x": "(s - 1)*(s - 1 - 1e-15*1e-10)"}, window=5))
+    report = run_check(spec_text(**CLOSE_ROOTS))
     assert verdicts(report)["horizon.trajectory"] is Verdict.PROVED
+    assert verdicts(report)["drift.trajectory"] is Verdict.PROVED
 
 
 BOUNDED = dict(coordinates=["x"], admissible=["x >= 0"], reset={"x": 5}, drift={"modulus": "min(h, 1)"},

@@ -9,6 +9,7 @@ import difflib
 import sympy
 
 from ...errors import SpecError
+from ...horizon import first_crossing
 from ..types import Drift, H
 from ..yaml_nodes import YMap, YNode, quoted
 from .nodes import _check_keys, _Context, _mapping, _required, _scalar, _sequence
@@ -62,8 +63,45 @@ def _drift(node: YNode, path: str, ctx: _Context) -> Drift:
                 f"A modulus w(h) bounds the change over a time h; for a constant rate write "
                 f"'{{lipschitz: {text}}}'.",
             )
+        _require_defined(modulus, text, value.location, f"{path}.modulus")
         return Drift(modulus, None, text, drift.location)
     return _combined(drift, value, path, ctx)
+
+
+def _require_defined(modulus: sympy.Expr, text: str, location, path: str) -> None:
+    """A modulus is a function on [0, inf) with w(0) = 0 (Def 3.1(4), ERRATA E3): every sqrt
+    in it must have a non-negative argument for every h >= 0. Each argument's first negative
+    instant is found exactly (`horizon.first_crossing`, the arithmetic of horizons); an argument
+    outside that class is still tested at h = 0 here and for all h by `drift.modulus`."""
+    for argument in _sqrt_arguments(modulus):
+        crossing = first_crossing(argument, H)
+        if crossing is None:
+            at_zero = sympy.simplify(argument.subs(H, 0))
+            if at_zero.is_extended_negative or at_zero.is_real is False:
+                where = "at h = 0"
+            else:
+                continue
+        elif crossing.infinite:
+            continue
+        elif sympy.simplify(argument.subs(H, crossing.exact)).is_extended_negative:
+            where = f"at h = {sympy.sstr(crossing.exact)}"
+        else:
+            where = f"for h just above {sympy.sstr(crossing.exact)}"
+        raise SpecError(
+            f"w(h) = {quoted(text)} is undefined {where}: sqrt({sympy.sstr(argument)}) has a negative "
+            "argument there, and a modulus must be defined for every h >= 0 with w(0) = 0",
+            location,
+            path,
+            "Write a modulus such as 'max(0.55*h, 0.95*sqrt(h))', or shift the square root so that "
+            "its argument is h times a positive number",
+        )
+
+
+def _sqrt_arguments(expr: sympy.Expr) -> list[sympy.Expr]:
+    """Arguments of every square root (and power p/2) in w, innermost first."""
+    found = [p.base for p in sympy.postorder_traversal(expr)
+             if isinstance(p, sympy.Pow) and p.exp.is_Rational and p.exp.q == 2 and p.base.has(H)]
+    return list(dict.fromkeys(found))
 
 
 def _combined(drift: YMap, kind_node: YNode, path: str, ctx: _Context) -> Drift:
