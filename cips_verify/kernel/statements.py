@@ -259,12 +259,7 @@ def _wellformed(spec: Spec) -> dict[str, Decision]:
     out = {}
     n = len(spec.coordinates)
     if spec.norm == "weighted":
-        w = spec.weights
-        ok = w is not None and len(w) == n and sos.psd(w) and all(w[i][i] > 0 for i in range(n))
-        out["wellformed.space"] = Decision("proved" if ok else None, "weights symmetric positive semidefinite "
-                                           "(definiteness: not re-derived)" if ok else "weights not read")
-        if ok:
-            out["wellformed.space"] = Decision(None, "positive definiteness of the weights is not re-derived")
+        out["wellformed.space"] = Decision(None, "positive definiteness of a weight matrix is not re-derived")
     elif not spec.domain:
         out["wellformed.space"] = Decision("proved", "a standard norm on all of R^n")
     else:
