@@ -5,7 +5,10 @@ closed-loop engine (ERRATA's semantics) is safe exactly when check proves.
 Hand-derived exact answers (ERRATA, "The semantics cips-verify proves"):
   effective latency  l = L_reg, or ceil(L_reg/dt) dt when regenerations take effect on the next tick
   robust boundary    theta* = d_min + L (dt + l)
-  tau*               (reset - d_min) / L;  trigger = tau* - l;  trigger sample = dt floor(trigger/dt)
+  tau*               (reset - d_min) / L;  trigger sample = dt floor(trigger/dt)
+  trigger            the latest t_r whose regeneration takes effect by tau*: tau* - L_reg, or
+                     dt floor(tau*/dt) - L_reg when it takes effect at the first tick at or after
+                     completion
   tau_dt             the first sample strictly after (reset - theta*)/L
   verdict            proved iff l <= tau_dt (the reset is drawn strictly inside the robust region)
 """
@@ -57,7 +60,14 @@ class Params:
 
     @property
     def trigger(self) -> Fraction:
-        return self.tau_star - self.latency
+        if self.next_sample:
+            return self.dt * math.floor(self.tau_star / self.dt) - self.lreg
+        return self.tau_star - self.lreg
+
+    def takes_effect(self, request: Fraction) -> Fraction:
+        if self.next_sample:
+            return self.dt * math.ceil((request + self.lreg) / self.dt)
+        return request + self.lreg
 
     @property
     def tau_dt(self) -> Fraction:
@@ -196,7 +206,7 @@ def test_claims_at_the_bound_are_proved_and_just_below_refuted(p, extra, run_che
     (reached,) = WITNESS_Y.findall(claims["claims.trigger_time"].counterexample)
     y = sympy.Rational(reached)
     assert y < q(p.d_min)
-    assert abs(y - q(p.reset)) <= q(p.L) * q(late + p.latency)
+    assert abs(y - q(p.reset)) <= q(p.L) * q(p.takes_effect(late))
     # the engine using the refuted threshold as its trigger does leave A
     assert simulate(p, theta_c, "exploit", cycles=1) < p.d_min
 
