@@ -15,6 +15,7 @@ stderr that names the file or the option, and no traceback:
 
 from __future__ import annotations
 
+import argparse
 import json
 import math
 import os
@@ -27,8 +28,11 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from cips_verify import files
+from cips_verify.cli import MAX_TIMEOUT_S, seconds
 from cips_verify.errors import UsageError
 from cips_verify.simulate import harness
 from cips_verify.simulate import cli as simulate_cli
@@ -159,6 +163,23 @@ def test_invalid_specs_fail_junit_even_with_fail_on_refuted(tmp_path):
     assert done.returncode == 3
     root = ET.parse(out).getroot()
     assert root.get("errors") == "1" and root.find("testsuite").get("file") == str(INVALID)
+
+
+def test_reports_of_unchecked_specs_validate_against_their_schemas(tmp_path):
+    import jsonschema
+    import xmlschema
+
+    schemas = ROOT / "tests" / "certificates" / "schemas"
+    specs = (INVALID, CORPUS / "limit_exponent.yaml")
+    junit, sarif = tmp_path / "gate.xml", tmp_path / "gate.sarif"
+    assert cli("check", *specs, "--format", "junit", "-o", junit).returncode == 3
+    assert cli("check", *specs, "--format", "sarif", "-o", sarif).returncode == 3
+    xmlschema.XMLSchema(str(schemas / "junit.xsd")).validate(str(junit))
+    schema = json.loads((schemas / "sarif-2.1.0-subset.schema.json").read_text())
+    log = json.loads(sarif.read_text())
+    jsonschema.Draft7Validator(schema, format_checker=jsonschema.FormatChecker()).validate(log)
+    regions = [r["locations"][0]["physicalLocation"]["region"]["startLine"] for r in log["runs"][0]["results"]]
+    assert regions == [5, 5]  # each at the line of its error
 
 
 # -- outputs never destroy inputs -----------------------------------------------------------------------
@@ -319,6 +340,25 @@ def test_nan_infinite_and_negative_options_are_usage_errors(argv):
     assert "Traceback" not in done.stderr
     last = done.stderr.strip().splitlines()[-1]
     assert argv[-2] in last and argv[-1] in last, last
+
+
+@given(st.floats(allow_nan=True, allow_infinity=True) | st.sampled_from([0.0, -0.0, 86400.0, 86400.000001, 5e-324]))
+def test_a_timeout_is_accepted_exactly_when_it_is_a_finite_positive_number_of_at_most_a_day(value):
+    text = repr(value)
+    if math.isfinite(value) and 0 < value <= MAX_TIMEOUT_S:
+        assert seconds(text) == value
+    else:
+        with pytest.raises(argparse.ArgumentTypeError):
+            seconds(text)
+
+
+@given(st.text(), st.text())
+def test_an_atomic_write_leaves_exactly_the_new_text(tmp_path_factory, old, new):
+    target = tmp_path_factory.mktemp("atomic") / "out.txt"
+    target.write_text(old, encoding="utf-8", newline="")
+    files.write_text(target, new)
+    assert target.read_bytes() == new.encode("utf-8").replace(b"\n", os.linesep.encode())
+    assert [p.name for p in target.parent.iterdir()] == ["out.txt"]
 
 
 @pytest.mark.parametrize("mode", ["float", "exact"])
