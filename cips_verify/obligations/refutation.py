@@ -98,7 +98,7 @@ def sign(value: sympy.Expr) -> int | None:
         if sympy.minimal_polynomial(v, z) == z:
             return 0
         approx = v.evalf(30, strict=True)
-    except (NotImplementedError, ValueError, ArithmeticError, sympy.polys.polyerrors.PolynomialError):
+    except (NotImplementedError, ValueError, ArithmeticError, sympy.polys.polyerrors.BasePolynomialError):
         return None
     if not approx.is_Float:
         return None
@@ -120,7 +120,7 @@ def decide(predicate: sympy.Boolean, candidate: Mapping[sympy.Symbol, sympy.Expr
     missing = sorted(s.name for s in predicate.free_symbols if s not in candidate)
     if missing:
         return Decision(None, f"the solver's model gives no value for {', '.join(missing)}")
-    start = {s: sympy.Rational(v) for s, v in candidate.items() if s in predicate.free_symbols}
+    start = {s: sympy.Rational(v) for s, v in candidate.items()}
     found = next((c for c in _roundings(start) if satisfied(predicate, c)), None)
     if found is None:
         shown = ", ".join(f"{s.name} = {show(v)}" for s, v in start.items())

@@ -21,6 +21,7 @@ import sympy
 
 from ..backends.base import Query
 from ..numbers import show
+from ..spec.types import S
 from .base import Context, Meta, Outcome, Result, Verdict, discharge, result
 from .queries import displacement, shifted
 from .refutation import Decision, Witness, absence, decide, reaches, refuted
@@ -151,8 +152,8 @@ def check_axiom(ctx: Context) -> Result:
     radii = ", ".join(sorted({show(r) for r in q.radii}))
     if direct.verdict is Verdict.PROVED:
         note = ("" if q.robust_region is None else
-                "; it is not inside the robust region we computed (an under-approximation), so the runtime "
-                "requests again at the first sample")
+                "; it is outside the robust region we computed (an under-approximation of A (-) r), so the "
+                "runtime may request again at its first sample")
         return result(AXIOM, _joined(nonempty, direct.outcome), Verdict.PROVED,
                       f"{where}: every point within r = {radii} of it is strictly inside A, so it lies in the "
                       f"interior of A (-) r{note}", location=location)
@@ -166,18 +167,19 @@ def check_axiom(ctx: Context) -> Result:
 
 
 def _latency_probes(ctx: Context, tau_dt: sympy.Rational) -> list[Query]:
-    """At the sample tau_dt the worst case can be outside A (-) r, by the true semantics: a drift
-    |u| <= w_i(tau_dt) to y = reset + u and a further |v| <= r_i taking y strictly outside
-    constraint i, so y is not in A (-) r. One query per constraint; a model is the witness."""
+    """At the sample s = tau_dt the worst case can be outside A (-) r, by the true semantics: a
+    drift |u| <= w_i(s) to y = reset + u and a further |v| <= r_i taking y strictly outside
+    constraint i, so y is not in A (-) r. One query per constraint; a model (s, u, v) is the
+    witness, and L_reg > s is checked exactly beside it."""
     model, q = ctx.model, ctx.quantities
     u = displacement(model)
     v = tuple(sympy.Symbol(f"v_{s.name}", real=True) for s in model.symbols)
     y = shifted(model, model.reset_point, u)
     z = shifted(model, y, v)
     return [Query(f"admissible[{p.index}]: the worst case is still in A (-) r at the sample {show(tau_dt)} s",
-                  sympy.And(model.norm.within(u, p.modulus(tau_dt)), model.in_domain(y),
+                  sympy.And(sympy.Eq(S, tau_dt), model.norm.within(u, p.modulus(S)), model.in_domain(y),
                             model.norm.within(v, q.radii[p.index]), model.in_domain(z),
-                            p.expr.subs(dict(zip(model.symbols, z))) < 0), "unsat", (*u, *v))
+                            p.expr.subs(dict(zip(model.symbols, z))) < 0), "unsat", (*u, *v, S))
             for p in model.pieces]
 
 
@@ -205,10 +207,12 @@ def check_latency(ctx: Context) -> Result:
 
     def text(w: Witness) -> str:
         u = w.point(displacement(model))
+        v = tuple(value for symbol, value in w.values if symbol.name.startswith("v_"))
         y = tuple(a + b for a, b in zip(model.reset_point, u))
-        return (f"L_reg = {show(latency)} s exceeds tau_dt = {show(q.tau_dt)} s: at the sample {show(q.tau_dt)} s "
-                f"the drift u = ({', '.join(show(c) for c in u)}) from the reset reaches {point_text(model, y)}, outside "
-                "the robust region (a further drift of at most r leaves A), so a regeneration requested there lands "
+        z = tuple(a + b for a, b in zip(y, v))
+        return (f"L_reg = {show(latency)} s exceeds tau_dt = {show(q.tau_dt)} s: at the sample {show(q.tau_dt)} s the drift "
+                f"from the reset can have reached {point_text(model, y)}, outside the robust region (a further drift of at "
+                f"most r reaches {point_text(model, z)}, outside A), so a regeneration requested there lands "
                 f"{show(latency - q.tau_dt)} s later than the horizon allows")
 
     return refuted(LATENCY, outcome, decision, text, f"L_reg = {show(latency)} s exceeds tau_dt = {show(q.tau_dt)} s, "
