@@ -136,9 +136,7 @@ def _certificate_paths(args: argparse.Namespace, files: list[Path]) -> dict[Path
         return {files[0]: target}
     if args.certificates is None:
         return {}
-    directory = Path(args.certificates)
-    io.ensure_directory(directory, "--certificates")
-    targets = {path: default_path(str(path), directory) for path in files}
+    targets = {path: default_path(str(path), Path(args.certificates)) for path in files}
     seen: dict[Path, Path] = {}
     for spec, target in targets.items():
         if target in seen:
@@ -191,6 +189,8 @@ def _check(args: argparse.Namespace) -> int:
     io.refuse_inputs(outputs, [*files, *([Path(args.expect)] if args.expect else [])])
     if args.output:
         io.require_parent(Path(args.output), "--output")
+    if args.certificates is not None:  # made (one level) only once nothing else is wrong
+        io.ensure_directory(Path(args.certificates), "--certificates")
     with _report_stream(args.output) as out:
         return int(_run(args, files, certificates, manifest, out))
 
