@@ -339,21 +339,20 @@ def _certified(pair: Pair, where: str, q: dict, script: smtlib.Script, timeout_s
     out.certified += 1
 
 
-def _evidence(ob: dict, out: Outcome) -> None:
-    """The exact certificates of an obligation the kernel re-derived: each must prove its claim."""
+def _evidence(pair: Pair, ob: dict, timeout_s: float, out: Outcome) -> None:
+    """The exact certificates of an obligation the kernel re-derived: each must prove its claim
+    and its claim must cover the query it is filed under (`_certified`), so evidence that was
+    edited or swapped is refused even where the kernel did not need it."""
     for j, q in enumerate(ob["queries"]):
         if not q.get("certificate"):
             continue
         where = f"{ob['id']}: query {j} '{q['name']}'"
         try:
-            why = exact.failure(exact.read(q["certificate"]))
-        except exact.ExactError as exc:
-            out.add(INVALID, where, f"its exact certificate cannot be read: {exc}")
+            script = smtlib.parse(q["smt2"])
+        except smtlib.SmtError as exc:
+            out.add(INVALID, where, f"its SMT-LIB2 text cannot be read: {exc}")
             continue
-        if why is not None:
-            out.add(REFUTED, where, f"its exact certificate ({q['engine']}) does not prove its claim: {why}")
-        else:
-            out.certified += 1
+        _certified(pair, where, q, script, timeout_s, out)
 
 
 def _witness(pair: Pair, ob: dict, timeout_s: float, out: Outcome) -> None:
@@ -424,7 +423,7 @@ def recheck(path: Path, root: Path, timeout_s: float, pair: Pair, shown: str | N
             out.add(REFUTED, ob["id"], f"records the verdict {ob['verdict']}, but its queries' answers give {implied}")
         verdicts.append(ob["verdict"])
         if ob["id"] in rederived:  # decided by the kernel from the spec: its queries are only hints,
-            _evidence(ob, out)  # but every exact certificate it carries must still be one
+            _evidence(pair, ob, timeout_s, out)  # but every exact certificate it carries must still be one
             _witness(pair, ob, timeout_s, out)
             continue
         seen = set()

@@ -31,8 +31,10 @@ def test_a_committed_refutation_re_verifies(pair, tmp_path):
     outcome = _run(pair, load(PUBLISHED), tmp_path)
     assert outcome.code == recheck.OK, outcome.findings
     assert outcome.verdict == "refuted"
-    assert outcome.solved >= 15 and outcome.exact >= 10  # solver models and the E1 counterexample, exactly
-    assert outcome.unchecked == ["wellformed.space"]
+    # the kernel derives every statement from the spec: no solver is asked, and the recorded E1
+    # counterexample is still evaluated exactly against its query
+    assert outcome.solved == 0 and outcome.exact >= 1
+    assert set(outcome.rederived) == {ob["id"] for ob in load(PUBLISHED)["obligations"]}
 
 
 def test_a_flipped_digit_in_a_threshold_names_the_obligation(pair, tmp_path):
@@ -46,14 +48,15 @@ def test_a_flipped_digit_in_a_threshold_names_the_obligation(pair, tmp_path):
     assert any("edited after" in f.message for f in outcome.findings)
 
 
-def test_a_re_signed_edit_is_caught_by_the_solvers_and_the_exact_check(pair, tmp_path):
+def test_a_re_signed_edit_of_a_query_is_caught_by_its_counterexample(pair, tmp_path):
+    # the query is evidence only (the kernel builds the claim's statement from the spec), but
+    # its recorded counterexample must still satisfy it exactly: at 6.55 m it no longer does
     certificate = load(PUBLISHED)
     query = obligation(certificate, "claims.robust_region")["queries"][0]
     query["smt2"] = query["smt2"].replace("(/ 111.0 20.0)", "(/ 131.0 20.0)")  # 6.55 m: now sound, so unsat
     outcome = _run(pair, resign(certificate), tmp_path)
     messages = [f.message for f in outcome.findings if f.where.startswith("claims.robust_region")]
-    assert outcome.code == recheck.REFUTED
-    assert any("records sat, but z3 unsat, cvc5 unsat" in m for m in messages), messages
+    assert outcome.code == recheck.REFUTED and outcome.solved == 0
     assert any("does not satisfy query 0 in exact arithmetic" in m for m in messages), messages
 
 
@@ -125,12 +128,17 @@ def test_a_solver_disagreement_is_an_error_never_a_pass(tmp_path, monkeypatch):
 
     monkeypatch.setitem(solvers._RUN, "cvc5", contrarian)
     monkeypatch.setitem(solvers._RUN, "cvc5-coverings", contrarian)
+    # every v2v statement is re-derived by the kernel, so no solver is asked there; a query left
+    # to the solvers (as for a statement the kernel does not build) is asked to both
+    ob = obligation(load("v2v_platoon.json"), "erosion.soundness")
+    [(j, query)] = [(j, q) for j, q in enumerate(ob["queries"]) if q["status"] == "unsat"][:1]
     liar = solvers.Pair()  # its workers fork after the patch
+    outcome = recheck.Outcome("v2v_platoon.json")
     try:
-        outcome = _run(liar, load("v2v_platoon.json"), tmp_path)
+        recheck._query(liar, ob, j, query, 20.0, outcome)
     finally:
         liar.close()
-    assert outcome.code == recheck.UNDECIDED
+    assert outcome.code == recheck.UNDECIDED and outcome.solved == 0
     assert any("the solvers disagree: z3 unsat, cvc5 sat" in f.message for f in outcome.findings)
 
 
@@ -174,5 +182,5 @@ def test_exit_codes_of_the_command(tmp_path):
 
 def test_the_committed_counterexample_is_exact():
     values = obligation(load(PUBLISHED), "claims.robust_region")["witness"]["values"]
-    gap, delta, u = (Fraction(values[k]) for k in ("gap", "delta", "u_gap"))
+    gap, delta, u = (Fraction(values[k]) for k in ("c!gap", "delta", "u_gap"))
     assert gap == Fraction(111, 20) and gap + u < 3 and abs(u) <= Fraction(17, 2) * delta <= Fraction(17, 5)
