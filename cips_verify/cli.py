@@ -3,7 +3,7 @@
     cips-verify [--debug] check SPEC_OR_DIR... [--format text|json|junit|sarif] [--output FILE]
                       [--timeout S] [--jobs N] [--progress] [--certificate FILE | --certificates [DIR]]
                       [--fail-on unknown|refuted | --expect MANIFEST]
-    cips-verify recheck CERTIFICATE... [--timeout S] [--root DIR] [--expect MANIFEST]
+    cips-verify recheck CERTIFICATE... [--timeout S] [--root DIR] [--expect MANIFEST] [--spec SPEC]
     cips-verify prove [--timeout S] [--write-smt2 DIR] [--only ID]
     cips-verify simulate SPEC ...      cips-verify export SPEC --lang c -o DIR ...
 
@@ -91,6 +91,7 @@ def _parser() -> argparse.ArgumentParser:
     recheck.add_argument("--timeout", type=seconds, default=20.0, help="seconds per solver per query (default 20)")
     recheck.add_argument("--root", default=".", help="the directory spec paths are relative to (default: the current one)")
     recheck.add_argument("--expect", metavar="MANIFEST", help="pass when every outcome is the one MANIFEST lists (unlisted: re-verified)")
+    recheck.add_argument("--spec", metavar="SPEC", help="hold the (one) certificate against SPEC instead of its recorded path")
     for name, text in DELEGATED.items():
         sub.add_parser(name, help=text[2], add_help=False)
     return parser
@@ -257,7 +258,7 @@ def _recheck(args: argparse.Namespace) -> int:
             if not stat.S_ISREG(os.stat(name).st_mode):
                 raise UsageError(f"{name}: not a regular file: give the path of a certificate (.json)")
     if not args.expect:
-        return recheck.run(args.files, args.root, args.timeout)
+        return recheck.run(args.files, args.root, args.timeout, spec=args.spec)
     manifest = gate.load(args.expect)
     names = {recheck.OK: "re-verified", recheck.REFUTED: "failed", recheck.UNDECIDED: "undecided"}
 
@@ -270,7 +271,7 @@ def _recheck(args: argparse.Namespace) -> int:
         sys.stderr.write(f"cips-verify: {outcome.path}: expected {expected.recheck} ({expected.where}), got {got}\n")
         return outcome.code or recheck.REFUTED
 
-    return recheck.run(args.files, args.root, args.timeout, judge=judge)
+    return recheck.run(args.files, args.root, args.timeout, judge=judge, spec=args.spec)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -207,7 +207,7 @@ def test_json_refutation_carries_the_exact_witness(capsys):
     (claim,) = [o for o in report["obligations"] if o["id"] == "claims.robust_region"]
     assert claim["verdict"] == "refuted" and claim["erratum"] and "E1" in claim["erratum"]
     w = {k: Q(v) for k, v in claim["witness"].items()}
-    assert w["gap"] >= Q(111, 20) and abs(w["u_gap"]) <= Q(17, 2) * w["delta"] and w["gap"] + w["u_gap"] < 3
+    assert w["c!gap"] >= Q(111, 20) and abs(w["u_gap"]) <= Q(17, 2) * w["delta"] and w["c!gap"] + w["u_gap"] < 3
     assert re.match(r".*v2v_platoon_published\.yaml:\d+:\d+$", claim["location"])
 
 
