@@ -17,7 +17,7 @@ import z3
 from .. import __version__
 from ..check import Report
 from ..errors import CipsError
-from ..files import write_text
+from ..files import read_bytes, write_text
 from ..obligations import Result
 from ..report.quantities import quantities
 from .evidence import exact_checks
@@ -112,17 +112,21 @@ def certificate(report: Report) -> dict:
     return {"format": FORMAT, "version": VERSION, "digest": digest(body), "body": body, "obligations": obligations}
 
 
+OLD_CERTIFICATE_LIMIT = 64 * 2**20  # bytes: a larger file at the target is not one of ours
+
+
 def content(report: Report, path: Path) -> str:
     """The file's text: the existing file's when it states the same and is still intact
     (`meaning.still_fresh`: only evidence such as SOS Gram entries may differ between machines),
     so `check --certificates` does not rewrite fresh certificates; else the new certificate."""
     new = certificate(report)
-    try:
-        existing = json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, ValueError):
+    try:  # a FIFO or device at the target is never opened: it is replaced by the new file
+        text = read_bytes(path, OLD_CERTIFICATE_LIMIT, "certificate").decode("utf-8")
+        existing = json.loads(text)
+    except (CipsError, UnicodeDecodeError, ValueError, RecursionError):
         existing = None
     if isinstance(existing, dict) and still_fresh(existing, new):
-        return path.read_text(encoding="utf-8")
+        return text
     return dumps(new)
 
 
