@@ -111,7 +111,7 @@ def figures(runs: list[Run], model: Model, a: Admissible, sound: Region | None, 
         import matplotlib  # noqa: F401
     except ImportError:
         raise UsageError("plots need matplotlib: pip install 'cips-verify[plots]'") from None
-    directory.mkdir(parents=True, exist_ok=True)
+    directory.mkdir(exist_ok=True)  # the command line has checked that its parent exists
     out: list[Path] = []
     for run in runs:
         stem = f"{_slug(model.name)}-{_slug(run.scenario.name)}-{run.policy.name}"
