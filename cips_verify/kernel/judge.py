@@ -20,6 +20,7 @@ from fractions import Fraction
 
 from . import smtlib, sos
 from .reader import Poly, Spec, Unsupported, constraint, polynomial, read
+from .surd import Surd
 from .statements import Derived, _positive_multiple, derive, same_region
 
 
@@ -73,11 +74,11 @@ def _index(name: str) -> int | None:
     return int(match.group(1)) if match else None
 
 
-def _number(data: dict, key: str) -> Fraction | None:
+def _number(data: dict, key: str) -> Fraction | Surd | None:
     value = data.get(key)
     if not isinstance(value, dict) or not isinstance(value.get("exact"), str):
         return None
-    return Fraction(polynomial(value["exact"], ()).get((), Fraction(0)))
+    return polynomial(value["exact"], ()).get((), Fraction(0))
 
 
 def _quantities(spec: Spec, derived: Derived, q: dict, out: Judgement) -> None:
@@ -144,6 +145,8 @@ def relevant(spec: Spec, derived: Derived, k: int, text: str) -> bool:
         return sos._plus(start, shift)
 
     shapes = [spec.constraints[k].g] + [p for p, _ in derived.region] if k < len(spec.constraints) else []
+    if any(not isinstance(c, Fraction) for g in shapes for c in g.values()):
+        return True  # an irrational share is a sqrt!N constant in SMT-LIB2: its queries are hints, not matched
     for base in ("x", "reset"):
         z = [point(i, base) for i in range(n)]
         for g in shapes:

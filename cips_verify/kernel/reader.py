@@ -120,6 +120,14 @@ class _Parser:
             return {self.zero: Fraction(token)} if Fraction(token) else {}
         if token in self.names:
             return {tuple(int(n == token) for n in self.names): Fraction(1)}
+        if token == "sqrt" and self.peek() == "(":  # sqrt of a number: an exact `surd.Surd`
+            from .surd import Surd
+
+            inner = self.atom()
+            if set(inner) - {self.zero}:
+                raise Unsupported("sqrt of something other than a number")
+            value = Surd.sqrt(inner.get(self.zero, Fraction(0))).exact()
+            return {self.zero: value} if value else {}
         raise Unsupported(f"{token!r} is not a coordinate, a number or an operator the kernel reads")
 
 
@@ -170,7 +178,7 @@ def evaluate(p: Poly, point: tuple[Fraction, ...]) -> Fraction:
 class Constraint:
     text: str
     g: Poly  # the constraint is g >= 0
-    lipschitz: Fraction | None  # its own drift bound (ERRATA E5), else the spec's
+    drift: tuple | None  # its own drift bound (ERRATA E5), a `modulus.Form`, else the spec's
 
 
 @dataclass(frozen=True, slots=True)
@@ -181,22 +189,34 @@ class Spec:
     weights: tuple[tuple[Fraction, ...], ...] | None
     domain: tuple[Poly, ...]
     constraints: tuple[Constraint, ...]
-    lipschitz: Fraction | None  # None: a modulus or several sources (not read by the kernel)
+    drift: tuple | None  # a `modulus.Form`; None: per constraint (E5) or not read by the kernel
     several_drifts: bool
     dt: Fraction
     latency: Fraction
     next_sample: bool
     reset: tuple[Fraction, ...] | None
     trajectory: tuple[Poly, ...] | None  # each coordinate as a polynomial in s (one variable)
+    trajectory_forms: tuple[tuple, ...] | None  # or each as a `modulus.Form` in s (C(0) = 0)
     has_trajectory: bool
     claimed_region: tuple[str, ...] | None
     claimed_trigger: Fraction | None
     sos: bool
 
 
-def _lipschitz(drift: object) -> Fraction | None:
-    if isinstance(drift, dict) and set(drift) == {"lipschitz"}:
-        return number(drift["lipschitz"])
+def _drift(drift: object) -> tuple | None:
+    """A drift bound as a `modulus.Form` (None: a form the kernel does not read)."""
+    from . import modulus
+
+    try:
+        if isinstance(drift, dict) and set(drift) == {"lipschitz"}:
+            return ((number(drift["lipschitz"]), Fraction(0)),)
+        if isinstance(drift, dict) and set(drift) == {"modulus"}:
+            return modulus.parse(drift["modulus"])
+        if isinstance(drift, dict) and set(drift) == {"combine", "sources"} and isinstance(drift["sources"], list):
+            sources = [_drift(source) for source in drift["sources"]]
+            return None if None in sources else modulus.combine(drift["combine"], sources)
+    except Unsupported:
+        return None
     return None
 
 
@@ -217,29 +237,38 @@ def read(text: str) -> Spec:
     for entry in data["admissible"]:
         if isinstance(entry, dict):
             constraints.append(Constraint(entry["constraint"], constraint(entry["constraint"], names),
-                                          _lipschitz(entry.get("drift")) if "drift" in entry else None))
+                                          _drift(entry.get("drift")) if "drift" in entry else None))
         else:
             constraints.append(Constraint(entry, constraint(entry, names), None))
     timing = data["timing"]
     reset = data["regeneration"]["reset"]
-    trajectory, has_trajectory = None, "trajectory" in data
+    trajectory, forms, has_trajectory = None, None, "trajectory" in data
     if has_trajectory:
         try:
             trajectory = tuple(polynomial(data["trajectory"][n], ("s",)) for n in names)
         except Unsupported:
-            trajectory = None
+            forms = _forms([data["trajectory"][n] for n in names])
     claims = data.get("claims", {}) or {}
     return Spec(
         name=data["name"], coordinates=names, norm=norm, weights=weights,
         domain=tuple(constraint(c, names) for c in space.get("domain", []) or []),
         constraints=tuple(constraints),
-        lipschitz=_lipschitz(data["drift"]) if "drift" in data else None,
-        several_drifts=any(c.lipschitz is not None for c in constraints) or "drift" not in data,
+        drift=_drift(data["drift"]) if "drift" in data else None,
+        several_drifts=any(c.drift is not None for c in constraints) or "drift" not in data,
         dt=number(timing["sample_period"]), latency=number(timing["latency"]),
         next_sample=timing.get("takes_effect", "on_completion") == "next_sample",
         reset=tuple(number(reset[n]) for n in names) if isinstance(reset, dict) else None,
-        trajectory=trajectory, has_trajectory=has_trajectory,
+        trajectory=trajectory, trajectory_forms=forms, has_trajectory=has_trajectory,
         claimed_region=tuple(claims["robust_region"]) if "robust_region" in claims else None,
         claimed_trigger=number(claims["trigger_time"]) if "trigger_time" in claims else None,
         sos="sos" in data,
     )
+
+
+def _forms(texts: list[str]) -> tuple[tuple, ...] | None:
+    from . import modulus
+
+    try:
+        return tuple(modulus.parse(t, "s") for t in texts)
+    except Unsupported:
+        return None

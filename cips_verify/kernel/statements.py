@@ -28,7 +28,8 @@ import math
 from dataclasses import dataclass, field
 from fractions import Fraction
 
-from . import sos
+from . import modulus, sos
+from .modulus import smallest
 from .reader import Constraint, Poly, Spec, Unsupported, constraint, evaluate, plus, times
 
 
@@ -207,26 +208,27 @@ def derive(spec: Spec, claims: dict[int, sos.Embedded]) -> Derived:
     out = Derived()
     n = len(spec.coordinates)
     no = lambda why: Decision(None, why)  # noqa: E731
-    drift = [c.lipschitz if c.lipschitz is not None else spec.lipschitz for c in spec.constraints]
-    if any(L is None for L in drift):
+    drift = [c.drift if c.drift is not None else spec.drift for c in spec.constraints]
+    if any(w is None for w in drift):
         for oid in ("erosion.soundness", "erosion.sos", "sampling.latency_safety", "erosion.interior",
                     "horizon.continuous", "horizon.sampled", "regeneration.latency", "horizon.trigger",
                     "drift.modulus", "drift.trajectory", "horizon.trajectory", "claims.robust_region",
                     "claims.trigger_time", "composition.binding", "regeneration.axiom"):
-            out.decisions[oid] = no("the drift is a modulus of continuity or a combination of sources: the kernel "
-                                    "reads Lipschitz bounds only")
+            out.decisions[oid] = no("the drift is not a max or sum of L*h and sigma*sqrt(h) terms with "
+                                    "non-negative coefficients (the moduli the kernel reads)")
         out.decisions.update(_wellformed(spec))
         return out
     latency = effective_latency(spec)
-    out.radii = [L * (spec.dt + latency) for L in drift]
+    out.radii = [modulus.value(w, spec.dt + latency) for w in drift]
     shares = [share(k, c, r, spec, claims) for k, (c, r) in enumerate(zip(spec.constraints, out.radii))]
     out.unshared = [k for k, s in enumerate(shares) if s is None]
     for k, s in enumerate(shares):
         if s is not None:
             out.region += [(p, s.rule) for p in s.polys]
     out.decisions.update(_wellformed(spec))
-    out.decisions["drift.modulus"] = (Decision("proved", "w(h) = L h with L >= 0 is non-decreasing and additive")
-                                      if all(L >= 0 for L in drift) else Decision("refuted", "a negative Lipschitz bound"))
+    out.decisions["drift.modulus"] = (
+        Decision("proved", "w(h) = max_i (A_i h + B_i sqrt(h)) with A_i, B_i >= 0 is non-decreasing, subadditive, 0 at 0")
+        if all(a >= 0 and b >= 0 for w in drift for a, b in w) else Decision("refuted", "a negative Lipschitz bound"))
     exact_rule = [k for k, s in enumerate(shares) if s is not None and s.rule != "certified SOS inner set"]
     sos_rule = [k for k, s in enumerate(shares) if s is not None and s.rule == "certified SOS inner set"]
     if out.unshared:
@@ -291,21 +293,22 @@ def _search(spec: Spec, wanted) -> tuple[Fraction, ...] | None:
 
 def _horizons(spec: Spec, shares: list[Share | None], drift: list[Fraction], out: Derived) -> None:
     no = lambda why: Decision(None, why)  # noqa: E731
-    if spec.reset is None or any(s is None or s.distance is None or L <= 0 for s, L in zip(shares, drift)):
+    if spec.reset is None or any(s is None or s.distance is None or s.distance < 0 or modulus.inverse(w, s.distance) is None
+                                 for s, w in zip(shares, drift)):
         for oid in ("horizon.continuous", "horizon.sampled", "regeneration.latency", "horizon.trigger",
                     "composition.binding", "claims.trigger_time"):
             out.decisions.setdefault(oid, no("the distance from the reset to a constraint's complement is not "
                                              "exact here (an SOS set, a vertex rule or an irrational distance)"))
         return
-    times_k = [s.distance / L for s, L in zip(shares, drift)]
-    tau = min(times_k)
-    binding = times_k.index(tau)
+    times_k = [modulus.inverse(w, s.distance) for s, w in zip(shares, drift)]
+    tau = smallest(times_k)
+    binding = next(k for k, t in enumerate(times_k) if t == tau)
     out.quantities["tau_star"], out.binding = tau, spec.constraints[binding].text
     out.decisions["horizon.continuous"] = Decision("proved", f"tau* = min_k d_k / L_k = {tau}")
     if spec.several_drifts:
         out.decisions["composition.binding"] = Decision("proved", f"binding: {out.binding}")
-    samples = [(math.floor(s.robust_distance / (L * spec.dt)) + 1) * spec.dt if s.robust_distance >= 0 else Fraction(0)
-               for s, L in zip(shares, drift)]
+    samples = [modulus.first_sample(w, spec.dt, s.robust_distance, math.floor(t / spec.dt) + 1) * spec.dt
+               for s, w, t in zip(shares, drift, times_k)]
     tau_dt = min(samples)
     out.quantities["tau_dt"] = tau_dt
     out.decisions["horizon.sampled"] = Decision("proved", f"tau_dt = {tau_dt}")
@@ -326,17 +329,25 @@ def _horizons(spec: Spec, shares: list[Share | None], drift: list[Fraction], out
                                                         f"a request at {spec.claimed_trigger} takes effect at {at}; tau* = {tau}")
 
 
-def _trajectory(spec: Spec, drift: list[Fraction], out: Derived) -> None:
+def _trajectory(spec: Spec, drift: list[modulus.Form], out: Derived) -> None:
     if not spec.has_trajectory:
         return
+    if len(set(drift)) != 1:
+        out.decisions["drift.trajectory"] = Decision(None, "a trajectory under several drifts")
+        out.decisions["horizon.trajectory"] = Decision(None, "a trajectory under several drifts")
+        return
+    if spec.trajectory_forms is not None:
+        _envelope(spec, drift[0], out)
+        return
     lines = None if spec.trajectory is None else [linear(p, 1) for p in spec.trajectory]
-    if lines is None or any(line is None for line in lines) or len(set(drift)) != 1:
-        out.decisions["drift.trajectory"] = Decision(None, "the trajectory is not linear in s (or several drifts)")
-        out.decisions["horizon.trajectory"] = Decision(None, "the trajectory is not linear in s")
+    if lines is None or any(line is None for line in lines):
+        out.decisions["drift.trajectory"] = Decision(None, "the trajectory is not linear in s nor a modulus in s")
+        out.decisions["horizon.trajectory"] = Decision(None, "the trajectory is not linear in s nor a modulus in s")
         return
     velocity, start = [a[0] for a, _ in lines], [c for _, c in lines]
     size, squared = _norm(velocity, spec)
-    bound = drift[0] ** 2 if squared else drift[0]
+    slope = max(a for a, _ in drift[0])  # ||v|| h <= w(h) for every h >= 0 iff ||v|| <= max_i A_i
+    bound = slope ** 2 if squared else slope
     out.decisions["drift.trajectory"] = Decision("proved" if size <= bound else "refuted",
                                                  f"||C'|| {'<=' if size <= bound else '>'} L (C is linear)")
     exits = []
@@ -353,6 +364,45 @@ def _trajectory(spec: Spec, drift: list[Fraction], out: Derived) -> None:
     if exits:
         out.quantities["trajectory_exit"] = min(exits)
     out.decisions["horizon.trajectory"] = Decision("proved", "the first root of a linear function")
+
+
+WITNESS_TIMES = tuple(Fraction(1, 10 ** k) ** 2 for k in range(4)) + (Fraction(100), Fraction(10 ** 4))
+
+
+def _envelope(spec: Spec, w: modulus.Form, out: Derived) -> None:
+    """A 1-D trajectory C(s) = max_j (a_j s + b_j sqrt(s)) from the reset 0 (the worst-case envelope).
+
+    Each term is non-decreasing and subadditive, so |C(s2) - C(s1)| <= C(s2 - s1); when each term
+    is below a term of w coefficient by coefficient, that is <= w(s2 - s1) (Def 3.1(4), E3). A
+    refutation is an exact witness C(s) - C(0) > w(s) at a square s (sqrt(s) rational). The
+    exit from a 1-D halfspace x <= b is sup{s : C(s) <= b}, by `modulus.inverse`.
+    """
+    if len(spec.trajectory_forms) != 1 or spec.reset != (Fraction(0),):
+        out.decisions["drift.trajectory"] = Decision(None, "a non-linear trajectory above 1-D or away from 0")
+        out.decisions["horizon.trajectory"] = Decision(None, "a non-linear trajectory above 1-D or away from 0")
+        return
+    [c] = spec.trajectory_forms
+    if all(any(a <= big_a and b <= big_b for big_a, big_b in w) for a, b in c):
+        out.decisions["drift.trajectory"] = Decision("proved", "each term of C is below a term of w: "
+                                                     "|C(s2) - C(s1)| <= C(s2 - s1) <= w(s2 - s1)")
+    else:
+        at = next((t for t in WITNESS_TIMES if modulus.value(c, t) > modulus.value(w, t)), None)
+        out.decisions["drift.trajectory"] = (
+            Decision(None, "no exact witness of C(s) - C(0) > w(s) found") if at is None else
+            Decision("refuted", f"|C({at}) - C(0)| = {modulus.value(c, at)} > w({at}) = {modulus.value(w, at)}"))
+    exits = []
+    for k in spec.constraints:
+        lin = linear(k.g, 1)
+        if lin is None:
+            out.decisions["horizon.trajectory"] = Decision(None, "a trajectory's exit from a non-linear constraint")
+            return
+        [a], const = lin
+        if a < 0:
+            exits.append(modulus.inverse(c, -const / a))
+    if exits:
+        out.quantities["trajectory_exit"] = smallest(exits)
+    out.decisions["horizon.trajectory"] = Decision("proved", "the first s with C(s) on a constraint's bound: the "
+                                                   "least root of a_j t^2 + b_j t = bound, t = sqrt(s)")
 
 
 def _claims(spec: Spec, shares: list[Share | None], drift: list[Fraction], out: Derived) -> None:

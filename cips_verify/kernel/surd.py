@@ -1,0 +1,189 @@
+"""Exact numbers a + b sqrt(m) (a, b, m rational), for radii, horizons and norms that are not rational.
+
+A modulus max(L h, sigma sqrt(h)) at the rational h = dt + L_reg (ERRATA E3), the euclidean dual
+norm sqrt(a.a) of a halfspace's normal and the weighted one sqrt(n' W^-1 n) (Def 3.2) are such
+numbers. Arithmetic stays inside one field Q(sqrt(m)) and refuses to mix two radicands whose
+ratio is not a square (`Unsupported`); comparisons are exact for any two radicands by sign
+checks of squares (`sign3`), so min, max and floor of these numbers need no float.
+"""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+
+from .reader import Unsupported
+
+
+def _square_root(q: Fraction) -> Fraction | None:
+    n, d = math.isqrt(q.numerator), math.isqrt(q.denominator)
+    return Fraction(n, d) if n * n == q.numerator and d * d == q.denominator else None
+
+
+def _sign(q: Fraction) -> int:
+    return (q > 0) - (q < 0)
+
+
+def _two(a: Fraction, b: Fraction, m: Fraction) -> int:
+    """sign(a + b sqrt(m)), m >= 0."""
+    sa, sb = _sign(a), _sign(b)
+    if sb == 0 or m == 0:
+        return sa
+    if sa in (0, sb):
+        return sb
+    bigger = a * a - b * b * m
+    return sa if bigger > 0 else sb if bigger < 0 else 0
+
+
+def sign3(a: Fraction, b: Fraction, m: Fraction, c: Fraction, n: Fraction) -> int:
+    """sign(a + b sqrt(m) + c sqrt(n)) exactly: the two roots' sign, then a^2 against their square."""
+    sb, sc = (_sign(b) if m else 0), (_sign(c) if n else 0)
+    if sb == 0 or sc in (0, sb):
+        s_root = sb or sc
+    else:
+        bigger = b * b * m - c * c * n
+        s_root = sb if bigger > 0 else sc if bigger < 0 else 0
+    sa = _sign(a)
+    if s_root == 0 or sa in (0, s_root):
+        return sa or s_root
+    rest = _two(a * a - b * b * m - c * c * n, -2 * b * c, m * n)  # a^2 - (b sqrt m + c sqrt n)^2
+    return sa if rest > 0 else s_root if rest < 0 else 0
+
+
+class Surd:
+    """a + b sqrt(m); a number with b == 0 or a square m is its rational part (see `exact`)."""
+
+    __slots__ = ("a", "b", "m")
+
+    def __init__(self, a: Fraction, b: Fraction = Fraction(0), m: Fraction = Fraction(0)):
+        if m < 0:
+            raise Unsupported(f"sqrt({m}) of a negative number")
+        root = _square_root(Fraction(m))
+        if root is not None:
+            a, b, m = Fraction(a) + Fraction(b) * root, Fraction(0), Fraction(0)
+        elif b == 0:
+            m = Fraction(0)
+        self.a, self.b, self.m = Fraction(a), Fraction(b), Fraction(m)
+
+    @staticmethod
+    def sqrt(q: Fraction) -> Surd:
+        return Surd(Fraction(0), Fraction(1), Fraction(q))
+
+    @staticmethod
+    def of(x: object) -> Surd:
+        if isinstance(x, Surd):
+            return x
+        if isinstance(x, (int, Fraction)):
+            return Surd(Fraction(x))
+        raise TypeError(x)
+
+    def exact(self) -> Fraction | Surd:
+        return self.a if self.b == 0 else self
+
+    def _common(self, other: Surd) -> tuple[Fraction, Fraction]:
+        """(other's b over this radicand, the radicand); refuses two incompatible radicands."""
+        if other.b == 0:
+            return Fraction(0), self.m
+        if self.b == 0:
+            return other.b, other.m
+        k = _square_root(other.m / self.m)
+        if k is None:
+            raise Unsupported(f"sqrt({self.m}) and sqrt({other.m}) in one exact number")
+        return other.b * k, self.m
+
+    def __add__(self, other: object) -> Fraction | Surd:
+        try:
+            o = Surd.of(other)
+        except TypeError:
+            return NotImplemented
+        b, m = self._common(o)
+        return Surd(self.a + o.a, self.b + b, m).exact()
+
+    __radd__ = __add__
+
+    def __neg__(self) -> Fraction | Surd:
+        return Surd(-self.a, -self.b, self.m).exact()
+
+    def __sub__(self, other: object) -> Fraction | Surd:
+        return self + (-Surd.of(other))
+
+    def __rsub__(self, other: object) -> Fraction | Surd:
+        return Surd.of(other) + (-self)
+
+    def __mul__(self, other: object) -> Fraction | Surd:
+        try:
+            o = Surd.of(other)
+        except TypeError:
+            return NotImplemented
+        b, m = self._common(o)
+        return Surd(self.a * o.a + self.b * b * m, self.a * b + self.b * o.a, m).exact()
+
+    __rmul__ = __mul__
+
+    def __truediv__(self, other: object) -> Fraction | Surd:
+        o = Surd.of(other)
+        norm = o.a * o.a - o.b * o.b * o.m  # (a + b sqrt m)(a - b sqrt m), non-zero unless o == 0
+        if norm == 0:
+            raise ZeroDivisionError("division by zero")
+        return self * Surd(o.a / norm, -o.b / norm, o.m)
+
+    def __rtruediv__(self, other: object) -> Fraction | Surd:
+        return Surd.of(other) / self
+
+    def __pow__(self, e: int) -> Fraction | Surd:
+        out: Fraction | Surd = Fraction(1)
+        for _ in range(e):
+            out = out * self
+        return out
+
+    def __abs__(self) -> Fraction | Surd:
+        return self if self.sign() >= 0 else -self
+
+    def sign(self) -> int:
+        return _two(self.a, self.b, self.m)
+
+    def __bool__(self) -> bool:
+        return self.sign() != 0
+
+    def __floor__(self) -> int:
+        scale = 10 ** 6
+        approx = self.a + self.b * Fraction(math.isqrt(int(self.m * scale * scale)), scale)
+        k = math.floor(approx)
+        while compare(self, k) < 0:
+            k -= 1
+        while compare(self, k + 1) >= 0:
+            k += 1
+        return k
+
+    def __ceil__(self) -> int:
+        k = math.floor(self)
+        return k if compare(self, k) == 0 else k + 1
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, (int, Fraction, Surd)) and compare(self, other) == 0
+
+    def __hash__(self) -> int:
+        return hash((self.a, self.b, self.m))
+
+    def __lt__(self, other: object) -> bool:
+        return compare(self, other) < 0
+
+    def __le__(self, other: object) -> bool:
+        return compare(self, other) <= 0
+
+    def __gt__(self, other: object) -> bool:
+        return compare(self, other) > 0
+
+    def __ge__(self, other: object) -> bool:
+        return compare(self, other) >= 0
+
+    def __str__(self) -> str:
+        return f"{self.a} + {self.b}*sqrt({self.m})" if self.a else f"{self.b}*sqrt({self.m})"
+
+    __repr__ = __str__
+
+
+def compare(x: object, y: object) -> int:
+    """sign(x - y) for rationals and surds of any two radicands."""
+    p, q = Surd.of(x), Surd.of(y)
+    return sign3(p.a - q.a, p.b, p.m, -q.b, q.m)
