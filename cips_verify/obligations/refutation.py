@@ -93,9 +93,9 @@ def sign(value: sympy.Expr) -> int | None:
         return int(v.p > 0) - int(v.p < 0)
     if not v.is_number:
         return None
-    z = sympy.Dummy("z")
     try:
-        if sympy.minimal_polynomial(v, z) == z:
+        poly = sympy.minimal_polynomial(v, polys=True)
+        if poly.degree() == 1 and poly.nth(0) == 0:
             return 0
         approx = v.evalf(30, strict=True)
     except (NotImplementedError, ValueError, ArithmeticError, sympy.polys.polyerrors.BasePolynomialError):

@@ -168,18 +168,17 @@ def check_axiom(ctx: Context) -> Result:
 
 def _latency_probes(ctx: Context, tau_dt: sympy.Rational) -> list[Query]:
     """At the sample s = tau_dt the worst case can be outside A (-) r, by the true semantics: a
-    drift |u| <= w_i(s) to y = reset + u and a further |v| <= r_i taking y strictly outside
-    constraint i, so y is not in A (-) r. One query per constraint; a model (s, u, v) is the
-    witness, and L_reg > s is checked exactly beside it."""
+    drift |u| <= w_i(s) + r_i from the reset strictly outside constraint i. Balls of a norm add
+    (B(a) + B(b) = B(a + b)), so u splits into a drift of at most w_i(s) to the sample point
+    y = reset + u w_i(s) / (w_i(s) + r_i), in the space because the domain is convex, and a
+    further drift of at most r_i out of A: y is not in A (-) r. One query per constraint; a
+    model (u, s) is the witness, and L_reg > s is checked exactly beside it."""
     model, q = ctx.model, ctx.quantities
     u = displacement(model)
-    v = tuple(sympy.Symbol(f"v_{s.name}", real=True) for s in model.symbols)
-    y = shifted(model, model.reset_point, u)
-    z = shifted(model, y, v)
+    z = shifted(model, model.reset_point, u)
     return [Query(f"admissible[{p.index}]: the worst case is still in A (-) r at the sample {show(tau_dt)} s",
-                  sympy.And(sympy.Eq(S, tau_dt), model.norm.within(u, p.modulus(S)), model.in_domain(y),
-                            model.norm.within(v, q.radii[p.index]), model.in_domain(z),
-                            p.expr.subs(dict(zip(model.symbols, z))) < 0), "unsat", (*u, *v, S))
+                  sympy.And(sympy.Eq(S, tau_dt), model.norm.within(u, p.modulus(S) + q.radii[p.index]), model.in_domain(z),
+                            p.expr.subs(dict(zip(model.symbols, z))) < 0), "unsat", (*u, S))
             for p in model.pieces]
 
 
@@ -206,14 +205,13 @@ def check_latency(ctx: Context) -> Result:
                                   f"({', '.join(f'{a.status}' for a in outcome.answers)})")
 
     def text(w: Witness) -> str:
-        u = w.point(displacement(model))
-        v = tuple(value for symbol, value in w.values if symbol.name.startswith("v_"))
-        y = tuple(a + b for a, b in zip(model.reset_point, u))
-        z = tuple(a + b for a, b in zip(y, v))
-        return (f"L_reg = {show(latency)} s exceeds tau_dt = {show(q.tau_dt)} s: at the sample {show(q.tau_dt)} s the drift "
-                f"from the reset can have reached {point_text(model, y)}, outside the robust region (a further drift of at "
-                f"most r reaches {point_text(model, z)}, outside A), so a regeneration requested there lands "
-                f"{show(latency - q.tau_dt)} s later than the horizon allows")
+        z = tuple(a + b for a, b in zip(model.reset_point, w.point(displacement(model))))
+        piece = next(p for p in model.pieces if p.expr.subs(dict(zip(model.symbols, z))) < 0)
+        bound = piece.modulus(q.tau_dt) + q.radii[piece.index]
+        return (f"L_reg = {show(latency)} s exceeds tau_dt = {show(q.tau_dt)} s: a drift of norm at most "
+                f"w({show(q.tau_dt)}) + r = {show(bound)} (the worst case by the sample {show(q.tau_dt)} s, then at most r "
+                f"more) takes the reset to {point_text(model, z)}, outside A ('{piece.constraint.text}' fails), so that "
+                "sample can be outside the robust region and request; Thm 4.8 needs every regeneration to land by tau_dt(reset)")
 
     return refuted(LATENCY, outcome, decision, text, f"L_reg = {show(latency)} s exceeds tau_dt = {show(q.tau_dt)} s, "
                    "but no exact witness of the worst case at that sample was found", location=location)

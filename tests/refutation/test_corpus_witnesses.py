@@ -103,16 +103,15 @@ def axiom(sem: Semantics, w: dict, exact) -> None:
 
 
 def latency(sem: Semantics, w: dict, exact) -> None:
+    """A sample s < L_reg at which the worst case can be outside A (-) r: a drift u with
+    |u| <= w_i(s) + r_i from the reset strictly outside constraint i (B(a) + B(b) = B(a + b))."""
     s = sympy.Rational(w["s"])
     k = s / sem.sample_period
     assert k.is_integer and k >= 0, f"{s} is not a sample instant"
     assert exact.lt(s, sem.latency), f"the sample {s} is not before the latency {sem.latency} ends"
-    u, v = _point(sem, w, "u_"), _point(sem, w, "v_")
-    y = _add(sem.reset, u)
-    z = _add(y, v)
-    assert sem.in_domain(y)
-    assert any(sem.within(u, wi.subs(H, s)) and sem.within(v, sem.radius(i)) and sem.outside(i, z)
-               for i, (_, wi) in enumerate(sem.admissible)), f"the sample at {y} is inside A (-) r"
+    z = _add(sem.reset, _point(sem, w, "u_"))
+    assert any(sem.within(_point(sem, w, "u_"), wi.subs(H, s) + sem.radius(i)) and sem.outside(i, z)
+               for i, (_, wi) in enumerate(sem.admissible)), f"{z} is inside A"
 
 
 def claimed_region(sem: Semantics, w: dict, exact) -> None:
