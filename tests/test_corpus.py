@@ -52,7 +52,9 @@ def test_corpus_spec(path, tmp_path, capsys):
         assert len(lines) == 1, captured.err
         assert re.match(rf"{re.escape(str(path))}:\d+:\d+: ", lines[0]), lines[0]
         assert "Traceback" not in captured.err
-        assert out.read_text(encoding="utf-8") == ""
+        report = json.loads(out.read_text(encoding="utf-8"))  # an invalid spec is in the report too
+        assert report["verdict"] == "invalid" and report["exit_code"] == code and report["obligations"] == []
+        assert report["error"]["message"] in lines[0]
         return
     assert captured.err == ""
     report = json.loads(out.read_text(encoding="utf-8"))

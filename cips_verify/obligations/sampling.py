@@ -14,7 +14,7 @@ from ..numbers import show
 from .base import Context, Meta, Result, Verdict, discharge, result
 from .queries import escape
 from .sos_erosion import certified, evidence
-from .trace import escape_trace
+from .trace import checked_trace
 
 # why an erosion certificate at r_i = w_i(dt + L_reg) also covers every shorter drift
 MONOTONE = "; every delta <= dt + L_reg has w(delta) <= r_i since w is non-decreasing (drift.modulus)"
@@ -45,6 +45,8 @@ def check(ctx: Context) -> Result:
     if outcome.verdict is Verdict.REFUTED:
         query, answer = outcome.failed
         piece = pieces[queries.index(query)]
-        text, witness = escape_trace(model, piece, answer, "the robust region")
+        decision, text, witness = checked_trace(model, piece, answer, "the robust region", q.robust_region)
+        if decision.witness is None:
+            return result(SAFETY, outcome, Verdict.UNKNOWN, f"the solver found an escape, but {decision.reason}")
         return result(SAFETY, outcome, Verdict.REFUTED, "a sample in the robust region can still leave A", counterexample=text, witness=witness)
     return result(SAFETY, outcome, outcome.verdict, f"could not decide safety over the blind time {blind}")

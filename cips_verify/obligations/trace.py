@@ -15,7 +15,8 @@ from ..backends.base import Answer
 from ..model import Model, Piece
 from ..names import smt_name
 from ..numbers import show
-from .queries import DELTA, displacement
+from .queries import DELTA, displacement, escape
+from .refutation import Decision, decide
 from .witness import exactly, model_values, nicer
 
 
@@ -85,3 +86,20 @@ def escape_trace(model: Model, piece: Piece, answer: Answer, region_name: str,
     text = "; ".join(steps) + f": outside A ('{piece.constraint.text}' fails), with drift at the full bound"
     witness = tuple((smt_name(s), str(values[s])) for s in (*x_syms, *u_syms)) + ((smt_name(DELTA), str(delta)),)
     return text, witness
+
+
+def checked_trace(model: Model, piece: Piece, answer: Answer, region_name: str, region: tuple[sympy.Expr, ...],
+                  *, simplify: bool = True) -> tuple[Decision, str, tuple[tuple[str, str], ...]]:
+    """A solver's escape model re-checked exactly against the escape statement itself (a point
+    of `region`, a drift within w(delta), delta within the blind time, a point outside A: the
+    spec's own A, norm and drift), then told as a trace. Without a witness the text is empty
+    and the caller's verdict is unknown, never refuted (issue 10: refuted means a concrete
+    counterexample)."""
+    values = model_values(answer, (*model.symbols, *displacement(model), DELTA))
+    values.setdefault(DELTA, model.blind_time)  # the clearest query fixes the full blind time
+    decision = decide(escape(model, piece, region, "").formula, values)
+    if decision.witness is None:
+        return decision, "", ()
+    checked = Answer("sat", 0.0, "", "exact re-check", decision.witness.pairs())
+    text, witness = escape_trace(model, piece, checked, region_name, region, simplify=simplify)
+    return decision, text, witness

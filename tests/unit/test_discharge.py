@@ -134,8 +134,11 @@ def test_report_verdict_and_exit_code(verdicts):
         assert report.verdict is Verdict.PROVED and report.exit_code == ExitCode.PROVED
 
 
-@given(st.lists(st.sampled_from(list(ExitCode)), min_size=1, max_size=6))
+PER_SPEC = [ExitCode.PROVED, ExitCode.REFUTED, ExitCode.UNKNOWN, ExitCode.INVALID, ExitCode.INTERNAL]
+
+
+@given(st.lists(st.sampled_from(PER_SPEC), min_size=1, max_size=6))
 def test_combined_exit_code_is_the_worst(codes):
-    # README: with several specs, 3 over 1 over 2 over 0
-    rank = {ExitCode.INVALID: 3, ExitCode.REFUTED: 2, ExitCode.UNKNOWN: 1, ExitCode.PROVED: 0}
+    # README: with several specs, 4 over 3 over 1 over 2 over 0 (signals end the run, not a spec)
+    rank = {ExitCode.INTERNAL: 4, ExitCode.INVALID: 3, ExitCode.REFUTED: 2, ExitCode.UNKNOWN: 1, ExitCode.PROVED: 0}
     assert combined(codes) == max(codes, key=rank.__getitem__)
