@@ -1,0 +1,83 @@
+"""The `--format html` report: one self-contained page a reviewer opens in a browser.
+
+Per spec: the verdict, the obligations table, the exact quantities, each counterexample, and a
+figure (`report/figure.py`): for 1-D and 2-D specs inline SVG of A, the robust region, the reset
+and the worst-case path from it with the trigger and the landing marked; above 2-D a table of
+the reset's distances. No script, no style sheet or font from the network: the file is read
+where it is saved. `fragment` is the same body for a notebook (`Report._repr_html_`).
+"""
+
+from __future__ import annotations
+
+from html import escape
+
+from .. import __version__
+from ..check import Report
+from ..obligations import Verdict
+from .quantities import readable
+from .unchecked import Unchecked
+
+COLOURS = {"proved": "#1a7f37", "refuted": "#cf222e", "unknown": "#9a6700", "error": "#8250df",
+           "invalid": "#cf222e", "internal-error": "#8250df"}
+
+STYLE = """
+body { font: 14px/1.45 system-ui, sans-serif; margin: 2em auto; max-width: 72em; color: #1f2328; }
+h1 { font-size: 1.4em; } h2 { font-size: 1.2em; margin-top: 2em; border-bottom: 1px solid #d0d7de; }
+table { border-collapse: collapse; margin: 0.8em 0; }
+th, td { border: 1px solid #d0d7de; padding: 0.25em 0.6em; text-align: left; vertical-align: top; }
+th { background: #f6f8fa; }
+.verdict { font-weight: 600; text-transform: uppercase; }
+.cx { background: #fff1f0; border-left: 4px solid #cf222e; padding: 0.4em 0.8em; margin: 0.6em 0; }
+code, .num { font-family: ui-monospace, monospace; }
+figure { margin: 1em 0; } figcaption { color: #59636e; font-size: 0.9em; }
+"""
+
+
+def _verdict(text: str) -> str:
+    return f'<span class="verdict" style="color:{COLOURS.get(text, "#1f2328")}">{escape(text)}</span>'
+
+
+def _obligations(report: Report) -> str:
+    rows = "".join(
+        f"<tr><td>{_verdict(str(r.verdict))}</td><td><code>{escape(r.id)}</code></td><td>{escape(r.summary)}</td>"
+        f"<td>{escape(r.paper)}{escape(f'; ERRATA {r.erratum}') if r.erratum else ''}</td></tr>"
+        for r in report.results)
+    return ('<table class="obligations"><tr><th>verdict</th><th>obligation</th><th>what was shown</th>'
+            f"<th>paper</th></tr>{rows}</table>")
+
+
+def _quantities(report: Report) -> str:
+    rows = "".join(f'<tr><td>{escape(label)}</td><td class="num">{escape(text)}</td></tr>'
+                   for label, text in readable(report))
+    return f'<table class="quantities"><tr><th>quantity</th><th>exact value</th></tr>{rows}</table>'
+
+
+def _counterexamples(report: Report) -> str:
+    return "".join(
+        f'<div class="cx"><b>{_verdict(str(r.verdict))} <code>{escape(r.id)}</code></b>: '
+        f"{escape(r.counterexample)}{f' (at {escape(str(r.location))})' if r.location else ''}</div>"
+        for r in report.results if r.counterexample and r.verdict is not Verdict.PROVED)
+
+
+def fragment(report: Report) -> str:
+    """The body of one spec's section, without the page around it."""
+    from .figure import figure
+
+    return (f'<section class="spec"><h2>{escape(report.spec.name)} {_verdict(str(report.verdict))}</h2>'
+            f"<p><code>{escape(report.spec.source)}</code></p>"
+            f"{_counterexamples(report)}{figure(report)}<h3>Obligations</h3>{_obligations(report)}"
+            f"<h3>Quantities</h3>{_quantities(report)}</section>")
+
+
+def _unchecked(u: Unchecked) -> str:
+    return (f'<section class="spec"><h2>{escape(u.source)} {_verdict(u.verdict)}</h2>'
+            f'<div class="cx">{escape(u.message)}</div></section>')
+
+
+def render(outcomes: list[Report | Unchecked]) -> str:
+    """The whole page: every spec of the run, an unchecked one with its error line."""
+    body = "".join(_unchecked(o) if isinstance(o, Unchecked) else fragment(o) for o in outcomes)
+    title = ", ".join(o.source if isinstance(o, Unchecked) else o.spec.name for o in outcomes)
+    return ("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+            f"<title>cips-verify: {escape(title)}</title><style>{STYLE}</style></head>"
+            f"<body><h1>cips-verify {escape(__version__)} report</h1>{body}</body></html>\n")
