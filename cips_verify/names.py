@@ -51,6 +51,8 @@ def smt_name(symbol: sympy.Symbol) -> str:
     """The SMT-LIB2 constant that stands for `symbol` in every query and certificate."""
     if isinstance(symbol, Coordinate):
         return COORDINATE_PREFIX + symbol.name
+    if isinstance(symbol, sympy.Dummy):  # distinct to sympy, yet two of one name would be one constant
+        raise SolverError(f"the sympy Dummy {symbol.name!r} reached the solver (a bug of ours)")
     name = symbol.name
     if name.startswith(COORDINATE_PREFIX) or name in SMT_WORDS or not _INTERNAL.fullmatch(name):
         raise SolverError(f"internal symbol {name!r} is outside the internal namespace (a bug of ours)")

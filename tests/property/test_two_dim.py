@@ -19,12 +19,13 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from cips_verify.model import build
+from cips_verify.names import Coordinate
 from cips_verify.obligations import Verdict
 from cips_verify.quantities import derive
 from cips_verify.spec import load_spec_text
 
 Q = sympy.Rational
-x, y = sympy.symbols("x y", real=True)
+x, y = Coordinate("x"), Coordinate("y")  # the spec's coordinates (cips_verify.names)
 
 
 def fr(lo, hi, den):

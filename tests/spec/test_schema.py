@@ -10,6 +10,7 @@ import pytest
 import sympy
 
 from cips_verify.errors import Location, SpecError
+from cips_verify.names import Coordinate
 from cips_verify.spec import (
     FORMAT_VERSION,
     H,
@@ -88,7 +89,7 @@ regeneration:
 window: 1e3
 """
 
-GAP = sympy.Symbol("gap", real=True)
+GAP = Coordinate("gap")  # a coordinate is never a plain Symbol (cips_verify.names)
 
 
 def refused(text: str) -> SpecError:
@@ -168,7 +169,7 @@ def test_locations_cover_every_key_and_list_item() -> None:
 
 def test_uav_with_a_modulus_and_a_sqrt_trajectory() -> None:
     spec = load_spec_text(UAV)
-    e = sympy.Symbol("e", real=True)
+    e = Coordinate("e")
     assert spec.source == "<string>"
     assert spec.drift is not None and spec.drift.lipschitz is None
     assert spec.drift.modulus == sympy.Max(

@@ -36,6 +36,7 @@ DECLARED = {
     "lam",  # simulate.scenarios: a line search parameter
     "x_sign",  # simulate.arith: sign tests
     "u",  # horizon.py (distance), sos.volume (casadi)
+    "nu0:{n}",  # horizon.py: multipliers of a polyhedral distance (sympy Dummies, never sent to a solver)
     "p",  # sos.volume (casadi)
     "u0:{n}", "y0:{n}", "w0:{n}", "x0:{n}",  # sos: scaled variables over exponent tuples
     "sqrt!{n}",  # backends.z3_translate: roots introduced for sqrt
@@ -146,3 +147,5 @@ def test_coordinates_and_internal_symbols_are_distinct_at_every_level():
             smt_name(sympy.Symbol(word))  # an internal name may never be an SMT-LIB word
     with pytest.raises(SolverError):
         smt_name(sympy.Symbol(COORDINATE_PREFIX + "x"))  # nor look like a coordinate
+    with pytest.raises(SolverError):
+        smt_name(sympy.Dummy("z"))  # nor be a Dummy, whose name is not unique
