@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import sympy
 
+from ..names import smt_name
 from ..numbers import show
 from ..quantities import takes_effect
 from ..spec.types import Claim
@@ -86,6 +87,6 @@ def _trigger(ctx: Context, claim: Claim) -> Result:
     text = (f"reset to {point_text(model, model.reset_point)}; request at t = {show(value)} s {when}, "
             f"when drift at the full bound can have reached {point_text(model, y)}: outside A"
             f" ('{piece.constraint.text}' fails)")
-    witness = (("t_request", str(value)), ("t_effect", str(lands)), *((x.name, str(v)) for x, v in zip(model.symbols, y)))
+    witness = tuple((smt_name(d), str(v)) for d, v in zip(displacement(model), u))  # the failed query's variables
     return result(TRIGGER, outcome, Verdict.REFUTED, f"trigger time {show(value)} s is too late{latest}", counterexample=text,
                   witness=witness, location=claim.location)

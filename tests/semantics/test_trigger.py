@@ -97,10 +97,9 @@ def test_claimed_trigger_matches_the_oracle(next_sample, latency, reset, claim, 
     expected = Verdict.PROVED if p.safe(value) else Verdict.REFUTED
     assert result.verdict is expected, result.summary
     if expected is Verdict.REFUTED:
-        # the witness, re-checked exactly: when the regeneration takes effect and where the
-        # worst case can be then, outside A and within the drift bound of the reset
-        w = {k: sympy.Rational(v) for k, v in result.witness}
-        assert w["t_request"] == sympy.Rational(value)
-        assert w["t_effect"] == sympy.Rational(p.effect(value))
-        assert w["gap"] < 3
-        assert abs(w["gap"] - sympy.Rational(p.reset)) <= sympy.Rational(p.lipschitz) * w["t_effect"]
+        # the witness, re-checked exactly: a drift u from the reset within the bound at the
+        # instant the oracle says the regeneration takes effect, ending outside A
+        (u,) = [F(v) for _, v in result.witness]
+        assert abs(u) <= p.lipschitz * p.effect(value)
+        assert p.reset + u < p.d
+        assert f"takes effect at {'the next sample, ' if p.effect(value) != value + p.latency else ''}" in result.counterexample
