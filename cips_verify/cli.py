@@ -1,6 +1,6 @@
 """The `cips-verify` command line.
 
-    cips-verify [--debug] check SPEC_OR_DIR... [--format text|json|junit|sarif] [--output FILE]
+    cips-verify [--debug] check SPEC_OR_DIR... [--format text|json|junit|sarif|html] [--output FILE]
                       [--timeout S] [--jobs N] [--progress] [--certificate FILE | --certificates [DIR]]
                       [--fail-on unknown|refuted | --expect MANIFEST]
     cips-verify recheck CERTIFICATE... [--timeout S] [--root DIR] [--expect MANIFEST] [--spec SPEC]
@@ -23,7 +23,6 @@ from __future__ import annotations
 import argparse
 import contextlib
 import importlib
-import math
 import os
 import stat
 import sys
@@ -34,35 +33,12 @@ from typing import TYPE_CHECKING, TextIO
 
 from . import __version__, files as io
 from .errors import WORST_FIRST, CipsError, ExitCode, InternalError, UsageError
+from .arguments import Parser, seconds
 from .interrupts import Stopped, fenced
 
 if TYPE_CHECKING:  # the pipeline is imported only by the subcommand that runs it
     from .gate import Manifest
     from .runner import Checked
-
-
-class Parser(argparse.ArgumentParser):
-    """argparse with this tool's exit code for usage errors; every subcommand uses it."""
-
-    def error(self, message: str) -> None:  # argparse would exit 2, which means "unknown" here
-        self.print_usage(sys.stderr)
-        sys.stderr.write(f"{self.prog}: error: {message}\n")
-        raise SystemExit(ExitCode.INVALID)
-
-
-MAX_TIMEOUT_S = 86400.0
-
-
-def seconds(text: str, limit: float = MAX_TIMEOUT_S) -> float:
-    """An argparse type: a finite number of seconds in (0, limit]; NaN, inf, 0 and negatives are
-    usage errors (exit 3), not a crash in the solver's timeout arithmetic."""
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a number of seconds") from None
-    if not (math.isfinite(value) and 0 < value <= limit):
-        raise argparse.ArgumentTypeError(f"{text!r}: give a number of seconds above 0 and at most {limit:g}")
-    return value
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -72,7 +48,7 @@ def _parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True, parser_class=Parser)
     check = sub.add_parser("check", help="prove every obligation of one or more specs")
     check.add_argument("paths", nargs="+", help="spec files, or directories of *.yaml specs")
-    check.add_argument("--format", choices=("text", "json", "junit", "sarif"), default="text")
+    check.add_argument("--format", choices=("text", "json", "junit", "sarif", "html"), default="text")
     check.add_argument("--output", "-o", help="write the report to this file instead of stdout")
     check.add_argument("--timeout", type=seconds, default=10.0, help="seconds per obligation's solver queries (default 10)")
     check.add_argument("--no-timings", action="store_true", help="omit seconds from the text report")
@@ -240,7 +216,7 @@ def _certify(done: "Checked", target: Path) -> ExitCode:
 
 
 def _render(fmt: str, reports: list, strict: bool, code: ExitCode, several: bool) -> str:
-    """The whole report of a json, junit or sarif run; unchecked specs are listed too."""
+    """The whole report of a json, junit, sarif or html run; unchecked specs are listed too."""
     if fmt == "json":
         from .report import json_report
 

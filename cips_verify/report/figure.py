@@ -1,9 +1,326 @@
-"""The figure of an HTML report (filled in below)."""
+"""The figure of an HTML report: what a reviewer looks at first.
+
+1-D specs: the coordinate against the time since the reset, with A and the robust region as
+bands, the worst-case path from the reset (the full drift bound toward the nearest point
+outside A), the trigger time t_r and the landing e(t_r) marked, and the trajectory when the spec
+has one. 2-D specs: the plane, with A, the robust region, the reset, the worst-case path toward
+the nearest point outside A (in the space's norm), the trigger and landing points on it and the
+reachable ball at the landing. Above 2-D: a table of the same numbers.
+
+A drawing, not a proof: regions are sampled on a grid in doubles; the numbers printed beside
+the marks are the exact quantities of the report.
+"""
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from html import escape
+
+import numpy as np
+import sympy
+
 from ..check import Report
+from ..model import Model
+from ..numbers import show
+from ..quantities import takes_effect
+from ..spec.types import S
+
+WIDTH, HEIGHT, PAD, RIGHT = 860, 420, 56, 200  # RIGHT: the legend's column
+GRID = 160  # samples per axis of a 2-D region
+FILL = {"admissible": "#cfe3ff", "robust": "#8fd19e", "outside": "#ffffff", "off-domain": "#e5e5e5"}
+INK = {"path": "#cf222e", "trigger": "#9a6700", "landing": "#8250df", "reset": "#1f2328", "trajectory": "#0969da"}
+
+
+def _evaluator(expr: sympy.Expr, symbols: tuple[sympy.Symbol, ...]):
+    """expr as a function of numpy arrays (its terms in doubles), or None if not polynomial."""
+    try:
+        poly = sympy.Poly(sympy.expand(expr), *symbols)
+    except sympy.PolynomialError:
+        return None
+    terms = [(monom, float(sympy.N(c, 30))) for monom, c in poly.terms()]
+
+    def value(*xs: np.ndarray) -> np.ndarray:
+        total = np.zeros(np.broadcast(*xs).shape)
+        for monom, c in terms:
+            term = np.full(total.shape, c)
+            for x, k in zip(xs, monom):
+                term = term * x**k
+            total = total + term
+        return total
+
+    return value
+
+
+def _inside(exprs: tuple[sympy.Expr, ...], symbols: tuple[sympy.Symbol, ...], *xs: np.ndarray) -> np.ndarray | None:
+    mask = np.ones(np.broadcast(*xs).shape, dtype=bool)
+    for e in exprs:
+        f = _evaluator(e, symbols)
+        if f is None:
+            return None
+        mask &= f(*xs) >= -1e-12
+    return mask
+
+
+@dataclass(frozen=True, slots=True)
+class Marks:
+    """The exact times the figure marks, and the worst-case modulus they are read on."""
+
+    tau: sympy.Expr | None  # tau*
+    trigger: sympy.Expr | None  # t_r
+    landing: sympy.Expr | None  # e(t_r)
+    until: float  # the figure's last time (s)
+
+    @staticmethod
+    def of(report: Report) -> "Marks":
+        q, model = report.quantities, report.model
+        tau = q.tau_star.crossing.exact if q.tau_star is not None and not q.tau_star.crossing.infinite else None
+        trigger = q.trigger_time if q.trigger_time is not None and q.trigger_time >= 0 else None
+        landing = takes_effect(model, trigger) if trigger is not None else None
+        last = [float(sympy.N(t, 20)) for t in (tau, landing) if t is not None]
+        return Marks(tau, trigger, landing, 1.3 * max(last) if last else 10 * float(model.blind_time))
+
+
+def _exact_reach(report: Report, t: sympy.Expr) -> sympy.Expr:
+    """w(t) of the binding constraint: the worst-case distance from the reset after t (ERRATA E5:
+    the constraint that sets tau*, else the first)."""
+    q = report.quantities
+    piece = report.model.pieces[q.tau_star.piece if q.tau_star is not None and q.tau_star.piece is not None else 0]
+    return piece.modulus(t)
+
+
+def _reach(model: Model, report: Report, t: float | sympy.Expr) -> float:
+    return float(sympy.N(_exact_reach(report, sympy.Rational(t) if isinstance(t, float) else t), 20))
+
+
+class Canvas:
+    """Data coordinates -> SVG pixels, and the SVG elements drawn so far."""
+
+    def __init__(self, x: tuple[float, float], y: tuple[float, float], labels: tuple[str, str]) -> None:
+        self.x, self.y, self.labels, self.parts = x, y, labels, []
+
+    def px(self, x: float, y: float) -> tuple[float, float]:
+        sx = PAD + (x - self.x[0]) / (self.x[1] - self.x[0]) * (WIDTH - PAD - RIGHT)
+        sy = HEIGHT - PAD - (y - self.y[0]) / (self.y[1] - self.y[0]) * (HEIGHT - 2 * PAD)
+        return round(sx, 2), round(sy, 2)
+
+    def rect(self, x0: float, y0: float, x1: float, y1: float, fill: str) -> None:
+        (a, b), (c, d) = self.px(x0, y1), self.px(x1, y0)
+        self.parts.append(f'<rect x="{a}" y="{b}" width="{round(c - a, 2)}" height="{round(d - b, 2)}" fill="{fill}" shape-rendering="crispEdges"/>')
+
+    def line(self, points: list[tuple[float, float]], colour: str, dash: str = "", width: float = 2) -> None:
+        path = " ".join(f"{a},{b}" for a, b in (self.px(x, y) for x, y in points))
+        extra = f' stroke-dasharray="{dash}"' if dash else ""
+        self.parts.append(f'<polyline points="{path}" fill="none" stroke="{colour}" stroke-width="{width}"{extra}/>')
+
+    def dot(self, x: float, y: float, colour: str, label: str, above: bool = True) -> None:
+        a, b = self.px(x, y)
+        right = a > PAD + 0.6 * (WIDTH - PAD - RIGHT)  # near the legend: the label goes to the left
+        anchor, at = ("end", a - 8) if right else ("start", a + 8)
+        self.parts.append(f'<circle cx="{a}" cy="{b}" r="5" fill="{colour}"/>'
+                          f'<text x="{at}" y="{b - 8 if above else b + 16}" fill="{colour}" font-size="12" '
+                          f'text-anchor="{anchor}">{escape(label)}</text>')
+
+    def vertical(self, x: float, colour: str, label: str, row: int) -> None:
+        self.line([(x, self.y[0]), (x, self.y[1])], colour, "5,4", 1.5)
+        a, _ = self.px(x, self.y[1])
+        self.parts.append(f'<text x="{a + 4}" y="{PAD - 8 - 14 * row}" fill="{colour}" font-size="12">{escape(label)}</text>')
+
+    def svg(self, title: str, legend: list[tuple[str, str]]) -> str:
+        ticks = []
+        for k in range(6):
+            tx = self.x[0] + k * (self.x[1] - self.x[0]) / 5
+            ty = self.y[0] + k * (self.y[1] - self.y[0]) / 5
+            (ax, _), (_, by) = self.px(tx, self.y[0]), self.px(self.x[0], ty)
+            ticks.append(f'<text x="{ax}" y="{HEIGHT - PAD + 16}" font-size="11" text-anchor="middle">{tx:.3g}</text>'
+                         f'<text x="{PAD - 6}" y="{by + 4}" font-size="11" text-anchor="end">{ty:.3g}</text>')
+        keys = "".join(f'<rect x="{WIDTH - RIGHT + 16}" y="{PAD + 4 + 16 * i}" width="12" height="12" fill="{colour}" stroke="#888"/>'
+                       f'<text x="{WIDTH - RIGHT + 34}" y="{PAD + 14 + 16 * i}" font-size="12">{escape(name)}</text>'
+                       for i, (name, colour) in enumerate(legend))
+        frame = f'<rect x="{PAD}" y="{PAD}" width="{WIDTH - PAD - RIGHT}" height="{HEIGHT - 2 * PAD}" fill="none" stroke="#1f2328"/>'
+        axes = (f'<text x="{(WIDTH - RIGHT + PAD) / 2}" y="{HEIGHT - 12}" font-size="12" text-anchor="middle">{escape(self.labels[0])}</text>'
+                f'<text x="14" y="{HEIGHT / 2}" font-size="12" text-anchor="middle" transform="rotate(-90 14 {HEIGHT / 2})">'
+                f"{escape(self.labels[1])}</text>")
+        return (f'<svg xmlns="http://www.w3.org/2000/svg" width="{WIDTH}" height="{HEIGHT}" viewBox="0 0 {WIDTH} {HEIGHT}" '
+                f'role="img" aria-label="{escape(title)}" font-family="system-ui, sans-serif">'
+                f'<rect width="{WIDTH}" height="{HEIGHT}" fill="#ffffff"/>{"".join(self.parts)}{frame}{"".join(ticks)}{axes}{keys}</svg>')
+
+
+def _runs(mask: np.ndarray) -> list[tuple[int, int]]:
+    """Maximal index ranges [i, j) where mask holds."""
+    out, start = [], None
+    for i, inside in enumerate([*mask, False]):
+        if inside and start is None:
+            start = i
+        elif not inside and start is not None:
+            out.append((start, i))
+            start = None
+    return out
+
+
+def _region_sets(model: Model, report: Report, *axes: np.ndarray) -> dict[str, np.ndarray | None]:
+    symbols = model.symbols
+    return {
+        "off-domain": None if not model.domain else ~_inside(model.domain, symbols, *axes),
+        "admissible": _inside(tuple(p.expr for p in model.pieces), symbols, *axes),
+        "robust": None if report.quantities.robust_region is None else _inside(report.quantities.robust_region, symbols, *axes),
+    }
+
+
+def _nearest_outside(model: Model, reset: np.ndarray, points: list[np.ndarray], outside: np.ndarray) -> np.ndarray | None:
+    """The sampled point outside A (inside the domain) nearest the reset in the space's norm."""
+    if not outside.any():
+        return None
+    deltas = [p[outside] - r for p, r in zip(points, reset)]
+    if model.norm.kind == "max":
+        size = np.max(np.abs(deltas), axis=0)
+    elif model.norm.kind == "sum":
+        size = np.sum(np.abs(deltas), axis=0)
+    else:
+        m = np.array(model.norm.matrix.evalf(20).tolist(), dtype=float)
+        size = np.sqrt(np.einsum("i...,ij,j...->...", np.array(deltas), m, np.array(deltas)))
+    k = int(np.argmin(size))
+    return np.array([d[k] for d in deltas]) / size[k]  # a unit vector of the norm
+
+
+def _one_dim(report: Report, marks: Marks) -> str:
+    model = report.model
+    reset = float(sympy.N(model.reset_point[0], 20))
+    reach = _reach(model, report, marks.until)
+    lo, hi = reset - 1.25 * reach, reset + 1.25 * reach
+    ys = np.linspace(lo, hi, 1200)
+    sets = _region_sets(model, report, ys)
+    canvas = Canvas((0.0, marks.until), (lo, hi), ("time since the reset (s)", model.symbols[0].name))
+    step = (hi - lo) / (len(ys) - 1)
+    for name in ("admissible", "robust", "off-domain"):
+        if sets[name] is not None:
+            for i, j in _runs(sets[name]):
+                canvas.rect(0.0, ys[i] - step / 2, marks.until, ys[j - 1] + step / 2, FILL[name])
+    outside = ~sets["admissible"] & (~sets["off-domain"] if sets["off-domain"] is not None else True)
+    direction = _nearest_outside(model, np.array([reset]), [ys], outside)
+    times = np.linspace(0.0, marks.until, 121)
+    if model.trajectory is not None:
+        path = [(t, float(sympy.N(model.trajectory[0].subs(S, sympy.Rational(t)), 20))) for t in times]
+        canvas.line(path, INK["trajectory"], "2,3")
+    if direction is not None:
+        sign = float(direction[0])
+        canvas.line([(t, reset + sign * _reach(model, report, t)) for t in times], INK["path"])
+        _time_marks(canvas, model, report, marks, lambda t: reset + sign * _reach(model, report, t))
+    canvas.dot(0.0, reset, INK["reset"], f"reset {show(model.reset_point[0])}")
+    legend = [("A", FILL["admissible"]), ("robust region", FILL["robust"]), ("worst case", INK["path"])]
+    legend += [("trajectory", INK["trajectory"])] if model.trajectory is not None else []
+    legend += [("outside the domain", FILL["off-domain"])] if model.domain else []
+    return canvas.svg(f"{model.name}: {model.symbols[0].name} against time", legend)
+
+
+def _time_marks(canvas: Canvas, model: Model, report: Report, marks: Marks, at) -> None:
+    if marks.tau is not None:
+        canvas.vertical(float(sympy.N(marks.tau, 20)), INK["reset"], f"tau* = {show(marks.tau)} s", 0)
+    if marks.trigger is not None:
+        t = float(sympy.N(marks.trigger, 20))
+        canvas.vertical(t, INK["trigger"], f"trigger t_r = {show(marks.trigger)} s", 1)
+        landing = float(sympy.N(marks.landing, 20))
+        canvas.dot(landing, at(landing), INK["landing"], f"lands at e(t_r) = {show(marks.landing)} s", above=False)
+
+
+def _two_dim(report: Report, marks: Marks) -> str:
+    model, q = report.model, report.quantities
+    reset = np.array([float(sympy.N(v, 20)) for v in model.reset_point])
+    box = model.spec.sos.box if model.spec.sos is not None else None
+    if box is not None:
+        (x0, x1), (y0, y1) = [(float(lo), float(hi)) for lo, hi in box]
+        span = max(x1 - x0, y1 - y0) * 0.1
+        x0, x1, y0, y1 = x0 - span, x1 + span, y0 - span, y1 + span
+    else:
+        extent = 1.4 * _reach(model, report, marks.until)
+        x0, x1, y0, y1 = reset[0] - extent, reset[0] + extent, reset[1] - extent, reset[1] + extent
+    x0, x1, y0, y1 = _equal_aspect(x0, x1, y0, y1)
+    xs, ys = np.meshgrid(np.linspace(x0, x1, GRID), np.linspace(y0, y1, GRID))
+    sets = _region_sets(model, report, xs, ys)
+    canvas = Canvas((x0, x1), (y0, y1), tuple(s.name for s in model.symbols))
+    dx, dy = (x1 - x0) / (GRID - 1), (y1 - y0) / (GRID - 1)
+    for name in ("admissible", "robust", "off-domain"):
+        mask = sets[name]
+        if mask is None:
+            continue
+        for row in range(GRID):
+            for i, j in _runs(mask[row]):
+                canvas.rect(xs[row, i] - dx / 2, ys[row, 0] - dy / 2, xs[row, j - 1] + dx / 2, ys[row, 0] + dy / 2, FILL[name])
+    outside = ~sets["admissible"] & (~sets["off-domain"] if sets["off-domain"] is not None else True)
+    direction = _nearest_outside(model, reset, [xs, ys], outside)
+    if model.trajectory is not None:
+        times = np.linspace(0.0, marks.until, 121)
+        canvas.line([tuple(float(sympy.N(c.subs(S, sympy.Rational(t)), 20)) for c in model.trajectory) for t in times],
+                    INK["trajectory"], "2,3")
+    if direction is not None and marks.landing is None:  # no exact horizons: the reach over one blind time
+        blind = _reach(model, report, model.blind_time)
+        canvas.line([tuple(reset), tuple(reset + blind * direction)], INK["path"])
+        canvas.line(_ball(model, reset, blind), INK["path"], "4,3", 1.2)
+        canvas.dot(*(reset + blind * direction), INK["path"], f"reach after dt + L_reg: r = {show(_exact_reach(report, model.blind_time))}")
+    if direction is not None and marks.landing is not None:
+        far = _reach(model, report, marks.until)
+        canvas.line([tuple(reset), tuple(reset + far * direction)], INK["path"])
+        trigger, landing = _reach(model, report, marks.trigger), _reach(model, report, marks.landing)
+        canvas.dot(*(reset + trigger * direction), INK["trigger"], f"trigger t_r = {show(marks.trigger)} s")
+        canvas.dot(*(reset + landing * direction), INK["landing"], f"lands at e(t_r) = {show(marks.landing)} s", above=False)
+        canvas.line(_ball(model, reset, landing), INK["landing"], "4,3", 1.2)
+    canvas.dot(*reset, INK["reset"], "reset " + ", ".join(show(v) for v in model.reset_point))
+    legend = [("A", FILL["admissible"]), ("robust region", FILL["robust"])]
+    legend += [("worst case", INK["path"])] if direction is not None else []
+    legend += [("outside the domain", FILL["off-domain"])] if model.domain else []
+    return canvas.svg(f"{model.name}: the plane of {' and '.join(s.name for s in model.symbols)}", legend)
+
+
+def _equal_aspect(x0: float, x1: float, y0: float, y1: float) -> tuple[float, float, float, float]:
+    """Widen one range so that a unit is as long on both axes (a disk is drawn round)."""
+    per_x, per_y = (x1 - x0) / (WIDTH - PAD - RIGHT), (y1 - y0) / (HEIGHT - 2 * PAD)
+    if per_x < per_y:
+        grow = (per_y * (WIDTH - PAD - RIGHT) - (x1 - x0)) / 2
+        return x0 - grow, x1 + grow, y0, y1
+    grow = (per_x * (HEIGHT - 2 * PAD) - (y1 - y0)) / 2
+    return x0, x1, y0 - grow, y1 + grow
+
+
+def _ball(model: Model, centre: np.ndarray, radius: float) -> list[tuple[float, float]]:
+    """The boundary of the norm ball: each direction scaled to norm `radius`."""
+    angles = np.linspace(0, 2 * np.pi, 145)
+    v = np.stack([np.cos(angles), np.sin(angles)])
+    if model.norm.kind == "max":
+        size = np.max(np.abs(v), axis=0)
+    elif model.norm.kind == "sum":
+        size = np.sum(np.abs(v), axis=0)
+    else:
+        m = np.array(model.norm.matrix.evalf(20).tolist(), dtype=float)
+        size = np.sqrt(np.einsum("ik,ij,jk->k", v, m, v))
+    points = centre[:, None] + radius * v / size
+    return [(float(a), float(b)) for a, b in points.T]
+
+
+def _table(report: Report, marks: Marks) -> str:
+    model = report.model
+    rows = [("reset", ", ".join(f"{s.name} = {show(v)}" for s, v in zip(model.symbols, model.reset_point or ())) or
+             "a reset set")]
+    rows += [(f"A: {p.constraint.text}", "") for p in model.pieces]
+    if report.quantities.robust_region is not None:
+        from ..numbers import constraint_text
+
+        rows += [(f"robust region: {constraint_text(e)}", "") for e in report.quantities.robust_region]
+    for label, value in (("tau*", marks.tau), ("trigger t_r", marks.trigger), ("lands at e(t_r)", marks.landing)):
+        if value is not None:
+            rows.append((label, f"{show(value)} s (worst-case distance from the reset {show(_exact_reach(report, value))})"))
+    body = "".join(f"<tr><td>{escape(a)}</td><td>{escape(b)}</td></tr>" for a, b in rows)
+    return (f'<table class="figure"><tr><th colspan="2">{len(model.symbols)}-D: no figure; the reset, the regions '
+            f"and the worst case</th></tr>{body}</table>")
 
 
 def figure(report: Report) -> str:
-    return ""
+    """The figure of one spec (SVG in 1-D and 2-D, else a table), with its caption."""
+    model = report.model
+    marks = Marks.of(report)
+    if len(model.symbols) > 2 or model.reset_point is None:
+        return f"<figure>{_table(report, marks)}</figure>"
+    svg = _one_dim(report, marks) if len(model.symbols) == 1 else _two_dim(report, marks)
+    missing = "" if marks.landing is not None else (" The horizons are not exact here, so no trigger or landing is "
+                                                    "marked; the dashed ball is the reach over one blind time dt + L_reg.")
+    return (f"<figure>{svg}<figcaption>A (blue), the robust region A (-) r (green), the reset and the worst case "
+            f"from it at the full drift bound toward the nearest point outside A, with the trigger t_r and the landing "
+            f"e(t_r) marked (regions sampled in doubles; the numbers are exact).{missing}</figcaption></figure>")

@@ -21,7 +21,7 @@ COLOURS = {"proved": "#1a7f37", "refuted": "#cf222e", "unknown": "#9a6700", "err
            "invalid": "#cf222e", "internal-error": "#8250df"}
 
 STYLE = """
-body { font: 14px/1.45 system-ui, sans-serif; margin: 2em auto; max-width: 72em; color: #1f2328; }
+body { font: 14px/1.45 system-ui, sans-serif; margin: 1.5em; max-width: 72em; color: #1f2328; }
 h1 { font-size: 1.4em; } h2 { font-size: 1.2em; margin-top: 2em; border-bottom: 1px solid #d0d7de; }
 table { border-collapse: collapse; margin: 0.8em 0; }
 th, td { border: 1px solid #d0d7de; padding: 0.25em 0.6em; text-align: left; vertical-align: top; }
@@ -74,10 +74,12 @@ def _unchecked(u: Unchecked) -> str:
             f'<div class="cx">{escape(u.message)}</div></section>')
 
 
-def render(outcomes: list[Report | Unchecked]) -> str:
-    """The whole page: every spec of the run, an unchecked one with its error line."""
+def render(outcomes: list[Report | Unchecked], strict: bool = True) -> str:
+    """The whole page: every spec of the run, an unchecked one with its error line; `strict`
+    (`--fail-on unknown`) says whether an unknown fails the run."""
     body = "".join(_unchecked(o) if isinstance(o, Unchecked) else fragment(o) for o in outcomes)
+    rule = "anything not proved fails the run" if strict else "only refutations fail the run (--fail-on refuted)"
     title = ", ".join(o.source if isinstance(o, Unchecked) else o.spec.name for o in outcomes)
     return ("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
             f"<title>cips-verify: {escape(title)}</title><style>{STYLE}</style></head>"
-            f"<body><h1>cips-verify {escape(__version__)} report</h1>{body}</body></html>\n")
+            f"<body><h1>cips-verify {escape(__version__)} report</h1><p>{escape(rule)}.</p>{body}</body></html>\n")
