@@ -146,9 +146,8 @@ class Surd:
         return self.sign() != 0
 
     def __floor__(self) -> int:
-        scale = 10 ** 6
-        approx = self.a + self.b * Fraction(math.isqrt(int(self.m * scale * scale)), scale)
-        k = math.floor(approx)
+        root = math.isqrt(math.floor(self.b * self.b * self.m))  # within 1 of |b| sqrt(m)
+        k = math.floor(self.a + (root if self.b >= 0 else -root))
         while compare(self, k) < 0:
             k -= 1
         while compare(self, k + 1) >= 0:
@@ -163,7 +162,8 @@ class Surd:
         return isinstance(other, (int, Fraction, Surd)) and compare(self, other) == 0
 
     def __hash__(self) -> int:
-        return hash((self.a, self.b, self.m))
+        """Equal numbers hash alike: a and b^2 m (with b's sign) do not depend on how m is written."""
+        return hash(self.a) if self.b == 0 else hash((self.a, self.b * abs(self.b) * self.m))
 
     def __lt__(self, other: object) -> bool:
         return compare(self, other) < 0
