@@ -32,7 +32,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from cips_verify import files
-from cips_verify.cli import MAX_TIMEOUT_S, seconds
+from cips_verify.arguments import MAX_TIMEOUT_S, seconds
 from cips_verify.errors import UsageError
 from cips_verify.simulate import harness
 from cips_verify.simulate import cli as simulate_cli

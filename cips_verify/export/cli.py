@@ -17,7 +17,7 @@ from fractions import Fraction
 from pathlib import Path
 
 from .. import files as io
-from ..cli import Parser, seconds
+from ..arguments import Parser, seconds
 from ..errors import CipsError, ExitCode, InternalError, UsageError
 from .c_printer import files
 from .floats import FORMATS
