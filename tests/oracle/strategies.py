@@ -1,0 +1,199 @@
+"""Hypothesis strategies for small specs the oracle decides exactly.
+
+Three families, each small enough that one example checks in well under a second:
+  - `halfspace_specs`: 1-D to 3-D boxes and polytopes (axis faces plus general integer normals)
+    under every norm (euclidean, max, sum, weighted), shared or per-constraint drift (E5);
+  - `ball_specs`: a Euclidean ball (the weighted norm's own ellipsoid under a weighted norm), a ball
+    complement under the quadratic norms, an optional halfspace;
+  - `domain_specs`: 1-D and 2-D halfspaces in a space cut down by a domain, the reset sometimes
+    on its face.
+Each draws both `takes_effect` values and claims placed 1e-9 inside or outside the sound value
+(`robust_region` from the oracle's thresholds, `trigger_time` from its trigger time); the oracle,
+not the strategy, decides whether a claim is sound.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from fractions import Fraction
+
+import sympy
+from hypothesis import assume
+from hypothesis import strategies as st
+
+from . import exact
+from .semantics import Truth, dual, quadratic
+from .specs import Ball, Entry, Half, Matrix, Norm, OSpec, Vector, identity
+
+F = Fraction
+NAMES = ("x", "y", "z")
+EPS = F(1, 10**9)
+RATES = [F(1, 4), F(1, 2), F(1), F(3, 2), F(2)]
+PERIODS = [F(1, 10), F(1, 5), F(1, 4), F(3, 10), F(1, 2)]
+LATENCIES = [F(0), F(1, 20), F(1, 10), F(1, 5), F(3, 10), F(1, 2)]
+halves = st.integers(-4, 4).map(lambda k: F(k, 2))
+
+
+@st.composite
+def norms(draw, n: int, kinds: tuple[str, ...] = ("euclidean", "max", "sum", "weighted")) -> Norm:
+    kind = draw(st.sampled_from(kinds))
+    if kind != "weighted":
+        return Norm(kind)
+    # M = L L^T with L lower triangular, positive diagonal: positive definite, rational
+    low = [[F(draw(st.integers(1, 2))) if i == j else (F(draw(st.integers(-1, 1))) if j < i else F(0))
+            for j in range(n)] for i in range(n)]
+    m = tuple(tuple(sum(low[i][k] * low[j][k] for k in range(n)) for j in range(n)) for i in range(n))
+    return Norm("weighted", m)
+
+
+@st.composite
+def timing(draw) -> tuple[Fraction, Fraction, str]:
+    return draw(st.sampled_from(PERIODS)), draw(st.sampled_from(LATENCIES)), draw(st.sampled_from(("on_completion", "next_sample")))
+
+
+def _l1(a: Vector) -> Fraction:
+    return sum((abs(v) for v in a), F(0))
+
+
+@st.composite
+def halfspace_through(draw, reset: Vector, normal: Vector) -> Half:
+    """a.x + b >= 0 with the reset inside, at a slack that is a small multiple of |a|_1."""
+    slack = draw(st.sampled_from([F(1, 4), F(1, 2), F(1), F(2), F(3), F(5)])) * _l1(normal)
+    return Half(normal, slack - sum(a * x for a, x in zip(normal, reset)))
+
+
+@st.composite
+def normals(draw, n: int) -> Vector:
+    a = tuple(F(v) for v in draw(st.lists(st.integers(-3, 3), min_size=n, max_size=n)))
+    assume(any(a))
+    return a
+
+
+@st.composite
+def polytope(draw, n: int, reset: Vector, general: int = 2) -> list[Half]:
+    """Box faces on some axes and up to `general` other faces, all holding the reset."""
+    faces: list[Half] = []
+    for i in range(n):
+        for s in draw(st.sampled_from([(), (1,), (-1,), (1, -1)])):
+            e = tuple(F(s if j == i else 0) for j in range(n))
+            faces.append(draw(halfspace_through(reset, e)))
+    for _ in range(draw(st.integers(0, general))):
+        faces.append(draw(halfspace_through(reset, draw(normals(n)))))
+    if not faces:
+        faces.append(draw(halfspace_through(reset, draw(normals(n)))))
+    return faces
+
+
+@st.composite
+def drifts(draw, sets: list) -> tuple[tuple[Entry, ...], Fraction | None]:
+    """A shared Lipschitz bound, and for some constraints their own (ERRATA E5)."""
+    shared = draw(st.sampled_from(RATES))
+    own = draw(st.lists(st.one_of(st.none(), st.sampled_from(RATES)), min_size=len(sets), max_size=len(sets)))
+    if not draw(st.booleans()):
+        own = [None] * len(sets)
+    entries = tuple(Entry(s, o) for s, o in zip(sets, own))
+    return entries, None if all(o is not None for o in own) else shared
+
+
+@st.composite
+def claims(draw, spec: OSpec) -> OSpec:
+    """A robust_region and/or trigger_time claim 1e-9 inside or outside the oracle's sound value."""
+    t = Truth(spec)
+    region = None
+    if draw(st.booleans()):
+        region = draw(_region_claim(spec, t))
+    trigger = None
+    if draw(st.booleans()) and t.trigger_time is not None:
+        if draw(st.booleans()):
+            trigger = exact.rational_below(t.trigger_time) - EPS
+        else:
+            trigger = exact.rational_above(t.trigger_time) + EPS
+        trigger = trigger if trigger >= 0 else None
+    return replace(spec, claim_region=region, claim_trigger=trigger)
+
+
+@st.composite
+def _region_claim(draw, spec: OSpec, t: Truth):
+    inside_balls = [e for e in spec.entries if isinstance(e.set, Ball) and e.set.inside]
+    if inside_balls:
+        e = draw(st.sampled_from(inside_balls))
+        b = e.set
+        r = t.radius(e)
+        scale = sympy.sqrt(spec.n) if spec.norm.kind == "max" else 1
+        target = sympy.sqrt(exact.Q(b.rho2)) - r * scale
+        if exact.sign(target) <= 0:
+            return None
+        square = target**2
+        rho2 = exact.rational_below(square) - EPS if draw(st.booleans()) else exact.rational_above(square) + EPS
+        return (Ball(b.center, rho2, True, b.shape),) if rho2 > 0 else None
+    faces = [e for e in spec.entries if isinstance(e.set, Half)]
+    if not faces:
+        return None
+    loose = draw(st.one_of(st.none(), st.integers(0, len(faces) - 1)))
+    out = []
+    for i, e in enumerate(faces):
+        thr = t.radius(e) * dual(spec.norm, e.set.a)
+        q = exact.rational_below(thr) - EPS if i == loose else exact.rational_above(thr) + EPS
+        out.append(Half(e.set.a, e.set.b - q))
+    return tuple(out)
+
+
+@st.composite
+def _base(draw, n: int, sets: list, norm: Norm, reset: Vector, domain: tuple[Half, ...] = ()) -> OSpec:
+    entries, shared = draw(drifts(sets))
+    dt, latency, effect = draw(timing())
+    spec = OSpec(NAMES[:n], norm, entries, shared, dt, latency, effect, reset, domain)
+    return draw(claims(spec))
+
+
+@st.composite
+def halfspace_specs(draw) -> OSpec:
+    n = draw(st.integers(1, 3))
+    reset = tuple(draw(halves) for _ in range(n))
+    return draw(_base(n, draw(polytope(n, reset)), draw(norms(n)), reset))
+
+
+def _shape(norm: Norm, n: int) -> Matrix:
+    return norm.matrix if norm.kind == "weighted" else identity(n)
+
+
+@st.composite
+def ball_specs(draw) -> OSpec:
+    n = draw(st.integers(1, 3))
+    # 3-D balls under the max and sum norms leave z3's nlsat to time out (unknown, never wrong,
+    # but slow): in 3-D only the quadratic norms, which have exact identity certificates
+    norm = draw(norms(n, ("euclidean", "max", "sum", "weighted") if n < 3 else ("euclidean", "weighted")))
+    reset = tuple(draw(halves) for _ in range(n))
+    shape = _shape(norm, n)
+    m = sympy.Matrix([[exact.Q(v) for v in row] for row in shape])
+    sets: list = []
+    quadratic_norm = norm.kind in ("euclidean", "weighted")
+    if not quadratic_norm or draw(st.booleans()):
+        center = tuple(x + draw(halves) for x in reset)
+        q = quadratic(m, tuple(exact.Q(x - c) for x, c in zip(reset, center)))
+        extra = draw(st.sampled_from([F(1, 2), F(1), F(4), F(9), F(25)]))
+        sets.append(Ball(center, F(str(q)) + extra, True, shape))
+    if quadratic_norm and (not sets or draw(st.booleans())):
+        offset = tuple(draw(halves) for _ in range(n))
+        assume(any(offset))
+        center = tuple(x + o for x, o in zip(reset, offset))
+        q = F(str(quadratic(m, tuple(exact.Q(-o) for o in offset))))
+        sets.append(Ball(center, q * draw(st.sampled_from([F(1, 9), F(1, 4), F(1, 2)])), False, shape))
+    if draw(st.booleans()):
+        sets.append(draw(halfspace_through(reset, draw(normals(n)))))
+    return draw(_base(n, sets, norm, reset))
+
+
+@st.composite
+def domain_specs(draw) -> OSpec:
+    n = draw(st.integers(1, 2))  # 3-D polyhedral distances take the checker several seconds each
+    reset = tuple(draw(halves) for _ in range(n))
+    domain = []
+    for _ in range(draw(st.integers(1, 2))):
+        a = draw(normals(n)) if n > 1 else (F(draw(st.sampled_from([1, -1]))),)
+        slack = draw(st.sampled_from([F(0), F(0), F(1, 2), F(1)]))
+        domain.append(Half(a, slack - sum(v * x for v, x in zip(a, reset))))
+    if len(domain) == 2:  # a domain with interior: not two opposite faces through the reset
+        (d1, d2) = domain
+        assume(not (all(p == -q for p, q in zip(d1.a, d2.a)) and d1.b + d2.b <= 0))
+    return draw(_base(n, draw(polytope(n, reset, general=1)), draw(norms(n)), reset, tuple(domain)))
