@@ -248,6 +248,17 @@ def expected_verdict(queries: list[dict]) -> str | None:
     return "error" if any(s == "error" for s, _ in statuses) else "unknown"
 
 
+def follows(recorded: str, implied: str) -> bool:
+    """May an obligation record this verdict, given the verdict its answers imply?
+
+    Its own, or unknown/error where the answers imply refuted: an answer that is not the expected
+    one is only a candidate counterexample (a refutation needs a witness re-checked exactly, and
+    an absence about an SOS inner set, an under-approximation, refutes nothing; ERRATA E6), so
+    `check` may honestly leave it undecided. Never proved against a contrary answer.
+    """
+    return recorded == implied or (implied == "refuted" and recorded in ("unknown", "error"))
+
+
 def _exact_model(script: smtlib.Script, model: tuple) -> bool | None:
     """Does the solver's model satisfy the formula exactly? None: irrational values, undecidable here."""
     values = dict(model)
@@ -419,7 +430,7 @@ def recheck(path: Path, root: Path, timeout_s: float, pair: Pair, shown: str | N
         implied = expected_verdict(ob["queries"])
         if implied is None:
             out.unchecked.append(ob["id"])
-        elif implied != ob["verdict"]:
+        elif not follows(ob["verdict"], implied):
             out.add(REFUTED, ob["id"], f"records the verdict {ob['verdict']}, but its queries' answers give {implied}")
         verdicts.append(ob["verdict"])
         if ob["id"] in rederived:  # decided by the kernel from the spec: its queries are only hints,

@@ -69,6 +69,19 @@ def _claims(certificate: dict) -> dict[int, sos.Embedded]:
     return out
 
 
+def _escape(certificate: dict) -> dict[str, Fraction]:
+    """The values of the axiom's recorded counterexample (evidence: `statements._axiom` checks them)."""
+    ob = next((o for o in certificate.get("obligations", []) if o.get("id") == "regeneration.axiom"), {})
+    values = (ob.get("witness") or {}).get("values", {})
+    out = {}
+    for name, value in values.items() if isinstance(values, dict) else ():
+        try:
+            out[name] = Fraction(value)
+        except (TypeError, ValueError, ZeroDivisionError):
+            continue
+    return out
+
+
 def _index(name: str) -> int | None:
     match = re.match(r"admissible\[(\d+)\]", name)
     return int(match.group(1)) if match else None
@@ -160,7 +173,7 @@ def judge(certificate: dict, spec_text: str) -> Judgement:
     out = Judgement()
     try:
         spec = read(spec_text)
-        derived = derive(spec, _claims(certificate))
+        derived = derive(spec, _claims(certificate), _escape(certificate))
     except (Unsupported, KeyError, TypeError, ValueError) as exc:
         out.undecided.append(("spec", f"the kernel cannot build the statements of this spec: {exc}"))
         return out

@@ -203,8 +203,11 @@ def _norm(v: list[Fraction], spec: Spec) -> tuple[Fraction, bool]:
     raise Unsupported("a weighted norm of a trajectory's velocity")
 
 
-def derive(spec: Spec, claims: dict[int, sos.Embedded]) -> Derived:
-    """Every statement the kernel can build for this spec, decided; None where it cannot."""
+def derive(spec: Spec, claims: dict[int, sos.Embedded], escape: dict[str, Fraction] | None = None) -> Derived:
+    """Every statement the kernel can build for this spec, decided; None where it cannot.
+
+    `claims` are the certificate's SOS certificates, `escape` its counterexample of the axiom
+    (drift values by SMT name): evidence, each checked here before it is used."""
     out = Derived()
     n = len(spec.coordinates)
     no = lambda why: Decision(None, why)  # noqa: E731
@@ -242,10 +245,7 @@ def derive(spec: Spec, claims: dict[int, sos.Embedded]) -> Derived:
         out.decisions["erosion.interior"] = (Decision("proved", "the reset is strictly inside every share") if inside
                                              else no("no interior point found"))
         if spec.reset:
-            outside = [i for i, (p, _) in enumerate(out.region) if evaluate(p, spec.reset) <= 0]
-            out.decisions["regeneration.axiom"] = (
-                Decision("proved", "every share is positive at the reset") if not outside else
-                Decision("refuted", f"the reset is not in the interior of robust-region constraint {outside[0]}"))
+            out.decisions["regeneration.axiom"] = _axiom(spec, out, escape or {})
     if exact_rule:
         out.decisions["erosion.soundness"] = Decision("proved", "by the exact rules: " + ", ".join(
             sorted({shares[k].rule for k in exact_rule})))
@@ -255,6 +255,28 @@ def derive(spec: Spec, claims: dict[int, sos.Embedded]) -> Derived:
     _trajectory(spec, drift, out)
     _claims(spec, shares, drift, out)
     return out
+
+
+def _axiom(spec: Spec, out: Derived, escape: dict[str, Fraction]) -> Decision:
+    """Axiom 1 at the reset (E6). An exact share is A_k (-) r_k itself, so a reset outside it is
+    refuted; an SOS share only under-approximates it, so there a refutation needs a drift u with
+    ||u|| <= r_k and g_k(reset + u) < 0, checked exactly (the certificate's counterexample)."""
+    outside = [(p, rule) for p, rule in out.region if evaluate(p, spec.reset) <= 0]
+    if not outside:
+        return Decision("proved", "every share is positive at the reset")
+    exact = [rule for _, rule in outside if rule != "certified SOS inner set"]
+    if exact:
+        return Decision("refuted", f"the reset is not in the interior of a share ({exact[0]}), which is A_k (-) r_k")
+    u = [escape.get(f"u_{c}", escape.get(f"u!{c}")) for c in spec.coordinates]
+    if None not in u:
+        size, squared = _norm(u, spec)
+        moved = tuple(x + d for x, d in zip(spec.reset, u))
+        for c, r in zip(spec.constraints, out.radii):
+            if size <= (r * r if squared else r) and evaluate(c.g, moved) < 0:
+                return Decision("refuted", f"the drift u = ({', '.join(map(str, u))}), ||u|| <= r = {r}, "
+                                f"takes the reset outside {c.text!r}")
+    return Decision(None, "the reset is outside an SOS inner set, an under-approximation of A (-) r, which refutes "
+                    "nothing (E6), and no drift out of A is given that the kernel can check")
 
 
 def _wellformed(spec: Spec) -> dict[str, Decision]:
