@@ -7,28 +7,28 @@
 #     - uses: <this repository>@<tag or commit>
 #       with: {specs: specs/, expect: specs/EXPECTED}
 name: cips-verify
-description: Prove the safety obligations of CIPS specs, keep their certificates fresh, re-check them and upload SARIF.
+description: "Prove the safety obligations of CIPS specs, keep their certificates fresh, re-check them and upload SARIF."
 inputs:
   specs:
-    description: Spec files or directories (space-separated).
+    description: "Spec files or directories (space-separated)."
     default: specs/
   expect:
-    description: The manifest of expected verdicts (empty for none: everything must be proved).
+    description: "The manifest of expected verdicts (empty for none: everything must be proved)."
     default: specs/EXPECTED
   certificates:
-    description: The directory of committed certificates (empty to skip certificates and recheck).
+    description: "The directory of committed certificates (empty to skip certificates and recheck)."
     default: certificates
   jobs:
-    description: Specs checked in parallel.
+    description: "Specs checked in parallel."
     default: "2"
   sarif:
-    description: Where to write the SARIF log.
+    description: "Where to write the SARIF log."
     default: cips-verify.sarif
   upload-sarif:
-    description: Upload the SARIF log to code scanning ("true" or "false"; needs security-events write).
+    description: "Upload the SARIF log to code scanning (\"true\" or \"false\"; needs security-events write)."
     default: "true"
   python-version:
-    description: The Python to install cips-verify with.
+    description: "The Python to install cips-verify with."
     default: "3.11"
 runs:
   using: composite
