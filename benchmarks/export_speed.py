@@ -1,11 +1,12 @@
 """Speed and size of the generated C for the V2V and UAV specs, next to the physical limit.
 
 For each spec: ns per membership test (`<name>_in_robust_region`, inlined from the header and
-called through its external definition), ns per engine step (`<name>_engine_step`), and a
+called through a function pointer to its external wrapper), ns per engine step (`<name>_engine_step`), and a
 hand-written single comparison (`d >= 6.4` for V2V, `e <= 0.8627...` for UAV) as the floor. All
 at -O2 over 2^20 inputs drawn around the threshold, the best of 15 passes. Then bytes of code
-and static data of `<name>.o` (`size`) and of the engine state (sizeof), also for every other
-spec in specs/ that exports. Target: the inlined test within 1.5x of the hand-written comparison.
+and static data (`size`) of the unit of external wrappers (c_printer.abi_unit: every function
+of the header, once) and of the engine state (sizeof), also for every other spec in specs/ that
+exports. Target: the inlined test within 1.5x of the hand-written comparison.
 
     .venv/bin/python benchmarks/export_speed.py
 """
@@ -21,6 +22,7 @@ from pathlib import Path
 from cips_verify.backends.z3_backend import Z3Backend
 from cips_verify.check import check
 from cips_verify.export import FORMATS, NotProved, files, plan
+from cips_verify.export.c_printer import abi_unit
 from cips_verify.spec import load_spec
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -36,7 +38,8 @@ BENCH = r"""#define _POSIX_C_SOURCE 199309L
 #define PASSES 15
 static double inputs[N];
 static volatile unsigned long sink;
-static bool (*volatile called)(double) = {prefix}_in_robust_region;
+bool abi_{prefix}_in_robust_region(double x);
+static bool (*volatile called)(double) = abi_{prefix}_in_robust_region;
 
 static double now(void)
 {{
@@ -75,14 +78,21 @@ int main(void)
 """
 
 
-def measure(name: str, hand: str, gcc: str, work: Path, backend: Z3Backend) -> dict[str, float]:
-    p = plan(check(load_spec(ROOT / "specs" / f"{name}.yaml"), backend, 30.0), FORMATS["double"])
+def _object(p, gcc: str, work: Path) -> Path:
+    """The header and its unit of external wrappers, compiled at -O2."""
     for filename, text in files(p).items():
         (work / filename).write_text(text)
+    (work / "abi.c").write_text(abi_unit(p))
+    obj = work / f"{p.names.prefix}.o"
+    subprocess.run([gcc, *FLAGS, "-c", str(work / "abi.c"), "-o", str(obj)], check=True)
+    return obj
+
+
+def measure(name: str, hand: str, gcc: str, work: Path, backend: Z3Backend) -> dict[str, float]:
+    p = plan(check(load_spec(ROOT / "specs" / f"{name}.yaml"), backend, 30.0), FORMATS["double"])
+    obj = _object(p, gcc, work)
     threshold = float(hand.split()[-1])
     (work / "bench.c").write_text(BENCH.format(prefix=p.names.prefix, hand=hand.split(" ", 1)[1], scale=2 * threshold))
-    obj = work / f"{p.names.prefix}.o"
-    subprocess.run([gcc, *FLAGS, "-c", str(work / f"{p.names.prefix}.c"), "-o", str(obj)], check=True)
     subprocess.run([gcc, *FLAGS, str(work / "bench.c"), str(obj), "-o", str(work / "bench")], check=True)
     out = dict(line.split() for line in subprocess.run([str(work / "bench")], capture_output=True, text=True,
                                                        check=True).stdout.splitlines())
@@ -98,10 +108,7 @@ def sizes(gcc: str, work: Path, backend: Z3Backend) -> list[tuple[str, int, int,
             p = plan(check(load_spec(path), backend, 30.0), FORMATS["double"])
         except NotProved:
             continue
-        for filename, text in files(p).items():
-            (work / filename).write_text(text)
-        obj = work / f"{p.names.prefix}.o"
-        subprocess.run([gcc, *FLAGS, "-c", str(work / f"{p.names.prefix}.c"), "-o", str(obj)], check=True)
+        obj = _object(p, gcc, work)
         text, data, bss = subprocess.run(["size", str(obj)], capture_output=True, text=True, check=True).stdout.splitlines()[1].split()[:3]
         (work / "state.c").write_text(f'#include <stdio.h>\n#include "{p.names.prefix}.h"\n'
                                       f'int main(void) {{ printf("%u", (unsigned)sizeof({p.names.prefix}_engine)); return 0; }}\n')

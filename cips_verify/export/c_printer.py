@@ -1,11 +1,14 @@
-"""Plan -> C99 text: one header with inline definitions, one .c file with their external ones.
+"""Plan -> C99 text: one self-contained header of `static inline` definitions.
 
-C99 `inline` (6.7.4) lets a caller that includes the header inline the membership test into
-its sampling loop (the speed of a hand-written `d >= 6.4`), while `<name>.c` holds the one
-external definition of each function for callers that do not inline and for `size`. The
-printer decides nothing: every number comes from the plan, so what is printed is what was
+`static inline` (MISRA C:2012 Rule 8.10) lets a caller inline the membership test into its
+sampling loop (the speed of a hand-written `d >= 6.4`), and every translation unit that
+includes the header gets its own definition, so a build at -O0 links with no second file.
+The printer decides nothing: every number comes from the plan, so what is printed is what was
 proved. No heap, no recursion, no libm, no loops; the tests and the step evaluate everything and
-combine the answers without branching, so each takes the same time on every input.
+combine the answers without branching, so each takes the same time on every input. The answers
+are combined as the unsigned values 0u and 1u, never with a bitwise operator on a bool (MISRA
+Rule 10.1) and never by `&&`/`||`, which compilers turn into branches; the generated assembly
+has no conditional branch at -O1 to -O3 (tests/export/test_misra.py).
 """
 
 from __future__ import annotations
@@ -119,14 +122,35 @@ def _membership(m: Membership, plan: Plan) -> str:
             body.append(f"    const {plan.fmt.c_type} {_local(s, k, plan)} = {n.parameters[s.index]} - "
                         f"{_number(s.center.value, plan)};")
         terms.append(f"({expression(c.tree, plan, k=k)} {c.form.relation} {threshold_macro(m, k, plan)})")
-    body.append("    return " + "\n        & ".join(terms) + ";")
-    signature = f"inline bool {n.prefix}_in_{m.name}({_parameters(plan)})"
+    body[:0] = [f"    (void){n.parameters[i]}; /* the set does not depend on {plan.coordinates[i]} */"
+                for i in range(len(plan.coordinates)) if i not in _read(m)]
+    body.append("    return " + _conjunction(terms) + ";")
+    signature = f"static inline bool {n.prefix}_in_{m.name}({_parameters(plan)})"
     doc = _comment(f"true only if the exact point lies in {region}; false for NaN"
                    + (" and for inputs beyond the input bound" if any(c.filters for c in m.conjuncts) else "") + "."
                    + (" Every conjunct is evaluated (no branch) and the answers are and-ed: each margin assumes "
                       "the conjuncts before it held, and its answer only counts when they did." if len(terms) > 1 else ""))
     blocks.append(f"{doc}\n{signature}\n{{\n" + "\n".join(body) + "\n}")
     return "\n\n".join(blocks)
+
+
+def _read(m: Membership) -> set[int]:
+    """The coordinates a test reads; the others are consumed with (void) (MISRA Rule 2.7)."""
+    return {i for c in m.conjuncts for i in (*c.form.variables, *c.filters)}
+
+
+def _conjunction(terms: list[str]) -> str:
+    """One comparison as it is; several as the 0u/1u values of the comparisons, and-ed as unsigned.
+
+    Not `&&` (a branch per conjunct) and not `&` on bools (MISRA Rule 10.1). The cast of each
+    comparison to uint32_t (Advisory Rule 10.5, a recorded deviation: C99 6.5.8 defines the value
+    as 1 or 0) is what keeps gcc branch-free once the test is inlined into the engine step: with
+    `c ? 1u : 0u`, or a sum or a product of those, gcc -O2 branches around the remaining
+    conjuncts when one is false (tests/export/test_misra.py checks the assembly).
+    """
+    if len(terms) == 1:
+        return terms[0][1:-1]
+    return "(" + "\n        & ".join(f"(uint32_t){t}" for t in terms) + ") == 1u"
 
 
 def _parameters(plan: Plan) -> str:
@@ -146,7 +170,7 @@ def _engine(plan: Plan) -> str:
 }} {n.prefix}_engine;
 
 /* Nothing in flight: at power-up, or after a reset that was not requested. */
-inline void {n.prefix}_engine_init({n.prefix}_engine *state)
+static inline void {n.prefix}_engine_init({n.prefix}_engine *state)
 {{
     state->pending = false;
     state->wait = 0u;
@@ -155,24 +179,26 @@ inline void {n.prefix}_engine_init({n.prefix}_engine *state)
 {_comment("Alg 2 with ERRATA E2 fixed. Call once per sample, with the certificate read at this sample after "
           "every regeneration completed by now has been applied. Applies a completed regeneration first (the "
           "pending flag clears LATENCY_TICKS samples after the request), then tests the sample. Returns true when "
-          "a regeneration must be requested now; never while one is pending. Branch-free (request and waiting "
-          "exclude each other), so it takes the same time at every sample.")}
-inline bool {n.prefix}_engine_step({n.prefix}_engine *state, {_parameters(plan)})
+          "a regeneration must be requested now; never while one is pending. Branch-free: the flags are the "
+          "values 0u and 1u, and request and waiting exclude each other, so it takes the same time at every "
+          "sample (when waiting is 0u, wait - 1u may wrap; it is then multiplied by 0u).")}
+static inline bool {n.prefix}_engine_step({n.prefix}_engine *state, {_parameters(plan)})
 {{
-    const bool waiting = state->pending & (state->wait > 1u);
-    const bool request = !waiting & !{n.prefix}_in_robust_region({args});
-    state->wait = (uint32_t)request * {n.constant("LATENCY_TICKS")} + (uint32_t)waiting * (state->wait - 1u);
-    state->pending = waiting | request;
-    return request;
+    const uint32_t inside = {n.prefix}_in_robust_region({args}) ? 1u : 0u;
+    const uint32_t waiting = (state->pending ? 1u : 0u) & ((state->wait > 1u) ? 1u : 0u);
+    const uint32_t request = (waiting | inside) ^ 1u;
+    state->wait = (request * {n.constant("LATENCY_TICKS")}) + (waiting * (state->wait - 1u));
+    state->pending = (waiting | request) == 1u;
+    return request == 1u;
 }}"""
     if not _has(plan, "TRIGGER_TICKS"):
         return engine + "\n\n" + _comment("Open loop: tau* is infinite, so no request is ever needed after a reset.")
     schedule = f"""{_comment("Open-loop schedule (Thm 4.8): the sample at which to request the next regeneration, given "
                              "the last sample at or before the instant the previous one took effect (for a request at "
                              "sample k: k + RESET_DELAY_TICKS). Tick counts wrap modulo 2^32.")}
-inline uint32_t {n.prefix}_next_request_tick(uint32_t reset_tick)
+static inline uint32_t {n.prefix}_next_request_tick(uint32_t reset_tick)
 {{
-    return (uint32_t)(reset_tick + {n.constant("TRIGGER_TICKS")});
+    return reset_tick + {n.constant("TRIGGER_TICKS")};
 }}"""
     return engine + "\n\n" + schedule
 
@@ -184,7 +210,8 @@ def header(plan: Plan) -> str:
     intro = _comment(
         f"{n.prefix}.h: C export of the CIPS spec '{plan.spec_name}' ({plan.spec_file}). {plan.summary} "
         f"Generated by cips-verify export after every obligation was proved ({len(plan.proved)} proved); do not edit. "
-        f"C99, no heap, no recursion, no libm, constant time and memory. "
+        f"C99, one self-contained header (static inline: include it, nothing else to build or link), MISRA C:2012 "
+        f"with the deviations listed in the README, no heap, no recursion, no libm, constant time and memory. "
         f"Arithmetic: {fmt.c_type} (IEEE 754 {ieee}, round to nearest, each operation rounded once). Every constant is "
         f"a hex literal chosen by exact comparison with its exact value and rounded toward the safe side. A membership "
         f"test returns true only if the exact point satisfies every exact constraint: it compares an input itself "
@@ -214,20 +241,25 @@ def header(plan: Plan) -> str:
     return "\n\n".join(parts) + "\n"
 
 
-def source(plan: Plan) -> str:
+def abi_unit(plan: Plan) -> str:
+    """A translation unit giving every function of the header an external wrapper `abi_<name>`.
+
+    Not exported (the header is the product): a static inline function has no symbol, so this is
+    what a foreign-function caller loads (the tests, through ctypes) and what code size is
+    measured on (benchmarks/export_speed.py, the Cortex-M4 build).
+    """
     n = plan.names
-    params = _parameters(plan)
-    declarations = [
-        *[f"extern inline bool {n.prefix}_in_{m.name}({params});" for m in plan.tests],
-        f"extern inline void {n.prefix}_engine_init({n.prefix}_engine *state);",
-        f"extern inline bool {n.prefix}_engine_step({n.prefix}_engine *state, {params});",
-    ]
+    params, args = _parameters(plan), ", ".join(n.parameters)
+    wrappers = [f"bool abi_{n.prefix}_in_{m.name}({params}) {{ return {n.prefix}_in_{m.name}({args}); }}" for m in plan.tests]
+    wrappers += [f"void abi_{n.prefix}_engine_init({n.prefix}_engine *state) {{ {n.prefix}_engine_init(state); }}",
+                 f"bool abi_{n.prefix}_engine_step({n.prefix}_engine *state, {params}) "
+                 f"{{ return {n.prefix}_engine_step(state, {args}); }}"]
     if _has(plan, "TRIGGER_TICKS"):
-        declarations.append(f"extern inline uint32_t {n.prefix}_next_request_tick(uint32_t reset_tick);")
-    intro = _comment(f"{n.prefix}.c: the external definitions of the inline functions of {n.prefix}.h (C99 6.7.4), "
-                     f"for callers that do not inline them. Generated by cips-verify export; do not edit.")
-    return f'{intro}\n\n#include "{n.prefix}.h"\n\n' + "\n".join(declarations) + "\n"
+        wrappers.append(f"uint32_t abi_{n.prefix}_next_request_tick(uint32_t reset_tick) "
+                        f"{{ return {n.prefix}_next_request_tick(reset_tick); }}")
+    prototypes = [w.split(" {", 1)[0] + ";" for w in wrappers]
+    return f'#include "{n.prefix}.h"\n\n' + "\n".join(prototypes) + "\n\n" + "\n".join(wrappers) + "\n"
 
 
 def files(plan: Plan) -> dict[str, str]:
-    return {f"{plan.names.prefix}.h": header(plan), f"{plan.names.prefix}.c": source(plan)}
+    return {f"{plan.names.prefix}.h": header(plan)}

@@ -4,7 +4,7 @@ Checks the spec first, exactly as `cips-verify check` does, and writes nothing u
 obligation is proved: the exit code is then the check's (1 refuted, 2 unknown), with the
 obligations that failed on stderr. Invalid input or usage is 3 with one line, no traceback;
 an internal error is 4, one line naming the spec (the traceback with `cips-verify --debug`).
-On success it writes DIR/<name>.h, DIR/<name>.c and DIR/<name>.manifest.json and exits 0,
+On success it writes DIR/<name>.h and DIR/<name>.manifest.json and exits 0,
 each file atomically; DIR is created if missing (its parent must exist), and a generated
 file that would be the spec itself is refused before anything is written.
 """
@@ -29,7 +29,7 @@ def _parser() -> argparse.ArgumentParser:
     parser = Parser(prog="cips-verify export", description="Export a fully proved spec as C for embedded targets.")
     parser.add_argument("spec", help="the spec file")
     parser.add_argument("--lang", choices=("c",), default="c", help="target language (only c)")
-    parser.add_argument("-o", "--output", required=True, help="directory to write <name>.h, <name>.c and the manifest to")
+    parser.add_argument("-o", "--output", required=True, help="directory to write <name>.h and the manifest to")
     parser.add_argument("--real", choices=tuple(FORMATS), default="double", help="floating-point type of the inputs")
     parser.add_argument("--input-bound", default=str(DEFAULT_INPUT_BOUND),
                         help="|x| bound for coordinates the region leaves unbounded, as a decimal "

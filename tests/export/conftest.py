@@ -3,8 +3,9 @@
 - `gcc`: the compiler, or a skip (the only reason any export test skips);
 - `report_of(name)`: the check Report of specs/<name>.yaml, computed once per session;
 - `PROVED`: the specs in specs/ that check fully proves (the ones that export);
-- `compile_library(plan, flags)`: the generated .c built into a shared library and loaded with
-  ctypes, cached per (spec, format, flags); its functions take and return plain Python values;
+- `compile_library(plan, flags)`: the generated header built into a shared library through its
+  unit of external wrappers (`abi_<function>`: the header's functions are static inline) and loaded
+  with ctypes, cached per (spec, format, flags); its functions take and return plain Python values;
 - `exact_holds(expr, symbols, point)`: whether the exact constraint expr >= 0 holds at a point
   of Fractions, decided exactly (radicals by the session's `exact` sign), never in floats.
 """
@@ -22,6 +23,7 @@ import pytest
 import sympy
 
 from cips_verify.export import FORMATS, Plan, files, plan
+from cips_verify.export.c_printer import abi_unit
 from cips_verify.spec import load_spec
 from cips_verify.check import check
 
@@ -71,6 +73,14 @@ def write(p: Plan, directory: Path) -> Path:
     return directory
 
 
+def write_shim(p: Plan, directory: Path) -> Path:
+    """The header and its unit of external wrappers (c_printer.abi_unit) in `directory`; returns the unit."""
+    write(p, directory)
+    path = directory / f"{p.names.prefix}_abi.c"
+    path.write_text(abi_unit(p))
+    return path
+
+
 def run(command: list[str], **kwargs) -> subprocess.CompletedProcess:
     done = subprocess.run(command, capture_output=True, text=True, timeout=120, **kwargs)
     assert done.returncode == 0, f"{' '.join(command)} failed ({done.returncode}):\n{done.stdout[-3000:]}\n{done.stderr[-3000:]}"
@@ -87,29 +97,29 @@ class Library:
         self.real = real
         n = len(p.coordinates)
         for test in p.tests:
-            f = getattr(self.dll, f"{p.names.prefix}_in_{test.name}")
+            f = getattr(self.dll, f"abi_{p.names.prefix}_in_{test.name}")
             f.argtypes, f.restype = [real] * n, ctypes.c_bool
         self.state_type = type("State", (ctypes.Structure,), {"_fields_": [("pending", ctypes.c_bool),
                                                                            ("wait", ctypes.c_uint32)]})
-        step = getattr(self.dll, f"{p.names.prefix}_engine_step")
+        step = getattr(self.dll, f"abi_{p.names.prefix}_engine_step")
         step.argtypes, step.restype = [ctypes.POINTER(self.state_type)] + [real] * n, ctypes.c_bool
-        init = getattr(self.dll, f"{p.names.prefix}_engine_init")
+        init = getattr(self.dll, f"abi_{p.names.prefix}_engine_init")
         init.argtypes, init.restype = [ctypes.POINTER(self.state_type)], None
-        if hasattr(self.dll, f"{p.names.prefix}_next_request_tick"):
-            schedule = getattr(self.dll, f"{p.names.prefix}_next_request_tick")
+        if hasattr(self.dll, f"abi_{p.names.prefix}_next_request_tick"):
+            schedule = getattr(self.dll, f"abi_{p.names.prefix}_next_request_tick")
             schedule.argtypes, schedule.restype = [ctypes.c_uint32], ctypes.c_uint32
 
     def test(self, name: str, point: tuple[float, ...]) -> bool:
-        return bool(getattr(self.dll, f"{self.plan.names.prefix}_in_{name}")(*point))
+        return bool(getattr(self.dll, f"abi_{self.plan.names.prefix}_in_{name}")(*point))
 
     def next_request_tick(self, reset_tick: int) -> int:
-        return int(getattr(self.dll, f"{self.plan.names.prefix}_next_request_tick")(reset_tick))
+        return int(getattr(self.dll, f"abi_{self.plan.names.prefix}_next_request_tick")(reset_tick))
 
     def requests(self, samples: list[tuple[float, ...]]) -> list[int]:
         """The sample indices at which the C engine requests a regeneration."""
         state = self.state_type()
-        getattr(self.dll, f"{self.plan.names.prefix}_engine_init")(ctypes.byref(state))
-        step = getattr(self.dll, f"{self.plan.names.prefix}_engine_step")
+        getattr(self.dll, f"abi_{self.plan.names.prefix}_engine_init")(ctypes.byref(state))
+        step = getattr(self.dll, f"abi_{self.plan.names.prefix}_engine_step")
         return [k for k, x in enumerate(samples) if step(ctypes.byref(state), *x)]
 
 
@@ -120,9 +130,9 @@ def compile_library(gcc, tmp_path_factory) -> Callable[..., Library]:
     def get(p: Plan, flags: tuple[str, ...] = ("-O2",)) -> Library:
         key = (p.spec_name, p.fmt.c_type, p.input_bound, flags)
         if key not in cache:
-            directory = write(p, tmp_path_factory.mktemp(p.names.prefix))
-            library = directory / f"lib{p.names.prefix}.so"
-            run([gcc, *STRICT, *flags, "-shared", "-fPIC", str(directory / f"{p.names.prefix}.c"), "-o", str(library)])
+            source = write_shim(p, tmp_path_factory.mktemp(p.names.prefix))
+            library = source.parent / f"lib{p.names.prefix}.so"
+            run([gcc, *STRICT, *flags, "-shared", "-fPIC", str(source), "-o", str(library)])
             cache[key] = Library(p, library)
         return cache[key]
 

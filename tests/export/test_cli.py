@@ -17,11 +17,10 @@ from .conftest import ROOT, STRICT, run
 SPECS = ROOT / "specs"
 
 
-def test_a_proved_spec_exports_header_source_and_manifest(tmp_path, capsys, gcc):
+def test_a_proved_spec_exports_a_header_and_its_manifest(tmp_path, capsys, gcc):
     out = tmp_path / "out"
     assert main([str(SPECS / "polytope_corridor.yaml"), "--lang", "c", "-o", str(out), "--input-bound", "100"]) == 0
-    assert sorted(p.name for p in out.iterdir()) == ["polytope_corridor.c", "polytope_corridor.h",
-                                                    "polytope_corridor.manifest.json"]
+    assert sorted(p.name for p in out.iterdir()) == ["polytope_corridor.h", "polytope_corridor.manifest.json"]
     assert "exported polytope-corridor (double)" in capsys.readouterr().out
     document = json.loads((out / "polytope_corridor.manifest.json").read_text())
     assert document["schema"] == "cips-verify/export/1" and document["real"] == "double"
@@ -35,13 +34,15 @@ def test_a_proved_spec_exports_header_source_and_manifest(tmp_path, capsys, gcc)
     # the threshold is tau - E rounded down: below 22.5 by at least the stated margin
     assert Fraction(wall["threshold"]["exact"]) <= Fraction(45, 2) - Fraction(margin["error"])
     assert "0x1.9p+6" in (out / "polytope_corridor.h").read_text()  # the bound 100, as the filter compares it
-    run([gcc, *STRICT, "-c", str(out / "polytope_corridor.c"), "-o", str(tmp_path / "corridor.o")])
+    (out / "user.c").write_text('#include "polytope_corridor.h"\nbool user(double x, double y);\n'
+                                'bool user(double x, double y) { return polytope_corridor_in_robust_region(x, y); }\n')
+    run([gcc, *STRICT, "-c", str(out / "user.c"), "-o", str(tmp_path / "corridor.o")])
 
 
 def test_float_export_declares_float_inputs(tmp_path):
     assert main([str(SPECS / "v2v_platoon.yaml"), "-o", str(tmp_path), "--real", "float"]) == 0
     header = (tmp_path / "v2v_platoon.h").read_text()
-    assert "inline bool v2v_platoon_in_robust_region(float gap)" in header
+    assert "static inline bool v2v_platoon_in_robust_region(float gap)" in header
     assert "#define V2V_PLATOON_ROBUST_0 0x1.99999ap+2f" in header  # 6.4 rounded up in binary32
 
 

@@ -1,5 +1,5 @@
-"""The generated C builds cleanly, links the C99 inline way, runs clean under sanitizers, and
-depends on nothing: no libc or libm symbol, no writable static data (all state is in the caller's
+"""The generated header builds cleanly, links at -O0 with nothing but itself (static inline), runs
+clean under sanitizers, and depends on nothing: no libc or libm symbol, no writable static data (all state is in the caller's
 struct; read-only data is the pool of float literals).
 """
 
@@ -18,7 +18,7 @@ import pytest
 from cips_verify.export.c_printer import threshold_macro
 from cips_verify.export.floats import hex_literal, round_to
 
-from .conftest import PROVED, STRICT, run, write
+from .conftest import PROVED, STRICT, run, write, write_shim
 
 EXTRA = ["-Wshadow", "-Wconversion", "-Wdouble-promotion", "-Wcast-qual", "-Wstrict-prototypes"]
 
@@ -90,14 +90,14 @@ def _harness(p, reset) -> str:
 
 @pytest.mark.parametrize("real", ["double", "float"])
 @pytest.mark.parametrize("name", PROVED)
-def test_builds_strictly_links_as_c99_inline_and_runs_under_sanitizers(name, real, gcc, report_of, plan_of, tmp_path):
+def test_builds_strictly_links_from_the_header_alone_and_runs_under_sanitizers(name, real, gcc, report_of, plan_of, tmp_path):
     p = plan_of(name, real)
     directory = write(p, tmp_path)
     prefix = p.names.prefix
     (directory / "main.c").write_text(_harness(p, report_of(name).model.reset_point))
-    sources = [str(directory / "main.c"), str(directory / f"{prefix}.c")]
+    sources = [str(directory / "main.c")]  # the harness includes only the header
     flags = [*STRICT, *EXTRA]
-    # -O0 inlines nothing: every call goes to the external definitions in <prefix>.c
+    # -O0 inlines nothing: every call goes to the translation unit's own static definitions
     run([gcc, *flags, "-O0", *sources, "-lm", "-o", str(directory / "plain")])
     run([gcc, *flags, "-O2", *sources, "-lm", "-o", str(directory / "optimised")])
     sanitized = ["-g", "-O1", "-fsanitize=undefined,address", "-fno-sanitize-recover=all", "-fno-omit-frame-pointer"]
@@ -112,9 +112,9 @@ def test_builds_strictly_links_as_c99_inline_and_runs_under_sanitizers(name, rea
 @pytest.mark.parametrize("name", PROVED)
 def test_object_has_no_dependencies_and_no_static_state(name, gcc, plan_of, tmp_path):
     p = plan_of(name)
-    directory = write(p, tmp_path)
-    obj = directory / f"{p.names.prefix}.o"
-    run([gcc, *STRICT, "-O2", "-c", str(directory / f"{p.names.prefix}.c"), "-o", str(obj)])
+    source = write_shim(p, tmp_path)
+    obj = tmp_path / f"{p.names.prefix}.o"
+    run([gcc, *STRICT, "-O2", "-c", str(source), "-o", str(obj)])
     symbols = run([shutil.which("nm") or "nm", str(obj)]).stdout.split("\n")  # binutils come with gcc
     undefined = [s for s in symbols if s.strip().startswith("U ")]
     assert undefined == [], f"the object needs outside symbols (libc, libm?): {undefined}"
@@ -122,24 +122,21 @@ def test_object_has_no_dependencies_and_no_static_state(name, gcc, plan_of, tmp_
     assert kinds <= {"T", "t", "r"}, f"the object has writable data or bss: {kinds}"  # r: the literal pool
 
 
-def _assembly(gcc, directory, prefix, flags) -> str:
-    done = subprocess.run([gcc, *STRICT, *flags, "-S", "-o", "-", str(directory / f"{prefix}.c")],
-                          capture_output=True, text=True, check=True)
+def _assembly(gcc, source, flags) -> str:
+    done = subprocess.run([gcc, *STRICT, *flags, "-S", "-o", "-", str(source)], capture_output=True, text=True, check=True)
     return done.stdout
 
 
 def test_fma_contraction_really_happens_in_the_contracted_build(gcc, plan_of, tmp_path):
     # the differential tests claim the margins hold under contraction: make sure it occurs
-    p = plan_of("disk_obstacle")
-    directory = write(p, tmp_path)
-    contracted = _assembly(gcc, directory, p.names.prefix, ["-O3", "-march=haswell", "-ffp-contract=fast"])
-    plain = _assembly(gcc, directory, p.names.prefix, ["-O3", "-march=haswell", "-ffp-contract=off"])
+    source = write_shim(plan_of("disk_obstacle"), tmp_path)
+    contracted = _assembly(gcc, source, ["-O3", "-march=haswell", "-ffp-contract=fast"])
+    plain = _assembly(gcc, source, ["-O3", "-march=haswell", "-ffp-contract=off"])
     assert "vfmadd" in contracted and "vfmadd" not in plain
 
 
 def test_fast_math_is_refused_at_compile_time(gcc, plan_of, tmp_path):
-    p = plan_of("v2v_platoon")
-    directory = write(p, tmp_path)
-    done = subprocess.run([gcc, *STRICT, "-ffast-math", "-c", str(directory / f"{p.names.prefix}.c"), "-o", os.devnull],
+    source = write_shim(plan_of("v2v_platoon"), tmp_path)
+    done = subprocess.run([gcc, *STRICT, "-ffast-math", "-c", str(source), "-o", os.devnull],
                           capture_output=True, text=True)
     assert done.returncode != 0 and "-ffast-math reorders the evaluation" in done.stderr

@@ -25,7 +25,7 @@ from cips_verify.simulate.clock import Clock
 from cips_verify.simulate.engine import requests as python_requests
 from cips_verify.simulate.policies import canonical
 
-from .conftest import PROVED, STRICT, run, write
+from .conftest import PROVED, STRICT, run, write_shim
 from .points import boundary_points, to_format
 
 
@@ -125,8 +125,7 @@ def test_an_infinite_horizon_exports_no_open_loop_schedule(run_check, spec_text,
     assert not {"TAU_STAR_S", "TRIGGER_TIME_S", "TRIGGER_TICKS"} & {c.name for c in p.constants}
     header = files(p)["bounded_drift.h"]
     assert "next_request_tick" not in header and "no request is ever needed" in header
-    directory = write(p, tmp_path)
-    run([gcc, *STRICT, "-c", str(directory / "bounded_drift.c"), "-o", str(tmp_path / "bounded_drift.o")])
+    run([gcc, *STRICT, "-c", str(write_shim(p, tmp_path)), "-o", str(tmp_path / "bounded_drift.o")])
 
 
 def test_zero_latency_takes_effect_at_once(run_check, spec_text, compile_library):

@@ -45,7 +45,7 @@ def test_round_to_nearest_accepts_an_unsafe_point_that_the_sound_export_rejects(
 
     directory = write(plan_of("composition"), tmp_path)
     (directory / "main.c").write_text(HARNESS.format(naive=naive, c1=c1.hex()))
-    run([gcc, *STRICT, "-O2", str(directory / "main.c"), str(directory / "composition.c"), "-o", str(directory / "main")])
+    run([gcc, *STRICT, "-O2", str(directory / "main.c"), "-o", str(directory / "main")])
     naive_says, ours_says = run([str(directory / "main")]).stdout.split()
     assert naive_says == "1", "the naive export should accept the unsafe point (that is the bug it has)"
     assert ours_says == "0", "the sound export must reject it"
