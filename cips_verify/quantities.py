@@ -22,6 +22,7 @@ from .numbers import show
 from .spec.types import S
 
 if TYPE_CHECKING:
+    from .sos.horizons import SosHorizon
     from .sos.pieces import SosPiece
 
 
@@ -46,6 +47,7 @@ class Quantities:
     min_inter_request: sympy.Rational | None  # closed loop: shortest time between two requests
     trajectory_exit: Binding | None  # exact first exit of the explicit trajectory from A
     sos: tuple["SosPiece", ...] = ()  # SOS inner sets of the pieces without an exact rule (issue 4)
+    sos_horizons: tuple["SosHorizon", ...] = ()  # their certified exits from the reset (issue 12)
     notes: tuple[str, ...] = ()  # why a horizon is not known exactly (shown where it is reported unknown)
 
 
@@ -166,6 +168,24 @@ def _sos_pieces(model: Model, radii: tuple[sympy.Expr, ...]) -> tuple["SosPiece"
     return tuple(under_approximate(model, p, radii[p.index]) for p in pending)
 
 
+def _sos_horizons(model: Model, sos: tuple["SosPiece", ...]) -> tuple["SosHorizon", ...]:
+    """The certified exits from the reset point for the SOS pieces (`sos.horizons`, issue 12)."""
+    if model.reset_point is None or not sos:
+        return ()
+    from .sos.horizons import horizon
+
+    return tuple(horizon(model, model.pieces[sp.index], sp.constraints) for sp in sos)
+
+
+def _sos_exit(found) -> Crossing | Undetermined:
+    """A certified exit as the crossing its lower end stands for (a bracket, not an exact value)."""
+    if found is None:
+        return Undetermined("the constraint has no certified SOS inner set, so no sampled horizon")
+    if isinstance(found, str):
+        return Undetermined(found)
+    return found.crossing
+
+
 def _robust_region(model: Model, sos: tuple["SosPiece", ...]) -> tuple[sympy.Expr, ...] | None:
     """The exact erosions, and for the other pieces their certified SOS inner sets (Def 3.2, E7)."""
     if not any(isinstance(p.erosion, erosion.NotExact) for p in model.pieces):
@@ -214,9 +234,13 @@ def derive(model: Model) -> Quantities:
     sos = _sos_pieces(model, radii)
     robust = _robust_region(model, sos)
     notes: list[str] = []
-    tau_pieces = tuple(_note(_horizon(model, p, sympy.Integer(0)), notes) for p in model.pieces)
+    certified = _sos_horizons(model, sos)
+    exits = {h.index: h for h in certified}
+    tau_pieces = tuple(_note(_sos_exit(exits[p.index].admissible) if p.index in exits else _horizon(model, p, sympy.Integer(0)),
+                             notes) for p in model.pieces)
     tau_star = _earliest([(c, p.index) for c, p in zip(tau_pieces, model.pieces)])
-    tau_robust = _earliest([(_note(_horizon(model, p, radii[p.index]), notes), p.index) for p in model.pieces])
+    tau_robust = _earliest([(_note(_sos_exit(exits[p.index].robust) if p.index in exits else _horizon(model, p, radii[p.index]),
+                                   notes), p.index) for p in model.pieces])
     dt = model.sample_period
     tau_dt = trigger = trigger_sample = min_gap = None
     if tau_robust is not None and not tau_robust.crossing.infinite:
@@ -237,7 +261,8 @@ def derive(model: Model) -> Quantities:
         )
     return Quantities(radii=radii, robust_region=robust, tau_star=tau_star, tau_pieces=tau_pieces,
                       tau_robust=tau_robust, tau_dt=tau_dt, trigger_time=trigger, trigger_sample=trigger_sample,
-                      min_inter_request=min_gap, trajectory_exit=exit_time, sos=sos, notes=tuple(notes))
+                      min_inter_request=min_gap, trajectory_exit=exit_time, sos=sos, sos_horizons=certified,
+                      notes=tuple(notes))
 
 
 def _require_real(model: Model, radii: tuple[sympy.Expr, ...]) -> None:

@@ -27,6 +27,7 @@ from ..sos.polys import to_terms
 from ..sos.verify import failure
 from .base import Context, Meta, Outcome, Result, Sent, Verdict, result
 from .queries import displacement, holds, shifted
+from .refutation import sign
 
 SOS = Meta("erosion.sos", "the SOS inner sets of the non-convex constraints are sound", "Def 3.2", "E1, E7", "lem-4.2")
 NLSAT_DIMENSION = 2  # nlsat decides ball-in-ball inclusions up to 2-D and times out from 3-D (anchors)
@@ -61,29 +62,32 @@ def evidence(ctx: Context, piece, radius: sympy.Expr) -> tuple[Certificate, tupl
 
 
 def certified(ctx: Context, piece, query: Query, certificate: Certificate, region: tuple[sympy.Expr, ...],
-              radius: sympy.Expr, note: str = "") -> Sent:
+              radius: sympy.Expr, note: str = "", constraint: sympy.Expr | None = None) -> Sent:
     """The exact check of `certificate` for `query`, as the evidence of one query.
 
     The claim is compared with the piece first (constraint, norm, region, a radius at least r),
-    so a certificate of some other statement cannot pass.
+    so a certificate of some other statement cannot pass. `constraint` replaces the piece's own
+    when the claim is about another polynomial of it (the q of its SOS inner set, issue 12).
     """
     start = time.monotonic()
-    why = _mismatch(ctx, piece, certificate, region, radius) or failure(certificate)
+    expr = piece.expr if constraint is None else constraint
+    why = _mismatch(ctx, expr, certificate, region, radius) or failure(certificate)
     return Sent(query.name, "unsat", "unsat" if why is None else "unknown", f"exact certificate: {certificate.method}{note}",
                 time.monotonic() - start, to_smt2(query), why or "", certificate.to_json())
 
 
-def _mismatch(ctx: Context, piece, certificate: Certificate, region, radius: sympy.Expr) -> str | None:
+def _mismatch(ctx: Context, expr: sympy.Expr, certificate: Certificate, region, radius: sympy.Expr) -> str | None:
     claim, model = certificate.claim, ctx.model
-    if claim.constraint != to_terms(piece.expr, model.symbols):
+    if claim.constraint != to_terms(expr, model.symbols):
         return "the certificate is for another constraint"
     if claim.norm != model.norm.kind or claim.coordinates != tuple(s.name for s in model.symbols):
         return "the certificate is for another space or norm"
     if claim.region != tuple(to_terms(e, model.symbols) for e in region):
         return "the certificate is for another region"
     bound = sympy.Rational(claim.radius.numerator, claim.radius.denominator)
-    if radius.is_Rational and bound < radius:
-        return f"the certificate's radius {show(bound)} is below r = {show(radius)}"
+    above = sign(bound - radius)
+    if above is None or above < 0:
+        return f"the certificate's radius {show(bound)} is not shown to be at least r = {show(radius)}"
     return None
 
 

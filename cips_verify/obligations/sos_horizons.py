@@ -1,0 +1,271 @@
+"""Horizons and the trigger from the reset when some constraint has only an SOS inner set (issue 12).
+
+The same statements as `horizons.py` (Def 3.4, Thm 4.1, Thm 4.8; ERRATA E1, E8, E10), with the
+evidence the exact class cannot give: for a constraint without an exact rule, "the worst case is
+still inside at radius rho" is an exact ball-containment certificate (`sos.distance`, checked by
+`sos.verify` through `sos_erosion.certified`, so the claim is compared with the constraint, the
+pinned reset and the radius first), and "it can be outside at radius rho" is an exact rational
+witness u with |u| <= rho and g(reset + u) < 0 (for the inner set: q < 0, or a point beyond one
+of its box faces). Constraints with an exact rule keep their z3 queries (`queries.reach`).
+
+tau* is a certified bracket [tau_lo, tau_hi] here, not an exact value; the trigger uses tau_lo
+(`quantities.derive`), so "its sample takes effect in time" rests on the lower end and "the next
+sample is too late" on the upper one: when the next sample falls inside the bracket the trigger
+is unknown, never guessed. tau_dt is the first sample at which the worst case can leave the SOS
+robust set, the runtime's own trigger region; a reset outside that under-approximation refutes
+nothing (ERRATA E6, `refutation`).
+"""
+
+from __future__ import annotations
+
+import time
+from fractions import Fraction
+
+import sympy
+
+from ..backends.base import Query
+from ..backends.z3_backend import to_smt2
+from ..numbers import show
+from ..quantities import takes_effect, trigger_rule
+from ..sos.horizons import Exit, SosHorizon
+from .base import Context, Meta, Outcome, Result, Sent, Verdict, discharge, result
+from .queries import reach
+from .refutation import sign, truth
+from .sos_erosion import certified
+
+
+def _exits(ctx: Context, robust: bool) -> dict[int, Exit | str | None]:
+    return {h.index: (h.robust if robust else h.admissible) for h in ctx.quantities.sos_horizons}
+
+
+def _shown(c) -> str:
+    return f"[{show(c.lo)}, {show(c.hi)}]"
+
+
+def _constraint(ctx: Context, index: int, robust: bool) -> sympy.Expr:
+    """The polynomial an exit's certificate is about: g itself, or the q of its inner set."""
+    if not robust:
+        return ctx.model.pieces[index].expr
+    return next(sp.constraints[0] for sp in ctx.quantities.sos if sp.index == index)
+
+
+def _pinned(ctx: Context) -> tuple[sympy.Expr, ...]:
+    """The reset as the certificate's region: x_i - x0_i >= 0 and x0_i - x_i >= 0."""
+    return tuple(e for x, v in zip(ctx.model.symbols, ctx.model.reset_point) for e in (x - v, v - x))
+
+
+def _rational(v: Fraction) -> sympy.Rational:
+    return sympy.Rational(v.numerator, v.denominator)
+
+
+def _at_most(a: sympy.Expr, b: sympy.Expr) -> bool:
+    s = sign(b - a)
+    return s is not None and s >= 0
+
+
+def _record(name: str, expect: str, status: str, engine: str, query: Query, reason: str = "", seconds: float = 0.0) -> Sent:
+    return Sent(name, expect, status, engine, seconds, to_smt2(query), reason)
+
+
+def inside(ctx: Context, index: int, robust: bool, radius: sympy.Expr, name: str) -> list[Sent]:
+    """The reset's ball of this radius stays in the constraint (or its inner set): the SOS
+    certificate at rho_lo >= radius, and for the inner set each box face's exact slack."""
+    model, found = ctx.model, _exits(ctx, robust)[index]
+    g = _constraint(ctx, index, robust)
+    query = reach(model, model.reset_point, radius, (g,), name, "unsat")
+    if not isinstance(found, Exit) or found.evidence is None or found.evidence.inside is None:
+        return [_record(name, "unsat", "unknown", "none", query, "no certified exit")]
+    if not _at_most(radius, _rational(found.evidence.inside.radius)):
+        return [_record(name, "unsat", "unknown", "none", query,
+                        f"the radius {show(radius)} exceeds the certified rho_lo = {show(found.rho_lo)}")]
+    out = [certified(ctx, model.pieces[index], query, found.evidence.inside.certificate, _pinned(ctx), radius,
+                     " (ball around the reset)", constraint=g)]
+    if robust:
+        faces = next(sp.constraints[1:] for sp in ctx.quantities.sos if sp.index == index)
+        out += [_face(ctx, face, radius, f"{name}: box face {face} >= 0") for face in faces]
+    return out
+
+
+def _face(ctx: Context, face: sympy.Expr, radius: sympy.Expr, name: str) -> Sent:
+    """a.x0 + b >= radius |a|_*: the ball stays on the inner side of a box face, exactly."""
+    model = ctx.model
+    query = reach(model, model.reset_point, radius, (face,), name, "unsat")
+    poly = sympy.Poly(face, *model.symbols)
+    normal = tuple(poly.coeff_monomial(s) for s in model.symbols)
+    slack = face.subs(dict(zip(model.symbols, model.reset_point)))
+    holds = _at_most(radius * model.norm.dual(normal), slack)
+    return _record(name, "unsat", "unsat" if holds else "unknown", "exact: slack >= r |a|_*", query,
+                   "" if holds else "the face is within the radius")
+
+
+def outside(ctx: Context, index: int, robust: bool, radius: sympy.Expr, name: str) -> Sent:
+    """Some drift of norm at most `radius` leaves the constraint (or its inner set): the exact
+    witness of the bracket's upper end, or a point just beyond the nearest box face."""
+    model, found = ctx.model, _exits(ctx, robust)[index]
+    g = _constraint(ctx, index, robust)
+    query = reach(model, model.reset_point, radius, (g,), name, "sat")
+    if not isinstance(found, Exit):
+        return _record(name, "sat", "unknown", "none", query, "no certified exit")
+    if found.face is not None:
+        return _beyond_face(ctx, index, radius, name)
+    witness = found.evidence.outside
+    bound = _rational(witness.radius)
+    if not _at_most(bound, radius):
+        return _record(name, "sat", "unknown", "none", query,
+                       f"the radius {show(radius)} is below the certified rho_hi = {show(bound)}")
+    u = tuple(_rational(v) for v in witness.displacement)
+    point = tuple(a + b for a, b in zip(model.reset_point, u))
+    value = sympy.expand(g.subs(dict(zip(model.symbols, point))))
+    ok = value < 0 and truth(model.norm.within(u, bound)) is True
+    text = f"u = ({', '.join(show(v) for v in u)}), |u| <= {show(bound)}: {show(value)} < 0 at the reset + u"
+    return _record(name, "sat", "sat" if ok else "unknown", "exact witness (rational arithmetic)", query, text)
+
+
+def _beyond_face(ctx: Context, index: int, radius: sympy.Expr, name: str) -> Sent:
+    """A rational point past the nearest box face of the inner set, within `radius` (axis faces,
+    so the drift is along one axis and its norm is its length under every norm but a weighted one)."""
+    model = ctx.model
+    faces = next(sp.constraints[1:] for sp in ctx.quantities.sos if sp.index == index)
+    query = reach(model, model.reset_point, radius, faces, name, "sat")
+    if model.norm.kind == "weighted":
+        return _record(name, "sat", "unknown", "none", query, "a box-face witness under a weighted norm")
+    subs = dict(zip(model.symbols, model.reset_point))
+    for face in faces:
+        poly = sympy.Poly(face, *model.symbols)
+        axis = next(i for i, s in enumerate(model.symbols) if poly.coeff_monomial(s) != 0)
+        direction = -sympy.sign(poly.coeff_monomial(model.symbols[axis]))
+        slack = face.subs(subs) / abs(poly.coeff_monomial(model.symbols[axis]))
+        step = _between(slack, radius)
+        if step is None:
+            continue
+        u = tuple(direction * step if i == axis else sympy.Integer(0) for i in range(len(model.symbols)))
+        point = tuple(a + b for a, b in zip(model.reset_point, u))
+        if face.subs(dict(zip(model.symbols, point))) < 0:
+            return _record(name, "sat", "sat", "exact witness (rational arithmetic)", query,
+                           f"u = ({', '.join(show(v) for v in u)}) crosses the box face {face} >= 0")
+    return _record(name, "sat", "unknown", "none", query, "no box face within the radius")
+
+
+def _between(low: sympy.Expr, high: sympy.Expr) -> sympy.Rational | None:
+    """A rational t with low < t <= high, when there is room."""
+    if not _at_most(low, high) or sign(high - low) == 0:
+        return None
+    for digits in range(3, 40):
+        t = sympy.Rational(Fraction(str(sympy.N((low + high) / 2, digits))))
+        if sign(t - low) == 1 and _at_most(t, high):
+            return t
+    return None
+
+
+def _exact_reach(ctx: Context, index: int, region, radius: sympy.Expr, name: str, expect: str) -> Query:
+    return reach(ctx.model, ctx.model.reset_point, radius, region, name, expect)
+
+
+def _evidence(ctx: Context, z3_queries: list[Query], exact: list[Sent]) -> Outcome:
+    """The exact evidence first, then the z3 queries of the constraints with an exact rule."""
+    start = time.monotonic()
+    outcome = discharge(ctx.backend, z3_queries, ctx.timeout_s) if z3_queries else Outcome(Verdict.PROVED)
+    outcome.sent = exact + outcome.sent
+    if outcome.verdict is Verdict.REFUTED:  # against a quantity we derived: our bug, never the spec's
+        outcome.verdict = Verdict.ERROR
+    for sent in exact:
+        if sent.status != sent.expect and outcome.verdict is Verdict.PROVED:
+            outcome.verdict = Verdict.UNKNOWN  # missing evidence; an under-approximation never refutes
+    outcome.seconds = time.monotonic() - start
+    return outcome
+
+
+def _summary(outcome: Outcome, proved: str, failed: str) -> str:
+    if outcome.verdict is Verdict.PROVED:
+        return proved
+    bad = next((s for s in outcome.sent if s.status != s.expect), None)
+    return failed if bad is None else f"{failed}: '{bad.name}' is {bad.status}, expected {bad.expect} ({bad.reason})"
+
+
+def _split(ctx: Context, robust: bool, at: sympy.Expr, what: str, binding: int | None, late: sympy.Expr | None,
+           late_what: str) -> Outcome:
+    """Inside at time `at` for every constraint; outside possible at `late` for the binding one."""
+    model, q = ctx.model, ctx.quantities
+    exits = _exits(ctx, robust)
+    z3_queries, exact = [], []
+    for p in model.pieces:
+        radius = p.modulus(at)
+        name = f"admissible[{p.index}]{' robust share' if robust else ''} holds {what}"
+        if p.index in exits:
+            exact += inside(ctx, p.index, robust, radius, name)
+        else:
+            region = tuple(e for e in p.eroded(q.radii[p.index]) if e.free_symbols) if robust else (p.expr,)
+            z3_queries.append(_exact_reach(ctx, p.index, region or (sympy.Integer(1),), radius, name, "unsat"))
+    if late is not None and binding is not None:
+        p = model.pieces[binding]
+        name = f"admissible[{p.index}]{' robust share' if robust else ''} can fail {late_what}"
+        if binding in exits:
+            exact.append(outside(ctx, binding, robust, p.modulus(late), name))
+        else:
+            region = tuple(e for e in p.eroded(q.radii[p.index]) if e.free_symbols) if robust else (p.expr,)
+            z3_queries.append(_exact_reach(ctx, binding, region, p.modulus(late), name, "sat"))
+    return _evidence(ctx, z3_queries, exact)
+
+
+def check_continuous(ctx: Context, meta: Meta) -> Result:
+    q = ctx.quantities
+    if q.tau_star is None or q.tau_star.crossing.infinite:
+        return result(meta, None, Verdict.UNKNOWN, "no certified horizon: " + "; ".join(q.notes or ("not found",)))
+    c, b = q.tau_star.crossing, q.tau_star.piece
+    outcome = _split(ctx, False, c.lo, f"up to {show(c.lo)} s", b, c.hi, f"at {show(c.hi)} s")
+    name = ctx.model.pieces[b].constraint.text
+    text = (f"tau* in {_shown(c)} s (certified: a ball-containment certificate below, an exact witness above; "
+            f"the lower end is used for the trigger), binding '{name}'")
+    return result(meta, outcome, outcome.verdict, _summary(outcome, text, "the bracket for tau* was not proved"))
+
+
+def check_sampled(ctx: Context, meta: Meta) -> Result:
+    q, model = ctx.quantities, ctx.model
+    if q.tau_robust is None or q.tau_dt is None:
+        return result(meta, None, Verdict.UNKNOWN, "no certified sampled horizon: " + "; ".join(q.notes or ("not found",)))
+    if q.tau_dt == 0:
+        return result(meta, None, Verdict.UNKNOWN, "the reset is outside the SOS robust set (an under-approximation, "
+                      "so this refutes nothing; regeneration.axiom decides it against the true erosion)")
+    dt = model.sample_period
+    k = int(q.tau_dt / dt)
+    outcome = _split(ctx, True, q.tau_dt - dt, f"at the sample {show(q.tau_dt - dt)} s", q.tau_robust.piece,
+                     q.tau_dt, f"at the sample {show(q.tau_dt)} s")
+    text = (f"tau_dt = {show(q.tau_dt)} s (sample {k}): the worst case leaves the robust region in "
+            f"{_shown(q.tau_robust.crossing)} s")
+    return result(meta, outcome, outcome.verdict, _summary(outcome, text, f"tau_dt = {show(q.tau_dt)} s was not proved"))
+
+
+def check_trigger(ctx: Context, meta: Meta) -> Result:
+    """The trigger from tau*'s lower end: its latest sample takes effect in time (every
+    constraint inside), the next sample too late (the binding one's witness); with
+    `next_sample` also the trigger itself and any later instant (as `horizons.check_trigger`)."""
+    q, model = ctx.quantities, ctx.model
+    if q.trigger_time is None:
+        return result(meta, None, Verdict.UNKNOWN, "no certified horizon: " + "; ".join(q.notes or ("not found",)))
+    dt, b = model.sample_period, q.tau_star.piece
+    sample = q.trigger_sample
+    runs = [(takes_effect(model, sample), f"for a request at {show(sample)} s",
+             takes_effect(model, sample + dt), f"for a request at the next sample {show(sample + dt)} s")]
+    if model.spec.timing.takes_effect == "next_sample" and q.trigger_time != sample:
+        lands = takes_effect(model, q.trigger_time)
+        runs.append((lands, f"for a request at {show(q.trigger_time)} s", lands + dt,
+                     f"for any request after {show(q.trigger_time)} s"))
+    outcome = Outcome(Verdict.PROVED)
+    for at, what, late, late_what in runs:
+        part = _split(ctx, False, at, f"when {what} takes effect at {show(at)} s", b, late,
+                      f"when {late_what} takes effect at {show(late)} s")
+        outcome.sent += part.sent
+        outcome.seconds += part.seconds
+        if part.verdict is not Verdict.PROVED and outcome.verdict is Verdict.PROVED:
+            outcome.verdict = part.verdict
+    text = (f"trigger = {trigger_rule(model)} = {show(q.trigger_time)} s from tau*'s certified lower end; latest sample "
+            f"{show(sample)} s (takes effect at {show(takes_effect(model, sample))} s; the next sample would be too late)")
+    return result(meta, outcome, outcome.verdict, _summary(outcome, text, "the trigger time was not proved"))
+
+
+def applies(ctx: Context) -> bool:
+    """Whether the horizons rest on SOS exits (a reset point and some constraint without a rule)."""
+    return bool(ctx.quantities.sos_horizons)
+
+
+__all__ = ["SosHorizon", "applies", "check_continuous", "check_sampled", "check_trigger", "inside", "outside"]

@@ -1,0 +1,350 @@
+"""Certified distance from a point to the outside of one polynomial constraint (issue 12).
+
+For p(x0) > 0, d = dist(x0, {p < 0}) in the space's norm is bracketed by exact evidence:
+
+  - below, `Inside`: the closed ball B(x0, rho) lies in {p >= 0}, by an erosion certificate
+    (`certificate.Certificate`, checked by `verify.failure`, re-checkable by recheck's own
+    checker) whose region pins x to x0: premises x_i - x0_i >= 0 and x0_i - x_i >= 0. In the
+    scaled variables x = x0 + y, u = rho w its identity is
+
+        g(x0 + y + rho w) / kappa = sum_i y_i h_i  +  N(w) (1 - |w|^2) rho^2 / rho^2  +  S(w),
+
+    where sum_i y_i h_i = F(y, w) - F(0, w) is exact division, each y_i h_i is written as
+    ((h_i + 1)/2)^2 y_i + ((h_i - 1)/2)^2 (-y_i) (rank-one Gram matrices on the two pinning
+    premises), and N, S are SOS found by a small SDP in w alone (Putinar's certificate that
+    p(x0 + u) >= 0 on the ball; the max norm's box gets one multiplier per (r - u_i)(r + u_i)).
+    The sum norm is certified through the euclidean ball it lies in (as `verify.py` reads it):
+    a valid but looser lower end;
+  - above, `Outside`: an exact rational u with |u| <= rho_hi and p(x0 + u) < 0.
+
+The numeric nearest point (`nearest.py`) only says where to look. A ball radius just below the
+estimate is tried first and backed off until a certificate verifies, so the bracket is
+rho_hi / rho_lo - 1 ~ 1e-6 when the SOS relaxation is tight at that degree, wider otherwise.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from fractions import Fraction
+
+import numpy as np
+import sympy
+
+from .basis import monomials
+from .certificate import Block, Certificate, Claim, Matrix, Monomial, Multiplier, Terms, terms
+from .nearest import Estimate, estimate, norm_of
+from .verify import failure
+
+GRID = 2**60  # rounding grid of the SDP's Gram matrices (far below its slack)
+BACK_OFF = (2e-7, 5e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 5e-2, 0.2, 0.5)  # relative shrink of rho_lo
+OVERSHOOT = (1e-12, 1e-11, 1e-10, 1e-9, 1e-8, 1e-7, 1e-6)  # relative push of the witness beyond the boundary
+DIGITS = 13  # significant digits of the reported radii
+
+
+@dataclass(frozen=True, slots=True)
+class Space:
+    """What a distance is measured in: coordinate names, norm kind and (weighted) matrix."""
+
+    coordinates: tuple[str, ...]
+    norm: str
+    weights: Matrix | None = None
+
+    @property
+    def matrix(self) -> np.ndarray | None:
+        return None if self.weights is None else np.array([[float(v) for v in row] for row in self.weights])
+
+    def within(self, u: tuple[Fraction, ...], radius: Fraction) -> bool:
+        """|u| <= radius, exactly."""
+        if self.norm == "max":
+            return all(abs(v) <= radius for v in u)
+        if self.norm == "sum":
+            return sum(abs(v) for v in u) <= radius
+        return radius >= 0 and _quadratic(self, u) <= radius * radius
+
+    def upper(self, u: tuple[Fraction, ...]) -> Fraction:
+        """A short decimal rational at least |u| (exact for the polyhedral norms)."""
+        if self.norm == "max":
+            return max(abs(v) for v in u)
+        if self.norm == "sum":
+            return sum(abs(v) for v in u)
+        square = _quadratic(self, u)
+        value = _decimal(math.sqrt(float(square)), up=True)
+        while value * value < square:
+            value += Fraction(1, 10**DIGITS)
+        return value
+
+
+@dataclass(frozen=True, slots=True)
+class Inside:
+    """B(point, radius) lies in {p >= 0}: `certificate` proves it (verify.failure accepted it)."""
+
+    radius: Fraction
+    certificate: Certificate
+
+
+@dataclass(frozen=True, slots=True)
+class Outside:
+    """point + displacement is outside {p >= 0} (p < 0 exactly), |displacement| <= radius exactly."""
+
+    radius: Fraction
+    displacement: tuple[Fraction, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class Bracket:
+    """rho_lo = inside.radius <= d <= outside.radius = rho_hi, either end possibly missing."""
+
+    inside: Inside | None
+    outside: Outside | None
+    nearest: Estimate | None
+
+    @property
+    def width(self) -> Fraction | None:
+        if self.inside is None or self.outside is None:
+            return None
+        return self.outside.radius - self.inside.radius
+
+
+def value(p: Terms, point: tuple[Fraction, ...]) -> Fraction:
+    """p at an exact point."""
+    total = Fraction(0)
+    for mono, coeff in p:
+        term = coeff
+        for x, e in zip(point, mono):
+            term *= x**e
+        total += term
+    return total
+
+
+def locate(p: Terms, point: tuple[Fraction, ...], space: Space, reach: float) -> Estimate | None:
+    """The numeric nearest point of {p < 0} (a hint), or None when none is within reach."""
+    return estimate(p, tuple(float(v) for v in point), space.norm, space.matrix, reach)
+
+
+def bracket(p: Terms, point: tuple[Fraction, ...], space: Space, degree: int, reach: float) -> Bracket:
+    """The certified bracket of dist(point, {p < 0})."""
+    nearest = locate(p, point, space, reach)
+    if nearest is None:
+        return Bracket(None, None, None)
+    outside = escape(p, point, space, nearest, None)
+    inside = None
+    for shrink in BACK_OFF:
+        rho = _decimal(nearest.distance * (1 - shrink), up=False)
+        if rho <= 0:
+            break
+        inside = contained(p, point, space, rho, degree)
+        if inside is not None:
+            break
+    return Bracket(inside, outside, nearest)
+
+
+def escape(p: Terms, point: tuple[Fraction, ...], space: Space, nearest: Estimate,
+           radius: Fraction | None) -> Outside | None:
+    """An exact witness just beyond the nearest point found, within `radius` if given."""
+    for push in OVERSHOOT:
+        u = tuple(Fraction(float(v * (1 + push))) for v in nearest.displacement)
+        y = tuple(a + b for a, b in zip(point, u))
+        if value(p, y) >= 0:
+            continue
+        bound = space.upper(u) if radius is None else radius
+        if space.within(u, bound):
+            return Outside(bound, u)
+    return None
+
+
+def contained(p: Terms, point: tuple[Fraction, ...], space: Space, radius: Fraction, degree: int) -> Inside | None:
+    """An exact certificate that B(point, radius) lies in {p >= 0}, or None when none was found."""
+    if radius <= 0 or value(p, point) <= 0:
+        return None
+    n = len(point)
+    ys, ws = sympy.symbols(f"y0:{n}"), sympy.symbols(f"w0:{n}")
+    rho = sympy.Rational(radius.numerator, radius.denominator)
+    full = _poly(p, [sympy.Rational(c.numerator, c.denominator) + y + rho * w for c, y, w in zip(point, ys, ws)],
+                 (*ys, *ws))
+    target = {m[n:]: c for m, c in full.items() if not any(m[:n])}
+    kappa = _power_of_two(max(abs(c) for c in target.values()))
+    half = (max(degree, max(sum(m) for m in target)) + 1) // 2
+    balls = _balls(space, n)
+    numeric = _sdp({m: float(c / kappa) for m, c in target.items()}, balls, n, half)
+    if numeric is None:
+        return None
+    grams, sigma = numeric
+    ball_blocks, residual = [], {m: c / kappa for m, c in target.items()}
+    basis_n = monomials(n, half - 1)
+    for (poly, _), gram in zip(balls, grams):
+        g = [[_dyadic(v) for v in row] for row in (gram + gram.T) / 2]
+        for i, a in enumerate(basis_n):
+            for j, b in enumerate(basis_n):
+                for pm, coeff in poly.items():
+                    m = _add(_add(a, b), pm)
+                    residual[m] = residual.get(m, Fraction(0)) - g[i][j] * coeff
+        ball_blocks.append(g)
+    basis_s = monomials(n, half)
+    s = _project([[_dyadic(v) for v in row] for row in (sigma + sigma.T) / 2], basis_s, residual)
+    if s is None:
+        return None
+    pins = _pins(full, kappa, n)
+    multipliers = [*pins]
+    for (_, indices), g in zip(balls, ball_blocks):
+        scaled = tuple(tuple(v / (radius * radius) for v in row) for row in g)
+        multipliers.append(Multiplier(tuple(2 * n + k for k in indices), (Block(_lift(basis_n, n), scaled),)))
+    region = []
+    for i in range(n):
+        e = tuple(int(j == i) for j in range(n))
+        region.append(terms({e: Fraction(1), (0,) * n: -point[i]}))
+        region.append(terms({e: Fraction(-1), (0,) * n: point[i]}))
+    claim = Claim(space.coordinates, p, tuple(region), space.norm, radius, space.weights if space.norm == "weighted" else None)
+    certificate = Certificate(claim, point, (Fraction(1),) * n, radius, 1 / kappa, tuple(multipliers),
+                              (Block(_lift(basis_s, n), tuple(tuple(row) for row in s)),),
+                              f"SOS degree {2 * half} ball containment (CLARABEL)")
+    return None if failure(certificate) is not None else Inside(radius, certificate)
+
+
+def _balls(space: Space, n: int) -> list[tuple[dict[Monomial, Fraction], tuple[int, ...]]]:
+    """The displacement premises over w as products (1 - ...), with their indices among the
+    checker's displacement premises (max: (r - u_i)(r + u_i) = r^2 (1 - w_i^2))."""
+    zero = (0,) * n
+    if space.norm == "max":
+        return [({zero: Fraction(1), _unit(n, i, 2): Fraction(-1)}, (2 * i, 2 * i + 1)) for i in range(n)]
+    weights = space.weights if space.norm == "weighted" else tuple(
+        tuple(Fraction(int(i == j)) for j in range(n)) for i in range(n))
+    ball = {zero: Fraction(1)}
+    for i in range(n):
+        for j in range(n):
+            if weights[i][j]:
+                m = _add(_unit(n, i, 1), _unit(n, j, 1))
+                ball[m] = ball.get(m, Fraction(0)) - weights[i][j]
+    return [(ball, (0,))]
+
+
+def _sdp(target: dict[Monomial, float], balls, n: int, half: int) -> tuple[list[np.ndarray], np.ndarray] | None:
+    """N_k, S PSD with target = sum_k N_k ball_k + S, as far inside the cone as possible."""
+    import cvxpy as cp
+    import scipy.sparse as sp
+
+    basis_n, basis_s = monomials(n, half - 1), monomials(n, half)
+    rows: dict[Monomial, int] = {}
+
+    def row(m: Monomial) -> int:
+        return rows.setdefault(m, len(rows))
+
+    def assemble(basis, poly) -> list[tuple[int, int, float]]:
+        return [(row(_add(_add(a, b), pm)), i + j * len(basis), float(c))
+                for i, a in enumerate(basis) for j, b in enumerate(basis) for pm, c in poly.items()]
+
+    parts = [(len(basis_n), assemble(basis_n, poly)) for poly, _ in balls]
+    parts.append((len(basis_s), assemble(basis_s, {(0,) * n: Fraction(1)})))
+    for m in target:
+        row(m)
+    b = np.zeros(len(rows))
+    for m, c in target.items():
+        b[rows[m]] = c
+    slack = cp.Variable()
+    variables, lhs, constraints = [], 0, [slack <= 1]
+    for size, entries in parts:
+        x = cp.Variable((size, size), symmetric=True)
+        r, c, v = zip(*entries)
+        a = sp.csr_matrix((np.array(v), (r, c)), shape=(len(rows), size * size))
+        lhs = lhs + a @ cp.vec(x, order="F")
+        constraints.append(x >> slack * np.eye(size))
+        variables.append(x)
+    constraints.append(lhs == b)
+    problem = cp.Problem(cp.Maximize(slack), constraints)
+    try:
+        problem.solve(solver="CLARABEL", tol_gap_abs=1e-12, tol_gap_rel=1e-12, tol_feas=1e-12, max_iter=200)
+    except cp.error.SolverError:
+        return None
+    if slack.value is None or slack.value <= 0 or any(x.value is None for x in variables):
+        return None
+    return [np.array(x.value) for x in variables[:-1]], np.array(variables[-1].value)
+
+
+def _project(sigma: list[list[Fraction]], basis: list[Monomial], residual: dict[Monomial, Fraction]):
+    """S moved exactly onto the identity: each monomial's gap spread over its Gram entries."""
+    slots: dict[Monomial, list[tuple[int, int]]] = {}
+    for i, a in enumerate(basis):
+        for j, b in enumerate(basis):
+            slots.setdefault(_add(a, b), []).append((i, j))
+    for m in set(residual) | set(slots):
+        where = slots.get(m, [])
+        gap = residual.get(m, Fraction(0)) - sum((sigma[i][j] for i, j in where), Fraction(0))
+        if gap == 0:
+            continue
+        if not where:
+            return None
+        share = gap / len(where)
+        for i, j in where:
+            sigma[i][j] += share
+    return sigma
+
+
+def _pins(full: dict[Monomial, Fraction], kappa: Fraction, n: int) -> list[Multiplier]:
+    """F(y, w) - F(0, w) = sum_i y_i h_i as SOS multipliers of the pinning premises y_i, -y_i."""
+    out = []
+    for i in range(n):
+        # the monomials whose first y-variable is y_i, divided by y_i
+        h = {}
+        for m, c in full.items():
+            first = next((k for k in range(n) if m[k]), None)
+            if first == i:
+                h[tuple(e - (k == i) for k, e in enumerate(m))] = c / kappa
+        if not h:
+            continue
+        basis = ((0,) * (2 * n), *sorted(m for m in h if any(m)))
+        for premise, sign in ((2 * i, 1), (2 * i + 1, -1)):
+            # (h + sign)/2 over `basis`; its square's Gram is the outer product
+            v = [(h.get(basis[0], Fraction(0)) + sign) / 2, *(h[m] / 2 for m in basis[1:])]
+            out.append(Multiplier((premise,), (Block(basis, tuple(tuple(a * b for b in v) for a in v)),)))
+    return out
+
+
+def _poly(p: Terms, images: list[sympy.Expr], variables) -> dict[Monomial, Fraction]:
+    expr = sympy.Add(*[sympy.Rational(c.numerator, c.denominator) * sympy.Mul(*[x**e for x, e in zip(images, m)])
+                       for m, c in p])
+    poly = sympy.Poly(sympy.expand(expr), *variables)
+    return {tuple(m): Fraction(int(c.p), int(c.q)) for m, c in poly.terms() if c != 0}
+
+
+def _lift(basis: list[Monomial], n: int) -> tuple[Monomial, ...]:
+    """w-monomials as monomials over (y, w)."""
+    return tuple((0,) * n + m for m in basis)
+
+
+def _quadratic(space: Space, u: tuple[Fraction, ...]) -> Fraction:
+    n = len(u)
+    w = space.weights if space.norm == "weighted" else None
+    if w is None:
+        return sum(v * v for v in u)
+    return sum(u[i] * w[i][j] * u[j] for i in range(n) for j in range(n))
+
+
+def _decimal(x: float, up: bool) -> Fraction:
+    """x rounded to DIGITS significant digits, down or up."""
+    if x == 0:
+        return Fraction(0)
+    exponent = DIGITS - 1 - math.floor(math.log10(abs(x)))
+    scaled = Fraction(x) * Fraction(10) ** exponent
+    whole = math.ceil(scaled) if up else math.floor(scaled)
+    return Fraction(whole) / Fraction(10) ** exponent
+
+
+def _dyadic(v: float) -> Fraction:
+    return Fraction(round(float(v) * GRID), GRID)
+
+
+def _power_of_two(biggest: Fraction) -> Fraction:
+    k = Fraction(1)
+    while k < biggest:
+        k *= 2
+    while k / 2 >= biggest:
+        k /= 2
+    return k
+
+
+def _unit(n: int, i: int, power: int) -> Monomial:
+    return tuple(power if j == i else 0 for j in range(n))
+
+
+def _add(a: Monomial, b: Monomial) -> Monomial:
+    return tuple(x + y for x, y in zip(a, b))

@@ -1,0 +1,128 @@
+"""Horizons from a reset point for the constraints without an exact rule (issue 12).
+
+The worst case from the reset x0 at time s is the ball B(x0, w(s)); it leaves a closed set S
+at sup{s : w(s) <= d} with d = dist(x0, outside S) (Def 3.4; ERRATA E8, E9). For a constraint
+g >= 0 with an SOS inner set I = {q >= 0} n box, `distance.bracket` brackets d by exact
+evidence, for S = {g >= 0} (tau*) and for the q part of I (tau_dt); the box faces of I are
+halfspaces, whose distances are exact (slack / |e_i|_*). w is inverted exactly where
+`horizon.first_crossing` can (polynomials in h and sqrt(h)) and its bracket taken outward, so
+
+    tau_lo = w^-1(rho_lo) <= tau <= w^-1(rho_hi) = tau_hi.
+
+The lower ends are the ones safety uses (`quantities`: tau* = tau_lo for the trigger and the
+export); the obligations (`obligations/sos_horizons.py`) re-check each end against its evidence.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+
+import sympy
+
+from ..horizon import Crossing, exact_sign, first_crossing
+from ..model import Model, Piece
+from ..spec.types import S
+from .distance import Bracket, Space, bracket
+from .polys import rational, to_terms
+
+REACH = 2  # the search for an outside point reaches this many box diagonals from the reset
+
+
+@dataclass(frozen=True, slots=True)
+class Exit:
+    """The certified exit of the worst case from one set: distance bracket and time bracket."""
+
+    rho_lo: sympy.Rational  # B(x0, rho_lo) inside the set (evidence: `evidence.inside` or exact faces)
+    rho_hi: sympy.Rational | None  # some point within rho_hi is outside (None: the box face is nearer)
+    tau_lo: sympy.Expr
+    tau_hi: sympy.Expr
+    evidence: Bracket | None  # the SOS constraint's bracket (None when a box face is nearer)
+    face: sympy.Expr | None = None  # the nearest box face's exact distance, when nearer than q's
+
+    @property
+    def crossing(self) -> Crossing:
+        """As a `Crossing` whose value is the safe lower end (it is a bracket, not an exact value)."""
+        return Crossing(self.tau_lo, _down(self.tau_lo), _up(self.tau_hi))
+
+
+@dataclass(frozen=True, slots=True)
+class SosHorizon:
+    index: int  # into model.pieces
+    admissible: Exit | str  # the exit from {g >= 0}, or why it is not known
+    robust: Exit | str | None  # the exit from the inner set; None without an inner set
+
+
+def space_of(model: Model) -> Space:
+    weights = None
+    if model.norm.kind == "weighted":
+        weights = tuple(tuple(rational(v) for v in row) for row in model.norm.matrix.tolist())
+    return Space(tuple(s.name for s in model.symbols), model.norm.kind, weights)
+
+
+def horizon(model: Model, piece: Piece, inner: tuple[sympy.Expr, ...]) -> SosHorizon:
+    """The certified exits of the worst case from the piece and from its inner set `inner`
+    (q >= 0 first, then the box faces, as `sos.pieces` writes them; () without one)."""
+    admissible = _exit(model, piece, piece.expr, ())
+    robust = _exit(model, piece, inner[0], inner[1:]) if inner else None
+    return SosHorizon(piece.index, admissible, robust)
+
+
+def _exit(model: Model, piece: Piece, g: sympy.Expr, faces: tuple[sympy.Expr, ...]) -> Exit | str:
+    x0 = tuple(Fraction(int(v.p), int(v.q)) for v in model.reset_point)
+    terms = to_terms(g, model.symbols)
+    if terms is None:
+        return "the constraint has irrational coefficients"
+    if model.domain:
+        return "the distance to a non-linear constraint within a domain is not certified"
+    found = bracket(terms, x0, space_of(model), model.spec.sos.degree, _reach(model))
+    face = _nearest_face(model, faces)
+    if found.outside is None and face is None:
+        return "no point outside it was found near the reset (an infinite horizon is not certified)"
+    if found.inside is None:
+        return "no SOS certificate of a ball around the reset inside it was found"
+    lo = sympy.Rational(found.inside.radius.numerator, found.inside.radius.denominator)
+    hi = None if found.outside is None else sympy.Rational(found.outside.radius.numerator, found.outside.radius.denominator)
+    if face is not None and (hi is None or exact_sign(face - hi) < 0):
+        # a box face is nearer than any point of {q < 0} we know: the exit is through it, exactly
+        low = lo if exact_sign(face - lo) >= 0 else face
+        return Exit(low, hi, invert(piece, low, down=True), invert(piece, face, down=False), found, face)
+    return Exit(lo, hi, invert(piece, lo, down=True), invert(piece, hi, down=False), found)
+
+
+def invert(piece: Piece, radius: sympy.Expr, down: bool) -> sympy.Expr:
+    """sup{s : w(s) <= radius}, exactly when rational, else the end of its bracket on the safe
+    side (`down` for a lower bound)."""
+    found = first_crossing(sympy.expand(radius - piece.modulus(S)), S)
+    if found is None or found.infinite:
+        raise ValueError(f"w(s) = {piece.modulus(S)} cannot be inverted at {radius}")
+    if found.exact.is_Rational:
+        return found.exact
+    return found.lo if down else found.hi
+
+
+def _nearest_face(model: Model, faces: tuple[sympy.Expr, ...]) -> sympy.Expr | None:
+    """min over the box faces a.x + b >= 0 of (a.x0 + b) / |a|_*, exactly."""
+    subs = dict(zip(model.symbols, model.reset_point))
+    best = None
+    for face in faces:
+        poly = sympy.Poly(face, *model.symbols)
+        normal = tuple(poly.coeff_monomial(s) for s in model.symbols)
+        d = sympy.radsimp(face.subs(subs) / model.norm.dual(normal))
+        if best is None or exact_sign(d - best) < 0:
+            best = d
+    return best
+
+
+def _reach(model: Model) -> float:
+    box = model.spec.sos.box
+    diagonal = sum(float(hi - lo) ** 2 for lo, hi in box) ** 0.5
+    return REACH * diagonal
+
+
+def _down(v: sympy.Expr) -> sympy.Rational:
+    return v if v.is_Rational else Crossing.at(v).lo
+
+
+def _up(v: sympy.Expr) -> sympy.Rational:
+    return v if v.is_Rational else Crossing.at(v).hi

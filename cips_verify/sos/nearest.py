@@ -1,0 +1,132 @@
+"""A numeric estimate of the distance from a point to the outside of one constraint: a hint.
+
+dist(x0, {p < 0}) in the space's norm, for a polynomial p with p(x0) > 0: rays from x0 in many
+directions give a first sign change of p each (a cheap global screen of a non-convex set), and
+the best few are refined by SLSQP on min t subject to |u| <= t and p(x0 + u) <= 0. Nothing
+here is evidence: `distance.py` turns the estimate into an exact certificate below it and an
+exact witness above it, and either may fail (then the bracket is wider or unknown). Floats only.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .certificate import Terms
+
+RAYS = 768  # directions of the screen (half random, half a fixed lattice where n = 2)
+STEPS = 240  # samples along each ray
+REFINED = 6  # best rays refined by SLSQP
+
+
+@dataclass(frozen=True, slots=True)
+class Estimate:
+    """The nearest point found outside {p >= 0}: x0 + u, at norm `distance`."""
+
+    distance: float
+    displacement: np.ndarray
+
+
+def evaluator(p: Terms):
+    """p at many points at once, one monomial at a time (memory: points x degree)."""
+    degree = max((max(m) for m, _ in p), default=0)
+    terms = [(m, float(c)) for m, c in p]
+
+    def f(points: np.ndarray) -> np.ndarray:
+        powers = [np.ones_like(points)]
+        for _ in range(degree):
+            powers.append(powers[-1] * points)
+        out = np.zeros(len(points))
+        for m, c in terms:
+            term = np.full(len(points), c)
+            for i, e in enumerate(m):
+                if e:
+                    term = term * powers[e][:, i]
+            out += term
+        return out
+    return f
+
+
+def norm_of(u: np.ndarray, kind: str, weights: np.ndarray | None) -> float:
+    if kind == "max":
+        return float(np.max(np.abs(u)))
+    if kind == "sum":
+        return float(np.sum(np.abs(u)))
+    w = np.eye(len(u)) if weights is None else weights
+    return float(np.sqrt(max(u @ w @ u, 0.0)))
+
+
+def estimate(p: Terms, point: tuple[float, ...], kind: str, weights: np.ndarray | None, reach: float,
+             seed: int = 0) -> Estimate | None:
+    """The nearest point of {p < 0} within `reach` of `point`, or None when none was seen."""
+    n = len(point)
+    x0 = np.array(point, dtype=float)
+    f = evaluator(p)
+    directions = _directions(n, kind, weights, np.random.default_rng(seed))
+    steps = np.linspace(0.0, reach, STEPS + 1)[1:]
+    samples = x0[None, None, :] + steps[None, :, None] * directions[:, None, :]
+    values = f(samples.reshape(-1, n)).reshape(len(directions), STEPS)
+    negative = values < 0
+    hit = negative.any(axis=1)
+    if not hit.any():
+        return None
+    first = np.where(hit, negative.argmax(axis=1), STEPS)
+    order = np.argsort(first)[:REFINED]
+    best: Estimate | None = None
+    for k in order:
+        if not hit[k]:
+            continue
+        lo = steps[first[k] - 1] if first[k] > 0 else 0.0
+        hi = steps[first[k]]
+        for _ in range(60):  # bisection on the ray: p(x0 + lo d) >= 0 > p(x0 + hi d)
+            mid = (lo + hi) / 2
+            lo, hi = (mid, hi) if f((x0 + mid * directions[k])[None, :])[0] >= 0 else (lo, mid)
+        start = hi * directions[k]
+        found = _refine(f, x0, start, kind, weights)
+        for u in (start, found):
+            if u is not None and f((x0 + u)[None, :])[0] < 0:
+                d = norm_of(u, kind, weights)
+                if best is None or d < best.distance:
+                    best = Estimate(d, u)
+    return best
+
+
+def _directions(n: int, kind: str, weights: np.ndarray | None, rng) -> np.ndarray:
+    """Unit vectors of the norm: random ones, plus a fine circle in 2-D and the axes."""
+    parts = [rng.normal(size=(RAYS, n))]
+    if n == 2:
+        angles = np.linspace(0, 2 * np.pi, RAYS, endpoint=False)
+        parts.append(np.stack([np.cos(angles), np.sin(angles)], axis=1))
+    parts.append(np.vstack([np.eye(n), -np.eye(n)]))
+    d = np.vstack(parts)
+    scale = np.array([norm_of(v, kind, weights) for v in d])
+    return d / scale[:, None]
+
+
+def _refine(f, x0: np.ndarray, start: np.ndarray, kind: str, weights: np.ndarray | None) -> np.ndarray | None:
+    """min t over (u, t): |u| <= t (smooth form of the norm) and p(x0 + u) <= 0, from `start`."""
+    from scipy.optimize import minimize
+
+    n = len(x0)
+    w = np.eye(n) if weights is None else weights
+
+    def inside(z: np.ndarray) -> np.ndarray:
+        u, t = z[:n], z[n]
+        if kind == "max":
+            return np.concatenate([t - u, t + u])
+        if kind == "sum":
+            v = z[n + 1:]
+            return np.concatenate([v - u, v + u, [t - v.sum()]])
+        return np.array([t * t - u @ w @ u, t])
+
+    extra = np.abs(start) if kind == "sum" else np.empty(0)
+    z0 = np.concatenate([start, [norm_of(start, kind, weights)], extra])
+    constraints = [{"type": "ineq", "fun": inside},
+                   {"type": "ineq", "fun": lambda z: -f((x0 + z[:n])[None, :])}]
+    try:
+        out = minimize(lambda z: z[n], z0, method="SLSQP", constraints=constraints,
+                       options={"maxiter": 200, "ftol": 1e-15})
+    except (ValueError, ArithmeticError):
+        return None
+    return out.x[:n] if np.all(np.isfinite(out.x)) else None
