@@ -46,11 +46,14 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"cips-verify {__version__}")
     parser.add_argument("--debug", action="store_true", help="print the traceback of an internal error (exit 4)")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=Parser)
-    check = sub.add_parser("check", help="prove every obligation of one or more specs")
+    check = sub.add_parser("check", help="prove every obligation of one or more specs",
+                           description="Prove every obligation of each spec (erosion, sampling and latency safety, the "
+                                       "regeneration axiom, the horizons and the trigger time) with z3 and exact checks, or "
+                                       "print a counterexample; exit 0 only when everything is proved.")
     check.add_argument("paths", nargs="+", help="spec files, or directories of *.yaml specs")
     check.add_argument("--format", choices=("text", "json", "junit", "sarif", "html"), default="text")
     check.add_argument("--output", "-o", help="write the report to this file instead of stdout")
-    check.add_argument("--timeout", type=seconds, default=10.0, help="seconds per obligation's solver queries (default 10)")
+    check.add_argument("--timeout", type=seconds, default=10.0, help="each obligation's budget in seconds, shared by its solver queries (default 10)")
     check.add_argument("--no-timings", action="store_true", help="omit seconds from the text report")
     check.add_argument("--jobs", "-j", type=int, default=1, help="check specs in N parallel processes (default 1)")
     check.add_argument("--progress", action="store_true", help="show progress on stderr (default: when it is a terminal)")

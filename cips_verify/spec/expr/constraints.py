@@ -12,7 +12,7 @@ import sympy
 from ...errors import Location, SpecError
 from ..types import Constraint
 from .parser import _Parser
-from .tokens import RELATIONS, Token, _origin, _quote, tokenize
+from .tokens import RELATIONS, Token, _Origin, _origin, _quote, tokenize
 
 
 def parse_constraint(
@@ -39,6 +39,7 @@ def parse_constraint(
             path or None,
             "Write a comparison such as 'gap >= 3'.",
         )
+    _refuse_reversed(text, tokens, relations, origin, path)
     if len(relations) > 1:
         raise SpecError(
             f"{_quote(text)} chains {len(relations)} comparisons; a constraint has exactly one",
@@ -67,6 +68,25 @@ def parse_constraint(
             f"A constraint restricts the coordinates ({allowed}); remove it or fix the names.",
         )
     return Constraint(text=text.strip(), expr=expr, relation=relation, location=whole)
+
+
+# two comparison characters written the wrong way round, and what was meant
+REVERSED = {"=>": ">=", "=<": "<="}
+
+
+def _refuse_reversed(text: str, tokens: list[Token], relations: list[int], origin: _Origin, path: str) -> None:
+    """`gap => 3` tokenizes as '=' then '>', which reads as two comparisons; say what was meant."""
+    for first, second in zip(relations, relations[1:]):
+        a, b = tokens[first], tokens[second]
+        written = a.text + b.text
+        if second == first + 1 and b.offset == a.offset + len(a.text) and written in REVERSED:
+            fixed = (text[: a.offset] + REVERSED[written] + text[b.offset + len(b.text) :]).strip()
+            raise SpecError(
+                f"{_quote(text)} uses '{written}', which is not a comparison",
+                origin.at(a.offset),
+                path or None,
+                f"Did you mean '{REVERSED[written]}'? Write {_quote(fixed)}.",
+            )
 
 
 def _region_name(path: str) -> str:

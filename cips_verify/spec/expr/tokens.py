@@ -87,8 +87,20 @@ def _quote(text: str, limit: int = 60) -> str:
     return repr(text if len(text) <= limit else text[: limit - 3] + "...")
 
 
+# YAML's special floats (YAML 1.1 and 1.2): `.nan`, `.inf`, `-.inf` and their capitalisations
+_YAML_SPECIAL = re.compile(r"\s*[-+]?\.(?:(?P<inf>inf|Inf|INF)|nan|NaN|NAN)\s*")
+
+
 def tokenize(text: str, origin: _Origin) -> list[Token]:
     """Split `text` into tokens, refusing any character outside the grammar's alphabet."""
+    special = _YAML_SPECIAL.fullmatch(text)
+    if special:
+        what = "infinity" if special.group("inf") else "not-a-number"
+        raise origin.error(
+            f"{_quote(text)} is YAML's {what}; every number in a spec is finite and exact",
+            0,
+            "Write a finite decimal or fraction, e.g. '8.5' or '1/30'.",
+        )
     tokens: list[Token] = []
     position = 0
     while position < len(text):
