@@ -133,6 +133,9 @@ MUTATIONS: dict[str, Callable[[dict], None]] = {
     "sos": _set("sos", {"degree": 4, "box": {"gap": [0, 30]}}),
     "sos without box": _set("sos", {"degree": 4}),
     "trajectory": _set("trajectory", {"gap": "20 - 8.5*s"}),
+    "infinite window": _set("window", float("inf")),
+    "minus infinity in the reset": _set("regeneration.reset", {"gap": float("-inf")}),
+    "a huge lipschitz constant": _set("drift", {"lipschitz": 1e16}),
 }
 
 # loader-only rules: the schema accepts these, the loader refuses them (listed in the README)
@@ -144,6 +147,7 @@ LOADER_ONLY: dict[str, Callable[[dict], None]] = {
     "unknown name in a constraint": _set("admissible", ["speed >= 3"]),
     "a string that is not a number": _set("window", "forever"),
     "a string that is not positive": _set("timing.sample_period", "1 - 1"),
+    "not-a-number": _set("drift", {"lipschitz": float("nan")}),  # NaN passes every JSON Schema bound
 }
 
 
