@@ -4,8 +4,9 @@ For each such constraint the robust region holds {x in box : q(x) >= 0} (quantit
 `sos.pieces`). It is proved sound only by the exact certificate check (`sos.verify`: a rational
 polynomial identity and exact PSD Gram matrices): no x in it and |u| <= r_i has x + u outside
 the constraint. An irrational r_i is replaced by a rational bound the certificate uses, and the
-solver proves the bound. Where nlsat can decide the same inclusion (2-D, within the timeout), z3
-is asked as well and both answers are reported; they must not disagree.
+solver proves the bound. Nothing that is not evidence runs here (issue 12): no z3 second opinion
+on a verified certificate (nlsat times out on it even in 2-D) and no Monte Carlo volume ratio;
+`sos.volume.volume_ratio` measures an inner set on request (`benchmarks/sos_bench.py`).
 
 `certified` is shared with `erosion.soundness`: balls and halfspaces above 2-D, where nlsat
 times out, are discharged by their exact identity certificates in the same way.
@@ -31,8 +32,6 @@ from .refutation import sign
 
 SOS = Meta("erosion.sos", "the SOS inner sets of the non-convex constraints are sound", "Def 3.2", "E1, E7", "lem-4.2")
 NLSAT_DIMENSION = 2  # nlsat decides ball-in-ball inclusions up to 2-D and times out from 3-D (anchors)
-VOLUME_SAMPLES = 1000
-CROSS_CHECK_S = 5.0  # z3's second opinion on a verified certificate gets at most this budget
 
 
 def inclusion(ctx: Context, piece, region: tuple[sympy.Expr, ...], radius: sympy.Expr, name: str) -> Query:
@@ -141,22 +140,6 @@ def _piece(ctx: Context, sp, piece, name: str, outcome: Outcome) -> str:
     solved = sum(a.solve_seconds for a in inner.attempts)
     texts.append(f"inner set {{x in box : q(x) >= 0}}, {inner.describe()}; SDP {solved:.2f} s, "
                  f"exact check {exact.seconds:.2f} s: {'verified' if exact.status == 'unsat' else exact.reason}")
-    if len(ctx.model.symbols) <= NLSAT_DIMENSION:
-        # a second opinion, reported in the summary but not part of the evidence: the verdict
-        # rests on the exact certificate, and an answer that depends on the machine's speed
-        # (a timeout) must not make certificate files differ between machines
-        answer = ctx.backend.solve(query, min(ctx.timeout_s, CROSS_CHECK_S))
-        if answer.status == "sat":  # a certificate the checker accepts cannot have a counterexample
-            outcome.verdict = _worse(outcome.verdict, Verdict.ERROR)
-            texts.append("z3 found a counterexample to a verified certificate: an internal error, please report it")
-        else:
-            texts.append("z3 agrees (unsat)" if answer.status == "unsat" else f"z3 cross-check: {answer.status} ({answer.reason})")
-    else:
-        texts.append(f"z3 not asked: nlsat does not decide such inclusions above {NLSAT_DIMENSION}-D")
-    if exact.status == "unsat":
-        from ..sos.volume import volume_ratio
-
-        texts.append(volume_ratio(certificate, samples=VOLUME_SAMPLES).describe())
     return f"{name}: " + "; ".join(texts)
 
 

@@ -7,11 +7,10 @@ For p(x0) > 0, d = dist(x0, {p < 0}) in the space's norm is bracketed by exact e
     checker) whose region pins x to x0: premises x_i - x0_i >= 0 and x0_i - x_i >= 0. In the
     scaled variables x = x0 + y, u = rho w its identity is
 
-        g(x0 + y + rho w) / kappa = sum_i y_i h_i  +  N(w) (1 - |w|^2) rho^2 / rho^2  +  S(w),
+        g(x0 + y + rho w) / kappa = sum_i y_i h_i(y, w)  +  N(w) (1 - |w|^2)  +  S(w),
 
-    where sum_i y_i h_i = F(y, w) - F(0, w) is exact division, each y_i h_i is written as
-    ((h_i + 1)/2)^2 y_i + ((h_i - 1)/2)^2 (-y_i) (rank-one Gram matrices on the two pinning
-    premises), and N, S are SOS found by a small SDP in w alone (Putinar's certificate that
+    where sum_i y_i h_i = F(y, w) - F(0, w) is exact, each y_i h_i is a difference of squares
+    times the pinning premises y_i >= 0 and -y_i >= 0 (`_pins`), and N, S are SOS found by a small SDP in w alone (Putinar's certificate that
     p(x0 + u) >= 0 on the ball; the max norm's box gets one multiplier per (r - u_i)(r + u_i)).
     The sum norm is certified through the euclidean ball it lies in (as `verify.py` reads it):
     a valid but looser lower end;
@@ -32,6 +31,7 @@ import numpy as np
 import sympy
 
 from .basis import monomials
+from .blocks import BlockSdp, solve_blocks
 from .certificate import Block, Certificate, Claim, Matrix, Monomial, Multiplier, Terms, terms
 from .nearest import Estimate, estimate, norm_of
 from .verify import failure
@@ -220,44 +220,27 @@ def _balls(space: Space, n: int) -> list[tuple[dict[Monomial, Fraction], tuple[i
 
 def _sdp(target: dict[Monomial, float], balls, n: int, half: int) -> tuple[list[np.ndarray], np.ndarray] | None:
     """N_k, S PSD with target = sum_k N_k ball_k + S, as far inside the cone as possible."""
-    import cvxpy as cp
-    import scipy.sparse as sp
-
     basis_n, basis_s = monomials(n, half - 1), monomials(n, half)
     rows: dict[Monomial, int] = {}
 
     def row(m: Monomial) -> int:
         return rows.setdefault(m, len(rows))
 
-    def assemble(basis, poly) -> list[tuple[int, int, float]]:
-        return [(row(_add(_add(a, b), pm)), i + j * len(basis), float(c))
-                for i, a in enumerate(basis) for j, b in enumerate(basis) for pm, c in poly.items()]
-
-    parts = [(len(basis_n), assemble(basis_n, poly)) for poly, _ in balls]
-    parts.append((len(basis_s), assemble(basis_s, {(0,) * n: Fraction(1)})))
+    entries = []
+    for k, (poly, _) in enumerate([*balls, ({(0,) * n: Fraction(1)}, ())]):
+        basis = basis_s if k == len(balls) else basis_n
+        entries += [(row(_add(_add(a, b), pm)), k, i, j, float(c))
+                    for i, a in enumerate(basis) for j, b in enumerate(basis) for pm, c in poly.items()]
     for m in target:
         row(m)
     b = np.zeros(len(rows))
     for m, c in target.items():
         b[rows[m]] = c
-    slack = cp.Variable()
-    variables, lhs, constraints = [], 0, [slack <= 1]
-    for size, entries in parts:
-        x = cp.Variable((size, size), symmetric=True)
-        r, c, v = zip(*entries)
-        a = sp.csr_matrix((np.array(v), (r, c)), shape=(len(rows), size * size))
-        lhs = lhs + a @ cp.vec(x, order="F")
-        constraints.append(x >> slack * np.eye(size))
-        variables.append(x)
-    constraints.append(lhs == b)
-    problem = cp.Problem(cp.Maximize(slack), constraints)
-    try:
-        problem.solve(solver="CLARABEL", tol_gap_abs=1e-12, tol_gap_rel=1e-12, tol_feas=1e-12, max_iter=200)
-    except cp.error.SolverError:
+    sizes = (*(len(basis_n) for _ in balls), len(basis_s))
+    found = solve_blocks(BlockSdp(len(rows), sizes, tuple(entries), (), 0, b, np.zeros(0), None), tolerance=1e-12)
+    if not found.ok or found.margin <= 0:
         return None
-    if slack.value is None or slack.value <= 0 or any(x.value is None for x in variables):
-        return None
-    return [np.array(x.value) for x in variables[:-1]], np.array(variables[-1].value)
+    return list(found.blocks[:-1]), found.blocks[-1]
 
 
 def _project(sigma: list[list[Fraction]], basis: list[Monomial], residual: dict[Monomial, Fraction]):
@@ -280,22 +263,28 @@ def _project(sigma: list[list[Fraction]], basis: list[Monomial], residual: dict[
 
 
 def _pins(full: dict[Monomial, Fraction], kappa: Fraction, n: int) -> list[Multiplier]:
-    """F(y, w) - F(0, w) = sum_i y_i h_i as SOS multipliers of the pinning premises y_i, -y_i."""
+    """F(y, w) - F(0, w) = sum_i y_i h_i as SOS multipliers of the pinning premises y_i and -y_i.
+
+    Term by term: c m = ((m + c)/2)^2 - ((m - c)/2)^2, two rank-one 2 x 2 Gram blocks over the
+    basis (1, m) (1 x 1 for the constant term), so the certificate grows linearly with h."""
     out = []
+    zero = (0,) * (2 * n)
     for i in range(n):
-        # the monomials whose first y-variable is y_i, divided by y_i
         h = {}
-        for m, c in full.items():
-            first = next((k for k in range(n) if m[k]), None)
-            if first == i:
+        for m, c in full.items():  # the monomials whose first y-variable is y_i, divided by y_i
+            if next((k for k in range(n) if m[k]), None) == i:
                 h[tuple(e - (k == i) for k, e in enumerate(m))] = c / kappa
         if not h:
             continue
-        basis = ((0,) * (2 * n), *sorted(m for m in h if any(m)))
         for premise, sign in ((2 * i, 1), (2 * i + 1, -1)):
-            # (h + sign)/2 over `basis`; its square's Gram is the outer product
-            v = [(h.get(basis[0], Fraction(0)) + sign) / 2, *(h[m] / 2 for m in basis[1:])]
-            out.append(Multiplier((premise,), (Block(basis, tuple(tuple(a * b for b in v) for a in v)),)))
+            blocks = []
+            for m, c in sorted(h.items()):
+                if m == zero:
+                    blocks.append(Block((zero,), ((((1 + sign * c) / 2) ** 2,),)))
+                else:
+                    v = (sign * c / 2, Fraction(1, 2))
+                    blocks.append(Block((zero, m), tuple(tuple(a * b for b in v) for a in v)))
+            out.append(Multiplier((premise,), tuple(blocks)))
     return out
 
 

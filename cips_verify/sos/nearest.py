@@ -2,7 +2,8 @@
 
 dist(x0, {p < 0}) in the space's norm, for a polynomial p with p(x0) > 0: rays from x0 in many
 directions give a first sign change of p each (a cheap global screen of a non-convex set), and
-the best few are refined by SLSQP on min t subject to |u| <= t and p(x0 + u) <= 0. Nothing
+the best few are refined by a local search over directions (numpy only: scipy.optimize costs
+more to import than the search takes). Nothing
 here is evidence: `distance.py` turns the estimate into an exact certificate below it and an
 exact witness above it, and either may fail (then the bracket is wider or unknown). Floats only.
 """
@@ -17,7 +18,7 @@ from .certificate import Terms
 
 RAYS = 768  # directions of the screen (half random, half a fixed lattice where n = 2)
 STEPS = 240  # samples along each ray
-REFINED = 6  # best rays refined by SLSQP
+REFINED = 2  # best rays refined by the local search
 
 
 @dataclass(frozen=True, slots=True)
@@ -39,7 +40,7 @@ def evaluator(p: Terms):
             powers.append(powers[-1] * points)
         out = np.zeros(len(points))
         for m, c in terms:
-            term = np.full(len(points), c)
+            term = c
             for i, e in enumerate(m):
                 if e:
                     term = term * powers[e][:, i]
@@ -105,28 +106,42 @@ def _directions(n: int, kind: str, weights: np.ndarray | None, rng) -> np.ndarra
 
 
 def _refine(f, x0: np.ndarray, start: np.ndarray, kind: str, weights: np.ndarray | None) -> np.ndarray | None:
-    """min t over (u, t): |u| <= t (smooth form of the norm) and p(x0 + u) <= 0, from `start`."""
-    from scipy.optimize import minimize
-
+    """A local search over directions for the nearest first hit, from `start`: perturbed
+    directions (renormalised in the norm) replace the best when their ray hits {p < 0} sooner,
+    and the step shrinks when none does. Gradient-free, so kinks of the max and sum norms are
+    fine; the distance is accurate to about the square of the last step."""
     n = len(x0)
-    w = np.eye(n) if weights is None else weights
+    rng = np.random.default_rng(1)
+    best_d = start / norm_of(start, kind, weights)
+    best_r = norm_of(start, kind, weights)
+    step = 0.1
+    while step > 1e-9:
+        trial = best_d[None, :] + step * rng.normal(size=(4 * n, n))
+        trial /= np.array([norm_of(v, kind, weights) for v in trial])[:, None]
+        hits = _first_hits(f, x0, trial, best_r)
+        k = int(np.argmin(hits))
+        if hits[k] < best_r:
+            best_d, best_r = trial[k], hits[k]
+        else:
+            step /= 4
+    return best_r * best_d
 
-    def inside(z: np.ndarray) -> np.ndarray:
-        u, t = z[:n], z[n]
-        if kind == "max":
-            return np.concatenate([t - u, t + u])
-        if kind == "sum":
-            v = z[n + 1:]
-            return np.concatenate([v - u, v + u, [t - v.sum()]])
-        return np.array([t * t - u @ w @ u, t])
 
-    extra = np.abs(start) if kind == "sum" else np.empty(0)
-    z0 = np.concatenate([start, [norm_of(start, kind, weights)], extra])
-    constraints = [{"type": "ineq", "fun": inside},
-                   {"type": "ineq", "fun": lambda z: -f((x0 + z[:n])[None, :])}]
-    try:
-        out = minimize(lambda z: z[n], z0, method="SLSQP", constraints=constraints,
-                       options={"maxiter": 200, "ftol": 1e-15})
-    except (ValueError, ArithmeticError):
-        return None
-    return out.x[:n] if np.all(np.isfinite(out.x)) else None
+def _first_hits(f, x0: np.ndarray, directions: np.ndarray, limit: float) -> np.ndarray:
+    """Per direction, the first t <= limit with p(x0 + t d) < 0 (a scan, then bisection); inf if none."""
+    ts = np.linspace(0.0, limit, 65)[1:]
+    values = f((x0[None, None, :] + ts[None, :, None] * directions[:, None, :]).reshape(-1, len(x0)))
+    negative = values.reshape(len(directions), len(ts)) < 0
+    out = np.full(len(directions), np.inf)
+    found = np.flatnonzero(negative.any(axis=1))
+    if not len(found):
+        return out
+    j = negative[found].argmax(axis=1)
+    lo, hi = np.where(j > 0, ts[np.maximum(j - 1, 0)], 0.0), ts[j]
+    d = directions[found]
+    for _ in range(55):  # all rays at once: p(x0 + lo d) >= 0 > p(x0 + hi d)
+        mid = (lo + hi) / 2
+        inside = f(x0[None, :] + mid[:, None] * d) >= 0
+        lo, hi = np.where(inside, mid, lo), np.where(inside, hi, mid)
+    out[found] = hi
+    return out
