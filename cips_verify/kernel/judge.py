@@ -21,7 +21,7 @@ from fractions import Fraction
 from . import smtlib, sos
 from .reader import Poly, Spec, Unsupported, constraint, polynomial, read
 from .surd import Surd
-from .statements import Derived, _positive_multiple, derive, same_region
+from .statements import Derived, _positive_multiple, derive, exact_shape, same_region
 
 
 @dataclass(slots=True)
@@ -35,7 +35,7 @@ def expected(spec: Spec, derived: Derived) -> list[str]:
     """The obligations this spec has, in check's order (Def 3.1 .. Thm 4.10, claims last)."""
     ids = ["wellformed.space", "wellformed.region", "drift.modulus"]
     ids += ["drift.trajectory"] if spec.has_trajectory else []
-    kinds = [_exact_rule(spec, k) for k in range(len(spec.constraints))]
+    kinds = [exact_shape(c.g, spec) for c in spec.constraints]
     ids += ["erosion.soundness"] if any(kinds) or derived.radii == [] else []
     ids += ["erosion.sos"] if not all(kinds) and spec.sos else []
     ids += ["erosion.interior", "sampling.latency_safety", "regeneration.axiom", "horizon.continuous",
@@ -45,15 +45,6 @@ def expected(spec: Spec, derived: Derived) -> list[str]:
     ids += ["claims.robust_region"] if spec.claimed_region is not None else []
     ids += ["claims.trigger_time"] if spec.claimed_trigger is not None else []
     return ids
-
-
-def _exact_rule(spec: Spec, k: int) -> bool:
-    from .statements import ball, linear  # the shapes with an exact rule
-
-    n, g = len(spec.coordinates), spec.constraints[k].g
-    shape = ball(g, n)
-    return linear(g, n) is not None or (shape is not None and (spec.norm == "euclidean" or
-                                                               (shape[0] and spec.norm in ("max", "sum"))))
 
 
 def _claims(certificate: dict) -> dict[int, sos.Embedded]:

@@ -31,6 +31,7 @@ from fractions import Fraction
 from . import modulus, sos
 from .modulus import smallest
 from .reader import Constraint, Poly, Spec, Unsupported, constraint, evaluate, plus, times
+from .surd import Surd
 
 
 @dataclass(frozen=True, slots=True)
@@ -49,14 +50,6 @@ class Derived:
     unshared: list[int] = field(default_factory=list)  # constraints without a robust share
 
 
-def sqrt_exact(value: Fraction) -> Fraction | None:
-    """sqrt(value) when it is rational, else None."""
-    if value < 0:
-        return None
-    n, d = math.isqrt(value.numerator), math.isqrt(value.denominator)
-    return Fraction(n, d) if n * n == value.numerator and d * d == value.denominator else None
-
-
 def _unit(n: int, i: int) -> tuple[int, ...]:
     return tuple(int(j == i) for j in range(n))
 
@@ -68,47 +61,115 @@ def linear(g: Poly, n: int) -> tuple[list[Fraction], Fraction] | None:
     return [g.get(_unit(n, i), Fraction(0)) for i in range(n)], g.get((0,) * n, Fraction(0))
 
 
-def ball(g: Poly, n: int) -> tuple[bool, list[Fraction], Fraction] | None:
-    """g = lam (rho^2 - |x - c|^2) (a ball, True) or lam (|x - c|^2 - rho^2) (complement, False), lam > 0."""
-    if any(sum(m) > 2 for m in g):
+Matrix = list[list[Fraction]]
+
+
+def pivots(w: tuple[tuple[Fraction, ...], ...]) -> list[Fraction] | None:
+    """The pivots d_1.. of W = L D L^T by elimination in exact rationals, up to the first that is
+    not positive (None: W is not square and symmetric). W is positive definite iff there are n,
+    all positive: d_1 ... d_k is W's k-th leading principal minor (Sylvester's criterion)."""
+    n = len(w)
+    if any(len(row) != n for row in w) or any(w[i][j] != w[j][i] for i in range(n) for j in range(i)):
         return None
-    squares = [g.get(tuple(2 * e for e in _unit(n, i)), Fraction(0)) for i in range(n)]
-    cross = [m for m in g if sum(m) == 2 and max(m) == 1]
-    if cross or len(set(squares)) != 1 or squares[0] == 0:
+    a, out = [list(row) for row in w], []
+    for k in range(n):
+        out.append(a[k][k])
+        if a[k][k] <= 0:
+            break
+        for i in range(k + 1, n):
+            f = a[i][k] / a[k][k]
+            a[i] = [x - f * y for x, y in zip(a[i], a[k])]
+    return out
+
+
+def matrix(spec: Spec) -> Matrix | None:
+    """The form whose balls are the norm's (W, or the identity); None: W is not positive definite."""
+    n = len(spec.coordinates)
+    if spec.norm != "weighted":
+        return [[Fraction(int(i == j)) for j in range(n)] for i in range(n)]
+    d = pivots(spec.weights)
+    return [list(row) for row in spec.weights] if d is not None and len(d) == n and d[-1] > 0 else None
+
+
+def solve(w: Matrix, b: list[Fraction]) -> list[Fraction]:
+    """y with W y = b, W positive definite (elimination needs no row exchange)."""
+    n = len(w)
+    a = [list(row) + [v] for row, v in zip(w, b)]
+    for k in range(n):
+        for i in range(n):
+            if i != k:
+                f = a[i][k] / a[k][k]
+                a[i] = [x - f * y for x, y in zip(a[i], a[k])]
+    return [a[i][n] / a[i][i] for i in range(n)]
+
+
+def form(w: Matrix, v: list[Fraction]) -> Fraction:
+    """v' W v."""
+    return sum(w[i][j] * v[i] * v[j] for i in range(len(v)) for j in range(len(v)))
+
+
+def ball(g: Poly, n: int, w: Matrix | None) -> tuple[bool, list[Fraction], Fraction] | None:
+    """g = lam (rho^2 - (x - c)' W (x - c)) (a ball of W, True) or lam ((x - c)' W (x - c) - rho^2)
+    (its complement, False), lam > 0: the quadratic part x' Q x of g is a non-zero multiple mu W."""
+    if w is None or any(sum(m) > 2 for m in g):
         return None
-    lam = squares[0]
-    inside = lam < 0
-    h = {m: c / abs(lam) for m, c in g.items()}
-    b = [h.get(_unit(n, i), Fraction(0)) for i in range(n)]
+    q = [[g.get(tuple(a + b for a, b in zip(_unit(n, i), _unit(n, j))), Fraction(0)) / (1 if i == j else 2)
+          for j in range(n)] for i in range(n)]
+    mu = q[0][0] / w[0][0]
+    if mu == 0 or any(q[i][j] != mu * w[i][j] for i in range(n) for j in range(n)):
+        return None
+    inside = mu < 0
+    h = {m: c / abs(mu) for m, c in g.items()}
+    b = [h.get(_unit(n, i), Fraction(0)) / 2 for i in range(n)]
     k = h.get((0,) * n, Fraction(0))
-    if inside:  # -|x|^2 + b.x + k = rho^2 - |x - b/2|^2
-        center = [v / 2 for v in b]
-        rho2 = k + sum(c * c for c in center)
-    else:  # |x|^2 + b.x + k = |x + b/2|^2 - rho^2
-        center = [-v / 2 for v in b]
-        rho2 = sum(c * c for c in center) - k
+    if inside:  # -x'Wx + 2b.x + k = rho^2 - (x - c)'W(x - c) with W c = b
+        center = solve(w, b)
+        rho2 = k + form(w, center)
+    else:  # x'Wx + 2b.x + k = (x - c)'W(x - c) - rho^2 with W c = -b
+        center = solve(w, [-v for v in b])
+        rho2 = form(w, center) - k
     return (inside, center, rho2) if rho2 > 0 else None
 
 
-def dual(a: list[Fraction], spec: Spec) -> Fraction | None:
-    """||a||_* of the space's norm, exactly (None: irrational, or a weighted norm)."""
+def exact_shape(g: Poly, spec: Spec) -> bool:
+    """Has the constraint g >= 0 an exact erosion rule under the spec's norm (`share`)?"""
+    n = len(spec.coordinates)
+    if linear(g, n) is not None:
+        return True
+    if spec.norm in ("max", "sum"):
+        shape = ball(g, n, matrix(spec))
+        return shape is not None and shape[0]
+    return ball(g, n, matrix(spec)) is not None
+
+
+def dual(a: list[Fraction], spec: Spec) -> Fraction | Surd | None:
+    """||a||_* of the space's norm, exactly: sum |a_i|, max |a_i|, sqrt(a.a), sqrt(a' W^-1 a) (Def 3.2)."""
     if spec.norm == "max":
         return sum(abs(v) for v in a)
     if spec.norm == "sum":
         return max(abs(v) for v in a)
-    if spec.norm == "euclidean":
-        return sqrt_exact(sum(v * v for v in a))
-    return None
+    w = matrix(spec)
+    return None if w is None else Surd.sqrt(sum(p * q for p, q in zip(a, solve(w, a)))).exact()
 
 
-def sphere(center: list[Fraction], rho2: Fraction, sign: int, n: int, shift: list[Fraction] | None = None) -> Poly:
-    """sign (rho^2 - |x + shift - center|^2) as a polynomial."""
+def sphere(center: list[Fraction], rho2: Fraction | Surd, sign: int, w: Matrix, shift: list[Fraction] | None = None) -> Poly:
+    """sign (rho^2 - (x + shift - c)' W (x + shift - c)) as a polynomial."""
+    n = len(center)
+    offsets = [{m: v for m, v in ((_unit(n, i), Fraction(1)), ((0,) * n, (shift[i] if shift else 0) - center[i])) if v}
+               for i in range(n)]
     out: Poly = {(0,) * n: rho2}
     for i in range(n):
-        offset = (shift[i] if shift else Fraction(0)) - center[i]
-        term = {_unit(n, i): Fraction(1), (0,) * n: offset} if offset else {_unit(n, i): Fraction(1)}
-        out = plus(out, times(term, term), Fraction(-1))
+        for j in range(n):
+            out = plus(out, times(offsets[i], offsets[j]), -w[i][j])
     return {m: c * sign for m, c in out.items() if c}
+
+
+def _exactly(f):
+    """f(), or None where it needs two radicands in one number (`surd.Unsupported`)."""
+    try:
+        return f()
+    except Unsupported:
+        return None
 
 
 def vertices(r: Fraction, spec: Spec) -> list[list[Fraction]]:
@@ -135,28 +196,25 @@ def share(k: int, c: Constraint, r: Fraction, spec: Spec, claims: dict[int, sos.
         norm = dual(a, spec)
         if norm is None or norm == 0:
             return None
-        eroded = plus(c.g, {(0,) * n: r * norm}, Fraction(-1))
+        eroded = _exactly(lambda: plus(c.g, {(0,) * n: r * norm}, Fraction(-1)))
         d = evaluate(c.g, x0) / norm if x0 else None
-        return Share((eroded,), "halfspace, dual norm", d, None if d is None else d - r)
-    shape = ball(c.g, n)
-    if shape is not None and (spec.norm == "euclidean" or (shape[0] and spec.norm in ("max", "sum"))):
+        return None if eroded is None else Share((eroded,), "halfspace, dual norm", d, _exactly(lambda: d - r) if d is not None else None)
+    w = matrix(spec)
+    shape = ball(c.g, n, w)
+    if shape is not None and spec.norm in ("euclidean", "weighted"):
         inside, center, rho2 = shape
-        rho = sqrt_exact(rho2)
-        gap = None if x0 is None else sqrt_exact(sum((p - q) ** 2 for p, q in zip(x0, center)))
-        if spec.norm == "euclidean" and rho is not None:
-            if inside and rho - r > 0:
-                d = None if gap is None else rho - gap
-                return Share((sphere(center, (rho - r) ** 2, 1, n),), "ball, triangle inequality", d,
-                             None if d is None else d - r)
-            if not inside:
-                d = None if gap is None else gap - rho
-                return Share((sphere(center, (rho + r) ** 2, -1, n),), "ball complement, triangle inequality", d,
-                             None if d is None else d - r)
+        rho = Surd.sqrt(rho2).exact()
+        gap = None if x0 is None else Surd.sqrt(form(w, [p - q for p, q in zip(x0, center)])).exact()
+        if inside and rho <= r:
             return None
-        if inside and spec.norm in ("max", "sum"):
-            polys = tuple(sphere(center, rho2, 1, n, v) for v in vertices(r, spec))
-            return Share(polys, "euclidean ball, every vertex of the norm's ball inside", None, None)
-        return None
+        radius = _exactly(lambda: (rho - r) ** 2 if inside else (rho + r) ** 2)
+        d = None if gap is None else _exactly(lambda: rho - gap if inside else gap - rho)
+        rule = "ball of the norm, triangle inequality" if inside else "ball complement of the norm, triangle inequality"
+        return None if radius is None else Share((sphere(center, radius, 1 if inside else -1, w),), rule, d,
+                                                 None if d is None else _exactly(lambda: d - r))
+    if shape is not None and shape[0] and spec.norm in ("max", "sum"):
+        polys = tuple(sphere(shape[1], shape[2], 1, w, v) for v in vertices(r, spec))
+        return Share(polys, "euclidean ball, every vertex of the norm's ball inside", None, None)
     claim = claims.get(k)
     if claim is None or not spec.sos:
         return None
@@ -193,14 +251,15 @@ def takes_effect(t: Fraction, spec: Spec) -> Fraction:
 
 
 def _norm(v: list[Fraction], spec: Spec) -> tuple[Fraction, bool]:
-    """||v|| as (value, squared?): the euclidean norm is compared by its square."""
+    """||v|| as (value, squared?): a quadratic norm (euclidean, weighted) is compared by its square."""
     if spec.norm == "max":
         return max(abs(x) for x in v), False
     if spec.norm == "sum":
         return sum(abs(x) for x in v), False
-    if spec.norm == "euclidean":
-        return sum(x * x for x in v), True
-    raise Unsupported("a weighted norm of a trajectory's velocity")
+    w = matrix(spec)
+    if w is None:
+        raise Unsupported("a weight matrix that is not positive definite")
+    return form(w, v), True
 
 
 def derive(spec: Spec, claims: dict[int, sos.Embedded], escape: dict[str, Fraction] | None = None) -> Derived:
@@ -282,13 +341,15 @@ def _axiom(spec: Spec, out: Derived, escape: dict[str, Fraction]) -> Decision:
 def _wellformed(spec: Spec) -> dict[str, Decision]:
     out = {}
     n = len(spec.coordinates)
-    if spec.norm == "weighted":
-        out["wellformed.space"] = Decision(None, "positive definiteness of a weight matrix is not re-derived")
+    d = pivots(spec.weights) if spec.norm == "weighted" else None
+    if spec.norm == "weighted" and matrix(spec) is None:
+        out["wellformed.space"] = Decision("refuted", "W is not a symmetric n x n matrix" if d is None else
+                                           f"W is not positive definite: pivot {len(d)} of W = L D L^T is {d[-1]}")
     elif not spec.domain:
-        out["wellformed.space"] = Decision("proved", "a standard norm on all of R^n")
+        out["wellformed.space"] = Decision("proved", f"a norm on all of R^n{_definite(d)}")
     else:
         point = _search(spec, lambda x: all(evaluate(d, x) > 0 for d in spec.domain))
-        out["wellformed.space"] = (Decision("proved", f"the domain has the interior point {point}") if point
+        out["wellformed.space"] = (Decision("proved", f"the domain has the interior point {point}{_definite(d)}") if point
                                    else Decision(None, "no interior point of the domain found"))
     if spec.reset and all(evaluate(c.g, spec.reset) >= 0 for c in spec.constraints):
         outside = _search(spec, lambda x: any(evaluate(c.g, x) < 0 for c in spec.constraints)
@@ -298,6 +359,10 @@ def _wellformed(spec: Spec) -> dict[str, Decision]:
     else:
         out["wellformed.region"] = Decision(None, "the reset is not a point of A")
     return out
+
+
+def _definite(d: list[Fraction] | None) -> str:
+    return "" if d is None else f"; W is symmetric with the positive pivots {', '.join(map(str, d))} (Sylvester)"
 
 
 def _search(spec: Spec, wanted) -> tuple[Fraction, ...] | None:
