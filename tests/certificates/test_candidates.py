@@ -51,9 +51,9 @@ def test_an_unknown_verdict_over_a_contrary_answer_re_verifies(waist, pair, tmp_
     path = tmp_path / "waist.json"
     path.write_text(fmt.dumps(certificate))
     outcome = recheck.recheck(path, spec.parent, 60.0, pair, spec=spec)
-    assert outcome.code in (recheck.OK, recheck.UNDECIDED), outcome.findings
-    assert not [f for f in outcome.findings if f.code != recheck.UNDECIDED or f.where.startswith("erosion.interior")]
-    assert all(f.message.startswith("not re-derived") for f in outcome.findings)  # horizons by SOS balls, today
+    # what else is found concerns the horizons (SOS balls around the reset, not re-derived by the kernel yet)
+    assert not [f for f in outcome.findings if not f.where.startswith("horizon.")], outcome.findings
+    assert "erosion.interior" in outcome.rederived  # claims nothing: unknown is honest
     assert "regeneration.axiom" in outcome.rederived  # refuted by the recorded drift, checked exactly
 
 
