@@ -64,8 +64,9 @@ def first_crossing(f: sympy.Expr, var: sympy.Symbol) -> Crossing | None:
         for p in sympy.preorder_traversal(f)
     )
     g = sympy.expand(f.subs(var, u**2 if squared else u))
-    if any(isinstance(p, sympy.Pow) and not isinstance(p.exp, sympy.Integer) and p.base.has(u)
-           for p in sympy.preorder_traversal(g)):
+    radicands = _radicands(g, u)
+    if len(radicands) > 1 or not all(_nonnegative(q, u) for q in radicands) or any(isinstance(p, sympy.Pow) and not isinstance(p.exp, sympy.Integer) and p.base.has(u)
+                                         and p.exp.q != 2 for p in sympy.preorder_traversal(g)):
         return None
     folded = sympy.piecewise_fold(g.rewrite(sympy.Piecewise))
     pieces = folded.args if isinstance(folded, sympy.Piecewise) else ((folded, sympy.true),)
@@ -99,11 +100,46 @@ def _relations(cond: sympy.Basic) -> list[sympy.core.relational.Relational]:
     return []
 
 
+def _radicands(g: sympy.Expr, u: sympy.Symbol) -> set[sympy.Expr]:
+    """The Q(u) of every sqrt(Q(u)) (and Q**(k/2)) in g."""
+    return {p.base for p in sympy.preorder_traversal(g)
+            if isinstance(p, sympy.Pow) and isinstance(p.exp, sympy.Rational) and p.exp.q == 2 and p.base.has(u)}
+
+
+def _nonnegative(q: sympy.Expr, u: sympy.Symbol) -> bool:
+    """Q(u) >= 0 for every u >= 0, by its coefficients (as in sqrt(L^2 h^2 + sigma^2 h)); a
+    radicand that may be negative (sqrt(s - 1)) is outside the class."""
+    try:
+        poly = sympy.Poly(sympy.expand(q), u)
+    except sympy.PolynomialError:
+        return False
+    return all(c.is_number and exact_sign(c) >= 0 for c in poly.coeffs())
+
+
+def _squared_away(expr: sympy.Expr, u: sympy.Symbol) -> sympy.Expr:
+    """For expr = A(u) + B(u) sqrt(Q(u)) (one radicand, as a modulus sqrt(a h^2 + b h) gives),
+    A^2 - B^2 Q: a polynomial whose roots include every root of expr (candidates only; the
+    caller decides each interval by the sign of expr itself)."""
+    (q,) = _radicands(expr, u)
+    t = sympy.Dummy("t")
+    poly = sympy.Poly(expr.replace(lambda e: isinstance(e, sympy.Pow) and e.base == q and isinstance(e.exp, sympy.Rational)
+                                   and e.exp.q == 2, lambda e: t ** (2 * e.exp)), t)
+    a = sympy.Add(*[c * q ** (k // 2) for (k,), c in poly.terms() if k % 2 == 0])
+    b = sympy.Add(*[c * q ** (k // 2) for (k,), c in poly.terms() if k % 2 == 1])
+    return sympy.expand(a**2 - b**2 * q)
+
+
 def _roots(expr: sympy.Expr, u: sympy.Symbol) -> list[sympy.Expr] | None:
-    """Non-negative real roots of a polynomial in u, exactly; None if not a polynomial."""
+    """Non-negative real roots of a polynomial in u, exactly; None if not a polynomial.
+
+    One radicand sqrt(Q(u)) is squared away first (`_squared_away`); coefficients in an
+    algebraic extension (an irrational erosion radius) go through the field norm, a rational
+    polynomial whose real roots include the original's."""
     expr = sympy.expand(expr)
     if not expr.has(u):
         return []
+    if _radicands(expr, u):
+        expr = _squared_away(expr, u)
     try:
         poly = sympy.Poly(expr, u)
     except sympy.PolynomialError:
@@ -118,7 +154,13 @@ def _roots(expr: sympy.Expr, u: sympy.Symbol) -> list[sympy.Expr] | None:
             if abs(sympy.im(root).evalf(PRECISION)) < ZERO:
                 found.append(sympy.re(root) if not root.is_real else root)
     else:
-        return None
+        try:
+            algebraic = sympy.Poly(expr, u, extension=True)
+        except (sympy.PolynomialError, NotImplementedError):
+            return None
+        if not algebraic.domain.is_AlgebraicField:
+            return None
+        found = list(dict.fromkeys(algebraic.norm().real_roots()))
     return [r for r in found if r.evalf(PRECISION) >= -ZERO]
 
 
