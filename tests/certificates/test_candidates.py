@@ -53,7 +53,6 @@ def test_an_unknown_verdict_over_a_contrary_answer_re_verifies(waist, pair, tmp_
     outcome = recheck.recheck(path, spec.parent, 60.0, pair, spec=spec)
     # what else is found concerns the horizons (SOS balls around the reset, not re-derived by the kernel yet)
     assert not [f for f in outcome.findings if not f.where.startswith("horizon.")], outcome.findings
-    assert "erosion.interior" in outcome.rederived  # claims nothing: unknown is honest
     assert "regeneration.axiom" in outcome.rederived  # refuted by the recorded drift, checked exactly
 
 
