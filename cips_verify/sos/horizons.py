@@ -23,7 +23,7 @@ import sympy
 from ..horizon import Crossing, exact_sign, first_crossing
 from ..model import Model, Piece
 from ..spec.types import S
-from .distance import Bracket, Space, bracket
+from .distance import Bracket, Space, bracket, value
 from .polys import rational, to_terms
 
 REACH = 2  # the search for an outside point reaches this many box diagonals from the reset
@@ -75,6 +75,8 @@ def _exit(model: Model, piece: Piece, g: sympy.Expr, faces: tuple[sympy.Expr, ..
         return "the constraint has irrational coefficients"
     if model.domain:
         return "the distance to a non-linear constraint within a domain is not certified"
+    if value(terms, x0) <= 0:
+        return "the reset is not strictly inside it (for an SOS inner set: an under-approximation, so no verdict)"
     found = bracket(terms, x0, space_of(model), model.spec.sos.degree, _reach(model))
     face = _nearest_face(model, faces)
     if found.outside is None and face is None:
