@@ -2,24 +2,28 @@
 
   - a claimed robust region (a trigger threshold such as gap >= 5.55) is sound when no drift
     from a sample inside it leaves A within dt + L_reg: the escape query of sampling safety
-    with the claimed region in place of the computed one. A refutation is a trace.
+    with the claimed region in place of the computed one. A refutation is a trace whose
+    values are re-checked exactly against the escape statement (`trace.checked_trace`).
   - a claimed trigger time T (request T seconds after each reset) is sound when the reset's
     worst case is still in A when the regeneration takes effect: at T + L_reg, or with
-    `next_sample` at the first sample at or after it.
+    `next_sample` at the first sample at or after it. A refutation is a drift from the reset
+    re-checked exactly against the spec's constraint at that instant (`refutation.decide`).
+Without an exactly checked witness the verdict is unknown, never refuted (issue 10).
 """
 
 from __future__ import annotations
 
 import sympy
 
-from ..names import smt_name
+from ..backends.base import Answer, Query
 from ..numbers import show
 from ..quantities import takes_effect
 from ..spec.types import Claim
 from .erosion import region_text
 from .base import Context, Meta, Result, Verdict, discharge, result
 from .queries import displacement, escape, reach
-from .trace import escape_trace, point_text
+from .refutation import Decision, Witness, decide, refuted
+from .trace import checked_trace, escape_trace, point_text
 from .witness import model_values
 
 REGION = Meta("claims.robust_region", "the claimed trigger threshold is sound", "Alg 2 Phase 1, Lem 4.2", "E1", "lem-4.2")
@@ -46,14 +50,31 @@ def _region(ctx: Context, claim: Claim) -> Result:
         return result(REGION, outcome, outcome.verdict, f"could not decide '{written}'", location=claim.location)
     query, answer = outcome.failed
     piece = model.pieces[queries.index(query)]
-    clearest = ctx.backend.solve(escape(model, piece, region, query.name, clearest=region), ctx.timeout_s)
-    if clearest.status == "sat":
-        answer = clearest
-    text, witness = escape_trace(model, piece, answer, f"'{written}'", region, simplify=clearest.status != "sat")
+    clear = _clearest(ctx, escape(model, piece, region, query.name, clearest=region))
+    if clear is not None:  # kept as checked: on the claim's boundary, the clearest trace to read
+        checked = Answer("sat", 0.0, "", "exact re-check", clear.witness.pairs())
+        decision, (text, witness) = clear, escape_trace(model, piece, checked, f"'{written}'", region, simplify=False)
+    else:
+        decision, text, witness = checked_trace(model, piece, answer, f"'{written}'", region)
+    if decision.witness is None:
+        return result(REGION, outcome, Verdict.UNKNOWN, f"the solver found an escape from '{written}', but {decision.reason}",
+                      location=claim.location)
     robust = ctx.quantities.robust_region
     sound = f"; the sound region is {region_text(robust)}" if robust is not None else ""
     return result(REGION, outcome, Verdict.REFUTED, f"'{written}' is unsound{sound}", counterexample=text,
                   witness=witness, location=claim.location)
+
+
+def _clearest(ctx: Context, clear: Query) -> Decision | None:
+    """The clearest counterexample, exactly checked: `clear` is the failed statement with more
+    conditions (a sample on the claim's boundary, a drift of full length), so a model that
+    passes the exact re-check of its formula is a witness of the statement as it stands. None
+    when the solver gives no model or it fails the re-check (the failed query's model is used)."""
+    answer = ctx.backend.solve(clear, ctx.timeout_s)
+    if answer.status != "sat":
+        return None
+    decision = decide(clear.formula, model_values(answer, clear.variables))
+    return decision if decision.witness is not None else None
 
 
 def _trigger(ctx: Context, claim: Claim) -> Result:
@@ -78,15 +99,15 @@ def _trigger(ctx: Context, claim: Claim) -> Result:
         return result(TRIGGER, outcome, outcome.verdict, f"could not decide the trigger time {show(value)} s", location=claim.location)
     query, answer = outcome.failed
     piece = model.pieces[queries.index(query)]
-    full = ctx.backend.solve(reach(model, model.reset_point, piece.modulus(lands), (piece.expr,), query.name, "unsat", full=True),
-                             ctx.timeout_s)
-    if full.status == "sat":
-        answer = full
-    u = tuple(model_values(answer, displacement(model)).get(s, sympy.Integer(0)) for s in displacement(model))
-    y = tuple(a + b for a, b in zip(model.reset_point, u))
-    text = (f"reset to {point_text(model, model.reset_point)}; request at t = {show(value)} s {when}, "
-            f"when drift at the full bound can have reached {point_text(model, y)}: outside A"
-            f" ('{piece.constraint.text}' fails)")
-    witness = tuple((smt_name(d), str(v)) for d, v in zip(displacement(model), u))  # the failed query's variables
-    return result(TRIGGER, outcome, Verdict.REFUTED, f"trigger time {show(value)} s is too late{latest}", counterexample=text,
-                  witness=witness, location=claim.location)
+    full = reach(model, model.reset_point, piece.modulus(lands), (piece.expr,), query.name, "unsat", full=True)
+    decision = _clearest(ctx, full) or decide(query.formula, model_values(answer, query.variables))
+
+    def text(w: Witness) -> str:
+        u = w.point(displacement(model))
+        y = tuple(a + b for a, b in zip(model.reset_point, u))
+        return (f"trigger time {show(value)} s is too late{latest}: reset to {point_text(model, model.reset_point)}; "
+                f"request at t = {show(value)} s {when}, when a drift of {show(model.norm.value(u))} (the bound is "
+                f"w({show(lands)}) = {show(piece.modulus(lands))}) can have reached {point_text(model, y)}: outside A "
+                f"('{piece.constraint.text}' fails)")
+
+    return refuted(TRIGGER, outcome, decision, text, f"the trigger time {show(value)} s may be too late", location=claim.location)

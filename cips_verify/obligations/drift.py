@@ -7,7 +7,9 @@ proved by the solver. It must also tend to 0 at 0 (without that, the continuous 
 Thm 4.1 fails: proofs/ thm-4.1.mutation-discontinuous-modulus); every expression of the spec
 language is continuous where it is defined, so w(0) = 0 gives it. A trajectory C(s) obeys the bound when |C(s2) - C(s1)| <= w(s2 - s1) for
 all 0 <= s1 <= s2 <= T (per constraint with its own bound: `_Bound`); sigma*sqrt(s) with a claimed Lipschitz constant is refuted with a
-witness interval, as it must be (its slope is unbounded at 0).
+witness interval, as it must be (its slope is unbounded at 0). Every refutation's values (a, b;
+s1, s2; the instant s where C is not real) are re-checked exactly against the failed query, which
+is the spec's own statement (`refutation.decide`); without a witness the verdict is unknown.
 """
 
 from __future__ import annotations
@@ -21,7 +23,8 @@ from ..model.norms import Norm
 from ..numbers import expr_text, show
 from ..spec.types import Drift, H, S
 from .base import Context, Meta, Result, Verdict, discharge, result
-from .witness import exactly, model_values, nicer
+from .refutation import Witness, decide, refuted
+from .witness import model_values
 
 MODULUS = Meta("drift.modulus", "the drift bound is a modulus of continuity", "Def 3.1(4)", "E3", "lem-4.2")
 TRAJECTORY = Meta("drift.trajectory", "the trajectory obeys the drift bound on [0, T]", "Def 3.1(4)", "E3")
@@ -42,32 +45,33 @@ def _defined(expr: sympy.Expr, var: sympy.Symbol, upper: sympy.Expr | None, what
 
 
 def check_modulus(ctx: Context) -> Result:
-    drifts = {p.drift.modulus: p.drift for p in ctx.model.pieces}
+    drifts = tuple(dict.fromkeys(p.drift.modulus for p in ctx.model.pieces))
     queries: list[Query] = []
-    zero_fails = []
-    for w, drift in drifts.items():
-        if w.subs(H, 0) != 0:
-            zero_fails.append(f"w(0) = {expr_text(w.subs(H, 0))} for w(h) = {expr_text(w)}")
+    location = ctx.model.spec.location_of("drift")
+    nonzero = {w: w.subs(H, 0) for w in drifts if w.subs(H, 0) != 0}
+    if nonzero:  # decided exactly, without the solver: the witness is h = 0 itself
+        said = "; ".join(f"w(0) = {expr_text(z)} for w(h) = {expr_text(w)}" for w, z in nonzero.items())
+        return refuted(MODULUS, None, decide(sympy.And(*[sympy.Ne(z, 0) for z in nonzero.values()]), {}),
+                       lambda _: f"{said}: a modulus must vanish at 0", f"could not decide whether {said} is 0", location=location)
+    for w in drifts:
         label = f"w(h) = {expr_text(w)}"
         queries += _defined(w, H, None, label)
         queries.append(Query(f"{label} is non-decreasing",
                              sympy.And(A >= 0, B >= A, w.subs(H, A) > w.subs(H, B)), "unsat", (A, B)))
         queries.append(Query(f"{label} is subadditive",
                              sympy.And(A >= 0, B >= 0, w.subs(H, A + B) > w.subs(H, A) + w.subs(H, B)), "unsat", (A, B)))
-    location = ctx.model.spec.location_of("drift")
-    if zero_fails:
-        text = "; ".join(zero_fails) + ": a modulus must vanish at 0"
-        return result(MODULUS, None, Verdict.REFUTED, text, counterexample=text, location=location)
     outcome = discharge(ctx.backend, queries, ctx.timeout_s)
     moduli = ", ".join(f"w(h) = {expr_text(w)}" for w in drifts)
     if outcome.verdict is Verdict.PROVED:
         return result(MODULUS, outcome, Verdict.PROVED, f"{moduli}: w(0) = 0, continuous, non-decreasing, subadditive", location=location)
     if outcome.verdict is Verdict.REFUTED:
         query, answer = outcome.failed
-        values = model_values(answer, query.variables)
-        cex = f"{query.name} fails at " + ", ".join(f"{k.name} = {show(v)}" for k, v in values.items())
-        return result(MODULUS, outcome, Verdict.REFUTED, f"not a modulus: {query.name} is false", counterexample=cex,
-                      witness=tuple((k.name, str(v)) for k, v in values.items()), location=location)
+
+        def text(w: Witness) -> str:
+            return f"not a modulus: {query.name} fails at " + ", ".join(f"{k.name} = {show(v)}" for k, v in w.values)
+
+        return refuted(MODULUS, outcome, decide(query.formula, model_values(answer, query.variables)), text,
+                       f"the solver says {query.name} is false", location=location)
     return result(MODULUS, outcome, outcome.verdict, f"could not decide whether {moduli} is a modulus", location=location)
 
 
@@ -147,26 +151,24 @@ def check_trajectory(ctx: Context) -> Result | None:
     if outcome.verdict is not Verdict.REFUTED:
         return result(TRAJECTORY, outcome, outcome.verdict, f"could not decide whether {described} obeys the drift bound", location=location)
     query, answer = outcome.failed
-    if query.variables == (S,):
-        value = model_values(answer, (S,)).get(S)
-        text = f"{query.name.split(': ')[1]} fails at s = {show(value)}: C(s) is not real there"
-        return result(TRAJECTORY, outcome, Verdict.REFUTED, text, counterexample=text, location=location)
+    decision = decide(query.formula, model_values(answer, query.variables))
+    if query.variables == (S,):  # an undefined C(s): the witness is the instant s
+        return refuted(TRAJECTORY, outcome, decision,
+                       lambda w: f"{query.name.split(': ')[1]} fails at s = {show(w[S])}: C(s) is not real there",
+                       f"the solver says {query.name.split(': ')[1]} fails", location=location)
     b = bounds[query.name]
 
-    def violated(v: dict) -> bool:
-        return bool(v[S1] >= 0 and v[S2] > v[S1] and v[S2] <= model.window) and exactly(
-            sympy.Not(b.norm.within(_change(traj, b, v[S1], v[S2]), b.modulus.subs(H, v[S2] - v[S1]))))
+    def text(w: Witness) -> str:
+        s1, s2 = w[S1], w[S2]
+        moved = b.norm.value(_change(traj, b, s1, s2))
+        allowed = b.modulus.subs(H, s2 - s1)
+        kind = f"Lipschitz constant {show(b.drift.lipschitz)}" if b.drift.lipschitz is not None else f"w(h) = {expr_text(b.modulus)}"
+        whose = f"the {kind} of '{b.owner}'" if b.owner else f"the {kind}"
+        seen = "" if not b.owner else f" in ({', '.join(model.symbols[i].name for i in b.coordinates)})"
+        cex = f"{described} violates the drift bound: on [{show(s1)}, {show(s2)}] C moves {show(moved)}{seen}, but {whose} allows {show(allowed)}"
+        if b.drift.lipschitz is not None and any(_sqrt_arguments(c) for c in traj):
+            cex += (" (ERRATA E3: a sqrt envelope has unbounded slope at 0, so no Lipschitz constant bounds it;"
+                    " use a modulus such as max(L*h, sigma*sqrt(h)))")
+        return cex
 
-    values = nicer(model_values(answer, (S1, S2)), violated)
-    s1, s2 = values[S1], values[S2]
-    moved = b.norm.value(_change(traj, b, s1, s2))
-    allowed = b.modulus.subs(H, s2 - s1)
-    kind = f"Lipschitz constant {show(b.drift.lipschitz)}" if b.drift.lipschitz is not None else f"w(h) = {expr_text(b.modulus)}"
-    whose = f"the {kind} of '{b.owner}'" if b.owner else f"the {kind}"
-    seen = "" if not b.owner else f" in ({', '.join(model.symbols[i].name for i in b.coordinates)})"
-    cex = f"on [{show(s1)}, {show(s2)}] C moves {show(moved)}{seen}, but {whose} allows {show(allowed)}"
-    if b.drift.lipschitz is not None and any(_sqrt_arguments(c) for c in traj):
-        cex += (" (ERRATA E3: a sqrt envelope has unbounded slope at 0, so no Lipschitz constant bounds it;"
-                " use a modulus such as max(L*h, sigma*sqrt(h)))")
-    return result(TRAJECTORY, outcome, Verdict.REFUTED, f"{described} violates the drift bound", counterexample=cex,
-                  witness=(("s1", str(s1)), ("s2", str(s2))), location=location)
+    return refuted(TRAJECTORY, outcome, decision, text, f"the solver says {described} violates the drift bound", location=location)

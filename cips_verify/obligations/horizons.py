@@ -3,13 +3,15 @@
   - tau* (continuous, worst case): the reset's ball of radius w(s) stays in A for s <= lo
     (UNSAT) and can leave it at hi (SAT), so lo <= tau* <= hi.
   - tau_dt (sampled): the first sample k*dt at which the worst case can be outside the robust
-    region: inside at (k - 1)*dt (UNSAT), outside possible at k*dt (SAT).
+    region: inside at (k - 1)*dt (UNSAT), outside possible at k*dt (SAT). tau_dt = 0 (the
+    reset's own sample requests) is the one failure here, refuted only with a drift witness.
   - trigger: the latest request t_r that takes effect by tau* (tau* - L_reg on completion,
     floor(tau*/dt)*dt - L_reg with next_sample); its sample-grid version is proved safe, and
     the next sample proved too late.
   - an explicit trajectory's first exit from A: inside on [0, lo], outside at hi.
   - composition (Thm 4.10(1), ERRATA E5): with several drift bounds, tau = min_i tau_i and the
     binding constraint is named.
+Each bracket checks a quantity we derived: a solver answer against it is our bug, an ERROR.
 """
 
 from __future__ import annotations
@@ -21,7 +23,10 @@ from ..numbers import show
 from ..quantities import takes_effect, trigger_rule
 from ..spec.types import S
 from .base import Context, Meta, Result, Verdict, discharge, result
-from .queries import reach
+from .queries import displacement, reach
+from .refutation import Witness, decide, refuted
+from .trace import point_text
+from .witness import model_values
 
 CONTINUOUS = Meta("horizon.continuous", "worst-case horizon tau*(reset)", "Def 3.4 (1), Thm 4.5 (1), Cor 4.6", "E8, E9", "thm-4.5")
 SAMPLED = Meta("horizon.sampled", "sampled horizon tau_dt(reset)", "Def 3.4, Thm 4.1", "E8", "thm-4.1")
@@ -65,10 +70,17 @@ def _admissible(p):
 
 
 def _outcome_result(meta, ctx, queries, proved_text, failed_text, location=None) -> Result:
+    """Every query here checks a quantity *we* derived (a bracket, an infinite horizon, a
+    trigger), never a claim of the spec: a solver answer against one (lo proved and hi refuted
+    inconsistently) is an internal inconsistency, ERROR, never a refutation of the spec."""
     outcome = discharge(ctx.backend, queries, ctx.timeout_s)
-    text = proved_text
-    if outcome.verdict is not Verdict.PROVED:
-        text = f"{failed_text(outcome)}: '{outcome.failed[0].name}' is {outcome.failed[1].status}, expected {outcome.failed[0].expect}"
+    if outcome.verdict is Verdict.PROVED:
+        return result(meta, outcome, Verdict.PROVED, proved_text, location=location)
+    query, answer = outcome.failed
+    text = f"{failed_text(outcome)}: '{query.name}' is {answer.status}, expected {query.expect}"
+    if outcome.verdict is Verdict.REFUTED:
+        return result(meta, outcome, Verdict.ERROR, f"internal inconsistency (a bug of ours, not a property of the spec): {text}",
+                      location=location)
     return result(meta, outcome, outcome.verdict, text, location=location)
 
 
@@ -99,8 +111,7 @@ def check_sampled(ctx: Context) -> Result:
         return tuple(e for e in p.eroded(q.radii[p.index]) if e.free_symbols) or (sympy.Integer(1),)
 
     if q.tau_dt == 0:
-        return result(SAMPLED, None, Verdict.REFUTED, "tau_dt = 0: the reset itself is outside the robust region (see regeneration.axiom)",
-                      counterexample="the sample at the reset instant already fails")
+        return _at_reset(ctx)
     if q.tau_dt is None:
         return _outcome_result(SAMPLED, ctx, _never(ctx, robust_of), "tau_dt = inf: the reset never leaves the robust region",
                                lambda o: "could not prove that the reset never leaves the robust region")
@@ -109,6 +120,31 @@ def check_sampled(ctx: Context) -> Result:
     text = (f"tau_dt = {show(q.tau_dt)} s (sample {k}): the worst case leaves the robust region at "
             f"{show(q.tau_robust.crossing.exact)} s")
     return _outcome_result(SAMPLED, ctx, queries, text, lambda o: f"tau_dt = {show(q.tau_dt)} s was not proved")
+
+
+def _at_reset(ctx: Context) -> Result:
+    """tau_dt = 0: the sample at the reset instant already requests. Refuted only with a drift u,
+    |u| <= r_i, taking the reset strictly outside constraint i (the reset is then not in the
+    true A (-) r, whatever region we computed); otherwise unknown, left to regeneration.axiom."""
+    model, q = ctx.model, ctx.quantities
+    queries = [reach(model, model.reset_point, q.radii[p.index], (p.expr,),
+                     f"admissible[{p.index}] holds within r = {show(q.radii[p.index])} of the reset", "unsat") for p in model.pieces]
+    outcome = discharge(ctx.backend, queries, ctx.timeout_s)
+    if outcome.verdict is not Verdict.REFUTED:
+        return result(SAMPLED, outcome, Verdict.UNKNOWN, "tau_dt = 0 (the reset is outside the robust region we computed), but "
+                      f"no drift within r of the reset leaving A was found ({', '.join(a.status for a in outcome.answers)}); "
+                      "see regeneration.axiom")
+    query, answer = outcome.failed
+    piece = model.pieces[queries.index(query)]
+
+    def text(w: Witness) -> str:
+        y = tuple(a + b for a, b in zip(model.reset_point, w.point(displacement(model))))
+        return (f"tau_dt = 0: the reset {point_text(model, model.reset_point)} is not inside A (-) r: a drift within "
+                f"r = {show(q.radii[piece.index])} reaches {point_text(model, y)}, outside A ('{piece.constraint.text}' fails), "
+                "so the sample at the reset instant already requests")
+
+    return refuted(SAMPLED, outcome, decide(query.formula, model_values(answer, query.variables)), text,
+                   "tau_dt = 0 (the reset is outside the robust region we computed)")
 
 
 def check_trigger(ctx: Context) -> Result:

@@ -117,6 +117,9 @@ class Semantics:
     claimed_region: list[sympy.Expr] = field(default_factory=list)
     trajectory: tuple[sympy.Expr, ...] | None = None
     drift: sympy.Expr | None = None  # the global w(h), if the spec has one
+    completion: sympy.Rational = sympy.Integer(0)  # the latency as written: a request completes after it
+    next_sample: bool = False  # a completed regeneration waits for the first tick at or after it
+    claimed_trigger: sympy.Rational | None = None
 
     @staticmethod
     def read(text: str, exact: type) -> "Semantics":
@@ -134,18 +137,19 @@ class Semantics:
             g, _ = constraint(own["constraint"], names)
             admissible.append((g, modulus(own["drift"]) if "drift" in own else w))
         timing = data["timing"]
-        dt, latency = sympy.Rational(timing["sample_period"]), sympy.Rational(timing["latency"])
-        if timing.get("takes_effect") == "next_sample":
-            latency = sympy.ceiling(latency / dt) * dt
+        dt, completion = sympy.Rational(timing["sample_period"]), sympy.Rational(timing["latency"])
+        next_sample = timing.get("takes_effect") == "next_sample"
+        latency = sympy.ceiling(completion / dt) * dt if next_sample else completion
         reset = data["regeneration"]["reset"]
         point = tuple(sympy.Rational(reset[n]) for n in space["coordinates"]) if isinstance(reset, dict) else None
         reset_set = [] if point else [constraint(c, names) for c in reset]
         claims = data.get("claims", {})
         region = [constraint(c, names)[0] for c in claims.get("robust_region", [])]
+        trigger = sympy.Rational(claims["trigger_time"]) if "trigger_time" in claims else None
         trajectory = data.get("trajectory")
         path = tuple(parse(trajectory[n], {**names, "s": S}) for n in space["coordinates"]) if trajectory else None
         return Semantics(exact, xs, norm, admissible, [constraint(d, names)[0] for d in space.get("domain", [])],
-                         dt, latency, point, reset_set, region, path, w)
+                         dt, latency, point, reset_set, region, path, w, completion, next_sample, trigger)
 
     # -- exact judgements ----------------------------------------------------------------------
 
@@ -186,6 +190,12 @@ class Semantics:
         gradient = [self.at(sympy.diff(g, x), point) for x in self.coordinates]
         return (self.exact.sign(self.at(g, point)) == 0 and any(self.exact.sign(d) != 0 for d in gradient)
                 and self.in_domain(point, strict=True))
+
+    def effect(self, request: sympy.Rational) -> sympy.Rational:
+        """When a regeneration requested `request` seconds after the reset takes effect: at its
+        completion, or with next_sample at the first tick at or after it."""
+        done = request + self.completion
+        return sympy.ceiling(done / self.sample_period) * self.sample_period if self.next_sample else done
 
     def radius(self, index: int) -> sympy.Expr:
         """r_i = w_i(dt + L_reg)."""

@@ -24,11 +24,6 @@ from .semantics import H, S, Semantics
 
 ROOT = Path(__file__).resolve().parents[2]
 SPECS = sorted((ROOT / "tests" / "corpus").glob("*.yaml")) + sorted((ROOT / "specs").glob("*.yaml"))
-# witnesses that obligations owned elsewhere do not carry yet (issue 10, section 2)
-AWAITING = {
-    "claims.trigger_time": "claims.py gives no witness (the drift u and the landing time)",
-    "drift.trajectory": "drift.py gives no witness instant for an undefined C(s)",
-}
 
 
 def _runnable(path: Path) -> bool:
@@ -122,10 +117,37 @@ def claimed_region(sem: Semantics, w: dict, exact) -> None:
     assert any(sem.within(u, wi.subs(H, delta)) and sem.outside(i, y) for i, (_, wi) in enumerate(sem.admissible))
 
 
+def claimed_trigger(sem: Semantics, w: dict, exact) -> None:
+    """A drift from the reset, within the bound at the instant the claimed request takes effect
+    (computed here from the spec's timing), that ends outside A."""
+    lands = sem.effect(sem.claimed_trigger)
+    u = _point(sem, w, "u_")
+    y = _add(sem.reset, u)
+    assert any(sem.within(u, wi.subs(H, lands)) and sem.outside(i, y) for i, (_, wi) in enumerate(sem.admissible)), (
+        f"reset {sem.reset} + u {u} = {y} at {lands} s: inside A or beyond the drift bound")
+
+
+def sampled_at_reset(sem: Semantics, w: dict, exact) -> None:
+    """tau_dt = 0: a drift within some r_i takes the reset strictly outside constraint i, so the
+    reset is not in A (-) r and its own sample already requests."""
+    u = _point(sem, w, "u_")
+    y = _add(sem.reset, u)
+    assert any(sem.within(u, sem.radius(i)) and sem.outside(i, y) for i in range(len(sem.admissible))), (
+        f"reset {sem.reset} + u {u} = {y}: no constraint is violated within its radius")
+
+
+def _not_real(expr: sympy.Expr) -> bool:
+    return expr.is_extended_real is False
+
+
 def drift_modulus(sem: Semantics, w: dict, exact) -> None:
     m = sem.drift
     if not w:  # the one failure without a pair of instants: w(0) is not 0
         assert exact.sign(m.subs(H, 0)) != 0
+        return
+    if set(w) == {"h"}:  # w itself undefined at some h >= 0
+        h = sympy.Rational(w["h"])
+        assert h >= 0 and _not_real(m.subs(H, h)), f"w({h}) = {m.subs(H, h)} is real"
         return
     a, b = sympy.Rational(w["a"]), sympy.Rational(w["b"])
     assert a >= 0 and b >= 0
@@ -135,6 +157,10 @@ def drift_modulus(sem: Semantics, w: dict, exact) -> None:
 
 
 def drift_trajectory(sem: Semantics, w: dict, exact) -> None:
+    if set(w) == {"s"}:  # C itself undefined at an instant
+        at = sympy.Rational(w["s"])
+        assert at >= 0 and any(_not_real(c.subs(S, at)) for c in sem.trajectory), f"C({at}) is real"
+        return
     s1, s2 = sympy.Rational(w["s1"]), sympy.Rational(w["s2"])
     assert 0 <= s1 <= s2
     c1, c2 = (tuple(e.subs(S, t) for e in sem.trajectory) for t in (s1, s2))
@@ -155,15 +181,10 @@ def empty_interior(sem: Semantics, ob: dict, exact) -> None:
     assert all(a.is_finite and b.is_finite and not exact.lt(a, b) for a, b in _eroded(sem)), _eroded(sem)
 
 
-def reset_outside_erosion(sem: Semantics, ob: dict, exact) -> None:
-    _one_dim(sem)
-    (x0,) = sem.reset
-    assert not any((a == -sympy.oo or exact.le(a, x0)) and (b == sympy.oo or exact.le(x0, b)) for a, b in _eroded(sem))
-
-
 WITH_WITNESS = {"regeneration.axiom": axiom, "regeneration.latency": latency, "claims.robust_region": claimed_region,
-                "drift.modulus": drift_modulus, "drift.trajectory": drift_trajectory}
-UNIVERSAL = {"wellformed.region": wellformed_region, "erosion.interior": empty_interior, "horizon.sampled": reset_outside_erosion}
+                "drift.modulus": drift_modulus, "drift.trajectory": drift_trajectory, "claims.trigger_time": claimed_trigger,
+                "horizon.sampled": sampled_at_reset}
+UNIVERSAL = {"wellformed.region": wellformed_region, "erosion.interior": empty_interior}
 
 
 @pytest.mark.parametrize("path", [pytest.param(p, marks=_marks(p), id=p.stem) for p in SPECS if _runnable(p)])
@@ -173,7 +194,6 @@ def test_every_refutation_has_an_exactly_checked_witness(path, tmp_path, capsys,
     capsys.readouterr()
     report = json.loads(out.read_text(encoding="utf-8"))
     sem = Semantics.read(path.read_text(encoding="utf-8"), exact)
-    awaiting = []
     for ob in report["obligations"]:
         if ob["verdict"] != "refuted":
             continue
@@ -183,9 +203,5 @@ def test_every_refutation_has_an_exactly_checked_witness(path, tmp_path, capsys,
             UNIVERSAL[ident](sem, ob, exact)
         elif ident in WITH_WITNESS and (witness or ident == "drift.modulus"):
             WITH_WITNESS[ident](sem, witness, exact)
-        elif ident in AWAITING:
-            awaiting.append(f"{ident}: {AWAITING[ident]}")
         else:
             pytest.fail(f"{ident} is refuted ({ob['counterexample']}) and nothing here can check it independently")
-    if awaiting:
-        pytest.xfail("; ".join(awaiting))
