@@ -22,6 +22,7 @@ from ..backends.base import Query
 from ..numbers import show
 from ..quantities import takes_effect, trigger_rule
 from ..spec.types import S
+from . import sos_horizons
 from .base import Context, Meta, Result, Verdict, discharge, result
 from .queries import displacement, reach
 from .refutation import Witness, decide, refuted
@@ -87,6 +88,8 @@ def _outcome_result(meta, ctx, queries, proved_text, failed_text, location=None)
 def check_continuous(ctx: Context) -> Result:
     if (missing := _no_point(CONTINUOUS, ctx)) is not None:
         return missing
+    if sos_horizons.applies(ctx):  # a constraint without an exact rule: SOS evidence (issue 12)
+        return sos_horizons.check_continuous(ctx, CONTINUOUS)
     binding = ctx.quantities.tau_star
     if binding is None:
         return result(CONTINUOUS, None, Verdict.UNKNOWN, _unknown_why(ctx.quantities))
@@ -103,6 +106,8 @@ def check_continuous(ctx: Context) -> Result:
 def check_sampled(ctx: Context) -> Result:
     if (missing := _no_point(SAMPLED, ctx)) is not None:
         return missing
+    if sos_horizons.applies(ctx):  # a constraint without an exact rule: SOS evidence (issue 12)
+        return sos_horizons.check_sampled(ctx, SAMPLED)
     q, model = ctx.quantities, ctx.model
     if q.tau_robust is None or q.robust_region is None:
         return result(SAMPLED, None, Verdict.UNKNOWN, "no exact robust region" if q.robust_region is None else _unknown_why(q))
@@ -155,6 +160,8 @@ def check_trigger(ctx: Context) -> Result:
     effect one sample later, when the worst case can be outside A."""
     if (missing := _no_point(TRIGGER, ctx)) is not None:
         return missing
+    if sos_horizons.applies(ctx):  # a constraint without an exact rule: SOS evidence (issue 12)
+        return sos_horizons.check_trigger(ctx, TRIGGER)
     q, model = ctx.quantities, ctx.model
     if q.trigger_time is None:
         kind = "no finite horizon, so no request is ever needed" if q.tau_star is not None else _unknown_why(q)
