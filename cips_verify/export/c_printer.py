@@ -125,7 +125,7 @@ def _membership(m: Membership, plan: Plan) -> str:
     body[:0] = [f"    (void){n.parameters[i]}; /* the set does not depend on {plan.coordinates[i]} */"
                 for i in range(len(plan.coordinates)) if i not in _read(m)]
     body.append("    return " + _conjunction(terms) + ";")
-    signature = f"static inline bool {n.prefix}_in_{m.name}({_parameters(plan)})"
+    signature = f"/*@ assigns \\nothing; */\nstatic inline bool {n.prefix}_in_{m.name}({_parameters(plan)})"
     doc = _comment(f"true only if the exact point lies in {region}; false for NaN"
                    + (" and for inputs beyond the input bound" if any(c.filters for c in m.conjuncts) else "") + "."
                    + (" Every conjunct is evaluated (no branch) and the answers are and-ed: each margin assumes "
@@ -162,14 +162,24 @@ def _has(plan: Plan, name: str) -> bool:
 
 
 def _engine(plan: Plan) -> str:
+    """The engine and its ACSL contracts (checked by `frama-c -wp -wp-rte`, tests/export/test_wp.py)."""
     n = plan.names
+    latency = n.constant("LATENCY_TICKS")
     args = ", ".join(n.parameters)
     engine = f"""typedef struct {{
     bool pending;  /* a request is in flight: no second request until it has taken effect */
     uint32_t wait; /* samples left until the first sample that sees it applied */
 }} {n.prefix}_engine;
 
+/*@ predicate {n.prefix}_engine_ok({n.prefix}_engine *s) =
+        \\valid(s) && s->wait <= {latency} && (s->pending == \\false ==> s->wait == 0);
+*/
+
 /* Nothing in flight: at power-up, or after a reset that was not requested. */
+/*@ requires \\valid(state);
+    assigns *state;
+    ensures {n.prefix}_engine_ok(state) && state->pending == \\false;
+*/
 static inline void {n.prefix}_engine_init({n.prefix}_engine *state)
 {{
     state->pending = false;
@@ -182,6 +192,13 @@ static inline void {n.prefix}_engine_init({n.prefix}_engine *state)
           "a regeneration must be requested now; never while one is pending. Branch-free: the flags are the "
           "values 0u and 1u, and request and waiting exclude each other, so it takes the same time at every "
           "sample (when waiting is 0u, wait - 1u may wrap; it is then multiplied by 0u).")}
+/*@ requires {n.prefix}_engine_ok(state);
+    assigns *state;
+    ensures {n.prefix}_engine_ok(state);
+    ensures \\result == \\true ==> state->pending == \\true && state->wait == {latency};
+    ensures \\old(state->pending) == \\true && \\old(state->wait) > 1 ==>
+        \\result == \\false && state->pending == \\true && state->wait == \\old(state->wait) - 1;
+*/
 static inline bool {n.prefix}_engine_step({n.prefix}_engine *state, {_parameters(plan)})
 {{
     const uint32_t inside = {n.prefix}_in_robust_region({args}) ? 1u : 0u;
@@ -196,6 +213,9 @@ static inline bool {n.prefix}_engine_step({n.prefix}_engine *state, {_parameters
     schedule = f"""{_comment("Open-loop schedule (Thm 4.8): the sample at which to request the next regeneration, given "
                              "the last sample at or before the instant the previous one took effect (for a request at "
                              "sample k: k + RESET_DELAY_TICKS). Tick counts wrap modulo 2^32.")}
+/*@ assigns \\nothing;
+    ensures \\result == (uint32_t)(reset_tick + {n.constant("TRIGGER_TICKS")});
+*/
 static inline uint32_t {n.prefix}_next_request_tick(uint32_t reset_tick)
 {{
     return reset_tick + {n.constant("TRIGGER_TICKS")};

@@ -102,6 +102,7 @@
  * Every conjunct is evaluated (no branch) and the answers are and-ed: each margin assumes the
  * conjuncts before it held, and its answer only counts when they did.
  */
+/*@ assigns \nothing; */
 static inline bool ball_6d_in_admissible(double px, double py, double pz, double ax, double ay, double az)
 {
     return ((uint32_t)(px >= -BALL_6D_INPUT_BOUND)
@@ -138,6 +139,7 @@ static inline bool ball_6d_in_admissible(double px, double py, double pz, double
  * and-ed: each margin assumes the conjuncts before it held, and its answer only counts when they
  * did.
  */
+/*@ assigns \nothing; */
 static inline bool ball_6d_in_robust_region(double px, double py, double pz, double ax, double ay, double az)
 {
     return ((uint32_t)(px >= -BALL_6D_INPUT_BOUND)
@@ -162,7 +164,15 @@ typedef struct {
     uint32_t wait; /* samples left until the first sample that sees it applied */
 } ball_6d_engine;
 
+/*@ predicate ball_6d_engine_ok(ball_6d_engine *s) =
+        \valid(s) && s->wait <= BALL_6D_LATENCY_TICKS && (s->pending == \false ==> s->wait == 0);
+*/
+
 /* Nothing in flight: at power-up, or after a reset that was not requested. */
+/*@ requires \valid(state);
+    assigns *state;
+    ensures ball_6d_engine_ok(state) && state->pending == \false;
+*/
 static inline void ball_6d_engine_init(ball_6d_engine *state)
 {
     state->pending = false;
@@ -177,6 +187,13 @@ static inline void ball_6d_engine_init(ball_6d_engine *state)
  * the values 0u and 1u, and request and waiting exclude each other, so it takes the same time at
  * every sample (when waiting is 0u, wait - 1u may wrap; it is then multiplied by 0u).
  */
+/*@ requires ball_6d_engine_ok(state);
+    assigns *state;
+    ensures ball_6d_engine_ok(state);
+    ensures \result == \true ==> state->pending == \true && state->wait == BALL_6D_LATENCY_TICKS;
+    ensures \old(state->pending) == \true && \old(state->wait) > 1 ==>
+        \result == \false && state->pending == \true && state->wait == \old(state->wait) - 1;
+*/
 static inline bool ball_6d_engine_step(ball_6d_engine *state, double px, double py, double pz, double ax, double ay, double az)
 {
     const uint32_t inside = ball_6d_in_robust_region(px, py, pz, ax, ay, az) ? 1u : 0u;
@@ -192,6 +209,9 @@ static inline bool ball_6d_engine_step(ball_6d_engine *state, double px, double 
  * last sample at or before the instant the previous one took effect (for a request at sample k: k +
  * RESET_DELAY_TICKS). Tick counts wrap modulo 2^32.
  */
+/*@ assigns \nothing;
+    ensures \result == (uint32_t)(reset_tick + BALL_6D_TRIGGER_TICKS);
+*/
 static inline uint32_t ball_6d_next_request_tick(uint32_t reset_tick)
 {
     return reset_tick + BALL_6D_TRIGGER_TICKS;

@@ -84,6 +84,7 @@
 #define UAV_SLAM_SPACE_0 0x0p+0
 
 /* true only if the exact point lies in the certificate space (space.domain); false for NaN. */
+/*@ assigns \nothing; */
 static inline bool uav_slam_in_space(double e)
 {
     return e >= UAV_SLAM_SPACE_0;
@@ -97,6 +98,7 @@ static inline bool uav_slam_in_space(double e)
 #define UAV_SLAM_ADMISSIBLE_0 0x1.8p+0
 
 /* true only if the exact point lies in A; false for NaN. */
+/*@ assigns \nothing; */
 static inline bool uav_slam_in_admissible(double e)
 {
     return e <= UAV_SLAM_ADMISSIBLE_0;
@@ -112,6 +114,7 @@ static inline bool uav_slam_in_admissible(double e)
 #define UAV_SLAM_ROBUST_0 0x1.b9b684980d9bbp-1
 
 /* true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. */
+/*@ assigns \nothing; */
 static inline bool uav_slam_in_robust_region(double e)
 {
     return e <= UAV_SLAM_ROBUST_0;
@@ -124,7 +127,15 @@ typedef struct {
     uint32_t wait; /* samples left until the first sample that sees it applied */
 } uav_slam_engine;
 
+/*@ predicate uav_slam_engine_ok(uav_slam_engine *s) =
+        \valid(s) && s->wait <= UAV_SLAM_LATENCY_TICKS && (s->pending == \false ==> s->wait == 0);
+*/
+
 /* Nothing in flight: at power-up, or after a reset that was not requested. */
+/*@ requires \valid(state);
+    assigns *state;
+    ensures uav_slam_engine_ok(state) && state->pending == \false;
+*/
 static inline void uav_slam_engine_init(uav_slam_engine *state)
 {
     state->pending = false;
@@ -139,6 +150,13 @@ static inline void uav_slam_engine_init(uav_slam_engine *state)
  * the values 0u and 1u, and request and waiting exclude each other, so it takes the same time at
  * every sample (when waiting is 0u, wait - 1u may wrap; it is then multiplied by 0u).
  */
+/*@ requires uav_slam_engine_ok(state);
+    assigns *state;
+    ensures uav_slam_engine_ok(state);
+    ensures \result == \true ==> state->pending == \true && state->wait == UAV_SLAM_LATENCY_TICKS;
+    ensures \old(state->pending) == \true && \old(state->wait) > 1 ==>
+        \result == \false && state->pending == \true && state->wait == \old(state->wait) - 1;
+*/
 static inline bool uav_slam_engine_step(uav_slam_engine *state, double e)
 {
     const uint32_t inside = uav_slam_in_robust_region(e) ? 1u : 0u;
@@ -154,6 +172,9 @@ static inline bool uav_slam_engine_step(uav_slam_engine *state, double e)
  * last sample at or before the instant the previous one took effect (for a request at sample k: k +
  * RESET_DELAY_TICKS). Tick counts wrap modulo 2^32.
  */
+/*@ assigns \nothing;
+    ensures \result == (uint32_t)(reset_tick + UAV_SLAM_TRIGGER_TICKS);
+*/
 static inline uint32_t uav_slam_next_request_tick(uint32_t reset_tick)
 {
     return reset_tick + UAV_SLAM_TRIGGER_TICKS;

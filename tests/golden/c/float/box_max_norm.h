@@ -102,6 +102,7 @@
  * and the answers are and-ed: each margin assumes the conjuncts before it held, and its answer only
  * counts when they did.
  */
+/*@ assigns \nothing; */
 static inline bool box_max_norm_in_admissible(float ex, float ey)
 {
     return ((uint32_t)(ex <= BOX_MAX_NORM_ADMISSIBLE_0)
@@ -141,6 +142,7 @@ static inline bool box_max_norm_in_admissible(float ex, float ey)
  * conjunct is evaluated (no branch) and the answers are and-ed: each margin assumes the conjuncts
  * before it held, and its answer only counts when they did.
  */
+/*@ assigns \nothing; */
 static inline bool box_max_norm_in_robust_region(float ex, float ey)
 {
     return ((uint32_t)(ex <= BOX_MAX_NORM_ROBUST_0)
@@ -156,7 +158,15 @@ typedef struct {
     uint32_t wait; /* samples left until the first sample that sees it applied */
 } box_max_norm_engine;
 
+/*@ predicate box_max_norm_engine_ok(box_max_norm_engine *s) =
+        \valid(s) && s->wait <= BOX_MAX_NORM_LATENCY_TICKS && (s->pending == \false ==> s->wait == 0);
+*/
+
 /* Nothing in flight: at power-up, or after a reset that was not requested. */
+/*@ requires \valid(state);
+    assigns *state;
+    ensures box_max_norm_engine_ok(state) && state->pending == \false;
+*/
 static inline void box_max_norm_engine_init(box_max_norm_engine *state)
 {
     state->pending = false;
@@ -171,6 +181,13 @@ static inline void box_max_norm_engine_init(box_max_norm_engine *state)
  * the values 0u and 1u, and request and waiting exclude each other, so it takes the same time at
  * every sample (when waiting is 0u, wait - 1u may wrap; it is then multiplied by 0u).
  */
+/*@ requires box_max_norm_engine_ok(state);
+    assigns *state;
+    ensures box_max_norm_engine_ok(state);
+    ensures \result == \true ==> state->pending == \true && state->wait == BOX_MAX_NORM_LATENCY_TICKS;
+    ensures \old(state->pending) == \true && \old(state->wait) > 1 ==>
+        \result == \false && state->pending == \true && state->wait == \old(state->wait) - 1;
+*/
 static inline bool box_max_norm_engine_step(box_max_norm_engine *state, float ex, float ey)
 {
     const uint32_t inside = box_max_norm_in_robust_region(ex, ey) ? 1u : 0u;
@@ -186,6 +203,9 @@ static inline bool box_max_norm_engine_step(box_max_norm_engine *state, float ex
  * last sample at or before the instant the previous one took effect (for a request at sample k: k +
  * RESET_DELAY_TICKS). Tick counts wrap modulo 2^32.
  */
+/*@ assigns \nothing;
+    ensures \result == (uint32_t)(reset_tick + BOX_MAX_NORM_TRIGGER_TICKS);
+*/
 static inline uint32_t box_max_norm_next_request_tick(uint32_t reset_tick)
 {
     return reset_tick + BOX_MAX_NORM_TRIGGER_TICKS;

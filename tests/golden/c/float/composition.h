@@ -90,6 +90,7 @@
  * and the answers are and-ed: each margin assumes the conjuncts before it held, and its answer only
  * counts when they did.
  */
+/*@ assigns \nothing; */
 static inline bool composition_in_admissible(float c1, float c2)
 {
     return ((uint32_t)(c1 >= COMPOSITION_ADMISSIBLE_0)
@@ -115,6 +116,7 @@ static inline bool composition_in_admissible(float c1, float c2)
  * conjunct is evaluated (no branch) and the answers are and-ed: each margin assumes the conjuncts
  * before it held, and its answer only counts when they did.
  */
+/*@ assigns \nothing; */
 static inline bool composition_in_robust_region(float c1, float c2)
 {
     return ((uint32_t)(c1 >= COMPOSITION_ROBUST_0)
@@ -128,7 +130,15 @@ typedef struct {
     uint32_t wait; /* samples left until the first sample that sees it applied */
 } composition_engine;
 
+/*@ predicate composition_engine_ok(composition_engine *s) =
+        \valid(s) && s->wait <= COMPOSITION_LATENCY_TICKS && (s->pending == \false ==> s->wait == 0);
+*/
+
 /* Nothing in flight: at power-up, or after a reset that was not requested. */
+/*@ requires \valid(state);
+    assigns *state;
+    ensures composition_engine_ok(state) && state->pending == \false;
+*/
 static inline void composition_engine_init(composition_engine *state)
 {
     state->pending = false;
@@ -143,6 +153,13 @@ static inline void composition_engine_init(composition_engine *state)
  * the values 0u and 1u, and request and waiting exclude each other, so it takes the same time at
  * every sample (when waiting is 0u, wait - 1u may wrap; it is then multiplied by 0u).
  */
+/*@ requires composition_engine_ok(state);
+    assigns *state;
+    ensures composition_engine_ok(state);
+    ensures \result == \true ==> state->pending == \true && state->wait == COMPOSITION_LATENCY_TICKS;
+    ensures \old(state->pending) == \true && \old(state->wait) > 1 ==>
+        \result == \false && state->pending == \true && state->wait == \old(state->wait) - 1;
+*/
 static inline bool composition_engine_step(composition_engine *state, float c1, float c2)
 {
     const uint32_t inside = composition_in_robust_region(c1, c2) ? 1u : 0u;
@@ -158,6 +175,9 @@ static inline bool composition_engine_step(composition_engine *state, float c1, 
  * last sample at or before the instant the previous one took effect (for a request at sample k: k +
  * RESET_DELAY_TICKS). Tick counts wrap modulo 2^32.
  */
+/*@ assigns \nothing;
+    ensures \result == (uint32_t)(reset_tick + COMPOSITION_TRIGGER_TICKS);
+*/
 static inline uint32_t composition_next_request_tick(uint32_t reset_tick)
 {
     return reset_tick + COMPOSITION_TRIGGER_TICKS;

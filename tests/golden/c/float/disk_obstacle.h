@@ -107,6 +107,7 @@
  * Every conjunct is evaluated (no branch) and the answers are and-ed: each margin assumes the
  * conjuncts before it held, and its answer only counts when they did.
  */
+/*@ assigns \nothing; */
 static inline bool disk_obstacle_in_admissible(float x, float y)
 {
     const float t_x1 = x - 4.0f;
@@ -144,6 +145,7 @@ static inline bool disk_obstacle_in_admissible(float x, float y)
  * and-ed: each margin assumes the conjuncts before it held, and its answer only counts when they
  * did.
  */
+/*@ assigns \nothing; */
 static inline bool disk_obstacle_in_robust_region(float x, float y)
 {
     const float t_x1 = x - 4.0f;
@@ -162,7 +164,15 @@ typedef struct {
     uint32_t wait; /* samples left until the first sample that sees it applied */
 } disk_obstacle_engine;
 
+/*@ predicate disk_obstacle_engine_ok(disk_obstacle_engine *s) =
+        \valid(s) && s->wait <= DISK_OBSTACLE_LATENCY_TICKS && (s->pending == \false ==> s->wait == 0);
+*/
+
 /* Nothing in flight: at power-up, or after a reset that was not requested. */
+/*@ requires \valid(state);
+    assigns *state;
+    ensures disk_obstacle_engine_ok(state) && state->pending == \false;
+*/
 static inline void disk_obstacle_engine_init(disk_obstacle_engine *state)
 {
     state->pending = false;
@@ -177,6 +187,13 @@ static inline void disk_obstacle_engine_init(disk_obstacle_engine *state)
  * the values 0u and 1u, and request and waiting exclude each other, so it takes the same time at
  * every sample (when waiting is 0u, wait - 1u may wrap; it is then multiplied by 0u).
  */
+/*@ requires disk_obstacle_engine_ok(state);
+    assigns *state;
+    ensures disk_obstacle_engine_ok(state);
+    ensures \result == \true ==> state->pending == \true && state->wait == DISK_OBSTACLE_LATENCY_TICKS;
+    ensures \old(state->pending) == \true && \old(state->wait) > 1 ==>
+        \result == \false && state->pending == \true && state->wait == \old(state->wait) - 1;
+*/
 static inline bool disk_obstacle_engine_step(disk_obstacle_engine *state, float x, float y)
 {
     const uint32_t inside = disk_obstacle_in_robust_region(x, y) ? 1u : 0u;
@@ -192,6 +209,9 @@ static inline bool disk_obstacle_engine_step(disk_obstacle_engine *state, float 
  * last sample at or before the instant the previous one took effect (for a request at sample k: k +
  * RESET_DELAY_TICKS). Tick counts wrap modulo 2^32.
  */
+/*@ assigns \nothing;
+    ensures \result == (uint32_t)(reset_tick + DISK_OBSTACLE_TRIGGER_TICKS);
+*/
 static inline uint32_t disk_obstacle_next_request_tick(uint32_t reset_tick)
 {
     return reset_tick + DISK_OBSTACLE_TRIGGER_TICKS;

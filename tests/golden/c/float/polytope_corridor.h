@@ -105,6 +105,7 @@
  * Every conjunct is evaluated (no branch) and the answers are and-ed: each margin assumes the
  * conjuncts before it held, and its answer only counts when they did.
  */
+/*@ assigns \nothing; */
 static inline bool polytope_corridor_in_admissible(float x, float y)
 {
     return ((uint32_t)(y >= POLYTOPE_CORRIDOR_ADMISSIBLE_0)
@@ -143,6 +144,7 @@ static inline bool polytope_corridor_in_admissible(float x, float y)
  * and-ed: each margin assumes the conjuncts before it held, and its answer only counts when they
  * did.
  */
+/*@ assigns \nothing; */
 static inline bool polytope_corridor_in_robust_region(float x, float y)
 {
     return ((uint32_t)(y >= POLYTOPE_CORRIDOR_ROBUST_0)
@@ -159,7 +161,15 @@ typedef struct {
     uint32_t wait; /* samples left until the first sample that sees it applied */
 } polytope_corridor_engine;
 
+/*@ predicate polytope_corridor_engine_ok(polytope_corridor_engine *s) =
+        \valid(s) && s->wait <= POLYTOPE_CORRIDOR_LATENCY_TICKS && (s->pending == \false ==> s->wait == 0);
+*/
+
 /* Nothing in flight: at power-up, or after a reset that was not requested. */
+/*@ requires \valid(state);
+    assigns *state;
+    ensures polytope_corridor_engine_ok(state) && state->pending == \false;
+*/
 static inline void polytope_corridor_engine_init(polytope_corridor_engine *state)
 {
     state->pending = false;
@@ -174,6 +184,13 @@ static inline void polytope_corridor_engine_init(polytope_corridor_engine *state
  * the values 0u and 1u, and request and waiting exclude each other, so it takes the same time at
  * every sample (when waiting is 0u, wait - 1u may wrap; it is then multiplied by 0u).
  */
+/*@ requires polytope_corridor_engine_ok(state);
+    assigns *state;
+    ensures polytope_corridor_engine_ok(state);
+    ensures \result == \true ==> state->pending == \true && state->wait == POLYTOPE_CORRIDOR_LATENCY_TICKS;
+    ensures \old(state->pending) == \true && \old(state->wait) > 1 ==>
+        \result == \false && state->pending == \true && state->wait == \old(state->wait) - 1;
+*/
 static inline bool polytope_corridor_engine_step(polytope_corridor_engine *state, float x, float y)
 {
     const uint32_t inside = polytope_corridor_in_robust_region(x, y) ? 1u : 0u;
@@ -189,6 +206,9 @@ static inline bool polytope_corridor_engine_step(polytope_corridor_engine *state
  * last sample at or before the instant the previous one took effect (for a request at sample k: k +
  * RESET_DELAY_TICKS). Tick counts wrap modulo 2^32.
  */
+/*@ assigns \nothing;
+    ensures \result == (uint32_t)(reset_tick + POLYTOPE_CORRIDOR_TRIGGER_TICKS);
+*/
 static inline uint32_t polytope_corridor_next_request_tick(uint32_t reset_tick)
 {
     return reset_tick + POLYTOPE_CORRIDOR_TRIGGER_TICKS;

@@ -84,6 +84,7 @@
 #define V2V_ALG2_AS_PRINTED_ADMISSIBLE_0 0x1.8p+1f
 
 /* true only if the exact point lies in A; false for NaN. */
+/*@ assigns \nothing; */
 static inline bool v2v_alg2_as_printed_in_admissible(float gap)
 {
     return gap >= V2V_ALG2_AS_PRINTED_ADMISSIBLE_0;
@@ -98,6 +99,7 @@ static inline bool v2v_alg2_as_printed_in_admissible(float gap)
 #define V2V_ALG2_AS_PRINTED_ROBUST_0 0x1.033334p+3f
 
 /* true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. */
+/*@ assigns \nothing; */
 static inline bool v2v_alg2_as_printed_in_robust_region(float gap)
 {
     return gap >= V2V_ALG2_AS_PRINTED_ROBUST_0;
@@ -110,7 +112,15 @@ typedef struct {
     uint32_t wait; /* samples left until the first sample that sees it applied */
 } v2v_alg2_as_printed_engine;
 
+/*@ predicate v2v_alg2_as_printed_engine_ok(v2v_alg2_as_printed_engine *s) =
+        \valid(s) && s->wait <= V2V_ALG2_AS_PRINTED_LATENCY_TICKS && (s->pending == \false ==> s->wait == 0);
+*/
+
 /* Nothing in flight: at power-up, or after a reset that was not requested. */
+/*@ requires \valid(state);
+    assigns *state;
+    ensures v2v_alg2_as_printed_engine_ok(state) && state->pending == \false;
+*/
 static inline void v2v_alg2_as_printed_engine_init(v2v_alg2_as_printed_engine *state)
 {
     state->pending = false;
@@ -125,6 +135,13 @@ static inline void v2v_alg2_as_printed_engine_init(v2v_alg2_as_printed_engine *s
  * the values 0u and 1u, and request and waiting exclude each other, so it takes the same time at
  * every sample (when waiting is 0u, wait - 1u may wrap; it is then multiplied by 0u).
  */
+/*@ requires v2v_alg2_as_printed_engine_ok(state);
+    assigns *state;
+    ensures v2v_alg2_as_printed_engine_ok(state);
+    ensures \result == \true ==> state->pending == \true && state->wait == V2V_ALG2_AS_PRINTED_LATENCY_TICKS;
+    ensures \old(state->pending) == \true && \old(state->wait) > 1 ==>
+        \result == \false && state->pending == \true && state->wait == \old(state->wait) - 1;
+*/
 static inline bool v2v_alg2_as_printed_engine_step(v2v_alg2_as_printed_engine *state, float gap)
 {
     const uint32_t inside = v2v_alg2_as_printed_in_robust_region(gap) ? 1u : 0u;
@@ -140,6 +157,9 @@ static inline bool v2v_alg2_as_printed_engine_step(v2v_alg2_as_printed_engine *s
  * last sample at or before the instant the previous one took effect (for a request at sample k: k +
  * RESET_DELAY_TICKS). Tick counts wrap modulo 2^32.
  */
+/*@ assigns \nothing;
+    ensures \result == (uint32_t)(reset_tick + V2V_ALG2_AS_PRINTED_TRIGGER_TICKS);
+*/
 static inline uint32_t v2v_alg2_as_printed_next_request_tick(uint32_t reset_tick)
 {
     return reset_tick + V2V_ALG2_AS_PRINTED_TRIGGER_TICKS;
