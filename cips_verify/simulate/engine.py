@@ -62,7 +62,7 @@ class Run:
     clock: Clock
     arith: str
     requests: np.ndarray  # ticks at which a regeneration was requested, in [0, T)
-    starts: np.ndarray  # ticks at which each object took effect: 0, then request + latency
+    starts: np.ndarray  # ticks at which each object took effect: 0, then each request's `Clock.lands`
     safety: Safety
     ties: Ties  # FLOAT: decisions re-made exactly, and where doubles alone disagree
     seconds: float
@@ -174,24 +174,24 @@ def schedule(policy: Policy, scenario: Scenario, clock: Clock, arith: Arith) -> 
         out: list[int] = []
         if policy.delay is not None:
             delay = clock.ticks_at_most(policy.delay)
-            if delay + clock.latency <= 0:
+            if delay + clock.completion <= 0:
                 raise ValueError("a self-triggered delay of zero with zero latency never advances")
             tick = delay
-            while tick < clock.window:
+            while tick < clock.window:  # each timer is set when the last regeneration takes effect
                 out.append(tick)
-                tick += clock.latency + delay
+                tick = clock.lands(tick) + delay
         return np.array(out, dtype=np.int64), TieTable.empty()
     assert isinstance(policy, ClosedLoop)
     search = _Search(scenario, policy.region, clock, arith)
     found = np.array(_closed_loop(search, clock), dtype=np.int64) * clock.sample
-    starts = np.concatenate([[0], found + clock.latency]).astype(np.int64)
+    starts = np.concatenate([[0], clock.lands(found)]).astype(np.int64)
     return found, _read(search.ties, starts, found, clock)
 
 
 def run(policy: Policy, scenario: Scenario, a: Admissible, clock: Clock, arith: Arith) -> Run:
     began = time.perf_counter()
     found, ties = schedule(policy, scenario, clock, arith)
-    starts = np.concatenate([[0], found + clock.latency]).astype(np.int64)
+    starts = np.concatenate([[0], clock.lands(found)]).astype(np.int64)
     safety, more = assess(scenario, a, clock, starts, arith)
     return Run(policy, scenario, clock, arith.name, found, starts, safety,
                Ties.of(ties, more), time.perf_counter() - began)

@@ -4,8 +4,10 @@ quantities (`quantities.derive`), never by numbers typed in twice.
 - static periodic: a regeneration every `period`, whatever the certificate does ("degenerate
   CIPS"); packets are independent, so several may be in flight (no pending flag);
 - heuristic event-triggered: the closed-loop engine against a static threshold region;
-- self-triggered (open loop, CIPS-STC): a timer set at every reset to tau* - L_reg, so the
-  regeneration lands exactly at tau* (Thm 4.8 as corrected by ERRATA E1, E10);
+- self-triggered (open loop, CIPS-STC): a timer set at every reset to the derived trigger time,
+  the latest request that takes effect by tau*: tau* - L_reg, landing exactly at tau*, or with
+  `takes_effect: next_sample` floor(tau*/dt)*dt - L_reg, landing at the last sample not after
+  tau* (Thm 4.8 as corrected by ERRATA E1, E10; `quantities.latest_request`);
 - canonical closed loop: the engine against the sound robust region A (-) w(dt + L_reg) (E1);
 - as published: the engine against A (-) w(dt), Alg 2 Phase 1 as printed (L*dt), to show E1.
 
@@ -23,7 +25,7 @@ import sympy
 from ..errors import SpecError
 from ..model import Model
 from ..numbers import constraint_text, show
-from ..quantities import Quantities
+from ..quantities import Quantities, trigger_rule
 from .arith import exact_sign, number
 from .geometry import Region, region
 
@@ -81,9 +83,9 @@ def periodic(model: Model, q: Quantities, period: Fraction) -> Periodic:
 def self_triggered(model: Model, q: Quantities) -> SelfTriggered:
     tau = _tau_star(q)
     if tau is not None and q.trigger_time is None:
-        raise SpecError("the self-triggered policy needs tau* - L_reg, which could not be computed exactly")
+        raise SpecError(f"the self-triggered policy needs {trigger_rule(model)}, which could not be computed exactly")
     delay = q.trigger_time if tau is not None else None
-    text = "never needed: tau* is infinite" if delay is None else f"tau* - L_reg = {show(delay)} s after each reset"
+    text = "never needed: tau* is infinite" if delay is None else f"{trigger_rule(model)} = {show(delay)} s after each reset"
     return SelfTriggered("self-triggered", f"Self-triggered ({text})", delay, True)
 
 

@@ -6,12 +6,14 @@ from fractions import Fraction
 
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from cips_verify.simulate.arith import EXACT
 from cips_verify.simulate.clock import Clock
 from cips_verify.simulate.engine import requests, run
 from cips_verify.simulate.harness import SCENARIOS, clock_for, policies
-from cips_verify.simulate.policies import ClosedLoop, heuristic
+from cips_verify.simulate.policies import ClosedLoop, SelfTriggered, heuristic
 
 from .conftest import example, load_text, one_dim
 
@@ -84,3 +86,30 @@ def test_periodic_packets_are_pipelined_and_counted_on_the_half_open_window():
     r = run(periodic, SCENARIOS["worst-case"][0](setup, clock, periodic, 0, Fraction(1)), setup.admissible, clock, EXACT)
     assert r.interventions == 2500  # 25 Hz over [0, 100): ERRATA's count, not the paper's 2127
     assert r.starts[1] - r.starts[0] == clock.latency  # the first packet lands after L_reg
+
+
+@given(dt=st.sampled_from([Fraction(1, 10), Fraction(3, 10), Fraction(1, 2)]),
+       latency=st.fractions(Fraction(0), Fraction(1), max_denominator=20),
+       request=st.fractions(Fraction(0), Fraction(5), max_denominator=20), next_sample=st.booleans())
+def test_a_request_takes_effect_at_completion_or_at_the_first_sample_at_or_after_it(dt, latency, request, next_sample):
+    """On or off the sample grid: t + L_reg, or ceil((t + L_reg)/dt)*dt with next_sample (never
+    t + ceil(L_reg/dt)*dt, which is later for a request between samples)."""
+    clock = Clock.build(dt, latency, Fraction(10), [request], next_sample=next_sample)
+    done = request + latency
+    expected = dt * -(-done // dt) if next_sample else done
+    assert clock.seconds(clock.lands(clock.ticks(request))) == expected
+    samples = np.arange(4) * clock.sample  # on the grid, the effective latency
+    assert np.array_equal(clock.lands(samples), samples + clock.latency)
+
+
+def test_the_self_triggered_regeneration_lands_at_the_last_sample_not_after_tau_star():
+    # tau* = 0.2/0.5 = 0.4 s; next_sample: trigger floor(0.4/0.1)*0.1 - 0.05 = 0.35 s completes
+    # at 0.4 s, a sample, and takes effect there (t + ceil(L_reg/dt)*dt would say 0.45 s > tau*)
+    setup = load_text(one_dim(bound="x >= 0", lipschitz=Fraction(1, 2), dt=Fraction(1, 10), latency=Fraction(1, 20),
+                              reset=Fraction(1, 5), window=Fraction(2), next_sample=True))
+    opened = [p for p in policies(setup, Fraction(1)) if isinstance(p, SelfTriggered)]
+    clock = clock_for(setup, opened)
+    r = run(opened[0], SCENARIOS["worst-case"][0](setup, clock, opened[0], 0, Fraction(1)), setup.admissible, clock, EXACT)
+    assert [clock.seconds(t) for t in r.requests[:2]] == [Fraction(7, 20), Fraction(15, 20)]
+    assert [clock.seconds(t) for t in r.starts[:3]] == [0, Fraction(2, 5), Fraction(4, 5)]
+    assert r.safety.violations == 0 and r.safety.clearance == 0

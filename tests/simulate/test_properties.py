@@ -12,8 +12,10 @@
   tau_R = dt * (floor((L_eff + tau_robust) / dt) + 1) (derive's min_inter_request: the latency
   rounded up to the sample grid plus the samples after the landing until the first outside
   the robust region). Requests are counted on [0, T), so the count is the minimal count of E11,
-  max(0, ceil((T - tau_dt) / tau_R)). The self-triggered policy has t_1 = tau* - L_eff and
-  tau_R = tau* (each regeneration lands exactly at tau*).
+  max(0, ceil((T - tau_dt) / tau_R)). The self-triggered policy has t_1 = the trigger time,
+  tau* - L_reg, and tau_R = tau* (each regeneration lands exactly at tau*); under
+  `takes_effect: next_sample` t_1 = floor(tau*/dt)*dt - L_reg and tau_R = floor(tau*/dt)*dt (a
+  request between samples takes effect at the first sample at or after its completion).
 """
 
 from __future__ import annotations
@@ -143,9 +145,12 @@ def test_counts_are_the_minimal_counts_of_errata_e11_in_the_engine_terms(params)
         assert seconds[0] == tau_dt
         assert {b - a for a, b in zip(seconds, seconds[1:])} <= {tau_r}
     assert closed.interventions == _e11(window, tau_dt, tau_r)
-    tau_star, trigger = F(str(q.tau_star.crossing.exact)), F(str(q.trigger_time))
-    assert opened.interventions == _e11(window, trigger, tau_star)
-    assert opened.safety.clearance == 0 or opened.interventions == 0  # it lands exactly at tau*
+    tau_star, dt, latency = F(str(q.tau_star.crossing.exact)), F(str(model.sample_period)), F(str(model.latency))
+    lands = dt * math.floor(tau_star / dt) if params["next_sample"] else tau_star  # the latest effect by tau*
+    assert F(str(q.trigger_time)) == lands - latency
+    assert opened.interventions == _e11(window, lands - latency, lands)
+    if opened.interventions:  # the worst case touches the boundary exactly when it lands at tau*
+        assert (opened.safety.clearance == 0) == (lands == tau_star)
 
 
 def test_e11_holds_for_the_uav_envelope_with_its_sqrt_modulus():
