@@ -130,6 +130,47 @@ class SosSpec:
 
 
 @dataclass(frozen=True, slots=True)
+class Bounded:
+    """A named quantity confined to a closed interval [lo, hi]: an input, a disturbance, or a
+    state variable of the operating box."""
+
+    name: str
+    symbol: sympy.Symbol
+    lo: Fraction
+    hi: Fraction
+
+
+@dataclass(frozen=True, slots=True)
+class DynamicsSpec:
+    """The system the certificate is read from (issue 15): dx/dt = f(x, u, d), polynomial.
+
+    `certificate` gives C(x), one polynomial in the state per coordinate (the state itself when
+    the coordinates are state names). The drift bound it implies is
+    L = sup |DC(x) f(x, u, d)| over the operating set {x : C(x) in A} n box n invariant and the
+    input and disturbance boxes, in the space's norm (`model.dynamics`).
+    """
+
+    state: tuple[sympy.Symbol, ...]
+    inputs: tuple[Bounded, ...]
+    disturbances: tuple[Bounded, ...]
+    flow: tuple[sympy.Expr, ...]  # f, one polynomial per state variable, in state order
+    certificate: tuple[sympy.Expr, ...]  # C(x), one polynomial per coordinate, in coordinate order
+    box: tuple[Bounded, ...]  # state bounds the user states (operating.box)
+    invariant: tuple[Constraint, ...]  # closed constraints on the state the user states
+    location: Location | None = None
+
+    @property
+    def operating_text(self) -> str:
+        """Which operating set the bound holds over, in words, for reports."""
+        parts = ["A"]
+        if self.box:
+            parts.append("the box " + ", ".join(f"{b.name} in [{b.lo}, {b.hi}]" for b in self.box))
+        if self.invariant:
+            parts.append("the invariant " + ", ".join(f"'{c.text}'" for c in self.invariant))
+        return " intersected with ".join(parts)
+
+
+@dataclass(frozen=True, slots=True)
 class Spec:
     version: int
     name: str
@@ -143,6 +184,8 @@ class Spec:
     trajectory: TrajectorySpec | None = None
     claims: tuple[Claim, ...] = ()
     sos: SosSpec | None = None  # the SOS path for non-convex constraints (issue 4)
+    dynamics: DynamicsSpec | None = None  # the drift is derived from these (issue 15)
+    stated_drift: bool = True  # False when `drift` is the bound derived from `dynamics`
     source: str = "<string>"  # file name as given on the command line
     locations: tuple[tuple[str, Location], ...] = field(default=())  # dotted key path -> place
 

@@ -9,11 +9,12 @@ from __future__ import annotations
 import re
 
 from ...errors import SpecError
-from ..types import FORMAT_VERSION, Claim, Spec
+from ..types import FORMAT_VERSION, AdmissibleEntry, Claim, Drift, DynamicsSpec, ResetSpec, SpaceSpec, Spec
 from ..yaml_nodes import YMap, YNode, quoted
 from .admissible import _admissible
 from .claims import _claims
 from .drift import _drift
+from .dynamics import _dynamics
 from .nodes import _check_keys, _Context, _optional, _required, _scalar
 from .regeneration import _reset, _trajectory
 from .sos import _sos
@@ -25,7 +26,7 @@ NAME_PATTERN = re.compile(r"[A-Za-z][A-Za-z0-9_-]{0,63}")
 
 _TOP_KEYS = (
     "cips", "name", "summary", "space", "admissible", "drift", "timing", "regeneration",
-    "trajectory", "window", "claims", "sos",
+    "trajectory", "window", "claims", "sos", "dynamics",
 )  # fmt: skip
 _TOP_REQUIRED = {
     "cips": f"cips: {FORMAT_VERSION}",
@@ -81,6 +82,18 @@ def _summary(top: YMap, ctx: _Context) -> str:
     return _scalar(node, "summary", "summary: what this system is").text.strip()
 
 
+def _derived(dynamics: DynamicsSpec, admissible: tuple[AdmissibleEntry, ...], space: SpaceSpec,
+             reset: ResetSpec) -> Drift:
+    """Without `drift:`, the drift is the bound the dynamics imply (issue 15), so that every
+    later stage (erosion, horizons, export, simulate) reads one drift. The bound is exact
+    arithmetic on the spec alone (`model.dynamics`, imported here so that a spec without
+    dynamics never loads it); `drift.dynamics` proves it again and gives its witness."""
+    from ...model.dynamics import derive
+
+    constraints = tuple(entry.constraint for entry in admissible)
+    return derive(dynamics, constraints, space.norm, space.symbols, reset.point).drift()
+
+
 def build_spec(top: YMap, source: str) -> Spec:
     """Validate the located tree of one spec file and build the `Spec`."""
     ctx = _Context(source)
@@ -98,10 +111,15 @@ def build_spec(top: YMap, source: str) -> Spec:
     admissible = _admissible(_required(top, "admissible", "admissible", ctx), variables, ctx)
     drift = None
     drift_node = _optional(top, "drift")
+    dynamics = None
+    dynamics_node = _optional(top, "dynamics")
+    if dynamics_node is not None:
+        ctx.visit("dynamics", dynamics_node)
+        dynamics = _dynamics(dynamics_node, space.coordinates, ctx)
     if drift_node is not None:
         ctx.visit("drift", drift_node)
         drift = _drift(drift_node, "drift", ctx)
-    else:
+    elif dynamics is None:
         for i, entry in enumerate(admissible):
             if entry.drift is None:
                 raise SpecError(
@@ -118,6 +136,8 @@ def build_spec(top: YMap, source: str) -> Spec:
     if trajectory_node is not None:
         ctx.visit("trajectory", trajectory_node)
         trajectory = _trajectory(trajectory_node, space.coordinates, ctx)
+    if drift is None and dynamics is not None:
+        drift = _derived(dynamics, admissible, space, reset)
     window = _window(top.get("window"), ctx)  # type: ignore[arg-type]
     claims: tuple[Claim, ...] = ()
     claims_node = _optional(top, "claims")
@@ -142,6 +162,8 @@ def build_spec(top: YMap, source: str) -> Spec:
         trajectory=trajectory,
         claims=claims,
         sos=sos,
+        dynamics=dynamics,
+        stated_drift=drift_node is not None,
         source=source,
         locations=tuple(ctx.locations),
     )
