@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import sympy
 
-from ..backends.base import Answer, Query
+from ..backends.base import Query
 from ..numbers import show
 from ..quantities import takes_effect
 from ..spec.types import Claim
@@ -23,7 +23,7 @@ from .erosion import region_text
 from .base import Context, Meta, Result, Verdict, discharge, result
 from .queries import displacement, escape, reach
 from .refutation import Decision, Witness, decide, refuted
-from .trace import checked_trace, escape_trace, point_text
+from .trace import checked_trace, point_text
 from .witness import model_values
 
 REGION = Meta("claims.robust_region", "the claimed trigger threshold is sound", "Alg 2 Phase 1, Lem 4.2", "E1", "lem-4.2")
@@ -50,11 +50,13 @@ def _region(ctx: Context, claim: Claim) -> Result:
         return result(REGION, outcome, outcome.verdict, f"could not decide '{written}'", location=claim.location)
     query, answer = outcome.failed
     piece = model.pieces[queries.index(query)]
-    clear = _clearest(ctx, escape(model, piece, region, query.name, clearest=region))
-    if clear is not None:  # kept as checked: on the claim's boundary, the clearest trace to read
-        checked = Answer("sat", 0.0, "", "exact re-check", clear.witness.pairs())
-        decision, (text, witness) = clear, escape_trace(model, piece, checked, f"'{written}'", region, simplify=False)
-    else:
+    # the clearest counterexample first (a sample on the claim's boundary, a full-length drift),
+    # kept as the solver gave it once it passes the exact re-check; else the failed query's model
+    clearest = ctx.backend.solve(escape(model, piece, region, query.name, clearest=region), ctx.timeout_s)
+    decision = None
+    if clearest.status == "sat":
+        decision, text, witness = checked_trace(model, piece, clearest, f"'{written}'", region, simplify=False)
+    if decision is None or decision.witness is None:
         decision, text, witness = checked_trace(model, piece, answer, f"'{written}'", region)
     if decision.witness is None:
         return result(REGION, outcome, Verdict.UNKNOWN, f"the solver found an escape from '{written}', but {decision.reason}",

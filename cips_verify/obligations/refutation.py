@@ -112,11 +112,13 @@ def satisfied(predicate: sympy.Boolean, values: Mapping[sympy.Symbol, sympy.Expr
     return not ground.free_symbols and truth(ground) is True
 
 
-def decide(predicate: sympy.Boolean, candidate: Mapping[sympy.Symbol, sympy.Expr]) -> Decision:
+def decide(predicate: sympy.Boolean, candidate: Mapping[sympy.Symbol, sympy.Expr], *,
+           simplify: bool = True) -> Decision:
     """Is `candidate` (typically a solver model) a counterexample, i.e. does the true-semantics
     `predicate` hold at it, exactly? Values that fail as given (a model rounded from algebraic
-    numbers) are retried rounded to fewer decimal places, toward zero and to nearest; the
-    witness is then simplified to short decimals while the predicate still holds."""
+    numbers) are retried rounded to fewer decimal places, toward zero and to nearest; with
+    `simplify` the witness is then shortened to short decimals while the predicate still holds
+    (without, a model that passes as given is kept: the solver was asked for the clearest one)."""
     missing = sorted(s.name for s in predicate.free_symbols if s not in candidate)
     if missing:
         return Decision(None, f"the solver's model gives no value for {', '.join(missing)}")
@@ -126,7 +128,7 @@ def decide(predicate: sympy.Boolean, candidate: Mapping[sympy.Symbol, sympy.Expr
         shown = ", ".join(f"{s.name} = {show(v)}" for s, v in start.items())
         return Decision(None, f"the solver's model ({shown}) fails the exact re-check against the spec, "
                               "also when rounded (algebraic values or a boundary point); not a counterexample")
-    simple = nicer(found, lambda v: satisfied(predicate, v))
+    simple = nicer(found, lambda v: satisfied(predicate, v)) if simplify else found
     return Decision(Witness(tuple(sorted(simple.items(), key=lambda kv: kv[0].name))))
 
 

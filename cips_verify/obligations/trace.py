@@ -97,7 +97,7 @@ def checked_trace(model: Model, piece: Piece, answer: Answer, region_name: str, 
     counterexample)."""
     values = model_values(answer, (*model.symbols, *displacement(model), DELTA))
     values.setdefault(DELTA, model.blind_time)  # the clearest query fixes the full blind time
-    decision = decide(escape(model, piece, region, "").formula, values)
+    decision = decide(escape(model, piece, region, "").formula, values, simplify=simplify)
     if decision.witness is None:
         return decision, "", ()
     checked = Answer("sat", 0.0, "", "exact re-check", decision.witness.pairs())
