@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from . import claims, drift, erosion, horizons, regeneration, sampling, sos_erosion, wellformed
+from . import claims, drift, dynamics, erosion, horizons, regeneration, sampling, sos_erosion, wellformed
 from .base import Context, Result, Verdict
 
 OBLIGATIONS: tuple[Callable[[Context], Result | list[Result] | None], ...] = (
@@ -16,6 +16,7 @@ OBLIGATIONS: tuple[Callable[[Context], Result | list[Result] | None], ...] = (
     wellformed.check_region,
     drift.check_modulus,
     drift.check_trajectory,
+    dynamics.check,
     erosion.check_soundness,
     sos_erosion.check,
     erosion.check_interior,

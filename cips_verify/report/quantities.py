@@ -8,6 +8,7 @@ from __future__ import annotations
 import sympy
 
 from ..check import Report
+from ..model.dynamics import DriftBound, bound_of
 from ..numbers import constraint_text, nearest_double, show
 from ..quantities import trigger_rule
 
@@ -47,6 +48,23 @@ def quantities(report: Report) -> dict:
         out["min_inter_request"] = exact(q.min_inter_request, "s")
     if q.trajectory_exit is not None:
         out["trajectory_exit"] = exact(q.trajectory_exit.crossing.exact, "s")
+    bound = bound_of(model.spec)
+    if bound is not None:
+        out["drift_bound"] = drift_bound(bound, report, f"{length}/s" if length else None)
+    return out
+
+
+def drift_bound(bound: DriftBound, report: Report, unit: str | None) -> dict:
+    """sup |DC(x) f| derived from the dynamics (issue 15): the proved upper end as `exact`, the
+    bracket [lower, upper], the witness (state, inputs, disturbances) reaching the lower end,
+    whether that drift is the one used (derived) or a stated one was held against it."""
+    from ..obligations.dynamics import operating
+
+    out = exact(bound.upper, unit)
+    out["bracket"] = [exact(bound.lower), exact(bound.upper)] if bound.lower is not None else [None, exact(bound.upper)]
+    out["witness"] = {name: sympy.sstr(sympy.Rational(v.numerator, v.denominator)) for name, v in bound.witness}
+    out["operating_set"] = operating(bound, report.model.spec)
+    out["used_as_drift"] = not report.model.spec.stated_drift
     return out
 
 
@@ -68,4 +86,9 @@ def readable(report: Report) -> list[tuple[str, str]]:
         rows.append(("min time between requests", f"{show(q.min_inter_request)} s"))
     if q.trajectory_exit is not None:
         rows.append(("trajectory leaves A at", f"{show(q.trajectory_exit.crossing.exact)} s"))
+    bound = bound_of(model.spec)
+    if bound is not None:
+        ends = "exact" if bound.exact else f"bracket [{show(bound.lower) if bound.lower is not None else '?'}, {show(bound.upper)}]"
+        used = "used as the drift" if not model.spec.stated_drift else "the stated drift is held against it"
+        rows.append(("drift bound sup |DC f| (dynamics)", f"{show(bound.upper)}{unit}/s ({ends}; {used})"))
     return rows

@@ -159,16 +159,6 @@ class DynamicsSpec:
     invariant: tuple[Constraint, ...]  # closed constraints on the state the user states
     location: Location | None = None
 
-    @property
-    def operating_text(self) -> str:
-        """Which operating set the bound holds over, in words, for reports."""
-        parts = ["A"]
-        if self.box:
-            parts.append("the box " + ", ".join(f"{b.name} in [{b.lo}, {b.hi}]" for b in self.box))
-        if self.invariant:
-            parts.append("the invariant " + ", ".join(f"'{c.text}'" for c in self.invariant))
-        return " intersected with ".join(parts)
-
 
 @dataclass(frozen=True, slots=True)
 class Spec:

@@ -21,10 +21,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from fractions import Fraction
+from functools import lru_cache
 
 import sympy
 
-from ...spec.types import Constraint, Drift, DynamicsSpec, H, NormSpec
+from ...spec.types import Constraint, Drift, DynamicsSpec, H, NormSpec, Spec
 from . import bernstein
 from .targets import Problem, problem
 
@@ -60,6 +61,7 @@ def _root(value: Fraction, squared: bool) -> sympy.Expr:
     return sympy.sqrt(exact) if squared else exact
 
 
+@lru_cache(maxsize=16)  # the spec stage and drift.dynamics ask for the same bound
 def derive(dynamics: DynamicsSpec, admissible: tuple[Constraint, ...], norm: NormSpec,
            coordinates: tuple[sympy.Symbol, ...], reset: tuple[Fraction, ...] | None) -> DriftBound:
     """Bracket L over the operating set; raises SpecError when a needed variable is unbounded."""
@@ -79,4 +81,12 @@ def derive(dynamics: DynamicsSpec, admissible: tuple[Constraint, ...], norm: Nor
     return DriftBound(p, _root(lower, p.squared), _root(max(upper, lower), p.squared), p.witness(best.point), leaves)
 
 
-__all__ = ["DriftBound", "Problem", "derive"]
+def bound_of(spec: Spec) -> DriftBound | None:
+    """The derived bound of a spec with `dynamics:`, None without."""
+    if spec.dynamics is None:
+        return None
+    constraints = tuple(entry.constraint for entry in spec.admissible)
+    return derive(spec.dynamics, constraints, spec.space.norm, spec.space.symbols, spec.reset.point)
+
+
+__all__ = ["DriftBound", "Problem", "bound_of", "derive"]
