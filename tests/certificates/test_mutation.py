@@ -27,7 +27,42 @@ KERNEL = ROOT / "cips_verify" / "kernel"
 FLIP = {ast.Lt: ast.GtE, ast.GtE: ast.Lt, ast.Gt: ast.LtE, ast.LtE: ast.Gt, ast.Eq: ast.NotEq, ast.NotEq: ast.Eq,
         ast.In: ast.NotIn, ast.NotIn: ast.In, ast.Is: ast.IsNot, ast.IsNot: ast.Is}
 NORMS = ("euclidean", "max", "sum", "weighted")
-KNOWN_SURVIVORS = 26  # of 139 when this test was written; lower it as certificates cover more
+KNOWN_SURVIVORS = 21  # of 157 (26 of 139 before the weighted norms and the generated specs); lower it
+TEST_SPECS = Path(__file__).resolve().parent / "specs"  # weighted norms
+V2V = (SPECS / "v2v_platoon.yaml").read_text()  # r = 3.4, sound region gap >= 6.4, tau* = 2 s
+UAV = (SPECS / "uav_slam_published.yaml").read_text()
+UPPER = """cips: 1
+name: upper-{tag}
+space: {{coordinates: [x], norm: {norm}}}
+admissible: [x <= 5, x >= -5]
+drift: {{lipschitz: 2}}
+timing: {{sample_period: 0.1, latency: 0.1, takes_effect: {effect}}}
+regeneration: {{reset: {{x: 1}}}}
+window: 10
+claims: {{robust_region: [{region}], trigger_time: {trigger}}}
+"""
+
+
+def generated() -> dict[str, str]:
+    """Specs written at test time so the mutants meet each branch's both sides: 1-D claims at
+    and just past the bound (lower and upper faces, both takes_effect rules), an envelope
+    trajectory refuted by an exact witness, and a sum of two moduli."""
+    out = {
+        "v2v_at_bound": V2V,
+        "v2v_past_region": V2V.replace("robust_region: [gap >= 6.4]", "robust_region: [gap >= 6.39]"),
+        "v2v_past_trigger": V2V.replace("trigger_time: 1.9", "trigger_time: 1.91"),
+        "uav_refuted_envelope": UAV.replace("lipschitz: 0.55", 'modulus: "max(0.5*h, 0.9*sqrt(h))"'),
+        "peanut_waist": (SPECS / "cassini_peanut.yaml").read_text().replace("reset: {x: 1, y: 0}", "reset: {x: 0, y: 0}")
+        .replace("lipschitz: 0.4", "lipschitz: 2"),  # Axiom 1 refuted through an SOS share by a recorded drift
+        "uav_sum": UAV.replace("lipschitz: 0.55", "combine: sum\n  sources: [{lipschitz: 0.55}, {modulus: 0.95*sqrt(h)}]"),
+    }
+    # x <= 5 from x = 1 under L = 2: r = 0.4, the share [-4.6, 4.6], tau* = 2 s, trigger 1.9 s
+    for tag, norm, effect, region, trigger in [("at", "euclidean", "on_completion", "x <= 4.6, x >= -4.6", "1.9"),
+                                               ("past_hi", "max", "on_completion", "x <= 4.61, x >= -4.6", "1.9"),
+                                               ("past_lo", "sum", "next_sample", "x <= 4.6, x >= -4.61", "1.95"),
+                                               ("next", "euclidean", "next_sample", "x <= 4.5", "1.8")]:
+        out[f"upper_{tag}"] = UPPER.format(tag=tag, norm=norm, effect=effect, region=region, trigger=trigger)
+    return out
 
 
 def mutants(tree: ast.Module) -> list[tuple[str, ast.Module]]:
@@ -78,18 +113,28 @@ def _timeout(signum, frame):
 
 @pytest.mark.slow
 def test_every_mutant_of_the_statement_builders_is_caught(tmp_path):
-    written = cli("check", "specs/", "--jobs", "2", "--certificates", str(tmp_path / "certs"))
-    assert written.returncode in (0, 1), written.stdout + written.stderr
+    (tmp_path / "specs").mkdir()
+    for stem, text in generated().items():
+        (tmp_path / "specs" / f"{stem}.yaml").write_text(text)
+    written = cli("check", "specs/", str(TEST_SPECS), str(tmp_path / "specs"), "--jobs", "2", "--timeout", "5",
+                  "--certificates", str(tmp_path / "certs"))
+    assert written.returncode in (0, 1, 2), written.stdout + written.stderr
     cases = []
     for path in sorted((tmp_path / "certs").glob("*.json")):
         certificate = json.loads(path.read_text())
         cases.append((certificate, (ROOT / certificate["body"]["spec"]["file"]).read_text()))
-    assert len(cases) == len(list(SPECS.glob("*.yaml")))
+    stems = {p.stem for p in (tmp_path / "certs").glob("*.json")}
+    assert {p.stem for p in TEST_SPECS.glob("*.yaml")} | set(generated()) <= stems and len(stems) >= 20, stems
+    weighted = next(c for c, text in cases if c["body"]["spec"]["name"] == "weighted-obstacle")
+    indefinite = (TEST_SPECS / "weighted_obstacle.yaml").read_text().replace("[[4, 0], [0, 1]]", "[[4, 0], [0, -1]]")
     sys.path.insert(0, str(tmp_path))
     try:
         shutil.copytree(KERNEL, tmp_path / "original")
         truth = _judgements("original", cases)
         assert all(not refused for refused, _, _ in truth), truth  # the true certificates pass
+        cases.append((weighted, indefinite))  # and one held against a W that is not positive definite
+        truth = _judgements("original", cases)
+        assert truth[-1][0], truth[-1]
         tree = ast.parse((KERNEL / "statements.py").read_text())
         survivors, found = [], mutants(tree)
         signal.signal(signal.SIGALRM, _timeout)
@@ -109,7 +154,8 @@ def test_every_mutant_of_the_statement_builders_is_caught(tmp_path):
     finally:
         sys.path.remove(str(tmp_path))
     print(f"kernel mutation test: {len(found)} mutants of statements.py, {len(found) - len(survivors)} killed")
+    print("\n".join(survivors))
     assert len(found) >= 50
-    # the target is none; these survive today (no certificate of specs/ exercises a weighted norm,
-    # an envelope trajectory's refutation branches, or some 1-D claim edges): a ratchet, never raised
+    # the target is none; these survive today (reason texts only, norms the specs do not pair with a
+    # vertex or dual rule, 1-D intervals' printing, the search for interior points): a ratchet, never raised
     assert len(survivors) <= KNOWN_SURVIVORS, f"{len(survivors)} of {len(found)} mutants survive: {survivors}"
