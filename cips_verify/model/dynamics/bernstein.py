@@ -23,6 +23,7 @@ Box = tuple[tuple[Fraction, Fraction], ...]
 Point = tuple[Fraction, ...]
 
 MAX_BOXES = 4000  # boxes examined per polynomial before the bracket is reported as it stands
+FREE_LIMIT = 6  # variables a polynomial does not depend on, tried at 3 values each (3^6 points)
 
 
 def evaluate(poly: Poly, point: Point) -> Fraction:
@@ -65,17 +66,21 @@ def coefficients(poly: Poly, box: Box, degree: tuple[int, ...]) -> dict[tuple[in
     return full
 
 
-def corner(box: Box, index: tuple[int, ...], degree: tuple[int, ...]) -> Point | None:
-    """The corner a Bernstein index stands for, or None if it is not a corner index."""
-    point = []
+def corners_of(box: Box, index: tuple[int, ...], degree: tuple[int, ...]) -> list[Point]:
+    """The corners a Bernstein index stands for (none if it is not a corner index). A variable
+    the polynomial does not depend on may take any value: its ends and midpoint are tried, so
+    that a point can meet an invariant on such variables (c^2 + s^2 = 1 at (1, 0))."""
+    choices = []
     for (lo, hi), k, d in zip(box, index, degree):
-        if k == 0:
-            point.append(lo)
+        if d == 0:
+            choices.append((lo, (lo + hi) / 2, hi) if sum(1 for e in degree if e == 0) <= FREE_LIMIT else (lo,))
+        elif k == 0:
+            choices.append((lo,))
         elif k == d:
-            point.append(hi)
+            choices.append((hi,))
         else:
-            return None
-    return tuple(point)
+            return []
+    return list(itertools.product(*choices))
 
 
 def bounds(poly: Poly, box: Box, degree: tuple[int, ...]) -> tuple[Fraction, Fraction]:
@@ -130,7 +135,8 @@ def maximise(poly: Poly, box: Box, feasible: Callable[[Point], bool], empty: Cal
             return
         coeffs = coefficients(poly, b, degree)
         top = max(coeffs.values())
-        corners = [(v, c) for k, v in coeffs.items() if (c := corner(b, k, degree)) is not None and feasible(c)]
+        corners = [(v, c) for k, v in coeffs.items() if v > (lower if lower is not None else v - 1)
+                   for c in corners_of(b, k, degree) if feasible(c)]
         centre = tuple((lo + hi) / 2 for lo, hi in b)
         if feasible(centre):
             corners.append((evaluate(poly, centre), centre))
