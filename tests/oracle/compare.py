@@ -4,7 +4,8 @@
 `witness:<id>`, `robust_region:sound|maximal`, `invalid`, `crash`). A verdict is only a
 disagreement when it contradicts the truth: PROVED where the truth is false, REFUTED where it is
 true (unknown is never a pass, and never a contradiction). A REFUTED escape (a claimed region or
-the robust region leaving A) must carry a witness the oracle re-checks exactly.
+the robust region leaving A) and a refuted trigger claim must carry a witness the oracle
+re-checks exactly; the other refutations are exact comparisons the oracle makes itself.
 
 `known_open` names the regression case (tests/oracle/cases) of a disagreement class the
 checker is known to have and is being fixed; the property tests tolerate exactly those, and the
@@ -13,6 +14,7 @@ case's strict xfail flips when the fix lands (then drop the class here).
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -20,7 +22,7 @@ import sympy
 
 from . import exact
 from .exact import Q, parse
-from .semantics import Point, Truth, holds
+from .semantics import Point, Truth, holds, within
 from .specs import Half, OSpec, set_text
 from .tool import ToolResult
 
@@ -128,7 +130,24 @@ def _witnesses(spec: OSpec, t: Truth, tool: ToolResult) -> list[Disagreement]:
                 inside = _tool_region_holds(tool.robust_region or (), spec.coords)
             if not t.escapes(inside, *found):
                 out.append(Disagreement(f"witness:{ob_id}", f"the witness {witness} does not re-check"))
+    for got, witness in zip(tool.verdicts.get("claims.trigger_time", []), tool.witnesses.get("claims.trigger_time", [])):
+        if got == "refuted" and not _trigger_witness(spec, t, witness):
+            out.append(Disagreement("witness:claims.trigger_time", f"the witness {witness} does not re-check"))
     return out
+
+
+def _trigger_witness(spec: OSpec, t: Truth, witness: dict[str, str]) -> bool:
+    """A drift u from the reset, within w_i(e(T)) at the instant the request takes effect, to a
+    point of D outside A_i."""
+    if len(witness) != spec.n or spec.claim_trigger is None:
+        return False
+    u = tuple(parse(v) for v in witness.values())
+    y = tuple(Q(a) + b for a, b in zip(spec.reset, u))
+    lands = t.lands(Q(spec.claim_trigger))
+    return t.in_domain(y) and any(within(spec.norm, u, t.rate(e) * lands) and not holds(e.set, y) for e in spec.entries)
+
+
+BRACKET = re.compile(r"bracket \[([0-9./]+), ([0-9./]+)\]")
 
 
 def _quantities(spec: OSpec, t: Truth, tool: ToolResult) -> list[Disagreement]:
@@ -145,6 +164,11 @@ def _quantities(spec: OSpec, t: Truth, tool: ToolResult) -> list[Disagreement]:
             continue
         if not _same(q[key], value):
             out.append(Disagreement(f"quantity:{key}", f"{q[key]}, the truth is {value}"))
+    for summary in tool.summaries.get("horizon.continuous", []):
+        found = BRACKET.search(summary)
+        if found and t.tau_star is not None and not (
+                exact.le(Fraction(found[1]), t.tau_star) and exact.le(t.tau_star, Fraction(found[2]))):
+            out.append(Disagreement("quantity:tau_star_bracket", f"[{found[1]}, {found[2]}] misses the truth {t.tau_star}"))
     if t.binding and tool.binding is not None:
         names = {set_text(spec.entries[i].set, spec.coords) for i in t.binding}
         if tool.binding not in names:

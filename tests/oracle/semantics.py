@@ -372,13 +372,15 @@ class Truth:
                 low = minimum(_linear(s, xs), region + [_linear(d, xs) >= 0 for d in self.spec.domain])
                 if low.status == "infeasible":
                     return True
-                free = low.status == "optimal" and exact.le(r * dual(norm, s.a), low.value)
-                if not self.spec.domain or free:
-                    return free if not self.spec.domain else True
+                if low.status == "optimal" and exact.le(r * dual(norm, s.a), low.value):
+                    return True  # inside the erosion in R^n, hence inside it relative to D
+                if not self.spec.domain:
+                    return False
                 if norm.kind in ("max", "sum"):  # dist(C cut by D, D cut by h <= 0) >= r
-                    gap = lp_dist(norm, [*claim, *self.spec.domain], [*self.spec.domain, Half(tuple(-a for a in s.a), -s.b)], n)
+                    outside = [*self.spec.domain, Half(tuple(-a for a in s.a), -s.b)]
+                    gap = lp_dist(norm, [*claim, *self.spec.domain], outside, n)
                     return gap is None or exact.le(r, gap)
-                return None
+                return None  # a quadratic norm in a domain: the distance of two polyhedra is not computed
             if s.inside or self.spec.domain:
                 return None
             d2 = projection_dist2(_matrix(norm, n), tuple(Q(c) for c in s.center), _rows(list(claim)))

@@ -3,8 +3,8 @@
 Three families, each small enough that one example checks in well under a second:
   - `halfspace_specs`: 1-D to 3-D boxes and polytopes (axis faces plus general integer normals)
     under every norm (euclidean, max, sum, weighted), shared or per-constraint drift (E5);
-  - `ball_specs`: a Euclidean ball (the weighted norm's own ellipsoid under a weighted norm), a ball
-    complement under the quadratic norms, an optional halfspace;
+  - `ball_specs`: a Euclidean ball (the weighted norm's own ellipsoid under a weighted norm) or a
+    ball complement (quadratic norms), sometimes both (1-D, 2-D), or one of them and a halfspace;
   - `domain_specs`: 1-D and 2-D halfspaces in a space cut down by a domain, the reset sometimes
     on its face.
 Each draws both `takes_effect` values and claims placed 1e-9 inside or outside the sound value
@@ -157,6 +157,15 @@ def _shape(norm: Norm, n: int) -> Matrix:
     return norm.matrix if norm.kind == "weighted" else identity(n)
 
 
+def _radius2(rho2: Fraction, n: int, up: bool) -> Fraction:
+    """In 3-D, a rational radius near sqrt(rho2) (above it if `up`): the checker's exact
+    identity certificate for 3-D balls needs one, and without it z3 times out (unknown, slowly)."""
+    if n < 3:
+        return rho2
+    half = exact.ceil(2 * sympy.sqrt(exact.Q(rho2))) if up else exact.floor(2 * sympy.sqrt(exact.Q(rho2))) - 1
+    return F(half, 2) ** 2 if half > 0 else F(0)
+
+
 @st.composite
 def ball_specs(draw) -> OSpec:
     n = draw(st.integers(1, 3))
@@ -168,18 +177,23 @@ def ball_specs(draw) -> OSpec:
     m = sympy.Matrix([[exact.Q(v) for v in row] for row in shape])
     sets: list = []
     quadratic_norm = norm.kind in ("euclidean", "weighted")
-    if not quadratic_norm or draw(st.booleans()):
+    inside = not quadratic_norm or draw(st.booleans())
+    both = quadratic_norm and n < 3 and draw(st.integers(0, 3)) == 0  # an arena with an obstacle
+    if inside or both:
         center = tuple(x + draw(halves) for x in reset)
         q = quadratic(m, tuple(exact.Q(x - c) for x, c in zip(reset, center)))
         extra = draw(st.sampled_from([F(1, 2), F(1), F(4), F(9), F(25)]))
-        sets.append(Ball(center, F(str(q)) + extra, True, shape))
-    if quadratic_norm and (not sets or draw(st.booleans())):
+        sets.append(Ball(center, _radius2(F(str(q)) + extra, n, up=True), True, shape))
+    if quadratic_norm and (not inside or both):
         offset = tuple(draw(halves) for _ in range(n))
         assume(any(offset))
         center = tuple(x + o for x, o in zip(reset, offset))
         q = F(str(quadratic(m, tuple(exact.Q(-o) for o in offset))))
-        sets.append(Ball(center, q * draw(st.sampled_from([F(1, 9), F(1, 4), F(1, 2)])), False, shape))
-    if draw(st.booleans()):
+        rho2 = _radius2(q * draw(st.sampled_from([F(1, 9), F(1, 4), F(1, 2)])), n, up=False)
+        if rho2 > 0:
+            sets.append(Ball(center, rho2, False, shape))
+    assume(sets)
+    if len(sets) == 1 and draw(st.booleans()):
         sets.append(draw(halfspace_through(reset, draw(normals(n)))))
     return draw(_base(n, sets, norm, reset))
 

@@ -7,8 +7,9 @@ requests, the binding constraint and the robust region equal to the oracle's, ex
 Disagreements of a class listed in `compare.KNOWN_OPEN` are counted, not failed: their
 regression case in tests/oracle/cases fails (strict xfail) until the fix lands.
 
-Examples per family: 60 (the "ci" profile of tests/conftest.py is derandomised, so CI runs the
-same specs every time); each checks in about a second.
+Examples per family (the "ci" profile of tests/conftest.py is derandomised, so CI runs the same
+specs every time): 50 halfspace specs (about 1 s each), 25 ball specs (a refuted claim about a
+3-D ball takes z3 a few seconds), 40 domain specs (1-D and 2-D).
 """
 
 from __future__ import annotations
@@ -22,7 +23,6 @@ from .semantics import Truth
 from .specs import OSpec, text
 from .strategies import ball_specs, domain_specs, halfspace_specs
 
-EXAMPLES = 60
 
 
 def agree(family: str, spec: OSpec, backend) -> None:
@@ -45,21 +45,21 @@ def agree(family: str, spec: OSpec, backend) -> None:
 
 
 @pytest.mark.slow
-@settings(max_examples=EXAMPLES)
+@settings(max_examples=50)
 @given(spec=halfspace_specs())
 def test_halfspaces_boxes_and_polytopes_agree_with_the_oracle(spec: OSpec, backend) -> None:
     agree("halfspaces", spec, backend)
 
 
 @pytest.mark.slow
-@settings(max_examples=EXAMPLES)
+@settings(max_examples=25)
 @given(spec=ball_specs())
 def test_balls_and_ball_complements_agree_with_the_oracle(spec: OSpec, backend) -> None:
     agree("balls", spec, backend)
 
 
 @pytest.mark.slow
-@settings(max_examples=EXAMPLES)
+@settings(max_examples=40)
 @given(spec=domain_specs())
 def test_specs_with_a_domain_agree_with_the_oracle(spec: OSpec, backend) -> None:
     agree("domains", spec, backend)

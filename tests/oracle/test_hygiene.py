@@ -107,7 +107,7 @@ def observed(spec: OSpec, backend) -> dict:
 
 @pytest.mark.slow
 @pytest.mark.xfail(strict=False, reason="issue 10 §1: enable (drop this mark) once internal names live in their own namespace")
-@settings(max_examples=40)
+@settings(max_examples=25)
 @given(pair=named())
 def test_names_never_change_verdicts_or_quantities(pair: tuple[OSpec, OSpec], backend) -> None:
     neutral, captured = pair

@@ -4,10 +4,14 @@ small geometry), so that a wrong oracle cannot pass for a wrong checker."""
 from __future__ import annotations
 
 from fractions import Fraction as F
+from itertools import combinations
 
 import sympy
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from . import exact
+from .lp import minimum
 from .semantics import Truth, dual, lp_dist, point_halves, projection_dist2
 from .specs import Ball, Entry, Half, Norm, OSpec, identity
 
@@ -106,3 +110,28 @@ def test_escape_witness_recheck() -> None:
     assert t.escapes(inside, (Q(111, 20),), (Q(-17, 5),), Q(2, 5)) == (0,)
     assert t.escapes(inside, (Q(111, 20),), (Q(-17, 5),), Q(3, 10)) == ()  # too far for 0.3 s
     assert t.escapes(inside, (Q(32, 5),), (Q(-17, 5),), Q(2, 5)) == ()  # from 6.4 it stays in A
+
+
+@settings(max_examples=200)
+@given(rows=st.lists(st.tuples(st.integers(-3, 3), st.integers(-3, 3), st.integers(-6, 6)), max_size=5),
+       c=st.tuples(st.integers(-3, 3), st.integers(-3, 3)))
+def test_simplex_agrees_with_vertex_enumeration(rows, c) -> None:
+    """The oracle's exact LP against brute force on boxed 2-D programs: every vertex is the
+    intersection of two constraint lines; the least objective over the feasible ones."""
+    box = [(1, 0, 10), (-1, 0, 10), (0, 1, 10), (0, -1, 10)]
+    lines = [(F(a), F(b), F(g)) for a, b, g in [*rows, *box] if a or b]  # a x + b y <= g
+    x, y = sympy.symbols("x y", real=True)
+    got = minimum(c[0] * x + c[1] * y, [a * x + b * y <= g for a, b, g in lines])
+    best = None
+    for (a1, b1, g1), (a2, b2, g2) in combinations(lines, 2):
+        det = a1 * b2 - a2 * b1
+        if det == 0:
+            continue
+        px, py = (g1 * b2 - g2 * b1) / det, (a1 * g2 - a2 * g1) / det
+        if all(a * px + b * py <= g for a, b, g in lines):
+            v = c[0] * px + c[1] * py
+            best = v if best is None or v < best else best
+    if best is None:
+        assert got.status == "infeasible"
+    else:
+        assert got.status == "optimal" and got.value == best
