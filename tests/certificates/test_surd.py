@@ -39,7 +39,7 @@ def truth(a: Fraction, b: Fraction, m: Fraction) -> sympy.Expr:
 
 
 def sign(e: sympy.Expr) -> int:
-    e = sympy.expand(e)
+    e = sympy.expand(sympy.radsimp(e))  # a quotient of surds has its denominator rationalised
     return 0 if e == 0 else (1 if e.is_positive else -1)
 
 
