@@ -14,6 +14,7 @@ has no conditional branch at -O1 to -O3 (tests/export/test_misra.py).
 from __future__ import annotations
 
 import textwrap
+from collections.abc import Callable
 from fractions import Fraction
 
 import sympy
@@ -22,6 +23,7 @@ from ..numbers import approx, show
 from .constants import Constant
 from .floats import DOUBLE, hex_literal, round_to
 from .membership import Conjunct, Membership
+from .naming import Names
 from .plan import Plan
 from .tree import Input, Literal, Node, Op, Shifted, shifts
 
@@ -43,7 +45,7 @@ def _number(value: Fraction, plan: Plan) -> str:
     return hex_literal(value, plan.fmt)
 
 
-def _upper(q: Fraction) -> str:
+def upper(q: Fraction) -> str:
     """A bound for a comment: the double just above it, in hex."""
     return hex_literal(round_to(q, DOUBLE, "up"), DOUBLE)
 
@@ -52,20 +54,27 @@ def _approx(q: Fraction) -> str:
     return approx(sympy.Rational(q.numerator, q.denominator), 7)
 
 
-def _local(node: Shifted, k: int, plan: Plan) -> str:
+def _local(node: Shifted, k: int, names: Names) -> str:
     """The local holding x_i - z_i for conjunct k (two conjuncts may centre x_i differently)."""
-    return f"{plan.names.locals[node.index]}{k}"
+    return f"{names.locals[node.index]}{k}"
 
 
-def expression(node: Node, plan: Plan, top: bool = True, k: int = 0) -> str:
-    """The C expression of conjunct k's tree, parenthesised so C evaluates it in tree order."""
+def expression(node: Node, plan: Plan, top: bool = True, k: int = 0, names: Names | None = None,
+               number: Callable[[Fraction], str] | None = None) -> str:
+    """The expression of conjunct k's tree, parenthesised so it is evaluated in tree order.
+
+    C by default; the Rust printer passes its own names and literals (the syntax is the same).
+    """
+    n = names or plan.names
     if isinstance(node, Input):
-        return plan.names.parameters[node.index]
+        return n.parameters[node.index]
     if isinstance(node, Shifted):
-        return _local(node, k, plan)
+        return _local(node, k, n)
     if isinstance(node, Literal):
-        return _number(node.value, plan)
-    text = f"{expression(node.left, plan, False, k)} {node.op} {expression(node.right, plan, False, k)}"
+        return number(node.value) if number else _number(node.value, plan)
+    left = expression(node.left, plan, False, k, names, number)
+    right = expression(node.right, plan, False, k, names, number)
+    text = f"{left} {node.op} {right}"
     return text if top else f"({text})"
 
 
@@ -90,10 +99,10 @@ def _threshold_comment(c: Conjunct, k: int, plan: Plan) -> str:
         return f"{head} compares the input itself, exactly, with tau = {show(form.threshold)} rounded {side}."
     m = c.margin
     moved = "+" if form.relation == ">=" else "-"
-    where = (f"whose exact value is within {_upper(m.width)} of the boundary" if m.slab is not None
+    where = (f"whose exact value is within {upper(m.width)} of the boundary" if m.slab is not None
              else "(none of them is near the boundary)")
-    shells = f"; {len(m.shells)} doubling shells out to the box-wide bound {_upper(m.box_error)} checked" if m.shells else ""
-    return (f"{head} C computes {expression(c.tree, plan, k=k)} with |computed - exact| <= E = {_upper(m.error)} for every "
+    shells = f"; {len(m.shells)} doubling shells out to the box-wide bound {upper(m.box_error)} checked" if m.shells else ""
+    return (f"{head} C computes {expression(c.tree, plan, k=k)} with |computed - exact| <= E = {upper(m.error)} for every "
             f"input with {_box_text(m.box, plan, form.variables)} {where}{shells}. "
             f"Threshold tau {moved} E with tau = {show(form.threshold)}, rounded {side}.")
 
@@ -119,7 +128,7 @@ def _membership(m: Membership, plan: Plan) -> str:
         for i in c.filters:
             terms += [f"({n.parameters[i]} >= -{bound})", f"({n.parameters[i]} <= {bound})"]
         for s in shifts(c.tree):
-            body.append(f"    const {plan.fmt.c_type} {_local(s, k, plan)} = {n.parameters[s.index]} - "
+            body.append(f"    const {plan.fmt.c_type} {_local(s, k, n)} = {n.parameters[s.index]} - "
                         f"{_number(s.center.value, plan)};")
         terms.append(f"({expression(c.tree, plan, k=k)} {c.form.relation} {threshold_macro(m, k, plan)})")
     body[:0] = [f"    (void){n.parameters[i]}; /* the set does not depend on {plan.coordinates[i]} */"

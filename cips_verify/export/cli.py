@@ -1,11 +1,11 @@
-"""`cips-verify export SPEC --lang c -o DIR [--real double|float] [--input-bound M] [--timeout S]`.
+"""`cips-verify export SPEC [--lang c|rust] -o DIR [--real double|float] [--input-bound M] [--timeout S]`.
 
 Checks the spec first, exactly as `cips-verify check` does, and writes nothing unless every
 obligation is proved: the exit code is then the check's (1 refuted, 2 unknown), with the
 obligations that failed on stderr. Invalid input or usage is 3 with one line, no traceback;
 an internal error is 4, one line naming the spec (the traceback with `cips-verify --debug`).
-On success it writes DIR/<name>.h and DIR/<name>.manifest.json and exits 0,
-each file atomically; DIR is created if missing (its parent must exist), and a generated
+On success it writes DIR/<name>.h (C) or the crate DIR/Cargo.toml and DIR/src/lib.rs (Rust),
+and DIR/<name>.manifest.json, and exits 0, each file atomically; DIR is created if missing (its parent must exist), and a generated
 file that would be the spec itself is refused before anything is written.
 """
 
@@ -19,17 +19,21 @@ from pathlib import Path
 from .. import files as io
 from ..arguments import Parser, seconds
 from ..errors import CipsError, ExitCode, InternalError, UsageError
-from .c_printer import files
+from . import c_printer, rust_printer
 from .floats import FORMATS
 from .manifest import manifest
 from .plan import DEFAULT_INPUT_BOUND, NotProved, plan
 
 
+PRINTERS = {"c": c_printer.files, "rust": rust_printer.files}
+
+
 def _parser() -> argparse.ArgumentParser:
-    parser = Parser(prog="cips-verify export", description="Export a fully proved spec as C for embedded targets.")
+    parser = Parser(prog="cips-verify export", description="Export a fully proved spec as C or Rust for embedded targets.")
     parser.add_argument("spec", help="the spec file")
-    parser.add_argument("--lang", choices=("c",), default="c", help="target language (only c)")
-    parser.add_argument("-o", "--output", required=True, help="directory to write <name>.h and the manifest to")
+    parser.add_argument("--lang", choices=tuple(PRINTERS), default="c",
+                        help="c: one header <name>.h; rust: a no_std crate (Cargo.toml, src/lib.rs)")
+    parser.add_argument("-o", "--output", required=True, help="directory to write the code and <name>.manifest.json to")
     parser.add_argument("--real", choices=tuple(FORMATS), default="double", help="floating-point type of the inputs")
     parser.add_argument("--input-bound", default=str(DEFAULT_INPUT_BOUND),
                         help="|x| bound for coordinates the region leaves unbounded, as a decimal "
@@ -63,13 +67,15 @@ def _export(args: argparse.Namespace) -> int:
     finally:
         backend.close()
     exported = plan(report, FORMATS[args.real], bound)
-    generated = files(exported)
+    generated = PRINTERS[args.lang](exported)
     generated[f"{exported.names.prefix}.manifest.json"] = manifest(exported, generated)
     io.ensure_directory(out, "-o/--output")
     io.refuse_inputs([("-o/--output", out / name) for name in generated], [Path(args.spec)])
+    for directory in sorted({(out / name).parent for name in generated}):
+        io.ensure_directory(directory, "-o/--output")
     for name, text in generated.items():
         io.write_text(out / name, text, "-o/--output")
-    print(f"exported {spec.name} ({args.real}): " + ", ".join(str(out / name) for name in generated))
+    print(f"exported {spec.name} ({args.lang}, {args.real}): " + ", ".join(str(out / name) for name in generated))
     return int(ExitCode.PROVED)
 
 

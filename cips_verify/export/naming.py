@@ -1,4 +1,4 @@
-"""C identifiers for a spec: the prefix from its name, parameters from its coordinates.
+"""C (and Rust) identifiers for a spec: the prefix from its name, parameters from its coordinates.
 
 Spec names and coordinates already start with a letter (the schema checks it), so making them
 C-safe only needs '-' turned into '_' and a guard against words C or our headers own: a
@@ -17,6 +17,15 @@ TAKEN = frozenset("""
 """.split())
 
 
+# Rust's keywords (strict and reserved, 2021 edition), the crate's own items and parameter names
+RUST_TAKEN = frozenset("""
+    as break const continue crate else enum extern false fn for if impl in let loop match mod move mut pub ref
+    return self Self static struct super trait true type unsafe use where while async await dyn abstract become
+    box do final macro override priv typeof unsized virtual yield try union f32 f64 u32 bool Engine engine
+    reset_tick request waiting
+""".split())
+
+
 @dataclass(frozen=True, slots=True)
 class Names:
     prefix: str  # 'v2v_platoon': functions, types, files
@@ -28,10 +37,10 @@ class Names:
         return f"{self.macro}_{suffix}"
 
 
-def names(spec_name: str, coordinates: tuple[str, ...]) -> Names:
+def names(spec_name: str, coordinates: tuple[str, ...], reserved: frozenset[str] = TAKEN) -> Names:
     prefix = spec_name.replace("-", "_").lower()
     macro = prefix.upper()
-    taken = set(TAKEN)
+    taken = set(reserved)
     parameters = tuple(_fresh(c, taken, macro) for c in coordinates)
     locals_ = tuple(_fresh(f"t_{p}", taken, macro) for p in parameters)
     return Names(prefix, macro, parameters, locals_)

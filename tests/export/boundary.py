@@ -43,19 +43,30 @@ class Judge:
         symbols = report.model.symbols
         self.tests = {m.name: (m, [ExactConstraint(e, symbols) for e in exprs_of(report, m.name)]) for m in p.tests}
 
+    def inside(self, test: str, point: tuple[float, ...]) -> bool:
+        return all(o.holds(tuple(Fraction(x) for x in point)) for o in self.tests[test][1])
+
+    def near(self, test: str, point: tuple[float, ...]) -> bool:
+        """Some conjunct's exact slack is within 2E + ulp(threshold): the test may answer outside."""
+        membership, real = self.tests[test][0], self.plan.fmt.c_type
+        exact_point = tuple(Fraction(x) for x in point)
+        bounds = [2 * (c.margin.error if c.margin else 0) + ulp(c.threshold, real) for c in membership.conjuncts]
+        return any(self.exact.le(slack(c, exact_point), b) for c, b in zip(membership.conjuncts, bounds))
+
     def error(self, test: str, point: tuple[float, ...], says: bool) -> str | None:
         """Why the answer `says` at `point` is wrong, or None when it is right."""
-        membership, oracle = self.tests[test]
-        exact_point = tuple(Fraction(x) for x in point)
-        inside = all(o.holds(exact_point) for o in oracle)
+        inside = self.inside(test, point)
         if says and not inside:
             return f"says {point} is in {test}; exactly it is not"
-        if inside and not says:
-            real = self.plan.fmt.c_type
-            bounds = [2 * (c.margin.error if c.margin else 0) + ulp(c.threshold, real) for c in membership.conjuncts]
-            if not any(self.exact.le(slack(c, exact_point), b) for c, b in zip(membership.conjuncts, bounds)):
-                return f"rejects {point} in {test}, which is inside by more than its margins"
+        if inside and not says and not self.near(test, point):
+            return f"rejects {point} in {test}, which is inside by more than its margins"
         return None
+
+    def expected(self, test: str, point: tuple[float, ...]) -> bool | None:
+        """The answer a sound and tight build must give: False outside, True inside and not near, else None."""
+        if not self.inside(test, point):
+            return False
+        return None if self.near(test, point) else True
 
 
 def sample(judge: Judge, examples: int) -> list[tuple[str, tuple[float, ...]]]:

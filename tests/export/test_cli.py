@@ -21,7 +21,7 @@ def test_a_proved_spec_exports_a_header_and_its_manifest(tmp_path, capsys, gcc):
     out = tmp_path / "out"
     assert main([str(SPECS / "polytope_corridor.yaml"), "--lang", "c", "-o", str(out), "--input-bound", "100"]) == 0
     assert sorted(p.name for p in out.iterdir()) == ["polytope_corridor.h", "polytope_corridor.manifest.json"]
-    assert "exported polytope-corridor (double)" in capsys.readouterr().out
+    assert "exported polytope-corridor (c, double)" in capsys.readouterr().out
     document = json.loads((out / "polytope_corridor.manifest.json").read_text())
     assert document["schema"] == "cips-verify/export/1" and document["real"] == "double"
     assert Fraction(document["input_bound"]["exact"]) == 100 and document["input_bound"]["used"]
@@ -68,7 +68,7 @@ def test_an_unknown_obligation_exports_nothing_and_exits_2(tmp_path, capsys, spe
     (["{spec}", "-o", "out", "--input-bound", "-3"], "--input-bound '-3'"),
     (["{spec}", "-o", "out", "--input-bound", "lots"], "--input-bound 'lots'"),
     (["{spec}", "-o", "out", "--real", "half"], "invalid choice: 'half'"),
-    (["{spec}", "-o", "out", "--lang", "rust"], "invalid choice: 'rust'"),
+    (["{spec}", "-o", "out", "--lang", "ada"], "invalid choice: 'ada'"),
     (["{spec}"], "the following arguments are required: -o/--output"),
 ])
 def test_bad_usage_exits_3_with_one_line(argv, message, tmp_path, capsys):
@@ -92,3 +92,16 @@ def test_the_top_level_command_delegates_with_the_same_exit_codes(tmp_path):
     assert (tmp_path / "v2v_platoon.h").exists()
     assert cli.main(["export", str(SPECS / "v2v_platoon_published.yaml"), "-o", str(tmp_path / "no")]) == 1
     assert cli.main(["export", str(tmp_path / "missing.yaml"), "-o", str(tmp_path)]) == 3
+
+
+def test_rust_export_writes_a_crate_and_its_manifest(tmp_path, capsys):
+    out = tmp_path / "crate"
+    assert main([str(SPECS / "v2v_platoon.yaml"), "--lang", "rust", "-o", str(out), "--real", "float"]) == 0
+    assert sorted(str(p.relative_to(out)) for p in out.rglob("*") if p.is_file()) == [
+        "Cargo.toml", "src/lib.rs", "v2v_platoon.manifest.json"]
+    assert "exported v2v-platoon (rust, float)" in capsys.readouterr().out
+    lib = (out / "src" / "lib.rs").read_text()
+    assert "#![no_std]" in lib and "pub fn in_robust_region(gap: f32) -> bool" in lib
+    assert "pub const ROBUST_0: f32 = f32::from_bits(0x40cccccd);" in lib  # 6.4 rounded up in binary32, as in C
+    document = json.loads((out / "v2v_platoon.manifest.json").read_text())
+    assert hashlib.sha256((out / "src" / "lib.rs").read_bytes()).hexdigest() == document["files"]["src/lib.rs"]["sha256"]
