@@ -170,7 +170,7 @@ def _sos_pieces(model: Model, radii: tuple[sympy.Expr, ...]) -> tuple["SosPiece"
 
 def _sos_horizons(model: Model, sos: tuple["SosPiece", ...]) -> tuple["SosHorizon", ...]:
     """The certified exits from the reset point for the SOS pieces (`sos.horizons`, issue 12)."""
-    if model.reset_point is None or not sos:
+    if not sos:
         return ()
     from .sos.horizons import horizon
 

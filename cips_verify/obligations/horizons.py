@@ -86,10 +86,10 @@ def _outcome_result(meta, ctx, queries, proved_text, failed_text, location=None)
 
 
 def check_continuous(ctx: Context) -> Result:
-    if (missing := _no_point(CONTINUOUS, ctx)) is not None:
-        return missing
     if sos_horizons.applies(ctx):  # a constraint without an exact rule: SOS evidence (issue 12)
         return sos_horizons.check_continuous(ctx, CONTINUOUS)
+    if (missing := _no_point(CONTINUOUS, ctx)) is not None:
+        return missing
     binding = ctx.quantities.tau_star
     if binding is None:
         return result(CONTINUOUS, None, Verdict.UNKNOWN, _unknown_why(ctx.quantities))
@@ -104,10 +104,10 @@ def check_continuous(ctx: Context) -> Result:
 
 
 def check_sampled(ctx: Context) -> Result:
-    if (missing := _no_point(SAMPLED, ctx)) is not None:
-        return missing
     if sos_horizons.applies(ctx):  # a constraint without an exact rule: SOS evidence (issue 12)
         return sos_horizons.check_sampled(ctx, SAMPLED)
+    if (missing := _no_point(SAMPLED, ctx)) is not None:
+        return missing
     q, model = ctx.quantities, ctx.model
     if q.tau_robust is None or q.robust_region is None:
         return result(SAMPLED, None, Verdict.UNKNOWN, "no exact robust region" if q.robust_region is None else _unknown_why(q))
@@ -158,10 +158,10 @@ def check_trigger(ctx: Context) -> Result:
     sample not after it is safe and the next sample is not; with `next_sample`, also the
     trigger itself (it takes effect at floor(tau*/dt)*dt) and that any later request takes
     effect one sample later, when the worst case can be outside A."""
-    if (missing := _no_point(TRIGGER, ctx)) is not None:
-        return missing
     if sos_horizons.applies(ctx):  # a constraint without an exact rule: SOS evidence (issue 12)
         return sos_horizons.check_trigger(ctx, TRIGGER)
+    if (missing := _no_point(TRIGGER, ctx)) is not None:
+        return missing
     q, model = ctx.quantities, ctx.model
     if q.trigger_time is None:
         kind = "no finite horizon, so no request is ever needed" if q.tau_star is not None else _unknown_why(q)

@@ -49,9 +49,23 @@ def _constraint(ctx: Context, index: int, robust: bool) -> sympy.Expr:
     return next(sp.constraints[0] for sp in ctx.quantities.sos if sp.index == index)
 
 
-def _pinned(ctx: Context) -> tuple[sympy.Expr, ...]:
-    """The reset as the certificate's region: x_i - x0_i >= 0 and x0_i - x_i >= 0."""
-    return tuple(e for x, v in zip(ctx.model.symbols, ctx.model.reset_point) for e in (x - v, v - x))
+def _region(ctx: Context) -> tuple[sympy.Expr, ...]:
+    """The certificate's region: the reset pinned (x_i - x0_i >= 0 and x0_i - x_i >= 0), or the
+    reset set's own constraints."""
+    model = ctx.model
+    if model.reset_point is None:
+        return tuple(c.expr for c in model.reset_set)
+    return tuple(e for x, v in zip(model.symbols, model.reset_point) for e in (x - v, v - x))
+
+
+def _query(ctx: Context, radius: sympy.Expr, violated: tuple[sympy.Expr, ...], name: str, expect: str) -> Query:
+    """`queries.reach` from the reset point, or from any point of the reset set."""
+    model = ctx.model
+    if model.reset_point is not None:
+        return reach(model, model.reset_point, radius, violated, name, expect)
+    found = reach(model, model.symbols, radius, violated, name, expect)
+    member = sympy.And(*[c.expr >= 0 for c in model.reset_set])
+    return Query(found.name, sympy.And(member, found.formula), expect, (*model.symbols, *found.variables))
 
 
 def _rational(v: Fraction) -> sympy.Rational:
@@ -68,21 +82,29 @@ def _record(name: str, expect: str, status: str, engine: str, query: Query, reas
 
 
 def inside(ctx: Context, index: int, robust: bool, radius: sympy.Expr, name: str) -> list[Sent]:
-    """The reset's ball of this radius stays in the constraint (or its inner set): the SOS
-    certificate at rho_lo >= radius, and for the inner set each box face's exact slack."""
+    """Every reset's ball of this radius stays in the constraint (or its inner set): the SOS
+    certificate at rho_lo >= radius, and for the inner set each box face (its exact slack from a
+    reset point, its own certificate from a reset set)."""
     model, found = ctx.model, _exits(ctx, robust)[index]
     g = _constraint(ctx, index, robust)
-    query = reach(model, model.reset_point, radius, (g,), name, "unsat")
-    if not isinstance(found, Exit) or found.evidence is None or found.evidence.inside is None:
+    query = _query(ctx, radius, (g,), name, "unsat")
+    if not isinstance(found, Exit) or found.inside is None:
         return [_record(name, "unsat", "unknown", "none", query, "no certified exit")]
-    if not _at_most(radius, _rational(found.evidence.inside.radius)):
+    if not _at_most(radius, _rational(found.inside.radius)):
         return [_record(name, "unsat", "unknown", "none", query,
                         f"the radius {show(radius)} exceeds the certified rho_lo = {show(found.rho_lo)}")]
-    out = [certified(ctx, model.pieces[index], query, found.evidence.inside.certificate, _pinned(ctx), radius,
-                     " (ball around the reset)", constraint=g)]
+    piece = model.pieces[index]
+    out = [certified(ctx, piece, query, found.inside.certificate, _region(ctx), radius, " (balls around the reset)",
+                     constraint=g)]
     if robust:
         faces = next(sp.constraints[1:] for sp in ctx.quantities.sos if sp.index == index)
-        out += [_face(ctx, face, radius, f"{name}: box face {face} >= 0") for face in faces]
+        for k, face in enumerate(faces):
+            what = f"{name}: box face {face} >= 0"
+            if model.reset_point is not None:
+                out.append(_face(ctx, face, radius, what))
+            else:
+                out.append(certified(ctx, piece, _query(ctx, radius, (face,), what, "unsat"), found.faces[k].certificate,
+                                     _region(ctx), radius, " (balls around the reset set)", constraint=face))
     return out
 
 
@@ -100,24 +122,27 @@ def _face(ctx: Context, face: sympy.Expr, radius: sympy.Expr, name: str) -> Sent
 
 def outside(ctx: Context, index: int, robust: bool, radius: sympy.Expr, name: str) -> Sent:
     """Some drift of norm at most `radius` leaves the constraint (or its inner set): the exact
-    witness of the bracket's upper end, or a point just beyond the nearest box face."""
+    witness of the bracket's upper end (from a reset of the set, checked to be in it), or a
+    point just beyond the nearest box face."""
     model, found = ctx.model, _exits(ctx, robust)[index]
     g = _constraint(ctx, index, robust)
-    query = reach(model, model.reset_point, radius, (g,), name, "sat")
+    query = _query(ctx, radius, (g,), name, "sat")
     if not isinstance(found, Exit):
         return _record(name, "sat", "unknown", "none", query, "no certified exit")
     if found.face is not None:
         return _beyond_face(ctx, index, radius, name)
-    witness = found.evidence.outside
-    bound = _rational(witness.radius)
+    bound = _rational(found.outside.radius)
     if not _at_most(bound, radius):
         return _record(name, "sat", "unknown", "none", query,
                        f"the radius {show(radius)} is below the certified rho_hi = {show(bound)}")
-    u = tuple(_rational(v) for v in witness.displacement)
-    point = tuple(a + b for a, b in zip(model.reset_point, u))
+    start = model.reset_point if found.reset is None else tuple(_rational(v) for v in found.reset)
+    member = truth(sympy.And(*[c.expr.subs(dict(zip(model.symbols, start))) >= 0 for c in model.reset_set]))
+    u = tuple(_rational(v) for v in found.outside.displacement)
+    point = tuple(a + b for a, b in zip(start, u))
     value = sympy.expand(g.subs(dict(zip(model.symbols, point))))
-    ok = value < 0 and truth(model.norm.within(u, bound)) is True
-    text = f"u = ({', '.join(show(v) for v in u)}), |u| <= {show(bound)}: {show(value)} < 0 at the reset + u"
+    ok = member is not False and value < 0 and truth(model.norm.within(u, bound)) is True
+    where = "" if found.reset is None else f"from the reset ({', '.join(show(v) for v in start)}) of the set, "
+    text = f"{where}u = ({', '.join(show(v) for v in u)}), |u| <= {show(bound)}: {show(value)} < 0 at the reset + u"
     return _record(name, "sat", "sat" if ok else "unknown", "exact witness (rational arithmetic)", query, text)
 
 
@@ -158,7 +183,7 @@ def _between(low: sympy.Expr, high: sympy.Expr) -> sympy.Rational | None:
 
 
 def _exact_reach(ctx: Context, index: int, region, radius: sympy.Expr, name: str, expect: str) -> Query:
-    return reach(ctx.model, ctx.model.reset_point, radius, region, name, expect)
+    return _query(ctx, radius, region, name, expect)
 
 
 def _evidence(ctx: Context, z3_queries: list[Query], exact: list[Sent]) -> Outcome:

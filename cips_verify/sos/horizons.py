@@ -23,7 +23,7 @@ import sympy
 from ..horizon import Crossing, exact_sign, first_crossing
 from ..model import Model, Piece
 from ..spec.types import S
-from .distance import Bracket, Space, bracket, value
+from .distance import Inside, Outside, Space, bracket, value
 from .polys import rational, to_terms
 
 REACH = 2  # the search for an outside point reaches this many box diagonals from the reset
@@ -33,12 +33,15 @@ REACH = 2  # the search for an outside point reaches this many box diagonals fro
 class Exit:
     """The certified exit of the worst case from one set: distance bracket and time bracket."""
 
-    rho_lo: sympy.Rational  # B(x0, rho_lo) inside the set (evidence: `evidence.inside` or exact faces)
-    rho_hi: sympy.Rational | None  # some point within rho_hi is outside (None: the box face is nearer)
+    rho_lo: sympy.Rational  # the reset's (every reset's) rho_lo-ball is inside (evidence: `inside`, faces)
+    rho_hi: sympy.Rational | None  # some drift within rho_hi gets outside (None: a box face is nearer)
     tau_lo: sympy.Expr
     tau_hi: sympy.Expr
-    evidence: Bracket | None  # the SOS constraint's bracket (None when a box face is nearer)
-    face: sympy.Expr | None = None  # the nearest box face's exact distance, when nearer than q's
+    inside: Inside | None  # the SOS certificate at rho_lo (of g, or of q for the inner set)
+    outside: Outside | None  # the exact witness drift at rho_hi
+    reset: tuple[Fraction, ...] | None = None  # with a reset set: the witness's reset point, in the set
+    face: sympy.Expr | None = None  # a reset point's nearest box face distance, when nearer than q's
+    faces: tuple[Inside, ...] = ()  # with a reset set: each box face's certificate at rho_lo
 
     @property
     def crossing(self) -> Crossing:
@@ -69,12 +72,14 @@ def horizon(model: Model, piece: Piece, inner: tuple[sympy.Expr, ...]) -> SosHor
 
 
 def _exit(model: Model, piece: Piece, g: sympy.Expr, faces: tuple[sympy.Expr, ...]) -> Exit | str:
-    x0 = tuple(Fraction(int(v.p), int(v.q)) for v in model.reset_point)
     terms = to_terms(g, model.symbols)
     if terms is None:
         return "the constraint has irrational coefficients"
     if model.domain:
         return "the distance to a non-linear constraint within a domain is not certified"
+    if model.reset_point is None:
+        return _set_exit(model, piece, terms, faces)
+    x0 = tuple(Fraction(int(v.p), int(v.q)) for v in model.reset_point)
     if value(terms, x0) <= 0:
         return "the reset is not strictly inside it (for an SOS inner set: an under-approximation, so no verdict)"
     found = bracket(terms, x0, space_of(model), model.spec.sos.degree, _reach(model))
@@ -83,13 +88,47 @@ def _exit(model: Model, piece: Piece, g: sympy.Expr, faces: tuple[sympy.Expr, ..
         return "no point outside it was found near the reset (an infinite horizon is not certified)"
     if found.inside is None:
         return "no SOS certificate of a ball around the reset inside it was found"
-    lo = sympy.Rational(found.inside.radius.numerator, found.inside.radius.denominator)
-    hi = None if found.outside is None else sympy.Rational(found.outside.radius.numerator, found.outside.radius.denominator)
+    lo = _q(found.inside.radius)
+    hi = None if found.outside is None else _q(found.outside.radius)
     if face is not None and (hi is None or exact_sign(face - hi) < 0):
         # a box face is nearer than any point of {q < 0} we know: the exit is through it, exactly
         low = lo if exact_sign(face - lo) >= 0 else face
-        return Exit(low, hi, invert(piece, low, down=True), invert(piece, face, down=False), found, face)
-    return Exit(lo, hi, invert(piece, lo, down=True), invert(piece, hi, down=False), found)
+        return Exit(low, hi, invert(piece, low, down=True), invert(piece, face, down=False), found.inside, found.outside,
+                    face=face)
+    return Exit(lo, hi, invert(piece, lo, down=True), invert(piece, hi, down=False), found.inside, found.outside)
+
+
+def _set_exit(model: Model, piece: Piece, terms, faces: tuple[sympy.Expr, ...]) -> Exit | str:
+    """The exit from a reset set: min over the set, by `region_distance` (the set's constraints
+    are the certificate's region); each box face of an inner set by its own certificate at the
+    same radius (a face nearer than q's exit is not certified here)."""
+    from .region_distance import bracket as set_bracket
+    from .region_distance import contained as set_contained
+
+    if any(c.relation != ">=" for c in model.reset_set):
+        return "a reset set with an equality constraint is not certified"
+    region = tuple(to_terms(c.expr, model.symbols) for c in model.reset_set)
+    if any(r is None for r in region):
+        return "the reset set has irrational coefficients"
+    space, box, degree = space_of(model), model.spec.sos.box, model.spec.sos.degree
+    found = set_bracket(terms, region, space, box, degree, _reach(model))
+    if found.pair is None:
+        return "no reset of the set with a drift outside it was found (an infinite horizon is not certified)"
+    if found.inside is None:
+        return "no SOS certificate that the set's balls stay inside it was found"
+    certified = []
+    for face in faces:
+        inside = set_contained(to_terms(face, model.symbols), region, space, box, found.inside.radius, 2)
+        if inside is None:
+            return f"the box face {face} >= 0 may be nearer to the reset set than the exit (not certified)"
+        certified.append(inside)
+    lo, hi = _q(found.inside.radius), _q(found.pair.outside.radius)
+    return Exit(lo, hi, invert(piece, lo, down=True), invert(piece, hi, down=False), found.inside, found.pair.outside,
+                found.pair.reset, faces=tuple(certified))
+
+
+def _q(v: Fraction) -> sympy.Rational:
+    return sympy.Rational(v.numerator, v.denominator)
 
 
 def invert(piece: Piece, radius: sympy.Expr, down: bool) -> sympy.Expr:

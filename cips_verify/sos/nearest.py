@@ -61,9 +61,14 @@ def norm_of(u: np.ndarray, kind: str, weights: np.ndarray | None) -> float:
 def estimate(p: Terms, point: tuple[float, ...], kind: str, weights: np.ndarray | None, reach: float,
              seed: int = 0) -> Estimate | None:
     """The nearest point of {p < 0} within `reach` of `point`, or None when none was seen."""
+    return nearest_negative(evaluator(p), point, kind, weights, reach, seed)
+
+
+def nearest_negative(f, point: tuple[float, ...], kind: str, weights: np.ndarray | None, reach: float,
+                     seed: int = 0) -> Estimate | None:
+    """`estimate` for any vectorised function f: the nearest point where f < 0."""
     n = len(point)
     x0 = np.array(point, dtype=float)
-    f = evaluator(p)
     directions = _directions(n, kind, weights, np.random.default_rng(seed))
     steps = np.linspace(0.0, reach, STEPS + 1)[1:]
     samples = x0[None, None, :] + steps[None, :, None] * directions[:, None, :]
@@ -105,7 +110,20 @@ def _directions(n: int, kind: str, weights: np.ndarray | None, rng) -> np.ndarra
     return d / scale[:, None]
 
 
-def _refine(f, x0: np.ndarray, start: np.ndarray, kind: str, weights: np.ndarray | None) -> np.ndarray | None:
+def local(f, point: np.ndarray, direction: np.ndarray, kind: str, weights: np.ndarray | None, reach: float,
+          step: float = 0.01, finest: float = 1e-9) -> Estimate | None:
+    """The nearest point where f < 0 found by the local search alone, from a guessed direction
+    (when the previous answer of a nearby question is known); None when that ray never hits."""
+    d = direction / norm_of(direction, kind, weights)
+    hit = first_hits(f, point, d[None, :], reach)[0]
+    if not np.isfinite(hit):
+        return None
+    u = _refine(f, point, hit * d, kind, weights, step, finest)
+    return None if u is None else Estimate(norm_of(u, kind, weights), u)
+
+
+def _refine(f, x0: np.ndarray, start: np.ndarray, kind: str, weights: np.ndarray | None,
+            step: float = 0.1, finest: float = 1e-9) -> np.ndarray | None:
     """A local search over directions for the nearest first hit, from `start`: perturbed
     directions (renormalised in the norm) replace the best when their ray hits {p < 0} sooner,
     and the step shrinks when none does. Gradient-free, so kinks of the max and sum norms are
@@ -114,11 +132,10 @@ def _refine(f, x0: np.ndarray, start: np.ndarray, kind: str, weights: np.ndarray
     rng = np.random.default_rng(1)
     best_d = start / norm_of(start, kind, weights)
     best_r = norm_of(start, kind, weights)
-    step = 0.1
-    while step > 1e-9:
+    while step > finest:
         trial = best_d[None, :] + step * rng.normal(size=(4 * n, n))
         trial /= np.array([norm_of(v, kind, weights) for v in trial])[:, None]
-        hits = _first_hits(f, x0, trial, best_r)
+        hits = first_hits(f, x0, trial, best_r)
         k = int(np.argmin(hits))
         if hits[k] < best_r:
             best_d, best_r = trial[k], hits[k]
@@ -127,10 +144,12 @@ def _refine(f, x0: np.ndarray, start: np.ndarray, kind: str, weights: np.ndarray
     return best_r * best_d
 
 
-def _first_hits(f, x0: np.ndarray, directions: np.ndarray, limit: float) -> np.ndarray:
-    """Per direction, the first t <= limit with p(x0 + t d) < 0 (a scan, then bisection); inf if none."""
+def first_hits(f, starts: np.ndarray, directions: np.ndarray, limit: float) -> np.ndarray:
+    """Per ray (starts[k] or one start for all, directions[k]), the first t <= limit with
+    p(start + t d) < 0 (a scan, then bisection on all rays at once); inf if none."""
+    starts = np.broadcast_to(starts, directions.shape)
     ts = np.linspace(0.0, limit, 65)[1:]
-    values = f((x0[None, None, :] + ts[None, :, None] * directions[:, None, :]).reshape(-1, len(x0)))
+    values = f((starts[:, None, :] + ts[None, :, None] * directions[:, None, :]).reshape(-1, directions.shape[1]))
     negative = values.reshape(len(directions), len(ts)) < 0
     out = np.full(len(directions), np.inf)
     found = np.flatnonzero(negative.any(axis=1))
@@ -138,10 +157,10 @@ def _first_hits(f, x0: np.ndarray, directions: np.ndarray, limit: float) -> np.n
         return out
     j = negative[found].argmax(axis=1)
     lo, hi = np.where(j > 0, ts[np.maximum(j - 1, 0)], 0.0), ts[j]
-    d = directions[found]
-    for _ in range(55):  # all rays at once: p(x0 + lo d) >= 0 > p(x0 + hi d)
+    d, x = directions[found], starts[found]
+    for _ in range(55):  # p(x + lo d) >= 0 > p(x + hi d)
         mid = (lo + hi) / 2
-        inside = f(x0[None, :] + mid[:, None] * d) >= 0
+        inside = f(x + mid[:, None] * d) >= 0
         lo, hi = np.where(inside, mid, lo), np.where(inside, hi, mid)
     out[found] = hi
     return out
