@@ -39,6 +39,7 @@ def agree(family: str, spec: OSpec, backend) -> None:
     for d in found:
         cls = known_open(spec, d)
         record.FOUND[d.kind + (f" [{cls}]" if cls else "")] += 1
+        record.FIRST.setdefault(d.kind, f"{source}# {d}")
         if cls is None:
             new.append(d)
     assert not new, "the checker disagrees with the oracle on\n" + source + "\n".join(map(str, new))
