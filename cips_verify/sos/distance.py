@@ -33,7 +33,7 @@ import sympy
 from .basis import monomials
 from .blocks import BlockSdp, solve_blocks
 from .certificate import Block, Certificate, Claim, Matrix, Monomial, Multiplier, Terms, terms
-from .nearest import Estimate, estimate, norm_of
+from .nearest import Estimate, estimate
 from .verify import failure
 
 GRID = 2**60  # rounding grid of the SDP's Gram matrices (far below its slack)
@@ -69,7 +69,7 @@ class Space:
         if self.norm == "sum":
             return sum(abs(v) for v in u)
         square = _quadratic(self, u)
-        value = _decimal(math.sqrt(float(square)), up=True)
+        value = decimal(math.sqrt(float(square)), up=True)
         while value * value < square:
             value += Fraction(1, 10**DIGITS)
         return value
@@ -130,7 +130,7 @@ def bracket(p: Terms, point: tuple[Fraction, ...], space: Space, degree: int, re
     outside = escape(p, point, space, nearest, None)
     inside = None
     for shrink in BACK_OFF:
-        rho = _decimal(nearest.distance * (1 - shrink), up=False)
+        rho = decimal(nearest.distance * (1 - shrink), up=False)
         if rho <= 0:
             break
         inside = contained(p, point, space, rho, degree)
@@ -160,12 +160,12 @@ def contained(p: Terms, point: tuple[Fraction, ...], space: Space, radius: Fract
     n = len(point)
     ys, ws = sympy.symbols(f"y0:{n}"), sympy.symbols(f"w0:{n}")
     rho = sympy.Rational(radius.numerator, radius.denominator)
-    full = _poly(p, [sympy.Rational(c.numerator, c.denominator) + y + rho * w for c, y, w in zip(point, ys, ws)],
+    full = substituted(p, [sympy.Rational(c.numerator, c.denominator) + y + rho * w for c, y, w in zip(point, ys, ws)],
                  (*ys, *ws))
     target = {m[n:]: c for m, c in full.items() if not any(m[:n])}
-    kappa = _power_of_two(max(abs(c) for c in target.values()))
+    kappa = power_of_two(max(abs(c) for c in target.values()))
     half = (max(degree, max(sum(m) for m in target)) + 1) // 2
-    balls = _balls(space, n)
+    balls = ball_premises(space, n)
     numeric = _sdp({m: float(c / kappa) for m, c in target.items()}, balls, n, half)
     if numeric is None:
         return None
@@ -173,15 +173,15 @@ def contained(p: Terms, point: tuple[Fraction, ...], space: Space, radius: Fract
     ball_blocks, residual = [], {m: c / kappa for m, c in target.items()}
     basis_n = monomials(n, half - 1)
     for (poly, _), gram in zip(balls, grams):
-        g = [[_dyadic(v) for v in row] for row in (gram + gram.T) / 2]
+        g = [[dyadic(v) for v in row] for row in (gram + gram.T) / 2]
         for i, a in enumerate(basis_n):
             for j, b in enumerate(basis_n):
                 for pm, coeff in poly.items():
-                    m = _add(_add(a, b), pm)
+                    m = add_monomials(add_monomials(a, b), pm)
                     residual[m] = residual.get(m, Fraction(0)) - g[i][j] * coeff
         ball_blocks.append(g)
     basis_s = monomials(n, half)
-    s = _project([[_dyadic(v) for v in row] for row in (sigma + sigma.T) / 2], basis_s, residual)
+    s = project([[dyadic(v) for v in row] for row in (sigma + sigma.T) / 2], basis_s, residual)
     if s is None:
         return None
     pins = _pins(full, kappa, n)
@@ -201,7 +201,7 @@ def contained(p: Terms, point: tuple[Fraction, ...], space: Space, radius: Fract
     return None if failure(certificate) is not None else Inside(radius, certificate)
 
 
-def _balls(space: Space, n: int) -> list[tuple[dict[Monomial, Fraction], tuple[int, ...]]]:
+def ball_premises(space: Space, n: int) -> list[tuple[dict[Monomial, Fraction], tuple[int, ...]]]:
     """The displacement premises over w as products (1 - ...), with their indices among the
     checker's displacement premises (max: (r - u_i)(r + u_i) = r^2 (1 - w_i^2))."""
     zero = (0,) * n
@@ -213,7 +213,7 @@ def _balls(space: Space, n: int) -> list[tuple[dict[Monomial, Fraction], tuple[i
     for i in range(n):
         for j in range(n):
             if weights[i][j]:
-                m = _add(_unit(n, i, 1), _unit(n, j, 1))
+                m = add_monomials(_unit(n, i, 1), _unit(n, j, 1))
                 ball[m] = ball.get(m, Fraction(0)) - weights[i][j]
     return [(ball, (0,))]
 
@@ -229,7 +229,7 @@ def _sdp(target: dict[Monomial, float], balls, n: int, half: int) -> tuple[list[
     entries = []
     for k, (poly, _) in enumerate([*balls, ({(0,) * n: Fraction(1)}, ())]):
         basis = basis_s if k == len(balls) else basis_n
-        entries += [(row(_add(_add(a, b), pm)), k, i, j, float(c))
+        entries += [(row(add_monomials(add_monomials(a, b), pm)), k, i, j, float(c))
                     for i, a in enumerate(basis) for j, b in enumerate(basis) for pm, c in poly.items()]
     for m in target:
         row(m)
@@ -243,12 +243,12 @@ def _sdp(target: dict[Monomial, float], balls, n: int, half: int) -> tuple[list[
     return list(found.blocks[:-1]), found.blocks[-1]
 
 
-def _project(sigma: list[list[Fraction]], basis: list[Monomial], residual: dict[Monomial, Fraction]):
+def project(sigma: list[list[Fraction]], basis: list[Monomial], residual: dict[Monomial, Fraction]):
     """S moved exactly onto the identity: each monomial's gap spread over its Gram entries."""
     slots: dict[Monomial, list[tuple[int, int]]] = {}
     for i, a in enumerate(basis):
         for j, b in enumerate(basis):
-            slots.setdefault(_add(a, b), []).append((i, j))
+            slots.setdefault(add_monomials(a, b), []).append((i, j))
     for m in set(residual) | set(slots):
         where = slots.get(m, [])
         gap = residual.get(m, Fraction(0)) - sum((sigma[i][j] for i, j in where), Fraction(0))
@@ -288,7 +288,7 @@ def _pins(full: dict[Monomial, Fraction], kappa: Fraction, n: int) -> list[Multi
     return out
 
 
-def _poly(p: Terms, images: list[sympy.Expr], variables) -> dict[Monomial, Fraction]:
+def substituted(p: Terms, images: list[sympy.Expr], variables) -> dict[Monomial, Fraction]:
     expr = sympy.Add(*[sympy.Rational(c.numerator, c.denominator) * sympy.Mul(*[x**e for x, e in zip(images, m)])
                        for m, c in p])
     poly = sympy.Poly(sympy.expand(expr), *variables)
@@ -308,7 +308,7 @@ def _quadratic(space: Space, u: tuple[Fraction, ...]) -> Fraction:
     return sum(u[i] * w[i][j] * u[j] for i in range(n) for j in range(n))
 
 
-def _decimal(x: float, up: bool) -> Fraction:
+def decimal(x: float, up: bool) -> Fraction:
     """x rounded to DIGITS significant digits, down or up."""
     if x == 0:
         return Fraction(0)
@@ -318,11 +318,11 @@ def _decimal(x: float, up: bool) -> Fraction:
     return Fraction(whole) / Fraction(10) ** exponent
 
 
-def _dyadic(v: float) -> Fraction:
+def dyadic(v: float) -> Fraction:
     return Fraction(round(float(v) * GRID), GRID)
 
 
-def _power_of_two(biggest: Fraction) -> Fraction:
+def power_of_two(biggest: Fraction) -> Fraction:
     k = Fraction(1)
     while k < biggest:
         k *= 2
@@ -335,5 +335,5 @@ def _unit(n: int, i: int, power: int) -> Monomial:
     return tuple(power if j == i else 0 for j in range(n))
 
 
-def _add(a: Monomial, b: Monomial) -> Monomial:
+def add_monomials(a: Monomial, b: Monomial) -> Monomial:
     return tuple(x + y for x, y in zip(a, b))

@@ -29,8 +29,9 @@ import sympy
 from .basis import monomials
 from .blocks import BlockSdp, solve_blocks
 from .certificate import Block, Certificate, Claim, Monomial, Multiplier, Terms
-from .distance import BACK_OFF, Inside, Outside, Space, _balls, _decimal, _dyadic, _power_of_two, _project, value
-from .nearest import estimate, evaluator, local, nearest_negative, norm_of
+from .distance import (BACK_OFF, Inside, Outside, Space, add_monomials, ball_premises, decimal, dyadic, power_of_two, project,
+                       substituted, value)
+from .nearest import estimate, evaluator, local, norm_of
 from .verify import failure
 
 SAMPLES = 4000  # points of the box screened for membership in R
@@ -60,7 +61,7 @@ def bracket(p: Terms, region: tuple[Terms, ...], space: Space, box: tuple[tuple[
     distance, pair = found
     inside = None
     for shrink in BACK_OFF:
-        rho = _decimal(distance * (1 - shrink), up=False)
+        rho = decimal(distance * (1 - shrink), up=False)
         if rho <= 0:
             break
         inside = contained(p, region, space, box, rho, degree)
@@ -138,12 +139,12 @@ def contained(p: Terms, region: tuple[Terms, ...], space: Space, box, radius: Fr
     q = sympy.Rational
     xs = [q(c.numerator, c.denominator) + q(h.numerator, h.denominator) * y for c, h, y in zip(centre, half, ys)]
     rho = q(radius.numerator, radius.denominator)
-    target = _poly(p, [x + rho * w for x, w in zip(xs, ws)], (*ys, *ws))
-    premises = [_poly(r, xs, (*ys, *ws)) for r in region]
-    kappa = _power_of_two(max(abs(c) for c in target.values()))
+    target = substituted(p, [x + rho * w for x, w in zip(xs, ws)], (*ys, *ws))
+    premises = [substituted(r, xs, (*ys, *ws)) for r in region]
+    kappa = power_of_two(max(abs(c) for c in target.values()))
     top = max([degree, *(sum(m) for m in target)] + [sum(m) for r in premises for m in r])
     top += top % 2
-    balls = [({(0,) * n + m: c for m, c in poly.items()}, indices) for poly, indices in _balls(space, n)]
+    balls = [({(0,) * n + m: c for m, c in poly.items()}, indices) for poly, indices in ball_premises(space, n)]
     programs = [(poly, (k,), monomials(2 * n, (top - max(sum(m) for m in poly)) // 2)) for k, poly in enumerate(premises)]
     programs += [(poly, tuple(len(region) + i for i in indices), monomials(2 * n, top // 2 - 1)) for poly, indices in balls]
     sigma_basis = monomials(2 * n, top // 2)
@@ -154,7 +155,7 @@ def contained(p: Terms, region: tuple[Terms, ...], space: Space, box, radius: Fr
 
     entries = []
     for k, (poly, _, basis) in enumerate([*programs, ({(0,) * (2 * n): Fraction(1)}, (), sigma_basis)]):
-        entries += [(row(_add(_add(a, b), pm)), k, i, j, float(c))
+        entries += [(row(add_monomials(add_monomials(a, b), pm)), k, i, j, float(c))
                     for i, a in enumerate(basis) for j, b in enumerate(basis) for pm, c in poly.items()]
     for m in target:
         row(m)
@@ -168,15 +169,15 @@ def contained(p: Terms, region: tuple[Terms, ...], space: Space, box, radius: Fr
     residual = {m: c / kappa for m, c in target.items()}
     multipliers = []
     for (poly, indices, basis), gram in zip(programs, found.blocks):
-        g = [[_dyadic(v) for v in r] for r in (gram + gram.T) / 2]
+        g = [[dyadic(v) for v in r] for r in (gram + gram.T) / 2]
         for i, a in enumerate(basis):
             for j, bb in enumerate(basis):
                 for pm, c in poly.items():
-                    m = _add(_add(a, bb), pm)
+                    m = add_monomials(add_monomials(a, bb), pm)
                     residual[m] = residual.get(m, Fraction(0)) - g[i][j] * c
         factor = radius * radius if indices and indices[0] >= len(region) else Fraction(1)
         multipliers.append(Multiplier(indices, (Block(tuple(basis), tuple(tuple(v / factor for v in r) for r in g)),)))
-    sigma = _project([[_dyadic(v) for v in r] for r in (found.blocks[-1] + found.blocks[-1].T) / 2], sigma_basis, residual)
+    sigma = project([[dyadic(v) for v in r] for r in (found.blocks[-1] + found.blocks[-1].T) / 2], sigma_basis, residual)
     if sigma is None:
         return None
     claim = Claim(space.coordinates, p, region, space.norm, radius, space.weights if space.norm == "weighted" else None)
@@ -184,14 +185,3 @@ def contained(p: Terms, region: tuple[Terms, ...], space: Space, box, radius: Fr
                               (Block(tuple(sigma_basis), tuple(tuple(r) for r in sigma)),),
                               f"SOS degree {top} ball containment over the reset set (CLARABEL)")
     return None if failure(certificate) is not None else Inside(radius, certificate)
-
-
-def _poly(p: Terms, images, variables) -> dict[Monomial, Fraction]:
-    expr = sympy.Add(*[sympy.Rational(c.numerator, c.denominator) * sympy.Mul(*[x**e for x, e in zip(images, m)])
-                       for m, c in p])
-    poly = sympy.Poly(sympy.expand(expr), *variables)
-    return {tuple(m): Fraction(int(c.p), int(c.q)) for m, c in poly.terms() if c != 0}
-
-
-def _add(a: Monomial, b: Monomial) -> Monomial:
-    return tuple(x + y for x, y in zip(a, b))
