@@ -21,6 +21,7 @@ import time
 import sympy
 
 from ..backends.base import Query
+from ..backends.z3_backend import to_smt2
 from ..model.dynamics import DriftBound, bound_of
 from ..model.dynamics.targets import norm_targets
 from ..numbers import show
@@ -72,10 +73,15 @@ def _bracket(bound: DriftBound) -> str:
 
 
 def _bernstein(bound: DriftBound, level: sympy.Expr) -> Sent:
-    """The exact certificate as one decided query: Bernstein coefficients on every leaf box."""
+    """The exact certificate as one decided query: the Bernstein coefficients of every leaf box
+    are at most `upper`, so the query is the closed comparison upper > level (false when the
+    certificate covers the level), which a re-checker decides by exact evaluation."""
+    start = time.monotonic()
     holds = sympy.simplify(bound.upper - level) <= 0
-    return Sent(f"sup |DC f| <= {show(level)} (Bernstein, {bound.leaves} boxes)", "unsat", "unsat" if holds else "unknown",
-                "exact bernstein", 0.0, "", "" if holds else "the Bernstein upper end is above the level")
+    closed = Query("", sympy.StrictGreaterThan(bound.upper, level, evaluate=False), "unsat")
+    return Sent(f"sup |DC f| <= {show(bound.upper)} <= {show(level)} (Bernstein, {bound.leaves} boxes)", "unsat",
+                "unsat" if holds else "unknown", "exact bernstein", time.monotonic() - start, to_smt2(closed),
+                "" if holds else "the Bernstein upper end is above the level")
 
 
 def check(ctx: Context) -> Result | None:
