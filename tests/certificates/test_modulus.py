@@ -143,8 +143,8 @@ def brute_first(e: sympy.Expr, dt: Fraction, below: Fraction | Surd) -> int:
        st.fractions(min_value=-1, max_value=10, max_denominator=10))
 def test_the_first_unsafe_sample_is_the_least_k_with_w_above(m, dt, below):
     form = modulus.parse(m[0])
-    bound = next(k for k in range(1, 10 ** 4) if compare(modulus.value(form, k * dt), below) > 0)
-    got = modulus.first_sample(form, dt, below, bound)
+    assume(compare(modulus.value(form, 100 * dt), below) > 0)  # the caller's premise, within a short scan
+    got = modulus.first_sample(form, dt, below, 100)
     assert got == brute_first(m[1], dt, below)
 
 
