@@ -31,7 +31,7 @@ from ..sos.horizons import Exit, SosHorizon
 from .base import Context, Meta, Outcome, Result, Sent, Verdict, discharge, result
 from .queries import reach
 from .refutation import sign, truth
-from .sos_erosion import certified
+from .sos_erosion import NLSAT_DIMENSION, certified
 
 
 def _exits(ctx: Context, robust: bool) -> dict[int, Exit | str | None]:
@@ -207,6 +207,13 @@ def _summary(outcome: Outcome, proved: str, failed: str) -> str:
     return failed if bad is None else f"{failed}: '{bad.name}' is {bad.status}, expected {bad.expect} ({bad.reason})"
 
 
+def _nlsat(ctx: Context, sents: list[Sent]) -> bool:
+    """Exact evidence that does not reach the radius asked (an exact tau* lies inside the
+    certified bracket) is handed to nlsat where it decides such queries: 2-D, no SOS inner set
+    (q's large rational coefficients are not worth its time)."""
+    return len(ctx.model.symbols) <= NLSAT_DIMENSION and any(s.status != s.expect for s in sents)
+
+
 def _split(ctx: Context, robust: bool, at: sympy.Expr, what: str, binding: int | None, late: sympy.Expr | None,
            late_what: str) -> Outcome:
     """Inside at time `at` for every constraint; outside possible at `late` for the binding one."""
@@ -217,7 +224,11 @@ def _split(ctx: Context, robust: bool, at: sympy.Expr, what: str, binding: int |
         radius = p.modulus(at)
         name = f"admissible[{p.index}]{' robust share' if robust else ''} holds {what}"
         if p.index in exits:
-            exact += inside(ctx, p.index, robust, radius, name)
+            sents = inside(ctx, p.index, robust, radius, name)
+            if _nlsat(ctx, sents):  # beyond the certificate's radius (an exact tau* in 2-D): ask nlsat
+                z3_queries.append(_query(ctx, radius, (_constraint(ctx, p.index, robust),), name, "unsat"))
+            else:
+                exact += sents
         else:
             region = tuple(e for e in p.eroded(q.radii[p.index]) if e.free_symbols) if robust else (p.expr,)
             z3_queries.append(_exact_reach(ctx, p.index, region or (sympy.Integer(1),), radius, name, "unsat"))
@@ -225,11 +236,22 @@ def _split(ctx: Context, robust: bool, at: sympy.Expr, what: str, binding: int |
         p = model.pieces[binding]
         name = f"admissible[{p.index}]{' robust share' if robust else ''} can fail {late_what}"
         if binding in exits:
-            exact.append(outside(ctx, binding, robust, p.modulus(late), name))
+            sent = outside(ctx, binding, robust, p.modulus(late), name)
+            if _nlsat(ctx, [sent]):
+                z3_queries.append(_query(ctx, p.modulus(late), (_constraint(ctx, binding, robust),), name, "sat"))
+            else:
+                exact.append(sent)
         else:
             region = tuple(e for e in p.eroded(q.radii[p.index]) if e.free_symbols) if robust else (p.expr,)
             z3_queries.append(_exact_reach(ctx, binding, region, p.modulus(late), name, "sat"))
     return _evidence(ctx, z3_queries, exact)
+
+
+def _bracket_only(ctx: Context, index: int) -> bool:
+    """Whether tau* through this constraint is known only as a certified bracket (its value
+    then is the lower end), not exactly."""
+    found = _exits(ctx, False).get(index)
+    return isinstance(found, Exit) and found.exact is None
 
 
 def check_continuous(ctx: Context, meta: Meta) -> Result:
@@ -239,8 +261,12 @@ def check_continuous(ctx: Context, meta: Meta) -> Result:
     c, b = q.tau_star.crossing, q.tau_star.piece
     outcome = _split(ctx, False, c.lo, f"up to {show(c.lo)} s", b, c.hi, f"at {show(c.hi)} s")
     name = ctx.model.pieces[b].constraint.text
-    text = (f"tau* in {_shown(c)} s (certified: a ball-containment certificate below, an exact witness above; "
-            f"the lower end is used for the trigger), binding '{name}'")
+    if not _bracket_only(ctx, b):
+        how = "; exact in 2-D: the one critical distance in the certified bracket" if b in _exits(ctx, False) else ""
+        text = f"tau* = {show(c.exact)} s (bracket [{show(c.lo)}, {show(c.hi)}]{how}), binding '{name}'"
+    else:
+        text = (f"tau* in {_shown(c)} s (certified: a ball-containment certificate below, an exact witness above; "
+                f"the lower end is used for the trigger), binding '{name}'")
     return result(meta, outcome, outcome.verdict, _summary(outcome, text, "the bracket for tau* was not proved"))
 
 
@@ -283,7 +309,8 @@ def check_trigger(ctx: Context, meta: Meta) -> Result:
         outcome.seconds += part.seconds
         if part.verdict is not Verdict.PROVED and outcome.verdict is Verdict.PROVED:
             outcome.verdict = part.verdict
-    text = (f"trigger = {trigger_rule(model)} = {show(q.trigger_time)} s from tau*'s certified lower end; latest sample "
+    source = " from tau*'s certified lower end" if _bracket_only(ctx, b) else ""
+    text = (f"trigger = {trigger_rule(model)} = {show(q.trigger_time)} s{source}; latest sample "
             f"{show(sample)} s (takes effect at {show(takes_effect(model, sample))} s; the next sample would be too late)")
     return result(meta, outcome, outcome.verdict, _summary(outcome, text, "the trigger time was not proved"))
 

@@ -42,10 +42,13 @@ class Exit:
     reset: tuple[Fraction, ...] | None = None  # with a reset set: the witness's reset point, in the set
     face: sympy.Expr | None = None  # a reset point's nearest box face distance, when nearer than q's
     faces: tuple[Inside, ...] = ()  # with a reset set: each box face's certificate at rho_lo
+    exact: Crossing | None = None  # in 2-D, the exact exit time and its 1e-13 bracket (`lagrange`)
 
     @property
     def crossing(self) -> Crossing:
-        """As a `Crossing` whose value is the safe lower end (it is a bracket, not an exact value)."""
+        """The exact crossing where known; else one whose value is the safe lower end (a bracket)."""
+        if self.exact is not None:
+            return self.exact
         return Crossing(self.tau_lo, _down(self.tau_lo), _up(self.tau_hi))
 
 
@@ -95,7 +98,24 @@ def _exit(model: Model, piece: Piece, g: sympy.Expr, faces: tuple[sympy.Expr, ..
         low = lo if exact_sign(face - lo) >= 0 else face
         return Exit(low, hi, invert(piece, low, down=True), invert(piece, face, down=False), found.inside, found.outside,
                     face=face)
-    return Exit(lo, hi, invert(piece, lo, down=True), invert(piece, hi, down=False), found.inside, found.outside)
+    exact = _exact(model, piece, g, lo, hi) if not faces else None
+    return Exit(lo, hi, invert(piece, lo, down=True), invert(piece, hi, down=False), found.inside, found.outside,
+                exact=exact)
+
+
+def _exact(model: Model, piece: Piece, g: sympy.Expr, lo: sympy.Rational, hi: sympy.Rational) -> Crossing | None:
+    """The exact exit time in 2-D under a quadratic norm (`lagrange.exact_distance`), when the
+    exact distance is the one critical value in the certified bracket and w inverts exactly."""
+    if len(model.symbols) != 2 or not model.norm.is_quadratic:
+        return None
+    from .lagrange import exact_distance
+
+    weights = space_of(model).weights
+    d = exact_distance(g, model.symbols, model.reset_point, weights, lo, hi)
+    if d is None:
+        return None
+    found = first_crossing(sympy.expand(d - piece.modulus(S)), S)
+    return None if found is None or found.infinite else found
 
 
 def _set_exit(model: Model, piece: Piece, terms, faces: tuple[sympy.Expr, ...]) -> Exit | str:
