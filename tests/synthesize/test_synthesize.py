@@ -56,3 +56,19 @@ def test_v2v_sample_period(capsys):
                                           (Fraction(7, 5), Fraction(3, 2), Fraction(3, 2))])
 def test_simplest_rational_in_a_bracket(lo, hi, want):
     assert simplest(lo, hi) == want and lo <= simplest(lo, hi) <= hi
+
+
+@pytest.mark.slow
+def test_v2v_threshold_and_sweep(capsys):
+    """By hand: the claimed region gap >= t is sound iff t >= 3 + 8.5 (0.3 + 0.1) = 6.4, so the
+    smallest threshold is exactly 32/5 and 32/5 - 1e-9 is refuted. The sweep's rows go up from
+    it; on completion the trigger time is tau* - L_reg = 1.9 s whatever the threshold, and the
+    open-loop count over 100 s is floor((100 - 1.9) / 2) + 1 = 50."""
+    code, out = _run(capsys, "--for", "threshold", "--sweep", "2")
+    assert code == 0 and Fraction(out["exact"]) == Fraction(32, 5)
+    assert Fraction(out["past"]["value"]["exact"]) == Fraction(32, 5) - Fraction(1, 10**9)
+    assert [o["id"] for o in out["past"]["obligations"]] == ["claims.robust_region"]
+    rows = out["sweep"]
+    assert [Fraction(r["value"]["exact"]) for r in rows] == [Fraction(32, 5), Fraction(48, 5)]
+    assert all(r["verdict"] == "proved" and Fraction(r["trigger_time"]["exact"]) == Fraction(19, 10)
+               and r["requests"] == 50 for r in rows)
