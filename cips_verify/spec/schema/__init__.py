@@ -18,6 +18,7 @@ definite, the reset point is admissible, a modulus is a modulus) are checked by 
     regeneration.py regeneration.reset (a point or a set) and the trajectory after a reset
     claims.py       claims: robust region and trigger time
     sos.py          sos: degree and box of the SOS path
+    dynamics.py     dynamics: state, bounded inputs and disturbances, polynomial flow, certificate, operating set
 
 Names with a leading underscore are shared between these modules but are not part of the
 package's interface, which is `build_spec` and the limits below.
