@@ -27,7 +27,7 @@ def exact_distance(g: sympy.Expr, symbols: tuple[sympy.Symbol, ...], point: tupl
     if len(symbols) != 2:
         return None
     x, y = symbols
-    d = sympy.Dummy("D")
+    d = sympy.Dummy("t")  # D = |p - x0|^2, the eliminated unknown
     w = sympy.eye(2) if weights is None else sympy.Matrix([[sympy.Rational(v.numerator, v.denominator) for v in row]
                                                           for row in weights])
     v = sympy.Matrix([x - point[0], y - point[1]])
