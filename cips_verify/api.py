@@ -46,22 +46,29 @@ import sympy
 from . import check as pipeline
 from .errors import UsageError
 from .obligations import Result, Verdict
-from .quantities import Quantities
 from .spec import load_spec, load_spec_text
 from .spec.types import Spec
 
 SpecSource = str | os.PathLike[str]
 
 # the exact value behind each scalar entry of the JSON report's `quantities` (README, "JSON output")
-EXACT: dict[str, Callable[[Quantities], sympy.Expr | None]] = {
-    "erosion_radius": lambda q: q.radii[0],
-    "tau_star": lambda q: q.tau_star.crossing.exact,
-    "tau_dt": lambda q: q.tau_dt,
-    "trigger_time": lambda q: q.trigger_time,
-    "trigger_sample": lambda q: q.trigger_sample,
-    "min_inter_request": lambda q: q.min_inter_request,
-    "trajectory_exit": lambda q: q.trajectory_exit.crossing.exact,
+EXACT: dict[str, Callable[[pipeline.Report], sympy.Expr | None]] = {
+    "erosion_radius": lambda c: c.quantities.radii[0],
+    "tau_star": lambda c: c.quantities.tau_star.crossing.exact,
+    "tau_dt": lambda c: c.quantities.tau_dt,
+    "trigger_time": lambda c: c.quantities.trigger_time,
+    "trigger_sample": lambda c: c.quantities.trigger_sample,
+    "min_inter_request": lambda c: c.quantities.min_inter_request,
+    "trajectory_exit": lambda c: c.quantities.trajectory_exit.crossing.exact,
+    "drift_bound": lambda c: _drift_bound(c.model.spec),  # derived from the dynamics (issue 15)
 }
+
+
+def _drift_bound(spec: Spec) -> sympy.Expr | None:
+    from .model.dynamics import bound_of
+
+    bound = bound_of(spec)
+    return None if bound is None else bound.upper
 
 
 def read(spec: SpecSource, source: str = "<string>") -> Spec:
@@ -129,10 +136,10 @@ class Report:
     def quantities(self) -> Mapping[str, Quantity]:
         from .report.quantities import quantities
 
-        q, out = self.checked.quantities, {}
+        out = {}
         for key, entry in quantities(self.checked).items():
             if key in EXACT:
-                exact = EXACT[key](q)
+                exact = EXACT[key](self.checked)
                 out[key] = Quantity(sympy.oo if exact is None else exact, entry["value"], entry.get("unit"),
                                     entry.get("binding"))
         return out

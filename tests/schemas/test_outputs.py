@@ -71,3 +71,13 @@ def test_simulate_tables_validate(options: list[str], capsys: pytest.CaptureFixt
     assert schema_errors("simulate", data) == []
     data["tables"][0]["policies"][0]["policy"] = "mystery"
     assert schema_errors("simulate", data)
+
+
+def test_a_report_with_a_derived_drift_bound_validates(tmp_path: Path, schema_errors) -> None:
+    out = tmp_path / "dynamics.json"
+    assert cli.main(["check", str(ROOT / "specs" / "uav_crosstrack.yaml"), "--format", "json", "--output", str(out)]) == 0
+    report = json.loads(out.read_text())
+    assert report["quantities"]["drift_bound"]["used_as_drift"] is True
+    assert schema_errors("check", report) == []
+    report["quantities"]["drift_bound"]["bracket"] = [None]  # a bracket has two ends
+    assert schema_errors("check", report)
