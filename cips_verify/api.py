@@ -283,7 +283,8 @@ def recheck(certificates: SpecSource | Iterable[SpecSource], *, root: SpecSource
 def export(spec: SpecSource, output: SpecSource | None = None, *, real: str = "double",
            input_bound: int | str | Fraction | None = None, timeout: float = 10.0) -> dict[str, str]:
     """Check a spec and, only if every obligation is proved, generate its C code, as
-    `cips-verify export SPEC --lang c -o OUTPUT`: file name -> text, written into the directory
+    `cips-verify export SPEC --lang c -o OUTPUT` (one static-inline header `<name>.h` and
+    `<name>.manifest.json`): file name -> text, written into the directory
     `output` when one is given. An obligation not proved raises `export.plan.NotProved` (its
     `exit_code` is 1 or 2). `input_bound` is exact: an int, a Fraction or a decimal string.
 

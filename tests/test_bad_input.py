@@ -232,7 +232,7 @@ def test_simulate_and_export_refuse_to_overwrite_their_spec(tmp_path):
     done = cli("simulate", spec, "-o", spec)
     assert done.returncode == 3
     one_line(done, spec)
-    header = tmp_path / "good.h"  # export writes <name>.h, .c and .manifest.json: a spec named good.h
+    header = tmp_path / "good.h"  # export writes <name>.h and <name>.manifest.json: a spec named good.h
     header.write_bytes(before)
     done = cli("export", header, "-o", tmp_path)
     assert done.returncode == 3
