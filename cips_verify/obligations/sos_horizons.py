@@ -8,7 +8,11 @@ pinned reset and the radius first), and "it can be outside at radius rho" is an 
 witness u with |u| <= rho and g(reset + u) < 0 (for the inner set: q < 0, or a point beyond one
 of its box faces). Constraints with an exact rule keep their z3 queries (`queries.reach`).
 
-tau* is a certified bracket [tau_lo, tau_hi] here, not an exact value; the trigger uses tau_lo
+From a reset set the certificate's region is the set and the witness a pair (a reset of the
+set, a drift from it); in 2-D under a quadratic norm tau* is exact (`sos.lagrange`) and its 1e-13
+bracket goes to nlsat, as does any radius that falls past a certificate in 2-D.
+
+Otherwise tau* is a certified bracket [tau_lo, tau_hi], not an exact value; the trigger uses tau_lo
 (`quantities.derive`), so "its sample takes effect in time" rests on the lower end and "the next
 sample is too late" on the upper one: when the next sample falls inside the bracket the trigger
 is unknown, never guessed. tau_dt is the first sample at which the worst case can leave the SOS
@@ -27,7 +31,7 @@ from ..backends.base import Query
 from ..backends.z3_backend import to_smt2
 from ..numbers import show
 from ..quantities import takes_effect, trigger_rule
-from ..sos.horizons import Exit, SosHorizon
+from ..sos.horizons import Exit
 from .base import Context, Meta, Outcome, Result, Sent, Verdict, discharge, result
 from .queries import reach
 from .refutation import sign, truth
@@ -182,10 +186,6 @@ def _between(low: sympy.Expr, high: sympy.Expr) -> sympy.Rational | None:
     return None
 
 
-def _exact_reach(ctx: Context, index: int, region, radius: sympy.Expr, name: str, expect: str) -> Query:
-    return _query(ctx, radius, region, name, expect)
-
-
 def _evidence(ctx: Context, z3_queries: list[Query], exact: list[Sent]) -> Outcome:
     """The exact evidence first, then the z3 queries of the constraints with an exact rule."""
     start = time.monotonic()
@@ -231,7 +231,7 @@ def _split(ctx: Context, robust: bool, at: sympy.Expr, what: str, binding: int |
                 exact += sents
         else:
             region = tuple(e for e in p.eroded(q.radii[p.index]) if e.free_symbols) if robust else (p.expr,)
-            z3_queries.append(_exact_reach(ctx, p.index, region or (sympy.Integer(1),), radius, name, "unsat"))
+            z3_queries.append(_query(ctx, radius, region or (sympy.Integer(1),), name, "unsat"))
     if late is not None and binding is not None:
         p = model.pieces[binding]
         name = f"admissible[{p.index}]{' robust share' if robust else ''} can fail {late_what}"
@@ -243,7 +243,7 @@ def _split(ctx: Context, robust: bool, at: sympy.Expr, what: str, binding: int |
                 exact.append(sent)
         else:
             region = tuple(e for e in p.eroded(q.radii[p.index]) if e.free_symbols) if robust else (p.expr,)
-            z3_queries.append(_exact_reach(ctx, binding, region, p.modulus(late), name, "sat"))
+            z3_queries.append(_query(ctx, p.modulus(late), region, name, "sat"))
     return _evidence(ctx, z3_queries, exact)
 
 
@@ -316,8 +316,5 @@ def check_trigger(ctx: Context, meta: Meta) -> Result:
 
 
 def applies(ctx: Context) -> bool:
-    """Whether the horizons rest on SOS exits (a reset point and some constraint without a rule)."""
+    """Whether the horizons rest on SOS exits (some constraint without an exact rule, a reset point or set)."""
     return bool(ctx.quantities.sos_horizons)
-
-
-__all__ = ["SosHorizon", "applies", "check_continuous", "check_sampled", "check_trigger", "inside", "outside"]
