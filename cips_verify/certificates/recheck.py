@@ -44,11 +44,13 @@ from pathlib import Path
 from ..kernel import smtlib
 from ..kernel.judge import judge as kernel_judge
 from ..kernel import sos as exact
+from ..kernel.reader import Unsupported, read as kernel_read
 from .format import FORMAT, STATUSES, VERDICTS, VERSION, digest, spec_sha256
 from .solvers import Pair
 
 OK, REFUTED, UNDECIDED, INVALID = 0, 1, 2, 3
 RANK = (INVALID, REFUTED, UNDECIDED)  # the worst code wins, in this order
+Reset = tuple[Fraction, ...] | None
 
 
 class InvalidCertificate(Exception):
@@ -212,6 +214,15 @@ def _kernel(data: dict, text: str, out: Outcome) -> set[str]:
     return set(verdict.rederived)
 
 
+def _reset(text: str | None) -> Reset:
+    """The spec's reset point as the kernel reads it: where a query from the reset starts (never
+    taken from the certificate); None for a reset set or a spec the kernel cannot read."""
+    try:
+        return None if text is None else kernel_read(text).reset
+    except (Unsupported, KeyError, TypeError, ValueError):
+        return None
+
+
 def answered(queries: list[dict]) -> list[tuple[str, str]]:
     """(status, expect) per distinct formula: the same text asked twice (an exact certificate
     and a solver's cross-check) counts once, by its decided answer; two different decided
@@ -270,7 +281,7 @@ def _exact_model(script: smtlib.Script, model: tuple) -> bool | None:
         return None
 
 
-def _query(pair: Pair, ob: dict, j: int, q: dict, timeout_s: float, out: Outcome) -> None:
+def _query(pair: Pair, ob: dict, j: int, q: dict, timeout_s: float, out: Outcome, reset: Reset) -> None:
     where = f"{ob['id']}: query {j} '{q['name']}'"
     try:
         script = smtlib.parse(q["smt2"])
@@ -286,7 +297,7 @@ def _query(pair: Pair, ob: dict, j: int, q: dict, timeout_s: float, out: Outcome
             return
         out.exact += 1
     if q.get("certificate"):
-        _certified(pair, where, q, script, timeout_s, out)
+        _certified(pair, where, q, script, timeout_s, out, reset)
         return
     answers = pair.solve(q["smt2"], timeout_s)
     decided = [a for a in answers if a.status in ("sat", "unsat")]
@@ -310,7 +321,8 @@ def _query(pair: Pair, ob: dict, j: int, q: dict, timeout_s: float, out: Outcome
     out.solved += 1
 
 
-def _certified(pair: Pair, where: str, q: dict, script: smtlib.Script, timeout_s: float, out: Outcome) -> None:
+def _certified(pair: Pair, where: str, q: dict, script: smtlib.Script, timeout_s: float, out: Outcome,
+               reset: Reset) -> None:
     """A query decided by an exact erosion certificate: check the certificate ourselves.
 
     (b) `exact.failure`: its identity holds and its Gram matrices are PSD, in exact rationals,
@@ -331,7 +343,7 @@ def _certified(pair: Pair, where: str, q: dict, script: smtlib.Script, timeout_s
     if why is not None:
         out.add(REFUTED, where, f"its exact certificate ({q['engine']}) does not prove its claim: {why}")
         return
-    covered = exact.cover(claim, script.constants, script.assertions)
+    covered = exact.cover(claim, script.constants, script.assertions, reset)
     if covered.mismatch is not None:
         out.add(REFUTED, where, f"its exact certificate does not decide this query: {covered.mismatch}")
         return
@@ -350,7 +362,7 @@ def _certified(pair: Pair, where: str, q: dict, script: smtlib.Script, timeout_s
     out.certified += 1
 
 
-def _evidence(pair: Pair, ob: dict, timeout_s: float, out: Outcome) -> None:
+def _evidence(pair: Pair, ob: dict, timeout_s: float, out: Outcome, reset: Reset) -> None:
     """The exact certificates of an obligation the kernel re-derived: each must prove its claim
     and its claim must cover the query it is filed under (`_certified`), so evidence that was
     edited or swapped is refused even where the kernel did not need it."""
@@ -363,7 +375,7 @@ def _evidence(pair: Pair, ob: dict, timeout_s: float, out: Outcome) -> None:
         except smtlib.SmtError as exc:
             out.add(INVALID, where, f"its SMT-LIB2 text cannot be read: {exc}")
             continue
-        _certified(pair, where, q, script, timeout_s, out)
+        _certified(pair, where, q, script, timeout_s, out, reset)
 
 
 def _witness(pair: Pair, ob: dict, timeout_s: float, out: Outcome) -> None:
@@ -425,6 +437,7 @@ def recheck(path: Path, root: Path, timeout_s: float, pair: Pair, shown: str | N
     _integrity(data, out)
     text = _spec(data, out.path, root, spec, out)
     rederived = _kernel(data, text, out) if text is not None else set()
+    reset = _reset(text)
     verdicts = []
     for ob in data["obligations"]:
         implied = expected_verdict(ob["queries"])
@@ -434,14 +447,14 @@ def recheck(path: Path, root: Path, timeout_s: float, pair: Pair, shown: str | N
             out.add(REFUTED, ob["id"], f"records the verdict {ob['verdict']}, but its queries' answers give {implied}")
         verdicts.append(ob["verdict"])
         if ob["id"] in rederived:  # decided by the kernel from the spec: its queries are only hints,
-            _evidence(pair, ob, timeout_s, out)  # but every exact certificate it carries must still be one
+            _evidence(pair, ob, timeout_s, out, reset)  # but every exact certificate it carries must still be one
             _witness(pair, ob, timeout_s, out)
             continue
         seen = set()
         for j, q in enumerate(ob["queries"]):
             if q["status"] in ("sat", "unsat") and q["smt2"] not in seen:
                 seen.add(q["smt2"])
-                _query(pair, ob, j, q, timeout_s, out)
+                _query(pair, ob, j, q, timeout_s, out, reset)
         _witness(pair, ob, timeout_s, out)
     overall = next((v for v in ("refuted", "error", "unknown") if v in verdicts), "proved")
     if overall != out.verdict:

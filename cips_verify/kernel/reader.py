@@ -5,7 +5,7 @@ BaseLoader gives every scalar as the text the user wrote, so `5.55` becomes Frac
 without a float ever existing; expressions are read by a small whitelisting parser of this
 module (numbers, coordinate names, `+ - * /` with division by numbers, `**` with a
 non-negative integer exponent, parentheses) into polynomials over the rationals. Anything
-else (sqrt, max, a modulus of continuity, an equality constraint, a reset set) raises
+else (sqrt, max, a modulus of continuity, an equality constraint) raises
 `Unsupported`: the kernel then says which statements it cannot build, never guesses.
 
 A polynomial is {exponents: coefficient}, one exponent per coordinate; the names of the
@@ -195,6 +195,7 @@ class Spec:
     latency: Fraction
     next_sample: bool
     reset: tuple[Fraction, ...] | None
+    reset_set: tuple[Poly, ...] | None  # a reset set's constraints (each p >= 0), when the reset is not a point
     trajectory: tuple[Poly, ...] | None  # each coordinate as a polynomial in s (one variable)
     trajectory_forms: tuple[tuple, ...] | None  # or each as a `modulus.Form` in s (C(0) = 0)
     has_trajectory: bool
@@ -258,6 +259,7 @@ def read(text: str) -> Spec:
         dt=number(timing["sample_period"]), latency=number(timing["latency"]),
         next_sample=timing.get("takes_effect", "on_completion") == "next_sample",
         reset=tuple(number(reset[n]) for n in names) if isinstance(reset, dict) else None,
+        reset_set=tuple(constraint(c, names) for c in reset) if isinstance(reset, list) else None,
         trajectory=trajectory, trajectory_forms=forms, has_trajectory=has_trajectory,
         claimed_region=tuple(claims["robust_region"]) if "robust_region" in claims else None,
         claimed_trigger=number(claims["trigger_time"]) if "trigger_time" in claims else None,

@@ -464,26 +464,49 @@ class Cover:
     residuals: tuple[tuple[str, str], ...]  # (premise, SMT-LIB2 text that must be unsat)
 
 
-def cover(c: Embedded, constants: tuple[str, ...], assertions: tuple) -> Cover:
-    """How the proved claim makes the query (its parsed SMT-LIB2) unsat, or why it does not."""
+def holds_at(c: Embedded, point: tuple[Fraction, ...]) -> bool:
+    """Is the point in the claim's region (every region polynomial >= 0 there, exactly)?"""
+    return all(_value(r, point) >= 0 for r in c.region)
+
+
+def _value(p: Poly, point: tuple[Fraction, ...]) -> Fraction:
+    total = Fraction(0)
+    for mono, coeff in p.items():
+        for v, e in zip(point, mono):
+            coeff *= v ** e
+        total += coeff
+    return total
+
+
+def cover(c: Embedded, constants: tuple[str, ...], assertions: tuple, reset: tuple[Fraction, ...] | None = None) -> Cover:
+    """How the proved claim makes the query (its parsed SMT-LIB2) unsat, or why it does not.
+
+    A query from the reset point has no coordinate constants: x is the spec's reset (`reset`, read
+    by the kernel from the spec, never from the certificate), and the claim applies when the reset
+    lies in its region (checked exactly), e.g. a region that pins x to it (Def 3.4 from the reset)."""
     index = {name: i for i, name in enumerate(constants)}
     nv = len(constants)
     n = len(c.coordinates)
     # a coordinate `x` is the constant c!x in every query, its displacement u_x (cips_verify.names)
     xs, us = [f"c!{name}" for name in c.coordinates], [f"u_{name}" for name in c.coordinates]
-    missing = [name for name in xs + us if name not in index]
+    pinned = reset is not None and len(reset) == n and not any(name in index for name in xs)
+    missing = [name for name in (us if pinned else xs + us) if name not in index]
     if missing:
         return Cover(f"the certificate's claim is over {', '.join(xs)} (and displacements u_...), but the query "
                      f"has no constant {', '.join(missing)}: it is a certificate of another claim", ())
+    if pinned and not holds_at(c, reset):
+        return Cover(f"the query starts at the spec's reset {tuple(map(str, reset))}, which is outside the "
+                     "certificate's region: it is a certificate about another point", ())
     atoms = [a for t in assertions for a in _as_atoms(t, {}, index, nv)]
-    x = [_var(nv, index[name]) for name in xs]
+    x = [_const(nv, v) for v in reset] if pinned else [_var(nv, index[name]) for name in xs]
     u = [_var(nv, index[name]) for name in us]
     target = _compose(c.constraint, [_plus(a, b) for a, b in zip(x, u)], nv)
     negated = {m: -v for m, v in target.items()}
     if not any(rel == ">" and _multiple(p, negated) for p, rel in atoms):
         return Cover("the query asks for no point with g(x + u) < 0 for the certificate's constraint g: it is a "
                      "certificate of another constraint (or space)", ())
-    wanted: list[tuple[str, Poly, bool]] = [(f"region premise {k}", _compose(r, x, nv), True) for k, r in enumerate(c.region)]
+    wanted: list[tuple[str, Poly, bool]] = [] if pinned else [
+        (f"region premise {k}", _compose(r, x, nv), True) for k, r in enumerate(c.region)]
     if c.norm == "max":
         for i in range(n):
             wanted.append((f"|u_{xs[i]}| <= {c.radius}", _plus(_const(nv, c.radius), u[i], Fraction(-1)), False))
@@ -496,7 +519,7 @@ def cover(c: Embedded, constants: tuple[str, ...], assertions: tuple) -> Cover:
                 if wij:
                     ball = _plus(ball, _times(u[i], u[j]), -wij)
         wanted.append((f"|u| <= {c.radius} ({'weighted' if c.norm == 'weighted' else 'euclidean'} ball)", ball, False))
-    xvars = {index[name] for name in xs}
+    xvars = set() if pinned else {index[name] for name in xs}
     residuals = []
     for label, premise, over_x in wanted:
         premise = {m: v for m, v in premise.items() if v}
