@@ -18,9 +18,9 @@ import re
 from dataclasses import dataclass, field
 from fractions import Fraction
 
-from . import smtlib, sos
+from . import brackets, smtlib, sos
 from .reader import Poly, Spec, Unsupported, constraint, polynomial, read
-from .surd import Surd
+from .surd import Surd, compare
 from .statements import Derived, _positive_multiple, derive, exact_shape, same_region
 
 
@@ -110,6 +110,14 @@ def _quantities(spec: Spec, derived: Derived, q: dict, out: Judgement) -> None:
         if recorded != value:
             out.refused.append((f"quantities.{key}", f"the certificate says {recorded if recorded is not None else 'nothing'}; "
                                 f"from the spec {key} = {value}"))
+    for key, (lo, hi) in derived.brackets.items():
+        try:
+            recorded = _number(q, key)
+        except Unsupported:
+            recorded = None
+        if recorded is None or compare(recorded, lo) < 0 or compare(recorded, hi) > 0:
+            out.refused.append((f"quantities.{key}", f"the certificate says {recorded if recorded is not None else 'nothing'}; "
+                                f"from the spec and the checked evidence {key} lies in [{lo}, {hi}]"))
     binding = q.get("tau_star", {}).get("binding")
     if derived.binding is not None and len(spec.constraints) > 1 and binding != derived.binding:
         out.refused.append(("quantities.tau_star.binding", f"the certificate names {binding!r}; the spec's binding "
@@ -128,6 +136,18 @@ SHIFTED = ("erosion.soundness", "sampling.latency_safety", "claims.robust_region
            "horizon.sampled", "horizon.trigger", "claims.trigger_time", "composition.binding")
 
 
+def _either(term):
+    """The term with each `or` read as `and`: every disjunct's atoms count as stated (the vertex
+    rule's bad event is a disjunction over the vertices). For matching a query to its statement
+    only, never for deciding it."""
+    if isinstance(term, tuple | list):
+        items = [_either(t) for t in term]
+        if items and items[0] == "or":
+            items[0] = "and"
+        return type(term)(items)
+    return term
+
+
 def relevant(spec: Spec, derived: Derived, k: int, text: str) -> bool:
     """Does this query state a bad event of constraint k: g_k(z) < 0 or share_k(z) < 0, z shifted?"""
     try:
@@ -136,7 +156,7 @@ def relevant(spec: Spec, derived: Derived, k: int, text: str) -> bool:
         return False
     index = {name: i for i, name in enumerate(script.constants)}
     nv = len(script.constants)
-    atoms = [a for t in script.assertions for a in sos._as_atoms(t, {}, index, nv)]
+    atoms = [a for t in script.assertions for a in sos._as_atoms(_either(t), {}, index, nv)]
     n = len(spec.coordinates)
 
     def var(name: str) -> Poly:
@@ -164,7 +184,9 @@ def judge(certificate: dict, spec_text: str) -> Judgement:
     out = Judgement()
     try:
         spec = read(spec_text)
-        derived = derive(spec, _claims(certificate), _escape(certificate))
+        claimed_tau = _number(certificate.get("body", {}).get("quantities", {}), "tau_star")
+        derived = derive(spec, _claims(certificate), _escape(certificate), brackets.collect(certificate, spec),
+                         claimed_tau)
     except (Unsupported, KeyError, TypeError, ValueError) as exc:
         out.undecided.append(("spec", f"the kernel cannot build the statements of this spec: {exc}"))
         return out

@@ -28,8 +28,10 @@ import math
 from dataclasses import dataclass, field
 from fractions import Fraction
 
-from . import modulus, sos
+from . import brackets, modulus, sos
+from .brackets import Evidence
 from .modulus import smallest
+from .surd import compare
 from .reader import Constraint, Poly, Spec, Unsupported, constraint, evaluate, plus, times
 from .surd import Surd
 
@@ -47,6 +49,7 @@ class Derived:
     quantities: dict[str, Fraction] = field(default_factory=dict)
     binding: str | None = None
     decisions: dict[str, Decision] = field(default_factory=dict)
+    brackets: dict[str, tuple] = field(default_factory=dict)  # quantity: (lo, hi) when only bracketed
     unshared: list[int] = field(default_factory=list)  # constraints without a robust share
 
 
@@ -214,7 +217,9 @@ def share(k: int, c: Constraint, r: Fraction, spec: Spec, claims: dict[int, sos.
                                                  None if d is None else _exactly(lambda: d - r))
     if shape is not None and shape[0] and spec.norm in ("max", "sum"):
         polys = tuple(sphere(shape[1], shape[2], 1, w, v) for v in vertices(r, spec))
-        return Share(polys, "euclidean ball, every vertex of the norm's ball inside", None, None)
+        d = None if x0 is None else _vertex_distance(shape[1], shape[2], x0, spec)
+        return Share(polys, "euclidean ball, every vertex of the norm's ball inside", d,
+                     None if d is None else _exactly(lambda: d - r))
     claim = claims.get(k)
     if claim is None or not spec.sos:
         return None
@@ -226,6 +231,36 @@ def share(k: int, c: Constraint, r: Fraction, spec: Spec, claims: dict[int, sos.
     if why is not None:
         raise Unsupported(f"admissible[{k}]: the SOS certificate does not prove its claim: {why}")
     return Share(claim.region, "certified SOS inner set", None, None)
+
+
+def _vertex_distance(center: list[Fraction], rho2: Fraction, x0: tuple[Fraction, ...], spec: Spec) -> Surd | None:
+    """The distance from x0 to the outside of the euclidean ball |x - c|^2 <= rho2 under the max or
+    sum norm: the largest d with every vertex x0 + d v of the norm's unit ball inside (the ball is
+    convex), i.e. the least positive root over the vertices of |x0 - c + d v|^2 = rho2."""
+    e = [a - b for a, b in zip(x0, center)]
+    k = sum(v * v for v in e) - rho2
+    if k >= 0:
+        return None
+    n = len(e)
+    if spec.norm == "max":  # v in {-1, 1}^n: n d^2 + 2 d (s.e) + k = 0
+        roots = [Surd(-b / n, Fraction(1, n), b * b - n * k)
+                 for b in (sum(e[i] * (1 if (m >> i) & 1 else -1) for i in range(n)) for m in range(2 ** n))]
+    else:  # v = +-e_i: d^2 + 2 d s e_i + k = 0
+        roots = [Surd(-s * e[i], Fraction(1), e[i] * e[i] - k) for i in range(n) for s in (1, -1)]
+    return smallest(roots)
+
+
+def anchor(spec: Spec) -> tuple[Fraction, ...] | None:
+    """A point the kernel starts from: the reset, or for a reset set the centre of one of its
+    balls when that centre is in the set (checked exactly)."""
+    if spec.reset is not None or not spec.reset_set:
+        return spec.reset
+    n = len(spec.coordinates)
+    for p in spec.reset_set:
+        shape = ball(p, n, [[Fraction(int(i == j)) for j in range(n)] for i in range(n)])
+        if shape is not None and shape[0] and all(evaluate(q, tuple(shape[1])) >= 0 for q in spec.reset_set):
+            return tuple(shape[1])
+    return None
 
 
 def _positive_multiple(p: Poly, q: Poly) -> bool:
@@ -262,11 +297,14 @@ def _norm(v: list[Fraction], spec: Spec) -> tuple[Fraction, bool]:
     return form(w, v), True
 
 
-def derive(spec: Spec, claims: dict[int, sos.Embedded], escape: dict[str, Fraction] | None = None) -> Derived:
+def derive(spec: Spec, claims: dict[int, sos.Embedded], escape: dict[str, Fraction] | None = None,
+           evidence: Evidence = Evidence(), claimed_tau: Fraction | Surd | None = None) -> Derived:
     """Every statement the kernel can build for this spec, decided; None where it cannot.
 
     `claims` are the certificate's SOS certificates, `escape` its counterexample of the axiom
-    (drift values by SMT name): evidence, each checked here before it is used."""
+    (drift values by SMT name), `evidence` its balls and exits around the resets (`brackets`):
+    evidence, each checked before it is used. `claimed_tau` is the certificate's tau*, used for
+    the trigger only when tau* is a bracket and it lies inside (Thm 4.8 from tau*'s value)."""
     out = Derived()
     n = len(spec.coordinates)
     no = lambda why: Decision(None, why)  # noqa: E731
@@ -300,7 +338,8 @@ def derive(spec: Spec, claims: dict[int, sos.Embedded], escape: dict[str, Fracti
             out.decisions[oid] = no(f"no exact erosion rule or verified SOS certificate for {missing}")
     else:
         out.decisions["sampling.latency_safety"] = Decision("proved", "each share lies in A_k (-) r_k (its rule)")
-        inside = all(evaluate(p, spec.reset) > 0 for p, _ in out.region) if spec.reset else False
+        start = anchor(spec)
+        inside = all(evaluate(p, start) > 0 for p, _ in out.region) if start else False
         out.decisions["erosion.interior"] = (Decision("proved", "the reset is strictly inside every share") if inside
                                              else no("no interior point found"))
         if spec.reset:
@@ -310,7 +349,7 @@ def derive(spec: Spec, claims: dict[int, sos.Embedded], escape: dict[str, Fracti
             sorted({shares[k].rule for k in exact_rule})))
     if sos_rule:
         out.decisions["erosion.sos"] = Decision("proved", "the SOS certificates are exact and about these constraints")
-    _horizons(spec, shares, drift, out)
+    _horizons(spec, shares, drift, out, evidence, claimed_tau)
     _trajectory(spec, drift, out)
     _claims(spec, shares, drift, out)
     return out
@@ -351,7 +390,8 @@ def _wellformed(spec: Spec) -> dict[str, Decision]:
         point = _search(spec, lambda x: all(evaluate(d, x) > 0 for d in spec.domain))
         out["wellformed.space"] = (Decision("proved", f"the domain has the interior point {point}{_definite(d)}") if point
                                    else Decision(None, "no interior point of the domain found"))
-    if spec.reset and all(evaluate(c.g, spec.reset) >= 0 for c in spec.constraints):
+    start = anchor(spec)
+    if start and all(evaluate(c.g, start) >= 0 for c in spec.constraints):
         outside = _search(spec, lambda x: any(evaluate(c.g, x) < 0 for c in spec.constraints)
                           and all(evaluate(d, x) >= 0 for d in spec.domain))
         out["wellformed.region"] = (Decision("proved", f"the reset is in A; {outside} is not") if outside
@@ -366,54 +406,134 @@ def _definite(d: list[Fraction] | None) -> str:
 
 
 def _search(spec: Spec, wanted) -> tuple[Fraction, ...] | None:
-    """A witness point near the reset, along an axis (a finite, exact search)."""
-    if spec.reset is None:
+    """A witness point near the reset (`anchor`), along an axis (a finite, exact search)."""
+    start = anchor(spec)
+    if start is None:
         return None
     for size in (Fraction(1, 1000), Fraction(1), Fraction(1000), Fraction(10 ** 6)):
-        for i in range(len(spec.reset)):
+        for i in range(len(start)):
             for sign in (1, -1):
-                x = tuple(v + sign * size if j == i else v for j, v in enumerate(spec.reset))
+                x = tuple(v + sign * size if j == i else v for j, v in enumerate(start))
                 if wanted(x):
                     return x
     return None
 
 
-def _horizons(spec: Spec, shares: list[Share | None], drift: list[Fraction], out: Derived) -> None:
+@dataclass(frozen=True, slots=True)
+class Span:
+    """Distances from the resets to the outside of A_k (lo <= d_k <= hi) and of its share (rlo, rhi)."""
+    lo: Fraction | Surd | None
+    hi: Fraction | Surd | None
+    rlo: Fraction | Surd | None
+    rhi: Fraction | Surd | None
+
+
+def _face(p: Poly, spec: Spec) -> Fraction | Surd | None:
+    """The exact distance from the reset point to {p < 0} for a linear p (Hoelder), else None."""
+    lin = linear(p, len(spec.coordinates))
+    size = None if lin is None or spec.reset is None else dual(lin[0], spec)
+    return None if not size else _exactly(lambda: evaluate(p, spec.reset) / size)
+
+
+def _span(c: Constraint, s: Share | None, spec: Spec, evidence: Evidence) -> Span:
+    """Exact where the share's rule gives the distance; else a bracket from the evidence."""
+    if s is not None and s.distance is not None and spec.reset is not None:
+        return Span(s.distance, s.distance, s.robust_distance, s.robust_distance)
+    lo, hi = brackets.lower(c.g, evidence), brackets.upper((c.g,), evidence)
+    if s is None:
+        return Span(lo, hi, None, None)
+    ends = [_face(p, spec) if _face(p, spec) is not None else brackets.lower(p, evidence) for p in s.polys]
+    return Span(lo, hi, None if None in ends else smallest(ends), brackets.upper(s.polys, evidence))
+
+
+def _time(w: modulus.Form, d: Fraction | Surd | None) -> Fraction | Surd | None:
+    """sup{s : w(s) <= d} exactly (None: unknown d, d < 0, or not one radicand)."""
+    if d is None or compare(d, 0) < 0:
+        return None
+    try:
+        return modulus.inverse(w, d)
+    except (Unsupported, TypeError):
+        return None
+
+
+def _horizons(spec: Spec, shares: list[Share | None], drift: list[modulus.Form], out: Derived,
+              evidence: Evidence, claimed_tau: Fraction | Surd | None) -> None:
+    """tau* in [min_k w_k^-1(lo_k), min_k w_k^-1(hi_k)] (Def 3.4, Thm 4.5(1), E8, E9): exact when the
+    ends meet; tau_dt the first sample past the lower ends of the shares, proved when the binding
+    share's exit is reached there (Thm 4.1); the trigger lands by the lower end of tau* and the next
+    sample's request after its upper end (Thm 4.8, E1, E10)."""
     no = lambda why: Decision(None, why)  # noqa: E731
-    if spec.reset is None or any(s is None or s.distance is None or s.distance < 0 or modulus.inverse(w, s.distance) is None
-                                 for s, w in zip(shares, drift)):
+    spans = [_span(c, s, spec, evidence) for c, s in zip(spec.constraints, shares)]
+    lows = [_time(w, sp.lo) for sp, w in zip(spans, drift)]
+    highs = [_time(w, sp.hi) for sp, w in zip(spans, drift)]
+    if (spec.reset is None and not spec.reset_set) or None in lows or all(h is None for h in highs):
         for oid in ("horizon.continuous", "horizon.sampled", "regeneration.latency", "horizon.trigger",
                     "composition.binding", "claims.trigger_time"):
-            out.decisions.setdefault(oid, no("the distance from the reset to a constraint's complement is not "
-                                             "exact here (an SOS set, a vertex rule or an irrational distance)"))
+            out.decisions.setdefault(oid, no("no exact distance from the reset to a constraint's complement and no "
+                                             "checked evidence (a ball certificate below, an exit above) for it"))
         return
-    times_k = [modulus.inverse(w, s.distance) for s, w in zip(shares, drift)]
-    tau = smallest(times_k)
-    binding = next(k for k, t in enumerate(times_k) if t == tau)
-    out.quantities["tau_star"], out.binding = tau, spec.constraints[binding].text
-    out.decisions["horizon.continuous"] = Decision("proved", f"tau* = min_k d_k / L_k = {tau}")
-    if spec.several_drifts:
+    lo, hi = smallest(lows), smallest([h for h in highs if h is not None])
+    binding = next(k for k, t in enumerate(lows) if t == lo)
+    exact = compare(lo, hi) == 0
+    if highs[binding] is not None and all(j == binding or compare(highs[binding], t) < 0 or exact
+                                          for j, t in enumerate(lows)):
+        out.binding = spec.constraints[binding].text
+    if exact:
+        out.quantities["tau_star"] = tau = lo
+        out.decisions["horizon.continuous"] = Decision("proved", f"tau* = min_k d_k / L_k = {tau}")
+    else:
+        out.brackets["tau_star"] = (lo, hi)
+        out.decisions["horizon.continuous"] = Decision("proved", f"tau* in [{lo}, {hi}]: a ball certificate below, "
+                                                       "an exit above, checked exactly")
+        inside = claimed_tau is not None and compare(lo, claimed_tau) <= 0 and compare(claimed_tau, hi) <= 0
+        tau = claimed_tau if inside else None
+    if spec.several_drifts and out.binding is not None:
         out.decisions["composition.binding"] = Decision("proved", f"binding: {out.binding}")
-    samples = [modulus.first_sample(w, spec.dt, s.robust_distance, math.floor(t / spec.dt) + 1) * spec.dt
-               for s, w, t in zip(shares, drift, times_k)]
-    tau_dt = min(samples)
-    out.quantities["tau_dt"] = tau_dt
-    out.decisions["horizon.sampled"] = Decision("proved", f"tau_dt = {tau_dt}")
-    latency = effective_latency(spec)
-    out.decisions["regeneration.latency"] = Decision("proved" if latency <= tau_dt else "refuted",
-                                                     f"L_reg = {latency} {'<=' if latency <= tau_dt else '>'} tau_dt = {tau_dt}")
+    if spec.reset_set and all(sp.rlo is not None and compare(sp.rlo, 0) > 0 for sp in spans):
+        out.decisions["regeneration.axiom"] = Decision("proved", "every reset of the set has a ball of positive radius "
+                                                       "inside every share (the ball certificates)")
+    _sampled(spec, spans, drift, out)
+    if tau is None:
+        out.decisions["horizon.trigger"] = no("the certificate's tau* is not in the certified bracket")
+        return
     base = math.floor(tau / spec.dt) * spec.dt if spec.next_sample else tau
     trigger = base - spec.latency
     sample = math.floor(trigger / spec.dt) * spec.dt
     out.quantities["trigger_time"], out.quantities["trigger_sample"] = trigger, sample
-    lands, late = takes_effect(sample, spec) <= tau, takes_effect(sample + spec.dt, spec) > tau
-    out.decisions["horizon.trigger"] = Decision("proved" if lands and late else "refuted",
-                                                f"a request at {sample} takes effect at {takes_effect(sample, spec)}, "
-                                                f"the next sample's at {takes_effect(sample + spec.dt, spec)}; tau* = {tau}")
+    first, second = takes_effect(sample, spec), takes_effect(sample + spec.dt, spec)
+    verdict = ("proved" if compare(first, lo) <= 0 and compare(second, hi) > 0 else
+               "refuted" if compare(first, hi) > 0 or compare(second, lo) <= 0 else None)
+    out.decisions["horizon.trigger"] = Decision(verdict, f"a request at {sample} takes effect at {first}, the next "
+                                                f"sample's at {second}; tau* in [{lo}, {hi}]")
     if spec.claimed_trigger is not None:
         at = takes_effect(spec.claimed_trigger, spec)
-        out.decisions["claims.trigger_time"] = Decision("proved" if at <= tau else "refuted",
-                                                        f"a request at {spec.claimed_trigger} takes effect at {at}; tau* = {tau}")
+        verdict = "proved" if compare(at, lo) <= 0 else "refuted" if compare(at, hi) > 0 else None
+        out.decisions["claims.trigger_time"] = Decision(verdict, f"a request at {spec.claimed_trigger} takes effect "
+                                                        f"at {at}; tau* in [{lo}, {hi}]")
+
+
+def _sampled(spec: Spec, spans: list[Span], drift: list[modulus.Form], out: Derived) -> None:
+    """tau_dt: the first sample k dt with w(k dt) past the share's lower end (inside before it, by the
+    evidence), proved when w(k dt) reaches its upper end (an exit at that sample)."""
+    bounds = [_time(w, sp.rlo) for sp, w in zip(spans, drift)]
+    if any(sp.rlo is None for sp in spans) or any(b is None and compare(sp.rlo, 0) >= 0 for b, sp in zip(bounds, spans)):
+        for oid in ("horizon.sampled", "regeneration.latency"):
+            out.decisions[oid] = Decision(None, "no lower end of the distance from the reset to a share")
+        return
+    samples = [modulus.first_sample(w, spec.dt, sp.rlo, 0 if b is None else math.floor(b / spec.dt) + 1)
+               for sp, w, b in zip(spans, drift, bounds)]
+    k = min(samples)
+    binding = samples.index(k)
+    tau_dt = k * spec.dt
+    rhi = spans[binding].rhi
+    out.quantities["tau_dt"] = tau_dt
+    if rhi is None or compare(modulus.value(drift[binding], tau_dt), rhi) < 0:
+        out.decisions["horizon.sampled"] = Decision(None, f"no exit from share {binding} within w({tau_dt})")
+    else:
+        out.decisions["horizon.sampled"] = Decision("proved", f"tau_dt = {tau_dt}")
+    latency = effective_latency(spec)
+    out.decisions["regeneration.latency"] = Decision("proved" if latency <= tau_dt else "refuted",
+                                                     f"L_reg = {latency} {'<=' if latency <= tau_dt else '>'} tau_dt = {tau_dt}")
 
 
 def _trajectory(spec: Spec, drift: list[modulus.Form], out: Derived) -> None:
