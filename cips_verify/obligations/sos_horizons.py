@@ -62,13 +62,17 @@ def _region(ctx: Context) -> tuple[sympy.Expr, ...]:
     return tuple(e for x, v in zip(model.symbols, model.reset_point) for e in (x - v, v - x))
 
 
-def _query(ctx: Context, radius: sympy.Expr, violated: tuple[sympy.Expr, ...], name: str, expect: str) -> Query:
-    """`queries.reach` from the reset point, or from any point of the reset set."""
+def _query(ctx: Context, radius: sympy.Expr, violated: tuple[sympy.Expr, ...], name: str, expect: str,
+           pinned: bool = True) -> Query:
+    """`queries.reach` from any x of the certificate's region (`_region`: the reset point pinned
+    by x_i - x0_i >= 0 and x0_i - x_i >= 0, or the reset set), so the query names the
+    coordinates the certificate's claim is over and a re-checker can state the claim at them;
+    `pinned=False`: from the reset point itself (the z3 queries of constraints with a rule)."""
     model = ctx.model
-    if model.reset_point is not None:
+    if model.reset_point is not None and not pinned:
         return reach(model, model.reset_point, radius, violated, name, expect)
     found = reach(model, model.symbols, radius, violated, name, expect)
-    member = sympy.And(*[c.expr >= 0 for c in model.reset_set])
+    member = sympy.And(*[e >= 0 for e in _region(ctx)])
     return Query(found.name, sympy.And(member, found.formula), expect, (*model.symbols, *found.variables))
 
 
@@ -231,7 +235,7 @@ def _split(ctx: Context, robust: bool, at: sympy.Expr, what: str, binding: int |
                 exact += sents
         else:
             region = tuple(e for e in p.eroded(q.radii[p.index]) if e.free_symbols) if robust else (p.expr,)
-            z3_queries.append(_query(ctx, radius, region or (sympy.Integer(1),), name, "unsat"))
+            z3_queries.append(_query(ctx, radius, region or (sympy.Integer(1),), name, "unsat", pinned=False))
     if late is not None and binding is not None:
         p = model.pieces[binding]
         name = f"admissible[{p.index}]{' robust share' if robust else ''} can fail {late_what}"
@@ -243,7 +247,7 @@ def _split(ctx: Context, robust: bool, at: sympy.Expr, what: str, binding: int |
                 exact.append(sent)
         else:
             region = tuple(e for e in p.eroded(q.radii[p.index]) if e.free_symbols) if robust else (p.expr,)
-            z3_queries.append(_query(ctx, p.modulus(late), region, name, "sat"))
+            z3_queries.append(_query(ctx, p.modulus(late), region, name, "sat", pinned=False))
     return _evidence(ctx, z3_queries, exact)
 
 
