@@ -18,38 +18,15 @@ import z3
 from ..errors import SolverError
 from ..names import smt_name
 from .base import Answer, Query
-from .z3_translate import Translator, is_nonlinear
+from .z3_translate import is_nonlinear, smt2
 
 GRACE_S = 1.0  # time the worker may take beyond the solver timeout before it is killed
 
 
 def to_smt2(query: Query) -> str:
-    """The query as SMT-LIB2 benchmark text: the exact formula sent to the solver.
-
-    A fresh z3 context per query: z3 names shared subterms (`?x26`) by AST id, so in a shared
-    context the text would depend on every query built before it in the process, and a spec's
-    certificate would change with the specs checked alongside it.
-    """
-    ctx = z3.Context()
-    translator = Translator(ctx)
-    solver = z3.Solver(ctx=ctx)
-    solver.add(_standard(translator.formula(query.formula)))
-    return solver.to_smt2()
-
-
-def _standard(formula: z3.BoolRef) -> z3.BoolRef:
-    """The formula without one-factor products: z3 prints `(* x)`, which is not SMT-LIB2 and
-    which other solvers (cvc5, used by `recheck`) reject."""
-    unary, seen, todo = [], set(), [formula]
-    while todo:
-        e = todo.pop()
-        if e.get_id() in seen or not z3.is_app(e):
-            continue
-        seen.add(e.get_id())
-        if e.decl().kind() == z3.Z3_OP_MUL and e.num_args() == 1:
-            unary.append((e, e.arg(0)))
-        todo.extend(e.children())
-    return z3.substitute(formula, *unary) if unary else formula
+    """The query as SMT-LIB2 benchmark text: the exact formula sent to the solver, the same
+    text for the same formula whatever was built before it (certificates embed it)."""
+    return smt2(query.formula, query.variables)
 
 
 def _value_text(value: z3.ExprRef) -> str:
@@ -60,11 +37,11 @@ def _value_text(value: z3.ExprRef) -> str:
     return "~" + str(value)
 
 
-def _solve_text(smt2: str, timeout_ms: int, nonlinear: bool, names: tuple[str, ...]) -> tuple:
-    """Solve in a fresh z3 context, so that models (and the counterexamples printed from them)
-    do not depend on which queries the worker answered before."""
-    ctx = z3.Context()
-    assertions = z3.parse_smt2_string(smt2, ctx=ctx)
+_SHARED: list[z3.Context] = []  # the worker's one long-lived context, made on first use
+
+
+def _attempt(text: str, ctx: z3.Context, timeout_ms: int, nonlinear: bool, names: tuple[str, ...]) -> tuple:
+    assertions = z3.parse_smt2_string(text, ctx=ctx)
     attempts = []
     if nonlinear:
         attempts.append(("z3 qfnra-nlsat", lambda: z3.Tactic("qfnra-nlsat", ctx).solver()))
@@ -89,6 +66,22 @@ def _solve_text(smt2: str, timeout_ms: int, nonlinear: bool, names: tuple[str, .
             return ("sat", engine, tuple(values), "")
         reason = f"{engine}: {solver.reason_unknown()}"
     return ("unknown", attempts[-1][0], (), reason or "timeout")
+
+
+def _solve_text(text: str, timeout_ms: int, nonlinear: bool, names: tuple[str, ...]) -> tuple:
+    """Solve in the worker's long-lived context first: a fresh z3 context costs milliseconds,
+    more than most queries (issue 13), and unsat is unsat whatever the context saw before. Any
+    other answer is asked again in a fresh context with the time left, so that models (and the
+    counterexamples printed from them) and unknowns do not depend on which queries the worker
+    answered before."""
+    start = time.monotonic()
+    if not _SHARED:
+        _SHARED.append(z3.Context())
+    first = _attempt(text, _SHARED[0], timeout_ms, nonlinear, names)
+    if first[0] == "unsat":
+        return first
+    left = timeout_ms - int((time.monotonic() - start) * 1000)
+    return _attempt(text, z3.Context(), max(1, left), nonlinear, names)
 
 
 def _worker(conn: Connection) -> None:
@@ -125,7 +118,7 @@ class Z3Backend:
 
     def solve(self, query: Query, timeout_s: float) -> Answer:
         try:
-            smt2 = to_smt2(query)
+            text = to_smt2(query)
         except SolverError as exc:  # a formula z3 cannot take is an error answer, never a pass
             return Answer("error", 0.0, "", "z3", (), str(exc))
         nonlinear = query.nonlinear_hint if query.nonlinear_hint is not None else is_nonlinear(query.formula)
@@ -133,15 +126,15 @@ class Z3Backend:
         conn = self._ensure_worker()
         start = time.monotonic()
         try:
-            conn.send((smt2, max(1, int(timeout_s * 1000)), nonlinear, names))
+            conn.send((text, max(1, int(timeout_s * 1000)), nonlinear, names))
             if not conn.poll(timeout_s + GRACE_S):
                 self._kill()
-                return Answer("unknown", time.monotonic() - start, smt2, "z3", (), f"timeout after {timeout_s:g} s (query killed)")
+                return Answer("unknown", time.monotonic() - start, text, "z3", (), f"timeout after {timeout_s:g} s (query killed)")
             status, engine, model, reason = conn.recv()
         except (EOFError, OSError) as exc:  # the worker died (crash, out of memory): not an answer
             self._kill()
-            return Answer("error", time.monotonic() - start, smt2, "z3", (), f"the solver worker died: {exc!r}")
-        return Answer(status, time.monotonic() - start, smt2, engine, model, reason)
+            return Answer("error", time.monotonic() - start, text, "z3", (), f"the solver worker died: {exc!r}")
+        return Answer(status, time.monotonic() - start, text, engine, model, reason)
 
     def _kill(self) -> None:
         if self._process is not None:
