@@ -16,7 +16,8 @@ import sympy
 from ..errors import ExportError
 from ..model import Model
 from ..numbers import show
-from ..quantities import Quantities
+from ..quantities import Quantities, trigger_rule
+from ..sos.horizons import Exit
 from .algebraic import round_exact
 from .floats import FloatFormat
 
@@ -46,21 +47,35 @@ def _ticks(name: str, value: sympy.Expr, what: str, source: str) -> Constant:
     return Constant(name, value, int(value), what, source)
 
 
+def _bracketed(q: Quantities) -> bool:
+    """Whether tau* is known only as a certified bracket (an SOS exit without the exact 2-D value):
+    then its crossing's value is the bracket's lower end, the one safety uses (issue 12)."""
+    binding = q.tau_star.piece if q.tau_star is not None else None
+    found = next((h.admissible for h in q.sos_horizons if h.index == binding), None)
+    return isinstance(found, Exit) and found.exact is None
+
+
 def timing_constants(model: Model, q: Quantities, fmt: FloatFormat) -> tuple[Constant, ...]:
     dt = model.sample_period
+    bracketed = _bracketed(q)
     out = [
         _seconds("DT_S", dt, "sample period dt", "given: timing.sample_period", fmt),
         _seconds("L_REG_S", model.latency, "regeneration latency L_reg", "given: timing.latency", fmt),
     ]
     if q.tau_star is not None and not q.tau_star.crossing.infinite:
-        out.append(_seconds("TAU_STAR_S", q.tau_star.crossing.exact, "tau*: worst-case time from a reset until A can be left",
-                            "proved by horizon.continuous", fmt))
+        c = q.tau_star.crossing
+        what = "tau*: worst-case time from a reset until A can be left"
+        if bracketed:
+            what = (f"the certified lower end of tau*'s bracket [{show(c.lo)}, {show(c.hi)}] s (tau*: worst-case time "
+                    "from a reset until A can be left)")
+        out.append(_seconds("TAU_STAR_S", c.exact, what, "proved by horizon.continuous", fmt))
     if q.tau_dt is not None:
         out.append(_seconds("TAU_DT_S", q.tau_dt, "tau_dt: first sample at which the worst case can be outside the robust region",
                             "proved by horizon.sampled", fmt))
         out.append(_ticks("TAU_DT_TICKS", q.tau_dt / dt, "tau_dt in samples", "proved by horizon.sampled"))
     if q.trigger_time is not None:
-        out.append(_seconds("TRIGGER_TIME_S", q.trigger_time, "latest sound open-loop request after a reset, tau* - L_reg",
+        rule = trigger_rule(model) + (" with tau*'s certified lower end" if bracketed else "")
+        out.append(_seconds("TRIGGER_TIME_S", q.trigger_time, f"latest sound open-loop request after a reset, {rule}",
                             "proved by horizon.trigger", fmt))
         out.append(_ticks("TRIGGER_TICKS", q.trigger_sample / dt, "the latest sample not after it, in samples after the reset",
                           "proved by horizon.trigger"))

@@ -26,7 +26,10 @@ from .membership import Membership, Source, accepts, build_membership
 from .naming import Names, names
 
 DEFAULT_INPUT_BOUND = Fraction(10**6)  # |x_i| for coordinates the region leaves unbounded
-ROBUST_PROOF = "proved by erosion.soundness and sampling.latency_safety"
+# the obligations that prove a robust-region constraint: an exact erosion, or an SOS inner set's
+# polynomial or box face (ERRATA E7: either is a subset of A (-) r, the robust region's only duty)
+EXACT_PROOF = "proved by erosion.soundness and sampling.latency_safety"
+SOS_PROOF = "proved by erosion.sos and sampling.latency_safety"
 
 
 class NotProved(ExportError):
@@ -85,7 +88,9 @@ def plan(report: Report, fmt: FloatFormat, input_bound: Fraction = DEFAULT_INPUT
     bound = round_exact(input_bound, fmt, "down")
     domain = [Source(f"space.domain[{i}]", "given", d) for i, d in enumerate(model.domain)]
     admissible = [Source(f"admissible[{p.index}]", "given", p.expr) for p in model.pieces]
-    robust = [Source(f"robust_region[{i}]", ROBUST_PROOF, e) for i, e in enumerate(q.robust_region)]
+    inner = {e for piece in q.sos for e in piece.constraints}
+    robust = [Source(f"robust_region[{i}]", SOS_PROOF if e in inner else EXACT_PROOF, e)
+              for i, e in enumerate(q.robust_region)]
     robust_test = build_membership("robust_region", robust, model.symbols, fmt, bound)
     tests = (build_membership("space", domain, model.symbols, fmt, bound),) if domain else ()
     tests += (build_membership("admissible", admissible, model.symbols, fmt, bound), robust_test)

@@ -30,8 +30,9 @@ from cips_verify.check import check
 ROOT = Path(__file__).resolve().parents[2]
 STRICT = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic"]
 # the specs of specs/ that check fully proves; test_golden checks that this list is complete
-PROVED = ("ball_6d", "box_max_norm", "composition", "disk_obstacle", "polytope_corridor", "uav_slam",
-          "v2v_alg2_as_printed", "v2v_platoon")
+PROVED = ("annulus_max_norm", "ball_6d", "box_max_norm", "cassini_peanut", "cassini_two_lobes", "composition",
+          "disk_obstacle", "peanut_3d", "peanut_3d_reset_set", "peanut_4d", "peanut_6d", "pendulum_energy",
+          "polytope_corridor", "uav_crosstrack", "uav_slam", "v2v_alg2_as_printed", "v2v_kinematics", "v2v_platoon")
 
 
 @pytest.fixture(scope="session")

@@ -32,8 +32,8 @@ pub const TAU_DT_S: f64 = f64::from_bits(0x3ff8000000000000);
 /// tau_dt in samples: 5 (proved by horizon.sampled).
 pub const TAU_DT_TICKS: u32 = 5;
 
-/// latest sound open-loop request after a reset, tau* - L_reg = 1.7 s, rounded down (proved by
-/// horizon.trigger); 0x1.b333333333333p+0.
+/// latest sound open-loop request after a reset, floor(tau*/dt)*dt - L_reg = 1.7 s, rounded down
+/// (proved by horizon.trigger); 0x1.b333333333333p+0.
 pub const TRIGGER_TIME_S: f64 = f64::from_bits(0x3ffb333333333333);
 
 /// the latest sample not after it, in samples after the reset: 5 (proved by horizon.trigger).

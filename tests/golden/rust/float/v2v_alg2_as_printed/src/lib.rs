@@ -32,8 +32,8 @@ pub const TAU_DT_S: f32 = f32::from_bits(0x3fc00000);
 /// tau_dt in samples: 5 (proved by horizon.sampled).
 pub const TAU_DT_TICKS: u32 = 5;
 
-/// latest sound open-loop request after a reset, tau* - L_reg = 1.7 s, rounded down (proved by
-/// horizon.trigger); 0x1.b33332p+0f.
+/// latest sound open-loop request after a reset, floor(tau*/dt)*dt - L_reg = 1.7 s, rounded down
+/// (proved by horizon.trigger); 0x1.b33332p+0f.
 pub const TRIGGER_TIME_S: f32 = f32::from_bits(0x3fd99999);
 
 /// the latest sample not after it, in samples after the reset: 5 (proved by horizon.trigger).
