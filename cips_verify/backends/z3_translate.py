@@ -62,8 +62,11 @@ class Printer:
         declarations = "".join(f"(declare-fun {name} () Real)\n" for name in self.constants)
         return f"{HEADER}{declarations}(assert\n {body})\n(check-sat)\n"
 
-    def _positional(self, text: str) -> tuple[str, str]:
-        return _SYMBOL.sub(lambda m: self._alias.get(m.group(), m.group()), text), text
+    def _positional(self, text: str) -> tuple[int, str, str]:
+        """Shortest first (bounds and the norm ball before the bad event, the order nlsat
+        decides fastest on the corpus), then the text with the variables by position."""
+        positional = _SYMBOL.sub(lambda m: self._alias.get(m.group(), m.group()), text)
+        return len(positional), positional, text
 
     def var(self, symbol: sympy.Symbol) -> str:
         name = smt_name(symbol)  # coordinates and internal symbols never share a name

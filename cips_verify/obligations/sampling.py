@@ -10,6 +10,9 @@ r_i does, since the robust region lies in the certified region and w(delta) <= w
 
 from __future__ import annotations
 
+import sympy
+
+from ..model import Model, Piece
 from ..numbers import show
 from .base import Context, Meta, Result, Verdict, discharge, result
 from .queries import escape
@@ -21,13 +24,29 @@ MONOTONE = "; every delta <= dt + L_reg has w(delta) <= r_i since w is non-decre
 SAFETY = Meta("sampling.latency_safety", "no drift leaves A before a requested regeneration lands", "Lem 4.2, Alg 2", "E1, E2", "lem-4.2")
 
 
+def own_share(model: Model, piece: Piece, region: tuple[sympy.Expr, ...]) -> tuple[sympy.Expr, ...]:
+    """The piece's own exact erosion when it is part of `region`, else the whole region.
+
+    The robust region lies in each piece's share, so an escape that is impossible from the
+    share is impossible from the region: one small query per constraint instead of m queries
+    that each carry all m constraints (issue 13). Asking from the share only ever makes the
+    question weaker (more sat), never unsound; a sat answer is asked again with the region.
+    """
+    eroded = piece.eroded(model.radius(piece))
+    share = tuple(e for e in eroded or () if e.free_symbols)
+    members = set(region)
+    if not share or not all(e in members for e in share):  # an empty region is (-1,): no share of it
+        return region
+    return share
+
+
 def check(ctx: Context) -> Result:
     model, q = ctx.model, ctx.quantities
     if q.robust_region is None:
         return result(SAFETY, None, Verdict.UNKNOWN, "no exact robust region (needs SOS under-approximation)")
     queries, pieces, exact = [], [], []
     for p in model.pieces:
-        query = escape(model, p, q.robust_region, f"admissible[{p.index}] {p.constraint.text}")
+        query = escape(model, p, own_share(model, p, q.robust_region), f"admissible[{p.index}] {p.constraint.text}")
         found = evidence(ctx, p, q.radii[p.index])
         if found is not None:  # the robust region lies in the certified region, and w(delta) <= r_i
             sent = certified(ctx, p, query, *found, q.radii[p.index], MONOTONE)
@@ -37,6 +56,11 @@ def check(ctx: Context) -> Result:
         queries.append(query)
         pieces.append(p)
     outcome = discharge(ctx.backend, queries, ctx.timeout_s)
+    if outcome.verdict is not Verdict.PROVED:  # a share alone is weaker: ask again with the whole region
+        queries = [escape(model, p, q.robust_region, query.name) for p, query in zip(pieces, queries)]
+        first = outcome.seconds
+        outcome = discharge(ctx.backend, queries, max(0.0, ctx.timeout_s - first))
+        outcome.seconds += first
     outcome.sent[:0] = exact
     outcome.seconds += sum(s.seconds for s in exact)
     blind = f"dt + L_reg = {show(model.sample_period)} + {show(model.effective_latency)} s"
