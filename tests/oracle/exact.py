@@ -31,7 +31,9 @@ def Q(value: Number) -> sympy.Expr:
 
 
 def sign(value: Number) -> int:
-    v = sympy.nsimplify(Q(value)) if isinstance(value, sympy.Float) else Q(value)
+    if isinstance(value, (float, sympy.Float)):
+        raise TypeError(f"{value!r} is a float: the oracle decides signs of exact numbers only")
+    v = Q(value)
     if v.is_Rational:
         return int(bool(v > 0)) - int(bool(v < 0))
     approx = sympy.N(v, 120)

@@ -52,8 +52,7 @@ def _run(table: list[list[Fraction]], basis: list[int], cost: list[Fraction], al
 def solve(c: list[Fraction], a: list[list[Fraction]], b: list[Fraction]) -> tuple[str, Fraction | None]:
     """min c.z subject to a z <= b, z free."""
     m, n = len(a), len(c)
-    width = 2 * n + 2 * m  # p, q (z = p - q), slacks, artificials
-    table, basis = [], []
+    table, basis = [], []  # columns: p, q (z = p - q), slacks, artificials; last: right-hand side
     for i, (row, rhs) in enumerate(zip(a, b)):
         line = [*row, *(-v for v in row)] + [Fraction(int(j == i)) for j in range(m)] + [Fraction(0)] * m
         if rhs < 0:

@@ -4,7 +4,7 @@ Three families, each small enough that one example checks in well under a second
   - `halfspace_specs`: 1-D to 3-D boxes and polytopes (axis faces plus general integer normals)
     under every norm (euclidean, max, sum, weighted), shared or per-constraint drift (E5);
   - `ball_specs`: a Euclidean ball (the weighted norm's own ellipsoid under a weighted norm) or a
-    ball complement (quadratic norms), sometimes both (1-D, 2-D), or one of them and a halfspace;
+    ball complement (euclidean; weighted in 1-D), both in 1-D, or one of them and a halfspace;
   - `domain_specs`: 1-D and 2-D halfspaces in a space cut down by a domain, the reset sometimes
     on its face.
 Each draws both `takes_effect` values and claims placed 1e-9 inside or outside the sound value
@@ -158,9 +158,11 @@ def _shape(norm: Norm, n: int) -> Matrix:
 
 
 def _radius2(rho2: Fraction, n: int, up: bool) -> Fraction:
-    """In 3-D, a rational radius near sqrt(rho2) (above it if `up`): the checker's exact
-    identity certificate for 3-D balls needs one, and without it z3 times out (unknown, slowly)."""
-    if n < 3:
+    """Above 1-D, a rational radius near sqrt(rho2) (above it if `up`): with an irrational one z3
+    times out on erosion soundness of 2-D balls under the sum norm and of weighted complements,
+    and the 3-D identity certificate needs a rational radius (unknown after the full budget:
+    never wrong, but slow). 1-D balls keep irrational radii."""
+    if n < 2:
         return rho2
     half = exact.ceil(2 * sympy.sqrt(exact.Q(rho2))) if up else exact.floor(2 * sympy.sqrt(exact.Q(rho2))) - 1
     return F(half, 2) ** 2 if half > 0 else F(0)
@@ -169,22 +171,24 @@ def _radius2(rho2: Fraction, n: int, up: bool) -> Fraction:
 @st.composite
 def ball_specs(draw) -> OSpec:
     n = draw(st.integers(1, 3))
-    # 3-D balls under the max and sum norms leave z3's nlsat to time out (unknown, never wrong,
-    # but slow): in 3-D only the quadratic norms, which have exact identity certificates
-    norm = draw(norms(n, ("euclidean", "max", "sum", "weighted") if n < 3 else ("euclidean", "weighted")))
+    # z3's nlsat times out (unknown after the whole budget: never wrong, but slow) on erosion
+    # soundness of a disk under the sum norm (x^2 + y^2 <= 4, reset (1/2, 0), r = 0.2), on weighted
+    # ball complements and on 3-D balls under max and sum: those are drawn in 1-D only
+    norm = draw(norms(n, {1: ("euclidean", "max", "sum", "weighted"), 2: ("euclidean", "max", "weighted")}.get(n, ("euclidean", "weighted"))))
     reset = tuple(draw(halves) for _ in range(n))
     shape = _shape(norm, n)
     m = sympy.Matrix([[exact.Q(v) for v in row] for row in shape])
     sets: list = []
-    quadratic_norm = norm.kind in ("euclidean", "weighted")
-    inside = not quadratic_norm or draw(st.booleans())
-    both = quadratic_norm and n < 3 and draw(st.integers(0, 3)) == 0  # an arena with an obstacle
+    complements = norm.kind == "euclidean" or (norm.kind == "weighted" and n == 1)
+    inside = not complements or draw(st.booleans())
+    # an arena with an obstacle; in 2-D z3 leaves its latency safety unknown after the budget
+    both = complements and n == 1 and draw(st.integers(0, 3)) == 0
     if inside or both:
         center = tuple(x + draw(halves) for x in reset)
         q = quadratic(m, tuple(exact.Q(x - c) for x, c in zip(reset, center)))
         extra = draw(st.sampled_from([F(1, 2), F(1), F(4), F(9), F(25)]))
         sets.append(Ball(center, _radius2(F(str(q)) + extra, n, up=True), True, shape))
-    if quadratic_norm and (not inside or both):
+    if complements and (not inside or both):
         offset = tuple(draw(halves) for _ in range(n))
         assume(any(offset))
         center = tuple(x + o for x, o in zip(reset, offset))

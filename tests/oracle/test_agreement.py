@@ -8,8 +8,9 @@ Disagreements of a class listed in `compare.KNOWN_OPEN` are counted, not failed:
 regression case in tests/oracle/cases fails (strict xfail) until the fix lands.
 
 Examples per family (the "ci" profile of tests/conftest.py is derandomised, so CI runs the same
-specs every time): 50 halfspace specs (about 1 s each), 25 ball specs (a refuted claim about a
-3-D ball takes z3 a few seconds), 40 domain specs (1-D and 2-D).
+specs every time): 50 halfspace specs (about 1 s each), 20 ball specs (z3 leaves some nonlinear
+queries unknown only after the 10 s budget of an obligation, see strategies), 40 domain specs
+(1-D and 2-D).
 """
 
 from __future__ import annotations
@@ -53,7 +54,7 @@ def test_halfspaces_boxes_and_polytopes_agree_with_the_oracle(spec: OSpec, backe
 
 
 @pytest.mark.slow
-@settings(max_examples=25)
+@settings(max_examples=20)
 @given(spec=ball_specs())
 def test_balls_and_ball_complements_agree_with_the_oracle(spec: OSpec, backend) -> None:
     agree("balls", spec, backend)

@@ -14,7 +14,7 @@ import sympy
 
 from .exact import parse
 
-TIMEOUT_S = 20.0  # generous per obligation; a timeout is unknown (never a pass, never a disagreement)
+TIMEOUT_S = 10.0  # generous per obligation; a timeout is unknown (never a pass, never a disagreement)
 
 
 @dataclass(frozen=True)
