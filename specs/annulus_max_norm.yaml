@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 # An inspection drone circles a wind-turbine tower: it must keep 1 m from the tower's axis and
 # stay within 4 m of it (tether and radio range), an annulus 1 <= x^2 + y^2 <= 16. Its GNSS
 # position error is bounded per axis (the max norm): wind gusts move the estimate by at most

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 # A robot arm's calibrated kinematic model holds while its end-effector pose error -- three
 # position components (cm) and three attitude components (scaled to cm at the tool tip) --
 # stays in a Euclidean ball of radius 2 cm. Thermal drift and joint backlash move the error by

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 # A first 2-D spec: a tracking error (ex, ey) must stay in the box [-1, 1] x [-0.5, 0.5];
 # each axis drifts at most 0.2 units/s, so the max norm is the natural one.
 cips: 1

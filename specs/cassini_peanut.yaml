@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 # A warehouse robot localises by ranging to two beacons 2 m apart, at (-1, 0) and (1, 0). The
 # fused position fix is trusted while the product of the two ranges is small: d1*d2 <= 1.1 m^2,
 # a Cassini oval shaped like a peanut (two lobes around the beacons, a waist between them). The

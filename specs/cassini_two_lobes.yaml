@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 # A survey robot ranges to two beacons 2 m apart, at (-1, 0) and (1, 0); its fix is trusted while
 # d1^2 d2^2 <= 2, i.e. (x^2 + y^2)^2 - 2(x^2 - y^2) <= 1: a peanut whose waist at x = 0 is
 # 2*sqrt(sqrt(2) - 1) ~ 1.287 m wide. Odometry drifts the estimate by 2 m/s; fixes come every

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 # Two certificates with their own drift bounds (Thm 4.10(1) as corrected by ERRATA E5): the
 # composite horizon is the minimum, and the tool names the binding constraint.
 cips: 1

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 # A robot in a round arena of radius 10 m around an obstacle of radius 2 m at (4, 0): a ball
 # and a ball complement of the Euclidean norm erode exactly (radius -r and +r).
 cips: 1

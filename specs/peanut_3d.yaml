@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 # An underwater glider holds station between two acoustic transponders 2 m apart on the x axis.
 # Its fused position fix is valid while the product of its squared ranges to them stays below
 # 1.5 m^4: a three-dimensional Cassini peanut, not convex, with a waist between the two lobes.

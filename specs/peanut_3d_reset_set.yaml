@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 # The glider of peanut_3d.yaml, but a regeneration does not put the position fix exactly on the
 # transponder at (-1, 0, 0): it lands somewhere within 0.1 m of it, a reset set. Every horizon is
 # then the worst over the set (Def 3.4 at each reset): the set's constraint enters the SOS

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 # Two cooperating ground robots share one relative-position certificate: (dx, dy) is robot B's
 # offset from its formation slot and (ex, ey) robot A's. The formation controller is certified
 # only while the product of the squared distances of the stacked error (dx, dy, ex, ey) to the

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 # A 6-D version of the peanut family: a manipulator's end-effector pose error (three position and
 # three attitude components, attitude scaled to metres at the tool tip) is certified while the
 # product of its squared distances to two calibrated reference poses, +-1 m along px, stays

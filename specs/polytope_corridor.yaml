@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 # A 2-D corridor cut by a diagonal wall: three halfspaces under the Euclidean norm. Each face
 # moves inward by r*|a| (the dual norm of its normal), constraint by constraint.
 cips: 1

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 # Case study 2 of the paper: a quadrotor's cross-track error e (the radius in the
 # cross-track plane) grows by a bias of 0.55 m/s and a noise tube 0.95*sqrt(t); SLAM resets it
 # to 0. sigma*sqrt(t) is not Lipschitz (ERRATA E3), so the drift is the modulus

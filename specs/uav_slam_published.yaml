@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 # Case study 2 as the paper states it: the envelope max(0.55 t, 0.95 sqrt(t)) with a claimed
 # Lipschitz constant L = 0.55. No constant bounds sqrt at 0 (ERRATA E3): the drift obligation
 # must fail with a witness interval.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 # V2V with Alg 2 exactly as printed: a completed regeneration is applied only at the next
 # tick, so the effective latency is ceil(0.1/0.3)*0.3 = 0.3 s and the sound threshold is
 # 3 + 8.5*0.6 = 8.1 m (ERRATA E1).

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../schemas/spec.schema.json
 # Case study 1 of the paper: a follower behind a leader that may brake hard.
 # The gap must stay at or above 3 m; it can close at 8.5 m/s; the follower samples every
 # 0.3 s and a V2V packet takes 0.1 s to land. The sound trigger threshold is
