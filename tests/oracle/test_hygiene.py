@@ -106,7 +106,6 @@ def observed(spec: OSpec, backend) -> dict:
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, reason="issue 10 §1: enable (drop this mark) once internal names live in their own namespace")
 @settings(max_examples=25)
 @given(pair=named())
 def test_names_never_change_verdicts_or_quantities(pair: tuple[OSpec, OSpec], backend) -> None:
@@ -122,7 +121,6 @@ def issue_example(second: str) -> OSpec:
                  claim_region=(Half(e[0], F(-111, 20)), Half(e[1], F(-17, 5))))
 
 
-@pytest.mark.xfail(strict=False, reason="issue 10 §1: fails until internal names are fenced off (the coordinator's fix)")
 @pytest.mark.parametrize("second", ["v_x", "u_x"])
 def test_issue_example_claim_is_refuted_whatever_the_name(second: str, backend) -> None:
     """x >= 5.55 is unsound (the sound face is 6.4: ERRATA E1), whatever the second axis is called."""

@@ -1,11 +1,9 @@
 """Hygiene: a coordinate's name can never become one of the tool's own solver names.
 
-Two halves. First, every internal symbol the package declares is listed here: a new
-`sympy.Symbol("...")`, `sympy.symbols(...)`, `z3.Real(...)` or casadi symbol that is not in
-`DECLARED` fails the test, so whoever adds one must also add it to the property below. Second,
-the property: a spec whose coordinates are named like those internal symbols (or like SMT-LIB's
-reserved words and Core operators) gets exactly the verdicts, quantities and witness values of
-the same spec with neutral names. The issue's own example is among the cases: coordinates
+The property on fixed cases (tests/oracle/test_hygiene.py draws random specs, and fails when
+the source declares an internal name it does not list): a spec whose coordinates are named
+like internal symbols (or like SMT-LIB's reserved words and Core operators) gets exactly the
+verdicts, quantities and witness values of the same spec with neutral names. The issue's own example is among the cases: coordinates
 [x, u_x] with the unsound claim x >= 5.55 was PROVED while u_x was the displacement of x.
 """
 
@@ -13,7 +11,6 @@ from __future__ import annotations
 
 import dataclasses
 import re
-from pathlib import Path
 
 import pytest
 import sympy
@@ -22,22 +19,16 @@ from cips_verify.names import COORDINATE_PREFIX, SMT_WORDS, Coordinate, smt_name
 from cips_verify.errors import SolverError
 from cips_verify.obligations import Verdict
 
-PACKAGE = Path(__file__).resolve().parents[2] / "cips_verify"
-# cips_verify/theorems builds its own z3 formulas over fixed symbols and never reads a spec.
-SKIP = ("theorems",)
-DECLARATION = re.compile(
-    r"""(?:Symbol|symbols|Dummy|z3\.Reals?|SX\.sym)\(\s*f?(["'])(?P<text>[^"']*)\1""")
-
-# Every internal name (or name pattern: {..} is filled from a coordinate or a counter) the
-# package declares, with where it lives.
+# Internal names (or patterns: {..} is filled from a coordinate or a counter) the package
+# declares; tests/oracle/test_hygiene.py fails when the source declares one not listed there.
 DECLARED = {
     "r",  # model.model.R: the symbolic erosion radius
     "s", "h",  # spec.types: time since the reset, elapsed time (refused as coordinates)
     "lam",  # simulate.scenarios: a line search parameter
     "x_sign",  # simulate.arith: sign tests
     "u",  # horizon.py (distance), sos.volume (casadi)
-    "nu0:{n}",  # horizon.py: multipliers of a polyhedral distance (sympy Dummies, never sent to a solver)
     "p",  # sos.volume (casadi)
+    "nu0:{n}",  # horizon.py: multipliers of a polyhedral distance (sympy Dummies, never sent to a solver)
     "u0:{n}", "y0:{n}", "w0:{n}", "x0:{n}",  # sos: scaled variables over exponent tuples
     "sqrt!{n}",  # backends.z3_translate: roots introduced for sqrt
     "t",  # obligations.horizons: time
@@ -45,24 +36,6 @@ DECLARED = {
     "u_{coordinate}",  # obligations.queries: the displacement of a coordinate
     "a b", "s1 s2",  # obligations.drift: interval ends
 }
-
-
-def _declared() -> set[str]:
-    found = set()
-    for path in PACKAGE.rglob("*.py"):
-        if any(part in SKIP for part in path.relative_to(PACKAGE).parts) or path.name == "names.py":
-            continue
-        for match in DECLARATION.finditer(path.read_text()):
-            text = re.sub(r"\{[^}]*\}", lambda m: "{coordinate}" if "name" in m.group() else "{n}", match["text"])
-            found.add(text)
-    return found
-
-
-def test_every_internal_name_is_listed():
-    unlisted = _declared() - DECLARED
-    assert not unlisted, (
-        f"new internal symbol name(s) {sorted(unlisted)}: add them to DECLARED and make sure "
-        "the hygiene property below covers them")
 
 
 def _candidates() -> list[tuple[str, str]]:
