@@ -121,12 +121,15 @@ class _Parser:
         if token in self.names:
             return {tuple(int(n == token) for n in self.names): Fraction(1)}
         if token == "sqrt" and self.peek() == "(":  # sqrt of a number: an exact `surd.Surd`
-            from .surd import Surd
+            from .surd import Nested
 
             inner = self.atom()
             if set(inner) - {self.zero}:
                 raise Unsupported("sqrt of something other than a number")
-            value = Surd.sqrt(inner.get(self.zero, Fraction(0))).exact()
+            radicand = inner.get(self.zero, Fraction(0))
+            if self.names and not isinstance(radicand, Fraction):
+                raise Unsupported("a nested radical in an expression of the coordinates")
+            value = Nested.sqrt(radicand)  # a recorded number may be a nested radical
             return {self.zero: value} if value else {}
         raise Unsupported(f"{token!r} is not a coordinate, a number or an operator the kernel reads")
 

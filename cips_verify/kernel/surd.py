@@ -159,7 +159,7 @@ class Surd:
         return k if compare(self, k) == 0 else k + 1
 
     def __eq__(self, other: object) -> bool:
-        return isinstance(other, (int, Fraction, Surd)) and compare(self, other) == 0
+        return isinstance(other, (int, Fraction, Surd, Nested)) and compare(self, other) == 0
 
     def __hash__(self) -> int:
         """Equal numbers hash alike: a and b^2 m (with b's sign) do not depend on how m is written."""
@@ -183,7 +183,124 @@ class Surd:
     __repr__ = __str__
 
 
+class Nested:
+    """a + b sqrt(X), X a non-negative rational or `Surd`: a nested radical such as tau* =
+    sqrt(-51 + 10 sqrt(102))/20, the distance to a quartic's boundary (cassini_two_lobes).
+
+    Only what a horizon needs: adding and scaling by rationals, and exact comparison with
+    rationals, surds and nested radicals of the same X (`compare`); anything else raises
+    `Unsupported` (the statement is then not re-derived)."""
+
+    __slots__ = ("a", "b", "x")
+
+    def __init__(self, a: Fraction, b: Fraction, x: Fraction | Surd):
+        if compare(x, 0) < 0:
+            raise Unsupported(f"sqrt({x}) of a negative number")
+        self.a, self.b, self.x = Fraction(a), Fraction(b), x
+
+    @staticmethod
+    def sqrt(x: Fraction | Surd) -> Fraction | Surd | Nested:
+        return Surd.sqrt(x).exact() if isinstance(x, (int, Fraction)) else Nested(Fraction(0), Fraction(1), x).exact()
+
+    def exact(self) -> Fraction | Surd | Nested:
+        if isinstance(self.x, Fraction) or self.b == 0:
+            return self.a + self.b * Surd.sqrt(Fraction(self.x)).exact() if self.b else self.a
+        return self
+
+    def _rational(self, other: object) -> Fraction:
+        if not isinstance(other, (int, Fraction)):
+            raise Unsupported(f"a nested radical and {other} in one exact number")
+        return Fraction(other)
+
+    def __add__(self, other: object) -> Nested:
+        return Nested(self.a + self._rational(other), self.b, self.x)
+
+    __radd__ = __add__
+
+    def __neg__(self) -> Nested:
+        return Nested(-self.a, -self.b, self.x)
+
+    def __sub__(self, other: object) -> Nested:
+        return self + (-self._rational(other))
+
+    def __rsub__(self, other: object) -> Nested:
+        return -self + other
+
+    def __mul__(self, other: object) -> Nested | Fraction:
+        k = self._rational(other)
+        return Nested(self.a * k, self.b * k, self.x).exact()
+
+    __rmul__ = __mul__
+
+    def __truediv__(self, other: object) -> Nested | Fraction:
+        return self * (1 / self._rational(other))
+
+    def sign(self) -> int:
+        return compare(self, 0)
+
+    def __bool__(self) -> bool:
+        return self.sign() != 0
+
+    def __floor__(self) -> int:
+        root = math.isqrt(math.floor(self.b * self.b * self.x))  # within 1 of |b| sqrt(X)
+        k = math.floor(self.a + (root if self.b >= 0 else -root))
+        while compare(self, k) < 0:
+            k -= 1
+        while compare(self, k + 1) >= 0:
+            k += 1
+        return k
+
+    def __eq__(self, other: object) -> bool:
+        try:
+            return isinstance(other, (int, Fraction, Surd, Nested)) and compare(self, other) == 0
+        except Unsupported:
+            return False  # two different inner radicands: not shown equal
+
+    def __hash__(self) -> int:
+        return hash((self.a, self.b * abs(self.b), hash(self.x)))
+
+    def __lt__(self, other: object) -> bool:
+        return compare(self, other) < 0
+
+    def __le__(self, other: object) -> bool:
+        return compare(self, other) <= 0
+
+    def __gt__(self, other: object) -> bool:
+        return compare(self, other) > 0
+
+    def __ge__(self, other: object) -> bool:
+        return compare(self, other) >= 0
+
+    def __str__(self) -> str:
+        return f"{self.a} + {self.b}*sqrt({self.x})" if self.a else f"{self.b}*sqrt({self.x})"
+
+    __repr__ = __str__
+
+
+def _nested_sign(n: Nested, y: Fraction | Surd) -> int:
+    """sign(a + b sqrt(X) - y): with z = y - a, sign(b sqrt X - z) from the sign of b^2 X - z^2
+    (both sides of sqrt(b^2 X) vs |z| are non-negative), exact by `sign3`."""
+    z = Surd.of(y - n.a)
+    if n.b == 0:
+        return -z.sign()
+    x = Surd.of(n.x)
+    # b^2 X - z^2 = (b^2 x.a - z.a^2 - z.b^2 z.m) + b^2 x.b sqrt(x.m) - 2 z.a z.b sqrt(z.m)
+    squares = sign3(n.b * n.b * x.a - z.a * z.a - z.b * z.b * z.m, n.b * n.b * x.b, x.m, -2 * z.a * z.b, z.m)
+    if n.b > 0:  # sign(|b| sqrt X - z)
+        return 1 if z.sign() < 0 else squares
+    return -1 if z.sign() > 0 else -squares  # -sign(|b| sqrt X - (-z))
+
+
 def compare(x: object, y: object) -> int:
-    """sign(x - y) for rationals and surds of any two radicands."""
+    """sign(x - y) for rationals, surds of any two radicands, and nested radicals (against those,
+    or against one of the same inner radicand)."""
+    if isinstance(x, Nested) and isinstance(y, Nested):
+        if compare(x.x, y.x) != 0:
+            raise Unsupported(f"sqrt({x.x}) and sqrt({y.x}) compared")
+        return _nested_sign(Nested(x.a - y.a, x.b - y.b, x.x), Fraction(0))
+    if isinstance(x, Nested):
+        return _nested_sign(x, y)
+    if isinstance(y, Nested):
+        return -_nested_sign(y, x)
     p, q = Surd.of(x), Surd.of(y)
     return sign3(p.a - q.a, p.b, p.m, -q.b, q.m)

@@ -17,7 +17,7 @@ from cips_verify.certificates import recheck
 
 from .conftest import ROOT, SPECS, cli, obligation, resign
 
-SOS_SPECS = ("cassini_peanut", "peanut_3d", "peanut_4d", "annulus_max_norm", "peanut_3d_reset_set")
+SOS_SPECS = ("cassini_peanut", "peanut_3d", "peanut_4d", "annulus_max_norm", "peanut_3d_reset_set", "cassini_two_lobes")
 HORIZONS = ("horizon.continuous", "horizon.sampled", "regeneration.latency", "horizon.trigger")
 
 pytestmark = pytest.mark.slow
@@ -96,3 +96,16 @@ def test_a_ball_about_another_point_than_the_reset_is_refused(pair, fresh, tmp_p
     outcome = _recheck(pair, forged, tmp_path)
     assert outcome.code == recheck.REFUTED
     assert any("horizon.continuous" in r for r in _refusals(outcome)), outcome.findings
+
+
+def test_a_nested_radical_trigger_is_derived_from_tau_star_exactly(pair, fresh, tmp_path):
+    """cassini_two_lobes records tau* = sqrt(-51 + 10 sqrt(102))/20 (a nested radical): the kernel
+    reads it, finds it in its bracket, and derives the trigger tau* - L_reg from it; a trigger off
+    by a part in a million is refused."""
+    certificate = fresh["cassini_two_lobes"]
+    assert "sqrt(" in certificate["body"]["quantities"]["tau_star"]["exact"].split("sqrt(", 1)[1]
+    forged = copy.deepcopy(certificate)
+    trigger = forged["body"]["quantities"]["trigger_time"]
+    trigger["exact"] = f"({trigger['exact']}) + 1/1000000"
+    outcome = _recheck(pair, forged, tmp_path)
+    assert any(r.startswith("quantities.trigger_time") for r in _refusals(outcome)), outcome.findings

@@ -18,7 +18,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from cips_verify.kernel.reader import Unsupported, polynomial
-from cips_verify.kernel.surd import Surd, compare, sign3
+from cips_verify.kernel.surd import Nested, Surd, compare, sign3
 
 small = st.fractions(min_value=-20, max_value=20, max_denominator=12)
 radicand = st.one_of(st.fractions(min_value=0, max_value=30, max_denominator=9),
@@ -152,3 +152,57 @@ def test_sorting_by_compare_agrees_with_sympy(values):
     numbers = [Surd(*v) for v in values]
     ordered = sorted(numbers)
     assert all(sign(exact(p) - exact(q)) <= 0 for p, q in zip(ordered, ordered[1:]))
+
+
+def nested(n: Nested | Fraction) -> sympy.Expr:
+    if not isinstance(n, Nested):
+        return rational(n)  # b = 0: a rational
+    return rational(n.a) + rational(n.b) * sympy.sqrt(exact(n.x))
+
+
+def nested_sign(e: sympy.Expr) -> int:
+    """The sign of a number with nested radicals, by sympy's own exact evaluation (high precision
+    with a proof of zero by minimal polynomial when the digits do not decide)."""
+    if sympy.minimal_polynomial(e, sympy.Symbol("t")).subs("t", 0) == 0:
+        return 0
+    return 1 if sympy.N(e, 60) > 0 else -1
+
+
+positive = st.fractions(min_value=0, max_value=30, max_denominator=9)
+
+
+@settings(max_examples=60, deadline=None)
+@given(small, small, positive, small, radicand, small, small, radicand)
+def test_a_nested_radical_compares_exactly_with_a_surd(a, b, p, q, m, c, d, n):
+    """sign(a + b sqrt(p + q sqrt m) - (c + d sqrt n)): the inner number is kept >= 0."""
+    inner = Surd(p, q, m)
+    if compare(inner, 0) < 0:
+        inner = -inner
+    x = Nested(a, b, inner.exact() if isinstance(inner, Surd) else inner)
+    y = Surd(c, d, n)
+    assert compare(x, y) == nested_sign(nested(x) - exact(y))
+
+
+@settings(max_examples=40, deadline=None)
+@given(small, small, positive, small, radicand)
+def test_a_nested_radical_floors_and_shifts_exactly(a, b, p, q, m):
+    inner = Surd(p, q, m)
+    if compare(inner, 0) < 0 or isinstance(inner.exact(), Fraction):
+        return
+    x = Nested(a, b, inner)
+    assert math.floor(x) == sympy.floor(nested(x))
+    shifted = (x - Fraction(1, 8)) / Fraction(1, 5)
+    assert sympy.simplify(nested(shifted) - (nested(x) - sympy.Rational(1, 8)) * 5) == 0
+
+
+def test_the_reader_reads_a_recorded_nested_radical_but_not_one_in_a_constraint():
+    """cassini_two_lobes' tau* (the distance to a quartic's boundary) as `check` records it."""
+    tau = polynomial("sqrt(-51 + 10*sqrt(102))/20", ())[()]
+    assert isinstance(tau, Nested)
+    trigger = polynomial("-1/8 + sqrt(-51 + 10*sqrt(102))/20", ())[()]
+    assert trigger == tau - Fraction(1, 8) and trigger != tau
+    assert compare(tau, Fraction(35353, 100000)) > 0 > compare(tau, Fraction(35354, 100000))
+    with pytest.raises(Unsupported, match="nested"):
+        polynomial("x - sqrt(1 + sqrt(2))", ("x",))
+    with pytest.raises(Unsupported):
+        compare(tau, Nested(Fraction(0), Fraction(1), Surd.sqrt(Fraction(3))))
