@@ -15,13 +15,13 @@ does not follow. Where the kernel builds no statement, the obligation is `not re
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from fractions import Fraction
 
-from . import brackets, smtlib, sos
+from . import brackets, dynamics, smtlib, sos
 from .reader import Poly, Spec, Unsupported, constraint, polynomial, read
 from .surd import Surd, compare
-from .statements import Derived, _positive_multiple, derive, exact_shape, same_region
+from .statements import Decision, Derived, _positive_multiple, derive, exact_shape, same_region
 
 
 @dataclass(slots=True)
@@ -34,6 +34,7 @@ class Judgement:
 def expected(spec: Spec, derived: Derived) -> list[str]:
     """The obligations this spec has, in check's order (Def 3.1 .. Thm 4.10, claims last)."""
     ids = ["wellformed.space", "wellformed.region", "drift.modulus"]
+    ids += ["drift.dynamics"] if spec.dynamics is not None else []
     ids += ["drift.trajectory"] if spec.has_trajectory else []
     kinds = [exact_shape(c.g, spec) for c in spec.constraints]
     ids += ["erosion.soundness"] if any(kinds) or derived.radii == [] else []
@@ -60,9 +61,25 @@ def _claims(certificate: dict) -> dict[int, sos.Embedded]:
     return out
 
 
-def _escape(certificate: dict) -> dict[str, Fraction]:
-    """The values of the axiom's recorded counterexample (evidence: `statements._axiom` checks them)."""
-    ob = next((o for o in certificate.get("obligations", []) if o.get("id") == "regeneration.axiom"), {})
+def _rate(spec: Spec, certificate: dict) -> tuple[Spec, dynamics.Bound | None]:
+    """A `dynamics:` spec with the drift bound the kernel proves (`dynamics.derive`) as its drift
+    when the spec states none; the certificate's bound and witness are the evidence."""
+    if spec.dynamics is None:
+        return spec, None
+    stated = spec.drift[0][0] if spec.drift is not None and len(spec.drift) == 1 and not spec.drift[0][1] else None
+    claimed = _number(certificate.get("body", {}).get("quantities", {}), "drift_bound")
+    bound = dynamics.derive(spec.dynamics, spec.norm, spec.weights, claimed, _escape(certificate, "drift.dynamics"),
+                            stated)
+    if spec.drift is None:
+        rate = bound.value if isinstance(bound.value, Fraction) else None
+        spec = replace(spec, drift=None if rate is None else ((rate, Fraction(0)),))
+    return spec, bound
+
+
+def _escape(certificate: dict, oid: str = "regeneration.axiom") -> dict[str, Fraction]:
+    """The values of an obligation's recorded counterexample or witness (evidence: the axiom's is
+    checked by `statements._axiom`, the drift bound's by `dynamics.at_witness`)."""
+    ob = next((o for o in certificate.get("obligations", []) if o.get("id") == oid), {})
     values = (ob.get("witness") or {}).get("values", {})
     out = {}
     for name, value in values.items() if isinstance(values, dict) else ():
@@ -183,10 +200,14 @@ def relevant(spec: Spec, derived: Derived, k: int, text: str) -> bool:
 def judge(certificate: dict, spec_text: str) -> Judgement:
     out = Judgement()
     try:
-        spec = read(spec_text)
+        spec, bound = _rate(read(spec_text), certificate)
         claimed_tau = _number(certificate.get("body", {}).get("quantities", {}), "tau_star")
         derived = derive(spec, _claims(certificate), _escape(certificate), brackets.collect(certificate, spec),
                          claimed_tau)
+        if bound is not None:
+            derived.decisions["drift.dynamics"] = Decision(bound.verdict, bound.reason)
+            if bound.below is not None:
+                out.refused.append(("quantities.drift_bound", bound.below))
     except (Unsupported, KeyError, TypeError, ValueError) as exc:
         out.undecided.append(("spec", f"the kernel cannot build the statements of this spec: {exc}"))
         return out

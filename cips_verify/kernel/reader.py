@@ -205,6 +205,7 @@ class Spec:
     claimed_region: tuple[str, ...] | None
     claimed_trigger: Fraction | None
     sos: bool
+    dynamics: object = None  # a `dynamics.Dynamics`: the drift bound is derived from it (check's drift.dynamics)
 
 
 def _drift(drift: object) -> tuple | None:
@@ -253,12 +254,17 @@ def read(text: str) -> Spec:
         except Unsupported:
             forms = _forms([data["trajectory"][n] for n in names])
     claims = data.get("claims", {}) or {}
+    system = None
+    if "dynamics" in data:
+        from . import dynamics
+
+        system = dynamics.read(data["dynamics"], names, tuple(c.g for c in constraints))
     return Spec(
         name=data["name"], coordinates=names, norm=norm, weights=weights,
         domain=tuple(constraint(c, names) for c in space.get("domain", []) or []),
         constraints=tuple(constraints),
         drift=_drift(data["drift"]) if "drift" in data else None,
-        several_drifts=any(c.drift is not None for c in constraints) or "drift" not in data,
+        several_drifts=any(c.drift is not None for c in constraints) or not {"drift", "dynamics"} & set(data),
         dt=number(timing["sample_period"]), latency=number(timing["latency"]),
         next_sample=timing.get("takes_effect", "on_completion") == "next_sample",
         reset=tuple(number(reset[n]) for n in names) if isinstance(reset, dict) else None,
@@ -266,7 +272,7 @@ def read(text: str) -> Spec:
         trajectory=trajectory, trajectory_forms=forms, has_trajectory=has_trajectory,
         claimed_region=tuple(claims["robust_region"]) if "robust_region" in claims else None,
         claimed_trigger=number(claims["trigger_time"]) if "trigger_time" in claims else None,
-        sos="sos" in data,
+        sos="sos" in data, dynamics=system,
     )
 
 

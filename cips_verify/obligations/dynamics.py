@@ -10,8 +10,9 @@ Proved: by the exact Bernstein certificate of `model.dynamics` (its upper end is
 by z3 answering unsat to "some point of the operating set and some input has |g| > L", through
 the Backend and the obligation's budget; whichever decides. Refuted: only with a point of the
 operating set and inputs at which |g| > L, re-checked exactly (`refutation.decide`): the
-derivation's witness when it already exceeds L, else z3's model. The kernel does not re-derive
-this obligation (it is `not re-derived` in recheck).
+derivation's witness when it already exceeds L, else z3's model. recheck's kernel re-derives it
+(`cips_verify/kernel/dynamics.py`: its own cover of the box by Bernstein coefficients below the
+recorded `drift_bound`, and this result's `witness` re-evaluated exactly for the lower end).
 """
 
 from __future__ import annotations
