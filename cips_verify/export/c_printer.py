@@ -31,7 +31,9 @@ WIDTH = 100
 
 
 def _comment(text: str, indent: str = "") -> str:
-    lines = textwrap.wrap(text, WIDTH - len(indent) - 3, break_on_hyphens=False)
+    """A C comment of `text`; a '*/' in it (the trigger rule's floor(tau*/dt)) would end the
+    comment early, so it is written '* /'."""
+    lines = textwrap.wrap(text.replace("*/", "* /"), WIDTH - len(indent) - 3, break_on_hyphens=False)
     if len(lines) == 1 and len(lines[0]) <= WIDTH - len(indent) - 6:
         return f"{indent}/* {lines[0]} */"
     body = "\n".join(f"{indent} * {line}" for line in lines)

@@ -20,6 +20,7 @@ from hypothesis import strategies as st
 from cips_verify.export.membership import Conjunct
 
 from .oracle import ExactConstraint
+from .conftest import a_reset
 from .points import boundary_points, ulp
 
 
@@ -79,7 +80,7 @@ def sample(judge: Judge, examples: int) -> list[tuple[str, tuple[float, ...]]]:
     @given(st.data())
     def draw(data):
         test = data.draw(st.sampled_from(sorted(judge.tests)))
-        for point in boundary_points(data, judge.tests[test][0], model.symbols, model.reset_point, real):
+        for point in boundary_points(data, judge.tests[test][0], model.symbols, a_reset(judge.report), real):
             out.append((test, point))
 
     draw()

@@ -6,6 +6,7 @@
 - `compile_library(plan, flags)`: the generated header built into a shared library through its
   unit of external wrappers (`abi_<function>`: the header's functions are static inline) and loaded
   with ctypes, cached per (spec, format, flags); its functions take and return plain Python values;
+- `a_reset(report)`: the reset point, or a point of the reset set;
 - `exact_holds(expr, symbols, point)`: whether the exact constraint expr >= 0 holds at a point
   of Fractions, decided exactly (radicals by the session's `exact` sign), never in floats.
 """
@@ -33,6 +34,19 @@ STRICT = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic"]
 PROVED = ("annulus_max_norm", "ball_6d", "box_max_norm", "cassini_peanut", "cassini_two_lobes", "composition",
           "disk_obstacle", "peanut_3d", "peanut_3d_reset_set", "peanut_4d", "peanut_6d", "pendulum_energy",
           "polytope_corridor", "uav_crosstrack", "uav_slam", "v2v_alg2_as_printed", "v2v_kinematics", "v2v_platoon")
+
+
+def a_reset(report) -> tuple[sympy.Rational, ...]:
+    """The reset point; with a reset set, a point of it: the reset of the certified exit's witness
+    pair (sos.horizons), checked here to satisfy every constraint of the set exactly."""
+    model = report.model
+    if model.reset_point is not None:
+        return model.reset_point
+    found = next(h.admissible.reset for h in report.quantities.sos_horizons if getattr(h.admissible, "reset", None))
+    point = tuple(sympy.Rational(x.numerator, x.denominator) for x in found)
+    subs = dict(zip(model.symbols, point))
+    assert all(sympy.expand(c.expr.subs(subs)) >= 0 for c in model.reset_set), point
+    return point
 
 
 @pytest.fixture(scope="session")

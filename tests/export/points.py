@@ -39,14 +39,13 @@ def ulp(f: Fraction, real: str) -> Fraction:
     return abs(Fraction(step(float(f), 1, real)) - f)
 
 
-def spread(c: Conjunct, i: int, reset: tuple | None) -> tuple[float, float]:
+def spread(c: Conjunct, i: int, reset: tuple) -> tuple[float, float]:
     """Where to draw coordinate i so that the boundary of c has a point with those values.
 
     Where the conjunct's margin slab (every point of its box near the boundary, margin.py)
     bounds coordinate i without the input-bound filter, the slab itself: an SOS inner set's
     quartic has its boundary there, inside the box faces tested before it. Otherwise around the
-    centre of a sum of squares, or around the reset (the origin for a reset set) within the
-    threshold's scale.
+    centre of a sum of squares, or around the reset within the threshold's scale.
     """
     slab = c.margin.slab if c.margin is not None else None
     if slab is not None and i not in c.filters and slab[i].bounded:
@@ -57,8 +56,7 @@ def spread(c: Conjunct, i: int, reset: tuple | None) -> tuple[float, float]:
         radius = math.sqrt(abs(float(c.form.threshold)) / len(c.form.variables))
         return z - radius, z + radius
     width = 1 + abs(float(c.form.threshold)) ** (1 / degree)
-    centre = float(reset[i]) if reset is not None else 0.0
-    return centre - width, centre + width
+    return float(reset[i]) - width, float(reset[i]) + width
 
 
 def _real_roots(poly: sympy.Poly) -> list[Fraction]:

@@ -18,7 +18,7 @@ import pytest
 from cips_verify.export.c_printer import threshold_macro
 from cips_verify.export.floats import hex_literal, round_to
 
-from .conftest import PROVED, STRICT, run, write, write_shim
+from .conftest import PROVED, STRICT, a_reset, run, write, write_shim
 
 EXTRA = ["-Wshadow", "-Wconversion", "-Wdouble-promotion", "-Wcast-qual", "-Wstrict-prototypes"]
 
@@ -94,7 +94,7 @@ def test_builds_strictly_links_from_the_header_alone_and_runs_under_sanitizers(n
     p = plan_of(name, real)
     directory = write(p, tmp_path)
     prefix = p.names.prefix
-    (directory / "main.c").write_text(_harness(p, report_of(name).model.reset_point))
+    (directory / "main.c").write_text(_harness(p, a_reset(report_of(name))))
     sources = [str(directory / "main.c")]  # the harness includes only the header
     flags = [*STRICT, *EXTRA]
     # -O0 inlines nothing: every call goes to the translation unit's own static definitions

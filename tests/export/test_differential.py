@@ -19,7 +19,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from .boundary import Judge
-from .conftest import PROVED
+from .conftest import PROVED, a_reset
 from .points import boundary_points
 
 FLAGS = {"strict": ("-O2", "-ffp-contract=off"), "fma": ("-O3", "-march=native", "-ffp-contract=fast")}
@@ -36,7 +36,7 @@ def test_membership_is_sound_and_tight_at_every_boundary(name, real, flags, repo
     @given(st.data())
     def check_points(data):
         test = data.draw(st.sampled_from(sorted(judge.tests)))
-        for point in boundary_points(data, judge.tests[test][0], report.model.symbols, report.model.reset_point, real):
+        for point in boundary_points(data, judge.tests[test][0], report.model.symbols, a_reset(report), real):
             error = judge.error(test, point, library.test(test, point))
             assert error is None, f"{name} {real} {flags}: C {error}"
 

@@ -23,9 +23,9 @@ from cips_verify.obligations import Verdict
 from cips_verify.simulate.arith import EXACT
 from cips_verify.simulate.clock import Clock
 from cips_verify.simulate.engine import requests as python_requests
-from cips_verify.simulate.policies import canonical
+from cips_verify.simulate.geometry import region as exact_region
 
-from .conftest import PROVED, STRICT, run, write_shim
+from .conftest import PROVED, STRICT, a_reset, run, write_shim
 from .points import boundary_points, to_format
 
 
@@ -37,13 +37,13 @@ def python_samples(trace, in_region, model) -> list[int]:
 
 def draw_trace(data, report, p, real: str) -> list[tuple[float, ...]]:
     model = report.model
-    reset = tuple(float(x) for x in model.reset_point)
+    reset = tuple(float(x) for x in a_reset(report))
     scale = 2 * (1 + max(abs(float(c.threshold)) for c in p.robust_region.conjuncts))
     trace = []
     for _ in range(data.draw(st.integers(1, 25), label="length")):
         kind = data.draw(st.sampled_from(["reset", "far", "boundary"]), label="kind")
         if kind == "boundary":
-            near = boundary_points(data, p.robust_region, model.symbols, model.reset_point, real)
+            near = boundary_points(data, p.robust_region, model.symbols, a_reset(report), real)
             trace.append(data.draw(st.sampled_from(near), label="point"))
             continue
         point = reset
@@ -58,7 +58,7 @@ def draw_trace(data, report, p, real: str) -> list[tuple[float, ...]]:
 def test_c_step_and_python_engine_request_the_same_samples(name, real, report_of, plan_of, compile_library):
     report, p = report_of(name), plan_of(name, real)
     library = compile_library(p)
-    region = canonical(report.model, report.quantities).region
+    region = exact_region(report.model, report.quantities.robust_region)  # the canonical policy's region
     compared = []
 
     def exact(x) -> bool:

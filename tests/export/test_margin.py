@@ -10,12 +10,13 @@
 from __future__ import annotations
 
 import math
+import operator
 from fractions import Fraction
 
 import numpy as np
 import pytest
 import sympy
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from cips_verify.errors import ExportError
@@ -26,6 +27,10 @@ from cips_verify.export.intervals import Interval
 from cips_verify.export.margin import analyse, contract
 from cips_verify.export.tree import Input, Literal, Node, Op, Shifted, build
 
+from .boundary import exprs_of
+from .conftest import PROVED
+
+OPERATIONS = {"+": operator.add, "-": operator.sub, "*": operator.mul}
 x, y = sympy.symbols("x y", real=True)
 XY = (x, y)
 
@@ -75,7 +80,7 @@ def _evaluate(node: Node, point: tuple[float, ...], real: str) -> float:
     if isinstance(node, Shifted):
         return _evaluate(Op("-", Input(node.index), node.center), point, real)
     a, b = _evaluate(node.left, point, real), _evaluate(node.right, point, real)
-    return {"+": a + b, "-": a - b, "*": a * b}[node.op]
+    return OPERATIONS[node.op](a, b)  # only the one operation: the others may overflow where it does not
 
 
 def _exact(node: Node, point: tuple[Fraction, ...]) -> Fraction:
@@ -85,8 +90,7 @@ def _exact(node: Node, point: tuple[Fraction, ...]) -> Fraction:
         return Fraction(int(node.exact.p), int(node.exact.q))
     if isinstance(node, Shifted):
         return point[node.index] - _exact(node.center, point)
-    a, b = _exact(node.left, point), _exact(node.right, point)
-    return {"+": a + b, "-": a - b, "*": a * b}[node.op]
+    return OPERATIONS[node.op](_exact(node.left, point), _exact(node.right, point))
 
 
 @pytest.mark.parametrize("real", ["double", "float"])
@@ -144,20 +148,70 @@ def test_contraction_never_cuts_away_a_point_of_the_target(expr, t_lo, t_width, 
             assert contracted is not None and all(b.lo <= p <= b.hi for b, p in zip(contracted, point))
 
 
+def _symbolic(node: Node, symbols: tuple[sympy.Symbol, ...]) -> sympy.Expr:
+    """The tree's exact value as a polynomial (literals at their exact values)."""
+    if isinstance(node, Input):
+        return symbols[node.index]
+    if isinstance(node, Literal):
+        return node.exact
+    if isinstance(node, Shifted):
+        return symbols[node.index] - node.center.exact
+    return OPERATIONS[node.op](_symbolic(node.left, symbols), _symbolic(node.right, symbols))
+
+
 @pytest.mark.parametrize("real", ["double", "float"])
-def test_the_shells_of_every_inexact_conjunct_cover_the_box_and_are_absorbed(real, plan_of):
-    for name in ("polytope_corridor", "disk_obstacle"):
-        for m in (plan_of(name, real).admissible, plan_of(name, real).robust_region):
-            for c in m.conjuncts:
-                if c.margin is None:
-                    assert c.form.exact
-                    continue
-                g = c.margin
-                assert g.error <= g.box_error
-                edges = [g.width] + [b for _, b, _ in g.shells]
-                assert [a for a, _, _ in g.shells] == edges[:-1]  # contiguous from the slab
-                assert edges[-1] >= g.box_error  # out to where the box-wide bound takes over
-                assert all(e < a + g.error for a, _, e in g.shells)
+@pytest.mark.parametrize("name", PROVED)
+def test_every_conjunct_evaluates_a_positive_multiple_of_the_constraint_the_check_proved(name, real, report_of, plan_of):
+    # what the margin is proved for (the tree) against what the check proved (the model, the
+    # quantities: exact erosions and SOS inner sets alike), symbolically
+    report = report_of(name)
+    symbols = report.model.symbols
+    for m in plan_of(name, real).tests:
+        proved = exprs_of(report, m.name)
+        assert sorted(map(str, (c.source.expr for c in m.conjuncts))) == sorted(map(str, proved))
+        for c in m.conjuncts:
+            sign = 1 if c.form.relation == ">=" else -1
+            ratio = sympy.nsimplify(sympy.cancel(sympy.expand(sign * (_symbolic(c.tree, symbols) - c.form.threshold))
+                                                 / sympy.expand(c.source.expr)))
+            assert ratio.is_Rational and ratio > 0, (name, c.form.text, ratio)
+
+
+@pytest.mark.parametrize("real", ["double", "float"])
+@pytest.mark.parametrize("name", PROVED)
+@settings(max_examples=25, deadline=None)
+@given(data=st.data())
+def test_the_margin_bounds_the_float_evaluation_in_its_box_and_its_slab(name, real, plan_of, data):
+    fmt = FORMATS[real]
+    cast = float if real == "double" else (lambda v: float(np.float32(v)))
+    inexact = [c for m in plan_of(name, real).tests for c in m.conjuncts if c.margin is not None]
+    if not inexact:
+        return
+    c = data.draw(st.sampled_from(inexact))
+    for box, error in ((c.margin.box, c.margin.box_error), (c.margin.slab, c.margin.error)):
+        if box is None:
+            continue
+        assert all(b.bounded for b in box)  # the filters bound every input an inexact conjunct reads
+        point = tuple(cast(data.draw(st.floats(float(b.lo), float(b.hi)))) for b in box)
+        if not all(b.lo <= Fraction(p) <= b.hi for b, p in zip(box, point)):
+            continue  # rounding to float32 can step out of the box
+        exact = _exact(c.tree, tuple(Fraction(p) for p in point))
+        assert abs(Fraction(float(_evaluate(c.tree, point, real))) - exact) <= error, (name, c.form.text, point)
+
+
+@pytest.mark.parametrize("real", ["double", "float"])
+@pytest.mark.parametrize("name", PROVED)
+def test_the_shells_of_every_inexact_conjunct_cover_the_box_and_are_absorbed(name, real, plan_of):
+    for m in plan_of(name, real).tests:
+        for c in m.conjuncts:
+            if c.margin is None:
+                assert c.form.exact
+                continue
+            g = c.margin
+            assert g.error <= g.box_error
+            edges = [g.width] + [b for _, b, _ in g.shells]
+            assert [a for a, _, _ in g.shells] == edges[:-1]  # contiguous from the slab
+            assert edges[-1] >= g.box_error  # out to where the box-wide bound takes over
+            assert all(e < a + g.error for a, _, e in g.shells)
 
 
 def test_an_input_bound_that_overflows_float_is_refused(report_of):

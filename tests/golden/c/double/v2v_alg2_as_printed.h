@@ -53,7 +53,7 @@
 #define V2V_ALG2_AS_PRINTED_TAU_DT_TICKS 5u
 
 /*
- * latest sound open-loop request after a reset, floor(tau*/dt)*dt - L_reg = 1.7 s, rounded down
+ * latest sound open-loop request after a reset, floor(tau* /dt)*dt - L_reg = 1.7 s, rounded down
  * (proved by horizon.trigger).
  */
 #define V2V_ALG2_AS_PRINTED_TRIGGER_TIME_S 0x1.b333333333333p+0
