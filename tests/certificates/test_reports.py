@@ -12,6 +12,9 @@ import xmlschema
 from .conftest import ROOT, SCHEMAS, cli
 
 SPECS = ("specs/v2v_platoon_published.yaml", "specs/uav_slam.yaml")
+# where the refuted claim sits in the published V2V spec: the '[' of 'robust_region: [gap >= 5.55]'
+CLAIM = next((n, text.index("[") + 1) for n, text in
+             enumerate((ROOT / SPECS[0]).read_text().splitlines(), 1) if "robust_region: [gap >= 5.55]" in text)
 
 
 @pytest.fixture(scope="module")
@@ -43,7 +46,8 @@ def test_junit_has_one_testcase_per_obligation_and_the_counterexample(junit):
     assert failed.get("name") == "claims.robust_region" and published.get("failures") == "1"
     failure = failed.find("failure")
     assert "gap = 2.15 m at t = 0.7" in failure.get("message")
-    assert "specs/v2v_platoon_published.yaml:30:18" in failure.text
+    line, column = CLAIM
+    assert f"specs/v2v_platoon_published.yaml:{line}:{column}" in failure.text
     assert root.get("failures") == "1" and root.get("errors") == "0"
 
 
@@ -67,8 +71,8 @@ def test_sarif_results_sit_at_the_spec_line(sarif):
     assert refuted["ruleId"] == "claims.robust_region" and refuted["level"] == "error"
     where = refuted["locations"][0]["physicalLocation"]
     assert where["artifactLocation"]["uri"] == "specs/v2v_platoon_published.yaml"
-    assert where["region"] == {"startLine": 30, "startColumn": 18}
-    assert "5.55" in (ROOT / "specs" / "v2v_platoon_published.yaml").read_text().splitlines()[29]
+    line, column = CLAIM
+    assert where["region"] == {"startLine": line, "startColumn": column}
     assert all(r["locations"] for r in results)  # every result is located in its spec
     rules = sarif["runs"][0]["tool"]["driver"]["rules"]
     assert all(rules[r["ruleIndex"]]["id"] == r["ruleId"] for r in results)
