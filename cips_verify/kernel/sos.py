@@ -275,8 +275,24 @@ def premises(c: Embedded) -> list[Poly]:
     return out
 
 
+_FAILURES: dict[str, str | None] = {}
+
+
 def failure(c: Embedded) -> str | None:
-    """Why the certificate does not prove its claim, or None when it does (exactly)."""
+    """Why the certificate does not prove its claim, or None when it does (exactly).
+
+    Decided once per certificate: the kernel (a share, a ball) and recheck's evidence pass ask
+    about the same embedded certificates. The key is the certificate's full exact repr, so two
+    keys are equal only for equal certificates; the cache is bounded."""
+    key = repr(c)
+    if key not in _FAILURES:
+        if len(_FAILURES) >= 512:
+            _FAILURES.clear()
+        _FAILURES[key] = _failure(c)
+    return _FAILURES[key]
+
+
+def _failure(c: Embedded) -> str | None:
     n = len(c.coordinates)
     nv = 2 * n
     if any(len(m) != n for p in (c.constraint, *c.region) for m in p):
@@ -478,6 +494,58 @@ def _value(p: Poly, point: tuple[Fraction, ...]) -> Fraction:
     return total
 
 
+def _range_of(d: int, atoms: list[tuple[Poly, str]], nv: int) -> tuple[Fraction | None, Fraction | None]:
+    """Bounds of variable d from the atoms a + b v_d >= 0 (or > 0) in it alone."""
+    lo = hi = None
+    zero, unit = (0,) * nv, tuple(int(i == d) for i in range(nv))
+    for p, rel in atoms:
+        if rel in (">=", ">") and set(p) <= {zero, unit} and p.get(unit):
+            edge = -p.get(zero, Fraction(0)) / p[unit]
+            if p[unit] > 0:
+                lo = edge if lo is None else max(lo, edge)
+            else:
+                hi = edge if hi is None else min(hi, edge)
+    return lo, hi
+
+
+def _implied(premise: Poly, atoms: list[tuple[Poly, str]], nv: int) -> bool:
+    """Does premise >= 0 follow exactly from one atom p >= 0 with p = a (rest + L), a > 0, rest the
+    premise's non-constant part: premise >= const - L, and const - L >= 0 where L is a constant
+    or k v^e (e = 1, 2) bounded by v's own atoms (|u|^2 <= delta^2 with 0 <= delta <= rho)."""
+    zero = (0,) * nv
+    const = premise.get(zero, Fraction(0))
+    rest = {m: c for m, c in premise.items() if m != zero}
+    if not rest:
+        return const >= 0
+    m0 = next(iter(rest))
+    for p, rel in atoms:
+        if rel not in (">=", ">") or not p.get(m0) or p[m0] / rest[m0] <= 0:
+            continue
+        a = p[m0] / rest[m0]
+        if any(p.get(m) != a * c for m, c in rest.items()):
+            continue
+        left = {m: c / a for m, c in p.items() if m not in rest}
+        if set(left) <= {zero}:
+            if const - left.get(zero, Fraction(0)) >= 0:
+                return True
+            continue
+        if len(left) != 1:
+            continue
+        [(mono, k)] = left.items()
+        used = [i for i in range(nv) if mono[i]]
+        if len(used) != 1 or mono[used[0]] > 2:
+            continue
+        lo, hi = _range_of(used[0], atoms, nv)
+        e = mono[used[0]]
+        if e == 1:
+            top = k * hi if k > 0 and hi is not None else k * lo if k < 0 and lo is not None else None
+        else:
+            top = (Fraction(0) if k < 0 else k * max(lo * lo, hi * hi) if lo is not None and hi is not None else None)
+        if top is not None and top <= const:
+            return True
+    return False
+
+
 def cover(c: Embedded, constants: tuple[str, ...], assertions: tuple, reset: tuple[Fraction, ...] | None = None) -> Cover:
     """How the proved claim makes the query (its parsed SMT-LIB2) unsat, or why it does not.
 
@@ -531,6 +599,8 @@ def cover(c: Embedded, constants: tuple[str, ...], assertions: tuple, reset: tup
         def only_x(p: Poly) -> bool:
             return all(m[i] == 0 for m in p for i in range(nv) if i not in xvars)
         kept = [(p, rel) for p, rel in atoms if (only_x(p) if over_x else not uses_x(p))]
+        if _implied(premise, kept, nv):
+            continue  # follows from one atom and a variable's bounds, exactly
         used = sorted({i for p, _ in kept + [(premise, "")] for m in p for i in range(nv) if m[i]})
         lines = [f"(declare-fun {constants[i]} () Real)" for i in used]
         lines += [f"(assert ({rel} {_smt_over(p, constants)} 0.0))" for p, rel in kept]

@@ -32,9 +32,12 @@ def _embedded(certificate: dict, oid: str) -> dict:
 
 @pytest.mark.parametrize("name", ["ball_6d.json", "cassini_peanut.json"])
 def test_exact_certificates_re_verify(pair, tmp_path, name):
-    outcome = _run(pair, load(name), tmp_path)
+    certificate = load(name)
+    outcome = _run(pair, certificate, tmp_path)
     assert outcome.code == recheck.OK, outcome.findings
-    assert outcome.certified == 2  # erosion and latency safety, each by its exact certificate
+    embedded = [q for o in certificate["obligations"] for q in o["queries"] if q.get("certificate")]
+    assert len(embedded) >= 2  # erosion and latency safety at least (the SOS horizons add balls)
+    assert outcome.certified == len(embedded)  # each re-verified by its own exact check
 
 
 def test_every_committed_exact_certificate_passes_the_exact_check_and_covers_its_query():
@@ -95,9 +98,28 @@ def test_a_query_with_a_larger_radius_than_the_certificate_is_rejected(pair, tmp
     # the recorded query asks about |u| <= 1/4 while the certificate proves |u| <= 1/5
     certificate = load("ball_6d.json")
     query = _embedded(certificate, "erosion.soundness")
-    assert "(>= (/ 1.0 25.0) ?x17)" in query["smt2"]
-    query["smt2"] = query["smt2"].replace("(>= (/ 1.0 25.0) ?x17)", "(>= (/ 1.0 16.0) ?x17)")
+    bound = "(* u_pz u_pz)) (/ 1.0 25.0))"  # |u|^2 <= 1/25, as the SMT-LIB2 writer prints it
+    assert bound in query["smt2"]
+    query["smt2"] = query["smt2"].replace(bound, "(* u_pz u_pz)) (/ 1.0 16.0))", 1)
     outcome = _run(pair, resign(certificate), tmp_path)
     refuted = _findings(outcome, recheck.REFUTED)
     assert any(f.where.startswith("erosion.soundness") and "does not imply the claim's |u| <= 1/5" in f.message
                for f in refuted), refuted
+
+
+@pytest.mark.parametrize("atoms, rho2, implied", [
+    ([("d", ">="), ("2/5 - d", ">="), ("d**2/16 - u**2 - v**2", ">=")], "1/100", True),  # |u|^2 <= d^2/16 <= 1/100
+    ([("d", ">="), ("1/2 - d", ">="), ("d**2/16 - u**2 - v**2", ">=")], "1/100", False),  # d/4 up to 1/8 > 1/10
+    ([("2/5 - d", ">="), ("d**2/16 - u**2 - v**2", ">=")], "1/100", False),  # d unbounded below: d^2 unbounded
+    ([("1/25 - u**2 - v**2", ">")], "1/25", True),
+    ([("1/16 - u**2 - v**2", ">=")], "1/25", False),  # a larger ball than the claim's
+])
+def test_a_ball_premise_follows_from_one_atom_and_a_variables_bounds_exactly(atoms, rho2, implied):
+    """The exact shortcut before a residual query (`sos._implied`): sound both ways on the
+    shapes the writer emits (a ball of radius delta/k with delta in [0, rho'])."""
+    from cips_verify.kernel import reader, sos
+
+    names = ("u", "v", "d")
+    polys = [(reader.polynomial(p, names), rel) for p, rel in atoms]
+    premise = reader.polynomial(f"{rho2} - u**2 - v**2", names)
+    assert sos._implied(premise, polys, len(names)) is implied
