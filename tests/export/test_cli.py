@@ -81,10 +81,12 @@ def test_bad_usage_exits_3_with_one_line(argv, message, tmp_path, capsys):
 
 def test_an_invalid_spec_exits_3_with_its_location(tmp_path, capsys):
     spec = tmp_path / "bad.yaml"
-    spec.write_text((SPECS / "v2v_platoon.yaml").read_text().replace("- gap >= 3", "- gap > 3"))
+    text = (SPECS / "v2v_platoon.yaml").read_text()
+    line = text[:text.index("- gap >= 3")].count("\n") + 1  # where the spec has it, 1-based
+    spec.write_text(text.replace("- gap >= 3", "- gap > 3"))
     assert main([str(spec), "-o", str(tmp_path / "out")]) == 3
     err = capsys.readouterr().err.strip()
-    assert "bad.yaml:15:5:" in err and "strict" in err and len(err.splitlines()) == 1
+    assert f"bad.yaml:{line}:5:" in err and "strict" in err and len(err.splitlines()) == 1
 
 
 def test_the_top_level_command_delegates_with_the_same_exit_codes(tmp_path):
