@@ -15,7 +15,7 @@ from .nodes import _check_keys, _Context, _mapping, _optional, _required, _scala
 from .values import _constraints, _number
 
 COORDINATE_PATTERN = re.compile(r"[A-Za-z][A-Za-z0-9_]{0,31}")
-MAX_COORDINATES = 16
+MAX_COORDINATES = 64  # exact shapes (balls, boxes, halfspaces) erode in well under a second each at 64
 NORMS = ("euclidean", "max", "sum")
 
 
