@@ -11,6 +11,7 @@ import sympy
 
 from cips_verify.errors import Location, SpecError
 from cips_verify.names import Coordinate
+from cips_verify.spec.schema import MAX_COORDINATES
 from cips_verify.spec import (
     FORMAT_VERSION,
     H,
@@ -329,8 +330,8 @@ def test_top_level_shapes_are_explained() -> None:
         ("[a-b]", "not a valid coordinate name", "space.coordinates[0]"),
         ("[[a]]", "expected a single value", "space.coordinates[0]"),
         (
-            "[" + ", ".join(f"x{i}" for i in range(17)) + "]",
-            "more than the 16",
+            "[" + ", ".join(f"x{i}" for i in range(MAX_COORDINATES + 1)) + "]",
+            f"more than the {MAX_COORDINATES}",
             "space.coordinates",
         ),
     ],
