@@ -15,9 +15,9 @@ from __future__ import annotations
 import itertools
 import math
 from dataclasses import dataclass
+from fractions import Fraction
 
 import sympy
-from sympy.solvers.simplex import InfeasibleLPError, UnboundedLPError, lpmin
 
 PRECISION = 60  # digits used to order candidate roots (a hint; brackets are proved by z3)
 ZERO = sympy.Rational(1, 10**45)
@@ -226,12 +226,12 @@ def polyhedron_distance(norm, x0: tuple[sympy.Expr, ...], rows: list[Row]) -> sy
     A quadratic norm (x' M x) is minimised by enumerating active sets: the minimiser is the
     unique KKT point, M z = C_S' mu with mu >= 0, C_S (x0 + z) = b_S and every row feasible,
     for some set S of independent rows; then |z|^2 = mu . (b_S - C_S x0). A polyhedral norm
-    (max, sum) is a linear program over the unit ball's vertices V: min sum(nu) with nu >= 0 and
-    x0 + V nu in the polyhedron, solved by sympy's exact simplex (rational data only).
+    (max, sum) is a linear program in (y, t): the max norm min t with -t <= y_i - x0_i <= t,
+    the sum norm min sum(t_i) with -t_i <= y_i - x0_i <= t_i, solved by `linear_program`.
     """
     if norm.is_quadratic:
         return _quadratic_distance(norm.matrix, x0, rows)
-    return _polyhedral_distance(norm.unit_ball_vertices(), x0, rows)
+    return _polyhedral_distance(norm.kind, x0, rows)
 
 
 def _quadratic_distance(m: sympy.ImmutableMatrix, x0: tuple[sympy.Expr, ...], rows: list[Row]) -> sympy.Expr:
@@ -259,20 +259,118 @@ def _quadratic_distance(m: sympy.ImmutableMatrix, x0: tuple[sympy.Expr, ...], ro
     return sympy.oo
 
 
-def _polyhedral_distance(vertices, x0: tuple[sympy.Expr, ...], rows: list[Row]) -> sympy.Expr:
-    if vertices is None:
-        raise InexactDistance("the norm's unit ball has too many vertices for an exact linear program")
-    numbers = [v for normal, offset in rows for v in (*normal, offset)] + list(x0)
-    if not all(sympy.sympify(v).is_Rational for v in numbers):
-        raise InexactDistance("an irrational bound under a polyhedral norm is outside sympy's exact simplex")
-    nu = sympy.symbols(f"nu0:{len(vertices)}", real=True, cls=sympy.Dummy)
-    y = tuple(x + sum(n * v[i] for n, v in zip(nu, vertices)) for i, x in enumerate(x0))
-    constraints = [n >= 0 for n in nu] + [row_value(r, y) >= 0 for r in rows]
-    try:
-        value, _ = lpmin(sympy.Add(*nu), constraints)
-    except InfeasibleLPError:
-        return sympy.oo
-    return sympy.Rational(value)
+def _polyhedral_distance(kind: str, x0: tuple[sympy.Expr, ...], rows: list[Row]) -> sympy.Expr:
+    """The max- or sum-norm distance as a linear program over (y, t), t the bounds on |y_i - x0_i|."""
+    n = len(x0)
+    width = 1 if kind == "max" else n
+    lifted: list[Row] = [(tuple(normal) + (0,) * width, offset) for normal, offset in rows]
+    for i in range(n):
+        for sign in (1, -1):  # t_j - sign * (y_i - x0_i) >= 0
+            normal = [0] * (n + width)
+            normal[i] = -sign
+            normal[n + (0 if kind == "max" else i)] = 1
+            lifted.append((tuple(normal), sign * x0[i]))
+    status, value = linear_program((0,) * n + (1,) * width, lifted)
+    return sympy.oo if status == "infeasible" else value
+
+
+# -- exact linear programs: basic solutions with a primal-dual certificate -------------------------
+
+MAX_BASES = 20000  # candidate bases enumerated before an LP is refused as too large
+
+
+def _fraction(value: sympy.Expr) -> Fraction:
+    value = sympy.sympify(value)
+    if not value.is_Rational:
+        raise InexactDistance(f"{value} is irrational: exact linear programs take rational data only")
+    return Fraction(int(value.p), int(value.q))
+
+
+def _solve(matrix: list[list[Fraction]], rhs: list[Fraction]) -> list[Fraction] | None:
+    """One solution of matrix . z = rhs (free unknowns 0) by Gauss-Jordan elimination, or None."""
+    rows = [list(r) + [b] for r, b in zip(matrix, rhs)]
+    width = len(matrix[0]) if matrix else 0
+    pivots: list[int] = []
+    for col in range(width):
+        pick = next((i for i in range(len(pivots), len(rows)) if rows[i][col] != 0), None)
+        if pick is None:
+            continue
+        top = len(pivots)
+        rows[top], rows[pick] = rows[pick], rows[top]
+        lead = rows[top][col]
+        rows[top] = [v / lead for v in rows[top]]
+        for i, other in enumerate(rows):
+            if i != top and other[col] != 0:
+                k = other[col]
+                rows[i] = [a - k * b for a, b in zip(other, rows[top])]
+        pivots.append(col)
+    if any(all(v == 0 for v in r[:-1]) and r[-1] != 0 for r in rows):
+        return None
+    z = [Fraction(0)] * width
+    for i, col in enumerate(pivots):
+        z[col] = rows[i][-1]
+    return z
+
+
+def _row_rank(matrix: list[list[Fraction]]) -> int:
+    rows = [list(r) for r in matrix]
+    rank = 0
+    for col in range(len(rows[0]) if rows else 0):
+        pick = next((i for i in range(rank, len(rows)) if rows[i][col] != 0), None)
+        if pick is None:
+            continue
+        rows[rank], rows[pick] = rows[pick], rows[rank]
+        for i in range(rank + 1, len(rows)):
+            k = rows[i][col] / rows[rank][col]
+            rows[i] = [a - k * b for a, b in zip(rows[i], rows[rank])]
+        rank += 1
+    return rank
+
+
+def linear_program(cost: tuple[sympy.Expr, ...], rows: list[Row]) -> tuple[str, sympy.Rational | None]:
+    """min cost . y over {y : normal . y + offset >= 0 for every row}, exactly: ("optimal", value),
+    ("unbounded", None) or ("infeasible", None); rational data only.
+
+    Every basis (rank(A) independent rows S) gives a primal candidate (A_S y = -offset_S) and a
+    dual one (A_S' lambda = cost, lambda >= 0 being the dual's feasibility). A non-empty
+    polyhedron holds every point of one of its minimal faces, so no feasible primal candidate
+    means infeasible; a pointed dual has a basic feasible solution when it has any, so none means
+    unbounded. An optimum is reported only with its certificate: a feasible y and a feasible
+    lambda of equal value (weak duality makes both optimal), checked exactly; a mismatch, which
+    would be a bug here, raises instead of returning a number. Replaces sympy's `lpmin`, which
+    (sympy 1.14) answers some of these small LPs wrongly (tests/unit/test_linear_program.py).
+    """
+    a = [[_fraction(v) for v in normal] for normal, _ in rows]
+    b = [-_fraction(offset) for _, offset in rows]
+    c = [_fraction(v) for v in cost]
+    n = len(c)
+    if not rows:
+        return ("optimal", sympy.Integer(0)) if all(v == 0 for v in c) else ("unbounded", None)
+    k = _row_rank(a)
+    if math.comb(len(rows), k) > MAX_BASES:
+        raise InexactDistance(f"a linear program with {len(rows)} rows in {n} unknowns is too large to solve exactly here")
+    best: Fraction | None = None
+    dual: Fraction | None = None
+    for basis in itertools.combinations(range(len(rows)), k):
+        sub = [a[i] for i in basis]
+        if k and _row_rank(sub) < k:
+            continue
+        y = _solve(sub, [b[i] for i in basis]) if k else [Fraction(0)] * n
+        if y is not None and all(sum(p * q for p, q in zip(row, y)) >= rhs for row, rhs in zip(a, b)):
+            value = sum(p * q for p, q in zip(c, y))
+            best = value if best is None else min(best, value)
+        transposed = [[sub[j][i] for j in range(k)] for i in range(n)]
+        lam = _solve(transposed, c) if k else ([] if all(v == 0 for v in c) else None)
+        if lam is not None and all(v >= 0 for v in lam):
+            value = sum(v * b[i] for v, i in zip(lam, basis))
+            dual = value if dual is None else max(dual, value)
+    if best is None:
+        return "infeasible", None
+    if dual is None:
+        return "unbounded", None
+    if best != dual:
+        raise InexactDistance(f"the linear program's primal value {best} and dual value {dual} differ (a bug here)")
+    return "optimal", sympy.Rational(best.numerator, best.denominator)
 
 
 def row_value(row: Row, point: tuple[sympy.Expr, ...]) -> sympy.Expr:
@@ -285,15 +383,7 @@ def meets_open(rows: list[Row], strict: Row) -> bool:
     {rows} n {strict <= 0} (a convex set meeting an open halfspace), so distances to the closed
     set are distances to the open one."""
     normal, offset = strict
-    if not all(sympy.sympify(v).is_Rational for r in rows for v in (*r[0], r[1])) or not all(
-            sympy.sympify(a).is_Rational for a in normal):
-        raise InexactDistance("a domain or normal with irrational coefficients")
-    y = sympy.symbols(f"y0:{len(normal)}", real=True, cls=sympy.Dummy)
-    objective = sum(a * v for a, v in zip(normal, y))
-    try:
-        low, _ = lpmin(objective, [row_value(r, y) >= 0 for r in rows])
-    except UnboundedLPError:
-        return True
-    except InfeasibleLPError:
-        return False
+    status, low = linear_program(normal, rows)
+    if status != "optimal":
+        return status == "unbounded"
     return exact_sign(low + offset) < 0
