@@ -82,12 +82,15 @@ def _horizon(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing | Undet
     """
     if model.reset_point is None:
         return Undetermined("horizons from a reset set are not computed")
+    if model.domain and isinstance(piece.shape, Halfspace):
+        try:
+            return _domain_horizon(model, piece, offset)
+        except InexactDistance as why:
+            return Undetermined(f"the horizon of '{piece.constraint.text}' inside the domain: {why}")
     free = _free_horizon(model, piece, offset)
     if not model.domain or isinstance(free, Undetermined) or free.infinite:
         return free  # the domain only removes reachable points: an infinite horizon stays so
     try:
-        if isinstance(piece.shape, Halfspace):
-            return _domain_horizon(model, piece, offset)
         if _ball_inside_domain(model, piece.modulus(free.exact)):
             return free
     except InexactDistance as why:
@@ -124,17 +127,28 @@ def _rows(model: Model, exprs: tuple[sympy.Expr, ...]) -> list[Row]:
 
 
 def _domain_horizon(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing:
-    """A halfspace piece inside the domain: d = the distance from the reset to
-    domain n {eroded constraint <= 0}, exactly (a polyhedron), if the open part is non-empty."""
+    """A halfspace piece g >= 0 inside the domain D. Reachable sets compose in the convex D
+    ({y in D : |y - x0| <= a + b} is the b-neighbourhood in D of the a-one), so the worst case
+    can leave the piece's robust region by time s iff some point of P = D n {g <= 0} is within
+    offset + w(s) of the reset: s = sup{s : w(s) <= dist(x0, P) - offset}, with P's distance
+    exact (a polyhedron), and P taken as the closure of D n {g < 0} only when that is non-empty.
+    That is the relative erosion (model.erosion.erode_in_domain); where the piece keeps the
+    smaller R^n erosion (`exact=False`), its own region's exit is computed instead, so that the
+    horizon is the one of the region reported.
+    """
     domain = _rows(model, model.domain)
+    if piece.erosion.exact:
+        rows, reach = _rows(model, (piece.expr,)), offset
+    else:
+        rows, reach = _rows(model, tuple(e for e in piece.eroded(offset) if e.free_symbols)), sympy.Integer(0)
     distance = sympy.oo
-    for row in _rows(model, tuple(e for e in piece.eroded(offset) if e.free_symbols)):
+    for row in rows:
         if meets_open(domain, row):
             flipped = (tuple(-a for a in row[0]), -row[1])
             distance = sympy.Min(distance, polyhedron_distance(model.norm, model.reset_point, [*domain, flipped]))
     if distance == sympy.oo:
         return INFINITE
-    found = first_crossing(sympy.expand(distance - piece.modulus(S)), S)
+    found = first_crossing(sympy.expand(distance - reach - piece.modulus(S)), S)
     if found is None:
         raise InexactDistance("the modulus is outside the exact class")
     return found

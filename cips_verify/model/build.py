@@ -13,7 +13,7 @@ import sympy
 
 from ..errors import SpecError
 from ..spec.types import Spec
-from .erosion import erode
+from .erosion import erode_in_domain
 from .model import R, Model, Piece
 from .norms import Norm, is_positive_definite
 from .shapes import Halfspace, classify
@@ -21,6 +21,11 @@ from .shapes import Halfspace, classify
 
 def rational(value: Fraction) -> sympy.Rational:
     return sympy.Rational(value.numerator, value.denominator)
+
+
+def _row(expr: sympy.Expr, symbols: tuple[sympy.Symbol, ...]) -> tuple[tuple[sympy.Expr, ...], sympy.Expr]:
+    shape = classify(expr, symbols)
+    return shape.normal, shape.offset
 
 
 def build(spec: Spec) -> Model:
@@ -44,6 +49,7 @@ def build(spec: Spec) -> Model:
                 "Write bounds such as 'e >= 0'",
             )
         domain.append(c.expr)
+    rows = tuple(_row(d, symbols) for d in domain)
     pieces = []
     for index, entry in enumerate(spec.admissible):
         c = entry.constraint
@@ -63,7 +69,7 @@ def build(spec: Spec) -> Model:
                 "Add a top-level 'drift: {lipschitz: ...}' or give this entry its own drift",
             )
         shape = classify(c.expr, symbols)
-        pieces.append(Piece(index, c, shape, drift, erode(shape, norm, symbols, R)))
+        pieces.append(Piece(index, c, shape, drift, erode_in_domain(shape, norm, symbols, R, rows)))
     dt = rational(spec.timing.sample_period)
     latency = rational(spec.timing.latency)
     effective = latency

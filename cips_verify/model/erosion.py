@@ -6,6 +6,11 @@ Keeping r symbolic lets one formula serve three purposes: the robust region (r =
 the worst-case horizon from a reset point (the first r at which the point leaves the eroded
 set is its distance to the complement) and the sampled horizon (erosion composes: eroding by
 a then by b is eroding by a + b in a normed space).
+
+Inside a domain D (ERRATA: interior and boundary relative to the space) the erosion of a
+halfspace {g >= 0} is {x in D : every y in D with |y - x| <= r has g(y) >= 0}, i.e.
+dist(x, D n {g <= 0}) >= r; `erode_in_domain` computes it exactly where it can (see there)
+and otherwise keeps the R^n erosion, a sound under-approximation marked `exact=False`.
 """
 
 from __future__ import annotations
@@ -24,6 +29,7 @@ class Erosion:
 
     constraints: tuple[sympy.Expr, ...]
     method: str
+    exact: bool = True  # False: a sound under-approximation of the erosion relative to the domain
 
 
 @dataclass(frozen=True, slots=True)
@@ -40,6 +46,91 @@ def erode(shape: Shape, norm: Norm, symbols: tuple[sympy.Symbol, ...], r: sympy.
         value = sum((a * x for a, x in zip(shape.normal, symbols)), shape.offset)
         return Erosion((value - r * norm.dual(shape.normal),), f"halfspace, face moved by r*|a|_* ({norm.kind})")
     return _erode_ellipsoid(shape, norm, symbols, r)
+
+
+Row = tuple[tuple[sympy.Expr, ...], sympy.Expr]  # normal . x + offset >= 0
+
+
+def erode_in_domain(shape: Shape, norm: Norm, symbols: tuple[sympy.Symbol, ...], r: sympy.Expr,
+                    domain: tuple[Row, ...]) -> Erosion | NotExact:
+    """The erosion relative to the polyhedral domain D (rational rows; ERRATA semantics).
+
+    For a halfspace g = a.x + b >= 0, with P = D n {g <= 0}:
+      - D n {g < 0} empty: the certificate can never violate g inside the space, nothing
+        erodes (no constraint);
+      - a unit vector u with a.u = -|a|_* (the face's nearest direction) that D recedes along
+        (d_j . u >= 0 for every domain row): from x in D the path x + t u stays in D and meets
+        {g = 0} at distance g(x)/|a|_*, so the R^n rule g - r |a|_* >= 0 is exact;
+      - in 2-D under a quadratic norm, F = D n {g = 0} is a segment or ray p0 + t w, t in
+        [t_lo, t_hi], of the line {g = 0}; for x in D with g(x) >= 0 the nearest point of P lies
+        on F (the segment from x to P crosses F inside the convex D), and |x - (p0 + t w)|^2 =
+        dist(x, line)^2 + (t - t(x))^2 |w|^2 (M-orthogonal parts, t(x) the projection's
+        parameter). So dist(x, P) >= r iff g - r|a|_* >= 0, or t(x) <= t_lo and |x - v_lo| >= r
+        (the end v_lo is nearest), or t(x) >= t_hi and |x - v_hi| >= r: one Max/Min constraint.
+    Anything else keeps the R^n erosion, sound but smaller: `exact=False`, so nothing is refuted
+    from it.
+    """
+    free = erode(shape, norm, symbols, r)
+    if not domain or not isinstance(shape, Halfspace) or isinstance(free, NotExact):
+        return free
+    from ..horizon import linear_program
+
+    status, low = linear_program(shape.normal, list(domain))
+    if status == "infeasible" or (status == "optimal" and low + shape.offset >= 0):
+        return Erosion((), "never violated inside the domain: nothing to erode")
+    if _recedes(norm, shape.normal, domain):
+        return Erosion(free.constraints, free.method + "; exact in the domain (it recedes along the face's normal)")
+    if len(symbols) == 2 and norm.is_quadratic:
+        relative = _planar_relative(shape, norm, symbols, r, domain)
+        if relative is not None:
+            return Erosion((relative,), "halfspace cut by the domain: face moved by r*|a|_*, and r around the face's ends in the domain")
+    return Erosion(free.constraints, free.method + "; the R^n erosion, smaller than the one relative to the domain", exact=False)
+
+
+def _recedes(norm: Norm, a: tuple[sympy.Expr, ...], domain: tuple[Row, ...]) -> bool:
+    """Whether some nearest direction u of the face (a.u = -|a|_* |u|) is a recession direction of D."""
+    n = len(a)
+    if norm.is_quadratic:
+        candidates = [tuple(-v for v in norm.matrix.inv() * sympy.Matrix(a))]
+    elif norm.kind == "max":
+        candidates = [tuple(-sympy.sign(v) for v in a)]
+    else:
+        top = max(abs(v) for v in a)
+        candidates = [tuple(-sympy.sign(a[i]) if j == i else 0 for j in range(n)) for i in range(n) if abs(a[i]) == top]
+    return any(all(sympy.expand(sum(d * u for d, u in zip(normal, c))) >= 0 for normal, _ in domain) for c in candidates)
+
+
+def _planar_relative(shape: Halfspace, norm: Norm, symbols: tuple[sympy.Symbol, ...], r: sympy.Expr,
+                     domain: tuple[Row, ...]) -> sympy.Expr | None:
+    m = norm.matrix
+    a = sympy.Matrix(shape.normal)
+    x = sympy.Matrix(symbols)
+    g = (a.T * x)[0, 0] + shape.offset
+    w = sympy.Matrix([-a[1], a[0]])
+    p0 = -shape.offset * a / (a.T * a)[0, 0]
+    steep = m.inv() * a
+    dual = (a.T * steep)[0, 0]
+    projection = x - g / dual * steep
+    t_of_x = sympy.expand((w.T * m * (projection - p0))[0, 0] / (w.T * m * w)[0, 0])
+    lows, highs = [], []
+    for normal, offset in domain:
+        d = sympy.Matrix(normal)
+        slope, rest = (d.T * w)[0, 0], (d.T * p0)[0, 0] + offset
+        if slope > 0:
+            lows.append(-rest / slope)
+        elif slope < 0:
+            highs.append(-rest / slope)
+        elif rest < 0:
+            return None  # the line misses the domain
+    options = [g - r * sympy.sqrt(dual)]
+    for ends, sign in ((lows, 1), (highs, -1)):
+        if ends:
+            t_end = max(ends) if sign == 1 else min(ends)
+            v = p0 + t_end * w
+            options.append(sympy.Min(sign * (t_end - t_of_x), g, sympy.expand(norm.quadratic(tuple(x - v))) - r**2))
+    if lows and highs and max(lows) > min(highs):
+        return None
+    return sympy.Max(*options) if len(options) > 1 else options[0]
 
 
 def _erode_ellipsoid(shape: Ellipsoid, norm: Norm, symbols: tuple[sympy.Symbol, ...], r: sympy.Expr) -> Erosion | NotExact:

@@ -92,7 +92,8 @@ def check_interior(ctx: Context) -> Result:
             values = model_values(outcome.answers[0], x)
             point = ", ".join(f"{s.name} = {show(values.get(s, sympy.Integer(0)))}" for s in x)
             return result(INTERIOR, outcome, Verdict.PROVED, f"e.g. {point} is an interior point")
-        exact = not any(isinstance(p.erosion, NotExact) for p in model.pieces)
+        # exact rules relative to the domain: only then is the robust region A (-) r itself
+        exact = not any(isinstance(p.erosion, NotExact) or not p.erosion.exact for p in model.pieces)
         if outcome.verdict is Verdict.REFUTED and exact:  # exact rules: the robust region is A (-) r itself
             radii = ", ".join(sorted({show(r) for r in q.radii}))
             return absence(INTERIOR, outcome,
@@ -108,8 +109,8 @@ def check_interior(ctx: Context) -> Result:
     if outcome is None:
         why = "no exact robust region (needs SOS under-approximation)"
     elif outcome.verdict is Verdict.REFUTED:
-        why = ("the SOS inner set has no interior point, but it under-approximates A (-) r, "
-               "so this refutes nothing about A (-) r itself")
+        why = ("the robust region we computed (an SOS inner set, or the R^n erosion inside the domain) has no "
+               "interior point, but it under-approximates A (-) r, so this refutes nothing about A (-) r itself")
     else:
         why = "could not decide whether the robust region has interior"
     if model.reset_point is not None:

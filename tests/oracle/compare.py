@@ -239,23 +239,11 @@ def _region(spec: OSpec, t: Truth, region: tuple[sympy.Expr, ...]) -> list[Disag
     return out
 
 
-KNOWN_OPEN = {
+KNOWN_OPEN: dict[str, str] = {
     # class -> regression case under tests/oracle/cases (its strict xfail flips when fixed)
-    "domain_erosion": "domain_relative_erosion, domain_unreachable_constraint",
 }
-# In a domain the checker erodes A in R^n, not relative to the domain (ERRATA: interior and
-# boundary relative to the space): its robust region is sound but smaller than A (-) r, so
-# tau_dt and the time between requests come out early, and Axiom 1, L_reg <= tau_dt or the
-# region's interior can be denied when they hold (erosion.interior is even REFUTED when a
-# constraint the space can never violate is eroded to nothing). These are the disagreements
-# that follow from that one cause.
-_DOMAIN_EROSION = {"quantity:tau_dt", "quantity:min_inter_request", "robust_region:maximal",
-                   "verdict:regeneration.latency", "verdict:regeneration.axiom", "verdict:erosion.interior",
-                   "verdict:horizon.sampled"}
 
 
 def known_open(spec: OSpec, d: Disagreement) -> str | None:
     """The known-open class a disagreement belongs to, or None if it is new."""
-    if spec.domain and d.kind in _DOMAIN_EROSION:
-        return "domain_erosion"
     return None
