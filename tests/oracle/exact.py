@@ -16,9 +16,10 @@ import sympy
 
 Number = Fraction | int | sympy.Expr
 _X = sympy.Symbol("x_oracle_sign")
-# what the checker's exact strings may contain: numbers, arithmetic, sqrt and root objects
+# what the checker's exact strings may contain: numbers, arithmetic, sqrt, root objects, and Max/Min
+# (a halfspace eroded relative to a domain is one Max/Min constraint)
 _EXACT_TEXT = re.compile(r"[0-9+\-*/(). ,a-zA-Z_]*")
-_EXACT_NAMES = {"sqrt": sympy.sqrt, "CRootOf": sympy.CRootOf, "Rational": sympy.Rational, "oo": sympy.oo}
+_EXACT_NAMES = {"sqrt": sympy.sqrt, "Max": sympy.Max, "Min": sympy.Min, "CRootOf": sympy.CRootOf, "Rational": sympy.Rational, "oo": sympy.oo}
 
 
 def Q(value: Number) -> sympy.Expr:
