@@ -59,6 +59,7 @@ def test_wp_proves_every_contract_and_runtime_error_goal(name, real, why3_config
     p = plan_of(name, real)
     header = write(p, tmp_path) / f"{p.names.prefix}.h"
     proved, goals = wp(header, why3_config)
+    print(f"{name} ({real}): WP proved {proved} of {goals} goals")  # the README's figures (pytest -rP)
     # at least: each function's assigns, the engine's ensures, the accesses through state
     assert goals >= 10 + len(p.tests)
     assert proved == goals, f"{name} ({real}): WP proved {proved} of {goals} goals"
