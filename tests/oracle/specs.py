@@ -134,7 +134,8 @@ def _scalar(value: object) -> str:
 def text(spec: OSpec, name: str = "oracle-case") -> str:
     """The spec in the README's format (block YAML, constraints as double-quoted strings)."""
     c = spec.coords
-    lines = ["cips: 1", f"name: {name}", "space:", f"  coordinates: [{', '.join(c)}]"]
+    names = [json.dumps(x) for x in c]  # quoted: YAML would read a coordinate named false as a boolean
+    lines = ["cips: 1", f"name: {name}", "space:", f"  coordinates: [{', '.join(names)}]"]
     if spec.norm.kind == "weighted":
         rows = ", ".join("[" + ", ".join(number(v) for v in row) + "]" for row in spec.norm.matrix or ())
         lines.append(f"  norm: {{weighted: [{rows}]}}")
@@ -154,7 +155,7 @@ def text(spec: OSpec, name: str = "oracle-case") -> str:
         lines.append(f"drift: {{lipschitz: {number(spec.lipschitz)}}}")
     lines += ["timing:", f"  sample_period: {number(spec.dt)}", f"  latency: {number(spec.latency)}",
               f"  takes_effect: {spec.takes_effect}", "regeneration:",
-              "  reset: {" + ", ".join(f"{x}: {number(v)}" for x, v in zip(c, spec.reset)) + "}",
+              "  reset: {" + ", ".join(f"{x}: {number(v)}" for x, v in zip(names, spec.reset)) + "}",
               f"window: {number(spec.window)}"]
     if spec.claim_region is not None or spec.claim_trigger is not None:
         lines.append("claims:")

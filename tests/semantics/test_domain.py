@@ -58,7 +58,13 @@ def test_half_plane_in_a_domain_every_norm(norm, takes_effect, run_check, spec_t
     report = run_check(spec_text(**PLANE, norm=norm_spec(norm), takes_effect=takes_effect))
     q = report.quantities
     assert q.tau_star.crossing.exact == 1
-    robust_distance = 1 - sympy.Rational(1, 5) * NORMS[norm]
+    # relative to the domain, the nearest point of D outside A is the corner (0, 1), at distance 1
+    # in every one of these norms, so the robust region is left at 1 - r = 4/5. Under the max norm
+    # the corner rule (quadratic norms) does not apply: the R^n erosion, 1 - r * |(-1, 1)|_* = 3/5,
+    # is kept as a sound under-approximation (flagged inexact, so it refutes nothing).
+    r = sympy.Rational(1, 5)
+    robust_distance = 1 - r * NORMS[norm] if norm == "max" else 1 - r
+    assert robust_distance <= 1 - r
     assert sympy.simplify(q.tau_robust.crossing.exact - robust_distance) == 0
     dt = sympy.Rational(1, 10)
     assert q.tau_dt == dt * (sympy.floor(robust_distance / dt) + 1)
