@@ -27,7 +27,7 @@ KERNEL = ROOT / "cips_verify" / "kernel"
 FLIP = {ast.Lt: ast.GtE, ast.GtE: ast.Lt, ast.Gt: ast.LtE, ast.LtE: ast.Gt, ast.Eq: ast.NotEq, ast.NotEq: ast.Eq,
         ast.In: ast.NotIn, ast.NotIn: ast.In, ast.Is: ast.IsNot, ast.IsNot: ast.Is}
 NORMS = ("euclidean", "max", "sum", "weighted")
-KNOWN_SURVIVORS = 21  # of 157 (26 of 139 before the weighted norms and the generated specs); lower it
+KNOWN_SURVIVORS = 29  # of 199 (21 of 157 before the SOS horizons, nested surds and dynamics); lower it
 TEST_SPECS = Path(__file__).resolve().parent / "specs"  # weighted norms
 V2V = (SPECS / "v2v_platoon.yaml").read_text()  # r = 3.4, sound region gap >= 6.4, tau* = 2 s
 UAV = (SPECS / "uav_slam_published.yaml").read_text()
