@@ -135,7 +135,7 @@ def test_a_solver_disagreement_is_an_error_never_a_pass(tmp_path, monkeypatch):
     liar = solvers.Pair()  # its workers fork after the patch
     outcome = recheck.Outcome("v2v_platoon.json")
     try:
-        recheck._query(liar, ob, j, query, 20.0, outcome)
+        recheck._query(liar, ob, j, query, 20.0, outcome, (Fraction(20),))  # the spec's reset gap = 20
     finally:
         liar.close()
     assert outcome.code == recheck.UNDECIDED and outcome.solved == 0
