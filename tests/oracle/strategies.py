@@ -211,7 +211,10 @@ def domain_specs(draw) -> OSpec:
         a = draw(normals(n)) if n > 1 else (F(draw(st.sampled_from([1, -1]))),)
         slack = draw(st.sampled_from([F(0), F(0), F(1, 2), F(1)]))
         domain.append(Half(a, slack - sum(v * x for v, x in zip(a, reset))))
-    if len(domain) == 2:  # a domain with interior: not two opposite faces through the reset
+    if len(domain) == 2:  # a domain with interior: not two opposite faces (a2 = -c a1, c > 0) that meet
         (d1, d2) = domain
-        assume(not (all(p == -q for p, q in zip(d1.a, d2.a)) and d1.b + d2.b <= 0))
+        k = next(i for i, v in enumerate(d1.a) if v != 0)
+        c = -d2.a[k] / d1.a[k]
+        opposite = c > 0 and all(q == -c * p for p, q in zip(d1.a, d2.a))
+        assume(not (opposite and c * d1.b + d2.b <= 0))  # a1.x + b1 >= 0 and a2.x + b2 >= 0
     return draw(_base(n, draw(polytope(n, reset, general=1)), draw(norms(n)), reset, tuple(domain)))
