@@ -156,7 +156,7 @@ def _roots(expr: sympy.Expr, u: sympy.Symbol) -> list[sympy.Expr] | None:
     else:
         try:
             algebraic = sympy.Poly(expr, u, extension=True)
-        except (sympy.PolynomialError, NotImplementedError):
+        except (sympy.PolynomialError, NotImplementedError):  # no exact roots: the caller reports unknown
             return None
         if not algebraic.domain.is_AlgebraicField:
             return None
@@ -280,7 +280,7 @@ MAX_BASES = 20000  # candidate bases enumerated before an LP is refused as too l
 
 
 def _fraction(value: sympy.Expr) -> Fraction:
-    value = sympy.sympify(value)
+    value = sympy.sympify(value, strict=True)  # internal LP data (numbers we built), never a user string
     if not value.is_Rational:
         raise InexactDistance(f"{value} is irrational: exact linear programs take rational data only")
     return Fraction(int(value.p), int(value.q))

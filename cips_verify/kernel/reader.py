@@ -227,6 +227,8 @@ def _drift(drift: object) -> tuple | None:
 
 def read(text: str) -> Spec:
     """The spec's text as the kernel reads it (raises Unsupported or ValueError on what it cannot)."""
+    # BaseLoader constructs no objects (no tags, no Python types): every scalar stays a string,
+    # which the kernel reads with its own exact number and expression parsers
     data = yaml.load(text, Loader=yaml.BaseLoader)
     if not isinstance(data, dict):
         raise Unsupported("the spec is not a mapping")

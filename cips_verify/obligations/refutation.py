@@ -99,7 +99,7 @@ def sign(value: sympy.Expr) -> int | None:
             return 0
         approx = v.evalf(30, strict=True)
     except (NotImplementedError, ValueError, ArithmeticError, sympy.polys.polyerrors.BasePolynomialError):
-        return None
+        return None  # sign not decided exactly: no witness, so the verdict is unknown, never refuted
     if not approx.is_Float:
         return None
     return 1 if approx > 0 else -1

@@ -38,7 +38,7 @@ def exact_distance(g: sympy.Expr, symbols: tuple[sympy.Symbol, ...], point: tupl
         first = sympy.resultant(sympy.expand(g), square, y)
         second = sympy.resultant(cross, square, y)
         eliminated = sympy.expand(sympy.resultant(first, second, x))
-    except (sympy.PolynomialError, NotImplementedError):
+    except (sympy.PolynomialError, NotImplementedError):  # no exact value: the certified SOS bracket stands
         return None
     if eliminated == 0 or not eliminated.has(d):
         return None
