@@ -208,10 +208,12 @@ def _json(data: dict) -> str:
     return json.dumps(data, indent=2, sort_keys=True) + "\n"
 
 
-def check(spec: SpecSource, *, timeout: float = 10.0, source: str = "<string>") -> Report:
+def check(spec: SpecSource, *, timeout: float = 10.0, source: str = "<string>", volume: bool = False) -> Report:
     """Prove every obligation of a spec, as `cips-verify check SPEC --timeout TIMEOUT`.
 
-    `timeout` is each obligation's budget in seconds, shared by its queries.
+    `timeout` is each obligation's budget in seconds, shared by its queries. `volume=True`, as
+    `--volume`, also estimates each SOS inner set's volume ratio (a statistic shown in the
+    `erosion.sos` summary, not evidence; off by default, since it samples for seconds).
 
     >>> import cips_verify
     >>> report = cips_verify.check("specs/uav_slam.yaml")
@@ -229,7 +231,7 @@ def check(spec: SpecSource, *, timeout: float = 10.0, source: str = "<string>") 
     loaded = read(spec, source)
     backend = Z3Backend()
     try:
-        return Report(pipeline.check(loaded, backend, float(timeout)))
+        return Report(pipeline.check(loaded, backend, float(timeout), volume=volume))
     finally:
         backend.close()
 

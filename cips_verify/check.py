@@ -63,10 +63,13 @@ def require_feasible(model: Model, q: Quantities) -> None:
         )
 
 
-def check(spec: Spec, backend: Backend, timeout_s: float, progress: Callable[[Result], None] | None = None) -> Report:
+def check(spec: Spec, backend: Backend, timeout_s: float, progress: Callable[[Result], None] | None = None, *,
+          volume: bool = False) -> Report:
+    """Every obligation of `spec`, each within `timeout_s`; `volume` also measures what is not
+    evidence (the SOS inner sets' volume ratios, issue 12), which no verdict rests on."""
     start = time.monotonic()
     model = build(spec)
     quantities = derive(model)
     require_feasible(model, quantities)
-    results = run_all(Context(model, quantities, backend, timeout_s), progress)
+    results = run_all(Context(model, quantities, backend, timeout_s, volume), progress)
     return Report(spec, model, quantities, tuple(results), time.monotonic() - start)

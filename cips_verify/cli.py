@@ -1,7 +1,7 @@
 """The `cips-verify` command line.
 
     cips-verify [--debug] check SPEC_OR_DIR... [--format text|json|junit|sarif|html] [--output FILE]
-                      [--timeout S] [--jobs N] [--progress] [--certificate FILE | --certificates [DIR]]
+                      [--timeout S] [--jobs N] [--progress] [--volume] [--certificate FILE | --certificates [DIR]]
                       [--fail-on unknown|refuted | --expect MANIFEST]
     cips-verify recheck CERTIFICATE... [--timeout S] [--root DIR] [--expect MANIFEST] [--spec SPEC]
     cips-verify prove [--timeout S] [--write-smt2 DIR] [--only ID]
@@ -57,6 +57,8 @@ def _parser() -> argparse.ArgumentParser:
     check.add_argument("--no-timings", action="store_true", help="omit seconds from the text report")
     check.add_argument("--jobs", "-j", type=int, default=1, help="check specs in N parallel processes (default 1)")
     check.add_argument("--progress", action="store_true", help="show progress on stderr (default: when it is a terminal)")
+    check.add_argument("--volume", action="store_true",
+                       help="also estimate each SOS inner set's volume ratio (Monte Carlo, seconds; a statistic, not evidence)")
     where = check.add_mutually_exclusive_group()
     where.add_argument("--certificate", metavar="FILE", help="write the certificate of the (one) spec to FILE")
     where.add_argument("--certificates", metavar="DIR", nargs="?", const="certificates",
@@ -185,7 +187,7 @@ def _run(args: argparse.Namespace, files: list[Path], certificates: dict[Path, P
     listener = runner.Listener(lambda path, name: screen.header(str(path), name), screen.obligation) if screen else runner.Listener()
     progress = args.progress or sys.stderr.isatty()
     outcomes, codes, start = [], [], time.monotonic()
-    for n, done in enumerate(runner.run(files, args.timeout, args.jobs, listener), 1):
+    for n, done in enumerate(runner.run(files, args.timeout, args.jobs, listener, volume=args.volume), 1):
         outcomes.append(done.outcome)
         codes.append(_spec_code(done, args, manifest))
         if done.report is None:

@@ -63,11 +63,11 @@ def internal(path: Path, exc: BaseException) -> Checked:
     return Checked(path, None, Unchecked(str(path), message, ExitCode.INTERNAL), traceback.format_exc())
 
 
-def _one(path: Path, backend: Z3Backend, timeout_s: float, listener: Listener) -> Checked:
+def _one(path: Path, backend: Z3Backend, timeout_s: float, listener: Listener, volume: bool) -> Checked:
     try:
         spec = load_spec(path)
         listener.started(path, spec.name)
-        return Checked(path, check(spec, backend, timeout_s, listener.obligation))
+        return Checked(path, check(spec, backend, timeout_s, listener.obligation, volume=volume))
     except SolverError as exc:  # a formula we built that the solver cannot take: ours, not the spec's
         return internal(path, exc)
     except CipsError as exc:
@@ -76,26 +76,27 @@ def _one(path: Path, backend: Z3Backend, timeout_s: float, listener: Listener) -
         return internal(path, exc)
 
 
-def _isolated(path: Path, timeout_s: float) -> Checked:
+def _isolated(path: Path, timeout_s: float, volume: bool) -> Checked:
     backend = Z3Backend()
     try:
-        return _one(path, backend, timeout_s, Listener())
+        return _one(path, backend, timeout_s, Listener(), volume)
     finally:
         backend.close()
 
 
-def run(files: list[Path], timeout_s: float, jobs: int, listener: Listener) -> Iterator[Checked]:
+def run(files: list[Path], timeout_s: float, jobs: int, listener: Listener, *, volume: bool = False) -> Iterator[Checked]:
+    """Each spec's `Checked`, in input order; `volume` as `check.check`'s (`check --volume`)."""
     if jobs == 1:
         backend = Z3Backend()
         try:
             for path in files:
-                yield _one(path, backend, timeout_s, listener)
+                yield _one(path, backend, timeout_s, listener, volume)
         finally:
             backend.close()
         return
     workers = min(jobs, len(files))
     with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("fork")) as pool:
-        futures = [pool.submit(_isolated, path, timeout_s) for path in files]
+        futures = [pool.submit(_isolated, path, timeout_s, volume) for path in files]
         for path, future in zip(files, futures):
             try:
                 done = future.result()

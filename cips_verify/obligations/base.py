@@ -1,9 +1,15 @@
-"""Labelled obligations and their results.
+"""Labelled obligations and their results, and the one road every decision takes.
 
 Every obligation has a stable id (`erosion.soundness`), the paper result it discharges, the
 ERRATA item that corrects it, and the machine-checked theorem in proofs/ that justifies the
 step from "these queries are UNSAT" to "the runtime is safe". Its verdict is one of four:
 only `proved` counts; `unknown` (timeouts included) and `error` are never a pass.
+
+Every query an obligation asks goes through the `Backend` protocol and is charged against the
+obligation's `Budget` (`ask`; `discharge` for a list), follow-ups for a clearer counterexample
+included, so `--timeout` bounds the whole obligation. Every query kept as evidence is recorded
+one way (`sent`, or `decided` for an exact check that needed no solver), with the SMT-LIB2 text
+of its formula, so a certificate lists what was shown whichever way it was decided.
 """
 
 from __future__ import annotations
@@ -14,6 +20,7 @@ from enum import StrEnum
 from typing import TYPE_CHECKING
 
 from ..backends.base import Answer, Backend, Query
+from ..backends.z3_translate import smt2
 from ..errors import Location
 
 if TYPE_CHECKING:
@@ -80,26 +87,60 @@ class Outcome:
     seconds: float = 0.0
 
 
-def discharge(backend: Backend, queries: list[Query], timeout_s: float) -> Outcome:
+@dataclass(slots=True)
+class Budget:
+    """One obligation's seconds (README: `--timeout`, per obligation, shared by its queries).
+
+    Mutable on purpose: it is the clock every query of one obligation is charged against; a
+    query asked once it has run out is unknown, never a pass.
+    """
+
+    seconds: float
+    started: float = field(default_factory=time.monotonic)
+
+    def spent(self) -> float:
+        return time.monotonic() - self.started
+
+    def left(self) -> float:
+        return self.seconds - self.spent()
+
+
+def ask(backend: Backend, query: Query, budget: Budget, most: float | None = None) -> Answer:
+    """The backend's answer to one query within what is left of the obligation's budget (and
+    within `most` seconds, for a question that should not take all of it)."""
+    left = budget.left()
+    if left <= 0:
+        return Answer("unknown", 0.0, "", "none", (), f"the obligation's {budget.seconds:g} s budget ran out")
+    return backend.solve(query, left if most is None else min(left, most))
+
+
+def sent(query: Query, answer: Answer) -> Sent:
+    """A solver's answer to `query`, as the certificate records it."""
+    return Sent(query.name, query.expect, answer.status, answer.engine, answer.seconds, answer.smt2, answer.reason)
+
+
+def decided(query: Query, status: str, engine: str, seconds: float, reason: str = "", certificate: str = "") -> Sent:
+    """`query` decided without a solver (an exact certificate, witness or comparison), recorded
+    as a solver's answer is: with the SMT-LIB2 text a backend would have been sent."""
+    return Sent(query.name, query.expect, status, engine, seconds, smt2(query.formula, query.variables), reason, certificate)
+
+
+def discharge(backend: Backend, queries: list[Query], budget: Budget | float) -> Outcome:
     """Run queries in order (cheapest first, as given) within one time budget, and combine
-    their answers.
+    their answers. A number of seconds starts a budget of its own, for an obligation that
+    discharges once.
 
     A query whose answer is the opposite of what it expects refutes the obligation and stops
     the run: the model is the counterexample. Unknown and error answers are kept and make the
     obligation unknown or error unless a later query refutes it.
     """
     start = time.monotonic()
+    budget = budget if isinstance(budget, Budget) else Budget(budget, start)
     outcome = Outcome(Verdict.PROVED)
     for query in queries:
-        left = timeout_s - (time.monotonic() - start)  # the timeout is the obligation's budget
-        if left <= 0:
-            answer = Answer("unknown", 0.0, "", "none", (), f"the obligation's {timeout_s:g} s budget ran out")
-        else:
-            answer = backend.solve(query, left)
+        answer = ask(backend, query, budget)
         outcome.answers.append(answer)
-        outcome.sent.append(
-            Sent(query.name, query.expect, answer.status, answer.engine, answer.seconds, answer.smt2, answer.reason)
-        )
+        outcome.sent.append(sent(query, answer))
         if answer.status == query.expect:
             continue
         if answer.status in ("sat", "unsat"):
@@ -134,10 +175,17 @@ def result(meta: Meta, outcome: Outcome | None, verdict: Verdict, summary: str, 
 
 @dataclass(frozen=True, slots=True)
 class Context:
-    """What every obligation may read: the model, its exact quantities and the backend."""
+    """What every obligation may read: the model, its exact quantities, the backend, each
+    obligation's budget in seconds, and whether to measure what is not evidence (`volume`: the
+    SOS inner sets' Monte Carlo volume ratio, issue 12; off by default, no verdict rests on it)."""
 
     model: Model
     quantities: Quantities
     backend: Backend
     timeout_s: float
+    volume: bool = False
+
+    def budget(self) -> Budget:
+        """A fresh budget for one obligation, started now."""
+        return Budget(self.timeout_s)
 

@@ -20,7 +20,7 @@ from ..numbers import show
 from ..quantities import takes_effect
 from ..spec.types import Claim
 from .erosion import region_text
-from .base import Context, Meta, Result, Verdict, discharge, result
+from .base import Budget, Context, Meta, Result, Verdict, ask, discharge, result
 from .queries import displacement, escape, reach
 from .refutation import Decision, Witness, decide, refuted
 from .trace import checked_trace, point_text
@@ -42,7 +42,8 @@ def _region(ctx: Context, claim: Claim) -> Result:
     region = tuple(c.expr for c in claim.constraints)
     written = ", ".join(c.text for c in claim.constraints)
     queries = [escape(model, p, region, f"admissible[{p.index}] {p.constraint.text}") for p in model.pieces]
-    outcome = discharge(ctx.backend, queries, ctx.timeout_s)
+    budget = ctx.budget()
+    outcome = discharge(ctx.backend, queries, budget)
     if outcome.verdict is Verdict.PROVED:
         return result(REGION, outcome, Verdict.PROVED, f"'{written}': no drift from a sample inside it leaves A before the regeneration lands",
                       location=claim.location)
@@ -52,7 +53,8 @@ def _region(ctx: Context, claim: Claim) -> Result:
     piece = model.pieces[queries.index(query)]
     # the clearest counterexample first (a sample on the claim's boundary, a full-length drift),
     # kept as the solver gave it once it passes the exact re-check; else the failed query's model
-    clearest = ctx.backend.solve(escape(model, piece, region, query.name, clearest=region), ctx.timeout_s)
+    clearest = ask(ctx.backend, escape(model, piece, region, query.name, clearest=region), budget)
+    outcome.seconds = budget.spent()
     decision = None
     if clearest.status == "sat":
         decision, text, witness = checked_trace(model, piece, clearest, f"'{written}'", region, simplify=False)
@@ -67,12 +69,13 @@ def _region(ctx: Context, claim: Claim) -> Result:
                   witness=witness, location=claim.location)
 
 
-def _clearest(ctx: Context, clear: Query) -> Decision | None:
+def _clearest(ctx: Context, clear: Query, budget: Budget) -> Decision | None:
     """The clearest counterexample, exactly checked: `clear` is the failed statement with more
     conditions (a sample on the claim's boundary, a drift of full length), so a model that
     passes the exact re-check of its formula is a witness of the statement as it stands. None
-    when the solver gives no model or it fails the re-check (the failed query's model is used)."""
-    answer = ctx.backend.solve(clear, ctx.timeout_s)
+    when the solver gives no model, the budget has run out, or the model fails the re-check
+    (the failed query's model is used)."""
+    answer = ask(ctx.backend, clear, budget)
     if answer.status != "sat":
         return None
     decision = decide(clear.formula, model_values(answer, clear.variables))
@@ -92,7 +95,8 @@ def _trigger(ctx: Context, claim: Claim) -> Result:
         when = f"completes at {show(value + model.latency)} s and takes effect at the next sample, {show(lands)} s"
     queries = [reach(model, model.reset_point, p.modulus(lands), (p.expr,),
                      f"admissible[{p.index}] holds until the request at {show(value)} s takes effect", "unsat") for p in model.pieces]
-    outcome = discharge(ctx.backend, queries, ctx.timeout_s)
+    budget = ctx.budget()
+    outcome = discharge(ctx.backend, queries, budget)
     latest = f"; the latest sound request is {show(q.trigger_time)} s" if q.trigger_time is not None else ""
     if outcome.verdict is Verdict.PROVED:
         return result(TRIGGER, outcome, Verdict.PROVED, f"a request {show(value)} s after each reset {when}, still in A{latest}",
@@ -102,7 +106,8 @@ def _trigger(ctx: Context, claim: Claim) -> Result:
     query, answer = outcome.failed
     piece = model.pieces[queries.index(query)]
     full = reach(model, model.reset_point, piece.modulus(lands), (piece.expr,), query.name, "unsat", full=True)
-    decision = _clearest(ctx, full) or decide(query.formula, model_values(answer, query.variables))
+    decision = _clearest(ctx, full, budget) or decide(query.formula, model_values(answer, query.variables))
+    outcome.seconds = budget.spent()
 
     def text(w: Witness) -> str:
         u = w.point(displacement(model))

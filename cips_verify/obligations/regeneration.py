@@ -22,7 +22,7 @@ import sympy
 from ..backends.base import Query
 from ..numbers import show
 from ..spec.types import S
-from .base import Context, Meta, Outcome, Result, Verdict, discharge, result
+from .base import Budget, Context, Meta, Outcome, Result, Verdict, ask, discharge, result
 from .queries import displacement, shifted
 from .refutation import Decision, Witness, absence, decide, reaches, refuted
 from .trace import point_text
@@ -82,17 +82,19 @@ def _probes(ctx: Context) -> list[Probe]:
     return probes
 
 
-def reset_interior(ctx: Context) -> Direct:
+def reset_interior(ctx: Context, budget: Budget | None = None) -> Direct:
     """Is every reset in the relative interior of the TRUE erosion A (-) r, by the spec's own A,
-    norm and drift? Shared with erosion.interior, for which a proved reset is an interior point."""
+    norm and drift? Shared with erosion.interior, for which a proved reset is an interior point;
+    without a `budget` (the caller's obligation's) it has one of its own."""
+    budget = budget or ctx.budget()
     probes = _probes(ctx)
-    outcome = discharge(ctx.backend, [p.query for p in probes], ctx.timeout_s)
+    outcome = discharge(ctx.backend, [p.query for p in probes], budget)
     if outcome.verdict is not Verdict.REFUTED:
         return Direct(outcome.verdict, outcome)
     query, answer = outcome.failed
     probe = next(p for p in probes if p.query is query)
-    if probe.strict is not None:
-        clearer = ctx.backend.solve(probe.strict, max(ctx.timeout_s - outcome.seconds, 1.0))
+    if probe.strict is not None:  # a clearer model if the budget allows; the failed query's otherwise
+        clearer = ask(ctx.backend, probe.strict, budget)
         answer = clearer if clearer.status == "sat" else answer
     decision = decide(probe.predicate, model_values(answer, query.variables))
     return Direct(Verdict.REFUTED if decision.witness else Verdict.UNKNOWN, outcome, probe, decision)
@@ -133,22 +135,23 @@ def check_axiom(ctx: Context) -> Result:
     x = model.symbols
     start, _, member = _reset(ctx)
     where = point_text(model, model.reset_point) if model.reset_point is not None else "every point of the reset set"
+    budget = ctx.budget()
     nonempty = None
     if model.reset_point is None:
-        nonempty = discharge(ctx.backend, [Query("the reset set is non-empty", member, "sat", x)], ctx.timeout_s)
+        nonempty = discharge(ctx.backend, [Query("the reset set is non-empty", member, "sat", x)], budget)
         if nonempty.verdict is Verdict.REFUTED:
             return absence(AXIOM, nonempty, "the reset set is empty", location=location)
     inner = None
     if q.robust_region is not None:  # cheap, and a proof only: the robust region lies in the true erosion
         outside = sympy.Or(sympy.Not(model.in_domain(x)), *[e <= 0 for e in q.robust_region])
         if model.reset_point is not None:
-            inner = discharge(ctx.backend, [Query("the reset point", outside.subs(dict(zip(x, start))), "unsat")], ctx.timeout_s)
+            inner = discharge(ctx.backend, [Query("the reset point", outside.subs(dict(zip(x, start))), "unsat")], budget)
         else:
-            inner = discharge(ctx.backend, [Query("every point of the reset set", sympy.And(member, outside), "unsat", x)], ctx.timeout_s)
+            inner = discharge(ctx.backend, [Query("every point of the reset set", sympy.And(member, outside), "unsat", x)], budget)
         if inner.verdict is Verdict.PROVED:
             return result(AXIOM, _joined(nonempty, inner), Verdict.PROVED, f"{where} is strictly inside the robust region",
                           location=location)
-    direct = reset_interior(ctx)
+    direct = reset_interior(ctx, budget)
     radii = ", ".join(sorted({show(r) for r in q.radii}))
     if direct.verdict is Verdict.PROVED:
         note = ("" if q.robust_region is None else

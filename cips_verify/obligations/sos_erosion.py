@@ -4,9 +4,11 @@ For each such constraint the robust region holds {x in box : q(x) >= 0} (quantit
 `sos.pieces`). It is proved sound only by the exact certificate check (`sos.verify`: a rational
 polynomial identity and exact PSD Gram matrices): no x in it and |u| <= r_i has x + u outside
 the constraint. An irrational r_i is replaced by a rational bound the certificate uses, and the
-solver proves the bound. Nothing that is not evidence runs here (issue 12): no z3 second opinion
-on a verified certificate (nlsat times out on it even in 2-D) and no Monte Carlo volume ratio;
-`sos.volume.volume_ratio` measures an inner set on request (`benchmarks/sos_bench.py`).
+solver proves the bound. Nothing that is not evidence runs by default (issue 12): no z3 second
+opinion on a verified certificate (nlsat times out on it even in 2-D) and no Monte Carlo volume
+ratio. With `Context.volume` (`check --volume`) each verified inner set's volume ratio
+(`sos.volume`) is measured after its evidence, its exact questions charged to this obligation's
+budget, and shown in the summary; it is a statistic and changes no verdict.
 
 `certified` is shared with `erosion.soundness`: balls and halfspaces above 2-D, where nlsat
 times out, are discharged by their exact identity certificates in the same way.
@@ -19,14 +21,14 @@ import time
 import sympy
 
 from ..backends.base import Query
-from ..backends.z3_backend import to_smt2
 from ..model.erosion import NotExact
 from ..numbers import show
+from ..sos import volume
 from ..sos.certificate import Certificate
 from ..sos.identity import identity_certificate
 from ..sos.polys import to_terms
 from ..sos.verify import failure
-from .base import Context, Meta, Outcome, Result, Sent, Verdict, result
+from .base import Budget, Context, Meta, Outcome, Result, Sent, Verdict, ask, decided, result, sent
 from .queries import displacement, holds, shifted
 from .refutation import sign
 
@@ -71,8 +73,8 @@ def certified(ctx: Context, piece, query: Query, certificate: Certificate, regio
     start = time.monotonic()
     expr = piece.expr if constraint is None else constraint
     why = _mismatch(ctx, expr, certificate, region, radius) or failure(certificate)
-    return Sent(query.name, "unsat", "unsat" if why is None else "unknown", f"exact certificate: {certificate.method}{note}",
-                time.monotonic() - start, to_smt2(query), why or "", certificate.to_json())
+    return decided(query, "unsat" if why is None else "unknown", f"exact certificate: {certificate.method}{note}",
+                   time.monotonic() - start, why or "", certificate.to_json())
 
 
 def _mismatch(ctx: Context, expr: sympy.Expr, certificate: Certificate, region, radius: sympy.Expr) -> str | None:
@@ -102,7 +104,7 @@ def check(ctx: Context) -> Result | None:
                       f"admissible[{p.index}] '{p.constraint.text}': {p.erosion.reason}; add e.g. "
                       f"'sos: {{degree: 4, box: {{{box}}}}}' to the spec (a box around the part of A you use)",
                       location=p.constraint.location)
-    start = time.monotonic()
+    budget = ctx.budget()
     outcome = Outcome(Verdict.PROVED)
     parts = []
     for sp in q.sos:
@@ -113,21 +115,21 @@ def check(ctx: Context) -> Result | None:
             detail = f" ({sp.inner.describe()})" if sp.inner is not None else ""
             parts.append(f"{name}: {sp.reason}{detail}")
             continue
-        parts.append(_piece(ctx, sp, piece, name, outcome))
-    outcome.seconds = time.monotonic() - start
+        parts.append(_piece(ctx, sp, piece, name, outcome, budget))
+    outcome.seconds = budget.spent()
     location = model.spec.location_of("sos")
     return result(SOS, outcome, outcome.verdict, "; ".join(parts), location=location)
 
 
-def _piece(ctx: Context, sp, piece, name: str, outcome: Outcome) -> str:
+def _piece(ctx: Context, sp, piece, name: str, outcome: Outcome, budget: Budget) -> str:
     """Prove one SOS piece into `outcome`; return its line of the summary."""
     certificate = sp.inner.certificate
     bound = sympy.Rational(sp.bound.numerator, sp.bound.denominator)
     texts = []
     if bound != sp.radius:  # an irrational radius: prove the rational bound the certificate uses
-        answer = ctx.backend.solve(Query(f"{name}: r <= {show(bound)}", sp.radius > bound, "unsat"), ctx.timeout_s)
-        outcome.sent.append(Sent(f"{name}: r = {show(sp.radius)} <= {show(bound)}", "unsat", answer.status, answer.engine,
-                                 answer.seconds, answer.smt2, answer.reason))
+        rounded = Query(f"{name}: r = {show(sp.radius)} <= {show(bound)}", sp.radius > bound, "unsat")
+        answer = ask(ctx.backend, rounded, budget)
+        outcome.sent.append(sent(rounded, answer))
         if answer.status != "unsat":
             outcome.verdict = _worse(outcome.verdict, Verdict.UNKNOWN)
         texts.append(f"r = {show(sp.radius)} rounded up to {show(bound)} (proved)")
@@ -140,6 +142,8 @@ def _piece(ctx: Context, sp, piece, name: str, outcome: Outcome) -> str:
     solved = sum(a.solve_seconds for a in inner.attempts)
     texts.append(f"inner set {{x in box : q(x) >= 0}}, {inner.describe()}; SDP {solved:.2f} s, "
                  f"exact check {exact.seconds:.2f} s: {'verified' if exact.status == 'unsat' else exact.reason}")
+    if ctx.volume and exact.status == "unsat":
+        texts.append(volume.volume_ratio(certificate, lambda query, most: ask(ctx.backend, query, budget, most)).describe())
     return f"{name}: " + "; ".join(texts)
 
 

@@ -28,11 +28,10 @@ from fractions import Fraction
 import sympy
 
 from ..backends.base import Query
-from ..backends.z3_backend import to_smt2
 from ..numbers import show
 from ..quantities import takes_effect, trigger_rule
 from ..sos.horizons import Exit
-from .base import Context, Meta, Outcome, Result, Sent, Verdict, discharge, result
+from .base import Budget, Context, Meta, Outcome, Result, Sent, Verdict, decided, discharge, result
 from .queries import reach
 from .refutation import sign, truth
 from .sos_erosion import NLSAT_DIMENSION, certified
@@ -85,10 +84,6 @@ def _at_most(a: sympy.Expr, b: sympy.Expr) -> bool:
     return s is not None and s >= 0
 
 
-def _record(name: str, expect: str, status: str, engine: str, query: Query, reason: str = "", seconds: float = 0.0) -> Sent:
-    return Sent(name, expect, status, engine, seconds, to_smt2(query), reason)
-
-
 def inside(ctx: Context, index: int, robust: bool, radius: sympy.Expr, name: str) -> list[Sent]:
     """Every reset's ball of this radius stays in the constraint (or its inner set): the SOS
     certificate at rho_lo >= radius, and for the inner set each box face (its exact slack from a
@@ -97,9 +92,9 @@ def inside(ctx: Context, index: int, robust: bool, radius: sympy.Expr, name: str
     g = _constraint(ctx, index, robust)
     query = _query(ctx, radius, (g,), name, "unsat")
     if not isinstance(found, Exit) or found.inside is None:
-        return [_record(name, "unsat", "unknown", "none", query, "no certified exit")]
+        return [decided(query, "unknown", "none", 0.0, "no certified exit")]
     if not _at_most(radius, _rational(found.inside.radius)):
-        return [_record(name, "unsat", "unknown", "none", query,
+        return [decided(query, "unknown", "none", 0.0,
                         f"the radius {show(radius)} exceeds the certified rho_lo = {show(found.rho_lo)}")]
     piece = model.pieces[index]
     out = [certified(ctx, piece, query, found.inside.certificate, _region(ctx), radius, " (balls around the reset)",
@@ -124,7 +119,7 @@ def _face(ctx: Context, face: sympy.Expr, radius: sympy.Expr, name: str) -> Sent
     normal = tuple(poly.coeff_monomial(s) for s in model.symbols)
     slack = face.subs(dict(zip(model.symbols, model.reset_point)))
     holds = _at_most(radius * model.norm.dual(normal), slack)
-    return _record(name, "unsat", "unsat" if holds else "unknown", "exact: slack >= r |a|_*", query,
+    return decided(query, "unsat" if holds else "unknown", "exact: slack >= r |a|_*", 0.0,
                    "" if holds else "the face is within the radius")
 
 
@@ -136,12 +131,12 @@ def outside(ctx: Context, index: int, robust: bool, radius: sympy.Expr, name: st
     g = _constraint(ctx, index, robust)
     query = _query(ctx, radius, (g,), name, "sat")
     if not isinstance(found, Exit):
-        return _record(name, "sat", "unknown", "none", query, "no certified exit")
+        return decided(query, "unknown", "none", 0.0, "no certified exit")
     if found.face is not None:
         return _beyond_face(ctx, index, radius, name)
     bound = _rational(found.outside.radius)
     if not _at_most(bound, radius):
-        return _record(name, "sat", "unknown", "none", query,
+        return decided(query, "unknown", "none", 0.0,
                        f"the radius {show(radius)} is below the certified rho_hi = {show(bound)}")
     start = model.reset_point if found.reset is None else tuple(_rational(v) for v in found.reset)
     member = truth(sympy.And(*[c.expr.subs(dict(zip(model.symbols, start))) >= 0 for c in model.reset_set]))
@@ -151,7 +146,7 @@ def outside(ctx: Context, index: int, robust: bool, radius: sympy.Expr, name: st
     ok = member is not False and value < 0 and truth(model.norm.within(u, bound)) is True
     where = "" if found.reset is None else f"from the reset ({', '.join(show(v) for v in start)}) of the set, "
     text = f"{where}u = ({', '.join(show(v) for v in u)}), |u| <= {show(bound)}: {show(value)} < 0 at the reset + u"
-    return _record(name, "sat", "sat" if ok else "unknown", "exact witness (rational arithmetic)", query, text)
+    return decided(query, "sat" if ok else "unknown", "exact witness (rational arithmetic)", 0.0, text)
 
 
 def _beyond_face(ctx: Context, index: int, radius: sympy.Expr, name: str) -> Sent:
@@ -161,7 +156,7 @@ def _beyond_face(ctx: Context, index: int, radius: sympy.Expr, name: str) -> Sen
     faces = next(sp.constraints[1:] for sp in ctx.quantities.sos if sp.index == index)
     query = reach(model, model.reset_point, radius, faces, name, "sat")
     if model.norm.kind == "weighted":
-        return _record(name, "sat", "unknown", "none", query, "a box-face witness under a weighted norm")
+        return decided(query, "unknown", "none", 0.0, "a box-face witness under a weighted norm")
     subs = dict(zip(model.symbols, model.reset_point))
     for face in faces:
         poly = sympy.Poly(face, *model.symbols)
@@ -174,9 +169,9 @@ def _beyond_face(ctx: Context, index: int, radius: sympy.Expr, name: str) -> Sen
         u = tuple(direction * step if i == axis else sympy.Integer(0) for i in range(len(model.symbols)))
         point = tuple(a + b for a, b in zip(model.reset_point, u))
         if face.subs(dict(zip(model.symbols, point))) < 0:
-            return _record(name, "sat", "sat", "exact witness (rational arithmetic)", query,
+            return decided(query, "sat", "exact witness (rational arithmetic)", 0.0,
                            f"u = ({', '.join(show(v) for v in u)}) crosses the box face {face} >= 0")
-    return _record(name, "sat", "unknown", "none", query, "no box face within the radius")
+    return decided(query, "unknown", "none", 0.0, "no box face within the radius")
 
 
 def _between(low: sympy.Expr, high: sympy.Expr) -> sympy.Rational | None:
@@ -190,10 +185,10 @@ def _between(low: sympy.Expr, high: sympy.Expr) -> sympy.Rational | None:
     return None
 
 
-def _evidence(ctx: Context, z3_queries: list[Query], exact: list[Sent]) -> Outcome:
+def _evidence(ctx: Context, budget: Budget, z3_queries: list[Query], exact: list[Sent]) -> Outcome:
     """The exact evidence first, then the z3 queries of the constraints with an exact rule."""
     start = time.monotonic()
-    outcome = discharge(ctx.backend, z3_queries, ctx.timeout_s) if z3_queries else Outcome(Verdict.PROVED)
+    outcome = discharge(ctx.backend, z3_queries, budget) if z3_queries else Outcome(Verdict.PROVED)
     outcome.sent = exact + outcome.sent
     if outcome.verdict is Verdict.REFUTED:  # against a quantity we derived: our bug, never the spec's
         outcome.verdict = Verdict.ERROR
@@ -218,8 +213,8 @@ def _nlsat(ctx: Context, sents: list[Sent]) -> bool:
     return len(ctx.model.symbols) <= NLSAT_DIMENSION and any(s.status != s.expect for s in sents)
 
 
-def _split(ctx: Context, robust: bool, at: sympy.Expr, what: str, binding: int | None, late: sympy.Expr | None,
-           late_what: str) -> Outcome:
+def _split(ctx: Context, budget: Budget, robust: bool, at: sympy.Expr, what: str, binding: int | None,
+           late: sympy.Expr | None, late_what: str) -> Outcome:
     """Inside at time `at` for every constraint; outside possible at `late` for the binding one."""
     model, q = ctx.model, ctx.quantities
     exits = _exits(ctx, robust)
@@ -248,7 +243,7 @@ def _split(ctx: Context, robust: bool, at: sympy.Expr, what: str, binding: int |
         else:
             region = tuple(e for e in p.eroded(q.radii[p.index]) if e.free_symbols) if robust else (p.expr,)
             z3_queries.append(_query(ctx, p.modulus(late), region, name, "sat", pinned=False))
-    return _evidence(ctx, z3_queries, exact)
+    return _evidence(ctx, budget, z3_queries, exact)
 
 
 def _bracket_only(ctx: Context, index: int) -> bool:
@@ -263,7 +258,7 @@ def check_continuous(ctx: Context, meta: Meta) -> Result:
     if q.tau_star is None or q.tau_star.crossing.infinite:
         return result(meta, None, Verdict.UNKNOWN, "no certified horizon: " + "; ".join(q.notes or ("not found",)))
     c, b = q.tau_star.crossing, q.tau_star.piece
-    outcome = _split(ctx, False, c.lo, f"up to {show(c.lo)} s", b, c.hi, f"at {show(c.hi)} s")
+    outcome = _split(ctx, ctx.budget(), False, c.lo, f"up to {show(c.lo)} s", b, c.hi, f"at {show(c.hi)} s")
     name = ctx.model.pieces[b].constraint.text
     if not _bracket_only(ctx, b):
         how = "; exact in 2-D: the one critical distance in the certified bracket" if b in _exits(ctx, False) else ""
@@ -283,7 +278,7 @@ def check_sampled(ctx: Context, meta: Meta) -> Result:
                       "so this refutes nothing; regeneration.axiom decides it against the true erosion)")
     dt = model.sample_period
     k = int(q.tau_dt / dt)
-    outcome = _split(ctx, True, q.tau_dt - dt, f"at the sample {show(q.tau_dt - dt)} s", q.tau_robust.piece,
+    outcome = _split(ctx, ctx.budget(), True, q.tau_dt - dt, f"at the sample {show(q.tau_dt - dt)} s", q.tau_robust.piece,
                      q.tau_dt, f"at the sample {show(q.tau_dt)} s")
     text = (f"tau_dt = {show(q.tau_dt)} s (sample {k}): the worst case leaves the robust region in "
             f"{_shown(q.tau_robust.crossing)} s")
@@ -305,9 +300,9 @@ def check_trigger(ctx: Context, meta: Meta) -> Result:
         lands = takes_effect(model, q.trigger_time)
         runs.append((lands, f"for a request at {show(q.trigger_time)} s", lands + dt,
                      f"for any request after {show(q.trigger_time)} s"))
-    outcome = Outcome(Verdict.PROVED)
+    outcome, budget = Outcome(Verdict.PROVED), ctx.budget()
     for at, what, late, late_what in runs:
-        part = _split(ctx, False, at, f"when {what} takes effect at {show(at)} s", b, late,
+        part = _split(ctx, budget, False, at, f"when {what} takes effect at {show(at)} s", b, late,
                       f"when {late_what} takes effect at {show(late)} s")
         outcome.sent += part.sent
         outcome.seconds += part.seconds

@@ -8,19 +8,28 @@ minima of different value) or the minimum is within a tolerance of 0, z3 decides
 univariate-in-x query exactly. Samples z3 cannot decide are counted as uncertain and widen the
 interval. The ratio (inner / eroded among the samples) has a 95% Wilson interval.
 
-A statistic, not a proof: nothing here changes a verdict. casadi and z3 are imported lazily.
+A statistic, not a proof: nothing here changes a verdict, and `check` measures it only when
+asked (`--volume`, issue 12). The exact questions go to the caller's `Solve` (a `Backend`'s
+`solve`, or an obligation's budgeted `ask`): this module starts no solver of its own. casadi is
+imported lazily.
 """
 
 from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from fractions import Fraction
 
 import numpy as np
+import sympy
 
+from ..backends.base import Answer, Query
+from ..model.norms import Norm
 from .certificate import Certificate, Terms
+
+Solve = Callable[[Query, float], Answer]  # a query and at most how many seconds to spend on it
 
 TOLERANCE = 1e-7
 Z = 1.96  # 95%
@@ -54,9 +63,10 @@ def evaluator(t: Terms):
     return f
 
 
-def volume_ratio(certificate: Certificate, samples: int = 2000, seed: int = 0, starts: int = 4,
+def volume_ratio(certificate: Certificate, solve: Solve, samples: int = 2000, seed: int = 0, starts: int = 4,
                  timeout_s: float = 2.0) -> VolumeRatio:
-    """The ratio of the certificate's inner set to the exact erosion of its constraint (same radius)."""
+    """The ratio of the certificate's inner set to the exact erosion of its constraint (same
+    radius); `solve` decides the samples the optimiser leaves open, `timeout_s` each at most."""
     start = time.perf_counter()
     claim = certificate.claim
     n = len(claim.coordinates)
@@ -69,7 +79,7 @@ def volume_ratio(certificate: Certificate, samples: int = 2000, seed: int = 0, s
     inside = np.all([f(points) >= 0 for f in region], axis=0)
     r = float(claim.radius)
     screen = _displacements(claim, n, rng)
-    oracle = _Oracle(claim, n, r, starts, rng, timeout_s)
+    oracle = _Oracle(claim, n, r, starts, rng, solve, timeout_s)
     eroded = inner = uncertain = 0
     candidates = g(points) >= 0
     for k in range(samples):
@@ -82,7 +92,6 @@ def volume_ratio(certificate: Certificate, samples: int = 2000, seed: int = 0, s
         verdict = oracle.member(points[k])
         eroded += verdict is True
         uncertain += verdict is None
-    oracle.close()
     decided = max(eroded, 1)
     ratio = inner / decided
     low = _wilson(inner, eroded + uncertain)[0]
@@ -117,14 +126,14 @@ def _displacements(claim, n: int, rng) -> np.ndarray:
 
 
 class _Oracle:
-    """min over |u| <= r of g(x + u), from several starts; z3 where the starts disagree."""
+    """min over |u| <= r of g(x + u), from several starts; the exact `solve` where they disagree."""
 
-    def __init__(self, claim, n: int, r: float, starts: int, rng, timeout_s: float) -> None:
+    def __init__(self, claim, n: int, r: float, starts: int, rng, solve: Solve, timeout_s: float) -> None:
         import casadi as ca
 
         self.claim, self.n, self.r, self.starts, self.rng, self.timeout_s = claim, n, r, starts, rng, timeout_s
+        self._solve = solve
         self.optimised = self.z3_checked = 0
-        self._backend = None
         u, p = ca.SX.sym("u", n), ca.SX.sym("p", n)
         y = [p[i] + u[i] for i in range(n)]
         f = sum(float(c) * _monomial(y, m) for m, c in claim.constraint)
@@ -163,15 +172,7 @@ class _Oracle:
         return sum(c * _monomial(y, m) for m, c in self.claim.constraint) < 0
 
     def _z3(self, x: np.ndarray) -> bool | None:
-        import sympy
-
-        from ..backends.base import Query
-        from ..backends.z3_backend import Z3Backend
-        from ..model.norms import Norm
-
         self.z3_checked += 1
-        if self._backend is None:
-            self._backend = Z3Backend()
         us = sympy.symbols(f"u0:{self.n}", real=True)
         point = [sympy.Rational(Fraction(float(v))) + du for v, du in zip(x, us)]
         g = sum(sympy.Rational(c) * sympy.Mul(*[p**e for p, e in zip(point, m)]) for m, c in self.claim.constraint)
@@ -179,12 +180,8 @@ class _Oracle:
             [[sympy.Rational(v) for v in row] for row in self.claim.weights])
         norm = Norm(self.claim.norm, self.n, weights)
         radius = sympy.Rational(self.claim.radius)
-        answer = self._backend.solve(Query("leaves", sympy.And(norm.within(us, radius), g < 0), "unsat", us), self.timeout_s)
+        answer = self._solve(Query("leaves", sympy.And(norm.within(us, radius), g < 0), "unsat", us), self.timeout_s)
         return {"unsat": True, "sat": False}.get(answer.status)
-
-    def close(self) -> None:
-        if self._backend is not None:
-            self._backend.close()
 
 
 def _within(claim, u: list[Fraction]) -> bool:
