@@ -87,16 +87,18 @@ class Outcome:
     seconds: float = 0.0
 
 
-@dataclass(slots=True)
+@dataclass(frozen=True, slots=True)
 class Budget:
-    """One obligation's seconds (README: `--timeout`, per obligation, shared by its queries).
-
-    Mutable on purpose: it is the clock every query of one obligation is charged against; a
-    query asked once it has run out is unknown, never a pass.
-    """
+    """One obligation's seconds (README: `--timeout`, per obligation, shared by its queries):
+    every query of the obligation is charged against the time since it began, and a query
+    asked once it has run out is unknown, never a pass."""
 
     seconds: float
-    started: float = field(default_factory=time.monotonic)
+    started: float  # time.monotonic() when the obligation began
+
+    @classmethod
+    def starting(cls, seconds: float) -> Budget:
+        return cls(seconds, time.monotonic())
 
     def spent(self) -> float:
         return time.monotonic() - self.started
@@ -187,5 +189,5 @@ class Context:
 
     def budget(self) -> Budget:
         """A fresh budget for one obligation, started now."""
-        return Budget(self.timeout_s)
+        return Budget.starting(self.timeout_s)
 

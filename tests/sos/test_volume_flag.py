@@ -1,0 +1,57 @@
+"""The Monte Carlo volume ratio is opt-in (issue 12): `check --volume` / `check(volume=True)`.
+
+No verdict rests on it, so the default `check` must not sample at all (the sampler is patched
+to fail), and with the flag the SOS spec's report carries the ratio beside the same verdicts.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+
+import pytest
+
+import cips_verify
+from cips_verify import cli
+from cips_verify.sos import volume
+from tests.conftest import SPECS
+
+PEANUT = SPECS / "cassini_peanut.yaml"
+RATIO = re.compile(r"volume ratio (\d\.\d+) \(95% CI (\d\.\d+)-(\d\.\d+); (\d+)/(\d+) of (\d+) samples")
+
+
+def _never(*args, **kwargs):
+    raise AssertionError("the volume ratio was sampled without being asked for")
+
+
+def _ratios(report) -> list[str]:
+    return [r.summary for r in report.obligations if "volume ratio" in r.summary]
+
+
+def test_by_default_nothing_is_sampled(monkeypatch):
+    monkeypatch.setattr(volume, "volume_ratio", _never)
+    report = cips_verify.check(PEANUT)
+    assert report.verdict == "proved"
+    assert _ratios(report) == []
+
+
+@pytest.mark.slow
+def test_asked_for_the_report_carries_the_ratio_and_the_same_verdicts():
+    plain = cips_verify.check(PEANUT)
+    measured = cips_verify.check(PEANUT, volume=True)
+    assert [(r.id, r.verdict) for r in measured.obligations] == [(r.id, r.verdict) for r in plain.obligations]
+    (summary,) = _ratios(measured)
+    assert measured.obligation("erosion.sos").summary == summary
+    ratio, low, high, inner, eroded, samples = RATIO.search(summary).groups()
+    assert 0 <= float(low) <= float(ratio) <= float(high) <= 1
+    assert 0 < int(inner) <= int(eroded) <= int(samples)
+
+
+@pytest.mark.slow
+def test_the_command_line_flag_reaches_the_report(tmp_path, monkeypatch):
+    out = tmp_path / "report.json"
+    assert cli.main(["check", str(PEANUT), "--volume", "--format", "json", "-o", str(out)]) == 0
+    assert "volume ratio" in out.read_text()
+    monkeypatch.setattr(volume, "volume_ratio", _never)
+    assert cli.main(["check", str(PEANUT), "--format", "json", "-o", str(out)]) == 0
+    assert "volume ratio" not in out.read_text() and json.loads(out.read_text())
