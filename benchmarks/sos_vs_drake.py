@@ -1,0 +1,271 @@
+"""SOS inner sets against Drake on the same programs: solve time and volume ratio (issue 13).
+
+For the Cassini peanuts of `sos_bench.py` (2-D, 3-D and 4-D at degree 4, 3-D at degree 6) this
+compiles the project's SOS program (`cips_verify/sos/problem.py`: in y = scaled x and w = u / r,
+find q maximising its integral over [-1, 1]^n such that
+
+    g(x + u) / kappa - q(y) - sum_i s_i(y, w) (1 - y_i^2) - t(y, w) (1 - |w|^2)   is SOS,
+
+s_i, t SOS on the program's own multiplier bases) and poses the same polynomials, the same q
+monomials, the same multiplier bases and the same objective in Drake's MathematicalProgram
+(NewSosPolynomial, AddSosConstraint, which picks the free SOS term's basis by its own Newton
+polytope). Drake is a benchmark peer only, never a dependency: its half runs in another
+interpreter (`--drake-python`, a venv with `pip install drake`) as `sos_vs_drake.py --worker`,
+which imports numpy and pydrake only and answers JSON lines.
+
+Timing is the solve alone, after a warm-up, median of RUNS alternating runs: ours is
+`sdp.solve` (building Clarabel's arrays from the program and solving), Drake's is `Solve`
+(its conversion to the solver's form and the solve); building either program is not timed.
+Ours then has an exact check (`rounding.py`, `verify.py`), timed apart; Drake's answer stays
+numeric. Volume ratios use the same Monte Carlo samples (same seed, same box) for every set:
+ours is the verified certificate's set; Drake's is {x in box : q(x) >= 0} for Drake's numeric
+q, taken as it is, so the ratios compare the programs' optima, not their soundness.
+
+    .venv/bin/python benchmarks/sos_vs_drake.py --drake-python PATH [--runs 5] [--samples 5000]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+DRAKE_SOLVERS = ("CSDP", "Clarabel", "SCS")
+CASES = ((2, 4), (3, 4), (4, 4), (3, 6))
+
+
+# ---- Drake's half: runs in the Drake interpreter, imports numpy and pydrake only ----------------
+
+def worker() -> int:
+    """Answer JSON lines: {"op": "load", "program": ...} builds the program, {"op": "solve",
+    "solver": name} solves it once and returns the time, the status and q's coefficients."""
+    from pydrake.solvers import ClarabelSolver, CsdpSolver, ScsSolver
+
+    solvers = {"CSDP": CsdpSolver(), "Clarabel": ClarabelSolver(), "SCS": ScsSolver()}
+    prog = coefficients = None
+    for line in sys.stdin:
+        request = json.loads(line)
+        if request["op"] == "load":
+            start = time.perf_counter()
+            prog, coefficients = _drake_program(request["program"])
+            reply = {"build_seconds": time.perf_counter() - start}
+        else:
+            solver = solvers[request["solver"]]
+            start = time.perf_counter()
+            result = solver.Solve(prog, None, None)
+            seconds = time.perf_counter() - start
+            ok = result.is_success()
+            reply = {"seconds": seconds, "status": str(result.get_solution_result()).split(".")[-1],
+                     "q": [float(v) for v in result.GetSolution(coefficients)] if ok else None}
+        print(json.dumps(reply), flush=True)
+    return 0
+
+
+def _drake_program(data: dict):
+    import numpy as np
+    from pydrake.solvers import MathematicalProgram
+    from pydrake.symbolic import Monomial, Polynomial
+
+    prog = MathematicalProgram()
+    xs = prog.NewIndeterminates(data["nvars"], "z")
+
+    def monomial(exponents) -> Monomial:
+        return Monomial({x: e for x, e in zip(xs, exponents) if e})
+
+    def poly(items) -> Polynomial:
+        return Polynomial({monomial(m): c for m, c in items})
+
+    coefficients = prog.NewContinuousVariables(len(data["q"]), "q")
+    p = poly(data["target"]) - Polynomial({monomial(m): c for m, c in zip(data["q"], coefficients)})
+    for premise in data["premises"]:
+        s, _ = prog.NewSosPolynomial(np.array([monomial(m) for m in premise["basis"]]))
+        p -= s * poly(premise["poly"])
+    prog.AddSosConstraint(p)
+    prog.AddLinearCost(-np.array(data["moments"]), 0.0, coefficients)
+    return prog, coefficients
+
+
+# ---- Our half ----------------------------------------------------------------------------------
+
+def _exchange(program) -> dict:
+    """The program's polynomials and bases as plain JSON (floats: Drake's side is numeric)."""
+    return {"nvars": 2 * program.problem.n,
+            "target": [[list(m), float(c)] for m, c in program.target.items()],
+            "q": [list(m) for m in program.q_monomials],
+            "moments": [float(m) for m in program.moments],
+            "premises": [{"poly": [[list(m), float(c)] for m, c in p.poly.items()],
+                          "basis": [list(m) for block in p.blocks for m in block]} for p in program.premises]}
+
+
+class Drake:
+    """The worker process in the Drake interpreter, one request at a time."""
+
+    def __init__(self, python: str) -> None:
+        self._process = subprocess.Popen([python, str(Path(__file__).resolve()), "--worker"], stdin=subprocess.PIPE,
+                                         stdout=subprocess.PIPE, text=True)
+
+    def ask(self, request: dict) -> dict:
+        self._process.stdin.write(json.dumps(request) + "\n")
+        self._process.stdin.flush()
+        line = self._process.stdout.readline()
+        if not line:
+            raise RuntimeError(f"the Drake worker stopped (exit code {self._process.wait()})")
+        return json.loads(line)
+
+    def close(self) -> None:
+        self._process.stdin.close()
+        self._process.wait()
+
+
+def _drake_region(program, coefficients: list[float]):
+    """Drake's q over the original coordinates, x = centre + halfwidth y, exactly from its floats."""
+    from fractions import Fraction
+
+    import sympy
+
+    from cips_verify.sos.certificate import terms
+
+    problem = program.problem
+    xs = sympy.symbols(f"x0:{problem.n}")
+    ys = [(x - sympy.Rational(c)) / sympy.Rational(h) for x, c, h in zip(xs, problem.center, problem.halfwidth)]
+    expr = sympy.Add(*[sympy.Rational(Fraction(v)) * sympy.Mul(*[y**e for y, e in zip(ys, m[:problem.n])])
+                       for m, v in zip(program.q_monomials, coefficients)])
+    poly = sympy.Poly(sympy.expand(expr), *xs)
+    return terms({tuple(m): Fraction(int(c.p), int(c.q)) for m, c in poly.terms()})
+
+
+def _with_region(certificate, region):
+    """The certificate's claim with another inner set: only for sampling its volume."""
+    from dataclasses import replace
+
+    return replace(certificate, claim=replace(certificate.claim, region=(region, *certificate.claim.region[1:])))
+
+
+def case(n: int, degree: int, drake: Drake, runs: int, samples: int, solve_exact) -> dict:
+    from sos_bench import problem
+
+    from cips_verify.sos.inner import inner_set
+    from cips_verify.sos.rounding import candidate
+    from cips_verify.sos.sdp import solve
+    from cips_verify.sos.verify import failure
+    from cips_verify.sos.volume import volume_ratio
+
+    found = inner_set(problem(n, degree))  # also the warm-up of our side
+    if found.certificate is None:
+        raise RuntimeError(f"{n}-D degree {degree}: no certificate ({found.reason})")
+    program, margin = found.program, found.attempts[-1].margin
+    build = drake.ask({"op": "load", "program": _exchange(program)})["build_seconds"]
+    answers = {name: drake.ask({"op": "solve", "solver": name}) for name in DRAKE_SOLVERS}  # warm-up
+    ours, checks, theirs = [], [], {name: [] for name in DRAKE_SOLVERS}
+    for _ in range(runs):  # alternating: ours, then each Drake solver, in every run
+        start = time.perf_counter()
+        numeric = solve(program, margin)
+        ours.append(time.perf_counter() - start)
+        start = time.perf_counter()
+        certificate, why = candidate(program, numeric)
+        assert certificate is not None and not why and failure(certificate) is None, why
+        checks.append(time.perf_counter() - start)
+        for name in DRAKE_SOLVERS:
+            answers[name] = drake.ask({"op": "solve", "solver": name})
+            theirs[name].append(answers[name]["seconds"])
+    volumes = {"ours": volume_ratio(found.certificate, solve_exact, samples=samples)}
+    for name, answer in answers.items():
+        if answer["q"] is not None:
+            drake_set = _with_region(found.certificate, _drake_region(program, answer["q"]))
+            volumes[name] = volume_ratio(drake_set, solve_exact, samples=samples)
+    moments = [float(m) for m in program.moments]
+    objectives = {name: sum(a * b for a, b in zip(moments, answer["q"])) for name, answer in answers.items()
+                  if answer["q"] is not None}
+    return {"n": n, "degree": degree, "margin": margin, "solve": statistics.median(ours),
+            "objective": numeric.objective, "drake_objectives": objectives,
+            "check": statistics.median(checks), "drake_build": build,
+            "drake": {name: (statistics.median(t), answers[name]["status"]) for name, t in theirs.items()},
+            "volumes": volumes}
+
+
+def _row(cells: list[str]) -> str:
+    return "| " + " | ".join(cells) + " |"
+
+
+def _header(cells: list[str]) -> list[str]:
+    return [_row(cells), "|" + "---|" * len(cells)]
+
+
+def timing_table(rows: list[dict]) -> list[str]:
+    out = _header(["n, degree", "ours: solve", "ours: exact check", *(f"Drake {s}" for s in DRAKE_SOLVERS),
+                   "Drake-best / ours (solve)", "Drake-best / ours (solve + check)"])
+    for r in rows:
+        best = min((t for t, status in r["drake"].values() if status == "kSolutionFound"), default=None)
+        cells = [f"{r['n']}, {r['degree']}", f"{r['solve'] * 1000:.1f} ms (margin {r['margin']:g})",
+                 f"{r['check'] * 1000:.1f} ms"]
+        cells += [f"{t * 1000:.1f} ms" + ("" if status == "kSolutionFound" else f" ({status})")
+                  for t, status in r["drake"].values()]
+        cells += [f"{best / r['solve']:.1f}x", f"{best / (r['solve'] + r['check']):.1f}x"] if best else ["-", "-"]
+        out.append(_row(cells))
+    return out
+
+
+def sets_table(rows: list[dict]) -> list[str]:
+    out = _header(["n, degree", "integral of q: ours", *(f"Drake {s}" for s in DRAKE_SOLVERS),
+                   "volume ratio: ours (verified)", *(f"Drake {s} (numeric)" for s in DRAKE_SOLVERS)])
+    for r in rows:
+        cells = [f"{r['n']}, {r['degree']}", f"{r['objective']:.6f}"]
+        cells += [f"{r['drake_objectives'][s]:.6f}" if s in r["drake_objectives"] else "-" for s in DRAKE_SOLVERS]
+        cells += [_ratio(r["volumes"].get(k)) for k in ("ours", *DRAKE_SOLVERS)]
+        out.append(_row(cells))
+    return out
+
+
+def _ratio(v) -> str:
+    return "-" if v is None else f"{v.ratio:.3f} ({v.low:.3f}-{v.high:.3f})"
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--drake-python", default=os.environ.get("DRAKE_PYTHON", "python3"),
+                        help="an interpreter that can import pydrake (default: $DRAKE_PYTHON, else python3)")
+    parser.add_argument("--runs", type=int, default=5, help="timed runs per tool, alternating (median)")
+    parser.add_argument("--samples", type=int, default=5000, help="Monte Carlo samples per volume ratio")
+    parser.add_argument("--cases", default=",".join(f"{n}x{d}" for n, d in CASES),
+                        help="n x degree pairs, e.g. 2x4,4x4")
+    parser.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.worker:
+        return worker()
+    sys.path[:0] = [str(ROOT), str(ROOT / "benchmarks")]
+    probe = subprocess.run([args.drake_python, "-c", "import pydrake"], capture_output=True, text=True)
+    if probe.returncode:
+        print(f"{args.drake_python!r} cannot import pydrake; pass --drake-python with a venv that has "
+              "`pip install drake`")
+        return 2
+    from cips_verify.backends.z3_backend import Z3Backend
+
+    backend, drake = Z3Backend(), Drake(args.drake_python)
+    rows = []
+    try:
+        for spec in args.cases.split(","):
+            n, degree = (int(v) for v in spec.split("x"))
+            rows.append(case(n, degree, drake, args.runs, args.samples, backend.solve))
+            print(f"{n}-D degree {degree} done (Drake build {rows[-1]['drake_build']:.2f} s, not timed)",
+                  file=sys.stderr, flush=True)
+    finally:
+        drake.close()
+        backend.close()
+    print(f"Solve times: median of {args.runs} alternating runs after a warm-up; ours solves at the "
+          "first margin its exact check accepts, Drake at margin 0 (the same program otherwise). Drake's answer is numeric; ours is then "
+          f"checked exactly (column 3). Volume ratios: {args.samples} Monte Carlo samples, the same for every "
+          "set, with 95% intervals; Drake's set is its numeric q >= 0, unchecked.\n")
+    print("\n".join(timing_table(rows)))
+    print()
+    print("\n".join(sets_table(rows)))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
