@@ -228,6 +228,8 @@ def check(spec: SpecSource, *, timeout: float = 10.0, source: str = "<string>", 
 
     if not (isinstance(timeout, (int, float)) and 0 < timeout <= 86400):
         raise UsageError(f"timeout={timeout!r}: give a number of seconds above 0 and at most 86400")
+    if not isinstance(volume, bool):
+        raise UsageError(f"volume={volume!r}: give True to estimate the SOS inner sets' volume ratios, or False")
     loaded = read(spec, source)
     backend = Z3Backend()
     try:

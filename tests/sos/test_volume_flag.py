@@ -13,6 +13,7 @@ import pytest
 
 import cips_verify
 from cips_verify import cli
+from cips_verify.errors import UsageError
 from cips_verify.sos import volume
 from tests.conftest import SPECS
 
@@ -55,3 +56,8 @@ def test_the_command_line_flag_reaches_the_report(tmp_path, monkeypatch):
     monkeypatch.setattr(volume, "volume_ratio", _never)
     assert cli.main(["check", str(PEANUT), "--format", "json", "-o", str(out)]) == 0
     assert "volume ratio" not in out.read_text() and json.loads(out.read_text())
+
+
+def test_the_api_keyword_takes_only_a_bool():
+    with pytest.raises(UsageError, match=r"volume='yes'"):
+        cips_verify.check(PEANUT, volume="yes")
