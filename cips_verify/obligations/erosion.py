@@ -17,6 +17,7 @@ from ..model.erosion import NotExact
 from ..numbers import constraint_text, show
 from .base import Context, Meta, Result, Verdict, discharge, result
 from .refutation import Witness, absence, decide, refuted
+from .queries import ruled
 from .regeneration import reset_interior
 from .sos_erosion import certified, evidence, inclusion
 from .trace import point_text
@@ -35,8 +36,13 @@ def region_text(exprs: tuple[sympy.Expr, ...]) -> str:
 def check_soundness(ctx: Context) -> Result | None:
     """The exact pieces; pieces without an exact rule are `erosion.sos`'s (None if that is all).
 
-    Above 2-D, where nlsat times out on balls, a piece with an exact identity certificate
-    (triangle inequality, Cauchy-Schwarz) is decided by the exact checker instead of z3.
+    Exact evidence first, the solver second (issue 12): above 2-D a piece with an exact
+    identity certificate (triangle inequality, Cauchy-Schwarz) is decided by the exact checker,
+    which the re-checker re-verifies; otherwise a piece whose eroded constraints are the
+    premises of its rule, read again from its polynomial and compared exactly (`queries.argued`:
+    Hoelder for a halfspace, the triangle inequality for a ball or ball complement of the norm,
+    the vertex rule for a convex constraint under a polyhedral norm), is proved by that rule.
+    Only the rest go to z3 (a domain-relative erosion, whose Max/Min form no rule reads).
     """
     model, q = ctx.model, ctx.quantities
     queries, methods, exact = [], [], []
@@ -46,12 +52,13 @@ def check_soundness(ctx: Context) -> Result | None:
         eroded = piece.eroded(radius)
         query = inclusion(ctx, piece, eroded, radius, f"admissible[{piece.index}] {piece.constraint.text}")
         found = evidence(ctx, piece, radius)
-        if found is not None:
-            sent = certified(ctx, piece, query, *found, radius)
-            if sent.status == "unsat":
-                exact.append(sent)
-                methods.append(f"{piece.erosion.method}, {sent.engine}")
-                continue
+        sent = certified(ctx, piece, query, *found, radius) if found is not None else None
+        if sent is None or sent.status != "unsat":
+            sent = ruled(model, piece, query, tuple(e for e in eroded if e.free_symbols), radius)
+        if sent is not None and sent.status == "unsat":
+            exact.append(sent)
+            methods.append(f"{piece.erosion.method}, {sent.engine}")
+            continue
         queries.append(query)
         methods.append(piece.erosion.method)
     if not methods:

@@ -23,8 +23,8 @@ from ..numbers import show
 from ..quantities import takes_effect, trigger_rule
 from ..spec.types import S
 from . import sos_horizons
-from .base import Context, Meta, Result, Verdict, discharge, result
-from .queries import displacement, reach
+from .base import Context, Meta, Outcome, Result, Sent, Verdict, discharge, result
+from .queries import displacement, reach, reach_ruled
 from .refutation import Witness, decide, refuted
 from .trace import point_text
 from .witness import model_values
@@ -43,26 +43,38 @@ def _no_point(meta: Meta, ctx: Context) -> Result | None:
     return None
 
 
+Checked = tuple[Query, Sent | None]  # a query, and its exact decision where a rule gives one
+
+
+def _from_reset(ctx: Context, within: sympy.Expr, outside: tuple[sympy.Expr, ...], name: str, expect: str) -> Checked:
+    """A `reach` query from the reset, decided by the exact rules where they apply (issue 12:
+    a ball of the norm inside a halfspace, a ball or a convex constraint under a polyhedral
+    norm is a comparison of exact numbers, where nlsat can time out from 3-D)."""
+    model = ctx.model
+    query = reach(model, model.reset_point, within, outside, name, expect)
+    return query, reach_ruled(model, query, model.reset_point, within, outside)
+
+
 def _bracket_queries(ctx: Context, lo: sympy.Expr, hi: sympy.Expr | None, binding: int | None,
-                     region_of) -> list[Query]:
+                     region_of) -> list[Checked]:
     """Safe at lo for every constraint (UNSAT); for the binding one, exit possible at hi (SAT)."""
-    model, x0 = ctx.model, ctx.model.reset_point
-    queries = [reach(model, x0, p.modulus(lo), region_of(p), f"admissible[{p.index}] holds up to {show(lo)}", "unsat")
+    model = ctx.model
+    queries = [_from_reset(ctx, p.modulus(lo), region_of(p), f"admissible[{p.index}] holds up to {show(lo)}", "unsat")
                for p in model.pieces]
     if hi is not None and binding is not None:
         p = model.pieces[binding]
-        queries.append(reach(model, x0, p.modulus(hi), region_of(p), f"admissible[{p.index}] can fail at {show(hi)}", "sat"))
+        queries.append(_from_reset(ctx, p.modulus(hi), region_of(p), f"admissible[{p.index}] can fail at {show(hi)}", "sat"))
     return queries
 
 
-def _never(ctx: Context, region_of) -> list[Query]:
+def _never(ctx: Context, region_of) -> list[Checked]:
     """For an infinite horizon: no drift ever leaves (UNSAT for every s >= 0)."""
     model, x0 = ctx.model, ctx.model.reset_point
     t = sympy.Symbol("t", real=True)
     out = []
     for p in model.pieces:
         q = reach(model, x0, p.modulus(t), region_of(p), f"admissible[{p.index}] holds for all s >= 0", "unsat")
-        out.append(Query(q.name, sympy.And(t >= 0, q.formula), "unsat", (*q.variables, t)))
+        out.append((Query(q.name, sympy.And(t >= 0, q.formula), "unsat", (*q.variables, t)), None))
     return out
 
 
@@ -70,11 +82,20 @@ def _admissible(p):
     return (p.expr,)
 
 
-def _outcome_result(meta, ctx, queries, proved_text, failed_text, location=None) -> Result:
+def _settle(ctx: Context, checked: list[Checked]) -> Outcome:
+    """Exact decisions first, the solver for the rest, as one outcome."""
+    exact = [s for _, s in checked if s is not None]
+    outcome = discharge(ctx.backend, [q for q, s in checked if s is None], ctx.timeout_s)
+    outcome.sent[:0] = exact
+    outcome.seconds += sum(s.seconds for s in exact)
+    return outcome
+
+
+def _outcome_result(meta, ctx, checked: list[Checked], proved_text, failed_text, location=None) -> Result:
     """Every query here checks a quantity *we* derived (a bracket, an infinite horizon, a
     trigger), never a claim of the spec: a solver answer against one (lo proved and hi refuted
     inconsistently) is an internal inconsistency, ERROR, never a refutation of the spec."""
-    outcome = discharge(ctx.backend, queries, ctx.timeout_s)
+    outcome = _settle(ctx, checked)
     if outcome.verdict is Verdict.PROVED:
         return result(meta, outcome, Verdict.PROVED, proved_text, location=location)
     query, answer = outcome.failed
@@ -171,13 +192,13 @@ def check_trigger(ctx: Context) -> Result:
 
     def safe(at, what):
         lands = takes_effect(model, at)
-        return [reach(model, model.reset_point, p.modulus(lands), (p.expr,),
-                      f"admissible[{p.index}]: a request at {what} takes effect at {show(lands)} s, still in A", "unsat")
+        return [_from_reset(ctx, p.modulus(lands), (p.expr,),
+                            f"admissible[{p.index}]: a request at {what} takes effect at {show(lands)} s, still in A", "unsat")
                 for p in model.pieces]
 
     def late(lands, what):
-        return reach(model, model.reset_point, b.modulus(lands), (b.expr,),
-                     f"a request at {what} takes effect at {show(lands)} s, too late", "sat")
+        return (reach(model, model.reset_point, b.modulus(lands), (b.expr,),
+                      f"a request at {what} takes effect at {show(lands)} s, too late", "sat"), None)
 
     queries = safe(q.trigger_sample, f"{show(q.trigger_sample)} s")
     queries.append(late(takes_effect(model, q.trigger_sample + dt), f"the next sample {show(q.trigger_sample + dt)} s"))
@@ -204,15 +225,15 @@ def check_trajectory(ctx: Context) -> Result | None:
     subs = dict(zip(model.symbols, model.trajectory))
     c, b = q.trajectory_exit.crossing, q.trajectory_exit.piece
     upper = model.window if c.infinite else c.lo
-    queries = [Query(f"admissible[{p.index}] holds on [0, {show(upper)}]",
-                     sympy.And(S >= 0, S <= upper, p.expr.subs(subs) < 0), "unsat", (S,)) for p in model.pieces]
+    queries = [(Query(f"admissible[{p.index}] holds on [0, {show(upper)}]",
+                      sympy.And(S >= 0, S <= upper, p.expr.subs(subs) < 0), "unsat", (S,)), None) for p in model.pieces]
     if c.infinite:
         return _outcome_result(TRAJECTORY, ctx, queries, f"C(s) never leaves A (checked on the window [0, {show(model.window)}])",
                                lambda o: "could not prove that the trajectory stays in A", location)
     # "out just after": some instant in (lo, hi] is outside A (a point query at hi could land
     # back inside when two roots are closer than the bracket)
-    queries.append(Query(f"admissible[{b}] fails in ({show(c.lo)}, {show(c.hi)}]",
-                         sympy.And(S > c.lo, S <= c.hi, model.pieces[b].expr.subs(subs) < 0), "sat", (S,)))
+    queries.append((Query(f"admissible[{b}] fails in ({show(c.lo)}, {show(c.hi)}]",
+                          sympy.And(S > c.lo, S <= c.hi, model.pieces[b].expr.subs(subs) < 0), "sat", (S,)), None))
     text = f"C(s) leaves A at s = {show(c.exact)} (bracket [{show(c.lo)}, {show(c.hi)}]), binding '{model.pieces[b].constraint.text}'"
     return _outcome_result(TRAJECTORY, ctx, queries, text, lambda o: f"the exit time {show(c.exact)} was not proved", location)
 
@@ -231,8 +252,8 @@ def check_composition(ctx: Context) -> Result | None:
             parts.append(f"'{p.constraint.text}': inf")
             continue
         parts.append(f"'{p.constraint.text}': {show(c.exact)} s")
-        queries.append(reach(model, model.reset_point, p.modulus(c.lo), (p.expr,), f"admissible[{p.index}] holds up to {show(c.lo)}", "unsat"))
-        queries.append(reach(model, model.reset_point, p.modulus(c.hi), (p.expr,), f"admissible[{p.index}] can fail at {show(c.hi)}", "sat"))
+        queries.append(_from_reset(ctx, p.modulus(c.lo), (p.expr,), f"admissible[{p.index}] holds up to {show(c.lo)}", "unsat"))
+        queries.append(_from_reset(ctx, p.modulus(c.hi), (p.expr,), f"admissible[{p.index}] can fail at {show(c.hi)}", "sat"))
     binding = q.tau_star
     named = "none (every horizon is infinite)" if binding.piece is None else f"'{model.pieces[binding.piece].constraint.text}'"
     text = f"tau_i: {'; '.join(parts)}; tau = min = {show(binding.crossing.exact)} s, binding {named}"

@@ -13,10 +13,18 @@ small query per constraint is exact and scales.
 
 from __future__ import annotations
 
+import time
+from dataclasses import dataclass
+
 import sympy
 
 from ..backends.base import Query
+from ..backends.z3_backend import to_smt2
+from ..errors import SolverError
 from ..model import Model, Piece
+from ..model.shapes import Ellipsoid, Halfspace, classify
+from .base import Sent
+from .refutation import sign
 
 DELTA = sympy.Symbol("delta", real=True)
 
@@ -44,29 +52,32 @@ def escape(
 ) -> Query:
     """Can drift from a point of `region` leave `piece` before a regeneration lands?
 
+    The statement quantifies over every blind time delta in [0, dt + L_reg] and every drift
+    |u| <= w(delta). drift.modulus proves w non-decreasing (Def 3.1(4), ERRATA E3), so the union
+    of those balls is the one ball |u| <= w(dt + L_reg) = r_i, and the question is asked in that
+    form: with delta free, sqrt(delta) in w made nlsat time out where the equivalent query
+    decides at once. delta stays in the query pinned at the full blind time, so a model still
+    says when the drift lands outside A (the counterexample's trace reads it).
+
     With `clearest` (the region's constraints), ask only for x on the region's boundary and a
-    full-length drift at the full blind time: the counterexample a person reads most easily.
+    full-length drift: the counterexample a person reads most easily.
     """
     x = model.symbols
     u = displacement(model)
     y = shifted(model, x, u)
-    blind = model.blind_time
+    radius = model.radius(piece)
     parts = [
         model.in_domain(x),
         sympy.And(*[e >= 0 for e in region]),
         model.in_domain(y),
         piece.expr.subs(dict(zip(x, y))) < 0,
+        sympy.Eq(DELTA, model.blind_time),
     ]
     if clearest is None:
-        parts += [DELTA >= 0, DELTA <= blind, model.norm.within(u, piece.modulus(DELTA))]
-        variables = (*x, *u, DELTA)
+        parts.append(model.norm.within(u, radius))
     else:
-        parts += [
-            sympy.Or(*[sympy.Eq(e, 0) for e in clearest]),
-            model.norm.on_sphere(u, piece.modulus(blind)),
-        ]
-        variables = (*x, *u)
-    return Query(name, sympy.And(*parts), "unsat", variables)
+        parts += [sympy.Or(*[sympy.Eq(e, 0) for e in clearest]), model.norm.on_sphere(u, radius)]
+    return Query(name, sympy.And(*parts), "unsat", (*x, *u, DELTA))
 
 
 def reach(
@@ -92,3 +103,130 @@ def reach(
         sympy.Or(*[e.subs(subs) < 0 for e in outside]),
     )
     return Query(name, formula, expect, u)
+
+
+@dataclass(frozen=True, slots=True)
+class Premises:
+    """Conditions on a centre x, each `>= 0`, under which the closed ball B_r(x) of the space's
+    norm lies in {g >= 0}, and the theorem that makes them sufficient (Def 3.2, ERRATA E7)."""
+
+    conditions: tuple[sympy.Expr, ...]
+    argument: str
+
+
+def premises(model: Model, g: sympy.Expr, centre: tuple[sympy.Expr, ...], radius: sympy.Expr) -> Premises | None:
+    """The exact rule for `B_radius(centre) inside {g >= 0}`, or None where there is none.
+
+    Read from the polynomial g itself, each shape checked to reproduce g exactly:
+      - g = a.x + b: a.u >= -|a|_* |u| (Hoelder, the dual norm), so g(centre) - r|a|_* >= 0;
+      - g = s (rho^2 - k N(x - c)) with N the space's own quadratic norm squared: by the
+        triangle inequality |x + u - c| <= |x - c| + |u|, so rho - sqrt(k) r >= 0 and
+        (rho - sqrt(k) r)^2 - k N(centre - c) >= 0 (s > 0); for s < 0 (a ball complement)
+        |x + u - c| >= |x - c| - |u|, so r >= 0 and k N(centre - c) - (rho + sqrt(k) r)^2 >= 0;
+      - g concave (an ellipsoid, s > 0) and a polyhedral norm with unit-ball vertices v_j: the
+        ball B_r(centre) is the convex hull of the centre + r v_j, so g(centre + r v_j) >= 0
+        for every j (the vertex rule).
+    A ball inside R^n is inside the domain too, so the domain never weakens these.
+    """
+    x = model.symbols
+    shape = classify(g, x)
+    subs = dict(zip(x, centre))
+    if isinstance(shape, Halfspace):
+        if not _same(g, sum((a * s for a, s in zip(shape.normal, x)), shape.offset), x):
+            return None
+        return Premises((g.subs(subs) - radius * model.norm.dual(shape.normal),), "Hoelder's inequality (the dual norm)")
+    if not isinstance(shape, Ellipsoid):
+        return None
+    offset = tuple(s - c for s, c in zip(x, shape.center))
+    form = sympy.expand((sympy.Matrix(offset).T * shape.matrix * sympy.Matrix(offset))[0, 0])
+    base = shape.radius_squared - form
+    scale = sympy.cancel(g / base)
+    if not scale.is_Rational or scale == 0 or not _same(g, scale * base, x):
+        return None
+    norm = model.norm
+    if norm.is_quadratic:
+        k = shape.matrix[0, 0] / norm.matrix[0, 0]
+        if (shape.matrix - k * norm.matrix).is_zero_matrix and k > 0:
+            rho, grown = sympy.sqrt(shape.radius_squared), sympy.sqrt(k) * radius
+            gap = k * norm.quadratic(tuple(c - s for c, s in zip(centre, shape.center)))
+            if scale > 0:
+                return Premises((rho - grown, (rho - grown) ** 2 - gap), "the triangle inequality (a ball of the norm)")
+            return Premises((radius, gap - (rho + grown) ** 2), "the triangle inequality (a ball complement of the norm)")
+    vertices = norm.unit_ball_vertices()
+    if scale > 0 and vertices is not None:
+        moved = [g.subs({s: c + radius * v for s, c, v in zip(x, centre, vertex)}, simultaneous=True) for vertex in vertices]
+        return Premises(tuple(moved), f"the vertex rule (the {norm.kind}-ball is the hull of its {len(vertices)} vertices, A convex)")
+    return None
+
+
+def implied(condition: sympy.Expr, region: tuple[sympy.Expr, ...], symbols: tuple[sympy.Symbol, ...]) -> bool:
+    """Does every point of {region >= 0} satisfy condition >= 0, by an exact comparison?
+
+    A constant is decided by its exact sign; otherwise the condition must be one of the
+    region's constraints up to a positive rational factor (no solver: a syntactic implication).
+    """
+    if not condition.free_symbols & set(symbols):
+        verdict = sign(condition)
+        return verdict is not None and verdict >= 0
+    for e in region:
+        factor = sympy.cancel(condition / e)
+        if factor.is_Rational and factor > 0 and _same(condition, factor * e, symbols):
+            return True
+    return False
+
+
+def argued(model: Model, g: sympy.Expr, centre: tuple[sympy.Expr, ...], radius: sympy.Expr,
+           region: tuple[sympy.Expr, ...] = ()) -> str | None:
+    """The exact argument that B_radius(centre) lies in {g >= 0} for every centre in `region`
+    (or for the one ground centre), as the text a result records; None where none applies."""
+    found = premises(model, g, centre, radius)
+    if found is None or not all(implied(c, region, model.symbols) for c in found.conditions):
+        return None
+    return found.argument
+
+
+def _same(a: sympy.Expr, b: sympy.Expr, symbols: tuple[sympy.Symbol, ...]) -> bool:
+    """a == b as polynomials in `symbols`, each coefficient compared by its exact sign."""
+    difference = sympy.expand(a - b)
+    if difference == 0:
+        return True
+    try:
+        coefficients = sympy.Poly(difference, *symbols).coeffs()
+    except sympy.PolynomialError:
+        return False
+    return all(sign(c) == 0 for c in coefficients)
+
+
+def ruled(model: Model, piece: Piece, query: Query, region: tuple[sympy.Expr, ...], radius: sympy.Expr,
+          note: str = "") -> Sent | None:
+    """`query` (no x in `region` and |u| <= radius with x + u outside `piece`) decided UNSAT by
+    an exact rule (`argued`) instead of a solver, recorded with the text a solver would have
+    been sent and the argument as its engine; None where no rule applies (the solver then)."""
+    start = time.monotonic()
+    argument = argued(model, piece.expr, model.symbols, radius, region)
+    return None if argument is None else _decided(query, f"{argument}, checked exactly{note}", start)
+
+
+def reach_ruled(model: Model, query: Query, start: tuple[sympy.Expr, ...], within: sympy.Expr,
+                outside: tuple[sympy.Expr, ...]) -> Sent | None:
+    """An UNSAT `reach` query decided by the exact rules: the ball of radius `within` around the
+    ground point `start` lies in every constraint of `outside` (`argued`, each premise's exact
+    sign); None where a rule is missing or a premise fails (the solver then)."""
+    if query.expect != "unsat":
+        return None
+    started = time.monotonic()
+    arguments = [argued(model, e, start, within) for e in outside]
+    if any(a is None for a in arguments):
+        return None
+    return _decided(query, f"{'; '.join(sorted(set(arguments)))}, checked exactly", started)
+
+
+def _decided(query: Query, argument: str, started: float) -> Sent | None:
+    """The exact decision as a certificate records a query: with the SMT-LIB2 text a solver
+    would have been sent. A query that has no such text (a fourth root in the radius) is left
+    to the solver path, which reports it as an error: evidence must name the query it decides."""
+    try:
+        text = to_smt2(query)
+    except SolverError:
+        return None
+    return Sent(query.name, "unsat", "unsat", f"exact rule: {argument}", time.monotonic() - started, text)

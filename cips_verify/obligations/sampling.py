@@ -4,8 +4,10 @@ From any sample in the robust region (a sample that does not trigger), every adm
 stays in A for the whole blind time dt + L_reg: until the next sample, and then until a
 regeneration requested there takes effect. This is the formula with time in it: for every
 delta in [0, dt + L_reg] and |u| <= w(delta), x + u stays in each admissible constraint.
-Where z3 cannot decide it (balls above 2-D, SOS inner sets) an exact erosion certificate at
-r_i does, since the robust region lies in the certified region and w(delta) <= w(dt + L_reg).
+Exact evidence first (issue 12): an exact erosion certificate at r_i (balls above 2-D, SOS
+inner sets), or the exact rule of the piece's erosion (`queries.argued`), decides it, since the
+robust region lies in the piece's certified or eroded region and w(delta) <= w(dt + L_reg)
+(drift.modulus); z3 decides what no exact argument covers.
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ import sympy
 from ..model import Model, Piece
 from ..numbers import show
 from .base import Context, Meta, Result, Verdict, discharge, result
-from .queries import escape
+from .queries import escape, ruled
 from .sos_erosion import certified, evidence
 from .trace import checked_trace
 
@@ -46,13 +48,16 @@ def check(ctx: Context) -> Result:
         return result(SAFETY, None, Verdict.UNKNOWN, "no exact robust region (needs SOS under-approximation)")
     queries, pieces, exact = [], [], []
     for p in model.pieces:
-        query = escape(model, p, own_share(model, p, q.robust_region), f"admissible[{p.index}] {p.constraint.text}")
+        share = own_share(model, p, q.robust_region)
+        query = escape(model, p, share, f"admissible[{p.index}] {p.constraint.text}")
         found = evidence(ctx, p, q.radii[p.index])
-        if found is not None:  # the robust region lies in the certified region, and w(delta) <= r_i
-            sent = certified(ctx, p, query, *found, q.radii[p.index], MONOTONE)
-            if sent.status == "unsat":
-                exact.append(sent)
-                continue
+        # the robust region lies in the certified region (or the share), and w(delta) <= r_i
+        sent = certified(ctx, p, query, *found, q.radii[p.index], MONOTONE) if found is not None else None
+        if sent is None or sent.status != "unsat":
+            sent = ruled(model, p, query, share, q.radii[p.index], MONOTONE)
+        if sent is not None and sent.status == "unsat":
+            exact.append(sent)
+            continue
         queries.append(query)
         pieces.append(p)
     outcome = discharge(ctx.backend, queries, ctx.timeout_s)
