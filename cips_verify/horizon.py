@@ -16,8 +16,12 @@ import itertools
 import math
 from dataclasses import dataclass
 from fractions import Fraction
+from typing import TYPE_CHECKING
 
 import sympy
+
+if TYPE_CHECKING:
+    from .model.norms import Norm
 
 PRECISION = 60  # digits used to order candidate roots (a hint; brackets are proved by z3)
 ZERO = sympy.Rational(1, 10**45)
@@ -219,7 +223,7 @@ def exact_sign(value: sympy.Expr) -> int:
     return 1 if num > 0 else -1
 
 
-def polyhedron_distance(norm, x0: tuple[sympy.Expr, ...], rows: list[Row]) -> sympy.Expr:
+def polyhedron_distance(norm: Norm, x0: tuple[sympy.Expr, ...], rows: list[Row]) -> sympy.Expr:
     """min |y - x0| over the polyhedron {y : normal . y + offset >= 0 for every row}, exactly;
     `sympy.oo` when the polyhedron is empty.
 
@@ -229,9 +233,10 @@ def polyhedron_distance(norm, x0: tuple[sympy.Expr, ...], rows: list[Row]) -> sy
     (max, sum) is a linear program in (y, t): the max norm min t with -t <= y_i - x0_i <= t,
     the sum norm min sum(t_i) with -t_i <= y_i - x0_i <= t_i, solved by `linear_program`.
     """
-    if norm.is_quadratic:
+    epigraph = norm.linear_epigraph()
+    if epigraph is None:
         return _quadratic_distance(norm.matrix, x0, rows)
-    return _polyhedral_distance(norm.kind, x0, rows)
+    return _polyhedral_distance(epigraph, x0, rows)
 
 
 def _quadratic_distance(m: sympy.ImmutableMatrix, x0: tuple[sympy.Expr, ...], rows: list[Row]) -> sympy.Expr:
@@ -259,16 +264,17 @@ def _quadratic_distance(m: sympy.ImmutableMatrix, x0: tuple[sympy.Expr, ...], ro
     return sympy.oo
 
 
-def _polyhedral_distance(kind: str, x0: tuple[sympy.Expr, ...], rows: list[Row]) -> sympy.Expr:
-    """The max- or sum-norm distance as a linear program over (y, t), t the bounds on |y_i - x0_i|."""
+def _polyhedral_distance(epigraph: tuple[int, ...], x0: tuple[sympy.Expr, ...], rows: list[Row]) -> sympy.Expr:
+    """The max- or sum-norm distance as a linear program over (y, t), t the bounds on |y_i - x0_i|:
+    coordinate i is bounded by t_(epigraph[i]) (`Norm.linear_epigraph`) and sum(t) is minimised."""
     n = len(x0)
-    width = 1 if kind == "max" else n
+    width = max(epigraph) + 1
     lifted: list[Row] = [(tuple(normal) + (0,) * width, offset) for normal, offset in rows]
     for i in range(n):
         for sign in (1, -1):  # t_j - sign * (y_i - x0_i) >= 0
             normal = [0] * (n + width)
             normal[i] = -sign
-            normal[n + (0 if kind == "max" else i)] = 1
+            normal[n + epigraph[i]] = 1
             lifted.append((tuple(normal), sign * x0[i]))
     status, value = linear_program((0,) * n + (1,) * width, lifted)
     return sympy.oo if status == "infeasible" else value

@@ -171,13 +171,7 @@ def _nearest_outside(model: Model, reset: np.ndarray, points: list[np.ndarray], 
     if not outside.any():
         return None
     deltas = [p[outside] - r for p, r in zip(points, reset)]
-    if model.norm.kind == "max":
-        size = np.max(np.abs(deltas), axis=0)
-    elif model.norm.kind == "sum":
-        size = np.sum(np.abs(deltas), axis=0)
-    else:
-        m = np.array(model.norm.matrix.evalf(20).tolist(), dtype=float)
-        size = np.sqrt(np.einsum("i...,ij,j...->...", np.array(deltas), m, np.array(deltas)))
+    size = model.norm.magnitudes(deltas)
     k = int(np.argmin(size))
     return np.array([d[k] for d in deltas]) / size[k]  # a unit vector of the norm
 
@@ -284,13 +278,7 @@ def _ball(model: Model, centre: np.ndarray, radius: float) -> list[tuple[float, 
     """The boundary of the norm ball: each direction scaled to norm `radius`."""
     angles = np.linspace(0, 2 * np.pi, 145)
     v = np.stack([np.cos(angles), np.sin(angles)])
-    if model.norm.kind == "max":
-        size = np.max(np.abs(v), axis=0)
-    elif model.norm.kind == "sum":
-        size = np.sum(np.abs(v), axis=0)
-    else:
-        m = np.array(model.norm.matrix.evalf(20).tolist(), dtype=float)
-        size = np.sqrt(np.einsum("ik,ij,jk->k", v, m, v))
+    size = model.norm.magnitudes(v)
     points = centre[:, None] + radius * v / size
     return [(float(a), float(b)) for a, b in points.T]
 

@@ -110,14 +110,7 @@ def exit_direction(model: Model, piece: Piece) -> tuple[Fraction, ...]:
     shape = piece.shape
     norm = model.norm
     if isinstance(shape, Halfspace):
-        a = sympy.Matrix(shape.normal)
-        if norm.kind == "max":
-            direction = [-sympy.sign(v) for v in a]
-        elif norm.kind == "sum":
-            j = max(range(len(a)), key=lambda i: abs(a[i]))
-            direction = [-sympy.sign(a[j]) if i == j else 0 for i in range(len(a))]
-        else:
-            direction = list(-(norm.matrix.inv() * a) / norm.dual(shape.normal))
+        direction = [-v for v in norm.dual_point(shape.normal)]  # a.u = -|a|_*: straight at the face
     else:
         assert isinstance(shape, Ellipsoid)
         away = [p - c for p, c in zip(x0, shape.center)]

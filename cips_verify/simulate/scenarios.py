@@ -25,7 +25,6 @@ objects' lives, at which clearance must be read because the path can turn there.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any, Protocol
@@ -281,15 +280,7 @@ def _rate(drift: Any, window: Fraction) -> Fraction:
 
 def _norm_divisor(model: Model) -> int:
     """d with |c/d| <= 1 in the space's norm for every integer vector c with |c_i| <= 1000."""
-    n = len(model.symbols)
-    if model.norm.kind == "max":
-        return 1000
-    if model.norm.kind == "sum":
-        return 1000 * n
-    if model.norm.kind == "euclidean":
-        return 1000 * (math.isqrt(n) + (0 if math.isqrt(n) ** 2 == n else 1))
-    biggest = max(abs(v) for v in model.norm.matrix)
-    return 1000 * n * int(sympy.ceiling(sympy.sqrt(biggest)))
+    return 1000 * model.norm.cube_bound()
 
 
 def _clamps(model: Model) -> list[tuple[Fraction | None, Fraction | None]]:

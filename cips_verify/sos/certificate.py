@@ -30,8 +30,9 @@ Matrix = tuple[tuple[Fraction, ...], ...]
 
 
 @dataclass(frozen=True, slots=True)
-class Claim:
-    """What is proved: region (all >= 0) plus |u| <= radius implies constraint(x + u) >= 0."""
+class ErosionClaim:
+    """What an erosion certificate proves: region (all >= 0) plus |u| <= radius implies
+    constraint(x + u) >= 0 (not a spec's `claims:` entry, which is `spec.types.Claim`)."""
 
     coordinates: tuple[str, ...]
     constraint: Terms  # g in the coordinates
@@ -39,6 +40,9 @@ class Claim:
     norm: str  # euclidean | weighted | max | sum (sum is bounded by the euclidean ball)
     radius: Fraction
     weights: Matrix | None = None  # for the weighted norm |u|^2 = u' W u
+
+
+Claim = ErosionClaim  # the former name, kept until sos/distance.py and sos/region_distance.py import ErosionClaim
 
 
 @dataclass(frozen=True, slots=True)
@@ -59,7 +63,7 @@ class Multiplier:
 
 @dataclass(frozen=True, slots=True)
 class Certificate:
-    claim: Claim
+    claim: ErosionClaim
     center: tuple[Fraction, ...]
     halfwidth: tuple[Fraction, ...]
     displacement: Fraction  # u = displacement * w
@@ -135,7 +139,7 @@ def _decode(data: dict) -> Certificate:
     if data.get("format") != FORMAT:
         raise ValueError(f"not an erosion certificate of format {FORMAT!r}: format={data.get('format')!r}")
     cl = data["claim"]
-    claim = Claim(
+    claim = ErosionClaim(
         coordinates=tuple(cl["coordinates"]),
         constraint=_terms_in(cl["constraint"]),
         region=tuple(_terms_in(t) for t in cl["region"]),

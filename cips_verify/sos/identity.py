@@ -25,9 +25,9 @@ from math import isqrt
 
 import sympy
 
-from ..model.norms import Norm
+from ..model.norms import Max, Norm
 from ..model.shapes import Ellipsoid, Halfspace, Shape
-from .certificate import Block, Certificate, Claim, Multiplier
+from .certificate import Block, Certificate, ErosionClaim, Multiplier
 from .polys import rational, to_terms
 
 ONE = Fraction(1)
@@ -40,44 +40,39 @@ def identity_certificate(shape: Shape, norm: Norm, symbols: tuple[sympy.Symbol, 
     region = tuple(e for e in eroded if e.free_symbols)  # constants are decided exactly elsewhere
     g = to_terms(expr, symbols)
     region_terms = tuple(to_terms(e, symbols) for e in region)
-    if r is None or r <= 0 or g is None or any(t is None for t in region_terms) or norm.kind == "sum":
+    if r is None or r <= 0 or g is None or any(t is None for t in region_terms) or len(region) != 1:
         return None
-    weights = _weights(norm)
-    if weights is None and norm.kind != "max":
-        return None
-    claim = Claim(tuple(s.name for s in symbols), g, region_terms, norm.kind, r,
-                  weights if norm.kind == "weighted" else None)
-    if isinstance(shape, Halfspace) and len(region) == 1:
-        return _halfspace(claim, shape, norm, weights, r)
-    if isinstance(shape, Ellipsoid) and norm.is_quadratic and len(region) == 1:
+    claim = ErosionClaim(tuple(s.name for s in symbols), g, region_terms, norm.kind, r, norm.sos_weights())
+    weights = norm.rational_matrix()  # a quadratic norm's N(v) = v'Wv, exactly; None otherwise
+    if isinstance(shape, Halfspace):
+        a = [rational(v) for v in shape.normal]
+        if any(v is None for v in a):
+            return None
+        if isinstance(norm, Max):
+            return _max_halfspace(claim, a, r)
+        return None if weights is None else _halfspace(claim, a, rational(norm.dual(shape.normal)), weights, r)
+    if isinstance(shape, Ellipsoid) and weights is not None:
         return _ball(claim, shape, weights, r)
-    return None
+    return None  # the sum norm's ball is not a premise of its own (the checker bounds it by the euclidean one)
 
 
-def _weights(norm: Norm) -> tuple[tuple[Fraction, ...], ...] | None:
-    if not norm.is_quadratic:
-        return None
-    rows = [[rational(v) for v in row] for row in norm.matrix.tolist()]
-    if any(v is None for row in rows for v in row):
-        return None
-    return tuple(tuple(row) for row in rows)
+def _max_halfspace(claim: ErosionClaim, a: list[Fraction], r: Fraction) -> Certificate:
+    """The linear identity; the ball's premises follow the region's: r - u_i, r + u_i for each i."""
+    n = len(a)
+    zero = (0,) * (2 * n)
+    multipliers = [Multiplier((0,), (Block((zero,), ((ONE,),)),))]
+    for i, ai in enumerate(a):
+        if ai != 0:
+            premise = 1 + 2 * i + (1 if ai > 0 else 0)
+            multipliers.append(Multiplier((premise,), (Block((zero,), ((abs(ai),),)),)))
+    return Certificate(claim, (Fraction(0),) * n, (ONE,) * n, ONE, ONE, tuple(multipliers), (),
+                       "identity r |a|_1 + a.u = sum |a_i| (r + sign(a_i) u_i)")
 
 
-def _halfspace(claim: Claim, shape: Halfspace, norm: Norm, weights, r: Fraction) -> Certificate | None:
-    n = len(shape.normal)
-    a = [rational(v) for v in shape.normal]
-    if any(v is None for v in a):
-        return None
+def _halfspace(claim: ErosionClaim, a: list[Fraction], d: Fraction | None, weights, r: Fraction) -> Certificate | None:
+    """The Cauchy-Schwarz identity, with d = |a|_* (None when irrational: no certificate)."""
+    n = len(a)
     zero, center, half = (0,) * (2 * n), (Fraction(0),) * n, (ONE,) * n
-    if norm.kind == "max":  # premises after the region: r - u_i, r + u_i for each i
-        multipliers = [Multiplier((0,), (Block((zero,), ((ONE,),)),))]
-        for i, ai in enumerate(a):
-            if ai != 0:
-                premise = 1 + 2 * i + (1 if ai > 0 else 0)
-                multipliers.append(Multiplier((premise,), (Block((zero,), ((abs(ai),),)),)))
-        return Certificate(claim, center, half, ONE, ONE, tuple(multipliers), (), "identity r |a|_1 + a.u = sum |a_i| (r + sign(a_i) u_i)")
-    normal = sympy.Matrix(shape.normal)
-    d = rational(sympy.sqrt((normal.T * sympy.Matrix(norm.matrix).inv() * normal)[0, 0]))  # |a|_*
     if d is None or d == 0:
         return None
     basis = (zero,) + tuple(_unit(2 * n, n + i) for i in range(n))
@@ -89,7 +84,7 @@ def _halfspace(claim: Claim, shape: Halfspace, norm: Norm, weights, r: Fraction)
                        "Cauchy-Schwarz identity for a halfspace")
 
 
-def _ball(claim: Claim, shape: Ellipsoid, weights, r: Fraction) -> Certificate | None:
+def _ball(claim: ErosionClaim, shape: Ellipsoid, weights, r: Fraction) -> Certificate | None:
     """g = sigma (rho^2 - N(x - c)) inside, sigma (N(x - c) - rho^2) outside; sigma, rho read off g."""
     n = len(claim.coordinates)
     center = [rational(c) for c in shape.center]

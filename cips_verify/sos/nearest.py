@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..model.norms import norm_type
 from .certificate import Terms
 
 RAYS = 768  # directions of the screen (half random, half a fixed lattice where n = 2)
@@ -50,12 +51,8 @@ def evaluator(p: Terms):
 
 
 def norm_of(u: np.ndarray, kind: str, weights: np.ndarray | None) -> float:
-    if kind == "max":
-        return float(np.max(np.abs(u)))
-    if kind == "sum":
-        return float(np.sum(np.abs(u)))
-    w = np.eye(len(u)) if weights is None else weights
-    return float(np.sqrt(max(u @ w @ u, 0.0)))
+    """|u| in floats in the norm named `kind` (weights: a quadratic norm's form, None: identity)."""
+    return float(norm_type(kind).numeric(u, weights))
 
 
 def estimate(p: Terms, point: tuple[float, ...], kind: str, weights: np.ndarray | None, reach: float,

@@ -17,7 +17,7 @@ from fractions import Fraction
 import numpy as np
 import sympy
 
-from .certificate import Block, Certificate, Claim, Multiplier, Terms, terms
+from .certificate import Block, Certificate, ErosionClaim, Multiplier, Terms, terms
 from .problem import Program
 from .sdp import Numeric
 
@@ -72,7 +72,7 @@ def candidate(program: Program, numeric: Numeric) -> tuple[Certificate | None, s
     q_poly = _in_coordinates(program, q)
     problem = program.problem
     region = (q_poly, *_box(problem))
-    claim = Claim(problem.coordinates, problem.constraint, region, problem.norm, problem.radius, problem.weights)
+    claim = ErosionClaim(problem.coordinates, problem.constraint, region, problem.norm, problem.radius, problem.weights)
     certificate = Certificate(
         claim, problem.center, problem.halfwidth, problem.radius, 1 / program.kappa,
         (Multiplier((0,), (Block((zero,), ((Fraction(1),),)),)), *multipliers),

@@ -20,7 +20,7 @@ from __future__ import annotations
 from fractions import Fraction
 from math import lcm
 
-from .certificate import Block, Certificate, Claim, Monomial
+from .certificate import Block, Certificate, ErosionClaim, Monomial
 
 Poly = dict[Monomial, Fraction]
 
@@ -100,7 +100,7 @@ def _sum_map(c: Certificate, n: int) -> list[Poly]:
 
 def _displacement(c: Certificate, n: int) -> list[Poly]:
     """The closed ball |u| <= r as polynomial premises in w (u = displacement * w)."""
-    claim: Claim = c.claim
+    claim: ErosionClaim = c.claim
     r, s = claim.radius, c.displacement
     zero = (0,) * (2 * n)
 

@@ -10,12 +10,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from fractions import Fraction
-from itertools import product
 
 import sympy
 
 from ...errors import SpecError
 from ...spec.types import Constraint, DynamicsSpec, NormSpec
+from ..norms import Norm
 from . import bernstein
 
 
@@ -35,19 +35,13 @@ def rate(dynamics: DynamicsSpec) -> tuple[sympy.Expr, ...]:
 
 
 def norm_targets(g: tuple[sympy.Expr, ...], norm: NormSpec) -> tuple[tuple[sympy.Expr, ...], bool]:
-    """Polynomials whose largest supremum is sup |g| (or its square, for quadratic norms)."""
-    if norm.kind == "max":
-        return tuple(s * gi for gi in g for s in (1, -1)), False
-    if norm.kind == "sum":
-        return tuple(sympy.expand(sum((s * gi for s, gi in zip(signs, g)), sympy.Integer(0)))
-                     for signs in product((1, -1), repeat=len(g))), False
-    if len(g) == 1 and norm.kind == "euclidean":
-        return (g[0], -g[0]), False
-    if norm.kind == "weighted" and norm.weights is not None:
-        w = sympy.Matrix([[sympy.Rational(v.numerator, v.denominator) for v in row] for row in norm.weights])
-        v = sympy.Matrix(g)
-        return (sympy.expand((v.T * w * v)[0, 0]),), True
-    return (sympy.expand(sum((gi**2 for gi in g), sympy.Integer(0))),), True
+    """Polynomials whose largest supremum is sup |g|: v.g for each vertex v of the dual unit ball
+    when it is a polytope (|g| = max of them), else |g|^2 itself for a quadratic norm."""
+    space = Norm.from_spec(norm, len(g))
+    vertices = space.dual_ball_vertices()
+    if vertices is not None:
+        return tuple(sympy.expand(sum((v * gi for v, gi in zip(vertex, g)), sympy.Integer(0))) for vertex in vertices), False
+    return (sympy.expand(space.quadratic(g)),), True
 
 
 def _linear_bound(c: Constraint, x: sympy.Symbol) -> tuple[Fraction | None, Fraction | None]:
