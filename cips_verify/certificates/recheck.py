@@ -65,7 +65,10 @@ class Finding:
 
 
 @dataclass(slots=True)
-class Outcome:
+class RecheckReport:
+    """What re-checking one certificate file found, filled in as the checks run (not an
+    obligation's `Outcome`)."""
+
     path: str
     spec: str = ""
     verdict: str = ""
@@ -151,7 +154,7 @@ def load(path: Path) -> dict:
 # -- the checks -------------------------------------------------------------------------------
 
 
-def _integrity(data: dict, out: Outcome) -> None:
+def _integrity(data: dict, out: RecheckReport) -> None:
     """Digests: the body as a whole, then each obligation against the signed manifest."""
     body = data["body"]
     if digest(body) != data["digest"]:
@@ -178,7 +181,7 @@ def _integrity(data: dict, out: Outcome) -> None:
             out.add(REFUTED, name, "is not in the signed manifest (added after the certificate was written)")
 
 
-def _spec(data: dict, path: str, root: Path, given: Path | None, out: Outcome) -> str | None:
+def _spec(data: dict, path: str, root: Path, given: Path | None, out: RecheckReport) -> str | None:
     """The spec's text (None when it cannot be read): the recorded relative path, or `given`."""
     spec = data["body"]["spec"]
     regenerate = f"regenerate it with: cips-verify check {spec['file']} --certificate {path}"
@@ -203,7 +206,7 @@ def _spec(data: dict, path: str, root: Path, given: Path | None, out: Outcome) -
         return None
 
 
-def _kernel(data: dict, text: str, out: Outcome) -> set[str]:
+def _kernel(data: dict, text: str, out: RecheckReport) -> set[str]:
     """The kernel's judgement (`cips_verify.kernel`): the obligations it re-derived from the spec."""
     verdict = kernel_judge(data, text)
     for where, why in verdict.refused:
@@ -281,7 +284,7 @@ def _exact_model(script: smtlib.Script, model: tuple) -> bool | None:
         return None
 
 
-def _query(pair: Pair, ob: dict, j: int, q: dict, timeout_s: float, out: Outcome, reset: Reset) -> None:
+def _query(pair: Pair, ob: dict, j: int, q: dict, timeout_s: float, out: RecheckReport, reset: Reset) -> None:
     where = f"{ob['id']}: query {j} '{q['name']}'"
     try:
         script = smtlib.parse(q["smt2"])
@@ -321,7 +324,7 @@ def _query(pair: Pair, ob: dict, j: int, q: dict, timeout_s: float, out: Outcome
     out.solved += 1
 
 
-def _certified(pair: Pair, where: str, q: dict, script: smtlib.Script, timeout_s: float, out: Outcome,
+def _certified(pair: Pair, where: str, q: dict, script: smtlib.Script, timeout_s: float, out: RecheckReport,
                reset: Reset) -> None:
     """A query decided by an exact erosion certificate: check the certificate ourselves.
 
@@ -362,7 +365,7 @@ def _certified(pair: Pair, where: str, q: dict, script: smtlib.Script, timeout_s
     out.certified += 1
 
 
-def _evidence(pair: Pair, ob: dict, timeout_s: float, out: Outcome, reset: Reset) -> None:
+def _evidence(pair: Pair, ob: dict, timeout_s: float, out: RecheckReport, reset: Reset) -> None:
     """The exact certificates of an obligation the kernel re-derived: each must prove its claim
     and its claim must cover the query it is filed under (`_certified`), so evidence that was
     edited or swapped is refused even where the kernel did not need it."""
@@ -378,7 +381,7 @@ def _evidence(pair: Pair, ob: dict, timeout_s: float, out: Outcome, reset: Reset
         _certified(pair, where, q, script, timeout_s, out, reset)
 
 
-def _witness(pair: Pair, ob: dict, timeout_s: float, out: Outcome) -> None:
+def _witness(pair: Pair, ob: dict, timeout_s: float, out: RecheckReport) -> None:
     """A recorded counterexample must satisfy its query: exactly, or by substitution."""
     witness = ob.get("witness")
     if witness is None or witness["query"] is None:
@@ -426,8 +429,8 @@ def _show(values: dict[str, Fraction]) -> str:
 
 
 def recheck(path: Path, root: Path, timeout_s: float, pair: Pair, shown: str | None = None,
-            spec: Path | None = None) -> Outcome:
-    out = Outcome(shown or str(path))
+            spec: Path | None = None) -> RecheckReport:
+    out = RecheckReport(shown or str(path))
     try:
         data = load(path)
     except InvalidCertificate as exc:
@@ -467,7 +470,7 @@ def recheck(path: Path, root: Path, timeout_s: float, pair: Pair, shown: str | N
 LABEL = {OK: "RE-VERIFIED", REFUTED: "FAILED", UNDECIDED: "UNDECIDED", INVALID: "INVALID"}
 
 
-def describe(out: Outcome) -> str:
+def describe(out: RecheckReport) -> str:
     head = f"{out.path}: {LABEL[out.code]}"
     if out.spec:
         head += f"  {out.spec}, verdict {out.verdict}; {out.solved} queries re-solved by z3 and cvc5, {out.exact} models " \
@@ -495,7 +498,7 @@ INSTALL = "pip install 'cips-verify[recheck]'"
 
 
 def run(files: list[str], root: str, timeout_s: float, stream=sys.stdout,
-        judge: Callable[[Outcome], int] = lambda outcome: outcome.code, spec: str | None = None) -> int:
+        judge: Callable[[RecheckReport], int] = lambda outcome: outcome.code, spec: str | None = None) -> int:
     """Re-check each file in turn, print what was found, and return the worst judged code."""
     if importlib.util.find_spec("cvc5") is None:
         sys.stderr.write(f"cips-verify recheck: cvc5 is not installed; the second solver is needed: {INSTALL}\n")

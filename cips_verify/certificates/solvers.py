@@ -22,14 +22,17 @@ GRACE_S = 1.0  # time a worker may take beyond the solver's own limit before it 
 
 
 @dataclass(frozen=True, slots=True)
-class Verdict:
+class SolverAnswer:
+    """One solver's answer to one SMT-LIB2 query, with its model when sat (a re-checker's raw
+    material, not an obligation's `Verdict`)."""
+
     solver: str
     status: str  # sat | unsat | unknown | error
     model: tuple[tuple[str, Fraction | None], ...] = ()
     reason: str = ""
 
 
-def _z3(text: str, timeout_ms: int) -> Verdict:
+def _z3(text: str, timeout_ms: int) -> SolverAnswer:
     """qfnra-nlsat first (fast on small nonlinear queries), then the default solver."""
     import z3
 
@@ -45,7 +48,7 @@ def _z3(text: str, timeout_ms: int) -> Verdict:
         solver.add(assertions)
         answer = solver.check()
         if answer == z3.unsat:
-            return Verdict("z3", "unsat")
+            return SolverAnswer("z3", "unsat")
         if answer == z3.sat:
             model = solver.model()
             values = []
@@ -53,12 +56,12 @@ def _z3(text: str, timeout_ms: int) -> Verdict:
                 value = model[decl]
                 exact = Fraction(value.numerator_as_long(), value.denominator_as_long()) if z3.is_rational_value(value) else None
                 values.append((decl.name(), exact))
-            return Verdict("z3", "sat", tuple(sorted(values, key=lambda kv: kv[0])))
+            return SolverAnswer("z3", "sat", tuple(sorted(values, key=lambda kv: kv[0])))
         reason = solver.reason_unknown()
-    return Verdict("z3", "unknown", reason=reason)
+    return SolverAnswer("z3", "unknown", reason=reason)
 
 
-def _cvc5(text: str, timeout_ms: int, options: tuple[tuple[str, str], ...] = ()) -> Verdict:
+def _cvc5(text: str, timeout_ms: int, options: tuple[tuple[str, str], ...] = ()) -> SolverAnswer:
     import cvc5
 
     tm = cvc5.TermManager()
@@ -76,17 +79,17 @@ def _cvc5(text: str, timeout_ms: int, options: tuple[tuple[str, str], ...] = ())
             command.invoke(solver, symbols)
     answer = solver.checkSat()
     if answer.isUnsat():
-        return Verdict("cvc5", "unsat")
+        return SolverAnswer("cvc5", "unsat")
     if answer.isSat():
         values = []
         for term in symbols.getDeclaredTerms():
             value = solver.getValue(term)
             values.append((str(term), Fraction(value.getRealValue()) if value.isRealValue() else None))
-        return Verdict("cvc5", "sat", tuple(sorted(values, key=lambda kv: kv[0])))
-    return Verdict("cvc5", "unknown", reason=str(answer.getUnknownExplanation()))
+        return SolverAnswer("cvc5", "sat", tuple(sorted(values, key=lambda kv: kv[0])))
+    return SolverAnswer("cvc5", "unknown", reason=str(answer.getUnknownExplanation()))
 
 
-def _cvc5_coverings(text: str, timeout_ms: int) -> Verdict:
+def _cvc5_coverings(text: str, timeout_ms: int) -> SolverAnswer:
     """Cylindrical algebraic coverings alone: they decide some nonlinear queries on which the
     default (coverings after incremental linearisation) runs past any limit, and the other way
     round. Both ignore their time limits on such queries, hence one killable worker each."""
@@ -108,7 +111,7 @@ def _serve(conn: Connection, strategy: str) -> None:
         try:
             conn.send(_RUN[strategy](*job))
         except Exception as exc:  # noqa: BLE001 - any solver failure is an answer: error, never a pass
-            conn.send(Verdict(strategy.split("-")[0], "error", reason=f"{type(exc).__name__}: {exc}"))
+            conn.send(SolverAnswer(strategy.split("-")[0], "error", reason=f"{type(exc).__name__}: {exc}"))
 
 
 class _Worker:
@@ -135,7 +138,7 @@ class _Worker:
         self._process = self.conn = None
 
 
-def _first_decided(solver: str, workers: list[_Worker], deadline: float) -> Verdict:
+def _first_decided(solver: str, workers: list[_Worker], deadline: float) -> SolverAnswer:
     """The first sat/unsat among a solver's strategies; the others are killed (their late
     answers would otherwise be read as the next query's)."""
     pending, answers = list(workers), []
@@ -153,7 +156,7 @@ def _first_decided(solver: str, workers: list[_Worker], deadline: float) -> Verd
         return decided[0]
     reasons = [a.reason for a in answers if a.reason] + (["timeout (killed)"] if pending else [])
     errors = answers and not pending and all(a.status == "error" for a in answers)
-    return Verdict(solver, "error" if errors else "unknown", reason="; ".join(reasons))
+    return SolverAnswer(solver, "error" if errors else "unknown", reason="; ".join(reasons))
 
 
 class Pair:
@@ -162,7 +165,7 @@ class Pair:
     def __init__(self) -> None:
         self.workers = {solver: [_Worker(s) for s in strategies] for solver, strategies in STRATEGIES.items()}
 
-    def solve(self, text: str, timeout_s: float) -> tuple[Verdict, ...]:
+    def solve(self, text: str, timeout_s: float) -> tuple[SolverAnswer, ...]:
         """One solver after the other (z3 is fast; cvc5's two strategies share the cores)."""
         answers = []
         for solver, group in self.workers.items():

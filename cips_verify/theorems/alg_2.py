@@ -26,7 +26,7 @@ from fractions import Fraction
 
 import z3
 
-from .base import Query, Theorem, theorem
+from .base import NegatedStatement, Theorem, theorem
 from .encoding import Interval, Metric, Modulus, clean, conj, lipschitz_pairs, num, real_fn, zabs
 
 D_MIN, L_V2V, DT, L_REG = Fraction(3), Fraction(17, 2), Fraction(3, 10), Fraction(1, 10)
@@ -167,7 +167,7 @@ def _invariant_query(
     *,
     next_tick: bool = False,
     symbolic: bool = True,
-) -> Query:
+) -> NegatedStatement:
     """Init, Step and Safe for the engine with erosion radius r = w(radius_arg)."""
     r = w(radius_arg)
     ca, cb, c0 = space.traj("c_cur"), space.traj("c_new"), space.traj("c_init")
@@ -224,22 +224,22 @@ def _invariant_query(
         space.ball(cb(land), cb(t), r),
     ]
     safe_fails = z3.And(pre, now <= t, t <= now + dt, z3.Not(space.inA(obj_t)))
-    return Query(hypotheses=clean(hyps), goal=z3.Or(init_fails, step_fails, safe_fails))
+    return NegatedStatement(hypotheses=clean(hyps), goal=z3.Or(init_fails, step_fails, safe_fails))
 
 
-def _query_1d(*, latency: bool = True, next_tick: bool = False) -> Query:
+def _query_1d(*, latency: bool = True, next_tick: bool = False) -> NegatedStatement:
     dt, lreg = z3.Reals("dt L_reg")
     radius_arg = dt + lreg if latency else dt
     space = _Line(Interval.symbolic())
     return _invariant_query(space, Modulus("w"), dt, lreg, radius_arg, next_tick=next_tick)
 
 
-def _query_metric() -> Query:
+def _query_metric() -> NegatedStatement:
     dt, lreg = z3.Reals("dt L_reg")
     return _invariant_query(_Space(Metric()), Modulus("w"), dt, lreg, dt + lreg)
 
 
-def _query_v2v(*, latency: bool = True) -> Query:
+def _query_v2v(*, latency: bool = True) -> NegatedStatement:
     dt, lreg = num(DT), num(L_REG)
     radius_arg = dt + lreg if latency else dt
     return _invariant_query(
@@ -247,7 +247,7 @@ def _query_v2v(*, latency: bool = True) -> Query:
     )
 
 
-def _query_v2v_next_tick(*, rounded: bool = True) -> Query:
+def _query_v2v_next_tick(*, rounded: bool = True) -> NegatedStatement:
     """Regeneration applied at the first tick >= completion; ticks are integers n, k."""
     A = Interval.half_line(D_MIN)
     dt, lreg = DT, L_REG
@@ -307,10 +307,10 @@ def _query_v2v_next_tick(*, rounded: bool = True) -> Query:
         z3.Implies(p <= t, zabs(ca(t) - ca(p)) <= num(L_V2V) * (t - p)),
     )
     safe_fails = z3.And(pre, now <= t, t <= now + num(dt), z3.Not(A.contains(ca(t))))
-    return Query(hypotheses=hyps, goal=z3.Or(init_fails, step_fails, safe_fails))
+    return NegatedStatement(hypotheses=hyps, goal=z3.Or(init_fails, step_fails, safe_fails))
 
 
-def _query_bmc(threshold: Fraction) -> Query:
+def _query_bmc(threshold: Fraction) -> NegatedStatement:
     """Three ticks of the engine against the robust boundary `threshold` (V2V numbers)."""
     A = Interval.half_line(D_MIN)
     radius = threshold - D_MIN
@@ -333,7 +333,7 @@ def _query_bmc(threshold: Fraction) -> Query:
         c(num(DT)) == num(threshold),  # the sample before the trigger lies on the robust boundary
         *[c(num(b)) == c(num(a)) - num(L_V2V * (b - a)) for a, b in zip(times, times[1:])],
     )
-    return Query(hypotheses=tuple(hyps), goal=z3.Or(*violations), witness=witness)
+    return NegatedStatement(hypotheses=tuple(hyps), goal=z3.Or(*violations), witness=witness)
 
 
 THEOREMS: tuple[Theorem, ...] = (

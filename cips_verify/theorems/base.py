@@ -9,9 +9,10 @@ statement, and the solver decides them.
     sat    -> the statement is refuted (the model is a counterexample)
     unknown, timeout, exception -> never a pass (STYLE.md section 3)
 
-A `Query` keeps the parts of that negation apart, so that tests can check that the hypotheses of a
-proved statement are satisfiable on their own (a proof from contradictory hypotheses would be
-vacuous) and so that the witness-selection constraints of a published counterexample are visible.
+A `NegatedStatement` keeps the parts of that negation apart, so that tests can check that the
+hypotheses of a proved statement are satisfiable on their own (a proof from contradictory
+hypotheses would be vacuous) and so that the witness-selection constraints of a published
+counterexample are visible. (It is not a `backends.base.Query`, one labelled formula for a backend.)
 """
 
 from __future__ import annotations
@@ -28,7 +29,7 @@ Verdict = Literal["proved", "refuted", "unknown", "error"]
 
 
 @dataclass(frozen=True, slots=True)
-class Query:
+class NegatedStatement:
     """The negation of a statement, in three labelled parts.
 
     `hypotheses`: the assumptions of the statement, with every universal axiom instantiated at the
@@ -55,8 +56,8 @@ class Theorem:
     (e.g. "Lem 4.2"); `erratum` the ERRATA item (e.g. "E1") or None; `note` is the human-readable
     statement, proof idea and what the solver proved; `build` returns the assertions of the
     negation; `scope` says where the statement is proved ("1-D", "any metric space", ...);
-    `query` returns the same assertions split into parts (see `Query`); `logic` is the SMT-LIB
-    logic written into the .smt2 file (None: derived from the formula).
+    `query` returns the same assertions split into parts (see `NegatedStatement`); `logic` is the
+    SMT-LIB logic written into the .smt2 file (None: derived from the formula).
     """
 
     id: str
@@ -67,7 +68,7 @@ class Theorem:
     note: str
     build: Callable[[], list[z3.BoolRef]]
     scope: str = ""
-    query: Callable[[], Query] | None = None
+    query: Callable[[], NegatedStatement] | None = None
     logic: str | None = None
 
     @property
@@ -85,7 +86,7 @@ def theorem(
     expect: Expect,
     scope: str,
     note: str,
-    query: Callable[[], Query],
+    query: Callable[[], NegatedStatement],
     logic: str | None = None,
 ) -> Theorem:
     """Make a `Theorem` whose `build` is the concatenation of the parts of `query`."""

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import z3
 
-from .base import Query, Theorem, theorem
+from .base import NegatedStatement, Theorem, theorem
 from .encoding import Interval, conj, zabs, zmax
 
 _NOTE_1D = """
@@ -33,7 +33,7 @@ other direction. unsat.
 """
 
 
-def _query_1d() -> Query:
+def _query_1d() -> NegatedStatement:
     A = Interval.symbolic()
     x, r, y = z3.Reals("x r y")
     ball_instances = conj(
@@ -47,10 +47,10 @@ def _query_1d() -> Query:
         z3.And(ball_instances, z3.Not(closed)),  # ball form holds, closed form fails
         z3.And(closed, not_ball),  # closed form holds, ball form fails (y: Skolem point)
     )
-    return Query(hypotheses=(conj(A.wellformed()), r >= 0), goal=goal)
+    return NegatedStatement(hypotheses=(conj(A.wellformed()), r >= 0), goal=goal)
 
 
-def _query_2d_max() -> Query:
+def _query_2d_max() -> NegatedStatement:
     A1, A2 = Interval.symbolic("a1_"), Interval.symbolic("a2_")
     x1, x2, r, y1, y2 = z3.Reals("x1 x2 r y1 y2")
 
@@ -67,7 +67,7 @@ def _query_2d_max() -> Query:
     closed = conj(in_box(x1, x2), A1.eroded(x1, r), A2.eroded(x2, r))
     not_ball = z3.Or(z3.Not(in_box(x1, x2)), z3.And(in_ball(y1, y2), z3.Not(in_box(y1, y2))))
     goal = z3.Or(z3.And(ball_instances, z3.Not(closed)), z3.And(closed, not_ball))
-    return Query(hypotheses=(conj(A1.wellformed()), conj(A2.wellformed()), r >= 0), goal=goal)
+    return NegatedStatement(hypotheses=(conj(A1.wellformed()), conj(A2.wellformed()), r >= 0), goal=goal)
 
 
 THEOREMS: tuple[Theorem, ...] = (

@@ -15,7 +15,7 @@ from fractions import Fraction
 
 import z3
 
-from .base import Query, Theorem, theorem
+from .base import NegatedStatement, Theorem, theorem
 from .encoding import Interval, Metric, Modulus, clean, num, real_fn, zabs
 
 # V2V (paper Sec. 2 and 6.1): d_min = 3 m, L = 8.5 m/s, dt = 0.3 s, L_reg = 0.1 s
@@ -68,7 +68,7 @@ w(dt + L_reg), and the erosion radius no longer bounds the drift inside the wind
 """
 
 
-def _query_1d(*, radius_latency: bool = True, window_latency: bool = True, monotone: bool = True) -> Query:
+def _query_1d(*, radius_latency: bool = True, window_latency: bool = True, monotone: bool = True) -> NegatedStatement:
     A = Interval.symbolic()
     w = Modulus("w")
     c = real_fn("c")
@@ -86,10 +86,10 @@ def _query_1d(*, radius_latency: bool = True, window_latency: bool = True, monot
         w.drift(zabs(c(t) - c(tk)), tk, t),
         w.mono(t - tk, radius_arg) if monotone else True,
     ]
-    return Query(hypotheses=clean(hyps), goal=z3.Not(A.contains(c(t))))
+    return NegatedStatement(hypotheses=clean(hyps), goal=z3.Not(A.contains(c(t))))
 
 
-def _query_metric() -> Query:
+def _query_metric() -> NegatedStatement:
     M = Metric()
     w = Modulus("w")
     c = M.traj("c")
@@ -105,10 +105,10 @@ def _query_metric() -> Query:
         w.mono(t - tk, dt + lreg),
         M.ball(c(tk), c(t), r),
     ]
-    return Query(hypotheses=clean(hyps), goal=z3.Not(M.inA(c(t))))
+    return NegatedStatement(hypotheses=clean(hyps), goal=z3.Not(M.inA(c(t))))
 
 
-def _query_published() -> Query:
+def _query_published() -> NegatedStatement:
     A = Interval.half_line(D_MIN)
     c = real_fn("c")
     tk, land = DT, DT + DT + L_REG  # the sample at 0.3; the packet triggered at 0.6 lands at 0.7
@@ -121,7 +121,7 @@ def _query_published() -> Query:
         c(num(tk)) == num(D_MIN + radius),  # the sample sits on the published robust boundary
         c(num(land)) == c(num(tk)) - num(L_V2V * (land - tk)),  # the gap closes at the maximal rate
     )
-    return Query(hypotheses=hyps, goal=z3.Not(A.contains(c(num(land)))), witness=witness)
+    return NegatedStatement(hypotheses=hyps, goal=z3.Not(A.contains(c(num(land)))), witness=witness)
 
 
 THEOREMS: tuple[Theorem, ...] = (

@@ -17,7 +17,7 @@ from fractions import Fraction
 
 import z3
 
-from .base import Query, Theorem, theorem
+from .base import NegatedStatement, Theorem, theorem
 from .encoding import Interval, Modulus, clean, conj, num, real_fn, zabs
 
 _NOTE = """
@@ -86,7 +86,7 @@ def _clamp(s: z3.ArithRef, tk: z3.ArithRef, h: z3.ArithRef) -> z3.ArithRef:
     return z3.If(s <= tk, num(0), z3.If(s - tk >= h, h, s - tk))
 
 
-def _query_1d(*, subadditive: bool = True) -> Query:
+def _query_1d(*, subadditive: bool = True) -> NegatedStatement:
     A = Interval.symbolic()
     w = Modulus("w")
     x, tk, h, s1, s2 = z3.Reals("x t_k h s1 s2")
@@ -112,10 +112,10 @@ def _query_1d(*, subadditive: bool = True) -> Query:
     ]
     not_admissible = z3.And(0 <= s1, s1 <= s2, zabs(c(s2) - c(s1)) > w(s2 - s1))
     goal = z3.Or(A.contains(c(tk + h)), not_admissible, c(tk) != x)
-    return Query(hypotheses=clean(hyps), goal=goal)
+    return NegatedStatement(hypotheses=clean(hyps), goal=goal)
 
 
-def _query_lipschitz() -> Query:
+def _query_lipschitz() -> NegatedStatement:
     A = Interval.symbolic()
     p = real_fn("p")  # the history on [0, t_k]
     L, tk, h, s1, s2 = z3.Reals("L t_k h s1 s2")
@@ -139,10 +139,10 @@ def _query_lipschitz() -> Query:
     ]
     not_admissible = z3.And(0 <= s1, s1 <= s2, zabs(c(s2) - c(s1)) > L * (s2 - s1))
     goal = z3.Or(A.contains(c(tk + h)), not_admissible)
-    return Query(hypotheses=clean(hyps), goal=goal)
+    return NegatedStatement(hypotheses=clean(hyps), goal=goal)
 
 
-def _query_nd(n: int) -> Query:
+def _query_nd(n: int) -> NegatedStatement:
     """Pure nonlinear real arithmetic: the modulus is represented by its values at the seven
     arguments the proof uses, related by the axiom instances (and by functional consistency where
     two arguments coincide). Dropping the other congruences only weakens the hypotheses."""
@@ -178,7 +178,7 @@ def _query_nd(n: int) -> Query:
     not_admissible = z3.And(0 <= s1, s1 <= s2, sq(step) > Ws * Ws)
     misses_y = z3.Or(*[ci != yi for ci, yi in zip(c(Wend), ys)])
     misses_x = z3.Or(*[ci != xi for ci, xi in zip(c(Wstart), xs)])
-    return Query(hypotheses=clean(hyps), goal=z3.Or(misses_y, not_admissible, misses_x))
+    return NegatedStatement(hypotheses=clean(hyps), goal=z3.Or(misses_y, not_admissible, misses_x))
 
 
 def _sqrt(q: z3.ArithRef, arg: z3.ArithRef) -> z3.BoolRef:
@@ -186,7 +186,7 @@ def _sqrt(q: z3.ArithRef, arg: z3.ArithRef) -> z3.BoolRef:
     return z3.And(q >= 0, q * q == arg)
 
 
-def _query_history_sqrt() -> Query:
+def _query_history_sqrt() -> NegatedStatement:
     x, lo = num(Fraction(9, 10)), num(0)
     # (A) p(s) = 0.9 + sqrt(1 - s) is sqrt-admissible on [0, 1]: negation
     s1, s2, a1, a2, q = z3.Reals("s1 s2 a1 a2 q")
@@ -200,10 +200,10 @@ def _query_history_sqrt() -> Query:
     exits = z3.And(0 < b, b <= 1, _sqrt(qb, 1 + b), zabs(y - (x + 1)) <= qb, y < lo)
     # (C) x is in A but not in A (-) w(1) = [0 + sqrt(1), inf): negation
     not_outside = z3.Not(z3.And(x >= lo, x < lo + 1))
-    return Query(hypotheses=(), goal=z3.Or(history_bad, exits, not_outside))
+    return NegatedStatement(hypotheses=(), goal=z3.Or(history_bad, exits, not_outside))
 
 
-def _query_published() -> Query:
+def _query_published() -> NegatedStatement:
     lo, L, dt, T = Fraction(3), Fraction(17, 2), Fraction(3, 10), Fraction(1)
     A = Interval.half_line(lo)
     c = real_fn("c")
@@ -212,7 +212,7 @@ def _query_published() -> Query:
     # tau_dt = 0 (the first sample is outside A (-) L dt) and C stays in A on [0, T]
     goal = z3.And(z3.Not(A.eroded(c0, num(L * dt))), A.contains(c0), A.contains(cT))
     witness = (c0 == 4, cT == c0)
-    return Query(hypotheses=hyps, goal=goal, witness=witness)
+    return NegatedStatement(hypotheses=hyps, goal=goal, witness=witness)
 
 
 THEOREMS: tuple[Theorem, ...] = (

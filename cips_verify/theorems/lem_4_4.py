@@ -16,7 +16,7 @@ from fractions import Fraction
 
 import z3
 
-from .base import Query, Theorem, theorem
+from .base import NegatedStatement, Theorem, theorem
 from .encoding import Interval, Modulus, clean, lipschitz_pairs, num, real_fn, zabs, zmax
 
 D_MIN, L_V2V, DT, L_REG = Fraction(3), Fraction(17, 2), Fraction(3, 10), Fraction(1, 10)
@@ -66,7 +66,7 @@ distance. Satisfiable (with erosion radius 0): E10's reason to use the signed di
 """
 
 
-def _query(*, signed: bool = True, positive_radius: bool = False) -> Query:
+def _query(*, signed: bool = True, positive_radius: bool = False) -> NegatedStatement:
     A = Interval.symbolic()
     w = Modulus("w")
     u, c = real_fn("u"), real_fn("c")
@@ -91,10 +91,10 @@ def _query(*, signed: bool = True, positive_radius: bool = False) -> Query:
         w.mono(t - tk, dt),
     ]
     goal = z3.Or(z3.Not(A.eroded(c(tk), r)), z3.Not(A.contains(c(t))))
-    return Query(hypotheses=clean(hyps), goal=goal)
+    return NegatedStatement(hypotheses=clean(hyps), goal=goal)
 
 
-def _query_published() -> Query:
+def _query_published() -> NegatedStatement:
     A = Interval.half_line(D_MIN)
     L = num(1)
     u, c = real_fn("u"), real_fn("c")
@@ -114,10 +114,10 @@ def _query_published() -> Query:
         dist_c(u(t)) <= dist_c(c(t)),
     )
     witness = (u(t) == u(zero), t == 1, c(zero) == num(D_MIN), c(t) == c(zero) - L * t)
-    return Query(hypotheses=hyps, goal=z3.Not(A.contains(c(t))), witness=witness)
+    return NegatedStatement(hypotheses=hyps, goal=z3.Not(A.contains(c(t))), witness=witness)
 
 
-def _query_latency() -> Query:
+def _query_latency() -> NegatedStatement:
     A = Interval.half_line(D_MIN)
     c = real_fn("c")
     radius = L_V2V * DT  # published erosion L dt
@@ -134,7 +134,7 @@ def _query_latency() -> Query:
         c(num(ticks[1])) == num(D_MIN + radius),
         *[c(num(b)) == c(num(a)) - num(L_V2V * (b - a)) for a, b in zip(ticks, [*ticks[1:], land])],
     )
-    return Query(hypotheses=tuple(hyps), goal=z3.Not(A.contains(c(num(land)))), witness=witness)
+    return NegatedStatement(hypotheses=tuple(hyps), goal=z3.Not(A.contains(c(num(land)))), witness=witness)
 
 
 THEOREMS: tuple[Theorem, ...] = (

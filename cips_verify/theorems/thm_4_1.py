@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import z3
 
-from .base import Query, Theorem, theorem
+from .base import NegatedStatement, Theorem, theorem
 from .encoding import Interval, Metric, Modulus, clean, conj, disj, num, real_fn, zabs
 
 _NOTE_1D = """
@@ -116,15 +116,15 @@ def _continuous_1d(
     return hyps, z3.Not(on_boundary)
 
 
-def _query_1d(*, initial: bool = True, continuous: bool = True) -> Query:
+def _query_1d(*, initial: bool = True, continuous: bool = True) -> NegatedStatement:
     A = Interval.symbolic()
     w = Modulus("w")
     hs, gs = _sampled_1d(A, w)
     hc, gc = _continuous_1d(A, w, initial=initial, continuous=continuous)
-    return Query(hypotheses=clean([A.wellformed(), *hs, *hc]), goal=disj(gs, gc))
+    return NegatedStatement(hypotheses=clean([A.wellformed(), *hs, *hc]), goal=disj(gs, gc))
 
 
-def _query_metric() -> Query:
+def _query_metric() -> NegatedStatement:
     M = Metric()
     w = Modulus("w")
     assert w.fn is not None
@@ -168,10 +168,10 @@ def _query_metric() -> Query:
     # (that universal is used at the one point c(e))
     interior = z3.And(eps0 > 0, z3.Implies(M.d(x, c(e)) < eps0, M.inA(c(e))))
     goal_c = z3.Or(z3.Not(M.inA(x)), interior)
-    return Query(hypotheses=clean(hyps), goal=z3.Or(goal_s, goal_c))
+    return NegatedStatement(hypotheses=clean(hyps), goal=z3.Or(goal_s, goal_c))
 
 
-def _query_published() -> Query:
+def _query_published() -> NegatedStatement:
     lo, L = num(3), num(1)
     c0, c1, m2 = z3.Reals("c0 c1 m2")  # C(0), C(1), slope of C after t = 1
     m = z3.Int("m")
@@ -186,7 +186,7 @@ def _query_published() -> Query:
     # so tau_{1/m} <= 1 (multiplied by m > 0 to stay polynomial)
     goal = z3.ForAll([m], z3.Implies(m >= 1, z3.ToReal(m) * c1 < z3.ToReal(m) * lo + L))
     witness = (c1 == lo, c0 == c1 + L, m2 == L)
-    return Query(hypotheses=hyps, goal=goal, witness=witness)
+    return NegatedStatement(hypotheses=hyps, goal=goal, witness=witness)
 
 
 THEOREMS: tuple[Theorem, ...] = (

@@ -18,7 +18,7 @@ from fractions import Fraction
 
 import z3
 
-from .base import Query, Theorem, theorem
+from .base import NegatedStatement, Theorem, theorem
 from .encoding import Infimum, Interval, Metric, clean, num, zabs, zmin
 
 _NOTE_1 = """
@@ -101,7 +101,7 @@ Mutation of thm-4.10.3: drop the inclusion A1 inside A2. Satisfiable.
 """
 
 
-def _query_1(*, union: bool = False) -> Query:
+def _query_1(*, union: bool = False) -> NegatedStatement:
     M = Metric()
     A1 = z3.Function("inA1", M.P, z3.BoolSort())
     A2 = z3.Function("inA2", M.P, z3.BoolSort())
@@ -118,7 +118,7 @@ def _query_1(*, union: bool = False) -> Query:
             z3.Implies(ball(y1), z3.Or(A1(y1), A2(y1))), z3.Implies(ball(y2), z3.Or(A1(y2), A2(y2)))
         )
         parts_fail = z3.And(ball(y1), z3.Not(A1(y1)), ball(y2), z3.Not(A2(y2)))
-        return Query(hypotheses=(r >= 0,), goal=z3.And(joint, parts_fail))
+        return NegatedStatement(hypotheses=(r >= 0,), goal=z3.And(joint, parts_fail))
     # (a) the ball lies in A1 n A2 iff it lies in A1 and in A2 (x's ball; Skolem points y1, y2, y3)
     joint_holds = z3.And(
         z3.Implies(ball(y1), z3.And(A1(y1), A2(y1))), z3.Implies(ball(y2), z3.And(A1(y2), A2(y2)))
@@ -156,14 +156,14 @@ def _query_1(*, union: bool = False) -> Query:
     # negation of the approximation property: no exit in [m, m + eps) (used at e)
     late_exit = z3.And(finite, eps > 0, z3.Implies(z3.And(m <= e, e < m + eps), inside(e)))
     hyps = [r >= 0, *T1.facts(out1, eps, [t0]), *T2.facts(out2, eps, [t0])]
-    return Query(hypotheses=clean(hyps), goal=z3.Or(part_a, early_exit, late_exit))
+    return NegatedStatement(hypotheses=clean(hyps), goal=z3.Or(part_a, early_exit, late_exit))
 
 
 def _sqrt(q: z3.ArithRef, arg: z3.ArithRef) -> z3.BoolRef:
     return z3.And(q >= 0, q * q == arg)
 
 
-def _query_sum() -> Query:
+def _query_sum() -> NegatedStatement:
     """|e(t) - e(s)| <= |b(t) - b(s)| + |n(t) - n(s)| <= w1 + w2 in R^2 (the triangle inequality)."""
     u1, u2, v1, v2, nu, nv, nuv = z3.Reals("db1 db2 dn1 dn2 norm_db norm_dn norm_de")
     W1, W2 = z3.Reals("w1_h w2_h")
@@ -174,18 +174,18 @@ def _query_sum() -> Query:
         nu <= W1,  # the moduli at h = |t - s|
         nv <= W2,
     )
-    return Query(hypotheses=hyps, goal=nuv > W1 + W2)
+    return NegatedStatement(hypotheses=hyps, goal=nuv > W1 + W2)
 
 
-def _query_uav() -> Query:
+def _query_uav() -> NegatedStatement:
     """0.55 t + 0.95 sqrt(t) <= 1.5 iff t <= 1."""
     t, q = z3.Reals("t sqrt_t")
     lhs = num(Fraction(11, 20)) * t + num(Fraction(19, 20)) * q
     hyps = (t >= 0, _sqrt(q, t))
-    return Query(hypotheses=hyps, goal=(lhs <= num(Fraction(3, 2))) != (t <= 1))
+    return NegatedStatement(hypotheses=hyps, goal=(lhs <= num(Fraction(3, 2))) != (t <= 1))
 
 
-def _query_published_1() -> Query:
+def _query_published_1() -> NegatedStatement:
     a, b, d = num(Fraction(11, 20)), num(Fraction(19, 20)), num(Fraction(3, 2))
     tau_det, tau_stoch, s_stoch = z3.Reals("tau_det tau_stoch sqrt_tau_stoch")
     tau_sum, s_sum = z3.Reals("tau_sum sqrt_tau_sum")
@@ -204,10 +204,10 @@ def _query_published_1() -> Query:
     # the published claim "the error stays within 1.5 until tau_comp" fails at t_v
     goal = z3.And(tau_sum < tau_comp, 0 <= t_v, t_v <= tau_comp, zabs(bias + noise) > d)
     witness = (t_v == num(Fraction(9, 4)), bias == a * t_v, noise == b * s_v)
-    return Query(hypotheses=hyps, goal=goal, witness=witness)
+    return NegatedStatement(hypotheses=hyps, goal=goal, witness=witness)
 
 
-def _query_2(*, robust_dependence: bool = True) -> Query:
+def _query_2(*, robust_dependence: bool = True) -> NegatedStatement:
     M1, M2 = Metric("Point1", "inA1"), Metric("Point2", "inA2")
     c1, c2 = M1.traj("c1"), M2.traj("c2")
     # continuous: tau_2 < tau_1 is impossible; the exit of I2 just after tau_2 is used
@@ -238,10 +238,10 @@ def _query_2(*, robust_dependence: bool = True) -> Query:
         z3.Implies(R1(s1(K2)), M1.inA(s1(K2))),  # R1 = A1 (-) r1 is inside A1
         dep,
     ]
-    return Query(hypotheses=clean(hyps), goal=z3.Or(continuous, K2 < K1))
+    return NegatedStatement(hypotheses=clean(hyps), goal=z3.Or(continuous, K2 < K1))
 
 
-def _query_published_2() -> Query:
+def _query_published_2() -> NegatedStatement:
     L, dt = Fraction(1), Fraction(1)
     A = Interval.half_line(0)
     r = num(L * dt)  # one shared erosion radius
@@ -267,10 +267,10 @@ def _query_published_2() -> Query:
         first_exit(c2, K2),
     )
     witness = (p == 10, m == -num(L), c2(num(0)) == r)
-    return Query(hypotheses=hyps, goal=K1 > K2, witness=witness)
+    return NegatedStatement(hypotheses=hyps, goal=K1 > K2, witness=witness)
 
 
-def _query_3(*, inclusion: bool = True) -> Query:
+def _query_3(*, inclusion: bool = True) -> NegatedStatement:
     M = Metric()
     A1 = z3.Function("inA1", M.P, z3.BoolSort())
     A2 = z3.Function("inA2", M.P, z3.BoolSort())
@@ -308,7 +308,7 @@ def _query_3(*, inclusion: bool = True) -> Query:
         z3.Or(z3.Not(A2(ct(K2))), z3.And(M.d(ct(K2), yk) <= r, z3.Not(A2(yk)))),
         z3.Implies(K2 < K1, z3.And(A1(ct(K2)), z3.Implies(M.d(ct(K2), yk) <= r, A1(yk)))),
     ]
-    return Query(hypotheses=clean(hyps), goal=z3.Or(erosion, T2.before(T1), K2 < K1))
+    return NegatedStatement(hypotheses=clean(hyps), goal=z3.Or(erosion, T2.before(T1), K2 < K1))
 
 
 THEOREMS: tuple[Theorem, ...] = (

@@ -13,7 +13,7 @@ from fractions import Fraction
 
 import z3
 
-from .base import Query, Theorem, theorem
+from .base import NegatedStatement, Theorem, theorem
 from .encoding import Interval, Metric, Modulus, clean, ite, lipschitz_pairs, num, real_fn
 
 _NOTE = """
@@ -45,7 +45,7 @@ flat after t_pi the worst case stalls inside A_pi and its first exit comes after
 """
 
 
-def _query(*, strict: bool = True) -> Query:
+def _query(*, strict: bool = True) -> NegatedStatement:
     # (1) any metric space
     M = Metric()
     c = M.traj("c")
@@ -84,10 +84,10 @@ def _query(*, strict: bool = True) -> Query:
         z3.Implies(s > t_pi, w(s) > w(t_pi)) if strict else True,
     ]
     goal2 = z3.Or(z3.And(s <= t_pi, z3.Not(in_pi(wc(s)))), z3.And(s > t_pi, in_pi(wc(s))))
-    return Query(hypotheses=clean(hyps), goal=z3.Or(goal1, goal2))
+    return NegatedStatement(hypotheses=clean(hyps), goal=z3.Or(goal1, goal2))
 
 
-def _query_published() -> Query:
+def _query_published() -> NegatedStatement:
     lo, L, t_pi = Fraction(3), Fraction(1), Fraction(2)
     A = Interval.half_line(lo)
     c = real_fn("c")
@@ -96,7 +96,7 @@ def _query_published() -> Query:
     threshold = A.sd(c(num(t_pi)))  # dist(c_pi, dA*)
     goal = z3.Or(*[A.sd(c(num(t))) < threshold for t in times[:-1]])
     witness = (c(num(1)) == 4, c(num(0)) == c(num(1)) + num(L), c(num(2)) == c(num(1)) + num(L))
-    return Query(hypotheses=tuple(hyps), goal=goal, witness=witness)
+    return NegatedStatement(hypotheses=tuple(hyps), goal=goal, witness=witness)
 
 
 THEOREMS: tuple[Theorem, ...] = (

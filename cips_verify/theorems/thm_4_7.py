@@ -13,7 +13,7 @@ from collections.abc import Callable
 
 import z3
 
-from .base import Query, Theorem, theorem
+from .base import NegatedStatement, Theorem, theorem
 from .encoding import Interval, Metric, Modulus, clean, num, real_fn, zabs, zmax, zmin
 
 _NOTE_1D = """
@@ -85,7 +85,7 @@ def _horizons(
     return hyps, mismatch, (e1, e2)
 
 
-def _query_1d(*, open_set: bool = False) -> Query:
+def _query_1d(*, open_set: bool = False) -> NegatedStatement:
     S = Interval.symbolic()
     w = Modulus("w")
     x = real_fn("x")
@@ -105,10 +105,10 @@ def _query_1d(*, open_set: bool = False) -> Query:
         zabs(C(t) - C(s)) > w(zabs(t - s)),  # (b)
         z3.And(S.interior(x(num(0))), C(num(0)) <= 0),  # (c)
     )
-    return Query(hypotheses=clean(hyps), goal=goal)
+    return NegatedStatement(hypotheses=clean(hyps), goal=goal)
 
 
-def _query_2d_max() -> Query:
+def _query_2d_max() -> NegatedStatement:
     S1, S2 = Interval.symbolic("s1_"), Interval.symbolic("s2_")
     a1, a2, b1, b2 = z3.Reals("a1 a2 b1 b2")
 
@@ -122,10 +122,10 @@ def _query_2d_max() -> Query:
         zabs(sd(a1, a2) - sd(b1, b2)) > zmax(zabs(a1 - b1), zabs(a2 - b2)),
         z3.And(S1.interior(a1), S2.interior(a2), sd(a1, a2) <= 0),
     )
-    return Query(hypotheses=clean(hyps), goal=goal)
+    return NegatedStatement(hypotheses=clean(hyps), goal=goal)
 
 
-def _query_2d_euclid() -> Query:
+def _query_2d_euclid() -> NegatedStatement:
     a1, a2, b1, b2, p1, p2, R = z3.Reals("a1 a2 b1 b2 p1 p2 R")
     na, nb, nab = z3.Reals("norm_a_p norm_b_p norm_a_b")
     hyps = (
@@ -143,10 +143,10 @@ def _query_2d_euclid() -> Query:
         zabs(sd_a - sd_b) > nab,
         z3.And(na < R, sd_a <= 0),
     )
-    return Query(hypotheses=hyps, goal=goal)
+    return NegatedStatement(hypotheses=hyps, goal=goal)
 
 
-def _query_metric() -> Query:
+def _query_metric() -> NegatedStatement:
     M = Metric(region="inS")
     inS = M.inA
     x = M.traj("x")
@@ -185,7 +185,7 @@ def _query_metric() -> Query:
         mismatch,  # (a')
         z3.And(interior0, sd(p0) <= 0),  # (c)
     )
-    return Query(hypotheses=clean(hyps), goal=goal)
+    return NegatedStatement(hypotheses=clean(hyps), goal=goal)
 
 
 THEOREMS: tuple[Theorem, ...] = (

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import z3
 
-from .base import Query, Theorem, theorem
+from .base import NegatedStatement, Theorem, theorem
 from .encoding import Interval, Modulus, clean, ite, num, real_fn, zabs
 
 _NOTE = """
@@ -55,7 +55,7 @@ in time.
 """
 
 
-def _query(*, lead: bool = True, subadditive: bool = True, latency_fits: bool = True) -> Query:
+def _query(*, lead: bool = True, subadditive: bool = True, latency_fits: bool = True) -> NegatedStatement:
     A = Interval.symbolic()
     w = Modulus("w")
     c = real_fn("c")
@@ -92,10 +92,10 @@ def _query(*, lead: bool = True, subadditive: bool = True, latency_fits: bool = 
     not_admissible = z3.And(0 <= s1, s1 <= s2, zabs(wc(s2) - wc(s1)) > w(s2 - s1))
     late_is_safe = z3.And(t2 > t_r, z3.Or(A.contains(wc(s_out)), not_admissible))
     goal = z3.Or(unsafe, late_is_safe, t_r < 0)
-    return Query(hypotheses=clean(hyps), goal=goal)
+    return NegatedStatement(hypotheses=clean(hyps), goal=goal)
 
 
-def _query_as_printed() -> Query:
+def _query_as_printed() -> NegatedStatement:
     V = z3.Function("V", z3.RealSort(), z3.BoolSort())
     tau_dt, lreg, s, t = z3.Reals("tau_dt L_reg s t")
     t_r = tau_dt - lreg
@@ -111,7 +111,7 @@ def _query_as_printed() -> Query:
         z3.And(t > t_r, z3.Not(tau_dt < t + lreg)),  # a later initiation lands after tau_dt? no
         t_r < 0,
     )
-    return Query(hypotheses=hyps, goal=goal)
+    return NegatedStatement(hypotheses=hyps, goal=goal)
 
 
 THEOREMS: tuple[Theorem, ...] = (

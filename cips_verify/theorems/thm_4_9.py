@@ -18,7 +18,7 @@ from fractions import Fraction
 
 import z3
 
-from .base import Query, Theorem, theorem
+from .base import NegatedStatement, Theorem, theorem
 from .encoding import clean, num, real_fn
 
 _NOTE = """
@@ -57,7 +57,7 @@ k + 1 would have to be made before regeneration k has taken effect (two requests
 """
 
 
-def _query(*, monotone: bool = True, latency_fits: bool = True) -> Query:
+def _query(*, monotone: bool = True, latency_fits: bool = True) -> NegatedStatement:
     h = real_fn("h")
     tau0, T, lreg = z3.Reals("tau_0 T L_reg")
     a_alt, a, b_alt = z3.Reals("l_alt_k l_k l_alt_k1")
@@ -90,10 +90,10 @@ def _query(*, monotone: bool = True, latency_fits: bool = True) -> Query:
     first_negative = tau0 - lreg < 0
     overlap = z3.And(lk >= 0, (lk + tau_R) - lreg < lk)  # request k + 1 before l_k (constant tau_R)
     goal = z3.Or(base, step, final, count_low, count_high, period, first_negative, overlap)
-    return Query(hypotheses=clean(hyps), goal=goal)
+    return NegatedStatement(hypotheses=clean(hyps), goal=goal)
 
 
-def _query_published() -> Query:
+def _query_published() -> NegatedStatement:
     h = real_fn("h")
     tau0, T, lreg = num(2), num(10), num(Fraction(1, 2))
     l1, l2 = z3.Reals("alt_l1 alt_l2")  # the cheaper sequence: two regenerations
@@ -111,7 +111,7 @@ def _query_published() -> Query:
         l2 + h(l2) >= T,  # covers [0, T]
     )
     goal = g2 + h(g2) < T  # greedy's two regenerations do not
-    return Query(hypotheses=hyps, goal=goal)
+    return NegatedStatement(hypotheses=hyps, goal=goal)
 
 
 THEOREMS: tuple[Theorem, ...] = (

@@ -16,13 +16,13 @@ from cips_verify.certificates import format as fmt
 from .conftest import ROOT, load, obligation, resign
 
 
-def _run(pair, certificate: dict, tmp_path: Path) -> recheck.Outcome:
+def _run(pair, certificate: dict, tmp_path: Path) -> recheck.RecheckReport:
     path = tmp_path / "edited.json"
     path.write_text(fmt.dumps(certificate))
     return recheck.recheck(path, ROOT, 20.0, pair)
 
 
-def _findings(outcome: recheck.Outcome, code: int) -> list[recheck.Finding]:
+def _findings(outcome: recheck.RecheckReport, code: int) -> list[recheck.Finding]:
     return [f for f in outcome.findings if f.code == code]
 
 

@@ -17,13 +17,13 @@ from .conftest import CERTIFICATES, ROOT, cli, load, obligation, resign
 PUBLISHED = "v2v_platoon_published.json"
 
 
-def _run(pair, certificate: dict, tmp_path: Path, root: Path = ROOT, name: str = "edited.json") -> recheck.Outcome:
+def _run(pair, certificate: dict, tmp_path: Path, root: Path = ROOT, name: str = "edited.json") -> recheck.RecheckReport:
     path = tmp_path / name
     path.write_text(fmt.dumps(certificate))
     return recheck.recheck(path, root, 20.0, pair)
 
 
-def _where(outcome: recheck.Outcome, code: int) -> set[str]:
+def _where(outcome: recheck.RecheckReport, code: int) -> set[str]:
     return {f.where.split(":")[0] for f in outcome.findings if f.code == code}
 
 
@@ -124,7 +124,7 @@ def test_a_solver_disagreement_is_an_error_never_a_pass(tmp_path, monkeypatch):
     def contrarian(text, timeout_ms, *options):
         answer = solvers._z3(text, timeout_ms)
         flipped = {"sat": "unsat", "unsat": "sat"}.get(answer.status, answer.status)
-        return solvers.Verdict("cvc5", flipped)
+        return solvers.SolverAnswer("cvc5", flipped)
 
     monkeypatch.setitem(solvers._RUN, "cvc5", contrarian)
     monkeypatch.setitem(solvers._RUN, "cvc5-coverings", contrarian)
@@ -133,7 +133,7 @@ def test_a_solver_disagreement_is_an_error_never_a_pass(tmp_path, monkeypatch):
     ob = obligation(load("v2v_platoon.json"), "erosion.soundness")
     [(j, query)] = [(j, q) for j, q in enumerate(ob["queries"]) if q["status"] == "unsat"][:1]
     liar = solvers.Pair()  # its workers fork after the patch
-    outcome = recheck.Outcome("v2v_platoon.json")
+    outcome = recheck.RecheckReport("v2v_platoon.json")
     try:
         recheck._query(liar, ob, j, query, 20.0, outcome, (Fraction(20),))  # the spec's reset gap = 20
     finally:

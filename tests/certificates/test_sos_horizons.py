@@ -35,13 +35,13 @@ def fresh(tmp_path_factory) -> dict[str, dict]:
     return out
 
 
-def _recheck(pair, certificate: dict, tmp_path) -> recheck.Outcome:
+def _recheck(pair, certificate: dict, tmp_path) -> recheck.RecheckReport:
     path = tmp_path / "certificate.json"
     path.write_text(fmt.dumps(resign(certificate)))
     return recheck.recheck(path, ROOT, 20.0, pair)
 
 
-def _refusals(outcome: recheck.Outcome) -> list[str]:
+def _refusals(outcome: recheck.RecheckReport) -> list[str]:
     return [f"{f.where}: {f.message}" for f in outcome.findings if f.code == recheck.REFUTED]
 
 

@@ -126,7 +126,7 @@ def certificates(tmp_path_factory) -> dict[str, dict]:
     return out
 
 
-def _recheck(pair, certificate: dict, tmp_path: Path) -> recheck.Outcome:
+def _recheck(pair, certificate: dict, tmp_path: Path) -> recheck.RecheckReport:
     path = tmp_path / "weighted.json"
     path.write_text(fmt.dumps(certificate))
     return recheck.recheck(path, ROOT, 20.0, pair)
