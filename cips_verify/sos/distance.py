@@ -32,7 +32,7 @@ import sympy
 
 from .basis import monomials
 from .blocks import BlockSdp, solve_blocks
-from .certificate import Block, Certificate, Claim, Matrix, Monomial, Multiplier, Terms, terms
+from .certificate import Block, Certificate, ErosionClaim, Matrix, Monomial, Multiplier, Terms, terms
 from .nearest import Estimate, estimate
 from .verify import failure
 
@@ -170,16 +170,9 @@ def contained(p: Terms, point: tuple[Fraction, ...], space: Space, radius: Fract
     if numeric is None:
         return None
     grams, sigma = numeric
-    ball_blocks, residual = [], {m: c / kappa for m, c in target.items()}
+    residual = {m: c / kappa for m, c in target.items()}
     basis_n = monomials(n, half - 1)
-    for (poly, _), gram in zip(balls, grams):
-        g = [[dyadic(v) for v in row] for row in (gram + gram.T) / 2]
-        for i, a in enumerate(basis_n):
-            for j, b in enumerate(basis_n):
-                for pm, coeff in poly.items():
-                    m = add_monomials(add_monomials(a, b), pm)
-                    residual[m] = residual.get(m, Fraction(0)) - g[i][j] * coeff
-        ball_blocks.append(g)
+    ball_blocks = [rounded(gram, basis_n, poly, residual) for (poly, _), gram in zip(balls, grams)]
     basis_s = monomials(n, half)
     s = project([[dyadic(v) for v in row] for row in (sigma + sigma.T) / 2], basis_s, residual)
     if s is None:
@@ -194,7 +187,7 @@ def contained(p: Terms, point: tuple[Fraction, ...], space: Space, radius: Fract
         e = tuple(int(j == i) for j in range(n))
         region.append(terms({e: Fraction(1), (0,) * n: -point[i]}))
         region.append(terms({e: Fraction(-1), (0,) * n: point[i]}))
-    claim = Claim(space.coordinates, p, tuple(region), space.norm, radius, space.weights if space.norm == "weighted" else None)
+    claim = ErosionClaim(space.coordinates, p, tuple(region), space.norm, radius, space.weights if space.norm == "weighted" else None)
     certificate = Certificate(claim, point, (Fraction(1),) * n, radius, 1 / kappa, tuple(multipliers),
                               (Block(_lift(basis_s, n), tuple(tuple(row) for row in s)),),
                               f"SOS degree {2 * half} ball containment (CLARABEL)")
@@ -221,14 +214,22 @@ def ball_premises(space: Space, n: int) -> list[tuple[dict[Monomial, Fraction], 
 def _sdp(target: dict[Monomial, float], balls, n: int, half: int) -> tuple[list[np.ndarray], np.ndarray] | None:
     """N_k, S PSD with target = sum_k N_k ball_k + S, as far inside the cone as possible."""
     basis_n, basis_s = monomials(n, half - 1), monomials(n, half)
+    found = gram_sdp([(poly, basis_n) for poly, _ in balls] + [({(0,) * n: Fraction(1)}, basis_s)], target)
+    return None if found is None else (found[:-1], found[-1])
+
+
+def gram_sdp(programs: list[tuple[dict[Monomial, Fraction], list[Monomial]]],
+             target: dict[Monomial, float]) -> list[np.ndarray] | None:
+    """Gram matrices G_k, PSD and as far inside the cone as possible, with
+    target = sum_k poly_k (b_k^T G_k b_k) for the (premise poly_k, basis b_k) programs: one
+    block SDP, numeric (a candidate until `verify.failure` accepts the rounded certificate)."""
     rows: dict[Monomial, int] = {}
 
     def row(m: Monomial) -> int:
         return rows.setdefault(m, len(rows))
 
     entries = []
-    for k, (poly, _) in enumerate([*balls, ({(0,) * n: Fraction(1)}, ())]):
-        basis = basis_s if k == len(balls) else basis_n
+    for k, (poly, basis) in enumerate(programs):
         entries += [(row(add_monomials(add_monomials(a, b), pm)), k, i, j, float(c))
                     for i, a in enumerate(basis) for j, b in enumerate(basis) for pm, c in poly.items()]
     for m in target:
@@ -236,11 +237,24 @@ def _sdp(target: dict[Monomial, float], balls, n: int, half: int) -> tuple[list[
     b = np.zeros(len(rows))
     for m, c in target.items():
         b[rows[m]] = c
-    sizes = (*(len(basis_n) for _ in balls), len(basis_s))
+    sizes = tuple(len(basis) for _, basis in programs)
     found = solve_blocks(BlockSdp(len(rows), sizes, tuple(entries), (), 0, b, np.zeros(0), None), tolerance=1e-12)
     if not found.ok or found.margin <= 0:
         return None
-    return list(found.blocks[:-1]), found.blocks[-1]
+    return list(found.blocks)
+
+
+def rounded(gram: np.ndarray, basis: list[Monomial], poly: dict[Monomial, Fraction],
+            residual: dict[Monomial, Fraction]) -> list[list[Fraction]]:
+    """`gram` symmetrised and rounded to the dyadic grid, exactly; its product with the premise
+    `poly` is taken off `residual` (what the last SOS term must then match, `project`)."""
+    g = [[dyadic(v) for v in row] for row in (gram + gram.T) / 2]
+    for i, a in enumerate(basis):
+        for j, b in enumerate(basis):
+            for pm, coeff in poly.items():
+                m = add_monomials(add_monomials(a, b), pm)
+                residual[m] = residual.get(m, Fraction(0)) - g[i][j] * coeff
+    return g
 
 
 def project(sigma: list[list[Fraction]], basis: list[Monomial], residual: dict[Monomial, Fraction]):

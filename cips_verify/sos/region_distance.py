@@ -27,10 +27,9 @@ import numpy as np
 import sympy
 
 from .basis import monomials
-from .blocks import BlockSdp, solve_blocks
-from .certificate import Block, Certificate, Claim, Monomial, Multiplier, Terms
-from .distance import (BACK_OFF, Inside, Outside, Space, add_monomials, ball_premises, decimal, dyadic, power_of_two, project,
-                       substituted, value)
+from .certificate import Block, Certificate, ErosionClaim, Multiplier, Terms
+from .distance import (BACK_OFF, Inside, Outside, Space, ball_premises, decimal, dyadic, gram_sdp, power_of_two, project,
+                       rounded, substituted, value)
 from .nearest import estimate, evaluator, local, norm_of
 from .verify import failure
 
@@ -148,39 +147,20 @@ def contained(p: Terms, region: tuple[Terms, ...], space: Space, box, radius: Fr
     programs = [(poly, (k,), monomials(2 * n, (top - max(sum(m) for m in poly)) // 2)) for k, poly in enumerate(premises)]
     programs += [(poly, tuple(len(region) + i for i in indices), monomials(2 * n, top // 2 - 1)) for poly, indices in balls]
     sigma_basis = monomials(2 * n, top // 2)
-    rows: dict[Monomial, int] = {}
-
-    def row(m: Monomial) -> int:
-        return rows.setdefault(m, len(rows))
-
-    entries = []
-    for k, (poly, _, basis) in enumerate([*programs, ({(0,) * (2 * n): Fraction(1)}, (), sigma_basis)]):
-        entries += [(row(add_monomials(add_monomials(a, b), pm)), k, i, j, float(c))
-                    for i, a in enumerate(basis) for j, b in enumerate(basis) for pm, c in poly.items()]
-    for m in target:
-        row(m)
-    b = np.zeros(len(rows))
-    for m, c in target.items():
-        b[rows[m]] = float(c / kappa)
-    sizes = tuple(len(basis) for *_, basis in programs) + (len(sigma_basis),)
-    found = solve_blocks(BlockSdp(len(rows), sizes, tuple(entries), (), 0, b, np.zeros(0), None), tolerance=1e-12)
-    if not found.ok or found.margin <= 0:
+    grams = gram_sdp([(poly, basis) for poly, _, basis in programs] + [({(0,) * (2 * n): Fraction(1)}, sigma_basis)],
+                     {m: float(c / kappa) for m, c in target.items()})
+    if grams is None:
         return None
     residual = {m: c / kappa for m, c in target.items()}
     multipliers = []
-    for (poly, indices, basis), gram in zip(programs, found.blocks):
-        g = [[dyadic(v) for v in r] for r in (gram + gram.T) / 2]
-        for i, a in enumerate(basis):
-            for j, bb in enumerate(basis):
-                for pm, c in poly.items():
-                    m = add_monomials(add_monomials(a, bb), pm)
-                    residual[m] = residual.get(m, Fraction(0)) - g[i][j] * c
+    for (poly, indices, basis), gram in zip(programs, grams):
+        g = rounded(gram, basis, poly, residual)
         factor = radius * radius if indices and indices[0] >= len(region) else Fraction(1)
         multipliers.append(Multiplier(indices, (Block(tuple(basis), tuple(tuple(v / factor for v in r) for r in g)),)))
-    sigma = project([[dyadic(v) for v in r] for r in (found.blocks[-1] + found.blocks[-1].T) / 2], sigma_basis, residual)
+    sigma = project([[dyadic(v) for v in r] for r in (grams[-1] + grams[-1].T) / 2], sigma_basis, residual)
     if sigma is None:
         return None
-    claim = Claim(space.coordinates, p, region, space.norm, radius, space.weights if space.norm == "weighted" else None)
+    claim = ErosionClaim(space.coordinates, p, region, space.norm, radius, space.weights if space.norm == "weighted" else None)
     certificate = Certificate(claim, centre, half, radius, 1 / kappa, tuple(multipliers),
                               (Block(tuple(sigma_basis), tuple(tuple(r) for r in sigma)),),
                               f"SOS degree {top} ball containment over the reset set (CLARABEL)")
