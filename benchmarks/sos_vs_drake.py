@@ -169,7 +169,9 @@ def case(n: int, degree: int, drake: Drake, runs: int, samples: int, solve_exact
         ours.append(time.perf_counter() - start)
         start = time.perf_counter()
         certificate, why = candidate(program, numeric)
-        assert certificate is not None and not why and failure(certificate) is None, why
+        why = why or failure(certificate)
+        if why:
+            raise RuntimeError(f"{n}-D degree {degree}: a timed run's answer did not verify ({why})")
         checks.append(time.perf_counter() - start)
         for name in DRAKE_SOLVERS:
             answers[name] = drake.ask({"op": "solve", "solver": name})
