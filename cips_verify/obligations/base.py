@@ -123,7 +123,8 @@ def sent(query: Query, answer: Answer) -> Sent:
 
 def decided(query: Query, status: str, engine: str, seconds: float, reason: str = "", certificate: str = "") -> Sent:
     """`query` decided without a solver (an exact certificate, witness or comparison), recorded
-    as a solver's answer is: with the SMT-LIB2 text a backend would have been sent."""
+    as a solver's answer is: with the SMT-LIB2 text a backend would have been sent. Raises
+    SolverError for a formula that has no such text (evidence must name what it decides)."""
     return Sent(query.name, query.expect, status, engine, seconds, smt2(query.formula, query.variables), reason, certificate)
 
 
