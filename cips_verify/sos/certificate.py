@@ -42,9 +42,6 @@ class ErosionClaim:
     weights: Matrix | None = None  # for the weighted norm |u|^2 = u' W u
 
 
-Claim = ErosionClaim  # the former name, kept until sos/distance.py and sos/region_distance.py import ErosionClaim
-
-
 @dataclass(frozen=True, slots=True)
 class Block:
     """One Gram block: sum_ab gram[a][b] * basis[a] * basis[b], PSD when the claim holds."""
