@@ -13,6 +13,7 @@ small query per constraint is exact and scales.
 
 from __future__ import annotations
 
+import itertools
 import time
 from dataclasses import dataclass
 
@@ -27,6 +28,11 @@ from .base import Sent
 from .refutation import sign
 
 DELTA = sympy.Symbol("delta", real=True)
+# |u|_1 <= r as its 2^n facets up to this dimension: in 2-D, with the UAV's irrational radius
+# 0.2475 + 57 sqrt(5)/200, nlsat decides a disk's escape query in 0.16 s with the facets and
+# times out (30 s) with the ite form of |u_i| or with auxiliary t_i >= |u_i|; from 3-D none of
+# the three decides a ball inside a ball, so more facets would only lengthen the query
+FACET_DIMENSION = 2
 
 
 def displacement(model: Model) -> tuple[sympy.Symbol, ...]:
@@ -35,6 +41,15 @@ def displacement(model: Model) -> tuple[sympy.Symbol, ...]:
 
 def shifted(model: Model, base: tuple[sympy.Expr, ...], u: tuple[sympy.Symbol, ...]) -> tuple[sympy.Expr, ...]:
     return tuple(b + d for b, d in zip(base, u))
+
+
+def in_ball(model: Model, u: tuple[sympy.Symbol, ...], bound: sympy.Expr) -> sympy.Boolean:
+    """|u| <= bound in the space's norm; the sum norm's ball as its facets s.u <= bound, s in
+    {-1, 1}^n (FACET_DIMENSION), the same set as sum |u_i| <= bound without an ite per term."""
+    if model.norm.kind != "sum" or len(u) > FACET_DIMENSION:
+        return model.norm.within(u, bound)
+    return sympy.And(*[sum((s * c for s, c in zip(signs, u)), sympy.Integer(0)) <= bound
+                       for signs in itertools.product((-1, 1), repeat=len(u))])
 
 
 def holds(exprs: tuple[sympy.Expr, ...], symbols, point) -> sympy.Boolean:
@@ -74,7 +89,7 @@ def escape(
         sympy.Eq(DELTA, model.blind_time),
     ]
     if clearest is None:
-        parts.append(model.norm.within(u, radius))
+        parts.append(in_ball(model, u, radius))
     else:
         parts += [sympy.Or(*[sympy.Eq(e, 0) for e in clearest]), model.norm.on_sphere(u, radius)]
     return Query(name, sympy.And(*parts), "unsat", (*x, *u, DELTA))
@@ -98,7 +113,7 @@ def reach(
     y = shifted(model, start, u)
     subs = dict(zip(model.symbols, y))
     formula = sympy.And(
-        model.norm.on_sphere(u, within) if full else model.norm.within(u, within),
+        model.norm.on_sphere(u, within) if full else in_ball(model, u, within),
         model.in_domain(y),
         sympy.Or(*[e.subs(subs) < 0 for e in outside]),
     )
