@@ -70,7 +70,8 @@ def check(ctx: Context) -> Result:
     outcome.seconds += sum(s.seconds for s in exact)
     blind = f"dt + L_reg = {show(model.sample_period)} + {show(model.effective_latency)} s"
     if outcome.verdict is Verdict.PROVED:
-        return result(SAFETY, outcome, Verdict.PROVED, f"from every non-triggering sample, A holds for the blind time {blind}")
+        how = f" ({'; '.join(sorted({s.engine.removesuffix(MONOTONE) for s in exact}))}{MONOTONE})" if exact else ""
+        return result(SAFETY, outcome, Verdict.PROVED, f"from every non-triggering sample, A holds for the blind time {blind}{how}")
     if outcome.verdict is Verdict.REFUTED:
         query, answer = outcome.failed
         piece = pieces[queries.index(query)]
