@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import sympy
 
 from .norms import Norm
-from .shapes import Ellipsoid, Halfspace, Other, Shape
+from .shapes import Ellipsoid, Halfspace, Other, Shape, Slab
 
 
 @dataclass(frozen=True, slots=True)
@@ -45,6 +45,9 @@ def erode(shape: Shape, norm: Norm, symbols: tuple[sympy.Symbol, ...], r: sympy.
     if isinstance(shape, Halfspace):
         value = sum((a * x for a, x in zip(shape.normal, symbols)), shape.offset)
         return Erosion((value - r * norm.dual(shape.normal),), f"halfspace, face moved by r*|a|_* ({norm.kind})")
+    if isinstance(shape, Slab):
+        faces = [erode(face, norm, symbols, r) for face in shape.faces]
+        return Erosion(tuple(c for f in faces for c in f.constraints), f"slab (a quadric that factors), each face moved by r*|a|_* ({norm.kind})")
     return _erode_ellipsoid(shape, norm, symbols, r)
 
 
@@ -71,6 +74,10 @@ def erode_in_domain(shape: Shape, norm: Norm, symbols: tuple[sympy.Symbol, ...],
     from it.
     """
     free = erode(shape, norm, symbols, r)
+    if domain and isinstance(shape, Slab):  # each face relative to the domain; exact when both are
+        faces = [erode_in_domain(face, norm, symbols, r, domain) for face in shape.faces]
+        return Erosion(tuple(c for f in faces for c in f.constraints), "; ".join(f"face {i}: {f.method}" for i, f in enumerate(faces)),
+                       all(f.exact for f in faces))
     if not domain or not isinstance(shape, Halfspace) or isinstance(free, NotExact):
         return free
     from ..horizon import linear_program

@@ -1,7 +1,8 @@
 """Recognise the shape of one admissible constraint, so it can be eroded exactly.
 
 Erosion is exact for halfspaces under every norm (the face moves by r times the dual norm of
-its normal), for ellipsoids and their complements under the matching quadratic norm (the
+its normal), for quadrics that factor into two parallel halfspaces (a slab: each face moves so;
+erosion distributes over intersection, ERRATA E7), for ellipsoids and their complements under the matching quadratic norm (the
 radius shrinks or grows by r), and for Euclidean balls under the max and sum norms (every
 vertex of the polyhedral ball must stay inside). Anything else is `Other` and goes to the SOS
 path (a later stage); the obligations report it as unknown, never as proved.
@@ -35,11 +36,19 @@ class Ellipsoid:
 
 
 @dataclass(frozen=True, slots=True)
+class Slab:
+    """Both faces >= 0: a quadric k (t - t1)(t2 - t) >= 0 in t = a.x, k > 0, t1 < t2, that
+    factors into two parallel halfspaces (x**2 <= 1 is -1 <= x <= 1)."""
+
+    faces: tuple[Halfspace, Halfspace]
+
+
+@dataclass(frozen=True, slots=True)
 class Other:
     reason: str
 
 
-Shape = Halfspace | Ellipsoid | Other
+Shape = Halfspace | Ellipsoid | Slab | Other
 
 
 def classify(expr: sympy.Expr, symbols: tuple[sympy.Symbol, ...]) -> Shape:
@@ -62,6 +71,9 @@ def _quadric(poly: sympy.Poly, symbols: tuple[sympy.Symbol, ...]) -> Shape:
     quad = -hessian / 2  # expr = -x' Q x + l.x + c0 with Q = quad
     linear = sympy.Matrix([poly.coeff_monomial(s) for s in symbols])
     constant = poly.coeff_monomial(1)
+    slab = _slab(quad, linear, constant) if n > 1 else None  # in 1-D a slab is a ball: the Ellipsoid rules
+    if slab is not None:
+        return slab
     leading = quad[0, 0]
     if leading == 0:
         return Other("a quadric that is not an ellipsoid")
@@ -76,3 +88,27 @@ def _quadric(poly: sympy.Poly, symbols: tuple[sympy.Symbol, ...]) -> Shape:
     if not radius_squared.is_positive:  # no real ellipsoid: the set is empty, a point or everything
         return Other("a quadric whose ellipsoid has no interior (radius^2 <= 0)")
     return Ellipsoid(matrix, tuple(center), radius_squared, bool(scale > 0))
+
+
+def _slab(quad: sympy.Matrix, linear: sympy.Matrix, constant: sympy.Expr) -> Slab | Other | None:
+    """The slab t1 <= a.x <= t2 when expr = -lam (a.x)^2 + mu a.x + c0 with lam > 0, i.e. Q has
+    rank one (Q = lam a a') and the linear part is parallel to a; None when Q is not of that
+    form (an ellipsoid, a saddle, a parabola). The roots of -lam t^2 + mu t + c0 are the faces,
+    exact (a sqrt of a rational where the discriminant is not a square)."""
+    n = quad.shape[0]
+    pivot = next((i for i in range(n) if quad[i, i] != 0), None)
+    if pivot is None:
+        return None
+    lam = quad[pivot, pivot]
+    a = quad[:, pivot] / lam  # normalised so that a[pivot] = 1
+    mu = linear[pivot]
+    if not (quad - lam * a * a.T).is_zero_matrix or not (linear - mu * a).is_zero_matrix:
+        return None
+    if lam < 0:
+        return Other("a quadric outside a slab (the union of two halfspaces)")
+    discriminant = mu**2 + 4 * lam * constant
+    if discriminant <= 0:
+        return Other("a quadric whose slab has no interior (a hyperplane or nothing)")
+    t1, t2 = ((mu - sympy.sqrt(discriminant)) / (2 * lam), (mu + sympy.sqrt(discriminant)) / (2 * lam))
+    normal = tuple(a)
+    return Slab((Halfspace(normal, -t1), Halfspace(tuple(-v for v in normal), t2)))

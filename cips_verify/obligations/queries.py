@@ -23,7 +23,7 @@ from ..backends.base import Query
 from ..backends.z3_backend import to_smt2
 from ..errors import SolverError
 from ..model import Model, Piece
-from ..model.shapes import Ellipsoid, Halfspace, classify
+from ..model.shapes import Ellipsoid, Halfspace, Slab, classify
 from .base import Sent
 from .refutation import sign
 
@@ -134,6 +134,7 @@ def premises(model: Model, g: sympy.Expr, centre: tuple[sympy.Expr, ...], radius
 
     Read from the polynomial g itself, each shape checked to reproduce g exactly:
       - g = a.x + b: a.u >= -|a|_* |u| (Hoelder, the dual norm), so g(centre) - r|a|_* >= 0;
+      - g = k f1 f2 with k > 0 and faces f1, f2 of a slab: the same for each face;
       - g = s (rho^2 - k N(x - c)) with N the space's own quadratic norm squared: by the
         triangle inequality |x + u - c| <= |x - c| + |u|, so rho - sqrt(k) r >= 0 and
         (rho - sqrt(k) r)^2 - k N(centre - c) >= 0 (s > 0); for s < 0 (a ball complement)
@@ -147,9 +148,16 @@ def premises(model: Model, g: sympy.Expr, centre: tuple[sympy.Expr, ...], radius
     shape = classify(g, x)
     subs = dict(zip(x, centre))
     if isinstance(shape, Halfspace):
-        if not _same(g, sum((a * s for a, s in zip(shape.normal, x)), shape.offset), x):
+        if not _same(g, _face(shape, x), x):
             return None
         return Premises((g.subs(subs) - radius * model.norm.dual(shape.normal),), "Hoelder's inequality (the dual norm)")
+    if isinstance(shape, Slab):
+        faces = [_face(f, x) for f in shape.faces]
+        scale = sympy.cancel(g / (faces[0] * faces[1]))
+        if not scale.is_Rational or scale <= 0 or not _same(g, scale * faces[0] * faces[1], x):
+            return None
+        return Premises(tuple(e.subs(subs) - radius * model.norm.dual(f.normal) for e, f in zip(faces, shape.faces)),
+                        "Hoelder's inequality on both faces of the slab (g is a positive multiple of their product)")
     if not isinstance(shape, Ellipsoid):
         return None
     offset = tuple(s - c for s, c in zip(x, shape.center))
@@ -172,6 +180,10 @@ def premises(model: Model, g: sympy.Expr, centre: tuple[sympy.Expr, ...], radius
         moved = [g.subs({s: c + radius * v for s, c, v in zip(x, centre, vertex)}, simultaneous=True) for vertex in vertices]
         return Premises(tuple(moved), f"the vertex rule (the {norm.kind}-ball is the hull of its {len(vertices)} vertices, A convex)")
     return None
+
+
+def _face(face: Halfspace, symbols: tuple[sympy.Symbol, ...]) -> sympy.Expr:
+    return sum((a * s for a, s in zip(face.normal, symbols)), face.offset)
 
 
 def implied(condition: sympy.Expr, region: tuple[sympy.Expr, ...], symbols: tuple[sympy.Symbol, ...]) -> bool:
