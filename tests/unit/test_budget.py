@@ -8,7 +8,9 @@ the time they say they took, so nothing here depends on how fast the machine is.
 
 from __future__ import annotations
 
+import ast
 import dataclasses
+from pathlib import Path
 from types import SimpleNamespace
 
 import pytest
@@ -16,6 +18,7 @@ import sympy
 from hypothesis import given
 from hypothesis import strategies as st
 
+import cips_verify
 from cips_verify.backends.base import Answer, Query
 from cips_verify.model import build
 from cips_verify.obligations import base, claims, regeneration
@@ -170,3 +173,27 @@ def test_the_regeneration_axiom_shares_one_budget(clock, backend):
     found = regeneration.check_axiom(Context(model, derive(model), charged, 10.0))
     assert len(charged.offered) == 1  # the first query spent it all; the rest were not asked
     assert found.verdict is not Verdict.PROVED
+
+
+# the two modules that still print SMT-LIB2 through the z3 backend for their exact evidence;
+# `base.decided` records it without one, and each entry goes when its module uses it
+PENDING = {"obligations/dynamics.py", "obligations/queries.py"}
+
+
+def _concrete_imports(path) -> set[str]:
+    """The solver modules a file imports: the z3 backend or z3 itself."""
+    tree = ast.parse(path.read_text())
+    found = set()
+    for node in ast.walk(tree):
+        names = [a.name for a in node.names] if isinstance(node, ast.Import) else []
+        if isinstance(node, ast.ImportFrom):
+            names = [f"{node.module or ''}.{a.name}" for a in node.names]
+        found |= {n for n in names if "z3_backend" in n or n == "z3" or n.startswith("z3.")}
+    return found
+
+
+def test_obligations_and_sos_reach_solvers_only_through_the_backend_protocol():
+    package = Path(cips_verify.__file__).parent
+    importing = {str(p.relative_to(package)) for folder in ("obligations", "sos") for p in (package / folder).glob("*.py")
+                 if _concrete_imports(p)}
+    assert importing == PENDING
