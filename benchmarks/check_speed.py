@@ -1,50 +1,96 @@
-"""End-to-end speed of `cips-verify check` on the V2V spec, against the import floor.
+"""End-to-end speed of `cips-verify check` and `prove`, against the import floor (issue 13).
 
-Prints the median of 5 process runs of `cips-verify check specs/v2v_platoon.yaml` and of
-`python -c "import z3, sympy"`, their ratio, and whether cvxpy or casadi were imported on the
-check path (they must not be). Targets: under 1.5 s, within 2x of the import floor.
+The floor is `python -c "import z3, sympy"`: no run of the command can be faster. Each round
+runs the floor and every command once, in an order that rotates from round to round, and
+divides each command's time by the floor's time of the same round; the ratios' median over the
+rounds is printed with their range. Pairing and alternating make the ratios hold under the load
+of a shared machine, where unpaired medians of runs in a fixed order do not (a slow minute lands
+on one side only). Goals: v2v `check` at most 1.3x the floor, `uav_slam` 1.5x, `prove` 1.5x.
 
-    .venv/bin/python benchmarks/check_speed.py
+Bytecode: with PYTHONDONTWRITEBYTECODE set, every run compiles the package from source (about
+0.3 s here), which an installed package never does. The runs therefore cache bytecode in a
+temporary directory (PYTHONPYCACHEPREFIX), filled by one unmeasured warm-up round; `--as-is`
+keeps the caller's environment instead. The script also says whether cvxpy, casadi or numpy
+were imported on the v2v check path (a 1-D spec needs none of them, README "Install and run").
+
+    .venv/bin/python benchmarks/check_speed.py [--rounds 9] [--as-is]
 """
 
 from __future__ import annotations
 
+import argparse
+import os
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-RUNS = 5
+FLOOR = ("import z3, sympy", [sys.executable, "-c", "import z3, sympy"])
+COMMANDS = {
+    "check v2v_platoon": [sys.executable, "-m", "cips_verify.cli", "check", "specs/v2v_platoon.yaml"],
+    "check uav_slam": [sys.executable, "-m", "cips_verify.cli", "check", "specs/uav_slam.yaml"],
+    "prove": [sys.executable, "-m", "cips_verify.cli", "prove"],
+}
+GOALS = {"check v2v_platoon": 1.3, "check uav_slam": 1.5, "prove": 1.5}
+HEAVY = ("cvxpy", "casadi", "numpy")
 
 
-def median_seconds(argv: list[str]) -> float:
-    times = []
-    for _ in range(RUNS):
-        start = time.perf_counter()
-        subprocess.run(argv, cwd=ROOT, check=False, capture_output=True)
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
+def seconds(argv: list[str], env: dict[str, str]) -> float:
+    start = time.perf_counter()
+    subprocess.run(argv, cwd=ROOT, env=env, check=False, capture_output=True)
+    return time.perf_counter() - start
 
 
-def heavy_imports() -> list[str]:
+def rounds(n: int, env: dict[str, str]) -> dict[str, list[float]]:
+    """Ratio to the floor per command, one per round; the order rotates by one each round."""
+    runs = [FLOOR, *COMMANDS.items()]
+    ratios: dict[str, list[float]] = {name: [] for name in COMMANDS}
+    floors: list[float] = []
+    for k in range(n):
+        order = runs[k % len(runs):] + runs[:k % len(runs)]
+        took = {name: seconds(argv, env) for name, argv in order}
+        floors.append(took[FLOOR[0]])
+        for name in COMMANDS:
+            ratios[name].append(took[name] / took[FLOOR[0]])
+    ratios[FLOOR[0]] = floors
+    return ratios
+
+
+def heavy_imports(env: dict[str, str]) -> list[str]:
     code = (
         "import sys; from cips_verify.cli import main; main(['check', 'specs/v2v_platoon.yaml']);"
-        "print(' '.join(m for m in ('cvxpy', 'casadi') if m in sys.modules), file=sys.stderr)"
+        f"print(' '.join(m for m in {HEAVY!r} if m in sys.modules), file=sys.stderr)"
     )
-    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True)
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, env=env, capture_output=True, text=True)
     return out.stderr.split()
 
 
 def main() -> None:
-    check = median_seconds([sys.executable, "-m", "cips_verify.cli", "check", "specs/v2v_platoon.yaml"])
-    floor = median_seconds([sys.executable, "-c", "import z3, sympy"])
-    print(f"check specs/v2v_platoon.yaml   median {check:.3f} s over {RUNS} runs (target < 1.5 s)")
-    print(f"python -c 'import z3, sympy'   median {floor:.3f} s")
-    print(f"ratio                          {check / floor:.2f}x (target <= 2x)")
-    heavy = heavy_imports()
-    print(f"cvxpy/casadi imported by check: {', '.join(heavy) if heavy else 'none'}")
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--rounds", type=int, default=9)
+    parser.add_argument("--as-is", action="store_true", help="keep the environment's bytecode settings")
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory() as cache:
+        env = dict(os.environ)
+        if not args.as_is:
+            env.pop("PYTHONDONTWRITEBYTECODE", None)
+            env["PYTHONPYCACHEPREFIX"] = cache
+            rounds(1, env)  # warm-up: fills the bytecode cache, not measured
+        ratios = rounds(args.rounds, env)
+        heavy = heavy_imports(env)
+    floor = ratios.pop(FLOOR[0])
+    print(f"{args.rounds} rounds, order rotating, bytecode {'as the environment says' if args.as_is else 'cached'}")
+    print(f"{'python -c ' + repr(FLOOR[0]):<34} median {statistics.median(floor):.3f} s "
+          f"(range {min(floor):.3f}-{max(floor):.3f} s)")
+    for name, values in ratios.items():
+        median = statistics.median(values)
+        print(f"{name:<34} median {median:.2f}x the floor (range {min(values):.2f}-{max(values):.2f}x; "
+              f"goal <= {GOALS[name]}x: {'met' if median <= GOALS[name] else 'NOT met'})")
+    none = "none of " + ", ".join(HEAVY)
+    print(f"imported by check v2v_platoon: {', '.join(heavy) if heavy else none}")
 
 
 if __name__ == "__main__":

@@ -3,10 +3,14 @@
 For each spec: ns per membership test (`<name>_in_robust_region`, inlined from the header and
 called through a function pointer to its external wrapper), ns per engine step (`<name>_engine_step`), and a
 hand-written single comparison (`d >= 6.4` for V2V, `e <= 0.8627...` for UAV) as the floor. All
-at -O2 over 2^20 inputs drawn around the threshold, the best of 15 passes. Then bytes of code
-and static data (`size`) of the unit of external wrappers (c_printer.abi_unit: every function
-of the header, once) and of the engine state (sizeof), also for every other spec in specs/ that
-exports. Target: the inlined test within 1.5x of the hand-written comparison.
+at -O2 over 2^20 inputs drawn around the threshold, in 15 passes. Each pass times the
+hand-written comparison and the inlined test back to back, in an order that alternates from pass
+to pass, and the ratio is the median over the passes of inline / hand within a pass: an unpaired
+best-of in a fixed order puts a slow moment of a shared machine on one side only, and reported
+"NOT met" for a test that compiles to the hand-written comparison (issue 13). The ns columns are
+medians over the passes. Then bytes of code and static data (`size`) of the unit of external
+wrappers (c_printer.abi_unit: every function of the header, once) and of the engine state
+(sizeof), also for every other spec in specs/ that exports. Target: the inlined test within 1.5x of the hand-written comparison.
 
     .venv/bin/python benchmarks/export_speed.py
 """
@@ -31,6 +35,7 @@ FLAGS = ["-std=c99", "-O2", "-Wall", "-Wextra", "-Werror", "-pedantic"]
 
 BENCH = r"""#define _POSIX_C_SOURCE 199309L
 #include <stdio.h>
+#include <stdlib.h>
 #include <time.h>
 #include "{prefix}.h"
 
@@ -48,31 +53,53 @@ static double now(void)
     return (double)t.tv_sec * 1e9 + (double)t.tv_nsec;
 }}
 
-#define TIME(label, body) do {{ \
-        double best = 1e300; int pass; \
-        for (pass = 0; pass < PASSES; ++pass) {{ \
-            unsigned long count = 0; unsigned i; double start = now(); \
-            for (i = 0; i < N; ++i) {{ body; }} \
-            start = now() - start; sink += count; if (start < best) best = start; \
-        }} \
-        printf("%s %.3f\n", label, best / N); \
-    }} while (0)
+/* one pass over the inputs: ns per input (each pass with an engine of its own, as a local) */
+#define PASS(name, body) static double name(void) {{ \
+        {prefix}_engine engine; unsigned long count = 0; unsigned i; double start; \
+        {prefix}_engine_init(&engine); start = now(); \
+        for (i = 0; i < N; ++i) {{ body; }} \
+        start = now() - start; sink += count; return start / N; \
+    }}
+PASS(hand, count += inputs[i] {hand})
+PASS(inlined, count += {prefix}_in_robust_region(inputs[i]))
+PASS(call, count += called(inputs[i]))
+PASS(step, count += {prefix}_engine_step(&engine, inputs[i]))
+
+static int ascending(const void *a, const void *b)
+{{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}}
+
+static double median(double *v)
+{{
+    qsort(v, PASSES, sizeof v[0], ascending);
+    return v[PASSES / 2];
+}}
 
 int main(void)
 {{
     unsigned long state = 12345u;
     unsigned i;
-    {prefix}_engine engine;
+    int pass;
+    double h[PASSES], in[PASSES], ratio[PASSES], c[PASSES], s[PASSES];
     for (i = 0; i < N; ++i) {{
         state = state * 6364136223846793005ul + 1442695040888963407ul;
         inputs[i] = {scale} * (double)(state >> 11) / 9007199254740992.0;
     }}
-    TIME("hand", count += inputs[i] {hand});
-    TIME("inline", count += {prefix}_in_robust_region(inputs[i]));
-    TIME("call", count += called(inputs[i]));
-    {prefix}_engine_init(&engine);
-    TIME("step", count += {prefix}_engine_step(&engine, inputs[i]));
-    printf("state %u\n", (unsigned)sizeof(engine));
+    for (pass = 0; pass < PASSES; ++pass) {{
+        if (pass % 2 == 0) {{ h[pass] = hand(); in[pass] = inlined(); }}
+        else {{ in[pass] = inlined(); h[pass] = hand(); }}
+        ratio[pass] = in[pass] / h[pass];
+        c[pass] = call();
+        s[pass] = step();
+    }}
+    printf("ratio %.3f\n", median(ratio));
+    printf("hand %.3f\n", median(h));
+    printf("inline %.3f\n", median(in));
+    printf("call %.3f\n", median(c));
+    printf("step %.3f\n", median(s));
+    printf("state %u\n", (unsigned)sizeof({prefix}_engine));
     return (int)(sink & 0u);
 }}
 """
@@ -136,12 +163,12 @@ def main() -> int:
     print(f"{'spec':<13} {'hand-written':>20} {'in_robust_region':>17} {'ratio':>6} {'via call':>9} {'engine step':>12}"
           f" {'code B':>7} {'data B':>7} {'state B':>8}")
     for name, label, m in rows:
-        print(f"{name:<13} {label + ' ' + format(m['hand'], '.2f') + ' ns':>20} {m['inline']:>14.2f} ns {m['inline'] / m['hand']:>6.2f}"
+        print(f"{name:<13} {label + ' ' + format(m['hand'], '.2f') + ' ns':>20} {m['inline']:>14.2f} ns {m['ratio']:>6.2f}"
               f" {m['call']:>6.2f} ns {m['step']:>9.2f} ns {m['text']:>7} {m['data'] + m['bss']:>7} {int(m['state']):>8}")
     print(f"\n{'spec (-O2, double)':<22} {'code B':>7} {'data B':>7} {'state B':>8}")
     for name, code, data, state in table:
         print(f"{name:<22} {code:>7} {data:>7} {state:>8}")
-    worst = max(m["inline"] / m["hand"] for _, _, m in rows)
+    worst = max(m["ratio"] for _, _, m in rows)
     print(f"target: inlined test within 1.5x of the hand-written comparison: {'met' if worst <= 1.5 else 'NOT met'} "
           f"(worst {worst:.2f}x)")
     return 0

@@ -109,8 +109,8 @@ def combined(codes: list[ExitCode]) -> ExitCode:
 
 
 def _certificate_paths(args: argparse.Namespace, files: list[Path]) -> dict[Path, Path]:
-    from .certificates.writer import default_path
-
+    """Where each spec's certificate goes; the writer (and the kernel pieces it records with) is
+    imported only when certificates are asked for, not on every `check` (issue 13)."""
     if args.certificate:
         if len(files) != 1:
             raise UsageError(f"--certificate FILE takes one spec, got {len(files)}: use --certificates DIR for several")
@@ -119,6 +119,8 @@ def _certificate_paths(args: argparse.Namespace, files: list[Path]) -> dict[Path
         return {files[0]: target}
     if args.certificates is None:
         return {}
+    from .certificates.writer import default_path
+
     targets = {path: default_path(str(path), Path(args.certificates)) for path in files}
     seen: dict[Path, Path] = {}
     for spec, target in targets.items():

@@ -5,6 +5,10 @@ must hold runs the query in a forked worker; a query that overruns is killed and
 `unknown`, never a pass. The worker is forked once and reused, so a spec with a dozen small
 queries pays for one fork. Nonlinear queries go first to the `qfnra-nlsat` tactic (about 3x
 faster than the default on small queries), then to the default solver with the time left.
+
+Start-up (issue 13): the worker is forked when the backend is made, and only the worker imports
+z3 (about 0.2 s) and makes its contexts (tens of milliseconds each), so that this work runs
+while the caller reads the spec and builds the first queries instead of before or between them.
 """
 
 from __future__ import annotations
@@ -12,13 +16,15 @@ from __future__ import annotations
 import multiprocessing as mp
 import time
 from multiprocessing.connection import Connection
-
-import z3
+from typing import TYPE_CHECKING
 
 from ..errors import SolverError
 from ..names import smt_name
 from .base import Answer, Query
 from .z3_translate import is_nonlinear, smt2
+
+if TYPE_CHECKING:
+    import z3
 
 GRACE_S = 1.0  # time the worker may take beyond the solver timeout before it is killed
 
@@ -30,6 +36,8 @@ def to_smt2(query: Query) -> str:
 
 
 def _value_text(value: z3.ExprRef) -> str:
+    import z3
+
     if z3.is_rational_value(value):
         return f"{value.numerator_as_long()}/{value.denominator_as_long()}"
     if z3.is_algebraic_value(value):
@@ -37,10 +45,35 @@ def _value_text(value: z3.ExprRef) -> str:
     return "~" + str(value)
 
 
-_SHARED: list[z3.Context] = []  # the worker's one long-lived context, made on first use
+class _Contexts:
+    """The worker's z3 contexts: one long-lived (`shared`) and one never used (`fresh`), each
+    made before it is needed, while the worker would otherwise wait for its next job."""
+
+    def __init__(self) -> None:
+        self.shared: z3.Context | None = None
+        self.fresh: z3.Context | None = None
+
+    def prepare(self) -> None:
+        import z3
+
+        if self.shared is None:
+            self.shared = z3.Context()
+        if self.fresh is None:
+            self.fresh = z3.Context()
+
+    def take_fresh(self) -> z3.Context:
+        self.prepare()
+        fresh, self.fresh = self.fresh, None
+        assert fresh is not None
+        return fresh
+
+
+_CONTEXTS = _Contexts()  # in the worker process only
 
 
 def _attempt(text: str, ctx: z3.Context, timeout_ms: int, nonlinear: bool, names: tuple[str, ...]) -> tuple:
+    import z3
+
     assertions = z3.parse_smt2_string(text, ctx=ctx)
     attempts = []
     if nonlinear:
@@ -75,16 +108,19 @@ def _solve_text(text: str, timeout_ms: int, nonlinear: bool, names: tuple[str, .
     counterexamples printed from them) and unknowns do not depend on which queries the worker
     answered before."""
     start = time.monotonic()
-    if not _SHARED:
-        _SHARED.append(z3.Context())
-    first = _attempt(text, _SHARED[0], timeout_ms, nonlinear, names)
+    _CONTEXTS.prepare()
+    assert _CONTEXTS.shared is not None
+    first = _attempt(text, _CONTEXTS.shared, timeout_ms, nonlinear, names)
     if first[0] == "unsat":
         return first
     left = timeout_ms - int((time.monotonic() - start) * 1000)
-    return _attempt(text, z3.Context(), max(1, left), nonlinear, names)
+    return _attempt(text, _CONTEXTS.take_fresh(), max(1, left), nonlinear, names)
 
 
 def _worker(conn: Connection) -> None:
+    import z3
+
+    _CONTEXTS.prepare()
     while True:
         try:
             job = conn.recv()
@@ -96,6 +132,7 @@ def _worker(conn: Connection) -> None:
             conn.send(_solve_text(*job))
         except z3.Z3Exception as exc:  # a malformed formula is a bug of ours: report, not crash
             conn.send(("error", "z3", (), str(exc)))
+        _CONTEXTS.prepare()  # a fresh context for the next job, while the caller builds it
 
 
 class Z3Backend:
@@ -106,6 +143,7 @@ class Z3Backend:
     def __init__(self) -> None:
         self._process: mp.Process | None = None
         self._conn: Connection | None = None
+        self._ensure_worker()
 
     def _ensure_worker(self) -> Connection:
         if self._process is None or not self._process.is_alive():

@@ -1,0 +1,56 @@
+"""Start-up cost of `cips-verify check` (issue 13): what the command imports is what it needs.
+
+A text report of a 1-D spec needs neither the certificate writer (imported only with
+`--certificate` / `--certificates`) nor z3 in the command's own process (the solver worker
+imports it after the fork, while the command reads the spec); the SOS stack is never imported.
+The worker is forked when the backend is made, so it is ready before the first query is built.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import sympy
+
+from cips_verify.backends.base import Query
+from cips_verify.backends.z3_backend import Z3Backend
+
+ROOT = Path(__file__).resolve().parents[2]
+NOT_ON_THE_CHECK_PATH = ("cips_verify.certificates.writer", "z3", "cvxpy", "casadi", "clarabel")
+
+
+def _imported_by(argv: list[str]) -> tuple[int, list[str]]:
+    """Exit code of `cips-verify ARGV` run in a fresh interpreter, and which of the modules above
+    it imported (the last line it prints)."""
+    code = (f"import sys; from cips_verify.cli import main; code = main({argv!r}); "
+            f"print('imported:', *[m for m in {NOT_ON_THE_CHECK_PATH!r} if m in sys.modules]); raise SystemExit(code)")
+    done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    last = done.stdout.strip().splitlines()[-1].split()
+    assert last[0] == "imported:", done.stdout + done.stderr
+    return done.returncode, last[1:]
+
+
+def test_check_imports_neither_the_writer_nor_z3_in_its_own_process():
+    code, imported = _imported_by(["check", "specs/v2v_platoon.yaml"])
+    assert code == 0
+    assert imported == []
+
+
+def test_a_certificate_still_imports_the_writer(tmp_path):
+    target = tmp_path / "c.json"
+    code, imported = _imported_by(["check", "specs/v2v_platoon.yaml", "--certificate", str(target)])
+    assert code == 0 and target.is_file()
+    assert "cips_verify.certificates.writer" in imported
+
+
+def test_the_worker_is_running_before_the_first_query_and_answers_it():
+    backend = Z3Backend()
+    try:
+        assert backend._process is not None and backend._process.is_alive()
+        x = sympy.Symbol("x", real=True)
+        assert backend.solve(Query("q", sympy.And(x > 1, x < 0), "unsat", (x,)), 30).status == "unsat"
+        assert backend.solve(Query("q", sympy.And(x > 1, x < 2), "sat", (x,)), 30).status == "sat"
+    finally:
+        backend.close()
