@@ -13,8 +13,12 @@ import pytest
 
 import cips_verify
 from cips_verify import cli
+from cips_verify.backends.base import Answer
 from cips_verify.errors import UsageError
+from cips_verify.model import build
+from cips_verify.quantities import derive
 from cips_verify.sos import volume
+from cips_verify.spec import load_spec
 from tests.conftest import SPECS
 
 PEANUT = SPECS / "cassini_peanut.yaml"
@@ -61,3 +65,22 @@ def test_the_command_line_flag_reaches_the_report(tmp_path, monkeypatch):
 def test_the_api_keyword_takes_only_a_bool():
     with pytest.raises(UsageError, match=r"volume='yes'"):
         cips_verify.check(PEANUT, volume="yes")
+
+
+def test_the_exact_questions_go_to_the_solve_it_is_given(monkeypatch, backend):
+    """The sampler starts no solver of its own: with the optimiser's tolerance made huge every
+    optimised sample is asked of `solve`, with the per-question timeout; unknown answers are
+    counted uncertain, the real backend's answers decide them."""
+    (sos,) = derive(build(load_spec(PEANUT))).sos
+    monkeypatch.setattr(volume, "TOLERANCE", 1e9)
+    asked = []
+
+    def unknown(query, timeout_s):
+        asked.append(timeout_s)
+        return Answer("unknown", 0.0, "", "test", (), "not asked to decide")
+
+    blind = volume.volume_ratio(sos.inner.certificate, unknown, samples=300, timeout_s=1.5)
+    assert blind.optimised > 0 and len(asked) == blind.z3_checked == blind.optimised == blind.uncertain
+    assert set(asked) == {1.5}
+    decided = volume.volume_ratio(sos.inner.certificate, backend.solve, samples=300, timeout_s=30.0)
+    assert decided.z3_checked == blind.z3_checked and decided.uncertain < decided.z3_checked
