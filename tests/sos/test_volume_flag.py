@@ -57,6 +57,9 @@ def test_the_command_line_flag_reaches_the_report(tmp_path, monkeypatch):
     out = tmp_path / "report.json"
     assert cli.main(["check", str(PEANUT), "--volume", "--format", "json", "-o", str(out)]) == 0
     assert "volume ratio" in out.read_text()
+    both = [str(PEANUT), str(SPECS / "v2v_platoon.yaml")]  # the flag reaches the worker processes too
+    assert cli.main(["check", *both, "--volume", "--jobs", "2", "--format", "json", "-o", str(out)]) == 0
+    assert out.read_text().count("volume ratio") == 1  # the SOS spec's inner set; the 1-D spec has none
     monkeypatch.setattr(volume, "volume_ratio", _never)
     assert cli.main(["check", str(PEANUT), "--format", "json", "-o", str(out)]) == 0
     assert "volume ratio" not in out.read_text() and json.loads(out.read_text())
