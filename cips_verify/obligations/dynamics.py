@@ -22,11 +22,10 @@ import time
 import sympy
 
 from ..backends.base import Query
-from ..backends.z3_backend import to_smt2
 from ..model.dynamics import DriftBound, bound_of
 from ..model.dynamics.targets import norm_targets
 from ..numbers import show
-from .base import Context, Meta, Result, Sent, Verdict, discharge, result
+from .base import Context, Meta, Result, Sent, Verdict, decided, discharge, result
 from .refutation import decide, refuted
 from .witness import model_values
 
@@ -79,10 +78,10 @@ def _bernstein(bound: DriftBound, level: sympy.Expr) -> Sent:
     certificate covers the level), which a re-checker decides by exact evaluation."""
     start = time.monotonic()
     holds = sympy.simplify(bound.upper - level) <= 0
-    closed = Query("", sympy.StrictGreaterThan(bound.upper, level, evaluate=False), "unsat")
-    return Sent(f"sup |DC f| <= {show(bound.upper)} <= {show(level)} (Bernstein, {bound.leaves} boxes)", "unsat",
-                "unsat" if holds else "unknown", "exact bernstein", time.monotonic() - start, to_smt2(closed),
-                "" if holds else "the Bernstein upper end is above the level")
+    closed = Query(f"sup |DC f| <= {show(bound.upper)} <= {show(level)} (Bernstein, {bound.leaves} boxes)",
+                   sympy.StrictGreaterThan(bound.upper, level, evaluate=False), "unsat")
+    return decided(closed, "unsat" if holds else "unknown", "exact bernstein", time.monotonic() - start,
+                   "" if holds else "the Bernstein upper end is above the level")
 
 
 def check(ctx: Context) -> Result | None:

@@ -175,9 +175,9 @@ def test_the_regeneration_axiom_shares_one_budget(clock, backend):
     assert found.verdict is not Verdict.PROVED
 
 
-# the two modules that still print SMT-LIB2 through the z3 backend for their exact evidence;
+# the modules that still print SMT-LIB2 through the z3 backend for their exact evidence;
 # `base.decided` records it without one, and each entry goes when its module uses it
-PENDING = {"obligations/dynamics.py", "obligations/queries.py"}
+PENDING = {"obligations/queries.py"}
 
 
 def _concrete_imports(path) -> set[str]:
