@@ -7,16 +7,19 @@ a property of the system is an obligation with a verdict.
 
 from __future__ import annotations
 
+import dataclasses
 from fractions import Fraction
 
 import sympy
 
 from ..errors import SpecError
-from ..spec.types import Spec
-from .erosion import erode_in_domain
+from ..spec.types import SosSpec, Spec
+from .erosion import NotExact, erode_in_domain
 from .model import R, Model, Piece
 from .norms import Norm, is_positive_definite
-from .shapes import Halfspace, classify
+from .shapes import Halfspace, bounding_box, classify
+
+DEFAULT_SOS_DEGREE = 4  # issue 12: the degree the SOS path takes when the spec has no `sos:` key
 
 
 def rational(value: Fraction) -> sympy.Rational:
@@ -75,6 +78,7 @@ def build(spec: Spec) -> Model:
     effective = latency
     if spec.timing.takes_effect == "next_sample":
         effective = dt * sympy.ceiling(latency / dt)
+    spec = _with_sos(spec, tuple(pieces), symbols)
     reset_point = None
     if spec.reset.point is not None:
         reset_point = tuple(rational(v) for v in spec.reset.point)
@@ -92,3 +96,24 @@ def build(spec: Spec) -> Model:
         trajectory=spec.trajectory.components if spec.trajectory else None,
         window=rational(spec.window),
     )
+
+
+def _with_sos(spec: Spec, pieces: tuple[Piece, ...], symbols: tuple[sympy.Symbol, ...]) -> Spec:
+    """The spec with the SOS settings the pipeline uses (issue 12).
+
+    A constraint without an exact erosion rule takes the SOS path by itself when A is shown to
+    be bounded: degree 4 and the box that provably holds A (`shapes.bounding_box` of each
+    constraint, intersected: A lies in every one of them). The spec's own `sos:` key overrides
+    both; without a key and without a box, nothing changes and erosion.sos says what to add.
+    The settings are carried as the spec's `sos` because every SOS stage reads them there.
+    """
+    if spec.sos is not None or not any(isinstance(p.erosion, NotExact) for p in pieces):
+        return spec
+    boxes = [b for b in (bounding_box(p.expr, symbols) for p in pieces) if b is not None]
+    if not boxes:
+        return spec
+    box = tuple((max(b[i][0] for b in boxes), min(b[i][1] for b in boxes)) for i in range(len(symbols)))
+    if any(lo >= hi for lo, hi in box):
+        return spec  # A is empty: wellformed.region says so
+    fractions = tuple((Fraction(int(lo.p), int(lo.q)), Fraction(int(hi.p), int(hi.q))) for lo, hi in box)
+    return dataclasses.replace(spec, sos=SosSpec(DEFAULT_SOS_DEGREE, fractions))

@@ -112,3 +112,59 @@ def _slab(quad: sympy.Matrix, linear: sympy.Matrix, constant: sympy.Expr) -> Sla
     t1, t2 = ((mu - sympy.sqrt(discriminant)) / (2 * lam), (mu + sympy.sqrt(discriminant)) / (2 * lam))
     normal = tuple(a)
     return Slab((Halfspace(normal, -t1), Halfspace(tuple(-v for v in normal), t2)))
+
+
+def bounding_box(expr: sympy.Expr, symbols: tuple[sympy.Symbol, ...]) -> tuple[tuple[sympy.Rational, sympy.Rational], ...] | None:
+    """A rational box that provably holds {expr >= 0}, or None where no bound is shown here.
+
+    An ellipsoid (inside) is held by c_i +- sqrt(rho^2 (M^-1)_ii), its support function, rounded
+    out to hundredths. Any other polynomial g of even degree d is bounded radially: on the
+    sphere |x| = rho each homogeneous part g_k is at most rho^k times `_crude`(g_k) (every
+    monomial lies in [-1, 1] on the unit sphere, one with even exponents in [0, 1]), and the top
+    part at most rho^d (crude(g_d + t |x|^d) - t) with t its smallest pure-power coefficient's
+    size; when that is negative, U(rho) = sum_k bound_k rho^k < 0 beyond its largest real root
+    R, so g < 0 outside the ball of radius R (Cauchy's argument, in exact arithmetic).
+    """
+    shape = classify(expr, symbols)
+    if isinstance(shape, Ellipsoid):
+        if not shape.inside:
+            return None
+        inverse = shape.matrix.inv()
+        halves = [_above(sympy.sqrt(shape.radius_squared * inverse[i, i])) for i in range(len(symbols))]
+        return tuple((_below(c - h), _above(c + h)) for c, h in zip(shape.center, halves))
+    poly = sympy.Poly(expr, *symbols)
+    degree = poly.total_degree()
+    if degree < 2 or degree % 2 or not all(c.is_Rational for c in poly.coeffs()):
+        return None
+    parts: dict[int, sympy.Expr] = {}
+    for monomial, c in poly.terms():
+        parts[sum(monomial)] = parts.get(sum(monomial), sympy.Integer(0)) + c * sympy.Mul(*[s**e for s, e in zip(symbols, monomial)])
+    top = sympy.Poly(parts[degree], *symbols)
+    pure = [top.coeff_monomial(s**degree) for s in symbols]
+    if any(c >= 0 for c in pure):
+        return None
+    t = min(-c for c in pure)
+    leading = _crude(parts[degree] + t * sum(s**2 for s in symbols) ** (degree // 2), symbols) - t
+    if leading >= 0:
+        return None
+    rho = sympy.Symbol("rho", positive=True)
+    bound = sympy.Poly(leading * rho**degree + sum(_crude(p, symbols) * rho**k for k, p in parts.items() if k < degree), rho)
+    roots = [hi for (lo, hi), _ in bound.intervals(eps=sympy.Rational(1, 1000))]
+    radius = _above(max([sympy.Rational(r) for r in roots] + [sympy.Integer(0)]))
+    return tuple((-radius, radius) for _ in symbols)
+
+
+def _crude(form: sympy.Expr, symbols: tuple[sympy.Symbol, ...]) -> sympy.Rational:
+    """An upper bound of a form on the unit sphere: its positive coefficients on monomials with
+    even exponents (those lie in [0, 1]) plus |c| for every other monomial (in [-1, 1])."""
+    poly = sympy.Poly(sympy.expand(form), *symbols)
+    return sum((max(c, 0) if all(e % 2 == 0 for e in m) else abs(c) for m, c in poly.terms()), sympy.Integer(0))
+
+
+def _above(value: sympy.Expr) -> sympy.Rational:
+    """A rational at least `value`, rounded up to hundredths (exact comparison by sympy's ceiling)."""
+    return sympy.Rational(sympy.ceiling(value * 100), 100)
+
+
+def _below(value: sympy.Expr) -> sympy.Rational:
+    return sympy.Rational(sympy.floor(value * 100), 100)
