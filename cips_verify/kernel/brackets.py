@@ -11,8 +11,9 @@ and tau_dt rest on two kinds of evidence, each checked here before it is used:
   the euclidean ball that contains the sum-norm ball: the same conclusion);
 - an **exit**: an exact point x0 + u with x0 the spec's reset (or a point of the reset set,
   checked) and p(x0 + u) < 0, so that distance is at most ||u||. Its values are read from the
-  query that records it ("u = (...)", exact decimals or p/q); how they were found is no matter:
-  the kernel evaluates them itself.
+  query that records it (its `exit` field, exact strings; in a certificate written before that
+  field, its reason text "u = (...)"); how they were found is no matter: the kernel evaluates
+  them itself.
 
 The polynomial p is never taken from a label: a ball is about its claim's constraint (matched
 to the spec's g_k or to a share by a positive multiple), an exit about whatever the kernel finds
@@ -26,7 +27,8 @@ from dataclasses import dataclass
 from fractions import Fraction
 
 from . import sos
-from .reader import Poly, Spec, evaluate
+from .modulus import smallest
+from .reader import Poly, Spec, evaluate, identity, multiple
 from .surd import Surd
 
 
@@ -48,19 +50,10 @@ class Evidence:
     exits: tuple[Exit, ...] = ()
 
 
-def _multiple(p: Poly, q: Poly) -> bool:
-    p, q = {m: c for m, c in p.items() if c}, {m: c for m, c in q.items() if c}
-    if not q or set(p) != set(q):
-        return False
-    m0 = next(iter(q))
-    ratio = p[m0] / q[m0]
-    return ratio > 0 and all(p[m] == ratio * q[m] for m in q)
-
-
 def _about_resets(claim: sos.Embedded, spec: Spec) -> bool:
     if spec.reset is not None:
         return sos.holds_at(claim, spec.reset)
-    return spec.reset_set is not None and all(any(_multiple(r, s) for s in spec.reset_set) for r in claim.region)
+    return spec.reset_set is not None and all(any(multiple(r, s) for s in spec.reset_set) for r in claim.region)
 
 
 def _ball(data: object, spec: Spec) -> Ball | None:
@@ -78,9 +71,21 @@ _TUPLE = r"\(((?:[^()]|\([^()]*\))*)\)"
 _VALUE = re.compile(r"(-?\d+(?:\.\d+)?(?:/\d+)?)(?: \(~[^)]*\))?")
 
 
-def _values(text: str, n: int) -> tuple[Fraction, ...] | None:
-    found = tuple(Fraction(v) for v in _VALUE.findall(text))
+def _numbers(values: object, n: int) -> tuple[Fraction, ...] | None:
+    """n exact numbers from strings ('3/5', '0.25'), else None."""
+    try:
+        found = tuple(Fraction(v) for v in values if isinstance(v, str)) if isinstance(values, list) else ()
+    except (ValueError, ZeroDivisionError):
+        return None
     return found if len(found) == n else None
+
+
+def _from_reason(reason: str) -> dict:
+    """The exit of a certificate written before queries had an `exit` field: read from the reason
+    text "[from the reset (x0) of the set, ]u = (u)" (exact decimals or p/q, approximations dropped)."""
+    drift = re.search(r"u = " + _TUPLE, reason)
+    start = re.search(r"from the reset " + _TUPLE + " of the set", reason)
+    return {"u": _VALUE.findall(drift.group(1)) if drift else None, "from": _VALUE.findall(start.group(1)) if start else None}
 
 
 def norm(v: tuple[Fraction, ...], spec: Spec) -> Fraction | Surd | None:
@@ -89,21 +94,22 @@ def norm(v: tuple[Fraction, ...], spec: Spec) -> Fraction | Surd | None:
         return max(abs(x) for x in v)
     if spec.norm == "sum":
         return sum(abs(x) for x in v)
-    w = spec.weights or tuple(tuple(Fraction(int(i == j)) for j in range(len(v))) for i in range(len(v)))
+    w = spec.weights or identity(len(v))
     return Surd.sqrt(sum(w[i][j] * v[i] * v[j] for i in range(len(v)) for j in range(len(v)))).exact()
 
 
-def _exit(reason: str, spec: Spec) -> Exit | None:
+def _exit(query: dict, spec: Spec) -> Exit | None:
+    """The exit a sat query records: its `exit` field {"u": [...], "from": [...] | null} (exact
+    strings; "from" is the reset of the set it starts at, null for the spec's reset point)."""
     n = len(spec.coordinates)
-    drift = re.search(r"u = " + _TUPLE, reason)
-    start = re.search(r"from the reset " + _TUPLE + " of the set", reason)
-    u = _values(drift.group(1), n) if drift else None
+    data = query["exit"] if isinstance(query.get("exit"), dict) else _from_reason(str(query.get("reason", "")))
+    u, start = _numbers(data.get("u"), n), data.get("from")
     if u is None:
         return None
     if spec.reset is not None:
-        x0 = None if start else spec.reset
+        x0 = spec.reset if start is None else None
     else:
-        x0 = _values(start.group(1), n) if start and spec.reset_set is not None else None
+        x0 = _numbers(start, n) if spec.reset_set is not None else None
         if x0 is not None and not all(evaluate(p, x0) >= 0 for p in spec.reset_set):
             x0 = None  # not a reset: no evidence
     size = None if x0 is None else norm(u, spec)
@@ -120,22 +126,19 @@ def collect(certificate: dict, spec: Spec) -> Evidence:
             if q.get("certificate") and q.get("status") == "unsat":
                 ball = _ball(q["certificate"], spec)
                 balls += [ball] if ball else []
-            elif q.get("status") == "sat" and isinstance(q.get("reason"), str):
-                found = _exit(q["reason"], spec)
+            elif q.get("status") == "sat":
+                found = _exit(q, spec)
                 exits += [found] if found else []
     return Evidence(tuple(balls), tuple(exits))
 
 
 def lower(p: Poly, evidence: Evidence) -> Fraction | None:
     """The largest certified radius around the resets inside {p >= 0}."""
-    radii = [b.radius for b in evidence.balls if _multiple(b.poly, p)]
+    radii = [b.radius for b in evidence.balls if multiple(b.poly, p)]
     return max(radii) if radii else None
 
 
 def upper(polys: tuple[Poly, ...], evidence: Evidence) -> Fraction | Surd | None:
     """The smallest ||u|| of an exit from the resets out of {p >= 0 for all p in polys}."""
     sizes = [e.size for e in evidence.exits if any(evaluate(p, e.point) < 0 for p in polys)]
-    out = None
-    for s in sizes:
-        out = s if out is None or s < out else out
-    return out
+    return smallest(sizes) if sizes else None

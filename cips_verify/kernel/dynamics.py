@@ -26,7 +26,8 @@ from dataclasses import dataclass
 from fractions import Fraction
 from math import comb
 
-from .reader import Poly, Unsupported, constraint, evaluate, number, plus, polynomial, times
+from .reader import (Poly, Unsupported, compose, constraint, evaluate, identity, interval, number, plus, polynomial,
+                     times, total)
 from .surd import Surd, compare
 
 MAX_BOXES = 2000
@@ -49,18 +50,6 @@ def _derivative(p: Poly, i: int) -> Poly:
     return out
 
 
-def _substitute(g: Poly, values: tuple[Poly, ...], n: int) -> Poly:
-    """g(values): each coordinate of g replaced by a polynomial in the n variables."""
-    out: Poly = {}
-    for mono, c in g.items():
-        term: Poly = {(0,) * n: c}
-        for v, e in zip(values, mono):
-            for _ in range(e):
-                term = times(term, v)
-        out = plus(out, term)
-    return out
-
-
 def _range(entry: object) -> tuple[Fraction, Fraction]:
     if not isinstance(entry, list) or len(entry) != 2:
         raise Unsupported(f"{entry!r} is not a range [lo, hi]")
@@ -77,12 +66,11 @@ def read(data: dict, coordinates: tuple[str, ...], admissible: tuple[Poly, ...])
     flow = [polynomial(data["flow"][x], names) for x in state]
     certificate = data.get("certificate") or {c: c for c in coordinates}
     cert = tuple(polynomial(certificate[c], names) for c in coordinates)
-    rate = tuple({m: v for m, v in _sum(times(_derivative(c, i), f) for i, f in enumerate(flow)).items() if v}
-                 for c in cert)
+    rate = tuple(total(times(_derivative(c, i), f) for i, f in enumerate(flow)) for c in cert)
     operating = data.get("operating", {}) or {}
     box = {**(operating.get("box", {}) or {}), **inputs, **disturbances}
     ranges = tuple(_range(box[x]) if x in box else None for x in names)
-    kept = [(_substitute(g, cert, n), ">=") for g in admissible]
+    kept = [(compose(g, cert, n), ">=") for g in admissible]
     for text in operating.get("invariant", []) or []:
         if text.count("==") == 1:
             lhs, rhs = text.split("==")
@@ -92,13 +80,6 @@ def read(data: dict, coordinates: tuple[str, ...], admissible: tuple[Poly, ...])
     return Dynamics(names, ranges, rate, tuple(kept))
 
 
-def _sum(polys) -> Poly:
-    out: Poly = {}
-    for p in polys:
-        out = plus(out, p)
-    return out
-
-
 def targets(d: Dynamics, norm: str, weights) -> tuple[tuple[Poly, ...], bool]:
     """Polynomials whose largest supremum is sup |g| (or |g|^2 for a quadratic norm: True)."""
     g = d.rate
@@ -106,10 +87,10 @@ def targets(d: Dynamics, norm: str, weights) -> tuple[tuple[Poly, ...], bool]:
     if norm == "max" or (norm == "euclidean" and len(g) == 1):
         return tuple(q for p in g for q in (p, neg(p))), False
     if norm == "sum":
-        return tuple(_sum(p if s > 0 else neg(p) for p, s in zip(g, signs))
+        return tuple(total(p if s > 0 else neg(p) for p, s in zip(g, signs))
                      for signs in itertools.product((1, -1), repeat=len(g))), False
-    w = weights or tuple(tuple(Fraction(int(i == j)) for j in range(len(g))) for i in range(len(g)))
-    return (_sum({m: c * w[i][j] for m, c in times(g[i], g[j]).items()} for i in range(len(g)) for j in range(len(g))),), True
+    w = weights or identity(len(g))
+    return (total({m: c * w[i][j] for m, c in times(g[i], g[j]).items()} for i in range(len(g)) for j in range(len(g))),), True
 
 
 def bernstein(p: Poly, box: Box, used: tuple[int, ...]) -> list[Fraction]:
@@ -139,15 +120,7 @@ def _bounds(d: Dynamics, used: tuple[int, ...]) -> Box | None:
     """Each used variable's range: its box, or a one-variable linear operating constraint's ends."""
     out = []
     for i in used:
-        lo, hi = d.ranges[i] or (None, None)
-        for p, rel in d.operating:
-            if rel == ">=" and set(p) <= {(0,) * len(d.names), tuple(int(j == i) for j in range(len(d.names)))}:
-                a = p.get(tuple(int(j == i) for j in range(len(d.names))), Fraction(0))
-                c = p.get((0,) * len(d.names), Fraction(0))
-                if a > 0:
-                    lo = -c / a if lo is None else max(lo, -c / a)
-                elif a < 0:
-                    hi = -c / a if hi is None else min(hi, -c / a)
+        lo, hi = interval([p for p, rel in d.operating if rel == ">="], i, len(d.names), *(d.ranges[i] or (None, None)))
         if lo is None or hi is None or lo > hi:
             return None
         out.append((lo, hi))

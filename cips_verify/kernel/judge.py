@@ -19,9 +19,9 @@ from dataclasses import dataclass, field, replace
 from fractions import Fraction
 
 from . import brackets, dynamics, smtlib, sos
-from .reader import Poly, Spec, Unsupported, constraint, polynomial, read
+from .reader import Poly, Spec, Unsupported, compose, const, constraint, multiple, plus, polynomial, read, var
 from .surd import Surd, compare
-from .statements import Decision, Derived, _positive_multiple, derive, exact_shape, same_region
+from .statements import Decision, Derived, derive, exact_shape, same_region
 
 
 @dataclass(slots=True)
@@ -96,16 +96,23 @@ def _index(name: str) -> int | None:
 
 
 def _number(data: dict, key: str) -> Fraction | Surd | None:
-    value = data.get(key)
+    return _exact(data.get(key))
+
+
+def _exact(value: object) -> Fraction | Surd | None:
+    """A recorded {"exact": text} as a number (None: none recorded, or not one the kernel reads)."""
     if not isinstance(value, dict) or not isinstance(value.get("exact"), str):
         return None
-    return polynomial(value["exact"], ()).get((), Fraction(0))
+    try:
+        return polynomial(value["exact"], ()).get((), Fraction(0))
+    except Unsupported:
+        return None
 
 
 def _quantities(spec: Spec, derived: Derived, q: dict, out: Judgement) -> None:
     radii = q.get("erosion_radii", [])
     if derived.radii:
-        recorded = [polynomial(r.get("exact", ""), ()).get((), Fraction(0)) for r in radii]
+        recorded = [_exact(r) for r in radii]
         if recorded != derived.radii:
             out.refused.append(("quantities.erosion_radii", f"the certificate says r = {', '.join(map(str, recorded))}; "
                                 f"from the spec r = w(dt + L_reg) = {', '.join(map(str, derived.radii))}"))
@@ -120,18 +127,12 @@ def _quantities(spec: Spec, derived: Derived, q: dict, out: Judgement) -> None:
             out.refused.append(("quantities.robust_region", f"the certificate says {' and '.join(texts) or 'nothing'}; "
                                 f"the spec gives {' and '.join(_show(p, spec) for p, _ in derived.region)}"))
     for key, value in derived.quantities.items():
-        try:
-            recorded = _number(q, key)
-        except Unsupported:
-            recorded = None
+        recorded = _number(q, key)
         if recorded != value:
             out.refused.append((f"quantities.{key}", f"the certificate says {recorded if recorded is not None else 'nothing'}; "
                                 f"from the spec {key} = {value}"))
     for key, (lo, hi) in derived.brackets.items():
-        try:
-            recorded = _number(q, key)
-        except Unsupported:
-            recorded = None
+        recorded = _number(q, key)
         if recorded is None or compare(recorded, lo) < 0 or compare(recorded, hi) > 0:
             out.refused.append((f"quantities.{key}", f"the certificate says {recorded if recorded is not None else 'nothing'}; "
                                 f"from the spec and the checked evidence {key} lies in [{lo}, {hi}]"))
@@ -173,17 +174,15 @@ def relevant(spec: Spec, derived: Derived, k: int, text: str) -> bool:
         return False
     index = {name: i for i, name in enumerate(script.constants)}
     nv = len(script.constants)
-    atoms = [a for t in script.assertions for a in sos._as_atoms(_either(t), {}, index, nv)]
+    atoms = [a for t in script.assertions for a in sos.as_atoms(_either(t), {}, index, nv)]
     n = len(spec.coordinates)
 
-    def var(name: str) -> Poly:
-        return sos._var(nv, index[name]) if name in index else {}
-
     def point(i: int, base: str) -> Poly:
-        coordinate = next((var(p) for p in (spec.coordinates[i], f"c!{spec.coordinates[i]}") if p in index), {})
-        shift = next((var(p) for p in (f"u_{spec.coordinates[i]}", f"u!{spec.coordinates[i]}") if p in index), {})
-        start = coordinate if base == "x" else (sos._const(nv, spec.reset[i]) if spec.reset else {})
-        return sos._plus(start, shift)
+        name = spec.coordinates[i]
+        coordinate = next((var(nv, index[p]) for p in (name, f"c!{name}") if p in index), {})
+        shift = next((var(nv, index[p]) for p in (f"u_{name}", f"u!{name}") if p in index), {})
+        start = coordinate if base == "x" else (const(nv, spec.reset[i]) if spec.reset else {})
+        return plus(start, shift)
 
     shapes = [spec.constraints[k].g] + [p for p, _ in derived.region] if k < len(spec.constraints) else []
     if any(not isinstance(c, Fraction) for g in shapes for c in g.values()):
@@ -191,8 +190,8 @@ def relevant(spec: Spec, derived: Derived, k: int, text: str) -> bool:
     for base in ("x", "reset"):
         z = [point(i, base) for i in range(n)]
         for g in shapes:
-            target = {m: -c for m, c in sos._compose(g, z, nv).items() if c}
-            if target and any(rel == ">" and _positive_multiple(p, target) for p, rel in atoms):
+            target = {m: -c for m, c in compose(g, z, nv).items() if c}
+            if target and any(rel == ">" and multiple(p, target) for p, rel in atoms):
                 return True
     return False
 

@@ -11,45 +11,27 @@ product of two h terms) raises `Unsupported` and the kernel builds no statement 
 
 from __future__ import annotations
 
-import re
 from fractions import Fraction
 
-from .reader import Unsupported, number
+from .reader import Tokens, Unsupported, number
 from .surd import Surd, compare
 
 Form = tuple[tuple[Fraction, Fraction], ...]  # ((A_i, B_i), ...): max_i (A_i h + B_i sqrt(h))
 Value = Fraction | Surd
-
-_TOKEN = re.compile(r"\s*(?:(\d+(?:\.\d*)?|\.\d+)|([A-Za-z_][A-Za-z_0-9]*)|([-+*/(),]))")
 
 
 def _sum(p: Form, q: Form) -> Form:
     return tuple((a + c, b + d) for a, b in p for c, d in q)
 
 
-class _Parser:
+class _Parser(Tokens):
     """mexpr := mterm ('+' mterm)*; mterm := factor (('*' | '/') factor)*;
     factor := number | VAR | 'sqrt' '(' mexpr ')' | 'max' '(' mexpr (',' mexpr)* ')' | '(' mexpr ')'.
     A value is a rational constant or a Form in VAR."""
 
     def __init__(self, text: str, var: str):
-        self.tokens, self.at, self.var = [], 0, var
-        pos, text = 0, text.strip()
-        while pos < len(text):
-            match = _TOKEN.match(text, pos)
-            if match is None or match.end() == pos:
-                raise Unsupported(f"cannot read the modulus {text!r} at {text[pos:]!r}")
-            self.tokens.append(match.group(match.lastindex))
-            pos = match.end()
-
-    def take(self, wanted: str | None = None) -> str:
-        if self.at >= len(self.tokens) or (wanted is not None and self.tokens[self.at] != wanted):
-            raise Unsupported(f"a modulus the kernel does not read (expected {wanted or 'more'})")
-        self.at += 1
-        return self.tokens[self.at - 1]
-
-    def peek(self) -> str | None:
-        return self.tokens[self.at] if self.at < len(self.tokens) else None
+        super().__init__(text)
+        self.var = var
 
     def expr(self) -> Fraction | Form:
         out = self.term()

@@ -18,16 +18,16 @@ displacement ball: 2n halfspaces for the max norm, u' W u <= r^2 for the weighte
 euclidean ball for the euclidean and the sum norms: the sum-norm ball lies inside it) are
 rebuilt here from the claim, never read from the certificate. The claim is then a theorem.
 
-`instance` states the claim at the query's own constants, as an SMT-LIB2 assertion, so the
-re-checker can ask z3 and cvc5 that the query AND the claim instance is unsat: since the claim
-is true everywhere, that proves the query unsat, whatever the query is. This is what ties a
-certificate to the query it is attached to: one for another constraint, region, radius or norm
-leaves the conjunction satisfiable (or undecided) and is not accepted.
+`cover` ties a certificate to the query it is attached to: the query must ask for a point with
+g(x + u) < 0 for the claim's g and entail each premise (exactly, or by a small residual query
+that z3 and cvc5 must answer unsat), so one for another constraint, region, radius or norm is
+not accepted.
 
 This deliberately duplicates `cips_verify/sos/verify.py`: it is a second, independent
 implementation (its own polynomial arithmetic and its own PSD test, an exact LDL^T rather than
 fraction-free Bareiss elimination), so that a bug in the code that produced or first checked a
-certificate does not also pass here (STYLE principle 5). It imports only the standard library.
+certificate does not also pass here (STYLE principle 5). It imports only the standard library and
+the kernel's own polynomial arithmetic (`reader`).
 """
 
 from __future__ import annotations
@@ -35,11 +35,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 from fractions import Fraction
 
+from .reader import Mono, Poly, compose, const, evaluate, identity, interval, multiple, plus, times, total, var
+from .smtlib import literal
+
 FORMAT = "cips-verify/erosion-certificate/1"
 NORMS = ("euclidean", "weighted", "max", "sum")
-
-Mono = tuple[int, ...]
-Poly = dict[Mono, Fraction]
 
 
 class ExactError(ValueError):
@@ -160,54 +160,6 @@ def read(data: object) -> Embedded:
         raise ExactError(f"a part of the certificate is missing or malformed ({exc!r})") from None
 
 
-# -- polynomials over the rationals: {exponents: coefficient} -----------------------------------
-
-
-def _times(a: Poly, b: Poly) -> Poly:
-    out: Poly = {}
-    for ma, ca in a.items():
-        for mb, cb in b.items():
-            m = tuple(i + j for i, j in zip(ma, mb))
-            out[m] = out.get(m, Fraction(0)) + ca * cb
-    return out
-
-
-def _plus(a: Poly, b: Poly, k: Fraction = Fraction(1)) -> Poly:
-    out = dict(a)
-    for m, c in b.items():
-        out[m] = out.get(m, Fraction(0)) + k * c
-    return out
-
-
-def _const(nvars: int, c: Fraction) -> Poly:
-    return {(0,) * nvars: Fraction(c)}
-
-
-def _var(nvars: int, i: int, c: Fraction = Fraction(1)) -> Poly:
-    return {tuple(int(j == i) for j in range(nvars)): Fraction(c)}
-
-
-def _compose(p: Poly, images: list[Poly], nvars: int) -> Poly:
-    """p(images): each variable of p replaced by a polynomial in `nvars` variables."""
-    cache: dict[tuple[int, int], Poly] = {}
-
-    def power(i: int, e: int) -> Poly:
-        if e == 0:
-            return _const(nvars, Fraction(1))
-        if (i, e) not in cache:
-            cache[(i, e)] = _times(power(i, e - 1), images[i])
-        return cache[(i, e)]
-
-    out: Poly = {}
-    for mono, coeff in p.items():
-        term = _const(nvars, coeff)
-        for i, e in enumerate(mono):
-            if e:
-                term = _times(term, power(i, e))
-        out = _plus(out, term)
-    return out
-
-
 def _sos(blocks: tuple[Gram, ...], nvars: int) -> Poly:
     """sum over blocks of basis' G basis."""
     out: Poly = {}
@@ -256,23 +208,21 @@ def premises(c: Embedded) -> list[Poly]:
     """The claim's premises in the scaled variables (y_1..y_n, w_1..w_n), rebuilt from the claim."""
     n = len(c.coordinates)
     nv = 2 * n
-    x = [_plus(_const(nv, c.center[i]), _var(nv, i, c.halfwidth[i])) for i in range(n)]
-    out = [_compose(r, x, nv) for r in c.region]
-    u = [_var(nv, n + i, c.displacement) for i in range(n)]
+    x = [plus(const(nv, c.center[i]), var(nv, i, c.halfwidth[i])) for i in range(n)]
+    u = [var(nv, n + i, c.displacement) for i in range(n)]
+    return [compose(r, x, nv) for r in c.region] + [p for _, p in _displacement(c, u, nv)]
+
+
+def _displacement(c: Embedded, u: list[Poly], nv: int) -> list[tuple[str, Poly]]:
+    """The premises on u (labelled): 2n halfspaces r -+ u_i >= 0 for the max norm, r^2 - u' W u >= 0
+    for the weighted one, and the euclidean ball for the euclidean and the sum norms."""
     if c.norm == "max":
-        for i in range(n):
-            out.append(_plus(_const(nv, c.radius), u[i], Fraction(-1)))  # r - u_i >= 0
-            out.append(_plus(_const(nv, c.radius), u[i]))  # r + u_i >= 0
-        return out
-    weights = c.weights if c.norm == "weighted" else None
-    ball = _const(nv, c.radius * c.radius)
-    for i in range(n):
-        for j in range(n):
-            wij = (weights[i][j] if weights is not None else Fraction(int(i == j)))
-            if wij:
-                ball = _plus(ball, _times(u[i], u[j]), -wij)
-    out.append(ball)
-    return out
+        return [(f"|u_{name}| <= {c.radius}", plus(const(nv, c.radius), u[i], Fraction(sign)))
+                for i, name in enumerate(c.coordinates) for sign in (-1, 1)]
+    w = c.weights if c.norm == "weighted" else identity(len(u))
+    ball = plus(const(nv, c.radius * c.radius), total({m: v * w[i][j] for m, v in times(u[i], u[j]).items()}
+                                                     for i in range(len(u)) for j in range(len(u))), Fraction(-1))
+    return [(f"|u| <= {c.radius} ({'weighted' if c.norm == 'weighted' else 'euclidean'} ball)", ball)]
 
 
 _FAILURES: dict[str, str | None] = {}
@@ -306,17 +256,17 @@ def _failure(c: Embedded) -> str | None:
     if c.norm == "weighted" and not psd(c.weights):
         return "the weight matrix of the norm is not positive semidefinite"
     facts = premises(c)
-    shifted = [_plus(_plus(_const(nv, c.center[i]), _var(nv, i, c.halfwidth[i])), _var(nv, n + i, c.displacement))
+    shifted = [plus(plus(const(nv, c.center[i]), var(nv, i, c.halfwidth[i])), var(nv, n + i, c.displacement))
                for i in range(n)]
-    difference = {m: v * c.scale for m, v in _compose(c.constraint, shifted, nv).items()}
+    difference = {m: v * c.scale for m, v in compose(c.constraint, shifted, nv).items()}
     for index, (used, blocks) in enumerate(c.multipliers):
         if any(not 0 <= p < len(facts) for p in used):
             return f"multiplier {index} names premise {used}, but the claim has {len(facts)} premises"
-        product = _const(nv, Fraction(1))
+        product = const(nv, Fraction(1))
         for p in used:
-            product = _times(product, facts[p])
-        difference = _plus(difference, _times(product, _sos(blocks, nv)), Fraction(-1))
-    difference = _plus(difference, _sos(c.sigma, nv), Fraction(-1))
+            product = times(product, facts[p])
+        difference = plus(difference, times(product, _sos(blocks, nv)), Fraction(-1))
+    difference = plus(difference, _sos(c.sigma, nv), Fraction(-1))
     residue = sorted(m for m, v in difference.items() if v)
     if residue:
         return (f"the polynomial identity fails at {len(residue)} monomials (e.g. exponents {list(residue[0])}: "
@@ -327,49 +277,6 @@ def _failure(c: Embedded) -> str | None:
         if not psd(b.matrix):
             return f"the Gram matrix of {where} (size {len(b.basis)}) is not positive semidefinite"
     return None
-
-
-# -- the claim at the query's constants --------------------------------------------------------
-
-
-def _lit(v: Fraction) -> str:
-    body = f"(/ {abs(v.numerator)}.0 {v.denominator}.0)" if v.denominator != 1 else f"{abs(v.numerator)}.0"
-    return f"(- {body})" if v < 0 else body
-
-
-def _smt(p: Poly, args: list[str]) -> str:
-    """A polynomial of the coordinates, evaluated at SMT-LIB2 terms `args`."""
-    terms = []
-    for mono, coeff in sorted(p.items()):
-        factors = [_lit(coeff)] + [a for a, e in zip(args, mono) for _ in range(e)]
-        terms.append(factors[0] if len(factors) == 1 else f"(* {' '.join(factors)})")
-    if not terms:
-        return "0.0"
-    return terms[0] if len(terms) == 1 else f"(+ {' '.join(terms)})"
-
-
-def instance(c: Embedded, x: list[str], u: list[str]) -> str:
-    """The claim at the points x and u (SMT-LIB2 constant names): premises imply g(x + u) >= 0.
-
-    The displacement premise is the one `failure` used (for the sum norm, the euclidean ball
-    that contains the sum-norm ball), so the assertion is exactly what was proved.
-    """
-    n = len(c.coordinates)
-    parts = [f"(>= {_smt(r, x)} 0.0)" for r in c.region]
-    if c.norm == "max":
-        parts += [f"(<= (- {c_u}) {_lit(c.radius)})" for c_u in u] + [f"(<= {c_u} {_lit(c.radius)})" for c_u in u]
-    else:
-        squares = []
-        for i in range(n):
-            for j in range(n):
-                wij = c.weights[i][j] if c.norm == "weighted" else Fraction(int(i == j))
-                if wij:
-                    squares.append(f"(* {_lit(wij)} {u[i]} {u[j]})")
-        ball = squares[0] if len(squares) == 1 else f"(+ {' '.join(squares)})"
-        parts.append(f"(<= {ball} {_lit(c.radius * c.radius)})")
-    shifted = [f"(+ {a} {b})" for a, b in zip(x, u)]
-    hypothesis = parts[0] if len(parts) == 1 else f"(and {' '.join(parts)})"
-    return f"(assert (=> {hypothesis} (>= {_smt(c.constraint, shifted)} 0.0)))\n"
 
 
 # -- does the proved claim cover the query it is attached to? ---------------------------------
@@ -388,12 +295,12 @@ Atom = tuple[Poly, str]  # (P, ">") or (P, ">="): P > 0, P >= 0
 
 def _as_poly(term, env: dict, index: dict[str, int], nv: int) -> Poly | None:
     if isinstance(term, Fraction):
-        return _const(nv, term) if term else {}
+        return const(nv, term) if term else {}
     if isinstance(term, str):
         if term in env:
             value = env[term]
             return value if isinstance(value, dict) else None
-        return _var(nv, index[term]) if term in index else None
+        return var(nv, index[term]) if term in index else None
     head, args = term[0], term[1:]
     if head == "let":
         return _as_poly(args[1], _bind(args[0], env, index, nv), index, nv)
@@ -401,21 +308,13 @@ def _as_poly(term, env: dict, index: dict[str, int], nv: int) -> Poly | None:
     if any(v is None for v in values) or not values:
         return None
     if head == "+":
-        out: Poly = {}
-        for v in values:
-            out = _plus(out, v)
-        return out
+        return total(values)
     if head == "-":
-        if len(values) == 1:
-            return {m: -c for m, c in values[0].items()}
-        out = values[0]
-        for v in values[1:]:
-            out = _plus(out, v, Fraction(-1))
-        return out
+        return plus({}, values[0], Fraction(-1)) if len(values) == 1 else plus(values[0], total(values[1:]), Fraction(-1))
     if head == "*":
-        out = _const(nv, Fraction(1))
+        out = const(nv, Fraction(1))
         for v in values:
-            out = _times(out, v)
+            out = times(out, v)
         return out
     if head == "/":
         out = values[0]
@@ -431,14 +330,14 @@ def _bind(bindings, env: dict, index: dict[str, int], nv: int) -> dict:
     inner = dict(env)
     for name, bound in bindings:  # parallel binding
         value = _as_poly(bound, env, index, nv)
-        inner[name] = value if value is not None else _as_atoms(bound, env, index, nv)
+        inner[name] = value if value is not None else as_atoms(bound, env, index, nv)
     return inner
 
 
 _REL = {">": (">", 1), ">=": (">=", 1), "<": (">", -1), "<=": (">=", -1)}
 
 
-def _as_atoms(term, env: dict, index: dict[str, int], nv: int) -> list[Atom]:
+def as_atoms(term, env: dict, index: dict[str, int], nv: int) -> list[Atom]:
     """The atoms a conjunct asserts (an unreadable conjunct asserts none we use)."""
     if isinstance(term, str):
         value = env.get(term)
@@ -447,31 +346,27 @@ def _as_atoms(term, env: dict, index: dict[str, int], nv: int) -> list[Atom]:
         return []
     head, args = term[0], term[1:]
     if head == "let":
-        return _as_atoms(args[1], _bind(args[0], env, index, nv), index, nv)
+        return as_atoms(args[1], _bind(args[0], env, index, nv), index, nv)
     if head == "and":
-        return [a for arg in args for a in _as_atoms(arg, env, index, nv)]
+        return [a for arg in args for a in as_atoms(arg, env, index, nv)]
     if head in _REL and len(args) >= 2:
         rel, sign = _REL[head]
         sides = [_as_poly(a, env, index, nv) for a in args]
         if any(s is None for s in sides):
             return []
-        return [({m: c * sign for m, c in _plus(a, b, Fraction(-1)).items() if c}, rel) for a, b in zip(sides, sides[1:])]
+        return [({m: c * sign for m, c in plus(a, b, Fraction(-1)).items() if c}, rel) for a, b in zip(sides, sides[1:])]
     return []
 
 
-def _multiple(p: Poly, q: Poly) -> bool:
-    """p = lambda * q for some lambda > 0 (both nonzero)."""
-    p = {m: c for m, c in p.items() if c}
-    q = {m: c for m, c in q.items() if c}
-    if not q or set(p) != set(q):
-        return False
-    m0 = next(iter(q))
-    ratio = p[m0] / q[m0]
-    return ratio > 0 and all(p[m] == ratio * q[m] for m in q)
-
-
-def _smt_over(p: Poly, names: tuple[str, ...]) -> str:
-    return _smt(p, list(names))
+def _smt(p: Poly, args: list[str] | tuple[str, ...]) -> str:
+    """A polynomial of the coordinates, evaluated at SMT-LIB2 terms `args`."""
+    terms = []
+    for mono, coeff in sorted(p.items()):
+        factors = [literal(coeff)] + [a for a, e in zip(args, mono) for _ in range(e)]
+        terms.append(factors[0] if len(factors) == 1 else f"(* {' '.join(factors)})")
+    if not terms:
+        return "0.0"
+    return terms[0] if len(terms) == 1 else f"(+ {' '.join(terms)})"
 
 
 @dataclass(frozen=True, slots=True)
@@ -482,30 +377,7 @@ class Cover:
 
 def holds_at(c: Embedded, point: tuple[Fraction, ...]) -> bool:
     """Is the point in the claim's region (every region polynomial >= 0 there, exactly)?"""
-    return all(_value(r, point) >= 0 for r in c.region)
-
-
-def _value(p: Poly, point: tuple[Fraction, ...]) -> Fraction:
-    total = Fraction(0)
-    for mono, coeff in p.items():
-        for v, e in zip(point, mono):
-            coeff *= v ** e
-        total += coeff
-    return total
-
-
-def _range_of(d: int, atoms: list[tuple[Poly, str]], nv: int) -> tuple[Fraction | None, Fraction | None]:
-    """Bounds of variable d from the atoms a + b v_d >= 0 (or > 0) in it alone."""
-    lo = hi = None
-    zero, unit = (0,) * nv, tuple(int(i == d) for i in range(nv))
-    for p, rel in atoms:
-        if rel in (">=", ">") and set(p) <= {zero, unit} and p.get(unit):
-            edge = -p.get(zero, Fraction(0)) / p[unit]
-            if p[unit] > 0:
-                lo = edge if lo is None else max(lo, edge)
-            else:
-                hi = edge if hi is None else min(hi, edge)
-    return lo, hi
+    return all(evaluate(r, point) >= 0 for r in c.region)
 
 
 def _implied(premise: Poly, atoms: list[tuple[Poly, str]], nv: int) -> bool:
@@ -513,10 +385,10 @@ def _implied(premise: Poly, atoms: list[tuple[Poly, str]], nv: int) -> bool:
     premise's non-constant part: premise >= const - L, and const - L >= 0 where L is a constant
     or k v^e (e = 1, 2) bounded by v's own atoms (|u|^2 <= delta^2 with 0 <= delta <= rho)."""
     zero = (0,) * nv
-    const = premise.get(zero, Fraction(0))
+    constant = premise.get(zero, Fraction(0))
     rest = {m: c for m, c in premise.items() if m != zero}
     if not rest:
-        return const >= 0
+        return constant >= 0
     m0 = next(iter(rest))
     for p, rel in atoms:
         if rel not in (">=", ">") or not p.get(m0) or p[m0] / rest[m0] <= 0:
@@ -526,7 +398,7 @@ def _implied(premise: Poly, atoms: list[tuple[Poly, str]], nv: int) -> bool:
             continue
         left = {m: c / a for m, c in p.items() if m not in rest}
         if set(left) <= {zero}:
-            if const - left.get(zero, Fraction(0)) >= 0:
+            if constant - left.get(zero, Fraction(0)) >= 0:
                 return True
             continue
         if len(left) != 1:
@@ -535,13 +407,13 @@ def _implied(premise: Poly, atoms: list[tuple[Poly, str]], nv: int) -> bool:
         used = [i for i in range(nv) if mono[i]]
         if len(used) != 1 or mono[used[0]] > 2:
             continue
-        lo, hi = _range_of(used[0], atoms, nv)
+        lo, hi = interval([p for p, _ in atoms], used[0], nv)
         e = mono[used[0]]
         if e == 1:
             top = k * hi if k > 0 and hi is not None else k * lo if k < 0 and lo is not None else None
         else:
             top = (Fraction(0) if k < 0 else k * max(lo * lo, hi * hi) if lo is not None and hi is not None else None)
-        if top is not None and top <= const:
+        if top is not None and top <= constant:
             return True
     return False
 
@@ -565,34 +437,23 @@ def cover(c: Embedded, constants: tuple[str, ...], assertions: tuple, reset: tup
     if pinned and not holds_at(c, reset):
         return Cover(f"the query starts at the spec's reset {tuple(map(str, reset))}, which is outside the "
                      "certificate's region: it is a certificate about another point", ())
-    atoms = [a for t in assertions for a in _as_atoms(t, {}, index, nv)]
-    x = [_const(nv, v) for v in reset] if pinned else [_var(nv, index[name]) for name in xs]
-    u = [_var(nv, index[name]) for name in us]
-    target = _compose(c.constraint, [_plus(a, b) for a, b in zip(x, u)], nv)
+    atoms = [a for t in assertions for a in as_atoms(t, {}, index, nv)]
+    x = [const(nv, v) for v in reset] if pinned else [var(nv, index[name]) for name in xs]
+    u = [var(nv, index[name]) for name in us]
+    target = compose(c.constraint, [plus(a, b) for a, b in zip(x, u)], nv)
     negated = {m: -v for m, v in target.items()}
-    if not any(rel == ">" and _multiple(p, negated) for p, rel in atoms):
+    if not any(rel == ">" and multiple(p, negated) for p, rel in atoms):
         return Cover("the query asks for no point with g(x + u) < 0 for the certificate's constraint g: it is a "
                      "certificate of another constraint (or space)", ())
     wanted: list[tuple[str, Poly, bool]] = [] if pinned else [
-        (f"region premise {k}", _compose(r, x, nv), True) for k, r in enumerate(c.region)]
-    if c.norm == "max":
-        for i in range(n):
-            wanted.append((f"|u_{xs[i]}| <= {c.radius}", _plus(_const(nv, c.radius), u[i], Fraction(-1)), False))
-            wanted.append((f"|u_{xs[i]}| <= {c.radius}", _plus(_const(nv, c.radius), u[i]), False))
-    else:
-        ball = _const(nv, c.radius * c.radius)
-        for i in range(n):
-            for j in range(n):
-                wij = c.weights[i][j] if c.norm == "weighted" else Fraction(int(i == j))
-                if wij:
-                    ball = _plus(ball, _times(u[i], u[j]), -wij)
-        wanted.append((f"|u| <= {c.radius} ({'weighted' if c.norm == 'weighted' else 'euclidean'} ball)", ball, False))
+        (f"region premise {k}", compose(r, x, nv), True) for k, r in enumerate(c.region)]
+    wanted += [(label, p, False) for label, p in _displacement(c, u, nv)]
     xvars = set() if pinned else {index[name] for name in xs}
     residuals = []
     for label, premise, over_x in wanted:
         premise = {m: v for m, v in premise.items() if v}
         if not premise or (set(premise) == {(0,) * nv} and premise[(0,) * nv] > 0) or any(
-                _multiple(p, premise) for p, _ in atoms):
+                multiple(p, premise) for p, _ in atoms):
             continue  # trivially true, or an atom of the query
         def uses_x(p: Poly) -> bool:
             return any(m[i] for m in p for i in xvars)
@@ -603,7 +464,7 @@ def cover(c: Embedded, constants: tuple[str, ...], assertions: tuple, reset: tup
             continue  # follows from one atom and a variable's bounds, exactly
         used = sorted({i for p, _ in kept + [(premise, "")] for m in p for i in range(nv) if m[i]})
         lines = [f"(declare-fun {constants[i]} () Real)" for i in used]
-        lines += [f"(assert ({rel} {_smt_over(p, constants)} 0.0))" for p, rel in kept]
-        lines += [f"(assert (< {_smt_over(premise, constants)} 0.0))", "(check-sat)"]
+        lines += [f"(assert ({rel} {_smt(p, constants)} 0.0))" for p, rel in kept]
+        lines += [f"(assert (< {_smt(premise, constants)} 0.0))", "(check-sat)"]
         residuals.append((label, "\n".join(lines) + "\n"))
     return Cover(None, tuple(residuals))

@@ -32,7 +32,8 @@ from . import brackets, modulus, sos
 from .brackets import Evidence
 from .modulus import smallest
 from .surd import compare
-from .reader import Constraint, Poly, Spec, Unsupported, constraint, evaluate, plus, times
+from .reader import (Constraint, Poly, Spec, Unsupported, constraint, evaluate, identity, interval, multiple, plus,
+                     times, unit)
 from .surd import Surd
 
 
@@ -53,18 +54,14 @@ class Derived:
     unshared: list[int] = field(default_factory=list)  # constraints without a robust share
 
 
-def _unit(n: int, i: int) -> tuple[int, ...]:
-    return tuple(int(j == i) for j in range(n))
-
-
 def linear(g: Poly, n: int) -> tuple[list[Fraction], Fraction] | None:
     """g = a.x + c, or None when g has a term of degree 2 or more."""
     if any(sum(m) > 1 for m in g):
         return None
-    return [g.get(_unit(n, i), Fraction(0)) for i in range(n)], g.get((0,) * n, Fraction(0))
+    return [g.get(unit(n, i), Fraction(0)) for i in range(n)], g.get((0,) * n, Fraction(0))
 
 
-Matrix = list[list[Fraction]]
+Matrix = tuple[tuple[Fraction, ...], ...]
 
 
 def pivots(w: tuple[tuple[Fraction, ...], ...]) -> list[Fraction] | None:
@@ -89,9 +86,9 @@ def matrix(spec: Spec) -> Matrix | None:
     """The form whose balls are the norm's (W, or the identity); None: W is not positive definite."""
     n = len(spec.coordinates)
     if spec.norm != "weighted":
-        return [[Fraction(int(i == j)) for j in range(n)] for i in range(n)]
+        return identity(n)
     d = pivots(spec.weights)
-    return [list(row) for row in spec.weights] if d is not None and len(d) == n and d[-1] > 0 else None
+    return spec.weights if d is not None and len(d) == n and d[-1] > 0 else None
 
 
 def solve(w: Matrix, b: list[Fraction]) -> list[Fraction]:
@@ -116,14 +113,14 @@ def ball(g: Poly, n: int, w: Matrix | None) -> tuple[bool, list[Fraction], Fract
     (its complement, False), lam > 0: the quadratic part x' Q x of g is a non-zero multiple mu W."""
     if w is None or any(sum(m) > 2 for m in g):
         return None
-    q = [[g.get(tuple(a + b for a, b in zip(_unit(n, i), _unit(n, j))), Fraction(0)) / (1 if i == j else 2)
+    q = [[g.get(tuple(a + b for a, b in zip(unit(n, i), unit(n, j))), Fraction(0)) / (1 if i == j else 2)
           for j in range(n)] for i in range(n)]
     mu = q[0][0] / w[0][0]
     if mu == 0 or any(q[i][j] != mu * w[i][j] for i in range(n) for j in range(n)):
         return None
     inside = mu < 0
     h = {m: c / abs(mu) for m, c in g.items()}
-    b = [h.get(_unit(n, i), Fraction(0)) / 2 for i in range(n)]
+    b = [h.get(unit(n, i), Fraction(0)) / 2 for i in range(n)]
     k = h.get((0,) * n, Fraction(0))
     if inside:  # -x'Wx + 2b.x + k = rho^2 - (x - c)'W(x - c) with W c = b
         center = solve(w, b)
@@ -134,15 +131,24 @@ def ball(g: Poly, n: int, w: Matrix | None) -> tuple[bool, list[Fraction], Fract
     return (inside, center, rho2) if rho2 > 0 else None
 
 
-def exact_shape(g: Poly, spec: Spec) -> bool:
-    """Has the constraint g >= 0 an exact erosion rule under the spec's norm (`share`)?"""
+HALFSPACE, BALL, VERTEX, SOS = "halfspace", "ball", "vertex", "certified SOS inner set"
+
+
+def rule(g: Poly, spec: Spec) -> tuple[str, tuple | None]:
+    """Which erosion rule the constraint g >= 0 has under the spec's norm (`share`): a halfspace's
+    dual norm, the triangle inequality for a ball or ball complement of a quadratic norm, the
+    vertex rule for a euclidean ball under max or sum; else only an SOS certificate (E7)."""
     n = len(spec.coordinates)
     if linear(g, n) is not None:
-        return True
-    if spec.norm in ("max", "sum"):
-        shape = ball(g, n, matrix(spec))
-        return shape is not None and shape[0]
-    return ball(g, n, matrix(spec)) is not None
+        return HALFSPACE, None
+    shape = ball(g, n, matrix(spec))
+    if shape is not None and spec.norm in ("euclidean", "weighted"):
+        return BALL, shape
+    return (VERTEX, shape) if shape is not None and shape[0] else (SOS, None)
+
+
+def exact_shape(g: Poly, spec: Spec) -> bool:
+    return rule(g, spec)[0] != SOS
 
 
 def dual(a: list[Fraction], spec: Spec) -> Fraction | Surd | None:
@@ -158,7 +164,7 @@ def dual(a: list[Fraction], spec: Spec) -> Fraction | Surd | None:
 def sphere(center: list[Fraction], rho2: Fraction | Surd, sign: int, w: Matrix, shift: list[Fraction] | None = None) -> Poly:
     """sign (rho^2 - (x + shift - c)' W (x + shift - c)) as a polynomial."""
     n = len(center)
-    offsets = [{m: v for m, v in ((_unit(n, i), Fraction(1)), ((0,) * n, (shift[i] if shift else 0) - center[i])) if v}
+    offsets = [{m: v for m, v in ((unit(n, i), Fraction(1)), ((0,) * n, (shift[i] if shift else 0) - center[i])) if v}
                for i in range(n)]
     out: Poly = {(0,) * n: rho2}
     for i in range(n):
@@ -193,18 +199,16 @@ class Share:
 def share(k: int, c: Constraint, r: Fraction, spec: Spec, claims: dict[int, sos.Embedded]) -> Share | None:
     n = len(spec.coordinates)
     x0 = spec.reset
-    lin = linear(c.g, n)
-    if lin is not None:
-        a, _ = lin
-        norm = dual(a, spec)
+    kind, shape = rule(c.g, spec)
+    if kind == HALFSPACE:
+        norm = dual(linear(c.g, n)[0], spec)
         if norm is None or norm == 0:
             return None
         eroded = _exactly(lambda: plus(c.g, {(0,) * n: r * norm}, Fraction(-1)))
         d = evaluate(c.g, x0) / norm if x0 else None
         return None if eroded is None else Share((eroded,), "halfspace, dual norm", d, _exactly(lambda: d - r) if d is not None else None)
     w = matrix(spec)
-    shape = ball(c.g, n, w)
-    if shape is not None and spec.norm in ("euclidean", "weighted"):
+    if kind == BALL:
         inside, center, rho2 = shape
         rho = Surd.sqrt(rho2).exact()
         gap = None if x0 is None else Surd.sqrt(form(w, [p - q for p, q in zip(x0, center)])).exact()
@@ -212,10 +216,10 @@ def share(k: int, c: Constraint, r: Fraction, spec: Spec, claims: dict[int, sos.
             return None
         radius = _exactly(lambda: (rho - r) ** 2 if inside else (rho + r) ** 2)
         d = None if gap is None else _exactly(lambda: rho - gap if inside else gap - rho)
-        rule = "ball of the norm, triangle inequality" if inside else "ball complement of the norm, triangle inequality"
-        return None if radius is None else Share((sphere(center, radius, 1 if inside else -1, w),), rule, d,
+        how = "ball of the norm, triangle inequality" if inside else "ball complement of the norm, triangle inequality"
+        return None if radius is None else Share((sphere(center, radius, 1 if inside else -1, w),), how, d,
                                                  None if d is None else _exactly(lambda: d - r))
-    if shape is not None and shape[0] and spec.norm in ("max", "sum"):
+    if kind == VERTEX:
         polys = tuple(sphere(shape[1], shape[2], 1, w, v) for v in vertices(r, spec))
         d = None if x0 is None else _vertex_distance(shape[1], shape[2], x0, spec)
         return Share(polys, "euclidean ball, every vertex of the norm's ball inside", d,
@@ -225,28 +229,29 @@ def share(k: int, c: Constraint, r: Fraction, spec: Spec, claims: dict[int, sos.
         return None
     if claim.coordinates != spec.coordinates or claim.norm != spec.norm or claim.radius < r:
         raise Unsupported(f"admissible[{k}]: the SOS certificate is for another space, norm or a radius below {r}")
-    if not _positive_multiple(claim.constraint, c.g):
+    if not multiple(claim.constraint, c.g):
         raise Unsupported(f"admissible[{k}]: the SOS certificate is about another constraint than {c.text!r}")
     why = sos.failure(claim)
     if why is not None:
         raise Unsupported(f"admissible[{k}]: the SOS certificate does not prove its claim: {why}")
-    return Share(claim.region, "certified SOS inner set", None, None)
+    return Share(claim.region, SOS, None, None)
 
 
 def _vertex_distance(center: list[Fraction], rho2: Fraction, x0: tuple[Fraction, ...], spec: Spec) -> Surd | None:
     """The distance from x0 to the outside of the euclidean ball |x - c|^2 <= rho2 under the max or
     sum norm: the largest d with every vertex x0 + d v of the norm's unit ball inside (the ball is
-    convex), i.e. the least positive root over the vertices of |x0 - c + d v|^2 = rho2."""
+    convex), i.e. the least positive root over the vertices of |x0 - c + d v|^2 = rho2. The vertices
+    come in pairs v, -v, so the roots (-b + sqrt(b^2 - n k))/n over them are those with +b."""
     e = [a - b for a, b in zip(x0, center)]
     k = sum(v * v for v in e) - rho2
     if k >= 0:
         return None
     n = len(e)
     if spec.norm == "max":  # v in {-1, 1}^n: n d^2 + 2 d (s.e) + k = 0
-        roots = [Surd(-b / n, Fraction(1, n), b * b - n * k)
+        roots = [Surd(b / n, Fraction(1, n), b * b - n * k)
                  for b in (sum(e[i] * (1 if (m >> i) & 1 else -1) for i in range(n)) for m in range(2 ** n))]
     else:  # v = +-e_i: d^2 + 2 d s e_i + k = 0
-        roots = [Surd(-s * e[i], Fraction(1), e[i] * e[i] - k) for i in range(n) for s in (1, -1)]
+        roots = [Surd(s * e[i], Fraction(1), e[i] * e[i] - k) for i in range(n) for s in (1, -1)]
     return smallest(roots)
 
 
@@ -257,23 +262,14 @@ def anchor(spec: Spec) -> tuple[Fraction, ...] | None:
         return spec.reset
     n = len(spec.coordinates)
     for p in spec.reset_set:
-        shape = ball(p, n, [[Fraction(int(i == j)) for j in range(n)] for i in range(n)])
+        shape = ball(p, n, identity(n))
         if shape is not None and shape[0] and all(evaluate(q, tuple(shape[1])) >= 0 for q in spec.reset_set):
             return tuple(shape[1])
     return None
 
 
-def _positive_multiple(p: Poly, q: Poly) -> bool:
-    p, q = {m: c for m, c in p.items() if c}, {m: c for m, c in q.items() if c}
-    if not q or set(p) != set(q):
-        return False
-    m0 = next(iter(q))
-    ratio = p[m0] / q[m0]
-    return ratio > 0 and all(p[m] == ratio * q[m] for m in q)
-
-
 def same_region(a: list[Poly], b: list[Poly]) -> bool:
-    return all(any(_positive_multiple(p, q) for q in b) for p in a) and all(any(_positive_multiple(q, p) for p in a) for q in b)
+    return all(any(multiple(p, q) for q in b) for p in a) and all(any(multiple(q, p) for p in a) for q in b)
 
 
 def effective_latency(spec: Spec) -> Fraction:
@@ -306,7 +302,6 @@ def derive(spec: Spec, claims: dict[int, sos.Embedded], escape: dict[str, Fracti
     evidence, each checked before it is used. `claimed_tau` is the certificate's tau*, used for
     the trigger only when tau* is a bracket and it lies inside (Thm 4.8 from tau*'s value)."""
     out = Derived()
-    n = len(spec.coordinates)
     no = lambda why: Decision(None, why)  # noqa: E731
     drift = [c.drift if c.drift is not None else spec.drift for c in spec.constraints]
     if any(w is None for w in drift):
@@ -329,8 +324,8 @@ def derive(spec: Spec, claims: dict[int, sos.Embedded], escape: dict[str, Fracti
     out.decisions["drift.modulus"] = (
         Decision("proved", "w(h) = max_i (A_i h + B_i sqrt(h)) with A_i, B_i >= 0 is non-decreasing, subadditive, 0 at 0")
         if all(a >= 0 and b >= 0 for w in drift for a, b in w) else Decision("refuted", "a negative Lipschitz bound"))
-    exact_rule = [k for k, s in enumerate(shares) if s is not None and s.rule != "certified SOS inner set"]
-    sos_rule = [k for k, s in enumerate(shares) if s is not None and s.rule == "certified SOS inner set"]
+    exact_rule = [k for k, s in enumerate(shares) if s is not None and s.rule != SOS]
+    sos_rule = [k for k, s in enumerate(shares) if s is not None and s.rule == SOS]
     if out.unshared:
         missing = ", ".join(f"admissible[{k}]" for k in out.unshared)
         for oid in ("sampling.latency_safety", "erosion.interior", "regeneration.axiom", "horizon.sampled",
@@ -362,7 +357,7 @@ def _axiom(spec: Spec, out: Derived, escape: dict[str, Fraction]) -> Decision:
     outside = [(p, rule) for p, rule in out.region if evaluate(p, spec.reset) <= 0]
     if not outside:
         return Decision("proved", "every share is positive at the reset")
-    exact = [rule for _, rule in outside if rule != "certified SOS inner set"]
+    exact = [rule for _, rule in outside if rule != SOS]
     if exact:
         return Decision("refuted", f"the reset is not in the interior of a share ({exact[0]}), which is A_k (-) r_k")
     u = [escape.get(f"u_{c}", escape.get(f"u!{c}")) for c in spec.coordinates]
@@ -379,7 +374,6 @@ def _axiom(spec: Spec, out: Derived, escape: dict[str, Fraction]) -> Decision:
 
 def _wellformed(spec: Spec) -> dict[str, Decision]:
     out = {}
-    n = len(spec.coordinates)
     d = pivots(spec.weights) if spec.norm == "weighted" else None
     if spec.norm == "weighted" and matrix(spec) is None:
         out["wellformed.space"] = Decision("refuted", "W is not a symmetric n x n matrix" if d is None else
@@ -388,17 +382,21 @@ def _wellformed(spec: Spec) -> dict[str, Decision]:
         out["wellformed.space"] = Decision("proved", f"a norm on all of R^n{_definite(d)}")
     else:
         point = _search(spec, lambda x: all(evaluate(d, x) > 0 for d in spec.domain))
-        out["wellformed.space"] = (Decision("proved", f"the domain has the interior point {point}{_definite(d)}") if point
+        out["wellformed.space"] = (Decision("proved", f"the domain has the interior point {_show(point)}{_definite(d)}") if point
                                    else Decision(None, "no interior point of the domain found"))
     start = anchor(spec)
     if start and all(evaluate(c.g, start) >= 0 for c in spec.constraints):
         outside = _search(spec, lambda x: any(evaluate(c.g, x) < 0 for c in spec.constraints)
                           and all(evaluate(d, x) >= 0 for d in spec.domain))
-        out["wellformed.region"] = (Decision("proved", f"the reset is in A; {outside} is not") if outside
+        out["wellformed.region"] = (Decision("proved", f"the reset is in A; {_show(outside)} is not") if outside
                                     else Decision(None, "no point outside A found"))
     else:
         out["wellformed.region"] = Decision(None, "the reset is not a point of A")
     return out
+
+
+def _show(point: tuple[Fraction, ...]) -> str:
+    return f"({', '.join(map(str, point))})"
 
 
 def _definite(d: list[Fraction] | None) -> str:
@@ -500,9 +498,10 @@ def _horizons(spec: Spec, shares: list[Share | None], drift: list[modulus.Form],
     trigger = base - spec.latency
     sample = math.floor(trigger / spec.dt) * spec.dt
     out.quantities["trigger_time"], out.quantities["trigger_sample"] = trigger, sample
+    # built from a tau in [lo, hi], the request at `sample` takes effect by tau <= hi and the next
+    # sample's after tau >= lo: never refuted; proved when those hold of lo and hi themselves
     first, second = takes_effect(sample, spec), takes_effect(sample + spec.dt, spec)
-    verdict = ("proved" if compare(first, lo) <= 0 and compare(second, hi) > 0 else
-               "refuted" if compare(first, hi) > 0 or compare(second, lo) <= 0 else None)
+    verdict = "proved" if compare(first, lo) <= 0 and compare(second, hi) > 0 else None
     out.decisions["horizon.trigger"] = Decision(verdict, f"a request at {sample} takes effect at {first}, the next "
                                                 f"sample's at {second}; tau* in [{lo}, {hi}]")
     if spec.claimed_trigger is not None:
@@ -532,45 +531,54 @@ def _sampled(spec: Spec, spans: list[Span], drift: list[modulus.Form], out: Deri
     else:
         out.decisions["horizon.sampled"] = Decision("proved", f"tau_dt = {tau_dt}")
     latency = effective_latency(spec)
-    out.decisions["regeneration.latency"] = Decision("proved" if latency <= tau_dt else "refuted",
-                                                     f"L_reg = {latency} {'<=' if latency <= tau_dt else '>'} tau_dt = {tau_dt}")
+    out.decisions["regeneration.latency"] = (Decision("proved", f"L_reg = {latency} <= tau_dt = {tau_dt}")
+                                             if latency <= tau_dt else
+                                             Decision("refuted", f"L_reg = {latency} > tau_dt = {tau_dt}"))
 
 
 def _trajectory(spec: Spec, drift: list[modulus.Form], out: Derived) -> None:
     if not spec.has_trajectory:
         return
     if len(set(drift)) != 1:
-        out.decisions["drift.trajectory"] = Decision(None, "a trajectory under several drifts")
-        out.decisions["horizon.trajectory"] = Decision(None, "a trajectory under several drifts")
-        return
+        return _untraced(out, "a trajectory under several drifts")
     if spec.trajectory_forms is not None:
         _envelope(spec, drift[0], out)
         return
     lines = None if spec.trajectory is None else [linear(p, 1) for p in spec.trajectory]
     if lines is None or any(line is None for line in lines):
-        out.decisions["drift.trajectory"] = Decision(None, "the trajectory is not linear in s nor a modulus in s")
-        out.decisions["horizon.trajectory"] = Decision(None, "the trajectory is not linear in s nor a modulus in s")
-        return
+        return _untraced(out, "the trajectory is not linear in s nor a modulus in s")
     velocity, start = [a[0] for a, _ in lines], [c for _, c in lines]
     size, squared = _norm(velocity, spec)
     slope = max(a for a, _ in drift[0])  # ||v|| h <= w(h) for every h >= 0 iff ||v|| <= max_i A_i
     bound = slope ** 2 if squared else slope
-    out.decisions["drift.trajectory"] = Decision("proved" if size <= bound else "refuted",
-                                                 f"||C'|| {'<=' if size <= bound else '>'} L (C is linear)")
+    out.decisions["drift.trajectory"] = (Decision("proved", "||C'|| <= L (C is linear)") if size <= bound else
+                                         Decision("refuted", "||C'|| > L (C is linear)"))
+
+    def exit_time(a: list[Fraction], const: Fraction) -> Fraction | None:  # a.C(s) + const = 0, falling
+        slope = sum(p * q for p, q in zip(a, velocity))
+        return -(sum(p * q for p, q in zip(a, start)) + const) / slope if slope < 0 else None
+
+    _exits(spec, out, exit_time, "the first root of a linear function")
+
+
+def _untraced(out: Derived, why: str) -> None:
+    out.decisions["drift.trajectory"] = out.decisions["horizon.trajectory"] = Decision(None, why)
+
+
+def _exits(spec: Spec, out: Derived, exit_time, how: str) -> None:
+    """horizon.trajectory: the first exit of C through a halfspace a.x + const >= 0 (`exit_time`,
+    None where C never crosses it); an exit from a non-linear constraint is not decided."""
     exits = []
     for c in spec.constraints:
         lin = linear(c.g, len(spec.coordinates))
         if lin is None:
             out.decisions["horizon.trajectory"] = Decision(None, "a trajectory's exit from a non-linear constraint")
             return
-        a, const = lin
-        slope = sum(p * q for p, q in zip(a, velocity))
-        value = sum(p * q for p, q in zip(a, start)) + const
-        if slope < 0:
-            exits.append(-value / slope)
+        t = exit_time(*lin)
+        exits += [] if t is None else [t]
     if exits:
-        out.quantities["trajectory_exit"] = min(exits)
-    out.decisions["horizon.trajectory"] = Decision("proved", "the first root of a linear function")
+        out.quantities["trajectory_exit"] = smallest(exits)
+    out.decisions["horizon.trajectory"] = Decision("proved", how)
 
 
 WITNESS_TIMES = tuple(Fraction(1, 10 ** k) ** 2 for k in range(4)) + (Fraction(100), Fraction(10 ** 4))
@@ -585,9 +593,7 @@ def _envelope(spec: Spec, w: modulus.Form, out: Derived) -> None:
     exit from a 1-D halfspace x <= b is sup{s : C(s) <= b}, by `modulus.inverse`.
     """
     if len(spec.trajectory_forms) != 1 or spec.reset != (Fraction(0),):
-        out.decisions["drift.trajectory"] = Decision(None, "a non-linear trajectory above 1-D or away from 0")
-        out.decisions["horizon.trajectory"] = Decision(None, "a non-linear trajectory above 1-D or away from 0")
-        return
+        return _untraced(out, "a non-linear trajectory above 1-D or away from 0")
     [c] = spec.trajectory_forms
     if all(any(a <= big_a and b <= big_b for big_a, big_b in w) for a, b in c):
         out.decisions["drift.trajectory"] = Decision("proved", "each term of C is below a term of w: "
@@ -597,56 +603,37 @@ def _envelope(spec: Spec, w: modulus.Form, out: Derived) -> None:
         out.decisions["drift.trajectory"] = (
             Decision(None, "no exact witness of C(s) - C(0) > w(s) found") if at is None else
             Decision("refuted", f"|C({at}) - C(0)| = {modulus.value(c, at)} > w({at}) = {modulus.value(w, at)}"))
-    exits = []
-    for k in spec.constraints:
-        lin = linear(k.g, 1)
-        if lin is None:
-            out.decisions["horizon.trajectory"] = Decision(None, "a trajectory's exit from a non-linear constraint")
-            return
-        [a], const = lin
-        if a < 0:
-            exits.append(modulus.inverse(c, -const / a))
-    if exits:
-        out.quantities["trajectory_exit"] = smallest(exits)
-    out.decisions["horizon.trajectory"] = Decision("proved", "the first s with C(s) on a constraint's bound: the "
-                                                   "least root of a_j t^2 + b_j t = bound, t = sqrt(s)")
+    _exits(spec, out, lambda a, const: modulus.inverse(c, -const / a[0]) if a[0] < 0 else None,
+           "the first s with C(s) on a constraint's bound: the least root of a_j t^2 + b_j t = bound, t = sqrt(s)")
 
 
 def _claims(spec: Spec, shares: list[Share | None], drift: list[Fraction], out: Derived) -> None:
+    """A claimed 1-D interval against each share's interval: decided only where every share is one
+    halfspace (a ball's share is quadratic, and its interval is not read from its linear terms)."""
     if spec.claimed_region is None:
         return
-    n = len(spec.coordinates)
     try:
         claimed = [constraint(text, spec.coordinates) for text in spec.claimed_region]
     except Unsupported as exc:
         out.decisions["claims.robust_region"] = Decision(None, f"the claimed region is not read: {exc}")
         return
-    if n != 1 or any(linear(g, 1) is None for g in claimed) or any(s is None or len(s.polys) != 1 for s in shares):
-        out.decisions["claims.robust_region"] = Decision(None, "a claimed region is decided in 1-D only")
+    if len(spec.coordinates) != 1 or any(linear(g, 1) is None for g in claimed) or any(
+            s is None or len(s.polys) != 1 or linear(s.polys[0], 1) is None for s in shares):
+        out.decisions["claims.robust_region"] = Decision(None, "a claimed region is decided in 1-D against halfspace "
+                                                         "shares only")
         return
-    lo, hi = _interval(claimed)
+    lo, hi = interval(claimed, 0, 1)
     for s, c in zip(shares, spec.constraints):
-        slo, shi = _interval([s.polys[0]])
-        if (slo is not None and (lo is None or lo < slo)) or (shi is not None and (hi is None or hi > shi)):
-            point = lo if slo is not None and (lo is None or lo < slo) else hi
+        slo, shi = interval(s.polys, 0, 1)
+        low = slo is not None and (lo is None or lo < slo)
+        if low or (shi is not None and (hi is None or hi > shi)):
             out.decisions["claims.robust_region"] = Decision(
                 "refuted", f"{', '.join(spec.claimed_region)!s} is not inside A (-) r for {c.text!r}: "
-                f"{spec.coordinates[0]} = {point} is claimed, the sound region is {_show_interval(slo, shi)}")
+                f"{spec.coordinates[0]} = {_end(lo, '-oo') if low else _end(hi, 'oo')} is claimed, the sound region is "
+                f"[{_end(slo, '-oo')}, {_end(shi, 'oo')}]")
             return
     out.decisions["claims.robust_region"] = Decision("proved", "the claimed interval lies inside every share")
 
 
-def _interval(polys: list[Poly]) -> tuple[Fraction | None, Fraction | None]:
-    """The interval {x : p(x) >= 0 for all p} of linear 1-D polynomials (None: unbounded)."""
-    lo = hi = None
-    for p in polys:
-        a, c = p.get((1,), Fraction(0)), p.get((0,), Fraction(0))
-        if a > 0:
-            lo = -c / a if lo is None else max(lo, -c / a)
-        elif a < 0:
-            hi = -c / a if hi is None else min(hi, -c / a)
-    return lo, hi
-
-
-def _show_interval(lo: Fraction | None, hi: Fraction | None) -> str:
-    return f"[{lo if lo is not None else '-oo'}, {hi if hi is not None else 'oo'}]"
+def _end(v: Fraction | Surd | None, infinite: str) -> str:
+    return infinite if v is None else str(v)

@@ -50,7 +50,49 @@ def sign3(a: Fraction, b: Fraction, m: Fraction, c: Fraction, n: Fraction) -> in
     return sa if rest > 0 else s_root if rest < 0 else 0
 
 
-class Surd:
+class _Radical:
+    """a + b sqrt(r) ordered, tested and floored by `compare` (Surd: r = m; Nested: r = x)."""
+
+    __slots__ = ()
+
+    def _radicand(self) -> Fraction | Surd:
+        raise NotImplementedError
+
+    def sign(self) -> int:
+        return compare(self, 0)
+
+    def __bool__(self) -> bool:
+        return self.sign() != 0
+
+    def __floor__(self) -> int:
+        root = math.isqrt(math.floor(self.b * self.b * self._radicand()))  # within 1 of |b| sqrt(r)
+        k = math.floor(self.a + (root if self.b >= 0 else -root))
+        while compare(self, k) < 0:
+            k -= 1
+        while compare(self, k + 1) >= 0:
+            k += 1
+        return k
+
+    def __lt__(self, other: object) -> bool:
+        return compare(self, other) < 0
+
+    def __le__(self, other: object) -> bool:
+        return compare(self, other) <= 0
+
+    def __gt__(self, other: object) -> bool:
+        return compare(self, other) > 0
+
+    def __ge__(self, other: object) -> bool:
+        return compare(self, other) >= 0
+
+    def __str__(self) -> str:
+        r = self._radicand()
+        return f"{self.a} + {self.b}*sqrt({r})" if self.a else f"{self.b}*sqrt({r})"
+
+    __repr__ = __str__
+
+
+class Surd(_Radical):
     """a + b sqrt(m); a number with b == 0 or a square m is its rational part (see `exact`)."""
 
     __slots__ = ("a", "b", "m")
@@ -139,20 +181,11 @@ class Surd:
     def __abs__(self) -> Fraction | Surd:
         return self if self.sign() >= 0 else -self
 
+    def _radicand(self) -> Fraction:
+        return self.m
+
     def sign(self) -> int:
         return _two(self.a, self.b, self.m)
-
-    def __bool__(self) -> bool:
-        return self.sign() != 0
-
-    def __floor__(self) -> int:
-        root = math.isqrt(math.floor(self.b * self.b * self.m))  # within 1 of |b| sqrt(m)
-        k = math.floor(self.a + (root if self.b >= 0 else -root))
-        while compare(self, k) < 0:
-            k -= 1
-        while compare(self, k + 1) >= 0:
-            k += 1
-        return k
 
     def __ceil__(self) -> int:
         k = math.floor(self)
@@ -165,25 +198,8 @@ class Surd:
         """Equal numbers hash alike: a and b^2 m (with b's sign) do not depend on how m is written."""
         return hash(self.a) if self.b == 0 else hash((self.a, self.b * abs(self.b) * self.m))
 
-    def __lt__(self, other: object) -> bool:
-        return compare(self, other) < 0
 
-    def __le__(self, other: object) -> bool:
-        return compare(self, other) <= 0
-
-    def __gt__(self, other: object) -> bool:
-        return compare(self, other) > 0
-
-    def __ge__(self, other: object) -> bool:
-        return compare(self, other) >= 0
-
-    def __str__(self) -> str:
-        return f"{self.a} + {self.b}*sqrt({self.m})" if self.a else f"{self.b}*sqrt({self.m})"
-
-    __repr__ = __str__
-
-
-class Nested:
+class Nested(_Radical):
     """a + b sqrt(X), X a non-negative rational or `Surd`: a nested radical such as tau* =
     sqrt(-51 + 10 sqrt(102))/20, the distance to a quartic's boundary (cassini_two_lobes).
 
@@ -235,20 +251,8 @@ class Nested:
     def __truediv__(self, other: object) -> Nested | Fraction:
         return self * (1 / self._rational(other))
 
-    def sign(self) -> int:
-        return compare(self, 0)
-
-    def __bool__(self) -> bool:
-        return self.sign() != 0
-
-    def __floor__(self) -> int:
-        root = math.isqrt(math.floor(self.b * self.b * self.x))  # within 1 of |b| sqrt(X)
-        k = math.floor(self.a + (root if self.b >= 0 else -root))
-        while compare(self, k) < 0:
-            k -= 1
-        while compare(self, k + 1) >= 0:
-            k += 1
-        return k
+    def _radicand(self) -> Fraction | Surd:
+        return self.x
 
     def __eq__(self, other: object) -> bool:
         try:
@@ -258,23 +262,6 @@ class Nested:
 
     def __hash__(self) -> int:
         return hash((self.a, self.b * abs(self.b), hash(self.x)))
-
-    def __lt__(self, other: object) -> bool:
-        return compare(self, other) < 0
-
-    def __le__(self, other: object) -> bool:
-        return compare(self, other) <= 0
-
-    def __gt__(self, other: object) -> bool:
-        return compare(self, other) > 0
-
-    def __ge__(self, other: object) -> bool:
-        return compare(self, other) >= 0
-
-    def __str__(self) -> str:
-        return f"{self.a} + {self.b}*sqrt({self.x})" if self.a else f"{self.b}*sqrt({self.x})"
-
-    __repr__ = __str__
 
 
 def _nested_sign(n: Nested, y: Fraction | Surd) -> int:

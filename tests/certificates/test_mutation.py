@@ -27,8 +27,8 @@ KERNEL = ROOT / "cips_verify" / "kernel"
 FLIP = {ast.Lt: ast.GtE, ast.GtE: ast.Lt, ast.Gt: ast.LtE, ast.LtE: ast.Gt, ast.Eq: ast.NotEq, ast.NotEq: ast.Eq,
         ast.In: ast.NotIn, ast.NotIn: ast.In, ast.Is: ast.IsNot, ast.IsNot: ast.Is}
 NORMS = ("euclidean", "max", "sum", "weighted")
-KNOWN_SURVIVORS = 29  # of 199 (21 of 157 before the SOS horizons, nested surds and dynamics); lower it
-TEST_SPECS = Path(__file__).resolve().parent / "specs"  # weighted norms
+KNOWN_SURVIVORS = 0  # every mutant is caught (29 of 199 survived before the specs and forgeries below)
+TEST_SPECS = Path(__file__).resolve().parent / "specs"  # weighted norms; a euclidean disk under max and sum
 V2V = (SPECS / "v2v_platoon.yaml").read_text()  # r = 3.4, sound region gap >= 6.4, tau* = 2 s
 UAV = (SPECS / "uav_slam_published.yaml").read_text()
 UPPER = """cips: 1
@@ -41,12 +41,27 @@ regeneration: {{reset: {{x: 1}}}}
 window: 10
 claims: {{robust_region: [{region}], trigger_time: {trigger}}}
 """
+# a linear trajectory from (0, 0) under L = 1: |(vx, vy)| is 0.8 under max (proved), 0.8 sqrt(2) under
+# the euclidean norm and 1.2 under sum (refuted); the faces x + y <= 4, x - y >= -3 are 4 and 3 away
+# in dual-norm units: tau* = 3/2 (max), 3 sqrt(2)/2 (euclidean), 3 (sum)
+LINEAR = """cips: 1
+name: linear-{norm}
+space: {{coordinates: [x, y], norm: {norm}}}
+admissible: [x + y <= 4, x - y >= -3]
+drift: {{lipschitz: 1}}
+timing: {{sample_period: 0.1, latency: 0.1}}
+regeneration: {{reset: {{x: 0, y: 0}}}}
+trajectory: {{x: {vx}*s, y: {vy}*s}}
+window: 10
+"""
 
 
 def generated() -> dict[str, str]:
     """Specs written at test time so the mutants meet each branch's both sides: 1-D claims at
     and just past the bound (lower and upper faces, both takes_effect rules), an envelope
-    trajectory refuted by an exact witness, and a sum of two moduli."""
+    trajectory refuted by an exact witness (and its exit through the upper face of two), a sum of
+    two moduli, linear 2-D trajectories under each polyhedral and the euclidean norm, an SOS
+    bracket with a second constraint that does not bind, and a 1-D ball whose claim is not read."""
     out = {
         "v2v_at_bound": V2V,
         "v2v_past_region": V2V.replace("robust_region: [gap >= 6.4]", "robust_region: [gap >= 6.39]"),
@@ -55,7 +70,17 @@ def generated() -> dict[str, str]:
         "peanut_waist": (SPECS / "cassini_peanut.yaml").read_text().replace("reset: {x: 1, y: 0}", "reset: {x: 0, y: 0}")
         .replace("lipschitz: 0.4", "lipschitz: 2"),  # Axiom 1 refuted through an SOS share by a recorded drift
         "uav_sum": UAV.replace("lipschitz: 0.55", "combine: sum\n  sources: [{lipschitz: 0.55}, {modulus: 0.95*sqrt(h)}]"),
+        # max(0.5 h, 0.9 sqrt(h)) reaches e = -1 at 100/81 (tau*), C reaches 1.5 at (30/19)^2 = 900/361
+        "uav_two_faces": UAV.replace("lipschitz: 0.55", 'modulus: "max(0.5*h, 0.9*sqrt(h))"')
+        .replace("  - e <= 1.5\n", "  - e <= 1.5\n  - e >= -1\n").replace("  domain: [e >= 0]\n", ""),
+        # the wall x <= 3 is 2 away: the peanut's bracket (tau* ~ 1.12 s) binds
+        "peanut_wall": (SPECS / "cassini_peanut.yaml").read_text().replace("<= 1.21\n", "<= 1.21\n  - x <= 3\n"),
+        # r = 0.4 shrinks x^2 <= 25 to x^2 <= 21.16: the claim x <= 100 is refuted by check, not read here
+        "ball_1d": UPPER.format(tag="ball", norm="euclidean", effect="on_completion", region="x <= 100", trigger="1.9")
+        .replace("[x <= 5, x >= -5]", "[x**2 <= 25]"),
     }
+    for norm, vx, vy in [("max", "0.8", "-0.8"), ("euclidean", "0.8", "0.8"), ("sum", "0.6", "0.6")]:
+        out[f"linear_{norm}"] = LINEAR.format(norm=norm, vx=vx, vy=vy)
     # x <= 5 from x = 1 under L = 2: r = 0.4, the share [-4.6, 4.6], tau* = 2 s, trigger 1.9 s
     for tag, norm, effect, region, trigger in [("at", "euclidean", "on_completion", "x <= 4.6, x >= -4.6", "1.9"),
                                                ("past_hi", "max", "on_completion", "x <= 4.61, x >= -4.6", "1.9"),
@@ -107,6 +132,18 @@ def _judgements(package: str, cases: list[tuple[dict, str]]) -> list[tuple]:
     return out
 
 
+def forged(certificate: dict) -> dict:
+    """Every recorded verdict flipped (proved <-> refuted) and the binding constraint renamed: the
+    kernel refuses each flip with its own statement and reason, so a mutant that changes a reason
+    (a witness point, a shown interval) or stops naming the binding is caught too."""
+    out = copy.deepcopy(certificate)
+    for ob in out["obligations"]:
+        ob["verdict"] = {"proved": "refuted", "refuted": "proved"}.get(ob["verdict"], ob["verdict"])
+    if "binding" in out["body"]["quantities"].get("tau_star", {}):
+        out["body"]["quantities"]["tau_star"]["binding"] = "a constraint of another spec"
+    return out
+
+
 def _timeout(signum, frame):
     raise TimeoutError("the mutant does not terminate")
 
@@ -126,15 +163,20 @@ def test_every_mutant_of_the_statement_builders_is_caught(tmp_path):
     stems = {p.stem for p in (tmp_path / "certs").glob("*.json")}
     assert {p.stem for p in TEST_SPECS.glob("*.yaml")} | set(generated()) <= stems and len(stems) >= 20, stems
     weighted = next(c for c, text in cases if c["body"]["spec"]["name"] == "weighted-obstacle")
-    indefinite = (TEST_SPECS / "weighted_obstacle.yaml").read_text().replace("[[4, 0], [0, 1]]", "[[4, 0], [0, -1]]")
+    obstacle = (TEST_SPECS / "weighted_obstacle.yaml").read_text()
+    indefinite = obstacle.replace("[[4, 0], [0, 1]]", "[[4, 0], [0, -1]]")
+    last_pivot = (obstacle.replace("[x, y]", "[x, y, z]").replace("[[4, 0], [0, 1]]", "[[4, 0, 0], [0, 1, 0], [0, 0, -1]]")
+                  .replace("{x: 0, y: 0}", "{x: 0, y: 0, z: 0}"))  # pivots 4, 1, -1
     sys.path.insert(0, str(tmp_path))
     try:
         shutil.copytree(KERNEL, tmp_path / "original")
         truth = _judgements("original", cases)
         assert all(not refused for refused, _, _ in truth), truth  # the true certificates pass
-        cases.append((weighted, indefinite))  # and one held against a W that is not positive definite
+        # then held against W that are not positive definite, and every certificate forged
+        held = [(weighted, indefinite), (weighted, last_pivot)] + [(forged(c), text) for c, text in cases]
+        cases += held
         truth = _judgements("original", cases)
-        assert truth[-1][0], truth[-1]
+        assert all(refused for refused, _, _ in truth[-len(held):]), truth
         tree = ast.parse((KERNEL / "statements.py").read_text())
         survivors, found = [], mutants(tree)
         signal.signal(signal.SIGALRM, _timeout)
@@ -156,6 +198,5 @@ def test_every_mutant_of_the_statement_builders_is_caught(tmp_path):
     print(f"kernel mutation test: {len(found)} mutants of statements.py, {len(found) - len(survivors)} killed")
     print("\n".join(survivors))
     assert len(found) >= 50
-    # the target is none; these survive today (reason texts only, norms the specs do not pair with a
-    # vertex or dual rule, 1-D intervals' printing, the search for interior points): a ratchet, never raised
+    # none survives: a ratchet, never raised
     assert len(survivors) <= KNOWN_SURVIVORS, f"{len(survivors)} of {len(found)} mutants survive: {survivors}"

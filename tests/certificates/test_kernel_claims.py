@@ -1,0 +1,55 @@
+"""The kernel's decision of a claimed 1-D robust region (`statements._claims`): inside every share
+is proved, outside refuted at the end that sticks out, and a share that is not one halfspace (a
+ball's, quadratic) is not read from its linear terms: there the claim is not decided at all."""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+from hypothesis import given
+from hypothesis import strategies as st
+
+from cips_verify.kernel.reader import read
+from cips_verify.kernel.statements import derive
+
+SPEC = """cips: 1
+name: interval
+space: {{coordinates: [x]}}
+admissible: [{admissible}]
+drift: {{lipschitz: 2}}
+timing: {{sample_period: 0.1, latency: 0.1}}
+regeneration: {{reset: {{x: 1}}}}
+window: 10
+claims: {{robust_region: [{claim}]}}
+"""
+R = Fraction(2) * Fraction(2, 10)  # r = L (dt + L_reg) = 0.4: the share of [-5, 5] is [-4.6, 4.6]
+end = st.fractions(-6, 6, max_denominator=20)
+
+
+def decision(admissible: str, claim: str):
+    return derive(read(SPEC.format(admissible=admissible, claim=claim)), {}).decisions["claims.robust_region"]
+
+
+@given(end, end)
+def test_a_claimed_interval_is_proved_exactly_when_it_lies_in_the_share(a, b):
+    lo, hi = min(a, b), max(a, b)
+    got = decision("x <= 5, x >= -5", f"x >= {lo}, x <= {hi}")
+    inside = lo >= -5 + R and hi <= 5 - R
+    assert got.verdict == ("proved" if inside else "refuted")
+    if hi > 5 - R:  # the first constraint's share, x <= 5 - r, is the one named
+        assert f"x = {hi} is claimed" in got.reason and "[-oo, 23/5]" in got.reason
+    elif lo < -5 + R:
+        assert f"x = {lo} is claimed" in got.reason and "[-23/5, oo]" in got.reason
+
+
+def test_an_unbounded_claim_is_refuted_at_its_finite_end_or_past_the_share():
+    unbounded = decision("x <= 5, x >= -5", "x <= 4")
+    assert unbounded.verdict == "refuted" and "x = -oo is claimed" in unbounded.reason
+    assert "x = 47/10 is claimed" in decision("x <= 5", "x <= 4.7").reason
+
+
+def test_a_ball_share_is_not_read_as_an_interval():
+    """x^2 <= 25 erodes to x^2 <= 21.16, a quadratic with no linear term: reading only its linear
+    terms would find no bound and prove 'x <= 100', which is false (x = 100 is outside A)."""
+    got = decision("x**2 <= 25", "x <= 100")
+    assert got.verdict is None and "halfspace shares only" in got.reason
