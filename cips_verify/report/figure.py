@@ -217,7 +217,7 @@ def _time_marks(canvas: Canvas, model: Model, report: Report, marks: Marks, at) 
 
 
 def _two_dim(report: Report, marks: Marks) -> str:
-    model, q = report.model, report.quantities
+    model = report.model
     reset = np.array([float(sympy.N(v, 20)) for v in model.reset_point])
     box = model.spec.sos.box if model.spec.sos is not None else None
     if box is not None:
