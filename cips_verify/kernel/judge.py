@@ -38,7 +38,7 @@ def expected(spec: Spec, derived: Derived) -> list[str]:
     ids += ["drift.trajectory"] if spec.has_trajectory else []
     kinds = [exact_shape(c.g, spec) for c in spec.constraints]
     ids += ["erosion.soundness"] if any(kinds) or derived.radii == [] else []
-    ids += ["erosion.sos"] if not all(kinds) and spec.sos else []
+    ids += ["erosion.sos"] if not all(kinds) else []  # check's SOS path, with or without a `sos:` key
     ids += ["erosion.interior", "sampling.latency_safety", "regeneration.axiom", "horizon.continuous",
             "horizon.sampled", "regeneration.latency", "horizon.trigger"]
     ids += ["horizon.trajectory"] if spec.has_trajectory else []

@@ -281,7 +281,6 @@ class Spec:
     has_trajectory: bool
     claimed_region: tuple[str, ...] | None
     claimed_trigger: Fraction | None
-    sos: bool
     dynamics: object = None  # a `dynamics.Dynamics`: the drift bound is derived from it (check's drift.dynamics)
 
 
@@ -351,7 +350,7 @@ def read(text: str) -> Spec:
         trajectory=trajectory, trajectory_forms=forms, has_trajectory=has_trajectory,
         claimed_region=tuple(claims["robust_region"]) if "robust_region" in claims else None,
         claimed_trigger=number(claims["trigger_time"]) if "trigger_time" in claims else None,
-        sos="sos" in data, dynamics=system,
+        dynamics=system,
     )
 
 

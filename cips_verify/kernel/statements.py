@@ -225,7 +225,7 @@ def share(k: int, c: Constraint, r: Fraction, spec: Spec, claims: dict[int, sos.
         return Share(polys, "euclidean ball, every vertex of the norm's ball inside", d,
                      None if d is None else _exactly(lambda: d - r))
     claim = claims.get(k)
-    if claim is None or not spec.sos:
+    if claim is None:
         return None
     if claim.coordinates != spec.coordinates or claim.norm != spec.norm or claim.radius < r:
         raise Unsupported(f"admissible[{k}]: the SOS certificate is for another space, norm or a radius below {r}")
