@@ -45,6 +45,7 @@ CORPUS = Path(__file__).parent / "bad_input"
 GOOD = CORPUS / "good.yaml"
 INVALID = CORPUS / "invalid_strict.yaml"
 TIMEOUT_S = 300  # a hang fails the test instead of blocking the suite
+SLOW = pytest.mark.slow  # a run that imports a whole stage (about a second each): one per class stays fast
 
 # Raises inside the pipeline for every spec whose file name contains "crash": a bug of ours.
 CRASH = """
@@ -110,6 +111,7 @@ def test_an_internal_error_in_a_delegated_subcommand_names_the_spec(tmp_path, mo
     assert line.startswith(f"cips-verify: {GOOD}: internal error: ZeroDivisionError")
 
 
+@pytest.mark.slow
 def test_a_modulus_undefined_at_zero_is_invalid_or_refuted_never_a_traceback():
     spec = CORPUS / "modulus_undefined_at_zero.yaml"
     done = cli("check", spec, "--format", "json")
@@ -165,6 +167,7 @@ def test_invalid_specs_fail_junit_even_with_fail_on_refuted(tmp_path):
     assert root.get("errors") == "1" and root.find("testsuite").get("file") == str(INVALID)
 
 
+@pytest.mark.slow
 def test_reports_of_unchecked_specs_validate_against_their_schemas(tmp_path):
     import jsonschema
     import xmlschema
@@ -227,6 +230,7 @@ def test_the_manifest_cannot_be_the_report(tmp_path):
     one_line(done, manifest)
 
 
+@pytest.mark.slow
 def test_simulate_and_export_refuse_to_overwrite_their_spec(tmp_path):
     spec, before = spec_copy(tmp_path)
     done = cli("simulate", spec, "-o", spec)
@@ -328,11 +332,11 @@ def test_reading_is_refused_before_the_size_is_read(tmp_path):
     ["check", GOOD, "--timeout", value] for value in ("nan", "inf", "1e999", "-1", "0", "1e9", "soon")
 ] + [
     ["recheck", ROOT / "certificates" / "v2v_platoon.json", "--timeout", "nan"],
-    ["export", GOOD, "-o", "out", "--timeout", "inf"],
+    pytest.param(["export", GOOD, "-o", "out", "--timeout", "inf"], marks=SLOW),
     ["simulate", GOOD, "--plot-until", "nan"],
-    ["simulate", GOOD, "--window", "nan"],
-    ["simulate", GOOD, "--window", "-1"],
-    ["simulate", GOOD, "--window", "inf"],
+    pytest.param(["simulate", GOOD, "--window", "nan"], marks=SLOW),
+    pytest.param(["simulate", GOOD, "--window", "-1"], marks=SLOW),
+    pytest.param(["simulate", GOOD, "--window", "inf"], marks=SLOW),
 ])
 def test_nan_infinite_and_negative_options_are_usage_errors(argv):
     done = cli(*argv)
@@ -361,6 +365,7 @@ def test_an_atomic_write_leaves_exactly_the_new_text(tmp_path_factory, old, new)
     assert [p.name for p in target.parent.iterdir()] == ["out.txt"]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("mode", ["float", "exact"])
 def test_a_huge_simulation_window_is_refused_before_it_is_allocated(mode):
     done = cli("simulate", GOOD, "--mode", mode, "--window", "1e12")
@@ -381,7 +386,8 @@ LIMITS = {  # corpus file, the limit its message must quote
 }
 
 
-@pytest.mark.parametrize("name", sorted(LIMITS))
+@pytest.mark.parametrize("name", [name if name == "limit_exponent.yaml" else pytest.param(name, marks=SLOW)
+                                  for name in sorted(LIMITS)])  # one in the fast set, each a checked spec
 def test_each_input_limit_is_one_located_line(name):
     spec = CORPUS / name
     done = cli("check", spec)

@@ -151,7 +151,8 @@ def quantity_objects(node):
             yield from quantity_objects(value)
 
 
-@pytest.mark.parametrize("name", ["v2v_platoon", "v2v_platoon_published", "uav_slam", "disk_obstacle", "composition"])
+@pytest.mark.parametrize("name", ["v2v_platoon", "v2v_platoon_published", "uav_slam",
+                                  pytest.param("disk_obstacle", marks=pytest.mark.slow), "composition"])  # about 3 s
 def test_json_schema(name, capsys):
     code, report = json_of(SPECS / f"{name}.yaml", capsys)
     assert TOP <= set(report)

@@ -91,6 +91,7 @@ def test_linear_dynamics_bracket_contains_the_closed_form(a, b, c, u):
     assert bound.exact  # a multilinear polynomial is extreme at a corner, where the bound closes
 
 
+@pytest.mark.slow
 @settings(max_examples=25, deadline=None)
 @given(a=st.fractions(min_value=Fraction(1, 4), max_value=4, max_denominator=8),
        m=st.fractions(min_value=-3, max_value=3, max_denominator=8))

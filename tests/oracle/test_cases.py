@@ -19,11 +19,15 @@ from .exact import parse
 CASES = Path(__file__).resolve().parent / "cases"
 
 
+SLOW = {"domain_half_disk", "domain_relative_erosion"}  # 4-6 s each here
+
+
 def _cases() -> list:
     out = []
     for spec in sorted(CASES.glob("*.yaml")):
         want = json.loads(spec.with_suffix(".json").read_text())
         marks = [pytest.mark.xfail(strict=True, reason=want["xfail"])] if want["xfail"] else []
+        marks += [pytest.mark.slow] if spec.stem in SLOW else []
         out.append(pytest.param(spec, want, id=spec.stem, marks=marks))
     return out
 

@@ -121,6 +121,7 @@ def issue_example(second: str) -> OSpec:
                  claim_region=(Half(e[0], F(-111, 20)), Half(e[1], F(-17, 5))))
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("second", ["v_x", "u_x"])
 def test_issue_example_claim_is_refuted_whatever_the_name(second: str, backend) -> None:
     """x >= 5.55 is unsound (the sound face is 6.4: ERRATA E1), whatever the second axis is called."""

@@ -6,6 +6,7 @@ from __future__ import annotations
 from fractions import Fraction as F
 from itertools import combinations
 
+import pytest
 import sympy
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -112,6 +113,7 @@ def test_escape_witness_recheck() -> None:
     assert t.escapes(inside, (Q(32, 5),), (Q(-17, 5),), Q(2, 5)) == ()  # from 6.4 it stays in A
 
 
+@pytest.mark.slow
 @settings(max_examples=200)
 @given(rows=st.lists(st.tuples(st.integers(-3, 3), st.integers(-3, 3), st.integers(-6, 6)), max_size=5),
        c=st.tuples(st.integers(-3, 3), st.integers(-3, 3)))

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from fractions import Fraction
 
+import pytest
 import sympy
 from hypothesis import given
 from hypothesis import strategies as st
@@ -32,6 +33,7 @@ def check_bracket(c, exact) -> None:
     assert 0 < c.hi - c.lo <= sympy.Rational(1, 10**12)
 
 
+@pytest.mark.slow
 @given(a=coefficient, b=coefficient, c=coefficient)
 def test_sum_envelope(a, b, c, exact):
     crossing = first_crossing(c - a * s - b * sympy.sqrt(s), s)
@@ -40,6 +42,7 @@ def test_sum_envelope(a, b, c, exact):
     check_bracket(crossing, exact)
 
 
+@pytest.mark.slow
 @given(a=coefficient, b=coefficient, c=coefficient)
 def test_max_and_min_envelopes(a, b, c, exact):
     linear, noise = c / a, (c / b) ** 2
@@ -58,6 +61,7 @@ def test_linear_start_sign(a, c, exact):
     check_bracket(crossing, exact)
 
 
+@pytest.mark.slow
 @given(a=coefficient, b=coefficient, c=coefficient)
 def test_quadratic_drift(a, b, c, exact):
     # c - a s - b s^2: the positive root of b s^2 + a s - c

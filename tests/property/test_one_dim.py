@@ -21,11 +21,14 @@ import re
 from dataclasses import dataclass
 from fractions import Fraction
 
+import pytest
 import sympy
 from hypothesis import given
 from hypothesis import strategies as st
 
 from cips_verify.obligations import Verdict
+
+pytestmark = pytest.mark.slow  # hypothesis over whole `check` runs and engine simulations: 10-30 s per test
 
 F = Fraction
 

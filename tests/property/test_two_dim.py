@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from fractions import Fraction
 
+import pytest
 import sympy
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
@@ -23,6 +24,8 @@ from cips_verify.names import Coordinate
 from cips_verify.obligations import Verdict
 from cips_verify.quantities import derive
 from cips_verify.spec import load_spec_text
+
+pytestmark = pytest.mark.slow  # hypothesis over whole `check` runs of 2-D specs: 10-20 s per test
 
 Q = sympy.Rational
 x, y = Coordinate("x"), Coordinate("y")  # the spec's coordinates (cips_verify.names)

@@ -31,8 +31,14 @@ def _runnable(path: Path) -> bool:
     return "# expect: invalid" not in text
 
 
+# specs whose check takes seconds here (measured 2-9 s): the SOS path and the obstacle's erosion
+SLOW = {"peanut_3d_reset_set", "peanut_6d", "peanut_4d", "peanut_3d", "cassini_peanut", "cassini_two_lobes",
+        "annulus_max_norm", "disk_obstacle", "uav_sum_latency"}
+
+
 def _marks(path: Path):
-    return [pytest.mark.slow] if re.search(r"^sos:", path.read_text(encoding="utf-8"), re.M) else []
+    slow = path.stem in SLOW or re.search(r"^sos:", path.read_text(encoding="utf-8"), re.M)
+    return [pytest.mark.slow] if slow else []
 
 
 def _point(sem: Semantics, witness: dict, prefix: str) -> tuple[sympy.Rational, ...] | None:

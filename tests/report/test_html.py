@@ -55,6 +55,7 @@ def test_the_page_has_every_obligation_quantity_and_counterexample(tmp_path: Pat
     assert escape(report.counterexamples["claims.robust_region"]) in page
 
 
+@pytest.mark.slow
 def test_the_1d_figure_marks_the_exact_trigger_landing_and_horizon(tmp_path: Path) -> None:
     report = cips_verify.check(SPECS / "uav_slam.yaml", timeout=60)
     page = render([report.checked])
@@ -69,6 +70,7 @@ def test_the_1d_figure_marks_the_exact_trigger_landing_and_horizon(tmp_path: Pat
     assert page.count("<svg") == 1 and "trajectory" in page
 
 
+@pytest.mark.slow
 def test_2d_draws_the_plane_and_higher_dimensions_a_table(tmp_path: Path) -> None:
     page = _page(tmp_path, "disk_obstacle.yaml", "ball_6d.yaml")
     _self_contained(page)
@@ -111,6 +113,7 @@ def _not_blank(shot: Path) -> None:
     assert white.mean() < 0.98 and len(colours) > 20, f"{shot.name} looks blank"
 
 
+@pytest.mark.slow
 @needs_chromium
 def test_the_console_check_sees_errors(tmp_path: Path) -> None:
     """The detector itself: a page whose script throws is caught."""

@@ -46,12 +46,14 @@ def norm_spec(name: str):
     return {"weighted": [[4, 0], [0, 1]]} if name == "weighted" else name
 
 
+@pytest.mark.slow
 def test_the_issue_spec_file(run_check):
     report = run_check((HERE / "domain_half_plane.yaml").read_text(), source="domain_half_plane.yaml")
     assert report.quantities.tau_star.crossing.exact == 1
     assert report.verdict is Verdict.PROVED
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("norm", list(NORMS))
 @pytest.mark.parametrize("takes_effect", [None, "next_sample"])
 def test_half_plane_in_a_domain_every_norm(norm, takes_effect, run_check, spec_text):

@@ -85,6 +85,7 @@ def test_derived_trigger_and_its_obligation(next_sample, latency, reset, run_che
     assert {r.id: r.verdict for r in report.results}["horizon.trigger"] is Verdict.PROVED
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("next_sample,latency,reset,claim", CASES,
                          ids=[f"{'next' if m else 'completion'}-{lat}-{res}-{c}" for m, lat, res, c in CASES])
 def test_claimed_trigger_matches_the_oracle(next_sample, latency, reset, claim, run_check, spec_text):

@@ -49,6 +49,7 @@ def test_exit_1_when_a_policy_required_to_be_safe_leaves_a(capsys):
     assert "the published policy must not leave A, and it did" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_exit_1_when_a_guaranteed_policy_leaves_a_because_the_drift_claim_is_false(capsys):
     # uav_slam_published claims L = 0.55 for a sqrt envelope (ERRATA E3): the self-triggered
     # schedule computed from that claim is overrun by the envelope itself
@@ -95,6 +96,7 @@ def test_a_bad_trace_line_is_located(tmp_path, capsys):
     assert f"{trace}:2: 2 values, the spec has 1 coordinates (gap)" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_plots_one_figure_per_policy_in_png_and_svg(tmp_path, capsys):
     assert main([V2V, "--window", "8", "--policies", "canonical,published", "--plot", str(tmp_path)]) == 0
     names = sorted(p.name for p in tmp_path.iterdir())

@@ -63,6 +63,7 @@ def _proved(z3, text: str) -> bool:
     return check(load_spec_text(text, "<simulate-test>"), z3, 10.0).verdict is Verdict.PROVED
 
 
+@pytest.mark.slow
 @RUN
 @given(small_specs(), st.integers(0, 2**16))
 def test_the_canonical_policy_never_leaves_a_for_specs_check_proves(z3, params, seed):
@@ -78,10 +79,11 @@ def test_the_canonical_policy_never_leaves_a_for_specs_check_proves(z3, params, 
     assert tight.interventions == 0 or tight.safety.clearance == 0  # E1 is tight in 1-D
 
 
-@pytest.mark.parametrize("name", ["v2v_platoon", "v2v_alg2_as_printed", "box_max_norm", "polytope_corridor",
-                                  "disk_obstacle", "composition", "uav_slam"])
+@pytest.mark.parametrize("name", ["v2v_platoon", *(pytest.param(name, marks=pytest.mark.slow) for name in (
+    "v2v_alg2_as_printed", "box_max_norm", "polytope_corridor", "disk_obstacle", "composition", "uav_slam"))])
 def test_the_canonical_policy_never_leaves_a_on_the_proved_example_specs(z3, name):
-    assert check(load_spec_text((SPECS / f"{name}.yaml").read_text(), name), z3, 10.0).verdict is Verdict.PROVED
+    # a generous budget: the obstacle's erosion takes seconds, and longer on a loaded machine
+    assert check(load_spec_text((SPECS / f"{name}.yaml").read_text(), name), z3, 60.0).verdict is Verdict.PROVED
     setup = example(name)
     policy = canonical(setup.model, setup.quantities)
     window = F(20) if name == "uav_slam" else F(60)
@@ -101,6 +103,7 @@ def test_the_published_region_is_caught_leaving_a_on_the_v2v_spec():
 PURE = Arith(exact=False, tie_band=0.0)  # doubles alone: no tie is re-decided
 
 
+@pytest.mark.slow
 @RUN
 @given(st.sampled_from(["v2v_platoon", "box_max_norm", "disk_obstacle", "polytope_corridor", "composition"]),
        st.integers(0, 2**16))

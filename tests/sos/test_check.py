@@ -22,6 +22,7 @@ def results(report) -> dict:
     return {r.id: r for r in report.results}
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", SOS_SPECS)
 def test_sos_pieces_are_proved_by_certificates_that_reverify(name, backend):
     report = check(load_spec(SPECS / f"{name}.yaml"), backend, 5.0)
@@ -64,6 +65,7 @@ def test_without_an_sos_key_the_piece_is_unknown_with_a_hint(backend):
     assert "erosion.soundness" not in by_id  # no constraint with an exact rule
 
 
+@pytest.mark.slow
 def test_an_irrational_radius_is_rounded_up_and_the_bound_proved(backend):
     text = SPEC.replace("drift: {lipschitz: 1}", 'drift: {modulus: "0.3*sqrt(h)"}') + "sos: {box: {x: [-1, 1], y: [-1, 1]}}\n"
     report = check(load_spec_text(text, "quartic.yaml"), backend, 5.0)
@@ -76,6 +78,7 @@ def test_an_irrational_radius_is_rounded_up_and_the_bound_proved(backend):
     assert bounds and all(s.status == "unsat" for s in bounds)
 
 
+@pytest.mark.slow
 def test_check_on_a_1d_spec_does_not_import_cvxpy_or_casadi():
     code = ("import sys; from cips_verify.cli import main; "
             f"main(['check', {str(SPECS / 'v2v_platoon.yaml')!r}, '--format', 'json', '--output', '/dev/null']); "

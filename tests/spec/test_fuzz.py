@@ -7,6 +7,7 @@ from the spec's own key names (so the schema sees every wrong type in every plac
 
 from __future__ import annotations
 
+import pytest
 import sympy
 import yaml
 from hypothesis import HealthCheck, given, settings
@@ -34,6 +35,7 @@ def load_or_refuse(text: str) -> None:
     assert spec.version == 1 and spec.admissible
 
 
+@pytest.mark.slow
 @FUZZ
 @given(st.text(max_size=400))
 def test_random_text(text: str) -> None:
@@ -125,12 +127,14 @@ TREES = st.recursive(
 )
 
 
+@pytest.mark.slow
 @FUZZ
 @given(st.dictionaries(st.sampled_from(KEYS[:3] + KEYS[9:]), TREES, max_size=10))
 def test_random_trees_of_spec_keys(tree: dict) -> None:
     load_or_refuse(yaml.safe_dump({"cips": 1, **tree}, sort_keys=False))
 
 
+@pytest.mark.slow
 @FUZZ
 @given(st.sampled_from(KEYS), TREES)
 def test_one_section_of_a_valid_spec_replaced(key: str, value: object) -> None:

@@ -100,7 +100,7 @@ radii = st.fractions(min_value=0, max_value=3, max_denominator=20).map(lambda f:
 offsets = st.fractions(min_value=-10, max_value=10, max_denominator=20).map(lambda f: Q(f.numerator, f.denominator))
 
 
-@pytest.mark.parametrize("kind", ["euclidean", "max", "sum"])
+@pytest.mark.parametrize("kind", [pytest.param("euclidean", marks=pytest.mark.slow), "max", "sum"])
 @given(a=normals, b=offsets, r=radii, t=st.fractions(min_value=-10, max_value=10, max_denominator=10))
 def test_halfspace_erosion_is_sound_and_tight(kind, a, b, r, t, exact):
     norm = Norm(kind, 2)

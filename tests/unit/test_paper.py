@@ -153,7 +153,7 @@ def test_composition_sum_of_bias_and_noise(run_check, spec_text):
 @pytest.mark.parametrize(("name", "tau", "binding"), [
     ("box_max_norm", Q(5, 2), "ey <= 0.5"),  # 0.5 / 0.2
     ("composition", Q(5, 3), "c2 <= 5"),  # min(10/0.5, 5/3)
-    ("disk_obstacle", Q(5, 2), "(x - 4)**2 + y**2 >= 4"),  # (|(-3,0) - (4,0)| - 2)/2 < (10 - 3)/2
+    pytest.param("disk_obstacle", Q(5, 2), "(x - 4)**2 + y**2 >= 4", marks=pytest.mark.slow),  # (|(-3,0) - (4,0)| - 2)/2 < (10 - 3)/2
     ("polytope_corridor", Q(4, 3), "y >= 0"),  # min(2, 2, (24 - 8)/5)/1.5, first listed
 ])
 def test_example_shapes_horizons(paper, name, tau, binding):
