@@ -81,7 +81,8 @@ class Norm(metaclass=_OneConstructor):
     @abstractmethod
     def dual_points(self, normal: Vector) -> tuple[Vector, ...]:
         """Unit vectors u (|u| = 1) with a.u = |a|_*, for a != 0 (Hölder's equality case): the
-        one maximiser of a quadratic norm, the unit-ball vertices that attain it for max and sum."""
+        one maximiser W^-1 a / |a|_* of a quadratic norm, sign(a) for max, and sign(a_j) e_j at
+        each largest |a_j| for sum (first the lowest j)."""
 
     def dual_point(self, normal: Vector) -> Vector:
         """One u with |u| = 1 and a.u = |a|_*: the direction that moves a.x fastest."""
@@ -127,8 +128,9 @@ class Norm(metaclass=_OneConstructor):
     @staticmethod
     @abstractmethod
     def numeric(vectors: np.ndarray, matrix: np.ndarray | None = None) -> np.ndarray:
-        """|v| in floats for the vectors along axis 0 (figures and numeric hints only, never a
-        proof); `matrix` is a quadratic norm's form (None: the identity)."""
+        """|v| in floats, the coordinates along axis 0 (one vector or a stack of them), for
+        figures and numeric hints only, never a proof; `matrix` is a quadratic norm's form (None:
+        the identity). Static, so a hint that knows the kind and a float matrix can ask it."""
 
     def magnitudes(self, vectors: Any) -> np.ndarray:
         """`numeric` with this norm's own matrix."""
@@ -137,6 +139,7 @@ class Norm(metaclass=_OneConstructor):
         return self.numeric(np.asarray(vectors, dtype=float), None)
 
     def describe(self) -> str:
+        """Its name for reports (a weighted norm's with its matrix)."""
         return self.kind
 
 
@@ -205,6 +208,8 @@ class Quadratic(Norm):
 
 @dataclass(frozen=True, slots=True)
 class Euclidean(Quadratic):
+    """|x| = sqrt(x . x): its own dual."""
+
     kind: ClassVar[str] = "euclidean"
 
     @property
