@@ -109,18 +109,15 @@ def combine(kind: str, sources: list[Form]) -> Form:
     raise Unsupported(f"a {kind!r} combination of drifts")
 
 
-def biggest(values: list[Value]) -> Value:
-    out = values[0]
-    for v in values[1:]:
-        out = v if compare(v, out) > 0 else out
-    return out
-
-
 def smallest(values: list[Value]) -> Value:
     out = values[0]
     for v in values[1:]:
         out = v if compare(v, out) < 0 else out
     return out
+
+
+def biggest(values: list[Value]) -> Value:
+    return -smallest([-v for v in values])
 
 
 def value(form: Form, h: Fraction) -> Value:

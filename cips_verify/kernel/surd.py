@@ -73,6 +73,12 @@ class _Radical:
             k += 1
         return k
 
+    def __eq__(self, other: object) -> bool:
+        try:
+            return isinstance(other, (int, Fraction, _Radical)) and compare(self, other) == 0
+        except Unsupported:
+            return False  # two different inner radicands: not shown equal
+
     def __lt__(self, other: object) -> bool:
         return compare(self, other) < 0
 
@@ -191,9 +197,6 @@ class Surd(_Radical):
         k = math.floor(self)
         return k if compare(self, k) == 0 else k + 1
 
-    def __eq__(self, other: object) -> bool:
-        return isinstance(other, (int, Fraction, Surd, Nested)) and compare(self, other) == 0
-
     def __hash__(self) -> int:
         """Equal numbers hash alike: a and b^2 m (with b's sign) do not depend on how m is written."""
         return hash(self.a) if self.b == 0 else hash((self.a, self.b * abs(self.b) * self.m))
@@ -253,12 +256,6 @@ class Nested(_Radical):
 
     def _radicand(self) -> Fraction | Surd:
         return self.x
-
-    def __eq__(self, other: object) -> bool:
-        try:
-            return isinstance(other, (int, Fraction, Surd, Nested)) and compare(self, other) == 0
-        except Unsupported:
-            return False  # two different inner radicands: not shown equal
 
     def __hash__(self) -> int:
         return hash((self.a, self.b * abs(self.b), hash(self.x)))
