@@ -130,7 +130,7 @@ def bounding_box(expr: sympy.Expr, symbols: tuple[sympy.Symbol, ...]) -> tuple[t
         if not shape.inside:
             return None
         inverse = shape.matrix.inv()
-        halves = [_above(sympy.sqrt(shape.radius_squared * inverse[i, i])) for i in range(len(symbols))]
+        halves = [sympy.sqrt(shape.radius_squared * inverse[i, i]) for i in range(len(symbols))]
         return tuple((_below(c - h), _above(c + h)) for c, h in zip(shape.center, halves))
     poly = sympy.Poly(expr, *symbols)
     degree = poly.total_degree()
