@@ -37,7 +37,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 DRAKE_SOLVERS = ("CSDP", "Clarabel", "SCS")
-CASES = ((2, 4), (3, 4), (4, 4), (3, 6))
+CASES = "2x4,3x4,4x4,3x6:CSDP"  # 3-D degree 6 in Drake's Clarabel took 577 s a solve, SCS 102 s, CSDP 16 s
 
 
 # ---- Drake's half: runs in the Drake interpreter, imports numpy and pydrake only ----------------
@@ -147,7 +147,7 @@ def _with_region(certificate, region):
     return replace(certificate, claim=replace(certificate.claim, region=(region, *certificate.claim.region[1:])))
 
 
-def case(n: int, degree: int, drake: Drake, runs: int, samples: int, solve_exact) -> dict:
+def case(n: int, degree: int, solvers: tuple[str, ...], drake: Drake, runs: int, samples: int, solve_exact) -> dict:
     from sos_bench import problem
 
     from cips_verify.sos.inner import inner_set
@@ -161,8 +161,8 @@ def case(n: int, degree: int, drake: Drake, runs: int, samples: int, solve_exact
         raise RuntimeError(f"{n}-D degree {degree}: no certificate ({found.reason})")
     program, margin = found.program, found.attempts[-1].margin
     build = drake.ask({"op": "load", "program": _exchange(program)})["build_seconds"]
-    answers = {name: drake.ask({"op": "solve", "solver": name}) for name in DRAKE_SOLVERS}  # warm-up
-    ours, checks, theirs = [], [], {name: [] for name in DRAKE_SOLVERS}
+    answers = {name: drake.ask({"op": "solve", "solver": name}) for name in solvers}  # warm-up
+    ours, checks, theirs = [], [], {name: [] for name in solvers}
     for _ in range(runs):  # alternating: ours, then each Drake solver, in every run
         start = time.perf_counter()
         numeric = solve(program, margin)
@@ -173,7 +173,7 @@ def case(n: int, degree: int, drake: Drake, runs: int, samples: int, solve_exact
         if why:
             raise RuntimeError(f"{n}-D degree {degree}: a timed run's answer did not verify ({why})")
         checks.append(time.perf_counter() - start)
-        for name in DRAKE_SOLVERS:
+        for name in solvers:
             answers[name] = drake.ask({"op": "solve", "solver": name})
             theirs[name].append(answers[name]["seconds"])
     volumes = {"ours": volume_ratio(found.certificate, solve_exact, samples=samples)}
@@ -206,8 +206,7 @@ def timing_table(rows: list[dict]) -> list[str]:
         best = min((t for t, status in r["drake"].values() if status == "kSolutionFound"), default=None)
         cells = [f"{r['n']}, {r['degree']}", f"{r['solve'] * 1000:.1f} ms (margin {r['margin']:g})",
                  f"{r['check'] * 1000:.1f} ms"]
-        cells += [f"{t * 1000:.1f} ms" + ("" if status == "kSolutionFound" else f" ({status})")
-                  for t, status in r["drake"].values()]
+        cells += [_time(*r["drake"][s]) if s in r["drake"] else "not run" for s in DRAKE_SOLVERS]
         cells += [f"{best / r['solve']:.1f}x", f"{best / (r['solve'] + r['check']):.1f}x"] if best else ["-", "-"]
         out.append(_row(cells))
     return out
@@ -224,6 +223,11 @@ def sets_table(rows: list[dict]) -> list[str]:
     return out
 
 
+def _time(seconds: float, status: str) -> str:
+    shown = f"{seconds:.2f} s" if seconds >= 10 else f"{seconds * 1000:.1f} ms"
+    return shown + ("" if status == "kSolutionFound" else f" ({status})")
+
+
 def _ratio(v) -> str:
     return "-" if v is None else f"{v.ratio:.3f} ({v.low:.3f}-{v.high:.3f})"
 
@@ -234,8 +238,9 @@ def main() -> int:
                         help="an interpreter that can import pydrake (default: $DRAKE_PYTHON, else python3)")
     parser.add_argument("--runs", type=int, default=5, help="timed runs per tool, alternating (median)")
     parser.add_argument("--samples", type=int, default=5000, help="Monte Carlo samples per volume ratio")
-    parser.add_argument("--cases", default=",".join(f"{n}x{d}" for n, d in CASES),
-                        help="n x degree pairs, e.g. 2x4,4x4")
+    parser.add_argument("--cases", default=CASES,
+                        help="n x degree pairs, each optionally with the Drake solvers to run, e.g. 2x4,3x6:CSDP+SCS "
+                             f"(default: all of {'+'.join(DRAKE_SOLVERS)})")
     parser.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.worker:
@@ -252,17 +257,23 @@ def main() -> int:
     rows = []
     try:
         for spec in args.cases.split(","):
-            n, degree = (int(v) for v in spec.split("x"))
-            rows.append(case(n, degree, drake, args.runs, args.samples, backend.solve))
+            size, _, names = spec.partition(":")
+            n, degree = (int(v) for v in size.split("x"))
+            solvers = tuple(names.split("+")) if names else DRAKE_SOLVERS
+            unknown = set(solvers) - set(DRAKE_SOLVERS)
+            if unknown:
+                parser.error(f"--cases {spec!r}: unknown Drake solver(s) {sorted(unknown)}; use {DRAKE_SOLVERS}")
+            rows.append(case(n, degree, solvers, drake, args.runs, args.samples, backend.solve))
             print(f"{n}-D degree {degree} done (Drake build {rows[-1]['drake_build']:.2f} s, not timed)",
                   file=sys.stderr, flush=True)
     finally:
         drake.close()
         backend.close()
-    print(f"Solve times: median of {args.runs} alternating runs after a warm-up; ours solves at the "
-          "first margin its exact check accepts, Drake at margin 0 (the same program otherwise). Drake's answer is numeric; ours is then "
-          f"checked exactly (column 3). Volume ratios: {args.samples} Monte Carlo samples, the same for every "
-          "set, with 95% intervals; Drake's set is its numeric q >= 0, unchecked.\n")
+    print(f"Solve times: median of {args.runs} alternating runs after a warm-up; ours solves at the first margin "
+          "its exact check accepts, Drake at margin 0 (the same program otherwise). Drake's answer is numeric; ours "
+          "is then checked exactly (column 3). Drake-best is the fastest Drake solver that ran. Volume ratios: "
+          f"{args.samples} Monte Carlo samples, the same for every set, with 95% intervals; Drake's set is its "
+          "numeric q >= 0, unchecked.\n")
     print("\n".join(timing_table(rows)))
     print()
     print("\n".join(sets_table(rows)))
