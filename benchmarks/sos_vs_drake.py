@@ -9,9 +9,11 @@ find q maximising its integral over [-1, 1]^n such that
 s_i, t SOS on the program's own multiplier bases) and poses the same polynomials, the same q
 monomials, the same multiplier bases and the same objective in Drake's MathematicalProgram
 (NewSosPolynomial, AddSosConstraint, which picks the free SOS term's basis by its own Newton
-polytope). Drake is a benchmark peer only, never a dependency: its half runs in another
-interpreter (`--drake-python`, a venv with `pip install drake`) as `sos_vs_drake.py --worker`,
-which imports numpy and pydrake only and answers JSON lines.
+polytope). A second variant hands Drake our Gram blocks too (sign-flip blocks, the pruned free
+term; one SOS polynomial per block), to show how much of the lead is the program's structure
+and how much the road to the solver. Drake is a benchmark peer only, never a dependency: its
+half runs in another interpreter (`--drake-python`, a venv with `pip install drake`) as
+`sos_vs_drake.py --worker`, which imports numpy and pydrake only and answers JSON lines.
 
 Timing is the solve alone, after a warm-up, median of RUNS alternating runs: ours is
 `sdp.solve` (building Clarabel's arrays from the program and solving), Drake's is `Solve`
@@ -37,26 +39,30 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 DRAKE_SOLVERS = ("CSDP", "Clarabel", "SCS")
+VARIANTS = {"own": "as a user writes it (its own bases: AddSosConstraint, one Gram matrix per multiplier)",
+            "blocks": "given our Gram blocks (one SOS polynomial per block; where the lead is the structure)"}
 CASES = "2x4,3x4,4x4,3x6:CSDP"  # 3-D degree 6 in Drake's Clarabel took 577 s a solve, SCS 102 s, CSDP 16 s
 
 
 # ---- Drake's half: runs in the Drake interpreter, imports numpy and pydrake only ----------------
 
 def worker() -> int:
-    """Answer JSON lines: {"op": "load", "program": ...} builds the program, {"op": "solve",
-    "solver": name} solves it once and returns the time, the status and q's coefficients."""
+    """Answer JSON lines: {"op": "load", "program": ..., "variant": v} builds the program in
+    that variant (VARIANTS), {"op": "solve", "variant": v, "solver": name} solves it once and
+    returns the time, the status and q's coefficients."""
     from pydrake.solvers import ClarabelSolver, CsdpSolver, ScsSolver
 
     solvers = {"CSDP": CsdpSolver(), "Clarabel": ClarabelSolver(), "SCS": ScsSolver()}
-    prog = coefficients = None
+    programs = {}
     for line in sys.stdin:
         request = json.loads(line)
         if request["op"] == "load":
             start = time.perf_counter()
-            prog, coefficients = _drake_program(request["program"])
+            programs[request["variant"]] = _drake_program(request["program"], request["variant"] == "blocks")
             reply = {"build_seconds": time.perf_counter() - start}
         else:
             solver = solvers[request["solver"]]
+            prog, coefficients = programs[request["variant"]]
             start = time.perf_counter()
             result = solver.Solve(prog, None, None)
             seconds = time.perf_counter() - start
@@ -67,7 +73,10 @@ def worker() -> int:
     return 0
 
 
-def _drake_program(data: dict):
+def _drake_program(data: dict, blocks: bool):
+    """As a Drake user writes it (one SOS polynomial per multiplier on its whole basis, the free
+    term by AddSosConstraint), or with our blocks: one SOS polynomial per Gram block, the free
+    term matched coefficient by coefficient to a sum of them."""
     import numpy as np
     from pydrake.solvers import MathematicalProgram
     from pydrake.symbolic import Monomial, Polynomial
@@ -83,10 +92,17 @@ def _drake_program(data: dict):
 
     coefficients = prog.NewContinuousVariables(len(data["q"]), "q")
     p = poly(data["target"]) - Polynomial({monomial(m): c for m, c in zip(data["q"], coefficients)})
+
+    def sos(parts) -> Polynomial:
+        return sum((prog.NewSosPolynomial(np.array([monomial(m) for m in basis]))[0] for basis in parts), Polynomial())
+
     for premise in data["premises"]:
-        s, _ = prog.NewSosPolynomial(np.array([monomial(m) for m in premise["basis"]]))
-        p -= s * poly(premise["poly"])
-    prog.AddSosConstraint(p)
+        parts = premise["blocks"] if blocks else [[m for block in premise["blocks"] for m in block]]
+        p -= sos(parts) * poly(premise["poly"])
+    if blocks:
+        prog.AddEqualityConstraintBetweenPolynomials(p, sos(data["sigma"]))
+    else:
+        prog.AddSosConstraint(p)
     prog.AddLinearCost(-np.array(data["moments"]), 0.0, coefficients)
     return prog, coefficients
 
@@ -100,7 +116,8 @@ def _exchange(program) -> dict:
             "q": [list(m) for m in program.q_monomials],
             "moments": [float(m) for m in program.moments],
             "premises": [{"poly": [[list(m), float(c)] for m, c in p.poly.items()],
-                          "basis": [list(m) for block in p.blocks for m in block]} for p in program.premises]}
+                          "blocks": [[list(m) for m in block] for block in p.blocks]} for p in program.premises],
+            "sigma": [[list(m) for m in block] for block in program.sigma]}
 
 
 class Drake:
@@ -160,10 +177,12 @@ def case(n: int, degree: int, solvers: tuple[str, ...], drake: Drake, runs: int,
     if found.certificate is None:
         raise RuntimeError(f"{n}-D degree {degree}: no certificate ({found.reason})")
     program, margin = found.program, found.attempts[-1].margin
-    build = drake.ask({"op": "load", "program": _exchange(program)})["build_seconds"]
-    answers = {name: drake.ask({"op": "solve", "solver": name}) for name in solvers}  # warm-up
-    ours, checks, theirs = [], [], {name: [] for name in solvers}
-    for _ in range(runs):  # alternating: ours, then each Drake solver, in every run
+    data = _exchange(program)
+    build = {v: drake.ask({"op": "load", "program": data, "variant": v})["build_seconds"] for v in VARIANTS}
+    peers = [(v, name) for v in VARIANTS for name in solvers]
+    answers = {peer: drake.ask({"op": "solve", "variant": peer[0], "solver": peer[1]}) for peer in peers}  # warm-up
+    ours, checks, theirs = [], [], {peer: [] for peer in peers}
+    for _ in range(runs):  # alternating: ours, then each Drake variant and solver, in every run
         start = time.perf_counter()
         numeric = solve(program, margin)
         ours.append(time.perf_counter() - start)
@@ -173,21 +192,22 @@ def case(n: int, degree: int, solvers: tuple[str, ...], drake: Drake, runs: int,
         if why:
             raise RuntimeError(f"{n}-D degree {degree}: a timed run's answer did not verify ({why})")
         checks.append(time.perf_counter() - start)
-        for name in solvers:
-            answers[name] = drake.ask({"op": "solve", "solver": name})
-            theirs[name].append(answers[name]["seconds"])
+        for peer in peers:
+            answers[peer] = drake.ask({"op": "solve", "variant": peer[0], "solver": peer[1]})
+            theirs[peer].append(answers[peer]["seconds"])
     volumes = {"ours": volume_ratio(found.certificate, solve_exact, samples=samples)}
-    for name, answer in answers.items():
+    for name in solvers:
+        answer = answers[("own", name)]
         if answer["q"] is not None:
             drake_set = _with_region(found.certificate, _drake_region(program, answer["q"]))
             volumes[name] = volume_ratio(drake_set, solve_exact, samples=samples)
     moments = [float(m) for m in program.moments]
-    objectives = {name: sum(a * b for a, b in zip(moments, answer["q"])) for name, answer in answers.items()
+    objectives = {peer: sum(a * b for a, b in zip(moments, answer["q"])) for peer, answer in answers.items()
                   if answer["q"] is not None}
     return {"n": n, "degree": degree, "margin": margin, "solve": statistics.median(ours),
             "objective": numeric.objective, "drake_objectives": objectives,
             "check": statistics.median(checks), "drake_build": build,
-            "drake": {name: (statistics.median(t), answers[name]["status"]) for name, t in theirs.items()},
+            "drake": {peer: (statistics.median(t), answers[peer]["status"]) for peer, t in theirs.items()},
             "volumes": volumes}
 
 
@@ -199,14 +219,15 @@ def _header(cells: list[str]) -> list[str]:
     return [_row(cells), "|" + "---|" * len(cells)]
 
 
-def timing_table(rows: list[dict]) -> list[str]:
+def timing_table(rows: list[dict], variant: str) -> list[str]:
     out = _header(["n, degree", "ours: solve", "ours: exact check", *(f"Drake {s}" for s in DRAKE_SOLVERS),
                    "Drake-best / ours (solve)", "Drake-best / ours (solve + check)"])
     for r in rows:
-        best = min((t for t, status in r["drake"].values() if status == "kSolutionFound"), default=None)
+        drake = {s: found for (v, s), found in r["drake"].items() if v == variant}
+        best = min((t for t, status in drake.values() if status == "kSolutionFound"), default=None)
         cells = [f"{r['n']}, {r['degree']}", f"{r['solve'] * 1000:.1f} ms (margin {r['margin']:g})",
                  f"{r['check'] * 1000:.1f} ms"]
-        cells += [_time(*r["drake"][s]) if s in r["drake"] else "not run" for s in DRAKE_SOLVERS]
+        cells += [_time(*drake[s]) if s in drake else "not run" for s in DRAKE_SOLVERS]
         cells += [f"{best / r['solve']:.1f}x", f"{best / (r['solve'] + r['check']):.1f}x"] if best else ["-", "-"]
         out.append(_row(cells))
     return out
@@ -216,8 +237,9 @@ def sets_table(rows: list[dict]) -> list[str]:
     out = _header(["n, degree", "integral of q: ours", *(f"Drake {s}" for s in DRAKE_SOLVERS),
                    "volume ratio: ours (verified)", *(f"Drake {s} (numeric)" for s in DRAKE_SOLVERS)])
     for r in rows:
+        objectives = r["drake_objectives"]
         cells = [f"{r['n']}, {r['degree']}", f"{r['objective']:.6f}"]
-        cells += [f"{r['drake_objectives'][s]:.6f}" if s in r["drake_objectives"] else "-" for s in DRAKE_SOLVERS]
+        cells += [f"{objectives[('own', s)]:.6f}" if ("own", s) in objectives else "-" for s in DRAKE_SOLVERS]
         cells += [_ratio(r["volumes"].get(k)) for k in ("ours", *DRAKE_SOLVERS)]
         out.append(_row(cells))
     return out
@@ -264,7 +286,8 @@ def main() -> int:
             if unknown:
                 parser.error(f"--cases {spec!r}: unknown Drake solver(s) {sorted(unknown)}; use {DRAKE_SOLVERS}")
             rows.append(case(n, degree, solvers, drake, args.runs, args.samples, backend.solve))
-            print(f"{n}-D degree {degree} done (Drake build {rows[-1]['drake_build']:.2f} s, not timed)",
+            built = ", ".join(f"{seconds:.2f} s" for seconds in rows[-1]["drake_build"].values())
+            print(f"{n}-D degree {degree} done (Drake builds {built}, not timed)",
                   file=sys.stderr, flush=True)
     finally:
         drake.close()
@@ -274,8 +297,11 @@ def main() -> int:
           "is then checked exactly (column 3). Drake-best is the fastest Drake solver that ran. Volume ratios: "
           f"{args.samples} Monte Carlo samples, the same for every set, with 95% intervals; Drake's set is its "
           "numeric q >= 0, unchecked.\n")
-    print("\n".join(timing_table(rows)))
-    print()
+    for variant, label in VARIANTS.items():
+        print(f"Drake {label}:\n")
+        print("\n".join(timing_table(rows, variant)))
+        print()
+    print("The inner sets (Drake as a user writes it):\n")
     print("\n".join(sets_table(rows)))
     return 0
 
