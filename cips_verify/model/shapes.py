@@ -147,7 +147,7 @@ def bounding_box(expr: sympy.Expr, symbols: tuple[sympy.Symbol, ...]) -> tuple[t
     leading = _crude(parts[degree] + t * sum(s**2 for s in symbols) ** (degree // 2), symbols) - t
     if leading >= 0:
         return None
-    rho = sympy.Symbol("rho", positive=True)
+    rho = sympy.Symbol("t", positive=True)  # |x|, in a univariate polynomial that meets no query
     bound = sympy.Poly(leading * rho**degree + sum(_crude(p, symbols) * rho**k for k, p in parts.items() if k < degree), rho)
     roots = [hi for (lo, hi), _ in bound.intervals(eps=sympy.Rational(1, 1000))]
     radius = _above(max([sympy.Rational(r) for r in roots] + [sympy.Integer(0)]))
