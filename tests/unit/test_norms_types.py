@@ -23,12 +23,13 @@ rationals = st.fractions(min_value=-6, max_value=6, max_denominator=12).map(lamb
 
 @st.composite
 def norms(draw) -> Norm:
-    """Any kind in 1 to 3 dimensions; a weighted norm's W = L L' + I for a drawn rational L."""
+    """Any kind in 1 to 3 dimensions; a weighted norm's W = L L' + I for a drawn rational L,
+    non-zero below its diagonal so that every pair of coordinates is coupled."""
     kind = draw(st.sampled_from(sorted(KINDS)))
     n = draw(st.integers(1, 3))
     if kind != "weighted":
         return Norm(kind, n)
-    lower = sympy.Matrix(n, n, lambda i, j: draw(rationals) if j <= i else 0)
+    lower = sympy.Matrix(n, n, lambda i, j: draw(rationals.filter(bool) if j < i else rationals) if j <= i else 0)
     return Norm(kind, n, sympy.ImmutableMatrix(lower * lower.T + sympy.eye(n)))
 
 
@@ -144,7 +145,8 @@ def test_the_linear_epigraph_is_the_norm(data, norm):
 @given(data=st.data(), norm=norms())
 def test_the_quotient_is_the_smallest_extension(data, norm, exact):
     """|v|_S <= |u| for every u agreeing with v on S, with equality at the minimiser (E5)."""
-    read = tuple(sorted(data.draw(st.sets(st.integers(0, norm.dimension - 1), min_size=1))))
+    n = norm.dimension
+    read = tuple(sorted(data.draw(st.sets(st.integers(0, n - 1), min_size=1, max_size=max(1, n - 1)))))
     u = data.draw(vectors(norm.dimension))
     part = tuple(u[i] for i in read)
     quotient = norm.quotient(read)
@@ -158,6 +160,15 @@ def test_the_quotient_is_the_smallest_extension(data, norm, exact):
     else:  # the other coordinates 0
         zeros = tuple(u[i] if i in read else 0 for i in range(norm.dimension))
         assert quotient.value(part) == norm.value(zeros)
+
+
+def test_the_quotient_of_a_coupled_weighted_norm():
+    """|v|_{x} under W = [[2, 1], [1, 3]] is min over y of 2x^2 + 2xy + 3y^2 = 5x^2/3 (y = -x/3)."""
+    norm = Norm("weighted", 2, sympy.ImmutableMatrix([[2, 1], [1, 3]]))
+    assert norm.quotient((0,)) == Weighted(1, sympy.ImmutableMatrix([[Q(5, 3)]]))
+    assert norm.quotient((0, 1)) is norm
+    assert norm.quotient((1,)).value((Q(1),)) == sympy.sqrt(Q(5, 2))
+    assert Norm("euclidean", 3).quotient((0, 2)) == Euclidean(2) and Norm("sum", 3).quotient((1,)) == Sum(1)
 
 
 @given(norm=norms())
