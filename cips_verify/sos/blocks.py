@@ -5,7 +5,10 @@ so the programs are handed to Clarabel directly: the decision vector is the scal
 triangles svec(X_k) of the Gram blocks (off-diagonals times sqrt 2, column-major, Clarabel's
 PSD triangle cone), then free variables, then optionally a common margin t; the constraints are
 the coefficient-matching equations (zero cone), X_k - m I in the PSD cone (m the fixed margin,
-or t), and t <= 1. The answer is numeric, a candidate only (`rounding.py`, `verify.py`).
+or t), and t <= 1. Sign-flip symmetry leaves many 1x1 and 2x2 blocks; those go to the cheaper
+nonnegative and second-order cones, which hold exactly the same matrices (a third off the
+Clarabel time of the 3-D degree-6 peanut, issue 13). The answer is numeric, a candidate only
+(`rounding.py`, `verify.py`).
 """
 
 from __future__ import annotations
@@ -73,19 +76,22 @@ def solve_blocks(sdp: BlockSdp, tolerance: float = 1e-10) -> BlockSolution:
     b = list(sdp.b)
     cones = [clarabel.ZeroConeT(sdp.rows)]
     at = sdp.rows
-    for block, size in enumerate(sdp.sizes):  # s = svec(X) - m svec(I) in the PSD cone
-        for j in range(size):
-            for i in range(j + 1):
+    for block, size in enumerate(sdp.sizes):  # s = M svec(X - m I) in the block's cone
+        transform, cone = _cone(size)
+        for combination in transform:
+            diagonal = 0.0
+            for i, j, c in combination:
                 rows.append(at)
                 cols.append(slot(block, i, j))
-                vals.append(-1.0)
-                if i == j and t_index is not None:
-                    rows.append(at)
-                    cols.append(t_index)
-                    vals.append(1.0)
-                b.append(-sdp.margin if i == j and t_index is None else 0.0)
-                at += 1
-        cones.append(clarabel.PSDTriangleConeT(size))
+                vals.append(-c)
+                diagonal += c if i == j else 0.0
+            if diagonal and t_index is not None:
+                rows.append(at)
+                cols.append(t_index)
+                vals.append(diagonal)
+            b.append(-sdp.margin * diagonal if t_index is None else 0.0)
+            at += 1
+        cones.append(cone)
     q = np.zeros(nvars)
     q[first_free:first_free + sdp.nfree] = -sdp.objective
     if t_index is not None:  # t <= 1
@@ -115,3 +121,17 @@ def solve_blocks(sdp: BlockSdp, tolerance: float = 1e-10) -> BlockSolution:
     margin = float(x[t_index]) if t_index is not None else float(sdp.margin)
     return BlockSolution(str(found.status), time.perf_counter() - start, tuple(blocks),
                          x[first_free:first_free + sdp.nfree], margin)
+
+
+def _cone(size: int):
+    """The cone of one Gram block and the rows M that map svec(X) into it: a 1x1 block is a
+    nonnegative number, a 2x2 one [[a, b], [b, c]] is PSD iff (a + c, a - c, 2b) is in the
+    second-order cone (cheaper for the solver than a PSD cone), larger ones stay PSD cones.
+    Each row of M is a list of (i, j, c): c times svec's entry for X[i, j]."""
+    import clarabel
+
+    if size == 1:
+        return [[(0, 0, 1.0)]], clarabel.NonnegativeConeT(1)
+    if size == 2:
+        return [[(0, 0, 1.0), (1, 1, 1.0)], [(0, 0, 1.0), (1, 1, -1.0)], [(0, 1, ROOT2)]], clarabel.SecondOrderConeT(3)
+    return [[(i, j, 1.0)] for j in range(size) for i in range(j + 1)], clarabel.PSDTriangleConeT(size)
