@@ -101,18 +101,20 @@ def _attempt(text: str, ctx: z3.Context, timeout_ms: int, nonlinear: bool, names
     return ("unknown", attempts[-1][0], (), reason or "timeout")
 
 
-def _solve_text(text: str, timeout_ms: int, nonlinear: bool, names: tuple[str, ...]) -> tuple:
+def _solve_text(text: str, timeout_ms: int, nonlinear: bool, names: tuple[str, ...], expect: str) -> tuple:
     """Solve in the worker's long-lived context first: a fresh z3 context costs milliseconds,
     more than most queries (issue 13), and unsat is unsat whatever the context saw before. Any
     other answer is asked again in a fresh context with the time left, so that models (and the
     counterexamples printed from them) and unknowns do not depend on which queries the worker
-    answered before."""
+    answered before. A query expected to be sat (a witness) goes to a fresh context at once:
+    its answer would be asked again there anyway."""
     start = time.monotonic()
     _CONTEXTS.prepare()
     assert _CONTEXTS.shared is not None
-    first = _attempt(text, _CONTEXTS.shared, timeout_ms, nonlinear, names)
-    if first[0] == "unsat":
-        return first
+    if expect != "sat":
+        first = _attempt(text, _CONTEXTS.shared, timeout_ms, nonlinear, names)
+        if first[0] == "unsat":
+            return first
     left = timeout_ms - int((time.monotonic() - start) * 1000)
     return _attempt(text, _CONTEXTS.take_fresh(), max(1, left), nonlinear, names)
 
@@ -164,7 +166,7 @@ class Z3Backend:
         conn = self._ensure_worker()
         start = time.monotonic()
         try:
-            conn.send((text, max(1, int(timeout_s * 1000)), nonlinear, names))
+            conn.send((text, max(1, int(timeout_s * 1000)), nonlinear, names, query.expect))
             if not conn.poll(timeout_s + GRACE_S):
                 self._kill()
                 return Answer("unknown", time.monotonic() - start, text, "z3", (), f"timeout after {timeout_s:g} s (query killed)")
