@@ -1,10 +1,12 @@
 """The robust region A (-) r with r = w(dt + L_reg) (Def 3.2 as corrected by ERRATA E1, E7).
 
 Each admissible constraint is eroded exactly by its shape's rule (model.erosion) and the
-result is proved sound by the solver, one query per constraint: no x in the eroded constraint
-and u with |u| <= r_i has x + u outside it (above 2-D, by an exact identity certificate where
-one exists). Constraints without an exact rule are under-approximated by SOS (erosion.sos). Erosion distributes over intersection exactly, so
-the robust region is sound when every piece is. ERRATA E6: the region must also have interior;
+result is proved sound one query per constraint: no x in the eroded constraint and u with
+|u| <= r_i has x + u outside it. Exact evidence decides first (issue 12): an identity
+certificate above 2-D, else the rule's own argument checked exactly (`queries.argued`); the
+solver decides the rest. Constraints without an exact rule are under-approximated by SOS
+(erosion.sos). Erosion distributes over intersection exactly, so the robust region is sound
+when every piece is. ERRATA E6: the region must also have interior;
 only the exact rules can show it has none (an SOS inner set is smaller than A (-) r).
 """
 
