@@ -9,6 +9,12 @@ Two questions cover almost everything the runtime's safety rests on:
     UNSAT at lo and SAT at hi bracket a horizon.
 Per constraint, never the whole region at once: erosion distributes over intersection, so one
 small query per constraint is exact and scales.
+
+Both questions ask whether a ball of the norm lies in a constraint, and where the constraint
+has an exact rule (Hoelder for a halfspace or a slab, the triangle inequality for a ball or
+ball complement of the norm, the vertex rule for a convex constraint under a polyhedral norm)
+the answer is that rule's premises, compared exactly (`premises`, `argued`): exact evidence
+first, the solver only where no rule applies (issue 12).
 """
 
 from __future__ import annotations
