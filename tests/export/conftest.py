@@ -34,6 +34,11 @@ STRICT = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic"]
 PROVED = ("annulus_max_norm", "ball_6d", "box_max_norm", "cassini_peanut", "cassini_two_lobes", "composition",
           "disk_obstacle", "peanut_3d", "peanut_3d_reset_set", "peanut_4d", "peanut_6d", "pendulum_energy",
           "polytope_corridor", "uav_crosstrack", "uav_slam", "v2v_alg2_as_printed", "v2v_kinematics", "v2v_platoon")
+# The per-spec C tests (builds, sanitizers, boundaries, MISRA, branches, engine, ARM, margins) take
+# 2-3 s per spec and test here: the fast set (`pytest -m "not slow"`) runs them on a 1-D and a 2-D
+# spec, the full suite on every spec of PROVED.
+FAST = ("box_max_norm", "v2v_platoon")
+PER_SPEC = tuple(name if name in FAST else pytest.param(name, marks=pytest.mark.slow) for name in PROVED)
 
 
 def a_reset(report) -> tuple[sympy.Rational, ...]:

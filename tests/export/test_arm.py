@@ -22,7 +22,7 @@ import pytest
 from cips_verify.export.c_printer import abi_unit
 
 from .boundary import Judge, sample
-from .conftest import PROVED, STRICT, run, write
+from .conftest import PER_SPEC, STRICT, run, write
 
 M4 = ["-mcpu=cortex-m4", "-mthumb", "-mfloat-abi=hard", "-mfpu=fpv4-sp-d16"]
 THUMB_BRANCH = re.compile(r"^\s+(b(?:eq|ne|cs|hs|cc|lo|mi|pl|vs|vc|hi|ls|ge|lt|gt|le)(?:\.[nw])?|cbn?z)\s", re.MULTILINE)
@@ -59,7 +59,7 @@ def _tool(name: str, package: str) -> str:
     return path
 
 
-@pytest.mark.parametrize("name", PROVED)
+@pytest.mark.parametrize("name", PER_SPEC)
 def test_cortex_m4_build_uses_the_fpu_and_does_not_branch(name, plan_of, tmp_path):
     gcc = _tool("arm-none-eabi-gcc", "gcc-arm-none-eabi")
     p = plan_of(name, "float")
@@ -85,7 +85,7 @@ def _dispatch(p) -> str:
 
 @pytest.mark.slow
 @pytest.mark.parametrize("real", ["float", "double"])
-@pytest.mark.parametrize("name", PROVED)
+@pytest.mark.parametrize("name", PER_SPEC)
 def test_boundary_differential_on_arm_hard_float_under_qemu(name, real, report_of, plan_of, exact, tmp_path):
     gcc = _tool("arm-linux-gnueabihf-gcc", "gcc-arm-linux-gnueabihf libc6-dev-armhf-cross")
     qemu = _tool("qemu-arm", "qemu-user")

@@ -18,7 +18,7 @@ import pytest
 from cips_verify.export.c_printer import threshold_macro
 from cips_verify.export.floats import hex_literal, round_to
 
-from .conftest import PROVED, STRICT, a_reset, run, write, write_shim
+from .conftest import PER_SPEC, STRICT, a_reset, run, write, write_shim
 
 EXTRA = ["-Wshadow", "-Wconversion", "-Wdouble-promotion", "-Wcast-qual", "-Wstrict-prototypes"]
 
@@ -89,7 +89,7 @@ def _harness(p, reset) -> str:
 
 
 @pytest.mark.parametrize("real", ["double", "float"])
-@pytest.mark.parametrize("name", PROVED)
+@pytest.mark.parametrize("name", PER_SPEC)
 def test_builds_strictly_links_from_the_header_alone_and_runs_under_sanitizers(name, real, gcc, report_of, plan_of, tmp_path):
     p = plan_of(name, real)
     directory = write(p, tmp_path)
@@ -109,7 +109,7 @@ def test_builds_strictly_links_from_the_header_alone_and_runs_under_sanitizers(n
     assert inside > 0 and requests > 0  # the harness reached both answers
 
 
-@pytest.mark.parametrize("name", PROVED)
+@pytest.mark.parametrize("name", PER_SPEC)
 def test_object_has_no_dependencies_and_no_static_state(name, gcc, plan_of, tmp_path):
     p = plan_of(name)
     source = write_shim(p, tmp_path)

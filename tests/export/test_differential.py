@@ -19,7 +19,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from .boundary import Judge
-from .conftest import PROVED, a_reset
+from .conftest import PER_SPEC, a_reset
 from .points import boundary_points
 
 FLAGS = {"strict": ("-O2", "-ffp-contract=off"), "fma": ("-O3", "-march=native", "-ffp-contract=fast")}
@@ -27,7 +27,7 @@ FLAGS = {"strict": ("-O2", "-ffp-contract=off"), "fma": ("-O3", "-march=native",
 
 @pytest.mark.parametrize("flags", FLAGS)
 @pytest.mark.parametrize("real", ["double", "float"])
-@pytest.mark.parametrize("name", PROVED)
+@pytest.mark.parametrize("name", PER_SPEC)
 def test_membership_is_sound_and_tight_at_every_boundary(name, real, flags, report_of, plan_of, compile_library, exact):
     report, p = report_of(name), plan_of(name, real)
     library = compile_library(p, FLAGS[flags])

@@ -25,7 +25,7 @@ from cips_verify.simulate.clock import Clock
 from cips_verify.simulate.engine import requests as python_requests
 from cips_verify.simulate.geometry import region as exact_region
 
-from .conftest import PROVED, STRICT, a_reset, run, write_shim
+from .conftest import PER_SPEC, STRICT, a_reset, run, write_shim
 from .points import boundary_points, to_format
 
 
@@ -54,7 +54,7 @@ def draw_trace(data, report, p, real: str) -> list[tuple[float, ...]]:
 
 
 @pytest.mark.parametrize("real", ["double", "float"])
-@pytest.mark.parametrize("name", PROVED)
+@pytest.mark.parametrize("name", PER_SPEC)
 def test_c_step_and_python_engine_request_the_same_samples(name, real, report_of, plan_of, compile_library):
     report, p = report_of(name), plan_of(name, real)
     library = compile_library(p)
@@ -96,7 +96,7 @@ def test_no_second_request_while_one_is_in_flight_and_completion_is_applied_befo
     assert library.requests([(4.0,), (4.0,), (4.0,), (20.0,), (4.0,)]) == [0, 4]
 
 
-@pytest.mark.parametrize("name", PROVED)
+@pytest.mark.parametrize("name", PER_SPEC)
 def test_open_loop_schedule_is_the_proved_trigger_sample(name, report_of, plan_of, compile_library):
     report, p = report_of(name), plan_of(name)
     library = compile_library(p)

@@ -28,7 +28,7 @@ from cips_verify.export.margin import analyse, contract
 from cips_verify.export.tree import Input, Literal, Node, Op, Shifted, build
 
 from .boundary import exprs_of
-from .conftest import PROVED
+from .conftest import PER_SPEC
 
 OPERATIONS = {"+": operator.add, "-": operator.sub, "*": operator.mul}
 x, y = sympy.symbols("x y", real=True)
@@ -133,6 +133,7 @@ def test_each_rule_is_sound_and_within_a_factor_4_of_the_worst_error_seen(op, re
     assert worst * 4 >= bound
 
 
+@pytest.mark.slow
 @given(st.fractions(-20, 20, max_denominator=5), st.fractions(0, 30, max_denominator=5), st.data())
 @pytest.mark.parametrize("expr", [x**2 + 4 * y**2 - 3 * x * y + x, 2 * x - 3 * y, x**4 + x**2 * y**2 - y])
 def test_contraction_never_cuts_away_a_point_of_the_target(expr, t_lo, t_width, data):
@@ -160,7 +161,7 @@ def _symbolic(node: Node, symbols: tuple[sympy.Symbol, ...]) -> sympy.Expr:
 
 
 @pytest.mark.parametrize("real", ["double", "float"])
-@pytest.mark.parametrize("name", PROVED)
+@pytest.mark.parametrize("name", PER_SPEC)
 def test_every_conjunct_evaluates_a_positive_multiple_of_the_constraint_the_check_proved(name, real, report_of, plan_of):
     # what the margin is proved for (the tree) against what the check proved (the model, the
     # quantities: exact erosions and SOS inner sets alike), symbolically
@@ -177,7 +178,7 @@ def test_every_conjunct_evaluates_a_positive_multiple_of_the_constraint_the_chec
 
 
 @pytest.mark.parametrize("real", ["double", "float"])
-@pytest.mark.parametrize("name", PROVED)
+@pytest.mark.parametrize("name", PER_SPEC)
 @settings(max_examples=25, deadline=None)
 @given(data=st.data())
 def test_the_margin_bounds_the_float_evaluation_in_its_box_and_its_slab(name, real, plan_of, data):
@@ -199,7 +200,7 @@ def test_the_margin_bounds_the_float_evaluation_in_its_box_and_its_slab(name, re
 
 
 @pytest.mark.parametrize("real", ["double", "float"])
-@pytest.mark.parametrize("name", PROVED)
+@pytest.mark.parametrize("name", PER_SPEC)
 def test_the_shells_of_every_inexact_conjunct_cover_the_box_and_are_absorbed(name, real, plan_of):
     for m in plan_of(name, real).tests:
         for c in m.conjuncts:

@@ -24,7 +24,7 @@ import pytest
 from cips_verify.export import FORMATS, plan
 
 from . import misra
-from .conftest import PROVED, ROOT, STRICT, run, write, write_shim
+from .conftest import PER_SPEC, ROOT, STRICT, run, write, write_shim
 
 REALS = ("double", "float")
 BAD = """#include <stdbool.h>
@@ -76,7 +76,7 @@ def _deviations() -> set[str]:
 
 
 @pytest.mark.parametrize("real", REALS)
-@pytest.mark.parametrize("name", PROVED)
+@pytest.mark.parametrize("name", PER_SPEC)
 def test_no_required_or_mandatory_finding_and_advisories_are_recorded(name, real, cppcheck, plan_of, tmp_path):
     found = misra.findings(_user(plan_of(name, real), tmp_path))
     blocking = [f for f in found if misra.category(f[2]) != "advisory"]
@@ -98,7 +98,7 @@ def test_an_unread_coordinate_builds_with_every_warning_an_error(real, one_sided
 
 @pytest.mark.parametrize("level", ["-O1", "-O2", "-O3", "-Os"])
 @pytest.mark.parametrize("real", REALS)
-@pytest.mark.parametrize("name", PROVED)
+@pytest.mark.parametrize("name", PER_SPEC)
 def test_membership_and_engine_step_have_no_conditional_branch(name, real, level, gcc, plan_of, tmp_path):
     p = plan_of(name, real)
     source = write_shim(p, tmp_path)
