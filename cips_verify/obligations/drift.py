@@ -111,17 +111,8 @@ def _bounds(model) -> list[_Bound]:
             name = f"'{p.constraint.text}': C's change in ({seen}) <= w(s2 - s1) for w(h) = {w}"
         else:
             name = f"|C(s2) - C(s1)| <= w(s2 - s1) for w(h) = {w}"
-        out.append(_Bound(name, p.drift.modulus, p.drift, read, _quotient(model.norm, read), p.constraint.text if own else None))
+        out.append(_Bound(name, p.drift.modulus, p.drift, read, model.norm.quotient(read), p.constraint.text if own else None))
     return out
-
-
-def _quotient(norm: Norm, read: tuple[int, ...]) -> Norm:
-    if len(read) == norm.dimension:
-        return norm
-    if not norm.is_quadratic:
-        return Norm(norm.kind, len(read))
-    inverse = norm.matrix.inv()
-    return Norm("weighted", len(read), sympy.ImmutableMatrix(inverse.extract(list(read), list(read)).inv()))
 
 
 def _change(traj, bound: _Bound, s1, s2) -> tuple[sympy.Expr, ...]:

@@ -155,8 +155,9 @@ def _beyond_face(ctx: Context, index: int, radius: sympy.Expr, name: str) -> Sen
     model = ctx.model
     faces = next(sp.constraints[1:] for sp in ctx.quantities.sos if sp.index == index)
     query = reach(model, model.reset_point, radius, faces, name, "sat")
-    if model.norm.kind == "weighted":
-        return decided(query, "unknown", "none", 0.0, "a box-face witness under a weighted norm")
+    n = len(model.symbols)
+    if any(model.norm.value(tuple(sympy.Integer(int(i == j)) for j in range(n))) != 1 for i in range(n)):
+        return decided(query, "unknown", "none", 0.0, "a box-face witness needs unit axes (not so under this weighted norm)")
     subs = dict(zip(model.symbols, model.reset_point))
     for face in faces:
         poly = sympy.Poly(face, *model.symbols)

@@ -24,7 +24,7 @@ from ..horizon import Crossing, exact_sign, first_crossing
 from ..model import Model, Piece
 from ..spec.types import S
 from .distance import Inside, Outside, Space, bracket, value
-from .polys import rational, to_terms
+from .polys import to_terms
 
 REACH = 2  # the search for an outside point reaches this many box diagonals from the reset
 
@@ -60,10 +60,7 @@ class SosHorizon:
 
 
 def space_of(model: Model) -> Space:
-    weights = None
-    if model.norm.kind == "weighted":
-        weights = tuple(tuple(rational(v) for v in row) for row in model.norm.matrix.tolist())
-    return Space(tuple(s.name for s in model.symbols), model.norm.kind, weights)
+    return Space(tuple(s.name for s in model.symbols), model.norm.kind, model.norm.sos_weights())
 
 
 def horizon(model: Model, piece: Piece, inner: tuple[sympy.Expr, ...]) -> SosHorizon:
