@@ -182,10 +182,11 @@ def _exactly(f):
 
 
 def vertices(r: Fraction, spec: Spec) -> list[list[Fraction]]:
+    """The vertices of the norm's r-ball: (+-r, ..., +-r) for max, +-r e_i for sum."""
     n = len(spec.coordinates)
     if spec.norm == "max":
         return [[r if (k >> i) & 1 else -r for i in range(n)] for k in range(2 ** n)]
-    return [[s * r if j == i else Fraction(0) for j in range(n)] for i in range(n) for s in (1, -1)]
+    return [[s * r * v for v in row] for row in identity(n) for s in (1, -1)]
 
 
 @dataclass(frozen=True, slots=True)
