@@ -20,6 +20,7 @@ from __future__ import annotations
 
 from fractions import Fraction as F
 
+import pytest
 import sympy
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -88,6 +89,7 @@ RAYS = ((1, 0), (0, 1), (-1, 0), (0, -1), (1, 1), (-1, 1), (1, -1), (-1, -1),
 T = sympy.Symbol("t", real=True)
 
 
+@pytest.mark.slow
 @settings(max_examples=60, deadline=None)
 @given(st.fractions(min_value=F(1, 4), max_value=4, max_denominator=4), small, small, small, small, small)
 def test_every_point_of_a_bounded_quartic_lies_in_its_box(c, a, b, d, e, f):

@@ -67,6 +67,7 @@ def test_in_one_dimension_a_slab_stays_a_ball():
 coefficient = st.fractions(min_value=-4, max_value=4, max_denominator=6)
 
 
+@pytest.mark.slow
 @settings(max_examples=80, deadline=None)
 @given(coefficient, coefficient, coefficient, st.fractions(min_value=F(1, 6), max_value=4, max_denominator=6),
        st.fractions(min_value=F(1, 4), max_value=3, max_denominator=4), st.lists(st.tuples(coefficient, coefficient), min_size=8, max_size=8))
