@@ -418,6 +418,10 @@ def _implied(premise: Poly, atoms: list[tuple[Poly, str]], nv: int) -> bool:
     return False
 
 
+def _used(p: Poly, nv: int) -> set[int]:
+    return {i for m in p for i in range(nv) if m[i]}
+
+
 def cover(c: Embedded, constants: tuple[str, ...], assertions: tuple, reset: tuple[Fraction, ...] | None = None) -> Cover:
     """How the proved claim makes the query (its parsed SMT-LIB2) unsat, or why it does not.
 
@@ -455,14 +459,11 @@ def cover(c: Embedded, constants: tuple[str, ...], assertions: tuple, reset: tup
         if not premise or (set(premise) == {(0,) * nv} and premise[(0,) * nv] > 0) or any(
                 multiple(p, premise) for p, _ in atoms):
             continue  # trivially true, or an atom of the query
-        def uses_x(p: Poly) -> bool:
-            return any(m[i] for m in p for i in xvars)
-        def only_x(p: Poly) -> bool:
-            return all(m[i] == 0 for m in p for i in range(nv) if i not in xvars)
-        kept = [(p, rel) for p, rel in atoms if (only_x(p) if over_x else not uses_x(p))]
+        # a region premise keeps the atoms over x alone, the ball's those without x
+        kept = [(p, rel) for p, rel in atoms if (_used(p, nv) <= xvars if over_x else not _used(p, nv) & xvars)]
         if _implied(premise, kept, nv):
             continue  # follows from one atom and a variable's bounds, exactly
-        used = sorted({i for p, _ in kept + [(premise, "")] for m in p for i in range(nv) if m[i]})
+        used = sorted(set().union(*(_used(p, nv) for p, _ in kept + [(premise, "")])))
         lines = [f"(declare-fun {constants[i]} () Real)" for i in used]
         lines += [f"(assert ({rel} {_smt(p, constants)} 0.0))" for p, rel in kept]
         lines += [f"(assert (< {_smt(premise, constants)} 0.0))", "(check-sat)"]
