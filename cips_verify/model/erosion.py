@@ -45,9 +45,15 @@ def erode(shape: Shape, norm: Norm, symbols: tuple[sympy.Symbol, ...], r: sympy.
     if isinstance(shape, Halfspace):
         value = sum((a * x for a, x in zip(shape.normal, symbols)), shape.offset)
         return Erosion((value - r * norm.dual(shape.normal),), f"halfspace, face moved by r*|a|_* ({norm.kind})")
-    if isinstance(shape, Slab):
+    if isinstance(shape, Slab) and shape.inside:
         faces = [erode(face, norm, symbols, r) for face in shape.faces]
         return Erosion(tuple(c for f in faces for c in f.constraints), f"slab (a quadric that factors), each face moved by r*|a|_* ({norm.kind})")
+    if isinstance(shape, Slab):
+        # B_r(x) projects onto the normal as [t - r|a|_*, t + r|a|_*] (the support function), so
+        # it misses the open slab t1 < t < t2 iff t + r|a|_* <= t1 or t - r|a|_* >= t2
+        grown = [sum((a * x for a, x in zip(face.normal, symbols)), face.offset) + r * norm.dual(face.normal)
+                 for face in shape.faces]
+        return Erosion((-grown[0] * grown[1],), f"slab complement (a quadric that factors), the gap grown by r*|a|_* on each side ({norm.kind})")
     return _erode_ellipsoid(shape, norm, symbols, r)
 
 
@@ -74,7 +80,7 @@ def erode_in_domain(shape: Shape, norm: Norm, symbols: tuple[sympy.Symbol, ...],
     from it.
     """
     free = erode(shape, norm, symbols, r)
-    if domain and isinstance(shape, Slab):  # each face relative to the domain; exact when both are
+    if domain and isinstance(shape, Slab) and shape.inside:  # each face relative to the domain; exact when both are
         faces = [erode_in_domain(face, norm, symbols, r, domain) for face in shape.faces]
         return Erosion(tuple(c for f in faces for c in f.constraints), "; ".join(f"face {i}: {f.method}" for i, f in enumerate(faces)),
                        all(f.exact for f in faces))

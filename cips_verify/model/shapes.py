@@ -37,10 +37,13 @@ class Ellipsoid:
 
 @dataclass(frozen=True, slots=True)
 class Slab:
-    """Both faces >= 0: a quadric k (t - t1)(t2 - t) >= 0 in t = a.x, k > 0, t1 < t2, that
-    factors into two parallel halfspaces (x**2 <= 1 is -1 <= x <= 1)."""
+    """A quadric k (t - t1)(t2 - t) >= 0 in t = a.x, t1 < t2, that factors into two parallel
+    halfspaces, the faces a.x - t1 >= 0 and t2 - a.x >= 0: with k > 0 (`inside`) both hold
+    (x**2 <= 1 is -1 <= x <= 1); with k < 0 one fails or a face is met, the closed complement
+    of the open slab (x**2 >= 1 is x <= -1 or x >= 1)."""
 
     faces: tuple[Halfspace, Halfspace]
+    inside: bool = True
 
 
 @dataclass(frozen=True, slots=True)
@@ -91,10 +94,11 @@ def _quadric(poly: sympy.Poly, symbols: tuple[sympy.Symbol, ...]) -> Shape:
 
 
 def _slab(quad: sympy.Matrix, linear: sympy.Matrix, constant: sympy.Expr) -> Slab | Other | None:
-    """The slab t1 <= a.x <= t2 when expr = -lam (a.x)^2 + mu a.x + c0 with lam > 0, i.e. Q has
-    rank one (Q = lam a a') and the linear part is parallel to a; None when Q is not of that
-    form (an ellipsoid, a saddle, a parabola). The roots of -lam t^2 + mu t + c0 are the faces,
-    exact (a sqrt of a rational where the discriminant is not a square)."""
+    """The slab t1 <= a.x <= t2 (lam > 0) or its complement (lam < 0) when expr = -lam (a.x)^2
+    + mu a.x + c0, i.e. Q has rank one (Q = lam a a') and the linear part is parallel to a;
+    None when Q is not of that form (an ellipsoid, a saddle, a parabola). The roots t1 < t2 of
+    -lam t^2 + mu t + c0 are the faces, exact (a sqrt of a rational where the discriminant is
+    not a square); without two roots the set is a line, empty or everything (no slab)."""
     n = quad.shape[0]
     pivot = next((i for i in range(n) if quad[i, i] != 0), None)
     if pivot is None:
@@ -104,14 +108,14 @@ def _slab(quad: sympy.Matrix, linear: sympy.Matrix, constant: sympy.Expr) -> Sla
     mu = linear[pivot]
     if not (quad - lam * a * a.T).is_zero_matrix or not (linear - mu * a).is_zero_matrix:
         return None
-    if lam < 0:
-        return Other("a quadric outside a slab (the union of two halfspaces)")
     discriminant = mu**2 + 4 * lam * constant
     if discriminant <= 0:
-        return Other("a quadric whose slab has no interior (a hyperplane or nothing)")
-    t1, t2 = ((mu - sympy.sqrt(discriminant)) / (2 * lam), (mu + sympy.sqrt(discriminant)) / (2 * lam))
+        return Other("a quadric that is a hyperplane, empty or everything (no slab with interior)")
+    roots = ((mu - sympy.sqrt(discriminant)) / (2 * lam), (mu + sympy.sqrt(discriminant)) / (2 * lam))
+    if lam < 0:  # dividing by a negative lam reverses the order
+        roots = roots[::-1]
     normal = tuple(a)
-    return Slab((Halfspace(normal, -t1), Halfspace(tuple(-v for v in normal), t2)))
+    return Slab((Halfspace(normal, -roots[0]), Halfspace(tuple(-v for v in normal), roots[1])), bool(lam > 0))
 
 
 def bounding_box(expr: sympy.Expr, symbols: tuple[sympy.Symbol, ...]) -> tuple[tuple[sympy.Rational, sympy.Rational], ...] | None:

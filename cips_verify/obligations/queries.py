@@ -140,7 +140,9 @@ def premises(model: Model, g: sympy.Expr, centre: tuple[sympy.Expr, ...], radius
 
     Read from the polynomial g itself, each shape checked to reproduce g exactly:
       - g = a.x + b: a.u >= -|a|_* |u| (Hoelder, the dual norm), so g(centre) - r|a|_* >= 0;
-      - g = k f1 f2 with k > 0 and faces f1, f2 of a slab: the same for each face;
+      - g = k f1 f2 with k > 0 and faces f1, f2 of a slab: the same for each face; with k < 0
+        (outside the open slab) the ball's image t(x) +- r|a|_* on the normal must miss the
+        open slab: r >= 0 and -(f1(centre) + r|a|_*)(f2(centre) + r|a|_*) >= 0;
       - g = s (rho^2 - k N(x - c)) with N the space's own quadratic norm squared: by the
         triangle inequality |x + u - c| <= |x - c| + |u|, so rho - sqrt(k) r >= 0 and
         (rho - sqrt(k) r)^2 - k N(centre - c) >= 0 (s > 0); for s < 0 (a ball complement)
@@ -160,10 +162,15 @@ def premises(model: Model, g: sympy.Expr, centre: tuple[sympy.Expr, ...], radius
     if isinstance(shape, Slab):
         faces = [_face(f, x) for f in shape.faces]
         scale = sympy.cancel(g / (faces[0] * faces[1]))
-        if not scale.is_Rational or scale <= 0 or not _same(g, scale * faces[0] * faces[1], x):
+        if not scale.is_Rational or scale == 0 or (scale > 0) != shape.inside or not _same(g, scale * faces[0] * faces[1], x):
             return None
-        return Premises(tuple(e.subs(subs) - radius * model.norm.dual(f.normal) for e, f in zip(faces, shape.faces)),
-                        "Hoelder's inequality on both faces of the slab (g is a positive multiple of their product)")
+        moves = [radius * model.norm.dual(f.normal) for f in shape.faces]
+        if shape.inside:
+            return Premises(tuple(e.subs(subs) - m for e, m in zip(faces, moves)),
+                            "Hoelder's inequality on both faces of the slab (g is a positive multiple of their product)")
+        return Premises((radius, -(faces[0].subs(subs) + moves[0]) * (faces[1].subs(subs) + moves[1])),
+                        "Hoelder's inequality on the normal: the ball's image is an interval of half-width r|a|_* that "
+                        "misses the open slab (g is a negative multiple of the faces' product)")
     if not isinstance(shape, Ellipsoid):
         return None
     offset = tuple(s - c for s, c in zip(x, shape.center))

@@ -157,7 +157,7 @@ positive = st.fractions(min_value=F(1, 8), max_value=3, max_denominator=8)
 
 @st.composite
 def constraints(draw):
-    kind = draw(st.sampled_from(["halfspace", "disk", "complement", "slab"]))
+    kind = draw(st.sampled_from(["halfspace", "disk", "complement", "slab", "gap"]))
     a, b, c = draw(small), draw(small), draw(small)
     rho = draw(positive)
     if kind == "halfspace" and (a, b) == (0, 0):
@@ -165,7 +165,8 @@ def constraints(draw):
     text = {"halfspace": f"{a}*x + {b}*y + {c} >= 0",
             "disk": f"(x - {a})**2 + (y - {b})**2 <= {rho * rho}",
             "complement": f"(x - {a})**2 + (y - {b})**2 >= {rho * rho}",
-            "slab": f"(x - {a})*(x - {a} - {rho}) <= 0"}[kind]
+            "slab": f"(x - {a})*(x - {a} - {rho}) <= 0",
+            "gap": f"(x + y - {a})*(x + y - {a} - {rho}) >= 0"}[kind]
     return kind, text, (a, b, c)
 
 

@@ -7,12 +7,15 @@ Hand-derived cases (L 1, dt = L_reg = 0.1, so r = 0.2):
     -1.8 <= x <= 0.8, tau_dt = 1.4;
   - x**2 <= 2 under the sum norm: |x| <= sqrt(2), the dual norm of (1, 0) is max |a_i| = 1, so
     tau* = sqrt(2) - 0.5 from (0.5, 3);
-  - 4 - (2x - y + 1)**2 >= 0 is -3 <= 2x - y <= 1.
-Not slabs: x**2 >= 1 in 2-D (the union of two halfspaces), -x**2 >= 0 (a line, no interior),
-y - x**2 >= 0 (a parabola), (x - y)(x + y) <= 0 (two crossing lines), and in 1-D x**2 <= 1
-stays a ball (its own exact rule). Trying to make it lie: random factored quadrics must give
-exactly the set of the quadric (checked at random rational points), and a slab complement
-must never be proved by the slab's rule.
+  - 4 - (2x - y + 1)**2 >= 0 is -3 <= 2x - y <= 1;
+  - x**2 >= 1 in 2-D is the complement of the open slab -1 < x < 1 (not convex): a ball misses
+    the gap iff its image x +- r|e_1|_* on the normal does, so A (-) r is |x| >= 1.2; from
+    (3, 0) under the sum norm tau* = 2, tau_dt = 1.9; from (1.1, 0) the axiom is refuted with
+    the drift u = (-0.1, 0) to the boundary.
+Not slabs: -x**2 >= 0 (a line, no interior), x**2 + 1 >= 0 (everything), y - x**2 >= 0 (a
+parabola), (x - y)(x + y) <= 0 (two crossing lines), and in 1-D x**2 <= 1 stays a ball (its own
+exact rule). Trying to make it lie: random factored quadrics, inside and outside, must give
+exactly the set of the quadric (checked at random rational points).
 """
 
 from __future__ import annotations
@@ -24,7 +27,7 @@ import sympy
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from cips_verify.model.shapes import Ellipsoid, Halfspace, Other, Slab, classify
+from cips_verify.model.shapes import Ellipsoid, Halfspace, Slab, classify
 from cips_verify.obligations import Verdict
 
 X, Y = sympy.symbols("x y", real=True)
@@ -55,9 +58,16 @@ def test_a_factoring_quadric_is_its_slab(expr, wanted):
     assert same_set(faces_of(shape), wanted)
 
 
-@pytest.mark.parametrize("expr", [X**2 - 1, -X**2, Y - X**2, -(X - Y) * (X + Y)])
+@pytest.mark.parametrize("expr", [-X**2, X**2 + 1, Y - X**2, -(X - Y) * (X + Y)])
 def test_other_quadrics_are_not_slabs(expr):
     assert not isinstance(classify(sympy.expand(expr), (X, Y)), Slab)
+
+
+@pytest.mark.parametrize("expr, wanted", [(X**2 - 1, [X + 1, 1 - X]), ((X - 1) * (X + 2), [X + 2, 1 - X])])
+def test_a_factoring_quadric_outside_its_slab_is_the_slab_complement(expr, wanted):
+    shape = classify(sympy.expand(expr), (X, Y))
+    assert isinstance(shape, Slab) and not shape.inside
+    assert same_set(faces_of(shape), wanted)
 
 
 def test_in_one_dimension_a_slab_stays_a_ball():
@@ -70,22 +80,21 @@ coefficient = st.fractions(min_value=-4, max_value=4, max_denominator=6)
 @pytest.mark.slow
 @settings(max_examples=80, deadline=None)
 @given(coefficient, coefficient, coefficient, st.fractions(min_value=F(1, 6), max_value=4, max_denominator=6),
-       st.fractions(min_value=F(1, 4), max_value=3, max_denominator=4), st.lists(st.tuples(coefficient, coefficient), min_size=8, max_size=8))
-def test_a_random_factored_quadric_is_exactly_its_slab(a, b, t1, width, k, points):
+       st.fractions(min_value=F(1, 4), max_value=3, max_denominator=4), st.booleans(),
+       st.lists(st.tuples(coefficient, coefficient), min_size=8, max_size=8))
+def test_a_random_factored_quadric_is_exactly_its_slab(a, b, t1, width, k, inside, points):
     if (a, b) == (0, 0):
         a = F(1)
     t = a * X + b * Y
-    g = sympy.expand(-sympy.Rational(k) * (t - t1) * (t - t1 - width))
+    g = sympy.expand((-1 if inside else 1) * sympy.Rational(k) * (t - t1) * (t - t1 - width))
     shape = classify(g, (X, Y))
-    assert isinstance(shape, Slab) and all(isinstance(f, Halfspace) for f in shape.faces)
+    assert isinstance(shape, Slab) and shape.inside == inside and all(isinstance(f, Halfspace) for f in shape.faces)
     faces = faces_of(shape)
     for px, py in points:
         at = {X: sympy.Rational(px), Y: sympy.Rational(py)}
-        assert (g.subs(at) >= 0) == all(f.subs(at) >= 0 for f in faces)
-
-
-def verdicts(report) -> dict:
-    return {r.id: r.verdict for r in report.results}
+        both = all(f.subs(at) >= 0 for f in faces)
+        met = any(f.subs(at) <= 0 for f in faces)
+        assert (g.subs(at) >= 0) == (both if inside else met)
 
 
 def test_the_slab_spec(run_check, spec_text):
@@ -113,9 +122,18 @@ def test_an_irrational_slab_under_the_sum_norm(run_check, spec_text):
     assert sympy.simplify(report.quantities.tau_star.crossing.exact - (sympy.sqrt(2) - sympy.Rational(1, 2))) == 0
 
 
-def test_a_slab_complement_is_never_proved_as_a_slab(run_check, spec_text):
-    # x**2 >= 1 is two half-planes; no exact rule here, and A is unbounded: unknown, not proved
-    report = run_check(spec_text(admissible=["x**2 >= 1"], reset={"x": 3, "y": 0}, **PLANE))
-    assert isinstance(report.model.pieces[0].shape, Other)
-    assert report.verdict is not Verdict.PROVED
-    assert Verdict.REFUTED not in verdicts(report).values()
+def test_a_slab_complement(run_check, spec_text):
+    report = run_check(spec_text(norm="sum", admissible=["x**2 >= 1"], reset={"x": 3, "y": 0}, **PLANE))
+    assert report.verdict is Verdict.PROVED
+    q = report.quantities
+    assert q.tau_star.crossing.exact == 2 and q.tau_dt == sympy.Rational(19, 10)
+    x = report.model.symbols[0]
+    (robust,) = q.robust_region
+    assert sympy.expand(robust - (x**2 - sympy.Rational(36, 25))) == 0  # |x| >= 1.2
+
+
+def test_a_reset_too_near_the_gap_is_refuted(run_check, spec_text):
+    report = run_check(spec_text(norm="sum", admissible=["x**2 >= 1"], reset={"x": "1.1", "y": 0}, **PLANE))
+    axiom = next(r for r in report.results if r.id == "regeneration.axiom")
+    assert axiom.verdict is Verdict.REFUTED and axiom.counterexample
+    assert dict(axiom.witness)["u_x"] in ("-1/10", "-0.1")
