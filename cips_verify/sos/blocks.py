@@ -20,6 +20,10 @@ from dataclasses import dataclass
 import numpy as np
 
 ROOT2 = math.sqrt(2.0)
+# Iterative refinement polishes every KKT solve: a third of Clarabel's time on the 3-D degree-6
+# peanut, and not needed at the 1e-8 of the inner-set programs (same optimum to 1e-11; the
+# exact check decides anyway). The 1e-12 programs that maximise a margin keep it.
+REFINE_BELOW = 1e-9
 
 
 @dataclass(frozen=True, slots=True)
@@ -107,6 +111,7 @@ def solve_blocks(sdp: BlockSdp, tolerance: float = 1e-10) -> BlockSolution:
     settings.verbose = False
     settings.tol_gap_abs = settings.tol_gap_rel = settings.tol_feas = tolerance
     settings.max_iter = 200
+    settings.iterative_refinement_enable = tolerance < REFINE_BELOW
     solver = clarabel.DefaultSolver(sp.csc_matrix((nvars, nvars)), q, a, np.array(b), cones, settings)
     found = solver.solve()
     x = np.array(found.x)
