@@ -26,11 +26,10 @@ from dataclasses import dataclass
 import sympy
 
 from ..backends.base import Query
-from ..backends.z3_backend import to_smt2
 from ..errors import SolverError
 from ..model import Model, Piece
 from ..model.shapes import Ellipsoid, Halfspace, Slab, classify
-from .base import Sent
+from .base import Sent, decided
 from .refutation import sign
 
 DELTA = sympy.Symbol("delta", real=True)
@@ -262,11 +261,10 @@ def reach_ruled(model: Model, query: Query, start: tuple[sympy.Expr, ...], withi
 
 
 def _decided(query: Query, argument: str, started: float) -> Sent | None:
-    """The exact decision as a certificate records a query: with the SMT-LIB2 text a solver
-    would have been sent. A query that has no such text (a fourth root in the radius) is left
-    to the solver path, which reports it as an error: evidence must name the query it decides."""
+    """The exact decision as a certificate records a query (`base.decided`). A query that has
+    no SMT-LIB2 text (a fourth root in the radius) is left to the solver path, which reports it
+    as an error: evidence must name the query it decides."""
     try:
-        text = to_smt2(query)
+        return decided(query, "unsat", f"exact rule: {argument}", time.monotonic() - started)
     except SolverError:
         return None
-    return Sent(query.name, "unsat", "unsat", f"exact rule: {argument}", time.monotonic() - started, text)
