@@ -152,6 +152,8 @@ def premises(model: Model, g: sympy.Expr, centre: tuple[sympy.Expr, ...], radius
     A ball inside R^n is inside the domain too, so the domain never weakens these.
     """
     x = model.symbols
+    if not g.is_polynomial(*x):  # a domain-relative erosion (Max/Min of pieces) has no rule here
+        return None
     shape = classify(g, x)
     subs = dict(zip(x, centre))
     if isinstance(shape, Halfspace):

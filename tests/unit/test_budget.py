@@ -175,9 +175,6 @@ def test_the_regeneration_axiom_shares_one_budget(clock, backend):
     assert found.verdict is not Verdict.PROVED
 
 
-# the modules that still print SMT-LIB2 through the z3 backend for their exact evidence;
-# `base.decided` records it without one, and each entry goes when its module uses it
-PENDING = {"obligations/queries.py"}
 
 
 def _concrete_imports(path) -> set[str]:
@@ -196,4 +193,4 @@ def test_obligations_and_sos_reach_solvers_only_through_the_backend_protocol():
     package = Path(cips_verify.__file__).parent
     importing = {str(p.relative_to(package)) for folder in ("obligations", "sos") for p in (package / folder).glob("*.py")
                  if _concrete_imports(p)}
-    assert importing == PENDING
+    assert importing == set(), f"{sorted(importing)} import a concrete solver; record exact evidence with base.decided"

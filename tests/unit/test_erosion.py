@@ -67,8 +67,8 @@ def test_classify_ellipse_normalises_the_matrix():
     assert shape.matrix == sympy.ImmutableMatrix([[1, 0], [0, Q(1, 2)]]) and shape.radius_squared == 2
 
 
-@pytest.mark.parametrize("expr", [x**2 - y**2 - 1, x * y - 1, x**4 + y**4 - 1, sympy.Integer(2), (x - y) ** 2 - 1],
-                         ids=["saddle", "hyperbola", "quartic", "constant", "degenerate"])
+@pytest.mark.parametrize("expr", [x**2 - y**2 - 1, x * y - 1, x**4 + y**4 - 1, sympy.Integer(2), (x - y) ** 2 + 1],
+                         ids=["saddle", "hyperbola", "quartic", "constant", "degenerate"])  # (x - y)**2 - 1 is a slab
 def test_classify_other(expr):
     assert isinstance(classify(expr, XY), Other)
 
