@@ -95,6 +95,7 @@ def test_an_internal_error_is_exit_4_with_one_line_naming_the_spec(tmp_path):
     assert "--debug" in line
 
 
+@pytest.mark.slow
 def test_debug_adds_the_traceback(tmp_path):
     spec = crashing_copy(tmp_path)
     done = cli("--debug", "check", spec, crash=True)
@@ -247,9 +248,9 @@ def test_simulate_and_export_refuse_to_overwrite_their_spec(tmp_path):
 @pytest.mark.parametrize("argv", [
     ["check", GOOD, "--certificate", "{missing}/c.json"],
     ["check", GOOD, "-o", "{missing}/report.txt"],
-    ["check", GOOD, "--certificates", "{missing}/certs"],
-    ["simulate", GOOD, "-o", "{missing}/table.txt"],
-    ["export", GOOD, "-o", "{missing}/c"],
+    pytest.param(["check", GOOD, "--certificates", "{missing}/certs"], marks=SLOW),
+    pytest.param(["simulate", GOOD, "-o", "{missing}/table.txt"], marks=SLOW),
+    pytest.param(["export", GOOD, "-o", "{missing}/c"], marks=SLOW),
 ])
 def test_a_missing_output_directory_is_an_error_and_is_not_created(argv, tmp_path):
     missing = tmp_path / "no"
@@ -297,10 +298,10 @@ def fifo(tmp_path):
 
 @pytest.mark.parametrize("argv", [
     ["check", "{fifo}"],
-    ["check", GOOD, "{fifo}"],  # with another spec: the FIFO is invalid, the good spec still checked
-    ["simulate", "{fifo}"],
-    ["simulate", GOOD, "--trace", "{fifo}"],
-    ["export", "{fifo}", "-o", "{dir}"],
+    pytest.param(["check", GOOD, "{fifo}"], marks=SLOW),  # with another spec: the FIFO is invalid, the good spec still checked
+    pytest.param(["simulate", "{fifo}"], marks=SLOW),
+    pytest.param(["simulate", GOOD, "--trace", "{fifo}"], marks=SLOW),
+    pytest.param(["export", "{fifo}", "-o", "{dir}"], marks=SLOW),
     ["recheck", "{fifo}"],
 ])
 def test_a_fifo_is_refused_not_waited_on(argv, fifo):
@@ -309,7 +310,7 @@ def test_a_fifo_is_refused_not_waited_on(argv, fifo):
     one_line(done, fifo, "FIFO" if argv[0] != "recheck" else "not a regular file")
 
 
-@pytest.mark.parametrize(("path", "what"), [("/proc/self/mem", "cannot read"), ("/dev/zero", "character device")])
+@pytest.mark.parametrize(("path", "what"), [("/proc/self/mem", "cannot read"), pytest.param("/dev/zero", "character device", marks=SLOW)])
 def test_a_device_or_proc_file_is_one_line(path, what):
     if not Path(path).exists():
         pytest.skip(f"{path} does not exist here")
@@ -356,6 +357,7 @@ def test_a_timeout_is_accepted_exactly_when_it_is_a_finite_positive_number_of_at
             seconds(text)
 
 
+@pytest.mark.slow  # each example a file written and replaced atomically: about 3 s here
 @given(st.text(), st.text())
 def test_an_atomic_write_leaves_exactly_the_new_text(tmp_path_factory, old, new):
     target = tmp_path_factory.mktemp("atomic") / "out.txt"

@@ -41,8 +41,8 @@ def json_of(spec: Path, capsys) -> tuple[int, dict]:
 
 @pytest.mark.parametrize(("spec", "code"), [
     (SPECS / "v2v_platoon.yaml", 0),
-    (SPECS / "v2v_platoon_published.yaml", 1),
-    (CORPUS / "nonconvex_quartic.yaml", 2),
+    pytest.param(SPECS / "v2v_platoon_published.yaml", 1, marks=pytest.mark.slow),  # a shell and a whole check each
+    pytest.param(CORPUS / "nonconvex_quartic.yaml", 2, marks=pytest.mark.slow),
     (CORPUS / "strict_inequality.yaml", 3),
 ])
 def test_exit_codes_from_a_shell(spec, code):

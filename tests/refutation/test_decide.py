@@ -29,6 +29,7 @@ def predicate(a, b, c):
     return sympy.And(U**2 <= q(c) ** 2, q(c) >= 0, q(a) * (X + U) + q(b) < 0)
 
 
+@pytest.mark.slow
 @given(small, small, st.fractions(min_value=0, max_value=5, max_denominator=50), small, small)
 def test_a_witness_is_returned_exactly_when_one_is_near(a, b, c, x, u):
     decision = decide(predicate(a, b, c), {X: sympy.Rational(x.numerator, x.denominator), U: sympy.Rational(u.numerator, u.denominator)})
