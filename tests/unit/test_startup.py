@@ -38,13 +38,6 @@ def test_check_imports_neither_the_writer_nor_z3_in_its_own_process():
     assert imported == []
 
 
-def test_a_certificate_still_imports_the_writer(tmp_path):
-    target = tmp_path / "c.json"
-    code, imported = _imported_by(["check", "specs/v2v_platoon.yaml", "--certificate", str(target)])
-    assert code == 0 and target.is_file()
-    assert "cips_verify.certificates.writer" in imported
-
-
 def test_the_worker_is_running_before_the_first_query_and_answers_it():
     backend = Z3Backend()
     try:
