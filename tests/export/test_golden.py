@@ -15,20 +15,21 @@ import pytest
 from cips_verify.export import files
 from cips_verify.obligations import Verdict
 
-from .conftest import PROVED, ROOT
+from .conftest import PER_SPEC, PROVED, ROOT
 
 GOLDEN = ROOT / "tests" / "golden" / "c"
 REGENERATE = "CIPS_UPDATE_GOLDEN=1 .venv/bin/python -m pytest tests/export/test_golden.py"
 REALS = ("double", "float")
 
 
+@pytest.mark.slow  # checks every spec of specs/: about 30 s here
 def test_the_golden_specs_are_exactly_those_that_prove(report_of):
     proved = {path.stem for path in (ROOT / "specs").glob("*.yaml") if report_of(path.stem).verdict is Verdict.PROVED}
     assert proved == set(PROVED), "update PROVED in tests/export/conftest.py, then regenerate: " + REGENERATE
 
 
 @pytest.mark.parametrize("real", REALS)
-@pytest.mark.parametrize("name", PROVED)
+@pytest.mark.parametrize("name", PER_SPEC)
 def test_generated_code_matches_its_golden_file(name, real, plan_of):
     for filename, text in files(plan_of(name, real)).items():
         path = GOLDEN / real / filename
@@ -42,6 +43,7 @@ def test_generated_code_matches_its_golden_file(name, real, plan_of):
             f"regenerate with: {REGENERATE} and review the diff")
 
 
+@pytest.mark.slow  # plans every exporting spec
 def test_no_stale_golden_files(plan_of):
     expected = {GOLDEN / real / f for real in REALS for name in PROVED for f in files(plan_of(name, real))}
     present = set(GOLDEN.glob("*/*"))
