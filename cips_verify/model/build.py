@@ -16,7 +16,7 @@ from ..errors import SpecError
 from ..spec.types import SosSpec, Spec
 from .erosion import NotExact, erode_in_domain
 from .model import R, Model, Piece
-from .norms import Norm, is_positive_definite
+from .norms import Norm
 from .shapes import Halfspace, bounding_box, classify
 
 DEFAULT_SOS_DEGREE = 4  # issue 12: the degree the SOS path takes when the spec has no `sos:` key
@@ -34,7 +34,7 @@ def _row(expr: sympy.Expr, symbols: tuple[sympy.Symbol, ...]) -> tuple[tuple[sym
 def build(spec: Spec) -> Model:
     symbols = spec.space.symbols
     norm = Norm.from_spec(spec.space.norm, len(symbols))
-    if norm.kind == "weighted" and not is_positive_definite(norm.matrix):
+    if not norm.is_definite():
         raise SpecError(
             "the weight matrix is not positive definite, so it does not define a norm",
             spec.location_of("space.norm"),

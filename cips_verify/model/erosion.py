@@ -102,14 +102,7 @@ def erode_in_domain(shape: Shape, norm: Norm, symbols: tuple[sympy.Symbol, ...],
 
 def _recedes(norm: Norm, a: tuple[sympy.Expr, ...], domain: tuple[Row, ...]) -> bool:
     """Whether some nearest direction u of the face (a.u = -|a|_* |u|) is a recession direction of D."""
-    n = len(a)
-    if norm.is_quadratic:
-        candidates = [tuple(-v for v in norm.matrix.inv() * sympy.Matrix(a))]
-    elif norm.kind == "max":
-        candidates = [tuple(-sympy.sign(v) for v in a)]
-    else:
-        top = max(abs(v) for v in a)
-        candidates = [tuple(-sympy.sign(a[i]) if j == i else 0 for j in range(n)) for i in range(n) if abs(a[i]) == top]
+    candidates = [tuple(-v for v in u) for u in norm.dual_points(a)]
     return any(all(sympy.expand(sum(d * u for d, u in zip(normal, c))) >= 0 for normal, _ in domain) for c in candidates)
 
 

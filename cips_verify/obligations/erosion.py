@@ -92,11 +92,12 @@ def check_interior(ctx: Context) -> Result:
     model, q = ctx.model, ctx.quantities
     x = model.symbols
     outcome = None
+    budget = ctx.budget()  # one budget for the interior point and the reset's probes
     if q.robust_region is not None:
         strict = sympy.And(model.in_domain(x), *[e > 0 for e in q.robust_region])
         constants = [e for p, r in zip(model.pieces, q.radii) for e in (p.eroded(r) or ()) if not e.free_symbols]
         query = Query("a point strictly inside every eroded constraint", sympy.And(strict, *[c > 0 for c in constants]), "sat", x)
-        outcome = discharge(ctx.backend, [query], ctx.timeout_s)
+        outcome = discharge(ctx.backend, [query], budget)
         if outcome.verdict is Verdict.PROVED:
             values = model_values(outcome.answers[0], x)
             point = ", ".join(f"{s.name} = {show(values.get(s, sympy.Integer(0)))}" for s in x)
@@ -110,7 +111,7 @@ def check_interior(ctx: Context) -> Result:
                            "no reset can lie inside it; sample faster, cut the latency, or tighten the drift bound",
                            location=model.spec.location_of("timing"))
     if model.reset_point is not None:
-        direct = reset_interior(ctx)
+        direct = reset_interior(ctx, budget)
         if direct.verdict is Verdict.PROVED:
             return result(INTERIOR, direct.outcome, Verdict.PROVED,
                           f"the reset {point_text(model, model.reset_point)} is an interior point: every point within "

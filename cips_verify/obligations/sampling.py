@@ -60,11 +60,12 @@ def check(ctx: Context) -> Result:
             continue
         queries.append(query)
         pieces.append(p)
-    outcome = discharge(ctx.backend, queries, ctx.timeout_s)
+    budget = ctx.budget()
+    outcome = discharge(ctx.backend, queries, budget)
     if outcome.verdict is not Verdict.PROVED:  # a share alone is weaker: ask again with the whole region
         queries = [escape(model, p, q.robust_region, query.name) for p, query in zip(pieces, queries)]
         first = outcome.seconds
-        outcome = discharge(ctx.backend, queries, max(0.0, ctx.timeout_s - first))
+        outcome = discharge(ctx.backend, queries, budget)
         outcome.seconds += first
     outcome.sent[:0] = exact
     outcome.seconds += sum(s.seconds for s in exact)
