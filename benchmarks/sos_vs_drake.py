@@ -35,6 +35,8 @@ import statistics
 import subprocess
 import sys
 import time
+from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -107,6 +109,22 @@ def _drake_program(data: dict, blocks: bool):
     return prog, coefficients
 
 
+@dataclass(frozen=True, slots=True)
+class Row:
+    """One case, measured: medians of the timed runs; Drake's entries keyed by (variant, solver)."""
+
+    n: int
+    degree: int
+    margin: float  # the margin our timed solves use
+    solve: float
+    check: float
+    objective: float  # the integral of our q (scaled program)
+    drake: dict[tuple[str, str], tuple[float, str]]  # seconds, Drake's status
+    drake_objectives: dict[tuple[str, str], float]
+    drake_build: dict[str, float]  # per variant, not timed
+    volumes: dict[str, object]  # "ours" and Drake solvers (its own bases): VolumeRatio
+
+
 # ---- Our half ----------------------------------------------------------------------------------
 
 def _exchange(program) -> dict:
@@ -164,7 +182,8 @@ def _with_region(certificate, region):
     return replace(certificate, claim=replace(certificate.claim, region=(region, *certificate.claim.region[1:])))
 
 
-def case(n: int, degree: int, solvers: tuple[str, ...], drake: Drake, runs: int, samples: int, solve_exact) -> dict:
+def case(n: int, degree: int, solvers: tuple[str, ...], drake: Drake, runs: int, samples: int,
+         solve_exact: Callable) -> Row:
     from sos_bench import problem
 
     from cips_verify.sos.inner import inner_set
@@ -204,11 +223,9 @@ def case(n: int, degree: int, solvers: tuple[str, ...], drake: Drake, runs: int,
     moments = [float(m) for m in program.moments]
     objectives = {peer: sum(a * b for a, b in zip(moments, answer["q"])) for peer, answer in answers.items()
                   if answer["q"] is not None}
-    return {"n": n, "degree": degree, "margin": margin, "solve": statistics.median(ours),
-            "objective": numeric.objective, "drake_objectives": objectives,
-            "check": statistics.median(checks), "drake_build": build,
-            "drake": {peer: (statistics.median(t), answers[peer]["status"]) for peer, t in theirs.items()},
-            "volumes": volumes}
+    return Row(n, degree, margin, statistics.median(ours), statistics.median(checks), numeric.objective,
+               {peer: (statistics.median(t), answers[peer]["status"]) for peer, t in theirs.items()}, objectives,
+               build, volumes)
 
 
 def _row(cells: list[str]) -> str:
@@ -219,28 +236,27 @@ def _header(cells: list[str]) -> list[str]:
     return [_row(cells), "|" + "---|" * len(cells)]
 
 
-def timing_table(rows: list[dict], variant: str) -> list[str]:
+def timing_table(rows: list[Row], variant: str) -> list[str]:
     out = _header(["n, degree", "ours: solve", "ours: exact check", *(f"Drake {s}" for s in DRAKE_SOLVERS),
                    "Drake-best / ours (solve)", "Drake-best / ours (solve + check)"])
     for r in rows:
-        drake = {s: found for (v, s), found in r["drake"].items() if v == variant}
+        drake = {s: found for (v, s), found in r.drake.items() if v == variant}
         best = min((t for t, status in drake.values() if status == "kSolutionFound"), default=None)
-        cells = [f"{r['n']}, {r['degree']}", f"{r['solve'] * 1000:.1f} ms (margin {r['margin']:g})",
-                 f"{r['check'] * 1000:.1f} ms"]
+        cells = [f"{r.n}, {r.degree}", f"{r.solve * 1000:.1f} ms (margin {r.margin:g})", f"{r.check * 1000:.1f} ms"]
         cells += [_time(*drake[s]) if s in drake else "not run" for s in DRAKE_SOLVERS]
-        cells += [f"{best / r['solve']:.1f}x", f"{best / (r['solve'] + r['check']):.1f}x"] if best else ["-", "-"]
+        cells += [f"{best / r.solve:.1f}x", f"{best / (r.solve + r.check):.1f}x"] if best else ["-", "-"]
         out.append(_row(cells))
     return out
 
 
-def sets_table(rows: list[dict]) -> list[str]:
+def sets_table(rows: list[Row]) -> list[str]:
     out = _header(["n, degree", "integral of q: ours", *(f"Drake {s}" for s in DRAKE_SOLVERS),
                    "volume ratio: ours (verified)", *(f"Drake {s} (numeric)" for s in DRAKE_SOLVERS)])
     for r in rows:
-        objectives = r["drake_objectives"]
-        cells = [f"{r['n']}, {r['degree']}", f"{r['objective']:.6f}"]
+        objectives = r.drake_objectives
+        cells = [f"{r.n}, {r.degree}", f"{r.objective:.6f}"]
         cells += [f"{objectives[('own', s)]:.6f}" if ("own", s) in objectives else "-" for s in DRAKE_SOLVERS]
-        cells += [_ratio(r["volumes"].get(k)) for k in ("ours", *DRAKE_SOLVERS)]
+        cells += [_ratio(r.volumes.get(k)) for k in ("ours", *DRAKE_SOLVERS)]
         out.append(_row(cells))
     return out
 
@@ -252,6 +268,20 @@ def _time(seconds: float, status: str) -> str:
 
 def _ratio(v) -> str:
     return "-" if v is None else f"{v.ratio:.3f} ({v.low:.3f}-{v.high:.3f})"
+
+
+def _parse_case(spec: str, parser: argparse.ArgumentParser) -> tuple[int, int, tuple[str, ...]]:
+    """'3x6:CSDP+SCS' -> (3, 6, ("CSDP", "SCS")); without ':' every Drake solver."""
+    size, _, names = spec.partition(":")
+    try:
+        n, degree = (int(v) for v in size.split("x"))
+    except ValueError:
+        parser.error(f"--cases {spec!r}: write n x degree, e.g. 3x6 or 3x6:CSDP")
+    solvers = tuple(names.split("+")) if names else DRAKE_SOLVERS
+    unknown = set(solvers) - set(DRAKE_SOLVERS)
+    if unknown:
+        parser.error(f"--cases {spec!r}: unknown Drake solver(s) {sorted(unknown)}; use {'+'.join(DRAKE_SOLVERS)}")
+    return n, degree, solvers
 
 
 def main() -> int:
@@ -275,18 +305,13 @@ def main() -> int:
         return 2
     from cips_verify.backends.z3_backend import Z3Backend
 
+    cases = [_parse_case(spec, parser) for spec in args.cases.split(",")]
     backend, drake = Z3Backend(), Drake(args.drake_python)
     rows = []
     try:
-        for spec in args.cases.split(","):
-            size, _, names = spec.partition(":")
-            n, degree = (int(v) for v in size.split("x"))
-            solvers = tuple(names.split("+")) if names else DRAKE_SOLVERS
-            unknown = set(solvers) - set(DRAKE_SOLVERS)
-            if unknown:
-                parser.error(f"--cases {spec!r}: unknown Drake solver(s) {sorted(unknown)}; use {DRAKE_SOLVERS}")
+        for n, degree, solvers in cases:
             rows.append(case(n, degree, solvers, drake, args.runs, args.samples, backend.solve))
-            built = ", ".join(f"{seconds:.2f} s" for seconds in rows[-1]["drake_build"].values())
+            built = ", ".join(f"{seconds:.2f} s" for seconds in rows[-1].drake_build.values())
             print(f"{n}-D degree {degree} done (Drake builds {built}, not timed)",
                   file=sys.stderr, flush=True)
     finally:
