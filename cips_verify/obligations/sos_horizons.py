@@ -262,7 +262,8 @@ def check_continuous(ctx: Context, meta: Meta) -> Result:
     outcome = _split(ctx, ctx.budget(), False, c.lo, f"up to {show(c.lo)} s", b, c.hi, f"at {show(c.hi)} s")
     name = ctx.model.pieces[b].constraint.text
     if not _bracket_only(ctx, b):
-        how = "; exact in 2-D: the one critical distance in the certified bracket" if b in _exits(ctx, False) else ""
+        how = (f"; exact in {len(ctx.model.symbols)}-D: the one critical distance in the certified bracket"
+               if b in _exits(ctx, False) else "")
         text = f"tau* = {show(c.exact)} s (bracket [{show(c.lo)}, {show(c.hi)}]{how}), binding '{name}'"
     else:
         text = (f"tau* in {_shown(c)} s (certified: a ball-containment certificate below, an exact witness above; "

@@ -101,18 +101,41 @@ def _exit(model: Model, piece: Piece, g: sympy.Expr, faces: tuple[sympy.Expr, ..
 
 
 def _exact(model: Model, piece: Piece, g: sympy.Expr, lo: sympy.Rational, hi: sympy.Rational) -> Crossing | None:
-    """The exact exit time in 2-D under a quadratic norm (`lagrange.exact_distance`), when the
-    exact distance is the one critical value in the certified bracket and w inverts exactly."""
-    if len(model.symbols) != 2 or not model.norm.is_quadratic:
-        return None
-    from .lagrange import exact_distance
+    """The exact exit time in 1-D (`_line_distance`) or in 2-D under a quadratic norm
+    (`lagrange.exact_distance`), when the exact distance is the one candidate value in the
+    certified bracket and w inverts exactly. Without it tau* is the bracket's lower end, and a
+    trigger whose next sample lands exactly on tau* (tau* = 5 on a 0.1 s grid) is undecided."""
+    if len(model.symbols) == 1:
+        d = _line_distance(model, g, lo, hi)
+    elif len(model.symbols) == 2 and model.norm.is_quadratic:
+        from .lagrange import exact_distance
 
-    weights = space_of(model).weights
-    d = exact_distance(g, model.symbols, model.reset_point, weights, lo, hi)
+        d = exact_distance(g, model.symbols, model.reset_point, space_of(model).weights, lo, hi)
+    else:
+        return None
     if d is None:
         return None
     found = first_crossing(sympy.expand(d - piece.modulus(S)), S)
     return None if found is None or found.infinite else found
+
+
+def _line_distance(model: Model, g: sympy.Expr, lo: sympy.Rational, hi: sympy.Rational) -> sympy.Expr | None:
+    """dist(x0, {g < 0}) on a line, exactly: g(x0) > 0, so the nearest point of the closure of
+    {g < 0} is a real root of g, and the distance is |root - x0| in the norm (any norm on R is a
+    multiple of |.|). It is the one such value in the certified bracket [lo, hi]; two or more
+    there (or none) give None, and the bracket stands. A root where g only touches 0 is a
+    candidate too, which can only make the answer None, never wrong."""
+    (x,), (x0,) = model.symbols, model.reset_point
+    try:
+        roots = sympy.Poly(g, x).real_roots()
+    except (sympy.PolynomialError, NotImplementedError):
+        return None
+    found: list[sympy.Expr] = []
+    for root in roots:
+        d = model.norm.value((sympy.expand(root - x0),))
+        if exact_sign(d - lo) >= 0 and exact_sign(hi - d) >= 0 and all(exact_sign(d - f) != 0 for f in found):
+            found.append(d)
+    return found[0] if len(found) == 1 else None
 
 
 def _set_exit(model: Model, piece: Piece, terms, faces: tuple[sympy.Expr, ...]) -> Exit | str:
