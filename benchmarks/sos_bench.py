@@ -49,6 +49,16 @@ def problem(n: int, degree: int) -> ErosionProblem:
 
 
 def ours(samples: int) -> list[str]:
+    from cips_verify.backends.z3_backend import Z3Backend
+
+    backend = Z3Backend()  # decides the samples the volume optimiser leaves open
+    try:
+        return _ours(samples, backend.solve)
+    finally:
+        backend.close()
+
+
+def _ours(samples: int, solve) -> list[str]:
     rows = ["| n, degree | SDP (CLARABEL) | exact check | total | target | volume ratio (95% CI) | blocks |",
             "|---|---|---|---|---|---|---|"]
     inner_set(problem(2, 4))  # warm-up: cvxpy import and first canonicalisation
@@ -58,7 +68,7 @@ def ours(samples: int) -> list[str]:
         exact = statistics.median(sum(a.check_seconds for a in r.attempts) for r in runs)
         total = statistics.median(r.seconds for r in runs)
         cert = runs[0].certificate
-        v = volume_ratio(cert, samples=samples) if cert is not None else None
+        v = volume_ratio(cert, solve, samples=samples) if cert is not None else None
         ratio = f"{v.ratio:.3f} ({v.low:.3f}-{v.high:.3f})" if v else "no certificate"
         ok = total < limit and (ratio_target is None or (v is not None and v.ratio >= ratio_target))
         target = f"< {limit:g} s" + (f", >= {ratio_target}" if ratio_target else "")
