@@ -12,10 +12,11 @@ from dataclasses import dataclass
 
 from .backends.base import Backend
 from .errors import ExitCode, SpecError
+from .horizon import exact_sign
 from .model import Model, build
 from .numbers import show
 from .obligations import Context, Result, Verdict, run_all
-from .quantities import Quantities, derive
+from .quantities import Quantities, derive, latest_request
 from .spec.types import Spec
 
 
@@ -49,18 +50,28 @@ class Report:
 def require_feasible(model: Model, q: Quantities) -> None:
     """Bad input, not a verdict: a latency that outlasts the horizon leaves no safe policy.
 
+    Refused only when that is proved: even tau*'s largest possible value (the exact value, or
+    the upper end of a certified SOS bracket, `sos.horizons.Exit.upper`) leaves a negative
+    trigger time. When only a bracket's lower end does, the trigger is unknown
+    (`obligations.sos_horizons.check_trigger`), not the spec invalid: tau* = 0.1 = L_reg with
+    a bracket from 0.09999998 is feasible (a request at the reset instant lands at tau*).
     A horizon of 0 (a reset outside A or on its boundary) is left to regeneration.axiom to
     refute: that is a property of the reset, not of the latency.
     """
-    if q.trigger_time is not None and q.trigger_time < 0 and q.tau_star.crossing.exact > 0:
-        raise SpecError(
-            f"the latency {show(model.effective_latency)} s exceeds the worst-case horizon "
-            f"tau* = {show(q.tau_star.crossing.exact)} s from the reset: even a request at the reset "
-            "instant lands after the certificate can have left A",
-            model.spec.location_of("timing.latency"),
-            "timing.latency",
-            "Reduce the latency, reset deeper inside A, or tighten the drift bound",
-        )
+    if q.trigger_time is None or q.trigger_time >= 0 or not q.tau_star.crossing.exact > 0:
+        return
+    exits = {h.index: h.admissible for h in q.sos_horizons}
+    upper = exits[q.tau_star.piece].upper if q.tau_star.piece in exits else q.tau_star.crossing.exact
+    if exact_sign(latest_request(model, upper)) >= 0:
+        return
+    shown = f"tau* = {show(upper)} s" if upper == q.tau_star.crossing.exact else f"tau* <= {show(upper)} s"
+    raise SpecError(
+        f"the latency {show(model.effective_latency)} s exceeds the worst-case horizon "
+        f"{shown} from the reset: even a request at the reset instant lands after the certificate can have left A",
+        model.spec.location_of("timing.latency"),
+        "timing.latency",
+        "Reduce the latency, reset deeper inside A, or tighten the drift bound",
+    )
 
 
 def check(spec: Spec, backend: Backend, timeout_s: float, progress: Callable[[Result], None] | None = None, *,

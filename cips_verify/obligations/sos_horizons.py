@@ -22,6 +22,7 @@ nothing (ERRATA E6, `refutation`).
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from fractions import Fraction
 
@@ -186,12 +187,20 @@ def _between(low: sympy.Expr, high: sympy.Expr) -> sympy.Rational | None:
     return None
 
 
-def _evidence(ctx: Context, budget: Budget, z3_queries: list[Query], exact: list[Sent]) -> Outcome:
-    """The exact evidence first, then the z3 queries of the constraints with an exact rule."""
+def _evidence(ctx: Context, budget: Budget, z3_queries: list[Query], exact: list[Sent], open_: str = "") -> Outcome:
+    """The exact evidence first, then the z3 queries of the constraints with an exact rule.
+
+    A refutation is against a quantity we derived, so our bug (error), never the spec's; except
+    for `open_`, the "too late" query of an instant inside a certified bracket (`_open`): its
+    unsat says the true horizon is later than the lower end we used, so a quantity built on that
+    end is safe but not the latest, which is unknown, not a contradiction."""
     start = time.monotonic()
     outcome = discharge(ctx.backend, z3_queries, budget) if z3_queries else Outcome(Verdict.PROVED)
     outcome.sent = exact + outcome.sent
-    if outcome.verdict is Verdict.REFUTED:  # against a quantity we derived: our bug, never the spec's
+    if outcome.verdict is Verdict.REFUTED and outcome.failed is not None and outcome.failed[0].name == open_:
+        outcome.verdict = Verdict.UNKNOWN
+        outcome.sent = [dataclasses.replace(s, reason=_OPEN) if s.name == open_ else s for s in outcome.sent]
+    elif outcome.verdict is Verdict.REFUTED:
         outcome.verdict = Verdict.ERROR
     for sent in exact:
         if sent.status != sent.expect and outcome.verdict is Verdict.PROVED:
@@ -205,6 +214,18 @@ def _summary(outcome: Outcome, proved: str, failed: str) -> str:
         return proved
     bad = next((s for s in outcome.sent if s.status != s.expect), None)
     return failed if bad is None else f"{failed}: '{bad.name}' is {bad.status}, expected {bad.expect} ({bad.reason})"
+
+
+_OPEN = ("the worst case is still in the closed set then: that instant lies inside the certified bracket, so the "
+         "horizon is later than the bracket's lower end this quantity was built on; safe, not proved the latest")
+
+
+def _open(ctx: Context, index: int, robust: bool, radius: sympy.Expr) -> bool:
+    """Whether "can be outside at `radius`" is open: the exit is known only as a bracket (no
+    exact value) and the radius is below its witness's rho_hi, so either answer is possible."""
+    found = _exits(ctx, robust).get(index)
+    return (isinstance(found, Exit) and found.exact is None and found.face is None and found.rho_hi is not None
+            and sign(found.rho_hi - radius) == 1)
 
 
 def _nlsat(ctx: Context, sents: list[Sent]) -> bool:
@@ -232,6 +253,7 @@ def _split(ctx: Context, budget: Budget, robust: bool, at: sympy.Expr, what: str
         else:
             region = tuple(e for e in p.eroded(q.radii[p.index]) if e.free_symbols) if robust else (p.expr,)
             z3_queries.append(_query(ctx, radius, region or (sympy.Integer(1),), name, "unsat", pinned=False))
+    open_ = ""
     if late is not None and binding is not None:
         p = model.pieces[binding]
         name = f"admissible[{p.index}]{' robust share' if robust else ''} can fail {late_what}"
@@ -239,12 +261,13 @@ def _split(ctx: Context, budget: Budget, robust: bool, at: sympy.Expr, what: str
             sent = outside(ctx, binding, robust, p.modulus(late), name)
             if _nlsat(ctx, [sent]):
                 z3_queries.append(_query(ctx, p.modulus(late), (_constraint(ctx, binding, robust),), name, "sat"))
+                open_ = name if _open(ctx, binding, robust, p.modulus(late)) else ""
             else:
                 exact.append(sent)
         else:
             region = tuple(e for e in p.eroded(q.radii[p.index]) if e.free_symbols) if robust else (p.expr,)
             z3_queries.append(_query(ctx, p.modulus(late), region, name, "sat", pinned=False))
-    return _evidence(ctx, budget, z3_queries, exact)
+    return _evidence(ctx, budget, z3_queries, exact, open_)
 
 
 def _bracket_only(ctx: Context, index: int) -> bool:
@@ -295,6 +318,12 @@ def check_trigger(ctx: Context, meta: Meta) -> Result:
     if q.trigger_time is None:
         return result(meta, None, Verdict.UNKNOWN, "no certified horizon: " + "; ".join(q.notes or ("not found",)))
     dt, b = model.sample_period, q.tau_star.piece
+    if sign(q.trigger_time) == -1 and _bracket_only(ctx, b):  # not refused (`check.require_feasible`): only the bracket's lower end is too short
+        c = q.tau_star.crossing
+        return result(meta, None, Verdict.UNKNOWN,
+                      f"tau* in {_shown(c)} s: its certified lower end is below L_reg = {show(model.effective_latency)} s "
+                      "and its upper end is not, so no request (not even one at the reset instant) is proved to take "
+                      "effect in time, nor the spec proved infeasible; tau* is not known exactly")
     sample = q.trigger_sample
     runs = [(takes_effect(model, sample), f"for a request at {show(sample)} s",
              takes_effect(model, sample + dt), f"for a request at the next sample {show(sample + dt)} s")]

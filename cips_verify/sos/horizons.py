@@ -45,6 +45,11 @@ class Exit:
     exact: Crossing | None = None  # in 2-D, the exact exit time and its 1e-13 bracket (`lagrange`)
 
     @property
+    def upper(self) -> sympy.Expr:
+        """The largest the exit time can be on this evidence: the exact value, or tau_hi."""
+        return self.tau_hi if self.exact is None else self.exact.exact
+
+    @property
     def crossing(self) -> Crossing:
         """The exact crossing where known; else one whose value is the safe lower end (a bracket)."""
         if self.exact is not None:
