@@ -4,11 +4,13 @@ up to date is test_stale's question.)"""
 
 from __future__ import annotations
 
+import pytest
 from .conftest import cli
 
 SPECS = ("specs/uav_slam.yaml", "specs/v2v_platoon_published.yaml", "specs/box_max_norm.yaml")
 
 
+@pytest.mark.slow
 def test_runs_with_other_seeds_order_and_jobs_write_identical_bytes(tmp_path):
     first, second, alone = tmp_path / "first", tmp_path / "second", tmp_path / "alone.json"
     assert cli("check", *SPECS, "--certificates", str(first), "--format", "json", seed="1").returncode == 1

@@ -54,6 +54,7 @@ def test_every_committed_exact_certificate_passes_the_exact_check_and_covers_its
     assert seen >= 10
 
 
+@pytest.mark.slow
 def test_a_perturbed_gram_entry_is_rejected_naming_the_obligation(pair, tmp_path):
     certificate = load("cassini_peanut.json")
     gram = _embedded(certificate, "erosion.sos")["certificate"]["sigma"][0]["gram"]
@@ -73,6 +74,7 @@ def test_a_gram_matrix_that_is_not_psd_is_rejected():
     assert all(exact.psd(b.matrix) for b in claim.sigma)
 
 
+@pytest.mark.slow
 def test_an_exact_certificate_swapped_from_another_claim_is_rejected(pair, tmp_path):
     # the cassini peanut's certificate is valid on its own (same coordinates x, y), but it is
     # about another constraint than annulus_max_norm's admissible[1]
@@ -85,6 +87,7 @@ def test_an_exact_certificate_swapped_from_another_claim_is_rejected(pair, tmp_p
     assert any(f.where.startswith("erosion.sos") and "another constraint" in f.message for f in refuted), refuted
 
 
+@pytest.mark.slow
 def test_a_certificate_from_another_space_is_rejected(pair, tmp_path):
     donor = _embedded(load("peanut_3d.json"), "erosion.sos")["certificate"]
     certificate = load("cassini_peanut.json")

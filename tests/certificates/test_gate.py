@@ -29,11 +29,13 @@ def saddle(tmp_path):
     return path
 
 
+@pytest.mark.slow
 def test_fail_on_unknown_is_the_strict_default(saddle):
     assert cli("check", str(saddle)).returncode == 2
     assert cli("check", str(saddle), "--fail-on", "unknown").returncode == 2
 
 
+@pytest.mark.slow
 def test_fail_on_refuted_lets_unknown_pass_but_not_refutations(saddle):
     assert cli("check", str(saddle), "--fail-on", "refuted").returncode == 0
     both = cli("check", str(saddle), "specs/v2v_platoon_published.yaml", "--fail-on", "refuted")
@@ -55,6 +57,7 @@ def test_invalid_specs_fail_whatever_fail_on_says(tmp_path):
     assert done.returncode == 3 and len(done.stderr.strip().splitlines()) == 1
 
 
+@pytest.mark.slow
 def test_expect_passes_listed_refutations_and_fails_surprises(tmp_path):
     specs = tmp_path / "specs"
     specs.mkdir()
@@ -92,6 +95,7 @@ def _verdicts(report: dict) -> list:
                                                for o in r["obligations"]]) for r in report["reports"]]
 
 
+@pytest.mark.slow
 def test_jobs_2_gives_the_results_of_jobs_1(tmp_path):
     specs = ("specs/v2v_platoon_published.yaml", "specs/uav_slam_published.yaml", "specs/composition.yaml")
     one, two = tmp_path / "one", tmp_path / "two"

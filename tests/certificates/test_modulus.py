@@ -91,6 +91,7 @@ def horizon(e: sympy.Expr, d: sympy.Rational) -> sympy.Expr | None:
     return min(roots, key=lambda s: sympy.N(s, 50)) if roots else None
 
 
+@pytest.mark.slow
 @settings(max_examples=60, deadline=None)
 @given(moduli(1), st.fractions(min_value=0, max_value=20, max_denominator=10))
 def test_the_horizon_is_the_least_root_of_w_equal_d(m, d):

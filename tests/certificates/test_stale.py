@@ -38,6 +38,7 @@ def _statements(directory) -> dict[str, str]:
     return {p.name: meaning.statement_digest(json.loads(p.read_text())) for p in directory.glob("*.json")}
 
 
+@pytest.mark.slow
 def test_every_spec_has_an_up_to_date_certificate(regenerated):
     fresh, kept = _statements(regenerated), _statements(CERTIFICATES)
     missing = sorted(set(fresh) - set(kept))
@@ -51,6 +52,7 @@ def test_every_spec_has_an_up_to_date_certificate(regenerated):
     assert not problems, "; ".join(problems) + f". Regenerate with: {REGENERATE} (from the repository root)"
 
 
+@pytest.mark.slow
 def test_regeneration_covers_every_spec(regenerated):
     specs = {p.stem for p in SPECS.glob("*.yaml")}
     assert specs == {p.stem for p in regenerated.glob("*.json")}
