@@ -80,9 +80,15 @@ def test_an_inner_set_with_no_interior_proves_the_interior_through_the_reset(bac
     assert all(s.status == s.expect for s in axiom_.sent)  # the evidence is the direct proof alone
 
 
+CROSS = PEANUT.replace('"(x**2 + y**2)**2 - 2*(x**2 - y**2) <= 1"', '"x**2*y**2 <= 1"').replace("peanut-small", "cross")
+
+
 def test_without_an_inner_set_the_reset_is_still_proved_directly(backend):
-    ctx = context(backend)  # no sos: the robust region is unknown
-    assert ctx.quantities.robust_region is None
+    # |x y| <= 1 is unbounded, so no SOS box is chosen for it and the robust region is unknown;
+    # within r = 0.65 of (0.7, 0), |x y| <= (0.7 + 0.65) * 0.65 = 0.8775 < 1: strictly inside A
+    model = build(load_spec_text(CROSS.format(x="0.7", y="0", sos=""), "<cross>"))
+    ctx = Context(model, derive(model), backend, 30.0)
+    assert ctx.quantities.robust_region is None and ctx.quantities.sos == ()
     assert regeneration.check_axiom(ctx).verdict is Verdict.PROVED
     assert erosion.check_interior(ctx).verdict is Verdict.PROVED
 
