@@ -180,8 +180,8 @@ class Arith:
         if not self.exact:
             return floats(a, b)
         ra, rb = _rationals(a), _rationals(b)
-        if ra is not None and rb is not None:
-            return getattr(ra, name)(rb)
+        if ra is not None and rb is not None and (isinstance(a, Rationals) or isinstance(b, Rationals)):
+            return getattr(ra, name)(rb)  # an array of rationals; two scalars stay a scalar
         return each(_objects(a), _objects(b))
 
     def minimum(self, a: Any, b: Any) -> Any:

@@ -5,7 +5,8 @@
 - `Admissible`: A with the signed distance to the boundary of each constraint in the space's
   norm (ERRATA E10: signed, so that depth outside A is measured too). The constraint's own
   expression orders points exactly like its signed distance (it is the distance times a
-  positive constant for a halfspace, and a monotone function of it for a ball of the norm), so
+  positive constant for a halfspace, and a monotone function of it for a ball of the norm or a
+  slab: k d (W - d) inside, k d (W + d) outside, d the signed distance, W the width), so
   the exact minimum is found on rational values and only one distance is computed per
   constraint.
 - `exit_direction`: the fastest way out of one constraint from the reset point, as a rational
@@ -23,7 +24,7 @@ import sympy
 
 from ..errors import SpecError
 from ..model import Model, Piece
-from ..model.shapes import Ellipsoid, Halfspace
+from ..model.shapes import Ellipsoid, Halfspace, Slab
 from .arith import Arith, evaluate, exact_sign, rational, number
 
 _DIGITS = 12  # a direction that is not rational is rounded to this many digits, then shortened
@@ -91,6 +92,9 @@ def _signed_distance(model: Model, piece: Piece) -> sympy.Expr:
     shape = piece.shape
     if isinstance(shape, Halfspace):
         return piece.expr / model.norm.dual(shape.normal)
+    if isinstance(shape, Slab):  # parallel faces: the nearer one inside, the farther one's overshoot outside
+        faces = [_face(f, x) / model.norm.dual(f.normal) for f in shape.faces]
+        return sympy.Min(*faces) if shape.inside else sympy.Max(*[-f for f in faces])
     if isinstance(shape, Ellipsoid) and (k := _matches_norm(model, shape)) is not None:
         offset = tuple(s - c for s, c in zip(x, shape.center))
         radius = sympy.sqrt(shape.radius_squared)
@@ -100,7 +104,7 @@ def _signed_distance(model: Model, piece: Piece) -> sympy.Expr:
         f"'{piece.constraint.text}' has no closed-form distance to its boundary in the "
         f"{model.norm.kind} norm, so the simulation cannot measure clearance",
         piece.constraint.location, f"admissible[{piece.index}]",
-        "Simulate specs whose constraints are halfspaces, or balls of the space's own norm",
+        "Simulate specs whose constraints are halfspaces, slabs, or balls of the space's own norm",
     )
 
 
@@ -111,6 +115,12 @@ def exit_direction(model: Model, piece: Piece) -> tuple[Fraction, ...]:
     norm = model.norm
     if isinstance(shape, Halfspace):
         direction = [-v for v in norm.dual_point(shape.normal)]  # a.u = -|a|_*: straight at the face
+    elif isinstance(shape, Slab):
+        # the face with the smaller value (normals +-a: one dual norm): inside, the nearer face,
+        # driven at; outside, the face violated or met, crossed into the open slab
+        subs = dict(zip(model.symbols, x0))
+        near = min(shape.faces, key=lambda f: _face(f, model.symbols).subs(subs))
+        direction = [(-v if shape.inside else v) for v in norm.dual_point(near.normal)]
     else:
         assert isinstance(shape, Ellipsoid)
         away = [p - c for p, c in zip(x0, shape.center)]
@@ -121,6 +131,10 @@ def exit_direction(model: Model, piece: Piece) -> tuple[Fraction, ...]:
         length = norm.value(tuple(number(v) for v in away))
         direction = [v / length for v in away]
     return _rational_unit(model, [number(v) for v in direction])
+
+
+def _face(face: Halfspace, x: tuple[sympy.Symbol, ...]) -> sympy.Expr:
+    return sum((a * s for a, s in zip(face.normal, x)), face.offset)
 
 
 def _rational_unit(model: Model, direction: list[sympy.Expr]) -> tuple[Fraction, ...]:
