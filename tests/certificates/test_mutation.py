@@ -1,7 +1,9 @@
 """Mutation test of the kernel's statement builders (issue "Done when"): every single flipped
 comparison, dropped unary minus or swapped norm kind in `kernel/statements.py` must make the
-kernel judge at least one true certificate differently (a refusal, a lost re-derivation, or a
-crash), so no line of the builders is unexercised by the certificates of specs/.
+kernel judge at least one certificate differently (a refusal, a lost re-derivation, another
+reason, or a crash): the true certificates of specs/, tests/certificates/specs/ and the specs
+written below, and the same certificates forged (every verdict flipped, the binding renamed),
+whose refusals carry the kernel's own reasons. So no line of the builders is unexercised.
 
 The certificates are written at test time by `check` (so the test does not depend on the
 committed ones being fresh); each mutant is a copy of the kernel package under a new name with
