@@ -100,6 +100,31 @@ def test_on_the_grid_the_bracket_alone_gives_unknown_never_proved_or_error(backe
     assert horizons.check_continuous(ctx).verdict is Verdict.PROVED  # the bracket itself is true
 
 
+DISK = """\
+cips: 1
+name: disk-quartic
+space: {coordinates: [x, y]}
+admissible: ["(x**2 + y**2)**2 <= 1"]
+drift: {lipschitz: 0.1}
+timing: {sample_period: 0.1, latency: 0.1}
+regeneration: {reset: {x: 0, y: 0}}
+window: 20
+"""
+
+
+def test_a_circle_around_the_reset_on_the_grid_is_unknown_end_to_end(run_check):
+    # the unit disk as a quartic: tau* = 1 / 0.1 = 10 s on the grid, the right trigger 9.9 s. The
+    # nearest-point system is degenerate around the centre (no exact 2-D distance), so only the
+    # bracket is known; the request at 9.9 s lands at tau* exactly, in the closed A
+    report = run_check(DISK, timeout_s=60.0)
+    v = {r.id: r for r in report.results}
+    assert report.quantities.tau_star.crossing.lo < 10 <= report.quantities.tau_star.crossing.hi
+    assert v["horizon.continuous"].verdict is Verdict.PROVED, v["horizon.continuous"].summary
+    trigger = v["horizon.trigger"]
+    assert trigger.verdict is Verdict.UNKNOWN, trigger.summary
+    assert "inside the certified bracket" in trigger.summary
+
+
 def test_off_the_grid_the_bracket_alone_still_proves_the_trigger(backend):
     model, q = model_and_quantities("1.234")
     q = bracketed(model, q)
