@@ -31,6 +31,8 @@ import numpy as np
 import sympy
 
 from .basis import monomials
+from . import polys
+from .polys import add_monomials
 from .blocks import BlockSdp, solve_blocks
 from .certificate import Block, Certificate, ErosionClaim, Matrix, Monomial, Multiplier, Terms, terms
 from .nearest import Estimate, estimate
@@ -195,20 +197,8 @@ def contained(p: Terms, point: tuple[Fraction, ...], space: Space, radius: Fract
 
 
 def ball_premises(space: Space, n: int) -> list[tuple[dict[Monomial, Fraction], tuple[int, ...]]]:
-    """The displacement premises over w as products (1 - ...), with their indices among the
-    checker's displacement premises (max: (r - u_i)(r + u_i) = r^2 (1 - w_i^2))."""
-    zero = (0,) * n
-    if space.norm == "max":
-        return [({zero: Fraction(1), _unit(n, i, 2): Fraction(-1)}, (2 * i, 2 * i + 1)) for i in range(n)]
-    weights = space.weights if space.norm == "weighted" else tuple(
-        tuple(Fraction(int(i == j)) for j in range(n)) for i in range(n))
-    ball = {zero: Fraction(1)}
-    for i in range(n):
-        for j in range(n):
-            if weights[i][j]:
-                m = add_monomials(_unit(n, i, 1), _unit(n, j, 1))
-                ball[m] = ball.get(m, Fraction(0)) - weights[i][j]
-    return [(ball, (0,))]
+    """The displacement premises over w in n variables (`polys.ball_premises`)."""
+    return polys.ball_premises(space.norm, space.weights, n)
 
 
 def _sdp(target: dict[Monomial, float], balls, n: int, half: int) -> tuple[list[np.ndarray], np.ndarray] | None:
@@ -343,11 +333,3 @@ def power_of_two(biggest: Fraction) -> Fraction:
     while k / 2 >= biggest:
         k /= 2
     return k
-
-
-def _unit(n: int, i: int, power: int) -> Monomial:
-    return tuple(power if j == i else 0 for j in range(n))
-
-
-def add_monomials(a: Monomial, b: Monomial) -> Monomial:
-    return tuple(x + y for x, y in zip(a, b))

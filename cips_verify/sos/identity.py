@@ -28,7 +28,7 @@ import sympy
 from ..model.norms import Max, Norm
 from ..model.shapes import Ellipsoid, Halfspace, Shape
 from .certificate import Block, Certificate, ErosionClaim, Multiplier
-from .polys import rational, to_terms
+from .polys import add_monomials, rational, to_terms, unit
 
 ONE = Fraction(1)
 
@@ -75,7 +75,7 @@ def _halfspace(claim: ErosionClaim, a: list[Fraction], d: Fraction | None, weigh
     zero, center, half = (0,) * (2 * n), (Fraction(0),) * n, (ONE,) * n
     if d is None or d == 0:
         return None
-    basis = (zero,) + tuple(_unit(2 * n, n + i) for i in range(n))
+    basis = (zero,) + tuple(unit(2 * n, n + i) for i in range(n))
     gram = [[r * r * d * d] + [r * d * ai for ai in a]]
     gram += [[r * d * a[i]] + [d * d * weights[i][j] for j in range(n)] for i in range(n)]
     multipliers = (Multiplier((0,), (Block((zero,), ((2 * r * d,),)),)),
@@ -93,7 +93,7 @@ def _ball(claim: ErosionClaim, shape: Ellipsoid, weights, r: Fraction) -> Certif
     sign = 1 if shape.inside else -1  # g = sign * sigma * (rho^2 - N)
     norm_sq = _quadratic_form(weights, center)
     g, e = dict(claim.constraint), dict(claim.region[0])
-    square = _unit(n, 0, 2)
+    square = unit(n, 0, 2)
     sigma = -sign * g.get(square, Fraction(0)) / weights[0][0]
     if sigma <= 0:
         return None
@@ -104,7 +104,7 @@ def _ball(claim: ErosionClaim, shape: Ellipsoid, weights, r: Fraction) -> Certif
         return None
     if not (_proportional(g, sign * sigma, rho * rho, norm_sq) and _proportional(e, sign * kappa, edge * edge, norm_sq)):
         return None
-    twice = tuple(_unit(2 * n, i) for i in range(2 * n))
+    twice = tuple(unit(2 * n, i) for i in range(2 * n))
     cross = -edge * r if shape.inside else edge * r  # N(r v -+ edge u)
     gram = [[(r * r if i < n and j < n else edge * edge if i >= n and j >= n else cross) * weights[i % n][j % n]
              for j in range(2 * n)] for i in range(2 * n)]
@@ -125,8 +125,8 @@ def _quadratic_form(weights, center) -> dict:
             w = weights[i][j]
             if w == 0:
                 continue
-            for mono, coeff in ((_add(_unit(n, i, 1), _unit(n, j, 1)), w), (_unit(n, i, 1), -w * center[j]),
-                                (_unit(n, j, 1), -w * center[i]), ((0,) * n, w * center[i] * center[j])):
+            for mono, coeff in ((add_monomials(unit(n, i), unit(n, j)), w), (unit(n, i, 1), -w * center[j]),
+                                (unit(n, j, 1), -w * center[i]), ((0,) * n, w * center[i] * center[j])):
                 out[mono] = out.get(mono, Fraction(0)) + coeff
     return out
 
@@ -155,14 +155,6 @@ def _sqrt(q: Fraction) -> Fraction | None:
         return None
     a, b = isqrt(q.numerator), isqrt(q.denominator)
     return Fraction(a, b) if a * a == q.numerator and b * b == q.denominator else None
-
-
-def _add(a: tuple[int, ...], b: tuple[int, ...]) -> tuple[int, ...]:
-    return tuple(x + y for x, y in zip(a, b))
-
-
-def _unit(nvars: int, i: int, power: int = 1) -> tuple[int, ...]:
-    return tuple(power if j == i else 0 for j in range(nvars))
 
 
 def _frozen(rows) -> tuple[tuple[Fraction, ...], ...]:

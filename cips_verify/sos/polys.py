@@ -11,7 +11,7 @@ from fractions import Fraction
 
 import sympy
 
-from .certificate import Terms, terms
+from .certificate import Matrix, Monomial, Terms, terms
 
 
 def rational(value: sympy.Expr) -> Fraction | None:
@@ -36,3 +36,32 @@ def to_terms(expr: sympy.Expr, symbols: tuple[sympy.Symbol, ...]) -> Terms | Non
 def to_expr(t: Terms, symbols: tuple[sympy.Symbol, ...]) -> sympy.Expr:
     return sympy.Add(*[sympy.Rational(c.numerator, c.denominator) * sympy.Mul(*[s**e for s, e in zip(symbols, m)])
                        for m, c in t])
+
+
+def unit(nvars: int, i: int, power: int = 1) -> Monomial:
+    return tuple(power if j == i else 0 for j in range(nvars))
+
+
+def add_monomials(a: Monomial, b: Monomial) -> Monomial:
+    return tuple(x + y for x, y in zip(a, b))
+
+
+def ball_premises(norm: str, weights: Matrix | None, nvars: int,
+                  first: int = 0) -> list[tuple[dict[Monomial, Fraction], tuple[int, ...]]]:
+    """The displacement ball over w = u / r (variables first, first + 1, ... of nvars) as
+    polynomials 1 - ..., each with the indices of the checker's displacement premises it stands
+    for: max, (r - u_i)(r + u_i) = r^2 (1 - w_i^2), premises 2i and 2i + 1; euclidean, sum and
+    weighted, r^2 - u'Wu = r^2 (1 - w'Ww), premise 0 (W the identity but for a weighted norm;
+    the sum ball lies inside the euclidean one, so a certificate over the latter covers it)."""
+    n = nvars - first
+    zero = (0,) * nvars
+    if norm == "max":
+        return [({zero: Fraction(1), unit(nvars, first + i, 2): Fraction(-1)}, (2 * i, 2 * i + 1)) for i in range(n)]
+    w = weights if norm == "weighted" else tuple(tuple(Fraction(int(i == j)) for j in range(n)) for i in range(n))
+    ball = {zero: Fraction(1)}
+    for i in range(n):
+        for j in range(n):
+            if w[i][j]:
+                m = add_monomials(unit(nvars, first + i), unit(nvars, first + j))
+                ball[m] = ball.get(m, Fraction(0)) - w[i][j]
+    return [(ball, (0,))]

@@ -24,6 +24,7 @@ import sympy
 
 from . import basis as bases
 from .certificate import Matrix, Monomial, Terms
+from .polys import add_monomials, ball_premises, unit
 from .symmetry import character, flip_group
 
 Poly = dict[Monomial, Fraction]
@@ -106,7 +107,7 @@ def compile_program(problem: ErosionProblem) -> Program:
         candidates = [m for m in bases.monomials(2 * n, half - 1) if sum(m[n:]) <= max(w_cap, 0) // 2]
         blocks = tuple(tuple(b) for b in bases.split(candidates, key))
         compiled.append(Premise(poly, indices, factor, blocks))
-        support |= {_add(_add(a, b), p) for blk in blocks for a in blk for b in blk for p in poly if key(a) == key(b)}
+        support |= {add_monomials(add_monomials(a, b), p) for blk in blocks for a in blk for b in blk for p in poly if key(a) == key(b)}
     q_monomials = tuple(m for m in bases.monomials(n, degree) if not any(character(m + (0,) * n, n, group)))
     q_monomials = tuple(m + (0,) * n for m in q_monomials)
     support |= set(q_monomials) | {(0,) * (2 * n)}
@@ -143,24 +144,9 @@ def _kappa(raw: Poly) -> Fraction:
 
 
 def _displacement(problem: ErosionProblem) -> list[tuple[Poly, tuple[int, ...]]]:
-    """The displacement ball in w, with the certificate's displacement premises it stands for.
-
-    max: (r - u_i)(r + u_i) = r^2 (1 - w_i^2), premises 2i and 2i + 1 of the displacement list;
-    euclidean, sum and weighted: r^2 - u'Wu = r^2 (1 - w'Ww), premise 0.
-    """
-    n = problem.n
-    zero = (0,) * (2 * n)
-    if problem.norm == "max":
-        return [({zero: Fraction(1), unit(2 * n, n + i, 2): Fraction(-1)}, (2 * i, 2 * i + 1)) for i in range(n)]
-    weights = problem.weights if problem.norm == "weighted" else tuple(
-        tuple(Fraction(int(i == j)) for j in range(n)) for i in range(n))
-    ball: Poly = {zero: Fraction(1)}
-    for i in range(n):
-        for j in range(n):
-            if weights[i][j]:
-                m = _add(unit(2 * n, n + i, 1), unit(2 * n, n + j, 1))
-                ball[m] = ball.get(m, Fraction(0)) - weights[i][j]
-    return [(ball, (0,))]
+    """The displacement ball in w (the last n of the 2n variables), with the certificate's
+    displacement premises it stands for (`polys.ball_premises`)."""
+    return ball_premises(problem.norm, problem.weights, 2 * problem.n, problem.n)
 
 
 def _moment(exponents: tuple[int, ...]) -> Fraction:
@@ -168,11 +154,3 @@ def _moment(exponents: tuple[int, ...]) -> Fraction:
     for e in exponents:
         out *= Fraction(2, e + 1) if e % 2 == 0 else 0
     return out
-
-
-def unit(nvars: int, i: int, power: int) -> Monomial:
-    return tuple(power if j == i else 0 for j in range(nvars))
-
-
-def _add(a: Monomial, b: Monomial) -> Monomial:
-    return tuple(x + y for x, y in zip(a, b))

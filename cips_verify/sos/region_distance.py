@@ -28,7 +28,8 @@ import sympy
 
 from .basis import monomials
 from .certificate import Block, Certificate, ErosionClaim, Multiplier, Terms
-from .distance import (BACK_OFF, Inside, Outside, Space, ball_premises, decimal, dyadic, gram_sdp, power_of_two, project,
+from . import polys
+from .distance import (BACK_OFF, Inside, Outside, Space, decimal, dyadic, gram_sdp, power_of_two, project,
                        rounded, substituted, value)
 from .nearest import estimate, evaluator, local, norm_of
 from .verify import failure
@@ -143,7 +144,7 @@ def contained(p: Terms, region: tuple[Terms, ...], space: Space, box, radius: Fr
     kappa = power_of_two(max(abs(c) for c in target.values()))
     top = max([degree, *(sum(m) for m in target)] + [sum(m) for r in premises for m in r])
     top += top % 2
-    balls = [({(0,) * n + m: c for m, c in poly.items()}, indices) for poly, indices in ball_premises(space, n)]
+    balls = polys.ball_premises(space.norm, space.weights, 2 * n, n)  # over (y, w): the w part
     programs = [(poly, (k,), monomials(2 * n, (top - max(sum(m) for m in poly)) // 2)) for k, poly in enumerate(premises)]
     programs += [(poly, tuple(len(region) + i for i in indices), monomials(2 * n, top // 2 - 1)) for poly, indices in balls]
     sigma_basis = monomials(2 * n, top // 2)
