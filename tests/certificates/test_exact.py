@@ -40,6 +40,7 @@ def test_exact_certificates_re_verify(pair, tmp_path, name):
     assert outcome.certified == len(embedded)  # each re-verified by its own exact check
 
 
+@pytest.mark.slow
 def test_every_committed_exact_certificate_passes_the_exact_check_and_covers_its_query():
     seen = 0
     for path in sorted((ROOT / "certificates").glob("*.json")):

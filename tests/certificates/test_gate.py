@@ -42,6 +42,7 @@ def test_fail_on_refuted_lets_unknown_pass_but_not_refutations(saddle):
     assert both.returncode == 1
 
 
+@pytest.mark.slow
 def test_fail_on_refuted_turns_unknown_junit_errors_into_skips(saddle, tmp_path):
     strict, lenient = tmp_path / "strict.xml", tmp_path / "lenient.xml"
     cli("check", str(saddle), "--format", "junit", "-o", str(strict))
@@ -107,12 +108,14 @@ def test_jobs_2_gives_the_results_of_jobs_1(tmp_path):
         assert path.read_bytes() == (two / path.name).read_bytes()
 
 
+@pytest.mark.slow
 def test_text_output_of_jobs_2_is_in_input_order():
     done = cli("check", "specs/v2v_platoon.yaml", "specs/box_max_norm.yaml", "--jobs", "2", "--no-timings")
     headers = [line for line in done.stdout.splitlines() if line.startswith("specs/")]
     assert headers == ["specs/v2v_platoon.yaml: v2v-platoon", "specs/box_max_norm.yaml: box-max-norm"]
 
 
+@pytest.mark.slow
 def test_progress_goes_to_stderr_only_when_asked():
     quiet = cli("check", "specs/v2v_platoon.yaml", "--format", "json")
     loud = cli("check", "specs/v2v_platoon.yaml", "--format", "json", "--progress")

@@ -24,7 +24,7 @@ import pytest
 from cips_verify.export import rust_printer
 
 from .boundary import Judge, sample
-from .conftest import PROVED, ROOT
+from .conftest import PER_SPEC, PROVED, ROOT
 
 GOLDEN = ROOT / "tests" / "golden" / "rust"
 REALS = ("double", "float")
@@ -33,7 +33,7 @@ RESULT = re.compile(r"test result: ok\. (\d+) passed; 0 failed")
 
 
 @pytest.mark.parametrize("real", REALS)
-@pytest.mark.parametrize("name", PROVED)
+@pytest.mark.parametrize("name", PER_SPEC)
 def test_crate_matches_its_golden_files(name, real, plan_of):
     for filename, text in rust_printer.files(plan_of(name, real)).items():
         path = GOLDEN / real / name / filename
