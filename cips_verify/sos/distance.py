@@ -32,7 +32,7 @@ import sympy
 
 from .basis import monomials
 from . import polys
-from .polys import add_monomials
+from .polys import add_monomials, power_of_two
 from .blocks import BlockSdp, solve_blocks
 from .certificate import Block, Certificate, ErosionClaim, Matrix, Monomial, Multiplier, Terms, terms
 from .nearest import Estimate, estimate
@@ -324,12 +324,3 @@ def decimal(x: float, up: bool) -> Fraction:
 
 def dyadic(v: float) -> Fraction:
     return Fraction(round(float(v) * GRID), GRID)
-
-
-def power_of_two(biggest: Fraction) -> Fraction:
-    k = Fraction(1)
-    while k < biggest:
-        k *= 2
-    while k / 2 >= biggest:
-        k /= 2
-    return k

@@ -65,3 +65,13 @@ def ball_premises(norm: str, weights: Matrix | None, nvars: int,
                 m = add_monomials(unit(nvars, first + i), unit(nvars, first + j))
                 ball[m] = ball.get(m, Fraction(0)) - w[i][j]
     return [(ball, (0,))]
+
+
+def power_of_two(biggest: Fraction) -> Fraction:
+    """The least power of two at least `biggest`: a scale that keeps a program's numbers exact."""
+    k = Fraction(1)
+    while k < biggest:
+        k *= 2
+    while k / 2 >= biggest:
+        k /= 2
+    return k

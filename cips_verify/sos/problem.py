@@ -24,7 +24,7 @@ import sympy
 
 from . import basis as bases
 from .certificate import Matrix, Monomial, Terms
-from .polys import add_monomials, ball_premises, unit
+from .polys import add_monomials, ball_premises, power_of_two, unit
 from .symmetry import character, flip_group
 
 Poly = dict[Monomial, Fraction]
@@ -134,13 +134,7 @@ def _raw(problem: ErosionProblem) -> Poly:
 
 def _kappa(raw: Poly) -> Fraction:
     """The least power of two at least the largest coefficient: the target's coefficients <= 1."""
-    biggest = max(abs(c) for c in raw.values())
-    k = Fraction(1)
-    while k < biggest:
-        k *= 2
-    while k / 2 >= biggest:
-        k /= 2
-    return k
+    return power_of_two(max(abs(c) for c in raw.values()))
 
 
 def _displacement(problem: ErosionProblem) -> list[tuple[Poly, tuple[int, ...]]]:

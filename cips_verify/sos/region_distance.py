@@ -29,7 +29,8 @@ import sympy
 from .basis import monomials
 from .certificate import Block, Certificate, ErosionClaim, Multiplier, Terms
 from . import polys
-from .distance import (BACK_OFF, Inside, Outside, Space, decimal, dyadic, gram_sdp, power_of_two, project,
+from .polys import power_of_two
+from .distance import (BACK_OFF, Inside, Outside, Space, decimal, dyadic, gram_sdp, project,
                        rounded, substituted, value)
 from .nearest import estimate, evaluator, local, norm_of
 from .verify import failure
