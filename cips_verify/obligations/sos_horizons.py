@@ -9,15 +9,19 @@ witness u with |u| <= rho and g(reset + u) < 0 (for the inner set: q < 0, or a p
 of its box faces). Constraints with an exact rule keep their z3 queries (`queries.reach`).
 
 From a reset set the certificate's region is the set and the witness a pair (a reset of the
-set, a drift from it); in 2-D under a quadratic norm tau* is exact (`sos.lagrange`) and its 1e-13
-bracket goes to nlsat, as does any radius that falls past a certificate in 2-D.
+set, a drift from it); in 1-D (the nearest root of g) and in 2-D under a quadratic norm
+(`sos.lagrange`) tau* is exact and its 1e-13 bracket goes to nlsat, as does any radius that
+falls past a certificate in 1-D or 2-D: a tau* exactly on the sample grid (the quartic
+[-2, -1] u [1, 2] from 1.5 at 0.1 per second: tau* = 5 s) is then decided, the request landing
+at tau* itself still in the closed A.
 
 Otherwise tau* is a certified bracket [tau_lo, tau_hi], not an exact value; the trigger uses tau_lo
 (`quantities.derive`), so "its sample takes effect in time" rests on the lower end and "the next
 sample is too late" on the upper one: when the next sample falls inside the bracket the trigger
-is unknown, never guessed. tau_dt is the first sample at which the worst case can leave the SOS
-robust set, the runtime's own trigger region; a reset outside that under-approximation refutes
-nothing (ERRATA E6, `refutation`).
+is unknown, never guessed (nlsat's unsat there says the lower end understated tau*: `_open`).
+tau_dt is the first sample at which the worst case can leave the SOS robust set, the runtime's
+own trigger region; a reset outside that under-approximation refutes nothing (ERRATA E6,
+`refutation`).
 """
 
 from __future__ import annotations
@@ -147,7 +151,9 @@ def outside(ctx: Context, index: int, robust: bool, radius: sympy.Expr, name: st
     ok = member is not False and value < 0 and truth(model.norm.within(u, bound)) is True
     where = "" if found.reset is None else f"from the reset ({', '.join(show(v) for v in start)}) of the set, "
     text = f"{where}u = ({', '.join(show(v) for v in u)}), |u| <= {show(bound)}: {show(value)} < 0 at the reset + u"
-    return decided(query, "sat" if ok else "unknown", "exact witness (rational arithmetic)", 0.0, text)
+    return decided(query, "sat" if ok else "unknown", "exact witness (rational arithmetic)", 0.0, text,
+                   exit_witness=((tuple(str(v) for v in u), None if found.reset is None else tuple(str(v) for v in start))
+                         if ok else None))
 
 
 def _beyond_face(ctx: Context, index: int, radius: sympy.Expr, name: str) -> Sent:
@@ -172,7 +178,8 @@ def _beyond_face(ctx: Context, index: int, radius: sympy.Expr, name: str) -> Sen
         point = tuple(a + b for a, b in zip(model.reset_point, u))
         if face.subs(dict(zip(model.symbols, point))) < 0:
             return decided(query, "sat", "exact witness (rational arithmetic)", 0.0,
-                           f"u = ({', '.join(show(v) for v in u)}) crosses the box face {face} >= 0")
+                           f"u = ({', '.join(show(v) for v in u)}) crosses the box face {face} >= 0",
+                           exit_witness=(tuple(str(v) for v in u), None))
     return decided(query, "unknown", "none", 0.0, "no box face within the radius")
 
 
@@ -318,7 +325,8 @@ def check_trigger(ctx: Context, meta: Meta) -> Result:
     if q.trigger_time is None:
         return result(meta, None, Verdict.UNKNOWN, "no certified horizon: " + "; ".join(q.notes or ("not found",)))
     dt, b = model.sample_period, q.tau_star.piece
-    if sign(q.trigger_time) == -1 and _bracket_only(ctx, b):  # not refused (`check.require_feasible`): only the bracket's lower end is too short
+    if sign(q.trigger_time) == -1 and _bracket_only(ctx, b):
+        # not refused by `check.require_feasible`: only the bracket's lower end is below L_reg
         c = q.tau_star.crossing
         return result(meta, None, Verdict.UNKNOWN,
                       f"tau* in {_shown(c)} s: its certified lower end is below L_reg = {show(model.effective_latency)} s "

@@ -9,6 +9,10 @@ halfspaces, whose distances are exact (slack / |e_i|_*). w is inverted exactly w
 
     tau_lo = w^-1(rho_lo) <= tau <= w^-1(rho_hi) = tau_hi.
 
+In 1-D and in 2-D under a quadratic norm the distance is also found exactly where it is the
+one candidate in the bracket (`_exact`); the exit time is then exact, and its 1e-13 bracket
+is proved by nlsat in the obligations, not taken from here.
+
 The lower ends are the ones safety uses (`quantities`: tau* = tau_lo for the trigger and the
 export); the obligations (`obligations/sos_horizons.py`) re-check each end against its evidence.
 """
