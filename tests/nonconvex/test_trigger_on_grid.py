@@ -87,6 +87,18 @@ def test_the_trigger_is_the_one_derived_by_hand(run_check, x, tau, trigger, samp
     assert not worst_case_in_a(x0, sample + 2 * dt)  # ... and the next sample's lands too late
 
 
+def test_next_sample_on_the_grid_is_the_one_derived_by_hand(run_check):
+    # takes_effect next_sample, L_reg = 0.15: trigger = floor(5 / 0.1) * 0.1 - 0.15 = 4.85 s; the
+    # request at 4.8 s completes at 4.95 s and takes effect at the sample 5 s = tau* (in A); one
+    # at 4.9 s completes at 5.05 s and takes effect at 5.1 s, when 1.5 - 0.51 = 0.99 is outside
+    text = QUARTIC.format(x="1.5").replace("latency: 0.1}", "latency: 0.15, takes_effect: next_sample}")
+    report = run_check(text, timeout_s=60.0)
+    trigger = {r.id: r for r in report.results}["horizon.trigger"]
+    assert (report.quantities.trigger_time, report.quantities.trigger_sample) == (Q(485, 100), Q(48, 10))
+    assert trigger.verdict is Verdict.PROVED, trigger.summary
+    assert worst_case_in_a(Q(3, 2), Q(5)) and not worst_case_in_a(Q(3, 2), Q(51, 10))
+
+
 def test_on_the_grid_the_bracket_alone_gives_unknown_never_proved_or_error(backend):
     model, q = model_and_quantities("1.5")
     q = bracketed(model, q)
