@@ -21,7 +21,8 @@ the spec file (for its hash), z3 and cvc5.
          "location": {"line", "column"} | null,
          "witness": {"query": i, "values": {"x": "111/20", ...}} | null,
          "queries": [{"name", "expect", "status", "engine", "reason", "smt2",
-                      "certificate": {...} (exact SOS certificate, when one decided it)}]}
+                      "certificate": {...} (exact SOS certificate, when one decided it),
+                      "exit": {"u": ["1/2", ...], "from": [...] | null} (an exact exit witness, SOS horizons)}]}
       ]
     }
 

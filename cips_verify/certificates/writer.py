@@ -75,7 +75,9 @@ def _quantities(report: Report) -> dict:
 def obligation(r: Result, report: Report) -> dict:
     queries = [
         {"name": s.name, "expect": s.expect, "status": s.status, "engine": s.engine, "reason": s.reason, "smt2": s.smt2,
-         **({"certificate": json.loads(s.certificate)} if s.certificate else {})}
+         **({"certificate": json.loads(s.certificate)} if s.certificate else {}),
+         **({"exit": {"u": list(s.exit_witness[0]), "from": None if s.exit_witness[1] is None else list(s.exit_witness[1])}}
+            if s.exit_witness else {})}
         for s in r.sent
     ]
     return {

@@ -47,6 +47,8 @@ class Sent:
     smt2: str
     reason: str = ""
     certificate: str = ""  # JSON of the exact certificate that decided it without a solver (sos.certificate)
+    exit_witness: tuple[tuple[str, ...], tuple[str, ...] | None] | None = None  # an exact exit (u, the reset of the set it
+    # starts from or None for the reset point), exact strings: the kernel's upper end of an SOS horizon (`brackets`)
 
 
 @dataclass(frozen=True, slots=True)
@@ -121,11 +123,13 @@ def sent(query: Query, answer: Answer) -> Sent:
     return Sent(query.name, query.expect, answer.status, answer.engine, answer.seconds, answer.smt2, answer.reason)
 
 
-def decided(query: Query, status: str, engine: str, seconds: float, reason: str = "", certificate: str = "") -> Sent:
+def decided(query: Query, status: str, engine: str, seconds: float, reason: str = "", certificate: str = "",
+            exit_witness: tuple[tuple[str, ...], tuple[str, ...] | None] | None = None) -> Sent:
     """`query` decided without a solver (an exact certificate, witness or comparison), recorded
     as a solver's answer is: with the SMT-LIB2 text a backend would have been sent. Raises
     SolverError for a formula that has no such text (evidence must name what it decides)."""
-    return Sent(query.name, query.expect, status, engine, seconds, smt2(query.formula, query.variables), reason, certificate)
+    return Sent(query.name, query.expect, status, engine, seconds, smt2(query.formula, query.variables), reason, certificate,
+                exit_witness)
 
 
 def discharge(backend: Backend, queries: list[Query], budget: Budget | float) -> Outcome:

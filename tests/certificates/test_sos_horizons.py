@@ -81,6 +81,8 @@ def test_an_exit_moved_inside_a_is_no_evidence(pair, fresh, tmp_path):
     forged = copy.deepcopy(fresh["peanut_3d"])
     for q in (q for o in forged["obligations"] for q in o["queries"]):
         q["reason"] = re.sub(r"u = \((?:[^()]|\([^()]*\))*\)", "u = (0, 0, 0)", q["reason"])
+        if "exit" in q:  # the structured exit the kernel reads first
+            q["exit"]["u"] = ["0"] * len(q["exit"]["u"])
     outcome = _recheck(pair, forged, tmp_path)
     assert outcome.code != recheck.OK, outcome.findings
     assert "horizon.continuous" not in outcome.rederived
