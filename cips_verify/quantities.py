@@ -17,6 +17,7 @@ from .horizon import (INFINITE, Crossing, InexactDistance, Row, exact_sign, firs
 from .model import Model, Piece
 from .model import erosion
 from .model.shapes import Halfspace
+from . import reset_horizons
 from .errors import SpecError
 from .numbers import show
 from .spec.types import S
@@ -80,8 +81,11 @@ def _horizon(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing | Undet
     distance from the reset to the points of the domain outside the set (ERRATA semantics:
     interior and boundary are relative to the space).
     """
-    if model.reset_point is None:
-        return Undetermined("horizons from a reset set are not computed")
+    if model.reset_point is None:  # the worst reset of the set (issue 12)
+        try:
+            return reset_horizons.exit_time(model, piece, offset)
+        except InexactDistance as why:
+            return Undetermined(f"the horizon of '{piece.constraint.text}' from the reset set: {why}")
     if model.domain and isinstance(piece.shape, Halfspace):
         try:
             return _domain_horizon(model, piece, offset)

@@ -16,9 +16,13 @@ Each bracket checks a quantity we derived: a solver answer against it is our bug
 
 from __future__ import annotations
 
+import dataclasses
+
 import sympy
 
+from .. import reset_horizons
 from ..backends.base import Query
+from ..model import Model
 from ..numbers import show
 from ..quantities import takes_effect, trigger_rule
 from ..spec.types import S
@@ -36,13 +40,6 @@ TRAJECTORY = Meta("horizon.trajectory", "first exit of the trajectory from A", "
 COMPOSITION = Meta("composition.binding", "composite horizon is the minimum, binding constraint named", "Thm 4.10 (1)", "E5", "thm-4.10.1")
 
 
-def _no_point(meta: Meta, ctx: Context) -> Result | None:
-    if ctx.model.reset_point is None:
-        return result(meta, None, Verdict.UNKNOWN, "horizons from a reset set are not computed yet; give a reset point",
-                      location=ctx.model.spec.reset.location)
-    return None
-
-
 Checked = tuple[Query, Sent | None]  # a query, and its exact decision where a rule gives one
 
 
@@ -51,8 +48,18 @@ def _from_reset(ctx: Context, within: sympy.Expr, outside: tuple[sympy.Expr, ...
     a ball of the norm inside a halfspace, a ball or a convex constraint under a polyhedral
     norm is a comparison of exact numbers, where nlsat can time out from 3-D)."""
     model = ctx.model
-    query = reach(model, model.reset_point, within, outside, name, expect)
-    return query, reach_ruled(model, query, model.reset_point, within, outside)
+    query = _reach(model, within, outside, name, expect)
+    return query, None if model.reset_point is None else reach_ruled(model, query, model.reset_point, within, outside)
+
+
+def _reach(model: Model, within: sympy.Expr, outside: tuple[sympy.Expr, ...], name: str, expect: str) -> Query:
+    """`reach` from the reset point, or from a free point of the reset set (its constraints in
+    the query, the start among the variables: a model is a pair (reset in S, drift), issue 12)."""
+    if model.reset_point is not None:
+        return reach(model, model.reset_point, within, outside, name, expect)
+    found = reach(model, model.symbols, within, outside, name, expect)
+    return Query(found.name, sympy.And(reset_horizons.membership(model), found.formula), expect,
+                 (*model.symbols, *found.variables))
 
 
 def _bracket_queries(ctx: Context, lo: sympy.Expr, hi: sympy.Expr | None, binding: int | None,
@@ -69,11 +76,11 @@ def _bracket_queries(ctx: Context, lo: sympy.Expr, hi: sympy.Expr | None, bindin
 
 def _never(ctx: Context, region_of) -> list[Checked]:
     """For an infinite horizon: no drift ever leaves (UNSAT for every s >= 0)."""
-    model, x0 = ctx.model, ctx.model.reset_point
+    model = ctx.model
     t = sympy.Symbol("t", real=True)
     out = []
     for p in model.pieces:
-        q = reach(model, x0, p.modulus(t), region_of(p), f"admissible[{p.index}] holds for all s >= 0", "unsat")
+        q = _reach(model, p.modulus(t), region_of(p), f"admissible[{p.index}] holds for all s >= 0", "unsat")
         out.append((Query(q.name, sympy.And(t >= 0, q.formula), "unsat", (*q.variables, t)), None))
     return out
 
@@ -85,10 +92,26 @@ def _admissible(p):
 def _settle(ctx: Context, checked: list[Checked]) -> Outcome:
     """Exact decisions first, the solver for the rest, as one outcome."""
     exact = [s for _, s in checked if s is not None]
-    outcome = discharge(ctx.backend, [q for q, s in checked if s is None], ctx.timeout_s)
+    asked = [q for q, s in checked if s is None]
+    outcome = discharge(ctx.backend, asked, ctx.timeout_s)
+    if ctx.model.reset_point is None:
+        _confirm(asked, outcome)
     outcome.sent[:0] = exact
     outcome.seconds += sum(s.seconds for s in exact)
     return outcome
+
+
+def _confirm(asked: list[Query], outcome: Outcome) -> None:
+    """From a reset set a SAT model is a pair (reset in S, drift) that leaves: re-checked exactly
+    against the query (`refutation.decide`) before it counts; one that fails makes the outcome
+    unknown, with the reason (issue 12)."""
+    for query, answer in zip(asked, outcome.answers):
+        if query.expect != "sat" or answer.status != "sat":
+            continue
+        decision = decide(query.formula, model_values(answer, query.variables))
+        if decision.witness is None and outcome.verdict is Verdict.PROVED:
+            outcome.verdict = Verdict.UNKNOWN
+            outcome.failed = (query, dataclasses.replace(answer, status="unknown", reason=decision.reason))
 
 
 def _outcome_result(meta, ctx, checked: list[Checked], proved_text, failed_text, location=None) -> Result:
@@ -109,8 +132,6 @@ def _outcome_result(meta, ctx, checked: list[Checked], proved_text, failed_text,
 def check_continuous(ctx: Context) -> Result:
     if sos_horizons.applies(ctx):  # a constraint without an exact rule: SOS evidence (issue 12)
         return sos_horizons.check_continuous(ctx, CONTINUOUS)
-    if (missing := _no_point(CONTINUOUS, ctx)) is not None:
-        return missing
     binding = ctx.quantities.tau_star
     if binding is None:
         return result(CONTINUOUS, None, Verdict.UNKNOWN, _unknown_why(ctx.quantities))
@@ -127,8 +148,6 @@ def check_continuous(ctx: Context) -> Result:
 def check_sampled(ctx: Context) -> Result:
     if sos_horizons.applies(ctx):  # a constraint without an exact rule: SOS evidence (issue 12)
         return sos_horizons.check_sampled(ctx, SAMPLED)
-    if (missing := _no_point(SAMPLED, ctx)) is not None:
-        return missing
     q, model = ctx.quantities, ctx.model
     if q.tau_robust is None or q.robust_region is None:
         return result(SAMPLED, None, Verdict.UNKNOWN, "no exact robust region" if q.robust_region is None else _unknown_why(q))
@@ -181,8 +200,6 @@ def check_trigger(ctx: Context) -> Result:
     effect one sample later, when the worst case can be outside A."""
     if sos_horizons.applies(ctx):  # a constraint without an exact rule: SOS evidence (issue 12)
         return sos_horizons.check_trigger(ctx, TRIGGER)
-    if (missing := _no_point(TRIGGER, ctx)) is not None:
-        return missing
     q, model = ctx.quantities, ctx.model
     if q.trigger_time is None:
         kind = "no finite horizon, so no request is ever needed" if q.tau_star is not None else _unknown_why(q)
@@ -197,8 +214,8 @@ def check_trigger(ctx: Context) -> Result:
                 for p in model.pieces]
 
     def late(lands, what):
-        return (reach(model, model.reset_point, b.modulus(lands), (b.expr,),
-                      f"a request at {what} takes effect at {show(lands)} s, too late", "sat"), None)
+        return (_reach(model, b.modulus(lands), (b.expr,),
+                       f"a request at {what} takes effect at {show(lands)} s, too late", "sat"), None)
 
     queries = safe(q.trigger_sample, f"{show(q.trigger_sample)} s")
     queries.append(late(takes_effect(model, q.trigger_sample + dt), f"the next sample {show(q.trigger_sample + dt)} s"))
@@ -242,8 +259,6 @@ def check_composition(ctx: Context) -> Result | None:
     model, q = ctx.model, ctx.quantities
     if model.shared_drift or len(model.pieces) < 2:
         return None
-    if (missing := _no_point(COMPOSITION, ctx)) is not None:
-        return missing
     if any(c is None for c in q.tau_pieces):
         return result(COMPOSITION, None, Verdict.UNKNOWN, "a constraint's horizon is not known exactly")
     queries, parts = [], []

@@ -1,0 +1,159 @@
+"""Horizons from a reset SET for the exact shapes (issue 12): the worst reset decides.
+
+With a reset set S every point of S may be the state a regeneration leaves, so each horizon is
+the minimum over S of the point's horizon (Def 3.4 taken over the set): tau*(S) = min over x in
+S of tau*(x), and the same for the exit from the robust region behind tau_dt. Where S is a
+polyhedron (every reset constraint linear) the minimum is exact:
+
+  - a constraint whose erosion is linear in x (a halfspace g = a.x + b, both faces of a slab):
+    the eroded slack is g(x) - r|a|_*, so the worst reset is the one of least g, an exact linear
+    program over S (`horizon.linear_program`); unbounded below means a reset outside A (0);
+  - a ball of the norm, or any ellipsoid with a vertex rule (concave eroded constraints): a
+    concave function attains its minimum over a polytope at a vertex, so the worst reset is a
+    vertex of S, each vertex's horizon exact as for a point (an unbounded S is not inside a
+    bounded ball: some reset is outside A, horizon 0);
+  - the complement of a ball of the space's quadratic norm: the worst reset is the one nearest
+    the centre, min over S of |x - c|, a quadratic program solved exactly by active sets
+    (`horizon.polyhedron_distance`).
+
+Everything else raises `InexactDistance` with the reason (a non-linear reset constraint, a slab
+complement, a domain, irrational LP data); the caller reports the horizon unknown. The numbers
+here are the quantities the obligations then prove with the reset a free point of S.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+
+import sympy
+
+from .horizon import (INFINITE, MAX_BASES, Crossing, InexactDistance, Row, exact_sign, first_crossing,
+                      linear_program, polyhedron_distance)
+from .model import Model, Piece
+from .model.shapes import Ellipsoid
+from .spec.types import S
+
+
+def reset_rows(model: Model) -> list[Row]:
+    """The reset set as rows normal . x + offset >= 0 (an equality as two rows); raises when a
+    constraint is not linear, since only a polyhedral set has an exact worst reset here."""
+    rows: list[Row] = []
+    for c in model.reset_set:
+        poly = sympy.Poly(c.expr, *model.symbols)
+        if poly.total_degree() > 1:
+            raise InexactDistance(f"the reset constraint '{c.text}' is not linear, so the worst reset is not computed exactly")
+        row = (tuple(poly.coeff_monomial(x) for x in model.symbols), poly.coeff_monomial(1))
+        rows.append(row)
+        if c.relation == "==":
+            rows.append((tuple(-a for a in row[0]), -row[1]))
+    return rows
+
+
+def membership(model: Model) -> sympy.Boolean:
+    """x in S as a formula over the coordinates: the horizon queries start from a free point of
+    the set, so a model of one is a pair (a reset in S, a drift from it)."""
+    return sympy.And(*[c.expr >= 0 if c.relation == ">=" else sympy.Eq(c.expr, 0) for c in model.reset_set])
+
+
+def exit_time(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing:
+    """min over x in S of inf{s : B(x, offset + w(s)) leaves piece}: with offset 0 the worst
+    reset's exit time from the constraint, with offset r_i its exit from the robust region.
+
+    A reset strictly outside the robust region already (offset > 0) is refused rather than
+    given horizon 0: tau_dt would then be the reset's own sample, which regeneration.axiom
+    decides with its own witness."""
+    if model.domain:
+        raise InexactDistance("the worst reset of a reset set inside a domain is not computed exactly")
+    rows = reset_rows(model)
+    if linear_program((0,) * len(model.symbols), rows)[0] == "infeasible":
+        raise InexactDistance("the reset set is empty")
+    eroded = piece.eroded(offset + piece.modulus(S))
+    if eroded is None:
+        raise InexactDistance(f"'{piece.constraint.text}' has no exact erosion rule")
+    linear = [_linear_part(model, e) for e in eroded]
+    if all(part is not None for part in linear):
+        slacks = [_least(rows, normal) + rest for normal, rest in linear]
+    elif _concave(piece):
+        slacks = _at_vertices(model, rows, eroded)
+    elif isinstance(piece.shape, Ellipsoid) and model.norm.is_quadratic and len(eroded) == 1:
+        slacks = [_outside_ball(model, piece.shape, rows, offset + piece.modulus(S))]
+    else:
+        raise InexactDistance(f"the worst reset of the set for '{piece.constraint.text}' (a slab complement or a "
+                              "shape without a convex rule) is not computed exactly")
+    found = _earliest(slacks)
+    if offset != 0 and found.exact == 0 and any(exact_sign(sympy.expand(f.subs(S, 0))) < 0 for f in slacks):
+        raise InexactDistance("a point of the reset set is outside the robust region (see regeneration.axiom)")
+    return found
+
+
+def _linear_part(model: Model, e: sympy.Expr) -> tuple[tuple[sympy.Expr, ...], sympy.Expr] | None:
+    """e = normal . x + rest(s) with a constant normal, or None when e is not of that form."""
+    if not e.is_polynomial(*model.symbols):
+        return None
+    poly = sympy.Poly(e, *model.symbols)
+    normal = tuple(poly.coeff_monomial(x) for x in model.symbols)
+    if poly.total_degree() > 1 or any(a.has(S) for a in normal):
+        return None
+    return normal, poly.coeff_monomial(1)
+
+
+def _least(rows: list[Row], normal: tuple[sympy.Expr, ...]) -> sympy.Expr:
+    """min over S of normal . x, exactly; -oo when S is unbounded in that direction."""
+    status, value = linear_program(normal, rows)
+    return -sympy.oo if status == "unbounded" else value
+
+
+def _concave(piece: Piece) -> bool:
+    """The shapes whose eroded constraints are concave in x: a ball or an ellipsoid, inside (its
+    rule is (rho - r)^2 - k N(x - c) or, under a polyhedral norm, the moved vertices' slacks)."""
+    return isinstance(piece.shape, Ellipsoid) and piece.shape.inside
+
+
+def _at_vertices(model: Model, rows: list[Row], eroded: tuple[sympy.Expr, ...]) -> list[sympy.Expr]:
+    """The eroded slacks at every vertex of S (a concave function's minimum over a polytope);
+    an unbounded S has points outside any bounded constraint, so its slack is -oo."""
+    if not _bounded(rows, len(model.symbols)):
+        return [-sympy.oo]
+    return [sympy.expand(e.subs(dict(zip(model.symbols, v)))) for v in vertices(rows, len(model.symbols)) for e in eroded]
+
+
+def _bounded(rows: list[Row], n: int) -> bool:
+    return all(linear_program(tuple(sign * int(i == j) for j in range(n)), rows)[0] == "optimal"
+               for i in range(n) for sign in (1, -1))
+
+
+def vertices(rows: list[Row], n: int) -> list[tuple[sympy.Rational, ...]]:
+    """The vertices of the bounded polytope {rows}: every feasible solution of n independent
+    active rows, exactly (the finitely many candidates a convex maximum is among)."""
+    if math.comb(len(rows), n) > MAX_BASES:
+        raise InexactDistance(f"a reset set of {len(rows)} constraints in {n} unknowns has too many candidate vertices")
+    found: list[tuple[sympy.Rational, ...]] = []
+    for active in itertools.combinations(rows, n):
+        a = sympy.Matrix([list(normal) for normal, _ in active])
+        if a.det() == 0:
+            continue
+        point = tuple(a.LUsolve(sympy.Matrix([-offset for _, offset in active])))
+        if all(sum(c * p for c, p in zip(normal, point)) + offset >= 0 for normal, offset in rows) and point not in found:
+            found.append(point)
+    return found
+
+
+def _outside_ball(model: Model, shape: Ellipsoid, rows: list[Row], radius: sympy.Expr) -> sympy.Expr:
+    """The complement of the norm's ball |x - c| >= rho (k N(x - c) >= rho^2, N the norm's
+    square): the worst reset is the nearest to c, so the slack is dist(c, S) - (rho + radius)
+    measured in |.|_M = sqrt(k) |.| (the erosion rule's own scale)."""
+    k = shape.matrix[0, 0] / model.norm.matrix[0, 0]
+    nearest = polyhedron_distance(model.norm, shape.center, rows)
+    return sympy.expand(sympy.sqrt(k) * nearest - sympy.sqrt(shape.radius_squared) - sympy.sqrt(k) * radius)
+
+
+def _earliest(slacks: list[sympy.Expr]) -> Crossing:
+    """The first s at which one slack is negative (a -oo slack is negative at once)."""
+    if any(f == -sympy.oo for f in slacks):
+        return Crossing.at(sympy.Integer(0))
+    crossings = [first_crossing(f, S) for f in slacks]
+    if any(c is None for c in crossings):
+        raise InexactDistance("the worst reset's exit is outside the exact class (polynomials, sqrt(s), max, min, abs)")
+    finite = [c for c in crossings if not c.infinite]
+    return min(finite, key=lambda c: c.exact.evalf(60)) if finite else INFINITE
