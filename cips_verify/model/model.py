@@ -20,6 +20,39 @@ from .shapes import Shape
 R = sympy.Symbol("r", real=True)  # the symbolic erosion radius
 
 
+def _open(e: sympy.Expr) -> bool:
+    """Does `e` take both signs on the reals for a reason sympy's assumptions see at once?
+
+    True when some real symbol without a sign assumption occurs in `e` in one term only,
+    linearly, with a non-zero number as its coefficient (every halfspace, shifted or not). An
+    evaluating comparison of such an `e` with 0 cannot be decided, so sympy returns the
+    unevaluated comparison itself: building it unevaluated gives the same object without the
+    assumptions walk, which was most of a polygon's `check` (issue 13).
+    """
+    terms = e.as_coefficients_dict()
+    for term in terms:
+        if (term.is_Symbol and term.is_extended_real and term.is_extended_positive is None
+                and term.is_extended_negative is None
+                and not any(term in other.free_symbols for other in terms if other is not term)):
+            return True
+    return False
+
+
+def at_least(e: sympy.Expr) -> sympy.Boolean:
+    """`e >= 0`, the same object as sympy's evaluating comparison, built cheaply when `_open`."""
+    return sympy.GreaterThan(e, 0, evaluate=False) if _open(e) else e >= 0
+
+
+def above(e: sympy.Expr) -> sympy.Boolean:
+    """`e > 0`, the same object as sympy's evaluating comparison, built cheaply when `_open`."""
+    return sympy.StrictGreaterThan(e, 0, evaluate=False) if _open(e) else e > 0
+
+
+def below(e: sympy.Expr) -> sympy.Boolean:
+    """`e < 0`, the same object as sympy's evaluating comparison, built cheaply when `_open`."""
+    return sympy.StrictLessThan(e, 0, evaluate=False) if _open(e) else e < 0
+
+
 @dataclass(frozen=True, slots=True)
 class Piece:
     """One admissible constraint `expr >= 0` with everything needed to erode and bound it."""
@@ -44,7 +77,7 @@ class Piece:
         """The eroded constraints at a concrete radius, or None without an exact rule."""
         if isinstance(self.erosion, NotExact):
             return None
-        return tuple(e.subs(R, radius) for e in self.erosion.constraints)
+        return tuple(e.xreplace({R: radius}) for e in self.erosion.constraints)
 
 
 @dataclass(frozen=True, slots=True)
@@ -96,8 +129,10 @@ class Model:
 
     def in_domain(self, point: tuple[sympy.Expr, ...]) -> sympy.Boolean:
         subs = dict(zip(self.symbols, point))
-        return sympy.And(*[d.subs(subs) >= 0 for d in self.domain])
+        return sympy.And(*[at_least(d.subs(subs)) for d in self.domain])
 
     def in_admissible(self, point: tuple[sympy.Expr, ...]) -> sympy.Boolean:
+        if point == self.symbols:  # the common case: no substitution to make
+            return sympy.And(*[at_least(p.expr) for p in self.pieces])
         subs = dict(zip(self.symbols, point))
-        return sympy.And(*[p.expr.subs(subs) >= 0 for p in self.pieces])
+        return sympy.And(*[at_least(p.expr.subs(subs)) for p in self.pieces])

@@ -16,6 +16,7 @@ import sympy
 
 from ..backends.base import Query
 from ..model.erosion import NotExact
+from ..model.model import above
 from ..numbers import constraint_text, show
 from .base import Context, Meta, Result, Verdict, discharge, result
 from .refutation import Witness, absence, decide, refuted
@@ -94,7 +95,7 @@ def check_interior(ctx: Context) -> Result:
     outcome = None
     budget = ctx.budget()  # one budget for the interior point and the reset's probes
     if q.robust_region is not None:
-        strict = sympy.And(model.in_domain(x), *[e > 0 for e in q.robust_region])
+        strict = sympy.And(model.in_domain(x), *[above(e) for e in q.robust_region])
         constants = [e for p, r in zip(model.pieces, q.radii) for e in (p.eroded(r) or ()) if not e.free_symbols]
         query = Query("a point strictly inside every eroded constraint", sympy.And(strict, *[c > 0 for c in constants]), "sat", x)
         outcome = discharge(ctx.backend, [query], budget)

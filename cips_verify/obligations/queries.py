@@ -19,6 +19,7 @@ first, the solver only where no rule applies (issue 12).
 
 from __future__ import annotations
 
+import functools
 import itertools
 import time
 from dataclasses import dataclass
@@ -28,6 +29,8 @@ import sympy
 from ..backends.base import Query
 from ..errors import SolverError
 from ..model import Model, Piece
+from ..model.model import at_least, below
+from ..model.norms import Norm
 from ..model.shapes import Ellipsoid, Halfspace, Slab, classify
 from .base import Sent, decided
 from .refutation import sign
@@ -51,15 +54,24 @@ def shifted(model: Model, base: tuple[sympy.Expr, ...], u: tuple[sympy.Symbol, .
 def in_ball(model: Model, u: tuple[sympy.Symbol, ...], bound: sympy.Expr) -> sympy.Boolean:
     """|u| <= bound in the space's norm; the sum norm's ball as its facets s.u <= bound, s in
     {-1, 1}^n (FACET_DIMENSION), the same set as sum |u_i| <= bound without an ite per term."""
-    if model.norm.kind != "sum" or len(u) > FACET_DIMENSION:
-        return model.norm.within(u, bound)
+    return _ball(model.norm, u, bound)
+
+
+@functools.lru_cache(maxsize=4096)
+def _ball(norm: Norm, u: tuple[sympy.Symbol, ...], bound: sympy.Expr) -> sympy.Boolean:
+    """`in_ball`, built once per radius: every constraint's query from the reset at one instant
+    carries the same ball (issue 13)."""
+    if norm.kind != "sum" or len(u) > FACET_DIMENSION:
+        return norm.within(u, bound)
     return sympy.And(*[sum((s * c for s, c in zip(signs, u)), sympy.Integer(0)) <= bound
                        for signs in itertools.product((-1, 1), repeat=len(u))])
 
 
 def holds(exprs: tuple[sympy.Expr, ...], symbols, point) -> sympy.Boolean:
+    if tuple(point) == tuple(symbols):  # the region itself: nothing to substitute
+        return sympy.And(*[at_least(e) for e in exprs])
     subs = dict(zip(symbols, point))
-    return sympy.And(*[e.subs(subs) >= 0 for e in exprs])
+    return sympy.And(*[at_least(e.subs(subs)) for e in exprs])
 
 
 def escape(
@@ -88,9 +100,9 @@ def escape(
     radius = model.radius(piece)
     parts = [
         model.in_domain(x),
-        sympy.And(*[e >= 0 for e in region]),
+        sympy.And(*[at_least(e) for e in region]),
         model.in_domain(y),
-        piece.expr.subs(dict(zip(x, y))) < 0,
+        below(_moved(piece.expr, x, y)),
         sympy.Eq(DELTA, model.blind_time),
     ]
     if clearest is None:
@@ -116,13 +128,19 @@ def reach(
     """
     u = displacement(model)
     y = shifted(model, start, u)
-    subs = dict(zip(model.symbols, y))
     formula = sympy.And(
         model.norm.on_sphere(u, within) if full else in_ball(model, u, within),
         model.in_domain(y),
-        sympy.Or(*[e.subs(subs) < 0 for e in outside]),
+        sympy.Or(*[below(_moved(e, model.symbols, y)) for e in outside]),
     )
     return Query(name, formula, expect, u)
+
+
+@functools.lru_cache(maxsize=4096)
+def _moved(e: sympy.Expr, symbols: tuple[sympy.Symbol, ...], to: tuple[sympy.Expr, ...]) -> sympy.Expr:
+    """e at the point `to`: one substitution per constraint and point, however many instants
+    and obligations ask from there (the reset's brackets, the trigger, the composition)."""
+    return e.xreplace(dict(zip(symbols, to)))
 
 
 @dataclass(frozen=True, slots=True)
@@ -150,26 +168,47 @@ def premises(model: Model, g: sympy.Expr, centre: tuple[sympy.Expr, ...], radius
         ball B_r(centre) is the convex hull of the centre + r v_j, so g(centre + r v_j) >= 0
         for every j (the vertex rule).
     A ball inside R^n is inside the domain too, so the domain never weakens these.
+
+    The rule is read once per norm and constraint (`_rule`, at a symbolic centre and radius)
+    and instantiated here: the horizons ask it at several radii per constraint (issue 13).
     """
-    x = model.symbols
+    found = _rule(model.norm, g, model.symbols)
+    if found is None:
+        return None
+    subs = {_RADIUS: radius}
+    if tuple(centre) != model.symbols:
+        subs.update(zip(model.symbols, centre))
+    # one simultaneous pass over each condition's tree: the keys are symbols, so nothing
+    # but them is matched (subs' pattern search found the same, at several times the cost)
+    return Premises(tuple(c.xreplace(subs) for c in found.conditions), found.argument)
+
+
+# the radius while a rule is read: a Dummy, equal to no coordinate even one named r, and
+# substituted before any condition leaves `premises`
+_RADIUS = sympy.Dummy("r", real=True)
+
+
+@functools.lru_cache(maxsize=4096)
+def _rule(norm: Norm, g: sympy.Expr, x: tuple[sympy.Symbol, ...]) -> Premises | None:
+    """`premises` at the centre x (the coordinates themselves) and the radius `_RADIUS`."""
+    radius = _RADIUS
     if not g.is_polynomial(*x):  # a domain-relative erosion (Max/Min of pieces) has no rule here
         return None
     shape = classify(g, x)
-    subs = dict(zip(x, centre))
     if isinstance(shape, Halfspace):
         if not _same(g, _face(shape, x), x):
             return None
-        return Premises((g.subs(subs) - radius * model.norm.dual(shape.normal),), "Hoelder's inequality (the dual norm)")
+        return Premises((g - radius * norm.dual(shape.normal),), "Hoelder's inequality (the dual norm)")
     if isinstance(shape, Slab):
         faces = [_face(f, x) for f in shape.faces]
         scale = sympy.cancel(g / (faces[0] * faces[1]))
         if not scale.is_Rational or scale == 0 or (scale > 0) != shape.inside or not _same(g, scale * faces[0] * faces[1], x):
             return None
-        moves = [radius * model.norm.dual(f.normal) for f in shape.faces]
+        moves = [radius * norm.dual(f.normal) for f in shape.faces]
         if shape.inside:
-            return Premises(tuple(e.subs(subs) - m for e, m in zip(faces, moves)),
+            return Premises(tuple(e - m for e, m in zip(faces, moves)),
                             "Hoelder's inequality on both faces of the slab (g is a positive multiple of their product)")
-        return Premises((radius, -(faces[0].subs(subs) + moves[0]) * (faces[1].subs(subs) + moves[1])),
+        return Premises((radius, -(faces[0] + moves[0]) * (faces[1] + moves[1])),
                         "Hoelder's inequality on the normal: the ball's image is an interval of half-width r|a|_* that "
                         "misses the open slab (g is a negative multiple of the faces' product)")
     if not isinstance(shape, Ellipsoid):
@@ -180,18 +219,17 @@ def premises(model: Model, g: sympy.Expr, centre: tuple[sympy.Expr, ...], radius
     scale = sympy.cancel(g / base)
     if not scale.is_Rational or scale == 0 or not _same(g, scale * base, x):
         return None
-    norm = model.norm
     if norm.is_quadratic:
         k = shape.matrix[0, 0] / norm.matrix[0, 0]
         if (shape.matrix - k * norm.matrix).is_zero_matrix and k > 0:
             rho, grown = sympy.sqrt(shape.radius_squared), sympy.sqrt(k) * radius
-            gap = k * norm.quadratic(tuple(c - s for c, s in zip(centre, shape.center)))
+            gap = k * norm.quadratic(tuple(s - c for s, c in zip(x, shape.center)))
             if scale > 0:
                 return Premises((rho - grown, (rho - grown) ** 2 - gap), "the triangle inequality (a ball of the norm)")
             return Premises((radius, gap - (rho + grown) ** 2), "the triangle inequality (a ball complement of the norm)")
     vertices = norm.unit_ball_vertices()
     if scale > 0 and vertices is not None:
-        moved = [g.subs({s: c + radius * v for s, c, v in zip(x, centre, vertex)}, simultaneous=True) for vertex in vertices]
+        moved = [g.subs({s: s + radius * v for s, v in zip(x, vertex)}, simultaneous=True) for vertex in vertices]
         return Premises(tuple(moved), f"the vertex rule (the {norm.kind}-ball is the hull of its {len(vertices)} vertices, A convex)")
     return None
 
