@@ -14,10 +14,12 @@ polyhedron (every reset constraint linear) the minimum is exact:
     bounded ball: some reset is outside A, horizon 0);
   - the complement of a ball of the space's quadratic norm: the worst reset is the one nearest
     the centre, min over S of |x - c|, a quadratic program solved exactly by active sets
-    (`horizon.polyhedron_distance`).
+    (`horizon.polyhedron_distance`);
+  - the complement of a slab t1 < a.x < t2: two linear programs give the interval a.x(S), and
+    the worst reset is its end nearest the slab (S convex lies on one side or meets it).
 
-Everything else raises `InexactDistance` with the reason (a non-linear reset constraint, a slab
-complement, a domain, irrational LP data); the caller reports the horizon unknown. The numbers
+Everything else raises `InexactDistance` with the reason (a non-linear reset constraint, an
+ellipsoid without a rule, a domain, irrational LP data); the caller reports the horizon unknown. The numbers
 here are the quantities the obligations then prove with the reset a free point of S.
 """
 
@@ -31,7 +33,7 @@ import sympy
 from .horizon import (INFINITE, MAX_BASES, Crossing, InexactDistance, Row, exact_sign, first_crossing,
                       linear_program, polyhedron_distance)
 from .model import Model, Piece
-from .model.shapes import Ellipsoid
+from .model.shapes import Ellipsoid, Slab
 from .spec.types import S
 
 
@@ -78,11 +80,13 @@ def exit_time(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing:
         slacks = _at_vertices(model, rows, eroded)
     elif isinstance(piece.shape, Ellipsoid) and model.norm.is_quadratic and len(eroded) == 1:
         slacks = [_outside_ball(model, piece.shape, rows, offset + piece.modulus(S))]
+    elif isinstance(piece.shape, Slab):
+        slacks = [_outside_slab(model, piece.shape, rows, offset + piece.modulus(S))]
     else:
-        raise InexactDistance(f"the worst reset of the set for '{piece.constraint.text}' (a slab complement or a "
-                              "shape without a convex rule) is not computed exactly")
+        raise InexactDistance(f"the worst reset of the set for '{piece.constraint.text}' (a shape without a convex "
+                              "rule) is not computed exactly")
     found = _earliest(slacks)
-    if offset != 0 and found.exact == 0 and any(exact_sign(sympy.expand(f.subs(S, 0))) < 0 for f in slacks):
+    if offset != 0 and found.exact == 0 and any(f == -sympy.oo or exact_sign(sympy.expand(f.subs(S, 0))) < 0 for f in slacks):
         raise InexactDistance("a point of the reset set is outside the robust region (see regeneration.axiom)")
     return found
 
@@ -146,6 +150,21 @@ def _outside_ball(model: Model, shape: Ellipsoid, rows: list[Row], radius: sympy
     k = shape.matrix[0, 0] / model.norm.matrix[0, 0]
     nearest = polyhedron_distance(model.norm, shape.center, rows)
     return sympy.expand(sympy.sqrt(k) * nearest - sympy.sqrt(shape.radius_squared) - sympy.sqrt(k) * radius)
+
+
+def _outside_slab(model: Model, shape: Slab, rows: list[Row], radius: sympy.Expr) -> sympy.Expr:
+    """The closed complement of the open slab t1 < a.x < t2: the convex S has the interval
+    [t_lo, t_hi] of a.x; entirely below (t_hi <= t1) its worst reset is the one of t_hi, with the
+    gap t1 - t_hi to the open slab, entirely above its worst is t_lo, with t_lo - t2; otherwise S
+    meets the open slab, a reset outside A (slack -oo). The face moves by r|a|_* (Hoelder)."""
+    low, high = shape.faces  # a.x - t1 >= 0 and t2 - a.x >= 0
+    size = model.norm.dual(low.normal)
+    t_lo, t_hi = _least(rows, low.normal), -_least(rows, high.normal)
+    t1, t2 = -low.offset, high.offset
+    for gap in (t1 - t_hi, t_lo - t2):
+        if gap.is_finite and exact_sign(gap) >= 0:
+            return sympy.expand(gap - radius * size)
+    return -sympy.oo
 
 
 def _earliest(slacks: list[sympy.Expr]) -> Crossing:

@@ -11,7 +11,8 @@ Hand-derived cases (L = 1, dt = L_reg = 0.1, so r = 0.2 and tau* is a distance):
     square of half-width t around (-2, 2) leaves the disk when its corner (-2 - t, 2 + t) does:
     (3 + t)^2 + (2 + t)^2 = 25, t = 1 (the other vertices give 2.39 and 1.70).
   - outside the disk x^2 + y^2 >= 1, reset box [2, 3] x [0, 1]: the nearest reset is (2, 0),
-    tau* = 2 - 1 = 1.
+    tau* = 2 - 1 = 1; outside the slab -1 < x < 1 (x^2 >= 1) the same box's nearest end is
+    x = 2, tau* = 1, and [-5, -3] x [0, 1]'s is x = -3, tau* = 2.
   - a trigger claim 1e-9 past the true trigger 1.4 s (sum norm, tau* = 3/2) is refuted.
 A property compares the set's horizon with the minimum over the box's corners of each corner's
 own horizon (a point reset, the path every other test covers).
@@ -99,15 +100,25 @@ def test_disk_from_a_box_the_farthest_vertex(norm, tau, spec_text):
     assert same(q.tau_robust.crossing.exact, tau - sympy.Rational(1, 5))
 
 
-def test_disk_from_a_box_is_proved(run_check, spec_text):
-    report = run_check(spec_text(**TIMING, admissible=["(x - 1)**2 + y**2 <= 25"], reset=DISK_BOX), timeout_s=60)
+OUTSIDE_BOX = ["x >= 2", "x <= 3", "y >= 0", "y <= 1"]
+
+
+@pytest.mark.parametrize("admissible, reset, norm", [
+    ("(x - 1)**2 + y**2 <= 25", DISK_BOX, "euclidean"),
+    ("(x - 1)**2 + y**2 <= 25", DISK_BOX, "max"),
+    ("x**2 + y**2 >= 1", OUTSIDE_BOX, "euclidean"),
+    ("x**2 >= 1", OUTSIDE_BOX, "euclidean"),
+])
+def test_the_curved_shapes_from_a_box_are_proved(admissible, reset, norm, run_check, spec_text):
+    """The brackets from a free reset of the set, and the trigger, proved by the solver."""
+    report = run_check(spec_text(**TIMING, norm=norm, admissible=[admissible], reset=reset), timeout_s=60)
     found = verdicts(report)
     for oid in ("horizon.continuous", "horizon.sampled", "horizon.trigger"):
         assert found[oid] is Verdict.PROVED, (oid, report.results)
 
 
 def test_outside_a_disk_the_nearest_reset(spec_text):
-    model = model_of(spec_text(**TIMING, admissible=["x**2 + y**2 >= 1"], reset=["x >= 2", "x <= 3", "y >= 0", "y <= 1"]))
+    model = model_of(spec_text(**TIMING, admissible=["x**2 + y**2 >= 1"], reset=OUTSIDE_BOX))
     assert derive(model).tau_star.crossing.exact == 1
 
 
@@ -161,10 +172,29 @@ def test_what_is_not_computed_says_why(reset, why, spec_text):
     assert derive(model).tau_star is None
 
 
-def test_a_slab_complement_is_unknown_not_guessed(spec_text):
-    model = model_of(spec_text(**TIMING, admissible=["x**2 >= 1"], reset=["x >= 2", "x <= 3", "y >= 0", "y <= 1"]))
-    q = derive(model)
-    assert q.tau_star is None and any("slab complement" in n for n in q.notes)
+@pytest.mark.parametrize("box, tau", [
+    (["x >= 2", "x <= 3", "y >= 0", "y <= 1"], sympy.Integer(1)),  # all above the slab, nearest x = 2
+    (["x >= -5", "x <= -3", "y >= 0", "y <= 1"], sympy.Integer(2)),  # all below, nearest x = -3
+])
+def test_outside_a_slab_the_nearest_end(box, tau, spec_text):
+    """x**2 >= 1 in 2-D is the complement of the open slab -1 < x < 1 (L = 1, Euclidean)."""
+    assert derive(model_of(spec_text(**TIMING, admissible=["x**2 >= 1"], reset=box))).tau_star.crossing.exact == tau
+
+
+def test_a_set_across_the_slab_has_a_reset_outside_a(spec_text):
+    """A box meeting the open slab holds points outside A: tau* = 0, and the robust exit is not
+    given a horizon (regeneration.axiom refutes the set with its own witness)."""
+    model = model_of(spec_text(**TIMING, admissible=["x**2 >= 1"], reset=["x >= 0", "x <= 3", "y >= 0", "y <= 1"]))
+    assert reset_horizons.exit_time(model, model.pieces[0], sympy.Integer(0)).exact == 0
+    with pytest.raises(InexactDistance, match="outside the robust region"):
+        reset_horizons.exit_time(model, model.pieces[0], model.radius(model.pieces[0]))
+
+
+def test_a_shape_without_a_rule_says_why(spec_text):
+    """An ellipse that is not a ball of the Euclidean norm has no exact erosion rule here."""
+    model = model_of(spec_text(**TIMING, admissible=["x**2 + 4*y**2 <= 4"], reset=BOX))
+    with pytest.raises(InexactDistance, match="no exact erosion rule"):
+        reset_horizons.exit_time(model, model.pieces[0], sympy.Integer(0))
 
 
 @settings(max_examples=20, deadline=None, derandomize=True)
