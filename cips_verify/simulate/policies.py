@@ -85,6 +85,9 @@ def self_triggered(model: Model, q: Quantities) -> SelfTriggered:
     if tau is not None and q.trigger_time is None:
         raise SpecError(f"the self-triggered policy needs {trigger_rule(model)}, which could not be computed exactly")
     delay = q.trigger_time if tau is not None else None
+    if delay is not None and exact_sign(delay) < 0:  # only an SOS bracket's lower end: nothing to schedule
+        raise SpecError(f"the self-triggered policy needs {trigger_rule(model)} >= 0, and it is {show(delay)} s at "
+                        "the certified lower end of tau*, so no schedule from it is safe")
     text = "never needed: tau* is infinite" if delay is None else f"{trigger_rule(model)} = {show(delay)} s after each reset"
     return SelfTriggered("self-triggered", f"Self-triggered ({text})", delay, True)
 

@@ -98,8 +98,10 @@ def disagreements(spec: OSpec, t: Truth, tool: ToolResult) -> list[Disagreement]
             return [Disagreement("invalid", f"refused a valid spec: {tool.invalid}")]
         return []
     out: list[Disagreement] = []
-    if not t.feasible:
-        out.append(Disagreement("invalid", "accepted a spec whose latency outlasts tau* (trigger time < 0)"))
+    if not t.feasible and "proved" in tool.verdicts.get("horizon.trigger", []):
+        # accepted with the trigger left open is honest (an SOS bracket whose lower end only is
+        # below the latency); a proved trigger for a latency that outlasts tau* is a lie
+        out.append(Disagreement("invalid", "proved a trigger for a spec whose latency outlasts tau* (trigger time < 0)"))
     for ob_id, want in expected_verdicts(t).items():
         for got in tool.verdicts.get(ob_id, []):
             if want is not None and got in ("proved", "refuted") and got != want:
