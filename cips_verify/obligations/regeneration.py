@@ -177,11 +177,12 @@ def _latency_probes(ctx: Context, tau_dt: sympy.Rational) -> list[Query]:
     further drift of at most r_i out of A: y is not in A (-) r. One query per constraint; a
     model (u, s) is the witness, and L_reg > s is checked exactly beside it."""
     model, q = ctx.model, ctx.quantities
+    start, free, member = _reset(ctx)  # from a reset set: the worst reset is a free point of it
     u = displacement(model)
-    z = shifted(model, model.reset_point, u)
+    z = shifted(model, start, u)
     return [Query(f"admissible[{p.index}]: the worst case is still in A (-) r at the sample {show(tau_dt)} s",
-                  sympy.And(sympy.Eq(S, tau_dt), model.norm.within(u, p.modulus(S) + q.radii[p.index]), model.in_domain(z),
-                            p.expr.subs(dict(zip(model.symbols, z))) < 0), "unsat", (*u, S))
+                  sympy.And(member, sympy.Eq(S, tau_dt), model.norm.within(u, p.modulus(S) + q.radii[p.index]),
+                            model.in_domain(z), p.expr.subs(dict(zip(model.symbols, z))) < 0), "unsat", (*free, *u, S))
             for p in model.pieces]
 
 
@@ -208,12 +209,13 @@ def check_latency(ctx: Context) -> Result:
                                   f"({', '.join(f'{a.status}' for a in outcome.answers)})")
 
     def text(w: Witness) -> str:
-        z = tuple(a + b for a, b in zip(model.reset_point, w.point(displacement(model))))
+        start = model.reset_point or w.point(model.symbols)
+        z = tuple(a + b for a, b in zip(start, w.point(displacement(model))))
         piece = next(p for p in model.pieces if p.expr.subs(dict(zip(model.symbols, z))) < 0)
         bound = piece.modulus(q.tau_dt) + q.radii[piece.index]
         return (f"L_reg = {show(latency)} s exceeds tau_dt = {show(q.tau_dt)} s: a drift of norm at most "
                 f"w({show(q.tau_dt)}) + r = {show(bound)} (the worst case by the sample {show(q.tau_dt)} s, then at most r "
-                f"more) takes the reset to {point_text(model, z)}, outside A ('{piece.constraint.text}' fails), so that "
+                f"more) takes the reset {point_text(model, start)} to {point_text(model, z)}, outside A ('{piece.constraint.text}' fails), so that "
                 "sample can be outside the robust region and request; Thm 4.8 needs every regeneration to land by tau_dt(reset)")
 
     return refuted(LATENCY, outcome, decision, text, f"L_reg = {show(latency)} s exceeds tau_dt = {show(q.tau_dt)} s, "

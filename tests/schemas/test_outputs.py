@@ -14,8 +14,8 @@ import pytest
 from cips_verify import cli
 
 ROOT = Path(__file__).resolve().parents[2]
-# a proved, a refuted, an unknown (no exact horizon from a reset set) and an invalid spec
-MIXED = ["specs/v2v_platoon.yaml", "specs/uav_slam_published.yaml", "tests/corpus/reset_set.yaml",
+# a proved, a refuted, an unknown (horizons from a non-linear reset set) and an invalid spec
+MIXED = ["specs/v2v_platoon.yaml", "specs/uav_slam_published.yaml", "tests/corpus/reset_set_nonlinear.yaml",
          "tests/corpus/strict_inequality.yaml"]
 
 

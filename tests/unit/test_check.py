@@ -83,10 +83,20 @@ def test_a_modulus_without_an_exact_encoding_is_an_error_not_invalid(run_check, 
     assert report.exit_code == ExitCode.UNKNOWN
 
 
-def test_a_reset_set_leaves_the_horizons_unknown(run_check, spec_text):
+def test_a_reset_set_takes_the_worst_reset(run_check, spec_text):
+    # from [10, 20] the worst reset is 10: 7 m from gap = 3 at 8.5 m/s, tau* = 14/17 s
     report = run_check(spec_text(reset=["gap >= 10", "gap <= 20"]))
     v = verdicts(report)
     assert v["regeneration.axiom"] is Verdict.PROVED  # every point of [10, 20] is beyond 6.4
+    assert v["horizon.continuous"] is Verdict.PROVED
+    assert report.quantities.tau_star.crossing.exact == Q(14, 17)
+    assert report.exit_code == ExitCode.PROVED
+
+
+def test_a_non_linear_reset_set_leaves_the_horizons_unknown(run_check, spec_text):
+    report = run_check(spec_text(reset=["(gap - 19.5)**2 <= 0.25"]))  # [19, 20], but not as an LP over its faces
+    v = verdicts(report)
+    assert v["regeneration.axiom"] is Verdict.PROVED
     assert v["horizon.continuous"] is Verdict.UNKNOWN
     assert report.exit_code == ExitCode.UNKNOWN
 
