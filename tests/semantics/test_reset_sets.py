@@ -213,3 +213,13 @@ def test_the_set_horizon_is_the_least_corner_horizon(spec_text, norm, normal, x0
     want = min((c.tau_star.crossing.exact for c in corners), key=lambda v: v.evalf(60))
     assert same(got.tau_star.crossing.exact, want)
     assert got.tau_dt == min(c.tau_dt for c in corners)
+
+
+def test_a_latency_past_tau_dt_of_the_worst_reset_is_refuted_with_that_reset(run_check, spec_text):
+    # gap >= 3 from [10, 20] at 8.5 m/s, dt 0.1, L_reg 0.5: r = 5.1, the robust region gap >= 8.1
+    # is left from gap = 10 after 1.9/8.5 s, so tau_dt = 0.3 s < L_reg; the witness starts at 10
+    report = run_check(spec_text(reset=["gap >= 10", "gap <= 20"], sample_period="0.1", latency="0.5"), timeout_s=60)
+    latency = next(r for r in report.results if r.id == "regeneration.latency")
+    assert latency.verdict is Verdict.REFUTED
+    assert report.quantities.tau_dt == sympy.Rational(3, 10)
+    assert "takes the reset gap = 10 to" in latency.summary
