@@ -14,6 +14,16 @@ keeps the caller's environment instead. The script also says whether cvxpy, casa
 were imported on the v2v check path (a 1-D spec needs none of them, README "Install and run").
 
     .venv/bin/python benchmarks/check_speed.py [--rounds 9] [--as-is]
+
+Measured on the shared 2-core machine (load average 4-7), 7 rounds in one run: v2v 2.07x, uav_slam
+3.00x, prove 2.09x the floor (floor 1.53 s). Paired against the previous start-up path (the writer
+imported by every check, z3 imported by the command, every witness solved twice), alternating in
+one run: v2v 2.18x -> 2.03x (11 rounds), uav_slam 3.17x -> 2.66x (9 rounds). What is left is not
+in the command line or the backend: numpy imported by obligations/sos_erosion -> sos/volume and
+obligations/sos_horizons -> sos/horizons -> sos/distance on every check; sympy.physics.units
+(0.37 s) imported by the first sympy.simplify, which sympy's roots_linear calls for a linear
+factor over a non-rational domain (horizon._roots on uav_slam); sympy.tensor and
+sympy.combinatorics imported by the first Add (inside sympy, on every run).
 """
 
 from __future__ import annotations
