@@ -11,8 +11,8 @@ and tau_dt rest on two kinds of evidence, each checked here before it is used:
   the euclidean ball that contains the sum-norm ball: the same conclusion);
 - an **exit**: an exact point x0 + u with x0 the spec's reset (or a point of the reset set,
   checked) and p(x0 + u) < 0, so that distance is at most ||u||. Its values are read from the
-  query that records it (its `exit` field, exact strings; in a certificate written before that
-  field, its reason text "u = (...)"); how they were found is no matter: the kernel evaluates
+  query's structured `exit` field (exact strings), never from its reason text: a sat query
+  without the field is no evidence. How they were found is no matter: the kernel evaluates
   them itself.
 
 The polynomial p is never taken from a label: a ball is about its claim's constraint (matched
@@ -22,7 +22,6 @@ negative at its point.
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -67,10 +66,6 @@ def _ball(data: object, spec: Spec) -> Ball | None:
     return Ball(claim.constraint, claim.radius)
 
 
-_TUPLE = r"\(((?:[^()]|\([^()]*\))*)\)"
-_VALUE = re.compile(r"(-?\d+(?:\.\d+)?(?:/\d+)?)(?: \(~[^)]*\))?")
-
-
 def _numbers(values: object, n: int) -> tuple[Fraction, ...] | None:
     """n exact numbers from strings ('3/5', '0.25'), else None."""
     try:
@@ -78,14 +73,6 @@ def _numbers(values: object, n: int) -> tuple[Fraction, ...] | None:
     except (ValueError, ZeroDivisionError):
         return None
     return found if len(found) == n else None
-
-
-def _from_reason(reason: str) -> dict:
-    """The exit of a certificate written before queries had an `exit` field: read from the reason
-    text "[from the reset (x0) of the set, ]u = (u)" (exact decimals or p/q, approximations dropped)."""
-    drift = re.search(r"u = " + _TUPLE, reason)
-    start = re.search(r"from the reset " + _TUPLE + " of the set", reason)
-    return {"u": _VALUE.findall(drift.group(1)) if drift else None, "from": _VALUE.findall(start.group(1)) if start else None}
 
 
 def norm(v: tuple[Fraction, ...], spec: Spec) -> Fraction | Surd | None:
@@ -102,7 +89,9 @@ def _exit(query: dict, spec: Spec) -> Exit | None:
     """The exit a sat query records: its `exit` field {"u": [...], "from": [...] | null} (exact
     strings; "from" is the reset of the set it starts at, null for the spec's reset point)."""
     n = len(spec.coordinates)
-    data = query["exit"] if isinstance(query.get("exit"), dict) else _from_reason(str(query.get("reason", "")))
+    data = query.get("exit")
+    if not isinstance(data, dict):
+        return None
     u, start = _numbers(data.get("u"), n), data.get("from")
     if u is None:
         return None

@@ -167,7 +167,11 @@ def _either(term):
 
 
 def relevant(spec: Spec, derived: Derived, k: int, text: str) -> bool:
-    """Does this query state a bad event of constraint k: g_k(z) < 0 or share_k(z) < 0, z shifted?"""
+    """Does this query state a bad event of constraint k: g_k(z) < 0 or share_k(z) < 0, z shifted?
+    A constraint the domain never lets the certificate violate has no bad event to state (its
+    query asserts false): any query of it is only a hint."""
+    if k in derived.never:
+        return True
     try:
         script = smtlib.parse(text)
     except smtlib.SmtError:

@@ -24,13 +24,14 @@ why (never a guess). Only Lipschitz drift bounds are read; a modulus of continui
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass, field
 from fractions import Fraction
 
 from . import brackets, modulus, sos
 from .brackets import Evidence
-from .modulus import smallest
+from .modulus import biggest, smallest
 from .surd import compare
 from .reader import (Constraint, Poly, Spec, Unsupported, constraint, evaluate, identity, interval, multiple, plus,
                      times, unit)
@@ -52,6 +53,7 @@ class Derived:
     decisions: dict[str, Decision] = field(default_factory=dict)
     brackets: dict[str, tuple] = field(default_factory=dict)  # quantity: (lo, hi) when only bracketed
     unshared: list[int] = field(default_factory=list)  # constraints without a robust share
+    never: list[int] = field(default_factory=list)  # constraints the domain never lets the certificate violate
 
 
 def linear(g: Poly, n: int) -> tuple[list[Fraction], Fraction] | None:
@@ -131,16 +133,59 @@ def ball(g: Poly, n: int, w: Matrix | None) -> tuple[bool, list[Fraction], Fract
     return (inside, center, rho2) if rho2 > 0 else None
 
 
-HALFSPACE, BALL, VERTEX, SOS = "halfspace", "ball", "vertex", "certified SOS inner set"
+@dataclass(frozen=True, slots=True)
+class Slab:
+    """g = -lam (a.x)^2 + mu a.x + c0 with two real roots t1 < t2 (model/shapes.py `Slab`): the
+    faces f1 = a.x - t1 >= 0 and f2 = t2 - a.x >= 0 both hold (lam > 0, `inside`) or one fails or
+    is met (lam < 0, the closed complement of the open slab). `middle` = (t1 + t2)/2 = mu/(2 lam)
+    is rational even where the roots are surds."""
+
+    inside: bool
+    normal: list[Fraction]
+    faces: tuple[Poly, Poly]
+    middle: Fraction
 
 
-def rule(g: Poly, spec: Spec) -> tuple[str, tuple | None]:
+def slab(g: Poly, n: int) -> Slab | None:
+    """The slab or slab complement g >= 0 is, when g's quadratic part is -lam (a.x)^2 (rank one),
+    its linear part is parallel to a and the discriminant mu^2 + 4 lam c0 is positive; in 1-D a
+    slab is a ball and keeps the ball rules (as in check)."""
+    if n < 2 or any(sum(m) > 2 for m in g):
+        return None
+    q = [[g.get(tuple(a + b for a, b in zip(unit(n, i), unit(n, j))), Fraction(0)) / (1 if i == j else 2)
+          for j in range(n)] for i in range(n)]
+    pivot = next((i for i in range(n) if q[i][i]), None)
+    if pivot is None:
+        return None
+    lam = -q[pivot][pivot]
+    a = [-q[j][pivot] / lam for j in range(n)]
+    mu, c0 = g.get(unit(n, pivot), Fraction(0)), g.get((0,) * n, Fraction(0))
+    if any(-q[i][j] != lam * a[i] * a[j] or g.get(unit(n, i), Fraction(0)) != mu * a[i]
+           for i in range(n) for j in range(n)):
+        return None
+    discriminant = mu * mu + 4 * lam * c0
+    if discriminant <= 0:
+        return None
+    t1, t2 = (Surd(mu / (2 * lam), s / (2 * abs(lam)), discriminant).exact() for s in (-1, 1))
+    ax = {unit(n, i): v for i, v in enumerate(a) if v}
+    return Slab(lam > 0, a, (plus(ax, {(0,) * n: t1}, Fraction(-1)), plus({(0,) * n: t2}, ax, Fraction(-1))),
+                mu / (2 * lam))
+
+
+HALFSPACE, SLAB, BALL, VERTEX, SOS = "halfspace", "slab", "ball", "vertex", "certified SOS inner set"
+
+
+def rule(g: Poly, spec: Spec) -> tuple[str, object]:
     """Which erosion rule the constraint g >= 0 has under the spec's norm (`share`): a halfspace's
-    dual norm, the triangle inequality for a ball or ball complement of a quadratic norm, the
-    vertex rule for a euclidean ball under max or sum; else only an SOS certificate (E7)."""
+    dual norm, each face's for a slab (Hoelder on the normal for its complement), the triangle
+    inequality for a ball or ball complement of a quadratic norm, the vertex rule for a euclidean
+    ball under max or sum; else only an SOS certificate (E7)."""
     n = len(spec.coordinates)
     if linear(g, n) is not None:
         return HALFSPACE, None
+    faces = slab(g, n)
+    if faces is not None:
+        return SLAB, faces
     shape = ball(g, n, matrix(spec))
     if shape is not None and spec.norm in ("euclidean", "weighted"):
         return BALL, shape
@@ -193,8 +238,93 @@ def vertices(r: Fraction, spec: Spec) -> list[list[Fraction]]:
 class Share:
     polys: tuple[Poly, ...]
     rule: str
-    distance: Fraction | None  # from the reset to the complement of A_k (None: not exact here)
-    robust_distance: Fraction | None  # from the reset to the complement of the share
+    distance: Fraction | Surd | None  # from the reset to the complement of A_k (None: not exact here)
+    robust_distance: Fraction | Surd | None  # from the reset to the complement of the share
+    never: bool = False  # the domain never lets the certificate violate A_k: no erosion, no horizon
+
+
+def _never(g: Poly, spec: Spec) -> bool:
+    """g >= 0 on the whole domain D (model/erosion.py `erode_in_domain`, its first case): g = sum_j
+    lam_j d_j + c with lam >= 0 over linearly independent domain rows d_j and c >= 0 (Farkas). The
+    least c over D is a linear program whose dual optimum, when D is not empty, is attained at such
+    a basic lam, so trying every independent subset of rows decides it exactly."""
+    n = len(spec.coordinates)
+    a, c = linear(g, n)
+    rows = [linear(d, n) for d in spec.domain]
+    for size in range(1, min(n, len(rows)) + 1):
+        for subset in itertools.combinations(rows, size):
+            lam = _combination([row[0] for row in subset], a)
+            if lam is not None and all(v >= 0 for v in lam) and compare(
+                    c - sum(v * row[1] for v, row in zip(lam, subset)), 0) >= 0:
+                return True
+    return False
+
+
+def _combination(columns: list[list[Fraction]], target: list[Fraction]) -> list[Fraction] | None:
+    """lam with sum_j lam_j columns_j = target for linearly independent columns (exact
+    elimination); None when the columns are dependent or target is not in their span."""
+    k = len(columns)
+    rows = [[col[i] for col in columns] + [target[i]] for i in range(len(target))]
+    for j in range(k):
+        p = next((i for i in range(j, len(rows)) if rows[i][j] != 0), None)
+        if p is None:
+            return None
+        rows[j], rows[p] = rows[p], rows[j]
+        for i in range(len(rows)):
+            if i != j and rows[i][j]:
+                f = rows[i][j] / rows[j][j]
+                rows[i] = [x - f * y for x, y in zip(rows[i], rows[j])]
+    if any(row[k] != 0 for row in rows[k:]):
+        return None
+    return [rows[j][k] / rows[j][j] for j in range(k)]
+
+
+def _nearest(a: list[Fraction], spec: Spec) -> list[list[Fraction]]:
+    """Directions u with a.u = -||a||_* ||u|| (Hoelder's equality case, negated): -W^-1 a for a
+    quadratic norm, -sign(a) for max, -sign(a_j) e_j at each largest |a_j| for sum."""
+    sign = [Fraction((v > 0) - (v < 0)) for v in a]
+    if spec.norm == "max":
+        return [[-v for v in sign]]
+    if spec.norm == "sum":
+        top = max(abs(v) for v in a)
+        return [[-sign[j] if i == j else Fraction(0) for i in range(len(a))] for j in range(len(a)) if abs(a[j]) == top]
+    return [[-v for v in solve(matrix(spec), a)]]
+
+
+def _halfspace(g: Poly, r: Fraction, spec: Spec, how: str) -> Share | None:
+    """A face a.x + c >= 0 moved by r ||a||_* (Hoelder), relative to the domain D as check erodes
+    it (ERRATA: interior and boundary relative to the space): never violated in D, nothing to
+    erode; a nearest direction u that D recedes along (d_j . u >= 0), the R^n rule is exact in D
+    (x + t u stays in D and meets the face at g(x)/||a||_*, which is also the reset's distance
+    inside D); otherwise not re-derived (check keeps a smaller, inexact region or cuts the face)."""
+    n = len(spec.coordinates)
+    a = linear(g, n)[0]
+    norm = dual(a, spec)
+    if norm is None or norm == 0:
+        return None
+    if spec.domain:
+        if _never(g, spec):
+            return Share((), how + ", never violated in the domain", None, None, True)
+        rows = [linear(d, n)[0] for d in spec.domain]
+        if not any(all(sum(p * q for p, q in zip(row, u)) >= 0 for row in rows) for u in _nearest(a, spec)):
+            return None
+        how += ", exact in the domain (it recedes along a nearest direction)"
+    eroded = _exactly(lambda: plus(g, {(0,) * n: r * norm}, Fraction(-1)))
+    d = _exactly(lambda: evaluate(g, spec.reset) / norm) if spec.reset else None
+    return None if eroded is None else Share((eroded,), how, d, _exactly(lambda: d - r) if d is not None else None)
+
+
+def _meet(parts: list[Share | None], how: str) -> Share | None:
+    """The share of an intersection (erosion distributes over it, E7): every part's polynomials,
+    the least distance; a part the domain never violates adds nothing."""
+    if None in parts:
+        return None
+    live = [p for p in parts if not p.never]
+    if not live:
+        return Share((), how, None, None, True)
+    ends = [[p.distance for p in live], [p.robust_distance for p in live]]
+    d, rd = (None if None in e else smallest(e) for e in ends)
+    return Share(tuple(q for p in live for q in p.polys), how, d, rd)
 
 
 def share(k: int, c: Constraint, r: Fraction, spec: Spec, claims: dict[int, sos.Embedded]) -> Share | None:
@@ -202,12 +332,19 @@ def share(k: int, c: Constraint, r: Fraction, spec: Spec, claims: dict[int, sos.
     x0 = spec.reset
     kind, shape = rule(c.g, spec)
     if kind == HALFSPACE:
-        norm = dual(linear(c.g, n)[0], spec)
-        if norm is None or norm == 0:
-            return None
-        eroded = _exactly(lambda: plus(c.g, {(0,) * n: r * norm}, Fraction(-1)))
-        d = evaluate(c.g, x0) / norm if x0 else None
-        return None if eroded is None else Share((eroded,), "halfspace, dual norm", d, _exactly(lambda: d - r) if d is not None else None)
+        return _halfspace(c.g, r, spec, "halfspace, dual norm")
+    if kind == SLAB and shape.inside:
+        return _meet([_halfspace(f, r, spec, "slab face, dual norm") for f in shape.faces], "slab, each face by the dual norm")
+    if kind == SLAB:
+        # B_r(x) projects onto a as [a.x - r||a||_*, a.x + r||a||_*], which misses the open slab
+        # t1 < a.x < t2 iff f1 + r||a||_* <= 0 or f2 + r||a||_* <= 0: -(f1 + s)(f2 + s) >= 0
+        norm = dual(shape.normal, spec)
+        grown = [_exactly(lambda f=f: plus(f, {(0,) * n: r * norm})) for f in shape.faces]
+        eroded = None if None in grown else _exactly(lambda: {m: -v for m, v in times(*grown).items()})
+        d = None if x0 is None else _exactly(lambda: biggest([-evaluate(f, x0) for f in shape.faces]) / norm)
+        return None if eroded is None or spec.domain else Share(
+            (eroded,), "slab complement, the gap grown by r ||a||_* on each side (Hoelder on the normal)", d,
+            None if d is None else _exactly(lambda: d - r))
     w = matrix(spec)
     if kind == BALL:
         inside, center, rho2 = shape
@@ -216,13 +353,13 @@ def share(k: int, c: Constraint, r: Fraction, spec: Spec, claims: dict[int, sos.
         if inside and rho <= r:
             return None
         radius = _exactly(lambda: (rho - r) ** 2 if inside else (rho + r) ** 2)
-        d = None if gap is None else _exactly(lambda: rho - gap if inside else gap - rho)
+        d = _free(None if gap is None else _exactly(lambda: rho - gap if inside else gap - rho), spec)
         how = "ball of the norm, triangle inequality" if inside else "ball complement of the norm, triangle inequality"
         return None if radius is None else Share((sphere(center, radius, 1 if inside else -1, w),), how, d,
                                                  None if d is None else _exactly(lambda: d - r))
     if kind == VERTEX:
         polys = tuple(sphere(shape[1], shape[2], 1, w, v) for v in vertices(r, spec))
-        d = None if x0 is None else _vertex_distance(shape[1], shape[2], x0, spec)
+        d = _free(None if x0 is None else _vertex_distance(shape[1], shape[2], x0, spec), spec)
         return Share(polys, "euclidean ball, every vertex of the norm's ball inside", d,
                      None if d is None else _exactly(lambda: d - r))
     claim = claims.get(k)
@@ -236,6 +373,16 @@ def share(k: int, c: Constraint, r: Fraction, spec: Spec, claims: dict[int, sos.
     if why is not None:
         raise Unsupported(f"admissible[{k}]: the SOS certificate does not prove its claim: {why}")
     return Share(claim.region, SOS, None, None)
+
+
+def _free(d: Fraction | Surd | None, spec: Spec) -> Fraction | Surd | None:
+    """The distance d from the reset to a curved constraint's complement in R^n, kept inside the
+    domain only when the reset's d-ball stays in it (every domain face at least d away, Hoelder),
+    as check does; else None (check's horizon is then unknown)."""
+    if d is None or not spec.domain:
+        return d
+    faces = [_face(row, spec) for row in spec.domain]
+    return d if all(f is not None and compare(f, d) >= 0 for f in faces) else None
 
 
 def _vertex_distance(center: list[Fraction], rho2: Fraction, x0: tuple[Fraction, ...], spec: Spec) -> Surd | None:
@@ -318,6 +465,7 @@ def derive(spec: Spec, claims: dict[int, sos.Embedded], escape: dict[str, Fracti
     out.radii = [modulus.value(w, spec.dt + latency) for w in drift]
     shares = [share(k, c, r, spec, claims) for k, (c, r) in enumerate(zip(spec.constraints, out.radii))]
     out.unshared = [k for k, s in enumerate(shares) if s is None]
+    out.never = [k for k, s in enumerate(shares) if s is not None and s.never]
     for k, s in enumerate(shares):
         if s is not None:
             out.region += [(p, s.rule) for p in s.polys]
@@ -345,7 +493,9 @@ def derive(spec: Spec, claims: dict[int, sos.Embedded], escape: dict[str, Fracti
             sorted({shares[k].rule for k in exact_rule})))
     if sos_rule:
         out.decisions["erosion.sos"] = Decision("proved", "the SOS certificates are exact and about these constraints")
-    _horizons(spec, shares, drift, out, evidence, claimed_tau)
+    live = [k for k, s in enumerate(shares) if s is None or not s.never]  # a face never violated has no horizon
+    _horizons(spec, [spec.constraints[k] for k in live], [shares[k] for k in live], [drift[k] for k in live], out,
+              evidence, claimed_tau)
     _trajectory(spec, drift, out)
     _claims(spec, shares, drift, out)
     return out
@@ -405,10 +555,19 @@ def _definite(d: list[Fraction] | None) -> str:
 
 
 def _search(spec: Spec, wanted) -> tuple[Fraction, ...] | None:
-    """A witness point near the reset (`anchor`), along an axis (a finite, exact search)."""
+    """A witness point near the reset (`anchor`), along an axis, or the reset moved along a slab's
+    normal onto its middle plane (a finite, exact search)."""
     start = anchor(spec)
     if start is None:
         return None
+    for c in spec.constraints:
+        shape = slab(c.g, len(start))
+        if shape is not None:
+            a = shape.normal
+            t = (shape.middle - sum(p * q for p, q in zip(a, start))) / sum(v * v for v in a)
+            x = tuple(v + t * p for v, p in zip(start, a))
+            if wanted(x):
+                return x
     for size in (Fraction(1, 1000), Fraction(1), Fraction(1000), Fraction(10 ** 6)):
         for i in range(len(start)):
             for sign in (1, -1):
@@ -455,17 +614,17 @@ def _time(w: modulus.Form, d: Fraction | Surd | None) -> Fraction | Surd | None:
         return None
 
 
-def _horizons(spec: Spec, shares: list[Share | None], drift: list[modulus.Form], out: Derived,
-              evidence: Evidence, claimed_tau: Fraction | Surd | None) -> None:
+def _horizons(spec: Spec, constraints: list[Constraint], shares: list[Share | None], drift: list[modulus.Form],
+              out: Derived, evidence: Evidence, claimed_tau: Fraction | Surd | None) -> None:
     """tau* in [min_k w_k^-1(lo_k), min_k w_k^-1(hi_k)] (Def 3.4, Thm 4.5(1), E8, E9): exact when the
     ends meet; tau_dt the first sample past the lower ends of the shares, proved when the binding
     share's exit is reached there (Thm 4.1); the trigger lands by the lower end of tau* and the next
     sample's request after its upper end (Thm 4.8, E1, E10)."""
     no = lambda why: Decision(None, why)  # noqa: E731
-    spans = [_span(c, s, spec, evidence) for c, s in zip(spec.constraints, shares)]
+    spans = [_span(c, s, spec, evidence) for c, s in zip(constraints, shares)]
     lows = [_time(w, sp.lo) for sp, w in zip(spans, drift)]
     highs = [_time(w, sp.hi) for sp, w in zip(spans, drift)]
-    if (spec.reset is None and not spec.reset_set) or None in lows or all(h is None for h in highs):
+    if (spec.reset is None and not spec.reset_set) or None in lows or all(h is None for h in highs) or not spans:
         for oid in ("horizon.continuous", "horizon.sampled", "regeneration.latency", "horizon.trigger",
                     "composition.binding", "claims.trigger_time"):
             out.decisions.setdefault(oid, no("no exact distance from the reset to a constraint's complement and no "
@@ -476,7 +635,7 @@ def _horizons(spec: Spec, shares: list[Share | None], drift: list[modulus.Form],
     exact = compare(lo, hi) == 0
     if highs[binding] is not None and all(j == binding or compare(highs[binding], t) < 0 or exact
                                           for j, t in enumerate(lows)):
-        out.binding = spec.constraints[binding].text
+        out.binding = constraints[binding].text
     if exact:
         out.quantities["tau_star"] = tau = lo
         out.decisions["horizon.continuous"] = Decision("proved", f"tau* = min_k d_k / L_k = {tau}")
@@ -619,12 +778,14 @@ def _claims(spec: Spec, shares: list[Share | None], drift: list[Fraction], out: 
         out.decisions["claims.robust_region"] = Decision(None, f"the claimed region is not read: {exc}")
         return
     if len(spec.coordinates) != 1 or any(linear(g, 1) is None for g in claimed) or any(
-            s is None or len(s.polys) != 1 or linear(s.polys[0], 1) is None for s in shares):
+            s is None or (not s.never and (len(s.polys) != 1 or linear(s.polys[0], 1) is None)) for s in shares):
         out.decisions["claims.robust_region"] = Decision(None, "a claimed region is decided in 1-D against halfspace "
                                                          "shares only")
         return
     lo, hi = interval(claimed, 0, 1)
     for s, c in zip(shares, spec.constraints):
+        if s.never:
+            continue
         slo, shi = interval(s.polys, 0, 1)
         low = slo is not None and (lo is None or lo < slo)
         if low or (shi is not None and (hi is None or hi > shi)):

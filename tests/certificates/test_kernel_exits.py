@@ -1,7 +1,7 @@
 """Exits (the upper end of an SOS horizon's bracket, `brackets`) read from a query's structured
-`exit` field or, in a certificate written before it, from its reason text: the same exit either
-way, and no exit from a start that is not a reset (a point given for a spec with a reset point,
-or a point outside the reset set)."""
+`exit` field only: its values give the exit point and its size exactly, a reason text is never
+read (a query without the field is no evidence), and no exit from a start that is not a reset (a
+point given for a spec with a reset point, or a point outside the reset set)."""
 
 from __future__ import annotations
 
@@ -25,11 +25,10 @@ def exit_of(query: dict, spec=PEANUT):
 
 
 @given(value, value)
-def test_the_exit_field_and_the_reason_text_give_the_same_exit(a, b):
+def test_the_exit_field_gives_the_point_and_its_size_and_a_reason_text_gives_nothing(a, b):
     structured = exit_of({"exit": {"u": [str(a), str(b)], "from": None}})
-    text = exit_of({"reason": f"u = ({a}, {b}), |u| <= 3: -1 < 0 at the reset + u"})
-    assert structured == text
     assert structured.point == (1 + a, b) and structured.size ** 2 == a * a + b * b
+    assert exit_of({"reason": f"u = ({a}, {b}), |u| <= 3: -1 < 0 at the reset + u"}) is None
 
 
 def test_an_exit_must_start_at_a_reset():
