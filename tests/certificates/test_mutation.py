@@ -57,13 +57,25 @@ trajectory: {{x: {vx}*s, y: {vy}*s}}
 window: 10
 """
 
+DOMAIN = """cips: 1
+name: {tag}
+space: {{coordinates: [x, y], norm: {norm}, domain: [{domain}]}}
+admissible: [{admissible}]
+drift: {{lipschitz: 1}}
+timing: {{sample_period: 0.1, latency: 0.1}}
+regeneration: {{reset: {{x: 0, y: 0}}}}
+window: 10
+"""
+
 
 def generated() -> dict[str, str]:
     """Specs written at test time so the mutants meet each branch's both sides: 1-D claims at
     and just past the bound (lower and upper faces, both takes_effect rules), an envelope
     trajectory refuted by an exact witness (and its exit through the upper face of two), a sum of
     two moduli, linear 2-D trajectories under each polyhedral and the euclidean norm, an SOS
-    bracket with a second constraint that does not bind, and a 1-D ball whose claim is not read."""
+    bracket with a second constraint that does not bind, a 1-D ball whose claim is not read, a
+    slab, and faces and a disk inside domains (the slab complement and a face the domain never
+    violates are in tests/certificates/specs/)."""
     out = {
         "v2v_at_bound": V2V,
         "v2v_past_region": V2V.replace("robust_region: [gap >= 6.4]", "robust_region: [gap >= 6.39]"),
@@ -81,6 +93,13 @@ def generated() -> dict[str, str]:
         "ball_1d": UPPER.format(tag="ball", norm="euclidean", effect="on_completion", region="x <= 100", trigger="1.9")
         .replace("[x <= 5, x >= -5]", "[x**2 <= 25]"),
     }
+    out["slab_corpus"] = (ROOT / "tests" / "corpus" / "slab_from_quadric.yaml").read_text()
+    # x + y <= 4 inside a domain: its nearest direction recedes in the cone around (1, 1) under max
+    # (-sign(a)) and along e_x in the strip y <= 10 under sum, and a disk's 5-ball stays in x >= -10
+    for tag, norm, domain, admissible in [("max_cone", "max", "-x + 2*y >= -10, 2*x - y >= -10", "x + y <= 4"),
+                                          ("sum_strip", "sum", "y <= 10", "x + y <= 4"),
+                                          ("disk_domain", "euclidean", "x >= -10", "x**2 + y**2 <= 25")]:
+        out[tag] = DOMAIN.format(tag=tag, norm=norm, domain=domain, admissible=admissible)
     for norm, vx, vy in [("max", "0.8", "-0.8"), ("euclidean", "0.8", "0.8"), ("sum", "0.6", "0.6")]:
         out[f"linear_{norm}"] = LINEAR.format(norm=norm, vx=vx, vy=vy)
     # x <= 5 from x = 1 under L = 2: r = 0.4, the share [-4.6, 4.6], tau* = 2 s, trigger 1.9 s
