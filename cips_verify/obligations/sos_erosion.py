@@ -23,7 +23,6 @@ import sympy
 from ..backends.base import Query
 from ..model.erosion import NotExact
 from ..numbers import show
-from ..sos import volume
 from ..sos.certificate import Certificate
 from ..sos.identity import identity_certificate
 from ..sos.polys import to_terms
@@ -143,6 +142,8 @@ def _piece(ctx: Context, sp, piece, name: str, outcome: Outcome, budget: Budget)
     texts.append(f"inner set {{x in box : q(x) >= 0}}, {inner.describe()}; SDP {solved:.2f} s, "
                  f"exact check {exact.seconds:.2f} s: {'verified' if exact.status == 'unsat' else exact.reason}")
     if ctx.volume and exact.status == "unsat":
+        from ..sos import volume  # numpy and casadi: only when the ratio is asked for
+
         texts.append(volume.volume_ratio(certificate, lambda query, most: ask(ctx.backend, query, budget, most)).describe())
     return f"{name}: " + "; ".join(texts)
 

@@ -21,14 +21,17 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from fractions import Fraction
+from typing import TYPE_CHECKING
 
 import sympy
 
 from ..horizon import Crossing, exact_sign, first_crossing
 from ..model import Model, Piece
 from ..spec.types import S
-from .distance import Inside, Outside, Space, bracket, value
 from .polys import to_terms
+
+if TYPE_CHECKING:  # numpy comes with the distance programs: loaded when a spec has an SOS share
+    from .distance import Inside, Outside, Space
 
 REACH = 2  # the search for an outside point reaches this many box diagonals from the reset
 
@@ -69,6 +72,8 @@ class SosHorizon:
 
 
 def space_of(model: Model) -> Space:
+    from .distance import Space
+
     return Space(tuple(s.name for s in model.symbols), model.norm.kind, model.norm.sos_weights())
 
 
@@ -81,6 +86,8 @@ def horizon(model: Model, piece: Piece, inner: tuple[sympy.Expr, ...]) -> SosHor
 
 
 def _exit(model: Model, piece: Piece, g: sympy.Expr, faces: tuple[sympy.Expr, ...]) -> Exit | str:
+    from .distance import bracket, value
+
     terms = to_terms(g, model.symbols)
     if terms is None:
         return "the constraint has irrational coefficients"

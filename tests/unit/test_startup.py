@@ -2,7 +2,7 @@
 
 A text report of a 1-D spec needs neither the certificate writer (imported only with
 `--certificate` / `--certificates`) nor z3 in the command's own process (the solver worker
-imports it after the fork, while the command reads the spec); the SOS stack is never imported.
+imports it after the fork, while the command reads the spec); the SOS stack, numpy included, is never imported.
 The worker is forked when the backend is made, so it is ready before the first query is built.
 """
 
@@ -18,7 +18,7 @@ from cips_verify.backends.base import Query
 from cips_verify.backends.z3_backend import Z3Backend
 
 ROOT = Path(__file__).resolve().parents[2]
-NOT_ON_THE_CHECK_PATH = ("cips_verify.certificates.writer", "z3", "cvxpy", "casadi", "clarabel")
+NOT_ON_THE_CHECK_PATH = ("cips_verify.certificates.writer", "z3", "cvxpy", "casadi", "clarabel", "numpy")
 
 
 def _imported_by(argv: list[str]) -> tuple[int, list[str]]:
