@@ -49,14 +49,14 @@ SLOW = pytest.mark.slow  # a run that imports a whole stage (about a second each
 
 # Raises inside the pipeline for every spec whose file name contains "crash": a bug of ours.
 CRASH = """
-import sys
-import cips_verify.runner as runner
-real = runner.check
+import importlib, sys
+pipeline = importlib.import_module("cips_verify.check")  # the module the runner takes check from
+real = pipeline.check
 def check(spec, *args, **kwargs):
     if "crash" in spec.source:
         raise TypeError("injected failure")
     return real(spec, *args, **kwargs)
-runner.check = check
+pipeline.check = check
 from cips_verify.cli import main
 raise SystemExit(main(sys.argv[1:]))
 """
