@@ -56,6 +56,7 @@ def test_a_disk_under_a_weighted_norm(run_check, spec_text):
     assert report.quantities.tau_star.crossing.exact == 1
 
 
+@pytest.mark.slow
 def test_the_peanut_without_and_with_the_sos_key(run_check, spec_text):
     auto = run_check(spec_text(**PEANUT), timeout_s=60)
     given_box = {"degree": 4, "box": {"x": ["-1.5", "1.5"], "y": ["-0.6", "0.6"]}}
@@ -107,6 +108,7 @@ def test_every_point_of_a_bounded_quartic_lies_in_its_box(c, a, b, d, e, f):
         assert box[0][0] <= px <= box[0][1] and box[1][0] <= py <= box[1][1], (g, box, (dx, dy))
 
 
+@pytest.mark.slow
 @settings(max_examples=40, deadline=None)
 @given(st.fractions(min_value=F(1, 4), max_value=4, max_denominator=8), st.fractions(min_value=F(1, 4), max_value=4, max_denominator=8),
        small, small, st.fractions(min_value=F(1, 4), max_value=9, max_denominator=4))

@@ -170,6 +170,7 @@ def constraints(draw):
     return kind, text, (a, b, c)
 
 
+@pytest.mark.slow
 @settings(max_examples=60, deadline=None)
 @given(constraints(), st.sampled_from(NORMS), small, small, positive)
 def test_a_proved_ball_never_leaves_the_constraint(spec_text, constraint, kind, cx, cy, radius):
