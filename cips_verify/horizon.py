@@ -62,6 +62,12 @@ def bracket(value: sympy.Expr) -> tuple[sympy.Rational, sympy.Rational]:
 
 def first_crossing(f: sympy.Expr, var: sympy.Symbol) -> Crossing | None:
     """inf{t >= 0 : f(t) < 0} exactly, or None when f is outside the supported class."""
+    line = _rational_line(f, var)
+    return _line_crossing(*line) if line is not None else general_crossing(f, var)
+
+
+def general_crossing(f: sympy.Expr, var: sympy.Symbol) -> Crossing | None:
+    """`first_crossing` by exact root isolation, for every f of the class (lines included)."""
     u = sympy.Symbol("u", nonnegative=True)
     squared = any(
         isinstance(p, sympy.Pow) and p.exp == sympy.Rational(1, 2) and p.base.has(var)
@@ -94,6 +100,29 @@ def first_crossing(f: sympy.Expr, var: sympy.Symbol) -> Crossing | None:
             value = sympy.expand(left**2 if squared else left)
             return Crossing.at(sympy.radsimp(value) if value.has(sympy.Pow) else value)
     return INFINITE
+
+
+def _rational_line(f: sympy.Expr, var: sympy.Symbol) -> tuple[sympy.Rational, sympy.Rational] | None:
+    """(c0, c1) when f = c0 + c1 var with rational c0, c1 (a halfspace's slack under a
+    Lipschitz bound, every facet of a polytope); None otherwise (the general road)."""
+    try:
+        poly = sympy.Poly(f, var)
+    except sympy.PolynomialError:
+        return None
+    if poly.degree() > 1 or not (poly.domain.is_QQ or poly.domain.is_ZZ):
+        return None
+    return poly.coeff_monomial(1), poly.coeff_monomial(var)
+
+
+def _line_crossing(c0: sympy.Rational, c1: sympy.Rational) -> Crossing:
+    """inf{t >= 0 : c0 + c1 t < 0}: 0 when already negative, never when it does not fall, else
+    its root -c0/c1; what the general road finds for a line, without root isolation (issue 13:
+    one per constraint and horizon)."""
+    if c0 < 0 or (c0 == 0 and c1 < 0):
+        return Crossing.at(sympy.Integer(0))
+    if c1 >= 0:
+        return INFINITE
+    return Crossing.at(-c0 / c1)
 
 
 def _relations(cond: sympy.Basic) -> list[sympy.core.relational.Relational]:

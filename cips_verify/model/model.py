@@ -48,6 +48,11 @@ def above(e: sympy.Expr) -> sympy.Boolean:
     return sympy.StrictGreaterThan(e, 0, evaluate=False) if _open(e) else e > 0
 
 
+def at_most(e: sympy.Expr) -> sympy.Boolean:
+    """`e <= 0`, the same object as sympy's evaluating comparison, built cheaply when `_open`."""
+    return sympy.LessThan(e, 0, evaluate=False) if _open(e) else e <= 0
+
+
 def below(e: sympy.Expr) -> sympy.Boolean:
     """`e < 0`, the same object as sympy's evaluating comparison, built cheaply when `_open`."""
     return sympy.StrictLessThan(e, 0, evaluate=False) if _open(e) else e < 0

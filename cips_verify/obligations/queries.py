@@ -100,9 +100,9 @@ def escape(
     radius = model.radius(piece)
     parts = [
         model.in_domain(x),
-        sympy.And(*[at_least(e) for e in region]),
+        *[at_least(e) for e in region],  # flat: the conjunction would flatten a nested And anyway
         model.in_domain(y),
-        below(_moved(piece.expr, x, y)),
+        below(moved(piece.expr, x, y)),
         sympy.Eq(DELTA, model.blind_time),
     ]
     if clearest is None:
@@ -131,13 +131,13 @@ def reach(
     formula = sympy.And(
         model.norm.on_sphere(u, within) if full else in_ball(model, u, within),
         model.in_domain(y),
-        sympy.Or(*[below(_moved(e, model.symbols, y)) for e in outside]),
+        sympy.Or(*[below(moved(e, model.symbols, y)) for e in outside]),
     )
     return Query(name, formula, expect, u)
 
 
 @functools.lru_cache(maxsize=4096)
-def _moved(e: sympy.Expr, symbols: tuple[sympy.Symbol, ...], to: tuple[sympy.Expr, ...]) -> sympy.Expr:
+def moved(e: sympy.Expr, symbols: tuple[sympy.Symbol, ...], to: tuple[sympy.Expr, ...]) -> sympy.Expr:
     """e at the point `to`: one substitution per constraint and point, however many instants
     and obligations ask from there (the reset's brackets, the trigger, the composition)."""
     return e.xreplace(dict(zip(symbols, to)))
@@ -198,13 +198,13 @@ def _rule(norm: Norm, g: sympy.Expr, x: tuple[sympy.Symbol, ...]) -> Premises | 
     if isinstance(shape, Halfspace):
         if not _same(g, _face(shape, x), x):
             return None
-        return Premises((g - radius * norm.dual(shape.normal),), "Hoelder's inequality (the dual norm)")
+        return Premises((g - radius * _dual(norm, shape.normal),), "Hoelder's inequality (the dual norm)")
     if isinstance(shape, Slab):
         faces = [_face(f, x) for f in shape.faces]
         scale = sympy.cancel(g / (faces[0] * faces[1]))
         if not scale.is_Rational or scale == 0 or (scale > 0) != shape.inside or not _same(g, scale * faces[0] * faces[1], x):
             return None
-        moves = [radius * norm.dual(f.normal) for f in shape.faces]
+        moves = [radius * _dual(norm, f.normal) for f in shape.faces]
         if shape.inside:
             return Premises(tuple(e - m for e, m in zip(faces, moves)),
                             "Hoelder's inequality on both faces of the slab (g is a positive multiple of their product)")
@@ -234,6 +234,13 @@ def _rule(norm: Norm, g: sympy.Expr, x: tuple[sympy.Symbol, ...]) -> Premises | 
     return None
 
 
+@functools.lru_cache(maxsize=4096)
+def _dual(norm: Norm, normal: tuple[sympy.Expr, ...]) -> sympy.Expr:
+    """|a|_*, once per normal: a constraint and its erosion share it, and so do the facets of
+    a 1-D spec (the normals +-1)."""
+    return norm.dual(normal)
+
+
 def _face(face: Halfspace, symbols: tuple[sympy.Symbol, ...]) -> sympy.Expr:
     return sum((a * s for a, s in zip(face.normal, symbols)), face.offset)
 
@@ -247,6 +254,8 @@ def implied(condition: sympy.Expr, region: tuple[sympy.Expr, ...], symbols: tupl
     if not condition.free_symbols & set(symbols):
         verdict = sign(condition)
         return verdict is not None and verdict >= 0
+    if condition in region:  # the usual case: the rule's premise is the eroded constraint itself
+        return True
     for e in region:
         factor = sympy.cancel(condition / e)
         if factor.is_Rational and factor > 0 and _same(condition, factor * e, symbols):

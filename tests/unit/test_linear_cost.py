@@ -1,11 +1,13 @@
 """The shortcuts that make `check`'s cost linear in the number of constraints (issue 13) give
 the same objects and the same exact decisions as the slow road.
 
-- `model.at_least` / `above` / `below` build a comparison unevaluated only when sympy's own
+- `model.at_least` / `above` / `at_most` / `below` build a comparison unevaluated only when sympy's own
   evaluation could not decide it, so the formula (and its SMT-LIB2 text in a certificate) is the
   object `e >= 0` would have given;
 - `queries.premises` reads each rule once at a symbolic centre and radius and instantiates it:
-  its verdict on a halfspace must be Hoelder's inequality computed by hand in Fractions.
+  its verdict on a halfspace must be Hoelder's inequality computed by hand in Fractions;
+- `horizon.first_crossing` answers a rational line without root isolation, and must agree with
+  the general road (`general_crossing`) on it.
 """
 
 from __future__ import annotations
@@ -16,8 +18,9 @@ import sympy
 from hypothesis import given
 from hypothesis import strategies as st
 
+from cips_verify.horizon import first_crossing, general_crossing
 from cips_verify.model import build
-from cips_verify.model.model import above, at_least, below
+from cips_verify.model.model import above, at_least, at_most, below
 from cips_verify.obligations.queries import argued, premises
 from cips_verify.spec import load_spec_text
 
@@ -41,6 +44,7 @@ def test_cheap_comparisons_are_sympys_own(e: sympy.Expr) -> None:
     assert at_least(e) == (e >= 0)
     assert above(e) == (e > 0)
     assert below(e) == (e < 0)
+    assert at_most(e) == (e <= 0)
 
 
 def test_decided_comparisons_still_evaluate() -> None:
@@ -94,3 +98,12 @@ def test_the_rule_at_the_coordinates_is_the_eroded_constraint() -> None:
     assert sympy.expand(found.conditions[0] - (3 * x + 4 * y + 10 - sympy.Rational(5, 2))) == 0
     assert argued(model, g, model.symbols, sympy.Rational(1, 2), (found.conditions[0],)) is not None
     assert argued(model, g, model.symbols, sympy.Rational(1, 2), (g,)) is None  # the uneroded region is too big
+
+
+@given(rationals, rationals)
+def test_a_line_crosses_where_root_isolation_says(c0: Fraction, c1: Fraction) -> None:
+    """The shortcut for f = c0 + c1 s (every halfspace under a Lipschitz bound) against the
+    general road on the same line: the same exact crossing and bracket, or both infinite."""
+    s = sympy.Symbol("s", real=True)
+    f = sympy.Rational(c0.numerator, c0.denominator) + sympy.Rational(c1.numerator, c1.denominator) * s
+    assert first_crossing(f, s) == general_crossing(f, s)
