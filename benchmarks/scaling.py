@@ -9,13 +9,17 @@ per-constraint column from m = 16 upward; the machine is shared, so read ratios 
 
 Measured on a shared 2-core machine, one run (seconds, ms per constraint; exit 0 throughout):
 
-    polygon      4: 2.03 (508)   16: 2.84 (178)   64: 6.31 (99)   256: 23.5 (92)
-    1-D bounds   4: 2.21 (552)   16: 2.12 (132)   64: 4.02 (63)   256: 10.5 (41)
+    polygon      4: 1.38 (344)   16: 1.44 (90)   64: 2.83 (44)   256: 7.89 (31)   1024: 26.9 (26)
+    1-D bounds   4: 0.74 (184)   16: 0.87 (55)   64: 1.17 (18)   256: 2.65 (10)   1024: 11.4 (11)
 
-Linear from m = 64 on (per facet about 90 ms, most of it building sympy formulas per query);
-before the SMT-LIB2 printer and the per-share escape queries the polygon grew about m^1.8
-(paired with the previous commit at m = 64: 9.75 s -> 3.59 s). The 10 s goal at m = 1024 is
-not met.
+Linear from m = 256 on: per constraint about 26-31 ms for the polygon and 10-11 ms in 1-D.
+Earlier runs on the same machine: polygon 256: 23.5 s (before the SMT-LIB2 printer and the
+per-share escape queries the polygon grew about m^1.8), 14.6 s with the exact rules, 10.5 s after
+the unevaluated comparisons and the per-norm rules. No per-facet query of a polygon reaches a
+solver (Hoelder's inequality decides each); what is left per constraint is building
+each query's formula (sympy's And, for the SMT-LIB2 text a certificate records), the model's
+erosion, the horizons' exact crossings and the regeneration axiom's probes. The 10 s goal at
+m = 1024 is not met (27 s here), nor 10^4 bounds in 1-D.
 """
 
 from __future__ import annotations
