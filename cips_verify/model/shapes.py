@@ -70,10 +70,19 @@ def classify(expr: sympy.Expr, symbols: tuple[sympy.Symbol, ...]) -> Shape:
 
 def _quadric(poly: sympy.Poly, symbols: tuple[sympy.Symbol, ...]) -> Shape:
     n = len(symbols)
-    hessian = sympy.Matrix(n, n, lambda i, j: sympy.diff(poly.as_expr(), symbols[i], symbols[j]))
-    quad = -hessian / 2  # expr = -x' Q x + l.x + c0 with Q = quad
-    linear = sympy.Matrix([poly.coeff_monomial(s) for s in symbols])
-    constant = poly.coeff_monomial(1)
+    # expr = -x' Q x + l.x + c0 with Q = quad, read off the sparse terms (a dense Hessian of the
+    # expression costs minutes at 64 coordinates)
+    quad, linear, constant = sympy.zeros(n, n), sympy.zeros(n, 1), sympy.Integer(0)
+    for exponents, c in poly.terms():
+        used = [i for i, e in enumerate(exponents) if e]
+        if not used:
+            constant = c
+        elif sum(exponents) == 1:
+            linear[used[0]] = c
+        elif len(used) == 1:
+            quad[used[0], used[0]] = -c
+        else:
+            quad[used[0], used[1]] = quad[used[1], used[0]] = -c / 2
     slab = _slab(quad, linear, constant) if n > 1 else None  # in 1-D a slab is a ball: the Ellipsoid rules
     if slab is not None:
         return slab
