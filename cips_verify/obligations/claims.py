@@ -21,7 +21,7 @@ from ..quantities import takes_effect
 from ..spec.types import Claim
 from .erosion import region_text
 from .base import Budget, Context, Meta, Result, Verdict, ask, discharge, result
-from .queries import displacement, escape, reach
+from .queries import displacement, escape, reach_from_reset
 from .refutation import Decision, Witness, decide, refuted
 from .trace import checked_trace, point_text
 from .witness import model_values
@@ -86,14 +86,12 @@ def _trigger(ctx: Context, claim: Claim) -> Result:
     """A request at T takes effect at e(T) (`quantities.takes_effect`): T is sound iff the worst
     case from the reset is still in the closed A at e(T), on or off the sample grid."""
     model, q = ctx.model, ctx.quantities
-    if model.reset_point is None:
-        return result(TRIGGER, None, Verdict.UNKNOWN, "a trigger time needs a reset point", location=claim.location)
     value = sympy.Rational(claim.value.numerator, claim.value.denominator)
     lands = takes_effect(model, value)
     when = f"takes effect at {show(lands)} s"
     if lands != value + model.latency:
         when = f"completes at {show(value + model.latency)} s and takes effect at the next sample, {show(lands)} s"
-    queries = [reach(model, model.reset_point, p.modulus(lands), (p.expr,),
+    queries = [reach_from_reset(model, p.modulus(lands), (p.expr,),
                      f"admissible[{p.index}] holds until the request at {show(value)} s takes effect", "unsat") for p in model.pieces]
     budget = ctx.budget()
     outcome = discharge(ctx.backend, queries, budget)
@@ -105,14 +103,15 @@ def _trigger(ctx: Context, claim: Claim) -> Result:
         return result(TRIGGER, outcome, outcome.verdict, f"could not decide the trigger time {show(value)} s", location=claim.location)
     query, answer = outcome.failed
     piece = model.pieces[queries.index(query)]
-    full = reach(model, model.reset_point, piece.modulus(lands), (piece.expr,), query.name, "unsat", full=True)
+    full = reach_from_reset(model, piece.modulus(lands), (piece.expr,), query.name, "unsat", full=True)
     decision = _clearest(ctx, full, budget) or decide(query.formula, model_values(answer, query.variables))
     outcome.seconds = budget.spent()
 
     def text(w: Witness) -> str:
         u = w.point(displacement(model))
-        y = tuple(a + b for a, b in zip(model.reset_point, u))
-        return (f"trigger time {show(value)} s is too late{latest}: reset to {point_text(model, model.reset_point)}; "
+        start = model.reset_point or w.point(model.symbols)  # from a reset set: the worst reset the model found
+        y = tuple(a + b for a, b in zip(start, u))
+        return (f"trigger time {show(value)} s is too late{latest}: reset to {point_text(model, start)}; "
                 f"request at t = {show(value)} s {when}, when a drift of {show(model.norm.value(u))} (the bound is "
                 f"w({show(lands)}) = {show(piece.modulus(lands))}) can have reached {point_text(model, y)}: outside A "
                 f"('{piece.constraint.text}' fails)")

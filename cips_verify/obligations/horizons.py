@@ -20,15 +20,13 @@ import dataclasses
 
 import sympy
 
-from .. import reset_horizons
 from ..backends.base import Query
-from ..model import Model
 from ..numbers import show
 from ..quantities import takes_effect, trigger_rule
 from ..spec.types import S
 from . import sos_horizons
 from .base import Context, Meta, Outcome, Result, Sent, Verdict, discharge, result
-from .queries import displacement, reach, reach_ruled
+from .queries import displacement, reach_from_reset, reach_ruled
 from .refutation import Witness, decide, refuted
 from .trace import point_text
 from .witness import model_values
@@ -48,18 +46,8 @@ def _from_reset(ctx: Context, within: sympy.Expr, outside: tuple[sympy.Expr, ...
     a ball of the norm inside a halfspace, a ball or a convex constraint under a polyhedral
     norm is a comparison of exact numbers, where nlsat can time out from 3-D)."""
     model = ctx.model
-    query = _reach(model, within, outside, name, expect)
+    query = reach_from_reset(model, within, outside, name, expect)
     return query, None if model.reset_point is None else reach_ruled(model, query, model.reset_point, within, outside)
-
-
-def _reach(model: Model, within: sympy.Expr, outside: tuple[sympy.Expr, ...], name: str, expect: str) -> Query:
-    """`reach` from the reset point, or from a free point of the reset set (its constraints in
-    the query, the start among the variables: a model is a pair (reset in S, drift), issue 12)."""
-    if model.reset_point is not None:
-        return reach(model, model.reset_point, within, outside, name, expect)
-    found = reach(model, model.symbols, within, outside, name, expect)
-    return Query(found.name, sympy.And(reset_horizons.membership(model), found.formula), expect,
-                 (*model.symbols, *found.variables))
 
 
 def _bracket_queries(ctx: Context, lo: sympy.Expr, hi: sympy.Expr | None, binding: int | None,
@@ -80,7 +68,7 @@ def _never(ctx: Context, region_of) -> list[Checked]:
     t = sympy.Symbol("t", real=True)
     out = []
     for p in model.pieces:
-        q = _reach(model, p.modulus(t), region_of(p), f"admissible[{p.index}] holds for all s >= 0", "unsat")
+        q = reach_from_reset(model, p.modulus(t), region_of(p), f"admissible[{p.index}] holds for all s >= 0", "unsat")
         out.append((Query(q.name, sympy.And(t >= 0, q.formula), "unsat", (*q.variables, t)), None))
     return out
 
@@ -172,8 +160,9 @@ def _at_reset(ctx: Context) -> Result:
     |u| <= r_i, taking the reset strictly outside constraint i (the reset is then not in the
     true A (-) r, whatever region we computed); otherwise unknown, left to regeneration.axiom."""
     model, q = ctx.model, ctx.quantities
-    queries = [reach(model, model.reset_point, q.radii[p.index], (p.expr,),
-                     f"admissible[{p.index}] holds within r = {show(q.radii[p.index])} of the reset", "unsat") for p in model.pieces]
+    queries = [reach_from_reset(model, q.radii[p.index], (p.expr,),
+                                f"admissible[{p.index}] holds within r = {show(q.radii[p.index])} of the reset", "unsat")
+               for p in model.pieces]
     outcome = discharge(ctx.backend, queries, ctx.timeout_s)
     if outcome.verdict is not Verdict.REFUTED:
         return result(SAMPLED, outcome, Verdict.UNKNOWN, "tau_dt = 0 (the reset is outside the robust region we computed), but "
@@ -183,8 +172,9 @@ def _at_reset(ctx: Context) -> Result:
     piece = model.pieces[queries.index(query)]
 
     def text(w: Witness) -> str:
-        y = tuple(a + b for a, b in zip(model.reset_point, w.point(displacement(model))))
-        return (f"tau_dt = 0: the reset {point_text(model, model.reset_point)} is not inside A (-) r: a drift within "
+        start = model.reset_point or w.point(model.symbols)
+        y = tuple(a + b for a, b in zip(start, w.point(displacement(model))))
+        return (f"tau_dt = 0: the reset {point_text(model, start)} is not inside A (-) r: a drift within "
                 f"r = {show(q.radii[piece.index])} reaches {point_text(model, y)}, outside A ('{piece.constraint.text}' fails), "
                 "so the sample at the reset instant already requests")
 
@@ -214,7 +204,7 @@ def check_trigger(ctx: Context) -> Result:
                 for p in model.pieces]
 
     def late(lands, what):
-        return (_reach(model, b.modulus(lands), (b.expr,),
+        return (reach_from_reset(model, b.modulus(lands), (b.expr,),
                        f"a request at {what} takes effect at {show(lands)} s, too late", "sat"), None)
 
     queries = safe(q.trigger_sample, f"{show(q.trigger_sample)} s")

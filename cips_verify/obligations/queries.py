@@ -26,6 +26,7 @@ from dataclasses import dataclass
 
 import sympy
 
+from .. import reset_horizons
 from ..backends.base import Query
 from ..errors import SolverError
 from ..model import Model, Piece
@@ -134,6 +135,25 @@ def reach(
         sympy.Or(*[below(moved(e, model.symbols, y)) for e in outside]),
     )
     return Query(name, formula, expect, u)
+
+
+def reset_start(model: Model) -> tuple[tuple[sympy.Expr, ...], tuple[sympy.Symbol, ...], sympy.Boolean]:
+    """The reset as a start: the reset point (no free variables, no condition), or a free point
+    of the reset set, its coordinates among the query's variables and its constraints conjoined,
+    so that a model is a pair (a reset in S, a drift from it) (issue 12)."""
+    if model.reset_point is not None:
+        return model.reset_point, (), sympy.true
+    return model.symbols, model.symbols, reset_horizons.membership(model)
+
+
+def reach_from_reset(model: Model, within: sympy.Expr, outside: tuple[sympy.Expr, ...], name: str, expect: str,
+                     *, full: bool = False) -> Query:
+    """`reach` from the reset point, or from a free point of the reset set (`reset_start`)."""
+    start, free, member = reset_start(model)
+    found = reach(model, start, within, outside, name, expect, full=full)
+    if not free:
+        return found
+    return Query(found.name, sympy.And(member, found.formula), expect, (*free, *found.variables))
 
 
 @functools.lru_cache(maxsize=4096)

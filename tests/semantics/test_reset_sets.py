@@ -33,7 +33,8 @@ from cips_verify.model import build
 from cips_verify.names import smt_name
 from cips_verify.obligations import Verdict
 from cips_verify.obligations.base import Outcome
-from cips_verify.obligations.horizons import _confirm, _reach
+from cips_verify.obligations.horizons import _confirm
+from cips_verify.obligations.queries import reach_from_reset
 from cips_verify.obligations.refutation import decide
 from cips_verify.obligations.witness import model_values
 from cips_verify.quantities import derive
@@ -128,14 +129,14 @@ def test_the_pair_past_tau_star_is_a_checked_witness(spec_text, backend):
     model = model_of(spec_text(**TIMING, norm="sum", admissible=["x + 2*y <= 6"], reset=BOX))
     piece = model.pieces[0]
     late = sympy.Rational(3, 2) + sympy.Rational(1, 10**9)
-    query = _reach(model, piece.modulus(late), (piece.expr,), "past tau*", "sat")
+    query = reach_from_reset(model, piece.modulus(late), (piece.expr,), "past tau*", "sat")
     answer = backend.solve(query, 60)
     assert answer.status == "sat"
     decision = decide(query.formula, model_values(answer, query.variables))
     assert decision.witness is not None
     start = decision.witness.point(model.symbols)
     assert all(c.expr.subs(dict(zip(model.symbols, start))) >= 0 for c in model.reset_set)
-    assert not _reach(model, piece.modulus(sympy.Rational(3, 2)), (piece.expr,), "at tau*", "sat").formula.xreplace(
+    assert not reach_from_reset(model, piece.modulus(sympy.Rational(3, 2)), (piece.expr,), "at tau*", "sat").formula.xreplace(
         dict(decision.witness.values)) is sympy.true
 
 
@@ -143,7 +144,7 @@ def test_a_model_that_fails_the_recheck_makes_the_horizon_unknown(spec_text):
     """A SAT answer whose reset lies outside the set is no witness: the outcome is unknown."""
     model = model_of(spec_text(**TIMING, norm="sum", admissible=["x + 2*y <= 6"], reset=BOX))
     piece = model.pieces[0]
-    query = _reach(model, piece.modulus(sympy.Integer(2)), (piece.expr,), "past tau*", "sat")
+    query = reach_from_reset(model, piece.modulus(sympy.Integer(2)), (piece.expr,), "past tau*", "sat")
     names = {s: smt_name(s) for s in query.variables}
     outside = Answer("sat", 0.0, "", "test", tuple((names[s], v) for s, v in
                                                      zip(query.variables, ("5", "5", "0", "0"))))
@@ -154,7 +155,6 @@ def test_a_model_that_fails_the_recheck_makes_the_horizon_unknown(spec_text):
         assert outcome.verdict is verdict
 
 
-@pytest.mark.xfail(strict=True, reason="claims.trigger_time still needs a reset point (obligations/claims.py)")
 def test_a_trigger_claim_just_past_the_true_one_is_refuted(run_check, spec_text):
     report = run_check(spec_text(**TIMING, norm="sum", admissible=["x + 2*y <= 6"], reset=BOX,
                                  claims={"trigger_time": "1.400000001"}), timeout_s=60)
