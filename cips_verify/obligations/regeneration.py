@@ -23,7 +23,8 @@ from ..backends.base import Query
 from ..numbers import show
 from ..spec.types import S
 from .base import Budget, Context, Meta, Outcome, Result, Verdict, ask, discharge, result
-from .queries import displacement, shifted
+from ..model.model import at_most, below
+from .queries import displacement, moved, shifted
 from .refutation import Decision, Witness, absence, decide, reaches, refuted
 from .trace import point_text
 from .witness import model_values
@@ -74,11 +75,11 @@ def _probes(ctx: Context) -> list[Probe]:
         probes.append(Probe(Query("the reset lies in the space's domain", formula, "unsat", free), formula))
     for p, radius in zip(model.pieces, ctx.quantities.radii):
         near = sympy.And(member, model.norm.within(u, radius), model.in_domain(y))
-        g = p.expr.subs(dict(zip(model.symbols, y)))
+        g = moved(p.expr, model.symbols, y)
         name = f"admissible[{p.index}]: no drift of at most r = {show(radius)} from the reset reaches '{p.constraint.text}''s boundary"
-        probes.append(Probe(Query(name, sympy.And(near, g <= 0), "unsat", (*free, *u)),
+        probes.append(Probe(Query(name, sympy.And(near, at_most(g)), "unsat", (*free, *u)),
                             sympy.And(member, reaches(model, p, start, u, radius)),
-                            Query(name + " (strictly outside)", sympy.And(near, g < 0), "unsat", (*free, *u))))
+                            Query(name + " (strictly outside)", sympy.And(near, below(g)), "unsat", (*free, *u))))
     return probes
 
 
@@ -143,10 +144,11 @@ def check_axiom(ctx: Context) -> Result:
             return absence(AXIOM, nonempty, "the reset set is empty", location=location)
     inner = None
     if q.robust_region is not None:  # cheap, and a proof only: the robust region lies in the true erosion
-        outside = sympy.Or(sympy.Not(model.in_domain(x)), *[e <= 0 for e in q.robust_region])
-        if model.reset_point is not None:
-            inner = discharge(ctx.backend, [Query("the reset point", outside.subs(dict(zip(x, start))), "unsat")], budget)
+        if model.reset_point is not None:  # plain numbers at the point: no m-fold comparison of polynomials
+            outside = sympy.Or(sympy.Not(model.in_domain(start)), *[moved(e, x, start) <= 0 for e in q.robust_region])
+            inner = discharge(ctx.backend, [Query("the reset point", outside, "unsat")], budget)
         else:
+            outside = sympy.Or(sympy.Not(model.in_domain(x)), *[at_most(e) for e in q.robust_region])
             inner = discharge(ctx.backend, [Query("every point of the reset set", sympy.And(member, outside), "unsat", x)], budget)
         if inner.verdict is Verdict.PROVED:
             return result(AXIOM, _joined(nonempty, inner), Verdict.PROVED, f"{where} is strictly inside the robust region",
