@@ -37,7 +37,10 @@ from .arguments import Parser, seconds
 from .interrupts import Stopped, fenced
 
 if TYPE_CHECKING:  # the pipeline is imported only by the subcommand that runs it
+    from . import runner
     from .gate import Manifest
+    from .obligations import Result
+    from .report import console
     from .runner import Checked
 
 
@@ -186,8 +189,8 @@ def _run(args: argparse.Namespace, files: list[Path], certificates: dict[Path, P
     from .report import console
 
     screen = console.Console(out, timings=not args.no_timings) if args.format == "text" else None
-    listener = runner.Listener(lambda path, name: screen.header(str(path), name), screen.obligation) if screen else runner.Listener()
     progress = args.progress or sys.stderr.isatty()
+    listener = _listener(screen, progress and not screen)
     outcomes, codes, start = [], [], time.monotonic()
     for n, done in enumerate(runner.run(files, args.timeout, args.jobs, listener, volume=args.volume), 1):
         outcomes.append(done.outcome)
@@ -209,6 +212,27 @@ def _run(args: argparse.Namespace, files: list[Path], certificates: dict[Path, P
     if not screen:
         out.write(_render(args.format, outcomes, args.fail_on == "unknown", combined(codes), len(files) > 1))
     return combined(codes)
+
+
+def _listener(screen: console.Console | None, stream: bool) -> runner.Listener:
+    """The text report streams each obligation as it is decided; with `stream` (progress asked
+    for a json, junit, sarif or html run) each one is also a line on stderr, so a long spec shows
+    how far it is (with --jobs 1: workers report whole specs only)."""
+    from . import runner  # at run time, as every stage of the pipeline (start-up cost)
+
+    def started(path: Path, name: str) -> None:
+        if screen:
+            screen.header(str(path), name)
+        if stream:
+            sys.stderr.write(f"cips-verify: {path}: checking {name}\n")
+
+    def obligation(result: Result) -> None:
+        if screen:
+            screen.obligation(result)
+        if stream:
+            sys.stderr.write(f"cips-verify:   {result.id}: {result.verdict} ({result.seconds:.1f} s)\n")
+
+    return runner.Listener(started, obligation)
 
 
 def _certify(done: "Checked", target: Path) -> ExitCode:

@@ -120,6 +120,8 @@ def test_progress_goes_to_stderr_only_when_asked():
     quiet = cli("check", "specs/v2v_platoon.yaml", "--format", "json")
     loud = cli("check", "specs/v2v_platoon.yaml", "--format", "json", "--progress")
     assert "[1/1]" not in quiet.stderr and "[1/1] specs/v2v_platoon.yaml: proved" in loud.stderr
+    assert "checking v2v-platoon" in loud.stderr and "erosion.soundness: proved" in loud.stderr  # per obligation
+    assert "erosion.soundness" not in quiet.stderr
     assert json.loads(loud.stdout)["verdict"] == "proved"
 
 
