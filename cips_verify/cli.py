@@ -270,7 +270,7 @@ def _recheck(args: argparse.Namespace) -> int:
     manifest = gate.load(args.expect)
     names = {recheck.OK: "re-verified", recheck.REFUTED: "failed", recheck.UNDECIDED: "undecided"}
 
-    def judge(outcome: recheck.Outcome) -> int:
+    def judge(outcome: recheck.RecheckReport) -> int:
         if outcome.code == recheck.INVALID:
             return recheck.INVALID
         expected, got = manifest.expected(Path(args.root) / outcome.spec), names[outcome.code]
