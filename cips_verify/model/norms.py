@@ -17,7 +17,7 @@ from __future__ import annotations
 import itertools
 import math
 from abc import ABCMeta, abstractmethod
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from fractions import Fraction
 from typing import TYPE_CHECKING, Any, ClassVar
 
@@ -172,18 +172,23 @@ class Quadratic(Norm):
     def value(self, vector: Vector) -> sympy.Expr:
         return sympy.sqrt(self.quadratic(vector))
 
+    @property
+    @abstractmethod
+    def inverse(self) -> sympy.ImmutableMatrix:
+        """M^-1, the dual norm's form: asked once per normal, so never inverted per call (issue 13)."""
+
     def dual(self, normal: Vector) -> sympy.Expr:
         a = sympy.Matrix(normal)
-        return sympy.sqrt((a.T * self.matrix.inv() * a)[0, 0])
+        return sympy.sqrt((a.T * self.inverse * a)[0, 0])
 
     def dual_points(self, normal: Vector) -> tuple[Vector, ...]:
-        return (tuple(self.matrix.inv() * sympy.Matrix(normal) / self.dual(normal)),)
+        return (tuple(self.inverse * sympy.Matrix(normal) / self.dual(normal)),)
 
     def quotient(self, read: tuple[int, ...]) -> Norm:
         """The form ((M^-1)_SS)^-1: the minimum of u' M u over the u that agree with v on S."""
         if len(read) == self.dimension:
             return self
-        inverse = self.matrix.inv().extract(list(read), list(read))
+        inverse = self.inverse.extract(list(read), list(read))
         return Weighted(len(read), sympy.ImmutableMatrix(inverse.inv()))
 
     def rational_matrix(self) -> RationalMatrix | None:
@@ -216,6 +221,13 @@ class Euclidean(Quadratic):
     def matrix(self) -> sympy.ImmutableMatrix:
         return sympy.ImmutableMatrix(sympy.eye(self.dimension))
 
+    @property
+    def inverse(self) -> sympy.ImmutableMatrix:
+        return self.matrix
+
+    def dual(self, normal: Vector) -> sympy.Expr:
+        return sympy.sqrt(sympy.Add(*[a * a for a in normal]))  # (a' I a) without building I
+
     def dual_ball_vertices(self) -> tuple[Vertex, ...] | None:
         return _cross(1, DUAL_SIGNS) if self.dimension == 1 else None  # on a line the ball is [-1, 1]
 
@@ -232,6 +244,7 @@ class Weighted(Quadratic):
     """|x|_W = sqrt(x' W x); `is_definite` says whether W makes it a norm (`wellformed.space`)."""
 
     weights: sympy.ImmutableMatrix
+    _inverse: sympy.ImmutableMatrix | None = field(default=None, init=False, repr=False, compare=False)
     kind: ClassVar[str] = "weighted"
 
     def __post_init__(self) -> None:
@@ -242,6 +255,14 @@ class Weighted(Quadratic):
     @property
     def matrix(self) -> sympy.ImmutableMatrix:
         return self.weights
+
+    @property
+    def inverse(self) -> sympy.ImmutableMatrix:
+        """W^-1, computed on first use (W may be singular: `wellformed.space` refuses it first)
+        and kept on the frozen instance."""
+        if self._inverse is None:
+            object.__setattr__(self, "_inverse", sympy.ImmutableMatrix(self.weights.inv()))
+        return self._inverse
 
     def sos_weights(self) -> RationalMatrix | None:
         return self.rational_matrix()

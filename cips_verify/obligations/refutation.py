@@ -24,6 +24,7 @@ from dataclasses import dataclass
 import sympy
 
 from ..model import Model, Piece
+from ..model.model import above, below
 from ..names import smt_name
 from ..numbers import show
 from .base import Meta, Outcome, Result, Verdict, result
@@ -152,12 +153,12 @@ def outside(model: Model, piece: Piece, point: tuple[sympy.Expr, ...]) -> sympy.
     is at distance 0 from the space's part outside A, which is all a refutation of 'x lies in
     the interior of A (-) r' needs (that interior is {x : dist(x, outside A) > r}).
     """
-    subs = dict(zip(model.symbols, point))
-    g = piece.expr.subs(subs)
-    gradient = [sympy.diff(piece.expr, s).subs(subs) for s in model.symbols]
+    to = dict(zip(model.symbols, point))  # queries.moved's replacement (queries imports this module)
+    g = piece.expr.xreplace(to)
+    gradient = [sympy.diff(piece.expr, s).xreplace(to) for s in model.symbols]
     boundary = sympy.And(sympy.Eq(g, 0), sympy.Or(*[sympy.Ne(d, 0) for d in gradient]),
-                         *[d.subs(subs) > 0 for d in model.domain])
-    return sympy.Or(sympy.And(model.in_domain(point), g < 0), boundary)
+                         *[above(d.xreplace(to)) for d in model.domain])
+    return sympy.Or(sympy.And(model.in_domain(point), below(g)), boundary)
 
 
 def reaches(model: Model, piece: Piece, start: tuple[sympy.Expr, ...], u: tuple[sympy.Symbol, ...],

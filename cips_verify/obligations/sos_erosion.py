@@ -28,7 +28,8 @@ from ..sos.identity import identity_certificate
 from ..sos.polys import to_terms
 from ..sos.verify import failure
 from .base import Budget, Context, Meta, Outcome, Result, Sent, Verdict, ask, decided, result, sent
-from .queries import displacement, holds, shifted
+from ..model.model import below
+from .queries import displacement, holds, moved, shifted
 from .refutation import sign
 
 SOS = Meta("erosion.sos", "the SOS inner sets of the non-convex constraints are sound", "Def 3.2", "E1, E7", "lem-4.2")
@@ -41,7 +42,7 @@ def inclusion(ctx: Context, piece, region: tuple[sympy.Expr, ...], radius: sympy
     x, u = model.symbols, displacement(model)
     y = shifted(model, x, u)
     formula = sympy.And(model.in_domain(x), holds(region, x, x), model.in_domain(y),
-                        model.norm.within(u, radius), piece.expr.subs(dict(zip(x, y))) < 0)
+                        model.norm.within(u, radius), below(moved(piece.expr, x, y)))
     return Query(name, formula, "unsat", (*x, *u))
 
 
