@@ -12,15 +12,17 @@ only the exact rules can show it has none (an SOS inner set is smaller than A (-
 
 from __future__ import annotations
 
+import time
+
 import sympy
 
 from ..backends.base import Query
 from ..model.erosion import NotExact
 from ..model.model import above
 from ..numbers import constraint_text, show
-from .base import Context, Meta, Result, Verdict, discharge, result
-from .refutation import Witness, absence, decide, refuted
-from .queries import ruled
+from .base import Context, Meta, Outcome, Result, Verdict, decided, discharge, result
+from .refutation import Witness, absence, decide, refuted, sign
+from .queries import moved, ruled
 from .regeneration import reset_interior
 from .sos_erosion import certified, evidence, inclusion
 from .trace import point_text
@@ -85,6 +87,26 @@ def check_soundness(ctx: Context) -> Result | None:
     return result(SOUNDNESS, outcome, outcome.verdict, summary + "; the solver could not decide soundness")
 
 
+def _reset_inside(ctx: Context, constants: list[sympy.Expr]) -> Outcome | None:
+    """The reset point strictly inside every eroded constraint, decided exactly (plain numbers at
+    the point, no solver): then it is an interior point of the robust region. The fallback when
+    the solver's query does not answer in the budget: at 10^4 constraints building it takes the
+    whole budget (issue 13); the solver's own point is printed whenever it answers."""
+    model, q = ctx.model, ctx.quantities
+    if model.reset_point is None:
+        return None
+    started = time.monotonic()
+    x, point = model.symbols, model.reset_point
+    if model.in_domain(point) is not sympy.true or not all(sign(moved(e, x, point)) == 1 for e in q.robust_region):
+        return None
+    if not all(sign(c) == 1 for c in constants):
+        return None
+    query = Query("the reset point is strictly inside every eroded constraint", sympy.true, "sat")
+    seconds = time.monotonic() - started
+    return Outcome(Verdict.PROVED, [decided(query, "sat", "exact", seconds, "the reset point substituted exactly")],
+                   seconds=seconds)
+
+
 def check_interior(ctx: Context) -> Result:
     """Proved by a point strictly inside the robust region (it lies in the true erosion), or
     directly by the reset (`regeneration.reset_interior`). Refuted only when every piece has an
@@ -95,14 +117,19 @@ def check_interior(ctx: Context) -> Result:
     outcome = None
     budget = ctx.budget()  # one budget for the interior point and the reset's probes
     if q.robust_region is not None:
-        strict = sympy.And(model.in_domain(x), *[above(e) for e in q.robust_region])
         constants = [e for p, r in zip(model.pieces, q.radii) for e in (p.eroded(r) or ()) if not e.free_symbols]
-        query = Query("a point strictly inside every eroded constraint", sympy.And(strict, *[c > 0 for c in constants]), "sat", x)
+        strict = sympy.And(model.in_domain(x), *[above(e) for e in q.robust_region], *[c > 0 for c in constants])  # one flattening
+        query = Query("a point strictly inside every eroded constraint", strict, "sat", x)
         outcome = discharge(ctx.backend, [query], budget)
         if outcome.verdict is Verdict.PROVED:
             values = model_values(outcome.answers[0], x)
             point = ", ".join(f"{s.name} = {show(values.get(s, sympy.Integer(0)))}" for s in x)
             return result(INTERIOR, outcome, Verdict.PROVED, f"e.g. {point} is an interior point")
+        reset = None if outcome.verdict is Verdict.REFUTED else _reset_inside(ctx, constants)
+        if reset is not None:
+            return result(INTERIOR, reset, Verdict.PROVED,
+                          f"the reset {point_text(model, model.reset_point)} is an interior point: strictly inside every "
+                          f"eroded constraint, checked exactly (the solver's query: {outcome.answers[0].status})")
         # exact rules relative to the domain: only then is the robust region A (-) r itself
         exact = not any(isinstance(p.erosion, NotExact) or not p.erosion.exact for p in model.pieces)
         if outcome.verdict is Verdict.REFUTED and exact:  # exact rules: the robust region is A (-) r itself
