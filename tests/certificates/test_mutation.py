@@ -94,11 +94,17 @@ def generated() -> dict[str, str]:
         .replace("[x <= 5, x >= -5]", "[x**2 <= 25]"),
     }
     out["slab_corpus"] = (ROOT / "tests" / "corpus" / "slab_from_quadric.yaml").read_text()
-    # x + y <= 4 inside a domain: its nearest direction recedes in the cone around (1, 1) under max
-    # (-sign(a)) and along e_x in the strip y <= 10 under sum, and a disk's 5-ball stays in x >= -10
+    # faces inside domains: x + y <= 4's nearest direction recedes in the cone around (1, 1) under max
+    # (-sign(a)) and along e_x in the strip y <= 10 under sum; 2x + y <= 8's only one, e_x under sum,
+    # recedes in x - y >= -10 (e_y and -e_x do not); x + y >= -1's, (-1, -1) under max, leaves x >= 0
+    # (not re-derived), nor is that face never violated there; a disk's 5-ball stays in x >= -10 and
+    # leaves x >= -1 (check's horizon is then unknown)
     for tag, norm, domain, admissible in [("max_cone", "max", "-x + 2*y >= -10, 2*x - y >= -10", "x + y <= 4"),
                                           ("sum_strip", "sum", "y <= 10", "x + y <= 4"),
-                                          ("disk_domain", "euclidean", "x >= -10", "x**2 + y**2 <= 25")]:
+                                          ("sum_tilted", "sum", "x - y >= -10", "2*x + y <= 8"),
+                                          ("max_cut", "max", "x >= 0", "x + y >= -1"),
+                                          ("disk_domain", "euclidean", "x >= -10", "x**2 + y**2 <= 25"),
+                                          ("disk_cut", "euclidean", "x >= -1", "x**2 + y**2 <= 25")]:
         out[tag] = DOMAIN.format(tag=tag, norm=norm, domain=domain, admissible=admissible)
     for norm, vx, vy in [("max", "0.8", "-0.8"), ("euclidean", "0.8", "0.8"), ("sum", "0.6", "0.6")]:
         out[f"linear_{norm}"] = LINEAR.format(norm=norm, vx=vx, vy=vy)
