@@ -84,8 +84,11 @@ def erode_in_domain(shape: Shape, norm: Norm, symbols: tuple[sympy.Symbol, ...],
         faces = [erode_in_domain(face, norm, symbols, r, domain) for face in shape.faces]
         return Erosion(tuple(c for f in faces for c in f.constraints), "; ".join(f"face {i}: {f.method}" for i, f in enumerate(faces)),
                        all(f.exact for f in faces))
-    if not domain or not isinstance(shape, Halfspace) or isinstance(free, NotExact):
+    if not domain or isinstance(free, NotExact):
         return free
+    if not isinstance(shape, Halfspace):  # a curved constraint (or a slab's complement) cut by the domain
+        return Erosion(free.constraints, free.method + "; the R^n erosion, smaller than the one relative to the domain",
+                       exact=False)
     from ..horizon import linear_program
 
     status, low = linear_program(shape.normal, list(domain))
