@@ -9,17 +9,22 @@ per-constraint column from m = 16 upward; the machine is shared, so read ratios 
 
 Measured on a shared 2-core machine, one run (seconds, ms per constraint; exit 0 throughout):
 
-    polygon      4: 1.38 (344)   16: 1.44 (90)   64: 2.83 (44)   256: 7.89 (31)   1024: 26.9 (26)
-    1-D bounds   4: 0.74 (184)   16: 0.87 (55)   64: 1.17 (18)   256: 2.65 (10)   1024: 11.4 (11)
+    polygon      16: 0.78 (49)   64: 1.11 (17)   256: 3.67 (14)   1024: 14.1 (14)
+    1-D bounds   16: 0.80 (50)   64: 1.01 (16)   256: 2.18 (8.5)  1024: 8.00 (7.8)
 
-Linear from m = 256 on: per constraint about 26-31 ms for the polygon and 10-11 ms in 1-D.
-Earlier runs on the same machine: polygon 256: 23.5 s (before the SMT-LIB2 printer and the
-per-share escape queries the polygon grew about m^1.8), 14.6 s with the exact rules, 10.5 s after
-the unevaluated comparisons and the per-norm rules. No per-facet query of a polygon reaches a
-solver (Hoelder's inequality decides each); what is left per constraint is building
-each query's formula (sympy's And, for the SMT-LIB2 text a certificate records), the model's
-erosion, the horizons' exact crossings and the regeneration axiom's probes. The 10 s goal at
-m = 1024 is not met (27 s here), nor 10^4 bounds in 1-D.
+Flat from m = 256 on: about 14 ms per facet for the polygon and 8 ms per bound in 1-D. The run
+before (same machine): polygon 1024: 26.9 s (26 ms per facet), 1-D 1024: 11.4 s. Since then the
+regeneration axiom substitutes the reset point before comparing (plain numbers, not m comparisons
+of polynomials), its probes, the erosion queries and the refutation predicate move a constraint by
+replacement and compare unevaluated, a quadratic norm keeps its inverse form (the Euclidean dual
+in closed form), and erosion.interior flattens its conjunction once. Earlier: polygon 256 took
+23.5 s before the SMT-LIB2 printer and the per-share escape queries (it grew about m^1.8), 14.6 s
+with the exact rules, 10.5 s after the unevaluated comparisons and the per-norm rules. No
+per-facet query of a polygon reaches a solver (Hoelder's inequality decides each). 10^4 bounds in
+1-D: 117 s, exit 0 (before: 274 s, exit 2, erosion.interior out of its budget while building its
+query); its obligations take about 25 s of that, the rest is the model's quantities (the horizons'
+exact crossings per constraint) and the report. The 10 s goal is met at m = 1024 in 1-D, not for
+the 1024-facet polygon (14 s here) nor for 10^4 bounds.
 """
 
 from __future__ import annotations
