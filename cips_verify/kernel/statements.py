@@ -346,6 +346,8 @@ def share(k: int, c: Constraint, r: Fraction, spec: Spec, claims: dict[int, sos.
             (eroded,), "slab complement, the gap grown by r ||a||_* on each side (Hoelder on the normal)", d,
             None if d is None else _exactly(lambda: d - r))
     w = matrix(spec)
+    if kind in (BALL, VERTEX) and spec.domain:
+        return None  # cut by the domain the R^n erosion is smaller than A_k (-) r_k: no exact share (check: inexact)
     if kind == BALL:
         inside, center, rho2 = shape
         rho = Surd.sqrt(rho2).exact()

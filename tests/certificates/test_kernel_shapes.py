@@ -133,3 +133,12 @@ def test_a_forged_slab_or_domain_certificate_is_refused(written, key, edit, stat
     edit(forged)
     refused = judge(resign(forged), SPECS[key].read_text()).refused
     assert statement in [s for s, _ in refused], refused
+
+
+def test_a_disk_cut_by_the_domain_has_no_exact_share(tmp_path):
+    """tests/corpus/disk_in_strip.yaml: under the max norm the R^n vertex-rule erosion of the disk
+    is empty, but relative to the strip |y| <= 0.1 the reset's ball is inside A. A share there
+    would refute Axiom 1 for a true certificate (and accept a forged refutation): the kernel
+    builds none, as check flags that erosion inexact."""
+    spec = read((ROOT / "tests" / "corpus" / "disk_in_strip.yaml").read_text())
+    assert statements.share(0, spec.constraints[0], Fraction(9, 10), spec, {}) is None
