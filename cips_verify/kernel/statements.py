@@ -355,13 +355,13 @@ def share(k: int, c: Constraint, r: Fraction, spec: Spec, claims: dict[int, sos.
         if inside and rho <= r:
             return None
         radius = _exactly(lambda: (rho - r) ** 2 if inside else (rho + r) ** 2)
-        d = _free(None if gap is None else _exactly(lambda: rho - gap if inside else gap - rho), spec)
+        d = None if gap is None else _exactly(lambda: rho - gap if inside else gap - rho)
         how = "ball of the norm, triangle inequality" if inside else "ball complement of the norm, triangle inequality"
         return None if radius is None else Share((sphere(center, radius, 1 if inside else -1, w),), how, d,
                                                  None if d is None else _exactly(lambda: d - r))
     if kind == VERTEX:
         polys = tuple(sphere(shape[1], shape[2], 1, w, v) for v in vertices(r, spec))
-        d = _free(None if x0 is None else _vertex_distance(shape[1], shape[2], x0, spec), spec)
+        d = None if x0 is None else _vertex_distance(shape[1], shape[2], x0, spec)
         return Share(polys, "euclidean ball, every vertex of the norm's ball inside", d,
                      None if d is None else _exactly(lambda: d - r))
     claim = claims.get(k)
@@ -375,16 +375,6 @@ def share(k: int, c: Constraint, r: Fraction, spec: Spec, claims: dict[int, sos.
     if why is not None:
         raise Unsupported(f"admissible[{k}]: the SOS certificate does not prove its claim: {why}")
     return Share(claim.region, SOS, None, None)
-
-
-def _free(d: Fraction | Surd | None, spec: Spec) -> Fraction | Surd | None:
-    """The distance d from the reset to a curved constraint's complement in R^n, kept inside the
-    domain only when the reset's d-ball stays in it (every domain face at least d away, Hoelder),
-    as check does; else None (check's horizon is then unknown)."""
-    if d is None or not spec.domain:
-        return d
-    faces = [_face(row, spec) for row in spec.domain]
-    return d if all(f is not None and compare(f, d) >= 0 for f in faces) else None
 
 
 def _vertex_distance(center: list[Fraction], rho2: Fraction, x0: tuple[Fraction, ...], spec: Spec) -> Surd | None:
