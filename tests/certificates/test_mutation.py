@@ -150,13 +150,26 @@ def _same(mutant: ast.Module, node: ast.AST, tree: ast.Module) -> ast.AST:
     return next(n for i, n in enumerate(ast.walk(mutant)) if i == position)
 
 
+def _judgement(judge, certificate: dict, text: str) -> tuple:
+    verdict = judge.judge(certificate, text)
+    return sorted(verdict.refused), sorted(verdict.undecided), sorted(verdict.rederived)
+
+
 def _judgements(package: str, cases: list[tuple[dict, str]]) -> list[tuple]:
     judge = importlib.import_module(f"{package}.judge")
-    out = []
-    for certificate, text in cases:
-        verdict = judge.judge(certificate, text)
-        out.append((sorted(verdict.refused), sorted(verdict.undecided), sorted(verdict.rederived)))
-    return out
+    return [_judgement(judge, certificate, text) for certificate, text in cases]
+
+
+def _caught(package: str, cases: list[tuple[dict, str]], truth: list[tuple], order: list[int]) -> bool:
+    """Whether some case is judged otherwise than by the true kernel; the cases are tried in
+    `order`, and the one that catches goes to its front (mutants of one line tend to be caught
+    by the same certificate), so most mutants cost one or two judgements instead of all."""
+    judge = importlib.import_module(f"{package}.judge")
+    for position, i in enumerate(order):
+        if _judgement(judge, *cases[i]) != truth[i]:
+            order.insert(0, order.pop(position))
+            return True
+    return False
 
 
 def forged(certificate: dict) -> dict:
@@ -207,13 +220,14 @@ def test_every_mutant_of_the_statement_builders_is_caught(tmp_path):
         tree = ast.parse((KERNEL / "statements.py").read_text())
         survivors, found = [], mutants(tree)
         signal.signal(signal.SIGALRM, _timeout)
+        order = list(range(len(cases)))
         for i, (what, mutant) in enumerate(found):
             package = f"mutant{i}"
             shutil.copytree(KERNEL, tmp_path / package)
             (tmp_path / package / "statements.py").write_text(ast.unparse(mutant))
             signal.alarm(20)
             try:
-                caught = _judgements(package, cases) != truth
+                caught = _caught(package, cases, truth, order)
             except Exception:  # noqa: BLE001 - a mutant that crashes the kernel is caught
                 caught = True
             finally:
