@@ -20,6 +20,7 @@ against exact displacements on the ball's boundary.
 from __future__ import annotations
 
 from fractions import Fraction as F
+from pathlib import Path
 
 import pytest
 import sympy
@@ -189,3 +190,28 @@ def test_a_proved_ball_never_leaves_the_constraint(spec_text, constraint, kind, 
     if shape == "halfspace":  # Hoelder is also necessary: proved iff g(centre) >= r |a|_*
         a, b, c = (sympy.Rational(v) for v in coefficients)
         assert proved == (sign(a * centre[0] + b * centre[1] + c - r * dual_of((a, b), kind)) >= 0)
+
+
+def test_an_interior_point_when_the_solver_does_not_answer_is_the_reset_checked_exactly():
+    """erosion.interior's fallback (issue 13: at 10^4 constraints building the query takes the
+    budget): when the solver gives no answer, the reset, strictly inside every eroded
+    constraint in exact arithmetic, is the interior point; never a refutation."""
+    from cips_verify.backends.base import Answer
+    from cips_verify.backends.z3_backend import Z3Backend
+    from cips_verify.check import check
+    from cips_verify.spec import load_spec
+
+    class Silent(Z3Backend):
+        def solve(self, query, timeout_s):
+            if query.name == "a point strictly inside every eroded constraint":
+                return Answer("unknown", 0.0, "", "none", (), "timeout")
+            return super().solve(query, timeout_s)
+
+    backend = Silent()
+    try:
+        report = check(load_spec(Path(__file__).resolve().parents[2] / "specs" / "v2v_platoon.yaml"), backend, 30.0)
+    finally:
+        backend.close()
+    interior = next(r for r in report.results if r.id == "erosion.interior")
+    assert interior.verdict is Verdict.PROVED
+    assert "the reset gap = 20 m is an interior point" in interior.summary and "checked exactly" in interior.summary

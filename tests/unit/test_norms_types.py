@@ -206,3 +206,14 @@ def test_an_indefinite_weight_matrix_is_not_a_norm():
     assert Norm("weighted", 2, sympy.ImmutableMatrix([[2, 1], [1, 3]])).describe() == \
         "weighted euclidean, W = [['2', '1'], ['1', '3']]"
     assert [Norm(k, 2).describe() for k in ("euclidean", "max", "sum")] == ["euclidean", "max", "sum"]
+
+
+@given(norms())
+def test_a_quadratic_norms_kept_inverse_is_its_forms_inverse_and_changes_nothing_else(norm):
+    """The inverse form is kept on the frozen norm (issue 13: never inverted per call); it is
+    W^-1 exactly, and a norm that has computed it is still equal to, and hashes like, a fresh one."""
+    if not norm.is_quadratic:
+        return
+    fresh = Norm(norm.kind, norm.dimension, norm.matrix if norm.kind == "weighted" else None)
+    assert norm.inverse == norm.matrix.inv()
+    assert norm == fresh and hash(norm) == hash(fresh) and repr(norm) == repr(fresh)
