@@ -14,6 +14,7 @@
 from __future__ import annotations
 
 import ctypes
+import re
 import shutil
 import subprocess
 from collections.abc import Callable
@@ -39,6 +40,18 @@ PROVED = ("annulus_max_norm", "ball_6d", "box_max_norm", "cassini_peanut", "cass
 # spec, the full suite on every spec of PROVED.
 FAST = ("box_max_norm", "v2v_platoon")
 PER_SPEC = tuple(name if name in FAST else pytest.param(name, marks=pytest.mark.slow) for name in PROVED)
+# A number of the generated code (a hex float, a decimal, an integer of a rational), not a digit of a name.
+NUMBER = re.compile(r"(?<![\w.])(?:0x[0-9a-fA-F]+(?:\.[0-9a-fA-F]*)?p[-+]?\d+|\d+(?:\.\d+)?(?:[eE][-+]?\d+)?)")
+
+
+def as_golden(report, text: str) -> str:
+    """What a golden file pins of generated code. A spec with SOS inner sets or horizon brackets
+    exports numbers that come from a floating-point SDP, rounded to exact rationals: on another
+    CPU (other SIMD or BLAS kernels) the last bits, and so those rationals, may differ, and a
+    golden file must not depend on them. Its files are compared with every number masked (the
+    printer's structure exactly); the numbers are proved on each machine by the margin, boundary
+    and build tests. Every other spec's code is compared byte for byte."""
+    return NUMBER.sub("#", text) if report.quantities.sos else text
 
 
 def a_reset(report) -> tuple[sympy.Rational, ...]:

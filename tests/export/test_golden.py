@@ -15,7 +15,7 @@ import pytest
 from cips_verify.export import files
 from cips_verify.obligations import Verdict
 
-from .conftest import PER_SPEC, PROVED, ROOT
+from .conftest import PER_SPEC, PROVED, ROOT, as_golden
 
 GOLDEN = ROOT / "tests" / "golden" / "c"
 REGENERATE = "CIPS_UPDATE_GOLDEN=1 .venv/bin/python -m pytest tests/export/test_golden.py"
@@ -30,7 +30,7 @@ def test_the_golden_specs_are_exactly_those_that_prove(report_of):
 
 @pytest.mark.parametrize("real", REALS)
 @pytest.mark.parametrize("name", PER_SPEC)
-def test_generated_code_matches_its_golden_file(name, real, plan_of):
+def test_generated_code_matches_its_golden_file(name, real, plan_of, report_of):
     for filename, text in files(plan_of(name, real)).items():
         path = GOLDEN / real / filename
         if os.environ.get("CIPS_UPDATE_GOLDEN"):
@@ -38,7 +38,7 @@ def test_generated_code_matches_its_golden_file(name, real, plan_of):
             path.write_text(text)
             continue
         assert path.exists(), f"no golden file {path.relative_to(ROOT)}; create it with: {REGENERATE}"
-        assert path.read_text() == text, (
+        assert as_golden(report_of(name), path.read_text()) == as_golden(report_of(name), text), (
             f"the generated {filename} ({real}) differs from {path.relative_to(ROOT)}; if the change is intended, "
             f"regenerate with: {REGENERATE} and review the diff")
 

@@ -24,7 +24,7 @@ import pytest
 from cips_verify.export import rust_printer
 
 from .boundary import Judge, sample
-from .conftest import PER_SPEC, PROVED, ROOT
+from .conftest import PER_SPEC, PROVED, ROOT, as_golden
 
 GOLDEN = ROOT / "tests" / "golden" / "rust"
 REALS = ("double", "float")
@@ -34,14 +34,14 @@ RESULT = re.compile(r"test result: ok\. (\d+) passed; 0 failed")
 
 @pytest.mark.parametrize("real", REALS)
 @pytest.mark.parametrize("name", PER_SPEC)
-def test_crate_matches_its_golden_files(name, real, plan_of):
+def test_crate_matches_its_golden_files(name, real, plan_of, report_of):
     for filename, text in rust_printer.files(plan_of(name, real)).items():
         path = GOLDEN / real / name / filename
         if os.environ.get("CIPS_UPDATE_GOLDEN"):
             path.parent.mkdir(parents=True, exist_ok=True)
             path.write_text(text)
             continue
-        assert path.exists() and path.read_text() == text, (
+        assert path.exists() and as_golden(report_of(name), path.read_text()) == as_golden(report_of(name), text), (
             f"the generated {filename} ({real}) differs from {path.relative_to(ROOT)}; if intended, regenerate with: "
             "CIPS_UPDATE_GOLDEN=1 .venv/bin/python -m pytest tests/export/test_rust.py -k golden")
 

@@ -121,9 +121,9 @@ static inline bool annulus_max_norm_in_admissible(double x, double y)
 /*
  * the robust region A (-) w(dt + L_reg): x >= -4, x <= 4, y >= -4, y <= 4, (x - 0.2)**2 + (y -
  * 0.2)**2 <= 16, (x - 0.2)**2 + (y + 0.2)**2 <= 16, (x + 0.2)**2 + (y - 0.2)**2 <= 16, (x + 0.2)**2
- * + (y + 0.2)**2 <= 16, 28658119*x**4/137438953472 - 415*x**2*y**2/274877906944 +
- * 930766669*x**2/17179869184 + 28658119*y**4/137438953472 + 930766669*y**2/17179869184 >=
- * 0.09796149469912052154541015625.
+ * + (y + 0.2)**2 <= 16, 57318141*x**4/274877906944 - 67*x**2*y**2/274877906944 +
+ * 930764259*x**2/17179869184 + 57318141*y**4/274877906944 + 930764259*y**2/17179869184 >=
+ * 0.0979607403278350830078125.
  */
 
 /*
@@ -183,16 +183,16 @@ static inline bool annulus_max_norm_in_admissible(double x, double y)
 #define ANNULUS_MAX_NORM_ROBUST_7 0x1.ffffffffffff7p+3
 
 /*
- * 28658119*x**4/137438953472 - 415*x**2*y**2/274877906944 + 930766669*x**2/17179869184 +
- * 28658119*y**4/137438953472 + 930766669*y**2/17179869184 >= 0.09796149469912052154541015625
- * (robust_region[4], proved by erosion.sos and sampling.latency_safety): C computes ((((57316238.0
- * * (((x * x) * x) * x)) + (57316238.0 * (((y * y) * y) * y))) + (14892266704.0 * (x * x))) +
- * (14892266704.0 * (y * y))) - (415.0 * (((x * x) * y) * y)) with |computed - exact| <= E =
- * 0x1.c8fe23441870ep-16 for every input with x in [-3.8, 3.8], y in [-3.8, 3.8] whose exact value
- * is within 0x1.c8fe23441870ep-15 of the boundary; 3 doubling shells out to the box-wide bound
- * 0x1.ef245c884af31p-13 checked. Threshold tau + E with tau = 26927450624, rounded up.
+ * 57318141*x**4/274877906944 - 67*x**2*y**2/274877906944 + 930764259*x**2/17179869184 +
+ * 57318141*y**4/274877906944 + 930764259*y**2/17179869184 >= 0.0979607403278350830078125
+ * (robust_region[4], proved by erosion.sos and sampling.latency_safety): C computes ((((57318141.0
+ * * (((x * x) * x) * x)) + (57318141.0 * (((y * y) * y) * y))) + (14892228144.0 * (x * x))) +
+ * (14892228144.0 * (y * y))) - (67.0 * (((x * x) * y) * y)) with |computed - exact| <= E =
+ * 0x1.c8fcf57a0faa4p-16 for every input with x in [-3.8, 3.8], y in [-3.8, 3.8] whose exact value
+ * is within 0x1.c8fcf57a0faa4p-15 of the boundary; 3 doubling shells out to the box-wide bound
+ * 0x1.ef246b67e9c73p-13 checked. Threshold tau + E with tau = 26927243264, rounded up.
  */
-#define ANNULUS_MAX_NORM_ROBUST_8 0x1.9140128000008p+34
+#define ANNULUS_MAX_NORM_ROBUST_8 0x1.913f480000008p+34
 
 /*
  * true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. Every
@@ -218,7 +218,7 @@ static inline bool annulus_max_norm_in_robust_region(double x, double y)
         & (uint32_t)((t_x5 * t_x5) + (t_y5 * t_y5) <= ANNULUS_MAX_NORM_ROBUST_5)
         & (uint32_t)((t_x6 * t_x6) + (t_y6 * t_y6) <= ANNULUS_MAX_NORM_ROBUST_6)
         & (uint32_t)((t_x7 * t_x7) + (t_y7 * t_y7) <= ANNULUS_MAX_NORM_ROBUST_7)
-        & (uint32_t)(((((57316238.0 * (((x * x) * x) * x)) + (57316238.0 * (((y * y) * y) * y))) + (14892266704.0 * (x * x))) + (14892266704.0 * (y * y))) - (415.0 * (((x * x) * y) * y)) >= ANNULUS_MAX_NORM_ROBUST_8)) == 1u;
+        & (uint32_t)(((((57318141.0 * (((x * x) * x) * x)) + (57318141.0 * (((y * y) * y) * y))) + (14892228144.0 * (x * x))) + (14892228144.0 * (y * y))) - (67.0 * (((x * x) * y) * y)) >= ANNULUS_MAX_NORM_ROBUST_8)) == 1u;
 }
 
 /* ---- Runtime engine ---- */

@@ -112,8 +112,8 @@ static inline bool cassini_peanut_in_admissible(double x, double y)
 
 /*
  * the robust region A (-) w(dt + L_reg): x >= -1.5, x <= 1.5, y >= -0.6, y <= 0.6,
- * 203203109*x**4/1358954496 + 6455384275*x**2*y**2/21743271936 - 107016635*x**2/402653184 +
- * 11340374375*y**4/86973087744 + 3335603425*y**2/9663676416 <= 0.004178754985332489013671875.
+ * 406409705*x**4/2717908992 + 6455459425*x**2*y**2/21743271936 - 321054545*x**2/1207959552 +
+ * 11340044375*y**4/86973087744 + 1111873625*y**2/3221225472 <= 0.004177601076662540435791015625.
  */
 
 /*
@@ -141,16 +141,16 @@ static inline bool cassini_peanut_in_admissible(double x, double y)
 #define CASSINI_PEANUT_ROBUST_3 0x1.3333333333333p-1
 
 /*
- * 203203109*x**4/1358954496 + 6455384275*x**2*y**2/21743271936 - 107016635*x**2/402653184 +
- * 11340374375*y**4/86973087744 + 3335603425*y**2/9663676416 <= 0.004178754985332489013671875
+ * 406409705*x**4/2717908992 + 6455459425*x**2*y**2/21743271936 - 321054545*x**2/1207959552 +
+ * 11340044375*y**4/86973087744 + 1111873625*y**2/3221225472 <= 0.004177601076662540435791015625
  * (robust_region[0], proved by erosion.sos and sampling.latency_safety): C computes
- * ((((13004998976.0 * (((x * x) * x) * x)) + (25821537100.0 * (((x * x) * y) * y))) +
- * (11340374375.0 * (((y * y) * y) * y))) + (30020430825.0 * (y * y))) - (23115593160.0 * (x * x))
- * with |computed - exact| <= E = 0x1.9fba0a1774003p-14 for every input with x in [-1.5, 1.5], y in
- * [-0.6, 0.6] whose exact value is within 0x1.9fba0a1774003p-14 of the boundary. Threshold tau - E
- * with tau = 363439224, rounded down.
+ * ((((2601022112.0 * (((x * x) * x) * x)) + (5164367540.0 * (((x * x) * y) * y))) + (2268008875.0 *
+ * (((y * y) * y) * y))) + (6004117575.0 * (y * y))) - (4623185448.0 * (x * x)) with |computed -
+ * exact| <= E = 0x1.4c95a6a58cccfp-16 for every input with x in [-1.5, 1.5], y in [-0.6, 0.6] whose
+ * exact value is within 0x1.4c95a6a58cccfp-16 of the boundary. Threshold tau - E with tau =
+ * 72667773, rounded down.
  */
-#define CASSINI_PEANUT_ROBUST_4 0x1.5a9a477fff981p+28
+#define CASSINI_PEANUT_ROBUST_4 0x1.15349f3fffacdp+26
 
 /*
  * true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. Every
@@ -164,7 +164,7 @@ static inline bool cassini_peanut_in_robust_region(double x, double y)
         & (uint32_t)(x <= CASSINI_PEANUT_ROBUST_1)
         & (uint32_t)(y >= CASSINI_PEANUT_ROBUST_2)
         & (uint32_t)(y <= CASSINI_PEANUT_ROBUST_3)
-        & (uint32_t)(((((13004998976.0 * (((x * x) * x) * x)) + (25821537100.0 * (((x * x) * y) * y))) + (11340374375.0 * (((y * y) * y) * y))) + (30020430825.0 * (y * y))) - (23115593160.0 * (x * x)) <= CASSINI_PEANUT_ROBUST_4)) == 1u;
+        & (uint32_t)(((((2601022112.0 * (((x * x) * x) * x)) + (5164367540.0 * (((x * x) * y) * y))) + (2268008875.0 * (((y * y) * y) * y))) + (6004117575.0 * (y * y))) - (4623185448.0 * (x * x)) <= CASSINI_PEANUT_ROBUST_4)) == 1u;
 }
 
 /* ---- Runtime engine ---- */

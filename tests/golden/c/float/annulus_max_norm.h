@@ -121,9 +121,9 @@ static inline bool annulus_max_norm_in_admissible(float x, float y)
 /*
  * the robust region A (-) w(dt + L_reg): x >= -4, x <= 4, y >= -4, y <= 4, (x - 0.2)**2 + (y -
  * 0.2)**2 <= 16, (x - 0.2)**2 + (y + 0.2)**2 <= 16, (x + 0.2)**2 + (y - 0.2)**2 <= 16, (x + 0.2)**2
- * + (y + 0.2)**2 <= 16, 28658119*x**4/137438953472 - 415*x**2*y**2/274877906944 +
- * 930766669*x**2/17179869184 + 28658119*y**4/137438953472 + 930766669*y**2/17179869184 >=
- * 0.09796149469912052154541015625.
+ * + (y + 0.2)**2 <= 16, 57318141*x**4/274877906944 - 67*x**2*y**2/274877906944 +
+ * 930764259*x**2/17179869184 + 57318141*y**4/274877906944 + 930764259*y**2/17179869184 >=
+ * 0.0979607403278350830078125.
  */
 
 /*
@@ -183,17 +183,17 @@ static inline bool annulus_max_norm_in_admissible(float x, float y)
 #define ANNULUS_MAX_NORM_ROBUST_7 0x1.ffffeep+3f
 
 /*
- * 28658119*x**4/137438953472 - 415*x**2*y**2/274877906944 + 930766669*x**2/17179869184 +
- * 28658119*y**4/137438953472 + 930766669*y**2/17179869184 >= 0.09796149469912052154541015625
+ * 57318141*x**4/274877906944 - 67*x**2*y**2/274877906944 + 930764259*x**2/17179869184 +
+ * 57318141*y**4/274877906944 + 930764259*y**2/17179869184 >= 0.0979607403278350830078125
  * (robust_region[4], proved by erosion.sos and sampling.latency_safety): C computes
- * ((((0x1.b549c8p+25f * (((x * x) * x) * x)) + (0x1.b549c8p+25f * (((y * y) * y) * y))) +
- * (0x1.bbd2fap+33f * (x * x))) + (0x1.bbd2fap+33f * (y * y))) - (415.0f * (((x * x) * y) * y)) with
- * |computed - exact| <= E = 0x1.e0e850dbc1989p+13 for every input with x in [-3.8, 3.8], y in
- * [-3.8, 3.8] whose exact value is within 0x1.e0e850dbc1989p+14 of the boundary; 3 doubling shells
- * out to the box-wide bound 0x1.04eebc79bd087p+17 checked. Threshold tau + E with tau =
- * 26927450624, rounded up.
+ * ((((0x1.b54d7ep+25f * (((x * x) * x) * x)) + (0x1.b54d7ep+25f * (((y * y) * y) * y))) +
+ * (0x1.bbd2bp+33f * (x * x))) + (0x1.bbd2bp+33f * (y * y))) - (67.0f * (((x * x) * y) * y)) with
+ * |computed - exact| <= E = 0x1.fda0eda69362ep+13 for every input with x in [-3.8, 3.8], y in
+ * [-3.8, 3.8] whose exact value is within 0x1.fda0eda69362ep+14 of the boundary; 3 doubling shells
+ * out to the box-wide bound 0x1.128ee47fc3b28p+17 checked. Threshold tau + E with tau =
+ * 26927243264, rounded up.
  */
-#define ANNULUS_MAX_NORM_ROBUST_8 0x1.914022p+34f
+#define ANNULUS_MAX_NORM_ROBUST_8 0x1.913f58p+34f
 
 /*
  * true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. Every
@@ -219,7 +219,7 @@ static inline bool annulus_max_norm_in_robust_region(float x, float y)
         & (uint32_t)((t_x5 * t_x5) + (t_y5 * t_y5) <= ANNULUS_MAX_NORM_ROBUST_5)
         & (uint32_t)((t_x6 * t_x6) + (t_y6 * t_y6) <= ANNULUS_MAX_NORM_ROBUST_6)
         & (uint32_t)((t_x7 * t_x7) + (t_y7 * t_y7) <= ANNULUS_MAX_NORM_ROBUST_7)
-        & (uint32_t)(((((0x1.b549c8p+25f * (((x * x) * x) * x)) + (0x1.b549c8p+25f * (((y * y) * y) * y))) + (0x1.bbd2fap+33f * (x * x))) + (0x1.bbd2fap+33f * (y * y))) - (415.0f * (((x * x) * y) * y)) >= ANNULUS_MAX_NORM_ROBUST_8)) == 1u;
+        & (uint32_t)(((((0x1.b54d7ep+25f * (((x * x) * x) * x)) + (0x1.b54d7ep+25f * (((y * y) * y) * y))) + (0x1.bbd2bp+33f * (x * x))) + (0x1.bbd2bp+33f * (y * y))) - (67.0f * (((x * x) * y) * y)) >= ANNULUS_MAX_NORM_ROBUST_8)) == 1u;
 }
 
 /* ---- Runtime engine ---- */

@@ -112,8 +112,8 @@ static inline bool cassini_peanut_in_admissible(float x, float y)
 
 /*
  * the robust region A (-) w(dt + L_reg): x >= -1.5, x <= 1.5, y >= -0.6, y <= 0.6,
- * 203203109*x**4/1358954496 + 6455384275*x**2*y**2/21743271936 - 107016635*x**2/402653184 +
- * 11340374375*y**4/86973087744 + 3335603425*y**2/9663676416 <= 0.004178754985332489013671875.
+ * 406409705*x**4/2717908992 + 6455459425*x**2*y**2/21743271936 - 321054545*x**2/1207959552 +
+ * 11340044375*y**4/86973087744 + 1111873625*y**2/3221225472 <= 0.004177601076662540435791015625.
  */
 
 /*
@@ -141,16 +141,16 @@ static inline bool cassini_peanut_in_admissible(float x, float y)
 #define CASSINI_PEANUT_ROBUST_3 0x1.333332p-1f
 
 /*
- * 203203109*x**4/1358954496 + 6455384275*x**2*y**2/21743271936 - 107016635*x**2/402653184 +
- * 11340374375*y**4/86973087744 + 3335603425*y**2/9663676416 <= 0.004178754985332489013671875
+ * 406409705*x**4/2717908992 + 6455459425*x**2*y**2/21743271936 - 321054545*x**2/1207959552 +
+ * 11340044375*y**4/86973087744 + 1111873625*y**2/3221225472 <= 0.004177601076662540435791015625
  * (robust_region[0], proved by erosion.sos and sampling.latency_safety): C computes
- * ((((0x1.839444p+33f * (((x * x) * x) * x)) + (0x1.80c558p+34f * (((x * x) * y) * y))) +
- * (0x1.51f83p+33f * (((y * y) * y) * y))) + (0x1.bf56dap+34f * (y * y))) - (0x1.5872fep+34f * (x *
- * x)) with |computed - exact| <= E = 0x1.bee31c58e453p+15 for every input with x in [-1.5, 1.5], y
- * in [-0.6, 0.6] whose exact value is within 0x1.bee31c58e453p+15 of the boundary. Threshold tau -
- * E with tau = 363439224, rounded down.
+ * ((((0x1.3610e6p+31f * (((x * x) * x) * x)) + (0x1.33d1fep+32f * (((x * x) * y) * y))) +
+ * (0x1.0e5e24p+31f * (((y * y) * y) * y))) + (0x1.65df9p+32f * (y * y))) - (0x1.139036p+32f * (x *
+ * x)) with |computed - exact| <= E = 0x1.6448ac9449233p+13 for every input with x in [-1.5, 1.5], y
+ * in [-0.6, 0.6] whose exact value is within 0x1.6448ac9449233p+13 of the boundary. Threshold tau -
+ * E with tau = 72667773, rounded down.
  */
-#define CASSINI_PEANUT_ROBUST_4 0x1.5a8c5p+28f
+#define CASSINI_PEANUT_ROBUST_4 0x1.15297cp+26f
 
 /*
  * true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. Every
@@ -164,7 +164,7 @@ static inline bool cassini_peanut_in_robust_region(float x, float y)
         & (uint32_t)(x <= CASSINI_PEANUT_ROBUST_1)
         & (uint32_t)(y >= CASSINI_PEANUT_ROBUST_2)
         & (uint32_t)(y <= CASSINI_PEANUT_ROBUST_3)
-        & (uint32_t)(((((0x1.839444p+33f * (((x * x) * x) * x)) + (0x1.80c558p+34f * (((x * x) * y) * y))) + (0x1.51f83p+33f * (((y * y) * y) * y))) + (0x1.bf56dap+34f * (y * y))) - (0x1.5872fep+34f * (x * x)) <= CASSINI_PEANUT_ROBUST_4)) == 1u;
+        & (uint32_t)(((((0x1.3610e6p+31f * (((x * x) * x) * x)) + (0x1.33d1fep+32f * (((x * x) * y) * y))) + (0x1.0e5e24p+31f * (((y * y) * y) * y))) + (0x1.65df9p+32f * (y * y))) - (0x1.139036p+32f * (x * x)) <= CASSINI_PEANUT_ROBUST_4)) == 1u;
 }
 
 /* ---- Runtime engine ---- */

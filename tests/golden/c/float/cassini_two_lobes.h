@@ -112,9 +112,10 @@ static inline bool cassini_two_lobes_in_admissible(float x, float y)
 
 /*
  * the robust region A (-) w(dt + L_reg): x >= 0.3, x <= 1, y >= -0.12, y <= 0.12,
- * 8855560625*x**4/629407744 - 597457121125*x**3/20141047808 - 685519578125*x**2*y**2/29595009024 +
- * 937881357775*x**2/40282095616 + 607966534375*x*y**2/14797504512 - 5388930990655*x/644513529856 -
- * 1757112109375*y**4/3623878656 + 4765103614375*y**2/473520144384 <= -745546527723/644513529856.
+ * 141689819375*x**4/10070523904 - 1194924525625*x**3/40282095616 - 76183890625*x**2*y**2/3288334336
+ * + 1875785638875*x**2/80564191232 + 2432186228125*x*y**2/59190018048 -
+ * 5389019506125*x/644513529856 - 7028266015625*y**4/14495514624 + 794067390625*y**2/78920024064 <=
+ * -2982247219129/2578054119424.
  */
 
 /*
@@ -142,18 +143,19 @@ static inline bool cassini_two_lobes_in_admissible(float x, float y)
 #define CASSINI_TWO_LOBES_ROBUST_3 0x1.eb851ep-4f
 
 /*
- * 8855560625*x**4/629407744 - 597457121125*x**3/20141047808 - 685519578125*x**2*y**2/29595009024 +
- * 937881357775*x**2/40282095616 + 607966534375*x*y**2/14797504512 - 5388930990655*x/644513529856 -
- * 1757112109375*y**4/3623878656 + 4765103614375*y**2/473520144384 <= -745546527723/644513529856
- * (robust_region[0], proved by erosion.sos and sampling.latency_safety): C computes
- * (((((((0x1.254888p+48f * (((x * x) * y) * y)) + (0x1.7fb334p+52f * (((y * y) * y) * y))) +
- * (0x1.77964ap+48f * ((x * x) * x))) + (0x1.a776ccp+46f * x)) - (0x1.644976p+47f * (((x * x) * x) *
- * x))) - (0x1.041aa4p+49f * ((x * y) * y))) - (0x1.26cbdp+48f * (x * x))) - (0x1.fda8cp+46f * (y *
- * y)) with |computed - exact| <= E = 0x1.70f54be614604p+28 for every input with x in [0.3, 1], y in
- * [-0.12, 0.12] whose exact value is within 0x1.70f54be614604p+28 of the boundary. Threshold tau +
- * E with tau = 16103804998816.8, rounded up.
+ * 141689819375*x**4/10070523904 - 1194924525625*x**3/40282095616 - 76183890625*x**2*y**2/3288334336
+ * + 1875785638875*x**2/80564191232 + 2432186228125*x*y**2/59190018048 -
+ * 5389019506125*x/644513529856 - 7028266015625*y**4/14495514624 + 794067390625*y**2/78920024064 <=
+ * -2982247219129/2578054119424 (robust_region[0], proved by erosion.sos and
+ * sampling.latency_safety): C computes (((((((0x1.777a1p+42f * (((x * x) * y) * y)) +
+ * (0x1.eb1f8ep+46f * (((y * y) * y) * y))) + (0x1.e0c17p+42f * ((x * x) * x))) + (0x1.0f057cp+41f *
+ * x)) - (0x1.c80cdp+41f * (((x * x) * x) * x))) - (0x1.4cfa2p+43f * ((x * y) * y))) -
+ * (0x1.7957fcp+42f * (x * x))) - (0x1.46224ep+41f * (y * y)) with |computed - exact| <= E =
+ * 0x1.ca446d8bb9749p+22 for every input with x in [0.3, 1], y in [-0.12, 0.12] whose exact value is
+ * within 0x1.ca446d8bb9749p+22 of the boundary. Threshold tau + E with tau = 322082699665.932,
+ * rounded up.
  */
-#define CASSINI_TWO_LOBES_ROBUST_4 0x1.d4b196p+43f
+#define CASSINI_TWO_LOBES_ROBUST_4 0x1.2bf84cp+38f
 
 /*
  * true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. Every
@@ -167,7 +169,7 @@ static inline bool cassini_two_lobes_in_robust_region(float x, float y)
         & (uint32_t)(x <= CASSINI_TWO_LOBES_ROBUST_1)
         & (uint32_t)(y >= CASSINI_TWO_LOBES_ROBUST_2)
         & (uint32_t)(y <= CASSINI_TWO_LOBES_ROBUST_3)
-        & (uint32_t)((((((((0x1.254888p+48f * (((x * x) * y) * y)) + (0x1.7fb334p+52f * (((y * y) * y) * y))) + (0x1.77964ap+48f * ((x * x) * x))) + (0x1.a776ccp+46f * x)) - (0x1.644976p+47f * (((x * x) * x) * x))) - (0x1.041aa4p+49f * ((x * y) * y))) - (0x1.26cbdp+48f * (x * x))) - (0x1.fda8cp+46f * (y * y)) >= CASSINI_TWO_LOBES_ROBUST_4)) == 1u;
+        & (uint32_t)((((((((0x1.777a1p+42f * (((x * x) * y) * y)) + (0x1.eb1f8ep+46f * (((y * y) * y) * y))) + (0x1.e0c17p+42f * ((x * x) * x))) + (0x1.0f057cp+41f * x)) - (0x1.c80cdp+41f * (((x * x) * x) * x))) - (0x1.4cfa2p+43f * ((x * y) * y))) - (0x1.7957fcp+42f * (x * x))) - (0x1.46224ep+41f * (y * y)) >= CASSINI_TWO_LOBES_ROBUST_4)) == 1u;
 }
 
 /* ---- Runtime engine ---- */

@@ -117,10 +117,10 @@ static inline bool peanut_3d_in_admissible(float x, float y, float z)
 
 /*
  * the robust region A (-) w(dt + L_reg): x >= -1.5, x <= 1.5, y >= -0.65, y <= 0.65, z >= -0.65, z
- * <= 0.65, 793023535*x**4/5435817984 + 7423506625*x**2*y**2/25518145536 +
- * 7423506625*x**2*z**2/25518145536 - 34146789*x**2/134217728 + 16800470625*y**4/119793516544 +
- * 33598574375*y**2*z**2/119793516544 + 1902922425*y**2/5670699008 + 16800470625*z**4/119793516544 +
- * 1902922425*z**2/5670699008 <= 0.04300164617598056793212890625.
+ * <= 0.65, 198257009*x**4/1358954496 + 1237255975*x**2*y**2/4253024256 +
+ * 1237255975*x**2*z**2/4253024256 - 102441509*x**2/402653184 + 16800703125*y**4/119793516544 +
+ * 16799523125*y**2*z**2/59896758272 + 292757125*y**2/872415232 + 16800703125*z**4/119793516544 +
+ * 292757125*z**2/872415232 <= 0.043000760488212108612060546875.
  */
 
 /*
@@ -160,20 +160,20 @@ static inline bool peanut_3d_in_admissible(float x, float y, float z)
 #define PEANUT_3D_ROBUST_5 0x1.4cccccp-1f
 
 /*
- * 793023535*x**4/5435817984 + 7423506625*x**2*y**2/25518145536 + 7423506625*x**2*z**2/25518145536 -
- * 34146789*x**2/134217728 + 16800470625*y**4/119793516544 + 33598574375*y**2*z**2/119793516544 +
- * 1902922425*y**2/5670699008 + 16800470625*z**4/119793516544 + 1902922425*z**2/5670699008 <=
- * 0.04300164617598056793212890625 (robust_region[0], proved by erosion.sos and
- * sampling.latency_safety): C computes ((((((((0x1.499822p+45f * (((x * x) * x) * x)) +
- * (0x1.489da6p+46f * (((x * x) * y) * y))) + (0x1.489da6p+46f * (((x * x) * z) * z))) +
- * (0x1.3cd846p+45f * (((y * y) * y) * y))) + (0x1.3cd29p+46f * (((y * y) * z) * z))) +
- * (0x1.3cd846p+45f * (((z * z) * z) * z))) + (0x1.7b107ap+46f * (y * y))) + (0x1.7b107ap+46f * (z *
- * z))) - (0x1.1f634cp+46f * (x * x)) with |computed - exact| <= E = 0x1.5d0b181cd8b75p+28 for every
+ * 198257009*x**4/1358954496 + 1237255975*x**2*y**2/4253024256 + 1237255975*x**2*z**2/4253024256 -
+ * 102441509*x**2/402653184 + 16800703125*y**4/119793516544 + 16799523125*y**2*z**2/59896758272 +
+ * 292757125*y**2/872415232 + 16800703125*z**4/119793516544 + 292757125*z**2/872415232 <=
+ * 0.043000760488212108612060546875 (robust_region[0], proved by erosion.sos and
+ * sampling.latency_safety): C computes ((((((((0x1.49989cp+45f * (((x * x) * x) * x)) +
+ * (0x1.489dfcp+46f * (((x * x) * y) * y))) + (0x1.489dfcp+46f * (((x * x) * z) * z))) +
+ * (0x1.3cd966p+45f * (((y * y) * y) * y))) + (0x1.3cd3b2p+46f * (((y * y) * z) * z))) +
+ * (0x1.3cd966p+45f * (((z * z) * z) * z))) + (0x1.7b106cp+46f * (y * y))) + (0x1.7b106cp+46f * (z *
+ * z))) - (0x1.1f641ep+46f * (x * x)) with |computed - exact| <= E = 0x1.5c1792eb15191p+28 for every
  * input with x in [-1.5, 1.5], y in [-0.65, 0.65], z in [-0.65, 0.65] whose exact value is within
- * 0x1.5d0b181cd8b75p+28 of the boundary. Threshold tau - E with tau = 13352217325463.25, rounded
+ * 0x1.5c1792eb15191p+28 of the boundary. Threshold tau - E with tau = 13351942315164.375, rounded
  * down.
  */
-#define PEANUT_3D_ROBUST_6 0x1.84970ap+43f
+#define PEANUT_3D_ROBUST_6 0x1.8495p+43f
 
 /*
  * true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. Every
@@ -189,7 +189,7 @@ static inline bool peanut_3d_in_robust_region(float x, float y, float z)
         & (uint32_t)(y <= PEANUT_3D_ROBUST_3)
         & (uint32_t)(z >= PEANUT_3D_ROBUST_4)
         & (uint32_t)(z <= PEANUT_3D_ROBUST_5)
-        & (uint32_t)(((((((((0x1.499822p+45f * (((x * x) * x) * x)) + (0x1.489da6p+46f * (((x * x) * y) * y))) + (0x1.489da6p+46f * (((x * x) * z) * z))) + (0x1.3cd846p+45f * (((y * y) * y) * y))) + (0x1.3cd29p+46f * (((y * y) * z) * z))) + (0x1.3cd846p+45f * (((z * z) * z) * z))) + (0x1.7b107ap+46f * (y * y))) + (0x1.7b107ap+46f * (z * z))) - (0x1.1f634cp+46f * (x * x)) <= PEANUT_3D_ROBUST_6)) == 1u;
+        & (uint32_t)(((((((((0x1.49989cp+45f * (((x * x) * x) * x)) + (0x1.489dfcp+46f * (((x * x) * y) * y))) + (0x1.489dfcp+46f * (((x * x) * z) * z))) + (0x1.3cd966p+45f * (((y * y) * y) * y))) + (0x1.3cd3b2p+46f * (((y * y) * z) * z))) + (0x1.3cd966p+45f * (((z * z) * z) * z))) + (0x1.7b106cp+46f * (y * y))) + (0x1.7b106cp+46f * (z * z))) - (0x1.1f641ep+46f * (x * x)) <= PEANUT_3D_ROBUST_6)) == 1u;
 }
 
 /* ---- Runtime engine ---- */

@@ -120,13 +120,13 @@ static inline bool peanut_4d_in_admissible(float dx, float dy, float ex, float e
 
 /*
  * the robust region A (-) w(dt + L_reg): dx >= -1.5, dx <= 1.5, dy >= -0.65, dy <= 0.65, ex >=
- * -0.65, ex <= 0.65, ey >= -0.65, ey <= 0.65, 391544597*dx**4/2717908992 +
- * 7336902925*dx**2*dy**2/25518145536 + 7336902925*dx**2*ex**2/25518145536 +
- * 7336902925*dx**2*ey**2/25518145536 - 599266267*dx**2/2415919104 + 16858225625*dy**4/119793516544
- * + 33715086875*dy**2*ex**2/119793516544 + 33715086875*dy**2*ey**2/119793516544 +
- * 1887388575*dy**2/5670699008 + 16858225625*ex**4/119793516544 +
- * 33715086875*ex**2*ey**2/119793516544 + 1887388575*ex**2/5670699008 +
- * 16858225625*ey**4/119793516544 + 1887388575*ey**2/5670699008 <= 0.04414696432650089263916015625.
+ * -0.65, ex <= 0.65, ey >= -0.65, ey <= 0.65, 195771979*dx**4/1358954496 +
+ * 2445621625*dx**2*dy**2/8506048512 + 2445621625*dx**2*ex**2/8506048512 +
+ * 2445621625*dx**2*ey**2/8506048512 - 1040389*dx**2/4194304 + 8429308125*dy**4/59896758272 +
+ * 16857934375*dy**2*ex**2/59896758272 + 16857934375*dy**2*ey**2/59896758272 +
+ * 943687725*dy**2/2835349504 + 8429308125*ex**4/59896758272 + 16857934375*ex**2*ey**2/59896758272 +
+ * 943687725*ex**2/2835349504 + 8429308125*ey**4/59896758272 + 943687725*ey**2/2835349504 <=
+ * 0.044146697036921977996826171875.
  */
 
 /*
@@ -178,26 +178,24 @@ static inline bool peanut_4d_in_admissible(float dx, float dy, float ex, float e
 #define PEANUT_4D_ROBUST_7 0x1.4cccccp-1f
 
 /*
- * 391544597*dx**4/2717908992 + 7336902925*dx**2*dy**2/25518145536 +
- * 7336902925*dx**2*ex**2/25518145536 + 7336902925*dx**2*ey**2/25518145536 -
- * 599266267*dx**2/2415919104 + 16858225625*dy**4/119793516544 +
- * 33715086875*dy**2*ex**2/119793516544 + 33715086875*dy**2*ey**2/119793516544 +
- * 1887388575*dy**2/5670699008 + 16858225625*ex**4/119793516544 +
- * 33715086875*ex**2*ey**2/119793516544 + 1887388575*ex**2/5670699008 +
- * 16858225625*ey**4/119793516544 + 1887388575*ey**2/5670699008 <= 0.04414696432650089263916015625
- * (robust_region[0], proved by erosion.sos and sampling.latency_safety): C computes
- * (((((((((((((0x1.457724p+46f * (((dx * dx) * dx) * dx)) + (0x1.44c83ap+47f * (((dx * dx) * dy) *
- * dy))) + (0x1.44c83ap+47f * (((dx * dx) * ex) * ex))) + (0x1.44c83ap+47f * (((dx * dx) * ey) *
- * ey))) + (0x1.3def1cp+46f * (((dy * dy) * dy) * dy))) + (0x1.3debd2p+47f * (((dy * dy) * ex) *
- * ex))) + (0x1.3debd2p+47f * (((dy * dy) * ey) * ey))) + (0x1.3def1cp+46f * (((ex * ex) * ex) *
- * ex))) + (0x1.3debd2p+47f * (((ex * ex) * ey) * ey))) + (0x1.3def1cp+46f * (((ey * ey) * ey) *
- * ey))) + (0x1.77f852p+47f * (dy * dy))) + (0x1.77f852p+47f * (ex * ex))) + (0x1.77f852p+47f * (ey
- * * ey))) - (0x1.1832d6p+47f * (dx * dx)) with |computed - exact| <= E = 0x1.1ffa31332e991p+30 for
- * every input with dx in [-1.5, 1.5], dy in [-0.65, 0.65], ex in [-0.65, 0.65], ey in [-0.65, 0.65]
- * whose exact value is within 0x1.1ffa31332e991p+30 of the boundary. Threshold tau - E with tau =
- * 27415688205730.5, rounded down.
+ * 195771979*dx**4/1358954496 + 2445621625*dx**2*dy**2/8506048512 +
+ * 2445621625*dx**2*ex**2/8506048512 + 2445621625*dx**2*ey**2/8506048512 - 1040389*dx**2/4194304 +
+ * 8429308125*dy**4/59896758272 + 16857934375*dy**2*ex**2/59896758272 +
+ * 16857934375*dy**2*ey**2/59896758272 + 943687725*dy**2/2835349504 + 8429308125*ex**4/59896758272 +
+ * 16857934375*ex**2*ey**2/59896758272 + 943687725*ex**2/2835349504 + 8429308125*ey**4/59896758272 +
+ * 943687725*ey**2/2835349504 <= 0.044146697036921977996826171875 (robust_region[0], proved by
+ * erosion.sos and sampling.latency_safety): C computes (((((((((((((0x1.4577p+42f * (((dx * dx) *
+ * dx) * dx)) + (0x1.44c7ccp+43f * (((dx * dx) * dy) * dy))) + (0x1.44c7ccp+43f * (((dx * dx) * ex)
+ * * ex))) + (0x1.44c7ccp+43f * (((dx * dx) * ey) * ey))) + (0x1.3df1p+42f * (((dy * dy) * dy) *
+ * dy))) + (0x1.3dedb4p+43f * (((dy * dy) * ex) * ex))) + (0x1.3dedb4p+43f * (((dy * dy) * ey) *
+ * ey))) + (0x1.3df1p+42f * (((ex * ex) * ex) * ex))) + (0x1.3dedb4p+43f * (((ex * ex) * ey) * ey)))
+ * + (0x1.3df1p+42f * (((ey * ey) * ey) * ey))) + (0x1.77f7a8p+43f * (dy * dy))) + (0x1.77f7a8p+43f
+ * * (ex * ex))) + (0x1.77f7a8p+43f * (ey * ey))) - (0x1.183292p+43f * (dx * dx)) with |computed -
+ * exact| <= E = 0x1.1ba18b38b8d58p+26 for every input with dx in [-1.5, 1.5], dy in [-0.65, 0.65],
+ * ex in [-0.65, 0.65], ey in [-0.65, 0.65] whose exact value is within 0x1.1ba18b38b8d58p+26 of the
+ * boundary. Threshold tau - E with tau = 1713470138521.171875, rounded down.
  */
-#define PEANUT_4D_ROBUST_8 0x1.8eeee4p+44f
+#define PEANUT_4D_ROBUST_8 0x1.8eee58p+40f
 
 /*
  * true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. Every
@@ -215,7 +213,7 @@ static inline bool peanut_4d_in_robust_region(float dx, float dy, float ex, floa
         & (uint32_t)(ex <= PEANUT_4D_ROBUST_5)
         & (uint32_t)(ey >= PEANUT_4D_ROBUST_6)
         & (uint32_t)(ey <= PEANUT_4D_ROBUST_7)
-        & (uint32_t)((((((((((((((0x1.457724p+46f * (((dx * dx) * dx) * dx)) + (0x1.44c83ap+47f * (((dx * dx) * dy) * dy))) + (0x1.44c83ap+47f * (((dx * dx) * ex) * ex))) + (0x1.44c83ap+47f * (((dx * dx) * ey) * ey))) + (0x1.3def1cp+46f * (((dy * dy) * dy) * dy))) + (0x1.3debd2p+47f * (((dy * dy) * ex) * ex))) + (0x1.3debd2p+47f * (((dy * dy) * ey) * ey))) + (0x1.3def1cp+46f * (((ex * ex) * ex) * ex))) + (0x1.3debd2p+47f * (((ex * ex) * ey) * ey))) + (0x1.3def1cp+46f * (((ey * ey) * ey) * ey))) + (0x1.77f852p+47f * (dy * dy))) + (0x1.77f852p+47f * (ex * ex))) + (0x1.77f852p+47f * (ey * ey))) - (0x1.1832d6p+47f * (dx * dx)) <= PEANUT_4D_ROBUST_8)) == 1u;
+        & (uint32_t)((((((((((((((0x1.4577p+42f * (((dx * dx) * dx) * dx)) + (0x1.44c7ccp+43f * (((dx * dx) * dy) * dy))) + (0x1.44c7ccp+43f * (((dx * dx) * ex) * ex))) + (0x1.44c7ccp+43f * (((dx * dx) * ey) * ey))) + (0x1.3df1p+42f * (((dy * dy) * dy) * dy))) + (0x1.3dedb4p+43f * (((dy * dy) * ex) * ex))) + (0x1.3dedb4p+43f * (((dy * dy) * ey) * ey))) + (0x1.3df1p+42f * (((ex * ex) * ex) * ex))) + (0x1.3dedb4p+43f * (((ex * ex) * ey) * ey))) + (0x1.3df1p+42f * (((ey * ey) * ey) * ey))) + (0x1.77f7a8p+43f * (dy * dy))) + (0x1.77f7a8p+43f * (ex * ex))) + (0x1.77f7a8p+43f * (ey * ey))) - (0x1.183292p+43f * (dx * dx)) <= PEANUT_4D_ROBUST_8)) == 1u;
 }
 
 /* ---- Runtime engine ---- */

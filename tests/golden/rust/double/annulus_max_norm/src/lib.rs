@@ -112,11 +112,11 @@ pub const ROBUST_6: f64 = f64::from_bits(0x402ffffffffffff7);
 /// 0x1.ffffffffffff7p+3.
 pub const ROBUST_7: f64 = f64::from_bits(0x402ffffffffffff7);
 
-/// 28658119*x**4/137438953472 - 415*x**2*y**2/274877906944 + 930766669*x**2/17179869184 +
-/// 28658119*y**4/137438953472 + 930766669*y**2/17179869184 >= 0.09796149469912052154541015625
+/// 57318141*x**4/274877906944 - 67*x**2*y**2/274877906944 + 930764259*x**2/17179869184 +
+/// 57318141*y**4/274877906944 + 930764259*y**2/17179869184 >= 0.0979607403278350830078125
 /// (robust_region[4], proved by erosion.sos and sampling.latency_safety): threshold moved by the
-/// proven margin E <= 0x1.c8fe23441870ep-16; 0x1.9140128000008p+34.
-pub const ROBUST_8: f64 = f64::from_bits(0x4219140128000008);
+/// proven margin E <= 0x1.c8fcf57a0faa4p-16; 0x1.913f480000008p+34.
+pub const ROBUST_8: f64 = f64::from_bits(0x421913f480000008);
 
 /// true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. Every
 /// conjunct is evaluated and the answers are and-ed with `&` (not `&&`).
@@ -139,7 +139,7 @@ pub fn in_robust_region(x: f64, y: f64) -> bool {
         & ((t_x5 * t_x5) + (t_y5 * t_y5) <= ROBUST_5)
         & ((t_x6 * t_x6) + (t_y6 * t_y6) <= ROBUST_6)
         & ((t_x7 * t_x7) + (t_y7 * t_y7) <= ROBUST_7)
-        & (((((57316238.0 * (((x * x) * x) * x)) + (57316238.0 * (((y * y) * y) * y))) + (14892266704.0 * (x * x))) + (14892266704.0 * (y * y))) - (415.0 * (((x * x) * y) * y)) >= ROBUST_8)
+        & (((((57318141.0 * (((x * x) * x) * x)) + (57318141.0 * (((y * y) * y) * y))) + (14892228144.0 * (x * x))) + (14892228144.0 * (y * y))) - (67.0 * (((x * x) * y) * y)) >= ROBUST_8)
 }
 
 // ---- Runtime engine ----

@@ -87,11 +87,11 @@ pub const ROBUST_2: f64 = f64::from_bits(0xbfe3333333333333);
 /// of the input; 0x1.3333333333333p-1.
 pub const ROBUST_3: f64 = f64::from_bits(0x3fe3333333333333);
 
-/// 203203109*x**4/1358954496 + 6455384275*x**2*y**2/21743271936 - 107016635*x**2/402653184 +
-/// 11340374375*y**4/86973087744 + 3335603425*y**2/9663676416 <= 0.004178754985332489013671875
+/// 406409705*x**4/2717908992 + 6455459425*x**2*y**2/21743271936 - 321054545*x**2/1207959552 +
+/// 11340044375*y**4/86973087744 + 1111873625*y**2/3221225472 <= 0.004177601076662540435791015625
 /// (robust_region[0], proved by erosion.sos and sampling.latency_safety): threshold moved by the
-/// proven margin E <= 0x1.9fba0a1774003p-14; 0x1.5a9a477fff981p+28.
-pub const ROBUST_4: f64 = f64::from_bits(0x41b5a9a477fff981);
+/// proven margin E <= 0x1.4c95a6a58cccfp-16; 0x1.15349f3fffacdp+26.
+pub const ROBUST_4: f64 = f64::from_bits(0x41915349f3fffacd);
 
 /// true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. Every
 /// conjunct is evaluated and the answers are and-ed with `&` (not `&&`).
@@ -102,7 +102,7 @@ pub fn in_robust_region(x: f64, y: f64) -> bool {
         & (x <= ROBUST_1)
         & (y >= ROBUST_2)
         & (y <= ROBUST_3)
-        & (((((13004998976.0 * (((x * x) * x) * x)) + (25821537100.0 * (((x * x) * y) * y))) + (11340374375.0 * (((y * y) * y) * y))) + (30020430825.0 * (y * y))) - (23115593160.0 * (x * x)) <= ROBUST_4)
+        & (((((2601022112.0 * (((x * x) * x) * x)) + (5164367540.0 * (((x * x) * y) * y))) + (2268008875.0 * (((y * y) * y) * y))) + (6004117575.0 * (y * y))) - (4623185448.0 * (x * x)) <= ROBUST_4)
 }
 
 // ---- Runtime engine ----

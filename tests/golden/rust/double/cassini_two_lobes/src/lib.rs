@@ -87,12 +87,13 @@ pub const ROBUST_2: f64 = f64::from_bits(0xbfbeb851eb851eb8);
 /// comparison of the input; 0x1.eb851eb851eb8p-4.
 pub const ROBUST_3: f64 = f64::from_bits(0x3fbeb851eb851eb8);
 
-/// 8855560625*x**4/629407744 - 597457121125*x**3/20141047808 - 685519578125*x**2*y**2/29595009024 +
-/// 937881357775*x**2/40282095616 + 607966534375*x*y**2/14797504512 - 5388930990655*x/644513529856 -
-/// 1757112109375*y**4/3623878656 + 4765103614375*y**2/473520144384 <= -745546527723/644513529856
-/// (robust_region[0], proved by erosion.sos and sampling.latency_safety): threshold moved by the
-/// proven margin E <= 0x1.4f7e2c04fbc2bp-1; 0x1.d4aeb272942eap+43.
-pub const ROBUST_4: f64 = f64::from_bits(0x42ad4aeb272942ea);
+/// 141689819375*x**4/10070523904 - 1194924525625*x**3/40282095616 -
+/// 76183890625*x**2*y**2/3288334336 + 1875785638875*x**2/80564191232 +
+/// 2432186228125*x*y**2/59190018048 - 5389019506125*x/644513529856 - 7028266015625*y**4/14495514624
+/// + 794067390625*y**2/78920024064 <= -2982247219129/2578054119424 (robust_region[0], proved by
+/// erosion.sos and sampling.latency_safety): threshold moved by the proven margin E <=
+/// 0x1.ad6f9f0b1924ap-7; 0x1.2bf67fe647c7dp+38.
+pub const ROBUST_4: f64 = f64::from_bits(0x4252bf67fe647c7d);
 
 /// true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. Every
 /// conjunct is evaluated and the answers are and-ed with `&` (not `&&`).
@@ -103,7 +104,7 @@ pub fn in_robust_region(x: f64, y: f64) -> bool {
         & (x <= ROBUST_1)
         & (y >= ROBUST_2)
         & (y <= ROBUST_3)
-        & ((((((((322468409550000.0 * (((x * x) * y) * y)) + (6750121879375000.0 * (((y * y) * y) * y))) + (412962362121600.0 * ((x * x) * x))) + (116400909398148.0 * x)) - (195870832128000.0 * (((x * x) * x) * x))) - (571974915540000.0 * ((x * y) * y))) - (324131797247040.0 * (x * x))) - (140094046262625.0 * (y * y)) >= ROBUST_4)
+        & ((((((((6450642387000.0 * (((x * x) * y) * y)) + (134998933628125.0 * (((y * y) * y) * y))) + (8259318321120.0 * ((x * x) * x))) + (2328056426646.0 * x)) - (3917440126080.0 * (((x * x) * x) * x))) - (11441004017100.0 * ((x * y) * y))) - (6482715167952.0 * (x * x))) - (2801469754125.0 * (y * y)) >= ROBUST_4)
 }
 
 // ---- Runtime engine ----

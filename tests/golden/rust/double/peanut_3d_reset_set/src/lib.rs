@@ -98,13 +98,13 @@ pub const ROBUST_4: f64 = f64::from_bits(0xbfe4cccccccccccc);
 /// comparison of the input; 0x1.4ccccccccccccp-1.
 pub const ROBUST_5: f64 = f64::from_bits(0x3fe4cccccccccccc);
 
-/// 793023535*x**4/5435817984 + 7423506625*x**2*y**2/25518145536 + 7423506625*x**2*z**2/25518145536
-/// - 34146789*x**2/134217728 + 16800470625*y**4/119793516544 + 33598574375*y**2*z**2/119793516544 +
-/// 1902922425*y**2/5670699008 + 16800470625*z**4/119793516544 + 1902922425*z**2/5670699008 <=
-/// 0.04300164617598056793212890625 (robust_region[0], proved by erosion.sos and
-/// sampling.latency_safety): threshold moved by the proven margin E <= 0x1.4c6d83974aa63p-1;
-/// 0x1.8499c575f2d33p+43.
-pub const ROBUST_6: f64 = f64::from_bits(0x42a8499c575f2d33);
+/// 198257009*x**4/1358954496 + 1237255975*x**2*y**2/4253024256 + 1237255975*x**2*z**2/4253024256 -
+/// 102441509*x**2/402653184 + 16800703125*y**4/119793516544 + 16799523125*y**2*z**2/59896758272 +
+/// 292757125*y**2/872415232 + 16800703125*z**4/119793516544 + 292757125*z**2/872415232 <=
+/// 0.043000760488212108612060546875 (robust_region[0], proved by erosion.sos and
+/// sampling.latency_safety): threshold moved by the proven margin E <= 0x1.4c6dfebfb4ec9p-1;
+/// 0x1.8497b8eb93773p+43.
+pub const ROBUST_6: f64 = f64::from_bits(0x42a8497b8eb93773);
 
 /// true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. Every
 /// conjunct is evaluated and the answers are and-ed with `&` (not `&&`).
@@ -117,7 +117,7 @@ pub fn in_robust_region(x: f64, y: f64, z: f64) -> bool {
         & (y <= ROBUST_3)
         & (z >= ROBUST_4)
         & (z <= ROBUST_5)
-        & (((((((((45299090366270.0 * (((x * x) * x) * x)) + (90329228613000.0 * (((x * x) * y) * y))) + (90329228613000.0 * (((x * x) * z) * z))) + (43546819860000.0 * (((y * y) * y) * y))) + (87087504780000.0 * (((y * y) * z) * z))) + (43546819860000.0 * (((z * z) * z) * z))) + (104196420303300.0 * (y * y))) + (104196420303300.0 * (z * z))) - (78996581690949.0 * (x * x)) <= ROBUST_6)
+        & (((((((((45299347472392.0 * (((x * x) * x) * x)) + (90329584222800.0 * (((x * x) * y) * y))) + (90329584222800.0 * (((x * x) * z) * z))) + (43547422500000.0 * (((y * y) * y) * y))) + (87088727880000.0 * (((y * y) * z) * z))) + (43547422500000.0 * (((z * z) * z) * z))) + (104196359387250.0 * (y * y))) + (104196359387250.0 * (z * z))) - (78997462340823.0 * (x * x)) <= ROBUST_6)
 }
 
 // ---- Runtime engine ----

@@ -112,11 +112,11 @@ pub const ROBUST_6: f32 = f32::from_bits(0x417ffff7);
 /// 0x1.ffffeep+3f.
 pub const ROBUST_7: f32 = f32::from_bits(0x417ffff7);
 
-/// 28658119*x**4/137438953472 - 415*x**2*y**2/274877906944 + 930766669*x**2/17179869184 +
-/// 28658119*y**4/137438953472 + 930766669*y**2/17179869184 >= 0.09796149469912052154541015625
+/// 57318141*x**4/274877906944 - 67*x**2*y**2/274877906944 + 930764259*x**2/17179869184 +
+/// 57318141*y**4/274877906944 + 930764259*y**2/17179869184 >= 0.0979607403278350830078125
 /// (robust_region[4], proved by erosion.sos and sampling.latency_safety): threshold moved by the
-/// proven margin E <= 0x1.e0e850dbc1989p+13; 0x1.914022p+34f.
-pub const ROBUST_8: f32 = f32::from_bits(0x50c8a011);
+/// proven margin E <= 0x1.fda0eda69362ep+13; 0x1.913f58p+34f.
+pub const ROBUST_8: f32 = f32::from_bits(0x50c89fac);
 
 /// true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. Every
 /// conjunct is evaluated and the answers are and-ed with `&` (not `&&`).
@@ -139,7 +139,7 @@ pub fn in_robust_region(x: f32, y: f32) -> bool {
         & ((t_x5 * t_x5) + (t_y5 * t_y5) <= ROBUST_5)
         & ((t_x6 * t_x6) + (t_y6 * t_y6) <= ROBUST_6)
         & ((t_x7 * t_x7) + (t_y7 * t_y7) <= ROBUST_7)
-        & (((((f32::from_bits(0x4c5aa4e4) * (((x * x) * x) * x)) + (f32::from_bits(0x4c5aa4e4) * (((y * y) * y) * y))) + (f32::from_bits(0x505de97d) * (x * x))) + (f32::from_bits(0x505de97d) * (y * y))) - (415.0 * (((x * x) * y) * y)) >= ROBUST_8)
+        & (((((f32::from_bits(0x4c5aa6bf) * (((x * x) * x) * x)) + (f32::from_bits(0x4c5aa6bf) * (((y * y) * y) * y))) + (f32::from_bits(0x505de958) * (x * x))) + (f32::from_bits(0x505de958) * (y * y))) - (67.0 * (((x * x) * y) * y)) >= ROBUST_8)
 }
 
 // ---- Runtime engine ----

@@ -87,11 +87,11 @@ pub const ROBUST_2: f32 = f32::from_bits(0xbf199999);
 /// of the input; 0x1.333332p-1f.
 pub const ROBUST_3: f32 = f32::from_bits(0x3f199999);
 
-/// 203203109*x**4/1358954496 + 6455384275*x**2*y**2/21743271936 - 107016635*x**2/402653184 +
-/// 11340374375*y**4/86973087744 + 3335603425*y**2/9663676416 <= 0.004178754985332489013671875
+/// 406409705*x**4/2717908992 + 6455459425*x**2*y**2/21743271936 - 321054545*x**2/1207959552 +
+/// 11340044375*y**4/86973087744 + 1111873625*y**2/3221225472 <= 0.004177601076662540435791015625
 /// (robust_region[0], proved by erosion.sos and sampling.latency_safety): threshold moved by the
-/// proven margin E <= 0x1.bee31c58e453p+15; 0x1.5a8c5p+28f.
-pub const ROBUST_4: f32 = f32::from_bits(0x4dad4628);
+/// proven margin E <= 0x1.6448ac9449233p+13; 0x1.15297cp+26f.
+pub const ROBUST_4: f32 = f32::from_bits(0x4c8a94be);
 
 /// true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. Every
 /// conjunct is evaluated and the answers are and-ed with `&` (not `&&`).
@@ -102,7 +102,7 @@ pub fn in_robust_region(x: f32, y: f32) -> bool {
         & (x <= ROBUST_1)
         & (y >= ROBUST_2)
         & (y <= ROBUST_3)
-        & (((((f32::from_bits(0x5041ca22) * (((x * x) * x) * x)) + (f32::from_bits(0x50c062ac) * (((x * x) * y) * y))) + (f32::from_bits(0x5028fc18) * (((y * y) * y) * y))) + (f32::from_bits(0x50dfab6d) * (y * y))) - (f32::from_bits(0x50ac397f) * (x * x)) <= ROBUST_4)
+        & (((((f32::from_bits(0x4f1b0873) * (((x * x) * x) * x)) + (f32::from_bits(0x4f99e8ff) * (((x * x) * y) * y))) + (f32::from_bits(0x4f072f12) * (((y * y) * y) * y))) + (f32::from_bits(0x4fb2efc8) * (y * y))) - (f32::from_bits(0x4f89c81b) * (x * x)) <= ROBUST_4)
 }
 
 // ---- Runtime engine ----

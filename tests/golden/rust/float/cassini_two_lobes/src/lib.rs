@@ -87,12 +87,13 @@ pub const ROBUST_2: f32 = f32::from_bits(0xbdf5c28f);
 /// comparison of the input; 0x1.eb851ep-4f.
 pub const ROBUST_3: f32 = f32::from_bits(0x3df5c28f);
 
-/// 8855560625*x**4/629407744 - 597457121125*x**3/20141047808 - 685519578125*x**2*y**2/29595009024 +
-/// 937881357775*x**2/40282095616 + 607966534375*x*y**2/14797504512 - 5388930990655*x/644513529856 -
-/// 1757112109375*y**4/3623878656 + 4765103614375*y**2/473520144384 <= -745546527723/644513529856
-/// (robust_region[0], proved by erosion.sos and sampling.latency_safety): threshold moved by the
-/// proven margin E <= 0x1.70f54be614604p+28; 0x1.d4b196p+43f.
-pub const ROBUST_4: f32 = f32::from_bits(0x556a58cb);
+/// 141689819375*x**4/10070523904 - 1194924525625*x**3/40282095616 -
+/// 76183890625*x**2*y**2/3288334336 + 1875785638875*x**2/80564191232 +
+/// 2432186228125*x*y**2/59190018048 - 5389019506125*x/644513529856 - 7028266015625*y**4/14495514624
+/// + 794067390625*y**2/78920024064 <= -2982247219129/2578054119424 (robust_region[0], proved by
+/// erosion.sos and sampling.latency_safety): threshold moved by the proven margin E <=
+/// 0x1.ca446d8bb9749p+22; 0x1.2bf84cp+38f.
+pub const ROBUST_4: f32 = f32::from_bits(0x5295fc26);
 
 /// true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. Every
 /// conjunct is evaluated and the answers are and-ed with `&` (not `&&`).
@@ -103,7 +104,7 @@ pub fn in_robust_region(x: f32, y: f32) -> bool {
         & (x <= ROBUST_1)
         & (y >= ROBUST_2)
         & (y <= ROBUST_3)
-        & ((((((((f32::from_bits(0x5792a444) * (((x * x) * y) * y)) + (f32::from_bits(0x59bfd99a) * (((y * y) * y) * y))) + (f32::from_bits(0x57bbcb25) * ((x * x) * x))) + (f32::from_bits(0x56d3bb66) * x)) - (f32::from_bits(0x573224bb) * (((x * x) * x) * x))) - (f32::from_bits(0x58020d52) * ((x * y) * y))) - (f32::from_bits(0x579365e8) * (x * x))) - (f32::from_bits(0x56fed460) * (y * y)) >= ROBUST_4)
+        & ((((((((f32::from_bits(0x54bbbd08) * (((x * x) * y) * y)) + (f32::from_bits(0x56f58fc7) * (((y * y) * y) * y))) + (f32::from_bits(0x54f060b8) * ((x * x) * x))) + (f32::from_bits(0x540782be) * x)) - (f32::from_bits(0x54640668) * (((x * x) * x) * x))) - (f32::from_bits(0x55267d10) * ((x * y) * y))) - (f32::from_bits(0x54bcabfe) * (x * x))) - (f32::from_bits(0x54231127) * (y * y)) >= ROBUST_4)
 }
 
 // ---- Runtime engine ----

@@ -98,13 +98,13 @@ pub const ROBUST_4: f32 = f32::from_bits(0xbf266666);
 /// comparison of the input; 0x1.4cccccp-1f.
 pub const ROBUST_5: f32 = f32::from_bits(0x3f266666);
 
-/// 793023535*x**4/5435817984 + 7423506625*x**2*y**2/25518145536 + 7423506625*x**2*z**2/25518145536
-/// - 34146789*x**2/134217728 + 16800470625*y**4/119793516544 + 33598574375*y**2*z**2/119793516544 +
-/// 1902922425*y**2/5670699008 + 16800470625*z**4/119793516544 + 1902922425*z**2/5670699008 <=
-/// 0.04300164617598056793212890625 (robust_region[0], proved by erosion.sos and
-/// sampling.latency_safety): threshold moved by the proven margin E <= 0x1.5d0b181cd8b75p+28;
-/// 0x1.84970ap+43f.
-pub const ROBUST_6: f32 = f32::from_bits(0x55424b85);
+/// 198257009*x**4/1358954496 + 1237255975*x**2*y**2/4253024256 + 1237255975*x**2*z**2/4253024256 -
+/// 102441509*x**2/402653184 + 16800703125*y**4/119793516544 + 16799523125*y**2*z**2/59896758272 +
+/// 292757125*y**2/872415232 + 16800703125*z**4/119793516544 + 292757125*z**2/872415232 <=
+/// 0.043000760488212108612060546875 (robust_region[0], proved by erosion.sos and
+/// sampling.latency_safety): threshold moved by the proven margin E <= 0x1.5c1792eb15191p+28;
+/// 0x1.8495p+43f.
+pub const ROBUST_6: f32 = f32::from_bits(0x55424a80);
 
 /// true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. Every
 /// conjunct is evaluated and the answers are and-ed with `&` (not `&&`).
@@ -117,7 +117,7 @@ pub fn in_robust_region(x: f32, y: f32, z: f32) -> bool {
         & (y <= ROBUST_3)
         & (z >= ROBUST_4)
         & (z <= ROBUST_5)
-        & (((((((((f32::from_bits(0x5624cc11) * (((x * x) * x) * x)) + (f32::from_bits(0x56a44ed3) * (((x * x) * y) * y))) + (f32::from_bits(0x56a44ed3) * (((x * x) * z) * z))) + (f32::from_bits(0x561e6c23) * (((y * y) * y) * y))) + (f32::from_bits(0x569e6948) * (((y * y) * z) * z))) + (f32::from_bits(0x561e6c23) * (((z * z) * z) * z))) + (f32::from_bits(0x56bd883d) * (y * y))) + (f32::from_bits(0x56bd883d) * (z * z))) - (f32::from_bits(0x568fb1a6) * (x * x)) <= ROBUST_6)
+        & (((((((((f32::from_bits(0x5624cc4e) * (((x * x) * x) * x)) + (f32::from_bits(0x56a44efe) * (((x * x) * y) * y))) + (f32::from_bits(0x56a44efe) * (((x * x) * z) * z))) + (f32::from_bits(0x561e6cb3) * (((y * y) * y) * y))) + (f32::from_bits(0x569e69d9) * (((y * y) * z) * z))) + (f32::from_bits(0x561e6cb3) * (((z * z) * z) * z))) + (f32::from_bits(0x56bd8836) * (y * y))) + (f32::from_bits(0x56bd8836) * (z * z))) - (f32::from_bits(0x568fb20f) * (x * x)) <= ROBUST_6)
 }
 
 // ---- Runtime engine ----

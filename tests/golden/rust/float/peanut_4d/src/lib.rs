@@ -108,16 +108,15 @@ pub const ROBUST_6: f32 = f32::from_bits(0xbf266666);
 /// comparison of the input; 0x1.4cccccp-1f.
 pub const ROBUST_7: f32 = f32::from_bits(0x3f266666);
 
-/// 391544597*dx**4/2717908992 + 7336902925*dx**2*dy**2/25518145536 +
-/// 7336902925*dx**2*ex**2/25518145536 + 7336902925*dx**2*ey**2/25518145536 -
-/// 599266267*dx**2/2415919104 + 16858225625*dy**4/119793516544 +
-/// 33715086875*dy**2*ex**2/119793516544 + 33715086875*dy**2*ey**2/119793516544 +
-/// 1887388575*dy**2/5670699008 + 16858225625*ex**4/119793516544 +
-/// 33715086875*ex**2*ey**2/119793516544 + 1887388575*ex**2/5670699008 +
-/// 16858225625*ey**4/119793516544 + 1887388575*ey**2/5670699008 <= 0.04414696432650089263916015625
+/// 195771979*dx**4/1358954496 + 2445621625*dx**2*dy**2/8506048512 +
+/// 2445621625*dx**2*ex**2/8506048512 + 2445621625*dx**2*ey**2/8506048512 - 1040389*dx**2/4194304 +
+/// 8429308125*dy**4/59896758272 + 16857934375*dy**2*ex**2/59896758272 +
+/// 16857934375*dy**2*ey**2/59896758272 + 943687725*dy**2/2835349504 + 8429308125*ex**4/59896758272
+/// + 16857934375*ex**2*ey**2/59896758272 + 943687725*ex**2/2835349504 +
+/// 8429308125*ey**4/59896758272 + 943687725*ey**2/2835349504 <= 0.044146697036921977996826171875
 /// (robust_region[0], proved by erosion.sos and sampling.latency_safety): threshold moved by the
-/// proven margin E <= 0x1.1ffa31332e991p+30; 0x1.8eeee4p+44f.
-pub const ROBUST_8: f32 = f32::from_bits(0x55c77772);
+/// proven margin E <= 0x1.1ba18b38b8d58p+26; 0x1.8eee58p+40f.
+pub const ROBUST_8: f32 = f32::from_bits(0x53c7772c);
 
 /// true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. Every
 /// conjunct is evaluated and the answers are and-ed with `&` (not `&&`).
@@ -132,7 +131,7 @@ pub fn in_robust_region(dx: f32, dy: f32, ex: f32, ey: f32) -> bool {
         & (ex <= ROBUST_5)
         & (ey >= ROBUST_6)
         & (ey <= ROBUST_7)
-        & ((((((((((((((f32::from_bits(0x56a2bb92) * (((dx * dx) * dx) * dx)) + (f32::from_bits(0x5722641d) * (((dx * dx) * dy) * dy))) + (f32::from_bits(0x5722641d) * (((dx * dx) * ex) * ex))) + (f32::from_bits(0x5722641d) * (((dx * dx) * ey) * ey))) + (f32::from_bits(0x569ef78e) * (((dy * dy) * dy) * dy))) + (f32::from_bits(0x571ef5e9) * (((dy * dy) * ex) * ex))) + (f32::from_bits(0x571ef5e9) * (((dy * dy) * ey) * ey))) + (f32::from_bits(0x569ef78e) * (((ex * ex) * ex) * ex))) + (f32::from_bits(0x571ef5e9) * (((ex * ex) * ey) * ey))) + (f32::from_bits(0x569ef78e) * (((ey * ey) * ey) * ey))) + (f32::from_bits(0x573bfc29) * (dy * dy))) + (f32::from_bits(0x573bfc29) * (ex * ex))) + (f32::from_bits(0x573bfc29) * (ey * ey))) - (f32::from_bits(0x570c196b) * (dx * dx)) <= ROBUST_8)
+        & ((((((((((((((f32::from_bits(0x54a2bb80) * (((dx * dx) * dx) * dx)) + (f32::from_bits(0x552263e6) * (((dx * dx) * dy) * dy))) + (f32::from_bits(0x552263e6) * (((dx * dx) * ex) * ex))) + (f32::from_bits(0x552263e6) * (((dx * dx) * ey) * ey))) + (f32::from_bits(0x549ef880) * (((dy * dy) * dy) * dy))) + (f32::from_bits(0x551ef6da) * (((dy * dy) * ex) * ex))) + (f32::from_bits(0x551ef6da) * (((dy * dy) * ey) * ey))) + (f32::from_bits(0x549ef880) * (((ex * ex) * ex) * ex))) + (f32::from_bits(0x551ef6da) * (((ex * ex) * ey) * ey))) + (f32::from_bits(0x549ef880) * (((ey * ey) * ey) * ey))) + (f32::from_bits(0x553bfbd4) * (dy * dy))) + (f32::from_bits(0x553bfbd4) * (ex * ex))) + (f32::from_bits(0x553bfbd4) * (ey * ey))) - (f32::from_bits(0x550c1949) * (dx * dx)) <= ROBUST_8)
 }
 
 // ---- Runtime engine ----

@@ -128,21 +128,21 @@ pub const ROBUST_10: f32 = f32::from_bits(0xbf266666);
 /// comparison of the input; 0x1.4cccccp-1f.
 pub const ROBUST_11: f32 = f32::from_bits(0x3f266666);
 
-/// 8376975625*ax**4/59896758272 + 523546875*ax**2*ay**2/1871773696 +
-/// 523546875*ax**2*az**2/1871773696 + 1204627675*ax**2*px**2/4253024256 +
-/// 33506999375*ax**2*py**2/119793516544 + 523546875*ax**2*pz**2/1871773696 +
-/// 1878861575*ax**2/5670699008 + 8376975625*ay**4/59896758272 + 523546875*ay**2*az**2/1871773696 +
-/// 1204627675*ay**2*px**2/4253024256 + 33506999375*ay**2*py**2/119793516544 +
-/// 523546875*ay**2*pz**2/1871773696 + 1878861575*ay**2/5670699008 + 16753950625*az**4/119793516544
-/// + 1204627675*az**2*px**2/4253024256 + 523546875*az**2*py**2/1871773696 +
-/// 523546875*az**2*pz**2/1871773696 + 1878861575*az**2/5670699008 + 256940665*px**4/1811939328 +
-/// 1204627675*px**2*py**2/4253024256 + 1204627675*px**2*pz**2/4253024256 -
-/// 578144389*px**2/2415919104 + 16753950625*py**4/119793516544 +
-/// 33506999375*py**2*pz**2/119793516544 + 1878861575*py**2/5670699008 +
-/// 8376975625*pz**4/59896758272 + 1878861575*pz**2/5670699008 <= 0.04551393724977970123291015625
-/// (robust_region[0], proved by erosion.sos and sampling.latency_safety): threshold moved by the
-/// proven margin E <= 0x1.c3acfeac474cfp+29; 0x1.122cdp+43f.
-pub const ROBUST_12: f32 = f32::from_bits(0x55091668);
+/// 8376976875*ax**4/59896758272 + 33507011875*ax**2*ay**2/119793516544 +
+/// 33507013125*ax**2*az**2/119793516544 + 2409255575*ax**2*px**2/8506048512 +
+/// 33507011875*ax**2*py**2/119793516544 + 33507011875*ax**2*pz**2/119793516544 +
+/// 3757721875*ax**2/11341398016 + 1288765625*ay**4/9214885888 + 644365625*ay**2*az**2/2303721472 +
+/// 3613883375*ay**2*px**2/12759072768 + 644365625*ay**2*py**2/2303721472 +
+/// 644365625*ay**2*pz**2/2303721472 + 289055525*ay**2/872415232 + 1288765625*az**4/9214885888 +
+/// 3613883375*az**2*px**2/12759072768 + 33507014375*az**2*py**2/119793516544 +
+/// 33507013125*az**2*pz**2/119793516544 + 469715225*az**2/1417674752 + 770821895*px**4/5435817984 +
+/// 3613883375*px**2*py**2/12759072768 + 3613883375*px**2*pz**2/12759072768 -
+/// 578144351*px**2/2415919104 + 1288765625*py**4/9214885888 + 644365625*py**2*pz**2/2303721472 +
+/// 289055525*py**2/872415232 + 1288765625*pz**4/9214885888 + 289055525*pz**2/872415232 <=
+/// 0.045513886027038097381591796875 (robust_region[0], proved by erosion.sos and
+/// sampling.latency_safety): threshold moved by the proven margin E <= 0x1.54af0deb59b3ap+31;
+/// 0x1.9b430ap+44f.
+pub const ROBUST_12: f32 = f32::from_bits(0x55cda185);
 
 /// true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. Every
 /// conjunct is evaluated and the answers are and-ed with `&` (not `&&`).
@@ -161,7 +161,7 @@ pub fn in_robust_region(px: f32, py: f32, pz: f32, ax: f32, ay: f32, az: f32) ->
         & (ay <= ROBUST_9)
         & (az >= ROBUST_10)
         & (az <= ROBUST_11)
-        & (((((((((((((((((((((((((((f32::from_bits(0x55d593f4) * (((px * px) * px) * px)) + (f32::from_bits(0x56554cf8) * (((px * px) * py) * py))) + (f32::from_bits(0x56554cf8) * (((px * px) * pz) * pz))) + (f32::from_bits(0x56554cf8) * (((px * px) * ax) * ax))) + (f32::from_bits(0x56554cf8) * (((px * px) * ay) * ay))) + (f32::from_bits(0x56554cf8) * (((px * px) * az) * az))) + (f32::from_bits(0x55d2a51e) * (((py * py) * py) * py))) + (f32::from_bits(0x5652a3aa) * (((py * py) * pz) * pz))) + (f32::from_bits(0x5652a3aa) * (((py * py) * ax) * ax))) + (f32::from_bits(0x5652a3aa) * (((py * py) * ay) * ay))) + (f32::from_bits(0x5652a3ab) * (((py * py) * az) * az))) + (f32::from_bits(0x55d2a51e) * (((pz * pz) * pz) * pz))) + (f32::from_bits(0x5652a3ab) * (((pz * pz) * ax) * ax))) + (f32::from_bits(0x5652a3ab) * (((pz * pz) * ay) * ay))) + (f32::from_bits(0x5652a3ab) * (((pz * pz) * az) * az))) + (f32::from_bits(0x55d2a51e) * (((ax * ax) * ax) * ax))) + (f32::from_bits(0x5652a3ab) * (((ax * ax) * ay) * ay))) + (f32::from_bits(0x5652a3ab) * (((ax * ax) * az) * az))) + (f32::from_bits(0x55d2a51e) * (((ay * ay) * ay) * ay))) + (f32::from_bits(0x5652a3ab) * (((ay * ay) * az) * az))) + (f32::from_bits(0x55d2a51e) * (((az * az) * az) * az))) + (f32::from_bits(0x567983a8) * (py * py))) + (f32::from_bits(0x567983a8) * (pz * pz))) + (f32::from_bits(0x567983a8) * (ax * ax))) + (f32::from_bits(0x567983a8) * (ay * ay))) + (f32::from_bits(0x567983a8) * (az * az))) - (f32::from_bits(0x56343710) * (px * px)) <= ROBUST_12)
+        & (((((((((((((((((((((((((((f32::from_bits(0x56a02ef6) * (((px * px) * px) * px)) + (f32::from_bits(0x571ff9bb) * (((px * px) * py) * py))) + (f32::from_bits(0x571ff9bb) * (((px * px) * pz) * pz))) + (f32::from_bits(0x571ff9bb) * (((px * px) * ax) * ax))) + (f32::from_bits(0x571ff9bb) * (((px * px) * ay) * ay))) + (f32::from_bits(0x571ff9bb) * (((px * px) * az) * az))) + (f32::from_bits(0x569dfbd8) * (((py * py) * py) * py))) + (f32::from_bits(0x571dfac4) * (((py * py) * pz) * pz))) + (f32::from_bits(0x571dfac4) * (((py * py) * ax) * ax))) + (f32::from_bits(0x571dfac4) * (((py * py) * ay) * ay))) + (f32::from_bits(0x571dfac4) * (((py * py) * az) * az))) + (f32::from_bits(0x569dfbd8) * (((pz * pz) * pz) * pz))) + (f32::from_bits(0x571dfac4) * (((pz * pz) * ax) * ax))) + (f32::from_bits(0x571dfac4) * (((pz * pz) * ay) * ay))) + (f32::from_bits(0x571dfac4) * (((pz * pz) * az) * az))) + (f32::from_bits(0x569dfbd8) * (((ax * ax) * ax) * ax))) + (f32::from_bits(0x571dfac4) * (((ax * ax) * ay) * ay))) + (f32::from_bits(0x571dfac4) * (((ax * ax) * az) * az))) + (f32::from_bits(0x569dfbd8) * (((ay * ay) * ay) * ay))) + (f32::from_bits(0x571dfac4) * (((ay * ay) * az) * az))) + (f32::from_bits(0x569dfbd8) * (((az * az) * az) * az))) + (f32::from_bits(0x573b22ba) * (py * py))) + (f32::from_bits(0x573b22ba) * (pz * pz))) + (f32::from_bits(0x573b22ba) * (ax * ax))) + (f32::from_bits(0x573b22ba) * (ay * ay))) + (f32::from_bits(0x573b22b9) * (az * az))) - (f32::from_bits(0x5707294b) * (px * px)) <= ROBUST_12)
 }
 
 // ---- Runtime engine ----
