@@ -37,13 +37,13 @@ def _uninterpreted_apps(assertions: list[z3.BoolRef]) -> list[z3.ExprRef]:
     """
     seen: set[int] = set()
     found: list[z3.ExprRef] = []
+    bound: dict[int, bool] = {}  # per shared subterm: asked once (the formula is a DAG)
 
     def has_var(e: z3.ExprRef) -> bool:
-        if z3.is_var(e):
-            return True
-        if z3.is_quantifier(e):
-            return True
-        return z3.is_app(e) and any(has_var(ch) for ch in e.children())
+        key = e.get_id()
+        if key not in bound:
+            bound[key] = z3.is_var(e) or z3.is_quantifier(e) or (z3.is_app(e) and any(has_var(ch) for ch in e.children()))
+        return bound[key]
 
     def walk(e: z3.ExprRef) -> None:
         key = e.get_id()
