@@ -56,6 +56,7 @@ class _Radical:
     __slots__ = ()
 
     def _radicand(self) -> Fraction | Surd:
+        """r: Surd and Nested each define it; _Radical itself is never built (an abstract base)."""
         raise NotImplementedError
 
     def sign(self) -> int:

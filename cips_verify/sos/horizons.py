@@ -144,7 +144,7 @@ def _line_distance(model: Model, g: sympy.Expr, lo: sympy.Rational, hi: sympy.Ra
     (x,), (x0,) = model.symbols, model.reset_point
     try:
         roots = sympy.Poly(g, x).real_roots()
-    except (sympy.PolynomialError, NotImplementedError):
+    except (sympy.PolynomialError, NotImplementedError):  # no exact roots: the certified SOS bracket stands
         return None
     found: list[sympy.Expr] = []
     for root in roots:
