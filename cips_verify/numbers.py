@@ -7,6 +7,8 @@ appear here, for reading, and as the "value" field beside an exact one in JSON.
 
 from __future__ import annotations
 
+import functools
+from collections.abc import Sequence
 from fractions import Fraction
 
 import sympy
@@ -96,11 +98,27 @@ def from_model(text: str) -> sympy.Expr:
     return sympy.Rational(int(num), int(den or 1))
 
 
+@functools.lru_cache(maxsize=8192)
 def constraint_text(expr: sympy.Expr, relation: str = ">=") -> str:
-    """'gap >= 6.4' from the normalised form gap - 6.4 >= 0: constants to the right."""
+    """'gap >= 6.4' from the normalised form gap - 6.4 >= 0: constants to the right; once per
+    constraint, however many summaries and rows show it."""
     constant = expr.as_independent(*expr.free_symbols, as_Add=True)[0] if expr.free_symbols else expr
     lhs = expr - constant
     if lhs.could_extract_minus_sign():
         flipped = {">=": "<=", "==": "=="}[relation]
         return f"{expr_text(-lhs)} {flipped} {expr_text(constant)}"
     return f"{expr_text(lhs)} {relation} {expr_text(-constant)}"
+
+
+# how many constraints a one-line summary lists before it says how many more there are
+LISTED = 8
+
+
+def listing(exprs: Sequence[sympy.Expr], separator: str = ", ") -> str:
+    """The constraints `exprs` as one readable line: all of them up to LISTED, else the first
+    LISTED and a count of the rest. A 1024-facet region on one console line helps nobody, and
+    printing it was a tenth of that spec's `check` (issue 13); the JSON report lists every one."""
+    shown = separator.join(constraint_text(e) for e in exprs[:LISTED])
+    if len(exprs) <= LISTED:
+        return shown
+    return f"{shown}{separator}... ({len(exprs)} constraints in all; the JSON report lists each)"

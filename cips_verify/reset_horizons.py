@@ -35,6 +35,7 @@ from .horizon import (INFINITE, MAX_BASES, Crossing, InexactDistance, Row, exact
 from .model import Model, Piece
 from .model.shapes import Ellipsoid, Slab
 from .spec.types import S
+from .model.logic import conjunction
 
 
 def reset_rows(model: Model) -> list[Row]:
@@ -55,7 +56,7 @@ def reset_rows(model: Model) -> list[Row]:
 def membership(model: Model) -> sympy.Boolean:
     """x in S as a formula over the coordinates: the horizon queries start from a free point of
     the set, so a model of one is a pair (a reset in S, a drift from it)."""
-    return sympy.And(*[c.expr >= 0 if c.relation == ">=" else sympy.Eq(c.expr, 0) for c in model.reset_set])
+    return conjunction(*[c.expr >= 0 if c.relation == ">=" else sympy.Eq(c.expr, 0) for c in model.reset_set])
 
 
 def exit_time(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing:

@@ -14,8 +14,10 @@ import sympy
 
 from ..spec.types import Constraint, Drift, Spec
 from .erosion import Erosion, NotExact
+from .logic import conjunction
 from .norms import Norm
 from .shapes import Shape
+from .logic import conjunction
 
 R = sympy.Symbol("r", real=True)  # the symbolic erosion radius
 
@@ -134,10 +136,10 @@ class Model:
 
     def in_domain(self, point: tuple[sympy.Expr, ...]) -> sympy.Boolean:
         subs = dict(zip(self.symbols, point))
-        return sympy.And(*[at_least(d.subs(subs)) for d in self.domain])
+        return conjunction(*[at_least(d.subs(subs)) for d in self.domain])
 
     def in_admissible(self, point: tuple[sympy.Expr, ...]) -> sympy.Boolean:
         if point == self.symbols:  # the common case: no substitution to make
-            return sympy.And(*[at_least(p.expr) for p in self.pieces])
+            return conjunction(*[at_least(p.expr) for p in self.pieces])
         subs = dict(zip(self.symbols, point))
-        return sympy.And(*[at_least(p.expr.subs(subs)) for p in self.pieces])
+        return conjunction(*[at_least(p.expr.subs(subs)) for p in self.pieces])

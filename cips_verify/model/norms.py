@@ -24,6 +24,7 @@ from typing import TYPE_CHECKING, Any, ClassVar
 import sympy
 
 from ..spec.types import NormSpec
+from .logic import conjunction, disjunction
 
 if TYPE_CHECKING:
     import numpy as np
@@ -164,10 +165,10 @@ class Quadratic(Norm):
         return sympy.expand((v.T * m * v)[0, 0])
 
     def within(self, vector: Vector, bound: sympy.Expr) -> sympy.Boolean:
-        return sympy.And(bound >= 0, self.quadratic(vector) <= bound**2)
+        return conjunction(bound >= 0, self.quadratic(vector) <= bound**2)
 
     def on_sphere(self, vector: Vector, radius: sympy.Expr) -> sympy.Boolean:
-        return sympy.And(radius >= 0, sympy.Eq(self.quadratic(vector), radius**2))
+        return conjunction(radius >= 0, sympy.Eq(self.quadratic(vector), radius**2))
 
     def value(self, vector: Vector) -> sympy.Expr:
         return sympy.sqrt(self.quadratic(vector))
@@ -285,10 +286,10 @@ class Max(Norm):
     kind: ClassVar[str] = "max"
 
     def within(self, vector: Vector, bound: sympy.Expr) -> sympy.Boolean:
-        return sympy.And(*[sympy.And(c <= bound, -bound <= c) for c in vector])
+        return conjunction(*[conjunction(c <= bound, -bound <= c) for c in vector])
 
     def on_sphere(self, vector: Vector, radius: sympy.Expr) -> sympy.Boolean:
-        return sympy.And(self.within(vector, radius), sympy.Or(*[sympy.Eq(sympy.Abs(c), radius) for c in vector]))
+        return conjunction(self.within(vector, radius), disjunction(*[sympy.Eq(sympy.Abs(c), radius) for c in vector]))
 
     def value(self, vector: Vector) -> sympy.Expr:
         return sympy.Max(*[sympy.Abs(c) for c in vector])

@@ -10,6 +10,8 @@ path (a later stage); the obligations report it as unknown, never as proved.
 
 from __future__ import annotations
 
+import functools
+
 from dataclasses import dataclass
 
 import sympy
@@ -54,8 +56,10 @@ class Other:
 Shape = Halfspace | Ellipsoid | Slab | Other
 
 
+@functools.lru_cache(maxsize=4096)
 def classify(expr: sympy.Expr, symbols: tuple[sympy.Symbol, ...]) -> Shape:
-    """The shape of `expr >= 0` over the coordinates `symbols`."""
+    """The shape of `expr >= 0` over the coordinates `symbols`, read once per constraint: the
+    model reads it, and so do the exact rules of every obligation that asks about it."""
     poly = sympy.Poly(expr, *symbols)
     degree = poly.total_degree()
     if degree <= 0:

@@ -25,6 +25,7 @@ from ..spec.types import Drift, H, S
 from .base import Context, Meta, Result, Verdict, discharge, result
 from .refutation import Witness, decide, refuted
 from .witness import model_values
+from ..model.logic import conjunction
 
 MODULUS = Meta("drift.modulus", "the drift bound is a modulus of continuity", "Def 3.1(4)", "E3", "lem-4.2")
 TRAJECTORY = Meta("drift.trajectory", "the trajectory obeys the drift bound on [0, T]", "Def 3.1(4)", "E3")
@@ -40,7 +41,7 @@ def _sqrt_arguments(expr: sympy.Expr) -> list[sympy.Expr]:
 def _defined(expr: sympy.Expr, var: sympy.Symbol, upper: sympy.Expr | None, what: str) -> list[Query]:
     """Every sqrt argument is >= 0 where the expression is used (so the encoding is exact)."""
     box = [var >= 0] + ([var <= upper] if upper is not None else [])
-    return [Query(f"{what}: sqrt({expr_text(arg)}) is defined", sympy.And(*box, arg < 0), "unsat", (var,))
+    return [Query(f"{what}: sqrt({expr_text(arg)}) is defined", conjunction(*box, arg < 0), "unsat", (var,))
             for arg in _sqrt_arguments(expr)]
 
 
@@ -51,15 +52,15 @@ def check_modulus(ctx: Context) -> Result:
     nonzero = {w: w.subs(H, 0) for w in drifts if w.subs(H, 0) != 0}
     if nonzero:  # decided exactly, without the solver: the witness is h = 0 itself
         said = "; ".join(f"w(0) = {expr_text(z)} for w(h) = {expr_text(w)}" for w, z in nonzero.items())
-        return refuted(MODULUS, None, decide(sympy.And(*[sympy.Ne(z, 0) for z in nonzero.values()]), {}),
+        return refuted(MODULUS, None, decide(conjunction(*[sympy.Ne(z, 0) for z in nonzero.values()]), {}),
                        lambda _: f"{said}: a modulus must vanish at 0", f"could not decide whether {said} is 0", location=location)
     for w in drifts:
         label = f"w(h) = {expr_text(w)}"
         queries += _defined(w, H, None, label)
         queries.append(Query(f"{label} is non-decreasing",
-                             sympy.And(A >= 0, B >= A, w.subs(H, A) > w.subs(H, B)), "unsat", (A, B)))
+                             conjunction(A >= 0, B >= A, w.subs(H, A) > w.subs(H, B)), "unsat", (A, B)))
         queries.append(Query(f"{label} is subadditive",
-                             sympy.And(A >= 0, B >= 0, w.subs(H, A + B) > w.subs(H, A) + w.subs(H, B)), "unsat", (A, B)))
+                             conjunction(A >= 0, B >= 0, w.subs(H, A + B) > w.subs(H, A) + w.subs(H, B)), "unsat", (A, B)))
     outcome = discharge(ctx.backend, queries, ctx.timeout_s)
     moduli = ", ".join(f"w(h) = {expr_text(w)}" for w in drifts)
     if outcome.verdict is Verdict.PROVED:
@@ -130,7 +131,7 @@ def check_trajectory(ctx: Context) -> Result | None:
         queries += _defined(component, S, model.window, "C(s)")
     bounds = {b.name: b for b in _bounds(model)}
     for b in bounds.values():
-        formula = sympy.And(S1 >= 0, S2 >= S1, S2 <= model.window,
+        formula = conjunction(S1 >= 0, S2 >= S1, S2 <= model.window,
                             sympy.Not(b.norm.within(_change(traj, b, S1, S2), b.modulus.subs(H, S2 - S1))))
         queries.append(Query(b.name, formula, "unsat", (S1, S2)))
     outcome = discharge(ctx.backend, queries, ctx.timeout_s)

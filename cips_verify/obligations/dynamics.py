@@ -28,6 +28,7 @@ from ..numbers import show
 from .base import Context, Meta, Result, Sent, Verdict, decided, discharge, result
 from .refutation import decide, refuted
 from .witness import model_values
+from ..model.logic import conjunction, disjunction
 
 DYNAMICS = Meta("drift.dynamics", "the drift bound covers the dynamics: sup |DC(x) f(x, u, d)| <= L over the operating set",
                 "Def 3.1(4)", "E3")
@@ -40,8 +41,8 @@ def exceeds(bound: DriftBound, level: sympy.Expr) -> sympy.Boolean:
     targets, squared = norm_targets(p.rate, p.norm)
     cap = sympy.expand(level**2) if squared else level
     where = [sympy.Ge(e, 0) if r == ">=" else sympy.Eq(e, 0) for e, r in p.constraints]
-    where += [sympy.And(x >= lo, x <= hi) for x, (lo, hi) in zip(p.variables, p.box)]
-    return sympy.And(*where, sympy.Or(*[t > cap for t in targets]))
+    where += [conjunction(x >= lo, x <= hi) for x, (lo, hi) in zip(p.variables, p.box)]
+    return conjunction(*where, disjunction(*[t > cap for t in targets]))
 
 
 def operating(bound: DriftBound, spec) -> str:

@@ -19,7 +19,7 @@ import sympy
 from ..backends.base import Query
 from ..model.erosion import NotExact
 from ..model.model import above
-from ..numbers import constraint_text, show
+from ..numbers import listing, show
 from .base import Context, Meta, Outcome, Result, Verdict, decided, discharge, result
 from .refutation import Witness, absence, decide, refuted, sign
 from .queries import moved, ruled
@@ -27,6 +27,7 @@ from .regeneration import reset_interior
 from .sos_erosion import certified, evidence, inclusion
 from .trace import point_text
 from .witness import model_values
+from ..model.logic import conjunction
 
 SOUNDNESS = Meta("erosion.soundness", "the robust region A (-) w(dt + L_reg) is sound", "Def 3.2", "E1, E7", "lem-4.2")
 INTERIOR = Meta("erosion.interior", "the robust region has non-empty interior", "Axiom 1", "E6", "lem-4.2")
@@ -35,7 +36,7 @@ INTERIOR = Meta("erosion.interior", "the robust region has non-empty interior", 
 def region_text(exprs: tuple[sympy.Expr, ...]) -> str:
     if any(not e.free_symbols for e in exprs):
         return "empty"
-    return ", ".join(constraint_text(e) for e in exprs)
+    return listing(exprs)
 
 
 def check_soundness(ctx: Context) -> Result | None:
@@ -118,7 +119,7 @@ def check_interior(ctx: Context) -> Result:
     budget = ctx.budget()  # one budget for the interior point and the reset's probes
     if q.robust_region is not None:
         constants = [e for p, r in zip(model.pieces, q.radii) for e in (p.eroded(r) or ()) if not e.free_symbols]
-        strict = sympy.And(model.in_domain(x), *[above(e) for e in q.robust_region], *[c > 0 for c in constants])  # one flattening
+        strict = conjunction(model.in_domain(x), *[above(e) for e in q.robust_region], *[c > 0 for c in constants])  # one flattening
         query = Query("a point strictly inside every eroded constraint", strict, "sat", x)
         outcome = discharge(ctx.backend, [query], budget)
         if outcome.verdict is Verdict.PROVED:

@@ -30,6 +30,7 @@ from .queries import displacement, reach_from_reset, reach_ruled
 from .refutation import Witness, decide, refuted
 from .trace import point_text
 from .witness import model_values
+from ..model.logic import conjunction
 
 CONTINUOUS = Meta("horizon.continuous", "worst-case horizon tau*(reset)", "Def 3.4 (1), Thm 4.5 (1), Cor 4.6", "E8, E9", "thm-4.5")
 SAMPLED = Meta("horizon.sampled", "sampled horizon tau_dt(reset)", "Def 3.4, Thm 4.1", "E8", "thm-4.1")
@@ -69,7 +70,7 @@ def _never(ctx: Context, region_of) -> list[Checked]:
     out = []
     for p in model.pieces:
         q = reach_from_reset(model, p.modulus(t), region_of(p), f"admissible[{p.index}] holds for all s >= 0", "unsat")
-        out.append((Query(q.name, sympy.And(t >= 0, q.formula), "unsat", (*q.variables, t)), None))
+        out.append((Query(q.name, conjunction(t >= 0, q.formula), "unsat", (*q.variables, t)), None))
     return out
 
 
@@ -233,14 +234,14 @@ def check_trajectory(ctx: Context) -> Result | None:
     c, b = q.trajectory_exit.crossing, q.trajectory_exit.piece
     upper = model.window if c.infinite else c.lo
     queries = [(Query(f"admissible[{p.index}] holds on [0, {show(upper)}]",
-                      sympy.And(S >= 0, S <= upper, p.expr.subs(subs) < 0), "unsat", (S,)), None) for p in model.pieces]
+                      conjunction(S >= 0, S <= upper, p.expr.subs(subs) < 0), "unsat", (S,)), None) for p in model.pieces]
     if c.infinite:
         return _outcome_result(TRAJECTORY, ctx, queries, f"C(s) never leaves A (checked on the window [0, {show(model.window)}])",
                                lambda o: "could not prove that the trajectory stays in A", location)
     # "out just after": some instant in (lo, hi] is outside A (a point query at hi could land
     # back inside when two roots are closer than the bracket)
     queries.append((Query(f"admissible[{b}] fails in ({show(c.lo)}, {show(c.hi)}]",
-                          sympy.And(S > c.lo, S <= c.hi, model.pieces[b].expr.subs(subs) < 0), "sat", (S,)), None))
+                          conjunction(S > c.lo, S <= c.hi, model.pieces[b].expr.subs(subs) < 0), "sat", (S,)), None))
     text = f"C(s) leaves A at s = {show(c.exact)} (bracket [{show(c.lo)}, {show(c.hi)}]), binding '{model.pieces[b].constraint.text}'"
     return _outcome_result(TRAJECTORY, ctx, queries, text, lambda o: f"the exit time {show(c.exact)} was not proved", location)
 

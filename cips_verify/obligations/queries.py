@@ -35,6 +35,7 @@ from ..model.norms import Norm
 from ..model.shapes import Ellipsoid, Halfspace, Slab, classify
 from .base import Sent, decided
 from .refutation import sign
+from ..model.logic import conjunction, disjunction
 
 DELTA = sympy.Symbol("delta", real=True)
 # |u|_1 <= r as its 2^n facets up to this dimension: in 2-D, with the UAV's irrational radius
@@ -64,15 +65,15 @@ def _ball(norm: Norm, u: tuple[sympy.Symbol, ...], bound: sympy.Expr) -> sympy.B
     carries the same ball (issue 13)."""
     if norm.kind != "sum" or len(u) > FACET_DIMENSION:
         return norm.within(u, bound)
-    return sympy.And(*[sum((s * c for s, c in zip(signs, u)), sympy.Integer(0)) <= bound
+    return conjunction(*[sum((s * c for s, c in zip(signs, u)), sympy.Integer(0)) <= bound
                        for signs in itertools.product((-1, 1), repeat=len(u))])
 
 
 def holds(exprs: tuple[sympy.Expr, ...], symbols, point) -> sympy.Boolean:
     if tuple(point) == tuple(symbols):  # the region itself: nothing to substitute
-        return sympy.And(*[at_least(e) for e in exprs])
+        return conjunction(*[at_least(e) for e in exprs])
     subs = dict(zip(symbols, point))
-    return sympy.And(*[at_least(e.subs(subs)) for e in exprs])
+    return conjunction(*[at_least(e.subs(subs)) for e in exprs])
 
 
 def escape(
@@ -109,8 +110,8 @@ def escape(
     if clearest is None:
         parts.append(in_ball(model, u, radius))
     else:
-        parts += [sympy.Or(*[sympy.Eq(e, 0) for e in clearest]), model.norm.on_sphere(u, radius)]
-    return Query(name, sympy.And(*parts), "unsat", (*x, *u, DELTA))
+        parts += [disjunction(*[sympy.Eq(e, 0) for e in clearest]), model.norm.on_sphere(u, radius)]
+    return Query(name, conjunction(*parts), "unsat", (*x, *u, DELTA))
 
 
 def reach(
@@ -129,10 +130,10 @@ def reach(
     """
     u = displacement(model)
     y = shifted(model, start, u)
-    formula = sympy.And(
+    formula = conjunction(
         model.norm.on_sphere(u, within) if full else in_ball(model, u, within),
         model.in_domain(y),
-        sympy.Or(*[below(moved(e, model.symbols, y)) for e in outside]),
+        disjunction(*[below(moved(e, model.symbols, y)) for e in outside]),
     )
     return Query(name, formula, expect, u)
 
@@ -153,7 +154,7 @@ def reach_from_reset(model: Model, within: sympy.Expr, outside: tuple[sympy.Expr
     found = reach(model, start, within, outside, name, expect, full=full)
     if not free:
         return found
-    return Query(found.name, sympy.And(member, found.formula), expect, (*free, *found.variables))
+    return Query(found.name, conjunction(member, found.formula), expect, (*free, *found.variables))
 
 
 @functools.lru_cache(maxsize=4096)

@@ -29,6 +29,7 @@ from ..names import smt_name
 from ..numbers import show
 from .base import Meta, Outcome, Result, Verdict, result
 from .witness import nicer
+from ..model.logic import conjunction, disjunction
 
 ROUNDING_DIGITS = range(1, 31)  # decimal places tried when the solver's values fail as given
 
@@ -156,15 +157,15 @@ def outside(model: Model, piece: Piece, point: tuple[sympy.Expr, ...]) -> sympy.
     to = dict(zip(model.symbols, point))  # queries.moved's replacement (queries imports this module)
     g = piece.expr.xreplace(to)
     gradient = [sympy.diff(piece.expr, s).xreplace(to) for s in model.symbols]
-    boundary = sympy.And(sympy.Eq(g, 0), sympy.Or(*[sympy.Ne(d, 0) for d in gradient]),
+    boundary = conjunction(sympy.Eq(g, 0), disjunction(*[sympy.Ne(d, 0) for d in gradient]),
                          *[above(d.xreplace(to)) for d in model.domain])
-    return sympy.Or(sympy.And(model.in_domain(point), below(g)), boundary)
+    return disjunction(conjunction(model.in_domain(point), below(g)), boundary)
 
 
 def reaches(model: Model, piece: Piece, start: tuple[sympy.Expr, ...], u: tuple[sympy.Symbol, ...],
             radius: sympy.Expr) -> sympy.Boolean:
     """A drift u with |u| <= radius takes `start` outside `piece` (or to its outside's closure)."""
-    return sympy.And(model.norm.within(u, radius), outside(model, piece, tuple(a + b for a, b in zip(start, u))))
+    return conjunction(model.norm.within(u, radius), outside(model, piece, tuple(a + b for a, b in zip(start, u))))
 
 
 # -- verdicts ---------------------------------------------------------------------------------

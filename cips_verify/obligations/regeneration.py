@@ -28,6 +28,7 @@ from .queries import displacement, moved, shifted
 from .refutation import Decision, Witness, absence, decide, reaches, refuted
 from .trace import point_text
 from .witness import model_values
+from ..model.logic import conjunction, disjunction
 
 AXIOM = Meta("regeneration.axiom", "every reset lies in the relative interior of the robust region", "Axiom 1", "E6", "thm-4.8")
 LATENCY = Meta("regeneration.latency", "the latency fits the sampled horizon: L_reg <= tau_dt(reset)", "Thm 4.8 (5)", "E6", "thm-4.8")
@@ -60,7 +61,7 @@ def _reset(ctx: Context) -> tuple[tuple[sympy.Expr, ...], tuple[sympy.Symbol, ..
     if model.reset_point is not None:
         return model.reset_point, (), sympy.true
     x = model.symbols
-    member = sympy.And(*[(c.expr >= 0) if c.relation == ">=" else sympy.Eq(c.expr, 0) for c in model.reset_set])
+    member = conjunction(*[(c.expr >= 0) if c.relation == ">=" else sympy.Eq(c.expr, 0) for c in model.reset_set])
     return x, x, member
 
 
@@ -71,15 +72,15 @@ def _probes(ctx: Context) -> list[Probe]:
     y = shifted(model, start, u)
     probes = []
     if model.domain:
-        formula = sympy.And(member, sympy.Not(model.in_domain(start)))
+        formula = conjunction(member, sympy.Not(model.in_domain(start)))
         probes.append(Probe(Query("the reset lies in the space's domain", formula, "unsat", free), formula))
     for p, radius in zip(model.pieces, ctx.quantities.radii):
-        near = sympy.And(member, model.norm.within(u, radius), model.in_domain(y))
+        near = conjunction(member, model.norm.within(u, radius), model.in_domain(y))
         g = moved(p.expr, model.symbols, y)
         name = f"admissible[{p.index}]: no drift of at most r = {show(radius)} from the reset reaches '{p.constraint.text}''s boundary"
-        probes.append(Probe(Query(name, sympy.And(near, at_most(g)), "unsat", (*free, *u)),
-                            sympy.And(member, reaches(model, p, start, u, radius)),
-                            Query(name + " (strictly outside)", sympy.And(near, below(g)), "unsat", (*free, *u))))
+        probes.append(Probe(Query(name, conjunction(near, at_most(g)), "unsat", (*free, *u)),
+                            conjunction(member, reaches(model, p, start, u, radius)),
+                            Query(name + " (strictly outside)", conjunction(near, below(g)), "unsat", (*free, *u))))
     return probes
 
 
@@ -145,11 +146,11 @@ def check_axiom(ctx: Context) -> Result:
     inner = None
     if q.robust_region is not None:  # cheap, and a proof only: the robust region lies in the true erosion
         if model.reset_point is not None:  # plain numbers at the point: no m-fold comparison of polynomials
-            outside = sympy.Or(sympy.Not(model.in_domain(start)), *[moved(e, x, start) <= 0 for e in q.robust_region])
+            outside = disjunction(sympy.Not(model.in_domain(start)), *[moved(e, x, start) <= 0 for e in q.robust_region])
             inner = discharge(ctx.backend, [Query("the reset point", outside, "unsat")], budget)
         else:
-            outside = sympy.Or(sympy.Not(model.in_domain(x)), *[at_most(e) for e in q.robust_region])
-            inner = discharge(ctx.backend, [Query("every point of the reset set", sympy.And(member, outside), "unsat", x)], budget)
+            outside = disjunction(sympy.Not(model.in_domain(x)), *[at_most(e) for e in q.robust_region])
+            inner = discharge(ctx.backend, [Query("every point of the reset set", conjunction(member, outside), "unsat", x)], budget)
         if inner.verdict is Verdict.PROVED:
             return result(AXIOM, _joined(nonempty, inner), Verdict.PROVED, f"{where} is strictly inside the robust region",
                           location=location)
@@ -183,7 +184,7 @@ def _latency_probes(ctx: Context, tau_dt: sympy.Rational) -> list[Query]:
     u = displacement(model)
     z = shifted(model, start, u)
     return [Query(f"admissible[{p.index}]: the worst case is still in A (-) r at the sample {show(tau_dt)} s",
-                  sympy.And(member, sympy.Eq(S, tau_dt), model.norm.within(u, p.modulus(S) + q.radii[p.index]),
+                  conjunction(member, sympy.Eq(S, tau_dt), model.norm.within(u, p.modulus(S) + q.radii[p.index]),
                             model.in_domain(z), p.expr.subs(dict(zip(model.symbols, z))) < 0), "unsat", (*free, *u, S))
             for p in model.pieces]
 

@@ -31,6 +31,7 @@ from .base import Budget, Context, Meta, Outcome, Result, Sent, Verdict, ask, de
 from ..model.model import below
 from .queries import displacement, holds, moved, shifted
 from .refutation import sign
+from ..model.logic import conjunction
 
 SOS = Meta("erosion.sos", "the SOS inner sets of the non-convex constraints are sound", "Def 3.2", "E1, E7", "lem-4.2")
 NLSAT_DIMENSION = 2  # nlsat decides ball-in-ball inclusions up to 2-D and times out from 3-D (anchors)
@@ -41,7 +42,7 @@ def inclusion(ctx: Context, piece, region: tuple[sympy.Expr, ...], radius: sympy
     model = ctx.model
     x, u = model.symbols, displacement(model)
     y = shifted(model, x, u)
-    formula = sympy.And(model.in_domain(x), holds(region, x, x), model.in_domain(y),
+    formula = conjunction(model.in_domain(x), holds(region, x, x), model.in_domain(y),
                         model.norm.within(u, radius), below(moved(piece.expr, x, y)))
     return Query(name, formula, "unsat", (*x, *u))
 

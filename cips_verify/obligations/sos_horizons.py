@@ -40,6 +40,7 @@ from .base import Budget, Context, Meta, Outcome, Result, Sent, Verdict, decided
 from .queries import reach
 from .refutation import sign, truth
 from .sos_erosion import NLSAT_DIMENSION, certified
+from ..model.logic import conjunction
 
 
 def _exits(ctx: Context, robust: bool) -> dict[int, Exit | str | None]:
@@ -76,8 +77,8 @@ def _query(ctx: Context, radius: sympy.Expr, violated: tuple[sympy.Expr, ...], n
     if model.reset_point is not None and not pinned:
         return reach(model, model.reset_point, radius, violated, name, expect)
     found = reach(model, model.symbols, radius, violated, name, expect)
-    member = sympy.And(*[e >= 0 for e in _region(ctx)])
-    return Query(found.name, sympy.And(member, found.formula), expect, (*model.symbols, *found.variables))
+    member = conjunction(*[e >= 0 for e in _region(ctx)])
+    return Query(found.name, conjunction(member, found.formula), expect, (*model.symbols, *found.variables))
 
 
 def _rational(v: Fraction) -> sympy.Rational:
@@ -144,7 +145,7 @@ def outside(ctx: Context, index: int, robust: bool, radius: sympy.Expr, name: st
         return decided(query, "unknown", "none", 0.0,
                        f"the radius {show(radius)} is below the certified rho_hi = {show(bound)}")
     start = model.reset_point if found.reset is None else tuple(_rational(v) for v in found.reset)
-    member = truth(sympy.And(*[c.expr.subs(dict(zip(model.symbols, start))) >= 0 for c in model.reset_set]))
+    member = truth(conjunction(*[c.expr.subs(dict(zip(model.symbols, start))) >= 0 for c in model.reset_set]))
     u = tuple(_rational(v) for v in found.outside.displacement)
     point = tuple(a + b for a, b in zip(start, u))
     value = sympy.expand(g.subs(dict(zip(model.symbols, point))))

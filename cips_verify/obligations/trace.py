@@ -18,6 +18,7 @@ from ..numbers import show
 from .queries import DELTA, displacement, escape
 from .refutation import Decision, decide
 from .witness import exactly, model_values, nicer
+from ..model.logic import conjunction
 
 
 def point_text(model: Model, point: tuple[sympy.Expr, ...]) -> str:
@@ -44,7 +45,7 @@ def escape_trace(model: Model, piece: Piece, answer: Answer, region_name: str,
         u = tuple(v[s] for s in u_syms)
         y = tuple(a + b for a, b in zip(x, u))
         subs_x, subs_y = dict(zip(x_syms, x)), dict(zip(x_syms, y))
-        return bool(0 <= v[DELTA] <= model.blind_time) and exactly(sympy.And(
+        return bool(0 <= v[DELTA] <= model.blind_time) and exactly(conjunction(
             model.in_domain(x), *[e.subs(subs_x) >= 0 for e in region],
             model.norm.within(u, piece.modulus(v[DELTA])), model.in_domain(y),
             piece.expr.subs(subs_y) < 0))
@@ -67,7 +68,7 @@ def escape_trace(model: Model, piece: Piece, answer: Answer, region_name: str,
     if lipschitz and full != 0:
         prior = tuple(a - b * dt / delta for a, b in zip(x, u))
         subs = dict(zip(x_syms, prior))
-        if exactly(sympy.And(model.in_domain(prior), *[e.subs(subs) >= 0 for e in region])):
+        if exactly(conjunction(model.in_domain(prior), *[e.subs(subs) >= 0 for e in region])):
             steps.append(f"{point_text(model, prior)} at t = 0")
             t0 = dt
     steps.append(f"{point_text(model, x)} at t = {show(t0)} (inside {region_name}: no request)")
@@ -75,7 +76,7 @@ def escape_trace(model: Model, piece: Piece, answer: Answer, region_name: str,
     if delta > dt:
         z = at(dt)
         subs = dict(zip(x_syms, z))
-        inside = exactly(sympy.And(*[e.subs(subs) >= 0 for e in region])) if region else False
+        inside = exactly(conjunction(*[e.subs(subs) >= 0 for e in region])) if region else False
         note = "still inside: no request yet" if inside else "request sent"
         steps.append(f"{point_text(model, z)} at t = {show(t0 + dt)} ({note})")
         when = ", when the regeneration lands" if delta == dt + latency else (

@@ -16,6 +16,7 @@ from ..numbers import expr_text
 from .base import Context, Meta, Result, Verdict, discharge, result
 from .refutation import absence
 from .witness import model_values
+from ..model.logic import conjunction
 
 SPACE = Meta("wellformed.space", "space and norm are consistent", "Def 3.1(2)")
 REGION = Meta("wellformed.region", "A is closed, non-empty, with non-empty boundary", "Def 3.1(3), Thm 4.5", "E6")
@@ -30,7 +31,7 @@ def check_space(ctx: Context) -> Result:
     norm = f"{model.norm.describe()} norm on R^{len(model.symbols)}"
     if not model.domain:
         return result(SPACE, None, Verdict.PROVED, f"{norm}; the space is all of R^{len(model.symbols)}")
-    interior = Query("domain interior", sympy.And(*[d > 0 for d in model.domain]), "sat", model.symbols)
+    interior = Query("domain interior", conjunction(*[d > 0 for d in model.domain]), "sat", model.symbols)
     outcome = discharge(ctx.backend, [interior], ctx.timeout_s)
     location = ctx.model.spec.location_of("space.domain")
     if outcome.verdict is Verdict.PROVED:
@@ -45,8 +46,8 @@ def check_space(ctx: Context) -> Result:
 def check_region(ctx: Context) -> Result:
     model = ctx.model
     x = model.symbols
-    in_a = sympy.And(model.in_domain(x), model.in_admissible(x))
-    out_a = sympy.And(model.in_domain(x), sympy.Not(model.in_admissible(x)))
+    in_a = conjunction(model.in_domain(x), model.in_admissible(x))
+    out_a = conjunction(model.in_domain(x), sympy.Not(model.in_admissible(x)))
     queries = [Query("A is non-empty", in_a, "sat", x), Query("the space has points outside A", out_a, "sat", x)]
     outcome = discharge(ctx.backend, queries, ctx.timeout_s)
     location = model.spec.location_of("admissible")

@@ -9,7 +9,7 @@ import sympy
 
 from ..check import Report
 from ..model.dynamics import DriftBound, bound_of
-from ..numbers import constraint_text, nearest_double, show
+from ..numbers import constraint_text, listing, nearest_double, show
 from ..quantities import trigger_rule
 
 
@@ -75,7 +75,7 @@ def readable(report: Report) -> list[tuple[str, str]]:
     unit = f" {units[model.symbols[0].name]}" if len(model.symbols) == 1 and model.symbols[0].name in units else ""
     rows = [("erosion radius r = w(dt + L_reg)", ", ".join(f"{show(r)}{unit}" for r in sorted(set(q.radii), key=sympy.default_sort_key)))]
     if q.robust_region is not None:
-        rows.append(("robust region", ", ".join(constraint_text(e) for e in q.robust_region)))
+        rows.append(("robust region", listing(q.robust_region)))
     if q.tau_star is not None:
         rows.append(("tau* (worst case from reset)", f"{show(q.tau_star.crossing.exact)} s"))
     if q.tau_robust is not None:

@@ -24,7 +24,7 @@ import sympy
 
 from ..errors import SpecError
 from ..model import Model
-from ..numbers import constraint_text, show
+from ..numbers import listing, show
 from ..quantities import Quantities, trigger_rule
 from .arith import exact_sign, number
 from .geometry import Region, region
@@ -68,7 +68,7 @@ def _at_most(a: sympy.Expr, b: sympy.Expr | None) -> bool:
 
 
 def _region_text(constraints: tuple[sympy.Expr, ...]) -> str:
-    return " and ".join(constraint_text(c) for c in constraints)
+    return listing(constraints, " and ")
 
 
 def periodic(model: Model, q: Quantities, period: Fraction) -> Periodic:

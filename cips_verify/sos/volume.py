@@ -28,6 +28,7 @@ import sympy
 from ..backends.base import Answer, Query
 from ..model.norms import Norm
 from .certificate import Certificate, Terms
+from ..model.logic import conjunction
 
 Solve = Callable[[Query, float], Answer]  # a query and at most how many seconds to spend on it
 
@@ -180,7 +181,7 @@ class _Oracle:
             [[sympy.Rational(v) for v in row] for row in self.claim.weights])
         norm = Norm(self.claim.norm, self.n, weights)
         radius = sympy.Rational(self.claim.radius)
-        answer = self._solve(Query("leaves", sympy.And(norm.within(us, radius), g < 0), "unsat", us), self.timeout_s)
+        answer = self._solve(Query("leaves", conjunction(norm.within(us, radius), g < 0), "unsat", us), self.timeout_s)
         return {"unsat": True, "sat": False}.get(answer.status)
 
 
