@@ -19,6 +19,7 @@ from dataclasses import dataclass, field, replace
 from fractions import Fraction
 
 from . import brackets, dynamics, smtlib, sos
+from .redundant import binding
 from .reader import Poly, Spec, Unsupported, compose, const, constraint, multiple, plus, polynomial, read, var
 from .surd import Surd, compare
 from .statements import Decision, Derived, derive, exact_shape, same_region
@@ -203,7 +204,7 @@ def relevant(spec: Spec, derived: Derived, k: int, text: str) -> bool:
 def judge(certificate: dict, spec_text: str) -> Judgement:
     out = Judgement()
     try:
-        spec, bound = _rate(read(spec_text), certificate)
+        spec, bound = _rate(binding(read(spec_text)), certificate)
         claimed_tau = _number(certificate.get("body", {}).get("quantities", {}), "tau_star")
         derived = derive(spec, _claims(certificate), _escape(certificate), brackets.collect(certificate, spec),
                          claimed_tau)

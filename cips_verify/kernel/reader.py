@@ -258,7 +258,8 @@ def evaluate(p: Poly, point: tuple[Fraction, ...]) -> Fraction:
 class Constraint:
     text: str
     g: Poly  # the constraint is g >= 0
-    drift: tuple | None  # its own drift bound (ERRATA E5), a `modulus.Form`, else the spec's
+    drift: tuple | None  # its own drift bound (ERRATA E5) as a `modulus.Form`; None: the spec's, or unread
+    own: bool = False  # the entry has a drift of its own (then a None `drift` is one the kernel does not read)
 
 
 @dataclass(frozen=True, slots=True)
@@ -320,7 +321,7 @@ def read(text: str) -> Spec:
     for entry in data["admissible"]:
         if isinstance(entry, dict):
             constraints.append(Constraint(entry["constraint"], constraint(entry["constraint"], names),
-                                          _drift(entry.get("drift")) if "drift" in entry else None))
+                                          _drift(entry.get("drift")) if "drift" in entry else None, "drift" in entry))
         else:
             constraints.append(Constraint(entry, constraint(entry, names), None))
     timing = data["timing"]
@@ -342,7 +343,7 @@ def read(text: str) -> Spec:
         domain=tuple(constraint(c, names) for c in space.get("domain", []) or []),
         constraints=tuple(constraints),
         drift=_drift(data["drift"]) if "drift" in data else None,
-        several_drifts=any(c.drift is not None for c in constraints) or not {"drift", "dynamics"} & set(data),
+        several_drifts=any(c.own for c in constraints) or not {"drift", "dynamics"} & set(data),
         dt=number(timing["sample_period"]), latency=number(timing["latency"]),
         next_sample=timing.get("takes_effect", "on_completion") == "next_sample",
         reset=tuple(number(reset[n]) for n in names) if isinstance(reset, dict) else None,

@@ -443,7 +443,7 @@ def derive(spec: Spec, claims: dict[int, sos.Embedded], escape: dict[str, Fracti
     the trigger only when tau* is a bracket and it lies inside (Thm 4.8 from tau*'s value)."""
     out = Derived()
     no = lambda why: Decision(None, why)  # noqa: E731
-    drift = [c.drift if c.drift is not None else spec.drift for c in spec.constraints]
+    drift = [c.drift if c.own else spec.drift for c in spec.constraints]  # an own drift not read: None, never the spec's
     if any(w is None for w in drift):
         for oid in ("erosion.soundness", "erosion.sos", "sampling.latency_safety", "erosion.interior",
                     "horizon.continuous", "horizon.sampled", "regeneration.latency", "horizon.trigger",

@@ -17,6 +17,7 @@ from ..spec.types import SosSpec, Spec
 from .erosion import NotExact, erode_in_domain
 from .model import R, Model, Piece
 from .norms import Norm
+from .redundant import binding
 from .shapes import Halfspace, bounding_box, classify
 
 DEFAULT_SOS_DEGREE = 4  # issue 12: the degree the SOS path takes when the spec has no `sos:` key
@@ -32,6 +33,7 @@ def _row(expr: sympy.Expr, symbols: tuple[sympy.Symbol, ...]) -> tuple[tuple[sym
 
 
 def build(spec: Spec) -> Model:
+    original = spec
     symbols = spec.space.symbols
     norm = Norm.from_spec(spec.space.norm, len(symbols))
     if not norm.is_definite():
@@ -53,7 +55,7 @@ def build(spec: Spec) -> Model:
             )
         domain.append(c.expr)
     rows = tuple(_row(d, symbols) for d in domain)
-    pieces = []
+    shapes = []
     for index, entry in enumerate(spec.admissible):
         c = entry.constraint
         if c.relation == "==":
@@ -71,8 +73,15 @@ def build(spec: Spec) -> Model:
                 f"admissible[{index}]",
                 "Add a top-level 'drift: {lipschitz: ...}' or give this entry its own drift",
             )
-        shape = classify(c.expr, symbols)
-        pieces.append(Piece(index, c, shape, drift, erode_in_domain(shape, norm, symbols, R, rows)))
+        shapes.append(classify(c.expr, symbols))
+    kept, implied = binding(spec, tuple(shapes))
+    if implied:  # the model's spec is A's binding constraints: pieces and entries share their indices
+        spec = dataclasses.replace(spec, admissible=tuple(spec.admissible[i] for i in kept))
+    pieces = []
+    for index, entry in enumerate(spec.admissible):
+        shape = shapes[kept[index]]
+        pieces.append(Piece(index, entry.constraint, shape, entry.drift or spec.drift,
+                            erode_in_domain(shape, norm, symbols, R, rows)))
     dt = rational(spec.timing.sample_period)
     latency = rational(spec.timing.latency)
     effective = latency
@@ -88,6 +97,7 @@ def build(spec: Spec) -> Model:
         norm=norm,
         domain=tuple(domain),
         pieces=tuple(pieces),
+        implied=tuple((original.admissible[i.index].constraint, original.admissible[i.by].constraint) for i in implied),
         sample_period=dt,
         latency=latency,
         effective_latency=sympy.Rational(effective),

@@ -93,7 +93,8 @@ class Model:
     symbols: tuple[sympy.Symbol, ...]
     norm: Norm
     domain: tuple[sympy.Expr, ...]  # closed constraints expr >= 0 defining the space itself
-    pieces: tuple[Piece, ...]
+    pieces: tuple[Piece, ...]  # A's binding constraints: the spec's, less those `implied` lists
+    implied: tuple[tuple[Constraint, Constraint], ...]  # (left out, the parallel tighter one implying it)
     sample_period: sympy.Rational
     latency: sympy.Rational  # L_reg as written
     effective_latency: sympy.Rational  # ceil(L_reg/dt)*dt when R takes effect on the next sample

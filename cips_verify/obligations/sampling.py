@@ -26,17 +26,18 @@ MONOTONE = "; every delta <= dt + L_reg has w(delta) <= r_i since w is non-decre
 SAFETY = Meta("sampling.latency_safety", "no drift leaves A before a requested regeneration lands", "Lem 4.2, Alg 2", "E1, E2", "lem-4.2")
 
 
-def own_share(model: Model, piece: Piece, region: tuple[sympy.Expr, ...]) -> tuple[sympy.Expr, ...]:
+def own_share(model: Model, piece: Piece, region: tuple[sympy.Expr, ...], members: frozenset[sympy.Expr]) -> tuple[sympy.Expr, ...]:
     """The piece's own exact erosion when it is part of `region`, else the whole region.
 
     The robust region lies in each piece's share, so an escape that is impossible from the
     share is impossible from the region: one small query per constraint instead of m queries
     that each carry all m constraints (issue 13). Asking from the share only ever makes the
     question weaker (more sat), never unsound; a sat answer is asked again with the region.
+    `members` is `region` as a set, made once for all pieces (once per piece, it made the
+    obligation quadratic: 22 s of 10^4 bounds).
     """
     eroded = piece.eroded(model.radius(piece))
     share = tuple(e for e in eroded or () if e.free_symbols)
-    members = set(region)
     if not share or not all(e in members for e in share):  # an empty region is (-1,): no share of it
         return region
     return share
@@ -47,8 +48,9 @@ def check(ctx: Context) -> Result:
     if q.robust_region is None:
         return result(SAFETY, None, Verdict.UNKNOWN, "no exact robust region (needs SOS under-approximation)")
     queries, pieces, exact = [], [], []
+    members = frozenset(q.robust_region)
     for p in model.pieces:
-        share = own_share(model, p, q.robust_region)
+        share = own_share(model, p, q.robust_region, members)
         query = escape(model, p, share, f"admissible[{p.index}] {p.constraint.text}")
         found = evidence(ctx, p, q.radii[p.index])
         # the robust region lies in the certified region (or the share), and w(delta) <= r_i

@@ -55,7 +55,8 @@ def check_region(ctx: Context) -> Result:
         inside, outside = (model_values(a, x) for a in outcome.answers)
         return result(
             REGION, outcome, Verdict.PROVED,
-            f"closed by construction; a point of A: {_point(model, inside)}; outside A: {_point(model, outside)}",
+            f"closed by construction; a point of A: {_point(model, inside)}; outside A: {_point(model, outside)}"
+            f"{_left_out(model)}",
             location=location,
         )
     if outcome.verdict is Verdict.REFUTED:
@@ -64,3 +65,14 @@ def check_region(ctx: Context) -> Result:
             "A is the whole space: it has no boundary, so no horizon is finite")
         return absence(REGION, outcome, why, location=location)
     return result(REGION, outcome, outcome.verdict, "the solver could not decide whether A is non-empty", location=location)
+
+
+def _left_out(model) -> str:
+    """What model.redundant left out of A's description, said where A is shown non-empty."""
+    if not model.implied:
+        return ""
+    left, by = model.implied[0]
+    more = f" and {len(model.implied) - 1} more" if len(model.implied) > 1 else ""
+    return (f"; {len(model.implied)} of {len(model.implied) + len(model.pieces)} constraints are implied by a parallel "
+            f"tighter one and left out ('{left.text}' by '{by.text}'{more})")
+
