@@ -182,10 +182,7 @@ def _roots(expr: sympy.Expr, u: sympy.Symbol) -> list[sympy.Expr] | None:
     if poly.domain.is_QQ or poly.domain.is_ZZ:
         found = poly.real_roots()
     elif poly.degree() <= 2:
-        found = []
-        for root in sympy.roots(poly, multiple=True):
-            if abs(sympy.im(root).evalf(PRECISION)) < ZERO:
-                found.append(sympy.re(root) if not root.is_real else root)
+        found = _low_degree_roots(poly)
     else:
         try:
             algebraic = sympy.Poly(expr, u, extension=True)
@@ -195,6 +192,23 @@ def _roots(expr: sympy.Expr, u: sympy.Symbol) -> list[sympy.Expr] | None:
             return None
         found = list(dict.fromkeys(algebraic.norm().real_roots()))
     return [r for r in found if r.evalf(PRECISION) >= -ZERO]
+
+
+def _low_degree_roots(poly: sympy.Poly) -> list[sympy.Expr]:
+    """The real roots of a linear or quadratic polynomial with algebraic coefficients, by the
+    formula. sympy.roots gives the same numbers but simplifies each, and the first simplify
+    imports sympy.physics (0.37 s of every check with an irrational radius, issue 13)."""
+    if poly.degree() == 1:
+        return [sympy.radsimp(-poly.nth(0) / poly.nth(1))]
+    a, b, c = poly.all_coeffs()
+    discriminant = sympy.expand(b**2 - 4 * a * c)
+    sign = exact_sign(discriminant)
+    if sign < 0:
+        return []
+    if sign == 0:
+        return [sympy.radsimp(-b / (2 * a))]
+    root = sympy.sqrt(discriminant)
+    return [sympy.radsimp((-b - root) / (2 * a)), sympy.radsimp((-b + root) / (2 * a))]
 
 
 def _sorted_unique(values: list[sympy.Expr]) -> list[sympy.Expr]:

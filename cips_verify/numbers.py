@@ -98,7 +98,14 @@ def from_model(text: str) -> sympy.Expr:
     return sympy.Rational(int(num), int(den or 1))
 
 
-@functools.lru_cache(maxsize=8192)
+# entries each cache of per-constraint work keeps (a constraint's text, shape, exact rule, its
+# polynomial at a point): more than a 1 MB spec has constraints times the points asked about,
+# since an evicted entry is built again on every later ask (from 4096 facets, the horizons'
+# three passes over the pieces missed every time and grew quadratically)
+CACHED = 1 << 17
+
+
+@functools.lru_cache(maxsize=CACHED)
 def constraint_text(expr: sympy.Expr, relation: str = ">=") -> str:
     """'gap >= 6.4' from the normalised form gap - 6.4 >= 0: constants to the right; once per
     constraint, however many summaries and rows show it."""

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 import sympy
 
+from ..numbers import CACHED
 from .norms import is_positive_definite
 
 
@@ -56,7 +57,7 @@ class Other:
 Shape = Halfspace | Ellipsoid | Slab | Other
 
 
-@functools.lru_cache(maxsize=4096)
+@functools.lru_cache(maxsize=CACHED)
 def classify(expr: sympy.Expr, symbols: tuple[sympy.Symbol, ...]) -> Shape:
     """The shape of `expr >= 0` over the coordinates `symbols`, read once per constraint: the
     model reads it, and so do the exact rules of every obligation that asks about it."""

@@ -33,6 +33,7 @@ from ..model import Model, Piece
 from ..model.model import at_least, below
 from ..model.norms import Norm
 from ..model.shapes import Ellipsoid, Halfspace, Slab, classify
+from ..numbers import CACHED
 from .base import Sent, decided
 from .refutation import sign
 from ..model.logic import conjunction, disjunction
@@ -59,7 +60,7 @@ def in_ball(model: Model, u: tuple[sympy.Symbol, ...], bound: sympy.Expr) -> sym
     return _ball(model.norm, u, bound)
 
 
-@functools.lru_cache(maxsize=4096)
+@functools.lru_cache(maxsize=CACHED)
 def _ball(norm: Norm, u: tuple[sympy.Symbol, ...], bound: sympy.Expr) -> sympy.Boolean:
     """`in_ball`, built once per radius: every constraint's query from the reset at one instant
     carries the same ball (issue 13)."""
@@ -157,7 +158,7 @@ def reach_from_reset(model: Model, within: sympy.Expr, outside: tuple[sympy.Expr
     return Query(found.name, conjunction(member, found.formula), expect, (*free, *found.variables))
 
 
-@functools.lru_cache(maxsize=4096)
+@functools.lru_cache(maxsize=CACHED)
 def moved(e: sympy.Expr, symbols: tuple[sympy.Symbol, ...], to: tuple[sympy.Expr, ...]) -> sympy.Expr:
     """e at the point `to`: one substitution per constraint and point, however many instants
     and obligations ask from there (the reset's brackets, the trigger, the composition)."""
@@ -209,7 +210,7 @@ def premises(model: Model, g: sympy.Expr, centre: tuple[sympy.Expr, ...], radius
 _RADIUS = sympy.Dummy("r", real=True)
 
 
-@functools.lru_cache(maxsize=4096)
+@functools.lru_cache(maxsize=CACHED)
 def _rule(norm: Norm, g: sympy.Expr, x: tuple[sympy.Symbol, ...]) -> Premises | None:
     """`premises` at the centre x (the coordinates themselves) and the radius `_RADIUS`."""
     radius = _RADIUS
@@ -255,7 +256,7 @@ def _rule(norm: Norm, g: sympy.Expr, x: tuple[sympy.Symbol, ...]) -> Premises | 
     return None
 
 
-@functools.lru_cache(maxsize=4096)
+@functools.lru_cache(maxsize=CACHED)
 def _dual(norm: Norm, normal: tuple[sympy.Expr, ...]) -> sympy.Expr:
     """|a|_*, once per normal: a constraint and its erosion share it, and so do the facets of
     a 1-D spec (the normals +-1)."""
