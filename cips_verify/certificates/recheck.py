@@ -268,9 +268,13 @@ def follows(recorded: str, implied: str) -> bool:
     Its own, or unknown/error where the answers imply refuted: an answer that is not the expected
     one is only a candidate counterexample (a refutation needs a witness re-checked exactly, and
     an absence about an SOS inner set, an under-approximation, refutes nothing; ERRATA E6), so
-    `check` may honestly leave it undecided. Never proved against a contrary answer.
+    `check` may honestly leave it undecided. Unknown where they imply proved: every answer can be
+    the expected one about a quantity `check` computed from an under-approximation (tau_dt of a
+    disk eroded inexactly inside a domain, tests/corpus/disk_in_strip.yaml), which says less
+    than the obligation. Unknown is never a pass; never proved against a contrary answer.
     """
-    return recorded == implied or (implied == "refuted" and recorded in ("unknown", "error"))
+    return recorded == implied or (implied == "refuted" and recorded in ("unknown", "error")) or (
+        implied == "proved" and recorded == "unknown")
 
 
 def _exact_model(script: smtlib.Script, model: tuple) -> bool | None:

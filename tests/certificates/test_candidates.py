@@ -24,9 +24,25 @@ VERDICTS = ("proved", "refuted", "unknown", "error")
 
 @pytest.mark.parametrize("implied", VERDICTS)
 @pytest.mark.parametrize("recorded", VERDICTS)
-def test_only_a_refutation_may_be_left_undecided(recorded, implied):
-    undecided = recorded in ("unknown", "error") and implied == "refuted"
+def test_a_refutation_or_a_proof_may_be_left_unknown_and_nothing_else_changes(recorded, implied):
+    undecided = (recorded in ("unknown", "error") and implied == "refuted") or (recorded == "unknown" and implied == "proved")
     assert recheck.follows(recorded, implied) is (recorded == implied or undecided)
+
+
+@pytest.mark.slow
+def test_a_true_certificate_that_records_unknown_over_expected_answers_is_not_failed(pair, tmp_path):
+    """disk_in_strip: check erodes the disk inexactly inside the strip, so tau_dt is that of a
+    smaller region and horizon.sampled and regeneration.latency say unknown, though every query
+    got its expected answer (they were failed as inconsistent). Nothing is re-verified from an
+    unknown, and nothing in the certificate is refused."""
+    spec = SPECS.parent / "tests" / "corpus" / "disk_in_strip.yaml"
+    written = cli("check", str(spec), "--certificate", str(tmp_path / "strip.json"), "--timeout", "30")
+    assert written.returncode == 2, written.stdout + written.stderr  # unknown
+    certificate = json.loads((tmp_path / "strip.json").read_text())
+    sampled = obligation(certificate, "horizon.sampled")
+    assert sampled["verdict"] == "unknown" and recheck.expected_verdict(sampled["queries"]) == "proved"
+    outcome = recheck.recheck(tmp_path / "strip.json", spec.parent, 60.0, pair, spec=spec)
+    assert outcome.code != recheck.REFUTED and not [f for f in outcome.findings if f.code == recheck.REFUTED], outcome.findings
 
 
 @pytest.fixture(scope="module")
