@@ -8,16 +8,17 @@ The robust region is the conjunction of the pieces' erosions at r_i = w_i(dt + L
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import sympy
 
+from ..numbers import CACHED
 from ..spec.types import Constraint, Drift, Spec
 from .erosion import Erosion, NotExact
 from .logic import conjunction
 from .norms import Norm
 from .shapes import Shape
-from .logic import conjunction
 
 R = sympy.Symbol("r", real=True)  # the symbolic erosion radius
 
@@ -84,7 +85,14 @@ class Piece:
         """The eroded constraints at a concrete radius, or None without an exact rule."""
         if isinstance(self.erosion, NotExact):
             return None
-        return tuple(e.xreplace({R: radius}) for e in self.erosion.constraints)
+        return _at_radius(self.erosion.constraints, radius)
+
+
+@functools.lru_cache(maxsize=CACHED)
+def _at_radius(constraints: tuple[sympy.Expr, ...], radius: sympy.Expr) -> tuple[sympy.Expr, ...]:
+    """An erosion at one radius, made once: the obligations and the quantities ask each
+    piece's erosion at r_i again and again (a tenth of a 1024-facet polygon's check)."""
+    return tuple(e.xreplace({R: radius}) for e in constraints)
 
 
 @dataclass(frozen=True, slots=True)

@@ -61,6 +61,9 @@ Shape = Halfspace | Ellipsoid | Slab | Other
 def classify(expr: sympy.Expr, symbols: tuple[sympy.Symbol, ...]) -> Shape:
     """The shape of `expr >= 0` over the coordinates `symbols`, read once per constraint: the
     model reads it, and so do the exact rules of every obligation that asks about it."""
+    face = _linear(expr, symbols)
+    if face is not None:
+        return face
     poly = sympy.Poly(expr, *symbols)
     degree = poly.total_degree()
     if degree <= 0:
@@ -71,6 +74,19 @@ def classify(expr: sympy.Expr, symbols: tuple[sympy.Symbol, ...]) -> Shape:
     if degree == 2:
         return _quadric(poly, symbols)
     return Other(f"a polynomial of degree {degree}")
+
+
+def _linear(expr: sympy.Expr, symbols: tuple[sympy.Symbol, ...]) -> Halfspace | None:
+    """a.x + b read off the terms of an expression that is visibly one (each term a number
+    times one coordinate, or a number), without building a polynomial; None otherwise, and
+    `classify` reads the polynomial (a face of a 1024-facet polygon is read four times)."""
+    terms = expr.as_coefficients_dict()
+    if not all((t in symbols or t == 1) and c.is_number for t, c in terms.items()):
+        return None
+    normal = tuple(terms.get(s, sympy.Integer(0)) for s in symbols)
+    if all(c == 0 for c in normal):
+        return None
+    return Halfspace(normal, terms.get(sympy.Integer(1), sympy.Integer(0)))
 
 
 def _quadric(poly: sympy.Poly, symbols: tuple[sympy.Symbol, ...]) -> Shape:
