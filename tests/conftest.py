@@ -15,6 +15,13 @@ from __future__ import annotations
 import copy
 import json
 import os
+import sys
+
+# Bytecode is cached even where PYTHONDONTWRITEBYTECODE is set (this machine sets it): without
+# a cache every xdist worker and every `cips-verify` subprocess a test starts compiles the package
+# and pytest rewrites every test module again, 8 s of each worker's collection and about 0.3 s
+# of each subprocess. The files go where Python puts them by default (__pycache__, ignored by git).
+sys.dont_write_bytecode = False
 from collections.abc import Callable, Iterator
 from fractions import Fraction
 from pathlib import Path
