@@ -15,15 +15,16 @@ were imported on the v2v check path (a 1-D spec needs none of them, README "Inst
 
     .venv/bin/python benchmarks/check_speed.py [--rounds 9] [--as-is]
 
-Measured on the shared 2-core machine (load average 4-7), 7 rounds in one run: v2v 2.07x, uav_slam
-3.00x, prove 2.09x the floor (floor 1.53 s). Paired against the previous start-up path (the writer
-imported by every check, z3 imported by the command, every witness solved twice), alternating in
-one run: v2v 2.18x -> 2.03x (11 rounds), uav_slam 3.17x -> 2.66x (9 rounds). What is left is not
-in the command line or the backend: numpy imported by obligations/sos_erosion -> sos/volume and
-obligations/sos_horizons -> sos/horizons -> sos/distance on every check; sympy.physics.units
-(0.37 s) imported by the first sympy.simplify, which sympy's roots_linear calls for a linear
-factor over a non-rational domain (horizon._roots on uav_slam); sympy.tensor and
-sympy.combinatorics imported by the first Add (inside sympy, on every run).
+Measured on the shared 2-core machine, 7 rounds in one run (floor 0.367 s): v2v 1.68x, uav_slam
+2.15x, prove 2.70x the floor (the stop before: 1.66x, 2.48x, 3.05x). sympy.physics is no longer
+imported (uav_slam's horizons solve their linear and quadratic factors by the formula, not by
+sympy.roots, whose simplify imported it). Where the rest goes (best of 7 runs each, seconds):
+`import z3, sympy` 0.332; with sympy.tensor.tensor, which sympy's own Add imports at its first
+use and every spec needs, 0.366; the modules a check imports 0.448 (1.35x the floor before any
+work); v2v check 0.68. So v2v's goal of 1.3x is below what the imports alone take. prove's z3
+calls take 0.5-0.9 s by themselves (62 theorems, `Solver.check`), more than 1.5x the floor
+before the first theorem is built: neither goal can be met by this pipeline as it is; caching
+verdicts would not be a proof.
 """
 
 from __future__ import annotations

@@ -7,24 +7,21 @@ per-constraint column from m = 16 upward; the machine is shared, so read ratios 
 
     .venv/bin/python benchmarks/scaling.py 4 16 64 256 1024
 
-Measured on a shared 2-core machine, one run (seconds, ms per constraint; exit 0 throughout):
+Measured on the shared 2-core machine, one run (seconds, ms per constraint; exit 0 throughout):
 
-    polygon      16: 0.78 (49)   64: 1.11 (17)   256: 3.67 (14)   1024: 14.1 (14)
-    1-D bounds   16: 0.80 (50)   64: 1.01 (16)   256: 2.18 (8.5)  1024: 8.00 (7.8)
+    polygon      16: 0.85 (53)   64: 1.00 (16)   256: 3.09 (12)   1024: 8.20 (8.0)   4096: 36.3 (8.9)   10^4: 75.2 (7.5)
+    1-D bounds   16: 0.70 (44)   64: 0.65 (10)   256: 0.72 (2.8)  1024: 0.96 (0.9)   4096: 1.84 (0.4)   10^4: 3.72 (0.4)
 
-Flat from m = 256 on: about 14 ms per facet for the polygon and 8 ms per bound in 1-D. The run
-before (same machine): polygon 1024: 26.9 s (26 ms per facet), 1-D 1024: 11.4 s. Since then the
-regeneration axiom substitutes the reset point before comparing (plain numbers, not m comparisons
-of polynomials), its probes, the erosion queries and the refutation predicate move a constraint by
-replacement and compare unevaluated, a quadratic norm keeps its inverse form (the Euclidean dual
-in closed form), and erosion.interior flattens its conjunction once. Earlier: polygon 256 took
-23.5 s before the SMT-LIB2 printer and the per-share escape queries (it grew about m^1.8), 14.6 s
-with the exact rules, 10.5 s after the unevaluated comparisons and the per-norm rules. No
-per-facet query of a polygon reaches a solver (Hoelder's inequality decides each). 10^4 bounds in
-1-D: 117 s, exit 0 (before: 274 s, exit 2, erosion.interior out of its budget while building its
-query); its obligations take about 25 s of that, the rest is the model's quantities (the horizons'
-exact crossings per constraint) and the report. The 10 s goal is met at m = 1024 in 1-D, not for
-the 1024-facet polygon (14 s here) nor for 10^4 bounds.
+Every facet of the polygon binds, so its column is the pipeline's own cost per constraint: flat
+at 7.5-9 ms from 1024 facets up (the run before: 7.7 / 7.1 / 8.3 / 11.6 ms at 256 / 1024 / 4096 /
+10^4, 116 s for 10^4). Of the 1-D bounds all but two are implied by a parallel tighter one and
+left out before anything is proved (model/redundant.py), so that column is the cost of reading,
+classifying and comparing them: 0.4 ms each. Before this round the polygon's 1024 facets took
+14.1 s and 10^4 bounds 117 s: sympy.And's canonical forms and sorting were most of a polygon
+(model/logic.py builds conjunctions as written), a set made per piece made sampling quadratic,
+and caches of 4096 entries thrashed from 4096 facets on. Earlier: polygon 256 took 23.5 s before
+the SMT-LIB2 printer and the per-share escape queries (it grew about m^1.8). No per-facet query
+of a polygon reaches a solver (Hoelder's inequality decides each).
 """
 
 from __future__ import annotations
