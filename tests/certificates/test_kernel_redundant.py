@@ -164,3 +164,48 @@ def _check_tau(text: str) -> sympy.Expr:
     from cips_verify.quantities import derive
 
     return derive(build(load_spec_text(text))).tau_star.crossing.exact
+
+
+PROPERTY = """cips: 1
+name: copies
+space: {{coordinates: [x, y], norm: {norm}}}
+admissible: [{admissible}]
+drift: {{lipschitz: {lipschitz}}}
+timing: {{sample_period: 0.1, latency: {latency}, takes_effect: {effect}}}
+regeneration: {{reset: {{x: {rx}, y: {ry}}}}}
+window: 100
+claims: {{trigger_time: {claim}}}
+"""
+
+
+@pytest.mark.slow
+@given(st.sampled_from(["euclidean", "max", "sum"]), st.lists(st.tuples(face, st.integers(1, 3), st.fractions(0, 2, max_denominator=4)),
+                                                        min_size=1, max_size=3),
+       st.sampled_from(["1", "2", "1/2"]), st.sampled_from(["0.1", "0.25"]), st.sampled_from(["on_completion", "next_sample"]),
+       st.fractions(-1, 1, max_denominator=2), st.fractions(-1, 1, max_denominator=2), st.sampled_from(["1", "1.5", "4"]))
+def test_looser_parallel_copies_change_no_verdict_and_no_quantity(run_check, norm, faces, lipschitz, latency, effect, rx, ry, claim):
+    """A spec and the same spec with a looser parallel copy of each face (scaled by k, its
+    offset grown by d >= 0) give the same verdict per obligation and the same quantities: the
+    closed box |x|, |y| <= 5 keeps A bounded, the faces drawn cut it anywhere."""
+    box = ["x <= 5", "x >= -5", "y <= 5", "y >= -5"]
+    drawn = [f"{a}*x + {b}*y + {c} >= 0" for (a, b, c), _, _ in faces]
+    copies = [f"{k * a}*x + {k * b}*y + {k * c + d} >= 0" for (a, b, c), k, d in faces]
+
+    def run(admissible):
+        text = PROPERTY.format(norm=norm, admissible=", ".join(f"'{f}'" for f in admissible), lipschitz=lipschitz,
+                               latency=latency, effect=effect, rx=rx, ry=ry, claim=claim)
+        report = run_check(text)
+        q = report.quantities
+        return ([(r.id, r.verdict) for r in report.results],
+                (q.radii[0], q.tau_star and q.tau_star.crossing.exact, q.tau_dt, q.trigger_time),
+                sorted(map(str, (_unit(e, report.model.symbols) for e in q.robust_region or ()))))
+
+    plain, padded = run(box + drawn), run(copies[::-1] + box + drawn)  # copies first: a later face is kept
+    assert padded == plain
+
+
+def _unit(e: sympy.Expr, symbols) -> sympy.Expr:
+    """A face a.x + b >= 0 divided by |a_j| (its first non-zero coefficient): a constraint and
+    its positive multiples print alike, so robust regions compare as sets."""
+    first = next(c for c in (e.coeff(s) for s in symbols) if c != 0)
+    return sympy.expand(e / abs(first))
