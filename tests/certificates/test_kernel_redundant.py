@@ -19,6 +19,7 @@ import sympy
 from hypothesis import given
 from hypothesis import strategies as st
 
+from cips_verify.errors import SpecError
 from cips_verify.kernel import redundant as kernel_redundant
 from cips_verify.kernel.judge import judge
 from cips_verify.kernel.reader import evaluate, read
@@ -194,7 +195,10 @@ def test_looser_parallel_copies_change_no_verdict_and_no_quantity(run_check, nor
     def run(admissible):
         text = PROPERTY.format(norm=norm, admissible=", ".join(f"'{f}'" for f in admissible), lipschitz=lipschitz,
                                latency=latency, effect=effect, rx=rx, ry=ry, claim=claim)
-        report = run_check(text)
+        try:
+            report = run_check(text)
+        except SpecError as refused:  # a latency past tau*: refused alike, with the same message
+            return str(refused)
         q = report.quantities
         return ([(r.id, r.verdict) for r in report.results],
                 (q.radii[0], q.tau_star and q.tau_star.crossing.exact, q.tau_dt, q.trigger_time),
