@@ -296,10 +296,23 @@ def _drift(drift: object) -> tuple | None:
             return modulus.parse(drift["modulus"])
         if isinstance(drift, dict) and set(drift) == {"combine", "sources"} and isinstance(drift["sources"], list):
             sources = [_drift(source) for source in drift["sources"]]
-            return None if None in sources else modulus.combine(drift["combine"], sources)
+            return None if None in sources else modulus.combine(_word(drift["combine"]), sources)
     except Unsupported:
         return None
     return None
+
+
+def _word(value: object, allowed: tuple[str, ...] | None = None) -> str:
+    """A name or keyword as check reads it (spec/schema: the scalar's text, stripped): a
+    quoted ' next_sample ' is next_sample to check, so it must be to the kernel too (read as
+    written, it was on_completion: the kernel derived the statements of the other semantics, a
+    true certificate failed and one forged with the smaller radius would have re-verified)."""
+    if not isinstance(value, str):
+        raise Unsupported(f"{value!r} is not a name")
+    text = value.strip()
+    if allowed is not None and text not in allowed:
+        raise Unsupported(f"{text!r} is none of {', '.join(allowed)}")
+    return text
 
 
 def read(text: str) -> Spec:
@@ -310,8 +323,9 @@ def read(text: str) -> Spec:
     if not isinstance(data, dict):
         raise Unsupported("the spec is not a mapping")
     space = data["space"]
-    names = tuple(space["coordinates"])
+    names = tuple(_word(n) for n in space["coordinates"])
     norm, weights = space.get("norm", "euclidean"), None
+    norm = _word(norm) if isinstance(norm, str) else norm
     if isinstance(norm, dict) and set(norm) == {"weighted"}:
         weights = tuple(tuple(number(v) for v in row) for row in norm["weighted"])
         norm = "weighted"
@@ -339,13 +353,13 @@ def read(text: str) -> Spec:
 
         system = dynamics.read(data["dynamics"], names, tuple(c.g for c in constraints))
     return Spec(
-        name=data["name"], coordinates=names, norm=norm, weights=weights,
+        name=_word(data["name"]), coordinates=names, norm=norm, weights=weights,
         domain=tuple(constraint(c, names) for c in space.get("domain", []) or []),
         constraints=tuple(constraints),
         drift=_drift(data["drift"]) if "drift" in data else None,
         several_drifts=any(c.own for c in constraints) or not {"drift", "dynamics"} & set(data),
         dt=number(timing["sample_period"]), latency=number(timing["latency"]),
-        next_sample=timing.get("takes_effect", "on_completion") == "next_sample",
+        next_sample=_word(timing.get("takes_effect", "on_completion"), ("on_completion", "next_sample")) == "next_sample",
         reset=tuple(number(reset[n]) for n in names) if isinstance(reset, dict) else None,
         reset_set=tuple(constraint(c, names) for c in reset) if isinstance(reset, list) else None,
         trajectory=trajectory, trajectory_forms=forms, has_trajectory=has_trajectory,
