@@ -29,7 +29,7 @@ import math
 from dataclasses import dataclass, field
 from fractions import Fraction
 
-from . import brackets, modulus, sos
+from . import brackets, line, modulus, sos
 from .brackets import Evidence
 from .modulus import biggest, smallest
 from .surd import compare
@@ -589,11 +589,23 @@ def _span(c: Constraint, s: Share | None, spec: Spec, evidence: Evidence) -> Spa
     """Exact where the share's rule gives the distance; else a bracket from the evidence."""
     if s is not None and s.distance is not None and spec.reset is not None:
         return Span(s.distance, s.distance, s.robust_distance, s.robust_distance)
-    lo, hi = brackets.lower(c.g, evidence), brackets.upper((c.g,), evidence)
+    lo, hi = _below(c.g, spec, evidence), brackets.upper((c.g,), evidence)
     if s is None:
         return Span(lo, hi, None, None)
-    ends = [_face(p, spec) if _face(p, spec) is not None else brackets.lower(p, evidence) for p in s.polys]
+    ends = [_face(p, spec) if _face(p, spec) is not None else _below(p, spec, evidence) for p in s.polys]
     return Span(lo, hi, None if None in ends else smallest(ends), brackets.upper(s.polys, evidence))
+
+
+def _below(p: Poly, spec: Spec, evidence: Evidence) -> Fraction | Surd | None:
+    """The larger lower end of the distance from the reset to {p < 0}: a ball certificate's
+    radius, or on the line the kernel's own (`line.lower`, Sturm; a lower end in R is one in a
+    domain too, whose reachable points are fewer), in the spec's norm."""
+    ends = [brackets.lower(p, evidence)]
+    if len(spec.coordinates) == 1 and spec.reset is not None:
+        d = line.lower(p, spec.reset[0])
+        ends.append(None if d is None else brackets.norm((d,), spec))
+    ends = [e for e in ends if e is not None]
+    return biggest(ends) if ends else None
 
 
 def _time(w: modulus.Form, d: Fraction | Surd | None) -> Fraction | Surd | None:
