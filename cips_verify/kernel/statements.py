@@ -690,7 +690,13 @@ def _sampled(spec: Spec, spans: list[Span], drift: list[modulus.Form], out: Deri
     tau_dt = k * spec.dt
     rhi = spans[binding].rhi
     out.quantities["tau_dt"] = tau_dt
-    if rhi is None or compare(modulus.value(drift[binding], tau_dt), rhi) < 0:
+    if tau_dt == 0:  # the sample at the reset instant requests: refuted, as check refutes it, by a
+        # drift within r_k of the reset that leaves A_k (d_k < r_k); a share alone refutes nothing
+        near = [k for k, (sp, r) in enumerate(zip(spans, out.radii)) if sp.hi is not None and compare(sp.hi, r) < 0]
+        out.decisions["horizon.sampled"] = (
+            Decision("refuted", f"tau_dt = 0: constraint {near[0]} fails within r of the reset") if near else
+            Decision(None, "tau_dt = 0 from a share, with no exit from A within r of the reset"))
+    elif rhi is None or compare(modulus.value(drift[binding], tau_dt), rhi) < 0:
         out.decisions["horizon.sampled"] = Decision(None, f"no exit from share {binding} within w({tau_dt})")
     else:
         out.decisions["horizon.sampled"] = Decision("proved", f"tau_dt = {tau_dt}")

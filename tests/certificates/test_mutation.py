@@ -97,6 +97,8 @@ def generated() -> dict[str, str]:
     # a 1-D SOS constraint: tau* = 5 s from the kernel's own distance on the line (`_below`), the
     # trigger 4.9 s on the grid re-derived only with it
     out["quartic_corpus"] = (ROOT / "tests" / "corpus" / "nonconvex_quartic.yaml").read_text()
+    # A = [0, 1] eroded by 0.6 is empty: tau_dt = 0, refuted by the reset 0.5 being 0.5 < 0.6 from outside
+    out["empty_erosion_corpus"] = (ROOT / "tests" / "corpus" / "empty_interior_erosion.yaml").read_text()
     # faces inside domains: x + y <= 4's nearest direction recedes in the cone around (1, 1) under max
     # (-sign(a)) and along e_x in the strip y <= 10 under sum; 2x + y <= 8's only one, e_x under sum,
     # recedes in x - y >= -10 (e_y and -e_x do not); x + y >= -1's, (-1, -1) under max, leaves x >= 0
