@@ -110,7 +110,9 @@ def _free_horizon(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing | 
     eroded = piece.eroded(offset + piece.modulus(S))
     if eroded is None:
         return Undetermined(f"'{piece.constraint.text}' has no exact erosion rule")
-    crossings = [first_crossing(sympy.expand(e.subs(subs)), S) for e in eroded]
+    # one simultaneous replacement of the coordinates (subs' pattern search found the same at several
+    # times the cost, which grew with the number of constraints as sympy's cache overflowed)
+    crossings = [first_crossing(sympy.expand(e.xreplace(subs)), S) for e in eroded]
     if any(c is None for c in crossings):
         return Undetermined(f"the worst-case exit from '{piece.constraint.text}' is outside the exact class "
                             "(polynomials, sqrt(s), max, min, abs)")
@@ -265,7 +267,7 @@ def derive(model: Model) -> Quantities:
         # the first sample k*dt with k*dt > tau_robust; sample 0 itself when the reset starts
         # outside the robust region (Axiom 1 then fails and says so)
         outside_at_reset = robust is not None and model.reset_point is not None and not all(
-            e.subs(dict(zip(model.symbols, model.reset_point))) >= 0 for e in robust)
+            e.xreplace(dict(zip(model.symbols, model.reset_point))) >= 0 for e in robust)
         tau_dt = sympy.Integer(0) if outside_at_reset else dt * (_floor(tau_robust.crossing.exact / dt) + 1)
         min_gap = dt * (_floor((model.effective_latency + tau_robust.crossing.exact) / dt) + 1)
     if tau_star is not None and not tau_star.crossing.infinite:
