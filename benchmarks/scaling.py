@@ -9,19 +9,20 @@ per-constraint column from m = 16 upward; the machine is shared, so read ratios 
 
 Measured on the shared 2-core machine, one run (seconds, ms per constraint; exit 0 throughout):
 
-    polygon      16: 0.85 (53)   64: 1.00 (16)   256: 3.09 (12)   1024: 8.20 (8.0)   4096: 36.3 (8.9)   10^4: 75.2 (7.5)
-    1-D bounds   16: 0.70 (44)   64: 0.65 (10)   256: 0.72 (2.8)  1024: 0.96 (0.9)   4096: 1.84 (0.4)   10^4: 3.72 (0.4)
+    polygon      16: 0.68 (43)   64: 1.03 (16)   256: 1.96 (7.6)  1024: 6.37 (6.2)   4096: 22.5 (5.5)   10^4: 54.8 (5.5)
+    1-D bounds   16: 0.67 (42)   64: 0.73 (12)   256: 0.79 (3.1)  1024: 1.01 (1.0)   4096: 1.69 (0.4)   10^4: 2.09 (0.2)
 
 Every facet of the polygon binds, so its column is the pipeline's own cost per constraint: flat
-at 7.5-9 ms from 1024 facets up (the run before: 7.7 / 7.1 / 8.3 / 11.6 ms at 256 / 1024 / 4096 /
-10^4, 116 s for 10^4). Of the 1-D bounds all but two are implied by a parallel tighter one and
-left out before anything is proved (model/redundant.py), so that column is the cost of reading,
-classifying and comparing them: 0.4 ms each. Before this round the polygon's 1024 facets took
-14.1 s and 10^4 bounds 117 s: sympy.And's canonical forms and sorting were most of a polygon
-(model/logic.py builds conjunctions as written), a set made per piece made sampling quadratic,
-and caches of 4096 entries thrashed from 4096 facets on. Earlier: polygon 256 took 23.5 s before
-the SMT-LIB2 printer and the per-share escape queries (it grew about m^1.8). No per-facet query
-of a polygon reaches a solver (Hoelder's inequality decides each).
+at 5.5-7.6 ms from 256 facets up. Of the 1-D bounds all but two are implied by a parallel
+tighter one and left out before anything is proved (model/redundant.py), so that column is the
+cost of reading, classifying and comparing them. At the start of this round the polygon's 1024
+facets took 14.1 s (10^4: 116 s, 11.6 ms each) and 10^4 bounds 117 s: sympy.And's canonical
+forms and sorting were most of a polygon (model/logic.py builds conjunctions as written), a set
+made per piece made sampling quadratic, caches of 4096 entries thrashed from 4096 facets on, a
+face was read as a polynomial four times and the quantities substituted the reset by `subs`
+(its pattern search grew as sympy's own cache overflowed). Earlier: polygon 256 took 23.5 s
+before the SMT-LIB2 printer and the per-share escape queries (it grew about m^1.8). No
+per-facet query of a polygon reaches a solver (Hoelder's inequality decides each).
 """
 
 from __future__ import annotations
