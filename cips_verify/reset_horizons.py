@@ -33,9 +33,9 @@ import sympy
 from .horizon import (INFINITE, MAX_BASES, Crossing, InexactDistance, Row, exact_sign, first_crossing,
                       linear_program, polyhedron_distance)
 from .model import Model, Piece
+from .model.logic import conjunction
 from .model.shapes import Ellipsoid, Slab
 from .spec.types import S
-from .model.logic import conjunction
 
 
 def reset_rows(model: Model) -> list[Row]:

@@ -19,13 +19,13 @@ from dataclasses import dataclass
 import sympy
 
 from ..backends.base import Query
+from ..model.logic import conjunction
 from ..model.norms import Norm
 from ..numbers import expr_text, show
 from ..spec.types import Drift, H, S
 from .base import Context, Meta, Result, Verdict, discharge, result
 from .refutation import Witness, decide, refuted
 from .witness import model_values
-from ..model.logic import conjunction
 
 MODULUS = Meta("drift.modulus", "the drift bound is a modulus of continuity", "Def 3.1(4)", "E3", "lem-4.2")
 TRAJECTORY = Meta("drift.trajectory", "the trajectory obeys the drift bound on [0, T]", "Def 3.1(4)", "E3")

@@ -24,11 +24,11 @@ import sympy
 from ..backends.base import Query
 from ..model.dynamics import DriftBound, bound_of
 from ..model.dynamics.targets import norm_targets
+from ..model.logic import conjunction, disjunction
 from ..numbers import show
 from .base import Context, Meta, Result, Sent, Verdict, decided, discharge, result
 from .refutation import decide, refuted
 from .witness import model_values
-from ..model.logic import conjunction, disjunction
 
 DYNAMICS = Meta("drift.dynamics", "the drift bound covers the dynamics: sup |DC(x) f(x, u, d)| <= L over the operating set",
                 "Def 3.1(4)", "E3")

@@ -18,6 +18,7 @@ import sympy
 
 from ..backends.base import Query
 from ..model.erosion import NotExact
+from ..model.logic import conjunction
 from ..model.model import above
 from ..numbers import listing, show
 from .base import Context, Meta, Outcome, Result, Verdict, decided, discharge, result
@@ -27,7 +28,6 @@ from .regeneration import reset_interior
 from .sos_erosion import certified, evidence, inclusion
 from .trace import point_text
 from .witness import model_values
-from ..model.logic import conjunction
 
 SOUNDNESS = Meta("erosion.soundness", "the robust region A (-) w(dt + L_reg) is sound", "Def 3.2", "E1, E7", "lem-4.2")
 INTERIOR = Meta("erosion.interior", "the robust region has non-empty interior", "Axiom 1", "E6", "lem-4.2")

@@ -21,6 +21,7 @@ import dataclasses
 import sympy
 
 from ..backends.base import Query
+from ..model.logic import conjunction
 from ..numbers import show
 from ..quantities import takes_effect, trigger_rule
 from ..spec.types import S
@@ -30,7 +31,6 @@ from .queries import displacement, reach_from_reset, reach_ruled
 from .refutation import Witness, decide, refuted
 from .trace import point_text
 from .witness import model_values
-from ..model.logic import conjunction
 
 CONTINUOUS = Meta("horizon.continuous", "worst-case horizon tau*(reset)", "Def 3.4 (1), Thm 4.5 (1), Cor 4.6", "E8, E9", "thm-4.5")
 SAMPLED = Meta("horizon.sampled", "sampled horizon tau_dt(reset)", "Def 3.4, Thm 4.1", "E8", "thm-4.1")

@@ -30,13 +30,13 @@ from .. import reset_horizons
 from ..backends.base import Query
 from ..errors import SolverError
 from ..model import Model, Piece
+from ..model.logic import conjunction, disjunction
 from ..model.model import at_least, below
 from ..model.norms import Norm
 from ..model.shapes import Ellipsoid, Halfspace, Slab, classify
 from ..numbers import CACHED
 from .base import Sent, decided
 from .refutation import sign
-from ..model.logic import conjunction, disjunction
 
 DELTA = sympy.Symbol("delta", real=True)
 # |u|_1 <= r as its 2^n facets up to this dimension: in 2-D, with the UAV's irrational radius

@@ -24,12 +24,12 @@ from dataclasses import dataclass
 import sympy
 
 from ..model import Model, Piece
+from ..model.logic import conjunction, disjunction
 from ..model.model import above, below
 from ..names import smt_name
 from ..numbers import show
 from .base import Meta, Outcome, Result, Verdict, result
 from .witness import nicer
-from ..model.logic import conjunction, disjunction
 
 ROUNDING_DIGITS = range(1, 31)  # decimal places tried when the solver's values fail as given
 

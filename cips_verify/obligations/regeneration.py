@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import sympy
 
 from ..backends.base import Query
+from ..model.logic import conjunction, disjunction
 from ..numbers import show
 from ..spec.types import S
 from .base import Budget, Context, Meta, Outcome, Result, Verdict, ask, discharge, result
@@ -28,7 +29,6 @@ from .queries import displacement, moved, shifted
 from .refutation import Decision, Witness, absence, decide, reaches, refuted
 from .trace import point_text
 from .witness import model_values
-from ..model.logic import conjunction, disjunction
 
 AXIOM = Meta("regeneration.axiom", "every reset lies in the relative interior of the robust region", "Axiom 1", "E6", "thm-4.8")
 LATENCY = Meta("regeneration.latency", "the latency fits the sampled horizon: L_reg <= tau_dt(reset)", "Thm 4.8 (5)", "E6", "thm-4.8")

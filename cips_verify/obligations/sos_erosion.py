@@ -22,6 +22,7 @@ import sympy
 
 from ..backends.base import Query
 from ..model.erosion import NotExact
+from ..model.logic import conjunction
 from ..numbers import show
 from ..sos.certificate import Certificate
 from ..sos.identity import identity_certificate
@@ -31,7 +32,6 @@ from .base import Budget, Context, Meta, Outcome, Result, Sent, Verdict, ask, de
 from ..model.model import below
 from .queries import displacement, holds, moved, shifted
 from .refutation import sign
-from ..model.logic import conjunction
 
 SOS = Meta("erosion.sos", "the SOS inner sets of the non-convex constraints are sound", "Def 3.2", "E1, E7", "lem-4.2")
 NLSAT_DIMENSION = 2  # nlsat decides ball-in-ball inclusions up to 2-D and times out from 3-D (anchors)

@@ -33,6 +33,7 @@ from fractions import Fraction
 import sympy
 
 from ..backends.base import Query
+from ..model.logic import conjunction
 from ..numbers import show
 from ..quantities import takes_effect, trigger_rule
 from ..sos.horizons import Exit
@@ -40,7 +41,6 @@ from .base import Budget, Context, Meta, Outcome, Result, Sent, Verdict, decided
 from .queries import reach
 from .refutation import sign, truth
 from .sos_erosion import NLSAT_DIMENSION, certified
-from ..model.logic import conjunction
 
 
 def _exits(ctx: Context, robust: bool) -> dict[int, Exit | str | None]:

@@ -13,12 +13,12 @@ import sympy
 
 from ..backends.base import Answer
 from ..model import Model, Piece
+from ..model.logic import conjunction
 from ..names import smt_name
 from ..numbers import show
 from .queries import DELTA, displacement, escape
 from .refutation import Decision, decide
 from .witness import exactly, model_values, nicer
-from ..model.logic import conjunction
 
 
 def point_text(model: Model, point: tuple[sympy.Expr, ...]) -> str:

@@ -12,11 +12,11 @@ from __future__ import annotations
 import sympy
 
 from ..backends.base import Query
+from ..model.logic import conjunction
 from ..numbers import expr_text
 from .base import Context, Meta, Result, Verdict, discharge, result
 from .refutation import absence
 from .witness import model_values
-from ..model.logic import conjunction
 
 SPACE = Meta("wellformed.space", "space and norm are consistent", "Def 3.1(2)")
 REGION = Meta("wellformed.region", "A is closed, non-empty, with non-empty boundary", "Def 3.1(3), Thm 4.5", "E6")

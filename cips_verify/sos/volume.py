@@ -26,9 +26,9 @@ import numpy as np
 import sympy
 
 from ..backends.base import Answer, Query
+from ..model.logic import conjunction
 from ..model.norms import Norm
 from .certificate import Certificate, Terms
-from ..model.logic import conjunction
 
 Solve = Callable[[Query, float], Answer]  # a query and at most how many seconds to spend on it
 
