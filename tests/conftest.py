@@ -216,6 +216,14 @@ def build_spec_text(**overrides: object) -> str:
     return "\n".join(_yaml(spec)) + "\n"
 
 
+def quartic_text(x: str) -> str:
+    """tests/corpus/nonconvex_quartic.yaml (A = [-2, -1] u [1, 2] as one quartic, L = 0.1,
+    dt = L_reg = 0.1) with the reset moved to x."""
+    text = (ROOT / "tests" / "corpus" / "nonconvex_quartic.yaml").read_text(encoding="utf-8")
+    assert "reset: {x: 1.5}" in text
+    return text.replace("reset: {x: 1.5}", f"reset: {{x: {x}}}")
+
+
 @pytest.fixture(scope="session")
 def spec_text() -> Callable[..., str]:
     return build_spec_text

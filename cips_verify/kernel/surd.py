@@ -9,6 +9,7 @@ checks of squares (`sign3`), so min, max and floor of these numbers need no floa
 
 from __future__ import annotations
 
+import abc
 import math
 from fractions import Fraction
 
@@ -50,14 +51,14 @@ def sign3(a: Fraction, b: Fraction, m: Fraction, c: Fraction, n: Fraction) -> in
     return sa if rest > 0 else s_root if rest < 0 else 0
 
 
-class _Radical:
+class _Radical(abc.ABC):
     """a + b sqrt(r) ordered, tested and floored by `compare` (Surd: r = m; Nested: r = x)."""
 
     __slots__ = ()
 
+    @abc.abstractmethod
     def _radicand(self) -> Fraction | Surd:
-        """r: Surd and Nested each define it; _Radical itself is never built (an abstract base)."""
-        raise NotImplementedError
+        """r: Surd and Nested each define it; _Radical itself cannot be built (an abstract base)."""
 
     def sign(self) -> int:
         return compare(self, 0)

@@ -30,7 +30,8 @@ def _connective(kind: type[sympy.Basic], parts) -> sympy.Boolean:
     absorbing, neutral = (sympy.false, sympy.true) if kind is sympy.And else (sympy.true, sympy.false)
     flat: dict[sympy.Basic, None] = {}
     for part in parts:
-        part = sympy.sympify(part)
+        if isinstance(part, bool):  # a Python truth value from a comparison of plain numbers
+            part = sympy.true if part else sympy.false
         if part == absorbing:
             return absorbing
         if part == neutral:

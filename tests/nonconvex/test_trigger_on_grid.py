@@ -28,20 +28,9 @@ from cips_verify.model import build
 from cips_verify.obligations import Context, Verdict, horizons, regeneration
 from cips_verify.quantities import Binding, Quantities, derive, latest_request
 from cips_verify.spec import load_spec_text
+from tests.conftest import quartic_text
 
 Q = sympy.Rational
-QUARTIC = """\
-cips: 1
-name: quartic-grid
-space: {{coordinates: [x]}}
-admissible: ["x**4 - 5*x**2 + 4 <= 0"]
-drift: {{lipschitz: 0.1}}
-timing: {{sample_period: 0.1, latency: 0.1}}
-regeneration: {{reset: {{x: {x}}}}}
-window: 10
-"""
-
-
 def g(x: sympy.Expr) -> sympy.Expr:
     return x**4 - 5 * x**2 + 4  # A = {g <= 0}
 
@@ -54,7 +43,7 @@ def worst_case_in_a(x0: sympy.Rational, at: sympy.Rational) -> bool:
 
 @functools.cache
 def model_and_quantities(x: str):
-    model = build(load_spec_text(QUARTIC.format(x=x), "<quartic>"))
+    model = build(load_spec_text(quartic_text(x), "<quartic>"))
     return model, derive(model)
 
 
@@ -77,7 +66,7 @@ def bracketed(model, q: Quantities, lo: sympy.Rational | None = None, hi: sympy.
     ("1.234", Q(234, 100), Q(224, 100), Q(22, 10)),  # off the grid: the latest sample is below the trigger
 ])
 def test_the_trigger_is_the_one_derived_by_hand(run_check, x, tau, trigger, sample):
-    report = run_check(QUARTIC.format(x=x), timeout_s=60.0)
+    report = run_check(quartic_text(x), timeout_s=60.0)
     q, v = report.quantities, {r.id: r for r in report.results}
     assert (q.tau_star.crossing.exact, q.trigger_time, q.trigger_sample) == (tau, trigger, sample)
     assert v["horizon.trigger"].verdict is Verdict.PROVED, v["horizon.trigger"].summary
@@ -91,7 +80,7 @@ def test_next_sample_on_the_grid_is_the_one_derived_by_hand(run_check):
     # takes_effect next_sample, L_reg = 0.15: trigger = floor(5 / 0.1) * 0.1 - 0.15 = 4.85 s; the
     # request at 4.8 s completes at 4.95 s and takes effect at the sample 5 s = tau* (in A); one
     # at 4.9 s completes at 5.05 s and takes effect at 5.1 s, when 1.5 - 0.51 = 0.99 is outside
-    text = QUARTIC.format(x="1.5").replace("latency: 0.1}", "latency: 0.15, takes_effect: next_sample}")
+    text = quartic_text("1.5").replace("latency: 0.1}", "latency: 0.15, takes_effect: next_sample}")
     report = run_check(text, timeout_s=60.0)
     trigger = {r.id: r for r in report.results}["horizon.trigger"]
     assert (report.quantities.trigger_time, report.quantities.trigger_sample) == (Q(485, 100), Q(48, 10))
@@ -148,7 +137,7 @@ def test_off_the_grid_the_bracket_alone_still_proves_the_trigger(backend):
 def test_an_upper_end_below_the_latency_is_refused(run_check):
     # x0 = 1.005: tau* = 0.05 < L_reg = 0.1, exactly and on the bracket's upper end alike
     with pytest.raises(SpecError, match=r"tau\* = 0.05 s"):
-        run_check(QUARTIC.format(x="1.005"))
+        run_check(quartic_text("1.005"))
     model, q = model_and_quantities("1.005")
     with pytest.raises(SpecError, match=r"tau\* <= 0.05"):
         require_feasible(model, bracketed(model, q))
@@ -156,7 +145,7 @@ def test_an_upper_end_below_the_latency_is_refused(run_check):
 
 def test_only_a_lower_end_below_the_latency_is_not_refused(run_check, backend):
     # x0 = 1.01: tau* = 0.1 = L_reg exactly, so a request at the reset instant lands at tau*
-    report = run_check(QUARTIC.format(x="1.01"), timeout_s=60.0)
+    report = run_check(quartic_text("1.01"), timeout_s=60.0)
     v = {r.id: r for r in report.results}
     assert (report.quantities.tau_star.crossing.exact, report.quantities.trigger_time) == (Q(1, 10), 0)
     assert v["horizon.trigger"].verdict is Verdict.PROVED, v["horizon.trigger"].summary

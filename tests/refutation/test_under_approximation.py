@@ -24,6 +24,7 @@ from cips_verify.spec import load_spec_text
 
 from .semantics import Semantics
 from .test_corpus_witnesses import axiom
+from tests.conftest import quartic_text
 
 PEANUT = """\
 cips: 1
@@ -144,23 +145,11 @@ def test_the_peanut_end_to_end_with_its_sos_inner_set(run_check, exact, x, y, ax
         axiom(Semantics.read(text, exact), dict(r.witness), exact)
 
 
-QUARTIC = """\
-cips: 1
-name: quartic
-space: {{coordinates: [x]}}
-admissible: ["x**4 - 5*x**2 + 4 <= 0"]
-drift: {{lipschitz: 0.1}}
-timing: {{sample_period: 0.1, latency: 0.1}}
-regeneration: {{reset: {{x: {x}}}}}
-window: 10
-"""
-
-
 @pytest.mark.parametrize(("x", "want"), [("1.5", Verdict.PROVED), ("1.01", Verdict.REFUTED), ("1.02", Verdict.REFUTED)])
 def test_the_axiom_is_decided_without_sos_by_the_reset_ball(run_check, exact, x, want):
     # A = [-2, -1] u [1, 2] as one quartic, r = 0.02: no exact erosion rule and no SOS key, yet
     # the reset's r-ball against A itself decides the axiom; 1.02 is on the erosion's boundary
-    text = QUARTIC.format(x=x)
+    text = quartic_text(x)
     result = {r.id: r for r in run_check(text, timeout_s=30.0).results}["regeneration.axiom"]
     assert result.verdict is want, result.summary
     if want is Verdict.REFUTED:
