@@ -17,7 +17,7 @@ from ..model.logic import conjunction
 from ..names import smt_name
 from ..numbers import show
 from .queries import DELTA, displacement, escape
-from .refutation import Decision, decide
+from .refutation import Decision, decide, sign
 from .witness import exactly, model_values, nicer
 
 
@@ -41,11 +41,14 @@ def escape_trace(model: Model, piece: Piece, answer: Answer, region_name: str,
     region = region if region is not None else ()
 
     def escapes(v: dict) -> bool:
+        """The escape at the full blind time, as every escape query pins it: a witness made
+        shorter must still satisfy the query it is filed under (with delta free it shrank to 0
+        beside u = 0, and recheck failed the true certificate of a one-sided claimed region)."""
         x = tuple(v[s] for s in x_syms)
         u = tuple(v[s] for s in u_syms)
         y = tuple(a + b for a, b in zip(x, u))
         subs_x, subs_y = dict(zip(x_syms, x)), dict(zip(x_syms, y))
-        return bool(0 <= v[DELTA] <= model.blind_time) and exactly(conjunction(
+        return v[DELTA] == model.blind_time and exactly(conjunction(
             model.in_domain(x), *[e.subs(subs_x) >= 0 for e in region],
             model.norm.within(u, piece.modulus(v[DELTA])), model.in_domain(y),
             piece.expr.subs(subs_y) < 0))
@@ -62,6 +65,10 @@ def escape_trace(model: Model, piece: Piece, answer: Answer, region_name: str,
         scale = sympy.Min(1, piece.modulus(t) / full) if full != 0 else 1
         return tuple(sympy.expand(a + b * scale) for a, b in zip(x, u))
 
+    witness = tuple((smt_name(s), str(values[s])) for s in (*x_syms, *u_syms)) + ((smt_name(DELTA), str(delta)),)
+    if sign(piece.expr.subs(dict(zip(x_syms, x)))) == -1:  # no drift needed: the sample itself is outside A
+        return (f"{point_text(model, x)} is inside {region_name} but outside A ('{piece.constraint.text}' fails): "
+                "a sample there requests nothing while the certificate is already invalid"), witness
     steps = []
     t0 = sympy.Integer(0)
     lipschitz = piece.drift.lipschitz is not None
@@ -84,9 +91,9 @@ def escape_trace(model: Model, piece: Piece, answer: Answer, region_name: str,
         steps.append(f"{point_text(model, y)} at t = {show(t0 + delta)}{when}")
     else:
         steps.append(f"{point_text(model, y)} at t = {show(t0 + delta)}, before the next sample")
-    text = "; ".join(steps) + f": outside A ('{piece.constraint.text}' fails), with drift at the full bound"
-    witness = tuple((smt_name(s), str(values[s])) for s in (*x_syms, *u_syms)) + ((smt_name(DELTA), str(delta)),)
-    return text, witness
+    size = model.norm.value(u)
+    drift = "at the full bound" if sign(size - full) == 0 else f"of norm {show(size)} (the bound is {show(full)})"
+    return "; ".join(steps) + f": outside A ('{piece.constraint.text}' fails), with drift {drift}", witness
 
 
 def checked_trace(model: Model, piece: Piece, answer: Answer, region_name: str, region: tuple[sympy.Expr, ...],

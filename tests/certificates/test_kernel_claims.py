@@ -9,8 +9,11 @@ from fractions import Fraction
 from hypothesis import given
 from hypothesis import strategies as st
 
+from cips_verify.certificates import recheck
 from cips_verify.kernel.reader import read
 from cips_verify.kernel.statements import derive
+
+from .conftest import cli
 
 SPEC = """cips: 1
 name: interval
@@ -53,3 +56,18 @@ def test_a_ball_share_is_not_read_as_an_interval():
     terms would find no bound and prove 'x <= 100', which is false (x = 100 is outside A)."""
     got = decision("x**2 <= 25", "x <= 100")
     assert got.verdict is None and "halfspace shares only" in got.reason
+
+
+def test_a_one_sided_claim_is_refuted_by_a_sample_outside_a_and_its_certificate_re_verifies(tmp_path, pair):
+    """By hand: A = [-10, 10], r = 0.2; the claim x <= 9.8 forgets the lower face, so x = -11 is
+    in it and already outside A. The witness is filed under the query with delta pinned to the
+    blind time: it was shortened to delta = 0, failed its own query, and recheck failed the true
+    certificate; the text said "with drift at the full bound" for a drift of 0."""
+    spec = tmp_path / "one_sided.yaml"
+    spec.write_text(SPEC.format(admissible="x <= 10, x >= -10", claim="x <= 9.8").replace("lipschitz: 2", "lipschitz: 1"))
+    run = cli("check", str(spec), "--certificate", str(tmp_path / "c.json"))
+    assert run.returncode == 1, run.stdout + run.stderr
+    assert "is inside 'x <= 9.8' but outside A ('x >= -10' fails)" in run.stdout
+    assert "full bound" not in run.stdout.split("claims.robust_region")[1].split("\n  ")[1]
+    outcome = recheck.recheck(tmp_path / "c.json", tmp_path, 60.0, pair, spec=spec)
+    assert outcome.code == recheck.OK, outcome.findings
