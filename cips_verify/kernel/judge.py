@@ -184,7 +184,9 @@ def relevant(spec: Spec, derived: Derived, k: int, text: str) -> bool:
 
     def point(i: int, base: str) -> Poly:
         name = spec.coordinates[i]
-        coordinate = next((var(nv, index[p]) for p in (name, f"c!{name}") if p in index), {})
+        # a coordinate is always the constant c!name (cips_verify.names): read bare, the coordinate
+        # `delta` was the blind time, and every true certificate of such a spec failed
+        coordinate = var(nv, index[f"c!{name}"]) if f"c!{name}" in index else {}
         shift = next((var(nv, index[p]) for p in (f"u_{name}", f"u!{name}") if p in index), {})
         start = coordinate if base == "x" else (const(nv, spec.reset[i]) if spec.reset else {})
         return plus(start, shift)

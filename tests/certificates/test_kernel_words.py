@@ -64,3 +64,16 @@ def test_the_true_certificate_is_re_derived_and_the_unsound_boundary_is_refused(
     quantities["robust_region"]["constraints"][0].update(exact="gap - 32/5 >= 0")
     refused = {s for s, _ in judge(resign(forged), spec.read_text()).refused}
     assert {"quantities.erosion_radii", "quantities.robust_region"} <= refused, refused
+
+
+@pytest.mark.parametrize("name", ["delta", "u_x", "t"])
+def test_a_coordinate_named_like_an_internal_constant_is_read_as_the_coordinate(tmp_path, name):
+    """The queries name the coordinate c!delta and the blind time delta; the kernel matched a
+    query's bad event at the bare name first, took the blind time for the coordinate `delta` and
+    failed every true certificate of such a spec (sampling.latency_safety: no bad event)."""
+    spec = tmp_path / "named.yaml"
+    spec.write_text(SPACED.replace("\" gap \"", name).replace("gap", name))
+    run = cli("check", str(spec), "--certificate", str(tmp_path / "named.json"))
+    assert run.returncode == 0, run.stdout + run.stderr
+    verdict = judge(json.loads((tmp_path / "named.json").read_text()), spec.read_text())
+    assert not verdict.refused and not verdict.undecided, verdict
