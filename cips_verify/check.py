@@ -79,6 +79,7 @@ def check(spec: Spec, backend: Backend, timeout_s: float, progress: Callable[[Re
     """Every obligation of `spec`, each within `timeout_s`; `volume` also measures what is not
     evidence (the SOS inner sets' volume ratios, issue 12), which no verdict rests on."""
     start = time.monotonic()
+    backend.begin()
     model = build(spec)
     quantities = derive(model)
     require_feasible(model, quantities)

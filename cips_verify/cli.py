@@ -185,6 +185,9 @@ def _check(args: argparse.Namespace) -> int:
 
 def _run(args: argparse.Namespace, files: list[Path], certificates: dict[Path, Path],
          manifest: "Manifest | None", out: TextIO) -> ExitCode:
+    from .backends.z3_worker import Worker
+
+    worker = Worker() if args.jobs == 1 else None  # forked first: z3 loads while sympy does (issue 13)
     from . import runner
     from .report import console
 
@@ -192,7 +195,7 @@ def _run(args: argparse.Namespace, files: list[Path], certificates: dict[Path, P
     progress = args.progress or sys.stderr.isatty()
     listener = _listener(screen, progress and not screen)
     outcomes, codes, start = [], [], time.monotonic()
-    for n, done in enumerate(runner.run(files, args.timeout, args.jobs, listener, volume=args.volume), 1):
+    for n, done in enumerate(runner.run(files, args.timeout, args.jobs, listener, volume=args.volume, worker=worker), 1):
         outcomes.append(done.outcome)
         codes.append(_spec_code(done, args, manifest))
         if done.report is None:

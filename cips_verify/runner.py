@@ -12,15 +12,14 @@ process is reported like a crash in the main one.
 
 from __future__ import annotations
 
-import multiprocessing as mp
 import traceback
 from collections.abc import Callable, Iterator
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 from pathlib import Path
 
 from .backends.z3_backend import Z3Backend
+from .backends.z3_worker import Worker
 from .errors import CipsError, ExitCode, InternalError, SolverError, SpecError
 from .obligations import Result
 from .report.unchecked import Unchecked
@@ -89,16 +88,21 @@ def _isolated(path: Path, timeout_s: float, volume: bool) -> Checked:
         backend.close()
 
 
-def run(files: list[Path], timeout_s: float, jobs: int, listener: Listener, *, volume: bool = False) -> Iterator[Checked]:
-    """Each spec's `Checked`, in input order; `volume` as `check.check`'s (`check --volume`)."""
+def run(files: list[Path], timeout_s: float, jobs: int, listener: Listener, *, volume: bool = False,
+        worker: Worker | None = None) -> Iterator[Checked]:
+    """Each spec's `Checked`, in input order; `volume` as `check.check`'s (`check --volume`);
+    `worker`, a z3 worker forked earlier, solves a sequential run's queries (and is closed)."""
     if jobs == 1:
-        backend = Z3Backend()
+        backend = Z3Backend(worker)
         try:
             for path in files:
                 yield _one(path, backend, timeout_s, listener, volume)
         finally:
             backend.close()
         return
+    import multiprocessing as mp
+    from concurrent.futures import ProcessPoolExecutor  # only for --jobs N (start-up, issue 13)
+
     workers = min(jobs, len(files))
     with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("fork")) as pool:
         futures = [pool.submit(_isolated, path, timeout_s, volume) for path in files]

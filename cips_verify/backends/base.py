@@ -46,6 +46,10 @@ class Backend(Protocol):
 
     name: str
 
+    def begin(self) -> None:
+        """A new spec: the answers from now on depend on no query asked before (its models,
+        and so its counterexamples, are the same whichever specs were checked first)."""
+
     def solve(self, query: Query, timeout_s: float) -> Answer: ...
 
     def close(self) -> None: ...

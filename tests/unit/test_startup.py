@@ -3,7 +3,8 @@
 A text report of a 1-D spec needs neither the certificate writer (imported only with
 `--certificate` / `--certificates`) nor z3 in the command's own process (the solver worker
 imports it after the fork, while the command reads the spec); the SOS stack, numpy included, is never imported.
-The worker is forked when the backend is made, so it is ready before the first query is built.
+The command line forks the worker before it imports sympy (backends/z3_worker.py imports
+neither), so z3 loads on the other core meanwhile and is ready before the first query is built.
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ import sys
 from pathlib import Path
 
 import sympy
+from sympy import Rational as Q
 
 from cips_verify.backends.base import Query
 from cips_verify.backends.z3_backend import Z3Backend
@@ -41,9 +43,39 @@ def test_check_imports_neither_the_writer_nor_z3_in_its_own_process():
 def test_the_worker_is_running_before_the_first_query_and_answers_it():
     backend = Z3Backend()
     try:
-        assert backend._process is not None and backend._process.is_alive()
+        assert backend._worker.process is not None and backend._worker.process.is_alive()
         x = sympy.Symbol("x", real=True)
         assert backend.solve(Query("q", sympy.And(x > 1, x < 0), "unsat", (x,)), 30).status == "unsat"
         assert backend.solve(Query("q", sympy.And(x > 1, x < 2), "sat", (x,)), 30).status == "sat"
     finally:
         backend.close()
+
+
+def test_the_worker_module_imports_neither_z3_nor_sympy():
+    # the command line forks the worker before it imports sympy, so that z3 loads in the worker
+    # meanwhile: that holds only while importing the worker imports neither of them
+    code = ("import sys; from cips_verify.backends.z3_worker import Worker; "
+            "print(*[m for m in ('sympy', 'z3') if m in sys.modules])")
+    done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.split() == []
+
+
+def test_a_spec_begun_after_others_gets_the_answers_it_gets_alone():
+    # one z3 context per spec: what was asked for the specs before cannot change a model
+    x, y = sympy.symbols("x y", real=True)
+    query = Query("q", sympy.And(x + y >= 3, x - y <= 1, x * y >= Q(1, 2)), "sat", (x, y))
+    alone, after = Z3Backend(), Z3Backend()
+    try:
+        alone.begin()
+        expected = alone.solve(query, 30)
+        for k in range(5):
+            after.begin()
+            after.solve(Query("other", sympy.And(y**2 > x + 7 + k, x > 100 - k), "sat", (y, x)), 30)
+        after.begin()
+        got = after.solve(query, 30)
+        assert expected.status == got.status == "sat"
+        assert got.model == expected.model
+    finally:
+        alone.close()
+        after.close()

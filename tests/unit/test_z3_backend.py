@@ -10,7 +10,7 @@ import time
 import pytest
 import sympy
 
-import cips_verify.backends.z3_backend as z3_backend
+import cips_verify.backends.z3_worker as z3_worker
 from cips_verify.backends.base import Query
 from cips_verify.backends.z3_backend import GRACE_S, Z3Backend, to_smt2
 from cips_verify.numbers import from_model
@@ -73,7 +73,7 @@ def _slow(*args):
 
 
 def test_a_query_killed_after_its_timeout_is_unknown_never_unsat(monkeypatch):
-    monkeypatch.setattr(z3_backend, "_solve_text", _slow)  # the forked worker inherits it
+    monkeypatch.setattr(z3_worker, "_solve", _slow)  # the forked worker inherits it
     solver = Z3Backend()
     try:
         start = time.monotonic()
@@ -90,7 +90,7 @@ def test_a_query_killed_after_its_timeout_is_unknown_never_unsat(monkeypatch):
 
 
 def test_z3_unknown_is_reported_unknown(monkeypatch):
-    monkeypatch.setattr(z3_backend, "_solve_text", lambda *a: ("unknown", "z3 default", (), "z3 default: timeout"))
+    monkeypatch.setattr(z3_worker, "_solve", lambda *a: ("unknown", "z3 default", (), "z3 default: timeout"))
     solver = Z3Backend()
     try:
         answer = solver.solve(Query("q", x > 0, "unsat", (x,)), 1)
@@ -100,7 +100,7 @@ def test_z3_unknown_is_reported_unknown(monkeypatch):
 
 
 def test_a_worker_that_dies_gives_an_error_answer_not_an_exception(monkeypatch):
-    monkeypatch.setattr(z3_backend, "_solve_text", lambda *a: os._exit(3))
+    monkeypatch.setattr(z3_worker, "_solve", lambda *a: os._exit(3))
     solver = Z3Backend()
     try:
         answer = solver.solve(Query("crash", x > 0, "unsat", (x,)), 2)
@@ -122,7 +122,7 @@ def test_an_untranslatable_formula_is_an_error_answer(backend):
 def test_close_stops_the_worker_and_is_idempotent():
     solver = Z3Backend()
     assert solver.solve(Query("q", x > 0, "sat", (x,)), 5).status == "sat"
-    process = solver._process
+    process = solver._worker.process
     assert process is not None and process.is_alive()
     solver.close()
     assert not process.is_alive()
