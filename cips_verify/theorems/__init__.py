@@ -20,7 +20,7 @@ from pathlib import Path
 from . import alg_2, def_3_2, lem_4_2, lem_4_3, lem_4_4, thm_4_1, thm_4_5, thm_4_7, thm_4_8, thm_4_9, thm_4_10
 from .base import NegatedStatement, Theorem, TheoremResult
 from .cli import format_table, prove_main
-from .runner import run_theorem
+from .runner import run_many, run_theorem
 from .smt2 import smt2_text, write_smt2_files
 
 THEOREMS: tuple[Theorem, ...] = (
@@ -54,8 +54,8 @@ def select(ids: Iterable[str]) -> list[Theorem]:
 
 
 def run_all(timeout_s: float = 10.0, theorems: Iterable[Theorem] | None = None) -> list[TheoremResult]:
-    """Decide every theorem (or the given ones), in registry order."""
-    return [run_theorem(t, timeout_s) for t in (THEOREMS if theorems is None else theorems)]
+    """Decide every theorem (or the given ones), reported in registry order (runner.run_many)."""
+    return run_many(list(THEOREMS if theorems is None else theorems), timeout_s)
 
 
 def write_smt2(directory: str | Path, theorems: Iterable[Theorem] | None = None) -> list[Path]:

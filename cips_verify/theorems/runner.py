@@ -1,18 +1,28 @@
-"""Deciding one theorem with z3: verdict, time, and the counterexample as exact text.
+"""Deciding theorems with z3: verdict, time, and the counterexample as exact text.
 
 unsat is "proved", sat is "refuted"; unknown (including a timeout) and any exception are reported
 as such and never count as the expected answer (STYLE.md section 3). For a sat answer the model is
 evaluated on every assertion once more: a model that does not satisfy its own formula is an error.
+
+Many theorems are decided in `GROUPS` forked processes (issue 13: the suite's solving, not its
+start-up, is most of `prove`), theorem k in group k mod GROUPS, each group in registry order in a
+process of its own. The groups are fixed, not one per core, so every machine decides each
+theorem after the same ones in the same fresh z3 context, and prints the same counterexamples.
 """
 
 from __future__ import annotations
 
+import multiprocessing as mp
 import time
+from collections.abc import Sequence
 from fractions import Fraction
+from multiprocessing.connection import Connection
 
 import z3
 
 from .base import Theorem, TheoremResult, Verdict
+
+GROUPS = 2  # the processes `run_many` decides theorems in: the cores of the machine this runs on
 
 
 def value_text(v: z3.ExprRef) -> str:
@@ -136,3 +146,38 @@ def run_theorem(t: Theorem, timeout_s: float = 10.0) -> TheoremResult:
         counterexample=counterexample,
         detail=detail,
     )
+
+
+def _group(conn: Connection, theorems: Sequence[Theorem], timeout_s: float) -> None:
+    conn.send([run_theorem(t, timeout_s) for t in theorems])
+    conn.close()
+
+
+def _failed(t: Theorem, why: str) -> TheoremResult:
+    return TheoremResult(id=t.id, paper=t.paper, form=t.form, expected=t.expect, verdict="error",
+                         seconds=0.0, counterexample=None, detail=why)
+
+
+def run_many(theorems: Sequence[Theorem], timeout_s: float = 10.0) -> list[TheoremResult]:
+    """Every theorem's result, in the given order, decided in `GROUPS` processes; a group whose
+    process dies reports each of its theorems as an error, never as proved."""
+    if len(theorems) < 2:
+        return [run_theorem(t, timeout_s) for t in theorems]
+    fork = mp.get_context("fork")
+    groups = [list(theorems[k::GROUPS]) for k in range(GROUPS)]
+    running = []
+    for group in groups:
+        parent, child = fork.Pipe(duplex=False)
+        process = fork.Process(target=_group, args=(child, group, timeout_s), daemon=True)
+        process.start()
+        child.close()
+        running.append((parent, process))
+    decided: list[list[TheoremResult]] = []
+    for group, (conn, process) in zip(groups, running):
+        try:
+            decided.append(conn.recv())
+        except EOFError:  # the process died (crash, out of memory): no verdict, never a pass
+            decided.append([_failed(t, f"the process deciding it died (exit {process.exitcode})") for t in group])
+        process.join()
+    by_id = {r.id: r for results in decided for r in results}
+    return [by_id[t.id] for t in theorems]

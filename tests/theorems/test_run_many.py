@@ -1,0 +1,47 @@
+"""theorems.runner.run_many: the suite decided in fixed groups of forked processes (issue 13)
+says what deciding each theorem alone says, in the order asked, and a group that dies is an
+error for each of its theorems, never a pass."""
+
+from __future__ import annotations
+
+import os
+
+from cips_verify.theorems import THEOREMS, runner
+from cips_verify.theorems.runner import GROUPS, run_many, run_theorem
+
+# proved and refuted ones, from several modules, so that every group gets both kinds
+CHOSEN = [t for t in THEOREMS if t.id.startswith(("thm-4.1", "lem-4.2", "alg-2"))]
+
+
+def test_verdicts_and_counterexamples_are_those_of_each_theorem_decided_alone():
+    assert len(CHOSEN) > 2 * GROUPS
+    got = run_many(CHOSEN, 10.0)
+    assert [r.id for r in got] == [t.id for t in CHOSEN]
+    assert {r.verdict for r in got} == {"proved", "refuted"}
+    for r, t in zip(got, CHOSEN):
+        alone = run_theorem(t, 10.0)
+        assert (r.verdict, r.counterexample is None) == (alone.verdict, alone.counterexample is None), t.id
+        assert r.ok, (t.id, r.detail)
+
+
+def test_the_same_groups_give_the_same_counterexamples_run_after_run():
+    first, second = run_many(CHOSEN, 10.0), run_many(CHOSEN, 10.0)
+    assert [r.counterexample for r in first] == [r.counterexample for r in second]
+
+
+def test_a_group_whose_process_dies_reports_errors_not_proofs(monkeypatch):
+    victim = CHOSEN[1]  # in group 1: its process exits before it sends anything
+
+    def dying(t, timeout_s=10.0):
+        if t.id == victim.id:
+            os._exit(3)
+        return run_theorem(t, timeout_s)
+
+    monkeypatch.setattr(runner, "run_theorem", dying)  # the forked groups inherit it
+    got = {r.id: r for r in run_many(CHOSEN, 10.0)}
+    dead = [t.id for t in CHOSEN[1::GROUPS]]
+    for tid in dead:
+        assert got[tid].verdict == "error" and not got[tid].ok
+        assert "died" in got[tid].detail
+    assert all(got[t.id].ok for t in CHOSEN[0::GROUPS])
+
