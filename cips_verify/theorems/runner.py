@@ -44,34 +44,41 @@ def _uninterpreted_apps(assertions: list[z3.BoolRef]) -> list[z3.ExprRef]:
     """Constants and applications of uninterpreted functions, in order of first occurrence.
 
     Terms under a quantifier that mention its bound variables are skipped (they have no value).
+    The walk reads z3's own terms through its C API and wraps only the terms it returns: a
+    Python wrapper per subterm was most of a refuted theorem's time (issue 13).
     """
-    seen: set[int] = set()
+    if not assertions:
+        return []
+    ctx = assertions[0].ctx
+    ref = ctx.ref()
+    mentions_bound: dict[int, bool] = {}  # per shared subterm, walked once (the formula is a DAG)
     found: list[z3.ExprRef] = []
-    bound: dict[int, bool] = {}  # per shared subterm: asked once (the formula is a DAG)
 
-    def has_var(e: z3.ExprRef) -> bool:
-        key = e.get_id()
-        if key not in bound:
-            bound[key] = z3.is_var(e) or z3.is_quantifier(e) or (z3.is_app(e) and any(has_var(ch) for ch in e.children()))
-        return bound[key]
+    def walk(a) -> bool:  # noqa: ANN001 - a raw Z3_ast; True if it mentions a bound variable
+        key = z3.Z3_get_ast_id(ref, a)
+        if key in mentions_bound:
+            return mentions_bound[key]
+        kind = z3.Z3_get_ast_kind(ref, a)
+        if kind == z3.Z3_QUANTIFIER_AST:
+            walk(z3.Z3_get_quantifier_body(ref, a))
+            bound = True
+        elif kind == z3.Z3_VAR_AST:
+            bound = True
+        elif kind in (z3.Z3_APP_AST, z3.Z3_NUMERAL_AST):
+            app = z3.Z3_to_app(ref, a)
+            bound = False
+            for i in range(z3.Z3_get_app_num_args(ref, app)):
+                bound = walk(z3.Z3_get_app_arg(ref, app, i)) or bound
+            decl = z3.Z3_get_app_decl(ref, app)
+            if z3.Z3_get_decl_kind(ref, decl) == z3.Z3_OP_UNINTERPRETED and not bound:
+                found.append(z3.ExprRef(a, ctx))
+        else:
+            bound = False
+        mentions_bound[key] = bound
+        return bound
 
-    def walk(e: z3.ExprRef) -> None:
-        key = e.get_id()
-        if key in seen:
-            return
-        seen.add(key)
-        if z3.is_quantifier(e):
-            walk(e.body())
-            return
-        if not z3.is_app(e):
-            return
-        for ch in e.children():
-            walk(ch)
-        if e.decl().kind() == z3.Z3_OP_UNINTERPRETED and not has_var(e):
-            found.append(e)
-
-    for a in assertions:
-        walk(a)
+    for assertion in assertions:
+        walk(assertion.as_ast())
     return found
 
 
