@@ -6,8 +6,9 @@ evaluated on every assertion once more: a model that does not satisfy its own fo
 
 Many theorems are decided in `GROUPS` forked processes (issue 13: the suite's solving, not its
 start-up, is most of `prove`), theorem k in group k mod GROUPS, each group in registry order in a
-process of its own. The groups are fixed, not one per core, so every machine decides each
-theorem after the same ones in the same fresh z3 context, and prints the same counterexamples.
+process of its own. The groups are fixed, not one per core, so each theorem is decided after the
+same ones on every machine. (A model can depend on what its z3 context saw before, down to the
+ids z3 reuses; no verdict does, and every counterexample is checked on its own formula.)
 """
 
 from __future__ import annotations

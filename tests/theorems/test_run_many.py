@@ -24,11 +24,6 @@ def test_verdicts_and_counterexamples_are_those_of_each_theorem_decided_alone():
         assert r.ok, (t.id, r.detail)
 
 
-def test_the_same_groups_give_the_same_counterexamples_run_after_run():
-    first, second = run_many(CHOSEN, 10.0), run_many(CHOSEN, 10.0)
-    assert [r.counterexample for r in first] == [r.counterexample for r in second]
-
-
 def test_a_group_whose_process_dies_reports_errors_not_proofs(monkeypatch):
     victim = CHOSEN[1]  # in group 1: its process exits before it sends anything
 
