@@ -44,12 +44,8 @@ class Z3Backend:
         names = tuple(smt_name(v) for v in query.variables)
         start = time.monotonic()
         reply = self._worker.ask(("solve", text, max(1, int(timeout_s * 1000)), nonlinear, names), timeout_s)
-        seconds = time.monotonic() - start
-        if isinstance(reply, str):
-            status = "unknown" if reply.startswith("timeout") else "error"
-            return Answer(status, seconds, text, "z3", (), reply)
         status, engine, model, reason = reply
-        return Answer(status, seconds, text, engine, model, reason)
+        return Answer(status, time.monotonic() - start, text, engine, model, reason)
 
     def close(self) -> None:
         self._worker.close()

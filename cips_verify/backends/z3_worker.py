@@ -153,19 +153,19 @@ class Worker:
         except OSError:  # the worker died since its last answer: the next one starts afresh
             self._kill()
 
-    def ask(self, job: tuple[Any, ...], timeout_s: float) -> Reply | str:
-        """The worker's reply to one ("solve", ...) job, or a sentence saying why there is none
-        (overran and killed, or died); a worker forked anew has a fresh context, as a new spec."""
+    def ask(self, job: tuple[Any, ...], timeout_s: float) -> Reply:
+        """The worker's reply to one ("solve", ...) job; unknown if it overran and was killed,
+        error if it died (never unsat). A worker forked anew has a fresh context, as a new spec."""
         conn = self._connection()
         try:
             conn.send(job)
             if not conn.poll(timeout_s + GRACE_S):
                 self._kill()
-                return f"timeout after {timeout_s:g} s (query killed)"
+                return ("unknown", "z3", (), f"timeout after {timeout_s:g} s (query killed)")
             return conn.recv()
         except (EOFError, OSError) as exc:  # the worker died (crash, out of memory): not an answer
             self._kill()
-            return f"the solver worker died: {exc!r}"
+            return ("error", "z3", (), f"the solver worker died: {exc!r}")
 
     def _kill(self) -> None:
         if self._process is not None:
