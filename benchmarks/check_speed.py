@@ -56,18 +56,14 @@ def seconds(argv: list[str], env: dict[str, str]) -> float:
 
 
 def rounds(n: int, env: dict[str, str]) -> dict[str, list[float]]:
-    """Ratio to the floor per command, one per round; the order rotates by one each round."""
+    """Seconds per command (the floor included), one per round; the order rotates by one each round."""
     runs = [FLOOR, *COMMANDS.items()]
-    ratios: dict[str, list[float]] = {name: [] for name in COMMANDS}
-    floors: list[float] = []
+    took: dict[str, list[float]] = {name: [] for name, _ in runs}
     for k in range(n):
         order = runs[k % len(runs):] + runs[:k % len(runs)]
-        took = {name: seconds(argv, env) for name, argv in order}
-        floors.append(took[FLOOR[0]])
-        for name in COMMANDS:
-            ratios[name].append(took[name] / took[FLOOR[0]])
-    ratios[FLOOR[0]] = floors
-    return ratios
+        for name, argv in order:
+            took[name].append(seconds(argv, env))
+    return took
 
 
 def heavy_imports(env: dict[str, str]) -> list[str]:
@@ -90,16 +86,18 @@ def main() -> None:
             env.pop("PYTHONDONTWRITEBYTECODE", None)
             env["PYTHONPYCACHEPREFIX"] = cache
             rounds(1, env)  # warm-up: fills the bytecode cache, not measured
-        ratios = rounds(args.rounds, env)
+        took = rounds(args.rounds, env)
         heavy = heavy_imports(env)
-    floor = ratios.pop(FLOOR[0])
+    floor = took.pop(FLOOR[0])
     print(f"{args.rounds} rounds, order rotating, bytecode {'as the environment says' if args.as_is else 'cached'}")
     print(f"{'python -c ' + repr(FLOOR[0]):<34} median {statistics.median(floor):.3f} s "
           f"(range {min(floor):.3f}-{max(floor):.3f} s)")
-    for name, values in ratios.items():
-        median = statistics.median(values)
-        print(f"{name:<34} median {median:.2f}x the floor (range {min(values):.2f}-{max(values):.2f}x; "
-              f"goal <= {GOALS[name]}x: {'met' if median <= GOALS[name] else 'NOT met'})")
+    for name, values in took.items():
+        ratios = [v / f for v, f in zip(values, floor)]
+        median = statistics.median(ratios)
+        print(f"{name:<34} median {median:.2f}x the floor (range {min(ratios):.2f}-{max(ratios):.2f}x; "
+              f"goal <= {GOALS[name]}x: {'met' if median <= GOALS[name] else 'NOT met'}); "
+              f"best {min(values):.3f} s = {min(values) / min(floor):.2f}x the floor's best")
     none = "none of " + ", ".join(HEAVY)
     print(f"imported by check v2v_platoon: {', '.join(heavy) if heavy else none}")
 

@@ -321,5 +321,27 @@ def _dispatch(argv: list[str], debug: bool) -> int:
     return _recheck(args) if args.command == "recheck" else _check(args)
 
 
+def run() -> None:
+    """The `cips-verify` command: `main`, then an exit that skips the interpreter's teardown.
+
+    Tearing down a process that has imported sympy (its caches, thousands of classes) takes
+    0.1-0.15 s here, a fifth of a 1-D check (issue 13), and nothing needs it: every report and
+    certificate is written and closed before `main` returns, every worker process ended and
+    reaped, and the standard streams are flushed here. If a child process were still there,
+    or a stream could not be flushed, the normal exit runs instead (its handlers end children
+    and report the stream)."""
+    from .interrupts import children
+
+    code = main()
+    try:
+        sys.stdout.flush()
+        sys.stderr.flush()
+    except OSError:  # e.g. `cips-verify check ... | head` closed the pipe
+        raise SystemExit(code) from None
+    if children(os.getpid()):
+        raise SystemExit(code)
+    os._exit(code)
+
+
 if __name__ == "__main__":
-    raise SystemExit(main())
+    run()

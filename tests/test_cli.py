@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import ast
 import json
+import os
 import re
 import subprocess
 import sys
@@ -50,6 +51,34 @@ def test_exit_codes_from_a_shell(spec, code):
                           timeout=120, cwd=ROOT)
     assert done.returncode == code, done.stderr
     assert "Traceback" not in done.stderr
+
+
+@pytest.mark.slow
+def test_the_command_skips_teardown_but_delivers_every_byte(tmp_path):
+    # `run` ends the process with os._exit once the streams are flushed: megabytes of JSON on a
+    # pipe and the same report in a file arrive whole, with the exit code `main` returned
+    # (buffered, as a shell's are: unbuffered streams would hide a missing flush)
+    specs = sorted(SPECS.glob("*.yaml"))[:6]
+    argv = [sys.executable, "-m", "cips_verify.cli", "check", "--format", "json", *map(str, specs)]
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONUNBUFFERED"}
+    piped = subprocess.run(argv, capture_output=True, text=True, timeout=600, cwd=ROOT, env=env)
+    report = json.loads(piped.stdout)
+    assert [r["spec"]["file"] for r in report["reports"]] == [str(p) for p in specs]
+    assert piped.returncode == report["exit_code"]
+    target = tmp_path / "report.json"
+    with target.open("w", encoding="utf-8") as handle:
+        into_file = subprocess.run(argv, stdout=handle, stderr=subprocess.PIPE, text=True, timeout=600, cwd=ROOT, env=env)
+    assert into_file.returncode == piped.returncode
+    assert _outline(json.loads(target.read_text(encoding="utf-8"))) == _outline(report)
+    small = subprocess.run([*argv[:-len(specs)], str(CORPUS / "strict_inequality.yaml")], capture_output=True, text=True,
+                           timeout=120, cwd=ROOT, env=env)  # a report smaller than one buffer
+    assert small.returncode == 3
+    assert json.loads(small.stdout)["verdict"] == "invalid"
+
+
+def _outline(report: dict) -> list:
+    """What a run must repeat: each spec's obligations and verdicts (timings differ)."""
+    return [(r["spec"]["file"], [(o["id"], o["verdict"]) for o in r["obligations"]]) for r in report["reports"]]
 
 
 @pytest.mark.parametrize("argv", [
