@@ -11,7 +11,7 @@ Exit codes (README, "Exit codes"): 0 every obligation proved; 1 something refute
 timeout or an obligation's solver error (never a pass); 3 invalid spec, input file or usage;
 4 internal error (an unexpected exception inside cips-verify: one line naming the spec and the
 failure, the traceback only with `--debug`); 130 interrupted (Ctrl-C), 143 terminated
-(SIGTERM), with every worker process ended. Several specs: the worst code, 4 over 3 over 1 over
+(SIGTERM), 141 the report's reader closed the pipe (`... | head`), with every worker process ended. Several specs: the worst code, 4 over 3 over 1 over
 2 over 0; a spec that fails never stops the others, and every report lists it. `recheck`: 0
 re-verified, 1 refuted, tampered or stale, 2 a solver could not decide or the solvers
 disagreed, 3 not a certificate. Bad input prints one line, never a traceback; no output file
@@ -24,6 +24,7 @@ import argparse
 import contextlib
 import importlib
 import os
+import signal
 import stat
 import sys
 import time
@@ -34,7 +35,7 @@ from typing import TYPE_CHECKING, TextIO
 from . import __version__, files as io
 from .errors import WORST_FIRST, CipsError, ExitCode, InternalError, UsageError
 from .arguments import Parser, seconds
-from .interrupts import Stopped, fenced
+from .interrupts import PipedOutput, Stopped, fenced
 
 if TYPE_CHECKING:  # the pipeline is imported only by the subcommand that runs it
     from . import runner
@@ -152,9 +153,10 @@ def _spec_code(done: "Checked", args: argparse.Namespace, manifest: "Manifest | 
 
 @contextlib.contextmanager
 def _report_stream(output: str | None) -> Iterator[TextIO]:
-    """stdout, or the --output file written atomically when the run ends (not on Ctrl-C)."""
+    """stdout (a closed pipe stops the run, `PipedOutput`), or the --output file written
+    atomically when the run ends (not on Ctrl-C)."""
     if output is None:
-        yield sys.stdout
+        yield PipedOutput(sys.stdout)  # type: ignore[misc]
         return
     try:
         with io.atomic(Path(output), "--output") as handle:
@@ -328,16 +330,21 @@ def run() -> None:
     0.1-0.15 s here, a fifth of a 1-D check (issue 13), and nothing needs it: every report and
     certificate is written and closed before `main` returns, every worker process ended and
     reaped, and the standard streams are flushed here. If a child process were still there,
-    or a stream could not be flushed, the normal exit runs instead (its handlers end children
-    and report the stream)."""
+    the normal exit runs instead (its handlers end children). A report whose reader closed the
+    pipe before it was all written (`... | head`) exits 141, SIGPIPE's code, as `PipedOutput`
+    does when the pipe closes earlier."""
     from .interrupts import children
 
     code = main()
     try:
         sys.stdout.flush()
+    except OSError:
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # what is left goes nowhere
+        if code != ExitCode.OUTPUT_CLOSED:  # not yet said by `main`
+            sys.stderr.write(f"cips-verify: {Stopped(signal.SIGPIPE).message}\n")
+        code = int(ExitCode.OUTPUT_CLOSED)
+    with contextlib.suppress(OSError):
         sys.stderr.flush()
-    except OSError:  # e.g. `cips-verify check ... | head` closed the pipe
-        raise SystemExit(code) from None
     if children(os.getpid()):
         raise SystemExit(code)
     os._exit(code)

@@ -21,6 +21,7 @@ class ExitCode(IntEnum):
     INVALID = 3  # invalid spec or usage
     INTERNAL = 4  # an unexpected exception inside cips-verify (a bug of ours): never "refuted"
     INTERRUPTED = 130  # Ctrl-C (SIGINT): 128 + 2, as shells report it
+    OUTPUT_CLOSED = 141  # the reader of the report went away (`... | head`): 128 + 13, SIGPIPE's
     TERMINATED = 143  # SIGTERM: 128 + 15
 
 

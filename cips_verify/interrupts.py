@@ -23,6 +23,7 @@ import threading
 from collections.abc import Iterator
 from pathlib import Path
 from types import FrameType
+from typing import TextIO
 
 from .errors import ExitCode
 
@@ -39,12 +40,40 @@ class Stopped(KeyboardInterrupt):
 
     @property
     def exit_code(self) -> ExitCode:
-        """The shell's convention, 128 + the signal's number: 130 for SIGINT, 143 for SIGTERM."""
-        return ExitCode.INTERRUPTED if self.signum == signal.SIGINT else ExitCode.TERMINATED
+        """The shell's convention, 128 + the signal's number: 130 for SIGINT, 143 for SIGTERM,
+        141 for SIGPIPE (the report's reader closed the pipe, `PipedOutput`)."""
+        return {signal.SIGINT: ExitCode.INTERRUPTED, signal.SIGPIPE: ExitCode.OUTPUT_CLOSED}.get(
+            self.signum, ExitCode.TERMINATED)
 
     @property
     def message(self) -> str:
+        if self.signum == signal.SIGPIPE:
+            return "the report's output was closed (broken pipe)"
         return "interrupted" if self.signum == signal.SIGINT else f"stopped by {signal.Signals(self.signum).name}"
+
+
+class PipedOutput:
+    """A text stream whose writes raise `Stopped(SIGPIPE)` once its reader is gone, as the
+    signal would stop a C program: `cips-verify check specs/ | head` is no bug of ours, and
+    the run ends its workers and says so instead of reporting an internal error."""
+
+    def __init__(self, stream: TextIO) -> None:
+        self._stream = stream
+
+    def write(self, text: str) -> int:
+        try:
+            return self._stream.write(text)
+        except BrokenPipeError:
+            raise Stopped(signal.SIGPIPE) from None
+
+    def flush(self) -> None:
+        try:
+            self._stream.flush()
+        except BrokenPipeError:
+            raise Stopped(signal.SIGPIPE) from None
+
+    def isatty(self) -> bool:
+        return self._stream.isatty()
 
 
 def _after_fork_in_child() -> None:

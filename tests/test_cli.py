@@ -76,6 +76,21 @@ def test_the_command_skips_teardown_but_delivers_every_byte(tmp_path):
     assert json.loads(small.stdout)["verdict"] == "invalid"
 
 
+@pytest.mark.parametrize("fmt", ["text", pytest.param("json", marks=pytest.mark.slow)])
+def test_a_reader_that_closes_the_pipe_stops_the_run_with_141_not_an_internal_error(fmt):
+    # `cips-verify check specs/ | head`: as SIGPIPE stops a C program; no "internal error", no
+    # traceback, no exit code that reads as a verdict (buffered streams, as a shell's are)
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONUNBUFFERED"}
+    run = subprocess.Popen([sys.executable, "-m", "cips_verify.cli", "check", "--format", fmt, str(SPECS)], cwd=ROOT, env=env,
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    run.stdout.read(100)
+    run.stdout.close()
+    with run.stderr:
+        err = run.stderr.read()
+    assert run.wait(timeout=600) == 141
+    assert err.splitlines() == ["cips-verify: the report's output was closed (broken pipe); every worker process was ended"]
+
+
 def _outline(report: dict) -> list:
     """What a run must repeat: each spec's obligations and verdicts (timings differ)."""
     return [(r["spec"]["file"], [(o["id"], o["verdict"]) for o in r["obligations"]]) for r in report["reports"]]
