@@ -35,7 +35,7 @@ from typing import TYPE_CHECKING, TextIO
 from . import __version__, files as io
 from .errors import WORST_FIRST, CipsError, ExitCode, InternalError, UsageError
 from .arguments import Parser, seconds
-from .interrupts import PipedOutput, Stopped, fenced
+from .interrupts import PipedOutput, Stopped, end_children, fenced, reader_gone
 
 if TYPE_CHECKING:  # the pipeline is imported only by the subcommand that runs it
     from . import runner
@@ -300,6 +300,11 @@ def main(argv: list[str] | None = None) -> int:
         sys.stderr.write(f"cips-verify: {exc}\n")
         return int(ExitCode.INVALID)
     except Exception as exc:  # noqa: BLE001 - a bug of ours is one line and exit 4, never "refuted"
+        if isinstance(exc, BrokenPipeError) and reader_gone():  # `cips-verify prove | head`
+            end_children()
+            stop = Stopped(signal.SIGPIPE)
+            sys.stderr.write(f"cips-verify: {stop.message}; every worker process was ended\n")
+            return int(stop.exit_code)
         if debug:
             import traceback
 

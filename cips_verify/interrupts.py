@@ -18,7 +18,9 @@ from __future__ import annotations
 import contextlib
 import multiprocessing
 import os
+import select
 import signal
+import sys
 import threading
 from collections.abc import Iterator
 from pathlib import Path
@@ -50,6 +52,17 @@ class Stopped(KeyboardInterrupt):
         if self.signum == signal.SIGPIPE:
             return "the report's output was closed (broken pipe)"
         return "interrupted" if self.signum == signal.SIGINT else f"stopped by {signal.Signals(self.signum).name}"
+
+
+def reader_gone() -> bool:
+    """Whether stdout is a pipe whose reader has closed it (poll reports an error on it): a
+    BrokenPipeError is then the reader's doing, not a bug of ours."""
+    try:
+        poller = select.poll()
+        poller.register(sys.stdout.fileno(), select.POLLOUT)
+        return any(events & select.POLLERR for _, events in poller.poll(0))
+    except (OSError, ValueError, AttributeError):  # no stdout, or not a file
+        return False
 
 
 class PipedOutput:

@@ -76,12 +76,17 @@ def test_the_command_skips_teardown_but_delivers_every_byte(tmp_path):
     assert json.loads(small.stdout)["verdict"] == "invalid"
 
 
-@pytest.mark.parametrize("fmt", ["text", pytest.param("json", marks=pytest.mark.slow)])
-def test_a_reader_that_closes_the_pipe_stops_the_run_with_141_not_an_internal_error(fmt):
+@pytest.mark.parametrize("argv", [
+    ["check", "--format", "text", str(SPECS)],
+    pytest.param(["check", "--format", "json", str(SPECS)], marks=pytest.mark.slow),
+    pytest.param(["recheck", *[str(ROOT / "certificates" / f"{n}.json") for n in ("v2v_platoon", "uav_slam", "box_max_norm")]],
+                 marks=pytest.mark.slow),
+], ids=["check-text", "check-json", "recheck"])
+def test_a_reader_that_closes_the_pipe_stops_the_run_with_141_not_an_internal_error(argv):
     # `cips-verify check specs/ | head`: as SIGPIPE stops a C program; no "internal error", no
     # traceback, no exit code that reads as a verdict (buffered streams, as a shell's are)
     env = {k: v for k, v in os.environ.items() if k != "PYTHONUNBUFFERED"}
-    run = subprocess.Popen([sys.executable, "-m", "cips_verify.cli", "check", "--format", fmt, str(SPECS)], cwd=ROOT, env=env,
+    run = subprocess.Popen([sys.executable, "-m", "cips_verify.cli", *argv], cwd=ROOT, env=env,
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     run.stdout.read(100)
     run.stdout.close()
