@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import gc
 import importlib
 import os
 import signal
@@ -193,6 +194,9 @@ def _run(args: argparse.Namespace, files: list[Path], certificates: dict[Path, P
     from . import runner
     from .report import console
 
+    importlib.import_module("sympy.tensor.tensor")  # what sympy's first Add imports: here, uncollected
+    _collect_from_here()
+
     screen = console.Console(out, timings=not args.no_timings) if args.format == "text" else None
     progress = args.progress or sys.stderr.isatty()
     listener = _listener(screen, progress and not screen)
@@ -266,6 +270,8 @@ def _recheck(args: argparse.Namespace) -> int:
     from . import gate
     from .certificates import recheck
 
+    _collect_from_here()
+
     for name in args.files:  # a FIFO would block the re-checker forever, before it says a word
         with contextlib.suppress(FileNotFoundError):  # the re-checker reports a missing file itself
             if not stat.S_ISREG(os.stat(name).st_mode):
@@ -323,9 +329,21 @@ def _dispatch(argv: list[str], debug: bool) -> int:
     if command and command[0] in DELEGATED:
         # handed over before argparse sees them: REMAINDER refuses options such as --only
         module, function, _ = DELEGATED[command[0]]
-        return int(getattr(importlib.import_module(module), function)(command[1:]))
+        entry = getattr(importlib.import_module(module), function)
+        _collect_from_here()
+        return int(entry(command[1:]))
     args = _parser().parse_args(argv)
     return _recheck(args) if args.command == "recheck" else _check(args)
+
+
+def _collect_from_here() -> None:
+    """The cyclic garbage collector back on once a command's modules are imported, with what
+    the imports made exempt from every later collection (gc.freeze). `run` turns it off for the
+    imports: collecting again and again while sympy builds its thousands of classes took a
+    quarter of the import time (issue 13). Run as a library (`main`), nothing changes."""
+    if not gc.isenabled():
+        gc.enable()
+        gc.freeze()
 
 
 def run() -> None:
@@ -340,6 +358,7 @@ def run() -> None:
     does when the pipe closes earlier."""
     from .interrupts import children
 
+    gc.disable()  # for the imports: `_collect_from_here`
     code = main()
     try:
         sys.stdout.flush()

@@ -77,7 +77,7 @@ def test_the_command_skips_teardown_but_delivers_every_byte(tmp_path):
 
 
 @pytest.mark.parametrize("argv", [
-    ["check", "--format", "text", str(SPECS)],
+    pytest.param(["check", "--format", "text", str(SPECS)], marks=pytest.mark.slow),
     pytest.param(["check", "--format", "json", str(SPECS)], marks=pytest.mark.slow),
     pytest.param(["recheck", *[str(ROOT / "certificates" / f"{n}.json") for n in ("v2v_platoon", "uav_slam", "box_max_norm")]],
                  marks=pytest.mark.slow),

@@ -21,6 +21,7 @@ context while the command imports sympy and reads the spec, on the other core.
 
 from __future__ import annotations
 
+import gc
 import multiprocessing as mp
 import time
 from multiprocessing.connection import Connection
@@ -108,6 +109,8 @@ def _serve(conn: Connection) -> None:
     import z3
 
     _CONTEXTS.prepare()
+    if not gc.isenabled():  # forked while the command imported with the collector off (cli.run)
+        gc.enable()
     while True:
         try:
             job = conn.recv()

@@ -13,6 +13,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
 import sympy
 from sympy import Rational as Q
 
@@ -79,3 +80,18 @@ def test_a_spec_begun_after_others_gets_the_answers_it_gets_alone():
     finally:
         alone.close()
         after.close()
+
+
+@pytest.mark.slow  # six commands in fresh interpreters
+def test_the_collector_off_for_the_imports_is_back_on_for_the_work():
+    # cli.run turns the cyclic collector off while the command imports (a quarter of sympy's
+    # import time); every subcommand turns it back on, and freezes what the imports made, before
+    # it works; as a library (main alone) the collector is left as it was
+    probe = ("import gc; from cips_verify import cli; {off}cli.main({argv!r}); "
+             "print(gc.isenabled(), gc.get_freeze_count() > 0)")
+    for argv in (["check", "specs/v2v_platoon.yaml"], ["prove", "--only", "lem-4.2"], ["recheck", "certificates/v2v_platoon.json"]):
+        for off, expected in (("gc.disable(); ", "True True"), ("", "True False")):
+            done = subprocess.run([sys.executable, "-c", probe.format(off=off, argv=argv)], cwd=ROOT, capture_output=True,
+                                  text=True, timeout=300)
+            assert done.returncode == 0, done.stderr
+            assert done.stdout.splitlines()[-1] == expected, (argv, off)
