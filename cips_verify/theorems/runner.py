@@ -24,6 +24,7 @@ import z3
 from .base import Theorem, TheoremResult, Verdict
 
 GROUPS = 2  # the processes `run_many` decides theorems in: the cores of the machine this runs on
+GRACE_S = 1.0  # how long past its limit a theorem's process may take before it is killed
 
 
 def value_text(v: z3.ExprRef) -> str:
@@ -157,35 +158,56 @@ def run_theorem(t: Theorem, timeout_s: float = 10.0) -> TheoremResult:
 
 
 def _group(conn: Connection, theorems: Sequence[Theorem], timeout_s: float) -> None:
-    conn.send([run_theorem(t, timeout_s) for t in theorems])
+    for t in theorems:
+        conn.send(run_theorem(t, timeout_s))
     conn.close()
 
 
-def _failed(t: Theorem, why: str) -> TheoremResult:
-    return TheoremResult(id=t.id, paper=t.paper, form=t.form, expected=t.expect, verdict="error",
+def _undecided(t: Theorem, verdict: Verdict, why: str) -> TheoremResult:
+    return TheoremResult(id=t.id, paper=t.paper, form=t.form, expected=t.expect, verdict=verdict,
                          seconds=0.0, counterexample=None, detail=why)
 
 
+def _start(theorems: Sequence[Theorem], timeout_s: float) -> tuple[Connection, mp.process.BaseProcess]:
+    fork = mp.get_context("fork")
+    parent, child = fork.Pipe(duplex=False)
+    process = fork.Process(target=_group, args=(child, theorems, timeout_s), daemon=True)
+    process.start()
+    child.close()
+    return parent, process
+
+
+def _collect(group: Sequence[Theorem], timeout_s: float, conn: Connection,
+             process: mp.process.BaseProcess) -> dict[str, TheoremResult]:
+    """Each theorem's result as the group's process sends it. One that outlasts its limit (z3
+    does not always keep its own on nonlinear queries) is killed and reported unknown, one whose
+    process dies an error, and the rest of the group goes on in a process forked anew."""
+    out: dict[str, TheoremResult] = {}
+    for k, t in enumerate(group):
+        try:
+            if conn.poll(timeout_s + GRACE_S):
+                out[t.id] = conn.recv()
+                continue
+            verdict, why = "unknown", f"no answer within the {timeout_s:g} s limit (its process was killed)"
+        except EOFError:  # the process died (crash, out of memory): no verdict, never a pass
+            verdict, why = "error", f"the process deciding it died (exit code {process.exitcode})"
+        process.kill()
+        process.join()
+        conn.close()
+        out[t.id] = _undecided(t, verdict, why)
+        conn, process = _start(group[k + 1:], timeout_s)
+    process.join()
+    conn.close()
+    return out
+
+
 def run_many(theorems: Sequence[Theorem], timeout_s: float = 10.0) -> list[TheoremResult]:
-    """Every theorem's result, in the given order, decided in `GROUPS` processes; a group whose
-    process dies reports each of its theorems as an error, never as proved."""
+    """Every theorem's result, in the given order, decided in `GROUPS` processes at once."""
     if len(theorems) < 2:
         return [run_theorem(t, timeout_s) for t in theorems]
-    fork = mp.get_context("fork")
     groups = [list(theorems[k::GROUPS]) for k in range(GROUPS)]
-    running = []
-    for group in groups:
-        parent, child = fork.Pipe(duplex=False)
-        process = fork.Process(target=_group, args=(child, group, timeout_s), daemon=True)
-        process.start()
-        child.close()
-        running.append((parent, process))
-    decided: list[list[TheoremResult]] = []
-    for group, (conn, process) in zip(groups, running):
-        try:
-            decided.append(conn.recv())
-        except EOFError:  # the process died (crash, out of memory): no verdict, never a pass
-            decided.append([_failed(t, f"the process deciding it died (exit {process.exitcode})") for t in group])
-        process.join()
-    by_id = {r.id: r for results in decided for r in results}
-    return [by_id[t.id] for t in theorems]
+    started = [_start(group, timeout_s) for group in groups]
+    decided: dict[str, TheoremResult] = {}
+    for group, (conn, process) in zip(groups, started):
+        decided.update(_collect(group, timeout_s, conn, process))
+    return [decided[t.id] for t in theorems]

@@ -5,6 +5,7 @@ error for each of its theorems, never a pass."""
 from __future__ import annotations
 
 import os
+import time
 
 from cips_verify.theorems import THEOREMS, runner
 from cips_verify.theorems.runner import GROUPS, run_many, run_theorem
@@ -24,8 +25,8 @@ def test_verdicts_and_counterexamples_are_those_of_each_theorem_decided_alone():
         assert r.ok, (t.id, r.detail)
 
 
-def test_a_group_whose_process_dies_reports_errors_not_proofs(monkeypatch):
-    victim = CHOSEN[1]  # in group 1: its process exits before it sends anything
+def test_a_theorem_whose_process_dies_is_an_error_and_the_rest_of_its_group_goes_on(monkeypatch):
+    victim = CHOSEN[1]  # in group 1: its process exits while deciding it
 
     def dying(t, timeout_s=10.0):
         if t.id == victim.id:
@@ -34,9 +35,23 @@ def test_a_group_whose_process_dies_reports_errors_not_proofs(monkeypatch):
 
     monkeypatch.setattr(runner, "run_theorem", dying)  # the forked groups inherit it
     got = {r.id: r for r in run_many(CHOSEN, 10.0)}
-    dead = [t.id for t in CHOSEN[1::GROUPS]]
-    for tid in dead:
-        assert got[tid].verdict == "error" and not got[tid].ok
-        assert "died" in got[tid].detail
-    assert all(got[t.id].ok for t in CHOSEN[0::GROUPS])
+    assert got[victim.id].verdict == "error" and not got[victim.id].ok
+    assert "died" in got[victim.id].detail and "exit code 3" in got[victim.id].detail
+    assert all(got[t.id].ok for t in CHOSEN if t.id != victim.id)
 
+
+def test_a_theorem_past_its_limit_is_killed_and_unknown_never_proved(monkeypatch):
+    # z3 does not always keep its own timeout: the process is killed once limit + grace pass
+    victim = CHOSEN[2]
+
+    def hanging(t, timeout_s=10.0):
+        if t.id == victim.id:
+            time.sleep(60)
+        return run_theorem(t, timeout_s)
+
+    monkeypatch.setattr(runner, "run_theorem", hanging)
+    start = time.monotonic()
+    got = {r.id: r for r in run_many(CHOSEN, 0.5)}
+    assert time.monotonic() - start < 30
+    assert got[victim.id].verdict == "unknown" and "killed" in got[victim.id].detail
+    assert all(got[t.id].verdict != "unknown" for t in CHOSEN if t.id != victim.id)
