@@ -15,22 +15,25 @@ were imported on the v2v check path (a 1-D spec needs none of them, README "Inst
 
     .venv/bin/python benchmarks/check_speed.py [--rounds 9] [--as-is]
 
-Measured on the shared 2-core machine, 15 rounds in one run (floor median 0.581 s, best 0.433 s;
-the host was noisy, single rounds ranged 0.75-2.3x): v2v 1.25x the floor (best of 15: 1.28x),
-uav_slam 1.54x (1.71x), prove 1.17x (1.35x); the stop before: 1.68x, 2.15x, 2.70x. What did it:
+Measured on the shared 2-core machine, 15 rounds in one run (floor median 0.611 s, best 0.505 s;
+the host was noisy, single rounds ranged 0.7-2.0x): v2v 1.08x the floor (best of 15: 1.09x),
+uav_slam 1.42x (1.62x), prove 1.33x (1.39x); the stop before: 1.68x, 2.15x, 2.70x. What did it:
 - the z3 worker is forked before sympy is imported (backends/z3_worker.py imports neither), so z3
   loads on the other core while the command imports sympy: a check never waits for z3's import;
 - one z3 context per spec instead of a fresh one for every witness query (10 ms and 20 MB each):
   v2v's 11 queries cost 0.044 s instead of 0.16 s of waiting;
+- the imports run with the cyclic garbage collector off, which is turned back on (freezing what
+  the imports made) before any subcommand works (cli.run): `import sympy` alone, best of 10,
+  0.470 s -> 0.342 s;
 - the command exits with os._exit once its streams are flushed and no child is left: tearing
   down an interpreter that imported sympy took 0.1-0.15 s (cli.run);
 - `prove` decides its 62 theorems in two fixed groups of forked processes, and finds a refuted
   theorem's constants through z3's C API (0.116 -> 0.051 s over the 31 refuted ones).
-What is left, best of 5 runs each (seconds): `import sympy` and its sympy.tensor (imported by the
-first Add) 0.39 with yaml; the package's own modules 0.07 (about half of it the generated code of
-67 frozen dataclasses); v2v's check itself 0.10 (0.044 of it z3); uav_slam's 0.30, mostly sympy
-building and comparing max(0.55 h, 0.95 sqrt(h)) the first time (the same work repeated takes
-half as long): its goal needs that expression work cut, not the solver's.
+What is left, best of 5 runs each (seconds, collector on): `import sympy` and its sympy.tensor
+(imported by the first Add) 0.39 with yaml; the package's own modules 0.07 (about half of it the
+generated code of 67 frozen dataclasses); v2v's check itself 0.10 (0.044 of it z3); uav_slam's
+0.30, mostly sympy building and comparing max(0.55 h, 0.95 sqrt(h)) the first time (the same work
+repeated takes half as long).
 """
 
 from __future__ import annotations
