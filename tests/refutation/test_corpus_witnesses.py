@@ -18,6 +18,7 @@ from pathlib import Path
 import pytest
 import sympy
 
+from cips_verify import gate
 from cips_verify.cli import main
 
 from .semantics import H, S, Semantics
@@ -26,9 +27,12 @@ ROOT = Path(__file__).resolve().parents[2]
 SPECS = sorted((ROOT / "tests" / "corpus").glob("*.yaml")) + sorted((ROOT / "specs").glob("*.yaml"))
 
 
-def _runnable(path: Path) -> bool:
-    text = path.read_text(encoding="utf-8")
-    return "# expect: invalid" not in text
+def _refutes(path: Path) -> bool:
+    """Whether the spec is expected to be refuted (its header, or specs/EXPECTED): the others
+    have no REFUTED to re-check, and test_corpus and the gate hold them to their verdicts."""
+    if path.parent.name == "corpus":
+        return "# expect: refuted" in path.read_text(encoding="utf-8")
+    return gate.load(str(ROOT / "specs" / "EXPECTED")).expected(path).check == "refuted"
 
 
 # specs whose check takes seconds here (measured 2-9 s): the SOS path and the obstacle's erosion
@@ -193,7 +197,7 @@ WITH_WITNESS = {"regeneration.axiom": axiom, "regeneration.latency": latency, "c
 UNIVERSAL = {"wellformed.region": wellformed_region, "erosion.interior": empty_interior}
 
 
-@pytest.mark.parametrize("path", [pytest.param(p, marks=_marks(p), id=p.stem) for p in SPECS if _runnable(p)])
+@pytest.mark.parametrize("path", [pytest.param(p, marks=_marks(p), id=p.stem) for p in SPECS if _refutes(p)])
 def test_every_refutation_has_an_exactly_checked_witness(path, tmp_path, capsys, exact):
     out = tmp_path / "report.json"
     main(["check", "--format", "json", "--output", str(out), "--timeout", "30", str(path)])

@@ -7,6 +7,8 @@ from __future__ import annotations
 import os
 import time
 
+import pytest
+
 from cips_verify.theorems import THEOREMS, runner
 from cips_verify.theorems.runner import GROUPS, run_many, run_theorem
 
@@ -40,6 +42,7 @@ def test_a_theorem_whose_process_dies_is_an_error_and_the_rest_of_its_group_goes
     assert all(got[t.id].ok for t in CHOSEN if t.id != victim.id)
 
 
+@pytest.mark.slow  # waits out the limit and the grace
 def test_a_theorem_past_its_limit_is_killed_and_unknown_never_proved(monkeypatch):
     # z3 does not always keep its own timeout: the process is killed once limit + grace pass
     victim = CHOSEN[2]
