@@ -195,7 +195,7 @@ def _run(args: argparse.Namespace, files: list[Path], certificates: dict[Path, P
     from .report import console
 
     importlib.import_module("sympy.tensor.tensor")  # what sympy's first Add imports: here, uncollected
-    _collect_from_here()
+    _imported(keep_off=args.jobs == 1)
 
     screen = console.Console(out, timings=not args.no_timings) if args.format == "text" else None
     progress = args.progress or sys.stderr.isatty()
@@ -218,6 +218,8 @@ def _run(args: argparse.Namespace, files: list[Path], certificates: dict[Path, P
         if progress:
             sys.stderr.write(f"cips-verify: [{n}/{len(files)}] {done.path}: {done.outcome.verdict} "
                              f"({time.monotonic() - start:.1f} s)\n")
+        if n < len(files) and not gc.isenabled():  # kept off while checking (`_imported`): between specs
+            gc.collect()
     if not screen:
         out.write(_render(args.format, outcomes, args.fail_on == "unknown", combined(codes), len(files) > 1))
     return combined(codes)
@@ -270,7 +272,7 @@ def _recheck(args: argparse.Namespace) -> int:
     from . import gate
     from .certificates import recheck
 
-    _collect_from_here()
+    _imported()
 
     for name in args.files:  # a FIFO would block the re-checker forever, before it says a word
         with contextlib.suppress(FileNotFoundError):  # the re-checker reports a missing file itself
@@ -330,20 +332,27 @@ def _dispatch(argv: list[str], debug: bool) -> int:
         # handed over before argparse sees them: REMAINDER refuses options such as --only
         module, function, _ = DELEGATED[command[0]]
         entry = getattr(importlib.import_module(module), function)
-        _collect_from_here()
+        _imported()
         return int(entry(command[1:]))
     args = _parser().parse_args(argv)
     return _recheck(args) if args.command == "recheck" else _check(args)
 
 
-def _collect_from_here() -> None:
-    """The cyclic garbage collector back on once a command's modules are imported, with what
-    the imports made exempt from every later collection (gc.freeze). `run` turns it off for the
-    imports: collecting again and again while sympy builds its thousands of classes took a
-    quarter of the import time (issue 13). Run as a library (`main`), nothing changes."""
-    if not gc.isenabled():
+def _imported(*, keep_off: bool = False) -> None:
+    """A command's modules are imported: what they made is exempt from every later collection
+    (gc.freeze) and the cyclic collector back on, or, with `keep_off`, left off while a
+    sequential check works, with a collection between specs instead.
+
+    `run` turns the collector off for the imports: collecting again and again while sympy
+    builds its thousands of classes took a quarter of the import time (issue 13). A check makes
+    few reference cycles (a 1024-facet polygon and the 4-D peanut peak at the same memory either
+    way) while the collector's passes over sympy's live expressions took 9% of uav_slam's check
+    and 22% of the polygon's. Run as a library (`main`), nothing changes."""
+    if gc.isenabled():
+        return
+    gc.freeze()
+    if not keep_off:
         gc.enable()
-        gc.freeze()
 
 
 def run() -> None:
@@ -358,7 +367,7 @@ def run() -> None:
     does when the pipe closes earlier."""
     from .interrupts import children
 
-    gc.disable()  # for the imports: `_collect_from_here`
+    gc.disable()  # for the imports: `_imported`
     code = main()
     try:
         sys.stdout.flush()

@@ -82,16 +82,25 @@ def test_a_spec_begun_after_others_gets_the_answers_it_gets_alone():
         after.close()
 
 
-@pytest.mark.slow  # six commands in fresh interpreters
-def test_the_collector_off_for_the_imports_is_back_on_for_the_work():
+@pytest.mark.slow  # commands in fresh interpreters
+def test_the_collector_off_for_the_imports_is_on_again_or_collects_between_specs():
     # cli.run turns the cyclic collector off while the command imports (a quarter of sympy's
-    # import time); every subcommand turns it back on, and freezes what the imports made, before
-    # it works; as a library (main alone) the collector is left as it was
-    probe = ("import gc; from cips_verify import cli; {off}cli.main({argv!r}); "
-             "print(gc.isenabled(), gc.get_freeze_count() > 0)")
-    for argv in (["check", "specs/v2v_platoon.yaml"], ["prove", "--only", "lem-4.2"], ["recheck", "certificates/v2v_platoon.json"]):
-        for off, expected in (("gc.disable(); ", "True True"), ("", "True False")):
-            done = subprocess.run([sys.executable, "-c", probe.format(off=off, argv=argv)], cwd=ROOT, capture_output=True,
-                                  text=True, timeout=300)
-            assert done.returncode == 0, done.stderr
-            assert done.stdout.splitlines()[-1] == expected, (argv, off)
+    # import time) and every subcommand freezes what the imports made; prove and recheck turn it
+    # back on, a sequential check keeps it off and collects between specs (none after the last);
+    # as a library (main alone) the collector is left as it was
+    probe = ("import gc; from cips_verify import cli; {off}before = gc.get_stats()[2]['collections']; cli.main({argv!r}); "
+             "print(gc.isenabled(), gc.get_freeze_count() > 0, gc.get_stats()[2]['collections'] - before)")
+    two = ["specs/v2v_platoon.yaml", "specs/box_max_norm.yaml"]
+    cases = [
+        (["prove", "--only", "lem-4.2"], "gc.disable(); ", "True True"),
+        (["recheck", "certificates/v2v_platoon.json"], "gc.disable(); ", "True True"),
+        (["check", *two], "gc.disable(); ", "False True 1"),
+        (["check", "--jobs", "2", *two], "gc.disable(); ", "True True"),
+        (["check", *two], "", "True False"),
+    ]
+    for argv, off, expected in cases:
+        done = subprocess.run([sys.executable, "-c", probe.format(off=off, argv=argv)], cwd=ROOT, capture_output=True,
+                              text=True, timeout=300)
+        assert done.returncode == 0, done.stderr
+        got = done.stdout.splitlines()[-1].split()
+        assert got[:len(expected.split())] == expected.split(), (argv, off, done.stdout)
