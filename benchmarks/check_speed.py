@@ -15,16 +15,17 @@ were imported on the v2v check path (a 1-D spec needs none of them, README "Inst
 
     .venv/bin/python benchmarks/check_speed.py [--rounds 9] [--as-is]
 
-Measured on the shared 2-core machine, 15 rounds in one run (floor median 0.611 s, best 0.505 s;
-the host was noisy, single rounds ranged 0.7-2.0x): v2v 1.08x the floor (best of 15: 1.09x),
-uav_slam 1.42x (1.62x), prove 1.33x (1.39x); the stop before: 1.68x, 2.15x, 2.70x. What did it:
+Measured on the shared 2-core machine, 15 rounds in one run (floor median 0.535 s, best 0.391 s;
+the host was noisy, single rounds ranged 0.77-1.92x): v2v 1.03x the floor (best of 15: 1.05x),
+uav_slam 1.41x (1.44x), prove 1.18x (1.51x); the stop before: 1.68x, 2.15x, 2.70x. What did it:
 - the z3 worker is forked before sympy is imported (backends/z3_worker.py imports neither), so z3
   loads on the other core while the command imports sympy: a check never waits for z3's import;
 - one z3 context per spec instead of a fresh one for every witness query (10 ms and 20 MB each):
   v2v's 11 queries cost 0.044 s instead of 0.16 s of waiting;
-- the imports run with the cyclic garbage collector off, which is turned back on (freezing what
-  the imports made) before any subcommand works (cli.run): `import sympy` alone, best of 10,
-  0.470 s -> 0.342 s;
+- the imports run with the cyclic garbage collector off (cli.run; what they made is then frozen):
+  `import sympy` alone, best of 10, 0.470 s -> 0.342 s; a sequential check keeps it off while it
+  works and collects between specs (uav_slam's check 9% faster, a 1024-facet polygon's 22%, at
+  the same peak memory); other subcommands turn it back on;
 - the command exits with os._exit once its streams are flushed and no child is left: tearing
   down an interpreter that imported sympy took 0.1-0.15 s (cli.run);
 - `prove` decides its 62 theorems in two fixed groups of forked processes, and finds a refuted
