@@ -9,8 +9,11 @@ per-constraint column from m = 16 upward; the machine is shared, so read ratios 
 
 Measured on the shared 2-core machine, one run (seconds, ms per constraint; exit 0 throughout):
 
-    polygon      16: 0.68 (43)   64: 1.03 (16)   256: 1.96 (7.6)  1024: 6.37 (6.2)   4096: 22.5 (5.5)   10^4: 54.8 (5.5)
-    1-D bounds   16: 0.67 (42)   64: 0.73 (12)   256: 0.79 (3.1)  1024: 1.01 (1.0)   4096: 1.69 (0.4)   10^4: 2.09 (0.2)
+    polygon      16: 0.73 (45)   64: 0.72 (11)   256: 1.77 (6.9)  1024: 5.10 (5.0)   4096: 20.8 (5.1)   10^4: 49.6 (5.0)
+    1-D bounds   16: 0.65 (41)   64: 0.48 (7.4)  256: 0.53 (2.1)  1024: 0.80 (0.8)   4096: 1.16 (0.3)   10^4: 1.93 (0.2)
+
+(The stop before: polygon 1024 in 6.37 s, 10^4 in 54.8 s; the collector now stays off while a
+check works, cli._imported.)
 
 Every facet of the polygon binds, so its column is the pipeline's own cost per constraint: flat
 at 5.5-7.6 ms from 256 facets up. Of the 1-D bounds all but two are implied by a parallel
