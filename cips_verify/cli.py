@@ -11,10 +11,10 @@ Exit codes (README, "Exit codes"): 0 every obligation proved; 1 something refute
 timeout or an obligation's solver error (never a pass); 3 invalid spec, input file or usage;
 4 internal error (an unexpected exception inside cips-verify: one line naming the spec and the
 failure, the traceback only with `--debug`); 130 interrupted (Ctrl-C), 143 terminated
-(SIGTERM), 141 the report's reader closed the pipe (`... | head`), with every worker process ended. Several specs: the worst code, 4 over 3 over 1 over
-2 over 0; a spec that fails never stops the others, and every report lists it. `recheck`: 0
-re-verified, 1 refuted, tampered or stale, 2 a solver could not decide or the solvers
-disagreed, 3 not a certificate. Bad input prints one line, never a traceback; no output file
+(SIGTERM), 141 the report's reader closed the pipe (`... | head`), with every worker process
+ended. Several specs: the worst code, 4 over 3 over 1 over 2 over 0; a spec that fails never
+stops the others, and every report lists it. `recheck`: 0 re-verified, 1 refuted, tampered or
+stale, 2 a solver could not decide or the solvers disagreed, 3 not a certificate. Bad input prints one line, never a traceback; no output file
 is ever one of the inputs, and reports and certificates are written whole or not at all.
 """
 
@@ -36,7 +36,7 @@ from typing import TYPE_CHECKING, TextIO
 from . import __version__, files as io
 from .errors import WORST_FIRST, CipsError, ExitCode, InternalError, UsageError
 from .arguments import Parser, seconds
-from .interrupts import PipedOutput, Stopped, end_children, fenced, reader_gone
+from .interrupts import PipedOutput, Stopped, children, end_children, fenced, reader_gone
 
 if TYPE_CHECKING:  # the pipeline is imported only by the subcommand that runs it
     from . import runner
@@ -365,8 +365,6 @@ def run() -> None:
     the normal exit runs instead (its handlers end children). A report whose reader closed the
     pipe before it was all written (`... | head`) exits 141, SIGPIPE's code, as `PipedOutput`
     does when the pipe closes earlier."""
-    from .interrupts import children
-
     gc.disable()  # for the imports: `_imported`
     code = main()
     try:
