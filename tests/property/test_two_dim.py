@@ -219,3 +219,53 @@ def test_a_euclidean_disk_under_polyhedral_norms(rho, L, offset, norm, run_check
     assert exact.eq(report.quantities.tau_star.crossing.exact, tau)
     v = {res.id: res.verdict for res in report.results}
     assert all(v[k] is Verdict.PROVED for k in ALWAYS), v
+
+
+@st.composite
+def rotated_faces(draw):
+    """One face a.x <= b with an integer normal, the reset at the origin well inside, under the
+    euclidean, max, sum or a diagonal weighted norm diag(w1, w2); the dual norms are
+    sqrt(a1^2 + a2^2), |a1| + |a2|, max(|a1|, |a2|) and sqrt(a1^2/w1 + a2^2/w2)."""
+    a = (draw(st.integers(-4, 4)), draw(st.integers(-4, 4)))
+    assume(a != (0, 0))
+    norm = draw(st.sampled_from(["euclidean", "max", "sum", "weighted"]))
+    weights = (draw(st.integers(1, 4)), draw(st.integers(1, 4)))
+    dual = {
+        "euclidean": sympy.sqrt(a[0] ** 2 + a[1] ** 2),
+        "max": Q(abs(a[0]) + abs(a[1])),
+        "sum": Q(max(abs(a[0]), abs(a[1]))),
+        "weighted": sympy.sqrt(Q(a[0] ** 2, weights[0]) + Q(a[1] ** 2, weights[1])),
+    }[norm]
+    L = draw(positive(Fraction(1, 4), 4, 4))
+    dt = draw(positive(Fraction(1, 20), Fraction(1, 2), 20))
+    lreg = draw(fr(0, Fraction(1, 2), 20))
+    # tau* = b / (L |a|_*) at least two blind times, so the reset is strictly inside the robust region
+    b = draw(st.integers(1, 50)) + int(sympy.ceiling(2 * L * (dt + lreg) * dual))
+    spelled = {"weighted": {"weighted": [[weights[0], 0], [0, weights[1]]]}}.get(norm, norm)
+    return dict(a=a, b=b, norm=spelled, dual=dual, L=L, dt=dt, lreg=lreg)
+
+
+@settings(max_examples=10, deadline=None)
+@given(face=rotated_faces(), below=st.booleans())
+def test_a_rotated_face_under_each_norm_and_a_trigger_claim_either_side_of_the_sound_one(face, below, run_check,
+                                                                                        spec_text, exact):
+    a, b, L, dt, lreg = face["a"], face["b"], face["L"], face["dt"], face["lreg"]
+    tau_star = b / (L * face["dual"])
+    trigger = tau_star - lreg  # on completion: the regeneration lands at t + L_reg
+    nudge = Q(1, 10**6)
+    claim = exact_floor(trigger * 10**6, exact) * nudge if below else (exact_floor(trigger * 10**6, exact) + 1) * nudge
+    face_text = f"{a[0]}*x + {a[1]}*y <= {b}"
+    spec = spec_for(spec_text, norm=face["norm"], admissible=[face_text], L=text(L), dt=text(dt), lreg=text(lreg),
+                    reset=(0, 0))
+    report = run_check(spec.replace("\nwindow:", f"\nclaims:\n  trigger_time: {text(claim)}\nwindow:"), 20)
+    verdicts = {r.id: r.verdict for r in report.results}
+    assert all(verdicts[k] is Verdict.PROVED for k in ALWAYS), {k: verdicts[k] for k in ALWAYS}
+    q = report.quantities
+    assert exact.eq(q.tau_star.crossing.exact, tau_star)
+    assert exact.eq(q.trigger_time, trigger)
+    robust = L * (dt + lreg) * face["dual"]  # the face moves in by r |a|_*
+    (e,) = q.robust_region
+    assert exact.eq(e.subs({x: 0, y: 0}), b - robust)
+    leave = (b - robust) / (L * face["dual"])  # the worst case leaves the robust region then
+    assert q.tau_dt == dt * (exact_floor(leave / dt, exact) + 1)
+    assert verdicts["claims.trigger_time"] is (Verdict.PROVED if exact.le(claim, trigger) else Verdict.REFUTED)
