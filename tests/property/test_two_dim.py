@@ -245,7 +245,7 @@ def rotated_faces(draw):
     return dict(a=a, b=b, norm=spelled, dual=dual, L=L, dt=dt, lreg=lreg)
 
 
-@settings(max_examples=10, deadline=None)
+@settings(max_examples=25, deadline=None)
 @given(face=rotated_faces(), below=st.booleans())
 def test_a_rotated_face_under_each_norm_and_a_trigger_claim_either_side_of_the_sound_one(face, below, run_check,
                                                                                         spec_text, exact):
