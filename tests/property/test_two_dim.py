@@ -246,24 +246,30 @@ def rotated_faces(draw):
 
 
 @settings(max_examples=25, deadline=None)
-@given(face=rotated_faces(), below=st.booleans())
-def test_a_rotated_face_under_each_norm_and_a_trigger_claim_either_side_of_the_sound_one(face, below, run_check,
-                                                                                        spec_text, exact):
+@given(face=rotated_faces(), below=st.booleans(), next_sample=st.booleans())
+def test_a_rotated_face_under_each_norm_and_a_trigger_claim_either_side_of_the_sound_one(face, below, next_sample,
+                                                                                        run_check, spec_text, exact):
+    # on completion the regeneration lands at t + L_reg, so the latest request is tau* - L_reg;
+    # on the next sample it lands at the first sample from t + L_reg: the robust region is eroded
+    # for dt + ceil(L_reg/dt) dt and the latest request is floor(tau*/dt) dt - L_reg
     a, b, L, dt, lreg = face["a"], face["b"], face["L"], face["dt"], face["lreg"]
     tau_star = b / (L * face["dual"])
-    trigger = tau_star - lreg  # on completion: the regeneration lands at t + L_reg
+    blind = dt + (dt * sympy.ceiling(lreg / dt) if next_sample else lreg)
+    trigger = dt * exact_floor(tau_star / dt, exact) - lreg if next_sample else tau_star - lreg
+    assume(exact.le(blind * L * face["dual"] * 2, b))
     nudge = Q(1, 10**6)
     claim = exact_floor(trigger * 10**6, exact) * nudge if below else (exact_floor(trigger * 10**6, exact) + 1) * nudge
-    face_text = f"{a[0]}*x + {a[1]}*y <= {b}"
-    spec = spec_for(spec_text, norm=face["norm"], admissible=[face_text], L=text(L), dt=text(dt), lreg=text(lreg),
-                    reset=(0, 0))
-    report = run_check(spec.replace("\nwindow:", f"\nclaims:\n  trigger_time: {text(claim)}\nwindow:"), 20)
+    spec = spec_text(coordinates=["x", "y"], norm=face["norm"], admissible=[f"{a[0]}*x + {a[1]}*y <= {b}"],
+                     lipschitz=text(L), sample_period=text(dt), latency=text(lreg), reset={"x": 0, "y": 0}, window=50,
+                     takes_effect="next_sample" if next_sample else "on_completion",
+                     claims={"trigger_time": text(claim)})
+    report = run_check(spec, 20)
     verdicts = {r.id: r.verdict for r in report.results}
     assert all(verdicts[k] is Verdict.PROVED for k in ALWAYS), {k: verdicts[k] for k in ALWAYS}
     q = report.quantities
     assert exact.eq(q.tau_star.crossing.exact, tau_star)
     assert exact.eq(q.trigger_time, trigger)
-    robust = L * (dt + lreg) * face["dual"]  # the face moves in by r |a|_*
+    robust = L * blind * face["dual"]  # the face moves in by r |a|_*
     (e,) = q.robust_region
     assert exact.eq(e.subs({x: 0, y: 0}), b - robust)
     leave = (b - robust) / (L * face["dual"])  # the worst case leaves the robust region then
