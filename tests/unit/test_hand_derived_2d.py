@@ -15,6 +15,11 @@ Diamond, sum norm, next_sample: |x| + |y| <= 2 as four faces, L = 2, dt = L_reg 
   worst case is still on its (closed) boundary, so tau_dt = 1/2; a request at sample t takes
   effect at t + 1/4, so the latest is 1/2. A request at 0.51 (off the grid) completes at 0.76
   and takes effect at the next sample, 1 s: too late.
+A domain that cuts the ball: space y <= 0, A = {x + 2y <= 10}, euclidean, L = 1, dt = 0.5,
+  L_reg = 0.2, reset (0, -1). In R^2 the face is 12/sqrt(5) ~ 5.37 away, at (2.4, 3.8), outside
+  the space; within it the nearest point of {y <= 0, x + 2y >= 10} is the corner (10, 0):
+  tau* = sqrt(101); the worst case leaves the robust region at sqrt(101) - 0.7 ~ 9.35, so
+  tau_dt = 9.5; trigger sqrt(101) - 0.2.
 """
 
 from __future__ import annotations
@@ -58,10 +63,20 @@ timing: {sample_period: 0.25, latency: 0.25, takes_effect: next_sample}
 regeneration: {reset: {x: 0, y: -0.5}}
 window: 100
 """
+CUT = """cips: 1
+name: domain-cuts-the-ball
+space: {coordinates: [x, y], domain: [y <= 0]}
+admissible: [x + 2*y <= 10]
+drift: {lipschitz: 1}
+timing: {sample_period: 0.5, latency: 0.2}
+regeneration: {reset: {x: 0, y: -1}}
+window: 100
+"""
 CASES = {  # spec, robust region (constraints >= 0), tau*, tau_dt, trigger time
     "rotated": (ROTATED, [Q(79, 10) - sympy.Symbol("x") - 2 * sympy.Symbol("y")], Q(10, 3), Q(3), Q(47, 15)),
     "weighted": (WEIGHTED, [5 - 7 * SQRT6 / 30 - sympy.Symbol("x")], 5 * SQRT6 / 2, Q(11, 2), 5 * SQRT6 / 2 - Q(1, 5)),
     "diamond": (DIAMOND, None, Q(3, 4), Q(1, 2), Q(1, 2)),
+    "domain": (CUT, None, sympy.sqrt(101), Q(19, 2), sympy.sqrt(101) - Q(1, 5)),
 }
 
 
