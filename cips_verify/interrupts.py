@@ -77,16 +77,23 @@ class PipedOutput:
         try:
             return self._stream.write(text)
         except BrokenPipeError:
-            raise Stopped(signal.SIGPIPE) from None
+            raise _closed() from None
 
     def flush(self) -> None:
         try:
             self._stream.flush()
         except BrokenPipeError:
-            raise Stopped(signal.SIGPIPE) from None
+            raise _closed() from None
 
     def isatty(self) -> bool:
         return self._stream.isatty()
+
+
+def _closed() -> Stopped:
+    """What a closed output pipe raises, after ending every child as a signal does (`_stop`):
+    a `--jobs` pool would otherwise finish every spec before the run could stop."""
+    end_children()
+    return Stopped(signal.SIGPIPE)
 
 
 def _after_fork_in_child() -> None:

@@ -79,9 +79,10 @@ def test_the_command_skips_teardown_but_delivers_every_byte(tmp_path):
 @pytest.mark.parametrize("argv", [
     pytest.param(["check", "--format", "text", str(SPECS)], marks=pytest.mark.slow),
     pytest.param(["check", "--format", "json", str(SPECS)], marks=pytest.mark.slow),
+    pytest.param(["check", "--jobs", "2", str(SPECS)], marks=pytest.mark.slow),
     pytest.param(["recheck", *[str(ROOT / "certificates" / f"{n}.json") for n in ("v2v_platoon", "uav_slam", "box_max_norm")]],
                  marks=pytest.mark.slow),
-], ids=["check-text", "check-json", "recheck"])
+], ids=["check-text", "check-json", "check-jobs", "recheck"])
 def test_a_reader_that_closes_the_pipe_stops_the_run_with_141_not_an_internal_error(argv):
     # `cips-verify check specs/ | head`: as SIGPIPE stops a C program; no "internal error", no
     # traceback, no exit code that reads as a verdict (buffered streams, as a shell's are)
