@@ -188,13 +188,14 @@ def _collect(group: Sequence[Theorem], timeout_s: float, conn: Connection,
             if conn.poll(timeout_s + GRACE_S):
                 out[t.id] = conn.recv()
                 continue
-            verdict, why = "unknown", f"no answer within the {timeout_s:g} s limit (its process was killed)"
+            died = False
         except EOFError:  # the process died (crash, out of memory): no verdict, never a pass
-            verdict, why = "error", f"the process deciding it died (exit code {process.exitcode})"
+            died = True
         process.kill()
-        process.join()
+        process.join()  # so that a dead process's exit code is known
         conn.close()
-        out[t.id] = _undecided(t, verdict, why)
+        out[t.id] = (_undecided(t, "error", f"the process deciding it died (exit code {process.exitcode})") if died else
+                     _undecided(t, "unknown", f"no answer within the {timeout_s:g} s limit (its process was killed)"))
         conn, process = _start(group[k + 1:], timeout_s)
     process.join()
     conn.close()
