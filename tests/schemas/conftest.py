@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import json
 from pathlib import Path
 
@@ -11,7 +12,9 @@ import pytest
 SCHEMAS = Path(__file__).resolve().parents[2] / "schemas"
 
 
+@functools.cache
 def validator(name: str) -> jsonschema.Draft202012Validator:
+    """Checked against the metaschema once a session (35 ms each time: most of this folder's time)."""
     schema = json.loads((SCHEMAS / f"{name}.schema.json").read_text())
     jsonschema.Draft202012Validator.check_schema(schema)
     return jsonschema.Draft202012Validator(schema)

@@ -414,7 +414,10 @@ def test_prove_main_usage_errors(capsys: pytest.CaptureFixture[str]) -> None:
 
 
 def _logic(tid: str) -> str:
-    text = smt2_text(BY_ID[tid])
+    """Read from the committed file (test_smt2_files_are_up_to_date holds it to smt2_text):
+    building the 62 texts at collection cost each test process 1.2 s."""
+    path = PROOFS / f"{tid}.smt2"
+    text = path.read_text(encoding="utf-8") if path.exists() else smt2_text(BY_ID[tid])
     return text.split("(set-logic ", 1)[1].split(")", 1)[0]
 
 
