@@ -13,6 +13,7 @@
 from __future__ import annotations
 
 import copy
+import gc
 import json
 import os
 import sys
@@ -48,6 +49,15 @@ settings.load_profile("ci" if os.environ.get("CI") else "dev")
 
 ROOT = Path(__file__).resolve().parent.parent
 SPECS = ROOT / "specs"
+
+
+
+@pytest.hookimpl(trylast=True)
+def pytest_unconfigure(config: pytest.Config) -> None:
+    """Freeze the heap as the session ends: the collections the interpreter runs as it exits
+    would walk every object the session made (sympy's caches, the specs, the reports), about a
+    second of each test process's exit and of the suite's wall time."""
+    gc.freeze()
 
 
 # -- exact arithmetic on real algebraic numbers ---------------------------------------------------

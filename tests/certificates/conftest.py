@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import contextlib
+import io
 import json
 import os
 import subprocess
@@ -11,6 +13,7 @@ from pathlib import Path
 import pytest
 
 from cips_verify.certificates import format as fmt
+from cips_verify.cli import main
 from cips_verify.certificates.solvers import Pair
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -25,6 +28,17 @@ def cli(*args: str, cwd: Path = ROOT, seed: str = "0") -> subprocess.CompletedPr
     env = {**os.environ, "PYTHONHASHSEED": seed}
     return subprocess.run([sys.executable, "-m", "cips_verify.cli", *args], cwd=cwd, env=env,
                           capture_output=True, text=True, timeout=600)
+
+
+def check_here(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess:
+    """`cips-verify ARGS` in this process (`cli.main`, its streams captured), for a test that needs
+    the files, the exit code and the text a run gives: 0.1-0.2 s instead of the half second of a
+    fresh interpreter. `cli` stays for what only a fresh process shows (hash seeds, imports)."""
+    out, err = io.StringIO(), io.StringIO()
+    with pytest.MonkeyPatch.context() as patch, contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        patch.chdir(cwd)
+        code = main(list(args))
+    return subprocess.CompletedProcess(["cips-verify", *args], code, out.getvalue(), err.getvalue())
 
 
 def resign(certificate: dict) -> dict:

@@ -17,7 +17,7 @@ import pytest
 from cips_verify.certificates import format as fmt
 from cips_verify.certificates import recheck
 
-from .conftest import SPECS, cli, obligation, resign
+from .conftest import SPECS, check_here, obligation, resign
 
 VERDICTS = ("proved", "refuted", "unknown", "error")
 
@@ -36,7 +36,7 @@ def test_a_true_certificate_that_records_unknown_over_expected_answers_is_not_fa
     got its expected answer (they were failed as inconsistent). Nothing is re-verified from an
     unknown, and nothing in the certificate is refused."""
     spec = SPECS.parent / "tests" / "corpus" / "disk_in_strip.yaml"
-    written = cli("check", str(spec), "--certificate", str(tmp_path / "strip.json"), "--timeout", "30")
+    written = check_here("check", str(spec), "--certificate", str(tmp_path / "strip.json"), "--timeout", "30")
     assert written.returncode == 2, written.stdout + written.stderr  # unknown
     certificate = json.loads((tmp_path / "strip.json").read_text())
     sampled = obligation(certificate, "horizon.sampled")
@@ -53,7 +53,7 @@ def waist(tmp_path_factory):
     assert "reset: {x: 1, y: 0}" in text and "lipschitz: 0.4" in text
     spec = tmp / "waist.yaml"
     spec.write_text(text.replace("reset: {x: 1, y: 0}", "reset: {x: 0, y: 0}").replace("lipschitz: 0.4", "lipschitz: 2"))
-    written = cli("check", str(spec), "--certificate", str(tmp / "waist.json"), "--timeout", "60")
+    written = check_here("check", str(spec), "--certificate", str(tmp / "waist.json"), "--timeout", "60")
     assert written.returncode == 1, written.stdout + written.stderr  # refuted
     return spec, json.loads((tmp / "waist.json").read_text())
 

@@ -19,7 +19,7 @@ from hypothesis import strategies as st
 
 from cips_verify.kernel import dynamics, judge, reader
 
-from .conftest import ROOT, SPECS, cli
+from .conftest import ROOT, SPECS, check_here
 
 DYNAMICS_SPECS = ("pendulum_energy", "v2v_kinematics", "uav_crosstrack")
 WITNESS = {"pendulum_energy": {"cs": "1", "sn": "0", "u": "1", "w": "-2"}}
@@ -104,7 +104,7 @@ def test_a_stated_drift_beside_the_dynamics_is_a_claim(stated, verdict):
 @pytest.mark.parametrize("name", DYNAMICS_SPECS)
 def test_fresh_dynamics_certificates_re_derive_in_full(tmp_path, name):
     path = tmp_path / f"{name}.json"
-    done = cli("check", str((SPECS / f"{name}.yaml").relative_to(ROOT)), "--certificate", str(path))
+    done = check_here("check", str((SPECS / f"{name}.yaml").relative_to(ROOT)), "--certificate", str(path))
     assert done.returncode == 0, done.stdout + done.stderr
     certificate = json.loads(path.read_text())
     verdict = judge.judge(certificate, (SPECS / f"{name}.yaml").read_text())

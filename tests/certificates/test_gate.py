@@ -8,7 +8,7 @@ import sys
 
 import pytest
 
-from .conftest import ROOT, cli
+from .conftest import ROOT, check_here, cli
 
 SADDLE = """cips: 1
 name: saddle
@@ -31,22 +31,22 @@ def saddle(tmp_path):
 
 @pytest.mark.slow
 def test_fail_on_unknown_is_the_strict_default(saddle):
-    assert cli("check", str(saddle)).returncode == 2
-    assert cli("check", str(saddle), "--fail-on", "unknown").returncode == 2
+    assert check_here("check", str(saddle)).returncode == 2
+    assert check_here("check", str(saddle), "--fail-on", "unknown").returncode == 2
 
 
 @pytest.mark.slow
 def test_fail_on_refuted_lets_unknown_pass_but_not_refutations(saddle):
-    assert cli("check", str(saddle), "--fail-on", "refuted").returncode == 0
-    both = cli("check", str(saddle), "specs/v2v_platoon_published.yaml", "--fail-on", "refuted")
+    assert check_here("check", str(saddle), "--fail-on", "refuted").returncode == 0
+    both = check_here("check", str(saddle), "specs/v2v_platoon_published.yaml", "--fail-on", "refuted")
     assert both.returncode == 1
 
 
 @pytest.mark.slow
 def test_fail_on_refuted_turns_unknown_junit_errors_into_skips(saddle, tmp_path):
     strict, lenient = tmp_path / "strict.xml", tmp_path / "lenient.xml"
-    cli("check", str(saddle), "--format", "junit", "-o", str(strict))
-    cli("check", str(saddle), "--format", "junit", "--fail-on", "refuted", "-o", str(lenient))
+    check_here("check", str(saddle), "--format", "junit", "-o", str(strict))
+    check_here("check", str(saddle), "--format", "junit", "--fail-on", "refuted", "-o", str(lenient))
     assert "<error" in strict.read_text() and "<skipped" not in strict.read_text()
     assert "<skipped" in lenient.read_text() and "<error" not in lenient.read_text()
 
@@ -54,7 +54,7 @@ def test_fail_on_refuted_turns_unknown_junit_errors_into_skips(saddle, tmp_path)
 def test_invalid_specs_fail_whatever_fail_on_says(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text(SADDLE.replace("x*y <= 1", "x*y < 1"))
-    done = cli("check", str(bad), "--fail-on", "refuted")
+    done = check_here("check", str(bad), "--fail-on", "refuted")
     assert done.returncode == 3 and len(done.stderr.strip().splitlines()) == 1
 
 
@@ -66,22 +66,22 @@ def test_expect_passes_listed_refutations_and_fails_surprises(tmp_path):
         (specs / name).write_text((ROOT / "specs" / name).read_text())
     manifest = specs / "EXPECTED"
     manifest.write_text("v2v_platoon_published.yaml refuted  # ERRATA E1\n")
-    assert cli("check", str(specs), "--expect", str(manifest)).returncode == 0
+    assert check_here("check", str(specs), "--expect", str(manifest)).returncode == 0
     manifest.write_text("v2v_platoon_published.yaml refuted\nv2v_platoon.yaml refuted\n")
-    surprise = cli("check", str(specs), "--expect", str(manifest))
+    surprise = check_here("check", str(specs), "--expect", str(manifest))
     assert surprise.returncode == 1
     assert "v2v_platoon.yaml: expected refuted" in surprise.stderr and "EXPECTED:2" in surprise.stderr
     manifest.write_text("")
-    assert cli("check", str(specs), "--expect", str(manifest)).returncode == 1  # unlisted must be proved
+    assert check_here("check", str(specs), "--expect", str(manifest)).returncode == 1  # unlisted must be proved
 
 
 def test_a_bad_manifest_line_is_one_clear_error(tmp_path):
     manifest = tmp_path / "EXPECTED"
     manifest.write_text("v2v_platoon.yaml maybe\n")
-    done = cli("check", "specs/v2v_platoon.yaml", "--expect", str(manifest))
+    done = check_here("check", "specs/v2v_platoon.yaml", "--expect", str(manifest))
     assert done.returncode == 3 and "EXPECTED:1" in done.stderr and "Traceback" not in done.stderr
     manifest.write_text("gone.yaml proved\n")
-    assert "does not exist" in cli("check", "specs/v2v_platoon.yaml", "--expect", str(manifest)).stderr
+    assert "does not exist" in check_here("check", "specs/v2v_platoon.yaml", "--expect", str(manifest)).stderr
 
 
 def test_recheck_expect_holds_undecided_certificates_to_their_line(tmp_path):
@@ -117,8 +117,8 @@ def test_text_output_of_jobs_2_is_in_input_order():
 
 @pytest.mark.slow
 def test_progress_goes_to_stderr_only_when_asked():
-    quiet = cli("check", "specs/v2v_platoon.yaml", "--format", "json")
-    loud = cli("check", "specs/v2v_platoon.yaml", "--format", "json", "--progress")
+    quiet = check_here("check", "specs/v2v_platoon.yaml", "--format", "json")
+    loud = check_here("check", "specs/v2v_platoon.yaml", "--format", "json", "--progress")
     assert "[1/1]" not in quiet.stderr and "[1/1] specs/v2v_platoon.yaml: proved" in loud.stderr
     assert "checking v2v-platoon" in loud.stderr and "erosion.soundness: proved" in loud.stderr  # per obligation
     assert "erosion.soundness" not in quiet.stderr
@@ -126,14 +126,14 @@ def test_progress_goes_to_stderr_only_when_asked():
 
 
 def test_certificate_options_refuse_ambiguity(tmp_path):
-    many = cli("check", "specs/v2v_platoon.yaml", "specs/box_max_norm.yaml", "--certificate", str(tmp_path / "x.json"))
+    many = check_here("check", "specs/v2v_platoon.yaml", "specs/box_max_norm.yaml", "--certificate", str(tmp_path / "x.json"))
     assert many.returncode == 3 and "--certificates DIR" in many.stderr
     (tmp_path / "a").mkdir(), (tmp_path / "b").mkdir()
     for d in ("a", "b"):
         (tmp_path / d / "same.yaml").write_text((ROOT / "specs" / "v2v_platoon.yaml").read_text())
-    clash = cli("check", str(tmp_path / "a" / "same.yaml"), str(tmp_path / "b" / "same.yaml"), "--certificates", str(tmp_path))
+    clash = check_here("check", str(tmp_path / "a" / "same.yaml"), str(tmp_path / "b" / "same.yaml"), "--certificates", str(tmp_path))
     assert clash.returncode == 3 and "rename one" in clash.stderr
-    assert cli("check", "specs/v2v_platoon.yaml", "--jobs", "0").returncode == 3
+    assert check_here("check", "specs/v2v_platoon.yaml", "--jobs", "0").returncode == 3
 
 
 def test_check_with_a_certificate_does_not_import_cvxpy_or_casadi(tmp_path):

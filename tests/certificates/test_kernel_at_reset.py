@@ -15,7 +15,7 @@ import pytest
 
 from cips_verify.kernel.judge import judge
 
-from .conftest import ROOT, cli, obligation, resign
+from .conftest import ROOT, check_here, obligation, resign
 
 EMPTY = ROOT / "tests" / "corpus" / "empty_interior_erosion.yaml"
 
@@ -23,7 +23,7 @@ EMPTY = ROOT / "tests" / "corpus" / "empty_interior_erosion.yaml"
 @pytest.fixture(scope="module")
 def written(tmp_path_factory):
     out = tmp_path_factory.mktemp("at_reset")
-    run = cli("check", str(EMPTY), "--certificate", str(out / "e.json"))
+    run = check_here("check", str(EMPTY), "--certificate", str(out / "e.json"))
     assert run.returncode == 1, run.stdout + run.stderr  # refuted
     return json.loads((out / "e.json").read_text())
 

@@ -13,7 +13,7 @@ from cips_verify.certificates import recheck
 from cips_verify.kernel.reader import read
 from cips_verify.kernel.statements import derive
 
-from .conftest import cli
+from .conftest import check_here
 
 SPEC = """cips: 1
 name: interval
@@ -65,7 +65,7 @@ def test_a_one_sided_claim_is_refuted_by_a_sample_outside_a_and_its_certificate_
     certificate; the text said "with drift at the full bound" for a drift of 0."""
     spec = tmp_path / "one_sided.yaml"
     spec.write_text(SPEC.format(admissible="x <= 10, x >= -10", claim="x <= 9.8").replace("lipschitz: 2", "lipschitz: 1"))
-    run = cli("check", str(spec), "--certificate", str(tmp_path / "c.json"))
+    run = check_here("check", str(spec), "--certificate", str(tmp_path / "c.json"))
     assert run.returncode == 1, run.stdout + run.stderr
     assert "is inside 'x <= 9.8' but outside A ('x >= -10' fails)" in run.stdout
     assert "full bound" not in run.stdout.split("claims.robust_region")[1].split("\n  ")[1]

@@ -20,7 +20,7 @@ from hypothesis import strategies as st
 from cips_verify.kernel import line
 from cips_verify.kernel.judge import judge
 
-from .conftest import ROOT, cli, obligation, resign
+from .conftest import ROOT, check_here, obligation, resign
 
 X = sympy.Symbol("x", real=True)
 QUARTIC = ROOT / "tests" / "corpus" / "nonconvex_quartic.yaml"
@@ -76,7 +76,7 @@ def test_hand_derived_distances(coefficients, x0, wanted):
 @pytest.fixture(scope="module")
 def quartic(tmp_path_factory):
     out = tmp_path_factory.mktemp("quartic")
-    run = cli("check", str(QUARTIC), "--certificate", str(out / "q.json"), "--timeout", "60")
+    run = check_here("check", str(QUARTIC), "--certificate", str(out / "q.json"), "--timeout", "60")
     assert run.returncode == 0, run.stdout + run.stderr
     return json.loads((out / "q.json").read_text())
 

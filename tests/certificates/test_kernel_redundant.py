@@ -26,7 +26,7 @@ from cips_verify.kernel.reader import evaluate, read
 from cips_verify.model import build
 from cips_verify.spec import load_spec_text
 
-from .conftest import cli, resign
+from .conftest import check_here, resign
 
 SPEC = """cips: 1
 name: faces
@@ -111,7 +111,7 @@ def written(tmp_path_factory):
             path = out / f"{key}_{norm}.yaml"
             path.write_text(spec_text(faces, norm).replace("name: faces", f"name: {key}_{norm}"))
             paths[key, norm] = path
-    run = cli("check", *map(str, paths.values()), "--certificates", str(out / "c"), "--format", "json",
+    run = check_here("check", *map(str, paths.values()), "--certificates", str(out / "c"), "--format", "json",
               "--output", str(out / "r.json"))
     assert run.returncode == 0, run.stdout + run.stderr
     reports = {r["spec"]["name"]: r for r in json.loads((out / "r.json").read_text())["reports"]}

@@ -19,7 +19,7 @@ from cips_verify.kernel import statements
 from cips_verify.kernel.judge import judge
 from cips_verify.kernel.reader import evaluate, read
 
-from .conftest import ROOT, cli, obligation, resign
+from .conftest import ROOT, check_here, obligation, resign
 
 HERE = ROOT / "tests" / "certificates" / "specs"
 SPECS = {"slab": ROOT / "tests" / "corpus" / "slab_from_quadric.yaml", "complement": HERE / "slab_complement.yaml",
@@ -103,7 +103,7 @@ def test_a_face_whose_nearest_direction_leaves_the_domain_is_not_re_derived():
 @pytest.fixture(scope="module")
 def written(tmp_path_factory):
     out = tmp_path_factory.mktemp("certs")
-    run = cli("check", *map(str, SPECS.values()), "--timeout", "30", "--certificates", str(out))
+    run = check_here("check", *map(str, SPECS.values()), "--timeout", "30", "--certificates", str(out))
     assert run.returncode in (0, 1), run.stdout + run.stderr
     return {key: json.loads((out / f"{path.stem}.json").read_text()) for key, path in SPECS.items()}
 

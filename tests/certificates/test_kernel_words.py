@@ -19,7 +19,7 @@ from cips_verify.kernel.judge import judge
 from cips_verify.kernel.reader import Unsupported, read
 from cips_verify.kernel.statements import derive
 
-from .conftest import cli, resign
+from .conftest import check_here, resign
 
 SPACED = """cips: 1
 name: " spaced "
@@ -48,7 +48,7 @@ def written(tmp_path_factory):
     out = tmp_path_factory.mktemp("spaced")
     spec = out / "spaced.yaml"
     spec.write_text(SPACED)
-    run = cli("check", str(spec), "--certificate", str(out / "spaced.json"))
+    run = check_here("check", str(spec), "--certificate", str(out / "spaced.json"))
     assert run.returncode == 0, run.stdout + run.stderr
     return spec, json.loads((out / "spaced.json").read_text())
 
@@ -73,7 +73,7 @@ def test_a_coordinate_named_like_an_internal_constant_is_read_as_the_coordinate(
     failed every true certificate of such a spec (sampling.latency_safety: no bad event)."""
     spec = tmp_path / "named.yaml"
     spec.write_text(SPACED.replace("\" gap \"", name).replace("gap", name))
-    run = cli("check", str(spec), "--certificate", str(tmp_path / "named.json"))
+    run = check_here("check", str(spec), "--certificate", str(tmp_path / "named.json"))
     assert run.returncode == 0, run.stdout + run.stderr
     verdict = judge(json.loads((tmp_path / "named.json").read_text()), spec.read_text())
     assert not verdict.refused and not verdict.undecided, verdict

@@ -7,9 +7,10 @@ import xml.etree.ElementTree as ET
 
 import jsonschema
 import pytest
-import xmlschema
 
-from .conftest import ROOT, SCHEMAS, cli
+from cips_verify.cli import main
+
+from .conftest import ROOT, SCHEMAS
 
 SPECS = ("specs/v2v_platoon_published.yaml", "specs/uav_slam.yaml")
 # where the refuted claim sits in the published V2V spec: the '[' of 'robust_region: [gap >= 5.55]'
@@ -17,21 +18,28 @@ CLAIM = next((n, text.index("[") + 1) for n, text in
              enumerate((ROOT / SPECS[0]).read_text().splitlines(), 1) if "robust_region: [gap >= 5.55]" in text)
 
 
-@pytest.fixture(scope="module")
-def junit(tmp_path_factory):
-    out = tmp_path_factory.mktemp("junit") / "report.xml"
-    assert cli("check", *SPECS, "--format", "junit", "--output", str(out)).returncode == 1
+def _report(out, kind: str):
+    """`cips-verify check SPECS --format KIND` from the repository root, as CI runs it (in this
+    process: the command line's own exit codes and streams are test_cli's)."""
+    with pytest.MonkeyPatch.context() as patch:
+        patch.chdir(ROOT)
+        assert main(["check", *SPECS, "--format", kind, "--output", str(out)]) == 1
     return out
 
 
 @pytest.fixture(scope="module")
+def junit(tmp_path_factory):
+    return _report(tmp_path_factory.mktemp("junit") / "report.xml", "junit")
+
+
+@pytest.fixture(scope="module")
 def sarif(tmp_path_factory):
-    out = tmp_path_factory.mktemp("sarif") / "report.sarif"
-    assert cli("check", *SPECS, "--format", "sarif", "--output", str(out)).returncode == 1
-    return json.loads(out.read_text())
+    return json.loads(_report(tmp_path_factory.mktemp("sarif") / "report.sarif", "sarif").read_text())
 
 
 def test_junit_validates_against_the_ci_schema(junit):
+    import xmlschema  # a third of a second at import: only for this test
+
     xmlschema.XMLSchema(str(SCHEMAS / "junit.xsd")).validate(str(junit))
 
 

@@ -15,7 +15,7 @@ import pytest
 from cips_verify.certificates import format as fmt
 from cips_verify.certificates import recheck
 
-from .conftest import ROOT, SPECS, cli, obligation, resign
+from .conftest import ROOT, SPECS, check_here, obligation, resign
 
 SOS_SPECS = ("cassini_peanut", "peanut_3d", "peanut_4d", "annulus_max_norm", "peanut_3d_reset_set", "cassini_two_lobes")
 HORIZONS = ("horizon.continuous", "horizon.sampled", "regeneration.latency", "horizon.trigger")
@@ -29,7 +29,7 @@ def fresh(tmp_path_factory) -> dict[str, dict]:
     out = {}
     for name in SOS_SPECS:
         path = where / f"{name}.json"
-        done = cli("check", str((SPECS / f"{name}.yaml").relative_to(ROOT)), "--certificate", str(path))
+        done = check_here("check", str((SPECS / f"{name}.yaml").relative_to(ROOT)), "--certificate", str(path))
         assert done.returncode == 0, done.stdout + done.stderr
         out[name] = json.loads(path.read_text())
     return out
