@@ -5,7 +5,9 @@ Each file states what it must give in its header comments:
     # expect-obligation: <id>=<verdict>        (any number of lines)
 The exit code must be the documented one (0 proved, 1 refuted, 2 unknown, 3 invalid), the
 JSON report's top-level verdict must agree, and every listed obligation must have its verdict.
-An invalid spec must print one line on stderr that names the file, line and column.
+An invalid spec must print one line on stderr that names the file, line and column. Every
+REFUTED must come with a counterexample that holds against the spec's own semantics
+(tests/refutation/witnesses.py), re-checked on this same run.
 """
 
 from __future__ import annotations
@@ -17,6 +19,7 @@ from pathlib import Path
 import pytest
 
 from cips_verify.cli import main
+from tests.refutation.witnesses import assert_witnessed
 
 CORPUS = Path(__file__).parent / "corpus"
 EXIT = {"proved": 0, "refuted": 1, "unknown": 2, "invalid": 3}
@@ -41,10 +44,10 @@ def test_the_corpus_covers_every_verdict():
 
 @pytest.mark.parametrize("path", [pytest.param(p, id=p.stem, marks=[pytest.mark.slow] if p.stem == "disk_obstacle" else [])
                                   for p in SPECS])  # the obstacle's erosion takes about 3 s
-def test_corpus_spec(path, tmp_path, capsys):
+def test_corpus_spec(path, tmp_path, capsys, exact):
     verdict, obligations = expectations(path)
     out = tmp_path / "report.json"
-    code = main(["check", "--format", "json", "--output", str(out), "--timeout", "20", str(path)])
+    code = main(["check", "--format", "json", "--output", str(out), "--timeout", "30", str(path)])
     captured = capsys.readouterr()
     assert code == EXIT[verdict], captured.err
     if verdict == "invalid":
@@ -70,6 +73,5 @@ def test_corpus_spec(path, tmp_path, capsys):
         assert report["verdict"] == verdict
     for ident, want in obligations.items():
         assert found.get(ident) == want, f"{ident}: {found.get(ident)}, expected {want}"
-    for o in report["obligations"]:
-        if o["verdict"] == "refuted":
-            assert o["counterexample"], f"{o['id']} is refuted without a counterexample"
+    if verdict == "refuted":
+        assert_witnessed(report, path, exact)

@@ -13,7 +13,8 @@ from hypothesis import strategies as st
 from cips_verify.obligations.refutation import decide, sign, truth
 
 from .semantics import Semantics
-from .test_corpus_witnesses import ROOT, axiom, claimed_region
+from .test_corpus_witnesses import ROOT
+from .witnesses import axiom, claimed_region
 
 X, U = sympy.symbols("x u", real=True)
 small = st.fractions(min_value=-10, max_value=10, max_denominator=50)

@@ -11,6 +11,7 @@ and the solver's answers by ones it could give, so that no test depends on an SD
 from __future__ import annotations
 
 import dataclasses
+import functools
 from decimal import Decimal
 
 import pytest
@@ -23,7 +24,7 @@ from cips_verify.quantities import derive
 from cips_verify.spec import load_spec_text
 
 from .semantics import Semantics
-from .test_corpus_witnesses import axiom
+from .witnesses import axiom
 from tests.conftest import quartic_text
 
 PEANUT = """\
@@ -39,10 +40,16 @@ window: 10
 SOS = "sos: {degree: 4, box: {x: [-1.6, 1.6], y: [-0.6, 0.6]}}"
 
 
+@functools.cache
+def _derived(x: str, y: str):
+    """The model and quantities of the peanut reset at (x, y): immutable, so derived once (0.2 s)."""
+    model = build(load_spec_text(PEANUT.format(x=x, y=y, sos=""), "<peanut>"))
+    return model, derive(model)
+
+
 def context(backend, *, x="0.7", y="0", inner: tuple[sympy.Expr, ...] | None = None) -> Context:
     """The peanut without an SOS solve; `inner` stands in for the inner set we would compute."""
-    model = build(load_spec_text(PEANUT.format(x=x, y=y, sos=""), "<peanut>"))
-    q = derive(model)
+    model, q = _derived(x, y)
     if inner is not None:
         q = dataclasses.replace(q, robust_region=inner)
     return Context(model, q, backend, 30.0)
