@@ -3,16 +3,13 @@
 from __future__ import annotations
 
 import json
-import shutil
 from fractions import Fraction
 from pathlib import Path
-
-import pytest
 
 from cips_verify.certificates import format as fmt
 from cips_verify.certificates import recheck, solvers
 
-from .conftest import CERTIFICATES, ROOT, cli, load, obligation, resign
+from .conftest import ROOT, cli, load, obligation, resign
 
 PUBLISHED = "v2v_platoon_published.json"
 
