@@ -7,7 +7,8 @@
 - `run_check(text)`: load a spec from text and run `check` with the session backend;
 - `exact`: exact sign and comparisons of real algebraic numbers (rationals, radicals, sympy
   root objects), decided by minimal polynomials and rational isolating intervals, so that no
-  assertion about a bound or a bracket rests on a float.
+  assertion about a bound or a bracket rests on a float;
+- the heap is frozen as the session ends (`pytest_unconfigure`), so that exiting does not walk it.
 """
 
 from __future__ import annotations
@@ -49,7 +50,6 @@ settings.load_profile("ci" if os.environ.get("CI") else "dev")
 
 ROOT = Path(__file__).resolve().parent.parent
 SPECS = ROOT / "specs"
-
 
 
 @pytest.hookimpl(trylast=True)

@@ -13,8 +13,8 @@ from pathlib import Path
 import pytest
 
 from cips_verify.certificates import format as fmt
-from cips_verify.cli import main
 from cips_verify.certificates.solvers import Pair
+from cips_verify.cli import main
 
 ROOT = Path(__file__).resolve().parents[2]
 SPECS = ROOT / "specs"
