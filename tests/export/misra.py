@@ -16,6 +16,7 @@ from __future__ import annotations
 import re
 import shutil
 import subprocess
+import sys
 from collections import Counter
 from pathlib import Path
 
@@ -40,8 +41,11 @@ def cppcheck() -> str | None:
 
 
 def findings(source: Path) -> list[tuple[str, int, str]]:
-    """(file name, line, id) for every finding in `source` and the headers it includes: 'misra-c2012-2.5', 'bitwiseOnBoolean'."""
-    done = subprocess.run([cppcheck() or "cppcheck", "--addon=misra", "--enable=style,warning,portability", "--inconclusive",
+    """(file name, line, id) for every finding in `source` and the headers it includes: 'misra-c2012-2.5', 'bitwiseOnBoolean'.
+
+    The addon (a Python script) runs on this interpreter, not on whatever `python3` is first on
+    PATH: the same on every machine, and a version manager's shim took half of each run here."""
+    done = subprocess.run([cppcheck() or "cppcheck", "--addon=misra", f"--addon-python={sys.executable}", "--enable=style,warning,portability", "--inconclusive",
                            "--std=c99", "-DFLT_EVAL_METHOD=0", "-q", "--template={file}:{line}:{id}", str(source)],
                           capture_output=True, text=True, timeout=300, cwd=source.parent)
     assert done.returncode == 0, f"cppcheck failed ({done.returncode}): {done.stderr[-2000:]}"
