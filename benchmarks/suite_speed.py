@@ -7,9 +7,10 @@ is printed with the floor beside it and their ratio, the median over the rounds 
 
     .venv/bin/python benchmarks/suite_speed.py [--rounds 3] [--full]
 
-Measured on the shared 2-core machine, 3 rounds (floor 0.43-0.55 s): the inner loop, 1,493
-tests, in 48.4 / 49.5 / 50.1 s (90-111x the floor); 68-76 s with floors of 0.39-0.82 s at the
-start of the stop. What did it, in the tests alone (no test was dropped or moved to `slow`):
+Measured on the shared 2-core machine: the inner loop (1,493 tests) in 48.4 / 49.5 / 50.1 s with
+floors of 0.43-0.55 s; later, busier (floors 0.54-0.63 s, 1,499 tests), 54.2 / 53.8 / 60.1 s
+(median 54.2 s, 96x the floor). At the start of the stop it took 68-76 s (floors 0.39-0.82 s);
+the whole suite on a clean clone (`.ci/run`) 2,407 tests in 9 min 20 s, 10 min 15 s in all. What did it, in the tests alone (no test was dropped or moved to `slow`):
 - the schema tests built their validator, checked against the metaschema, on every call (35 ms,
   5 s of the suite): once a session now;
 - certificate and gate tests that need only a check's files, exit code and text run it in the
