@@ -14,8 +14,9 @@ failure, the traceback only with `--debug`); 130 interrupted (Ctrl-C), 143 termi
 (SIGTERM), 141 the report's reader closed the pipe (`... | head`), with every worker process
 ended. Several specs: the worst code, 4 over 3 over 1 over 2 over 0; a spec that fails never
 stops the others, and every report lists it. `recheck`: 0 re-verified, 1 refuted, tampered or
-stale, 2 a solver could not decide or the solvers disagreed, 3 not a certificate. Bad input prints one line, never a traceback; no output file
-is ever one of the inputs, and reports and certificates are written whole or not at all.
+stale, 2 a solver could not decide or the solvers disagreed, 3 not a certificate. Bad input
+prints one line, never a traceback; no output file is ever one of the inputs, and reports and
+certificates are written whole or not at all.
 """
 
 from __future__ import annotations
