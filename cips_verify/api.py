@@ -263,8 +263,8 @@ def recheck(certificates: SpecSource | Iterable[SpecSource], *, root: SpecSource
     """
     import importlib.util
 
-    from .certificates import recheck as rechecker
-    from .certificates.solvers import Pair
+    from cips_kernel import recheck as rechecker
+    from cips_kernel.solvers import Pair
 
     if importlib.util.find_spec("cvc5") is None:
         raise UsageError(f"cvc5 is not installed; the second solver is needed: {rechecker.INSTALL}")

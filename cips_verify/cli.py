@@ -271,7 +271,7 @@ def _render(fmt: str, reports: list, strict: bool, code: ExitCode, several: bool
 
 def _recheck(args: argparse.Namespace) -> int:
     from . import gate
-    from .certificates import recheck
+    from cips_kernel import recheck
 
     _imported()
 

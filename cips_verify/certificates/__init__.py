@@ -1,12 +1,10 @@
 """Certificates: a file per spec that anyone can re-check without the code that wrote it.
 
-    format.py   the file format (version 1), canonical JSON and digests
     writer.py   check.Report -> certificate file (`cips-verify check --certificate(s)`)
     evidence.py closed facts for obligations decided by exact arithmetic
-    recheck.py  the independent re-checker (`cips-verify recheck`), with smtlib.py (exact
-                evaluation of SMT-LIB2 over the rationals), exact.py (its own exact checker of
-                SOS and identity certificates) and solvers.py (z3 and cvc5 in killable workers)
 
-This file imports nothing, so that importing the re-checker pulls in nothing else of
-cips_verify (STYLE principle 5; tests/certificates asserts it).
+The file format, its digests, the freshness rule and the re-checker are trusted code and live in
+the top-level package `cips_kernel`, which imports nothing of cips_verify.
+
+This file imports nothing, so that importing the writer pulls in nothing it does not need.
 """

@@ -15,7 +15,7 @@ import sympy
 
 from ..check import Report
 from ..obligations import Result, Verdict
-from ..kernel.smtlib import literal
+from cips_kernel.smtlib import literal
 
 
 def _fraction(value: sympy.Rational) -> Fraction:

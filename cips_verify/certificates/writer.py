@@ -21,8 +21,8 @@ from ..files import read_bytes, write_text
 from ..obligations import Result
 from ..report.quantities import quantities
 from .evidence import exact_checks
-from .format import FORMAT, VERSION, digest, dumps, spec_sha256
-from .meaning import still_fresh
+from cips_kernel.format import FORMAT, VERSION, digest, dumps, spec_sha256
+from cips_kernel.meaning import still_fresh
 
 
 class CertificateError(CipsError):

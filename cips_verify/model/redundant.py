@@ -9,7 +9,7 @@ the horizons and the trigger are the same with or without it. The obligations th
 the constraints that remain: 10^4 bounds of a 1-D spec are two (issue 13). With a domain, a
 constraint's own drift (ERRATA E5) or dynamics, nothing is left out: there the erosions are not
 all of this one form. The kernel leaves out the same constraints by its own reading
-(kernel/redundant.py), so a certificate is judged against the same list.
+(cips_kernel/redundant.py), so a certificate is judged against the same list.
 """
 
 from __future__ import annotations

@@ -11,7 +11,7 @@ by z3 answering unsat to "some point of the operating set and some input has |g|
 the Backend and the obligation's budget; whichever decides. Refuted: only with a point of the
 operating set and inputs at which |g| > L, re-checked exactly (`refutation.decide`): the
 derivation's witness when it already exceeds L, else z3's model. recheck's kernel re-derives it
-(`cips_verify/kernel/dynamics.py`: its own cover of the box by Bernstein coefficients below the
+(`cips_kernel/dynamics.py`: its own cover of the box by Bernstein coefficients below the
 recorded `drift_bound`, and this result's `witness` re-evaluated exactly for the lower end).
 """
 

@@ -12,8 +12,8 @@ from pathlib import Path
 
 import pytest
 
-from cips_verify.certificates import format as fmt
-from cips_verify.certificates.solvers import Pair
+from cips_kernel import format as fmt
+from cips_kernel.solvers import Pair
 from cips_verify.cli import main
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -14,8 +14,8 @@ import json
 
 import pytest
 
-from cips_verify.certificates import format as fmt
-from cips_verify.certificates import recheck
+from cips_kernel import format as fmt
+from cips_kernel import recheck
 
 from .conftest import SPECS, check_here, obligation, resign
 

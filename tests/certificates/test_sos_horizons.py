@@ -12,8 +12,8 @@ import re
 
 import pytest
 
-from cips_verify.certificates import format as fmt
-from cips_verify.certificates import recheck
+from cips_kernel import format as fmt
+from cips_kernel import recheck
 
 from .conftest import ROOT, SPECS, check_here, obligation, resign
 

@@ -1,5 +1,5 @@
 """certificates/ must state what `check` derives today for every spec in specs/: freshness by
-meaning (`cips_verify.certificates.meaning`), not bytes.
+meaning (`cips_kernel.meaning`), not bytes.
 
 The regeneration runs in a fresh process with another PYTHONHASHSEED than the one that wrote
 the committed files and in two parallel processes (as `--jobs 2`). Evidence (SOS Gram entries,
@@ -20,8 +20,8 @@ from fractions import Fraction
 
 import pytest
 
-from cips_verify.certificates import meaning
-from cips_verify.kernel import sos as exact
+from cips_kernel import meaning
+from cips_kernel import sos as exact
 
 from .conftest import CERTIFICATES, REGENERATE, ROOT, SPECS, cli, load
 
@@ -109,7 +109,7 @@ def _check(monkeypatch, name: str, perturb: bool) -> dict:
 
 @pytest.mark.slow
 def test_a_perturbed_sdp_gives_the_same_statement_and_check_keeps_the_file(monkeypatch, tmp_path):
-    from cips_verify.certificates.format import dumps
+    from cips_kernel.format import dumps
 
     baseline = _check(monkeypatch, "cassini_peanut", perturb=False)
     perturbed = _check(monkeypatch, "cassini_peanut", perturb=True)

@@ -20,8 +20,8 @@ import pytest
 import sympy
 
 from cips_verify.check import check
-from cips_verify.kernel.reader import read
-from cips_verify.kernel.statements import derive
+from cips_kernel.reader import read
+from cips_kernel.statements import derive
 from cips_verify.obligations import Verdict
 from cips_verify.spec import load_spec_text
 

@@ -20,9 +20,9 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from cips_verify.errors import SpecError
-from cips_verify.kernel import redundant as kernel_redundant
-from cips_verify.kernel.judge import judge
-from cips_verify.kernel.reader import evaluate, read
+from cips_kernel import redundant as kernel_redundant
+from cips_kernel.judge import judge
+from cips_kernel.reader import evaluate, read
 from cips_verify.model import build
 from cips_verify.spec import load_spec_text
 
@@ -154,7 +154,7 @@ def test_an_own_drift_the_kernel_does_not_read_is_never_the_specs():
     text = SPEC.format(norm="euclidean", admissible="'x <= 10', {constraint: 'x >= -10', drift: {modulus: 'min(2*h, 3*h)'}}")
     spec = read(text)
     assert spec.constraints[1].own and spec.constraints[1].drift is None and spec.several_drifts
-    from cips_verify.kernel.statements import derive
+    from cips_kernel.statements import derive
 
     derived = derive(spec, {})
     assert derived.radii == [] and derived.decisions["horizon.continuous"].verdict is None

@@ -17,8 +17,8 @@ import sympy
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from cips_verify.kernel.reader import Unsupported, polynomial
-from cips_verify.kernel.surd import Nested, Surd, compare, sign3
+from cips_kernel.reader import Unsupported, polynomial
+from cips_kernel.surd import Nested, Surd, compare, sign3
 
 small = st.fractions(min_value=-20, max_value=20, max_denominator=12)
 radicand = st.one_of(st.fractions(min_value=0, max_value=30, max_denominator=9),

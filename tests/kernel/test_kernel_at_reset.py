@@ -13,7 +13,7 @@ import json
 
 import pytest
 
-from cips_verify.kernel.judge import judge
+from cips_kernel.judge import judge
 
 from .conftest import ROOT, check_here, obligation, resign
 

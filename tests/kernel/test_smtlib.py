@@ -8,7 +8,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from cips_verify.kernel import smtlib
+from cips_kernel import smtlib
 
 from .conftest import CERTIFICATES, load
 

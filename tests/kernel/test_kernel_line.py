@@ -17,8 +17,8 @@ import sympy
 from hypothesis import given
 from hypothesis import strategies as st
 
-from cips_verify.kernel import line
-from cips_verify.kernel.judge import judge
+from cips_kernel import line
+from cips_kernel.judge import judge
 
 from .conftest import ROOT, check_here, obligation, resign
 

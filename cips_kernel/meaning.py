@@ -21,7 +21,7 @@ This module imports nothing from cips_verify outside this package's format and e
 
 from __future__ import annotations
 
-from ..kernel import sos as exact
+from . import sos as exact
 from .format import digest
 
 

@@ -8,8 +8,8 @@ from __future__ import annotations
 import json
 import re
 
-from cips_verify.certificates import format as fmt
-from cips_verify.certificates import recheck
+from cips_kernel import format as fmt
+from cips_kernel import recheck
 
 from .conftest import ROOT, load, obligation, resign
 

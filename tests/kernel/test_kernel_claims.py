@@ -9,9 +9,9 @@ from fractions import Fraction
 from hypothesis import given
 from hypothesis import strategies as st
 
-from cips_verify.certificates import recheck
-from cips_verify.kernel.reader import read
-from cips_verify.kernel.statements import derive
+from cips_kernel import recheck
+from cips_kernel.reader import read
+from cips_kernel.statements import derive
 
 from .conftest import check_here
 

@@ -15,9 +15,9 @@ from fractions import Fraction
 
 import pytest
 
-from cips_verify.kernel.judge import judge
-from cips_verify.kernel.reader import Unsupported, read
-from cips_verify.kernel.statements import derive
+from cips_kernel.judge import judge
+from cips_kernel.reader import Unsupported, read
+from cips_kernel.statements import derive
 
 from .conftest import check_here, resign
 

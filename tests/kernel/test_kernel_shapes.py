@@ -15,9 +15,9 @@ import pytest
 from hypothesis import assume, given
 from hypothesis import strategies as st
 
-from cips_verify.kernel import statements
-from cips_verify.kernel.judge import judge
-from cips_verify.kernel.reader import evaluate, read
+from cips_kernel import statements
+from cips_kernel.judge import judge
+from cips_kernel.reader import evaluate, read
 
 from .conftest import ROOT, check_here, obligation, resign
 

@@ -25,7 +25,7 @@ import pytest
 
 from .conftest import ROOT, SPECS, cli
 
-KERNEL = ROOT / "cips_verify" / "kernel"
+KERNEL = ROOT / "cips_kernel"
 FLIP = {ast.Lt: ast.GtE, ast.GtE: ast.Lt, ast.Gt: ast.LtE, ast.LtE: ast.Gt, ast.Eq: ast.NotEq, ast.NotEq: ast.Eq,
         ast.In: ast.NotIn, ast.NotIn: ast.In, ast.Is: ast.IsNot, ast.IsNot: ast.Is}
 NORMS = ("euclidean", "max", "sum", "weighted")

@@ -16,9 +16,9 @@ import sympy
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from cips_verify.kernel import modulus
-from cips_verify.kernel.reader import Unsupported
-from cips_verify.kernel.surd import Surd, compare
+from cips_kernel import modulus
+from cips_kernel.reader import Unsupported
+from cips_kernel.surd import Surd, compare
 
 H = sympy.Symbol("h", nonnegative=True)
 coefficient = st.fractions(min_value=0, max_value=5, max_denominator=8)

@@ -8,10 +8,10 @@ from pathlib import Path
 
 import pytest
 
-from cips_verify.certificates import recheck
-from cips_verify.kernel import smtlib
-from cips_verify.kernel import sos as exact
-from cips_verify.certificates import format as fmt
+from cips_kernel import recheck
+from cips_kernel import smtlib
+from cips_kernel import sos as exact
+from cips_kernel import format as fmt
 
 from .conftest import ROOT, load, obligation, resign
 
@@ -121,7 +121,7 @@ def test_a_query_with_a_larger_radius_than_the_certificate_is_rejected(pair, tmp
 def test_a_ball_premise_follows_from_one_atom_and_a_variables_bounds_exactly(atoms, rho2, implied):
     """The exact shortcut before a residual query (`sos._implied`): sound both ways on the
     shapes the writer emits (a ball of radius delta/k with delta in [0, rho'])."""
-    from cips_verify.kernel import reader, sos
+    from cips_kernel import reader, sos
 
     names = ("u", "v", "d")
     polys = [(reader.polynomial(p, names), rel) for p, rel in atoms]

@@ -6,8 +6,8 @@ import json
 from fractions import Fraction
 from pathlib import Path
 
-from cips_verify.certificates import format as fmt
-from cips_verify.certificates import recheck, solvers
+from cips_kernel import format as fmt
+from cips_kernel import recheck, solvers
 
 from .conftest import ROOT, cli, load, obligation, resign
 

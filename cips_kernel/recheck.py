@@ -1,9 +1,9 @@
 """The independent re-checker: re-verify a certificate from the file alone.
 
     cips-verify recheck FILE... [--timeout S] [--root DIR]
-    python -m cips_verify.certificates.recheck FILE...      (the same, without the CLI)
+    python -m cips_kernel.recheck FILE...      (the same, without the CLI)
 
-It trusts neither the code that wrote the certificate nor a single solver (STYLE principle 5):
+It trusts neither the code that wrote the certificate nor a single solver:
 
 - the digests must match (an edited threshold, a deleted or added obligation is named);
 - the spec file on disk must have the recorded sha256 (else the certificate is stale);
@@ -19,14 +19,13 @@ refutation: it is then a re-verified refutation); 1 a certificate is refuted, ta
 stale; 2 a solver could not decide or the solvers disagreed; 3 not a readable certificate, or
 one from a newer format. With several files the worst wins: 3, then 1, then 2.
 
-- every query decided by an exact SOS or identity certificate is re-verified by this package's
-  own exact checker (`exact`: the identity in exact rationals, exact PSD Gram matrices, a second
+- every query decided by an exact SOS or identity certificate is re-verified by the kernel's
+  own exact checker (`sos`: the identity in exact rationals, exact PSD Gram matrices, a second
   implementation independent of `cips_verify.sos.verify`), and its claim must cover the query
   it is attached to (its constraint, region, norm and radius), so a certificate of another
   claim is refused.
 
-This module imports nothing from cips_verify outside this package's format, smtlib, exact and
-solvers modules, which import nothing from cips_verify either (a test asserts it).
+It lives in `cips_kernel`, which imports nothing of `cips_verify` (tests/kernel/test_isolation.py).
 """
 
 from __future__ import annotations
@@ -41,10 +40,10 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 from pathlib import Path
 
-from ..kernel import smtlib
-from ..kernel.judge import judge as kernel_judge
-from ..kernel import sos as exact
-from ..kernel.reader import Unsupported, read as kernel_read
+from . import smtlib
+from .judge import judge as kernel_judge
+from . import sos as exact
+from .reader import Unsupported, read as kernel_read
 from .format import FORMAT, STATUSES, VERDICTS, VERSION, digest, spec_sha256
 from .solvers import Pair
 

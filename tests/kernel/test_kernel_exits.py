@@ -10,8 +10,8 @@ from fractions import Fraction
 from hypothesis import given
 from hypothesis import strategies as st
 
-from cips_verify.kernel import brackets
-from cips_verify.kernel.reader import read
+from cips_kernel import brackets
+from cips_kernel.reader import read
 
 from .conftest import SPECS
 

@@ -15,11 +15,11 @@ import sympy
 from hypothesis import assume, given
 from hypothesis import strategies as st
 
-from cips_verify.certificates import format as fmt
-from cips_verify.certificates import recheck
-from cips_verify.kernel import statements
-from cips_verify.kernel.judge import judge
-from cips_verify.kernel.reader import constraint, read
+from cips_kernel import format as fmt
+from cips_kernel import recheck
+from cips_kernel import statements
+from cips_kernel.judge import judge
+from cips_kernel.reader import constraint, read
 
 from .conftest import ROOT, cli, resign
 

@@ -17,7 +17,7 @@ import yaml
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from cips_verify.kernel import dynamics, judge, reader
+from cips_kernel import dynamics, judge, reader
 
 from .conftest import ROOT, SPECS, check_here
 
