@@ -27,7 +27,8 @@ from fractions import Fraction
 
 from . import sos
 from .modulus import smallest
-from .reader import Poly, Spec, evaluate, identity, multiple
+from .poly import Poly, evaluate, identity, multiple
+from .reader import Spec
 from .surd import Surd
 
 

@@ -26,8 +26,8 @@ from dataclasses import dataclass
 from fractions import Fraction
 from math import comb
 
-from .reader import (Poly, Unsupported, compose, constraint, evaluate, identity, interval, number, plus, polynomial,
-                     times, total)
+from .poly import Poly, Unsupported, compose, evaluate, identity, interval, number, plus, times, total
+from .expressions import constraint, polynomial
 from .surd import Surd, compare
 
 MAX_BOXES = 2000

@@ -20,9 +20,13 @@ from fractions import Fraction
 
 from . import brackets, dynamics, smtlib, sos
 from .redundant import binding
-from .reader import Poly, Spec, Unsupported, compose, const, constraint, multiple, plus, polynomial, read, var
+from .poly import Poly, Unsupported, compose, const, multiple, plus, var
+from .expressions import constraint, polynomial
+from .reader import Spec, read
 from .surd import Surd, compare
-from .statements import Decision, Derived, derive, exact_shape, same_region
+from .decision import Decision, Derived
+from .shapes import exact_shape
+from .statements import derive, same_region
 
 
 @dataclass(slots=True)

@@ -14,7 +14,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from fractions import Fraction
 
-from .reader import Poly
+from .poly import Poly
 
 Coefficients = list[Fraction]  # c[i] is the coefficient of x^i
 WIDTH = Fraction(1, 10**30)  # an isolating interval this narrow is as good as the root

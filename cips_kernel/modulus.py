@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-from .reader import Tokens, Unsupported, number
+from .poly import Tokens, Unsupported, number
 from .surd import Surd, compare
 
 Form = tuple[tuple[Fraction, Fraction], ...]  # ((A_i, B_i), ...): max_i (A_i h + B_i sqrt(h))

@@ -43,7 +43,8 @@ from pathlib import Path
 from . import smtlib
 from .judge import judge as kernel_judge
 from . import sos as exact
-from .reader import Unsupported, read as kernel_read
+from .poly import Unsupported
+from .reader import read as kernel_read
 from .format import FORMAT, STATUSES, VERDICTS, VERSION, digest, spec_sha256
 from .solvers import Pair
 

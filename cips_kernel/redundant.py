@@ -13,7 +13,8 @@ from __future__ import annotations
 from dataclasses import replace
 from fractions import Fraction
 
-from .reader import Poly, Spec, unit
+from .poly import Poly, unit
+from .reader import Spec
 
 
 def binding(spec: Spec) -> Spec:

@@ -35,7 +35,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from fractions import Fraction
 
-from .reader import Mono, Poly, compose, const, evaluate, identity, interval, multiple, plus, times, total, var
+from .poly import Mono, Poly, compose, const, evaluate, identity, interval, multiple, plus, times, total, var
 from .smtlib import literal
 
 FORMAT = "cips-verify/erosion-certificate/1"

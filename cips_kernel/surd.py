@@ -13,7 +13,7 @@ import abc
 import math
 from fractions import Fraction
 
-from .reader import Unsupported
+from .poly import Unsupported
 
 
 def _square_root(q: Fraction) -> Fraction | None:

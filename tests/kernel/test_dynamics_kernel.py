@@ -18,6 +18,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from cips_kernel import dynamics, judge, reader
+from cips_kernel.poly import evaluate
 
 from .conftest import ROOT, SPECS, check_here
 
@@ -61,13 +62,13 @@ def test_bernstein_coefficients_enclose_the_polynomial_and_meet_it_at_the_corner
     used = (0, 1)
     coefficients = dynamics.bernstein(poly, box, used)
     point = tuple(lo + (hi - lo) * s for (lo, hi), s in zip(box, t))
-    assert min(coefficients) <= reader.evaluate(poly, point) <= max(coefficients)
+    assert min(coefficients) <= evaluate(poly, point) <= max(coefficients)
     degree = [max(m[i] for m in poly) for i in used]
     grid = list(itertools.product(*(range(d + 1) for d in degree)))
     for corner in itertools.product((0, 1), repeat=2):
         index = tuple(c * d for c, d in zip(corner, degree))
         at = tuple(box[i][c] for i, c in enumerate(corner))
-        assert coefficients[grid.index(index)] == reader.evaluate(poly, at)
+        assert coefficients[grid.index(index)] == evaluate(poly, at)
 
 
 def test_the_pendulum_bound_is_proved_from_both_ends():

@@ -121,9 +121,9 @@ def test_a_query_with_a_larger_radius_than_the_certificate_is_rejected(pair, tmp
 def test_a_ball_premise_follows_from_one_atom_and_a_variables_bounds_exactly(atoms, rho2, implied):
     """The exact shortcut before a residual query (`sos._implied`): sound both ways on the
     shapes the writer emits (a ball of radius delta/k with delta in [0, rho'])."""
-    from cips_kernel import reader, sos
+    from cips_kernel import expressions, sos
 
     names = ("u", "v", "d")
-    polys = [(reader.polynomial(p, names), rel) for p, rel in atoms]
-    premise = reader.polynomial(f"{rho2} - u**2 - v**2", names)
+    polys = [(expressions.polynomial(p, names), rel) for p, rel in atoms]
+    premise = expressions.polynomial(f"{rho2} - u**2 - v**2", names)
     assert sos._implied(premise, polys, len(names)) is implied

@@ -1,4 +1,4 @@
-"""The kernel's decision of a claimed 1-D robust region (`statements._claims`): inside every share
+"""The kernel's decision of a claimed 1-D robust region (`claims.decide`): inside every share
 is proved, outside refuted at the end that sticks out, and a share that is not one halfspace (a
 ball's, quadratic) is not read from its linear terms: there the claim is not decided at all."""
 

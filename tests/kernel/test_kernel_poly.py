@@ -10,7 +10,7 @@ from fractions import Fraction
 from hypothesis import assume, given
 from hypothesis import strategies as st
 
-from cips_kernel.reader import compose, evaluate, interval, multiple, plus, times, total, unit
+from cips_kernel.poly import compose, evaluate, interval, multiple, plus, times, total, unit
 
 N = 2
 small = st.integers(-5, 5).map(Fraction)

@@ -22,7 +22,8 @@ from hypothesis import strategies as st
 from cips_verify.errors import SpecError
 from cips_kernel import redundant as kernel_redundant
 from cips_kernel.judge import judge
-from cips_kernel.reader import evaluate, read
+from cips_kernel.poly import evaluate
+from cips_kernel.reader import read
 from cips_verify.model import build
 from cips_verify.spec import load_spec_text
 

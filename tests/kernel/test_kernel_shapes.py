@@ -1,4 +1,4 @@
-"""Slabs and domains in the kernel (`statements.slab`, `statements._halfspace`), as check erodes
+"""Slabs and domains in the kernel (`shapes.slab`, `rules._halfspace`), as check erodes
 them (model/shapes.py `Slab`, model/erosion.py `erode_in_domain`): a quadric that factors into two
 parallel faces is a slab (both faces eroded by Hoelder) or a slab complement (the gap grown by
 r ||a||_* on each side), exactly; a face the domain never lets the certificate violate is dropped
@@ -15,9 +15,10 @@ import pytest
 from hypothesis import assume, given
 from hypothesis import strategies as st
 
-from cips_kernel import statements
+from cips_kernel import rules, shapes
 from cips_kernel.judge import judge
-from cips_kernel.reader import evaluate, read
+from cips_kernel.poly import evaluate
+from cips_kernel.reader import read
 
 from .conftest import ROOT, check_here, obligation, resign
 
@@ -50,12 +51,12 @@ def test_a_quadric_that_factors_is_a_slab_whose_erosion_is_the_projection_of_the
     t1, t2 = t, t + width
     text = f"{lam}*({t1} - ({a}*x + {b}*y))*(({a}*x + {b}*y) - {t2}) >= 0"
     spec = plane(text)
-    shape = statements.slab(spec.constraints[0].g, 2)
+    shape = shapes.slab(spec.constraints[0].g, 2)
     k = Fraction(a or b)  # the kernel's normal has its first non-zero entry 1
     assert shape is not None and shape.inside == (lam > 0) and shape.normal == [a / k, b / k]
     assert shape.middle == (t1 + t2) / (2 * k)
     r, size = Fraction(1, 5), abs(a) + abs(b)
-    [share] = [statements.share(0, spec.constraints[0], r, spec, {})]
+    [share] = [rules.share(0, spec.constraints[0], r, spec, {})]
     p = Fraction(a) * x + b * y
     lo, hi = p - r * size, p + r * size
     wanted = t1 <= lo and hi <= t2 if lam > 0 else hi <= t1 or lo >= t2
@@ -64,10 +65,10 @@ def test_a_quadric_that_factors_is_a_slab_whose_erosion_is_the_projection_of_the
 
 
 def test_a_quadric_that_does_not_factor_over_the_reals_is_no_slab():
-    assert statements.slab(plane("x**2 + 1 >= 0").constraints[0].g, 2) is None  # no real roots
-    assert statements.slab(plane("x**2 + y**2 <= 1").constraints[0].g, 2) is None  # rank two
-    assert statements.slab(plane("x**2 - y <= 1").constraints[0].g, 2) is None  # linear part not along a
-    assert statements.rule(read(SPECS["slab"].read_text()).constraints[0].g, read(SPECS["slab"].read_text()))[0] == "slab"
+    assert shapes.slab(plane("x**2 + 1 >= 0").constraints[0].g, 2) is None  # no real roots
+    assert shapes.slab(plane("x**2 + y**2 <= 1").constraints[0].g, 2) is None  # rank two
+    assert shapes.slab(plane("x**2 - y <= 1").constraints[0].g, 2) is None  # linear part not along a
+    assert shapes.rule(read(SPECS["slab"].read_text()).constraints[0].g, read(SPECS["slab"].read_text()))[0] == "slab"
 
 
 @given(small, small, q, small, small, q, small, small, q, q, q)
@@ -76,7 +77,7 @@ def test_a_face_dropped_in_the_domain_holds_on_the_domain(a, b, c, d1, e1, f1, d
     assume((a, b) != (0, 0) and (d1, e1) != (0, 0) and (d2, e2) != (0, 0))
     spec = plane(f"{a}*x + {b}*y + {c} >= 0", f"{d1}*x + {e1}*y + {f1} >= 0, {d2}*x + {e2}*y + {f2} >= 0")
     inside = all(evaluate(row, (x, y)) >= 0 for row in spec.domain)
-    if statements._never(spec.constraints[0].g, spec) and inside:
+    if rules._never(spec.constraints[0].g, spec) and inside:
         assert evaluate(spec.constraints[0].g, (x, y)) >= 0
 
 
@@ -85,8 +86,8 @@ def test_a_face_dropped_in_the_domain_holds_on_the_domain(a, b, c, d1, e1, f1, d
                                                  ("x >= -1", "x >= 0", True), ("x >= 1", "x >= 0", False)])
 def test_a_face_is_dropped_exactly_when_the_domain_never_violates_it(face, domain, never):
     spec = plane(face, domain)
-    assert statements._never(spec.constraints[0].g, spec) is never
-    s = statements.share(0, spec.constraints[0], Fraction(1, 5), spec, {})
+    assert rules._never(spec.constraints[0].g, spec) is never
+    s = rules.share(0, spec.constraints[0], Fraction(1, 5), spec, {})
     assert (s is not None and s.never) is never
 
 
@@ -94,10 +95,10 @@ def test_a_face_whose_nearest_direction_leaves_the_domain_is_not_re_derived():
     """x <= 1 in the domain x >= -5: the nearest direction +e_x recedes, so the R^n rule is exact;
     x + y >= -1 in the domain x >= 0: -sign(a) = (-1, -1) does not recede (check cuts the face)."""
     recedes = plane("x <= 1", "x >= -5")
-    share = statements.share(0, recedes.constraints[0], Fraction(1, 5), recedes, {})
+    share = rules.share(0, recedes.constraints[0], Fraction(1, 5), recedes, {})
     assert share.polys == ({(0, 0): Fraction(4, 5), (1, 0): Fraction(-1)},) and share.distance == 1
     cut = plane("x + y >= -1", "x >= 0")
-    assert statements.share(0, cut.constraints[0], Fraction(1, 5), cut, {}) is None
+    assert rules.share(0, cut.constraints[0], Fraction(1, 5), cut, {}) is None
 
 
 @pytest.fixture(scope="module")
@@ -141,4 +142,4 @@ def test_a_disk_cut_by_the_domain_has_no_exact_share(tmp_path):
     would refute Axiom 1 for a true certificate (and accept a forged refutation): the kernel
     builds none, as check flags that erosion inexact."""
     spec = read((ROOT / "tests" / "corpus" / "disk_in_strip.yaml").read_text())
-    assert statements.share(0, spec.constraints[0], Fraction(9, 10), spec, {}) is None
+    assert rules.share(0, spec.constraints[0], Fraction(9, 10), spec, {}) is None

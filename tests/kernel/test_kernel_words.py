@@ -16,7 +16,8 @@ from fractions import Fraction
 import pytest
 
 from cips_kernel.judge import judge
-from cips_kernel.reader import Unsupported, read
+from cips_kernel.poly import Unsupported
+from cips_kernel.reader import read
 from cips_kernel.statements import derive
 
 from .conftest import check_here, resign

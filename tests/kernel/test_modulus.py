@@ -17,7 +17,7 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from cips_kernel import modulus
-from cips_kernel.reader import Unsupported
+from cips_kernel.poly import Unsupported
 from cips_kernel.surd import Surd, compare
 
 H = sympy.Symbol("h", nonnegative=True)

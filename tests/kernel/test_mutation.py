@@ -1,5 +1,5 @@
 """Mutation test of the kernel's statement builders (issue "Done when"): every single flipped
-comparison, dropped unary minus or swapped norm kind in `kernel/statements.py` must make the
+comparison, dropped unary minus or swapped norm kind in the statement builders (`MUTATED`) must make the
 kernel judge at least one certificate differently (a refusal, a lost re-derivation, another
 reason, or a crash): the true certificates of specs/, tests/certificates/specs/ and the specs
 written below, and the same certificates forged (every verdict flipped, the binding renamed),
@@ -7,7 +7,7 @@ whose refusals carry the kernel's own reasons. So no line of the builders is une
 
 The certificates are written at test time by `check` (so the test does not depend on the
 committed ones being fresh); each mutant is a copy of the kernel package under a new name with
-one node of statements.py changed, imported with importlib and run in this process.
+one node of one builder module changed, imported with importlib and run in this process.
 """
 
 from __future__ import annotations
@@ -26,6 +26,8 @@ import pytest
 from .conftest import ROOT, SPECS, cli
 
 KERNEL = ROOT / "cips_kernel"
+# the statement builders: what the kernel derives from a spec and how it decides it
+MUTATED = ("statements.py", "shapes.py", "rules.py", "horizons.py", "trajectory.py", "claims.py")
 FLIP = {ast.Lt: ast.GtE, ast.GtE: ast.Lt, ast.Gt: ast.LtE, ast.LtE: ast.Gt, ast.Eq: ast.NotEq, ast.NotEq: ast.Eq,
         ast.In: ast.NotIn, ast.NotIn: ast.In, ast.Is: ast.IsNot, ast.IsNot: ast.Is}
 NORMS = ("euclidean", "max", "sum", "weighted")
@@ -222,14 +224,15 @@ def test_every_mutant_of_the_statement_builders_is_caught(tmp_path):
         cases += held
         truth = _judgements("original", cases)
         assert all(refused for refused, _, _ in truth[-len(held):]), truth
-        tree = ast.parse((KERNEL / "statements.py").read_text())
-        survivors, found = [], mutants(tree)
+        found = [(module, f"{module}: {what}", mutant) for module in MUTATED
+                 for what, mutant in mutants(ast.parse((KERNEL / module).read_text()))]
+        survivors = []
         signal.signal(signal.SIGALRM, _timeout)
         order = list(range(len(cases)))
-        for i, (what, mutant) in enumerate(found):
+        for i, (module, what, mutant) in enumerate(found):
             package = f"mutant{i}"
             shutil.copytree(KERNEL, tmp_path / package)
-            (tmp_path / package / "statements.py").write_text(ast.unparse(mutant))
+            (tmp_path / package / module).write_text(ast.unparse(mutant))
             signal.alarm(20)
             try:
                 caught = _caught(package, cases, truth, order)
@@ -241,7 +244,7 @@ def test_every_mutant_of_the_statement_builders_is_caught(tmp_path):
                 survivors.append(what)
     finally:
         sys.path.remove(str(tmp_path))
-    print(f"kernel mutation test: {len(found)} mutants of statements.py, {len(found) - len(survivors)} killed")
+    print(f"kernel mutation test: {len(found)} mutants of the rule modules, {len(found) - len(survivors)} killed")
     print("\n".join(survivors))
     assert len(found) >= 50
     # none survives: a ratchet, never raised

@@ -17,7 +17,8 @@ import sympy
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from cips_kernel.reader import Unsupported, polynomial
+from cips_kernel.poly import Unsupported
+from cips_kernel.expressions import polynomial
 from cips_kernel.surd import Nested, Surd, compare, sign3
 
 small = st.fractions(min_value=-20, max_value=20, max_denominator=12)

@@ -17,9 +17,10 @@ from hypothesis import strategies as st
 
 from cips_kernel import format as fmt
 from cips_kernel import recheck
-from cips_kernel import statements
+from cips_kernel import shapes, statements
 from cips_kernel.judge import judge
-from cips_kernel.reader import constraint, read
+from cips_kernel.expressions import constraint
+from cips_kernel.reader import read
 
 from .conftest import ROOT, cli, resign
 
@@ -49,7 +50,7 @@ def definite(draw) -> tuple[tuple[Fraction, ...], ...]:
 
 
 def is_definite(w) -> bool:
-    d = statements.pivots(w)
+    d = shapes.pivots(w)
     return d is not None and len(d) == len(w) and d[-1] > 0
 
 
@@ -62,7 +63,7 @@ def test_positive_definiteness_is_sylvesters_criterion(w):
 @pytest.mark.parametrize("w", [((Fraction(1), Fraction(2)), (Fraction(3), Fraction(1))),  # not symmetric
                                ((Fraction(1), Fraction(0)),)])  # not square
 def test_a_matrix_that_is_not_square_and_symmetric_has_no_pivots(w):
-    assert statements.pivots(w) is None
+    assert shapes.pivots(w) is None
 
 
 @given(definite(), st.data())
@@ -73,7 +74,7 @@ def test_the_dual_norm_is_sqrt_of_a_w_inverse_a(w, data):
     spec = read(_spec("[" + ", ".join(f"x{i}" for i in range(len(w))) + "]", w, f"0{text} <= 1"))
     m, vector = sympy.Matrix([[rational(v) for v in row] for row in w]), sympy.Matrix([rational(v) for v in a])
     want = sympy.sqrt((vector.T * m.inv() * vector)[0, 0])
-    got = statements.dual(a, spec)
+    got = shapes.dual(a, spec)
     assert sympy.expand(rational(got) - want if isinstance(got, Fraction) else
                         rational(got.a) + rational(got.b) * sympy.sqrt(rational(got.m)) - want) == 0
 
@@ -89,10 +90,10 @@ def test_a_ball_of_the_norm_is_recognised_with_its_center_and_radius(w, data):
     quad = " + ".join(f"({w[i][j]})*(x{i} - ({center[i]}))*(x{j} - ({center[j]}))" for i in range(n) for j in range(n))
     g = constraint(f"{lam}*({quad}) {'<=' if inside else '>='} {lam * rho2}", names)
     matrix = [list(row) for row in w]
-    assert statements.ball(g, n, matrix) == (inside, center, rho2)
+    assert shapes.ball(g, n, matrix) == (inside, center, rho2)
     identity = [[Fraction(int(i == j)) for j in range(n)] for i in range(n)]
     if any(matrix[i][j] != matrix[0][0] * identity[i][j] for i in range(n) for j in range(n)):
-        assert statements.ball(g, n, identity) is None  # an ellipsoid is not a ball of the euclidean norm
+        assert shapes.ball(g, n, identity) is None  # an ellipsoid is not a ball of the euclidean norm
 
 
 def _spec(coordinates: str, w, constraint_text: str, name: str = "weighted") -> str:
