@@ -60,7 +60,7 @@ EXACT: dict[str, Callable[[pipeline.Report], sympy.Expr | None]] = {
     "trigger_sample": lambda c: c.quantities.trigger_sample,
     "min_inter_request": lambda c: c.quantities.min_inter_request,
     "trajectory_exit": lambda c: c.quantities.trajectory_exit.crossing.exact,
-    "drift_bound": lambda c: _drift_bound(c.model.spec),  # derived from the dynamics (issue 15)
+    "drift_bound": lambda c: _drift_bound(c.model.spec),  # derived from the dynamics
 }
 
 
@@ -87,7 +87,7 @@ class Quantity:
     exact: sympy.Expr
     value: float | None
     unit: str | None = None
-    binding: str | None = None  # for tau*: the admissible constraint that binds (ERRATA E5)
+    binding: str | None = None  # for tau*: the admissible constraint that binds (correction E5)
 
     def __str__(self) -> str:
         from .numbers import show

@@ -116,7 +116,7 @@ def combined(codes: list[ExitCode]) -> ExitCode:
 
 def _certificate_paths(args: argparse.Namespace, files: list[Path]) -> dict[Path, Path]:
     """Where each spec's certificate goes; the writer (and the kernel pieces it records with) is
-    imported only when certificates are asked for, not on every `check` (issue 13)."""
+    imported only when certificates are asked for, not on every `check` (for speed)."""
     if args.certificate:
         if len(files) != 1:
             raise UsageError(f"--certificate FILE takes one spec, got {len(files)}: use --certificates DIR for several")
@@ -191,7 +191,7 @@ def _run(args: argparse.Namespace, files: list[Path], certificates: dict[Path, P
          manifest: "Manifest | None", out: TextIO) -> ExitCode:
     from .backends.z3_worker import Worker
 
-    worker = Worker() if args.jobs == 1 else None  # forked first: z3 loads while sympy does (issue 13)
+    worker = Worker() if args.jobs == 1 else None  # forked first: z3 loads while sympy does (for speed)
     from . import runner
     from .report import console
 
@@ -345,7 +345,7 @@ def _imported(*, keep_off: bool = False) -> None:
     sequential check works, with a collection between specs instead.
 
     `run` turns the collector off for the imports: collecting again and again while sympy
-    builds its thousands of classes took a quarter of the import time (issue 13). A check makes
+    builds its thousands of classes took a quarter of the import time (for speed). A check makes
     few reference cycles (a 1024-facet polygon and the 4-D peanut peak at the same memory either
     way) while the collector's passes over sympy's live expressions took 9% of uav_slam's check
     and 22% of the polygon's. Run as a library (`main`), nothing changes."""
@@ -360,7 +360,7 @@ def run() -> None:
     """The `cips-verify` command: `main`, then an exit that skips the interpreter's teardown.
 
     Tearing down a process that has imported sympy (its caches, thousands of classes) takes
-    0.1-0.15 s here, a fifth of a 1-D check (issue 13), and nothing needs it: every report and
+    0.1-0.15 s here, a fifth of a 1-D check (for speed), and nothing needs it: every report and
     certificate is written and closed before `main` returns, every worker process ended and
     reaped, and the standard streams are flushed here. If a child process were still there,
     the normal exit runs instead (its handlers end children). A report whose reader closed the

@@ -1,12 +1,12 @@
 """The CI gate's manifest of expected outcomes (`--expect specs/EXPECTED`).
 
 A directory of specs may hold specs that are meant to fail: the paper's published numbers
-(ERRATA E1, E3) must be refuted, and a regression corpus keeps known failures on purpose. The
+(corrections E1, E3) must be refuted, and a regression corpus keeps known failures on purpose. The
 manifest says, per spec file (relative to the manifest's directory), the verdict `check`
 must give and, optionally, what `recheck` of its certificate must give:
 
     # file                      check     recheck
-    v2v_platoon_published.yaml  refuted               # the paper's 5.55 m (ERRATA E1)
+    v2v_platoon_published.yaml  refuted               # the paper's 5.55 m (correction E1)
     disk_obstacle.yaml          proved    undecided   # cvc5 cannot decide one query
 
 A spec that is not listed must be proved and its certificate re-verified: a new spec is held

@@ -1,4 +1,4 @@
-"""Exact first-crossing times: the arithmetic behind every horizon (Def 3.4, ERRATA semantics).
+"""Exact first-crossing times: the arithmetic behind every horizon (Def 3.4, with the semantics of docs/theory.md).
 
 All horizons are one question, inf{ t >= 0 : f(t) < 0 }, for a function f of one variable built
 from polynomials, sqrt of the variable, max, min and abs:
@@ -116,7 +116,7 @@ def _rational_line(f: sympy.Expr, var: sympy.Symbol) -> tuple[sympy.Rational, sy
 
 def _line_crossing(c0: sympy.Rational, c1: sympy.Rational) -> Crossing:
     """inf{t >= 0 : c0 + c1 t < 0}: 0 when already negative, never when it does not fall, else
-    its root -c0/c1; what the general road finds for a line, without root isolation (issue 13:
+    its root -c0/c1; what the general road finds for a line, without root isolation (linear cost:
     one per constraint and horizon)."""
     if c0 < 0 or (c0 == 0 and c1 < 0):
         return Crossing.at(sympy.Integer(0))
@@ -197,7 +197,7 @@ def _roots(expr: sympy.Expr, u: sympy.Symbol) -> list[sympy.Expr] | None:
 def _low_degree_roots(poly: sympy.Poly) -> list[sympy.Expr]:
     """The real roots of a linear or quadratic polynomial with algebraic coefficients, by the
     formula. sympy.roots gives the same numbers but simplifies each, and the first simplify
-    imports sympy.physics (0.37 s of every check with an irrational radius, issue 13)."""
+    imports sympy.physics (0.37 s of every check with an irrational radius; for speed)."""
     if poly.degree() == 1:
         return [sympy.radsimp(-poly.nth(0) / poly.nth(1))]
     a, b, c = poly.all_coeffs()

@@ -124,7 +124,7 @@ LISTED = 8
 def listing(exprs: Sequence[sympy.Expr], separator: str = ", ") -> str:
     """The constraints `exprs` as one readable line: all of them up to LISTED, else the first
     LISTED and a count of the rest. A 1024-facet region on one console line helps nobody, and
-    printing it was a tenth of that spec's `check` (issue 13); the JSON report lists every one."""
+    printing it was a tenth of that spec's `check` (for speed); the JSON report lists every one."""
     shown = separator.join(constraint_text(e) for e in exprs[:LISTED])
     if len(exprs) <= LISTED:
         return shown

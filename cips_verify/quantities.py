@@ -29,7 +29,7 @@ if TYPE_CHECKING:
 
 @dataclass(frozen=True, slots=True)
 class Binding:
-    """A crossing time and the admissible constraint that causes it (ERRATA E5)."""
+    """A crossing time and the admissible constraint that causes it (correction E5)."""
 
     crossing: Crossing
     piece: int | None  # index into model.pieces; None when nothing ever binds (infinite)
@@ -40,15 +40,15 @@ class Quantities:
     radii: tuple[sympy.Expr, ...]  # r_i = w_i(dt + L_reg), per admissible constraint
     robust_region: tuple[sympy.Expr, ...] | None  # constraints >= 0; None if a piece has neither rule nor SOS set
     tau_star: Binding | None  # worst-case continuous horizon from the reset point
-    tau_pieces: tuple[Crossing | None, ...]  # the same, per admissible constraint (ERRATA E5)
+    tau_pieces: tuple[Crossing | None, ...]  # the same, per admissible constraint (correction E5)
     tau_robust: Binding | None  # worst-case time to leave the robust region from the reset
     tau_dt: sympy.Rational | None  # first sample at which the reset can have left the robust region
     trigger_time: sympy.Expr | None  # the latest t_r with e(t_r) <= tau* (`latest_request`)
     trigger_sample: sympy.Rational | None  # the latest sample instant not after it
     min_inter_request: sympy.Rational | None  # closed loop: shortest time between two requests
     trajectory_exit: Binding | None  # exact first exit of the explicit trajectory from A
-    sos: tuple["SosPiece", ...] = ()  # SOS inner sets of the pieces without an exact rule (issue 4)
-    sos_horizons: tuple["SosHorizon", ...] = ()  # their certified exits from the reset (issue 12)
+    sos: tuple["SosPiece", ...] = ()  # SOS inner sets of the pieces without an exact rule
+    sos_horizons: tuple["SosHorizon", ...] = ()  # their certified exits from the reset
     notes: tuple[str, ...] = ()  # why a horizon is not known exactly (shown where it is reported unknown)
 
 
@@ -78,10 +78,10 @@ def _horizon(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing | Undet
 
     The worst case moves inside the space: with a domain, the reachable set at time s is
     {y in domain : |y - reset| <= w(s)}, so the exit time is sup{s : w(s) <= d} for d the
-    distance from the reset to the points of the domain outside the set (ERRATA semantics:
+    distance from the reset to the points of the domain outside the set (the semantics of docs/theory.md:
     interior and boundary are relative to the space).
     """
-    if model.reset_point is None:  # the worst reset of the set (issue 12)
+    if model.reset_point is None:  # the worst reset of the set
         try:
             return reset_horizons.exit_time(model, piece, offset)
         except InexactDistance as why:
@@ -189,7 +189,7 @@ def _sos_pieces(model: Model, radii: tuple[sympy.Expr, ...]) -> tuple["SosPiece"
 
 
 def _sos_horizons(model: Model, sos: tuple["SosPiece", ...]) -> tuple["SosHorizon", ...]:
-    """The certified exits from the reset point for the SOS pieces (`sos.horizons`, issue 12)."""
+    """The certified exits from the reset point for the SOS pieces (`sos.horizons`)."""
     if not sos:
         return ()
     from .sos.horizons import horizon
@@ -224,7 +224,7 @@ def takes_effect(model: Model, request: sympy.Expr) -> sympy.Expr:
     """e(t_r): when a regeneration requested at t_r (seconds after the last one took effect)
     takes effect. On completion, t_r + L_reg; with `next_sample`, the first sample at or after
     the completion, ceil((t_r + L_reg)/dt)*dt: samples are the multiples of dt since the last
-    regeneration took effect (ERRATA E1; README, "timing")."""
+    regeneration took effect (correction E1; README, "timing")."""
     done = request + model.latency
     if model.spec.timing.takes_effect == "next_sample":
         return model.sample_period * _ceiling(done / model.sample_period)
@@ -234,7 +234,7 @@ def takes_effect(model: Model, request: sympy.Expr) -> sympy.Expr:
 def latest_request(model: Model, tau: sympy.Expr) -> sympy.Expr:
     """The largest t_r with e(t_r) <= tau (the worst case is still in the closed A when the
     regeneration takes effect): tau - L_reg on completion, floor(tau/dt)*dt - L_reg with
-    `next_sample` (Thm 4.8 as corrected by ERRATA E1, E10)."""
+    `next_sample` (Thm 4.8 with corrections E1, E10)."""
     if model.spec.timing.takes_effect == "next_sample":
         return model.sample_period * _floor(tau / model.sample_period) - model.latency
     return sympy.expand(tau - model.latency)

@@ -1,4 +1,4 @@
-"""Horizons from a reset SET for the exact shapes (issue 12): the worst reset decides.
+"""Horizons from a reset SET for the exact shapes: the worst reset decides.
 
 With a reset set S every point of S may be the state a regeneration leaves, so each horizon is
 the minimum over S of the point's horizon (Def 3.4 taken over the set): tau*(S) = min over x in

@@ -101,7 +101,7 @@ def run(files: list[Path], timeout_s: float, jobs: int, listener: Listener, *, v
             backend.close()
         return
     import multiprocessing as mp
-    from concurrent.futures import ProcessPoolExecutor  # only for --jobs N (start-up, issue 13)
+    from concurrent.futures import ProcessPoolExecutor  # only for --jobs N (start-up cost)
 
     workers = min(jobs, len(files))
     with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("fork")) as pool:

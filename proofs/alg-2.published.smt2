@@ -91,7 +91,7 @@
                 (not a!4)
                 a!6)))
   (or a!2 (and a!4 a!5) a!7)))))
-; witness selection (only shrinks the model set: ERRATA's counterexample)
+; witness selection (only shrinks the model set: the correction's counterexample)
 (assert (= (/ 111.0 20.0) (c (/ 3.0 10.0))))
 (assert (= (c (/ 1.0 10.0)) (- (c 0.0) (/ 17.0 20.0))))
 (assert (= (c (/ 3.0 10.0)) (- (c (/ 1.0 10.0)) (/ 17.0 10.0))))

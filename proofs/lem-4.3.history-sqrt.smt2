@@ -3,7 +3,7 @@
 ; scope: 1-D instance (A = [0, inf), w = sqrt, h = 1)
 ; expected: unsat: the statement is proved (its negation has no model)
 ;
-; Limit of E9 for non-linear moduli (a finding, not in ERRATA): with w(h) = sqrt(h), A = [0, inf),
+; Limit of E9 for non-linear moduli (a finding, not among the corrections): with w(h) = sqrt(h), A = [0, inf),
 ; h = 1, the history p(s) = 0.9 + sqrt(1 - s) on [0, 1] is sqrt-admissible, x = p(1) = 0.9 is not in
 ; A (-) w(1) = [1, inf), and yet NO sqrt-admissible continuation leaves A within h: the bound against
 ; the past point p(0) = 1.9 alone forces c(1 + b) >= 1.9 - sqrt(1 + b) >= 1.9 - sqrt(2) > 0.

@@ -3,7 +3,7 @@
 ; scope: 1-D, every closed interval, Lipschitz, any history
 ; expected: unsat: the statement is proved (its negation has no model)
 ;
-; Lem 4.3 corrected (E9) exactly as ERRATA states it, 1-D, Lipschitz: after ANY L-Lipschitz history
+; Lem 4.3 corrected (E9) exactly as correction E9 states it, 1-D, Lipschitz: after ANY L-Lipschitz history
 ; p on [0, t_k], if x = p(t_k) is not in A (-) L h, the continuation x - L min(s - t_k, h) (toward the
 ; violated end) keeps the whole trajectory L-Lipschitz and leaves A by t_k + h.
 ; Proof idea: across t_k, |c(s2) - p(s1)| <= L (s2 - t_k) + L (t_k - s1) = L (s2 - s1): linear bounds

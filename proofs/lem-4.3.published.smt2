@@ -18,7 +18,7 @@
   (>= (/ 17.0 2.0) a!1)))
 ; negated conclusion
 (assert (and (not (>= (c 0.0) (+ 3.0 (/ 51.0 20.0)))) (<= 3.0 (c 0.0)) (<= 3.0 (c 1.0))))
-; witness selection (only shrinks the model set: ERRATA's counterexample)
+; witness selection (only shrinks the model set: the correction's counterexample)
 (assert (= (c 0.0) 4.0))
 (assert (= (c 1.0) (c 0.0)))
 (check-sat)

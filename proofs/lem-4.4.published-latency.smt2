@@ -41,7 +41,7 @@
   (>= (/ 17.0 20.0) a!1)))
 ; negated conclusion
 (assert (not (<= 3.0 (c (/ 7.0 10.0)))))
-; witness selection (only shrinks the model set: ERRATA's counterexample)
+; witness selection (only shrinks the model set: the correction's counterexample)
 (assert (= (/ 111.0 20.0) (c (/ 3.0 10.0))))
 (assert (= (c (/ 3.0 10.0)) (- (c 0.0) (/ 51.0 20.0))))
 (assert (= (c (/ 3.0 5.0)) (- (c (/ 3.0 10.0)) (/ 51.0 20.0))))

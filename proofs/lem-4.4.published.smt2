@@ -32,7 +32,7 @@
   (<= a!1 a!2)))
 ; negated conclusion
 (assert (not (<= 3.0 (c t))))
-; witness selection (only shrinks the model set: ERRATA's counterexample)
+; witness selection (only shrinks the model set: the correction's counterexample)
 (assert (= (u t) (u 0.0)))
 (assert (= t 1.0))
 (assert (= 3.0 (c 0.0)))

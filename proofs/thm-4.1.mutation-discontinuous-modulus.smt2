@@ -5,7 +5,7 @@
 ;
 ; Mutation of thm-4.1: drop continuity at 0 of the modulus (w(delta(eps)) < eps). The formula
 ; becomes satisfiable: w(h) = const > 0 for h > 0 is non-decreasing, subadditive and w(0) = 0, but it
-; lets C jump over the boundary, so C(tau) need not be on it. ERRATA's list of modulus properties
+; lets C jump over the boundary, so C(tau) need not be on it. The list of modulus properties in correction E3 (docs/corrections/e3.md)
 ; (non-decreasing, w(0) = 0, subadditive) must include w(h) -> 0 as h -> 0 for part (C).
 (set-logic QF_UFLRA)
 (declare-fun hi () Real)

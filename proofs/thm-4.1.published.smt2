@@ -25,7 +25,7 @@
 (assert (forall ((m Int))
   (let ((a!1 (< (* (to_real m) c1) (+ (* (to_real m) 3.0) 1.0))))
     (=> (>= m 1) a!1))))
-; witness selection (only shrinks the model set: ERRATA's counterexample)
+; witness selection (only shrinks the model set: the correction's counterexample)
 (assert (= 3.0 c1))
 (assert (= c0 (+ c1 1.0)))
 (assert (= 1.0 m2))

@@ -36,7 +36,7 @@
        (>= t_violation 0.0)
        (<= t_violation (ite (<= tau_det tau_stoch) tau_det tau_stoch))
        a!1)))
-; witness selection (only shrinks the model set: ERRATA's counterexample)
+; witness selection (only shrinks the model set: the correction's counterexample)
 (assert (= (/ 9.0 4.0) t_violation))
 (assert (= bias (* (/ 11.0 20.0) t_violation)))
 (assert (= noise (* (/ 19.0 20.0) sqrt_t_violation)))

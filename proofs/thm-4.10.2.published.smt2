@@ -34,7 +34,7 @@
   (and (>= K2 0) (or (= K2 0) a!3) (not (>= (* kappa a!4) (+ 0.0 1.0)))))))
 ; negated conclusion
 (assert (> K1 K2))
-; witness selection (only shrinks the model set: ERRATA's counterexample)
+; witness selection (only shrinks the model set: the correction's counterexample)
 (assert (= c1_0 10.0))
 (assert (= c1_slope (- 1.0)))
 (assert (= 1.0 (* kappa (+ c1_0 (* c1_slope 0.0)))))

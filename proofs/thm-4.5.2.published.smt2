@@ -29,7 +29,7 @@
 (assert (<= 3.0 (c 2.0)))
 ; negated conclusion
 (assert (or (< (- (c 0.0) 3.0) (- (c 2.0) 3.0)) (< (- (c 1.0) 3.0) (- (c 2.0) 3.0))))
-; witness selection (only shrinks the model set: ERRATA's counterexample)
+; witness selection (only shrinks the model set: the correction's counterexample)
 (assert (= (c 1.0) 4.0))
 (assert (= (c 0.0) (+ (c 1.0) 1.0)))
 (assert (= (c 2.0) (+ (c 1.0) 1.0)))

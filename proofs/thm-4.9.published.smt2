@@ -9,7 +9,7 @@
 ; regenerations expire before T, so greedy needs more. In every such model the expiry l + h(l) is not
 ; monotone (a later landing expires earlier: E11's condition fails). Realizability is asserted:
 ; landings after L_reg, h >= L_reg (E6), each request after the previous regeneration took effect.
-; ERRATA gives no numbers here, so no witness is selected; the tests re-check whatever model the
+; Correction E11 gives no numbers here, so no witness is selected; the tests re-check whatever model the
 ; solver returns with exact arithmetic.
 (set-logic QF_UFLRA)
 (declare-fun h (Real) Real)

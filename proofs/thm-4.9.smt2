@@ -12,7 +12,7 @@
 ; initiation is >= 0 and not before the previous regeneration took effect (E6).
 ; Solver: h uninterpreted (monotone expiry as an instance at the pair compared), base, step and
 ; conclusion of the induction as three disjuncts (the induction itself is the meta-argument); N
-; written with ERRATA's formula via to_int (floor) and division; nonlinear integer/real arithmetic.
+; written with correction E11's formula via to_int (floor) and division; nonlinear integer/real arithmetic.
 ; unsat.
 (set-logic ALL)
 (declare-fun tau_0 () Real)

@@ -1,4 +1,4 @@
-"""The bad-input corpus (issue 10, section 4): every failure is a clear verdict, nothing is lost.
+"""The bad-input corpus: every failure is a clear verdict, nothing is lost.
 
 Each class is run as a shell would run it (a subprocess, so the exit code is the process's and
 a hang is a failed test, not a hung suite) and must give its exact exit code, one line on

@@ -1,5 +1,5 @@
 """Every obligation names the paper result it discharges and a theorem that really exists in
-proofs/, so a reader can go from a verdict on a spec to the theorem behind it (issue 7)."""
+proofs/, so a reader can go from a verdict on a spec to the theorem behind it."""
 
 from __future__ import annotations
 

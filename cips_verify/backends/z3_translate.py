@@ -8,8 +8,7 @@ max, min and abs become if-then-else terms.
 
 The text is printed directly from the sympy tree rather than through a z3 context: the same
 formula always gives the same text (no AST ids, no dependence on the queries built before it),
-and printing costs microseconds per node where a fresh z3 context per query cost milliseconds
-(issue 13). It stays inside the fragment `cips_kernel/smtlib.py` reads and cvc5 parses (QF_NRA:
+and printing costs microseconds per node where a fresh z3 context per query cost milliseconds (for speed). It stays inside the fragment `cips_kernel/smtlib.py` reads and cvc5 parses (QF_NRA:
 Real constants, decimals, no one-factor products).
 """
 

@@ -14,7 +14,7 @@ test_determinism.py). A context costs about 10 ms and 20 MB to make, more than m
 one context per query (as before) was most of a small spec's solving time; the first is made
 while the worker would otherwise wait for its first job.
 
-Start-up (issue 13): this module imports neither z3 nor sympy, so the command line can fork the
+Start-up: this module imports neither z3 nor sympy, so the command line can fork the
 worker before it imports sympy; the worker then imports z3 (about 0.1 s) and makes its first
 context while the command imports sympy and reads the spec, on the other core.
 """

@@ -1,6 +1,6 @@
 """Closed SMT-LIB2 facts for obligations that `check` decides by exact arithmetic alone.
 
-`regeneration.latency` (Thm 4.8 (5), ERRATA E6) compares two exact rationals, L_reg and
+`regeneration.latency` (Thm 4.8 (5), correction E6) compares two exact rationals, L_reg and
 tau_dt(reset), and sends no query. Stated as a closed formula, the comparison goes into the
 certificate like any query, so the re-checker decides it again (exactly, and with both
 solvers) instead of taking the verdict on trust. Obligations that hold by construction

@@ -197,7 +197,7 @@ static inline void {n.prefix}_engine_init({n.prefix}_engine *state)
     state->wait = 0u;
 }}
 
-{_comment("Alg 2 with ERRATA E2 fixed. Call once per sample, with the certificate read at this sample after "
+{_comment("Alg 2 with correction E2 applied. Call once per sample, with the certificate read at this sample after "
           "every regeneration completed by now has been applied. Applies a completed regeneration first (the "
           "pending flag clears LATENCY_TICKS samples after the request), then tests the sample. Returns true when "
           "a regeneration must be requested now; never while one is pending. Branch-free: the flags are the "

@@ -2,7 +2,7 @@
 
 Every time constant is a limit the firmware must not exceed (sample at least every dt, expect
 the worst case to leave A no earlier than tau*, request no later than the trigger time), so
-each is rounded *down*. The engine never uses them: it counts samples in integers (ERRATA E2:
+each is rounded *down*. The engine never uses them: it counts samples in integers (correction E2:
 0.9 - 0.6 < 0.3 in floats), and the tick counts are exact quotients, checked to be integers.
 """
 
@@ -49,7 +49,7 @@ def _ticks(name: str, value: sympy.Expr, what: str, source: str) -> Constant:
 
 def _bracketed(q: Quantities) -> bool:
     """Whether tau* is known only as a certified bracket (an SOS exit without the exact 2-D value):
-    then its crossing's value is the bracket's lower end, the one safety uses (issue 12)."""
+    then its crossing's value is the bracket's lower end, the one safety uses."""
     binding = q.tau_star.piece if q.tau_star is not None else None
     found = next((h.admissible for h in q.sos_horizons if h.index == binding), None)
     return isinstance(found, Exit) and found.exact is None
@@ -86,7 +86,7 @@ def timing_constants(model: Model, q: Quantities, fmt: FloatFormat) -> tuple[Con
 
 
 def engine_constants(model: Model) -> tuple[Constant, ...]:
-    """The closed-loop engine's two tick counts (Alg 2 with ERRATA E2 fixed).
+    """The closed-loop engine's two tick counts (Alg 2 with correction E2 applied).
 
     A request at sample k takes effect L_eff after it (L_reg, or ceil(L_reg/dt)*dt when it only
     takes effect on the next sample): by sample k + ceil(L_eff/dt), and after sample
@@ -97,7 +97,7 @@ def engine_constants(model: Model) -> tuple[Constant, ...]:
     return (
         _ticks("LATENCY_TICKS", sympy.Max(1, sympy.ceiling(steps)),
                f"samples from a request to the first sample that sees it applied, max(1, ceil(L_eff/dt)) with {why}",
-               "Alg 2, ERRATA E2"),
+               "Alg 2, correction E2"),
         _ticks("RESET_DELAY_TICKS", sympy.floor(steps),
                f"samples from a request to the last sample at or before it took effect, floor(L_eff/dt) with {why}",
                "Thm 4.8"),

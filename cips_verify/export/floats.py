@@ -1,6 +1,6 @@
 """IEEE 754 binary formats, exact rounding of rationals into them, and C hex literals.
 
-The only place a float is born in cips-verify (STYLE principle 4). Every function works on
+The only place a float is born in cips-verify (numbers stay exact until the last step, and then are rounded toward the safe side). Every function works on
 `Fraction`s, never on Python floats, so the same code serves binary64 (`double`) and binary32
 (`float`, for MCUs with a single-precision FPU). A value is rounded *down* or *up* by exact
 comparison, which is what a threshold needs: `gap >= 6.4` must compare against a double that

@@ -27,7 +27,7 @@ from .naming import Names, names
 
 DEFAULT_INPUT_BOUND = Fraction(10**6)  # |x_i| for coordinates the region leaves unbounded
 # the obligations that prove a robust-region constraint: an exact erosion, or an SOS inner set's
-# polynomial or box face (ERRATA E7: either is a subset of A (-) r, the robust region's only duty)
+# polynomial or box face (correction E7: either is a subset of A (-) r, the robust region's only duty)
 EXACT_PROOF = "proved by erosion.soundness and sampling.latency_safety"
 SOS_PROOF = "proved by erosion.sos and sampling.latency_safety"
 

@@ -101,7 +101,7 @@ def _membership(m: Membership, plan: Plan, n: Names) -> str:
 def _engine(plan: Plan, n: Names) -> str:
     params = ", ".join(f"{p}: {_type(plan)}" for p in n.parameters)
     args = ", ".join(n.parameters)
-    engine = f"""{_doc("The runtime engine's state (Alg 2 with ERRATA E2 fixed): 8 bytes, no heap.")}
+    engine = f"""{_doc("The runtime engine's state (Alg 2 with correction E2 applied): 8 bytes, no heap.")}
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Engine {{
     pending: bool,

@@ -20,7 +20,7 @@ from .norms import Norm
 from .redundant import binding
 from .shapes import Halfspace, bounding_box, classify
 
-DEFAULT_SOS_DEGREE = 4  # issue 12: the degree the SOS path takes when the spec has no `sos:` key
+DEFAULT_SOS_DEGREE = 4  # the degree the SOS path takes when the spec has no `sos:` key
 
 
 def rational(value: Fraction) -> sympy.Rational:
@@ -60,7 +60,7 @@ def build(spec: Spec) -> Model:
         c = entry.constraint
         if c.relation == "==":
             raise SpecError(
-                f"'{c.text}' is an equality: it leaves A without interior, so no robust region exists (ERRATA E6)",
+                f"'{c.text}' is an equality: it leaves A without interior, so no robust region exists (correction E6)",
                 c.location,
                 f"admissible[{index}]",
                 "Describe A by closed inequalities with '<=' or '>='",
@@ -109,7 +109,7 @@ def build(spec: Spec) -> Model:
 
 
 def _with_sos(spec: Spec, pieces: tuple[Piece, ...], symbols: tuple[sympy.Symbol, ...]) -> Spec:
-    """The spec with the SOS settings the pipeline uses (issue 12).
+    """The spec with the SOS settings the pipeline uses.
 
     A constraint without an exact erosion rule takes the SOS path by itself when A is shown to
     be bounded: degree 4 and the box that provably holds A (`shapes.bounding_box` of each

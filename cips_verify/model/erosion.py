@@ -7,7 +7,7 @@ the worst-case horizon from a reset point (the first r at which the point leaves
 set is its distance to the complement) and the sampled horizon (erosion composes: eroding by
 a then by b is eroding by a + b in a normed space).
 
-Inside a domain D (ERRATA: interior and boundary relative to the space) the erosion of a
+Inside a domain D (interior and boundary are relative to the space: docs/theory.md) the erosion of a
 halfspace {g >= 0} is {x in D : every y in D with |y - x| <= r has g(y) >= 0}, i.e.
 dist(x, D n {g <= 0}) >= r; `erode_in_domain` computes it exactly where it can (see there)
 and otherwise keeps the R^n erosion, a sound under-approximation marked `exact=False`.
@@ -62,7 +62,7 @@ Row = tuple[tuple[sympy.Expr, ...], sympy.Expr]  # normal . x + offset >= 0
 
 def erode_in_domain(shape: Shape, norm: Norm, symbols: tuple[sympy.Symbol, ...], r: sympy.Expr,
                     domain: tuple[Row, ...]) -> Erosion | NotExact:
-    """The erosion relative to the polyhedral domain D (rational rows; ERRATA semantics).
+    """The erosion relative to the polyhedral domain D (rational rows; the semantics of docs/theory.md).
 
     For a halfspace g = a.x + b >= 0, with P = D n {g <= 0}:
       - D n {g < 0} empty: the certificate can never violate g inside the space, nothing

@@ -1,4 +1,4 @@
-"""Conjunctions and disjunctions built as written, without sympy's evaluation (issue 13).
+"""Conjunctions and disjunctions built as written, without sympy's evaluation (for speed).
 
 sympy.And and sympy.Or put every relational argument in canonical form (to find a comparison
 beside its negation) and sort their arguments. At a 1024-facet polygon that was most of a

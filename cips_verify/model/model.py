@@ -1,9 +1,9 @@
 """The model: the spec turned into exact sympy objects the obligations reason about.
 
 One `Piece` per admissible constraint carries its shape, its own drift modulus (the global one
-unless the entry has its own, ERRATA E5) and its exact erosion with a symbolic radius `R`.
+unless the entry has its own, correction E5) and its exact erosion with a symbolic radius `R`.
 The robust region is the conjunction of the pieces' erosions at r_i = w_i(dt + L_reg)
-(ERRATA E1); intersections erode constraint by constraint, exactly (ERRATA E7).
+(correction E1); intersections erode constraint by constraint, exactly (correction E7).
 """
 
 from __future__ import annotations
@@ -30,7 +30,7 @@ def _open(e: sympy.Expr) -> bool:
     linearly, with a non-zero number as its coefficient (every halfspace, shifted or not). An
     evaluating comparison of such an `e` with 0 cannot be decided, so sympy returns the
     unevaluated comparison itself: building it unevaluated gives the same object without the
-    assumptions walk, which was most of a polygon's `check` (issue 13).
+    assumptions walk, which was most of a polygon's `check` (for speed).
     """
     terms = e.as_coefficients_dict()
     for term in terms:
@@ -121,7 +121,7 @@ class Model:
         return self.sample_period + self.effective_latency
 
     def radius(self, piece: Piece) -> sympy.Expr:
-        """r_i = w_i(dt + L_reg) (ERRATA E1)."""
+        """r_i = w_i(dt + L_reg) (correction E1)."""
         return piece.modulus(self.blind_time)
 
     @property

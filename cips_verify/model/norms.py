@@ -5,7 +5,7 @@ ball and its sphere, the exact value, the dual norm of a covector and the unit v
 attain it (the support function of the unit ball, which is how a halfspace erodes, Def 3.2),
 the vertices of a polyhedral unit ball and of its dual ball (how a ball erodes under the max or
 sum norm, and how a supremum of |g| becomes finitely many polynomials), the quotient norm on
-some coordinates (a constraint's own drift, ERRATA E5), the ball as an SOS claim records it,
+some coordinates (a constraint's own drift, correction E5), the ball as an SOS claim records it,
 a float evaluation for figures and hints, and its name for reports.
 
 `Norm(kind, dimension, weights)` is the one constructor: it builds the kind's own type and
@@ -100,7 +100,7 @@ class Norm(metaclass=_OneConstructor):
 
     @abstractmethod
     def quotient(self, read: tuple[int, ...]) -> Norm:
-        """|v|_S = min{|u| : u agrees with v on the coordinates S = read} (ERRATA E5)."""
+        """|v|_S = min{|u| : u agrees with v on the coordinates S = read} (correction E5)."""
 
     def linear_epigraph(self) -> tuple[int, ...] | None:
         """For a polyhedral norm, the tuple e with |z| = min sum_j t_j over |z_i| <= t_(e[i])
@@ -176,7 +176,7 @@ class Quadratic(Norm):
     @property
     @abstractmethod
     def inverse(self) -> sympy.ImmutableMatrix:
-        """M^-1, the dual norm's form: asked once per normal, so never inverted per call (issue 13)."""
+        """M^-1, the dual norm's form: asked once per normal, so never inverted per call (for speed)."""
 
     def dual(self, normal: Vector) -> sympy.Expr:
         a = sympy.Matrix(normal)

@@ -3,11 +3,11 @@
 a.x + b >= 0 implies c.x + d >= 0 when c = lam a and d >= lam b for some lam > 0, so A is the
 same set without the second. When every constraint has the one global drift bound and the
 space has no domain, everything the pipeline proves is a property of the set A and that bound:
-erosion distributes over intersection exactly (ERRATA E7) and the second constraint's erosion,
+erosion distributes over intersection exactly (correction E7) and the second constraint's erosion,
 c.x + d - r |c|_* >= 0 with |c|_* = lam |a|_*, is implied by the first's, so the robust region,
 the horizons and the trigger are the same with or without it. The obligations then ask about
-the constraints that remain: 10^4 bounds of a 1-D spec are two (issue 13). With a domain, a
-constraint's own drift (ERRATA E5) or dynamics, nothing is left out: there the erosions are not
+the constraints that remain: 10^4 bounds of a 1-D spec are two (for speed). With a domain, a
+constraint's own drift (correction E5) or dynamics, nothing is left out: there the erosions are not
 all of this one form. The kernel leaves out the same constraints by its own reading
 (cips_kernel/redundant.py), so a certificate is judged against the same list.
 """

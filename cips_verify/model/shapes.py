@@ -2,7 +2,7 @@
 
 Erosion is exact for halfspaces under every norm (the face moves by r times the dual norm of
 its normal), for quadrics that factor into two parallel halfspaces (a slab: each face moves so;
-erosion distributes over intersection, ERRATA E7), for ellipsoids and their complements under the matching quadratic norm (the
+erosion distributes over intersection, correction E7), for ellipsoids and their complements under the matching quadratic norm (the
 radius shrinks or grows by r), and for Euclidean balls under the max and sum norms (every
 vertex of the polyhedral ball must stay inside). Anything else is `Other` and goes to the SOS
 path (a later stage); the obligations report it as unknown, never as proved.

@@ -1,7 +1,7 @@
 """Labelled obligations and their results, and the one road every decision takes.
 
 Every obligation has a stable id (`erosion.soundness`), the paper result it discharges, the
-ERRATA item that corrects it, and the machine-checked theorem in proofs/ that justifies the
+correction that applies (E1..E12, docs/corrections/), and the machine-checked theorem in proofs/ that justifies the
 step from "these queries are UNSAT" to "the runtime is safe". Its verdict is one of four:
 only `proved` counts; `unknown` (timeouts included) and `error` are never a pass.
 
@@ -184,7 +184,7 @@ def result(meta: Meta, outcome: Outcome | None, verdict: Verdict, summary: str, 
 class Context:
     """What every obligation may read: the model, its exact quantities, the backend, each
     obligation's budget in seconds, and whether to measure what is not evidence (`volume`: the
-    SOS inner sets' Monte Carlo volume ratio, issue 12; off by default, no verdict rests on it)."""
+    SOS inner sets' Monte Carlo volume ratio; off by default, no verdict rests on it)."""
 
     model: Model
     quantities: Quantities

@@ -1,4 +1,4 @@
-"""Claims: the numbers an engineer already uses, proved or refuted (ERRATA E1, Thm 4.8).
+"""Claims: the numbers an engineer already uses, proved or refuted (correction E1, Thm 4.8).
 
   - a claimed robust region (a trigger threshold such as gap >= 5.55) is sound when no drift
     from a sample inside it leaves A within dt + L_reg: the escape query of sampling safety
@@ -8,7 +8,7 @@
     worst case is still in A when the regeneration takes effect: at T + L_reg, or with
     `next_sample` at the first sample at or after it. A refutation is a drift from the reset
     re-checked exactly against the spec's constraint at that instant (`refutation.decide`).
-Without an exactly checked witness the verdict is unknown, never refuted (issue 10).
+Without an exactly checked witness the verdict is unknown, never refuted.
 """
 
 from __future__ import annotations

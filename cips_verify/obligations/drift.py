@@ -1,4 +1,4 @@
-"""Drift (Def 3.1(4) as corrected by ERRATA E3): the bound is a modulus of continuity, and an
+"""Drift (Def 3.1(4) with correction E3): the bound is a modulus of continuity, and an
 explicit trajectory obeys it.
 
 A modulus w must be non-decreasing, vanish at 0 and be subadditive: those three facts are
@@ -81,7 +81,7 @@ class _Bound:
     """One drift bound a trajectory must obey: w, and the part of C it bounds.
 
     The top-level `drift` bounds the whole certificate in the space's norm. A constraint with
-    its own drift (ERRATA E5) bounds only what that constraint can see: C's change on the
+    its own drift (correction E5) bounds only what that constraint can see: C's change on the
     coordinates the constraint reads, in the quotient norm |v|_S = min{|u| : u_S = v_S}. That
     is exactly what its erosion uses (a ball of radius w_i in the full norm, tested against
     that one constraint, which cannot tell u from any u' with u'_S = u_S); for the max, sum
@@ -159,7 +159,7 @@ def check_trajectory(ctx: Context) -> Result | None:
         seen = "" if not b.owner else f" in ({', '.join(model.symbols[i].name for i in b.coordinates)})"
         cex = f"{described} violates the drift bound: on [{show(s1)}, {show(s2)}] C moves {show(moved)}{seen}, but {whose} allows {show(allowed)}"
         if b.drift.lipschitz is not None and any(_sqrt_arguments(c) for c in traj):
-            cex += (" (ERRATA E3: a sqrt envelope has unbounded slope at 0, so no Lipschitz constant bounds it;"
+            cex += (" (correction E3: a sqrt envelope has unbounded slope at 0, so no Lipschitz constant bounds it;"
                     " use a modulus such as max(L*h, sigma*sqrt(h)))")
         return cex
 

@@ -1,8 +1,8 @@
-"""`drift.dynamics` (issue 15): the drift bound covers the dynamics.
+"""`drift.dynamics`: the drift bound covers the dynamics.
 
 C(t) moves at the rate g = DC(x) f(x, u, d), so a Lipschitz bound L is sound for every motion
 that stays in the operating set exactly when |g| <= L there, for every input and disturbance in
-their boxes (Def 3.1(4); a Lipschitz drift is the modulus L*h, ERRATA E3). The bound L is the
+their boxes (Def 3.1(4); a Lipschitz drift is the modulus L*h, correction E3). The bound L is the
 derived one (`model.dynamics`) unless the spec states `drift:`, which is then a claim held
 against it.
 
@@ -46,7 +46,7 @@ def exceeds(bound: DriftBound, level: sympy.Expr) -> sympy.Boolean:
 
 
 def operating(bound: DriftBound, spec) -> str:
-    """Which operating set the bound holds over, in words (issue 15: say which)."""
+    """Which operating set the bound holds over, in words."""
     parts = ["A"]
     if spec.dynamics.box:
         parts.append("the box " + ", ".join(f"{b.name} in [{show(_q(b.lo))}, {show(_q(b.hi))}]" for b in spec.dynamics.box))

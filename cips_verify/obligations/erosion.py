@@ -1,12 +1,12 @@
-"""The robust region A (-) r with r = w(dt + L_reg) (Def 3.2 as corrected by ERRATA E1, E7).
+"""The robust region A (-) r with r = w(dt + L_reg) (Def 3.2 with corrections E1, E7).
 
 Each admissible constraint is eroded exactly by its shape's rule (model.erosion) and the
 result is proved sound one query per constraint: no x in the eroded constraint and u with
-|u| <= r_i has x + u outside it. Exact evidence decides first (issue 12): an identity
+|u| <= r_i has x + u outside it. Exact evidence decides first: an identity
 certificate above 2-D, else the rule's own argument checked exactly (`queries.argued`); the
 solver decides the rest. Constraints without an exact rule are under-approximated by SOS
 (erosion.sos). Erosion distributes over intersection exactly, so the robust region is sound
-when every piece is. ERRATA E6: the region must also have interior;
+when every piece is. correction E6: the region must also have interior;
 only the exact rules can show it has none (an SOS inner set is smaller than A (-) r).
 """
 
@@ -42,7 +42,7 @@ def region_text(exprs: tuple[sympy.Expr, ...]) -> str:
 def check_soundness(ctx: Context) -> Result | None:
     """The exact pieces; pieces without an exact rule are `erosion.sos`'s (None if that is all).
 
-    Exact evidence first, the solver second (issue 12): above 2-D a piece with an exact
+    Exact evidence first, the solver second: above 2-D a piece with an exact
     identity certificate (triangle inequality, Cauchy-Schwarz) is decided by the exact checker,
     which the re-checker re-verifies; otherwise a piece whose eroded constraints are the
     premises of its rule, read again from its polynomial and compared exactly (`queries.argued`:
@@ -92,7 +92,7 @@ def _reset_inside(ctx: Context, constants: list[sympy.Expr]) -> Outcome | None:
     """The reset point strictly inside every eroded constraint, decided exactly (plain numbers at
     the point, no solver): then it is an interior point of the robust region. The fallback when
     the solver's query does not answer in the budget: at 10^4 constraints building it takes the
-    whole budget (issue 13); the solver's own point is printed whenever it answers."""
+    whole budget (for speed); the solver's own point is printed whenever it answers."""
     model, q = ctx.model, ctx.quantities
     if model.reset_point is None:
         return None

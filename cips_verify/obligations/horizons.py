@@ -1,4 +1,4 @@
-"""Horizons from the reset, each exact and bracketed, each bracket proved (Def 3.4; ERRATA).
+"""Horizons from the reset, each exact and bracketed, each bracket proved (Def 3.4, with the semantics of docs/theory.md).
 
   - tau* (continuous, worst case): the reset's ball of radius w(s) stays in A for s <= lo
     (UNSAT) and can leave it at hi (SAT), so lo <= tau* <= hi.
@@ -9,7 +9,7 @@
     floor(tau*/dt)*dt - L_reg with next_sample); its sample-grid version is proved safe, and
     the next sample proved too late.
   - an explicit trajectory's first exit from A: inside on [0, lo], outside at hi.
-  - composition (Thm 4.10(1), ERRATA E5): with several drift bounds, tau = min_i tau_i and the
+  - composition (Thm 4.10(1), correction E5): with several drift bounds, tau = min_i tau_i and the
     binding constraint is named.
 Each bracket checks a quantity we derived: a solver answer against it is our bug, an ERROR.
 """
@@ -43,7 +43,7 @@ Checked = tuple[Query, Sent | None]  # a query, and its exact decision where a r
 
 
 def _from_reset(ctx: Context, within: sympy.Expr, outside: tuple[sympy.Expr, ...], name: str, expect: str) -> Checked:
-    """A `reach` query from the reset, decided by the exact rules where they apply (issue 12:
+    """A `reach` query from the reset, decided by the exact rules where they apply (
     a ball of the norm inside a halfspace, a ball or a convex constraint under a polyhedral
     norm is a comparison of exact numbers, where nlsat can time out from 3-D)."""
     model = ctx.model
@@ -93,7 +93,7 @@ def _settle(ctx: Context, checked: list[Checked]) -> Outcome:
 def _confirm(asked: list[Query], outcome: Outcome) -> None:
     """From a reset set a SAT model is a pair (reset in S, drift) that leaves: re-checked exactly
     against the query (`refutation.decide`) before it counts; one that fails makes the outcome
-    unknown, with the reason (issue 12)."""
+    unknown, with the reason."""
     for query, answer in zip(asked, outcome.answers):
         if query.expect != "sat" or answer.status != "sat":
             continue
@@ -119,7 +119,7 @@ def _outcome_result(meta, ctx, checked: list[Checked], proved_text, failed_text,
 
 
 def check_continuous(ctx: Context) -> Result:
-    if sos_horizons.applies(ctx):  # a constraint without an exact rule: SOS evidence (issue 12)
+    if sos_horizons.applies(ctx):  # a constraint without an exact rule: SOS evidence
         return sos_horizons.check_continuous(ctx, CONTINUOUS)
     binding = ctx.quantities.tau_star
     if binding is None:
@@ -135,7 +135,7 @@ def check_continuous(ctx: Context) -> Result:
 
 
 def check_sampled(ctx: Context) -> Result:
-    if sos_horizons.applies(ctx):  # a constraint without an exact rule: SOS evidence (issue 12)
+    if sos_horizons.applies(ctx):  # a constraint without an exact rule: SOS evidence
         return sos_horizons.check_sampled(ctx, SAMPLED)
     q, model = ctx.quantities, ctx.model
     if q.tau_robust is None or q.robust_region is None:
@@ -189,7 +189,7 @@ def check_trigger(ctx: Context) -> Result:
     sample not after it is safe and the next sample is not; with `next_sample`, also the
     trigger itself (it takes effect at floor(tau*/dt)*dt) and that any later request takes
     effect one sample later, when the worst case can be outside A."""
-    if sos_horizons.applies(ctx):  # a constraint without an exact rule: SOS evidence (issue 12)
+    if sos_horizons.applies(ctx):  # a constraint without an exact rule: SOS evidence
         return sos_horizons.check_trigger(ctx, TRIGGER)
     q, model = ctx.quantities, ctx.model
     if q.trigger_time is None:

@@ -4,7 +4,7 @@ Two questions cover almost everything the runtime's safety rests on:
   - *escape*: from a point x of some region (the robust region, a claimed threshold), can an
     admissible drift reach y = x + u with |u| <= w(delta), delta <= dt + L_reg, outside one
     admissible constraint? UNSAT for every constraint is inter-sample and latency safety
-    (Lem 4.2 as corrected by ERRATA E1); a model is a counterexample trace.
+    (Lem 4.2 with correction E1); a model is a counterexample trace.
   - *reach*: from a fixed point x0 (the reset), can the drift reach outside a set within time t?
     UNSAT at lo and SAT at hi bracket a horizon.
 Per constraint, never the whole region at once: erosion distributes over intersection, so one
@@ -14,7 +14,7 @@ Both questions ask whether a ball of the norm lies in a constraint, and where th
 has an exact rule (Hoelder for a halfspace or a slab, the triangle inequality for a ball or
 ball complement of the norm, the vertex rule for a convex constraint under a polyhedral norm)
 the answer is that rule's premises, compared exactly (`premises`, `argued`): exact evidence
-first, the solver only where no rule applies (issue 12).
+first, the solver only where no rule applies.
 """
 
 from __future__ import annotations
@@ -63,7 +63,7 @@ def in_ball(model: Model, u: tuple[sympy.Symbol, ...], bound: sympy.Expr) -> sym
 @functools.lru_cache(maxsize=CACHED)
 def _ball(norm: Norm, u: tuple[sympy.Symbol, ...], bound: sympy.Expr) -> sympy.Boolean:
     """`in_ball`, built once per radius: every constraint's query from the reset at one instant
-    carries the same ball (issue 13)."""
+    carries the same ball (for speed)."""
     if norm.kind != "sum" or len(u) > FACET_DIMENSION:
         return norm.within(u, bound)
     return conjunction(*[sum((s * c for s, c in zip(signs, u)), sympy.Integer(0)) <= bound
@@ -88,7 +88,7 @@ def escape(
     """Can drift from a point of `region` leave `piece` before a regeneration lands?
 
     The statement quantifies over every blind time delta in [0, dt + L_reg] and every drift
-    |u| <= w(delta). drift.modulus proves w non-decreasing (Def 3.1(4), ERRATA E3), so the union
+    |u| <= w(delta). drift.modulus proves w non-decreasing (Def 3.1(4), correction E3), so the union
     of those balls is the one ball |u| <= w(dt + L_reg) = r_i, and the question is asked in that
     form: with delta free, sqrt(delta) in w made nlsat time out where the equivalent query
     decides at once. delta stays in the query pinned at the full blind time, so a model still
@@ -142,7 +142,7 @@ def reach(
 def reset_start(model: Model) -> tuple[tuple[sympy.Expr, ...], tuple[sympy.Symbol, ...], sympy.Boolean]:
     """The reset as a start: the reset point (no free variables, no condition), or a free point
     of the reset set, its coordinates among the query's variables and its constraints conjoined,
-    so that a model is a pair (a reset in S, a drift from it) (issue 12)."""
+    so that a model is a pair (a reset in S, a drift from it)."""
     if model.reset_point is not None:
         return model.reset_point, (), sympy.true
     return model.symbols, model.symbols, reset_horizons.membership(model)
@@ -168,7 +168,7 @@ def moved(e: sympy.Expr, symbols: tuple[sympy.Symbol, ...], to: tuple[sympy.Expr
 @dataclass(frozen=True, slots=True)
 class Premises:
     """Conditions on a centre x, each `>= 0`, under which the closed ball B_r(x) of the space's
-    norm lies in {g >= 0}, and the theorem that makes them sufficient (Def 3.2, ERRATA E7)."""
+    norm lies in {g >= 0}, and the theorem that makes them sufficient (Def 3.2, correction E7)."""
 
     conditions: tuple[sympy.Expr, ...]
     argument: str
@@ -192,7 +192,7 @@ def premises(model: Model, g: sympy.Expr, centre: tuple[sympy.Expr, ...], radius
     A ball inside R^n is inside the domain too, so the domain never weakens these.
 
     The rule is read once per norm and constraint (`_rule`, at a symbolic centre and radius)
-    and instantiated here: the horizons ask it at several radii per constraint (issue 13).
+    and instantiated here: the horizons ask it at several radii per constraint (for speed).
     """
     found = _rule(model.norm, g, model.symbols)
     if found is None:

@@ -1,4 +1,4 @@
-"""Refuted means a concrete counterexample of the true semantics (ERRATA E6; issue 10).
+"""Refuted means a concrete counterexample of the true semantics (correction E6).
 
 A solver's answer about something *we* computed proves nothing false about the spec: an SOS
 inner set is an under-approximation of A (-) r, so a reset outside it, or an inner set with no

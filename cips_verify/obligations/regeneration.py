@@ -1,4 +1,4 @@
-"""The regeneration axiom and latency feasibility (Axiom 1, Thm 4.8; ERRATA E6).
+"""The regeneration axiom and latency feasibility (Axiom 1, Thm 4.8; correction E6).
 
 Axiom 1, corrected: every reset lies in the relative interior of A (-) w(dt + L_reg), i.e.
 strictly inside every eroded admissible constraint (the space's own domain constraints need

@@ -1,10 +1,10 @@
-"""Inter-sample and latency safety of the closed-loop engine (Lem 4.2, Alg 2; ERRATA E1, E2).
+"""Inter-sample and latency safety of the closed-loop engine (Lem 4.2, Alg 2; corrections E1, E2).
 
 From any sample in the robust region (a sample that does not trigger), every admissible drift
 stays in A for the whole blind time dt + L_reg: until the next sample, and then until a
 regeneration requested there takes effect. This is the formula with time in it: for every
 delta in [0, dt + L_reg] and |u| <= w(delta), x + u stays in each admissible constraint.
-Exact evidence first (issue 12): an exact erosion certificate at r_i (balls above 2-D, SOS
+Exact evidence first: an exact erosion certificate at r_i (balls above 2-D, SOS
 inner sets), or the exact rule of the piece's erosion (`queries.argued`), decides it, since the
 robust region lies in the piece's certified or eroded region and w(delta) <= w(dt + L_reg)
 (drift.modulus); z3 decides what no exact argument covers.
@@ -31,7 +31,7 @@ def own_share(model: Model, piece: Piece, region: tuple[sympy.Expr, ...], member
 
     The robust region lies in each piece's share, so an escape that is impossible from the
     share is impossible from the region: one small query per constraint instead of m queries
-    that each carry all m constraints (issue 13). Asking from the share only ever makes the
+    that each carry all m constraints (for speed). Asking from the share only ever makes the
     question weaker (more sat), never unsound; a sat answer is asked again with the region.
     `members` is `region` as a set, made once for all pieces (once per piece, it made the
     obligation quadratic: 22 s of 10^4 bounds).

@@ -1,10 +1,10 @@
-"""Erosion of the constraints without an exact rule, by certified SOS inner sets (issue 4).
+"""Erosion of the constraints without an exact rule, by certified SOS inner sets.
 
 For each such constraint the robust region holds {x in box : q(x) >= 0} (quantities, via
 `sos.pieces`). It is proved sound only by the exact certificate check (`sos.verify`: a rational
 polynomial identity and exact PSD Gram matrices): no x in it and |u| <= r_i has x + u outside
 the constraint. An irrational r_i is replaced by a rational bound the certificate uses, and the
-solver proves the bound. Nothing that is not evidence runs by default (issue 12): no z3 second
+solver proves the bound. Nothing that is not evidence runs by default: no z3 second
 opinion on a verified certificate (nlsat times out on it even in 2-D) and no Monte Carlo volume
 ratio. With `Context.volume` (`check --volume`) each verified inner set's volume ratio
 (`sos.volume`) is measured after its evidence, its exact questions charged to this obligation's
@@ -69,7 +69,7 @@ def certified(ctx: Context, piece, query: Query, certificate: Certificate, regio
 
     The claim is compared with the piece first (constraint, norm, region, a radius at least r),
     so a certificate of some other statement cannot pass. `constraint` replaces the piece's own
-    when the claim is about another polynomial of it (the q of its SOS inner set, issue 12).
+    when the claim is about another polynomial of it (the q of its SOS inner set).
     """
     start = time.monotonic()
     expr = piece.expr if constraint is None else constraint

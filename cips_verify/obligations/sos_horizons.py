@@ -1,6 +1,6 @@
-"""Horizons and the trigger from the reset when some constraint has only an SOS inner set (issue 12).
+"""Horizons and the trigger from the reset when some constraint has only an SOS inner set.
 
-The same statements as `horizons.py` (Def 3.4, Thm 4.1, Thm 4.8; ERRATA E1, E8, E10), with the
+The same statements as `horizons.py` (Def 3.4, Thm 4.1, Thm 4.8; corrections E1, E8, E10), with the
 evidence the exact class cannot give: for a constraint without an exact rule, "the worst case is
 still inside at radius rho" is an exact ball-containment certificate (`sos.distance`, checked by
 `sos.verify` through `sos_erosion.certified`, so the claim is compared with the constraint, the
@@ -20,7 +20,7 @@ Otherwise tau* is a certified bracket [tau_lo, tau_hi], not an exact value; the 
 sample is too late" on the upper one: when the next sample falls inside the bracket the trigger
 is unknown, never guessed (nlsat's unsat there says the lower end understated tau*: `_open`).
 tau_dt is the first sample at which the worst case can leave the SOS robust set, the runtime's
-own trigger region; a reset outside that under-approximation refutes nothing (ERRATA E6,
+own trigger region; a reset outside that under-approximation refutes nothing (correction E6,
 `refutation`).
 """
 

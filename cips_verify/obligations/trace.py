@@ -1,4 +1,4 @@
-"""Counterexample traces a person can check by hand (the shape of ERRATA E1's V2V story).
+"""Counterexample traces a person can check by hand (the shape of correction E1's V2V story).
 
 A solver model of an escape query gives a sample x (inside some region, so no request), a
 drift u and a time delta <= dt + L_reg with |u| <= w(delta) and x + u outside A. The trace is
@@ -101,7 +101,7 @@ def checked_trace(model: Model, piece: Piece, answer: Answer, region_name: str, 
     """A solver's escape model re-checked exactly against the escape statement itself (a point
     of `region`, a drift within w(delta), delta within the blind time, a point outside A: the
     spec's own A, norm and drift), then told as a trace. Without a witness the text is empty
-    and the caller's verdict is unknown, never refuted (issue 10: refuted means a concrete
+    and the caller's verdict is unknown, never refuted (refuted means a concrete
     counterexample)."""
     values = model_values(answer, (*model.symbols, *displacement(model), DELTA))
     values.setdefault(DELTA, model.blind_time)  # the clearest query fixes the full blind time

@@ -35,7 +35,7 @@ class Console:
         self.stream.flush()
 
     def obligation(self, r: Result) -> None:
-        label = r.paper + (f"; ERRATA {r.erratum}" if r.erratum else "")
+        label = r.paper + (f"; correction {r.erratum}" if r.erratum else "")
         secs = f" {r.seconds:6.3f}s" if self.timings else ""
         self.stream.write(f"  {self._verdict(r.verdict)} {r.id:24}{secs}  {r.summary}  [{label}]\n")
         if r.counterexample and r.verdict is not Verdict.PROVED:

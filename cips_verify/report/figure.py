@@ -81,7 +81,7 @@ class Marks:
 
 
 def _exact_reach(report: Report, t: sympy.Expr) -> sympy.Expr:
-    """w(t) of the binding constraint: the worst-case distance from the reset after t (ERRATA E5:
+    """w(t) of the binding constraint: the worst-case distance from the reset after t (correction E5:
     the constraint that sets tau*, else the first)."""
     q = report.quantities
     piece = report.model.pieces[q.tau_star.piece if q.tau_star is not None and q.tau_star.piece is not None else 0]

@@ -20,7 +20,7 @@ from .unchecked import Unchecked
 COLOURS = {"proved": "#1a7f37", "refuted": "#cf222e", "unknown": "#9a6700", "error": "#8250df",
            "invalid": "#cf222e", "internal-error": "#8250df"}
 
-STYLE = """
+CSS = """
 body { font: 14px/1.45 system-ui, sans-serif; margin: 1.5em; max-width: 72em; color: #1f2328; }
 h1 { font-size: 1.4em; } h2 { font-size: 1.2em; margin-top: 2em; border-bottom: 1px solid #d0d7de; }
 table { border-collapse: collapse; margin: 0.8em 0; }
@@ -40,7 +40,7 @@ def _verdict(text: str) -> str:
 def _obligations(report: Report) -> str:
     rows = "".join(
         f"<tr><td>{_verdict(str(r.verdict))}</td><td><code>{escape(r.id)}</code></td><td>{escape(r.summary)}</td>"
-        f"<td>{escape(r.paper)}{escape(f'; ERRATA {r.erratum}') if r.erratum else ''}</td></tr>"
+        f"<td>{escape(r.paper)}{escape(f'; correction {r.erratum}') if r.erratum else ''}</td></tr>"
         for r in report.results)
     return ('<table class="obligations"><tr><th>verdict</th><th>obligation</th><th>what was shown</th>'
             f"<th>paper</th></tr>{rows}</table>")
@@ -81,5 +81,5 @@ def render(outcomes: list[Report | Unchecked], strict: bool = True) -> str:
     rule = "anything not proved fails the run" if strict else "only refutations fail the run (--fail-on refuted)"
     title = ", ".join(o.source if isinstance(o, Unchecked) else o.spec.name for o in outcomes)
     return ("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
-            f"<title>cips-verify: {escape(title)}</title><style>{STYLE}</style></head>"
+            f"<title>cips-verify: {escape(title)}</title><style>{CSS}</style></head>"
             f"<body><h1>cips-verify {escape(__version__)} report</h1><p>{escape(rule)}.</p>{body}</body></html>\n")

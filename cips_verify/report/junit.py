@@ -23,7 +23,7 @@ def _detail(r: Result, report: Report) -> str:
     reasons = sorted({s.reason for s in r.sent if s.reason})
     if reasons:
         lines.append(f"reason: {'; '.join(reasons)}")
-    lines.append(f"at {r.location or report.spec.source}  [{r.paper}{f'; ERRATA {r.erratum}' if r.erratum else ''}]")
+    lines.append(f"at {r.location or report.spec.source}  [{r.paper}{f'; correction {r.erratum}' if r.erratum else ''}]")
     return "\n".join(lines)
 
 

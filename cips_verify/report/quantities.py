@@ -55,7 +55,7 @@ def quantities(report: Report) -> dict:
 
 
 def drift_bound(bound: DriftBound, report: Report, unit: str | None) -> dict:
-    """sup |DC(x) f| derived from the dynamics (issue 15): the proved upper end as `exact`, the
+    """sup |DC(x) f| derived from the dynamics: the proved upper end as `exact`, the
     bracket [lower, upper], the witness (state, inputs, disturbances) reaching the lower end,
     whether that drift is the one used (derived) or a stated one was held against it."""
     from ..obligations.dynamics import operating

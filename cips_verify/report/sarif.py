@@ -96,7 +96,7 @@ def render(reports: list[Report | Unchecked], strict: bool = True) -> str:
             rules.setdefault(r.id, {
                 "id": r.id, "name": r.id.replace(".", "_"),
                 "shortDescription": {"text": r.title},
-                "fullDescription": {"text": f"{r.title} ({r.paper}{f'; ERRATA {r.erratum}' if r.erratum else ''})"},
+                "fullDescription": {"text": f"{r.title} ({r.paper}{f'; correction {r.erratum}' if r.erratum else ''})"},
                 "defaultConfiguration": {"level": "error"},
             })
     index = {rule_id: i for i, rule_id in enumerate(rules)}

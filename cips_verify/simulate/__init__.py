@@ -1,4 +1,4 @@
-"""`cips-verify simulate`: the runtime engine of Alg 2 (ERRATA E2 fixed), the paper's scheduling
+"""`cips-verify simulate`: the runtime engine of Alg 2 (with correction E2), the paper's scheduling
 policies and scenarios, and Table-1-shaped results.
 
     harness  spec -> model, exact quantities, policies, one clock, runs

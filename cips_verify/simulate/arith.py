@@ -3,12 +3,12 @@
 Every scenario and region is written once, as numpy code, and runs in either kind:
 
 - `EXACT` holds values as `Rationals` (integer numerators over one denominator), or as numpy
-  object arrays of sympy algebraic numbers where a square root makes a value irrational (the UAV's sqrt modulus, ERRATA E3).
+  object arrays of sympy algebraic numbers where a square root makes a value irrational (the UAV's sqrt modulus, correction E3).
   Signs are decided exactly (`exact_sign`), so a certificate that lands exactly on a boundary
   is on it, not 1e-16 to either side.
 - `FLOAT` holds float64 arrays: fast, vectorised, and wrong exactly at ties. The engine re-decides
   every float decision that falls within `Arith.tie_band` of zero in `EXACT` and reports where
-  doubles would have decided differently (ERRATA E2: "compare times exactly").
+  doubles would have decided differently (correction E2: "compare times exactly").
 
 `evaluate` interprets a sympy expression from the spec (its constraints, moduli, trajectories)
 over such arrays by walking the expression tree: nothing is printed to code and executed.

@@ -1,4 +1,4 @@
-"""Integer-tick time for the runtime engine (ERRATA E2: compare times exactly).
+"""Integer-tick time for the runtime engine (correction E2: compare times exactly).
 
 Alg 2 advances t <- t + dt; in doubles 0.3 + 0.3 + 0.3 is 0.8999999999999999, and its test
 (t - t_last) >= dt against a request at 0.6 fails, so a float engine skips a sample. Every instant
@@ -83,6 +83,6 @@ class Clock:
 
     def first_sample(self, tick: int) -> int:
         """The index of the first sample at or after `tick` (a completion at a sample instant is
-        applied before that sample is read: ERRATA E2)."""
+        applied before that sample is read: correction E2)."""
         return -(-tick // self.sample)
 

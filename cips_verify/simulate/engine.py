@@ -1,4 +1,4 @@
-"""The runtime engine: Alg 2 with ERRATA E2 fixed, and a fast way to run it closed loop.
+"""The runtime engine: Alg 2 with correction E2 applied, and a fast way to run it closed loop.
 
 The core, for anyone who needs the engine's exact decisions (the C export compares its generated
 step function against it on the same trace):

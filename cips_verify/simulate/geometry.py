@@ -3,7 +3,7 @@
 - `Region`: closed constraints `expr >= 0` (A itself, the robust region, a policy's threshold),
   decided exactly in `EXACT` and with a tie band in `FLOAT`.
 - `Admissible`: A with the signed distance to the boundary of each constraint in the space's
-  norm (ERRATA E10: signed, so that depth outside A is measured too). The constraint's own
+  norm (correction E10: signed, so that depth outside A is measured too). The constraint's own
   expression orders points exactly like its signed distance (it is the distance times a
   positive constant for a halfspace, and a monotone function of it for a ball of the norm or a
   slab: k d (W - d) inside, k d (W + d) outside, d the signed distance, W the width), so

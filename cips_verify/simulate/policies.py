@@ -7,7 +7,7 @@ quantities (`quantities.derive`), never by numbers typed in twice.
 - self-triggered (open loop, CIPS-STC): a timer set at every reset to the derived trigger time,
   the latest request that takes effect by tau*: tau* - L_reg, landing exactly at tau*, or with
   `takes_effect: next_sample` floor(tau*/dt)*dt - L_reg, landing at the last sample not after
-  tau* (Thm 4.8 as corrected by ERRATA E1, E10; `quantities.latest_request`);
+  tau* (Thm 4.8 with corrections E1, E10; `quantities.latest_request`);
 - canonical closed loop: the engine against the sound robust region A (-) w(dt + L_reg) (E1);
 - as published: the engine against A (-) w(dt), Alg 2 Phase 1 as printed (L*dt), to show E1.
 
@@ -97,7 +97,7 @@ def closed_loop(model: Model, name: str, label: str, constraints: tuple[sympy.Ex
 
 
 def canonical(model: Model, q: Quantities) -> ClosedLoop:
-    """The sound region; guaranteed when the reset lies in it (Axiom 1, ERRATA E6)."""
+    """The sound region; guaranteed when the reset lies in it (Axiom 1, correction E6)."""
     if q.robust_region is None:
         raise SpecError("the canonical policy needs an exact robust region, and this spec has none "
                         "(some constraint needs SOS under-approximation)")
@@ -107,7 +107,7 @@ def canonical(model: Model, q: Quantities) -> ClosedLoop:
 
 
 def published(model: Model) -> ClosedLoop:
-    """A eroded by w(dt) only: Alg 2 Phase 1 as printed, unsound once L_reg > 0 (ERRATA E1)."""
+    """A eroded by w(dt) only: Alg 2 Phase 1 as printed, unsound once L_reg > 0 (correction E1)."""
     constraints: list[sympy.Expr] = []
     for piece in model.pieces:
         eroded = piece.eroded(piece.modulus(model.sample_period))

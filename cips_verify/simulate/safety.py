@@ -7,7 +7,7 @@ move out along a ray and the random drift along straight segments, where halfspa
 slacks are monotone or concave, so the least clearance is at a reading (only an obstacle, a
 ball complement, passed by a random segment could dip lower in between); the V2V gap only
 falls within a life; a written trajectory is probed every dt/8 (its knots), and no more.
-Clearance is the signed distance to the boundary of A in the space's norm (ERRATA E10): negative outside, its depth. A violation is one excursion: a
+Clearance is the signed distance to the boundary of A in the space's norm (correction E10): negative outside, its depth. A violation is one excursion: a
 maximal run of consecutive readings outside A.
 
 In `EXACT` the minimum is found exactly (see geometry.Admissible); in `FLOAT` every reading

@@ -13,7 +13,7 @@ objects' lives, at which clearance must be read because the path can turn there.
   the policy's region, stops on it exactly at a sample (inside, closed: no request), then dives
   at the full bound while the engine cannot see it — the next sample, then the latency. Against a
   sound region it lands exactly on the boundary of A (E1 is tight in 1-D); against the paper's
-  5.55 m it reproduces ERRATA E1's trace (8.1, 5.55, 3.0, 2.15 m). Open-loop policies see
+  5.55 m it reproduces correction E1's trace (8.1, 5.55, 3.0, 2.15 m). Open-loop policies see
   nothing, so against them it is the worst case.
 - `Trajectory`: the spec's explicit C(s) after every reset (for `uav_slam.yaml` the paper's
   UAV envelope max(0.55 s, 0.95 sqrt(s))), optionally scaled towards C(0) by a factor in
@@ -77,7 +77,7 @@ class Ray:
 
 
 def ray(model: Model, q: Quantities) -> Ray:
-    """Out of the binding constraint (the one with the earliest worst-case exit, ERRATA E5)."""
+    """Out of the binding constraint (the one with the earliest worst-case exit, correction E5)."""
     index = q.tau_star.piece if q.tau_star is not None and q.tau_star.piece is not None else 0
     piece = model.pieces[index]
     u = exit_direction(model, piece)

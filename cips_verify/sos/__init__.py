@@ -1,4 +1,4 @@
-"""SOS under-approximation of eroded sets, with exact certificates (issue 4).
+"""SOS under-approximation of eroded sets, with exact certificates.
 
     certificate.py  the certificate as data (exact Gram matrices, monomial bases) and JSON
     verify.py       the exact checker: rational polynomial identity + exact PSD (trusted, small)
@@ -13,5 +13,5 @@
     plot.py         2-D pictures (matplotlib, lazily)
 
 Nothing here imports cvxpy or casadi at module import: `sdp.py` and `volume.py` import them
-inside their functions, so `check` on a spec without SOS pieces never loads them (STYLE 2).
+inside their functions, so `check` on a spec without SOS pieces never loads them (start-up time).
 """

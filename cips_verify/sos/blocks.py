@@ -1,4 +1,4 @@
-"""A block SDP in Clarabel's standard form, without a modelling layer (issue 12: off the critical path).
+"""A block SDP in Clarabel's standard form, without a modelling layer (off the critical path).
 
 cvxpy costs about a second to import, more than the SOS programs of a 2-D spec take to solve,
 so the programs are handed to Clarabel directly: the decision vector is the scaled upper
@@ -7,7 +7,7 @@ PSD triangle cone), then free variables, then optionally a common margin t; the 
 the coefficient-matching equations (zero cone), X_k - m I in the PSD cone (m the fixed margin,
 or t), and t <= 1. Sign-flip symmetry leaves many 1x1 and 2x2 blocks; those go to the cheaper
 nonnegative and second-order cones, which hold exactly the same matrices (a third off the
-Clarabel time of the 3-D degree-6 peanut, issue 13). The answer is numeric, a candidate only
+Clarabel time of the 3-D degree-6 peanut; for speed). The answer is numeric, a candidate only
 (`rounding.py`, `verify.py`).
 """
 

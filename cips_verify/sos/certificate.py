@@ -13,7 +13,7 @@ ball's (derived by the checker from the norm, never taken from the certificate).
 
 This module is only the format: it imports nothing from cips_verify, so the checker in
 `verify.py` (and the certificate re-checker) can read certificates without the code that
-produced them (STYLE principle 5).
+produced them (a checker that trusted that code would inherit its bugs).
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Certified distance from a point to the outside of one polynomial constraint (issue 12).
+"""Certified distance from a point to the outside of one polynomial constraint.
 
 For p(x0) > 0, d = dist(x0, {p < 0}) in the space's norm is bracketed by exact evidence:
 

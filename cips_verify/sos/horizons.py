@@ -1,7 +1,7 @@
-"""Horizons from a reset point for the constraints without an exact rule (issue 12).
+"""Horizons from a reset point for the constraints without an exact rule.
 
 The worst case from the reset x0 at time s is the ball B(x0, w(s)); it leaves a closed set S
-at sup{s : w(s) <= d} with d = dist(x0, outside S) (Def 3.4; ERRATA E8, E9). For a constraint
+at sup{s : w(s) <= d} with d = dist(x0, outside S) (Def 3.4; corrections E8, E9). For a constraint
 g >= 0 with an SOS inner set I = {q >= 0} n box, `distance.bracket` brackets d by exact
 evidence, for S = {g >= 0} (tau*) and for the q part of I (tau_dt); the box faces of I are
 halfspaces, whose distances are exact (slack / |e_i|_*). w is inverted exactly where

@@ -1,4 +1,4 @@
-"""The exact distance from a point to a planar algebraic curve (issue 12: exact where it can be).
+"""The exact distance from a point to a planar algebraic curve (exact where it can be).
 
 In 2-D under a quadratic norm |v|^2 = v' W v, the nearest point p of {g = 0} to x0 is a
 critical point of the distance on the curve or a singular point of it; either way

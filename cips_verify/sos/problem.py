@@ -1,4 +1,4 @@
-"""One eroded constraint as an SOS program, in scaled variables (Def 3.2, issue 4).
+"""One eroded constraint as an SOS program, in scaled variables (Def 3.2).
 
 For g(x) >= 0, radius r and a box X = [lo, hi] the program looks for q of degree D with
 

@@ -1,4 +1,4 @@
-"""Certified distance from a reset SET to the outside of one polynomial constraint (issue 12).
+"""Certified distance from a reset SET to the outside of one polynomial constraint.
 
 With a reset set R = {r_k >= 0} the horizons are minima over R (Def 3.4 at every reset), so
 the distance is d(R) = min over x0 in R of dist(x0, {p < 0}), bracketed by exact evidence:

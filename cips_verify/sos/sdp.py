@@ -3,10 +3,10 @@
 One Gram block per block of each premise's multiplier and of the free SOS term, each >= margin
 * I; one linear equation per monomial (coefficient matching); the objective is the integral of
 q over the box. `block_sdp` builds it once, as the `BlockSdp` of `blocks.py`; CLARABEL solves
-it directly, with no modelling layer (issue 13: the canonicalisation cost more than the solve),
+it directly, with no modelling layer (the canonicalisation cost more than the solve),
 and cvxpy is the readable fallback, and the road to SCS, for the same block SDP when CLARABEL
 fails. Any status but optimal is a failure; even an optimal solution is only a candidate until
-`rounding.py` and the exact checker accept it (STYLE 3: OPTIMAL_INACCURATE is not a proof, and
+`rounding.py` and the exact checker accept it (OPTIMAL_INACCURATE is not a proof, and
 neither is OPTIMAL).
 
 cvxpy is imported only for the fallback, inside the function: a spec whose programs CLARABEL

@@ -3,7 +3,7 @@
 `verify(certificate)` decides, without any solver or floating point, that the certificate's
 identity holds coefficient by coefficient and that every Gram block is positive semidefinite.
 Then its claim is a theorem: for x in the region and |u| <= r, the identity evaluates g(x + u)
-as a sum of products of nonnegative factors (STYLE principle 3: a numeric SOS solution is only
+as a sum of products of nonnegative factors (a numeric SOS solution is only
 a candidate until this check accepts it).
 
 The premises are rebuilt here from the claim (the region's polynomials, and the displacement
@@ -12,7 +12,7 @@ the checker uses the euclidean ball, which contains the sum-norm ball of the sam
 the claim proved is then stronger than needed.
 
 Trusted and small on purpose: it imports only `fractions` and the format module, never the
-code that produced the certificate (STYLE principle 5).
+code that produced the certificate: a checker that trusted it would inherit its bugs.
 """
 
 from __future__ import annotations

@@ -9,7 +9,7 @@ univariate-in-x query exactly. Samples z3 cannot decide are counted as uncertain
 interval. The ratio (inner / eroded among the samples) has a 95% Wilson interval.
 
 A statistic, not a proof: nothing here changes a verdict, and `check` measures it only when
-asked (`--volume`, issue 12). The exact questions go to the caller's `Solve` (a `Backend`'s
+asked (`--volume`). The exact questions go to the caller's `Solve` (a `Backend`'s
 `solve`, or an obligation's budgeted `ask`): this module starts no solver of its own. casadi is
 imported lazily.
 """

@@ -46,7 +46,7 @@ class Constraint:
 
 @dataclass(frozen=True, slots=True)
 class Drift:
-    """A drift bound as a modulus of continuity w(h) in the symbol `H` (ERRATA E3).
+    """A drift bound as a modulus of continuity w(h) in the symbol `H` (correction E3).
 
     A Lipschitz bound L is the modulus `L*h`; `lipschitz` keeps L so reports can say so and the
     drift obligation can refute a claimed constant with a witness interval.
@@ -60,7 +60,7 @@ class Drift:
 
 @dataclass(frozen=True, slots=True)
 class AdmissibleEntry:
-    """One constraint of the admissible region A, optionally with its own drift (ERRATA E5)."""
+    """One constraint of the admissible region A, optionally with its own drift (correction E5)."""
 
     constraint: Constraint
     drift: Drift | None = None
@@ -118,7 +118,7 @@ class Claim:
 
 @dataclass(frozen=True, slots=True)
 class SosSpec:
-    """How to under-approximate constraints that have no exact erosion rule (issue 4).
+    """How to under-approximate constraints that have no exact erosion rule.
 
     The robust region of such a constraint becomes {x in box : q(x) >= 0}, where q is found by
     an SOS program of this degree and accepted only after an exact certificate check.
@@ -142,7 +142,7 @@ class Bounded:
 
 @dataclass(frozen=True, slots=True)
 class DynamicsSpec:
-    """The system the certificate is read from (issue 15): dx/dt = f(x, u, d), polynomial.
+    """The system the certificate is read from: dx/dt = f(x, u, d), polynomial.
 
     `certificate` gives C(x), one polynomial in the state per coordinate (the state itself when
     the coordinates are state names). The drift bound it implies is
@@ -173,8 +173,8 @@ class Spec:
     window: Fraction
     trajectory: TrajectorySpec | None = None
     claims: tuple[Claim, ...] = ()
-    sos: SosSpec | None = None  # the SOS path for non-convex constraints (issue 4)
-    dynamics: DynamicsSpec | None = None  # the drift is derived from these (issue 15)
+    sos: SosSpec | None = None  # the SOS path for non-convex constraints
+    dynamics: DynamicsSpec | None = None  # the drift is derived from these
     stated_drift: bool = True  # False when `drift` is the bound derived from `dynamics`
     source: str = "<string>"  # file name as given on the command line
     locations: tuple[tuple[str, Location], ...] = field(default=())  # dotted key path -> place

@@ -1,5 +1,5 @@
 """`cips-verify synthesize SPEC --for dt|latency|lipschitz|threshold [--format json] [-o SPEC_OUT]
-[--sweep N [--plot FILE]]`: the extreme value for which every obligation still proves (issue 15).
+[--sweep N [--plot FILE]]`: the extreme value for which every obligation still proves.
 
 The value is searched with `check` as the oracle (`search`), then the spec is written with it
 (`-o`, the value as an exact fraction) and that file is checked again from its text; the value

@@ -1,4 +1,4 @@
-"""The extreme value of one parameter for which every obligation still proves (issue 15).
+"""The extreme value of one parameter for which every obligation still proves.
 
 Every quantity of a spec depends on dt and L_reg through r = w(dt + L_reg) and the sample grid,
 and on the drift through w; more of any of them only makes an obligation harder, so the proving

@@ -1,4 +1,4 @@
-"""Alg 2 (the closed-loop runtime engine): safety, corrected by ERRATA E1, E2, E6.
+"""Alg 2 (the closed-loop runtime engine): safety, with corrections E1, E2, E6.
 
 The corrected engine samples every dt, reads the certificate AFTER applying a completed
 regeneration (E2), requests a regeneration when the sample is outside A (-) w(dt + L_reg) and none

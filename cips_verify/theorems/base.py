@@ -1,13 +1,13 @@
-"""The types of the machine-checked paper results (issue 7).
+"""The types of the machine-checked paper results.
 
-A `Theorem` is one statement about the paper: its corrected form (ERRATA E1..E12), its published
+A `Theorem` is one statement about the paper: its corrected form (corrections E1..E12), its published
 form where that is false, or a mutation (a corrected form with one hypothesis weakened). Every
 statement is checked the same way: `build()` returns the assertions of the *negation* of the
 statement, and the solver decides them.
 
     unsat  -> the statement is proved (no counterexample exists)
     sat    -> the statement is refuted (the model is a counterexample)
-    unknown, timeout, exception -> never a pass (STYLE.md section 3)
+    unknown, timeout, exception -> never a pass (only a proof counts)
 
 A `NegatedStatement` keeps the parts of that negation apart, so that tests can check that the
 hypotheses of a proved statement are satisfiable on their own (a proof from contradictory
@@ -36,7 +36,7 @@ class NegatedStatement:
     finitely many terms the proof uses (weakening an assumption is sound for a proof).
     `goal`: the negated conclusion (a disjunction when the statement has several parts).
     `witness`: only for published counterexamples: constraints that select the extremal model
-    ERRATA quotes (e.g. "the gap closes at the maximal rate"). They only shrink the model set, so
+    the correction quotes (e.g. "the gap closes at the maximal rate"). They only shrink the model set, so
     a model of all three parts is still a counterexample.
     """
 
@@ -53,7 +53,7 @@ class Theorem:
     """One machine-checked statement about the paper.
 
     `id` is stable (other code cites it); `paper` names the result by the paper's LaTeX counters
-    (e.g. "Lem 4.2"); `erratum` the ERRATA item (e.g. "E1") or None; `note` is the human-readable
+    (e.g. "Lem 4.2"); `erratum` the correction (e.g. "E1", docs/corrections/e1.md) or None; `note` is the human-readable
     statement, proof idea and what the solver proved; `build` returns the assertions of the
     negation; `scope` says where the statement is proved ("1-D", "any metric space", ...);
     `query` returns the same assertions split into parts (see `NegatedStatement`); `logic` is the

@@ -2,7 +2,7 @@
 
 Every other 1-D theorem writes A (-) r for an interval A as "shrink each finite end by r". This
 module proves that form equal to the paper's ball form {x in A : B_r(x) inside A}, so the other
-proofs are about Def 3.2 itself (ERRATA E7: the forms agree in normed spaces).
+proofs are about Def 3.2 itself (correction E7: the forms agree in normed spaces).
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Lem 4.2 (inter-sample safety), corrected by ERRATA E1: latency belongs in the erosion radius.
+"""Lem 4.2 (inter-sample safety), with correction E1: latency belongs in the erosion radius.
 
 Corrected statement: if |C(t) - C(s)| <= w(|t - s|) and the sample C(t_k) is in A (-) w(dt + L_reg),
 then C(t) is in A for every t in [t_k, t_k + dt + L_reg]: through the next sample and, if that

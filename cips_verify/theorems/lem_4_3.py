@@ -1,4 +1,4 @@
-"""Lem 4.3 (maximality), corrected by ERRATA E9: it holds only against the worst case.
+"""Lem 4.3 (maximality), with correction E9: it holds only against the worst case.
 
 Corrected statement: if C(t_k) is in A but not in A (-) w(h), some admissible trajectory through
 C(t_k) at t_k leaves A by t_k + h. With h = dt this is E9; with h = dt + L_reg it is the tightness
@@ -32,7 +32,7 @@ monotonicity and subadditivity at the arguments used, s1, s2, t_k, h symbolic. u
 """
 
 _NOTE_LIPSCHITZ = """
-Lem 4.3 corrected (E9) exactly as ERRATA states it, 1-D, Lipschitz: after ANY L-Lipschitz history
+Lem 4.3 corrected (E9) exactly as correction E9 states it, 1-D, Lipschitz: after ANY L-Lipschitz history
 p on [0, t_k], if x = p(t_k) is not in A (-) L h, the continuation x - L min(s - t_k, h) (toward the
 violated end) keeps the whole trajectory L-Lipschitz and leaves A by t_k + h.
 Proof idea: across t_k, |c(s2) - p(s1)| <= L (s2 - t_k) + L (t_k - s1) = L (s2 - s1): linear bounds
@@ -55,7 +55,7 @@ fixed dimensions 2 and 3.
 """
 
 _NOTE_HISTORY = """
-Limit of E9 for non-linear moduli (a finding, not in ERRATA): with w(h) = sqrt(h), A = [0, inf),
+Limit of E9 for non-linear moduli (a finding, not among the corrections): with w(h) = sqrt(h), A = [0, inf),
 h = 1, the history p(s) = 0.9 + sqrt(1 - s) on [0, 1] is sqrt-admissible, x = p(1) = 0.9 is not in
 A (-) w(1) = [1, inf), and yet NO sqrt-admissible continuation leaves A within h: the bound against
 the past point p(0) = 1.9 alone forces c(1 + b) >= 1.9 - sqrt(1 + b) >= 1.9 - sqrt(2) > 0.

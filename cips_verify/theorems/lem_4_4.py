@@ -1,4 +1,4 @@
-"""Lem 4.4 (surrogate safety) and Def 4.1 (dominance), corrected by ERRATA E10.
+"""Lem 4.4 (surrogate safety) and Def 4.1 (dominance), with correction E10.
 
 Corrected statement: let the surrogate u dominate the true certificate c in SIGNED distance to the
 boundary, sd(u(t)) <= sd(c(t)). If a sample u(t_k) is in A (-) w(dt), then c(t_k) is in A (-) w(dt)

@@ -15,7 +15,7 @@ _INTRO = """\
 # proofs/: the paper's theorems, machine-checked
 
 Each result of the paper (`cips-paper.tex`, numbered by its LaTeX counters) is stated in the form
-ERRATA corrects it to, and, where the published statement is false, also as published, with the
+its correction gives it (E1..E12, docs/corrections/), and, where the published statement is false, also as published, with the
 counterexample as a model the solver finds. Mutations weaken one hypothesis of a corrected form and
 must turn the proof into a counterexample: they show that the hypotheses are used.
 
@@ -55,7 +55,7 @@ regenerate them and compare bytes. Re-check one with any SMT-LIB2 solver, e.g. `
 - **Published counterexamples** fix the paper's parameters as exact numerals and add *witness
   selection* constraints (e.g. "the gap closes at the maximal rate, the sample before the trigger
   lies on the robust boundary"). These only shrink the model set, so the model is still a
-  counterexample, and they make it the one ERRATA quotes.
+  counterexample, and they make it the one the correction quotes.
 - **Induction** (Alg 2 over ticks, Thm 4.9 over regenerations) is k-induction style: the solver
   proves the base, the step and the conclusion; the induction principle is the meta-argument.
 """
@@ -91,9 +91,9 @@ _LIMITS = """\
 """
 
 _FINDINGS = """\
-## Points in ERRATA found questionable
+## Points in the corrections found questionable
 
-- **Moduli must be continuous at 0.** ERRATA lists "non-decreasing, w(0) = 0, subadditive";
+- **Moduli must be continuous at 0.** Correction E3 lists "non-decreasing, w(0) = 0, subadditive";
   w(h) = 1 for h > 0 has all three but lets trajectories jump, and Thm 4.1's continuous part fails
   (`thm-4.1.mutation-discontinuous-modulus`). "Modulus of continuity" must include w(h) -> 0.
 - **E9 with a modulus is history-dependent.** "Some admissible continuation leaves A within dt"
@@ -105,7 +105,7 @@ _FINDINGS = """\
   positive radius dist(x, A^c) dominance is enough (`lem-4.4.dist-complement-positive-radius`,
   proved in 1-D; the argument, dist(y, A^c) >= r > 0 puts y inside A, holds in any normed space).
   The substantive E10 error is the latency one (`lem-4.4.published-latency`).
-- Every number ERRATA quotes for E1, E5, E8, E9, E12 was reproduced exactly (5.55 -> 2.15 with
+- Every number the corrections quote for E1, E5, E8, E9, E12 was reproduced exactly (5.55 -> 2.15 with
   8.1, 5.55, 3.0; 6.4 and 8.1 safe; 6.20 -> 2.8; tau = 1 vs 900/361; C = 3 + |t - 1|; C = 4;
   C = 4 + |t - 1|; tau_dt 10 vs 1).
 """

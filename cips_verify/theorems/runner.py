@@ -1,10 +1,10 @@
 """Deciding theorems with z3: verdict, time, and the counterexample as exact text.
 
 unsat is "proved", sat is "refuted"; unknown (including a timeout) and any exception are reported
-as such and never count as the expected answer (STYLE.md section 3). For a sat answer the model is
+as such and never count as the expected answer (only a proof counts). For a sat answer the model is
 evaluated on every assertion once more: a model that does not satisfy its own formula is an error.
 
-Many theorems are decided in `GROUPS` forked processes (issue 13: the suite's solving, not its
+Many theorems are decided in `GROUPS` forked processes (the suite's solving, not its
 start-up, is most of `prove`), theorem k in group k mod GROUPS, each group in registry order in a
 process of its own. The groups are fixed, not one per core, so each theorem is decided after the
 same ones on every machine. (A model can depend on what its z3 context saw before, down to the
@@ -47,7 +47,7 @@ def _uninterpreted_apps(assertions: list[z3.BoolRef]) -> list[z3.ExprRef]:
 
     Terms under a quantifier that mention its bound variables are skipped (they have no value).
     The walk reads z3's own terms through its C API and wraps only the terms it returns: a
-    Python wrapper per subterm was most of a refuted theorem's time (issue 13).
+    Python wrapper per subterm was most of a refuted theorem's time (for speed).
     """
     if not assertions:
         return []

@@ -127,7 +127,7 @@ def smt2_text(t: Theorem) -> str:
         body = [
             *_asserts("hypotheses (universal ones instantiated at the terms the proof uses)", q.hypotheses),
             *_asserts("negated conclusion", [q.goal]),
-            *_asserts("witness selection (only shrinks the model set: ERRATA's counterexample)", q.witness),
+            *_asserts("witness selection (only shrinks the model set: the correction's counterexample)", q.witness),
         ]
     else:
         body = _asserts("assertions", assertions)

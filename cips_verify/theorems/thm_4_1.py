@@ -1,4 +1,4 @@
-"""Thm 4.1 (boundary exit), corrected by ERRATA E8.
+"""Thm 4.1 (boundary exit), with correction E8.
 
 Corrected statement, two parts:
   (S) sampled: if 0 < tau_dt < inf then C(tau_dt) lies in A but outside A (-) w(dt);
@@ -62,7 +62,7 @@ tau = 0 with C(0) outside A, so C(tau) is not on the boundary. Shows E8's "needs
 _NOTE_DISCONTINUOUS = """
 Mutation of thm-4.1: drop continuity at 0 of the modulus (w(delta(eps)) < eps). The formula
 becomes satisfiable: w(h) = const > 0 for h > 0 is non-decreasing, subadditive and w(0) = 0, but it
-lets C jump over the boundary, so C(tau) need not be on it. ERRATA's list of modulus properties
+lets C jump over the boundary, so C(tau) need not be on it. The list of modulus properties in correction E3 (docs/corrections/e3.md)
 (non-decreasing, w(0) = 0, subadditive) must include w(h) -> 0 as h -> 0 for part (C).
 """
 

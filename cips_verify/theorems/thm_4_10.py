@@ -8,7 +8,7 @@
 (2) Corrected by E12: true for continuous horizons, and for sampled horizons when the dependence
     holds between the robust regions; false for sampled horizons with one shared L
     (c1 = 10 - s, c2 = 1 - s/10, L = dt = 1: tau_dt is 10 for I1, 1 for I2).
-(3) Not in ERRATA: true (erosion is monotone, so both horizons are).
+(3) Not among the corrections: true (erosion is monotone, so both horizons are).
 """
 
 from __future__ import annotations

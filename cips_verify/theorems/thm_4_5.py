@@ -1,4 +1,4 @@
-"""Thm 4.5 (maximal safety bound and sub-level construction), corrected by ERRATA E9.
+"""Thm 4.5 (maximal safety bound and sub-level construction), with correction E9.
 
 (1) Every safe policy intervenes by tau: true as published, for every metric space.
 (2) Constructive equivalence: the sub-level set A_pi = {x in A* : dist(x, dA*) >= dist(c_pi, dA*)}

@@ -1,4 +1,4 @@
-"""Thm 4.7 (converse: reduction to a 1-D CIPS by the signed distance). Not in ERRATA: true.
+"""Thm 4.7 (converse: reduction to a 1-D CIPS by the signed distance). Not among the corrections: true.
 
 Statement: for a closed S with non-empty interior and a trajectory x(t) starting in int(S), the
 1-D CIPS with C_pi(t) = sdist(x(t), S) and A = [0, inf) has tau = t_pi, the first exit time of x

@@ -1,4 +1,4 @@
-"""Thm 4.8 (optimal single step with latency), in ERRATA's open-loop worst-case form (E1, E6).
+"""Thm 4.8 (optimal single step with latency), in its open-loop worst-case form (corrections E1, E6).
 
 From a known reset point x, with the worst-case horizon tau*(x) = sup{s : w(s) <= sd(x)} and
 L_reg <= tau*(x): initiating R at t_r = tau*(x) - L_reg is safe for every admissible trajectory,

@@ -1,4 +1,4 @@
-"""Thm 4.9 (minimal regeneration sequence with latency), corrected by ERRATA E11 (and E6).
+"""Thm 4.9 (minimal regeneration sequence with latency), with correction E11 (and E6).
 
 Regeneration k lands at l_k (initiated at l_k - L_reg); the object it creates expires at
 e(l_k) = l_k + h(l_k), h(l) = tau_dt(R(I(l))) the post-reset horizon. A valid sequence has
@@ -31,7 +31,7 @@ satisfy t_{k+1} - t_k = h(l_k) (the period is tau), and with tau_0 >= L_reg and 
 initiation is >= 0 and not before the previous regeneration took effect (E6).
 Solver: h uninterpreted (monotone expiry as an instance at the pair compared), base, step and
 conclusion of the induction as three disjuncts (the induction itself is the meta-argument); N
-written with ERRATA's formula via to_int (floor) and division; nonlinear integer/real arithmetic.
+written with correction E11's formula via to_int (floor) and division; nonlinear integer/real arithmetic.
 unsat.
 """
 
@@ -42,7 +42,7 @@ L_reg = 1/2, a sequence of two regenerations covers [0, 10] while the greedy seq
 regenerations expire before T, so greedy needs more. In every such model the expiry l + h(l) is not
 monotone (a later landing expires earlier: E11's condition fails). Realizability is asserted:
 landings after L_reg, h >= L_reg (E6), each request after the previous regeneration took effect.
-ERRATA gives no numbers here, so no witness is selected; the tests re-check whatever model the
+Correction E11 gives no numbers here, so no witness is selected; the tests re-check whatever model the
 solver returns with exact arithmetic.
 """
 

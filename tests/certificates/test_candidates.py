@@ -1,4 +1,4 @@
-"""A decided answer that is not the expected one is only a candidate counterexample (ERRATA E6):
+"""A decided answer that is not the expected one is only a candidate counterexample (correction E6):
 `check` may record unknown for it, and `recheck` accepts that; never proved.
 
 The Cassini peanut of specs/ with the reset moved to the waist (0, 0) and a drift of 2 m/s

@@ -65,7 +65,7 @@ def test_expect_passes_listed_refutations_and_fails_surprises(tmp_path):
     for name in ("v2v_platoon_published.yaml", "v2v_platoon.yaml"):
         (specs / name).write_text((ROOT / "specs" / name).read_text())
     manifest = specs / "EXPECTED"
-    manifest.write_text("v2v_platoon_published.yaml refuted  # ERRATA E1\n")
+    manifest.write_text("v2v_platoon_published.yaml refuted  # correction E1\n")
     assert check_here("check", str(specs), "--expect", str(manifest)).returncode == 0
     manifest.write_text("v2v_platoon_published.yaml refuted\nv2v_platoon.yaml refuted\n")
     surprise = check_here("check", str(specs), "--expect", str(manifest))

@@ -1,4 +1,4 @@
-"""The kernel re-derives the SOS horizons (issue 12's brackets) from certificates written at test
+"""The kernel re-derives the SOS horizons (their certified brackets) from certificates written at test
 time: tau* in [w^-1(rho_lo), w^-1(rho_hi)] from a ball certificate around the reset (point or
 set) and an exact exit point, tau_dt, the trigger and the latency, with no solver asked; and it
 refuses what does not follow (a larger rho_lo, a tau* outside the bracket, an exit moved inside

@@ -1,6 +1,6 @@
 # expect: proved
 # expect-obligation: composition.binding=proved
-# Two constraints with their own drift bounds (ERRATA E5): tau = min(10/0.5, 5/3), binding c2 <= 5.
+# Two constraints with their own drift bounds (correction E5): tau = min(10/0.5, 5/3), binding c2 <= 5.
 cips: 1
 name: corpus-composition
 space:

@@ -3,7 +3,7 @@
 # expect-obligation: regeneration.axiom=proved
 # A disk under the max norm in the strip |y| <= 0.1 (the certificate never leaves it), r = 0.9.
 # In all of R^2 the vertex rule erodes the disk to nothing: the corner (0.9, 0.9) is outside the
-# unit disk from every point. Relative to the domain (ERRATA semantics) the ball around the
+# unit disk from every point. Relative to the domain (the semantics of docs/theory.md) the ball around the
 # reset (0, 0) is the box [-0.9, 0.9] x [-0.1, 0.1], whose corner 0.81 + 0.01 <= 1 is inside A,
 # so the true robust region has interior and the reset is in it: erosion.interior must not be
 # refuted from the R^n erosion (it once was). Horizons inside a domain for a disk are not exact.

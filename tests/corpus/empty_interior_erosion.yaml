@@ -1,6 +1,6 @@
 # expect: refuted
 # expect-obligation: erosion.interior=refuted
-# ERRATA E6: A = [0, 1] eroded by r = 1.5 * (0.3 + 0.1) = 0.6 is empty.
+# correction E6: A = [0, 1] eroded by r = 1.5 * (0.3 + 0.1) = 0.6 is empty.
 cips: 1
 name: corpus-empty-erosion
 space:

@@ -1,7 +1,7 @@
 # expect: refuted
 # expect-obligation: claims.robust_region=refuted
 # expect-obligation: sampling.latency_safety=proved
-# ERRATA E1: the paper's 5.55 m threshold ignores the latency.
+# correction E1: the paper's 5.55 m threshold ignores the latency.
 cips: 1
 name: corpus-published-threshold
 space:

@@ -1,6 +1,6 @@
 # expect: refuted
 # expect-obligation: erosion.interior=refuted
-# ERRATA E6: A = [0, 1] eroded by r = 0.5 is the single point {0.5}, which has no interior.
+# correction E6: A = [0, 1] eroded by r = 0.5 is the single point {0.5}, which has no interior.
 cips: 1
 name: corpus-point-erosion
 space:

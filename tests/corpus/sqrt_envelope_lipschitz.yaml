@@ -1,7 +1,7 @@
 # expect: refuted
 # expect-obligation: drift.trajectory=refuted
 # expect-obligation: drift.modulus=proved
-# ERRATA E3: 0.95 sqrt(s) has unbounded slope at 0; no Lipschitz constant bounds it.
+# correction E3: 0.95 sqrt(s) has unbounded slope at 0; no Lipschitz constant bounds it.
 cips: 1
 name: corpus-sqrt-lipschitz
 space:

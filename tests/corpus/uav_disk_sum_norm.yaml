@@ -4,7 +4,7 @@
 # expect-obligation: horizon.continuous=proved
 # expect-obligation: horizon.sampled=proved
 # expect-obligation: regeneration.latency=refuted
-# The paper's UAV composite w(h) = 0.55 h + 0.95 sqrt(h) (ERRATA E5: bias and noise add) on a
+# The paper's UAV composite w(h) = 0.55 h + 0.95 sqrt(h) (correction E5: bias and noise add) on a
 # disk under the sum norm. r = w(0.45) = 0.2475 + 57 sqrt(5)/200 is irrational; the robust
 # region keeps the four vertices x +- r e_j in the disk (the vertex rule, exact), so soundness
 # and latency safety are proved by that rule. tau* = 1 (w(1) = 1.5); from the centre the robust

@@ -1,7 +1,7 @@
 # expect: refuted
 # expect-obligation: regeneration.latency=refuted
 # expect-obligation: horizon.continuous=proved
-# ERRATA E5: bias and noise that add: tau* = 1 s, and the first sample outside the robust region
+# correction E5: bias and noise that add: tau* = 1 s, and the first sample outside the robust region
 # is at 0.3 s < L_reg = 0.35 s.
 cips: 1
 name: corpus-uav-sum

@@ -1,4 +1,4 @@
-"""Issue 15: the drift bound derived from polynomial dynamics, its proof, witness and claim."""
+"""The drift bound derived from polynomial dynamics, its proof, witness and claim."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The generated runtime engine (Alg 2 with ERRATA E2 fixed) against the Python engine.
+"""The generated runtime engine (Alg 2 with correction E2 applied) against the Python engine.
 
 `cips_verify.simulate.engine.requests` is the simulation's reference for the engine's decisions
 (integer ticks, pending flag, a completed regeneration applied before the sample is read). On

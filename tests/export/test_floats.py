@@ -54,7 +54,7 @@ def test_hex_literal_is_pythons_for_doubles(x):
 
 
 def test_threshold_6_4_rounds_up_and_5_55_would_have_rounded_down():
-    # STYLE principle 4: the double nearest 5.55 is below it; nearest 6.4 happens to be above
+    # Rounded toward the safe side: the double nearest 5.55 is below it; nearest 6.4 happens to be above
     assert Fraction(5.55) < Fraction(111, 20) and Fraction(6.4) > Fraction(32, 5)
     assert round_to(Fraction(111, 20), DOUBLE, "up") == Fraction(math.nextafter(5.55, math.inf))
     assert hex_literal(round_to(Fraction(32, 5), DOUBLE, "up"), DOUBLE) == "0x1.999999999999ap+2"

@@ -1,4 +1,4 @@
-"""Horizons for every drift bound the spec accepts (issue 12): composite moduli inverted exactly.
+"""Horizons for every drift bound the spec accepts: composite moduli inverted exactly.
 
 The UAV composite (sources lipschitz 0.55 and modulus 0.95 sqrt(h)) on the disk x^2 + y^2 <= 2.25
 from the centre: every horizon is the first s with w(s) = 1.5 (tau*) or w(s) = 1.5 - r (the

@@ -1,4 +1,4 @@
-"""The trigger when tau* falls exactly on the sample grid, and feasibility from an SOS bracket (issue 12).
+"""The trigger when tau* falls exactly on the sample grid, and feasibility from an SOS bracket.
 
 A = [-2, -1] u [1, 2] as the one quartic x^4 - 5x^2 + 4 <= 0: no exact erosion rule, so a bounded
 A takes the SOS path without an `sos:` key. L = 0.1, dt = L_reg = 0.1, on completion. From a reset

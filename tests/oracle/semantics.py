@@ -1,8 +1,8 @@
-"""The truth, from ERRATA's "The semantics cips-verify proves" and the README, in exact arithmetic.
+"""The truth, from docs/theory.md ("What cips-verify proves") and the README, in exact arithmetic.
 
-For a spec (`specs.OSpec`) with drift bounds w_i(h) = L_i h (one per constraint, ERRATA E5),
+For a spec (`specs.OSpec`) with drift bounds w_i(h) = L_i h (one per constraint, correction E5),
 blind time b = dt + L_eff (L_eff = L_reg, or ceil(L_reg/dt)*dt when regenerations take effect
-on the next sample, ERRATA E1) and domain D (the certificate space; interior, boundary and
+on the next sample, correction E1) and domain D (the certificate space; interior, boundary and
 distances are relative to it):
 
   - d_i(x) = dist(x, D minus A_i) in the space's norm (0 outside A_i; None: never reached);

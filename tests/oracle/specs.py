@@ -2,7 +2,7 @@
 
 A generated spec is an `OSpec`: halfspaces `a.x + b >= 0`, Euclidean (or the weighted norm's
 own) balls and ball complements, a norm, an optional domain of halfspaces, one Lipschitz drift
-bound per constraint (ERRATA E5) or a shared one, the timing, a reset point and the claims.
+bound per constraint (correction E5) or a shared one, the timing, a reset point and the claims.
 `text` writes it in the README's spec format; everything is a Fraction, so the YAML is exact.
 """
 

@@ -86,7 +86,7 @@ def polytope(draw, n: int, reset: Vector, general: int = 2) -> list[Half]:
 
 @st.composite
 def drifts(draw, sets: list) -> tuple[tuple[Entry, ...], Fraction | None]:
-    """A shared Lipschitz bound, and for some constraints their own (ERRATA E5)."""
+    """A shared Lipschitz bound, and for some constraints their own (correction E5)."""
     shared = draw(st.sampled_from(RATES))
     own = draw(st.lists(st.one_of(st.none(), st.sampled_from(RATES)), min_size=len(sets), max_size=len(sets)))
     if not draw(st.booleans()):

@@ -1,4 +1,4 @@
-"""`cips-verify check` against the independent oracle on generated specs (issue 10, Done when).
+"""`cips-verify check` against the independent oracle on generated specs.
 
 For every generated spec: no PROVED that the oracle's truth contradicts, no REFUTED without a
 witness the oracle re-checks exactly (or, for refutations that are exact comparisons, without

@@ -1,4 +1,4 @@
-"""Hygiene (issue 10 §1): a coordinate's name can never become one of the checker's own names.
+"""Hygiene: a coordinate's name can never become one of the checker's own names.
 
 The property: a spec whose coordinates are named like an internal symbol of cips_verify (each
 name the code declares, listed in INTERNAL below) or an SMT-LIB word gets the same verdicts,
@@ -81,7 +81,7 @@ def named(draw) -> tuple[OSpec, OSpec]:
     spec = draw(halfspace_specs())
     pool = sorted({name for form in INTERNAL for name in concrete(form, ("p", "q", "x"))} | set(SMT_WORDS))
     names = list(draw(st.lists(st.sampled_from(pool), min_size=spec.n, max_size=spec.n, unique=True)))
-    if spec.n > 1 and draw(st.booleans()):  # the capture of issue 10 §1: coordinates [x, u_x]
+    if spec.n > 1 and draw(st.booleans()):  # the name capture: coordinates [x, u_x]
         names[1] = f"u_{names[0]}"
     return spec.renamed(NEUTRAL[:spec.n]), spec.renamed(tuple(names))
 
@@ -114,7 +114,7 @@ def test_names_never_change_verdicts_or_quantities(pair: tuple[OSpec, OSpec], ba
 
 
 def issue_example(second: str) -> OSpec:
-    """Issue 10 §1: A = {x >= 3, second >= 0}, L 8.5, dt 0.3, L_reg 0.1, reset (20, 20)."""
+    """Name hygiene: A = {x >= 3, second >= 0}, L 8.5, dt 0.3, L_reg 0.1, reset (20, 20)."""
     e = (F(1), F(0)), (F(0), F(1))
     return OSpec(("x", second), Norm("euclidean"), (Entry(Half(e[0], F(-3))), Entry(Half(e[1], F(0)))), F(17, 2),
                  F(3, 10), F(1, 10), "on_completion", (F(20), F(20)),
@@ -124,7 +124,7 @@ def issue_example(second: str) -> OSpec:
 @pytest.mark.slow
 @pytest.mark.parametrize("second", ["v_x", "u_x"])
 def test_issue_example_claim_is_refuted_whatever_the_name(second: str, backend) -> None:
-    """x >= 5.55 is unsound (the sound face is 6.4: ERRATA E1), whatever the second axis is called."""
+    """x >= 5.55 is unsound (the sound face is 6.4: correction E1), whatever the second axis is called."""
     result = tool.run(text(issue_example(second)), backend, ("x", second))
     assert result.verdicts["claims.robust_region"] == ["refuted"]
     assert observed(issue_example(second), backend) == observed(replace(issue_example(second), coords=("x", "v_x")), backend)

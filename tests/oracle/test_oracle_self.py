@@ -1,4 +1,4 @@
-"""The oracle against numbers derived by hand (ERRATA's case studies, the issue's examples and
+"""The oracle against numbers derived by hand (the case studies of docs/case-studies.md, the README's examples and
 small geometry), so that a wrong oracle cannot pass for a wrong checker."""
 
 from __future__ import annotations
@@ -20,7 +20,7 @@ Q = sympy.Rational
 
 
 def v2v(**change) -> OSpec:
-    """ERRATA E1's V2V platoon: gap >= 3, L = 8.5, dt = 0.3, L_reg = 0.1, reset 20."""
+    """correction E1's V2V platoon: gap >= 3, L = 8.5, dt = 0.3, L_reg = 0.1, reset 20."""
     base = dict(coords=("gap",), norm=Norm("euclidean"), entries=(Entry(Half((F(1),), F(-3))),), lipschitz=F(17, 2),
                 dt=F(3, 10), latency=F(1, 10), takes_effect="on_completion", reset=(F(20),))
     return OSpec(**{**base, **change})
@@ -49,7 +49,7 @@ def test_alg2_as_printed_erodes_to_8_1_and_lands_on_the_next_tick() -> None:
 
 
 def test_domain_half_disk_horizon_is_one() -> None:
-    """Issue 10 §3: domain x >= 0, A = {y - x <= 1}, euclidean, L 1, reset (0, 0): the nearest
+    """The semantics of time and domains: domain x >= 0, A = {y - x <= 1}, euclidean, L 1, reset (0, 0): the nearest
     point of D minus A is (0, 1), so tau* = 1 (not sqrt(2)/2, the distance in R^2)."""
     spec = OSpec(("x", "y"), Norm("euclidean"), (Entry(Half((F(1), F(-1)), F(1))),), F(1), F(1, 10), F(1, 10),
                  "on_completion", (F(0), F(0)), domain=(Half((F(1), F(0)), F(0)),))
@@ -60,7 +60,7 @@ def test_domain_half_disk_horizon_is_one() -> None:
 
 
 def test_composition_takes_the_least_per_constraint_horizon() -> None:
-    """tests/corpus/composition.yaml: tau = min(10/0.5, 5/3), binding c2 <= 5 (ERRATA E5)."""
+    """tests/corpus/composition.yaml: tau = min(10/0.5, 5/3), binding c2 <= 5 (correction E5)."""
     spec = OSpec(("c1", "c2"), Norm("max"), (Entry(Half((F(1), F(0)), F(0)), F(1, 2)), Entry(Half((F(0), F(-1)), F(5)), F(3))),
                  None, F(1, 10), F(1, 20), "on_completion", (F(10), F(0)))
     t = Truth(spec)
@@ -107,7 +107,7 @@ def test_escape_witness_recheck() -> None:
     t = Truth(v2v())
     claim = (Half((F(1),), F(-111, 20)),)
     inside = lambda p: all(exact.sign(p[0] - Q(111, 20)) >= 0 for _ in claim)  # noqa: E731
-    # ERRATA E1's trace: 5.55 at a sample, drift -3.4 over 0.4 s: 2.15 < 3
+    # correction E1's trace: 5.55 at a sample, drift -3.4 over 0.4 s: 2.15 < 3
     assert t.escapes(inside, (Q(111, 20),), (Q(-17, 5),), Q(2, 5)) == (0,)
     assert t.escapes(inside, (Q(111, 20),), (Q(-17, 5),), Q(3, 10)) == ()  # too far for 0.3 s
     assert t.escapes(inside, (Q(32, 5),), (Q(-17, 5),), Q(2, 5)) == ()  # from 6.4 it stays in A

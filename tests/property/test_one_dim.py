@@ -1,8 +1,8 @@
 """Random 1-D specs (gap >= d_min, Lipschitz L, dt, L_reg, reset): z3's verdicts and the
 reported quantities agree with exact rational arithmetic, and an exact simulation of the
-closed-loop engine (ERRATA's semantics) is safe exactly when check proves.
+closed-loop engine (the semantics of docs/theory.md) is safe exactly when check proves.
 
-Hand-derived exact answers (ERRATA, "The semantics cips-verify proves"):
+Hand-derived exact answers (docs/theory.md, "What cips-verify proves"):
   effective latency  l = L_reg, or ceil(L_reg/dt) dt when regenerations take effect on the next tick
   robust boundary    theta* = d_min + L (dt + l)
   tau*               (reset - d_min) / L;  trigger sample = dt floor(trigger/dt)
@@ -115,7 +115,7 @@ def simulate(p: Params, threshold: Fraction, adversary: str, rng: random.Random 
     """Minimum of the certificate over a run of the engine, in exact rationals.
 
     Samples every dt (tick k at k*dt); a sample below `threshold` with no regeneration in
-    flight requests one (pending flag, ERRATA E2); it takes effect L_reg later, or at the first
+    flight requests one (pending flag, correction E2); it takes effect L_reg later, or at the first
     tick at or after that with `next_sample`; a completed regeneration is applied before the
     sample of the same instant is read. Between events the adversary moves the gap at a rate
     in [-L, L]: "full" closes at L, "exploit" slows down just enough to read exactly
@@ -216,7 +216,7 @@ def test_claims_at_the_bound_are_proved_and_just_below_refuted(p, extra, run_che
 
 @given(p=params(next_sample=st.just(False)))
 def test_the_published_heuristic_erodes_by_l_dt_only_and_fails(p, run_check, spec_text):
-    """Alg 2's Phase 1 erodes by L*dt (ERRATA E1): with any latency it is refuted, and the
+    """Alg 2's Phase 1 erodes by L*dt (correction E1): with any latency it is refuted, and the
     engine using it leaves A; with zero latency it is exactly the sound region."""
     heuristic = p.d_min + p.L * p.dt
     report = run_check(p.spec(spec_text, claims={"robust_region": [f"gap >= {heuristic}"]}))

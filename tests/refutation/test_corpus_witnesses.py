@@ -1,5 +1,5 @@
 """Every REFUTED of specs/*.yaml is re-checked against the spec's true semantics (witnesses.py),
-never by the query that found it (issue 10, section 2). The corpus's (tests/corpus/*.yaml) are
+never by the query that found it (refutations only from checked witnesses). The corpus's (tests/corpus/*.yaml) are
 re-checked by tests/test_corpus.py, on the same run that holds each to its expected verdict.
 """
 

@@ -1,4 +1,4 @@
-"""From an under-approximation nothing can be refuted (issue 10, section 2).
+"""From an under-approximation nothing can be refuted (refutations only from checked witnesses).
 
 The Cassini peanut (x^2 + y^2)^2 - 2(x^2 - y^2) <= 1 with L = 1.3, dt = 0.5, L_reg = 0 has
 r = 0.65. Its waist is at y^2 = sqrt(2) - 1 (y ~ 0.6436 < r), so a reset at the origin is

@@ -1,5 +1,5 @@
 """Every REFUTED is re-checked against the spec's true semantics by `semantics.py`, the tests' own
-exact reading of the spec, and never by the query that found it (issue 10, section 2).
+exact reading of the spec, and never by the query that found it (refutations only from checked witnesses).
 
 A refutation with a witness (a point, a displacement, a time) is evaluated at those values. A
 universal failure (A is empty, an exact erosion has no interior) has no witness point; for the

@@ -1,4 +1,4 @@
-# Issue 10, section 3: inside the domain x >= 0 the worst case from (0, 0) reaches the line
+# The semantics of time and domains: inside the domain x >= 0 the worst case from (0, 0) reaches the line
 # y - x = 1 first at (0, 1), after 1 s; (-1/2, 1/2), at sqrt(2)/2, is outside the space.
 cips: 1
 name: domain-half-plane

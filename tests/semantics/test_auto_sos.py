@@ -1,4 +1,4 @@
-"""A constraint without an exact rule takes the SOS path by itself when A is bounded (issue 12):
+"""A constraint without an exact rule takes the SOS path by itself when A is bounded:
 degree 4 and a box that provably holds A; the spec's `sos:` key overrides both.
 
 Hand-derived cases (L 1 unless said, dt = L_reg = 0.1, reset at the origin):

@@ -1,4 +1,4 @@
-"""Horizons inside a domain (issue 10, section 3): the worst case moves in the space, so tau*
+"""Horizons inside a domain (the semantics of time and domains): the worst case moves in the space, so tau*
 is the time to reach the points of the domain outside A, not all of R^n's.
 
 Hand-derived cases (L = 1 unless said, so tau* is a distance):

@@ -1,4 +1,4 @@
-"""Per-constraint drift (ERRATA E5) in `drift.trajectory`, and moduli that are undefined.
+"""Per-constraint drift (correction E5) in `drift.trajectory`, and moduli that are undefined.
 
 A constraint's own drift bounds what that constraint reads: C's change on its coordinates, in
 the quotient norm (the norm of the change alone for max, sum and diagonal norms). With

@@ -1,4 +1,4 @@
-"""Exact evidence first, z3 second (issue 12): an exact erosion rule proves erosion.soundness,
+"""Exact evidence first, z3 second: an exact erosion rule proves erosion.soundness,
 sampling.latency_safety and the horizons' reach queries by its own argument, checked exactly.
 
 Hand-derived cases (drift in the space's norm):
@@ -7,7 +7,7 @@ Hand-derived cases (drift in the space's norm):
     (w(1) = 1.5, the disk's radius, under the euclidean and the sum norm alike: the sum-ball's
     farthest points are its vertices on the axes); the robust region keeps the vertices
     x + r e_j inside, so from the centre it is left when w(s) = 1.5 - r (s ~ 0.2518), tau_dt
-    = 0.3 < L_reg = 0.35: regeneration.latency is refuted (ERRATA E5's 1-D case, in 2-D);
+    = 0.3 < L_reg = 0.35: regeneration.latency is refuted (correction E5's 1-D case, in 2-D);
   - the annulus 1 <= x^2 + y^2 <= 16, L 1, dt = L_reg = 0.1, reset (2.5, 0): r = 0.2, robust
     1.2 <= |x| <= 3.8, tau* = 1.5 (the hole), tau_dt = 1.4 (first sample beyond 1.3);
   - the 5-D ball |x|^2 <= 4 under the sum norm, L 1, dt = L_reg = 0.1, reset 0: tau* = 2,
@@ -193,7 +193,7 @@ def test_a_proved_ball_never_leaves_the_constraint(spec_text, constraint, kind, 
 
 
 def test_an_interior_point_when_the_solver_does_not_answer_is_the_reset_checked_exactly():
-    """erosion.interior's fallback (issue 13: at 10^4 constraints building the query takes the
+    """erosion.interior's fallback (at 10^4 constraints building the query takes the
     budget): when the solver gives no answer, the reset, strictly inside every eroded
     constraint in exact arithmetic, is the interior point; never a refutation."""
     from cips_verify.backends.base import Answer

@@ -1,4 +1,4 @@
-"""Quadrics that factor into two parallel halfspaces are slabs, eroded exactly (issue 12).
+"""Quadrics that factor into two parallel halfspaces are slabs, eroded exactly.
 
 Hand-derived cases (L 1, dt = L_reg = 0.1, so r = 0.2):
   - x**2 <= 1 in 2-D is -1 <= x <= 1 (y free); from (0.5, 3): tau* = 0.5 (the face x = 1),

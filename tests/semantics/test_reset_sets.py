@@ -1,4 +1,4 @@
-"""Horizons from a reset set for the exact shapes (issue 12): the worst reset of the set decides.
+"""Horizons from a reset set for the exact shapes: the worst reset of the set decides.
 
 Hand-derived cases (L = 1, dt = L_reg = 0.1, so r = 0.2 and tau* is a distance):
   - A = {x + 2y <= 6}, reset box [0, 1] x [0, 1]: the slack 6 - x - 2y is least at the corner

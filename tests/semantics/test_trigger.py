@@ -1,6 +1,6 @@
 """Trigger times under both `takes_effect` rules, against a brute-force exact oracle.
 
-Issue 10, section 3: with gap >= 3, L 8.5, dt 0.3, L_reg 0.3, reset 20 and `next_sample`, a
+The semantics of time and domains: with gap >= 3, L 8.5, dt 0.3, L_reg 0.3, reset 20 and `next_sample`, a
 request at 1.7 s completes at 2.0 s and takes effect at the next sample, 2.1 s, when the worst
 case is at 20 - 8.5 * 2.1 = 2.15 < 3: refuted. The latest safe request is
 floor(2/0.3)*0.3 - 0.3 = 1.5 s. Every combination of: both rules; latency below, equal to and

@@ -1,4 +1,4 @@
-# Issue 10, section 3: the trajectory starts at 10, not at the reset 20. Read as a life from
+# The semantics of time and domains: the trajectory starts at 10, not at the reset 20. Read as a life from
 # the reset it would leave A at 7/8.5 s, long before the claimed trigger 1.9 s lands; it is
 # refused (exit 3) instead of being proved beside the claim.
 cips: 1

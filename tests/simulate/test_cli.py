@@ -22,7 +22,7 @@ def test_text_table_in_the_shape_of_table_1(capsys):
     canonical = next(line for line in lines if line.startswith("Canonical closed loop (gap >= 6.4)"))
     assert " 47 " in canonical and "98.12%" in canonical and " 0 " in canonical
     heuristic = next(line for line in lines if line.startswith("Heuristic ETC (gap >= 6.2)"))
-    assert "47, depth 0.2" in heuristic  # ERRATA E1: 6.20 m is unsafe too
+    assert "47, depth 0.2" in heuristic  # correction E1: 6.20 m is unsafe too
 
 
 def test_json_is_exact_and_machine_readable(capsys):
@@ -51,7 +51,7 @@ def test_exit_1_when_a_policy_required_to_be_safe_leaves_a(capsys):
 
 @pytest.mark.slow
 def test_exit_1_when_a_guaranteed_policy_leaves_a_because_the_drift_claim_is_false(capsys):
-    # uav_slam_published claims L = 0.55 for a sqrt envelope (ERRATA E3): the self-triggered
+    # uav_slam_published claims L = 0.55 for a sqrt envelope (correction E3): the self-triggered
     # schedule computed from that claim is overrun by the envelope itself
     spec = str(SPECS / "uav_slam_published.yaml")
     assert main([spec, "--scenario", "trajectory", "--window", "10", "--policies", "self-triggered"]) == 1

@@ -1,4 +1,4 @@
-"""The engine core `requests` (Alg 2 with ERRATA E2 fixed) and the closed loop built on it."""
+"""The engine core `requests` (Alg 2 with correction E2 applied) and the closed loop built on it."""
 
 from __future__ import annotations
 
@@ -84,7 +84,7 @@ def test_periodic_packets_are_pipelined_and_counted_on_the_half_open_window():
     periodic = policies(setup, Fraction(1, 25))[0]
     clock = clock_for(setup, [periodic])
     r = run(periodic, SCENARIOS["worst-case"][0](setup, clock, periodic, 0, Fraction(1)), setup.admissible, clock, EXACT)
-    assert r.interventions == 2500  # 25 Hz over [0, 100): ERRATA's count, not the paper's 2127
+    assert r.interventions == 2500  # 25 Hz over [0, 100): 2500 packets, not the paper's 2127 (docs/case-studies.md)
     assert r.starts[1] - r.starts[0] == clock.latency  # the first packet lands after L_reg
 
 

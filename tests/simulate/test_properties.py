@@ -3,10 +3,10 @@
 - the canonical policy never leaves A, under the adversary, the worst case and random
   Lipschitz traces, for every spec that `check` proves (small random 1-D specs, and the
   example specs);
-- the published L*dt region is caught leaving A on specs/v2v_platoon.yaml (ERRATA E1);
+- the published L*dt region is caught leaving A on specs/v2v_platoon.yaml (correction E1);
 - the float engine agrees with the exact one (it re-decides ties exactly), and doubles alone
   agree with it wherever no reading is near a tie;
-- ERRATA E11 in the engine's terms. Under a scenario whose evolution after every reset is the
+- correction E11 in the engine's terms. Under a scenario whose evolution after every reset is the
   same (the worst case x0 + w(s) u), the canonical engine requests first at tau_dt (derive's
   first sample at which the worst case can have left the robust region) and then every
   tau_R = dt * (floor((L_eff + tau_robust) / dt) + 1) (derive's min_inter_request: the latency
@@ -97,7 +97,7 @@ def test_the_published_region_is_caught_leaving_a_on_the_v2v_spec():
     setup = example("v2v_platoon")
     run = simulate(setup, [published(setup.model)], "adversary", EXACT)[0]
     assert run.safety.violations == run.interventions == 47  # every life ends 0.85 m inside the car ahead
-    assert run.safety.depth == F(17, 20)  # 5.55 - 8.5 * (0.3 + 0.1) = 2.15 = 3 - 0.85 (ERRATA E1)
+    assert run.safety.depth == F(17, 20)  # 5.55 - 8.5 * (0.3 + 0.1) = 2.15 = 3 - 0.85 (correction E1)
 
 
 PURE = Arith(exact=False, tie_band=0.0)  # doubles alone: no tie is re-decided
@@ -161,4 +161,4 @@ def test_e11_holds_for_the_uav_envelope_with_its_sqrt_modulus():
     closed, opened = simulate(setup, [canonical(setup.model, setup.quantities), self_triggered(setup.model, setup.quantities)],
                               "trajectory", FLOAT)
     assert closed.interventions == _e11(F(100), F(9, 10), F(6, 5)) == 83
-    assert opened.interventions == _e11(F(100), F(15473, 7220), F(900, 361)) == 40  # ERRATA's 40 wake-ups
+    assert opened.interventions == _e11(F(100), F(15473, 7220), F(900, 361)) == 40  # the 40 wake-ups of docs/case-studies.md

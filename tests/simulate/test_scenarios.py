@@ -27,7 +27,7 @@ def test_the_adversary_reproduces_errata_e1_against_the_published_threshold():
     world = adversary(setup.model, setup.quantities, clock, policy)
     # from the reset (20 m) at full speed it stops on 5.55 m exactly at the sample t = 1.8 s (no
     # request: the region is closed), reaches 3.0 m at the next sample (request) and 2.15 m when
-    # the packet lands 0.1 s later: ERRATA E1's trace 5.55, 3.0, 2.15
+    # the packet lands 0.1 s later: correction E1's trace 5.55, 3.0, 2.15
     assert _gap(world, 0, [15, 18, 21, 22]) == [F(29, 4), F(111, 20), F(3), F(43, 20)]
 
 

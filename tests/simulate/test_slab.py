@@ -36,4 +36,4 @@ def test_slab_clearance_is_exact(tmp_path, capsys, text, tau):
     assert rows["self-triggered"]["min_clearance"]["exact"] == "0"  # lands exactly when the worst case meets a face
     assert rows["self-triggered"]["min_clearance_at"]["exact"] == tau
     assert rows["canonical"]["min_clearance"]["exact"] == "0" and rows["canonical"]["violations"] == 0
-    assert rows["published"]["worst_depth"]["exact"] == "1/10"  # ERRATA E1: the latency's drift
+    assert rows["published"]["worst_depth"]["exact"] == "1/10"  # correction E1: the latency's drift

@@ -1,4 +1,4 @@
-"""Certified distances from a reset to the outside of a non-convex constraint (issue 12).
+"""Certified distances from a reset to the outside of a non-convex constraint.
 
 The bracket [rho_lo, rho_hi] must contain the true distance, decided independently of the SOS
 machinery: z3's nlsat (exact real algebraic decision, 2-D) must find no point of {g < 0} within

@@ -1,4 +1,4 @@
-"""The exact 2-D distance (issue 12): the one critical value of the distance in the certified bracket."""
+"""The exact 2-D distance: the one critical value of the distance in the certified bracket."""
 
 from __future__ import annotations
 

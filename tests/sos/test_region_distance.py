@@ -1,4 +1,4 @@
-"""Certified distance from a reset set (issue 12): the set's constraints are the certificate's
+"""Certified distance from a reset set: the set's constraints are the certificate's
 region, the upper end is a pair (a reset of the set, a drift from it).
 
 For a ball R of the norm around x0 the distance from R to the outside is exactly d(x0) - radius

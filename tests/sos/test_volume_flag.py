@@ -1,4 +1,4 @@
-"""The Monte Carlo volume ratio is opt-in (issue 12): `check --volume` / `check(volume=True)`.
+"""The Monte Carlo volume ratio is opt-in: `check --volume` / `check(volume=True)`.
 
 No verdict rests on it, so the default `check` must not sample at all (the sampler is patched
 to fail), and with the flag the SOS spec's report carries the ratio beside the same verdicts.

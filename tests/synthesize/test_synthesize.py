@@ -1,4 +1,4 @@
-"""Issue 15: `synthesize --for latency | dt` on the V2V spec, against a hand derivation."""
+"""`synthesize --for latency | dt` on the V2V spec, against a hand derivation."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""theorems.runner.run_many: the suite decided in fixed groups of forked processes (issue 13)
+"""theorems.runner.run_many: the suite decided in fixed groups of forked processes (for speed)
 says what deciding each theorem alone says, in the order asked, and a group that dies is an
 error for each of its theorems, never a pass."""
 

@@ -1,7 +1,7 @@
-"""The machine-checked theorems (issue 7): verdicts, exact re-checks, SMT-LIB2 files, CLI.
+"""The machine-checked theorems: verdicts, exact re-checks, SMT-LIB2 files, CLI.
 
 The re-checkers below use only the counterexample text and `fractions.Fraction`; they do not
-import the modules that built the formulas (STYLE.md section 5: the solver proposes, a small
+import the modules that built the formulas (the solver proposes, a small
 checker decides).
 """
 

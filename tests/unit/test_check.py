@@ -1,4 +1,4 @@
-"""`check` on small hand-made specs: each test states the exact answer the semantics of ERRATA
+"""`check` on small hand-made specs: each test states the exact answer the semantics of docs/theory.md
 gives and why, then checks the verdicts and quantities the pipeline reports."""
 
 from __future__ import annotations

@@ -147,7 +147,7 @@ def test_euclidean_ball_erodes_to_the_concentric_ball(rho, r, t, cx, cy, exact):
     constraints = [e.subs(R, r) for e in erosion.constraints]
     d = rational_circle(Q(t.numerator, t.denominator))
     if r > rho:
-        # nothing is left: some constraint is a false constant (ERRATA E6)
+        # nothing is left: some constraint is a false constant (correction E6)
         assert any(not c.free_symbols and c < 0 for c in constraints)
         return
     # a point of the eroded boundary, in a rational direction d from the centre

@@ -33,7 +33,7 @@ def test_linear_crossing_is_the_rational_root(exact):
 
 
 def test_sum_of_bias_and_noise_crosses_at_exactly_one_second(exact):
-    # ERRATA E5: 0.55 s + 0.95 sqrt(s) = 1.5 at s = 1 (0.55 + 0.95), not at 900/361
+    # correction E5: 0.55 s + 0.95 sqrt(s) = 1.5 at s = 1 (0.55 + 0.95), not at 900/361
     c = first_crossing(Q(3, 2) - Q(11, 20) * s - Q(19, 20) * sympy.sqrt(s), s)
     assert c.exact == 1
     assert c.lo == 1 and c.hi == 1 + Q(1, 10**13)

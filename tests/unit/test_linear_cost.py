@@ -1,4 +1,4 @@
-"""The shortcuts that make `check`'s cost linear in the number of constraints (issue 13) give
+"""The shortcuts that make `check`'s cost linear in the number of constraints (for speed) give
 the same objects and the same exact decisions as the slow road.
 
 - `model.at_least` / `above` / `at_most` / `below` build a comparison unevaluated only when sympy's own

@@ -1,6 +1,6 @@
 """model.norms as one type per kind: an unknown kind is refused, and each kind's answers (ball,
 dual norm and its maximisers, vertices, quotient, linear epigraph, bounds, floats) agree with
-exact arithmetic on hypothesis-drawn rational vectors (Def 3.1(2), Def 3.2, ERRATA E5)."""
+exact arithmetic on hypothesis-drawn rational vectors (Def 3.1(2), Def 3.2, correction E5)."""
 
 from __future__ import annotations
 
@@ -210,7 +210,7 @@ def test_an_indefinite_weight_matrix_is_not_a_norm():
 
 @given(norms())
 def test_a_quadratic_norms_kept_inverse_is_its_forms_inverse_and_changes_nothing_else(norm):
-    """The inverse form is kept on the frozen norm (issue 13: never inverted per call); it is
+    """The inverse form is kept on the frozen norm (never inverted per call); it is
     W^-1 exactly, and a norm that has computed it is still equal to, and hashes like, a fresh one."""
     if not norm.is_quadratic:
         return

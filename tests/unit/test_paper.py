@@ -1,4 +1,4 @@
-"""The paper's case studies end to end through `check`, with the numbers of ERRATA.
+"""The paper's case studies end to end through `check`, with the numbers of docs/case-studies.md.
 
 Expected values are derived by hand here, not copied from a run:
   V2V: d_min = 3, L = 8.5, dt = 0.3, L_reg = 0.1, reset 20. Robust boundary
@@ -133,7 +133,7 @@ def test_uav_published_lipschitz_claim_is_refuted_with_a_witness_interval(paper,
 
 
 def test_composition_sum_of_bias_and_noise(run_check, spec_text):
-    """ERRATA E5: errors that add have the horizon of the sum, 1 s, not 900/361 s."""
+    """correction E5: errors that add have the horizon of the sum, 1 s, not 900/361 s."""
     report = run_check(spec_text(
         coordinates=["e"], domain=["e >= 0"], admissible=["e <= 1.5"], reset={"e": 0},
         drift={"combine": "sum", "sources": [{"lipschitz": "0.55"}, {"modulus": "0.95*sqrt(h)"}]},

@@ -1,4 +1,4 @@
-"""sampling.latency_safety refutes only with an exactly re-checked escape (issue 10, section 2).
+"""sampling.latency_safety refutes only with an exactly re-checked escape (refutations only from checked witnesses).
 
 The robust region the tool derives is sound, so to reach the refutation path these tests hand
 the obligation a region that is not: the paper's 5.55 m threshold in place of 6.4 m. A real

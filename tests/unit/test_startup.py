@@ -1,4 +1,4 @@
-"""Start-up cost of `cips-verify check` (issue 13): what the command imports is what it needs.
+"""Start-up cost of `cips-verify check` (for speed): what the command imports is what it needs.
 
 A text report of a 1-D spec needs neither the certificate writer (imported only with
 `--certificate` / `--certificates`) nor z3 in the command's own process (the solver worker

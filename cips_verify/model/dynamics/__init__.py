@@ -1,4 +1,4 @@
-"""From dynamics to a drift bound (issue 15): L = sup |DC(x) f(x, u, d)| over the operating set.
+"""From dynamics to a drift bound: L = sup |DC(x) f(x, u, d)| over the operating set.
 
 The certificate C(x) moves at the rate g = DC(x) f(x, u, d) (the chain rule), so over any
 interval |C(t) - C(t')| <= L |t - t'| with L the supremum of the norm of g over the states the

@@ -4,7 +4,7 @@ On a box, a polynomial is a convex combination of its Bernstein coefficients, so
 bounds it above; the coefficient at a corner is the polynomial's value there, so when the
 largest coefficient sits at a corner the bound is the exact maximum over that box (the vertex
 condition). Splitting boxes tightens the bound; everything is in `fractions.Fraction`, so the
-bound is a proof, not an estimate (issue 15: an interval/Bernstein bound in exact rationals).
+bound is a proof, not an estimate (an interval/Bernstein bound in exact rationals).
 
 A polynomial is a dict from exponent tuples to Fractions, in a fixed order of variables.
 """

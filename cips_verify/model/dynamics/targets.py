@@ -1,6 +1,6 @@
 """The optimisation problem behind a derived drift bound: variables, box, targets, operating set.
 
-The operating set is {x : C(x) in A} n box n invariant (issue 15), with inputs and disturbances
+The operating set is {x : C(x) in A} n box n invariant, with inputs and disturbances
 in their boxes. A state variable the rate g = DC(x) f depends on must be bounded, by the
 operating box or by A itself (a coordinate that is a state variable, bounded by a constraint
 such as `v >= 0`); otherwise the supremum may be infinite and the spec is refused.

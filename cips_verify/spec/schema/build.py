@@ -84,7 +84,7 @@ def _summary(top: YMap, ctx: _Context) -> str:
 
 def _derived(dynamics: DynamicsSpec, admissible: tuple[AdmissibleEntry, ...], space: SpaceSpec,
              reset: ResetSpec) -> Drift:
-    """Without `drift:`, the drift is the bound the dynamics imply (issue 15), so that every
+    """Without `drift:`, the drift is the bound the dynamics imply, so that every
     later stage (erosion, horizons, export, simulate) reads one drift. The bound is exact
     arithmetic on the spec alone (`model.dynamics`, imported here so that a spec without
     dynamics never loads it); `drift.dynamics` proves it again and gives its witness."""

@@ -69,7 +69,7 @@ def _drift(node: YNode, path: str, ctx: _Context) -> Drift:
 
 
 def _require_defined(modulus: sympy.Expr, text: str, location, path: str) -> None:
-    """A modulus is a function on [0, inf) with w(0) = 0 (Def 3.1(4), ERRATA E3): every sqrt
+    """A modulus is a function on [0, inf) with w(0) = 0 (Def 3.1(4), correction E3): every sqrt
     in it must have a non-negative argument for every h >= 0. Each argument's first negative
     instant is found exactly (`horizon.first_crossing`, the arithmetic of horizons); an argument
     outside that class is still tested at h = 0 here and for all h by `drift.modulus`."""

@@ -1,5 +1,5 @@
 """`dynamics`: the state, bounded inputs and disturbances, polynomial dx/dt = f(x, u, d), the
-certificate C(x) and the operating set (issue 15).
+certificate C(x) and the operating set.
 
 Every formula goes through the whitelisting parser with `polynomial=True` (sqrt, abs, max and
 min of constants only) and must have rational coefficients, because the derived bound is

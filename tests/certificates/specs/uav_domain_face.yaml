@@ -2,7 +2,7 @@
 # uav_slam_published with a face the domain e >= 0 never lets the certificate violate: e >= -1
 # erodes to nothing inside the domain (check drops it), so the robust region is e <= 1.5 - r alone.
 # Case study 2 as the paper states it: the envelope max(0.55 t, 0.95 sqrt(t)) with a claimed
-# Lipschitz constant L = 0.55. No constant bounds sqrt at 0 (ERRATA E3): the drift obligation
+# Lipschitz constant L = 0.55. No constant bounds sqrt at 0 (correction E3): the drift obligation
 # must fail with a witness interval.
 cips: 1
 name: uav-domain-face

@@ -1,4 +1,4 @@
-# Issue 10 §3: horizons in a domain (the reachable set is a half-disk).
+# The semantics of time and domains: horizons in a domain (the reachable set is a half-disk).
 cips: 1
 name: oracle-domain-half-disk
 space:

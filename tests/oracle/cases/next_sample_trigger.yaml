@@ -1,4 +1,4 @@
-# Issue 10 §3: a claimed trigger time when regenerations take effect on the next sample.
+# The semantics of time and domains: a claimed trigger time when regenerations take effect on the next sample.
 cips: 1
 name: oracle-next-sample-trigger
 space:

@@ -66,7 +66,7 @@
 
 /*
  * samples from a request to the first sample that sees it applied, max(1, ceil(L_eff/dt)) with
- * L_eff = 0.15 s and dt = 0.1 s: 2 (Alg 2, ERRATA E2).
+ * L_eff = 0.15 s and dt = 0.1 s: 2 (Alg 2, correction E2).
  */
 #define CASSINI_PEANUT_LATENCY_TICKS 2u
 
@@ -112,7 +112,7 @@ static inline bool cassini_peanut_in_admissible(double x, double y)
 
 /*
  * the robust region A (-) w(dt + L_reg): x >= -1.5, x <= 1.5, y >= -0.6, y <= 0.6,
- * 406409705*x**4/2717908992 + 6455459425*x**2*y**2/21743271936 - 321054545*x**2/1207959552 +
+ * 812819411*x**4/5435817984 + 6455459425*x**2*y**2/21743271936 - 642109091*x**2/2415919104 +
  * 11340044375*y**4/86973087744 + 1111873625*y**2/3221225472 <= 0.004177601076662540435791015625.
  */
 
@@ -141,16 +141,16 @@ static inline bool cassini_peanut_in_admissible(double x, double y)
 #define CASSINI_PEANUT_ROBUST_3 0x1.3333333333333p-1
 
 /*
- * 406409705*x**4/2717908992 + 6455459425*x**2*y**2/21743271936 - 321054545*x**2/1207959552 +
+ * 812819411*x**4/5435817984 + 6455459425*x**2*y**2/21743271936 - 642109091*x**2/2415919104 +
  * 11340044375*y**4/86973087744 + 1111873625*y**2/3221225472 <= 0.004177601076662540435791015625
  * (robust_region[0], proved by erosion.sos and sampling.latency_safety): C computes
- * ((((2601022112.0 * (((x * x) * x) * x)) + (5164367540.0 * (((x * x) * y) * y))) + (2268008875.0 *
- * (((y * y) * y) * y))) + (6004117575.0 * (y * y))) - (4623185448.0 * (x * x)) with |computed -
- * exact| <= E = 0x1.4c95a6a58cccfp-16 for every input with x in [-1.5, 1.5], y in [-0.6, 0.6] whose
- * exact value is within 0x1.4c95a6a58cccfp-16 of the boundary. Threshold tau - E with tau =
- * 72667773, rounded down.
+ * ((((13005110576.0 * (((x * x) * x) * x)) + (25821837700.0 * (((x * x) * y) * y))) +
+ * (11340044375.0 * (((y * y) * y) * y))) + (30020587875.0 * (y * y))) - (23115927276.0 * (x * x))
+ * with |computed - exact| <= E = 0x1.9fbb1055e6003p-14 for every input with x in [-1.5, 1.5], y in
+ * [-0.6, 0.6] whose exact value is within 0x1.9fbb1055e6003p-14 of the boundary. Threshold tau - E
+ * with tau = 363338865, rounded down.
  */
-#define CASSINI_PEANUT_ROBUST_4 0x1.15349f3fffacdp+26
+#define CASSINI_PEANUT_ROBUST_4 0x1.5a81c70fff981p+28
 
 /*
  * true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. Every
@@ -164,7 +164,7 @@ static inline bool cassini_peanut_in_robust_region(double x, double y)
         & (uint32_t)(x <= CASSINI_PEANUT_ROBUST_1)
         & (uint32_t)(y >= CASSINI_PEANUT_ROBUST_2)
         & (uint32_t)(y <= CASSINI_PEANUT_ROBUST_3)
-        & (uint32_t)(((((2601022112.0 * (((x * x) * x) * x)) + (5164367540.0 * (((x * x) * y) * y))) + (2268008875.0 * (((y * y) * y) * y))) + (6004117575.0 * (y * y))) - (4623185448.0 * (x * x)) <= CASSINI_PEANUT_ROBUST_4)) == 1u;
+        & (uint32_t)(((((13005110576.0 * (((x * x) * x) * x)) + (25821837700.0 * (((x * x) * y) * y))) + (11340044375.0 * (((y * y) * y) * y))) + (30020587875.0 * (y * y))) - (23115927276.0 * (x * x)) <= CASSINI_PEANUT_ROBUST_4)) == 1u;
 }
 
 /* ---- Runtime engine ---- */
@@ -190,12 +190,12 @@ static inline void cassini_peanut_engine_init(cassini_peanut_engine *state)
 }
 
 /*
- * Alg 2 with ERRATA E2 fixed. Call once per sample, with the certificate read at this sample after
- * every regeneration completed by now has been applied. Applies a completed regeneration first (the
- * pending flag clears LATENCY_TICKS samples after the request), then tests the sample. Returns true
- * when a regeneration must be requested now; never while one is pending. Branch-free: the flags are
- * the values 0u and 1u, and request and waiting exclude each other, so it takes the same time at
- * every sample (when waiting is 0u, wait - 1u may wrap; it is then multiplied by 0u).
+ * Alg 2 with correction E2 applied. Call once per sample, with the certificate read at this sample
+ * after every regeneration completed by now has been applied. Applies a completed regeneration
+ * first (the pending flag clears LATENCY_TICKS samples after the request), then tests the sample.
+ * Returns true when a regeneration must be requested now; never while one is pending. Branch-free:
+ * the flags are the values 0u and 1u, and request and waiting exclude each other, so it takes the
+ * same time at every sample (when waiting is 0u, wait - 1u may wrap; it is then multiplied by 0u).
  */
 /*@ requires cassini_peanut_engine_ok(state);
     assigns *state;

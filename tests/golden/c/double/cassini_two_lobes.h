@@ -66,7 +66,7 @@
 
 /*
  * samples from a request to the first sample that sees it applied, max(1, ceil(L_eff/dt)) with
- * L_eff = 0.125 s and dt = 0.2 s: 1 (Alg 2, ERRATA E2).
+ * L_eff = 0.125 s and dt = 0.2 s: 1 (Alg 2, correction E2).
  */
 #define CASSINI_TWO_LOBES_LATENCY_TICKS 1u
 
@@ -112,10 +112,9 @@ static inline bool cassini_two_lobes_in_admissible(double x, double y)
 
 /*
  * the robust region A (-) w(dt + L_reg): x >= 0.3, x <= 1, y >= -0.12, y <= 0.12,
- * 141689819375*x**4/10070523904 - 1194924525625*x**3/40282095616 - 76183890625*x**2*y**2/3288334336
- * + 1875785638875*x**2/80564191232 + 2432186228125*x*y**2/59190018048 -
- * 5389019506125*x/644513529856 - 7028266015625*y**4/14495514624 + 794067390625*y**2/78920024064 <=
- * -2982247219129/2578054119424.
+ * 141689819375*x**4/10070523904 - 1194924525625*x**3/40282095616 - 10713359375*x**2*y**2/462422016
+ * + 1875785638875*x**2/80564191232 + 540485821875*x*y**2/13153337344 - 42101714905*x/5035261952 -
+ * 42169596484375*y**4/86973087744 + 397033699375*y**2/39460012032 <= -2982247221187/2578054119424.
  */
 
 /*
@@ -143,19 +142,18 @@ static inline bool cassini_two_lobes_in_admissible(double x, double y)
 #define CASSINI_TWO_LOBES_ROBUST_3 0x1.eb851eb851eb8p-4
 
 /*
- * 141689819375*x**4/10070523904 - 1194924525625*x**3/40282095616 - 76183890625*x**2*y**2/3288334336
- * + 1875785638875*x**2/80564191232 + 2432186228125*x*y**2/59190018048 -
- * 5389019506125*x/644513529856 - 7028266015625*y**4/14495514624 + 794067390625*y**2/78920024064 <=
- * -2982247219129/2578054119424 (robust_region[0], proved by erosion.sos and
- * sampling.latency_safety): C computes (((((((6450642387000.0 * (((x * x) * y) * y)) +
- * (134998933628125.0 * (((y * y) * y) * y))) + (8259318321120.0 * ((x * x) * x))) +
- * (2328056426646.0 * x)) - (3917440126080.0 * (((x * x) * x) * x))) - (11441004017100.0 * ((x * y)
- * * y))) - (6482715167952.0 * (x * x))) - (2801469754125.0 * (y * y)) with |computed - exact| <= E
- * = 0x1.ad6f9f0b1924ap-7 for every input with x in [0.3, 1], y in [-0.12, 0.12] whose exact value
- * is within 0x1.ad6f9f0b1924ap-7 of the boundary. Threshold tau + E with tau = 322082699665.932,
- * rounded up.
+ * 141689819375*x**4/10070523904 - 1194924525625*x**3/40282095616 - 10713359375*x**2*y**2/462422016
+ * + 1875785638875*x**2/80564191232 + 540485821875*x*y**2/13153337344 - 42101714905*x/5035261952 -
+ * 42169596484375*y**4/86973087744 + 397033699375*y**2/39460012032 <= -2982247221187/2578054119424
+ * (robust_region[0], proved by erosion.sos and sampling.latency_safety): C computes
+ * (((((((967596336000000.0 * (((x * x) * y) * y)) + (0x1.1fc47d5719423p+54 * (((y * y) * y) * y)))
+ * + (1238897748168000.0 * ((x * x) * x))) + (349208464108032.0 * x)) - (587616018912000.0 * (((x *
+ * x) * x) * x))) - (1716150581617500.0 * ((x * y) * y))) - (972407275192800.0 * (x * x))) -
+ * (420220467418500.0 * (y * y)) with |computed - exact| <= E = 0x1.f74c654b7a0d8p+0 for every input
+ * with x in [0.3, 1], y in [-0.12, 0.12] whose exact value is within 0x1.f74c654b7a0d8p+0 of the
+ * boundary. Threshold tau + E with tau = 48312404983229.4, rounded up.
  */
-#define CASSINI_TWO_LOBES_ROBUST_4 0x1.2bf67fe647c7dp+38
+#define CASSINI_TWO_LOBES_ROBUST_4 0x1.5f84dde5edfafp+45
 
 /*
  * true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. Every
@@ -169,7 +167,7 @@ static inline bool cassini_two_lobes_in_robust_region(double x, double y)
         & (uint32_t)(x <= CASSINI_TWO_LOBES_ROBUST_1)
         & (uint32_t)(y >= CASSINI_TWO_LOBES_ROBUST_2)
         & (uint32_t)(y <= CASSINI_TWO_LOBES_ROBUST_3)
-        & (uint32_t)((((((((6450642387000.0 * (((x * x) * y) * y)) + (134998933628125.0 * (((y * y) * y) * y))) + (8259318321120.0 * ((x * x) * x))) + (2328056426646.0 * x)) - (3917440126080.0 * (((x * x) * x) * x))) - (11441004017100.0 * ((x * y) * y))) - (6482715167952.0 * (x * x))) - (2801469754125.0 * (y * y)) >= CASSINI_TWO_LOBES_ROBUST_4)) == 1u;
+        & (uint32_t)((((((((967596336000000.0 * (((x * x) * y) * y)) + (0x1.1fc47d5719423p+54 * (((y * y) * y) * y))) + (1238897748168000.0 * ((x * x) * x))) + (349208464108032.0 * x)) - (587616018912000.0 * (((x * x) * x) * x))) - (1716150581617500.0 * ((x * y) * y))) - (972407275192800.0 * (x * x))) - (420220467418500.0 * (y * y)) >= CASSINI_TWO_LOBES_ROBUST_4)) == 1u;
 }
 
 /* ---- Runtime engine ---- */
@@ -195,12 +193,12 @@ static inline void cassini_two_lobes_engine_init(cassini_two_lobes_engine *state
 }
 
 /*
- * Alg 2 with ERRATA E2 fixed. Call once per sample, with the certificate read at this sample after
- * every regeneration completed by now has been applied. Applies a completed regeneration first (the
- * pending flag clears LATENCY_TICKS samples after the request), then tests the sample. Returns true
- * when a regeneration must be requested now; never while one is pending. Branch-free: the flags are
- * the values 0u and 1u, and request and waiting exclude each other, so it takes the same time at
- * every sample (when waiting is 0u, wait - 1u may wrap; it is then multiplied by 0u).
+ * Alg 2 with correction E2 applied. Call once per sample, with the certificate read at this sample
+ * after every regeneration completed by now has been applied. Applies a completed regeneration
+ * first (the pending flag clears LATENCY_TICKS samples after the request), then tests the sample.
+ * Returns true when a regeneration must be requested now; never while one is pending. Branch-free:
+ * the flags are the values 0u and 1u, and request and waiting exclude each other, so it takes the
+ * same time at every sample (when waiting is 0u, wait - 1u may wrap; it is then multiplied by 0u).
  */
 /*@ requires cassini_two_lobes_engine_ok(state);
     assigns *state;

@@ -67,7 +67,7 @@
 
 /*
  * samples from a request to the first sample that sees it applied, max(1, ceil(L_eff/dt)) with
- * L_eff = 0.2 s and dt = 0.2 s: 1 (Alg 2, ERRATA E2).
+ * L_eff = 0.2 s and dt = 0.2 s: 1 (Alg 2, correction E2).
  */
 #define PEANUT_3D_LATENCY_TICKS 1u
 
@@ -117,7 +117,7 @@ static inline bool peanut_3d_in_admissible(double x, double y, double z)
 
 /*
  * the robust region A (-) w(dt + L_reg): x >= -1.5, x <= 1.5, y >= -0.65, y <= 0.65, z >= -0.65, z
- * <= 0.65, 198257009*x**4/1358954496 + 1237255975*x**2*y**2/4253024256 +
+ * <= 0.65, 793028035*x**4/5435817984 + 1237255975*x**2*y**2/4253024256 +
  * 1237255975*x**2*z**2/4253024256 - 102441509*x**2/402653184 + 16800703125*y**4/119793516544 +
  * 16799523125*y**2*z**2/59896758272 + 292757125*y**2/872415232 + 16800703125*z**4/119793516544 +
  * 292757125*z**2/872415232 <= 0.043000760488212108612060546875.
@@ -160,17 +160,17 @@ static inline bool peanut_3d_in_admissible(double x, double y, double z)
 #define PEANUT_3D_ROBUST_5 0x1.4ccccccccccccp-1
 
 /*
- * 198257009*x**4/1358954496 + 1237255975*x**2*y**2/4253024256 + 1237255975*x**2*z**2/4253024256 -
+ * 793028035*x**4/5435817984 + 1237255975*x**2*y**2/4253024256 + 1237255975*x**2*z**2/4253024256 -
  * 102441509*x**2/402653184 + 16800703125*y**4/119793516544 + 16799523125*y**2*z**2/59896758272 +
  * 292757125*y**2/872415232 + 16800703125*z**4/119793516544 + 292757125*z**2/872415232 <=
  * 0.043000760488212108612060546875 (robust_region[0], proved by erosion.sos and
- * sampling.latency_safety): C computes ((((((((45299347472392.0 * (((x * x) * x) * x)) +
+ * sampling.latency_safety): C computes ((((((((45299347415270.0 * (((x * x) * x) * x)) +
  * (90329584222800.0 * (((x * x) * y) * y))) + (90329584222800.0 * (((x * x) * z) * z))) +
  * (43547422500000.0 * (((y * y) * y) * y))) + (87088727880000.0 * (((y * y) * z) * z))) +
  * (43547422500000.0 * (((z * z) * z) * z))) + (104196359387250.0 * (y * y))) + (104196359387250.0 *
- * (z * z))) - (78997462340823.0 * (x * x)) with |computed - exact| <= E = 0x1.4c6dfebfb4ec9p-1 for
+ * (z * z))) - (78997462340823.0 * (x * x)) with |computed - exact| <= E = 0x1.4c6dfebc65b78p-1 for
  * every input with x in [-1.5, 1.5], y in [-0.65, 0.65], z in [-0.65, 0.65] whose exact value is
- * within 0x1.4c6dfebfb4ec9p-1 of the boundary. Threshold tau - E with tau = 13351942315164.375,
+ * within 0x1.4c6dfebc65b78p-1 of the boundary. Threshold tau - E with tau = 13351942315164.375,
  * rounded down.
  */
 #define PEANUT_3D_ROBUST_6 0x1.8497b8eb93773p+43
@@ -189,7 +189,7 @@ static inline bool peanut_3d_in_robust_region(double x, double y, double z)
         & (uint32_t)(y <= PEANUT_3D_ROBUST_3)
         & (uint32_t)(z >= PEANUT_3D_ROBUST_4)
         & (uint32_t)(z <= PEANUT_3D_ROBUST_5)
-        & (uint32_t)(((((((((45299347472392.0 * (((x * x) * x) * x)) + (90329584222800.0 * (((x * x) * y) * y))) + (90329584222800.0 * (((x * x) * z) * z))) + (43547422500000.0 * (((y * y) * y) * y))) + (87088727880000.0 * (((y * y) * z) * z))) + (43547422500000.0 * (((z * z) * z) * z))) + (104196359387250.0 * (y * y))) + (104196359387250.0 * (z * z))) - (78997462340823.0 * (x * x)) <= PEANUT_3D_ROBUST_6)) == 1u;
+        & (uint32_t)(((((((((45299347415270.0 * (((x * x) * x) * x)) + (90329584222800.0 * (((x * x) * y) * y))) + (90329584222800.0 * (((x * x) * z) * z))) + (43547422500000.0 * (((y * y) * y) * y))) + (87088727880000.0 * (((y * y) * z) * z))) + (43547422500000.0 * (((z * z) * z) * z))) + (104196359387250.0 * (y * y))) + (104196359387250.0 * (z * z))) - (78997462340823.0 * (x * x)) <= PEANUT_3D_ROBUST_6)) == 1u;
 }
 
 /* ---- Runtime engine ---- */
@@ -215,12 +215,12 @@ static inline void peanut_3d_engine_init(peanut_3d_engine *state)
 }
 
 /*
- * Alg 2 with ERRATA E2 fixed. Call once per sample, with the certificate read at this sample after
- * every regeneration completed by now has been applied. Applies a completed regeneration first (the
- * pending flag clears LATENCY_TICKS samples after the request), then tests the sample. Returns true
- * when a regeneration must be requested now; never while one is pending. Branch-free: the flags are
- * the values 0u and 1u, and request and waiting exclude each other, so it takes the same time at
- * every sample (when waiting is 0u, wait - 1u may wrap; it is then multiplied by 0u).
+ * Alg 2 with correction E2 applied. Call once per sample, with the certificate read at this sample
+ * after every regeneration completed by now has been applied. Applies a completed regeneration
+ * first (the pending flag clears LATENCY_TICKS samples after the request), then tests the sample.
+ * Returns true when a regeneration must be requested now; never while one is pending. Branch-free:
+ * the flags are the values 0u and 1u, and request and waiting exclude each other, so it takes the
+ * same time at every sample (when waiting is 0u, wait - 1u may wrap; it is then multiplied by 0u).
  */
 /*@ requires peanut_3d_engine_ok(state);
     assigns *state;

@@ -66,7 +66,7 @@
 
 /*
  * samples from a request to the first sample that sees it applied, max(1, ceil(L_eff/dt)) with
- * L_eff = 0.2 s and dt = 0.2 s: 1 (Alg 2, ERRATA E2).
+ * L_eff = 0.2 s and dt = 0.2 s: 1 (Alg 2, correction E2).
  */
 #define ANNULUS_MAX_NORM_LATENCY_TICKS 1u
 
@@ -121,8 +121,8 @@ static inline bool annulus_max_norm_in_admissible(float x, float y)
 /*
  * the robust region A (-) w(dt + L_reg): x >= -4, x <= 4, y >= -4, y <= 4, (x - 0.2)**2 + (y -
  * 0.2)**2 <= 16, (x - 0.2)**2 + (y + 0.2)**2 <= 16, (x + 0.2)**2 + (y - 0.2)**2 <= 16, (x + 0.2)**2
- * + (y + 0.2)**2 <= 16, 57318141*x**4/274877906944 - 67*x**2*y**2/274877906944 +
- * 930764259*x**2/17179869184 + 57318141*y**4/274877906944 + 930764259*y**2/17179869184 >=
+ * + (y + 0.2)**2 <= 16, 14329535*x**4/68719476736 - 33*x**2*y**2/137438953472 +
+ * 232691065*x**2/4294967296 + 57318139*y**4/274877906944 + 232691065*y**2/4294967296 >=
  * 0.0979607403278350830078125.
  */
 
@@ -183,14 +183,14 @@ static inline bool annulus_max_norm_in_admissible(float x, float y)
 #define ANNULUS_MAX_NORM_ROBUST_7 0x1.ffffeep+3f
 
 /*
- * 57318141*x**4/274877906944 - 67*x**2*y**2/274877906944 + 930764259*x**2/17179869184 +
- * 57318141*y**4/274877906944 + 930764259*y**2/17179869184 >= 0.0979607403278350830078125
+ * 14329535*x**4/68719476736 - 33*x**2*y**2/137438953472 + 232691065*x**2/4294967296 +
+ * 57318139*y**4/274877906944 + 232691065*y**2/4294967296 >= 0.0979607403278350830078125
  * (robust_region[4], proved by erosion.sos and sampling.latency_safety): C computes
  * ((((0x1.b54d7ep+25f * (((x * x) * x) * x)) + (0x1.b54d7ep+25f * (((y * y) * y) * y))) +
- * (0x1.bbd2bp+33f * (x * x))) + (0x1.bbd2bp+33f * (y * y))) - (67.0f * (((x * x) * y) * y)) with
- * |computed - exact| <= E = 0x1.fda0eda69362ep+13 for every input with x in [-3.8, 3.8], y in
- * [-3.8, 3.8] whose exact value is within 0x1.fda0eda69362ep+14 of the boundary; 3 doubling shells
- * out to the box-wide bound 0x1.128ee47fc3b28p+17 checked. Threshold tau + E with tau =
+ * (0x1.bbd2bp+33f * (x * x))) + (0x1.bbd2bp+33f * (y * y))) - (66.0f * (((x * x) * y) * y)) with
+ * |computed - exact| <= E = 0x1.fbb7e34a04bf9p+13 for every input with x in [-3.8, 3.8], y in
+ * [-3.8, 3.8] whose exact value is within 0x1.fbb7e34a04bf9p+14 of the boundary; 3 doubling shells
+ * out to the box-wide bound 0x1.113f98759c7c7p+17 checked. Threshold tau + E with tau =
  * 26927243264, rounded up.
  */
 #define ANNULUS_MAX_NORM_ROBUST_8 0x1.913f58p+34f
@@ -219,7 +219,7 @@ static inline bool annulus_max_norm_in_robust_region(float x, float y)
         & (uint32_t)((t_x5 * t_x5) + (t_y5 * t_y5) <= ANNULUS_MAX_NORM_ROBUST_5)
         & (uint32_t)((t_x6 * t_x6) + (t_y6 * t_y6) <= ANNULUS_MAX_NORM_ROBUST_6)
         & (uint32_t)((t_x7 * t_x7) + (t_y7 * t_y7) <= ANNULUS_MAX_NORM_ROBUST_7)
-        & (uint32_t)(((((0x1.b54d7ep+25f * (((x * x) * x) * x)) + (0x1.b54d7ep+25f * (((y * y) * y) * y))) + (0x1.bbd2bp+33f * (x * x))) + (0x1.bbd2bp+33f * (y * y))) - (67.0f * (((x * x) * y) * y)) >= ANNULUS_MAX_NORM_ROBUST_8)) == 1u;
+        & (uint32_t)(((((0x1.b54d7ep+25f * (((x * x) * x) * x)) + (0x1.b54d7ep+25f * (((y * y) * y) * y))) + (0x1.bbd2bp+33f * (x * x))) + (0x1.bbd2bp+33f * (y * y))) - (66.0f * (((x * x) * y) * y)) >= ANNULUS_MAX_NORM_ROBUST_8)) == 1u;
 }
 
 /* ---- Runtime engine ---- */
@@ -245,12 +245,12 @@ static inline void annulus_max_norm_engine_init(annulus_max_norm_engine *state)
 }
 
 /*
- * Alg 2 with ERRATA E2 fixed. Call once per sample, with the certificate read at this sample after
- * every regeneration completed by now has been applied. Applies a completed regeneration first (the
- * pending flag clears LATENCY_TICKS samples after the request), then tests the sample. Returns true
- * when a regeneration must be requested now; never while one is pending. Branch-free: the flags are
- * the values 0u and 1u, and request and waiting exclude each other, so it takes the same time at
- * every sample (when waiting is 0u, wait - 1u may wrap; it is then multiplied by 0u).
+ * Alg 2 with correction E2 applied. Call once per sample, with the certificate read at this sample
+ * after every regeneration completed by now has been applied. Applies a completed regeneration
+ * first (the pending flag clears LATENCY_TICKS samples after the request), then tests the sample.
+ * Returns true when a regeneration must be requested now; never while one is pending. Branch-free:
+ * the flags are the values 0u and 1u, and request and waiting exclude each other, so it takes the
+ * same time at every sample (when waiting is 0u, wait - 1u may wrap; it is then multiplied by 0u).
  */
 /*@ requires annulus_max_norm_engine_ok(state);
     assigns *state;

@@ -66,7 +66,7 @@
 
 /*
  * samples from a request to the first sample that sees it applied, max(1, ceil(L_eff/dt)) with
- * L_eff = 0.125 s and dt = 0.2 s: 1 (Alg 2, ERRATA E2).
+ * L_eff = 0.125 s and dt = 0.2 s: 1 (Alg 2, correction E2).
  */
 #define CASSINI_TWO_LOBES_LATENCY_TICKS 1u
 
@@ -112,10 +112,9 @@ static inline bool cassini_two_lobes_in_admissible(float x, float y)
 
 /*
  * the robust region A (-) w(dt + L_reg): x >= 0.3, x <= 1, y >= -0.12, y <= 0.12,
- * 141689819375*x**4/10070523904 - 1194924525625*x**3/40282095616 - 76183890625*x**2*y**2/3288334336
- * + 1875785638875*x**2/80564191232 + 2432186228125*x*y**2/59190018048 -
- * 5389019506125*x/644513529856 - 7028266015625*y**4/14495514624 + 794067390625*y**2/78920024064 <=
- * -2982247219129/2578054119424.
+ * 141689819375*x**4/10070523904 - 1194924525625*x**3/40282095616 - 10713359375*x**2*y**2/462422016
+ * + 1875785638875*x**2/80564191232 + 540485821875*x*y**2/13153337344 - 42101714905*x/5035261952 -
+ * 42169596484375*y**4/86973087744 + 397033699375*y**2/39460012032 <= -2982247221187/2578054119424.
  */
 
 /*
@@ -143,19 +142,18 @@ static inline bool cassini_two_lobes_in_admissible(float x, float y)
 #define CASSINI_TWO_LOBES_ROBUST_3 0x1.eb851ep-4f
 
 /*
- * 141689819375*x**4/10070523904 - 1194924525625*x**3/40282095616 - 76183890625*x**2*y**2/3288334336
- * + 1875785638875*x**2/80564191232 + 2432186228125*x*y**2/59190018048 -
- * 5389019506125*x/644513529856 - 7028266015625*y**4/14495514624 + 794067390625*y**2/78920024064 <=
- * -2982247219129/2578054119424 (robust_region[0], proved by erosion.sos and
- * sampling.latency_safety): C computes (((((((0x1.777a1p+42f * (((x * x) * y) * y)) +
- * (0x1.eb1f8ep+46f * (((y * y) * y) * y))) + (0x1.e0c17p+42f * ((x * x) * x))) + (0x1.0f057cp+41f *
- * x)) - (0x1.c80cdp+41f * (((x * x) * x) * x))) - (0x1.4cfa2p+43f * ((x * y) * y))) -
- * (0x1.7957fcp+42f * (x * x))) - (0x1.46224ep+41f * (y * y)) with |computed - exact| <= E =
- * 0x1.ca446d8bb9749p+22 for every input with x in [0.3, 1], y in [-0.12, 0.12] whose exact value is
- * within 0x1.ca446d8bb9749p+22 of the boundary. Threshold tau + E with tau = 322082699665.932,
- * rounded up.
+ * 141689819375*x**4/10070523904 - 1194924525625*x**3/40282095616 - 10713359375*x**2*y**2/462422016
+ * + 1875785638875*x**2/80564191232 + 540485821875*x*y**2/13153337344 - 42101714905*x/5035261952 -
+ * 42169596484375*y**4/86973087744 + 397033699375*y**2/39460012032 <= -2982247221187/2578054119424
+ * (robust_region[0], proved by erosion.sos and sampling.latency_safety): C computes
+ * (((((((0x1.b8030ap+49f * (((x * x) * y) * y)) + (0x1.1fc47ep+54f * (((y * y) * y) * y))) +
+ * (0x1.19b158p+50f * ((x * x) * x))) + (0x1.3d9a6ep+48f * x)) - (0x1.0b3782p+49f * (((x * x) * x) *
+ * x))) - (0x1.86351cp+50f * ((x * y) * y))) - (0x1.ba331cp+49f * (x * x))) - (0x1.7e3034p+48f * (y
+ * * y)) with |computed - exact| <= E = 0x1.1443cc8cbcd15p+30 for every input with x in [0.3, 1], y
+ * in [-0.12, 0.12] whose exact value is within 0x1.1443cc8cbcd15p+30 of the boundary. Threshold tau
+ * + E with tau = 48312404983229.4, rounded up.
  */
-#define CASSINI_TWO_LOBES_ROBUST_4 0x1.2bf84cp+38f
+#define CASSINI_TWO_LOBES_ROBUST_4 0x1.5f8708p+45f
 
 /*
  * true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. Every
@@ -169,7 +167,7 @@ static inline bool cassini_two_lobes_in_robust_region(float x, float y)
         & (uint32_t)(x <= CASSINI_TWO_LOBES_ROBUST_1)
         & (uint32_t)(y >= CASSINI_TWO_LOBES_ROBUST_2)
         & (uint32_t)(y <= CASSINI_TWO_LOBES_ROBUST_3)
-        & (uint32_t)((((((((0x1.777a1p+42f * (((x * x) * y) * y)) + (0x1.eb1f8ep+46f * (((y * y) * y) * y))) + (0x1.e0c17p+42f * ((x * x) * x))) + (0x1.0f057cp+41f * x)) - (0x1.c80cdp+41f * (((x * x) * x) * x))) - (0x1.4cfa2p+43f * ((x * y) * y))) - (0x1.7957fcp+42f * (x * x))) - (0x1.46224ep+41f * (y * y)) >= CASSINI_TWO_LOBES_ROBUST_4)) == 1u;
+        & (uint32_t)((((((((0x1.b8030ap+49f * (((x * x) * y) * y)) + (0x1.1fc47ep+54f * (((y * y) * y) * y))) + (0x1.19b158p+50f * ((x * x) * x))) + (0x1.3d9a6ep+48f * x)) - (0x1.0b3782p+49f * (((x * x) * x) * x))) - (0x1.86351cp+50f * ((x * y) * y))) - (0x1.ba331cp+49f * (x * x))) - (0x1.7e3034p+48f * (y * y)) >= CASSINI_TWO_LOBES_ROBUST_4)) == 1u;
 }
 
 /* ---- Runtime engine ---- */
@@ -195,12 +193,12 @@ static inline void cassini_two_lobes_engine_init(cassini_two_lobes_engine *state
 }
 
 /*
- * Alg 2 with ERRATA E2 fixed. Call once per sample, with the certificate read at this sample after
- * every regeneration completed by now has been applied. Applies a completed regeneration first (the
- * pending flag clears LATENCY_TICKS samples after the request), then tests the sample. Returns true
- * when a regeneration must be requested now; never while one is pending. Branch-free: the flags are
- * the values 0u and 1u, and request and waiting exclude each other, so it takes the same time at
- * every sample (when waiting is 0u, wait - 1u may wrap; it is then multiplied by 0u).
+ * Alg 2 with correction E2 applied. Call once per sample, with the certificate read at this sample
+ * after every regeneration completed by now has been applied. Applies a completed regeneration
+ * first (the pending flag clears LATENCY_TICKS samples after the request), then tests the sample.
+ * Returns true when a regeneration must be requested now; never while one is pending. Branch-free:
+ * the flags are the values 0u and 1u, and request and waiting exclude each other, so it takes the
+ * same time at every sample (when waiting is 0u, wait - 1u may wrap; it is then multiplied by 0u).
  */
 /*@ requires cassini_two_lobes_engine_ok(state);
     assigns *state;

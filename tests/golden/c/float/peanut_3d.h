@@ -67,7 +67,7 @@
 
 /*
  * samples from a request to the first sample that sees it applied, max(1, ceil(L_eff/dt)) with
- * L_eff = 0.2 s and dt = 0.2 s: 1 (Alg 2, ERRATA E2).
+ * L_eff = 0.2 s and dt = 0.2 s: 1 (Alg 2, correction E2).
  */
 #define PEANUT_3D_LATENCY_TICKS 1u
 
@@ -117,7 +117,7 @@ static inline bool peanut_3d_in_admissible(float x, float y, float z)
 
 /*
  * the robust region A (-) w(dt + L_reg): x >= -1.5, x <= 1.5, y >= -0.65, y <= 0.65, z >= -0.65, z
- * <= 0.65, 198257009*x**4/1358954496 + 1237255975*x**2*y**2/4253024256 +
+ * <= 0.65, 793028035*x**4/5435817984 + 1237255975*x**2*y**2/4253024256 +
  * 1237255975*x**2*z**2/4253024256 - 102441509*x**2/402653184 + 16800703125*y**4/119793516544 +
  * 16799523125*y**2*z**2/59896758272 + 292757125*y**2/872415232 + 16800703125*z**4/119793516544 +
  * 292757125*z**2/872415232 <= 0.043000760488212108612060546875.
@@ -160,7 +160,7 @@ static inline bool peanut_3d_in_admissible(float x, float y, float z)
 #define PEANUT_3D_ROBUST_5 0x1.4cccccp-1f
 
 /*
- * 198257009*x**4/1358954496 + 1237255975*x**2*y**2/4253024256 + 1237255975*x**2*z**2/4253024256 -
+ * 793028035*x**4/5435817984 + 1237255975*x**2*y**2/4253024256 + 1237255975*x**2*z**2/4253024256 -
  * 102441509*x**2/402653184 + 16800703125*y**4/119793516544 + 16799523125*y**2*z**2/59896758272 +
  * 292757125*y**2/872415232 + 16800703125*z**4/119793516544 + 292757125*z**2/872415232 <=
  * 0.043000760488212108612060546875 (robust_region[0], proved by erosion.sos and
@@ -168,9 +168,9 @@ static inline bool peanut_3d_in_admissible(float x, float y, float z)
  * (0x1.489dfcp+46f * (((x * x) * y) * y))) + (0x1.489dfcp+46f * (((x * x) * z) * z))) +
  * (0x1.3cd966p+45f * (((y * y) * y) * y))) + (0x1.3cd3b2p+46f * (((y * y) * z) * z))) +
  * (0x1.3cd966p+45f * (((z * z) * z) * z))) + (0x1.7b106cp+46f * (y * y))) + (0x1.7b106cp+46f * (z *
- * z))) - (0x1.1f641ep+46f * (x * x)) with |computed - exact| <= E = 0x1.5c1792eb15191p+28 for every
+ * z))) - (0x1.1f641ep+46f * (x * x)) with |computed - exact| <= E = 0x1.5bd0f92276aecp+28 for every
  * input with x in [-1.5, 1.5], y in [-0.65, 0.65], z in [-0.65, 0.65] whose exact value is within
- * 0x1.5c1792eb15191p+28 of the boundary. Threshold tau - E with tau = 13351942315164.375, rounded
+ * 0x1.5bd0f92276aecp+28 of the boundary. Threshold tau - E with tau = 13351942315164.375, rounded
  * down.
  */
 #define PEANUT_3D_ROBUST_6 0x1.8495p+43f
@@ -215,12 +215,12 @@ static inline void peanut_3d_engine_init(peanut_3d_engine *state)
 }
 
 /*
- * Alg 2 with ERRATA E2 fixed. Call once per sample, with the certificate read at this sample after
- * every regeneration completed by now has been applied. Applies a completed regeneration first (the
- * pending flag clears LATENCY_TICKS samples after the request), then tests the sample. Returns true
- * when a regeneration must be requested now; never while one is pending. Branch-free: the flags are
- * the values 0u and 1u, and request and waiting exclude each other, so it takes the same time at
- * every sample (when waiting is 0u, wait - 1u may wrap; it is then multiplied by 0u).
+ * Alg 2 with correction E2 applied. Call once per sample, with the certificate read at this sample
+ * after every regeneration completed by now has been applied. Applies a completed regeneration
+ * first (the pending flag clears LATENCY_TICKS samples after the request), then tests the sample.
+ * Returns true when a regeneration must be requested now; never while one is pending. Branch-free:
+ * the flags are the values 0u and 1u, and request and waiting exclude each other, so it takes the
+ * same time at every sample (when waiting is 0u, wait - 1u may wrap; it is then multiplied by 0u).
  */
 /*@ requires peanut_3d_engine_ok(state);
     assigns *state;

@@ -67,7 +67,7 @@
 
 /*
  * samples from a request to the first sample that sees it applied, max(1, ceil(L_eff/dt)) with
- * L_eff = 0.2 s and dt = 0.2 s: 1 (Alg 2, ERRATA E2).
+ * L_eff = 0.2 s and dt = 0.2 s: 1 (Alg 2, correction E2).
  */
 #define PEANUT_6D_LATENCY_TICKS 1u
 
@@ -135,17 +135,16 @@ static inline bool peanut_6d_in_admissible(float px, float py, float pz, float a
  * the robust region A (-) w(dt + L_reg): px >= -1.5, px <= 1.5, py >= -0.65, py <= 0.65, pz >=
  * -0.65, pz <= 0.65, ax >= -0.65, ax <= 0.65, ay >= -0.65, ay <= 0.65, az >= -0.65, az <= 0.65,
  * 8376976875*ax**4/59896758272 + 33507011875*ax**2*ay**2/119793516544 +
- * 33507013125*ax**2*az**2/119793516544 + 2409255575*ax**2*px**2/8506048512 +
- * 33507011875*ax**2*py**2/119793516544 + 33507011875*ax**2*pz**2/119793516544 +
- * 3757721875*ax**2/11341398016 + 1288765625*ay**4/9214885888 + 644365625*ay**2*az**2/2303721472 +
- * 3613883375*ay**2*px**2/12759072768 + 644365625*ay**2*py**2/2303721472 +
- * 644365625*ay**2*pz**2/2303721472 + 289055525*ay**2/872415232 + 1288765625*az**4/9214885888 +
- * 3613883375*az**2*px**2/12759072768 + 33507014375*az**2*py**2/119793516544 +
- * 33507013125*az**2*pz**2/119793516544 + 469715225*az**2/1417674752 + 770821895*px**4/5435817984 +
- * 3613883375*px**2*py**2/12759072768 + 3613883375*px**2*pz**2/12759072768 -
- * 578144351*px**2/2415919104 + 1288765625*py**4/9214885888 + 644365625*py**2*pz**2/2303721472 +
- * 289055525*py**2/872415232 + 1288765625*pz**4/9214885888 + 289055525*pz**2/872415232 <=
- * 0.045513886027038097381591796875.
+ * 16753505625*ax**2*az**2/59896758272 + 50192825*ax**2*px**2/177209344 +
+ * 644365625*ax**2*py**2/2303721472 + 644365625*ax**2*pz**2/2303721472 + 289055525*ax**2/872415232 +
+ * 1288765625*ay**4/9214885888 + 16753505625*ay**2*az**2/59896758272 +
+ * 50192825*ay**2*px**2/177209344 + 33507011875*ay**2*py**2/119793516544 +
+ * 33507011875*ay**2*pz**2/119793516544 + 289055525*ay**2/872415232 + 8376976875*az**4/59896758272 +
+ * 50192825*az**2*px**2/177209344 + 33507011875*az**2*py**2/119793516544 +
+ * 33507011875*az**2*pz**2/119793516544 + 1878860925*az**2/5670699008 + 192705473*px**4/1358954496 +
+ * 50192825*px**2*py**2/177209344 + 7227766825*px**2*pz**2/25518145536 - 578144351*px**2/2415919104
+ * + 1288765625*py**4/9214885888 + 644365625*py**2*pz**2/2303721472 + 469715225*py**2/1417674752 +
+ * 1288765625*pz**4/9214885888 + 469715225*pz**2/1417674752 <= 0.04551388509571552276611328125.
  */
 
 /*
@@ -222,34 +221,34 @@ static inline bool peanut_6d_in_admissible(float px, float py, float pz, float a
 
 /*
  * 8376976875*ax**4/59896758272 + 33507011875*ax**2*ay**2/119793516544 +
- * 33507013125*ax**2*az**2/119793516544 + 2409255575*ax**2*px**2/8506048512 +
- * 33507011875*ax**2*py**2/119793516544 + 33507011875*ax**2*pz**2/119793516544 +
- * 3757721875*ax**2/11341398016 + 1288765625*ay**4/9214885888 + 644365625*ay**2*az**2/2303721472 +
- * 3613883375*ay**2*px**2/12759072768 + 644365625*ay**2*py**2/2303721472 +
- * 644365625*ay**2*pz**2/2303721472 + 289055525*ay**2/872415232 + 1288765625*az**4/9214885888 +
- * 3613883375*az**2*px**2/12759072768 + 33507014375*az**2*py**2/119793516544 +
- * 33507013125*az**2*pz**2/119793516544 + 469715225*az**2/1417674752 + 770821895*px**4/5435817984 +
- * 3613883375*px**2*py**2/12759072768 + 3613883375*px**2*pz**2/12759072768 -
- * 578144351*px**2/2415919104 + 1288765625*py**4/9214885888 + 644365625*py**2*pz**2/2303721472 +
- * 289055525*py**2/872415232 + 1288765625*pz**4/9214885888 + 289055525*pz**2/872415232 <=
- * 0.045513886027038097381591796875 (robust_region[0], proved by erosion.sos and
- * sampling.latency_safety): C computes ((((((((((((((((((((((((((0x1.405decp+46f * (((px * px) *
- * px) * px)) + (0x1.3ff376p+47f * (((px * px) * py) * py))) + (0x1.3ff376p+47f * (((px * px) * pz)
- * * pz))) + (0x1.3ff376p+47f * (((px * px) * ax) * ax))) + (0x1.3ff376p+47f * (((px * px) * ay) *
- * ay))) + (0x1.3ff376p+47f * (((px * px) * az) * az))) + (0x1.3bf7bp+46f * (((py * py) * py) *
- * py))) + (0x1.3bf588p+47f * (((py * py) * pz) * pz))) + (0x1.3bf588p+47f * (((py * py) * ax) *
- * ax))) + (0x1.3bf588p+47f * (((py * py) * ay) * ay))) + (0x1.3bf588p+47f * (((py * py) * az) *
- * az))) + (0x1.3bf7bp+46f * (((pz * pz) * pz) * pz))) + (0x1.3bf588p+47f * (((pz * pz) * ax) *
- * ax))) + (0x1.3bf588p+47f * (((pz * pz) * ay) * ay))) + (0x1.3bf588p+47f * (((pz * pz) * az) *
- * az))) + (0x1.3bf7bp+46f * (((ax * ax) * ax) * ax))) + (0x1.3bf588p+47f * (((ax * ax) * ay) *
- * ay))) + (0x1.3bf588p+47f * (((ax * ax) * az) * az))) + (0x1.3bf7bp+46f * (((ay * ay) * ay) *
- * ay))) + (0x1.3bf588p+47f * (((ay * ay) * az) * az))) + (0x1.3bf7bp+46f * (((az * az) * az) *
- * az))) + (0x1.764574p+47f * (py * py))) + (0x1.764574p+47f * (pz * pz))) + (0x1.764574p+47f * (ax
- * * ax))) + (0x1.764574p+47f * (ay * ay))) + (0x1.764572p+47f * (az * az))) - (0x1.0e5296p+47f *
- * (px * px)) with |computed - exact| <= E = 0x1.54af0deb59b3ap+31 for every input with px in [-1.5,
- * 1.5], py in [-0.65, 0.65], pz in [-0.65, 0.65], ax in [-0.65, 0.65], ay in [-0.65, 0.65], az in
- * [-0.65, 0.65] whose exact value is within 0x1.54af0deb59b3ap+31 of the boundary. Threshold tau -
- * E with tau = 28264559690220.75, rounded down.
+ * 16753505625*ax**2*az**2/59896758272 + 50192825*ax**2*px**2/177209344 +
+ * 644365625*ax**2*py**2/2303721472 + 644365625*ax**2*pz**2/2303721472 + 289055525*ax**2/872415232 +
+ * 1288765625*ay**4/9214885888 + 16753505625*ay**2*az**2/59896758272 +
+ * 50192825*ay**2*px**2/177209344 + 33507011875*ay**2*py**2/119793516544 +
+ * 33507011875*ay**2*pz**2/119793516544 + 289055525*ay**2/872415232 + 8376976875*az**4/59896758272 +
+ * 50192825*az**2*px**2/177209344 + 33507011875*az**2*py**2/119793516544 +
+ * 33507011875*az**2*pz**2/119793516544 + 1878860925*az**2/5670699008 + 192705473*px**4/1358954496 +
+ * 50192825*px**2*py**2/177209344 + 7227766825*px**2*pz**2/25518145536 - 578144351*px**2/2415919104
+ * + 1288765625*py**4/9214885888 + 644365625*py**2*pz**2/2303721472 + 469715225*py**2/1417674752 +
+ * 1288765625*pz**4/9214885888 + 469715225*pz**2/1417674752 <= 0.04551388509571552276611328125
+ * (robust_region[0], proved by erosion.sos and sampling.latency_safety): C computes
+ * ((((((((((((((((((((((((((0x1.405decp+46f * (((px * px) * px) * px)) + (0x1.3ff376p+47f * (((px *
+ * px) * py) * py))) + (0x1.3ff376p+47f * (((px * px) * pz) * pz))) + (0x1.3ff376p+47f * (((px * px)
+ * * ax) * ax))) + (0x1.3ff376p+47f * (((px * px) * ay) * ay))) + (0x1.3ff376p+47f * (((px * px) *
+ * az) * az))) + (0x1.3bf7bp+46f * (((py * py) * py) * py))) + (0x1.3bf588p+47f * (((py * py) * pz)
+ * * pz))) + (0x1.3bf588p+47f * (((py * py) * ax) * ax))) + (0x1.3bf588p+47f * (((py * py) * ay) *
+ * ay))) + (0x1.3bf588p+47f * (((py * py) * az) * az))) + (0x1.3bf7bp+46f * (((pz * pz) * pz) *
+ * pz))) + (0x1.3bf588p+47f * (((pz * pz) * ax) * ax))) + (0x1.3bf588p+47f * (((pz * pz) * ay) *
+ * ay))) + (0x1.3bf588p+47f * (((pz * pz) * az) * az))) + (0x1.3bf7bp+46f * (((ax * ax) * ax) *
+ * ax))) + (0x1.3bf588p+47f * (((ax * ax) * ay) * ay))) + (0x1.3bf586p+47f * (((ax * ax) * az) *
+ * az))) + (0x1.3bf7bp+46f * (((ay * ay) * ay) * ay))) + (0x1.3bf586p+47f * (((ay * ay) * az) *
+ * az))) + (0x1.3bf7bp+46f * (((az * az) * az) * az))) + (0x1.764572p+47f * (py * py))) +
+ * (0x1.764572p+47f * (pz * pz))) + (0x1.764574p+47f * (ax * ax))) + (0x1.764574p+47f * (ay * ay)))
+ * + (0x1.764574p+47f * (az * az))) - (0x1.0e5296p+47f * (px * px)) with |computed - exact| <= E =
+ * 0x1.54a9af6cf845ap+31 for every input with px in [-1.5, 1.5], py in [-0.65, 0.65], pz in [-0.65,
+ * 0.65], ax in [-0.65, 0.65], ay in [-0.65, 0.65], az in [-0.65, 0.65] whose exact value is within
+ * 0x1.54a9af6cf845ap+31 of the boundary. Threshold tau - E with tau = 28264559111860.5, rounded
+ * down.
  */
 #define PEANUT_6D_ROBUST_12 0x1.9b430ap+44f
 
@@ -273,7 +272,7 @@ static inline bool peanut_6d_in_robust_region(float px, float py, float pz, floa
         & (uint32_t)(ay <= PEANUT_6D_ROBUST_9)
         & (uint32_t)(az >= PEANUT_6D_ROBUST_10)
         & (uint32_t)(az <= PEANUT_6D_ROBUST_11)
-        & (uint32_t)(((((((((((((((((((((((((((0x1.405decp+46f * (((px * px) * px) * px)) + (0x1.3ff376p+47f * (((px * px) * py) * py))) + (0x1.3ff376p+47f * (((px * px) * pz) * pz))) + (0x1.3ff376p+47f * (((px * px) * ax) * ax))) + (0x1.3ff376p+47f * (((px * px) * ay) * ay))) + (0x1.3ff376p+47f * (((px * px) * az) * az))) + (0x1.3bf7bp+46f * (((py * py) * py) * py))) + (0x1.3bf588p+47f * (((py * py) * pz) * pz))) + (0x1.3bf588p+47f * (((py * py) * ax) * ax))) + (0x1.3bf588p+47f * (((py * py) * ay) * ay))) + (0x1.3bf588p+47f * (((py * py) * az) * az))) + (0x1.3bf7bp+46f * (((pz * pz) * pz) * pz))) + (0x1.3bf588p+47f * (((pz * pz) * ax) * ax))) + (0x1.3bf588p+47f * (((pz * pz) * ay) * ay))) + (0x1.3bf588p+47f * (((pz * pz) * az) * az))) + (0x1.3bf7bp+46f * (((ax * ax) * ax) * ax))) + (0x1.3bf588p+47f * (((ax * ax) * ay) * ay))) + (0x1.3bf588p+47f * (((ax * ax) * az) * az))) + (0x1.3bf7bp+46f * (((ay * ay) * ay) * ay))) + (0x1.3bf588p+47f * (((ay * ay) * az) * az))) + (0x1.3bf7bp+46f * (((az * az) * az) * az))) + (0x1.764574p+47f * (py * py))) + (0x1.764574p+47f * (pz * pz))) + (0x1.764574p+47f * (ax * ax))) + (0x1.764574p+47f * (ay * ay))) + (0x1.764572p+47f * (az * az))) - (0x1.0e5296p+47f * (px * px)) <= PEANUT_6D_ROBUST_12)) == 1u;
+        & (uint32_t)(((((((((((((((((((((((((((0x1.405decp+46f * (((px * px) * px) * px)) + (0x1.3ff376p+47f * (((px * px) * py) * py))) + (0x1.3ff376p+47f * (((px * px) * pz) * pz))) + (0x1.3ff376p+47f * (((px * px) * ax) * ax))) + (0x1.3ff376p+47f * (((px * px) * ay) * ay))) + (0x1.3ff376p+47f * (((px * px) * az) * az))) + (0x1.3bf7bp+46f * (((py * py) * py) * py))) + (0x1.3bf588p+47f * (((py * py) * pz) * pz))) + (0x1.3bf588p+47f * (((py * py) * ax) * ax))) + (0x1.3bf588p+47f * (((py * py) * ay) * ay))) + (0x1.3bf588p+47f * (((py * py) * az) * az))) + (0x1.3bf7bp+46f * (((pz * pz) * pz) * pz))) + (0x1.3bf588p+47f * (((pz * pz) * ax) * ax))) + (0x1.3bf588p+47f * (((pz * pz) * ay) * ay))) + (0x1.3bf588p+47f * (((pz * pz) * az) * az))) + (0x1.3bf7bp+46f * (((ax * ax) * ax) * ax))) + (0x1.3bf588p+47f * (((ax * ax) * ay) * ay))) + (0x1.3bf586p+47f * (((ax * ax) * az) * az))) + (0x1.3bf7bp+46f * (((ay * ay) * ay) * ay))) + (0x1.3bf586p+47f * (((ay * ay) * az) * az))) + (0x1.3bf7bp+46f * (((az * az) * az) * az))) + (0x1.764572p+47f * (py * py))) + (0x1.764572p+47f * (pz * pz))) + (0x1.764574p+47f * (ax * ax))) + (0x1.764574p+47f * (ay * ay))) + (0x1.764574p+47f * (az * az))) - (0x1.0e5296p+47f * (px * px)) <= PEANUT_6D_ROBUST_12)) == 1u;
 }
 
 /* ---- Runtime engine ---- */
@@ -299,12 +298,12 @@ static inline void peanut_6d_engine_init(peanut_6d_engine *state)
 }
 
 /*
- * Alg 2 with ERRATA E2 fixed. Call once per sample, with the certificate read at this sample after
- * every regeneration completed by now has been applied. Applies a completed regeneration first (the
- * pending flag clears LATENCY_TICKS samples after the request), then tests the sample. Returns true
- * when a regeneration must be requested now; never while one is pending. Branch-free: the flags are
- * the values 0u and 1u, and request and waiting exclude each other, so it takes the same time at
- * every sample (when waiting is 0u, wait - 1u may wrap; it is then multiplied by 0u).
+ * Alg 2 with correction E2 applied. Call once per sample, with the certificate read at this sample
+ * after every regeneration completed by now has been applied. Applies a completed regeneration
+ * first (the pending flag clears LATENCY_TICKS samples after the request), then tests the sample.
+ * Returns true when a regeneration must be requested now; never while one is pending. Branch-free:
+ * the flags are the values 0u and 1u, and request and waiting exclude each other, so it takes the
+ * same time at every sample (when waiting is 0u, wait - 1u may wrap; it is then multiplied by 0u).
  */
 /*@ requires peanut_6d_engine_ok(state);
     assigns *state;

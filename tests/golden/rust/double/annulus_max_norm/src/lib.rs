@@ -43,7 +43,7 @@ pub const TRIGGER_TICKS: u32 = 11;
 pub const MIN_INTER_REQUEST_TICKS: u32 = 12;
 
 /// samples from a request to the first sample that sees it applied, max(1, ceil(L_eff/dt)) with
-/// L_eff = 0.2 s and dt = 0.2 s: 1 (Alg 2, ERRATA E2).
+/// L_eff = 0.2 s and dt = 0.2 s: 1 (Alg 2, correction E2).
 pub const LATENCY_TICKS: u32 = 1;
 
 /// samples from a request to the last sample at or before it took effect, floor(L_eff/dt) with
@@ -112,10 +112,10 @@ pub const ROBUST_6: f64 = f64::from_bits(0x402ffffffffffff7);
 /// 0x1.ffffffffffff7p+3.
 pub const ROBUST_7: f64 = f64::from_bits(0x402ffffffffffff7);
 
-/// 57318141*x**4/274877906944 - 67*x**2*y**2/274877906944 + 930764259*x**2/17179869184 +
-/// 57318141*y**4/274877906944 + 930764259*y**2/17179869184 >= 0.0979607403278350830078125
+/// 14329535*x**4/68719476736 - 33*x**2*y**2/137438953472 + 232691065*x**2/4294967296 +
+/// 57318139*y**4/274877906944 + 232691065*y**2/4294967296 >= 0.0979607403278350830078125
 /// (robust_region[4], proved by erosion.sos and sampling.latency_safety): threshold moved by the
-/// proven margin E <= 0x1.c8fcf57a0faa4p-16; 0x1.913f480000008p+34.
+/// proven margin E <= 0x1.c8fcf53acd2a7p-16; 0x1.913f480000008p+34.
 pub const ROBUST_8: f64 = f64::from_bits(0x421913f480000008);
 
 /// true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. Every
@@ -139,12 +139,12 @@ pub fn in_robust_region(x: f64, y: f64) -> bool {
         & ((t_x5 * t_x5) + (t_y5 * t_y5) <= ROBUST_5)
         & ((t_x6 * t_x6) + (t_y6 * t_y6) <= ROBUST_6)
         & ((t_x7 * t_x7) + (t_y7 * t_y7) <= ROBUST_7)
-        & (((((57318141.0 * (((x * x) * x) * x)) + (57318141.0 * (((y * y) * y) * y))) + (14892228144.0 * (x * x))) + (14892228144.0 * (y * y))) - (67.0 * (((x * x) * y) * y)) >= ROBUST_8)
+        & (((((57318140.0 * (((x * x) * x) * x)) + (57318139.0 * (((y * y) * y) * y))) + (14892228160.0 * (x * x))) + (14892228160.0 * (y * y))) - (66.0 * (((x * x) * y) * y)) >= ROBUST_8)
 }
 
 // ---- Runtime engine ----
 
-/// The runtime engine's state (Alg 2 with ERRATA E2 fixed): 8 bytes, no heap.
+/// The runtime engine's state (Alg 2 with correction E2 applied): 8 bytes, no heap.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Engine {
     pending: bool,

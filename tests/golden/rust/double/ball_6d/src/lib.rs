@@ -42,7 +42,7 @@ pub const TRIGGER_TICKS: u32 = 19;
 pub const MIN_INTER_REQUEST_TICKS: u32 = 20;
 
 /// samples from a request to the first sample that sees it applied, max(1, ceil(L_eff/dt)) with
-/// L_eff = 0.1 s and dt = 0.1 s: 1 (Alg 2, ERRATA E2).
+/// L_eff = 0.1 s and dt = 0.1 s: 1 (Alg 2, correction E2).
 pub const LATENCY_TICKS: u32 = 1;
 
 /// samples from a request to the last sample at or before it took effect, floor(L_eff/dt) with
@@ -106,7 +106,7 @@ pub fn in_robust_region(px: f64, py: f64, pz: f64, ax: f64, ay: f64, az: f64) ->
 
 // ---- Runtime engine ----
 
-/// The runtime engine's state (Alg 2 with ERRATA E2 fixed): 8 bytes, no heap.
+/// The runtime engine's state (Alg 2 with correction E2 applied): 8 bytes, no heap.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Engine {
     pending: bool,

@@ -43,7 +43,7 @@ pub const TRIGGER_TICKS: u32 = 9;
 pub const MIN_INTER_REQUEST_TICKS: u32 = 10;
 
 /// samples from a request to the first sample that sees it applied, max(1, ceil(L_eff/dt)) with
-/// L_eff = 0.15 s and dt = 0.1 s: 2 (Alg 2, ERRATA E2).
+/// L_eff = 0.15 s and dt = 0.1 s: 2 (Alg 2, correction E2).
 pub const LATENCY_TICKS: u32 = 2;
 
 /// samples from a request to the last sample at or before it took effect, floor(L_eff/dt) with
@@ -87,11 +87,11 @@ pub const ROBUST_2: f64 = f64::from_bits(0xbfe3333333333333);
 /// of the input; 0x1.3333333333333p-1.
 pub const ROBUST_3: f64 = f64::from_bits(0x3fe3333333333333);
 
-/// 406409705*x**4/2717908992 + 6455459425*x**2*y**2/21743271936 - 321054545*x**2/1207959552 +
+/// 812819411*x**4/5435817984 + 6455459425*x**2*y**2/21743271936 - 642109091*x**2/2415919104 +
 /// 11340044375*y**4/86973087744 + 1111873625*y**2/3221225472 <= 0.004177601076662540435791015625
 /// (robust_region[0], proved by erosion.sos and sampling.latency_safety): threshold moved by the
-/// proven margin E <= 0x1.4c95a6a58cccfp-16; 0x1.15349f3fffacdp+26.
-pub const ROBUST_4: f64 = f64::from_bits(0x41915349f3fffacd);
+/// proven margin E <= 0x1.9fbb1055e6003p-14; 0x1.5a81c70fff981p+28.
+pub const ROBUST_4: f64 = f64::from_bits(0x41b5a81c70fff981);
 
 /// true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. Every
 /// conjunct is evaluated and the answers are and-ed with `&` (not `&&`).
@@ -102,12 +102,12 @@ pub fn in_robust_region(x: f64, y: f64) -> bool {
         & (x <= ROBUST_1)
         & (y >= ROBUST_2)
         & (y <= ROBUST_3)
-        & (((((2601022112.0 * (((x * x) * x) * x)) + (5164367540.0 * (((x * x) * y) * y))) + (2268008875.0 * (((y * y) * y) * y))) + (6004117575.0 * (y * y))) - (4623185448.0 * (x * x)) <= ROBUST_4)
+        & (((((13005110576.0 * (((x * x) * x) * x)) + (25821837700.0 * (((x * x) * y) * y))) + (11340044375.0 * (((y * y) * y) * y))) + (30020587875.0 * (y * y))) - (23115927276.0 * (x * x)) <= ROBUST_4)
 }
 
 // ---- Runtime engine ----
 
-/// The runtime engine's state (Alg 2 with ERRATA E2 fixed): 8 bytes, no heap.
+/// The runtime engine's state (Alg 2 with correction E2 applied): 8 bytes, no heap.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Engine {
     pending: bool,

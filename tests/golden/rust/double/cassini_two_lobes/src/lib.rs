@@ -43,7 +43,7 @@ pub const TRIGGER_TICKS: u32 = 1;
 pub const MIN_INTER_REQUEST_TICKS: u32 = 1;
 
 /// samples from a request to the first sample that sees it applied, max(1, ceil(L_eff/dt)) with
-/// L_eff = 0.125 s and dt = 0.2 s: 1 (Alg 2, ERRATA E2).
+/// L_eff = 0.125 s and dt = 0.2 s: 1 (Alg 2, correction E2).
 pub const LATENCY_TICKS: u32 = 1;
 
 /// samples from a request to the last sample at or before it took effect, floor(L_eff/dt) with
@@ -87,13 +87,12 @@ pub const ROBUST_2: f64 = f64::from_bits(0xbfbeb851eb851eb8);
 /// comparison of the input; 0x1.eb851eb851eb8p-4.
 pub const ROBUST_3: f64 = f64::from_bits(0x3fbeb851eb851eb8);
 
-/// 141689819375*x**4/10070523904 - 1194924525625*x**3/40282095616 -
-/// 76183890625*x**2*y**2/3288334336 + 1875785638875*x**2/80564191232 +
-/// 2432186228125*x*y**2/59190018048 - 5389019506125*x/644513529856 - 7028266015625*y**4/14495514624
-/// + 794067390625*y**2/78920024064 <= -2982247219129/2578054119424 (robust_region[0], proved by
-/// erosion.sos and sampling.latency_safety): threshold moved by the proven margin E <=
-/// 0x1.ad6f9f0b1924ap-7; 0x1.2bf67fe647c7dp+38.
-pub const ROBUST_4: f64 = f64::from_bits(0x4252bf67fe647c7d);
+/// 141689819375*x**4/10070523904 - 1194924525625*x**3/40282095616 - 10713359375*x**2*y**2/462422016
+/// + 1875785638875*x**2/80564191232 + 540485821875*x*y**2/13153337344 - 42101714905*x/5035261952 -
+/// 42169596484375*y**4/86973087744 + 397033699375*y**2/39460012032 <= -2982247221187/2578054119424
+/// (robust_region[0], proved by erosion.sos and sampling.latency_safety): threshold moved by the
+/// proven margin E <= 0x1.f74c654b7a0d8p+0; 0x1.5f84dde5edfafp+45.
+pub const ROBUST_4: f64 = f64::from_bits(0x42c5f84dde5edfaf);
 
 /// true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. Every
 /// conjunct is evaluated and the answers are and-ed with `&` (not `&&`).
@@ -104,12 +103,12 @@ pub fn in_robust_region(x: f64, y: f64) -> bool {
         & (x <= ROBUST_1)
         & (y >= ROBUST_2)
         & (y <= ROBUST_3)
-        & ((((((((6450642387000.0 * (((x * x) * y) * y)) + (134998933628125.0 * (((y * y) * y) * y))) + (8259318321120.0 * ((x * x) * x))) + (2328056426646.0 * x)) - (3917440126080.0 * (((x * x) * x) * x))) - (11441004017100.0 * ((x * y) * y))) - (6482715167952.0 * (x * x))) - (2801469754125.0 * (y * y)) >= ROBUST_4)
+        & ((((((((967596336000000.0 * (((x * x) * y) * y)) + (f64::from_bits(0x4351fc47d5719423) * (((y * y) * y) * y))) + (1238897748168000.0 * ((x * x) * x))) + (349208464108032.0 * x)) - (587616018912000.0 * (((x * x) * x) * x))) - (1716150581617500.0 * ((x * y) * y))) - (972407275192800.0 * (x * x))) - (420220467418500.0 * (y * y)) >= ROBUST_4)
 }
 
 // ---- Runtime engine ----
 
-/// The runtime engine's state (Alg 2 with ERRATA E2 fixed): 8 bytes, no heap.
+/// The runtime engine's state (Alg 2 with correction E2 applied): 8 bytes, no heap.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Engine {
     pending: bool,

@@ -43,7 +43,7 @@ pub const TRIGGER_TICKS: u32 = 8;
 pub const MIN_INTER_REQUEST_TICKS: u32 = 9;
 
 /// samples from a request to the first sample that sees it applied, max(1, ceil(L_eff/dt)) with
-/// L_eff = 0.2 s and dt = 0.2 s: 1 (Alg 2, ERRATA E2).
+/// L_eff = 0.2 s and dt = 0.2 s: 1 (Alg 2, correction E2).
 pub const LATENCY_TICKS: u32 = 1;
 
 /// samples from a request to the last sample at or before it took effect, floor(L_eff/dt) with
@@ -97,11 +97,11 @@ pub const ROBUST_4: f64 = f64::from_bits(0xbfe4cccccccccccc);
 /// comparison of the input; 0x1.4ccccccccccccp-1.
 pub const ROBUST_5: f64 = f64::from_bits(0x3fe4cccccccccccc);
 
-/// 198257009*x**4/1358954496 + 1237255975*x**2*y**2/4253024256 + 1237255975*x**2*z**2/4253024256 -
+/// 793028035*x**4/5435817984 + 1237255975*x**2*y**2/4253024256 + 1237255975*x**2*z**2/4253024256 -
 /// 102441509*x**2/402653184 + 16800703125*y**4/119793516544 + 16799523125*y**2*z**2/59896758272 +
 /// 292757125*y**2/872415232 + 16800703125*z**4/119793516544 + 292757125*z**2/872415232 <=
 /// 0.043000760488212108612060546875 (robust_region[0], proved by erosion.sos and
-/// sampling.latency_safety): threshold moved by the proven margin E <= 0x1.4c6dfebfb4ec9p-1;
+/// sampling.latency_safety): threshold moved by the proven margin E <= 0x1.4c6dfebc65b78p-1;
 /// 0x1.8497b8eb93773p+43.
 pub const ROBUST_6: f64 = f64::from_bits(0x42a8497b8eb93773);
 
@@ -116,12 +116,12 @@ pub fn in_robust_region(x: f64, y: f64, z: f64) -> bool {
         & (y <= ROBUST_3)
         & (z >= ROBUST_4)
         & (z <= ROBUST_5)
-        & (((((((((45299347472392.0 * (((x * x) * x) * x)) + (90329584222800.0 * (((x * x) * y) * y))) + (90329584222800.0 * (((x * x) * z) * z))) + (43547422500000.0 * (((y * y) * y) * y))) + (87088727880000.0 * (((y * y) * z) * z))) + (43547422500000.0 * (((z * z) * z) * z))) + (104196359387250.0 * (y * y))) + (104196359387250.0 * (z * z))) - (78997462340823.0 * (x * x)) <= ROBUST_6)
+        & (((((((((45299347415270.0 * (((x * x) * x) * x)) + (90329584222800.0 * (((x * x) * y) * y))) + (90329584222800.0 * (((x * x) * z) * z))) + (43547422500000.0 * (((y * y) * y) * y))) + (87088727880000.0 * (((y * y) * z) * z))) + (43547422500000.0 * (((z * z) * z) * z))) + (104196359387250.0 * (y * y))) + (104196359387250.0 * (z * z))) - (78997462340823.0 * (x * x)) <= ROBUST_6)
 }
 
 // ---- Runtime engine ----
 
-/// The runtime engine's state (Alg 2 with ERRATA E2 fixed): 8 bytes, no heap.
+/// The runtime engine's state (Alg 2 with correction E2 applied): 8 bytes, no heap.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Engine {
     pending: bool,

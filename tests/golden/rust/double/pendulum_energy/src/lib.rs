@@ -43,7 +43,7 @@ pub const TRIGGER_TICKS: u32 = 14;
 pub const MIN_INTER_REQUEST_TICKS: u32 = 15;
 
 /// samples from a request to the first sample that sees it applied, max(1, ceil(L_eff/dt)) with
-/// L_eff = 0.05 s and dt = 0.05 s: 1 (Alg 2, ERRATA E2).
+/// L_eff = 0.05 s and dt = 0.05 s: 1 (Alg 2, correction E2).
 pub const LATENCY_TICKS: u32 = 1;
 
 /// samples from a request to the last sample at or before it took effect, floor(L_eff/dt) with
@@ -77,7 +77,7 @@ pub fn in_robust_region(E: f64) -> bool {
 
 // ---- Runtime engine ----
 
-/// The runtime engine's state (Alg 2 with ERRATA E2 fixed): 8 bytes, no heap.
+/// The runtime engine's state (Alg 2 with correction E2 applied): 8 bytes, no heap.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Engine {
     pending: bool,

@@ -43,7 +43,7 @@ pub const TRIGGER_TICKS: u32 = 11;
 pub const MIN_INTER_REQUEST_TICKS: u32 = 12;
 
 /// samples from a request to the first sample that sees it applied, max(1, ceil(L_eff/dt)) with
-/// L_eff = 0.2 s and dt = 0.2 s: 1 (Alg 2, ERRATA E2).
+/// L_eff = 0.2 s and dt = 0.2 s: 1 (Alg 2, correction E2).
 pub const LATENCY_TICKS: u32 = 1;
 
 /// samples from a request to the last sample at or before it took effect, floor(L_eff/dt) with
@@ -112,10 +112,10 @@ pub const ROBUST_6: f32 = f32::from_bits(0x417ffff7);
 /// 0x1.ffffeep+3f.
 pub const ROBUST_7: f32 = f32::from_bits(0x417ffff7);
 
-/// 57318141*x**4/274877906944 - 67*x**2*y**2/274877906944 + 930764259*x**2/17179869184 +
-/// 57318141*y**4/274877906944 + 930764259*y**2/17179869184 >= 0.0979607403278350830078125
+/// 14329535*x**4/68719476736 - 33*x**2*y**2/137438953472 + 232691065*x**2/4294967296 +
+/// 57318139*y**4/274877906944 + 232691065*y**2/4294967296 >= 0.0979607403278350830078125
 /// (robust_region[4], proved by erosion.sos and sampling.latency_safety): threshold moved by the
-/// proven margin E <= 0x1.fda0eda69362ep+13; 0x1.913f58p+34f.
+/// proven margin E <= 0x1.fbb7e34a04bf9p+13; 0x1.913f58p+34f.
 pub const ROBUST_8: f32 = f32::from_bits(0x50c89fac);
 
 /// true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. Every
@@ -139,12 +139,12 @@ pub fn in_robust_region(x: f32, y: f32) -> bool {
         & ((t_x5 * t_x5) + (t_y5 * t_y5) <= ROBUST_5)
         & ((t_x6 * t_x6) + (t_y6 * t_y6) <= ROBUST_6)
         & ((t_x7 * t_x7) + (t_y7 * t_y7) <= ROBUST_7)
-        & (((((f32::from_bits(0x4c5aa6bf) * (((x * x) * x) * x)) + (f32::from_bits(0x4c5aa6bf) * (((y * y) * y) * y))) + (f32::from_bits(0x505de958) * (x * x))) + (f32::from_bits(0x505de958) * (y * y))) - (67.0 * (((x * x) * y) * y)) >= ROBUST_8)
+        & (((((f32::from_bits(0x4c5aa6bf) * (((x * x) * x) * x)) + (f32::from_bits(0x4c5aa6bf) * (((y * y) * y) * y))) + (f32::from_bits(0x505de958) * (x * x))) + (f32::from_bits(0x505de958) * (y * y))) - (66.0 * (((x * x) * y) * y)) >= ROBUST_8)
 }
 
 // ---- Runtime engine ----
 
-/// The runtime engine's state (Alg 2 with ERRATA E2 fixed): 8 bytes, no heap.
+/// The runtime engine's state (Alg 2 with correction E2 applied): 8 bytes, no heap.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Engine {
     pending: bool,

@@ -43,7 +43,7 @@ pub const TRIGGER_TICKS: u32 = 9;
 pub const MIN_INTER_REQUEST_TICKS: u32 = 10;
 
 /// samples from a request to the first sample that sees it applied, max(1, ceil(L_eff/dt)) with
-/// L_eff = 0.15 s and dt = 0.1 s: 2 (Alg 2, ERRATA E2).
+/// L_eff = 0.15 s and dt = 0.1 s: 2 (Alg 2, correction E2).
 pub const LATENCY_TICKS: u32 = 2;
 
 /// samples from a request to the last sample at or before it took effect, floor(L_eff/dt) with
@@ -87,11 +87,11 @@ pub const ROBUST_2: f32 = f32::from_bits(0xbf199999);
 /// of the input; 0x1.333332p-1f.
 pub const ROBUST_3: f32 = f32::from_bits(0x3f199999);
 
-/// 406409705*x**4/2717908992 + 6455459425*x**2*y**2/21743271936 - 321054545*x**2/1207959552 +
+/// 812819411*x**4/5435817984 + 6455459425*x**2*y**2/21743271936 - 642109091*x**2/2415919104 +
 /// 11340044375*y**4/86973087744 + 1111873625*y**2/3221225472 <= 0.004177601076662540435791015625
 /// (robust_region[0], proved by erosion.sos and sampling.latency_safety): threshold moved by the
-/// proven margin E <= 0x1.6448ac9449233p+13; 0x1.15297cp+26f.
-pub const ROBUST_4: f32 = f32::from_bits(0x4c8a94be);
+/// proven margin E <= 0x1.b425cac596095p+15; 0x1.5a7424p+28f.
+pub const ROBUST_4: f32 = f32::from_bits(0x4dad3a12);
 
 /// true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. Every
 /// conjunct is evaluated and the answers are and-ed with `&` (not `&&`).
@@ -102,12 +102,12 @@ pub fn in_robust_region(x: f32, y: f32) -> bool {
         & (x <= ROBUST_1)
         & (y >= ROBUST_2)
         & (y <= ROBUST_3)
-        & (((((f32::from_bits(0x4f1b0873) * (((x * x) * x) * x)) + (f32::from_bits(0x4f99e8ff) * (((x * x) * y) * y))) + (f32::from_bits(0x4f072f12) * (((y * y) * y) * y))) + (f32::from_bits(0x4fb2efc8) * (y * y))) - (f32::from_bits(0x4f89c81b) * (x * x)) <= ROBUST_4)
+        & (((((f32::from_bits(0x5041ca8f) * (((x * x) * x) * x)) + (f32::from_bits(0x50c0633f) * (((x * x) * y) * y))) + (f32::from_bits(0x5028fad6) * (((y * y) * y) * y))) + (f32::from_bits(0x50dfabba) * (y * y))) - (f32::from_bits(0x50ac3a22) * (x * x)) <= ROBUST_4)
 }
 
 // ---- Runtime engine ----
 
-/// The runtime engine's state (Alg 2 with ERRATA E2 fixed): 8 bytes, no heap.
+/// The runtime engine's state (Alg 2 with correction E2 applied): 8 bytes, no heap.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Engine {
     pending: bool,

@@ -43,7 +43,7 @@ pub const TRIGGER_TICKS: u32 = 1;
 pub const MIN_INTER_REQUEST_TICKS: u32 = 1;
 
 /// samples from a request to the first sample that sees it applied, max(1, ceil(L_eff/dt)) with
-/// L_eff = 0.125 s and dt = 0.2 s: 1 (Alg 2, ERRATA E2).
+/// L_eff = 0.125 s and dt = 0.2 s: 1 (Alg 2, correction E2).
 pub const LATENCY_TICKS: u32 = 1;
 
 /// samples from a request to the last sample at or before it took effect, floor(L_eff/dt) with
@@ -87,13 +87,12 @@ pub const ROBUST_2: f32 = f32::from_bits(0xbdf5c28f);
 /// comparison of the input; 0x1.eb851ep-4f.
 pub const ROBUST_3: f32 = f32::from_bits(0x3df5c28f);
 
-/// 141689819375*x**4/10070523904 - 1194924525625*x**3/40282095616 -
-/// 76183890625*x**2*y**2/3288334336 + 1875785638875*x**2/80564191232 +
-/// 2432186228125*x*y**2/59190018048 - 5389019506125*x/644513529856 - 7028266015625*y**4/14495514624
-/// + 794067390625*y**2/78920024064 <= -2982247219129/2578054119424 (robust_region[0], proved by
-/// erosion.sos and sampling.latency_safety): threshold moved by the proven margin E <=
-/// 0x1.ca446d8bb9749p+22; 0x1.2bf84cp+38f.
-pub const ROBUST_4: f32 = f32::from_bits(0x5295fc26);
+/// 141689819375*x**4/10070523904 - 1194924525625*x**3/40282095616 - 10713359375*x**2*y**2/462422016
+/// + 1875785638875*x**2/80564191232 + 540485821875*x*y**2/13153337344 - 42101714905*x/5035261952 -
+/// 42169596484375*y**4/86973087744 + 397033699375*y**2/39460012032 <= -2982247221187/2578054119424
+/// (robust_region[0], proved by erosion.sos and sampling.latency_safety): threshold moved by the
+/// proven margin E <= 0x1.1443cc8cbcd15p+30; 0x1.5f8708p+45f.
+pub const ROBUST_4: f32 = f32::from_bits(0x562fc384);
 
 /// true only if the exact point lies in the robust region A (-) w(dt + L_reg); false for NaN. Every
 /// conjunct is evaluated and the answers are and-ed with `&` (not `&&`).
@@ -104,12 +103,12 @@ pub fn in_robust_region(x: f32, y: f32) -> bool {
         & (x <= ROBUST_1)
         & (y >= ROBUST_2)
         & (y <= ROBUST_3)
-        & ((((((((f32::from_bits(0x54bbbd08) * (((x * x) * y) * y)) + (f32::from_bits(0x56f58fc7) * (((y * y) * y) * y))) + (f32::from_bits(0x54f060b8) * ((x * x) * x))) + (f32::from_bits(0x540782be) * x)) - (f32::from_bits(0x54640668) * (((x * x) * x) * x))) - (f32::from_bits(0x55267d10) * ((x * y) * y))) - (f32::from_bits(0x54bcabfe) * (x * x))) - (f32::from_bits(0x54231127) * (y * y)) >= ROBUST_4)
+        & ((((((((f32::from_bits(0x585c0185) * (((x * x) * y) * y)) + (f32::from_bits(0x5a8fe23f) * (((y * y) * y) * y))) + (f32::from_bits(0x588cd8ac) * ((x * x) * x))) + (f32::from_bits(0x579ecd37) * x)) - (f32::from_bits(0x58059bc1) * (((x * x) * x) * x))) - (f32::from_bits(0x58c31a8e) * ((x * y) * y))) - (f32::from_bits(0x585d198e) * (x * x))) - (f32::from_bits(0x57bf181a) * (y * y)) >= ROBUST_4)
 }
 
 // ---- Runtime engine ----
 
-/// The runtime engine's state (Alg 2 with ERRATA E2 fixed): 8 bytes, no heap.
+/// The runtime engine's state (Alg 2 with correction E2 applied): 8 bytes, no heap.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Engine {
     pending: bool,

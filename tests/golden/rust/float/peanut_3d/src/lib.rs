@@ -43,7 +43,7 @@ pub const TRIGGER_TICKS: u32 = 8;
 pub const MIN_INTER_REQUEST_TICKS: u32 = 9;
 
 /// samples from a request to the first sample that sees it applied, max(1, ceil(L_eff/dt)) with
-/// L_eff = 0.2 s and dt = 0.2 s: 1 (Alg 2, ERRATA E2).
+/// L_eff = 0.2 s and dt = 0.2 s: 1 (Alg 2, correction E2).
 pub const LATENCY_TICKS: u32 = 1;
 
 /// samples from a request to the last sample at or before it took effect, floor(L_eff/dt) with
@@ -97,11 +97,11 @@ pub const ROBUST_4: f32 = f32::from_bits(0xbf266666);
 /// comparison of the input; 0x1.4cccccp-1f.
 pub const ROBUST_5: f32 = f32::from_bits(0x3f266666);
 
-/// 198257009*x**4/1358954496 + 1237255975*x**2*y**2/4253024256 + 1237255975*x**2*z**2/4253024256 -
+/// 793028035*x**4/5435817984 + 1237255975*x**2*y**2/4253024256 + 1237255975*x**2*z**2/4253024256 -
 /// 102441509*x**2/402653184 + 16800703125*y**4/119793516544 + 16799523125*y**2*z**2/59896758272 +
 /// 292757125*y**2/872415232 + 16800703125*z**4/119793516544 + 292757125*z**2/872415232 <=
 /// 0.043000760488212108612060546875 (robust_region[0], proved by erosion.sos and
-/// sampling.latency_safety): threshold moved by the proven margin E <= 0x1.5c1792eb15191p+28;
+/// sampling.latency_safety): threshold moved by the proven margin E <= 0x1.5bd0f92276aecp+28;
 /// 0x1.8495p+43f.
 pub const ROBUST_6: f32 = f32::from_bits(0x55424a80);
 
@@ -121,7 +121,7 @@ pub fn in_robust_region(x: f32, y: f32, z: f32) -> bool {
 
 // ---- Runtime engine ----
 
-/// The runtime engine's state (Alg 2 with ERRATA E2 fixed): 8 bytes, no heap.
+/// The runtime engine's state (Alg 2 with correction E2 applied): 8 bytes, no heap.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Engine {
     pending: bool,

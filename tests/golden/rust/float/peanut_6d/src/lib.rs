@@ -43,7 +43,7 @@ pub const TRIGGER_TICKS: u32 = 8;
 pub const MIN_INTER_REQUEST_TICKS: u32 = 9;
 
 /// samples from a request to the first sample that sees it applied, max(1, ceil(L_eff/dt)) with
-/// L_eff = 0.2 s and dt = 0.2 s: 1 (Alg 2, ERRATA E2).
+/// L_eff = 0.2 s and dt = 0.2 s: 1 (Alg 2, correction E2).
 pub const LATENCY_TICKS: u32 = 1;
 
 /// samples from a request to the last sample at or before it took effect, floor(L_eff/dt) with
@@ -129,18 +129,18 @@ pub const ROBUST_10: f32 = f32::from_bits(0xbf266666);
 pub const ROBUST_11: f32 = f32::from_bits(0x3f266666);
 
 /// 8376976875*ax**4/59896758272 + 33507011875*ax**2*ay**2/119793516544 +
-/// 33507013125*ax**2*az**2/119793516544 + 2409255575*ax**2*px**2/8506048512 +
-/// 33507011875*ax**2*py**2/119793516544 + 33507011875*ax**2*pz**2/119793516544 +
-/// 3757721875*ax**2/11341398016 + 1288765625*ay**4/9214885888 + 644365625*ay**2*az**2/2303721472 +
-/// 3613883375*ay**2*px**2/12759072768 + 644365625*ay**2*py**2/2303721472 +
-/// 644365625*ay**2*pz**2/2303721472 + 289055525*ay**2/872415232 + 1288765625*az**4/9214885888 +
-/// 3613883375*az**2*px**2/12759072768 + 33507014375*az**2*py**2/119793516544 +
-/// 33507013125*az**2*pz**2/119793516544 + 469715225*az**2/1417674752 + 770821895*px**4/5435817984 +
-/// 3613883375*px**2*py**2/12759072768 + 3613883375*px**2*pz**2/12759072768 -
+/// 16753505625*ax**2*az**2/59896758272 + 50192825*ax**2*px**2/177209344 +
+/// 644365625*ax**2*py**2/2303721472 + 644365625*ax**2*pz**2/2303721472 + 289055525*ax**2/872415232
+/// + 1288765625*ay**4/9214885888 + 16753505625*ay**2*az**2/59896758272 +
+/// 50192825*ay**2*px**2/177209344 + 33507011875*ay**2*py**2/119793516544 +
+/// 33507011875*ay**2*pz**2/119793516544 + 289055525*ay**2/872415232 + 8376976875*az**4/59896758272
+/// + 50192825*az**2*px**2/177209344 + 33507011875*az**2*py**2/119793516544 +
+/// 33507011875*az**2*pz**2/119793516544 + 1878860925*az**2/5670699008 + 192705473*px**4/1358954496
+/// + 50192825*px**2*py**2/177209344 + 7227766825*px**2*pz**2/25518145536 -
 /// 578144351*px**2/2415919104 + 1288765625*py**4/9214885888 + 644365625*py**2*pz**2/2303721472 +
-/// 289055525*py**2/872415232 + 1288765625*pz**4/9214885888 + 289055525*pz**2/872415232 <=
-/// 0.045513886027038097381591796875 (robust_region[0], proved by erosion.sos and
-/// sampling.latency_safety): threshold moved by the proven margin E <= 0x1.54af0deb59b3ap+31;
+/// 469715225*py**2/1417674752 + 1288765625*pz**4/9214885888 + 469715225*pz**2/1417674752 <=
+/// 0.04551388509571552276611328125 (robust_region[0], proved by erosion.sos and
+/// sampling.latency_safety): threshold moved by the proven margin E <= 0x1.54a9af6cf845ap+31;
 /// 0x1.9b430ap+44f.
 pub const ROBUST_12: f32 = f32::from_bits(0x55cda185);
 
@@ -161,12 +161,12 @@ pub fn in_robust_region(px: f32, py: f32, pz: f32, ax: f32, ay: f32, az: f32) ->
         & (ay <= ROBUST_9)
         & (az >= ROBUST_10)
         & (az <= ROBUST_11)
-        & (((((((((((((((((((((((((((f32::from_bits(0x56a02ef6) * (((px * px) * px) * px)) + (f32::from_bits(0x571ff9bb) * (((px * px) * py) * py))) + (f32::from_bits(0x571ff9bb) * (((px * px) * pz) * pz))) + (f32::from_bits(0x571ff9bb) * (((px * px) * ax) * ax))) + (f32::from_bits(0x571ff9bb) * (((px * px) * ay) * ay))) + (f32::from_bits(0x571ff9bb) * (((px * px) * az) * az))) + (f32::from_bits(0x569dfbd8) * (((py * py) * py) * py))) + (f32::from_bits(0x571dfac4) * (((py * py) * pz) * pz))) + (f32::from_bits(0x571dfac4) * (((py * py) * ax) * ax))) + (f32::from_bits(0x571dfac4) * (((py * py) * ay) * ay))) + (f32::from_bits(0x571dfac4) * (((py * py) * az) * az))) + (f32::from_bits(0x569dfbd8) * (((pz * pz) * pz) * pz))) + (f32::from_bits(0x571dfac4) * (((pz * pz) * ax) * ax))) + (f32::from_bits(0x571dfac4) * (((pz * pz) * ay) * ay))) + (f32::from_bits(0x571dfac4) * (((pz * pz) * az) * az))) + (f32::from_bits(0x569dfbd8) * (((ax * ax) * ax) * ax))) + (f32::from_bits(0x571dfac4) * (((ax * ax) * ay) * ay))) + (f32::from_bits(0x571dfac4) * (((ax * ax) * az) * az))) + (f32::from_bits(0x569dfbd8) * (((ay * ay) * ay) * ay))) + (f32::from_bits(0x571dfac4) * (((ay * ay) * az) * az))) + (f32::from_bits(0x569dfbd8) * (((az * az) * az) * az))) + (f32::from_bits(0x573b22ba) * (py * py))) + (f32::from_bits(0x573b22ba) * (pz * pz))) + (f32::from_bits(0x573b22ba) * (ax * ax))) + (f32::from_bits(0x573b22ba) * (ay * ay))) + (f32::from_bits(0x573b22b9) * (az * az))) - (f32::from_bits(0x5707294b) * (px * px)) <= ROBUST_12)
+        & (((((((((((((((((((((((((((f32::from_bits(0x56a02ef6) * (((px * px) * px) * px)) + (f32::from_bits(0x571ff9bb) * (((px * px) * py) * py))) + (f32::from_bits(0x571ff9bb) * (((px * px) * pz) * pz))) + (f32::from_bits(0x571ff9bb) * (((px * px) * ax) * ax))) + (f32::from_bits(0x571ff9bb) * (((px * px) * ay) * ay))) + (f32::from_bits(0x571ff9bb) * (((px * px) * az) * az))) + (f32::from_bits(0x569dfbd8) * (((py * py) * py) * py))) + (f32::from_bits(0x571dfac4) * (((py * py) * pz) * pz))) + (f32::from_bits(0x571dfac4) * (((py * py) * ax) * ax))) + (f32::from_bits(0x571dfac4) * (((py * py) * ay) * ay))) + (f32::from_bits(0x571dfac4) * (((py * py) * az) * az))) + (f32::from_bits(0x569dfbd8) * (((pz * pz) * pz) * pz))) + (f32::from_bits(0x571dfac4) * (((pz * pz) * ax) * ax))) + (f32::from_bits(0x571dfac4) * (((pz * pz) * ay) * ay))) + (f32::from_bits(0x571dfac4) * (((pz * pz) * az) * az))) + (f32::from_bits(0x569dfbd8) * (((ax * ax) * ax) * ax))) + (f32::from_bits(0x571dfac4) * (((ax * ax) * ay) * ay))) + (f32::from_bits(0x571dfac3) * (((ax * ax) * az) * az))) + (f32::from_bits(0x569dfbd8) * (((ay * ay) * ay) * ay))) + (f32::from_bits(0x571dfac3) * (((ay * ay) * az) * az))) + (f32::from_bits(0x569dfbd8) * (((az * az) * az) * az))) + (f32::from_bits(0x573b22b9) * (py * py))) + (f32::from_bits(0x573b22b9) * (pz * pz))) + (f32::from_bits(0x573b22ba) * (ax * ax))) + (f32::from_bits(0x573b22ba) * (ay * ay))) + (f32::from_bits(0x573b22ba) * (az * az))) - (f32::from_bits(0x5707294b) * (px * px)) <= ROBUST_12)
 }
 
 // ---- Runtime engine ----
 
-/// The runtime engine's state (Alg 2 with ERRATA E2 fixed): 8 bytes, no heap.
+/// The runtime engine's state (Alg 2 with correction E2 applied): 8 bytes, no heap.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Engine {
     pending: bool,
