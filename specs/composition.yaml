@@ -1,5 +1,5 @@
 # yaml-language-server: $schema=../schemas/spec.schema.json
-# Two certificates with their own drift bounds (Thm 4.10(1) as corrected by ERRATA E5): the
+# Two certificates with their own drift bounds (Thm 4.10(1) with correction E5): the
 # composite horizon is the minimum, and the tool names the binding constraint.
 cips: 1
 name: composition

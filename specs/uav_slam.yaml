@@ -1,7 +1,7 @@
 # yaml-language-server: $schema=../schemas/spec.schema.json
 # Case study 2 of the paper: a quadrotor's cross-track error e (the radius in the
 # cross-track plane) grows by a bias of 0.55 m/s and a noise tube 0.95*sqrt(t); SLAM resets it
-# to 0. sigma*sqrt(t) is not Lipschitz (ERRATA E3), so the drift is the modulus
+# to 0. sigma*sqrt(t) is not Lipschitz (correction E3, docs/corrections/e3.md), so the drift is the modulus
 # max(0.55 h, 0.95 sqrt(h)): tau* = (1.5/0.95)^2 = 900/361 s, trigger 900/361 - 0.35 s.
 cips: 1
 name: uav-slam

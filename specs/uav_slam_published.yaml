@@ -1,6 +1,6 @@
 # yaml-language-server: $schema=../schemas/spec.schema.json
 # Case study 2 as the paper states it: the envelope max(0.55 t, 0.95 sqrt(t)) with a claimed
-# Lipschitz constant L = 0.55. No constant bounds sqrt at 0 (ERRATA E3): the drift obligation
+# Lipschitz constant L = 0.55. No constant bounds sqrt at 0 (correction E3, docs/corrections/e3.md): the drift obligation
 # must fail with a witness interval.
 cips: 1
 name: uav-slam-published

@@ -2,7 +2,7 @@
 # Case study 1 of the paper: a follower behind a leader that may brake hard.
 # The gap must stay at or above 3 m; it can close at 8.5 m/s; the follower samples every
 # 0.3 s and a V2V packet takes 0.1 s to land. The sound trigger threshold is
-# 3 + 8.5 * (0.3 + 0.1) = 6.4 m (ERRATA E1), not the paper's 5.55 m.
+# 3 + 8.5 * (0.3 + 0.1) = 6.4 m (correction E1, docs/corrections/e1.md), not the paper's 5.55 m.
 cips: 1
 name: v2v-platoon
 summary: Follower behind a leader that may brake hard (paper, case study 1), sound threshold.
