@@ -12,8 +12,8 @@ from typing import TYPE_CHECKING
 
 import sympy
 
-from .horizon import (INFINITE, Crossing, InexactDistance, Row, exact_sign, first_crossing, meets_open,
-                      polyhedron_distance, row_value)
+from .horizon import (INFINITE, Crossing, InexactDistance, Row, exact_sign, first_crossing, linear_program,
+                      meets_open, polyhedron_distance, row_value)
 from .model import Model, Piece
 from .model import erosion
 from .model.shapes import Halfspace
@@ -50,6 +50,24 @@ class Quantities:
     sos: tuple["SosPiece", ...] = ()  # SOS inner sets of the pieces without an exact rule
     sos_horizons: tuple["SosHorizon", ...] = ()  # their certified exits from the reset
     notes: tuple[str, ...] = ()  # why a horizon is not known exactly (shown where it is reported unknown)
+    start_outside: "StartOutside | None" = None  # the reset does not start in the interior of A: no horizon applies
+
+
+@dataclass(frozen=True, slots=True)
+class StartOutside:
+    """Why no horizon from the reset applies: the worst case does not start inside A.
+
+    `kind` is "empty" (A has no point: only the linear case is decided here), "domain" (the
+    reset point is outside the space), "outside" (the reset point fails `piece` strictly),
+    "boundary" (the reset point is on the boundary of A: tau* = 0, binding `piece`) or "set"
+    (some point of the reset set is outside A or on its boundary: tau* = 0, binding `piece`).
+    Then tau* = 0 by its definition (inf{s : c(s) not in A}), no request can take effect by
+    it, and the horizons and the trigger are reported as not applicable, with this reason;
+    regeneration.axiom refutes the reset with an exactly checked point.
+    """
+
+    kind: str
+    piece: int | None = None
 
 
 def _earliest(candidates: list[tuple[Crossing, int]]) -> Binding | None:
@@ -253,6 +271,9 @@ def derive(model: Model) -> Quantities:
     _require_real(model, radii)
     sos = _sos_pieces(model, radii)
     robust = _robust_region(model, sos)
+    outside = _start_outside(model)
+    if outside is not None:
+        return _without_horizons(model, radii, robust, sos, outside)
     notes: list[str] = []
     certified = _sos_horizons(model, sos)
     exits = {h.index: h for h in certified}
@@ -261,6 +282,12 @@ def derive(model: Model) -> Quantities:
     tau_star = _earliest([(c, p.index) for c, p in zip(tau_pieces, model.pieces)])
     tau_robust = _earliest([(_note(_sos_exit(exits[p.index].robust) if p.index in exits else _horizon(model, p, radii[p.index]),
                                    notes), p.index) for p in model.pieces])
+    # an exact horizon of 0 (never an SOS bracket's lower end): the worst case leaves A at once
+    at_once = next((p.index for c, p in zip(tau_pieces, model.pieces)
+                    if p.index not in exits and c is not None and not c.infinite and c.exact == 0), None)
+    if at_once is not None:
+        kind = "boundary" if model.reset_point is not None else "set"
+        return _without_horizons(model, radii, robust, sos, StartOutside(kind, at_once))
     dt = model.sample_period
     tau_dt = trigger = trigger_sample = min_gap = None
     if tau_robust is not None and not tau_robust.crossing.infinite:
@@ -273,16 +300,57 @@ def derive(model: Model) -> Quantities:
     if tau_star is not None and not tau_star.crossing.infinite:
         trigger = latest_request(model, tau_star.crossing.exact)
         trigger_sample = dt * _floor(trigger / dt)
-    exit_time = None
-    if model.trajectory is not None:
-        subs = dict(zip(model.symbols, model.trajectory))
-        exit_time = _earliest(
-            [(first_crossing(sympy.expand(p.expr.subs(subs)), S), p.index) for p in model.pieces]
-        )
     return Quantities(radii=radii, robust_region=robust, tau_star=tau_star, tau_pieces=tau_pieces,
                       tau_robust=tau_robust, tau_dt=tau_dt, trigger_time=trigger, trigger_sample=trigger_sample,
-                      min_inter_request=min_gap, trajectory_exit=exit_time, sos=sos, sos_horizons=certified,
+                      min_inter_request=min_gap, trajectory_exit=_trajectory_exit(model), sos=sos, sos_horizons=certified,
                       notes=tuple(notes))
+
+
+def _start_outside(model: Model) -> StartOutside | None:
+    """The cases decided before any horizon: A empty (every constraint linear and the linear
+    program over them infeasible), the reset point outside the domain or strictly outside a
+    constraint of A, each by exact signs at the point. A reset on the boundary, or a reset set
+    reaching it, shows as tau* = 0 once the horizons are computed (`derive`)."""
+    try:
+        rows = _rows(model, (*model.domain, *(p.expr for p in model.pieces)))
+    except InexactDistance:
+        rows = None  # a non-linear constraint: emptiness is wellformed.region's alone
+    if rows is not None and linear_program((0,) * len(model.symbols), rows)[0] == "infeasible":
+        return StartOutside("empty")
+    if model.reset_point is None:
+        return None
+    subs = dict(zip(model.symbols, model.reset_point))
+    if any(_negative(d.xreplace(subs)) for d in model.domain):
+        return StartOutside("domain")
+    failing = next((p.index for p in model.pieces if _negative(p.expr.xreplace(subs))), None)
+    return None if failing is None else StartOutside("outside", failing)
+
+
+def _negative(value: sympy.Expr) -> bool:
+    """value < 0, by its exact sign (not decided, or not real, counts as not negative: the
+    horizons then say what they can)."""
+    try:
+        return exact_sign(sympy.expand(value)) < 0
+    except InexactDistance:
+        return False
+
+
+def _without_horizons(model: Model, radii: tuple[sympy.Expr, ...], robust: tuple[sympy.Expr, ...] | None,
+                      sos: tuple["SosPiece", ...], outside: StartOutside) -> Quantities:
+    """The quantities of a reset that does not start inside A: the radii and the robust region
+    (erosion and sampling do not depend on the reset), no horizon, no trigger."""
+    return Quantities(radii=radii, robust_region=robust, tau_star=None, tau_pieces=(None,) * len(model.pieces),
+                      tau_robust=None, tau_dt=None, trigger_time=None, trigger_sample=None, min_inter_request=None,
+                      trajectory_exit=_trajectory_exit(model), sos=sos, start_outside=outside)
+
+
+def _trajectory_exit(model: Model) -> Binding | None:
+    """The explicit trajectory's exact first exit from A (None without a trajectory, or when
+    some constraint's crossing is outside the exact class)."""
+    if model.trajectory is None:
+        return None
+    subs = dict(zip(model.symbols, model.trajectory))
+    return _earliest([(first_crossing(sympy.expand(p.expr.subs(subs)), S), p.index) for p in model.pieces])
 
 
 def _require_real(model: Model, radii: tuple[sympy.Expr, ...]) -> None:

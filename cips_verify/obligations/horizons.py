@@ -26,6 +26,7 @@ from ..numbers import show
 from ..quantities import takes_effect, trigger_rule
 from ..spec.types import S
 from . import sos_horizons
+from .outside import not_applicable
 from .base import Context, Meta, Outcome, Result, Sent, Verdict, discharge, result
 from .queries import displacement, reach_from_reset, reach_ruled
 from .refutation import Witness, decide, refuted
@@ -119,6 +120,8 @@ def _outcome_result(meta, ctx, checked: list[Checked], proved_text, failed_text,
 
 
 def check_continuous(ctx: Context) -> Result:
+    if (skipped := not_applicable(CONTINUOUS, ctx)) is not None:
+        return skipped
     if sos_horizons.applies(ctx):  # a constraint without an exact rule: SOS evidence
         return sos_horizons.check_continuous(ctx, CONTINUOUS)
     binding = ctx.quantities.tau_star
@@ -135,6 +138,8 @@ def check_continuous(ctx: Context) -> Result:
 
 
 def check_sampled(ctx: Context) -> Result:
+    if (skipped := not_applicable(SAMPLED, ctx)) is not None:
+        return skipped
     if sos_horizons.applies(ctx):  # a constraint without an exact rule: SOS evidence
         return sos_horizons.check_sampled(ctx, SAMPLED)
     q, model = ctx.quantities, ctx.model
@@ -189,6 +194,8 @@ def check_trigger(ctx: Context) -> Result:
     sample not after it is safe and the next sample is not; with `next_sample`, also the
     trigger itself (it takes effect at floor(tau*/dt)*dt) and that any later request takes
     effect one sample later, when the worst case can be outside A."""
+    if (skipped := not_applicable(TRIGGER, ctx)) is not None:
+        return skipped
     if sos_horizons.applies(ctx):  # a constraint without an exact rule: SOS evidence
         return sos_horizons.check_trigger(ctx, TRIGGER)
     q, model = ctx.quantities, ctx.model
@@ -250,6 +257,8 @@ def check_composition(ctx: Context) -> Result | None:
     model, q = ctx.model, ctx.quantities
     if model.shared_drift or len(model.pieces) < 2:
         return None
+    if (skipped := not_applicable(COMPOSITION, ctx)) is not None:
+        return skipped
     if any(c is None for c in q.tau_pieces):
         return result(COMPOSITION, None, Verdict.UNKNOWN, "a constraint's horizon is not known exactly")
     queries, parts = [], []

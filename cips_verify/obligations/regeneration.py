@@ -25,6 +25,7 @@ from ..numbers import show
 from ..spec.types import S
 from .base import Budget, Context, Meta, Outcome, Result, Verdict, ask, discharge, result
 from ..model.model import at_most, below
+from .outside import not_applicable
 from .queries import displacement, moved, shifted
 from .refutation import Decision, Witness, absence, decide, reaches, refuted
 from .trace import point_text
@@ -74,6 +75,9 @@ def _probes(ctx: Context) -> list[Probe]:
     if model.domain:
         formula = conjunction(member, sympy.Not(model.in_domain(start)))
         probes.append(Probe(Query("the reset lies in the space's domain", formula, "unsat", free), formula))
+    if model.reset_point is None:  # a point of the set outside A is the clearest witness: no drift in it
+        formula = conjunction(member, disjunction(*[below(p.expr) for p in model.pieces]))
+        probes.append(Probe(Query("every point of the reset set lies in A", formula, "unsat", free), formula))
     for p, radius in zip(model.pieces, ctx.quantities.radii):
         near = conjunction(member, model.norm.within(u, radius), model.in_domain(y))
         g = moved(p.expr, model.symbols, y)
@@ -117,12 +121,21 @@ def _refutation_text(ctx: Context, witness: Witness) -> str:
     start = model.reset_point or witness.point(model.symbols)
     who = point_text(model, start) if model.reset_point is not None else f"the reset {point_text(model, start)} of the reset set"
     u = displacement(model)
-    if not all(s in dict(witness.values) for s in u):  # the domain probe: no drift involved
-        return f"{who} is outside the space's domain"
+    named = f"the reset {who}" if model.reset_point is not None else who
+    if model.in_domain(start) is not sympy.true:  # the domain probe: no drift involved
+        return f"{named} is outside the space's domain"
+    at_start = dict(zip(model.symbols, start))
+    outside_at_start = next((p for p in model.pieces if p.expr.xreplace(at_start) < 0), None)
+    if outside_at_start is not None:  # no drift needed: the reset itself is outside A (exact values)
+        return (f"{named} is outside A: '{outside_at_start.constraint.text}' fails, so the object starts outside the "
+                "admissible set; the horizons from it do not apply")
     drift = witness.point(u)
     y = tuple(a + b for a, b in zip(start, drift))
     failing = [(p, r) for p, r in zip(model.pieces, ctx.quantities.radii) if p.expr.subs(dict(zip(model.symbols, y))) <= 0]
     p, r = failing[0]
+    if all(v == 0 for v in drift):
+        return (f"{named} is on the boundary of A: '{p.constraint.text}' holds with equality there and its gradient is "
+                "not zero, so points just beyond it are outside A and a drift of any size can leave A at once (tau* = 0)")
     where = (f"outside A ('{p.constraint.text}' fails)" if p.expr.subs(dict(zip(model.symbols, y))) < 0 else
              f"the boundary of A ('{p.constraint.text}' holds with equality and its gradient is not zero there, "
              "so points just beyond it are outside A)")
@@ -192,6 +205,8 @@ def _latency_probes(ctx: Context, tau_dt: sympy.Rational) -> list[Query]:
 def check_latency(ctx: Context) -> Result:
     model, q = ctx.model, ctx.quantities
     location = model.spec.location_of("timing.latency")
+    if (skipped := not_applicable(LATENCY, ctx, location=location)) is not None:
+        return skipped
     if q.tau_dt is None and q.tau_robust is not None and q.tau_robust.crossing.infinite:
         return result(LATENCY, None, Verdict.PROVED, "tau_dt = inf: the reset never leaves the robust region, so any latency fits",
                       location=location)
