@@ -47,14 +47,14 @@ def _never(g: Poly, spec: Spec) -> bool:
     rows = [linear(d, n) for d in spec.domain]
     for size in range(1, min(n, len(rows)) + 1):
         for subset in itertools.combinations(rows, size):
-            lam = _combination([row[0] for row in subset], a)
+            lam = combination([row[0] for row in subset], a)
             if lam is not None and all(v >= 0 for v in lam) and compare(
                     c - sum(v * row[1] for v, row in zip(lam, subset)), 0) >= 0:
                 return True
     return False
 
 
-def _combination(columns: list[list[Fraction]], target: list[Fraction]) -> list[Fraction] | None:
+def combination(columns: list[list[Fraction]], target: list[Fraction]) -> list[Fraction] | None:
     """lam with sum_j lam_j columns_j = target for linearly independent columns (exact
     elimination); None when the columns are dependent or target is not in their span."""
     k = len(columns)

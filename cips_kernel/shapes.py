@@ -72,13 +72,18 @@ def form(w: Matrix, v: list[Fraction]) -> Fraction:
     return sum(w[i][j] * v[i] * v[j] for i in range(len(v)) for j in range(len(v)))
 
 
+def quadratic(g: Poly, n: int) -> list[list[Fraction]]:
+    """The symmetric Q of g's quadratic part x' Q x (the x_i x_j coefficient halved off the diagonal)."""
+    return [[g.get(tuple(a + b for a, b in zip(unit(n, i), unit(n, j))), Fraction(0)) / (1 if i == j else 2)
+             for j in range(n)] for i in range(n)]
+
+
 def ball(g: Poly, n: int, w: Matrix | None) -> tuple[bool, list[Fraction], Fraction] | None:
     """g = lam (rho^2 - (x - c)' W (x - c)) (a ball of W, True) or lam ((x - c)' W (x - c) - rho^2)
     (its complement, False), lam > 0: the quadratic part x' Q x of g is a non-zero multiple mu W."""
     if w is None or any(sum(m) > 2 for m in g):
         return None
-    q = [[g.get(tuple(a + b for a, b in zip(unit(n, i), unit(n, j))), Fraction(0)) / (1 if i == j else 2)
-          for j in range(n)] for i in range(n)]
+    q = quadratic(g, n)
     mu = q[0][0] / w[0][0]
     if mu == 0 or any(q[i][j] != mu * w[i][j] for i in range(n) for j in range(n)):
         return None
@@ -114,8 +119,7 @@ def slab(g: Poly, n: int) -> Slab | None:
     slab is a ball and keeps the ball rules (as in check)."""
     if n < 2 or any(sum(m) > 2 for m in g):
         return None
-    q = [[g.get(tuple(a + b for a, b in zip(unit(n, i), unit(n, j))), Fraction(0)) / (1 if i == j else 2)
-          for j in range(n)] for i in range(n)]
+    q = quadratic(g, n)
     pivot = next((i for i in range(n) if q[i][i]), None)
     if pivot is None:
         return None
