@@ -19,7 +19,6 @@ import json
 import shutil
 import signal
 import sys
-from pathlib import Path
 
 import pytest
 
@@ -32,7 +31,7 @@ FLIP = {ast.Lt: ast.GtE, ast.GtE: ast.Lt, ast.Gt: ast.LtE, ast.LtE: ast.Gt, ast.
         ast.In: ast.NotIn, ast.NotIn: ast.In, ast.Is: ast.IsNot, ast.IsNot: ast.Is}
 NORMS = ("euclidean", "max", "sum", "weighted")
 KNOWN_SURVIVORS = 0  # every mutant is caught (29 of 199 survived before the specs and forgeries below)
-TEST_SPECS = Path(__file__).resolve().parent / "specs"  # weighted norms; a euclidean disk under max and sum
+TEST_SPECS = ROOT / "tests" / "certificates" / "specs"  # weighted norms; a euclidean disk under max and sum
 V2V = (SPECS / "v2v_platoon.yaml").read_text()  # r = 3.4, sound region gap >= 6.4, tau* = 2 s
 UAV = (SPECS / "uav_slam_published.yaml").read_text()
 UPPER = """cips: 1

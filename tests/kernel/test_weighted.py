@@ -24,7 +24,7 @@ from cips_kernel.reader import read
 
 from .conftest import ROOT, cli, resign
 
-HERE = Path(__file__).resolve().parent / "specs"
+HERE = ROOT / "tests" / "certificates" / "specs"
 WEIGHTED = ("weighted_tilted.yaml", "weighted_obstacle.yaml")
 entry = st.integers(-4, 4)
 
