@@ -498,14 +498,14 @@ def parser() -> argparse.ArgumentParser:
     return p
 
 
-INSTALL = "pip install 'cips-verify[recheck]'"
+INSTALL = "pip install 'cvc5==1.4.2'"  # pyproject.toml's pin (tests/unit/test_missing_module.py holds them equal)
 
 
 def run(files: list[str], root: str, timeout_s: float, stream=sys.stdout,
         judge: Callable[[RecheckReport], int] = lambda outcome: outcome.code, spec: str | None = None) -> int:
     """Re-check each file in turn, print what was found, and return the worst judged code."""
     if importlib.util.find_spec("cvc5") is None:
-        sys.stderr.write(f"cips-verify recheck: cvc5 is not installed; the second solver is needed: {INSTALL}\n")
+        sys.stderr.write(f"cips-verify recheck: recheck (the second solver) needs cvc5, which is not installed: {INSTALL}\n")
         return INVALID
     if spec is not None and len(files) != 1:
         sys.stderr.write(f"cips-verify recheck: --spec takes one certificate, got {len(files)}\n")

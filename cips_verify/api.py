@@ -44,7 +44,7 @@ from typing import Any, Callable
 import sympy
 
 from . import check as pipeline
-from .errors import UsageError
+from .errors import MissingModule, UsageError
 from .obligations import Result, Verdict
 from .spec import load_spec, load_spec_text
 from .spec.types import Spec
@@ -267,7 +267,7 @@ def recheck(certificates: SpecSource | Iterable[SpecSource], *, root: SpecSource
     from cips_kernel.solvers import Pair
 
     if importlib.util.find_spec("cvc5") is None:
-        raise UsageError(f"cvc5 is not installed; the second solver is needed: {rechecker.INSTALL}")
+        raise MissingModule("cvc5", "recheck (the second solver)")
     files = [certificates] if isinstance(certificates, (str, os.PathLike)) else list(certificates)
     if spec is not None and len(files) != 1:
         raise UsageError(f"spec= takes one certificate, got {len(files)}")

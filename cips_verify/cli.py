@@ -35,7 +35,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, TextIO
 
 from . import __version__, files as io
-from .errors import WORST_FIRST, CipsError, ExitCode, InternalError, UsageError
+from .errors import WORST_FIRST, CipsError, ExitCode, InternalError, UsageError, missing
 from .arguments import Parser, seconds
 from .interrupts import PipedOutput, Stopped, children, end_children, fenced, reader_gone
 
@@ -318,6 +318,10 @@ def main(argv: list[str] | None = None) -> int:
             import traceback
 
             traceback.print_exc()
+        cause = exc.cause if isinstance(exc, InternalError) else exc
+        if (lacking := missing(cause, _command(argv))) is not None:  # an import outside `optional`
+            sys.stderr.write(f"cips-verify: {lacking}\n")
+            return int(ExitCode.INVALID)
         line = str(exc) if isinstance(exc, InternalError) else str(InternalError(_command(argv), exc))
         sys.stderr.write(f"cips-verify: {line}\n")
         return int(ExitCode.INTERNAL)

@@ -8,8 +8,11 @@ traceback. Any other exception that escapes the pipeline is a bug of ours: one l
 
 from __future__ import annotations
 
+import importlib
+import re
 from dataclasses import dataclass
 from enum import IntEnum
+from types import ModuleType
 
 
 class ExitCode(IntEnum):
@@ -85,6 +88,69 @@ class SolverError(CipsError):
 
 class ExportError(CipsError):
     """A spec cannot be exported (not fully proved, unsupported shape)."""
+
+
+class MissingModule(CipsError):
+    """A module cips-verify imports only when a feature is asked for is not installed.
+
+    Neither the spec's fault nor a bug of ours: the install lacks a package. One line saying what
+    needs it and the exact `pip install` command (the requirement as the package's metadata
+    declares it, so the version is the one pyproject.toml asks for), exit 3 (`ExitCode.INVALID`),
+    never a traceback or exit 4."""
+
+    def __init__(self, module: str, purpose: str) -> None:
+        self.module = module
+        self.purpose = purpose
+        package = DISTRIBUTIONS.get(module, module)
+        super().__init__(f"{purpose} needs {module}, which is not installed: pip install '{requirement(package)}'")
+
+
+DISTRIBUTIONS = {"yaml": "pyyaml", "z3": "z3-solver"}  # import name -> pip's name, where they differ
+
+
+def requirement(distribution: str) -> str:
+    """What cips-verify's metadata requires of `distribution` (`cvc5==1.4.2`), core or extra;
+    the bare name for a package it does not declare or when it is not installed (a source tree)."""
+    from importlib import metadata  # here, not at start-up: 40 ms of imports
+
+    wanted = _canonical(distribution)
+    try:
+        declared = metadata.requires("cips-verify") or []
+    except metadata.PackageNotFoundError:
+        declared = []
+    for line in declared:
+        spec = line.split(";")[0].strip()
+        name = re.match(r"[A-Za-z0-9._-]+", spec)
+        if name and _canonical(name.group()) == wanted:
+            return spec.replace(" ", "")
+    return distribution
+
+
+def _canonical(name: str) -> str:
+    return re.sub(r"[-_.]+", "-", name).lower()
+
+
+def missing(exc: BaseException, purpose: str) -> MissingModule | None:
+    """`exc` as a `MissingModule` when it is a ModuleNotFoundError of a package outside
+    cips-verify (a missing module of cips-verify itself is a bug of ours: None)."""
+    if not isinstance(exc, ModuleNotFoundError) or not exc.name:
+        return None
+    package = exc.name.split(".")[0]
+    return None if package in ("cips_verify", "cips_kernel") else MissingModule(package, purpose)
+
+
+def optional(module: str, purpose: str) -> ModuleType:
+    """`import module` for `purpose` (what the user asked for that needs it), or `MissingModule`.
+
+    Every import of a package that a plain install may lack goes through here, at the point of
+    use, so a missing one is one line and exit 3 whichever path reaches it; a package the wanted
+    one cannot import (its own dependency) is named instead."""
+    try:
+        return importlib.import_module(module)
+    except ModuleNotFoundError as exc:
+        if (found := missing(exc, purpose)) is None:
+            raise
+        raise found from None
 
 
 def one_line(exc: BaseException) -> str:

@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import sympy
 
-from ..errors import UsageError
+from ..errors import UsageError, optional
 from ..model import Model
 from .arith import FLOAT
 from .engine import Run
@@ -57,10 +57,8 @@ def _slug(text: str) -> str:
 
 def figure(run: Run, model: Model, a: Admissible, sound: Region | None, margin: float | None, until_s: float, path: Path) -> None:
     """Write one figure; the format follows the file's suffix (.png or .svg)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    from matplotlib import pyplot
+    optional("matplotlib", "simulate --plot").use("Agg")
+    pyplot = optional("matplotlib.pyplot", "simulate --plot")
 
     until = min(run.clock.window, int(until_s / float(run.clock.quantum)))
     one_d = len(model.symbols) == 1
@@ -107,10 +105,7 @@ def figures(runs: list[Run], model: Model, a: Admissible, sound: Region | None, 
             directory: Path, formats: tuple[str, ...], until_s: float) -> list[Path]:
     """One figure per run and format. `margin`: the erosion radius r, drawn as the robust region's
     distance from the boundary of A when every constraint shares it (more than one dimension)."""
-    try:
-        import matplotlib  # noqa: F401
-    except ImportError:
-        raise UsageError("plots need matplotlib: pip install 'cips-verify[plots]'") from None
+    optional("matplotlib", "simulate --plot")  # before the directory is made
     directory.mkdir(exist_ok=True)  # the command line has checked that its parent exists
     out: list[Path] = []
     for run in runs:

@@ -19,7 +19,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import optional
+
 ROOT2 = math.sqrt(2.0)
+PURPOSE = "the SOS solve (a bounded non-convex A)"  # what `optional` says needs the solver
 # Iterative refinement polishes every KKT solve: a third of Clarabel's time on the 3-D degree-6
 # peanut, and not needed at the 1e-8 of the inner-set programs (same optimum to 1e-11; the
 # exact check decides anyway). The 1e-12 programs that maximise a margin keep it.
@@ -52,8 +55,8 @@ class BlockSolution:
 
 
 def solve_blocks(sdp: BlockSdp, tolerance: float = 1e-10) -> BlockSolution:
-    import clarabel
-    import scipy.sparse as sp
+    clarabel = optional("clarabel", PURPOSE)
+    sp = optional("scipy.sparse", PURPOSE)
 
     start = time.perf_counter()
     offsets, k = [], 0
@@ -133,7 +136,7 @@ def _cone(size: int):
     nonnegative number, a 2x2 one [[a, b], [b, c]] is PSD iff (a + c, a - c, 2b) is in the
     second-order cone (cheaper for the solver than a PSD cone), larger ones stay PSD cones.
     Each row of M is a list of (i, j, c): c times svec's entry for X[i, j]."""
-    import clarabel
+    clarabel = optional("clarabel", PURPOSE)
 
     if size == 1:
         return [[(0, 0, 1.0)]], clarabel.NonnegativeConeT(1)

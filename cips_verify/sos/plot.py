@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..errors import optional
 from .certificate import Certificate
 from .volume import evaluator
 
@@ -18,10 +19,8 @@ RING = 96  # displacement directions sampled for the eroded set's picture
 
 
 def plot_2d(certificate: Certificate, path: str | Path, resolution: int = 240, title: str = "") -> Path:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    optional("matplotlib", "an SOS picture").use("Agg")
+    plt = optional("matplotlib.pyplot", "an SOS picture")
 
     claim = certificate.claim
     if len(claim.coordinates) != 2:

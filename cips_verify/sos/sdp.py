@@ -20,7 +20,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .blocks import BlockSdp, solve_blocks
+from ..errors import optional
+from .blocks import PURPOSE, BlockSdp, solve_blocks
 from .certificate import Monomial
 from .problem import Program
 
@@ -105,8 +106,8 @@ def _clarabel(program: Program, sdp: BlockSdp) -> Numeric:
 
 def _cvxpy(program: Program, sdp: BlockSdp, solver: str) -> Numeric:
     """The same block SDP through cvxpy: the readable fallback, and the road to SCS."""
-    import cvxpy as cp
-    import scipy.sparse as sp
+    cp = optional("cvxpy", PURPOSE)
+    sp = optional("scipy.sparse", PURPOSE)
 
     start = time.perf_counter()
     per_block: list[list[tuple[int, int, float]]] = [[] for _ in sdp.sizes]

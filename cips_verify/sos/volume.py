@@ -26,6 +26,7 @@ import numpy as np
 import sympy
 
 from ..backends.base import Answer, Query
+from ..errors import optional
 from ..model.logic import conjunction
 from ..model.norms import Norm
 from .certificate import Certificate, Terms
@@ -130,7 +131,7 @@ class _Oracle:
     """min over |u| <= r of g(x + u), from several starts; the exact `solve` where they disagree."""
 
     def __init__(self, claim, n: int, r: float, starts: int, rng, solve: Solve, timeout_s: float) -> None:
-        import casadi as ca
+        ca = optional("casadi", "check --volume")
 
         self.claim, self.n, self.r, self.starts, self.rng, self.timeout_s = claim, n, r, starts, rng, timeout_s
         self._solve = solve

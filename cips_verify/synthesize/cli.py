@@ -20,7 +20,7 @@ import sympy
 import yaml
 
 from ..arguments import Parser, seconds
-from ..errors import CipsError, ExitCode
+from ..errors import CipsError, ExitCode, optional
 from ..numbers import nearest_double, show
 from .search import PARAMETERS, Extreme, Trial, synthesize, trial
 
@@ -91,10 +91,8 @@ def sweep(spec, extreme: Extreme, n: int, backend, timeout: float) -> list[dict]
 
 
 def _plot(rows: list[dict], parameter: str, path: str) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    optional("matplotlib", "synthesize --plot").use("Agg")
+    plt = optional("matplotlib.pyplot", "synthesize --plot")
 
     xs = [r["value"]["value"] for r in rows]
     fig, left = plt.subplots(figsize=(6, 3.5))
