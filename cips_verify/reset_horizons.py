@@ -18,6 +18,11 @@ polyhedron (every reset constraint linear) the minimum is exact:
   - the complement of a slab t1 < a.x < t2: two linear programs give the interval a.x(S), and
     the worst reset is its end nearest the slab (S convex lies on one side or meets it).
 
+A reset set that is one ball B(c', rho) of the space's quadratic norm has closed forms instead
+(`_from_ball`): a linear erosion's least value over it is normal . c' - rho |normal|_*, and
+against the norm's ball or its complement the worst reset is the farthest or nearest point of
+B(c', rho) from the centre, at |c - c'| +- rho.
+
 Everything else raises `InexactDistance` with the reason (a non-linear reset constraint, an
 ellipsoid without a rule, a domain, irrational LP data); the caller reports the horizon unknown. The numbers
 here are the quantities the obligations then prove with the reset a free point of S.
@@ -33,8 +38,9 @@ import sympy
 from .horizon import (INFINITE, MAX_BASES, Crossing, InexactDistance, Row, exact_sign, first_crossing,
                       linear_program, polyhedron_distance)
 from .model import Model, Piece
+from .model.erosion import _proportional
 from .model.logic import conjunction
-from .model.shapes import Ellipsoid, Slab
+from .model.shapes import Ellipsoid, Slab, classify
 from .spec.types import S
 
 
@@ -68,6 +74,9 @@ def exit_time(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing:
     decides with its own witness."""
     if model.domain:
         raise InexactDistance("the worst reset of a reset set inside a domain is not computed exactly")
+    ball = reset_ball(model)
+    if ball is not None:
+        return _earliest(_from_ball(model, piece, ball, offset + piece.modulus(S)))
     rows = reset_rows(model)
     if linear_program((0,) * len(model.symbols), rows)[0] == "infeasible":
         raise InexactDistance("the reset set is empty")
@@ -90,6 +99,52 @@ def exit_time(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing:
     if offset != 0 and found.exact == 0 and any(f == -sympy.oo or exact_sign(sympy.expand(f.subs(S, 0))) < 0 for f in slacks):
         raise InexactDistance("a point of the reset set is outside the robust region (see regeneration.axiom)")
     return found
+
+
+def reset_ball(model: Model) -> tuple[tuple[sympy.Expr, ...], sympy.Expr] | None:
+    """(centre, radius) when the reset set is one closed ball of the space's quadratic norm,
+    |x - c| <= rho (one constraint k (rho'^2 - N(x - c)) >= 0 with the norm's own matrix up to
+    the factor k, so rho = rho' / sqrt(k)); None for any other set."""
+    if len(model.reset_set) != 1 or model.reset_set[0].relation != ">=" or not model.norm.is_quadratic:
+        return None
+    shape = classify(model.reset_set[0].expr, model.symbols)
+    if not (isinstance(shape, Ellipsoid) and shape.inside and _proportional(shape.matrix, model.norm.matrix)):
+        return None
+    k = shape.matrix[0, 0] / model.norm.matrix[0, 0]
+    return shape.center, sympy.sqrt(shape.radius_squared / k)
+
+
+def _from_ball(model: Model, piece: Piece, ball: tuple[tuple[sympy.Expr, ...], sympy.Expr],
+               radius: sympy.Expr) -> list[sympy.Expr]:
+    """The slacks of the worst reset of the ball B(c', rho) against piece (-) radius, exactly:
+      - a linear erosion normal . x + rest: its least value over the ball, normal . c' - rho |normal|_*
+        (Hoelder's equality case: the ball reaches that far along the dual point);
+      - the norm's ball |x - c| <= R: the farthest reset is at |c - c'| + rho from c, so the
+        slack is R - |c - c'| - rho - radius;
+      - its complement |x - c| >= R: the nearest reset is at max(0, |c - c'| - rho), slack
+        |c - c'| - rho - R - radius when the ball leaves out c, else a reset is inside the
+        excluded ball (-oo).
+    Distances are in the norm (a shape k N(x - c) has radius R = sqrt(radius^2 / k))."""
+    centre, rho = ball
+    eroded = piece.eroded(radius)
+    if eroded is None:
+        raise InexactDistance(f"'{piece.constraint.text}' has no exact erosion rule")
+    linear = [_linear_part(model, e) for e in eroded]
+    if all(part is not None for part in linear):
+        return [sympy.expand(sum(a * c for a, c in zip(normal, centre)) + rest - rho * model.norm.dual(normal))
+                for normal, rest in linear]
+    shape = piece.shape
+    if not (isinstance(shape, Ellipsoid) and _proportional(shape.matrix, model.norm.matrix)):
+        raise InexactDistance(f"the worst reset of the ball for '{piece.constraint.text}' (not a ball of the norm or a "
+                              "halfspace) is not computed exactly")
+    k = shape.matrix[0, 0] / model.norm.matrix[0, 0]
+    big = sympy.sqrt(shape.radius_squared / k)
+    apart = model.norm.value(tuple(a - b for a, b in zip(shape.center, centre)))
+    if shape.inside:
+        return [sympy.expand(big - apart - rho - radius)]
+    if exact_sign(sympy.expand(apart - rho)) < 0:
+        return [-sympy.oo]
+    return [sympy.expand(apart - rho - big - radius)]
 
 
 def _linear_part(model: Model, e: sympy.Expr) -> tuple[tuple[sympy.Expr, ...], sympy.Expr] | None:

@@ -162,7 +162,7 @@ def test_a_trigger_claim_just_past_the_true_one_is_refuted(run_check, spec_text)
 
 
 @pytest.mark.parametrize("reset, why", [
-    (["x**2 + y**2 <= 1"], "not linear"),
+    (["x**2 + 4*y**2 <= 1"], "not linear"),  # an ellipse, not a ball of the norm (tests/semantics/test_reset_balls.py)
     (["x >= 0", "x <= -1"], "empty"),
 ])
 def test_what_is_not_computed_says_why(reset, why, spec_text):
