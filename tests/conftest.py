@@ -48,6 +48,13 @@ settings.register_profile(
 settings.register_profile("dev", deadline=None, max_examples=15, suppress_health_check=[HealthCheck.too_slow])
 settings.load_profile("ci" if os.environ.get("CI") else "dev")
 
+# CIPS_PERTURB_SDP=1e-12: every SDP answer moved by that much (relative), in this process, the
+# workers and the child processes, as another CPU moves it (tests/perturb/sdp_noise.py)
+sys.path.insert(0, str(Path(__file__).resolve().parent / "perturb"))
+import sdp_noise  # noqa: E402
+
+sdp_noise.install_from_environment()
+
 ROOT = Path(__file__).resolve().parent.parent
 SPECS = ROOT / "specs"
 

@@ -14,7 +14,6 @@
 from __future__ import annotations
 
 import ctypes
-import re
 import shutil
 import subprocess
 from collections.abc import Callable
@@ -29,6 +28,8 @@ from cips_verify.export.c_printer import abi_unit
 from cips_verify.spec import load_spec
 from cips_verify.check import check
 
+from .golden import structure
+
 ROOT = Path(__file__).resolve().parents[2]
 STRICT = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic"]
 # the specs of specs/ that check fully proves; test_golden checks that this list is complete
@@ -40,18 +41,13 @@ PROVED = ("annulus_max_norm", "ball_6d", "box_max_norm", "cassini_peanut", "cass
 # spec, the full suite on every spec of PROVED.
 FAST = ("box_max_norm", "v2v_platoon")
 PER_SPEC = tuple(name if name in FAST else pytest.param(name, marks=pytest.mark.slow) for name in PROVED)
-# A number of the generated code (a hex float, a decimal, an integer of a rational), not a digit of a name.
-NUMBER = re.compile(r"(?<![\w.])(?:0x[0-9a-fA-F]+(?:\.[0-9a-fA-F]*)?p[-+]?\d+|\d+(?:\.\d+)?(?:[eE][-+]?\d+)?)")
 
 
 def as_golden(report, text: str) -> str:
-    """What a golden file pins of generated code. A spec with SOS inner sets or horizon brackets
-    exports numbers that come from a floating-point SDP, rounded to exact rationals: on another
-    CPU (other SIMD or BLAS kernels) the last bits, and so those rationals, may differ, and a
-    golden file must not depend on them. Its files are compared with every number masked (the
-    printer's structure exactly); the numbers are proved on each machine by the margin, boundary
-    and build tests. Every other spec's code is compared byte for byte."""
-    return NUMBER.sub("#", text) if report.quantities.sos else text
+    """What a golden file pins of generated code: a spec with SOS inner sets exports numbers a
+    floating-point SDP produced, so its files are compared by their structure, every
+    solver-derived number and polynomial masked (`golden.py`); every other spec's byte for byte."""
+    return structure(text) if report.quantities.sos else text
 
 
 def a_reset(report) -> tuple[sympy.Rational, ...]:
