@@ -19,10 +19,11 @@ from dataclasses import dataclass, field, replace
 from fractions import Fraction
 
 from . import brackets, dynamics, smtlib, sos
+from .format import QUANTITIES, REGION, TIMES
 from .redundant import binding
 from .poly import Poly, Unsupported, compose, const, multiple, plus, var
 from .expressions import constraint, polynomial
-from .reader import Spec, read
+from .reader import Refused, Spec, read
 from .surd import Surd, compare
 from .decision import Decision, Derived
 from .shapes import exact_shape
@@ -114,37 +115,92 @@ def _exact(value: object) -> Fraction | Surd | None:
         return None
 
 
-def _quantities(spec: Spec, derived: Derived, q: dict, out: Judgement) -> None:
-    radii = q.get("erosion_radii", [])
-    if derived.radii:
-        recorded = [_exact(r) for r in radii]
-        if recorded != derived.radii:
-            out.refused.append(("quantities.erosion_radii", f"the certificate says r = {', '.join(map(str, recorded))}; "
-                                f"from the spec r = w(dt + L_reg) = {', '.join(map(str, derived.radii))}"))
-    if not derived.unshared and derived.radii:
-        texts = [c.get("exact", "") for c in q.get("robust_region", {}).get("constraints", [])]
-        try:
-            recorded = [constraint(t, spec.coordinates) for t in texts]
-        except Unsupported as exc:
-            out.refused.append(("quantities.robust_region", f"cannot be read: {exc}"))
-            recorded = None
-        if recorded is not None and not same_region(recorded, [p for p, _ in derived.region]):
-            out.refused.append(("quantities.robust_region", f"the certificate says {' and '.join(texts) or 'nothing'}; "
-                                f"the spec gives {' and '.join(_show(p, spec) for p, _ in derived.region)}"))
-    for key, value in derived.quantities.items():
+def _quantities(spec: Spec, derived: Derived, q: dict, claims: dict[int, sos.Embedded], out: Judgement) -> None:
+    """Every stated quantity against the kernel's (the inventory in `format`): a field outside
+    the format is refused, a value that differs is refused, a value the kernel does not derive
+    for this spec leaves the certificate undecided (never re-verified)."""
+    for key, value in q.items():
+        fields = QUANTITIES.get(key)
+        entries = value if key == "erosion_radii" else [value]
+        if fields is None or not isinstance(entries, list) or not all(
+                isinstance(e, dict) and set(e) <= set(fields) for e in entries):
+            out.refused.append((f"quantities.{key}", f"states {sorted(value) if isinstance(value, dict) else value!r}, "
+                                "which is not a field of the format's quantities: nothing the kernel derives"))
+            return
+    _radii(spec, derived, q, out)
+    _region(spec, derived, q, claims, out)
+    underived = lambda key, why: out.undecided.append((f"quantities.{key}", f"stated, but {why}"))  # noqa: E731
+    for key in ("tau_star",) + TIMES + ("drift_bound",):
         recorded = _number(q, key)
-        if recorded != value:
-            out.refused.append((f"quantities.{key}", f"the certificate says {recorded if recorded is not None else 'nothing'}; "
-                                f"from the spec {key} = {value}"))
-    for key, (lo, hi) in derived.brackets.items():
-        recorded = _number(q, key)
-        if recorded is None or compare(recorded, lo) < 0 or compare(recorded, hi) > 0:
-            out.refused.append((f"quantities.{key}", f"the certificate says {recorded if recorded is not None else 'nothing'}; "
-                                f"from the spec and the checked evidence {key} lies in [{lo}, {hi}]"))
+        if key in derived.brackets:
+            lo, hi = derived.brackets[key]
+            if recorded is None or compare(recorded, lo) != 0:
+                out.refused.append((f"quantities.{key}", f"the certificate says {_said(recorded)}; from the spec and the "
+                                    f"checked evidence {key} is only bracketed in [{lo}, {hi}], so what may be stated "
+                                    f"is the certified lower end {lo}"))
+        elif key in derived.quantities:
+            if recorded != derived.quantities[key]:
+                out.refused.append((f"quantities.{key}", f"the certificate says {_said(recorded)}; from the spec "
+                                    f"{key} = {derived.quantities[key]}"))
+        elif key in q:
+            underived(key, "the kernel does not derive it for this spec")
     binding = q.get("tau_star", {}).get("binding")
-    if derived.binding is not None and len(spec.constraints) > 1 and binding != derived.binding:
+    if binding is not None and derived.binding is None:
+        underived("tau_star.binding", "the kernel derives no binding constraint for this spec")
+    elif binding is not None and str(binding).strip() != derived.binding.strip():
         out.refused.append(("quantities.tau_star.binding", f"the certificate names {binding!r}; the spec's binding "
-                            f"constraint is {derived.binding!r}"))
+                            f"constraint is {derived.binding.strip()!r}"))
+
+
+def _said(value: object) -> str:
+    return "nothing" if value is None else str(value)
+
+
+def _radii(spec: Spec, derived: Derived, q: dict, out: Judgement) -> None:
+    """erosion_radii: each constraint's text and r_k = w_k(dt + L_eff)."""
+    radii = q.get("erosion_radii", [])
+    if not derived.radii or None in derived.radii:
+        if radii:
+            out.undecided.append(("quantities.erosion_radii", "stated, but the kernel does not read every drift bound"))
+        return
+    recorded = [_exact(r) for r in radii]
+    texts = [r.get("constraint") for r in radii]
+    if recorded != derived.radii:
+        out.refused.append(("quantities.erosion_radii", f"the certificate says r = {', '.join(map(str, recorded))}; "
+                            f"from the spec r = w(dt + L_reg) = {', '.join(map(str, derived.radii))}"))
+    elif texts != [c.text.strip() for c in spec.constraints]:
+        out.refused.append(("quantities.erosion_radii", f"the certificate names the constraints {texts}; the spec's "
+                            f"are {[c.text.strip() for c in spec.constraints]}"))
+
+
+def _region(spec: Spec, derived: Derived, q: dict, claims: dict[int, sos.Embedded], out: Judgement) -> None:
+    """robust_region: the same set as the kernel's shares, each SOS inner set the one its
+    certificate claims."""
+    stated = q.get("robust_region", {}).get("constraints", []) if isinstance(q.get("robust_region"), dict) else []
+    if derived.unshared or not derived.radii:
+        if stated:
+            out.undecided.append(("quantities.robust_region", "stated, but the kernel has no share of every constraint"))
+        return
+    if not isinstance(stated, list) or not all(isinstance(c, dict) and set(c) <= set(REGION) for c in stated):
+        extra = sorted({k for c in stated if isinstance(c, dict) for k in c} - set(REGION))
+        out.refused.append(("quantities.robust_region", f"its constraints state {extra or stated!r}, which is not a field "
+                            "of the format's quantities: nothing the kernel derives"))
+        return
+    texts = [c.get("exact", "") for c in stated]
+    try:
+        recorded = [constraint(t, spec.coordinates) for t in texts]
+    except Unsupported as exc:
+        out.refused.append(("quantities.robust_region", f"cannot be read: {exc}"))
+        return
+    if not same_region(recorded, [p for p, _ in derived.region]):
+        out.refused.append(("quantities.robust_region", f"the certificate says {' and '.join(texts) or 'nothing'}; "
+                            f"the spec gives {' and '.join(_show(p, spec) for p, _ in derived.region)}"))
+        return
+    for c, p in zip(stated, recorded):
+        k = _index(str(c.get("inner", "")))
+        if "inner" in c and (k not in claims or not any(multiple(p, r) for r in claims[k].region)):
+            out.refused.append(("quantities.robust_region", f"marks {c['exact']} as the SOS inner set of "
+                                f"{c['inner']}, which is not the set that certificate claims"))
 
 
 def _show(p: Poly, spec: Spec) -> str:
@@ -207,17 +263,48 @@ def relevant(spec: Spec, derived: Derived, k: int, text: str) -> bool:
     return False
 
 
+def _statements(certificate: dict, spec_text: str, claimed_tau: Fraction | Surd | None):
+    """The spec as the kernel reads it, what it derives (with the certificate's evidence), and
+    the drift bound of a `dynamics:` spec (None without one)."""
+    spec, bound = _rate(binding(read(spec_text)), certificate)
+    derived = derive(spec, _claims(certificate), _escape(certificate), brackets.collect(certificate, spec), claimed_tau)
+    if bound is not None:
+        derived.decisions["drift.dynamics"] = Decision(bound.verdict, bound.reason)
+        if bound.value is not None:  # proved from both ends: the cover above, the witness below
+            derived.quantities["drift_bound"] = bound.value
+    return spec, derived, bound
+
+
+def restated(certificate: dict, spec_text: str) -> dict:
+    """The certificate's quantities with tau* and the times built from it (trigger, trigger
+    sample) restated from the certified lower end where the kernel only brackets tau*: what a
+    certificate may state there (`check --certificates` writes these). Unchanged where the
+    kernel derives tau* exactly, or cannot read the spec."""
+    q = certificate["body"]["quantities"]
+    try:
+        bracket = _statements(certificate, spec_text, None)[1].brackets.get("tau_star")
+        if bracket is None or "tau_star" not in q:
+            return q
+        derived = _statements(certificate, spec_text, bracket[0])[1]
+    except (Unsupported, KeyError, TypeError, ValueError):
+        return q
+    out = {**q, "tau_star": {**q["tau_star"], "exact": str(bracket[0])}}
+    for key in ("trigger_time", "trigger_sample"):
+        if key in q and key in derived.quantities:
+            out[key] = {**q[key], "exact": str(derived.quantities[key])}
+    return out
+
+
 def judge(certificate: dict, spec_text: str) -> Judgement:
     out = Judgement()
     try:
-        spec, bound = _rate(binding(read(spec_text)), certificate)
         claimed_tau = _number(certificate.get("body", {}).get("quantities", {}), "tau_star")
-        derived = derive(spec, _claims(certificate), _escape(certificate), brackets.collect(certificate, spec),
-                         claimed_tau)
-        if bound is not None:
-            derived.decisions["drift.dynamics"] = Decision(bound.verdict, bound.reason)
-            if bound.below is not None:
-                out.refused.append(("quantities.drift_bound", bound.below))
+        spec, derived, bound = _statements(certificate, spec_text, claimed_tau)
+        if bound is not None and bound.below is not None:
+            out.refused.append(("quantities.drift_bound", bound.below))
+    except Refused as exc:
+        out.refused.append(("spec", f"check refuses this spec (exit 3), so no certificate of it is genuine: {exc}"))
+        return out
     except (Unsupported, KeyError, TypeError, ValueError) as exc:
         out.undecided.append(("spec", f"the kernel cannot build the statements of this spec: {exc}"))
         return out
@@ -233,7 +320,7 @@ def judge(certificate: dict, spec_text: str) -> Judgement:
     for oid in obligations:
         if oid not in wanted:
             out.refused.append((oid, "is not an obligation of this spec"))
-    _quantities(spec, derived, body.get("quantities", {}), out)
+    _quantities(spec, derived, body.get("quantities", {}), _claims(certificate), out)
     for oid, ob in obligations.items():
         if oid not in wanted:
             continue

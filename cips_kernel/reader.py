@@ -10,6 +10,16 @@ else (sqrt, max, a modulus of continuity, an equality constraint) raises
 
 A polynomial is {exponents: coefficient}, one exponent per coordinate; the names of the
 spec are data here, never identifiers of the kernel.
+
+The YAML is read as `check` reads it, or refused (`Refused`) where `check` refuses it, so that
+no certificate can be held against a meaning `check` never gave the text (`document`): pyyaml's
+parser gives the events (the same scanner: a leading BOM, CRLF, control characters are treated
+alike), and the kernel builds the tree itself, refusing what check refuses: anchors and
+aliases, tags other than YAML's standard ones, keys that are not text (`1:`, `true:`, the merge
+key `<<`), duplicate keys, several documents, an empty document, a top level that is not a
+mapping, nesting deeper than 64, a text of more than a million characters, a key check does not
+know in a mapping the kernel reads, a missing required key, a version other than 1. A scalar stays the
+text the user wrote; one YAML reads as a date is no number (check refuses it in an expression).
 """
 
 from __future__ import annotations
@@ -18,10 +28,152 @@ from dataclasses import dataclass
 from fractions import Fraction
 
 import yaml
+from yaml.events import (AliasEvent, CollectionStartEvent, DocumentStartEvent, MappingEndEvent, MappingStartEvent,
+                         NodeEvent, ScalarEvent, SequenceEndEvent)
+from yaml.nodes import ScalarNode
 
 from . import dynamics, modulus
 from .expressions import constraint, polynomial
 from .poly import Poly, Unsupported, number
+
+
+class Refused(ValueError):
+    """The spec's text is not a document `check` accepts (check exits 3 on it)."""
+
+
+_YAML = "tag:yaml.org,2002:"
+_STANDARD = frozenset(_YAML + n for n in ("str", "int", "float", "bool", "null", "timestamp", "value", "merge", "map",
+                                          "seq"))
+MAX_DEPTH = 64  # check's limit
+MAX_CHARACTERS = 1_000_000  # check's limit
+
+
+@dataclass(frozen=True, slots=True)
+class Dated:
+    """A scalar YAML resolves as a timestamp (`2024-01-02`): text, but never a number here."""
+    text: str
+
+
+@dataclass(frozen=True, slots=True)
+class _Text:
+    tag: str  # as check's composer resolves it
+    text: str
+
+
+def _at(event) -> str:
+    return f"at line {event.start_mark.line + 1}, column {event.start_mark.column + 1}"
+
+
+def _value(item: object) -> object:
+    """A scalar as the rest of the reader sees it: its text, None for null, `Dated` for a date."""
+    if not isinstance(item, _Text):
+        return item
+    return None if item.tag == _YAML + "null" else Dated(item.text) if item.tag == _YAML + "timestamp" else item.text
+
+
+@dataclass(slots=True)
+class _Open:
+    """A mapping or sequence being built; a mapping's key waits for its value."""
+    value: dict | list
+    key: str | None = None
+
+    def add(self, item: object, event) -> None:
+        if isinstance(self.value, list):
+            self.value.append(_value(item))
+        elif self.key is not None:  # an empty value stays None until `_nulls` reads it
+            self.value[self.key] = _value(item)
+            self.key = None
+        elif not isinstance(item, _Text) or item.tag != _YAML + "str":
+            raise Refused(f"a key that is not a name {_at(event)} (check refuses it; the merge key '<<' too)")
+        elif item.text in self.value:
+            raise Refused(f"the duplicate key {item.text!r} {_at(event)} (check refuses duplicate keys)")
+        else:
+            self.key = item.text
+
+
+def _event(event, depth: int) -> None:
+    """Refuse what check's composer refuses at this event."""
+    if isinstance(event, AliasEvent):
+        raise Refused(f"an alias '*{event.anchor}' {_at(event)} (check refuses anchors and aliases)")
+    if event.anchor is not None:
+        raise Refused(f"an anchor '&{event.anchor}' {_at(event)} (check refuses anchors and aliases)")
+    if event.tag is not None and event.tag != "!" and event.tag not in _STANDARD:
+        raise Refused(f"the tag {event.tag!r} {_at(event)} (check refuses tags other than YAML's standard ones)")
+    if depth > MAX_DEPTH:
+        raise Refused(f"nesting deeper than {MAX_DEPTH} {_at(event)}")
+
+
+def _dates(node: object, where: str) -> None:
+    """Refuse a date where check reads a number or an expression (everywhere but the texts)."""
+    if isinstance(node, Dated):
+        raise Refused(f"{where}: YAML reads {node.text!r} as a date (check refuses it; quote it for arithmetic)")
+    items = node.items() if isinstance(node, dict) else enumerate(node) if isinstance(node, list) else ()
+    for key, value in items:
+        if f"{where}.{key}" not in (".name", ".summary", ".space.units"):
+            _dates(value, f"{where}.{key}")
+
+
+# the keys whose empty value check reads as absent; an empty value anywhere else it refuses
+OPTIONAL = (".summary", ".drift", ".dynamics", ".trajectory", ".claims", ".sos", ".space.units", ".space.norm",
+            ".space.domain", ".timing.takes_effect", ".admissible[].drift", ".sos.degree", ".dynamics.inputs",
+            ".dynamics.disturbances", ".dynamics.certificate", ".dynamics.operating", ".dynamics.operating.box",
+            ".dynamics.operating.invariant")
+
+
+def _nulls(node: object, where: str) -> None:
+    """Drop the empty values check reads as absent, refuse every other one (check: 'has no value')."""
+    if isinstance(node, dict):
+        for key in list(node):
+            path = f"{where}.{key}"
+            if node[key] is None and path in OPTIONAL:
+                del node[key]
+            elif node[key] is None:
+                raise Refused(f"{path[1:]} has no value (check refuses an empty value there)")
+            else:
+                _nulls(node[key], path)
+    elif isinstance(node, list):
+        for item in node:
+            if item is None:
+                raise Refused(f"{where[1:]} holds an empty item (check refuses it)")
+            _nulls(item, f"{where}[]")
+
+
+def document(text: str) -> dict:
+    """The spec's YAML as a tree of dicts, lists, texts and None, read as check reads it."""
+    if len(text) > MAX_CHARACTERS:
+        raise Refused(f"the text has more than {MAX_CHARACTERS} characters")
+    resolver, stack, documents, root = yaml.resolver.Resolver(), [], 0, None
+    try:
+        for event in yaml.parse(text, Loader=yaml.SafeLoader):
+            documents += isinstance(event, DocumentStartEvent)
+            if documents > 1:
+                raise Refused(f"a second YAML document {_at(event)}")
+            if isinstance(event, NodeEvent):
+                _event(event, len(stack) + 1)
+            if isinstance(event, CollectionStartEvent):
+                stack.append(_Open({} if isinstance(event, MappingStartEvent) else []))
+                continue
+            if isinstance(event, MappingEndEvent | SequenceEndEvent):
+                item = stack.pop().value
+            elif isinstance(event, ScalarEvent):
+                tag = event.tag if event.tag not in (None, "!") else resolver.resolve(ScalarNode, event.value,
+                                                                                       event.implicit)
+                item = _Text(tag, event.value)
+            else:
+                continue
+            if stack:
+                stack[-1].add(item, event)
+            else:
+                root = item
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        raise Refused(f"invalid YAML{where}: {getattr(exc, 'problem', None) or type(exc).__name__}") from None
+    if not isinstance(root, dict):
+        raise Refused("the top level is not a mapping of keys, or the document is empty")
+    _dates(root, "")
+    _nulls(root, "")
+    return root
 
 
 @dataclass(frozen=True, slots=True)
@@ -55,11 +207,29 @@ class Spec:
     dynamics: object = None  # a `dynamics.Dynamics`: the drift bound is derived from it (check's drift.dynamics)
 
 
+def _number(text: object) -> Fraction:
+    """An exact rational as check reads one: a literal (`2.5e-1`) or a constant expression
+    (`17/5`, `2 - 1`)."""
+    try:
+        return number(text)
+    except Unsupported:
+        if not isinstance(text, str):
+            raise
+        value = polynomial(text, ())
+        if set(value) - {()}:
+            raise
+        return value.get((), Fraction(0))
+
+
 def _drift(drift: object) -> tuple | None:
     """A drift bound as a `modulus.Form` (None: a form the kernel does not read)."""
+    if not isinstance(drift, dict) or set(drift) not in ({"lipschitz"}, {"modulus"}, {"combine", "sources"}):
+        raise Refused(f"the drift {drift!r} (check requires exactly one of lipschitz, modulus, or combine with sources)")
     try:
         if isinstance(drift, dict) and set(drift) == {"lipschitz"}:
-            return ((number(drift["lipschitz"]), Fraction(0)),)
+            if _number(drift["lipschitz"]) <= 0:
+                raise Refused(f"lipschitz: {drift['lipschitz']} (check requires a positive Lipschitz constant)")
+            return ((_number(drift["lipschitz"]), Fraction(0)),)
         if isinstance(drift, dict) and set(drift) == {"modulus"}:
             return modulus.parse(drift["modulus"])
         if isinstance(drift, dict) and set(drift) == {"combine", "sources"} and isinstance(drift["sources"], list):
@@ -83,19 +253,41 @@ def _word(value: object, allowed: tuple[str, ...] | None = None) -> str:
     return text
 
 
+# the keys check allows in the mappings the kernel reads (check refuses any other: `_keys`)
+KEYS = {"": ("cips", "name", "summary", "space", "admissible", "drift", "timing", "regeneration", "trajectory",
+             "window", "claims", "sos", "dynamics"),
+        "space": ("coordinates", "units", "norm", "domain"), "timing": ("sample_period", "latency", "takes_effect"),
+        "regeneration": ("reset",), "claims": ("robust_region", "trigger_time"), "admissible[]": ("constraint", "drift")}
+
+
+def _keys(mapping: object, where: str, allowed: tuple[str, ...]) -> None:
+    if isinstance(mapping, dict) and set(mapping) - set(allowed):
+        raise Refused(f"the key {sorted(set(mapping) - set(allowed))[0]!r} in {where or 'the top level'} (check allows "
+                      f"only {', '.join(allowed)})")
+
+
 def read(text: str) -> Spec:
     """The spec's text as the kernel reads it (raises Unsupported or ValueError on what it cannot)."""
-    # BaseLoader constructs no objects (no tags, no Python types): every scalar stays a string,
-    # which the kernel reads with its own exact number and expression parsers
-    data = yaml.load(text, Loader=yaml.BaseLoader)
-    if not isinstance(data, dict):
-        raise Unsupported("the spec is not a mapping")
+    # no object is constructed: every scalar stays its text, read by the kernel's own exact
+    # number and expression parsers
+    data = document(text)
+    missing = [k for k in ("cips", "name", "space", "admissible", "timing", "regeneration", "window") if k not in data]
+    if missing:
+        raise Refused(f"check requires the keys {', '.join(missing)}")
+    if _number(data["cips"]) != 1:
+        raise Refused(f"cips: {data['cips']} (check reads format version 1 only)")
+    for where, allowed in KEYS.items():
+        if where == "admissible[]":
+            for entry in data.get("admissible") or []:
+                _keys(entry, where, allowed)
+        else:
+            _keys(data.get(where) if where else data, where, allowed)
     space = data["space"]
     names = tuple(_word(n) for n in space["coordinates"])
     norm, weights = space.get("norm", "euclidean"), None
     norm = _word(norm) if isinstance(norm, str) else norm
     if isinstance(norm, dict) and set(norm) == {"weighted"}:
-        weights = tuple(tuple(number(v) for v in row) for row in norm["weighted"])
+        weights = tuple(tuple(_number(v) for v in row) for row in norm["weighted"])
         norm = "weighted"
     if norm not in ("euclidean", "max", "sum", "weighted"):
         raise Unsupported(f"the norm {norm!r}")
@@ -107,7 +299,10 @@ def read(text: str) -> Spec:
         else:
             constraints.append(Constraint(entry, constraint(entry, names), None))
     timing = data["timing"]
+    if _number(timing["sample_period"]) <= 0 or _number(timing["latency"]) < 0:
+        raise Refused("check requires sample_period > 0 and latency >= 0")
     reset = data["regeneration"]["reset"]
+    _keys(reset, "regeneration.reset", names)
     trajectory, forms, has_trajectory = None, None, "trajectory" in data
     if has_trajectory:
         try:
@@ -124,13 +319,13 @@ def read(text: str) -> Spec:
         constraints=tuple(constraints),
         drift=_drift(data["drift"]) if "drift" in data else None,
         several_drifts=any(c.own for c in constraints) or not {"drift", "dynamics"} & set(data),
-        dt=number(timing["sample_period"]), latency=number(timing["latency"]),
+        dt=_number(timing["sample_period"]), latency=_number(timing["latency"]),
         next_sample=_word(timing.get("takes_effect", "on_completion"), ("on_completion", "next_sample")) == "next_sample",
-        reset=tuple(number(reset[n]) for n in names) if isinstance(reset, dict) else None,
+        reset=tuple(_number(reset[n]) for n in names) if isinstance(reset, dict) else None,
         reset_set=tuple(constraint(c, names) for c in reset) if isinstance(reset, list) else None,
         trajectory=trajectory, trajectory_forms=forms, has_trajectory=has_trajectory,
         claimed_region=tuple(claims["robust_region"]) if "robust_region" in claims else None,
-        claimed_trigger=number(claims["trigger_time"]) if "trigger_time" in claims else None,
+        claimed_trigger=_number(claims["trigger_time"]) if "trigger_time" in claims else None,
         dynamics=system,
     )
 

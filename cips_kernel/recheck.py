@@ -199,8 +199,8 @@ def _spec(data: dict, path: str, root: Path, given: Path | None, out: RecheckRep
     if actual != spec["sha256"]:
         out.add(REFUTED, "spec", f"{file} changed since the certificate was written (sha256 {actual[:12]} on "
                 f"disk, {spec['sha256'][:12]} certified): the certificate is stale; {regenerate}")
-    try:
-        return raw.decode("utf-8-sig")
+    try:  # as check decodes it: a leading BOM stays for the YAML scanner, which skips one
+        return raw.decode("utf-8")
     except UnicodeDecodeError:
         out.add(INVALID, "spec", f"{file} is not UTF-8 text")
         return None

@@ -1,6 +1,8 @@
 """A `check.Report` -> its certificate file (format in `format.py`).
 
-Everything is taken from the report as it stands; nothing that varies between runs (seconds,
+Everything is taken from the report as it stands, projected onto what the kernel derives
+(`format.project`; where the kernel only brackets tau*, tau* and the trigger are restated from
+the certified lower end, `judge.restated`); nothing that varies between runs (seconds,
 timestamps, the machine's paths) goes in, so the same spec gives the same bytes. The one-line
 summaries stay out too: they are for people (the text and JSON reports have them), and some
 quote timings or a solver's choice among equally good witness points.
@@ -21,7 +23,8 @@ from ..files import read_bytes, write_text
 from ..obligations import Result
 from ..report.quantities import quantities
 from .evidence import exact_checks
-from cips_kernel.format import FORMAT, VERSION, digest, dumps, spec_sha256
+from cips_kernel.format import FORMAT, VERSION, digest, dumps, project, spec_sha256
+from cips_kernel.judge import restated
 from cips_kernel.meaning import still_fresh
 
 
@@ -60,7 +63,8 @@ def _witness(r: Result) -> dict | None:
 
 
 def _quantities(report: Report) -> dict:
-    """The exact quantities; a robust-region constraint that is an SOS inner set (numeric
+    """The exact quantities the kernel derives (`format.project`: no units, display texts or
+    figures it does not derive); a robust-region constraint that is an SOS inner set (numeric
     evidence: its coefficients come from an SDP) is marked `"inner": "admissible[k]"`, so the
     certificate's meaning (`meaning.statement`) does not depend on its last bits."""
     out = _exact(quantities(report))
@@ -69,7 +73,7 @@ def _quantities(report: Report) -> dict:
     for entry, expr in zip(out.get("robust_region", {}).get("constraints", []), region):
         if expr in inner:
             entry["inner"] = f"admissible[{inner[expr]}]"
-    return out
+    return project(out)
 
 
 def obligation(r: Result, report: Report) -> dict:
@@ -107,7 +111,8 @@ def certificate(report: Report) -> dict:
         "spec": {"file": spec_path(report.spec.source), "name": report.spec.name, "sha256": spec_sha256(raw)},
         "tool": {"name": "cips-verify", "version": __version__, "z3": z3.get_version_string()},
         "verdict": str(report.verdict),
-        "quantities": _quantities(report),
+        "quantities": restated({"body": {"quantities": _quantities(report)}, "obligations": obligations},
+                                raw.decode("utf-8")),
         "manifest": {"count": len(obligations),
                      "obligations": [{"id": o["id"], "digest": digest(o)} for o in obligations]},
     }

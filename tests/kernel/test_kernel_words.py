@@ -61,7 +61,6 @@ def test_the_true_certificate_is_re_derived_and_the_unsound_boundary_is_refused(
     forged = copy.deepcopy(certificate)
     quantities = forged["body"]["quantities"]
     quantities["erosion_radii"][0].update(exact="17/5")
-    quantities["erosion_radius"].update(exact="17/5")
     quantities["robust_region"]["constraints"][0].update(exact="gap - 32/5 >= 0")
     refused = {s for s, _ in judge(resign(forged), spec.read_text()).refused}
     assert {"quantities.erosion_radii", "quantities.robust_region"} <= refused, refused
