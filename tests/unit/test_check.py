@@ -93,8 +93,15 @@ def test_a_reset_set_takes_the_worst_reset(run_check, spec_text):
     assert report.exit_code == ExitCode.PROVED
 
 
+def test_a_reset_ball_of_the_line_takes_its_nearer_end(run_check, spec_text):
+    # (gap - 19.5)^2 <= 1/4 is [19, 20]: the worst reset 19 is 16 m from gap = 3 at 8.5 m/s
+    report = run_check(spec_text(reset=["(gap - 19.5)**2 <= 0.25"]))
+    assert verdicts(report)["horizon.continuous"] is Verdict.PROVED
+    assert report.quantities.tau_star.crossing.exact == Q(32, 17)
+
+
 def test_a_non_linear_reset_set_leaves_the_horizons_unknown(run_check, spec_text):
-    report = run_check(spec_text(reset=["(gap - 19.5)**2 <= 0.25"]))  # [19, 20], but not as an LP over its faces
+    report = run_check(spec_text(reset=["gap >= 19", "gap**3 <= 8000"]))  # [19, 20], neither a polyhedron nor a ball
     v = verdicts(report)
     assert v["regeneration.axiom"] is Verdict.PROVED
     assert v["horizon.continuous"] is Verdict.UNKNOWN
