@@ -1,5 +1,5 @@
 """Write docs/table1.md: the paper's Table 1 reproduced by `cips-verify simulate` as far as the
-paper's stated parameters allow, and where and why the numbers differ (ERRATA, last section).
+paper's stated parameters allow, and where and why the numbers differ (docs/case-studies.md).
 
     .venv/bin/python benchmarks/make_table1.py [--output docs/table1.md]
 
@@ -178,14 +178,14 @@ def differences(u: dict[str, object], v: dict[str, object]) -> str:
         f"tau* = {show(q.tau_star.crossing.exact)} s, where the envelope reaches 1.5 m: "
         f"{runs['self-triggered'].interventions} wake-ups in [0, 100), clearance "
         f"{exact_text(runs['self-triggered'].safety.clearance)}, and 1 - 40/286 = 86.01%. This is "
-        "ERRATA's \"40 wake-ups in 100 s\" and E11's minimal count max(0, ceil((T - t_1) / tau*)).",
+        "the recomputed \"40 wake-ups in 100 s\" of docs/case-studies.md and correction E11's minimal count max(0, ceil((T - t_1) / tau*)).",
         f"- **The sound closed loop needs {runs['canonical'].interventions}, not 40.** Its region "
         f"e <= 1.5 - w(0.45) = {show(u['bound'])} must hold against every "
         "path the modulus admits from a sample, including a fresh sqrt burst (w(h) = 0.95 sqrt(h) is "
         "steep for small h); the open loop knows the path started at the reset. So the envelope is "
         f"detected at the first sample after tau_dt's crossing: requests every {show(q.min_inter_request)} s "
         f"from {show(q.tau_dt)} s, {u['e11']} = ceil((100 - 0.9) / 1.2), E11's count for its own horizon. "
-        "ERRATA's remark that closed and open loop give the same 40 holds for a closed loop that "
+        "The remark that closed and open loop give the same 40 (docs/case-studies.md) holds for a closed loop that "
         "knows the trajectory, not for one that is sound for the modulus.",
         f"- **Static periodic 286 wake-ups, +0.94 m** is a 0.35 s period: every 0.35 s gives "
         f"{u['at_035'].interventions} wake-ups and clearance {exact_text(u['at_035'].safety.clearance)}; the "
@@ -217,7 +217,7 @@ def differences(u: dict[str, object], v: dict[str, object]) -> str:
         f"- **The canonical V2V policy at 5.55 m violates the boundary under the adversary**: the "
         f"published L*dt region (row 'As published') leaves A in every one of its "
         f"{a['published'].interventions} lives, each time by {exact_text(a['published'].safety.depth)} m "
-        "(ERRATA E1: 5.55 at a sample, 3.0 at the next, 2.15 when the packet lands 0.1 s later). The "
+        "(correction E1: 5.55 at a sample, 3.0 at the next, 2.15 when the packet lands 0.1 s later). The "
         f"sound region gap >= 6.4 m makes {a['canonical'].interventions} requests and lands exactly on "
         f"3 m (clearance {exact_text(a['canonical'].safety.clearance)}). The paper's 6.20 m heuristic "
         f"leaves A by {exact_text(a['heuristic'].safety.depth)} m for the same reason.",
