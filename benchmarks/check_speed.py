@@ -51,9 +51,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 FLOOR = ("import z3, sympy", [sys.executable, "-c", "import z3, sympy"])
 COMMANDS = {
-    "check v2v_platoon": [sys.executable, "-m", "cips_verify.cli", "check", "specs/v2v_platoon.yaml"],
-    "check uav_slam": [sys.executable, "-m", "cips_verify.cli", "check", "specs/uav_slam.yaml"],
-    "prove": [sys.executable, "-m", "cips_verify.cli", "prove"],
+    "check v2v_platoon": [sys.executable, "-m", "cips_verify.cli.main", "check", "specs/v2v_platoon.yaml"],
+    "check uav_slam": [sys.executable, "-m", "cips_verify.cli.main", "check", "specs/uav_slam.yaml"],
+    "prove": [sys.executable, "-m", "cips_verify.cli.main", "prove"],
 }
 GOALS = {"check v2v_platoon": 1.3, "check uav_slam": 1.5, "prove": 1.5}
 HEAVY = ("cvxpy", "casadi", "numpy")
@@ -78,7 +78,7 @@ def rounds(n: int, env: dict[str, str]) -> dict[str, list[float]]:
 
 def heavy_imports(env: dict[str, str]) -> list[str]:
     code = (
-        "import sys; from cips_verify.cli import main; main(['check', 'specs/v2v_platoon.yaml']);"
+        "import sys; from cips_verify.cli.main import main; main(['check', 'specs/v2v_platoon.yaml']);"
         f"print(' '.join(m for m in {HEAVY!r} if m in sys.modules), file=sys.stderr)"
     )
     out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, env=env, capture_output=True, text=True)

@@ -21,7 +21,7 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-CLI = [sys.executable, "-m", "cips_verify.cli"]
+CLI = [sys.executable, "-m", "cips_verify.cli.main"]
 
 
 def timed(argv: list[str]) -> tuple[float, int]:

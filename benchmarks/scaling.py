@@ -84,7 +84,7 @@ def seconds(text: str) -> tuple[float, int]:
     with tempfile.NamedTemporaryFile("w", suffix=".yaml", delete=False) as f:
         f.write(text)
     start = time.perf_counter()
-    done = subprocess.run([sys.executable, "-m", "cips_verify.cli", "check", f.name], cwd=ROOT, capture_output=True)
+    done = subprocess.run([sys.executable, "-m", "cips_verify.cli.main", "check", f.name], cwd=ROOT, capture_output=True)
     Path(f.name).unlink()
     return time.perf_counter() - start, done.returncode
 

@@ -12,11 +12,11 @@ from dataclasses import dataclass
 
 from .backends.base import Backend
 from .errors import ExitCode, SpecError
-from .horizon import exact_sign
+from .quantities.horizon import exact_sign
 from .model import Model, build
 from .numbers import show
 from .obligations import Context, Result, Verdict, run_all
-from .quantities import Quantities, derive, latest_request
+from .quantities.derive import Quantities, derive, latest_request
 from .spec.types import Spec
 
 

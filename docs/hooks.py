@@ -142,7 +142,7 @@ def spec_keys_table() -> str:
 
 def cli_help() -> str:
     os.environ["COLUMNS"] = "100"  # argparse wraps help to the terminal; a fixed width keeps the page stable
-    from cips_verify.cli import _parser
+    from cips_verify.cli.main import _parser
 
     parser = _parser()
     parser.prog = "cips-verify"

@@ -32,7 +32,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from cips_verify import files
-from cips_verify.arguments import MAX_TIMEOUT_S, seconds
+from cips_verify.cli.arguments import MAX_TIMEOUT_S, seconds
 from cips_verify.errors import UsageError
 from cips_verify.simulate import harness
 from cips_verify.simulate import cli as simulate_cli
@@ -57,13 +57,13 @@ def check(spec, *args, **kwargs):
         raise TypeError("injected failure")
     return real(spec, *args, **kwargs)
 pipeline.check = check
-from cips_verify.cli import main
+from cips_verify.cli.main import main
 raise SystemExit(main(sys.argv[1:]))
 """
 
 
 def cli(*args: str, crash: bool = False) -> subprocess.CompletedProcess:
-    head = ["-c", CRASH] if crash else ["-m", "cips_verify.cli"]
+    head = ["-c", CRASH] if crash else ["-m", "cips_verify.cli.main"]
     return subprocess.run([sys.executable, *head, *map(str, args)], cwd=ROOT, capture_output=True, text=True,
                           timeout=TIMEOUT_S)
 
@@ -104,7 +104,7 @@ def test_debug_adds_the_traceback(tmp_path):
 
 
 def test_an_internal_error_in_a_delegated_subcommand_names_the_spec(tmp_path, monkeypatch, capsys):
-    from cips_verify import cli as top
+    from cips_verify.cli import main as top
 
     monkeypatch.setattr(simulate_cli, "prepare", lambda spec: 1 / 0)
     assert top.main(["simulate", str(GOOD)]) == 4
@@ -467,7 +467,7 @@ def alive(pid: int) -> bool:
 def test_a_signal_ends_every_worker_and_prints_one_line(jobs, signum, code, tmp_path):
     report = tmp_path / "report.json"
     report.write_text("the previous report\n")
-    run = subprocess.Popen([sys.executable, "-m", "cips_verify.cli", "check", "specs/", "--jobs", jobs, "--format", "json",
+    run = subprocess.Popen([sys.executable, "-m", "cips_verify.cli.main", "check", "specs/", "--jobs", jobs, "--format", "json",
                             "-o", str(report)], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     seen: set[int] = set()
     want = 4 if jobs == "2" else 1

@@ -17,7 +17,7 @@ import sympy
 from sympy.parsing.sympy_parser import parse_expr  # tests only: the package must never do this
 
 import cips_verify
-from cips_verify.cli import main
+from cips_verify.cli.main import main
 
 ROOT = Path(__file__).resolve().parent.parent
 SPECS = ROOT / "specs"
@@ -47,7 +47,7 @@ def json_of(spec: Path, capsys) -> tuple[int, dict]:
     (CORPUS / "strict_inequality.yaml", 3),
 ])
 def test_exit_codes_from_a_shell(spec, code):
-    done = subprocess.run([sys.executable, "-m", "cips_verify.cli", "check", str(spec)], capture_output=True, text=True,
+    done = subprocess.run([sys.executable, "-m", "cips_verify.cli.main", "check", str(spec)], capture_output=True, text=True,
                           timeout=120, cwd=ROOT)
     assert done.returncode == code, done.stderr
     assert "Traceback" not in done.stderr
@@ -59,7 +59,7 @@ def test_the_command_skips_teardown_but_delivers_every_byte(tmp_path):
     # pipe and the same report in a file arrive whole, with the exit code `main` returned
     # (buffered, as a shell's are: unbuffered streams would hide a missing flush)
     specs = sorted(SPECS.glob("*.yaml"))[:6]
-    argv = [sys.executable, "-m", "cips_verify.cli", "check", "--format", "json", *map(str, specs)]
+    argv = [sys.executable, "-m", "cips_verify.cli.main", "check", "--format", "json", *map(str, specs)]
     env = {k: v for k, v in os.environ.items() if k != "PYTHONUNBUFFERED"}
     piped = subprocess.run(argv, capture_output=True, text=True, timeout=600, cwd=ROOT, env=env)
     report = json.loads(piped.stdout)
@@ -87,7 +87,7 @@ def test_a_reader_that_closes_the_pipe_stops_the_run_with_141_not_an_internal_er
     # `cips-verify check specs/ | head`: as SIGPIPE stops a C program; no "internal error", no
     # traceback, no exit code that reads as a verdict (buffered streams, as a shell's are)
     env = {k: v for k, v in os.environ.items() if k != "PYTHONUNBUFFERED"}
-    run = subprocess.Popen([sys.executable, "-m", "cips_verify.cli", *argv], cwd=ROOT, env=env,
+    run = subprocess.Popen([sys.executable, "-m", "cips_verify.cli.main", *argv], cwd=ROOT, env=env,
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     run.stdout.read(100)
     run.stdout.close()

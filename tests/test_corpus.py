@@ -18,7 +18,7 @@ from pathlib import Path
 
 import pytest
 
-from cips_verify.cli import main
+from cips_verify.cli.main import main
 from tests.refutation.witnesses import assert_witnessed
 
 CORPUS = Path(__file__).parent / "corpus"

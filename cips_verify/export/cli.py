@@ -17,7 +17,7 @@ from fractions import Fraction
 from pathlib import Path
 
 from .. import files as io
-from ..arguments import Parser, seconds
+from ..cli.arguments import Parser, seconds
 from ..errors import CipsError, ExitCode, InternalError, UsageError
 from . import c_printer, rust_printer
 from .floats import FORMATS

@@ -16,8 +16,8 @@ import sympy
 from ..errors import ExportError
 from ..model import Model
 from ..numbers import show
-from ..quantities import Quantities, trigger_rule
-from ..sos.horizons import Exit
+from ..quantities.derive import Quantities, trigger_rule
+from ..quantities.sos import Exit
 from .algebraic import round_exact
 from .floats import FloatFormat
 

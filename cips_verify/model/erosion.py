@@ -89,7 +89,7 @@ def erode_in_domain(shape: Shape, norm: Norm, symbols: tuple[sympy.Symbol, ...],
     if not isinstance(shape, Halfspace):  # a curved constraint (or a slab's complement) cut by the domain
         return Erosion(free.constraints, free.method + "; the R^n erosion, smaller than the one relative to the domain",
                        exact=False)
-    from ..horizon import linear_program
+    from ..quantities.horizon import linear_program
 
     status, low = linear_program(shape.normal, list(domain))
     if status == "infeasible" or (status == "optimal" and low + shape.offset >= 0):

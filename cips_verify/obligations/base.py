@@ -25,7 +25,7 @@ from ..errors import Location
 
 if TYPE_CHECKING:
     from ..model import Model
-    from ..quantities import Quantities
+    from ..quantities.derive import Quantities
 
 
 class Verdict(StrEnum):

@@ -17,7 +17,7 @@ import sympy
 
 from ..backends.base import Query
 from ..numbers import show
-from ..quantities import takes_effect
+from ..quantities.derive import takes_effect
 from ..spec.types import Claim
 from .erosion import region_text
 from .base import Budget, Context, Meta, Result, Verdict, ask, discharge, result

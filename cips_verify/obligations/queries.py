@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import sympy
 
-from .. import reset_horizons
+from ..quantities import reset_sets
 from ..backends.base import Query
 from ..errors import SolverError
 from ..model import Model, Piece
@@ -145,7 +145,7 @@ def reset_start(model: Model) -> tuple[tuple[sympy.Expr, ...], tuple[sympy.Symbo
     so that a model is a pair (a reset in S, a drift from it)."""
     if model.reset_point is not None:
         return model.reset_point, (), sympy.true
-    return model.symbols, model.symbols, reset_horizons.membership(model)
+    return model.symbols, model.symbols, reset_sets.membership(model)
 
 
 def reach_from_reset(model: Model, within: sympy.Expr, outside: tuple[sympy.Expr, ...], name: str, expect: str,

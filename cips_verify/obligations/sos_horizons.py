@@ -35,8 +35,8 @@ import sympy
 from ..backends.base import Query
 from ..model.logic import conjunction
 from ..numbers import show
-from ..quantities import takes_effect, trigger_rule
-from ..sos.horizons import Exit
+from ..quantities.derive import takes_effect, trigger_rule
+from ..quantities.sos import Exit
 from .base import Budget, Context, Meta, Outcome, Result, Sent, Verdict, decided, discharge, result
 from .queries import reach
 from .refutation import sign, truth

@@ -22,7 +22,7 @@ import sympy
 from ..check import Report
 from ..model import Model
 from ..numbers import show
-from ..quantities import takes_effect
+from ..quantities.derive import takes_effect
 from ..spec.types import S
 
 WIDTH, HEIGHT, PAD, RIGHT = 860, 420, 56, 200  # RIGHT: the legend's column

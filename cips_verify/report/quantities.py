@@ -10,7 +10,7 @@ import sympy
 from ..check import Report
 from ..model.dynamics import DriftBound, bound_of
 from ..numbers import constraint_text, listing, nearest_double, show
-from ..quantities import trigger_rule
+from ..quantities.derive import trigger_rule
 
 
 def exact(value: sympy.Expr | None, unit: str | None = None) -> dict:

@@ -36,7 +36,7 @@ from .harness import SCENARIOS, Setup, policies, prepare, replay, simulate
 from .policies import ClosedLoop
 from .progress import Progress
 from .table import markdown, tabulate, text, to_json
-from ..arguments import Parser, seconds
+from ..cli.arguments import Parser, seconds
 from .trace import read_trace
 
 POLICIES = ("periodic", "self-triggered", "heuristic", "canonical", "published")

@@ -20,7 +20,7 @@ import sympy
 from ..check import require_feasible
 from ..errors import SpecError, UsageError
 from ..model import Model, build
-from ..quantities import Quantities, derive
+from ..quantities.derive import Quantities, derive
 from ..spec.types import Spec
 from .arith import EXACT, Arith
 from .clock import Clock

@@ -25,7 +25,7 @@ import sympy
 from ..errors import SpecError
 from ..model import Model
 from ..numbers import listing, show
-from ..quantities import Quantities, trigger_rule
+from ..quantities.derive import Quantities, trigger_rule
 from .arith import exact_sign, number
 from .geometry import Region, region
 

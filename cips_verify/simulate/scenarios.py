@@ -33,10 +33,10 @@ import numpy as np
 import sympy
 
 from ..errors import SpecError
-from ..horizon import first_crossing
+from ..quantities.horizon import first_crossing
 from ..model import Model
 from ..model.shapes import Halfspace
-from ..quantities import Quantities
+from ..quantities.derive import Quantities
 from ..spec.types import H, S
 from .arith import Arith, evaluate, exact_sign, rational
 from .clock import Clock

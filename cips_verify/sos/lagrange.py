@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import sympy
 
-from ..horizon import exact_sign
+from ..quantities.horizon import exact_sign
 from .certificate import Matrix
 
 

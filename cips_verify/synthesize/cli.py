@@ -19,7 +19,7 @@ from pathlib import Path
 import sympy
 import yaml
 
-from ..arguments import Parser, seconds
+from ..cli.arguments import Parser, seconds
 from ..errors import CipsError, ExitCode, optional
 from ..numbers import nearest_double, show
 from .search import PARAMETERS, Extreme, Trial, synthesize, trial

@@ -14,7 +14,7 @@ import pytest
 import sympy
 
 import cips_verify
-from cips_verify import cli
+from cips_verify.cli import main as cli
 from cips_verify.errors import CipsError, SpecError, UsageError
 from cips_verify.export.plan import NotProved
 

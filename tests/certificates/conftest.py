@@ -14,7 +14,7 @@ import pytest
 
 from cips_kernel import format as fmt
 from cips_kernel.solvers import Pair
-from cips_verify.cli import main
+from cips_verify.cli.main import main
 
 ROOT = Path(__file__).resolve().parents[2]
 SPECS = ROOT / "specs"
@@ -26,7 +26,7 @@ REGENERATE = ".venv/bin/cips-verify check specs/ --certificates"  # the document
 def cli(*args: str, cwd: Path = ROOT, seed: str = "0") -> subprocess.CompletedProcess:
     """`cips-verify ARGS` in a fresh process, from the repository root by default."""
     env = {**os.environ, "PYTHONHASHSEED": seed}
-    return subprocess.run([sys.executable, "-m", "cips_verify.cli", *args], cwd=cwd, env=env,
+    return subprocess.run([sys.executable, "-m", "cips_verify.cli.main", *args], cwd=cwd, env=env,
                           capture_output=True, text=True, timeout=600)
 
 

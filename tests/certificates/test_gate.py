@@ -137,7 +137,7 @@ def test_certificate_options_refuse_ambiguity(tmp_path):
 
 
 def test_check_with_a_certificate_does_not_import_cvxpy_or_casadi(tmp_path):
-    code = (f"import sys; from cips_verify.cli import main; "
+    code = (f"import sys; from cips_verify.cli.main import main; "
             f"code = main(['check', 'specs/v2v_platoon.yaml', '--certificate', {str(tmp_path / 'c.json')!r}, '--format', 'sarif', '-o', {str(tmp_path / 'r.sarif')!r}]); "
             "heavy = sorted(m for m in sys.modules if m.split('.')[0] in ('cvxpy', 'casadi', 'clarabel')); "
             "print(heavy); raise SystemExit(code or bool(heavy))")

@@ -8,7 +8,7 @@ import xml.etree.ElementTree as ET
 import jsonschema
 import pytest
 
-from cips_verify.cli import main
+from cips_verify.cli.main import main
 
 from .conftest import ROOT, SCHEMAS
 

@@ -127,7 +127,7 @@ def test_a_perturbed_sdp_gives_the_same_statement_and_check_keeps_the_file(monke
 
 
 def _check_in_subprocess(out, env: dict, *where: str) -> None:
-    done = subprocess.run([sys.executable, "-m", "cips_verify.cli", "check", "specs/peanut_4d.yaml", *where, str(out),
+    done = subprocess.run([sys.executable, "-m", "cips_verify.cli.main", "check", "specs/peanut_4d.yaml", *where, str(out),
                            "--format", "json"], cwd=ROOT, env={**os.environ, "PYTHONHASHSEED": "11", **env},
                           capture_output=True, text=True, timeout=600)
     assert done.returncode in (0, 2), done.stderr

@@ -10,7 +10,7 @@ import sympy
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from cips_verify import cli
+from cips_verify.cli import main as cli
 from cips_verify.check import check
 from cips_verify.model.dynamics import bound_of
 from cips_verify.obligations import Verdict

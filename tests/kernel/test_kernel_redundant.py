@@ -163,7 +163,7 @@ def test_an_own_drift_the_kernel_does_not_read_is_never_the_specs():
 
 
 def _check_tau(text: str) -> sympy.Expr:
-    from cips_verify.quantities import derive
+    from cips_verify.quantities.derive import derive
 
     return derive(build(load_spec_text(text))).tau_star.crossing.exact
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import sympy
 
-from cips_verify.horizon import first_crossing
+from cips_verify.quantities.horizon import first_crossing
 
 s = sympy.Symbol("s", nonnegative=True)
 Q = sympy.Rational
@@ -62,7 +62,7 @@ def test_every_combination_has_its_sampled_horizon():
     w(s) = 0.8249 at s ~ 0.6126, so 0.7; max: w(0.45) = 0.95 sqrt(0.45) ~ 0.6373, w(s) = 0.8627 at
     s ~ 0.8247 (the sqrt branch), so 0.9. tau* is 1, ~1.61685 and 900/361."""
     from cips_verify.model import build
-    from cips_verify.quantities import derive
+    from cips_verify.quantities.derive import derive
     from cips_verify.spec.loader import load_spec_text
 
     expected = {"sum": (Q(3, 10), 1), "orthogonal": (Q(7, 10), 1.6168479733), "max": (Q(9, 10), 900 / 361)}

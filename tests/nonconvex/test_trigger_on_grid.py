@@ -26,7 +26,7 @@ from cips_verify.check import require_feasible
 from cips_verify.errors import SpecError
 from cips_verify.model import build
 from cips_verify.obligations import Context, Verdict, horizons, regeneration
-from cips_verify.quantities import Binding, Quantities, derive, latest_request
+from cips_verify.quantities.derive import Binding, Quantities, derive, latest_request
 from cips_verify.spec import load_spec_text
 from tests.conftest import quartic_text
 

@@ -16,7 +16,7 @@ import sympy
 from hypothesis import given
 from hypothesis import strategies as st
 
-from cips_verify.horizon import first_crossing
+from cips_verify.quantities.horizon import first_crossing
 
 s = sympy.Symbol("s", real=True)
 

@@ -11,8 +11,8 @@ from pathlib import Path
 
 import pytest
 
-from cips_verify import gate
-from cips_verify.cli import main
+from cips_verify.cli import gate
+from cips_verify.cli.main import main
 
 from .witnesses import assert_witnessed
 

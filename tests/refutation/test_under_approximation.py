@@ -20,7 +20,7 @@ import sympy
 from cips_verify.backends.base import Answer, Query
 from cips_verify.model import build
 from cips_verify.obligations import Context, Verdict, erosion, regeneration
-from cips_verify.quantities import derive
+from cips_verify.quantities.derive import derive
 from cips_verify.spec import load_spec_text
 
 from .semantics import Semantics

@@ -18,7 +18,7 @@ from pathlib import Path
 import pytest
 
 import cips_verify
-from cips_verify import cli
+from cips_verify.cli import main as cli
 from cips_verify.numbers import show
 from cips_verify.report.html import render
 from cips_verify.report.quantities import readable
@@ -61,7 +61,7 @@ def test_the_1d_figure_marks_the_exact_trigger_landing_and_horizon(tmp_path: Pat
     page = render([report.checked])
     _self_contained(page)
     q = report.checked.quantities
-    from cips_verify.quantities import takes_effect
+    from cips_verify.quantities.derive import takes_effect
 
     landing = takes_effect(report.checked.model, q.trigger_time)
     for text in (f"trigger t_r = {show(q.trigger_time)} s", f"lands at e(t_r) = {show(landing)} s",

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from cips_verify import cli
+from cips_verify.cli import main as cli
 
 ROOT = Path(__file__).resolve().parents[2]
 # a proved, a refuted, an unknown (horizons from a non-linear reset set) and an invalid spec

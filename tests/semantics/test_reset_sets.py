@@ -26,9 +26,9 @@ import sympy
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from cips_verify import reset_horizons
+from cips_verify.quantities import reset_sets
 from cips_verify.backends.base import Answer
-from cips_verify.horizon import InexactDistance
+from cips_verify.quantities.horizon import InexactDistance
 from cips_verify.model import build
 from cips_verify.names import smt_name
 from cips_verify.obligations import Verdict
@@ -37,7 +37,7 @@ from cips_verify.obligations.horizons import _confirm
 from cips_verify.obligations.queries import reach_from_reset
 from cips_verify.obligations.refutation import decide
 from cips_verify.obligations.witness import model_values
-from cips_verify.quantities import derive
+from cips_verify.quantities.derive import derive
 from cips_verify.spec import load_spec_text
 
 SQRT5, SQRT13, SQRT17 = sympy.sqrt(5), sympy.sqrt(13), sympy.sqrt(17)
@@ -168,7 +168,7 @@ def test_a_trigger_claim_just_past_the_true_one_is_refuted(run_check, spec_text)
 def test_what_is_not_computed_says_why(reset, why, spec_text):
     model = model_of(spec_text(**TIMING, admissible=["x + 2*y <= 6"], reset=reset))
     with pytest.raises(InexactDistance, match=why):
-        reset_horizons.exit_time(model, model.pieces[0], sympy.Integer(0))
+        reset_sets.exit_time(model, model.pieces[0], sympy.Integer(0))
     assert derive(model).tau_star is None
 
 
@@ -185,16 +185,16 @@ def test_a_set_across_the_slab_has_a_reset_outside_a(spec_text):
     """A box meeting the open slab holds points outside A: tau* = 0, and the robust exit is not
     given a horizon (regeneration.axiom refutes the set with its own witness)."""
     model = model_of(spec_text(**TIMING, admissible=["x**2 >= 1"], reset=["x >= 0", "x <= 3", "y >= 0", "y <= 1"]))
-    assert reset_horizons.exit_time(model, model.pieces[0], sympy.Integer(0)).exact == 0
+    assert reset_sets.exit_time(model, model.pieces[0], sympy.Integer(0)).exact == 0
     with pytest.raises(InexactDistance, match="outside the robust region"):
-        reset_horizons.exit_time(model, model.pieces[0], model.radius(model.pieces[0]))
+        reset_sets.exit_time(model, model.pieces[0], model.radius(model.pieces[0]))
 
 
 def test_a_shape_without_a_rule_says_why(spec_text):
     """An ellipse that is not a ball of the Euclidean norm has no exact erosion rule here."""
     model = model_of(spec_text(**TIMING, admissible=["x**2 + 4*y**2 <= 4"], reset=BOX))
     with pytest.raises(InexactDistance, match="no exact erosion rule"):
-        reset_horizons.exit_time(model, model.pieces[0], sympy.Integer(0))
+        reset_sets.exit_time(model, model.pieces[0], sympy.Integer(0))
 
 
 @settings(max_examples=20, deadline=None, derandomize=True)

@@ -80,7 +80,7 @@ def test_an_irrational_radius_is_rounded_up_and_the_bound_proved(backend):
 
 @pytest.mark.slow
 def test_check_on_a_1d_spec_does_not_import_cvxpy_or_casadi():
-    code = ("import sys; from cips_verify.cli import main; "
+    code = ("import sys; from cips_verify.cli.main import main; "
             f"main(['check', {str(SPECS / 'v2v_platoon.yaml')!r}, '--format', 'json', '--output', '/dev/null']); "
             "print(sorted(m for m in ('cvxpy', 'casadi', 'clarabel') if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)

@@ -20,7 +20,7 @@ from hypothesis import strategies as st
 from cips_verify.backends.base import Query
 from cips_verify.backends.z3_backend import Z3Backend
 from cips_verify.model import build
-from cips_verify.quantities import derive
+from cips_verify.quantities.derive import derive
 from cips_verify.sos.certificate import Block, Multiplier
 from cips_verify.sos.distance import Space, bracket, contained, value
 from cips_verify.sos.polys import to_terms

@@ -12,11 +12,11 @@ import re
 import pytest
 
 import cips_verify
-from cips_verify import cli
+from cips_verify.cli import main as cli
 from cips_verify.backends.base import Answer
 from cips_verify.errors import UsageError
 from cips_verify.model import build
-from cips_verify.quantities import derive
+from cips_verify.quantities.derive import derive
 from cips_verify.sos import volume
 from cips_verify.spec import load_spec
 from tests.conftest import SPECS

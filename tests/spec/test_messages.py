@@ -10,7 +10,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from cips_verify import cli
+from cips_verify.cli import main as cli
 from cips_verify.errors import Location, SpecError
 from cips_verify.spec import load_spec_text, parse_constraint
 from cips_verify.names import Coordinate

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from cips_verify import cli
+from cips_verify.cli.main import main as cli
 from cips_verify.synthesize.search import simplest
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -23,7 +23,7 @@ from cips_verify.backends.base import Answer, Query
 from cips_verify.model import build
 from cips_verify.obligations import base, claims, regeneration
 from cips_verify.obligations.base import Budget, Context, Verdict, ask, discharge
-from cips_verify.quantities import derive
+from cips_verify.quantities.derive import derive
 from cips_verify.spec import load_spec, load_spec_text
 from tests.conftest import SPECS
 

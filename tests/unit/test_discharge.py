@@ -15,7 +15,7 @@ from hypothesis import strategies as st
 
 from cips_verify.backends.base import Answer, Query
 from cips_verify.check import Report
-from cips_verify.cli import combined
+from cips_verify.cli.main import combined
 from cips_verify.errors import ExitCode
 from cips_verify.obligations.base import Result, Verdict, discharge
 

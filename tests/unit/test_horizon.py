@@ -10,7 +10,7 @@ from __future__ import annotations
 import pytest
 import sympy
 
-from cips_verify.horizon import Crossing, bracket, first_crossing
+from cips_verify.quantities.horizon import Crossing, bracket, first_crossing
 
 s = sympy.Symbol("s", real=True)
 Q = sympy.Rational

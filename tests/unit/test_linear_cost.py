@@ -18,7 +18,7 @@ import sympy
 from hypothesis import given
 from hypothesis import strategies as st
 
-from cips_verify.horizon import first_crossing, general_crossing
+from cips_verify.quantities.horizon import first_crossing, general_crossing
 from cips_verify.model import build
 from cips_verify.model.model import above, at_least, at_most, below
 from cips_verify.obligations.queries import argued, premises

@@ -12,7 +12,7 @@ import z3
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from cips_verify.horizon import InexactDistance, linear_program, polyhedron_distance
+from cips_verify.quantities.horizon import InexactDistance, linear_program, polyhedron_distance
 from cips_verify.model.norms import Norm
 
 R = sympy.Rational

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import pytest
 
-from cips_verify import cli
+from cips_verify.cli import main as cli
 from cips_verify.errors import ExitCode, MissingModule, optional, requirement
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -40,7 +40,7 @@ def declared(package: str) -> str:
 
 
 def without(package: str, *argv: str, body: str | None = None) -> subprocess.CompletedProcess:
-    body = body or f"from cips_verify.cli import main\nraise SystemExit(main({list(argv)!r}))"
+    body = body or f"from cips_verify.cli.main import main\nraise SystemExit(main({list(argv)!r}))"
     return subprocess.run([sys.executable, "-c", BLOCKED.format(package=package, body=body)], cwd=ROOT,
                           capture_output=True, text=True, timeout=300)
 

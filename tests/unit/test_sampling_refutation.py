@@ -20,7 +20,7 @@ from cips_verify.names import smt_name
 from cips_verify.obligations import Verdict
 from cips_verify.obligations.base import Context
 from cips_verify.obligations.sampling import check
-from cips_verify.quantities import derive
+from cips_verify.quantities.derive import derive
 from cips_verify.spec import load_spec_text
 
 

@@ -27,7 +27,7 @@ NOT_ON_THE_CHECK_PATH = ("cips_verify.certificates.writer", "z3", "cvxpy", "casa
 def _imported_by(argv: list[str]) -> tuple[int, list[str]]:
     """Exit code of `cips-verify ARGV` run in a fresh interpreter, and which of the modules above
     it imported (the last line it prints)."""
-    code = (f"import sys; from cips_verify.cli import main; code = main({argv!r}); "
+    code = (f"import sys; from cips_verify.cli.main import main; code = main({argv!r}); "
             f"print('imported:', *[m for m in {NOT_ON_THE_CHECK_PATH!r} if m in sys.modules]); raise SystemExit(code)")
     done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=300)
     last = done.stdout.strip().splitlines()[-1].split()
@@ -88,7 +88,7 @@ def test_the_collector_off_for_the_imports_is_on_again_or_collects_between_specs
     # import time) and every subcommand freezes what the imports made; prove and recheck turn it
     # back on, a sequential check keeps it off and collects between specs (none after the last);
     # as a library (main alone) the collector is left as it was
-    probe = ("import gc; from cips_verify import cli; {off}before = gc.get_stats()[2]['collections']; cli.main({argv!r}); "
+    probe = ("import gc; from cips_verify.cli import main as cli; {off}before = gc.get_stats()[2]['collections']; cli.main({argv!r}); "
              "print(gc.isenabled(), gc.get_freeze_count() > 0, gc.get_stats()[2]['collections'] - before)")
     two = ["specs/v2v_platoon.yaml", "specs/box_max_norm.yaml"]
     cases = [

@@ -9,7 +9,7 @@ import difflib
 import sympy
 
 from ...errors import SpecError
-from ...horizon import first_crossing
+from ...quantities.horizon import first_crossing
 from ..types import Drift, H
 from ..yaml_nodes import YMap, YNode, quoted
 from .nodes import _check_keys, _Context, _mapping, _required, _scalar, _sequence

@@ -21,7 +21,7 @@ from typing import TYPE_CHECKING
 import sympy
 
 if TYPE_CHECKING:
-    from .model.norms import Norm
+    from ..model.norms import Norm
 
 PRECISION = 60  # digits used to order candidate roots (a hint; brackets are proved by z3)
 ZERO = sympy.Rational(1, 10**45)

@@ -25,13 +25,13 @@ from typing import TYPE_CHECKING
 
 import sympy
 
-from ..horizon import Crossing, exact_sign, first_crossing
+from .horizon import Crossing, exact_sign, first_crossing
 from ..model import Model, Piece
 from ..spec.types import S
-from .polys import to_terms
+from ..sos.polys import to_terms
 
 if TYPE_CHECKING:  # numpy comes with the distance programs: loaded when a spec has an SOS share
-    from .distance import Inside, Outside, Space
+    from ..sos.distance import Inside, Outside, Space
 
 REACH = 2  # the search for an outside point reaches this many box diagonals from the reset
 
@@ -72,7 +72,7 @@ class SosHorizon:
 
 
 def space_of(model: Model) -> Space:
-    from .distance import Space
+    from ..sos.distance import Space
 
     return Space(tuple(s.name for s in model.symbols), model.norm.kind, model.norm.sos_weights())
 
@@ -86,7 +86,7 @@ def horizon(model: Model, piece: Piece, inner: tuple[sympy.Expr, ...]) -> SosHor
 
 
 def _exit(model: Model, piece: Piece, g: sympy.Expr, faces: tuple[sympy.Expr, ...]) -> Exit | str:
-    from .distance import bracket, value
+    from ..sos.distance import bracket, value
 
     terms = to_terms(g, model.symbols)
     if terms is None:
@@ -124,7 +124,7 @@ def _exact(model: Model, piece: Piece, g: sympy.Expr, lo: sympy.Rational, hi: sy
     if len(model.symbols) == 1:
         d = _line_distance(model, g, lo, hi)
     elif len(model.symbols) == 2 and model.norm.is_quadratic:
-        from .lagrange import exact_distance
+        from ..sos.lagrange import exact_distance
 
         d = exact_distance(g, model.symbols, model.reset_point, space_of(model).weights, lo, hi)
     else:
@@ -158,8 +158,8 @@ def _set_exit(model: Model, piece: Piece, terms, faces: tuple[sympy.Expr, ...]) 
     """The exit from a reset set: min over the set, by `region_distance` (the set's constraints
     are the certificate's region); each box face of an inner set by its own certificate at the
     same radius (a face nearer than q's exit is not certified here)."""
-    from .region_distance import bracket as set_bracket
-    from .region_distance import contained as set_contained
+    from ..sos.region_distance import bracket as set_bracket
+    from ..sos.region_distance import contained as set_contained
 
     if any(c.relation != ">=" for c in model.reset_set):
         return "a reset set with an equality constraint is not certified"

@@ -14,17 +14,17 @@ import sympy
 
 from .horizon import (INFINITE, Crossing, InexactDistance, Row, exact_sign, first_crossing, linear_program,
                       meets_open, polyhedron_distance, row_value)
-from .model import Model, Piece
-from .model import erosion
-from .model.shapes import Halfspace
-from . import reset_horizons
-from .errors import SpecError
-from .numbers import show
-from .spec.types import S
+from ..model import Model, Piece
+from ..model import erosion
+from ..model.shapes import Halfspace
+from . import reset_sets
+from ..errors import SpecError
+from ..numbers import show
+from ..spec.types import S
 
 if TYPE_CHECKING:
-    from .sos.horizons import SosHorizon
-    from .sos.pieces import SosPiece
+    from .sos import SosHorizon
+    from ..sos.pieces import SosPiece
 
 
 @dataclass(frozen=True, slots=True)
@@ -101,7 +101,7 @@ def _horizon(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing | Undet
     """
     if model.reset_point is None:  # the worst reset of the set
         try:
-            return reset_horizons.exit_time(model, piece, offset)
+            return reset_sets.exit_time(model, piece, offset)
         except InexactDistance as why:
             return Undetermined(f"the horizon of '{piece.constraint.text}' from the reset set: {why}")
     if model.domain and isinstance(piece.shape, Halfspace):
@@ -201,7 +201,7 @@ def _sos_pieces(model: Model, radii: tuple[sympy.Expr, ...]) -> tuple["SosPiece"
     pending = [p for p in model.pieces if isinstance(p.erosion, erosion.NotExact)]
     if not pending or model.spec.sos is None:
         return ()
-    from .sos.pieces import under_approximate
+    from ..sos.pieces import under_approximate
 
     return tuple(under_approximate(model, p, radii[p.index]) for p in pending)
 
@@ -210,7 +210,7 @@ def _sos_horizons(model: Model, sos: tuple["SosPiece", ...]) -> tuple["SosHorizo
     """The certified exits from the reset point for the SOS pieces (`sos.horizons`)."""
     if not sos:
         return ()
-    from .sos.horizons import horizon
+    from .sos import horizon
 
     return tuple(horizon(model, model.pieces[sp.index], sp.constraints) for sp in sos)
 

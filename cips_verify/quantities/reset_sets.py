@@ -37,11 +37,11 @@ import sympy
 
 from .horizon import (INFINITE, MAX_BASES, Crossing, InexactDistance, Row, exact_sign, first_crossing,
                       linear_program, polyhedron_distance)
-from .model import Model, Piece
-from .model.erosion import _proportional
-from .model.logic import conjunction
-from .model.shapes import Ellipsoid, Slab, classify
-from .spec.types import S
+from ..model import Model, Piece
+from ..model.erosion import _proportional
+from ..model.logic import conjunction
+from ..model.shapes import Ellipsoid, Slab, classify
+from ..spec.types import S
 
 
 def reset_rows(model: Model) -> list[Row]:

@@ -34,16 +34,16 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import TYPE_CHECKING, TextIO
 
-from . import __version__, files as io
-from .errors import WORST_FIRST, CipsError, ExitCode, InternalError, UsageError, missing
+from .. import __version__, files as io
+from ..errors import WORST_FIRST, CipsError, ExitCode, InternalError, UsageError, missing
 from .arguments import Parser, seconds
 from .interrupts import PipedOutput, Stopped, children, end_children, fenced, reader_gone
 
 if TYPE_CHECKING:  # the pipeline is imported only by the subcommand that runs it
     from . import runner
     from .gate import Manifest
-    from .obligations import Result
-    from .report import console
+    from ..obligations import Result
+    from ..report import console
     from .runner import Checked
 
 
@@ -125,7 +125,7 @@ def _certificate_paths(args: argparse.Namespace, files: list[Path]) -> dict[Path
         return {files[0]: target}
     if args.certificates is None:
         return {}
-    from .certificates.writer import default_path
+    from ..certificates.writer import default_path
 
     targets = {path: default_path(str(path), Path(args.certificates)) for path in files}
     seen: dict[Path, Path] = {}
@@ -189,11 +189,11 @@ def _check(args: argparse.Namespace) -> int:
 
 def _run(args: argparse.Namespace, files: list[Path], certificates: dict[Path, Path],
          manifest: "Manifest | None", out: TextIO) -> ExitCode:
-    from .backends.z3_worker import Worker
+    from ..backends.z3_worker import Worker
 
     worker = Worker() if args.jobs == 1 else None  # forked first: z3 loads while sympy does (for speed)
     from . import runner
-    from .report import console
+    from ..report import console
 
     importlib.import_module("sympy.tensor.tensor")  # what sympy's first Add imports: here, uncollected
     _imported(keep_off=args.jobs == 1)
@@ -249,7 +249,7 @@ def _listener(screen: console.Console | None, stream: bool) -> runner.Listener:
 
 def _certify(done: "Checked", target: Path) -> ExitCode:
     """Write one certificate; a failure is reported and counted, and the other specs go on."""
-    from .certificates.writer import write
+    from ..certificates.writer import write
 
     try:
         write(done.report, target)
@@ -262,10 +262,10 @@ def _certify(done: "Checked", target: Path) -> ExitCode:
 def _render(fmt: str, reports: list, strict: bool, code: ExitCode, several: bool) -> str:
     """The whole report of a json, junit, sarif or html run; unchecked specs are listed too."""
     if fmt == "json":
-        from .report import json_report
+        from ..report import json_report
 
         return json_report.render(reports, int(code), several)
-    module = importlib.import_module(f".report.{fmt}", __package__)
+    module = importlib.import_module(f"..report.{fmt}", __package__)
     return module.render(reports, strict)
 
 
