@@ -123,7 +123,7 @@ def _polytope(p: Poly, corners: list[tuple[Fraction, ...]], spec: Spec) -> bool 
         return None
     if linear(p, n) is None:
         d = pivots(tuple(tuple(-v for v in row) for row in quadratic(p, n)))
-        if d is None or len(d) < n or d[-1] <= 0:
+        if d is None or len(d) < n or min(d) <= 0:
             return None
     outside = [v for v in corners if compare(evaluate(p, v), 0) < 0]
     if not outside:

@@ -23,6 +23,7 @@ import sys
 import pytest
 
 from .conftest import ROOT, SPECS, cli
+from .test_rules_claims import CASES as CLAIMS, text as claim_text
 
 KERNEL = ROOT / "cips_kernel"
 # the statement builders: what the kernel derives from a spec and how it decides it
@@ -112,6 +113,18 @@ def generated() -> dict[str, str]:
                                           ("disk_domain", "euclidean", "x >= -10", "x**2 + y**2 <= 25"),
                                           ("disk_cut", "euclidean", "x >= -1", "x**2 + y**2 <= 25")]:
         out[tag] = DOMAIN.format(tag=tag, norm=norm, domain=domain, admissible=admissible)
+    # claimed regions above 1-D (the hand-derived cases of test_rules_claims), then a box claim in
+    # the square |x|, |y| <= 5 (share |x|, |y| <= 4) inside the domain x >= 0: the vertex (4.5, 1)
+    # refutes, while (-4.5, 1) is outside the domain (x >= -5 is redundant there: proved); and
+    # against the peanut's SOS share, which proves only
+    for i, (admissible, claim, norm, n, _) in enumerate(CLAIMS):
+        out[f"claim_{i}"] = claim_text(admissible, claim, norm, n)
+    for tag, claim in [("inside", "x >= 1, x <= 4.5, y >= -1, y <= 1"), ("outside", "x >= -4.5, x <= 1, y >= -1, y <= 1")]:
+        out[f"claim_domain_{tag}"] = claim_text("x <= 5, x >= -5, y <= 5, y >= -5", claim).replace(
+            "norm: euclidean", "norm: euclidean, domain: [x >= 0]").replace("{x: 0, y: 0}", "{x: 0.5, y: 0}")
+    peanut = (SPECS / "cassini_peanut.yaml").read_text()
+    for tag, claim in [("small", "x >= 0.9, x <= 1.1, y >= -0.05, y <= 0.05"), ("large", "x >= -1, x <= 1, y >= -1, y <= 1")]:
+        out[f"claim_sos_{tag}"] = peanut.replace("window:", f"claims: {{robust_region: [{claim}]}}\nwindow:", 1)
     for norm, vx, vy in [("max", "0.8", "-0.8"), ("euclidean", "0.8", "0.8"), ("sum", "0.6", "0.6")]:
         out[f"linear_{norm}"] = LINEAR.format(norm=norm, vx=vx, vy=vy)
     # x <= 5 from x = 1 under L = 2: r = 0.4, the share [-4.6, 4.6], tau* = 2 s, trigger 1.9 s
