@@ -54,8 +54,21 @@ def theorems() -> tuple:
     return THEOREMS
 
 
+def correction_page(erratum: str) -> str:
+    """'E6' -> 'corrections/e6.md#e6': the page of a correction and the anchor its title carries.
+
+    The anchor is set by hand on each page's title (`# E6: ... {#e6}`), so it does not change when
+    the title's wording does; tests/docs holds every id the tool prints to it."""
+    return f"corrections/{erratum.lower()}.md#{erratum.lower()}"
+
+
+def obligation_anchor(obligation_id: str) -> str:
+    """'regeneration.axiom' -> 'reference/obligations.md#regeneration.axiom': the id is its own anchor."""
+    return f"reference/obligations.md#{obligation_id}"
+
+
 def _links(erratum: str | None, prefix: str) -> str:
-    return ", ".join(f"[{e}]({prefix}corrections/{e.lower()}.md)" for e in correction_ids(erratum))
+    return ", ".join(f"[{e}]({prefix}{correction_page(e)})" for e in correction_ids(erratum))
 
 
 def _cell(text: str) -> str:
@@ -66,7 +79,7 @@ def obligations_table(prefix: str) -> str:
     rows = ["| id | proves | paper | corrections | theorem |", "|---|---|---|---|---|"]
     for m in obligations():
         theorem = f"[`{m.proof}`]({prefix}reference/theorems.md#{m.proof.replace('.', '')})" if m.proof else ""
-        rows.append(f"| `{m.id}` | {_cell(m.title)} | {m.paper} | {_links(m.erratum, prefix)} | {theorem} |")
+        rows.append(f"| <span id=\"{m.id}\"></span>`{m.id}` | {_cell(m.title)} | {m.paper} | {_links(m.erratum, prefix)} | {theorem} |")
     return "\n".join(rows)
 
 
@@ -77,7 +90,7 @@ def implementing(erratum: str, prefix: str) -> str:
     lines = []
     if metas:
         lines.append("Obligations that `check` reports with this correction:\n")
-        lines += [f"- `{m.id}`: {_cell(m.title)} ({m.paper})" for m in metas]
+        lines += [f"- [`{m.id}`]({prefix}{obligation_anchor(m.id)}): {_cell(m.title)} ({m.paper})" for m in metas]
     else:
         lines.append("No obligation of `check` carries this correction's label.")
     lines.append("")
