@@ -144,7 +144,7 @@ def _planar_relative(shape: Halfspace, norm: Norm, symbols: tuple[sympy.Symbol, 
 
 def _erode_ellipsoid(shape: Ellipsoid, norm: Norm, symbols: tuple[sympy.Symbol, ...], r: sympy.Expr) -> Erosion | NotExact:
     offset = tuple(x - c for x, c in zip(symbols, shape.center))
-    matches = norm.is_quadratic and _proportional(shape.matrix, norm.matrix)
+    matches = norm.is_quadratic and proportional(shape.matrix, norm.matrix)
     if matches:
         # the norm's own ball: |x - c|_M <= rho erodes to |x - c|_M <= rho - r (and the reverse
         # for a complement), with |.|_M = sqrt(k) |.|_norm for the proportionality constant k
@@ -156,7 +156,7 @@ def _erode_ellipsoid(shape: Ellipsoid, norm: Norm, symbols: tuple[sympy.Symbol, 
             return Erosion((rho - scaled, (rho - scaled) ** 2 - q), "ball of the norm, radius shrunk by r")
         return Erosion((q - (rho + scaled) ** 2,), "ball complement of the norm, radius grown by r")
     vertices = norm.unit_ball_vertices()
-    if shape.inside and vertices is not None and _proportional(shape.matrix, sympy.eye(len(symbols))):
+    if shape.inside and vertices is not None and proportional(shape.matrix, sympy.eye(len(symbols))):
         # a convex set holds a polytope iff it holds its vertices
         k = shape.matrix[0, 0]
         constraints = []
@@ -168,7 +168,7 @@ def _erode_ellipsoid(shape: Ellipsoid, norm: Norm, symbols: tuple[sympy.Symbol, 
     return NotExact(f"an {what} under the {norm.kind} norm has no exact erosion rule: needs SOS under-approximation")
 
 
-def _proportional(a: sympy.Matrix, b: sympy.Matrix) -> bool:
+def proportional(a: sympy.Matrix, b: sympy.Matrix) -> bool:
     if a.shape != b.shape or b[0, 0] == 0:
         return False
     k = a[0, 0] / b[0, 0]

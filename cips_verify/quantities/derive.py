@@ -13,10 +13,11 @@ from typing import TYPE_CHECKING
 import sympy
 
 from .horizon import (INFINITE, Crossing, InexactDistance, Row, exact_sign, first_crossing, linear_program,
-                      meets_open, polyhedron_distance, row_value)
+                      meets_open, polyhedron_distance, row_value, sphere_distance)
 from ..model import Model, Piece
 from ..model import erosion
-from ..model.shapes import Halfspace
+from ..model.erosion import proportional
+from ..model.shapes import Ellipsoid, Halfspace
 from . import reset_sets
 from ..errors import SpecError
 from ..numbers import show
@@ -104,7 +105,7 @@ def _horizon(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing | Undet
             return reset_sets.exit_time(model, piece, offset)
         except InexactDistance as why:
             return Undetermined(f"the horizon of '{piece.constraint.text}' from the reset set: {why}")
-    if model.domain and isinstance(piece.shape, Halfspace):
+    if model.domain and (isinstance(piece.shape, Halfspace) or norm_ball(model, piece) is not None):
         try:
             return _domain_horizon(model, piece, offset)
         except InexactDistance as why:
@@ -161,6 +162,9 @@ def _domain_horizon(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing:
     horizon is the one of the region reported.
     """
     domain = _rows(model, model.domain)
+    ball = norm_ball(model, piece)
+    if ball is not None:
+        return _domain_ball_horizon(model, piece, offset, domain, ball)
     if piece.erosion.exact:
         rows, reach = _rows(model, (piece.expr,)), offset
     else:
@@ -173,6 +177,37 @@ def _domain_horizon(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing:
     if distance == sympy.oo:
         return INFINITE
     found = first_crossing(sympy.expand(distance - reach - piece.modulus(S)), S)
+    if found is None:
+        raise InexactDistance("the modulus is outside the exact class")
+    return found
+
+
+def norm_ball(model: Model, piece: Piece) -> tuple[tuple[sympy.Expr, ...], sympy.Expr] | None:
+    """(centre, R) when the piece is a ball of the space's quadratic norm |x - c| <= R or its
+    complement |x - c| >= R (k N(x - c) against rho^2 with N the norm's square: R = rho/sqrt(k))."""
+    shape = piece.shape
+    if not (model.norm.is_quadratic and isinstance(shape, Ellipsoid) and proportional(shape.matrix, model.norm.matrix)):
+        return None
+    k = shape.matrix[0, 0] / model.norm.matrix[0, 0]
+    return shape.center, sympy.sqrt(shape.radius_squared / k)
+
+
+def _domain_ball_horizon(model: Model, piece: Piece, offset: sympy.Expr, domain: list[Row],
+                         ball: tuple[tuple[sympy.Expr, ...], sympy.Expr]) -> Crossing:
+    """A ball of the norm |x - c| <= R (or its complement) inside the domain D: the reachable set
+    at time s is {y in D : |y - x0| <= w(s)}, so the exit is sup{s : w(s) <= d} for d the
+    distance from the reset to the points of D where the region is left
+    (`horizon.sphere_distance`). The region is the piece's own R^n erosion (the one reported):
+    the ball of radius R - offset (the complement's R + offset)."""
+    centre, radius = ball
+    leaving = piece.shape.inside
+    target = sympy.expand(radius - offset if leaving else radius + offset)
+    if leaving and exact_sign(target) <= 0:
+        return Crossing.at(sympy.Integer(0))
+    distance = sphere_distance(model.norm, model.reset_point, centre, target, domain, leaving)
+    if distance == sympy.oo:
+        return INFINITE
+    found = first_crossing(sympy.expand(distance - piece.modulus(S)), S)
     if found is None:
         raise InexactDistance("the modulus is outside the exact class")
     return found

@@ -436,3 +436,173 @@ def meets_open(rows: list[Row], strict: Row) -> bool:
     if status != "optimal":
         return status == "unbounded"
     return exact_sign(low + offset) < 0
+
+
+def vertices(rows: list[Row], n: int) -> list[tuple[sympy.Rational, ...]]:
+    """The vertices of the bounded polytope {rows}: every feasible solution of n independent
+    active rows, exactly (the finitely many candidates a convex maximum is among)."""
+    if math.comb(len(rows), n) > MAX_BASES:
+        raise InexactDistance(f"a reset set of {len(rows)} constraints in {n} unknowns has too many candidate vertices")
+    found: list[tuple[sympy.Rational, ...]] = []
+    for active in itertools.combinations(rows, n):
+        a = sympy.Matrix([list(normal) for normal, _ in active])
+        if a.det() == 0:
+            continue
+        point = tuple(a.LUsolve(sympy.Matrix([-offset for _, offset in active])))
+        if all(sum(c * p for c, p in zip(normal, point)) + offset >= 0 for normal, offset in rows) and point not in found:
+            found.append(point)
+    return found
+
+
+# -- distances to a ball's boundary inside a polyhedron: curved constraints inside a domain ----------
+
+
+def sphere_distance(norm: Norm, x0: tuple[sympy.Expr, ...], centre: tuple[sympy.Expr, ...], radius: sympy.Expr,
+                    rows: list[Row], leaving: bool) -> sympy.Expr:
+    """The distance from x0 to the points of the polyhedron D = {rows} where the quadratic norm's
+    ball B(c, R) is left (`leaving`: the closure of D n {|y - c| > R}) or entered (the closure of
+    D n {|y - c| < R}), exactly; `sympy.oo` when there are none. x0 is in D, strictly inside
+    the ball when leaving and strictly outside when entering.
+
+    The nearest point y* is on the sphere (nearer points of D are all on x0's side of it). It
+    lies on the sphere within F = {the rows active at y*}, a sphere of centre c_F (c projected
+    on F) and radius R_F^2 = R^2 - |c - c_F|^2, and it is stationary there for |y - x0|: on the
+    line from c_F through x0_F (x0 projected), at c_F +- R_F (x0_F - c_F)/|x0_F - c_F|, or
+    anywhere when x0_F = c_F (every point then at sqrt(|x0 - x0_F|^2 + R_F^2)), or c_F itself
+    when R_F = 0. So the answer is the least distance among those candidates that are points of
+    the set, enumerated over the independent subsets of rows (`_sphere_candidates`).
+
+    Leaving, a candidate on the sphere is a limit of points of D outside the ball unless D's
+    cone at it is pointed and inside the ball's open tangent halfspace; a pointed cone is a
+    vertex of D (rational), decided by a linear program (`_leaves_at`). Entering, the set is
+    D n B(c, R) whenever D meets the open ball (convex sets), and empty otherwise.
+    """
+    m = norm.matrix
+    if not leaving and exact_sign(sympy.expand(polyhedron_distance(norm, centre, rows) - radius)) >= 0:
+        return sympy.oo
+    best = sympy.oo
+    for point, value in _sphere_candidates(m, x0, centre, radius, rows, leaving):
+        if point is not None and not _feasible(rows, point):
+            continue
+        if point is not None and leaving and not _leaves_at(m, centre, rows, point):
+            continue
+        if best == sympy.oo or exact_sign(sympy.expand(value - best)) < 0:
+            best = value
+    return best
+
+
+def _sphere_candidates(m: sympy.ImmutableMatrix, x0, centre, radius, rows: list[Row], leaving: bool):
+    """(point, distance) for each stationary point of |y - x0| on the sphere within each face F
+    of independent rows; (None, distance) for a whole sphere of equal distance that is known
+    to hold a point of the set (`_sphere_meets`)."""
+    n = len(x0)
+    inverse = m.inv()
+    for size in range(0, min(n, len(rows)) + 1):
+        for active in itertools.combinations(range(len(rows)), size):
+            c = sympy.Matrix([list(rows[i][0]) for i in active]) if active else sympy.zeros(0, n)
+            b = sympy.Matrix([-rows[i][1] for i in active]) if active else sympy.zeros(0, 1)
+            if active and (c * inverse * c.T).det() == 0:
+                continue
+            c_f, x_f = (_project(inverse, c, b, sympy.Matrix(p)) for p in (centre, x0))
+            r2 = sympy.radsimp(sympy.expand(radius**2 - _square(m, sympy.Matrix(centre) - c_f)))
+            sign = exact_sign(r2)
+            if sign < 0:
+                continue
+            height = _square(m, sympy.Matrix(x0) - x_f)
+            if sign == 0 or size == n:
+                if sign == 0:
+                    yield tuple(c_f), sympy.sqrt(_square(m, c_f - sympy.Matrix(x0)))
+                continue
+            directions = _line_directions(m, c, x_f - c_f, n)
+            if directions is None:  # a sphere of dimension >= 1 in F, every point as far
+                if _sphere_meets(m, c, b, rows, c_f, r2, leaving):
+                    yield None, sympy.sqrt(sympy.expand(height + r2))
+                continue
+            r_f = sympy.sqrt(r2)
+            for unit in directions:
+                y = (c_f + r_f * unit).applyfunc(sympy.radsimp)
+                yield tuple(y), sympy.sqrt(sympy.radsimp(sympy.expand(_square(m, y - sympy.Matrix(x0)))))
+
+
+def _line_directions(m, c, towards, n):
+    """The two unit directions of the stationary points on a sphere in F: towards x0_F when it
+    is off the centre; else, for a line F, its two unit directions; None for a larger F with
+    x0_F at the centre (every point of that sphere is as far)."""
+    apart = _square(m, towards)
+    if exact_sign(apart) != 0:
+        unit = towards / sympy.sqrt(apart)
+        return [unit, -unit]
+    if c.shape[0] != n - 1:
+        return None
+    along = c.nullspace()[0] if c.shape[0] else sympy.Matrix([1])
+    unit = along / sympy.sqrt(_square(m, along))
+    return [unit, -unit]
+
+
+def _sphere_meets(m, c, b, rows: list[Row], c_f, r2, leaving: bool) -> bool:
+    """Whether the sphere |y - c_F| = R_F within F holds a point of the set: D n F (convex, so
+    connected) has a point within R_F of c_F and one beyond it. Leaving, a point strictly beyond
+    makes the last sphere point on the segment to it a limit of points outside the ball; D n F
+    only touching the sphere from inside is not decided here."""
+    flat = [*rows, *[(tuple(c.row(i)), -b[i]) for i in range(c.shape[0])],
+            *[(tuple(-v for v in c.row(i)), b[i]) for i in range(c.shape[0])]]
+    near = _quadratic_distance(m, tuple(c_f), flat)
+    if near == sympy.oo or exact_sign(sympy.expand(near**2 - r2)) > 0:
+        return False
+    n = c_f.shape[0]
+    unbounded = any(linear_program(tuple(s * int(i == j) for j in range(n)), flat)[0] == "unbounded"
+                    for i in range(n) for s in (1, -1))
+    if unbounded:
+        return True
+    far = max((sympy.expand(_square(m, sympy.Matrix(v) - c_f)) for v in vertices(flat, n)),
+              key=lambda v: v.evalf(PRECISION))
+    sign = exact_sign(sympy.expand(far - r2))
+    if leaving and sign == 0:
+        raise InexactDistance("the domain only touches the constraint's sphere from inside along a face")
+    return sign >= 0
+
+
+def _leaves_at(m, centre, rows: list[Row], point) -> bool:
+    """Whether points of D outside the ball come arbitrarily close to `point` on its sphere: yes
+    when the rows active there do not span R^n (a line of D through it, one side outside);
+    at a vertex of D, yes iff D's cone there has a direction v != 0 with (point - c)' M v >= 0
+    (a linear program in v over the active rows, normalised by their sum)."""
+    n = len(point)
+    active = [r for r in rows if _strict_sign(row_value(r, point)) == 0]
+    if not active or sympy.Matrix([list(r[0]) for r in active]).rank() < n:
+        return True
+    vertex = sympy.Matrix([list(r[0]) for r in active]).solve_least_squares(sympy.Matrix([-r[1] for r in active]))
+    if not all(v.is_Rational for v in vertex):
+        raise InexactDistance(f"a vertex of the domain on the constraint's sphere, {tuple(point)}, is not rational")
+    gradient = tuple(m * (vertex - sympy.Matrix(centre)))
+    cone: list[Row] = [(r[0], 0) for r in active]
+    cone.append((gradient, 0))
+    cone.append((tuple(sum(r[0][j] for r in active) for j in range(n)), -1))
+    return linear_program((0,) * n, cone)[0] != "infeasible"
+
+
+def _feasible(rows: list[Row], point) -> bool:
+    return all(_strict_sign(row_value(r, point)) >= 0 for r in rows)
+
+
+def _strict_sign(value: sympy.Expr) -> int:
+    """`exact_sign`, with a value that 60 digits cannot tell from 0 proved to be 0 (its minimal
+    polynomial is x) or refused: a membership decided by rounding could make a distance wrong."""
+    sign = exact_sign(value)
+    if sign != 0 or value.is_Rational:
+        return sign
+    if sympy.minimal_polynomial(value, sympy.Dummy("z")).is_Symbol:
+        return 0
+    raise InexactDistance(f"the sign of {value} is not decided exactly")
+
+
+def _project(inverse, c, b, p):
+    """p projected M-orthogonally onto F = {y : C y = b} (p itself when F is the space)."""
+    if c.shape[0] == 0:
+        return p
+    mu = (c * inverse * c.T).LUsolve(b - c * p)
+    return (p + inverse * c.T * mu).applyfunc(sympy.radsimp)
+
+
+def _square(m, z) -> sympy.Expr:
+    return sympy.radsimp(sympy.expand((z.T * m * z)[0, 0]))

@@ -35,10 +35,10 @@ import math
 
 import sympy
 
-from .horizon import (INFINITE, MAX_BASES, Crossing, InexactDistance, Row, exact_sign, first_crossing,
-                      linear_program, polyhedron_distance)
+from .horizon import (INFINITE, Crossing, InexactDistance, Row, exact_sign, first_crossing, linear_program,
+                      polyhedron_distance, vertices)
 from ..model import Model, Piece
-from ..model.erosion import _proportional
+from ..model.erosion import proportional
 from ..model.logic import conjunction
 from ..model.shapes import Ellipsoid, Slab, classify
 from ..spec.types import S
@@ -108,7 +108,7 @@ def reset_ball(model: Model) -> tuple[tuple[sympy.Expr, ...], sympy.Expr] | None
     if len(model.reset_set) != 1 or model.reset_set[0].relation != ">=" or not model.norm.is_quadratic:
         return None
     shape = classify(model.reset_set[0].expr, model.symbols)
-    if not (isinstance(shape, Ellipsoid) and shape.inside and _proportional(shape.matrix, model.norm.matrix)):
+    if not (isinstance(shape, Ellipsoid) and shape.inside and proportional(shape.matrix, model.norm.matrix)):
         return None
     k = shape.matrix[0, 0] / model.norm.matrix[0, 0]
     return shape.center, sympy.sqrt(shape.radius_squared / k)
@@ -134,7 +134,7 @@ def _from_ball(model: Model, piece: Piece, ball: tuple[tuple[sympy.Expr, ...], s
         return [sympy.expand(sum(a * c for a, c in zip(normal, centre)) + rest - rho * model.norm.dual(normal))
                 for normal, rest in linear]
     shape = piece.shape
-    if not (isinstance(shape, Ellipsoid) and _proportional(shape.matrix, model.norm.matrix)):
+    if not (isinstance(shape, Ellipsoid) and proportional(shape.matrix, model.norm.matrix)):
         raise InexactDistance(f"the worst reset of the ball for '{piece.constraint.text}' (not a ball of the norm or a "
                               "halfspace) is not computed exactly")
     k = shape.matrix[0, 0] / model.norm.matrix[0, 0]
@@ -181,22 +181,6 @@ def _at_vertices(model: Model, rows: list[Row], eroded: tuple[sympy.Expr, ...]) 
 def _bounded(rows: list[Row], n: int) -> bool:
     return all(linear_program(tuple(sign * int(i == j) for j in range(n)), rows)[0] == "optimal"
                for i in range(n) for sign in (1, -1))
-
-
-def vertices(rows: list[Row], n: int) -> list[tuple[sympy.Rational, ...]]:
-    """The vertices of the bounded polytope {rows}: every feasible solution of n independent
-    active rows, exactly (the finitely many candidates a convex maximum is among)."""
-    if math.comb(len(rows), n) > MAX_BASES:
-        raise InexactDistance(f"a reset set of {len(rows)} constraints in {n} unknowns has too many candidate vertices")
-    found: list[tuple[sympy.Rational, ...]] = []
-    for active in itertools.combinations(rows, n):
-        a = sympy.Matrix([list(normal) for normal, _ in active])
-        if a.det() == 0:
-            continue
-        point = tuple(a.LUsolve(sympy.Matrix([-offset for _, offset in active])))
-        if all(sum(c * p for c, p in zip(normal, point)) + offset >= 0 for normal, offset in rows) and point not in found:
-            found.append(point)
-    return found
 
 
 def _outside_ball(model: Model, shape: Ellipsoid, rows: list[Row], radius: sympy.Expr) -> sympy.Expr:

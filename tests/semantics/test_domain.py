@@ -103,8 +103,22 @@ def test_a_disk_whose_ball_the_domain_does_not_cut(run_check, spec_text):
     assert verdicts(report)["horizon.continuous"] is Verdict.PROVED
 
 
-def test_a_disk_cut_by_the_domain_is_unknown_with_the_reason(run_check, spec_text):
+def test_a_disk_cut_by_the_domain_has_its_exact_horizon(run_check, spec_text):
+    """x^2 + y^2 <= 4 in x >= 0 from the origin: every point of the circle is at 2, and the
+    domain holds some ((2, 0), (0, +-2)), so tau* = 2 / L = 2; the robust region is the disk of
+    radius 2 - 0.2 = 1.8 (the R^n erosion), left at 1.8, so tau_dt = 1.9 and the trigger 1.9."""
     report = run_check(spec_text(**DISK, domain=["x >= 0"]))
+    q = report.quantities
+    assert q.tau_star.crossing.exact == 2
+    assert q.tau_robust.crossing.exact == sympy.Rational(9, 5)
+    assert (q.tau_dt, q.trigger_time) == (sympy.Rational(19, 10), sympy.Rational(19, 10))
+    assert all(v is Verdict.PROVED for k, v in verdicts(report).items() if k.startswith("horizon."))
+
+
+def test_a_disk_cut_by_the_domain_under_the_max_norm_is_unknown_with_the_reason(run_check, spec_text):
+    """Under the max norm the disk is not the norm's ball: the distance to it inside the domain
+    has no exact rule here, so the horizons are unknown, never a bracket refuted."""
+    report = run_check(spec_text(**DISK, domain=["x >= 0"], norm="max"))
     results = {r.id: r for r in report.results}
     assert report.quantities.tau_star is None
     assert results["horizon.continuous"].verdict is Verdict.UNKNOWN
