@@ -7,7 +7,7 @@ its own.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
 import sympy
@@ -102,6 +102,8 @@ def _horizon(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing | Undet
     """
     if model.reset_point is None:  # the worst reset of the set
         try:
+            if len(model.symbols) == 1 and not reset_sets.polyhedral(model):
+                return _worst_end(model, piece, offset)
             return reset_sets.exit_time(model, piece, offset)
         except InexactDistance as why:
             return Undetermined(f"the horizon of '{piece.constraint.text}' from the reset set: {why}")
@@ -121,6 +123,29 @@ def _horizon(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing | Undet
     return Undetermined(
         f"the domain cuts the reachable ball before it leaves '{piece.constraint.text}', and the "
         "distance to a non-linear constraint within a domain is not computed exactly")
+
+
+def _worst_end(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing:
+    """On the line, the worst reset of the set is an end of one of its intervals
+    (`reset_sets.line_ends`): the least of the ends' horizons, each as from a reset point; 0
+    when an interval is not inside the piece. A point of the set outside the robust region is
+    refused, as for a polyhedral set (regeneration.axiom decides it with its own witness)."""
+    ends = reset_sets.line_ends(model, piece)
+    if ends is None:
+        return Crossing.at(sympy.Integer(0))
+    found: list[Crossing] = []
+    for end in ends:
+        at = _horizon(replace(model, reset_point=(end,), reset_set=()), piece, offset)
+        if isinstance(at, Undetermined):
+            raise InexactDistance(at.reason)
+        found.append(at)
+    finite = [c for c in found if not c.infinite]
+    if not finite:
+        return INFINITE
+    least = min(finite, key=lambda c: c.exact.evalf(60))
+    if offset != 0 and least.exact == 0:
+        raise InexactDistance("a point of the reset set is outside the robust region (see regeneration.axiom)")
+    return least
 
 
 def _free_horizon(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing | Undetermined:

@@ -23,6 +23,13 @@ A reset set that is one ball B(c', rho) of the space's quadratic norm has closed
 against the norm's ball or its complement the worst reset is the farthest or nearest point of
 B(c', rho) from the centre, at |c - c'| +- rho.
 
+On the line (one coordinate) any reset set of polynomial constraints is a finite union of
+closed intervals with exact algebraic ends (`line_components`, from the constraints' real
+roots). Where each interval lies inside the interior of a piece, the distance from x to the
+points of the space outside the piece is min(x - a', b' - x) for the fixed nearest points a', b'
+on either side: concave on the interval, so its least value, and with it every horizon, is at
+an end (`line_ends`); the caller takes each end's horizon as a reset point's.
+
 Everything else raises `InexactDistance` with the reason (a non-linear reset constraint, an
 ellipsoid without a rule, a domain, irrational LP data); the caller reports the horizon unknown. The numbers
 here are the quantities the obligations then prove with the reset a free point of S.
@@ -35,8 +42,8 @@ import math
 
 import sympy
 
-from .horizon import (INFINITE, Crossing, InexactDistance, Row, exact_sign, first_crossing, linear_program,
-                      polyhedron_distance, vertices)
+from .horizon import (INFINITE, PRECISION, Crossing, InexactDistance, Row, exact_sign, first_crossing,
+                      linear_program, polyhedron_distance, vertices)
 from ..model import Model, Piece
 from ..model.erosion import proportional
 from ..model.logic import conjunction
@@ -57,6 +64,11 @@ def reset_rows(model: Model) -> list[Row]:
         if c.relation == "==":
             rows.append((tuple(-a for a in row[0]), -row[1]))
     return rows
+
+
+def polyhedral(model: Model) -> bool:
+    """Every reset constraint is linear (the set is a polyhedron)."""
+    return all(sympy.Poly(c.expr, *model.symbols).total_degree() <= 1 for c in model.reset_set)
 
 
 def membership(model: Model) -> sympy.Boolean:
@@ -216,3 +228,94 @@ def _earliest(slacks: list[sympy.Expr]) -> Crossing:
         raise InexactDistance("the worst reset's exit is outside the exact class (polynomials, sqrt(s), max, min, abs)")
     finite = [c for c in crossings if not c.infinite]
     return min(finite, key=lambda c: c.exact.evalf(60)) if finite else INFINITE
+
+
+Interval = tuple[sympy.Expr, sympy.Expr]  # [lo, hi], ends exact (algebraic) or -oo / oo
+
+
+def line_components(model: Model) -> list[Interval]:
+    """The reset set on the line as its maximal closed intervals, in order, exactly.
+
+    Between consecutive real roots of the constraints every constraint keeps its sign, read at a
+    rational probe; at a root, a constraint vanishes iff the root is one of its own (sympy's
+    roots of irreducible factors are canonical, so a shared root is the same object), and any
+    other sign is that of a non-zero algebraic number."""
+    (x,) = model.symbols
+    polys = [sympy.Poly(c.expr, x) for c in model.reset_set]
+    if not all(p.domain.is_QQ or p.domain.is_ZZ for p in polys):
+        raise InexactDistance("a reset constraint has irrational coefficients")
+    own = [set(p.real_roots()) if p.degree() > 0 else set() for p in polys]
+    points = sorted(set().union(*own), key=lambda v: v.evalf(PRECISION))
+
+    def member(at: sympy.Expr, on_root: bool) -> bool:
+        for c, p, roots in zip(model.reset_set, polys, own):
+            sign = 0 if on_root and at in roots else exact_sign(p.as_expr().subs(x, at))
+            if sign == 0 and on_root and at not in roots:
+                raise InexactDistance(f"the sign of '{c.text}' at {at} is not decided exactly")
+            if sign < 0 or (c.relation == "==" and sign != 0):
+                return False
+        return True
+
+    cells: list[tuple[sympy.Expr, sympy.Expr, bool]] = []  # (lo, hi, in S), points and open gaps alternating
+    edges = [-sympy.oo, *points, sympy.oo]
+    for left, right in zip(edges, edges[1:]):
+        cells.append((left, right, member(_probe(left, right), False)))
+        if right != sympy.oo:
+            cells.append((right, right, member(right, True)))
+    out: list[Interval] = []
+    for lo, hi, inside in cells:
+        if not inside:
+            continue
+        if out and out[-1][1] == lo:
+            out[-1] = (out[-1][0], hi)
+        else:
+            out.append((lo, hi))
+    return out
+
+
+def _probe(left: sympy.Expr, right: sympy.Expr) -> sympy.Rational:
+    """A rational strictly between two consecutive roots (or beyond the outermost)."""
+    if left == -sympy.oo and right == sympy.oo:
+        return sympy.Integer(0)
+    if left == -sympy.oo:
+        return sympy.floor(right.evalf(PRECISION)) - 1
+    if right == sympy.oo:
+        return sympy.ceiling(left.evalf(PRECISION)) + 1
+    if left.is_Rational and right.is_Rational:
+        return (left + right) / 2
+    return sympy.Rational(str(sympy.Float((left.evalf(PRECISION) + right.evalf(PRECISION)) / 2, PRECISION)))
+
+
+def line_ends(model: Model, piece: Piece) -> list[sympy.Expr] | None:
+    """The finite ends of the reset set's intervals (where its worst reset is), or None when
+    some interval is not inside the interior of the piece (a reset outside A or on its
+    boundary: the horizon is 0). Refused: an empty set, a reset outside the domain."""
+    (x,) = model.symbols
+    components = line_components(model)
+    if not components:
+        raise InexactDistance("the reset set is empty")
+    g = sympy.Poly(piece.expr, x)
+    crossings = g.real_roots() if g.degree() > 0 else []
+    ends: list[sympy.Expr] = []
+    for lo, hi in components:
+        if any(_within(r, lo, hi) for r in crossings):
+            return None
+        if exact_sign(g.as_expr().subs(x, _probe(lo, hi) if lo != hi else lo)) < 0:
+            return None
+        for end in (lo, hi):
+            # a domain row d = a x + b holds along an unbounded end iff a points that way
+            outside = [exact_sign(d.subs(x, end)) < 0 if end.is_finite else
+                       exact_sign(sympy.Poly(d, x).coeff_monomial(x)) * (1 if end > 0 else -1) < 0 for d in model.domain]
+            if any(outside):
+                raise InexactDistance("a point of the reset set is outside the space's domain (see regeneration.axiom)")
+            if end.is_finite and end not in ends:
+                ends.append(end)
+    return ends
+
+
+def _within(root: sympy.Expr, lo: sympy.Expr, hi: sympy.Expr) -> bool:
+    """lo <= root <= hi for exact algebraic numbers (equal ones are the same object)."""
+    if root in (lo, hi):
+        return True
+    value = root.evalf(PRECISION)
+    return (lo == -sympy.oo or lo.evalf(PRECISION) < value) and (hi == sympy.oo or value < hi.evalf(PRECISION))

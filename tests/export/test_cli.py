@@ -56,7 +56,8 @@ def test_a_refuted_spec_exports_nothing_and_exits_1_with_the_reason(tmp_path, ca
 
 def test_an_unknown_obligation_exports_nothing_and_exits_2(tmp_path, capsys, spec_text):
     spec = tmp_path / "reset_set.yaml"
-    spec.write_text(spec_text(reset=["gap >= 19", "gap**3 <= 8000"]))  # horizons from a cubic reset set are unknown
+    # horizons from a quartic reset set in 2-D are unknown
+    spec.write_text(spec_text(coordinates=["x", "y"], admissible=["x <= 5"], lipschitz=1, reset=["x**4 + y**4 <= 1"]))
     out = tmp_path / "out"
     assert main([str(spec), "-o", str(out)]) == 2
     assert "unknown" in capsys.readouterr().err

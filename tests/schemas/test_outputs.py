@@ -14,8 +14,8 @@ import pytest
 from cips_verify.cli import main as cli
 
 ROOT = Path(__file__).resolve().parents[2]
-# a proved, a refuted, an unknown (horizons from a non-linear reset set) and an invalid spec
-MIXED = ["specs/v2v_platoon.yaml", "specs/uav_slam_published.yaml", "tests/corpus/reset_set_nonlinear.yaml",
+# a proved, a refuted, an unknown (horizons from a quartic reset set in 2-D) and an invalid spec
+MIXED = ["specs/v2v_platoon.yaml", "specs/uav_slam_published.yaml", "tests/corpus/reset_set_quartic.yaml",
          "tests/corpus/strict_inequality.yaml"]
 
 

@@ -101,7 +101,8 @@ def test_a_reset_ball_of_the_line_takes_its_nearer_end(run_check, spec_text):
 
 
 def test_a_non_linear_reset_set_leaves_the_horizons_unknown(run_check, spec_text):
-    report = run_check(spec_text(reset=["gap >= 19", "gap**3 <= 8000"]))  # [19, 20], neither a polyhedron nor a ball
+    # x^4 + y^4 <= 1 in 2-D: neither a polyhedron nor a ball of the norm (by hand tau* = 4)
+    report = run_check(spec_text(coordinates=["x", "y"], admissible=["x <= 5"], lipschitz=1, reset=["x**4 + y**4 <= 1"]))
     v = verdicts(report)
     assert v["regeneration.axiom"] is Verdict.PROVED
     assert v["horizon.continuous"] is Verdict.UNKNOWN
