@@ -15,7 +15,7 @@ from .errors import ExitCode, SpecError
 from .quantities.horizon import exact_sign
 from .model import Model, build
 from .numbers import show
-from .obligations import Context, Result, Verdict, run_all
+from .obligations import CHANCE_OBLIGATIONS, Context, Result, Verdict, run_all
 from .quantities.derive import Quantities, derive, latest_request
 from .spec.types import Spec
 
@@ -81,6 +81,12 @@ def check(spec: Spec, backend: Backend, timeout_s: float, progress: Callable[[Re
     start = time.monotonic()
     backend.begin()
     model = build(spec)
+    if spec.risk is not None:  # a brownian source: the chance-constrained quantities and obligations
+        from .stochastic.model import chance_of, quantities as chance_quantities
+
+        quantities = chance_quantities(model, chance_of(model))
+        results = run_all(Context(model, quantities, backend, timeout_s, volume), progress, CHANCE_OBLIGATIONS)
+        return Report(spec, model, quantities, tuple(results), time.monotonic() - start)
     quantities = derive(model)
     require_feasible(model, quantities)
     results = run_all(Context(model, quantities, backend, timeout_s, volume), progress)

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from . import claims, drift, dynamics, erosion, horizons, regeneration, sampling, sos_erosion, wellformed
+from . import chance, claims, drift, dynamics, erosion, horizons, regeneration, sampling, sos_erosion, wellformed
 from .base import Context, Result, Verdict
 
 OBLIGATIONS: tuple[Callable[[Context], Result | list[Result] | None], ...] = (
@@ -32,9 +32,20 @@ OBLIGATIONS: tuple[Callable[[Context], Result | list[Result] | None], ...] = (
 )
 
 
-def run_all(ctx: Context, progress: Callable[[Result], None] | None = None) -> list[Result]:
+# a spec with a brownian drift source: the chance obligations replace those that read the drift
+# as a sure bound (docs/how-to/stochastic.md)
+CHANCE_OBLIGATIONS: tuple[Callable[[Context], Result | list[Result] | None], ...] = (
+    wellformed.check_space,
+    wellformed.check_region,
+    drift.check_modulus,
+    *chance.OBLIGATIONS,
+)
+
+
+def run_all(ctx: Context, progress: Callable[[Result], None] | None = None,
+            obligations: tuple[Callable[[Context], Result | list[Result] | None], ...] = OBLIGATIONS) -> list[Result]:
     results: list[Result] = []
-    for obligation in OBLIGATIONS:
+    for obligation in obligations:
         produced = obligation(ctx)
         for r in produced if isinstance(produced, list) else [produced] if produced is not None else []:
             results.append(r)
@@ -43,4 +54,4 @@ def run_all(ctx: Context, progress: Callable[[Result], None] | None = None) -> l
     return results
 
 
-__all__ = ["Context", "Result", "Verdict", "OBLIGATIONS", "run_all"]
+__all__ = ["Context", "Result", "Verdict", "OBLIGATIONS", "CHANCE_OBLIGATIONS", "run_all"]

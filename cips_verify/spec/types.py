@@ -56,6 +56,7 @@ class Drift:
     lipschitz: Fraction | None
     text: str
     location: Location | None
+    brownian: Fraction | None = None  # sigma of a sigma*W source summed in (docs/how-to/stochastic.md); w is the rest
 
 
 @dataclass(frozen=True, slots=True)
@@ -176,6 +177,7 @@ class Spec:
     sos: SosSpec | None = None  # the SOS path for non-convex constraints
     dynamics: DynamicsSpec | None = None  # the drift is derived from these
     stated_drift: bool = True  # False when `drift` is the bound derived from `dynamics`
+    risk: Fraction | None = None  # allowed probability that one life leaves A; only with a brownian source
     source: str = "<string>"  # file name as given on the command line
     locations: tuple[tuple[str, Location], ...] = field(default=())  # dotted key path -> place
 

@@ -7,6 +7,7 @@ section has its own module.
 from __future__ import annotations
 
 import re
+from fractions import Fraction
 
 from ...errors import SpecError
 from ..types import FORMAT_VERSION, AdmissibleEntry, Claim, Drift, DynamicsSpec, ResetSpec, SpaceSpec, Spec
@@ -20,13 +21,13 @@ from .regeneration import _reset, _trajectory
 from .sos import _sos
 from .space import _space
 from .timing import _timing, _window
-from .values import _number
+from .values import _number, _shown
 
 NAME_PATTERN = re.compile(r"[A-Za-z][A-Za-z0-9_-]{0,63}")
 
 _TOP_KEYS = (
     "cips", "name", "summary", "space", "admissible", "drift", "timing", "regeneration",
-    "trajectory", "window", "claims", "sos", "dynamics",
+    "trajectory", "window", "claims", "sos", "dynamics", "risk",
 )  # fmt: skip
 _TOP_REQUIRED = {
     "cips": f"cips: {FORMAT_VERSION}",
@@ -94,6 +95,48 @@ def _derived(dynamics: DynamicsSpec, admissible: tuple[AdmissibleEntry, ...], sp
     return derive(dynamics, constraints, space.norm, space.symbols, reset.point).drift()
 
 
+def _risk(top: YMap, drift: Drift | None, admissible: tuple[AdmissibleEntry, ...], ctx: _Context) -> Fraction | None:
+    """`risk`: the allowed probability that one life (a reset until the next regeneration
+    takes effect) leaves A. Required with a brownian source, refused without one (a sure bound
+    has no risk to allow); noise is read on the top-level drift only."""
+    for i, entry in enumerate(admissible):
+        if entry.drift is not None and entry.drift.brownian is not None:
+            raise SpecError(
+                "a brownian source in an admissible entry's own drift: noise moves the whole state",
+                entry.drift.location,
+                f"admissible[{i}].drift",
+                "Put the brownian source in the top-level drift.",
+            )
+    node = _optional(top, "risk")
+    noisy = drift is not None and drift.brownian is not None
+    if node is None:
+        if noisy:
+            raise SpecError(
+                "a drift with a brownian source needs 'risk'",
+                drift.location,
+                "risk",
+                "Add e.g. 'risk: 0.01', the allowed probability that one life leaves A.",
+            )
+        return None
+    ctx.visit("risk", node)
+    if not noisy:
+        raise SpecError(
+            "'risk' applies only to a drift with a brownian source: every other drift bound is sure",
+            node.location,
+            "risk",
+            "Remove 'risk', or add '{brownian: SIGMA}' to a 'combine: sum' drift.",
+        )
+    value, text = _number(node, "risk", "0.01")
+    if not 0 < value < 1:
+        raise SpecError(
+            f"{_shown(text, value)} is not a probability strictly between 0 and 1",
+            node.location,
+            "risk",
+            "Write the allowed probability that one life leaves A, e.g. 0.01.",
+        )
+    return value
+
+
 def build_spec(top: YMap, source: str) -> Spec:
     """Validate the located tree of one spec file and build the `Spec`."""
     ctx = _Context(source)
@@ -144,6 +187,7 @@ def build_spec(top: YMap, source: str) -> Spec:
     if claims_node is not None:
         ctx.visit("claims", claims_node)
         claims = _claims(claims_node, variables, ctx)
+    risk = _risk(top, drift, admissible, ctx)
     sos = None
     sos_node = _optional(top, "sos")
     if sos_node is not None:
@@ -164,6 +208,7 @@ def build_spec(top: YMap, source: str) -> Spec:
         sos=sos,
         dynamics=dynamics,
         stated_drift=drift_node is not None,
+        risk=risk,
         source=source,
         locations=tuple(ctx.locations),
     )

@@ -5,6 +5,7 @@ combination of sources (sum, max or orthogonal).
 from __future__ import annotations
 
 import difflib
+from fractions import Fraction
 
 import sympy
 
@@ -136,7 +137,8 @@ def _combined(drift: YMap, kind_node: YNode, path: str, ctx: _Context) -> Drift:
     for i, item in enumerate(items):
         item_path = f"{path}.sources[{i}]"
         ctx.visit(item_path, item)
-        sources.append(_drift(item, item_path, ctx))
+        sources.append(_brownian(item, item_path, ctx) if _is_brownian(item) else _drift(item, item_path, ctx))
+    noise = _noise(kind, sources, items, path)
     moduli = [source.modulus for source in sources]
     if kind == "sum":
         modulus = sympy.Add(*moduli)
@@ -145,4 +147,48 @@ def _combined(drift: YMap, kind_node: YNode, path: str, ctx: _Context) -> Drift:
     else:
         modulus = sympy.sqrt(sympy.Add(*(w**2 for w in moduli)))
     text = f"{kind}({', '.join(source.text for source in sources)})"
-    return Drift(modulus, None, text, drift.location)
+    return Drift(modulus, None, text, drift.location, noise)
+
+
+def _is_brownian(node: YNode) -> bool:
+    return isinstance(node, YMap) and node.get("brownian") is not None
+
+
+def _brownian(node: YNode, path: str, ctx: _Context) -> Drift:
+    """`{brownian: SIGMA}`: sigma*W, W a standard Brownian motion with independent coordinates,
+    measured in the space's norm. It has no modulus (its paths have none); w of the source is
+    0 and sigma travels beside it (docs/how-to/stochastic.md)."""
+    source = _mapping(node, path, "{brownian: 0.3}")
+    _check_keys(source, path, ("brownian",), {})
+    value = _required(source, "brownian", f"{path}.brownian", ctx)
+    sigma, text = _number(value, f"{path}.brownian", "0.3")
+    if sigma <= 0:
+        raise SpecError(
+            f"{_shown(text, sigma)} is not a positive noise scale",
+            value.location,
+            f"{path}.brownian",
+            "Write sigma in the space's unit per sqrt(second), e.g. 0.3.",
+        )
+    return Drift(sympy.Integer(0), None, f"brownian {text}", source.location, sigma)
+
+
+def _noise(kind: str, sources: list[Drift], items: list[YNode], path: str) -> Fraction | None:
+    """The one Brownian scale of a combined drift. Noise adds to the deterministic part (a sum);
+    under max or orthogonal it has no meaning, and two sources of noise would need their
+    correlation, which a spec does not state, so both are refused."""
+    noisy = [(s, item) for s, item in zip(sources, items) if s.brownian is not None]
+    if noisy and kind != "sum":
+        raise SpecError(
+            f"a Brownian source combined by {kind}: noise adds to the deterministic drift",
+            noisy[0][1].location,
+            f"{path}.combine",
+            "Write 'combine: sum' for a drift with a brownian source.",
+        )
+    if len(noisy) > 1:
+        raise SpecError(
+            "two sources of Brownian noise: their correlation is not stated, so their sum has no one law",
+            noisy[1][1].location,
+            f"{path}.sources",
+            "Write one brownian source with the combined scale (sqrt(s1^2 + s2^2) if they are independent).",
+        )
+    return noisy[0][0].brownian if noisy else None

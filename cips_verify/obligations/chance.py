@@ -1,0 +1,234 @@
+"""The chance-constrained obligations of a spec with a brownian drift source (correction E4).
+
+Pathwise, not pointwise: every probability is that of the path leaving A *somewhere* on an
+interval (`stochastic.passage`, the first-passage law), and every comparison with the risk is
+decided on an interval enclosure at a rational point (`stochastic.envelope`): proved means the
+enclosure's upper end is <= the budget; a refutation names a scenario (the reset, the
+adversary's drift toward one constraint, the claimed request) and its probability's lower end
+above the risk. The statement and the counterexample to the pointwise form are in
+proofs/chance_pathwise.md.
+
+A stochastic spec runs these instead of the deterministic horizons, erosion and claims, which
+would read only the drift's deterministic part.
+"""
+
+from __future__ import annotations
+
+import time
+from fractions import Fraction
+
+import sympy
+from mpmath import iv
+
+from ..numbers import show
+from ..quantities.derive import latest_request, takes_effect
+from ..stochastic.envelope import Boundary, Chance, leave_by
+from ..stochastic.gauss import exact, precise
+from ..stochastic.model import Outside, chance_of, rational
+from ..stochastic.passage import Enclosure, exit_by
+from .base import Context, Meta, Result, Verdict, result
+
+CLASS = Meta("chance.class", "the noise model is one the exact first-passage law decides", "Def 4.2", "E4")
+HORIZON = Meta("chance.horizon", "tau*: P(the worst case leaves A by tau*) <= risk, pathwise", "Def 4.2, Rem 4.3", "E4")
+REGION = Meta("chance.robust_region", "each blind window from the robust region risks at most risk/N", "Rem 4.3, Alg 2", "E4")
+AXIOM = Meta("chance.axiom", "the reset lies in the interior of the chance robust region", "Axiom 1", "E6")
+TRIGGER = Meta("chance.trigger", "a request at the trigger time takes effect by tau*", "Rem 4.3, Thm 4.8", "E4")
+CLAIM = Meta("chance.claims", "the spec's claims hold under the chance constraint", "Rem 4.3", "E4")
+
+
+def probability(p: Enclosure) -> str:
+    return p.text()
+
+
+def _values(point_name: str, boundary: Boundary) -> tuple[tuple[str, str], ...]:
+    """The exact figures behind a grid quantity, for the certificate's witness values."""
+    out = [(point_name, str(boundary.proved.at)), (f"{point_name}.p_hi", str(boundary.proved.probability.hi))]
+    if boundary.beyond is not None:
+        out += [(f"{point_name}.beyond", str(boundary.beyond.at)),
+                (f"{point_name}.beyond.p_lo", str(boundary.beyond.probability.lo))]
+    return tuple(out)
+
+
+def _union(chance: Chance) -> str:
+    n = len(chance.lines)
+    return "the exact law" if n == 1 else f"the union bound over the {n} constraints"
+
+
+def _chance(ctx: Context) -> Chance | Outside:
+    return chance_of(ctx.model)
+
+
+def check_class(ctx: Context) -> Result:
+    start = time.monotonic()
+    chance = _chance(ctx)
+    if isinstance(chance, Outside):
+        return result(CLASS, None, Verdict.UNKNOWN, f"not decided: {chance.reason}", seconds=time.monotonic() - start)
+    sigma = ctx.model.spec.drift.brownian
+    return result(CLASS, None, Verdict.PROVED,
+                  f"A is polyhedral, the deterministic part is Lipschitz and the noise is {show(rational(sigma))}*W: "
+                  f"each constraint sees Brownian motion with drift, decided by {_union(chance)}",
+                  seconds=time.monotonic() - start)
+
+
+def _decided(meta: Meta, ctx: Context, build) -> Result | None:
+    chance = _chance(ctx)
+    if isinstance(chance, Outside):
+        return None
+    start = time.monotonic()
+    verdict, summary, extra = build(chance)
+    return result(meta, None, verdict, summary, seconds=time.monotonic() - start, **extra)
+
+
+def check_horizon(ctx: Context) -> Result | None:
+    def build(chance: Chance):
+        h = chance.horizon
+        tight = "" if h.beyond is None else (
+            f"; at {show(rational(h.beyond.at))} s it is {probability(h.beyond.probability)} > risk, so the exact "
+            f"(1 - risk) quantile lies in [{show(rational(h.proved.at))}, {show(rational(h.beyond.at))}] s")
+        return (Verdict.PROVED,
+                f"P(leave A by tau* = {show(rational(h.proved.at))} s) in {probability(h.proved.probability)} <= risk "
+                f"{show(rational(chance.risk))} ({_union(chance)}, monotone in t){tight}",
+                {"witness": (("risk", str(chance.risk)), *_values("tau_star", h))})
+    return _decided(HORIZON, ctx, build)
+
+
+def check_region(ctx: Context) -> Result | None:
+    def build(chance: Chance):
+        r = chance.radius
+        return (Verdict.PROVED,
+                f"rho = {show(rational(r.proved.at))}: from R's boundary one blind window of "
+                f"{show(rational(chance.blind))} s leaves A with P in {probability(r.proved.probability)} <= risk/N = "
+                f"{show(rational(chance.risk))}/{chance.windows} (N = floor(T/dt) + 2 windows per life, union bound)",
+                {"witness": (("risk", str(chance.risk)), ("windows", str(chance.windows)),
+                             ("window_risk", str(chance.window_risk)), ("blind", str(chance.blind)),
+                             *_values("rho", r))})
+    return _decided(REGION, ctx, build)
+
+
+def check_axiom(ctx: Context) -> Result | None:
+    def build(chance: Chance):
+        rho = rational(chance.radius.proved.at)
+        short = [line for line in chance.lines if not line.start > rho * line.dual]
+        if short:
+            line = short[0]
+            return (Verdict.REFUTED,
+                    f"the reset is {show(line.start)} from '{line.text}' (in units of the constraint), not more than "
+                    f"rho |k|_* = {show(rho * line.dual)}",
+                    {"counterexample": f"reset margin {show(line.start)} <= {show(rho * line.dual)} on '{line.text}'",
+                     "witness": (("margin", sympy.sstr(line.start)), ("needed", sympy.sstr(rho * line.dual)))})
+        return (Verdict.PROVED, f"every constraint's margin at the reset exceeds rho |k|_* (rho = {show(rho)})", {})
+    return _decided(AXIOM, ctx, build)
+
+
+def check_trigger(ctx: Context) -> Result | None:
+    def build(chance: Chance):
+        tau = rational(chance.horizon.proved.at)
+        trigger = latest_request(ctx.model, tau)
+        if trigger < 0:
+            return (Verdict.REFUTED,
+                    f"the latency {show(ctx.model.effective_latency)} s exceeds tau* = {show(tau)} s: even a request "
+                    "at the reset lands after the risk is spent",
+                    {"counterexample": f"trigger {show(trigger)} s < 0", "witness": (("trigger", sympy.sstr(trigger)),)})
+        effect = takes_effect(ctx.model, trigger)
+        return (Verdict.PROVED,
+                f"a request at {show(trigger)} s takes effect at {show(effect)} s <= tau* = {show(tau)} s, where "
+                f"P(leave A) <= risk",
+                {"witness": (("trigger", sympy.sstr(trigger)), ("effect", sympy.sstr(effect)))})
+    return _decided(TRIGGER, ctx, build)
+
+
+def check_claims(ctx: Context) -> list[Result] | None:
+    chance = _chance(ctx)
+    if isinstance(chance, Outside) or not ctx.model.spec.claims:
+        return None
+    out = []
+    for claim in ctx.model.spec.claims:
+        start = time.monotonic()
+        verdict, summary, extra = (_trigger_claim(ctx, chance, claim.value) if claim.kind == "trigger_time"
+                                   else _region_claim(ctx, chance, claim.constraints))
+        out.append(result(CLAIM, None, verdict, summary, seconds=time.monotonic() - start,
+                          location=claim.location, **extra))
+    return out
+
+
+def _worst_single(chance: Chance, t: Fraction) -> Enclosure:
+    """A lower bound of P(leave A by t) that one scenario attains: the adversary drifts at L
+    straight at one constraint, which the path then crosses with exactly that constraint's
+    first-passage probability; the largest lower end over the constraints."""
+    best = Enclosure(Fraction(0), Fraction(0))
+    for line in chance.lines:
+        rate, scale, _ = line.intervals()
+        with precise():
+            level = exact(Fraction(int(line.start.p), int(line.start.q)))
+        p = exit_by(rate, scale, level, t)
+        if p.lo > best.lo:
+            best = p
+    return best
+
+
+def _trigger_claim(ctx: Context, chance: Chance, claimed: Fraction):
+    model = ctx.model
+    value = rational(claimed)
+    effect = takes_effect(model, value)
+    tau = rational(chance.horizon.proved.at)
+    if effect <= tau:
+        return (Verdict.PROVED, f"trigger {show(value)} s: takes effect at {show(effect)} s <= tau* = {show(tau)} s", {})
+    t = Fraction(int(effect.p), int(effect.q))
+    p = _worst_single(chance, t)
+    if p.lo > chance.risk:
+        return (Verdict.REFUTED,
+                f"trigger {show(value)} s: the regeneration takes effect at {show(effect)} s, and the worst case from "
+                f"the reset has left A by then with probability {probability(p)} > risk {show(rational(chance.risk))}",
+                {"counterexample": f"P(leave A by {show(effect)} s) >= {float(p.lo):.6g} > risk",
+                 "witness": (("effect", sympy.sstr(effect)), ("p_lo", str(p.lo)), ("risk", str(chance.risk)))})
+    return (Verdict.UNKNOWN,
+            f"trigger {show(value)} s: its effect at {show(effect)} s lies between tau* = {show(tau)} s and where the "
+            f"probability is shown to exceed the risk (P in {probability(p)})", {})
+
+
+def _region_claim(ctx: Context, chance: Chance, constraints) -> tuple:
+    """A claimed robust region in 1-D: an interval; its least margin on each constraint of A is
+    at one of its ends. Proved when the union bound holds from there; a claimed region reaching
+    outside A is refuted by the point; otherwise unknown (the union bound over N windows is a
+    sufficient condition, not a tight one, so its failure refutes nothing)."""
+    model = ctx.model
+    if len(model.symbols) != 1:
+        return (Verdict.UNKNOWN, "a claimed robust region above 1-D is not decided under noise yet", {})
+    x = model.symbols[0]
+    lo, hi = None, None
+    for c in constraints:
+        poly = sympy.Poly(c.expr, x)
+        if poly.degree() != 1 or c.relation != ">=":
+            return (Verdict.UNKNOWN, f"'{c.text}' is not a linear inequality in {x}", {})
+        k, b = poly.all_coeffs()
+        end = -b / k
+        if k > 0:
+            lo = end if lo is None else max(lo, end)
+        else:
+            hi = end if hi is None else min(hi, end)
+    text = ", ".join(c.text for c in constraints)
+    margins = []
+    for line in chance.lines:
+        g = model.pieces[line.index].expr
+        k = sympy.Poly(g, x).all_coeffs()[0]
+        end = lo if k > 0 else hi
+        if end is None:
+            far = (hi if hi is not None else 0) - 10**6 if k > 0 else (lo if lo is not None else 0) + 10**6
+            return (Verdict.REFUTED, f"the claimed region [{text}] is unbounded toward '{line.text}' and leaves A",
+                    {"counterexample": f"{x} = {show(far)}", "witness": ((x.name, sympy.sstr(far)),)})
+        margin = sympy.Rational(g.subs(x, end))
+        if margin <= 0:
+            return (Verdict.REFUTED, f"the claimed region [{text}] contains {x} = {show(end)}, outside A's interior "
+                    f"('{line.text}')", {"counterexample": f"{x} = {show(end)}", "witness": ((x.name, sympy.sstr(end)),)})
+        margins.append(exact(Fraction(int(margin.p), int(margin.q))))
+    p = leave_by(chance.lines, tuple(margins), chance.blind)
+    budget = f"risk/N = {show(rational(chance.risk))}/{chance.windows}"
+    if p.hi <= chance.window_risk:
+        return (Verdict.PROVED, f"robust region [{text}]: a blind window from its boundary leaves A with P in "
+                f"{probability(p)} <= {budget}", {"witness": (("p_hi", str(p.hi)),)})
+    return (Verdict.UNKNOWN, f"robust region [{text}]: a blind window from its boundary leaves A with P in "
+            f"{probability(p)}, not shown <= {budget} (the chance robust region is {x} margin >= "
+            f"{show(rational(chance.radius.proved.at))})", {})
+
+
+OBLIGATIONS = (check_class, check_region, check_axiom, check_horizon, check_trigger, check_claims)

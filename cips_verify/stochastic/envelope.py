@@ -1,0 +1,144 @@
+"""The chance-constrained quantities of a stochastic spec, each proved at a rational point.
+
+risk is the allowed probability that one life (a reset until the next regeneration takes
+effect) leaves A. Two policies, each given the whole risk of its life:
+
+- Open loop (the trigger): the life is [0, e(t_r)], one window from the reset. tau* is the
+  largest grid time with P(the worst case leaves A by tau*) <= risk, proved by the enclosure's
+  upper end; since the probability is non-decreasing in t, every effect at or before tau*
+  keeps the life's risk within the budget. The trigger is latest_request(tau*).
+- Closed loop (the robust region R = A (-) rho): a life is covered by blind windows of length
+  at most B = dt + L_reg, each starting at a point of R (the reset, or a sample inside R):
+  a time u of the life lies after the last sample before it, and if that sample was outside R
+  the one before it (or the reset) was inside and its window reaches the effect. The windows
+  overlap and depend on each other; the union bound needs neither. A life inside the
+  operational window [0, T] has at most N = floor(T/dt) + 2 of them (the reset's, and one per
+  sample in [0, T]). Every window has the same worst case (it starts on R's boundary and lasts
+  B), so the even split risk/N per window is the one that allows the smallest rho: rho is the
+  smallest grid radius with P(leave A within B from R's boundary) <= risk/N.
+
+The split is per policy, not between them: a life follows one rule, and the open-loop window
+needs no share for samples (it reads none). Without the operational window no N bounds the
+samples of a life, and no per-life risk holds for a closed loop at all: an adversary that keeps
+the state just inside R makes every window risk the same, and their number grows without end.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from fractions import Fraction
+
+from mpmath import iv
+
+from .gauss import precise
+from .linear import Line
+from .passage import Enclosure, exit_by
+
+DIGITS = 7  # significant digits of a reported time or radius (the grid the search rounds to)
+
+
+@dataclass(frozen=True, slots=True)
+class Point:
+    """A rational point and the probability enclosed there."""
+
+    at: Fraction
+    probability: Enclosure
+
+
+@dataclass(frozen=True, slots=True)
+class Boundary:
+    """A quantity on the grid: `proved` satisfies the budget (its enclosure's upper end <=
+    budget); `beyond`, one grid step further, breaks it (lower end > budget), so the exact
+    value lies between them. `beyond` is None when the search could not show that."""
+
+    proved: Point
+    beyond: Point | None
+
+
+def leave_by(lines: tuple[Line, ...], levels: tuple[iv.mpf, ...], t: Fraction) -> Enclosure:
+    """The union bound: sum over constraints of P(the worst case crosses that one by t)."""
+    total = Enclosure(Fraction(0), Fraction(0))
+    for line, level in zip(lines, levels):
+        rate, scale, _ = line.intervals()
+        total = total + exit_by(rate, scale, level, t)
+    return total
+
+
+def largest_lower(f: Callable[[Fraction], Enclosure], budget: Fraction, grow: bool) -> Boundary:
+    """The grid point at the budget of a monotone probability f: the largest t with
+    f(t).hi <= budget when f grows with its argument (times), the smallest when it falls
+    (radii). The floats of the grid's search only choose the point; the returned `proved` is
+    decided by f's exact enclosure."""
+    def ok(x: Fraction) -> bool:
+        return f(x).hi <= budget
+
+    lo, hi = Fraction(1, 2**20), Fraction(1)
+    if grow:  # find a failing upper end, then the passing lower one
+        while ok(hi):
+            hi *= 2
+        while not ok(lo):
+            lo /= 2
+            if lo < Fraction(1, 2**60):
+                raise ValueError("the probability exceeds the budget at every positive time")
+    else:  # radii: passing upper end, failing lower end
+        while not ok(hi):
+            hi *= 2
+        lo = Fraction(0)
+    step = Fraction(10) ** (math.floor(math.log10(hi)) - DIGITS)
+    a, b = (math.floor(lo / step), math.ceil(hi / step))
+    # invariant: grow: ok(a*step) (or a == 0), not ok(b*step); fall: not ok(a*step) (or 0), ok(b*step)
+    while b - a > 1:
+        m = (a + b) // 2
+        if ok(m * step) == grow:
+            a = m
+        else:
+            b = m
+    inside, outside = (a * step, b * step) if grow else (b * step, a * step)
+    proved = Point(inside, f(inside))
+    assert proved.probability.hi <= budget
+    beyond = Point(outside, f(outside)) if outside > 0 else None
+    if beyond is not None and not beyond.probability.lo > budget:
+        beyond = None
+    return Boundary(proved, beyond)
+
+
+@dataclass(frozen=True, slots=True)
+class Chance:
+    """What `derive` finds: the budgets and each quantity with its proving enclosure."""
+
+    risk: Fraction
+    windows: int  # N
+    window_risk: Fraction  # risk / N
+    blind: Fraction  # B = dt + L_reg
+    lines: tuple[Line, ...]
+    radius: Boundary  # rho: the per-window probability from R's boundary
+    horizon: Boundary  # tau*: the probability from the reset
+    robust_horizon: Boundary | None  # the time to leave R from the reset, at the risk
+
+
+def derive(lines: tuple[Line, ...], risk: Fraction, window: Fraction, period: Fraction, blind: Fraction) -> Chance:
+    windows = math.floor(window / period) + 2
+    window_risk = risk / windows
+
+    def from_boundary(rho: Fraction) -> Enclosure:
+        with precise():
+            levels = tuple(iv.mpf(rho.numerator) / rho.denominator * line.intervals()[2] for line in lines)
+        return leave_by(lines, levels, blind)
+
+    radius = largest_lower(from_boundary, window_risk, grow=False)
+    starts = tuple(_start(line) for line in lines)
+    horizon = largest_lower(lambda t: leave_by(lines, starts, t), risk, grow=True)
+    rho = radius.proved.at
+    with precise():
+        margins = tuple(s - iv.mpf(rho.numerator) / rho.denominator * line.intervals()[2] for s, line in zip(starts, lines))
+    robust = None
+    if all(m.a > 0 for m in margins):
+        robust = largest_lower(lambda t: leave_by(lines, margins, t), risk, grow=True)
+    return Chance(risk, windows, window_risk, blind, lines, radius, horizon, robust)
+
+
+def _start(line: Line) -> iv.mpf:
+    with precise():
+        return iv.mpf(int(line.start.p)) / int(line.start.q)
