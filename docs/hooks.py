@@ -25,7 +25,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 MARKER = re.compile(r"^<!-- generated: ([a-z-]+)(?: (E\d+))? -->$", re.MULTILINE)
-FAMILIES = ("wellformed", "drift", "erosion", "sampling", "regeneration", "horizon", "composition", "claims")
+FAMILIES = ("wellformed", "drift", "erosion", "sampling", "regeneration", "horizon", "composition", "claims", "chance")
 
 
 def correction_ids(erratum: str | None) -> list[str]:

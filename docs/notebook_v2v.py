@@ -1,8 +1,8 @@
 # %% [markdown]
 # # The V2V platoon, from a notebook
 #
-# The paper's first case study through the Python API alone (README, "Python API"): the sound
-# trigger threshold, the horizons, and the published 5.55 m threshold refuted with ERRATA E1's
+# The paper's first case study through the Python API alone (docs/reference/api.md): the sound
+# trigger threshold, the horizons, and the published 5.55 m threshold refuted with correction E1's
 # trace. Each `# %%` cell runs in Jupyter (jupytext's percent format) or as a plain script:
 # `python docs/notebook_v2v.py`.
 

@@ -159,7 +159,7 @@ def _spec_keys() -> set[str]:
 
 def _code_obligations() -> dict[str, str]:
     families = "|".join(HOOKS.FAMILIES)
-    literal = re.compile(rf"[\"']((?:{families})\.[a-z_]+)[\"']")  # a string, not `module.function` of a docstring
+    literal = re.compile(rf"[\"']((?:{families})(?:\.[a-z_]+)+)[\"']")  # a string, not `module.function` of a docstring
     found = {m.id: "its Meta label" for m in HOOKS.obligations()}
     keys = _spec_keys()
     for path in CODE:
@@ -181,7 +181,7 @@ def test_the_obligation_ids_are_the_labelled_ones():
 def test_every_obligation_has_its_anchor_and_its_entry(site):
     ids = _ids(site, "reference/obligations")
     text = (ROOT / "docs" / "reference" / "obligations.md").read_text(encoding="utf-8")
-    detailed = set(re.findall(r"^- \*\*`([a-z_]+\.[a-z_]+)`\*\*", text, re.MULTILINE))
+    detailed = set(re.findall(r"^- \*\*`([a-z_]+(?:\.[a-z_]+)+)`\*\*", text, re.MULTILINE))
     for oid, where in _code_obligations().items():
         page, anchor = HOOKS.obligation_anchor(oid).split("#")
         assert page == "reference/obligations.md" and anchor in ids, f"{oid} ({where}) has no anchor on {page}"
