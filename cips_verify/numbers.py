@@ -66,6 +66,9 @@ def expr_text(expr: sympy.Basic) -> str:
     return _Printer().doprint(expr)
 
 
+LONG = 80  # characters of an exact value beyond which `show` gives it rounded
+
+
 def show(value: sympy.Expr, digits: int = 6) -> str:
     """'5.55', '900/361 (~2.49307)', '21249/7220 - 18*sqrt(5)/19 (~0.824695)'."""
     if value is None:
@@ -75,8 +78,12 @@ def show(value: sympy.Expr, digits: int = 6) -> str:
     if isinstance(value, sympy.Rational):
         if is_terminating(value) and len(str(value.q)) <= 16:
             return decimal(value)
-        return f"{value} (~{approx(value, digits)})"
-    return f"{expr_text(value)} (~{approx(value, digits)})"
+        text = str(value)
+    else:
+        text = expr_text(value)
+    if len(text) > LONG:  # a person reads the rounded value; the exact one stays in JSON and certificates
+        return f"~{approx(value, 17)} (exact: {len(text)} characters)"
+    return f"{text} (~{approx(value, digits)})"
 
 
 def approx(value: sympy.Expr, digits: int = 6) -> str:

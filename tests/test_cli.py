@@ -298,7 +298,9 @@ def test_invalid_outranks_refuted(tmp_path, capsys):
     code, out, err = run_cli("check", "--format", "json", str(SPECS / "v2v_platoon_published.yaml"),
                              str(CORPUS / "strict_inequality.yaml"), capsys=capsys)
     assert code == 3
-    assert len(err.strip().splitlines()) == 1
+    lines = err.strip().splitlines()  # the error once, then the run's summary (stdout is the JSON)
+    assert len(lines) == 2 and "strict inequality" in lines[0], lines
+    assert lines[1].startswith("2 specs: 0 proved, 1 refuted, 0 unknown, 1 invalid in "), lines
 
 
 def test_json_for_several_specs_always_has_the_combined_exit_code(capsys):
@@ -314,7 +316,9 @@ def test_output_goes_to_the_file(fmt, tmp_path, capsys):
     code, out, err = run_cli("check", "--format", fmt, "--output", str(target), str(SPECS / "v2v_platoon_published.yaml"),
                              capsys=capsys)
     assert code == 1
-    assert out == "" and err == ""
+    # the report is in the file; stdout has the spec's verdict line, for the log of a CI job
+    assert out.startswith(f"{SPECS / 'v2v_platoon_published.yaml'}: REFUTED (12 proved, 1 refuted) in ") and err == ""
+    assert len(out.splitlines()) == 1
     text = target.read_text(encoding="utf-8")
     if fmt == "json":
         assert json.loads(text)["verdict"] == "refuted"

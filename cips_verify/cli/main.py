@@ -61,6 +61,7 @@ def _parser() -> argparse.ArgumentParser:
     check.add_argument("--output", "-o", help="write the report to this file instead of stdout")
     check.add_argument("--timeout", type=seconds, default=10.0, help="each obligation's budget in seconds, shared by its solver queries (default 10)")
     check.add_argument("--no-timings", action="store_true", help="omit seconds from the text report")
+    check.add_argument("--quiet", "-q", action="store_true", help="text report: one verdict line per spec (and the run's summary)")
     check.add_argument("--jobs", "-j", type=int, default=1, help="check specs in N parallel processes (default 1)")
     check.add_argument("--progress", action="store_true", help="show progress on stderr (default: when it is a terminal)")
     check.add_argument("--volume", action="store_true",
@@ -193,14 +194,18 @@ def _run(args: argparse.Namespace, files: list[Path], certificates: dict[Path, P
 
     worker = Worker() if args.jobs == 1 else None  # forked first: z3 loads while sympy does (for speed)
     from . import runner
-    from ..report import console
+    from ..report import console, summary
 
     importlib.import_module("sympy.tensor.tensor")  # what sympy's first Add imports: here, uncollected
     _imported(keep_off=args.jobs == 1)
 
-    screen = console.Console(out, timings=not args.no_timings) if args.format == "text" else None
+    screen = (console.Console(out, timings=not args.no_timings, quiet=args.quiet, repeat_errors=bool(args.output))
+              if args.format == "text" else None)
     progress = args.progress or sys.stderr.isatty()
     listener = _listener(screen, progress and not screen)
+    # what a person reads besides the report: stdout when the report is in a file or is the
+    # text report itself, stderr when stdout carries a machine-readable report
+    log = sys.stdout if args.output or screen else sys.stderr
     outcomes, codes, start = [], [], time.monotonic()
     for n, done in enumerate(runner.run(files, args.timeout, args.jobs, listener, volume=args.volume, worker=worker), 1):
         outcomes.append(done.outcome)
@@ -216,13 +221,19 @@ def _run(args: argparse.Namespace, files: list[Path], certificates: dict[Path, P
                 screen.footer(done.report)
             if done.path in certificates:
                 codes.append(_certify(done, certificates[done.path]))
+        if args.output:
+            log.write(summary.verdict_line(str(done.path), done.outcome, not args.no_timings) + "\n")
         if progress:
-            sys.stderr.write(f"cips-verify: [{n}/{len(files)}] {done.path}: {done.outcome.verdict} "
-                             f"({time.monotonic() - start:.1f} s)\n")
+            own = f" ({done.report.seconds:.1f} s)" if done.report is not None else ""
+            sys.stderr.write(f"cips-verify: [{n}/{len(files)}] {done.path}: {done.outcome.verdict}{own}\n")
         if n < len(files) and not gc.isenabled():  # kept off while checking (`_imported`): between specs
             gc.collect()
     if not screen:
         out.write(_render(args.format, outcomes, args.fail_on == "unknown", combined(codes), len(files) > 1))
+    if len(files) > 1:
+        log.write(f"{summary.run_line(outcomes, None if args.no_timings else time.monotonic() - start)}\n")
+    if manifest is not None and combined(codes) == ExitCode.PROVED:
+        log.write(f"cips-verify: every verdict is the one {args.expect} expects ({len(files)} specs)\n")
     return combined(codes)
 
 

@@ -15,26 +15,40 @@ from typing import TextIO
 from ..check import Report
 from ..obligations import Result, Verdict
 from .quantities import readable
+from .summary import verdict_line
 from .unchecked import Unchecked
 
 COLOURS = {Verdict.PROVED: "32", Verdict.REFUTED: "31", Verdict.UNKNOWN: "33", Verdict.ERROR: "35"}
 
 
 class Console:
-    def __init__(self, stream: TextIO = sys.stdout, timings: bool = True) -> None:
+    """`quiet`: one verdict line per spec instead of the whole report; `repeat_errors`: an
+    unchecked spec's error line is written here too (a report saved with -o lists it; on the
+    terminal it is already on stderr, once)."""
+
+    def __init__(self, stream: TextIO = sys.stdout, timings: bool = True, quiet: bool = False,
+                 repeat_errors: bool = True) -> None:
         self.stream = stream
         self.timings = timings
+        self.quiet = quiet
+        self.repeat_errors = repeat_errors
         self.colour = stream.isatty() and "NO_COLOR" not in os.environ
+        self.source = ""
 
     def _verdict(self, v: Verdict) -> str:
         text = f"{v.upper():8}"
         return f"\033[{COLOURS[v]}m{text}\033[0m" if self.colour else text
 
     def header(self, source: str, name: str) -> None:
+        self.source = source
+        if self.quiet:
+            return
         self.stream.write(f"{source}: {name}\n")
         self.stream.flush()
 
     def obligation(self, r: Result) -> None:
+        if self.quiet:
+            return
         label = r.paper + (f"; correction {r.erratum}" if r.erratum else "")
         secs = f" {r.seconds:6.3f}s" if self.timings else ""
         self.stream.write(f"  {self._verdict(r.verdict)} {r.id:24}{secs}  {r.summary}  [{label}]\n")
@@ -50,6 +64,10 @@ class Console:
         self.stream.flush()
 
     def footer(self, report: Report) -> None:
+        if self.quiet:
+            self.stream.write(verdict_line(self.source, report, self.timings) + "\n")
+            self.stream.flush()
+            return
         rows = readable(report)
         width = max(len(label) for label, _ in rows)
         self.stream.write("  quantities (exact):\n")
@@ -62,5 +80,9 @@ class Console:
         self.stream.flush()
 
     def unchecked(self, u: Unchecked) -> None:
-        self.stream.write(f"{u.message}\n  verdict: {u.verdict.upper()} (not checked)\n\n")
+        if self.quiet:
+            self.stream.write(verdict_line(u.source, u) + "\n")
+        else:
+            said = u.message if self.repeat_errors else f"{u.source}: the error is on stderr"
+            self.stream.write(f"{said}\n  verdict: {u.verdict.upper()} (not checked)\n\n")
         self.stream.flush()

@@ -105,3 +105,16 @@ def test_nearest_double_of_the_paper_numbers(value, exact):
     d = nearest_double(value)
     assert _is_nearest(d, value, exact)
     assert nearest_double(None) is None
+
+
+def test_a_long_exact_value_is_shown_rounded_with_its_length():
+    """A 2x161-digit rational (10^160 + 1) / (3 * 10^160) is about 0.3333...: a person reads 17
+    significant digits, never the 320 digits (those stay in JSON and certificates)."""
+    big = sympy.Rational(10**160 + 1, 3 * 10**160)
+    text = show(big)
+    assert text.startswith("~0.33333333333333") and f"exact: {len(str(big))} characters" in text
+    assert len(text) < 60
+
+
+def test_a_short_exact_value_is_shown_exactly():
+    assert show(sympy.Rational(900, 361)) == "900/361 (~2.49307)"

@@ -20,6 +20,7 @@ from fractions import Fraction
 import sympy
 
 from ...errors import Location, SpecError
+from ...numbers import decimal, is_terminating
 from .tokens import RELATIONS, Token, _origin, _Origin, _quote, number_value, tokenize
 
 MAX_DEPTH = 50  # nesting of parentheses, calls, unary signs and powers
@@ -148,7 +149,10 @@ class _Parser:
                 "Write an expression without '<=', '>=' or '=='.",
             )
         hint = "Add an operator between them."
-        if token.kind in ("number", "name") or token.text == "(":
+        seconds = None if token.text in self.variables else _seconds(previous, token)
+        if seconds is not None:
+            hint = f"Times are plain numbers of seconds: write '{seconds}' for {previous.text} {token.text}."
+        elif token.kind in ("number", "name") or token.text == "(":
             hint = f"For a product write '{previous.text}*{token.text}'."
         return self.error(
             f"unexpected {token.text!r} after {previous.text!r}; an operator is missing",
@@ -449,3 +453,17 @@ class _Parser:
                 f"{_quote(self.text)} is not a finite real value", 0, "Check the formula."
             )
         return value
+
+
+# a time unit written after a number (`500 ms`): its length in seconds
+TIME_UNITS = {"s": Fraction(1), "sec": Fraction(1), "ms": Fraction(1, 1000), "us": Fraction(1, 10**6),
+              "min": Fraction(60), "h": Fraction(3600)}
+
+
+def _seconds(number: Token, unit: Token) -> str | None:
+    """`500` then `ms` -> '0.5': the plain number of seconds a user meant, or None."""
+    if number.kind != "number" or unit.kind != "name" or unit.text not in TIME_UNITS:
+        return None
+    value = sympy.Rational(Fraction(number.text) * TIME_UNITS[unit.text])
+    return decimal(value) if is_terminating(value) else str(value)
+
