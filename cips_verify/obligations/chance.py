@@ -33,7 +33,10 @@ HORIZON = Meta("chance.horizon", "tau*: P(the worst case leaves A by tau*) <= ri
 REGION = Meta("chance.robust_region", "each blind window from the robust region risks at most risk/N", "Rem 4.3, Alg 2", "E4")
 AXIOM = Meta("chance.axiom", "the reset lies in the interior of the chance robust region", "Axiom 1", "E6")
 TRIGGER = Meta("chance.trigger", "a request at the trigger time takes effect by tau*", "Rem 4.3, Thm 4.8", "E4")
-CLAIM = Meta("chance.claims", "the spec's claims hold under the chance constraint", "Rem 4.3", "E4")
+CLAIMED_REGION = Meta("chance.claims.robust_region", "the claimed robust region is sound under the chance constraint",
+                      "Rem 4.3, Alg 2", "E4")
+CLAIMED_TRIGGER = Meta("chance.claims.trigger_time", "the claimed trigger time is sound under the chance constraint",
+                       "Rem 4.3, Thm 4.8", "E4")
 
 
 def probability(p: Enclosure) -> str:
@@ -82,9 +85,10 @@ def _decided(meta: Meta, ctx: Context, build) -> Result | None:
 def check_horizon(ctx: Context) -> Result | None:
     def build(chance: Chance):
         h = chance.horizon
+        what = "the exact (1 - risk) quantile" if len(chance.lines) == 1 else "the union bound's risk point"
         tight = "" if h.beyond is None else (
-            f"; at {show(rational(h.beyond.at))} s it is {probability(h.beyond.probability)} > risk, so the exact "
-            f"(1 - risk) quantile lies in [{show(rational(h.proved.at))}, {show(rational(h.beyond.at))}] s")
+            f"; at {show(rational(h.beyond.at))} s it is {probability(h.beyond.probability)} > risk, so {what} "
+            f"lies in [{show(rational(h.proved.at))}, {show(rational(h.beyond.at))}] s")
         return (Verdict.PROVED,
                 f"P(leave A by tau* = {show(rational(h.proved.at))} s) in {probability(h.proved.probability)} <= risk "
                 f"{show(rational(chance.risk))} ({_union(chance)}, monotone in t){tight}",
@@ -146,7 +150,8 @@ def check_claims(ctx: Context) -> list[Result] | None:
         start = time.monotonic()
         verdict, summary, extra = (_trigger_claim(ctx, chance, claim.value) if claim.kind == "trigger_time"
                                    else _region_claim(ctx, chance, claim.constraints))
-        out.append(result(CLAIM, None, verdict, summary, seconds=time.monotonic() - start,
+        meta = CLAIMED_TRIGGER if claim.kind == "trigger_time" else CLAIMED_REGION
+        out.append(result(meta, None, verdict, summary, seconds=time.monotonic() - start,
                           location=claim.location, **extra))
     return out
 

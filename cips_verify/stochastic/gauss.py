@@ -4,10 +4,10 @@ R(z) = Q(z) / phi(z), in mpmath's interval arithmetic (`iv`, which ships with sy
 mpmath's `iv.erfc` does not evaluate, so the tail is built from two classical expansions whose
 truncation error has a proved bound:
 
-- |z| < 2: R(z) = sqrt(pi/2) e^(z^2/2) - sum_{n>=0} z^(2n+1) / (2n+1)!!, all terms of one sign;
+- |z| < 3: R(z) = sqrt(pi/2) e^(z^2/2) - sum_{n>=0} z^(2n+1) / (2n+1)!!, all terms of one sign;
   past n0 the ratio of consecutive terms is z^2/(2n+3) < 1, so the tail after the N-th term is
   at most |term_N| / (1 - z^2/(2N+3)).
-- z >= 2: Laplace's continued fraction R(z) = 1/(z + 1/(z + 2/(z + 3/(z + ...)))); its
+- z >= 3: Laplace's continued fraction R(z) = 1/(z + 1/(z + 2/(z + 3/(z + ...)))); its
   partial denominators and numerators are positive, so two consecutive approximants enclose R.
 
 An interval argument is enclosed pointwise: each approximant is evaluated in interval
@@ -24,16 +24,16 @@ from fractions import Fraction
 
 from mpmath import iv
 
-SERIES_LIMIT = 2  # |z| below this: the series; at or above: the continued fraction
+SERIES_LIMIT = 3  # |z| below this: the series; at or above: the continued fraction
 PRECISION = 40  # decimal digits of the interval endpoints
-TERMS = 80  # series terms; at |z| <= 2.1 the last is below 4.41^80 / 161!! (about 1e-90)
+TERMS = 80  # series terms; at |z| <= 3 the last is below 9^80 / 161!! (about 1e-70)
 
 
 def depth(z: float) -> int:
-    """How deep the continued fraction goes at z >= 2: its two approximants close in roughly
-    like e^(-2 z sqrt(2 n)), so this depth gives about 30 digits. Any depth encloses R (the
+    """How deep the continued fraction goes at z >= 3: its two approximants close in roughly
+    like e^(-2 z sqrt(2 n)), so this depth gives about 40 digits. Any depth encloses R (the
     enclosure is a hull of two approximants); the depth only sets how tight."""
-    return min(600, math.ceil(2 * (17 / z) ** 2) + 10)
+    return min(600, math.ceil(2 * (25 / z) ** 2) + 10)
 
 
 @contextmanager
@@ -85,9 +85,9 @@ def mills(z: iv.mpf) -> iv.mpf:
         if z.a >= SERIES_LIMIT:
             n = depth(float(z.a.a))
             return hull(_fraction(z, n), _fraction(z, n + 1))
-        if -20 < z.a and z.b < 20:  # the tail bound below needs z^2 < 2*TERMS + 3
+        if -SERIES_LIMIT - 1 < z.a and z.b < SERIES_LIMIT + 1:  # where TERMS terms reach far past PRECISION
             return _series(z)
-        raise ValueError("the Mills ratio of a negative argument below -2 is not needed: use tail()")
+        raise ValueError("the Mills ratio of a negative argument below -3 is not needed: use tail()")
 
 
 def density(z: iv.mpf) -> iv.mpf:
