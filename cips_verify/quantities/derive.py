@@ -17,7 +17,7 @@ from .horizon import (INFINITE, Crossing, InexactDistance, Row, exact_sign, firs
 from ..model import Model, Piece
 from ..model import erosion
 from ..model.erosion import proportional
-from ..model.shapes import Ellipsoid, Halfspace
+from ..model.shapes import Ellipsoid, Halfspace, Slab
 from . import reset_sets
 from ..errors import SpecError
 from ..numbers import show
@@ -104,10 +104,16 @@ def _horizon(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing | Undet
         try:
             if len(model.symbols) == 1 and not reset_sets.polyhedral(model):
                 return _worst_end(model, piece, offset)
+            if model.domain:
+                reset_sets.require_inside_domain(model, _rows(model, model.domain))
+                if not _flat(piece):
+                    raise InexactDistance(f"the worst reset of a reset set inside a domain, for '{piece.constraint.text}' "
+                                          "(not linear), is not computed exactly")
+                return _domain_horizon(model, piece, offset)
             return reset_sets.exit_time(model, piece, offset)
         except InexactDistance as why:
             return Undetermined(f"the horizon of '{piece.constraint.text}' from the reset set: {why}")
-    if model.domain and (isinstance(piece.shape, Halfspace) or norm_ball(model, piece) is not None):
+    if model.domain and (_flat(piece) or norm_ball(model, piece) is not None):
         try:
             return _domain_horizon(model, piece, offset)
         except InexactDistance as why:
@@ -176,35 +182,56 @@ def _rows(model: Model, exprs: tuple[sympy.Expr, ...]) -> list[Row]:
     return out
 
 
+def _flat(piece: Piece) -> bool:
+    """A halfspace or a slab's inside: a piece whose complement is one or two open halfspaces."""
+    return isinstance(piece.shape, Halfspace) or isinstance(piece.shape, Slab) and piece.shape.inside
+
+
+def _faces(model: Model, piece: Piece) -> list[Row]:
+    """The halfspaces a flat piece is the intersection of (a slab's two faces)."""
+    if isinstance(piece.shape, Slab):
+        return [(f.normal, f.offset) for f in piece.shape.faces]
+    return _rows(model, (piece.expr,))
+
+
 def _domain_horizon(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing:
-    """A halfspace piece g >= 0 inside the domain D. Reachable sets compose in the convex D
-    ({y in D : |y - x0| <= a + b} is the b-neighbourhood in D of the a-one), so the worst case
-    can leave the piece's robust region by time s iff some point of P = D n {g <= 0} is within
-    offset + w(s) of the reset: s = sup{s : w(s) <= dist(x0, P) - offset}, with P's distance
-    exact (a polyhedron), and P taken as the closure of D n {g < 0} only when that is non-empty.
-    That is the relative erosion (model.erosion.erode_in_domain); where the piece keeps the
-    smaller R^n erosion (`exact=False`), its own region's exit is computed instead, so that the
-    horizon is the one of the region reported.
+    """A flat piece (a halfspace g >= 0, or a slab's two faces) inside the domain D. Reachable
+    sets compose in the convex D ({y in D : |y - x0| <= a + b} is the b-neighbourhood in D of
+    the a-one), so the worst case can leave the piece's robust region by time s iff some point
+    of P = D n {g <= 0} (for some face g) is within offset + w(s) of the reset:
+    s = sup{s : w(s) <= dist(x0, P) - offset}, with P's distance exact (a polyhedron), and P
+    taken as the closure of D n {g < 0} only when that is non-empty. From a reset set S the
+    worst reset is the nearest: dist(S, P) (`reset_sets.polyhedra_distance`). That is the
+    relative erosion (model.erosion.erode_in_domain); where the piece keeps the smaller R^n
+    erosion (`exact=False`), its own region's exit is computed instead, so that the horizon is
+    the one of the region reported.
     """
     domain = _rows(model, model.domain)
     ball = norm_ball(model, piece)
     if ball is not None:
         return _domain_ball_horizon(model, piece, offset, domain, ball)
     if piece.erosion.exact:
-        rows, reach = _rows(model, (piece.expr,)), offset
+        rows, reach = _faces(model, piece), offset
     else:
         rows, reach = _rows(model, tuple(e for e in piece.eroded(offset) if e.free_symbols)), sympy.Integer(0)
     distance = sympy.oo
     for row in rows:
         if meets_open(domain, row):
             flipped = (tuple(-a for a in row[0]), -row[1])
-            distance = sympy.Min(distance, polyhedron_distance(model.norm, model.reset_point, [*domain, flipped]))
+            distance = sympy.Min(distance, _distance_to(model, [*domain, flipped]))
     if distance == sympy.oo:
         return INFINITE
     found = first_crossing(sympy.expand(distance - reach - piece.modulus(S)), S)
     if found is None:
         raise InexactDistance("the modulus is outside the exact class")
     return found
+
+
+def _distance_to(model: Model, rows: list[Row]) -> sympy.Expr:
+    """From the reset point, or the nearest point of the (polyhedral) reset set, to {rows}."""
+    if model.reset_point is not None:
+        return polyhedron_distance(model.norm, model.reset_point, rows)
+    return reset_sets.polyhedra_distance(model.norm, reset_sets.reset_rows(model), rows)
 
 
 def norm_ball(model: Model, piece: Piece) -> tuple[tuple[sympy.Expr, ...], sympy.Expr] | None:

@@ -84,8 +84,6 @@ def exit_time(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing:
     A reset strictly outside the robust region already (offset > 0) is refused rather than
     given horizon 0: tau_dt would then be the reset's own sample, which regeneration.axiom
     decides with its own witness."""
-    if model.domain:
-        raise InexactDistance("the worst reset of a reset set inside a domain is not computed exactly")
     ball = reset_ball(model)
     if ball is not None:
         return _earliest(_from_ball(model, piece, ball, offset + piece.modulus(S)))
@@ -111,6 +109,54 @@ def exit_time(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing:
     if offset != 0 and found.exact == 0 and any(f == -sympy.oo or exact_sign(sympy.expand(f.subs(S, 0))) < 0 for f in slacks):
         raise InexactDistance("a point of the reset set is outside the robust region (see regeneration.axiom)")
     return found
+
+
+def polyhedra_distance(norm, first: list[Row], second: list[Row]) -> sympy.Expr:
+    """min |x - y| over x in the polytope `first` and y in the polyhedron `second`, exactly
+    (`sympy.oo` when `second` is empty; `first` is non-empty and bounded, a reset set).
+
+      - they meet (one linear program): 0;
+      - a polyhedral norm (max, sum): a linear program over (x, y, t), t the bounds on
+        |y_i - x_i| as in `horizon.polyhedron_distance`;
+      - a quadratic norm in 1-D or 2-D: some nearest pair has a vertex of one of the two sets
+        (a pair interior to two edges has parallel edges, and sliding along them keeps the
+        distance until the bounded one's edge ends), so the answer is the least point-to-
+        polyhedron distance from the vertices of each to the other (`polyhedron_distance`).
+    Anything else raises `InexactDistance`."""
+    n = norm.dimension
+    if linear_program((0,) * n, [*first, *second])[0] != "infeasible":
+        return sympy.Integer(0)
+    if linear_program((0,) * n, second)[0] == "infeasible":
+        return sympy.oo
+    epigraph = norm.linear_epigraph()
+    if epigraph is not None:
+        width = max(epigraph) + 1
+        rows: list[Row] = [(tuple(a) + (0,) * (n + width), b) for a, b in first]
+        rows += [((0,) * n + tuple(a) + (0,) * width, b) for a, b in second]
+        for i in range(n):
+            for sign in (1, -1):  # t_j - sign * (y_i - x_i) >= 0
+                normal = [0] * (2 * n + width)
+                normal[i], normal[n + i], normal[2 * n + epigraph[i]] = sign, -sign, 1
+                rows.append((tuple(normal), 0))
+        return linear_program((0,) * (2 * n) + (1,) * width, rows)[1]
+    if n > 2:
+        raise InexactDistance(f"the distance from a reset set to a polyhedron under the {norm.kind} norm in "
+                              f"{n}-D is not computed exactly")
+    candidates = [polyhedron_distance(norm, v, second) for v in vertices(first, n)]
+    candidates += [polyhedron_distance(norm, w, first) for w in vertices(second, n)]
+    if not candidates:  # two sets without vertices (strips, half-planes): no pair is known to be nearest
+        raise InexactDistance("neither the reset set nor the points outside the piece have a vertex")
+    return min(candidates, key=lambda d: sympy.N(d, 60))
+
+
+def require_inside_domain(model: Model, domain: list[Row]) -> None:
+    """The polyhedral reset set is non-empty and inside the domain (else the horizon is refused:
+    regeneration.axiom decides a reset outside the space with its own witness)."""
+    rows = reset_rows(model)
+    if linear_program((0,) * len(model.symbols), rows)[0] == "infeasible":
+        raise InexactDistance("the reset set is empty")
+    if any(_least(rows, normal) + rest < 0 for normal, rest in domain):
+        raise InexactDistance("a point of the reset set is outside the space's domain (see regeneration.axiom)")
 
 
 def reset_ball(model: Model) -> tuple[tuple[sympy.Expr, ...], sympy.Expr] | None:
