@@ -1,0 +1,229 @@
+"""Chance-constrained bounds re-derived with rationals only: the first-passage probability of
+Brownian motion with drift, enclosed by exact rational arithmetic (no mpmath, no float).
+
+    P(sup_{s<=t} (mu s + sigma W_s) >= a) = Q(z1) + phi(z1) R(z2),
+    z1 = (a - mu t)/(sigma sqrt t),  z2 = (a + mu t)/(sigma sqrt t),
+
+R the Mills ratio Q/phi (the factor e^(2 mu a/sigma^2) of the reflection-principle form cancels
+against phi(z2) exactly). The bounds, each proved:
+
+- exp(x): Taylor at x / 2^k (|x / 2^k| <= 1/2, remainder below 2 |y|^n / n!), squared k times;
+- pi: Machin's 16 atan(1/5) - 4 atan(1/239), atan by its alternating series (partial sums
+  bracket it);
+- sqrt: integer square roots of the scaled numerator and denominator;
+- R(z), |z| < 3: sqrt(pi/2) e^(z^2/2) - sum z^(2n+1)/(2n+1)!!, the tail after N terms below
+  |term_N| / (1 - z^2/(2N+3)); z >= 3: Laplace's continued fraction, two consecutive
+  approximants on either side (positive partial numerators and denominators).
+
+Every intermediate is an interval [lo, hi] of rationals rounded outward to BITS significant
+bits, so no denominator grows without bound. The caller states what it checks: `at_most`
+(the upper end <= a budget: a proof) and `above` (the lower end > a budget: a refutation).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from fractions import Fraction
+
+BITS = 192  # significant bits an endpoint keeps, rounded outward
+SERIES_LIMIT = 3
+TERMS = 80
+
+
+def _round(q: Fraction, up: bool) -> Fraction:
+    """q rounded to BITS significant bits, toward +inf when `up`, else toward -inf."""
+    if q == 0:
+        return q
+    shift = BITS - (abs(q.numerator).bit_length() - q.denominator.bit_length())
+    scaled = q * (Fraction(2) ** shift)
+    whole = math.ceil(scaled) if up else math.floor(scaled)
+    return Fraction(whole) / (Fraction(2) ** shift)
+
+
+@dataclass(frozen=True, slots=True)
+class I:
+    """The closed interval [lo, hi] of rationals."""
+
+    lo: Fraction
+    hi: Fraction
+
+    @staticmethod
+    def of(q: Fraction | int) -> "I":
+        q = Fraction(q)
+        return I(q, q)
+
+    def out(self) -> "I":
+        return I(_round(self.lo, False), _round(self.hi, True))
+
+    def __add__(self, o: "I") -> "I":
+        return I(self.lo + o.lo, self.hi + o.hi).out()
+
+    def __sub__(self, o: "I") -> "I":
+        return I(self.lo - o.hi, self.hi - o.lo).out()
+
+    def __neg__(self) -> "I":
+        return I(-self.hi, -self.lo)
+
+    def __mul__(self, o: "I") -> "I":
+        ends = (self.lo * o.lo, self.lo * o.hi, self.hi * o.lo, self.hi * o.hi)
+        return I(min(ends), max(ends)).out()
+
+    def __truediv__(self, o: "I") -> "I":
+        if o.lo <= 0 <= o.hi:
+            raise ZeroDivisionError("an interval divisor that contains 0")
+        return self * I(1 / o.hi, 1 / o.lo)
+
+    def scale(self, q: Fraction) -> "I":
+        return self * I.of(q)
+
+
+def sqrt(x: I) -> I:
+    """[sqrt(lo), sqrt(hi)] enclosed, lo >= 0."""
+    assert x.lo >= 0
+
+    def root(q: Fraction, up: bool) -> Fraction:
+        shift = 2 * BITS
+        n = q.numerator * (1 << shift) // q.denominator + (1 if up else 0)
+        r = math.isqrt(n)
+        if up and r * r < n:
+            r += 1
+        return Fraction(r, 1 << BITS)
+
+    return I(root(x.lo, False), root(x.hi, True))
+
+
+def _exp_small(y: Fraction, up: bool) -> Fraction:
+    """e^y for |y| <= 1/2: the first 60 Taylor terms summed exactly, remainder below
+    2 |y|^60 / 60! (e^|y| < 2), then rounded outward once."""
+    total, term = Fraction(0), Fraction(1)
+    for k in range(60):
+        total += term
+        term = term * y / (k + 1)
+    bound = 2 * abs(y) ** 60 / math.factorial(60)
+    return _round(total + bound if up else total - bound, up)
+
+
+def exp(x: I) -> I:
+    """e^x over the interval (monotone: the ends' bounds)."""
+    def one(q: Fraction, up: bool) -> Fraction:
+        k = max(0, abs(q).numerator.bit_length() - abs(q).denominator.bit_length() + 2)
+        value = _exp_small(q / (1 << k), up)
+        for _ in range(k):
+            value = _round(value * value, up)
+        return value
+
+    return I(one(x.lo, False), one(x.hi, True))
+
+
+def _atan_inverse(n: int) -> I:
+    """atan(1/n), n >= 2: partial sums of the alternating series with decreasing terms bracket it."""
+    total, k = Fraction(0), 0
+    while True:
+        term = Fraction(1, (2 * k + 1) * n ** (2 * k + 1))
+        nxt = total + term if k % 2 == 0 else total - term
+        if term < Fraction(1, 2 ** (BITS + 8)):
+            return I(min(total, nxt), max(total, nxt))
+        total, k = nxt, k + 1
+
+
+PI = (_atan_inverse(5).scale(Fraction(16)) - _atan_inverse(239).scale(Fraction(4)))
+
+
+def density(z: I) -> I:
+    """phi(z) = e^(-z^2/2) / sqrt(2 pi)."""
+    square = z * z
+    if z.lo <= 0 <= z.hi:
+        square = I(Fraction(0), square.hi)
+    return exp(-square.scale(Fraction(1, 2))) / sqrt(PI.scale(Fraction(2)))
+
+
+def _series(z: I) -> I:
+    total, term = I.of(0), z
+    for n in range(TERMS):
+        total = total + term
+        term = term * z * z.scale(Fraction(1, 2 * n + 3))
+    ratio = max(abs(z.lo), abs(z.hi)) ** 2 / (2 * TERMS + 3)
+    assert ratio < 1
+    tail = max(abs(term.lo), abs(term.hi)) / (1 - ratio)
+    rest = I(Fraction(0) if z.lo >= 0 else -tail, tail if z.hi > 0 else Fraction(0))
+    square = z * z
+    if z.lo <= 0 <= z.hi:
+        square = I(Fraction(0), square.hi)
+    return sqrt(PI.scale(Fraction(1, 2))) * exp(square.scale(Fraction(1, 2))) - (total + rest)
+
+
+def _fraction(z: I, levels: int) -> I:
+    value = z
+    for k in range(levels, 0, -1):
+        value = z + I.of(k) / value
+    return I.of(1) / value
+
+
+def mills(z: I) -> I:
+    """R(z) = Q(z)/phi(z) enclosed, z > -4."""
+    if z.lo >= SERIES_LIMIT:
+        n = min(600, math.ceil(2 * (25 / float(z.lo)) ** 2) + 10)
+        a, b = _fraction(z, n), _fraction(z, n + 1)
+        return I(min(a.lo, b.lo), max(a.hi, b.hi))
+    assert z.lo > -SERIES_LIMIT - 1 and z.hi < SERIES_LIMIT + 1
+    return _series(z)
+
+
+def tail(z: I) -> I:
+    """Q(z) = P(Z >= z) enclosed."""
+    if z.hi <= -SERIES_LIMIT:
+        return I.of(1) - density(-z) * mills(-z)
+    return density(z) * mills(z)
+
+
+def passage(mu: I, sigma: I, a: I, t: Fraction) -> I:
+    """P(sup_{s<=t} (mu s + sigma W_s) >= a), mu >= 0, sigma > 0, a > 0, t > 0, enclosed."""
+    assert t > 0 and sigma.lo > 0
+    spread = sigma * sqrt(I.of(t))
+    z1 = (a - mu.scale(t)) / spread
+    z2 = (a + mu.scale(t)) / spread
+    p = tail(z1) + density(z1) * mills(z2)
+    return I(max(Fraction(0), p.lo), min(Fraction(1), p.hi))
+
+
+@dataclass(frozen=True, slots=True)
+class Line:
+    """One constraint k.x + b >= 0 as a 1-D process: rate L |k|_*, noise scale sigma |k|_2,
+    dual |k|_*, value at the reset (see cips_verify's stochastic.linear for the derivation,
+    which this module does not import: the pathwise bound is k.c(s) + b >= start - rate s -
+    scale B_s)."""
+
+    rate: I
+    scale: I
+    dual: I
+    start: Fraction
+
+
+def union(lines: tuple[Line, ...], levels: tuple[I, ...], t: Fraction) -> I:
+    """The union bound over the constraints: the sum of their first-passage enclosures."""
+    total = I.of(0)
+    for line, level in zip(lines, levels):
+        total = total + passage(line.rate, line.scale, level, t)
+    return total
+
+
+def windows(window: Fraction, period: Fraction) -> int:
+    """N = floor(T/dt) + 2: the blind windows of one closed-loop life inside [0, T]."""
+    return math.floor(window / period) + 2
+
+
+def horizon_holds(lines: tuple[Line, ...], tau: Fraction, risk: Fraction) -> bool:
+    """tau* is proved: P(leave A by tau*) <= risk by the enclosure's upper end."""
+    return union(lines, tuple(I.of(line.start) for line in lines), tau).hi <= risk
+
+
+def radius_holds(lines: tuple[Line, ...], rho: Fraction, blind: Fraction, budget: Fraction) -> bool:
+    """rho is proved: a blind window from R's boundary risks at most budget (risk/N)."""
+    return union(lines, tuple(line.dual.scale(rho) for line in lines), blind).hi <= budget
+
+
+def exceeds(line: Line, t: Fraction, risk: Fraction) -> bool:
+    """A refutation: the adversary drifting straight at this constraint crosses it by t with a
+    probability whose lower end is above the risk."""
+    return passage(line.rate, line.scale, I.of(line.start), t).lo > risk

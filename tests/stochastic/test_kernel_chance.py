@@ -1,0 +1,86 @@
+"""cips_kernel.chance on its own: rational bounds of exp, pi, sqrt and the first-passage law,
+held against mpmath at 80 digits (an independent reference, not a proof) and against the
+quantities check derives (the kernel must re-derive them with its own arithmetic)."""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import mpmath
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from cips_kernel import chance
+from cips_kernel.chance import I, Line
+
+mpmath.mp.dps = 80
+
+
+def _mp(q: Fraction) -> mpmath.mpf:
+    return mpmath.mpf(q.numerator) / q.denominator
+
+
+def _inside(interval: I, value: mpmath.mpf) -> bool:
+    return _mp(interval.lo) <= value <= _mp(interval.hi)
+
+
+@settings(max_examples=50)
+@given(st.fractions(min_value=-300, max_value=60, max_denominator=10**6))
+def test_exp_encloses(x: Fraction) -> None:
+    e = chance.exp(I.of(x))
+    assert _inside(e, mpmath.exp(_mp(x)))
+    assert e.hi - e.lo <= e.hi * Fraction(1, 10**40)
+
+
+@settings(max_examples=50)
+@given(st.fractions(min_value=0, max_value=10**6, max_denominator=10**6))
+def test_sqrt_encloses(x: Fraction) -> None:
+    assert _inside(chance.sqrt(I.of(x)), mpmath.sqrt(_mp(x)))
+
+
+def test_pi_is_bracketed() -> None:
+    assert _inside(chance.PI, mpmath.pi)
+    assert chance.PI.hi - chance.PI.lo < Fraction(1, 10**50)
+
+
+@settings(max_examples=30)
+@given(st.fractions(min_value=-6, max_value=30, max_denominator=1000))
+def test_the_tail_encloses(z: Fraction) -> None:
+    assert _inside(chance.tail(I.of(z)), mpmath.ncdf(-_mp(z)))
+
+
+def test_the_tightness_target_is_decided_both_ways() -> None:
+    """10 - s + W_s from x = 10 to 0, risk 0.01: the quantile is 4.6922720..., so the kernel
+    proves 4.692272 and refutes 4.6922721 (its lower end is above the risk there)."""
+    line = Line(I.of(1), I.of(1), I.of(1), Fraction(10))
+    risk = Fraction(1, 100)
+    assert chance.horizon_holds((line,), Fraction("4.692272"), risk)
+    assert not chance.horizon_holds((line,), Fraction("4.6922721"), risk)
+    assert chance.exceeds(line, Fraction("4.6922721"), risk)
+    assert not chance.exceeds(line, Fraction("4.692272"), risk)
+
+
+def test_the_kernel_re_derives_the_v2v_chance_quantities(run_check, specs_dir) -> None:
+    """The tau* and rho check proves for specs/v2v_platoon_brownian.yaml hold in the kernel's
+    arithmetic, with the kernel's own N = floor(100/0.3) + 2 = 335; one grid step further
+    (1e-7 s later, 1e-7 m closer) the kernel refutes the horizon and fails the radius."""
+    report = run_check((specs_dir / "v2v_platoon_brownian.yaml").read_text())
+    horizon = dict(next(r for r in report.results if r.id == "chance.horizon").witness)
+    region = dict(next(r for r in report.results if r.id == "chance.robust_region").witness)
+    line = Line(I.of(Fraction(17, 2)), I.of(Fraction(3, 10)), I.of(1), Fraction(17))
+    risk = Fraction(1, 10**6)
+    n = chance.windows(Fraction(100), Fraction(3, 10))
+    assert n == 335 and region["windows"] == "335"
+    tau, rho = Fraction(horizon["tau_star"]), Fraction(region["rho"])
+    assert chance.horizon_holds((line,), tau, risk)
+    assert chance.exceeds(line, Fraction(horizon["tau_star.beyond"]), risk)
+    assert chance.radius_holds((line,), rho, Fraction(2, 5), risk / n)
+    assert not chance.radius_holds((line,), Fraction(region["rho.beyond"]), Fraction(2, 5), risk / n)
+
+
+def test_the_union_bound_of_the_box() -> None:
+    """Four faces, each 5 from the reset (drift 1, noise 1): 4 F(t) <= 0.01 at t = 1.4477329
+    (check's tau* for specs/box_max_norm_brownian.yaml) and not at 1.447733."""
+    faces = tuple(Line(I.of(1), I.of(1), I.of(1), Fraction(5)) for _ in range(4))
+    assert chance.horizon_holds(faces, Fraction("1.4477329"), Fraction(1, 100))
+    assert not chance.horizon_holds(faces, Fraction("1.447733"), Fraction(1, 100))
