@@ -68,6 +68,7 @@ nav:
       - Reset sets: how-to/reset-sets.md
       - Domains: how-to/domains.md
       - Per-constraint drift: how-to/per-constraint-drift.md
+      - Chance constraints: how-to/stochastic.md
       - Dynamics: how-to/dynamics.md
       - Synthesis: how-to/synthesis.md
       - Simulation: how-to/simulation.md

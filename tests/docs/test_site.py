@@ -5,7 +5,7 @@
   link to a missing page or anchor fails even if MkDocs stopped validating one kind of link.
 - Every correction id the code names (the reports print 'correction E6' from an obligation's or a
   theorem's label; docstrings and messages say 'correction E5') resolves to its page,
-  docs/corrections/eN.md, whose title carries the stable anchor #eN.
+  the page corrections/eN.md, whose title carries the stable anchor #eN.
 - Every obligation id the code uses (the `Meta` labels, and any "family.name" string of
   cips_verify and cips_kernel that is not a spec key) has the anchor #<id> on the obligations page,
   and the page's hand-written list says what each proves.
@@ -187,3 +187,14 @@ def test_every_obligation_has_its_anchor_and_its_entry(site):
         assert page == "reference/obligations.md" and anchor in ids, f"{oid} ({where}) has no anchor on {page}"
         assert oid in detailed, f"{oid} is not in the obligations page's list of what each proves"
     assert detailed <= set(_code_obligations()), detailed - set(_code_obligations())
+
+
+def test_every_docs_page_the_repository_names_exists():
+    # Code, schemas, specs and tests cite pages ('docs/how-to/stochastic.md'); a cited page that
+    # does not exist is a reference a reader cannot follow.
+    cited = re.compile(r"(?<![\w/.])docs/[\w/.-]+?\.(?:md|py)\b")
+    places = [*CODE, ROOT / "schemas" / "spec.schema.json", *sorted((ROOT / "specs").glob("*.yaml")),
+              *sorted((ROOT / "tests").rglob("*.py"))]
+    missing = sorted({f"{m.group(0)} ({path.relative_to(ROOT)})" for path in places
+                      for m in cited.finditer(path.read_text(encoding="utf-8")) if not (ROOT / m.group(0)).exists()})
+    assert not missing, missing
