@@ -23,9 +23,12 @@ from __future__ import annotations
 
 import gc
 import multiprocessing as mp
+import os
 import time
 from multiprocessing.connection import Connection
 from typing import TYPE_CHECKING, Any
+
+from .lifetime import die_with_parent
 
 if TYPE_CHECKING:
     import z3
@@ -104,10 +107,14 @@ def _solve(text: str, timeout_ms: int, nonlinear: bool, names: tuple[str, ...]) 
     return ("unknown", attempts[-1][0], (), reason or "timeout")
 
 
-def _serve(conn: Connection) -> None:
-    """The worker's loop: ("begin",) starts a spec, ("solve", ...) answers a query."""
+def _serve(conn: Connection, other_end: Connection, parent: int) -> None:
+    """The worker's loop: ("begin",) starts a spec, ("solve", ...) answers a query. It ends with
+    its parent (`lifetime`), and on EOF: the parent's end of the pipe, inherited by the fork, is
+    closed here so that the parent's exit closes the pipe."""
     import z3
 
+    die_with_parent(parent)
+    other_end.close()
     _CONTEXTS.prepare()
     if not gc.isenabled():  # forked while the command imported with the collector off (cli.run)
         gc.enable()
@@ -139,8 +146,9 @@ class Worker:
         if self._process is None or not self._process.is_alive():
             fork = mp.get_context("fork")
             parent, child = fork.Pipe()
-            self._process = fork.Process(target=_serve, args=(child,), daemon=True)
+            self._process = fork.Process(target=_serve, args=(child, parent, os.getpid()), daemon=True)
             self._process.start()
+            child.close()
             self._conn = parent
         assert self._conn is not None
         return self._conn

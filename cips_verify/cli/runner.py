@@ -12,12 +12,14 @@ process is reported like a crash in the main one.
 
 from __future__ import annotations
 
+import os
 import traceback
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 from pathlib import Path
 
+from ..backends.lifetime import die_with_parent
 from ..backends.z3_backend import Z3Backend
 from ..backends.z3_worker import Worker
 from ..errors import CipsError, ExitCode, InternalError, SolverError, SpecError
@@ -104,7 +106,8 @@ def run(files: list[Path], timeout_s: float, jobs: int, listener: Listener, *, v
     from concurrent.futures import ProcessPoolExecutor  # only for --jobs N (start-up cost)
 
     workers = min(jobs, len(files))
-    with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("fork")) as pool:
+    with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("fork"), initializer=die_with_parent,
+                             initargs=(os.getpid(),)) as pool:
         futures = [pool.submit(_isolated, path, timeout_s, volume) for path in files]
         for path, future in zip(files, futures):
             try:
