@@ -89,6 +89,29 @@ def test_recorded_trace_replay(tmp_path, capsys):
     assert "periodic" not in rows  # open-loop policies do not read a trace
 
 
+def test_a_trace_with_a_time_column_replays_as_without_it(tmp_path, capsys):
+    """`t,gap` with t on the 0.3 s grid is the same recording as the bare column above."""
+    readings = ["20", "11.5", "6.4", "5.55", "19", "4", "2.5"]
+    plain, timed = tmp_path / "plain.csv", tmp_path / "timed.csv"
+    plain.write_text("gap\n" + "\n".join(readings) + "\n", encoding="utf-8")
+    timed.write_text("t,gap\n" + "\n".join(f"{3 * k / 10},{g}" for k, g in enumerate(readings)) + "\n", encoding="utf-8")
+    outputs = []
+    for trace in (plain, timed):
+        assert main([V2V, "--trace", str(trace), "--format", "json"]) == 0
+        outputs.append(json.loads(capsys.readouterr().out)["tables"][0]["policies"])
+    assert outputs[0] == outputs[1]
+
+
+@pytest.mark.parametrize("rows, line, expected", [("0,20\n0.3,11.5\n0.7,6.4\n", 4, "3/5"),  # jitter
+                                                  ("0,20\n0.6,11.5\n", 3, "3/10")])  # a missing sample
+def test_a_time_column_off_the_sample_grid_is_refused_with_its_line(tmp_path, capsys, rows, line, expected):
+    trace = tmp_path / "off.csv"
+    trace.write_text("time gap\n" + rows, encoding="utf-8")
+    assert main([V2V, "--trace", str(trace)]) == 3
+    err = capsys.readouterr().err
+    assert f"{trace}:{line}: time" in err and f"must be at {expected}" in err and "resample" in err
+
+
 def test_a_bad_trace_line_is_located(tmp_path, capsys):
     trace = tmp_path / "bad.csv"
     trace.write_text("20\n1,2\n", encoding="utf-8")
