@@ -1,9 +1,12 @@
-"""`cips-verify synthesize`: the parameters an engineer must choose, from the obligations.
+"""`cips-verify synthesize`: the values of one parameter for which every obligation proves.
 
-    search.py  the extreme dt, latency, Lipschitz constant or threshold that still proves
-    cli.py     the subcommand: text or JSON, the spec written with the value, --sweep and --plot
+    structure.py  where the verdict can change as dt, latency or a Lipschitz constant moves
+    proving.py    the proving set as exact intervals, each piece decided by `check`
+    search.py     one value checked (`trial`); the bisection fallback: a proving value only
+    cli.py        the subcommand: text or JSON, the spec written with the value, --sweep and --plot
 """
 
-from .search import PARAMETERS, Extreme, synthesize
+from .proving import Interval, ProvingSet, proving_set
+from .search import PARAMETERS, ProvingValue, a_proving_value
 
-__all__ = ["PARAMETERS", "Extreme", "synthesize"]
+__all__ = ["PARAMETERS", "Interval", "ProvingSet", "ProvingValue", "a_proving_value", "proving_set"]

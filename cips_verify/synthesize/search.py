@@ -1,18 +1,16 @@
-"""The extreme value of one parameter for which every obligation still proves.
+"""One value checked (`trial`), and the fallback search for a proving value by bisection.
 
-Every quantity of a spec depends on dt and L_reg through r = w(dt + L_reg) and the sample grid,
-and on the drift through w; more of any of them only makes an obligation harder, so the proving
-values form an interval [0, p*] (checked at its ends, not assumed: p* proves and the value just
-past it is refuted with a counterexample). p* is bracketed by bisection in exact rationals,
-each step a full `check`; the exact value reported is the simplest rational in the final
-bracket, and it is reported exact only because `check` proves it and refutes the bracket's upper
-end (so no larger value in the bracket but below that end is claimed).
+`check` decides a spec at one value of the parameter (`with_value`). Where the proving set
+cannot be found exactly (`proving`), `a_proving_value` brackets a change of verdict: doubling
+(halving) from the spec's own value until one value proves and another fails, then bisection in
+exact rationals to a width of 1e-12. The proving values need not be an interval (the sample
+grid enters through floor and ceil), so the value found is a proving value next to a failing
+one, not shown to be the extreme: nothing above it is claimed either way.
 """
 
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Callable
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -26,7 +24,7 @@ from ..spec.types import Drift, H, Spec
 
 PARAMETERS = ("dt", "latency", "lipschitz", "threshold")
 WIDTH = Fraction(1, 10**12)  # the bracket's width before the exact value is read off it
-PAST = Fraction(1, 10**9)  # how far past the extreme the refutation is shown
+PAST = Fraction(1, 10**9)  # how far past the proving value the failing one is shown
 MAX_STEPS = 80
 
 
@@ -40,7 +38,7 @@ def with_value(spec: Spec, parameter: str, value: Fraction) -> Spec:
         rate = sympy.Rational(value.numerator, value.denominator)
         return dataclasses.replace(spec, drift=Drift(rate * H, value, f"lipschitz {rate}", spec.location_of("drift")),
                                    stated_drift=True)
-    claim = _threshold_claim(spec)
+    claim = threshold_claim(spec)
     constraint = claim.constraints[0]
     x = next(iter(constraint.expr.free_symbols))
     moved = dataclasses.replace(constraint, expr=x - sympy.Rational(value.numerator, value.denominator),
@@ -49,7 +47,7 @@ def with_value(spec: Spec, parameter: str, value: Fraction) -> Spec:
     return dataclasses.replace(spec, claims=claims)
 
 
-def _threshold_claim(spec: Spec):
+def threshold_claim(spec: Spec):
     for claim in spec.claims:
         if claim.kind == "robust_region" and len(claim.constraints) == 1:
             c = claim.constraints[0]
@@ -67,11 +65,31 @@ def current(spec: Spec, parameter: str) -> Fraction:
         return spec.timing.latency
     if parameter == "lipschitz":
         if spec.drift is None or spec.drift.lipschitz is None:
-            raise SpecError("--for lipschitz needs a drift given as a Lipschitz constant", spec.location_of("drift"),
-                            "drift", "Write 'drift: {lipschitz: 8.5}'.")
+            raise SpecError(f"--for lipschitz needs a drift given as a Lipschitz constant; this spec's drift is "
+                            f"{_drift_text(spec)}", spec.location_of("drift"), "drift", _lipschitz_fix(spec))
         return spec.drift.lipschitz
-    c = _threshold_claim(spec).constraints[0]
+    c = threshold_claim(spec).constraints[0]
     return Fraction(-int(sympy.Poly(c.expr).coeff_monomial(1).p), int(sympy.Poly(c.expr).coeff_monomial(1).q))
+
+
+def _drift_text(spec: Spec) -> str:
+    if spec.drift is None:
+        return "given per constraint only"
+    return f"'{spec.drift.text}'" if spec.drift.text else f"the modulus '{spec.drift.modulus}'"
+
+
+def _lipschitz_fix(spec: Spec) -> str:
+    """A fix that starts from the spec's own drift: its rate when the modulus is L*h, else why
+    it has none."""
+    if spec.drift is None:
+        return "Add a top-level 'drift: {lipschitz: L}' bounding the whole certificate, or search --for dt or latency"
+    modulus = spec.drift.modulus
+    if modulus.is_polynomial(H) and sympy.Poly(modulus, H).degree() == 1 and sympy.Poly(modulus, H).coeff_monomial(1) == 0:
+        return f"Write 'drift: {{lipschitz: {sympy.Poly(modulus, H).coeff_monomial(H)}}}', the same bound"
+    if modulus.has(sympy.sqrt(H)) or any(isinstance(p, sympy.Pow) and 0 < p.exp < 1 for p in sympy.preorder_traversal(modulus)):
+        return ("Its square-root part has unbounded slope at h = 0, so no Lipschitz constant bounds it; "
+                "search --for dt or --for latency instead")
+    return "Write the drift as 'drift: {lipschitz: L}' with L bounding its slope, or search --for dt or latency"
 
 
 @dataclass(frozen=True, slots=True)
@@ -104,7 +122,7 @@ def simplest(lo: Fraction, hi: Fraction) -> Fraction:
 
 
 @dataclass(frozen=True, slots=True)
-class Extreme:
+class ProvingValue:
     parameter: str
     exact: Fraction
     proved: Trial  # at exact
@@ -113,39 +131,38 @@ class Extreme:
     checks: int
 
 
-def synthesize(spec: Spec, parameter: str, backend: Backend, timeout: float,
-               progress: Callable[[Trial], None] | None = None) -> Extreme:
-    """The largest dt, latency or Lipschitz constant (the smallest threshold) that proves."""
-    lower_is_better = parameter == "threshold"
-    sign = -1 if lower_is_better else 1
+def a_proving_value(spec: Spec, parameter: str, backend: Backend, timeout: float) -> ProvingValue | None:
+    """A proving dt, latency or Lipschitz constant (threshold) with a failing one 1e-12 past it,
+    by doubling (halving) from the spec's own value and then bisection: not shown to be the
+    extreme (`proving` is what finds that). None when MAX_STEPS steps found no proving value,
+    or no failing one."""
+    sign = -1 if parameter == "threshold" else 1
     runs = 0
 
     def run(value: Fraction) -> Trial:
         nonlocal runs
         runs += 1
-        found = trial(spec, parameter, value, backend, timeout)
-        if progress:
-            progress(found)
-        return found
+        return trial(spec, parameter, value, backend, timeout)
 
-    start = current(spec, parameter)
+    def step(value: Fraction, better: bool) -> Fraction:
+        """Toward the better end (larger; a threshold smaller) or the worse one: dt, latency and
+        a Lipschitz constant double or halve (staying above 0), a threshold moves by 2|t| + 1."""
+        if sign < 0:
+            return value - (abs(value) + 1) if better else value + (abs(value) + 1)
+        return (value * 2 if value else Fraction(1)) if better else value / 2
+
     good, bad = None, None
-    probe = start
+    probe = current(spec, parameter)
     for _ in range(MAX_STEPS):  # find one proving and one failing value
-        t = run(probe)
-        if t.proved:
+        if run(probe).proved:
             good = probe
-            if bad is not None:
-                break
-            probe = probe * 2 if sign > 0 else probe / 2
         else:
             bad = probe
-            if good is not None:
-                break
-            probe = probe / 2 if sign > 0 else probe * 2
+        if good is not None and bad is not None:
+            break
+        probe = step(probe, bad is None)
     if good is None or bad is None:
-        raise SpecError(f"no value of {parameter} between the tried ones {'proves' if good is None else 'fails'}",
-                        None, None, "Check the spec at its own values first.")
+        return None
     while abs(bad - good) > WIDTH:
         mid = (good + bad) / 2
         if run(mid).proved:
@@ -158,4 +175,4 @@ def synthesize(spec: Spec, parameter: str, backend: Backend, timeout: float,
     if not at.proved:
         exact, at = good, run(good)
     past = run(exact + sign * PAST)
-    return Extreme(parameter, exact, at, past, (good, bad), runs)
+    return ProvingValue(parameter, exact, at, past, (good, bad), runs)

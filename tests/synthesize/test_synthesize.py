@@ -8,7 +8,10 @@ from pathlib import Path
 
 import pytest
 
-from cips_verify.cli.main import main as cli
+from cips_verify.check import check
+from cips_verify.backends.z3_backend import Z3Backend
+from cips_verify.spec import load_spec
+from cips_verify.synthesize import cli
 from cips_verify.synthesize.search import simplest
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -16,7 +19,7 @@ V2V = str(ROOT / "specs" / "v2v_platoon.yaml")
 
 
 def _run(capsys, *args: str) -> tuple[int, dict]:
-    code = cli.main(["synthesize", V2V, "--format", "json", *args])
+    code = cli.main([V2V, "--format", "json", *args])
     return code, json.loads(capsys.readouterr().out)
 
 
@@ -26,29 +29,37 @@ def test_v2v_latency(capsys, tmp_path):
     - claims.trigger_time 1.9 takes effect at 1.9 + L_reg <= tau* = 2 iff L_reg <= 0.1;
     - claims.robust_region gap >= 6.4 is sound iff 6.4 >= 3 + 8.5 (0.3 + L_reg) iff L_reg <= 0.1;
     - the others hold there (tau_dt = 1.8 >= L_reg, the reset 20 > 6.4).
-    So the largest latency is exactly 1/10, and 1/10 + 1e-9 breaks both claims."""
+    Every larger latency breaks both claims, so the proving set is [0, 1/10], the supremum 1/10
+    attained (the extreme). The written spec differs from the original in that one scalar only
+    (its comments kept), and proves."""
     out_spec = tmp_path / "v2v_latency.yaml"
     code, out = _run(capsys, "--for", "latency", "-o", str(out_spec))
-    assert code == 0 and Fraction(out["exact"]) == Fraction(1, 10) and out["proved"] == "proved"
-    lo, hi = (Fraction(end["exact"]) for end in out["bracket"])
-    assert lo <= Fraction(1, 10) < hi and hi - lo <= Fraction(1, 10**12)
-    assert Fraction(out["past"]["value"]["exact"]) == Fraction(1, 10) + Fraction(1, 10**9)
-    assert out["past"]["verdict"] == "refuted"
-    assert {o["id"] for o in out["past"]["obligations"]} == {"claims.robust_region", "claims.trigger_time"}
+    assert code == 0 and out["method"] == "piecewise" and out["attained"] and out["supremum"]["exact"] == "1/10"
+    assert [(i["lo"]["exact"], i["hi"]["exact"], i["lo_closed"], i["hi_closed"]) for i in out["proving_set"]] == \
+        [("0", "1/10", True, True)]
     assert out["written"]["verdict"] == "proved"
-    assert cli.main(["check", str(out_spec)]) == 0
+    before, after = Path(V2V).read_text().splitlines(), out_spec.read_text().splitlines()
+    changed = [(a, b) for a, b in zip(before, after) if a != b]
+    assert len(before) == len(after) and changed == [("  latency: 0.1            # s, from request to the packet taking effect",
+                                                       "  latency: 1/10            # s, from request to the packet taking effect")]
+    backend = Z3Backend()
+    try:
+        assert check(load_spec(str(out_spec)), backend, 10).verdict.value == "proved"
+    finally:
+        backend.close()
 
 
-@pytest.mark.slow
 def test_v2v_sample_period(capsys):
     """By hand: claims.robust_region gap >= 6.4 is sound iff 6.4 >= 3 + 8.5 (dt + 0.1) iff
-    dt <= 0.3; the trigger claim (1.9 + 0.1 <= 2) does not depend on dt on completion; at
-    dt = 0.3 tau_dt = 1.8 >= 0.1. So the largest dt is exactly 3/10, and 3/10 + 1e-9 is refuted
-    by claims.robust_region."""
+    dt <= 0.3; the trigger claim (1.9 + 0.1 <= 2) does not depend on dt on completion; tau_dt =
+    dt floor(1.9/dt) > 1.9 - dt >= 0.1 for dt <= 0.3. So the proving set is (0, 3/10], its
+    supremum attained; the piece just above, decided by check, is refuted."""
     code, out = _run(capsys, "--for", "dt")
-    assert code == 0 and Fraction(out["exact"]) == Fraction(3, 10)
-    assert out["past"]["verdict"] == "refuted"
-    assert [o["id"] for o in out["past"]["obligations"]] == ["claims.robust_region"]
+    assert code == 0 and out["method"] == "piecewise" and out["attained"] and out["supremum"]["exact"] == "3/10"
+    assert [(i["lo"]["exact"], i["hi"]["exact"], i["lo_closed"], i["hi_closed"]) for i in out["proving_set"]] == \
+        [("0", "3/10", False, True)]
+    above = [p for p in out["pieces"] if p["piece"].startswith("(3/10,")]
+    assert len(above) == 1 and above[0]["verdict"] == "refuted"
 
 
 @pytest.mark.parametrize("lo, hi, want", [(Fraction(299, 1000), Fraction(301, 1000), Fraction(3, 10)),
@@ -61,14 +72,30 @@ def test_simplest_rational_in_a_bracket(lo, hi, want):
 @pytest.mark.slow
 def test_v2v_threshold_and_sweep(capsys):
     """By hand: the claimed region gap >= t is sound iff t >= 3 + 8.5 (0.3 + 0.1) = 6.4, so the
-    smallest threshold is exactly 32/5 and 32/5 - 1e-9 is refuted. The sweep's rows go up from
+    proving set is [32/5, inf), the infimum attained. The sweep's rows go up from
     it; on completion the trigger time is tau* - L_reg = 1.9 s whatever the threshold, and the
     open-loop count over 100 s is floor((100 - 1.9) / 2) + 1 = 50."""
     code, out = _run(capsys, "--for", "threshold", "--sweep", "2")
-    assert code == 0 and Fraction(out["exact"]) == Fraction(32, 5)
-    assert Fraction(out["past"]["value"]["exact"]) == Fraction(32, 5) - Fraction(1, 10**9)
-    assert [o["id"] for o in out["past"]["obligations"]] == ["claims.robust_region"]
+    assert code == 0 and out["infimum"]["exact"] == "32/5" and out["attained"]
+    assert [(i["lo"]["exact"], i["hi"], i["lo_closed"]) for i in out["proving_set"]] == [("32/5", None, True)]
     rows = out["sweep"]
     assert [Fraction(r["value"]["exact"]) for r in rows] == [Fraction(32, 5), Fraction(48, 5)]
     assert all(r["verdict"] == "proved" and Fraction(r["trigger_time"]["exact"]) == Fraction(19, 10)
                and r["requests"] == 50 for r in rows)
+
+
+def test_lipschitz_suggestion_names_the_specs_drift(capsys):
+    """--for lipschitz on uav_slam (drift max(0.55*h, 0.95*sqrt(h))) is bad input, exit 3, and the
+    message names that modulus and says why it has no Lipschitz constant (its sqrt part has
+    slope 0.95/(2 sqrt(h)), unbounded at 0), not another spec's number (V2V's 8.5)."""
+    code = cli.main([str(ROOT / "specs" / "uav_slam.yaml"), "--for", "lipschitz"])
+    text = capsys.readouterr().err
+    assert code == 3 and "max(0.55*h, 0.95*sqrt(h))" in text and "8.5" not in text and "unbounded slope" in text
+
+
+def test_written_keeps_comments_and_quotes():
+    """Only the scalar changes: a quoted value stays quoted, a comment after it stays, a flow
+    list keeps its brackets."""
+    text = "timing:\n  sample_period: '0.3'   # s\n  latency: 0.1\nclaims: {robust_region: [x >= 2], trigger_time: 1}\n"
+    assert cli.written(text, "dt", Fraction(1, 4)) == text.replace("'0.3'", "'1/4'")
+    assert cli.written(text, "threshold", Fraction(3, 2)) == text.replace("x >= 2]", "x >= 3/2]")
