@@ -8,6 +8,7 @@ A page asks for a table with a marker comment on a line of its own:
     <!-- generated: theorems -->           every machine-checked theorem of `cips-verify prove`
     <!-- generated: spec-keys -->          every key of schemas/spec.schema.json
     <!-- generated: cli -->                the --help text of every subcommand
+    <!-- generated: kernel -->             the trusted kernel's size: its lines and its modules
 
 The obligations are found by walking `cips_verify.obligations` for module-level `Meta` labels (the
 one place each obligation's id, paper result and correction are written), so a new obligation
@@ -167,6 +168,14 @@ def cli_help() -> str:
     return "\n\n".join(blocks)
 
 
+def kernel_size() -> str:
+    """The kernel's lines and modules, counted at build time (a number written by hand went stale)."""
+    modules = sorted(p for p in (ROOT / "cips_kernel").glob("*.py") if p.name != "__init__.py")
+    lines = sum(len(p.read_text(encoding="utf-8").splitlines()) for p in [*modules, ROOT / "cips_kernel" / "__init__.py"])
+    names = ", ".join(f"`{p.stem}`" for p in modules)
+    return f"The kernel is {lines:,} lines in {len(modules)} modules: {names}."
+
+
 def on_page_markdown(markdown: str, page, config, files) -> str:
     depth = page.file.src_uri.count("/")
     prefix = "../" * depth
@@ -175,6 +184,7 @@ def on_page_markdown(markdown: str, page, config, files) -> str:
         what, erratum = match.group(1), match.group(2)
         if what == "obligations":
             return implementing(erratum, prefix) if erratum else obligations_table(prefix)
-        return {"theorems": lambda: theorems_table(prefix), "spec-keys": spec_keys_table, "cli": cli_help}[what]()
+        return {"theorems": lambda: theorems_table(prefix), "spec-keys": spec_keys_table, "cli": cli_help,
+                "kernel": kernel_size}[what]()
 
     return MARKER.sub(replace, markdown)
