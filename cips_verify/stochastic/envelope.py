@@ -32,7 +32,7 @@ from fractions import Fraction
 
 from mpmath import iv
 
-from .gauss import precise
+from .gauss import ends, precise
 from .linear import Line
 from .passage import Enclosure, exit_by
 
@@ -134,7 +134,7 @@ def derive(lines: tuple[Line, ...], risk: Fraction, window: Fraction, period: Fr
     with precise():
         margins = tuple(s - iv.mpf(rho.numerator) / rho.denominator * line.intervals()[2] for s, line in zip(starts, lines))
     robust = None
-    if all(m.a > 0 for m in margins):
+    if all(ends(m)[0] > 0 for m in margins):
         robust = largest_lower(lambda t: leave_by(lines, margins, t), risk, grow=True)
     return Chance(risk, windows, window_risk, blind, lines, radius, horizon, robust)
 

@@ -22,7 +22,7 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from fractions import Fraction
 
-from mpmath import iv
+from mpmath import iv, libmp
 
 SERIES_LIMIT = 3  # |z| below this: the series; at or above: the continued fraction
 PRECISION = 40  # decimal digits of the interval endpoints
@@ -55,6 +55,15 @@ def exact(value: Fraction | int) -> iv.mpf:
         return iv.mpf(value.numerator) / value.denominator
 
 
+def ends(x: iv.mpf) -> tuple[Fraction, Fraction]:
+    """The interval's endpoints as exact rationals, from its raw binary form. Comparing an
+    interval with a Python number goes through mpmath's conversion inside a bare `except:`,
+    which would swallow a KeyboardInterrupt (the command line's SIGTERM and Ctrl-C), so every
+    decision here compares these instead."""
+    lo, hi = x._mpi_
+    return Fraction(*libmp.to_rational(lo)), Fraction(*libmp.to_rational(hi))
+
+
 def hull(a: iv.mpf, b: iv.mpf) -> iv.mpf:
     return iv.mpf([min(a.a, b.a), max(a.b, b.b)])
 
@@ -65,10 +74,11 @@ def _series(z: iv.mpf) -> iv.mpf:
         total += term
         term = term * z * z / (2 * n + 3)
     ratio = z * z / (2 * TERMS + 3)
-    assert ratio.b < 1
+    assert ends(ratio)[1] < 1
     tail = abs(term) / (1 - ratio)
     # every term of the series has the sign of z, so the sum lies between total and total + tail*sign
-    rest = iv.mpf([0, tail.b]) if z.a >= 0 else iv.mpf([-tail.b, tail.b]) if z.b > 0 else iv.mpf([-tail.b, 0])
+    lo, hi = ends(z)
+    rest = iv.mpf([0, tail.b]) if lo >= 0 else iv.mpf([-tail.b, tail.b]) if hi > 0 else iv.mpf([-tail.b, 0])
     return iv.sqrt(iv.pi / 2) * iv.exp(z * z / 2) - (total + rest)
 
 
@@ -81,11 +91,12 @@ def _fraction(z: iv.mpf, levels: int) -> iv.mpf:
 
 def mills(z: iv.mpf) -> iv.mpf:
     """An interval containing R(z) = Q(z)/phi(z) at every point of z."""
+    lo, hi = ends(z)
     with precise():
-        if z.a >= SERIES_LIMIT:
-            n = depth(float(z.a.a))
+        if lo >= SERIES_LIMIT:
+            n = depth(float(lo))
             return hull(_fraction(z, n), _fraction(z, n + 1))
-        if -SERIES_LIMIT - 1 < z.a and z.b < SERIES_LIMIT + 1:  # where TERMS terms reach far past PRECISION
+        if -SERIES_LIMIT - 1 < lo and hi < SERIES_LIMIT + 1:  # where TERMS terms reach far past PRECISION
             return _series(z)
         raise ValueError("the Mills ratio of a negative argument below -3 is not needed: use tail()")
 
@@ -99,6 +110,6 @@ def density(z: iv.mpf) -> iv.mpf:
 def tail(z: iv.mpf) -> iv.mpf:
     """An interval containing Q(z) = P(Z >= z), Z standard normal, at every point of z."""
     with precise():
-        if z.b <= -SERIES_LIMIT:
+        if ends(z)[1] <= -SERIES_LIMIT:
             return 1 - density(-z) * mills(-z)
         return density(z) * mills(z)
