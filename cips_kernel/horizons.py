@@ -52,7 +52,7 @@ def _face(p: Poly, spec: Spec) -> Fraction | Surd | None:
 
 def _span(c: Constraint, s: Share | None, spec: Spec, evidence: Evidence) -> Span:
     """Exact where the share's rule gives the distance; else a bracket from the evidence."""
-    if s is not None and s.distance is not None and spec.reset is not None:
+    if s is not None and s.distance is not None:
         return Span(s.distance, s.distance, s.robust_distance, s.robust_distance)
     lo, hi = _below(c.g, spec, evidence), brackets.upper((c.g,), evidence)
     if s is None:
@@ -98,6 +98,11 @@ def decide(spec: Spec, constraints: list[Constraint], shares: list[Share | None]
                     "composition.binding", "claims.trigger_time"):
             out.decisions.setdefault(oid, no("no exact distance from the reset to a constraint's complement and no "
                                              "checked evidence (a ball certificate below, an exit above) for it"))
+        return
+    if any(sp.hi is not None and compare(sp.hi, 0) <= 0 for sp in spans):
+        for oid in ("horizon.continuous", "horizon.sampled", "regeneration.latency", "horizon.trigger"):
+            out.decisions[oid] = no("not applicable: a reset is not in the interior of A (at most 0 from a "
+                                    "constraint's complement), so there is no horizon to derive")
         return
     lo, hi = smallest(lows), smallest([h for h in highs if h is not None])
     binding = next(k for k, t in enumerate(lows) if t == lo)

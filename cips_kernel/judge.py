@@ -237,6 +237,9 @@ def relevant(spec: Spec, derived: Derived, k: int, text: str) -> bool:
         script = smtlib.parse(text)
     except smtlib.SmtError:
         return False
+    if script.assertions and all(t == "false" for t in script.assertions):
+        return True  # asserts false: proves nothing and claims nothing, a hint at most (check writes one
+        # for a claimed share it decided without a solver), so it cannot stand for a statement
     index = {name: i for i, name in enumerate(script.constants)}
     nv = len(script.constants)
     atoms = [a for t in script.assertions for a in sos.as_atoms(_either(t), {}, index, nv)]

@@ -501,9 +501,12 @@ def parser() -> argparse.ArgumentParser:
 INSTALL = "pip install 'cvc5==1.4.2'"  # pyproject.toml's pin (tests/unit/test_missing_module.py holds them equal)
 
 
-def run(files: list[str], root: str, timeout_s: float, stream=sys.stdout,
+def run(files: list[str], root: str, timeout_s: float, stream=None,
         judge: Callable[[RecheckReport], int] = lambda outcome: outcome.code, spec: str | None = None) -> int:
-    """Re-check each file in turn, print what was found, and return the worst judged code."""
+    """Re-check each file in turn, print what was found, and return the worst judged code. The
+    stream is looked up at call time (sys.stdout as it is then, redirected or not), not bound when
+    the module was first imported."""
+    stream = sys.stdout if stream is None else stream
     if importlib.util.find_spec("cvc5") is None:
         sys.stderr.write(f"cips-verify recheck: recheck (the second solver) needs cvc5, which is not installed: {INSTALL}\n")
         return INVALID

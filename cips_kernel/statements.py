@@ -26,7 +26,7 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-from . import claims as claimed, horizons, modulus, sos, trajectory
+from . import claims as claimed, horizons, modulus, resets, sos, trajectory
 from .brackets import Evidence
 from .decision import Decision, Derived
 from .horizons import effective_latency
@@ -39,7 +39,8 @@ from .surd import Surd
 
 def anchor(spec: Spec) -> tuple[Fraction, ...] | None:
     """A point the kernel starts from: the reset, or for a reset set the centre of one of its
-    balls when that centre is in the set (checked exactly)."""
+    balls when that centre is in the set (checked exactly), or a polytope's mean vertex (inside
+    it: the polytope is convex)."""
     if spec.reset is not None or not spec.reset_set:
         return spec.reset
     n = len(spec.coordinates)
@@ -47,7 +48,8 @@ def anchor(spec: Spec) -> tuple[Fraction, ...] | None:
         shape = ball(p, n, identity(n))
         if shape is not None and shape[0] and all(evaluate(q, tuple(shape[1])) >= 0 for q in spec.reset_set):
             return tuple(shape[1])
-    return None
+    points = resets.corners(spec)
+    return None if points is None else tuple(sum(v) / len(points) for v in zip(*points))
 
 
 def same_region(a: list[Poly], b: list[Poly]) -> bool:
@@ -77,6 +79,7 @@ def derive(spec: Spec, claims: dict[int, sos.Embedded], escape: dict[str, Fracti
     latency = effective_latency(spec)
     out.radii = [modulus.value(w, spec.dt + latency) for w in drift]
     shares = [share(k, c, r, spec, claims) for k, (c, r) in enumerate(zip(spec.constraints, out.radii))]
+    shares = resets.worst(shares, lambda k, at: share(k, spec.constraints[k], out.radii[k], at, claims), spec)
     out.unshared = [k for k, s in enumerate(shares) if s is None]
     out.never = [k for k, s in enumerate(shares) if s is not None and s.never]
     for k, s in enumerate(shares):
@@ -95,12 +98,14 @@ def derive(spec: Spec, claims: dict[int, sos.Embedded], escape: dict[str, Fracti
             out.decisions[oid] = no(f"no exact erosion rule or verified SOS certificate for {missing}")
     else:
         out.decisions["sampling.latency_safety"] = Decision("proved", "each share lies in A_k (-) r_k (its rule)")
-        start = anchor(spec)
-        inside = all(evaluate(p, start) > 0 for p, _ in out.region) if start else False
-        out.decisions["erosion.interior"] = (Decision("proved", "the reset is strictly inside every share") if inside
-                                             else no("no interior point found"))
+        point = _search(spec, lambda x: all(evaluate(p, x) > 0 for p, _ in out.region), at_start=True)
+        out.decisions["erosion.interior"] = (Decision("proved", f"{_show(point)} is strictly inside every share")
+                                             if point else no("no interior point found"))
         if spec.reset:
             out.decisions["regeneration.axiom"] = _axiom(spec, out, escape or {})
+        elif resets.outside(spec, out.region) is not None:
+            out.decisions["regeneration.axiom"] = Decision("refuted", f"the reset {_show(resets.outside(spec, out.region))}"
+                                                           " of the set is not in the interior of an exact share")
     if exact_rule:
         out.decisions["erosion.soundness"] = Decision("proved", "by the exact rules: " + ", ".join(
             sorted({shares[k].rule for k in exact_rule})))
@@ -167,12 +172,15 @@ def _definite(d: list[Fraction] | None) -> str:
     return "" if d is None else f"; W is symmetric with the positive pivots {', '.join(map(str, d))} (Sylvester)"
 
 
-def _search(spec: Spec, wanted) -> tuple[Fraction, ...] | None:
-    """A witness point near the reset (`anchor`), along an axis, or the reset moved along a slab's
-    normal onto its middle plane (a finite, exact search)."""
+def _search(spec: Spec, wanted, at_start: bool = False) -> tuple[Fraction, ...] | None:
+    """A witness point near the reset (`anchor`; the anchor itself first when `at_start`), along
+    an axis, or the reset moved along a slab's normal onto its middle plane (a finite, exact
+    search)."""
     start = anchor(spec)
     if start is None:
         return None
+    if at_start and wanted(start):
+        return start
     for c in spec.constraints:
         shape = slab(c.g, len(start))
         if shape is not None:

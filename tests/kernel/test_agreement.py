@@ -1,0 +1,67 @@
+"""check against hand-derived truth, and recheck against check, over the corpus of agreement.py.
+
+For every spec of the corpus: check's verdict, exact tau* and erosion radius are the ones
+derived by hand in the family's docstring, and when check decides the spec (proved or refuted)
+recheck re-verifies its certificate (the kernel re-derives the recorded verdict from the spec).
+KNOWN is the ratchet: each spec that does not yet agree or re-verify, with the reason; it may
+only shrink (a spec listed here that now agrees and re-verifies fails the test until it is
+removed). Even a listed spec must never have check give the opposite verdict of the truth, and
+a genuine certificate must never be FAILED by recheck (that would be a kernel bug).
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.kernel.agreement import cases, run
+
+KNOWN = {
+    # check: a ball claim whose radius is a surd (squared radius (24/5)^2 + 10^-9) is left unknown
+    "claim-disk-edge": "check unknown",
+    # check: a disk reset set under the max or sum norm has no exact horizon rule in check (the worst
+    # reset of a euclidean disk against a face is c - rho a/|a|, a surd the check leaves unknown)
+    "resetshape-max-disk": "check unknown",
+    "resetshape-sum-disk": "check unknown",
+    # recheck: the kernel does not read a modulus whose terms add (combine: sum), only max
+    "composite-sum": "undecided",
+    # recheck: a face whose nearest direction leaves the domain: check's relative erosion is not
+    # one of the kernel's shares
+    "domain-cut": "undecided",
+    # recheck: an empty A is refuted by check (no point satisfies both faces); the kernel has no
+    # emptiness rule for wellformed.region (a Farkas combination) yet
+    "empty-a": "undecided",
+    # recheck: the SOS erosion under the sum norm encodes |u|_1 <= r with ite, which the kernel's
+    # check that the query implies the certificate's claim cannot read
+    "peanut-sum": "failed",
+    "peanut-sum-trigger": "failed",
+    "peanut-sum-trigger-late": "failed",
+}
+
+CASES = cases()
+
+
+def test_known_names_are_cases():
+    """A ratchet entry for a spec the corpus no longer has is stale."""
+    assert set(KNOWN) <= {c.name for c in CASES}
+
+
+def test_corpus_is_broad():
+    """The corpus spans >= 150 specs, and both verdicts and refusals."""
+    assert len(CASES) >= 150
+    assert {c.verdict for c in CASES} == {"proved", "refuted", "invalid"}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("case", CASES, ids=[c.name for c in CASES])
+def test_check_and_recheck_agree(case, tmp_path):
+    out = run(case, tmp_path)
+    flipped = out.decided and case.verdict in ("proved", "refuted") and out.verdict != case.verdict
+    assert not flipped, f"check says {out.verdict}, the truth is {case.verdict}"
+    if case.name in KNOWN:
+        assert out.wrong or (out.decided and out.recheck != "RE-VERIFIED"), \
+            f"{case.name} now agrees and re-verifies: remove it from KNOWN"
+        assert out.recheck != "FAILED" or KNOWN[case.name] == "failed", out.why
+        return
+    assert out.wrong == []
+    if out.decided:
+        assert out.recheck == "RE-VERIFIED", out.details or out.why
