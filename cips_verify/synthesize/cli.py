@@ -221,9 +221,9 @@ def _exit(out: dict) -> ExitCode:
 def _text(out: dict) -> None:
     name = out["parameter"]
     if out["method"] == "piecewise":
-        union = " u ".join(_shown(i) for i in out["proving_set"]) or "empty"
-        sys.stdout.write(f"{name}: every obligation proves exactly for {name} in {union} "
-                         f"({len(out['pieces'])} pieces, each decided by check)\n")
+        union = " u ".join(_shown(i) for i in out["proving_set"])
+        found = f"every obligation proves exactly for {name} in {union}" if union else f"no value of {name} proves"
+        sys.stdout.write(f"{name}: {found} ({len(out['pieces'])} pieces, each decided by check)\n")
         key = _key(name)
         if out[key] is not None:
             best = out[key]["exact"]
