@@ -18,14 +18,14 @@ import time
 from fractions import Fraction
 
 import sympy
-from mpmath import iv
 
 from ..numbers import show
 from ..quantities.derive import latest_request, takes_effect
-from ..stochastic.envelope import Boundary, Chance, leave_by
-from ..stochastic.gauss import exact, precise
+from ..stochastic.envelope import Boundary, Chance
+from ..stochastic.gauss import exact
+from ..stochastic.laws import Ball, Polyhedron
 from ..stochastic.model import Outside, chance_of, rational
-from ..stochastic.passage import Enclosure, exit_by
+from ..stochastic.passage import Enclosure
 from .base import Context, Meta, Result, Verdict, result
 
 CLASS = Meta("chance.class", "the noise model is one the exact first-passage law decides", "Def 4.2", "E4")
@@ -52,11 +52,6 @@ def _values(point_name: str, boundary: Boundary) -> tuple[tuple[str, str], ...]:
     return tuple(out)
 
 
-def _union(chance: Chance) -> str:
-    n = len(chance.lines)
-    return "the exact law" if n == 1 else f"the union bound over the {n} constraints"
-
-
 def _chance(ctx: Context) -> Chance | Outside:
     return chance_of(ctx.model)
 
@@ -67,9 +62,10 @@ def check_class(ctx: Context) -> Result:
     if isinstance(chance, Outside):
         return result(CLASS, None, Verdict.UNKNOWN, f"not decided: {chance.reason}", seconds=time.monotonic() - start)
     sigma = ctx.model.spec.drift.brownian
+    shape = "a euclidean ball" if isinstance(chance.law, Ball) else "polyhedral"
     return result(CLASS, None, Verdict.PROVED,
-                  f"A is polyhedral, the deterministic part is Lipschitz and the noise is {show(rational(sigma))}*W: "
-                  f"each constraint sees Brownian motion with drift, decided by {_union(chance)}",
+                  f"A is {shape}, the deterministic part is Lipschitz and the noise is {show(rational(sigma))}*W: "
+                  f"bounded by {chance.law.describe()}",
                   seconds=time.monotonic() - start)
 
 
@@ -85,13 +81,13 @@ def _decided(meta: Meta, ctx: Context, build) -> Result | None:
 def check_horizon(ctx: Context) -> Result | None:
     def build(chance: Chance):
         h = chance.horizon
-        what = "the exact (1 - risk) quantile" if len(chance.lines) == 1 else "the union bound's risk point"
+        what = "the exact (1 - risk) quantile" if chance.law.brackets else "the union bound's risk point"
         tight = "" if h.beyond is None else (
             f"; at {show(rational(h.beyond.at))} s it is {probability(h.beyond.probability)} > risk, so {what} "
             f"lies in [{show(rational(h.proved.at))}, {show(rational(h.beyond.at))}] s")
         return (Verdict.PROVED,
                 f"P(leave A by tau* = {show(rational(h.proved.at))} s) in {probability(h.proved.probability)} <= risk "
-                f"{show(rational(chance.risk))} ({_union(chance)}, monotone in t){tight}",
+                f"{show(rational(chance.risk))} ({chance.law.describe()}, monotone in t){tight}",
                 {"witness": (("risk", str(chance.risk)), *_values("tau_star", h))})
     return _decided(HORIZON, ctx, build)
 
@@ -110,17 +106,16 @@ def check_region(ctx: Context) -> Result | None:
 
 
 def check_axiom(ctx: Context) -> Result | None:
+    """The closed loop's theorem needs the reset strictly inside R. Outside it, its guarantee is
+    not shown, but nothing is refuted either: R is where the union bound over N windows holds,
+    a sufficient condition, not a necessary one."""
     def build(chance: Chance):
-        rho = rational(chance.radius.proved.at)
-        short = [line for line in chance.lines if not line.start > rho * line.dual]
-        if short:
-            line = short[0]
-            return (Verdict.REFUTED,
-                    f"the reset is {show(line.start)} from '{line.text}' (in units of the constraint), not more than "
-                    f"rho |k|_* = {show(rho * line.dual)}",
-                    {"counterexample": f"reset margin {show(line.start)} <= {show(rho * line.dual)} on '{line.text}'",
-                     "witness": (("margin", sympy.sstr(line.start)), ("needed", sympy.sstr(rho * line.dual)))})
-        return (Verdict.PROVED, f"every constraint's margin at the reset exceeds rho |k|_* (rho = {show(rho)})", {})
+        rho = chance.radius.proved.at
+        if chance.law.margins(rho) is None:
+            return (Verdict.UNKNOWN,
+                    f"the reset is not strictly inside the chance robust region (rho = {show(rational(rho))}), so the "
+                    "closed loop is not shown safe: some margin at the reset is at most rho |k|_*", {})
+        return (Verdict.PROVED, f"every margin at the reset exceeds rho |k|_* (rho = {show(rational(rho))})", {})
     return _decided(AXIOM, ctx, build)
 
 
@@ -129,16 +124,31 @@ def check_trigger(ctx: Context) -> Result | None:
         tau = rational(chance.horizon.proved.at)
         trigger = latest_request(ctx.model, tau)
         if trigger < 0:
-            return (Verdict.REFUTED,
-                    f"the latency {show(ctx.model.effective_latency)} s exceeds tau* = {show(tau)} s: even a request "
-                    "at the reset lands after the risk is spent",
-                    {"counterexample": f"trigger {show(trigger)} s < 0", "witness": (("trigger", sympy.sstr(trigger)),)})
+            return _too_late(ctx, chance, tau)
         effect = takes_effect(ctx.model, trigger)
         return (Verdict.PROVED,
                 f"a request at {show(trigger)} s takes effect at {show(effect)} s <= tau* = {show(tau)} s, where "
                 f"P(leave A) <= risk",
                 {"witness": (("trigger", sympy.sstr(trigger)), ("effect", sympy.sstr(effect)))})
     return _decided(TRIGGER, ctx, build)
+
+
+def _too_late(ctx: Context, chance: Chance, tau: sympy.Expr):
+    """No request time reaches tau*: refuted when even a request at the reset lands where one
+    adversary has left A with probability above the risk (its lower end), else unknown (the
+    latency's effect lies between tau* and where the excess is shown)."""
+    effect = takes_effect(ctx.model, sympy.Integer(0))
+    p = chance.law.scenario(Fraction(int(effect.p), int(effect.q)))
+    if p.lo > chance.risk:
+        return (Verdict.REFUTED,
+                f"the latency {show(ctx.model.effective_latency)} s exceeds tau* = {show(tau)} s: a request at the reset "
+                f"takes effect at {show(effect)} s, when the worst case has left A with probability {probability(p)} > "
+                f"risk {show(rational(chance.risk))}",
+                {"counterexample": f"P(leave A by {show(effect)} s) >= {float(p.lo):.6g} > risk",
+                 "witness": (("effect", sympy.sstr(effect)), ("p_lo", str(p.lo)), ("risk", str(chance.risk)))})
+    return (Verdict.UNKNOWN,
+            f"the latency {show(ctx.model.effective_latency)} s exceeds tau* = {show(tau)} s, but at {show(effect)} s the "
+            f"probability is not shown above the risk (P in {probability(p)})", {})
 
 
 def check_claims(ctx: Context) -> list[Result] | None:
@@ -156,21 +166,6 @@ def check_claims(ctx: Context) -> list[Result] | None:
     return out
 
 
-def _worst_single(chance: Chance, t: Fraction) -> Enclosure:
-    """A lower bound of P(leave A by t) that one scenario attains: the adversary drifts at L
-    straight at one constraint, which the path then crosses with exactly that constraint's
-    first-passage probability; the largest lower end over the constraints."""
-    best = Enclosure(Fraction(0), Fraction(0))
-    for line in chance.lines:
-        rate, scale, _ = line.intervals()
-        with precise():
-            level = exact(Fraction(int(line.start.p), int(line.start.q)))
-        p = exit_by(rate, scale, level, t)
-        if p.lo > best.lo:
-            best = p
-    return best
-
-
 def _trigger_claim(ctx: Context, chance: Chance, claimed: Fraction):
     model = ctx.model
     value = rational(claimed)
@@ -179,7 +174,7 @@ def _trigger_claim(ctx: Context, chance: Chance, claimed: Fraction):
     if effect <= tau:
         return (Verdict.PROVED, f"trigger {show(value)} s: takes effect at {show(effect)} s <= tau* = {show(tau)} s", {})
     t = Fraction(int(effect.p), int(effect.q))
-    p = _worst_single(chance, t)
+    p = chance.law.scenario(t)
     if p.lo > chance.risk:
         return (Verdict.REFUTED,
                 f"trigger {show(value)} s: the regeneration takes effect at {show(effect)} s, and the worst case from "
@@ -197,7 +192,7 @@ def _region_claim(ctx: Context, chance: Chance, constraints) -> tuple:
     outside A is refuted by the point; otherwise unknown (the union bound over N windows is a
     sufficient condition, not a tight one, so its failure refutes nothing)."""
     model = ctx.model
-    if len(model.symbols) != 1:
+    if len(model.symbols) != 1 or not isinstance(chance.law, Polyhedron):
         return (Verdict.UNKNOWN, "a claimed robust region above 1-D is not decided under noise yet", {})
     x = model.symbols[0]
     lo, hi = None, None
@@ -213,7 +208,7 @@ def _region_claim(ctx: Context, chance: Chance, constraints) -> tuple:
             hi = end if hi is None else min(hi, end)
     text = ", ".join(c.text for c in constraints)
     margins = []
-    for line in chance.lines:
+    for line in chance.law.lines:
         g = model.pieces[line.index].expr
         k = sympy.Poly(g, x).all_coeffs()[0]
         end = lo if k > 0 else hi
@@ -226,7 +221,7 @@ def _region_claim(ctx: Context, chance: Chance, constraints) -> tuple:
             return (Verdict.REFUTED, f"the claimed region [{text}] contains {x} = {show(end)}, outside A's interior "
                     f"('{line.text}')", {"counterexample": f"{x} = {show(end)}", "witness": ((x.name, sympy.sstr(end)),)})
         margins.append(exact(Fraction(int(margin.p), int(margin.q))))
-    p = leave_by(chance.lines, tuple(margins), chance.blind)
+    p = chance.law.from_reset_to_robust(tuple(margins), chance.blind)
     budget = f"risk/N = {show(rational(chance.risk))}/{chance.windows}"
     if p.hi <= chance.window_risk:
         return (Verdict.PROVED, f"robust region [{text}]: a blind window from its boundary leaves A with P in "

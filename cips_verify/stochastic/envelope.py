@@ -30,11 +30,10 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from fractions import Fraction
 
-from mpmath import iv
+from .laws import Ball, Polyhedron
+from .passage import Enclosure
 
-from .gauss import ends, precise
-from .linear import Line
-from .passage import Enclosure, exit_by
+Law = Polyhedron | Ball
 
 DIGITS = 7  # significant digits of a reported time or radius (the grid the search rounds to)
 
@@ -50,20 +49,12 @@ class Point:
 @dataclass(frozen=True, slots=True)
 class Boundary:
     """A quantity on the grid: `proved` satisfies the budget (its enclosure's upper end <=
-    budget); `beyond`, one grid step further, breaks it (lower end > budget), so the exact
-    value lies between them. `beyond` is None when the search could not show that."""
+    budget); `beyond`, the nearest grid point found past it that breaks it (lower end >
+    budget), so the exact value lies between them: one grid step apart for an exact law.
+    `beyond` is None when the search could not show that."""
 
     proved: Point
     beyond: Point | None
-
-
-def leave_by(lines: tuple[Line, ...], levels: tuple[iv.mpf, ...], t: Fraction) -> Enclosure:
-    """The union bound: sum over constraints of P(the worst case crosses that one by t)."""
-    total = Enclosure(Fraction(0), Fraction(0))
-    for line, level in zip(lines, levels):
-        rate, scale, _ = line.intervals()
-        total = total + exit_by(rate, scale, level, t)
-    return total
 
 
 def largest_lower(f: Callable[[Fraction], Enclosure], budget: Fraction, grow: bool) -> Boundary:
@@ -95,13 +86,38 @@ def largest_lower(f: Callable[[Fraction], Enclosure], budget: Fraction, grow: bo
             a = m
         else:
             b = m
-    inside, outside = (a * step, b * step) if grow else (b * step, a * step)
+    inside = (a * step if a > 0 else lo) if grow else b * step  # lo passed: a time below one grid step
     proved = Point(inside, f(inside))
     assert proved.probability.hi <= budget
-    beyond = Point(outside, f(outside)) if outside > 0 else None
-    if beyond is not None and not beyond.probability.lo > budget:
-        beyond = None
-    return Boundary(proved, beyond)
+    return Boundary(proved, _beyond(f, budget, grow, b if grow else a, step))
+
+
+def _beyond(f: Callable[[Fraction], Enclosure], budget: Fraction, grow: bool, first: int, step: Fraction) -> Point | None:
+    """The nearest grid point past the proved one (from grid index `first` on) where f's lower
+    end exceeds the budget: one step away for an exact law, further where only the upper end
+    is tight (a ball's chi-type tail). None when none is found within 2^40 steps."""
+    def fails(m: int) -> bool:
+        return m > 0 and f(m * step).lo > budget
+
+    if fails(first):
+        return Point(first * step, f(first * step))
+    if not grow:  # radii: toward 0, where the probability tends to 1
+        good = next((m for m in (first >> k for k in range(1, 41)) if fails(m)), None)
+        if good is None:
+            return None
+        lo, hi = good, first  # fails(lo), not fails(hi)
+        while hi - lo > 1:
+            mid = (lo + hi) // 2
+            lo, hi = (mid, hi) if fails(mid) else (lo, mid)
+        return Point(lo * step, f(lo * step))
+    far = next((first + (1 << k) for k in range(41) if fails(first + (1 << k))), None)
+    if far is None:
+        return None
+    lo, hi = first, far  # not fails(lo), fails(hi)
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        lo, hi = (lo, mid) if fails(mid) else (mid, hi)
+    return Point(hi * step, f(hi * step))
 
 
 @dataclass(frozen=True, slots=True)
@@ -112,33 +128,19 @@ class Chance:
     windows: int  # N
     window_risk: Fraction  # risk / N
     blind: Fraction  # B = dt + L_reg
-    lines: tuple[Line, ...]
+    law: Law
     radius: Boundary  # rho: the per-window probability from R's boundary
     horizon: Boundary  # tau*: the probability from the reset
     robust_horizon: Boundary | None  # the time to leave R from the reset, at the risk
 
 
-def derive(lines: tuple[Line, ...], risk: Fraction, window: Fraction, period: Fraction, blind: Fraction) -> Chance:
+def derive(law: Law, risk: Fraction, window: Fraction, period: Fraction, blind: Fraction) -> Chance:
     windows = math.floor(window / period) + 2
     window_risk = risk / windows
-
-    def from_boundary(rho: Fraction) -> Enclosure:
-        with precise():
-            levels = tuple(iv.mpf(rho.numerator) / rho.denominator * line.intervals()[2] for line in lines)
-        return leave_by(lines, levels, blind)
-
-    radius = largest_lower(from_boundary, window_risk, grow=False)
-    starts = tuple(_start(line) for line in lines)
-    horizon = largest_lower(lambda t: leave_by(lines, starts, t), risk, grow=True)
-    rho = radius.proved.at
-    with precise():
-        margins = tuple(s - iv.mpf(rho.numerator) / rho.denominator * line.intervals()[2] for s, line in zip(starts, lines))
+    radius = largest_lower(lambda rho: law.from_boundary(rho, blind), window_risk, grow=False)
+    horizon = largest_lower(law.from_reset, risk, grow=True)
+    margins = law.margins(radius.proved.at)
     robust = None
-    if all(ends(m)[0] > 0 for m in margins):
-        robust = largest_lower(lambda t: leave_by(lines, margins, t), risk, grow=True)
-    return Chance(risk, windows, window_risk, blind, lines, radius, horizon, robust)
-
-
-def _start(line: Line) -> iv.mpf:
-    with precise():
-        return iv.mpf(int(line.start.p)) / int(line.start.q)
+    if margins is not None:
+        robust = largest_lower(lambda t: law.from_reset_to_robust(margins, t), risk, grow=True)
+    return Chance(risk, windows, window_risk, blind, law, radius, horizon, robust)

@@ -18,52 +18,15 @@ constraint the probability is exact, and for several the largest term is a lower
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from fractions import Fraction
 
 import sympy
-from mpmath import iv
 
 from ..model import Model
-from ..model.shapes import Halfspace
+from ..model.shapes import Ellipsoid, Halfspace
 from ..spec.types import H
-from .gauss import exact, precise
 
-
-@dataclass(frozen=True, slots=True)
-class Line:
-    """One constraint k.x + b >= 0 seen as a 1-D process: its drift rate mu = L |k|_*, its
-    noise scale sigma |k|_2, the dual norm |k|_* (a radius r moves the face by r |k|_*) and
-    its value g0 at the reset, all exact."""
-
-    index: int  # the model's piece
-    text: str
-    rate: sympy.Expr
-    scale: sympy.Expr
-    dual: sympy.Expr
-    start: sympy.Rational | None  # None for a reset set
-
-    def intervals(self) -> tuple[iv.mpf, iv.mpf, iv.mpf]:
-        return interval(self.rate), interval(self.scale), interval(self.dual)
-
-
-def interval(value: sympy.Expr) -> iv.mpf:
-    """An exact real expression (rationals, +, *, integer powers, sqrt) as an enclosing interval."""
-    with precise():
-        if isinstance(value, sympy.Rational):
-            return exact(Fraction(int(value.p), int(value.q)))
-        if isinstance(value, sympy.Add):
-            return sum((interval(a) for a in value.args), iv.mpf(0))
-        if isinstance(value, sympy.Mul):
-            out = iv.mpf(1)
-            for a in value.args:
-                out = out * interval(a)
-            return out
-        if isinstance(value, sympy.Pow) and value.exp == sympy.Rational(1, 2):
-            return iv.sqrt(interval(value.base))
-        if isinstance(value, sympy.Pow) and value.exp.is_Integer:
-            return interval(value.base) ** int(value.exp)
-    raise ValueError(f"no interval rule for {value}")
+from .laws import Ball, Line, Polyhedron
 
 
 class OutsideClass(Exception):
@@ -80,8 +43,9 @@ def lipschitz(model: Model) -> sympy.Rational:
     return rate
 
 
-def lines(model: Model, sigma: Fraction) -> tuple[Line, ...]:
-    """Every piece of A as a `Line`, or OutsideClass with the reason."""
+def law(model: Model, sigma: Fraction) -> Polyhedron | Ball:
+    """The law of the exit from A: a polyhedron's faces as `Line`s, or a euclidean ball; or
+    OutsideClass with the reason."""
     spec = model.spec
     if model.domain:
         raise OutsideClass("a space with a domain: the reflected noise at the domain's boundary is not decided")
@@ -92,9 +56,14 @@ def lines(model: Model, sigma: Fraction) -> tuple[Line, ...]:
     rate = lipschitz(model)
     noise = sympy.Rational(sigma.numerator, sigma.denominator)
     out = []
+    if model.reset_point is None:
+        raise OutsideClass("a reset set: the horizon from its worst point is not decided under noise")
+    if len(model.pieces) == 1 and isinstance(model.pieces[0].shape, Ellipsoid):
+        return _ball(model, model.pieces[0], rate, noise)
     for piece in model.pieces:
         if not isinstance(piece.shape, Halfspace):
-            raise OutsideClass(f"'{piece.constraint.text}' is not a linear inequality: only a polyhedral A is decided")
+            raise OutsideClass(f"'{piece.constraint.text}' is neither a linear inequality nor the only constraint, a "
+                               "euclidean ball: no bound on its exit probability is implemented")
         normal = tuple(sympy.Rational(v) for v in piece.shape.normal)
         dual = sympy.radsimp(model.norm.dual(normal))
         scale = sympy.sqrt(sum(v * v for v in normal))
@@ -102,6 +71,16 @@ def lines(model: Model, sigma: Fraction) -> tuple[Line, ...]:
         if model.reset_point is not None:
             start = sympy.Rational(piece.expr.xreplace(dict(zip(model.symbols, model.reset_point))))
         out.append(Line(piece.index, piece.constraint.text, rate * dual, noise * scale, dual, start))
-    if model.reset_point is None:
-        raise OutsideClass("a reset set: the horizon from its worst point is not decided under noise")
-    return tuple(out)
+    return Polyhedron(tuple(out))
+
+
+def _ball(model: Model, piece, rate: sympy.Rational, noise: sympy.Rational) -> Ball:
+    """|x - c| <= R in the euclidean norm (the matrix of the quadric a multiple of I)."""
+    shape = piece.shape
+    n = len(model.symbols)
+    if (not shape.inside or model.spec.space.norm.kind != "euclidean"
+            or shape.matrix != shape.matrix[0, 0] * sympy.eye(n) or not shape.matrix[0, 0] > 0):
+        raise OutsideClass(f"'{piece.constraint.text}' is not a euclidean ball in the space's euclidean norm")
+    radius = sympy.sqrt(sympy.Rational(shape.radius_squared / shape.matrix[0, 0]))
+    distance = sympy.sqrt(sum((p - c) ** 2 for p, c in zip(model.reset_point, shape.center)))
+    return Ball(rate, noise, sympy.radsimp(radius), sympy.radsimp(radius - distance), n, piece.index, piece.constraint.text)

@@ -22,7 +22,8 @@ from ..model import Model
 from ..quantities.derive import Binding, Quantities, latest_request
 from ..quantities.horizon import Crossing
 from .envelope import Chance, derive
-from .linear import OutsideClass, lines
+from .laws import Ball, Polyhedron
+from .linear import OutsideClass, law
 
 
 @dataclass(frozen=True, slots=True)
@@ -40,10 +41,11 @@ def chance_of(model: Model) -> Chance | Outside:
     chance obligation reads them)."""
     spec = model.spec
     try:
-        found = lines(model, spec.drift.brownian)
+        found = law(model, spec.drift.brownian)
     except OutsideClass as why:
         return Outside(str(why))
-    if any(line.start <= 0 for line in found):
+    starts = [found.start] if isinstance(found, Ball) else [line.start for line in found.lines]
+    if any(not start > 0 for start in starts):
         return Outside("the reset is not strictly inside A, so the worst case leaves A at once (tau* = 0)")
     return derive(found, spec.risk, Fraction(str(model.window)), Fraction(str(model.sample_period)),
                   Fraction(str(model.blind_time)))
@@ -57,9 +59,9 @@ def quantities(model: Model, chance: Chance | Outside) -> Quantities:
                           tau_robust=None, tau_dt=None, trigger_time=None, trigger_sample=None, min_inter_request=None,
                           trajectory_exit=None, notes=(chance.reason,))
     rho = rational(chance.radius.proved.at)
-    robust = tuple(sympy.expand(model.pieces[line.index].expr - rho * line.dual) for line in chance.lines)
+    robust = robust_region(model, chance.law, rho)
     tau = rational(chance.horizon.proved.at)
-    binding = Binding(Crossing.at(tau), chance.lines[0].index if n == 1 else _binding(chance))
+    binding = Binding(Crossing.at(tau), _binding(chance.law))
     dt = model.sample_period
     tau_robust = tau_dt = None
     if chance.robust_horizon is not None:
@@ -72,7 +74,21 @@ def quantities(model: Model, chance: Chance | Outside) -> Quantities:
                       trigger_sample=dt * math.floor(trigger / dt), min_inter_request=None, trajectory_exit=None)
 
 
-def _binding(chance: Chance) -> int | None:
-    """With several constraints the union bound binds as a whole; the one named is the
-    constraint nearest the reset relative to its drift (the largest term), for reports."""
-    return min(chance.lines, key=lambda line: line.start / line.dual).index
+def robust_region(model: Model, law: Polyhedron | Ball, rho: sympy.Rational) -> tuple[sympy.Expr, ...]:
+    """R = A (-) rho as constraints >= 0: each face moved in by rho |k|_*, or the ball's radius
+    less rho."""
+    if isinstance(law, Ball):
+        if not law.radius > rho:
+            return (sympy.Integer(-1),)  # nothing is left: -1 >= 0, as model.robust_region writes it
+        center = model.pieces[law.index].shape.center
+        return (sympy.expand((law.radius - rho) ** 2 - sum((x - c) ** 2 for x, c in zip(model.symbols, center))),)
+    return tuple(sympy.expand(model.pieces[line.index].expr - rho * line.dual) for line in law.lines)
+
+
+def _binding(law: Polyhedron | Ball) -> int | None:
+    """The constraint named as binding: the ball itself, the one face, or with several faces
+    (the union bound binds as a whole) the one nearest the reset relative to its drift (the
+    largest term), for reports."""
+    if isinstance(law, Ball):
+        return law.index
+    return min(law.lines, key=lambda line: line.start / line.dual).index

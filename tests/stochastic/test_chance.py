@@ -132,3 +132,20 @@ def test_bad_stochastic_input_names_the_place(text: str, where: tuple[int, int])
         load_spec_text(text, "s.yaml")
     location = raised.value.location
     assert (location.line, location.column) == where, str(raised.value)
+
+
+def test_the_uav_disk_by_doob(run_check, specs_dir) -> None:
+    """specs/uav_slam_brownian.yaml: the disk of radius 1.5 from its centre, L 0.55, sigma 0.95,
+    risk 0.01. Doob's bound for n = 2 is e u e^-u with u = r^2/(2t), r = (1.5 - 0.55 t)/0.95;
+    e u e^-u = 0.01 at u = 7.65, i.e. 1.5 - 0.55 t = 0.95 sqrt(15.3 t): sqrt t = 0.3822,
+    t = 0.146 s, so tau* lies in (0.14, 0.15). The latency 0.35 s is longer: a request at the
+    reset lands at 0.35 s, where the adversary drifting straight out crosses the tangent line at
+    1.5 with the 1-D law: z1 = (1.5 - 0.1925)/(0.95 sqrt 0.35) = 2.3265, Q(z1) = 0.0100, and
+    phi(z1) R(z2) = 0.0266 * 0.30 = 0.008 (z2 = 3.01): 0.018 > 0.01, refuted."""
+    report = run_check((specs_dir / "uav_slam_brownian.yaml").read_text())
+    assert report.verdict is Verdict.REFUTED
+    assert sympy.Rational("0.14") < report.quantities.tau_star.crossing.exact < sympy.Rational("0.15")
+    trigger = by_id(report, "chance.trigger")[0]
+    assert trigger.verdict is Verdict.REFUTED
+    assert Fraction(17, 1000) < Fraction(dict(trigger.witness)["p_lo"]) < Fraction(19, 1000)
+    assert report.quantities.robust_region == (sympy.Integer(-1),)  # rho 3.77 > 1.5: nothing is left
