@@ -9,6 +9,8 @@ requested at the next sample lands. Every number is re-checked exactly before it
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import sympy
 
 from ..backends.base import Answer
@@ -58,42 +60,66 @@ def escape_trace(model: Model, piece: Piece, answer: Answer, region_name: str,
     x = tuple(values.get(s, sympy.Integer(0)) for s in x_syms)
     u = tuple(values.get(s, sympy.Integer(0)) for s in u_syms)
     delta = values[DELTA]
+    witness = tuple((smt_name(s), str(values[s])) for s in (*x_syms, *u_syms)) + ((smt_name(DELTA), str(delta)),)
+    steps = escape_steps(model, piece, x, u, delta, region, region_name)
+    if len(steps) == 1:  # no drift needed: the sample itself is outside A
+        return (f"{point_text(model, x)} is inside {region_name} but outside A ('{piece.constraint.text}' fails): "
+                "a sample there requests nothing while the certificate is already invalid"), witness
+    size, full = model.norm.value(u), piece.modulus(delta)
+    drift = "at the full bound" if sign(size - full) == 0 else f"of norm {show(size)} (the bound is {show(full)})"
+    told = "; ".join(f"{point_text(model, step.point)} at t = {show(step.t)}{step.note}" for step in steps)
+    return told + f": outside A ('{piece.constraint.text}' fails), with drift {drift}", witness
+
+
+@dataclass(frozen=True, slots=True)
+class Step:
+    """One instant of a counterexample trace: the state at time t (from the trace's first
+    instant), what the engine does there (`note`, as the text says it after the time), and
+    whether the state is outside A (the last step is)."""
+
+    t: sympy.Expr
+    point: tuple[sympy.Expr, ...]
+    note: str
+    outside: bool = False
+
+
+def escape_steps(model: Model, piece: Piece, x: tuple[sympy.Expr, ...], u: tuple[sympy.Expr, ...],
+                 delta: sympy.Expr, region: tuple[sympy.Expr, ...], region_name: str) -> tuple[Step, ...]:
+    """The trace of the escape (x, u, delta) of `piece` from `region`: the sample before x where
+    the path can be drawn back one period inside the region (Lipschitz drift), the sample x, the
+    next sample, and x + u when the regeneration lands (or before the next sample). One step
+    when x itself is outside A. The report's figure and `simulate --replay` draw these."""
+    x_syms = model.symbols
     dt, latency = model.sample_period, model.effective_latency
     full = piece.modulus(delta)
+    y = tuple(a + b for a, b in zip(x, u))
+    if sign(piece.expr.subs(dict(zip(x_syms, x)))) == -1:
+        return (Step(sympy.Integer(0), x, f" (inside {region_name}, outside A)", True),)
 
     def at(t: sympy.Expr) -> tuple[sympy.Expr, ...]:
         scale = sympy.Min(1, piece.modulus(t) / full) if full != 0 else 1
         return tuple(sympy.expand(a + b * scale) for a, b in zip(x, u))
 
-    witness = tuple((smt_name(s), str(values[s])) for s in (*x_syms, *u_syms)) + ((smt_name(DELTA), str(delta)),)
-    if sign(piece.expr.subs(dict(zip(x_syms, x)))) == -1:  # no drift needed: the sample itself is outside A
-        return (f"{point_text(model, x)} is inside {region_name} but outside A ('{piece.constraint.text}' fails): "
-                "a sample there requests nothing while the certificate is already invalid"), witness
     steps = []
     t0 = sympy.Integer(0)
-    lipschitz = piece.drift.lipschitz is not None
-    if lipschitz and full != 0:
+    if piece.drift.lipschitz is not None and full != 0:
         prior = tuple(a - b * dt / delta for a, b in zip(x, u))
         subs = dict(zip(x_syms, prior))
         if exactly(conjunction(model.in_domain(prior), *[e.subs(subs) >= 0 for e in region])):
-            steps.append(f"{point_text(model, prior)} at t = 0")
+            steps.append(Step(t0, prior, ""))
             t0 = dt
-    steps.append(f"{point_text(model, x)} at t = {show(t0)} (inside {region_name}: no request)")
-    y = tuple(a + b for a, b in zip(x, u))
+    steps.append(Step(t0, x, f" (inside {region_name}: no request)"))
     if delta > dt:
         z = at(dt)
         subs = dict(zip(x_syms, z))
         inside = exactly(conjunction(*[e.subs(subs) >= 0 for e in region])) if region else False
-        note = "still inside: no request yet" if inside else "request sent"
-        steps.append(f"{point_text(model, z)} at t = {show(t0 + dt)} ({note})")
+        steps.append(Step(t0 + dt, z, f" ({'still inside: no request yet' if inside else 'request sent'})"))
         when = ", when the regeneration lands" if delta == dt + latency else (
             f", before the regeneration lands at t = {show(t0 + dt + latency)}")
-        steps.append(f"{point_text(model, y)} at t = {show(t0 + delta)}{when}")
+        steps.append(Step(t0 + delta, y, when, True))
     else:
-        steps.append(f"{point_text(model, y)} at t = {show(t0 + delta)}, before the next sample")
-    size = model.norm.value(u)
-    drift = "at the full bound" if sign(size - full) == 0 else f"of norm {show(size)} (the bound is {show(full)})"
-    return "; ".join(steps) + f": outside A ('{piece.constraint.text}' fails), with drift {drift}", witness
+        steps.append(Step(t0 + delta, y, ", before the next sample", True))
+    return tuple(steps)
 
 
 def checked_trace(model: Model, piece: Piece, answer: Answer, region_name: str, region: tuple[sympy.Expr, ...],
@@ -111,3 +137,31 @@ def checked_trace(model: Model, piece: Piece, answer: Answer, region_name: str, 
     checked = Answer("sat", 0.0, "", "exact re-check", decision.witness.pairs())
     text, witness = escape_trace(model, piece, checked, region_name, region, simplify=simplify)
     return decision, text, witness
+
+
+# the obligations whose counterexample is an escape trace, and the region each escapes from
+ESCAPES = ("claims.robust_region", "sampling.latency_safety")
+
+
+def result_steps(model: Model, robust: tuple[sympy.Expr, ...] | None, result) -> tuple[Step, ...]:
+    """The steps of a refuted escape obligation, rebuilt from its recorded witness (the exact
+    x, u and delta that were re-checked before the counterexample was printed) and the spec:
+    the same `escape_steps` that told its text. Empty where the result has no escape witness."""
+    if result.id not in ESCAPES or not result.witness:
+        return ()
+    if result.id == "claims.robust_region":
+        claimed = [c for c in model.spec.claims if c.kind == "robust_region"]
+        region = tuple(c.expr for c in claimed[0].constraints) if claimed else ()
+        name = f"'{', '.join(c.text for c in claimed[0].constraints)}'" if claimed else "the claim"
+    else:
+        region, name = robust or (), "the robust region"
+    values = model_values(Answer("sat", 0.0, "", "recorded witness", result.witness),
+                          (*model.symbols, *displacement(model), DELTA))
+    x = tuple(values.get(s, sympy.Integer(0)) for s in model.symbols)
+    u = tuple(values.get(s, sympy.Integer(0)) for s in displacement(model))
+    delta = values.get(DELTA, model.blind_time)
+    y = {s: a + b for s, a, b in zip(model.symbols, x, u)}
+    failing = [p for p in model.pieces if sign(p.expr.subs(y)) == -1]
+    if not failing:
+        return ()
+    return escape_steps(model, failing[0], x, u, delta, region, name)

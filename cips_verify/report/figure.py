@@ -127,12 +127,12 @@ class Canvas:
 
     def svg(self, title: str, legend: list[tuple[str, str]]) -> str:
         ticks = []
-        for k in range(6):
-            tx = self.x[0] + k * (self.x[1] - self.x[0]) / 5
-            ty = self.y[0] + k * (self.y[1] - self.y[0]) / 5
-            (ax, _), (_, by) = self.px(tx, self.y[0]), self.px(self.x[0], ty)
-            ticks.append(f'<text x="{ax}" y="{HEIGHT - PAD + 16}" font-size="11" text-anchor="middle">{tx:.3g}</text>'
-                         f'<text x="{PAD - 6}" y="{by + 4}" font-size="11" text-anchor="end">{ty:.3g}</text>')
+        for tx in nice_ticks(*self.x):
+            ax, _ = self.px(tx, self.y[0])
+            ticks.append(f'<text x="{ax}" y="{HEIGHT - PAD + 16}" font-size="11" text-anchor="middle">{tx:g}</text>')
+        for ty in nice_ticks(*self.y):
+            _, by = self.px(self.x[0], ty)
+            ticks.append(f'<text x="{PAD - 6}" y="{by + 4}" font-size="11" text-anchor="end">{ty:g}</text>')
         keys = "".join(f'<rect x="{WIDTH - RIGHT + 16}" y="{PAD + 4 + 16 * i}" width="12" height="12" fill="{colour}" stroke="#888"/>'
                        f'<text x="{WIDTH - RIGHT + 34}" y="{PAD + 14 + 16 * i}" font-size="12">{escape(name)}</text>'
                        for i, (name, colour) in enumerate(legend))
@@ -143,6 +143,21 @@ class Canvas:
         return (f'<svg xmlns="http://www.w3.org/2000/svg" width="{WIDTH}" height="{HEIGHT}" viewBox="0 0 {WIDTH} {HEIGHT}" '
                 f'role="img" aria-label="{escape(title)}" font-family="system-ui, sans-serif">'
                 f'<rect width="{WIDTH}" height="{HEIGHT}" fill="#ffffff"/>{"".join(self.parts)}{frame}{"".join(ticks)}{axes}{keys}</svg>')
+
+
+def nice_ticks(lo: float, hi: float, most: int = 7) -> list[float]:
+    """Round tick values inside [lo, hi]: multiples of 1, 2 or 5 times a power of ten, the
+    finest step that gives at most `most` ticks (so an axis reads 0, 5, 10, not 3.43, 14.5)."""
+    if not hi > lo:
+        return [lo]
+    power = 10.0 ** np.floor(np.log10((hi - lo) / most))
+    for factor in (1, 2, 5, 10, 20, 50):
+        step = factor * power
+        first = np.ceil(lo / step) * step
+        count = int(np.floor((hi - first) / step + 1e-9)) + 1
+        if count <= most:
+            return [float(round(first + k * step, 12)) + 0.0 for k in range(count)]
+    return [lo, hi]
 
 
 def _runs(mask: np.ndarray) -> list[tuple[int, int]]:

@@ -1,7 +1,8 @@
 """The `--format html` report: one self-contained page a reviewer opens in a browser.
 
-Per spec: the verdict, the obligations table, the exact quantities, each counterexample, and a
-figure (`report/figure.py`): for 1-D and 2-D specs inline SVG of A, the robust region, the reset
+Several specs open with a summary table linking to each one's section. Per spec: the verdict,
+each counterexample with its trace drawn instant by instant (`report/trace_figure.py`), the
+obligations table, the exact quantities, and a figure (`report/figure.py`): for 1-D and 2-D specs inline SVG of A, the robust region, the reset
 and the worst-case path from it with the trigger and the landing marked; above 2-D a table of
 the reset's distances. No script, no style sheet or font from the network: the file is read
 where it is saved. `fragment` is the same body for a notebook (`Report._repr_html_`).
@@ -62,22 +63,45 @@ def _counterexamples(report: Report) -> str:
 def fragment(report: Report) -> str:
     """The body of one spec's section, without the page around it."""
     from .figure import figure
+    from .trace_figure import trace_figures
 
-    return (f'<section class="spec"><h2>{escape(report.spec.name)} {_verdict(str(report.verdict))}</h2>'
-            f"<p><code>{escape(report.spec.source)}</code></p>"
-            f"{_counterexamples(report)}{figure(report)}<h3>Obligations</h3>{_obligations(report)}"
+    return (f'<section class="spec" id="{_anchor(report.spec.source)}"><h2>{escape(report.spec.name)} '
+            f"{_verdict(str(report.verdict))}</h2><p><code>{escape(report.spec.source)}</code></p>"
+            f"{_counterexamples(report)}{trace_figures(report)}{figure(report)}<h3>Obligations</h3>{_obligations(report)}"
             f"<h3>Quantities</h3>{_quantities(report)}</section>")
 
 
 def _unchecked(u: Unchecked) -> str:
-    return (f'<section class="spec"><h2>{escape(u.source)} {_verdict(u.verdict)}</h2>'
+    return (f'<section class="spec" id="{_anchor(u.source)}"><h2>{escape(u.source)} {_verdict(u.verdict)}</h2>'
             f'<div class="cx">{escape(u.message)}</div></section>')
+
+
+def _anchor(source: str) -> str:
+    """A section's id: the spec's path with every character outside [A-Za-z0-9_-] as '-'."""
+    return "spec-" + "".join(c if c.isascii() and (c.isalnum() or c in "_-") else "-" for c in source)
+
+
+def _summary(outcomes: list[Report | Unchecked]) -> str:
+    """The table a multi-spec page opens with: each spec, its verdict, what failed, its time,
+    linked to its section."""
+    rows = []
+    for o in outcomes:
+        source = o.source if isinstance(o, Unchecked) else o.spec.source
+        verdict = o.verdict if isinstance(o, Unchecked) else str(o.verdict)
+        failing = ("" if isinstance(o, Unchecked) else
+                   ", ".join(r.id for r in o.results if r.verdict != "proved"))
+        seconds = "" if isinstance(o, Unchecked) else f"{o.seconds:.2f} s"
+        rows.append(f'<tr><td><a href="#{_anchor(source)}"><code>{escape(source)}</code></a></td><td>{_verdict(verdict)}</td>'
+                    f"<td>{escape(failing)}</td><td class=\"num\">{seconds}</td></tr>")
+    return ('<table class="summary"><tr><th>spec</th><th>verdict</th><th>not proved</th><th>time</th></tr>'
+            f"{''.join(rows)}</table>")
 
 
 def render(outcomes: list[Report | Unchecked], strict: bool = True) -> str:
     """The whole page: every spec of the run, an unchecked one with its error line; `strict`
     (`--fail-on unknown`) says whether an unknown fails the run."""
-    body = "".join(_unchecked(o) if isinstance(o, Unchecked) else fragment(o) for o in outcomes)
+    body = (_summary(outcomes) if len(outcomes) > 1 else "") + "".join(
+        _unchecked(o) if isinstance(o, Unchecked) else fragment(o) for o in outcomes)
     rule = "anything not proved fails the run" if strict else "only refutations fail the run (--fail-on refuted)"
     title = ", ".join(o.source if isinstance(o, Unchecked) else o.spec.name for o in outcomes)
     return ("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"

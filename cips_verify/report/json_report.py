@@ -12,13 +12,22 @@ import z3
 from .. import __version__
 from ..check import Report
 from ..obligations import Result
-from .quantities import quantities
+from ..obligations.trace import result_steps
+from .quantities import exact, quantities
 from .unchecked import Unchecked
 
 SCHEMA = "cips-verify/check/1"
 
 
-def obligation(r: Result, with_formulas: bool) -> dict:
+def trace(report: Report, r: Result) -> list[dict]:
+    """An escape counterexample as data: each instant's time, state and what the engine does
+    there, rebuilt from the witness (`trace.result_steps`); `simulate --replay` reads it."""
+    steps = result_steps(report.model, report.quantities.robust_region, r)
+    return [{"t": exact(s.t, "s"), "state": {x.name: exact(v) for x, v in zip(report.model.symbols, s.point)},
+             "note": s.note.strip(" ,()"), "outside_A": s.outside} for s in steps]
+
+
+def obligation(r: Result, with_formulas: bool, report: Report | None = None) -> dict:
     out = {
         "id": r.id,
         "title": r.title,
@@ -38,6 +47,9 @@ def obligation(r: Result, with_formulas: bool) -> dict:
             for s in r.sent
         ],
     }
+    steps = trace(report, r) if report is not None and r.verdict == "refuted" else []
+    if steps:
+        out["trace"] = steps
     return out
 
 
@@ -63,7 +75,7 @@ def report_dict(report: Report, with_formulas: bool = True) -> dict:
         "verdict": str(report.verdict),
         "exit_code": int(report.exit_code),
         "seconds": round(report.seconds, 6),
-        "obligations": [obligation(r, with_formulas) for r in report.results],
+        "obligations": [obligation(r, with_formulas, report) for r in report.results],
         "quantities": quantities(report),
     }
 

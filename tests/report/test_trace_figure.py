@@ -1,0 +1,89 @@
+"""A refutation drawn and told as data: the counterexample trace in the JSON report, its figure
+in the HTML report, the summary table of a multi-spec page, and round tick values.
+
+Truth by hand for specs/v2v_platoon_published.yaml (gap >= 3, L = 8.5 m/s, dt = 0.3 s,
+L_reg = 0.1 s, the claimed region gap >= 5.55): a sample at 5.55 requests nothing; closing at
+8.5 m/s the gap is 5.55 - 2.55 = 3 at the next sample (0.3 s later: the request), and
+5.55 - 3.4 = 2.15 when the regeneration lands 0.1 s after that, outside A. One period before the
+first sample the path was at 5.55 + 2.55 = 8.1, inside the claimed region too.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from fractions import Fraction
+from pathlib import Path
+
+from hypothesis import given
+from hypothesis import strategies as st
+
+from cips_verify.cli.main import main
+from cips_verify.report.figure import nice_ticks
+
+ROOT = Path(__file__).resolve().parents[2]
+PUBLISHED = str(ROOT / "specs" / "v2v_platoon_published.yaml")
+BOX = """cips: 1
+name: box-2d
+space: {coordinates: [x, y], norm: max}
+admissible: [x <= 5, x >= -5, y <= 5, y >= -5]
+drift: {lipschitz: 2}
+timing: {sample_period: 0.25, latency: 0.25}
+regeneration: {reset: {x: 0, y: 0}}
+window: 10
+claims: {robust_region: [x <= 4.5, x >= -4, y <= 4, y >= -4]}
+"""
+
+
+def _trace(capsys, spec: str) -> list[dict]:
+    assert main(["check", "--format", "json", spec]) == 1
+    report = json.loads(capsys.readouterr().out)
+    return next(o["trace"] for o in report["obligations"] if "trace" in o)
+
+
+def test_the_published_v2v_counterexample_is_the_hand_derived_trace(capsys):
+    trace = _trace(capsys, PUBLISHED)
+    assert [(s["t"]["exact"], s["state"]["gap"]["exact"], s["outside_A"]) for s in trace] == [
+        ("0", "81/10", False), ("3/10", "111/20", False), ("3/5", "3", False), ("7/10", "43/20", True)]
+    assert trace[2]["note"] == "request sent" and trace[3]["note"] == "when the regeneration lands"
+
+
+def test_a_2d_trace_starts_in_the_claim_moves_within_the_drift_bound_and_ends_outside_a(tmp_path, capsys):
+    """Whatever escape the solver picks: the first instant inside the claimed box, consecutive
+    instants at most L * (time between them) apart in the max norm, the last outside the square."""
+    spec = tmp_path / "box.yaml"
+    spec.write_text(BOX)
+    trace = _trace(capsys, str(spec))
+    points = [(Fraction(s["state"]["x"]["exact"]), Fraction(s["state"]["y"]["exact"])) for s in trace]
+    times = [Fraction(s["t"]["exact"]) for s in trace]
+    x, y = points[0]
+    assert -4 <= x <= Fraction(9, 2) and -4 <= y <= 4
+    for (p, q), (a, b) in zip(zip(points, points[1:]), zip(times, times[1:])):
+        assert max(abs(q[0] - p[0]), abs(q[1] - p[1])) <= 2 * (b - a)
+    assert max(abs(points[-1][0]), abs(points[-1][1])) > 5 and trace[-1]["outside_A"]
+    assert [s["outside_A"] for s in trace[:-1]] == [False] * (len(trace) - 1)
+
+
+def test_the_html_page_draws_the_trace_and_opens_with_a_summary(tmp_path, capsys):
+    spec = tmp_path / "box.yaml"
+    spec.write_text(BOX)
+    page = tmp_path / "r.html"
+    main(["check", "--format", "html", "-o", str(page), PUBLISHED, str(spec)])
+    text = page.read_text()
+    assert text.index('<table class="summary">') < text.index('<section class="spec"')
+    for anchor in ("spec-" + "".join(c if c.isalnum() or c in "_-" else "-" for c in s) for s in (PUBLISHED, str(spec))):
+        assert f'href="#{anchor}"' in text and f'id="{anchor}"' in text
+    assert text.count("the counterexample of claims.robust_region") == 2  # one figure per refuted spec
+    assert "2.15 at 0.7 s" in text and ">counterexample<" in text and ">outside A<" in text
+
+
+@given(st.floats(-1e6, 1e6), st.floats(1e-6, 1e6))
+def test_ticks_are_round_inside_the_range_and_few(lo, width):
+    hi = lo + width
+    ticks = nice_ticks(lo, hi)
+    assert 1 <= len(ticks) <= 7
+    assert all(lo - 1e-9 * width <= t <= hi + 1e-9 * width for t in ticks)
+    if len(ticks) >= 2:  # the step is 1, 2 or 5 times a power of ten (up to the doubles' cancellation)
+        step = ticks[1] - ticks[0]
+        mantissa = step / 10 ** math.floor(math.log10(step))
+        assert min(abs(mantissa - m) for m in (1, 2, 5, 10)) < 1e-3
