@@ -198,3 +198,24 @@ def test_every_docs_page_the_repository_names_exists():
     missing = sorted({f"{m.group(0)} ({path.relative_to(ROOT)})" for path in places
                       for m in cited.finditer(path.read_text(encoding="utf-8")) if not (ROOT / m.group(0)).exists()})
     assert not missing, missing
+
+
+def _pages_text() -> dict[str, str]:
+    return {str(p.relative_to(ROOT)): p.read_text(encoding="utf-8")
+            for p in [*sorted((ROOT / "docs").rglob("*.md")), ROOT / "README.md"]}
+
+
+def test_every_theorem_and_obligation_a_page_names_exists():
+    # A page that names `thm-4.1.mutation-discontinuous-modulus` or `regeneration.latency` names
+    # something `prove` or `check` prints; a renamed one would leave the page pointing at nothing.
+    theorems = {t.id for t in HOOKS.theorems()}
+    obligations = {m.id for m in HOOKS.obligations()}
+    families = "|".join(HOOKS.FAMILIES)
+    unknown = []
+    for page, text in _pages_text().items():
+        unknown += [f"{page}: {m.group(1)}" for m in re.finditer(r"`((?:lem|thm|def|alg|cor|rem)-[\w.-]+)`", text)
+                    if m.group(1) not in theorems]
+        unknown += [f"{page}: {m.group(1)}" for m in re.finditer(rf"`((?:{families})(?:\.[a-z_]+)+)`", text)
+                    if m.group(1) not in obligations | _spec_keys() and not m.group(1).endswith(".py")]
+    assert len(theorems) > 40 and len(obligations) > 20
+    assert not unknown, unknown
