@@ -13,16 +13,26 @@ Without an exactly checked witness the verdict is unknown, never refuted.
 
 from __future__ import annotations
 
+import time
+
 import sympy
 
-from ..backends.base import Query
+from ..backends.base import Answer, Query
+from ..model.erosion import NotExact
+from ..model.logic import conjunction
+from ..model.model import at_least, below
+from ..names import smt_name
+from ..sos import containment
+from ..sos.escape import search
+from ..sos.polys import to_terms
 from ..numbers import show
 from ..quantities.derive import takes_effect
 from ..spec.types import Claim
-from .erosion import region_text
-from .base import Budget, Context, Meta, Result, Verdict, ask, discharge, result
-from .queries import displacement, escape, reach_from_reset
-from .refutation import Decision, Witness, decide, refuted
+from .erosion import exact_evidence, region_text
+from .base import Budget, Context, Meta, Outcome, Result, Verdict, ask, decided, discharge, result, sent
+from .queries import DELTA, displacement, escape, reach_from_reset
+from .refutation import Decision, Witness, decide, refuted, sign, truth
+from .sos_erosion import certified, inclusion
 from .trace import checked_trace, point_text
 from .witness import model_values
 
@@ -41,8 +51,11 @@ def _region(ctx: Context, claim: Claim) -> Result:
     model = ctx.model
     region = tuple(c.expr for c in claim.constraints)
     written = ", ".join(c.text for c in claim.constraints)
-    queries = [escape(model, p, region, f"admissible[{p.index}] {p.constraint.text}") for p in model.pieces]
     budget = ctx.budget()
+    exact = _exact_region(ctx, claim, region, written, budget)
+    if exact is not None:
+        return exact
+    queries = [escape(model, p, region, f"admissible[{p.index}] {p.constraint.text}") for p in model.pieces]
     outcome = discharge(ctx.backend, queries, budget)
     if outcome.verdict is Verdict.PROVED:
         return result(REGION, outcome, Verdict.PROVED, f"'{written}': no drift from a sample inside it leaves A before the regeneration lands",
@@ -67,6 +80,123 @@ def _region(ctx: Context, claim: Claim) -> Result:
     sound = f"; the sound region is {region_text(robust)}" if robust is not None else ""
     return result(REGION, outcome, Verdict.REFUTED, f"'{written}' is unsound{sound}", counterexample=text,
                   witness=witness, location=claim.location)
+
+
+def _exact_region(ctx: Context, claim: Claim, region: tuple[sympy.Expr, ...], written: str,
+                  budget: Budget) -> Result | None:
+    """The claim above 1-D decided without the escape query (which times out there): proved when it
+    lies in every share of A (-) r that exact evidence proves sound (`containment`: a bounded
+    polytope's vertices, a ball's triangle inequality or least value on a face; an SOS inner
+    set's q by a solver query about the claim alone, no drift in it), refuted only by a sample
+    of the claim and a drift leaving A, both exact (`escape.search`, re-checked and told by
+    `trace.checked_trace`). None, and the escape query decides, where no rule reads the claim
+    or the shares, or an exact share does not hold the claim and no exact escape is found; an
+    SOS inner set that does not hold it, without an escape, is unknown (the solver's escape
+    query about a quartic times out)."""
+    model, q = ctx.model, ctx.quantities
+    if len(model.symbols) < 2 or model.domain or any(c.relation != ">=" for c in claim.constraints) or q.radii is None:
+        return None
+    claimed = containment.read(region, model.symbols, model.norm)
+    if claimed is None:
+        return None
+    outcome = Outcome(Verdict.PROVED)
+    how = set()
+    for piece, radius in zip(model.pieces, q.radii):
+        found = _inside_share(ctx, claimed, region, piece, radius, budget)
+        if found is None or found[0] is not True:
+            escaped = _escape(ctx, claim, claimed, region, written, budget)
+            if escaped is not None or found is None or not isinstance(piece.erosion, NotExact):
+                return escaped  # None: the escape query decides (an exact share with a point outside it)
+            outcome.verdict = Verdict.UNKNOWN
+            outcome.sent += found[1]
+            how.add(found[2])
+            continue
+        statement = escape(model, piece, region, f"admissible[{piece.index}] {piece.constraint.text}")
+        outcome.sent += [*found[1], decided(statement, "unsat", f"exact rule: the claim lies in a share proved sound "
+                                            f"({found[2]}), by the lemmas above", 0.0)]
+        how.add(found[2])
+    outcome.seconds = budget.spent()
+    if outcome.verdict is Verdict.UNKNOWN:
+        return result(REGION, outcome, Verdict.UNKNOWN, f"could not decide '{written}': {'; '.join(sorted(how))}; no exact "
+                      "sample and drift leaving A was found either", location=claim.location)
+    return result(REGION, outcome, Verdict.PROVED, f"'{written}' lies inside every share of A (-) r, each proved sound "
+                  f"exactly ({'; '.join(sorted(how))}): no drift from a sample inside it leaves A before the regeneration "
+                  "lands", location=claim.location)
+
+
+def _inside_share(ctx: Context, claimed, region: tuple[sympy.Expr, ...], piece, radius: sympy.Expr,
+                  budget: Budget) -> tuple[bool | None, list, str] | None:
+    """Whether the claim lies in the piece's share, with the evidence (the share proved sound,
+    then each containment) and how; None where the share has no exact evidence or a
+    containment has no rule. An SOS inner set under-approximates the share: False there is
+    no refutation (the caller looks for an escape, or says unknown)."""
+    model = ctx.model
+    x = model.symbols
+    name = f"admissible[{piece.index}] {piece.constraint.text}"
+    if isinstance(piece.erosion, NotExact):
+        sp = next((s for s in ctx.quantities.sos if s.index == piece.index), None)
+        if sp is None or sp.inner is None or sp.inner.certificate is None:
+            return None
+        shares = sp.constraints
+        sound = certified(ctx, piece, inclusion(ctx, piece, shares, sp.radius, name), sp.inner.certificate, shares, sp.radius)
+        what = f"{name}: inside its certified SOS inner set"
+    else:
+        shares = piece.eroded(radius)
+        sound = exact_evidence(ctx, piece, radius, inclusion(ctx, piece, shares, radius, name))
+        what = f"{name}: {piece.erosion.method}"
+    if sound is None or sound.status != "unsat":
+        return None
+    sents = [sound]
+    for k, e in enumerate(shares):
+        started = time.monotonic()
+        # a lemma about the claim and the share, named apart from the statement (`_exact_region`
+        # records that under the constraint's name: the escape query, decided by these lemmas)
+        query = Query(f"the claim lies in share {k} of admissible {piece.index}",
+                      conjunction(*[at_least(c) for c in region], below(e)), "unsat", x)
+        inside = containment.inside(claimed, e, x, model.norm, sign)
+        if inside is not None:
+            rule = "vertices" if isinstance(claimed, containment.Polytope) else "triangle inequality / least value on a face"
+            sents.append(decided(query, "unsat" if inside else "sat", f"exact rule: {rule}", time.monotonic() - started))
+            if not inside:
+                return False, sents, what
+            continue
+        if not isinstance(piece.erosion, NotExact):
+            return None
+        answer = ask(ctx.backend, query, budget)
+        sents.append(sent(query, answer))
+        if answer.status != "unsat":
+            return False, sents, f"{name}: the claim is not shown inside its SOS inner set ({answer.status})"
+    return True, sents, what
+
+
+def _escape(ctx: Context, claim: Claim, claimed, region: tuple[sympy.Expr, ...], written: str, budget: Budget) -> Result | None:
+    """A refutation from an exact sample of the claim and an exact drift leaving A (`escape.search`),
+    re-checked against the escape statement and told as a trace; None when none is found."""
+    model = ctx.model
+    tries = [(piece, starts) for starts in containment.candidates(claimed, model.norm) for piece in model.pieces]
+    for piece, starts in tries:
+        g = to_terms(piece.expr, model.symbols)
+        if g is None:
+            continue
+        radius = model.radius(piece)
+        found = search(g, starts, model.norm, radius, lambda u, b: truth(model.norm.within(u, b)) is True,
+                       lambda y: sign(piece.expr.subs(dict(zip(model.symbols, y)))) == -1)
+        if found is None:
+            continue
+        p, u = found
+        values = (*zip(model.symbols, p), *zip(displacement(model), u), (DELTA, model.blind_time))
+        answer = Answer("sat", 0.0, "", "exact search", tuple((smt_name(s), str(v)) for s, v in values))
+        decision, text, witness = checked_trace(model, piece, answer, f"'{written}'", region, simplify=False)
+        if decision.witness is None:
+            continue
+        query = escape(model, piece, region, f"admissible[{piece.index}] {piece.constraint.text}")
+        outcome = Outcome(Verdict.REFUTED, [decided(query, "sat", "exact witness (rational arithmetic)", budget.spent(), text)],
+                          seconds=budget.spent())
+        robust = ctx.quantities.robust_region
+        sound = f"; the sound region is {region_text(robust)}" if robust is not None else ""
+        return result(REGION, outcome, Verdict.REFUTED, f"'{written}' is unsound{sound}", counterexample=text,
+                      witness=witness, location=claim.location)
+    return None
 
 
 def _clearest(ctx: Context, clear: Query, budget: Budget) -> Decision | None:

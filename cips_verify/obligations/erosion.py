@@ -13,6 +13,7 @@ only the exact rules can show it has none (an SOS inner set is smaller than A (-
 from __future__ import annotations
 
 import time
+from fractions import Fraction
 
 import sympy
 
@@ -20,9 +21,11 @@ from ..backends.base import Query
 from ..model.erosion import NotExact
 from ..model.logic import conjunction
 from ..model.model import above
+from ..model.shapes import bounding_box
 from ..numbers import listing, show
-from .base import Context, Meta, Outcome, Result, Verdict, decided, discharge, result
-from .refutation import Witness, absence, decide, refuted, sign
+from ..sos.polys import to_terms
+from .base import Context, Meta, Outcome, Result, Sent, Verdict, decided, discharge, result
+from .refutation import Witness, absence, decide, refuted, sign, truth
 from .queries import moved, ruled
 from .regeneration import reset_interior
 from .sos_erosion import certified, evidence, inclusion
@@ -55,13 +58,9 @@ def check_soundness(ctx: Context) -> Result | None:
     for piece, radius in zip(model.pieces, q.radii):
         if isinstance(piece.erosion, NotExact):
             continue
-        eroded = piece.eroded(radius)
-        query = inclusion(ctx, piece, eroded, radius, f"admissible[{piece.index}] {piece.constraint.text}")
-        found = evidence(ctx, piece, radius)
-        sent = certified(ctx, piece, query, *found, radius) if found is not None else None
-        if sent is None or sent.status != "unsat":
-            sent = ruled(model, piece, query, tuple(e for e in eroded if e.free_symbols), radius)
-        if sent is not None and sent.status == "unsat":
+        query = inclusion(ctx, piece, piece.eroded(radius), radius, f"admissible[{piece.index}] {piece.constraint.text}")
+        sent = exact_evidence(ctx, piece, radius, query)
+        if sent is not None:
             exact.append(sent)
             methods.append(f"{piece.erosion.method}, {sent.engine}")
             continue
@@ -88,6 +87,18 @@ def check_soundness(ctx: Context) -> Result | None:
     return result(SOUNDNESS, outcome, outcome.verdict, summary + "; the solver could not decide soundness")
 
 
+def exact_evidence(ctx: Context, piece, radius: sympy.Expr, query: Query) -> Sent | None:
+    """The exact proof (no solver) that a piece with an exact rule erodes soundly at `radius`:
+    its identity certificate, else its rule's own argument (`queries.ruled`); None where
+    neither applies. `query` is the inclusion it decides (`sos_erosion.inclusion`). Shared with
+    `claims`, whose exact rule holds a claim against the shares this proves sound."""
+    found = evidence(ctx, piece, radius)
+    sent = certified(ctx, piece, query, *found, radius) if found is not None else None
+    if sent is None or sent.status != "unsat":
+        sent = ruled(ctx.model, piece, query, tuple(e for e in piece.eroded(radius) if e.free_symbols), radius)
+    return sent if sent is not None and sent.status == "unsat" else None
+
+
 def _reset_inside(ctx: Context, constants: list[sympy.Expr]) -> Outcome | None:
     """The reset point strictly inside every eroded constraint, decided exactly (plain numbers at
     the point, no solver): then it is an interior point of the robust region. The fallback when
@@ -106,6 +117,46 @@ def _reset_inside(ctx: Context, constants: list[sympy.Expr]) -> Outcome | None:
     seconds = time.monotonic() - started
     return Outcome(Verdict.PROVED, [decided(query, "sat", "exact", seconds, "the reset point substituted exactly")],
                    seconds=seconds)
+
+
+def _covered(ctx: Context) -> Result | None:
+    """A ⊖ r shown empty by one constraint without an exact rule (`sos.cover`: every point of a
+    box holding it is within r_i of a rational point outside it, checked exactly), without a
+    domain: then no reset lies in its interior. None where no cover is found."""
+    from ..sos.cover import cover  # numpy: only for a constraint without an exact rule
+
+    model, q = ctx.model, ctx.quantities
+    if model.domain or q.radii is None:
+        return None
+    started = time.monotonic()
+    for piece, radius in zip(model.pieces, q.radii):
+        if not isinstance(piece.erosion, NotExact):
+            continue
+        g, box, low = to_terms(piece.expr, model.symbols), bounding_box(piece.expr, model.symbols), _rational_below(radius)
+        if g is None or box is None or low is None:
+            continue
+        fractions = tuple((Fraction(int(a.p), int(a.q)), Fraction(int(b.p), int(b.q))) for a, b in box)
+        found = cover(g, fractions, model.norm, low, lambda v, b: truth(model.norm.within(
+            tuple(sympy.Rational(c.numerator, c.denominator) for c in v), sympy.Rational(b.numerator, b.denominator))) is True)
+        if found is None:
+            continue
+        text = (f"A eroded by r = {show(radius)} is empty: every point of '{piece.constraint.text}' is within r of a point "
+                f"outside it ({found.describe(tuple(s.name for s in model.symbols))}): no reset can lie inside it; "
+                "sample faster, cut the latency, or tighten the drift bound")
+        query = Query(f"admissible[{piece.index}]: an exact cover of its box by cells within r of outside points", sympy.true, "sat")
+        seconds = time.monotonic() - started
+        outcome = Outcome(Verdict.REFUTED, [decided(query, "sat", "exact cover (rational arithmetic)", seconds, text)],
+                          seconds=seconds)
+        return absence(INTERIOR, outcome, text, location=model.spec.location_of("timing"))
+    return None
+
+
+def _rational_below(value: sympy.Expr) -> Fraction | None:
+    """value itself when rational, else a rational a little below it (exact comparison)."""
+    if value.is_Rational:
+        return Fraction(int(value.p), int(value.q))
+    low = sympy.Rational(sympy.floor(value * 10**9), 10**9)
+    return Fraction(int(low.p), int(low.q)) if low > 0 and sign(value - low) == 1 else None
 
 
 def check_interior(ctx: Context) -> Result:
@@ -145,6 +196,9 @@ def check_interior(ctx: Context) -> Result:
             return result(INTERIOR, direct.outcome, Verdict.PROVED,
                           f"the reset {point_text(model, model.reset_point)} is an interior point: every point within "
                           f"r of it is strictly inside A (see regeneration.axiom)")
+    empty = _covered(ctx)
+    if empty is not None:
+        return empty
     if outcome is None:
         why = "no exact robust region (needs SOS under-approximation)"
     elif outcome.verdict is Verdict.REFUTED:
