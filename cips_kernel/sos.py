@@ -32,6 +32,7 @@ the kernel's own polynomial arithmetic (`reader`).
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -352,10 +353,44 @@ def as_atoms(term, env: dict, index: dict[str, int], nv: int) -> list[Atom]:
     if head in _REL and len(args) >= 2:
         rel, sign = _REL[head]
         sides = [_as_poly(a, env, index, nv) for a in args]
+        if any(s is None for s in sides) and len(args) == 2:
+            small, big = args if sign < 0 else args[::-1]
+            return _bounded_sum(small, big, rel, env, index, nv)
         if any(s is None for s in sides):
             return []
         return [({m: c * sign for m, c in plus(a, b, Fraction(-1)).items() if c}, rel) for a, b in zip(sides, sides[1:])]
     return []
+
+
+def _absolute(term, env: dict, index: dict[str, int], nv: int) -> Poly | None:
+    """v for the term (ite (>= v 0) v (- v)), i.e. |v| as a query writes it (the sum norm); else None."""
+    if not (isinstance(term, tuple) and len(term) == 4 and term[0] == "ite"):
+        return None
+    test, yes, no = term[1:]
+    if test == (">=", yes, Fraction(0)) and no == ("-", yes):
+        return _as_poly(yes, env, index, nv)
+    return None
+
+
+def _bounded_sum(small, big, rel: str, env: dict, index: dict[str, int], nv: int) -> list[Atom]:
+    """Atoms implied by small <= big (or <) where small is a sum of terms |v_i| and polynomials:
+    s.v + rest <= big for every sign vector s, since s_i v_i <= |v_i|. Together they are the same
+    set (|u|_1 <= r is the meet of the 2^n halfspaces s.u <= r), so the sum norm's ball is read
+    exactly; any other term that is not a polynomial asserts no atom."""
+    bound = _as_poly(big, env, index, nv)
+    parts = small[1:] if isinstance(small, tuple) and small[:1] == ("+",) else (small,)
+    absolutes = [v for v in (_absolute(t, env, index, nv) for t in parts) if v is not None]
+    rest = [_as_poly(t, env, index, nv) for t in parts if _absolute(t, env, index, nv) is None]
+    if bound is None or None in rest or not absolutes or len(absolutes) > 8:
+        return []
+    base = plus(bound, total(rest), Fraction(-1))
+    out = []
+    for signs in itertools.product((1, -1), repeat=len(absolutes)):
+        atom = base
+        for s, v in zip(signs, absolutes):
+            atom = plus(atom, v, Fraction(-s))
+        out.append(({m: c for m, c in atom.items() if c}, rel))
+    return out
 
 
 def _smt(p: Poly, args: list[str] | tuple[str, ...]) -> str:

@@ -30,11 +30,6 @@ KNOWN = {
     # recheck: an empty A is refuted by check (no point satisfies both faces); the kernel has no
     # emptiness rule for wellformed.region (a Farkas combination) yet
     "empty-a": "undecided",
-    # recheck: the SOS erosion under the sum norm encodes |u|_1 <= r with ite, which the kernel's
-    # check that the query implies the certificate's claim cannot read
-    "peanut-sum": "failed",
-    "peanut-sum-trigger": "failed",
-    "peanut-sum-trigger-late": "failed",
 }
 
 CASES = cases()
