@@ -42,6 +42,8 @@ validation:
   links:
     not_found: warn
     anchors: warn
+    unrecognized_links: warn
+    absolute_links: warn
 nav:
   - Home: index.md
   - Tutorial: tutorial.md
