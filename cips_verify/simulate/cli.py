@@ -5,8 +5,10 @@
     cips-verify simulate specs/uav_slam.yaml --scenario trajectory --period 0.35 --plot figures/
     cips-verify simulate specs/v2v_platoon.yaml --scenario random --seeds 200 --mode float
     cips-verify simulate specs/v2v_platoon.yaml --trace recorded.csv
+    cips-verify simulate specs/v2v_platoon_published.yaml --replay report.json    # a refutation's trace
 
-Exit codes: 0 the run is consistent with the theory; 1 a policy that must not leave A did —
+Exit codes: 0 the run is consistent with the theory; 1 a policy that must not leave A did (with
+--replay: a replayed counterexample leaves A) —
 by default the policies the spec's quantities guarantee (canonical when the reset lies in the
 robust region, self-triggered, periodic when no object outlives tau*; none for a recorded
 trace, which does not react to regenerations), or those named with --require-safe; 3 invalid
@@ -51,6 +53,8 @@ def _parser() -> argparse.ArgumentParser:
     source.add_argument("--scenario", choices=tuple(SCENARIOS), default="adversary",
                         help="; ".join(f"{k}: {v[1]}" for k, v in SCENARIOS.items()))
     source.add_argument("--trace", help="replay a recorded trace (CSV, one sample per line) on the closed-loop policies")
+    source.add_argument("--replay", metavar="REPORT", help="run the counterexample traces of a `check --format json` "
+                        "report through the engine and show where they leave A")
     p.add_argument("--policies", help=f"comma-separated subset of {','.join(POLICIES)} (default: all; "
                    "heuristic only with --threshold)")
     rate = p.add_mutually_exclusive_group()
@@ -182,6 +186,13 @@ def _main(argv: list[str]) -> int:
 
 def _simulate(args: argparse.Namespace) -> int:
     setup = prepare(load_spec(args.spec))
+    if args.replay:
+        from . import replay
+
+        io.require_regular(args.replay, MAX_TRACE_BYTES, "report")
+        replays = replay.replay(setup.model, setup.quantities.robust_region, Path(args.replay))
+        sys.stdout.write(replay.render(setup.model, replays))
+        return int(ExitCode.REFUTED if any(r.leaves_at is not None for r in replays) else ExitCode.PROVED)
     chosen = _chosen(args, setup)
     required = _required(args, chosen)
     by_policy = _runs(args, setup, chosen)

@@ -135,3 +135,45 @@ def test_a_sweep_over_seeds_aggregates_and_draws_progress(capsys):
     captured = capsys.readouterr()
     assert "4/4 seeds" in captured.err
     assert "random (seed 0), [0, 30) s, float, 4 runs" in captured.out
+
+
+def test_a_refutation_replays_through_the_engine_and_leaves_a_where_check_said(tmp_path, capsys):
+    """specs/v2v_platoon_published.yaml's counterexample (8.1, 5.55, 3 at the samples 0, 0.3, 0.6;
+    2.15 at 0.7): the engine, with the claimed region gap >= 5.55 as its policy, requests at
+    0.6 (3 < 5.55) and nothing before; the regeneration lands at 0.7, when the gap is 2.15 < 3."""
+    from cips_verify.cli.main import main as check
+
+    report = tmp_path / "report.json"
+    published = str(SPECS / "v2v_platoon_published.yaml")
+    assert check(["check", published, "--format", "json", "-o", str(report)]) == 1
+    capsys.readouterr()
+    assert main([published, "--replay", str(report)]) == 1
+    out = capsys.readouterr().out
+    rows = [line.split() for line in out.splitlines() if line.startswith("  ") and "(s)" not in line]
+    assert [r[0] for r in rows[:4]] == ["0", "3/10", "3/5", "7/10"]
+    assert "request sent" in out.splitlines()[4] and "no request" in out.splitlines()[3]
+    assert "leaves A at t = 7/10 (~0.7) s" in out
+
+
+def test_the_same_trace_under_the_sound_region_is_no_counterexample(tmp_path, capsys):
+    """Under specs/v2v_platoon.yaml (claimed region gap >= 6.4) the sample 5.55 at 0.3 requests;
+    the regeneration lands at 0.4, before the trace's 2.15 at 0.7: exit 0, and it says why."""
+    from cips_verify.cli.main import main as check
+
+    report = tmp_path / "report.json"
+    assert check(["check", str(SPECS / "v2v_platoon_published.yaml"), "--format", "json", "-o", str(report)]) == 1
+    capsys.readouterr()
+    assert main([V2V, "--replay", str(report)]) == 0
+    out = capsys.readouterr().out
+    assert "lands at t = 2/5 (~0.4) s, before the trace leaves A" in out and "not reached" in out
+
+
+def test_a_report_without_a_trace_is_one_clear_error(tmp_path, capsys):
+    from cips_verify.cli.main import main as check
+
+    report = tmp_path / "report.json"
+    assert check(["check", V2V, "--format", "json", "-o", str(report)]) == 0
+    capsys.readouterr()
+    assert main([V2V, "--replay", str(report)]) == 3
+    err = capsys.readouterr().err
+    assert "no counterexample trace to replay" in err and len(err.splitlines()) == 1
