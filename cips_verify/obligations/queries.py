@@ -136,7 +136,26 @@ def reach(
         model.in_domain(y),
         disjunction(*[below(moved(e, model.symbols, y)) for e in outside]),
     )
-    return Query(name, formula, expect, u)
+    formula, roots = rooted(formula)
+    return Query(name, formula, expect, (*u, *roots))
+
+
+def rooted(formula: sympy.Boolean) -> tuple[sympy.Boolean, tuple[sympy.Symbol, ...]]:
+    """The formula with every root of degree above 2 (b^(p/q), a fourth root in a modulus such
+    as h^(1/4) at a time, or in the radius it gives) as a power of a fresh k >= 0 with
+    k^q = b: the same statement in polynomials, which the solver decides (it has no such root;
+    square roots it takes as they are). A root of a number b < 0 is not real, and no such k
+    exists: the statement has no point there, as the original has none."""
+    powers = sorted({p for p in sympy.preorder_traversal(formula) if isinstance(p, sympy.Pow)
+                     and isinstance(p.exp, sympy.Rational) and p.exp.q > 2 and p.exp.p > 0}, key=sympy.default_sort_key)
+    if not powers:
+        return formula, ()
+    roots: dict[tuple[sympy.Expr, int], sympy.Symbol] = {}
+    for p in powers:
+        roots.setdefault((p.base, int(p.exp.q)), sympy.Symbol(f"root_{len(roots)}", real=True))
+    replaced = formula.xreplace({p: roots[(p.base, int(p.exp.q))] ** int(p.exp.p) for p in powers})
+    sides = [part for (base, q), k in roots.items() for part in (k >= 0, sympy.Eq(k**q, base))]
+    return conjunction(replaced, *sides), tuple(roots.values())
 
 
 def reset_start(model: Model) -> tuple[tuple[sympy.Expr, ...], tuple[sympy.Symbol, ...], sympy.Boolean]:

@@ -69,11 +69,8 @@ def first_crossing(f: sympy.Expr, var: sympy.Symbol) -> Crossing | None:
 def general_crossing(f: sympy.Expr, var: sympy.Symbol) -> Crossing | None:
     """`first_crossing` by exact root isolation, for every f of the class (lines included)."""
     u = sympy.Symbol("u", nonnegative=True)
-    squared = any(
-        isinstance(p, sympy.Pow) and p.exp == sympy.Rational(1, 2) and p.base.has(var)
-        for p in sympy.preorder_traversal(f)
-    )
-    g = sympy.expand(f.subs(var, u**2 if squared else u))
+    power = _root_degree(f, var)
+    g = sympy.expand(f.subs(var, u**power))
     radicands = _radicands(g, u)
     if len(radicands) > 1 or not all(_nonnegative(q, u) for q in radicands) or any(isinstance(p, sympy.Pow) and not isinstance(p.exp, sympy.Integer) and p.base.has(u)
                                          and p.exp.q != 2 for p in sympy.preorder_traversal(g)):
@@ -97,9 +94,21 @@ def general_crossing(f: sympy.Expr, var: sympy.Symbol) -> Crossing | None:
     for left, right in zip(points, points[1:] + [None]):
         probe = _between(left, right)
         if _sign(g, probe) < 0:
-            value = sympy.expand(left**2 if squared else left)
+            value = sympy.expand(left**power)
             return Crossing.at(sympy.radsimp(value) if value.has(sympy.Pow) else value)
     return INFINITE
+
+
+def _root_degree(f: sympy.Expr, var: sympy.Symbol) -> int:
+    """The q with var = u^q making every root of var in f a power of u: the least common multiple
+    of the denominators of var's own exponents (2 for sqrt(s), 4 for s^(1/4), 1 for none), and 2
+    for a sqrt of a polynomial in var (the one radicand `_squared_away` removes). With s = u^q
+    and u >= 0 the crossing is the polynomial statement's, s = u^q at its root."""
+    own = [p.exp.q for p in sympy.preorder_traversal(f)
+           if isinstance(p, sympy.Pow) and isinstance(p.exp, sympy.Rational) and p.base == var]
+    inner = [2 for p in sympy.preorder_traversal(f) if isinstance(p, sympy.Pow) and p.exp == sympy.Rational(1, 2)
+             and p.base.has(var) and p.base != var]
+    return math.lcm(1, *own, *inner[:1]) if own else (2 if inner else 1)
 
 
 def _rational_line(f: sympy.Expr, var: sympy.Symbol) -> tuple[sympy.Rational, sympy.Rational] | None:

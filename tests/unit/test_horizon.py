@@ -116,7 +116,19 @@ def test_sqrt_crossing_irrational(exact):
 
 def test_outside_the_supported_class_is_none():
     assert first_crossing(1 - sympy.sqrt(s - 1), s) is None  # sqrt of a shifted variable
-    assert first_crossing(1 - s ** Q(1, 3), s) is None
+
+
+@pytest.mark.parametrize(("f", "want"), [
+    (5 - s ** Q(1, 4), 625),  # s^(1/4) = 5 at s = 5^4: with s = k^4, 5 - k < 0 iff k > 5
+    (1 - s ** Q(1, 3), 1),  # k^3 = s: 1 - k < 0 iff k > 1
+    # s = k^4: 5 - k - k^2 = 0 at k = (sqrt(21) - 1)/2, so s = k^4 = (71 - 11 sqrt(21))/2 ~ 10.30
+    (5 - s ** Q(1, 4) - sympy.sqrt(s), (71 - 11 * sympy.sqrt(21)) / 2),
+    (2 - s ** Q(3, 4), 2 * sympy.cbrt(2)),  # k^3 = 2 at k = cbrt(2): s = k^4 = 2 cbrt(2)
+])
+def test_roots_of_any_degree_cross_where_the_polynomial_statement_does(f, want, exact):
+    c = first_crossing(f, s)
+    assert exact.eq(c.exact, want)
+    assert_bracket(c, exact)
 
 
 def test_two_roots_closer_than_the_numeric_tolerance_are_not_merged():
