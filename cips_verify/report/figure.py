@@ -27,6 +27,7 @@ from ..spec.types import S
 
 WIDTH, HEIGHT, PAD, RIGHT = 860, 420, 56, 200  # RIGHT: the legend's column
 GRID = 160  # samples per axis of a 2-D region
+LETTER = 6.6  # the width of one character of a 12 px label, to keep labels apart
 FILL = {"admissible": "#cfe3ff", "robust": "#8fd19e", "outside": "#ffffff", "off-domain": "#e5e5e5"}
 INK = {"path": "#cf222e", "trigger": "#9a6700", "landing": "#8250df", "reset": "#1f2328", "trajectory": "#0969da"}
 
@@ -97,6 +98,7 @@ class Canvas:
 
     def __init__(self, x: tuple[float, float], y: tuple[float, float], labels: tuple[str, str]) -> None:
         self.x, self.y, self.labels, self.parts = x, y, labels, []
+        self.taken: list[tuple[float, float, float, float]] = []  # the boxes of the labels placed so far
 
     def px(self, x: float, y: float) -> tuple[float, float]:
         sx = PAD + (x - self.x[0]) / (self.x[1] - self.x[0]) * (WIDTH - PAD - RIGHT)
@@ -116,9 +118,22 @@ class Canvas:
         a, b = self.px(x, y)
         right = a > PAD + 0.6 * (WIDTH - PAD - RIGHT)  # near the legend: the label goes to the left
         anchor, at = ("end", a - 8) if right else ("start", a + 8)
+        base = self._free(at, b - 8 if above else b + 16, len(label) * LETTER, anchor, 1 if not above else -1)
         self.parts.append(f'<circle cx="{a}" cy="{b}" r="5" fill="{colour}"/>'
-                          f'<text x="{at}" y="{b - 8 if above else b + 16}" fill="{colour}" font-size="12" '
+                          f'<text x="{at}" y="{base}" fill="{colour}" font-size="12" '
                           f'text-anchor="{anchor}">{escape(label)}</text>')
+
+    def _free(self, x: float, y: float, width: float, anchor: str, away: int) -> float:
+        """The baseline nearest y (moving by a line in the direction `away`) where a label of
+        this width overlaps none placed before; it is then taken."""
+        left = x - width if anchor == "end" else x
+        for _ in range(12):
+            box = (left, y - 12, left + width, y + 3)
+            if not any(box[0] < o[2] and o[0] < box[2] and box[1] < o[3] and o[1] < box[3] for o in self.taken):
+                break
+            y += 15 * away
+        self.taken.append((left, y - 12, left + width, y + 3))
+        return y
 
     def vertical(self, x: float, colour: str, label: str, row: int) -> None:
         self.line([(x, self.y[0]), (x, self.y[1])], colour, "5,4", 1.5)

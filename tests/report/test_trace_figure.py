@@ -87,3 +87,20 @@ def test_ticks_are_round_inside_the_range_and_few(lo, width):
         step = ticks[1] - ticks[0]
         mantissa = step / 10 ** math.floor(math.log10(step))
         assert min(abs(mantissa - m) for m in (1, 2, 5, 10)) < 1e-3
+
+
+def test_labels_of_nearby_marks_do_not_overlap():
+    """Three dots at the same spot: each label moves a line until it overlaps none before it."""
+    from cips_verify.report.figure import LETTER, Canvas
+
+    canvas = Canvas((0.0, 1.0), (0.0, 1.0), ("x", "y"))
+    labels = ["trigger t_r = 1.9 s", "reset -3, 0", "lands at e(t_r) = 2 s"]
+    for label in labels:
+        canvas.dot(0.2, 0.5, "#000", label)
+    boxes = canvas.taken
+    assert len(boxes) == 3
+    for i in range(3):
+        assert abs(boxes[i][2] - boxes[i][0] - len(labels[i]) * LETTER) < 1e-9
+        for j in range(i):
+            a, b = boxes[i], boxes[j]
+            assert not (a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]), (a, b)
