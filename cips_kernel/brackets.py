@@ -1,4 +1,4 @@
-"""Distance brackets from the reset, from a certificate's evidence (Def 3.4 on the SOS path, issue 12).
+"""Distance brackets from the reset, from a certificate's evidence (Def 3.4 on the SOS path).
 
 Where a constraint has no exact distance from the reset (an SOS constraint, a reset set), tau*
 and tau_dt rest on two kinds of evidence, each checked here before it is used:

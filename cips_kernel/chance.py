@@ -208,6 +208,26 @@ def union(lines: tuple[Line, ...], levels: tuple[I, ...], t: Fraction) -> I:
     return total
 
 
+def ball(rate: I, noise: I, a: I, t: Fraction, n: int) -> Fraction:
+    """An upper bound of P(leave the euclidean ball by t) from margin a, in R^n: pathwise
+    |c(s) - c| <= |x0 - c| + L s + sigma |W_s|, and Doob's inequality for exp(theta |W|^2) at its
+    best theta gives (2u/n)^(n/2) e^(n/2 - u) with u = r^2/(2t), r = (a - L t)/sigma, when
+    u > n/2 (else the bound 1)."""
+    r = (a - rate.scale(t)) / noise
+    if r.lo <= 0:
+        return Fraction(1)
+    u = (r * r).scale(Fraction(1, 2) / t)
+    if u.lo <= Fraction(n, 2):
+        return Fraction(1)
+    base = u.scale(Fraction(2, n))
+    factor = I.of(1)
+    for _ in range(n // 2):
+        factor = factor * base
+    if n % 2:
+        factor = factor * sqrt(base)
+    return min(Fraction(1), (factor * exp(I.of(Fraction(n, 2)) - u)).hi)
+
+
 def windows(window: Fraction, period: Fraction) -> int:
     """N = floor(T/dt) + 2: the blind windows of one closed-loop life inside [0, T]."""
     return math.floor(window / period) + 2

@@ -1,4 +1,4 @@
-"""The drift bound of a `dynamics:` spec, re-derived by the kernel (Def 3.1(4), ERRATA E3, issue 15).
+"""The drift bound of a `dynamics:` spec, re-derived by the kernel (Def 3.1(4), correction E3).
 
 C(t) moves at the rate g = DC(x) f(x, u, d) (the chain rule, computed here from the spec's flow
 and certificate polynomials), so L is a sound Lipschitz drift when |g| <= L on the operating set

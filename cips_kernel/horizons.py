@@ -1,4 +1,4 @@
-"""The horizons from the reset (Def 3.4, Thm 4.1, Thm 4.5(1), Thm 4.8; ERRATA E1, E8, E9, E10).
+"""The horizons from the reset (Def 3.4, Thm 4.1, Thm 4.5(1), Thm 4.8; correction E1, E8, E9, E10).
 
 tau* = min_k w_k^-1(d_k) with d_k the exact distance from the reset to the complement of A_k
 (or a bracket [lo, hi] from checked evidence: a ball certificate below, an exit above); tau_dt
@@ -30,7 +30,7 @@ def effective_latency(spec: Spec) -> Fraction:
 
 
 def takes_effect(t: Fraction, spec: Spec) -> Fraction:
-    """When a request at t takes effect (ERRATA E1): on completion, or at the next sample."""
+    """When a request at t takes effect (correction E1): on completion, or at the next sample."""
     return math.ceil((t + spec.latency) / spec.dt) * spec.dt if spec.next_sample else t + spec.latency
 
 
@@ -149,11 +149,13 @@ def _sampled(spec: Spec, spans: list[Span], drift: list[modulus.Form], out: Deri
     """tau_dt: the first sample k dt with w(k dt) past the share's lower end (inside before it, by the
     evidence), proved when w(k dt) reaches its upper end (an exit at that sample)."""
     bounds = [_time(w, sp.rlo) for sp, w in zip(spans, drift)]
-    if any(sp.rlo is None for sp in spans) or any(b is None and compare(sp.rlo, 0) >= 0 for b, sp in zip(bounds, spans)):
+    if any(sp.rlo is None for sp in spans) or any(not any(a or b for a, b in w) and compare(sp.rlo, 0) >= 0
+                                                  for sp, w in zip(spans, drift)):
         for oid in ("horizon.sampled", "regeneration.latency"):
-            out.decisions[oid] = Decision(None, "no lower end of the distance from the reset to a share")
+            out.decisions[oid] = Decision(None, "no lower end of the distance from the reset to a share, or a drift "
+                                          "of 0 that never leaves it")
         return
-    samples = [modulus.first_sample(w, spec.dt, sp.rlo, 0 if b is None else math.floor(b / spec.dt) + 1)
+    samples = [modulus.first_sample(w, spec.dt, sp.rlo, None if b is None else math.floor(b / spec.dt) + 1)
                for sp, w, b in zip(spans, drift, bounds)]
     k = min(samples)
     binding = samples.index(k)

@@ -1,7 +1,7 @@
 """Moduli of continuity the kernel reads exactly: w(h) = max_i (A_i h + B_i sqrt(h)), A_i, B_i >= 0.
 
 A Lipschitz bound L is ((L, 0),); `modulus:` texts built from numbers >= 0, h, sqrt(c*h), `*`,
-`/` by numbers, `+` and max(...), and `combine: sum | max` of such sources (ERRATA E3, E5),
+`/` by numbers, `+` and max(...), and `combine: sum | max` of such sources (correction E3, E5),
 all have this normal form: a sum distributes over a max (max(p, q) + r = max(p + r, q + r)).
 Each term is non-decreasing, subadditive and 0 at 0, so w is a modulus (Def 3.1(4)); with
 t = sqrt(s) every term is a quadratic in t, so sup{s : w(s) <= d} is min_i of the roots of
@@ -142,10 +142,16 @@ def inverse(form: Form, d: Fraction) -> Value | None:
     return smallest(roots) if roots else None
 
 
-def first_sample(form: Form, dt: Fraction, below: Value, bound: int) -> int:
-    """The least k >= 1 with w(k dt) > below (w non-decreasing), given w(bound dt) > below."""
+def first_sample(form: Form, dt: Fraction, below: Value, bound: int | None = None) -> int:
+    """The least k >= 1 with w(k dt) > below (w non-decreasing and not 0), given w(bound dt) >
+    below; without a bound (w^-1(below) has two radicands, e.g. below = d - w(dt + L_reg) for a
+    w with both terms) one is found by doubling k, each step compared exactly."""
     if compare(below, 0) < 0:
         return 0
+    if bound is None:
+        bound = 1
+        while compare(value(form, bound * dt), below) <= 0:
+            bound *= 2
     lo, hi = 0, bound  # w(lo dt) <= below < w(hi dt)
     while hi - lo > 1:
         mid = (lo + hi) // 2

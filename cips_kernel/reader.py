@@ -1,6 +1,6 @@
 """The kernel's own reader of a spec: YAML text -> `Spec`, exact numbers, polynomials (`expressions`).
 
-Independent of `cips_verify.spec` on purpose (a second reading, STYLE principle 10): pyyaml's
+Independent of `cips_verify.spec` on purpose (a second reading): pyyaml's
 BaseLoader gives every scalar as the text the user wrote, so `5.55` becomes Fraction(111, 20)
 without a float ever existing; expressions are read by the kernel's small whitelisting parser
 (`expressions`: numbers, coordinate names, `+ - * /` with division by numbers, `**` with a
@@ -180,7 +180,7 @@ def document(text: str) -> dict:
 class Constraint:
     text: str
     g: Poly  # the constraint is g >= 0
-    drift: tuple | None  # its own drift bound (ERRATA E5) as a `modulus.Form`; None: the spec's, or unread
+    drift: tuple | None  # its own drift bound (correction E5) as a `modulus.Form`; None: the spec's, or unread
     own: bool = False  # the entry has a drift of its own (then a None `drift` is one the kernel does not read)
 
 

@@ -267,7 +267,7 @@ def follows(recorded: str, implied: str) -> bool:
 
     Its own, or unknown/error where the answers imply refuted: an answer that is not the expected
     one is only a candidate counterexample (a refutation needs a witness re-checked exactly, and
-    an absence about an SOS inner set, an under-approximation, refutes nothing; ERRATA E6), so
+    an absence about an SOS inner set, an under-approximation, refutes nothing; correction E6), so
     `check` may honestly leave it undecided. Unknown where they imply proved: every answer can be
     the expected one about a quantity `check` computed from an under-approximation (tau_dt of a
     disk eroded inexactly inside a domain, tests/corpus/disk_in_strip.yaml), which says less

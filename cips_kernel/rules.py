@@ -1,4 +1,4 @@
-"""Each constraint's share of the robust region A (-) r (Def 3.2, ERRATA E7), by an exact rule.
+"""Each constraint's share of the robust region A (-) r (Def 3.2, correction E7), by an exact rule.
 
 Erosion distributes over an intersection, so A (-) r is the meet of each A_k (-) r_k. A rule is
 sound by a closed argument: a halfspace a.x + c >= 0 moves by r ||a||_* (Hoelder's inequality,
@@ -87,7 +87,7 @@ def _nearest(a: list[Fraction], spec: Spec) -> list[list[Fraction]]:
 
 def _halfspace(g: Poly, r: Fraction, spec: Spec, how: str) -> Share | None:
     """A face a.x + c >= 0 moved by r ||a||_* (Hoelder), relative to the domain D as check erodes
-    it (ERRATA: interior and boundary relative to the space): never violated in D, nothing to
+    it (interior and boundary relative to the space): never violated in D, nothing to
     erode; a nearest direction u that D recedes along (d_j . u >= 0), the R^n rule is exact in D
     (x + t u stays in D and meets the face at g(x)/||a||_*, which is also the reset's distance
     inside D); otherwise not re-derived (check keeps a smaller, inexact region or cuts the face)."""

@@ -26,7 +26,7 @@ not accepted.
 This deliberately duplicates `cips_verify/sos/verify.py`: it is a second, independent
 implementation (its own polynomial arithmetic and its own PSD test, an exact LDL^T rather than
 fraction-free Bareiss elimination), so that a bug in the code that produced or first checked a
-certificate does not also pass here (STYLE principle 5). It imports only the standard library and
+certificate does not also pass here. It imports only the standard library and
 the kernel's own polynomial arithmetic (`reader`).
 """
 

@@ -3,7 +3,7 @@
 From the kernel's own reading of the spec (`reader`) and nothing a certificate says:
 
 - r_k = L_k (dt + L_eff), L_eff = L_reg when a regeneration takes effect on completion and
-  ceil(L_reg / dt) dt when it takes effect on the next sample (ERRATA E1; Def 3.2);
+  ceil(L_reg / dt) dt when it takes effect on the next sample (correction E1; Def 3.2);
 - each constraint's share of the robust region A (-) r by an exact rule whose soundness is a
   closed argument (Def 3.2, E7): a halfspace a.x + c >= 0 moves by r ||a||_* (Hoelder's
   inequality, the dual norm with exact coefficients); a ball or ball complement of the

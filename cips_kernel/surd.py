@@ -1,6 +1,6 @@
 """Exact numbers a + b sqrt(m) (a, b, m rational), for radii, horizons and norms that are not rational.
 
-A modulus max(L h, sigma sqrt(h)) at the rational h = dt + L_reg (ERRATA E3), the euclidean dual
+A modulus max(L h, sigma sqrt(h)) at the rational h = dt + L_reg (correction E3), the euclidean dual
 norm sqrt(a.a) of a halfspace's normal and the weighted one sqrt(n' W^-1 n) (Def 3.2) are such
 numbers. Arithmetic stays inside one field Q(sqrt(m)) and refuses to mix two radicands whose
 ratio is not a square (`Unsupported`); comparisons are exact for any two radicands by sign

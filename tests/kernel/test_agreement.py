@@ -22,8 +22,6 @@ KNOWN = {
     # reset of a euclidean disk against a face is c - rho a/|a|, a surd the check leaves unknown)
     "resetshape-max-disk": "check unknown",
     "resetshape-sum-disk": "check unknown",
-    # recheck: the kernel does not read a modulus whose terms add (combine: sum), only max
-    "composite-sum": "undecided",
     # recheck: a face whose nearest direction leaves the domain: check's relative erosion is not
     # one of the kernel's shares
     "domain-cut": "undecided",

@@ -1,4 +1,4 @@
-"""The kernel re-derives the drift bound of `dynamics:` specs (README "Dynamics", issue 15): the
+"""The kernel re-derives the drift bound of `dynamics:` specs (README "Dynamics"): the
 rate DC(x) f from the spec's polynomials (against sympy's own differentiation), the upper end by
 Bernstein coefficients on a cover it finds itself, the lower end at the certificate's witness;
 a bound below the rate at its witness, a stated drift below the supremum, and a witness outside

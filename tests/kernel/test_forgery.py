@@ -1,6 +1,6 @@
 """Forgeries rebuilt from the committed certificates and re-signed with the documented digests
 (as a forger who knows the format would) are refused by the kernel, each with one line naming
-the statement that does not follow from the spec (issue: "a certificate cannot change what is
+the statement that does not follow from the spec ("a certificate cannot change what is
 being proved")."""
 
 from __future__ import annotations

@@ -3,7 +3,7 @@ not part of it (spec/schema strips them; kernel/reader.py `_word`).
 
 Tried as a forger would: the V2V spec with `takes_effect: " next_sample "` is Alg 2 as printed
 to check (the latency rounds up to the next sample: r = 8.5 * 0.6 = 5.1, the sound boundary
-8.1 m, ERRATA E1). The kernel read the keyword as written, took on_completion (r = 8.5 * 0.4 =
+8.1 m, correction E1). The kernel read the keyword as written, took on_completion (r = 8.5 * 0.4 =
 3.4, boundary 6.4 m), failed the true certificate and would have re-verified one forged with
 the unsound 6.4 m. Both readings must now agree, and the forgery must be refused."""
 

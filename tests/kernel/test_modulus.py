@@ -1,4 +1,4 @@
-"""The kernel's moduli of continuity (`cips_verify/kernel/modulus.py`, ERRATA E3, E5) against an
+"""The kernel's moduli of continuity (`cips_kernel/modulus.py`, correction E3, E5) against an
 independent exact computation in sympy: w(h) of max/sum of L*h and sigma*sqrt(h) terms as the
 user writes them, the horizon sup{s : w(s) <= d} by sympy's own root of each term, and the first
 unsafe sample by a linear scan of exact values.
@@ -178,3 +178,14 @@ def test_moduli_outside_the_normal_form_are_refused(source):
 def test_an_unknown_combination_is_refused():
     with pytest.raises(Unsupported, match="orthogonal"):
         modulus.combine("orthogonal", [modulus.parse("h")])
+
+
+def test_the_first_sample_without_an_exact_inverse():
+    """w(h) = 0.55 h + 0.95 sqrt(h) (combine: sum), dt = 1/10, L_reg = 0.35: r = w(0.45) = 0.2475 +
+    0.285 sqrt(5) = 0.8848.. and the share of e <= 1.5 ends 1.5 - r = 0.6151.. from the reset 0,
+    a number with sqrt(5) whose w^-1 would need a second radicand. w(0.2) = 0.11 + 0.95 sqrt(0.2) =
+    0.5349.., w(0.3) = 0.165 + 0.95 sqrt(0.3) = 0.6853..: the first sample past it is k = 3, found
+    by doubling and bisection, each comparison exact."""
+    w = modulus.combine("sum", [((Fraction(11, 20), Fraction(0)),), ((Fraction(0), Fraction(19, 20)),)])
+    below = Fraction(3, 2) - modulus.value(w, Fraction(45, 100))
+    assert modulus.first_sample(w, Fraction(1, 10), below) == 3

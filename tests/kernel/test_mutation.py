@@ -1,4 +1,4 @@
-"""Mutation test of the kernel's statement builders (issue "Done when"): every single flipped
+"""Mutation test of the kernel's statement builders: every single flipped
 comparison, dropped unary minus or swapped norm kind in the statement builders (`MUTATED`) must make the
 kernel judge at least one certificate differently (a refusal, a lost re-derivation, another
 reason, or a crash): the true certificates of specs/, tests/certificates/specs/ and the specs
