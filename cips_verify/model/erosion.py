@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import sympy
 
 from .norms import Norm
-from .shapes import Ellipsoid, Halfspace, Other, Shape, Slab
+from .shapes import Cylinder, Ellipsoid, Halfspace, Other, Shape, Slab
 
 
 @dataclass(frozen=True, slots=True)
@@ -42,6 +42,14 @@ class NotExact:
 def erode(shape: Shape, norm: Norm, symbols: tuple[sympy.Symbol, ...], r: sympy.Expr) -> Erosion | NotExact:
     if isinstance(shape, Other):
         return NotExact(f"{shape.reason}: needs SOS under-approximation")
+    if isinstance(shape, Cylinder):
+        # the ball B_r(x) projects onto the coordinates read as the ball of the quotient norm
+        # (|v|_S = min{|u| : u_S = v}, attained), so B_r(x) lies in the cylinder iff that ball
+        # around x_S lies in the base: the base's own rule under the quotient norm
+        base = erode(shape.base, norm.quotient(shape.read), tuple(symbols[i] for i in shape.read), r)
+        if isinstance(base, NotExact):
+            return base
+        return Erosion(base.constraints, base.method + " in the coordinates it reads (the quotient norm)")
     if isinstance(shape, Halfspace):
         value = sum((a * x for a, x in zip(shape.normal, symbols)), shape.offset)
         return Erosion((value - r * norm.dual(shape.normal),), f"halfspace, face moved by r*|a|_* ({norm.kind})")

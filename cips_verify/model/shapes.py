@@ -4,7 +4,8 @@ Erosion is exact for halfspaces under every norm (the face moves by r times the 
 its normal), for quadrics that factor into two parallel halfspaces (a slab: each face moves so;
 erosion distributes over intersection, correction E7), for ellipsoids and their complements under the matching quadratic norm (the
 radius shrinks or grows by r), and for Euclidean balls under the max and sum norms (every
-vertex of the polyhedral ball must stay inside). Anything else is `Other` and goes to the SOS
+vertex of the polyhedral ball must stay inside); a quadric in fewer coordinates than the space
+(a cylinder) by the same rules in those coordinates, under the quotient norm. Anything else is `Other` and goes to the SOS
 path (a later stage); the obligations report it as unknown, never as proved.
 """
 
@@ -50,11 +51,20 @@ class Slab:
 
 
 @dataclass(frozen=True, slots=True)
+class Cylinder:
+    """An ellipsoid (or its complement) in the coordinates `read` only, a strict subset: the
+    set {x : x_read in base} (x**2 + y**2 <= 9 in R^3). `base` is over those coordinates alone."""
+
+    read: tuple[int, ...]
+    base: Ellipsoid
+
+
+@dataclass(frozen=True, slots=True)
 class Other:
     reason: str
 
 
-Shape = Halfspace | Ellipsoid | Slab | Other
+Shape = Halfspace | Ellipsoid | Slab | Cylinder | Other
 
 
 @functools.lru_cache(maxsize=CACHED)
@@ -107,6 +117,12 @@ def _quadric(poly: sympy.Poly, symbols: tuple[sympy.Symbol, ...]) -> Shape:
     slab = _slab(quad, linear, constant) if n > 1 else None  # in 1-D a slab is a ball: the Ellipsoid rules
     if slab is not None:
         return slab
+    read = tuple(i for i in range(n) if any(m[i] for m in poly.monoms()))
+    if len(read) < n:  # a quadric in fewer coordinates: a cylinder over its shape there
+        base = _quadric(sympy.Poly(poly.as_expr(), *[symbols[i] for i in read]), tuple(symbols[i] for i in read))
+        if isinstance(base, Ellipsoid):
+            return Cylinder(read, base)
+        return base if isinstance(base, Other) else Other("a quadric that is not an ellipsoid")
     leading = quad[0, 0]
     if leading == 0:
         return Other("a quadric that is not an ellipsoid")

@@ -33,7 +33,7 @@ from ..model import Model, Piece
 from ..model.logic import conjunction, disjunction
 from ..model.model import at_least, below
 from ..model.norms import Norm
-from ..model.shapes import Ellipsoid, Halfspace, Slab, classify
+from ..model.shapes import Cylinder, Ellipsoid, Halfspace, Slab, classify
 from ..numbers import CACHED
 from .base import Sent, decided
 from .refutation import sign
@@ -252,6 +252,10 @@ def _rule(norm: Norm, g: sympy.Expr, x: tuple[sympy.Symbol, ...]) -> Premises | 
         return Premises((radius, -(faces[0] + moves[0]) * (faces[1] + moves[1])),
                         "Hoelder's inequality on the normal: the ball's image is an interval of half-width r|a|_* that "
                         "misses the open slab (g is a negative multiple of the faces' product)")
+    if isinstance(shape, Cylinder):  # the base's rule in the coordinates read, under the quotient norm
+        found = _rule(norm.quotient(shape.read), g, tuple(x[i] for i in shape.read))
+        return None if found is None else Premises(found.conditions, f"{found.argument}, in the coordinates it reads "
+                                                                     "(the quotient norm: the ball's shadow there)")
     if not isinstance(shape, Ellipsoid):
         return None
     offset = tuple(s - c for s, c in zip(x, shape.center))

@@ -47,7 +47,7 @@ from .horizon import (INFINITE, PRECISION, Crossing, InexactDistance, Row, exact
 from ..model import Model, Piece
 from ..model.erosion import proportional
 from ..model.logic import conjunction
-from ..model.shapes import Ellipsoid, Slab, classify
+from ..model.shapes import Cylinder, Ellipsoid, Slab, classify
 from ..spec.types import S
 
 
@@ -224,8 +224,10 @@ def _least(rows: list[Row], normal: tuple[sympy.Expr, ...]) -> sympy.Expr:
 
 def _concave(piece: Piece) -> bool:
     """The shapes whose eroded constraints are concave in x: a ball or an ellipsoid, inside (its
-    rule is (rho - r)^2 - k N(x - c) or, under a polyhedral norm, the moved vertices' slacks)."""
-    return isinstance(piece.shape, Ellipsoid) and piece.shape.inside
+    rule is (rho - r)^2 - k N(x - c) or, under a polyhedral norm, the moved vertices' slacks),
+    and a cylinder over one (the same in the coordinates it reads)."""
+    shape = piece.shape.base if isinstance(piece.shape, Cylinder) else piece.shape
+    return isinstance(shape, Ellipsoid) and shape.inside
 
 
 def _at_vertices(model: Model, rows: list[Row], eroded: tuple[sympy.Expr, ...]) -> list[sympy.Expr]:

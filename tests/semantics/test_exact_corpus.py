@@ -49,6 +49,10 @@ def line(**extra) -> dict:
     return dict(coordinates=["x"], lipschitz=1, sample_period="0.1", latency="0.1", **extra)
 
 
+def space3(**extra) -> dict:
+    return dict(coordinates=["x", "y", "z"], lipschitz=1, sample_period="0.1", latency="0.1", **extra)
+
+
 def exact(name, spec, tau, tau_dt, trigger):
     return Case(name, spec, "exact", tau, tau_dt, trigger)
 
@@ -111,10 +115,27 @@ CASES = [
           Q(1, 2), Q(2, 5), Q(2, 5)),
     # the ball of radius 2 in z >= 0 from the origin (3-D): every sphere point at 2, (2, 0, 0) in the
     # domain; robust 1.8
-    exact("ball-3d-half-space", dict(coordinates=["x", "y", "z"], lipschitz=1, sample_period="0.1", latency="0.1",
-                                     domain=["z >= 0"], admissible=["x**2 + y**2 + z**2 <= 4"],
-                                     reset={"x": 0, "y": 0, "z": 0}),
+    exact("ball-3d-half-space", space3(domain=["z >= 0"], admissible=["x**2 + y**2 + z**2 <= 4"],
+                                       reset={"x": 0, "y": 0, "z": 0}),
           2, Q(19, 10), Q(19, 10)),
+    # -- a cylinder: a ball in the coordinates it reads (the quotient norm's ball there) ---------
+    # x^2 + y^2 <= 9 in R^3 from the origin: the nearest boundary point is 3 away in (x, y), z free
+    exact("cylinder", space3(admissible=["x**2 + y**2 <= 9"], reset={"x": 0, "y": 0, "z": 0}), 3, Q(29, 10), Q(29, 10)),
+    # from (1, 0, 5): 3 - 1 = 2; robust 2.8 - 1 = 1.8
+    exact("cylinder-off-axis", space3(admissible=["x**2 + y**2 <= 9"], reset={"x": 1, "y": 0, "z": 5}),
+          2, Q(19, 10), Q(19, 10)),
+    # under the max norm the ball's shadow on (x, y) is the square of half-side rho, inside the
+    # disk iff 2 rho^2 <= 9: tau* = 3/sqrt2; robust 2 (rho + 0.2)^2 <= 9: 3/sqrt2 - 0.2 ~ 1.92: 2
+    exact("cylinder-max-norm", space3(norm="max", admissible=["x**2 + y**2 <= 9"], reset={"x": 0, "y": 0, "z": 0}),
+          3 * sqrt(2) / 2, 2, 3 * sqrt(2) / 2 - Q(1, 10)),
+    # outside the cylinder x^2 + y^2 >= 1 from (3, 0, 0): 3 - 1 = 2; grown to 1.2: 1.8
+    exact("cylinder-complement", space3(admissible=["x**2 + y**2 >= 1"], reset={"x": 3, "y": 0, "z": 0}),
+          2, Q(19, 10), Q(19, 10)),
+    # the box [-1, 1]^3 against the cylinder of radius 3: the worst vertex (1, 1, z), 3 - sqrt2;
+    # robust 2.8 - sqrt2 ~ 1.386: 1.4
+    exact("box-in-cylinder", space3(admissible=["x**2 + y**2 <= 9"],
+                                    reset=["x >= -1", "x <= 1", "y >= -1", "y <= 1", "z >= -1", "z <= 1"]),
+          3 - sqrt(2), Q(7, 5), Q(29, 10) - sqrt(2)),
     # -- a ball complement (an obstacle) inside a domain --------------------------------------
     # x^2 + y^2 >= 1 in y >= 0 from (3, 0): the obstacle's nearest point (1, 0) at 2; grown to 1.2:
     # (1.2, 0) at 1.8
@@ -219,6 +240,11 @@ CASES = [
     Case("box-in-domain-disk", plane(domain=["x >= 0"], admissible=["x**2 + y**2 <= 4"],
                                      reset=["x >= 0", "x <= 1", "y >= 0", "y <= 1"]),
          "unknown", reason="not linear"),
+    # under the weights diag(4, 1, 1) the shadow on (x, y) is the ellipse of diag(4, 1), not a
+    # multiple of the disk x^2 + y^2 <= 9: no exact erosion rule (and A is unbounded: no SOS box)
+    Case("cylinder-weighted", space3(norm={"weighted": [[4, 0, 0], [0, 1, 0], [0, 0, 1]]}, admissible=["x**2 + y**2 <= 9"],
+                                     reset={"x": 0, "y": 0, "z": 0}),
+         "unknown", reason="no exact erosion rule"),
     # a quartic reset set in 2-D (by hand tau* = 4, from (1, 0)): no exact worst reset above 1-D
     Case("quartic-reset-2d", plane(admissible=["x <= 5"], reset=["x**4 + y**4 <= 1"]), "unknown", reason="not linear"),
 ]
@@ -261,3 +287,19 @@ def test_the_corpus_is_large_and_varied():
     kinds = [c.kind for c in CASES]
     assert len(CASES) >= 40 and {"exact", "outside", "unknown"} == set(kinds)
     assert len({c.name for c in CASES}) == len(CASES)
+
+
+def test_a_fourth_root_modulus_has_exact_horizons(run_check, spec_text):
+    """w(h) = h^(1/4) from x = 5 above x >= 0 (dt = L_reg = 0.1): 5 - s^(1/4) < 0 iff s > 5^4, so
+    tau* = 625 and the trigger 624.9; r = 0.2^(1/4) ~ 0.6687, the robust region x >= r is left
+    when s^(1/4) > 5 - r, s = (5 - r)^4 ~ 351.93: tau_dt = 352. Each horizon is proved (the
+    queries write s^(1/4) as k >= 0 with k^4 = s); drift.modulus is an ERROR, not a pass: the
+    solver's translation has no fourth root for its subadditivity statement."""
+    report = run_check(spec_text(coordinates=["x"], admissible=["x >= 0"], drift={"modulus": "sqrt(sqrt(h))"},
+                                 sample_period="0.1", latency="0.1", reset={"x": 5}))
+    q, results = report.quantities, {r.id: r for r in report.results}
+    assert q.tau_star.crossing.exact == 625 and q.trigger_time == Q(6249, 10) and q.tau_dt == 352
+    r = Q(1, 5) ** Q(1, 4)
+    assert sympy.simplify(q.tau_robust.crossing.exact - (5 - r) ** 4) == 0
+    assert all(results[k].verdict is Verdict.PROVED for k in HORIZONS), [results[k].summary for k in HORIZONS]
+    assert results["drift.modulus"].verdict is Verdict.ERROR
