@@ -199,7 +199,8 @@ def _run(args: argparse.Namespace, files: list[Path], certificates: dict[Path, P
     importlib.import_module("sympy.tensor.tensor")  # what sympy's first Add imports: here, uncollected
     _imported(keep_off=args.jobs == 1)
 
-    screen = (console.Console(out, timings=not args.no_timings, quiet=args.quiet, repeat_errors=bool(args.output))
+    screen = (console.Console(out, timings=not args.no_timings, quiet=args.quiet, repeat_errors=bool(args.output),
+                              timeout=args.timeout)
               if args.format == "text" else None)
     progress = args.progress or sys.stderr.isatty()
     listener = _listener(screen, progress and not screen)

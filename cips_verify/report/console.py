@@ -27,8 +27,9 @@ class Console:
     terminal it is already on stderr, once)."""
 
     def __init__(self, stream: TextIO = sys.stdout, timings: bool = True, quiet: bool = False,
-                 repeat_errors: bool = True) -> None:
+                 repeat_errors: bool = True, timeout: float | None = None) -> None:
         self.stream = stream
+        self.timeout = timeout
         self.timings = timings
         self.quiet = quiet
         self.repeat_errors = repeat_errors
@@ -60,8 +61,16 @@ class Console:
         elif r.verdict is not Verdict.PROVED:
             reasons = sorted({s.reason for s in r.sent if s.reason})
             if reasons:
-                self.stream.write(f"{'':13}reason: {'; '.join(reasons)}\n")
+                self.stream.write(f"{'':13}reason: {'; '.join(reasons)}{self._hint(reasons)}\n")
         self.stream.flush()
+
+    def _hint(self, reasons: list[str]) -> str:
+        """What to do about an unknown that is only out of time."""
+        if self.timeout is None or not any(w in r for r in reasons for w in ("timeout", "ran out", "canceled")):
+            return ""
+        if any("ran out" in r for r in reasons):
+            return " (raise --timeout to give it longer)"
+        return f" (out of the budget of {self.timeout:g} s per obligation: raise --timeout to give it longer)"
 
     def footer(self, report: Report) -> None:
         if self.quiet:

@@ -109,3 +109,17 @@ def test_a_coordinate_named_like_a_unit_gets_the_product_hint(tmp_path, capsys):
     spec.write_text(Path(PROVED).read_text().replace("gap", "ms").replace("ms >= 3\n", "2 ms >= 3\n", 1))
     code, _, err = run(capsys, "check", str(spec))
     assert code == 3 and "write '2*ms'" in err and "seconds" not in err, err
+
+
+def test_an_unknown_out_of_time_says_how_to_give_it_longer(tmp_path, capsys):
+    """A quartic A with no exact erosion rule, a claimed disk decided by a nonlinear solver query,
+    and a budget of 10 ms per obligation, which that query cannot meet."""
+    spec = tmp_path / "slow.yaml"
+    spec.write_text("cips: 1\nname: slow\nspace: {coordinates: [x, y], norm: euclidean}\n"
+                    "admissible: ['x**4 + y**4 - 3*x**2*y + x*y**3 <= 5']\ndrift: {lipschitz: 0.3}\n"
+                    "timing: {sample_period: 0.2, latency: 0.1}\nregeneration: {reset: {x: 0.1, y: 0.2}}\n"
+                    "window: 10\nclaims: {robust_region: ['x**2 + y**2 <= 1.3']}\n")
+    code, out, _ = run(capsys, "check", "--timeout", "0.01", str(spec))
+    assert code == 2
+    lines = [line for line in out.splitlines() if "reason:" in line and ("ran out" in line or "timeout" in line)]
+    assert lines and all("raise --timeout" in line for line in lines), out
