@@ -17,7 +17,7 @@ The Python API is `cips_verify.check`, `recheck`, `export` and `simulate` (and t
 import sys
 import types
 
-__version__ = "0.1.0"
+from .version import __version__
 
 API = ("check", "recheck", "export", "simulate", "Report", "Quantity", "Rechecked", "Simulation")
 __all__ = ["__version__", *API]

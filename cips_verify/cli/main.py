@@ -34,7 +34,8 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import TYPE_CHECKING, TextIO
 
-from .. import __version__, files as io
+from .. import files as io
+from ..version import __version__
 from ..errors import WORST_FIRST, CipsError, ExitCode, InternalError, UsageError, missing
 from .arguments import Parser, seconds
 from .interrupts import PipedOutput, Stopped, children, end_children, fenced, reader_gone

@@ -14,7 +14,7 @@ from fractions import Fraction
 
 import z3
 
-from .. import __version__
+from ..version import __version__
 from .c_printer import expression
 from .floats import hex_literal
 from .intervals import Interval

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from html import escape
 
-from .. import __version__
+from ..version import __version__
 from ..check import Report
 from ..obligations import Verdict
 from .quantities import readable

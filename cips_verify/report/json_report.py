@@ -9,7 +9,7 @@ import json
 
 import z3
 
-from .. import __version__
+from ..version import __version__
 from ..check import Report
 from ..obligations import Result
 from ..obligations.trace import result_steps

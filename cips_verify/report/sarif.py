@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import json
 
-from .. import __version__
+from ..version import __version__
 from ..check import Report
 from ..errors import Location
 from ..obligations import Result, Verdict
