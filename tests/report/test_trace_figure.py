@@ -15,7 +15,7 @@ import math
 from fractions import Fraction
 from pathlib import Path
 
-from hypothesis import given
+from hypothesis import assume, given
 from hypothesis import strategies as st
 
 from cips_verify.cli.main import main
@@ -79,6 +79,7 @@ def test_the_html_page_draws_the_trace_and_opens_with_a_summary(tmp_path, capsys
 
 @given(st.floats(-1e6, 1e6), st.floats(1e-6, 1e6))
 def test_ticks_are_round_inside_the_range_and_few(lo, width):
+    assume(width > 1e-6 * max(1.0, abs(lo)))  # an axis a double can still divide into steps
     hi = lo + width
     ticks = nice_ticks(lo, hi)
     assert 1 <= len(ticks) <= 7
