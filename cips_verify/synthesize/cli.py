@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import sys
 from fractions import Fraction
 from pathlib import Path
@@ -68,7 +69,7 @@ def written(text: str, parameter: str, value: Fraction) -> str:
     if parameter == "threshold":
         claims = data["claims"]["robust_region"]
         line, col = claims.lc.item(0)
-        name = str(claims[0]).split(">=")[0].strip()
+        name = re.search(r"[A-Za-z_][A-Za-z_0-9]*", str(claims[0])).group()  # 'gap >= 6.4' or '6.4 <= gap'
         return _replaced(text, line, col, f"{name} >= {shown}")
     section, key = KEYS[parameter]
     line, col = data[section].lc.value(key)

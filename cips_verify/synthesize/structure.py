@@ -6,7 +6,8 @@ horizon's floor(tau_robust/dt), the trigger floor(tau*/dt)*dt - L_reg), so a lar
 where a smaller one fails (README, "Time and takes_effect"). This module models the obligations
 that depend on the parameter as exact inequalities, for the class where that model is exact:
 
-  - every admissible constraint has an exact erosion rule and a Lipschitz drift L_i*h, so with
+  - no domain, and every admissible constraint has an exact erosion rule (then the distance to
+    leaving A eroded by r is the distance to leaving A less r) and a Lipschitz drift L_i*h, so with
     b = dt + L_eff (L_eff = L_reg on completion, ceil(L_reg/dt)*dt with next_sample) the
     robust region is A eroded by L_i*b, the reset's robust horizon is tau* - b, and
     tau_dt = dt*(floor((tau* - b)/dt) + 1);
@@ -19,8 +20,8 @@ a feasible trigger (tau* - L_reg, or floor(tau*/dt)*dt - L_reg, at least 0); reg
 L_eff <= tau_dt; claims.trigger_time e(t_c) <= tau*; with --for lipschitz also L >= the slope of
 a stated trajectory. Each is piecewise monotone, and `breakpoints` lists every value where one can
 change (where a floor or ceil jumps, where a side crosses a bound), each of the form c/j or
-c + j*dt for the spec's own constants c. Below the smallest listed value (dt, lipschitz) every
-floor condition is constant, by the bound `_uniform` derives. Nothing here is a verdict: the
+c - j*dt for the spec's own constants c. Below a bound derived from the same inequalities
+(`_uniform_dt`; for lipschitz in `_lipschitz`) every floor condition holds, so the list is finite. Nothing here is a verdict: the
 pieces are decided by `check` (`proving`); the model says where to look, and a disagreement
 between the two makes the result inexact.
 """

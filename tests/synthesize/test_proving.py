@@ -24,8 +24,10 @@ from cips_verify.synthesize.cli import NOT_SHOWN, main
 from cips_verify.synthesize.search import Trial, trial
 
 
-def _spec(*, dt="1", latency="1", mode="on_completion", reset="10", rate="1", claim: str | None = None) -> str:
-    claims = f"claims: {{robust_region: [x >= {claim}]}}\n" if claim else ""
+def _spec(*, dt="1", latency="1", mode="on_completion", reset="10", rate="1", claim: str | None = None,
+          trigger: str | None = None) -> str:
+    parts = ([f"robust_region: [x >= {claim}]"] if claim else []) + ([f"trigger_time: {trigger}"] if trigger else [])
+    claims = f"claims: {{{', '.join(parts)}}}\n" if parts else ""
     return (f"cips: 1\nname: t\nspace: {{coordinates: [x]}}\nadmissible: [x >= 0]\ndrift: {{lipschitz: {rate}}}\n"
             f"timing: {{sample_period: {dt}, latency: {latency}, takes_effect: {mode}}}\n"
             f"regeneration: {{reset: {{x: {reset}}}}}\nwindow: 100\n{claims}")
@@ -194,15 +196,15 @@ inside = st.integers(1, 99).map(lambda k: F(k, 100))
 @settings(max_examples=8, deadline=None)
 @given(rate=st.sampled_from(["1/2", "1", "2"]), dt=rational, latency=rational, reset=st.integers(2, 12),
        mode=st.sampled_from(["on_completion", "next_sample"]), claim=st.one_of(st.none(), st.integers(1, 6)),
-       u=inside)
-def test_reported_set_agrees_with_check_everywhere(backend, rate, dt, latency, reset, mode, claim, u):
-    """For a 1-D halfspace x >= 0 with random L, dt, L_reg, reset and claim: at a point a random
+       trigger=st.one_of(st.none(), rational), u=inside)
+def test_reported_set_agrees_with_check_everywhere(backend, rate, dt, latency, reset, mode, claim, trigger, u):
+    """For a 1-D halfspace x >= 0 with random L, dt, L_reg, reset and claims: at a point a random
     fraction u of the way through each reported interval check proves, at each closed end it
     proves, at each open end above 0 it does not, and at the same fraction of each gap (between
     two intervals, below the first, above the last) it does not. None of these points is one the
     search decided (u of the way, not a third), so the breakpoints are tested, not repeated."""
     spec = load_spec_text(_spec(dt=str(dt), latency=str(latency), mode=mode, reset=str(reset), rate=rate,
-                                claim=None if claim is None else str(claim)))
+                                claim=None if claim is None else str(claim), trigger=None if trigger is None else str(trigger)))
     found = proving_set(spec, "dt", backend, 10)
     if not found.exact:
         assert found.inexact  # says why

@@ -99,3 +99,5 @@ def test_written_keeps_comments_and_quotes():
     text = "timing:\n  sample_period: '0.3'   # s\n  latency: 0.1\nclaims: {robust_region: [x >= 2], trigger_time: 1}\n"
     assert cli.written(text, "dt", Fraction(1, 4)) == text.replace("'0.3'", "'1/4'")
     assert cli.written(text, "threshold", Fraction(3, 2)) == text.replace("x >= 2]", "x >= 3/2]")
+    flipped = text.replace("x >= 2", "'2 <= x'")
+    assert cli.written(flipped, "threshold", Fraction(3, 2)) == flipped.replace("'2 <= x'", "'x >= 3/2'")
