@@ -1,4 +1,4 @@
-# pre-commit hooks of cips-verify (README, "Certificates and the CI gate"). In another
+# pre-commit hooks of cips-verify (docs/how-to/ci-gate.md). In another
 # repository's .pre-commit-config.yaml:
 #   - repo: <this repository's URL>
 #     rev: <a tag or commit>

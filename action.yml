@@ -1,6 +1,6 @@
 # A composite GitHub Action: install cips-verify, check the specs against their manifest (and
 # certificates/ for staleness), re-check the certificates with z3 and cvc5, upload SARIF so the
-# verdicts show inline (README, "Certificates and the CI gate"). In a workflow:
+# verdicts show inline (docs/how-to/ci-gate.md). In a workflow:
 #   permissions: {contents: read, security-events: write}
 #   steps:
 #     - uses: actions/checkout@v4

@@ -7,7 +7,7 @@ The pipeline, one package per stage:
     backends/     queries -> answers (z3 in a killable worker; exact rational checks)
     report/       results -> terminal table, JSON, JUnit, SARIF, HTML
     cli.py        the `cips-verify` command
-    api.py        the same as Python functions (README, "Python API")
+    api.py        the same as Python functions (docs/reference/api.md)
 
 The Python API is `cips_verify.check`, `recheck`, `export` and `simulate` (and the `Report`,
 `Quantity`, `Rechecked` and `Simulation` views they return). It is imported on first use, so

@@ -1,5 +1,5 @@
 """The Python API: what `cips-verify check`, `recheck`, `export` and `simulate` do, as functions
-that return values instead of printing them (README, "Python API").
+that return values instead of printing them (docs/reference/api.md).
 
 Each function is a thin wrapper over the stages the command line composes (spec loader, model,
 quantities, obligations, z3 backend; the certificate re-checker; the C exporter; the simulation
@@ -51,7 +51,7 @@ from .spec.types import Spec
 
 SpecSource = str | os.PathLike[str]
 
-# the exact value behind each scalar entry of the JSON report's `quantities` (README, "JSON output")
+# the exact value behind each scalar entry of the JSON report's `quantities` (docs/reference/outputs.md)
 EXACT: dict[str, Callable[[pipeline.Report], sympy.Expr | None]] = {
     "erosion_radius": lambda c: c.quantities.radii[0],
     "tau_star": lambda c: c.quantities.tau_star.crossing.exact,
@@ -117,7 +117,7 @@ class Report:
 
     @property
     def exit_code(self) -> int:
-        """The exit code `cips-verify check` gives this spec (README, "Exit codes")."""
+        """The exit code `cips-verify check` gives this spec (docs/reference/exit-codes.md)."""
         return int(self.checked.exit_code)
 
     @property
@@ -244,7 +244,7 @@ class Rechecked:
 
     path: str
     outcome: str  # 're-verified', 'failed', 'undecided' or 'invalid'
-    exit_code: int  # 0, 1, 2 or 3 (README, "Certificates and the CI gate")
+    exit_code: int  # 0, 1, 2 or 3 (docs/how-to/ci-gate.md)
     findings: tuple[str, ...]  # one line per problem: where, and what
     text: str  # the lines `recheck` prints
 

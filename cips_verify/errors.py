@@ -16,7 +16,7 @@ from types import ModuleType
 
 
 class ExitCode(IntEnum):
-    """Exit codes of `cips-verify`, as documented in the README."""
+    """Exit codes of `cips-verify`, as documented in docs/reference/exit-codes.md."""
 
     PROVED = 0  # every obligation proved
     REFUTED = 1  # at least one obligation refuted (a counterexample exists)

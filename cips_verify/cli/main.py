@@ -7,7 +7,7 @@
     cips-verify prove [--timeout S] [--write-smt2 DIR] [--only ID]
     cips-verify simulate SPEC ...      cips-verify export SPEC --lang c -o DIR ...
 
-Exit codes (README, "Exit codes"): 0 every obligation proved; 1 something refuted; 2 unknown,
+Exit codes (docs/reference/exit-codes.md): 0 every obligation proved; 1 something refuted; 2 unknown,
 timeout or an obligation's solver error (never a pass); 3 invalid spec, input file or usage;
 4 internal error (an unexpected exception inside cips-verify: one line naming the spec and the
 failure, the traceback only with `--debug`); 130 interrupted (Ctrl-C), 143 terminated

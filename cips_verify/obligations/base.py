@@ -91,7 +91,7 @@ class Outcome:
 
 @dataclass(frozen=True, slots=True)
 class Budget:
-    """One obligation's seconds (README: `--timeout`, per obligation, shared by its queries):
+    """One obligation's seconds (docs/reference/cli.md: `--timeout`, per obligation, shared by its queries):
     every query of the obligation is charged against the time since it began, and a query
     asked once it has run out is unknown, never a pass."""
 

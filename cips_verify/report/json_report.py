@@ -1,4 +1,4 @@
-"""The `--format json` report: a documented, stable schema (README, "JSON output").
+"""The `--format json` report: a documented, stable schema (docs/reference/outputs.md).
 
 Keys are sorted and numbers exact, so two runs differ only in the `seconds` fields.
 """

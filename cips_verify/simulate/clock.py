@@ -8,7 +8,7 @@ every policy's period are whole numbers of ticks.
 
 A regeneration requested at tick t takes effect at `lands(t)`: at its completion t + L_reg, or
 with `takes_effect: next_sample` at the first sample at or after it, ceil((t + L_reg)/dt)*dt
-(`quantities.takes_effect`; README, "timing"). For a request at a sample (every closed-loop
+(`quantities.takes_effect`; docs/theory.md, "Time, sampling and latency"). For a request at a sample (every closed-loop
 request) that is t + `latency`, the effective latency; an open-loop request between samples
 completes earlier than t + ceil(L_reg/dt)*dt and is applied at the first tick after that.
 """

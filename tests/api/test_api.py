@@ -1,4 +1,4 @@
-"""The Python API (README, "Python API"): the same verdicts and exact numbers as the command
+"""The Python API (docs/reference/api.md): the same verdicts and exact numbers as the command
 line, a cheap `import cips_verify`, the spec given as a path or as text, and errors raised
 instead of exit codes."""
 

@@ -1,7 +1,7 @@
 """schemas/spec.schema.json against the loader: a spec validates exactly when `load_spec`
 accepts it, where a JSON Schema can express the rule.
 
-What the schema cannot express (README, "JSON Schemas"), each a named case below: the value of
+What the schema cannot express (docs/reference/outputs.md, "JSON Schemas"), each a named case below: the value of
 an expression given as a string (exactness, ranges such as 'above 0' for "1/30"), the grammar
 and limits of expressions (parsed by cips-verify's own parser), polynomiality, closedness beyond
 the comparison operator, cross-field rules (units, reset, trajectory and sos.box keyed by the
