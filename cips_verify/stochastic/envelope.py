@@ -65,18 +65,20 @@ def largest_lower(f: Callable[[Fraction], Enclosure], budget: Fraction, grow: bo
     def ok(x: Fraction) -> bool:
         return f(x).hi <= budget
 
-    lo, hi = Fraction(1, 2**20), Fraction(1)
-    if grow:  # find a failing upper end, then the passing lower one
+    hi = Fraction(1)
+    if grow:  # a failing upper end, then halve it while its half fails: [hi/2, hi] brackets
         while ok(hi):
             hi *= 2
-        while not ok(lo):
-            lo /= 2
-            if lo < Fraction(1, 2**60):
+        while not ok(hi / 2):
+            hi /= 2
+            if hi < Fraction(1, 2**60):
                 raise ValueError("the probability exceeds the budget at every positive time")
-    else:  # radii: passing upper end, failing lower end
+    else:  # radii: a passing upper end, then halve it while its half passes
         while not ok(hi):
             hi *= 2
-        lo = Fraction(0)
+        while ok(hi / 2):
+            hi /= 2
+    lo = hi / 2
     step = Fraction(10) ** (math.floor(math.log10(hi)) - DIGITS)
     a, b = (math.floor(lo / step), math.ceil(hi / step))
     # invariant: grow: ok(a*step) (or a == 0), not ok(b*step); fall: not ok(a*step) (or 0), ok(b*step)
@@ -86,7 +88,7 @@ def largest_lower(f: Callable[[Fraction], Enclosure], budget: Fraction, grow: bo
             a = m
         else:
             b = m
-    inside = (a * step if a > 0 else lo) if grow else b * step  # lo passed: a time below one grid step
+    inside = (a * step if a > 0 else lo) if grow else b * step  # a == 0: lo itself passed
     proved = Point(inside, f(inside))
     assert proved.probability.hi <= budget
     return Boundary(proved, _beyond(f, budget, grow, b if grow else a, step))

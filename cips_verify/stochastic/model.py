@@ -47,8 +47,11 @@ def chance_of(model: Model) -> Chance | Outside:
     starts = [found.start] if isinstance(found, Ball) else [line.start for line in found.lines]
     if any(not start > 0 for start in starts):
         return Outside("the reset is not strictly inside A, so the worst case leaves A at once (tau* = 0)")
-    return derive(found, spec.risk, Fraction(str(model.window)), Fraction(str(model.sample_period)),
-                  Fraction(str(model.blind_time)))
+    try:
+        return derive(found, spec.risk, Fraction(str(model.window)), Fraction(str(model.sample_period)),
+                      Fraction(str(model.blind_time)))
+    except ValueError as why:  # the risk is spent before any grid time the search reaches
+        return Outside(str(why))
 
 
 def quantities(model: Model, chance: Chance | Outside) -> Quantities:

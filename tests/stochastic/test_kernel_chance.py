@@ -84,3 +84,26 @@ def test_the_union_bound_of_the_box() -> None:
     faces = tuple(Line(I.of(1), I.of(1), I.of(1), Fraction(5)) for _ in range(4))
     assert chance.horizon_holds(faces, Fraction("1.4477329"), Fraction(1, 100))
     assert not chance.horizon_holds(faces, Fraction("1.447733"), Fraction(1, 100))
+
+
+def test_the_kernel_re_derives_the_uav_ball_horizon(run_check, specs_dir) -> None:
+    """check's tau* for the disk (specs/uav_slam_brownian.yaml) is proved by the kernel's own
+    Doob bound (margin 1.5, L 0.55, sigma 0.95, n = 2): at tau* the bound is <= 0.01; one grid
+    step later (1e-7 s) it is not (the search stops where the bound meets the risk)."""
+    report = run_check((specs_dir / "uav_slam_brownian.yaml").read_text())
+    tau = Fraction(dict(next(r for r in report.results if r.id == "chance.horizon").witness)["tau_star"])
+    args = (I.of(Fraction(11, 20)), I.of(Fraction(19, 20)), I.of(Fraction(3, 2)))
+    assert chance.ball(*args, tau, 2) <= Fraction(1, 100)
+    assert chance.ball(*args, tau + Fraction(1, 10**7), 2) > Fraction(1, 100)
+
+
+@settings(max_examples=30)
+@given(st.fractions(min_value=Fraction(1, 10), max_value=5, max_denominator=100),
+       st.fractions(min_value=Fraction(1, 100), max_value=2, max_denominator=100))
+def test_the_ball_bound_is_above_the_tangent_face(a: Fraction, t: Fraction) -> None:
+    """Leaving the tangent halfspace leaves the ball, so Doob's upper bound can never be below
+    the tangent face's exact law (with L 0.55, sigma 0.95, n = 2 and 3)."""
+    rate, noise = I.of(Fraction(11, 20)), I.of(Fraction(19, 20))
+    face = chance.passage(rate, noise, I.of(a), t)
+    for n in (2, 3):
+        assert chance.ball(rate, noise, I.of(a), t, n) >= face.lo
