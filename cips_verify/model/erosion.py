@@ -176,6 +176,16 @@ def _erode_ellipsoid(shape: Ellipsoid, norm: Norm, symbols: tuple[sympy.Symbol, 
     return NotExact(f"an {what} under the {norm.kind} norm has no exact erosion rule: needs SOS under-approximation")
 
 
+def norm_ball(shape: Shape, norm: Norm) -> tuple[tuple[sympy.Expr, ...], sympy.Expr] | None:
+    """(centre, R) when the shape is a ball of the quadratic norm |x - c| <= R or its complement
+    |x - c| >= R (k N(x - c) against rho^2, N the norm's square, so R = rho / sqrt(k)); None for
+    any other shape or norm."""
+    if not (norm.is_quadratic and isinstance(shape, Ellipsoid) and proportional(shape.matrix, norm.matrix)):
+        return None
+    k = shape.matrix[0, 0] / norm.matrix[0, 0]
+    return shape.center, sympy.sqrt(shape.radius_squared / k)
+
+
 def proportional(a: sympy.Matrix, b: sympy.Matrix) -> bool:
     if a.shape != b.shape or b[0, 0] == 0:
         return False

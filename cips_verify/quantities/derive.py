@@ -16,8 +16,8 @@ from .horizon import (INFINITE, Crossing, InexactDistance, Row, exact_sign, firs
                       meets_open, polyhedron_distance, row_value, sphere_distance)
 from ..model import Model, Piece
 from ..model import erosion
-from ..model.erosion import proportional
-from ..model.shapes import Ellipsoid, Halfspace, Slab
+from ..model.erosion import norm_ball
+from ..model.shapes import Halfspace, Slab
 from . import reset_sets
 from ..errors import SpecError
 from ..numbers import show
@@ -113,7 +113,7 @@ def _horizon(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing | Undet
             return reset_sets.exit_time(model, piece, offset)
         except InexactDistance as why:
             return Undetermined(f"the horizon of '{piece.constraint.text}' from the reset set: {why}")
-    if model.domain and (_flat(piece) or norm_ball(model, piece) is not None):
+    if model.domain and (_flat(piece) or norm_ball(piece.shape, model.norm) is not None):
         try:
             return _domain_horizon(model, piece, offset)
         except InexactDistance as why:
@@ -207,7 +207,7 @@ def _domain_horizon(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing:
     the one of the region reported.
     """
     domain = _rows(model, model.domain)
-    ball = norm_ball(model, piece)
+    ball = norm_ball(piece.shape, model.norm)
     if ball is not None:
         return _domain_ball_horizon(model, piece, offset, domain, ball)
     if piece.erosion.exact:
@@ -232,16 +232,6 @@ def _distance_to(model: Model, rows: list[Row]) -> sympy.Expr:
     if model.reset_point is not None:
         return polyhedron_distance(model.norm, model.reset_point, rows)
     return reset_sets.polyhedra_distance(model.norm, reset_sets.reset_rows(model), rows)
-
-
-def norm_ball(model: Model, piece: Piece) -> tuple[tuple[sympy.Expr, ...], sympy.Expr] | None:
-    """(centre, R) when the piece is a ball of the space's quadratic norm |x - c| <= R or its
-    complement |x - c| >= R (k N(x - c) against rho^2 with N the norm's square: R = rho/sqrt(k))."""
-    shape = piece.shape
-    if not (model.norm.is_quadratic and isinstance(shape, Ellipsoid) and proportional(shape.matrix, model.norm.matrix)):
-        return None
-    k = shape.matrix[0, 0] / model.norm.matrix[0, 0]
-    return shape.center, sympy.sqrt(shape.radius_squared / k)
 
 
 def _domain_ball_horizon(model: Model, piece: Piece, offset: sympy.Expr, domain: list[Row],

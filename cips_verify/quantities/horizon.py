@@ -506,7 +506,7 @@ def _sphere_candidates(m: sympy.ImmutableMatrix, x0, centre, radius, rows: list[
     to hold a point of the set (`_sphere_meets`)."""
     n = len(x0)
     inverse = m.inv()
-    for size in range(0, min(n, len(rows)) + 1):
+    for size in range(min(n, len(rows)) + 1):
         for active in itertools.combinations(range(len(rows)), size):
             c = sympy.Matrix([list(rows[i][0]) for i in active]) if active else sympy.zeros(0, n)
             b = sympy.Matrix([-rows[i][1] for i in active]) if active else sympy.zeros(0, 1)

@@ -38,14 +38,13 @@ here are the quantities the obligations then prove with the reset a free point o
 from __future__ import annotations
 
 import itertools
-import math
 
 import sympy
 
 from .horizon import (INFINITE, PRECISION, Crossing, InexactDistance, Row, exact_sign, first_crossing,
                       linear_program, polyhedron_distance, vertices)
 from ..model import Model, Piece
-from ..model.erosion import proportional
+from ..model.erosion import norm_ball
 from ..model.logic import conjunction
 from ..model.shapes import Cylinder, Ellipsoid, Slab, classify
 from ..spec.types import S
@@ -166,10 +165,7 @@ def reset_ball(model: Model) -> tuple[tuple[sympy.Expr, ...], sympy.Expr] | None
     if len(model.reset_set) != 1 or model.reset_set[0].relation != ">=" or not model.norm.is_quadratic:
         return None
     shape = classify(model.reset_set[0].expr, model.symbols)
-    if not (isinstance(shape, Ellipsoid) and shape.inside and proportional(shape.matrix, model.norm.matrix)):
-        return None
-    k = shape.matrix[0, 0] / model.norm.matrix[0, 0]
-    return shape.center, sympy.sqrt(shape.radius_squared / k)
+    return norm_ball(shape, model.norm) if isinstance(shape, Ellipsoid) and shape.inside else None
 
 
 def _from_ball(model: Model, piece: Piece, ball: tuple[tuple[sympy.Expr, ...], sympy.Expr],
@@ -191,14 +187,13 @@ def _from_ball(model: Model, piece: Piece, ball: tuple[tuple[sympy.Expr, ...], s
     if all(part is not None for part in linear):
         return [sympy.expand(sum(a * c for a, c in zip(normal, centre)) + rest - rho * model.norm.dual(normal))
                 for normal, rest in linear]
-    shape = piece.shape
-    if not (isinstance(shape, Ellipsoid) and proportional(shape.matrix, model.norm.matrix)):
+    own = norm_ball(piece.shape, model.norm)
+    if own is None:
         raise InexactDistance(f"the worst reset of the ball for '{piece.constraint.text}' (not a ball of the norm or a "
                               "halfspace) is not computed exactly")
-    k = shape.matrix[0, 0] / model.norm.matrix[0, 0]
-    big = sympy.sqrt(shape.radius_squared / k)
-    apart = model.norm.value(tuple(a - b for a, b in zip(shape.center, centre)))
-    if shape.inside:
+    at, big = own
+    apart = model.norm.value(tuple(a - b for a, b in zip(at, centre)))
+    if piece.shape.inside:
         return [sympy.expand(big - apart - rho - radius)]
     if exact_sign(sympy.expand(apart - rho)) < 0:
         return [-sympy.oo]
@@ -306,7 +301,7 @@ def line_components(model: Model) -> list[Interval]:
 
     cells: list[tuple[sympy.Expr, sympy.Expr, bool]] = []  # (lo, hi, in S), points and open gaps alternating
     edges = [-sympy.oo, *points, sympy.oo]
-    for left, right in zip(edges, edges[1:]):
+    for left, right in itertools.pairwise(edges):
         cells.append((left, right, member(_probe(left, right), False)))
         if right != sympy.oo:
             cells.append((right, right, member(right, True)))
