@@ -26,8 +26,9 @@ from ..sos import containment
 from ..sos.escape import search
 from ..sos.polys import to_terms
 from ..numbers import show
-from ..quantities.derive import takes_effect
+from ..quantities.derive import latest_request, takes_effect
 from ..spec.types import Claim
+from . import sos_horizons
 from .erosion import exact_evidence, region_text
 from .base import Budget, Context, Meta, Outcome, Result, Verdict, ask, decided, discharge, result, sent
 from .queries import DELTA, displacement, escape, reach_from_reset
@@ -180,7 +181,7 @@ def _escape(ctx: Context, claim: Claim, claimed, region: tuple[sympy.Expr, ...],
             continue
         radius = model.radius(piece)
         found = search(g, starts, model.norm, radius, lambda u, b: truth(model.norm.within(u, b)) is True,
-                       lambda y: sign(piece.expr.subs(dict(zip(model.symbols, y)))) == -1)
+                       lambda y, g=piece.expr: sign(g.subs(dict(zip(model.symbols, y)))) == -1)
         if found is None:
             continue
         p, u = found
@@ -212,6 +213,22 @@ def _clearest(ctx: Context, clear: Query, budget: Budget) -> Decision | None:
     return decision if decision.witness is not None else None
 
 
+def _latest(ctx: Context) -> str:
+    """The latest sound request, as far as it is known: exactly, or where tau* is only a
+    certified bracket (an SOS lower end), the range it lies in; the trigger derived from the
+    lower end is then the latest request *proved* sound, not the latest sound one, and a
+    claim later than it can still be proved (by its own query)."""
+    q, model = ctx.quantities, ctx.model
+    if q.trigger_time is None:
+        return ""
+    if q.tau_star is None or not sos_horizons.applies(ctx) or not sos_horizons.bracket_only(ctx, q.tau_star.piece):
+        return f"; the latest sound request is {show(q.trigger_time)} s"
+    c = q.tau_star.crossing
+    return (f"; tau* is known only as the certified bracket [{show(c.lo)}, {show(c.hi)}] s, so the latest sound request "
+            f"lies in [{show(q.trigger_time)}, {show(latest_request(model, c.hi))}] s (requests up to {show(q.trigger_time)} s "
+            "are proved sound from its lower end)")
+
+
 def _trigger(ctx: Context, claim: Claim) -> Result:
     """A request at T takes effect at e(T) (`quantities.takes_effect`): T is sound iff the worst
     case from the reset is still in the closed A at e(T), on or off the sample grid."""
@@ -225,7 +242,7 @@ def _trigger(ctx: Context, claim: Claim) -> Result:
                      f"admissible[{p.index}] holds until the request at {show(value)} s takes effect", "unsat") for p in model.pieces]
     budget = ctx.budget()
     outcome = discharge(ctx.backend, queries, budget)
-    latest = f"; the latest sound request is {show(q.trigger_time)} s" if q.trigger_time is not None else ""
+    latest = _latest(ctx)
     if outcome.verdict is Verdict.PROVED:
         return result(TRIGGER, outcome, Verdict.PROVED, f"a request {show(value)} s after each reset {when}, still in A{latest}",
                       location=claim.location)

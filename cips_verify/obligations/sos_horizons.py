@@ -278,7 +278,7 @@ def _split(ctx: Context, budget: Budget, robust: bool, at: sympy.Expr, what: str
     return _evidence(ctx, budget, z3_queries, exact, open_)
 
 
-def _bracket_only(ctx: Context, index: int) -> bool:
+def bracket_only(ctx: Context, index: int) -> bool:
     """Whether tau* through this constraint is known only as a certified bracket (its value
     then is the lower end), not exactly."""
     found = _exits(ctx, False).get(index)
@@ -292,7 +292,7 @@ def check_continuous(ctx: Context, meta: Meta) -> Result:
     c, b = q.tau_star.crossing, q.tau_star.piece
     outcome = _split(ctx, ctx.budget(), False, c.lo, f"up to {show(c.lo)} s", b, c.hi, f"at {show(c.hi)} s")
     name = ctx.model.pieces[b].constraint.text
-    if not _bracket_only(ctx, b):
+    if not bracket_only(ctx, b):
         how = (f"; exact in {len(ctx.model.symbols)}-D: the one critical distance in the certified bracket"
                if b in _exits(ctx, False) else "")
         text = f"tau* = {show(c.exact)} s (bracket [{show(c.lo)}, {show(c.hi)}]{how}), binding '{name}'"
@@ -326,7 +326,7 @@ def check_trigger(ctx: Context, meta: Meta) -> Result:
     if q.trigger_time is None:
         return result(meta, None, Verdict.UNKNOWN, "no certified horizon: " + "; ".join(q.notes or ("not found",)))
     dt, b = model.sample_period, q.tau_star.piece
-    if sign(q.trigger_time) == -1 and _bracket_only(ctx, b):
+    if sign(q.trigger_time) == -1 and bracket_only(ctx, b):
         # not refused by `check.require_feasible`: only the bracket's lower end is below L_reg
         c = q.tau_star.crossing
         return result(meta, None, Verdict.UNKNOWN,
@@ -348,7 +348,7 @@ def check_trigger(ctx: Context, meta: Meta) -> Result:
         outcome.seconds += part.seconds
         if part.verdict is not Verdict.PROVED and outcome.verdict is Verdict.PROVED:
             outcome.verdict = part.verdict
-    source = " from tau*'s certified lower end" if _bracket_only(ctx, b) else ""
+    source = " from tau*'s certified lower end" if bracket_only(ctx, b) else ""
     text = (f"trigger = {trigger_rule(model)} = {show(q.trigger_time)} s{source}; latest sample "
             f"{show(sample)} s (takes effect at {show(takes_effect(model, sample))} s; the next sample would be too late)")
     return result(meta, outcome, outcome.verdict, _summary(outcome, text, "the trigger time was not proved"))

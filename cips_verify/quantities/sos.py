@@ -28,7 +28,7 @@ import sympy
 from .horizon import Crossing, exact_sign, first_crossing
 from ..model import Model, Piece
 from ..spec.types import S
-from ..sos.polys import to_terms
+from ..sos.polys import reduced, to_terms
 
 if TYPE_CHECKING:  # numpy comes with the distance programs: loaded when a spec has an SOS share
     from ..sos.distance import Inside, Outside, Space
@@ -98,12 +98,18 @@ def _exit(model: Model, piece: Piece, g: sympy.Expr, faces: tuple[sympy.Expr, ..
     x0 = tuple(Fraction(int(v.p), int(v.q)) for v in model.reset_point)
     if value(terms, x0) <= 0:
         return "the reset is not strictly inside it (for an SOS inner set: an under-approximation, so no verdict)"
-    found = bracket(terms, x0, space_of(model), model.spec.sos.degree, _reach(model))
+    simple = reduced(g, model.symbols)
+    found = bracket(terms, x0, space_of(model), model.spec.sos.degree, _reach(model),
+                    None if simple is None else to_terms(simple, model.symbols))
     face = _nearest_face(model, faces)
+    repeated = ("" if simple is None else f"; it has a repeated factor, and its square-free form {simple} >= 0 has the "
+                "same closure and a simple boundary: write it so")
     if found.outside is None and face is None:
-        return "no point outside it was found near the reset (an infinite horizon is not certified)"
+        return "no point outside it was found near the reset (an infinite horizon is not certified)" + repeated
     if found.inside is None:
-        return "no SOS certificate of a ball around the reset inside it was found"
+        return (f"no SOS certificate of a ball around the reset inside it was found at degree "
+                f"{model.spec.sos.degree}, down to half the distance to the nearest point outside found"
+                + (repeated or "; raise sos.degree"))
     lo = _q(found.inside.radius)
     hi = None if found.outside is None else _q(found.outside.radius)
     if face is not None and (hi is None or exact_sign(face - hi) < 0):

@@ -24,6 +24,7 @@ rho_hi / rho_lo - 1 ~ 1e-6 when the SOS relaxation is tight at that degree, wide
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -42,6 +43,7 @@ GRID = 2**60  # rounding grid of the SDP's Gram matrices (far below its slack)
 BACK_OFF = (2e-7, 5e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 5e-2, 0.2, 0.5)  # relative shrink of rho_lo
 OVERSHOOT = (1e-12, 1e-11, 1e-10, 1e-9, 1e-8, 1e-7, 1e-6)  # relative push of the witness beyond the boundary
 DIGITS = 13  # significant digits of the reported radii
+BISECTIONS = 8  # SDP solves at most, to raise a lower end that backed off far (`tighten`)
 
 
 @dataclass(frozen=True, slots=True)
@@ -124,21 +126,52 @@ def locate(p: Terms, point: tuple[Fraction, ...], space: Space, reach: float) ->
     return estimate(p, tuple(float(v) for v in point), space.norm, space.matrix, reach)
 
 
-def bracket(p: Terms, point: tuple[Fraction, ...], space: Space, degree: int, reach: float) -> Bracket:
-    """The certified bracket of dist(point, {p < 0})."""
-    nearest = locate(p, point, space, reach)
+def bracket(p: Terms, point: tuple[Fraction, ...], space: Space, degree: int, reach: float,
+            hint: Terms | None = None) -> Bracket:
+    """The certified bracket of dist(point, {p < 0}). `hint` is a polynomial whose negative set
+    has the same closure (p's square-free part, `polys.reduced`) where p has a repeated factor:
+    its boundary is a simple zero, so the numeric nearest point is found to float accuracy
+    (at a triple zero of p it lay 4e-6 inside, and no witness was found past it); the
+    certificate and the witness are about p itself."""
+    nearest = locate(p if hint is None else hint, point, space, reach)
     if nearest is None:
         return Bracket(None, None, None)
     outside = escape(p, point, space, nearest, None)
-    inside = None
+    inside = backed_off(nearest.distance, lambda rho: contained(p, point, space, rho, degree))
+    return Bracket(inside, outside, nearest)
+
+
+def backed_off(distance: float, certify: Callable[[Fraction], Inside | None]) -> Inside | None:
+    """The largest radius below the estimate `distance` that `certify` proves, as far as found:
+    the back-off steps first, then bisection between the certified radius and the next larger
+    one that was not (a back-off that jumped from 1e-1 to 0.2 or 0.5 below the estimate, where
+    the SOS relaxation is not tight, would leave the lower end that far down: a trigger that
+    much too early). Each radius kept has its own verified certificate; a failed one only moves
+    the search's upper end down. At most BISECTIONS more solves, stopping at a relative 1e-4."""
+    inside, failed = None, None
     for shrink in BACK_OFF:
-        rho = decimal(nearest.distance * (1 - shrink), up=False)
+        rho = decimal(distance * (1 - shrink), up=False)
         if rho <= 0:
             break
-        inside = contained(p, point, space, rho, degree)
+        inside = certify(rho)
         if inside is not None:
             break
-    return Bracket(inside, outside, nearest)
+        failed = rho
+    if inside is None or failed is None:
+        return inside
+    high = failed
+    for _ in range(BISECTIONS):
+        if high - inside.radius <= inside.radius * Fraction(1, 10**4):
+            break
+        middle = decimal(float((inside.radius + high) / 2), up=False)
+        if not inside.radius < middle < high:
+            break
+        found = certify(middle)
+        if found is None:
+            high = middle
+        else:
+            inside = found
+    return inside
 
 
 def escape(p: Terms, point: tuple[Fraction, ...], space: Space, nearest: Estimate,

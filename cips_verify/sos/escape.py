@@ -84,8 +84,6 @@ def search(g: Terms, starts: tuple[Point, ...], norm: Norm, radius: sympy.Expr,
 
 def _refine(value, base, d, r: float, size):
     """Small turns of d that lower g(base + r d), halving the step when none does."""
-    import numpy as np
-
     step, n = 0.25, len(d)
     best = float(value((base + r * d)[None, :])[0])
     for _ in range(TURNS):

@@ -33,6 +33,17 @@ def to_terms(expr: sympy.Expr, symbols: tuple[sympy.Symbol, ...]) -> Terms | Non
     return terms(out)
 
 
+def reduced(expr: sympy.Expr, symbols: tuple[sympy.Symbol, ...]) -> sympy.Expr | None:
+    """expr's square-free part with its sign: each factor of odd power once, each of even power
+    dropped; None when expr has no repeated factor. expr = reduced * (a square), so {expr < 0}
+    lies in {reduced < 0} and differs from it by a set without interior (the zeros of the even
+    factors): the two have one closure, so one distance from any point. A numeric hint only."""
+    constant, factors = sympy.factor_list(sympy.expand(expr), *symbols)
+    if all(e == 1 for _, e in factors):
+        return None
+    return sympy.expand(constant * sympy.Mul(*[f for f, e in factors if e % 2 == 1]))
+
+
 def to_expr(t: Terms, symbols: tuple[sympy.Symbol, ...]) -> sympy.Expr:
     return sympy.Add(*[sympy.Rational(c.numerator, c.denominator) * sympy.Mul(*[s**e for s, e in zip(symbols, m)])
                        for m, c in t])

@@ -30,7 +30,7 @@ from .basis import monomials
 from .certificate import Block, Certificate, ErosionClaim, Multiplier, Terms
 from . import polys
 from .polys import power_of_two
-from .distance import (BACK_OFF, Inside, Outside, Space, decimal, dyadic, gram_sdp, project,
+from .distance import (Inside, Outside, Space, backed_off, dyadic, gram_sdp, project,
                        rounded, substituted, value)
 from .nearest import estimate, evaluator, local, norm_of
 from .verify import failure
@@ -60,15 +60,7 @@ def bracket(p: Terms, region: tuple[Terms, ...], space: Space, box: tuple[tuple[
     if found is None:
         return SetBracket(None, None)
     distance, pair = found
-    inside = None
-    for shrink in BACK_OFF:
-        rho = decimal(distance * (1 - shrink), up=False)
-        if rho <= 0:
-            break
-        inside = contained(p, region, space, box, rho, degree)
-        if inside is not None:
-            break
-    return SetBracket(inside, pair)
+    return SetBracket(backed_off(distance, lambda rho: contained(p, region, space, box, rho, degree)), pair)
 
 
 def _members(region: tuple[Terms, ...], points: np.ndarray) -> np.ndarray:

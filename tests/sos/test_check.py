@@ -7,6 +7,7 @@ import sys
 from pathlib import Path
 
 import pytest
+import sympy
 
 from cips_verify.check import check
 from cips_verify.obligations import Verdict
@@ -59,10 +60,26 @@ window: 10
 
 
 def test_without_an_sos_key_the_piece_is_unknown_with_a_hint(backend):
-    by_id = results(check(load_spec_text(SPEC, "quartic.yaml"), backend, 5.0))
+    # x^4 - y^4 <= 1 holds the whole diagonal x = y: unbounded, so no box is derived by itself
+    unbounded = SPEC.replace("x**4 + y**4 <= 1", "x**4 - y**4 <= 1")
+    by_id = results(check(load_spec_text(unbounded, "quartic.yaml"), backend, 5.0))
     assert by_id["erosion.sos"].verdict is Verdict.UNKNOWN
     assert "sos: {degree: 4, box:" in by_id["erosion.sos"].summary
     assert "erosion.soundness" not in by_id  # no constraint with an exact rule
+
+
+@pytest.mark.xfail(strict=True, reason="model/shapes.bounding_box bounds the top form x^4 + y^4 by t|x|^4 - 2 x^2 y^2 "
+                   "crudely (+1 on the unit sphere), so no box is shown; the power-mean bound x^4 + y^4 >= |x|^4 / 2 "
+                   "would give the box [-2.38, 2.38]^2 (a change outside the SOS stage, proposed)")
+def test_a_bounded_quartic_takes_the_sos_path_without_a_key(backend):
+    """x^4 + y^4 <= 16 lies in |x| <= 32^(1/4) ~ 2.378 (x^4 + y^4 >= (x^2 + y^2)^2 / 2). From the
+    origin the nearest boundary points are (+-2, 0), (0, +-2) (on the circle of radius rho the
+    largest x^4 + y^4 is rho^4, on an axis): tau* = 2 / 1 = 2 s, trigger 1.9 s."""
+    text = SPEC.replace("x**4 + y**4 <= 1", "x**4 + y**4 <= 16").replace("sample_period: 0.05, latency: 0.05",
+                                                                          "sample_period: 0.1, latency: 0.1")
+    report = check(load_spec_text(text, "quartic.yaml"), backend, 10.0)
+    assert results(report)["erosion.sos"].verdict is Verdict.PROVED
+    assert report.quantities.trigger_time == sympy.Rational(19, 10)
 
 
 @pytest.mark.slow
