@@ -5,10 +5,13 @@ bands, the worst-case path from the reset (the full drift bound toward the neare
 outside A), the trigger time t_r and the landing e(t_r) marked, and the trajectory when the spec
 has one. 2-D specs: the plane, with A, the robust region, the reset, the worst-case path toward
 the nearest point outside A (in the space's norm), the trigger and landing points on it and the
-reachable ball at the landing. Above 2-D: a table of the same numbers.
+reachable ball at the landing. Above 2-D: the same drawn in the slice through the reset in the
+plane of the two coordinates the worst case leaves along, and a table of the numbers. Axes carry
+the spec's units.
 
-A drawing, not a proof: regions are sampled on a grid in doubles; the numbers printed beside
-the marks are the exact quantities of the report.
+A drawing, not a proof: regions are sampled on a grid in doubles, and in the plane each is one
+vector path traced along the zero level of its constraints (marching squares), not a raster of
+cells; the numbers printed beside the marks are the exact quantities of the report.
 """
 
 from __future__ import annotations
@@ -52,14 +55,79 @@ def _evaluator(expr: sympy.Expr, symbols: tuple[sympy.Symbol, ...]):
     return value
 
 
-def _inside(exprs: tuple[sympy.Expr, ...], symbols: tuple[sympy.Symbol, ...], *xs: np.ndarray) -> np.ndarray | None:
-    mask = np.ones(np.broadcast(*xs).shape, dtype=bool)
+def _field(exprs: tuple[sympy.Expr, ...], symbols: tuple[sympy.Symbol, ...], *xs: np.ndarray) -> np.ndarray | None:
+    """The least of the constraints' values (>= 0 exactly where all hold; its zero level is the
+    region's edge), or None if one is not polynomial."""
+    least = np.full(np.broadcast(*xs).shape, np.inf)
     for e in exprs:
         f = _evaluator(e, symbols)
         if f is None:
             return None
-        mask &= f(*xs) >= -1e-12
-    return mask
+        least = np.minimum(least, f(*xs))
+    return least + 1e-12  # the sampling's tolerance: a point on the edge is inside
+
+
+def _inside(exprs: tuple[sympy.Expr, ...], symbols: tuple[sympy.Symbol, ...], *xs: np.ndarray) -> np.ndarray | None:
+    least = _field(exprs, symbols, *xs)
+    return None if least is None else least >= 0
+
+
+def _crossing(a: float, b: float) -> float:
+    """Where the linear interpolation from value a to value b (of opposite inside-ness) is 0, as
+    a fraction of the way."""
+    return min(max(a / (a - b), 0.0), 1.0) if a != b else 0.5
+
+
+def contours(field: np.ndarray) -> list[list[tuple[float, float]]]:
+    """The edge of {field >= 0} on a grid (rows are y, columns x) as closed loops of fractional
+    (column, row) indices, by marching squares: each loop has the region on its left (outer edges
+    counter-clockwise, holes clockwise, so the signed areas add up to the region's area). Beyond the
+    grid counts as outside, so a region cut by the frame is closed along it; a saddle cell joins
+    its inside corners when its centre is inside."""
+    f = np.pad(np.asarray(field, dtype=float), 1, constant_values=-1.0)
+    inside = f >= 0
+    rows, cols = f.shape
+    corners = ((0, 0), (0, 1), (1, 1), (1, 0))  # a cell's corners counter-clockwise (y up)
+    edges = (("h", 0, 0), ("v", 0, 1), ("h", 1, 0), ("v", 0, 0))  # the edge after each corner
+    ahead: dict[tuple, tuple] = {}
+    where: dict[tuple, tuple[float, float]] = {}
+    for r in range(rows - 1):
+        for c in range(cols - 1):
+            ins = [inside[r + dr, c + dc] for dr, dc in corners]
+            if all(ins) or not any(ins):
+                continue
+            crossings: dict[int, tuple] = {}  # edge index -> the key of its crossing point
+            for k in range(4):
+                if ins[k] == ins[(k + 1) % 4]:
+                    continue
+                kind, dr, dc = edges[k]
+                key = (kind, r + dr, c + dc)
+                if key not in where:
+                    lo, hi = sorted((corners[k], corners[(k + 1) % 4]))
+                    t = _crossing(f[r + lo[0], c + lo[1]], f[r + hi[0], c + hi[1]])
+                    where[key] = (c + lo[1] + t * (hi[1] - lo[1]) - 1, r + lo[0] + t * (hi[0] - lo[0]) - 1)
+                crossings[k] = key
+            exits = [k for k in crossings if ins[k]]  # the walk around the cell leaves the region here
+            if len(exits) == 1:
+                ahead[crossings[exits[0]]] = next(key for k, key in crossings.items() if not ins[k])
+                continue
+            centre = float(np.mean([f[r + dr, c + dc] for dr, dc in corners])) >= 0
+            for k in exits:  # centre inside: an exit joins the next entry (across the centre), else the one before
+                ahead[crossings[k]] = crossings[(k + 1) % 4 if centre else (k - 1) % 4]
+    loops = []
+    while ahead:
+        key, loop = next(iter(ahead)), []
+        while key in ahead:
+            loop.append(where[key])
+            key = ahead.pop(key)
+        loops.append(loop)
+    return loops
+
+
+def signed_area(loop: list[tuple[float, float]]) -> float:
+    """The shoelace area of a closed loop: positive counter-clockwise."""
+    xs, ys = np.array([p[0] for p in loop]), np.array([p[1] for p in loop])
+    return float(np.sum(xs * np.roll(ys, -1) - np.roll(xs, -1) * ys) / 2)
 
 
 @dataclass(frozen=True, slots=True)
@@ -109,6 +177,18 @@ class Canvas:
         (a, b), (c, d) = self.px(x0, y1), self.px(x1, y0)
         self.parts.append(f'<rect x="{a}" y="{b}" width="{round(c - a, 2)}" height="{round(d - b, 2)}" fill="{fill}" shape-rendering="crispEdges"/>')
 
+    def region(self, field: np.ndarray, x: tuple[float, float], y: tuple[float, float], fill: str) -> None:
+        """{field >= 0}, sampled on a grid spanning x by y, as one path of its traced edges
+        (fill-rule evenodd: a hole is a subpath inside another)."""
+        rows, cols = field.shape
+        dx, dy = (x[1] - x[0]) / (cols - 1), (y[1] - y[0]) / (rows - 1)
+        subpaths = []
+        for loop in contours(field):
+            points = (self.px(x[0] + min(max(c, 0.0), cols - 1) * dx, y[0] + min(max(r, 0.0), rows - 1) * dy) for c, r in loop)
+            subpaths.append("M" + "L".join(f"{a:.1f},{b:.1f}" for a, b in points) + "Z")
+        if subpaths:
+            self.parts.append(f'<path d="{"".join(subpaths)}" fill="{fill}" fill-rule="evenodd"/>')
+
     def line(self, points: list[tuple[float, float]], colour: str, dash: str = "", width: float = 2) -> None:
         path = " ".join(f"{a},{b}" for a, b in (self.px(x, y) for x, y in points))
         extra = f' stroke-dasharray="{dash}"' if dash else ""
@@ -157,7 +237,7 @@ class Canvas:
                 f"{escape(self.labels[1])}</text>")
         return (f'<svg xmlns="http://www.w3.org/2000/svg" width="{WIDTH}" height="{HEIGHT}" viewBox="0 0 {WIDTH} {HEIGHT}" '
                 f'role="img" aria-label="{escape(title)}" font-family="system-ui, sans-serif">'
-                f'<rect width="{WIDTH}" height="{HEIGHT}" fill="#ffffff"/>{"".join(self.parts)}{frame}{"".join(ticks)}{axes}{keys}</svg>')
+                f'<title>{escape(title)}</title><rect width="{WIDTH}" height="{HEIGHT}" fill="#ffffff"/>{"".join(self.parts)}{frame}{"".join(ticks)}{axes}{keys}</svg>')
 
 
 def nice_ticks(lo: float, hi: float, most: int = 7) -> list[float]:
@@ -187,13 +267,27 @@ def _runs(mask: np.ndarray) -> list[tuple[int, int]]:
     return out
 
 
-def _region_sets(model: Model, report: Report, *axes: np.ndarray) -> dict[str, np.ndarray | None]:
+def _region_fields(model: Model, report: Report, *axes: np.ndarray) -> dict[str, np.ndarray | None]:
+    """Per region drawn, the field whose {>= 0} it is on the sample points (None: not drawn)."""
     symbols = model.symbols
+    domain = _field(model.domain, symbols, *axes) if model.domain else None
+    robust = report.quantities.robust_region
     return {
-        "off-domain": None if not model.domain else ~_inside(model.domain, symbols, *axes),
-        "admissible": _inside(tuple(p.expr for p in model.pieces), symbols, *axes),
-        "robust": None if report.quantities.robust_region is None else _inside(report.quantities.robust_region, symbols, *axes),
+        "off-domain": None if domain is None else -domain,
+        "admissible": _field(tuple(p.expr for p in model.pieces), symbols, *axes),
+        "robust": None if robust is None else _field(robust, symbols, *axes),
     }
+
+
+def _region_sets(model: Model, report: Report, *axes: np.ndarray) -> dict[str, np.ndarray | None]:
+    return {name: None if f is None else f >= 0 for name, f in _region_fields(model, report, *axes).items()}
+
+
+def axis_label(model: Model, k: int) -> str:
+    """Coordinate k's name with the spec's unit for it, 'x (m)' (the bare name without one)."""
+    name = model.symbols[k].name
+    unit = dict(model.spec.space.units).get(name, "")
+    return f"{name} ({unit})" if unit else name
 
 
 def _nearest_outside(model: Model, reset: np.ndarray, points: list[np.ndarray], outside: np.ndarray) -> np.ndarray | None:
@@ -213,7 +307,7 @@ def _one_dim(report: Report, marks: Marks) -> str:
     lo, hi = reset - 1.25 * reach, reset + 1.25 * reach
     ys = np.linspace(lo, hi, 1200)
     sets = _region_sets(model, report, ys)
-    canvas = Canvas((0.0, marks.until), (lo, hi), ("time since the reset (s)", model.symbols[0].name))
+    canvas = Canvas((0.0, marks.until), (lo, hi), ("time since the reset (s)", axis_label(model, 0)))
     step = (hi - lo) / (len(ys) - 1)
     for name in ("admissible", "robust", "off-domain"):
         if sets[name] is not None:
@@ -246,52 +340,77 @@ def _time_marks(canvas: Canvas, model: Model, report: Report, marks: Marks, at) 
         canvas.dot(landing, at(landing), INK["landing"], f"lands at e(t_r) = {show(marks.landing)} s", above=False)
 
 
-def _two_dim(report: Report, marks: Marks) -> str:
+def _two_dim(report: Report, marks: Marks, plane: tuple[int, int] = (0, 1)) -> str:
+    """The plane of coordinates `plane` through the reset: the whole space in 2-D, a slice above
+    (the other coordinates at the reset's values), A and the robust region cut by it."""
     model = report.model
+    i, j = plane
     reset = np.array([float(sympy.N(v, 20)) for v in model.reset_point])
     box = model.spec.sos.box if model.spec.sos is not None else None
     if box is not None:
-        (x0, x1), (y0, y1) = [(float(lo), float(hi)) for lo, hi in box]
+        (x0, x1), (y0, y1) = [(float(box[k][0]), float(box[k][1])) for k in plane]
         span = max(x1 - x0, y1 - y0) * 0.1
         x0, x1, y0, y1 = x0 - span, x1 + span, y0 - span, y1 + span
     else:
         extent = 1.4 * _reach(model, report, marks.until)
-        x0, x1, y0, y1 = reset[0] - extent, reset[0] + extent, reset[1] - extent, reset[1] + extent
+        x0, x1, y0, y1 = reset[i] - extent, reset[i] + extent, reset[j] - extent, reset[j] + extent
     x0, x1, y0, y1 = _equal_aspect(x0, x1, y0, y1)
     xs, ys = np.meshgrid(np.linspace(x0, x1, GRID), np.linspace(y0, y1, GRID))
-    sets = _region_sets(model, report, xs, ys)
-    canvas = Canvas((x0, x1), (y0, y1), tuple(s.name for s in model.symbols))
-    dx, dy = (x1 - x0) / (GRID - 1), (y1 - y0) / (GRID - 1)
+    points = [xs if k == i else ys if k == j else np.full(xs.shape, reset[k]) for k in range(len(reset))]
+    fields = _region_fields(model, report, *points)
+    canvas = Canvas((x0, x1), (y0, y1), (axis_label(model, i), axis_label(model, j)))
     for name in ("admissible", "robust", "off-domain"):
-        mask = sets[name]
-        if mask is None:
-            continue
-        for row in range(GRID):
-            for i, j in _runs(mask[row]):
-                canvas.rect(xs[row, i] - dx / 2, ys[row, 0] - dy / 2, xs[row, j - 1] + dx / 2, ys[row, 0] + dy / 2, FILL[name])
-    outside = ~sets["admissible"] & (~sets["off-domain"] if sets["off-domain"] is not None else True)
-    direction = _nearest_outside(model, reset, [xs, ys], outside)
+        if fields[name] is not None:
+            canvas.region(fields[name], (x0, x1), (y0, y1), FILL[name])
+    outside = ~(fields["admissible"] >= 0) & (fields["off-domain"] < 0 if fields["off-domain"] is not None else True)
+    direction = _nearest_outside(model, reset, points, outside)
+    on = lambda p: (float(p[i]), float(p[j]))  # a point of the space drawn in the plane
     if model.trajectory is not None:
         times = np.linspace(0.0, marks.until, 121)
-        canvas.line([tuple(float(sympy.N(c.subs(S, sympy.Rational(t)), 20)) for c in model.trajectory) for t in times],
+        canvas.line([on([float(sympy.N(c.subs(S, sympy.Rational(t)), 20)) for c in model.trajectory]) for t in times],
                     INK["trajectory"], "2,3")
     if direction is not None and marks.landing is None:  # no exact horizons: the reach over one blind time
         blind = _reach(model, report, model.blind_time)
-        canvas.line([tuple(reset), tuple(reset + blind * direction)], INK["path"])
-        canvas.line(_ball(model, reset, blind), INK["path"], "4,3", 1.2)
-        canvas.dot(*(reset + blind * direction), INK["path"], f"reach after dt + L_reg: r = {show(_exact_reach(report, model.blind_time))}")
+        canvas.line([on(reset), on(reset + blind * direction)], INK["path"])
+        canvas.line(_ball(model, reset, blind, plane), INK["path"], "4,3", 1.2)
+        canvas.dot(*on(reset + blind * direction), INK["path"], f"reach after dt + L_reg: r = {show(_exact_reach(report, model.blind_time))}")
     if direction is not None and marks.landing is not None:
         far = _reach(model, report, marks.until)
-        canvas.line([tuple(reset), tuple(reset + far * direction)], INK["path"])
+        canvas.line([on(reset), on(reset + far * direction)], INK["path"])
         trigger, landing = _reach(model, report, marks.trigger), _reach(model, report, marks.landing)
-        canvas.dot(*(reset + trigger * direction), INK["trigger"], f"trigger t_r = {show(marks.trigger)} s")
-        canvas.dot(*(reset + landing * direction), INK["landing"], f"lands at e(t_r) = {show(marks.landing)} s", above=False)
-        canvas.line(_ball(model, reset, landing), INK["landing"], "4,3", 1.2)
-    canvas.dot(*reset, INK["reset"], "reset " + ", ".join(show(v) for v in model.reset_point))
+        canvas.dot(*on(reset + trigger * direction), INK["trigger"], f"trigger t_r = {show(marks.trigger)} s")
+        canvas.dot(*on(reset + landing * direction), INK["landing"], f"lands at e(t_r) = {show(marks.landing)} s", above=False)
+        canvas.line(_ball(model, reset, landing, plane), INK["landing"], "4,3", 1.2)
+    canvas.dot(*on(reset), INK["reset"], "reset " + ", ".join(show(v) for v in model.reset_point))
     legend = [("A", FILL["admissible"]), ("robust region", FILL["robust"])]
     legend += [("worst case", INK["path"])] if direction is not None else []
     legend += [("outside the domain", FILL["off-domain"])] if model.domain else []
-    return canvas.svg(f"{model.name}: the plane of {' and '.join(s.name for s in model.symbols)}", legend)
+    names = [s.name for s in model.symbols]
+    title = f"the plane of {names[i]} and {names[j]}"
+    if len(names) > 2:
+        rest = ", ".join(f"{names[k]} = {show(model.reset_point[k])}" for k in range(len(names)) if k not in plane)
+        title = f"the slice of {names[i]} and {names[j]} through the reset ({rest})"
+    return canvas.svg(f"{model.name}: {title}", legend)
+
+
+def worst_plane(report: Report, rays: int = 2000, seed: int = 0) -> tuple[int, int]:
+    """The two coordinates along which the worst case leaves A: the largest two components of the
+    sampled direction (in the space's norm) along which A ends nearest the reset; the first two if
+    no sampled ray leaves A. A choice of what to draw, made in doubles."""
+    model = report.model
+    n = len(model.symbols)
+    reset = np.array([float(sympy.N(v, 20)) for v in model.reset_point])
+    directions = np.concatenate([np.eye(n), -np.eye(n), np.random.default_rng(seed).normal(size=(rays, n))])
+    directions /= model.norm.magnitudes(directions.T)[:, None]
+    radii = np.linspace(0.0, 1.4 * _reach(model, report, Marks.of(report).until), 240)
+    points = reset[None, None, :] + radii[None, :, None] * directions[:, None, :]
+    sets = _region_sets(model, report, *np.moveaxis(points, -1, 0))
+    leaves = ~sets["admissible"] & (~sets["off-domain"] if sets["off-domain"] is not None else True)
+    if not leaves.any():
+        return (0, 1)
+    first = np.where(leaves.any(axis=1), leaves.argmax(axis=1), len(radii))
+    i, j = sorted(np.argsort(-np.abs(directions[int(np.argmin(first))]), kind="stable")[:2])
+    return int(i), int(j)
 
 
 def _equal_aspect(x0: float, x1: float, y0: float, y1: float) -> tuple[float, float, float, float]:
@@ -304,13 +423,14 @@ def _equal_aspect(x0: float, x1: float, y0: float, y1: float) -> tuple[float, fl
     return x0, x1, y0 - grow, y1 + grow
 
 
-def _ball(model: Model, centre: np.ndarray, radius: float) -> list[tuple[float, float]]:
-    """The boundary of the norm ball: each direction scaled to norm `radius`."""
+def _ball(model: Model, centre: np.ndarray, radius: float, plane: tuple[int, int] = (0, 1)) -> list[tuple[float, float]]:
+    """The norm ball cut by the plane through its centre: each direction of the plane scaled to
+    norm `radius`."""
     angles = np.linspace(0, 2 * np.pi, 145)
-    v = np.stack([np.cos(angles), np.sin(angles)])
-    size = model.norm.magnitudes(v)
-    points = centre[:, None] + radius * v / size
-    return [(float(a), float(b)) for a, b in points.T]
+    v = np.zeros((len(centre), len(angles)))
+    v[plane[0]], v[plane[1]] = np.cos(angles), np.sin(angles)
+    points = centre[:, None] + radius * v / model.norm.magnitudes(v)
+    return [(float(points[plane[0], k]), float(points[plane[1], k])) for k in range(len(angles))]
 
 
 def _table(report: Report, marks: Marks) -> str:
@@ -326,19 +446,29 @@ def _table(report: Report, marks: Marks) -> str:
         if value is not None:
             rows.append((label, f"{show(value)} s (worst-case distance from the reset {show(_exact_reach(report, value))})"))
     body = "".join(f"<tr><td>{escape(a)}</td><td>{escape(b)}</td></tr>" for a, b in rows)
-    return (f'<table class="figure"><tr><th colspan="2">{len(model.symbols)}-D: no figure; the reset, the regions '
+    return (f'<table class="figure"><tr><th colspan="2">{len(model.symbols)}-D: the reset, the regions '
             f"and the worst case</th></tr>{body}</table>")
 
 
 def figure(report: Report) -> str:
-    """The figure of one spec (SVG in 1-D and 2-D, else a table), with its caption."""
+    """The figure of one spec, with its caption: SVG in 1-D and 2-D; above 2-D the slice through
+    the reset in the plane the worst case leaves along, and a table of the numbers."""
     model = report.model
     marks = Marks.of(report)
-    if len(model.symbols) > 2 or model.reset_point is None:
+    if model.reset_point is None:
         return f"<figure>{_table(report, marks)}</figure>"
-    svg = _one_dim(report, marks) if len(model.symbols) == 1 else _two_dim(report, marks)
     missing = "" if marks.landing is not None else (" The horizons are not exact here, so no trigger or landing is "
                                                     "marked; the dashed ball is the reach over one blind time dt + L_reg.")
-    return (f"<figure>{svg}<figcaption>A (blue), the robust region A (-) r (green), the reset and the worst case "
-            f"from it at the full drift bound toward the nearest point outside A, with the trigger t_r and the landing "
-            f"e(t_r) marked (regions sampled in doubles; the numbers are exact).{missing}</figcaption></figure>")
+    caption = (f"A (blue), the robust region A (-) r (green), the reset and the worst case from it at the full drift "
+               f"bound toward the nearest point outside A, with the trigger t_r and the landing e(t_r) marked (regions "
+               f"sampled in doubles; the numbers are exact).{missing}")
+    if len(model.symbols) == 1:
+        return f"<figure>{_one_dim(report, marks)}<figcaption>{caption}</figcaption></figure>"
+    if len(model.symbols) == 2:
+        return f"<figure>{_two_dim(report, marks)}<figcaption>{caption}</figcaption></figure>"
+    plane = worst_plane(report)
+    names = [model.symbols[k].name for k in plane]
+    return (f"<figure>{_two_dim(report, marks, plane)}<figcaption>The slice through the reset in the plane of "
+            f"{names[0]} and {names[1]}, the coordinates the worst case leaves A along (the others held at the "
+            f"reset's values); A and the robust region are cut by it and the worst case is the nearest point outside "
+            f"A within the slice. {caption}</figcaption></figure><figure>{_table(report, marks)}</figure>")

@@ -2,9 +2,10 @@
 
 Several specs open with a summary table linking to each one's section. Per spec: the verdict,
 each counterexample with its trace drawn instant by instant (`report/trace_figure.py`), the
-obligations table, the exact quantities, and a figure (`report/figure.py`): for 1-D and 2-D specs inline SVG of A, the robust region, the reset
-and the worst-case path from it with the trigger and the landing marked; above 2-D a table of
-the reset's distances. No script, no style sheet or font from the network: the file is read
+obligations table, the exact quantities, and a figure (`report/figure.py`): inline SVG of A, the
+robust region, the reset and the worst-case path from it with the trigger and the landing marked
+(above 2-D in the slice through the reset the worst case leaves along, with a table of the
+numbers). No script, no style sheet or font from the network: the file is read
 where it is saved. `fragment` is the same body for a notebook (`Report._repr_html_`).
 """
 

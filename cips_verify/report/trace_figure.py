@@ -4,7 +4,7 @@ fail (a drawing; the numbers beside the marks are the exact ones of the trace).
 1-D: the coordinate against the trace's time, A and the region the escape starts in (the
 claimed region, or the robust region) as bands, each instant of the trace a dot labelled with
 its exact value, joined in order, the last one (outside A) in the colour the legend names. 2-D:
-the same instants in the plane, over A and the region. Above 2-D the trace table of the report
+the same instants in the plane, over A and the region (each one traced path). Above 2-D the trace table of the report
 says it all.
 """
 
@@ -19,7 +19,7 @@ from ..check import Report
 from ..numbers import show
 from ..obligations import Result
 from ..obligations.trace import Step, result_steps
-from .figure import FILL, GRID, Canvas, _equal_aspect, _inside, _runs
+from .figure import FILL, GRID, Canvas, _equal_aspect, _field, _inside, _runs, axis_label
 
 INK = {"trace": "#0969da", "outside": "#cf222e"}
 
@@ -37,8 +37,6 @@ def _float(v: sympy.Expr) -> float:
 
 def _one_dim(report: Report, r: Result, steps: tuple[Step, ...]) -> str:
     model = report.model
-    name = model.symbols[0].name
-    unit = dict(model.spec.space.units).get(name, "")
     values = [_float(s.point[0]) for s in steps]
     spread = max(values) - min(values) or 1.0
     lo, hi = min(values) - 0.35 * spread, max(values) + 0.35 * spread
@@ -46,7 +44,7 @@ def _one_dim(report: Report, r: Result, steps: tuple[Step, ...]) -> str:
     ys = np.linspace(lo, hi, 1200)
     step = (hi - lo) / (len(ys) - 1)
     region, label = _region(report, r)
-    canvas = Canvas((0.0, end), (lo, hi), ("time of the counterexample (s)", f"{name} ({unit})" if unit else name))
+    canvas = Canvas((0.0, end), (lo, hi), ("time of the counterexample (s)", axis_label(model, 0)))
     bands = (("admissible", tuple(p.expr for p in model.pieces)), ("robust", region))
     for fill, exprs in bands:
         mask = _inside(exprs, model.symbols, ys)
@@ -70,14 +68,11 @@ def _two_dim(report: Report, r: Result, steps: tuple[Step, ...]) -> str:
     x0, x1, y0, y1 = _equal_aspect(min(xs0) - span, max(xs0) + span, min(ys0) - span, max(ys0) + span)
     xs, ys = np.meshgrid(np.linspace(x0, x1, GRID), np.linspace(y0, y1, GRID))
     region, label = _region(report, r)
-    canvas = Canvas((x0, x1), (y0, y1), tuple(s.name for s in model.symbols))
-    dx, dy = (x1 - x0) / (GRID - 1), (y1 - y0) / (GRID - 1)
+    canvas = Canvas((x0, x1), (y0, y1), (axis_label(model, 0), axis_label(model, 1)))
     for fill, exprs in (("admissible", tuple(p.expr for p in model.pieces)), ("robust", region)):
-        mask = _inside(exprs, model.symbols, xs, ys)
-        for row in range(GRID) if mask is not None else ():
-            for i, j in _runs(mask[row]):
-                canvas.rect(xs[row, i] - dx / 2, ys[row, 0] - dy / 2, xs[row, j - 1] + dx / 2, ys[row, 0] + dy / 2,
-                            FILL[fill])
+        field = _field(exprs, model.symbols, xs, ys)
+        if field is not None:
+            canvas.region(field, (x0, x1), (y0, y1), FILL[fill])
     canvas.line(list(zip(xs0, ys0)), INK["trace"])
     for k, s in enumerate(steps):
         canvas.dot(xs0[k], ys0[k], INK["outside"] if s.outside else INK["trace"], f"t = {show(s.t)} s", above=k % 2 == 0)

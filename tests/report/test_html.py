@@ -71,11 +71,11 @@ def test_the_1d_figure_marks_the_exact_trigger_landing_and_horizon(tmp_path: Pat
 
 
 @pytest.mark.slow
-def test_2d_draws_the_plane_and_higher_dimensions_a_table(tmp_path: Path) -> None:
+def test_2d_draws_the_plane_and_higher_dimensions_a_slice_and_a_table(tmp_path: Path) -> None:
     page = _page(tmp_path, "disk_obstacle.yaml", "ball_6d.yaml")
     _self_contained(page)
-    assert page.count("<svg") == 1  # the disk; the 6-D ball is a table
-    assert '<table class="figure">' in page and "6-D: no figure" in page
+    assert page.count("<svg") == 2  # the disk's plane; a slice of the 6-D ball through its reset
+    assert page.count('<table class="figure">') == 1 and "6-D: the reset, the regions" in page
     disk = cips_verify.check(SPECS / "disk_obstacle.yaml", timeout=60)
     assert escape(f"trigger t_r = {show(disk.checked.quantities.trigger_time)} s") in page
 

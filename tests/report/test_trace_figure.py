@@ -73,7 +73,7 @@ def test_the_html_page_draws_the_trace_and_opens_with_a_summary(tmp_path, capsys
     assert text.index('<table class="summary">') < text.index('<section class="spec"')
     for anchor in ("spec-" + "".join(c if c.isalnum() or c in "_-" else "-" for c in s) for s in (PUBLISHED, str(spec))):
         assert f'href="#{anchor}"' in text and f'id="{anchor}"' in text
-    assert text.count("the counterexample of claims.robust_region") == 2  # one figure per refuted spec
+    assert text.count("the counterexample of claims.robust_region</title>") == 2  # one figure per refuted spec
     assert "2.15 at 0.7 s" in text and ">counterexample<" in text and ">outside A<" in text
 
 
