@@ -59,6 +59,9 @@ def _chance(ctx: Context) -> Chance | Outside:
 def check_class(ctx: Context) -> Result:
     start = time.monotonic()
     chance = _chance(ctx)
+    if isinstance(chance, Outside) and chance.refutes:
+        return result(CLASS, None, Verdict.REFUTED, chance.reason, seconds=time.monotonic() - start,
+                      counterexample=chance.reason)
     if isinstance(chance, Outside):
         return result(CLASS, None, Verdict.UNKNOWN, f"not decided: {chance.reason}", seconds=time.monotonic() - start)
     sigma = ctx.model.spec.drift.brownian

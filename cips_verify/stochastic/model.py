@@ -28,7 +28,12 @@ from .linear import OutsideClass, law
 
 @dataclass(frozen=True, slots=True)
 class Outside:
+    """Why no chance quantity is derived. `refutes`: the reset is on A's boundary or outside it,
+    where the noise leaves A at once with probability 1 (above any risk), which refutes the
+    spec; otherwise the spec is only outside the decided class."""
+
     reason: str
+    refutes: bool = False
 
 
 def rational(value: Fraction) -> sympy.Rational:
@@ -44,9 +49,11 @@ def chance_of(model: Model) -> Chance | Outside:
         found = law(model, spec.drift.brownian)
     except OutsideClass as why:
         return Outside(str(why))
-    starts = [found.start] if isinstance(found, Ball) else [line.start for line in found.lines]
-    if any(not start > 0 for start in starts):
-        return Outside("the reset is not strictly inside A, so the worst case leaves A at once (tau* = 0)")
+    starts = [(found.start, found.text)] if isinstance(found, Ball) else [(line.start, line.text) for line in found.lines]
+    for start, text in starts:
+        if not start > 0:
+            return Outside(f"the reset is {'on the boundary of' if start == 0 else 'outside'} '{text}' (margin "
+                           f"{sympy.sstr(start)}): Brownian noise leaves A at once with probability 1", refutes=True)
     try:
         return derive(found, spec.risk, Fraction(str(model.window)), Fraction(str(model.sample_period)),
                       Fraction(str(model.blind_time)))
@@ -58,7 +65,7 @@ def quantities(model: Model, chance: Chance | Outside) -> Quantities:
     """The chance quantities in the fields every report and the certificate writer read."""
     n = len(model.pieces)
     if isinstance(chance, Outside):
-        return Quantities(radii=(sympy.nan,) * n, robust_region=None, tau_star=None, tau_pieces=(None,) * n,
+        return Quantities(radii=(), robust_region=None, tau_star=None, tau_pieces=(None,) * n,
                           tau_robust=None, tau_dt=None, trigger_time=None, trigger_sample=None, min_inter_request=None,
                           trajectory_exit=None, notes=(chance.reason,))
     rho = rational(chance.radius.proved.at)

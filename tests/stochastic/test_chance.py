@@ -149,3 +149,36 @@ def test_the_uav_disk_by_doob(run_check, specs_dir) -> None:
     assert trigger.verdict is Verdict.REFUTED
     assert Fraction(17, 1000) < Fraction(dict(trigger.witness)["p_lo"]) < Fraction(19, 1000)
     assert report.quantities.robust_region == (sympy.Integer(-1),)  # rho 3.77 > 1.5: nothing is left
+
+
+PURE = """cips: 1
+name: pure
+space: {{coordinates: [x]}}
+admissible: [x >= 0, x <= 20]
+drift:
+  combine: sum
+  sources: [{{brownian: 1}}]
+risk: 0.01
+timing: {{sample_period: 0.1, latency: 0.1, takes_effect: next_sample}}
+regeneration: {{reset: {{x: {reset}}}}}
+window: 100
+"""
+
+
+def test_pure_noise_between_two_walls(run_check) -> None:
+    """No deterministic drift, walls 10 away on both sides: the union bound is
+    2 * 2 Q(10/sqrt t) (the reflection principle per wall) = 0.01, Q = 0.0025, 10/sqrt t =
+    2.8070, t = 12.6915 s. With next_sample the trigger is floor(tau*/0.1)*0.1 - 0.1 = 12.5 s,
+    whose regeneration lands on the sample at 12.6 s."""
+    report = run_check(PURE.format(reset=10))
+    assert report.verdict is Verdict.PROVED
+    tau = report.quantities.tau_star.crossing.exact
+    assert sympy.Rational("12.691") < tau < sympy.Rational("12.692")
+    assert report.quantities.trigger_time == sympy.Rational("12.5")
+
+
+def test_a_reset_on_the_boundary_is_refuted(run_check) -> None:
+    """Brownian noise leaves x >= 0 at once from x = 0 with probability 1 > risk."""
+    report = run_check(PURE.format(reset=0))
+    assert by_id(report, "chance.class")[0].verdict is Verdict.REFUTED
+    assert report.verdict is Verdict.REFUTED
