@@ -11,7 +11,9 @@ Hand-derived cases (L = 1 unless said, so tau* is a distance):
     tau* = 9, binding x >= 0 (2 without the domain).
   - 1-D, domain e >= 0, A = {e <= 1.5}, reset 0: the domain is behind the reset, tau* = 1.5.
   - a disk (non-linear) whose reachable ball the domain does not cut: the exact rule stands;
-    one it cuts: unknown with the reason, never a bracket refuted by its own queries.
+    one it cuts: the nearest point of the circle inside the domain (tau* = 2 for the disk of
+    radius 2 in x >= 0 from its centre); under the max norm, where the disk is not the norm's
+    ball: unknown with the reason, never a bracket refuted by its own queries.
 A property compares 2-D Euclidean cases with an oracle that enumerates the candidate nearest
 points of the intersection of two half-planes in Fractions.
 """
