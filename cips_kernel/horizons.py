@@ -149,6 +149,10 @@ def _sampled(spec: Spec, spans: list[Span], drift: list[modulus.Form], out: Deri
     """tau_dt: the first sample k dt with w(k dt) past the share's lower end (inside before it, by the
     evidence), proved when w(k dt) reaches its upper end (an exit at that sample)."""
     bounds = [_time(w, sp.rlo) for sp, w in zip(spans, drift)]
+    if spec.reset_set and any(sp.rlo is not None and compare(sp.rlo, 0) <= 0 for sp in spans):
+        for oid in ("horizon.sampled", "regeneration.latency"):  # as check: unknown, no tau_dt stated
+            out.decisions[oid] = Decision(None, "a reset of the set is outside the robust region (regeneration.axiom)")
+        return
     if any(sp.rlo is None for sp in spans) or any(not any(a or b for a, b in w) and compare(sp.rlo, 0) >= 0
                                                   for sp, w in zip(spans, drift)):
         for oid in ("horizon.sampled", "regeneration.latency"):

@@ -4,9 +4,11 @@ Independent of `cips_verify.spec` on purpose (a second reading): pyyaml's
 BaseLoader gives every scalar as the text the user wrote, so `5.55` becomes Fraction(111, 20)
 without a float ever existing; expressions are read by the kernel's small whitelisting parser
 (`expressions`: numbers, coordinate names, `+ - * /` with division by numbers, `**` with a
-non-negative integer exponent, parentheses) into polynomials over the rationals. Anything
-else (sqrt, max, a modulus of continuity, an equality constraint) raises
-`Unsupported`: the kernel then says which statements it cannot build, never guesses.
+non-negative integer exponent, parentheses, sqrt of a number) into polynomials over the
+rationals; a drift is read by `modulus` (L h, sigma sqrt(h), their max and sum) and a flow by
+`dynamics`. Anything else (max or sqrt of a coordinate in a constraint, an equality constraint,
+an orthogonal combination of drifts) raises `Unsupported`: the kernel then says which statements
+it cannot build, never guesses.
 
 A polynomial is {exponents: coefficient}, one exponent per coordinate; the names of the
 spec are data here, never identifiers of the kernel.

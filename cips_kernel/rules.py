@@ -73,6 +73,30 @@ def combination(columns: list[list[Fraction]], target: list[Fraction]) -> list[F
     return [rows[j][k] / rows[j][j] for j in range(k)]
 
 
+def infeasible(polys: list[Poly], n: int, strict: bool) -> list[Fraction] | None:
+    """lam >= 0 with sum_j lam_j p_j a constant c < 0 (c <= 0 when `strict`) for linear p_j: then
+    no x has every p_j(x) >= 0 (every p_j(x) > 0 when strict), since the combination would be
+    >= 0 (> 0) there (Farkas, Gordan). Tried over subsets whose last row's normal is a
+    combination of the others' (a minimal such system has at most n + 1 rows); None when none
+    is found or a p_j is not linear."""
+    rows = [linear(p, n) for p in polys]
+    if None in rows:
+        return None
+    for size in range(2, min(n + 1, len(rows)) + 1):
+        for subset in itertools.combinations(range(len(rows)), size):
+            *rest, last = subset
+            lam = combination([rows[j][0] for j in rest], [-v for v in rows[last][0]])
+            if lam is None or any(v < 0 for v in lam):
+                continue
+            c = sum(v * rows[j][1] for v, j in zip(lam, rest)) + rows[last][1]
+            if c < 0 or (strict and c == 0):
+                out = [Fraction(0)] * len(rows)
+                for v, j in zip([*lam, Fraction(1)], subset):
+                    out[j] = v
+                return out
+    return None
+
+
 def _nearest(a: list[Fraction], spec: Spec) -> list[list[Fraction]]:
     """Directions u with a.u = -||a||_* ||u|| (Hoelder's equality case, negated): -W^-1 a for a
     quadratic norm, -sign(a) for max, -sign(a_j) e_j at each largest |a_j| for sum."""

@@ -19,7 +19,9 @@ From the kernel's own reading of the spec (`reader`) and nothing a certificate s
   below it, and when a request takes effect (Thm 4.8, E1, E10).
 
 A `Decision` is proved, refuted, or None: the kernel has no rule for this statement and says
-why (never a guess). Only Lipschitz drift bounds are read; a modulus of continuity is not.
+why (never a guess). A drift bound is read as a modulus max_i (A_i h + B_i sqrt(h)) (`modulus`:
+Lipschitz, square-root, their max and sum); any other leaves the statements that use it undecided.
+A reset set's worst reset comes from `resets` (its vertices, or a ball of the norm).
 """
 
 from __future__ import annotations
@@ -32,7 +34,7 @@ from .decision import Decision, Derived
 from .horizons import effective_latency
 from .poly import Poly, evaluate, identity, multiple
 from .reader import Spec
-from .rules import share
+from .rules import infeasible, share
 from .shapes import SOS, ball, matrix, norm_value, pivots, slab
 from .surd import Surd
 
@@ -99,8 +101,11 @@ def derive(spec: Spec, claims: dict[int, sos.Embedded], escape: dict[str, Fracti
     else:
         out.decisions["sampling.latency_safety"] = Decision("proved", "each share lies in A_k (-) r_k (its rule)")
         point = _search(spec, lambda x: all(evaluate(p, x) > 0 for p, _ in out.region), at_start=True)
-        out.decisions["erosion.interior"] = (Decision("proved", f"{_show(point)} is strictly inside every share")
-                                             if point else no("no interior point found"))
+        empty = None if point else infeasible([p for p, _ in out.region], len(spec.coordinates), strict=True)
+        out.decisions["erosion.interior"] = (
+            Decision("proved", f"{_show(point)} is strictly inside every share") if point else
+            Decision("refuted", f"the shares have no interior point: the combination {_show(tuple(empty))} of "
+                     "them is a constant <= 0 (Gordan)") if empty and not sos_rule else no("no interior point found"))
         if spec.reset:
             out.decisions["regeneration.axiom"] = _axiom(spec, out, escape or {})
         elif resets.outside(spec, out.region) is not None:
@@ -160,7 +165,10 @@ def _wellformed(spec: Spec) -> dict[str, Decision]:
         out["wellformed.region"] = (Decision("proved", f"the reset is in A; {_show(outside)} is not") if outside
                                     else Decision(None, "no point outside A found"))
     else:
-        out["wellformed.region"] = Decision(None, "the reset is not a point of A")
+        empty = infeasible([c.g for c in spec.constraints], len(spec.coordinates), strict=False)
+        out["wellformed.region"] = (
+            Decision("refuted", f"A is empty: the combination {_show(tuple(empty))} of its constraints is a negative "
+                     "constant (Farkas)") if empty else Decision(None, "the reset is not a point of A"))
     return out
 
 

@@ -343,9 +343,29 @@ def degenerate() -> Iterator[Case]:
     yield Case("reset-on-a", one("reset-on-a", ["x >= 0"], 0), "refuted")
 
 
+def cassini_off_axis() -> Iterator[Case]:
+    """The Cassini oval with foci (1, 1), (-1, -1): ((x-1)^2 + (y-1)^2)((x+1)^2 + (y+1)^2) <= 9,
+    which is (x^2 + y^2 + 2)^2 - 4 (x + y)^2 <= 9, reset (0, 0), L = 1/2, dt = L_reg = 1/10. On the
+    circle |p| = t the product is largest where x + y = 0, so the euclidean distance is the t with
+    (t^2 + 2)^2 = 9: t = 1, tau* = 2. The max norm's square of half-side s is worst at its corner
+    (s, -s): (2 s^2 + 2)^2 = 9, s = 1/sqrt(2), tau* = sqrt(2). The sum norm's diamond is worst at
+    the middle of an edge, (s/2, -s/2) (along the edge the product falls off while s < 2, and its
+    vertex gives s^4 + 4 < 9): (s^2/2 + 2)^2 = 9, s = sqrt(2), tau* = 2 sqrt(2). Trigger claims
+    a little below tau* - 1/10 are proved, those whose request takes effect past tau* refuted."""
+    for norm, early, late in (("euclidean", "1.85", "1.95"), ("max", "1.3", "1.35"), ("sum", "2.7", "2.75")):
+        name = f"cassini-off-{norm}"
+        def build(claims: str, norm=norm, name=name) -> str:
+            return _spec(name, ["x", "y"], ["((x - 1)**2 + (y - 1)**2)*((x + 1)**2 + (y + 1)**2) <= 9"],
+                         "{lipschitz: 1/2}", F(1, 10), F(1, 10), "{x: 0, y: 0}", norm, claims) + (
+                "sos: {degree: 4, box: {x: [-2.5, 2.5], y: [-2.5, 2.5]}}\n")
+        yield Case(name, build(""), "proved")
+        yield Case(f"{name}-trigger", build(f"trigger_time: {early}"), "proved")
+        yield Case(f"{name}-trigger-late", build(f"trigger_time: {late}"), "refuted")
+
+
 FAMILIES = (halfspaces_1d, intervals_1d, halfspaces_2d, disks, boxes, square_roots, next_samples, reset_sets,
             claimed_regions_2d, reset_shapes, reset_sets_in_disk, composite_drifts, domains, peanuts, quartic,
-            claimed_regions_3d, degenerate)
+            claimed_regions_3d, degenerate, cassini_off_axis)
 
 
 def cases() -> list[Case]:

@@ -27,7 +27,7 @@ from .test_rules_claims import CASES as CLAIMS, text as claim_text
 
 KERNEL = ROOT / "cips_kernel"
 # the statement builders: what the kernel derives from a spec and how it decides it
-MUTATED = ("statements.py", "shapes.py", "rules.py", "horizons.py", "trajectory.py", "claims.py")
+MUTATED = ("statements.py", "shapes.py", "rules.py", "horizons.py", "trajectory.py", "claims.py", "resets.py")
 FLIP = {ast.Lt: ast.GtE, ast.GtE: ast.Lt, ast.Gt: ast.LtE, ast.LtE: ast.Gt, ast.Eq: ast.NotEq, ast.NotEq: ast.Eq,
         ast.In: ast.NotIn, ast.NotIn: ast.In, ast.Is: ast.IsNot, ast.IsNot: ast.Is}
 NORMS = ("euclidean", "max", "sum", "weighted")
@@ -133,6 +133,53 @@ def generated() -> dict[str, str]:
                                                ("past_lo", "sum", "next_sample", "x <= 4.6, x >= -4.61", "1.95"),
                                                ("next", "euclidean", "next_sample", "x <= 4.5", "1.8")]:
         out[f"upper_{tag}"] = UPPER.format(tag=tag, norm=norm, effect=effect, region=region, trigger=trigger)
+    out.update(_reset_sets())
+    return out
+
+
+RESET = """cips: 1
+name: reset-{tag}
+space: {{coordinates: [{names}], norm: {norm}}}
+admissible: [{admissible}]
+drift: {{lipschitz: 1}}
+timing: {{sample_period: 0.1, latency: 0.1}}
+regeneration: {{reset: [{reset}]}}
+window: 10
+"""
+
+
+def _reset_sets() -> dict[str, str]:
+    """Reset sets of each shape the kernel reads (r = 1/5): the triangle (0,0), (2,0), (0,2)
+    against x + 2y <= 10 is worst at (0, 2), d = 6 / ||(1, 2)||_* under each norm; its vertex (2, 0)
+    is outside the share x <= 17/10 of x <= 19/10 (refuted); a box in a disk is worst at its corner
+    (5 - sqrt(2)); a cube listed y first in a ball (its minors need a row exchange), 5 - sqrt(3);
+    the disk x^2 + y^2 <= 1 of the norm, 2 sqrt(5) - 1; a segment outside the unit disk (not
+    convex: no vertex rule); a point reset on A's boundary (no horizon); the peanut under the sum
+    norm (an SOS query with |u|_1 written by ite)."""
+    triangle = "x >= 0, y >= 0, x + y <= 2"
+    out = {f"reset_triangle_{norm}": RESET.format(tag=f"triangle-{norm}", names="x, y", norm=norm,
+                                                  admissible="x + 2*y <= 10", reset=triangle)
+           for norm in ("euclidean", "max", "sum")}
+    out["reset_vertex_out"] = RESET.format(tag="out", names="x, y", norm="max", admissible="x <= 1.9", reset=triangle)
+    out["reset_box_disk"] = RESET.format(tag="box", names="x, y", norm="euclidean", admissible="x**2 + y**2 <= 25",
+                                         reset="x >= -1, x <= 1, y >= -1, y <= 1")
+    out["reset_cube"] = RESET.format(tag="cube", names="x, y, z", norm="euclidean",
+                                     admissible="x**2 + y**2 + z**2 <= 25",
+                                     reset="y >= -1, x >= -1, z >= -1, y <= 1, x <= 1, z <= 1")
+    out["reset_disk"] = RESET.format(tag="disk", names="x, y", norm="euclidean", admissible="x + 2*y <= 10",
+                                     reset="x**2 + y**2 <= 1")
+    out["reset_segment_ring"] = RESET.format(tag="ring", names="x, y", norm="euclidean", admissible="x**2 + y**2 >= 1",
+                                             reset="x >= -2, x <= 2, y >= 2, y <= 2")
+    out["reset_on_boundary"] = RESET.format(tag="edge", names="x", norm="euclidean", admissible="x >= 0",
+                                            reset="x >= 0, x <= 0")
+    # an empty A (x >= 1 and x <= 0 combine to -1) and a thin one whose share x >= 1/5, x <= 0 has
+    # no interior (they combine to -1/5): Farkas and Gordan
+    out["empty_a"] = RESET.format(tag="empty", names="x", norm="euclidean", admissible="x >= 1, x <= 0",
+                                  reset="x >= 0, x <= 0")
+    out["thin_a"] = RESET.format(tag="thin", names="x", norm="euclidean", admissible="x >= 0, x <= 0.2",
+                                 reset="x >= 0.1, x <= 0.1")
+    out["peanut_sum"] = (SPECS / "cassini_peanut.yaml").read_text().replace("  coordinates: [x, y]\n",
+                                                                            "  coordinates: [x, y]\n  norm: sum\n")
     return out
 
 
@@ -230,6 +277,12 @@ def test_every_mutant_of_the_statement_builders_is_caught(tmp_path):
     try:
         shutil.copytree(KERNEL, tmp_path / "original")
         truth = _judgements("original", cases)
+        # a chance-constrained spec (a `risk:` key) is not read by the kernel yet: its true
+        # certificate is refused as a whole, the same for every mutant, so it is no target here
+        unread = [i for i, (refused, _, _) in enumerate(truth) if [s for s, _ in refused] == ["spec"]]
+        assert all("\nrisk:" in cases[i][1] for i in unread), [cases[i][0]["body"]["spec"]["name"] for i in unread]
+        cases = [c for i, c in enumerate(cases) if i not in unread]
+        truth = [t for i, t in enumerate(truth) if i not in unread]
         assert all(not refused for refused, _, _ in truth), truth  # the true certificates pass
         # then held against W that are not positive definite, and every certificate forged
         held = [(weighted, indefinite), (weighted, last_pivot)] + [(forged(c), text) for c, text in cases]
