@@ -28,7 +28,7 @@ from ..stochastic.model import Outside, chance_of, rational
 from ..stochastic.passage import Enclosure
 from .base import Context, Meta, Result, Verdict, result
 
-CLASS = Meta("chance.class", "the noise model is one the exact first-passage law decides", "Def 4.2", "E4")
+CLASS = Meta("chance.class", "the reset is inside A and A's exit probability under the noise is bounded", "Def 4.2", "E4")
 HORIZON = Meta("chance.horizon", "tau*: P(the worst case leaves A by tau*) <= risk, pathwise", "Def 4.2, Rem 4.3", "E4")
 REGION = Meta("chance.robust_region", "each blind window from the robust region risks at most risk/N", "Rem 4.3, Alg 2", "E4")
 AXIOM = Meta("chance.axiom", "the reset lies in the interior of the chance robust region", "Axiom 1", "E6")

@@ -8,6 +8,8 @@ choose where to look.
 
     gauss.py     enclosures of the Gaussian tail Q(z) and Mills ratio R(z) (mpmath's iv)
     passage.py   P(sup_{s<=t} (mu s + sigma W_s) >= a), the first-passage law, enclosed
-    linear.py    the class decided exactly: a polyhedral A, a Lipschitz deterministic part
-    envelope.py  the chance quantities: tau*, the robust radius, tau_dt, the trigger
+    laws.py      the exit laws: a polyhedron's faces (union bound), a euclidean ball (Doob)
+    linear.py    a model -> its law, or the reason it is outside the bounded class
+    envelope.py  the chance quantities: tau*, the robust radius, the time to leave R, on a grid
+    model.py     a model's chance quantities, cached, and as the `Quantities` reports show
 """

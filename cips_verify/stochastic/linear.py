@@ -1,5 +1,6 @@
-"""The class the exact first-passage law decides: a polyhedral A (every constraint a linear
-inequality), a reset point, a deterministic part with w(h) = L h, a Brownian part sigma W.
+"""A stochastic model -> the law of its exit from A (`laws`), for the class that is bounded:
+a reset point, a deterministic part with w(h) = L h, a Brownian part sigma W, and A either a
+polyhedron (every constraint a linear inequality) or a single euclidean ball (`laws.Ball`).
 
 For a constraint k.x + b >= 0 and the reset x0 the certificate's value along it is
 k.c(s) + b = g0 + k.d(s) + sigma k.W_s, where d is the deterministic drift. Whatever the
