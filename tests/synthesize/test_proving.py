@@ -20,7 +20,7 @@ from cips_verify.backends.z3_backend import Z3Backend
 from cips_verify.spec import load_spec_text
 from cips_verify.synthesize import proving_set
 from cips_verify.synthesize.proving import Decided, Interval, _judge
-from cips_verify.synthesize.cli import NOT_SHOWN, main
+from cips_verify.synthesize.cli import NOT_SHOWN, _text, main
 from cips_verify.synthesize.search import Trial, trial
 
 
@@ -135,16 +135,23 @@ def test_extreme_only_when_attained(tmp_path, capsys, text, args, attained):
     assert code == 0 and ("extreme" in out) == attained
 
 
+@pytest.mark.slow
 def test_inexact_says_so(tmp_path, capsys):
-    """A sqrt modulus is outside the piecewise model: the bisection's value is a proving value,
-    never 'the extreme', and the exit is 2 (not a pass)."""
-    text = _spec().replace("{lipschitz: 1}", "{modulus: 'max(h, sqrt(h))'}")
+    """A domain is outside the piecewise model (its horizons are distances inside it): the
+    bisection's value is a proving value, never 'the extreme', and the exit is 2 (not a pass).
+    The domain x <= 50 does not change the line's horizons: on completion with dt 1, tau* = 10,
+    latency p needs p <= tau_dt = floor(9 - p) + 1, true on [0, 5] (p in (4, 5]: 5 >= p) and
+    false above (p in (5, 6): 4 < p); doubling from 1 finds 4 proving and 8 failing, and the
+    bisection between them closes on 5, which proves, with 5 + 1e-9 refuted."""
+    text = _spec().replace("space: {coordinates: [x]}", "space: {coordinates: [x], domain: [x <= 50]}")
     code, out = _cli(tmp_path, capsys, text, "--for", "latency", "--format", "json")
     data = json.loads(out)
-    assert code == 2 and data["method"] == "bisection" and data["wording"] == NOT_SHOWN
+    assert code == 2 and data["method"] == "bisection" and data["wording"] == NOT_SHOWN and "domain" in data["reason"]
     assert data["proving_set"] is None and data["supremum"] is None and data["attained"] is False
-    code, out = _cli(tmp_path, capsys, text, "--for", "latency")
-    assert code == 2 and NOT_SHOWN in out and "extreme" not in out.replace(NOT_SHOWN, "")
+    assert data["value"]["exact"] == "5" and data["past"]["verdict"] == "refuted"
+    _text(data)  # the same result as text
+    out = capsys.readouterr().out
+    assert NOT_SHOWN in out and "extreme" not in out.replace(NOT_SHOWN, "")
 
 
 def test_a_disagreement_is_never_exact():
