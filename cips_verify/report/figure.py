@@ -184,8 +184,8 @@ class Canvas:
         dx, dy = (x[1] - x[0]) / (cols - 1), (y[1] - y[0]) / (rows - 1)
         subpaths = []
         for loop in contours(field):
-            points = (self.px(x[0] + min(max(c, 0.0), cols - 1) * dx, y[0] + min(max(r, 0.0), rows - 1) * dy) for c, r in loop)
-            subpaths.append("M" + "L".join(f"{a:.1f},{b:.1f}" for a, b in points) + "Z")
+            points = [self.px(x[0] + min(max(c, 0.0), cols - 1) * dx, y[0] + min(max(r, 0.0), rows - 1) * dy) for c, r in loop]
+            subpaths.append("M" + "L".join(f"{a:.1f},{b:.1f}" for a, b in _corners(points)) + "Z")
         if subpaths:
             self.parts.append(f'<path d="{"".join(subpaths)}" fill="{fill}" fill-rule="evenodd"/>')
 
@@ -238,6 +238,18 @@ class Canvas:
         return (f'<svg xmlns="http://www.w3.org/2000/svg" width="{WIDTH}" height="{HEIGHT}" viewBox="0 0 {WIDTH} {HEIGHT}" '
                 f'role="img" aria-label="{escape(title)}" font-family="system-ui, sans-serif">'
                 f'<title>{escape(title)}</title><rect width="{WIDTH}" height="{HEIGHT}" fill="#ffffff"/>{"".join(self.parts)}{frame}{"".join(ticks)}{axes}{keys}</svg>')
+
+
+def _corners(loop: list[tuple[float, float]], within: float = 0.05) -> list[tuple[float, float]]:
+    """A closed loop without the points that lie on the straight line through their neighbours
+    (within `within` pixels): a polytope's edge or the frame is drawn by its two ends."""
+    kept = [loop[0]]
+    for k, (px, py) in enumerate(loop[1:], start=1):
+        (ax, ay), (bx, by) = kept[-1], loop[(k + 1) % len(loop)]
+        length = np.hypot(bx - ax, by - ay)
+        if length == 0 or abs((bx - ax) * (py - ay) - (by - ay) * (px - ax)) / length > within:
+            kept.append((px, py))
+    return kept
 
 
 def nice_ticks(lo: float, hi: float, most: int = 7) -> list[float]:

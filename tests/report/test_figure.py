@@ -50,6 +50,13 @@ def _subpaths(d: str) -> list[list[tuple[float, float]]]:
     return [[tuple(map(float, p.split(","))) for p in sub.split("L")] for sub in re.findall(r"M([^MZ]*)Z", d)]
 
 
+def _centroid_x(loop: list[tuple[float, float]]) -> float:
+    """The x of a polygon's centroid: sum of (x_k + x_k+1) times the k-th shoelace term, over 6 A."""
+    xs, ys = np.array([p[0] for p in loop]), np.array([p[1] for p in loop])
+    cross = xs * np.roll(ys, -1) - np.roll(xs, -1) * ys
+    return float(np.sum((xs + np.roll(xs, -1)) * cross) / (3 * np.sum(cross)))
+
+
 def _region_paths(svg: str, fill: str) -> list[str]:
     return re.findall(rf'<path d="([^"]*)" fill="{fill}" fill-rule="evenodd"/>', svg)
 
@@ -115,7 +122,7 @@ def test_the_disk_obstacle_is_a_hole_of_its_area_in_a_vector_path(tmp_path):
     per_metre = (ticks["5"] - ticks["0"]) / 5
     hole = min(_subpaths(a), key=lambda p: abs(signed_area(p)))
     assert abs(abs(signed_area(hole)) / per_metre**2 - 4 * math.pi) < 0.02 * 4 * math.pi
-    assert abs((np.mean([x for x, _ in hole]) - ticks["0"]) / per_metre - 4) < 0.05
+    assert abs((_centroid_x(hole) - ticks["0"]) / per_metre - 4) < 0.05
     assert ">x (m)</text>" in svg and ">y (m)</text>" in svg
 
 
@@ -141,3 +148,21 @@ def test_the_3d_peanut_slice_contains_x(tmp_path):
     titles = re.findall(r"<svg.*?<title>([^<]*)</title>", page, re.S)
     assert len(titles) == 1
     assert re.fullmatch(r"peanut-3d: the slice of x and (y|z) through the reset \((y|z) = 0\)", titles[0])
+
+
+def test_straight_runs_of_a_loop_are_drawn_by_their_ends_and_curves_are_kept():
+    """A 10 px square walked a pixel at a time keeps its 4 corners. A circle of radius 100 px in
+    1-degree steps: a point 1 degree from both ends of its chord is 100 (1 - cos 1 deg) = 0.015 px
+    off it (dropped); after dropping, the next point 1.5 and 2.5 degrees from the ends of a 4-degree
+    chord is 100 (cos 1.5 deg - cos 2.5 deg) = 0.061 px off (kept): about every fourth point stays,
+    and each chord keeps within a pixel of the circle."""
+    from cips_verify.report.figure import _corners
+
+    square = [(float(k), 0.0) for k in range(10)] + [(10.0, float(k)) for k in range(10)]
+    square += [(float(10 - k), 10.0) for k in range(10)] + [(0.0, float(10 - k)) for k in range(10)]
+    assert sorted(_corners(square)) == [(0.0, 0.0), (0.0, 10.0), (10.0, 0.0), (10.0, 10.0)]
+    circle = [(100 * math.cos(math.radians(a)), 100 * math.sin(math.radians(a))) for a in range(360)]
+    kept = _corners(circle)
+    assert 360 / 5 < len(kept) < 360 / 3
+    for (ax, ay), (bx, by) in zip(kept, kept[1:] + kept[:1]):  # each chord's midpoint is near the circle
+        assert abs(math.hypot((ax + bx) / 2, (ay + by) / 2) - 100) < 1
