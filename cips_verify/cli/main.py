@@ -90,8 +90,8 @@ def _parser() -> argparse.ArgumentParser:
 DELEGATED = {
     "prove": ("cips_verify.theorems", "prove_main", "machine-check the paper's theorems (corrected and published forms)"),
     "simulate": ("cips_verify.simulate.cli", "main", "run the runtime engine and baseline policies on scenarios"),
-    "export": ("cips_verify.export.cli", "main", "export a fully proved spec as C for embedded targets"),
-    "synthesize": ("cips_verify.synthesize.cli", "main", "the largest dt, latency or drift (smallest threshold) that still proves"),
+    "export": ("cips_verify.export.cli", "main", "export a fully proved spec as C or Rust for embedded targets"),
+    "synthesize": ("cips_verify.synthesize.cli", "main", "the values of dt, latency, drift or a threshold for which every obligation proves"),
 }
 
 
