@@ -21,6 +21,7 @@ import sympy
 
 from ..numbers import show
 from ..quantities.derive import latest_request, takes_effect
+from ..quantities.horizon import linear_program
 from ..stochastic.envelope import Boundary, Chance
 from ..stochastic.gauss import exact
 from ..stochastic.laws import Ball, Polyhedron
@@ -190,48 +191,61 @@ def _trigger_claim(ctx: Context, chance: Chance, claimed: Fraction):
 
 
 def _region_claim(ctx: Context, chance: Chance, constraints) -> tuple:
-    """A claimed robust region in 1-D: an interval; its least margin on each constraint of A is
-    at one of its ends. Proved when the union bound holds from there; a claimed region reaching
-    outside A is refuted by the point; otherwise unknown (the union bound over N windows is a
-    sufficient condition, not a tight one, so its failure refutes nothing)."""
+    """A claimed robust region P, a polyhedron: its least margin on each face of A is an exact
+    linear program (`horizon.linear_program`, certified by its dual). Proved when the union
+    bound holds from those margins (every window from a point of P has at least them); a P
+    reaching A's boundary or beyond is refuted in 1-D by the point, unknown above 1-D (the
+    program's value is known, not its point); a P that is only too close to the boundary for
+    the bound is unknown (the bound over N windows is sufficient, not tight)."""
     model = ctx.model
-    if len(model.symbols) != 1 or not isinstance(chance.law, Polyhedron):
-        return (Verdict.UNKNOWN, "a claimed robust region above 1-D is not decided under noise yet", {})
-    x = model.symbols[0]
-    lo, hi = None, None
-    for c in constraints:
-        poly = sympy.Poly(c.expr, x)
-        if poly.degree() != 1 or c.relation != ">=":
-            return (Verdict.UNKNOWN, f"'{c.text}' is not a linear inequality in {x}", {})
-        k, b = poly.all_coeffs()
-        end = -b / k
-        if k > 0:
-            lo = end if lo is None else max(lo, end)
-        else:
-            hi = end if hi is None else min(hi, end)
     text = ", ".join(c.text for c in constraints)
+    if not isinstance(chance.law, Polyhedron):
+        return (Verdict.UNKNOWN, f"robust region [{text}]: a claimed region for a ball is not decided under noise yet", {})
+    rows = []
+    for c in constraints:
+        poly = sympy.Poly(c.expr, *model.symbols)
+        if poly.total_degree() != 1 or c.relation != ">=":
+            return (Verdict.UNKNOWN, f"'{c.text}' is not a linear inequality: only a polyhedral claim is decided", {})
+        rows.append((tuple(poly.coeff_monomial(x) for x in model.symbols), poly.coeff_monomial(1)))
     margins = []
     for line in chance.law.lines:
-        g = model.pieces[line.index].expr
-        k = sympy.Poly(g, x).all_coeffs()[0]
-        end = lo if k > 0 else hi
-        if end is None:
-            far = (hi if hi is not None else 0) - 10**6 if k > 0 else (lo if lo is not None else 0) + 10**6
-            return (Verdict.REFUTED, f"the claimed region [{text}] is unbounded toward '{line.text}' and leaves A",
-                    {"counterexample": f"{x} = {show(far)}", "witness": ((x.name, sympy.sstr(far)),)})
-        margin = sympy.Rational(g.subs(x, end))
-        if margin <= 0:
-            return (Verdict.REFUTED, f"the claimed region [{text}] contains {x} = {show(end)}, outside A's interior "
-                    f"('{line.text}')", {"counterexample": f"{x} = {show(end)}", "witness": ((x.name, sympy.sstr(end)),)})
+        face = model.pieces[line.index].shape
+        status, least = linear_program(face.normal, rows)
+        if status == "infeasible":
+            return (Verdict.UNKNOWN, f"robust region [{text}] is empty", {})
+        margin = None if least is None else sympy.Rational(least + face.offset)
+        if margin is None or margin <= 0:
+            return _leaves(model, text, line, rows, margin)
         margins.append(exact(Fraction(int(margin.p), int(margin.q))))
     p = chance.law.from_reset_to_robust(tuple(margins), chance.blind)
     budget = f"risk/N = {show(rational(chance.risk))}/{chance.windows}"
     if p.hi <= chance.window_risk:
-        return (Verdict.PROVED, f"robust region [{text}]: a blind window from its boundary leaves A with P in "
+        return (Verdict.PROVED, f"robust region [{text}]: a blind window from it leaves A with P in "
                 f"{probability(p)} <= {budget}", {"witness": (("p_hi", str(p.hi)),)})
     return (Verdict.UNKNOWN, f"robust region [{text}]: a blind window from its boundary leaves A with P in "
-            f"{probability(p)}, not shown <= {budget} (the chance robust region is {x} margin >= "
-            f"{show(rational(chance.radius.proved.at))})", {})
+            f"{probability(p)}, not shown <= {budget} (the chance robust region moves each face in by "
+            f"{show(rational(chance.radius.proved.at))} |k|_*)", {})
+
+
+def _leaves(model, text: str, line, rows, margin) -> tuple:
+    """The claimed region reaches A's boundary (margin <= 0) or is unbounded toward a face: in
+    1-D the point is an end of the claimed interval (or one far beyond it), checked exactly."""
+    why = "is unbounded toward" if margin is None else f"has margin {show(margin)} <= 0 on"
+    if len(model.symbols) != 1:
+        return (Verdict.UNKNOWN, f"robust region [{text}] {why} '{line.text}', so it is not inside A's interior "
+                "(the least margin is exact; a point above 1-D is not computed, so this is not shown as a refutation)", {})
+    x = model.symbols[0]
+    g = model.pieces[line.index].expr
+    rising = sympy.Poly(g, x).all_coeffs()[0] > 0  # the face's value grows with x: its least is at the lower end
+    ends = [-offset / normal[0] for normal, offset in rows if (normal[0] > 0) == rising]
+    if ends:
+        point = max(ends) if rising else min(ends)
+    else:
+        base = [-offset / normal[0] for normal, offset in rows]
+        point = (min(base, default=0) - 10**6) if rising else (max(base, default=0) + 10**6)
+    assert g.subs(x, point) <= 0 and all(n[0] * point + o >= 0 for n, o in rows)
+    return (Verdict.REFUTED, f"the claimed region [{text}] contains {x} = {show(point)}, outside A's interior "
+            f"('{line.text}')", {"counterexample": f"{x} = {show(point)}", "witness": ((x.name, sympy.sstr(point)),)})
 
 
 OBLIGATIONS = (check_class, check_region, check_axiom, check_horizon, check_trigger, check_claims)

@@ -73,3 +73,19 @@ def test_monte_carlo_agrees_with_tau_star(run_check) -> None:
         crossed += int(np.count_nonzero(walk.min(axis=1) <= 0))
     estimate = crossed / paths
     assert 0.0081 < estimate < 0.0125
+
+
+def test_claimed_regions_of_the_box(run_check, specs_dir) -> None:
+    """specs/box_max_norm_brownian.yaml: rho = 2.2985773, so the box |x|, |y| <= 2.7 has margin
+    2.3 > rho on every face: a window from it risks below 0.01/1002, proved. The box
+    |x|, |y| <= 4 has margin 1 < rho: not proved, unknown (not refuted). x <= 6 reaches beyond
+    the face x <= 5 (margin -1): not inside A, unknown above 1-D (no point is computed)."""
+    text = (specs_dir / "box_max_norm_brownian.yaml").read_text()
+
+    def claim(region: str):
+        report = run_check(text + f"\nclaims:\n  robust_region: {region}\n")
+        return by_id(report, "chance.claims.robust_region")[0].verdict
+
+    assert claim("[x <= 2.7, x >= -2.7, y <= 2.7, y >= -2.7]") is Verdict.PROVED
+    assert claim("[x <= 4, x >= -4, y <= 4, y >= -4]") is Verdict.UNKNOWN
+    assert claim("[x <= 6, x >= -4, y <= 4, y >= -4]") is Verdict.UNKNOWN
