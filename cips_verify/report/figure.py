@@ -140,7 +140,7 @@ class Marks:
     until: float  # the figure's last time (s)
 
     @staticmethod
-    def of(report: Report) -> "Marks":
+    def of(report: Report) -> Marks:
         q, model = report.quantities, report.model
         tau = q.tau_star.crossing.exact if q.tau_star is not None and not q.tau_star.crossing.infinite else None
         trigger = q.trigger_time if q.trigger_time is not None and q.trigger_time >= 0 else None

@@ -13,9 +13,9 @@ from __future__ import annotations
 
 from html import escape
 
-from ..version import __version__
 from ..check import Report
 from ..obligations import Verdict
+from ..version import __version__
 from .quantities import readable
 from .unchecked import Unchecked
 

@@ -19,7 +19,16 @@ from ..check import Report
 from ..numbers import show
 from ..obligations import Result
 from ..obligations.trace import Step, result_steps
-from .figure import FILL, GRID, Canvas, _equal_aspect, _field, _inside, _runs, axis_label
+from .figure import (
+    FILL,
+    GRID,
+    Canvas,
+    _equal_aspect,
+    _field,
+    _inside,
+    _runs,
+    axis_label,
+)
 
 INK = {"trace": "#0969da", "outside": "#cf222e"}
 

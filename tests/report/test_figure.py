@@ -113,7 +113,7 @@ def test_a_grid_wholly_inside_is_one_loop_along_the_frame():
 
 def test_the_disk_obstacle_is_a_hole_of_its_area_in_a_vector_path(tmp_path):
     page = _page(tmp_path, SPECS / "disk_obstacle.yaml")
-    (svg,) = re.findall(r"<svg.*?</svg>", page, re.S)
+    (svg,) = re.findall(r"<svg.*?</svg>", page, re.DOTALL)
     assert 'shape-rendering="crispEdges"' not in svg  # no raster of cells
     (a,) = _region_paths(svg, "#cfe3ff")
     (robust,) = _region_paths(svg, "#8fd19e")
@@ -137,7 +137,7 @@ def test_a_4d_spec_is_drawn_in_the_slice_the_worst_case_leaves_along(tmp_path):
     spec = tmp_path / "tilted.yaml"
     spec.write_text(TILTED)
     page = _page(tmp_path, spec)
-    (svg,) = re.findall(r"<svg.*?</svg>", page, re.S)
+    (svg,) = re.findall(r"<svg.*?</svg>", page, re.DOTALL)
     assert "<title>tilted-4d: the slice of c and d through the reset (a = 0, b = 0)</title>" in svg
     assert ">c (m)</text>" in svg and ">d (m)</text>" in svg
     assert '<table class="figure">' in page  # the numbers stay beside it
@@ -145,7 +145,7 @@ def test_a_4d_spec_is_drawn_in_the_slice_the_worst_case_leaves_along(tmp_path):
 
 def test_the_3d_peanut_slice_contains_x(tmp_path):
     page = _page(tmp_path, SPECS / "peanut_3d.yaml")
-    titles = re.findall(r"<svg.*?<title>([^<]*)</title>", page, re.S)
+    titles = re.findall(r"<svg.*?<title>([^<]*)</title>", page, re.DOTALL)
     assert len(titles) == 1
     assert re.fullmatch(r"peanut-3d: the slice of x and (y|z) through the reset \((y|z) = 0\)", titles[0])
 
