@@ -77,6 +77,11 @@ def _region(ctx: Context, claim: Claim) -> Result:
     if decision.witness is None:
         return result(REGION, outcome, Verdict.UNKNOWN, f"the solver found an escape from '{written}', but {decision.reason}",
                       location=claim.location)
+    return _unsound(ctx, claim, written, outcome, text, witness)
+
+
+def _unsound(ctx: Context, claim: Claim, written: str, outcome: Outcome, text: str, witness) -> Result:
+    """REFUTED with the exactly checked trace, and the sound region beside it."""
     robust = ctx.quantities.robust_region
     sound = f"; the sound region is {region_text(robust)}" if robust is not None else ""
     return result(REGION, outcome, Verdict.REFUTED, f"'{written}' is unsound{sound}", counterexample=text,
@@ -126,7 +131,7 @@ def _exact_region(ctx: Context, claim: Claim, region: tuple[sympy.Expr, ...], wr
 
 
 def _inside_share(ctx: Context, claimed, region: tuple[sympy.Expr, ...], piece, radius: sympy.Expr,
-                  budget: Budget) -> tuple[bool | None, list, str] | None:
+                  budget: Budget) -> tuple[bool, list, str] | None:
     """Whether the claim lies in the piece's share, with the evidence (the share proved sound,
     then each containment) and how; None where the share has no exact evidence or a
     containment has no rule. An SOS inner set under-approximates the share: False there is
@@ -193,10 +198,7 @@ def _escape(ctx: Context, claim: Claim, claimed, region: tuple[sympy.Expr, ...],
         query = escape(model, piece, region, f"admissible[{piece.index}] {piece.constraint.text}")
         outcome = Outcome(Verdict.REFUTED, [decided(query, "sat", "exact witness (rational arithmetic)", budget.spent(), text)],
                           seconds=budget.spent())
-        robust = ctx.quantities.robust_region
-        sound = f"; the sound region is {region_text(robust)}" if robust is not None else ""
-        return result(REGION, outcome, Verdict.REFUTED, f"'{written}' is unsound{sound}", counterexample=text,
-                      witness=witness, location=claim.location)
+        return _unsound(ctx, claim, written, outcome, text, witness)
     return None
 
 
@@ -232,7 +234,7 @@ def _latest(ctx: Context) -> str:
 def _trigger(ctx: Context, claim: Claim) -> Result:
     """A request at T takes effect at e(T) (`quantities.takes_effect`): T is sound iff the worst
     case from the reset is still in the closed A at e(T), on or off the sample grid."""
-    model, q = ctx.model, ctx.quantities
+    model = ctx.model
     value = sympy.Rational(claim.value.numerator, claim.value.denominator)
     lands = takes_effect(model, value)
     when = f"takes effect at {show(lands)} s"

@@ -36,7 +36,11 @@ SOUNDNESS = Meta("erosion.soundness", "the robust region A (-) w(dt + L_reg) is 
 INTERIOR = Meta("erosion.interior", "the robust region has non-empty interior", "Axiom 1", "E6", "lem-4.2")
 
 
-def region_text(exprs: tuple[sympy.Expr, ...]) -> str:
+def region_text(exprs: tuple[sympy.Expr, ...] | None) -> str:
+    """The robust region as a report writes it; None (a constraint's SOS inner set was not
+    found, so the region is not known) says so."""
+    if exprs is None:
+        return "not known (a constraint without an exact rule has no certified SOS inner set: see erosion.sos)"
     if any(not e.free_symbols for e in exprs):
         return "empty"
     return listing(exprs)

@@ -91,7 +91,11 @@ def compile_program(problem: ErosionProblem) -> Program:
     def key(m: Monomial) -> tuple[int, ...]:
         return character(m, n, group)
 
+    # the multipliers' degree in w, rounded up to even: an odd top degree (a cubic g, whose
+    # g(x + r w) has r^3 w_i^3) is only matched with the w^4 terms the free SOS term then has,
+    # which the displacement multiplier must be able to cancel (every cubic was infeasible)
     w_degree = max(sum(m[n:]) for m in target)
+    w_degree += w_degree % 2
     half = degree // 2
     directions = bases.functionals(n)
     premises = []
