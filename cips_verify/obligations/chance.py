@@ -130,6 +130,9 @@ def check_trigger(ctx: Context) -> Result | None:
         if trigger < 0:
             return _too_late(ctx, chance, tau)
         effect = takes_effect(ctx.model, trigger)
+        if not effect <= tau:  # latest_request's contract, compared exactly rather than trusted
+            return (Verdict.ERROR, f"the request at {show(trigger)} s takes effect at {show(effect)} s, after tau* = "
+                    f"{show(tau)} s: the trigger rule broke its contract", {})
         return (Verdict.PROVED,
                 f"a request at {show(trigger)} s takes effect at {show(effect)} s <= tau* = {show(tau)} s, where "
                 f"P(leave A) <= risk",
