@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import pytest
 import sympy
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from cips_verify.obligations import Verdict
@@ -154,3 +154,16 @@ def test_no_candidate_drift_means_no_refutation_either(run_check):
     [-0.1, 0.1]: within 0.142 of (1, 0), drift 0.1: 0.242 * 2.242 = 0.543 <= 1.1, sound."""
     result = claim_result(run_check, PEANUT.format(claim="x >= 0.9, x <= 1.1, y >= -0.1, y <= 0.1"))
     assert result.verdict in (Verdict.PROVED, Verdict.UNKNOWN), result.summary
+
+
+@settings(max_examples=10, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(a=st.integers(1, 30), b=st.integers(1, 30), c=st.integers(1, 30))
+@example(a=20, b=20, c=28)  # 1584 <= 1600, a corner 0.126 inside the sphere of radius 4
+@example(a=20, b=20, c=29)  # 1641 > 1600
+def test_box_claims_are_never_misjudged(run_check, a, b, c):
+    """The box [-a, a] x [-b, b] x [-c, c] (tenths) lies in |x| <= 4 iff its farthest corner
+    does: a^2 + b^2 + c^2 <= 1600 (hundredths)."""
+    claim = f"x >= -{a}/10, x <= {a}/10, y >= -{b}/10, y <= {b}/10, z >= -{c}/10, z <= {c}/10"
+    result = claim_result(run_check, BALL.format(claim=claim))
+    truth = a * a + b * b + c * c <= 1600
+    assert result.verdict is (Verdict.PROVED if truth else Verdict.REFUTED), (claim, result.summary)
