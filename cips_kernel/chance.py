@@ -49,32 +49,32 @@ class I:
     hi: Fraction
 
     @staticmethod
-    def of(q: Fraction | int) -> "I":
+    def of(q: Fraction | int) -> I:
         q = Fraction(q)
         return I(q, q)
 
-    def out(self) -> "I":
+    def out(self) -> I:
         return I(_round(self.lo, False), _round(self.hi, True))
 
-    def __add__(self, o: "I") -> "I":
+    def __add__(self, o: I) -> I:
         return I(self.lo + o.lo, self.hi + o.hi).out()
 
-    def __sub__(self, o: "I") -> "I":
+    def __sub__(self, o: I) -> I:
         return I(self.lo - o.hi, self.hi - o.lo).out()
 
-    def __neg__(self) -> "I":
+    def __neg__(self) -> I:
         return I(-self.hi, -self.lo)
 
-    def __mul__(self, o: "I") -> "I":
+    def __mul__(self, o: I) -> I:
         ends = (self.lo * o.lo, self.lo * o.hi, self.hi * o.lo, self.hi * o.hi)
         return I(min(ends), max(ends)).out()
 
-    def __truediv__(self, o: "I") -> "I":
+    def __truediv__(self, o: I) -> I:
         if o.lo <= 0 <= o.hi:
             raise ZeroDivisionError("an interval divisor that contains 0")
         return self * I(1 / o.hi, 1 / o.lo)
 
-    def scale(self, q: Fraction) -> "I":
+    def scale(self, q: Fraction) -> I:
         return self * I.of(q)
 
 

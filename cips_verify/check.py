@@ -82,9 +82,9 @@ def check(spec: Spec, backend: Backend, timeout_s: float, progress: Callable[[Re
     backend.begin()
     model = build(spec)
     if spec.risk is not None:  # a brownian source: the chance-constrained quantities and obligations
-        from .stochastic.model import chance_of, quantities as chance_quantities
+        from .stochastic import model as chance
 
-        quantities = chance_quantities(model, chance_of(model))
+        quantities = chance.quantities(model, chance.chance_of(model))
         results = run_all(Context(model, quantities, backend, timeout_s, volume), progress, CHANCE_OBLIGATIONS)
         return Report(spec, model, quantities, tuple(results), time.monotonic() - start)
     quantities = derive(model)

@@ -26,7 +26,6 @@ import sympy
 from ..model import Model
 from ..model.shapes import Ellipsoid, Halfspace
 from ..spec.types import H
-
 from .laws import Ball, Line, Polyhedron
 
 

@@ -33,7 +33,7 @@ class Enclosure:
     lo: Fraction
     hi: Fraction
 
-    def __add__(self, other: "Enclosure") -> "Enclosure":
+    def __add__(self, other: Enclosure) -> Enclosure:
         return Enclosure(self.lo + other.lo, min(Fraction(1), self.hi + other.hi))
 
     def text(self) -> str:

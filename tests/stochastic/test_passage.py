@@ -7,6 +7,7 @@ enough to decide the budgets the searches compare against.
 
 from __future__ import annotations
 
+import itertools
 from fractions import Fraction
 
 import mpmath
@@ -87,7 +88,7 @@ def test_probability_grows_with_time_and_falls_with_the_level() -> None:
     """The monotonicity every grid point's soundness rests on, at neighbouring rational points."""
     times = [Fraction(k, 10) for k in range(1, 60)]
     ps = [exit_by(exact(1), exact(1), exact(10), t) for t in times]
-    assert all(a.hi <= b.lo or a.hi == FLOOR for a, b in zip(ps, ps[1:]))
+    assert all(a.hi <= b.lo or a.hi == FLOOR for a, b in itertools.pairwise(ps))
     levels = [Fraction(k, 4) for k in range(1, 40)]
     qs = [exit_by(exact(1), exact(1), exact(a), Fraction(1)) for a in levels]
-    assert all(b.hi <= a.lo or b.hi == FLOOR for a, b in zip(qs, qs[1:]))
+    assert all(b.hi <= a.lo or b.hi == FLOOR for a, b in itertools.pairwise(qs))
