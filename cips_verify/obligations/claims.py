@@ -62,7 +62,9 @@ def _region(ctx: Context, claim: Claim) -> Result:
         return result(REGION, outcome, Verdict.PROVED, f"'{written}': no drift from a sample inside it leaves A before the regeneration lands",
                       location=claim.location)
     if outcome.verdict is not Verdict.REFUTED:
-        return result(REGION, outcome, outcome.verdict, f"could not decide '{written}'", location=claim.location)
+        claimed = containment.read(region, model.symbols, model.norm) if len(model.symbols) > 1 and not model.domain else None
+        found = None if claimed is None else _escape(ctx, claim, claimed, region, written, budget)
+        return found or result(REGION, outcome, outcome.verdict, f"could not decide '{written}'", location=claim.location)
     query, answer = outcome.failed
     piece = model.pieces[queries.index(query)]
     # the clearest counterexample first (a sample on the claim's boundary, a full-length drift),
@@ -96,9 +98,10 @@ def _exact_region(ctx: Context, claim: Claim, region: tuple[sympy.Expr, ...], wr
     set's q by a solver query about the claim alone, no drift in it), refuted only by a sample
     of the claim and a drift leaving A, both exact (`escape.search`, re-checked and told by
     `trace.checked_trace`). None, and the escape query decides, where no rule reads the claim
-    or the shares, or an exact share does not hold the claim and no exact escape is found; an
-    SOS inner set that does not hold it, without an escape, is unknown (the solver's escape
-    query about a quartic times out)."""
+    or the shares, or an exact share does not hold the claim (a counterexample exists, and the
+    solver finds one at once; `_region` searches itself when it does not answer); an SOS inner
+    set that does not hold it, without an exact escape, is unknown (the solver's escape query
+    about a quartic times out)."""
     model, q = ctx.model, ctx.quantities
     if len(model.symbols) < 2 or model.domain or any(c.relation != ">=" for c in claim.constraints) or q.radii is None:
         return None
@@ -109,10 +112,12 @@ def _exact_region(ctx: Context, claim: Claim, region: tuple[sympy.Expr, ...], wr
     how = set()
     for piece, radius in zip(model.pieces, q.radii):
         found = _inside_share(ctx, claimed, region, piece, radius, budget)
-        if found is None or found[0] is not True:
+        if found is None or not isinstance(piece.erosion, NotExact) and found[0] is not True:
+            return None  # the escape query decides (it finds a counterexample quickly), then `_escape`
+        if found[0] is not True:
             escaped = _escape(ctx, claim, claimed, region, written, budget)
-            if escaped is not None or found is None or not isinstance(piece.erosion, NotExact):
-                return escaped  # None: the escape query decides (an exact share with a point outside it)
+            if escaped is not None:
+                return escaped
             outcome.verdict = Verdict.UNKNOWN
             outcome.sent += found[1]
             how.add(found[2])
