@@ -21,6 +21,7 @@ from ..check import require_feasible
 from ..errors import SpecError, UsageError
 from ..model import Model, build
 from ..quantities.derive import Quantities, derive
+from ..spec.deterministic import require_deterministic
 from ..spec.types import Spec
 from .arith import EXACT, Arith
 from .clock import Clock
@@ -40,6 +41,7 @@ class Setup:
 
 
 def prepare(spec: Spec) -> Setup:
+    require_deterministic(spec, "simulate")
     model = build(spec)
     if model.reset_point is None:
         raise SpecError("the simulation needs a reset point, not a reset set: it must know where "

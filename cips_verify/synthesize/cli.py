@@ -176,8 +176,10 @@ def run(args: argparse.Namespace) -> int:
     from ..backends.z3_backend import Z3Backend
     from ..check import check
     from ..spec import load_spec, load_spec_text
+    from ..spec.deterministic import require_deterministic
 
     spec = load_spec(args.spec)
+    require_deterministic(spec, "synthesize")
     current(spec, args.parameter)  # the parameter applies to this spec (bad input otherwise, exit 3)
     backend = Z3Backend()
     try:

@@ -177,3 +177,17 @@ def test_a_report_without_a_trace_is_one_clear_error(tmp_path, capsys):
     assert main([V2V, "--replay", str(report)]) == 3
     err = capsys.readouterr().err
     assert "no counterexample trace to replay" in err and len(err.splitlines()) == 1
+
+
+@pytest.mark.parametrize("command", ["simulate", "synthesize"])
+def test_a_spec_with_brownian_noise_is_refused_not_simulated_without_it(capsys, command):
+    """The noisy V2V spec's sound region is the chance-constrained gap >= 7.508..., not the
+    adversarial 6.4: a command that models no noise refuses it (exit 3, one line) instead of
+    printing the deterministic numbers."""
+    from cips_verify.cli.main import main as top
+
+    spec = str(SPECS / "v2v_platoon_brownian.yaml")
+    argv = [command, spec] + (["--for", "dt"] if command == "synthesize" else [])
+    assert top(argv) == 3
+    err = capsys.readouterr().err
+    assert len(err.splitlines()) == 1 and "brownian source (risk 0.000001)" in err and "6.4" not in err
