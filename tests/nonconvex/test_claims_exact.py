@@ -167,3 +167,31 @@ def test_box_claims_are_never_misjudged(run_check, a, b, c):
     result = claim_result(run_check, BALL.format(claim=claim))
     truth = a * a + b * b + c * c <= 1600
     assert result.verdict is (Verdict.PROVED if truth else Verdict.REFUTED), (claim, result.summary)
+
+
+def test_when_the_solver_does_not_answer_the_exact_search_refutes():
+    """The 3-D claim of radius sqrt(16.5) > 4 (see above) with a solver that answers no escape
+    query: the float search's sample and drift, checked exactly, still refute it; with nothing
+    found it would be unknown, never proved."""
+    from cips_verify.backends.base import Answer
+    from cips_verify.backends.z3_backend import Z3Backend
+    from cips_verify.check import check
+    from cips_verify.spec import load_spec_text
+
+    class Silent(Z3Backend):
+        def solve(self, query, timeout_s):
+            if query.name.startswith("admissible[0]") and "u_x" in {s.name for s in query.variables}:
+                return Answer("unknown", 0.0, "", "none", (), "timeout")
+            return super().solve(query, timeout_s)
+
+    backend = Silent()
+    try:
+        report = check(load_spec_text(BALL.format(claim="x**2 + y**2 + z**2 <= 16.5"), "<ball>"), backend, 10.0)
+    finally:
+        backend.close()
+    result = next(r for r in report.results if r.id == "claims.robust_region")
+    assert result.verdict is Verdict.REFUTED, result.summary
+    x, y, z = sympy.symbols("x y z")
+    ok, sample = witness_escapes(result, 25 - x**2 - y**2 - z**2, 1)
+    assert ok and sum(v * v for v in sample) <= sympy.Rational(33, 2)
+    assert result.sent and result.sent[-1].engine == "exact witness (rational arithmetic)"
