@@ -73,14 +73,21 @@ def readable(report: Report) -> list[tuple[str, str]]:
     q, model = report.quantities, report.model
     units = dict(model.spec.space.units)
     unit = f" {units[model.symbols[0].name]}" if len(model.symbols) == 1 and model.symbols[0].name in units else ""
-    rows = [("erosion radius r = w(dt + L_reg)", ", ".join(f"{show(r)}{unit}" for r in sorted(set(q.radii), key=sympy.default_sort_key)))]
+    chance = model.spec.risk is not None  # a brownian source: the radii and tau* are chance-constrained
+    radius = "chance radius rho (P <= risk/N a window)" if chance else "erosion radius r = w(dt + L_reg)"
+    rows = [(radius, ", ".join(f"{show(r)}{unit}" for r in sorted(set(q.radii), key=sympy.default_sort_key)))]
     if q.robust_region is not None:
-        rows.append(("robust region", listing(q.robust_region)))
+        empty = any(e.is_number and e < 0 for e in q.robust_region)  # a constraint no point meets
+        rows.append(("robust region", "empty: no point of A is that far inside" if empty else listing(q.robust_region)))
     if q.tau_star is not None:
-        rows.append(("tau* (worst case from reset)", f"{show(q.tau_star.crossing.exact)} s"))
+        label = "tau* (P(leave A) <= risk)" if chance else "tau* (worst case from reset)"
+        rows.append((label, f"{show(q.tau_star.crossing.exact)} s"))
     if q.tau_robust is not None:
         rows.append(("tau_dt (sampled)", f"{show(q.tau_dt)} s"))
-    if q.trigger_time is not None:
+    if q.trigger_time is not None and q.trigger_time < 0:
+        rows.append((f"trigger time {trigger_rule(model)}", f"none: {show(q.trigger_time)} s is before the reset, so no "
+                     "request lands in time"))
+    elif q.trigger_time is not None:
         rows.append((f"trigger time {trigger_rule(model)}", f"{show(q.trigger_time)} s (latest sample {show(q.trigger_sample)} s)"))
     if q.min_inter_request is not None:
         rows.append(("min time between requests", f"{show(q.min_inter_request)} s"))
