@@ -20,7 +20,7 @@ import types
 from .version import __version__
 
 API = ("check", "recheck", "export", "simulate", "Report", "Quantity", "Rechecked", "Simulation")
-__all__ = ["__version__", *API]
+__all__ = ["__version__", *API]  # noqa: PLE0604 - the API names are written once, in API
 
 
 def _api(name: str) -> property:

@@ -25,7 +25,7 @@ from .floats import DOUBLE, hex_literal, round_to
 from .membership import Conjunct, Membership
 from .naming import Names
 from .plan import Plan
-from .tree import Input, Literal, Node, Op, Shifted, shifts
+from .tree import Input, Literal, Node, Shifted, shifts
 
 WIDTH = 100
 

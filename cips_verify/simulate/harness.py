@@ -143,7 +143,7 @@ def replay(setup: Setup, chosen: Sequence[Policy], samples: Sequence[tuple[Fract
             continue
         began = time.perf_counter()
         region = policy.region
-        found = np.array(requests(samples, lambda x: bool(region.inside(x, EXACT)), clock.sample, clock.latency), dtype=np.int64)
+        found = np.array(requests(samples, lambda x, region=region: bool(region.inside(x, EXACT)), clock.sample, clock.latency), dtype=np.int64)
         starts = np.concatenate([[0], clock.lands(found)]).astype(np.int64)
         safety, _ = assess(trace, setup.admissible, clock, starts, EXACT)
         out.append(Run(policy, trace, clock, EXACT.name, found, starts, safety, Ties(0, ()), time.perf_counter() - began))

@@ -97,7 +97,7 @@ def replay(model: Model, robust: tuple[sympy.Expr, ...] | None, path: Path) -> l
         # the engine reads the samples; the trace's last instant is where the escape ends (outside
         # A, at or before a landing), never a reading
         samples = [(t, x) for t, x in zip(times[:-1], states[:-1]) if (t / dt).denominator == 1]
-        asked = requests([x for _, x in samples], lambda x: _holds(region, model, x), int(dt / unit), int(latency / unit))
+        asked = requests([x for _, x in samples], lambda x, region=region: _holds(region, model, x), int(dt / unit), int(latency / unit))
         requested = {samples[0][0] + k * unit for k in asked} if samples else set()
         landing = min(requested) + latency if requested else None
         pieces = tuple(p.expr for p in model.pieces)

@@ -283,7 +283,7 @@ def breakpoints(shape: Shape) -> Breakpoints | Outside:
 
 
 def _breakpoints(shape: Shape) -> Breakpoints | Outside:
-    tau, latency, horizon = shape.tau, shape.latency, shape.claim_horizon
+    tau, horizon = shape.tau, shape.claim_horizon
     marks = [tau] + ([horizon] if horizon is not None else [])
     if shape.parameter == "dt":
         delta = _uniform_dt(shape)

@@ -169,7 +169,7 @@ def test_certificates_carry_no_machine_path_or_float():
         data = load(path.name)
         assert not data["body"]["spec"]["file"].startswith("/"), path.name
 
-        def walk(node):
+        def walk(node, path=path):
             assert not isinstance(node, float), f"{path.name}: a float in a certificate"
             for child in node.values() if isinstance(node, dict) else node if isinstance(node, list) else ():
                 walk(child)

@@ -93,7 +93,6 @@ def _harness(p, reset) -> str:
 def test_builds_strictly_links_from_the_header_alone_and_runs_under_sanitizers(name, real, gcc, report_of, plan_of, tmp_path):
     p = plan_of(name, real)
     directory = write(p, tmp_path)
-    prefix = p.names.prefix
     (directory / "main.c").write_text(_harness(p, a_reset(report_of(name))))
     sources = [str(directory / "main.c")]  # the harness includes only the header
     flags = [*STRICT, *EXTRA]

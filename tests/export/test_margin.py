@@ -182,7 +182,6 @@ def test_every_conjunct_evaluates_a_positive_multiple_of_the_constraint_the_chec
 @settings(max_examples=25, deadline=None)
 @given(data=st.data())
 def test_the_margin_bounds_the_float_evaluation_in_its_box_and_its_slab(name, real, plan_of, data):
-    fmt = FORMATS[real]
     cast = float if real == "double" else (lambda v: float(np.float32(v)))
     inexact = [c for m in plan_of(name, real).tests for c in m.conjuncts if c.margin is not None]
     if not inexact:

@@ -127,7 +127,7 @@ def _witnesses(spec: OSpec, t: Truth, tool: ToolResult) -> list[Disagreement]:
                 continue
             if ob_id == "claims.robust_region":
                 claim = spec.claim_region or ()
-                inside = lambda p: all(holds(c, p) for c in claim)  # noqa: E731
+                inside = lambda p, claim=claim: all(holds(c, p) for c in claim)
             else:
                 inside = _tool_region_holds(tool.robust_region or (), spec.coords)
             if not t.escapes(inside, *found):

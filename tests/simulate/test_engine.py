@@ -64,7 +64,7 @@ def test_the_closed_loop_makes_exactly_the_core_decisions_on_what_it_read(name, 
         owners = r.starts[np.searchsorted(r.starts, ticks, side="right") - 1]
         values = world.positions(owners, ticks, EXACT)
         read = [tuple(v[i] for v in values) for i in range(len(ticks))]
-        core = requests(read, lambda x: bool(policy.region.inside(x, EXACT)), clock.sample, clock.latency)
+        core = requests(read, lambda x, policy=policy: bool(policy.region.inside(x, EXACT)), clock.sample, clock.latency)
         assert core == r.requests.tolist()
         assert core or scenario == "random"  # the deterministic ones always drive it out
 
