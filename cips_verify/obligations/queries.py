@@ -152,7 +152,7 @@ def rooted(formula: sympy.Boolean) -> tuple[sympy.Boolean, tuple[sympy.Symbol, .
         return formula, ()
     roots: dict[tuple[sympy.Expr, int], sympy.Symbol] = {}
     for p in powers:
-        roots.setdefault((p.base, int(p.exp.q)), sympy.Symbol(f"root_{len(roots)}", real=True))
+        roots.setdefault((p.base, int(p.exp.q)), sympy.Symbol(f"w{len(roots)}", real=True))
     replaced = formula.xreplace({p: roots[(p.base, int(p.exp.q))] ** int(p.exp.p) for p in powers})
     sides = [part for (base, q), k in roots.items() for part in (k >= 0, sympy.Eq(k**q, base))]
     return conjunction(replaced, *sides), tuple(roots.values())

@@ -600,7 +600,7 @@ def _strict_sign(value: sympy.Expr) -> int:
     sign = exact_sign(value)
     if sign != 0 or value.is_Rational:
         return sign
-    if sympy.minimal_polynomial(value, sympy.Dummy("z")).is_Symbol:
+    if sympy.minimal_polynomial(value, sympy.Dummy("t")).is_Symbol:
         return 0
     raise InexactDistance(f"the sign of {value} is not decided exactly")
 
