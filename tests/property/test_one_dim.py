@@ -82,8 +82,11 @@ class Params:
                          reset={"gap": self.reset}, **extra)
 
 
+TIMINGS = st.booleans()  # with next_sample, or on completion
+
+
 @st.composite
-def params(draw, next_sample=st.booleans()):
+def params(draw, next_sample=TIMINGS):
     d_min = draw(fr(-50, 50, 20))
     L = draw(fr(F(1, 20), 20, 20).filter(lambda v: v > 0))
     dt = draw(fr(F(1, 100), 1, 100).filter(lambda v: v > 0))

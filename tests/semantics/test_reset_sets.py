@@ -136,8 +136,8 @@ def test_the_pair_past_tau_star_is_a_checked_witness(spec_text, backend):
     assert decision.witness is not None
     start = decision.witness.point(model.symbols)
     assert all(c.expr.subs(dict(zip(model.symbols, start))) >= 0 for c in model.reset_set)
-    assert not reach_from_reset(model, piece.modulus(sympy.Rational(3, 2)), (piece.expr,), "at tau*", "sat").formula.xreplace(
-        dict(decision.witness.values)) is sympy.true
+    assert reach_from_reset(model, piece.modulus(sympy.Rational(3, 2)), (piece.expr,), "at tau*", "sat").formula.xreplace(
+        dict(decision.witness.values)) is not sympy.true
 
 
 def test_a_model_that_fails_the_recheck_makes_the_horizon_unknown(spec_text):
