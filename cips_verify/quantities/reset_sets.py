@@ -30,9 +30,14 @@ points of the space outside the piece is min(x - a', b' - x) for the fixed neare
 on either side: concave on the interval, so its least value, and with it every horizon, is at
 an end (`line_ends`); the caller takes each end's horizon as a reset point's.
 
-Everything else raises `InexactDistance` with the reason (a non-linear reset constraint, an
-ellipsoid without a rule, a domain, irrational LP data); the caller reports the horizon unknown. The numbers
-here are the quantities the obligations then prove with the reset a free point of S.
+Inside a polyhedral domain a polyhedral S against a flat piece (a halfspace, a slab's faces)
+has its worst reset at the least distance from S to the domain's points outside a face
+(`polyhedra_distance`; the caller, quantities.derive, measures it as for a point).
+
+Everything else raises `InexactDistance` with the reason (a non-linear reset constraint above
+1-D, an ellipsoid without a rule, a curved piece inside a domain, irrational LP data); the caller
+reports the horizon unknown. The numbers here are the quantities the obligations then prove with
+the reset a free point of S.
 """
 
 from __future__ import annotations
