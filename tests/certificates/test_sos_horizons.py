@@ -74,7 +74,8 @@ def test_a_tau_star_outside_the_bracket_is_refused(pair, fresh, tmp_path, name):
     tau = forged["body"]["quantities"]["tau_star"]
     tau["exact"] = f"({tau['exact']}) + 1/1000"
     outcome = _recheck(pair, forged, tmp_path)
-    assert any(r.startswith("quantities.tau_star") and "lies in [" in r for r in _refusals(outcome)), outcome.findings
+    assert any(r.startswith("quantities.tau_star") and "only bracketed in [" in r and "certified lower end" in r
+               for r in _refusals(outcome)), outcome.findings
 
 
 def test_an_exit_moved_inside_a_is_no_evidence(pair, fresh, tmp_path):
@@ -100,12 +101,19 @@ def test_a_ball_about_another_point_than_the_reset_is_refused(pair, fresh, tmp_p
     assert any("horizon.continuous" in r for r in _refusals(outcome)), outcome.findings
 
 
-def test_a_nested_radical_trigger_is_derived_from_tau_star_exactly(pair, fresh, tmp_path):
-    """cassini_two_lobes records tau* = sqrt(-51 + 10 sqrt(102))/20 (a nested radical): the kernel
-    reads it, finds it in its bracket, and derives the trigger tau* - L_reg from it; a trigger off
-    by a part in a million is refused."""
+def test_a_bracketed_trigger_is_derived_from_the_certified_lower_end(pair, fresh, tmp_path):
+    """cassini_two_lobes: check finds tau* = sqrt(-51 + 10 sqrt(102))/20 (a nested radical, about
+    0.5556), which the kernel only brackets; the certificate states the bracket's lower end, a
+    rational at most tau*, and the trigger tau* - L_reg (0.125 s) from it; a trigger off by a part in a
+    million is refused."""
+    import sympy
+
     certificate = fresh["cassini_two_lobes"]
-    assert "sqrt(" in certificate["body"]["quantities"]["tau_star"]["exact"].split("sqrt(", 1)[1]
+    q = certificate["body"]["quantities"]
+    lower = sympy.Rational(q["tau_star"]["exact"])
+    truth = sympy.sqrt(-51 + 10 * sympy.sqrt(102)) / 20
+    assert lower <= truth and truth - lower < sympy.Rational(1, 10**6)
+    assert sympy.Rational(q["trigger_time"]["exact"]) == lower - sympy.Rational(1, 8)  # L_reg 0.125 s
     forged = copy.deepcopy(certificate)
     trigger = forged["body"]["quantities"]["trigger_time"]
     trigger["exact"] = f"({trigger['exact']}) + 1/1000000"
