@@ -172,7 +172,8 @@ def bounding_box(expr: sympy.Expr, symbols: tuple[sympy.Symbol, ...]) -> tuple[t
     sphere |x| = rho each homogeneous part g_k is at most rho^k times `_crude`(g_k) (every
     monomial lies in [-1, 1] on the unit sphere, one with even exponents in [0, 1]), and the top
     part at most rho^d (crude(g_d + t |x|^d) - t) with t its smallest pure-power coefficient's
-    size; when that is negative, U(rho) = sum_k bound_k rho^k < 0 beyond its largest real root
+    size, or at most rho^d (crude(mixed part) - t n^(1 - d/2)) (on the unit sphere the pure powers
+    sum to at least n^(1 - d/2), the power mean: x^4 + y^4 >= 1/2), whichever is less; when that is negative, U(rho) = sum_k bound_k rho^k < 0 beyond its largest real root
     R, so g < 0 outside the ball of radius R (Cauchy's argument, in exact arithmetic).
     """
     shape = classify(expr, symbols)
@@ -194,7 +195,9 @@ def bounding_box(expr: sympy.Expr, symbols: tuple[sympy.Symbol, ...]) -> tuple[t
     if any(c >= 0 for c in pure):
         return None
     t = min(-c for c in pure)
-    leading = _crude(parts[degree] + t * sum(s**2 for s in symbols) ** (degree // 2), symbols) - t
+    mixed = parts[degree] - sum(c * s**degree for c, s in zip(pure, symbols))
+    leading = min(_crude(parts[degree] + t * sum(s**2 for s in symbols) ** (degree // 2), symbols) - t,
+                  _crude(mixed, symbols) - t * sympy.Rational(1, len(symbols) ** (degree // 2 - 1)))
     if leading >= 0:
         return None
     rho = sympy.Symbol("t", positive=True)  # |x|, in a univariate polynomial that meets no query

@@ -68,9 +68,6 @@ def test_without_an_sos_key_the_piece_is_unknown_with_a_hint(backend):
     assert "erosion.soundness" not in by_id  # no constraint with an exact rule
 
 
-@pytest.mark.xfail(strict=True, reason="model/shapes.bounding_box bounds the top form x^4 + y^4 by t|x|^4 - 2 x^2 y^2 "
-                   "crudely (+1 on the unit sphere), so no box is shown; the power-mean bound x^4 + y^4 >= |x|^4 / 2 "
-                   "would give the box [-2.38, 2.38]^2 (a change outside the SOS stage, proposed)")
 def test_a_bounded_quartic_takes_the_sos_path_without_a_key(backend):
     """x^4 + y^4 <= 16 lies in |x| <= 32^(1/4) ~ 2.378 (x^4 + y^4 >= (x^2 + y^2)^2 / 2). From the
     origin the nearest boundary points are (+-2, 0), (0, +-2) (on the circle of radius rho the
@@ -117,3 +114,13 @@ def test_the_sos_key_is_validated_with_locations(extra, message):
         load_spec_text(SPEC + extra + "\n", "quartic.yaml")
     assert message in str(info.value)
     assert str(info.value).startswith("quartic.yaml:9:")
+
+
+def test_the_box_of_a_quartic_is_the_power_mean_bound_rounded_out():
+    """x^4 + y^4 <= 16: the top form is at most -|x|^4 / 2 on the sphere (power mean), so the
+    radius R solves 16 - R^4 / 2 = 0, R = 32^(1/4) = 2.3784..., rounded up to 2.38; the crude
+    bound alone (x^4 + y^4 = |x|^4 - 2 x^2 y^2 bounded by +1) showed no box."""
+    from cips_verify.model.shapes import bounding_box
+
+    x, y = sympy.symbols("x y")
+    assert bounding_box(16 - x**4 - y**4, (x, y)) == ((-sympy.Rational(238, 100), sympy.Rational(238, 100)),) * 2
