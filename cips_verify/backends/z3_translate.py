@@ -52,7 +52,7 @@ class Printer:
         self.constants: dict[str, None] = dict.fromkeys(smt_name(v) for v in declare)
         self._alias = {name: f"#{i}" for i, name in enumerate(self.constants)}
         self.side: list[str] = []
-        self._roots: dict[sympy.Expr, str] = {}
+        self._roots: dict[tuple[sympy.Expr, int], str] = {}
 
     def script(self, f: sympy.Basic) -> str:
         """The whole benchmark: declarations, one assertion (with the sqrt side conditions)."""
@@ -121,8 +121,8 @@ class Printer:
                 return _product([self.term(base)] * n)
             if not base.free_symbols:
                 return f"(/ 1.0 {self._power(sympy.Pow(base, -exp, evaluate=False))})"
-        if isinstance(exp, sympy.Rational) and exp.q == 2:
-            root = self._sqrt(base)
+        if isinstance(exp, sympy.Rational) and exp.q >= 2:
+            root = self._root(base, int(exp.q))
             n = int(exp.p)
             if n > 0:
                 return _product([root] * n)
@@ -130,13 +130,15 @@ class Printer:
                 return f"(/ 1.0 {_product([root] * -n)})"
         raise SolverError(f"cannot translate the power {e!s} for the solver")
 
-    def _sqrt(self, base: sympy.Expr) -> str:
-        if base not in self._roots:
-            root = f"sqrt!{len(self._roots)}"
-            self._roots[base] = root
+    def _root(self, base: sympy.Expr, q: int) -> str:
+        """The q-th root of base as a constant k >= 0 with k^q = base (exact wherever base >= 0;
+        a fourth root h^(1/4) of a modulus is as exact as sqrt(h)). sqrt keeps its own name."""
+        if (base, q) not in self._roots:
+            root = f"{'sqrt' if q == 2 else f'root{q}'}!{len(self._roots)}"
+            self._roots[(base, q)] = root
             self.constants.setdefault(root)
-            self.side.extend([f"(>= {root} 0.0)", f"(= (* {root} {root}) {self.term(base)})"])
-        return self._roots[base]
+            self.side.extend([f"(>= {root} 0.0)", f"(= {_product([root] * q)} {self.term(base)})"])
+        return self._roots[(base, q)]
 
 
 def _product(factors: list[str]) -> str:

@@ -293,8 +293,8 @@ def test_a_fourth_root_modulus_has_exact_horizons(run_check, spec_text):
     """w(h) = h^(1/4) from x = 5 above x >= 0 (dt = L_reg = 0.1): 5 - s^(1/4) < 0 iff s > 5^4, so
     tau* = 625 and the trigger 624.9; r = 0.2^(1/4) ~ 0.6687, the robust region x >= r is left
     when s^(1/4) > 5 - r, s = (5 - r)^4 ~ 351.93: tau_dt = 352. Each horizon is proved (the
-    queries write s^(1/4) as k >= 0 with k^4 = s); drift.modulus is an ERROR, not a pass: the
-    solver's translation has no fourth root for its subadditivity statement."""
+    queries write s^(1/4) as k >= 0 with k^4 = s), and so is drift.modulus (the solver's
+    translation writes the fourth root the same way)."""
     report = run_check(spec_text(coordinates=["x"], admissible=["x >= 0"], drift={"modulus": "sqrt(sqrt(h))"},
                                  sample_period="0.1", latency="0.1", reset={"x": 5}))
     q, results = report.quantities, {r.id: r for r in report.results}
@@ -302,4 +302,4 @@ def test_a_fourth_root_modulus_has_exact_horizons(run_check, spec_text):
     r = Q(1, 5) ** Q(1, 4)
     assert sympy.simplify(q.tau_robust.crossing.exact - (5 - r) ** 4) == 0
     assert all(results[k].verdict is Verdict.PROVED for k in HORIZONS), [results[k].summary for k in HORIZONS]
-    assert results["drift.modulus"].verdict is Verdict.ERROR
+    assert results["drift.modulus"].verdict is Verdict.PROVED

@@ -113,10 +113,17 @@ def test_a_worker_that_dies_gives_an_error_answer_not_an_exception(monkeypatch):
 
 
 def test_an_untranslatable_formula_is_an_error_answer(backend):
-    # a cube root has no exact encoding here: the answer is error, the obligation never passes
-    answer = backend.solve(Query("cbrt", x > sympy.Integer(2) ** Q(1, 3), "unsat", (x,)), 2)
+    # exp has no exact encoding here: the answer is error, the obligation never passes
+    answer = backend.solve(Query("exp", x > sympy.exp(x), "unsat", (x,)), 2)
     assert answer.status == "error"
     assert "cannot translate" in answer.reason
+
+
+def test_a_cube_root_is_encoded_exactly(backend):
+    # 2^(1/3) as k >= 0 with k^3 = 2: x > k and x^3 < 2 has no real solution (x^3 is increasing)
+    both = sympy.And(x > sympy.Integer(2) ** Q(1, 3), x**3 < 2)
+    assert backend.solve(Query("cbrt", both, "unsat", (x,)), 5).status == "unsat"
+    assert backend.solve(Query("cbrt", sympy.And(x > sympy.Integer(2) ** Q(1, 3), x**3 < 3), "sat", (x,)), 5).status == "sat"
 
 
 def test_close_stops_the_worker_and_is_idempotent():
