@@ -153,11 +153,9 @@ def _sampled(spec: Spec, spans: list[Span], drift: list[modulus.Form], out: Deri
         for oid in ("horizon.sampled", "regeneration.latency"):  # as check: unknown, no tau_dt stated
             out.decisions[oid] = Decision(None, "a reset of the set is outside the robust region (regeneration.axiom)")
         return
-    if any(sp.rlo is None for sp in spans) or any(not any(a or b for a, b in w) and compare(sp.rlo, 0) >= 0
-                                                  for sp, w in zip(spans, drift)):
+    if any(sp.rlo is None for sp in spans):  # (a drift of 0 has no tau* either: `decide` stopped before)
         for oid in ("horizon.sampled", "regeneration.latency"):
-            out.decisions[oid] = Decision(None, "no lower end of the distance from the reset to a share, or a drift "
-                                          "of 0 that never leaves it")
+            out.decisions[oid] = Decision(None, "no lower end of the distance from the reset to a share")
         return
     samples = [modulus.first_sample(w, spec.dt, sp.rlo, None if b is None else math.floor(b / spec.dt) + 1)
                for sp, w, b in zip(spans, drift, bounds)]

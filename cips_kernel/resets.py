@@ -7,7 +7,7 @@
   vertex rule's ball): the complement of a ball is not convex and its distance is not concave.
   The vertices are the solutions of every n independent faces that satisfy the rest, exactly;
   the polytope is bounded iff its recession cone {u : a_j.u >= 0} has no extreme ray (a ray
-  is tight on n - 1 independent faces, its direction their null space, by cofactors).
+  is tight on n - 1 independent faces, its direction their null space, either way along it).
 - A **ball of the norm** B(c, rho) (euclidean, weighted): every distance to a set is
   1-Lipschitz in the norm, and from the point c + rho v, v the unit direction towards the
   nearest point of the complement, it is exactly d(c) - rho; so the worst reset is at d(c) - rho,
@@ -32,25 +32,14 @@ from .surd import Surd, compare
 Point = tuple[Fraction, ...]
 
 
-def _det(m: list[list[Fraction]]) -> Fraction:
-    """The determinant by elimination with row exchanges, in exact rationals."""
-    a, out = [list(row) for row in m], Fraction(1)
-    for k in range(len(a)):
-        p = next((i for i in range(k, len(a)) if a[i][k]), None)
-        if p is None:
-            return Fraction(0)
-        if p != k:
-            a[k], a[p], out = a[p], a[k], -out
-        out *= a[k][k]
-        for i in range(k + 1, len(a)):
-            f = a[i][k] / a[k][k]
-            a[i] = [x - f * y for x, y in zip(a[i], a[k])]
-    return out
-
-
-def _ray(rows: list[list[Fraction]], n: int) -> list[Fraction]:
-    """The null direction of n - 1 rows by cofactors (zero when they are dependent)."""
-    return [(-1) ** i * _det([[r[j] for j in range(n) if j != i] for r in rows]) for i in range(n)]
+def _ray(rows: list[list[Fraction]], n: int) -> list[Fraction] | None:
+    """A non-zero u with a.u = 0 for the n - 1 rows: u_i = 1 and the rest solved exactly, for the
+    first i where that system is independent (None: the rows are dependent, no extreme ray)."""
+    for i in range(n):
+        rest = combination([[r[j] for r in rows] for j in range(n) if j != i], [-r[i] for r in rows])
+        if rest is not None:
+            return rest[:i] + [Fraction(1)] + rest[i:]
+    return None
 
 
 def corners(spec: Spec) -> list[Point] | None:
@@ -63,7 +52,7 @@ def corners(spec: Spec) -> list[Point] | None:
     normals = [a for a, _ in faces]
     for subset in itertools.combinations(normals, n - 1):
         u = _ray(list(subset), n)
-        if any(u) and any(all(sum(s * x * y for x, y in zip(a, u)) >= 0 for a in normals) for s in (1, -1)):
+        if u is not None and any(all(sum(s * x * y for x, y in zip(a, u)) >= 0 for a in normals) for s in (1, -1)):
             return None  # an extreme ray of the recession cone: unbounded
     out = set()
     for subset in itertools.combinations(faces, n):

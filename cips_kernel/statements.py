@@ -26,6 +26,7 @@ A reset set's worst reset comes from `resets` (its vertices, or a ball of the no
 
 from __future__ import annotations
 
+import itertools
 from fractions import Fraction
 
 from . import claims as claimed, horizons, modulus, resets, sos, trajectory
@@ -41,13 +42,13 @@ from .surd import Surd
 
 def anchor(spec: Spec) -> tuple[Fraction, ...] | None:
     """A point the kernel starts from: the reset, or for a reset set the centre of one of its
-    balls when that centre is in the set (checked exactly), or a polytope's mean vertex (inside
+    balls (euclidean or of W) when that centre is in the set (checked exactly), or a polytope's mean vertex (inside
     it: the polytope is convex)."""
     if spec.reset is not None or not spec.reset_set:
         return spec.reset
     n = len(spec.coordinates)
-    for p in spec.reset_set:
-        shape = ball(p, n, identity(n))
+    for p, w in itertools.product(spec.reset_set, (identity(n), matrix(spec))):
+        shape = ball(p, n, w)
         if shape is not None and shape[0] and all(evaluate(q, tuple(shape[1])) >= 0 for q in spec.reset_set):
             return tuple(shape[1])
     points = resets.corners(spec)

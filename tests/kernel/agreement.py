@@ -98,7 +98,7 @@ def intervals_1d() -> Iterator[Case]:
         dt, lreg = F(1, 10), F(1, 10)
         name = f"interval-{lo}-{hi}-{_q(x0).replace('/', 'o')}"
         tau = min(F(x0) - lo, hi - F(x0)) / L
-        def build(claims: str, lo=lo, hi=hi, x0=x0, L=L, name=name) -> str:
+        def build(claims: str, lo=lo, hi=hi, x0=x0, L=L, dt=dt, lreg=lreg, name=name) -> str:
             return _spec(name, ["x"], [f"x >= {lo}", f"x <= {hi}"], f"{{lipschitz: {_q(L)}}}", dt, lreg,
                          f"{{x: {_q(x0)}}}", claims=claims)
         yield Case(name, build(""), "proved", _exact(tau), _exact(L * (dt + lreg)))

@@ -16,8 +16,6 @@ import pytest
 from tests.kernel.agreement import cases, run
 
 KNOWN = {
-    # check: a ball claim whose radius is a surd (squared radius (24/5)^2 + 10^-9) is left unknown
-    "claim-disk-edge": "check unknown",
     # check: a disk reset set under the max or sum norm has no exact horizon rule in check (the worst
     # reset of a euclidean disk against a face is c - rho a/|a|, a surd the check leaves unknown)
     "resetshape-max-disk": "check unknown",

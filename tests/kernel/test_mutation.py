@@ -178,6 +178,22 @@ def _reset_sets() -> dict[str, str]:
                                   reset="x >= 0, x <= 0")
     out["thin_a"] = RESET.format(tag="thin", names="x", norm="euclidean", admissible="x >= 0, x <= 0.2",
                                  reset="x >= 0.1, x <= 0.1")
+    # the reset set x <= -1, 1 <= y <= 2 is unbounded along -e_x (a ray found only with the sign -1)
+    # and leaves x >= -10: no vertex rule; a ball of W = diag(4, 1), 4x^2 + y^2 <= 1, is 5 / (1/2) - 1 = 9
+    # from x <= 5; a reset 0.49 outside the share [0.4999, 0.5001] of [0, 1] (r = 0.4999), whose interior
+    # is not empty (it combines to 2/10000 > 0), though no point is found near the reset
+    out["reset_unbounded"] = RESET.format(tag="unbounded", names="x, y", norm="max", admissible="x >= -10",
+                                          reset="x <= -1, y >= 1, y <= 2")
+    # the strip x <= y <= x + 1 cut by x <= -1 is unbounded along (-1, -1), a ray with two non-zero
+    # components (from the face y - x >= 0: u = (1, 1), either way along it)
+    out["reset_diagonal"] = RESET.format(tag="diagonal", names="x, y", norm="max", admissible="x + y >= -100",
+                                         reset="y >= x, y <= x + 1, x <= -1")
+    out["reset_weighted_ball"] = RESET.format(tag="weighted", names="x, y", norm="{weighted: [[4, 0], [0, 1]]}",
+                                              admissible="x <= 5", reset="4*x**2 + y**2 <= 1")
+    out["narrow_share"] = UPPER.format(tag="narrow", norm="euclidean", effect="on_completion", region="x >= 0.4",
+                                       trigger="0").replace("[x <= 5, x >= -5]", "[x >= 0, x <= 1]").replace(
+        "lipschitz: 2", "lipschitz: 1").replace("latency: 0.1", "latency: 0.3999").replace("{x: 1}", "{x: 0.49}").replace(
+        "claims: {robust_region: [x >= 0.4], trigger_time: 0}\n", "")
     out["peanut_sum"] = (SPECS / "cassini_peanut.yaml").read_text().replace("  coordinates: [x, y]\n",
                                                                             "  coordinates: [x, y]\n  norm: sum\n")
     return out

@@ -85,3 +85,16 @@ def test_a_reset_on_the_boundary_of_a_has_no_horizon():
     assert "tau_star" not in derived.quantities
     assert "not applicable" in derived.decisions["horizon.continuous"].reason
     assert derived.decisions["regeneration.axiom"].verdict == "refuted"
+
+
+def test_a_strip_unbounded_along_a_diagonal_has_no_corners():
+    """x <= y <= x + 1 with x <= -1 has the vertices (-1, -1), (-1, 0) but recedes along (-1, -1):
+    every face's normal u has a.u >= 0 there ((-1, 1), (1, -1): 0; (-1, 0): 1). Not bounded."""
+    assert resets.corners(_spec(["x + y >= -100"], "['y >= x', 'y <= x + 1', 'x <= -1']")) is None
+
+
+def test_a_ball_of_a_weighted_norm():
+    """W = diag(4, 1): the reset set 4x^2 + y^2 <= 1 is the W-ball of radius 1 about 0; x <= 5 is
+    5 / sqrt((1, 0) W^-1 (1, 0)) = 5 / (1/2) = 10 from the centre, so 9 from the worst reset."""
+    text = _spec(["x <= 5"], "['4*x**2 + y**2 <= 1']", "{weighted: [[4, 0], [0, 1]]}")
+    assert derive(text, {}).quantities["tau_star"] == 9

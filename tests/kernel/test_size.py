@@ -4,7 +4,7 @@ The rule: the code lines of cips_kernel/*.py, not counting the four modules that
 print or store what the kernel decides (recheck: the command line and its report; solvers: the
 z3 and cvc5 runners; format: the file format and digests; meaning: freshness), stay under 3,000.
 A code line is one that is not blank, not a comment and not part of a docstring: docstrings
-carry the arguments a reader checks the code against and are not held down. The count was 2,809
+carry the arguments a reader checks the code against and are not held down. The count was 2,836
 when the rule was set.
 """
 
