@@ -43,7 +43,7 @@ def json_of(spec: Path, capsys) -> tuple[int, dict]:
 @pytest.mark.parametrize(("spec", "code"), [
     (SPECS / "v2v_platoon.yaml", 0),
     pytest.param(SPECS / "v2v_platoon_published.yaml", 1, marks=pytest.mark.slow),  # a shell and a whole check each
-    pytest.param(CORPUS / "fourth_root_modulus.yaml", 2, marks=pytest.mark.slow),
+    pytest.param(CORPUS / "reset_set_quartic.yaml", 2, marks=pytest.mark.slow),
     (CORPUS / "strict_inequality.yaml", 3),
 ])
 def test_exit_codes_from_a_shell(spec, code):
@@ -287,10 +287,10 @@ def test_a_directory_of_specs_gives_one_report_each(tmp_path, capsys):
 
 
 def test_text_report_for_several_specs_and_the_worst_exit_code(capsys):
-    code, out, _ = run_cli("check", "--no-timings", str(SPECS / "v2v_platoon.yaml"), str(CORPUS / "fourth_root_modulus.yaml"),
+    code, out, _ = run_cli("check", "--no-timings", str(SPECS / "v2v_platoon.yaml"), str(CORPUS / "reset_set_quartic.yaml"),
                            capsys=capsys)
     assert code == 2  # 2 (unknown) over 0
-    assert "v2v-platoon" in out and "corpus-fourth-root" in out
+    assert "v2v-platoon" in out and "2 specs: 1 proved, 0 refuted, 1 unknown" in out
     assert out.count("verdict: ") == 2
 
 

@@ -1,6 +1,8 @@
-# expect: unknown
-# expect-obligation: drift.modulus=error
-# h^(1/4) is a valid modulus with no exact z3 encoding here: an error, never a pass, exit 2.
+# expect: proved
+# expect-obligation: drift.modulus=proved
+# expect-obligation: horizon.trigger=proved
+# h^(1/4) is a valid modulus: the solver's translation writes the fourth root as k >= 0 with
+# k^4 = h; from x = 5 above x >= 0, tau* = 5^4 = 625 s, beyond the 10 s window.
 cips: 1
 name: corpus-fourth-root
 space:

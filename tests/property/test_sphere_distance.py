@@ -20,7 +20,7 @@ from __future__ import annotations
 import math
 
 import sympy
-from hypothesis import assume, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from cips_verify.model.norms import Norm
@@ -39,7 +39,7 @@ def _inside(rs, p, strict=False):
     return all(a[0] * p[0] + a[1] * p[1] + b > (1e-12 if strict else -1e-12) for a, b in rs)
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])  # the cases are drawn, then kept where they meet the premise
 @given(rows, points, points, st.integers(1, 4), st.booleans())
 def test_sphere_distance_agrees_with_the_sampled_circle(rs, centre, x0, radius, leaving):
     gap = math.dist(centre, x0)
