@@ -37,8 +37,17 @@ class Judgement:
     rederived: list[str] = field(default_factory=list)  # obligations whose claim the kernel derived
 
 
-def expected(spec: Spec, derived: Derived) -> list[str]:
-    """The obligations this spec has, in check's order (Def 3.1 .. Thm 4.10, claims last)."""
+def expected(spec: Spec, derived: Derived, decided_class: bool = True) -> list[str]:
+    """The obligations this spec has, in check's order (Def 3.1 .. Thm 4.10, claims last). With
+    noise: the chance obligations, those after chance.class only where check decided the class
+    (`decided_class`: the certificate has chance.horizon; without them its verdict is not proved)."""
+    if spec.noise is not None:
+        ids = ["wellformed.space", "wellformed.region", "drift.modulus", "chance.class"]
+        if decided_class:
+            ids += ["chance.robust_region", "chance.axiom", "chance.horizon", "chance.trigger"]
+            ids += ["chance.claims.robust_region"] if spec.claimed_region is not None else []
+            ids += ["chance.claims.trigger_time"] if spec.claimed_trigger is not None else []
+        return ids
     ids = ["wellformed.space", "wellformed.region", "drift.modulus"]
     ids += ["drift.dynamics"] if spec.dynamics is not None else []
     ids += ["drift.trajectory"] if spec.has_trajectory else []
@@ -316,7 +325,7 @@ def judge(certificate: dict, spec_text: str) -> Judgement:
         out.refused.append(("spec.name", f"the certificate is of {body.get('spec', {}).get('name')!r}, the spec is "
                             f"{spec.name!r}: it was moved to another spec"))
     obligations = {ob.get("id"): ob for ob in certificate.get("obligations", [])}
-    wanted = expected(spec, derived)
+    wanted = expected(spec, derived, decided_class="chance.horizon" in obligations)
     for oid in wanted:
         if oid not in obligations:
             out.refused.append((oid, "is an obligation of this spec, but the certificate does not have it (dropped)"))

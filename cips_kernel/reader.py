@@ -207,6 +207,8 @@ class Spec:
     claimed_region: tuple[str, ...] | None
     claimed_trigger: Fraction | None
     dynamics: object = None  # a `dynamics.Dynamics`: the drift bound is derived from it (check's drift.dynamics)
+    noise: Fraction | None = None  # sigma of the top-level drift's brownian source (then `drift` is the rest)
+    risk: Fraction | None = None  # the allowed probability that one life leaves A, with noise only
 
 
 def _number(text: object) -> Fraction:
@@ -225,9 +227,11 @@ def _number(text: object) -> Fraction:
 
 def _drift(drift: object) -> tuple | None:
     """A drift bound as a `modulus.Form` (None: a form the kernel does not read)."""
-    if not isinstance(drift, dict) or set(drift) not in ({"lipschitz"}, {"modulus"}, {"combine", "sources"}):
+    if not isinstance(drift, dict) or set(drift) not in ({"lipschitz"}, {"modulus"}, {"combine", "sources"}, {"brownian"}):
         raise Refused(f"the drift {drift!r} (check requires exactly one of lipschitz, modulus, or combine with sources)")
     try:
+        if isinstance(drift, dict) and set(drift) == {"brownian"}:
+            raise Unsupported("a brownian source below the top-level drift")
         if isinstance(drift, dict) and set(drift) == {"lipschitz"}:
             if _number(drift["lipschitz"]) <= 0:
                 raise Refused(f"lipschitz: {drift['lipschitz']} (check requires a positive Lipschitz constant)")
@@ -240,6 +244,36 @@ def _drift(drift: object) -> tuple | None:
     except Unsupported:
         return None
     return None
+
+
+def _noise(drift: object) -> tuple[tuple | None, Fraction | None]:
+    """The top-level drift's deterministic part (a `modulus.Form`) and the scale sigma of its
+    brownian source, as check reads them: one source of noise, in a sum, positive."""
+    sources = drift.get("sources") if isinstance(drift, dict) and set(drift) == {"combine", "sources"} else None
+    noisy = [x for x in sources if isinstance(x, dict) and "brownian" in x] if isinstance(sources, list) else []
+    if not noisy:
+        return _drift(drift), None
+    if _word(drift["combine"]) != "sum" or len(noisy) > 1 or set(noisy[0]) != {"brownian"}:
+        raise Refused("a brownian source that is not the one noise of a 'combine: sum' drift (check refuses it)")
+    sigma = _number(noisy[0]["brownian"])
+    if sigma <= 0:
+        raise Refused(f"brownian: {noisy[0]['brownian']} (check requires a positive noise scale)")
+    rest = [x for x in sources if x is not noisy[0]]
+    return (_drift({"combine": "sum", "sources": rest}) if rest else ((Fraction(0), Fraction(0)),)), sigma
+
+
+def _risk(data: dict, noise: Fraction | None) -> Fraction | None:
+    """`risk`, required with noise and refused without it, strictly between 0 and 1 (check's rules)."""
+    if "risk" not in data:
+        if noise is not None:
+            raise Refused("a drift with a brownian source and no 'risk' (check requires one)")
+        return None
+    if noise is None:
+        raise Refused("'risk' without a brownian source (check refuses it)")
+    risk = _number(data["risk"])
+    if not 0 < risk < 1:
+        raise Refused(f"risk: {data['risk']} (check requires 0 < risk < 1)")
+    return risk
 
 
 def _word(value: object, allowed: tuple[str, ...] | None = None) -> str:
@@ -257,7 +291,7 @@ def _word(value: object, allowed: tuple[str, ...] | None = None) -> str:
 
 # the keys check allows in the mappings the kernel reads (check refuses any other: `_keys`)
 KEYS = {"": ("cips", "name", "summary", "space", "admissible", "drift", "timing", "regeneration", "trajectory",
-             "window", "claims", "sos", "dynamics"),
+             "window", "claims", "sos", "dynamics", "risk"),
         "space": ("coordinates", "units", "norm", "domain"), "timing": ("sample_period", "latency", "takes_effect"),
         "regeneration": ("reset",), "claims": ("robust_region", "trigger_time"), "admissible[]": ("constraint", "drift")}
 
@@ -285,6 +319,7 @@ def read(text: str) -> Spec:
         else:
             _keys(data.get(where) if where else data, where, allowed)
     space = data["space"]
+    drift, noise = _noise(data["drift"]) if "drift" in data else (None, None)
     names = tuple(_word(n) for n in space["coordinates"])
     norm, weights = space.get("norm", "euclidean"), None
     norm = _word(norm) if isinstance(norm, str) else norm
@@ -319,7 +354,7 @@ def read(text: str) -> Spec:
         name=_word(data["name"]), coordinates=names, norm=norm, weights=weights,
         domain=tuple(constraint(c, names) for c in space.get("domain", []) or []),
         constraints=tuple(constraints),
-        drift=_drift(data["drift"]) if "drift" in data else None,
+        drift=drift, noise=noise, risk=_risk(data, noise),
         several_drifts=any(c.own for c in constraints) or not {"drift", "dynamics"} & set(data),
         dt=_number(timing["sample_period"]), latency=_number(timing["latency"]),
         next_sample=_word(timing.get("takes_effect", "on_completion"), ("on_completion", "next_sample")) == "next_sample",

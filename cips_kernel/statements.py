@@ -59,6 +59,18 @@ def same_region(a: list[Poly], b: list[Poly]) -> bool:
     return all(any(multiple(p, q) for q in b) for p in a) and all(any(multiple(q, p) for p in a) for q in b)
 
 
+# the obligations of a spec with a brownian source, after wellformed and drift.modulus (check's
+# order); the four after chance.class only when check finds the spec in a class it decides
+CHANCE = ("chance.class", "chance.robust_region", "chance.axiom", "chance.horizon", "chance.trigger",
+          "chance.claims.robust_region", "chance.claims.trigger_time")
+
+
+def _modulus(drift: list[tuple]) -> Decision:
+    """drift.modulus: each w a max of A h + B sqrt(h) terms with A, B >= 0."""
+    return (Decision("proved", "w(h) = max_i (A_i h + B_i sqrt(h)) with A_i, B_i >= 0 is non-decreasing, subadditive, 0 at 0")
+            if all(a >= 0 and b >= 0 for w in drift for a, b in w) else Decision("refuted", "a negative Lipschitz bound"))
+
+
 def derive(spec: Spec, claims: dict[int, sos.Embedded], escape: dict[str, Fraction] | None = None,
            evidence: Evidence = Evidence(), claimed_tau: Fraction | Surd | None = None) -> Derived:
     """Every statement the kernel can build for this spec, decided; None where it cannot.
@@ -69,6 +81,13 @@ def derive(spec: Spec, claims: dict[int, sos.Embedded], escape: dict[str, Fracti
     the trigger only when tau* is a bracket and it lies inside (Thm 4.8 from tau*'s value)."""
     out = Derived()
     no = lambda why: Decision(None, why)  # noqa: E731
+    if spec.noise is not None:  # a chance-constrained spec: its horizons and regions are probabilities
+        out.decisions.update(_wellformed(spec))
+        out.decisions["drift.modulus"] = _modulus([spec.drift])
+        for oid in CHANCE:
+            out.decisions[oid] = no("the kernel does not re-derive chance constraints from a spec yet (its rational "
+                                    "tail bounds, cips_kernel/chance.py, are not wired to the statements)")
+        return out
     drift = [c.drift if c.own else spec.drift for c in spec.constraints]  # an own drift not read: None, never the spec's
     if any(w is None for w in drift):
         for oid in ("erosion.soundness", "erosion.sos", "sampling.latency_safety", "erosion.interior",
@@ -89,9 +108,7 @@ def derive(spec: Spec, claims: dict[int, sos.Embedded], escape: dict[str, Fracti
         if s is not None:
             out.region += [(p, s.rule) for p in s.polys]
     out.decisions.update(_wellformed(spec))
-    out.decisions["drift.modulus"] = (
-        Decision("proved", "w(h) = max_i (A_i h + B_i sqrt(h)) with A_i, B_i >= 0 is non-decreasing, subadditive, 0 at 0")
-        if all(a >= 0 and b >= 0 for w in drift for a, b in w) else Decision("refuted", "a negative Lipschitz bound"))
+    out.decisions["drift.modulus"] = _modulus(drift)
     exact_rule = [k for k, s in enumerate(shares) if s is not None and s.rule != SOS]
     sos_rule = [k for k, s in enumerate(shares) if s is not None and s.rule == SOS]
     if out.unshared:

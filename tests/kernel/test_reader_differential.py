@@ -28,6 +28,8 @@ from cips_kernel.reader import Refused, read
 from cips_verify.errors import SpecError
 from cips_verify.spec.loader import load_spec_text
 
+from .conftest import ROOT
+
 NUMBERS = st.sampled_from(["8.5", "1", "0.3", "0.1", "20", "3.01", "17/5", "2.5e-1", "+4", "-1", ".5"])
 TAGS = st.sampled_from(["", "", "", "!!str ", "!!float ", "!!int ", "! ", "!!timestamp ", "!!null ", "!x ",
                         "!!python/float ", "!!seq "])
@@ -136,3 +138,28 @@ def test_a_bom_and_crlf_change_nothing_the_kernel_reads():
                                   "regeneration: {reset: {gap: 20}}", "window: 100"]) + "\r\n"
     meaning = kernel_meaning(text)
     assert meaning == check_meaning(text) and meaning[4] == Fraction(17, 2) and meaning[6] == Fraction(1, 10)
+
+
+NOISY = (ROOT / "specs" / "v2v_platoon_brownian.yaml").read_text()
+
+
+@pytest.mark.parametrize("text, why", [
+    (NOISY.replace("risk: 1e-6", ""), "no 'risk'"),
+    ((ROOT / "specs" / "v2v_platoon.yaml").read_text() + "risk: 0.01\n", "'risk' without a brownian source"),
+    (NOISY.replace("combine: sum", "combine: max"), "not the one noise"),
+    (NOISY.replace("risk: 1e-6", "risk: 1"), "0 < risk < 1"),
+])
+def test_what_check_refuses_of_noise_the_kernel_refuses(text, why):
+    """check's rules for a brownian source (one, in a sum, with a risk in (0, 1)) are the kernel's."""
+    with pytest.raises(SpecError):
+        load_spec_text(text)
+    with pytest.raises(Refused) as refused:
+        read(text)
+    assert why in str(refused.value)
+
+
+def test_a_noisy_spec_is_read_with_its_deterministic_part_and_its_noise():
+    """specs/v2v_platoon_brownian.yaml: lipschitz 8.5 plus brownian 0.3 at risk 1e-6."""
+    spec = read(NOISY)
+    assert spec.drift == ((Fraction(17, 2), Fraction(0)),) and spec.noise == Fraction(3, 10)
+    assert spec.risk == Fraction(1, 10**6) == load_spec_text(NOISY).risk
