@@ -42,43 +42,43 @@ def _round(q: Fraction, up: bool) -> Fraction:
 
 
 @dataclass(frozen=True, slots=True)
-class I:
+class Interval:
     """The closed interval [lo, hi] of rationals."""
 
     lo: Fraction
     hi: Fraction
 
     @staticmethod
-    def of(q: Fraction | int) -> I:
+    def of(q: Fraction | int) -> Interval:
         q = Fraction(q)
-        return I(q, q)
+        return Interval(q, q)
 
-    def out(self) -> I:
-        return I(_round(self.lo, False), _round(self.hi, True))
+    def out(self) -> Interval:
+        return Interval(_round(self.lo, False), _round(self.hi, True))
 
-    def __add__(self, o: I) -> I:
-        return I(self.lo + o.lo, self.hi + o.hi).out()
+    def __add__(self, o: Interval) -> Interval:
+        return Interval(self.lo + o.lo, self.hi + o.hi).out()
 
-    def __sub__(self, o: I) -> I:
-        return I(self.lo - o.hi, self.hi - o.lo).out()
+    def __sub__(self, o: Interval) -> Interval:
+        return Interval(self.lo - o.hi, self.hi - o.lo).out()
 
-    def __neg__(self) -> I:
-        return I(-self.hi, -self.lo)
+    def __neg__(self) -> Interval:
+        return Interval(-self.hi, -self.lo)
 
-    def __mul__(self, o: I) -> I:
+    def __mul__(self, o: Interval) -> Interval:
         ends = (self.lo * o.lo, self.lo * o.hi, self.hi * o.lo, self.hi * o.hi)
-        return I(min(ends), max(ends)).out()
+        return Interval(min(ends), max(ends)).out()
 
-    def __truediv__(self, o: I) -> I:
+    def __truediv__(self, o: Interval) -> Interval:
         if o.lo <= 0 <= o.hi:
             raise ZeroDivisionError("an interval divisor that contains 0")
-        return self * I(1 / o.hi, 1 / o.lo)
+        return self * Interval(1 / o.hi, 1 / o.lo)
 
-    def scale(self, q: Fraction) -> I:
-        return self * I.of(q)
+    def scale(self, q: Fraction) -> Interval:
+        return self * Interval.of(q)
 
 
-def sqrt(x: I) -> I:
+def sqrt(x: Interval) -> Interval:
     """[sqrt(lo), sqrt(hi)] enclosed, lo >= 0."""
     assert x.lo >= 0
 
@@ -90,7 +90,7 @@ def sqrt(x: I) -> I:
             r += 1
         return Fraction(r, 1 << BITS)
 
-    return I(root(x.lo, False), root(x.hi, True))
+    return Interval(root(x.lo, False), root(x.hi, True))
 
 
 def _exp_small(y: Fraction, up: bool) -> Fraction:
@@ -104,7 +104,7 @@ def _exp_small(y: Fraction, up: bool) -> Fraction:
     return _round(total + bound if up else total - bound, up)
 
 
-def exp(x: I) -> I:
+def exp(x: Interval) -> Interval:
     """e^x over the interval (monotone: the ends' bounds)."""
     def one(q: Fraction, up: bool) -> Fraction:
         k = max(0, abs(q).numerator.bit_length() - abs(q).denominator.bit_length() + 2)
@@ -113,78 +113,78 @@ def exp(x: I) -> I:
             value = _round(value * value, up)
         return value
 
-    return I(one(x.lo, False), one(x.hi, True))
+    return Interval(one(x.lo, False), one(x.hi, True))
 
 
-def _atan_inverse(n: int) -> I:
+def _atan_inverse(n: int) -> Interval:
     """atan(1/n), n >= 2: partial sums of the alternating series with decreasing terms bracket it."""
     total, k = Fraction(0), 0
     while True:
         term = Fraction(1, (2 * k + 1) * n ** (2 * k + 1))
         nxt = total + term if k % 2 == 0 else total - term
         if term < Fraction(1, 2 ** (BITS + 8)):
-            return I(min(total, nxt), max(total, nxt))
+            return Interval(min(total, nxt), max(total, nxt))
         total, k = nxt, k + 1
 
 
 PI = (_atan_inverse(5).scale(Fraction(16)) - _atan_inverse(239).scale(Fraction(4)))
 
 
-def density(z: I) -> I:
+def density(z: Interval) -> Interval:
     """phi(z) = e^(-z^2/2) / sqrt(2 pi)."""
     square = z * z
     if z.lo <= 0 <= z.hi:
-        square = I(Fraction(0), square.hi)
+        square = Interval(Fraction(0), square.hi)
     return exp(-square.scale(Fraction(1, 2))) / sqrt(PI.scale(Fraction(2)))
 
 
-def _series(z: I) -> I:
-    total, term = I.of(0), z
+def _series(z: Interval) -> Interval:
+    total, term = Interval.of(0), z
     for n in range(TERMS):
         total = total + term
         term = term * z * z.scale(Fraction(1, 2 * n + 3))
     ratio = max(abs(z.lo), abs(z.hi)) ** 2 / (2 * TERMS + 3)
     assert ratio < 1
     tail = max(abs(term.lo), abs(term.hi)) / (1 - ratio)
-    rest = I(Fraction(0) if z.lo >= 0 else -tail, tail if z.hi > 0 else Fraction(0))
+    rest = Interval(Fraction(0) if z.lo >= 0 else -tail, tail if z.hi > 0 else Fraction(0))
     square = z * z
     if z.lo <= 0 <= z.hi:
-        square = I(Fraction(0), square.hi)
+        square = Interval(Fraction(0), square.hi)
     return sqrt(PI.scale(Fraction(1, 2))) * exp(square.scale(Fraction(1, 2))) - (total + rest)
 
 
-def _fraction(z: I, levels: int) -> I:
+def _fraction(z: Interval, levels: int) -> Interval:
     value = z
     for k in range(levels, 0, -1):
-        value = z + I.of(k) / value
-    return I.of(1) / value
+        value = z + Interval.of(k) / value
+    return Interval.of(1) / value
 
 
-def mills(z: I) -> I:
+def mills(z: Interval) -> Interval:
     """R(z) = Q(z)/phi(z) enclosed, z > -4."""
     if z.lo >= SERIES_LIMIT:
         n = min(600, math.ceil(2 * (25 / float(z.lo)) ** 2) + 10)
         a, b = _fraction(z, n), _fraction(z, n + 1)
-        return I(min(a.lo, b.lo), max(a.hi, b.hi))
+        return Interval(min(a.lo, b.lo), max(a.hi, b.hi))
     assert z.lo > -SERIES_LIMIT - 1 and z.hi < SERIES_LIMIT + 1
     return _series(z)
 
 
-def tail(z: I) -> I:
+def tail(z: Interval) -> Interval:
     """Q(z) = P(Z >= z) enclosed."""
     if z.hi <= -SERIES_LIMIT:
-        return I.of(1) - density(-z) * mills(-z)
+        return Interval.of(1) - density(-z) * mills(-z)
     return density(z) * mills(z)
 
 
-def passage(mu: I, sigma: I, a: I, t: Fraction) -> I:
+def passage(mu: Interval, sigma: Interval, a: Interval, t: Fraction) -> Interval:
     """P(sup_{s<=t} (mu s + sigma W_s) >= a), mu >= 0, sigma > 0, a > 0, t > 0, enclosed."""
     assert t > 0 and sigma.lo > 0
-    spread = sigma * sqrt(I.of(t))
+    spread = sigma * sqrt(Interval.of(t))
     z1 = (a - mu.scale(t)) / spread
     z2 = (a + mu.scale(t)) / spread
     p = tail(z1) + density(z1) * mills(z2)
-    return I(max(Fraction(0), p.lo), min(Fraction(1), p.hi))
+    return Interval(max(Fraction(0), p.lo), min(Fraction(1), p.hi))
 
 
 @dataclass(frozen=True, slots=True)
@@ -194,21 +194,21 @@ class Line:
     which this module does not import: the pathwise bound is k.c(s) + b >= start - rate s -
     scale B_s)."""
 
-    rate: I
-    scale: I
-    dual: I
+    rate: Interval
+    scale: Interval
+    dual: Interval
     start: Fraction
 
 
-def union(lines: tuple[Line, ...], levels: tuple[I, ...], t: Fraction) -> I:
+def union(lines: tuple[Line, ...], levels: tuple[Interval, ...], t: Fraction) -> Interval:
     """The union bound over the constraints: the sum of their first-passage enclosures."""
-    total = I.of(0)
+    total = Interval.of(0)
     for line, level in zip(lines, levels):
         total = total + passage(line.rate, line.scale, level, t)
     return total
 
 
-def ball(rate: I, noise: I, a: I, t: Fraction, n: int) -> Fraction:
+def ball(rate: Interval, noise: Interval, a: Interval, t: Fraction, n: int) -> Fraction:
     """An upper bound of P(leave the euclidean ball by t) from margin a, in R^n: pathwise
     |c(s) - c| <= |x0 - c| + L s + sigma |W_s|, and Doob's inequality for exp(theta |W|^2) at its
     best theta gives (2u/n)^(n/2) e^(n/2 - u) with u = r^2/(2t), r = (a - L t)/sigma, when
@@ -220,12 +220,12 @@ def ball(rate: I, noise: I, a: I, t: Fraction, n: int) -> Fraction:
     if u.lo <= Fraction(n, 2):
         return Fraction(1)
     base = u.scale(Fraction(2, n))
-    factor = I.of(1)
+    factor = Interval.of(1)
     for _ in range(n // 2):
         factor = factor * base
     if n % 2:
         factor = factor * sqrt(base)
-    return min(Fraction(1), (factor * exp(I.of(Fraction(n, 2)) - u)).hi)
+    return min(Fraction(1), (factor * exp(Interval.of(Fraction(n, 2)) - u)).hi)
 
 
 def windows(window: Fraction, period: Fraction) -> int:
@@ -235,7 +235,7 @@ def windows(window: Fraction, period: Fraction) -> int:
 
 def horizon_holds(lines: tuple[Line, ...], tau: Fraction, risk: Fraction) -> bool:
     """tau* is proved: P(leave A by tau*) <= risk by the enclosure's upper end."""
-    return union(lines, tuple(I.of(line.start) for line in lines), tau).hi <= risk
+    return union(lines, tuple(Interval.of(line.start) for line in lines), tau).hi <= risk
 
 
 def radius_holds(lines: tuple[Line, ...], rho: Fraction, blind: Fraction, budget: Fraction) -> bool:
@@ -246,4 +246,4 @@ def radius_holds(lines: tuple[Line, ...], rho: Fraction, blind: Fraction, budget
 def exceeds(line: Line, t: Fraction, risk: Fraction) -> bool:
     """A refutation: the adversary drifting straight at this constraint crosses it by t with a
     probability whose lower end is above the risk."""
-    return passage(line.rate, line.scale, I.of(line.start), t).lo > risk
+    return passage(line.rate, line.scale, Interval.of(line.start), t).lo > risk

@@ -65,6 +65,9 @@ CHANCE = ("chance.class", "chance.robust_region", "chance.axiom", "chance.horizo
           "chance.claims.robust_region", "chance.claims.trigger_time")
 
 
+NO_EVIDENCE = Evidence()  # a certificate without balls or exits (immutable: one serves every call)
+
+
 def _modulus(drift: list[tuple]) -> Decision:
     """drift.modulus: each w a max of A h + B sqrt(h) terms with A, B >= 0."""
     return (Decision("proved", "w(h) = max_i (A_i h + B_i sqrt(h)) with A_i, B_i >= 0 is non-decreasing, subadditive, 0 at 0")
@@ -72,7 +75,7 @@ def _modulus(drift: list[tuple]) -> Decision:
 
 
 def derive(spec: Spec, claims: dict[int, sos.Embedded], escape: dict[str, Fraction] | None = None,
-           evidence: Evidence = Evidence(), claimed_tau: Fraction | Surd | None = None) -> Derived:
+           evidence: Evidence = NO_EVIDENCE, claimed_tau: Fraction | Surd | None = None) -> Derived:
     """Every statement the kernel can build for this spec, decided; None where it cannot.
 
     `claims` are the certificate's SOS certificates, `escape` its counterexample of the axiom
@@ -104,7 +107,7 @@ def derive(spec: Spec, claims: dict[int, sos.Embedded], escape: dict[str, Fracti
     shares = resets.worst(shares, lambda k, at: share(k, spec.constraints[k], out.radii[k], at, claims), spec)
     out.unshared = [k for k, s in enumerate(shares) if s is None]
     out.never = [k for k, s in enumerate(shares) if s is not None and s.never]
-    for k, s in enumerate(shares):
+    for s in shares:
         if s is not None:
             out.region += [(p, s.rule) for p in s.polys]
     out.decisions.update(_wellformed(spec))

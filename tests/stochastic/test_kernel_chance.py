@@ -11,7 +11,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from cips_kernel import chance
-from cips_kernel.chance import I, Line
+from cips_kernel.chance import Interval, Line
 
 mpmath.mp.dps = 80
 
@@ -20,14 +20,14 @@ def _mp(q: Fraction) -> mpmath.mpf:
     return mpmath.mpf(q.numerator) / q.denominator
 
 
-def _inside(interval: I, value: mpmath.mpf) -> bool:
+def _inside(interval: Interval, value: mpmath.mpf) -> bool:
     return _mp(interval.lo) <= value <= _mp(interval.hi)
 
 
 @settings(max_examples=50)
 @given(st.fractions(min_value=-300, max_value=60, max_denominator=10**6))
 def test_exp_encloses(x: Fraction) -> None:
-    e = chance.exp(I.of(x))
+    e = chance.exp(Interval.of(x))
     assert _inside(e, mpmath.exp(_mp(x)))
     assert e.hi - e.lo <= e.hi * Fraction(1, 10**40)
 
@@ -35,7 +35,7 @@ def test_exp_encloses(x: Fraction) -> None:
 @settings(max_examples=50)
 @given(st.fractions(min_value=0, max_value=10**6, max_denominator=10**6))
 def test_sqrt_encloses(x: Fraction) -> None:
-    assert _inside(chance.sqrt(I.of(x)), mpmath.sqrt(_mp(x)))
+    assert _inside(chance.sqrt(Interval.of(x)), mpmath.sqrt(_mp(x)))
 
 
 def test_pi_is_bracketed() -> None:
@@ -46,13 +46,13 @@ def test_pi_is_bracketed() -> None:
 @settings(max_examples=30)
 @given(st.fractions(min_value=-6, max_value=30, max_denominator=1000))
 def test_the_tail_encloses(z: Fraction) -> None:
-    assert _inside(chance.tail(I.of(z)), mpmath.ncdf(-_mp(z)))
+    assert _inside(chance.tail(Interval.of(z)), mpmath.ncdf(-_mp(z)))
 
 
 def test_the_tightness_target_is_decided_both_ways() -> None:
     """10 - s + W_s from x = 10 to 0, risk 0.01: the quantile is 4.6922720..., so the kernel
     proves 4.692272 and refutes 4.6922721 (its lower end is above the risk there)."""
-    line = Line(I.of(1), I.of(1), I.of(1), Fraction(10))
+    line = Line(Interval.of(1), Interval.of(1), Interval.of(1), Fraction(10))
     risk = Fraction(1, 100)
     assert chance.horizon_holds((line,), Fraction("4.692272"), risk)
     assert not chance.horizon_holds((line,), Fraction("4.6922721"), risk)
@@ -67,7 +67,7 @@ def test_the_kernel_re_derives_the_v2v_chance_quantities(run_check, specs_dir) -
     report = run_check((specs_dir / "v2v_platoon_brownian.yaml").read_text())
     horizon = dict(next(r for r in report.results if r.id == "chance.horizon").witness)
     region = dict(next(r for r in report.results if r.id == "chance.robust_region").witness)
-    line = Line(I.of(Fraction(17, 2)), I.of(Fraction(3, 10)), I.of(1), Fraction(17))
+    line = Line(Interval.of(Fraction(17, 2)), Interval.of(Fraction(3, 10)), Interval.of(1), Fraction(17))
     risk = Fraction(1, 10**6)
     n = chance.windows(Fraction(100), Fraction(3, 10))
     assert n == 335 and region["windows"] == "335"
@@ -81,7 +81,7 @@ def test_the_kernel_re_derives_the_v2v_chance_quantities(run_check, specs_dir) -
 def test_the_union_bound_of_the_box() -> None:
     """Four faces, each 5 from the reset (drift 1, noise 1): 4 F(t) <= 0.01 at t = 1.4477329
     (check's tau* for specs/box_max_norm_brownian.yaml) and not at 1.447733."""
-    faces = tuple(Line(I.of(1), I.of(1), I.of(1), Fraction(5)) for _ in range(4))
+    faces = tuple(Line(Interval.of(1), Interval.of(1), Interval.of(1), Fraction(5)) for _ in range(4))
     assert chance.horizon_holds(faces, Fraction("1.4477329"), Fraction(1, 100))
     assert not chance.horizon_holds(faces, Fraction("1.447733"), Fraction(1, 100))
 
@@ -92,7 +92,7 @@ def test_the_kernel_re_derives_the_uav_ball_horizon(run_check, specs_dir) -> Non
     step later (1e-7 s) it is not (the search stops where the bound meets the risk)."""
     report = run_check((specs_dir / "uav_slam_brownian.yaml").read_text())
     tau = Fraction(dict(next(r for r in report.results if r.id == "chance.horizon").witness)["tau_star"])
-    args = (I.of(Fraction(11, 20)), I.of(Fraction(19, 20)), I.of(Fraction(3, 2)))
+    args = (Interval.of(Fraction(11, 20)), Interval.of(Fraction(19, 20)), Interval.of(Fraction(3, 2)))
     assert chance.ball(*args, tau, 2) <= Fraction(1, 100)
     assert chance.ball(*args, tau + Fraction(1, 10**7), 2) > Fraction(1, 100)
 
@@ -103,7 +103,7 @@ def test_the_kernel_re_derives_the_uav_ball_horizon(run_check, specs_dir) -> Non
 def test_the_ball_bound_is_above_the_tangent_face(a: Fraction, t: Fraction) -> None:
     """Leaving the tangent halfspace leaves the ball, so Doob's upper bound can never be below
     the tangent face's exact law (with L 0.55, sigma 0.95, n = 2 and 3)."""
-    rate, noise = I.of(Fraction(11, 20)), I.of(Fraction(19, 20))
-    face = chance.passage(rate, noise, I.of(a), t)
+    rate, noise = Interval.of(Fraction(11, 20)), Interval.of(Fraction(19, 20))
+    face = chance.passage(rate, noise, Interval.of(a), t)
     for n in (2, 3):
-        assert chance.ball(rate, noise, I.of(a), t, n) >= face.lo
+        assert chance.ball(rate, noise, Interval.of(a), t, n) >= face.lo

@@ -29,7 +29,7 @@ def test_tau_and_rho_are_proved_twice_and_tight(rate, noise, level, risk) -> Non
     line = Line(0, "x >= 0", sympy.Rational(rate), sympy.Rational(noise), sympy.Integer(1), sympy.Rational(level))
     chance = derive(Polyhedron((line,)), risk, Fraction(10), Fraction(1, 10), Fraction(1, 5))
     tau, beyond = chance.horizon.proved.at, chance.horizon.beyond
-    k = kernel.Line(kernel.I.of(rate), kernel.I.of(noise), kernel.I.of(1), level)
+    k = kernel.Line(kernel.Interval.of(rate), kernel.Interval.of(noise), kernel.Interval.of(1), level)
     assert kernel.horizon_holds((k,), tau, risk)
     assert passage(rate, noise, level, tau) <= mpmath.mpf(risk.numerator) / risk.denominator
     assert beyond is not None and kernel.exceeds(k, beyond.at, risk)

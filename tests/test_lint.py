@@ -1,0 +1,23 @@
+"""ruff finds nothing in the package, the kernel, the tests and the benchmarks, under the rules
+pyproject.toml selects (each ignored rule says why there). A new unused import, an undefined
+name or a closure over a loop variable fails here, not in a reviewer's reading."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_ruff_finds_nothing():
+    ruff = shutil.which("ruff", path=str(Path(sys.executable).parent)) or shutil.which("ruff")
+    if ruff is None:
+        pytest.skip("ruff is not installed (the test extra installs it)")
+    done = subprocess.run([ruff, "check", "--no-cache", "cips_verify", "cips_kernel", "tests", "benchmarks", "docs/hooks.py"],
+                          cwd=ROOT, capture_output=True, text=True, check=False)
+    assert done.returncode == 0, done.stdout + done.stderr
