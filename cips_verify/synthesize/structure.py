@@ -67,8 +67,11 @@ class Outside:
 
 def _fraction(value) -> Fraction | None:
     """The exact rational, or None (a float is never read as one: it is a hint, not a value)."""
-    value = sympy.sympify(value)
-    return Fraction(int(value.p), int(value.q)) if value.is_Rational else None
+    if isinstance(value, Fraction | int) and not isinstance(value, bool):
+        return Fraction(value)
+    if isinstance(value, sympy.Basic) and value.is_Rational:
+        return Fraction(int(value.p), int(value.q))
+    return None
 
 
 def _rate(modulus: sympy.Expr) -> Fraction | None:
