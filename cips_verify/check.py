@@ -15,7 +15,7 @@ from .errors import ExitCode, SpecError
 from .quantities.horizon import exact_sign
 from .model import Model, build
 from .numbers import show
-from .obligations import CHANCE_OBLIGATIONS, Context, Result, Verdict, run_all
+from .obligations import CHANCE_OBLIGATIONS, OBLIGATIONS, Context, Result, Verdict, run_all
 from .quantities.derive import Quantities, derive, latest_request
 from .spec.types import Spec
 
@@ -27,6 +27,9 @@ class Report:
     quantities: Quantities
     results: tuple[Result, ...]
     seconds: float
+    # where the seconds went: building the model, deriving the quantities (the SOS solves and
+    # their exact checks among them), the obligations
+    stages: tuple[tuple[str, float], ...] = ()
 
     @property
     def verdict(self) -> Verdict:
@@ -81,13 +84,18 @@ def check(spec: Spec, backend: Backend, timeout_s: float, progress: Callable[[Re
     start = time.monotonic()
     backend.begin()
     model = build(spec)
+    built = time.monotonic()
     if spec.risk is not None:  # a brownian source: the chance-constrained quantities and obligations
         from .stochastic import model as chance
 
         quantities = chance.quantities(model, chance.chance_of(model))
-        results = run_all(Context(model, quantities, backend, timeout_s, volume), progress, CHANCE_OBLIGATIONS)
-        return Report(spec, model, quantities, tuple(results), time.monotonic() - start)
-    quantities = derive(model)
-    require_feasible(model, quantities)
-    results = run_all(Context(model, quantities, backend, timeout_s, volume), progress)
-    return Report(spec, model, quantities, tuple(results), time.monotonic() - start)
+        obligations = CHANCE_OBLIGATIONS
+    else:
+        quantities = derive(model)
+        require_feasible(model, quantities)
+        obligations = OBLIGATIONS
+    derived = time.monotonic()
+    results = run_all(Context(model, quantities, backend, timeout_s, volume), progress, obligations)
+    done = time.monotonic()
+    stages = (("model", built - start), ("quantities", derived - built), ("obligations", done - derived))
+    return Report(spec, model, quantities, tuple(results), done - start, stages)

@@ -75,6 +75,7 @@ def report_dict(report: Report, with_formulas: bool = True) -> dict:
         "verdict": str(report.verdict),
         "exit_code": int(report.exit_code),
         "seconds": round(report.seconds, 6),
+        "stages": {name: round(seconds, 6) for name, seconds in report.stages},
         "obligations": [obligation(r, with_formulas, report) for r in report.results],
         "quantities": quantities(report),
     }

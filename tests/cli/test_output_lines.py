@@ -123,3 +123,17 @@ def test_an_unknown_out_of_time_says_how_to_give_it_longer(tmp_path, capsys):
     assert code == 2
     lines = [line for line in out.splitlines() if "reason:" in line and ("ran out" in line or "timeout" in line)]
     assert lines and all("raise --timeout" in line for line in lines), out
+
+
+def test_the_json_report_says_where_the_seconds_went(capsys):
+    """The stages (model, quantities, obligations) add up to the spec's seconds, so the SOS
+    path's time in the quantities (the SDP solves and their exact checks), which the
+    obligations' own seconds never showed, is in the report."""
+    import json
+
+    code, out, _ = run(capsys, "check", "--format", "json", str(ROOT / "specs" / "cassini_peanut.yaml"))
+    assert code == 0
+    report = json.loads(out)
+    stages = report["stages"]
+    assert set(stages) == {"model", "quantities", "obligations"}
+    assert abs(sum(stages.values()) - report["seconds"]) < 1e-5
