@@ -62,6 +62,8 @@ def _parser() -> argparse.ArgumentParser:
     check.add_argument("--output", "-o", help="write the report to this file instead of stdout")
     check.add_argument("--timeout", type=seconds, default=10.0, help="each obligation's budget in seconds, shared by its solver queries (default 10)")
     check.add_argument("--no-timings", action="store_true", help="omit seconds from the text report")
+    check.add_argument("--docs-url", metavar="URL", help="html and sarif: link obligation and correction ids to the "
+                       "docs site built from docs/ at this address")
     check.add_argument("--quiet", "-q", action="store_true", help="text report: one verdict line per spec (and the run's summary)")
     check.add_argument("--jobs", "-j", type=int, default=1, help="check specs in N parallel processes (default 1)")
     check.add_argument("--progress", action="store_true", help="show progress on stderr (default: when it is a terminal)")
@@ -231,7 +233,8 @@ def _run(args: argparse.Namespace, files: list[Path], certificates: dict[Path, P
         if n < len(files) and not gc.isenabled():  # kept off while checking (`_imported`): between specs
             gc.collect()
     if not screen:
-        out.write(_render(args.format, outcomes, args.fail_on == "unknown", combined(codes), len(files) > 1))
+        out.write(_render(args.format, outcomes, args.fail_on == "unknown", combined(codes), len(files) > 1,
+                          args.docs_url))
     if len(files) > 1:
         log.write(f"{summary.run_line(outcomes, None if args.no_timings else time.monotonic() - start)}\n")
     if manifest is not None and combined(codes) == ExitCode.PROVED:
@@ -272,14 +275,14 @@ def _certify(done: "Checked", target: Path) -> ExitCode:
     return ExitCode.PROVED
 
 
-def _render(fmt: str, reports: list, strict: bool, code: ExitCode, several: bool) -> str:
+def _render(fmt: str, reports: list, strict: bool, code: ExitCode, several: bool, docs: str | None = None) -> str:
     """The whole report of a json, junit, sarif or html run; unchecked specs are listed too."""
     if fmt == "json":
         from ..report import json_report
 
         return json_report.render(reports, int(code), several)
     module = importlib.import_module(f"..report.{fmt}", __package__)
-    return module.render(reports, strict)
+    return module.render(reports, strict, docs) if fmt in ("html", "sarif") else module.render(reports, strict)
 
 
 def _recheck(args: argparse.Namespace) -> int:

@@ -16,6 +16,7 @@ from html import escape
 from ..check import Report
 from ..obligations import Verdict
 from ..version import __version__
+from . import links
 from .quantities import readable
 from .unchecked import Unchecked
 
@@ -39,10 +40,21 @@ def _verdict(text: str) -> str:
     return f'<span class="verdict" style="color:{COLOURS.get(text, "#1f2328")}">{escape(text)}</span>'
 
 
-def _obligations(report: Report) -> str:
+def _link(text: str, url: str | None) -> str:
+    return f'<a href="{escape(url)}">{text}</a>' if url else text
+
+
+def _obligations(report: Report, docs: str | None) -> str:
+    def erratum(r) -> str:
+        if not r.erratum:
+            return ""
+        ids = [_link(escape(e), links.correction(docs, e) if docs else None) for e in links.corrections(r.erratum)]
+        return f"; correction {', '.join(ids)}"
+
     rows = "".join(
-        f"<tr><td>{_verdict(str(r.verdict))}</td><td><code>{escape(r.id)}</code></td><td>{escape(r.summary)}</td>"
-        f"<td>{escape(r.paper)}{escape(f'; correction {r.erratum}') if r.erratum else ''}</td></tr>"
+        f"<tr><td>{_verdict(str(r.verdict))}</td>"
+        f"<td>{_link(f'<code>{escape(r.id)}</code>', links.obligation(docs, r.id) if docs else None)}</td>"
+        f"<td>{escape(r.summary)}</td><td>{escape(r.paper)}{erratum(r)}</td></tr>"
         for r in report.results)
     return ('<table class="obligations"><tr><th>verdict</th><th>obligation</th><th>what was shown</th>'
             f"<th>paper</th></tr>{rows}</table>")
@@ -61,14 +73,14 @@ def _counterexamples(report: Report) -> str:
         for r in report.results if r.counterexample and r.verdict is not Verdict.PROVED)
 
 
-def fragment(report: Report) -> str:
+def fragment(report: Report, docs: str | None = None) -> str:
     """The body of one spec's section, without the page around it."""
     from .figure import figure
     from .trace_figure import trace_figures
 
     return (f'<section class="spec" id="{_anchor(report.spec.source)}"><h2>{escape(report.spec.name)} '
             f"{_verdict(str(report.verdict))}</h2><p><code>{escape(report.spec.source)}</code></p>"
-            f"{_counterexamples(report)}{trace_figures(report)}{figure(report)}<h3>Obligations</h3>{_obligations(report)}"
+            f"{_counterexamples(report)}{trace_figures(report)}{figure(report)}<h3>Obligations</h3>{_obligations(report, docs)}"
             f"<h3>Quantities</h3>{_quantities(report)}</section>")
 
 
@@ -98,11 +110,12 @@ def _summary(outcomes: list[Report | Unchecked]) -> str:
             f"{''.join(rows)}</table>")
 
 
-def render(outcomes: list[Report | Unchecked], strict: bool = True) -> str:
+def render(outcomes: list[Report | Unchecked], strict: bool = True, docs: str | None = None) -> str:
     """The whole page: every spec of the run, an unchecked one with its error line; `strict`
-    (`--fail-on unknown`) says whether an unknown fails the run."""
+    (`--fail-on unknown`) says whether an unknown fails the run; `docs`, the docs site's
+    address, links each obligation and correction id to its page (`links`)."""
     body = (_summary(outcomes) if len(outcomes) > 1 else "") + "".join(
-        _unchecked(o) if isinstance(o, Unchecked) else fragment(o) for o in outcomes)
+        _unchecked(o) if isinstance(o, Unchecked) else fragment(o, docs) for o in outcomes)
     rule = "anything not proved fails the run" if strict else "only refutations fail the run (--fail-on refuted)"
     title = ", ".join(o.source if isinstance(o, Unchecked) else o.spec.name for o in outcomes)
     return ("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"

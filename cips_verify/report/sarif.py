@@ -17,6 +17,7 @@ from ..version import __version__
 from ..check import Report
 from ..errors import Location
 from ..obligations import Result, Verdict
+from . import links
 from .unchecked import Unchecked
 
 SCHEMA_URI = "https://json.schemastore.org/sarif-2.1.0.json"
@@ -83,7 +84,7 @@ def _result(r: Result, report: Report, index: int, strict: bool) -> dict:
     return out
 
 
-def render(reports: list[Report | Unchecked], strict: bool = True) -> str:
+def render(reports: list[Report | Unchecked], strict: bool = True, docs: str | None = None) -> str:
     rules: dict[str, dict] = {}
     for report in reports:
         if isinstance(report, Unchecked):
@@ -98,6 +99,7 @@ def render(reports: list[Report | Unchecked], strict: bool = True) -> str:
                 "shortDescription": {"text": r.title},
                 "fullDescription": {"text": f"{r.title} ({r.paper}{f'; correction {r.erratum}' if r.erratum else ''})"},
                 "defaultConfiguration": {"level": "error"},
+                **({"helpUri": links.obligation(docs, r.id)} if docs else {}),
             })
     index = {rule_id: i for i, rule_id in enumerate(rules)}
     results = []

@@ -219,3 +219,15 @@ def test_every_theorem_and_obligation_a_page_names_exists():
                     if m.group(1) not in obligations | _spec_keys() and not m.group(1).endswith(".py")]
     assert len(theorems) > 40 and len(obligations) > 20
     assert not unknown, unknown
+
+
+def test_the_reports_links_land_on_a_page_and_anchor_of_the_built_site(site):
+    """check --docs-url: the HTML and SARIF reports link each obligation and correction id to
+    the site's page and anchor (cips_verify/report/links.py); each lands on one that exists."""
+    from cips_verify.report import links
+
+    targets = [links.obligation("", oid) for oid in _code_obligations()]
+    targets += [links.correction("", eid) for eid in _code_corrections()]
+    for url in targets:
+        page, anchor = url.lstrip("/").split("/#")
+        assert anchor in _ids(site, page), f"{url}: the built site has no #{anchor} on {page}"

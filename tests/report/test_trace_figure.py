@@ -105,3 +105,19 @@ def test_labels_of_nearby_marks_do_not_overlap():
         for j in range(i):
             a, b = boxes[i], boxes[j]
             assert not (a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]), (a, b)
+
+
+def test_with_a_docs_address_the_reports_link_their_ids(tmp_path, capsys):
+    """--docs-url: the HTML obligations table links each id and correction, SARIF's rules carry
+    helpUri; without it neither report links anywhere (no guessed address)."""
+    page, sarif = tmp_path / "r.html", tmp_path / "r.sarif"
+    base = "https://docs.example.org/cips"
+    main(["check", PUBLISHED, "--format", "html", "-o", str(page), "--docs-url", base])
+    main(["check", PUBLISHED, "--format", "sarif", "-o", str(sarif), "--docs-url", base])
+    text = page.read_text()
+    assert f'href="{base}/reference/obligations/#claims.robust_region"' in text
+    assert f'href="{base}/corrections/e1/#e1"' in text
+    rules = json.loads(sarif.read_text())["runs"][0]["tool"]["driver"]["rules"]
+    assert all(r["helpUri"] == f"{base}/reference/obligations/#{r['id']}" for r in rules)
+    main(["check", PUBLISHED, "--format", "html", "-o", str(page)])
+    assert "docs.example.org" not in page.read_text() and "<a href=\"http" not in page.read_text()
