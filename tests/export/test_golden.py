@@ -186,10 +186,12 @@ def test_the_perturbation_moves_each_sdp_answer_by_at_most_its_scale_and_is_undo
 
     sdp = blocks.BlockSdp(2, (2,), ((0, 0, 0, 0, 1.0), (0, 0, 1, 1, 1.0), (1, 0, 0, 1, 0.5), (1, 0, 1, 0, 0.5)),
                           (), 0, np.array([2.0, 0.5]), np.zeros(0), None)
-    plain = blocks.solve_blocks(sdp, tolerance=1e-10)
+    with sdp_noise.perturbed(0):  # the plain answers, also under a whole-run CIPS_PERTURB_SDP
+        plain = blocks.solve_blocks(sdp, tolerance=1e-10)
     with sdp_noise.perturbed(1e-3):
         moved = blocks.solve_blocks(sdp, tolerance=1e-10)
-    again = blocks.solve_blocks(sdp, tolerance=1e-10)
+    with sdp_noise.perturbed(0):
+        again = blocks.solve_blocks(sdp, tolerance=1e-10)
     assert np.allclose(plain.blocks[0], [[1, 0.5], [0.5, 1]], atol=1e-6) and abs(plain.margin - 0.5) < 1e-6
     assert not np.array_equal(moved.blocks[0], plain.blocks[0])
     assert np.all(np.abs(moved.blocks[0] - plain.blocks[0]) <= 1e-3 * np.abs(plain.blocks[0]) + 1e-15)
