@@ -78,10 +78,11 @@ class Console:
             self.stream.flush()
             return
         rows = readable(report)
-        width = max(len(label) for label, _ in rows)
-        self.stream.write("  quantities (exact):\n")
-        for label, text in rows:
-            self.stream.write(f"    {label:{width}}  {text}\n")
+        if rows:  # none when nothing could be derived (a noisy spec outside the decided class)
+            width = max(len(label) for label, _ in rows)
+            self.stream.write("  quantities (exact):\n")
+            for label, text in rows:
+                self.stream.write(f"    {label:{width}}  {text}\n")
         counts = {v: sum(1 for r in report.results if r.verdict is v) for v in Verdict}
         tally = ", ".join(f"{n} {v}" for v, n in counts.items() if n)
         secs = f" in {report.seconds:.2f} s" if self.timings else ""

@@ -75,7 +75,7 @@ def readable(report: Report) -> list[tuple[str, str]]:
     unit = f" {units[model.symbols[0].name]}" if len(model.symbols) == 1 and model.symbols[0].name in units else ""
     chance = model.spec.risk is not None  # a brownian source: the radii and tau* are chance-constrained
     radius = "chance radius rho (P <= risk/N a window)" if chance else "erosion radius r = w(dt + L_reg)"
-    rows = [(radius, ", ".join(f"{show(r)}{unit}" for r in sorted(set(q.radii), key=sympy.default_sort_key)))]
+    rows = [(radius, ", ".join(f"{show(r)}{unit}" for r in sorted(set(q.radii), key=sympy.default_sort_key)))] if q.radii else []
     if q.robust_region is not None:
         empty = any(e.is_number and e < 0 for e in q.robust_region)  # a constraint no point meets
         rows.append(("robust region", "empty: no point of A is that far inside" if empty else listing(q.robust_region)))

@@ -80,7 +80,10 @@ def _ball(model: Model, piece, rate: sympy.Rational, noise: sympy.Rational) -> B
     n = len(model.symbols)
     if (not shape.inside or model.spec.space.norm.kind != "euclidean"
             or shape.matrix != shape.matrix[0, 0] * sympy.eye(n) or not shape.matrix[0, 0] > 0):
-        raise OutsideClass(f"'{piece.constraint.text}' is not a euclidean ball in the space's euclidean norm")
+        kind = model.spec.space.norm.kind
+        raise OutsideClass(f"'{piece.constraint.text}' under the {kind} norm: the chance law of a quadric is decided for a "
+                           "ball of the euclidean norm only (a polyhedral A under any norm)" if kind != "euclidean" else
+                           f"'{piece.constraint.text}' is not a ball of the euclidean norm (an ellipsoid or a complement)")
     radius = sympy.sqrt(sympy.Rational(shape.radius_squared / shape.matrix[0, 0]))
     distance = sympy.sqrt(sum((p - c) ** 2 for p, c in zip(model.reset_point, shape.center)))
     return Ball(rate, noise, sympy.radsimp(radius), sympy.radsimp(radius - distance), n, piece.index, piece.constraint.text)

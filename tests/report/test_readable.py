@@ -38,3 +38,15 @@ def test_a_trigger_before_the_reset_and_an_empty_region_are_said_in_words(capsys
 def test_a_deterministic_spec_keeps_its_labels(capsys):
     rows = _rows(capsys, "v2v_platoon.yaml")
     assert "erosion radius r = w(dt + L_reg)  3.4 m" in rows and "tau* (worst case from reset)" in rows
+
+
+def test_a_noisy_spec_outside_the_decided_class_says_why_and_states_no_empty_number(tmp_path, capsys):
+    """The UAV disk under the max norm: the chance law of a quadric is decided for a euclidean
+    ball only, so chance.class is unknown with that reason, and no quantity row is printed
+    (none was derived), rather than an empty radius or a crash."""
+    spec = tmp_path / "disk_max.yaml"
+    spec.write_text((SPECS / "uav_slam_brownian.yaml").read_text().replace("norm: euclidean", "norm: max"))
+    assert main(["check", str(spec)]) == 2
+    out = capsys.readouterr().out
+    assert "under the max norm: the chance law of a quadric is decided for a ball of the euclidean norm only" in out
+    assert "quantities (exact)" not in out and "nan" not in out
