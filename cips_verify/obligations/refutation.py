@@ -100,8 +100,8 @@ def sign(value: sympy.Expr) -> int | None:
         if poly.degree() == 1 and poly.nth(0) == 0:
             return 0
         approx = v.evalf(30, strict=True)
-    except (NotImplementedError, ValueError, ArithmeticError, sympy.polys.polyerrors.BasePolynomialError):
-        return None  # sign not decided exactly: no witness, so the verdict is unknown, never refuted
+    except (NotImplementedError, ValueError, ArithmeticError, sympy.polys.polyerrors.BasePolynomialError):  # no minimal
+        return None  # polynomial or no certified digits: no witness, so the verdict is unknown, never refuted
     if not approx.is_Float:
         return None
     return 1 if approx > 0 else -1
