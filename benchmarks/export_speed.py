@@ -24,9 +24,9 @@ import tempfile
 from pathlib import Path
 
 from cips_verify.backends.z3_backend import Z3Backend
-from cips_verify.check import check
-from cips_verify.export import FORMATS, NotProved, files, plan
-from cips_verify.export.c_printer import abi_unit
+from cips_verify.pipeline import check
+from cips_verify.codegen import FORMATS, NotProved, files, plan
+from cips_verify.codegen.c_printer import abi_unit
 from cips_verify.spec import load_spec
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -16,12 +16,12 @@ from pathlib import Path
 
 import sympy
 
-from cips_verify.numbers import show
-from cips_verify.simulate.arith import EXACT, FLOAT, exact_sign
-from cips_verify.simulate.engine import Run
-from cips_verify.simulate.harness import Setup, policies, prepare, simulate
-from cips_verify.simulate.policies import SelfTriggered
-from cips_verify.simulate.table import markdown, tabulate
+from cips_verify.foundation.numbers import show
+from cips_verify.simulation.arith import EXACT, FLOAT, exact_sign
+from cips_verify.simulation.engine import Run
+from cips_verify.simulation.harness import Setup, policies, prepare, simulate
+from cips_verify.simulation.policies import SelfTriggered
+from cips_verify.simulation.table import markdown, tabulate
 from cips_verify.spec import load_spec, load_spec_text
 
 ROOT = Path(__file__).resolve().parent.parent

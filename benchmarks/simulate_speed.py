@@ -19,11 +19,11 @@ from pathlib import Path
 
 import numpy as np
 
-from cips_verify.simulate.arith import EXACT, FLOAT, Arith
-from cips_verify.simulate.engine import schedule
-from cips_verify.simulate.harness import SCENARIOS, clock_for, prepare
-from cips_verify.simulate.policies import canonical
-from cips_verify.simulate.safety import assess
+from cips_verify.simulation.arith import EXACT, FLOAT, Arith
+from cips_verify.simulation.engine import schedule
+from cips_verify.simulation.harness import SCENARIOS, clock_for, prepare
+from cips_verify.simulation.policies import canonical
+from cips_verify.simulation.safety import assess
 from cips_verify.spec import load_spec
 
 SPEC = Path(__file__).resolve().parent.parent / "specs" / "v2v_platoon.yaml"

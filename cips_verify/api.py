@@ -43,8 +43,8 @@ from typing import Any, Callable
 
 import sympy
 
-from . import check as pipeline
-from .errors import MissingModule, UsageError
+from . import pipeline
+from .foundation.errors import MissingModule, UsageError
 from .obligations import Result, Verdict
 from .spec import load_spec, load_spec_text
 from .spec.types import Spec
@@ -90,7 +90,7 @@ class Quantity:
     binding: str | None = None  # for tau*: the admissible constraint that binds (correction E5)
 
     def __str__(self) -> str:
-        from .numbers import show
+        from .foundation.numbers import show
 
         text = "inf" if self.exact == sympy.oo else show(self.exact)
         return f"{text} {self.unit}" if self.unit else text
@@ -147,7 +147,7 @@ class Report:
     @property
     def robust_region(self) -> tuple[str, ...] | None:
         """The robust region A (-) r as constraint texts; None when it is not known exactly."""
-        from .numbers import constraint_text
+        from .foundation.numbers import constraint_text
 
         region = self.checked.quantities.robust_region
         return None if region is None else tuple(constraint_text(e) for e in region)
@@ -299,11 +299,11 @@ def export(spec: SpecSource, output: SpecSource | None = None, *, real: str = "d
     >>> "v2v_platoon_engine_step" in files["v2v_platoon.h"]
     True
     """
-    from . import files as io
-    from .export.c_printer import files as generate
-    from .export.floats import FORMATS
-    from .export.manifest import manifest
-    from .export.plan import DEFAULT_INPUT_BOUND, plan
+    from .foundation import files as io
+    from .codegen.c_printer import files as generate
+    from .codegen.floats import FORMATS
+    from .codegen.manifest import manifest
+    from .codegen.plan import DEFAULT_INPUT_BOUND, plan
 
     if real not in FORMATS:
         raise UsageError(f"real={real!r}: choose from {', '.join(FORMATS)}")
@@ -344,18 +344,18 @@ class Simulation:
         return {row.policy: row.interventions for row in self.table.rows}
 
     def text(self) -> str:
-        from .simulate.table import text
+        from .simulation.table import text
 
         return text(self.table)
 
     def to_json(self) -> str:
         """The `--format json` text (schema `cips-verify/simulate/1`)."""
-        from .simulate.table import to_json
+        from .simulation.table import to_json
 
         return to_json([self.table])
 
     def _repr_markdown_(self) -> str:
-        from .simulate.table import markdown
+        from .simulation.table import markdown
 
         return markdown(self.table)
 
@@ -375,9 +375,9 @@ def simulate(spec: SpecSource, *, scenario: str = "adversary", policies: Iterabl
     >>> run.violations
     {'canonical': 0, 'published': 47}
     """
-    from .simulate import cli
-    from .simulate.harness import SCENARIOS, prepare
-    from .simulate.table import tabulate
+    from .cli import simulate as cli
+    from .simulation.harness import SCENARIOS, prepare
+    from .simulation.table import tabulate
 
     if scenario not in SCENARIOS:
         raise UsageError(f"scenario={scenario!r}: choose from {', '.join(SCENARIOS)}")

@@ -33,7 +33,7 @@ import sympy
 from hypothesis import HealthCheck, settings
 
 from cips_verify.backends.z3_backend import Z3Backend
-from cips_verify.check import Report, check
+from cips_verify.pipeline import Report, check
 from cips_verify.spec import load_spec_text
 
 settings.register_profile(

@@ -31,11 +31,11 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from cips_verify import files
+from cips_verify.foundation import files
 from cips_verify.cli.arguments import MAX_TIMEOUT_S, seconds
-from cips_verify.errors import UsageError
-from cips_verify.simulate import harness
-from cips_verify.simulate import cli as simulate_cli
+from cips_verify.foundation.errors import UsageError
+from cips_verify.simulation import harness
+from cips_verify.cli import simulate as simulate_cli
 from cips_verify.spec import loader, yaml_nodes
 from cips_verify.spec.expr import parser, tokens
 from cips_verify.spec.schema import drift, space
@@ -50,7 +50,7 @@ SLOW = pytest.mark.slow  # a run that imports a whole stage (about a second each
 # Raises inside the pipeline for every spec whose file name contains "crash": a bug of ours.
 CRASH = """
 import importlib, sys
-pipeline = importlib.import_module("cips_verify.check")  # the module the runner takes check from
+pipeline = importlib.import_module("cips_verify.pipeline")  # the module the runner takes check from
 real = pipeline.check
 def check(spec, *args, **kwargs):
     if "crash" in spec.source:

@@ -8,8 +8,8 @@ from __future__ import annotations
 
 import time
 
-from ..errors import SolverError
-from ..names import smt_name
+from ..foundation.errors import SolverError
+from ..foundation.names import smt_name
 from .base import Answer, Query
 from .z3_translate import is_nonlinear, smt2
 from .z3_worker import GRACE_S, Worker

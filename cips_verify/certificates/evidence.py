@@ -13,7 +13,7 @@ from fractions import Fraction
 
 import sympy
 
-from ..check import Report
+from ..pipeline import Report
 from ..obligations import Result, Verdict
 from cips_kernel.smtlib import literal
 

@@ -17,9 +17,9 @@ from pathlib import Path
 import z3
 
 from .. import __version__
-from ..check import Report
-from ..errors import CipsError
-from ..files import read_bytes, write_text
+from ..pipeline import Report
+from ..foundation.errors import CipsError
+from ..foundation.files import read_bytes, write_text
 from ..obligations import Result
 from ..report.quantities import quantities
 from .evidence import exact_checks

@@ -10,7 +10,7 @@ import argparse
 import math
 import sys
 
-from ..errors import ExitCode
+from ..foundation.errors import ExitCode
 
 
 class Parser(argparse.ArgumentParser):

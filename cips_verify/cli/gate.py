@@ -19,7 +19,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..errors import UsageError
+from ..foundation.errors import UsageError
 
 CHECK = ("proved", "refuted", "unknown", "error")
 RECHECK = ("re-verified", "failed", "undecided")

@@ -27,7 +27,7 @@ from pathlib import Path
 from types import FrameType
 from typing import TextIO
 
-from ..errors import ExitCode
+from ..foundation.errors import ExitCode
 
 _owner: int | None = None  # the process whose direct children are fenced
 

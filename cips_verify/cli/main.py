@@ -34,9 +34,9 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import TYPE_CHECKING, TextIO
 
-from .. import files as io
+from ..foundation import files as io
 from ..version import __version__
-from ..errors import WORST_FIRST, CipsError, ExitCode, InternalError, UsageError, missing
+from ..foundation.errors import WORST_FIRST, CipsError, ExitCode, InternalError, UsageError, missing
 from .arguments import Parser, seconds
 from .interrupts import PipedOutput, Stopped, children, end_children, fenced, reader_gone
 
@@ -91,9 +91,9 @@ def _parser() -> argparse.ArgumentParser:
 # subcommands whose own argument parsing lives with their stage: (module, function, help)
 DELEGATED = {
     "prove": ("cips_verify.theorems", "prove_main", "machine-check the paper's theorems (corrected and published forms)"),
-    "simulate": ("cips_verify.simulate.cli", "main", "run the runtime engine and baseline policies on scenarios"),
-    "export": ("cips_verify.export.cli", "main", "export a fully proved spec as C or Rust for embedded targets"),
-    "synthesize": ("cips_verify.synthesize.cli", "main", "the values of dt, latency, drift or a threshold for which every obligation proves"),
+    "simulate": ("cips_verify.cli.simulate", "main", "run the runtime engine and baseline policies on scenarios"),
+    "export": ("cips_verify.cli.export", "main", "export a fully proved spec as C or Rust for embedded targets"),
+    "synthesize": ("cips_verify.cli.synthesize", "main", "the values of dt, latency, drift or a threshold for which every obligation proves"),
 }
 
 
@@ -246,7 +246,7 @@ def _listener(screen: console.Console | None, stream: bool) -> runner.Listener:
     """The text report streams each obligation as it is decided; with `stream` (progress asked
     for a json, junit, sarif or html run) each one is also a line on stderr, so a long spec shows
     how far it is (with --jobs 1: workers report whole specs only)."""
-    from . import runner  # at run time, as every stage of the pipeline (start-up cost)
+    from . import runner  # at run time, as every stage of the pipeline start-up cost
 
     def started(path: Path, name: str) -> None:
         if screen:

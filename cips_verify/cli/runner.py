@@ -22,13 +22,13 @@ from pathlib import Path
 from ..backends.lifetime import die_with_parent
 from ..backends.z3_backend import Z3Backend
 from ..backends.z3_worker import Worker
-from ..errors import CipsError, ExitCode, InternalError, SolverError, SpecError
+from ..foundation.errors import CipsError, ExitCode, InternalError, SolverError, SpecError
 from ..obligations import Result
 from ..report.unchecked import Unchecked
 from ..spec import load_spec
 
 if TYPE_CHECKING:
-    from ..check import Report
+    from ..pipeline import Report
 
 
 @dataclass(frozen=True, slots=True)
@@ -70,7 +70,7 @@ def internal(path: Path, exc: BaseException) -> Checked:
 def _one(path: Path, backend: Z3Backend, timeout_s: float, listener: Listener, volume: bool) -> Checked:
     try:
         spec = load_spec(path)
-        from ..check import check  # the pipeline (sympy, the model): only for a spec that loaded
+        from ..pipeline import check  # the pipeline sympy, the model: only for a spec that loaded
 
         listener.started(path, spec.name)
         return Checked(path, check(spec, backend, timeout_s, listener.obligation, volume=volume))

@@ -12,7 +12,7 @@ from fractions import Fraction
 
 import sympy
 
-from ..errors import SpecError
+from ..foundation.errors import SpecError
 from ..spec.types import SosSpec, Spec
 from .erosion import NotExact, erode_in_domain
 from .model import R, Model, Piece

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import sympy
 
-from ..numbers import CACHED
+from ..foundation.numbers import CACHED
 from ..spec.types import Constraint, Drift, Spec
 from .erosion import Erosion, NotExact
 from .logic import conjunction

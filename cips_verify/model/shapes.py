@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import sympy
 
-from ..numbers import CACHED
+from ..foundation.numbers import CACHED
 from .norms import is_positive_definite
 
 

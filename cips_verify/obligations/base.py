@@ -21,7 +21,7 @@ from typing import TYPE_CHECKING
 
 from ..backends.base import Answer, Backend, Query
 from ..backends.z3_translate import smt2
-from ..errors import Location
+from ..foundation.errors import Location
 
 if TYPE_CHECKING:
     from ..model import Model

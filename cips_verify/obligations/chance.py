@@ -19,7 +19,7 @@ from fractions import Fraction
 
 import sympy
 
-from ..numbers import show
+from ..foundation.numbers import show
 from ..quantities.derive import latest_request, takes_effect
 from ..quantities.horizon import linear_program
 from ..stochastic.envelope import Boundary, Chance

@@ -21,11 +21,11 @@ from ..backends.base import Answer, Query
 from ..model.erosion import NotExact
 from ..model.logic import conjunction
 from ..model.model import at_least, below
-from ..names import smt_name
+from ..foundation.names import smt_name
 from ..sos import containment
 from ..sos.escape import search
 from ..sos.polys import to_terms
-from ..numbers import show
+from ..foundation.numbers import show
 from ..quantities.derive import latest_request, takes_effect
 from ..spec.types import Claim
 from . import sos_horizons

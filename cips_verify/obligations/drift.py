@@ -21,7 +21,7 @@ import sympy
 from ..backends.base import Query
 from ..model.logic import conjunction
 from ..model.norms import Norm
-from ..numbers import expr_text, show
+from ..foundation.numbers import expr_text, show
 from ..spec.types import Drift, H, S
 from .base import Context, Meta, Result, Verdict, discharge, result
 from .refutation import Witness, decide, refuted

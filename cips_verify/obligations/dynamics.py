@@ -25,7 +25,7 @@ from ..backends.base import Query
 from ..model.dynamics import DriftBound, bound_of
 from ..model.dynamics.targets import norm_targets
 from ..model.logic import conjunction, disjunction
-from ..numbers import show
+from ..foundation.numbers import show
 from .base import Context, Meta, Result, Sent, Verdict, decided, discharge, result
 from .refutation import decide, refuted
 from .witness import model_values

@@ -22,7 +22,7 @@ from ..model.erosion import NotExact
 from ..model.logic import conjunction
 from ..model.model import above
 from ..model.shapes import bounding_box
-from ..numbers import listing, show
+from ..foundation.numbers import listing, show
 from ..sos.polys import to_terms
 from .base import Context, Meta, Outcome, Result, Sent, Verdict, decided, discharge, result
 from .refutation import Witness, absence, decide, refuted, sign, truth

@@ -22,7 +22,7 @@ import sympy
 
 from ..backends.base import Query
 from ..model.logic import conjunction
-from ..numbers import show
+from ..foundation.numbers import show
 from ..quantities.derive import takes_effect, trigger_rule
 from ..spec.types import S
 from . import sos_horizons

@@ -10,7 +10,7 @@ exactly against the spec.
 
 from __future__ import annotations
 
-from ..numbers import show
+from ..foundation.numbers import show
 from .base import Context, Meta, Result, Verdict, result
 from .trace import point_text
 

@@ -28,13 +28,13 @@ import sympy
 
 from ..quantities import reset_sets
 from ..backends.base import Query
-from ..errors import SolverError
+from ..foundation.errors import SolverError
 from ..model import Model, Piece
 from ..model.logic import conjunction, disjunction
 from ..model.model import at_least, below
 from ..model.norms import Norm
 from ..model.shapes import Cylinder, Ellipsoid, Halfspace, Slab, classify
-from ..numbers import CACHED
+from ..foundation.numbers import CACHED
 from .base import Sent, decided
 from .refutation import sign
 

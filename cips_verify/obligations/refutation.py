@@ -26,8 +26,8 @@ import sympy
 from ..model import Model, Piece
 from ..model.logic import conjunction, disjunction
 from ..model.model import above, below
-from ..names import smt_name
-from ..numbers import show
+from ..foundation.names import smt_name
+from ..foundation.numbers import show
 from .base import Meta, Outcome, Result, Verdict, result
 from .witness import nicer
 

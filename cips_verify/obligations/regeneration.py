@@ -21,7 +21,7 @@ import sympy
 
 from ..backends.base import Query
 from ..model.logic import conjunction, disjunction
-from ..numbers import show
+from ..foundation.numbers import show
 from ..spec.types import S
 from .base import Budget, Context, Meta, Outcome, Result, Verdict, ask, discharge, result
 from ..model.model import at_most, below

@@ -15,7 +15,7 @@ from __future__ import annotations
 import sympy
 
 from ..model import Model, Piece
-from ..numbers import show
+from ..foundation.numbers import show
 from .base import Context, Meta, Result, Verdict, discharge, result
 from .queries import escape, ruled
 from .sos_erosion import certified, evidence

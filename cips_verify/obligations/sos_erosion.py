@@ -23,7 +23,7 @@ import sympy
 from ..backends.base import Query
 from ..model.erosion import NotExact
 from ..model.logic import conjunction
-from ..numbers import show
+from ..foundation.numbers import show
 from ..sos.certificate import Certificate
 from ..sos.identity import identity_certificate
 from ..sos.polys import to_terms

@@ -34,7 +34,7 @@ import sympy
 
 from ..backends.base import Query
 from ..model.logic import conjunction
-from ..numbers import show
+from ..foundation.numbers import show
 from ..quantities.derive import takes_effect, trigger_rule
 from ..quantities.sos import Exit
 from .base import Budget, Context, Meta, Outcome, Result, Sent, Verdict, decided, discharge, result

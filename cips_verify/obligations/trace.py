@@ -16,8 +16,8 @@ import sympy
 from ..backends.base import Answer
 from ..model import Model, Piece
 from ..model.logic import conjunction
-from ..names import smt_name
-from ..numbers import show
+from ..foundation.names import smt_name
+from ..foundation.numbers import show
 from .queries import DELTA, displacement, escape
 from .refutation import Decision, decide, sign
 from .witness import exactly, model_values, nicer

@@ -13,7 +13,7 @@ import sympy
 
 from ..backends.base import Query
 from ..model.logic import conjunction
-from ..numbers import expr_text
+from ..foundation.numbers import expr_text
 from .base import Context, Meta, Result, Verdict, discharge, result
 from .refutation import absence
 from .witness import model_values

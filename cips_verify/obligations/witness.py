@@ -12,8 +12,8 @@ from collections.abc import Callable
 import sympy
 
 from ..backends.base import Answer
-from ..names import smt_name
-from ..numbers import from_model
+from ..foundation.names import smt_name
+from ..foundation.numbers import from_model
 
 
 def model_values(answer: Answer, symbols: tuple[sympy.Symbol, ...]) -> dict[sympy.Symbol, sympy.Expr]:

@@ -19,8 +19,8 @@ from ..model import erosion
 from ..model.erosion import norm_ball
 from ..model.shapes import Halfspace, Slab
 from . import reset_sets
-from ..errors import SpecError
-from ..numbers import show
+from ..foundation.errors import SpecError
+from ..foundation.numbers import show
 from ..spec.types import S
 
 if TYPE_CHECKING:

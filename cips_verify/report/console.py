@@ -12,7 +12,7 @@ import os
 import sys
 from typing import TextIO
 
-from ..check import Report
+from ..pipeline import Report
 from ..obligations import Result, Verdict
 from .quantities import readable
 from .summary import verdict_line

@@ -22,9 +22,9 @@ from html import escape
 import numpy as np
 import sympy
 
-from ..check import Report
+from ..pipeline import Report
 from ..model import Model
-from ..numbers import show
+from ..foundation.numbers import show
 from ..quantities.derive import takes_effect
 from ..spec.types import S
 
@@ -451,7 +451,7 @@ def _table(report: Report, marks: Marks) -> str:
              "a reset set")]
     rows += [(f"A: {p.constraint.text}", "") for p in model.pieces]
     if report.quantities.robust_region is not None:
-        from ..numbers import constraint_text
+        from ..foundation.numbers import constraint_text
 
         rows += [(f"robust region: {constraint_text(e)}", "") for e in report.quantities.robust_region]
     for label, value in (("tau*", marks.tau), ("trigger t_r", marks.trigger), ("lands at e(t_r)", marks.landing)):

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from html import escape
 
-from ..check import Report
+from ..pipeline import Report
 from ..obligations import Verdict
 from ..version import __version__
 from . import links

@@ -10,7 +10,7 @@ import json
 import z3
 
 from ..version import __version__
-from ..check import Report
+from ..pipeline import Report
 from ..obligations import Result
 from ..obligations.trace import result_steps
 from .quantities import exact, quantities

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 
-from ..check import Report
+from ..pipeline import Report
 from ..obligations import Result, Verdict
 from .unchecked import Unchecked
 

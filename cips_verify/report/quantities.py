@@ -7,9 +7,9 @@ from __future__ import annotations
 
 import sympy
 
-from ..check import Report
+from ..pipeline import Report
 from ..model.dynamics import DriftBound, bound_of
-from ..numbers import constraint_text, listing, nearest_double, show
+from ..foundation.numbers import constraint_text, listing, nearest_double, show
 from ..quantities.derive import trigger_rule
 
 

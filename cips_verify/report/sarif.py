@@ -14,8 +14,8 @@ from __future__ import annotations
 import json
 
 from ..version import __version__
-from ..check import Report
-from ..errors import Location
+from ..pipeline import Report
+from ..foundation.errors import Location
 from ..obligations import Result, Verdict
 from . import links
 from .unchecked import Unchecked

@@ -8,7 +8,7 @@ outcome without opening the report. The words are the report's verdicts, in a fi
 
 from __future__ import annotations
 
-from ..check import Report
+from ..pipeline import Report
 from .unchecked import Unchecked
 
 ORDER = ("proved", "refuted", "unknown", "error", "invalid", "internal-error")

@@ -15,8 +15,8 @@ from html import escape
 import numpy as np
 import sympy
 
-from ..check import Report
-from ..numbers import show
+from ..pipeline import Report
+from ..foundation.numbers import show
 from ..obligations import Result
 from ..obligations.trace import Step, result_steps
 from .figure import (

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..errors import ExitCode, Location
+from ..foundation.errors import ExitCode, Location
 
 
 @dataclass(frozen=True, slots=True)

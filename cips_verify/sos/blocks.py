@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import optional
+from ..foundation.errors import optional
 
 ROOT2 = math.sqrt(2.0)
 PURPOSE = "the SOS solve (a bounded non-convex A)"  # what `optional` says needs the solver

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import optional
+from ..foundation.errors import optional
 from .certificate import Certificate
 from .volume import evaluator
 

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import optional
+from ..foundation.errors import optional
 from .blocks import PURPOSE, BlockSdp, solve_blocks
 from .certificate import Monomial
 from .problem import Program

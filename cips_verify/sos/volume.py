@@ -26,7 +26,7 @@ import numpy as np
 import sympy
 
 from ..backends.base import Answer, Query
-from ..errors import optional
+from ..foundation.errors import optional
 from ..model.logic import conjunction
 from ..model.norms import Norm
 from .certificate import Certificate, Terms

@@ -7,8 +7,8 @@ from __future__ import annotations
 
 import sympy
 
-from ..errors import UsageError
-from ..numbers import show
+from ..foundation.errors import UsageError
+from ..foundation.numbers import show
 from .types import Spec
 
 

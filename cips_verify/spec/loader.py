@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import os
 
-from ..errors import Location, SpecError, UsageError
-from ..files import read_bytes
+from ..foundation.errors import Location, SpecError, UsageError
+from ..foundation.files import read_bytes
 from .schema import build_spec
 from .types import Spec
 from .yaml_nodes import compose

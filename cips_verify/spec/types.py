@@ -16,7 +16,7 @@ from typing import Literal
 
 import sympy
 
-from ..errors import Location
+from ..foundation.errors import Location
 
 S = sympy.Symbol("s", real=True)  # time since the regeneration took effect (trajectories)
 H = sympy.Symbol("h", real=True)  # elapsed time (moduli of continuity)

@@ -21,7 +21,7 @@ import yaml
 from yaml.events import AliasEvent, CollectionStartEvent, ScalarEvent, StreamEndEvent
 from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
 
-from ..errors import Location, SpecError
+from ..foundation.errors import Location, SpecError
 
 MAX_DEPTH = 64  # far deeper than any spec; far below Python's recursion limit
 

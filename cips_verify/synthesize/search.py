@@ -17,8 +17,8 @@ from fractions import Fraction
 import sympy
 
 from ..backends.base import Backend
-from ..check import Report, check
-from ..errors import SpecError
+from ..pipeline import Report, check
+from ..foundation.errors import SpecError
 from ..obligations import Verdict
 from ..spec.types import Drift, H, Spec
 

@@ -19,7 +19,7 @@ from pathlib import Path
 
 from . import alg_2, def_3_2, lem_4_2, lem_4_3, lem_4_4, thm_4_1, thm_4_5, thm_4_7, thm_4_8, thm_4_9, thm_4_10
 from .base import NegatedStatement, Theorem, TheoremResult
-from .cli import format_table, prove_main
+from ..cli.theorems import format_table, prove_main
 from .runner import run_many, run_theorem
 from .smt2 import smt2_text, write_smt2_files
 

@@ -15,8 +15,8 @@ import sympy
 
 import cips_verify
 from cips_verify.cli import main as cli
-from cips_verify.errors import CipsError, SpecError, UsageError
-from cips_verify.export.plan import NotProved
+from cips_verify.foundation.errors import CipsError, SpecError, UsageError
+from cips_verify.codegen.plan import NotProved
 
 ROOT = Path(__file__).resolve().parents[2]
 SPECS = ROOT / "specs"
@@ -37,7 +37,7 @@ def test_import_is_cheap_and_names_are_the_api() -> None:
     """`import cips_verify` loads neither sympy nor z3 (the command line's start-up); the API's
     names stay functions after the pipeline's submodules of the same names are imported."""
     code = ("import sys, cips_verify; print(sorted(m for m in ('sympy', 'z3', 'cips_verify.api') if m in sys.modules)); "
-            "import cips_verify.check as _, cips_verify.export.cli, cips_verify.simulate.cli; "
+            "import cips_verify.pipeline, cips_verify.codegen, cips_verify.simulation, cips_verify.cli.export; "
             "print(callable(cips_verify.check), callable(cips_verify.export), callable(cips_verify.simulate))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT).stdout
     assert out.splitlines() == ["[]", "True True True"]

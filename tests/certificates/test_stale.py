@@ -82,7 +82,7 @@ def _check(monkeypatch, name: str, perturb: bool) -> dict:
     matrix is moved by one 2^-30 unit on its diagonal, as another CPU's last bits would move it."""
     from cips_verify.backends.z3_backend import Z3Backend
     from cips_verify.certificates.writer import certificate
-    from cips_verify.check import check
+    from cips_verify.pipeline import check
     from cips_verify.sos import inner
     from cips_verify.spec import load_spec
 

@@ -11,7 +11,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from cips_verify.cli import main as cli
-from cips_verify.check import check
+from cips_verify.pipeline import check
 from cips_verify.model.dynamics import bound_of
 from cips_verify.obligations import Verdict
 from cips_verify.report.quantities import quantities

@@ -17,7 +17,7 @@ import sympy
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from cips_verify.export.membership import Conjunct
+from cips_verify.codegen.membership import Conjunct
 
 from .oracle import ExactConstraint
 from .conftest import a_reset

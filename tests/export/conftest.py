@@ -23,10 +23,10 @@ from pathlib import Path
 import pytest
 import sympy
 
-from cips_verify.export import FORMATS, Plan, files, plan
-from cips_verify.export.c_printer import abi_unit
+from cips_verify.codegen import FORMATS, Plan, files, plan
+from cips_verify.codegen.c_printer import abi_unit
 from cips_verify.spec import load_spec
-from cips_verify.check import check
+from cips_verify.pipeline import check
 
 from .golden import structure
 

@@ -16,7 +16,7 @@ import sympy
 from hypothesis import assume
 from hypothesis import strategies as st
 
-from cips_verify.export.membership import Conjunct, Membership
+from cips_verify.codegen.membership import Conjunct, Membership
 
 ULPS = 6
 

@@ -18,7 +18,7 @@ import shutil
 
 import pytest
 
-from cips_verify.export.c_printer import abi_unit
+from cips_verify.codegen.c_printer import abi_unit
 
 from .boundary import Judge, sample
 from .conftest import PER_SPEC, STRICT, run, write

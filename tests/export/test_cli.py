@@ -10,7 +10,7 @@ from fractions import Fraction
 import pytest
 
 from cips_verify.cli import main as cli
-from cips_verify.export.cli import main
+from cips_verify.cli.export import main
 
 from .conftest import ROOT, STRICT, run
 

@@ -15,8 +15,8 @@ from fractions import Fraction
 
 import pytest
 
-from cips_verify.export.c_printer import threshold_macro
-from cips_verify.export.floats import hex_literal, round_to
+from cips_verify.codegen.c_printer import threshold_macro
+from cips_verify.codegen.floats import hex_literal, round_to
 
 from .conftest import PER_SPEC, STRICT, a_reset, run, write, write_shim
 

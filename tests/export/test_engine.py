@@ -1,6 +1,6 @@
 """The generated runtime engine (Alg 2 with correction E2 applied) against the Python engine.
 
-`cips_verify.simulate.engine.requests` is the simulation's reference for the engine's decisions
+`cips_verify.simulation.engine.requests` is the simulation's reference for the engine's decisions
 (integer ticks, pending flag, a completed regeneration applied before the sample is read). On
 the same trace the C step function must request at exactly the same samples:
   - always, when both use the same membership answers (the engine mechanics are the same);
@@ -18,12 +18,12 @@ import sympy
 from hypothesis import given
 from hypothesis import strategies as st
 
-from cips_verify.export import FORMATS, files, plan
+from cips_verify.codegen import FORMATS, files, plan
 from cips_verify.obligations import Verdict
-from cips_verify.simulate.arith import EXACT
-from cips_verify.simulate.clock import Clock
-from cips_verify.simulate.engine import requests as python_requests
-from cips_verify.simulate.geometry import region as exact_region
+from cips_verify.simulation.arith import EXACT
+from cips_verify.simulation.clock import Clock
+from cips_verify.simulation.engine import requests as python_requests
+from cips_verify.simulation.geometry import region as exact_region
 
 from .conftest import PER_SPEC, STRICT, a_reset, run, write_shim
 from .points import boundary_points, to_format

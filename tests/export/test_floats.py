@@ -12,9 +12,9 @@ import sympy
 from hypothesis import given
 from hypothesis import strategies as st
 
-from cips_verify.errors import ExportError
-from cips_verify.export.algebraic import compare, round_exact
-from cips_verify.export.floats import DOUBLE, FLOAT, hex_literal, round_to
+from cips_verify.foundation.errors import ExportError
+from cips_verify.codegen.algebraic import compare, round_exact
+from cips_verify.codegen.floats import DOUBLE, FLOAT, hex_literal, round_to
 
 from .conftest import STRICT, run
 

@@ -12,7 +12,7 @@ import os
 
 import pytest
 
-from cips_verify.export import files
+from cips_verify.codegen import files
 from cips_verify.obligations import Verdict
 
 from .conftest import PER_SPEC, PROVED, ROOT, as_golden
@@ -155,8 +155,8 @@ def test_an_sdp_moved_as_another_cpu_moves_it_changes_the_numbers_and_not_the_st
     lands the inner polynomial on other grid points, as another CPU did (406409705*x**4/2717908992
     became 812819411*x**4/5435817984). The spec is still proved, its exported C and Rust differ
     from this machine's in their numbers, and their structure is the golden files'."""
-    from cips_verify.check import check
-    from cips_verify.export import FORMATS, plan, rust_printer
+    from cips_verify.pipeline import check
+    from cips_verify.codegen import FORMATS, plan, rust_printer
     from cips_verify.spec import load_spec
 
     import sdp_noise

@@ -19,13 +19,13 @@ import sympy
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from cips_verify.errors import ExportError
-from cips_verify.export import FORMATS, plan
-from cips_verify.export.floats import DOUBLE, FLOAT
-from cips_verify.export.forms import form_of
-from cips_verify.export.intervals import Interval
-from cips_verify.export.margin import analyse, contract
-from cips_verify.export.tree import Input, Literal, Node, Op, Shifted, build
+from cips_verify.foundation.errors import ExportError
+from cips_verify.codegen import FORMATS, plan
+from cips_verify.codegen.floats import DOUBLE, FLOAT
+from cips_verify.codegen.forms import form_of
+from cips_verify.codegen.intervals import Interval
+from cips_verify.codegen.margin import analyse, contract
+from cips_verify.codegen.tree import Input, Literal, Node, Op, Shifted, build
 
 from .boundary import exprs_of
 from .conftest import PER_SPEC

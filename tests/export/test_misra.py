@@ -21,7 +21,7 @@ import subprocess
 
 import pytest
 
-from cips_verify.export import FORMATS, plan
+from cips_verify.codegen import FORMATS, plan
 
 from . import misra
 from .conftest import PER_SPEC, ROOT, STRICT, run, write, write_shim

@@ -21,7 +21,7 @@ import subprocess
 
 import pytest
 
-from cips_verify.export import rust_printer
+from cips_verify.codegen import rust_printer
 
 from .boundary import Judge, sample
 from .conftest import PER_SPEC, PROVED, ROOT, as_golden

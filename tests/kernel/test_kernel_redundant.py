@@ -19,7 +19,7 @@ import sympy
 from hypothesis import given
 from hypothesis import strategies as st
 
-from cips_verify.errors import SpecError
+from cips_verify.foundation.errors import SpecError
 from cips_kernel import redundant as kernel_redundant
 from cips_kernel.judge import judge
 from cips_kernel.poly import evaluate

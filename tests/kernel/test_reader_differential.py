@@ -25,7 +25,7 @@ from hypothesis import strategies as st
 
 from cips_kernel.poly import Unsupported
 from cips_kernel.reader import Refused, read
-from cips_verify.errors import SpecError
+from cips_verify.foundation.errors import SpecError
 from cips_verify.spec.loader import load_spec_text
 
 from .conftest import ROOT

@@ -175,7 +175,7 @@ def test_when_the_solver_does_not_answer_the_exact_search_refutes():
     found it would be unknown, never proved."""
     from cips_verify.backends.base import Answer
     from cips_verify.backends.z3_backend import Z3Backend
-    from cips_verify.check import check
+    from cips_verify.pipeline import check
     from cips_verify.spec import load_spec_text
 
     class Silent(Z3Backend):

@@ -22,8 +22,8 @@ import sympy
 from hypothesis import given
 from hypothesis import strategies as st
 
-from cips_verify.check import require_feasible
-from cips_verify.errors import SpecError
+from cips_verify.pipeline import require_feasible
+from cips_verify.foundation.errors import SpecError
 from cips_verify.model import build
 from cips_verify.obligations import Context, Verdict, horizons, regeneration
 from cips_verify.quantities.derive import Binding, Quantities, derive, latest_request

@@ -33,8 +33,8 @@ class ToolResult:
 
 
 def run(text: str, backend, coords: tuple[str, ...]) -> ToolResult:
-    from cips_verify.check import check
-    from cips_verify.errors import SpecError
+    from cips_verify.pipeline import check
+    from cips_verify.foundation.errors import SpecError
     from cips_verify.report.json_report import report_dict
     from cips_verify.spec import load_spec_text
 

@@ -20,7 +20,7 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from cips_verify.model import build
-from cips_verify.names import Coordinate
+from cips_verify.foundation.names import Coordinate
 from cips_verify.obligations import Verdict
 from cips_verify.quantities.derive import derive
 from cips_verify.spec import load_spec_text
@@ -28,7 +28,7 @@ from cips_verify.spec import load_spec_text
 pytestmark = pytest.mark.slow  # hypothesis over whole `check` runs of 2-D specs: 10-20 s per test
 
 Q = sympy.Rational
-x, y = Coordinate("x"), Coordinate("y")  # the spec's coordinates (cips_verify.names)
+x, y = Coordinate("x"), Coordinate("y")  # the spec's coordinates (cips_verify.foundation.names)
 
 
 def fr(lo, hi, den):

@@ -19,7 +19,7 @@ import pytest
 
 import cips_verify
 from cips_verify.cli import main as cli
-from cips_verify.numbers import show
+from cips_verify.foundation.numbers import show
 from cips_verify.report.html import render
 from cips_verify.report.quantities import readable
 

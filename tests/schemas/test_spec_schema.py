@@ -19,7 +19,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from cips_verify.errors import SpecError
+from cips_verify.foundation.errors import SpecError
 from cips_verify.spec import load_spec, load_spec_text
 
 ROOT = Path(__file__).resolve().parents[2]

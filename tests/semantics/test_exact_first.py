@@ -198,7 +198,7 @@ def test_an_interior_point_when_the_solver_does_not_answer_is_the_reset_checked_
     constraint in exact arithmetic, is the interior point; never a refutation."""
     from cips_verify.backends.base import Answer
     from cips_verify.backends.z3_backend import Z3Backend
-    from cips_verify.check import check
+    from cips_verify.pipeline import check
     from cips_verify.spec import load_spec
 
     class Silent(Z3Backend):

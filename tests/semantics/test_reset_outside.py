@@ -91,7 +91,7 @@ def test_a_reset_on_the_boundary(run_check, spec_text):
 def test_a_reset_just_inside_keeps_its_horizons(run_check, spec_text):
     """25 - 1e-9 is inside A: tau* = 1e-9 / 0.5 = 2e-9 s, a real horizon (not 'not applicable');
     the trigger 2e-9 - 0.1 < 0 is infeasible, which is bad input, not a verdict."""
-    from cips_verify.errors import SpecError
+    from cips_verify.foundation.errors import SpecError
 
     with pytest.raises(SpecError, match="exceeds the worst-case horizon"):
         run_check(spec_text(**ONE_D, lipschitz="0.5", latency="0.1", reset={"temp": "24.999999999"}))

@@ -30,7 +30,7 @@ from cips_verify.quantities import reset_sets
 from cips_verify.backends.base import Answer
 from cips_verify.quantities.horizon import InexactDistance
 from cips_verify.model import build
-from cips_verify.names import smt_name
+from cips_verify.foundation.names import smt_name
 from cips_verify.obligations import Verdict
 from cips_verify.obligations.base import Outcome
 from cips_verify.obligations.horizons import _confirm

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from cips_verify.errors import ExitCode, SpecError
+from cips_verify.foundation.errors import ExitCode, SpecError
 from cips_verify.obligations import Verdict
 
 HERE = Path(__file__).parent

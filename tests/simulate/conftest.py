@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 from cips_verify.backends.z3_backend import Z3Backend
-from cips_verify.simulate.harness import Setup, prepare
+from cips_verify.simulation.harness import Setup, prepare
 from cips_verify.spec import load_spec, load_spec_text
 
 SPECS = Path(__file__).resolve().parents[2] / "specs"

@@ -6,7 +6,7 @@ import json
 
 import pytest
 
-from cips_verify.simulate.cli import main
+from cips_verify.cli.simulate import main
 
 from .conftest import SPECS
 

@@ -9,11 +9,11 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from cips_verify.simulate.arith import EXACT
-from cips_verify.simulate.clock import Clock
-from cips_verify.simulate.engine import requests, run
-from cips_verify.simulate.harness import SCENARIOS, clock_for, policies
-from cips_verify.simulate.policies import ClosedLoop, SelfTriggered, heuristic
+from cips_verify.simulation.arith import EXACT
+from cips_verify.simulation.clock import Clock
+from cips_verify.simulation.engine import requests, run
+from cips_verify.simulation.harness import SCENARIOS, clock_for, policies
+from cips_verify.simulation.policies import ClosedLoop, SelfTriggered, heuristic
 
 from .conftest import example, load_text, one_dim
 

@@ -28,11 +28,11 @@ import pytest
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
-from cips_verify.check import check
+from cips_verify.pipeline import check
 from cips_verify.obligations import Verdict
-from cips_verify.simulate.arith import EXACT, FLOAT, Arith
-from cips_verify.simulate.harness import simulate
-from cips_verify.simulate.policies import canonical, published, self_triggered
+from cips_verify.simulation.arith import EXACT, FLOAT, Arith
+from cips_verify.simulation.harness import simulate
+from cips_verify.simulation.policies import canonical, published, self_triggered
 from cips_verify.spec import load_spec_text
 
 from .conftest import SPECS, example, load_text, one_dim

@@ -6,10 +6,10 @@ from fractions import Fraction
 
 import numpy as np
 
-from cips_verify.simulate.arith import EXACT, FLOAT
-from cips_verify.simulate.harness import clock_for, policies, simulate
-from cips_verify.simulate.policies import canonical, published, self_triggered
-from cips_verify.simulate.scenarios import adversary, random_drift, trajectory, v2v
+from cips_verify.simulation.arith import EXACT, FLOAT
+from cips_verify.simulation.harness import clock_for, policies, simulate
+from cips_verify.simulation.policies import canonical, published, self_triggered
+from cips_verify.simulation.scenarios import adversary, random_drift, trajectory, v2v
 
 from .conftest import example
 

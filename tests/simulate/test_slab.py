@@ -10,7 +10,7 @@ import json
 
 import pytest
 
-from cips_verify.simulate.cli import main
+from cips_verify.cli.simulate import main
 
 INSIDE = """cips: 1
 name: slab-inside

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 import sympy
 
-from cips_verify.check import check
+from cips_verify.pipeline import check
 from cips_verify.obligations import Verdict
 from cips_verify.sos.certificate import Certificate
 from cips_verify.sos.verify import verify
@@ -108,7 +108,7 @@ def test_check_on_a_1d_spec_does_not_import_cvxpy_or_casadi():
     ("sos: {box: {x: [-1, 1]}}", "missing required key 'y'"),
 ])
 def test_the_sos_key_is_validated_with_locations(extra, message):
-    from cips_verify.errors import SpecError
+    from cips_verify.foundation.errors import SpecError
 
     with pytest.raises(SpecError) as info:
         load_spec_text(SPEC + extra + "\n", "quartic.yaml")

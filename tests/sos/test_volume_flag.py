@@ -14,7 +14,7 @@ import pytest
 import cips_verify
 from cips_verify.cli import main as cli
 from cips_verify.backends.base import Answer
-from cips_verify.errors import UsageError
+from cips_verify.foundation.errors import UsageError
 from cips_verify.model import build
 from cips_verify.quantities.derive import derive
 from cips_verify.sos import volume

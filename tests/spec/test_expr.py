@@ -12,7 +12,7 @@ import pytest
 import sympy
 
 import cips_verify.spec.expr as expr_module
-from cips_verify.errors import Location, SpecError
+from cips_verify.foundation.errors import Location, SpecError
 from cips_verify.spec import H, S, parse_constraint, parse_expression
 
 GAP = sympy.Symbol("gap", real=True)

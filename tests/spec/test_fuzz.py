@@ -13,7 +13,7 @@ import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from cips_verify.errors import Location, SpecError
+from cips_verify.foundation.errors import Location, SpecError
 from cips_verify.spec import H, S, load_spec_text, parse_constraint, parse_expression
 
 from .test_schema import FULL, MINIMAL, TWO, UAV

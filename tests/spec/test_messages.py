@@ -11,9 +11,9 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from cips_verify.cli import main as cli
-from cips_verify.errors import Location, SpecError
+from cips_verify.foundation.errors import Location, SpecError
 from cips_verify.spec import load_spec_text, parse_constraint
-from cips_verify.names import Coordinate
+from cips_verify.foundation.names import Coordinate
 from tests.conftest import build_spec_text
 
 

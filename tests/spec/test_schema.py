@@ -9,8 +9,8 @@ from pathlib import Path
 import pytest
 import sympy
 
-from cips_verify.errors import Location, SpecError
-from cips_verify.names import Coordinate
+from cips_verify.foundation.errors import Location, SpecError
+from cips_verify.foundation.names import Coordinate
 from cips_verify.spec.schema import MAX_COORDINATES
 from cips_verify.spec import (
     FORMAT_VERSION,
@@ -90,7 +90,7 @@ regeneration:
 window: 1e3
 """
 
-GAP = Coordinate("gap")  # a coordinate is never a plain Symbol (cips_verify.names)
+GAP = Coordinate("gap")  # a coordinate is never a plain Symbol (cips_verify.foundation.names)
 
 
 def refused(text: str) -> SpecError:

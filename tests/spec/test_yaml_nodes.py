@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from cips_verify.errors import Location, SpecError
+from cips_verify.foundation.errors import Location, SpecError
 from cips_verify.spec.yaml_nodes import MAX_DEPTH, NULL_TAG, STR_TAG, YMap, YScalar, YSeq, compose
 
 

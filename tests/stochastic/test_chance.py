@@ -12,7 +12,7 @@ import mpmath
 import pytest
 import sympy
 
-from cips_verify.errors import SpecError
+from cips_verify.foundation.errors import SpecError
 from cips_verify.obligations import Verdict
 from cips_verify.spec import load_spec_text
 

@@ -20,7 +20,7 @@ from cips_verify.backends.z3_backend import Z3Backend
 from cips_verify.spec import load_spec_text
 from cips_verify.synthesize import proving_set
 from cips_verify.synthesize.proving import Decided, Interval, _judge
-from cips_verify.synthesize.cli import NOT_SHOWN, _text, main
+from cips_verify.cli.synthesize import NOT_SHOWN, _text, main
 from cips_verify.synthesize.search import Trial, trial
 
 

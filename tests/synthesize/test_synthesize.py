@@ -8,10 +8,10 @@ from pathlib import Path
 
 import pytest
 
-from cips_verify.check import check
+from cips_verify.pipeline import check
 from cips_verify.backends.z3_backend import Z3Backend
 from cips_verify.spec import load_spec
-from cips_verify.synthesize import cli
+from cips_verify.cli import synthesize as cli
 from cips_verify.synthesize.search import simplest
 
 ROOT = Path(__file__).resolve().parents[2]

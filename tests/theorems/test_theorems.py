@@ -27,7 +27,7 @@ from cips_verify.theorems import (
     run_theorem,
     write_smt2,
 )
-from cips_verify.theorems.cli import exit_code
+from cips_verify.cli.theorems import exit_code
 from cips_verify.theorems.readme import render_readme
 from cips_verify.theorems.smt2 import smt2_text
 

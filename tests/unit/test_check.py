@@ -6,7 +6,7 @@ from __future__ import annotations
 import pytest
 import sympy
 
-from cips_verify.errors import ExitCode, SpecError
+from cips_verify.foundation.errors import ExitCode, SpecError
 from cips_verify.obligations import Verdict
 
 Q = sympy.Rational
@@ -86,7 +86,7 @@ def test_a_term_the_solver_cannot_take_is_an_error_not_invalid(run_check, spec_t
     # a term the translation cannot write (here: roots, made untranslatable) makes the
     # obligations that need it errors (exit 2), never proved and never "invalid spec"
     from cips_verify.backends import z3_translate
-    from cips_verify.errors import SolverError
+    from cips_verify.foundation.errors import SolverError
 
     def refuse(self, base, q):
         raise SolverError(f"cannot translate the root of {base} for the solver")

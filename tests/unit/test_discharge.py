@@ -14,9 +14,9 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from cips_verify.backends.base import Answer, Query
-from cips_verify.check import Report
+from cips_verify.pipeline import Report
 from cips_verify.cli.main import combined
-from cips_verify.errors import ExitCode
+from cips_verify.foundation.errors import ExitCode
 from cips_verify.obligations.base import Result, Verdict, discharge
 
 x = sympy.Symbol("x", real=True)

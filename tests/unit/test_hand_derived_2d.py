@@ -27,7 +27,7 @@ from __future__ import annotations
 import pytest
 import sympy
 
-from cips_verify.check import check
+from cips_verify.pipeline import check
 from cips_verify.obligations import Verdict
 from cips_verify.spec import load_spec
 

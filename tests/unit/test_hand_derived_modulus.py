@@ -19,7 +19,7 @@ from fractions import Fraction as Q
 import pytest
 import sympy
 
-from cips_verify.check import check
+from cips_verify.pipeline import check
 from cips_kernel.reader import read
 from cips_kernel.statements import derive
 from cips_verify.obligations import Verdict

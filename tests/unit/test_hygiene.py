@@ -15,8 +15,8 @@ import re
 import pytest
 import sympy
 
-from cips_verify.names import COORDINATE_PREFIX, SMT_WORDS, Coordinate, smt_name
-from cips_verify.errors import SolverError
+from cips_verify.foundation.names import COORDINATE_PREFIX, SMT_WORDS, Coordinate, smt_name
+from cips_verify.foundation.errors import SolverError
 from cips_verify.obligations import Verdict
 
 # Internal names (or patterns: {..} is filled from a coordinate or a counter) the package

@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 
 from cips_verify.cli import main as cli
-from cips_verify.errors import ExitCode, MissingModule, optional, requirement
+from cips_verify.foundation.errors import ExitCode, MissingModule, optional, requirement
 
 ROOT = Path(__file__).resolve().parents[2]
 PROJECT = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
@@ -102,7 +102,7 @@ def test_check_volume_without_casadi():
 
 def test_recheck_without_cvc5_from_the_api():
     body = ("import cips_verify\ntry:\n    cips_verify.recheck('certificates/v2v_platoon.json')\n"
-            "except cips_verify.errors.MissingModule as exc:\n    print(exc)\n    raise SystemExit(3)")
+            "except cips_verify.foundation.errors.MissingModule as exc:\n    print(exc)\n    raise SystemExit(3)")
     said(without("cvc5", body=body), "recheck (the second solver)", "cvc5")
 
 

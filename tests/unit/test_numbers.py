@@ -11,7 +11,7 @@ import sympy
 from hypothesis import given
 from hypothesis import strategies as st
 
-from cips_verify.numbers import (
+from cips_verify.foundation.numbers import (
     constraint_text,
     decimal,
     expr_text,

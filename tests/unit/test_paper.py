@@ -17,7 +17,7 @@ from collections.abc import Callable
 import pytest
 import sympy
 
-from cips_verify.check import Report, check
+from cips_verify.pipeline import Report, check
 from cips_verify.obligations import Verdict
 from cips_verify.spec import load_spec
 

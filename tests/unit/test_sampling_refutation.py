@@ -16,7 +16,7 @@ import sympy
 
 from cips_verify.backends.base import Answer
 from cips_verify.model import build
-from cips_verify.names import smt_name
+from cips_verify.foundation.names import smt_name
 from cips_verify.obligations import Verdict
 from cips_verify.obligations.base import Context
 from cips_verify.obligations.sampling import check

@@ -13,7 +13,7 @@ import sympy
 import cips_verify.backends.z3_worker as z3_worker
 from cips_verify.backends.base import Query
 from cips_verify.backends.z3_backend import GRACE_S, Z3Backend, to_smt2
-from cips_verify.numbers import from_model
+from cips_verify.foundation.numbers import from_model
 
 x, y = sympy.symbols("x y", real=True)
 Q = sympy.Rational

@@ -13,7 +13,7 @@ from fractions import Fraction
 
 import sympy
 
-from ...errors import SpecError
+from ...foundation.errors import SpecError
 from ...spec.types import Constraint, DynamicsSpec, NormSpec
 from ..norms import Norm
 from . import bernstein

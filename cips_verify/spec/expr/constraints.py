@@ -9,7 +9,7 @@ from collections.abc import Mapping
 
 import sympy
 
-from ...errors import Location, SpecError
+from ...foundation.errors import Location, SpecError
 from ..types import Constraint
 from .parser import _Parser
 from .tokens import RELATIONS, Token, _Origin, _origin, _quote, tokenize

@@ -19,8 +19,8 @@ from fractions import Fraction
 
 import sympy
 
-from ...errors import Location, SpecError
-from ...numbers import decimal, is_terminating
+from ...foundation.errors import Location, SpecError
+from ...foundation.numbers import decimal, is_terminating
 from .tokens import RELATIONS, Token, _origin, _Origin, _quote, number_value, tokenize
 
 MAX_DEPTH = 50  # nesting of parentheses, calls, unary signs and powers

@@ -11,7 +11,7 @@ import re
 from dataclasses import dataclass
 from fractions import Fraction
 
-from ...errors import Location, SpecError
+from ...foundation.errors import Location, SpecError
 
 MAX_LENGTH = 2000  # characters of one expression
 MAX_SIGNIFICANT_DIGITS = 40

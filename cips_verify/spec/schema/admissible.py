@@ -6,7 +6,7 @@ from collections.abc import Mapping
 
 import sympy
 
-from ...errors import SpecError
+from ...foundation.errors import SpecError
 from ..types import AdmissibleEntry
 from ..yaml_nodes import YMap, YNode
 from .drift import _drift

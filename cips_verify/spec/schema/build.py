@@ -9,7 +9,7 @@ from __future__ import annotations
 import re
 from fractions import Fraction
 
-from ...errors import SpecError
+from ...foundation.errors import SpecError
 from ..types import FORMAT_VERSION, AdmissibleEntry, Claim, Drift, DynamicsSpec, ResetSpec, SpaceSpec, Spec
 from ..yaml_nodes import YMap, YNode, quoted
 from .admissible import _admissible

@@ -8,7 +8,7 @@ from collections.abc import Mapping
 
 import sympy
 
-from ...errors import SpecError
+from ...foundation.errors import SpecError
 from ..types import Claim
 from ..yaml_nodes import YNode
 from .nodes import _check_keys, _Context, _mapping

@@ -9,7 +9,7 @@ from fractions import Fraction
 
 import sympy
 
-from ...errors import SpecError
+from ...foundation.errors import SpecError
 from ...quantities.horizon import first_crossing
 from ..types import Drift, H
 from ..yaml_nodes import YMap, YNode, quoted

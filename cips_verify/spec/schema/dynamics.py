@@ -12,8 +12,8 @@ from collections.abc import Mapping
 
 import sympy
 
-from ...errors import SpecError
-from ...names import Coordinate
+from ...foundation.errors import SpecError
+from ...foundation.names import Coordinate
 from ..expr import parse_expression
 from ..types import RESERVED_NAMES, Bounded, DynamicsSpec
 from ..yaml_nodes import YNode, quoted

@@ -7,7 +7,7 @@ from __future__ import annotations
 import difflib
 from collections.abc import Mapping
 
-from ...errors import Location, SpecError
+from ...foundation.errors import Location, SpecError
 from ..yaml_nodes import YMap, YNode, YScalar, YSeq, kind_of, quoted
 
 

@@ -8,7 +8,7 @@ from collections.abc import Mapping
 
 import sympy
 
-from ...errors import SpecError
+from ...foundation.errors import SpecError
 from ..types import ResetSpec, S, TrajectorySpec
 from ..yaml_nodes import YMap, YNode, YSeq, kind_of
 from .nodes import _check_keys, _Context, _mapping, _required

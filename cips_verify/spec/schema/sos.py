@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ...errors import SpecError
+from ...foundation.errors import SpecError
 from ..types import SosSpec
 from ..yaml_nodes import YNode
 from .nodes import _check_keys, _Context, _mapping, _optional, _required, _sequence

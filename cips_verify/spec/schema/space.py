@@ -7,8 +7,8 @@ import re
 from fractions import Fraction
 
 
-from ...errors import SpecError
-from ...names import Coordinate
+from ...foundation.errors import SpecError
+from ...foundation.names import Coordinate
 from ..types import RESERVED_NAMES, Constraint, NormSpec, SpaceSpec
 from ..yaml_nodes import YMap, YNode, YScalar, quoted
 from .nodes import _check_keys, _Context, _mapping, _optional, _required, _scalar, _sequence

@@ -7,7 +7,7 @@ from __future__ import annotations
 import difflib
 from fractions import Fraction
 
-from ...errors import SpecError
+from ...foundation.errors import SpecError
 from ..types import TimingSpec
 from ..yaml_nodes import YNode, quoted
 from .nodes import _check_keys, _Context, _mapping, _optional, _required, _scalar

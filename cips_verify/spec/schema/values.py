@@ -13,7 +13,7 @@ from fractions import Fraction
 
 import sympy
 
-from ...errors import SpecError
+from ...foundation.errors import SpecError
 from ..expr import parse_constraint, parse_expression
 from ..types import Constraint
 from ..yaml_nodes import TIMESTAMP_TAG, YNode, YScalar, quoted

@@ -13,7 +13,7 @@ from fractions import Fraction
 
 import sympy
 
-from ..errors import ExportError
+from ..foundation.errors import ExportError
 from .floats import Direction, FloatFormat, round_to
 from .intervals import Interval, sqrt_down, sqrt_up
 

@@ -29,17 +29,17 @@ from pathlib import Path
 
 import sympy
 
-from .. import files as io
-from ..errors import CipsError, ExitCode, InternalError, UsageError
+from ..foundation import files as io
+from ..foundation.errors import CipsError, ExitCode, InternalError, UsageError
 from ..spec import load_spec, parse_constraint
-from .arith import EXACT, FLOAT
-from .engine import Run
-from .harness import SCENARIOS, Setup, policies, prepare, replay, simulate
-from .policies import ClosedLoop
-from .progress import Progress
-from .table import markdown, tabulate, text, to_json
-from ..cli.arguments import Parser, seconds
-from .trace import read_trace
+from ..simulation.arith import EXACT, FLOAT
+from ..simulation.engine import Run
+from ..simulation.harness import SCENARIOS, Setup, policies, prepare, replay, simulate
+from ..simulation.policies import ClosedLoop
+from ..simulation.progress import Progress
+from ..simulation.table import markdown, tabulate, text, to_json
+from .arguments import Parser, seconds
+from ..simulation.trace import read_trace
 
 POLICIES = ("periodic", "self-triggered", "heuristic", "canonical", "published")
 MAX_TRACE_BYTES = 10_000_000  # a recorded trace of about a million samples
@@ -187,7 +187,7 @@ def _main(argv: list[str]) -> int:
 def _simulate(args: argparse.Namespace) -> int:
     setup = prepare(load_spec(args.spec))
     if args.replay:
-        from . import replay
+        from ..simulation import replay
 
         io.require_regular(args.replay, MAX_TRACE_BYTES, "report")
         replays = replay.replay(setup.model, setup.quantities.robust_region, Path(args.replay))
@@ -203,7 +203,7 @@ def _simulate(args: argparse.Namespace) -> int:
     else:
         sys.stdout.write(rendered)
     if args.plot:
-        from . import plots
+        from ..simulation import plots
 
         canonical = next((p.region for p in chosen if p.name == "canonical" and isinstance(p, ClosedLoop)), None)
         radii = set(setup.quantities.radii)

@@ -32,7 +32,7 @@ from typing import Any, Protocol
 import numpy as np
 import sympy
 
-from ..errors import SpecError
+from ..foundation.errors import SpecError
 from ..quantities.horizon import first_crossing
 from ..model import Model
 from ..model.shapes import Halfspace

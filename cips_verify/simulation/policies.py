@@ -22,9 +22,9 @@ from fractions import Fraction
 
 import sympy
 
-from ..errors import SpecError
+from ..foundation.errors import SpecError
 from ..model import Model
-from ..numbers import listing, show
+from ..foundation.numbers import listing, show
 from ..quantities.derive import Quantities, trigger_rule
 from .arith import exact_sign, number
 from .geometry import Region, region

@@ -17,8 +17,8 @@ from typing import Any
 import numpy as np
 import sympy
 
-from ..check import require_feasible
-from ..errors import SpecError, UsageError
+from ..pipeline import require_feasible
+from ..foundation.errors import SpecError, UsageError
 from ..model import Model, build
 from ..quantities.derive import Quantities, derive
 from ..spec.deterministic import require_deterministic

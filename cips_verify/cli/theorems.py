@@ -12,8 +12,8 @@ import argparse
 import sys
 from collections.abc import Sequence
 
-from ..errors import ExitCode, UsageError
-from .base import TheoremResult
+from ..foundation.errors import ExitCode, UsageError
+from ..theorems.base import TheoremResult
 
 
 class _Parser(argparse.ArgumentParser):
@@ -86,7 +86,7 @@ def exit_code(results: Sequence[TheoremResult]) -> int:
 
 def prove_main(argv: list[str]) -> int:
     """Run the `prove` subcommand; print the table; return the exit code."""
-    from . import run_all, select, write_smt2  # the registry imports this module
+    from ..theorems import run_all, select, write_smt2  # the registry imports this module
 
     if argv[:1] == ["--"]:  # `cips-verify prove -- --only ID`: the separator some parents need
         argv = argv[1:]

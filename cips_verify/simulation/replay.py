@@ -20,7 +20,7 @@ from pathlib import Path
 
 import sympy
 
-from ..errors import UsageError
+from ..foundation.errors import UsageError
 from ..model import Model
 from .engine import requests
 

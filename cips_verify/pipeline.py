@@ -11,10 +11,10 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from .backends.base import Backend
-from .errors import ExitCode, SpecError
+from .foundation.errors import ExitCode, SpecError
 from .quantities.horizon import exact_sign
 from .model import Model, build
-from .numbers import show
+from .foundation.numbers import show
 from .obligations import CHANCE_OBLIGATIONS, OBLIGATIONS, Context, Result, Verdict, run_all
 from .quantities.derive import Quantities, derive, latest_request
 from .spec.types import Spec

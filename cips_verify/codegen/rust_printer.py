@@ -18,7 +18,7 @@ import textwrap
 from fractions import Fraction
 from functools import partial
 
-from ..numbers import show
+from ..foundation.numbers import show
 from .c_printer import TESTS, WIDTH, upper, expression
 from .constants import Constant
 from .floats import DOUBLE, hex_literal

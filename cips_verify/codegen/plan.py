@@ -16,8 +16,8 @@ from dataclasses import dataclass
 from fractions import Fraction
 from pathlib import PurePath
 
-from ..check import Report
-from ..errors import ExitCode, ExportError
+from ..pipeline import Report
+from ..foundation.errors import ExitCode, ExportError
 from ..obligations import Verdict
 from .algebraic import round_exact
 from .constants import Constant, engine_constants, timing_constants

@@ -16,13 +16,13 @@ import sys
 from fractions import Fraction
 from pathlib import Path
 
-from .. import files as io
-from ..cli.arguments import Parser, seconds
-from ..errors import CipsError, ExitCode, InternalError, UsageError
-from . import c_printer, rust_printer
-from .floats import FORMATS
-from .manifest import manifest
-from .plan import DEFAULT_INPUT_BOUND, NotProved, plan
+from ..foundation import files as io
+from .arguments import Parser, seconds
+from ..foundation.errors import CipsError, ExitCode, InternalError, UsageError
+from ..codegen import c_printer, rust_printer
+from ..codegen.floats import FORMATS
+from ..codegen.manifest import manifest
+from ..codegen.plan import DEFAULT_INPUT_BOUND, NotProved, plan
 
 
 PRINTERS = {"c": c_printer.files, "rust": rust_printer.files}
@@ -54,7 +54,7 @@ def _bound(text: str) -> Fraction:
 
 def _export(args: argparse.Namespace) -> int:
     from ..backends.z3_backend import Z3Backend
-    from ..check import check
+    from ..pipeline import check
     from ..spec import load_spec
 
     bound = _bound(args.input_bound)

@@ -18,8 +18,8 @@ from typing import Literal
 
 import sympy
 
-from ..errors import ExportError
-from ..numbers import constraint_text
+from ..foundation.errors import ExportError
+from ..foundation.numbers import constraint_text
 
 Relation = Literal[">=", "<="]
 

@@ -13,9 +13,9 @@ from fractions import Fraction
 
 import sympy
 
-from ..errors import ExportError
+from ..foundation.errors import ExportError
 from ..model import Model
-from ..numbers import show
+from ..foundation.numbers import show
 from ..quantities.derive import Quantities, trigger_rule
 from ..quantities.sos import Exit
 from .algebraic import round_exact

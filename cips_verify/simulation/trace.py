@@ -23,7 +23,7 @@ import re
 from fractions import Fraction
 from pathlib import Path
 
-from ..errors import UsageError
+from ..foundation.errors import UsageError
 from ..model import Model
 
 

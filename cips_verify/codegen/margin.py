@@ -28,7 +28,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from fractions import Fraction
 
-from ..errors import ExportError
+from ..foundation.errors import ExportError
 from .algebraic import enclose
 from .floats import FloatFormat
 from .forms import Form, Term

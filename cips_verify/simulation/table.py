@@ -17,7 +17,7 @@ from typing import Any
 
 import sympy
 
-from ..numbers import nearest_double, show
+from ..foundation.numbers import nearest_double, show
 from .arith import exact_sign, number
 from .engine import Run
 from .safety import Tie

@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import sympy
 
-from ..errors import UsageError, optional
+from ..foundation.errors import UsageError, optional
 from ..model import Model
 from .arith import FLOAT
 from .engine import Run

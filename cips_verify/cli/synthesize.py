@@ -23,11 +23,11 @@ from pathlib import Path
 import sympy
 from ruamel.yaml import YAML
 
-from ..cli.arguments import Parser, seconds
-from ..errors import CipsError, ExitCode, optional
-from ..numbers import nearest_double
-from .proving import Interval, ProvingSet, proving_set
-from .search import PARAMETERS, Trial, a_proving_value, current, trial
+from .arguments import Parser, seconds
+from ..foundation.errors import CipsError, ExitCode, optional
+from ..foundation.numbers import nearest_double
+from ..synthesize.proving import Interval, ProvingSet, proving_set
+from ..synthesize.search import PARAMETERS, Trial, a_proving_value, current, trial
 
 NOT_SHOWN = "a proving value; not shown to be the extreme"
 
@@ -174,7 +174,7 @@ def _decided(found: ProvingSet) -> list[dict]:
 
 def run(args: argparse.Namespace) -> int:
     from ..backends.z3_backend import Z3Backend
-    from ..check import check
+    from ..pipeline import check
     from ..spec import load_spec, load_spec_text
     from ..spec.deterministic import require_deterministic
 

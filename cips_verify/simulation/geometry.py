@@ -22,7 +22,7 @@ from typing import Any
 import numpy as np
 import sympy
 
-from ..errors import SpecError
+from ..foundation.errors import SpecError
 from ..model import Model, Piece
 from ..model.shapes import Ellipsoid, Halfspace, Slab
 from .arith import Arith, evaluate, exact_sign, rational, number

@@ -19,7 +19,7 @@ from fractions import Fraction
 
 import sympy
 
-from ..numbers import approx, show
+from ..foundation.numbers import approx, show
 from .constants import Constant
 from .floats import DOUBLE, hex_literal, round_to
 from .membership import Conjunct, Membership
