@@ -256,7 +256,7 @@ def relevant(spec: Spec, derived: Derived, k: int, text: str) -> bool:
 
     def point(i: int, base: str) -> Poly:
         name = spec.coordinates[i]
-        # a coordinate is always the constant c!name (cips_verify.names): read bare, the coordinate
+        # a coordinate is always the constant c!name (cips_verify.foundation.names): read bare, the coordinate
         # `delta` was the blind time, and every true certificate of such a spec failed
         coordinate = var(nv, index[f"c!{name}"]) if f"c!{name}" in index else {}
         shift = next((var(nv, index[p]) for p in (f"u_{name}", f"u!{name}") if p in index), {})

@@ -466,7 +466,7 @@ def cover(c: Embedded, constants: tuple[str, ...], assertions: tuple, reset: tup
     index = {name: i for i, name in enumerate(constants)}
     nv = len(constants)
     n = len(c.coordinates)
-    # a coordinate `x` is the constant c!x in every query, its displacement u_x (cips_verify.names)
+    # a coordinate `x` is the constant c!x in every query, its displacement u_x (cips_verify.foundation.names)
     xs, us = [f"c!{name}" for name in c.coordinates], [f"u_{name}" for name in c.coordinates]
     pinned = reset is not None and len(reset) == n and not any(name in index for name in xs)
     missing = [name for name in (us if pinned else xs + us) if name not in index]
