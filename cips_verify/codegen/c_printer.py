@@ -8,7 +8,7 @@ proved. No heap, no recursion, no libm, no loops; the tests and the step evaluat
 combine the answers without branching, so each takes the same time on every input. The answers
 are combined as the unsigned values 0u and 1u, never with a bitwise operator on a bool (MISRA
 Rule 10.1) and never by `&&`/`||`, which compilers turn into branches; the generated assembly
-has no conditional branch at -O1 to -O3 (tests/export/test_misra.py).
+has no conditional branch at -O1 to -O3 (tests/codegen/test_misra.py).
 """
 
 from __future__ import annotations
@@ -157,7 +157,7 @@ def _conjunction(terms: list[str]) -> str:
     comparison to uint32_t (Advisory Rule 10.5, a recorded deviation: C99 6.5.8 defines the value
     as 1 or 0) is what keeps gcc branch-free once the test is inlined into the engine step: with
     `c ? 1u : 0u`, or a sum or a product of those, gcc -O2 branches around the remaining
-    conjuncts when one is false (tests/export/test_misra.py checks the assembly).
+    conjuncts when one is false (tests/codegen/test_misra.py checks the assembly).
     """
     if len(terms) == 1:
         return terms[0][1:-1]
@@ -173,7 +173,7 @@ def _has(plan: Plan, name: str) -> bool:
 
 
 def _engine(plan: Plan) -> str:
-    """The engine and its ACSL contracts (checked by `frama-c -wp -wp-rte`, tests/export/test_wp.py)."""
+    """The engine and its ACSL contracts (checked by `frama-c -wp -wp-rte`, tests/codegen/test_wp.py)."""
     n = plan.names
     latency = n.constant("LATENCY_TICKS")
     args = ", ".join(n.parameters)

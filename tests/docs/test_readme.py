@@ -1,7 +1,7 @@
 """The README is the landing page: short, the two documented commands exactly, links that resolve.
 
 Two tables stand in both the README and a docs page, because tests of other parts read them from
-the README (tests/test_bad_input.py the input limits, tests/export/test_misra.py the MISRA
+the README (tests/test_bad_input.py the input limits, tests/codegen/test_misra.py the MISRA
 deviations): here both copies must be the same rows, so neither can drift from the one the code
 is held to.
 """

@@ -7,7 +7,7 @@ code's rationals, scaled integers and margins and the certificates' evidence. Th
 the meaning instead (masked golden files, freshness by meaning, margins and builds run on each
 machine). This module is how that is tested here, on one machine: with
 
-    CIPS_PERTURB_SDP=1e-12 .venv/bin/python -m pytest tests/export tests/golden tests/certificates
+    CIPS_PERTURB_SDP=1e-12 .venv/bin/python -m pytest tests/codegen tests/golden tests/certificates
 
 every SDP answer (each Gram block, free variable and margin of `sos.blocks.solve_blocks`, and
 the cvxpy fallback's `sos.sdp._cvxpy`) is multiplied by 1 + e*u, u uniform in [-1, 1] from a

@@ -3,7 +3,7 @@
 A change in the printer, the rounding or the margins shows up here as a reviewable diff of the
 C an engineer would drop into firmware. Regenerate (and read the diff before committing) with
 
-    CIPS_UPDATE_GOLDEN=1 .venv/bin/python -m pytest tests/export/test_golden.py
+    CIPS_UPDATE_GOLDEN=1 .venv/bin/python -m pytest tests/codegen/test_golden.py
 """
 
 from __future__ import annotations
@@ -21,14 +21,14 @@ from .golden import structure
 GOLDEN = ROOT / "tests" / "golden" / "c"
 RUST_GOLDEN = ROOT / "tests" / "golden" / "rust"
 MOVES = 1e-7  # relative: moves the 2^-30 rounding of the certificates (1e-12 and 1e-9 do not, measured)
-REGENERATE = "CIPS_UPDATE_GOLDEN=1 .venv/bin/python -m pytest tests/export/test_golden.py"
+REGENERATE = "CIPS_UPDATE_GOLDEN=1 .venv/bin/python -m pytest tests/codegen/test_golden.py"
 REALS = ("double", "float")
 
 
 @pytest.mark.slow  # checks every spec of specs/: about 30 s here
 def test_the_golden_specs_are_exactly_those_that_prove(report_of):
     proved = {path.stem for path in (ROOT / "specs").glob("*.yaml") if report_of(path.stem).verdict is Verdict.PROVED}
-    assert proved == set(PROVED), "update PROVED in tests/export/conftest.py, then regenerate: " + REGENERATE
+    assert proved == set(PROVED), "update PROVED in tests/codegen/conftest.py, then regenerate: " + REGENERATE
 
 
 @pytest.mark.parametrize("real", REALS)

@@ -7,7 +7,7 @@ farther than 2E + ulp from every boundary -> true; the points in between may go 
 are left out). `cargo test --offline` then runs it with the crate's own unit tests. Golden files
 of the crates are in tests/golden/rust/; regenerate them as the C ones:
 
-    CIPS_UPDATE_GOLDEN=1 .venv/bin/python -m pytest tests/export/test_rust.py -k golden
+    CIPS_UPDATE_GOLDEN=1 .venv/bin/python -m pytest tests/codegen/test_rust.py -k golden
 """
 
 from __future__ import annotations
@@ -43,7 +43,7 @@ def test_crate_matches_its_golden_files(name, real, plan_of, report_of):
             continue
         assert path.exists() and as_golden(report_of(name), path.read_text()) == as_golden(report_of(name), text), (
             f"the generated {filename} ({real}) differs from {path.relative_to(ROOT)}; if intended, regenerate with: "
-            "CIPS_UPDATE_GOLDEN=1 .venv/bin/python -m pytest tests/export/test_rust.py -k golden")
+            "CIPS_UPDATE_GOLDEN=1 .venv/bin/python -m pytest tests/codegen/test_rust.py -k golden")
 
 
 def test_rust_names_avoid_rust_keywords(plan_of):
