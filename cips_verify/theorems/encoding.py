@@ -24,12 +24,13 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 from fractions import Fraction
+from typing import TypeAlias
 
 import z3
 
-Number = Fraction | int | str
-Real = z3.ArithRef
-Bool = z3.BoolRef | bool
+Number: TypeAlias = Fraction | int | str
+Real: TypeAlias = z3.ArithRef
+Bool: TypeAlias = z3.BoolRef | bool
 
 
 def num(value: Number) -> z3.ArithRef:
@@ -60,13 +61,13 @@ def conj(*parts: Bool) -> z3.BoolRef:
     if not kept:
         return z3.BoolVal(True)
     if len(kept) == 1:
-        return kept[0]  # type: ignore[return-value]
+        return kept[0]
     return z3.And(*kept)
 
 
 def clean(parts: "list[Bool] | tuple[Bool, ...]") -> tuple[z3.BoolRef, ...]:
     """The parts as assertions: Python `True` dropped, Python `False` kept as `false`."""
-    return tuple(z3.BoolVal(False) if p is False else p for p in parts if p is not True)  # type: ignore[misc]
+    return tuple(z3.BoolVal(False) if p is False else p for p in parts if p is not True)
 
 
 def disj(*parts: z3.BoolRef) -> z3.BoolRef:
