@@ -27,11 +27,6 @@ def rational(value: Fraction) -> sympy.Rational:
     return sympy.Rational(value.numerator, value.denominator)
 
 
-def _row(expr: sympy.Expr, symbols: tuple[sympy.Symbol, ...]) -> tuple[tuple[sympy.Expr, ...], sympy.Expr]:
-    shape = classify(expr, symbols)
-    return shape.normal, shape.offset
-
-
 def build(spec: Spec) -> Model:
     original = spec
     symbols = spec.space.symbols
@@ -43,9 +38,10 @@ def build(spec: Spec) -> Model:
             "space.norm",
             "Use a symmetric matrix whose leading principal minors are all positive, e.g. [[2, 0], [0, 1]]",
         )
-    domain = []
+    domain, faces = [], []
     for c in spec.space.domain:
-        if c.relation != ">=" or not isinstance(classify(c.expr, symbols), Halfspace):
+        face = classify(c.expr, symbols)
+        if c.relation != ">=" or not isinstance(face, Halfspace):
             raise SpecError(
                 f"'{c.text}' must be a linear inequality: the space is cut down by halfspaces only, "
                 "so that it stays convex and boundaries are relative to it",
@@ -54,8 +50,9 @@ def build(spec: Spec) -> Model:
                 "Write bounds such as 'e >= 0'",
             )
         domain.append(c.expr)
-    rows = tuple(_row(d, symbols) for d in domain)
-    shapes = []
+        faces.append(face)
+    rows = tuple((face.normal, face.offset) for face in faces)
+    shapes, drifts = [], []
     for index, entry in enumerate(spec.admissible):
         c = entry.constraint
         if c.relation == "==":
@@ -74,13 +71,14 @@ def build(spec: Spec) -> Model:
                 "Add a top-level 'drift: {lipschitz: ...}' or give this entry its own drift",
             )
         shapes.append(classify(c.expr, symbols))
+        drifts.append(drift)
     kept, implied = binding(spec, tuple(shapes))
     if implied:  # the model's spec is A's binding constraints: pieces and entries share their indices
         spec = dataclasses.replace(spec, admissible=tuple(spec.admissible[i] for i in kept))
     pieces = []
     for index, entry in enumerate(spec.admissible):
         shape = shapes[kept[index]]
-        pieces.append(Piece(index, entry.constraint, shape, entry.drift or spec.drift,
+        pieces.append(Piece(index, entry.constraint, shape, drifts[kept[index]],
                             erode_in_domain(shape, norm, symbols, R, rows)))
     dt = rational(spec.timing.sample_period)
     latency = rational(spec.timing.latency)

@@ -16,10 +16,11 @@ and otherwise keeps the R^n erosion, a sound under-approximation marked `exact=F
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import overload
 
 import sympy
 
-from .norms import Norm
+from .norms import Norm, Quadratic
 from .shapes import Cylinder, Ellipsoid, Halfspace, Other, Shape, Slab
 
 
@@ -39,7 +40,12 @@ class NotExact:
     reason: str
 
 
+@overload
+def erode(shape: Halfspace, norm: Norm, symbols: tuple[sympy.Symbol, ...], r: sympy.Expr) -> Erosion: ...
+@overload
+def erode(shape: Shape, norm: Norm, symbols: tuple[sympy.Symbol, ...], r: sympy.Expr) -> Erosion | NotExact: ...
 def erode(shape: Shape, norm: Norm, symbols: tuple[sympy.Symbol, ...], r: sympy.Expr) -> Erosion | NotExact:
+    """A halfspace always has its exact rule (the overload says so, for a slab's faces)."""
     if isinstance(shape, Other):
         return NotExact(f"{shape.reason}: needs SOS under-approximation")
     if isinstance(shape, Cylinder):
@@ -68,6 +74,12 @@ def erode(shape: Shape, norm: Norm, symbols: tuple[sympy.Symbol, ...], r: sympy.
 Row = tuple[tuple[sympy.Expr, ...], sympy.Expr]  # normal . x + offset >= 0
 
 
+@overload
+def erode_in_domain(shape: Halfspace, norm: Norm, symbols: tuple[sympy.Symbol, ...], r: sympy.Expr,
+                    domain: tuple[Row, ...]) -> Erosion: ...
+@overload
+def erode_in_domain(shape: Shape, norm: Norm, symbols: tuple[sympy.Symbol, ...], r: sympy.Expr,
+                    domain: tuple[Row, ...]) -> Erosion | NotExact: ...
 def erode_in_domain(shape: Shape, norm: Norm, symbols: tuple[sympy.Symbol, ...], r: sympy.Expr,
                     domain: tuple[Row, ...]) -> Erosion | NotExact:
     """The erosion relative to the polyhedral domain D (rational rows; the semantics of docs/theory.md).
@@ -104,7 +116,7 @@ def erode_in_domain(shape: Shape, norm: Norm, symbols: tuple[sympy.Symbol, ...],
         return Erosion((), "never violated inside the domain: nothing to erode")
     if _recedes(norm, shape.normal, domain):
         return Erosion(free.constraints, free.method + "; exact in the domain (it recedes along the face's normal)")
-    if len(symbols) == 2 and norm.is_quadratic:
+    if len(symbols) == 2 and isinstance(norm, Quadratic):
         relative = _planar_relative(shape, norm, symbols, r, domain)
         if relative is not None:
             return Erosion((relative,), "halfspace cut by the domain: face moved by r*|a|_*, and r around the face's ends in the domain")
@@ -117,7 +129,7 @@ def _recedes(norm: Norm, a: tuple[sympy.Expr, ...], domain: tuple[Row, ...]) -> 
     return any(all(sympy.expand(sum(d * u for d, u in zip(normal, c))) >= 0 for normal, _ in domain) for c in candidates)
 
 
-def _planar_relative(shape: Halfspace, norm: Norm, symbols: tuple[sympy.Symbol, ...], r: sympy.Expr,
+def _planar_relative(shape: Halfspace, norm: Quadratic, symbols: tuple[sympy.Symbol, ...], r: sympy.Expr,
                      domain: tuple[Row, ...]) -> sympy.Expr | None:
     m = norm.matrix
     a = sympy.Matrix(shape.normal)
@@ -152,8 +164,7 @@ def _planar_relative(shape: Halfspace, norm: Norm, symbols: tuple[sympy.Symbol, 
 
 def _erode_ellipsoid(shape: Ellipsoid, norm: Norm, symbols: tuple[sympy.Symbol, ...], r: sympy.Expr) -> Erosion | NotExact:
     offset = tuple(x - c for x, c in zip(symbols, shape.center))
-    matches = norm.is_quadratic and proportional(shape.matrix, norm.matrix)
-    if matches:
+    if isinstance(norm, Quadratic) and proportional(shape.matrix, norm.matrix):
         # the norm's own ball: |x - c|_M <= rho erodes to |x - c|_M <= rho - r (and the reverse
         # for a complement), with |.|_M = sqrt(k) |.|_norm for the proportionality constant k
         k = shape.matrix[0, 0] / norm.matrix[0, 0]
@@ -180,7 +191,7 @@ def norm_ball(shape: Shape, norm: Norm) -> tuple[tuple[sympy.Expr, ...], sympy.E
     """(centre, R) when the shape is a ball of the quadratic norm |x - c| <= R or its complement
     |x - c| >= R (k N(x - c) against rho^2, N the norm's square, so R = rho / sqrt(k)); None for
     any other shape or norm."""
-    if not (norm.is_quadratic and isinstance(shape, Ellipsoid) and proportional(shape.matrix, norm.matrix)):
+    if not (isinstance(norm, Quadratic) and isinstance(shape, Ellipsoid) and proportional(shape.matrix, norm.matrix)):
         return None
     k = shape.matrix[0, 0] / norm.matrix[0, 0]
     return shape.center, sympy.sqrt(shape.radius_squared / k)

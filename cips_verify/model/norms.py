@@ -61,7 +61,7 @@ class Norm(metaclass=_OneConstructor):
     def from_spec(spec: NormSpec, dimension: int) -> Norm:
         weights = None if spec.weights is None else sympy.ImmutableMatrix(
             [[sympy.Rational(v.numerator, v.denominator) for v in row] for row in spec.weights])
-        return Norm(spec.kind, dimension, weights)
+        return _of_kind(spec.kind, dimension, weights)  # what `Norm(...)` calls, typed as the Norm it returns
 
     @abstractmethod
     def within(self, vector: Vector, bound: sympy.Expr) -> sympy.Boolean:

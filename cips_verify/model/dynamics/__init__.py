@@ -66,19 +66,19 @@ def derive(dynamics: DynamicsSpec, admissible: tuple[Constraint, ...], norm: Nor
            coordinates: tuple[sympy.Symbol, ...], reset: tuple[Fraction, ...] | None) -> DriftBound:
     """Bracket L over the operating set; raises SpecError when a needed variable is unbounded."""
     p = problem(dynamics, admissible, norm, coordinates, reset)
-    best: bernstein.Maximum | None = None
+    best: tuple[Fraction, bernstein.Point] | None = None  # the largest attained value and where
     upper = Fraction(0)
     leaves = 0
     for target in p.targets:
         found = bernstein.maximise(target, p.box, p.feasible, p.empty)
         leaves += found.leaves
         upper = max(upper, found.upper)
-        if found.lower is not None and (best is None or found.lower > best.lower):
-            best = found
+        if found.lower is not None and found.point is not None and (best is None or found.lower > best[0]):
+            best = (found.lower, found.point)
     if best is None:
         return DriftBound(p, None, _root(upper, p.squared), (), leaves)
-    lower = p.norm_value(best.point)  # the norm at the witness: at least the best target's value
-    return DriftBound(p, _root(lower, p.squared), _root(max(upper, lower), p.squared), p.witness(best.point), leaves)
+    lower = p.norm_value(best[1])  # the norm at the witness: at least the best target's value
+    return DriftBound(p, _root(lower, p.squared), _root(max(upper, lower), p.squared), p.witness(best[1]), leaves)
 
 
 def bound_of(spec: Spec) -> DriftBound | None:

@@ -13,9 +13,9 @@ from fractions import Fraction
 
 import sympy
 
-from ...foundation.errors import SpecError
+from ...foundation.errors import Location, SpecError
 from ...spec.types import Constraint, DynamicsSpec, NormSpec
-from ..norms import Norm
+from ..norms import Norm, Quadratic
 from . import bernstein
 
 
@@ -41,6 +41,8 @@ def norm_targets(g: tuple[sympy.Expr, ...], norm: NormSpec) -> tuple[tuple[sympy
     vertices = space.dual_ball_vertices()
     if vertices is not None:
         return tuple(sympy.expand(sum((v * gi for v, gi in zip(vertex, g)), sympy.Integer(0))) for vertex in vertices), False
+    if not isinstance(space, Quadratic):  # never: a polyhedral norm's dual ball always has its vertices
+        raise TypeError(f"the {space.kind} norm has neither integer dual-ball vertices nor a quadratic form")
     return (sympy.expand(space.quadratic(g)),), True
 
 
@@ -69,7 +71,7 @@ class Problem:
     filler: tuple[tuple[sympy.Symbol, Fraction], ...]  # values of the state variables outside the box
     norm: NormSpec
     names: tuple[tuple[sympy.Symbol, str], ...]  # every symbol and what it is (state, input, disturbance)
-    location: object = None
+    location: Location | None = None  # the spec's `dynamics:` key, for the errors it raises
 
     def _assignment(self, point: bernstein.Point) -> dict[sympy.Symbol, Fraction]:
         return {**dict(self.filler), **dict(zip(self.variables, point))}
@@ -119,7 +121,7 @@ def problem(dynamics: DynamicsSpec, admissible: tuple[Constraint, ...], norm: No
         bounds[b.symbol] = [b.lo, b.hi]
     for expr, relation in constraints:
         for x in dynamics.state:
-            lo, hi = _linear_bound(Constraint("", expr, relation, None), x)  # type: ignore[arg-type]
+            lo, hi = _linear_bound(Constraint("", expr, relation, None), x)
             current = bounds[x]
             if lo is not None and (current[0] is None or lo > current[0]):
                 current[0] = lo
@@ -138,10 +140,11 @@ def problem(dynamics: DynamicsSpec, admissible: tuple[Constraint, ...], norm: No
         if lo is not None and hi is not None and lo > hi:
             raise SpecError(f"the operating set is empty: '{x.name}' must lie in [{lo}, {hi}]", dynamics.location,
                             "dynamics.operating", "Widen the operating box or fix A.")
-    boxed = tuple(x for x in dynamics.state if None not in bounds[x])
+    state_box = {x: (lo, hi) for x, (lo, hi) in bounds.items() if lo is not None and hi is not None}
+    boxed = tuple(x for x in dynamics.state if x in state_box)
     ranged = dynamics.inputs + dynamics.disturbances
     variables = boxed + tuple(b.symbol for b in ranged)
-    box = tuple((bounds[x][0], bounds[x][1]) for x in boxed) + tuple((b.lo, b.hi) for b in ranged)
+    box = tuple(state_box[x] for x in boxed) + tuple((b.lo, b.hi) for b in ranged)
     start = dict(zip(coordinates, reset)) if reset is not None else {}
     filler = tuple((x, start.get(x, Fraction(0))) for x in dynamics.state if x not in boxed)
     names = tuple((x, "state") for x in dynamics.state) + tuple((b.symbol, "input") for b in dynamics.inputs) \
