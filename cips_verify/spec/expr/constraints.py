@@ -10,7 +10,7 @@ from collections.abc import Mapping
 import sympy
 
 from ...foundation.errors import Location, SpecError
-from ..types import Constraint
+from ..types import Constraint, Relation
 from .parser import _Parser
 from .tokens import RELATIONS, Token, _Origin, _origin, _quote, tokenize
 
@@ -54,6 +54,7 @@ def parse_constraint(
     right_tokens = tokens[index + 1 :]
     left = _Parser(left_tokens, text, variables, True, origin).parse_all(side="left", op=op.text)
     right = _Parser(right_tokens, text, variables, True, origin).parse_all(side="right", op=op.text)
+    relation: Relation
     if op.text == "<=":
         expr, relation = right.expr - left.expr, ">="
     else:

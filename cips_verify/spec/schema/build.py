@@ -110,7 +110,7 @@ def _risk(top: YMap, drift: Drift | None, admissible: tuple[AdmissibleEntry, ...
     node = _optional(top, "risk")
     noisy = drift is not None and drift.brownian is not None
     if node is None:
-        if noisy:
+        if drift is not None and noisy:
             raise SpecError(
                 "a drift with a brownian source needs 'risk'",
                 drift.location,

@@ -5,6 +5,7 @@ combination of sources (sum, max or orthogonal).
 from __future__ import annotations
 
 import difflib
+from collections.abc import Sequence
 from fractions import Fraction
 
 import sympy
@@ -172,7 +173,7 @@ def _brownian(node: YNode, path: str, ctx: _Context) -> Drift:
     return Drift(sympy.Integer(0), None, f"brownian {text}", source.location, sigma)
 
 
-def _noise(kind: str, sources: list[Drift], items: list[YNode], path: str) -> Fraction | None:
+def _noise(kind: str, sources: list[Drift], items: Sequence[YNode], path: str) -> Fraction | None:
     """The one Brownian scale of a combined drift. Noise adds to the deterministic part (a sum);
     under max or orthogonal it has no meaning, and two sources of noise would need their
     correlation, which a spec does not state, so both are refused."""

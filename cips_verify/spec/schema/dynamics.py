@@ -15,7 +15,7 @@ import sympy
 from ...foundation.errors import SpecError
 from ...foundation.names import Coordinate
 from ..expr import parse_expression
-from ..types import RESERVED_NAMES, Bounded, DynamicsSpec
+from ..types import RESERVED_NAMES, Bounded, Constraint, DynamicsSpec
 from ..yaml_nodes import YNode, quoted
 from .nodes import _check_keys, _Context, _mapping, _optional, _required, _scalar, _sequence
 from .space import COORDINATE_PATTERN
@@ -90,7 +90,7 @@ def _operating(node: YNode | None, state: Mapping[str, sympy.Symbol], ctx: _Cont
         for key, value in mapping.items:
             lo, hi = _interval(value, f"{path}.box.{key.text}", ctx)
             box.append(Bounded(key.text, state[key.text], lo, hi))
-    invariant = ()
+    invariant: tuple[Constraint, ...] = ()
     invariant_node = _optional(operating, "invariant")
     if invariant_node is not None:
         ctx.visit(f"{path}.invariant", invariant_node)

@@ -82,12 +82,12 @@ def _check_keys(
             _join(path, key.text),
             f"{hint}Allowed keys: {', '.join(allowed)}.",
         )
-    for key, example in required.items():
-        value = node.get(key)
+    for name, example in required.items():
+        value = node.get(name)
         if value is None:
             where = f" in {path}" if path else ""
             raise SpecError(
-                f"missing required key {key!r}{where}",
+                f"missing required key {name!r}{where}",
                 node.location,
                 path or None,
                 f"Add e.g. '{example}'.",
