@@ -14,13 +14,14 @@ from typing import Literal, Protocol
 import sympy
 
 Status = Literal["sat", "unsat", "unknown", "error"]
+Expected = Literal["unsat", "sat"]  # what a query should answer: UNSAT for a proof, SAT for a witness
 
 
 @dataclass(frozen=True, slots=True)
 class Query:
     name: str  # e.g. "admissible[0]": which part of the obligation this query discharges
     formula: sympy.Boolean
-    expect: Literal["unsat", "sat"]
+    expect: Expected
     variables: tuple[sympy.Symbol, ...] = ()  # whose values a model should report
     nonlinear_hint: bool | None = None  # None: the backend decides from the formula
 

@@ -33,8 +33,10 @@ from .lifetime import die_with_parent
 if TYPE_CHECKING:
     import z3
 
+    from .base import Status  # only for the type: the worker process loads no sympy
+
 GRACE_S = 1.0  # time the worker may take beyond the solver timeout before it is killed
-Reply = tuple[str, str, tuple[tuple[str, str], ...], str]  # status, engine, model, reason
+Reply = tuple["Status", str, tuple[tuple[str, str], ...], str]  # status, engine, model, reason
 
 
 def _value_text(value: z3.ExprRef) -> str:
