@@ -145,11 +145,12 @@ def shape_of(spec: Spec, parameter: str) -> Shape | Outside:
         return Outside("tau* is infinite (the reset never leaves A)")
     horizon = _claim_horizon(spec)
     slope = _slope(spec) if parameter == "lipschitz" else Fraction(0)
-    for found in (horizon, slope):
-        if isinstance(found, Outside):
-            return found
+    if isinstance(horizon, Outside):
+        return horizon
+    if isinstance(slope, Outside):
+        return slope
     timing = spec.timing
-    triggers = tuple(c.value for c in spec.claims if c.kind == "trigger_time")
+    triggers = tuple(c.value for c in spec.claims if c.kind == "trigger_time" and c.value is not None)  # the parser gives each one
     own = spec.drift.lipschitz if spec.drift is not None and spec.drift.lipschitz is not None else Fraction(1)
     return Shape(parameter, timing.takes_effect == "next_sample", timing.sample_period, timing.latency, tau,
                  horizon, triggers, own, slope)
@@ -309,7 +310,7 @@ def _breakpoints(shape: Shape) -> Breakpoints | Outside:
 
 
 def _too_many(constants: list[Fraction], floor: Fraction) -> bool:
-    return floor > 0 and sum(max(c, 0) / floor for c in constants) > MAX_BREAKPOINTS
+    return floor > 0 and sum(max(c, Fraction(0)) / floor for c in constants) > MAX_BREAKPOINTS
 
 
 def _lipschitz(shape: Shape) -> Breakpoints | Outside:
