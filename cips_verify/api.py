@@ -46,6 +46,7 @@ import sympy
 from . import pipeline
 from .foundation.errors import MissingModule, UsageError
 from .obligations import Result, Verdict
+from .quantities.derive import Binding
 from .spec import load_spec, load_spec_text
 from .spec.types import Spec
 
@@ -54,14 +55,22 @@ SpecSource = str | os.PathLike[str]
 # the exact value behind each scalar entry of the JSON report's `quantities` (docs/reference/outputs.md)
 EXACT: dict[str, Callable[[pipeline.Report], sympy.Expr | None]] = {
     "erosion_radius": lambda c: c.quantities.radii[0],
-    "tau_star": lambda c: c.quantities.tau_star.crossing.exact,
+    "tau_star": lambda c: _crossing(c.quantities.tau_star),
     "tau_dt": lambda c: c.quantities.tau_dt,
     "trigger_time": lambda c: c.quantities.trigger_time,
     "trigger_sample": lambda c: c.quantities.trigger_sample,
     "min_inter_request": lambda c: c.quantities.min_inter_request,
-    "trajectory_exit": lambda c: c.quantities.trajectory_exit.crossing.exact,
+    "trajectory_exit": lambda c: _crossing(c.quantities.trajectory_exit),
     "drift_bound": lambda c: _drift_bound(c.model.spec),  # derived from the dynamics
 }
+
+
+def _crossing(binding: Binding | None) -> sympy.Expr | None:
+    """A horizon's exact time (None: infinite). Asked only for a horizon the JSON report lists,
+    which it does only when the horizon is known (`report.quantities`)."""
+    if binding is None:
+        raise ValueError("the exact value of a horizon that is not known")
+    return binding.crossing.exact
 
 
 def _drift_bound(spec: Spec) -> sympy.Expr | None:
@@ -275,7 +284,7 @@ def recheck(certificates: SpecSource | Iterable[SpecSource], *, root: SpecSource
               rechecker.INVALID: "invalid"}
     pair, out = Pair(), []
     try:
-        for name in map(os.fspath, files):
+        for name in (os.fspath(f) for f in files):
             found = rechecker.recheck(Path(name), Path(root), timeout, pair, name, Path(spec) if spec else None)
             out.append(Rechecked(name, labels[found.code], found.code,
                                  tuple(f"{f.where}: {f.message}" for f in found.findings), rechecker.describe(found)))

@@ -61,13 +61,18 @@ def require_feasible(model: Model, q: Quantities) -> None:
     A horizon of 0 (a reset outside A or on its boundary) is left to regeneration.axiom to
     refute: that is a property of the reset, not of the latency.
     """
-    if q.trigger_time is None or q.trigger_time >= 0 or not q.tau_star.crossing.exact > 0:
+    binding = q.tau_star  # known whenever a trigger time is, but said here rather than assumed
+    if q.trigger_time is None or q.trigger_time >= 0 or binding is None or binding.crossing.exact is None:
+        return
+    exact = binding.crossing.exact
+    if not exact > 0:
         return
     exits = {h.index: h.admissible for h in q.sos_horizons}
-    upper = exits[q.tau_star.piece].upper if q.tau_star.piece in exits else q.tau_star.crossing.exact
+    found = exits.get(binding.piece) if binding.piece is not None else None
+    upper = exact if found is None or isinstance(found, str) else found.upper  # a str: the exit's reason, no bracket
     if exact_sign(latest_request(model, upper)) >= 0:
         return
-    shown = f"tau* = {show(upper)} s" if upper == q.tau_star.crossing.exact else f"tau* <= {show(upper)} s"
+    shown = f"tau* = {show(upper)} s" if upper == exact else f"tau* <= {show(upper)} s"
     raise SpecError(
         f"the latency {show(model.effective_latency)} s exceeds the worst-case horizon "
         f"{shown} from the reset: even a request at the reset instant lands after the certificate can have left A",
