@@ -44,8 +44,8 @@ class Stopped(KeyboardInterrupt):
     def exit_code(self) -> ExitCode:
         """The shell's convention, 128 + the signal's number: 130 for SIGINT, 143 for SIGTERM,
         141 for SIGPIPE (the report's reader closed the pipe, `PipedOutput`)."""
-        return {signal.SIGINT: ExitCode.INTERRUPTED, signal.SIGPIPE: ExitCode.OUTPUT_CLOSED}.get(
-            self.signum, ExitCode.TERMINATED)
+        codes: dict[int, ExitCode] = {signal.SIGINT: ExitCode.INTERRUPTED, signal.SIGPIPE: ExitCode.OUTPUT_CLOSED}
+        return codes.get(self.signum, ExitCode.TERMINATED)
 
     @property
     def message(self) -> str:

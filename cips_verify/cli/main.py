@@ -32,13 +32,14 @@ import sys
 import time
 from collections.abc import Iterator
 from pathlib import Path
-from typing import TYPE_CHECKING, TextIO
+from typing import TYPE_CHECKING
 
 from ..foundation import files as io
 from ..version import __version__
 from ..foundation.errors import WORST_FIRST, CipsError, ExitCode, InternalError, UsageError, missing
 from .arguments import Parser, seconds
 from .interrupts import PipedOutput, Stopped, children, end_children, fenced, reader_gone
+from ..report.unchecked import Unchecked
 
 if TYPE_CHECKING:  # the pipeline is imported only by the subcommand that runs it
     from . import runner
@@ -46,6 +47,7 @@ if TYPE_CHECKING:  # the pipeline is imported only by the subcommand that runs i
     from ..obligations import Result
     from ..report import console
     from .runner import Checked
+    from ..pipeline import Report
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -142,9 +144,9 @@ def _certificate_paths(args: argparse.Namespace, files: list[Path]) -> dict[Path
 
 def _spec_code(done: "Checked", args: argparse.Namespace, manifest: "Manifest | None") -> ExitCode:
     """The exit code one spec contributes, under --fail-on or --expect."""
-    report = done.report
-    if report is None:
-        return done.failure.exit_code
+    report = done.outcome
+    if isinstance(report, Unchecked):
+        return report.exit_code
     if manifest is not None:
         expected = manifest.expected(done.path)
         if str(report.verdict) == expected.check:
@@ -158,11 +160,11 @@ def _spec_code(done: "Checked", args: argparse.Namespace, manifest: "Manifest | 
 
 
 @contextlib.contextmanager
-def _report_stream(output: str | None) -> Iterator[TextIO]:
+def _report_stream(output: str | None) -> Iterator[console.TextOut]:
     """stdout (a closed pipe stops the run, `PipedOutput`), or the --output file written
     atomically when the run ends (not on Ctrl-C)."""
     if output is None:
-        yield PipedOutput(sys.stdout)  # type: ignore[misc]
+        yield PipedOutput(sys.stdout)
         return
     try:
         with io.atomic(Path(output), "--output") as handle:
@@ -192,7 +194,7 @@ def _check(args: argparse.Namespace) -> int:
 
 
 def _run(args: argparse.Namespace, files: list[Path], certificates: dict[Path, Path],
-         manifest: "Manifest | None", out: TextIO) -> ExitCode:
+         manifest: "Manifest | None", out: console.TextOut) -> ExitCode:
     from ..backends.z3_worker import Worker
 
     worker = Worker() if args.jobs == 1 else None  # forked first: z3 loads while sympy does (for speed)
@@ -212,19 +214,20 @@ def _run(args: argparse.Namespace, files: list[Path], certificates: dict[Path, P
     log = sys.stdout if args.output or screen else sys.stderr
     outcomes, codes, start = [], [], time.monotonic()
     for n, done in enumerate(runner.run(files, args.timeout, args.jobs, listener, volume=args.volume, worker=worker), 1):
-        outcomes.append(done.outcome)
+        outcome = done.outcome
+        outcomes.append(outcome)
         codes.append(_spec_code(done, args, manifest))
-        if done.report is None:
-            sys.stderr.write(f"{done.failure.message}\n")
+        if isinstance(outcome, Unchecked):
+            sys.stderr.write(f"{outcome.message}\n")
             if args.debug and done.trace:
                 sys.stderr.write(done.trace)
             if screen:
-                screen.unchecked(done.failure)
+                screen.unchecked(outcome)
         else:
             if screen:
-                screen.footer(done.report)
+                screen.footer(outcome)
             if done.path in certificates:
-                codes.append(_certify(done, certificates[done.path]))
+                codes.append(_certify(outcome, certificates[done.path]))
         if args.output:
             log.write(summary.verdict_line(str(done.path), done.outcome, not args.no_timings) + "\n")
         if progress:
@@ -263,12 +266,12 @@ def _listener(screen: console.Console | None, stream: bool) -> runner.Listener:
     return runner.Listener(started, obligation)
 
 
-def _certify(done: "Checked", target: Path) -> ExitCode:
+def _certify(report: "Report", target: Path) -> ExitCode:
     """Write one certificate; a failure is reported and counted, and the other specs go on."""
     from ..certificates.writer import write
 
     try:
-        write(done.report, target)
+        write(report, target)
     except CipsError as exc:
         sys.stderr.write(f"cips-verify: {exc}\n")
         return ExitCode.INVALID
@@ -327,9 +330,9 @@ def main(argv: list[str] | None = None) -> int:
     except Exception as exc:  # noqa: BLE001 - a bug of ours is one line and exit 4, never "refuted"
         if isinstance(exc, BrokenPipeError) and reader_gone():  # `cips-verify prove | head`
             end_children()
-            stop = Stopped(signal.SIGPIPE)
-            sys.stderr.write(f"cips-verify: {stop.message}; every worker process was ended\n")
-            return int(stop.exit_code)
+            piped = Stopped(signal.SIGPIPE)
+            sys.stderr.write(f"cips-verify: {piped.message}; every worker process was ended\n")
+            return int(piped.exit_code)
         if debug:
             import traceback
 

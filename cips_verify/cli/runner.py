@@ -40,7 +40,12 @@ class Checked:
 
     @property
     def outcome(self) -> Report | Unchecked:
-        return self.report if self.report is not None else self.failure
+        """The report, else why there is none: `run` gives every spec exactly one of the two."""
+        if self.report is not None:
+            return self.report
+        if self.failure is None:
+            raise ValueError(f"{self.path}: checked, with neither a report nor the reason it has none")
+        return self.failure
 
 
 @dataclass(frozen=True, slots=True)

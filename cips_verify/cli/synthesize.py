@@ -69,8 +69,10 @@ def written(text: str, parameter: str, value: Fraction) -> str:
     if parameter == "threshold":
         claims = data["claims"]["robust_region"]
         line, col = claims.lc.item(0)
-        name = re.search(r"[A-Za-z_][A-Za-z_0-9]*", str(claims[0])).group()  # 'gap >= 6.4' or '6.4 <= gap'
-        return _replaced(text, line, col, f"{name} >= {shown}")
+        name = re.search(r"[A-Za-z_][A-Za-z_0-9]*", str(claims[0]))  # 'gap >= 6.4' or '6.4 <= gap'
+        if name is None:  # never: the spec loaded, so its claim names a coordinate
+            raise ValueError(f"the claim {str(claims[0])!r} names no coordinate")
+        return _replaced(text, line, col, f"{name.group()} >= {shown}")
     section, key = KEYS[parameter]
     line, col = data[section].lc.value(key)
     return _replaced(text, line, col, shown)
@@ -185,8 +187,9 @@ def run(args: argparse.Namespace) -> int:
     try:
         found = proving_set(spec, args.parameter, backend, args.timeout)
         chosen = None
-        if found.exact and found.intervals:
-            chosen = trial(spec, args.parameter, found.near_best(), backend, args.timeout)
+        near = found.near_best() if found.exact else None  # None without a proving value to try
+        if near is not None:
+            chosen = trial(spec, args.parameter, near, backend, args.timeout)
             if not chosen.proved:  # inside a proving piece: check and the pieces disagree
                 found = ProvingSet(args.parameter, (), found.decided, f"{chosen.value}, inside a proving piece, "
                                    "does not prove")
