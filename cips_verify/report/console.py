@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import os
 import sys
-from typing import TextIO
+from typing import Protocol
 
 from ..pipeline import Report
 from ..obligations import Result, Verdict
@@ -21,12 +21,23 @@ from .unchecked import Unchecked
 COLOURS = {Verdict.PROVED: "32", Verdict.REFUTED: "31", Verdict.UNKNOWN: "33", Verdict.ERROR: "35"}
 
 
+class TextOut(Protocol):
+    """Where a report is written: a terminal, the --output file, or stdout behind the guard that
+    turns a closed pipe into a clean stop (`cli.interrupts.PipedOutput`)."""
+
+    def write(self, text: str, /) -> int: ...
+
+    def flush(self) -> None: ...
+
+    def isatty(self) -> bool: ...
+
+
 class Console:
     """`quiet`: one verdict line per spec instead of the whole report; `repeat_errors`: an
     unchecked spec's error line is written here too (a report saved with -o lists it; on the
     terminal it is already on stderr, once)."""
 
-    def __init__(self, stream: TextIO = sys.stdout, timings: bool = True, quiet: bool = False,
+    def __init__(self, stream: TextOut = sys.stdout, timings: bool = True, quiet: bool = False,
                  repeat_errors: bool = True, timeout: float | None = None) -> None:
         self.stream = stream
         self.timeout = timeout

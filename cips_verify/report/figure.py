@@ -165,7 +165,8 @@ class Canvas:
     """Data coordinates -> SVG pixels, and the SVG elements drawn so far."""
 
     def __init__(self, x: tuple[float, float], y: tuple[float, float], labels: tuple[str, str]) -> None:
-        self.x, self.y, self.labels, self.parts = x, y, labels, []
+        self.x, self.y, self.labels = x, y, labels
+        self.parts: list[str] = []  # the SVG elements, in drawing order
         self.taken: list[tuple[float, float, float, float]] = []  # the boxes of the labels placed so far
 
     def px(self, x: float, y: float) -> tuple[float, float]:
@@ -295,6 +296,28 @@ def _region_sets(model: Model, report: Report, *axes: np.ndarray) -> dict[str, n
     return {name: None if f is None else f >= 0 for name, f in _region_fields(model, report, *axes).items()}
 
 
+def _admissible_field(fields: dict[str, np.ndarray | None]) -> np.ndarray:
+    """A's own entry of `_region_fields` or `_region_sets`: always drawn, never None."""
+    found = fields["admissible"]
+    if found is None:
+        raise ValueError("the regions drawn lack A itself")
+    return found
+
+
+def _leaving(sets: dict[str, np.ndarray | None]) -> np.ndarray:
+    """The sample points outside A and inside the space's domain: where the worst case can go."""
+    off = sets["off-domain"]
+    return ~_admissible_field(sets) & (~off if off is not None else True)
+
+
+def _reset_of(model: Model) -> tuple[sympy.Rational, ...]:
+    """The point the drawing starts from: `figure` draws a spec whose reset is a point (a reset
+    set gets the table alone), so another caller asking with a set is a bug."""
+    if model.reset_point is None:
+        raise ValueError(f"{model.name}: a reset set has no single point to draw the worst case from")
+    return model.reset_point
+
+
 def axis_label(model: Model, k: int) -> str:
     """Coordinate k's name with the spec's unit for it, 'x (m)' (the bare name without one)."""
     name = model.symbols[k].name
@@ -314,7 +337,8 @@ def _nearest_outside(model: Model, reset: np.ndarray, points: list[np.ndarray], 
 
 def _one_dim(report: Report, marks: Marks) -> str:
     model = report.model
-    reset = float(sympy.N(model.reset_point[0], 20))
+    point = _reset_of(model)
+    reset = float(sympy.N(point[0], 20))
     reach = _reach(model, report, marks.until)
     lo, hi = reset - 1.25 * reach, reset + 1.25 * reach
     ys = np.linspace(lo, hi, 1200)
@@ -322,10 +346,11 @@ def _one_dim(report: Report, marks: Marks) -> str:
     canvas = Canvas((0.0, marks.until), (lo, hi), ("time since the reset (s)", axis_label(model, 0)))
     step = (hi - lo) / (len(ys) - 1)
     for name in ("admissible", "robust", "off-domain"):
-        if sets[name] is not None:
-            for i, j in _runs(sets[name]):
+        drawn = sets[name]
+        if drawn is not None:
+            for i, j in _runs(drawn):
                 canvas.rect(0.0, ys[i] - step / 2, marks.until, ys[j - 1] + step / 2, FILL[name])
-    outside = ~sets["admissible"] & (~sets["off-domain"] if sets["off-domain"] is not None else True)
+    outside = _leaving(sets)
     direction = _nearest_outside(model, np.array([reset]), [ys], outside)
     times = np.linspace(0.0, marks.until, 121)
     if model.trajectory is not None:
@@ -335,7 +360,7 @@ def _one_dim(report: Report, marks: Marks) -> str:
         sign = float(direction[0])
         canvas.line([(t, reset + sign * _reach(model, report, t)) for t in times], INK["path"])
         _time_marks(canvas, model, report, marks, lambda t: reset + sign * _reach(model, report, t))
-    canvas.dot(0.0, reset, INK["reset"], f"reset {show(model.reset_point[0])}")
+    canvas.dot(0.0, reset, INK["reset"], f"reset {show(point[0])}")
     legend = [("A", FILL["admissible"]), ("robust region", FILL["robust"]), ("worst case", INK["path"])]
     legend += [("trajectory", INK["trajectory"])] if model.trajectory is not None else []
     legend += [("outside the domain", FILL["off-domain"])] if model.domain else []
@@ -357,7 +382,8 @@ def _two_dim(report: Report, marks: Marks, plane: tuple[int, int] = (0, 1)) -> s
     (the other coordinates at the reset's values), A and the robust region cut by it."""
     model = report.model
     i, j = plane
-    reset = np.array([float(sympy.N(v, 20)) for v in model.reset_point])
+    start = _reset_of(model)
+    reset = np.array([float(sympy.N(v, 20)) for v in start])
     box = model.spec.sos.box if model.spec.sos is not None else None
     if box is not None:
         (x0, x1), (y0, y1) = [(float(box[k][0]), float(box[k][1])) for k in plane]
@@ -372,9 +398,11 @@ def _two_dim(report: Report, marks: Marks, plane: tuple[int, int] = (0, 1)) -> s
     fields = _region_fields(model, report, *points)
     canvas = Canvas((x0, x1), (y0, y1), (axis_label(model, i), axis_label(model, j)))
     for name in ("admissible", "robust", "off-domain"):
-        if fields[name] is not None:
-            canvas.region(fields[name], (x0, x1), (y0, y1), FILL[name])
-    outside = ~(fields["admissible"] >= 0) & (fields["off-domain"] < 0 if fields["off-domain"] is not None else True)
+        drawn = fields[name]
+        if drawn is not None:
+            canvas.region(drawn, (x0, x1), (y0, y1), FILL[name])
+    off = fields["off-domain"]
+    outside = ~(_admissible_field(fields) >= 0) & (off < 0 if off is not None else True)
     direction = _nearest_outside(model, reset, points, outside)
     on = lambda p: (float(p[i]), float(p[j]))  # a point of the space drawn in the plane
     if model.trajectory is not None:
@@ -393,14 +421,14 @@ def _two_dim(report: Report, marks: Marks, plane: tuple[int, int] = (0, 1)) -> s
         canvas.dot(*on(reset + trigger * direction), INK["trigger"], f"trigger t_r = {show(marks.trigger)} s")
         canvas.dot(*on(reset + landing * direction), INK["landing"], f"lands at e(t_r) = {show(marks.landing)} s", above=False)
         canvas.line(_ball(model, reset, landing, plane), INK["landing"], "4,3", 1.2)
-    canvas.dot(*on(reset), INK["reset"], "reset " + ", ".join(show(v) for v in model.reset_point))
+    canvas.dot(*on(reset), INK["reset"], "reset " + ", ".join(show(v) for v in start))
     legend = [("A", FILL["admissible"]), ("robust region", FILL["robust"])]
     legend += [("worst case", INK["path"])] if direction is not None else []
     legend += [("outside the domain", FILL["off-domain"])] if model.domain else []
     names = [s.name for s in model.symbols]
     title = f"the plane of {names[i]} and {names[j]}"
     if len(names) > 2:
-        rest = ", ".join(f"{names[k]} = {show(model.reset_point[k])}" for k in range(len(names)) if k not in plane)
+        rest = ", ".join(f"{names[k]} = {show(start[k])}" for k in range(len(names)) if k not in plane)
         title = f"the slice of {names[i]} and {names[j]} through the reset ({rest})"
     return canvas.svg(f"{model.name}: {title}", legend)
 
@@ -411,13 +439,13 @@ def worst_plane(report: Report, rays: int = 2000, seed: int = 0) -> tuple[int, i
     no sampled ray leaves A. A choice of what to draw, made in doubles."""
     model = report.model
     n = len(model.symbols)
-    reset = np.array([float(sympy.N(v, 20)) for v in model.reset_point])
+    reset = np.array([float(sympy.N(v, 20)) for v in _reset_of(model)])
     directions = np.concatenate([np.eye(n), -np.eye(n), np.random.default_rng(seed).normal(size=(rays, n))])
     directions /= model.norm.magnitudes(directions.T)[:, None]
     radii = np.linspace(0.0, 1.4 * _reach(model, report, Marks.of(report).until), 240)
     points = reset[None, None, :] + radii[None, :, None] * directions[:, None, :]
     sets = _region_sets(model, report, *np.moveaxis(points, -1, 0))
-    leaves = ~sets["admissible"] & (~sets["off-domain"] if sets["off-domain"] is not None else True)
+    leaves = _leaving(sets)
     if not leaves.any():
         return (0, 1)
     first = np.where(leaves.any(axis=1), leaves.argmax(axis=1), len(radii))
