@@ -9,7 +9,9 @@ comparisons evaluate numerically and are not used for anything a proof rests on.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from fractions import Fraction
+from typing import TypeVar
 
 import sympy
 
@@ -18,6 +20,7 @@ from .floats import Direction, FloatFormat, round_to
 from .intervals import Interval, sqrt_down, sqrt_up
 
 START_BITS = 128
+T = TypeVar("T")  # what a refinement decides: a rounded float, a sign
 MAX_BITS = 1 << 14  # a constant this close to a float (or to zero) is almost surely rational in disguise
 
 
@@ -44,10 +47,10 @@ def enclose(value: sympy.Expr, bits: int) -> Interval:
             product = product * enclose(arg, bits)
         return product
     if isinstance(value, sympy.Pow) and value.exp == sympy.Rational(1, 2):
-        base = enclose(value.base, bits)
-        if base.lo < 0:
+        lo, hi = enclose(value.base, bits).ends()
+        if lo < 0:
             raise ExportError(f"cannot enclose {value}: the square root of a possibly negative number")
-        return Interval(sqrt_down(base.lo, bits), sqrt_up(base.hi, bits))
+        return Interval(sqrt_down(lo, bits), sqrt_up(hi, bits))
     if isinstance(value, sympy.Pow) and isinstance(value.exp, sympy.Integer) and value.exp > 0:
         base = enclose(value.base, bits)
         result = Interval.point(Fraction(1))
@@ -55,13 +58,13 @@ def enclose(value: sympy.Expr, bits: int) -> Interval:
             result = result * base
         return result.intersect(base.square()) if int(value.exp) == 2 else result
     if isinstance(value, (sympy.Max, sympy.Min)):
-        parts = [enclose(arg, bits) for arg in value.args]
+        parts = [enclose(arg, bits).ends() for arg in value.args]
         pick = max if isinstance(value, sympy.Max) else min
-        return Interval(pick(p.lo for p in parts), pick(p.hi for p in parts))
+        return Interval(pick(lo for lo, _ in parts), pick(hi for _, hi in parts))
     raise ExportError(f"cannot export the constant {value}: only rationals and square roots of them are supported")
 
 
-def _refine(value: sympy.Expr, decide) -> object:
+def _refine(value: sympy.Expr, decide: Callable[[Interval], T | None]) -> T:
     """Tighten the enclosure until `decide(interval)` returns something other than None."""
     bits = START_BITS
     while bits <= MAX_BITS:
@@ -81,7 +84,8 @@ def round_exact(value: sympy.Expr, fmt: FloatFormat, direction: Direction) -> Fr
 
     def decide(box: Interval) -> Fraction | None:
         # an irrational is never a float, so both ends round to the same float once tight enough
-        low, high = round_to(box.lo, fmt, direction), round_to(box.hi, fmt, direction)
+        lo, hi = box.ends()
+        low, high = round_to(lo, fmt, direction), round_to(hi, fmt, direction)
         return low if low == high else None
 
     return _refine(value, decide)
@@ -95,9 +99,10 @@ def compare(value: sympy.Expr, q: Fraction) -> int:
         return (exact > q) - (exact < q)
 
     def decide(box: Interval) -> int | None:
-        if box.lo > q:
+        lo, hi = box.ends()
+        if lo > q:
             return 1
-        if box.hi < q:
+        if hi < q:
             return -1
         return None
 

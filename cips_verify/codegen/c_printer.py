@@ -110,7 +110,7 @@ def _threshold_comment(c: Conjunct, k: int, plan: Plan) -> str:
 
 
 def _constant_block(c: Constant, plan: Plan) -> str:
-    if c.ticks:
+    if isinstance(c.value, int):  # `c.ticks`, said so that the float branch knows its Fraction
         literal = f"{c.value}u"
         text = f"{c.what}: {c.value} ({c.source})."
     else:

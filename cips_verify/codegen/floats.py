@@ -69,8 +69,8 @@ def round_to(q: Fraction, fmt: FloatFormat, direction: Direction) -> Fraction:
     if q == 0:
         return Fraction(0)
     if q < 0:
-        flipped = {"down": "up", "up": "down", "nearest": "nearest"}[direction]
-        return -round_to(-q, fmt, flipped)
+        flipped: dict[Direction, Direction] = {"down": "up", "up": "down", "nearest": "nearest"}
+        return -round_to(-q, fmt, flipped[direction])
     quantum = max(_exponent(q) - fmt.precision + 1, fmt.quantum_exponent_min)
     scaled = q / Fraction(2) ** quantum
     floor = scaled.numerator // scaled.denominator

@@ -31,6 +31,13 @@ class Interval:
     def empty(self) -> bool:
         return self.lo is not None and self.hi is not None and self.lo > self.hi
 
+    def ends(self) -> tuple[Fraction, Fraction]:
+        """(lo, hi) of a bounded interval (every enclosure of a constant is one); asked of an
+        unbounded interval it raises: a bug in the caller."""
+        if self.lo is None or self.hi is None:
+            raise ValueError(f"the interval [{self.lo}, {self.hi}] is unbounded: it has no finite ends")
+        return self.lo, self.hi
+
     def magnitude(self) -> Fraction:
         """max |x| over the interval."""
         assert self.lo is not None and self.hi is not None
@@ -53,8 +60,7 @@ class Interval:
         return Interval(None if self.lo is None else k * self.lo, None if self.hi is None else k * self.hi)
 
     def __mul__(self, other: "Interval") -> "Interval":
-        assert self.bounded and other.bounded
-        products = [a * b for a in (self.lo, self.hi) for b in (other.lo, other.hi)]
+        products = [a * b for a in self.ends() for b in other.ends()]
         return Interval(min(products), max(products))
 
     def square(self) -> "Interval":

@@ -74,7 +74,7 @@ def manifest(plan: Plan, generated: dict[str, str]) -> str:
         "files": {name: {"sha256": hashlib.sha256(text.encode()).hexdigest()} for name, text in sorted(generated.items())},
         "constants": [
             {"name": plan.names.constant(c.name), "exact": str(c.exact),
-             "value": str(c.value) if c.ticks else hex_literal(c.value, plan.fmt),
+             "value": str(c.value) if isinstance(c.value, int) else hex_literal(c.value, plan.fmt),
              "rounded": None if c.ticks else "down", "source": c.source}
             for c in plan.constants
         ],

@@ -71,7 +71,8 @@ def analyse(node: Node, box: Box, fmt: FloatFormat) -> Bound:
         return Bound(box[node.index], Fraction(0))
     if isinstance(node, Literal):
         exact = enclose(node.exact, BITS)
-        return Bound(exact, max(abs(node.value - exact.lo), abs(node.value - exact.hi)))
+        lo, hi = exact.ends()
+        return Bound(exact, max(abs(node.value - lo), abs(node.value - hi)))
     if isinstance(node, Shifted):
         return analyse(Op("-", Input(node.index), node.center), box, fmt)
     a, b = analyse(node.left, box, fmt), analyse(node.right, box, fmt)
@@ -145,11 +146,11 @@ def contract(form: Form, box: Box, target: Interval) -> Box | None:
 def margin(form: Form, tree: Node, box: Box, fmt: FloatFormat) -> Margin:
     """The error bound that moves the threshold of one conjunct (see the module docstring)."""
     box_error = analyse(tree, box, fmt).error
-    tau = enclose(form.threshold, BITS)
+    tau_lo, tau_hi = enclose(form.threshold, BITS).ends()
 
     def near(a: Fraction, b: Fraction) -> tuple[Box | None, Fraction]:
         """The points at distance [a, b] of the boundary on the wrong side, and their error."""
-        band = Interval(tau.lo - b, tau.hi - a) if form.relation == ">=" else Interval(tau.lo + a, tau.hi + b)
+        band = Interval(tau_lo - b, tau_hi - a) if form.relation == ">=" else Interval(tau_lo + a, tau_hi + b)
         region = contract(form, box, band)
         return region, Fraction(0) if region is None else analyse(tree, region, fmt).error
 

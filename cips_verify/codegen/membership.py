@@ -97,12 +97,13 @@ def accepts(membership: Membership, point: tuple[sympy.Rational, ...], fmt: Floa
     Used on the reset: a float margin so wide that it pushes the reset outside would make the
     engine request a regeneration at every sample.
     """
-    exact = tuple(Interval.point(_rational(x)) for x in point)
+    values = tuple(_rational(x) for x in point)
+    exact = tuple(Interval.point(x) for x in values)
     for c in membership.conjuncts:
         value = _value(c.form, point)
         error = Fraction(0)
         if c.margin is not None:
-            if not all(b.lo <= x.lo <= b.hi for b, x in zip(c.margin.box, exact) if b.bounded):
+            if not all(b.lo <= x <= b.hi for b, x in zip(c.margin.box, values) if b.lo is not None and b.hi is not None):
                 return False
             error = analyse(c.tree, exact, fmt).error
         slack = value - sympy.Rational(c.threshold.numerator, c.threshold.denominator)

@@ -88,11 +88,13 @@ def plan(report: Report, fmt: FloatFormat, input_bound: Fraction = DEFAULT_INPUT
     bound = round_exact(input_bound, fmt, "down")
     domain = [Source(f"space.domain[{i}]", "given", d) for i, d in enumerate(model.domain)]
     admissible = [Source(f"admissible[{p.index}]", "given", p.expr) for p in model.pieces]
+    if q.robust_region is None:  # not after the gate: a spec with every obligation proved has its robust region
+        raise ExportError(f"{model.name}: nothing exported, the robust region is not known")
     inner = {e for piece in q.sos for e in piece.constraints}
     robust = [Source(f"robust_region[{i}]", SOS_PROOF if e in inner else EXACT_PROOF, e)
               for i, e in enumerate(q.robust_region)]
     robust_test = build_membership("robust_region", robust, model.symbols, fmt, bound)
-    tests = (build_membership("space", domain, model.symbols, fmt, bound),) if domain else ()
+    tests: tuple[Membership, ...] = (build_membership("space", domain, model.symbols, fmt, bound),) if domain else ()
     tests += (build_membership("admissible", admissible, model.symbols, fmt, bound), robust_test)
     if model.reset_point is not None and not accepts(robust_test, model.reset_point, fmt):
         raise ExportError(f"{model.name}: with {fmt.c_type} and the input bound {bound}, the rounding margins push the reset "

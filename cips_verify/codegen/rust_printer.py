@@ -60,7 +60,7 @@ def rust_names(plan: Plan) -> Names:
 
 
 def _constant(c: Constant, plan: Plan) -> str:
-    if c.ticks:
+    if isinstance(c.value, int):  # `c.ticks`, said so that the float branch knows its Fraction
         return f"{_doc(f'{c.what}: {c.value} ({c.source}).')}\npub const {c.name}: u32 = {c.value};"
     text = f"{c.what} = {show(c.exact)} s, rounded down ({c.source}); {hex_literal(c.value, plan.fmt)}."
     return f"{_doc(text)}\npub const {c.name}: {_type(plan)} = {_bits(c.value, plan)};"
