@@ -6,6 +6,7 @@
     cips-verify simulate specs/v2v_platoon.yaml --scenario random --seeds 200 --mode float
     cips-verify simulate specs/v2v_platoon.yaml --trace recorded.csv
     cips-verify simulate specs/v2v_platoon_published.yaml --replay report.json    # a refutation's trace
+    cips-verify simulate specs/v2v_platoon_brownian.yaml --monte-carlo --paths 100000 --plot mc.svg
 
 Exit codes: 0 the run is consistent with the theory; 1 a policy that must not leave A did (with
 --replay: a replayed counterexample leaves A) —
@@ -17,6 +18,12 @@ a window of more than `harness.MAX_SAMPLES` samples, an --output that is an inpu
 4 an internal error (one line naming the spec; the traceback with `cips-verify --debug`).
 A violation by the heuristic or the as-published policy is a finding, shown in the table, not a
 failure, unless --require-safe names it.
+
+--monte-carlo (a spec with a brownian source only): seeded Monte Carlo runs of the worst case the
+chance proof assumes (`simulation.chance`): exit 0 when they are consistent with the proof, 1 when
+not (a rate shown above the risk the proof keeps it within, or an exact law outside the rate's
+interval: at 95% one seed in twenty misses by chance), 3 for a deterministic spec or one outside
+the class the chance law decides.
 """
 
 from __future__ import annotations
@@ -70,13 +77,23 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--severity", default="1", help="trajectory: scale each life by a factor drawn in [SEVERITY, 1]")
     p.add_argument("--format", choices=("text", "markdown", "json"), default="text")
     p.add_argument("--output", "-o", help="write the table to this file instead of stdout")
-    p.add_argument("--plot", metavar="DIR", help="write one figure per policy into DIR (needs matplotlib)")
+    p.add_argument("--plot", metavar="DIR", help="write one figure per policy into DIR (needs matplotlib); with "
+                   "--monte-carlo, the figure FILE.png or FILE.svg")
     p.add_argument("--plot-format", default="png,svg", help="png, svg or png,svg")
     p.add_argument("--plot-until", type=functools.partial(seconds, limit=1e9), default=20.0,
                    help="seconds of each run to draw (default 20)")
     p.add_argument("--require-safe", help="comma-separated policies that must not leave A (default: the guaranteed ones; 'none')")
     p.add_argument("--progress", action="store_true", help="draw the sweep's progress bar even when stderr is not a terminal")
+    chance = p.add_argument_group("Monte Carlo (a spec with a brownian source)")
+    chance.add_argument("--monte-carlo", action="store_true", help="simulate the worst case of the chance proof: "
+                        "the open loop at the proved trigger, the closed loop, and the exact law where it is about 1e-2")
+    chance.add_argument("--paths", type=int, default=100_000, help="paths a run (default 100000)")
+    chance.add_argument("--steps", type=int, default=256, help="grid steps a life (default 256; crossings between "
+                        "them are drawn from the Brownian bridge)")
     return p
+
+
+MONTE_CARLO_ALONE = ("trace", "replay", "policies", "rate", "period", "threshold", "window", "require_safe", "output")
 
 
 def _fraction(text: str, what: str, positive: bool = True) -> Fraction:
@@ -164,12 +181,19 @@ def _runs(args: argparse.Namespace, setup: Setup, chosen: list) -> list[list[Run
 
 
 def _outputs(args: argparse.Namespace) -> None:
-    """Before any work: the table's file is not an input and has a directory; --plot's is made."""
+    """Before any work: the table's file is not an input and has a directory; --plot's is made
+    (with --monte-carlo, a file: not an input, in a directory that exists)."""
     inputs = [Path(args.spec), *([Path(args.trace)] if args.trace else [])]
     if args.output:
         io.refuse_inputs([("--output", Path(args.output))], inputs)
         io.require_parent(Path(args.output), "--output")
-    if args.plot:
+    if args.plot and args.monte_carlo:
+        from ..simulation.chance_plot import require_suffix
+
+        require_suffix(Path(args.plot))
+        io.refuse_inputs([("--plot", Path(args.plot))], inputs)
+        io.require_parent(Path(args.plot), "--plot")
+    elif args.plot:
         io.ensure_directory(Path(args.plot), "--plot")
 
 
@@ -184,7 +208,33 @@ def _main(argv: list[str]) -> int:
         raise InternalError(args.spec, exc) from exc
 
 
+def _monte_carlo(args: argparse.Namespace) -> int:
+    """The chance proof's worst case, simulated (`simulation.chance`)."""
+    given = [f"--{name.replace('_', '-')}" for name in MONTE_CARLO_ALONE if getattr(args, name) not in (None, [])]
+    if given:
+        raise UsageError(f"--monte-carlo takes --paths, --steps, --seed and --plot, not {', '.join(given)}")
+    spec = load_spec(args.spec)
+    if spec.risk is None:
+        raise UsageError(f"{spec.source}: --monte-carlo simulates the brownian source of a stochastic spec, and this "
+                         "spec has none (no 'brownian' drift source, no 'risk'): run simulate without --monte-carlo")
+    from ..model import build
+    from ..simulation import chance, worst_case
+
+    case = worst_case.case(build(spec))
+    report = chance.run(case, args.paths, args.seed, args.steps)
+    sys.stdout.write(chance.render(report))
+    if args.plot:
+        from ..simulation import chance_plot
+
+        chance_plot.figure(case, args.seed, Path(args.plot))
+    if not report.agrees:
+        sys.stderr.write("cips-verify simulate: the Monte Carlo runs are not consistent with the chance proof\n")
+    return int(ExitCode.PROVED if report.agrees else ExitCode.REFUTED)
+
+
 def _simulate(args: argparse.Namespace) -> int:
+    if args.monte_carlo:
+        return _monte_carlo(args)
     setup = prepare(load_spec(args.spec))
     if args.replay:
         from ..simulation import replay

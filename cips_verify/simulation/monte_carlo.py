@@ -1,0 +1,215 @@
+"""Monte Carlo of a stochastic spec's worst case: seeded, vectorised paths of
+x(s) = x0 + v s + sigma W_s (W a standard Brownian motion in R^n, v the adversary's constant
+velocity), an empirical check of the chance quantities `check` proves (cips_verify/stochastic),
+independent of their enclosures. Evidence, not a proof.
+
+Time is a grid of steps h. Between two grid points the path is a Brownian bridge: a Brownian
+motion with constant drift, pinned at both ends, has the driftless bridge's law. A halfspace
+k.x + b >= 0 whose value is a > 0 and b > 0 at the two ends is crossed by that bridge with
+probability exp(-2ab / (sigma_k^2 h)), sigma_k = sigma |k|_2 (the reflection principle for the
+bridge), and a uniform draw below it counts the crossing. So for one halfspace the per-path exit
+indicator has exactly the law of the continuous path's: the rate is unbiased at any step, however
+coarse (only the figures need a fine grid). Other shapes:
+
+- a polyhedron: each face's crossing is drawn as above, independently of the others, so a step
+  crosses some face with probability 1 - prod(1 - p_i). That is exact when the faces' crossings
+  are independent given the ends (orthogonal normals, e.g. a box's x- and y-faces: the bridge's
+  coordinates along orthogonal directions are independent); otherwise a pair of faces is off by
+  |P(both) - p_i p_j| <= min(p_i, p_j) in one step, which only faces meeting at an acute corner
+  near the path make matter.
+- a euclidean ball |x - c| <= R: no closed form. The probability drawn is the larger of the two
+  tangent halfspaces e.(x - c) <= R, e the direction from c to either end. Leaving such a
+  halfspace leaves the ball, so this is a lower bound, and a ball's rate may be biased low by
+  the sphere's curvature within one step (the bias vanishes as h -> 0; it is why the figures of
+  a ball want a fine grid). The reference face (below) is a halfspace, so exact.
+
+Every worst case carries a reference face whose 1-D law is exact (`chance.reference`): the
+face the adversary drives at, or a ball's tangent face at the reset's direction, which the
+radial adversary crosses with exactly the first-passage probability.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass
+
+import numpy as np
+
+CHUNK = 1 << 16  # paths stepped together: 65536 x n doubles per array
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class Faces:
+    """Halfspaces k_i.x + b_i >= 0 in doubles; `duals` |k_i|_*, how far a radius rho moves each
+    face in (the chance robust region is k_i.x + b_i >= rho |k_i|_*)."""
+
+    normals: np.ndarray  # (m, n)
+    offsets: np.ndarray  # (m,)
+    duals: np.ndarray  # (m,)
+
+    def values(self, x: np.ndarray) -> np.ndarray:
+        """k_i.x + b_i for each state (paths, m), as a sum over the coordinates: a BLAS product
+        of a tall (paths, n) matrix with n, m of a few is several times slower."""
+        out = self.offsets + x[:, :1] * self.normals[:, 0]
+        for i in range(1, x.shape[1]):
+            out += x[:, i:i + 1] * self.normals[:, i]
+        return out
+
+    def crossing(self, a: np.ndarray, b: np.ndarray, sigma: float, h: float) -> np.ndarray:
+        return bridge(a, b, sigma**2 * self.squares, h)
+
+    @property
+    def squares(self) -> np.ndarray:
+        """|k_i|_2^2: the noise's variance along each face is sigma^2 |k_i|_2^2 per unit time."""
+        return np.einsum("ij,ij->i", self.normals, self.normals)
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class Ball:
+    """|x - c|_2 <= R."""
+
+    center: np.ndarray  # (n,)
+    radius: float
+
+    def margin(self, x: np.ndarray) -> np.ndarray:
+        return self.radius - np.linalg.norm(x - self.center, axis=1)
+
+    def crossing(self, xa: np.ndarray, xb: np.ndarray, sigma: float, h: float) -> np.ndarray:
+        """The larger tangent-halfspace bridge probability (a lower bound: see the module)."""
+        ra, rb = xa - self.center, xb - self.center
+        best = np.zeros(len(xa))
+        for r in (ra, rb):
+            size = np.linalg.norm(r, axis=1, keepdims=True)
+            e = np.divide(r, size, out=np.zeros_like(r), where=size > 0)  # e = 0: a fixed tangent's value R
+            p = bridge(self.radius - np.sum(e * ra, axis=1), self.radius - np.sum(e * rb, axis=1), sigma**2, h)
+            best = np.maximum(best, p)
+        return best
+
+
+def bridge(a: np.ndarray, b: np.ndarray, variance: np.ndarray | float, h: float) -> np.ndarray:
+    """P(a Brownian bridge from margin a to margin b over h, of `variance` per unit time,
+    reaches margin 0): exp(-2ab/(variance h)), and 1 where an end is at or past 0."""
+    return np.exp(-2.0 * np.maximum(a, 0.0) * np.maximum(b, 0.0) / (variance * h))
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class Worst:
+    """The worst case in doubles. A is `faces` (a polyhedron), or `ball` with `faces` its
+    tangent face at the reset's direction (crossing it leaves the ball too). `reference` is the
+    index in `faces` of the face with the exact law."""
+
+    start: np.ndarray  # (n,)
+    velocity: np.ndarray  # (n,)
+    sigma: float
+    faces: Faces
+    ball: Ball | None
+    reference: int
+
+    def inside(self, x: np.ndarray, rho: float) -> np.ndarray:
+        """Whether each state lies in the chance robust region A (-) rho."""
+        if self.ball is not None:
+            return self.ball.margin(x) >= rho
+        return np.all(self.faces.values(x) >= rho * self.faces.duals, axis=1)
+
+
+@dataclass(frozen=True, slots=True)
+class Exits:
+    """Of `paths` lives: how many left A, how many crossed the reference face, how many were
+    cut at the window's end still unregenerated (closed loop only); `trace`, the first paths'
+    states on the grid (steps + 1, kept, n), for figures."""
+
+    paths: int
+    leaves: int
+    reference: int
+    unended: int = 0
+    trace: np.ndarray | None = None
+
+
+def _step(worst: Worst, x: np.ndarray, h: float, rng: np.random.Generator, bridged: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """One step of every path: the new states, the faces crossed (paths, m), and whether each
+    path crossed anything (a face or the ball) within the step."""
+    y = x + worst.velocity * h + worst.sigma * np.sqrt(h) * rng.standard_normal(x.shape)
+    a, b = worst.faces.values(x), worst.faces.values(y)
+    if bridged:
+        crossed = rng.random(a.shape) < worst.faces.crossing(a, b, worst.sigma, h)
+    else:
+        crossed = b <= 0
+    out = crossed.any(axis=1)
+    if worst.ball is not None:
+        if bridged:
+            out |= rng.random(len(x)) < worst.ball.crossing(x, y, worst.sigma, h)
+        else:
+            out |= worst.ball.margin(y) <= 0
+    return y, crossed, out
+
+
+def _chunks(paths: int) -> Iterator[int]:
+    for first in range(0, paths, CHUNK):
+        yield min(CHUNK, paths - first)
+
+
+def open_loop(worst: Worst, life: float, steps: int, paths: int, rng: np.random.Generator, *,
+              bridged: bool = True, keep: int = 0) -> Exits:
+    """Lives of one length from the reset (a request whose regeneration takes effect at `life`)."""
+    if steps < 1 or paths < 1 or not life > 0:
+        raise ValueError("a Monte Carlo run needs a positive life, steps and paths")
+    h = life / steps
+    leaves = reference = 0
+    trace = None
+    for size in _chunks(paths):
+        x = np.tile(worst.start, (size, 1))
+        left = np.zeros(size, dtype=bool)
+        ref = np.zeros(size, dtype=bool)
+        kept = [x[:keep].copy()] if trace is None and keep else None
+        for _ in range(steps):
+            x, crossed, out = _step(worst, x, h, rng, bridged)
+            left |= out
+            ref |= crossed[:, worst.reference]
+            if kept is not None:
+                kept.append(x[:keep].copy())
+        leaves += int(left.sum())
+        reference += int(ref.sum())
+        if kept is not None:
+            trace = np.stack(kept)
+    return Exits(paths, leaves, reference, trace=trace)
+
+
+@dataclass(frozen=True, slots=True)
+class Loop:
+    """The runtime engine on the step grid: it samples every `sample` steps since the reset and
+    requests at the first sample outside A (-) rho; the regeneration takes effect `delay` steps
+    later (the life's end); a life still unregenerated after `window` steps is cut there."""
+
+    rho: float
+    sample: int
+    delay: int
+    window: int
+
+
+def closed_loop(worst: Worst, loop: Loop, h: float, paths: int, rng: np.random.Generator) -> Exits:
+    """Lives under the closed loop: each path is stepped until its regeneration takes effect.
+    Only the live paths are stepped (the array shrinks as lives end)."""
+    leaves = reference = unended = 0
+    for size in _chunks(paths):
+        x = np.tile(worst.start, (size, 1))
+        left = np.zeros(size, dtype=bool)
+        ref = np.zeros(size, dtype=bool)
+        end = np.full(size, loop.window)  # the step at which each life ends
+        requested = np.zeros(size, dtype=bool)
+        live = np.arange(size)
+        step = 0
+        while len(live) and step < loop.window:
+            x, crossed, out = _step(worst, x, h, rng, True)
+            left[live] |= out
+            ref[live] |= crossed[:, worst.reference]
+            step += 1
+            if step % loop.sample == 0:
+                fresh = ~requested[live] & ~worst.inside(x, loop.rho)
+                requested[live[fresh]] = True
+                end[live[fresh]] = step + loop.delay
+            going = end[live] > step
+            live, x = live[going], x[going]
+        leaves += int(left.sum())
+        reference += int(ref.sum())
+        unended += int((~requested).sum())
+    return Exits(paths, leaves, reference, unended)
