@@ -59,7 +59,7 @@ def _against_risk(name: str, setting: str, exits, risk: Fraction, confidence: fl
     """A life the proof keeps within the risk: the data agree unless they show the rate above it."""
     rate = Rate(exits.leaves, exits.paths, confidence)
     shown = rate.lower > float(risk)
-    verdict = (f"{rate.confidence:.0%} upper bound {rate.upper:.4g}; risk {show(rational(risk))}: "
+    verdict = (f"{rate.confidence * 100:g}% upper bound {rate.upper:.4g}; risk {show(rational(risk))}: "
                + (f"SHOWN ABOVE it (lower bound {rate.lower:.4g})" if shown else "consistent, not shown above it"))
     return Finding(name, setting, rate, verdict, not shown, "leave A")
 
@@ -69,7 +69,7 @@ def _refuted(name: str, setting: str, exits, risk: Fraction, least: Enclosure, c
     scenario): the data agree unless they show the rate below that."""
     rate = Rate(exits.leaves, exits.paths, confidence)
     below = rate.upper < float(least.lo)
-    verdict = (f"{rate.confidence:.0%} upper bound {rate.upper:.4g}; the proof's scenario has P >= "
+    verdict = (f"{rate.confidence * 100:g}% upper bound {rate.upper:.4g}; the proof's scenario has P >= "
                f"{float(least.lo):.4g} > risk {show(rational(risk))}: " + ("SHOWN BELOW it" if below else "consistent"))
     return Finding(name, setting, rate, verdict, not below, "leave A")
 
@@ -111,7 +111,7 @@ def check_law(case_: Case, paths: int, steps: int, rng: np.random.Generator, con
     agrees = rate.contains(float(p.lo), float(p.hi))
     a, b = rate.interval
     exact = f"{float(p.lo):.6g}" if float(p.lo) == float(p.hi) else p.text()
-    verdict = (f"{confidence:.0%} interval [{a:.4g}, {b:.4g}] {'contains' if agrees else 'DOES NOT contain'} the "
+    verdict = (f"{confidence * 100:g}% interval [{a:.4g}, {b:.4g}] {'contains' if agrees else 'DOES NOT contain'} the "
                f"exact {exact}")
     return Finding("exact law", f"lives of {show(rational(t))} s, where P(cross {case_.reference.text}) = {exact}",
                    rate, verdict, agrees, "cross the face")
