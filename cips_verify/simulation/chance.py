@@ -148,7 +148,7 @@ def figure_stream(seed: int) -> np.random.Generator:
 
 def render(report: Report) -> str:
     c = report.case
-    sigma = show(rational(c.model.spec.drift.brownian))
+    sigma = show(rational(c.sigma))
     lines = [f"{c.model.name}: Monte Carlo, {report.paths} paths a run, seed {report.seed}, {report.steps} steps a "
              "life, Brownian-bridge crossings between steps",
              f"  worst case: from the reset, the adversary {c.adversary}, plus {sigma}*W"]

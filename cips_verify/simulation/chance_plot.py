@@ -55,6 +55,7 @@ def figure(case: Case, seed: int, path: Path) -> None:
     measured, p = measurable_time(case.reference)
     until = max(float(measured), float(effect))
     exits = open_loop(case.worst, until, STEPS, PATHS, figure_stream(seed), keep=PATHS)
+    assert exits.trace is not None  # kept: keep=PATHS
     heights, boundary, robust = _heights(case, exits.trace)
     t = np.linspace(0.0, until, STEPS + 1)
     one_d = len(model.symbols) == 1
@@ -69,8 +70,8 @@ def figure(case: Case, seed: int, path: Path) -> None:
     ax.axvline(tau, color="tab:red", linestyle="--", linewidth=0.9, label="tau* (P(leave A) <= risk)")
     if reaches:
         ax.axvline(float(request), color="tab:purple", linestyle="--", linewidth=0.7, label="trigger (request)")
-    at = np.searchsorted(t, float(effect))
-    ax.plot([float(effect)], [drift[min(at, STEPS)]], "D", color="tab:green", markersize=6,
+    at = min(int(np.searchsorted(t, float(effect))), STEPS)
+    ax.plot([float(effect)], [drift[at]], "D", color="tab:green", markersize=6,
             label="its effect" if reaches else "effect of a request at the reset")
     ax.axvline(float(measured), color="tab:gray", linestyle="-.", linewidth=0.9,
                label=f"exact-law check (P = {float(p.hi):.3g})")
@@ -78,7 +79,7 @@ def figure(case: Case, seed: int, path: Path) -> None:
     ax.set_xlabel("t (s)")
     ax.set_ylabel(f"{model.symbols[0].name}{f' ({unit})' if unit else ''}" if one_d else
                   f"distance to {'the boundary of A' if case.worst.ball is not None else repr(case.reference.text)}")
-    sigma = show(rational(model.spec.drift.brownian))
+    sigma = show(rational(case.sigma))
     ax.set_title(f"{model.name}: Monte Carlo, {PATHS} of the worst case's paths (seed {seed})\n"
                  f"the adversary {case.adversary}, plus {sigma}*W; {exits.leaves} of {PATHS} leave A by {until:.3g} s",
                  fontsize=10)

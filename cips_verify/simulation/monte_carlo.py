@@ -134,7 +134,7 @@ def _step(worst: Worst, x: np.ndarray, h: float, rng: np.random.Generator, bridg
         crossed = rng.random(a.shape) < worst.faces.crossing(a, b, worst.sigma, h)
     else:
         crossed = b <= 0
-    out = crossed.any(axis=1)
+    out = np.asarray(crossed.any(axis=1))
     if worst.ball is not None:
         if bridged:
             out |= rng.random(len(x)) < worst.ball.crossing(x, y, worst.sigma, h)

@@ -21,6 +21,7 @@ import sympy
 from ..foundation.errors import UsageError
 from ..foundation.numbers import show
 from ..model import Model
+from ..model.shapes import Ellipsoid, Halfspace, Shape
 from ..quantities.derive import latest_request, takes_effect
 from ..stochastic.envelope import Chance, largest_lower
 from ..stochastic.laws import Ball as BallLaw, Line, interval
@@ -54,6 +55,7 @@ class Case:
     worst: Worst
     reference: Reference
     adversary: str  # how the report describes it
+    sigma: Fraction  # the noise's scale
 
 
 def _floats(values) -> np.ndarray:
@@ -65,10 +67,13 @@ def case(model: Model) -> Case:
     chance = chance_of(model)
     if isinstance(chance, Outside):
         raise UsageError(f"{model.spec.source}: no chance quantities to check by Monte Carlo: {chance.reason}")
-    rate, sigma = lipschitz(model), float(model.spec.drift.brownian)
-    law, x0 = chance.law, _floats(model.reset_point)
+    drift, reset = model.spec.drift, model.reset_point
+    assert drift is not None and drift.brownian is not None and reset is not None  # chance_of derived a law
+    rate, sigma = lipschitz(model), float(drift.brownian)
+    law, x0 = chance.law, _floats(reset)
     if isinstance(law, BallLaw):
         shape = model.pieces[law.index].shape
+        assert isinstance(shape, Ellipsoid)  # `linear.law` made a Ball of nothing else
         center = _floats(shape.center)
         away = x0 - center
         e = away / np.linalg.norm(away) if np.linalg.norm(away) > 0 else np.eye(len(x0))[0]
@@ -76,16 +81,21 @@ def case(model: Model) -> Case:
         tangent = Faces(-e[None, :], np.array([radius + e @ center]), np.ones(1))
         worst = Worst(x0, float(rate) * e, sigma, tangent, Ball(center, radius), 0)
         ref = Reference(f"the tangent face of '{law.text}' at the reset's direction", law.rate, law.noise, law.start)
-        return Case(model, chance, worst, ref, f"radially out of '{law.text}' at {show(rate)}")
+        return Case(model, chance, worst, ref, f"radially out of '{law.text}' at {show(rate)}", drift.brownian)
     tau = chance.horizon.proved.at
     j = max(range(len(law.lines)), key=lambda i: _line(law.lines[i]).law(tau).hi)
-    pieces = [model.pieces[line.index].shape for line in law.lines]
+    pieces = [_halfspace(model.pieces[line.index].shape) for line in law.lines]
     faces = Faces(np.array([_floats(p.normal) for p in pieces]), _floats([p.offset for p in pieces]),
                   _floats([line.dual for line in law.lines]))
     toward = -_floats(model.norm.dual_point(pieces[j].normal))  # k.u = -|k|_*
     worst = Worst(x0, float(rate) * toward, sigma, faces, None, j)
     ref = _line(law.lines[j])
-    return Case(model, chance, worst, ref, f"straight at '{ref.text}' at {show(rate)}")
+    return Case(model, chance, worst, ref, f"straight at '{ref.text}' at {show(rate)}", drift.brownian)
+
+
+def _halfspace(shape: Shape) -> Halfspace:
+    assert isinstance(shape, Halfspace)  # `linear.law` made a Line of nothing else
+    return shape
 
 
 def _line(line: Line) -> Reference:
