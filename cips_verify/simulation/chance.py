@@ -11,7 +11,10 @@ The worst case (`worst_case`) is the one the proof's bound is attained by. The t
   (`check` refutes the trigger) the request is at the reset, and the rate is expected above it.
 - closed loop: the engine samples every dt since the reset and requests at the first sample
   outside the chance robust region A (-) rho; the life ends when that request takes effect (or at
-  the window's end). Run only when the reset lies in the region (the closed loop's axiom).
+  the window's end). Run only when the reset lies in the region (the closed loop's axiom). The
+  adversary is the same straight one: it dives at once, so a life has few windows; the theorem's
+  bound also covers an adversary that holds the state just inside R for many samples, which is
+  not simulated (its per-window risk, risk/N, is further below what any run resolves).
 - the law: where the risk is measurable. At the grid time where the reference face's exact
   first-passage probability is about 1e-2 (the largest grid time with P <= 1/100), the two-sided
   interval of the face's empirical crossing rate must contain the exact enclosure.
@@ -90,19 +93,32 @@ def check_closed(case_: Case, paths: int, rng: np.random.Generator, confidence: 
     rho = chance.radius.proved.at
     if chance.law.margins(rho) is None:
         return None
-    dt = Fraction(str(model.sample_period))
     delay = Fraction(str(takes_effect(model, sympy.Integer(0))))
-    quantum = Fraction(math.gcd(dt.numerator * delay.denominator, delay.numerator * dt.denominator),
-                       dt.denominator * delay.denominator)
-    # a halfspace's crossings are exact at any step, so a polyhedron's grid is the sampling's own
-    h = quantum / (math.ceil(BALL_STEPS_PER_SAMPLE * quantum / dt) if case_.worst.ball is not None else 1)
-    window = Fraction(str(model.window))
-    loop = Loop(float(rho), int(dt / h), int(delay / h), math.floor(window / h))
-    exits = closed_loop(case_.worst, loop, float(h), paths, rng)
+    loop = engine_grid(Fraction(str(model.sample_period)), delay, Fraction(str(model.window)), float(rho),
+                       BALL_STEPS_PER_SAMPLE if case_.worst.ball is not None else 1)
+    exits = closed_loop(case_.worst, loop, paths, rng)
     cut = f"; {exits.unended} lives unregenerated at the window's end" if exits.unended else ""
     setting = (f"request at the first sample outside A (-) rho, rho = {show(rational(rho))}, effect "
                f"{show(rational(delay))} s later{cut}")
     return _against_risk("closed loop", setting, exits, chance.risk, confidence)
+
+def engine_grid(dt: Fraction, delay: Fraction, window: Fraction, rho: float, fine: int) -> Loop:
+    """The closed loop's steps: a sample period cut where an effect lands (delay mod dt after a
+    sample), each piece cut again into about `fine` steps a period (a ball's bridge is a lower
+    bound: `monte_carlo`; a halfspace's is exact at any step, so a polyhedron needs no more).
+    Exact in Fractions, so no step count depends on rounding: a latency of 0.1234567 s beside a
+    dt of 0.3 s is two pieces, not 3 million steps of their common divisor."""
+    landing = delay % dt
+    cuts = [Fraction(0), *([landing] if landing else []), dt]
+    period: list[Fraction] = []
+    for a, b in zip(cuts, cuts[1:]):
+        pieces = math.ceil(fine * (b - a) / dt)
+        period += [(b - a) / pieces] * pieces
+    ends = [sum(period[:i + 1], Fraction(0)) for i in range(len(period))]  # step i ends here
+    def steps(t: Fraction) -> int:  # the steps that end at or before t
+        return math.floor(t / dt) * len(period) + sum(1 for e in ends if e <= t % dt)
+    return Loop(rho, tuple(float(h) for h in period), steps(delay), steps(window))
+
 
 def check_law(case_: Case, paths: int, steps: int, rng: np.random.Generator, confidence: float) -> Finding:
     t, p = measurable_time(case_.reference)

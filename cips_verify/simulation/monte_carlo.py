@@ -176,20 +176,23 @@ def open_loop(worst: Worst, life: float, steps: int, paths: int, rng: np.random.
 
 @dataclass(frozen=True, slots=True)
 class Loop:
-    """The runtime engine on the step grid: it samples every `sample` steps since the reset and
-    requests at the first sample outside A (-) rho; the regeneration takes effect `delay` steps
-    later (the life's end); a life still unregenerated after `window` steps is cut there."""
+    """The runtime engine on a step grid that repeats every sample period: `period` holds the
+    steps' lengths within one (they sum to dt, and every path shares them: the requests fall on
+    samples). The engine samples every len(period) steps since the reset and requests at the
+    first sample outside A (-) rho; the regeneration takes effect `delay` steps later (the
+    life's end); a life still unregenerated after `window` steps is cut there."""
 
     rho: float
-    sample: int
+    period: tuple[float, ...]
     delay: int
     window: int
 
 
-def closed_loop(worst: Worst, loop: Loop, h: float, paths: int, rng: np.random.Generator) -> Exits:
+def closed_loop(worst: Worst, loop: Loop, paths: int, rng: np.random.Generator) -> Exits:
     """Lives under the closed loop: each path is stepped until its regeneration takes effect.
     Only the live paths are stepped (the array shrinks as lives end)."""
     leaves = reference = unended = 0
+    sample = len(loop.period)
     for size in _chunks(paths):
         x = np.tile(worst.start, (size, 1))
         left = np.zeros(size, dtype=bool)
@@ -199,11 +202,11 @@ def closed_loop(worst: Worst, loop: Loop, h: float, paths: int, rng: np.random.G
         live = np.arange(size)
         step = 0
         while len(live) and step < loop.window:
-            x, crossed, out = _step(worst, x, h, rng, True)
+            x, crossed, out = _step(worst, x, loop.period[step % sample], rng, True)
             left[live] |= out
             ref[live] |= crossed[:, worst.reference]
             step += 1
-            if step % loop.sample == 0:
+            if step % sample == 0:
                 fresh = ~requested[live] & ~worst.inside(x, loop.rho)
                 requested[live[fresh]] = True
                 end[live[fresh]] = step + loop.delay

@@ -12,6 +12,7 @@ meets the package's own law.
 from __future__ import annotations
 
 import math
+from fractions import Fraction
 
 import numpy as np
 import pytest
@@ -105,10 +106,28 @@ def test_the_closed_loop_ends_each_life_at_its_regeneration():
     worst = Worst(np.array([20.0]), np.array([-8.5]), 1e-6,
                   Faces(np.array([[1.0]]), np.array([-3.0]), np.ones(1)), None, 0)
     rng = np.random.default_rng(0)
-    assert closed_loop(worst, Loop(2.0, 3, 1, 1000), 0.1, 500, rng).leaves == 0
-    assert closed_loop(worst, Loop(0.5, 3, 1, 1000), 0.1, 500, rng).leaves == 500
-    cut = closed_loop(worst, Loop(0.5, 3, 1, 15), 0.1, 500, rng)
+    steps = (0.1, 0.1, 0.1)
+    assert closed_loop(worst, Loop(2.0, steps, 1, 1000), 500, rng).leaves == 0
+    assert closed_loop(worst, Loop(0.5, steps, 1, 1000), 500, rng).leaves == 500
+    cut = closed_loop(worst, Loop(0.5, steps, 1, 15), 500, rng)
     assert cut.unended == 500 and cut.leaves == 0
+
+
+@pytest.mark.parametrize("dt, delay, window, fine, period, landing, end", [
+    # 0.1 s after a sample the effect lands: the period is cut there; 333 periods are 99.9 s, and
+    # one more step of 0.1 s ends at 100 s
+    ("3/10", "1/10", "100", 1, ("1/10", "1/5"), 1, 667),
+    # a latency without a small common divisor with dt is still two pieces
+    ("3/10", "1234567/10000000", "3/10", 1, ("1234567/10000000", "1765433/10000000"), 1, 2),
+    # next_sample: the effect lands on a sample, 0.3 s after the request
+    ("3/10", "3/10", "1", 1, ("3/10",), 1, 3),
+    # a ball's grid, 16 steps a period: 0.35 s is 3 periods of 0.1 s and 8 steps of 0.05/8
+    ("1/10", "7/20", "1", 16, ("1/160",) * 16, 56, 160),
+])
+def test_the_engine_grid_lands_every_sample_and_effect_on_a_step(dt, delay, window, fine, period, landing, end):
+    loop = chance.engine_grid(Fraction(dt), Fraction(delay), Fraction(window), 0.0, fine)
+    assert loop.period == tuple(float(Fraction(h)) for h in period)
+    assert (loop.delay, loop.window) == (landing, end)
 
 
 def case(name: str) -> worst_case.Case:
