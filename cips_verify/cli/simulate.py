@@ -93,7 +93,9 @@ def _parser() -> argparse.ArgumentParser:
     return p
 
 
-MONTE_CARLO_ALONE = ("trace", "replay", "policies", "rate", "period", "threshold", "window", "require_safe", "output")
+# the engine's options, which --monte-carlo refuses when given other than their defaults
+ENGINE_ONLY = ("scenario", "trace", "replay", "policies", "rate", "period", "threshold", "window", "mode", "seeds",
+               "severity", "format", "output", "plot_format", "plot_until", "require_safe", "progress")
 
 
 def _fraction(text: str, what: str, positive: bool = True) -> Fraction:
@@ -210,7 +212,8 @@ def _main(argv: list[str]) -> int:
 
 def _monte_carlo(args: argparse.Namespace) -> int:
     """The chance proof's worst case, simulated (`simulation.chance`)."""
-    given = [f"--{name.replace('_', '-')}" for name in MONTE_CARLO_ALONE if getattr(args, name) not in (None, [])]
+    defaults = _parser()
+    given = [f"--{name.replace('_', '-')}" for name in ENGINE_ONLY if getattr(args, name) != defaults.get_default(name)]
     if given:
         raise UsageError(f"--monte-carlo takes --paths, --steps, --seed and --plot, not {', '.join(given)}")
     spec = load_spec(args.spec)
@@ -235,6 +238,10 @@ def _monte_carlo(args: argparse.Namespace) -> int:
 def _simulate(args: argparse.Namespace) -> int:
     if args.monte_carlo:
         return _monte_carlo(args)
+    defaults = _parser()
+    alone = [f"--{name}" for name in ("paths", "steps") if getattr(args, name) != defaults.get_default(name)]
+    if alone:
+        raise UsageError(f"{', '.join(alone)}: an option of --monte-carlo, which was not given")
     setup = prepare(load_spec(args.spec))
     if args.replay:
         from ..simulation import replay

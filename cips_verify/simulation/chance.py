@@ -168,6 +168,9 @@ def render(report: Report) -> str:
     lines = [f"{c.model.name}: Monte Carlo, {report.paths} paths a run, seed {report.seed}, {report.steps} steps a "
              "life, Brownian-bridge crossings between steps",
              f"  worst case: from the reset, the adversary {c.adversary}, plus {sigma}*W"]
+    if c.worst.ball is not None:
+        lines.append("  (a ball's crossings between steps are its tangent halfspaces': a lower bound, so its rate "
+                     "leans low; the exact law's face is exact)")
     for f in report.findings:
         r = f.rate
         lines.append(f"  {f.name + ':':12} {f.setting}")

@@ -217,6 +217,7 @@ def test_a_deterministic_spec_is_refused_with_exit_3(capsys):
 
 @pytest.mark.parametrize("argv, message", [
     (["--window", "3"], "not --window"),
+    (["--format", "json"], "not --format"),  # the engine's table formats: not silently text
     (["--paths", "0"], "--paths 0: give at least 1"),
     (["--plot", "figure.pdf"], "ending in .png or .svg"),
 ])
@@ -224,6 +225,11 @@ def test_bad_monte_carlo_options_are_one_line_and_exit_3(capsys, argv, message):
     assert main([str(SPECS / "v2v_platoon_brownian.yaml"), "--monte-carlo", *argv]) == 3
     err = capsys.readouterr().err
     assert message in err and len(err.splitlines()) == 1
+
+
+def test_monte_carlo_options_without_it_are_refused_not_ignored(capsys):
+    assert main([str(SPECS / "v2v_platoon.yaml"), "--paths", "10"]) == 3
+    assert "--paths: an option of --monte-carlo, which was not given" in capsys.readouterr().err
 
 
 def test_the_command_prints_the_three_checks_and_exits_0(capsys):
