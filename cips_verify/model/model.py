@@ -87,6 +87,13 @@ class Piece:
             return None
         return _at_radius(self.erosion.constraints, radius)
 
+    def eroded_exactly(self, radius: sympy.Expr) -> tuple[sympy.Expr, ...]:
+        """`eroded` where the caller has established that the piece has an exact rule; for one
+        without it raises (a bug of the caller, never a quietly empty erosion)."""
+        if isinstance(self.erosion, NotExact):
+            raise ValueError(f"admissible[{self.index}] '{self.constraint.text}' has no exact erosion rule")
+        return _at_radius(self.erosion.constraints, radius)
+
 
 @functools.lru_cache(maxsize=CACHED)
 def _at_radius(constraints: tuple[sympy.Expr, ...], radius: sympy.Expr) -> tuple[sympy.Expr, ...]:
