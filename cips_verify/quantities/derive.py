@@ -16,8 +16,8 @@ from .horizon import (INFINITE, Crossing, InexactDistance, Row, exact_sign, firs
                       meets_open, polyhedron_distance, row_value, sphere_distance)
 from ..model import Model, Piece
 from ..model import erosion
-from ..model.erosion import norm_ball
-from ..model.shapes import Halfspace, Slab
+from ..model.erosion import NotExact, norm_ball
+from ..model.shapes import Ellipsoid, Halfspace, Slab
 from . import reset_sets
 from ..foundation.errors import SpecError
 from ..foundation.numbers import show
@@ -34,6 +34,13 @@ class Binding:
 
     crossing: Crossing
     piece: int | None  # index into model.pieces; None when nothing ever binds (infinite)
+
+    def binding_piece(self) -> int:
+        """The index of the constraint a finite crossing binds (`_earliest` records one with
+        each); asked of an infinite crossing, which binds none, it raises."""
+        if self.piece is None:
+            raise ValueError("an infinite horizon has no binding constraint")
+        return self.piece
 
 
 @dataclass(frozen=True, slots=True)
@@ -71,7 +78,7 @@ class StartOutside:
     piece: int | None = None
 
 
-def _earliest(candidates: list[tuple[Crossing, int]]) -> Binding | None:
+def _earliest(candidates: list[tuple[Crossing | None, int]]) -> Binding | None:
     """The earliest crossing among pieces; None if any piece's crossing is unknown."""
     best: Binding = Binding(Crossing(None, None, None), None)
     for crossing, index in candidates:
@@ -79,7 +86,7 @@ def _earliest(candidates: list[tuple[Crossing, int]]) -> Binding | None:
             return None
         if crossing.infinite:
             continue
-        if best.crossing.infinite or crossing.exact.evalf(60) < best.crossing.exact.evalf(60):
+        if best.crossing.infinite or crossing.order() < best.crossing.order():
             best = Binding(crossing, index)
     return best
 
@@ -118,11 +125,11 @@ def _horizon(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing | Undet
             return _domain_horizon(model, piece, offset)
         except InexactDistance as why:
             return Undetermined(f"the horizon of '{piece.constraint.text}' inside the domain: {why}")
-    free = _free_horizon(model, piece, offset)
-    if not model.domain or isinstance(free, Undetermined) or free.infinite:
+    free = _free_horizon(model, model.reset_point, piece, offset)
+    if not model.domain or isinstance(free, Undetermined) or free.exact is None:
         return free  # the domain only removes reachable points: an infinite horizon stays so
     try:
-        if _ball_inside_domain(model, piece.modulus(free.exact)):
+        if _ball_inside_domain(model, model.reset_point, piece.modulus(free.exact)):
             return free
     except InexactDistance as why:
         return Undetermined(f"the horizon of '{piece.constraint.text}' inside the domain: {why}")
@@ -148,28 +155,29 @@ def _worst_end(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing:
     finite = [c for c in found if not c.infinite]
     if not finite:
         return INFINITE
-    least = min(finite, key=lambda c: c.exact.evalf(60))
+    least = min(finite, key=Crossing.order)
     if offset != 0 and least.exact == 0:
         raise InexactDistance("a point of the reset set is outside the robust region (see regeneration.axiom)")
     return least
 
 
-def _free_horizon(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing | Undetermined:
+def _free_horizon(model: Model, reset: tuple[sympy.Rational, ...], piece: Piece, offset: sympy.Expr) -> Crossing | Undetermined:
     """The exit time in all of R^n: the reset's slack in piece (-) (offset + w(s))."""
-    subs = dict(zip(model.symbols, model.reset_point))
+    subs = dict(zip(model.symbols, reset))
     eroded = piece.eroded(offset + piece.modulus(S))
     if eroded is None:
         return Undetermined(f"'{piece.constraint.text}' has no exact erosion rule")
     # one simultaneous replacement of the coordinates (subs' pattern search found the same at several
     # times the cost, which grew with the number of constraints as sympy's cache overflowed)
-    crossings = [first_crossing(sympy.expand(e.xreplace(subs)), S) for e in eroded]
-    if any(c is None for c in crossings):
+    found = [first_crossing(sympy.expand(e.xreplace(subs)), S) for e in eroded]
+    crossings = [c for c in found if c is not None]
+    if len(crossings) < len(found):
         return Undetermined(f"the worst-case exit from '{piece.constraint.text}' is outside the exact class "
                             "(polynomials, sqrt(s), max, min, abs)")
     finite = [c for c in crossings if not c.infinite]
     if not finite:
         return INFINITE
-    return min(finite, key=lambda c: c.exact.evalf(60))
+    return min(finite, key=Crossing.order)
 
 
 def _rows(model: Model, exprs: tuple[sympy.Expr, ...]) -> list[Row]:
@@ -207,13 +215,17 @@ def _domain_horizon(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing:
     the one of the region reported.
     """
     domain = _rows(model, model.domain)
-    ball = norm_ball(piece.shape, model.norm)
-    if ball is not None:
-        return _domain_ball_horizon(model, piece, offset, domain, ball)
+    shape = piece.shape
+    if isinstance(shape, Ellipsoid) and (ball := norm_ball(shape, model.norm)) is not None:  # None for other shapes
+        if model.reset_point is None:  # not from `_horizon`, which brings a reset set here only for a flat piece
+            raise InexactDistance("the worst reset of a reset set for a ball of the norm inside a domain is not computed")
+        return _domain_ball_horizon(model, model.reset_point, piece, shape, offset, domain, ball)
+    if isinstance(piece.erosion, NotExact):  # not for a flat piece: a halfspace and a slab have their exact rules
+        raise InexactDistance(f"'{piece.constraint.text}' has no exact erosion rule")
     if piece.erosion.exact:
         rows, reach = _faces(model, piece), offset
     else:
-        rows, reach = _rows(model, tuple(e for e in piece.eroded(offset) if e.free_symbols)), sympy.Integer(0)
+        rows, reach = _rows(model, tuple(e for e in piece.eroded_exactly(offset) if e.free_symbols)), sympy.Integer(0)
     distance = sympy.oo
     for row in rows:
         if meets_open(domain, row):
@@ -234,19 +246,19 @@ def _distance_to(model: Model, rows: list[Row]) -> sympy.Expr:
     return reset_sets.polyhedra_distance(model.norm, reset_sets.reset_rows(model), rows)
 
 
-def _domain_ball_horizon(model: Model, piece: Piece, offset: sympy.Expr, domain: list[Row],
-                         ball: tuple[tuple[sympy.Expr, ...], sympy.Expr]) -> Crossing:
+def _domain_ball_horizon(model: Model, reset: tuple[sympy.Rational, ...], piece: Piece, shape: Ellipsoid,
+                         offset: sympy.Expr, domain: list[Row], ball: tuple[tuple[sympy.Expr, ...], sympy.Expr]) -> Crossing:
     """A ball of the norm |x - c| <= R (or its complement) inside the domain D: the reachable set
     at time s is {y in D : |y - x0| <= w(s)}, so the exit is sup{s : w(s) <= d} for d the
     distance from the reset to the points of D where the region is left
     (`horizon.sphere_distance`). The region is the piece's own R^n erosion (the one reported):
     the ball of radius R - offset (the complement's R + offset)."""
     centre, radius = ball
-    leaving = piece.shape.inside
+    leaving = shape.inside
     target = sympy.expand(radius - offset if leaving else radius + offset)
     if leaving and exact_sign(target) <= 0:
         return Crossing.at(sympy.Integer(0))
-    distance = sphere_distance(model.norm, model.reset_point, centre, target, domain, leaving)
+    distance = sphere_distance(model.norm, reset, centre, target, domain, leaving)
     if distance == sympy.oo:
         return INFINITE
     found = first_crossing(sympy.expand(distance - piece.modulus(S)), S)
@@ -255,10 +267,10 @@ def _domain_ball_horizon(model: Model, piece: Piece, offset: sympy.Expr, domain:
     return found
 
 
-def _ball_inside_domain(model: Model, radius: sympy.Expr) -> bool:
+def _ball_inside_domain(model: Model, reset: tuple[sympy.Rational, ...], radius: sympy.Expr) -> bool:
     """The reset's closed ball of this radius lies in the interior of the domain, so the domain
     removes nothing the worst case reaches before that radius (each face: slack > r |a|_*)."""
-    return all(exact_sign(sympy.expand(row_value(row, model.reset_point) - radius * model.norm.dual(row[0]))) > 0
+    return all(exact_sign(sympy.expand(row_value(row, reset) - radius * model.norm.dual(row[0]))) > 0
                for row in _rows(model, model.domain))
 
 
@@ -468,7 +480,7 @@ def _require_start_at_reset(model: Model) -> None:
         example = "a C(s) whose value at s = 0 satisfies every reset constraint"
     raise SpecError(
         f"C(0) is {shown}, not {wanted}: s is the time since the reset, so a trajectory starts there",
-        model.spec.trajectory.location,
+        None if model.spec.trajectory is None else model.spec.trajectory.location,
         "trajectory",
         f"Write it from the reset, e.g. '{example}', or remove 'trajectory'",
     )

@@ -40,6 +40,13 @@ class Crossing:
     def infinite(self) -> bool:
         return self.exact is None
 
+    def order(self) -> sympy.Float:
+        """The exit time to 60 digits, the key that orders finite crossings. An infinite crossing
+        has none: asking it raises (test `infinite` first)."""
+        if self.exact is None:
+            raise ValueError("an infinite crossing has no time to order by")
+        return self.exact.evalf(60)
+
     @staticmethod
     def at(value: sympy.Expr) -> "Crossing":
         lo, hi = bracket(value)
@@ -286,9 +293,13 @@ def polyhedron_distance(norm: Norm, x0: tuple[sympy.Expr, ...], rows: list[Row])
     the sum norm min sum(t_i) with -t_i <= y_i - x0_i <= t_i, solved by `linear_program`.
     """
     epigraph = norm.linear_epigraph()
-    if epigraph is None:
-        return _quadratic_distance(norm.matrix, x0, rows)
-    return _polyhedral_distance(epigraph, x0, rows)
+    if epigraph is not None:
+        return _polyhedral_distance(epigraph, x0, rows)
+    from ..model.norms import Quadratic  # here: the model imports this module (through the spec's drift)
+
+    if not isinstance(norm, Quadratic):  # not one of ours: each norm has a linear epigraph or a quadratic form
+        raise InexactDistance(f"the distance to a polyhedron under the {norm.kind} norm is not computed exactly")
+    return _quadratic_distance(norm.matrix, x0, rows)
 
 
 def _quadratic_distance(m: sympy.ImmutableMatrix, x0: tuple[sympy.Expr, ...], rows: list[Row]) -> sympy.Expr:
@@ -415,12 +426,12 @@ def linear_program(cost: tuple[sympy.Expr, ...], rows: list[Row]) -> tuple[str, 
             continue
         y = _solve(sub, [b[i] for i in basis]) if k else [Fraction(0)] * n
         if y is not None and all(sum(p * q for p, q in zip(row, y)) >= rhs for row, rhs in zip(a, b)):
-            value = sum(p * q for p, q in zip(c, y))
+            value = sum((p * q for p, q in zip(c, y)), Fraction(0))
             best = value if best is None else min(best, value)
         transposed = [[sub[j][i] for j in range(k)] for i in range(n)]
         lam = _solve(transposed, c) if k else ([] if all(v == 0 for v in c) else None)
         if lam is not None and all(v >= 0 for v in lam):
-            value = sum(v * b[i] for v, i in zip(lam, basis))
+            value = sum((v * b[i] for v, i in zip(lam, basis)), Fraction(0))
             dual = value if dual is None else max(dual, value)
     if best is None:
         return "infeasible", None
@@ -486,6 +497,10 @@ def sphere_distance(norm: Norm, x0: tuple[sympy.Expr, ...], centre: tuple[sympy.
     vertex of D (rational), decided by a linear program (`_leaves_at`). Entering, the set is
     D n B(c, R) whenever D meets the open ball (convex sets), and empty otherwise.
     """
+    from ..model.norms import Quadratic  # here: the model imports this module (through the spec's drift)
+
+    if not isinstance(norm, Quadratic):  # its callers ask only for a ball of a quadratic norm (`norm_ball`)
+        raise InexactDistance(f"the distance to a ball's boundary under the {norm.kind} norm is not computed exactly")
     m = norm.matrix
     if not leaving and exact_sign(sympy.expand(polyhedron_distance(norm, centre, rows) - radius)) >= 0:
         return sympy.oo

@@ -51,6 +51,7 @@ from .horizon import (INFINITE, PRECISION, Crossing, InexactDistance, Row, exact
 from ..model import Model, Piece
 from ..model.erosion import norm_ball
 from ..model.logic import conjunction
+from ..model.norms import Quadratic
 from ..model.shapes import Cylinder, Ellipsoid, Slab, classify
 from ..spec.types import S
 
@@ -97,13 +98,14 @@ def exit_time(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing:
     eroded = piece.eroded(offset + piece.modulus(S))
     if eroded is None:
         raise InexactDistance(f"'{piece.constraint.text}' has no exact erosion rule")
-    linear = [_linear_part(model, e) for e in eroded]
-    if all(part is not None for part in linear):
+    parts = [_linear_part(model, e) for e in eroded]
+    linear = [part for part in parts if part is not None]
+    if len(linear) == len(parts):
         slacks = [_least(rows, normal) + rest for normal, rest in linear]
     elif _concave(piece):
         slacks = _at_vertices(model, rows, eroded)
-    elif isinstance(piece.shape, Ellipsoid) and model.norm.is_quadratic and len(eroded) == 1:
-        slacks = [_outside_ball(model, piece.shape, rows, offset + piece.modulus(S))]
+    elif isinstance(piece.shape, Ellipsoid) and isinstance(model.norm, Quadratic) and len(eroded) == 1:
+        slacks = [_outside_ball(model.norm, piece.shape, rows, offset + piece.modulus(S))]
     elif isinstance(piece.shape, Slab):
         slacks = [_outside_slab(model, piece.shape, rows, offset + piece.modulus(S))]
     else:
@@ -188,17 +190,19 @@ def _from_ball(model: Model, piece: Piece, ball: tuple[tuple[sympy.Expr, ...], s
     eroded = piece.eroded(radius)
     if eroded is None:
         raise InexactDistance(f"'{piece.constraint.text}' has no exact erosion rule")
-    linear = [_linear_part(model, e) for e in eroded]
-    if all(part is not None for part in linear):
+    parts = [_linear_part(model, e) for e in eroded]
+    linear = [part for part in parts if part is not None]
+    if len(linear) == len(parts):
         return [sympy.expand(sum(a * c for a, c in zip(normal, centre)) + rest - rho * model.norm.dual(normal))
                 for normal, rest in linear]
-    own = norm_ball(piece.shape, model.norm)
-    if own is None:
+    shape = piece.shape
+    own = norm_ball(shape, model.norm) if isinstance(shape, Ellipsoid) else None  # None for any other shape
+    if not isinstance(shape, Ellipsoid) or own is None:
         raise InexactDistance(f"the worst reset of the ball for '{piece.constraint.text}' (not a ball of the norm or a "
                               "halfspace) is not computed exactly")
     at, big = own
     apart = model.norm.value(tuple(a - b for a, b in zip(at, centre)))
-    if piece.shape.inside:
+    if shape.inside:
         return [sympy.expand(big - apart - rho - radius)]
     if exact_sign(sympy.expand(apart - rho)) < 0:
         return [-sympy.oo]
@@ -243,12 +247,12 @@ def _bounded(rows: list[Row], n: int) -> bool:
                for i in range(n) for sign in (1, -1))
 
 
-def _outside_ball(model: Model, shape: Ellipsoid, rows: list[Row], radius: sympy.Expr) -> sympy.Expr:
+def _outside_ball(norm: Quadratic, shape: Ellipsoid, rows: list[Row], radius: sympy.Expr) -> sympy.Expr:
     """The complement of the norm's ball |x - c| >= rho (k N(x - c) >= rho^2, N the norm's
     square): the worst reset is the nearest to c, so the slack is dist(c, S) - (rho + radius)
     measured in |.|_M = sqrt(k) |.| (the erosion rule's own scale)."""
-    k = shape.matrix[0, 0] / model.norm.matrix[0, 0]
-    nearest = polyhedron_distance(model.norm, shape.center, rows)
+    k = shape.matrix[0, 0] / norm.matrix[0, 0]
+    nearest = polyhedron_distance(norm, shape.center, rows)
     return sympy.expand(sympy.sqrt(k) * nearest - sympy.sqrt(shape.radius_squared) - sympy.sqrt(k) * radius)
 
 
@@ -271,11 +275,12 @@ def _earliest(slacks: list[sympy.Expr]) -> Crossing:
     """The first s at which one slack is negative (a -oo slack is negative at once)."""
     if any(f == -sympy.oo for f in slacks):
         return Crossing.at(sympy.Integer(0))
-    crossings = [first_crossing(f, S) for f in slacks]
-    if any(c is None for c in crossings):
+    found = [first_crossing(f, S) for f in slacks]
+    crossings = [c for c in found if c is not None]
+    if len(crossings) < len(found):
         raise InexactDistance("the worst reset's exit is outside the exact class (polynomials, sqrt(s), max, min, abs)")
     finite = [c for c in crossings if not c.infinite]
-    return min(finite, key=lambda c: c.exact.evalf(60)) if finite else INFINITE
+    return min(finite, key=Crossing.order) if finite else INFINITE
 
 
 Interval = tuple[sympy.Expr, sympy.Expr]  # [lo, hi], ends exact (algebraic) or -oo / oo
