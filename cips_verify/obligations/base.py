@@ -88,6 +88,15 @@ class Outcome:
     failed: tuple[Query, Answer] | None = None
     seconds: float = 0.0
 
+    def failure(self) -> tuple[Query, Answer]:
+        """The first query that did not answer as expected, with its answer: `discharge` records
+        one with every verdict but PROVED (for REFUTED, the answer's model is the
+        counterexample). Asked of an outcome without one (built by hand, or proved) it raises: the
+        caller read a failure that was never there."""
+        if self.failed is None:
+            raise ValueError(f"a {self.verdict.value} outcome without a failing query has no failure to show")
+        return self.failed
+
 
 @dataclass(frozen=True, slots=True)
 class Budget:

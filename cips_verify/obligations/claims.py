@@ -14,13 +14,14 @@ Without an exactly checked witness the verdict is unknown, never refuted.
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 
 import sympy
 
 from ..backends.base import Answer, Query
 from ..model.erosion import NotExact
 from ..model.logic import conjunction
-from ..model.model import at_least, below
+from ..model.model import Model, at_least, below
 from ..foundation.names import smt_name
 from ..sos import containment
 from ..sos.escape import search
@@ -30,7 +31,7 @@ from ..quantities.derive import latest_request, takes_effect
 from ..spec.types import Claim
 from . import sos_horizons
 from .erosion import exact_evidence, region_text
-from .base import Budget, Context, Meta, Outcome, Result, Verdict, ask, decided, discharge, result, sent
+from .base import Budget, Context, Meta, Outcome, Result, Sent, Verdict, ask, decided, discharge, result, sent
 from .queries import DELTA, displacement, escape, reach_from_reset
 from .refutation import Decision, Witness, decide, refuted, sign, truth
 from .sos_erosion import certified, inclusion
@@ -65,7 +66,7 @@ def _region(ctx: Context, claim: Claim) -> Result:
         claimed = containment.read(region, model.symbols, model.norm) if len(model.symbols) > 1 and not model.domain else None
         found = None if claimed is None else _escape(ctx, claim, claimed, region, written, budget)
         return found or result(REGION, outcome, outcome.verdict, f"could not decide '{written}'", location=claim.location)
-    query, answer = outcome.failed
+    query, answer = outcome.failure()
     piece = model.pieces[queries.index(query)]
     # the clearest counterexample first (a sample on the claim's boundary, a full-length drift),
     # kept as the solver gave it once it passes the exact re-check; else the failed query's model
@@ -149,10 +150,11 @@ def _inside_share(ctx: Context, claimed, region: tuple[sympy.Expr, ...], piece, 
         if sp is None or sp.inner is None or sp.inner.certificate is None:
             return None
         shares = sp.constraints
-        sound = certified(ctx, piece, inclusion(ctx, piece, shares, sp.radius, name), sp.inner.certificate, shares, sp.radius)
+        sound: Sent | None = certified(ctx, piece, inclusion(ctx, piece, shares, sp.radius, name), sp.inner.certificate, shares,
+                                       sp.radius)
         what = f"{name}: inside its certified SOS inner set"
     else:
-        shares = piece.eroded(radius)
+        shares = piece.eroded_exactly(radius)  # the branch above takes the pieces without an exact rule
         sound = exact_evidence(ctx, piece, radius, inclusion(ctx, piece, shares, radius, name))
         what = f"{name}: {piece.erosion.method}"
     if sound is None or sound.status != "unsat":
@@ -180,6 +182,11 @@ def _inside_share(ctx: Context, claimed, region: tuple[sympy.Expr, ...], piece, 
     return True, sents, what
 
 
+def _violates(model: Model, g: sympy.Expr) -> Callable[[tuple[sympy.Rational, ...]], bool]:
+    """y -> g(y) < 0, decided exactly: the point y is outside the constraint g >= 0."""
+    return lambda y: sign(g.subs(dict(zip(model.symbols, y)))) == -1
+
+
 def _escape(ctx: Context, claim: Claim, claimed, region: tuple[sympy.Expr, ...], written: str, budget: Budget) -> Result | None:
     """A refutation from an exact sample of the claim and an exact drift leaving A (`escape.search`),
     re-checked against the escape statement and told as a trace; None when none is found."""
@@ -191,7 +198,7 @@ def _escape(ctx: Context, claim: Claim, claimed, region: tuple[sympy.Expr, ...],
             continue
         radius = model.radius(piece)
         found = search(g, starts, model.norm, radius, lambda u, b: truth(model.norm.within(u, b)) is True,
-                       lambda y, g=piece.expr: sign(g.subs(dict(zip(model.symbols, y)))) == -1)
+                       _violates(model, piece.expr))
         if found is None:
             continue
         p, u = found
@@ -228,7 +235,7 @@ def _latest(ctx: Context) -> str:
     q, model = ctx.quantities, ctx.model
     if q.trigger_time is None:
         return ""
-    if q.tau_star is None or not sos_horizons.applies(ctx) or not sos_horizons.bracket_only(ctx, q.tau_star.piece):
+    if q.tau_star is None or not sos_horizons.applies(ctx) or not sos_horizons.bracket_only(ctx, q.tau_star.binding_piece()):
         return f"; the latest sound request is {show(q.trigger_time)} s"
     c = q.tau_star.crossing
     return (f"; tau* is known only as the certified bracket [{show(c.lo)}, {show(c.hi)}] s, so the latest sound request "
@@ -240,6 +247,8 @@ def _trigger(ctx: Context, claim: Claim) -> Result:
     """A request at T takes effect at e(T) (`quantities.takes_effect`): T is sound iff the worst
     case from the reset is still in the closed A at e(T), on or off the sample grid."""
     model = ctx.model
+    if claim.value is None:  # not from the parser, which gives every trigger_time claim its value
+        raise ValueError("a trigger_time claim without its value")
     value = sympy.Rational(claim.value.numerator, claim.value.denominator)
     lands = takes_effect(model, value)
     when = f"takes effect at {show(lands)} s"
@@ -255,7 +264,7 @@ def _trigger(ctx: Context, claim: Claim) -> Result:
                       location=claim.location)
     if outcome.verdict is not Verdict.REFUTED:
         return result(TRIGGER, outcome, outcome.verdict, f"could not decide the trigger time {show(value)} s", location=claim.location)
-    query, answer = outcome.failed
+    query, answer = outcome.failure()
     piece = model.pieces[queries.index(query)]
     full = reach_from_reset(model, piece.modulus(lands), (piece.expr,), query.name, "unsat", full=True)
     decision = _clearest(ctx, full, budget) or decide(query.formula, model_values(answer, query.variables))

@@ -66,7 +66,7 @@ def check_modulus(ctx: Context) -> Result:
     if outcome.verdict is Verdict.PROVED:
         return result(MODULUS, outcome, Verdict.PROVED, f"{moduli}: w(0) = 0, continuous, non-decreasing, subadditive", location=location)
     if outcome.verdict is Verdict.REFUTED:
-        query, answer = outcome.failed
+        query, answer = outcome.failure()
 
         def text(w: Witness) -> str:
             return f"not a modulus: {query.name} fails at " + ", ".join(f"{k.name} = {show(v)}" for k, v in w.values)
@@ -122,9 +122,10 @@ def _change(traj, bound: _Bound, s1, s2) -> tuple[sympy.Expr, ...]:
 
 def check_trajectory(ctx: Context) -> Result | None:
     model = ctx.model
-    if model.trajectory is None:
+    stated = model.spec.trajectory  # the model's C(s) is built from it: both or neither
+    if model.trajectory is None or stated is None:
         return None
-    location = model.spec.trajectory.location
+    location = stated.location
     traj = model.trajectory
     queries: list[Query] = []
     for component in traj:
@@ -135,14 +136,14 @@ def check_trajectory(ctx: Context) -> Result | None:
                             sympy.Not(b.norm.within(_change(traj, b, S1, S2), b.modulus.subs(H, S2 - S1))))
         queries.append(Query(b.name, formula, "unsat", (S1, S2)))
     outcome = discharge(ctx.backend, queries, ctx.timeout_s)
-    described = "C(s) = (" + ", ".join(model.spec.trajectory.texts) + ")"
+    described = "C(s) = (" + ", ".join(stated.texts) + ")"
     per = " (each constraint's own bound on what it reads)" if any(b.owner for b in bounds.values()) else ""
     if outcome.verdict is Verdict.PROVED:
         return result(TRAJECTORY, outcome, Verdict.PROVED, f"{described} obeys the drift bound{per} on [0, {show(model.window)}]",
                       location=location)
     if outcome.verdict is not Verdict.REFUTED:
         return result(TRAJECTORY, outcome, outcome.verdict, f"could not decide whether {described} obeys the drift bound", location=location)
-    query, answer = outcome.failed
+    query, answer = outcome.failure()
     decision = decide(query.formula, model_values(answer, query.variables))
     if query.variables == (S,):  # an undefined C(s): the witness is the instant s
         return refuted(TRAJECTORY, outcome, decision,

@@ -93,10 +93,13 @@ def check(ctx: Context) -> Result | None:
     start = time.monotonic()
     location = spec.location_of("dynamics")
     derived = not spec.stated_drift
-    level = bound.upper if derived else spec.drift.lipschitz
+    drift = spec.drift
+    if drift is None:  # not with dynamics: the spec states the global drift or it is derived from them (spec.schema.build)
+        raise ValueError(f"{spec.name}: dynamics without a global drift")
+    level = bound.upper if derived else drift.lipschitz
     where = operating(bound, spec)
     if level is None:
-        return result(DYNAMICS, None, Verdict.UNKNOWN, f"the stated drift {spec.drift.text} is not a Lipschitz constant; "
+        return result(DYNAMICS, None, Verdict.UNKNOWN, f"the stated drift {drift.text} is not a Lipschitz constant; "
                       f"the dynamics give sup |DC f| {_bracket(bound)} over {where}", location=location,
                       seconds=time.monotonic() - start)
     level = level if isinstance(level, sympy.Expr) else _q(level)

@@ -62,7 +62,7 @@ def check_soundness(ctx: Context) -> Result | None:
     for piece, radius in zip(model.pieces, q.radii):
         if isinstance(piece.erosion, NotExact):
             continue
-        query = inclusion(ctx, piece, piece.eroded(radius), radius, f"admissible[{piece.index}] {piece.constraint.text}")
+        query = inclusion(ctx, piece, piece.eroded_exactly(radius), radius, f"admissible[{piece.index}] {piece.constraint.text}")
         sent = exact_evidence(ctx, piece, radius, query)
         if sent is not None:
             exact.append(sent)
@@ -80,7 +80,7 @@ def check_soundness(ctx: Context) -> Result | None:
     if outcome.verdict is Verdict.PROVED:
         return result(SOUNDNESS, outcome, Verdict.PROVED, summary + f" ({'; '.join(sorted(set(methods)))})")
     if outcome.verdict is Verdict.REFUTED:  # a wrong erosion rule: a bug of ours, shown plainly
-        query, answer = outcome.failed
+        query, answer = outcome.failure()
         decision = decide(query.formula, model_values(answer, query.variables))
 
         def text(w: Witness) -> str:
@@ -103,17 +103,16 @@ def exact_evidence(ctx: Context, piece, radius: sympy.Expr, query: Query) -> Sen
     return sent if sent is not None and sent.status == "unsat" else None
 
 
-def _reset_inside(ctx: Context, constants: list[sympy.Expr]) -> Outcome | None:
+def _reset_inside(ctx: Context, point: tuple[sympy.Rational, ...], region: tuple[sympy.Expr, ...],
+                  constants: list[sympy.Expr]) -> Outcome | None:
     """The reset point strictly inside every eroded constraint, decided exactly (plain numbers at
     the point, no solver): then it is an interior point of the robust region. The fallback when
     the solver's query does not answer in the budget: at 10^4 constraints building it takes the
     whole budget (for speed); the solver's own point is printed whenever it answers."""
-    model, q = ctx.model, ctx.quantities
-    if model.reset_point is None:
-        return None
+    model = ctx.model
     started = time.monotonic()
-    x, point = model.symbols, model.reset_point
-    if model.in_domain(point) is not sympy.true or not all(sign(moved(e, x, point)) == 1 for e in q.robust_region):
+    x = model.symbols
+    if model.in_domain(point) is not sympy.true or not all(sign(moved(e, x, point)) == 1 for e in region):
         return None
     if not all(sign(c) == 1 for c in constants):
         return None
@@ -181,10 +180,12 @@ def check_interior(ctx: Context) -> Result:
             values = model_values(outcome.answers[0], x)
             point = ", ".join(f"{s.name} = {show(values.get(s, sympy.Integer(0)))}" for s in x)
             return result(INTERIOR, outcome, Verdict.PROVED, f"e.g. {point} is an interior point")
-        reset = None if outcome.verdict is Verdict.REFUTED else _reset_inside(ctx, constants)
-        if reset is not None:
+        start = model.reset_point  # None for a reset set: no one point to try
+        reset = (None if outcome.verdict is Verdict.REFUTED or start is None
+                 else _reset_inside(ctx, start, q.robust_region, constants))
+        if reset is not None and start is not None:
             return result(INTERIOR, reset, Verdict.PROVED,
-                          f"the reset {point_text(model, model.reset_point)} is an interior point: strictly inside every "
+                          f"the reset {point_text(model, start)} is an interior point: strictly inside every "
                           f"eroded constraint, checked exactly (the solver's query: {outcome.answers[0].status})")
         # exact rules relative to the domain: only then is the robust region A (-) r itself
         exact = not any(isinstance(p.erosion, NotExact) or not p.erosion.exact for p in model.pieces)

@@ -20,7 +20,7 @@ import dataclasses
 
 import sympy
 
-from ..backends.base import Query
+from ..backends.base import Expected, Query
 from ..model.logic import conjunction
 from ..foundation.numbers import show
 from ..quantities.derive import takes_effect, trigger_rule
@@ -43,7 +43,7 @@ COMPOSITION = Meta("composition.binding", "composite horizon is the minimum, bin
 Checked = tuple[Query, Sent | None]  # a query, and its exact decision where a rule gives one
 
 
-def _from_reset(ctx: Context, within: sympy.Expr, outside: tuple[sympy.Expr, ...], name: str, expect: str) -> Checked:
+def _from_reset(ctx: Context, within: sympy.Expr, outside: tuple[sympy.Expr, ...], name: str, expect: Expected) -> Checked:
     """A `reach` query from the reset, decided by the exact rules where they apply (
     a ball of the norm inside a halfspace, a ball or a convex constraint under a polyhedral
     norm is a comparison of exact numbers, where nlsat can time out from 3-D)."""
@@ -68,7 +68,7 @@ def _never(ctx: Context, region_of) -> list[Checked]:
     """For an infinite horizon: no drift ever leaves (UNSAT for every s >= 0)."""
     model = ctx.model
     t = sympy.Symbol("t", real=True)
-    out = []
+    out: list[Checked] = []
     for p in model.pieces:
         q = reach_from_reset(model, p.modulus(t), region_of(p), f"admissible[{p.index}] holds for all s >= 0", "unsat")
         out.append((Query(q.name, conjunction(t >= 0, q.formula), "unsat", (*q.variables, t)), None))
@@ -111,7 +111,7 @@ def _outcome_result(meta, ctx, checked: list[Checked], proved_text, failed_text,
     outcome = _settle(ctx, checked)
     if outcome.verdict is Verdict.PROVED:
         return result(meta, outcome, Verdict.PROVED, proved_text, location=location)
-    query, answer = outcome.failed
+    query, answer = outcome.failure()
     text = f"{failed_text(outcome)}: '{query.name}' is {answer.status}, expected {query.expect}"
     if outcome.verdict is Verdict.REFUTED:
         return result(meta, outcome, Verdict.ERROR, f"internal inconsistency (a bug of ours, not a property of the spec): {text}",
@@ -131,9 +131,9 @@ def check_continuous(ctx: Context) -> Result:
     if c.infinite:
         return _outcome_result(CONTINUOUS, ctx, _never(ctx, _admissible), "tau* = inf: no admissible drift from the reset ever leaves A",
                                lambda o: "could not prove that the reset never leaves A")
-    name = ctx.model.pieces[binding.piece].constraint.text
+    name = ctx.model.pieces[binding.binding_piece()].constraint.text
     text = f"tau* = {show(c.exact)} s (bracket [{show(c.lo)}, {show(c.hi)}]), binding '{name}'"
-    return _outcome_result(CONTINUOUS, ctx, _bracket_queries(ctx, c.lo, c.hi, binding.piece, _admissible), text,
+    return _outcome_result(CONTINUOUS, ctx, _bracket_queries(ctx, c.lo, c.hi, binding.binding_piece(), _admissible), text,
                            lambda o: f"the bracket for tau* = {show(c.exact)} s was not proved")
 
 
@@ -174,7 +174,7 @@ def _at_reset(ctx: Context) -> Result:
         return result(SAMPLED, outcome, Verdict.UNKNOWN, "tau_dt = 0 (the reset is outside the robust region we computed), but "
                       f"no drift within r of the reset leaving A was found ({', '.join(a.status for a in outcome.answers)}); "
                       "see regeneration.axiom")
-    query, answer = outcome.failed
+    query, answer = outcome.failure()
     piece = model.pieces[queries.index(query)]
 
     def text(w: Witness) -> str:
@@ -203,7 +203,9 @@ def check_trigger(ctx: Context) -> Result:
         kind = "no finite horizon, so no request is ever needed" if q.tau_star is not None else _unknown_why(q)
         verdict = Verdict.PROVED if q.tau_star is not None else Verdict.UNKNOWN
         return result(TRIGGER, None, verdict, kind)
-    dt, b = model.sample_period, model.pieces[q.tau_star.piece]
+    if q.tau_star is None:  # not with a trigger time, which is derived from tau* (`quantities.latest_request`)
+        raise ValueError("a trigger time without tau*")
+    dt, b = model.sample_period, model.pieces[q.tau_star.binding_piece()]
 
     def safe(at, what):
         lands = takes_effect(model, at)
@@ -232,21 +234,24 @@ def _unknown_why(q) -> str:
 
 def check_trajectory(ctx: Context) -> Result | None:
     model, q = ctx.model, ctx.quantities
-    if model.trajectory is None:
+    stated = model.spec.trajectory  # the model's C(s) is built from it: both or neither
+    if model.trajectory is None or stated is None:
         return None
-    location = model.spec.trajectory.location
+    location = stated.location
     if q.trajectory_exit is None:
         return result(TRAJECTORY, None, Verdict.UNKNOWN, "no exact first-exit time for this trajectory", location=location)
     subs = dict(zip(model.symbols, model.trajectory))
-    c, b = q.trajectory_exit.crossing, q.trajectory_exit.piece
+    c = q.trajectory_exit.crossing
     upper = model.window if c.infinite else c.lo
-    queries = [(Query(f"admissible[{p.index}] holds on [0, {show(upper)}]",
-                      conjunction(S >= 0, S <= upper, p.expr.subs(subs) < 0), "unsat", (S,)), None) for p in model.pieces]
+    queries: list[Checked] = [(Query(f"admissible[{p.index}] holds on [0, {show(upper)}]",
+                                      conjunction(S >= 0, S <= upper, p.expr.subs(subs) < 0), "unsat", (S,)), None)
+                              for p in model.pieces]
     if c.infinite:
         return _outcome_result(TRAJECTORY, ctx, queries, f"C(s) never leaves A (checked on the window [0, {show(model.window)}])",
                                lambda o: "could not prove that the trajectory stays in A", location)
     # "out just after": some instant in (lo, hi] is outside A (a point query at hi could land
     # back inside when two roots are closer than the bracket)
+    b = q.trajectory_exit.binding_piece()
     queries.append((Query(f"admissible[{b}] fails in ({show(c.lo)}, {show(c.hi)}]",
                           conjunction(S > c.lo, S <= c.hi, model.pieces[b].expr.subs(subs) < 0), "sat", (S,)), None))
     text = f"C(s) leaves A at s = {show(c.exact)} (bracket [{show(c.lo)}, {show(c.hi)}]), binding '{model.pieces[b].constraint.text}'"
@@ -259,17 +264,18 @@ def check_composition(ctx: Context) -> Result | None:
         return None
     if (skipped := not_applicable(COMPOSITION, ctx)) is not None:
         return skipped
-    if any(c is None for c in q.tau_pieces):
+    known = [c for c in q.tau_pieces if c is not None]
+    binding = q.tau_star  # None exactly when some constraint's horizon is (`quantities.derive`)
+    if len(known) < len(q.tau_pieces) or binding is None:
         return result(COMPOSITION, None, Verdict.UNKNOWN, "a constraint's horizon is not known exactly")
     queries, parts = [], []
-    for p, c in zip(model.pieces, q.tau_pieces):
+    for p, c in zip(model.pieces, known):
         if c.infinite:
             parts.append(f"'{p.constraint.text}': inf")
             continue
         parts.append(f"'{p.constraint.text}': {show(c.exact)} s")
         queries.append(_from_reset(ctx, p.modulus(c.lo), (p.expr,), f"admissible[{p.index}] holds up to {show(c.lo)}", "unsat"))
         queries.append(_from_reset(ctx, p.modulus(c.hi), (p.expr,), f"admissible[{p.index}] can fail at {show(c.hi)}", "sat"))
-    binding = q.tau_star
     named = "none (every horizon is infinite)" if binding.piece is None else f"'{model.pieces[binding.piece].constraint.text}'"
     text = f"tau_i: {'; '.join(parts)}; tau = min = {show(binding.crossing.exact)} s, binding {named}"
     return _outcome_result(COMPOSITION, ctx, queries, text, lambda o: "the per-constraint horizons were not proved")

@@ -22,15 +22,21 @@ def reason(ctx: Context) -> str | None:
         return None
     if found.kind == "empty":
         return "A is empty (no point satisfies every admissible constraint), so no trajectory starts in it"
-    text = None if found.piece is None else model.pieces[found.piece].constraint.text
+    piece = None if found.piece is None else model.pieces[found.piece]
+    text = None if piece is None else piece.constraint.text
     if found.kind == "set":
         return (f"a point of the reset set is outside A or on its boundary ('{text}'), so the worst case from it "
                 "leaves A at once (tau* = 0) and no request can take effect in time; regeneration.axiom gives the point")
-    reset = f"the reset {point_text(model, model.reset_point)}"
+    point = model.reset_point
+    if point is None:  # not for the other kinds: the quantities find only a reset point outside or on the boundary
+        raise ValueError(f"a reset set recorded as starting '{found.kind}'")
+    reset = f"the reset {point_text(model, point)}"
     if found.kind == "domain":
         return f"{reset} is outside the space's domain"
     if found.kind == "outside":
-        value = model.pieces[found.piece].expr.xreplace(dict(zip(model.symbols, model.reset_point)))
+        if piece is None:  # not so: the quantities record the failing constraint with every "outside"
+            raise ValueError("a reset outside A without the constraint it fails")
+        value = piece.expr.xreplace(dict(zip(model.symbols, point)))
         return f"{reset} is outside A: '{text}' fails (its slack there is {show(value)})"
     return (f"{reset} is on the boundary of A: '{text}' holds with equality, so the worst case leaves A at once "
             "(tau* = 0) and no request can take effect in time")

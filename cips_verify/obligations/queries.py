@@ -27,12 +27,12 @@ from dataclasses import dataclass
 import sympy
 
 from ..quantities import reset_sets
-from ..backends.base import Query
+from ..backends.base import Expected, Query
 from ..foundation.errors import SolverError
 from ..model import Model, Piece
 from ..model.logic import conjunction, disjunction
 from ..model.model import at_least, below
-from ..model.norms import Norm
+from ..model.norms import Norm, Quadratic
 from ..model.shapes import Cylinder, Ellipsoid, Halfspace, Slab, classify
 from ..foundation.numbers import CACHED
 from .base import Sent, decided
@@ -121,7 +121,7 @@ def reach(
     within: sympy.Expr,
     outside: tuple[sympy.Expr, ...],
     name: str,
-    expect: str,
+    expect: Expected,
     *,
     full: bool = False,
 ) -> Query:
@@ -167,7 +167,7 @@ def reset_start(model: Model) -> tuple[tuple[sympy.Expr, ...], tuple[sympy.Symbo
     return model.symbols, model.symbols, reset_sets.membership(model)
 
 
-def reach_from_reset(model: Model, within: sympy.Expr, outside: tuple[sympy.Expr, ...], name: str, expect: str,
+def reach_from_reset(model: Model, within: sympy.Expr, outside: tuple[sympy.Expr, ...], name: str, expect: Expected,
                      *, full: bool = False) -> Query:
     """`reach` from the reset point, or from a free point of the reset set (`reset_start`)."""
     start, free, member = reset_start(model)
@@ -264,7 +264,7 @@ def _rule(norm: Norm, g: sympy.Expr, x: tuple[sympy.Symbol, ...]) -> Premises | 
     scale = sympy.cancel(g / base)
     if not scale.is_Rational or scale == 0 or not _same(g, scale * base, x):
         return None
-    if norm.is_quadratic:
+    if isinstance(norm, Quadratic):
         k = shape.matrix[0, 0] / norm.matrix[0, 0]
         if (shape.matrix - k * norm.matrix).is_zero_matrix and k > 0:
             rho, grown = sympy.sqrt(shape.radius_squared), sympy.sqrt(k) * radius
@@ -348,8 +348,9 @@ def reach_ruled(model: Model, query: Query, start: tuple[sympy.Expr, ...], withi
     if query.expect != "unsat":
         return None
     started = time.monotonic()
-    arguments = [argued(model, e, start, within) for e in outside]
-    if any(a is None for a in arguments):
+    found = [argued(model, e, start, within) for e in outside]
+    arguments = [a for a in found if a is not None]
+    if len(arguments) < len(found):
         return None
     return _decided(query, f"{'; '.join(sorted(set(arguments)))}, checked exactly", started)
 

@@ -97,7 +97,7 @@ def reset_interior(ctx: Context, budget: Budget | None = None) -> Direct:
     outcome = discharge(ctx.backend, [p.query for p in probes], budget)
     if outcome.verdict is not Verdict.REFUTED:
         return Direct(outcome.verdict, outcome)
-    query, answer = outcome.failed
+    query, answer = outcome.failure()
     probe = next(p for p in probes if p.query is query)
     if probe.strict is not None:  # a clearer model if the budget allows; the failed query's otherwise
         clearer = ask(ctx.backend, probe.strict, budget)
@@ -220,7 +220,7 @@ def check_latency(ctx: Context) -> Result:
         return result(LATENCY, None, Verdict.PROVED, f"L_reg = {show(latency)} s <= tau_dt = {show(q.tau_dt)} s{gap}", location=location)
     outcome = discharge(ctx.backend, _latency_probes(ctx, q.tau_dt), ctx.timeout_s)
     if outcome.verdict is Verdict.REFUTED:
-        query, answer = outcome.failed
+        query, answer = outcome.failure()
         decision = decide(query.formula, model_values(answer, query.variables))
     else:
         decision = Decision(None, "the solver found no drift outside the robust region at that sample "

@@ -76,7 +76,7 @@ def check(ctx: Context) -> Result:
         how = f" ({'; '.join(sorted({s.engine.removesuffix(MONOTONE) for s in exact}))}{MONOTONE})" if exact else ""
         return result(SAFETY, outcome, Verdict.PROVED, f"from every non-triggering sample, A holds for the blind time {blind}{how}")
     if outcome.verdict is Verdict.REFUTED:
-        query, answer = outcome.failed
+        query, answer = outcome.failure()
         piece = pieces[queries.index(query)]
         decision, text, witness = checked_trace(model, piece, answer, "the robust region", q.robust_region)
         if decision.witness is None:

@@ -100,9 +100,10 @@ def check(ctx: Context) -> Result | None:
         return None
     if model.spec.sos is None:
         p = pending[0]
+        why = p.erosion.reason if isinstance(p.erosion, NotExact) else ""  # always one: `pending` holds those pieces
         box = ", ".join(f"{s.name}: [-1, 1]" for s in model.symbols)
         return result(SOS, None, Verdict.UNKNOWN,
-                      f"admissible[{p.index}] '{p.constraint.text}': {p.erosion.reason}; add e.g. "
+                      f"admissible[{p.index}] '{p.constraint.text}': {why}; add e.g. "
                       f"'sos: {{degree: 4, box: {{{box}}}}}' to the spec (a box around the part of A you use)",
                       location=p.constraint.location)
     budget = ctx.budget()

@@ -32,7 +32,7 @@ from fractions import Fraction
 
 import sympy
 
-from ..backends.base import Query
+from ..backends.base import Expected, Query
 from ..model.logic import conjunction
 from ..foundation.numbers import show
 from ..quantities.derive import takes_effect, trigger_rule
@@ -67,7 +67,7 @@ def _region(ctx: Context) -> tuple[sympy.Expr, ...]:
     return tuple(e for x, v in zip(model.symbols, model.reset_point) for e in (x - v, v - x))
 
 
-def _query(ctx: Context, radius: sympy.Expr, violated: tuple[sympy.Expr, ...], name: str, expect: str,
+def _query(ctx: Context, radius: sympy.Expr, violated: tuple[sympy.Expr, ...], name: str, expect: Expected,
            pinned: bool = True) -> Query:
     """`queries.reach` from any x of the certificate's region (`_region`: the reset point pinned
     by x_i - x0_i >= 0 and x0_i - x_i >= 0, or the reset set), so the query names the
@@ -110,20 +110,21 @@ def inside(ctx: Context, index: int, robust: bool, radius: sympy.Expr, name: str
         for k, face in enumerate(faces):
             what = f"{name}: box face {face} >= 0"
             if model.reset_point is not None:
-                out.append(_face(ctx, face, radius, what))
+                out.append(_face(ctx, model.reset_point, face, radius, what))
             else:
                 out.append(certified(ctx, piece, _query(ctx, radius, (face,), what, "unsat"), found.faces[k].certificate,
                                      _region(ctx), radius, " (balls around the reset set)", constraint=face))
     return out
 
 
-def _face(ctx: Context, face: sympy.Expr, radius: sympy.Expr, name: str) -> Sent:
-    """a.x0 + b >= radius |a|_*: the ball stays on the inner side of a box face, exactly."""
+def _face(ctx: Context, reset: tuple[sympy.Rational, ...], face: sympy.Expr, radius: sympy.Expr, name: str) -> Sent:
+    """a.x0 + b >= radius |a|_*: the ball around the reset point x0 stays on the inner side of a
+    box face, exactly."""
     model = ctx.model
-    query = reach(model, model.reset_point, radius, (face,), name, "unsat")
+    query = reach(model, reset, radius, (face,), name, "unsat")
     poly = sympy.Poly(face, *model.symbols)
     normal = tuple(poly.coeff_monomial(s) for s in model.symbols)
-    slack = face.subs(dict(zip(model.symbols, model.reset_point)))
+    slack = face.subs(dict(zip(model.symbols, reset)))
     holds = _at_most(radius * model.norm.dual(normal), slack)
     return decided(query, "unsat" if holds else "unknown", "exact: slack >= r |a|_*", 0.0,
                    "" if holds else "the face is within the radius")
@@ -138,13 +139,15 @@ def outside(ctx: Context, index: int, robust: bool, radius: sympy.Expr, name: st
     query = _query(ctx, radius, (g,), name, "sat")
     if not isinstance(found, Exit):
         return decided(query, "unknown", "none", 0.0, "no certified exit")
-    if found.face is not None:
-        return _beyond_face(ctx, index, radius, name)
+    if found.face is not None and model.reset_point is not None:  # a face exit is found from a reset point only
+        return _beyond_face(ctx, model.reset_point, index, radius, name)
+    start = model.reset_point if found.reset is None else tuple(_rational(v) for v in found.reset)
+    if found.outside is None or start is None:  # not so: every other exit has its outside point and its start
+        return decided(query, "unknown", "none", 0.0, "no certified point outside the constraint to start from")
     bound = _rational(found.outside.radius)
     if not _at_most(bound, radius):
         return decided(query, "unknown", "none", 0.0,
                        f"the radius {show(radius)} is below the certified rho_hi = {show(bound)}")
-    start = model.reset_point if found.reset is None else tuple(_rational(v) for v in found.reset)
     member = truth(conjunction(*[c.expr.subs(dict(zip(model.symbols, start))) >= 0 for c in model.reset_set]))
     u = tuple(_rational(v) for v in found.outside.displacement)
     point = tuple(a + b for a, b in zip(start, u))
@@ -157,16 +160,16 @@ def outside(ctx: Context, index: int, robust: bool, radius: sympy.Expr, name: st
                          if ok else None))
 
 
-def _beyond_face(ctx: Context, index: int, radius: sympy.Expr, name: str) -> Sent:
+def _beyond_face(ctx: Context, reset: tuple[sympy.Rational, ...], index: int, radius: sympy.Expr, name: str) -> Sent:
     """A rational point past the nearest box face of the inner set, within `radius` (axis faces,
     so the drift is along one axis and its norm is its length under every norm but a weighted one)."""
     model = ctx.model
     faces = next(sp.constraints[1:] for sp in ctx.quantities.sos if sp.index == index)
-    query = reach(model, model.reset_point, radius, faces, name, "sat")
+    query = reach(model, reset, radius, faces, name, "sat")
     n = len(model.symbols)
     if any(model.norm.value(tuple(sympy.Integer(int(i == j)) for j in range(n))) != 1 for i in range(n)):
         return decided(query, "unknown", "none", 0.0, "a box-face witness needs unit axes (not so under this weighted norm)")
-    subs = dict(zip(model.symbols, model.reset_point))
+    subs = dict(zip(model.symbols, reset))
     for face in faces:
         poly = sympy.Poly(face, *model.symbols)
         axis = next(i for i, s in enumerate(model.symbols) if poly.coeff_monomial(s) != 0)
@@ -176,7 +179,7 @@ def _beyond_face(ctx: Context, index: int, radius: sympy.Expr, name: str) -> Sen
         if step is None:
             continue
         u = tuple(direction * step if i == axis else sympy.Integer(0) for i in range(len(model.symbols)))
-        point = tuple(a + b for a, b in zip(model.reset_point, u))
+        point = tuple(a + b for a, b in zip(reset, u))
         if face.subs(dict(zip(model.symbols, point))) < 0:
             return decided(query, "sat", "exact witness (rational arithmetic)", 0.0,
                            f"u = ({', '.join(show(v) for v in u)}) crosses the box face {face} >= 0",
@@ -259,7 +262,7 @@ def _split(ctx: Context, budget: Budget, robust: bool, at: sympy.Expr, what: str
             else:
                 exact += sents
         else:
-            region = tuple(e for e in p.eroded(q.radii[p.index]) if e.free_symbols) if robust else (p.expr,)
+            region = tuple(e for e in p.eroded_exactly(q.radii[p.index]) if e.free_symbols) if robust else (p.expr,)
             z3_queries.append(_query(ctx, radius, region or (sympy.Integer(1),), name, "unsat", pinned=False))
     open_ = ""
     if late is not None and binding is not None:
@@ -273,7 +276,7 @@ def _split(ctx: Context, budget: Budget, robust: bool, at: sympy.Expr, what: str
             else:
                 exact.append(sent)
         else:
-            region = tuple(e for e in p.eroded(q.radii[p.index]) if e.free_symbols) if robust else (p.expr,)
+            region = tuple(e for e in p.eroded_exactly(q.radii[p.index]) if e.free_symbols) if robust else (p.expr,)
             z3_queries.append(_query(ctx, p.modulus(late), region, name, "sat", pinned=False))
     return _evidence(ctx, budget, z3_queries, exact, open_)
 
@@ -289,7 +292,7 @@ def check_continuous(ctx: Context, meta: Meta) -> Result:
     q = ctx.quantities
     if q.tau_star is None or q.tau_star.crossing.infinite:
         return result(meta, None, Verdict.UNKNOWN, "no certified horizon: " + "; ".join(q.notes or ("not found",)))
-    c, b = q.tau_star.crossing, q.tau_star.piece
+    c, b = q.tau_star.crossing, q.tau_star.binding_piece()
     outcome = _split(ctx, ctx.budget(), False, c.lo, f"up to {show(c.lo)} s", b, c.hi, f"at {show(c.hi)} s")
     name = ctx.model.pieces[b].constraint.text
     if not bracket_only(ctx, b):
@@ -325,7 +328,9 @@ def check_trigger(ctx: Context, meta: Meta) -> Result:
     q, model = ctx.quantities, ctx.model
     if q.trigger_time is None:
         return result(meta, None, Verdict.UNKNOWN, "no certified horizon: " + "; ".join(q.notes or ("not found",)))
-    dt, b = model.sample_period, q.tau_star.piece
+    if q.tau_star is None:  # not with a trigger time, which is derived from tau* (`quantities.latest_request`)
+        raise ValueError("a trigger time without tau*")
+    dt, b = model.sample_period, q.tau_star.binding_piece()
     if sign(q.trigger_time) == -1 and bracket_only(ctx, b):
         # not refused by `check.require_feasible`: only the bracket's lower end is below L_reg
         c = q.tau_star.crossing

@@ -60,7 +60,7 @@ def check_region(ctx: Context) -> Result:
             location=location,
         )
     if outcome.verdict is Verdict.REFUTED:
-        failed = outcome.failed[0].name
+        failed = outcome.failure()[0].name
         why = "A is empty: no point satisfies every constraint" if failed == queries[0].name else (
             "A is the whole space: it has no boundary, so no horizon is finite")
         return absence(REGION, outcome, why, location=location)
