@@ -16,7 +16,7 @@ from .admissible import _admissible
 from .claims import _claims
 from .drift import _drift
 from .dynamics import _dynamics
-from .nodes import _check_keys, _Context, _optional, _required, _scalar
+from .nodes import _check_keys, _Context, _optional, _present, _required, _scalar
 from .regeneration import _reset, _trajectory
 from .sos import _sos
 from .space import _space
@@ -147,7 +147,7 @@ def build_spec(top: YMap, source: str) -> Spec:
         _version(version_node, ctx)
     _check_keys(top, "", _TOP_KEYS, _TOP_REQUIRED)
     version = FORMAT_VERSION
-    name = _name(top.get("name"), ctx)  # type: ignore[arg-type]
+    name = _name(_present(top, "name"), ctx)
     summary = _summary(top, ctx)
     space = _space(_required(top, "space", "space", ctx), ctx)
     variables = dict(zip(space.coordinates, space.symbols))
@@ -181,7 +181,7 @@ def build_spec(top: YMap, source: str) -> Spec:
         trajectory = _trajectory(trajectory_node, space.coordinates, ctx)
     if drift is None and dynamics is not None:
         drift = _derived(dynamics, admissible, space, reset)
-    window = _window(top.get("window"), ctx)  # type: ignore[arg-type]
+    window = _window(_present(top, "window"), ctx)
     claims: tuple[Claim, ...] = ()
     claims_node = _optional(top, "claims")
     if claims_node is not None:

@@ -102,8 +102,14 @@ def _optional(node: YMap, key: str) -> YNode | None:
     return value
 
 
-def _required(node: YMap, key: str, path: str, ctx: _Context) -> YNode:
+def _present(node: YMap, key: str) -> YNode:
+    """The value of a required key, unvisited (for a reader that records its own location)."""
     value = node.get(key)
     assert value is not None  # _check_keys has named missing required keys
+    return value
+
+
+def _required(node: YMap, key: str, path: str, ctx: _Context) -> YNode:
+    value = _present(node, key)
     ctx.visit(path, value)
     return value

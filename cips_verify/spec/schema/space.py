@@ -9,14 +9,14 @@ from fractions import Fraction
 
 from ...foundation.errors import SpecError
 from ...foundation.names import Coordinate
-from ..types import RESERVED_NAMES, Constraint, NormSpec, SpaceSpec
+from ..types import RESERVED_NAMES, Constraint, NormKind, NormSpec, SpaceSpec
 from ..yaml_nodes import YMap, YNode, YScalar, quoted
 from .nodes import _check_keys, _Context, _mapping, _optional, _required, _scalar, _sequence
 from .values import _constraints, _number
 
 COORDINATE_PATTERN = re.compile(r"[A-Za-z][A-Za-z0-9_]{0,31}")
 MAX_COORDINATES = 64  # exact shapes (balls, boxes, halfspaces) erode in well under a second each at 64
-NORMS = ("euclidean", "max", "sum")
+NORMS: tuple[NormKind, ...] = ("euclidean", "max", "sum")
 
 
 def _coordinates(node: YNode, ctx: _Context) -> tuple[str, ...]:
@@ -93,8 +93,9 @@ def _norm(space: YMap, coordinates: tuple[str, ...], ctx: _Context) -> NormSpec:
     )
     if isinstance(node, YScalar):
         kind = node.text.strip()
-        if kind in NORMS:
-            return NormSpec(kind)  # type: ignore[arg-type]
+        named = next((k for k in NORMS if k == kind), None)  # the kind as the NormKind it names
+        if named is not None:
+            return NormSpec(named)
         if kind == "weighted":
             raise SpecError(
                 "a weighted norm needs its matrix", node.location, path,

@@ -8,12 +8,12 @@ import difflib
 from fractions import Fraction
 
 from ...foundation.errors import SpecError
-from ..types import TimingSpec
+from ..types import TakesEffect, TimingSpec
 from ..yaml_nodes import YNode, quoted
 from .nodes import _check_keys, _Context, _mapping, _optional, _required, _scalar
 from .values import _number, _shown
 
-TAKES_EFFECT = ("on_completion", "next_sample")
+TAKES_EFFECT: tuple[TakesEffect, ...] = ("on_completion", "next_sample")
 
 
 def _timing(node: YNode, ctx: _Context) -> TimingSpec:
@@ -41,21 +41,23 @@ def _timing(node: YNode, ctx: _Context) -> TimingSpec:
             "Write the time from a regeneration request to its effect in seconds (0 or more), "
             "e.g. 0.1.",
         )
-    takes_effect = "on_completion"
+    takes_effect: TakesEffect = "on_completion"
     effect_node = _optional(timing, "takes_effect")
     if effect_node is not None:
         ctx.visit("timing.takes_effect", effect_node)
-        takes_effect = _scalar(effect_node, "timing.takes_effect", "on_completion").text.strip()
-        if takes_effect not in TAKES_EFFECT:
-            matches = difflib.get_close_matches(takes_effect, TAKES_EFFECT, n=1, cutoff=0.6)
+        text = _scalar(effect_node, "timing.takes_effect", "on_completion").text.strip()
+        named = next((t for t in TAKES_EFFECT if t == text), None)  # the value as the TakesEffect it names
+        if named is None:
+            matches = difflib.get_close_matches(text, TAKES_EFFECT, n=1, cutoff=0.6)
             guess = f"Did you mean {matches[0]!r}? " if matches else ""
             raise SpecError(
-                f"unknown value {quoted(takes_effect)}",
+                f"unknown value {quoted(text)}",
                 effect_node.location,
                 "timing.takes_effect",
                 f"{guess}Write on_completion (the default) or next_sample.",
             )
-    return TimingSpec(period, latency, takes_effect)  # type: ignore[arg-type]
+        takes_effect = named
+    return TimingSpec(period, latency, takes_effect)
 
 
 def _window(node: YNode, ctx: _Context) -> Fraction:
