@@ -35,7 +35,7 @@ from ..quantities.derive import takes_effect
 from ..stochastic.model import rational
 from ..stochastic.passage import Enclosure
 from .binomial import Rate
-from .monte_carlo import Loop, closed_loop, open_loop
+from .monte_carlo import Exits, Loop, closed_loop, open_loop
 from .worst_case import Case, measurable_time, open_loop_life
 
 BALL_STEPS_PER_SAMPLE = 16  # a ball's closed-loop grid (its bridge is a lower bound: `monte_carlo`)
@@ -58,7 +58,7 @@ def _streams(seed: int) -> list[np.random.Generator]:
     return [np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(4)]
 
 
-def _against_risk(name: str, setting: str, exits, risk: Fraction, confidence: float) -> Finding:
+def _against_risk(name: str, setting: str, exits: Exits, risk: Fraction, confidence: float) -> Finding:
     """A life the proof keeps within the risk: the data agree unless they show the rate above it."""
     rate = Rate(exits.leaves, exits.paths, confidence)
     shown = rate.lower > float(risk)
@@ -67,7 +67,7 @@ def _against_risk(name: str, setting: str, exits, risk: Fraction, confidence: fl
     return Finding(name, setting, rate, verdict, not shown, "leave A")
 
 
-def _refuted(name: str, setting: str, exits, risk: Fraction, least: Enclosure, confidence: float) -> Finding:
+def _refuted(name: str, setting: str, exits: Exits, risk: Fraction, least: Enclosure, confidence: float) -> Finding:
     """A life the proof shows leaving A with probability at least `least` > risk (the refuting
     scenario): the data agree unless they show the rate below that."""
     rate = Rate(exits.leaves, exits.paths, confidence)
@@ -75,6 +75,7 @@ def _refuted(name: str, setting: str, exits, risk: Fraction, least: Enclosure, c
     verdict = (f"{rate.confidence * 100:g}% upper bound {rate.upper:.4g}; the proof's scenario has P >= "
                f"{float(least.lo):.4g} > risk {show(rational(risk))}: " + ("SHOWN BELOW it" if below else "consistent"))
     return Finding(name, setting, rate, verdict, not below, "leave A")
+
 
 def check_open(case_: Case, paths: int, steps: int, rng: np.random.Generator, confidence: float) -> Finding:
     request, effect, reaches = open_loop_life(case_)
@@ -86,6 +87,25 @@ def check_open(case_: Case, paths: int, steps: int, rng: np.random.Generator, co
         return _against_risk("open loop", setting, exits, case_.chance.risk, confidence)
     least = case_.chance.law.scenario(Fraction(str(effect)))
     return _refuted("open loop", setting, exits, case_.chance.risk, least, confidence)
+
+
+def engine_grid(dt: Fraction, delay: Fraction, window: Fraction, rho: float, fine: int) -> Loop:
+    """The closed loop's steps: a sample period cut where an effect lands (delay mod dt after a
+    sample), each piece cut again into about `fine` steps a period (a ball's bridge is a lower
+    bound: `monte_carlo`; a halfspace's is exact at any step, so a polyhedron needs no more).
+    Exact in Fractions, so no step count depends on rounding: a latency of 0.1234567 s beside a
+    dt of 0.3 s is two pieces, not 3 million steps of their common divisor."""
+    landing = delay % dt
+    cuts = [Fraction(0), *([landing] if landing else []), dt]
+    period: list[Fraction] = []
+    for a, b in zip(cuts, cuts[1:]):
+        pieces = math.ceil(fine * (b - a) / dt)
+        period += [(b - a) / pieces] * pieces
+    ends = [sum(period[:i + 1], Fraction(0)) for i in range(len(period))]  # step i ends here
+
+    def steps(t: Fraction) -> int:  # the steps that end at or before t
+        return math.floor(t / dt) * len(period) + sum(1 for e in ends if e <= t % dt)
+    return Loop(rho, tuple(float(h) for h in period), steps(delay), steps(window))
 
 
 def check_closed(case_: Case, paths: int, rng: np.random.Generator, confidence: float) -> Finding | None:
@@ -101,23 +121,6 @@ def check_closed(case_: Case, paths: int, rng: np.random.Generator, confidence: 
     setting = (f"request at the first sample outside A (-) rho, rho = {show(rational(rho))}, effect "
                f"{show(rational(delay))} s later{cut}")
     return _against_risk("closed loop", setting, exits, chance.risk, confidence)
-
-def engine_grid(dt: Fraction, delay: Fraction, window: Fraction, rho: float, fine: int) -> Loop:
-    """The closed loop's steps: a sample period cut where an effect lands (delay mod dt after a
-    sample), each piece cut again into about `fine` steps a period (a ball's bridge is a lower
-    bound: `monte_carlo`; a halfspace's is exact at any step, so a polyhedron needs no more).
-    Exact in Fractions, so no step count depends on rounding: a latency of 0.1234567 s beside a
-    dt of 0.3 s is two pieces, not 3 million steps of their common divisor."""
-    landing = delay % dt
-    cuts = [Fraction(0), *([landing] if landing else []), dt]
-    period: list[Fraction] = []
-    for a, b in zip(cuts, cuts[1:]):
-        pieces = math.ceil(fine * (b - a) / dt)
-        period += [(b - a) / pieces] * pieces
-    ends = [sum(period[:i + 1], Fraction(0)) for i in range(len(period))]  # step i ends here
-    def steps(t: Fraction) -> int:  # the steps that end at or before t
-        return math.floor(t / dt) * len(period) + sum(1 for e in ends if e <= t % dt)
-    return Loop(rho, tuple(float(h) for h in period), steps(delay), steps(window))
 
 
 def check_law(case_: Case, paths: int, steps: int, rng: np.random.Generator, confidence: float) -> Finding:

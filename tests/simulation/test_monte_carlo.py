@@ -189,6 +189,26 @@ def test_the_ball_confirms_the_refuted_trigger_and_meets_its_tangent_law():
     assert law.agrees, law.against
 
 
+def test_a_disk_with_the_reset_inside_its_region_runs_the_closed_loop_and_leaves_with_its_tangent():
+    """A disk of radius 3 (euclidean), L = 1, sigma = 0.2, reset at distance 1 from the centre,
+    dt = 0.1, latency 0.05: `check` proves it and the reset lies in A (-) rho, so the closed loop
+    runs, on 16 steps a period with the effect landing half way (0.05 s). Leaving the tangent
+    halfspace leaves the disk, so pathwise every path that crosses the reference face leaves A:
+    leaves >= reference in every run, whatever the draw."""
+    spec = load_spec_text("\n".join([
+        "cips: 1", "name: disk", "summary: a disk with noise", "space: {coordinates: [y, z], norm: euclidean}",
+        "admissible: ['y**2 + z**2 <= 9']", "drift: {combine: sum, sources: [{lipschitz: 1}, {brownian: 0.2}]}",
+        "risk: 0.01", "timing: {sample_period: 0.1, latency: 0.05}", "regeneration: {reset: {y: 1, z: 0}}",
+        "window: 100", ""]), "<monte-carlo-test>")
+    c = worst_case.case(build(spec))
+    assert list(c.worst.velocity) == [1.0, 0.0]  # radially out through the reset
+    closed = chance.check_closed(c, 5000, np.random.default_rng(11), SURE)
+    assert closed is not None and closed.agrees
+    t, _ = worst_case.measurable_time(c.reference)
+    exits = open_loop(c.worst, float(t), 16, 5000, np.random.default_rng(12))
+    assert exits.leaves >= exits.reference > 0
+
+
 @given(st.integers(1, 10**6), st.sampled_from([0.9, 0.95, 0.999]))
 def test_no_event_in_n_bounds_the_rate_by_one_minus_the_nth_root(n, confidence):
     """k = 0: P(Bin(n, p) = 0) = (1 - p)^n = 1 - c at p = 1 - (1 - c)^(1/n), the exact upper bound."""
