@@ -1,0 +1,77 @@
+"""mypy finds nothing in the package under pyproject.toml's [tool.mypy]: the default checks, with
+only the third-party packages that ship no types read as Any. A None passed where a value is
+needed, an attribute of the wrong member of a union or a call with the wrong argument fails
+here, not in a spec that reaches that line.
+
+mypy follows the package's imports into cips_kernel; the kernel is typed (strictly) on its own,
+so only findings in cips_verify count here. The modules in NOT_YET_TYPED are
+still to be typed: their findings are left to their owners, who remove an entry once mypy finds
+nothing in it. Every other module of cips_verify is checked in full.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+# Still to be typed (each entry a module, or a package ending in '/': everything under it).
+NOT_YET_TYPED = (
+    "cips_verify/cli/arguments.py",
+    "cips_verify/obligations/chance.py",
+    "cips_verify/quantities/sos.py",
+    "cips_verify/simulation/",
+    "cips_verify/sos/",
+    "cips_verify/stochastic/",
+)
+
+FINDING = re.compile(r"^(?P<path>[^:\s]+\.py):\d+(?::\d+)?: error: ")
+
+
+def _counted(path: str) -> bool:
+    return path.startswith("cips_verify/") and not any(
+        path == entry or (entry.endswith("/") and path.startswith(entry)) for entry in NOT_YET_TYPED)
+
+
+def counted_findings(output: str) -> list[str]:
+    """The error lines of mypy's output that this test holds against the package."""
+    found = (FINDING.match(line) for line in output.splitlines())
+    return [m.string for m in found if m is not None and _counted(m.group("path"))]
+
+
+def test_the_filter_counts_a_typed_module_and_leaves_the_rest():
+    """By hand: a finding in a module outside NOT_YET_TYPED counts; one in a listed module, in a
+    module under a listed package, or in the kernel does not; a note is never a finding."""
+    output = "\n".join([
+        "cips_verify/model/build.py:12: error: Argument 1 has incompatible type  [arg-type]",
+        "cips_verify/model/build.py:12: note: see the overload",
+        "cips_verify/quantities/sos.py:3: error: Item None has no attribute  [union-attr]",
+        "cips_verify/sos/identity.py:7:5: error: Unsupported operand  [operator]",
+        "cips_verify/sosa.py:1: error: a module that only starts like a listed package  [misc]",
+        "cips_kernel/rules.py:9: error: Missing type parameters  [type-arg]",
+    ])
+    assert counted_findings(output) == [
+        "cips_verify/model/build.py:12: error: Argument 1 has incompatible type  [arg-type]",
+        "cips_verify/sosa.py:1: error: a module that only starts like a listed package  [misc]",
+    ]
+
+
+@pytest.mark.slow
+def test_mypy_finds_nothing_in_the_typed_modules(tmp_path):
+    if importlib.util.find_spec("mypy") is None:
+        pytest.skip("mypy is not installed (the test extra installs it)")
+    # a cache of its own: nothing written into the checkout, and no stale cache to trust
+    done = subprocess.run([sys.executable, "-m", "mypy", "cips_verify", "--cache-dir", str(tmp_path / "mypy"),
+                           "--no-color-output", "--no-error-summary"],
+                          cwd=ROOT, capture_output=True, text=True, check=False)
+    assert done.returncode in (0, 1), done.stdout + done.stderr  # 2: mypy could not run (a bad config, a syntax error)
+    reported = [line for line in done.stdout.splitlines() if FINDING.match(line)]
+    assert done.returncode == 0 or reported, done.stdout + done.stderr  # a failure it printed in no form read here
+    findings = counted_findings(done.stdout)
+    assert not findings, f"{len(findings)} mypy finding(s) in typed modules:\n" + "\n".join(findings)
