@@ -11,6 +11,7 @@ meets the package's own law.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from fractions import Fraction
 
@@ -26,6 +27,7 @@ from cips_verify.simulation import binomial, chance, worst_case
 from cips_verify.simulation.binomial import Rate
 from cips_verify.simulation.monte_carlo import Faces, Loop, Worst, closed_loop, open_loop
 from cips_verify.spec import load_spec, load_spec_text
+from cips_verify.stochastic.envelope import Boundary, Point
 
 from .conftest import SPECS
 
@@ -146,6 +148,30 @@ def test_the_v2v_open_and_closed_loops_are_within_the_risk_and_the_law_agrees():
     assert closed is not None and closed.rate.lower <= float(c.chance.risk)
     law = chance.check_law(c, PATHS, 64, np.random.default_rng(6), SURE)
     assert law.agrees, law.against
+
+
+def test_a_trigger_later_than_the_proof_allows_is_caught():
+    """The V2V case with its tau* moved to the time where the exact law is 1e-2 (a wrong proof):
+    the open loop's effect lands there, about 200 of 2e4 lives leave A, and a rate whose lower
+    bound is far above 1e-6 is shown above the risk: the run disagrees and the report says so."""
+    c = case("v2v_platoon_brownian")
+    t, p = worst_case.measurable_time(c.reference)
+    wrong = dataclasses.replace(c, chance=dataclasses.replace(c.chance, horizon=Boundary(Point(t, p), None)))
+    opened = chance.check_open(wrong, PATHS, 16, np.random.default_rng(13), SURE)
+    assert not opened.agrees and opened.rate.lower > 1e-3 and "SHOWN ABOVE" in opened.against
+    report = chance.Report(wrong, PATHS, 13, 16, (opened,))
+    assert chance.render(report).splitlines()[-1].startswith("  verdict: NOT consistent with the proof")
+
+
+def test_a_run_that_disagrees_exits_1_with_one_line(monkeypatch, capsys):
+    """The command's exit follows the report: a finding that disagrees (here a forged one, one
+    exit in 10 with the lower bound far above the risk) is exit 1 and one line on stderr."""
+    forged = chance.Finding("open loop", "forged", Rate(1, 10, 0.95), "SHOWN ABOVE", False, "leave A")
+    monkeypatch.setattr(chance, "check_open", lambda *args: forged)
+    assert main([str(SPECS / "v2v_platoon_brownian.yaml"), "--monte-carlo", "--paths", "200", "--steps", "4"]) == 1
+    captured = capsys.readouterr()
+    assert captured.err == "cips-verify simulate: the Monte Carlo runs are not consistent with the chance proof\n"
+    assert "verdict: NOT consistent with the proof" in captured.out
 
 
 def test_a_diagonal_face_under_the_max_norm_is_driven_at_by_the_dual_point():
