@@ -21,22 +21,43 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 
-# Still to be typed (each entry a module, or a package ending in '/': everything under it).
+# Still to be typed: mypy has findings in each. Their owners type them and take them out of this
+# tuple; it is to end empty.
 NOT_YET_TYPED = (
     "cips_verify/cli/arguments.py",
     "cips_verify/obligations/chance.py",
     "cips_verify/quantities/sos.py",
-    "cips_verify/simulation/",
-    "cips_verify/sos/",
-    "cips_verify/stochastic/",
+    "cips_verify/simulation/arith.py",
+    "cips_verify/simulation/geometry.py",
+    "cips_verify/simulation/harness.py",
+    "cips_verify/simulation/plots.py",
+    "cips_verify/simulation/policies.py",
+    "cips_verify/simulation/rationals.py",
+    "cips_verify/simulation/replay.py",
+    "cips_verify/simulation/safety.py",
+    "cips_verify/simulation/scenarios.py",
+    "cips_verify/sos/blocks.py",
+    "cips_verify/sos/containment.py",
+    "cips_verify/sos/distance.py",
+    "cips_verify/sos/escape.py",
+    "cips_verify/sos/identity.py",
+    "cips_verify/sos/nearest.py",
+    "cips_verify/sos/polys.py",
+    "cips_verify/sos/problem.py",
+    "cips_verify/sos/region_distance.py",
+    "cips_verify/sos/rounding.py",
+    "cips_verify/sos/sdp.py",
+    "cips_verify/sos/verify.py",
+    "cips_verify/sos/volume.py",
+    "cips_verify/stochastic/linear.py",
+    "cips_verify/stochastic/model.py",
 )
 
 FINDING = re.compile(r"^(?P<path>[^:\s]+\.py):\d+(?::\d+)?: error: ")
 
 
 def _counted(path: str) -> bool:
-    return path.startswith("cips_verify/") and not any(
-        path == entry or (entry.endswith("/") and path.startswith(entry)) for entry in NOT_YET_TYPED)
+    return path.startswith("cips_verify/") and path not in NOT_YET_TYPED
 
 
 def counted_findings(output: str) -> list[str]:
@@ -46,19 +67,19 @@ def counted_findings(output: str) -> list[str]:
 
 
 def test_the_filter_counts_a_typed_module_and_leaves_the_rest():
-    """By hand: a finding in a module outside NOT_YET_TYPED counts; one in a listed module, in a
-    module under a listed package, or in the kernel does not; a note is never a finding."""
+    """By hand: a finding in a module outside NOT_YET_TYPED counts, also beside listed modules of
+    the same package; one in a listed module or in the kernel does not; a note is never a finding."""
     output = "\n".join([
         "cips_verify/model/build.py:12: error: Argument 1 has incompatible type  [arg-type]",
         "cips_verify/model/build.py:12: note: see the overload",
         "cips_verify/quantities/sos.py:3: error: Item None has no attribute  [union-attr]",
         "cips_verify/sos/identity.py:7:5: error: Unsupported operand  [operator]",
-        "cips_verify/sosa.py:1: error: a module that only starts like a listed package  [misc]",
+        'cips_verify/sos/lagrange.py:1: error: Name "x" is not defined  [name-defined]',
         "cips_kernel/rules.py:9: error: Missing type parameters  [type-arg]",
     ])
     assert counted_findings(output) == [
         "cips_verify/model/build.py:12: error: Argument 1 has incompatible type  [arg-type]",
-        "cips_verify/sosa.py:1: error: a module that only starts like a listed package  [misc]",
+        'cips_verify/sos/lagrange.py:1: error: Name "x" is not defined  [name-defined]',
     ]
 
 
