@@ -37,7 +37,7 @@ from pathlib import Path
 import sympy
 
 from ..foundation import files as io
-from ..foundation.errors import CipsError, ExitCode, InternalError, UsageError
+from ..foundation.errors import CipsError, ExitCode, InternalError, UsageError, optional
 from ..spec import load_spec, parse_constraint
 from ..simulation.arith import EXACT, FLOAT
 from ..simulation.engine import Run
@@ -193,6 +193,7 @@ def _outputs(args: argparse.Namespace) -> None:
         from ..simulation.chance_plot import require_suffix
 
         require_suffix(Path(args.plot))
+        optional("matplotlib", "simulate --plot")  # before the runs, not after them
         io.refuse_inputs([("--plot", Path(args.plot))], inputs)
         io.require_parent(Path(args.plot), "--plot")
     elif args.plot:

@@ -150,9 +150,9 @@ class Report:
 
 
 def run(case_: Case, paths: int, seed: int, steps: int, confidence: float = 0.95) -> Report:
-    for option, value in (("--paths", paths), ("--steps", steps)):
-        if value < 1:
-            raise UsageError(f"{option} {value}: give at least 1")
+    for option, value, least in (("--paths", paths, 1), ("--steps", steps, 1), ("--seed", seed, 0)):
+        if value < least:
+            raise UsageError(f"{option} {value}: give at least {least}")
     opened, closed, law, _ = _streams(seed)
     found = [check_open(case_, paths, steps, opened, confidence)]
     loop = check_closed(case_, paths, closed, confidence)

@@ -265,6 +265,7 @@ def test_a_deterministic_spec_is_refused_with_exit_3(capsys):
     (["--window", "3"], "not --window"),
     (["--format", "json"], "not --format"),  # the engine's table formats: not silently text
     (["--paths", "0"], "--paths 0: give at least 1"),
+    (["--seed", "-1"], "--seed -1: give at least 0"),  # numpy's SeedSequence refuses it: not an internal error
     (["--plot", "figure.pdf"], "ending in .png or .svg"),
 ])
 def test_bad_monte_carlo_options_are_one_line_and_exit_3(capsys, argv, message):
