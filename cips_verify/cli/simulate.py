@@ -72,7 +72,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--window", help="simulate [0, WINDOW) seconds instead of the spec's window")
     p.add_argument("--mode", choices=("exact", "float"), default="exact",
                    help="exact rationals (default) or doubles, with ties re-decided exactly and reported")
-    p.add_argument("--seed", type=int, default=0, help="seed of the random and trajectory scenarios")
+    p.add_argument("--seed", type=_seed, default=0, help="seed of the random and trajectory scenarios (and of "
+                   "--monte-carlo), a non-negative integer")
     p.add_argument("--seeds", type=int, default=1, help="sweep this many seeds from --seed on")
     p.add_argument("--severity", default="1", help="trajectory: scale each life by a factor drawn in [SEVERITY, 1]")
     p.add_argument("--format", choices=("text", "markdown", "json"), default="text")
@@ -96,6 +97,17 @@ def _parser() -> argparse.ArgumentParser:
 # the engine's options, which --monte-carlo refuses when given other than their defaults
 ENGINE_ONLY = ("scenario", "trace", "replay", "policies", "rate", "period", "threshold", "window", "mode", "seeds",
                "severity", "format", "output", "plot_format", "plot_until", "require_safe", "progress")
+
+
+def _seed(text: str) -> int:
+    """An argparse type: numpy's generators take no negative seed (its ValueError would be exit 4)."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"{text!r}: a seed is a non-negative integer")
+    return value
 
 
 def _fraction(text: str, what: str, positive: bool = True) -> Fraction:

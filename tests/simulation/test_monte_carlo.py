@@ -265,13 +265,21 @@ def test_a_deterministic_spec_is_refused_with_exit_3(capsys):
     (["--window", "3"], "not --window"),
     (["--format", "json"], "not --format"),  # the engine's table formats: not silently text
     (["--paths", "0"], "--paths 0: give at least 1"),
-    (["--seed", "-1"], "--seed -1: give at least 0"),  # numpy's SeedSequence refuses it: not an internal error
     (["--plot", "figure.pdf"], "ending in .png or .svg"),
 ])
 def test_bad_monte_carlo_options_are_one_line_and_exit_3(capsys, argv, message):
     assert main([str(SPECS / "v2v_platoon_brownian.yaml"), "--monte-carlo", *argv]) == 3
     err = capsys.readouterr().err
     assert message in err and len(err.splitlines()) == 1
+
+
+@pytest.mark.parametrize("extra", [["--monte-carlo"], ["--scenario", "random", "--mode", "float", "--window", "5"]])
+def test_a_negative_seed_is_a_usage_error_not_an_internal_one(capsys, extra):
+    """numpy's generators refuse a negative seed with a ValueError, which would be exit 4."""
+    spec = "v2v_platoon_brownian.yaml" if extra == ["--monte-carlo"] else "v2v_platoon.yaml"
+    with pytest.raises(SystemExit) as exit_:
+        main([str(SPECS / spec), *extra, "--seed", "-1"])
+    assert exit_.value.code == 3 and "a seed is a non-negative integer" in capsys.readouterr().err
 
 
 def test_monte_carlo_options_without_it_are_refused_not_ignored(capsys):
