@@ -17,7 +17,9 @@ The worst case (`worst_case`) is the one the proof's bound is attained by. The t
   not simulated (its per-window risk, risk/N, is further below what any run resolves).
 - the law: where the risk is measurable. At the grid time where the reference face's exact
   first-passage probability is about 1e-2 (the largest grid time with P <= 1/100), the two-sided
-  interval of the face's empirical crossing rate must contain the exact enclosure.
+  interval of the face's empirical crossing rate must contain the exact enclosure. Where A is
+  more than that face (several faces, a ball), the same lives' exits from A must not be shown
+  above the bound the proof uses there (the union bound, Doob's tail).
 """
 
 from __future__ import annotations
@@ -32,6 +34,7 @@ import sympy
 from ..foundation.errors import UsageError
 from ..foundation.numbers import show
 from ..quantities.derive import takes_effect
+from ..stochastic.laws import Polyhedron
 from ..stochastic.model import rational
 from ..stochastic.passage import Enclosure
 from .binomial import Rate
@@ -123,7 +126,10 @@ def check_closed(case_: Case, paths: int, rng: np.random.Generator, confidence: 
     return _against_risk("closed loop", setting, exits, chance.risk, confidence)
 
 
-def check_law(case_: Case, paths: int, steps: int, rng: np.random.Generator, confidence: float) -> Finding:
+def check_law(case_: Case, paths: int, steps: int, rng: np.random.Generator, confidence: float) -> list[Finding]:
+    """The reference face's crossings against its exact law; and, where A is more than that face
+    (several faces, or a ball), the same lives' exits from A against the bound the proof uses
+    (the union bound, or Doob's tail), which they must not be shown above."""
     t, p = measurable_time(case_.reference)
     exits = open_loop(case_.worst, float(t), steps, paths, rng)
     rate = Rate(exits.reference, paths, confidence)
@@ -132,8 +138,18 @@ def check_law(case_: Case, paths: int, steps: int, rng: np.random.Generator, con
     exact = f"{float(p.lo):.6g}" if float(p.lo) == float(p.hi) else p.text()
     verdict = (f"{confidence * 100:g}% interval [{a:.4g}, {b:.4g}] {'contains' if agrees else 'DOES NOT contain'} the "
                f"exact {exact}")
-    return Finding("exact law", f"lives of {show(rational(t))} s, where P(cross {case_.reference.text}) = {exact}",
-                   rate, verdict, agrees, "cross the face")
+    found = [Finding("exact law", f"lives of {show(rational(t))} s, where P(cross {case_.reference.text}) = {exact}",
+                     rate, verdict, agrees, "cross the face")]
+    law = case_.chance.law
+    if isinstance(law, Polyhedron) and len(law.lines) == 1:  # one face: the bound is that face's exact law
+        return found
+    bound = float(law.from_reset(t).hi)
+    whole = Rate(exits.leaves, paths, confidence)
+    shown = whole.lower > bound
+    found.append(Finding("proved bound", f"the same lives, where P(leave A) <= {bound:.6g} ({law.describe()})", whole,
+                         f"{confidence * 100:g}% lower bound {whole.lower:.4g}: "
+                         + ("SHOWN ABOVE the bound" if shown else "consistent, not shown above it"), not shown, "leave A"))
+    return found
 
 
 @dataclass(frozen=True, slots=True)
@@ -157,7 +173,7 @@ def run(case_: Case, paths: int, seed: int, steps: int, confidence: float = 0.95
     found = [check_open(case_, paths, steps, opened, confidence)]
     loop = check_closed(case_, paths, closed, confidence)
     found += [loop] if loop is not None else []
-    found.append(check_law(case_, paths, steps, law, confidence))
+    found += check_law(case_, paths, steps, law, confidence)
     return Report(case_, paths, seed, steps, tuple(found))
 
 
@@ -176,8 +192,8 @@ def render(report: Report) -> str:
                      "leans low; the exact law's face is exact)")
     for f in report.findings:
         r = f.rate
-        lines.append(f"  {f.name + ':':12} {f.setting}")
-        lines.append(f"  {'':12} {r.k} of {r.n} {f.what}: rate {r.value:.4g}; {f.against}")
+        lines.append(f"  {f.name + ':':13} {f.setting}")
+        lines.append(f"  {'':13} {r.k} of {r.n} {f.what}: rate {r.value:.4g}; {f.against}")
     omitted = "" if any(f.name == "closed loop" for f in report.findings) else \
         " (the closed loop is not run: the reset is not inside the chance robust region)"
     lines.append(f"  verdict: {'consistent with the proof' if report.agrees else 'NOT consistent with the proof'}{omitted}")

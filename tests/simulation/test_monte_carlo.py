@@ -146,7 +146,7 @@ def test_the_v2v_open_and_closed_loops_are_within_the_risk_and_the_law_agrees():
     assert opened.rate.lower <= float(c.chance.risk) and opened.agrees
     closed = chance.check_closed(c, PATHS, np.random.default_rng(5), SURE)
     assert closed is not None and closed.rate.lower <= float(c.chance.risk)
-    law = chance.check_law(c, PATHS, 64, np.random.default_rng(6), SURE)
+    [law] = chance.check_law(c, PATHS, 64, np.random.default_rng(6), SURE)  # one face: its law is the bound
     assert law.agrees, law.against
 
 
@@ -189,16 +189,20 @@ def test_a_diagonal_face_under_the_max_norm_is_driven_at_by_the_dual_point():
     assert list(c.worst.velocity) == [1.0, 1.0]
     t, p = worst_case.measurable_time(c.reference)
     assert float(p.hi) == pytest.approx(passage(2.0, math.sqrt(2), 4.0, float(t)), rel=1e-6)
-    law = chance.check_law(c, PATHS, 16, np.random.default_rng(7), SURE)
+    [law] = chance.check_law(c, PATHS, 16, np.random.default_rng(7), SURE)
     assert law.agrees, law.against
 
 
 def test_the_box_under_the_max_norm_meets_its_binding_face_law():
     """specs/box_max_norm_brownian.yaml: four faces at 5 from the reset, each F(1, 1, 5, t);
-    the adversary drives at one of them, and that face's crossings meet the exact law."""
+    the adversary drives at one of them, and that face's crossings meet the exact law. The
+    same lives' exits from the box are at least that face's (pathwise) and not shown above the
+    union bound the proof uses, 4 F(1, 1, 5, t) <= 0.04."""
     c = case("box_max_norm_brownian")
-    law = chance.check_law(c, PATHS, 16, np.random.default_rng(8), SURE)
+    law, bound = chance.check_law(c, PATHS, 16, np.random.default_rng(8), SURE)
     assert law.agrees, law.against
+    assert bound.name == "proved bound" and "P(leave A) <= 0.04 (the union bound over the 4" in bound.setting
+    assert bound.agrees and bound.rate.k >= law.rate.k
 
 
 def test_the_ball_confirms_the_refuted_trigger_and_meets_its_tangent_law():
@@ -206,13 +210,14 @@ def test_the_ball_confirms_the_refuted_trigger_and_meets_its_tangent_law():
     open loop's earliest effect is at 0.35 s, where the tangent face alone is crossed with the
     exact P = F(0.55, 0.95, 1.5, 0.35) >= 0.018 > risk 0.01 (`check` refutes the trigger);
     leaving that halfspace leaves the disk, so the rate is at least that, and 2e4 paths show it
-    above the risk. The tangent face's crossings meet its exact law."""
+    above the risk. The tangent face's crossings meet its exact law, and the disk's exits are not
+    shown above Doob's bound."""
     c = case("uav_slam_brownian")
     assert passage(0.55, 0.95, 1.5, 0.35) > 0.018
     opened = chance.check_open(c, PATHS, 32, np.random.default_rng(9), SURE)
     assert opened.rate.lower > float(c.chance.risk) and opened.agrees
-    law = chance.check_law(c, PATHS, 32, np.random.default_rng(10), SURE)
-    assert law.agrees, law.against
+    law, bound = chance.check_law(c, PATHS, 32, np.random.default_rng(10), SURE)
+    assert law.agrees and bound.agrees and "Doob" in bound.setting, (law.against, bound.against)
 
 
 def test_a_disk_with_the_reset_inside_its_region_runs_the_closed_loop_and_leaves_with_its_tangent():
@@ -290,9 +295,9 @@ def test_monte_carlo_options_without_it_are_refused_not_ignored(capsys):
 def test_the_command_prints_the_three_checks_and_exits_0(capsys):
     assert main([str(SPECS / "v2v_platoon_brownian.yaml"), "--monte-carlo", "--paths", "2000", "--steps", "8"]) == 0
     out = capsys.readouterr().out.splitlines()
-    assert out[2] == "  open loop:   request at the trigger 1.675861 s, effect at 1.775861 s <= tau* = 1.775861 s"
-    assert out[4].startswith("  closed loop: request at the first sample outside A (-) rho, rho = 4.5080689")
-    assert out[6].startswith("  exact law:   lives of ") and "P(cross gap >= 3) = 0.0099" in out[6]
+    assert out[2] == "  open loop:    request at the trigger 1.675861 s, effect at 1.775861 s <= tau* = 1.775861 s"
+    assert out[4].startswith("  closed loop:  request at the first sample outside A (-) rho, rho = 4.5080689")
+    assert out[6].startswith("  exact law:    lives of ") and "P(cross gap >= 3) = 0.0099" in out[6]
     assert out[-1] == "  verdict: consistent with the proof"
 
 
