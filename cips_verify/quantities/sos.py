@@ -106,6 +106,8 @@ def _exit(model: Model, piece: Piece, g: sympy.Expr, faces: tuple[sympy.Expr, ..
                 "same closure and a simple boundary: write it so")
     if found.outside is None and face is None:
         return "no point outside it was found near the reset (an infinite horizon is not certified)" + repeated
+    if found.refused:
+        return f"the distance to it is not certified: {found.refused}"
     if found.inside is None:
         return (f"no SOS certificate of a ball around the reset inside it was found at degree "
                 f"{model.spec.sos.degree}, down to half the distance to the nearest point outside found"

@@ -27,6 +27,59 @@ PURPOSE = "the SOS solve (a bounded non-convex A)"  # what `optional` says needs
 # peanut, and not needed at the 1e-8 of the inner-set programs (same optimum to 1e-11; the
 # exact check decides anyway). The 1e-12 programs that maximise a margin keep it.
 REFINE_BELOW = 1e-9
+# Memory: every PSD cone of svec length t puts dense t x t float64 matrices into Clarabel's KKT
+# system and its factor (the 24-D peanut's one 325-monomial block, t = 52975, died allocating
+# exactly 8 t^2 = 22450805000 bytes; the 16-D one's 153 block, t = 11781, held 7.3 GB, about
+# DENSE_COPIES such matrices); the sparse rest costs about SPARSE bytes per nonzero and row.
+DENSE_COPIES = 7
+SPARSE = 200
+FALLBACK = 4 * 2**30  # the limit when /proc/meminfo cannot be read
+
+
+@dataclass(frozen=True, slots=True)
+class Size:
+    """What an SDP will cost before it is built: its Gram blocks, equations and an upper
+    estimate of the solver's memory (`estimate`)."""
+
+    sizes: tuple[int, ...]
+    rows: int
+    entries: int
+    bytes: int
+
+    def describe(self) -> str:
+        largest = max(self.sizes, default=0)
+        return (f"about {self.bytes / 2**30:.3g} GiB (Gram blocks up to {largest} monomials, {len(self.sizes)} blocks, "
+                f"{self.rows} equations)")
+
+
+def estimate(sizes: tuple[int, ...], rows: int, entries: int = 0) -> Size:
+    """The solver's memory for Gram blocks of these sizes, `rows` equations and `entries`
+    coefficients: the dense KKT parts of the PSD cones, plus the sparse rest."""
+    svec = [s * (s + 1) // 2 for s in sizes]
+    dense = sum(t * t for s, t in zip(sizes, svec) if s > 2)  # 1x1 and 2x2 blocks are cheap cones (`_cone`)
+    sparse = entries + rows + 2 * sum(svec)
+    return Size(tuple(sizes), rows, entries, 8 * DENSE_COPIES * dense + SPARSE * sparse)
+
+
+def memory_limit() -> int:
+    """The default ceiling of one SDP's memory: half of MemAvailable, else FALLBACK."""
+    try:
+        with open("/proc/meminfo", encoding="ascii") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024 // 2
+    except (OSError, ValueError, IndexError):
+        pass
+    return FALLBACK
+
+
+def refusal(size: Size, memory: int | None = None) -> str | None:
+    """Why an SDP of this size is not solved (it would not fit in `memory` bytes, default
+    `memory_limit()`), or None when it may be."""
+    limit = memory_limit() if memory is None else memory
+    if size.bytes <= limit:
+        return None
+    return f"the SDP needs {size.describe()}, above the memory limit of {limit / 2**30:.3g} GiB"
 
 
 @dataclass(frozen=True, slots=True)
@@ -54,11 +107,23 @@ class BlockSolution:
         return self.status in ("Solved", "AlmostSolved")
 
 
-def solve_blocks(sdp: BlockSdp, tolerance: float = 1e-10) -> BlockSolution:
+def remedy(degree: int, flips: int) -> str:
+    """What would shrink a refused program of this SOS degree, split by this many sign flips."""
+    split = (f"{flips} sign flip(s) of the constraint already split it into blocks" if flips
+             else "no sign flip of the constraint was found to split it into blocks")
+    return f"a lower sos.degree than {degree} would shrink it ({split})"
+
+
+def solve_blocks(sdp: BlockSdp, tolerance: float = 1e-10, memory: int | None = None) -> BlockSolution:
+    """Clarabel's answer, or status "TooLarge: <why>" without solving when the estimate is above
+    the memory limit (`refusal`): an allocation failure inside the solver aborts the process."""
+    start = time.perf_counter()
+    why = refusal(estimate(sdp.sizes, sdp.rows, len(sdp.entries)), memory)
+    if why is not None:
+        return BlockSolution(f"TooLarge: {why}", 0.0, (), np.zeros(0), 0.0)
     clarabel = optional("clarabel", PURPOSE)
     sp = optional("scipy.sparse", PURPOSE)
 
-    start = time.perf_counter()
     offsets, k = [], 0
     for size in sdp.sizes:
         offsets.append(k)

@@ -10,8 +10,10 @@ For p(x0) > 0, d = dist(x0, {p < 0}) in the space's norm is bracketed by exact e
         g(x0 + y + rho w) / kappa = sum_i y_i h_i(y, w)  +  N(w) (1 - |w|^2)  +  S(w),
 
     where sum_i y_i h_i = F(y, w) - F(0, w) is exact, each y_i h_i is a difference of squares
-    times the pinning premises y_i >= 0 and -y_i >= 0 (`_pins`), and N, S are SOS found by a small SDP in w alone (Putinar's certificate that
-    p(x0 + u) >= 0 on the ball; the max norm's box gets one multiplier per (r - u_i)(r + u_i)).
+    times the pinning premises y_i >= 0 and -y_i >= 0 (`_pins`), and N, S are SOS found by a
+    small SDP in w alone (Putinar's certificate that p(x0 + u) >= 0 on the ball; the max norm's
+    box gets one multiplier per (r - u_i)(r + u_i)), its Gram matrices cut into sign-flip blocks
+    and S's basis pruned to the Newton polytope (`ball.py`; each block is checked exactly).
     The sum norm is certified through the euclidean ball it lies in (as `verify.py` reads it):
     a valid but looser lower end;
   - above, `Outside`: an exact rational u with |u| <= rho_hi and p(x0 + u) < 0.
@@ -31,10 +33,9 @@ from fractions import Fraction
 import numpy as np
 import sympy
 
-from .basis import monomials
-from . import polys
-from .polys import add_monomials, power_of_two
-from .blocks import BlockSdp, solve_blocks
+from .ball import BallProgram, ball_program
+from .polys import add_monomials, power_of_two, substituted
+from .blocks import BlockSdp, refusal, remedy, solve_blocks
 from .certificate import Block, Certificate, ErosionClaim, Matrix, Monomial, Multiplier, Terms, terms
 from .nearest import Estimate, estimate
 from .verify import failure
@@ -97,11 +98,13 @@ class Outside:
 
 @dataclass(frozen=True, slots=True)
 class Bracket:
-    """rho_lo = inside.radius <= d <= outside.radius = rho_hi, either end possibly missing."""
+    """rho_lo = inside.radius <= d <= outside.radius = rho_hi, either end possibly missing
+    (`refused`: why the lower end's SDP was not even built, `blocks.refusal`)."""
 
     inside: Inside | None
     outside: Outside | None
     nearest: Estimate | None
+    refused: str = ""
 
     @property
     def width(self) -> Fraction | None:
@@ -127,17 +130,23 @@ def locate(p: Terms, point: tuple[Fraction, ...], space: Space, reach: float) ->
 
 
 def bracket(p: Terms, point: tuple[Fraction, ...], space: Space, degree: int, reach: float,
-            hint: Terms | None = None) -> Bracket:
+            hint: Terms | None = None, memory: int | None = None) -> Bracket:
     """The certified bracket of dist(point, {p < 0}). `hint` is a polynomial whose negative set
     has the same closure (p's square-free part, `polys.reduced`) where p has a repeated factor:
     its boundary is a simple zero, so the numeric nearest point is found to float accuracy
     (at a triple zero of p it lay 4e-6 inside, and no witness was found past it); the
-    certificate and the witness are about p itself."""
+    certificate and the witness are about p itself. The SDP's bases are built once
+    (`ball.ball_program`) and its memory estimated before any solve: above `memory` bytes
+    (default: `blocks.memory_limit`) there is no lower end, and `refused` says why."""
     nearest = locate(p if hint is None else hint, point, space, reach)
     if nearest is None:
         return Bracket(None, None, None)
     outside = escape(p, point, space, nearest, None)
-    inside = backed_off(nearest.distance, lambda rho: contained(p, point, space, rho, degree))
+    program = ball_program(p, point, space, degree)
+    why = refusal(program.size, memory)
+    if why is not None:
+        return Bracket(None, outside, nearest, f"{why}; {remedy(2 * program.half, len(program.group))}")
+    inside = backed_off(nearest.distance, lambda rho: contained(p, point, space, rho, degree, program, memory))
     return Bracket(inside, outside, nearest)
 
 
@@ -188,35 +197,37 @@ def escape(p: Terms, point: tuple[Fraction, ...], space: Space, nearest: Estimat
     return None
 
 
-def contained(p: Terms, point: tuple[Fraction, ...], space: Space, radius: Fraction, degree: int) -> Inside | None:
-    """An exact certificate that B(point, radius) lies in {p >= 0}, or None when none was found."""
+def contained(p: Terms, point: tuple[Fraction, ...], space: Space, radius: Fraction, degree: int,
+              program: BallProgram | None = None, memory: int | None = None) -> Inside | None:
+    """An exact certificate that B(point, radius) lies in {p >= 0}, or None when none was found.
+    `program` is the bases (`ball.ball_program`, the same at every radius: a bracket builds
+    them once); `memory` the SDP's ceiling in bytes (`blocks.refusal`)."""
     if radius <= 0 or value(p, point) <= 0:
         return None
     n = len(point)
+    program = ball_program(p, point, space, degree) if program is None else program
     ys, ws = sympy.symbols(f"y0:{n}"), sympy.symbols(f"w0:{n}")
     rho = sympy.Rational(radius.numerator, radius.denominator)
     full = substituted(p, [sympy.Rational(c.numerator, c.denominator) + y + rho * w for c, y, w in zip(point, ys, ws)],
-                 (*ys, *ws))
-    target = {m[n:]: c for m, c in full.items() if not any(m[:n])}
+                       (*ys, *ws))
+    target = {m: c for m, c in full.items() if not any(m[:n])}
     kappa = power_of_two(max(abs(c) for c in target.values()))
-    half = (max(degree, max(sum(m) for m in target)) + 1) // 2
-    balls = ball_premises(space, n)
-    numeric = _sdp({m: float(c / kappa) for m, c in target.items()}, balls, n, half)
-    if numeric is None:
+    programs = program.programs()
+    grams = gram_sdp(programs, {m: float(c / kappa) for m, c in target.items()}, memory)
+    if grams is None:
         return None
-    grams, sigma = numeric
     residual = {m: c / kappa for m, c in target.items()}
-    basis_n = monomials(n, half - 1)
-    ball_blocks = [rounded(gram, basis_n, poly, residual) for (poly, _), gram in zip(balls, grams)]
-    basis_s = monomials(n, half)
-    s = project([[dyadic(v) for v in row] for row in (sigma + sigma.T) / 2], basis_s, residual)
-    if s is None:
+    multipliers, k = [*_pins(full, kappa, n)], 0
+    for (_, indices), blocks in zip(program.balls, program.multipliers):
+        out = []
+        for block, gram in zip(blocks, grams[k:k + len(blocks)]):
+            g = rounded(gram, block, programs[k][0], residual)
+            out.append(Block(block, tuple(tuple(v / (radius * radius) for v in row) for row in g)))
+            k += 1
+        multipliers.append(Multiplier(tuple(2 * n + i for i in indices), tuple(out)))
+    sigma = project([[[dyadic(v) for v in row] for row in (g + g.T) / 2] for g in grams[k:]], program.sigma, residual)
+    if sigma is None:
         return None
-    pins = _pins(full, kappa, n)
-    multipliers = [*pins]
-    for (_, indices), g in zip(balls, ball_blocks):
-        scaled = tuple(tuple(v / (radius * radius) for v in row) for row in g)
-        multipliers.append(Multiplier(tuple(2 * n + k for k in indices), (Block(_lift(basis_n, n), scaled),)))
     region = []
     for i in range(n):
         e = tuple(int(j == i) for j in range(n))
@@ -224,28 +235,17 @@ def contained(p: Terms, point: tuple[Fraction, ...], space: Space, radius: Fract
         region.append(terms({e: Fraction(-1), (0,) * n: point[i]}))
     claim = ErosionClaim(space.coordinates, p, tuple(region), space.norm, radius, space.weights if space.norm == "weighted" else None)
     certificate = Certificate(claim, point, (Fraction(1),) * n, radius, 1 / kappa, tuple(multipliers),
-                              (Block(_lift(basis_s, n), tuple(tuple(row) for row in s)),),
-                              f"SOS degree {2 * half} ball containment (CLARABEL)")
+                              tuple(Block(b, tuple(tuple(row) for row in s)) for b, s in zip(program.sigma, sigma)),
+                              f"SOS degree {2 * program.half} ball containment (CLARABEL)")
     return None if failure(certificate) is not None else Inside(radius, certificate)
 
 
-def ball_premises(space: Space, n: int) -> list[tuple[dict[Monomial, Fraction], tuple[int, ...]]]:
-    """The displacement premises over w in n variables (`polys.ball_premises`)."""
-    return polys.ball_premises(space.norm, space.weights, n)
-
-
-def _sdp(target: dict[Monomial, float], balls, n: int, half: int) -> tuple[list[np.ndarray], np.ndarray] | None:
-    """N_k, S PSD with target = sum_k N_k ball_k + S, as far inside the cone as possible."""
-    basis_n, basis_s = monomials(n, half - 1), monomials(n, half)
-    found = gram_sdp([(poly, basis_n) for poly, _ in balls] + [({(0,) * n: Fraction(1)}, basis_s)], target)
-    return None if found is None else (found[:-1], found[-1])
-
-
-def gram_sdp(programs: list[tuple[dict[Monomial, Fraction], list[Monomial]]],
-             target: dict[Monomial, float]) -> list[np.ndarray] | None:
+def gram_sdp(programs: list[tuple[dict[Monomial, Fraction], tuple[Monomial, ...]]],
+             target: dict[Monomial, float], memory: int | None = None) -> list[np.ndarray] | None:
     """Gram matrices G_k, PSD and as far inside the cone as possible, with
     target = sum_k poly_k (b_k^T G_k b_k) for the (premise poly_k, basis b_k) programs: one
-    block SDP, numeric (a candidate until `verify.failure` accepts the rounded certificate)."""
+    block SDP, numeric (a candidate until `verify.failure` accepts the rounded certificate);
+    None also when it is above the memory ceiling (`blocks.solve_blocks`)."""
     rows: dict[Monomial, int] = {}
 
     def row(m: Monomial) -> int:
@@ -261,7 +261,7 @@ def gram_sdp(programs: list[tuple[dict[Monomial, Fraction], list[Monomial]]],
     for m, c in target.items():
         b[rows[m]] = c
     sizes = tuple(len(basis) for _, basis in programs)
-    found = solve_blocks(BlockSdp(len(rows), sizes, tuple(entries), (), 0, b, np.zeros(0), None), tolerance=1e-12)
+    found = solve_blocks(BlockSdp(len(rows), sizes, tuple(entries), (), 0, b, np.zeros(0), None), 1e-12, memory)
     if not found.ok or found.margin <= 0:
         return None
     return list(found.blocks)
@@ -280,22 +280,24 @@ def rounded(gram: np.ndarray, basis: list[Monomial], poly: dict[Monomial, Fracti
     return g
 
 
-def project(sigma: list[list[Fraction]], basis: list[Monomial], residual: dict[Monomial, Fraction]):
-    """S moved exactly onto the identity: each monomial's gap spread over its Gram entries."""
-    slots: dict[Monomial, list[tuple[int, int]]] = {}
-    for i, a in enumerate(basis):
-        for j, b in enumerate(basis):
-            slots.setdefault(add_monomials(a, b), []).append((i, j))
+def project(sigma: list[list[list[Fraction]]], blocks, residual: dict[Monomial, Fraction]):
+    """S's Gram blocks moved exactly onto the identity: each monomial's gap spread over its
+    Gram entries in every block; None when a monomial left to match is in no block."""
+    slots: dict[Monomial, list[tuple[int, int, int]]] = {}
+    for k, basis in enumerate(blocks):
+        for i, a in enumerate(basis):
+            for j, b in enumerate(basis):
+                slots.setdefault(add_monomials(a, b), []).append((k, i, j))
     for m in set(residual) | set(slots):
         where = slots.get(m, [])
-        gap = residual.get(m, Fraction(0)) - sum((sigma[i][j] for i, j in where), Fraction(0))
+        gap = residual.get(m, Fraction(0)) - sum((sigma[k][i][j] for k, i, j in where), Fraction(0))
         if gap == 0:
             continue
         if not where:
             return None
         share = gap / len(where)
-        for i, j in where:
-            sigma[i][j] += share
+        for k, i, j in where:
+            sigma[k][i][j] += share
     return sigma
 
 
@@ -323,18 +325,6 @@ def _pins(full: dict[Monomial, Fraction], kappa: Fraction, n: int) -> list[Multi
                     blocks.append(Block((zero, m), tuple(tuple(a * b for b in v) for a in v)))
             out.append(Multiplier((premise,), tuple(blocks)))
     return out
-
-
-def substituted(p: Terms, images: list[sympy.Expr], variables) -> dict[Monomial, Fraction]:
-    expr = sympy.Add(*[sympy.Rational(c.numerator, c.denominator) * sympy.Mul(*[x**e for x, e in zip(images, m)])
-                       for m, c in p])
-    poly = sympy.Poly(sympy.expand(expr), *variables)
-    return {tuple(m): Fraction(int(c.p), int(c.q)) for m, c in poly.terms() if c != 0}
-
-
-def _lift(basis: list[Monomial], n: int) -> tuple[Monomial, ...]:
-    """w-monomials as monomials over (y, w)."""
-    return tuple((0,) * n + m for m in basis)
 
 
 def _quadratic(space: Space, u: tuple[Fraction, ...]) -> Fraction:

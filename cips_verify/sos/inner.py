@@ -11,6 +11,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 
+from .blocks import remedy
 from .certificate import Certificate
 from .problem import ErosionProblem, Program, compile_program
 from .rounding import candidate
@@ -48,12 +49,18 @@ class InnerSet:
         return (f"degree {self.program.degree}, {len(self.program.group)} sign flip(s), SOS blocks {blocks}; {shown}")
 
 
-def inner_set(problem: ErosionProblem, margins: tuple[float, ...] = MARGINS) -> InnerSet:
+def inner_set(problem: ErosionProblem, margins: tuple[float, ...] = MARGINS, memory: int | None = None) -> InnerSet:
+    """`memory`: the SDP's ceiling in bytes (default `blocks.memory_limit`); above it the
+    answer is no inner set, with the estimate and what would shrink it."""
     start = time.perf_counter()
     program = compile_program(problem)
     attempts = []
     for margin in margins:
-        numeric = solve(program, margin)
+        numeric = solve(program, margin, memory=memory)
+        if numeric.status.startswith("too large"):
+            why = f"{numeric.status}; {remedy(program.degree, len(program.group))}"
+            attempts.append(Attempt(margin, numeric.solver, "too large", 0.0, 0.0, why))
+            break  # a larger margin is the same size
         if not numeric.ok:
             attempts.append(Attempt(margin, numeric.solver, numeric.status, numeric.seconds, 0.0, "no numeric solution"))
             if numeric.status.startswith("infeasible"):

@@ -20,6 +20,7 @@ from .certificate import Terms
 RAYS = 768  # directions of the screen (half random, half a fixed lattice where n = 2)
 STEPS = 240  # samples along each ray
 REFINED = 2  # best rays refined by the local search
+CHUNK = 2**16  # term values held at once by `evaluator` (512 KiB: in the cache)
 
 
 @dataclass(frozen=True, slots=True)
@@ -31,21 +32,36 @@ class Estimate:
 
 
 def evaluator(p: Terms):
-    """p at many points at once, one monomial at a time (memory: points x degree)."""
+    """p at many points at once (memory: points x degree, and terms x CHUNK).
+
+    Each term's factors are gathered for all terms at once (one fancy index per factor slot,
+    at most the degree), then the terms are summed in order: the same floating-point
+    operations, in the same order, as a loop over the terms, at a fraction of the numpy calls
+    (the ray screen and the bisections call it ~15000 times; at 24-D, 325 terms, that loop
+    took 55 s)."""
     degree = max((max(m) for m, _ in p), default=0)
-    terms = [(m, float(c)) for m, c in p]
+    factors = [[(i, e) for i, e in enumerate(m) if e] for m, _ in p]
+    width = max((len(f) for f in factors), default=0)
+    variable = np.zeros((len(p), width), dtype=int)
+    exponent = np.zeros((len(p), width), dtype=int)  # exponent 0 picks the ones: an empty slot
+    for k, f in enumerate(factors):
+        for slot, (i, e) in enumerate(f):
+            variable[k, slot], exponent[k, slot] = i, e
+    coefficients = np.array([float(c) for _, c in p])
 
     def f(points: np.ndarray) -> np.ndarray:
-        powers = [np.ones_like(points)]
-        for _ in range(degree):
-            powers.append(powers[-1] * points)
         out = np.zeros(len(points))
-        for m, c in terms:
-            term = c
-            for i, e in enumerate(m):
-                if e:
-                    term = term * powers[e][:, i]
-            out += term
+        step = max(1, CHUNK // max(len(p), 1))
+        for start in range(0, len(points), step):
+            chunk = np.ascontiguousarray(points[start:start + step].T)
+            powers = [np.ones_like(chunk)]
+            for _ in range(degree):
+                powers.append(powers[-1] * chunk)
+            table = np.stack(powers)  # (degree + 1, n, points): a factor is one contiguous row
+            terms = np.repeat(coefficients[:, None], chunk.shape[1], axis=1)
+            for slot in range(width):
+                terms *= table[exponent[:, slot], variable[:, slot]]
+            out[start:start + step] = terms.sum(axis=0)
         return out
     return f
 

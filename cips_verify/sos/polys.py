@@ -10,6 +10,8 @@ from __future__ import annotations
 from fractions import Fraction
 
 import sympy
+from sympy import QQ
+from sympy.polys.rings import ring
 
 from .certificate import Matrix, Monomial, Terms, terms
 
@@ -37,11 +39,58 @@ def reduced(expr: sympy.Expr, symbols: tuple[sympy.Symbol, ...]) -> sympy.Expr |
     """expr's square-free part with its sign: each factor of odd power once, each of even power
     dropped; None when expr has no repeated factor. expr = reduced * (a square), so {expr < 0}
     lies in {reduced < 0} and differs from it by a set without interior (the zeros of the even
-    factors): the two have one closure, so one distance from any point. A numeric hint only."""
-    constant, factors = sympy.factor_list(sympy.expand(expr), *symbols)
+    factors): the two have one closure, so one distance from any point. A numeric hint only.
+    The factorisation (17 s for the 24-D peanut) runs only when one line does not already
+    show that there is no repeated factor (`_square_free_on_a_line`)."""
+    expanded = sympy.expand(expr)
+    if _square_free_on_a_line(expanded, symbols):
+        return None
+    constant, factors = sympy.factor_list(expanded, *symbols)
     if all(e == 1 for _, e in factors):
         return None
     return sympy.expand(constant * sympy.Mul(*[f for f, e in factors if e % 2 == 1]))
+
+
+def _square_free_on_a_line(expr: sympy.Expr, symbols: tuple[sympy.Symbol, ...]) -> bool:
+    """True only when expr has no repeated factor, shown on the line x = a + t b: if expr =
+    f^2 g, then q(t) = expr(a + t b) = f(a + t b)^2 g(a + t b), and f(a + t b) is not constant
+    when q has expr's degree (the top form of expr, f_top^2 g_top, is then nonzero at b), so
+    its root is a double root of q. A square-free q of full degree rules that out; anything
+    else is no answer (False), and the factorisation decides."""
+    if not symbols:
+        return False
+    t = sympy.Dummy("t")
+    a = [sympy.Rational(2 * i + 1, 7) for i in range(len(symbols))]
+    b = [sympy.Rational(3 + i * i, 5 + i) for i in range(len(symbols))]
+    poly = sympy.Poly(expr, *symbols)
+    if poly.is_zero or poly.total_degree() == 0:
+        return False
+    line = substituted(tuple(_poly_terms(poly)), [ai + t * bi for ai, bi in zip(a, b)], (t,))
+    q = sympy.Poly.from_dict({m: sympy.Rational(c.numerator, c.denominator) for m, c in line.items()}, t, domain="QQ")
+    return q.degree() == poly.total_degree() and sympy.gcd(q, q.diff(t)).degree() == 0
+
+
+def _poly_terms(poly: sympy.Poly) -> list[tuple[Monomial, Fraction]]:
+    return [(tuple(m), Fraction(int(c.p), int(c.q))) for m, c in poly.terms()]
+
+
+def substituted(p: Terms, images: list[sympy.Expr], variables) -> dict[Monomial, Fraction]:
+    """p(images) expanded over `variables`, exactly (the programs' targets and premises), in
+    sympy's polynomial ring over QQ: 0.2 s for the 24-D peanut at (x0 + y + rho w), against
+    10 s through `sympy.expand`. The powers of each image are computed once."""
+    field, *_ = ring(list(variables), QQ)
+    converted = [field.from_expr(sympy.sympify(image)) for image in images]
+    powers: list[list] = [[field.one] for _ in converted]
+    total = field.zero
+    for mono, coeff in p:
+        term = field(QQ(coeff.numerator, coeff.denominator))
+        for i, e in enumerate(mono):
+            if e:
+                while len(powers[i]) <= e:
+                    powers[i].append(powers[i][-1] * converted[i])
+                term = term * powers[i][e]
+        total += term
+    return {tuple(m): Fraction(int(c.numerator), int(c.denominator)) for m, c in total.items() if c}
 
 
 def to_expr(t: Terms, symbols: tuple[sympy.Symbol, ...]) -> sympy.Expr:

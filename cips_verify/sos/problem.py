@@ -24,7 +24,7 @@ import sympy
 
 from . import basis as bases
 from .certificate import Matrix, Monomial, Terms
-from .polys import add_monomials, ball_premises, power_of_two, unit
+from .polys import add_monomials, ball_premises, power_of_two, substituted, unit
 from .symmetry import character, flip_group
 
 Poly = dict[Monomial, Fraction]
@@ -123,17 +123,14 @@ def compile_program(problem: ErosionProblem) -> Program:
 
 
 def _raw(problem: ErosionProblem) -> Poly:
-    """g(centre + halfwidth y + r w) over (y, w), exactly (sympy, independent of the checker)."""
+    """g(centre + halfwidth y + r w) over (y, w), exactly (sympy's ring, independent of the checker)."""
     n = problem.n
     ys = sympy.symbols(f"y0:{n}")
     ws = sympy.symbols(f"w0:{n}")
     x = [sympy.Rational(c.numerator, c.denominator) + sympy.Rational(h.numerator, h.denominator) * y
          + sympy.Rational(problem.radius.numerator, problem.radius.denominator) * w
          for c, h, y, w in zip(problem.center, problem.halfwidth, ys, ws)]
-    expr = sympy.Add(*[sympy.Rational(c.numerator, c.denominator) * sympy.Mul(*[xi**e for xi, e in zip(x, m)])
-                       for m, c in problem.constraint])
-    poly = sympy.Poly(sympy.expand(expr), *ys, *ws)
-    return {tuple(m): Fraction(int(c.p), int(c.q)) for m, c in poly.terms() if c != 0}
+    return substituted(problem.constraint, x, (*ys, *ws))
 
 
 def _kappa(raw: Poly) -> Fraction:

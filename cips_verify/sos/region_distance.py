@@ -29,9 +29,8 @@ import sympy
 from .basis import monomials
 from .certificate import Block, Certificate, ErosionClaim, Multiplier, Terms
 from . import polys
-from .polys import power_of_two
-from .distance import (Inside, Outside, Space, backed_off, dyadic, gram_sdp, project,
-                       rounded, substituted, value)
+from .polys import power_of_two, substituted
+from .distance import Inside, Outside, Space, backed_off, dyadic, gram_sdp, project, rounded, value
 from .nearest import estimate, evaluator, local, norm_of
 from .verify import failure
 
@@ -151,9 +150,10 @@ def contained(p: Terms, region: tuple[Terms, ...], space: Space, box, radius: Fr
         g = rounded(gram, basis, poly, residual)
         factor = radius * radius if indices and indices[0] >= len(region) else Fraction(1)
         multipliers.append(Multiplier(indices, (Block(tuple(basis), tuple(tuple(v / factor for v in r) for r in g)),)))
-    sigma = project([[dyadic(v) for v in r] for r in (grams[-1] + grams[-1].T) / 2], sigma_basis, residual)
-    if sigma is None:
+    found = project([[[dyadic(v) for v in r] for r in (grams[-1] + grams[-1].T) / 2]], [sigma_basis], residual)
+    if found is None:
         return None
+    sigma = found[0]
     claim = ErosionClaim(space.coordinates, p, region, space.norm, radius, space.weights if space.norm == "weighted" else None)
     certificate = Certificate(claim, centre, half, radius, 1 / kappa, tuple(multipliers),
                               (Block(tuple(sigma_basis), tuple(tuple(r) for r in sigma)),),

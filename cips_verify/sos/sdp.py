@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..foundation.errors import optional
-from .blocks import PURPOSE, BlockSdp, solve_blocks
+from .blocks import PURPOSE, BlockSdp, estimate, refusal, solve_blocks
 from .certificate import Monomial
 from .problem import Program
 
@@ -43,9 +43,13 @@ class Numeric:
         return self.status in ("optimal", "optimal_inaccurate") and self.q is not None
 
 
-def solve(program: Program, margin: float, solvers: tuple[str, ...] = SOLVERS) -> Numeric:
-    """The first solver's optimal answer, or the last failure."""
+def solve(program: Program, margin: float, solvers: tuple[str, ...] = SOLVERS, memory: int | None = None) -> Numeric:
+    """The first solver's optimal answer, or the last failure; status "too large: <why>" and no
+    solver at all when the SDP's memory estimate is above `memory` bytes (`blocks.refusal`)."""
     sdp = block_sdp(program, margin)
+    why = refusal(estimate(sdp.sizes, sdp.rows, len(sdp.entries)), memory)
+    if why is not None:
+        return Numeric("none", f"too large: {why}", 0.0, None, (), ())
     last = None
     for name in solvers:
         last = _clarabel(program, sdp) if name == "CLARABEL" else _cvxpy(program, sdp, name)
