@@ -17,7 +17,7 @@ from fractions import Fraction
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import assume, given
 from hypothesis import strategies as st
 from scipy.stats import binom, norm
 
@@ -91,6 +91,16 @@ def test_without_the_bridge_a_coarse_grid_is_biased_toward_safe():
     plain = rate(open_loop(worst, 1.0, 4, PATHS, np.random.default_rng(3), bridged=False))
     assert corrected.contains(truth, truth)
     assert plain.interval[1] < truth and not plain.contains(truth, truth)
+
+
+@given(st.floats(0.1, 10), st.floats(0, 10), st.floats(0.1, 5), st.integers(1, 50), st.booleans())
+def test_without_noise_a_path_leaves_exactly_when_its_drift_reaches_the_face(a, mu, t, steps, upward):
+    """sigma = 1e-9: the path is a - mu s to within 1e-8, so it leaves by t iff mu t >= a (kept
+    clear of the tie), at any grid; the bridge adds exp(-2ab/(sigma^2 h)) = 0 between points
+    strictly inside."""
+    assume(abs(mu * t - a) > 1e-3)
+    exits = open_loop(line(a, mu, 1e-9, upward), t, steps, 50, np.random.default_rng(0))
+    assert exits.leaves == exits.reference == (50 if mu * t > a else 0)
 
 
 def test_a_seed_makes_the_draw_reproducible_and_another_seed_differs():
