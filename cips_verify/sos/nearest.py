@@ -38,7 +38,8 @@ def evaluator(p: Terms):
     at most the degree), then the terms are summed in order: the same floating-point
     operations, in the same order, as a loop over the terms, at a fraction of the numpy calls
     (the ray screen and the bisections call it ~15000 times; at 24-D, 325 terms, that loop
-    took 55 s)."""
+    took 55 s). The same floats matter: the local search is chaotic, and one ulp in a
+    bisection once led it to a nearest point 5 % farther (10-D peanut's inner set)."""
     degree = max((max(m) for m, _ in p), default=0)
     factors = [[(i, e) for i, e in enumerate(m) if e] for m, _ in p]
     width = max((len(f) for f in factors), default=0)
@@ -61,7 +62,9 @@ def evaluator(p: Terms):
             terms = np.repeat(coefficients[:, None], chunk.shape[1], axis=1)
             for slot in range(width):
                 terms *= table[exponent[:, slot], variable[:, slot]]
-            out[start:start + step] = terms.sum(axis=0)
+            total = out[start:start + step]
+            for row in terms:  # in order, not numpy's pairwise sum: the very floats of a loop over the terms
+                total += row
         return out
     return f
 
