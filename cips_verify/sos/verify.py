@@ -11,18 +11,29 @@ ball of the norm), so a certificate cannot smuggle in a premise of its own. For 
 the checker uses the euclidean ball, which contains the sum-norm ball of the same radius:
 the claim proved is then stronger than needed.
 
-Trusted and small on purpose: it imports only `fractions` and the format module, never the
-code that produced the certificate: a checker that trusted it would inherit its bugs.
+Trusted and small on purpose: it imports only `fractions`, `hashlib` and the format module,
+never the code that produced the certificate: a checker that trusted it would inherit its bugs.
+
+One certificate is checked once: the tau* bracket's certificate is checked where it is found
+and again by every horizon obligation that rests on it (continuous, trigger, sampled), each an
+exact identity over thousands of rational coefficients. The verdict is a function of the
+certificate's canonical bytes (`Certificate.to_json`, which `from_json` inverts), so it is kept
+under their SHA-256 digest and answered again without a second check; the memory holds the
+last MEMORY digests of the process (a few of them per spec), never a certificate.
 """
 
 from __future__ import annotations
 
+import hashlib
+from collections import OrderedDict
 from fractions import Fraction
 from math import lcm
 
 from .certificate import Block, Certificate, ErosionClaim, Monomial
 
 Poly = dict[Monomial, Fraction]
+MEMORY = 4096  # verdicts kept, least recently used dropped first
+_verdicts: OrderedDict[bytes, str | None] = OrderedDict()
 
 
 def verify(certificate: Certificate) -> bool:
@@ -31,7 +42,32 @@ def verify(certificate: Certificate) -> bool:
 
 
 def failure(certificate: Certificate) -> str | None:
-    """Why the certificate does not prove its claim, or None when it does."""
+    """Why the certificate does not prove its claim, or None when it does (checked once per
+    canonical form: `check` decides, the digest only remembers its answer)."""
+    key = _digest(certificate)
+    if key is not None and key in _verdicts:
+        _verdicts.move_to_end(key)
+        return _verdicts[key]
+    why = check(certificate)
+    if key is not None:
+        _verdicts[key] = why
+        while len(_verdicts) > MEMORY:
+            _verdicts.popitem(last=False)
+    return why
+
+
+def _digest(certificate: Certificate) -> bytes | None:
+    """SHA-256 of the canonical bytes; None when the certificate has no canonical form (a
+    number that is not rational): then it is checked every time."""
+    try:
+        text = certificate.to_json()
+    except (AttributeError, TypeError, ValueError):
+        return None
+    return hashlib.sha256(text.encode()).digest()
+
+
+def check(certificate: Certificate) -> str | None:
+    """The exact check itself, without the memory of verdicts."""
     c, claim = certificate, certificate.claim
     n = len(claim.coordinates)
     shape = _shape_error(c, n)

@@ -91,3 +91,98 @@ def test_a_negative_multiplier_is_not_psd():
 ])
 def test_exact_psd(matrix, psd):
     assert is_psd([[F(v) for v in row] for row in matrix]) is psd
+
+
+# -- one check per certificate: the verdict kept under its canonical bytes --------------------
+
+from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+from cips_verify.sos import verify as verify_module  # noqa: E402
+from cips_verify.sos.certificate import Block, Multiplier  # noqa: E402
+from cips_verify.sos.distance import Space, contained  # noqa: E402
+from cips_verify.sos.polys import to_terms  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def ball_certificate() -> Certificate:
+    """B((1, 0), 2/5) inside the 2-D peanut d1^2 d2^2 <= 3/2 (its distance from the focus is
+    sqrt(1 + sqrt(3/2)) - 1 ~ 0.4916 along the axis): an SOS certificate with several blocks."""
+    x = sympy.symbols("x0:2")
+    g = to_terms(sympy.Rational(3, 2) - ((x[0] - 1) ** 2 + x[1] ** 2) * ((x[0] + 1) ** 2 + x[1] ** 2), x)
+    found = contained(g, (F(1), F(0)), Space(("x0", "x1"), "euclidean"), F(2, 5), 4)
+    assert found is not None
+    return found.certificate
+
+
+def _counting(monkeypatch) -> list[str]:
+    calls: list[str] = []
+    real = verify_module.check
+    monkeypatch.setattr(verify_module, "check", lambda c: calls.append(c.to_json()) or real(c))
+    return calls
+
+
+def test_a_certificate_is_checked_once_and_its_copy_is_not_checked_again(monkeypatch, ball_certificate):
+    """The copy through JSON is another object with the same canonical bytes: one check."""
+    verify_module._verdicts.clear()
+    calls = _counting(monkeypatch)
+    assert failure(ball_certificate) is None
+    assert failure(Certificate.from_json(ball_certificate.to_json())) is None
+    assert len(calls) == 1
+
+
+def _nudged(cert: Certificate, where: int, i: int, j: int, delta: F) -> Certificate:
+    """One symmetric pair of entries of one Gram block (the multipliers' and S's, in order)
+    moved by delta: the coefficient of basis[i] * basis[j] in the identity moves by delta (2
+    delta off the diagonal) and nothing else compensates it, so the identity fails."""
+    blocks = [(k, b) for k, m in enumerate(cert.multipliers) for b in range(len(m.blocks))]
+    blocks += [(None, b) for b in range(len(cert.sigma))]
+    k, b = blocks[where % len(blocks)]
+    block = cert.multipliers[k].blocks[b] if k is not None else cert.sigma[b]
+    size = len(block.basis)
+    i, j = i % size, j % size
+    gram = [list(row) for row in block.gram]
+    gram[i][j] += delta
+    if i != j:
+        gram[j][i] += delta
+    moved = Block(block.basis, tuple(tuple(row) for row in gram))
+    if k is None:
+        return dataclasses.replace(cert, sigma=tuple(moved if n == b else s for n, s in enumerate(cert.sigma)))
+    m = cert.multipliers[k]
+    changed = Multiplier(m.premises, tuple(moved if n == b else s for n, s in enumerate(m.blocks)))
+    return dataclasses.replace(cert, multipliers=tuple(changed if n == k else s for n, s in enumerate(cert.multipliers)))
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(st.integers(0, 10**6), st.integers(0, 50), st.integers(0, 50),
+       st.fractions(F(-1, 10**6), F(1, 10**6), max_denominator=10**30).filter(lambda d: d != 0))
+def test_a_nudged_certificate_is_refused_after_the_true_one_was_accepted(ball_certificate, where, i, j, delta):
+    """The memory of verdicts must not carry the accepted certificate's verdict to a nudged one."""
+    assert failure(ball_certificate) is None
+    why = failure(_nudged(ball_certificate, where, i, j, delta))
+    assert why is not None and "identity fails" in why
+
+
+def test_the_horizon_obligations_reuse_the_verdicts_of_derive(monkeypatch, backend):
+    """specs/peanut_3d.yaml: derive checks each bracket certificate where it finds it; then
+    horizon.continuous, horizon.trigger and horizon.sampled, which rest on the same
+    certificates, call the exact check not once. With the memory emptied, each certificate they
+    rest on is checked once over all three (trigger and continuous share tau*'s)."""
+    from cips_verify.model import build
+    from cips_verify.obligations import Context, Verdict, horizons
+    from cips_verify.quantities.derive import derive
+    from cips_verify.spec import load_spec
+    from tests.conftest import SPECS
+
+    model = build(load_spec(SPECS / "peanut_3d.yaml"))
+    q = derive(model)
+    ctx = Context(model, q, backend, 60.0)
+    calls = _counting(monkeypatch)
+    obligations = (horizons.check_continuous, horizons.check_trigger, horizons.check_sampled)
+    assert all(o(ctx).verdict is Verdict.PROVED for o in obligations)
+    assert calls == []
+    verify_module._verdicts.clear()
+    assert all(o(ctx).verdict is Verdict.PROVED for o in obligations)
+    assert calls and len(calls) == len(set(calls))
+    checked = len(calls)
+    assert horizons.check_trigger(ctx).verdict is Verdict.PROVED and len(calls) == checked
