@@ -244,7 +244,8 @@ def _monte_carlo(args: argparse.Namespace) -> int:
 
         chance_plot.figure(case, args.seed, Path(args.plot))
     if not report.agrees:
-        sys.stderr.write("cips-verify simulate: the Monte Carlo runs are not consistent with the chance proof\n")
+        sys.stderr.write("cips-verify simulate: the Monte Carlo runs are not consistent with the chance proof (at 95% a "
+                         "correct run misses one time in twenty: rerun with another --seed before reading it as a bug)\n")
     return int(ExitCode.PROVED if report.agrees else ExitCode.REFUTED)
 
 

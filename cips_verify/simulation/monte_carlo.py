@@ -17,11 +17,12 @@ coarse (only the figures need a fine grid). Other shapes:
   coordinates along orthogonal directions are independent); otherwise a pair of faces is off by
   |P(both) - p_i p_j| <= min(p_i, p_j) in one step, which only faces meeting at an acute corner
   near the path make matter.
-- a euclidean ball |x - c| <= R: no closed form. The probability drawn is the larger of the two
-  tangent halfspaces e.(x - c) <= R, e the direction from c to either end. Leaving such a
-  halfspace leaves the ball, so this is a lower bound, and a ball's rate may be biased low by
-  the sphere's curvature within one step (the bias vanishes as h -> 0; it is why the figures of
-  a ball want a fine grid). The reference face (below) is a halfspace, so exact.
+- a euclidean ball |x - c| <= R: no closed form. The probability drawn is the largest of three
+  tangent halfspaces e.(x - c) <= R: e the direction from c to either end, and the reference
+  face's (below), with one uniform draw for all three. Leaving such a halfspace leaves the ball,
+  so this is a lower bound, and a ball's rate may be biased low by the sphere's curvature within
+  one step (the bias vanishes as h -> 0, which is why a ball's closed loop gets a finer grid).
+  The reference face's own crossing, the same draw below its probability, is exact.
 
 Every worst case carries a reference face whose 1-D law is exact (`chance.reference`): the
 face the adversary drives at, or a ball's tangent face at the reset's direction, which the
@@ -130,17 +131,19 @@ def _step(worst: Worst, x: np.ndarray, h: float, rng: np.random.Generator, bridg
     path crossed anything (a face or the ball) within the step."""
     y = x + worst.velocity * h + worst.sigma * np.sqrt(h) * rng.standard_normal(x.shape)
     a, b = worst.faces.values(x), worst.faces.values(y)
-    if bridged:
-        crossed = rng.random(a.shape) < worst.faces.crossing(a, b, worst.sigma, h)
-    else:
+    if not bridged:
         crossed = b <= 0
-    out = np.asarray(crossed.any(axis=1))
-    if worst.ball is not None:
-        if bridged:
-            out |= rng.random(len(x)) < worst.ball.crossing(x, y, worst.sigma, h)
-        else:
-            out |= worst.ball.margin(y) <= 0
-    return y, crossed, out
+        out = np.asarray(crossed.any(axis=1))
+        return y, crossed, out | (worst.ball.margin(y) <= 0) if worst.ball is not None else out
+    p = worst.faces.crossing(a, b, worst.sigma, h)
+    if worst.ball is None:
+        crossed = rng.random(a.shape) < p
+        return y, crossed, np.asarray(crossed.any(axis=1))
+    # one draw for the ball and its tangent face: the face is crossed below p, the ball below the
+    # larger of p and the ball's own tangents, so a crossing of the face is one of the ball and
+    # the step's exit probability stays a lower bound of the ball's
+    u = rng.random(len(x))
+    return y, (u < p[:, 0])[:, None], u < np.maximum(p[:, 0], worst.ball.crossing(x, y, worst.sigma, h))
 
 
 def _chunks(paths: int) -> Iterator[int]:

@@ -180,7 +180,8 @@ def test_a_run_that_disagrees_exits_1_with_one_line(monkeypatch, capsys):
     monkeypatch.setattr(chance, "check_open", lambda *args: forged)
     assert main([str(SPECS / "v2v_platoon_brownian.yaml"), "--monte-carlo", "--paths", "200", "--steps", "4"]) == 1
     captured = capsys.readouterr()
-    assert captured.err == "cips-verify simulate: the Monte Carlo runs are not consistent with the chance proof\n"
+    assert captured.err.startswith("cips-verify simulate: the Monte Carlo runs are not consistent with the chance proof")
+    assert len(captured.err.splitlines()) == 1 and "another --seed" in captured.err
     assert "verdict: NOT consistent with the proof" in captured.out
 
 
