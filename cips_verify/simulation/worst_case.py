@@ -28,7 +28,8 @@ from ..stochastic.laws import Ball as BallLaw, Line, interval
 from ..stochastic.linear import lipschitz
 from ..stochastic.model import Outside, chance_of, rational
 from ..stochastic.passage import Enclosure, exit_by
-from .monte_carlo import Ball, Faces, Worst
+from .bridge import Ball, Faces
+from .monte_carlo import Worst
 
 MEASURABLE = Fraction(1, 100)  # the exact law is checked where it is about this
 

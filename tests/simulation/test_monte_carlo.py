@@ -25,7 +25,8 @@ from cips_verify.cli.simulate import main
 from cips_verify.model import build
 from cips_verify.simulation import binomial, chance, worst_case
 from cips_verify.simulation.binomial import Rate
-from cips_verify.simulation.monte_carlo import Faces, Loop, Worst, closed_loop, open_loop
+from cips_verify.simulation.bridge import Faces
+from cips_verify.simulation.monte_carlo import Loop, Worst, closed_loop, open_loop
 from cips_verify.spec import load_spec, load_spec_text
 from cips_verify.stochastic.envelope import Boundary, Point
 
