@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from cips_verify.model import build
-from cips_verify.simulation import chance, worst_case
+from cips_verify.simulation import chance, chance_case
 from cips_verify.spec import load_spec
 
 SPEC = Path(__file__).resolve().parent.parent / "specs" / "v2v_platoon_brownian.yaml"
@@ -30,7 +30,7 @@ def main() -> None:
     parser.add_argument("--steps", type=int, default=256)
     parser.add_argument("--repeat", type=int, default=3)
     args = parser.parse_args()
-    case = worst_case.case(build(load_spec(SPEC)))
+    case = chance_case.case(build(load_spec(SPEC)))
     runs = {
         "open loop": lambda rng: chance.check_open(case, args.paths, args.steps, rng, 0.95),
         "closed loop": lambda rng: chance.check_closed(case, args.paths, rng, 0.95),

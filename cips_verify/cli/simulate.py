@@ -234,9 +234,9 @@ def _monte_carlo(args: argparse.Namespace) -> int:
         raise UsageError(f"{spec.source}: --monte-carlo simulates the brownian source of a stochastic spec, and this "
                          "spec has none (no 'brownian' drift source, no 'risk'): run simulate without --monte-carlo")
     from ..model import build
-    from ..simulation import chance, worst_case
+    from ..simulation import chance, chance_case
 
-    case = worst_case.case(build(spec))
+    case = chance_case.case(build(spec))
     report = chance.run(case, args.paths, args.seed, args.steps)
     sys.stdout.write(chance.render(report))
     if args.plot:

@@ -47,7 +47,7 @@ class Faces:
         return out
 
     def crossing(self, a: np.ndarray, b: np.ndarray, sigma: float, h: float) -> np.ndarray:
-        return bridge(a, b, sigma**2 * self.squares, h)
+        return bridge_crossing(a, b, sigma**2 * self.squares, h)
 
     @property
     def squares(self) -> np.ndarray:
@@ -72,12 +72,12 @@ class Ball:
         for r in (ra, rb):
             size = np.linalg.norm(r, axis=1, keepdims=True)
             e = np.divide(r, size, out=np.zeros_like(r), where=size > 0)  # e = 0: a fixed tangent's value R
-            p = bridge(self.radius - np.sum(e * ra, axis=1), self.radius - np.sum(e * rb, axis=1), sigma**2, h)
+            p = bridge_crossing(self.radius - np.sum(e * ra, axis=1), self.radius - np.sum(e * rb, axis=1), sigma**2, h)
             best = np.maximum(best, p)
         return best
 
 
-def bridge(a: np.ndarray, b: np.ndarray, variance: np.ndarray | float, h: float) -> np.ndarray:
+def bridge_crossing(a: np.ndarray, b: np.ndarray, variance: np.ndarray | float, h: float) -> np.ndarray:
     """P(a Brownian bridge from margin a to margin b over h, of `variance` per unit time,
     reaches margin 0): exp(-2ab/(variance h)), and 1 where an end is at or past 0."""
     return np.exp(-2.0 * np.maximum(a, 0.0) * np.maximum(b, 0.0) / (variance * h))

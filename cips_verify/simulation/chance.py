@@ -2,7 +2,7 @@
 runs of the worst case the proof assumes (`monte_carlo`), each read with Clopper-Pearson bounds
 (`binomial`). Evidence beside the proof, never part of it.
 
-The worst case (`worst_case`) is the one the proof's bound is attained by. The three runs:
+The worst case (`chance_case`) is the one the proof's bound is attained by. The three runs:
 
 - open loop: lives from the reset to the effect of a request at the proved trigger,
   e(trigger) <= tau*. The data agree with the proof when the rate is not shown above the risk
@@ -39,7 +39,7 @@ from ..stochastic.model import rational
 from ..stochastic.passage import Enclosure
 from .binomial import Rate
 from .monte_carlo import Exits, Loop, closed_loop, open_loop
-from .worst_case import Case, measurable_time, open_loop_life
+from .chance_case import Case, measurable_time, open_loop_life
 
 BALL_STEPS_PER_SAMPLE = 16  # a ball's closed-loop grid (its bridge is a lower bound: `monte_carlo`)
 

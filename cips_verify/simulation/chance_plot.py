@@ -17,7 +17,7 @@ from ..foundation.errors import UsageError, optional
 from ..foundation.numbers import show
 from ..stochastic.model import rational
 from .chance import figure_stream
-from .worst_case import Case, measurable_time, open_loop_life
+from .chance_case import Case, measurable_time, open_loop_life
 from .monte_carlo import open_loop
 
 PATHS = 50

@@ -4,10 +4,10 @@ velocity), an empirical check of the chance quantities `check` proves (cips_veri
 independent of their enclosures. Evidence, not a proof.
 
 Time is a grid of steps h; between two grid points each path is a Brownian bridge, and its
-crossings are drawn there with the probabilities of `bridge` (exact for a halfspace at any
+crossings are drawn there with the probabilities of `bridge.py` (exact for a halfspace at any
 step; what a polyhedron and a ball get is said there).
 
-Every worst case carries a reference face whose 1-D law is exact (`worst_case.Reference`): the
+Every worst case carries a reference face whose 1-D law is exact (`chance_case.Reference`): the
 face the adversary drives at, or a ball's tangent face at the reset's direction, which the
 radial adversary crosses with exactly the first-passage probability.
 """

@@ -23,7 +23,7 @@ from scipy.stats import binom, norm
 
 from cips_verify.cli.simulate import main
 from cips_verify.model import build
-from cips_verify.simulation import binomial, chance, worst_case
+from cips_verify.simulation import binomial, chance, chance_case
 from cips_verify.simulation.binomial import Rate
 from cips_verify.simulation.bridge import Faces
 from cips_verify.simulation.monte_carlo import Loop, Worst, closed_loop, open_loop
@@ -143,8 +143,8 @@ def test_the_engine_grid_lands_every_sample_and_effect_on_a_step(dt, delay, wind
     assert (loop.delay, loop.window) == (landing, end)
 
 
-def case(name: str) -> worst_case.Case:
-    return worst_case.case(build(load_spec(SPECS / f"{name}.yaml")))
+def case(name: str) -> chance_case.Case:
+    return chance_case.case(build(load_spec(SPECS / f"{name}.yaml")))
 
 
 def test_the_v2v_open_and_closed_loops_are_within_the_risk_and_the_law_agrees():
@@ -166,7 +166,7 @@ def test_a_trigger_later_than_the_proof_allows_is_caught():
     the open loop's effect lands there, about 200 of 2e4 lives leave A, and a rate whose lower
     bound is far above 1e-6 is shown above the risk: the run disagrees and the report says so."""
     c = case("v2v_platoon_brownian")
-    t, p = worst_case.measurable_time(c.reference)
+    t, p = chance_case.measurable_time(c.reference)
     wrong = dataclasses.replace(c, chance=dataclasses.replace(c.chance, horizon=Boundary(Point(t, p), None)))
     opened = chance.check_open(wrong, PATHS, 16, np.random.default_rng(13), SURE)
     assert not opened.agrees and opened.rate.lower > 1e-3 and "SHOWN ABOVE" in opened.against
@@ -197,9 +197,9 @@ def test_a_diagonal_face_under_the_max_norm_is_driven_at_by_the_dual_point():
         "drift: {combine: sum, sources: [{lipschitz: 1}, {brownian: 1}]}", "risk: 0.01",
         "timing: {sample_period: 0.1, latency: 0.1}", "regeneration: {reset: {x: 0, y: 0}}", "window: 100", ""]),
         "<monte-carlo-test>")
-    c = worst_case.case(build(spec))
+    c = chance_case.case(build(spec))
     assert list(c.worst.velocity) == [1.0, 1.0]
-    t, p = worst_case.measurable_time(c.reference)
+    t, p = chance_case.measurable_time(c.reference)
     assert float(p.hi) == pytest.approx(passage(2.0, math.sqrt(2), 4.0, float(t)), rel=1e-6)
     [law] = chance.check_law(c, PATHS, 16, np.random.default_rng(7), SURE)
     assert law.agrees, law.against
@@ -243,11 +243,11 @@ def test_a_disk_with_the_reset_inside_its_region_runs_the_closed_loop_and_leaves
         "admissible: ['y**2 + z**2 <= 9']", "drift: {combine: sum, sources: [{lipschitz: 1}, {brownian: 0.2}]}",
         "risk: 0.01", "timing: {sample_period: 0.1, latency: 0.05}", "regeneration: {reset: {y: 1, z: 0}}",
         "window: 100", ""]), "<monte-carlo-test>")
-    c = worst_case.case(build(spec))
+    c = chance_case.case(build(spec))
     assert list(c.worst.velocity) == [1.0, 0.0]  # radially out through the reset
     closed = chance.check_closed(c, 5000, np.random.default_rng(11), SURE)
     assert closed is not None and closed.agrees
-    t, _ = worst_case.measurable_time(c.reference)
+    t, _ = chance_case.measurable_time(c.reference)
     exits = open_loop(c.worst, float(t), 16, 5000, np.random.default_rng(12))
     assert exits.leaves >= exits.reference > 0
 
