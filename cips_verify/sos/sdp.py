@@ -2,10 +2,10 @@
 
 One Gram block per block of each premise's multiplier and of the free SOS term, each >= margin
 * I; one linear equation per monomial (coefficient matching); the objective is the integral of
-q over the box. `block_sdp` builds it once, as the `BlockSdp` of `blocks.py`; CLARABEL solves
-it directly, with no modelling layer (the canonicalisation cost more than the solve),
-and cvxpy is the readable fallback, and the road to SCS, for the same block SDP when CLARABEL
-fails. Any status but optimal is a failure; even an optimal solution is only a candidate until
+q over the box (divided by a power of two: `block_sdp`). `block_sdp` builds it once, as the
+`BlockSdp` of `blocks.py`; CLARABEL solves it directly, with no modelling layer (the
+canonicalisation cost more than the solve), and cvxpy is the readable fallback, and the road
+to SCS, for the same block SDP when CLARABEL fails. Any status but optimal is a failure; even an optimal solution is only a candidate until
 `rounding.py` and the exact checker accept it (OPTIMAL_INACCURATE is not a proof, and
 neither is OPTIMAL).
 
@@ -17,12 +17,14 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
+from fractions import Fraction
 
 import numpy as np
 
 from ..foundation.errors import optional
 from .blocks import PURPOSE, BlockSdp, estimate, refusal, solve_blocks
 from .certificate import Monomial
+from .polys import power_of_two
 from .problem import Program
 
 SOLVERS = ("CLARABEL", "SCS")
@@ -82,7 +84,12 @@ def block_sdp(program: Program, margin: float) -> BlockSdp:
     for m, c in program.target.items():
         b[rows[m]] = float(c)
     b[rows[zero]] -= margin
-    moments = np.array([float(m) for m in program.moments])
+    # the integral over [-1, 1]^n grows as 2^n (the constant's moment): at 24-D, 2^24 against
+    # coefficients <= 1 left Clarabel at InsufficientProgress and NumericalError, and SCS took
+    # 130 s; divided by the power of two above the largest moment (the same optimum) it solves
+    # in 19 s
+    scale = power_of_two(max((abs(m) for m in program.moments), default=Fraction(1)) or Fraction(1))
+    moments = np.array([float(m / scale) for m in program.moments])
     return BlockSdp(len(rows), tuple(len(block) for block, _ in grams), tuple(entries), tuple(free), len(free), b,
                     moments, margin)
 
