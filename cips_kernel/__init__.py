@@ -15,7 +15,9 @@ constraint's share of the robust region by an exact rule (`shapes`, `rules`: Hoe
 norm for a face, the triangle inequality for a ball of the norm, the vertex rule for a euclidean
 ball under max or sum, a slab's faces), the worst reset of a reset set (`resets`: a bounded
 polytope at its vertices for a convex constraint, a ball of the norm at d(c) - rho), tau*, tau_dt,
-the trigger (`horizons`), a known trajectory (`trajectory`), the claims (`claims`)); `judge`
+the trigger (`horizons`), a known trajectory (`trajectory`), the claims (`claims`), and under
+Brownian noise the chance quantities (`envelopes`, on the rational tail bounds of `chance`:
+each stated rho, tau* and tau_dt must be on check's grid, sound and tight)); `judge`
 holds the certificate against them. A certificate only brings evidence: SOS and identity
 certificates checked exactly (`sos`, with `fractions` only, and whether a query implies their
 claim, the sum norm's |u|_1 read as its 2^n faces), distance brackets (`brackets`), on the line
@@ -27,5 +29,5 @@ as undecided, never passed.
 
 Nothing here imports `cips_verify` (tests/kernel/test_isolation.py asserts it, statically and at
 run time), so a bug in the code that wrote a certificate cannot also pass here. Its code stays
-under 3,000 lines (tests/kernel/test_size.py states the count's rule).
+under 3,100 lines (tests/kernel/test_size.py states the count's rule).
 """

@@ -26,6 +26,8 @@ import math
 from dataclasses import dataclass
 from fractions import Fraction
 
+from .surd import Surd
+
 BITS = 192  # significant bits an endpoint keeps, rounded outward
 SERIES_LIMIT = 3
 TERMS = 80
@@ -187,17 +189,22 @@ def passage(mu: Interval, sigma: Interval, a: Interval, t: Fraction) -> Interval
     return Interval(max(Fraction(0), p.lo), min(Fraction(1), p.hi))
 
 
+def enclose(x: Fraction | Surd) -> Interval:
+    """An exact a + b sqrt(m) as an interval."""
+    if isinstance(x, Fraction):
+        return Interval.of(x)
+    return Interval.of(x.a) + Interval.of(x.b) * sqrt(Interval.of(x.m))
+
+
 @dataclass(frozen=True, slots=True)
 class Line:
-    """One constraint k.x + b >= 0 as a 1-D process: rate L |k|_*, noise scale sigma |k|_2,
-    dual |k|_*, value at the reset (see cips_verify's stochastic.linear for the derivation,
-    which this module does not import: the pathwise bound is k.c(s) + b >= start - rate s -
-    scale B_s)."""
+    """One constraint k.x + b >= 0 as a 1-D process: pathwise k.c(s) + b >= start - rate s -
+    scale B_s with rate L |k|_* and scale sigma |k|_2 (the adversary's drift along k is at most
+    L |k|_* by Hoelder, k.W is a Brownian motion of scale |k|_2), B standard. For a euclidean
+    ball the tangent face at the nearest boundary point: rate L, scale sigma."""
 
     rate: Interval
     scale: Interval
-    dual: Interval
-    start: Fraction
 
 
 def union(lines: tuple[Line, ...], levels: tuple[Interval, ...], t: Fraction) -> Interval:
@@ -226,24 +233,3 @@ def ball(rate: Interval, noise: Interval, a: Interval, t: Fraction, n: int) -> F
     if n % 2:
         factor = factor * sqrt(base)
     return min(Fraction(1), (factor * exp(Interval.of(Fraction(n, 2)) - u)).hi)
-
-
-def windows(window: Fraction, period: Fraction) -> int:
-    """N = floor(T/dt) + 2: the blind windows of one closed-loop life inside [0, T]."""
-    return math.floor(window / period) + 2
-
-
-def horizon_holds(lines: tuple[Line, ...], tau: Fraction, risk: Fraction) -> bool:
-    """tau* is proved: P(leave A by tau*) <= risk by the enclosure's upper end."""
-    return union(lines, tuple(Interval.of(line.start) for line in lines), tau).hi <= risk
-
-
-def radius_holds(lines: tuple[Line, ...], rho: Fraction, blind: Fraction, budget: Fraction) -> bool:
-    """rho is proved: a blind window from R's boundary risks at most budget (risk/N)."""
-    return union(lines, tuple(line.dual.scale(rho) for line in lines), blind).hi <= budget
-
-
-def exceeds(line: Line, t: Fraction, risk: Fraction) -> bool:
-    """A refutation: the adversary drifting straight at this constraint crosses it by t with a
-    probability whose lower end is above the risk."""
-    return passage(line.rate, line.scale, Interval.of(line.start), t).lo > risk

@@ -79,7 +79,7 @@ def _bounded(spec: Spec, claimed: list[Poly], shares: list[Share]) -> Decision |
     string when outside, None: no rule); proved when all are inside, refuted at the first outside
     of an exact share. None when the claim is neither shape or a polynomial has no rule."""
     n = len(spec.coordinates)
-    corners = _vertices(claimed, n)
+    corners = vertices(claimed, n)
     disk = _claimed_ball(claimed, spec) if corners is None else None
     if corners is None and disk is None:
         return None
@@ -97,7 +97,7 @@ def _bounded(spec: Spec, claimed: list[Poly], shares: list[Share]) -> Decision |
         "the claimed ball lies in every share (triangle inequality, the least value of each face on the ball)")
 
 
-def _vertices(claimed: list[Poly], n: int) -> list[tuple[Fraction, ...]] | None:
+def vertices(claimed: list[Poly], n: int) -> list[tuple[Fraction, ...]] | None:
     """The vertices of a bounded polytope {g >= 0 : g in claimed}, all g linear: the points where
     n constraints with independent normals are tight and every constraint holds (exact
     elimination). Bounded because each coordinate has a finite lower and upper end among the

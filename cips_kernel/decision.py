@@ -29,3 +29,4 @@ class Derived:
     brackets: dict[str, tuple] = field(default_factory=dict)  # quantity: (lo, hi) when only bracketed
     unshared: list[int] = field(default_factory=list)  # constraints without a robust share
     never: list[int] = field(default_factory=list)  # constraints the domain never lets the certificate violate
+    refused: list[tuple[str, str]] = field(default_factory=list)  # (stated quantity, why it does not follow)

@@ -34,6 +34,14 @@ def takes_effect(t: Fraction, spec: Spec) -> Fraction:
     return math.ceil((t + spec.latency) / spec.dt) * spec.dt if spec.next_sample else t + spec.latency
 
 
+def request(tau, spec: Spec) -> tuple:
+    """The trigger from tau*: tau* - L_reg on completion, floor(tau*/dt) dt - L_reg on the next
+    sample (Thm 4.8, E1), and the trigger sample on the grid below it."""
+    base = math.floor(tau / spec.dt) * spec.dt if spec.next_sample else tau
+    trigger = base - spec.latency
+    return trigger, math.floor(trigger / spec.dt) * spec.dt
+
+
 @dataclass(frozen=True, slots=True)
 class Span:
     """Distances from the resets to the outside of A_k (lo <= d_k <= hi) and of its share (rlo, rhi)."""
@@ -128,9 +136,7 @@ def decide(spec: Spec, constraints: list[Constraint], shares: list[Share | None]
     if tau is None:
         out.decisions["horizon.trigger"] = no("the certificate's tau* is not in the certified bracket")
         return
-    base = math.floor(tau / spec.dt) * spec.dt if spec.next_sample else tau
-    trigger = base - spec.latency
-    sample = math.floor(trigger / spec.dt) * spec.dt
+    trigger, sample = request(tau, spec)
     out.quantities["trigger_time"], out.quantities["trigger_sample"] = trigger, sample
     # built from a tau in [lo, hi], the request at `sample` takes effect by tau <= hi and the next
     # sample's after tau >= lo: never refuted; proved when those hold of lo and hi themselves

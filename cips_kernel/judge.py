@@ -279,7 +279,12 @@ def _statements(certificate: dict, spec_text: str, claimed_tau: Fraction | Surd 
     """The spec as the kernel reads it, what it derives (with the certificate's evidence), and
     the drift bound of a `dynamics:` spec (None without one)."""
     spec, bound = _rate(binding(read(spec_text)), certificate)
-    derived = derive(spec, _claims(certificate), _escape(certificate), brackets.collect(certificate, spec), claimed_tau)
+    q = certificate.get("body", {}).get("quantities", {})
+    radii = {str(r.get("exact")) for r in q.get("erosion_radii", []) if isinstance(r, dict)}
+    stated = {"tau_star": _number(q, "tau_star"), "tau_dt": _number(q, "tau_dt"),
+              "radius": _exact({"exact": radii.pop()}) if len(radii) == 1 else None}
+    derived = derive(spec, _claims(certificate), _escape(certificate), brackets.collect(certificate, spec), claimed_tau,
+                     stated)
     if bound is not None:
         derived.decisions["drift.dynamics"] = Decision(bound.verdict, bound.reason)
         if bound.value is not None:  # proved from both ends: the cover above, the witness below
@@ -333,6 +338,7 @@ def judge(certificate: dict, spec_text: str) -> Judgement:
         if oid not in wanted:
             out.refused.append((oid, "is not an obligation of this spec"))
     _quantities(spec, derived, body.get("quantities", {}), _claims(certificate), out)
+    out.refused += derived.refused
     for oid, ob in obligations.items():
         if oid not in wanted:
             continue

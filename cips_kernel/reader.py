@@ -209,6 +209,7 @@ class Spec:
     dynamics: object = None  # a `dynamics.Dynamics`: the drift bound is derived from it (check's drift.dynamics)
     noise: Fraction | None = None  # sigma of the top-level drift's brownian source (then `drift` is the rest)
     risk: Fraction | None = None  # the allowed probability that one life leaves A, with noise only
+    window: Fraction | None = None  # the operational window T (bounds a closed-loop life's samples under noise)
 
 
 def _number(text: object) -> Fraction:
@@ -363,7 +364,7 @@ def read(text: str) -> Spec:
         trajectory=trajectory, trajectory_forms=forms, has_trajectory=has_trajectory,
         claimed_region=tuple(claims["robust_region"]) if "robust_region" in claims else None,
         claimed_trigger=_number(claims["trigger_time"]) if "trigger_time" in claims else None,
-        dynamics=system,
+        dynamics=system, window=_number(data["window"]),
     )
 
 

@@ -29,7 +29,7 @@ from __future__ import annotations
 import itertools
 from fractions import Fraction
 
-from . import claims as claimed, horizons, modulus, resets, sos, trajectory
+from . import claims as claimed, envelopes, horizons, modulus, resets, sos, trajectory
 from .brackets import Evidence
 from .decision import Decision, Derived
 from .horizons import effective_latency
@@ -59,12 +59,6 @@ def same_region(a: list[Poly], b: list[Poly]) -> bool:
     return all(any(multiple(p, q) for q in b) for p in a) and all(any(multiple(q, p) for p in a) for q in b)
 
 
-# the obligations of a spec with a brownian source, after wellformed and drift.modulus (check's
-# order); the four after chance.class only when check finds the spec in a class it decides
-CHANCE = ("chance.class", "chance.robust_region", "chance.axiom", "chance.horizon", "chance.trigger",
-          "chance.claims.robust_region", "chance.claims.trigger_time")
-
-
 NO_EVIDENCE = Evidence()  # a certificate without balls or exits (immutable: one serves every call)
 
 
@@ -75,21 +69,21 @@ def _modulus(drift: list[tuple]) -> Decision:
 
 
 def derive(spec: Spec, claims: dict[int, sos.Embedded], escape: dict[str, Fraction] | None = None,
-           evidence: Evidence = NO_EVIDENCE, claimed_tau: Fraction | Surd | None = None) -> Derived:
+           evidence: Evidence = NO_EVIDENCE, claimed_tau: Fraction | Surd | None = None,
+           stated: dict | None = None) -> Derived:
     """Every statement the kernel can build for this spec, decided; None where it cannot.
 
     `claims` are the certificate's SOS certificates, `escape` its counterexample of the axiom
     (drift values by SMT name), `evidence` its balls and exits around the resets (`brackets`):
     evidence, each checked before it is used. `claimed_tau` is the certificate's tau*, used for
-    the trigger only when tau* is a bracket and it lies inside (Thm 4.8 from tau*'s value)."""
+    the trigger only when tau* is a bracket and it lies inside (Thm 4.8 from tau*'s value).
+    `stated` holds a noisy spec's stated rho, tau* and tau_dt, each held to `envelopes.point`."""
     out = Derived()
     no = lambda why: Decision(None, why)  # noqa: E731
     if spec.noise is not None:  # a chance-constrained spec: its horizons and regions are probabilities
         out.decisions.update(_wellformed(spec))
         out.decisions["drift.modulus"] = _modulus([spec.drift])
-        for oid in CHANCE:
-            out.decisions[oid] = no("the kernel does not re-derive chance constraints from a spec yet (its rational "
-                                    "tail bounds, cips_kernel/chance.py, are not wired to the statements)")
+        envelopes.decide(spec, stated or {}, out)
         return out
     drift = [c.drift if c.own else spec.drift for c in spec.constraints]  # an own drift not read: None, never the spec's
     if any(w is None for w in drift):

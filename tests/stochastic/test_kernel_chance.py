@@ -52,12 +52,9 @@ def test_the_tail_encloses(z: Fraction) -> None:
 def test_the_tightness_target_is_decided_both_ways() -> None:
     """10 - s + W_s from x = 10 to 0, risk 0.01: the quantile is 4.6922720..., so the kernel
     proves 4.692272 and refutes 4.6922721 (its lower end is above the risk there)."""
-    line = Line(Interval.of(1), Interval.of(1), Interval.of(1), Fraction(10))
-    risk = Fraction(1, 100)
-    assert chance.horizon_holds((line,), Fraction("4.692272"), risk)
-    assert not chance.horizon_holds((line,), Fraction("4.6922721"), risk)
-    assert chance.exceeds(line, Fraction("4.6922721"), risk)
-    assert not chance.exceeds(line, Fraction("4.692272"), risk)
+    one, risk = Interval.of(1), Fraction(1, 100)
+    exact = lambda t: chance.passage(one, one, Interval.of(10), Fraction(t))  # noqa: E731
+    assert exact("4.692272").hi <= risk < exact("4.6922721").lo
 
 
 def test_the_kernel_re_derives_the_v2v_chance_quantities(run_check, specs_dir) -> None:
@@ -67,23 +64,21 @@ def test_the_kernel_re_derives_the_v2v_chance_quantities(run_check, specs_dir) -
     report = run_check((specs_dir / "v2v_platoon_brownian.yaml").read_text())
     horizon = dict(next(r for r in report.results if r.id == "chance.horizon").witness)
     region = dict(next(r for r in report.results if r.id == "chance.robust_region").witness)
-    line = Line(Interval.of(Fraction(17, 2)), Interval.of(Fraction(3, 10)), Interval.of(1), Fraction(17))
-    risk = Fraction(1, 10**6)
-    n = chance.windows(Fraction(100), Fraction(3, 10))
-    assert n == 335 and region["windows"] == "335"
+    line = (Line(Interval.of(Fraction(17, 2)), Interval.of(Fraction(3, 10))),)
+    risk, n = Fraction(1, 10**6), 335
+    assert region["windows"] == str(n)
     tau, rho = Fraction(horizon["tau_star"]), Fraction(region["rho"])
-    assert chance.horizon_holds((line,), tau, risk)
-    assert chance.exceeds(line, Fraction(horizon["tau_star.beyond"]), risk)
-    assert chance.radius_holds((line,), rho, Fraction(2, 5), risk / n)
-    assert not chance.radius_holds((line,), Fraction(region["rho.beyond"]), Fraction(2, 5), risk / n)
+    at = lambda level, t: chance.union(line, (Interval.of(level),), t)  # noqa: E731
+    assert at(17, tau).hi <= risk < at(17, Fraction(horizon["tau_star.beyond"])).lo
+    assert at(rho, Fraction(2, 5)).hi <= risk / n < at(Fraction(region["rho.beyond"]), Fraction(2, 5)).hi
 
 
 def test_the_union_bound_of_the_box() -> None:
     """Four faces, each 5 from the reset (drift 1, noise 1): 4 F(t) <= 0.01 at t = 1.4477329
     (check's tau* for specs/box_max_norm_brownian.yaml) and not at 1.447733."""
-    faces = tuple(Line(Interval.of(1), Interval.of(1), Interval.of(1), Fraction(5)) for _ in range(4))
-    assert chance.horizon_holds(faces, Fraction("1.4477329"), Fraction(1, 100))
-    assert not chance.horizon_holds(faces, Fraction("1.447733"), Fraction(1, 100))
+    faces = tuple(Line(Interval.of(1), Interval.of(1)) for _ in range(4))
+    at = lambda t: chance.union(faces, (Interval.of(5),) * 4, Fraction(t)).hi  # noqa: E731
+    assert at("1.4477329") <= Fraction(1, 100) < at("1.447733")
 
 
 def test_the_kernel_re_derives_the_uav_ball_horizon(run_check, specs_dir) -> None:

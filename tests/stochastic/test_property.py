@@ -12,6 +12,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from cips_kernel import chance as kernel
+from cips_kernel.envelopes import point
 from cips_verify.stochastic.envelope import derive
 from cips_verify.stochastic.laws import Line, Polyhedron
 
@@ -29,10 +30,12 @@ def test_tau_and_rho_are_proved_twice_and_tight(rate, noise, level, risk) -> Non
     line = Line(0, "x >= 0", sympy.Rational(rate), sympy.Rational(noise), sympy.Integer(1), sympy.Rational(level))
     chance = derive(Polyhedron((line,)), risk, Fraction(10), Fraction(1, 10), Fraction(1, 5))
     tau, beyond = chance.horizon.proved.at, chance.horizon.beyond
-    k = kernel.Line(kernel.Interval.of(rate), kernel.Interval.of(noise), kernel.Interval.of(1), level)
-    assert kernel.horizon_holds((k,), tau, risk)
+    k = (kernel.Line(kernel.Interval.of(rate), kernel.Interval.of(noise)),)
+    from_reset = lambda t: kernel.union(k, (kernel.Interval.of(level),), t).hi  # noqa: E731
+    assert point(tau, "tau*", from_reset, risk, grows=True) is None  # the kernel accepts check's grid point
     assert passage(rate, noise, level, tau) <= mpmath.mpf(risk.numerator) / risk.denominator
-    assert beyond is not None and kernel.exceeds(k, beyond.at, risk)
+    assert beyond is not None and kernel.passage(k[0].rate, k[0].scale, kernel.Interval.of(level), beyond.at).lo > risk
     assert beyond.at - tau <= tau * Fraction(1, 10**6)  # one step of the 7-digit grid
     rho = chance.radius.proved.at
-    assert kernel.radius_holds((k,), rho, Fraction(1, 5), chance.window_risk)
+    window = lambda r: kernel.union(k, (kernel.Interval.of(r),), Fraction(1, 5)).hi  # noqa: E731
+    assert point(rho, "rho", window, chance.window_risk, grows=False) is None
