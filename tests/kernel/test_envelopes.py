@@ -173,3 +173,29 @@ def test_point_holds_the_three_tests_by_hand():
     assert point(Fraction(4), "r", falls, Fraction(1, 4), False) is None
     assert "not sound" in point(Fraction("3.9999999"), "r", falls, Fraction(1, 4), False)
     assert "not tight" in point(Fraction("4.00001"), "r", falls, Fraction(1, 4), False)
+
+
+NOISY = {  # spec body after `cips: 1` and a name; each check's certificate must re-verify
+    # a diagonal face under the euclidean norm: |k|_* = |k|_2 = sqrt 2, an irrational shift
+    "diagonal-euclidean": ("space: {coordinates: [x, y], norm: euclidean}\nadmissible: ['x + y >= 0', 'x <= 4']\n"
+                           "regeneration: {reset: {x: 1, y: 1}}"),
+    # the same faces under the sum norm (|k|_* = max |k_i| = 1) and the max norm (sum |k_i| = 2)
+    "diagonal-sum": "space: {coordinates: [x, y], norm: sum}\nadmissible: ['x + y >= 0', 'x <= 4']\n"
+                    "regeneration: {reset: {x: 1, y: 1}}",
+    "diagonal-max": "space: {coordinates: [x, y], norm: max}\nadmissible: ['x + y >= 0', 'x <= 4']\n"
+                    "regeneration: {reset: {x: 1, y: 1}}",
+    # a 3-D ball off its centre: margin 2 - sqrt(1/4 + 1/4) = 2 - sqrt(1/2), irrational
+    "ball-3d": "space: {coordinates: [x, y, z], norm: euclidean}\nadmissible: ['x**2 + y**2 + z**2 <= 4']\n"
+               "regeneration: {reset: {x: 0.5, y: 0.5, z: 0}}",
+}
+
+
+@pytest.mark.parametrize("name", sorted(NOISY))
+def test_noisy_specs_of_every_decided_shape_re_verify(pair, tmp_path, name):
+    text = (f"cips: 1\nname: {name}\n{NOISY[name]}\ndrift: {{combine: sum, sources: [{{lipschitz: 0.5}}, "
+            "{brownian: 0.2}]}\nrisk: 0.001\ntiming: {sample_period: 0.1, latency: 0.2, takes_effect: next_sample}\n"
+            "window: 10\n")
+    certificate = _certificate(tmp_path, text)
+    assert obligation(certificate, "chance.horizon")["verdict"] == "proved"
+    outcome = _outcome(pair, tmp_path, certificate)
+    assert outcome.code == recheck.OK, outcome.findings
