@@ -82,16 +82,45 @@ def largest_lower(f: Callable[[Fraction], Enclosure], budget: Fraction, grow: bo
     step = Fraction(10) ** (math.floor(math.log10(hi)) - DIGITS)
     a, b = (math.floor(lo / step), math.ceil(hi / step))
     # invariant: grow: ok(a*step) (or a == 0), not ok(b*step); fall: not ok(a*step) (or 0), ok(b*step)
-    while b - a > 1:
-        m = (a + b) // 2
-        if ok(m * step) == grow:
-            a = m
-        else:
-            b = m
+    a, b = _narrow(f, budget, grow, a, b, step)
     inside = (a * step if a > 0 else lo) if grow else b * step  # a == 0: lo itself passed
     proved = Point(inside, f(inside))
     assert proved.probability.hi <= budget
     return Boundary(proved, _beyond(f, budget, grow, b if grow else a, step))
+
+
+def _gap(p: Enclosure, budget: Fraction) -> float:
+    """log(p / budget) at the enclosure's upper end, a float for choosing the next point only."""
+    hi = max(p.hi, Fraction(1, 2**2000))
+    return (math.log(hi.numerator) - math.log(hi.denominator)) - (math.log(budget.numerator) - math.log(budget.denominator))
+
+
+def _narrow(f: Callable[[Fraction], Enclosure], budget: Fraction, grow: bool, a: int, b: int,
+            step: Fraction) -> tuple[int, int]:
+    """The grid bracket [a, b] shrunk to b = a + 1 by the Illinois variant of regula falsi on
+    log(p / budget): every probe is decided by f's exact enclosure, so the invariant and the
+    point found are those of plain bisection (ok is monotone); the floats only choose where
+    to probe. A probe that keeps the same end twice halves the other end's weight, and one
+    that shrinks the bracket by less than half is followed by a bisection, so it never takes
+    more than twice bisection's probes (about 6 instead of 23 for a smooth law)."""
+    ga, gb = _gap(f(a * step), budget) if a > 0 else (-1e4 if grow else 1e4), _gap(f(b * step), budget)
+    last, bisect = 0, False
+    while b - a > 1:
+        width = b - a
+        if bisect or ga == gb:
+            m = (a + b) // 2
+        else:
+            m = round(a - ga * (b - a) / (gb - ga))
+        m = min(max(m, a + 1), b - 1)
+        p = f(m * step)
+        if (p.hi <= budget) == grow:
+            a, ga = m, _gap(p, budget)
+            gb, last = (gb / 2 if last == -1 else gb), -1
+        else:
+            b, gb = m, _gap(p, budget)
+            ga, last = (ga / 2 if last == 1 else ga), 1
+        bisect = not bisect and 2 * (b - a) > width
+    return a, b
 
 
 def _beyond(f: Callable[[Fraction], Enclosure], budget: Fraction, grow: bool, first: int, step: Fraction) -> Point | None:

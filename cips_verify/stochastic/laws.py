@@ -73,10 +73,16 @@ class Polyhedron:
         return "the exact law" if n == 1 else f"the union bound over the {n} constraints"
 
     def _sum(self, levels: tuple[iv.mpf, ...], t: Fraction) -> Enclosure:
+        """The faces' first-passage enclosures added; faces with the same rate, scale and level
+        (a box's four sides from its centre) share one evaluation."""
         total = Enclosure(Fraction(0), Fraction(0))
+        seen: dict[tuple, Enclosure] = {}
         for line, level in zip(self.lines, levels):
-            rate, scale, _ = line.intervals()
-            total = total + exit_by(rate, scale, level, t)
+            key = (line.rate, line.scale, level._mpi_)
+            if key not in seen:
+                rate, scale, _ = line.intervals()
+                seen[key] = exit_by(rate, scale, level, t)
+            total = total + seen[key]
         return total
 
     def _starts(self) -> tuple[iv.mpf, ...]:
