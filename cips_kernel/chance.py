@@ -208,10 +208,13 @@ class Line:
 
 
 def union(lines: tuple[Line, ...], levels: tuple[Interval, ...], t: Fraction) -> Interval:
-    """The union bound over the constraints: the sum of their first-passage enclosures."""
-    total = Interval.of(0)
+    """The union bound over the constraints: the sum of their first-passage enclosures (faces of
+    one law, a box's sides from its centre, evaluated once)."""
+    total, seen = Interval.of(0), {}
     for line, level in zip(lines, levels):
-        total = total + passage(line.rate, line.scale, level, t)
+        if (line, level) not in seen:
+            seen[line, level] = passage(line.rate, line.scale, level, t)
+        total = total + seen[line, level]
     return total
 
 
