@@ -178,6 +178,8 @@ def _set_exit(model: Model, piece: Piece, terms, faces: tuple[sympy.Expr, ...]) 
     found = set_bracket(terms, region, space, box, degree, _reach(model))
     if found.pair is None:
         return "no reset of the set with a drift outside it was found (an infinite horizon is not certified)"
+    if found.refused:
+        return f"the distance to it is not certified: {found.refused}"
     if found.inside is None:
         return "no SOS certificate that the set's balls stay inside it was found"
     certified = []

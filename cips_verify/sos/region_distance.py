@@ -30,6 +30,7 @@ from .basis import monomials
 from .certificate import Block, Certificate, ErosionClaim, Multiplier, Terms
 from . import polys
 from .polys import power_of_two, substituted
+from .blocks import estimate as sdp_size, refusal
 from .distance import Inside, Outside, Space, backed_off, dyadic, gram_sdp, project, rounded, value
 from .nearest import estimate, evaluator, local, norm_of
 from .verify import failure
@@ -50,16 +51,44 @@ class Pair:
 class SetBracket:
     inside: Inside | None
     pair: Pair | None
+    refused: str = ""  # why the lower end's SDP was not built (`blocks.refusal`)
 
 
 def bracket(p: Terms, region: tuple[Terms, ...], space: Space, box: tuple[tuple[Fraction, Fraction], ...],
-            degree: int, reach: float) -> SetBracket:
-    """The certified bracket of min over R of dist(x0, {p < 0})."""
+            degree: int, reach: float, memory: int | None = None) -> SetBracket:
+    """The certified bracket of min over R of dist(x0, {p < 0}); no lower end, and `refused`
+    saying why, when the SDP's memory estimate is above `memory` bytes (`blocks.refusal`)."""
     found = _nearest_pair(p, region, space, box, reach)
     if found is None:
         return SetBracket(None, None)
     distance, pair = found
-    return SetBracket(backed_off(distance, lambda rho: contained(p, region, space, box, rho, degree)), pair)
+    top = _top(degree, [*(sum(m) for m, _ in p), *_region_degrees(region)])
+    sizes = tuple(len(b) for _, _, b in _programs(_region_degrees(region), space, len(box), top)) + (
+        len(monomials(2 * len(box), top // 2)),)
+    why = refusal(sdp_size(sizes, len(monomials(2 * len(box), top))), memory)
+    if why is not None:
+        return SetBracket(None, pair, f"{why}; a lower sos.degree than {top} would shrink it "
+                                      "(the reset set's program has no sign-flip blocks)")
+    return SetBracket(backed_off(distance, lambda rho: contained(p, region, space, box, rho, degree, memory)), pair)
+
+
+def _region_degrees(region: tuple[Terms, ...]) -> list[int]:
+    return [max(sum(m) for m, _ in r) for r in region]
+
+
+def _top(degree: int, degrees: list[int]) -> int:
+    """The SOS degree: at least `degree` and the target's and the region's degrees, even."""
+    top = max([degree, *degrees])
+    return top + top % 2
+
+
+def _programs(degrees: list[int], space: Space, n: int, top: int) -> list[tuple[object, tuple[int, ...], list]]:
+    """(premise index or ball polynomial, certificate premises, basis) of each multiplier: the
+    region's constraints (by index k), then the balls; dense bases over (y, w)."""
+    balls = polys.ball_premises(space.norm, space.weights, 2 * n, n)  # over (y, w): the w part
+    out: list = [(k, (k,), monomials(2 * n, (top - d) // 2)) for k, d in enumerate(degrees)]
+    out += [(poly, tuple(len(degrees) + i for i in indices), monomials(2 * n, top // 2 - 1)) for poly, indices in balls]
+    return out
 
 
 def _members(region: tuple[Terms, ...], points: np.ndarray) -> np.ndarray:
@@ -122,7 +151,8 @@ def _alternate(f, region, space, x0: np.ndarray, u: np.ndarray, reach: float):
     return (best[1], best[2]) if final is None or final.distance > best[0] else (best[1], final.displacement)
 
 
-def contained(p: Terms, region: tuple[Terms, ...], space: Space, box, radius: Fraction, degree: int) -> Inside | None:
+def contained(p: Terms, region: tuple[Terms, ...], space: Space, box, radius: Fraction, degree: int,
+              memory: int | None = None) -> Inside | None:
     """An exact certificate that every x in R has its closed radius-ball inside {p >= 0}."""
     n = len(box)
     centre = tuple((a + b) / 2 for a, b in box)
@@ -134,14 +164,13 @@ def contained(p: Terms, region: tuple[Terms, ...], space: Space, box, radius: Fr
     target = substituted(p, [x + rho * w for x, w in zip(xs, ws)], (*ys, *ws))
     premises = [substituted(r, xs, (*ys, *ws)) for r in region]
     kappa = power_of_two(max(abs(c) for c in target.values()))
-    top = max([degree, *(sum(m) for m in target)] + [sum(m) for r in premises for m in r])
-    top += top % 2
-    balls = polys.ball_premises(space.norm, space.weights, 2 * n, n)  # over (y, w): the w part
-    programs = [(poly, (k,), monomials(2 * n, (top - max(sum(m) for m in poly)) // 2)) for k, poly in enumerate(premises)]
-    programs += [(poly, tuple(len(region) + i for i in indices), monomials(2 * n, top // 2 - 1)) for poly, indices in balls]
+    degrees = [max(sum(m) for m in poly) for poly in premises]
+    top = _top(degree, [*(sum(m) for m in target), *degrees])
+    programs = [(premises[poly] if isinstance(poly, int) else poly, indices, basis)
+                for poly, indices, basis in _programs(degrees, space, n, top)]
     sigma_basis = monomials(2 * n, top // 2)
     grams = gram_sdp([(poly, basis) for poly, _, basis in programs] + [({(0,) * (2 * n): Fraction(1)}, sigma_basis)],
-                     {m: float(c / kappa) for m, c in target.items()})
+                     {m: float(c / kappa) for m, c in target.items()}, memory)
     if grams is None:
         return None
     residual = {m: c / kappa for m, c in target.items()}

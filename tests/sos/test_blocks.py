@@ -81,3 +81,19 @@ def test_a_spec_whose_programs_do_not_fit_is_unknown_not_a_crash(monkeypatch, ba
 def test_the_dense_peanut_blocks_are_refused_under_4_gib(sizes):
     """The 16-D and 24-D dense blocks (7.3 GB held, 22 GB asked for) are above 4 GiB."""
     assert refusal(estimate(sizes, 0), memory=4 * 2**30) is not None
+
+
+def test_a_tiny_limit_gives_no_reset_set_lower_end_with_the_reason():
+    """The 3-D peanut from the ball |x - (1, 0, 0)|^2 <= 1/100 (tests/sos/test_region_distance.py):
+    the reset and the witness drift are still found (numeric search, exact check), the
+    certificate's SDP is refused with its estimate."""
+    from cips_verify.sos.region_distance import bracket as set_bracket
+
+    x = sympy.symbols("x y z")
+    g = sympy.Rational(3, 2) - ((x[0] - 1) ** 2 + x[1] ** 2 + x[2] ** 2) * ((x[0] + 1) ** 2 + x[1] ** 2 + x[2] ** 2)
+    ball = sympy.Rational(1, 100) - (x[0] - 1) ** 2 - x[1] ** 2 - x[2] ** 2
+    box = ((F(-3, 2), F(3, 2)), (F(-13, 20), F(13, 20)), (F(-13, 20), F(13, 20)))
+    found = set_bracket(to_terms(g, x), (to_terms(ball, x),), Space(("x", "y", "z"), "euclidean"), box, 4, 6.0,
+                        memory=100)
+    assert found.inside is None and found.pair is not None
+    assert "above the memory limit" in found.refused and "GiB" in found.refused
