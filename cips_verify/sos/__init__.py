@@ -6,6 +6,8 @@
     basis.py        monomial bases: degree pruning, Newton polytope, sign-flip parity blocks
     symmetry.py     which sign flips the set has (detected, never assumed)
     problem.py      one eroded constraint as an SOS program in scaled variables
+    ball.py         the ball-containment program of the distance brackets, with the same blocks
+    blocks.py       the block SDP handed to Clarabel, and its memory estimate before it is built
     sdp.py          the SDP in cvxpy (CLARABEL, SCS as fallback): the numeric candidate
     rounding.py     rationals, exact projection onto the identity, exact PSD, back-off
     inner.py        the driver: a certified inner set {x in X : q(x) >= 0} or the reason none

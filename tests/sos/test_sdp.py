@@ -63,3 +63,14 @@ def test_small_block_cones_accept_exactly_the_psd_matrices(a, b, c):
         assert (t >= np.hypot(*rest)) == (least > 0)
     rows, _ = _cone(1)
     assert (sum(k * a for _, _, k in rows[0]) >= 0) == (a >= 0)
+
+
+@pytest.mark.parametrize("n", [2, 6, 24])
+def test_the_objective_is_the_box_integral_over_a_power_of_two_at_most_1(n):
+    """The moments over [-1, 1]^n are those of `problem._moment` (the constant's is 2^n, the
+    largest): the objective is exactly moments / 2^n, so its largest entry is 1 in any
+    dimension (at 24-D, 2^24 left Clarabel without a solution)."""
+    program = compile_program(problem(n, 4))
+    s = sdp.block_sdp(program, 1e-6)
+    assert max(abs(s.objective)) == 1.0
+    assert all(o == float(m / 2**n) for o, m in zip(s.objective, program.moments))
