@@ -11,11 +11,11 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 
-from .blocks import remedy
+from .blocks import refusal, remedy
 from .certificate import Certificate
 from .problem import ErosionProblem, Program, compile_program
 from .rounding import candidate
-from .sdp import solve
+from .sdp import size, solve
 from .verify import failure
 
 MARGINS = (1e-6, 1e-5, 1e-4, 1e-3)
@@ -55,12 +55,13 @@ def inner_set(problem: ErosionProblem, margins: tuple[float, ...] = MARGINS, mem
     start = time.perf_counter()
     program = compile_program(problem)
     attempts = []
+    refused = refusal(size(program), memory)
     for margin in margins:
-        numeric = solve(program, margin, memory=memory)
-        if numeric.status.startswith("too large"):
-            why = f"{numeric.status}; {remedy(program.degree, len(program.group))}"
-            attempts.append(Attempt(margin, numeric.solver, "too large", 0.0, 0.0, why))
-            break  # a larger margin is the same size
+        numeric = solve(program, margin) if refused is None else None
+        if numeric is None or numeric.status.startswith("too large"):  # the same size at every margin
+            why = f"{refused or numeric.status.removeprefix('too large: ')}; {remedy(program.degree, len(program.group))}"
+            attempts.append(Attempt(margin, "none", "too large", 0.0, 0.0, why))
+            break
         if not numeric.ok:
             attempts.append(Attempt(margin, numeric.solver, numeric.status, numeric.seconds, 0.0, "no numeric solution"))
             if numeric.status.startswith("infeasible"):

@@ -22,7 +22,7 @@ from fractions import Fraction
 import numpy as np
 
 from ..foundation.errors import optional
-from .blocks import PURPOSE, BlockSdp, estimate, refusal, solve_blocks
+from .blocks import PURPOSE, BlockSdp, Size, estimate, refusal, solve_blocks
 from .certificate import Monomial
 from .polys import power_of_two
 from .problem import Program
@@ -45,11 +45,18 @@ class Numeric:
         return self.status in ("optimal", "optimal_inaccurate") and self.q is not None
 
 
-def solve(program: Program, margin: float, solvers: tuple[str, ...] = SOLVERS, memory: int | None = None) -> Numeric:
+def size(program: Program) -> Size:
+    """The program's SDP size and memory estimate (`blocks.estimate`; the margin changes neither)."""
+    sdp = block_sdp(program, 0.0)
+    return estimate(sdp.sizes, sdp.rows, len(sdp.entries))
+
+
+def solve(program: Program, margin: float, solvers: tuple[str, ...] = SOLVERS) -> Numeric:
     """The first solver's optimal answer, or the last failure; status "too large: <why>" and no
-    solver at all when the SDP's memory estimate is above `memory` bytes (`blocks.refusal`)."""
+    solver at all (not the fallback either) when the SDP's memory estimate is above the
+    machine's limit (`blocks.refusal`; `inner.inner_set` asks first, with its own limit)."""
     sdp = block_sdp(program, margin)
-    why = refusal(estimate(sdp.sizes, sdp.rows, len(sdp.entries)), memory)
+    why = refusal(estimate(sdp.sizes, sdp.rows, len(sdp.entries)))
     if why is not None:
         return Numeric("none", f"too large: {why}", 0.0, None, (), ())
     last = None
