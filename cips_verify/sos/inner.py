@@ -57,10 +57,13 @@ def inner_set(problem: ErosionProblem, margins: tuple[float, ...] = MARGINS, mem
     attempts = []
     refused = refusal(size(program), memory)
     for margin in margins:
-        numeric = solve(program, margin) if refused is None else None
-        if numeric is None or numeric.status.startswith("too large"):  # the same size at every margin
-            why = f"{refused or numeric.status.removeprefix('too large: ')}; {remedy(program.degree, len(program.group))}"
-            attempts.append(Attempt(margin, "none", "too large", 0.0, 0.0, why))
+        if refused is None:
+            numeric = solve(program, margin)
+            if numeric.status.startswith("too large"):
+                refused = numeric.status.removeprefix("too large: ")
+        if refused is not None:  # the same size at every margin
+            attempts.append(Attempt(margin, "none", "too large", 0.0, 0.0,
+                                    f"{refused}; {remedy(program.degree, len(program.group))}"))
             break
         if not numeric.ok:
             attempts.append(Attempt(margin, numeric.solver, numeric.status, numeric.seconds, 0.0, "no numeric solution"))
