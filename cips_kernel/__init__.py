@@ -29,5 +29,5 @@ as undecided, never passed.
 
 Nothing here imports `cips_verify` (tests/kernel/test_isolation.py asserts it, statically and at
 run time), so a bug in the code that wrote a certificate cannot also pass here. Its code stays
-under 3,100 lines (tests/kernel/test_size.py states the count's rule).
+under 3,200 lines (tests/kernel/test_size.py states the count's rule).
 """

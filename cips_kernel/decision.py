@@ -30,3 +30,4 @@ class Derived:
     unshared: list[int] = field(default_factory=list)  # constraints without a robust share
     never: list[int] = field(default_factory=list)  # constraints the domain never lets the certificate violate
     refused: list[tuple[str, str]] = field(default_factory=list)  # (stated quantity, why it does not follow)
+    needs: tuple[str, ...] = ()  # the held queries its brackets rest on (`brackets`)

@@ -35,6 +35,7 @@ class Judgement:
     refused: list[tuple[str, str]] = field(default_factory=list)  # (statement, why it does not follow)
     undecided: list[tuple[str, str]] = field(default_factory=list)  # (obligation, why not re-derived)
     rederived: list[str] = field(default_factory=list)  # obligations whose claim the kernel derived
+    needs: tuple[str, ...] = ()  # queries the judgement rests on: z3 and cvc5 must both find them unsat
 
 
 def expected(spec: Spec, derived: Derived, decided_class: bool = True) -> list[str]:
@@ -283,8 +284,9 @@ def _statements(certificate: dict, spec_text: str, claimed_tau: Fraction | Surd 
     radii = {str(r.get("exact")) for r in q.get("erosion_radii", []) if isinstance(r, dict)}
     stated = {"tau_star": _number(q, "tau_star"), "tau_dt": _number(q, "tau_dt"),
               "radius": _exact({"exact": radii.pop()}) if len(radii) == 1 else None}
-    derived = derive(spec, _claims(certificate), _escape(certificate), brackets.collect(certificate, spec), claimed_tau,
-                     stated)
+    evidence = brackets.collect(certificate, spec)
+    derived = derive(spec, _claims(certificate), _escape(certificate), evidence, claimed_tau, stated)
+    derived.needs = evidence.queries
     if bound is not None:
         derived.decisions["drift.dynamics"] = Decision(bound.verdict, bound.reason)
         if bound.value is not None:  # proved from both ends: the cover above, the witness below
@@ -339,6 +341,7 @@ def judge(certificate: dict, spec_text: str) -> Judgement:
             out.refused.append((oid, "is not an obligation of this spec"))
     _quantities(spec, derived, body.get("quantities", {}), _claims(certificate), out)
     out.refused += derived.refused
+    out.needs = derived.needs
     for oid, ob in obligations.items():
         if oid not in wanted:
             continue

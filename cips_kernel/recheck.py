@@ -206,9 +206,18 @@ def _spec(data: dict, path: str, root: Path, given: Path | None, out: RecheckRep
         return None
 
 
-def _kernel(data: dict, text: str, out: RecheckReport) -> set[str]:
-    """The kernel's judgement (`cips_verify.kernel`): the obligations it re-derived from the spec."""
+def _kernel(data: dict, text: str, out: RecheckReport, pair: Pair, timeout_s: float) -> set[str]:
+    """The kernel's judgement (`judge`): the obligations it re-derived from the spec, and the
+    held queries that judgement rests on, each re-solved: both solvers unsat, or not re-verified."""
     verdict = kernel_judge(data, text)
+    for j, smt2 in enumerate(verdict.needs):
+        answers = pair.solve(smt2, timeout_s)
+        said = ", ".join(f"{a.solver} {a.status}" for a in answers)
+        if all(a.status == "unsat" for a in answers):
+            out.solved += 1
+        else:
+            out.add(REFUTED if any(a.status == "sat" for a in answers) else UNDECIDED, f"evidence: held query {j}",
+                    f"a distance bracket rests on this query being unsat, but {said}")
     for where, why in verdict.refused:
         out.add(REFUTED, where, f"does not follow from the spec: {why}")
     for where, why in verdict.undecided:
@@ -443,7 +452,7 @@ def recheck(path: Path, root: Path, timeout_s: float, pair: Pair, shown: str | N
     out.spec, out.verdict = data["body"]["spec"]["file"], data["body"]["verdict"]
     _integrity(data, out)
     text = _spec(data, out.path, root, spec, out)
-    rederived = _kernel(data, text, out) if text is not None else set()
+    rederived = _kernel(data, text, out, pair, timeout_s) if text is not None else set()
     reset = _reset(text)
     verdicts = []
     for ob in data["obligations"]:

@@ -24,12 +24,6 @@ KNOWN = {
     # holds the diamond, so its tau* bracket starts at 1.9976 s, below the truth 2 sqrt(2): unknown
     "cassini-off-sum": "check unknown",
     "cassini-off-sum-trigger": "check unknown",
-    # recheck: tau* = 2 s of the off-axis Cassini oval is proved by check with a z3 query (no point of
-    # the ball of radius L tau* leaves A); the kernel's lower end is only the SOS share's ball (1/5 s),
-    # so the certificate states 1/5 s and the trigger at 1/10 s is not re-derived
-    "cassini-off-euclidean": "undecided",
-    "cassini-off-euclidean-trigger": "undecided",
-    "cassini-off-euclidean-trigger-late": "undecided",
     # recheck: a face whose nearest direction leaves the domain: check's relative erosion is not
     # one of the kernel's shares
     "domain-cut": "undecided",

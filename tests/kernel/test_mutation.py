@@ -99,6 +99,9 @@ def generated() -> dict[str, str]:
     # a 1-D SOS constraint: tau* = 5 s from the kernel's own distance on the line (`_below`), the
     # trigger 4.9 s on the grid re-derived only with it
     out["quartic_corpus"] = (ROOT / "tests" / "corpus" / "nonconvex_quartic.yaml").read_text()
+    # the same under the max norm (|x| on the line): no held query reads a polyhedral norm's ball,
+    # so the lower end is the kernel's Sturm bound alone
+    out["quartic_max"] = out["quartic_corpus"].replace("  coordinates: [x]\n", "  coordinates: [x]\n  norm: max\n")
     # A = [0, 1] eroded by 0.6 is empty: tau_dt = 0, refuted by the reset 0.5 being 0.5 < 0.6 from outside
     out["empty_erosion_corpus"] = (ROOT / "tests" / "corpus" / "empty_interior_erosion.yaml").read_text()
     # faces inside domains: x + y <= 4's nearest direction recedes in the cone around (1, 1) under max
