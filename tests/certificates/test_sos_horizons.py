@@ -1,6 +1,7 @@
 """The kernel re-derives the SOS horizons (their certified brackets) from certificates written at test
 time: tau* in [w^-1(rho_lo), w^-1(rho_hi)] from a ball certificate around the reset (point or
-set) and an exact exit point, tau_dt, the trigger and the latency, with no solver asked; and it
+set) or a held query and an exact exit point, tau_dt, the trigger and the latency, with no solver
+asked but for the held query; and it
 refuses what does not follow (a larger rho_lo, a tau* outside the bracket, an exit moved inside
 A, a ball about another point than the reset)."""
 
@@ -52,7 +53,9 @@ def test_fresh_sos_certificates_re_verify_by_the_kernel_alone(pair, fresh, tmp_p
     ids = {o["id"] for o in fresh[name]["obligations"]}
     assert ids - set(outcome.unchecked) <= set(outcome.rederived)
     assert set(HORIZONS) <= set(outcome.rederived)
-    assert outcome.solved == 0  # exact evidence everywhere: no solver asked
+    # exact evidence everywhere, but for the 2-D ovals one held query (check proves tau*'s lower end
+    # with "no u with u.u <= R^2 leaves A", cips_kernel/brackets.py), which both solvers re-solve
+    assert outcome.solved == (1 if name.startswith("cassini") else 0)
 
 
 def _ball(certificate: dict, oid: str) -> dict:
