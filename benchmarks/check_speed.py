@@ -70,7 +70,7 @@ def rounds(n: int, env: dict[str, str]) -> dict[str, list[float]]:
     runs = [FLOOR, *COMMANDS.items()]
     took: dict[str, list[float]] = {name: [] for name, _ in runs}
     for k in range(n):
-        order = runs[k % len(runs):] + runs[:k % len(runs)]
+        order = runs[k % len(runs) :] + runs[: k % len(runs)]
         for name, argv in order:
             took[name].append(seconds(argv, env))
     return took
@@ -100,14 +100,17 @@ def main() -> None:
         heavy = heavy_imports(env)
     floor = took.pop(FLOOR[0])
     print(f"{args.rounds} rounds, order rotating, bytecode {'as the environment says' if args.as_is else 'cached'}")
-    print(f"{'python -c ' + repr(FLOOR[0]):<34} median {statistics.median(floor):.3f} s "
-          f"(range {min(floor):.3f}-{max(floor):.3f} s)")
+    print(
+        f"{'python -c ' + repr(FLOOR[0]):<34} median {statistics.median(floor):.3f} s (range {min(floor):.3f}-{max(floor):.3f} s)"
+    )
     for name, values in took.items():
         ratios = [v / f for v, f in zip(values, floor)]
         median = statistics.median(ratios)
-        print(f"{name:<34} median {median:.2f}x the floor (range {min(ratios):.2f}-{max(ratios):.2f}x; "
-              f"goal <= {GOALS[name]}x: {'met' if median <= GOALS[name] else 'NOT met'}); "
-              f"best {min(values):.3f} s = {min(values) / min(floor):.2f}x the floor's best")
+        print(
+            f"{name:<34} median {median:.2f}x the floor (range {min(ratios):.2f}-{max(ratios):.2f}x; "
+            f"goal <= {GOALS[name]}x: {'met' if median <= GOALS[name] else 'NOT met'}); "
+            f"best {min(values):.3f} s = {min(values) / min(floor):.2f}x the floor's best"
+        )
     none = "none of " + ", ".join(HEAVY)
     print(f"imported by check v2v_platoon: {', '.join(heavy) if heavy else none}")
 

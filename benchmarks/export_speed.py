@@ -121,9 +121,13 @@ def measure(name: str, hand: str, gcc: str, work: Path, backend: Z3Backend) -> d
     threshold = float(hand.split()[-1])
     (work / "bench.c").write_text(BENCH.format(prefix=p.names.prefix, hand=hand.split(" ", 1)[1], scale=2 * threshold))
     subprocess.run([gcc, *FLAGS, str(work / "bench.c"), str(obj), "-o", str(work / "bench")], check=True)
-    out = dict(line.split() for line in subprocess.run([str(work / "bench")], capture_output=True, text=True,
-                                                       check=True).stdout.splitlines())
-    text, data, bss = subprocess.run(["size", str(obj)], capture_output=True, text=True, check=True).stdout.splitlines()[1].split()[:3]
+    out = dict(
+        line.split()
+        for line in subprocess.run([str(work / "bench")], capture_output=True, text=True, check=True).stdout.splitlines()
+    )
+    text, data, bss = (
+        subprocess.run(["size", str(obj)], capture_output=True, text=True, check=True).stdout.splitlines()[1].split()[:3]
+    )
     return {**{k: float(v) for k, v in out.items()}, "text": int(text), "data": int(data), "bss": int(bss)}
 
 
@@ -136,9 +140,13 @@ def sizes(gcc: str, work: Path, backend: Z3Backend) -> list[tuple[str, int, int,
         except NotProved:
             continue
         obj = _object(p, gcc, work)
-        text, data, bss = subprocess.run(["size", str(obj)], capture_output=True, text=True, check=True).stdout.splitlines()[1].split()[:3]
-        (work / "state.c").write_text(f'#include <stdio.h>\n#include "{p.names.prefix}.h"\n'
-                                      f'int main(void) {{ printf("%u", (unsigned)sizeof({p.names.prefix}_engine)); return 0; }}\n')
+        text, data, bss = (
+            subprocess.run(["size", str(obj)], capture_output=True, text=True, check=True).stdout.splitlines()[1].split()[:3]
+        )
+        (work / "state.c").write_text(
+            f'#include <stdio.h>\n#include "{p.names.prefix}.h"\n'
+            f'int main(void) {{ printf("%u", (unsigned)sizeof({p.names.prefix}_engine)); return 0; }}\n'
+        )
         subprocess.run([gcc, *FLAGS, str(work / "state.c"), str(obj), "-o", str(work / "state")], check=True)
         state = int(subprocess.run([str(work / "state")], capture_output=True, text=True, check=True).stdout)
         rows.append((path.stem, int(text), int(data) + int(bss), state))
@@ -160,17 +168,23 @@ def main() -> int:
             table = sizes(gcc, Path(tmp), backend)
     finally:
         backend.close()
-    print(f"{'spec':<13} {'hand-written':>20} {'in_robust_region':>17} {'ratio':>6} {'via call':>9} {'engine step':>12}"
-          f" {'code B':>7} {'data B':>7} {'state B':>8}")
+    print(
+        f"{'spec':<13} {'hand-written':>20} {'in_robust_region':>17} {'ratio':>6} {'via call':>9} {'engine step':>12}"
+        f" {'code B':>7} {'data B':>7} {'state B':>8}"
+    )
     for name, label, m in rows:
-        print(f"{name:<13} {label + ' ' + format(m['hand'], '.2f') + ' ns':>20} {m['inline']:>14.2f} ns {m['ratio']:>6.2f}"
-              f" {m['call']:>6.2f} ns {m['step']:>9.2f} ns {m['text']:>7} {m['data'] + m['bss']:>7} {int(m['state']):>8}")
+        print(
+            f"{name:<13} {label + ' ' + format(m['hand'], '.2f') + ' ns':>20} {m['inline']:>14.2f} ns {m['ratio']:>6.2f}"
+            f" {m['call']:>6.2f} ns {m['step']:>9.2f} ns {m['text']:>7} {m['data'] + m['bss']:>7} {int(m['state']):>8}"
+        )
     print(f"\n{'spec (-O2, double)':<22} {'code B':>7} {'data B':>7} {'state B':>8}")
     for name, code, data, state in table:
         print(f"{name:<22} {code:>7} {data:>7} {state:>8}")
     worst = max(m["ratio"] for _, _, m in rows)
-    print(f"target: inlined test within 1.5x of the hand-written comparison: {'met' if worst <= 1.5 else 'NOT met'} "
-          f"(worst {worst:.2f}x)")
+    print(
+        f"target: inlined test within 1.5x of the hand-written comparison: {'met' if worst <= 1.5 else 'NOT met'} "
+        f"(worst {worst:.2f}x)"
+    )
     return 0
 
 

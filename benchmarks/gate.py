@@ -49,8 +49,10 @@ def main() -> None:
                 times[name].append(seconds)
                 codes[name].add(code)
     for name, label in (("check", "check specs/ --jobs 2"), ("recheck", f"recheck ({len(files)} certificates)")):
-        print(f"{label:32} median {statistics.median(times[name]):7.2f} s over {runs} paired runs "
-              f"(exit codes {sorted(codes[name])})")
+        print(
+            f"{label:32} median {statistics.median(times[name]):7.2f} s over {runs} paired runs "
+            f"(exit codes {sorted(codes[name])})"
+        )
     ratios = [r / c for r, c in zip(times["recheck"], times["check"])]
     print(f"{'recheck / check':32} median {statistics.median(ratios):7.3f}")
 

@@ -33,9 +33,11 @@ def main() -> None:
         outcomes = [run(c, Path(scratch)) for c in chosen]
     decided = [o for o in outcomes if o.decided]
     counts = collections.Counter(o.recheck for o in decided)
-    print(f"specs {len(outcomes)}, decided by check {len(decided)}, agreeing with the truth "
-          f"{sum(not o.wrong for o in outcomes)}, re-verified {counts['RE-VERIFIED']}, "
-          f"undecided {counts['UNDECIDED']}, failed {counts['FAILED']}")
+    print(
+        f"specs {len(outcomes)}, decided by check {len(decided)}, agreeing with the truth "
+        f"{sum(not o.wrong for o in outcomes)}, re-verified {counts['RE-VERIFIED']}, "
+        f"undecided {counts['UNDECIDED']}, failed {counts['FAILED']}"
+    )
     for o in outcomes:
         if o.wrong:
             print(f"  check disagrees  {o.case.name}: {'; '.join(o.wrong)}")

@@ -51,14 +51,20 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=5)
     parser.add_argument("--steps", type=int, default=10**6, help="steps of the adversarial run")
     args = parser.parse_args()
-    runs = [("V2V braking, 100 s", "v2v", Fraction(100)),
-            (f"adversary, {args.steps} steps", "adversary", Fraction(3, 10) * args.steps)]
-    print(f"{'run':<28} {'mode':<6} {'steps':>8} {'requests':>8} {'engine s':>9} {'engine steps/s':>15} {'run s':>8} {'run steps/s':>12}")
+    runs = [
+        ("V2V braking, 100 s", "v2v", Fraction(100)),
+        (f"adversary, {args.steps} steps", "adversary", Fraction(3, 10) * args.steps),
+    ]
+    print(
+        f"{'run':<28} {'mode':<6} {'steps':>8} {'requests':>8} {'engine s':>9} {'engine steps/s':>15} {'run s':>8} {'run steps/s':>12}"
+    )
     for label, scenario, window in runs:
         for arith in (EXACT, FLOAT):
             repeat = args.repeat if scenario == "v2v" else max(1, args.repeat // 2)
             steps, count, engine, total = measure(scenario, window, arith, repeat)
-            print(f"{label:<28} {arith.name:<6} {steps:>8} {count:>8} {engine:>9.4f} {steps / engine:>15,.0f} {total:>8.4f} {steps / total:>12,.0f}")
+            print(
+                f"{label:<28} {arith.name:<6} {steps:>8} {count:>8} {engine:>9.4f} {steps / engine:>15,.0f} {total:>8.4f} {steps / total:>12,.0f}"
+            )
 
 
 if __name__ == "__main__":

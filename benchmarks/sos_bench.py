@@ -44,8 +44,9 @@ def peanut_expr(xs):
 def problem(n: int, degree: int) -> ErosionProblem:
     xs = sympy.symbols(f"x0:{n}")
     lo = (-HALF_X,) + (-HALF_Y,) * (n - 1)
-    return ErosionProblem(tuple(x.name for x in xs), to_terms(peanut_expr(xs), xs), "euclidean", RADIUS, lo,
-                          tuple(-v for v in lo), degree)
+    return ErosionProblem(
+        tuple(x.name for x in xs), to_terms(peanut_expr(xs), xs), "euclidean", RADIUS, lo, tuple(-v for v in lo), degree
+    )
 
 
 def ours(samples: int) -> list[str]:
@@ -59,8 +60,10 @@ def ours(samples: int) -> list[str]:
 
 
 def _ours(samples: int, solve) -> list[str]:
-    rows = ["| n, degree | SDP (CLARABEL) | exact check | total | target | volume ratio (95% CI) | blocks |",
-            "|---|---|---|---|---|---|---|"]
+    rows = [
+        "| n, degree | SDP (CLARABEL) | exact check | total | target | volume ratio (95% CI) | blocks |",
+        "|---|---|---|---|---|---|---|",
+    ]
     inner_set(problem(2, 4))  # warm-up: cvxpy import and first canonicalisation
     for n, degree, limit, ratio_target in TARGETS:
         runs = [inner_set(problem(n, degree)) for _ in range(RUNS)]
@@ -73,8 +76,10 @@ def _ours(samples: int, solve) -> list[str]:
         ok = total < limit and (ratio_target is None or (v is not None and v.ratio >= ratio_target))
         target = f"< {limit:g} s" + (f", >= {ratio_target}" if ratio_target else "")
         blocks = sorted((len(b) for b in runs[0].program.sigma), reverse=True)
-        rows.append(f"| {n}, {degree} | {solve:.3f} s | {exact:.3f} s | {total:.3f} s | {target} {'ok' if ok else 'MISSED'} "
-                    f"| {ratio} | {blocks} |")
+        rows.append(
+            f"| {n}, {degree} | {solve:.3f} s | {exact:.3f} s | {total:.3f} s | {target} {'ok' if ok else 'MISSED'} "
+            f"| {ratio} | {blocks} |"
+        )
     return rows
 
 
@@ -109,8 +114,10 @@ def peer(n: int, degree: int) -> tuple[float, str]:
     program = compile_program(problem(n, degree))
     ys, ws = sympy.symbols(f"y0:{n}"), sympy.symbols(f"w0:{n}")
     variables = [*ys, *ws]
-    target = sum(sympy.Rational(c.numerator, c.denominator) * sympy.Mul(*[v**e for v, e in zip(variables, m)])
-                 for m, c in program.target.items())
+    target = sum(
+        sympy.Rational(c.numerator, c.denominator) * sympy.Mul(*[v**e for v, e in zip(variables, m)])
+        for m, c in program.target.items()
+    )
     start = time.perf_counter()
     prob = SOSProblem()
     q = poly_variable("q", list(ys), program.degree)

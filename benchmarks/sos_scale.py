@@ -42,16 +42,19 @@ def spec(n: int, degree: int) -> str:
     rest = " + ".join(f"{x}**2" for x in xs[1:])
     box = ", ".join(f"{x}: [{'-1.5, 1.5' if i == 0 else '-0.65, 0.65'}]" for i, x in enumerate(xs))
     reset = ", ".join(f"{x}: {1 if i == 0 else 0}" for i, x in enumerate(xs))
-    return (f"cips: 1\nname: peanut-{n}d\nsummary: The Cassini peanut in {n}-D.\n"
-            f"space:\n  coordinates: [{', '.join(xs)}]\n"
-            f"admissible:\n  - ((x0 - 1)**2 + {rest})*((x0 + 1)**2 + {rest}) <= 1.5\n"
-            f"drift:\n  lipschitz: 0.25\ntiming:\n  sample_period: 0.2\n  latency: 0.2\n"
-            f"regeneration:\n  reset: {{{reset}}}\nwindow: 60\n"
-            f"sos:\n  degree: {degree}\n  box: {{{box}}}\n")
+    return (
+        f"cips: 1\nname: peanut-{n}d\nsummary: The Cassini peanut in {n}-D.\n"
+        f"space:\n  coordinates: [{', '.join(xs)}]\n"
+        f"admissible:\n  - ((x0 - 1)**2 + {rest})*((x0 + 1)**2 + {rest}) <= 1.5\n"
+        f"drift:\n  lipschitz: 0.25\ntiming:\n  sample_period: 0.2\n  latency: 0.2\n"
+        f"regeneration:\n  reset: {{{reset}}}\nwindow: 60\n"
+        f"sos:\n  degree: {degree}\n  box: {{{box}}}\n"
+    )
 
 
 def peanut_terms(n: int):
     """-(the peanut's left side) + 3/2 as exact terms: the g >= 0 of the distance program."""
+
     def square(i: int, shift: int) -> dict:
         out: dict = {}
         for j in range(n):
@@ -87,8 +90,7 @@ def run(n: int, degree: int, timeout: float, directory: Path) -> str:
     path.write_text(spec(n, degree))
     command = [str(ROOT / ".venv" / "bin" / "cips-verify"), "check", "--quiet", str(path)]
     start = time.perf_counter()
-    child = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                             start_new_session=True)
+    child = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, start_new_session=True)
     try:
         out, _ = child.communicate(timeout=timeout)
     except subprocess.TimeoutExpired:

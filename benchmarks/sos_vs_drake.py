@@ -41,12 +41,15 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 DRAKE_SOLVERS = ("CSDP", "Clarabel", "SCS")
-VARIANTS = {"own": "as a user writes it (its own bases: AddSosConstraint, one Gram matrix per multiplier)",
-            "blocks": "given our Gram blocks (one SOS polynomial per block; where the lead is the structure)"}
+VARIANTS = {
+    "own": "as a user writes it (its own bases: AddSosConstraint, one Gram matrix per multiplier)",
+    "blocks": "given our Gram blocks (one SOS polynomial per block; where the lead is the structure)",
+}
 CASES = "2x4,3x4,4x4,3x6:CSDP"  # 3-D degree 6 in Drake's Clarabel took 577 s a solve, SCS 102 s, CSDP 16 s
 
 
 # ---- Drake's half: runs in the Drake interpreter, imports numpy and pydrake only ----------------
+
 
 def worker() -> int:
     """Answer JSON lines: {"op": "load", "program": ..., "variant": v} builds the program in
@@ -69,8 +72,11 @@ def worker() -> int:
             result = solver.Solve(prog, None, None)
             seconds = time.perf_counter() - start
             ok = result.is_success()
-            reply = {"seconds": seconds, "status": str(result.get_solution_result()).split(".")[-1],
-                     "q": [float(v) for v in result.GetSolution(coefficients)] if ok else None}
+            reply = {
+                "seconds": seconds,
+                "status": str(result.get_solution_result()).split(".")[-1],
+                "q": [float(v) for v in result.GetSolution(coefficients)] if ok else None,
+            }
         print(json.dumps(reply), flush=True)
     return 0
 
@@ -127,23 +133,29 @@ class Row:
 
 # ---- Our half ----------------------------------------------------------------------------------
 
+
 def _exchange(program) -> dict:
     """The program's polynomials and bases as plain JSON (floats: Drake's side is numeric)."""
-    return {"nvars": 2 * program.problem.n,
-            "target": [[list(m), float(c)] for m, c in program.target.items()],
-            "q": [list(m) for m in program.q_monomials],
-            "moments": [float(m) for m in program.moments],
-            "premises": [{"poly": [[list(m), float(c)] for m, c in p.poly.items()],
-                          "blocks": [[list(m) for m in block] for block in p.blocks]} for p in program.premises],
-            "sigma": [[list(m) for m in block] for block in program.sigma]}
+    return {
+        "nvars": 2 * program.problem.n,
+        "target": [[list(m), float(c)] for m, c in program.target.items()],
+        "q": [list(m) for m in program.q_monomials],
+        "moments": [float(m) for m in program.moments],
+        "premises": [
+            {"poly": [[list(m), float(c)] for m, c in p.poly.items()], "blocks": [[list(m) for m in block] for block in p.blocks]}
+            for p in program.premises
+        ],
+        "sigma": [[list(m) for m in block] for block in program.sigma],
+    }
 
 
 class Drake:
     """The worker process in the Drake interpreter, one request at a time."""
 
     def __init__(self, python: str) -> None:
-        self._process = subprocess.Popen([python, str(Path(__file__).resolve()), "--worker"], stdin=subprocess.PIPE,
-                                         stdout=subprocess.PIPE, text=True)
+        self._process = subprocess.Popen(
+            [python, str(Path(__file__).resolve()), "--worker"], stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True
+        )
 
     def ask(self, request: dict) -> dict:
         self._process.stdin.write(json.dumps(request) + "\n")
@@ -169,8 +181,12 @@ def _drake_region(program, coefficients: list[float]):
     problem = program.problem
     xs = sympy.symbols(f"x0:{problem.n}")
     ys = [(x - sympy.Rational(c)) / sympy.Rational(h) for x, c, h in zip(xs, problem.center, problem.halfwidth)]
-    expr = sympy.Add(*[sympy.Rational(Fraction(v)) * sympy.Mul(*[y**e for y, e in zip(ys, m[:problem.n])])
-                       for m, v in zip(program.q_monomials, coefficients)])
+    expr = sympy.Add(
+        *[
+            sympy.Rational(Fraction(v)) * sympy.Mul(*[y**e for y, e in zip(ys, m[: problem.n])])
+            for m, v in zip(program.q_monomials, coefficients)
+        ]
+    )
     poly = sympy.Poly(sympy.expand(expr), *xs)
     return terms({tuple(m): Fraction(int(c.p), int(c.q)) for m, c in poly.terms()})
 
@@ -182,8 +198,7 @@ def _with_region(certificate, region):
     return replace(certificate, claim=replace(certificate.claim, region=(region, *certificate.claim.region[1:])))
 
 
-def case(n: int, degree: int, solvers: tuple[str, ...], drake: Drake, runs: int, samples: int,
-         solve_exact: Callable) -> Row:
+def case(n: int, degree: int, solvers: tuple[str, ...], drake: Drake, runs: int, samples: int, solve_exact: Callable) -> Row:
     from sos_bench import problem
 
     from cips_verify.sos.inner import inner_set
@@ -221,11 +236,21 @@ def case(n: int, degree: int, solvers: tuple[str, ...], drake: Drake, runs: int,
             drake_set = _with_region(found.certificate, _drake_region(program, answer["q"]))
             volumes[name] = volume_ratio(drake_set, solve_exact, samples=samples)
     moments = [float(m) for m in program.moments]
-    objectives = {peer: sum(a * b for a, b in zip(moments, answer["q"])) for peer, answer in answers.items()
-                  if answer["q"] is not None}
-    return Row(n, degree, margin, statistics.median(ours), statistics.median(checks), numeric.objective,
-               {peer: (statistics.median(t), answers[peer]["status"]) for peer, t in theirs.items()}, objectives,
-               build, volumes)
+    objectives = {
+        peer: sum(a * b for a, b in zip(moments, answer["q"])) for peer, answer in answers.items() if answer["q"] is not None
+    }
+    return Row(
+        n,
+        degree,
+        margin,
+        statistics.median(ours),
+        statistics.median(checks),
+        numeric.objective,
+        {peer: (statistics.median(t), answers[peer]["status"]) for peer, t in theirs.items()},
+        objectives,
+        build,
+        volumes,
+    )
 
 
 def _row(cells: list[str]) -> str:
@@ -237,8 +262,16 @@ def _header(cells: list[str]) -> list[str]:
 
 
 def timing_table(rows: list[Row], variant: str) -> list[str]:
-    out = _header(["n, degree", "ours: solve", "ours: exact check", *(f"Drake {s}" for s in DRAKE_SOLVERS),
-                   "Drake-best / ours (solve)", "Drake-best / ours (solve + check)"])
+    out = _header(
+        [
+            "n, degree",
+            "ours: solve",
+            "ours: exact check",
+            *(f"Drake {s}" for s in DRAKE_SOLVERS),
+            "Drake-best / ours (solve)",
+            "Drake-best / ours (solve + check)",
+        ]
+    )
     for r in rows:
         drake = {s: found for (v, s), found in r.drake.items() if v == variant}
         best = min((t for t, status in drake.values() if status == "kSolutionFound"), default=None)
@@ -250,8 +283,15 @@ def timing_table(rows: list[Row], variant: str) -> list[str]:
 
 
 def sets_table(rows: list[Row]) -> list[str]:
-    out = _header(["n, degree", "integral of q: ours", *(f"Drake {s}" for s in DRAKE_SOLVERS),
-                   "volume ratio: ours (verified)", *(f"Drake {s} (numeric)" for s in DRAKE_SOLVERS)])
+    out = _header(
+        [
+            "n, degree",
+            "integral of q: ours",
+            *(f"Drake {s}" for s in DRAKE_SOLVERS),
+            "volume ratio: ours (verified)",
+            *(f"Drake {s} (numeric)" for s in DRAKE_SOLVERS),
+        ]
+    )
     for r in rows:
         objectives = r.drake_objectives
         cells = [f"{r.n}, {r.degree}", f"{r.objective:.6f}"]
@@ -286,13 +326,19 @@ def _parse_case(spec: str, parser: argparse.ArgumentParser) -> tuple[int, int, t
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--drake-python", default=os.environ.get("DRAKE_PYTHON", "python3"),
-                        help="an interpreter that can import pydrake (default: $DRAKE_PYTHON, else python3)")
+    parser.add_argument(
+        "--drake-python",
+        default=os.environ.get("DRAKE_PYTHON", "python3"),
+        help="an interpreter that can import pydrake (default: $DRAKE_PYTHON, else python3)",
+    )
     parser.add_argument("--runs", type=int, default=5, help="timed runs per tool, alternating (median)")
     parser.add_argument("--samples", type=int, default=5000, help="Monte Carlo samples per volume ratio")
-    parser.add_argument("--cases", default=CASES,
-                        help="n x degree pairs, each optionally with the Drake solvers to run, e.g. 2x4,3x6:CSDP+SCS "
-                             f"(default: all of {'+'.join(DRAKE_SOLVERS)})")
+    parser.add_argument(
+        "--cases",
+        default=CASES,
+        help="n x degree pairs, each optionally with the Drake solvers to run, e.g. 2x4,3x6:CSDP+SCS "
+        f"(default: all of {'+'.join(DRAKE_SOLVERS)})",
+    )
     parser.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.worker:
@@ -300,8 +346,7 @@ def main() -> int:
     sys.path[:0] = [str(ROOT), str(ROOT / "benchmarks")]
     probe = subprocess.run([args.drake_python, "-c", "import pydrake"], capture_output=True, text=True)
     if probe.returncode:
-        print(f"{args.drake_python!r} cannot import pydrake; pass --drake-python with a venv that has "
-              "`pip install drake`")
+        print(f"{args.drake_python!r} cannot import pydrake; pass --drake-python with a venv that has `pip install drake`")
         return 2
     from cips_verify.backends.z3_backend import Z3Backend
 
@@ -312,16 +357,17 @@ def main() -> int:
         for n, degree, solvers in cases:
             rows.append(case(n, degree, solvers, drake, args.runs, args.samples, backend.solve))
             built = ", ".join(f"{seconds:.2f} s" for seconds in rows[-1].drake_build.values())
-            print(f"{n}-D degree {degree} done (Drake builds {built}, not timed)",
-                  file=sys.stderr, flush=True)
+            print(f"{n}-D degree {degree} done (Drake builds {built}, not timed)", file=sys.stderr, flush=True)
     finally:
         drake.close()
         backend.close()
-    print(f"Solve times: median of {args.runs} alternating runs after a warm-up; ours solves at the first margin "
-          "its exact check accepts, Drake at margin 0 (the same program otherwise). Drake's answer is numeric; ours "
-          "is then checked exactly (column 3). Drake-best is the fastest Drake solver that ran. Volume ratios: "
-          f"{args.samples} Monte Carlo samples, the same for every set, with 95% intervals; Drake's set is its "
-          "numeric q >= 0, unchecked.\n")
+    print(
+        f"Solve times: median of {args.runs} alternating runs after a warm-up; ours solves at the first margin "
+        "its exact check accepts, Drake at margin 0 (the same program otherwise). Drake's answer is numeric; ours "
+        "is then checked exactly (column 3). Drake-best is the fastest Drake solver that ran. Volume ratios: "
+        f"{args.samples} Monte Carlo samples, the same for every set, with 95% intervals; Drake's set is its "
+        "numeric q >= 0, unchecked.\n"
+    )
     for variant, label in VARIANTS.items():
         print(f"Drake {label}:\n")
         print("\n".join(timing_table(rows, variant)))

@@ -61,8 +61,10 @@ def main() -> None:
         ratios.append(took / floor)
         print(f"round {k}: floor {floor:.2f} s, inner loop {took:.1f} s ({took / floor:.0f}x the floor): {summary}")
     median = statistics.median(times)
-    print(f"inner loop: median {median:.1f} s over {args.rounds} rounds (goal under {GOAL_S:.0f} s: "
-          f"{'met' if median < GOAL_S else 'NOT met'}), median {statistics.median(ratios):.0f}x the floor")
+    print(
+        f"inner loop: median {median:.1f} s over {args.rounds} rounds (goal under {GOAL_S:.0f} s: "
+        f"{'met' if median < GOAL_S else 'NOT met'}), median {statistics.median(ratios):.0f}x the floor"
+    )
     if args.full:
         took, summary = suite(None)
         print(f"whole suite: {took / 60:.1f} min: {summary}")

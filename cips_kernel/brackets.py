@@ -69,8 +69,13 @@ def _ball(data: object, spec: Spec) -> Ball | None:
         claim = sos.read(data)
     except sos.ExactError:
         return None
-    if (claim.coordinates != spec.coordinates or claim.norm != spec.norm or claim.weights != spec.weights
-            or not _about_resets(claim, spec) or sos.failure(claim) is not None):
+    if (
+        claim.coordinates != spec.coordinates
+        or claim.norm != spec.norm
+        or claim.weights != spec.weights
+        or not _about_resets(claim, spec)
+        or sos.failure(claim) is not None
+    ):
         return None
     return Ball(claim.constraint, claim.radius)
 
@@ -143,13 +148,23 @@ def _held(query: dict, spec: Spec) -> Ball | None:
         if all(e == 0 or names[i] in cs for m in p for i, e in enumerate(m)):
             if not (evaluate(p, at) > 0 if rel == ">" else evaluate(p, at) >= 0):
                 return None
-        elif rel == ">=" and radius is None and multiple(plus(p, const(nv, p.get((0,) * nv, Fraction(0))), Fraction(-1)),
-                                                          size) and p.get((0,) * nv, Fraction(0)) > 0:
+        elif (
+            rel == ">="
+            and radius is None
+            and multiple(plus(p, const(nv, p.get((0,) * nv, Fraction(0))), Fraction(-1)), size)
+            and p.get((0,) * nv, Fraction(0)) > 0
+        ):
             lam = next(p[m] / c for m, c in size.items())
             radius = Surd.sqrt(p[(0,) * nv] / lam).exact()
         elif rel == ">" and bad is None:
-            bad = next((c.g for c in spec.constraints if not exact_shape(c.g, spec)
-                        and multiple(p, {m: -v for m, v in compose(c.g, z, nv).items()})), None)
+            bad = next(
+                (
+                    c.g
+                    for c in spec.constraints
+                    if not exact_shape(c.g, spec) and multiple(p, {m: -v for m, v in compose(c.g, z, nv).items()})
+                ),
+                None,
+            )
             if bad is None:
                 return None
         else:

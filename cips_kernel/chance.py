@@ -108,6 +108,7 @@ def _exp_small(y: Fraction, up: bool) -> Fraction:
 
 def exp(x: Interval) -> Interval:
     """e^x over the interval (monotone: the ends' bounds)."""
+
     def one(q: Fraction, up: bool) -> Fraction:
         k = max(0, abs(q).numerator.bit_length() - abs(q).denominator.bit_length() + 2)
         value = _exp_small(q / (1 << k), up)
@@ -129,7 +130,7 @@ def _atan_inverse(n: int) -> Interval:
         total, k = nxt, k + 1
 
 
-PI = (_atan_inverse(5).scale(Fraction(16)) - _atan_inverse(239).scale(Fraction(4)))
+PI = _atan_inverse(5).scale(Fraction(16)) - _atan_inverse(239).scale(Fraction(4))
 
 
 def density(z: Interval) -> Interval:

@@ -31,8 +31,10 @@ from .rules import Share, combination
 from .shapes import SOS, Matrix, ball, form, linear, matrix, pivots, quadratic, solve
 from .surd import Surd, compare
 
-UNDECIDED = ("a claimed region is decided in 1-D against halfspace shares only, and above 1-D as a bounded "
-             "polytope or a ball against linear or concave quadratic shares")
+UNDECIDED = (
+    "a claimed region is decided in 1-D against halfspace shares only, and above 1-D as a bounded "
+    "polytope or a ball against linear or concave quadratic shares"
+)
 
 
 def decide(spec: Spec, shares: list[Share | None], drift: list[Fraction], out: Derived) -> None:
@@ -44,8 +46,11 @@ def decide(spec: Spec, shares: list[Share | None], drift: list[Fraction], out: D
     except Unsupported as exc:
         out.decisions["claims.robust_region"] = Decision(None, f"the claimed region is not read: {exc}")
         return
-    if len(spec.coordinates) == 1 and all(linear(g, 1) is not None for g in claimed) and all(
-            s is not None and (s.never or (len(s.polys) == 1 and linear(s.polys[0], 1) is not None)) for s in shares):
+    if (
+        len(spec.coordinates) == 1
+        and all(linear(g, 1) is not None for g in claimed)
+        and all(s is not None and (s.never or (len(s.polys) == 1 and linear(s.polys[0], 1) is not None)) for s in shares)
+    ):
         out.decisions["claims.robust_region"] = _interval(spec, claimed, shares)
     elif None in shares:
         out.decisions["claims.robust_region"] = Decision(None, UNDECIDED)
@@ -64,9 +69,11 @@ def _interval(spec: Spec, claimed: list[Poly], shares: list[Share]) -> Decision:
         low = slo is not None and (lo is None or lo < slo)
         if low or (shi is not None and (hi is None or hi > shi)):
             return Decision(
-                "refuted", f"{', '.join(spec.claimed_region)!s} is not inside A (-) r for {c.text!r}: "
+                "refuted",
+                f"{', '.join(spec.claimed_region)!s} is not inside A (-) r for {c.text!r}: "
                 f"{spec.coordinates[0]} = {_end(lo, '-oo') if low else _end(hi, 'oo')} is claimed, the sound region is "
-                f"[{_end(slo, '-oo')}, {_end(shi, 'oo')}]")
+                f"[{_end(slo, '-oo')}, {_end(shi, 'oo')}]",
+            )
     return Decision("proved", "the claimed interval lies inside every share")
 
 
@@ -90,11 +97,17 @@ def _bounded(spec: Spec, claimed: list[Poly], shares: list[Share]) -> Decision |
             if got is None or (isinstance(got, str) and (s.rule == SOS or (spec.domain and corners is None))):
                 undecided = True
             elif isinstance(got, str):
-                return Decision("refuted", f"{', '.join(spec.claimed_region)} is not inside A (-) r for {c.text!r}: "
-                                f"{got}")
-    return None if undecided else Decision(
-        "proved", "every vertex of the claimed polytope lies in every (convex) share" if corners is not None else
-        "the claimed ball lies in every share (triangle inequality, the least value of each face on the ball)")
+                return Decision("refuted", f"{', '.join(spec.claimed_region)} is not inside A (-) r for {c.text!r}: {got}")
+    return (
+        None
+        if undecided
+        else Decision(
+            "proved",
+            "every vertex of the claimed polytope lies in every (convex) share"
+            if corners is not None
+            else "the claimed ball lies in every share (triangle inequality, the least value of each face on the ball)",
+        )
+    )
 
 
 def vertices(claimed: list[Poly], n: int) -> list[tuple[Fraction, ...]] | None:

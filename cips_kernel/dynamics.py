@@ -46,7 +46,7 @@ def _derivative(p: Poly, i: int) -> Poly:
     out: Poly = {}
     for mono, c in p.items():
         if mono[i]:
-            out[mono[:i] + (mono[i] - 1,) + mono[i + 1:]] = c * mono[i]
+            out[mono[:i] + (mono[i] - 1,) + mono[i + 1 :]] = c * mono[i]
     return out
 
 
@@ -87,8 +87,9 @@ def targets(d: Dynamics, norm: str, weights) -> tuple[tuple[Poly, ...], bool]:
     if norm == "max" or (norm == "euclidean" and len(g) == 1):
         return tuple(q for p in g for q in (p, neg(p))), False
     if norm == "sum":
-        return tuple(total(p if s > 0 else neg(p) for p, s in zip(g, signs))
-                     for signs in itertools.product((1, -1), repeat=len(g))), False
+        return tuple(
+            total(p if s > 0 else neg(p) for p, s in zip(g, signs)) for signs in itertools.product((1, -1), repeat=len(g))
+        ), False
     w = weights or identity(len(g))
     return (total({m: c * w[i][j] for m, c in times(g[i], g[j]).items()} for i in range(len(g)) for j in range(len(g))),), True
 
@@ -102,7 +103,7 @@ def bernstein(p: Poly, box: Box, used: tuple[int, ...]) -> list[Fraction]:
         for mono, c in scaled.items():
             e = mono[axis]
             for k in range(e + 1):
-                key = mono[:axis] + (k,) + mono[axis + 1:]
+                key = mono[:axis] + (k,) + mono[axis + 1 :]
                 out[key] = out.get(key, Fraction(0)) + c * comb(e, k) * lo ** (e - k) * (hi - lo) ** k
         scaled = out
     for axis, d in enumerate(degree):  # b_k = sum_{j <= k} C(k, j) / C(d, j) a_j
@@ -110,7 +111,7 @@ def bernstein(p: Poly, box: Box, used: tuple[int, ...]) -> list[Fraction]:
         for mono, c in scaled.items():
             j = mono[axis]
             for k in range(j, d + 1):
-                key = mono[:axis] + (k,) + mono[axis + 1:]
+                key = mono[:axis] + (k,) + mono[axis + 1 :]
                 out[key] = out.get(key, Fraction(0)) + c * Fraction(comb(k, j), comb(d, j))
         scaled = out
     return [scaled.get(k, Fraction(0)) for k in itertools.product(*(range(d + 1) for d in degree))]
@@ -149,7 +150,7 @@ def covered(d: Dynamics, polys: tuple[Poly, ...], level: Fraction | Surd) -> int
         axis = max(range(len(b)), key=lambda k: b[k][1] - b[k][0])
         lo, hi = b[axis]
         mid = (lo + hi) / 2
-        todo += [b[:axis] + ((lo, mid),) + b[axis + 1:], b[:axis] + ((mid, hi),) + b[axis + 1:]]
+        todo += [b[:axis] + ((lo, mid),) + b[axis + 1 :], b[:axis] + ((mid, hi),) + b[axis + 1 :]]
     return leaves
 
 
@@ -173,8 +174,9 @@ class Bound:
     below: str | None = None  # why the certificate's bound is below |g| at its own witness
 
 
-def derive(d: Dynamics, norm: str, weights, claimed: Fraction | Surd | None, witness: dict[str, Fraction],
-           stated: Fraction | None) -> Bound:
+def derive(
+    d: Dynamics, norm: str, weights, claimed: Fraction | Surd | None, witness: dict[str, Fraction], stated: Fraction | None
+) -> Bound:
     """sup |g| = claimed, proved from both ends; and drift.dynamics for the stated drift (if any)."""
     if claimed is None:
         return Bound(None, None, "the certificate records no drift bound to check")
@@ -182,9 +184,12 @@ def derive(d: Dynamics, norm: str, weights, claimed: Fraction | Surd | None, wit
     level = claimed * claimed if squared else claimed
     top = at_witness(d, polys, witness)
     if top is not None and compare(top, level) > 0:
-        return Bound(None, None, "the recorded bound is below the rate at its witness",
-                     f"the certificate says sup |DC f| = {claimed}, but at its witness |DC f|{'^2' if squared else ''} "
-                     f"= {top} > {level}")
+        return Bound(
+            None,
+            None,
+            "the recorded bound is below the rate at its witness",
+            f"the certificate says sup |DC f| = {claimed}, but at its witness |DC f|{'^2' if squared else ''} = {top} > {level}",
+        )
     leaves = covered(d, polys, level)
     if leaves is None:
         return Bound(None, None, f"no cover of the operating box with every Bernstein coefficient <= {claimed} found")

@@ -40,8 +40,15 @@ from .reader import Spec
 from .shapes import ball, dual, linear, sphere
 from .surd import Surd, compare
 
-IDS = ("chance.class", "chance.robust_region", "chance.axiom", "chance.horizon", "chance.trigger",
-       "chance.claims.robust_region", "chance.claims.trigger_time")
+IDS = (
+    "chance.class",
+    "chance.robust_region",
+    "chance.axiom",
+    "chance.horizon",
+    "chance.trigger",
+    "chance.claims.robust_region",
+    "chance.claims.trigger_time",
+)
 
 
 @dataclass(frozen=True, slots=True)
@@ -67,24 +74,41 @@ class Law:
     def scenario(self, t: Fraction) -> Fraction:
         """The lower end of the largest one-face law: the adversary drifting straight at that face
         (or radially out of the ball) attains it, so above the risk it refutes."""
-        return max(chance.passage(line.rate, line.scale, level, t).lo
-                   for line, level in zip(self.lines, self.margins(Fraction(0))))
+        return max(
+            chance.passage(line.rate, line.scale, level, t).lo for line, level in zip(self.lines, self.margins(Fraction(0)))
+        )
 
 
 def law(spec: Spec) -> Law | str:
     """The spec's exit law, or why it is outside the class the kernel decides."""
     n, w = len(spec.coordinates), spec.drift
-    why = ("a reset set" if spec.reset is None else "a domain" if spec.domain else "a weighted norm"
-           if spec.norm == "weighted" else "a drift of an entry's own" if any(c.own for c in spec.constraints) else
-           "a deterministic part that is not L*h" if w is None or len(w) != 1 or w[0][1] != 0 else None)
+    why = (
+        "a reset set"
+        if spec.reset is None
+        else "a domain"
+        if spec.domain
+        else "a weighted norm"
+        if spec.norm == "weighted"
+        else "a drift of an entry's own"
+        if any(c.own for c in spec.constraints)
+        else "a deterministic part that is not L*h"
+        if w is None or len(w) != 1 or w[0][1] != 0
+        else None
+    )
     if why:
         return f"{why} beside Brownian noise: no chance law is derived for it"
     rate, sigma = w[0][0], spec.noise
     shape = ball(spec.constraints[0].g, n, identity(n)) if len(spec.constraints) == 1 else None
     if shape is not None and shape[0] and spec.norm == "euclidean":
         far = Surd.sqrt(sum((p - c) ** 2 for p, c in zip(spec.reset, shape[1]))).exact()
-        return Law((Line(Interval.of(rate), Interval.of(sigma)),), ((Surd.sqrt(shape[2]).exact(), far),), (Fraction(1),),
-                   (spec.constraints[0].text,), n, tuple(shape[1]))
+        return Law(
+            (Line(Interval.of(rate), Interval.of(sigma)),),
+            ((Surd.sqrt(shape[2]).exact(), far),),
+            (Fraction(1),),
+            (spec.constraints[0].text,),
+            n,
+            tuple(shape[1]),
+        )
     lines, starts, duals = [], [], []
     for c in spec.constraints:
         face = linear(c.g, n)
@@ -107,8 +131,9 @@ def _exponent(x: Fraction) -> int:
     return e
 
 
-def point(x: Fraction | Surd | None, name: str, upper: Callable[[Fraction], Fraction], budget: Fraction,
-          grows: bool) -> str | None:
+def point(
+    x: Fraction | Surd | None, name: str, upper: Callable[[Fraction], Fraction], budget: Fraction, grows: bool
+) -> str | None:
     """Why the stated x is not check's grid point of the monotone bound `upper` at the budget
     (None: it is): off the grid, not sound, or not tight (module docstring)."""
     if not isinstance(x, Fraction) or x <= 0:
@@ -133,27 +158,33 @@ def decide(spec: Spec, stated: dict, out: Derived) -> None:
         return
     outside = [t for (v, s), t in zip(found.starts, found.texts) if compare(v, s) <= 0]
     if outside:
-        out.decisions["chance.class"] = Decision("refuted", f"the reset is not inside '{outside[0]}': Brownian noise "
-                                                 "leaves A at once with probability 1")
+        out.decisions["chance.class"] = Decision(
+            "refuted", f"the reset is not inside '{outside[0]}': Brownian noise leaves A at once with probability 1"
+        )
         return
-    out.decisions["chance.class"] = Decision("proved", "A is a ball of the euclidean norm" if found.dimension
-                                             else "A is a polyhedron (the union bound over its faces)")
+    out.decisions["chance.class"] = Decision(
+        "proved", "A is a ball of the euclidean norm" if found.dimension else "A is a polyhedron (the union bound over its faces)"
+    )
     risk, dt = spec.risk, spec.dt
     windows = math.floor(spec.window / dt) + 2
     blind = dt + effective_latency(spec)
     rho, tau, tau_dt = stated.get("radius"), stated.get("tau_star"), stated.get("tau_dt")
-    bad = point(rho, "rho", lambda r: found.upper(tuple(enclose(d).scale(r) for d in found.duals), blind),
-                risk / windows, grows=False)
+    bad = point(
+        rho, "rho", lambda r: found.upper(tuple(enclose(d).scale(r) for d in found.duals), blind), risk / windows, grows=False
+    )
     if bad:
         out.refused.append(("quantities.erosion_radii", bad))
     else:
         out.radii = [rho] * len(spec.constraints)
         out.region = [(p, "chance") for p in _robust(spec, found, rho)]
-        out.decisions["chance.robust_region"] = Decision("proved", f"rho = {rho}: one blind window of {blind} from R's "
-                                                         f"boundary risks at most risk/N = {risk}/{windows}")
+        out.decisions["chance.robust_region"] = Decision(
+            "proved", f"rho = {rho}: one blind window of {blind} from R's boundary risks at most risk/N = {risk}/{windows}"
+        )
         inside = all(compare(v - d * rho, s) > 0 for (v, s), d in zip(found.starts, found.duals))
-        out.decisions["chance.axiom"] = Decision("proved" if inside else "refuted", "every margin at the reset exceeds "
-                                                 "rho |k|_*" if inside else "a margin at the reset is at most rho |k|_*")
+        out.decisions["chance.axiom"] = Decision(
+            "proved" if inside else "refuted",
+            "every margin at the reset exceeds rho |k|_*" if inside else "a margin at the reset is at most rho |k|_*",
+        )
         if inside and tau_dt is not None:
             _sampled(found, found.margins(rho), tau_dt, spec, out)
     if spec.claimed_region is not None:
@@ -182,8 +213,11 @@ def _robust(spec: Spec, found: Law, rho: Fraction) -> list:
     """R = A (-) rho: each face moved in by rho |k|_*, or the ball's radius less rho."""
     if found.dimension:
         radius = found.starts[0][0] - rho
-        return [sphere(list(found.centre), radius * radius, 1, identity(found.dimension))] if compare(radius, 0) > 0 \
+        return (
+            [sphere(list(found.centre), radius * radius, 1, identity(found.dimension))]
+            if compare(radius, 0) > 0
             else [{(0,) * found.dimension: Fraction(-1)}]
+        )
     n = len(spec.coordinates)
     return [{**c.g, (0,) * n: c.g.get((0,) * n, Fraction(0)) - rho * d} for c, d in zip(spec.constraints, found.duals)]
 
@@ -196,8 +230,9 @@ def _sampled(found: Law, margins: tuple[Interval, ...], tau_dt: Fraction | Surd,
     at = (k + 1) * spec.dt
     reach = at + 2 * Fraction(10) ** (_exponent(at) - 6)
     if k.denominator != 1 or k < 0 or (k > 0 and upper(k * spec.dt) > spec.risk) or upper(reach) <= spec.risk:
-        out.refused.append(("quantities.tau_dt", f"tau_dt = {tau_dt} is not the sample after the proved time to "
-                            "leave R from the reset"))
+        out.refused.append(
+            ("quantities.tau_dt", f"tau_dt = {tau_dt} is not the sample after the proved time to leave R from the reset")
+        )
     else:
         out.quantities["tau_dt"] = tau_dt
 
@@ -209,10 +244,16 @@ def _lands(found: Law, at: Fraction, tau: Fraction, spec: Spec, late: bool) -> D
     if effect <= tau and not late:
         return Decision("proved", f"a request at {at} takes effect at {effect} <= tau* = {tau}")
     p = found.scenario(effect)
-    return (Decision("refuted", f"a request at {at} takes effect at {effect}, when the worst case has left A with "
-                     f"probability >= {p} > risk") if p > spec.risk else
-            Decision(None, f"the effect at {effect} lies past tau* = {tau}, but the probability there is not shown "
-                     "above the risk"))
+    return (
+        Decision(
+            "refuted",
+            f"a request at {at} takes effect at {effect}, when the worst case has left A with probability >= {p} > risk",
+        )
+        if p > spec.risk
+        else Decision(
+            None, f"the effect at {effect} lies past tau* = {tau}, but the probability there is not shown above the risk"
+        )
+    )
 
 
 def _claimed(spec: Spec, found: Law, blind: Fraction, budget: Fraction) -> Decision:
@@ -228,11 +269,17 @@ def _claimed(spec: Spec, found: Law, blind: Fraction, budget: Fraction) -> Decis
         return Decision(None, least)
     for (margin, at), text in zip(least, found.texts):
         if margin <= 0:
-            return Decision("refuted", f"the claimed region holds ({', '.join(map(str, at))}), with margin {margin} "
-                            f"<= 0 on '{text}': the noise leaves A at once from there")
+            return Decision(
+                "refuted",
+                f"the claimed region holds ({', '.join(map(str, at))}), with margin {margin} "
+                f"<= 0 on '{text}': the noise leaves A at once from there",
+            )
     p = found.upper(tuple(Interval.of(m) for m, _ in least), blind)
-    return Decision("proved" if p <= budget else None, f"a blind window from the claimed region leaves A with P <= "
-                    f"{float(p):.6g}" + (" <= risk/N" if p <= budget else ", not shown <= risk/N"))
+    return Decision(
+        "proved" if p <= budget else None,
+        f"a blind window from the claimed region leaves A with P <= "
+        f"{float(p):.6g}" + (" <= risk/N" if p <= budget else ", not shown <= risk/N"),
+    )
 
 
 def _least(spec: Spec, claimed: list) -> list[tuple[Fraction, tuple[Fraction, ...]]] | str:

@@ -87,13 +87,19 @@ VERDICTS = ("proved", "refuted", "unknown", "error")
 STATUSES = ("sat", "unsat", "unknown", "error")
 # the quantities a certificate may state, and the fields of each (the inventory above)
 TIMES = ("tau_dt", "trigger_time", "trigger_sample", "trajectory_exit")
-QUANTITIES = {"erosion_radii": ("constraint", "exact"), "robust_region": ("constraints",),
-              "tau_star": ("exact", "binding"), "drift_bound": ("exact",), **{t: ("exact",) for t in TIMES}}
+QUANTITIES = {
+    "erosion_radii": ("constraint", "exact"),
+    "robust_region": ("constraints",),
+    "tau_star": ("exact", "binding"),
+    "drift_bound": ("exact",),
+    **{t: ("exact",) for t in TIMES},
+}
 REGION = ("exact", "inner")  # the fields of a robust region's constraint
 
 
 def project(quantities: dict) -> dict:
     """The quantities a certificate states: those of QUANTITIES, with their fields only."""
+
     def keep(value: dict, fields: tuple[str, ...]) -> dict:
         return {k: v for k, v in value.items() if k in fields}
 

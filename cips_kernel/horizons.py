@@ -45,6 +45,7 @@ def request(tau, spec: Spec) -> tuple:
 @dataclass(frozen=True, slots=True)
 class Span:
     """Distances from the resets to the outside of A_k (lo <= d_k <= hi) and of its share (rlo, rhi)."""
+
     lo: Fraction | Surd | None
     hi: Fraction | Surd | None
     rlo: Fraction | Surd | None
@@ -91,8 +92,15 @@ def _time(w: modulus.Form, d: Fraction | Surd | None) -> Fraction | Surd | None:
         return None
 
 
-def decide(spec: Spec, constraints: list[Constraint], shares: list[Share | None], drift: list[modulus.Form],
-              out: Derived, evidence: Evidence, claimed_tau: Fraction | Surd | None) -> None:
+def decide(
+    spec: Spec,
+    constraints: list[Constraint],
+    shares: list[Share | None],
+    drift: list[modulus.Form],
+    out: Derived,
+    evidence: Evidence,
+    claimed_tau: Fraction | Surd | None,
+) -> None:
     """tau* in [min_k w_k^-1(lo_k), min_k w_k^-1(hi_k)] (Def 3.4, Thm 4.5(1), E8, E9): exact when the
     ends meet; tau_dt the first sample past the lower ends of the shares, proved when the binding
     share's exit is reached there (Thm 4.1); the trigger lands by the lower end of tau* and the next
@@ -102,36 +110,50 @@ def decide(spec: Spec, constraints: list[Constraint], shares: list[Share | None]
     lows = [_time(w, sp.lo) for sp, w in zip(spans, drift)]
     highs = [_time(w, sp.hi) for sp, w in zip(spans, drift)]
     if (spec.reset is None and not spec.reset_set) or None in lows or all(h is None for h in highs) or not spans:
-        for oid in ("horizon.continuous", "horizon.sampled", "regeneration.latency", "horizon.trigger",
-                    "composition.binding", "claims.trigger_time"):
-            out.decisions.setdefault(oid, no("no exact distance from the reset to a constraint's complement and no "
-                                             "checked evidence (a ball certificate below, an exit above) for it"))
+        for oid in (
+            "horizon.continuous",
+            "horizon.sampled",
+            "regeneration.latency",
+            "horizon.trigger",
+            "composition.binding",
+            "claims.trigger_time",
+        ):
+            out.decisions.setdefault(
+                oid,
+                no(
+                    "no exact distance from the reset to a constraint's complement and no "
+                    "checked evidence (a ball certificate below, an exit above) for it"
+                ),
+            )
         return
     if any(sp.hi is not None and compare(sp.hi, 0) <= 0 for sp in spans):
         for oid in ("horizon.continuous", "horizon.sampled", "regeneration.latency", "horizon.trigger"):
-            out.decisions[oid] = no("not applicable: a reset is not in the interior of A (at most 0 from a "
-                                    "constraint's complement), so there is no horizon to derive")
+            out.decisions[oid] = no(
+                "not applicable: a reset is not in the interior of A (at most 0 from a "
+                "constraint's complement), so there is no horizon to derive"
+            )
         return
     lo, hi = smallest(lows), smallest([h for h in highs if h is not None])
     binding = next(k for k, t in enumerate(lows) if t == lo)
     exact = compare(lo, hi) == 0
-    if highs[binding] is not None and all(j == binding or compare(highs[binding], t) < 0 or exact
-                                          for j, t in enumerate(lows)):
+    if highs[binding] is not None and all(j == binding or compare(highs[binding], t) < 0 or exact for j, t in enumerate(lows)):
         out.binding = constraints[binding].text
     if exact:
         out.quantities["tau_star"] = tau = lo
         out.decisions["horizon.continuous"] = Decision("proved", f"tau* = min_k d_k / L_k = {tau}")
     else:
         out.brackets["tau_star"] = (lo, hi)
-        out.decisions["horizon.continuous"] = Decision("proved", f"tau* in [{lo}, {hi}]: a ball certificate below, "
-                                                       "an exit above, checked exactly")
+        out.decisions["horizon.continuous"] = Decision(
+            "proved", f"tau* in [{lo}, {hi}]: a ball certificate below, an exit above, checked exactly"
+        )
         inside = claimed_tau is not None and compare(lo, claimed_tau) <= 0 and compare(claimed_tau, hi) <= 0
         tau = claimed_tau if inside else None
     if spec.several_drifts and out.binding is not None:
         out.decisions["composition.binding"] = Decision("proved", f"binding: {out.binding}")
     if spec.reset_set and all(sp.rlo is not None and compare(sp.rlo, 0) > 0 for sp in spans):
-        out.decisions["regeneration.axiom"] = Decision("proved", "every reset of the set has a ball of positive radius "
-                                                       "inside every share (the ball certificates)")
+        out.decisions["regeneration.axiom"] = Decision(
+            "proved", "every reset of the set has a ball of positive radius inside every share (the ball certificates)"
+        )
     _sampled(spec, spans, drift, out)
     if tau is None:
         out.decisions["horizon.trigger"] = no("the certificate's tau* is not in the certified bracket")
@@ -142,13 +164,15 @@ def decide(spec: Spec, constraints: list[Constraint], shares: list[Share | None]
     # sample's after tau >= lo: never refuted; proved when those hold of lo and hi themselves
     first, second = takes_effect(sample, spec), takes_effect(sample + spec.dt, spec)
     verdict = "proved" if compare(first, lo) <= 0 and compare(second, hi) > 0 else None
-    out.decisions["horizon.trigger"] = Decision(verdict, f"a request at {sample} takes effect at {first}, the next "
-                                                f"sample's at {second}; tau* in [{lo}, {hi}]")
+    out.decisions["horizon.trigger"] = Decision(
+        verdict, f"a request at {sample} takes effect at {first}, the next sample's at {second}; tau* in [{lo}, {hi}]"
+    )
     if spec.claimed_trigger is not None:
         at = takes_effect(spec.claimed_trigger, spec)
         verdict = "proved" if compare(at, lo) <= 0 else "refuted" if compare(at, hi) > 0 else None
-        out.decisions["claims.trigger_time"] = Decision(verdict, f"a request at {spec.claimed_trigger} takes effect "
-                                                        f"at {at}; tau* in [{lo}, {hi}]")
+        out.decisions["claims.trigger_time"] = Decision(
+            verdict, f"a request at {spec.claimed_trigger} takes effect at {at}; tau* in [{lo}, {hi}]"
+        )
 
 
 def _sampled(spec: Spec, spans: list[Span], drift: list[modulus.Form], out: Derived) -> None:
@@ -163,8 +187,10 @@ def _sampled(spec: Spec, spans: list[Span], drift: list[modulus.Form], out: Deri
         for oid in ("horizon.sampled", "regeneration.latency"):
             out.decisions[oid] = Decision(None, "no lower end of the distance from the reset to a share")
         return
-    samples = [modulus.first_sample(w, spec.dt, sp.rlo, None if b is None else math.floor(b / spec.dt) + 1)
-               for sp, w, b in zip(spans, drift, bounds)]
+    samples = [
+        modulus.first_sample(w, spec.dt, sp.rlo, None if b is None else math.floor(b / spec.dt) + 1)
+        for sp, w, b in zip(spans, drift, bounds)
+    ]
     k = min(samples)
     binding = samples.index(k)
     tau_dt = k * spec.dt
@@ -174,13 +200,17 @@ def _sampled(spec: Spec, spans: list[Span], drift: list[modulus.Form], out: Deri
         # drift within r_k of the reset that leaves A_k (d_k < r_k); a share alone refutes nothing
         near = [k for k, (sp, r) in enumerate(zip(spans, out.radii)) if sp.hi is not None and compare(sp.hi, r) < 0]
         out.decisions["horizon.sampled"] = (
-            Decision("refuted", f"tau_dt = 0: constraint {near[0]} fails within r of the reset") if near else
-            Decision(None, "tau_dt = 0 from a share, with no exit from A within r of the reset"))
+            Decision("refuted", f"tau_dt = 0: constraint {near[0]} fails within r of the reset")
+            if near
+            else Decision(None, "tau_dt = 0 from a share, with no exit from A within r of the reset")
+        )
     elif rhi is None or compare(modulus.value(drift[binding], tau_dt), rhi) < 0:
         out.decisions["horizon.sampled"] = Decision(None, f"no exit from share {binding} within w({tau_dt})")
     else:
         out.decisions["horizon.sampled"] = Decision("proved", f"tau_dt = {tau_dt}")
     latency = effective_latency(spec)
-    out.decisions["regeneration.latency"] = (Decision("proved", f"L_reg = {latency} <= tau_dt = {tau_dt}")
-                                             if latency <= tau_dt else
-                                             Decision("refuted", f"L_reg = {latency} > tau_dt = {tau_dt}"))
+    out.decisions["regeneration.latency"] = (
+        Decision("proved", f"L_reg = {latency} <= tau_dt = {tau_dt}")
+        if latency <= tau_dt
+        else Decision("refuted", f"L_reg = {latency} > tau_dt = {tau_dt}")
+    )

@@ -55,8 +55,15 @@ def expected(spec: Spec, derived: Derived, decided_class: bool = True) -> list[s
     kinds = [exact_shape(c.g, spec) for c in spec.constraints]
     ids += ["erosion.soundness"] if any(kinds) or derived.radii == [] else []
     ids += ["erosion.sos"] if not all(kinds) else []  # check's SOS path, with or without a `sos:` key
-    ids += ["erosion.interior", "sampling.latency_safety", "regeneration.axiom", "horizon.continuous",
-            "horizon.sampled", "regeneration.latency", "horizon.trigger"]
+    ids += [
+        "erosion.interior",
+        "sampling.latency_safety",
+        "regeneration.axiom",
+        "horizon.continuous",
+        "horizon.sampled",
+        "regeneration.latency",
+        "horizon.trigger",
+    ]
     ids += ["horizon.trajectory"] if spec.has_trajectory else []
     ids += ["composition.binding"] if spec.several_drifts else []
     ids += ["claims.robust_region"] if spec.claimed_region is not None else []
@@ -84,8 +91,7 @@ def _rate(spec: Spec, certificate: dict) -> tuple[Spec, dynamics.Bound | None]:
         return spec, None
     stated = spec.drift[0][0] if spec.drift is not None and len(spec.drift) == 1 and not spec.drift[0][1] else None
     claimed = _number(certificate.get("body", {}).get("quantities", {}), "drift_bound")
-    bound = dynamics.derive(spec.dynamics, spec.norm, spec.weights, claimed, _escape(certificate, "drift.dynamics"),
-                            stated)
+    bound = dynamics.derive(spec.dynamics, spec.norm, spec.weights, claimed, _escape(certificate, "drift.dynamics"), stated)
     if spec.drift is None:
         rate = bound.value if isinstance(bound.value, Fraction) else None
         spec = replace(spec, drift=None if rate is None else ((rate, Fraction(0)),))
@@ -132,10 +138,18 @@ def _quantities(spec: Spec, derived: Derived, q: dict, claims: dict[int, sos.Emb
     for key, value in q.items():
         fields = QUANTITIES.get(key)
         entries = value if key == "erosion_radii" else [value]
-        if fields is None or not isinstance(entries, list) or not all(
-                isinstance(e, dict) and set(e) <= set(fields) for e in entries):
-            out.refused.append((f"quantities.{key}", f"states {sorted(value) if isinstance(value, dict) else value!r}, "
-                                "which is not a field of the format's quantities: nothing the kernel derives"))
+        if (
+            fields is None
+            or not isinstance(entries, list)
+            or not all(isinstance(e, dict) and set(e) <= set(fields) for e in entries)
+        ):
+            out.refused.append(
+                (
+                    f"quantities.{key}",
+                    f"states {sorted(value) if isinstance(value, dict) else value!r}, "
+                    "which is not a field of the format's quantities: nothing the kernel derives",
+                )
+            )
             return
     _radii(spec, derived, q, out)
     _region(spec, derived, q, claims, out)
@@ -145,21 +159,34 @@ def _quantities(spec: Spec, derived: Derived, q: dict, claims: dict[int, sos.Emb
         if key in derived.brackets:
             lo, hi = derived.brackets[key]
             if recorded is None or compare(recorded, lo) != 0:
-                out.refused.append((f"quantities.{key}", f"the certificate says {_said(recorded)}; from the spec and the "
-                                    f"checked evidence {key} is only bracketed in [{lo}, {hi}], so what may be stated "
-                                    f"is the certified lower end {lo}"))
+                out.refused.append(
+                    (
+                        f"quantities.{key}",
+                        f"the certificate says {_said(recorded)}; from the spec and the "
+                        f"checked evidence {key} is only bracketed in [{lo}, {hi}], so what may be stated "
+                        f"is the certified lower end {lo}",
+                    )
+                )
         elif key in derived.quantities:
             if recorded != derived.quantities[key]:
-                out.refused.append((f"quantities.{key}", f"the certificate says {_said(recorded)}; from the spec "
-                                    f"{key} = {derived.quantities[key]}"))
+                out.refused.append(
+                    (
+                        f"quantities.{key}",
+                        f"the certificate says {_said(recorded)}; from the spec {key} = {derived.quantities[key]}",
+                    )
+                )
         elif key in q:
             underived(key, "the kernel does not derive it for this spec")
     binding = q.get("tau_star", {}).get("binding")
     if binding is not None and derived.binding is None:
         underived("tau_star.binding", "the kernel derives no binding constraint for this spec")
     elif binding is not None and str(binding).strip() != derived.binding.strip():
-        out.refused.append(("quantities.tau_star.binding", f"the certificate names {binding!r}; the spec's binding "
-                            f"constraint is {derived.binding.strip()!r}"))
+        out.refused.append(
+            (
+                "quantities.tau_star.binding",
+                f"the certificate names {binding!r}; the spec's binding constraint is {derived.binding.strip()!r}",
+            )
+        )
 
 
 def _said(value: object) -> str:
@@ -176,11 +203,20 @@ def _radii(spec: Spec, derived: Derived, q: dict, out: Judgement) -> None:
     recorded = [_exact(r) for r in radii]
     texts = [r.get("constraint") for r in radii]
     if recorded != derived.radii:
-        out.refused.append(("quantities.erosion_radii", f"the certificate says r = {', '.join(map(str, recorded))}; "
-                            f"from the spec r = w(dt + L_reg) = {', '.join(map(str, derived.radii))}"))
+        out.refused.append(
+            (
+                "quantities.erosion_radii",
+                f"the certificate says r = {', '.join(map(str, recorded))}; "
+                f"from the spec r = w(dt + L_reg) = {', '.join(map(str, derived.radii))}",
+            )
+        )
     elif texts != [c.text.strip() for c in spec.constraints]:
-        out.refused.append(("quantities.erosion_radii", f"the certificate names the constraints {texts}; the spec's "
-                            f"are {[c.text.strip() for c in spec.constraints]}"))
+        out.refused.append(
+            (
+                "quantities.erosion_radii",
+                f"the certificate names the constraints {texts}; the spec's are {[c.text.strip() for c in spec.constraints]}",
+            )
+        )
 
 
 def _region(spec: Spec, derived: Derived, q: dict, claims: dict[int, sos.Embedded], out: Judgement) -> None:
@@ -193,8 +229,13 @@ def _region(spec: Spec, derived: Derived, q: dict, claims: dict[int, sos.Embedde
         return
     if not isinstance(stated, list) or not all(isinstance(c, dict) and set(c) <= set(REGION) for c in stated):
         extra = sorted({k for c in stated if isinstance(c, dict) for k in c} - set(REGION))
-        out.refused.append(("quantities.robust_region", f"its constraints state {extra or stated!r}, which is not a field "
-                            "of the format's quantities: nothing the kernel derives"))
+        out.refused.append(
+            (
+                "quantities.robust_region",
+                f"its constraints state {extra or stated!r}, which is not a field "
+                "of the format's quantities: nothing the kernel derives",
+            )
+        )
         return
     texts = [c.get("exact", "") for c in stated]
     try:
@@ -203,14 +244,23 @@ def _region(spec: Spec, derived: Derived, q: dict, claims: dict[int, sos.Embedde
         out.refused.append(("quantities.robust_region", f"cannot be read: {exc}"))
         return
     if not same_region(recorded, [p for p, _ in derived.region]):
-        out.refused.append(("quantities.robust_region", f"the certificate says {' and '.join(texts) or 'nothing'}; "
-                            f"the spec gives {' and '.join(_show(p, spec) for p, _ in derived.region)}"))
+        out.refused.append(
+            (
+                "quantities.robust_region",
+                f"the certificate says {' and '.join(texts) or 'nothing'}; "
+                f"the spec gives {' and '.join(_show(p, spec) for p, _ in derived.region)}",
+            )
+        )
         return
     for c, p in zip(stated, recorded):
         k = _index(str(c.get("inner", "")))
         if "inner" in c and (k not in claims or not any(multiple(p, r) for r in claims[k].region)):
-            out.refused.append(("quantities.robust_region", f"marks {c['exact']} as the SOS inner set of "
-                                f"{c['inner']}, which is not the set that certificate claims"))
+            out.refused.append(
+                (
+                    "quantities.robust_region",
+                    f"marks {c['exact']} as the SOS inner set of {c['inner']}, which is not the set that certificate claims",
+                )
+            )
 
 
 def _show(p: Poly, spec: Spec) -> str:
@@ -221,8 +271,16 @@ def _show(p: Poly, spec: Spec) -> str:
     return " + ".join(terms) + " >= 0"
 
 
-SHIFTED = ("erosion.soundness", "sampling.latency_safety", "claims.robust_region", "horizon.continuous",
-           "horizon.sampled", "horizon.trigger", "claims.trigger_time", "composition.binding")
+SHIFTED = (
+    "erosion.soundness",
+    "sampling.latency_safety",
+    "claims.robust_region",
+    "horizon.continuous",
+    "horizon.sampled",
+    "horizon.trigger",
+    "claims.trigger_time",
+    "composition.binding",
+)
 
 
 def _either(term):
@@ -282,8 +340,11 @@ def _statements(certificate: dict, spec_text: str, claimed_tau: Fraction | Surd 
     spec, bound = _rate(binding(read(spec_text)), certificate)
     q = certificate.get("body", {}).get("quantities", {})
     radii = {str(r.get("exact")) for r in q.get("erosion_radii", []) if isinstance(r, dict)}
-    stated = {"tau_star": _number(q, "tau_star"), "tau_dt": _number(q, "tau_dt"),
-              "radius": _exact({"exact": radii.pop()}) if len(radii) == 1 else None}
+    stated = {
+        "tau_star": _number(q, "tau_star"),
+        "tau_dt": _number(q, "tau_dt"),
+        "radius": _exact({"exact": radii.pop()}) if len(radii) == 1 else None,
+    }
     evidence = brackets.collect(certificate, spec)
     derived = derive(spec, _claims(certificate), _escape(certificate), evidence, claimed_tau, stated)
     derived.needs = evidence.queries
@@ -329,8 +390,13 @@ def judge(certificate: dict, spec_text: str) -> Judgement:
         return out
     body = certificate.get("body", {})
     if body.get("spec", {}).get("name") != spec.name:
-        out.refused.append(("spec.name", f"the certificate is of {body.get('spec', {}).get('name')!r}, the spec is "
-                            f"{spec.name!r}: it was moved to another spec"))
+        out.refused.append(
+            (
+                "spec.name",
+                f"the certificate is of {body.get('spec', {}).get('name')!r}, the spec is "
+                f"{spec.name!r}: it was moved to another spec",
+            )
+        )
     obligations = {ob.get("id"): ob for ob in certificate.get("obligations", [])}
     wanted = expected(spec, derived, decided_class="chance.horizon" in obligations)
     for oid in wanted:
@@ -352,14 +418,22 @@ def judge(certificate: dict, spec_text: str) -> Judgement:
                 out.undecided.append((oid, "not re-derived: " + (decision.reason if decision else "no statement built")))
             continue
         if claimed in ("proved", "refuted") and claimed != decision.verdict:
-            out.refused.append((oid, f"the certificate records {claimed}, but from the spec it is {decision.verdict}: "
-                                f"{decision.reason}"))
+            out.refused.append(
+                (oid, f"the certificate records {claimed}, but from the spec it is {decision.verdict}: {decision.reason}")
+            )
             continue
-        bad = [q.get("name", "") for q in ob.get("queries", []) if oid in SHIFTED and _index(q.get("name", "")) is not None
-               and q.get("status") == "unsat" and not relevant(spec, derived, _index(q["name"]), q.get("smt2", ""))]
+        bad = [
+            q.get("name", "")
+            for q in ob.get("queries", [])
+            if oid in SHIFTED
+            and _index(q.get("name", "")) is not None
+            and q.get("status") == "unsat"
+            and not relevant(spec, derived, _index(q["name"]), q.get("smt2", ""))
+        ]
         if bad:
-            out.refused.append((oid, f"query '{bad[0]}' does not state the spec's statement (no bad event of "
-                                f"{bad[0].split(' ')[0]} in it)"))
+            out.refused.append(
+                (oid, f"query '{bad[0]}' does not state the spec's statement (no bad event of {bad[0].split(' ')[0]} in it)")
+            )
             continue
         out.rederived.append(oid)
     return out

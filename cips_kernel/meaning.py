@@ -29,17 +29,29 @@ def _quantities(quantities: dict) -> dict:
     out = dict(quantities)
     region = out.get("robust_region")
     if isinstance(region, dict) and isinstance(region.get("constraints"), list):
-        out["robust_region"] = {**region, "constraints": [
-            {"inner": c["inner"]} if isinstance(c, dict) and "inner" in c else c for c in region["constraints"]]}
+        out["robust_region"] = {
+            **region,
+            "constraints": [{"inner": c["inner"]} if isinstance(c, dict) and "inner" in c else c for c in region["constraints"]],
+        }
     return out
 
 
 def _obligation(ob: dict) -> dict:
     return {
-        "id": ob.get("id"), "paper": ob.get("paper"), "erratum": ob.get("erratum"), "verdict": ob.get("verdict"),
+        "id": ob.get("id"),
+        "paper": ob.get("paper"),
+        "erratum": ob.get("erratum"),
+        "verdict": ob.get("verdict"),
         "refuted_by_counterexample": ob.get("counterexample") is not None,
-        "queries": [{"name": q.get("name"), "expect": q.get("expect"), "status": q.get("status"),
-                     "exact_certificate": bool(q.get("certificate"))} for q in ob.get("queries", [])],
+        "queries": [
+            {
+                "name": q.get("name"),
+                "expect": q.get("expect"),
+                "status": q.get("status"),
+                "exact_certificate": bool(q.get("certificate")),
+            }
+            for q in ob.get("queries", [])
+        ],
     }
 
 
@@ -47,8 +59,11 @@ def statement(certificate: dict) -> dict:
     """The spec-derived content of a certificate (evidence excluded)."""
     body = certificate.get("body", {})
     return {
-        "format": certificate.get("format"), "version": certificate.get("version"),
-        "spec": body.get("spec"), "tool": body.get("tool"), "verdict": body.get("verdict"),
+        "format": certificate.get("format"),
+        "version": certificate.get("version"),
+        "spec": body.get("spec"),
+        "tool": body.get("tool"),
+        "verdict": body.get("verdict"),
         "quantities": _quantities(body.get("quantities", {})),
         "obligations": [_obligation(ob) for ob in certificate.get("obligations", [])],
     }

@@ -127,8 +127,9 @@ def multiple(p: Poly, q: Poly) -> bool:
     return ratio > 0 and all(p[m] == ratio * q[m] for m in q)
 
 
-def interval(polys, i: int, n: int, lo: Fraction | None = None,
-             hi: Fraction | None = None) -> tuple[Fraction | None, Fraction | None]:
+def interval(
+    polys, i: int, n: int, lo: Fraction | None = None, hi: Fraction | None = None
+) -> tuple[Fraction | None, Fraction | None]:
     """[lo, hi] narrowed by each p >= 0 of `polys` that is a + b v_i (b != 0) in the variable i alone
     (None: unbounded on that side)."""
     zero, u = (0,) * n, unit(n, i)
@@ -148,6 +149,6 @@ def evaluate(p: Poly, point: tuple[Fraction, ...]) -> Fraction:
     for mono, coeff in p.items():
         term = coeff
         for x, e in zip(point, mono):
-            term *= x ** e
+            term *= x**e
         out += term
     return out

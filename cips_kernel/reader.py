@@ -30,8 +30,16 @@ from dataclasses import dataclass
 from fractions import Fraction
 
 import yaml
-from yaml.events import (AliasEvent, CollectionStartEvent, DocumentStartEvent, MappingEndEvent, MappingStartEvent,
-                         NodeEvent, ScalarEvent, SequenceEndEvent)
+from yaml.events import (
+    AliasEvent,
+    CollectionStartEvent,
+    DocumentStartEvent,
+    MappingEndEvent,
+    MappingStartEvent,
+    NodeEvent,
+    ScalarEvent,
+    SequenceEndEvent,
+)
 from yaml.nodes import ScalarNode
 
 from . import dynamics, modulus
@@ -44,8 +52,7 @@ class Refused(ValueError):
 
 
 _YAML = "tag:yaml.org,2002:"
-_STANDARD = frozenset(_YAML + n for n in ("str", "int", "float", "bool", "null", "timestamp", "value", "merge", "map",
-                                          "seq"))
+_STANDARD = frozenset(_YAML + n for n in ("str", "int", "float", "bool", "null", "timestamp", "value", "merge", "map", "seq"))
 MAX_DEPTH = 64  # check's limit
 MAX_CHARACTERS = 1_000_000  # check's limit
 
@@ -53,6 +60,7 @@ MAX_CHARACTERS = 1_000_000  # check's limit
 @dataclass(frozen=True, slots=True)
 class Dated:
     """A scalar YAML resolves as a timestamp (`2024-01-02`): text, but never a number here."""
+
     text: str
 
 
@@ -76,6 +84,7 @@ def _value(item: object) -> object:
 @dataclass(slots=True)
 class _Open:
     """A mapping or sequence being built; a mapping's key waits for its value."""
+
     value: dict | list
     key: str | None = None
 
@@ -116,10 +125,26 @@ def _dates(node: object, where: str) -> None:
 
 
 # the keys whose empty value check reads as absent; an empty value anywhere else it refuses
-OPTIONAL = (".summary", ".drift", ".dynamics", ".trajectory", ".claims", ".sos", ".space.units", ".space.norm",
-            ".space.domain", ".timing.takes_effect", ".admissible[].drift", ".sos.degree", ".dynamics.inputs",
-            ".dynamics.disturbances", ".dynamics.certificate", ".dynamics.operating", ".dynamics.operating.box",
-            ".dynamics.operating.invariant")
+OPTIONAL = (
+    ".summary",
+    ".drift",
+    ".dynamics",
+    ".trajectory",
+    ".claims",
+    ".sos",
+    ".space.units",
+    ".space.norm",
+    ".space.domain",
+    ".timing.takes_effect",
+    ".admissible[].drift",
+    ".sos.degree",
+    ".dynamics.inputs",
+    ".dynamics.disturbances",
+    ".dynamics.certificate",
+    ".dynamics.operating",
+    ".dynamics.operating.box",
+    ".dynamics.operating.invariant",
+)
 
 
 def _nulls(node: object, where: str) -> None:
@@ -158,8 +183,7 @@ def document(text: str) -> dict:
             if isinstance(event, MappingEndEvent | SequenceEndEvent):
                 item = stack.pop().value
             elif isinstance(event, ScalarEvent):
-                tag = event.tag if event.tag not in (None, "!") else resolver.resolve(ScalarNode, event.value,
-                                                                                       event.implicit)
+                tag = event.tag if event.tag not in (None, "!") else resolver.resolve(ScalarNode, event.value, event.implicit)
                 item = _Text(tag, event.value)
             else:
                 continue
@@ -291,16 +315,37 @@ def _word(value: object, allowed: tuple[str, ...] | None = None) -> str:
 
 
 # the keys check allows in the mappings the kernel reads (check refuses any other: `_keys`)
-KEYS = {"": ("cips", "name", "summary", "space", "admissible", "drift", "timing", "regeneration", "trajectory",
-             "window", "claims", "sos", "dynamics", "risk"),
-        "space": ("coordinates", "units", "norm", "domain"), "timing": ("sample_period", "latency", "takes_effect"),
-        "regeneration": ("reset",), "claims": ("robust_region", "trigger_time"), "admissible[]": ("constraint", "drift")}
+KEYS = {
+    "": (
+        "cips",
+        "name",
+        "summary",
+        "space",
+        "admissible",
+        "drift",
+        "timing",
+        "regeneration",
+        "trajectory",
+        "window",
+        "claims",
+        "sos",
+        "dynamics",
+        "risk",
+    ),
+    "space": ("coordinates", "units", "norm", "domain"),
+    "timing": ("sample_period", "latency", "takes_effect"),
+    "regeneration": ("reset",),
+    "claims": ("robust_region", "trigger_time"),
+    "admissible[]": ("constraint", "drift"),
+}
 
 
 def _keys(mapping: object, where: str, allowed: tuple[str, ...]) -> None:
     if isinstance(mapping, dict) and set(mapping) - set(allowed):
-        raise Refused(f"the key {sorted(set(mapping) - set(allowed))[0]!r} in {where or 'the top level'} (check allows "
-                      f"only {', '.join(allowed)})")
+        raise Refused(
+            f"the key {sorted(set(mapping) - set(allowed))[0]!r} in {where or 'the top level'} (check allows "
+            f"only {', '.join(allowed)})"
+        )
 
 
 def read(text: str) -> Spec:
@@ -332,8 +377,14 @@ def read(text: str) -> Spec:
     constraints = []
     for entry in data["admissible"]:
         if isinstance(entry, dict):
-            constraints.append(Constraint(entry["constraint"], constraint(entry["constraint"], names),
-                                          _drift(entry.get("drift")) if "drift" in entry else None, "drift" in entry))
+            constraints.append(
+                Constraint(
+                    entry["constraint"],
+                    constraint(entry["constraint"], names),
+                    _drift(entry.get("drift")) if "drift" in entry else None,
+                    "drift" in entry,
+                )
+            )
         else:
             constraints.append(Constraint(entry, constraint(entry, names), None))
     timing = data["timing"]
@@ -352,19 +403,28 @@ def read(text: str) -> Spec:
     if "dynamics" in data:
         system = dynamics.read(data["dynamics"], names, tuple(c.g for c in constraints))
     return Spec(
-        name=_word(data["name"]), coordinates=names, norm=norm, weights=weights,
+        name=_word(data["name"]),
+        coordinates=names,
+        norm=norm,
+        weights=weights,
         domain=tuple(constraint(c, names) for c in space.get("domain", []) or []),
         constraints=tuple(constraints),
-        drift=drift, noise=noise, risk=_risk(data, noise),
+        drift=drift,
+        noise=noise,
+        risk=_risk(data, noise),
         several_drifts=any(c.own for c in constraints) or not {"drift", "dynamics"} & set(data),
-        dt=_number(timing["sample_period"]), latency=_number(timing["latency"]),
+        dt=_number(timing["sample_period"]),
+        latency=_number(timing["latency"]),
         next_sample=_word(timing.get("takes_effect", "on_completion"), ("on_completion", "next_sample")) == "next_sample",
         reset=tuple(_number(reset[n]) for n in names) if isinstance(reset, dict) else None,
         reset_set=tuple(constraint(c, names) for c in reset) if isinstance(reset, list) else None,
-        trajectory=trajectory, trajectory_forms=forms, has_trajectory=has_trajectory,
+        trajectory=trajectory,
+        trajectory_forms=forms,
+        has_trajectory=has_trajectory,
         claimed_region=tuple(claims["robust_region"]) if "robust_region" in claims else None,
         claimed_trigger=_number(claims["trigger_time"]) if "trigger_time" in claims else None,
-        dynamics=system, window=_number(data["window"]),
+        dynamics=system,
+        window=_number(data["window"]),
     )
 
 

@@ -119,7 +119,8 @@ def load(path: Path) -> dict:
     if version > VERSION:
         raise InvalidCertificate(
             f"written by a newer cips-verify (certificate format version {version}; this re-checker reads "
-            f"version {VERSION} and older): upgrade cips-verify to re-check it")
+            f"version {VERSION} and older): upgrade cips-verify to re-check it"
+        )
     if version < 1:
         raise InvalidCertificate(f"format version {version} does not exist")
     _need(data, "digest", str, "certificate")
@@ -158,8 +159,12 @@ def _integrity(data: dict, out: RecheckReport) -> None:
     """Digests: the body as a whole, then each obligation against the signed manifest."""
     body = data["body"]
     if digest(body) != data["digest"]:
-        out.add(REFUTED, "certificate", "the body (spec, tool, verdict, quantities or manifest) was edited after the "
-                "certificate was written: its digest does not match")
+        out.add(
+            REFUTED,
+            "certificate",
+            "the body (spec, tool, verdict, quantities or manifest) was edited after the "
+            "certificate was written: its digest does not match",
+        )
     manifest = body["manifest"]["obligations"]
     if body["manifest"]["count"] != len(manifest):
         out.add(REFUTED, "certificate", f"the manifest counts {body['manifest']['count']} obligations but lists {len(manifest)}")
@@ -174,8 +179,12 @@ def _integrity(data: dict, out: RecheckReport) -> None:
         if ob is None:
             out.add(REFUTED, entry["id"], "is in the signed manifest but missing from the certificate (deleted)")
         elif digest(ob) != entry["digest"]:
-            out.add(REFUTED, entry["id"], "was edited after the certificate was written (its digest does not match "
-                    "the manifest): a threshold, formula, answer or verdict changed")
+            out.add(
+                REFUTED,
+                entry["id"],
+                "was edited after the certificate was written (its digest does not match "
+                "the manifest): a threshold, formula, answer or verdict changed",
+            )
     for name in present:
         if name not in listed:
             out.add(REFUTED, name, "is not in the signed manifest (added after the certificate was written)")
@@ -191,14 +200,22 @@ def _spec(data: dict, path: str, root: Path, given: Path | None, out: RecheckRep
             raise OSError
         raw = file.read_bytes()
     except OSError:
-        out.add(REFUTED, "spec", f"{file} is not there (or not a regular file): the certificate is stale or "
-                f"re-checked from the wrong directory (pass --root DIR, the directory check ran in, or --spec "
-                f"SPEC); {regenerate}")
+        out.add(
+            REFUTED,
+            "spec",
+            f"{file} is not there (or not a regular file): the certificate is stale or "
+            f"re-checked from the wrong directory (pass --root DIR, the directory check ran in, or --spec "
+            f"SPEC); {regenerate}",
+        )
         return None
     actual = spec_sha256(raw)
     if actual != spec["sha256"]:
-        out.add(REFUTED, "spec", f"{file} changed since the certificate was written (sha256 {actual[:12]} on "
-                f"disk, {spec['sha256'][:12]} certified): the certificate is stale; {regenerate}")
+        out.add(
+            REFUTED,
+            "spec",
+            f"{file} changed since the certificate was written (sha256 {actual[:12]} on "
+            f"disk, {spec['sha256'][:12]} certified): the certificate is stale; {regenerate}",
+        )
     try:  # as check decodes it: a leading BOM stays for the YAML scanner, which skips one
         return raw.decode("utf-8")
     except UnicodeDecodeError:
@@ -216,8 +233,11 @@ def _kernel(data: dict, text: str, out: RecheckReport, pair: Pair, timeout_s: fl
         if all(a.status == "unsat" for a in answers):
             out.solved += 1
         else:
-            out.add(REFUTED if any(a.status == "sat" for a in answers) else UNDECIDED, f"evidence: held query {j}",
-                    f"a distance bracket rests on this query being unsat, but {said}")
+            out.add(
+                REFUTED if any(a.status == "sat" for a in answers) else UNDECIDED,
+                f"evidence: held query {j}",
+                f"a distance bracket rests on this query being unsat, but {said}",
+            )
     for where, why in verdict.refused:
         out.add(REFUTED, where, f"does not follow from the spec: {why}")
     for where, why in verdict.undecided:
@@ -282,8 +302,11 @@ def follows(recorded: str, implied: str) -> bool:
     disk eroded inexactly inside a domain, tests/corpus/disk_in_strip.yaml), which says less
     than the obligation. Unknown is never a pass; never proved against a contrary answer.
     """
-    return recorded == implied or (implied == "refuted" and recorded in ("unknown", "error")) or (
-        implied == "proved" and recorded == "unknown")
+    return (
+        recorded == implied
+        or (implied == "refuted" and recorded in ("unknown", "error"))
+        or (implied == "proved" and recorded == "unknown")
+    )
 
 
 def _exact_model(script: smtlib.Script, model: tuple) -> bool | None:
@@ -308,8 +331,12 @@ def _query(pair: Pair, ob: dict, j: int, q: dict, timeout_s: float, out: Recheck
     truth = _exact_model(script, ()) if not script.constants else None
     if truth is not None:  # a closed formula: exact evaluation decides it outright
         if truth != (recorded == "sat"):
-            out.add(REFUTED, where, f"the certificate records {recorded}, but the closed formula is "
-                    f"{'true' if truth else 'false'} in exact arithmetic")
+            out.add(
+                REFUTED,
+                where,
+                f"the certificate records {recorded}, but the closed formula is "
+                f"{'true' if truth else 'false'} in exact arithmetic",
+            )
             return
         out.exact += 1
     if q.get("certificate"):
@@ -337,8 +364,9 @@ def _query(pair: Pair, ob: dict, j: int, q: dict, timeout_s: float, out: Recheck
     out.solved += 1
 
 
-def _certified(pair: Pair, where: str, q: dict, script: smtlib.Script, timeout_s: float, out: RecheckReport,
-               reset: Reset) -> None:
+def _certified(
+    pair: Pair, where: str, q: dict, script: smtlib.Script, timeout_s: float, out: RecheckReport, reset: Reset
+) -> None:
     """A query decided by an exact erosion certificate: check the certificate ourselves.
 
     (b) `exact.failure`: its identity holds and its Gram matrices are PSD, in exact rationals,
@@ -369,11 +397,16 @@ def _certified(pair: Pair, where: str, q: dict, script: smtlib.Script, timeout_s
         if all(a.status == "unsat" for a in answers):
             continue
         if any(a.status == "sat" for a in answers) and not any(a.status == "unsat" for a in answers):
-            out.add(REFUTED, where, f"its exact certificate does not decide this query: the query does not imply "
-                    f"the claim's {premise} ({said}): it is a certificate of another claim (region, radius or norm)")
+            out.add(
+                REFUTED,
+                where,
+                f"its exact certificate does not decide this query: the query does not imply "
+                f"the claim's {premise} ({said}): it is a certificate of another claim (region, radius or norm)",
+            )
         else:
-            out.add(UNDECIDED, where, f"the exact certificate verified, but not that the query implies the claim's "
-                    f"{premise}: {said}")
+            out.add(
+                UNDECIDED, where, f"the exact certificate verified, but not that the query implies the claim's {premise}: {said}"
+            )
         return
     out.certified += 1
 
@@ -426,7 +459,9 @@ def _witness(pair: Pair, ob: dict, timeout_s: float, out: RecheckReport) -> None
         else:
             out.add(REFUTED, where, f"{_show(values)} does not satisfy query {index} in exact arithmetic")
         return
-    fixed = text.replace("(check-sat)", "".join(f"(assert (= {n} {smtlib.literal(v)}))\n" for n, v in values.items()) + "(check-sat)")
+    fixed = text.replace(
+        "(check-sat)", "".join(f"(assert (= {n} {smtlib.literal(v)}))\n" for n, v in values.items()) + "(check-sat)"
+    )
     answers = pair.solve(fixed, timeout_s)
     statuses = {a.status for a in answers}
     if statuses == {"sat"}:
@@ -441,8 +476,9 @@ def _show(values: dict[str, Fraction]) -> str:
     return ", ".join(f"{k} = {v}" for k, v in sorted(values.items()))
 
 
-def recheck(path: Path, root: Path, timeout_s: float, pair: Pair, shown: str | None = None,
-            spec: Path | None = None) -> RecheckReport:
+def recheck(
+    path: Path, root: Path, timeout_s: float, pair: Pair, shown: str | None = None, spec: Path | None = None
+) -> RecheckReport:
     out = RecheckReport(shown or str(path))
     try:
         data = load(path)
@@ -486,8 +522,10 @@ LABEL = {OK: "RE-VERIFIED", REFUTED: "FAILED", UNDECIDED: "UNDECIDED", INVALID: 
 def describe(out: RecheckReport) -> str:
     head = f"{out.path}: {LABEL[out.code]}"
     if out.spec:
-        head += f"  {out.spec}, verdict {out.verdict}; {out.solved} queries re-solved by z3 and cvc5, {out.exact} models " \
-                f"and counterexamples re-evaluated exactly"
+        head += (
+            f"  {out.spec}, verdict {out.verdict}; {out.solved} queries re-solved by z3 and cvc5, {out.exact} models "
+            f"and counterexamples re-evaluated exactly"
+        )
         if out.certified:
             head += f", {out.certified} exact certificates re-verified"
         head += f"; {len(out.rederived)} obligations re-derived from the spec by the kernel"
@@ -498,8 +536,9 @@ def describe(out: RecheckReport) -> str:
 
 
 def parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="cips-verify recheck", description="Re-verify certificates with z3 and cvc5, "
-                                "without the code that wrote them.")
+    p = argparse.ArgumentParser(
+        prog="cips-verify recheck", description="Re-verify certificates with z3 and cvc5, without the code that wrote them."
+    )
     p.add_argument("files", nargs="+", help="certificate files (certificates/*.json)")
     p.add_argument("--timeout", type=float, default=20.0, help="seconds per solver per query (default 20)")
     p.add_argument("--root", default=".", help="the directory spec paths are relative to (default: the current one)")
@@ -510,8 +549,14 @@ def parser() -> argparse.ArgumentParser:
 INSTALL = "pip install 'cvc5==1.4.2'"  # pyproject.toml's pin (tests/unit/test_missing_module.py holds them equal)
 
 
-def run(files: list[str], root: str, timeout_s: float, stream=None,
-        judge: Callable[[RecheckReport], int] = lambda outcome: outcome.code, spec: str | None = None) -> int:
+def run(
+    files: list[str],
+    root: str,
+    timeout_s: float,
+    stream=None,
+    judge: Callable[[RecheckReport], int] = lambda outcome: outcome.code,
+    spec: str | None = None,
+) -> int:
     """Re-check each file in turn, print what was found, and return the worst judged code. The
     stream is looked up at call time (sys.stdout as it is then, redirected or not), not bound when
     the module was first imported."""

@@ -97,8 +97,7 @@ def worst(shares: list[Share | None], build, spec: Spec) -> list[Share | None]:
             out.append(replace(s, distance=less(p.distance), robust_distance=less(p.robust_distance)))
         elif points is not None and convex(spec.constraints[k].g, spec):
             at = [build(k, replace(spec, reset=v, reset_set=None)) for v in points]
-            out.append(replace(s, distance=_low([p.distance for p in at]),
-                               robust_distance=_low([p.robust_distance for p in at])))
+            out.append(replace(s, distance=_low([p.distance for p in at]), robust_distance=_low([p.robust_distance for p in at])))
         else:
             out.append(s)
     return out

@@ -23,8 +23,7 @@ from . import sos
 from .modulus import biggest, smallest
 from .poly import Poly, Unsupported, evaluate, multiple, plus, times
 from .reader import Constraint, Spec
-from .shapes import (BALL, HALFSPACE, SLAB, SOS, VERTEX, dual, exactly, form, linear, matrix, rule, solve, sphere,
-                     vertices)
+from .shapes import BALL, HALFSPACE, SLAB, SOS, VERTEX, dual, exactly, form, linear, matrix, rule, solve, sphere, vertices
 from .surd import Surd, compare
 
 
@@ -48,8 +47,11 @@ def _never(g: Poly, spec: Spec) -> bool:
     for size in range(1, min(n, len(rows)) + 1):
         for subset in itertools.combinations(rows, size):
             lam = combination([row[0] for row in subset], a)
-            if lam is not None and all(v >= 0 for v in lam) and compare(
-                    c - sum(v * row[1] for v, row in zip(lam, subset)), 0) >= 0:
+            if (
+                lam is not None
+                and all(v >= 0 for v in lam)
+                and compare(c - sum(v * row[1] for v, row in zip(lam, subset)), 0) >= 0
+            ):
                 return True
     return False
 
@@ -160,9 +162,16 @@ def share(k: int, c: Constraint, r: Fraction, spec: Spec, claims: dict[int, sos.
         grown = [exactly(lambda f=f: plus(f, {(0,) * n: r * norm})) for f in shape.faces]
         eroded = None if None in grown else exactly(lambda: {m: -v for m, v in times(*grown).items()})
         d = None if x0 is None else exactly(lambda: biggest([-evaluate(f, x0) for f in shape.faces]) / norm)
-        return None if eroded is None or spec.domain else Share(
-            (eroded,), "slab complement, the gap grown by r ||a||_* on each side (Hoelder on the normal)", d,
-            None if d is None else exactly(lambda: d - r))
+        return (
+            None
+            if eroded is None or spec.domain
+            else Share(
+                (eroded,),
+                "slab complement, the gap grown by r ||a||_* on each side (Hoelder on the normal)",
+                d,
+                None if d is None else exactly(lambda: d - r),
+            )
+        )
     w = matrix(spec)
     if kind in (BALL, VERTEX) and spec.domain:
         return None  # cut by the domain the R^n erosion is smaller than A_k (-) r_k: no exact share (check: inexact)
@@ -175,13 +184,17 @@ def share(k: int, c: Constraint, r: Fraction, spec: Spec, claims: dict[int, sos.
         radius = exactly(lambda: (rho - r) ** 2 if inside else (rho + r) ** 2)
         d = None if gap is None else exactly(lambda: rho - gap if inside else gap - rho)
         how = "ball of the norm, triangle inequality" if inside else "ball complement of the norm, triangle inequality"
-        return None if radius is None else Share((sphere(center, radius, 1 if inside else -1, w),), how, d,
-                                                 None if d is None else exactly(lambda: d - r))
+        return (
+            None
+            if radius is None
+            else Share((sphere(center, radius, 1 if inside else -1, w),), how, d, None if d is None else exactly(lambda: d - r))
+        )
     if kind == VERTEX:
         polys = tuple(sphere(shape[1], shape[2], 1, w, v) for v in vertices(r, spec))
         d = None if x0 is None else _vertex_distance(shape[1], shape[2], x0, spec)
-        return Share(polys, "euclidean ball, every vertex of the norm's ball inside", d,
-                     None if d is None else exactly(lambda: d - r))
+        return Share(
+            polys, "euclidean ball, every vertex of the norm's ball inside", d, None if d is None else exactly(lambda: d - r)
+        )
     claim = claims.get(k)
     if claim is None:
         return None
@@ -206,8 +219,10 @@ def _vertex_distance(center: list[Fraction], rho2: Fraction, x0: tuple[Fraction,
         return None
     n = len(e)
     if spec.norm == "max":  # v in {-1, 1}^n: n d^2 + 2 d (s.e) + k = 0
-        roots = [Surd(b / n, Fraction(1, n), b * b - n * k)
-                 for b in (sum(e[i] * (1 if (m >> i) & 1 else -1) for i in range(n)) for m in range(2 ** n))]
+        roots = [
+            Surd(b / n, Fraction(1, n), b * b - n * k)
+            for b in (sum(e[i] * (1 if (m >> i) & 1 else -1) for i in range(n)) for m in range(2**n))
+        ]
     else:  # v = +-e_i: d^2 + 2 d s e_i + k = 0
         roots = [Surd(s * e[i], Fraction(1), e[i] * e[i] - k) for i in range(n) for s in (1, -1)]
     return smallest(roots)

@@ -74,8 +74,10 @@ def form(w: Matrix, v: list[Fraction]) -> Fraction:
 
 def quadratic(g: Poly, n: int) -> list[list[Fraction]]:
     """The symmetric Q of g's quadratic part x' Q x (the x_i x_j coefficient halved off the diagonal)."""
-    return [[g.get(tuple(a + b for a, b in zip(unit(n, i), unit(n, j))), Fraction(0)) / (1 if i == j else 2)
-             for j in range(n)] for i in range(n)]
+    return [
+        [g.get(tuple(a + b for a, b in zip(unit(n, i), unit(n, j))), Fraction(0)) / (1 if i == j else 2) for j in range(n)]
+        for i in range(n)
+    ]
 
 
 def ball(g: Poly, n: int, w: Matrix | None) -> tuple[bool, list[Fraction], Fraction] | None:
@@ -126,16 +128,14 @@ def slab(g: Poly, n: int) -> Slab | None:
     lam = -q[pivot][pivot]
     a = [-q[j][pivot] / lam for j in range(n)]
     mu, c0 = g.get(unit(n, pivot), Fraction(0)), g.get((0,) * n, Fraction(0))
-    if any(-q[i][j] != lam * a[i] * a[j] or g.get(unit(n, i), Fraction(0)) != mu * a[i]
-           for i in range(n) for j in range(n)):
+    if any(-q[i][j] != lam * a[i] * a[j] or g.get(unit(n, i), Fraction(0)) != mu * a[i] for i in range(n) for j in range(n)):
         return None
     discriminant = mu * mu + 4 * lam * c0
     if discriminant <= 0:
         return None
     t1, t2 = (Surd(mu / (2 * lam), s / (2 * abs(lam)), discriminant).exact() for s in (-1, 1))
     ax = {unit(n, i): v for i, v in enumerate(a) if v}
-    return Slab(lam > 0, a, (plus(ax, {(0,) * n: t1}, Fraction(-1)), plus({(0,) * n: t2}, ax, Fraction(-1))),
-                mu / (2 * lam))
+    return Slab(lam > 0, a, (plus(ax, {(0,) * n: t1}, Fraction(-1)), plus({(0,) * n: t2}, ax, Fraction(-1))), mu / (2 * lam))
 
 
 HALFSPACE, SLAB, BALL, VERTEX, SOS = "halfspace", "slab", "ball", "vertex", "certified SOS inner set"
@@ -175,8 +175,9 @@ def dual(a: list[Fraction], spec: Spec) -> Fraction | Surd | None:
 def sphere(center: list[Fraction], rho2: Fraction | Surd, sign: int, w: Matrix, shift: list[Fraction] | None = None) -> Poly:
     """sign (rho^2 - (x + shift - c)' W (x + shift - c)) as a polynomial."""
     n = len(center)
-    offsets = [{m: v for m, v in ((unit(n, i), Fraction(1)), ((0,) * n, (shift[i] if shift else 0) - center[i])) if v}
-               for i in range(n)]
+    offsets = [
+        {m: v for m, v in ((unit(n, i), Fraction(1)), ((0,) * n, (shift[i] if shift else 0) - center[i])) if v} for i in range(n)
+    ]
     out: Poly = {(0,) * n: rho2}
     for i in range(n):
         for j in range(n):
@@ -196,7 +197,7 @@ def vertices(r: Fraction, spec: Spec) -> list[list[Fraction]]:
     """The vertices of the norm's r-ball: (+-r, ..., +-r) for max, +-r e_i for sum."""
     n = len(spec.coordinates)
     if spec.norm == "max":
-        return [[r if (k >> i) & 1 else -r for i in range(n)] for k in range(2 ** n)]
+        return [[r if (k >> i) & 1 else -r for i in range(n)] for k in range(2**n)]
     return [[s * r * v for v in row] for row in identity(n) for s in (1, -1)]
 
 

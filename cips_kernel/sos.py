@@ -218,11 +218,17 @@ def _displacement(c: Embedded, u: list[Poly], nv: int) -> list[tuple[str, Poly]]
     """The premises on u (labelled): 2n halfspaces r -+ u_i >= 0 for the max norm, r^2 - u' W u >= 0
     for the weighted one, and the euclidean ball for the euclidean and the sum norms."""
     if c.norm == "max":
-        return [(f"|u_{name}| <= {c.radius}", plus(const(nv, c.radius), u[i], Fraction(sign)))
-                for i, name in enumerate(c.coordinates) for sign in (-1, 1)]
+        return [
+            (f"|u_{name}| <= {c.radius}", plus(const(nv, c.radius), u[i], Fraction(sign)))
+            for i, name in enumerate(c.coordinates)
+            for sign in (-1, 1)
+        ]
     w = c.weights if c.norm == "weighted" else identity(len(u))
-    ball = plus(const(nv, c.radius * c.radius), total({m: v * w[i][j] for m, v in times(u[i], u[j]).items()}
-                                                     for i in range(len(u)) for j in range(len(u))), Fraction(-1))
+    ball = plus(
+        const(nv, c.radius * c.radius),
+        total({m: v * w[i][j] for m, v in times(u[i], u[j]).items()} for i in range(len(u)) for j in range(len(u))),
+        Fraction(-1),
+    )
     return [(f"|u| <= {c.radius} ({'weighted' if c.norm == 'weighted' else 'euclidean'} ball)", ball)]
 
 
@@ -257,8 +263,7 @@ def _failure(c: Embedded) -> str | None:
     if c.norm == "weighted" and not psd(c.weights):
         return "the weight matrix of the norm is not positive semidefinite"
     facts = premises(c)
-    shifted = [plus(plus(const(nv, c.center[i]), var(nv, i, c.halfwidth[i])), var(nv, n + i, c.displacement))
-               for i in range(n)]
+    shifted = [plus(plus(const(nv, c.center[i]), var(nv, i, c.halfwidth[i])), var(nv, n + i, c.displacement)) for i in range(n)]
     difference = {m: v * c.scale for m, v in compose(c.constraint, shifted, nv).items()}
     for index, (used, blocks) in enumerate(c.multipliers):
         if any(not 0 <= p < len(facts) for p in used):
@@ -270,8 +275,10 @@ def _failure(c: Embedded) -> str | None:
     difference = plus(difference, _sos(c.sigma, nv), Fraction(-1))
     residue = sorted(m for m, v in difference.items() if v)
     if residue:
-        return (f"the polynomial identity fails at {len(residue)} monomials (e.g. exponents {list(residue[0])}: "
-                f"the two sides differ by {difference[residue[0]]})")
+        return (
+            f"the polynomial identity fails at {len(residue)} monomials (e.g. exponents {list(residue[0])}: "
+            f"the two sides differ by {difference[residue[0]]})"
+        )
     grams = [(f"multiplier {i} block {j}", b) for i, (_, bs) in enumerate(c.multipliers) for j, b in enumerate(bs)]
     grams += [(f"sigma block {j}", b) for j, b in enumerate(c.sigma)]
     for where, b in grams:
@@ -447,7 +454,7 @@ def _implied(premise: Poly, atoms: list[tuple[Poly, str]], nv: int) -> bool:
         if e == 1:
             top = k * hi if k > 0 and hi is not None else k * lo if k < 0 and lo is not None else None
         else:
-            top = (Fraction(0) if k < 0 else k * max(lo * lo, hi * hi) if lo is not None and hi is not None else None)
+            top = Fraction(0) if k < 0 else k * max(lo * lo, hi * hi) if lo is not None and hi is not None else None
         if top is not None and top <= constant:
             return True
     return False
@@ -471,28 +478,37 @@ def cover(c: Embedded, constants: tuple[str, ...], assertions: tuple, reset: tup
     pinned = reset is not None and len(reset) == n and not any(name in index for name in xs)
     missing = [name for name in (us if pinned else xs + us) if name not in index]
     if missing:
-        return Cover(f"the certificate's claim is over {', '.join(xs)} (and displacements u_...), but the query "
-                     f"has no constant {', '.join(missing)}: it is a certificate of another claim", ())
+        return Cover(
+            f"the certificate's claim is over {', '.join(xs)} (and displacements u_...), but the query "
+            f"has no constant {', '.join(missing)}: it is a certificate of another claim",
+            (),
+        )
     if pinned and not holds_at(c, reset):
-        return Cover(f"the query starts at the spec's reset {tuple(map(str, reset))}, which is outside the "
-                     "certificate's region: it is a certificate about another point", ())
+        return Cover(
+            f"the query starts at the spec's reset {tuple(map(str, reset))}, which is outside the "
+            "certificate's region: it is a certificate about another point",
+            (),
+        )
     atoms = [a for t in assertions for a in as_atoms(t, {}, index, nv)]
     x = [const(nv, v) for v in reset] if pinned else [var(nv, index[name]) for name in xs]
     u = [var(nv, index[name]) for name in us]
     target = compose(c.constraint, [plus(a, b) for a, b in zip(x, u)], nv)
     negated = {m: -v for m, v in target.items()}
     if not any(rel == ">" and multiple(p, negated) for p, rel in atoms):
-        return Cover("the query asks for no point with g(x + u) < 0 for the certificate's constraint g: it is a "
-                     "certificate of another constraint (or space)", ())
-    wanted: list[tuple[str, Poly, bool]] = [] if pinned else [
-        (f"region premise {k}", compose(r, x, nv), True) for k, r in enumerate(c.region)]
+        return Cover(
+            "the query asks for no point with g(x + u) < 0 for the certificate's constraint g: it is a "
+            "certificate of another constraint (or space)",
+            (),
+        )
+    wanted: list[tuple[str, Poly, bool]] = (
+        [] if pinned else [(f"region premise {k}", compose(r, x, nv), True) for k, r in enumerate(c.region)]
+    )
     wanted += [(label, p, False) for label, p in _displacement(c, u, nv)]
     xvars = set() if pinned else {index[name] for name in xs}
     residuals = []
     for label, premise, over_x in wanted:
         premise = {m: v for m, v in premise.items() if v}
-        if not premise or (set(premise) == {(0,) * nv} and premise[(0,) * nv] > 0) or any(
-                multiple(p, premise) for p, _ in atoms):
+        if not premise or (set(premise) == {(0,) * nv} and premise[(0,) * nv] > 0) or any(multiple(p, premise) for p, _ in atoms):
             continue  # trivially true, or an atom of the query
         # a region premise keeps the atoms over x alone, the ball's those without x
         kept = [(p, rel) for p, rel in atoms if (_used(p, nv) <= xvars if over_x else not _used(p, nv) & xvars)]

@@ -64,13 +64,21 @@ NO_EVIDENCE = Evidence()  # a certificate without balls or exits (immutable: one
 
 def _modulus(drift: list[tuple]) -> Decision:
     """drift.modulus: each w a max of A h + B sqrt(h) terms with A, B >= 0."""
-    return (Decision("proved", "w(h) = max_i (A_i h + B_i sqrt(h)) with A_i, B_i >= 0 is non-decreasing, subadditive, 0 at 0")
-            if all(a >= 0 and b >= 0 for w in drift for a, b in w) else Decision("refuted", "a negative Lipschitz bound"))
+    return (
+        Decision("proved", "w(h) = max_i (A_i h + B_i sqrt(h)) with A_i, B_i >= 0 is non-decreasing, subadditive, 0 at 0")
+        if all(a >= 0 and b >= 0 for w in drift for a, b in w)
+        else Decision("refuted", "a negative Lipschitz bound")
+    )
 
 
-def derive(spec: Spec, claims: dict[int, sos.Embedded], escape: dict[str, Fraction] | None = None,
-           evidence: Evidence = NO_EVIDENCE, claimed_tau: Fraction | Surd | None = None,
-           stated: dict | None = None) -> Derived:
+def derive(
+    spec: Spec,
+    claims: dict[int, sos.Embedded],
+    escape: dict[str, Fraction] | None = None,
+    evidence: Evidence = NO_EVIDENCE,
+    claimed_tau: Fraction | Surd | None = None,
+    stated: dict | None = None,
+) -> Derived:
     """Every statement the kernel can build for this spec, decided; None where it cannot.
 
     `claims` are the certificate's SOS certificates, `escape` its counterexample of the axiom
@@ -87,12 +95,27 @@ def derive(spec: Spec, claims: dict[int, sos.Embedded], escape: dict[str, Fracti
         return out
     drift = [c.drift if c.own else spec.drift for c in spec.constraints]  # an own drift not read: None, never the spec's
     if any(w is None for w in drift):
-        for oid in ("erosion.soundness", "erosion.sos", "sampling.latency_safety", "erosion.interior",
-                    "horizon.continuous", "horizon.sampled", "regeneration.latency", "horizon.trigger",
-                    "drift.modulus", "drift.trajectory", "horizon.trajectory", "claims.robust_region",
-                    "claims.trigger_time", "composition.binding", "regeneration.axiom"):
-            out.decisions[oid] = no("the drift is not a max or sum of L*h and sigma*sqrt(h) terms with "
-                                    "non-negative coefficients (the moduli the kernel reads)")
+        for oid in (
+            "erosion.soundness",
+            "erosion.sos",
+            "sampling.latency_safety",
+            "erosion.interior",
+            "horizon.continuous",
+            "horizon.sampled",
+            "regeneration.latency",
+            "horizon.trigger",
+            "drift.modulus",
+            "drift.trajectory",
+            "horizon.trajectory",
+            "claims.robust_region",
+            "claims.trigger_time",
+            "composition.binding",
+            "regeneration.axiom",
+        ):
+            out.decisions[oid] = no(
+                "the drift is not a max or sum of L*h and sigma*sqrt(h) terms with "
+                "non-negative coefficients (the moduli the kernel reads)"
+            )
         out.decisions.update(_wellformed(spec))
         return out
     latency = effective_latency(spec)
@@ -110,30 +133,47 @@ def derive(spec: Spec, claims: dict[int, sos.Embedded], escape: dict[str, Fracti
     sos_rule = [k for k, s in enumerate(shares) if s is not None and s.rule == SOS]
     if out.unshared:
         missing = ", ".join(f"admissible[{k}]" for k in out.unshared)
-        for oid in ("sampling.latency_safety", "erosion.interior", "regeneration.axiom", "horizon.sampled",
-                    "regeneration.latency", "horizon.trigger", "claims.robust_region"):
+        for oid in (
+            "sampling.latency_safety",
+            "erosion.interior",
+            "regeneration.axiom",
+            "horizon.sampled",
+            "regeneration.latency",
+            "horizon.trigger",
+            "claims.robust_region",
+        ):
             out.decisions[oid] = no(f"no exact erosion rule or verified SOS certificate for {missing}")
     else:
         out.decisions["sampling.latency_safety"] = Decision("proved", "each share lies in A_k (-) r_k (its rule)")
         point = _search(spec, lambda x: all(evaluate(p, x) > 0 for p, _ in out.region), at_start=True)
         empty = None if point else infeasible([p for p, _ in out.region], len(spec.coordinates), strict=True)
         out.decisions["erosion.interior"] = (
-            Decision("proved", f"{_show(point)} is strictly inside every share") if point else
-            Decision("refuted", f"the shares have no interior point: the combination {_show(tuple(empty))} of "
-                     "them is a constant <= 0 (Gordan)") if empty and not sos_rule else no("no interior point found"))
+            Decision("proved", f"{_show(point)} is strictly inside every share")
+            if point
+            else Decision(
+                "refuted",
+                f"the shares have no interior point: the combination {_show(tuple(empty))} of them is a constant <= 0 (Gordan)",
+            )
+            if empty and not sos_rule
+            else no("no interior point found")
+        )
         if spec.reset:
             out.decisions["regeneration.axiom"] = _axiom(spec, out, escape or {})
         elif resets.outside(spec, out.region) is not None:
-            out.decisions["regeneration.axiom"] = Decision("refuted", f"the reset {_show(resets.outside(spec, out.region))}"
-                                                           " of the set is not in the interior of an exact share")
+            out.decisions["regeneration.axiom"] = Decision(
+                "refuted",
+                f"the reset {_show(resets.outside(spec, out.region))} of the set is not in the interior of an exact share",
+            )
     if exact_rule:
-        out.decisions["erosion.soundness"] = Decision("proved", "by the exact rules: " + ", ".join(
-            sorted({shares[k].rule for k in exact_rule})))
+        out.decisions["erosion.soundness"] = Decision(
+            "proved", "by the exact rules: " + ", ".join(sorted({shares[k].rule for k in exact_rule}))
+        )
     if sos_rule:
         out.decisions["erosion.sos"] = Decision("proved", "the SOS certificates are exact and about these constraints")
     live = [k for k, s in enumerate(shares) if s is None or not s.never]  # a face never violated has no horizon
-    horizons.decide(spec, [spec.constraints[k] for k in live], [shares[k] for k in live], [drift[k] for k in live], out,
-              evidence, claimed_tau)
+    horizons.decide(
+        spec, [spec.constraints[k] for k in live], [shares[k] for k in live], [drift[k] for k in live], out, evidence, claimed_tau
+    )
     trajectory.decide(spec, drift, out)
     claimed.decide(spec, shares, drift, out)
     return out
@@ -155,35 +195,54 @@ def _axiom(spec: Spec, out: Derived, escape: dict[str, Fraction]) -> Decision:
         moved = tuple(x + d for x, d in zip(spec.reset, u))
         for c, r in zip(spec.constraints, out.radii):
             if size <= (r * r if squared else r) and evaluate(c.g, moved) < 0:
-                return Decision("refuted", f"the drift u = ({', '.join(map(str, u))}), ||u|| <= r = {r}, "
-                                f"takes the reset outside {c.text!r}")
-    return Decision(None, "the reset is outside an SOS inner set, an under-approximation of A (-) r, which refutes "
-                    "nothing (E6), and no drift out of A is given that the kernel can check")
+                return Decision(
+                    "refuted", f"the drift u = ({', '.join(map(str, u))}), ||u|| <= r = {r}, takes the reset outside {c.text!r}"
+                )
+    return Decision(
+        None,
+        "the reset is outside an SOS inner set, an under-approximation of A (-) r, which refutes "
+        "nothing (E6), and no drift out of A is given that the kernel can check",
+    )
 
 
 def _wellformed(spec: Spec) -> dict[str, Decision]:
     out = {}
     d = pivots(spec.weights) if spec.norm == "weighted" else None
     if spec.norm == "weighted" and matrix(spec) is None:
-        out["wellformed.space"] = Decision("refuted", "W is not a symmetric n x n matrix" if d is None else
-                                           f"W is not positive definite: pivot {len(d)} of W = L D L^T is {d[-1]}")
+        out["wellformed.space"] = Decision(
+            "refuted",
+            "W is not a symmetric n x n matrix"
+            if d is None
+            else f"W is not positive definite: pivot {len(d)} of W = L D L^T is {d[-1]}",
+        )
     elif not spec.domain:
         out["wellformed.space"] = Decision("proved", f"a norm on all of R^n{_definite(d)}")
     else:
         point = _search(spec, lambda x: all(evaluate(d, x) > 0 for d in spec.domain))
-        out["wellformed.space"] = (Decision("proved", f"the domain has the interior point {_show(point)}{_definite(d)}") if point
-                                   else Decision(None, "no interior point of the domain found"))
+        out["wellformed.space"] = (
+            Decision("proved", f"the domain has the interior point {_show(point)}{_definite(d)}")
+            if point
+            else Decision(None, "no interior point of the domain found")
+        )
     start = anchor(spec)
     if start and all(evaluate(c.g, start) >= 0 for c in spec.constraints):
-        outside = _search(spec, lambda x: any(evaluate(c.g, x) < 0 for c in spec.constraints)
-                          and all(evaluate(d, x) >= 0 for d in spec.domain))
-        out["wellformed.region"] = (Decision("proved", f"the reset is in A; {_show(outside)} is not") if outside
-                                    else Decision(None, "no point outside A found"))
+        outside = _search(
+            spec, lambda x: any(evaluate(c.g, x) < 0 for c in spec.constraints) and all(evaluate(d, x) >= 0 for d in spec.domain)
+        )
+        out["wellformed.region"] = (
+            Decision("proved", f"the reset is in A; {_show(outside)} is not")
+            if outside
+            else Decision(None, "no point outside A found")
+        )
     else:
         empty = infeasible([c.g for c in spec.constraints], len(spec.coordinates), strict=False)
         out["wellformed.region"] = (
-            Decision("refuted", f"A is empty: the combination {_show(tuple(empty))} of its constraints is a negative "
-                     "constant (Farkas)") if empty else Decision(None, "the reset is not a point of A"))
+            Decision(
+                "refuted", f"A is empty: the combination {_show(tuple(empty))} of its constraints is a negative constant (Farkas)"
+            )
+            if empty
+            else Decision(None, "the reset is not a point of A")
+        )
     return out
 
 
@@ -212,7 +271,7 @@ def _search(spec: Spec, wanted, at_start: bool = False) -> tuple[Fraction, ...] 
             x = tuple(v + t * p for v, p in zip(start, a))
             if wanted(x):
                 return x
-    for size in (Fraction(1, 1000), Fraction(1), Fraction(1000), Fraction(10 ** 6)):
+    for size in (Fraction(1, 1000), Fraction(1), Fraction(1000), Fraction(10**6)):
         for i in range(len(start)):
             for sign in (1, -1):
                 x = tuple(v + sign * size if j == i else v for j, v in enumerate(start))

@@ -31,9 +31,10 @@ def decide(spec: Spec, drift: list[modulus.Form], out: Derived) -> None:
     velocity, start = [a[0] for a, _ in lines], [c for _, c in lines]
     size, squared = norm_value(velocity, spec)
     slope = max(a for a, _ in drift[0])  # ||v|| h <= w(h) for every h >= 0 iff ||v|| <= max_i A_i
-    bound = slope ** 2 if squared else slope
-    out.decisions["drift.trajectory"] = (Decision("proved", "||C'|| <= L (C is linear)") if size <= bound else
-                                         Decision("refuted", "||C'|| > L (C is linear)"))
+    bound = slope**2 if squared else slope
+    out.decisions["drift.trajectory"] = (
+        Decision("proved", "||C'|| <= L (C is linear)") if size <= bound else Decision("refuted", "||C'|| > L (C is linear)")
+    )
 
     def exit_time(a: list[Fraction], const: Fraction) -> Fraction | None:  # a.C(s) + const = 0, falling
         slope = sum(p * q for p, q in zip(a, velocity))
@@ -62,7 +63,7 @@ def _exits(spec: Spec, out: Derived, exit_time, how: str) -> None:
     out.decisions["horizon.trajectory"] = Decision("proved", how)
 
 
-WITNESS_TIMES = tuple(Fraction(1, 10 ** k) ** 2 for k in range(4)) + (Fraction(100), Fraction(10 ** 4))
+WITNESS_TIMES = tuple(Fraction(1, 10**k) ** 2 for k in range(4)) + (Fraction(100), Fraction(10**4))
 
 
 def _envelope(spec: Spec, w: modulus.Form, out: Derived) -> None:
@@ -77,12 +78,19 @@ def _envelope(spec: Spec, w: modulus.Form, out: Derived) -> None:
         return _untraced(out, "a non-linear trajectory above 1-D or away from 0")
     [c] = spec.trajectory_forms
     if all(any(a <= big_a and b <= big_b for big_a, big_b in w) for a, b in c):
-        out.decisions["drift.trajectory"] = Decision("proved", "each term of C is below a term of w: "
-                                                     "|C(s2) - C(s1)| <= C(s2 - s1) <= w(s2 - s1)")
+        out.decisions["drift.trajectory"] = Decision(
+            "proved", "each term of C is below a term of w: |C(s2) - C(s1)| <= C(s2 - s1) <= w(s2 - s1)"
+        )
     else:
         at = next((t for t in WITNESS_TIMES if modulus.value(c, t) > modulus.value(w, t)), None)
         out.decisions["drift.trajectory"] = (
-            Decision(None, "no exact witness of C(s) - C(0) > w(s) found") if at is None else
-            Decision("refuted", f"|C({at}) - C(0)| = {modulus.value(c, at)} > w({at}) = {modulus.value(w, at)}"))
-    _exits(spec, out, lambda a, const: modulus.inverse(c, -const / a[0]) if a[0] < 0 else None,
-           "the first s with C(s) on a constraint's bound: the least root of a_j t^2 + b_j t = bound, t = sqrt(s)")
+            Decision(None, "no exact witness of C(s) - C(0) > w(s) found")
+            if at is None
+            else Decision("refuted", f"|C({at}) - C(0)| = {modulus.value(c, at)} > w({at}) = {modulus.value(w, at)}")
+        )
+    _exits(
+        spec,
+        out,
+        lambda a, const: modulus.inverse(c, -const / a[0]) if a[0] < 0 else None,
+        "the first s with C(s) on a constraint's bound: the least root of a_j t^2 + b_j t = bound, t = sqrt(s)",
+    )

@@ -149,8 +149,7 @@ class Report:
         for key, entry in quantities(self.checked).items():
             if key in EXACT:
                 exact = EXACT[key](self.checked)
-                out[key] = Quantity(sympy.oo if exact is None else exact, entry["value"], entry.get("unit"),
-                                    entry.get("binding"))
+                out[key] = Quantity(sympy.oo if exact is None else exact, entry["value"], entry.get("unit"), entry.get("binding"))
         return out
 
     @property
@@ -163,8 +162,7 @@ class Report:
 
     @property
     def counterexamples(self) -> dict[str, str]:
-        return {r.id: r.counterexample for r in self.checked.results
-                if r.counterexample and r.verdict is Verdict.REFUTED}
+        return {r.id: r.counterexample for r in self.checked.results if r.counterexample and r.verdict is Verdict.REFUTED}
 
     def to_dict(self, formulas: bool = True) -> dict[str, Any]:
         """The `--format json` object (schema `cips-verify/check/1`)."""
@@ -201,8 +199,11 @@ class Report:
         return fragment(self.checked)
 
     def __repr__(self) -> str:
-        tally = ", ".join(f"{sum(r.verdict is v for r in self.obligations)} {v}" for v in Verdict
-                          if any(r.verdict is v for r in self.obligations))
+        tally = ", ".join(
+            f"{sum(r.verdict is v for r in self.obligations)} {v}"
+            for v in Verdict
+            if any(r.verdict is v for r in self.obligations)
+        )
         return f"<cips_verify.Report {self.name}: {self.verdict} ({tally})>"
 
 
@@ -258,8 +259,13 @@ class Rechecked:
     text: str  # the lines `recheck` prints
 
 
-def recheck(certificates: SpecSource | Iterable[SpecSource], *, root: SpecSource = ".", timeout: float = 20.0,
-            spec: SpecSource | None = None) -> tuple[Rechecked, ...]:
+def recheck(
+    certificates: SpecSource | Iterable[SpecSource],
+    *,
+    root: SpecSource = ".",
+    timeout: float = 20.0,
+    spec: SpecSource | None = None,
+) -> tuple[Rechecked, ...]:
     """Re-verify certificate files with z3 and cvc5, as `cips-verify recheck` (needs cvc5:
     the `recheck` extra). `spec` holds the one certificate against another spec file.
 
@@ -280,21 +286,38 @@ def recheck(certificates: SpecSource | Iterable[SpecSource], *, root: SpecSource
     files = [certificates] if isinstance(certificates, (str, os.PathLike)) else list(certificates)
     if spec is not None and len(files) != 1:
         raise UsageError(f"spec= takes one certificate, got {len(files)}")
-    labels = {rechecker.OK: "re-verified", rechecker.REFUTED: "failed", rechecker.UNDECIDED: "undecided",
-              rechecker.INVALID: "invalid"}
+    labels = {
+        rechecker.OK: "re-verified",
+        rechecker.REFUTED: "failed",
+        rechecker.UNDECIDED: "undecided",
+        rechecker.INVALID: "invalid",
+    }
     pair, out = Pair(), []
     try:
         for name in (os.fspath(f) for f in files):
             found = rechecker.recheck(Path(name), Path(root), timeout, pair, name, Path(spec) if spec else None)
-            out.append(Rechecked(name, labels[found.code], found.code,
-                                 tuple(f"{f.where}: {f.message}" for f in found.findings), rechecker.describe(found)))
+            out.append(
+                Rechecked(
+                    name,
+                    labels[found.code],
+                    found.code,
+                    tuple(f"{f.where}: {f.message}" for f in found.findings),
+                    rechecker.describe(found),
+                )
+            )
     finally:
         pair.close()
     return tuple(out)
 
 
-def export(spec: SpecSource, output: SpecSource | None = None, *, real: str = "double",
-           input_bound: int | str | Fraction | None = None, timeout: float = 10.0) -> dict[str, str]:
+def export(
+    spec: SpecSource,
+    output: SpecSource | None = None,
+    *,
+    real: str = "double",
+    input_bound: int | str | Fraction | None = None,
+    timeout: float = 10.0,
+) -> dict[str, str]:
     """Check a spec and, only if every obligation is proved, generate its C code, as
     `cips-verify export SPEC --lang c -o OUTPUT` (one static-inline header `<name>.h` and
     `<name>.manifest.json`): file name -> text, written into the directory
@@ -372,10 +395,20 @@ class Simulation:
         return self.text()
 
 
-def simulate(spec: SpecSource, *, scenario: str = "adversary", policies: Iterable[str] | None = None,
-             rate: str | None = None, period: str | None = None, threshold: Iterable[str] = (),
-             window: str | None = None, mode: str = "exact", seed: int = 0, seeds: int = 1,
-             severity: str = "1") -> Simulation:
+def simulate(
+    spec: SpecSource,
+    *,
+    scenario: str = "adversary",
+    policies: Iterable[str] | None = None,
+    rate: str | None = None,
+    period: str | None = None,
+    threshold: Iterable[str] = (),
+    window: str | None = None,
+    mode: str = "exact",
+    seed: int = 0,
+    seeds: int = 1,
+    severity: str = "1",
+) -> Simulation:
     """Run the runtime engine and the paper's policies on a scenario, as `cips-verify simulate`
     with the same options (numbers as exact strings: rate='25', threshold=['gap >= 6.2']).
 

@@ -82,8 +82,9 @@ def require_feasible(model: Model, q: Quantities) -> None:
     )
 
 
-def check(spec: Spec, backend: Backend, timeout_s: float, progress: Callable[[Result], None] | None = None, *,
-          volume: bool = False) -> Report:
+def check(
+    spec: Spec, backend: Backend, timeout_s: float, progress: Callable[[Result], None] | None = None, *, volume: bool = False
+) -> Report:
     """Every obligation of `spec`, each within `timeout_s`; `volume` also measures what is not
     evidence (the SOS inner sets' volume ratios), which no verdict rests on."""
     start = time.monotonic()

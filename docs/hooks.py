@@ -80,7 +80,9 @@ def obligations_table(prefix: str) -> str:
     rows = ["| id | proves | paper | corrections | theorem |", "|---|---|---|---|---|"]
     for m in obligations():
         theorem = f"[`{m.proof}`]({prefix}reference/theorems.md#{m.proof.replace('.', '')})" if m.proof else ""
-        rows.append(f"| <span id=\"{m.id}\"></span>`{m.id}` | {_cell(m.title)} | {m.paper} | {_links(m.erratum, prefix)} | {theorem} |")
+        rows.append(
+            f'| <span id="{m.id}"></span>`{m.id}` | {_cell(m.title)} | {m.paper} | {_links(m.erratum, prefix)} | {theorem} |'
+        )
     return "\n".join(rows)
 
 
@@ -107,8 +109,10 @@ def theorems_table(prefix: str) -> str:
     rows = ["| id | paper | correction | form | expected | scope |", "|---|---|---|---|---|---|"]
     for t in theorems():
         anchor = t.id.replace(".", "")
-        rows.append(f"| <span id=\"{anchor}\"></span>`{t.id}` | {t.paper} | {_links(t.erratum, prefix)} | {t.form} | "
-                    f"{t.expect} | {_cell(t.scope)} |")
+        rows.append(
+            f'| <span id="{anchor}"></span>`{t.id}` | {t.paper} | {_links(t.erratum, prefix)} | {t.form} | '
+            f"{t.expect} | {_cell(t.scope)} |"
+        )
     return "\n".join(rows)
 
 
@@ -132,8 +136,9 @@ def _kind(node: dict, defs: dict) -> str:
 def _keys(node: dict, path: str, required: set, defs: dict, rows: list) -> None:
     for key, child in node.get("properties", {}).items():
         here = f"{path}.{key}" if path else key
-        rows.append(f"| `{here}` | {'yes' if key in required else ''} | {_kind(child, defs)} | "
-                    f"{_cell(child.get('description', ''))} |")
+        rows.append(
+            f"| `{here}` | {'yes' if key in required else ''} | {_kind(child, defs)} | {_cell(child.get('description', ''))} |"
+        )
         if "properties" in child:
             _keys(child, here, set(child.get("required", ())), defs, rows)
 
@@ -146,7 +151,9 @@ def spec_keys_table() -> str:
     _keys(schema, "", set(schema.get("required", ())), defs, rows)
     out = ["\n".join(head + rows)]
     for name, node in defs.items():
-        out.append(f"\n### `{name}` {{#{name}}}\n\n{_cell(node.get('description', ''))}\n\nValue: {_kind(node, defs) or 'object'}.")
+        out.append(
+            f"\n### `{name}` {{#{name}}}\n\n{_cell(node.get('description', ''))}\n\nValue: {_kind(node, defs) or 'object'}."
+        )
         if "properties" in node:
             sub: list[str] = []
             _keys(node, "", set(node.get("required", ())), defs, sub)
@@ -184,7 +191,8 @@ def on_page_markdown(markdown: str, page, config, files) -> str:
         what, erratum = match.group(1), match.group(2)
         if what == "obligations":
             return implementing(erratum, prefix) if erratum else obligations_table(prefix)
-        return {"theorems": lambda: theorems_table(prefix), "spec-keys": spec_keys_table, "cli": cli_help,
-                "kernel": kernel_size}[what]()
+        return {"theorems": lambda: theorems_table(prefix), "spec-keys": spec_keys_table, "cli": cli_help, "kernel": kernel_size}[
+            what
+        ]()
 
     return MARKER.sub(replace, markdown)

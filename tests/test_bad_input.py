@@ -64,8 +64,7 @@ raise SystemExit(main(sys.argv[1:]))
 
 def cli(*args: str, crash: bool = False) -> subprocess.CompletedProcess:
     head = ["-c", CRASH] if crash else ["-m", "cips_verify.cli.main"]
-    return subprocess.run([sys.executable, *head, *map(str, args)], cwd=ROOT, capture_output=True, text=True,
-                          timeout=TIMEOUT_S)
+    return subprocess.run([sys.executable, *head, *map(str, args)], cwd=ROOT, capture_output=True, text=True, timeout=TIMEOUT_S)
 
 
 def one_line(done: subprocess.CompletedProcess, *names: object) -> str:
@@ -144,7 +143,11 @@ def test_every_spec_is_in_every_report_and_the_code_is_the_worst(jobs, tmp_path)
     data = json.loads(reports["json"])
     assert data["exit_code"] == 4
     assert [(r["spec"]["file"], r["verdict"]) for r in data["reports"]] == [
-        (str(GOOD), "proved"), (str(INVALID), "invalid"), (str(crash), "internal-error"), (str(specs[3]), "invalid")]
+        (str(GOOD), "proved"),
+        (str(INVALID), "invalid"),
+        (str(crash), "internal-error"),
+        (str(specs[3]), "invalid"),
+    ]
     assert data["reports"][1]["error"]["location"].startswith(f"{INVALID}:5:")
     suites = ET.fromstring(reports["junit"]).findall("testsuite")
     assert [s.get("file") for s in suites] == [str(s) for s in specs]
@@ -153,10 +156,12 @@ def test_every_spec_is_in_every_report_and_the_code_is_the_worst(jobs, tmp_path)
         assert suite.get("errors") == "1" and case.find("error") is not None
     assert suites[2].find("testcase/error").get("type") == "internal-error"
     results = json.loads(reports["sarif"])["runs"][0]["results"]
-    failed = [(r["ruleId"], r["locations"][0]["physicalLocation"]["artifactLocation"]["uri"])
-              for r in results if r["ruleId"] in ("spec.invalid", "cips-verify.internal-error")]
-    assert failed == [("spec.invalid", str(INVALID)), ("cips-verify.internal-error", str(crash)),
-                      ("spec.invalid", str(specs[3]))]
+    failed = [
+        (r["ruleId"], r["locations"][0]["physicalLocation"]["artifactLocation"]["uri"])
+        for r in results
+        if r["ruleId"] in ("spec.invalid", "cips-verify.internal-error")
+    ]
+    assert failed == [("spec.invalid", str(INVALID)), ("cips-verify.internal-error", str(crash)), ("spec.invalid", str(specs[3]))]
     assert all(r["level"] == "error" and r["kind"] == "fail" for r in results if r["ruleId"].endswith(("invalid", "error")))
 
 
@@ -245,13 +250,16 @@ def test_simulate_and_export_refuse_to_overwrite_their_spec(tmp_path):
     assert header.read_bytes() == before and not (tmp_path / "good.c").exists()
 
 
-@pytest.mark.parametrize("argv", [
-    ["check", GOOD, "--certificate", "{missing}/c.json"],
-    ["check", GOOD, "-o", "{missing}/report.txt"],
-    pytest.param(["check", GOOD, "--certificates", "{missing}/certs"], marks=SLOW),
-    pytest.param(["simulate", GOOD, "-o", "{missing}/table.txt"], marks=SLOW),
-    pytest.param(["export", GOOD, "-o", "{missing}/c"], marks=SLOW),
-])
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["check", GOOD, "--certificate", "{missing}/c.json"],
+        ["check", GOOD, "-o", "{missing}/report.txt"],
+        pytest.param(["check", GOOD, "--certificates", "{missing}/certs"], marks=SLOW),
+        pytest.param(["simulate", GOOD, "-o", "{missing}/table.txt"], marks=SLOW),
+        pytest.param(["export", GOOD, "-o", "{missing}/c"], marks=SLOW),
+    ],
+)
 def test_a_missing_output_directory_is_an_error_and_is_not_created(argv, tmp_path):
     missing = tmp_path / "no"
     done = cli(*(str(a).format(missing=missing) for a in argv))
@@ -296,21 +304,28 @@ def fifo(tmp_path):
     return path
 
 
-@pytest.mark.parametrize("argv", [
-    ["check", "{fifo}"],
-    pytest.param(["check", GOOD, "{fifo}"], marks=SLOW),  # with another spec: the FIFO is invalid, the good spec still checked
-    pytest.param(["simulate", "{fifo}"], marks=SLOW),
-    pytest.param(["simulate", GOOD, "--trace", "{fifo}"], marks=SLOW),
-    pytest.param(["export", "{fifo}", "-o", "{dir}"], marks=SLOW),
-    ["recheck", "{fifo}"],
-])
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["check", "{fifo}"],
+        pytest.param(
+            ["check", GOOD, "{fifo}"], marks=SLOW
+        ),  # with another spec: the FIFO is invalid, the good spec still checked
+        pytest.param(["simulate", "{fifo}"], marks=SLOW),
+        pytest.param(["simulate", GOOD, "--trace", "{fifo}"], marks=SLOW),
+        pytest.param(["export", "{fifo}", "-o", "{dir}"], marks=SLOW),
+        ["recheck", "{fifo}"],
+    ],
+)
 def test_a_fifo_is_refused_not_waited_on(argv, fifo):
     done = cli(*(str(a).format(fifo=fifo, dir=fifo.parent) for a in argv))
     assert done.returncode == 3
     one_line(done, fifo, "FIFO" if argv[0] != "recheck" else "not a regular file")
 
 
-@pytest.mark.parametrize(("path", "what"), [("/proc/self/mem", "cannot read"), pytest.param("/dev/zero", "character device", marks=SLOW)])
+@pytest.mark.parametrize(
+    ("path", "what"), [("/proc/self/mem", "cannot read"), pytest.param("/dev/zero", "character device", marks=SLOW)]
+)
 def test_a_device_or_proc_file_is_one_line(path, what):
     if not Path(path).exists():
         pytest.skip(f"{path} does not exist here")
@@ -329,16 +344,18 @@ def test_reading_is_refused_before_the_size_is_read(tmp_path):
 # -- option values ----------------------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("argv", [
-    ["check", GOOD, "--timeout", value] for value in ("nan", "inf", "1e999", "-1", "0", "1e9", "soon")
-] + [
-    ["recheck", ROOT / "certificates" / "v2v_platoon.json", "--timeout", "nan"],
-    pytest.param(["export", GOOD, "-o", "out", "--timeout", "inf"], marks=SLOW),
-    ["simulate", GOOD, "--plot-until", "nan"],
-    pytest.param(["simulate", GOOD, "--window", "nan"], marks=SLOW),
-    pytest.param(["simulate", GOOD, "--window", "-1"], marks=SLOW),
-    pytest.param(["simulate", GOOD, "--window", "inf"], marks=SLOW),
-])
+@pytest.mark.parametrize(
+    "argv",
+    [["check", GOOD, "--timeout", value] for value in ("nan", "inf", "1e999", "-1", "0", "1e9", "soon")]
+    + [
+        ["recheck", ROOT / "certificates" / "v2v_platoon.json", "--timeout", "nan"],
+        pytest.param(["export", GOOD, "-o", "out", "--timeout", "inf"], marks=SLOW),
+        ["simulate", GOOD, "--plot-until", "nan"],
+        pytest.param(["simulate", GOOD, "--window", "nan"], marks=SLOW),
+        pytest.param(["simulate", GOOD, "--window", "-1"], marks=SLOW),
+        pytest.param(["simulate", GOOD, "--window", "inf"], marks=SLOW),
+    ],
+)
 def test_nan_infinite_and_negative_options_are_usage_errors(argv):
     done = cli(*argv)
     assert done.returncode == 3
@@ -388,8 +405,9 @@ LIMITS = {  # corpus file, the limit its message must quote
 }
 
 
-@pytest.mark.parametrize("name", [name if name == "limit_exponent.yaml" else pytest.param(name, marks=SLOW)
-                                  for name in sorted(LIMITS)])  # one in the fast set, each a checked spec
+@pytest.mark.parametrize(
+    "name", [name if name == "limit_exponent.yaml" else pytest.param(name, marks=SLOW) for name in sorted(LIMITS)]
+)  # one in the fast set, each a checked spec
 def test_each_input_limit_is_one_located_line(name):
     spec = CORPUS / name
     done = cli("check", spec)
@@ -461,14 +479,25 @@ def alive(pid: int) -> bool:
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize(("jobs", "signum", "code"), [
-    ("2", signal.SIGTERM, 143), ("2", signal.SIGINT, 130), ("1", signal.SIGTERM, 143), ("1", signal.SIGINT, 130),
-])
+@pytest.mark.parametrize(
+    ("jobs", "signum", "code"),
+    [
+        ("2", signal.SIGTERM, 143),
+        ("2", signal.SIGINT, 130),
+        ("1", signal.SIGTERM, 143),
+        ("1", signal.SIGINT, 130),
+    ],
+)
 def test_a_signal_ends_every_worker_and_prints_one_line(jobs, signum, code, tmp_path):
     report = tmp_path / "report.json"
     report.write_text("the previous report\n")
-    run = subprocess.Popen([sys.executable, "-m", "cips_verify.cli.main", "check", "specs/", "--jobs", jobs, "--format", "json",
-                            "-o", str(report)], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    run = subprocess.Popen(
+        [sys.executable, "-m", "cips_verify.cli.main", "check", "specs/", "--jobs", jobs, "--format", "json", "-o", str(report)],
+        cwd=ROOT,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     seen: set[int] = set()
     want = 4 if jobs == "2" else 1
     deadline = time.monotonic() + 120

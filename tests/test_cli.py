@@ -40,15 +40,19 @@ def json_of(spec: Path, capsys) -> tuple[int, dict]:
 # -- exit codes --------------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize(("spec", "code"), [
-    (SPECS / "v2v_platoon.yaml", 0),
-    pytest.param(SPECS / "v2v_platoon_published.yaml", 1, marks=pytest.mark.slow),  # a shell and a whole check each
-    pytest.param(CORPUS / "reset_set_quartic.yaml", 2, marks=pytest.mark.slow),
-    (CORPUS / "strict_inequality.yaml", 3),
-])
+@pytest.mark.parametrize(
+    ("spec", "code"),
+    [
+        (SPECS / "v2v_platoon.yaml", 0),
+        pytest.param(SPECS / "v2v_platoon_published.yaml", 1, marks=pytest.mark.slow),  # a shell and a whole check each
+        pytest.param(CORPUS / "reset_set_quartic.yaml", 2, marks=pytest.mark.slow),
+        (CORPUS / "strict_inequality.yaml", 3),
+    ],
+)
 def test_exit_codes_from_a_shell(spec, code):
-    done = subprocess.run([sys.executable, "-m", "cips_verify.cli.main", "check", str(spec)], capture_output=True, text=True,
-                          timeout=120, cwd=ROOT)
+    done = subprocess.run(
+        [sys.executable, "-m", "cips_verify.cli.main", "check", str(spec)], capture_output=True, text=True, timeout=120, cwd=ROOT
+    )
     assert done.returncode == code, done.stderr
     assert "Traceback" not in done.stderr
 
@@ -70,25 +74,43 @@ def test_the_command_skips_teardown_but_delivers_every_byte(tmp_path):
         into_file = subprocess.run(argv, stdout=handle, stderr=subprocess.PIPE, text=True, timeout=600, cwd=ROOT, env=env)
     assert into_file.returncode == piped.returncode
     assert _outline(json.loads(target.read_text(encoding="utf-8"))) == _outline(report)
-    small = subprocess.run([*argv[:-len(specs)], str(CORPUS / "strict_inequality.yaml")], capture_output=True, text=True,
-                           timeout=120, cwd=ROOT, env=env)  # a report smaller than one buffer
+    small = subprocess.run(
+        [*argv[: -len(specs)], str(CORPUS / "strict_inequality.yaml")],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        cwd=ROOT,
+        env=env,
+    )  # a report smaller than one buffer
     assert small.returncode == 3
     assert json.loads(small.stdout)["verdict"] == "invalid"
 
 
-@pytest.mark.parametrize("argv", [
-    pytest.param(["check", "--format", "text", str(SPECS)], marks=pytest.mark.slow),
-    pytest.param(["check", "--format", "json", str(SPECS)], marks=pytest.mark.slow),
-    pytest.param(["check", "--jobs", "2", str(SPECS)], marks=pytest.mark.slow),
-    pytest.param(["recheck", *[str(ROOT / "certificates" / f"{n}.json") for n in ("v2v_platoon", "uav_slam", "box_max_norm")]],
-                 marks=pytest.mark.slow),
-], ids=["check-text", "check-json", "check-jobs", "recheck"])
+@pytest.mark.parametrize(
+    "argv",
+    [
+        pytest.param(["check", "--format", "text", str(SPECS)], marks=pytest.mark.slow),
+        pytest.param(["check", "--format", "json", str(SPECS)], marks=pytest.mark.slow),
+        pytest.param(["check", "--jobs", "2", str(SPECS)], marks=pytest.mark.slow),
+        pytest.param(
+            ["recheck", *[str(ROOT / "certificates" / f"{n}.json") for n in ("v2v_platoon", "uav_slam", "box_max_norm")]],
+            marks=pytest.mark.slow,
+        ),
+    ],
+    ids=["check-text", "check-json", "check-jobs", "recheck"],
+)
 def test_a_reader_that_closes_the_pipe_stops_the_run_with_141_not_an_internal_error(argv):
     # `cips-verify check specs/ | head`: as SIGPIPE stops a C program; no "internal error", no
     # traceback, no exit code that reads as a verdict (buffered streams, as a shell's are)
     env = {k: v for k, v in os.environ.items() if k != "PYTHONUNBUFFERED"}
-    run = subprocess.Popen([sys.executable, "-m", "cips_verify.cli.main", *argv], cwd=ROOT, env=env,
-                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    run = subprocess.Popen(
+        [sys.executable, "-m", "cips_verify.cli.main", *argv],
+        cwd=ROOT,
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     run.stdout.read(100)
     run.stdout.close()
     with run.stderr:
@@ -102,15 +124,18 @@ def _outline(report: dict) -> list:
     return [(r["spec"]["file"], [(o["id"], o["verdict"]) for o in r["obligations"]]) for r in report["reports"]]
 
 
-@pytest.mark.parametrize("argv", [
-    [],
-    ["check"],
-    ["check", "--format", "xml", str(SPECS / "v2v_platoon.yaml")],
-    ["check", "--timeout", "0", str(SPECS / "v2v_platoon.yaml")],
-    ["check", "--timeout", "-1", str(SPECS / "v2v_platoon.yaml")],
-    ["check", "no/such/spec.yaml"],
-    ["frobnicate"],
-])
+@pytest.mark.parametrize(
+    "argv",
+    [
+        [],
+        ["check"],
+        ["check", "--format", "xml", str(SPECS / "v2v_platoon.yaml")],
+        ["check", "--timeout", "0", str(SPECS / "v2v_platoon.yaml")],
+        ["check", "--timeout", "-1", str(SPECS / "v2v_platoon.yaml")],
+        ["check", "no/such/spec.yaml"],
+        ["frobnicate"],
+    ],
+)
 def test_usage_errors_exit_3_not_2(argv, capsys):
     # argparse's own exit code 2 would read as "unknown"; usage errors are 3
     try:
@@ -136,7 +161,7 @@ BAD = {  # the spec text, and a word the message must contain
     "strict": (HEAD + "admissible:\n  - gap > 3\n" + TAIL, "strict inequality"),
     "yaml": (HEAD + "admissible: [gap >= 3\n" + TAIL, "YAML"),
     "key": (HEAD + "admissible: [gap >= 3]\n" + TAIL + "rate: 3\n", "unknown key"),
-    "code": (HEAD + "admissible: ['__import__(\"os\").system(\"touch pwned\")']\n" + TAIL, "admissible"),
+    "code": (HEAD + 'admissible: [\'__import__("os").system("touch pwned")\']\n' + TAIL, "admissible"),
     "tab": (HEAD + "admissible: [gap >= 3]\n\t" + TAIL, "YAML"),
 }
 
@@ -186,8 +211,20 @@ def test_the_package_never_parses_user_text_with_sympy():
 # -- the JSON report -------------------------------------------------------------------------------
 
 TOP = {"schema", "tool", "spec", "verdict", "exit_code", "seconds", "obligations", "quantities"}
-OBLIGATION = {"id", "title", "verdict", "paper", "erratum", "proof", "seconds", "summary", "counterexample", "witness",
-              "location", "queries"}
+OBLIGATION = {
+    "id",
+    "title",
+    "verdict",
+    "paper",
+    "erratum",
+    "proof",
+    "seconds",
+    "summary",
+    "counterexample",
+    "witness",
+    "location",
+    "queries",
+}
 
 
 def quantity_objects(node):
@@ -201,8 +238,10 @@ def quantity_objects(node):
             yield from quantity_objects(value)
 
 
-@pytest.mark.parametrize("name", ["v2v_platoon", "v2v_platoon_published", "uav_slam",
-                                  pytest.param("disk_obstacle", marks=pytest.mark.slow), "composition"])  # about 3 s
+@pytest.mark.parametrize(
+    "name",
+    ["v2v_platoon", "v2v_platoon_published", "uav_slam", pytest.param("disk_obstacle", marks=pytest.mark.slow), "composition"],
+)  # about 3 s
 def test_json_schema(name, capsys):
     code, report = json_of(SPECS / f"{name}.yaml", capsys)
     assert TOP <= set(report)
@@ -264,8 +303,10 @@ def test_json_refutation_carries_the_exact_witness(capsys):
 
 def test_infinite_horizons_are_oo_with_a_null_value(tmp_path, capsys):
     path = tmp_path / "bounded.yaml"
-    path.write_text(HEAD.replace("bad", "bounded") + "admissible: [gap >= 3]\ndrift: {modulus: \"min(h, 1)\"}\n"
-                    "timing: {sample_period: 0.3, latency: 0.1}\nregeneration:\n  reset: {gap: 20}\nwindow: 100\n")
+    path.write_text(
+        HEAD.replace("bad", "bounded") + 'admissible: [gap >= 3]\ndrift: {modulus: "min(h, 1)"}\n'
+        "timing: {sample_period: 0.3, latency: 0.1}\nregeneration:\n  reset: {gap: 20}\nwindow: 100\n"
+    )
     _, report = json_of(path, capsys)
     assert report["quantities"]["tau_star"] == {"exact": "oo", "value": None, "unit": "s"}
 
@@ -287,16 +328,23 @@ def test_a_directory_of_specs_gives_one_report_each(tmp_path, capsys):
 
 
 def test_text_report_for_several_specs_and_the_worst_exit_code(capsys):
-    code, out, _ = run_cli("check", "--no-timings", str(SPECS / "v2v_platoon.yaml"), str(CORPUS / "reset_set_quartic.yaml"),
-                           capsys=capsys)
+    code, out, _ = run_cli(
+        "check", "--no-timings", str(SPECS / "v2v_platoon.yaml"), str(CORPUS / "reset_set_quartic.yaml"), capsys=capsys
+    )
     assert code == 2  # 2 (unknown) over 0
     assert "v2v-platoon" in out and "2 specs: 1 proved, 0 refuted, 1 unknown" in out
     assert out.count("verdict: ") == 2
 
 
 def test_invalid_outranks_refuted(tmp_path, capsys):
-    code, out, err = run_cli("check", "--format", "json", str(SPECS / "v2v_platoon_published.yaml"),
-                             str(CORPUS / "strict_inequality.yaml"), capsys=capsys)
+    code, out, err = run_cli(
+        "check",
+        "--format",
+        "json",
+        str(SPECS / "v2v_platoon_published.yaml"),
+        str(CORPUS / "strict_inequality.yaml"),
+        capsys=capsys,
+    )
     assert code == 3
     lines = err.strip().splitlines()  # the error once, then the run's summary (stdout is the JSON)
     assert len(lines) == 2 and "strict inequality" in lines[0], lines
@@ -304,8 +352,14 @@ def test_invalid_outranks_refuted(tmp_path, capsys):
 
 
 def test_json_for_several_specs_always_has_the_combined_exit_code(capsys):
-    code, out, _ = run_cli("check", "--format", "json", str(SPECS / "v2v_platoon_published.yaml"),
-                           str(CORPUS / "strict_inequality.yaml"), capsys=capsys)
+    code, out, _ = run_cli(
+        "check",
+        "--format",
+        "json",
+        str(SPECS / "v2v_platoon_published.yaml"),
+        str(CORPUS / "strict_inequality.yaml"),
+        capsys=capsys,
+    )
     data = json.loads(out)
     assert data["exit_code"] == code == 3
 
@@ -313,8 +367,9 @@ def test_json_for_several_specs_always_has_the_combined_exit_code(capsys):
 @pytest.mark.parametrize("fmt", ["text", "json"])
 def test_output_goes_to_the_file(fmt, tmp_path, capsys):
     target = tmp_path / "report.out"
-    code, out, err = run_cli("check", "--format", fmt, "--output", str(target), str(SPECS / "v2v_platoon_published.yaml"),
-                             capsys=capsys)
+    code, out, err = run_cli(
+        "check", "--format", fmt, "--output", str(target), str(SPECS / "v2v_platoon_published.yaml"), capsys=capsys
+    )
     assert code == 1
     # the report is in the file; stdout has the spec's verdict line, for the log of a CI job
     assert out.startswith(f"{SPECS / 'v2v_platoon_published.yaml'}: REFUTED (12 proved, 1 refuted) in ") and err == ""

@@ -42,8 +42,9 @@ def test_the_corpus_covers_every_verdict():
     assert len(SPECS) >= 20
 
 
-@pytest.mark.parametrize("path", [pytest.param(p, id=p.stem, marks=[pytest.mark.slow] if p.stem == "disk_obstacle" else [])
-                                  for p in SPECS])  # the obstacle's erosion takes about 3 s
+@pytest.mark.parametrize(
+    "path", [pytest.param(p, id=p.stem, marks=[pytest.mark.slow] if p.stem == "disk_obstacle" else []) for p in SPECS]
+)  # the obstacle's erosion takes about 3 s
 def test_corpus_spec(path, tmp_path, capsys, exact):
     verdict, obligations = expectations(path)
     out = tmp_path / "report.json"

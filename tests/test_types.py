@@ -69,14 +69,16 @@ def counted_findings(output: str) -> list[str]:
 def test_the_filter_counts_a_typed_module_and_leaves_the_rest():
     """By hand: a finding in a module outside NOT_YET_TYPED counts, also beside listed modules of
     the same package; one in a listed module or in the kernel does not; a note is never a finding."""
-    output = "\n".join([
-        "cips_verify/model/build.py:12: error: Argument 1 has incompatible type  [arg-type]",
-        "cips_verify/model/build.py:12: note: see the overload",
-        "cips_verify/quantities/sos.py:3: error: Item None has no attribute  [union-attr]",
-        "cips_verify/sos/identity.py:7:5: error: Unsupported operand  [operator]",
-        'cips_verify/sos/lagrange.py:1: error: Name "x" is not defined  [name-defined]',
-        "cips_kernel/rules.py:9: error: Missing type parameters  [type-arg]",
-    ])
+    output = "\n".join(
+        [
+            "cips_verify/model/build.py:12: error: Argument 1 has incompatible type  [arg-type]",
+            "cips_verify/model/build.py:12: note: see the overload",
+            "cips_verify/quantities/sos.py:3: error: Item None has no attribute  [union-attr]",
+            "cips_verify/sos/identity.py:7:5: error: Unsupported operand  [operator]",
+            'cips_verify/sos/lagrange.py:1: error: Name "x" is not defined  [name-defined]',
+            "cips_kernel/rules.py:9: error: Missing type parameters  [type-arg]",
+        ]
+    )
     assert counted_findings(output) == [
         "cips_verify/model/build.py:12: error: Argument 1 has incompatible type  [arg-type]",
         'cips_verify/sos/lagrange.py:1: error: Name "x" is not defined  [name-defined]',
@@ -88,9 +90,22 @@ def test_mypy_finds_nothing_in_the_typed_modules(tmp_path):
     if importlib.util.find_spec("mypy") is None:
         pytest.skip("mypy is not installed (the test extra installs it)")
     # a cache of its own: nothing written into the checkout, and no stale cache to trust
-    done = subprocess.run([sys.executable, "-m", "mypy", "cips_verify", "--cache-dir", str(tmp_path / "mypy"),
-                           "--no-color-output", "--no-error-summary"],
-                          cwd=ROOT, capture_output=True, text=True, check=False)
+    done = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "mypy",
+            "cips_verify",
+            "--cache-dir",
+            str(tmp_path / "mypy"),
+            "--no-color-output",
+            "--no-error-summary",
+        ],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=False,
+    )
     assert done.returncode in (0, 1), done.stdout + done.stderr  # 2: mypy could not run (a bad config, a syntax error)
     reported = [line for line in done.stdout.splitlines() if FINDING.match(line)]
     assert done.returncode == 0 or reported, done.stdout + done.stderr  # a failure it printed in no form read here

@@ -103,7 +103,9 @@ def _solve(text: str, timeout_ms: int, nonlinear: bool, names: tuple[str, ...]) 
             return ("unsat", engine, (), "")
         if result == z3.sat:
             model = solver.model()
-            values = tuple((name, _value_text(model.eval(z3.Real(name, ctx), model_completion=True))) for name in names)  # z3, not eval
+            values = tuple(
+                (name, _value_text(model.eval(z3.Real(name, ctx), model_completion=True))) for name in names
+            )  # z3, not eval
             return ("sat", engine, values, "")
         reason = f"{engine}: {solver.reason_unknown()}"
     return ("unknown", attempts[-1][0], (), reason or "timeout")

@@ -27,14 +27,16 @@ def _latency(r: Result, report: Report) -> list[dict]:
     if tau_dt is None or r.verdict not in (Verdict.PROVED, Verdict.REFUTED):
         return []
     latency, horizon = _fraction(report.model.effective_latency), _fraction(tau_dt)
-    return [{
-        "name": f"L_reg = {latency} <= tau_dt = {horizon}",
-        "expect": "unsat",
-        "status": "unsat" if latency <= horizon else "sat",
-        "engine": "exact rational comparison",
-        "reason": "",
-        "smt2": f"(assert (not (<= {literal(latency)} {literal(horizon)})))\n(check-sat)\n",
-    }]
+    return [
+        {
+            "name": f"L_reg = {latency} <= tau_dt = {horizon}",
+            "expect": "unsat",
+            "status": "unsat" if latency <= horizon else "sat",
+            "engine": "exact rational comparison",
+            "reason": "",
+            "smt2": f"(assert (not (<= {literal(latency)} {literal(horizon)})))\n(check-sat)\n",
+        }
+    ]
 
 
 FACTS = {"regeneration.latency": _latency}

@@ -58,8 +58,7 @@ def _witness(r: Result) -> dict | None:
     if not r.witness:
         return None
     refuting = [i for i, s in enumerate(r.sent) if s.status in ("sat", "unsat") and s.status != s.expect]
-    return {"query": refuting[0] if refuting and r.sent[refuting[0]].status == "sat" else None,
-            "values": dict(r.witness)}
+    return {"query": refuting[0] if refuting and r.sent[refuting[0]].status == "sat" else None, "values": dict(r.witness)}
 
 
 def _quantities(report: Report) -> dict:
@@ -78,10 +77,20 @@ def _quantities(report: Report) -> dict:
 
 def obligation(r: Result, report: Report) -> dict:
     queries = [
-        {"name": s.name, "expect": s.expect, "status": s.status, "engine": s.engine, "reason": s.reason, "smt2": s.smt2,
-         **({"certificate": json.loads(s.certificate)} if s.certificate else {}),
-         **({"exit": {"u": list(s.exit_witness[0]), "from": None if s.exit_witness[1] is None else list(s.exit_witness[1])}}
-            if s.exit_witness else {})}
+        {
+            "name": s.name,
+            "expect": s.expect,
+            "status": s.status,
+            "engine": s.engine,
+            "reason": s.reason,
+            "smt2": s.smt2,
+            **({"certificate": json.loads(s.certificate)} if s.certificate else {}),
+            **(
+                {"exit": {"u": list(s.exit_witness[0]), "from": None if s.exit_witness[1] is None else list(s.exit_witness[1])}}
+                if s.exit_witness
+                else {}
+            ),
+        }
         for s in r.sent
     ]
     return {
@@ -111,10 +120,8 @@ def certificate(report: Report) -> dict:
         "spec": {"file": spec_path(report.spec.source), "name": report.spec.name, "sha256": spec_sha256(raw)},
         "tool": {"name": "cips-verify", "version": __version__, "z3": z3.get_version_string()},
         "verdict": str(report.verdict),
-        "quantities": restated({"body": {"quantities": _quantities(report)}, "obligations": obligations},
-                                raw.decode("utf-8")),
-        "manifest": {"count": len(obligations),
-                     "obligations": [{"id": o["id"], "digest": digest(o)} for o in obligations]},
+        "quantities": restated({"body": {"quantities": _quantities(report)}, "obligations": obligations}, raw.decode("utf-8")),
+        "manifest": {"count": len(obligations), "obligations": [{"id": o["id"], "digest": digest(o)} for o in obligations]},
     }
     return {"format": FORMAT, "version": VERSION, "digest": digest(body), "body": body, "obligations": obligations}
 

@@ -31,13 +31,20 @@ PRINTERS = {"c": c_printer.files, "rust": rust_printer.files}
 def _parser() -> argparse.ArgumentParser:
     parser = Parser(prog="cips-verify export", description="Export a fully proved spec as C or Rust for embedded targets.")
     parser.add_argument("spec", help="the spec file")
-    parser.add_argument("--lang", choices=tuple(PRINTERS), default="c",
-                        help="c: one header <name>.h; rust: a no_std crate (Cargo.toml, src/lib.rs)")
+    parser.add_argument(
+        "--lang",
+        choices=tuple(PRINTERS),
+        default="c",
+        help="c: one header <name>.h; rust: a no_std crate (Cargo.toml, src/lib.rs)",
+    )
     parser.add_argument("-o", "--output", required=True, help="directory to write the code and <name>.manifest.json to")
     parser.add_argument("--real", choices=tuple(FORMATS), default="double", help="floating-point type of the inputs")
-    parser.add_argument("--input-bound", default=str(DEFAULT_INPUT_BOUND),
-                        help="|x| bound for coordinates the region leaves unbounded, as a decimal "
-                             f"(default {DEFAULT_INPUT_BOUND}); inputs beyond it are reported outside")
+    parser.add_argument(
+        "--input-bound",
+        default=str(DEFAULT_INPUT_BOUND),
+        help="|x| bound for coordinates the region leaves unbounded, as a decimal "
+        f"(default {DEFAULT_INPUT_BOUND}); inputs beyond it are reported outside",
+    )
     parser.add_argument("--timeout", type=seconds, default=10.0, help="seconds per obligation's solver queries (default 10)")
     return parser
 

@@ -57,8 +57,10 @@ def load(path: str) -> Manifest:
             continue
         where = f"{path}:{number}"
         if len(fields) not in (2, 3) or fields[1] not in CHECK or (len(fields) == 3 and fields[2] not in RECHECK):
-            raise UsageError(f"{where}: write 'FILE CHECK [RECHECK]' with CHECK one of {', '.join(CHECK)} and "
-                             f"RECHECK one of {', '.join(RECHECK)}; got {line.strip()!r}")
+            raise UsageError(
+                f"{where}: write 'FILE CHECK [RECHECK]' with CHECK one of {', '.join(CHECK)} and "
+                f"RECHECK one of {', '.join(RECHECK)}; got {line.strip()!r}"
+            )
         spec = (file.parent / fields[0]).resolve()
         if not spec.exists():
             raise UsageError(f"{where}: {fields[0]} does not exist next to {path}: remove the line or fix the name")

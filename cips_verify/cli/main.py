@@ -55,35 +55,62 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"cips-verify {__version__}")
     parser.add_argument("--debug", action="store_true", help="print the traceback of an internal error (exit 4)")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=Parser)
-    check = sub.add_parser("check", help="prove every obligation of one or more specs",
-                           description="Prove every obligation of each spec (erosion, sampling and latency safety, the "
-                                       "regeneration axiom, the horizons and the trigger time) with z3 and exact checks, or "
-                                       "print a counterexample; exit 0 only when everything is proved.")
+    check = sub.add_parser(
+        "check",
+        help="prove every obligation of one or more specs",
+        description="Prove every obligation of each spec (erosion, sampling and latency safety, the "
+        "regeneration axiom, the horizons and the trigger time) with z3 and exact checks, or "
+        "print a counterexample; exit 0 only when everything is proved.",
+    )
     check.add_argument("paths", nargs="+", help="spec files, or directories of *.yaml specs")
     check.add_argument("--format", choices=("text", "json", "junit", "sarif", "html"), default="text")
     check.add_argument("--output", "-o", help="write the report to this file instead of stdout")
-    check.add_argument("--timeout", type=seconds, default=10.0, help="each obligation's budget in seconds, shared by its solver queries (default 10)")
+    check.add_argument(
+        "--timeout",
+        type=seconds,
+        default=10.0,
+        help="each obligation's budget in seconds, shared by its solver queries (default 10)",
+    )
     check.add_argument("--no-timings", action="store_true", help="omit seconds from the text report")
-    check.add_argument("--docs-url", metavar="URL", help="html and sarif: link obligation and correction ids to the "
-                       "docs site built from docs/ at this address")
-    check.add_argument("--quiet", "-q", action="store_true", help="text report: one verdict line per spec (and the run's summary)")
+    check.add_argument(
+        "--docs-url",
+        metavar="URL",
+        help="html and sarif: link obligation and correction ids to the docs site built from docs/ at this address",
+    )
+    check.add_argument(
+        "--quiet", "-q", action="store_true", help="text report: one verdict line per spec (and the run's summary)"
+    )
     check.add_argument("--jobs", "-j", type=int, default=1, help="check specs in N parallel processes (default 1)")
     check.add_argument("--progress", action="store_true", help="show progress on stderr (default: when it is a terminal)")
-    check.add_argument("--volume", action="store_true",
-                       help="also estimate each SOS inner set's volume ratio (Monte Carlo, seconds; a statistic, not evidence)")
+    check.add_argument(
+        "--volume",
+        action="store_true",
+        help="also estimate each SOS inner set's volume ratio (Monte Carlo, seconds; a statistic, not evidence)",
+    )
     where = check.add_mutually_exclusive_group()
     where.add_argument("--certificate", metavar="FILE", help="write the certificate of the (one) spec to FILE")
-    where.add_argument("--certificates", metavar="DIR", nargs="?", const="certificates",
-                       help="write one certificate per spec to DIR/<spec stem>.json (default DIR: certificates)")
+    where.add_argument(
+        "--certificates",
+        metavar="DIR",
+        nargs="?",
+        const="certificates",
+        help="write one certificate per spec to DIR/<spec stem>.json (default DIR: certificates)",
+    )
     gate = check.add_mutually_exclusive_group()
-    gate.add_argument("--fail-on", choices=("unknown", "refuted"), default="unknown",
-                      help="unknown (default, strict): anything not proved fails; refuted: only refutations fail")
+    gate.add_argument(
+        "--fail-on",
+        choices=("unknown", "refuted"),
+        default="unknown",
+        help="unknown (default, strict): anything not proved fails; refuted: only refutations fail",
+    )
     gate.add_argument("--expect", metavar="MANIFEST", help="pass when every verdict is the one MANIFEST lists (unlisted: proved)")
     recheck = sub.add_parser("recheck", help="re-verify certificates with z3 and cvc5, without the code that wrote them")
     recheck.add_argument("files", nargs="+", help="certificate files (e.g. certificates/*.json)")
     recheck.add_argument("--timeout", type=seconds, default=20.0, help="seconds per solver per query (default 20)")
     recheck.add_argument("--root", default=".", help="the directory spec paths are relative to (default: the current one)")
-    recheck.add_argument("--expect", metavar="MANIFEST", help="pass when every outcome is the one MANIFEST lists (unlisted: re-verified)")
+    recheck.add_argument(
+        "--expect", metavar="MANIFEST", help="pass when every outcome is the one MANIFEST lists (unlisted: re-verified)"
+    )
     recheck.add_argument("--spec", metavar="SPEC", help="hold the (one) certificate against SPEC instead of its recorded path")
     for name, text in DELEGATED.items():
         sub.add_parser(name, help=text[2], add_help=False)
@@ -95,7 +122,11 @@ DELEGATED = {
     "prove": ("cips_verify.theorems", "prove_main", "machine-check the paper's theorems (corrected and published forms)"),
     "simulate": ("cips_verify.cli.simulate", "main", "run the runtime engine and baseline policies on scenarios"),
     "export": ("cips_verify.cli.export", "main", "export a fully proved spec as C or Rust for embedded targets"),
-    "synthesize": ("cips_verify.cli.synthesize", "main", "the values of dt, latency, drift or a threshold for which every obligation proves"),
+    "synthesize": (
+        "cips_verify.cli.synthesize",
+        "main",
+        "the values of dt, latency, drift or a threshold for which every obligation proves",
+    ),
 }
 
 
@@ -151,8 +182,10 @@ def _spec_code(done: "Checked", args: argparse.Namespace, manifest: "Manifest | 
         expected = manifest.expected(done.path)
         if str(report.verdict) == expected.check:
             return ExitCode.PROVED
-        sys.stderr.write(f"cips-verify: {done.path}: expected {expected.check} ({expected.where}), got {report.verdict}; "
-                         "fix the spec, or update the manifest if the change is intended\n")
+        sys.stderr.write(
+            f"cips-verify: {done.path}: expected {expected.check} ({expected.where}), got {report.verdict}; "
+            "fix the spec, or update the manifest if the change is intended\n"
+        )
         return report.exit_code if report.exit_code != ExitCode.PROVED else ExitCode.REFUTED
     if args.fail_on == "refuted" and report.exit_code == ExitCode.UNKNOWN:
         return ExitCode.PROVED
@@ -193,8 +226,9 @@ def _check(args: argparse.Namespace) -> int:
         return int(_run(args, files, certificates, manifest, out))
 
 
-def _run(args: argparse.Namespace, files: list[Path], certificates: dict[Path, Path],
-         manifest: "Manifest | None", out: console.TextOut) -> ExitCode:
+def _run(
+    args: argparse.Namespace, files: list[Path], certificates: dict[Path, Path], manifest: "Manifest | None", out: console.TextOut
+) -> ExitCode:
     from ..backends.z3_worker import Worker
 
     worker = Worker() if args.jobs == 1 else None  # forked first: z3 loads while sympy does (for speed)
@@ -204,9 +238,11 @@ def _run(args: argparse.Namespace, files: list[Path], certificates: dict[Path, P
     importlib.import_module("sympy.tensor.tensor")  # what sympy's first Add imports: here, uncollected
     _imported(keep_off=args.jobs == 1)
 
-    screen = (console.Console(out, timings=not args.no_timings, quiet=args.quiet, repeat_errors=bool(args.output),
-                              timeout=args.timeout)
-              if args.format == "text" else None)
+    screen = (
+        console.Console(out, timings=not args.no_timings, quiet=args.quiet, repeat_errors=bool(args.output), timeout=args.timeout)
+        if args.format == "text"
+        else None
+    )
     progress = args.progress or sys.stderr.isatty()
     listener = _listener(screen, progress and not screen)
     # what a person reads besides the report: stdout when the report is in a file or is the
@@ -236,8 +272,7 @@ def _run(args: argparse.Namespace, files: list[Path], certificates: dict[Path, P
         if n < len(files) and not gc.isenabled():  # kept off while checking (`_imported`): between specs
             gc.collect()
     if not screen:
-        out.write(_render(args.format, outcomes, args.fail_on == "unknown", combined(codes), len(files) > 1,
-                          args.docs_url))
+        out.write(_render(args.format, outcomes, args.fail_on == "unknown", combined(codes), len(files) > 1, args.docs_url))
     if len(files) > 1:
         log.write(f"{summary.run_line(outcomes, None if args.no_timings else time.monotonic() - start)}\n")
     if manifest is not None and combined(codes) == ExitCode.PROVED:

@@ -95,8 +95,9 @@ def _isolated(path: Path, timeout_s: float, volume: bool) -> Checked:
         backend.close()
 
 
-def run(files: list[Path], timeout_s: float, jobs: int, listener: Listener, *, volume: bool = False,
-        worker: Worker | None = None) -> Iterator[Checked]:
+def run(
+    files: list[Path], timeout_s: float, jobs: int, listener: Listener, *, volume: bool = False, worker: Worker | None = None
+) -> Iterator[Checked]:
     """Each spec's `Checked`, in input order; `volume` as `check.check`'s (`check --volume`);
     `worker`, a z3 worker forked earlier, solves a sequential run's queries (and is closed)."""
     if jobs == 1:
@@ -111,8 +112,9 @@ def run(files: list[Path], timeout_s: float, jobs: int, listener: Listener, *, v
     from concurrent.futures import ProcessPoolExecutor  # only for --jobs N (start-up cost)
 
     workers = min(jobs, len(files))
-    with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("fork"), initializer=die_with_parent,
-                             initargs=(os.getpid(),)) as pool:
+    with ProcessPoolExecutor(
+        max_workers=workers, mp_context=mp.get_context("fork"), initializer=die_with_parent, initargs=(os.getpid(),)
+    ) as pool:
         futures = [pool.submit(_isolated, path, timeout_s, volume) for path in files]
         for path, future in zip(files, futures):
             try:

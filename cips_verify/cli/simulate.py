@@ -53,50 +53,100 @@ MAX_TRACE_BYTES = 10_000_000  # a recorded trace of about a million samples
 
 
 def _parser() -> argparse.ArgumentParser:
-    p = Parser(prog="cips-verify simulate", description="Run the CIPS runtime engine and the paper's "
-                "scheduling policies on a scenario; print a table in the shape of the paper's Table 1.")
+    p = Parser(
+        prog="cips-verify simulate",
+        description="Run the CIPS runtime engine and the paper's "
+        "scheduling policies on a scenario; print a table in the shape of the paper's Table 1.",
+    )
     p.add_argument("spec", help="a spec file")
     source = p.add_mutually_exclusive_group()
-    source.add_argument("--scenario", choices=tuple(SCENARIOS), default="adversary",
-                        help="; ".join(f"{k}: {v[1]}" for k, v in SCENARIOS.items()))
+    source.add_argument(
+        "--scenario", choices=tuple(SCENARIOS), default="adversary", help="; ".join(f"{k}: {v[1]}" for k, v in SCENARIOS.items())
+    )
     source.add_argument("--trace", help="replay a recorded trace (CSV, one sample per line) on the closed-loop policies")
-    source.add_argument("--replay", metavar="REPORT", help="run the counterexample traces of a `check --format json` "
-                        "report through the engine and show where they leave A")
-    p.add_argument("--policies", help=f"comma-separated subset of {','.join(POLICIES)} (default: all; "
-                   "heuristic only with --threshold)")
+    source.add_argument(
+        "--replay",
+        metavar="REPORT",
+        help="run the counterexample traces of a `check --format json` report through the engine and show where they leave A",
+    )
+    p.add_argument(
+        "--policies", help=f"comma-separated subset of {','.join(POLICIES)} (default: all; heuristic only with --threshold)"
+    )
     rate = p.add_mutually_exclusive_group()
     rate.add_argument("--rate", help="periodic policy: regenerations per second (default: one per sample period)")
     rate.add_argument("--period", help="periodic policy: seconds between regenerations")
-    p.add_argument("--threshold", action="append", default=[], metavar="CONSTRAINT",
-                   help="heuristic ETC region, e.g. 'gap >= 6.2' (repeatable; enables the heuristic policy)")
+    p.add_argument(
+        "--threshold",
+        action="append",
+        default=[],
+        metavar="CONSTRAINT",
+        help="heuristic ETC region, e.g. 'gap >= 6.2' (repeatable; enables the heuristic policy)",
+    )
     p.add_argument("--window", help="simulate [0, WINDOW) seconds instead of the spec's window")
-    p.add_argument("--mode", choices=("exact", "float"), default="exact",
-                   help="exact rationals (default) or doubles, with ties re-decided exactly and reported")
-    p.add_argument("--seed", type=_seed, default=0, help="seed of the random and trajectory scenarios (and of "
-                   "--monte-carlo), a non-negative integer")
+    p.add_argument(
+        "--mode",
+        choices=("exact", "float"),
+        default="exact",
+        help="exact rationals (default) or doubles, with ties re-decided exactly and reported",
+    )
+    p.add_argument(
+        "--seed",
+        type=_seed,
+        default=0,
+        help="seed of the random and trajectory scenarios (and of --monte-carlo), a non-negative integer",
+    )
     p.add_argument("--seeds", type=int, default=1, help="sweep this many seeds from --seed on")
     p.add_argument("--severity", default="1", help="trajectory: scale each life by a factor drawn in [SEVERITY, 1]")
     p.add_argument("--format", choices=("text", "markdown", "json"), default="text")
     p.add_argument("--output", "-o", help="write the table to this file instead of stdout")
-    p.add_argument("--plot", metavar="DIR", help="write one figure per policy into DIR (needs matplotlib); with "
-                   "--monte-carlo, the figure FILE.png or FILE.svg")
+    p.add_argument(
+        "--plot",
+        metavar="DIR",
+        help="write one figure per policy into DIR (needs matplotlib); with --monte-carlo, the figure FILE.png or FILE.svg",
+    )
     p.add_argument("--plot-format", default="png,svg", help="png, svg or png,svg")
-    p.add_argument("--plot-until", type=functools.partial(seconds, limit=1e9), default=20.0,
-                   help="seconds of each run to draw (default 20)")
+    p.add_argument(
+        "--plot-until", type=functools.partial(seconds, limit=1e9), default=20.0, help="seconds of each run to draw (default 20)"
+    )
     p.add_argument("--require-safe", help="comma-separated policies that must not leave A (default: the guaranteed ones; 'none')")
     p.add_argument("--progress", action="store_true", help="draw the sweep's progress bar even when stderr is not a terminal")
     chance = p.add_argument_group("Monte Carlo (a spec with a brownian source)")
-    chance.add_argument("--monte-carlo", action="store_true", help="simulate the worst case of the chance proof: "
-                        "the open loop at the proved trigger, the closed loop, and the exact law where it is about 1e-2")
+    chance.add_argument(
+        "--monte-carlo",
+        action="store_true",
+        help="simulate the worst case of the chance proof: "
+        "the open loop at the proved trigger, the closed loop, and the exact law where it is about 1e-2",
+    )
     chance.add_argument("--paths", type=int, default=100_000, help="paths a run (default 100000)")
-    chance.add_argument("--steps", type=int, default=256, help="grid steps a life (default 256; crossings between "
-                        "them are drawn from the Brownian bridge)")
+    chance.add_argument(
+        "--steps",
+        type=int,
+        default=256,
+        help="grid steps a life (default 256; crossings between them are drawn from the Brownian bridge)",
+    )
     return p
 
 
 # the engine's options, which --monte-carlo refuses when given other than their defaults
-ENGINE_ONLY = ("scenario", "trace", "replay", "policies", "rate", "period", "threshold", "window", "mode", "seeds",
-               "severity", "format", "output", "plot_format", "plot_until", "require_safe", "progress")
+ENGINE_ONLY = (
+    "scenario",
+    "trace",
+    "replay",
+    "policies",
+    "rate",
+    "period",
+    "threshold",
+    "window",
+    "mode",
+    "seeds",
+    "severity",
+    "format",
+    "output",
+    "plot_format",
+    "plot_until",
+    "require_safe",
+    "progress",
+)
 
 
 def _seed(text: str) -> int:
@@ -172,8 +222,10 @@ def _runs(args: argparse.Namespace, setup: Setup, chosen: list) -> list[list[Run
         samples = read_trace(Path(args.trace), setup.model)
         runs = replay(setup, chosen, samples, f"recorded trace {Path(args.trace).name}")
         if not runs:
-            raise UsageError("a recorded trace does not react to regenerations, so only closed-loop "
-                             "policies (heuristic, canonical, published) can be replayed on it")
+            raise UsageError(
+                "a recorded trace does not react to regenerations, so only closed-loop "
+                "policies (heuristic, canonical, published) can be replayed on it"
+            )
         return [[r] for r in runs]
     if args.seeds < 1:
         raise UsageError(f"--seeds {args.seeds}: give at least 1")
@@ -185,7 +237,9 @@ def _runs(args: argparse.Namespace, setup: Setup, chosen: list) -> list[list[Run
     by_policy: list[list[Run]] = [[] for _ in chosen]
     bar = Progress(args.seeds, "seeds", force=args.progress) if args.seeds > 1 else None
     for seed in range(args.seed, args.seed + args.seeds):
-        for bucket, run in zip(by_policy, simulate(setup, chosen, args.scenario, arith, seed=seed, severity=severity, window=window)):
+        for bucket, run in zip(
+            by_policy, simulate(setup, chosen, args.scenario, arith, seed=seed, severity=severity, window=window)
+        ):
             bucket.append(run)
         if bar:
             bar.advance()
@@ -231,8 +285,10 @@ def _monte_carlo(args: argparse.Namespace) -> int:
         raise UsageError(f"--monte-carlo takes --paths, --steps, --seed and --plot, not {', '.join(given)}")
     spec = load_spec(args.spec)
     if spec.risk is None:
-        raise UsageError(f"{spec.source}: --monte-carlo simulates the brownian source of a stochastic spec, and this "
-                         "spec has none (no 'brownian' drift source, no 'risk'): run simulate without --monte-carlo")
+        raise UsageError(
+            f"{spec.source}: --monte-carlo simulates the brownian source of a stochastic spec, and this "
+            "spec has none (no 'brownian' drift source, no 'risk'): run simulate without --monte-carlo"
+        )
     from ..model import build
     from ..simulation import chance, chance_case
 
@@ -244,8 +300,10 @@ def _monte_carlo(args: argparse.Namespace) -> int:
 
         chance_plot.figure(case, args.seed, Path(args.plot))
     if not report.agrees:
-        sys.stderr.write("cips-verify simulate: the Monte Carlo runs are not consistent with the chance proof (at 95% a "
-                         "correct run misses one time in twenty: rerun with another --seed before reading it as a bug)\n")
+        sys.stderr.write(
+            "cips-verify simulate: the Monte Carlo runs are not consistent with the chance proof (at 95% a "
+            "correct run misses one time in twenty: rerun with another --seed before reading it as a bug)\n"
+        )
     return int(ExitCode.PROVED if report.agrees else ExitCode.REFUTED)
 
 
@@ -279,8 +337,16 @@ def _simulate(args: argparse.Namespace) -> int:
         canonical = next((p.region for p in chosen if p.name == "canonical" and isinstance(p, ClosedLoop)), None)
         radii = set(setup.quantities.radii)
         margin = float(sympy.N(radii.pop(), 20)) if len(radii) == 1 else None
-        plots.figures([runs[0] for runs in by_policy], setup.model, setup.admissible, canonical, margin,
-                      Path(args.plot), plots.formats(args.plot_format), args.plot_until)
+        plots.figures(
+            [runs[0] for runs in by_policy],
+            setup.model,
+            setup.admissible,
+            canonical,
+            margin,
+            Path(args.plot),
+            plots.formats(args.plot_format),
+            args.plot_until,
+        )
     failed = [row.policy for row in table.rows if row.policy in required and row.violations]
     for name in failed:
         sys.stderr.write(f"cips-verify simulate: the {name} policy must not leave A, and it did\n")
@@ -293,4 +359,3 @@ def main(argv: list[str]) -> int:
     except (CipsError, OSError) as exc:
         sys.stderr.write(f"cips-verify simulate: {exc}\n")
         return int(ExitCode.INVALID)
-

@@ -35,8 +35,11 @@ KEYS = {"dt": ("timing", "sample_period"), "latency": ("timing", "latency"), "li
 
 
 def _parser() -> argparse.ArgumentParser:
-    parser = Parser(prog="cips-verify synthesize", description="The values of one parameter for which every "
-                    "obligation of SPEC proves, as exact intervals, each piece decided by check.")
+    parser = Parser(
+        prog="cips-verify synthesize",
+        description="The values of one parameter for which every "
+        "obligation of SPEC proves, as exact intervals, each piece decided by check.",
+    )
     parser.add_argument("spec")
     parser.add_argument("--for", dest="parameter", choices=PARAMETERS, required=True)
     parser.add_argument("--format", choices=("text", "json"), default="text")
@@ -56,8 +59,11 @@ def _failure(t: Trial) -> dict:
     if t.report is None:
         return {"value": _exact(t.value), "verdict": "invalid", "reason": t.error}
     bad = [r for r in t.report.results if r.verdict.value != "proved"]
-    return {"value": _exact(t.value), "verdict": str(t.report.verdict),
-            "obligations": [{"id": r.id, "verdict": str(r.verdict), "counterexample": r.counterexample or r.summary} for r in bad]}
+    return {
+        "value": _exact(t.value),
+        "verdict": str(t.report.verdict),
+        "obligations": [{"id": r.id, "verdict": str(r.verdict), "counterexample": r.counterexample or r.summary} for r in bad],
+    }
 
 
 def written(text: str, parameter: str, value: Fraction) -> str:
@@ -115,9 +121,14 @@ def sweep(spec, parameter: str, value: Fraction, n: int, backend, timeout: float
         at = value * Fraction(n - k, n) if parameter != "threshold" else value * Fraction(n + k, n)
         t = trial(spec, parameter, at, backend, timeout)
         trigger = t.report.quantities.trigger_time if t.report is not None else None
-        rows.append({"value": _exact(at), "verdict": "invalid" if t.report is None else str(t.report.verdict),
-                     "trigger_time": None if trigger is None else {"exact": sympy.sstr(trigger), "value": nearest_double(trigger)},
-                     "requests": None if t.report is None else requests(t.report)})
+        rows.append(
+            {
+                "value": _exact(at),
+                "verdict": "invalid" if t.report is None else str(t.report.verdict),
+                "trigger_time": None if trigger is None else {"exact": sympy.sstr(trigger), "value": nearest_double(trigger)},
+                "requests": None if t.report is None else requests(t.report),
+            }
+        )
     return rows
 
 
@@ -127,7 +138,9 @@ def _plot(rows: list[dict], parameter: str, path: str) -> None:
 
     xs = [r["value"]["value"] for r in rows]
     fig, left = plt.subplots(figsize=(6, 3.5))
-    left.plot(xs, [r["trigger_time"]["value"] if r["trigger_time"] else float("nan") for r in rows], "o-", label="trigger time (s)")
+    left.plot(
+        xs, [r["trigger_time"]["value"] if r["trigger_time"] else float("nan") for r in rows], "o-", label="trigger time (s)"
+    )
     left.set_xlabel(parameter)
     left.set_ylabel("trigger time (s)")
     right = left.twinx()
@@ -139,8 +152,12 @@ def _plot(rows: list[dict], parameter: str, path: str) -> None:
 
 
 def _interval(i: Interval) -> dict:
-    return {"lo": None if i.lo is None else _exact(i.lo), "hi": None if i.hi is None else _exact(i.hi),
-            "lo_closed": i.lo_closed, "hi_closed": i.hi_closed}
+    return {
+        "lo": None if i.lo is None else _exact(i.lo),
+        "hi": None if i.hi is None else _exact(i.hi),
+        "lo_closed": i.lo_closed,
+        "hi_closed": i.hi_closed,
+    }
 
 
 def _key(parameter: str) -> str:
@@ -152,26 +169,51 @@ def _piecewise(found: ProvingSet, chosen: Trial | None) -> dict:
     best, attained = found.best()
     key = _key(found.parameter)
     wording = ("the extreme" if attained else f"the {key}, not attained") if best is not None else "no value proves"
-    return {"method": "piecewise", "proving_set": [_interval(i) for i in found.intervals],
-            key: None if best is None else _exact(best), "attained": attained, "wording": wording,
-            "value": None if chosen is None else _exact(chosen.value)}
+    return {
+        "method": "piecewise",
+        "proving_set": [_interval(i) for i in found.intervals],
+        key: None if best is None else _exact(best),
+        "attained": attained,
+        "wording": wording,
+        "value": None if chosen is None else _exact(chosen.value),
+    }
 
 
 def _bisection(spec, parameter: str, backend, timeout: float, reason: str) -> dict:
     """The fallback: a proving value next to a failing one, never called the extreme."""
-    out = {"method": "bisection", "reason": reason, "proving_set": None, _key(parameter): None, "attained": False,
-           "wording": NOT_SHOWN}
+    out = {
+        "method": "bisection",
+        "reason": reason,
+        "proving_set": None,
+        _key(parameter): None,
+        "attained": False,
+        "wording": NOT_SHOWN,
+    }
     found = a_proving_value(spec, parameter, backend, timeout)
     if found is None:
-        return {**out, "value": None, "search": f"no change of verdict found from {parameter} = {current(spec, parameter)} "
-                "by doubling and halving"}
-    return {**out, "value": _exact(found.exact), "bracket": [_exact(found.bracket[0]), _exact(found.bracket[1])],
-            "past": _failure(found.past)}
+        return {
+            **out,
+            "value": None,
+            "search": f"no change of verdict found from {parameter} = {current(spec, parameter)} by doubling and halving",
+        }
+    return {
+        **out,
+        "value": _exact(found.exact),
+        "bracket": [_exact(found.bracket[0]), _exact(found.bracket[1])],
+        "past": _failure(found.past),
+    }
 
 
 def _decided(found: ProvingSet) -> list[dict]:
-    return [{"piece": d.piece.text(), "value": _exact(d.value), "predicted": "proved" if d.predicted else "not proved",
-             "verdict": "invalid" if d.trial.report is None else str(d.trial.report.verdict)} for d in found.decided]
+    return [
+        {
+            "piece": d.piece.text(),
+            "value": _exact(d.value),
+            "predicted": "proved" if d.predicted else "not proved",
+            "verdict": "invalid" if d.trial.report is None else str(d.trial.report.verdict),
+        }
+        for d in found.decided
+    ]
 
 
 def run(args: argparse.Namespace) -> int:
@@ -191,11 +233,11 @@ def run(args: argparse.Namespace) -> int:
         if near is not None:
             chosen = trial(spec, args.parameter, near, backend, args.timeout)
             if not chosen.proved:  # inside a proving piece: check and the pieces disagree
-                found = ProvingSet(args.parameter, (), found.decided, f"{chosen.value}, inside a proving piece, "
-                                   "does not prove")
+                found = ProvingSet(args.parameter, (), found.decided, f"{chosen.value}, inside a proving piece, does not prove")
         out: dict = {"parameter": args.parameter, "pieces": _decided(found)}
-        out.update(_piecewise(found, chosen) if found.exact else
-                   _bisection(spec, args.parameter, backend, args.timeout, found.inexact))
+        out.update(
+            _piecewise(found, chosen) if found.exact else _bisection(spec, args.parameter, backend, args.timeout, found.inexact)
+        )
         value = Fraction(out["value"]["exact"]) if out["value"] is not None else None
         if args.output and value is not None:
             text = written(Path(args.spec).read_text(), args.parameter, value)
@@ -236,8 +278,7 @@ def _text(out: dict) -> None:
             if out["attained"]:
                 sys.stdout.write(f"  {name} = {best}: the extreme (the {key}, attained)\n")
             else:
-                sys.stdout.write(f"  the {key} {best} is not attained (no value at it proves); "
-                                 f"{out['value']['exact']} proves\n")
+                sys.stdout.write(f"  the {key} {best} is not attained (no value at it proves); {out['value']['exact']} proves\n")
     else:
         shown = out["value"]["exact"] if out["value"] is not None else "none found"
         sys.stdout.write(f"{name} = {shown}: {NOT_SHOWN} ({out['reason']})\n")
@@ -254,7 +295,9 @@ def _text(out: dict) -> None:
         sys.stdout.write(f"  wrote {out['written']['file']}: check says {out['written']['verdict']}\n")
     for row in out.get("sweep", []):
         trigger = row["trigger_time"]["exact"] if row["trigger_time"] else "-"
-        sys.stdout.write(f"  {row['value']['exact']:>12}  {row['verdict']:>8}  trigger {trigger:>10}  requests {row['requests']}\n")
+        sys.stdout.write(
+            f"  {row['value']['exact']:>12}  {row['verdict']:>8}  trigger {trigger:>10}  requests {row['requests']}\n"
+        )
 
 
 def _shown(i: dict) -> str:

@@ -25,15 +25,10 @@ class _Parser(argparse.ArgumentParser):
 def _parser() -> _Parser:
     p = _Parser(
         prog="cips-verify prove",
-        description="Machine-check the paper's theorems (corrected forms, published "
-        "counterexamples, mutations) with z3.",
+        description="Machine-check the paper's theorems (corrected forms, published counterexamples, mutations) with z3.",
     )
-    p.add_argument(
-        "--timeout", type=float, default=10.0, metavar="S", help="per-theorem limit in seconds (default 10)"
-    )
-    p.add_argument(
-        "--write-smt2", metavar="DIR", help="also write one <id>.smt2 per selected theorem into DIR"
-    )
+    p.add_argument("--timeout", type=float, default=10.0, metavar="S", help="per-theorem limit in seconds (default 10)")
+    p.add_argument("--write-smt2", metavar="DIR", help="also write one <id>.smt2 per selected theorem into DIR")
     p.add_argument(
         "--only",
         action="append",
@@ -68,8 +63,7 @@ def format_table(results: Sequence[TheoremResult]) -> str:
     wrong = len(results) - ok - undecided
     total = sum(r.seconds for r in results)
     out.append(
-        f"{len(results)} theorems: {ok} as expected, {wrong} contradicting expectation, "
-        f"{undecided} unknown/error; {total:.2f} s"
+        f"{len(results)} theorems: {ok} as expected, {wrong} contradicting expectation, {undecided} unknown/error; {total:.2f} s"
     )
     for r in results:
         if not r.ok:
@@ -98,9 +92,7 @@ def prove_main(argv: list[str]) -> int:
         try:
             theorems = select(args.only) if args.only else None
         except KeyError as exc:
-            raise UsageError(
-                f"--only {exc.args[0]!r} names no theorem; `cips-verify prove` lists the ids"
-            ) from None
+            raise UsageError(f"--only {exc.args[0]!r} names no theorem; `cips-verify prove` lists the ids") from None
     except UsageError as exc:
         print(f"cips-verify prove: {exc}", file=sys.stderr)
         return int(ExitCode.INVALID)

@@ -61,8 +61,14 @@ def _local(node: Shifted, k: int, names: Names) -> str:
     return f"{names.locals[node.index]}{k}"
 
 
-def expression(node: Node, plan: Plan, top: bool = True, k: int = 0, names: Names | None = None,
-               number: Callable[[Fraction], str] | None = None) -> str:
+def expression(
+    node: Node,
+    plan: Plan,
+    top: bool = True,
+    k: int = 0,
+    names: Names | None = None,
+    number: Callable[[Fraction], str] | None = None,
+) -> str:
     """The expression of conjunct k's tree, parenthesised so it is evaluated in tree order.
 
     C by default; the Rust printer passes its own names and literals (the syntax is the same).
@@ -81,8 +87,11 @@ def expression(node: Node, plan: Plan, top: bool = True, k: int = 0, names: Name
 
 
 # per test: the word in its threshold macros, and the set it decides
-TESTS = {"space": ("SPACE", "the certificate space (space.domain)"), "admissible": ("ADMISSIBLE", "A"),
-         "robust_region": ("ROBUST", "the robust region A (-) w(dt + L_reg)")}
+TESTS = {
+    "space": ("SPACE", "the certificate space (space.domain)"),
+    "admissible": ("ADMISSIBLE", "A"),
+    "robust_region": ("ROBUST", "the robust region A (-) w(dt + L_reg)"),
+}
 
 
 def threshold_macro(m: Membership, k: int, plan: Plan) -> str:
@@ -101,12 +110,17 @@ def _threshold_comment(c: Conjunct, k: int, plan: Plan) -> str:
         return f"{head} compares the input itself, exactly, with tau = {show(form.threshold)} rounded {side}."
     m = c.margin
     moved = "+" if form.relation == ">=" else "-"
-    where = (f"whose exact value is within {upper(m.width)} of the boundary" if m.slab is not None
-             else "(none of them is near the boundary)")
+    where = (
+        f"whose exact value is within {upper(m.width)} of the boundary"
+        if m.slab is not None
+        else "(none of them is near the boundary)"
+    )
     shells = f"; {len(m.shells)} doubling shells out to the box-wide bound {upper(m.box_error)} checked" if m.shells else ""
-    return (f"{head} C computes {expression(c.tree, plan, k=k)} with |computed - exact| <= E = {upper(m.error)} for every "
-            f"input with {_box_text(m.box, plan, form.variables)} {where}{shells}. "
-            f"Threshold tau {moved} E with tau = {show(form.threshold)}, rounded {side}.")
+    return (
+        f"{head} C computes {expression(c.tree, plan, k=k)} with |computed - exact| <= E = {upper(m.error)} for every "
+        f"input with {_box_text(m.box, plan, form.variables)} {where}{shells}. "
+        f"Threshold tau {moved} E with tau = {show(form.threshold)}, rounded {side}."
+    )
 
 
 def _constant_block(c: Constant, plan: Plan) -> str:
@@ -122,25 +136,38 @@ def _constant_block(c: Constant, plan: Plan) -> str:
 def _membership(m: Membership, plan: Plan) -> str:
     n, region = plan.names, TESTS[m.name][1]
     blocks = [_comment(f"{region}: " + ", ".join(c.form.text for c in m.conjuncts) + ".")]
-    blocks += [f"{_comment(_threshold_comment(c, k, plan))}\n#define {threshold_macro(m, k, plan)} {hex_literal(c.threshold, plan.fmt)}"
-               for k, c in enumerate(m.conjuncts)]
+    blocks += [
+        f"{_comment(_threshold_comment(c, k, plan))}\n#define {threshold_macro(m, k, plan)} {hex_literal(c.threshold, plan.fmt)}"
+        for k, c in enumerate(m.conjuncts)
+    ]
     body, terms = [], []
     for k, c in enumerate(m.conjuncts):
         bound = n.constant("INPUT_BOUND")
         for i in c.filters:
             terms += [f"({n.parameters[i]} >= -{bound})", f"({n.parameters[i]} <= {bound})"]
         for s in shifts(c.tree):
-            body.append(f"    const {plan.fmt.c_type} {_local(s, k, n)} = {n.parameters[s.index]} - "
-                        f"{_number(s.center.value, plan)};")
+            body.append(
+                f"    const {plan.fmt.c_type} {_local(s, k, n)} = {n.parameters[s.index]} - {_number(s.center.value, plan)};"
+            )
         terms.append(f"({expression(c.tree, plan, k=k)} {c.form.relation} {threshold_macro(m, k, plan)})")
-    body[:0] = [f"    (void){n.parameters[i]}; /* the set does not depend on {plan.coordinates[i]} */"
-                for i in range(len(plan.coordinates)) if i not in _read(m)]
+    body[:0] = [
+        f"    (void){n.parameters[i]}; /* the set does not depend on {plan.coordinates[i]} */"
+        for i in range(len(plan.coordinates))
+        if i not in _read(m)
+    ]
     body.append("    return " + _conjunction(terms) + ";")
     signature = f"/*@ assigns \\nothing; */\nstatic inline bool {n.prefix}_in_{m.name}({_parameters(plan)})"
-    doc = _comment(f"true only if the exact point lies in {region}; false for NaN"
-                   + (" and for inputs beyond the input bound" if any(c.filters for c in m.conjuncts) else "") + "."
-                   + (" Every conjunct is evaluated (no branch) and the answers are and-ed: each margin assumes "
-                      "the conjuncts before it held, and its answer only counts when they did." if len(terms) > 1 else ""))
+    doc = _comment(
+        f"true only if the exact point lies in {region}; false for NaN"
+        + (" and for inputs beyond the input bound" if any(c.filters for c in m.conjuncts) else "")
+        + "."
+        + (
+            " Every conjunct is evaluated (no branch) and the answers are and-ed: each margin assumes "
+            "the conjuncts before it held, and its answer only counts when they did."
+            if len(terms) > 1
+            else ""
+        )
+    )
     blocks.append(f"{doc}\n{signature}\n{{\n" + "\n".join(body) + "\n}")
     return "\n\n".join(blocks)
 
@@ -197,12 +224,16 @@ static inline void {n.prefix}_engine_init({n.prefix}_engine *state)
     state->wait = 0u;
 }}
 
-{_comment("Alg 2 with correction E2 applied. Call once per sample, with the certificate read at this sample after "
-          "every regeneration completed by now has been applied. Applies a completed regeneration first (the "
-          "pending flag clears LATENCY_TICKS samples after the request), then tests the sample. Returns true when "
-          "a regeneration must be requested now; never while one is pending. Branch-free: the flags are the "
-          "values 0u and 1u, and request and waiting exclude each other, so it takes the same time at every "
-          "sample (when waiting is 0u, wait - 1u may wrap; it is then multiplied by 0u).")}
+{
+        _comment(
+            "Alg 2 with correction E2 applied. Call once per sample, with the certificate read at this sample after "
+            "every regeneration completed by now has been applied. Applies a completed regeneration first (the "
+            "pending flag clears LATENCY_TICKS samples after the request), then tests the sample. Returns true when "
+            "a regeneration must be requested now; never while one is pending. Branch-free: the flags are the "
+            "values 0u and 1u, and request and waiting exclude each other, so it takes the same time at every "
+            "sample (when waiting is 0u, wait - 1u may wrap; it is then multiplied by 0u)."
+        )
+    }
 /*@ requires {n.prefix}_engine_ok(state);
     assigns *state;
     ensures {n.prefix}_engine_ok(state);
@@ -221,9 +252,13 @@ static inline bool {n.prefix}_engine_step({n.prefix}_engine *state, {_parameters
 }}"""
     if not _has(plan, "TRIGGER_TICKS"):
         return engine + "\n\n" + _comment("Open loop: tau* is infinite, so no request is ever needed after a reset.")
-    schedule = f"""{_comment("Open-loop schedule (Thm 4.8): the sample at which to request the next regeneration, given "
-                             "the last sample at or before the instant the previous one took effect (for a request at "
-                             "sample k: k + RESET_DELAY_TICKS). Tick counts wrap modulo 2^32.")}
+    schedule = f"""{
+        _comment(
+            "Open-loop schedule (Thm 4.8): the sample at which to request the next regeneration, given "
+            "the last sample at or before the instant the previous one took effect (for a request at "
+            "sample k: k + RESET_DELAY_TICKS). Tick counts wrap modulo 2^32."
+        )
+    }
 /*@ assigns \\nothing;
     ensures \\result == (uint32_t)(reset_tick + {n.constant("TRIGGER_TICKS")});
 */
@@ -247,21 +282,26 @@ def header(plan: Plan) -> str:
         f"a hex literal chosen by exact comparison with its exact value and rounded toward the safe side. A membership "
         f"test returns true only if the exact point satisfies every exact constraint: it compares an input itself "
         f"exactly, or moves the threshold by a proven bound on the rounding error of its evaluation order over the "
-        f"inputs it can see (stated at each threshold; it holds with or without FMA contraction).")
+        f"inputs it can see (stated at each threshold; it holds with or without FMA contraction)."
+    )
     parts = [
         intro,
         f"#ifndef {guard}\n#define {guard}\n\n#include <float.h>\n#include <stdbool.h>\n#include <stdint.h>",
-        f'#if !defined(FLT_EVAL_METHOD) || FLT_EVAL_METHOD != 0\n'
+        f"#if !defined(FLT_EVAL_METHOD) || FLT_EVAL_METHOD != 0\n"
         f'#error "{n.prefix}.h: the rounding margins assume FLT_EVAL_METHOD == 0"\n#endif\n'
-        f'#if defined(__FAST_MATH__)\n'
+        f"#if defined(__FAST_MATH__)\n"
         f'#error "{n.prefix}.h: -ffast-math reorders the evaluation the margins were proved for"\n#endif',
-        _comment("---- Timing, horizons and tick counts. Each time is a limit the firmware must not exceed "
-                 "(sample at least every dt, request by the trigger time), so each is rounded down. ----"),
+        _comment(
+            "---- Timing, horizons and tick counts. Each time is a limit the firmware must not exceed "
+            "(sample at least every dt, request by the trigger time), so each is rounded down. ----"
+        ),
         *[_constant_block(c, plan) for c in plan.constants],
     ]
     if plan.filtered:
-        parts.append(f"{_comment(f'Input bound: inputs a test cannot otherwise bound are checked against +-{_approx(plan.input_bound)} first (--input-bound).')}\n"
-                     f"#define {n.constant('INPUT_BOUND')} {hex_literal(plan.input_bound, fmt)}")
+        parts.append(
+            f"{_comment(f'Input bound: inputs a test cannot otherwise bound are checked against +-{_approx(plan.input_bound)} first (--input-bound).')}\n"
+            f"#define {n.constant('INPUT_BOUND')} {hex_literal(plan.input_bound, fmt)}"
+        )
     parts += [
         "/* ---- Membership tests ---- */",
         *[_membership(m, plan) for m in plan.tests],
@@ -282,12 +322,16 @@ def abi_unit(plan: Plan) -> str:
     n = plan.names
     params, args = _parameters(plan), ", ".join(n.parameters)
     wrappers = [f"bool abi_{n.prefix}_in_{m.name}({params}) {{ return {n.prefix}_in_{m.name}({args}); }}" for m in plan.tests]
-    wrappers += [f"void abi_{n.prefix}_engine_init({n.prefix}_engine *state) {{ {n.prefix}_engine_init(state); }}",
-                 f"bool abi_{n.prefix}_engine_step({n.prefix}_engine *state, {params}) "
-                 f"{{ return {n.prefix}_engine_step(state, {args}); }}"]
+    wrappers += [
+        f"void abi_{n.prefix}_engine_init({n.prefix}_engine *state) {{ {n.prefix}_engine_init(state); }}",
+        f"bool abi_{n.prefix}_engine_step({n.prefix}_engine *state, {params}) "
+        f"{{ return {n.prefix}_engine_step(state, {args}); }}",
+    ]
     if _has(plan, "TRIGGER_TICKS"):
-        wrappers.append(f"uint32_t abi_{n.prefix}_next_request_tick(uint32_t reset_tick) "
-                        f"{{ return {n.prefix}_next_request_tick(reset_tick); }}")
+        wrappers.append(
+            f"uint32_t abi_{n.prefix}_next_request_tick(uint32_t reset_tick) "
+            f"{{ return {n.prefix}_next_request_tick(reset_tick); }}"
+        )
     prototypes = [w.split(" {", 1)[0] + ";" for w in wrappers]
     return f'#include "{n.prefix}.h"\n\n' + "\n".join(prototypes) + "\n\n" + "\n".join(wrappers) + "\n"
 

@@ -66,22 +66,50 @@ def timing_constants(model: Model, q: Quantities, fmt: FloatFormat) -> tuple[Con
         c = q.tau_star.crossing
         what = "tau*: worst-case time from a reset until A can be left"
         if bracketed:
-            what = (f"the certified lower end of tau*'s bracket [{show(c.lo)}, {show(c.hi)}] s (tau*: worst-case time "
-                    "from a reset until A can be left)")
+            what = (
+                f"the certified lower end of tau*'s bracket [{show(c.lo)}, {show(c.hi)}] s (tau*: worst-case time "
+                "from a reset until A can be left)"
+            )
         out.append(_seconds("TAU_STAR_S", c.exact, what, "proved by horizon.continuous", fmt))
     if q.tau_dt is not None:
-        out.append(_seconds("TAU_DT_S", q.tau_dt, "tau_dt: first sample at which the worst case can be outside the robust region",
-                            "proved by horizon.sampled", fmt))
+        out.append(
+            _seconds(
+                "TAU_DT_S",
+                q.tau_dt,
+                "tau_dt: first sample at which the worst case can be outside the robust region",
+                "proved by horizon.sampled",
+                fmt,
+            )
+        )
         out.append(_ticks("TAU_DT_TICKS", q.tau_dt / dt, "tau_dt in samples", "proved by horizon.sampled"))
     if q.trigger_time is not None:
         rule = trigger_rule(model) + (" with tau*'s certified lower end" if bracketed else "")
-        out.append(_seconds("TRIGGER_TIME_S", q.trigger_time, f"latest sound open-loop request after a reset, {rule}",
-                            "proved by horizon.trigger", fmt))
-        out.append(_ticks("TRIGGER_TICKS", q.trigger_sample / dt, "the latest sample not after it, in samples after the reset",
-                          "proved by horizon.trigger"))
+        out.append(
+            _seconds(
+                "TRIGGER_TIME_S",
+                q.trigger_time,
+                f"latest sound open-loop request after a reset, {rule}",
+                "proved by horizon.trigger",
+                fmt,
+            )
+        )
+        out.append(
+            _ticks(
+                "TRIGGER_TICKS",
+                q.trigger_sample / dt,
+                "the latest sample not after it, in samples after the reset",
+                "proved by horizon.trigger",
+            )
+        )
     if q.min_inter_request is not None:
-        out.append(_ticks("MIN_INTER_REQUEST_TICKS", q.min_inter_request / dt,
-                          "closed loop: fewest samples between two requests", "proved by regeneration.latency"))
+        out.append(
+            _ticks(
+                "MIN_INTER_REQUEST_TICKS",
+                q.min_inter_request / dt,
+                "closed loop: fewest samples between two requests",
+                "proved by regeneration.latency",
+            )
+        )
     return tuple(out)
 
 
@@ -95,10 +123,16 @@ def engine_constants(model: Model) -> tuple[Constant, ...]:
     steps = model.effective_latency / model.sample_period
     why = f"L_eff = {show(model.effective_latency)} s and dt = {show(model.sample_period)} s"
     return (
-        _ticks("LATENCY_TICKS", sympy.Max(1, sympy.ceiling(steps)),
-               f"samples from a request to the first sample that sees it applied, max(1, ceil(L_eff/dt)) with {why}",
-               "Alg 2, correction E2"),
-        _ticks("RESET_DELAY_TICKS", sympy.floor(steps),
-               f"samples from a request to the last sample at or before it took effect, floor(L_eff/dt) with {why}",
-               "Thm 4.8"),
+        _ticks(
+            "LATENCY_TICKS",
+            sympy.Max(1, sympy.ceiling(steps)),
+            f"samples from a request to the first sample that sees it applied, max(1, ceil(L_eff/dt)) with {why}",
+            "Alg 2, correction E2",
+        ),
+        _ticks(
+            "RESET_DELAY_TICKS",
+            sympy.floor(steps),
+            f"samples from a request to the last sample at or before it took effect, floor(L_eff/dt) with {why}",
+            "Thm 4.8",
+        ),
     )

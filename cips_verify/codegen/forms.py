@@ -88,8 +88,9 @@ def _center(poly: sympy.Poly, symbols: tuple[sympy.Symbol, ...]) -> list[sympy.E
     return [sympy.Integer(0) if sympy.simplify(c) == 0 else sympy.radsimp(sympy.expand(c)) for c in z]
 
 
-def _normalised(expr: sympy.Expr, centers: tuple[sympy.Expr, ...], terms: list[tuple[Fraction, tuple[int, ...]]],
-                constant: sympy.Expr) -> Form:
+def _normalised(
+    expr: sympy.Expr, centers: tuple[sympy.Expr, ...], terms: list[tuple[Fraction, tuple[int, ...]]], constant: sympy.Expr
+) -> Form:
     """Scale V to coprime integers, most terms positive; the relation flips with the sign."""
     numerators = math.gcd(*[c.numerator for c, _ in terms])
     denominators = math.lcm(*[c.denominator for c, _ in terms])

@@ -42,12 +42,17 @@ def _conjunct(c: Conjunct, plan: Plan) -> dict:
         "constraint": c.form.text,
         "evaluates": f"{expression(c.tree, plan)} {c.form.relation} threshold",
         "tau": str(c.form.threshold),
-        "threshold": {"exact": str(c.threshold), "literal": hex_literal(c.threshold, plan.fmt),
-                      "rounded": "up" if c.form.relation == ">=" else "down"},
+        "threshold": {
+            "exact": str(c.threshold),
+            "literal": hex_literal(c.threshold, plan.fmt),
+            "rounded": "up" if c.form.relation == ">=" else "down",
+        },
         "filtered": [plan.coordinates[i] for i in c.filters],
-        "margin": None if m is None else {
+        "margin": None
+        if m is None
+        else {
             "model": f"fl(a op b) = (a op b)(1 + d) [+ e for *], |d| <= 2^-{plan.fmt.precision}, "
-                     f"|e| <= {plan.fmt.underflow}; fused multiply-add covered",
+            f"|e| <= {plan.fmt.underflow}; fused multiply-add covered",
             "box": _box(m.box, plan),
             "box_error": _q(m.box_error),
             "slab_width": _q(m.width),
@@ -68,14 +73,21 @@ def manifest(plan: Plan, generated: dict[str, str]) -> str:
         "tool": {"name": "cips-verify", "version": __version__, "z3": z3.get_version_string()},
         "spec": {"file": plan.spec_file, "name": plan.spec_name},
         "real": plan.fmt.c_type,
-        "input_bound": {"exact": str(plan.input_bound), "literal": hex_literal(plan.input_bound, plan.fmt),
-                        "used": plan.filtered},
+        "input_bound": {
+            "exact": str(plan.input_bound),
+            "literal": hex_literal(plan.input_bound, plan.fmt),
+            "used": plan.filtered,
+        },
         "obligations_proved": list(plan.proved),
         "files": {name: {"sha256": hashlib.sha256(text.encode()).hexdigest()} for name, text in sorted(generated.items())},
         "constants": [
-            {"name": plan.names.constant(c.name), "exact": str(c.exact),
-             "value": str(c.value) if isinstance(c.value, int) else hex_literal(c.value, plan.fmt),
-             "rounded": None if c.ticks else "down", "source": c.source}
+            {
+                "name": plan.names.constant(c.name),
+                "exact": str(c.exact),
+                "value": str(c.value) if isinstance(c.value, int) else hex_literal(c.value, plan.fmt),
+                "rounded": None if c.ticks else "down",
+                "source": c.source,
+            }
             for c in plan.constants
         ],
         "tests": [_membership(m, plan) for m in plan.tests],

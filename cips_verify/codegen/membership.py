@@ -53,8 +53,9 @@ class Membership:
     conjuncts: tuple[Conjunct, ...]
 
 
-def build_membership(name: str, sources: list[Source], symbols: tuple[sympy.Symbol, ...], fmt: FloatFormat,
-                     input_bound: Fraction) -> Membership:
+def build_membership(
+    name: str, sources: list[Source], symbols: tuple[sympy.Symbol, ...], fmt: FloatFormat, input_bound: Fraction
+) -> Membership:
     forms = [(source, form_of(source.expr, symbols)) for source in sources]
     ordered = [f for f in forms if f[1].exact] + [f for f in forms if not f[1].exact]
     box: Box = tuple(Interval(None, None) for _ in symbols)
@@ -114,8 +115,9 @@ def accepts(membership: Membership, point: tuple[sympy.Rational, ...], fmt: Floa
 
 def _value(form: Form, point: tuple[sympy.Rational, ...]) -> sympy.Expr:
     t = [x - z for x, z in zip(point, form.centers)]
-    return sympy.expand(sum((term.coefficient * sympy.Mul(*[t[v] for v in term.variables]) for term in form.terms),
-                            sympy.Integer(0)))
+    return sympy.expand(
+        sum((term.coefficient * sympy.Mul(*[t[v] for v in term.variables]) for term in form.terms), sympy.Integer(0))
+    )
 
 
 def _rational(x: sympy.Rational) -> Fraction:

@@ -10,20 +10,24 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 # C99 keywords, the macros of the headers we include, and the names of our own parameters
-TAKEN = frozenset("""
+TAKEN = frozenset(
+    """
     auto break case char const continue default do double else enum extern float for goto if inline int
     long register restrict return short signed sizeof static struct switch typedef union unsigned void
     volatile while bool true false uint32_t state reset_tick
-""".split())
+""".split()
+)
 
 
 # Rust's keywords (strict and reserved, 2021 edition), the crate's own items and parameter names
-RUST_TAKEN = frozenset("""
+RUST_TAKEN = frozenset(
+    """
     as break const continue crate else enum extern false fn for if impl in let loop match mod move mut pub ref
     return self Self static struct super trait true type unsafe use where while async await dyn abstract become
     box do final macro override priv typeof unsized virtual yield try union f32 f64 u32 bool Engine engine
     reset_tick request waiting
-""".split())
+""".split()
+)
 
 
 @dataclass(frozen=True, slots=True)

@@ -74,10 +74,11 @@ def gate(report: Report) -> None:
     if report.verdict is Verdict.PROVED:
         return
     failed = [r for r in report.results if r.verdict is not Verdict.PROVED]
-    reasons = "; ".join(f"{r.id} {r.verdict.value}: {r.summary}" + (f" (counterexample: {r.counterexample})" if r.counterexample else "")
-                        for r in failed)
-    raise NotProved(f"{report.spec.name}: nothing exported, {len(failed)} obligation(s) not proved: {reasons}",
-                    report.exit_code)
+    reasons = "; ".join(
+        f"{r.id} {r.verdict.value}: {r.summary}" + (f" (counterexample: {r.counterexample})" if r.counterexample else "")
+        for r in failed
+    )
+    raise NotProved(f"{report.spec.name}: nothing exported, {len(failed)} obligation(s) not proved: {reasons}", report.exit_code)
 
 
 def plan(report: Report, fmt: FloatFormat, input_bound: Fraction = DEFAULT_INPUT_BOUND) -> Plan:
@@ -91,15 +92,16 @@ def plan(report: Report, fmt: FloatFormat, input_bound: Fraction = DEFAULT_INPUT
     if q.robust_region is None:  # not after the gate: a spec with every obligation proved has its robust region
         raise ExportError(f"{model.name}: nothing exported, the robust region is not known")
     inner = {e for piece in q.sos for e in piece.constraints}
-    robust = [Source(f"robust_region[{i}]", SOS_PROOF if e in inner else EXACT_PROOF, e)
-              for i, e in enumerate(q.robust_region)]
+    robust = [Source(f"robust_region[{i}]", SOS_PROOF if e in inner else EXACT_PROOF, e) for i, e in enumerate(q.robust_region)]
     robust_test = build_membership("robust_region", robust, model.symbols, fmt, bound)
     tests: tuple[Membership, ...] = (build_membership("space", domain, model.symbols, fmt, bound),) if domain else ()
     tests += (build_membership("admissible", admissible, model.symbols, fmt, bound), robust_test)
     if model.reset_point is not None and not accepts(robust_test, model.reset_point, fmt):
-        raise ExportError(f"{model.name}: with {fmt.c_type} and the input bound {bound}, the rounding margins push the reset "
-                          "point out of the exported robust region; the engine would request at every sample. "
-                          "Give a smaller --input-bound or use --real double")
+        raise ExportError(
+            f"{model.name}: with {fmt.c_type} and the input bound {bound}, the rounding margins push the reset "
+            "point out of the exported robust region; the engine would request at every sample. "
+            "Give a smaller --input-bound or use --real double"
+        )
     return Plan(
         spec_name=model.name,
         spec_file=PurePath(report.spec.source).name,

@@ -31,8 +31,9 @@ EDITION = "2021"
 
 
 def _doc(text: str, marker: str = "///", indent: str = "") -> str:
-    return "\n".join(f"{indent}{marker} {line}" for line in textwrap.wrap(text, WIDTH - len(indent) - len(marker) - 1,
-                                                                            break_on_hyphens=False))
+    return "\n".join(
+        f"{indent}{marker} {line}" for line in textwrap.wrap(text, WIDTH - len(indent) - len(marker) - 1, break_on_hyphens=False)
+    )
 
 
 def _type(plan: Plan) -> str:
@@ -74,14 +75,23 @@ def _membership(m: Membership, plan: Plan, n: Names) -> str:
     region = TESTS[m.name][1]
     blocks = []
     for k, c in enumerate(m.conjuncts):
-        how = "exact comparison of the input" if c.margin is None else f"threshold moved by the proven margin E <= {upper(c.margin.error)}"
-        blocks.append(f"{_doc(f'{c.form.text} ({c.source.label}, {c.source.proof}): {how}; {hex_literal(c.threshold, plan.fmt)}.')}\n"
-                      f"pub const {threshold_name(m, k)}: {_type(plan)} = {_bits(c.threshold, plan)};")
+        how = (
+            "exact comparison of the input"
+            if c.margin is None
+            else f"threshold moved by the proven margin E <= {upper(c.margin.error)}"
+        )
+        blocks.append(
+            f"{_doc(f'{c.form.text} ({c.source.label}, {c.source.proof}): {how}; {hex_literal(c.threshold, plan.fmt)}.')}\n"
+            f"pub const {threshold_name(m, k)}: {_type(plan)} = {_bits(c.threshold, plan)};"
+        )
     number = partial(_number, plan=plan)  # the tree's literals, in Rust
     body, terms = [], []
     read = {i for c in m.conjuncts for i in (*c.form.variables, *c.filters)}
-    body += [f"    let _ = {n.parameters[i]}; // the set does not depend on {plan.coordinates[i]}"
-             for i in range(len(plan.coordinates)) if i not in read]
+    body += [
+        f"    let _ = {n.parameters[i]}; // the set does not depend on {plan.coordinates[i]}"
+        for i in range(len(plan.coordinates))
+        if i not in read
+    ]
     for k, c in enumerate(m.conjuncts):
         for i in c.filters:
             terms += [f"({n.parameters[i]} >= -INPUT_BOUND)", f"({n.parameters[i]} <= INPUT_BOUND)"]
@@ -91,9 +101,11 @@ def _membership(m: Membership, plan: Plan, n: Names) -> str:
         terms.append(f"({text} {c.form.relation} {threshold_name(m, k)})")
     body.append("    " + ("\n        & ".join(terms) if len(terms) > 1 else terms[0][1:-1]))
     params = ", ".join(f"{p}: {_type(plan)}" for p in n.parameters)
-    doc = _doc(f"true only if the exact point lies in {region}; false for NaN"
-               + (" and for inputs beyond the input bound" if any(c.filters for c in m.conjuncts) else "")
-               + ". Every conjunct is evaluated and the answers are and-ed with `&` (not `&&`).")
+    doc = _doc(
+        f"true only if the exact point lies in {region}; false for NaN"
+        + (" and for inputs beyond the input bound" if any(c.filters for c in m.conjuncts) else "")
+        + ". Every conjunct is evaluated and the answers are and-ed with `&` (not `&&`)."
+    )
     blocks.append(f"{doc}\n#[inline]\n#[must_use]\npub fn in_{m.name}({params}) -> bool {{\n" + "\n".join(body) + "\n}")
     return "\n\n".join(blocks)
 
@@ -115,8 +127,13 @@ impl Engine {{
         Engine {{ pending: false, wait: 0 }}
     }}
 
-{_doc("Call once per sample, with the certificate read at this sample after every regeneration completed by now has "
-      "been applied. Returns true when a regeneration must be requested now; never while one is pending.", indent="    ")}
+{
+        _doc(
+            "Call once per sample, with the certificate read at this sample after every regeneration completed by now has "
+            "been applied. Returns true when a regeneration must be requested now; never while one is pending.",
+            indent="    ",
+        )
+    }
     pub fn step(&mut self, {params}) -> bool {{
         let waiting = self.pending & (self.wait > 1);
         let request = !waiting & !in_robust_region({args});
@@ -133,14 +150,21 @@ impl Engine {{
 }}"""
     if not any(c.name == "TRIGGER_TICKS" for c in plan.constants):
         return engine + "\n\n// Open loop: tau* is infinite, so no request is ever needed after a reset."
-    return engine + f"""
+    return (
+        engine
+        + f"""
 
-{_doc("Open-loop schedule (Thm 4.8): the sample at which to request the next regeneration, given the last sample at "
-      "or before the instant the previous one took effect. Tick counts wrap modulo 2^32.")}
+{
+            _doc(
+                "Open-loop schedule (Thm 4.8): the sample at which to request the next regeneration, given the last sample at "
+                "or before the instant the previous one took effect. Tick counts wrap modulo 2^32."
+            )
+        }
 #[must_use]
 pub const fn next_request_tick(reset_tick: u32) -> u32 {{
     reset_tick.wrapping_add(TRIGGER_TICKS)
 }}"""
+    )
 
 
 def _unit_tests(plan: Plan, n: Names) -> str:
@@ -170,12 +194,15 @@ def _unit_tests(plan: Plan, n: Names) -> str:
 def lib_rs(plan: Plan) -> str:
     n = rust_names(plan)
     ieee = "binary64" if plan.fmt is DOUBLE else "binary32"
-    intro = _doc(f"{n.prefix}: Rust export of the CIPS spec '{plan.spec_name}' ({plan.spec_file}). {plan.summary} "
-                 f"Generated by cips-verify export after every obligation was proved ({len(plan.proved)} proved); do not "
-                 f"edit. no_std, no heap, no dependencies, no unsafe. Arithmetic: {_type(plan)} (IEEE 754 {ieee}). The "
-                 f"same thresholds, margins and evaluation order as the C export: a membership test returns true only "
-                 f"if the exact point satisfies every exact constraint. Rust does not contract to FMA, and the margins "
-                 f"hold with or without contraction.", marker="//!")
+    intro = _doc(
+        f"{n.prefix}: Rust export of the CIPS spec '{plan.spec_name}' ({plan.spec_file}). {plan.summary} "
+        f"Generated by cips-verify export after every obligation was proved ({len(plan.proved)} proved); do not "
+        f"edit. no_std, no heap, no dependencies, no unsafe. Arithmetic: {_type(plan)} (IEEE 754 {ieee}). The "
+        f"same thresholds, margins and evaluation order as the C export: a membership test returns true only "
+        f"if the exact point satisfies every exact constraint. Rust does not contract to FMA, and the margins "
+        f"hold with or without contraction.",
+        marker="//!",
+    )
     parts = [
         intro,
         "#![no_std]\n#![forbid(unsafe_code)]\n#![allow(non_snake_case)]",
@@ -185,18 +212,27 @@ def lib_rs(plan: Plan) -> str:
         *[_constant(c, plan) for c in plan.constants],
     ]
     if plan.filtered:
-        parts.append(f"{_doc(f'Input bound (--input-bound), {hex_literal(plan.input_bound, plan.fmt)}.')}\n"
-                     f"pub const INPUT_BOUND: {_type(plan)} = {_bits(plan.input_bound, plan)};")
-    parts += ["// ---- Membership tests ----", *[_membership(m, plan, n) for m in plan.tests],
-              "// ---- Runtime engine ----", _engine(plan, n), _unit_tests(plan, n)]
+        parts.append(
+            f"{_doc(f'Input bound (--input-bound), {hex_literal(plan.input_bound, plan.fmt)}.')}\n"
+            f"pub const INPUT_BOUND: {_type(plan)} = {_bits(plan.input_bound, plan)};"
+        )
+    parts += [
+        "// ---- Membership tests ----",
+        *[_membership(m, plan, n) for m in plan.tests],
+        "// ---- Runtime engine ----",
+        _engine(plan, n),
+        _unit_tests(plan, n),
+    ]
     return "\n\n".join(parts) + "\n"
 
 
 def cargo_toml(plan: Plan) -> str:
     n = rust_names(plan)
-    return (f'[package]\nname = "{n.prefix}"\nversion = "0.1.0"\nedition = "{EDITION}"\n'
-            f'description = "CIPS runtime monitor for the spec {plan.spec_name}, generated by cips-verify export"\n'
-            f'publish = false\n\n[dependencies]\n')
+    return (
+        f'[package]\nname = "{n.prefix}"\nversion = "0.1.0"\nedition = "{EDITION}"\n'
+        f'description = "CIPS runtime monitor for the spec {plan.spec_name}, generated by cips-verify export"\n'
+        f"publish = false\n\n[dependencies]\n"
+    )
 
 
 def files(plan: Plan) -> dict[str, str]:

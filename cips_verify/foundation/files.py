@@ -98,8 +98,9 @@ def refuse_inputs(outputs: Iterable[tuple[str, Path]], inputs: Iterable[Path]) -
     for option, out in outputs:
         for source in inputs:
             if _same(out, source):
-                raise UsageError(f"{option} {out}: that is the input {source}; writing it would destroy it: "
-                                 "choose another output path")
+                raise UsageError(
+                    f"{option} {out}: that is the input {source}; writing it would destroy it: choose another output path"
+                )
         for other, earlier in seen:
             if _same(out, earlier):
                 raise UsageError(f"{option} {out} and {other} {earlier} are the same file: choose two paths")

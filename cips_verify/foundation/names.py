@@ -61,4 +61,4 @@ def smt_name(symbol: sympy.Symbol) -> str:
 
 def display_name(smt: str) -> str:
     """The name a person reads: `c!gap` is the coordinate gap."""
-    return smt[len(COORDINATE_PREFIX):] if smt.startswith(COORDINATE_PREFIX) else smt
+    return smt[len(COORDINATE_PREFIX) :] if smt.startswith(COORDINATE_PREFIX) else smt

@@ -78,8 +78,7 @@ def build(spec: Spec) -> Model:
     pieces = []
     for index, entry in enumerate(spec.admissible):
         shape = shapes[kept[index]]
-        pieces.append(Piece(index, entry.constraint, shape, drifts[kept[index]],
-                            erode_in_domain(shape, norm, symbols, R, rows)))
+        pieces.append(Piece(index, entry.constraint, shape, drifts[kept[index]], erode_in_domain(shape, norm, symbols, R, rows)))
     dt = rational(spec.timing.sample_period)
     latency = rational(spec.timing.latency)
     effective = latency

@@ -61,13 +61,20 @@ def erode(shape: Shape, norm: Norm, symbols: tuple[sympy.Symbol, ...], r: sympy.
         return Erosion((value - r * norm.dual(shape.normal),), f"halfspace, face moved by r*|a|_* ({norm.kind})")
     if isinstance(shape, Slab) and shape.inside:
         faces = [erode(face, norm, symbols, r) for face in shape.faces]
-        return Erosion(tuple(c for f in faces for c in f.constraints), f"slab (a quadric that factors), each face moved by r*|a|_* ({norm.kind})")
+        return Erosion(
+            tuple(c for f in faces for c in f.constraints),
+            f"slab (a quadric that factors), each face moved by r*|a|_* ({norm.kind})",
+        )
     if isinstance(shape, Slab):
         # B_r(x) projects onto the normal as [t - r|a|_*, t + r|a|_*] (the support function), so
         # it misses the open slab t1 < t < t2 iff t + r|a|_* <= t1 or t - r|a|_* >= t2
-        grown = [sum((a * x for a, x in zip(face.normal, symbols)), face.offset) + r * norm.dual(face.normal)
-                 for face in shape.faces]
-        return Erosion((-grown[0] * grown[1],), f"slab complement (a quadric that factors), the gap grown by r*|a|_* on each side ({norm.kind})")
+        grown = [
+            sum((a * x for a, x in zip(face.normal, symbols)), face.offset) + r * norm.dual(face.normal) for face in shape.faces
+        ]
+        return Erosion(
+            (-grown[0] * grown[1],),
+            f"slab complement (a quadric that factors), the gap grown by r*|a|_* on each side ({norm.kind})",
+        )
     return _erode_ellipsoid(shape, norm, symbols, r)
 
 
@@ -75,13 +82,16 @@ Row = tuple[tuple[sympy.Expr, ...], sympy.Expr]  # normal . x + offset >= 0
 
 
 @overload
-def erode_in_domain(shape: Halfspace, norm: Norm, symbols: tuple[sympy.Symbol, ...], r: sympy.Expr,
-                    domain: tuple[Row, ...]) -> Erosion: ...
+def erode_in_domain(
+    shape: Halfspace, norm: Norm, symbols: tuple[sympy.Symbol, ...], r: sympy.Expr, domain: tuple[Row, ...]
+) -> Erosion: ...
 @overload
-def erode_in_domain(shape: Shape, norm: Norm, symbols: tuple[sympy.Symbol, ...], r: sympy.Expr,
-                    domain: tuple[Row, ...]) -> Erosion | NotExact: ...
-def erode_in_domain(shape: Shape, norm: Norm, symbols: tuple[sympy.Symbol, ...], r: sympy.Expr,
-                    domain: tuple[Row, ...]) -> Erosion | NotExact:
+def erode_in_domain(
+    shape: Shape, norm: Norm, symbols: tuple[sympy.Symbol, ...], r: sympy.Expr, domain: tuple[Row, ...]
+) -> Erosion | NotExact: ...
+def erode_in_domain(
+    shape: Shape, norm: Norm, symbols: tuple[sympy.Symbol, ...], r: sympy.Expr, domain: tuple[Row, ...]
+) -> Erosion | NotExact:
     """The erosion relative to the polyhedral domain D (rational rows; the semantics of docs/theory.md).
 
     For a halfspace g = a.x + b >= 0, with P = D n {g <= 0}:
@@ -102,13 +112,17 @@ def erode_in_domain(shape: Shape, norm: Norm, symbols: tuple[sympy.Symbol, ...],
     free = erode(shape, norm, symbols, r)
     if domain and isinstance(shape, Slab) and shape.inside:  # each face relative to the domain; exact when both are
         faces = [erode_in_domain(face, norm, symbols, r, domain) for face in shape.faces]
-        return Erosion(tuple(c for f in faces for c in f.constraints), "; ".join(f"face {i}: {f.method}" for i, f in enumerate(faces)),
-                       all(f.exact for f in faces))
+        return Erosion(
+            tuple(c for f in faces for c in f.constraints),
+            "; ".join(f"face {i}: {f.method}" for i, f in enumerate(faces)),
+            all(f.exact for f in faces),
+        )
     if not domain or isinstance(free, NotExact):
         return free
     if not isinstance(shape, Halfspace):  # a curved constraint (or a slab's complement) cut by the domain
-        return Erosion(free.constraints, free.method + "; the R^n erosion, smaller than the one relative to the domain",
-                       exact=False)
+        return Erosion(
+            free.constraints, free.method + "; the R^n erosion, smaller than the one relative to the domain", exact=False
+        )
     from ..quantities.horizon import linear_program
 
     status, low = linear_program(shape.normal, list(domain))
@@ -119,7 +133,9 @@ def erode_in_domain(shape: Shape, norm: Norm, symbols: tuple[sympy.Symbol, ...],
     if len(symbols) == 2 and isinstance(norm, Quadratic):
         relative = _planar_relative(shape, norm, symbols, r, domain)
         if relative is not None:
-            return Erosion((relative,), "halfspace cut by the domain: face moved by r*|a|_*, and r around the face's ends in the domain")
+            return Erosion(
+                (relative,), "halfspace cut by the domain: face moved by r*|a|_*, and r around the face's ends in the domain"
+            )
     return Erosion(free.constraints, free.method + "; the R^n erosion, smaller than the one relative to the domain", exact=False)
 
 
@@ -129,8 +145,9 @@ def _recedes(norm: Norm, a: tuple[sympy.Expr, ...], domain: tuple[Row, ...]) -> 
     return any(all(sympy.expand(sum(d * u for d, u in zip(normal, c))) >= 0 for normal, _ in domain) for c in candidates)
 
 
-def _planar_relative(shape: Halfspace, norm: Quadratic, symbols: tuple[sympy.Symbol, ...], r: sympy.Expr,
-                     domain: tuple[Row, ...]) -> sympy.Expr | None:
+def _planar_relative(
+    shape: Halfspace, norm: Quadratic, symbols: tuple[sympy.Symbol, ...], r: sympy.Expr, domain: tuple[Row, ...]
+) -> sympy.Expr | None:
     m = norm.matrix
     a = sympy.Matrix(shape.normal)
     x = sympy.Matrix(symbols)

@@ -34,9 +34,13 @@ def _open(e: sympy.Expr) -> bool:
     """
     terms = e.as_coefficients_dict()
     for term in terms:
-        if (term.is_Symbol and term.is_extended_real and term.is_extended_positive is None
-                and term.is_extended_negative is None
-                and not any(term in other.free_symbols for other in terms if other is not term)):
+        if (
+            term.is_Symbol
+            and term.is_extended_real
+            and term.is_extended_positive is None
+            and term.is_extended_negative is None
+            and not any(term in other.free_symbols for other in terms if other is not term)
+        ):
             return True
     return False
 

@@ -59,8 +59,11 @@ class Norm(metaclass=_OneConstructor):
 
     @staticmethod
     def from_spec(spec: NormSpec, dimension: int) -> Norm:
-        weights = None if spec.weights is None else sympy.ImmutableMatrix(
-            [[sympy.Rational(v.numerator, v.denominator) for v in row] for row in spec.weights])
+        weights = (
+            None
+            if spec.weights is None
+            else sympy.ImmutableMatrix([[sympy.Rational(v.numerator, v.denominator) for v in row] for row in spec.weights])
+        )
         return _of_kind(spec.kind, dimension, weights)  # what `Norm(...)` calls, typed as the Norm it returns
 
     @abstractmethod
@@ -250,8 +253,10 @@ class Weighted(Quadratic):
 
     def __post_init__(self) -> None:
         if self.weights.shape != (self.dimension, self.dimension):
-            raise ValueError(f"a weighted norm on R^{self.dimension} needs a {self.dimension} x {self.dimension} "
-                             f"matrix, not {self.weights.shape[0]} x {self.weights.shape[1]}")
+            raise ValueError(
+                f"a weighted norm on R^{self.dimension} needs a {self.dimension} x {self.dimension} "
+                f"matrix, not {self.weights.shape[0]} x {self.weights.shape[1]}"
+            )
 
     @property
     def matrix(self) -> sympy.ImmutableMatrix:
@@ -343,8 +348,11 @@ class Sum(Norm):
     def dual_points(self, normal: Vector) -> tuple[Vector, ...]:
         top = max(abs(a) for a in normal)
         n = len(normal)
-        return tuple(tuple(sympy.sign(normal[i]) if j == i else sympy.Integer(0) for j in range(n))
-                     for i in range(n) if abs(normal[i]) == top)
+        return tuple(
+            tuple(sympy.sign(normal[i]) if j == i else sympy.Integer(0) for j in range(n))
+            for i in range(n)
+            if abs(normal[i]) == top
+        )
 
     def unit_ball_vertices(self) -> tuple[Vertex, ...] | None:
         return _cross(self.dimension, UNIT_SIGNS)

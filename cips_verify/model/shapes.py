@@ -189,15 +189,19 @@ def bounding_box(expr: sympy.Expr, symbols: tuple[sympy.Symbol, ...]) -> tuple[t
         return None
     parts: dict[int, sympy.Expr] = {}
     for monomial, c in poly.terms():
-        parts[sum(monomial)] = parts.get(sum(monomial), sympy.Integer(0)) + c * sympy.Mul(*[s**e for s, e in zip(symbols, monomial)])
+        parts[sum(monomial)] = parts.get(sum(monomial), sympy.Integer(0)) + c * sympy.Mul(
+            *[s**e for s, e in zip(symbols, monomial)]
+        )
     top = sympy.Poly(parts[degree], *symbols)
     pure = [top.coeff_monomial(s**degree) for s in symbols]
     if any(c >= 0 for c in pure):
         return None
     t = min(-c for c in pure)
     mixed = parts[degree] - sum(c * s**degree for c, s in zip(pure, symbols))
-    leading = min(_crude(parts[degree] + t * sum(s**2 for s in symbols) ** (degree // 2), symbols) - t,
-                  _crude(mixed, symbols) - t * sympy.Rational(1, len(symbols) ** (degree // 2 - 1)))
+    leading = min(
+        _crude(parts[degree] + t * sum(s**2 for s in symbols) ** (degree // 2), symbols) - t,
+        _crude(mixed, symbols) - t * sympy.Rational(1, len(symbols) ** (degree // 2 - 1)),
+    )
     if leading >= 0:
         return None
     rho = sympy.Symbol("t", positive=True)  # |x|, in a univariate polynomial that meets no query

@@ -42,8 +42,11 @@ CHANCE_OBLIGATIONS: tuple[Callable[[Context], Result | list[Result] | None], ...
 )
 
 
-def run_all(ctx: Context, progress: Callable[[Result], None] | None = None,
-            obligations: tuple[Callable[[Context], Result | list[Result] | None], ...] = OBLIGATIONS) -> list[Result]:
+def run_all(
+    ctx: Context,
+    progress: Callable[[Result], None] | None = None,
+    obligations: tuple[Callable[[Context], Result | list[Result] | None], ...] = OBLIGATIONS,
+) -> list[Result]:
     results: list[Result] = []
     for obligation in obligations:
         produced = obligation(ctx)

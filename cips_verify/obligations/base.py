@@ -132,13 +132,21 @@ def sent(query: Query, answer: Answer) -> Sent:
     return Sent(query.name, query.expect, answer.status, answer.engine, answer.seconds, answer.smt2, answer.reason)
 
 
-def decided(query: Query, status: str, engine: str, seconds: float, reason: str = "", certificate: str = "",
-            exit_witness: tuple[tuple[str, ...], tuple[str, ...] | None] | None = None) -> Sent:
+def decided(
+    query: Query,
+    status: str,
+    engine: str,
+    seconds: float,
+    reason: str = "",
+    certificate: str = "",
+    exit_witness: tuple[tuple[str, ...], tuple[str, ...] | None] | None = None,
+) -> Sent:
     """`query` decided without a solver (an exact certificate, witness or comparison), recorded
     as a solver's answer is: with the SMT-LIB2 text a backend would have been sent. Raises
     SolverError for a formula that has no such text (evidence must name what it decides)."""
-    return Sent(query.name, query.expect, status, engine, seconds, smt2(query.formula, query.variables), reason, certificate,
-                exit_witness)
+    return Sent(
+        query.name, query.expect, status, engine, seconds, smt2(query.formula, query.variables), reason, certificate, exit_witness
+    )
 
 
 def discharge(backend: Backend, queries: list[Query], budget: Budget | float) -> Outcome:
@@ -204,4 +212,3 @@ class Context:
     def budget(self) -> Budget:
         """A fresh budget for one obligation, started now."""
         return Budget.starting(self.timeout_s)
-

@@ -34,10 +34,12 @@ HORIZON = Meta("chance.horizon", "tau*: P(the worst case leaves A by tau*) <= ri
 REGION = Meta("chance.robust_region", "each blind window from the robust region risks at most risk/N", "Rem 4.3, Alg 2", "E4")
 AXIOM = Meta("chance.axiom", "the reset lies in the interior of the chance robust region", "Axiom 1", "E6")
 TRIGGER = Meta("chance.trigger", "a request at the trigger time takes effect by tau*", "Rem 4.3, Thm 4.8", "E4")
-CLAIMED_REGION = Meta("chance.claims.robust_region", "the claimed robust region is sound under the chance constraint",
-                      "Rem 4.3, Alg 2", "E4")
-CLAIMED_TRIGGER = Meta("chance.claims.trigger_time", "the claimed trigger time is sound under the chance constraint",
-                       "Rem 4.3, Thm 4.8", "E4")
+CLAIMED_REGION = Meta(
+    "chance.claims.robust_region", "the claimed robust region is sound under the chance constraint", "Rem 4.3, Alg 2", "E4"
+)
+CLAIMED_TRIGGER = Meta(
+    "chance.claims.trigger_time", "the claimed trigger time is sound under the chance constraint", "Rem 4.3, Thm 4.8", "E4"
+)
 
 
 def probability(p: Enclosure) -> str:
@@ -48,8 +50,10 @@ def _values(point_name: str, boundary: Boundary) -> tuple[tuple[str, str], ...]:
     """The exact figures behind a grid quantity, for the certificate's witness values."""
     out = [(point_name, str(boundary.proved.at)), (f"{point_name}.p_hi", str(boundary.proved.probability.hi))]
     if boundary.beyond is not None:
-        out += [(f"{point_name}.beyond", str(boundary.beyond.at)),
-                (f"{point_name}.beyond.p_lo", str(boundary.beyond.probability.lo))]
+        out += [
+            (f"{point_name}.beyond", str(boundary.beyond.at)),
+            (f"{point_name}.beyond.p_lo", str(boundary.beyond.probability.lo)),
+        ]
     return tuple(out)
 
 
@@ -61,16 +65,19 @@ def check_class(ctx: Context) -> Result:
     start = time.monotonic()
     chance = _chance(ctx)
     if isinstance(chance, Outside) and chance.refutes:
-        return result(CLASS, None, Verdict.REFUTED, chance.reason, seconds=time.monotonic() - start,
-                      counterexample=chance.reason)
+        return result(CLASS, None, Verdict.REFUTED, chance.reason, seconds=time.monotonic() - start, counterexample=chance.reason)
     if isinstance(chance, Outside):
         return result(CLASS, None, Verdict.UNKNOWN, f"not decided: {chance.reason}", seconds=time.monotonic() - start)
     sigma = ctx.model.spec.drift.brownian
     shape = "a euclidean ball" if isinstance(chance.law, Ball) else "polyhedral"
-    return result(CLASS, None, Verdict.PROVED,
-                  f"A is {shape}, the deterministic part is Lipschitz and the noise is {show(rational(sigma))}*W: "
-                  f"bounded by {chance.law.describe()}",
-                  seconds=time.monotonic() - start)
+    return result(
+        CLASS,
+        None,
+        Verdict.PROVED,
+        f"A is {shape}, the deterministic part is Lipschitz and the noise is {show(rational(sigma))}*W: "
+        f"bounded by {chance.law.describe()}",
+        seconds=time.monotonic() - start,
+    )
 
 
 def _decided(meta: Meta, ctx: Context, build) -> Result | None:
@@ -86,26 +93,47 @@ def check_horizon(ctx: Context) -> Result | None:
     def build(chance: Chance):
         h = chance.horizon
         what = "the exact (1 - risk) quantile" if chance.law.brackets else "the union bound's risk point"
-        tight = "" if h.beyond is None else (
-            f"; at {show(rational(h.beyond.at))} s it is {probability(h.beyond.probability)} > risk, so {what} "
-            f"lies in [{show(rational(h.proved.at))}, {show(rational(h.beyond.at))}] s")
-        return (Verdict.PROVED,
-                (f"P(leave A by tau* = {show(rational(h.proved.at))} s) in {probability(h.proved.probability)} <= risk "
-                f"{show(rational(chance.risk))} ({chance.law.describe()}, monotone in t){tight}"),
-                {"witness": (("risk", str(chance.risk)), *_values("tau_star", h))})
+        tight = (
+            ""
+            if h.beyond is None
+            else (
+                f"; at {show(rational(h.beyond.at))} s it is {probability(h.beyond.probability)} > risk, so {what} "
+                f"lies in [{show(rational(h.proved.at))}, {show(rational(h.beyond.at))}] s"
+            )
+        )
+        return (
+            Verdict.PROVED,
+            (
+                f"P(leave A by tau* = {show(rational(h.proved.at))} s) in {probability(h.proved.probability)} <= risk "
+                f"{show(rational(chance.risk))} ({chance.law.describe()}, monotone in t){tight}"
+            ),
+            {"witness": (("risk", str(chance.risk)), *_values("tau_star", h))},
+        )
+
     return _decided(HORIZON, ctx, build)
 
 
 def check_region(ctx: Context) -> Result | None:
     def build(chance: Chance):
         r = chance.radius
-        return (Verdict.PROVED,
-                (f"rho = {show(rational(r.proved.at))}: from R's boundary one blind window of "
+        return (
+            Verdict.PROVED,
+            (
+                f"rho = {show(rational(r.proved.at))}: from R's boundary one blind window of "
                 f"{show(rational(chance.blind))} s leaves A with P in {probability(r.proved.probability)} <= risk/N = "
-                f"{show(rational(chance.risk))}/{chance.windows} (N = floor(T/dt) + 2 windows per life, union bound)"),
-                {"witness": (("risk", str(chance.risk)), ("windows", str(chance.windows)),
-                             ("window_risk", str(chance.window_risk)), ("blind", str(chance.blind)),
-                             *_values("rho", r))})
+                f"{show(rational(chance.risk))}/{chance.windows} (N = floor(T/dt) + 2 windows per life, union bound)"
+            ),
+            {
+                "witness": (
+                    ("risk", str(chance.risk)),
+                    ("windows", str(chance.windows)),
+                    ("window_risk", str(chance.window_risk)),
+                    ("blind", str(chance.blind)),
+                    *_values("rho", r),
+                )
+            },
+        )
+
     return _decided(REGION, ctx, build)
 
 
@@ -113,13 +141,20 @@ def check_axiom(ctx: Context) -> Result | None:
     """The closed loop's theorem needs the reset strictly inside R. Outside it, its guarantee is
     not shown, but nothing is refuted either: R is where the union bound over N windows holds,
     a sufficient condition, not a necessary one."""
+
     def build(chance: Chance):
         rho = chance.radius.proved.at
         if chance.law.margins(rho) is None:
-            return (Verdict.UNKNOWN,
-                    (f"the reset is not strictly inside the chance robust region (rho = {show(rational(rho))}), so the "
-                    "closed loop is not shown safe: some margin at the reset is at most rho |k|_*"), {})
+            return (
+                Verdict.UNKNOWN,
+                (
+                    f"the reset is not strictly inside the chance robust region (rho = {show(rational(rho))}), so the "
+                    "closed loop is not shown safe: some margin at the reset is at most rho |k|_*"
+                ),
+                {},
+            )
         return (Verdict.PROVED, f"every margin at the reset exceeds rho |k|_* (rho = {show(rational(rho))})", {})
+
     return _decided(AXIOM, ctx, build)
 
 
@@ -131,12 +166,23 @@ def check_trigger(ctx: Context) -> Result | None:
             return _too_late(ctx, chance, tau)
         effect = takes_effect(ctx.model, trigger)
         if not effect <= tau:  # latest_request's contract, compared exactly rather than trusted
-            return (Verdict.ERROR, (f"the request at {show(trigger)} s takes effect at {show(effect)} s, after tau* = "
-                    f"{show(tau)} s: the trigger rule broke its contract"), {})
-        return (Verdict.PROVED,
-                (f"a request at {show(trigger)} s takes effect at {show(effect)} s <= tau* = {show(tau)} s, where "
-                f"P(leave A) <= risk"),
-                {"witness": (("trigger", sympy.sstr(trigger)), ("effect", sympy.sstr(effect)))})
+            return (
+                Verdict.ERROR,
+                (
+                    f"the request at {show(trigger)} s takes effect at {show(effect)} s, after tau* = "
+                    f"{show(tau)} s: the trigger rule broke its contract"
+                ),
+                {},
+            )
+        return (
+            Verdict.PROVED,
+            (
+                f"a request at {show(trigger)} s takes effect at {show(effect)} s <= tau* = {show(tau)} s, where "
+                f"P(leave A) <= risk"
+            ),
+            {"witness": (("trigger", sympy.sstr(trigger)), ("effect", sympy.sstr(effect)))},
+        )
+
     return _decided(TRIGGER, ctx, build)
 
 
@@ -147,15 +193,26 @@ def _too_late(ctx: Context, chance: Chance, tau: sympy.Expr):
     effect = takes_effect(ctx.model, sympy.Integer(0))
     p = chance.law.scenario(Fraction(int(effect.p), int(effect.q)))
     if p.lo > chance.risk:
-        return (Verdict.REFUTED,
-                (f"the latency {show(ctx.model.effective_latency)} s exceeds tau* = {show(tau)} s: a request at the reset "
+        return (
+            Verdict.REFUTED,
+            (
+                f"the latency {show(ctx.model.effective_latency)} s exceeds tau* = {show(tau)} s: a request at the reset "
                 f"takes effect at {show(effect)} s, when the worst case has left A with probability {probability(p)} > "
-                f"risk {show(rational(chance.risk))}"),
-                {"counterexample": f"P(leave A by {show(effect)} s) >= {float(p.lo):.6g} > risk",
-                 "witness": (("effect", sympy.sstr(effect)), ("p_lo", str(p.lo)), ("risk", str(chance.risk)))})
-    return (Verdict.UNKNOWN,
-            (f"the latency {show(ctx.model.effective_latency)} s exceeds tau* = {show(tau)} s, but at {show(effect)} s the "
-            f"probability is not shown above the risk (P in {probability(p)})"), {})
+                f"risk {show(rational(chance.risk))}"
+            ),
+            {
+                "counterexample": f"P(leave A by {show(effect)} s) >= {float(p.lo):.6g} > risk",
+                "witness": (("effect", sympy.sstr(effect)), ("p_lo", str(p.lo)), ("risk", str(chance.risk))),
+            },
+        )
+    return (
+        Verdict.UNKNOWN,
+        (
+            f"the latency {show(ctx.model.effective_latency)} s exceeds tau* = {show(tau)} s, but at {show(effect)} s the "
+            f"probability is not shown above the risk (P in {probability(p)})"
+        ),
+        {},
+    )
 
 
 def check_claims(ctx: Context) -> list[Result] | None:
@@ -165,11 +222,13 @@ def check_claims(ctx: Context) -> list[Result] | None:
     out = []
     for claim in ctx.model.spec.claims:
         start = time.monotonic()
-        verdict, summary, extra = (_trigger_claim(ctx, chance, claim.value) if claim.kind == "trigger_time"
-                                   else _region_claim(ctx, chance, claim.constraints))
+        verdict, summary, extra = (
+            _trigger_claim(ctx, chance, claim.value)
+            if claim.kind == "trigger_time"
+            else _region_claim(ctx, chance, claim.constraints)
+        )
         meta = CLAIMED_TRIGGER if claim.kind == "trigger_time" else CLAIMED_REGION
-        out.append(result(meta, None, verdict, summary, seconds=time.monotonic() - start,
-                          location=claim.location, **extra))
+        out.append(result(meta, None, verdict, summary, seconds=time.monotonic() - start, location=claim.location, **extra))
     return out
 
 
@@ -183,14 +242,25 @@ def _trigger_claim(ctx: Context, chance: Chance, claimed: Fraction):
     t = Fraction(int(effect.p), int(effect.q))
     p = chance.law.scenario(t)
     if p.lo > chance.risk:
-        return (Verdict.REFUTED,
-                (f"trigger {show(value)} s: the regeneration takes effect at {show(effect)} s, and the worst case from "
-                f"the reset has left A by then with probability {probability(p)} > risk {show(rational(chance.risk))}"),
-                {"counterexample": f"P(leave A by {show(effect)} s) >= {float(p.lo):.6g} > risk",
-                 "witness": (("effect", sympy.sstr(effect)), ("p_lo", str(p.lo)), ("risk", str(chance.risk)))})
-    return (Verdict.UNKNOWN,
-            (f"trigger {show(value)} s: its effect at {show(effect)} s lies between tau* = {show(tau)} s and where the "
-            f"probability is shown to exceed the risk (P in {probability(p)})"), {})
+        return (
+            Verdict.REFUTED,
+            (
+                f"trigger {show(value)} s: the regeneration takes effect at {show(effect)} s, and the worst case from "
+                f"the reset has left A by then with probability {probability(p)} > risk {show(rational(chance.risk))}"
+            ),
+            {
+                "counterexample": f"P(leave A by {show(effect)} s) >= {float(p.lo):.6g} > risk",
+                "witness": (("effect", sympy.sstr(effect)), ("p_lo", str(p.lo)), ("risk", str(chance.risk))),
+            },
+        )
+    return (
+        Verdict.UNKNOWN,
+        (
+            f"trigger {show(value)} s: its effect at {show(effect)} s lies between tau* = {show(tau)} s and where the "
+            f"probability is shown to exceed the risk (P in {probability(p)})"
+        ),
+        {},
+    )
 
 
 def _region_claim(ctx: Context, chance: Chance, constraints) -> tuple:
@@ -223,11 +293,20 @@ def _region_claim(ctx: Context, chance: Chance, constraints) -> tuple:
     p = chance.law.from_reset_to_robust(tuple(margins), chance.blind)
     budget = f"risk/N = {show(rational(chance.risk))}/{chance.windows}"
     if p.hi <= chance.window_risk:
-        return (Verdict.PROVED, (f"robust region [{text}]: a blind window from it leaves A with P in "
-                f"{probability(p)} <= {budget}"), {"witness": (("p_hi", str(p.hi)),)})
-    return (Verdict.UNKNOWN, (f"robust region [{text}]: a blind window from its boundary leaves A with P in "
+        return (
+            Verdict.PROVED,
+            (f"robust region [{text}]: a blind window from it leaves A with P in {probability(p)} <= {budget}"),
+            {"witness": (("p_hi", str(p.hi)),)},
+        )
+    return (
+        Verdict.UNKNOWN,
+        (
+            f"robust region [{text}]: a blind window from its boundary leaves A with P in "
             f"{probability(p)}, not shown <= {budget} (the chance robust region moves each face in by "
-            f"{show(rational(chance.radius.proved.at))} |k|_*)"), {})
+            f"{show(rational(chance.radius.proved.at))} |k|_*)"
+        ),
+        {},
+    )
 
 
 def _leaves(model, text: str, line, rows, margin) -> tuple:
@@ -235,8 +314,14 @@ def _leaves(model, text: str, line, rows, margin) -> tuple:
     1-D the point is an end of the claimed interval (or one far beyond it), checked exactly."""
     why = "is unbounded toward" if margin is None else f"has margin {show(margin)} <= 0 on"
     if len(model.symbols) != 1:
-        return (Verdict.UNKNOWN, (f"robust region [{text}] {why} '{line.text}', so it is not inside A's interior "
-                "(the least margin is exact; a point above 1-D is not computed, so this is not shown as a refutation)"), {})
+        return (
+            Verdict.UNKNOWN,
+            (
+                f"robust region [{text}] {why} '{line.text}', so it is not inside A's interior "
+                "(the least margin is exact; a point above 1-D is not computed, so this is not shown as a refutation)"
+            ),
+            {},
+        )
     x = model.symbols[0]
     g = model.pieces[line.index].expr
     rising = sympy.Poly(g, x).all_coeffs()[0] > 0  # the face's value grows with x: its least is at the lower end
@@ -247,8 +332,11 @@ def _leaves(model, text: str, line, rows, margin) -> tuple:
         base = [-offset / normal[0] for normal, offset in rows]
         point = (min(base, default=0) - 10**6) if rising else (max(base, default=0) + 10**6)
     assert g.subs(x, point) <= 0 and all(n[0] * point + o >= 0 for n, o in rows)
-    return (Verdict.REFUTED, (f"the claimed region [{text}] contains {x} = {show(point)}, outside A's interior "
-            f"('{line.text}')"), {"counterexample": f"{x} = {show(point)}", "witness": ((x.name, sympy.sstr(point)),)})
+    return (
+        Verdict.REFUTED,
+        (f"the claimed region [{text}] contains {x} = {show(point)}, outside A's interior ('{line.text}')"),
+        {"counterexample": f"{x} = {show(point)}", "witness": ((x.name, sympy.sstr(point)),)},
+    )
 
 
 OBLIGATIONS = (check_class, check_region, check_axiom, check_horizon, check_trigger, check_claims)

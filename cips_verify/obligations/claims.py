@@ -60,8 +60,13 @@ def _region(ctx: Context, claim: Claim) -> Result:
     queries = [escape(model, p, region, f"admissible[{p.index}] {p.constraint.text}") for p in model.pieces]
     outcome = discharge(ctx.backend, queries, budget)
     if outcome.verdict is Verdict.PROVED:
-        return result(REGION, outcome, Verdict.PROVED, f"'{written}': no drift from a sample inside it leaves A before the regeneration lands",
-                      location=claim.location)
+        return result(
+            REGION,
+            outcome,
+            Verdict.PROVED,
+            f"'{written}': no drift from a sample inside it leaves A before the regeneration lands",
+            location=claim.location,
+        )
     if outcome.verdict is not Verdict.REFUTED:
         claimed = containment.read(region, model.symbols, model.norm) if len(model.symbols) > 1 and not model.domain else None
         found = None if claimed is None else _escape(ctx, claim, claimed, region, written, budget)
@@ -78,8 +83,13 @@ def _region(ctx: Context, claim: Claim) -> Result:
     if decision is None or decision.witness is None:
         decision, text, witness = checked_trace(model, piece, answer, f"'{written}'", region)
     if decision.witness is None:
-        return result(REGION, outcome, Verdict.UNKNOWN, f"the solver found an escape from '{written}', but {decision.reason}",
-                      location=claim.location)
+        return result(
+            REGION,
+            outcome,
+            Verdict.UNKNOWN,
+            f"the solver found an escape from '{written}', but {decision.reason}",
+            location=claim.location,
+        )
     return _unsound(ctx, claim, written, outcome, text, witness)
 
 
@@ -87,12 +97,18 @@ def _unsound(ctx: Context, claim: Claim, written: str, outcome: Outcome, text: s
     """REFUTED with the exactly checked trace, and the sound region beside it."""
     robust = ctx.quantities.robust_region
     sound = f"; the sound region is {region_text(robust)}" if robust is not None else ""
-    return result(REGION, outcome, Verdict.REFUTED, f"'{written}' is unsound{sound}", counterexample=text,
-                  witness=witness, location=claim.location)
+    return result(
+        REGION,
+        outcome,
+        Verdict.REFUTED,
+        f"'{written}' is unsound{sound}",
+        counterexample=text,
+        witness=witness,
+        location=claim.location,
+    )
 
 
-def _exact_region(ctx: Context, claim: Claim, region: tuple[sympy.Expr, ...], written: str,
-                  budget: Budget) -> Result | None:
+def _exact_region(ctx: Context, claim: Claim, region: tuple[sympy.Expr, ...], written: str, budget: Budget) -> Result | None:
     """The claim above 1-D decided without the escape query (which times out there): proved when it
     lies in every share of A (-) r that exact evidence proves sound (`containment`: a bounded
     polytope's vertices, a ball's triangle inequality or least value on a face; an SOS inner
@@ -124,20 +140,36 @@ def _exact_region(ctx: Context, claim: Claim, region: tuple[sympy.Expr, ...], wr
             how.add(found[2])
             continue
         statement = escape(model, piece, region, f"admissible[{piece.index}] {piece.constraint.text}")
-        outcome.sent += [*found[1], decided(statement, "unsat", f"exact rule: the claim lies in a share proved sound "
-                                            f"({found[2]}), by the lemmas above", 0.0)]
+        outcome.sent += [
+            *found[1],
+            decided(
+                statement, "unsat", f"exact rule: the claim lies in a share proved sound ({found[2]}), by the lemmas above", 0.0
+            ),
+        ]
         how.add(found[2])
     outcome.seconds = budget.spent()
     if outcome.verdict is Verdict.UNKNOWN:
-        return result(REGION, outcome, Verdict.UNKNOWN, f"could not decide '{written}': {'; '.join(sorted(how))}; no exact "
-                      "sample and drift leaving A was found either", location=claim.location)
-    return result(REGION, outcome, Verdict.PROVED, f"'{written}' lies inside every share of A (-) r, each proved sound "
-                  f"exactly ({'; '.join(sorted(how))}): no drift from a sample inside it leaves A before the regeneration "
-                  "lands", location=claim.location)
+        return result(
+            REGION,
+            outcome,
+            Verdict.UNKNOWN,
+            f"could not decide '{written}': {'; '.join(sorted(how))}; no exact sample and drift leaving A was found either",
+            location=claim.location,
+        )
+    return result(
+        REGION,
+        outcome,
+        Verdict.PROVED,
+        f"'{written}' lies inside every share of A (-) r, each proved sound "
+        f"exactly ({'; '.join(sorted(how))}): no drift from a sample inside it leaves A before the regeneration "
+        "lands",
+        location=claim.location,
+    )
 
 
-def _inside_share(ctx: Context, claimed, region: tuple[sympy.Expr, ...], piece, radius: sympy.Expr,
-                  budget: Budget) -> tuple[bool, list, str] | None:
+def _inside_share(
+    ctx: Context, claimed, region: tuple[sympy.Expr, ...], piece, radius: sympy.Expr, budget: Budget
+) -> tuple[bool, list, str] | None:
     """Whether the claim lies in the piece's share, with the evidence (the share proved sound,
     then each containment) and how; None where the share has no exact evidence or a
     containment has no rule. An SOS inner set under-approximates the share: False there is
@@ -150,8 +182,9 @@ def _inside_share(ctx: Context, claimed, region: tuple[sympy.Expr, ...], piece, 
         if sp is None or sp.inner is None or sp.inner.certificate is None:
             return None
         shares = sp.constraints
-        sound: Sent | None = certified(ctx, piece, inclusion(ctx, piece, shares, sp.radius, name), sp.inner.certificate, shares,
-                                       sp.radius)
+        sound: Sent | None = certified(
+            ctx, piece, inclusion(ctx, piece, shares, sp.radius, name), sp.inner.certificate, shares, sp.radius
+        )
         what = f"{name}: inside its certified SOS inner set"
     else:
         shares = piece.eroded_exactly(radius)  # the branch above takes the pieces without an exact rule
@@ -164,8 +197,12 @@ def _inside_share(ctx: Context, claimed, region: tuple[sympy.Expr, ...], piece, 
         started = time.monotonic()
         # a lemma about the claim and the share, named apart from the statement (`_exact_region`
         # records that under the constraint's name: the escape query, decided by these lemmas)
-        query = Query(f"the claim lies in share {k} of admissible {piece.index}",
-                      conjunction(*[at_least(c) for c in region], below(e)), "unsat", x)
+        query = Query(
+            f"the claim lies in share {k} of admissible {piece.index}",
+            conjunction(*[at_least(c) for c in region], below(e)),
+            "unsat",
+            x,
+        )
         inside = containment.inside(claimed, e, x, model.norm, sign)
         if inside is not None:
             rule = "vertices" if isinstance(claimed, containment.Polytope) else "triangle inequality / least value on a face"
@@ -197,8 +234,9 @@ def _escape(ctx: Context, claim: Claim, claimed, region: tuple[sympy.Expr, ...],
         if g is None:
             continue
         radius = model.radius(piece)
-        found = search(g, starts, model.norm, radius, lambda u, b: truth(model.norm.within(u, b)) is True,
-                       _violates(model, piece.expr))
+        found = search(
+            g, starts, model.norm, radius, lambda u, b: truth(model.norm.within(u, b)) is True, _violates(model, piece.expr)
+        )
         if found is None:
             continue
         p, u = found
@@ -208,8 +246,11 @@ def _escape(ctx: Context, claim: Claim, claimed, region: tuple[sympy.Expr, ...],
         if decision.witness is None:
             continue
         query = escape(model, piece, region, f"admissible[{piece.index}] {piece.constraint.text}")
-        outcome = Outcome(Verdict.REFUTED, [decided(query, "sat", "exact witness (rational arithmetic)", budget.spent(), text)],
-                          seconds=budget.spent())
+        outcome = Outcome(
+            Verdict.REFUTED,
+            [decided(query, "sat", "exact witness (rational arithmetic)", budget.spent(), text)],
+            seconds=budget.spent(),
+        )
         return _unsound(ctx, claim, written, outcome, text, witness)
     return None
 
@@ -238,9 +279,11 @@ def _latest(ctx: Context) -> str:
     if q.tau_star is None or not sos_horizons.applies(ctx) or not sos_horizons.bracket_only(ctx, q.tau_star.binding_piece()):
         return f"; the latest sound request is {show(q.trigger_time)} s"
     c = q.tau_star.crossing
-    return (f"; tau* is known only as the certified bracket [{show(c.lo)}, {show(c.hi)}] s, so the latest sound request "
-            f"lies in [{show(q.trigger_time)}, {show(latest_request(model, c.hi))}] s (requests up to {show(q.trigger_time)} s "
-            "are proved sound from its lower end)")
+    return (
+        f"; tau* is known only as the certified bracket [{show(c.lo)}, {show(c.hi)}] s, so the latest sound request "
+        f"lies in [{show(q.trigger_time)}, {show(latest_request(model, c.hi))}] s (requests up to {show(q.trigger_time)} s "
+        "are proved sound from its lower end)"
+    )
 
 
 def _trigger(ctx: Context, claim: Claim) -> Result:
@@ -254,16 +297,31 @@ def _trigger(ctx: Context, claim: Claim) -> Result:
     when = f"takes effect at {show(lands)} s"
     if lands != value + model.latency:
         when = f"completes at {show(value + model.latency)} s and takes effect at the next sample, {show(lands)} s"
-    queries = [reach_from_reset(model, p.modulus(lands), (p.expr,),
-                     f"admissible[{p.index}] holds until the request at {show(value)} s takes effect", "unsat") for p in model.pieces]
+    queries = [
+        reach_from_reset(
+            model,
+            p.modulus(lands),
+            (p.expr,),
+            f"admissible[{p.index}] holds until the request at {show(value)} s takes effect",
+            "unsat",
+        )
+        for p in model.pieces
+    ]
     budget = ctx.budget()
     outcome = discharge(ctx.backend, queries, budget)
     latest = _latest(ctx)
     if outcome.verdict is Verdict.PROVED:
-        return result(TRIGGER, outcome, Verdict.PROVED, f"a request {show(value)} s after each reset {when}, still in A{latest}",
-                      location=claim.location)
+        return result(
+            TRIGGER,
+            outcome,
+            Verdict.PROVED,
+            f"a request {show(value)} s after each reset {when}, still in A{latest}",
+            location=claim.location,
+        )
     if outcome.verdict is not Verdict.REFUTED:
-        return result(TRIGGER, outcome, outcome.verdict, f"could not decide the trigger time {show(value)} s", location=claim.location)
+        return result(
+            TRIGGER, outcome, outcome.verdict, f"could not decide the trigger time {show(value)} s", location=claim.location
+        )
     query, answer = outcome.failure()
     piece = model.pieces[queries.index(query)]
     full = reach_from_reset(model, piece.modulus(lands), (piece.expr,), query.name, "unsat", full=True)
@@ -274,9 +332,11 @@ def _trigger(ctx: Context, claim: Claim) -> Result:
         u = w.point(displacement(model))
         start = model.reset_point or w.point(model.symbols)  # from a reset set: the worst reset the model found
         y = tuple(a + b for a, b in zip(start, u))
-        return (f"trigger time {show(value)} s is too late{latest}: reset to {point_text(model, start)}; "
-                f"request at t = {show(value)} s {when}, when a drift of {show(model.norm.value(u))} (the bound is "
-                f"w({show(lands)}) = {show(piece.modulus(lands))}) can have reached {point_text(model, y)}: outside A "
-                f"('{piece.constraint.text}' fails)")
+        return (
+            f"trigger time {show(value)} s is too late{latest}: reset to {point_text(model, start)}; "
+            f"request at t = {show(value)} s {when}, when a drift of {show(model.norm.value(u))} (the bound is "
+            f"w({show(lands)}) = {show(piece.modulus(lands))}) can have reached {point_text(model, y)}: outside A "
+            f"('{piece.constraint.text}' fails)"
+        )
 
     return refuted(TRIGGER, outcome, decision, text, f"the trigger time {show(value)} s may be too late", location=claim.location)

@@ -41,8 +41,10 @@ def _sqrt_arguments(expr: sympy.Expr) -> list[sympy.Expr]:
 def _defined(expr: sympy.Expr, var: sympy.Symbol, upper: sympy.Expr | None, what: str) -> list[Query]:
     """Every sqrt argument is >= 0 where the expression is used (so the encoding is exact)."""
     box = [var >= 0] + ([var <= upper] if upper is not None else [])
-    return [Query(f"{what}: sqrt({expr_text(arg)}) is defined", conjunction(*box, arg < 0), "unsat", (var,))
-            for arg in _sqrt_arguments(expr)]
+    return [
+        Query(f"{what}: sqrt({expr_text(arg)}) is defined", conjunction(*box, arg < 0), "unsat", (var,))
+        for arg in _sqrt_arguments(expr)
+    ]
 
 
 def check_modulus(ctx: Context) -> Result:
@@ -52,27 +54,48 @@ def check_modulus(ctx: Context) -> Result:
     nonzero = {w: w.subs(H, 0) for w in drifts if w.subs(H, 0) != 0}
     if nonzero:  # decided exactly, without the solver: the witness is h = 0 itself
         said = "; ".join(f"w(0) = {expr_text(z)} for w(h) = {expr_text(w)}" for w, z in nonzero.items())
-        return refuted(MODULUS, None, decide(conjunction(*[sympy.Ne(z, 0) for z in nonzero.values()]), {}),
-                       lambda _: f"{said}: a modulus must vanish at 0", f"could not decide whether {said} is 0", location=location)
+        return refuted(
+            MODULUS,
+            None,
+            decide(conjunction(*[sympy.Ne(z, 0) for z in nonzero.values()]), {}),
+            lambda _: f"{said}: a modulus must vanish at 0",
+            f"could not decide whether {said} is 0",
+            location=location,
+        )
     for w in drifts:
         label = f"w(h) = {expr_text(w)}"
         queries += _defined(w, H, None, label)
-        queries.append(Query(f"{label} is non-decreasing",
-                             conjunction(A >= 0, B >= A, w.subs(H, A) > w.subs(H, B)), "unsat", (A, B)))
-        queries.append(Query(f"{label} is subadditive",
-                             conjunction(A >= 0, B >= 0, w.subs(H, A + B) > w.subs(H, A) + w.subs(H, B)), "unsat", (A, B)))
+        queries.append(
+            Query(f"{label} is non-decreasing", conjunction(A >= 0, B >= A, w.subs(H, A) > w.subs(H, B)), "unsat", (A, B))
+        )
+        queries.append(
+            Query(
+                f"{label} is subadditive",
+                conjunction(A >= 0, B >= 0, w.subs(H, A + B) > w.subs(H, A) + w.subs(H, B)),
+                "unsat",
+                (A, B),
+            )
+        )
     outcome = discharge(ctx.backend, queries, ctx.timeout_s)
     moduli = ", ".join(f"w(h) = {expr_text(w)}" for w in drifts)
     if outcome.verdict is Verdict.PROVED:
-        return result(MODULUS, outcome, Verdict.PROVED, f"{moduli}: w(0) = 0, continuous, non-decreasing, subadditive", location=location)
+        return result(
+            MODULUS, outcome, Verdict.PROVED, f"{moduli}: w(0) = 0, continuous, non-decreasing, subadditive", location=location
+        )
     if outcome.verdict is Verdict.REFUTED:
         query, answer = outcome.failure()
 
         def text(w: Witness) -> str:
             return f"not a modulus: {query.name} fails at " + ", ".join(f"{k.name} = {show(v)}" for k, v in w.values)
 
-        return refuted(MODULUS, outcome, decide(query.formula, model_values(answer, query.variables)), text,
-                       f"the solver says {query.name} is false", location=location)
+        return refuted(
+            MODULUS,
+            outcome,
+            decide(query.formula, model_values(answer, query.variables)),
+            text,
+            f"the solver says {query.name} is false",
+            location=location,
+        )
     return result(MODULUS, outcome, outcome.verdict, f"could not decide whether {moduli} is a modulus", location=location)
 
 
@@ -132,36 +155,55 @@ def check_trajectory(ctx: Context) -> Result | None:
         queries += _defined(component, S, model.window, "C(s)")
     bounds = {b.name: b for b in _bounds(model)}
     for b in bounds.values():
-        formula = conjunction(S1 >= 0, S2 >= S1, S2 <= model.window,
-                            sympy.Not(b.norm.within(_change(traj, b, S1, S2), b.modulus.subs(H, S2 - S1))))
+        formula = conjunction(
+            S1 >= 0, S2 >= S1, S2 <= model.window, sympy.Not(b.norm.within(_change(traj, b, S1, S2), b.modulus.subs(H, S2 - S1)))
+        )
         queries.append(Query(b.name, formula, "unsat", (S1, S2)))
     outcome = discharge(ctx.backend, queries, ctx.timeout_s)
     described = "C(s) = (" + ", ".join(stated.texts) + ")"
     per = " (each constraint's own bound on what it reads)" if any(b.owner for b in bounds.values()) else ""
     if outcome.verdict is Verdict.PROVED:
-        return result(TRAJECTORY, outcome, Verdict.PROVED, f"{described} obeys the drift bound{per} on [0, {show(model.window)}]",
-                      location=location)
+        return result(
+            TRAJECTORY,
+            outcome,
+            Verdict.PROVED,
+            f"{described} obeys the drift bound{per} on [0, {show(model.window)}]",
+            location=location,
+        )
     if outcome.verdict is not Verdict.REFUTED:
-        return result(TRAJECTORY, outcome, outcome.verdict, f"could not decide whether {described} obeys the drift bound", location=location)
+        return result(
+            TRAJECTORY, outcome, outcome.verdict, f"could not decide whether {described} obeys the drift bound", location=location
+        )
     query, answer = outcome.failure()
     decision = decide(query.formula, model_values(answer, query.variables))
     if query.variables == (S,):  # an undefined C(s): the witness is the instant s
-        return refuted(TRAJECTORY, outcome, decision,
-                       lambda w: f"{query.name.split(': ')[1]} fails at s = {show(w[S])}: C(s) is not real there",
-                       f"the solver says {query.name.split(': ')[1]} fails", location=location)
+        return refuted(
+            TRAJECTORY,
+            outcome,
+            decision,
+            lambda w: f"{query.name.split(': ')[1]} fails at s = {show(w[S])}: C(s) is not real there",
+            f"the solver says {query.name.split(': ')[1]} fails",
+            location=location,
+        )
     b = bounds[query.name]
 
     def text(w: Witness) -> str:
         s1, s2 = w[S1], w[S2]
         moved = b.norm.value(_change(traj, b, s1, s2))
         allowed = b.modulus.subs(H, s2 - s1)
-        kind = f"Lipschitz constant {show(b.drift.lipschitz)}" if b.drift.lipschitz is not None else f"w(h) = {expr_text(b.modulus)}"
+        kind = (
+            f"Lipschitz constant {show(b.drift.lipschitz)}" if b.drift.lipschitz is not None else f"w(h) = {expr_text(b.modulus)}"
+        )
         whose = f"the {kind} of '{b.owner}'" if b.owner else f"the {kind}"
         seen = "" if not b.owner else f" in ({', '.join(model.symbols[i].name for i in b.coordinates)})"
         cex = f"{described} violates the drift bound: on [{show(s1)}, {show(s2)}] C moves {show(moved)}{seen}, but {whose} allows {show(allowed)}"
         if b.drift.lipschitz is not None and any(_sqrt_arguments(c) for c in traj):
-            cex += (" (correction E3: a sqrt envelope has unbounded slope at 0, so no Lipschitz constant bounds it;"
-                    " use a modulus such as max(L*h, sigma*sqrt(h)))")
+            cex += (
+                " (correction E3: a sqrt envelope has unbounded slope at 0, so no Lipschitz constant bounds it;"
+                " use a modulus such as max(L*h, sigma*sqrt(h)))"
+            )
         return cex
 
-    return refuted(TRAJECTORY, outcome, decision, text, f"the solver says {described} violates the drift bound", location=location)
+    return refuted(
+        TRAJECTORY, outcome, decision, text, f"the solver says {described} violates the drift bound", location=location
+    )

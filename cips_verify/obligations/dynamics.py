@@ -30,8 +30,12 @@ from .base import Context, Meta, Result, Sent, Verdict, decided, discharge, resu
 from .refutation import decide, refuted
 from .witness import model_values
 
-DYNAMICS = Meta("drift.dynamics", "the drift bound covers the dynamics: sup |DC(x) f(x, u, d)| <= L over the operating set",
-                "Def 3.1(4)", "E3")
+DYNAMICS = Meta(
+    "drift.dynamics",
+    "the drift bound covers the dynamics: sup |DC(x) f(x, u, d)| <= L over the operating set",
+    "Def 3.1(4)",
+    "E3",
+)
 
 
 def exceeds(bound: DriftBound, level: sympy.Expr) -> sympy.Boolean:
@@ -61,8 +65,9 @@ def _q(v) -> sympy.Rational:
 
 def _point(bound: DriftBound) -> str:
     kinds = dict((s.name, kind) for s, kind in bound.problem.names)
-    return ", ".join(f"{name} = {show(_q(v))}" + (f" ({kinds[name]})" if kinds[name] != "state" else "")
-                     for name, v in bound.witness)
+    return ", ".join(
+        f"{name} = {show(_q(v))}" + (f" ({kinds[name]})" if kinds[name] != "state" else "") for name, v in bound.witness
+    )
 
 
 def _bracket(bound: DriftBound) -> str:
@@ -79,10 +84,18 @@ def _bernstein(bound: DriftBound, level: sympy.Expr) -> Sent:
     certificate covers the level), which a re-checker decides by exact evaluation."""
     start = time.monotonic()
     holds = sympy.simplify(bound.upper - level) <= 0
-    closed = Query(f"sup |DC f| <= {show(bound.upper)} <= {show(level)} (Bernstein, {bound.leaves} boxes)",
-                   sympy.StrictGreaterThan(bound.upper, level, evaluate=False), "unsat")
-    return decided(closed, "unsat" if holds else "unknown", "exact bernstein", time.monotonic() - start,
-                   "" if holds else "the Bernstein upper end is above the level")
+    closed = Query(
+        f"sup |DC f| <= {show(bound.upper)} <= {show(level)} (Bernstein, {bound.leaves} boxes)",
+        sympy.StrictGreaterThan(bound.upper, level, evaluate=False),
+        "unsat",
+    )
+    return decided(
+        closed,
+        "unsat" if holds else "unknown",
+        "exact bernstein",
+        time.monotonic() - start,
+        "" if holds else "the Bernstein upper end is above the level",
+    )
 
 
 def check(ctx: Context) -> Result | None:
@@ -99,35 +112,62 @@ def check(ctx: Context) -> Result | None:
     level = bound.upper if derived else drift.lipschitz
     where = operating(bound, spec)
     if level is None:
-        return result(DYNAMICS, None, Verdict.UNKNOWN, f"the stated drift {drift.text} is not a Lipschitz constant; "
-                      f"the dynamics give sup |DC f| {_bracket(bound)} over {where}", location=location,
-                      seconds=time.monotonic() - start)
+        return result(
+            DYNAMICS,
+            None,
+            Verdict.UNKNOWN,
+            f"the stated drift {drift.text} is not a Lipschitz constant; "
+            f"the dynamics give sup |DC f| {_bracket(bound)} over {where}",
+            location=location,
+            seconds=time.monotonic() - start,
+        )
     level = level if isinstance(level, sympy.Expr) else _q(level)
     predicate = exceeds(bound, level)
     symbols = tuple(s for s, _ in bound.problem.names)
     if bound.lower is not None and sympy.simplify(bound.lower - level) > 0:
         given = dict(bound.witness)
         values = {s: sympy.Rational(given[s.name].numerator, given[s.name].denominator) for s in symbols}
-        return refuted(DYNAMICS, None, decide(predicate, values, simplify=False),
-                       lambda w: f"the stated drift {show(level)} is below the dynamics' rate: at {_point(bound)} "
-                                 f"|DC f| = {show(bound.lower)} > {show(level)} over {where}",
-                       "the derivation's witness failed its exact re-check", location=location,
-                       seconds=time.monotonic() - start)
+        return refuted(
+            DYNAMICS,
+            None,
+            decide(predicate, values, simplify=False),
+            lambda w: (
+                f"the stated drift {show(level)} is below the dynamics' rate: at {_point(bound)} "
+                f"|DC f| = {show(bound.lower)} > {show(level)} over {where}"
+            ),
+            "the derivation's witness failed its exact re-check",
+            location=location,
+            seconds=time.monotonic() - start,
+        )
     exact = _bernstein(bound, level)
-    outcome = discharge(ctx.backend, [Query(f"|DC f| <= {show(level)} on {where}", predicate, "unsat", symbols)],
-                        ctx.timeout_s)
+    outcome = discharge(ctx.backend, [Query(f"|DC f| <= {show(level)} on {where}", predicate, "unsat", symbols)], ctx.timeout_s)
     outcome.sent.insert(0, exact)
     said = f"sup |DC f| {_bracket(bound)} over {where}"
     use = f"the drift used is L = {show(level)}" + (" (derived)" if derived else " (stated, a claim)")
     if exact.status == "unsat" or outcome.verdict is Verdict.PROVED:
-        engines = " and ".join(e for e, ok in (("Bernstein", exact.status == "unsat"),
-                                               ("z3", outcome.verdict is Verdict.PROVED)) if ok)
-        return result(DYNAMICS, outcome, Verdict.PROVED, f"{said}; {use}, proved by {engines}",
-                      witness=tuple((n, str(v)) for n, v in bound.witness), location=location)
+        engines = " and ".join(
+            e for e, ok in (("Bernstein", exact.status == "unsat"), ("z3", outcome.verdict is Verdict.PROVED)) if ok
+        )
+        return result(
+            DYNAMICS,
+            outcome,
+            Verdict.PROVED,
+            f"{said}; {use}, proved by {engines}",
+            witness=tuple((n, str(v)) for n, v in bound.witness),
+            location=location,
+        )
     if outcome.verdict is Verdict.REFUTED and outcome.failed is not None:
         values = model_values(outcome.failed[1], symbols)
-        return refuted(DYNAMICS, outcome, decide(predicate, values),
-                       lambda w: f"the stated drift {show(level)} is below the dynamics' rate: at "
-                                 + ", ".join(f"{s.name} = {show(v)}" for s, v in w.values) + f" |DC f| > {show(level)} ({said})",
-                       "z3's point above the stated drift", location=location)
+        return refuted(
+            DYNAMICS,
+            outcome,
+            decide(predicate, values),
+            lambda w: (
+                f"the stated drift {show(level)} is below the dynamics' rate: at "
+                + ", ".join(f"{s.name} = {show(v)}" for s, v in w.values)
+                + f" |DC f| > {show(level)} ({said})"
+            ),
+            "z3's point above the stated drift",
+            location=location,
+        )
     return result(DYNAMICS, outcome, outcome.verdict, f"{said}; could not decide whether {use} bounds it", location=location)

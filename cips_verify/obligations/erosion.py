@@ -103,8 +103,9 @@ def exact_evidence(ctx: Context, piece, radius: sympy.Expr, query: Query) -> Sen
     return sent if sent is not None and sent.status == "unsat" else None
 
 
-def _reset_inside(ctx: Context, point: tuple[sympy.Rational, ...], region: tuple[sympy.Expr, ...],
-                  constants: list[sympy.Expr]) -> Outcome | None:
+def _reset_inside(
+    ctx: Context, point: tuple[sympy.Rational, ...], region: tuple[sympy.Expr, ...], constants: list[sympy.Expr]
+) -> Outcome | None:
     """The reset point strictly inside every eroded constraint, decided exactly (plain numbers at
     the point, no solver): then it is an interior point of the robust region. The fallback when
     the solver's query does not answer in the budget: at 10^4 constraints building it takes the
@@ -118,8 +119,9 @@ def _reset_inside(ctx: Context, point: tuple[sympy.Rational, ...], region: tuple
         return None
     query = Query("the reset point is strictly inside every eroded constraint", sympy.true, "sat")
     seconds = time.monotonic() - started
-    return Outcome(Verdict.PROVED, [decided(query, "sat", "exact", seconds, "the reset point substituted exactly")],
-                   seconds=seconds)
+    return Outcome(
+        Verdict.PROVED, [decided(query, "sat", "exact", seconds, "the reset point substituted exactly")], seconds=seconds
+    )
 
 
 def _covered(ctx: Context) -> Result | None:
@@ -139,17 +141,34 @@ def _covered(ctx: Context) -> Result | None:
         if g is None or box is None or low is None:
             continue
         fractions = tuple((Fraction(int(a.p), int(a.q)), Fraction(int(b.p), int(b.q))) for a, b in box)
-        found = cover(g, fractions, model.norm, low, lambda v, b: truth(model.norm.within(
-            tuple(sympy.Rational(c.numerator, c.denominator) for c in v), sympy.Rational(b.numerator, b.denominator))) is True)
+        found = cover(
+            g,
+            fractions,
+            model.norm,
+            low,
+            lambda v, b: (
+                truth(
+                    model.norm.within(
+                        tuple(sympy.Rational(c.numerator, c.denominator) for c in v), sympy.Rational(b.numerator, b.denominator)
+                    )
+                )
+                is True
+            ),
+        )
         if found is None:
             continue
-        text = (f"A eroded by r = {show(radius)} is empty: every point of '{piece.constraint.text}' is within r of a point "
-                f"outside it ({found.describe(tuple(s.name for s in model.symbols))}): no reset can lie inside it; "
-                "sample faster, cut the latency, or tighten the drift bound")
-        query = Query(f"admissible[{piece.index}]: an exact cover of its box by cells within r of outside points", sympy.true, "sat")
+        text = (
+            f"A eroded by r = {show(radius)} is empty: every point of '{piece.constraint.text}' is within r of a point "
+            f"outside it ({found.describe(tuple(s.name for s in model.symbols))}): no reset can lie inside it; "
+            "sample faster, cut the latency, or tighten the drift bound"
+        )
+        query = Query(
+            f"admissible[{piece.index}]: an exact cover of its box by cells within r of outside points", sympy.true, "sat"
+        )
         seconds = time.monotonic() - started
-        outcome = Outcome(Verdict.REFUTED, [decided(query, "sat", "exact cover (rational arithmetic)", seconds, text)],
-                          seconds=seconds)
+        outcome = Outcome(
+            Verdict.REFUTED, [decided(query, "sat", "exact cover (rational arithmetic)", seconds, text)], seconds=seconds
+        )
         return absence(INTERIOR, outcome, text, location=model.spec.location_of("timing"))
     return None
 
@@ -173,7 +192,9 @@ def check_interior(ctx: Context) -> Result:
     budget = ctx.budget()  # one budget for the interior point and the reset's probes
     if q.robust_region is not None:
         constants = [e for p, r in zip(model.pieces, q.radii) for e in (p.eroded(r) or ()) if not e.free_symbols]
-        strict = conjunction(model.in_domain(x), *[above(e) for e in q.robust_region], *[c > 0 for c in constants])  # one flattening
+        strict = conjunction(
+            model.in_domain(x), *[above(e) for e in q.robust_region], *[c > 0 for c in constants]
+        )  # one flattening
         query = Query("a point strictly inside every eroded constraint", strict, "sat", x)
         outcome = discharge(ctx.backend, [query], budget)
         if outcome.verdict is Verdict.PROVED:
@@ -181,34 +202,48 @@ def check_interior(ctx: Context) -> Result:
             point = ", ".join(f"{s.name} = {show(values.get(s, sympy.Integer(0)))}" for s in x)
             return result(INTERIOR, outcome, Verdict.PROVED, f"e.g. {point} is an interior point")
         start = model.reset_point  # None for a reset set: no one point to try
-        reset = (None if outcome.verdict is Verdict.REFUTED or start is None
-                 else _reset_inside(ctx, start, q.robust_region, constants))
+        reset = (
+            None if outcome.verdict is Verdict.REFUTED or start is None else _reset_inside(ctx, start, q.robust_region, constants)
+        )
         if reset is not None and start is not None:
-            return result(INTERIOR, reset, Verdict.PROVED,
-                          f"the reset {point_text(model, start)} is an interior point: strictly inside every "
-                          f"eroded constraint, checked exactly (the solver's query: {outcome.answers[0].status})")
+            return result(
+                INTERIOR,
+                reset,
+                Verdict.PROVED,
+                f"the reset {point_text(model, start)} is an interior point: strictly inside every "
+                f"eroded constraint, checked exactly (the solver's query: {outcome.answers[0].status})",
+            )
         # exact rules relative to the domain: only then is the robust region A (-) r itself
         exact = not any(isinstance(p.erosion, NotExact) or not p.erosion.exact for p in model.pieces)
         if outcome.verdict is Verdict.REFUTED and exact:  # exact rules: the robust region is A (-) r itself
             radii = ", ".join(sorted({show(r) for r in q.radii}))
-            return absence(INTERIOR, outcome,
-                           f"A eroded by r = {radii} has empty interior ({region_text(q.robust_region) or 'empty'}): "
-                           "no reset can lie inside it; sample faster, cut the latency, or tighten the drift bound",
-                           location=model.spec.location_of("timing"))
+            return absence(
+                INTERIOR,
+                outcome,
+                f"A eroded by r = {radii} has empty interior ({region_text(q.robust_region) or 'empty'}): "
+                "no reset can lie inside it; sample faster, cut the latency, or tighten the drift bound",
+                location=model.spec.location_of("timing"),
+            )
     if model.reset_point is not None:
         direct = reset_interior(ctx, budget)
         if direct.verdict is Verdict.PROVED:
-            return result(INTERIOR, direct.outcome, Verdict.PROVED,
-                          f"the reset {point_text(model, model.reset_point)} is an interior point: every point within "
-                          f"r of it is strictly inside A (see regeneration.axiom)")
+            return result(
+                INTERIOR,
+                direct.outcome,
+                Verdict.PROVED,
+                f"the reset {point_text(model, model.reset_point)} is an interior point: every point within "
+                f"r of it is strictly inside A (see regeneration.axiom)",
+            )
     empty = _covered(ctx)
     if empty is not None:
         return empty
     if outcome is None:
         why = "no exact robust region (needs SOS under-approximation)"
     elif outcome.verdict is Verdict.REFUTED:
-        why = ("the robust region we computed (an SOS inner set, or the R^n erosion inside the domain) has no "
-               "interior point, but it under-approximates A (-) r, so this refutes nothing about A (-) r itself")
+        why = (
+            "the robust region we computed (an SOS inner set, or the R^n erosion inside the domain) has no "
+            "interior point, but it under-approximates A (-) r, so this refutes nothing about A (-) r itself"
+        )
     else:
         why = "could not decide whether the robust region has interior"
     if model.reset_point is not None:

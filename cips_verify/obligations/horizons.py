@@ -33,11 +33,17 @@ from .refutation import Witness, decide, refuted
 from .trace import point_text
 from .witness import model_values
 
-CONTINUOUS = Meta("horizon.continuous", "worst-case horizon tau*(reset)", "Def 3.4 (1), Thm 4.5 (1), Cor 4.6", "E8, E9", "thm-4.5")
+CONTINUOUS = Meta(
+    "horizon.continuous", "worst-case horizon tau*(reset)", "Def 3.4 (1), Thm 4.5 (1), Cor 4.6", "E8, E9", "thm-4.5"
+)
 SAMPLED = Meta("horizon.sampled", "sampled horizon tau_dt(reset)", "Def 3.4, Thm 4.1", "E8", "thm-4.1")
-TRIGGER = Meta("horizon.trigger", "open-loop trigger time: the latest request that takes effect by tau*", "Thm 4.8", "E1, E10", "thm-4.8")
+TRIGGER = Meta(
+    "horizon.trigger", "open-loop trigger time: the latest request that takes effect by tau*", "Thm 4.8", "E1, E10", "thm-4.8"
+)
 TRAJECTORY = Meta("horizon.trajectory", "first exit of the trajectory from A", "Def 3.4 (1)", None, "thm-4.1")
-COMPOSITION = Meta("composition.binding", "composite horizon is the minimum, binding constraint named", "Thm 4.10 (1)", "E5", "thm-4.10.1")
+COMPOSITION = Meta(
+    "composition.binding", "composite horizon is the minimum, binding constraint named", "Thm 4.10 (1)", "E5", "thm-4.10.1"
+)
 
 
 Checked = tuple[Query, Sent | None]  # a query, and its exact decision where a rule gives one
@@ -52,12 +58,13 @@ def _from_reset(ctx: Context, within: sympy.Expr, outside: tuple[sympy.Expr, ...
     return query, None if model.reset_point is None else reach_ruled(model, query, model.reset_point, within, outside)
 
 
-def _bracket_queries(ctx: Context, lo: sympy.Expr, hi: sympy.Expr | None, binding: int | None,
-                     region_of) -> list[Checked]:
+def _bracket_queries(ctx: Context, lo: sympy.Expr, hi: sympy.Expr | None, binding: int | None, region_of) -> list[Checked]:
     """Safe at lo for every constraint (UNSAT); for the binding one, exit possible at hi (SAT)."""
     model = ctx.model
-    queries = [_from_reset(ctx, p.modulus(lo), region_of(p), f"admissible[{p.index}] holds up to {show(lo)}", "unsat")
-               for p in model.pieces]
+    queries = [
+        _from_reset(ctx, p.modulus(lo), region_of(p), f"admissible[{p.index}] holds up to {show(lo)}", "unsat")
+        for p in model.pieces
+    ]
     if hi is not None and binding is not None:
         p = model.pieces[binding]
         queries.append(_from_reset(ctx, p.modulus(hi), region_of(p), f"admissible[{p.index}] can fail at {show(hi)}", "sat"))
@@ -114,8 +121,13 @@ def _outcome_result(meta, ctx, checked: list[Checked], proved_text, failed_text,
     query, answer = outcome.failure()
     text = f"{failed_text(outcome)}: '{query.name}' is {answer.status}, expected {query.expect}"
     if outcome.verdict is Verdict.REFUTED:
-        return result(meta, outcome, Verdict.ERROR, f"internal inconsistency (a bug of ours, not a property of the spec): {text}",
-                      location=location)
+        return result(
+            meta,
+            outcome,
+            Verdict.ERROR,
+            f"internal inconsistency (a bug of ours, not a property of the spec): {text}",
+            location=location,
+        )
     return result(meta, outcome, outcome.verdict, text, location=location)
 
 
@@ -129,12 +141,22 @@ def check_continuous(ctx: Context) -> Result:
         return result(CONTINUOUS, None, Verdict.UNKNOWN, _unknown_why(ctx.quantities))
     c = binding.crossing
     if c.infinite:
-        return _outcome_result(CONTINUOUS, ctx, _never(ctx, _admissible), "tau* = inf: no admissible drift from the reset ever leaves A",
-                               lambda o: "could not prove that the reset never leaves A")
+        return _outcome_result(
+            CONTINUOUS,
+            ctx,
+            _never(ctx, _admissible),
+            "tau* = inf: no admissible drift from the reset ever leaves A",
+            lambda o: "could not prove that the reset never leaves A",
+        )
     name = ctx.model.pieces[binding.binding_piece()].constraint.text
     text = f"tau* = {show(c.exact)} s (bracket [{show(c.lo)}, {show(c.hi)}]), binding '{name}'"
-    return _outcome_result(CONTINUOUS, ctx, _bracket_queries(ctx, c.lo, c.hi, binding.binding_piece(), _admissible), text,
-                           lambda o: f"the bracket for tau* = {show(c.exact)} s was not proved")
+    return _outcome_result(
+        CONTINUOUS,
+        ctx,
+        _bracket_queries(ctx, c.lo, c.hi, binding.binding_piece(), _admissible),
+        text,
+        lambda o: f"the bracket for tau* = {show(c.exact)} s was not proved",
+    )
 
 
 def check_sampled(ctx: Context) -> Result:
@@ -152,12 +174,19 @@ def check_sampled(ctx: Context) -> Result:
     if q.tau_dt == 0:
         return _at_reset(ctx)
     if q.tau_dt is None:
-        return _outcome_result(SAMPLED, ctx, _never(ctx, robust_of), "tau_dt = inf: the reset never leaves the robust region",
-                               lambda o: "could not prove that the reset never leaves the robust region")
+        return _outcome_result(
+            SAMPLED,
+            ctx,
+            _never(ctx, robust_of),
+            "tau_dt = inf: the reset never leaves the robust region",
+            lambda o: "could not prove that the reset never leaves the robust region",
+        )
     k = int(q.tau_dt / model.sample_period)
     queries = _bracket_queries(ctx, q.tau_dt - model.sample_period, q.tau_dt, q.tau_robust.piece, robust_of)
-    text = (f"tau_dt = {show(q.tau_dt)} s (sample {k}): the worst case leaves the robust region at "
-            f"{show(q.tau_robust.crossing.exact)} s")
+    text = (
+        f"tau_dt = {show(q.tau_dt)} s (sample {k}): the worst case leaves the robust region at "
+        f"{show(q.tau_robust.crossing.exact)} s"
+    )
     return _outcome_result(SAMPLED, ctx, queries, text, lambda o: f"tau_dt = {show(q.tau_dt)} s was not proved")
 
 
@@ -166,26 +195,45 @@ def _at_reset(ctx: Context) -> Result:
     |u| <= r_i, taking the reset strictly outside constraint i (the reset is then not in the
     true A (-) r, whatever region we computed); otherwise unknown, left to regeneration.axiom."""
     model, q = ctx.model, ctx.quantities
-    queries = [reach_from_reset(model, q.radii[p.index], (p.expr,),
-                                f"admissible[{p.index}] holds within r = {show(q.radii[p.index])} of the reset", "unsat")
-               for p in model.pieces]
+    queries = [
+        reach_from_reset(
+            model,
+            q.radii[p.index],
+            (p.expr,),
+            f"admissible[{p.index}] holds within r = {show(q.radii[p.index])} of the reset",
+            "unsat",
+        )
+        for p in model.pieces
+    ]
     outcome = discharge(ctx.backend, queries, ctx.timeout_s)
     if outcome.verdict is not Verdict.REFUTED:
-        return result(SAMPLED, outcome, Verdict.UNKNOWN, "tau_dt = 0 (the reset is outside the robust region we computed), but "
-                      f"no drift within r of the reset leaving A was found ({', '.join(a.status for a in outcome.answers)}); "
-                      "see regeneration.axiom")
+        return result(
+            SAMPLED,
+            outcome,
+            Verdict.UNKNOWN,
+            "tau_dt = 0 (the reset is outside the robust region we computed), but "
+            f"no drift within r of the reset leaving A was found ({', '.join(a.status for a in outcome.answers)}); "
+            "see regeneration.axiom",
+        )
     query, answer = outcome.failure()
     piece = model.pieces[queries.index(query)]
 
     def text(w: Witness) -> str:
         start = model.reset_point or w.point(model.symbols)
         y = tuple(a + b for a, b in zip(start, w.point(displacement(model))))
-        return (f"tau_dt = 0: the reset {point_text(model, start)} is not inside A (-) r: a drift within "
-                f"r = {show(q.radii[piece.index])} reaches {point_text(model, y)}, outside A ('{piece.constraint.text}' fails), "
-                "so the sample at the reset instant already requests")
+        return (
+            f"tau_dt = 0: the reset {point_text(model, start)} is not inside A (-) r: a drift within "
+            f"r = {show(q.radii[piece.index])} reaches {point_text(model, y)}, outside A ('{piece.constraint.text}' fails), "
+            "so the sample at the reset instant already requests"
+        )
 
-    return refuted(SAMPLED, outcome, decide(query.formula, model_values(answer, query.variables)), text,
-                   "tau_dt = 0 (the reset is outside the robust region we computed)")
+    return refuted(
+        SAMPLED,
+        outcome,
+        decide(query.formula, model_values(answer, query.variables)),
+        text,
+        "tau_dt = 0 (the reset is outside the robust region we computed)",
+    )
 
 
 def check_trigger(ctx: Context) -> Result:
@@ -209,13 +257,24 @@ def check_trigger(ctx: Context) -> Result:
 
     def safe(at, what):
         lands = takes_effect(model, at)
-        return [_from_reset(ctx, p.modulus(lands), (p.expr,),
-                            f"admissible[{p.index}]: a request at {what} takes effect at {show(lands)} s, still in A", "unsat")
-                for p in model.pieces]
+        return [
+            _from_reset(
+                ctx,
+                p.modulus(lands),
+                (p.expr,),
+                f"admissible[{p.index}]: a request at {what} takes effect at {show(lands)} s, still in A",
+                "unsat",
+            )
+            for p in model.pieces
+        ]
 
     def late(lands, what):
-        return (reach_from_reset(model, b.modulus(lands), (b.expr,),
-                       f"a request at {what} takes effect at {show(lands)} s, too late", "sat"), None)
+        return (
+            reach_from_reset(
+                model, b.modulus(lands), (b.expr,), f"a request at {what} takes effect at {show(lands)} s, too late", "sat"
+            ),
+            None,
+        )
 
     queries = safe(q.trigger_sample, f"{show(q.trigger_sample)} s")
     queries.append(late(takes_effect(model, q.trigger_sample + dt), f"the next sample {show(q.trigger_sample + dt)} s"))
@@ -223,8 +282,10 @@ def check_trigger(ctx: Context) -> Result:
         # every request after the trigger completes after the sample it takes effect at
         queries += safe(q.trigger_time, f"{show(q.trigger_time)} s")
         queries.append(late(takes_effect(model, q.trigger_time) + dt, f"any instant after {show(q.trigger_time)} s"))
-    text = (f"trigger = {trigger_rule(model)} = {show(q.trigger_time)} s; latest sample {show(q.trigger_sample)} s "
-            f"(takes effect at {show(takes_effect(model, q.trigger_sample))} s; the next sample would be too late)")
+    text = (
+        f"trigger = {trigger_rule(model)} = {show(q.trigger_time)} s; latest sample {show(q.trigger_sample)} s "
+        f"(takes effect at {show(takes_effect(model, q.trigger_sample))} s; the next sample would be too late)"
+    )
     return _outcome_result(TRIGGER, ctx, queries, text, lambda o: "the trigger time was not proved")
 
 
@@ -243,17 +304,41 @@ def check_trajectory(ctx: Context) -> Result | None:
     subs = dict(zip(model.symbols, model.trajectory))
     c = q.trajectory_exit.crossing
     upper = model.window if c.infinite else c.lo
-    queries: list[Checked] = [(Query(f"admissible[{p.index}] holds on [0, {show(upper)}]",
-                                      conjunction(S >= 0, S <= upper, p.expr.subs(subs) < 0), "unsat", (S,)), None)
-                              for p in model.pieces]
+    queries: list[Checked] = [
+        (
+            Query(
+                f"admissible[{p.index}] holds on [0, {show(upper)}]",
+                conjunction(S >= 0, S <= upper, p.expr.subs(subs) < 0),
+                "unsat",
+                (S,),
+            ),
+            None,
+        )
+        for p in model.pieces
+    ]
     if c.infinite:
-        return _outcome_result(TRAJECTORY, ctx, queries, f"C(s) never leaves A (checked on the window [0, {show(model.window)}])",
-                               lambda o: "could not prove that the trajectory stays in A", location)
+        return _outcome_result(
+            TRAJECTORY,
+            ctx,
+            queries,
+            f"C(s) never leaves A (checked on the window [0, {show(model.window)}])",
+            lambda o: "could not prove that the trajectory stays in A",
+            location,
+        )
     # "out just after": some instant in (lo, hi] is outside A (a point query at hi could land
     # back inside when two roots are closer than the bracket)
     b = q.trajectory_exit.binding_piece()
-    queries.append((Query(f"admissible[{b}] fails in ({show(c.lo)}, {show(c.hi)}]",
-                          conjunction(S > c.lo, S <= c.hi, model.pieces[b].expr.subs(subs) < 0), "sat", (S,)), None))
+    queries.append(
+        (
+            Query(
+                f"admissible[{b}] fails in ({show(c.lo)}, {show(c.hi)}]",
+                conjunction(S > c.lo, S <= c.hi, model.pieces[b].expr.subs(subs) < 0),
+                "sat",
+                (S,),
+            ),
+            None,
+        )
+    )
     text = f"C(s) leaves A at s = {show(c.exact)} (bracket [{show(c.lo)}, {show(c.hi)}]), binding '{model.pieces[b].constraint.text}'"
     return _outcome_result(TRAJECTORY, ctx, queries, text, lambda o: f"the exit time {show(c.exact)} was not proved", location)
 

@@ -25,8 +25,10 @@ def reason(ctx: Context) -> str | None:
     piece = None if found.piece is None else model.pieces[found.piece]
     text = None if piece is None else piece.constraint.text
     if found.kind == "set":
-        return (f"a point of the reset set is outside A or on its boundary ('{text}'), so the worst case from it "
-                "leaves A at once (tau* = 0) and no request can take effect in time; regeneration.axiom gives the point")
+        return (
+            f"a point of the reset set is outside A or on its boundary ('{text}'), so the worst case from it "
+            "leaves A at once (tau* = 0) and no request can take effect in time; regeneration.axiom gives the point"
+        )
     point = model.reset_point
     if point is None:  # not for the other kinds: the quantities find only a reset point outside or on the boundary
         raise ValueError(f"a reset set recorded as starting '{found.kind}'")
@@ -38,8 +40,10 @@ def reason(ctx: Context) -> str | None:
             raise ValueError("a reset outside A without the constraint it fails")
         value = piece.expr.xreplace(dict(zip(model.symbols, point)))
         return f"{reset} is outside A: '{text}' fails (its slack there is {show(value)})"
-    return (f"{reset} is on the boundary of A: '{text}' holds with equality, so the worst case leaves A at once "
-            "(tau* = 0) and no request can take effect in time")
+    return (
+        f"{reset} is on the boundary of A: '{text}' holds with equality, so the worst case leaves A at once "
+        "(tau* = 0) and no request can take effect in time"
+    )
 
 
 def not_applicable(meta: Meta, ctx: Context, **extra) -> Result | None:

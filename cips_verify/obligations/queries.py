@@ -66,8 +66,12 @@ def _ball(norm: Norm, u: tuple[sympy.Symbol, ...], bound: sympy.Expr) -> sympy.B
     carries the same ball (for speed)."""
     if norm.kind != "sum" or len(u) > FACET_DIMENSION:
         return norm.within(u, bound)
-    return conjunction(*[sum((s * c for s, c in zip(signs, u)), sympy.Integer(0)) <= bound
-                       for signs in itertools.product((-1, 1), repeat=len(u))])
+    return conjunction(
+        *[
+            sum((s * c for s, c in zip(signs, u)), sympy.Integer(0)) <= bound
+            for signs in itertools.product((-1, 1), repeat=len(u))
+        ]
+    )
 
 
 def holds(exprs: tuple[sympy.Expr, ...], symbols, point) -> sympy.Boolean:
@@ -146,8 +150,14 @@ def rooted(formula: sympy.Boolean) -> tuple[sympy.Boolean, tuple[sympy.Symbol, .
     k^q = b: the same statement in polynomials, which the solver decides (it has no such root;
     square roots it takes as they are). A root of a number b < 0 is not real, and no such k
     exists: the statement has no point there, as the original has none."""
-    powers = sorted({p for p in sympy.preorder_traversal(formula) if isinstance(p, sympy.Pow)
-                     and isinstance(p.exp, sympy.Rational) and p.exp.q > 2 and p.exp.p > 0}, key=sympy.default_sort_key)
+    powers = sorted(
+        {
+            p
+            for p in sympy.preorder_traversal(formula)
+            if isinstance(p, sympy.Pow) and isinstance(p.exp, sympy.Rational) and p.exp.q > 2 and p.exp.p > 0
+        },
+        key=sympy.default_sort_key,
+    )
     if not powers:
         return formula, ()
     roots: dict[tuple[sympy.Expr, int], sympy.Symbol] = {}
@@ -167,8 +177,9 @@ def reset_start(model: Model) -> tuple[tuple[sympy.Expr, ...], tuple[sympy.Symbo
     return model.symbols, model.symbols, reset_sets.membership(model)
 
 
-def reach_from_reset(model: Model, within: sympy.Expr, outside: tuple[sympy.Expr, ...], name: str, expect: Expected,
-                     *, full: bool = False) -> Query:
+def reach_from_reset(
+    model: Model, within: sympy.Expr, outside: tuple[sympy.Expr, ...], name: str, expect: Expected, *, full: bool = False
+) -> Query:
     """`reach` from the reset point, or from a free point of the reset set (`reset_start`)."""
     start, free, member = reset_start(model)
     found = reach(model, start, within, outside, name, expect, full=full)
@@ -247,15 +258,24 @@ def _rule(norm: Norm, g: sympy.Expr, x: tuple[sympy.Symbol, ...]) -> Premises | 
             return None
         moves = [radius * _dual(norm, f.normal) for f in shape.faces]
         if shape.inside:
-            return Premises(tuple(e - m for e, m in zip(faces, moves)),
-                            "Hoelder's inequality on both faces of the slab (g is a positive multiple of their product)")
-        return Premises((radius, -(faces[0] + moves[0]) * (faces[1] + moves[1])),
-                        "Hoelder's inequality on the normal: the ball's image is an interval of half-width r|a|_* that "
-                        "misses the open slab (g is a negative multiple of the faces' product)")
+            return Premises(
+                tuple(e - m for e, m in zip(faces, moves)),
+                "Hoelder's inequality on both faces of the slab (g is a positive multiple of their product)",
+            )
+        return Premises(
+            (radius, -(faces[0] + moves[0]) * (faces[1] + moves[1])),
+            "Hoelder's inequality on the normal: the ball's image is an interval of half-width r|a|_* that "
+            "misses the open slab (g is a negative multiple of the faces' product)",
+        )
     if isinstance(shape, Cylinder):  # the base's rule in the coordinates read, under the quotient norm
         found = _rule(norm.quotient(shape.read), g, tuple(x[i] for i in shape.read))
-        return None if found is None else Premises(found.conditions, f"{found.argument}, in the coordinates it reads "
-                                                                     "(the quotient norm: the ball's shadow there)")
+        return (
+            None
+            if found is None
+            else Premises(
+                found.conditions, f"{found.argument}, in the coordinates it reads (the quotient norm: the ball's shadow there)"
+            )
+        )
     if not isinstance(shape, Ellipsoid):
         return None
     offset = tuple(s - c for s, c in zip(x, shape.center))
@@ -275,7 +295,9 @@ def _rule(norm: Norm, g: sympy.Expr, x: tuple[sympy.Symbol, ...]) -> Premises | 
     vertices = norm.unit_ball_vertices()
     if scale > 0 and vertices is not None:
         moved = [g.subs({s: s + radius * v for s, v in zip(x, vertex)}, simultaneous=True) for vertex in vertices]
-        return Premises(tuple(moved), f"the vertex rule (the {norm.kind}-ball is the hull of its {len(vertices)} vertices, A convex)")
+        return Premises(
+            tuple(moved), f"the vertex rule (the {norm.kind}-ball is the hull of its {len(vertices)} vertices, A convex)"
+        )
     return None
 
 
@@ -308,8 +330,9 @@ def implied(condition: sympy.Expr, region: tuple[sympy.Expr, ...], symbols: tupl
     return False
 
 
-def argued(model: Model, g: sympy.Expr, centre: tuple[sympy.Expr, ...], radius: sympy.Expr,
-           region: tuple[sympy.Expr, ...] = ()) -> str | None:
+def argued(
+    model: Model, g: sympy.Expr, centre: tuple[sympy.Expr, ...], radius: sympy.Expr, region: tuple[sympy.Expr, ...] = ()
+) -> str | None:
     """The exact argument that B_radius(centre) lies in {g >= 0} for every centre in `region`
     (or for the one ground centre), as the text a result records; None where none applies."""
     found = premises(model, g, centre, radius)
@@ -330,8 +353,9 @@ def _same(a: sympy.Expr, b: sympy.Expr, symbols: tuple[sympy.Symbol, ...]) -> bo
     return all(sign(c) == 0 for c in coefficients)
 
 
-def ruled(model: Model, piece: Piece, query: Query, region: tuple[sympy.Expr, ...], radius: sympy.Expr,
-          note: str = "") -> Sent | None:
+def ruled(
+    model: Model, piece: Piece, query: Query, region: tuple[sympy.Expr, ...], radius: sympy.Expr, note: str = ""
+) -> Sent | None:
     """`query` (no x in `region` and |u| <= radius with x + u outside `piece`) decided UNSAT by
     an exact rule (`argued`) instead of a solver, recorded with the text a solver would have
     been sent and the argument as its engine; None where no rule applies (the solver then)."""
@@ -340,8 +364,9 @@ def ruled(model: Model, piece: Piece, query: Query, region: tuple[sympy.Expr, ..
     return None if argument is None else _decided(query, f"{argument}, checked exactly{note}", start)
 
 
-def reach_ruled(model: Model, query: Query, start: tuple[sympy.Expr, ...], within: sympy.Expr,
-                outside: tuple[sympy.Expr, ...]) -> Sent | None:
+def reach_ruled(
+    model: Model, query: Query, start: tuple[sympy.Expr, ...], within: sympy.Expr, outside: tuple[sympy.Expr, ...]
+) -> Sent | None:
     """An UNSAT `reach` query decided by the exact rules: the ball of radius `within` around the
     ground point `start` lies in every constraint of `outside` (`argued`, each premise's exact
     sign); None where a rule is missing or a premise fails (the solver then)."""

@@ -114,8 +114,7 @@ def satisfied(predicate: sympy.Boolean, values: Mapping[sympy.Symbol, sympy.Expr
     return not ground.free_symbols and truth(ground) is True
 
 
-def decide(predicate: sympy.Boolean, candidate: Mapping[sympy.Symbol, sympy.Expr], *,
-           simplify: bool = True) -> Decision:
+def decide(predicate: sympy.Boolean, candidate: Mapping[sympy.Symbol, sympy.Expr], *, simplify: bool = True) -> Decision:
     """Is `candidate` (typically a solver model) a counterexample, i.e. does the true-semantics
     `predicate` hold at it, exactly? Values that fail as given (a model rounded from algebraic
     numbers) are retried rounded to fewer decimal places, toward zero and to nearest; with
@@ -128,8 +127,11 @@ def decide(predicate: sympy.Boolean, candidate: Mapping[sympy.Symbol, sympy.Expr
     found = next((c for c in _roundings(start) if satisfied(predicate, c)), None)
     if found is None:
         shown = ", ".join(f"{s.name} = {show(v)}" for s, v in start.items())
-        return Decision(None, f"the solver's model ({shown}) fails the exact re-check against the spec, "
-                              "also when rounded (algebraic values or a boundary point); not a counterexample")
+        return Decision(
+            None,
+            f"the solver's model ({shown}) fails the exact re-check against the spec, "
+            "also when rounded (algebraic values or a boundary point); not a counterexample",
+        )
     simple = nicer(found, lambda v: satisfied(predicate, v)) if simplify else found
     return Decision(Witness(tuple(sorted(simple.items(), key=lambda kv: kv[0].name))))
 
@@ -157,13 +159,15 @@ def outside(model: Model, piece: Piece, point: tuple[sympy.Expr, ...]) -> sympy.
     to = dict(zip(model.symbols, point))  # queries.moved's replacement (queries imports this module)
     g = piece.expr.xreplace(to)
     gradient = [sympy.diff(piece.expr, s).xreplace(to) for s in model.symbols]
-    boundary = conjunction(sympy.Eq(g, 0), disjunction(*[sympy.Ne(d, 0) for d in gradient]),
-                         *[above(d.xreplace(to)) for d in model.domain])
+    boundary = conjunction(
+        sympy.Eq(g, 0), disjunction(*[sympy.Ne(d, 0) for d in gradient]), *[above(d.xreplace(to)) for d in model.domain]
+    )
     return disjunction(conjunction(model.in_domain(point), below(g)), boundary)
 
 
-def reaches(model: Model, piece: Piece, start: tuple[sympy.Expr, ...], u: tuple[sympy.Symbol, ...],
-            radius: sympy.Expr) -> sympy.Boolean:
+def reaches(
+    model: Model, piece: Piece, start: tuple[sympy.Expr, ...], u: tuple[sympy.Symbol, ...], radius: sympy.Expr
+) -> sympy.Boolean:
     """A drift u with |u| <= radius takes `start` outside `piece` (or to its outside's closure)."""
     return conjunction(model.norm.within(u, radius), outside(model, piece, tuple(a + b for a, b in zip(start, u))))
 
@@ -171,14 +175,22 @@ def reaches(model: Model, piece: Piece, start: tuple[sympy.Expr, ...], u: tuple[
 # -- verdicts ---------------------------------------------------------------------------------
 
 
-def refuted(meta: Meta, outcome: Outcome | None, decision: Decision, text: Callable[[Witness], str],
-            undecided: str, **extra) -> Result:
+def refuted(
+    meta: Meta, outcome: Outcome | None, decision: Decision, text: Callable[[Witness], str], undecided: str, **extra
+) -> Result:
     """REFUTED with the printed, exactly checked witness; UNKNOWN (with the reason) without one."""
     if decision.witness is None:
         return result(meta, outcome, Verdict.UNKNOWN, f"{undecided}: {decision.reason}", **extra)
     shown = text(decision.witness)
-    return result(meta, outcome, Verdict.REFUTED, shown, counterexample=shown + " (witness checked in exact arithmetic)",
-                  witness=decision.witness.pairs(), **extra)
+    return result(
+        meta,
+        outcome,
+        Verdict.REFUTED,
+        shown,
+        counterexample=shown + " (witness checked in exact arithmetic)",
+        witness=decision.witness.pairs(),
+        **extra,
+    )
 
 
 def absence(meta: Meta, outcome: Outcome, text: str, **extra) -> Result:

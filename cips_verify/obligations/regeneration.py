@@ -32,7 +32,9 @@ from .trace import point_text
 from .witness import model_values
 
 AXIOM = Meta("regeneration.axiom", "every reset lies in the relative interior of the robust region", "Axiom 1", "E6", "thm-4.8")
-LATENCY = Meta("regeneration.latency", "the latency fits the sampled horizon: L_reg <= tau_dt(reset)", "Thm 4.8 (5)", "E6", "thm-4.8")
+LATENCY = Meta(
+    "regeneration.latency", "the latency fits the sampled horizon: L_reg <= tau_dt(reset)", "Thm 4.8 (5)", "E6", "thm-4.8"
+)
 
 
 @dataclass(frozen=True, slots=True)
@@ -82,9 +84,13 @@ def _probes(ctx: Context) -> list[Probe]:
         near = conjunction(member, model.norm.within(u, radius), model.in_domain(y))
         g = moved(p.expr, model.symbols, y)
         name = f"admissible[{p.index}]: no drift of at most r = {show(radius)} from the reset reaches '{p.constraint.text}''s boundary"
-        probes.append(Probe(Query(name, conjunction(near, at_most(g)), "unsat", (*free, *u)),
-                            conjunction(member, reaches(model, p, start, u, radius)),
-                            Query(name + " (strictly outside)", conjunction(near, below(g)), "unsat", (*free, *u))))
+        probes.append(
+            Probe(
+                Query(name, conjunction(near, at_most(g)), "unsat", (*free, *u)),
+                conjunction(member, reaches(model, p, start, u, radius)),
+                Query(name + " (strictly outside)", conjunction(near, below(g)), "unsat", (*free, *u)),
+            )
+        )
     return probes
 
 
@@ -127,21 +133,30 @@ def _refutation_text(ctx: Context, witness: Witness) -> str:
     at_start = dict(zip(model.symbols, start))
     outside_at_start = next((p for p in model.pieces if p.expr.xreplace(at_start) < 0), None)
     if outside_at_start is not None:  # no drift needed: the reset itself is outside A (exact values)
-        return (f"{named} is outside A: '{outside_at_start.constraint.text}' fails, so the object starts outside the "
-                "admissible set; the horizons from it do not apply")
+        return (
+            f"{named} is outside A: '{outside_at_start.constraint.text}' fails, so the object starts outside the "
+            "admissible set; the horizons from it do not apply"
+        )
     drift = witness.point(u)
     y = tuple(a + b for a, b in zip(start, drift))
     failing = [(p, r) for p, r in zip(model.pieces, ctx.quantities.radii) if p.expr.subs(dict(zip(model.symbols, y))) <= 0]
     p, r = failing[0]
     if all(v == 0 for v in drift):
-        return (f"{named} is on the boundary of A: '{p.constraint.text}' holds with equality there and its gradient is "
-                "not zero, so points just beyond it are outside A and a drift of any size can leave A at once (tau* = 0)")
-    where = (f"outside A ('{p.constraint.text}' fails)" if p.expr.subs(dict(zip(model.symbols, y))) < 0 else
-             f"the boundary of A ('{p.constraint.text}' holds with equality and its gradient is not zero there, "
-             "so points just beyond it are outside A)")
+        return (
+            f"{named} is on the boundary of A: '{p.constraint.text}' holds with equality there and its gradient is "
+            "not zero, so points just beyond it are outside A and a drift of any size can leave A at once (tau* = 0)"
+        )
+    where = (
+        f"outside A ('{p.constraint.text}' fails)"
+        if p.expr.subs(dict(zip(model.symbols, y))) < 0
+        else f"the boundary of A ('{p.constraint.text}' holds with equality and its gradient is not zero there, "
+        "so points just beyond it are outside A)"
+    )
     shown = ", ".join(show(v) for v in drift)
-    return (f"{who} is not in the interior of A (-) r: the drift u = ({shown}), of norm at most r = {show(r)}, "
-            f"reaches {point_text(model, y)}, {where}; a reset there may have to request again at the first sample")
+    return (
+        f"{who} is not in the interior of A (-) r: the drift u = ({shown}), of norm at most r = {show(r)}, "
+        f"reaches {point_text(model, y)}, {where}; a reset there may have to request again at the first sample"
+    )
 
 
 def check_axiom(ctx: Context) -> Result:
@@ -163,26 +178,54 @@ def check_axiom(ctx: Context) -> Result:
             inner = discharge(ctx.backend, [Query("the reset point", outside, "unsat")], budget)
         else:
             outside = disjunction(sympy.Not(model.in_domain(x)), *[at_most(e) for e in q.robust_region])
-            inner = discharge(ctx.backend, [Query("every point of the reset set", conjunction(member, outside), "unsat", x)], budget)
+            inner = discharge(
+                ctx.backend, [Query("every point of the reset set", conjunction(member, outside), "unsat", x)], budget
+            )
         if inner.verdict is Verdict.PROVED:
-            return result(AXIOM, _joined(nonempty, inner), Verdict.PROVED, f"{where} is strictly inside the robust region",
-                          location=location)
+            return result(
+                AXIOM,
+                _joined(nonempty, inner),
+                Verdict.PROVED,
+                f"{where} is strictly inside the robust region",
+                location=location,
+            )
     direct = reset_interior(ctx, budget)
     radii = ", ".join(sorted({show(r) for r in q.radii}))
     if direct.verdict is Verdict.PROVED:
-        note = ("" if q.robust_region is None else
-                "; it is outside the robust region we computed (an under-approximation of A (-) r), so the "
-                "runtime may request again at its first sample")
-        return result(AXIOM, _joined(nonempty, direct.outcome), Verdict.PROVED,
-                      f"{where}: every point within r = {radii} of it is strictly inside A, so it lies in the "
-                      f"interior of A (-) r{note}", location=location)
+        note = (
+            ""
+            if q.robust_region is None
+            else "; it is outside the robust region we computed (an under-approximation of A (-) r), so the "
+            "runtime may request again at its first sample"
+        )
+        return result(
+            AXIOM,
+            _joined(nonempty, direct.outcome),
+            Verdict.PROVED,
+            f"{where}: every point within r = {radii} of it is strictly inside A, so it lies in the interior of A (-) r{note}",
+            location=location,
+        )
     if direct.decision is not None:
-        return refuted(AXIOM, _joined(nonempty, direct.outcome), direct.decision, lambda w: _refutation_text(ctx, w),
-                       f"the reset may not be inside A (-) r = {radii}", location=location)
-    return result(AXIOM, _joined(nonempty, inner, direct.outcome), direct.verdict,
-                  "could not decide whether the reset is inside the robust region"
-                  + (" (it is outside the robust region we computed, which is only an under-approximation when "
-                     "it comes from SOS)" if inner is not None else ""), location=location)
+        return refuted(
+            AXIOM,
+            _joined(nonempty, direct.outcome),
+            direct.decision,
+            lambda w: _refutation_text(ctx, w),
+            f"the reset may not be inside A (-) r = {radii}",
+            location=location,
+        )
+    return result(
+        AXIOM,
+        _joined(nonempty, inner, direct.outcome),
+        direct.verdict,
+        "could not decide whether the reset is inside the robust region"
+        + (
+            " (it is outside the robust region we computed, which is only an under-approximation when it comes from SOS)"
+            if inner is not None
+            else ""
+        ),
+        location=location,
+    )
 
 
 def _latency_probes(ctx: Context, tau_dt: sympy.Rational) -> list[Query]:
@@ -196,10 +239,21 @@ def _latency_probes(ctx: Context, tau_dt: sympy.Rational) -> list[Query]:
     start, free, member = _reset(ctx)  # from a reset set: the worst reset is a free point of it
     u = displacement(model)
     z = shifted(model, start, u)
-    return [Query(f"admissible[{p.index}]: the worst case is still in A (-) r at the sample {show(tau_dt)} s",
-                  conjunction(member, sympy.Eq(S, tau_dt), model.norm.within(u, p.modulus(S) + q.radii[p.index]),
-                            model.in_domain(z), p.expr.subs(dict(zip(model.symbols, z))) < 0), "unsat", (*free, *u, S))
-            for p in model.pieces]
+    return [
+        Query(
+            f"admissible[{p.index}]: the worst case is still in A (-) r at the sample {show(tau_dt)} s",
+            conjunction(
+                member,
+                sympy.Eq(S, tau_dt),
+                model.norm.within(u, p.modulus(S) + q.radii[p.index]),
+                model.in_domain(z),
+                p.expr.subs(dict(zip(model.symbols, z))) < 0,
+            ),
+            "unsat",
+            (*free, *u, S),
+        )
+        for p in model.pieces
+    ]
 
 
 def check_latency(ctx: Context) -> Result:
@@ -208,8 +262,13 @@ def check_latency(ctx: Context) -> Result:
     if (skipped := not_applicable(LATENCY, ctx, location=location)) is not None:
         return skipped
     if q.tau_dt is None and q.tau_robust is not None and q.tau_robust.crossing.infinite:
-        return result(LATENCY, None, Verdict.PROVED, "tau_dt = inf: the reset never leaves the robust region, so any latency fits",
-                      location=location)
+        return result(
+            LATENCY,
+            None,
+            Verdict.PROVED,
+            "tau_dt = inf: the reset never leaves the robust region, so any latency fits",
+            location=location,
+        )
     if q.tau_dt is None:
         return result(LATENCY, None, Verdict.UNKNOWN, "tau_dt(reset) is not known (see horizon.sampled)", location=location)
     latency = model.effective_latency
@@ -217,24 +276,38 @@ def check_latency(ctx: Context) -> Result:
     if model.effective_latency != model.latency:
         gap += f" (effective latency {show(latency)} s: regenerations take effect on the next sample)"
     if latency <= q.tau_dt:  # exact rational comparison
-        return result(LATENCY, None, Verdict.PROVED, f"L_reg = {show(latency)} s <= tau_dt = {show(q.tau_dt)} s{gap}", location=location)
+        return result(
+            LATENCY, None, Verdict.PROVED, f"L_reg = {show(latency)} s <= tau_dt = {show(q.tau_dt)} s{gap}", location=location
+        )
     outcome = discharge(ctx.backend, _latency_probes(ctx, q.tau_dt), ctx.timeout_s)
     if outcome.verdict is Verdict.REFUTED:
         query, answer = outcome.failure()
         decision = decide(query.formula, model_values(answer, query.variables))
     else:
-        decision = Decision(None, "the solver found no drift outside the robust region at that sample "
-                                  f"({', '.join(f'{a.status}' for a in outcome.answers)})")
+        decision = Decision(
+            None,
+            "the solver found no drift outside the robust region at that sample "
+            f"({', '.join(f'{a.status}' for a in outcome.answers)})",
+        )
 
     def text(w: Witness) -> str:
         start = model.reset_point or w.point(model.symbols)
         z = tuple(a + b for a, b in zip(start, w.point(displacement(model))))
         piece = next(p for p in model.pieces if p.expr.subs(dict(zip(model.symbols, z))) < 0)
         bound = piece.modulus(q.tau_dt) + q.radii[piece.index]
-        return (f"L_reg = {show(latency)} s exceeds tau_dt = {show(q.tau_dt)} s: a drift of norm at most "
-                f"w({show(q.tau_dt)}) + r = {show(bound)} (the worst case by the sample {show(q.tau_dt)} s, then at most r "
-                f"more) takes the reset {point_text(model, start)} to {point_text(model, z)}, outside A ('{piece.constraint.text}' fails), so that "
-                "sample can be outside the robust region and request; Thm 4.8 needs every regeneration to land by tau_dt(reset)")
+        return (
+            f"L_reg = {show(latency)} s exceeds tau_dt = {show(q.tau_dt)} s: a drift of norm at most "
+            f"w({show(q.tau_dt)}) + r = {show(bound)} (the worst case by the sample {show(q.tau_dt)} s, then at most r "
+            f"more) takes the reset {point_text(model, start)} to {point_text(model, z)}, outside A ('{piece.constraint.text}' fails), so that "
+            "sample can be outside the robust region and request; Thm 4.8 needs every regeneration to land by tau_dt(reset)"
+        )
 
-    return refuted(LATENCY, outcome, decision, text, f"L_reg = {show(latency)} s exceeds tau_dt = {show(q.tau_dt)} s, "
-                   "but no exact witness of the worst case at that sample was found", location=location)
+    return refuted(
+        LATENCY,
+        outcome,
+        decision,
+        text,
+        f"L_reg = {show(latency)} s exceeds tau_dt = {show(q.tau_dt)} s, "
+        "but no exact witness of the worst case at that sample was found",
+        location=location,
+    )

@@ -23,10 +23,14 @@ from .trace import checked_trace
 
 # why an erosion certificate at r_i = w_i(dt + L_reg) also covers every shorter drift
 MONOTONE = "; every delta <= dt + L_reg has w(delta) <= r_i since w is non-decreasing (drift.modulus)"
-SAFETY = Meta("sampling.latency_safety", "no drift leaves A before a requested regeneration lands", "Lem 4.2, Alg 2", "E1, E2", "lem-4.2")
+SAFETY = Meta(
+    "sampling.latency_safety", "no drift leaves A before a requested regeneration lands", "Lem 4.2, Alg 2", "E1, E2", "lem-4.2"
+)
 
 
-def own_share(model: Model, piece: Piece, region: tuple[sympy.Expr, ...], members: frozenset[sympy.Expr]) -> tuple[sympy.Expr, ...]:
+def own_share(
+    model: Model, piece: Piece, region: tuple[sympy.Expr, ...], members: frozenset[sympy.Expr]
+) -> tuple[sympy.Expr, ...]:
     """The piece's own exact erosion when it is part of `region`, else the whole region.
 
     The robust region lies in each piece's share, so an escape that is impossible from the
@@ -74,12 +78,21 @@ def check(ctx: Context) -> Result:
     blind = f"dt + L_reg = {show(model.sample_period)} + {show(model.effective_latency)} s"
     if outcome.verdict is Verdict.PROVED:
         how = f" ({'; '.join(sorted({s.engine.removesuffix(MONOTONE) for s in exact}))}{MONOTONE})" if exact else ""
-        return result(SAFETY, outcome, Verdict.PROVED, f"from every non-triggering sample, A holds for the blind time {blind}{how}")
+        return result(
+            SAFETY, outcome, Verdict.PROVED, f"from every non-triggering sample, A holds for the blind time {blind}{how}"
+        )
     if outcome.verdict is Verdict.REFUTED:
         query, answer = outcome.failure()
         piece = pieces[queries.index(query)]
         decision, text, witness = checked_trace(model, piece, answer, "the robust region", q.robust_region)
         if decision.witness is None:
             return result(SAFETY, outcome, Verdict.UNKNOWN, f"the solver found an escape, but {decision.reason}")
-        return result(SAFETY, outcome, Verdict.REFUTED, "a sample in the robust region can still leave A", counterexample=text, witness=witness)
+        return result(
+            SAFETY,
+            outcome,
+            Verdict.REFUTED,
+            "a sample in the robust region can still leave A",
+            counterexample=text,
+            witness=witness,
+        )
     return result(SAFETY, outcome, outcome.verdict, f"could not decide safety over the blind time {blind}")

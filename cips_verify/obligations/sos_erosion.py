@@ -42,8 +42,9 @@ def inclusion(ctx: Context, piece, region: tuple[sympy.Expr, ...], radius: sympy
     model = ctx.model
     x, u = model.symbols, displacement(model)
     y = shifted(model, x, u)
-    formula = conjunction(model.in_domain(x), holds(region, x, x), model.in_domain(y),
-                        model.norm.within(u, radius), below(moved(piece.expr, x, y)))
+    formula = conjunction(
+        model.in_domain(x), holds(region, x, x), model.in_domain(y), model.norm.within(u, radius), below(moved(piece.expr, x, y))
+    )
     return Query(name, formula, "unsat", (*x, *u))
 
 
@@ -63,8 +64,16 @@ def evidence(ctx: Context, piece, radius: sympy.Expr) -> tuple[Certificate, tupl
     return None if certificate is None else (certificate, tuple(e for e in eroded if e.free_symbols))
 
 
-def certified(ctx: Context, piece, query: Query, certificate: Certificate, region: tuple[sympy.Expr, ...],
-              radius: sympy.Expr, note: str = "", constraint: sympy.Expr | None = None) -> Sent:
+def certified(
+    ctx: Context,
+    piece,
+    query: Query,
+    certificate: Certificate,
+    region: tuple[sympy.Expr, ...],
+    radius: sympy.Expr,
+    note: str = "",
+    constraint: sympy.Expr | None = None,
+) -> Sent:
     """The exact check of `certificate` for `query`, as the evidence of one query.
 
     The claim is compared with the piece first (constraint, norm, region, a radius at least r),
@@ -74,8 +83,14 @@ def certified(ctx: Context, piece, query: Query, certificate: Certificate, regio
     start = time.monotonic()
     expr = piece.expr if constraint is None else constraint
     why = _mismatch(ctx, expr, certificate, region, radius) or failure(certificate)
-    return decided(query, "unsat" if why is None else "unknown", f"exact certificate: {certificate.method}{note}",
-                   time.monotonic() - start, why or "", certificate.to_json())
+    return decided(
+        query,
+        "unsat" if why is None else "unknown",
+        f"exact certificate: {certificate.method}{note}",
+        time.monotonic() - start,
+        why or "",
+        certificate.to_json(),
+    )
 
 
 def _mismatch(ctx: Context, expr: sympy.Expr, certificate: Certificate, region, radius: sympy.Expr) -> str | None:
@@ -102,10 +117,14 @@ def check(ctx: Context) -> Result | None:
         p = pending[0]
         why = p.erosion.reason if isinstance(p.erosion, NotExact) else ""  # always one: `pending` holds those pieces
         box = ", ".join(f"{s.name}: [-1, 1]" for s in model.symbols)
-        return result(SOS, None, Verdict.UNKNOWN,
-                      f"admissible[{p.index}] '{p.constraint.text}': {why}; add e.g. "
-                      f"'sos: {{degree: 4, box: {{{box}}}}}' to the spec (a box around the part of A you use)",
-                      location=p.constraint.location)
+        return result(
+            SOS,
+            None,
+            Verdict.UNKNOWN,
+            f"admissible[{p.index}] '{p.constraint.text}': {why}; add e.g. "
+            f"'sos: {{degree: 4, box: {{{box}}}}}' to the spec (a box around the part of A you use)",
+            location=p.constraint.location,
+        )
     budget = ctx.budget()
     outcome = Outcome(Verdict.PROVED)
     parts = []
@@ -142,8 +161,10 @@ def _piece(ctx: Context, sp, piece, name: str, outcome: Outcome, budget: Budget)
         outcome.verdict = _worse(outcome.verdict, Verdict.UNKNOWN)
     inner = sp.inner
     solved = sum(a.solve_seconds for a in inner.attempts)
-    texts.append(f"inner set {{x in box : q(x) >= 0}}, {inner.describe()}; SDP {solved:.2f} s, "
-                 f"exact check {exact.seconds:.2f} s: {'verified' if exact.status == 'unsat' else exact.reason}")
+    texts.append(
+        f"inner set {{x in box : q(x) >= 0}}, {inner.describe()}; SDP {solved:.2f} s, "
+        f"exact check {exact.seconds:.2f} s: {'verified' if exact.status == 'unsat' else exact.reason}"
+    )
     if ctx.volume and exact.status == "unsat":
         from ..sos import volume  # numpy and casadi: only when the ratio is asked for
 

@@ -67,8 +67,9 @@ def _region(ctx: Context) -> tuple[sympy.Expr, ...]:
     return tuple(e for x, v in zip(model.symbols, model.reset_point) for e in (x - v, v - x))
 
 
-def _query(ctx: Context, radius: sympy.Expr, violated: tuple[sympy.Expr, ...], name: str, expect: Expected,
-           pinned: bool = True) -> Query:
+def _query(
+    ctx: Context, radius: sympy.Expr, violated: tuple[sympy.Expr, ...], name: str, expect: Expected, pinned: bool = True
+) -> Query:
     """`queries.reach` from any x of the certificate's region (`_region`: the reset point pinned
     by x_i - x0_i >= 0 and x0_i - x_i >= 0, or the reset set), so the query names the
     coordinates the certificate's claim is over and a re-checker can state the claim at them;
@@ -100,11 +101,15 @@ def inside(ctx: Context, index: int, robust: bool, radius: sympy.Expr, name: str
     if not isinstance(found, Exit) or found.inside is None:
         return [decided(query, "unknown", "none", 0.0, "no certified exit")]
     if not _at_most(radius, _rational(found.inside.radius)):
-        return [decided(query, "unknown", "none", 0.0,
-                        f"the radius {show(radius)} exceeds the certified rho_lo = {show(found.rho_lo)}")]
+        return [
+            decided(
+                query, "unknown", "none", 0.0, f"the radius {show(radius)} exceeds the certified rho_lo = {show(found.rho_lo)}"
+            )
+        ]
     piece = model.pieces[index]
-    out = [certified(ctx, piece, query, found.inside.certificate, _region(ctx), radius, " (balls around the reset)",
-                     constraint=g)]
+    out = [
+        certified(ctx, piece, query, found.inside.certificate, _region(ctx), radius, " (balls around the reset)", constraint=g)
+    ]
     if robust:
         faces = next(sp.constraints[1:] for sp in ctx.quantities.sos if sp.index == index)
         for k, face in enumerate(faces):
@@ -112,8 +117,18 @@ def inside(ctx: Context, index: int, robust: bool, radius: sympy.Expr, name: str
             if model.reset_point is not None:
                 out.append(_face(ctx, model.reset_point, face, radius, what))
             else:
-                out.append(certified(ctx, piece, _query(ctx, radius, (face,), what, "unsat"), found.faces[k].certificate,
-                                     _region(ctx), radius, " (balls around the reset set)", constraint=face))
+                out.append(
+                    certified(
+                        ctx,
+                        piece,
+                        _query(ctx, radius, (face,), what, "unsat"),
+                        found.faces[k].certificate,
+                        _region(ctx),
+                        radius,
+                        " (balls around the reset set)",
+                        constraint=face,
+                    )
+                )
     return out
 
 
@@ -126,8 +141,9 @@ def _face(ctx: Context, reset: tuple[sympy.Rational, ...], face: sympy.Expr, rad
     normal = tuple(poly.coeff_monomial(s) for s in model.symbols)
     slack = face.subs(dict(zip(model.symbols, reset)))
     holds = _at_most(radius * model.norm.dual(normal), slack)
-    return decided(query, "unsat" if holds else "unknown", "exact: slack >= r |a|_*", 0.0,
-                   "" if holds else "the face is within the radius")
+    return decided(
+        query, "unsat" if holds else "unknown", "exact: slack >= r |a|_*", 0.0, "" if holds else "the face is within the radius"
+    )
 
 
 def outside(ctx: Context, index: int, robust: bool, radius: sympy.Expr, name: str) -> Sent:
@@ -146,8 +162,7 @@ def outside(ctx: Context, index: int, robust: bool, radius: sympy.Expr, name: st
         return decided(query, "unknown", "none", 0.0, "no certified point outside the constraint to start from")
     bound = _rational(found.outside.radius)
     if not _at_most(bound, radius):
-        return decided(query, "unknown", "none", 0.0,
-                       f"the radius {show(radius)} is below the certified rho_hi = {show(bound)}")
+        return decided(query, "unknown", "none", 0.0, f"the radius {show(radius)} is below the certified rho_hi = {show(bound)}")
     member = truth(conjunction(*[c.expr.subs(dict(zip(model.symbols, start))) >= 0 for c in model.reset_set]))
     u = tuple(_rational(v) for v in found.outside.displacement)
     point = tuple(a + b for a, b in zip(start, u))
@@ -155,9 +170,14 @@ def outside(ctx: Context, index: int, robust: bool, radius: sympy.Expr, name: st
     ok = member is not False and value < 0 and truth(model.norm.within(u, bound)) is True
     where = "" if found.reset is None else f"from the reset ({', '.join(show(v) for v in start)}) of the set, "
     text = f"{where}u = ({', '.join(show(v) for v in u)}), |u| <= {show(bound)}: {show(value)} < 0 at the reset + u"
-    return decided(query, "sat" if ok else "unknown", "exact witness (rational arithmetic)", 0.0, text,
-                   exit_witness=((tuple(str(v) for v in u), None if found.reset is None else tuple(str(v) for v in start))
-                         if ok else None))
+    return decided(
+        query,
+        "sat" if ok else "unknown",
+        "exact witness (rational arithmetic)",
+        0.0,
+        text,
+        exit_witness=((tuple(str(v) for v in u), None if found.reset is None else tuple(str(v) for v in start)) if ok else None),
+    )
 
 
 def _beyond_face(ctx: Context, reset: tuple[sympy.Rational, ...], index: int, radius: sympy.Expr, name: str) -> Sent:
@@ -181,9 +201,14 @@ def _beyond_face(ctx: Context, reset: tuple[sympy.Rational, ...], index: int, ra
         u = tuple(direction * step if i == axis else sympy.Integer(0) for i in range(len(model.symbols)))
         point = tuple(a + b for a, b in zip(reset, u))
         if face.subs(dict(zip(model.symbols, point))) < 0:
-            return decided(query, "sat", "exact witness (rational arithmetic)", 0.0,
-                           f"u = ({', '.join(show(v) for v in u)}) crosses the box face {face} >= 0",
-                           exit_witness=(tuple(str(v) for v in u), None))
+            return decided(
+                query,
+                "sat",
+                "exact witness (rational arithmetic)",
+                0.0,
+                f"u = ({', '.join(show(v) for v in u)}) crosses the box face {face} >= 0",
+                exit_witness=(tuple(str(v) for v in u), None),
+            )
     return decided(query, "unknown", "none", 0.0, "no box face within the radius")
 
 
@@ -227,16 +252,23 @@ def _summary(outcome: Outcome, proved: str, failed: str) -> str:
     return failed if bad is None else f"{failed}: '{bad.name}' is {bad.status}, expected {bad.expect} ({bad.reason})"
 
 
-_OPEN = ("the worst case is still in the closed set then: that instant lies inside the certified bracket, so the "
-         "horizon is later than the bracket's lower end this quantity was built on; safe, not proved the latest")
+_OPEN = (
+    "the worst case is still in the closed set then: that instant lies inside the certified bracket, so the "
+    "horizon is later than the bracket's lower end this quantity was built on; safe, not proved the latest"
+)
 
 
 def _open(ctx: Context, index: int, robust: bool, radius: sympy.Expr) -> bool:
     """Whether "can be outside at `radius`" is open: the exit is known only as a bracket (no
     exact value) and the radius is below its witness's rho_hi, so either answer is possible."""
     found = _exits(ctx, robust).get(index)
-    return (isinstance(found, Exit) and found.exact is None and found.face is None and found.rho_hi is not None
-            and sign(found.rho_hi - radius) == 1)
+    return (
+        isinstance(found, Exit)
+        and found.exact is None
+        and found.face is None
+        and found.rho_hi is not None
+        and sign(found.rho_hi - radius) == 1
+    )
 
 
 def _nlsat(ctx: Context, sents: list[Sent]) -> bool:
@@ -246,8 +278,16 @@ def _nlsat(ctx: Context, sents: list[Sent]) -> bool:
     return len(ctx.model.symbols) <= NLSAT_DIMENSION and any(s.status != s.expect for s in sents)
 
 
-def _split(ctx: Context, budget: Budget, robust: bool, at: sympy.Expr, what: str, binding: int | None,
-           late: sympy.Expr | None, late_what: str) -> Outcome:
+def _split(
+    ctx: Context,
+    budget: Budget,
+    robust: bool,
+    at: sympy.Expr,
+    what: str,
+    binding: int | None,
+    late: sympy.Expr | None,
+    late_what: str,
+) -> Outcome:
     """Inside at time `at` for every constraint; outside possible at `late` for the binding one."""
     model, q = ctx.model, ctx.quantities
     exits = _exits(ctx, robust)
@@ -296,12 +336,17 @@ def check_continuous(ctx: Context, meta: Meta) -> Result:
     outcome = _split(ctx, ctx.budget(), False, c.lo, f"up to {show(c.lo)} s", b, c.hi, f"at {show(c.hi)} s")
     name = ctx.model.pieces[b].constraint.text
     if not bracket_only(ctx, b):
-        how = (f"; exact in {len(ctx.model.symbols)}-D: the one critical distance in the certified bracket"
-               if b in _exits(ctx, False) else "")
+        how = (
+            f"; exact in {len(ctx.model.symbols)}-D: the one critical distance in the certified bracket"
+            if b in _exits(ctx, False)
+            else ""
+        )
         text = f"tau* = {show(c.exact)} s (bracket [{show(c.lo)}, {show(c.hi)}]{how}), binding '{name}'"
     else:
-        text = (f"tau* in {_shown(c)} s (certified: a ball-containment certificate below, an exact witness above; "
-                f"the lower end is used for the trigger), binding '{name}'")
+        text = (
+            f"tau* in {_shown(c)} s (certified: a ball-containment certificate below, an exact witness above; "
+            f"the lower end is used for the trigger), binding '{name}'"
+        )
     return result(meta, outcome, outcome.verdict, _summary(outcome, text, "the bracket for tau* was not proved"))
 
 
@@ -310,14 +355,28 @@ def check_sampled(ctx: Context, meta: Meta) -> Result:
     if q.tau_robust is None or q.tau_dt is None:
         return result(meta, None, Verdict.UNKNOWN, "no certified sampled horizon: " + "; ".join(q.notes or ("not found",)))
     if q.tau_dt == 0:
-        return result(meta, None, Verdict.UNKNOWN, "the reset is outside the SOS robust set (an under-approximation, "
-                      "so this refutes nothing; regeneration.axiom decides it against the true erosion)")
+        return result(
+            meta,
+            None,
+            Verdict.UNKNOWN,
+            "the reset is outside the SOS robust set (an under-approximation, "
+            "so this refutes nothing; regeneration.axiom decides it against the true erosion)",
+        )
     dt = model.sample_period
     k = int(q.tau_dt / dt)
-    outcome = _split(ctx, ctx.budget(), True, q.tau_dt - dt, f"at the sample {show(q.tau_dt - dt)} s", q.tau_robust.piece,
-                     q.tau_dt, f"at the sample {show(q.tau_dt)} s")
-    text = (f"tau_dt = {show(q.tau_dt)} s (sample {k}): the worst case leaves the robust region in "
-            f"{_shown(q.tau_robust.crossing)} s")
+    outcome = _split(
+        ctx,
+        ctx.budget(),
+        True,
+        q.tau_dt - dt,
+        f"at the sample {show(q.tau_dt - dt)} s",
+        q.tau_robust.piece,
+        q.tau_dt,
+        f"at the sample {show(q.tau_dt)} s",
+    )
+    text = (
+        f"tau_dt = {show(q.tau_dt)} s (sample {k}): the worst case leaves the robust region in {_shown(q.tau_robust.crossing)} s"
+    )
     return result(meta, outcome, outcome.verdict, _summary(outcome, text, f"tau_dt = {show(q.tau_dt)} s was not proved"))
 
 
@@ -334,28 +393,49 @@ def check_trigger(ctx: Context, meta: Meta) -> Result:
     if sign(q.trigger_time) == -1 and bracket_only(ctx, b):
         # not refused by `check.require_feasible`: only the bracket's lower end is below L_reg
         c = q.tau_star.crossing
-        return result(meta, None, Verdict.UNKNOWN,
-                      f"tau* in {_shown(c)} s: its certified lower end is below L_reg = {show(model.effective_latency)} s "
-                      "and its upper end is not, so no request (not even one at the reset instant) is proved to take "
-                      "effect in time, nor the spec proved infeasible; tau* is not known exactly")
+        return result(
+            meta,
+            None,
+            Verdict.UNKNOWN,
+            f"tau* in {_shown(c)} s: its certified lower end is below L_reg = {show(model.effective_latency)} s "
+            "and its upper end is not, so no request (not even one at the reset instant) is proved to take "
+            "effect in time, nor the spec proved infeasible; tau* is not known exactly",
+        )
     sample = q.trigger_sample
-    runs = [(takes_effect(model, sample), f"for a request at {show(sample)} s",
-             takes_effect(model, sample + dt), f"for a request at the next sample {show(sample + dt)} s")]
+    runs = [
+        (
+            takes_effect(model, sample),
+            f"for a request at {show(sample)} s",
+            takes_effect(model, sample + dt),
+            f"for a request at the next sample {show(sample + dt)} s",
+        )
+    ]
     if model.spec.timing.takes_effect == "next_sample" and q.trigger_time != sample:
         lands = takes_effect(model, q.trigger_time)
-        runs.append((lands, f"for a request at {show(q.trigger_time)} s", lands + dt,
-                     f"for any request after {show(q.trigger_time)} s"))
+        runs.append(
+            (lands, f"for a request at {show(q.trigger_time)} s", lands + dt, f"for any request after {show(q.trigger_time)} s")
+        )
     outcome, budget = Outcome(Verdict.PROVED), ctx.budget()
     for at, what, late, late_what in runs:
-        part = _split(ctx, budget, False, at, f"when {what} takes effect at {show(at)} s", b, late,
-                      f"when {late_what} takes effect at {show(late)} s")
+        part = _split(
+            ctx,
+            budget,
+            False,
+            at,
+            f"when {what} takes effect at {show(at)} s",
+            b,
+            late,
+            f"when {late_what} takes effect at {show(late)} s",
+        )
         outcome.sent += part.sent
         outcome.seconds += part.seconds
         if part.verdict is not Verdict.PROVED and outcome.verdict is Verdict.PROVED:
             outcome.verdict = part.verdict
     source = " from tau*'s certified lower end" if bracket_only(ctx, b) else ""
-    text = (f"trigger = {trigger_rule(model)} = {show(q.trigger_time)} s{source}; latest sample "
-            f"{show(sample)} s (takes effect at {show(takes_effect(model, sample))} s; the next sample would be too late)")
+    text = (
+        f"trigger = {trigger_rule(model)} = {show(q.trigger_time)} s{source}; latest sample "
+        f"{show(sample)} s (takes effect at {show(takes_effect(model, sample))} s; the next sample would be too late)"
+    )
     return result(meta, outcome, outcome.verdict, _summary(outcome, text, "the trigger time was not proved"))
 
 

@@ -32,9 +32,15 @@ def point_text(model: Model, point: tuple[sympy.Expr, ...]) -> str:
     return f"({names}) = ({', '.join(show(v) for v in point)})"
 
 
-def escape_trace(model: Model, piece: Piece, answer: Answer, region_name: str,
-                 region: tuple[sympy.Expr, ...] | None = None, *, simplify: bool = True,
-                 ) -> tuple[str, tuple[tuple[str, str], ...]]:
+def escape_trace(
+    model: Model,
+    piece: Piece,
+    answer: Answer,
+    region_name: str,
+    region: tuple[sympy.Expr, ...] | None = None,
+    *,
+    simplify: bool = True,
+) -> tuple[str, tuple[tuple[str, str], ...]]:
     """The trace text and the exact values behind it. `simplify=False` keeps the solver's
     values (they were asked for on the region's boundary, the clearest case already)."""
     x_syms, u_syms = model.symbols, displacement(model)
@@ -50,10 +56,15 @@ def escape_trace(model: Model, piece: Piece, answer: Answer, region_name: str,
         u = tuple(v[s] for s in u_syms)
         y = tuple(a + b for a, b in zip(x, u))
         subs_x, subs_y = dict(zip(x_syms, x)), dict(zip(x_syms, y))
-        return v[DELTA] == model.blind_time and exactly(conjunction(
-            model.in_domain(x), *[e.subs(subs_x) >= 0 for e in region],
-            model.norm.within(u, piece.modulus(v[DELTA])), model.in_domain(y),
-            piece.expr.subs(subs_y) < 0))
+        return v[DELTA] == model.blind_time and exactly(
+            conjunction(
+                model.in_domain(x),
+                *[e.subs(subs_x) >= 0 for e in region],
+                model.norm.within(u, piece.modulus(v[DELTA])),
+                model.in_domain(y),
+                piece.expr.subs(subs_y) < 0,
+            )
+        )
 
     if simplify and all(s in values for s in (*x_syms, *u_syms)) and escapes(values):
         values = nicer(values, escapes)
@@ -63,8 +74,10 @@ def escape_trace(model: Model, piece: Piece, answer: Answer, region_name: str,
     witness = tuple((smt_name(s), str(values[s])) for s in (*x_syms, *u_syms)) + ((smt_name(DELTA), str(delta)),)
     steps = escape_steps(model, piece, x, u, delta, region, region_name)
     if len(steps) == 1:  # no drift needed: the sample itself is outside A
-        return (f"{point_text(model, x)} is inside {region_name} but outside A ('{piece.constraint.text}' fails): "
-                "a sample there requests nothing while the certificate is already invalid"), witness
+        return (
+            f"{point_text(model, x)} is inside {region_name} but outside A ('{piece.constraint.text}' fails): "
+            "a sample there requests nothing while the certificate is already invalid"
+        ), witness
     size, full = model.norm.value(u), piece.modulus(delta)
     drift = "at the full bound" if sign(size - full) == 0 else f"of norm {show(size)} (the bound is {show(full)})"
     told = "; ".join(f"{point_text(model, step.point)} at t = {show(step.t)}{step.note}" for step in steps)
@@ -83,8 +96,15 @@ class Step:
     outside: bool = False
 
 
-def escape_steps(model: Model, piece: Piece, x: tuple[sympy.Expr, ...], u: tuple[sympy.Expr, ...],
-                 delta: sympy.Expr, region: tuple[sympy.Expr, ...], region_name: str) -> tuple[Step, ...]:
+def escape_steps(
+    model: Model,
+    piece: Piece,
+    x: tuple[sympy.Expr, ...],
+    u: tuple[sympy.Expr, ...],
+    delta: sympy.Expr,
+    region: tuple[sympy.Expr, ...],
+    region_name: str,
+) -> tuple[Step, ...]:
     """The trace of the escape (x, u, delta) of `piece` from `region`: the sample before x where
     the path can be drawn back one period inside the region (Lipschitz drift), the sample x, the
     next sample, and x + u when the regeneration lands (or before the next sample). One step
@@ -114,16 +134,20 @@ def escape_steps(model: Model, piece: Piece, x: tuple[sympy.Expr, ...], u: tuple
         subs = dict(zip(x_syms, z))
         inside = exactly(conjunction(*[e.subs(subs) >= 0 for e in region])) if region else False
         steps.append(Step(t0 + dt, z, f" ({'still inside: no request yet' if inside else 'request sent'})"))
-        when = ", when the regeneration lands" if delta == dt + latency else (
-            f", before the regeneration lands at t = {show(t0 + dt + latency)}")
+        when = (
+            ", when the regeneration lands"
+            if delta == dt + latency
+            else (f", before the regeneration lands at t = {show(t0 + dt + latency)}")
+        )
         steps.append(Step(t0 + delta, y, when, True))
     else:
         steps.append(Step(t0 + delta, y, ", before the next sample", True))
     return tuple(steps)
 
 
-def checked_trace(model: Model, piece: Piece, answer: Answer, region_name: str, region: tuple[sympy.Expr, ...],
-                  *, simplify: bool = True) -> tuple[Decision, str, tuple[tuple[str, str], ...]]:
+def checked_trace(
+    model: Model, piece: Piece, answer: Answer, region_name: str, region: tuple[sympy.Expr, ...], *, simplify: bool = True
+) -> tuple[Decision, str, tuple[tuple[str, str], ...]]:
     """A solver's escape model re-checked exactly against the escape statement itself (a point
     of `region`, a drift within w(delta), delta within the blind time, a point outside A: the
     spec's own A, norm and drift), then told as a trace. Without a witness the text is empty
@@ -155,8 +179,9 @@ def result_steps(model: Model, robust: tuple[sympy.Expr, ...] | None, result) ->
         name = f"'{', '.join(c.text for c in claimed[0].constraints)}'" if claimed else "the claim"
     else:
         region, name = robust or (), "the robust region"
-    values = model_values(Answer("sat", 0.0, "", "recorded witness", result.witness),
-                          (*model.symbols, *displacement(model), DELTA))
+    values = model_values(
+        Answer("sat", 0.0, "", "recorded witness", result.witness), (*model.symbols, *displacement(model), DELTA)
+    )
     x = tuple(values.get(s, sympy.Integer(0)) for s in model.symbols)
     u = tuple(values.get(s, sympy.Integer(0)) for s in displacement(model))
     delta = values.get(DELTA, model.blind_time)

@@ -38,9 +38,15 @@ def check_space(ctx: Context) -> Result:
         values = model_values(outcome.answers[0], model.symbols)
         return result(SPACE, outcome, Verdict.PROVED, f"{norm}; the domain has interior points, e.g. {_point(model, values)}")
     if outcome.verdict is Verdict.REFUTED:
-        return absence(SPACE, outcome, "the domain constraints leave no interior: boundaries relative to it are meaningless",
-                       location=location)
-    return result(SPACE, outcome, outcome.verdict, "the solver could not decide whether the domain has interior", location=location)
+        return absence(
+            SPACE,
+            outcome,
+            "the domain constraints leave no interior: boundaries relative to it are meaningless",
+            location=location,
+        )
+    return result(
+        SPACE, outcome, outcome.verdict, "the solver could not decide whether the domain has interior", location=location
+    )
 
 
 def check_region(ctx: Context) -> Result:
@@ -54,15 +60,20 @@ def check_region(ctx: Context) -> Result:
     if outcome.verdict is Verdict.PROVED:
         inside, outside = (model_values(a, x) for a in outcome.answers)
         return result(
-            REGION, outcome, Verdict.PROVED,
+            REGION,
+            outcome,
+            Verdict.PROVED,
             f"closed by construction; a point of A: {_point(model, inside)}; outside A: {_point(model, outside)}"
             f"{_left_out(model)}",
             location=location,
         )
     if outcome.verdict is Verdict.REFUTED:
         failed = outcome.failure()[0].name
-        why = "A is empty: no point satisfies every constraint" if failed == queries[0].name else (
-            "A is the whole space: it has no boundary, so no horizon is finite")
+        why = (
+            "A is empty: no point satisfies every constraint"
+            if failed == queries[0].name
+            else ("A is the whole space: it has no boundary, so no horizon is finite")
+        )
         return absence(REGION, outcome, why, location=location)
     return result(REGION, outcome, outcome.verdict, "the solver could not decide whether A is non-empty", location=location)
 
@@ -73,6 +84,7 @@ def _left_out(model) -> str:
         return ""
     left, by = model.implied[0]
     more = f" and {len(model.implied) - 1} more" if len(model.implied) > 1 else ""
-    return (f"; {len(model.implied)} of {len(model.implied) + len(model.pieces)} constraints are implied by a parallel "
-            f"tighter one and left out ('{left.text}' by '{by.text}'{more})")
-
+    return (
+        f"; {len(model.implied)} of {len(model.implied) + len(model.pieces)} constraints are implied by a parallel "
+        f"tighter one and left out ('{left.text}' by '{by.text}'{more})"
+    )

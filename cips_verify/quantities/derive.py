@@ -12,8 +12,19 @@ from typing import TYPE_CHECKING
 
 import sympy
 
-from .horizon import (INFINITE, Crossing, InexactDistance, Row, exact_sign, first_crossing, linear_program,
-                      meets_open, polyhedron_distance, row_value, sphere_distance)
+from .horizon import (
+    INFINITE,
+    Crossing,
+    InexactDistance,
+    Row,
+    exact_sign,
+    first_crossing,
+    linear_program,
+    meets_open,
+    polyhedron_distance,
+    row_value,
+    sphere_distance,
+)
 from ..model import Model, Piece
 from ..model import erosion
 from ..model.erosion import NotExact, norm_ball
@@ -114,8 +125,10 @@ def _horizon(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing | Undet
             if model.domain:
                 reset_sets.require_inside_domain(model, _rows(model, model.domain))
                 if not _flat(piece):
-                    raise InexactDistance(f"the worst reset of a reset set inside a domain, for '{piece.constraint.text}' "
-                                          "(not linear), is not computed exactly")
+                    raise InexactDistance(
+                        f"the worst reset of a reset set inside a domain, for '{piece.constraint.text}' "
+                        "(not linear), is not computed exactly"
+                    )
                 return _domain_horizon(model, piece, offset)
             return reset_sets.exit_time(model, piece, offset)
         except InexactDistance as why:
@@ -135,7 +148,8 @@ def _horizon(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing | Undet
         return Undetermined(f"the horizon of '{piece.constraint.text}' inside the domain: {why}")
     return Undetermined(
         f"the domain cuts the reachable ball before it leaves '{piece.constraint.text}', and the "
-        "distance to a non-linear constraint within a domain is not computed exactly")
+        "distance to a non-linear constraint within a domain is not computed exactly"
+    )
 
 
 def _worst_end(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing:
@@ -172,8 +186,9 @@ def _free_horizon(model: Model, reset: tuple[sympy.Rational, ...], piece: Piece,
     found = [first_crossing(sympy.expand(e.xreplace(subs)), S) for e in eroded]
     crossings = [c for c in found if c is not None]
     if len(crossings) < len(found):
-        return Undetermined(f"the worst-case exit from '{piece.constraint.text}' is outside the exact class "
-                            "(polynomials, sqrt(s), max, min, abs)")
+        return Undetermined(
+            f"the worst-case exit from '{piece.constraint.text}' is outside the exact class (polynomials, sqrt(s), max, min, abs)"
+        )
     finite = [c for c in crossings if not c.infinite]
     if not finite:
         return INFINITE
@@ -246,8 +261,15 @@ def _distance_to(model: Model, rows: list[Row]) -> sympy.Expr:
     return reset_sets.polyhedra_distance(model.norm, reset_sets.reset_rows(model), rows)
 
 
-def _domain_ball_horizon(model: Model, reset: tuple[sympy.Rational, ...], piece: Piece, shape: Ellipsoid,
-                         offset: sympy.Expr, domain: list[Row], ball: tuple[tuple[sympy.Expr, ...], sympy.Expr]) -> Crossing:
+def _domain_ball_horizon(
+    model: Model,
+    reset: tuple[sympy.Rational, ...],
+    piece: Piece,
+    shape: Ellipsoid,
+    offset: sympy.Expr,
+    domain: list[Row],
+    ball: tuple[tuple[sympy.Expr, ...], sympy.Expr],
+) -> Crossing:
     """A ball of the norm |x - c| <= R (or its complement) inside the domain D: the reachable set
     at time s is {y in D : |y - x0| <= w(s)}, so the exit is sup{s : w(s) <= d} for d the
     distance from the reset to the points of D where the region is left
@@ -270,8 +292,10 @@ def _domain_ball_horizon(model: Model, reset: tuple[sympy.Rational, ...], piece:
 def _ball_inside_domain(model: Model, reset: tuple[sympy.Rational, ...], radius: sympy.Expr) -> bool:
     """The reset's closed ball of this radius lies in the interior of the domain, so the domain
     removes nothing the worst case reaches before that radius (each face: slack > r |a|_*)."""
-    return all(exact_sign(sympy.expand(row_value(row, reset) - radius * model.norm.dual(row[0]))) > 0
-               for row in _rows(model, model.domain))
+    return all(
+        exact_sign(sympy.expand(row_value(row, reset) - radius * model.norm.dual(row[0]))) > 0
+        for row in _rows(model, model.domain)
+    )
 
 
 def _note(found: Crossing | Undetermined, notes: list[str]) -> Crossing | None:
@@ -366,14 +390,26 @@ def derive(model: Model) -> Quantities:
     notes: list[str] = []
     certified = _sos_horizons(model, sos)
     exits = {h.index: h for h in certified}
-    tau_pieces = tuple(_note(_sos_exit(exits[p.index].admissible) if p.index in exits else _horizon(model, p, sympy.Integer(0)),
-                             notes) for p in model.pieces)
+    tau_pieces = tuple(
+        _note(_sos_exit(exits[p.index].admissible) if p.index in exits else _horizon(model, p, sympy.Integer(0)), notes)
+        for p in model.pieces
+    )
     tau_star = _earliest([(c, p.index) for c, p in zip(tau_pieces, model.pieces)])
-    tau_robust = _earliest([(_note(_sos_exit(exits[p.index].robust) if p.index in exits else _horizon(model, p, radii[p.index]),
-                                   notes), p.index) for p in model.pieces])
+    tau_robust = _earliest(
+        [
+            (_note(_sos_exit(exits[p.index].robust) if p.index in exits else _horizon(model, p, radii[p.index]), notes), p.index)
+            for p in model.pieces
+        ]
+    )
     # an exact horizon of 0 (never an SOS bracket's lower end): the worst case leaves A at once
-    at_once = next((p.index for c, p in zip(tau_pieces, model.pieces)
-                    if p.index not in exits and c is not None and not c.infinite and c.exact == 0), None)
+    at_once = next(
+        (
+            p.index
+            for c, p in zip(tau_pieces, model.pieces)
+            if p.index not in exits and c is not None and not c.infinite and c.exact == 0
+        ),
+        None,
+    )
     if at_once is not None:
         kind = "boundary" if model.reset_point is not None else "set"
         return _without_horizons(model, radii, robust, sos, StartOutside(kind, at_once))
@@ -382,17 +418,31 @@ def derive(model: Model) -> Quantities:
     if tau_robust is not None and not tau_robust.crossing.infinite:
         # the first sample k*dt with k*dt > tau_robust; sample 0 itself when the reset starts
         # outside the robust region (Axiom 1 then fails and says so)
-        outside_at_reset = robust is not None and model.reset_point is not None and not all(
-            e.xreplace(dict(zip(model.symbols, model.reset_point))) >= 0 for e in robust)
+        outside_at_reset = (
+            robust is not None
+            and model.reset_point is not None
+            and not all(e.xreplace(dict(zip(model.symbols, model.reset_point))) >= 0 for e in robust)
+        )
         tau_dt = sympy.Integer(0) if outside_at_reset else dt * (_floor(tau_robust.crossing.exact / dt) + 1)
         min_gap = dt * (_floor((model.effective_latency + tau_robust.crossing.exact) / dt) + 1)
     if tau_star is not None and not tau_star.crossing.infinite:
         trigger = latest_request(model, tau_star.crossing.exact)
         trigger_sample = dt * _floor(trigger / dt)
-    return Quantities(radii=radii, robust_region=robust, tau_star=tau_star, tau_pieces=tau_pieces,
-                      tau_robust=tau_robust, tau_dt=tau_dt, trigger_time=trigger, trigger_sample=trigger_sample,
-                      min_inter_request=min_gap, trajectory_exit=_trajectory_exit(model), sos=sos, sos_horizons=certified,
-                      notes=tuple(notes))
+    return Quantities(
+        radii=radii,
+        robust_region=robust,
+        tau_star=tau_star,
+        tau_pieces=tau_pieces,
+        tau_robust=tau_robust,
+        tau_dt=tau_dt,
+        trigger_time=trigger,
+        trigger_sample=trigger_sample,
+        min_inter_request=min_gap,
+        trajectory_exit=_trajectory_exit(model),
+        sos=sos,
+        sos_horizons=certified,
+        notes=tuple(notes),
+    )
 
 
 def _start_outside(model: Model) -> StartOutside | None:
@@ -424,13 +474,29 @@ def _negative(value: sympy.Expr) -> bool:
         return False
 
 
-def _without_horizons(model: Model, radii: tuple[sympy.Expr, ...], robust: tuple[sympy.Expr, ...] | None,
-                      sos: tuple["SosPiece", ...], outside: StartOutside) -> Quantities:
+def _without_horizons(
+    model: Model,
+    radii: tuple[sympy.Expr, ...],
+    robust: tuple[sympy.Expr, ...] | None,
+    sos: tuple["SosPiece", ...],
+    outside: StartOutside,
+) -> Quantities:
     """The quantities of a reset that does not start inside A: the radii and the robust region
     (erosion and sampling do not depend on the reset), no horizon, no trigger."""
-    return Quantities(radii=radii, robust_region=robust, tau_star=None, tau_pieces=(None,) * len(model.pieces),
-                      tau_robust=None, tau_dt=None, trigger_time=None, trigger_sample=None, min_inter_request=None,
-                      trajectory_exit=_trajectory_exit(model), sos=sos, start_outside=outside)
+    return Quantities(
+        radii=radii,
+        robust_region=robust,
+        tau_star=None,
+        tau_pieces=(None,) * len(model.pieces),
+        tau_robust=None,
+        tau_dt=None,
+        trigger_time=None,
+        trigger_sample=None,
+        min_inter_request=None,
+        trajectory_exit=_trajectory_exit(model),
+        sos=sos,
+        start_outside=outside,
+    )
 
 
 def _trajectory_exit(model: Model) -> Binding | None:

@@ -79,8 +79,14 @@ def general_crossing(f: sympy.Expr, var: sympy.Symbol) -> Crossing | None:
     power = _root_degree(f, var)
     g = sympy.expand(f.subs(var, u**power))
     radicands = _radicands(g, u)
-    if len(radicands) > 1 or not all(_nonnegative(q, u) for q in radicands) or any(isinstance(p, sympy.Pow) and not isinstance(p.exp, sympy.Integer) and p.base.has(u)
-                                         and p.exp.q != 2 for p in sympy.preorder_traversal(g)):
+    if (
+        len(radicands) > 1
+        or not all(_nonnegative(q, u) for q in radicands)
+        or any(
+            isinstance(p, sympy.Pow) and not isinstance(p.exp, sympy.Integer) and p.base.has(u) and p.exp.q != 2
+            for p in sympy.preorder_traversal(g)
+        )
+    ):
         return None
     folded = sympy.piecewise_fold(g.rewrite(sympy.Piecewise))
     pieces = folded.args if isinstance(folded, sympy.Piecewise) else ((folded, sympy.true),)
@@ -111,10 +117,16 @@ def _root_degree(f: sympy.Expr, var: sympy.Symbol) -> int:
     of the denominators of var's own exponents (2 for sqrt(s), 4 for s^(1/4), 1 for none), and 2
     for a sqrt of a polynomial in var (the one radicand `_squared_away` removes). With s = u^q
     and u >= 0 the crossing is the polynomial statement's, s = u^q at its root."""
-    own = [p.exp.q for p in sympy.preorder_traversal(f)
-           if isinstance(p, sympy.Pow) and isinstance(p.exp, sympy.Rational) and p.base == var]
-    inner = [2 for p in sympy.preorder_traversal(f) if isinstance(p, sympy.Pow) and p.exp == sympy.Rational(1, 2)
-             and p.base.has(var) and p.base != var]
+    own = [
+        p.exp.q
+        for p in sympy.preorder_traversal(f)
+        if isinstance(p, sympy.Pow) and isinstance(p.exp, sympy.Rational) and p.base == var
+    ]
+    inner = [
+        2
+        for p in sympy.preorder_traversal(f)
+        if isinstance(p, sympy.Pow) and p.exp == sympy.Rational(1, 2) and p.base.has(var) and p.base != var
+    ]
     return math.lcm(1, *own, *inner[:1]) if own else (2 if inner else 1)
 
 
@@ -151,8 +163,11 @@ def _relations(cond: sympy.Basic) -> list[sympy.core.relational.Relational]:
 
 def _radicands(g: sympy.Expr, u: sympy.Symbol) -> set[sympy.Expr]:
     """The Q(u) of every sqrt(Q(u)) (and Q**(k/2)) in g."""
-    return {p.base for p in sympy.preorder_traversal(g)
-            if isinstance(p, sympy.Pow) and isinstance(p.exp, sympy.Rational) and p.exp.q == 2 and p.base.has(u)}
+    return {
+        p.base
+        for p in sympy.preorder_traversal(g)
+        if isinstance(p, sympy.Pow) and isinstance(p.exp, sympy.Rational) and p.exp.q == 2 and p.base.has(u)
+    }
 
 
 def _nonnegative(q: sympy.Expr, u: sympy.Symbol) -> bool:
@@ -171,8 +186,13 @@ def _squared_away(expr: sympy.Expr, u: sympy.Symbol) -> sympy.Expr:
     caller decides each interval by the sign of expr itself)."""
     (q,) = _radicands(expr, u)
     t = sympy.Dummy("t")
-    poly = sympy.Poly(expr.replace(lambda e: isinstance(e, sympy.Pow) and e.base == q and isinstance(e.exp, sympy.Rational)
-                                   and e.exp.q == 2, lambda e: t ** (2 * e.exp)), t)
+    poly = sympy.Poly(
+        expr.replace(
+            lambda e: isinstance(e, sympy.Pow) and e.base == q and isinstance(e.exp, sympy.Rational) and e.exp.q == 2,
+            lambda e: t ** (2 * e.exp),
+        ),
+        t,
+    )
     a = sympy.Add(*[c * q ** (k // 2) for (k,), c in poly.terms() if k % 2 == 0])
     b = sympy.Add(*[c * q ** (k // 2) for (k,), c in poly.terms() if k % 2 == 1])
     return sympy.expand(a**2 - b**2 * q)
@@ -477,8 +497,9 @@ def vertices(rows: list[Row], n: int) -> list[tuple[sympy.Rational, ...]]:
 # -- distances to a ball's boundary inside a polyhedron: curved constraints inside a domain ----------
 
 
-def sphere_distance(norm: Norm, x0: tuple[sympy.Expr, ...], centre: tuple[sympy.Expr, ...], radius: sympy.Expr,
-                    rows: list[Row], leaving: bool) -> sympy.Expr:
+def sphere_distance(
+    norm: Norm, x0: tuple[sympy.Expr, ...], centre: tuple[sympy.Expr, ...], radius: sympy.Expr, rows: list[Row], leaving: bool
+) -> sympy.Expr:
     """The distance from x0 to the points of the polyhedron D = {rows} where the quadratic norm's
     ball B(c, R) is left (`leaving`: the closure of D n {|y - c| > R}) or entered (the closure of
     D n {|y - c| < R}), exactly; `sympy.oo` when there are none. x0 is in D, strictly inside
@@ -568,18 +589,21 @@ def _sphere_meets(m, c, b, rows: list[Row], c_f, r2, leaving: bool) -> bool:
     connected) has a point within R_F of c_F and one beyond it. Leaving, a point strictly beyond
     makes the last sphere point on the segment to it a limit of points outside the ball; D n F
     only touching the sphere from inside is not decided here."""
-    flat = [*rows, *[(tuple(c.row(i)), -b[i]) for i in range(c.shape[0])],
-            *[(tuple(-v for v in c.row(i)), b[i]) for i in range(c.shape[0])]]
+    flat = [
+        *rows,
+        *[(tuple(c.row(i)), -b[i]) for i in range(c.shape[0])],
+        *[(tuple(-v for v in c.row(i)), b[i]) for i in range(c.shape[0])],
+    ]
     near = _quadratic_distance(m, tuple(c_f), flat)
     if near == sympy.oo or exact_sign(sympy.expand(near**2 - r2)) > 0:
         return False
     n = c_f.shape[0]
-    unbounded = any(linear_program(tuple(s * int(i == j) for j in range(n)), flat)[0] == "unbounded"
-                    for i in range(n) for s in (1, -1))
+    unbounded = any(
+        linear_program(tuple(s * int(i == j) for j in range(n)), flat)[0] == "unbounded" for i in range(n) for s in (1, -1)
+    )
     if unbounded:
         return True
-    far = max((sympy.expand(_square(m, sympy.Matrix(v) - c_f)) for v in vertices(flat, n)),
-              key=lambda v: v.evalf(PRECISION))
+    far = max((sympy.expand(_square(m, sympy.Matrix(v) - c_f)) for v in vertices(flat, n)), key=lambda v: v.evalf(PRECISION))
     sign = exact_sign(sympy.expand(far - r2))
     if leaving and sign == 0:
         raise InexactDistance("the domain only touches the constraint's sphere from inside along a face")

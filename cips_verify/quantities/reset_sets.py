@@ -46,8 +46,18 @@ import itertools
 
 import sympy
 
-from .horizon import (INFINITE, PRECISION, Crossing, InexactDistance, Row, exact_sign, first_crossing,
-                      linear_program, polyhedron_distance, vertices)
+from .horizon import (
+    INFINITE,
+    PRECISION,
+    Crossing,
+    InexactDistance,
+    Row,
+    exact_sign,
+    first_crossing,
+    linear_program,
+    polyhedron_distance,
+    vertices,
+)
 from ..model import Model, Piece
 from ..model.erosion import norm_ball
 from ..model.logic import conjunction
@@ -109,8 +119,9 @@ def exit_time(model: Model, piece: Piece, offset: sympy.Expr) -> Crossing:
     elif isinstance(piece.shape, Slab):
         slacks = [_outside_slab(model, piece.shape, rows, offset + piece.modulus(S))]
     else:
-        raise InexactDistance(f"the worst reset of the set for '{piece.constraint.text}' (a shape without a convex "
-                              "rule) is not computed exactly")
+        raise InexactDistance(
+            f"the worst reset of the set for '{piece.constraint.text}' (a shape without a convex rule) is not computed exactly"
+        )
     found = _earliest(slacks)
     if offset != 0 and found.exact == 0 and any(f == -sympy.oo or exact_sign(sympy.expand(f.subs(S, 0))) < 0 for f in slacks):
         raise InexactDistance("a point of the reset set is outside the robust region (see regeneration.axiom)")
@@ -146,8 +157,9 @@ def polyhedra_distance(norm, first: list[Row], second: list[Row]) -> sympy.Expr:
                 rows.append((tuple(normal), 0))
         return linear_program((0,) * (2 * n) + (1,) * width, rows)[1]
     if n > 2:
-        raise InexactDistance(f"the distance from a reset set to a polyhedron under the {norm.kind} norm in "
-                              f"{n}-D is not computed exactly")
+        raise InexactDistance(
+            f"the distance from a reset set to a polyhedron under the {norm.kind} norm in {n}-D is not computed exactly"
+        )
     candidates = [polyhedron_distance(norm, v, second) for v in vertices(first, n)]
     candidates += [polyhedron_distance(norm, w, first) for w in vertices(second, n)]
     if not candidates:  # two sets without vertices (strips, half-planes): no pair is known to be nearest
@@ -175,8 +187,9 @@ def reset_ball(model: Model) -> tuple[tuple[sympy.Expr, ...], sympy.Expr] | None
     return norm_ball(shape, model.norm) if isinstance(shape, Ellipsoid) and shape.inside else None
 
 
-def _from_ball(model: Model, piece: Piece, ball: tuple[tuple[sympy.Expr, ...], sympy.Expr],
-               radius: sympy.Expr) -> list[sympy.Expr]:
+def _from_ball(
+    model: Model, piece: Piece, ball: tuple[tuple[sympy.Expr, ...], sympy.Expr], radius: sympy.Expr
+) -> list[sympy.Expr]:
     """The slacks of the worst reset of the ball B(c', rho) against piece (-) radius, exactly:
       - a linear erosion normal . x + rest: its least value over the ball, normal . c' - rho |normal|_*
         (Hoelder's equality case: the ball reaches that far along the dual point);
@@ -193,13 +206,17 @@ def _from_ball(model: Model, piece: Piece, ball: tuple[tuple[sympy.Expr, ...], s
     parts = [_linear_part(model, e) for e in eroded]
     linear = [part for part in parts if part is not None]
     if len(linear) == len(parts):
-        return [sympy.expand(sum(a * c for a, c in zip(normal, centre)) + rest - rho * model.norm.dual(normal))
-                for normal, rest in linear]
+        return [
+            sympy.expand(sum(a * c for a, c in zip(normal, centre)) + rest - rho * model.norm.dual(normal))
+            for normal, rest in linear
+        ]
     shape = piece.shape
     own = norm_ball(shape, model.norm) if isinstance(shape, Ellipsoid) else None  # None for any other shape
     if not isinstance(shape, Ellipsoid) or own is None:
-        raise InexactDistance(f"the worst reset of the ball for '{piece.constraint.text}' (not a ball of the norm or a "
-                              "halfspace) is not computed exactly")
+        raise InexactDistance(
+            f"the worst reset of the ball for '{piece.constraint.text}' (not a ball of the norm or a "
+            "halfspace) is not computed exactly"
+        )
     at, big = own
     apart = model.norm.value(tuple(a - b for a, b in zip(at, centre)))
     if shape.inside:
@@ -243,8 +260,9 @@ def _at_vertices(model: Model, rows: list[Row], eroded: tuple[sympy.Expr, ...]) 
 
 
 def _bounded(rows: list[Row], n: int) -> bool:
-    return all(linear_program(tuple(sign * int(i == j) for j in range(n)), rows)[0] == "optimal"
-               for i in range(n) for sign in (1, -1))
+    return all(
+        linear_program(tuple(sign * int(i == j) for j in range(n)), rows)[0] == "optimal" for i in range(n) for sign in (1, -1)
+    )
 
 
 def _outside_ball(norm: Quadratic, shape: Ellipsoid, rows: list[Row], radius: sympy.Expr) -> sympy.Expr:
@@ -357,8 +375,12 @@ def line_ends(model: Model, piece: Piece) -> list[sympy.Expr] | None:
             return None
         for end in (lo, hi):
             # a domain row d = a x + b holds along an unbounded end iff a points that way
-            outside = [exact_sign(d.subs(x, end)) < 0 if end.is_finite else
-                       exact_sign(sympy.Poly(d, x).coeff_monomial(x)) * (1 if end > 0 else -1) < 0 for d in model.domain]
+            outside = [
+                exact_sign(d.subs(x, end)) < 0
+                if end.is_finite
+                else exact_sign(sympy.Poly(d, x).coeff_monomial(x)) * (1 if end > 0 else -1) < 0
+                for d in model.domain
+            ]
             if any(outside):
                 raise InexactDistance("a point of the reset set is outside the space's domain (see regeneration.axiom)")
             if end.is_finite and end not in ends:

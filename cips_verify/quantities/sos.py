@@ -99,29 +99,41 @@ def _exit(model: Model, piece: Piece, g: sympy.Expr, faces: tuple[sympy.Expr, ..
     if value(terms, x0) <= 0:
         return "the reset is not strictly inside it (for an SOS inner set: an under-approximation, so no verdict)"
     simple = reduced(g, model.symbols)
-    found = bracket(terms, x0, space_of(model), model.spec.sos.degree, _reach(model),
-                    None if simple is None else to_terms(simple, model.symbols))
+    found = bracket(
+        terms,
+        x0,
+        space_of(model),
+        model.spec.sos.degree,
+        _reach(model),
+        None if simple is None else to_terms(simple, model.symbols),
+    )
     face = _nearest_face(model, faces)
-    repeated = ("" if simple is None else f"; it has a repeated factor, and its square-free form {simple} >= 0 has the "
-                "same closure and a simple boundary: write it so")
+    repeated = (
+        ""
+        if simple is None
+        else f"; it has a repeated factor, and its square-free form {simple} >= 0 has the "
+        "same closure and a simple boundary: write it so"
+    )
     if found.outside is None and face is None:
         return "no point outside it was found near the reset (an infinite horizon is not certified)" + repeated
     if found.refused:
         return f"the distance to it is not certified: {found.refused}"
     if found.inside is None:
-        return (f"no SOS certificate of a ball around the reset inside it was found at degree "
-                f"{model.spec.sos.degree}, down to half the distance to the nearest point outside found"
-                + (repeated or "; raise sos.degree"))
+        return (
+            f"no SOS certificate of a ball around the reset inside it was found at degree "
+            f"{model.spec.sos.degree}, down to half the distance to the nearest point outside found"
+            + (repeated or "; raise sos.degree")
+        )
     lo = _q(found.inside.radius)
     hi = None if found.outside is None else _q(found.outside.radius)
     if face is not None and (hi is None or exact_sign(face - hi) < 0):
         # a box face is nearer than any point of {q < 0} we know: the exit is through it, exactly
         low = lo if exact_sign(face - lo) >= 0 else face
-        return Exit(low, hi, invert(piece, low, down=True), invert(piece, face, down=False), found.inside, found.outside,
-                    face=face)
+        return Exit(
+            low, hi, invert(piece, low, down=True), invert(piece, face, down=False), found.inside, found.outside, face=face
+        )
     exact = _exact(model, piece, g, lo, hi) if not faces else None
-    return Exit(lo, hi, invert(piece, lo, down=True), invert(piece, hi, down=False), found.inside, found.outside,
-                exact=exact)
+    return Exit(lo, hi, invert(piece, lo, down=True), invert(piece, hi, down=False), found.inside, found.outside, exact=exact)
 
 
 def _exact(model: Model, piece: Piece, g: sympy.Expr, lo: sympy.Rational, hi: sympy.Rational) -> Crossing | None:
@@ -189,8 +201,16 @@ def _set_exit(model: Model, piece: Piece, terms, faces: tuple[sympy.Expr, ...]) 
             return f"the box face {face} >= 0 may be nearer to the reset set than the exit (not certified)"
         certified.append(inside)
     lo, hi = _q(found.inside.radius), _q(found.pair.outside.radius)
-    return Exit(lo, hi, invert(piece, lo, down=True), invert(piece, hi, down=False), found.inside, found.pair.outside,
-                found.pair.reset, faces=tuple(certified))
+    return Exit(
+        lo,
+        hi,
+        invert(piece, lo, down=True),
+        invert(piece, hi, down=False),
+        found.inside,
+        found.pair.outside,
+        found.pair.reset,
+        faces=tuple(certified),
+    )
 
 
 def _q(v: Fraction) -> sympy.Rational:

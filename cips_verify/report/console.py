@@ -37,8 +37,14 @@ class Console:
     unchecked spec's error line is written here too (a report saved with -o lists it; on the
     terminal it is already on stderr, once)."""
 
-    def __init__(self, stream: TextOut = sys.stdout, timings: bool = True, quiet: bool = False,
-                 repeat_errors: bool = True, timeout: float | None = None) -> None:
+    def __init__(
+        self,
+        stream: TextOut = sys.stdout,
+        timings: bool = True,
+        quiet: bool = False,
+        repeat_errors: bool = True,
+        timeout: float | None = None,
+    ) -> None:
         self.stream = stream
         self.timeout = timeout
         self.timings = timings

@@ -176,7 +176,9 @@ class Canvas:
 
     def rect(self, x0: float, y0: float, x1: float, y1: float, fill: str) -> None:
         (a, b), (c, d) = self.px(x0, y1), self.px(x1, y0)
-        self.parts.append(f'<rect x="{a}" y="{b}" width="{round(c - a, 2)}" height="{round(d - b, 2)}" fill="{fill}" shape-rendering="crispEdges"/>')
+        self.parts.append(
+            f'<rect x="{a}" y="{b}" width="{round(c - a, 2)}" height="{round(d - b, 2)}" fill="{fill}" shape-rendering="crispEdges"/>'
+        )
 
     def region(self, field: np.ndarray, x: tuple[float, float], y: tuple[float, float], fill: str) -> None:
         """{field >= 0}, sampled on a grid spanning x by y, as one path of its traced edges
@@ -200,9 +202,11 @@ class Canvas:
         right = a > PAD + 0.6 * (WIDTH - PAD - RIGHT)  # near the legend: the label goes to the left
         anchor, at = ("end", a - 8) if right else ("start", a + 8)
         base = self._free(at, b - 8 if above else b + 16, len(label) * LETTER, anchor, 1 if not above else -1)
-        self.parts.append(f'<circle cx="{a}" cy="{b}" r="5" fill="{colour}"/>'
-                          f'<text x="{at}" y="{base}" fill="{colour}" font-size="12" '
-                          f'text-anchor="{anchor}">{escape(label)}</text>')
+        self.parts.append(
+            f'<circle cx="{a}" cy="{b}" r="5" fill="{colour}"/>'
+            f'<text x="{at}" y="{base}" fill="{colour}" font-size="12" '
+            f'text-anchor="{anchor}">{escape(label)}</text>'
+        )
 
     def _free(self, x: float, y: float, width: float, anchor: str, away: int) -> float:
         """The baseline nearest y (moving by a line in the direction `away`) where a label of
@@ -229,16 +233,24 @@ class Canvas:
         for ty in nice_ticks(*self.y):
             _, by = self.px(self.x[0], ty)
             ticks.append(f'<text x="{PAD - 6}" y="{by + 4}" font-size="11" text-anchor="end">{ty:g}</text>')
-        keys = "".join(f'<rect x="{WIDTH - RIGHT + 16}" y="{PAD + 4 + 16 * i}" width="12" height="12" fill="{colour}" stroke="#888"/>'
-                       f'<text x="{WIDTH - RIGHT + 34}" y="{PAD + 14 + 16 * i}" font-size="12">{escape(name)}</text>'
-                       for i, (name, colour) in enumerate(legend))
-        frame = f'<rect x="{PAD}" y="{PAD}" width="{WIDTH - PAD - RIGHT}" height="{HEIGHT - 2 * PAD}" fill="none" stroke="#1f2328"/>'
-        axes = (f'<text x="{(WIDTH - RIGHT + PAD) / 2}" y="{HEIGHT - 12}" font-size="12" text-anchor="middle">{escape(self.labels[0])}</text>'
-                f'<text x="14" y="{HEIGHT / 2}" font-size="12" text-anchor="middle" transform="rotate(-90 14 {HEIGHT / 2})">'
-                f"{escape(self.labels[1])}</text>")
-        return (f'<svg xmlns="http://www.w3.org/2000/svg" width="{WIDTH}" height="{HEIGHT}" viewBox="0 0 {WIDTH} {HEIGHT}" '
-                f'role="img" aria-label="{escape(title)}" font-family="system-ui, sans-serif">'
-                f'<title>{escape(title)}</title><rect width="{WIDTH}" height="{HEIGHT}" fill="#ffffff"/>{"".join(self.parts)}{frame}{"".join(ticks)}{axes}{keys}</svg>')
+        keys = "".join(
+            f'<rect x="{WIDTH - RIGHT + 16}" y="{PAD + 4 + 16 * i}" width="12" height="12" fill="{colour}" stroke="#888"/>'
+            f'<text x="{WIDTH - RIGHT + 34}" y="{PAD + 14 + 16 * i}" font-size="12">{escape(name)}</text>'
+            for i, (name, colour) in enumerate(legend)
+        )
+        frame = (
+            f'<rect x="{PAD}" y="{PAD}" width="{WIDTH - PAD - RIGHT}" height="{HEIGHT - 2 * PAD}" fill="none" stroke="#1f2328"/>'
+        )
+        axes = (
+            f'<text x="{(WIDTH - RIGHT + PAD) / 2}" y="{HEIGHT - 12}" font-size="12" text-anchor="middle">{escape(self.labels[0])}</text>'
+            f'<text x="14" y="{HEIGHT / 2}" font-size="12" text-anchor="middle" transform="rotate(-90 14 {HEIGHT / 2})">'
+            f"{escape(self.labels[1])}</text>"
+        )
+        return (
+            f'<svg xmlns="http://www.w3.org/2000/svg" width="{WIDTH}" height="{HEIGHT}" viewBox="0 0 {WIDTH} {HEIGHT}" '
+            f'role="img" aria-label="{escape(title)}" font-family="system-ui, sans-serif">'
+            f'<title>{escape(title)}</title><rect width="{WIDTH}" height="{HEIGHT}" fill="#ffffff"/>{"".join(self.parts)}{frame}{"".join(ticks)}{axes}{keys}</svg>'
+        )
 
 
 def _corners(loop: list[tuple[float, float]], within: float = 0.05) -> list[tuple[float, float]]:
@@ -407,13 +419,20 @@ def _two_dim(report: Report, marks: Marks, plane: tuple[int, int] = (0, 1)) -> s
     on = lambda p: (float(p[i]), float(p[j]))  # a point of the space drawn in the plane
     if model.trajectory is not None:
         times = np.linspace(0.0, marks.until, 121)
-        canvas.line([on([float(sympy.N(c.subs(S, sympy.Rational(t)), 20)) for c in model.trajectory]) for t in times],
-                    INK["trajectory"], "2,3")
+        canvas.line(
+            [on([float(sympy.N(c.subs(S, sympy.Rational(t)), 20)) for c in model.trajectory]) for t in times],
+            INK["trajectory"],
+            "2,3",
+        )
     if direction is not None and marks.landing is None:  # no exact horizons: the reach over one blind time
         blind = _reach(model, report, model.blind_time)
         canvas.line([on(reset), on(reset + blind * direction)], INK["path"])
         canvas.line(_ball(model, reset, blind, plane), INK["path"], "4,3", 1.2)
-        canvas.dot(*on(reset + blind * direction), INK["path"], f"reach after dt + L_reg: r = {show(_exact_reach(report, model.blind_time))}")
+        canvas.dot(
+            *on(reset + blind * direction),
+            INK["path"],
+            f"reach after dt + L_reg: r = {show(_exact_reach(report, model.blind_time))}",
+        )
     if direction is not None and marks.landing is not None:
         far = _reach(model, report, marks.until)
         canvas.line([on(reset), on(reset + far * direction)], INK["path"])
@@ -475,8 +494,9 @@ def _ball(model: Model, centre: np.ndarray, radius: float, plane: tuple[int, int
 
 def _table(report: Report, marks: Marks) -> str:
     model = report.model
-    rows = [("reset", ", ".join(f"{s.name} = {show(v)}" for s, v in zip(model.symbols, model.reset_point or ())) or
-             "a reset set")]
+    rows = [
+        ("reset", ", ".join(f"{s.name} = {show(v)}" for s, v in zip(model.symbols, model.reset_point or ())) or "a reset set")
+    ]
     rows += [(f"A: {p.constraint.text}", "") for p in model.pieces]
     if report.quantities.robust_region is not None:
         from ..foundation.numbers import constraint_text
@@ -486,8 +506,10 @@ def _table(report: Report, marks: Marks) -> str:
         if value is not None:
             rows.append((label, f"{show(value)} s (worst-case distance from the reset {show(_exact_reach(report, value))})"))
     body = "".join(f"<tr><td>{escape(a)}</td><td>{escape(b)}</td></tr>" for a, b in rows)
-    return (f'<table class="figure"><tr><th colspan="2">{len(model.symbols)}-D: the reset, the regions '
-            f"and the worst case</th></tr>{body}</table>")
+    return (
+        f'<table class="figure"><tr><th colspan="2">{len(model.symbols)}-D: the reset, the regions '
+        f"and the worst case</th></tr>{body}</table>"
+    )
 
 
 def figure(report: Report) -> str:
@@ -497,18 +519,28 @@ def figure(report: Report) -> str:
     marks = Marks.of(report)
     if model.reset_point is None:
         return f"<figure>{_table(report, marks)}</figure>"
-    missing = "" if marks.landing is not None else (" The horizons are not exact here, so no trigger or landing is "
-                                                    "marked; the dashed ball is the reach over one blind time dt + L_reg.")
-    caption = (f"A (blue), the robust region A (-) r (green), the reset and the worst case from it at the full drift "
-               f"bound toward the nearest point outside A, with the trigger t_r and the landing e(t_r) marked (regions "
-               f"sampled in doubles; the numbers are exact).{missing}")
+    missing = (
+        ""
+        if marks.landing is not None
+        else (
+            " The horizons are not exact here, so no trigger or landing is "
+            "marked; the dashed ball is the reach over one blind time dt + L_reg."
+        )
+    )
+    caption = (
+        f"A (blue), the robust region A (-) r (green), the reset and the worst case from it at the full drift "
+        f"bound toward the nearest point outside A, with the trigger t_r and the landing e(t_r) marked (regions "
+        f"sampled in doubles; the numbers are exact).{missing}"
+    )
     if len(model.symbols) == 1:
         return f"<figure>{_one_dim(report, marks)}<figcaption>{caption}</figcaption></figure>"
     if len(model.symbols) == 2:
         return f"<figure>{_two_dim(report, marks)}<figcaption>{caption}</figcaption></figure>"
     plane = worst_plane(report)
     names = [model.symbols[k].name for k in plane]
-    return (f"<figure>{_two_dim(report, marks, plane)}<figcaption>The slice through the reset in the plane of "
-            f"{names[0]} and {names[1]}, the coordinates the worst case leaves A along (the others held at the "
-            f"reset's values); A and the robust region are cut by it and the worst case is the nearest point outside "
-            f"A within the slice. {caption}</figcaption></figure><figure>{_table(report, marks)}</figure>")
+    return (
+        f"<figure>{_two_dim(report, marks, plane)}<figcaption>The slice through the reset in the plane of "
+        f"{names[0]} and {names[1]}, the coordinates the worst case leaves A along (the others held at the "
+        f"reset's values); A and the robust region are cut by it and the worst case is the nearest point outside "
+        f"A within the slice. {caption}</figcaption></figure><figure>{_table(report, marks)}</figure>"
+    )

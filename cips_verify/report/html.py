@@ -20,8 +20,14 @@ from . import links
 from .quantities import readable
 from .unchecked import Unchecked
 
-COLOURS = {"proved": "#1a7f37", "refuted": "#cf222e", "unknown": "#9a6700", "error": "#8250df",
-           "invalid": "#cf222e", "internal-error": "#8250df"}
+COLOURS = {
+    "proved": "#1a7f37",
+    "refuted": "#cf222e",
+    "unknown": "#9a6700",
+    "error": "#8250df",
+    "invalid": "#cf222e",
+    "internal-error": "#8250df",
+}
 
 CSS = """
 body { font: 14px/1.45 system-ui, sans-serif; margin: 1.5em; max-width: 72em; color: #1f2328; }
@@ -55,14 +61,16 @@ def _obligations(report: Report, docs: str | None) -> str:
         f"<tr><td>{_verdict(str(r.verdict))}</td>"
         f"<td>{_link(f'<code>{escape(r.id)}</code>', links.obligation(docs, r.id) if docs else None)}</td>"
         f"<td>{escape(r.summary)}</td><td>{escape(r.paper)}{erratum(r)}</td></tr>"
-        for r in report.results)
-    return ('<table class="obligations"><tr><th>verdict</th><th>obligation</th><th>what was shown</th>'
-            f"<th>paper</th></tr>{rows}</table>")
+        for r in report.results
+    )
+    return (
+        '<table class="obligations"><tr><th>verdict</th><th>obligation</th><th>what was shown</th>'
+        f"<th>paper</th></tr>{rows}</table>"
+    )
 
 
 def _quantities(report: Report) -> str:
-    rows = "".join(f'<tr><td>{escape(label)}</td><td class="num">{escape(text)}</td></tr>'
-                   for label, text in readable(report))
+    rows = "".join(f'<tr><td>{escape(label)}</td><td class="num">{escape(text)}</td></tr>' for label, text in readable(report))
     return f'<table class="quantities"><tr><th>quantity</th><th>exact value</th></tr>{rows}</table>'
 
 
@@ -70,7 +78,9 @@ def _counterexamples(report: Report) -> str:
     return "".join(
         f'<div class="cx"><b>{_verdict(str(r.verdict))} <code>{escape(r.id)}</code></b>: '
         f"{escape(r.counterexample)}{f' (at {escape(str(r.location))})' if r.location else ''}</div>"
-        for r in report.results if r.counterexample and r.verdict is not Verdict.PROVED)
+        for r in report.results
+        if r.counterexample and r.verdict is not Verdict.PROVED
+    )
 
 
 def fragment(report: Report, docs: str | None = None) -> str:
@@ -78,15 +88,19 @@ def fragment(report: Report, docs: str | None = None) -> str:
     from .figure import figure
     from .trace_figure import trace_figures
 
-    return (f'<section class="spec" id="{_anchor(report.spec.source)}"><h2>{escape(report.spec.name)} '
-            f"{_verdict(str(report.verdict))}</h2><p><code>{escape(report.spec.source)}</code></p>"
-            f"{_counterexamples(report)}{trace_figures(report)}{figure(report)}<h3>Obligations</h3>{_obligations(report, docs)}"
-            f"<h3>Quantities</h3>{_quantities(report)}</section>")
+    return (
+        f'<section class="spec" id="{_anchor(report.spec.source)}"><h2>{escape(report.spec.name)} '
+        f"{_verdict(str(report.verdict))}</h2><p><code>{escape(report.spec.source)}</code></p>"
+        f"{_counterexamples(report)}{trace_figures(report)}{figure(report)}<h3>Obligations</h3>{_obligations(report, docs)}"
+        f"<h3>Quantities</h3>{_quantities(report)}</section>"
+    )
 
 
 def _unchecked(u: Unchecked) -> str:
-    return (f'<section class="spec" id="{_anchor(u.source)}"><h2>{escape(u.source)} {_verdict(u.verdict)}</h2>'
-            f'<div class="cx">{escape(u.message)}</div></section>')
+    return (
+        f'<section class="spec" id="{_anchor(u.source)}"><h2>{escape(u.source)} {_verdict(u.verdict)}</h2>'
+        f'<div class="cx">{escape(u.message)}</div></section>'
+    )
 
 
 def _anchor(source: str) -> str:
@@ -101,13 +115,13 @@ def _summary(outcomes: list[Report | Unchecked]) -> str:
     for o in outcomes:
         source = o.source if isinstance(o, Unchecked) else o.spec.source
         verdict = o.verdict if isinstance(o, Unchecked) else str(o.verdict)
-        failing = ("" if isinstance(o, Unchecked) else
-                   ", ".join(r.id for r in o.results if r.verdict != "proved"))
+        failing = "" if isinstance(o, Unchecked) else ", ".join(r.id for r in o.results if r.verdict != "proved")
         seconds = "" if isinstance(o, Unchecked) else f"{o.seconds:.2f} s"
-        rows.append(f'<tr><td><a href="#{_anchor(source)}"><code>{escape(source)}</code></a></td><td>{_verdict(verdict)}</td>'
-                    f"<td>{escape(failing)}</td><td class=\"num\">{seconds}</td></tr>")
-    return ('<table class="summary"><tr><th>spec</th><th>verdict</th><th>not proved</th><th>time</th></tr>'
-            f"{''.join(rows)}</table>")
+        rows.append(
+            f'<tr><td><a href="#{_anchor(source)}"><code>{escape(source)}</code></a></td><td>{_verdict(verdict)}</td>'
+            f'<td>{escape(failing)}</td><td class="num">{seconds}</td></tr>'
+        )
+    return f'<table class="summary"><tr><th>spec</th><th>verdict</th><th>not proved</th><th>time</th></tr>{"".join(rows)}</table>'
 
 
 def render(outcomes: list[Report | Unchecked], strict: bool = True, docs: str | None = None) -> str:
@@ -115,9 +129,12 @@ def render(outcomes: list[Report | Unchecked], strict: bool = True, docs: str | 
     (`--fail-on unknown`) says whether an unknown fails the run; `docs`, the docs site's
     address, links each obligation and correction id to its page (`links`)."""
     body = (_summary(outcomes) if len(outcomes) > 1 else "") + "".join(
-        _unchecked(o) if isinstance(o, Unchecked) else fragment(o, docs) for o in outcomes)
+        _unchecked(o) if isinstance(o, Unchecked) else fragment(o, docs) for o in outcomes
+    )
     rule = "anything not proved fails the run" if strict else "only refutations fail the run (--fail-on refuted)"
     title = ", ".join(o.source if isinstance(o, Unchecked) else o.spec.name for o in outcomes)
-    return ("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
-            f"<title>cips-verify: {escape(title)}</title><style>{CSS}</style></head>"
-            f"<body><h1>cips-verify {escape(__version__)} report</h1><p>{escape(rule)}.</p>{body}</body></html>\n")
+    return (
+        '<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">'
+        f"<title>cips-verify: {escape(title)}</title><style>{CSS}</style></head>"
+        f"<body><h1>cips-verify {escape(__version__)} report</h1><p>{escape(rule)}.</p>{body}</body></html>\n"
+    )

@@ -23,8 +23,15 @@ def trace(report: Report, r: Result) -> list[dict]:
     """An escape counterexample as data: each instant's time, state and what the engine does
     there, rebuilt from the witness (`trace.result_steps`); `simulate --replay` reads it."""
     steps = result_steps(report.model, report.quantities.robust_region, r)
-    return [{"t": exact(s.t, "s"), "state": {x.name: exact(v) for x, v in zip(report.model.symbols, s.point)},
-             "note": s.note.strip(" ,()"), "outside_A": s.outside} for s in steps]
+    return [
+        {
+            "t": exact(s.t, "s"),
+            "state": {x.name: exact(v) for x, v in zip(report.model.symbols, s.point)},
+            "note": s.note.strip(" ,()"),
+            "outside_A": s.outside,
+        }
+        for s in steps
+    ]
 
 
 def obligation(r: Result, with_formulas: bool, report: Report | None = None) -> dict:
@@ -41,9 +48,16 @@ def obligation(r: Result, with_formulas: bool, report: Report | None = None) -> 
         "witness": dict(r.witness),
         "location": str(r.location) if r.location else None,
         "queries": [
-            {"name": s.name, "expect": s.expect, "status": s.status, "engine": s.engine,
-             "seconds": round(s.seconds, 6), "reason": s.reason, **({"smt2": s.smt2} if with_formulas else {}),
-             **({"certificate": json.loads(s.certificate)} if s.certificate else {})}
+            {
+                "name": s.name,
+                "expect": s.expect,
+                "status": s.status,
+                "engine": s.engine,
+                "seconds": round(s.seconds, 6),
+                "reason": s.reason,
+                **({"smt2": s.smt2} if with_formulas else {}),
+                **({"certificate": json.loads(s.certificate)} if s.certificate else {}),
+            }
             for s in r.sent
         ],
     }
@@ -61,8 +75,14 @@ def unchecked_dict(u: Unchecked) -> dict:
     """The keys of a report, with verdict `invalid` or `internal-error`, no obligations and no
     quantities, and `error` saying why."""
     return {
-        "schema": SCHEMA, "tool": _tool(), "spec": {"file": u.source, "name": None}, "verdict": u.verdict,
-        "exit_code": int(u.exit_code), "seconds": 0.0, "obligations": [], "quantities": {},
+        "schema": SCHEMA,
+        "tool": _tool(),
+        "spec": {"file": u.source, "name": None},
+        "verdict": u.verdict,
+        "exit_code": int(u.exit_code),
+        "seconds": 0.0,
+        "obligations": [],
+        "quantities": {},
         "error": {"message": u.message, "location": str(u.location) if u.location else None},
     }
 

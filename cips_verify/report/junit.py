@@ -54,9 +54,16 @@ def _suite(outcome: Report | Unchecked, strict: bool) -> tuple[ET.Element, dict[
         "failures": sum(1 for c in cases if c.find("failure") is not None),
         "errors": sum(1 for c in cases if c.find("error") is not None),
     }
-    suite = ET.Element("testsuite", {"name": name, "file": source,
-                                     "skipped": str(sum(1 for c in cases if c.find("skipped") is not None)),
-                                     "time": f"{seconds:.6f}", **{k: str(v) for k, v in counts.items()}})
+    suite = ET.Element(
+        "testsuite",
+        {
+            "name": name,
+            "file": source,
+            "skipped": str(sum(1 for c in cases if c.find("skipped") is not None)),
+            "time": f"{seconds:.6f}",
+            **{k: str(v) for k, v in counts.items()},
+        },
+    )
     properties = ET.SubElement(suite, "properties")
     ET.SubElement(properties, "property", name="verdict", value=verdict)
     suite.extend(cases)

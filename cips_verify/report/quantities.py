@@ -28,9 +28,7 @@ def quantities(report: Report) -> dict:
     out: dict = {}
     if len(set(q.radii)) == 1:
         out["erosion_radius"] = exact(q.radii[0], length)
-    out["erosion_radii"] = [
-        {"constraint": p.constraint.text, **exact(r, length)} for p, r in zip(model.pieces, q.radii)
-    ]
+    out["erosion_radii"] = [{"constraint": p.constraint.text, **exact(r, length)} for p, r in zip(model.pieces, q.radii)]
     if q.robust_region is not None:
         out["robust_region"] = {
             "constraints": [{"exact": f"{sympy.sstr(e)} >= 0", "text": constraint_text(e)} for e in q.robust_region]
@@ -85,17 +83,25 @@ def readable(report: Report) -> list[tuple[str, str]]:
     if q.tau_robust is not None:
         rows.append(("tau_dt (sampled)", f"{show(q.tau_dt)} s"))
     if q.trigger_time is not None and q.trigger_time < 0:
-        rows.append((f"trigger time {trigger_rule(model)}", f"none: {show(q.trigger_time)} s is before the reset, so no "
-                     "request lands in time"))
+        rows.append(
+            (
+                f"trigger time {trigger_rule(model)}",
+                f"none: {show(q.trigger_time)} s is before the reset, so no request lands in time",
+            )
+        )
     elif q.trigger_time is not None:
-        rows.append((f"trigger time {trigger_rule(model)}", f"{show(q.trigger_time)} s (latest sample {show(q.trigger_sample)} s)"))
+        rows.append(
+            (f"trigger time {trigger_rule(model)}", f"{show(q.trigger_time)} s (latest sample {show(q.trigger_sample)} s)")
+        )
     if q.min_inter_request is not None:
         rows.append(("min time between requests", f"{show(q.min_inter_request)} s"))
     if q.trajectory_exit is not None:
         rows.append(("trajectory leaves A at", f"{show(q.trajectory_exit.crossing.exact)} s"))
     bound = bound_of(model.spec)
     if bound is not None:
-        ends = "exact" if bound.exact else f"bracket [{show(bound.lower) if bound.lower is not None else '?'}, {show(bound.upper)}]"
+        ends = (
+            "exact" if bound.exact else f"bracket [{show(bound.lower) if bound.lower is not None else '?'}, {show(bound.upper)}]"
+        )
         used = "used as the drift" if not model.spec.stated_drift else "the stated drift is held against it"
         rows.append(("drift bound sup |DC f| (dynamics)", f"{show(bound.upper)}{unit}/s ({ends}; {used})"))
     return rows

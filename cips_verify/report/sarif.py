@@ -24,8 +24,14 @@ SCHEMA_URI = "https://json.schemastore.org/sarif-2.1.0.json"
 
 # the spec key an obligation family is about, for results that carry no location of their own
 FAMILY_KEY = {
-    "wellformed": "space", "drift": "drift", "erosion": "admissible", "sampling": "timing",
-    "regeneration": "regeneration", "horizon": "regeneration", "composition": "admissible", "claims": "claims",
+    "wellformed": "space",
+    "drift": "drift",
+    "erosion": "admissible",
+    "sampling": "timing",
+    "regeneration": "regeneration",
+    "horizon": "regeneration",
+    "composition": "admissible",
+    "claims": "claims",
 }
 
 
@@ -57,7 +63,10 @@ def _physical(file: str, where: Location | None) -> dict:
 
 def _unchecked(u: Unchecked, index: int) -> dict:
     return {
-        "ruleId": u.rule, "ruleIndex": index, "kind": "fail", "level": "error",
+        "ruleId": u.rule,
+        "ruleIndex": index,
+        "kind": "fail",
+        "level": "error",
         "message": {"text": u.message},
         "properties": {"verdict": u.verdict, "spec": u.source},
         "locations": [_physical(u.location.file if u.location else u.source, u.location)],
@@ -73,10 +82,17 @@ UNCHECKED_RULES = {
 def _result(r: Result, report: Report, index: int, strict: bool) -> dict:
     kind, level = _level(r, strict)
     out = {
-        "ruleId": r.id, "ruleIndex": index, "kind": kind, "level": level,
+        "ruleId": r.id,
+        "ruleIndex": index,
+        "kind": kind,
+        "level": level,
         "message": {"text": _message(r)},
-        "properties": {"verdict": str(r.verdict), "spec": report.spec.name, "paper": r.paper,
-                       **({"erratum": r.erratum} if r.erratum else {})},
+        "properties": {
+            "verdict": str(r.verdict),
+            "spec": report.spec.name,
+            "paper": r.paper,
+            **({"erratum": r.erratum} if r.erratum else {}),
+        },
     }
     where = _location(r, report)
     if where is not None:
@@ -89,18 +105,29 @@ def render(reports: list[Report | Unchecked], strict: bool = True, docs: str | N
     for report in reports:
         if isinstance(report, Unchecked):
             text = UNCHECKED_RULES[report.rule]
-            rules.setdefault(report.rule, {"id": report.rule, "name": report.rule.replace(".", "_"),
-                                           "shortDescription": {"text": text}, "fullDescription": {"text": text},
-                                           "defaultConfiguration": {"level": "error"}})
+            rules.setdefault(
+                report.rule,
+                {
+                    "id": report.rule,
+                    "name": report.rule.replace(".", "_"),
+                    "shortDescription": {"text": text},
+                    "fullDescription": {"text": text},
+                    "defaultConfiguration": {"level": "error"},
+                },
+            )
             continue
         for r in report.results:
-            rules.setdefault(r.id, {
-                "id": r.id, "name": r.id.replace(".", "_"),
-                "shortDescription": {"text": r.title},
-                "fullDescription": {"text": f"{r.title} ({r.paper}{f'; correction {r.erratum}' if r.erratum else ''})"},
-                "defaultConfiguration": {"level": "error"},
-                **({"helpUri": links.obligation(docs, r.id)} if docs else {}),
-            })
+            rules.setdefault(
+                r.id,
+                {
+                    "id": r.id,
+                    "name": r.id.replace(".", "_"),
+                    "shortDescription": {"text": r.title},
+                    "fullDescription": {"text": f"{r.title} ({r.paper}{f'; correction {r.erratum}' if r.erratum else ''})"},
+                    "defaultConfiguration": {"level": "error"},
+                    **({"helpUri": links.obligation(docs, r.id)} if docs else {}),
+                },
+            )
     index = {rule_id: i for i, rule_id in enumerate(rules)}
     results = []
     for report in reports:
@@ -111,10 +138,18 @@ def render(reports: list[Report | Unchecked], strict: bool = True, docs: str | N
     log = {
         "$schema": SCHEMA_URI,
         "version": "2.1.0",
-        "runs": [{
-            "tool": {"driver": {"name": "cips-verify", "version": __version__, "semanticVersion": __version__,
-                                "rules": list(rules.values())}},
-            "results": results,
-        }],
+        "runs": [
+            {
+                "tool": {
+                    "driver": {
+                        "name": "cips-verify",
+                        "version": __version__,
+                        "semanticVersion": __version__,
+                        "rules": list(rules.values()),
+                    }
+                },
+                "results": results,
+            }
+        ],
     }
     return json.dumps(log, indent=2, sort_keys=True) + "\n"

@@ -64,8 +64,7 @@ def _one_dim(report: Report, r: Result, steps: tuple[Step, ...]) -> str:
     for k, (s, (t, v)) in enumerate(zip(steps, points)):
         text = f"{show(s.point[0])} at {show(s.t)} s"
         canvas.dot(t, v, INK["outside"] if s.outside else INK["trace"], text, above=k % 2 == 0)
-    legend = [("A", FILL["admissible"]), (label, FILL["robust"]), ("counterexample", INK["trace"]),
-              ("outside A", INK["outside"])]
+    legend = [("A", FILL["admissible"]), (label, FILL["robust"]), ("counterexample", INK["trace"]), ("outside A", INK["outside"])]
     return canvas.svg(f"{model.name}: the counterexample of {r.id}", legend)
 
 
@@ -85,8 +84,7 @@ def _two_dim(report: Report, r: Result, steps: tuple[Step, ...]) -> str:
     canvas.line(list(zip(xs0, ys0)), INK["trace"])
     for k, s in enumerate(steps):
         canvas.dot(xs0[k], ys0[k], INK["outside"] if s.outside else INK["trace"], f"t = {show(s.t)} s", above=k % 2 == 0)
-    legend = [("A", FILL["admissible"]), (label, FILL["robust"]), ("counterexample", INK["trace"]),
-              ("outside A", INK["outside"])]
+    legend = [("A", FILL["admissible"]), (label, FILL["robust"]), ("counterexample", INK["trace"]), ("outside A", INK["outside"])]
     return canvas.svg(f"{model.name}: the counterexample of {r.id}", legend)
 
 
@@ -98,6 +96,8 @@ def trace_figures(report: Report) -> str:
         if not steps or len(report.model.symbols) > 2:
             continue
         svg = (_one_dim if len(report.model.symbols) == 1 else _two_dim)(report, r, steps)
-        out.append(f"<figure>{svg}<figcaption>The counterexample of <code>{escape(r.id)}</code>, instant by instant: "
-                   f"{escape(r.counterexample or '')}</figcaption></figure>")
+        out.append(
+            f"<figure>{svg}<figcaption>The counterexample of <code>{escape(r.id)}</code>, instant by instant: "
+            f"{escape(r.counterexample or '')}</figcaption></figure>"
+        )
     return "".join(out)

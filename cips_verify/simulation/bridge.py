@@ -43,7 +43,7 @@ class Faces:
         of a tall (paths, n) matrix with n, m of a few is several times slower."""
         out = self.offsets + x[:, :1] * self.normals[:, 0]
         for i in range(1, x.shape[1]):
-            out += x[:, i:i + 1] * self.normals[:, i]
+            out += x[:, i : i + 1] * self.normals[:, i]
         return out
 
     def crossing(self, a: np.ndarray, b: np.ndarray, sigma: float, h: float) -> np.ndarray:

@@ -65,8 +65,9 @@ def _against_risk(name: str, setting: str, exits: Exits, risk: Fraction, confide
     """A life the proof keeps within the risk: the data agree unless they show the rate above it."""
     rate = Rate(exits.leaves, exits.paths, confidence)
     shown = rate.lower > float(risk)
-    verdict = (f"{rate.confidence * 100:g}% upper bound {rate.upper:.4g}; risk {show(rational(risk))}: "
-               + (f"SHOWN ABOVE it (lower bound {rate.lower:.4g})" if shown else "consistent, not shown above it"))
+    verdict = f"{rate.confidence * 100:g}% upper bound {rate.upper:.4g}; risk {show(rational(risk))}: " + (
+        f"SHOWN ABOVE it (lower bound {rate.lower:.4g})" if shown else "consistent, not shown above it"
+    )
     return Finding(name, setting, rate, verdict, not shown, "leave A")
 
 
@@ -75,8 +76,10 @@ def _refuted(name: str, setting: str, exits: Exits, risk: Fraction, least: Enclo
     scenario): the data agree unless they show the rate below that."""
     rate = Rate(exits.leaves, exits.paths, confidence)
     below = rate.upper < float(least.lo)
-    verdict = (f"{rate.confidence * 100:g}% upper bound {rate.upper:.4g}; the proof's scenario has P >= "
-               f"{float(least.lo):.4g} > risk {show(rational(risk))}: " + ("SHOWN BELOW it" if below else "consistent"))
+    verdict = (
+        f"{rate.confidence * 100:g}% upper bound {rate.upper:.4g}; the proof's scenario has P >= "
+        f"{float(least.lo):.4g} > risk {show(rational(risk))}: " + ("SHOWN BELOW it" if below else "consistent")
+    )
     return Finding(name, setting, rate, verdict, not below, "leave A")
 
 
@@ -104,10 +107,11 @@ def engine_grid(dt: Fraction, delay: Fraction, window: Fraction, rho: float, fin
     for a, b in zip(cuts, cuts[1:]):
         pieces = math.ceil(fine * (b - a) / dt)
         period += [(b - a) / pieces] * pieces
-    ends = [sum(period[:i + 1], Fraction(0)) for i in range(len(period))]  # step i ends here
+    ends = [sum(period[: i + 1], Fraction(0)) for i in range(len(period))]  # step i ends here
 
     def steps(t: Fraction) -> int:  # the steps that end at or before t
         return math.floor(t / dt) * len(period) + sum(1 for e in ends if e <= t % dt)
+
     return Loop(rho, tuple(float(h) for h in period), steps(delay), steps(window))
 
 
@@ -117,12 +121,18 @@ def check_closed(case_: Case, paths: int, rng: np.random.Generator, confidence: 
     if chance.law.margins(rho) is None:
         return None
     delay = Fraction(str(takes_effect(model, sympy.Integer(0))))
-    loop = engine_grid(Fraction(str(model.sample_period)), delay, Fraction(str(model.window)), float(rho),
-                       BALL_STEPS_PER_SAMPLE if case_.worst.ball is not None else 1)
+    loop = engine_grid(
+        Fraction(str(model.sample_period)),
+        delay,
+        Fraction(str(model.window)),
+        float(rho),
+        BALL_STEPS_PER_SAMPLE if case_.worst.ball is not None else 1,
+    )
     exits = closed_loop(case_.worst, loop, paths, rng)
     cut = f"; {exits.unended} lives unregenerated at the window's end" if exits.unended else ""
-    setting = (f"request at the first sample outside A (-) rho, rho = {show(rational(rho))}, effect "
-               f"{show(rational(delay))} s later{cut}")
+    setting = (
+        f"request at the first sample outside A (-) rho, rho = {show(rational(rho))}, effect {show(rational(delay))} s later{cut}"
+    )
     return _against_risk("closed loop", setting, exits, chance.risk, confidence)
 
 
@@ -136,19 +146,36 @@ def check_law(case_: Case, paths: int, steps: int, rng: np.random.Generator, con
     agrees = rate.contains(float(p.lo), float(p.hi))
     a, b = rate.interval
     exact = f"{float(p.lo):.6g}" if float(p.lo) == float(p.hi) else p.text()
-    verdict = (f"{confidence * 100:g}% interval [{a:.4g}, {b:.4g}] {'contains' if agrees else 'DOES NOT contain'} the "
-               f"exact {exact}")
-    found = [Finding("exact law", f"lives of {show(rational(t))} s, where P(cross {case_.reference.text}) = {exact}",
-                     rate, verdict, agrees, "cross the face")]
+    verdict = (
+        f"{confidence * 100:g}% interval [{a:.4g}, {b:.4g}] {'contains' if agrees else 'DOES NOT contain'} the exact {exact}"
+    )
+    found = [
+        Finding(
+            "exact law",
+            f"lives of {show(rational(t))} s, where P(cross {case_.reference.text}) = {exact}",
+            rate,
+            verdict,
+            agrees,
+            "cross the face",
+        )
+    ]
     law = case_.chance.law
     if isinstance(law, Polyhedron) and len(law.lines) == 1:  # one face: the bound is that face's exact law
         return found
     bound = float(law.from_reset(t).hi)
     whole = Rate(exits.leaves, paths, confidence)
     shown = whole.lower > bound
-    found.append(Finding("proved bound", f"the same lives, where P(leave A) <= {bound:.6g} ({law.describe()})", whole,
-                         f"{confidence * 100:g}% lower bound {whole.lower:.4g}: "
-                         + ("SHOWN ABOVE the bound" if shown else "consistent, not shown above it"), not shown, "leave A"))
+    found.append(
+        Finding(
+            "proved bound",
+            f"the same lives, where P(leave A) <= {bound:.6g} ({law.describe()})",
+            whole,
+            f"{confidence * 100:g}% lower bound {whole.lower:.4g}: "
+            + ("SHOWN ABOVE the bound" if shown else "consistent, not shown above it"),
+            not shown,
+            "leave A",
+        )
+    )
     return found
 
 
@@ -184,17 +211,24 @@ def figure_stream(seed: int) -> np.random.Generator:
 def render(report: Report) -> str:
     c = report.case
     sigma = show(rational(c.sigma))
-    lines = [f"{c.model.name}: Monte Carlo, {report.paths} paths a run, seed {report.seed}, {report.steps} steps a "
-             "life, Brownian-bridge crossings between steps",
-             f"  worst case: from the reset, the adversary {c.adversary}, plus {sigma}*W"]
+    lines = [
+        f"{c.model.name}: Monte Carlo, {report.paths} paths a run, seed {report.seed}, {report.steps} steps a "
+        "life, Brownian-bridge crossings between steps",
+        f"  worst case: from the reset, the adversary {c.adversary}, plus {sigma}*W",
+    ]
     if c.worst.ball is not None:
-        lines.append("  (a ball's crossings between steps are its tangent halfspaces': a lower bound, so its rate "
-                     "leans low; the exact law's face is exact)")
+        lines.append(
+            "  (a ball's crossings between steps are its tangent halfspaces': a lower bound, so its rate "
+            "leans low; the exact law's face is exact)"
+        )
     for f in report.findings:
         r = f.rate
         lines.append(f"  {f.name + ':':13} {f.setting}")
         lines.append(f"  {'':13} {r.k} of {r.n} {f.what}: rate {r.value:.4g}; {f.against}")
-    omitted = "" if any(f.name == "closed loop" for f in report.findings) else \
-        " (the closed loop is not run: the reset is not inside the chance robust region)"
+    omitted = (
+        ""
+        if any(f.name == "closed loop" for f in report.findings)
+        else " (the closed loop is not run: the reset is not inside the chance robust region)"
+    )
     lines.append(f"  verdict: {'consistent with the proof' if report.agrees else 'NOT consistent with the proof'}{omitted}")
     return "\n".join(lines) + "\n"

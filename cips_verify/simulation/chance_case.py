@@ -86,8 +86,11 @@ def case(model: Model) -> Case:
     tau = chance.horizon.proved.at
     j = max(range(len(law.lines)), key=lambda i: _line(law.lines[i]).law(tau).hi)
     pieces = [_halfspace(model.pieces[line.index].shape) for line in law.lines]
-    faces = Faces(np.array([_floats(p.normal) for p in pieces]), _floats([p.offset for p in pieces]),
-                  _floats([line.dual for line in law.lines]))
+    faces = Faces(
+        np.array([_floats(p.normal) for p in pieces]),
+        _floats([p.offset for p in pieces]),
+        _floats([line.dual for line in law.lines]),
+    )
     toward = -_floats(model.norm.dual_point(pieces[j].normal))  # k.u = -|k|_*
     worst = Worst(x0, float(rate) * toward, sigma, faces, None, j)
     ref = _line(law.lines[j])

@@ -71,18 +71,28 @@ def figure(case: Case, seed: int, path: Path) -> None:
     if reaches:
         ax.axvline(float(request), color="tab:purple", linestyle="--", linewidth=0.7, label="trigger (request)")
     at = min(int(np.searchsorted(t, float(effect))), STEPS)
-    ax.plot([float(effect)], [drift[at]], "D", color="tab:green", markersize=6,
-            label="its effect" if reaches else "effect of a request at the reset")
-    ax.axvline(float(measured), color="tab:gray", linestyle="-.", linewidth=0.9,
-               label=f"exact-law check (P = {float(p.hi):.3g})")
+    ax.plot(
+        [float(effect)],
+        [drift[at]],
+        "D",
+        color="tab:green",
+        markersize=6,
+        label="its effect" if reaches else "effect of a request at the reset",
+    )
+    ax.axvline(float(measured), color="tab:gray", linestyle="-.", linewidth=0.9, label=f"exact-law check (P = {float(p.hi):.3g})")
     unit = dict(model.spec.space.units).get(model.symbols[0].name, "") if one_d else ""
     ax.set_xlabel("t (s)")
-    ax.set_ylabel(f"{model.symbols[0].name}{f' ({unit})' if unit else ''}" if one_d else
-                  f"distance to {'the boundary of A' if case.worst.ball is not None else repr(case.reference.text)}")
+    ax.set_ylabel(
+        f"{model.symbols[0].name}{f' ({unit})' if unit else ''}"
+        if one_d
+        else f"distance to {'the boundary of A' if case.worst.ball is not None else repr(case.reference.text)}"
+    )
     sigma = show(rational(case.sigma))
-    ax.set_title(f"{model.name}: Monte Carlo, {PATHS} of the worst case's paths (seed {seed})\n"
-                 f"the adversary {case.adversary}, plus {sigma}*W; {exits.leaves} of {PATHS} leave A by {until:.3g} s",
-                 fontsize=10)
+    ax.set_title(
+        f"{model.name}: Monte Carlo, {PATHS} of the worst case's paths (seed {seed})\n"
+        f"the adversary {case.adversary}, plus {sigma}*W; {exits.leaves} of {PATHS} leave A by {until:.3g} s",
+        fontsize=10,
+    )
     ax.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), fontsize=8)
     ax.grid(alpha=0.3)
     fig.tight_layout()

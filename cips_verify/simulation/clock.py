@@ -30,6 +30,7 @@ from .arith import rational, number
 
 T = TypeVar("T", int, np.ndarray)  # one tick, or an array of them
 
+
 @dataclass(frozen=True, slots=True)
 class Clock:
     quantum: Fraction  # seconds per tick
@@ -40,8 +41,9 @@ class Clock:
     next_sample: bool  # a completed regeneration waits for the first sample at or after it
 
     @staticmethod
-    def build(dt: Fraction, latency: Fraction, window: Fraction, extra: Iterable[Fraction] = (), *,
-              next_sample: bool = False) -> Clock:
+    def build(
+        dt: Fraction, latency: Fraction, window: Fraction, extra: Iterable[Fraction] = (), *, next_sample: bool = False
+    ) -> Clock:
         """`latency` is L_reg as the spec writes it; the effective latency is derived here."""
         values = [dt, latency, window, *extra]
         quantum = Fraction(1, math.lcm(*(v.denominator for v in values)))
@@ -52,8 +54,10 @@ class Clock:
     @staticmethod
     def for_model(model: Model, extra: Iterable[Fraction] = (), window: Fraction | None = None) -> Clock:
         return Clock.build(
-            rational(model.sample_period), rational(model.latency),
-            window if window is not None else rational(model.window), extra,
+            rational(model.sample_period),
+            rational(model.latency),
+            window if window is not None else rational(model.window),
+            extra,
             next_sample=model.spec.timing.takes_effect == "next_sample",
         )
 
@@ -85,4 +89,3 @@ class Clock:
         """The index of the first sample at or after `tick` (a completion at a sample instant is
         applied before that sample is read: correction E2)."""
         return -(-tick // self.sample)
-

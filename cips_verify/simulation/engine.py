@@ -145,7 +145,7 @@ def _closed_loop(search: _Search, clock: Clock) -> list[int]:
             if stride > 1:  # follow the steady state as far as it holds, in one step
                 broken = np.flatnonzero(successors[:-1] != rows[1:])
                 last = int(broken[0]) if len(broken) else len(rows) - 1
-                found.extend(rows[1:last + 1].tolist())
+                found.extend(rows[1 : last + 1].tolist())
                 n = int(rows[last])
             known = dict(zip(rows.tolist(), successors.tolist()))
         hit = known[n]
@@ -193,5 +193,4 @@ def run(policy: Policy, scenario: Scenario, a: Admissible, clock: Clock, arith: 
     found, ties = schedule(policy, scenario, clock, arith)
     starts = np.concatenate([[0], clock.lands(found)]).astype(np.int64)
     safety, more = assess(scenario, a, clock, starts, arith)
-    return Run(policy, scenario, clock, arith.name, found, starts, safety,
-               Ties.of(ties, more), time.perf_counter() - began)
+    return Run(policy, scenario, clock, arith.name, found, starts, safety, Ties.of(ties, more), time.perf_counter() - began)

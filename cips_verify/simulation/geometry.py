@@ -50,8 +50,7 @@ class Region:
     def near_tie(self, values: tuple[Any, ...], arith: Arith) -> np.ndarray:
         """Float values whose membership a rounding error could flip (none with a zero band)."""
         slacks = self.slacks(values, arith)
-        return np.logical_or.reduce(
-            [np.abs(s) <= arith.tie_band * scale for s, scale in zip(slacks, self.scales)])
+        return np.logical_or.reduce([np.abs(s) <= arith.tie_band * scale for s, scale in zip(slacks, self.scales)])
 
 
 def region(model: Model, constraints: tuple[sympy.Expr, ...]) -> Region:
@@ -75,8 +74,9 @@ class Admissible:
 
 def admissible(model: Model) -> Admissible:
     distances = tuple(_signed_distance(model, p) for p in model.pieces)
-    return Admissible(region(model, tuple(p.expr for p in model.pieces)), distances,
-                      tuple(p.constraint.text for p in model.pieces))
+    return Admissible(
+        region(model, tuple(p.expr for p in model.pieces)), distances, tuple(p.constraint.text for p in model.pieces)
+    )
 
 
 def _matches_norm(model: Model, shape: Ellipsoid) -> sympy.Expr | None:
@@ -103,7 +103,8 @@ def _signed_distance(model: Model, piece: Piece) -> sympy.Expr:
     raise SpecError(
         f"'{piece.constraint.text}' has no closed-form distance to its boundary in the "
         f"{model.norm.kind} norm, so the simulation cannot measure clearance",
-        piece.constraint.location, f"admissible[{piece.index}]",
+        piece.constraint.location,
+        f"admissible[{piece.index}]",
         "Simulate specs whose constraints are halfspaces, slabs, or balls of the space's own norm",
     )
 

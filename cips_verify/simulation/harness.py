@@ -44,9 +44,12 @@ def prepare(spec: Spec) -> Setup:
     require_deterministic(spec, "simulate")
     model = build(spec)
     if model.reset_point is None:
-        raise SpecError("the simulation needs a reset point, not a reset set: it must know where "
-                        "each regeneration puts the certificate", spec.reset.location, "regeneration.reset",
-                        "Write the reset as a point, e.g. 'reset: {gap: 20}'")
+        raise SpecError(
+            "the simulation needs a reset point, not a reset set: it must know where each regeneration puts the certificate",
+            spec.reset.location,
+            "regeneration.reset",
+            "Write the reset as a point, e.g. 'reset: {gap: 20}'",
+        )
     q = derive(model)
     require_feasible(model, q)
     return Setup(model, q, admissible(model))
@@ -76,8 +79,10 @@ def clock_for(setup: Setup, chosen: Sequence[Policy], window: Fraction | None = 
     clock = Clock.for_model(setup.model, extra, window)
     if clock.samples > MAX_SAMPLES:
         seconds = clock.seconds(clock.window)
-        raise UsageError(f"a window of {float(seconds):g} s is {clock.samples} samples of {float(clock.seconds(clock.sample)):g} s, "
-                         f"more than the {MAX_SAMPLES} one run may hold: give a shorter --window (or spec window)")
+        raise UsageError(
+            f"a window of {float(seconds):g} s is {clock.samples} samples of {float(clock.seconds(clock.sample)):g} s, "
+            f"more than the {MAX_SAMPLES} one run may hold: give a shorter --window (or spec window)"
+        )
     return clock
 
 
@@ -88,21 +93,36 @@ def _fraction(value: sympy.Rational) -> Fraction:
 ScenarioMaker = Callable[[Setup, Clock, Policy, int, Fraction], Scenario]
 
 SCENARIOS: dict[str, tuple[ScenarioMaker, str]] = {
-    "adversary": (lambda s, c, p, seed, sev: adversary(s.model, s.quantities, c, p),
-                  "stops on the policy's region boundary at a sample, then dives at the full bound"),
-    "worst-case": (lambda s, c, p, seed, sev: worst_case(s.model, s.quantities, c),
-                   "from every reset straight out at the full drift bound"),
-    "trajectory": (lambda s, c, p, seed, sev: trajectory(s.model, c, sev, seed),
-                   "the spec's trajectory after every reset (the UAV envelope for uav_slam.yaml)"),
-    "random": (lambda s, c, p, seed, sev: random_drift(s.model, s.quantities, c, seed),
-               "random admissible drift from a seed, biased towards the exit"),
-    "v2v": (lambda s, c, p, seed, sev: v2v(s.model, c),
-            "the paper's hard-braking event at 0.6 s, with stated kinematics"),
+    "adversary": (
+        lambda s, c, p, seed, sev: adversary(s.model, s.quantities, c, p),
+        "stops on the policy's region boundary at a sample, then dives at the full bound",
+    ),
+    "worst-case": (
+        lambda s, c, p, seed, sev: worst_case(s.model, s.quantities, c),
+        "from every reset straight out at the full drift bound",
+    ),
+    "trajectory": (
+        lambda s, c, p, seed, sev: trajectory(s.model, c, sev, seed),
+        "the spec's trajectory after every reset (the UAV envelope for uav_slam.yaml)",
+    ),
+    "random": (
+        lambda s, c, p, seed, sev: random_drift(s.model, s.quantities, c, seed),
+        "random admissible drift from a seed, biased towards the exit",
+    ),
+    "v2v": (lambda s, c, p, seed, sev: v2v(s.model, c), "the paper's hard-braking event at 0.6 s, with stated kinematics"),
 }
 
 
-def simulate(setup: Setup, chosen: Sequence[Policy], scenario: str, arith: Arith, *, seed: int = 0,
-             severity: Fraction = Fraction(1), window: Fraction | None = None) -> list[Run]:
+def simulate(
+    setup: Setup,
+    chosen: Sequence[Policy],
+    scenario: str,
+    arith: Arith,
+    *,
+    seed: int = 0,
+    severity: Fraction = Fraction(1),
+    window: Fraction | None = None,
+) -> list[Run]:
     clock = clock_for(setup, chosen, window)
     make = SCENARIOS[scenario][0]
     return [run(p, make(setup, clock, p, seed, severity), setup.admissible, clock, arith) for p in chosen]
@@ -143,7 +163,9 @@ def replay(setup: Setup, chosen: Sequence[Policy], samples: Sequence[tuple[Fract
             continue
         began = time.perf_counter()
         region = policy.region
-        found = np.array(requests(samples, lambda x, region=region: bool(region.inside(x, EXACT)), clock.sample, clock.latency), dtype=np.int64)
+        found = np.array(
+            requests(samples, lambda x, region=region: bool(region.inside(x, EXACT)), clock.sample, clock.latency), dtype=np.int64
+        )
         starts = np.concatenate([[0], clock.lands(found)]).astype(np.int64)
         safety, _ = assess(trace, setup.admissible, clock, starts, EXACT)
         out.append(Run(policy, trace, clock, EXACT.name, found, starts, safety, Ties(0, ()), time.perf_counter() - began))

@@ -57,7 +57,9 @@ class Exits:
     trace: np.ndarray | None = None
 
 
-def _step(worst: Worst, x: np.ndarray, h: float, rng: np.random.Generator, bridged: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _step(
+    worst: Worst, x: np.ndarray, h: float, rng: np.random.Generator, bridged: bool
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """One step of every path: the new states, the faces crossed (paths, m), and whether each
     path crossed anything (a face or the ball) within the step."""
     y = x + worst.velocity * h + worst.sigma * np.sqrt(h) * rng.standard_normal(x.shape)
@@ -82,8 +84,9 @@ def _chunks(paths: int) -> Iterator[int]:
         yield min(CHUNK, paths - first)
 
 
-def open_loop(worst: Worst, life: float, steps: int, paths: int, rng: np.random.Generator, *,
-              bridged: bool = True, keep: int = 0) -> Exits:
+def open_loop(
+    worst: Worst, life: float, steps: int, paths: int, rng: np.random.Generator, *, bridged: bool = True, keep: int = 0
+) -> Exits:
     """Lives of one length from the reset (a request whose regeneration takes effect at `life`)."""
     if steps < 1 or paths < 1 or not life > 0:
         raise ValueError("a Monte Carlo run needs a positive life, steps and paths")

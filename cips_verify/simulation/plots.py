@@ -93,7 +93,9 @@ def figure(run: Run, model: Model, a: Admissible, sound: Region | None, margin: 
     unit = dict(model.spec.space.units).get(model.symbols[0].name, "") if one_d else ""
     ax.set_xlabel("t (s)")
     ax.set_ylabel(f"{model.symbols[0].name}{f' ({unit})' if unit else ''}" if one_d else "signed distance to the boundary of A")
-    ax.set_title(f"{model.name}: {run.policy.label}\n{run.scenario.name}, {run.interventions} interventions over the run", fontsize=10)
+    ax.set_title(
+        f"{model.name}: {run.policy.label}\n{run.scenario.name}, {run.interventions} interventions over the run", fontsize=10
+    )
     ax.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), fontsize=8)
     ax.grid(alpha=0.3)
     fig.tight_layout()
@@ -101,8 +103,16 @@ def figure(run: Run, model: Model, a: Admissible, sound: Region | None, margin: 
     pyplot.close(fig)
 
 
-def figures(runs: list[Run], model: Model, a: Admissible, sound: Region | None, margin: float | None,
-            directory: Path, formats: tuple[str, ...], until_s: float) -> list[Path]:
+def figures(
+    runs: list[Run],
+    model: Model,
+    a: Admissible,
+    sound: Region | None,
+    margin: float | None,
+    directory: Path,
+    formats: tuple[str, ...],
+    until_s: float,
+) -> list[Path]:
     """One figure per run and format. `margin`: the erosion radius r, drawn as the robust region's
     distance from the boundary of A when every constraint shares it (more than one dimension)."""
     optional("matplotlib", "simulate --plot")  # before the directory is made
@@ -122,4 +132,3 @@ def formats(text: str) -> tuple[str, ...]:
     if bad or not chosen:
         raise UsageError(f"--plot-format {text!r}: choose png, svg or png,svg")
     return chosen
-

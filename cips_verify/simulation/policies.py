@@ -74,7 +74,11 @@ def _region_text(constraints: tuple[sympy.Expr, ...]) -> str:
 def periodic(model: Model, q: Quantities, period: Fraction) -> Periodic:
     """Safe when no object outlives tau*: the first lives L_reg, every later one `period`."""
     rate = 1 / period
-    text = f"{show(sympy.Rational(rate.numerator, rate.denominator))} Hz" if rate.denominator == 1 else f"every {show(sympy.Rational(period.numerator, period.denominator))} s"
+    text = (
+        f"{show(sympy.Rational(rate.numerator, rate.denominator))} Hz"
+        if rate.denominator == 1
+        else f"every {show(sympy.Rational(period.numerator, period.denominator))} s"
+    )
     tau = _tau_star(q)
     guaranteed = _at_most(sympy.Rational(period.numerator, period.denominator), tau) and _at_most(model.effective_latency, tau)
     return Periodic("periodic", f"Static periodic ({text})", period, guaranteed)
@@ -86,8 +90,10 @@ def self_triggered(model: Model, q: Quantities) -> SelfTriggered:
         raise SpecError(f"the self-triggered policy needs {trigger_rule(model)}, which could not be computed exactly")
     delay = q.trigger_time if tau is not None else None
     if delay is not None and exact_sign(delay) < 0:  # only an SOS bracket's lower end: nothing to schedule
-        raise SpecError(f"the self-triggered policy needs {trigger_rule(model)} >= 0, and it is {show(delay)} s at "
-                        "the certified lower end of tau*, so no schedule from it is safe")
+        raise SpecError(
+            f"the self-triggered policy needs {trigger_rule(model)} >= 0, and it is {show(delay)} s at "
+            "the certified lower end of tau*, so no schedule from it is safe"
+        )
     text = "never needed: tau* is infinite" if delay is None else f"{trigger_rule(model)} = {show(delay)} s after each reset"
     return SelfTriggered("self-triggered", f"Self-triggered ({text})", delay, True)
 
@@ -99,8 +105,10 @@ def closed_loop(model: Model, name: str, label: str, constraints: tuple[sympy.Ex
 def canonical(model: Model, q: Quantities) -> ClosedLoop:
     """The sound region; guaranteed when the reset lies in it (Axiom 1, correction E6)."""
     if q.robust_region is None:
-        raise SpecError("the canonical policy needs an exact robust region, and this spec has none "
-                        "(some constraint needs SOS under-approximation)")
+        raise SpecError(
+            "the canonical policy needs an exact robust region, and this spec has none "
+            "(some constraint needs SOS under-approximation)"
+        )
     subs = dict(zip(model.symbols, model.reset_point))
     axiom = all(exact_sign(c.subs(subs)) >= 0 for c in q.robust_region)
     return closed_loop(model, "canonical", "Canonical closed loop", q.robust_region, axiom)

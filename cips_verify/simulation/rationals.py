@@ -118,7 +118,7 @@ class Rationals:
     def __pow__(self, exponent: int) -> "Rationals":
         if exponent < 0:
             raise ValueError("negative powers of arrays are not needed by any scenario")
-        return Rationals(self.num ** exponent, self.den ** exponent)
+        return Rationals(self.num**exponent, self.den**exponent)
 
     # -- exact decisions ------------------------------------------------------------------------
     def sign(self) -> np.ndarray:

@@ -50,11 +50,18 @@ def _traces(path: Path) -> list[tuple[str, list[dict]]]:
     except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
         raise UsageError(f"{path}: not a JSON report of cips-verify check ({exc})") from None
     reports = data.get("reports", [data]) if isinstance(data, dict) else []
-    found = [(o["id"], o["trace"]) for r in reports if isinstance(r, dict) for o in r.get("obligations", [])
-             if isinstance(o, dict) and o.get("id") in ESCAPES and isinstance(o.get("trace"), list)]
+    found = [
+        (o["id"], o["trace"])
+        for r in reports
+        if isinstance(r, dict)
+        for o in r.get("obligations", [])
+        if isinstance(o, dict) and o.get("id") in ESCAPES and isinstance(o.get("trace"), list)
+    ]
     if not found:
-        raise UsageError(f"{path}: no counterexample trace to replay (a JSON report of `check --format json` whose "
-                         "claims.robust_region or sampling.latency_safety is refuted has one)")
+        raise UsageError(
+            f"{path}: no counterexample trace to replay (a JSON report of `check --format json` whose "
+            "claims.robust_region or sampling.latency_safety is refuted has one)"
+        )
     return found
 
 
@@ -88,16 +95,19 @@ def replay(model: Model, robust: tuple[sympy.Expr, ...] | None, path: Path) -> l
     for obligation, steps in _traces(path):
         try:
             times = [_exact(s["t"]["exact"], f"{path}: {obligation} trace time") for s in steps]
-            states = [tuple(_exact(s["state"][n]["exact"], f"{path}: {obligation} trace {n}") for n in names)
-                      for s in steps]
+            states = [tuple(_exact(s["state"][n]["exact"], f"{path}: {obligation} trace {n}") for n in names) for s in steps]
         except (KeyError, TypeError):
-            raise UsageError(f"{path}: the {obligation} trace does not name the spec's coordinates "
-                             f"({', '.join(names)}): a report of another spec?") from None
+            raise UsageError(
+                f"{path}: the {obligation} trace does not name the spec's coordinates "
+                f"({', '.join(names)}): a report of another spec?"
+            ) from None
         region = _region(model, obligation, robust)
         # the engine reads the samples; the trace's last instant is where the escape ends (outside
         # A, at or before a landing), never a reading
         samples = [(t, x) for t, x in zip(times[:-1], states[:-1]) if (t / dt).denominator == 1]
-        asked = requests([x for _, x in samples], lambda x, region=region: _holds(region, model, x), int(dt / unit), int(latency / unit))
+        asked = requests(
+            [x for _, x in samples], lambda x, region=region: _holds(region, model, x), int(dt / unit), int(latency / unit)
+        )
         requested = {samples[0][0] + k * unit for k in asked} if samples else set()
         landing = min(requested) + latency if requested else None
         pieces = tuple(p.expr for p in model.pieces)
@@ -118,6 +128,7 @@ def replay(model: Model, robust: tuple[sympy.Expr, ...] | None, path: Path) -> l
 
 def render(model: Model, replays: list[Replay]) -> str:
     """The replay as a table a person reads, one block per trace."""
+
     def show(v: Fraction) -> str:
         return str(v.numerator) if v.denominator == 1 else f"{v} (~{float(v):.6g})"
 
@@ -125,16 +136,26 @@ def render(model: Model, replays: list[Replay]) -> str:
     for rp in replays:
         lines.append(f"{model.name}: the counterexample of {rp.obligation}, replayed through the engine")
         header = ["t (s)", *[s.name for s in model.symbols], "in the region", "engine", "in A"]
-        body = [[show(r.t), *[show(v) for v in r.state], "-" if r.in_region is None else ("yes" if r.in_region else "no"),
-                 r.event, "yes" if r.in_a else "NO"] for r in rp.rows]
+        body = [
+            [
+                show(r.t),
+                *[show(v) for v in r.state],
+                "-" if r.in_region is None else ("yes" if r.in_region else "no"),
+                r.event,
+                "yes" if r.in_a else "NO",
+            ]
+            for r in rp.rows
+        ]
         widths = [max(len(row[i]) for row in [header, *body]) for i in range(len(header))]
         for row in [header, *body]:
             lines.append("  " + "  ".join(cell.ljust(w) for cell, w in zip(row, widths)).rstrip())
         if rp.leaves_at is not None:
             lines.append(f"  leaves A at t = {show(rp.leaves_at)} s")
         elif rp.landing is not None:
-            lines.append(f"  the engine's regeneration lands at t = {show(rp.landing)} s, before the trace leaves A: "
-                         "from then on the state is the reset, so this trace is no counterexample for this spec")
+            lines.append(
+                f"  the engine's regeneration lands at t = {show(rp.landing)} s, before the trace leaves A: "
+                "from then on the state is the reset, so this trace is no counterexample for this spec"
+            )
         else:
             lines.append("  stays in A: the trace is no counterexample for this spec")
         lines.append("")

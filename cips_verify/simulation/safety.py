@@ -48,7 +48,9 @@ class TieTable:
     def join(tables: list["TieTable"]) -> "TieTable":
         if not tables:
             return TieTable.empty()
-        return TieTable(*(np.concatenate([getattr(t, f) for t in tables]) for f in ("owners", "ticks", "float_inside", "exact_inside")))
+        return TieTable(
+            *(np.concatenate([getattr(t, f) for t in tables]) for f in ("owners", "ticks", "float_inside", "exact_inside"))
+        )
 
     def select(self, keep: np.ndarray) -> "TieTable":
         return TieTable(self.owners[keep], self.ticks[keep], self.float_inside[keep], self.exact_inside[keep])
@@ -138,10 +140,10 @@ def assess(scenario: Scenario, a: Admissible, clock: Clock, starts: np.ndarray, 
         outside = np.zeros(len(ticks), dtype=bool)
         best = (np.inf, 0, 0)
         for lo in range(0, len(ticks), _CHUNK):
-            o, t = owners[lo:lo + _CHUNK], ticks[lo:lo + _CHUNK]
+            o, t = owners[lo : lo + _CHUNK], ticks[lo : lo + _CHUNK]
             out, stacked, tie = _float_chunk(scenario, a, o, t, arith)
             ties += [tie] if tie is not None else []
-            outside[lo:lo + _CHUNK] = out
+            outside[lo : lo + _CHUNK] = out
             j, i = np.unravel_index(np.argmin(stacked), stacked.shape)
             if stacked[j, i] < best[0]:
                 best = (float(stacked[j, i]), int(t[i]), int(j))
@@ -150,8 +152,9 @@ def assess(scenario: Scenario, a: Admissible, clock: Clock, starts: np.ndarray, 
     return Safety(clearance, at, binding, excursions, len(ticks)), TieTable.join(ties)
 
 
-def _float_chunk(scenario: Scenario, a: Admissible, owners: np.ndarray, ticks: np.ndarray,
-                 arith: Arith) -> tuple[np.ndarray, np.ndarray, TieTable | None]:
+def _float_chunk(
+    scenario: Scenario, a: Admissible, owners: np.ndarray, ticks: np.ndarray, arith: Arith
+) -> tuple[np.ndarray, np.ndarray, TieTable | None]:
     """Outside-A flags and distances (one row per constraint) of some readings in doubles;
     readings within the tie band get the exact decision and the exact distance, rounded."""
     values = scenario.positions(owners, ticks, arith)

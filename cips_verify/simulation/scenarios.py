@@ -90,7 +90,8 @@ def ray(model: Model, q: Quantities) -> Ray:
             raise SpecError(
                 f"the fastest way out of '{piece.constraint.text}' also approaches "
                 f"'{other.constraint.text}', whose own drift bound it might exceed",
-                other.constraint.location, f"admissible[{other.index}]",
+                other.constraint.location,
+                f"admissible[{other.index}]",
                 "Simulate per-constraint drift bounds only for constraints on separate coordinates",
             )
     return Ray(tuple(rational(v) for v in model.reset_point), u, piece.drift.modulus)
@@ -202,10 +203,18 @@ class Trajectory:
 
 def trajectory(model: Model, clock: Clock, severity: Fraction, seed: int) -> Trajectory:
     if model.trajectory is None:
-        raise SpecError("the trajectory scenario needs a 'trajectory:' section in the spec",
-                        hint="Add one, or choose --scenario worst-case, adversary or random")
-    return Trajectory("trajectory" if severity == 1 else f"trajectory (severity {severity}, seed {seed})",
-                      clock, model.symbols, model.trajectory, severity, seed)
+        raise SpecError(
+            "the trajectory scenario needs a 'trajectory:' section in the spec",
+            hint="Add one, or choose --scenario worst-case, adversary or random",
+        )
+    return Trajectory(
+        "trajectory" if severity == 1 else f"trajectory (severity {severity}, seed {seed})",
+        clock,
+        model.symbols,
+        model.trajectory,
+        severity,
+        seed,
+    )
 
 
 class RandomDrift:
@@ -241,7 +250,9 @@ class RandomDrift:
             steps.extend([tuple(c * dt for c in v)] * length)
         moves = Rationals.of(steps[:intervals])  # displacement over each sample interval, exact
         self.exact_moves = moves
-        self.exact_table = Rationals(np.vstack([np.zeros((1, n), dtype=int).astype(object), np.cumsum(moves.num, axis=0)]), moves.den)
+        self.exact_table = Rationals(
+            np.vstack([np.zeros((1, n), dtype=int).astype(object), np.cumsum(moves.num, axis=0)]), moves.den
+        )
         self.float_moves = moves.floats()
         self.float_table = self.exact_table.floats()
 
@@ -289,8 +300,10 @@ def _clamps(model: Model) -> list[tuple[Fraction | None, Fraction | None]]:
         coefficients = [d.coeff(x) for x in model.symbols]
         used = [i for i, c in enumerate(coefficients) if c != 0]
         if len(used) != 1:
-            raise SpecError(f"the random scenario clamps to the space's domain coordinate by coordinate; "
-                            f"'{d} >= 0' involves several coordinates")
+            raise SpecError(
+                f"the random scenario clamps to the space's domain coordinate by coordinate; "
+                f"'{d} >= 0' involves several coordinates"
+            )
         i = used[0]
         edge = rational(-d.subs(model.symbols[i], 0) / coefficients[i])
         bounds[i][0 if coefficients[i] > 0 else 1] = edge
@@ -347,11 +360,20 @@ class V2VBraking:
 
 def v2v(model: Model, clock: Clock) -> V2VBraking:
     piece = model.pieces[0]
-    one_lower_bound = (len(model.symbols) == 1 and len(model.pieces) == 1 and isinstance(piece.shape, Halfspace)
-                       and piece.shape.normal[0] > 0)
+    one_lower_bound = (
+        len(model.symbols) == 1 and len(model.pieces) == 1 and isinstance(piece.shape, Halfspace) and piece.shape.normal[0] > 0
+    )
     if not one_lower_bound or piece.drift.lipschitz is None:
-        raise SpecError("the v2v scenario needs a 1-D spec with one lower bound such as 'gap >= 3' "
-                        "and a Lipschitz drift bound (the worst-case closing speed)")
-    return V2VBraking("V2V hard braking at 0.6 s", clock, rational(model.reset_point[0]), Fraction(25),
-                      Fraction(3, 5), Fraction(8), piece.drift.lipschitz)
-
+        raise SpecError(
+            "the v2v scenario needs a 1-D spec with one lower bound such as 'gap >= 3' "
+            "and a Lipschitz drift bound (the worst-case closing speed)"
+        )
+    return V2VBraking(
+        "V2V hard braking at 0.6 s",
+        clock,
+        rational(model.reset_point[0]),
+        Fraction(25),
+        Fraction(3, 5),
+        Fraction(8),
+        piece.drift.lipschitz,
+    )

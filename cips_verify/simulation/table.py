@@ -89,17 +89,34 @@ def tabulate(spec: str, runs_by_policy: list[list[Run]], constraints: tuple[str,
         mean = Fraction(sum(counts), len(counts))
         worst = _least([r.safety for r in runs], key=lambda s: s.clearance)
         depths = [r.safety.depth for r in runs]
-        rows.append(Row(
-            runs[0].policy.name, runs[0].policy.label, runs[0].policy.guaranteed, counts,
-            (1 - mean / base) if base else None, worst.clearance, runs[0].clock.seconds(worst.clearance_at),
-            constraints[worst.binding], sum(r.safety.readings for r in runs),
-            sum(r.safety.violations for r in runs), sum(1 for r in runs if r.safety.violations),
-            _greatest(depths),
-            sum(r.ties.near for r in runs), tuple(t for r in runs for t in r.ties.differing),
-        ))
+        rows.append(
+            Row(
+                runs[0].policy.name,
+                runs[0].policy.label,
+                runs[0].policy.guaranteed,
+                counts,
+                (1 - mean / base) if base else None,
+                worst.clearance,
+                runs[0].clock.seconds(worst.clearance_at),
+                constraints[worst.binding],
+                sum(r.safety.readings for r in runs),
+                sum(r.safety.violations for r in runs),
+                sum(1 for r in runs if r.safety.violations),
+                _greatest(depths),
+                sum(r.ties.near for r in runs),
+                tuple(t for r in runs for t in r.ties.differing),
+            )
+        )
     first = runs_by_policy[0][0]
-    return Table(spec, first.scenario.name, first.arith, first.clock.seconds(first.clock.window),
-                 first.clock.quantum, len(runs_by_policy[0]), tuple(rows))
+    return Table(
+        spec,
+        first.scenario.name,
+        first.arith,
+        first.clock.seconds(first.clock.window),
+        first.clock.quantum,
+        len(runs_by_policy[0]),
+        tuple(rows),
+    )
 
 
 def _number(value: Any, digits: int = 4) -> str:
@@ -134,8 +151,10 @@ HEADERS = ("policy", "interventions", "reduction", "min clearance", "violations"
 
 
 def _cells(table: Table) -> list[tuple[str, ...]]:
-    return [(r.label, _count(r), _reduction(r), _number(r.clearance), _violations(r), "yes" if r.guaranteed else "no")
-            for r in table.rows]
+    return [
+        (r.label, _count(r), _reduction(r), _number(r.clearance), _violations(r), "yes" if r.guaranteed else "no")
+        for r in table.rows
+    ]
 
 
 def _title(table: Table) -> str:
@@ -151,8 +170,10 @@ def _float_notes(table: Table) -> list[str]:
             if r.differing:
                 t = r.differing[0]
                 at = show(sympy.Rational(t.tick) * sympy.Rational(table.quantum.numerator, table.quantum.denominator))
-                text += (f"; doubles alone decide {len(r.differing)} of them differently (first: "
-                         f"{'the region' if t.kind == 'request' else 'membership in A'} at t = {at} s)")
+                text += (
+                    f"; doubles alone decide {len(r.differing)} of them differently (first: "
+                    f"{'the region' if t.kind == 'request' else 'membership in A'} at t = {at} s)"
+                )
             notes.append(text)
     return notes
 
@@ -185,20 +206,41 @@ def _json_number(value: Any) -> dict[str, Any]:
 def to_json(tables: list[Table]) -> str:
     def table_obj(t: Table) -> dict[str, Any]:
         return {
-            "spec": t.spec, "scenario": t.scenario, "mode": t.arith, "runs": t.runs,
+            "spec": t.spec,
+            "scenario": t.scenario,
+            "mode": t.arith,
+            "runs": t.runs,
             "window": _json_number(sympy.Rational(t.window.numerator, t.window.denominator)),
-            "policies": [{
-                "policy": r.policy, "label": r.label, "guaranteed": r.guaranteed,
-                "interventions": list(r.interventions),
-                "reduction": None if r.reduction is None else _json_number(sympy.Rational(r.reduction.numerator, r.reduction.denominator)),
-                "min_clearance": _json_number(r.clearance), "violations": r.violations,
-                "min_clearance_at": _json_number(sympy.Rational(r.clearance_at.numerator, r.clearance_at.denominator)),
-                "binding": r.binding, "readings": r.readings,
-                "violating_runs": r.violating_runs, "worst_depth": _json_number(r.depth),
-                "near_ties": r.near_ties,
-                "float_differs": [{"t": _json_number(sympy.Rational(d.tick) * sympy.Rational(t.quantum.numerator, t.quantum.denominator)),
-                                   "kind": d.kind, "float_inside": d.float_inside} for d in r.differing],
-            } for r in t.rows],
+            "policies": [
+                {
+                    "policy": r.policy,
+                    "label": r.label,
+                    "guaranteed": r.guaranteed,
+                    "interventions": list(r.interventions),
+                    "reduction": None
+                    if r.reduction is None
+                    else _json_number(sympy.Rational(r.reduction.numerator, r.reduction.denominator)),
+                    "min_clearance": _json_number(r.clearance),
+                    "violations": r.violations,
+                    "min_clearance_at": _json_number(sympy.Rational(r.clearance_at.numerator, r.clearance_at.denominator)),
+                    "binding": r.binding,
+                    "readings": r.readings,
+                    "violating_runs": r.violating_runs,
+                    "worst_depth": _json_number(r.depth),
+                    "near_ties": r.near_ties,
+                    "float_differs": [
+                        {
+                            "t": _json_number(
+                                sympy.Rational(d.tick) * sympy.Rational(t.quantum.numerator, t.quantum.denominator)
+                            ),
+                            "kind": d.kind,
+                            "float_inside": d.float_inside,
+                        }
+                        for d in r.differing
+                    ],
+                }
+                for r in t.rows
+            ],
         }
 
     return json.dumps({"schema": SCHEMA, "tables": [table_obj(t) for t in tables]}, indent=2, sort_keys=True) + "\n"

@@ -56,8 +56,10 @@ def read_trace(path: Path, model: Model) -> list[tuple[Fraction, ...]]:
             continue
         width = len(names) + (clock is not None)
         if len(fields) != width:
-            raise UsageError(f"{path}:{number}: {len(fields)} values, the spec has {len(names)} coordinates "
-                             f"({', '.join(names)}){' and the time column' if clock is not None else ''}")
+            raise UsageError(
+                f"{path}:{number}: {len(fields)} values, the spec has {len(names)} coordinates "
+                f"({', '.join(names)}){' and the time column' if clock is not None else ''}"
+            )
         try:
             values = [Fraction(f) for f in fields]
         except (ValueError, ZeroDivisionError):
@@ -74,6 +76,8 @@ def _on_grid(path: Path, number: int, t: Fraction, times: list[Fraction], dt: Fr
     """A row's time is the next sample's: t_0 + k dt for the k-th row."""
     if times and t != times[0] + len(times) * dt:
         expected = times[0] + len(times) * dt
-        raise UsageError(f"{path}:{number}: time {t} is not the next sample: the sample period is {dt} s, so this row "
-                         f"must be at {expected} (resample the log to one row per sample period)")
+        raise UsageError(
+            f"{path}:{number}: time {t} is not the next sample: the sample period is {dt} s, so this row "
+            f"must be at {expected} (resample the log to one row per sample period)"
+        )
     times.append(t)

@@ -60,8 +60,9 @@ class BallProgram:
         """(premise, Gram basis) per block, in the order `distance.gram_sdp` solves them:
         the multipliers' blocks ball by ball, then S's."""
         one = {(0,) * (2 * self.n): Fraction(1)}
-        return ([(poly, block) for (poly, _), blocks in zip(self.balls, self.multipliers) for block in blocks]
-                + [(one, block) for block in self.sigma])
+        return [(poly, block) for (poly, _), blocks in zip(self.balls, self.multipliers) for block in blocks] + [
+            (one, block) for block in self.sigma
+        ]
 
 
 def ball_program(p: Terms, point: tuple[Fraction, ...], space, degree: int) -> BallProgram:

@@ -47,8 +47,7 @@ def bounds(support: Iterable[Monomial], directions: list[tuple[int, ...]]) -> li
 
 def prune(candidates: Iterable[Monomial], directions: list[tuple[int, ...]], limits: list[int]) -> list[Monomial]:
     """The candidates whose square stays inside every half-space 2 l(a) <= limit."""
-    return [a for a in candidates
-            if all(2 * sum(l * e for l, e in zip(d, a)) <= limit for d, limit in zip(directions, limits))]
+    return [a for a in candidates if all(2 * sum(l * e for l, e in zip(d, a)) <= limit for d, limit in zip(directions, limits))]
 
 
 def split(basis: Iterable[Monomial], key) -> list[list[Monomial]]:

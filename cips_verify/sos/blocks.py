@@ -48,8 +48,10 @@ class Size:
 
     def describe(self) -> str:
         largest = max(self.sizes, default=0)
-        return (f"about {self.bytes / 2**30:.3g} GiB (Gram blocks up to {largest} monomials, {len(self.sizes)} blocks, "
-                f"{self.rows} equations)")
+        return (
+            f"about {self.bytes / 2**30:.3g} GiB (Gram blocks up to {largest} monomials, {len(self.sizes)} blocks, "
+            f"{self.rows} equations)"
+        )
 
 
 def estimate(sizes: tuple[int, ...], rows: int, entries: int = 0) -> Size:
@@ -109,8 +111,11 @@ class BlockSolution:
 
 def remedy(degree: int, flips: int) -> str:
     """What would shrink a refused program of this SOS degree, split by this many sign flips."""
-    split = (f"{flips} sign flip(s) of the constraint already split it into blocks" if flips
-             else "no sign flip of the constraint was found to split it into blocks")
+    split = (
+        f"{flips} sign flip(s) of the constraint already split it into blocks"
+        if flips
+        else "no sign flip of the constraint was found to split it into blocks"
+    )
     return f"a lower sos.degree than {degree} would shrink it ({split})"
 
 
@@ -165,7 +170,7 @@ def solve_blocks(sdp: BlockSdp, tolerance: float = 1e-10, memory: int | None = N
             at += 1
         cones.append(cone)
     q = np.zeros(nvars)
-    q[first_free:first_free + sdp.nfree] = -sdp.objective
+    q[first_free : first_free + sdp.nfree] = -sdp.objective
     if t_index is not None:  # t <= 1
         rows.append(at)
         cols.append(t_index)
@@ -192,8 +197,9 @@ def solve_blocks(sdp: BlockSdp, tolerance: float = 1e-10, memory: int | None = N
                 m[i, j] = m[j, i] = v if i == j else v / ROOT2
         blocks.append(m)
     margin = float(x[t_index]) if t_index is not None else float(sdp.margin)
-    return BlockSolution(str(found.status), time.perf_counter() - start, tuple(blocks),
-                         x[first_free:first_free + sdp.nfree], margin)
+    return BlockSolution(
+        str(found.status), time.perf_counter() - start, tuple(blocks), x[first_free : first_free + sdp.nfree], margin
+    )
 
 
 def _cone(size: int):

@@ -114,8 +114,7 @@ def at(e: sympy.Expr, symbols: tuple[sympy.Symbol, ...], point: tuple[sympy.Expr
     return sympy.expand(e.subs(dict(zip(symbols, point))))
 
 
-def inside(claim: Claimed, e: sympy.Expr, symbols: tuple[sympy.Symbol, ...], norm: Norm,
-           sign) -> bool | None:
+def inside(claim: Claimed, e: sympy.Expr, symbols: tuple[sympy.Symbol, ...], norm: Norm, sign) -> bool | None:
     """Whether the claim lies in {e >= 0}: True, False, or None (no exact rule for this pair).
     `sign` is the exact sign of a ground number (None when it cannot be told)."""
     if not e.free_symbols:

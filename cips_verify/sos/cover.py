@@ -38,8 +38,10 @@ class Cover:
     def describe(self, names: tuple[str, ...]) -> str:
         box = " x ".join(f"[{lo}, {hi}]" for lo, hi in self.box)
         _, y = self.cells[0]
-        return (f"{len(self.cells)} cells cover the box {box} that holds it, each within r (every corner) of a "
-                f"rational point outside it (e.g. ({', '.join(names)}) = ({', '.join(str(v) for v in y)}))")
+        return (
+            f"{len(self.cells)} cells cover the box {box} that holds it, each within r (every corner) of a "
+            f"rational point outside it (e.g. ({', '.join(names)}) = ({', '.join(str(v) for v in y)}))"
+        )
 
 
 def _corners(cell: Box) -> list[Point]:
@@ -48,12 +50,15 @@ def _corners(cell: Box) -> list[Point]:
 
 def _halves(cell: Box) -> list[Box]:
     mids = [(lo + hi) / 2 for lo, hi in cell]
-    return [tuple((lo, m) if s == 0 else (m, hi) for (lo, hi), m, s in zip(cell, mids, side))
-            for side in itertools.product((0, 1), repeat=len(cell))]
+    return [
+        tuple((lo, m) if s == 0 else (m, hi) for (lo, hi), m, s in zip(cell, mids, side))
+        for side in itertools.product((0, 1), repeat=len(cell))
+    ]
 
 
-def cover(g: Terms, box: Box, norm: Norm, radius: Fraction,
-          within: Callable[[tuple[Fraction, ...], Fraction], bool]) -> Cover | None:
+def cover(
+    g: Terms, box: Box, norm: Norm, radius: Fraction, within: Callable[[tuple[Fraction, ...], Fraction], bool]
+) -> Cover | None:
     """An exact cover of `box` by cells each within `radius` of a point where g < 0; None when
     none is found. `within(v, radius)` decides |v| <= radius exactly."""
     import numpy as np
@@ -77,8 +82,10 @@ def cover(g: Terms, box: Box, norm: Norm, radius: Fraction,
         return None
     side = max(hi - lo for lo, hi in box)
     parts = max(1, int(side / (radius / 2)) + 1)
-    cells = [tuple((lo + (hi - lo) * Fraction(i, parts), lo + (hi - lo) * Fraction(i + 1, parts))
-                   for (lo, hi), i in zip(box, index)) for index in itertools.product(range(parts), repeat=n)]
+    cells = [
+        tuple((lo + (hi - lo) * Fraction(i, parts), lo + (hi - lo) * Fraction(i + 1, parts)) for (lo, hi), i in zip(box, index))
+        for index in itertools.product(range(parts), repeat=n)
+    ]
     found: list[tuple[Box, Point]] = []
     pending = [(c, 0) for c in cells]
     while pending:

@@ -129,8 +129,15 @@ def locate(p: Terms, point: tuple[Fraction, ...], space: Space, reach: float) ->
     return estimate(p, tuple(float(v) for v in point), space.norm, space.matrix, reach)
 
 
-def bracket(p: Terms, point: tuple[Fraction, ...], space: Space, degree: int, reach: float,
-            hint: Terms | None = None, memory: int | None = None) -> Bracket:
+def bracket(
+    p: Terms,
+    point: tuple[Fraction, ...],
+    space: Space,
+    degree: int,
+    reach: float,
+    hint: Terms | None = None,
+    memory: int | None = None,
+) -> Bracket:
     """The certified bracket of dist(point, {p < 0}). `hint` is a polynomial whose negative set
     has the same closure (p's square-free part, `polys.reduced`) where p has a repeated factor:
     its boundary is a simple zero, so the numeric nearest point is found to float accuracy
@@ -183,8 +190,7 @@ def backed_off(distance: float, certify: Callable[[Fraction], Inside | None]) ->
     return inside
 
 
-def escape(p: Terms, point: tuple[Fraction, ...], space: Space, nearest: Estimate,
-           radius: Fraction | None) -> Outside | None:
+def escape(p: Terms, point: tuple[Fraction, ...], space: Space, nearest: Estimate, radius: Fraction | None) -> Outside | None:
     """An exact witness just beyond the nearest point found, within `radius` if given."""
     for push in OVERSHOOT:
         u = tuple(Fraction(float(v * (1 + push))) for v in nearest.displacement)
@@ -197,8 +203,15 @@ def escape(p: Terms, point: tuple[Fraction, ...], space: Space, nearest: Estimat
     return None
 
 
-def contained(p: Terms, point: tuple[Fraction, ...], space: Space, radius: Fraction, degree: int,
-              program: BallProgram | None = None, memory: int | None = None) -> Inside | None:
+def contained(
+    p: Terms,
+    point: tuple[Fraction, ...],
+    space: Space,
+    radius: Fraction,
+    degree: int,
+    program: BallProgram | None = None,
+    memory: int | None = None,
+) -> Inside | None:
     """An exact certificate that B(point, radius) lies in {p >= 0}, or None when none was found.
     `program` is the bases (`ball.ball_program`, the same at every radius: a bracket builds
     them once); `memory` the SDP's ceiling in bytes (`blocks.refusal`)."""
@@ -208,8 +221,9 @@ def contained(p: Terms, point: tuple[Fraction, ...], space: Space, radius: Fract
     program = ball_program(p, point, space, degree) if program is None else program
     ys, ws = sympy.symbols(f"y0:{n}"), sympy.symbols(f"w0:{n}")
     rho = sympy.Rational(radius.numerator, radius.denominator)
-    full = substituted(p, [sympy.Rational(c.numerator, c.denominator) + y + rho * w for c, y, w in zip(point, ys, ws)],
-                       (*ys, *ws))
+    full = substituted(
+        p, [sympy.Rational(c.numerator, c.denominator) + y + rho * w for c, y, w in zip(point, ys, ws)], (*ys, *ws)
+    )
     target = {m: c for m, c in full.items() if not any(m[:n])}
     kappa = power_of_two(max(abs(c) for c in target.values()))
     programs = program.programs()
@@ -220,7 +234,7 @@ def contained(p: Terms, point: tuple[Fraction, ...], space: Space, radius: Fract
     multipliers, k = [*_pins(full, kappa, n)], 0
     for (_, indices), blocks in zip(program.balls, program.multipliers):
         out = []
-        for block, gram in zip(blocks, grams[k:k + len(blocks)]):
+        for block, gram in zip(blocks, grams[k : k + len(blocks)]):
             g = rounded(gram, block, programs[k][0], residual)
             out.append(Block(block, tuple(tuple(v / (radius * radius) for v in row) for row in g)))
             k += 1
@@ -233,15 +247,27 @@ def contained(p: Terms, point: tuple[Fraction, ...], space: Space, radius: Fract
         e = tuple(int(j == i) for j in range(n))
         region.append(terms({e: Fraction(1), (0,) * n: -point[i]}))
         region.append(terms({e: Fraction(-1), (0,) * n: point[i]}))
-    claim = ErosionClaim(space.coordinates, p, tuple(region), space.norm, radius, space.weights if space.norm == "weighted" else None)
-    certificate = Certificate(claim, point, (Fraction(1),) * n, radius, 1 / kappa, tuple(multipliers),
-                              tuple(Block(b, tuple(tuple(row) for row in s)) for b, s in zip(program.sigma, sigma)),
-                              f"SOS degree {2 * program.half} ball containment (CLARABEL)")
+    claim = ErosionClaim(
+        space.coordinates, p, tuple(region), space.norm, radius, space.weights if space.norm == "weighted" else None
+    )
+    certificate = Certificate(
+        claim,
+        point,
+        (Fraction(1),) * n,
+        radius,
+        1 / kappa,
+        tuple(multipliers),
+        tuple(Block(b, tuple(tuple(row) for row in s)) for b, s in zip(program.sigma, sigma)),
+        f"SOS degree {2 * program.half} ball containment (CLARABEL)",
+    )
     return None if failure(certificate) is not None else Inside(radius, certificate)
 
 
-def gram_sdp(programs: list[tuple[dict[Monomial, Fraction], tuple[Monomial, ...]]],
-             target: dict[Monomial, float], memory: int | None = None) -> list[np.ndarray] | None:
+def gram_sdp(
+    programs: list[tuple[dict[Monomial, Fraction], tuple[Monomial, ...]]],
+    target: dict[Monomial, float],
+    memory: int | None = None,
+) -> list[np.ndarray] | None:
     """Gram matrices G_k, PSD and as far inside the cone as possible, with
     target = sum_k poly_k (b_k^T G_k b_k) for the (premise poly_k, basis b_k) programs: one
     block SDP, numeric (a candidate until `verify.failure` accepts the rounded certificate);
@@ -253,8 +279,12 @@ def gram_sdp(programs: list[tuple[dict[Monomial, Fraction], tuple[Monomial, ...]
 
     entries = []
     for k, (poly, basis) in enumerate(programs):
-        entries += [(row(add_monomials(add_monomials(a, b), pm)), k, i, j, float(c))
-                    for i, a in enumerate(basis) for j, b in enumerate(basis) for pm, c in poly.items()]
+        entries += [
+            (row(add_monomials(add_monomials(a, b), pm)), k, i, j, float(c))
+            for i, a in enumerate(basis)
+            for j, b in enumerate(basis)
+            for pm, c in poly.items()
+        ]
     for m in target:
         row(m)
     b = np.zeros(len(rows))
@@ -267,8 +297,9 @@ def gram_sdp(programs: list[tuple[dict[Monomial, Fraction], tuple[Monomial, ...]
     return list(found.blocks)
 
 
-def rounded(gram: np.ndarray, basis: list[Monomial], poly: dict[Monomial, Fraction],
-            residual: dict[Monomial, Fraction]) -> list[list[Fraction]]:
+def rounded(
+    gram: np.ndarray, basis: list[Monomial], poly: dict[Monomial, Fraction], residual: dict[Monomial, Fraction]
+) -> list[list[Fraction]]:
     """`gram` symmetrised and rounded to the dyadic grid, exactly; its product with the premise
     `poly` is taken off `residual` (what the last SOS term must then match, `project`)."""
     g = [[dyadic(v) for v in row] for row in (gram + gram.T) / 2]

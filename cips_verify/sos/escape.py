@@ -54,8 +54,14 @@ def _floats(g: Terms):
     return value
 
 
-def search(g: Terms, starts: tuple[Point, ...], norm: Norm, radius: sympy.Expr,
-           within: Callable[[Point, sympy.Expr], bool], outside: Callable[[Point], bool]) -> tuple[Point, Point] | None:
+def search(
+    g: Terms,
+    starts: tuple[Point, ...],
+    norm: Norm,
+    radius: sympy.Expr,
+    within: Callable[[Point, sympy.Expr], bool],
+    outside: Callable[[Point], bool],
+) -> tuple[Point, Point] | None:
     """(p, u): p one of `starts`, `within(u, radius)` and `outside(p + u)` both exactly true."""
     import numpy as np
 

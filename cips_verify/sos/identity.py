@@ -33,8 +33,14 @@ from .polys import add_monomials, rational, to_terms, unit
 ONE = Fraction(1)
 
 
-def identity_certificate(shape: Shape, norm: Norm, symbols: tuple[sympy.Symbol, ...], expr: sympy.Expr,
-                         eroded: tuple[sympy.Expr, ...], radius: sympy.Expr) -> Certificate | None:
+def identity_certificate(
+    shape: Shape,
+    norm: Norm,
+    symbols: tuple[sympy.Symbol, ...],
+    expr: sympy.Expr,
+    eroded: tuple[sympy.Expr, ...],
+    radius: sympy.Expr,
+) -> Certificate | None:
     """The certificate that `eroded` (the exact rule's constraints) is sound for `expr >= 0`."""
     r = rational(radius)
     region = tuple(e for e in eroded if e.free_symbols)  # constants are decided exactly elsewhere
@@ -65,8 +71,16 @@ def _max_halfspace(claim: ErosionClaim, a: list[Fraction], r: Fraction) -> Certi
         if ai != 0:
             premise = 1 + 2 * i + (1 if ai > 0 else 0)
             multipliers.append(Multiplier((premise,), (Block((zero,), ((abs(ai),),)),)))
-    return Certificate(claim, (Fraction(0),) * n, (ONE,) * n, ONE, ONE, tuple(multipliers), (),
-                       "identity r |a|_1 + a.u = sum |a_i| (r + sign(a_i) u_i)")
+    return Certificate(
+        claim,
+        (Fraction(0),) * n,
+        (ONE,) * n,
+        ONE,
+        ONE,
+        tuple(multipliers),
+        (),
+        "identity r |a|_1 + a.u = sum |a_i| (r + sign(a_i) u_i)",
+    )
 
 
 def _halfspace(claim: ErosionClaim, a: list[Fraction], d: Fraction | None, weights, r: Fraction) -> Certificate | None:
@@ -78,10 +92,17 @@ def _halfspace(claim: ErosionClaim, a: list[Fraction], d: Fraction | None, weigh
     basis = (zero,) + tuple(unit(2 * n, n + i) for i in range(n))
     gram = [[r * r * d * d] + [r * d * ai for ai in a]]
     gram += [[r * d * a[i]] + [d * d * weights[i][j] for j in range(n)] for i in range(n)]
-    multipliers = (Multiplier((0,), (Block((zero,), ((2 * r * d,),)),)),
-                   Multiplier((1,), (Block((zero,), ((d * d,),)),)))
-    return Certificate(claim, center, half, ONE, 2 * r * d, multipliers, (Block(basis, _frozen(gram)),),
-                       "Cauchy-Schwarz identity for a halfspace")
+    multipliers = (Multiplier((0,), (Block((zero,), ((2 * r * d,),)),)), Multiplier((1,), (Block((zero,), ((d * d,),)),)))
+    return Certificate(
+        claim,
+        center,
+        half,
+        ONE,
+        2 * r * d,
+        multipliers,
+        (Block(basis, _frozen(gram)),),
+        "Cauchy-Schwarz identity for a halfspace",
+    )
 
 
 def _ball(claim: ErosionClaim, shape: Ellipsoid, weights, r: Fraction) -> Certificate | None:
@@ -106,14 +127,29 @@ def _ball(claim: ErosionClaim, shape: Ellipsoid, weights, r: Fraction) -> Certif
         return None
     twice = tuple(unit(2 * n, i) for i in range(2 * n))
     cross = -edge * r if shape.inside else edge * r  # N(r v -+ edge u)
-    gram = [[(r * r if i < n and j < n else edge * edge if i >= n and j >= n else cross) * weights[i % n][j % n]
-             for j in range(2 * n)] for i in range(2 * n)]
+    gram = [
+        [
+            (r * r if i < n and j < n else edge * edge if i >= n and j >= n else cross) * weights[i % n][j % n]
+            for j in range(2 * n)
+        ]
+        for i in range(2 * n)
+    ]
     zero = (0,) * (2 * n)
-    multipliers = (Multiplier((0,), (Block((zero,), ((rho * r / kappa,),)),)),
-                   Multiplier((1,), (Block((zero,), ((rho * edge,),)),)))
+    multipliers = (
+        Multiplier((0,), (Block((zero,), ((rho * r / kappa,),)),)),
+        Multiplier((1,), (Block((zero,), ((rho * edge,),)),)),
+    )
     what = "ball" if shape.inside else "ball complement"
-    return Certificate(claim, tuple(center), (ONE,) * n, ONE, edge * r / sigma, multipliers,
-                       (Block(twice, _frozen(gram)),), f"triangle-inequality identity for a {what} of the norm")
+    return Certificate(
+        claim,
+        tuple(center),
+        (ONE,) * n,
+        ONE,
+        edge * r / sigma,
+        multipliers,
+        (Block(twice, _frozen(gram)),),
+        f"triangle-inequality identity for a {what} of the norm",
+    )
 
 
 def _quadratic_form(weights, center) -> dict:
@@ -125,8 +161,12 @@ def _quadratic_form(weights, center) -> dict:
             w = weights[i][j]
             if w == 0:
                 continue
-            for mono, coeff in ((add_monomials(unit(n, i), unit(n, j)), w), (unit(n, i, 1), -w * center[j]),
-                                (unit(n, j, 1), -w * center[i]), ((0,) * n, w * center[i] * center[j])):
+            for mono, coeff in (
+                (add_monomials(unit(n, i), unit(n, j)), w),
+                (unit(n, i, 1), -w * center[j]),
+                (unit(n, j, 1), -w * center[i]),
+                ((0,) * n, w * center[i] * center[j]),
+            ):
                 out[mono] = out.get(mono, Fraction(0)) + coeff
     return out
 

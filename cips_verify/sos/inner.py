@@ -46,7 +46,7 @@ class InnerSet:
     def describe(self) -> str:
         shown = "; ".join(f"margin {a.margin:g}: {a.solver} {a.status}, {a.outcome}" for a in self.attempts)
         blocks = sorted((len(b) for b in self.program.sigma), reverse=True)
-        return (f"degree {self.program.degree}, {len(self.program.group)} sign flip(s), SOS blocks {blocks}; {shown}")
+        return f"degree {self.program.degree}, {len(self.program.group)} sign flip(s), SOS blocks {blocks}; {shown}"
 
 
 def inner_set(problem: ErosionProblem, margins: tuple[float, ...] = MARGINS, memory: int | None = None) -> InnerSet:
@@ -62,8 +62,9 @@ def inner_set(problem: ErosionProblem, margins: tuple[float, ...] = MARGINS, mem
             if numeric.status.startswith("too large"):
                 refused = numeric.status.removeprefix("too large: ")
         if refused is not None:  # the same size at every margin
-            attempts.append(Attempt(margin, "none", "too large", 0.0, 0.0,
-                                    f"{refused}; {remedy(program.degree, len(program.group))}"))
+            attempts.append(
+                Attempt(margin, "none", "too large", 0.0, 0.0, f"{refused}; {remedy(program.degree, len(program.group))}")
+            )
             break
         if not numeric.ok:
             attempts.append(Attempt(margin, numeric.solver, numeric.status, numeric.seconds, 0.0, "no numeric solution"))

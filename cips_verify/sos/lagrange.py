@@ -21,15 +21,24 @@ from ..quantities.horizon import exact_sign
 from .certificate import Matrix
 
 
-def exact_distance(g: sympy.Expr, symbols: tuple[sympy.Symbol, ...], point: tuple[sympy.Rational, ...],
-                   weights: Matrix | None, lo: sympy.Rational, hi: sympy.Rational) -> sympy.Expr | None:
+def exact_distance(
+    g: sympy.Expr,
+    symbols: tuple[sympy.Symbol, ...],
+    point: tuple[sympy.Rational, ...],
+    weights: Matrix | None,
+    lo: sympy.Rational,
+    hi: sympy.Rational,
+) -> sympy.Expr | None:
     """The exact dist(point, {g = 0}) when it is the only critical value in [lo, hi], else None."""
     if len(symbols) != 2:
         return None
     x, y = symbols
     d = sympy.Dummy("t")  # D = |p - x0|^2, the eliminated unknown
-    w = sympy.eye(2) if weights is None else sympy.Matrix([[sympy.Rational(v.numerator, v.denominator) for v in row]
-                                                          for row in weights])
+    w = (
+        sympy.eye(2)
+        if weights is None
+        else sympy.Matrix([[sympy.Rational(v.numerator, v.denominator) for v in row] for row in weights])
+    )
     v = sympy.Matrix([x - point[0], y - point[1]])
     wv = w * v
     cross = sympy.expand(wv[0] * sympy.diff(g, y) - wv[1] * sympy.diff(g, x))

@@ -54,7 +54,7 @@ def evaluator(p: Terms):
         out = np.zeros(len(points))
         step = max(1, CHUNK // max(len(p), 1))
         for start in range(0, len(points), step):
-            chunk = np.ascontiguousarray(points[start:start + step].T)
+            chunk = np.ascontiguousarray(points[start : start + step].T)
             powers = [np.ones_like(chunk)]
             for _ in range(degree):
                 powers.append(powers[-1] * chunk)
@@ -62,10 +62,11 @@ def evaluator(p: Terms):
             terms = np.repeat(coefficients[:, None], chunk.shape[1], axis=1)
             for slot in range(width):
                 terms *= table[exponent[:, slot], variable[:, slot]]
-            total = out[start:start + step]
+            total = out[start : start + step]
             for row in terms:  # in order, not numpy's pairwise sum: the very floats of a loop over the terms
                 total += row
         return out
+
     return f
 
 
@@ -74,14 +75,16 @@ def norm_of(u: np.ndarray, kind: str, weights: np.ndarray | None) -> float:
     return float(norm_type(kind).numeric(u, weights))
 
 
-def estimate(p: Terms, point: tuple[float, ...], kind: str, weights: np.ndarray | None, reach: float,
-             seed: int = 0) -> Estimate | None:
+def estimate(
+    p: Terms, point: tuple[float, ...], kind: str, weights: np.ndarray | None, reach: float, seed: int = 0
+) -> Estimate | None:
     """The nearest point of {p < 0} within `reach` of `point`, or None when none was seen."""
     return nearest_negative(evaluator(p), point, kind, weights, reach, seed)
 
 
-def nearest_negative(f, point: tuple[float, ...], kind: str, weights: np.ndarray | None, reach: float,
-                     seed: int = 0) -> Estimate | None:
+def nearest_negative(
+    f, point: tuple[float, ...], kind: str, weights: np.ndarray | None, reach: float, seed: int = 0
+) -> Estimate | None:
     """`estimate` for any vectorised function f: the nearest point where f < 0."""
     n = len(point)
     x0 = np.array(point, dtype=float)
@@ -126,8 +129,16 @@ def _directions(n: int, kind: str, weights: np.ndarray | None, rng) -> np.ndarra
     return d / scale[:, None]
 
 
-def local(f, point: np.ndarray, direction: np.ndarray, kind: str, weights: np.ndarray | None, reach: float,
-          step: float = 0.01, finest: float = 1e-9) -> Estimate | None:
+def local(
+    f,
+    point: np.ndarray,
+    direction: np.ndarray,
+    kind: str,
+    weights: np.ndarray | None,
+    reach: float,
+    step: float = 0.01,
+    finest: float = 1e-9,
+) -> Estimate | None:
     """The nearest point where f < 0 found by the local search alone, from a guessed direction
     (when the previous answer of a nearby question is known); None when that ray never hits."""
     d = direction / norm_of(direction, kind, weights)
@@ -138,8 +149,9 @@ def local(f, point: np.ndarray, direction: np.ndarray, kind: str, weights: np.nd
     return None if u is None else Estimate(norm_of(u, kind, weights), u)
 
 
-def _refine(f, x0: np.ndarray, start: np.ndarray, kind: str, weights: np.ndarray | None,
-            step: float = 0.1, finest: float = 1e-9) -> np.ndarray | None:
+def _refine(
+    f, x0: np.ndarray, start: np.ndarray, kind: str, weights: np.ndarray | None, step: float = 0.1, finest: float = 1e-9
+) -> np.ndarray | None:
     """A local search over directions for the nearest first hit, from `start`: perturbed
     directions (renormalised in the norm) replace the best when their ray hits {p < 0} sooner,
     and the step shrinks when none does. Gradient-free, so kinks of the max and sum norms are

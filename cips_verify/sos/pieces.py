@@ -49,9 +49,16 @@ def under_approximate(model: Model, piece: Piece, radius: sympy.Expr) -> SosPiec
     g = to_terms(piece.expr, model.symbols)
     if g is None:
         return SosPiece(piece.index, radius, bound, None, (), "the constraint has irrational coefficients")
-    problem = ErosionProblem(tuple(s.name for s in model.symbols), g, model.norm.kind, bound,
-                             tuple(lo for lo, _ in sos.box), tuple(hi for _, hi in sos.box), sos.degree,
-                             model.norm.sos_weights())
+    problem = ErosionProblem(
+        tuple(s.name for s in model.symbols),
+        g,
+        model.norm.kind,
+        bound,
+        tuple(lo for lo, _ in sos.box),
+        tuple(hi for _, hi in sos.box),
+        sos.degree,
+        model.norm.sos_weights(),
+    )
     inner = inner_set(problem)
     if inner.certificate is None:
         return SosPiece(piece.index, radius, bound, inner, (), f"no certified inner set: {inner.reason}")

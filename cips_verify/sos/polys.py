@@ -94,8 +94,7 @@ def substituted(p: Terms, images: list[sympy.Expr], variables) -> dict[Monomial,
 
 
 def to_expr(t: Terms, symbols: tuple[sympy.Symbol, ...]) -> sympy.Expr:
-    return sympy.Add(*[sympy.Rational(c.numerator, c.denominator) * sympy.Mul(*[s**e for s, e in zip(symbols, m)])
-                       for m, c in t])
+    return sympy.Add(*[sympy.Rational(c.numerator, c.denominator) * sympy.Mul(*[s**e for s, e in zip(symbols, m)]) for m, c in t])
 
 
 def unit(nvars: int, i: int, power: int = 1) -> Monomial:
@@ -106,8 +105,9 @@ def add_monomials(a: Monomial, b: Monomial) -> Monomial:
     return tuple(x + y for x, y in zip(a, b))
 
 
-def ball_premises(norm: str, weights: Matrix | None, nvars: int,
-                  first: int = 0) -> list[tuple[dict[Monomial, Fraction], tuple[int, ...]]]:
+def ball_premises(
+    norm: str, weights: Matrix | None, nvars: int, first: int = 0
+) -> list[tuple[dict[Monomial, Fraction], tuple[int, ...]]]:
     """The displacement ball over w = u / r (variables first, first + 1, ... of nvars) as
     polynomials 1 - ..., each with the indices of the checker's displacement premises it stands
     for: max, (r - u_i)(r + u_i) = r^2 (1 - w_i^2), premises 2i and 2i + 1; euclidean, sum and

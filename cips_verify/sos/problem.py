@@ -111,15 +111,26 @@ def compile_program(problem: ErosionProblem) -> Program:
         candidates = [m for m in bases.monomials(2 * n, half - 1) if sum(m[n:]) <= max(w_cap, 0) // 2]
         blocks = tuple(tuple(b) for b in bases.split(candidates, key))
         compiled.append(Premise(poly, indices, factor, blocks))
-        support |= {add_monomials(add_monomials(a, b), p) for blk in blocks for a in blk for b in blk for p in poly if key(a) == key(b)}
+        support |= {
+            add_monomials(add_monomials(a, b), p) for blk in blocks for a in blk for b in blk for p in poly if key(a) == key(b)
+        }
     q_monomials = tuple(m for m in bases.monomials(n, degree) if not any(character(m + (0,) * n, n, group)))
     q_monomials = tuple(m + (0,) * n for m in q_monomials)
     support |= set(q_monomials) | {(0,) * (2 * n)}
     limits = bases.bounds(support, directions)
     sigma = bases.prune(bases.monomials(2 * n, half), directions, limits)
     moments = tuple(_moment(m[:n]) for m in q_monomials)
-    return Program(problem, degree, kappa, target, tuple(compiled),
-                   tuple(tuple(b) for b in bases.split(sigma, key)), q_monomials, moments, tuple(group))
+    return Program(
+        problem,
+        degree,
+        kappa,
+        target,
+        tuple(compiled),
+        tuple(tuple(b) for b in bases.split(sigma, key)),
+        q_monomials,
+        moments,
+        tuple(group),
+    )
 
 
 def _raw(problem: ErosionProblem) -> Poly:
@@ -127,9 +138,12 @@ def _raw(problem: ErosionProblem) -> Poly:
     n = problem.n
     ys = sympy.symbols(f"y0:{n}")
     ws = sympy.symbols(f"w0:{n}")
-    x = [sympy.Rational(c.numerator, c.denominator) + sympy.Rational(h.numerator, h.denominator) * y
-         + sympy.Rational(problem.radius.numerator, problem.radius.denominator) * w
-         for c, h, y, w in zip(problem.center, problem.halfwidth, ys, ws)]
+    x = [
+        sympy.Rational(c.numerator, c.denominator)
+        + sympy.Rational(h.numerator, h.denominator) * y
+        + sympy.Rational(problem.radius.numerator, problem.radius.denominator) * w
+        for c, h, y, w in zip(problem.center, problem.halfwidth, ys, ws)
+    ]
     return substituted(problem.constraint, x, (*ys, *ws))
 
 

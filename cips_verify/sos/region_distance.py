@@ -54,8 +54,15 @@ class SetBracket:
     refused: str = ""  # why the lower end's SDP was not built (`blocks.refusal`)
 
 
-def bracket(p: Terms, region: tuple[Terms, ...], space: Space, box: tuple[tuple[Fraction, Fraction], ...],
-            degree: int, reach: float, memory: int | None = None) -> SetBracket:
+def bracket(
+    p: Terms,
+    region: tuple[Terms, ...],
+    space: Space,
+    box: tuple[tuple[Fraction, Fraction], ...],
+    degree: int,
+    reach: float,
+    memory: int | None = None,
+) -> SetBracket:
     """The certified bracket of min over R of dist(x0, {p < 0}); no lower end, and `refused`
     saying why, when the SDP's memory estimate is above `memory` bytes (`blocks.refusal`)."""
     found = _nearest_pair(p, region, space, box, reach)
@@ -64,11 +71,13 @@ def bracket(p: Terms, region: tuple[Terms, ...], space: Space, box: tuple[tuple[
     distance, pair = found
     top = _top(degree, [*(sum(m) for m, _ in p), *_region_degrees(region)])
     sizes = tuple(len(b) for _, _, b in _programs(_region_degrees(region), space, len(box), top)) + (
-        len(monomials(2 * len(box), top // 2)),)
+        len(monomials(2 * len(box), top // 2)),
+    )
     why = refusal(sdp_size(sizes, len(monomials(2 * len(box), top))), memory)
     if why is not None:
-        return SetBracket(None, pair, f"{why}; a lower sos.degree than {top} would shrink it "
-                                      "(the reset set's program has no sign-flip blocks)")
+        return SetBracket(
+            None, pair, f"{why}; a lower sos.degree than {top} would shrink it (the reset set's program has no sign-flip blocks)"
+        )
     return SetBracket(backed_off(distance, lambda rho: contained(p, region, space, box, rho, degree, memory)), pair)
 
 
@@ -151,8 +160,9 @@ def _alternate(f, region, space, x0: np.ndarray, u: np.ndarray, reach: float):
     return (best[1], best[2]) if final is None or final.distance > best[0] else (best[1], final.displacement)
 
 
-def contained(p: Terms, region: tuple[Terms, ...], space: Space, box, radius: Fraction, degree: int,
-              memory: int | None = None) -> Inside | None:
+def contained(
+    p: Terms, region: tuple[Terms, ...], space: Space, box, radius: Fraction, degree: int, memory: int | None = None
+) -> Inside | None:
     """An exact certificate that every x in R has its closed radius-ball inside {p >= 0}."""
     n = len(box)
     centre = tuple((a + b) / 2 for a, b in box)
@@ -166,11 +176,16 @@ def contained(p: Terms, region: tuple[Terms, ...], space: Space, box, radius: Fr
     kappa = power_of_two(max(abs(c) for c in target.values()))
     degrees = [max(sum(m) for m in poly) for poly in premises]
     top = _top(degree, [*(sum(m) for m in target), *degrees])
-    programs = [(premises[poly] if isinstance(poly, int) else poly, indices, basis)
-                for poly, indices, basis in _programs(degrees, space, n, top)]
+    programs = [
+        (premises[poly] if isinstance(poly, int) else poly, indices, basis)
+        for poly, indices, basis in _programs(degrees, space, n, top)
+    ]
     sigma_basis = monomials(2 * n, top // 2)
-    grams = gram_sdp([(poly, basis) for poly, _, basis in programs] + [({(0,) * (2 * n): Fraction(1)}, sigma_basis)],
-                     {m: float(c / kappa) for m, c in target.items()}, memory)
+    grams = gram_sdp(
+        [(poly, basis) for poly, _, basis in programs] + [({(0,) * (2 * n): Fraction(1)}, sigma_basis)],
+        {m: float(c / kappa) for m, c in target.items()},
+        memory,
+    )
     if grams is None:
         return None
     residual = {m: c / kappa for m, c in target.items()}
@@ -184,7 +199,14 @@ def contained(p: Terms, region: tuple[Terms, ...], space: Space, box, radius: Fr
         return None
     sigma = found[0]
     claim = ErosionClaim(space.coordinates, p, region, space.norm, radius, space.weights if space.norm == "weighted" else None)
-    certificate = Certificate(claim, centre, half, radius, 1 / kappa, tuple(multipliers),
-                              (Block(tuple(sigma_basis), tuple(tuple(r) for r in sigma)),),
-                              f"SOS degree {top} ball containment over the reset set (CLARABEL)")
+    certificate = Certificate(
+        claim,
+        centre,
+        half,
+        radius,
+        1 / kappa,
+        tuple(multipliers),
+        (Block(tuple(sigma_basis), tuple(tuple(r) for r in sigma)),),
+        f"SOS degree {top} ball containment over the reset set (CLARABEL)",
+    )
     return None if failure(certificate) is not None else Inside(radius, certificate)

@@ -74,10 +74,15 @@ def candidate(program: Program, numeric: Numeric) -> tuple[Certificate | None, s
     region = (q_poly, *_box(problem))
     claim = ErosionClaim(problem.coordinates, problem.constraint, region, problem.norm, problem.radius, problem.weights)
     certificate = Certificate(
-        claim, problem.center, problem.halfwidth, problem.radius, 1 / program.kappa,
+        claim,
+        problem.center,
+        problem.halfwidth,
+        problem.radius,
+        1 / program.kappa,
         (Multiplier((0,), (Block((zero,), ((Fraction(1),),)),)), *multipliers),
         tuple(Block(tuple(b), _frozen(g)) for b, g in zip(program.sigma, sigma)),
-        f"SOS degree {program.degree} ({numeric.solver})")
+        f"SOS degree {program.degree} ({numeric.solver})",
+    )
     return certificate, ""
 
 
@@ -86,7 +91,7 @@ def _in_coordinates(program: Program, q: list[Fraction]) -> Terms:
     problem = program.problem
     xs = sympy.symbols(f"x0:{problem.n}")
     ys = [(x - _r(c)) / _r(h) for x, c, h in zip(xs, problem.center, problem.halfwidth)]
-    expr = sympy.Add(*[_r(c) * sympy.Mul(*[y**e for y, e in zip(ys, m[:problem.n])]) for m, c in zip(program.q_monomials, q)])
+    expr = sympy.Add(*[_r(c) * sympy.Mul(*[y**e for y, e in zip(ys, m[: problem.n])]) for m, c in zip(program.q_monomials, q)])
     poly = sympy.Poly(sympy.expand(expr), *xs)
     return terms({tuple(m): Fraction(int(c.p), int(c.q)) for m, c in poly.terms()})
 

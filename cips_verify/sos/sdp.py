@@ -81,9 +81,13 @@ def block_sdp(program: Program, margin: float) -> BlockSdp:
     zero = (0,) * (2 * program.problem.n)
     grams = [(block, premise.poly) for premise in program.premises for block in premise.blocks]
     grams += [(block, {zero: 1}) for block in program.sigma]
-    entries = [(row(tuple(a + b + p for a, b, p in zip(za, zb, pm))), k, i, j, float(c))
-               for k, (block, poly) in enumerate(grams)
-               for i, za in enumerate(block) for j, zb in enumerate(block) for pm, c in poly.items()]
+    entries = [
+        (row(tuple(a + b + p for a, b, p in zip(za, zb, pm))), k, i, j, float(c))
+        for k, (block, poly) in enumerate(grams)
+        for i, za in enumerate(block)
+        for j, zb in enumerate(block)
+        for pm, c in poly.items()
+    ]
     free = [(row(m), v, 1.0) for v, m in enumerate(program.q_monomials)]
     for m in (*program.target, zero):
         row(m)
@@ -97,16 +101,18 @@ def block_sdp(program: Program, margin: float) -> BlockSdp:
     # in 19 s
     scale = power_of_two(max((abs(m) for m in program.moments), default=Fraction(1)) or Fraction(1))
     moments = np.array([float(m / scale) for m in program.moments])
-    return BlockSdp(len(rows), tuple(len(block) for block, _ in grams), tuple(entries), tuple(free), len(free), b,
-                    moments, margin)
+    return BlockSdp(
+        len(rows), tuple(len(block) for block, _ in grams), tuple(entries), tuple(free), len(free), b, moments, margin
+    )
 
 
-def _numeric(program: Program, solver: str, status: str, seconds: float, q: np.ndarray,
-             grams: list[np.ndarray], objective: float) -> Numeric:
+def _numeric(
+    program: Program, solver: str, status: str, seconds: float, q: np.ndarray, grams: list[np.ndarray], objective: float
+) -> Numeric:
     """The Gram matrices handed back per premise (in `block_sdp`'s order), the rest to sigma."""
     multipliers, k = [], 0
     for premise in program.premises:
-        multipliers.append(tuple(grams[k:k + len(premise.blocks)]))
+        multipliers.append(tuple(grams[k : k + len(premise.blocks)]))
         k += len(premise.blocks)
     return Numeric(solver, status, seconds, q, tuple(multipliers), tuple(grams[k:]), objective)
 
@@ -114,12 +120,18 @@ def _numeric(program: Program, solver: str, status: str, seconds: float, q: np.n
 def _clarabel(program: Program, sdp: BlockSdp) -> Numeric:
     """The block SDP handed to Clarabel directly (`blocks.py`: no cvxpy import on the way)."""
     found = solve_blocks(sdp, tolerance=1e-8)
-    status = ("optimal" if found.status == "Solved" else "optimal_inaccurate" if found.ok
-              else "infeasible" if "Infeasible" in found.status else found.status.lower())
+    status = (
+        "optimal"
+        if found.status == "Solved"
+        else "optimal_inaccurate"
+        if found.ok
+        else "infeasible"
+        if "Infeasible" in found.status
+        else found.status.lower()
+    )
     if not found.ok:
         return Numeric("CLARABEL", status, found.seconds, None, (), ())
-    return _numeric(program, "CLARABEL", status, found.seconds, found.free, list(found.blocks),
-                    float(sdp.objective @ found.free))
+    return _numeric(program, "CLARABEL", status, found.seconds, found.free, list(found.blocks), float(sdp.objective @ found.free))
 
 
 def _cvxpy(program: Program, sdp: BlockSdp, solver: str) -> Numeric:
@@ -150,5 +162,12 @@ def _cvxpy(program: Program, sdp: BlockSdp, solver: str) -> Numeric:
     seconds = time.perf_counter() - start
     if q.value is None:
         return Numeric(solver, str(problem.status), seconds, None, (), ())
-    return _numeric(program, solver, str(problem.status), seconds, np.array(q.value),
-                    [np.array(x.value) for x in variables], float(problem.value))
+    return _numeric(
+        program,
+        solver,
+        str(problem.status),
+        seconds,
+        np.array(q.value),
+        [np.array(x.value) for x in variables],
+        float(problem.value),
+    )

@@ -152,8 +152,9 @@ def _displacement(c: Certificate, n: int) -> list[Poly]:
             for sign in (-1, 1):
                 out.append(_linear(2 * n, r, {n + i: sign * s}))
         return out
-    weights = claim.weights if claim.norm == "weighted" else tuple(
-        tuple(Fraction(int(i == j)) for j in range(n)) for i in range(n))
+    weights = (
+        claim.weights if claim.norm == "weighted" else tuple(tuple(Fraction(int(i == j)) for j in range(n)) for i in range(n))
+    )
     ball: Poly = {zero: r * r}
     for i in range(n):
         for j in range(n):

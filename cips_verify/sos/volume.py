@@ -51,8 +51,10 @@ class VolumeRatio:
     seconds: float
 
     def describe(self) -> str:
-        return (f"volume ratio {self.ratio:.3f} (95% CI {self.low:.3f}-{self.high:.3f}; {self.inner}/{self.eroded} "
-                f"of {self.samples} samples, {self.optimised} optimised, {self.z3_checked} by z3, {self.uncertain} uncertain)")
+        return (
+            f"volume ratio {self.ratio:.3f} (95% CI {self.low:.3f}-{self.high:.3f}; {self.inner}/{self.eroded} "
+            f"of {self.samples} samples, {self.optimised} optimised, {self.z3_checked} by z3, {self.uncertain} uncertain)"
+        )
 
 
 def evaluator(t: Terms):
@@ -62,11 +64,13 @@ def evaluator(t: Terms):
 
     def f(points: np.ndarray) -> np.ndarray:
         return (np.prod(points[:, None, :] ** exps[None, :, :], axis=2)) @ coeffs
+
     return f
 
 
-def volume_ratio(certificate: Certificate, solve: Solve, samples: int = 2000, seed: int = 0, starts: int = 4,
-                 timeout_s: float = 2.0) -> VolumeRatio:
+def volume_ratio(
+    certificate: Certificate, solve: Solve, samples: int = 2000, seed: int = 0, starts: int = 4, timeout_s: float = 2.0
+) -> VolumeRatio:
     """The ratio of the certificate's inner set to the exact erosion of its constraint (same
     radius); `solve` decides the samples the optimiser leaves open, `timeout_s` each at most."""
     start = time.perf_counter()
@@ -98,8 +102,9 @@ def volume_ratio(certificate: Certificate, solve: Solve, samples: int = 2000, se
     ratio = inner / decided
     low = _wilson(inner, eroded + uncertain)[0]
     high = _wilson(inner, decided)[1]
-    return VolumeRatio(ratio, low, high, samples, eroded, inner, uncertain, oracle.optimised, oracle.z3_checked,
-                       time.perf_counter() - start)
+    return VolumeRatio(
+        ratio, low, high, samples, eroded, inner, uncertain, oracle.optimised, oracle.z3_checked, time.perf_counter() - start
+    )
 
 
 def _wilson(k: int, n: int) -> tuple[float, float]:
@@ -178,8 +183,11 @@ class _Oracle:
         us = sympy.symbols(f"u0:{self.n}", real=True)
         point = [sympy.Rational(Fraction(float(v))) + du for v, du in zip(x, us)]
         g = sum(sympy.Rational(c) * sympy.Mul(*[p**e for p, e in zip(point, m)]) for m, c in self.claim.constraint)
-        weights = None if self.claim.weights is None else sympy.ImmutableMatrix(
-            [[sympy.Rational(v) for v in row] for row in self.claim.weights])
+        weights = (
+            None
+            if self.claim.weights is None
+            else sympy.ImmutableMatrix([[sympy.Rational(v) for v in row] for row in self.claim.weights])
+        )
         norm = Norm(self.claim.norm, self.n, weights)
         radius = sympy.Rational(self.claim.radius)
         answer = self._solve(Query("leaves", conjunction(norm.within(us, radius), g < 0), "unsat", us), self.timeout_s)

@@ -14,5 +14,7 @@ from .types import Spec
 
 def require_deterministic(spec: Spec, command: str) -> None:
     if spec.risk is not None:
-        raise UsageError(f"{spec.source}: {command} models adversarial drift only, and this spec has a brownian source "
-                         f"(risk {show(sympy.Rational(spec.risk))}): `cips-verify check` proves its chance constraints")
+        raise UsageError(
+            f"{spec.source}: {command} models adversarial drift only, and this spec has a brownian source "
+            f"(risk {show(sympy.Rational(spec.risk))}): `cips-verify check` proves its chance constraints"
+        )

@@ -32,8 +32,7 @@ BOOL_TAG = _YAML + "bool"
 TIMESTAMP_TAG = _YAML + "timestamp"
 # The tags PyYAML's safe resolver gives plain YAML, and their explicit forms (`!!str 5`).
 _STANDARD_TAGS = frozenset(
-    _YAML + name
-    for name in ("str", "int", "float", "bool", "null", "timestamp", "value", "merge", "map", "seq")
+    _YAML + name for name in ("str", "int", "float", "bool", "null", "timestamp", "value", "merge", "map", "seq")
 )
 
 
@@ -192,8 +191,7 @@ def _yaml_error(error: yaml.YAMLError, source: str) -> SpecError:
             f"invalid YAML: {problem}{context}",
             _location(source, mark),
             None,
-            "Check the indentation and the quoting; quote expressions that contain ':', '#', "
-            "'[', '{' or a comma.",
+            "Check the indentation and the quoting; quote expressions that contain ':', '#', '[', '{' or a comma.",
         )
     if isinstance(error, yaml.reader.ReaderError):
         code = ord(error.character) if isinstance(error.character, str) else error.character
@@ -219,15 +217,11 @@ def compose(text: str, source: str = "<string>") -> YMap:
         node = yaml.compose(text, Loader=lambda stream: _NodeLoader(stream, source))
     except yaml.reader.ReaderError as error:
         refusal = _yaml_error(error, source)
-        raise SpecError(
-            refusal.message, _reader_location(error, text, source), None, refusal.hint
-        ) from None
+        raise SpecError(refusal.message, _reader_location(error, text, source), None, refusal.hint) from None
     except yaml.YAMLError as error:
         raise _yaml_error(error, source) from None
     except RecursionError:  # belt and braces: MAX_DEPTH should make this unreachable
-        raise SpecError(
-            "the YAML is nested too deeply", Location(source, 1, 1), None, "Flatten it."
-        ) from None
+        raise SpecError("the YAML is nested too deeply", Location(source, 1, 1), None, "Flatten it.") from None
     if node is None or (isinstance(node, ScalarNode) and node.tag == NULL_TAG and not node.value):
         raise SpecError(
             "the spec is empty",
@@ -275,8 +269,7 @@ class _Converter:
                     f"a key must be a name, not {kind_of(key)}",
                     key.location,
                     path or None,
-                    "Write keys as plain names such as 'latency'; quote a key like \"1\" or "
-                    '"true" if you really mean that text.',
+                    'Write keys as plain names such as \'latency\'; quote a key like "1" or "true" if you really mean that text.',
                 )
             if key.text in seen:
                 first = seen[key.text].location

@@ -62,6 +62,7 @@ def largest_lower(f: Callable[[Fraction], Enclosure], budget: Fraction, grow: bo
     f(t).hi <= budget when f grows with its argument (times), the smallest when it falls
     (radii). The floats of the grid's search only choose the point; the returned `proved` is
     decided by f's exact enclosure."""
+
     def ok(x: Fraction) -> bool:
         return f(x).hi <= budget
 
@@ -95,8 +96,7 @@ def _gap(p: Enclosure, budget: Fraction) -> float:
     return (math.log(hi.numerator) - math.log(hi.denominator)) - (math.log(budget.numerator) - math.log(budget.denominator))
 
 
-def _narrow(f: Callable[[Fraction], Enclosure], budget: Fraction, grow: bool, a: int, b: int,
-            step: Fraction) -> tuple[int, int]:
+def _narrow(f: Callable[[Fraction], Enclosure], budget: Fraction, grow: bool, a: int, b: int, step: Fraction) -> tuple[int, int]:
     """The grid bracket [a, b] shrunk to b = a + 1 by the Illinois variant of regula falsi on
     log(p / budget): every probe is decided by f's exact enclosure, so the invariant and the
     point found are those of plain bisection (ok is monotone); the floats only choose where
@@ -127,6 +127,7 @@ def _beyond(f: Callable[[Fraction], Enclosure], budget: Fraction, grow: bool, fi
     """The nearest grid point past the proved one (from grid index `first` on) where f's lower
     end exceeds the budget: one step away for an exact law, further where only the upper end
     is tight (a ball's chi-type tail). None when none is found within 2^40 steps."""
+
     def fails(m: int) -> bool:
         return m > 0 and f(m * step).lo > budget
 

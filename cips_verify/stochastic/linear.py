@@ -38,8 +38,9 @@ def lipschitz(model: Model) -> sympy.Rational:
     modulus = sympy.expand(model.spec.drift.modulus)
     rate = sympy.simplify(modulus / H) if modulus != 0 else sympy.Integer(0)
     if not (isinstance(rate, sympy.Rational) and rate >= 0):
-        raise OutsideClass(f"the deterministic part w(h) = {modulus} is not L*h; only a Lipschitz bound "
-                           "beside Brownian noise is decided")
+        raise OutsideClass(
+            f"the deterministic part w(h) = {modulus} is not L*h; only a Lipschitz bound beside Brownian noise is decided"
+        )
     return rate
 
 
@@ -62,8 +63,10 @@ def law(model: Model, sigma: Fraction) -> Polyhedron | Ball:
         return _ball(model, model.pieces[0], rate, noise)
     for piece in model.pieces:
         if not isinstance(piece.shape, Halfspace):
-            raise OutsideClass(f"'{piece.constraint.text}' is neither a linear inequality nor the only constraint, a "
-                               "euclidean ball: no bound on its exit probability is implemented")
+            raise OutsideClass(
+                f"'{piece.constraint.text}' is neither a linear inequality nor the only constraint, a "
+                "euclidean ball: no bound on its exit probability is implemented"
+            )
         normal = tuple(sympy.Rational(v) for v in piece.shape.normal)
         dual = sympy.radsimp(model.norm.dual(normal))
         scale = sympy.sqrt(sum(v * v for v in normal))
@@ -78,12 +81,19 @@ def _ball(model: Model, piece, rate: sympy.Rational, noise: sympy.Rational) -> B
     """|x - c| <= R in the euclidean norm (the matrix of the quadric a multiple of I)."""
     shape = piece.shape
     n = len(model.symbols)
-    if (not shape.inside or model.spec.space.norm.kind != "euclidean"
-            or shape.matrix != shape.matrix[0, 0] * sympy.eye(n) or not shape.matrix[0, 0] > 0):
+    if (
+        not shape.inside
+        or model.spec.space.norm.kind != "euclidean"
+        or shape.matrix != shape.matrix[0, 0] * sympy.eye(n)
+        or not shape.matrix[0, 0] > 0
+    ):
         kind = model.spec.space.norm.kind
-        raise OutsideClass(f"'{piece.constraint.text}' under the {kind} norm: the chance law of a quadric is decided for a "
-                           "ball of the euclidean norm only (a polyhedral A under any norm)" if kind != "euclidean" else
-                           f"'{piece.constraint.text}' is not a ball of the euclidean norm (an ellipsoid or a complement)")
+        raise OutsideClass(
+            f"'{piece.constraint.text}' under the {kind} norm: the chance law of a quadric is decided for a "
+            "ball of the euclidean norm only (a polyhedral A under any norm)"
+            if kind != "euclidean"
+            else f"'{piece.constraint.text}' is not a ball of the euclidean norm (an ellipsoid or a complement)"
+        )
     radius = sympy.sqrt(sympy.Rational(shape.radius_squared / shape.matrix[0, 0]))
     distance = sympy.sqrt(sum((p - c) ** 2 for p, c in zip(model.reset_point, shape.center)))
     return Ball(rate, noise, sympy.radsimp(radius), sympy.radsimp(radius - distance), n, piece.index, piece.constraint.text)

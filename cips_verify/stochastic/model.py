@@ -52,11 +52,15 @@ def chance_of(model: Model) -> Chance | Outside:
     starts = [(found.start, found.text)] if isinstance(found, Ball) else [(line.start, line.text) for line in found.lines]
     for start, text in starts:
         if not start > 0:
-            return Outside(f"the reset is {'on the boundary of' if start == 0 else 'outside'} '{text}' (margin "
-                           f"{sympy.sstr(start)}): Brownian noise leaves A at once with probability 1", refutes=True)
+            return Outside(
+                f"the reset is {'on the boundary of' if start == 0 else 'outside'} '{text}' (margin "
+                f"{sympy.sstr(start)}): Brownian noise leaves A at once with probability 1",
+                refutes=True,
+            )
     try:
-        return derive(found, spec.risk, Fraction(str(model.window)), Fraction(str(model.sample_period)),
-                      Fraction(str(model.blind_time)))
+        return derive(
+            found, spec.risk, Fraction(str(model.window)), Fraction(str(model.sample_period)), Fraction(str(model.blind_time))
+        )
     except ValueError as why:  # the risk is spent before any grid time the search reaches
         return Outside(str(why))
 
@@ -65,9 +69,19 @@ def quantities(model: Model, chance: Chance | Outside) -> Quantities:
     """The chance quantities in the fields every report and the certificate writer read."""
     n = len(model.pieces)
     if isinstance(chance, Outside):
-        return Quantities(radii=(), robust_region=None, tau_star=None, tau_pieces=(None,) * n,
-                          tau_robust=None, tau_dt=None, trigger_time=None, trigger_sample=None, min_inter_request=None,
-                          trajectory_exit=None, notes=(chance.reason,))
+        return Quantities(
+            radii=(),
+            robust_region=None,
+            tau_star=None,
+            tau_pieces=(None,) * n,
+            tau_robust=None,
+            tau_dt=None,
+            trigger_time=None,
+            trigger_sample=None,
+            min_inter_request=None,
+            trajectory_exit=None,
+            notes=(chance.reason,),
+        )
     rho = rational(chance.radius.proved.at)
     robust = robust_region(model, chance.law, rho)
     tau = rational(chance.horizon.proved.at)
@@ -79,9 +93,18 @@ def quantities(model: Model, chance: Chance | Outside) -> Quantities:
         tau_robust = Binding(Crossing.at(t), binding.piece)
         tau_dt = dt * (math.floor(t / dt) + 1)
     trigger = latest_request(model, tau)
-    return Quantities(radii=(rho,) * n, robust_region=robust, tau_star=binding, tau_pieces=(None,) * n,
-                      tau_robust=tau_robust, tau_dt=tau_dt, trigger_time=trigger,
-                      trigger_sample=dt * math.floor(trigger / dt), min_inter_request=None, trajectory_exit=None)
+    return Quantities(
+        radii=(rho,) * n,
+        robust_region=robust,
+        tau_star=binding,
+        tau_pieces=(None,) * n,
+        tau_robust=tau_robust,
+        tau_dt=tau_dt,
+        trigger_time=trigger,
+        trigger_sample=dt * math.floor(trigger / dt),
+        min_inter_request=None,
+        trajectory_exit=None,
+    )
 
 
 def robust_region(model: Model, law: Polyhedron | Ball, rho: sympy.Rational) -> tuple[sympy.Expr, ...]:

@@ -37,8 +37,10 @@ class Enclosure:
         return Enclosure(self.lo + other.lo, min(Fraction(1), self.hi + other.hi))
 
     def text(self) -> str:
-        return f"[{mpmath.nstr(mpmath.mpf(self.lo.numerator) / self.lo.denominator, 8)}, " \
-               f"{mpmath.nstr(mpmath.mpf(self.hi.numerator) / self.hi.denominator, 8)}]"
+        return (
+            f"[{mpmath.nstr(mpmath.mpf(self.lo.numerator) / self.lo.denominator, 8)}, "
+            f"{mpmath.nstr(mpmath.mpf(self.hi.numerator) / self.hi.denominator, 8)}]"
+        )
 
 
 BITS = 160  # an endpoint's bits once rounded outward

@@ -165,8 +165,9 @@ def proving_set(spec: Spec, parameter: str, backend: Backend, timeout: float) ->
         varies = next((p for p in _samples(interval) if structure.holds(shape, p) != expected), None)
         if varies is not None:  # a breakpoint the list lacks: a bug of the model, never a verdict
             return ProvingSet(parameter, (), (), f"the piecewise model changes inside {interval.text()} (at {varies})")
-    decided = [Decided(interval, at, structure.holds(shape, at), trial(spec, parameter, at, backend, timeout))
-               for interval, at in pieces]
+    decided = [
+        Decided(interval, at, structure.holds(shape, at), trial(spec, parameter, at, backend, timeout)) for interval, at in pieces
+    ]
     return _judge(parameter, decided)
 
 
@@ -179,8 +180,9 @@ def _judge(parameter: str, decided: list[Decided]) -> ProvingSet:
         if not _agrees(d):
             said = "proved" if d.trial.proved else "not proved"
             model = "proved" if d.predicted else "not proved"
-            return ProvingSet(parameter, (), tuple(decided),
-                              f"at {parameter} = {d.value} check says {said}, the piecewise model {model}")
+            return ProvingSet(
+                parameter, (), tuple(decided), f"at {parameter} = {d.value} check says {said}, the piecewise model {model}"
+            )
     return ProvingSet(parameter, tuple(_joined([d.piece for d in decided if d.trial.proved])), tuple(decided))
 
 
@@ -222,10 +224,14 @@ def _threshold(spec: Spec, backend: Backend, timeout: float) -> ProvingSet:
     if not contained or least is None:
         pieces = [(everywhere, current(spec, "threshold"), contained)]
     else:
-        pieces = [(Interval(None, least, False, False), least - 1, False), (Interval(least, least, True, True), least, True),
-                  (Interval(least, None, False, False), least + 1, True)]
-    return _judge("threshold", [Decided(i, p, verdict, trial(spec, "threshold", p, backend, timeout))
-                                for i, p, verdict in pieces])
+        pieces = [
+            (Interval(None, least, False, False), least - 1, False),
+            (Interval(least, least, True, True), least, True),
+            (Interval(least, None, False, False), least + 1, True),
+        ]
+    return _judge(
+        "threshold", [Decided(i, p, verdict, trial(spec, "threshold", p, backend, timeout)) for i, p, verdict in pieces]
+    )
 
 
 def _fraction(q: sympy.Rational) -> Fraction:

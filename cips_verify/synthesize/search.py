@@ -36,13 +36,15 @@ def with_value(spec: Spec, parameter: str, value: Fraction) -> Spec:
         return dataclasses.replace(spec, timing=dataclasses.replace(spec.timing, latency=value))
     if parameter == "lipschitz":
         rate = sympy.Rational(value.numerator, value.denominator)
-        return dataclasses.replace(spec, drift=Drift(rate * H, value, f"lipschitz {rate}", spec.location_of("drift")),
-                                   stated_drift=True)
+        return dataclasses.replace(
+            spec, drift=Drift(rate * H, value, f"lipschitz {rate}", spec.location_of("drift")), stated_drift=True
+        )
     claim = threshold_claim(spec)
     constraint = claim.constraints[0]
     x = next(iter(constraint.expr.free_symbols))
-    moved = dataclasses.replace(constraint, expr=x - sympy.Rational(value.numerator, value.denominator),
-                                text=f"{x.name} >= {value}")
+    moved = dataclasses.replace(
+        constraint, expr=x - sympy.Rational(value.numerator, value.denominator), text=f"{x.name} >= {value}"
+    )
     claims = tuple(dataclasses.replace(c, constraints=(moved,)) if c is claim else c for c in spec.claims)
     return dataclasses.replace(spec, claims=claims)
 
@@ -54,8 +56,12 @@ def threshold_claim(spec: Spec):
             poly = sympy.Poly(c.expr, *c.expr.free_symbols)
             if c.relation == ">=" and poly.total_degree() == 1 and len(c.expr.free_symbols) == 1 and poly.coeffs()[0] == 1:
                 return claim
-    raise SpecError("--for threshold needs a claimed robust region of one constraint 'x >= threshold'",
-                    spec.location_of("claims"), "claims.robust_region", "Add e.g. 'claims: {robust_region: [gap >= 6.4]}'.")
+    raise SpecError(
+        "--for threshold needs a claimed robust region of one constraint 'x >= threshold'",
+        spec.location_of("claims"),
+        "claims.robust_region",
+        "Add e.g. 'claims: {robust_region: [gap >= 6.4]}'.",
+    )
 
 
 def current(spec: Spec, parameter: str) -> Fraction:
@@ -65,8 +71,12 @@ def current(spec: Spec, parameter: str) -> Fraction:
         return spec.timing.latency
     if parameter == "lipschitz":
         if spec.drift is None or spec.drift.lipschitz is None:
-            raise SpecError(f"--for lipschitz needs a drift given as a Lipschitz constant; this spec's drift is "
-                            f"{_drift_text(spec)}", spec.location_of("drift"), "drift", _lipschitz_fix(spec))
+            raise SpecError(
+                f"--for lipschitz needs a drift given as a Lipschitz constant; this spec's drift is {_drift_text(spec)}",
+                spec.location_of("drift"),
+                "drift",
+                _lipschitz_fix(spec),
+            )
         return spec.drift.lipschitz
     c = threshold_claim(spec).constraints[0]
     return Fraction(-int(sympy.Poly(c.expr).coeff_monomial(1).p), int(sympy.Poly(c.expr).coeff_monomial(1).q))
@@ -87,8 +97,10 @@ def _lipschitz_fix(spec: Spec) -> str:
     if modulus.is_polynomial(H) and sympy.Poly(modulus, H).degree() == 1 and sympy.Poly(modulus, H).coeff_monomial(1) == 0:
         return f"Write 'drift: {{lipschitz: {sympy.Poly(modulus, H).coeff_monomial(H)}}}', the same bound"
     if modulus.has(sympy.sqrt(H)) or any(isinstance(p, sympy.Pow) and 0 < p.exp < 1 for p in sympy.preorder_traversal(modulus)):
-        return ("Its square-root part has unbounded slope at h = 0, so no Lipschitz constant bounds it; "
-                "search --for dt or --for latency instead")
+        return (
+            "Its square-root part has unbounded slope at h = 0, so no Lipschitz constant bounds it; "
+            "search --for dt or --for latency instead"
+        )
     return "Write the drift as 'drift: {lipschitz: L}' with L bounding its slope, or search --for dt or latency"
 
 

@@ -101,12 +101,14 @@ def _claim_horizon(spec: Spec) -> Fraction | None | Outside:
     for claim in spec.claims:
         if claim.kind != "robust_region":
             continue
-        as_reset = dataclasses.replace(spec, reset=ResetSpec(None, claim.constraints, claim.location), claims=(),
-                                       trajectory=None)
+        as_reset = dataclasses.replace(spec, reset=ResetSpec(None, claim.constraints, claim.location), claims=(), trajectory=None)
         found = _tau(as_reset)
         if isinstance(found, Outside) or found is None:
-            return Outside("the claimed region's horizon is not known exactly" if found is not None else
-                           "a claimed region that never leaves A")
+            return Outside(
+                "the claimed region's horizon is not known exactly"
+                if found is not None
+                else "a claimed region that never leaves A"
+            )
         least = found if least is None else min(least, found)
     return least
 
@@ -150,10 +152,13 @@ def shape_of(spec: Spec, parameter: str) -> Shape | Outside:
     if isinstance(slope, Outside):
         return slope
     timing = spec.timing
-    triggers = tuple(c.value for c in spec.claims if c.kind == "trigger_time" and c.value is not None)  # the parser gives each one
+    triggers = tuple(
+        c.value for c in spec.claims if c.kind == "trigger_time" and c.value is not None
+    )  # the parser gives each one
     own = spec.drift.lipschitz if spec.drift is not None and spec.drift.lipschitz is not None else Fraction(1)
-    return Shape(parameter, timing.takes_effect == "next_sample", timing.sample_period, timing.latency, tau,
-                 horizon, triggers, own, slope)
+    return Shape(
+        parameter, timing.takes_effect == "next_sample", timing.sample_period, timing.latency, tau, horizon, triggers, own, slope
+    )
 
 
 @dataclass(frozen=True, slots=True)

@@ -174,9 +174,7 @@ def _invariant_query(
     now, p, land, t, land0 = z3.Reals("now p land t land_0")
     pending = z3.Bool("pending")
 
-    def inv(
-        obj_p: z3.ExprRef, now_: z3.ArithRef, p_: z3.ArithRef, pend: z3.BoolRef | bool, land_: z3.ArithRef
-    ) -> z3.BoolRef:
+    def inv(obj_p: z3.ExprRef, now_: z3.ArithRef, p_: z3.ArithRef, pend: z3.BoolRef | bool, land_: z3.ArithRef) -> z3.BoolRef:
         pend_b = z3.BoolVal(pend) if isinstance(pend, bool) else pend
         return z3.And(
             space.inE(obj_p, r),
@@ -242,9 +240,7 @@ def _query_metric() -> NegatedStatement:
 def _query_v2v(*, latency: bool = True) -> NegatedStatement:
     dt, lreg = num(DT), num(L_REG)
     radius_arg = dt + lreg if latency else dt
-    return _invariant_query(
-        _Line(Interval.half_line(D_MIN)), Modulus(lipschitz=L_V2V), dt, lreg, radius_arg, symbolic=False
-    )
+    return _invariant_query(_Line(Interval.half_line(D_MIN)), Modulus(lipschitz=L_V2V), dt, lreg, radius_arg, symbolic=False)
 
 
 def _query_v2v_next_tick(*, rounded: bool = True) -> NegatedStatement:

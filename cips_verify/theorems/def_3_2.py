@@ -61,9 +61,7 @@ def _query_2d_max() -> NegatedStatement:
         return zmax(zabs(p1 - x1), zabs(p2 - x2)) <= r
 
     points = [(x1 - r, x2), (x1 + r, x2), (x1, x2 - r), (x1, x2 + r)]
-    ball_instances = conj(
-        in_box(x1, x2), *[z3.Implies(in_ball(p, q), in_box(p, q)) for p, q in points]
-    )
+    ball_instances = conj(in_box(x1, x2), *[z3.Implies(in_ball(p, q), in_box(p, q)) for p, q in points])
     closed = conj(in_box(x1, x2), A1.eroded(x1, r), A2.eroded(x2, r))
     not_ball = z3.Or(z3.Not(in_box(x1, x2)), z3.And(in_ball(y1, y2), z3.Not(in_box(y1, y2))))
     goal = z3.Or(z3.And(ball_instances, z3.Not(closed)), z3.And(closed, not_ball))

@@ -230,9 +230,7 @@ class Modulus:
         """w(total) <= w(a) + w(b) where total = a + b (subadditivity)."""
         if self.fn is None:
             return True
-        return z3.Implies(
-            z3.And(0 <= a, 0 <= b, total == a + b), self.fn(total) <= self.fn(a) + self.fn(b)
-        )
+        return z3.Implies(z3.And(0 <= a, 0 <= b, total == a + b), self.fn(total) <= self.fn(a) + self.fn(b))
 
     def drift(self, gap: Real, earlier: Real, later: Real) -> z3.BoolRef:
         """The drift bound between two times: earlier <= later -> gap <= w(later - earlier).
@@ -305,19 +303,13 @@ class Infimum:
     def exit_at(self, eps: Real) -> Real:
         return self.exit_fn(eps)
 
-    def facts(
-        self, exits: Callable[[Real], z3.BoolRef], eps: Real | None, at: list[Real]
-    ) -> list[z3.BoolRef]:
+    def facts(self, exits: Callable[[Real], z3.BoolRef], eps: Real | None, at: list[Real]) -> list[z3.BoolRef]:
         out = [z3.Implies(self.finite, self.tau >= 0)]
         if eps is not None:
             e = self.exit_at(eps)
-            out.append(
-                z3.Implies(z3.And(self.finite, eps > 0), z3.And(self.tau <= e, e < self.tau + eps, exits(e)))
-            )
+            out.append(z3.Implies(z3.And(self.finite, eps > 0), z3.And(self.tau <= e, e < self.tau + eps, exits(e))))
         for t in at:
-            out.append(
-                z3.Implies(z3.And(t >= 0, z3.Or(z3.Not(self.finite), t < self.tau)), z3.Not(exits(t)))
-            )
+            out.append(z3.Implies(z3.And(t >= 0, z3.Or(z3.Not(self.finite), t < self.tau)), z3.Not(exits(t))))
         return out
 
     def before(self, other: Infimum) -> z3.BoolRef:

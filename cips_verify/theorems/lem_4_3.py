@@ -191,7 +191,12 @@ def _query_history_sqrt() -> NegatedStatement:
     # (A) p(s) = 0.9 + sqrt(1 - s) is sqrt-admissible on [0, 1]: negation
     s1, s2, a1, a2, q = z3.Reals("s1 s2 a1 a2 q")
     history_bad = z3.And(
-        0 <= s1, s1 <= s2, s2 <= 1, _sqrt(a1, 1 - s1), _sqrt(a2, 1 - s2), _sqrt(q, s2 - s1),
+        0 <= s1,
+        s1 <= s2,
+        s2 <= 1,
+        _sqrt(a1, 1 - s1),
+        _sqrt(a2, 1 - s2),
+        _sqrt(q, s2 - s1),
         zabs(a2 - a1) > q,
     )
     # (B) no continuation exits within h = 1: negation (a value y < 0 at time 1 + b within

@@ -97,7 +97,8 @@ def extract_model(model: z3.ModelRef, assertions: list[z3.BoolRef]) -> dict[str,
             key = decl.name()
         else:
             args = ", ".join(
-                value_text(model.eval(arg, model_completion=True)) for arg in term.children()  # z3 model.eval
+                value_text(model.eval(arg, model_completion=True))
+                for arg in term.children()  # z3 model.eval
             )
             key = f"{decl.name()}({args})"
         out.setdefault(key, value_text(model.eval(term, model_completion=True)))  # z3, not Python eval
@@ -164,8 +165,9 @@ def _group(conn: Connection, theorems: Sequence[Theorem], timeout_s: float) -> N
 
 
 def _undecided(t: Theorem, verdict: Verdict, why: str) -> TheoremResult:
-    return TheoremResult(id=t.id, paper=t.paper, form=t.form, expected=t.expect, verdict=verdict,
-                         seconds=0.0, counterexample=None, detail=why)
+    return TheoremResult(
+        id=t.id, paper=t.paper, form=t.form, expected=t.expect, verdict=verdict, seconds=0.0, counterexample=None, detail=why
+    )
 
 
 def _start(theorems: Sequence[Theorem], timeout_s: float) -> tuple[Connection, mp.process.BaseProcess]:
@@ -177,8 +179,9 @@ def _start(theorems: Sequence[Theorem], timeout_s: float) -> tuple[Connection, m
     return parent, process
 
 
-def _collect(group: Sequence[Theorem], timeout_s: float, conn: Connection,
-             process: mp.process.BaseProcess) -> dict[str, TheoremResult]:
+def _collect(
+    group: Sequence[Theorem], timeout_s: float, conn: Connection, process: mp.process.BaseProcess
+) -> dict[str, TheoremResult]:
     """Each theorem's result as the group's process sends it. One that outlasts its limit (z3
     does not always keep its own on nonlinear queries) is killed and reported unknown, one whose
     process dies an error, and the rest of the group goes on in a process forked anew."""
@@ -194,9 +197,12 @@ def _collect(group: Sequence[Theorem], timeout_s: float, conn: Connection,
         process.kill()
         process.join()  # so that a dead process's exit code is known
         conn.close()
-        out[t.id] = (_undecided(t, "error", f"the process deciding it died (exit code {process.exitcode})") if died else
-                     _undecided(t, "unknown", f"no answer within the {timeout_s:g} s limit (its process was killed)"))
-        conn, process = _start(group[k + 1:], timeout_s)
+        out[t.id] = (
+            _undecided(t, "error", f"the process deciding it died (exit code {process.exitcode})")
+            if died
+            else _undecided(t, "unknown", f"no answer within the {timeout_s:g} s limit (its process was killed)")
+        )
+        conn, process = _start(group[k + 1 :], timeout_s)
     process.join()
     conn.close()
     return out

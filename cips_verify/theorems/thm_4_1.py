@@ -83,9 +83,7 @@ def _sampled_1d(A: Interval, w: Modulus) -> tuple[list[z3.BoolRef | bool], z3.Bo
     return hyps, z3.Not(A.contains(c(tK)))
 
 
-def _continuous_1d(
-    A: Interval, w: Modulus, *, initial: bool, continuous: bool
-) -> tuple[list[z3.BoolRef | bool], z3.BoolRef]:
+def _continuous_1d(A: Interval, w: Modulus, *, initial: bool, continuous: bool) -> tuple[list[z3.BoolRef | bool], z3.BoolRef]:
     assert w.fn is not None
     c = real_fn("c")
     delta = real_fn("delta")

@@ -114,15 +114,11 @@ def _query_1(*, union: bool = False) -> NegatedStatement:
     if union:
         # mutation: a point whose ball lies in A1 u A2 (the ball universal used at y1 and y2) but in
         # neither A1 nor A2 (Skolem points y1, y2): (A1 u A2) (-) r = (A1 (-) r) u (A2 (-) r) fails
-        joint = z3.And(
-            z3.Implies(ball(y1), z3.Or(A1(y1), A2(y1))), z3.Implies(ball(y2), z3.Or(A1(y2), A2(y2)))
-        )
+        joint = z3.And(z3.Implies(ball(y1), z3.Or(A1(y1), A2(y1))), z3.Implies(ball(y2), z3.Or(A1(y2), A2(y2))))
         parts_fail = z3.And(ball(y1), z3.Not(A1(y1)), ball(y2), z3.Not(A2(y2)))
         return NegatedStatement(hypotheses=(r >= 0,), goal=z3.And(joint, parts_fail))
     # (a) the ball lies in A1 n A2 iff it lies in A1 and in A2 (x's ball; Skolem points y1, y2, y3)
-    joint_holds = z3.And(
-        z3.Implies(ball(y1), z3.And(A1(y1), A2(y1))), z3.Implies(ball(y2), z3.And(A1(y2), A2(y2)))
-    )
+    joint_holds = z3.And(z3.Implies(ball(y1), z3.And(A1(y1), A2(y1))), z3.Implies(ball(y2), z3.And(A1(y2), A2(y2))))
     split_fails = z3.Or(z3.And(ball(y1), z3.Not(A1(y1))), z3.And(ball(y2), z3.Not(A2(y2))))
     split_holds = z3.And(z3.Implies(ball(y3), A1(y3)), z3.Implies(ball(y3), A2(y3)))
     joint_fails = z3.And(ball(y3), z3.Not(z3.And(A1(y3), A2(y3))))
@@ -281,9 +277,7 @@ def _query_3(*, inclusion: bool = True) -> NegatedStatement:
 
     # erosion: x in A1 (-) r but not in A2 (-) r (Skolem y: a point of the ball outside A2)
     x, y = z3.Consts("x y", M.P)
-    erosion = z3.And(
-        A1(x), z3.Implies(M.d(x, y) <= r, A1(y)), z3.Or(z3.Not(A2(x)), z3.And(M.d(x, y) <= r, z3.Not(A2(y))))
-    )
+    erosion = z3.And(A1(x), z3.Implies(M.d(x, y) <= r, A1(y)), z3.Or(z3.Not(A2(x)), z3.And(M.d(x, y) <= r, z3.Not(A2(y)))))
     # continuous horizons: tau_2 < tau_1 is impossible
     c = M.traj("c")
     T1, T2 = Infimum.named("1"), Infimum.named("2")

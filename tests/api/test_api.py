@@ -36,9 +36,11 @@ def test_docstring_examples_run(monkeypatch: pytest.MonkeyPatch) -> None:
 def test_import_is_cheap_and_names_are_the_api() -> None:
     """`import cips_verify` loads neither sympy nor z3 (the command line's start-up); the API's
     names stay functions after the pipeline's submodules of the same names are imported."""
-    code = ("import sys, cips_verify; print(sorted(m for m in ('sympy', 'z3', 'cips_verify.api') if m in sys.modules)); "
-            "import cips_verify.pipeline, cips_verify.codegen, cips_verify.simulation, cips_verify.cli.export; "
-            "print(callable(cips_verify.check), callable(cips_verify.export), callable(cips_verify.simulate))")
+    code = (
+        "import sys, cips_verify; print(sorted(m for m in ('sympy', 'z3', 'cips_verify.api') if m in sys.modules)); "
+        "import cips_verify.pipeline, cips_verify.codegen, cips_verify.simulation, cips_verify.cli.export; "
+        "print(callable(cips_verify.check), callable(cips_verify.export), callable(cips_verify.simulate))"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT).stdout
     assert out.splitlines() == ["[]", "True True True"]
 
@@ -70,9 +72,13 @@ def test_report_says_what_the_json_report_says(tmp_path: Path, name: str) -> Non
 
 def test_text_and_path_give_the_same_report(tmp_path: Path) -> None:
     text = (SPECS / "v2v_platoon_published.yaml").read_text()
-    from_text, from_path = cips_verify.check(text, timeout=60), cips_verify.check(str(SPECS / "v2v_platoon_published.yaml"), timeout=60)
-    assert [(r.id, r.verdict, r.counterexample) for r in from_text.obligations] == \
-        [(r.id, r.verdict, r.counterexample) for r in from_path.obligations]
+    from_text, from_path = (
+        cips_verify.check(text, timeout=60),
+        cips_verify.check(str(SPECS / "v2v_platoon_published.yaml"), timeout=60),
+    )
+    assert [(r.id, r.verdict, r.counterexample) for r in from_text.obligations] == [
+        (r.id, r.verdict, r.counterexample) for r in from_path.obligations
+    ]
     assert from_text.quantities == from_path.quantities
 
 
@@ -123,8 +129,9 @@ def test_simulate_gives_the_command_lines_table(tmp_path: Path, capsys: pytest.C
 def test_the_notebook_reproduces_the_readme(tmp_path: Path) -> None:
     """docs/notebook_v2v.py, with `import cips_verify` only, prints the README's V2V numbers,
     which are the command line's."""
-    out = subprocess.run([sys.executable, str(ROOT / "docs" / "notebook_v2v.py")], capture_output=True, text=True,
-                         check=True, cwd=tmp_path).stdout
+    out = subprocess.run(
+        [sys.executable, str(ROOT / "docs" / "notebook_v2v.py")], capture_output=True, text=True, check=True, cwd=tmp_path
+    ).stdout
     lines = dict(line.split(": ", 1) for line in out.splitlines() if ": " in line)
     data = _cli_json(tmp_path, SPECS / "v2v_platoon.yaml")["quantities"]
     assert lines["verdict"] == "proved" and lines["published verdict"] == "refuted"

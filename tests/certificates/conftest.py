@@ -26,8 +26,9 @@ REGENERATE = ".venv/bin/cips-verify check specs/ --certificates"  # the document
 def cli(*args: str, cwd: Path = ROOT, seed: str = "0") -> subprocess.CompletedProcess:
     """`cips-verify ARGS` in a fresh process, from the repository root by default."""
     env = {**os.environ, "PYTHONHASHSEED": seed}
-    return subprocess.run([sys.executable, "-m", "cips_verify.cli.main", *args], cwd=cwd, env=env,
-                          capture_output=True, text=True, timeout=600)
+    return subprocess.run(
+        [sys.executable, "-m", "cips_verify.cli.main", *args], cwd=cwd, env=env, capture_output=True, text=True, timeout=600
+    )
 
 
 def check_here(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess:

@@ -92,8 +92,10 @@ def test_recheck_expect_holds_undecided_certificates_to_their_line(tmp_path):
 
 
 def _verdicts(report: dict) -> list:
-    return [(r["spec"]["file"], r["verdict"], [(o["id"], o["verdict"], o["counterexample"], o["witness"])
-                                               for o in r["obligations"]]) for r in report["reports"]]
+    return [
+        (r["spec"]["file"], r["verdict"], [(o["id"], o["verdict"], o["counterexample"], o["witness"]) for o in r["obligations"]])
+        for r in report["reports"]
+    ]
 
 
 @pytest.mark.slow
@@ -131,15 +133,19 @@ def test_certificate_options_refuse_ambiguity(tmp_path):
     (tmp_path / "a").mkdir(), (tmp_path / "b").mkdir()
     for d in ("a", "b"):
         (tmp_path / d / "same.yaml").write_text((ROOT / "specs" / "v2v_platoon.yaml").read_text())
-    clash = check_here("check", str(tmp_path / "a" / "same.yaml"), str(tmp_path / "b" / "same.yaml"), "--certificates", str(tmp_path))
+    clash = check_here(
+        "check", str(tmp_path / "a" / "same.yaml"), str(tmp_path / "b" / "same.yaml"), "--certificates", str(tmp_path)
+    )
     assert clash.returncode == 3 and "rename one" in clash.stderr
     assert check_here("check", "specs/v2v_platoon.yaml", "--jobs", "0").returncode == 3
 
 
 def test_check_with_a_certificate_does_not_import_cvxpy_or_casadi(tmp_path):
-    code = (f"import sys; from cips_verify.cli.main import main; "
-            f"code = main(['check', 'specs/v2v_platoon.yaml', '--certificate', {str(tmp_path / 'c.json')!r}, '--format', 'sarif', '-o', {str(tmp_path / 'r.sarif')!r}]); "
-            "heavy = sorted(m for m in sys.modules if m.split('.')[0] in ('cvxpy', 'casadi', 'clarabel')); "
-            "print(heavy); raise SystemExit(code or bool(heavy))")
+    code = (
+        f"import sys; from cips_verify.cli.main import main; "
+        f"code = main(['check', 'specs/v2v_platoon.yaml', '--certificate', {str(tmp_path / 'c.json')!r}, '--format', 'sarif', '-o', {str(tmp_path / 'r.sarif')!r}]); "
+        "heavy = sorted(m for m in sys.modules if m.split('.')[0] in ('cvxpy', 'casadi', 'clarabel')); "
+        "print(heavy); raise SystemExit(code or bool(heavy))"
+    )
     done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stdout + done.stderr

@@ -14,8 +14,11 @@ from .conftest import ROOT, SCHEMAS
 
 SPECS = ("specs/v2v_platoon_published.yaml", "specs/uav_slam.yaml")
 # where the refuted claim sits in the published V2V spec: the '[' of 'robust_region: [gap >= 5.55]'
-CLAIM = next((n, text.index("[") + 1) for n, text in
-             enumerate((ROOT / SPECS[0]).read_text().splitlines(), 1) if "robust_region: [gap >= 5.55]" in text)
+CLAIM = next(
+    (n, text.index("[") + 1)
+    for n, text in enumerate((ROOT / SPECS[0]).read_text().splitlines(), 1)
+    if "robust_region: [gap >= 5.55]" in text
+)
 
 
 def _report(out, kind: str):

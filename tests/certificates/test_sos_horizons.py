@@ -77,8 +77,10 @@ def test_a_tau_star_outside_the_bracket_is_refused(pair, fresh, tmp_path, name):
     tau = forged["body"]["quantities"]["tau_star"]
     tau["exact"] = f"({tau['exact']}) + 1/1000"
     outcome = _recheck(pair, forged, tmp_path)
-    assert any(r.startswith("quantities.tau_star") and "only bracketed in [" in r and "certified lower end" in r
-               for r in _refusals(outcome)), outcome.findings
+    assert any(
+        r.startswith("quantities.tau_star") and "only bracketed in [" in r and "certified lower end" in r
+        for r in _refusals(outcome)
+    ), outcome.findings
 
 
 def test_an_exit_moved_inside_a_is_no_evidence(pair, fresh, tmp_path):
@@ -97,8 +99,10 @@ def test_a_ball_about_another_point_than_the_reset_is_refused(pair, fresh, tmp_p
     for oid in ("horizon.continuous", "horizon.trigger"):
         for q in obligation(forged, oid)["queries"]:
             if q.get("certificate"):  # the pin x = -1 moved to x = -1/2 (a point deeper inside A)
-                q["certificate"]["claim"]["region"][:2] = [[[[0, 0, 0], "1/2"], [[1, 0, 0], "1"]],
-                                                           [[[0, 0, 0], "-1/2"], [[1, 0, 0], "-1"]]]
+                q["certificate"]["claim"]["region"][:2] = [
+                    [[[0, 0, 0], "1/2"], [[1, 0, 0], "1"]],
+                    [[[0, 0, 0], "-1/2"], [[1, 0, 0], "-1"]],
+                ]
     outcome = _recheck(pair, forged, tmp_path)
     assert outcome.code == recheck.REFUTED
     assert any("horizon.continuous" in r for r in _refusals(outcome)), outcome.findings

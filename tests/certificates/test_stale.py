@@ -45,10 +45,12 @@ def test_every_spec_has_an_up_to_date_certificate(regenerated):
     orphaned = sorted(set(kept) - set(fresh))
     stale = sorted(name for name in set(fresh) & set(kept) if fresh[name] != kept[name])
     broken = sorted(name for name in kept if not meaning.intact(load(name)))
-    problems = ([f"no certificate for specs/{n[:-5]}.yaml" for n in missing]
-                + [f"certificates/{n} has no spec in specs/ (delete it)" for n in orphaned]
-                + [f"certificates/{n} is stale (it states something else than check derives now)" for n in stale]
-                + [f"certificates/{n} does not re-verify (digests or exact certificates)" for n in broken])
+    problems = (
+        [f"no certificate for specs/{n[:-5]}.yaml" for n in missing]
+        + [f"certificates/{n} has no spec in specs/ (delete it)" for n in orphaned]
+        + [f"certificates/{n} is stale (it states something else than check derives now)" for n in stale]
+        + [f"certificates/{n} does not re-verify (digests or exact certificates)" for n in broken]
+    )
     assert not problems, "; ".join(problems) + f". Regenerate with: {REGENERATE} (from the repository root)"
 
 
@@ -67,7 +69,7 @@ def test_evidence_is_not_part_of_the_meaning_but_statements_are():
     certificate = load("cassini_peanut.json")
     before = meaning.statement_digest(certificate)
     gram = _sos_certificates(certificate)[0]["sigma"][0]["gram"]
-    gram[0][0] = str(Fraction(gram[0][0]) + Fraction(1, 2 ** 30))
+    gram[0][0] = str(Fraction(gram[0][0]) + Fraction(1, 2**30))
     assert meaning.statement_digest(certificate) == before
     certificate["obligations"][0]["verdict"] = "refuted"
     assert meaning.statement_digest(certificate) != before
@@ -92,10 +94,16 @@ def _check(monkeypatch, name: str, perturb: bool) -> dict:
         numeric = original(program, margin)
         if numeric.ok and numeric.multipliers and numeric.multipliers[0]:
             first = numeric.multipliers[0][0].copy()
-            first[0, 0] += 2.0 ** -30
-            numeric = type(numeric)(numeric.solver, numeric.status, numeric.seconds, numeric.q,
-                                    ((first, *numeric.multipliers[0][1:]), *numeric.multipliers[1:]),
-                                    numeric.sigma, numeric.objective)
+            first[0, 0] += 2.0**-30
+            numeric = type(numeric)(
+                numeric.solver,
+                numeric.status,
+                numeric.seconds,
+                numeric.q,
+                ((first, *numeric.multipliers[0][1:]), *numeric.multipliers[1:]),
+                numeric.sigma,
+                numeric.objective,
+            )
         return numeric
 
     monkeypatch.setattr(inner, "solve", solve if perturb else original)
@@ -127,9 +135,14 @@ def test_a_perturbed_sdp_gives_the_same_statement_and_check_keeps_the_file(monke
 
 
 def _check_in_subprocess(out, env: dict, *where: str) -> None:
-    done = subprocess.run([sys.executable, "-m", "cips_verify.cli.main", "check", "specs/peanut_4d.yaml", *where, str(out),
-                           "--format", "json"], cwd=ROOT, env={**os.environ, "PYTHONHASHSEED": "11", **env},
-                          capture_output=True, text=True, timeout=600)
+    done = subprocess.run(
+        [sys.executable, "-m", "cips_verify.cli.main", "check", "specs/peanut_4d.yaml", *where, str(out), "--format", "json"],
+        cwd=ROOT,
+        env={**os.environ, "PYTHONHASHSEED": "11", **env},
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
     assert done.returncode in (0, 2), done.stderr
 
 

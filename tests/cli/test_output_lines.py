@@ -57,8 +57,11 @@ def test_one_spec_has_no_summary_line(capsys):
 def test_quiet_prints_one_verdict_line_per_spec(capsys):
     code, out, _ = run(capsys, "check", "--quiet", "--no-timings", PROVED, REFUTED)
     assert code == 1
-    assert out.splitlines() == [f"{PROVED}: PROVED (13 proved)", f"{REFUTED}: REFUTED (12 proved, 1 refuted)",
-                                "2 specs: 1 proved, 1 refuted, 0 unknown"]
+    assert out.splitlines() == [
+        f"{PROVED}: PROVED (13 proved)",
+        f"{REFUTED}: REFUTED (12 proved, 1 refuted)",
+        "2 specs: 1 proved, 1 refuted, 0 unknown",
+    ]
 
 
 def test_a_machine_readable_report_on_stdout_sends_the_summary_to_stderr(capsys):
@@ -93,8 +96,9 @@ def test_progress_shows_each_spec_s_own_time(capsys):
         assert re.search(r": (proved|refuted) \([0-9]+\.[0-9] s\)$", line), line
 
 
-@pytest.mark.parametrize("written, meant", [("500 ms", "0.5"), ("60s", "60"), ("2 min", "120"), ("250 us", "0.00025"),
-                                            ("1 h", "3600")])
+@pytest.mark.parametrize(
+    "written, meant", [("500 ms", "0.5"), ("60s", "60"), ("2 min", "120"), ("250 us", "0.00025"), ("1 h", "3600")]
+)
 def test_a_time_with_its_unit_is_answered_with_the_seconds_meant(tmp_path, capsys, written, meant):
     spec = tmp_path / "unit.yaml"
     spec.write_text(Path(PROVED).read_text().replace("latency: 0.1 ", f"latency: {written} ", 1))
@@ -115,10 +119,12 @@ def test_an_unknown_out_of_time_says_how_to_give_it_longer(tmp_path, capsys):
     """A quartic A with no exact erosion rule, a claimed disk decided by a nonlinear solver query,
     and a budget of 10 ms per obligation, which that query cannot meet."""
     spec = tmp_path / "slow.yaml"
-    spec.write_text("cips: 1\nname: slow\nspace: {coordinates: [x, y], norm: euclidean}\n"
-                    "admissible: ['x**4 + y**4 - 3*x**2*y + x*y**3 <= 5']\ndrift: {lipschitz: 0.3}\n"
-                    "timing: {sample_period: 0.2, latency: 0.1}\nregeneration: {reset: {x: 0.1, y: 0.2}}\n"
-                    "window: 10\nclaims: {robust_region: ['x**2 + y**2 <= 1.3']}\n")
+    spec.write_text(
+        "cips: 1\nname: slow\nspace: {coordinates: [x, y], norm: euclidean}\n"
+        "admissible: ['x**4 + y**4 - 3*x**2*y + x*y**3 <= 5']\ndrift: {lipschitz: 0.3}\n"
+        "timing: {sample_period: 0.2, latency: 0.1}\nregeneration: {reset: {x: 0.1, y: 0.2}}\n"
+        "window: 10\nclaims: {robust_region: ['x**2 + y**2 <= 1.3']}\n"
+    )
     code, out, _ = run(capsys, "check", "--timeout", "0.01", str(spec))
     assert code == 2
     lines = [line for line in out.splitlines() if "reason:" in line and ("ran out" in line or "timeout" in line)]

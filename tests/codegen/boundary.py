@@ -27,8 +27,9 @@ from .points import boundary_points, ulp
 def exprs_of(report, test: str) -> list[sympy.Expr]:
     """The exact constraints of a test, as the model and the check have them."""
     model, q = report.model, report.quantities
-    return {"space": list(model.domain), "admissible": [p.expr for p in model.pieces],
-            "robust_region": list(q.robust_region)}[test]
+    return {"space": list(model.domain), "admissible": [p.expr for p in model.pieces], "robust_region": list(q.robust_region)}[
+        test
+    ]
 
 
 def slack(c: Conjunct, point: tuple[Fraction, ...]) -> sympy.Expr:
@@ -75,8 +76,7 @@ def sample(judge: Judge, examples: int) -> list[tuple[str, tuple[float, ...]]]:
     model, real = judge.report.model, judge.plan.fmt.c_type
     out: list[tuple[str, tuple[float, ...]]] = []
 
-    @settings(max_examples=examples, derandomize=True, database=None, deadline=None,
-              suppress_health_check=list(HealthCheck))
+    @settings(max_examples=examples, derandomize=True, database=None, deadline=None, suppress_health_check=list(HealthCheck))
     @given(st.data())
     def draw(data):
         test = data.draw(st.sampled_from(sorted(judge.tests)))

@@ -33,10 +33,28 @@ from .golden import structure
 ROOT = Path(__file__).resolve().parents[2]
 STRICT = ["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic"]
 # the specs of specs/ that check fully proves; test_golden checks that this list is complete
-PROVED = ("annulus_max_norm", "ball_6d", "box_max_norm", "box_max_norm_brownian", "cassini_peanut", "cassini_two_lobes",
-          "composition", "disk_obstacle", "peanut_3d", "peanut_3d_reset_set", "peanut_4d", "peanut_6d", "pendulum_energy",
-          "polytope_corridor", "uav_crosstrack", "uav_slam", "v2v_alg2_as_printed", "v2v_kinematics", "v2v_platoon",
-          "v2v_platoon_brownian")
+PROVED = (
+    "annulus_max_norm",
+    "ball_6d",
+    "box_max_norm",
+    "box_max_norm_brownian",
+    "cassini_peanut",
+    "cassini_two_lobes",
+    "composition",
+    "disk_obstacle",
+    "peanut_3d",
+    "peanut_3d_reset_set",
+    "peanut_4d",
+    "peanut_6d",
+    "pendulum_energy",
+    "polytope_corridor",
+    "uav_crosstrack",
+    "uav_slam",
+    "v2v_alg2_as_printed",
+    "v2v_kinematics",
+    "v2v_platoon",
+    "v2v_platoon_brownian",
+)
 # The per-spec C tests (builds, sanitizers, boundaries, MISRA, branches, engine, ARM, margins) take
 # 2-3 s per spec and test here: the fast set (`pytest -m "not slow"`) runs them on a 1-D and a 2-D
 # spec, the full suite on every spec of PROVED.
@@ -129,8 +147,9 @@ class Library:
         for test in p.tests:
             f = getattr(self.dll, f"abi_{p.names.prefix}_in_{test.name}")
             f.argtypes, f.restype = [real] * n, ctypes.c_bool
-        self.state_type = type("State", (ctypes.Structure,), {"_fields_": [("pending", ctypes.c_bool),
-                                                                           ("wait", ctypes.c_uint32)]})
+        self.state_type = type(
+            "State", (ctypes.Structure,), {"_fields_": [("pending", ctypes.c_bool), ("wait", ctypes.c_uint32)]}
+        )
         step = getattr(self.dll, f"abi_{p.names.prefix}_engine_step")
         step.argtypes, step.restype = [ctypes.POINTER(self.state_type)] + [real] * n, ctypes.c_bool
         init = getattr(self.dll, f"abi_{p.names.prefix}_engine_init")

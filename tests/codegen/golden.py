@@ -50,8 +50,12 @@ def structure(text: str) -> str:
     text = RUST_COMMENT.sub(_rust_comment, text)
     text = FROM_BITS.sub("#", NUMBER.sub("#", text))
     text = POLYNOMIAL.sub(lambda m: "<polynomial>" if "/#" in m.group() else m.group(), text)
-    rounded = [found for pattern in (C_THRESHOLD, RUST_THRESHOLD) for found in pattern.finditer(text)
-               if "proven margin" in found["text"] or "C computes" in found["text"]]  # not an input compared exactly
+    rounded = [
+        found
+        for pattern in (C_THRESHOLD, RUST_THRESHOLD)
+        for found in pattern.finditer(text)
+        if "proven margin" in found["text"] or "C computes" in found["text"]
+    ]  # not an input compared exactly
     for found in rounded:
         text = text.replace(found["text"], EVALUATION.sub("<evaluation>", found["text"]))
         text = _mask_evaluation(text, found["name"])
@@ -60,7 +64,7 @@ def structure(text: str) -> str:
 
 def _rust_comment(m: re.Match) -> str:
     indent, marker = m.group(1), m.group(2)
-    lines = [m.group(3) or ""] + [line.strip()[len(marker):] for line in m.group(4).split("\n") if line.strip()]
+    lines = [m.group(3) or ""] + [line.strip()[len(marker) :] for line in m.group(4).split("\n") if line.strip()]
     return f"{indent}{marker} " + " ".join(" ".join(lines).split())
 
 

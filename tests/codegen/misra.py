@@ -22,8 +22,10 @@ from pathlib import Path
 
 # MISRA C:2012 with Amendments 1 and 2: the Mandatory and the Advisory rules; every other rule is Required
 MANDATORY = frozenset("9.1 12.5 13.6 17.3 17.4 17.6 19.1 21.13 21.17 21.18 21.19 21.20 22.2 22.5 22.6".split())
-ADVISORY = frozenset("""1.2 2.3 2.4 2.5 2.6 2.7 4.2 5.9 8.7 8.9 8.11 8.13 10.5 11.4 11.5 12.1 12.3 12.4 13.3 13.4
-                        15.1 15.4 15.5 17.5 17.8 18.4 18.5 19.2 20.1 20.5 20.10 21.12""".split())
+ADVISORY = frozenset(
+    """1.2 2.3 2.4 2.5 2.6 2.7 4.2 5.9 8.7 8.9 8.11 8.13 10.5 11.4 11.5 12.1 12.3 12.4 13.3 13.4
+                        15.1 15.4 15.5 17.5 17.8 18.4 18.5 19.2 20.1 20.5 20.10 21.12""".split()
+)
 FINDING = re.compile(r"^(?P<file>[^:]+):(?P<line>\d+):(?P<id>\w[\w.-]*)$")
 MISRA = "misra-c2012-"
 
@@ -45,9 +47,24 @@ def findings(source: Path) -> list[tuple[str, int, str]]:
 
     The addon (a Python script) runs on this interpreter, not on whatever `python3` is first on
     PATH: the same on every machine, and a version manager's shim took half of each run here."""
-    done = subprocess.run([cppcheck() or "cppcheck", "--addon=misra", f"--addon-python={sys.executable}", "--enable=style,warning,portability", "--inconclusive",
-                           "--std=c99", "-DFLT_EVAL_METHOD=0", "-q", "--template={file}:{line}:{id}", str(source)],
-                          capture_output=True, text=True, timeout=300, cwd=source.parent)
+    done = subprocess.run(
+        [
+            cppcheck() or "cppcheck",
+            "--addon=misra",
+            f"--addon-python={sys.executable}",
+            "--enable=style,warning,portability",
+            "--inconclusive",
+            "--std=c99",
+            "-DFLT_EVAL_METHOD=0",
+            "-q",
+            "--template={file}:{line}:{id}",
+            str(source),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        cwd=source.parent,
+    )
     assert done.returncode == 0, f"cppcheck failed ({done.returncode}): {done.stderr[-2000:]}"
     out = []
     for line in done.stderr.splitlines():

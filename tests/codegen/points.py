@@ -84,9 +84,9 @@ def boundary_points(data, membership: Membership, symbols, reset, real: str) -> 
     assume(roots)
     point[j] = to_format(draw(st.sampled_from(roots)), real)
     base = tuple(point[i] for i in range(len(symbols)))
-    out = [base[:j] + (step(base[j], k, real),) + base[j + 1:] for k in range(-ULPS, ULPS + 1)]
+    out = [base[:j] + (step(base[j], k, real),) + base[j + 1 :] for k in range(-ULPS, ULPS + 1)]
     for i in range(len(symbols)):
         if i != j:
             for k in (-1, 1):
-                out.append(base[:i] + (step(base[i], k, real),) + base[i + 1:])
+                out.append(base[:i] + (step(base[i], k, real),) + base[i + 1 :])
     return out

@@ -78,8 +78,13 @@ def test_cortex_m4_build_uses_the_fpu_and_does_not_branch(name, plan_of, tmp_pat
 
 def _dispatch(p) -> str:
     args = ", ".join(f"x[{i}]" for i in range(len(p.coordinates)))
-    return "\n".join(f"        {'if' if k == 0 else '} else if'} (k == {k}) {{\n"
-                     f"            says = {p.names.prefix}_in_{m.name}({args});" for k, m in enumerate(p.tests)) + "\n        }"
+    return (
+        "\n".join(
+            f"        {'if' if k == 0 else '} else if'} (k == {k}) {{\n            says = {p.names.prefix}_in_{m.name}({args});"
+            for k, m in enumerate(p.tests)
+        )
+        + "\n        }"
+    )
 
 
 @pytest.mark.slow
@@ -90,8 +95,15 @@ def test_boundary_differential_on_arm_hard_float_under_qemu(name, real, report_o
     qemu = _tool("qemu-arm", "qemu-user")
     report, p = report_of(name), plan_of(name, real)
     write(p, tmp_path)
-    (tmp_path / "driver.c").write_text(DRIVER.format(prefix=p.names.prefix, real=p.fmt.c_type, n=len(p.coordinates),
-                                                     conversion="%a" if real == "float" else "%la", dispatch=_dispatch(p)))
+    (tmp_path / "driver.c").write_text(
+        DRIVER.format(
+            prefix=p.names.prefix,
+            real=p.fmt.c_type,
+            n=len(p.coordinates),
+            conversion="%a" if real == "float" else "%la",
+            dispatch=_dispatch(p),
+        )
+    )
     exe = tmp_path / "driver"
     run([gcc, *STRICT, "-O2", "-mfloat-abi=hard", "-static", str(tmp_path / "driver.c"), "-o", str(exe)])
     judge = Judge(report, p, exact)

@@ -34,8 +34,10 @@ def test_a_proved_spec_exports_a_header_and_its_manifest(tmp_path, capsys, gcc):
     # the threshold is tau - E rounded down: below 22.5 by at least the stated margin
     assert Fraction(wall["threshold"]["exact"]) <= Fraction(45, 2) - Fraction(margin["error"])
     assert "0x1.9p+6" in (out / "polytope_corridor.h").read_text()  # the bound 100, as the filter compares it
-    (out / "user.c").write_text('#include "polytope_corridor.h"\nbool user(double x, double y);\n'
-                                'bool user(double x, double y) { return polytope_corridor_in_robust_region(x, y); }\n')
+    (out / "user.c").write_text(
+        '#include "polytope_corridor.h"\nbool user(double x, double y);\n'
+        "bool user(double x, double y) { return polytope_corridor_in_robust_region(x, y); }\n"
+    )
     run([gcc, *STRICT, "-c", str(out / "user.c"), "-o", str(tmp_path / "corridor.o")])
 
 
@@ -64,14 +66,17 @@ def test_an_unknown_obligation_exports_nothing_and_exits_2(tmp_path, capsys, spe
     assert not out.exists()
 
 
-@pytest.mark.parametrize("argv, message", [
-    (["missing.yaml", "-o", "out"], "missing.yaml: no such file"),
-    (["{spec}", "-o", "out", "--input-bound", "-3"], "--input-bound '-3'"),
-    (["{spec}", "-o", "out", "--input-bound", "lots"], "--input-bound 'lots'"),
-    (["{spec}", "-o", "out", "--real", "half"], "invalid choice: 'half'"),
-    (["{spec}", "-o", "out", "--lang", "ada"], "invalid choice: 'ada'"),
-    (["{spec}"], "the following arguments are required: -o/--output"),
-])
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["missing.yaml", "-o", "out"], "missing.yaml: no such file"),
+        (["{spec}", "-o", "out", "--input-bound", "-3"], "--input-bound '-3'"),
+        (["{spec}", "-o", "out", "--input-bound", "lots"], "--input-bound 'lots'"),
+        (["{spec}", "-o", "out", "--real", "half"], "invalid choice: 'half'"),
+        (["{spec}", "-o", "out", "--lang", "ada"], "invalid choice: 'ada'"),
+        (["{spec}"], "the following arguments are required: -o/--output"),
+    ],
+)
 def test_bad_usage_exits_3_with_one_line(argv, message, tmp_path, capsys):
     argv = [a.format(spec=SPECS / "v2v_platoon.yaml") for a in argv]
     assert main(argv) == 3
@@ -83,7 +88,7 @@ def test_bad_usage_exits_3_with_one_line(argv, message, tmp_path, capsys):
 def test_an_invalid_spec_exits_3_with_its_location(tmp_path, capsys):
     spec = tmp_path / "bad.yaml"
     text = (SPECS / "v2v_platoon.yaml").read_text()
-    line = text[:text.index("- gap >= 3")].count("\n") + 1  # where the spec has it, 1-based
+    line = text[: text.index("- gap >= 3")].count("\n") + 1  # where the spec has it, 1-based
     spec.write_text(text.replace("- gap >= 3", "- gap > 3"))
     assert main([str(spec), "-o", str(tmp_path / "out")]) == 3
     err = capsys.readouterr().err.strip()
@@ -101,7 +106,10 @@ def test_rust_export_writes_a_crate_and_its_manifest(tmp_path, capsys):
     out = tmp_path / "crate"
     assert main([str(SPECS / "v2v_platoon.yaml"), "--lang", "rust", "-o", str(out), "--real", "float"]) == 0
     assert sorted(str(p.relative_to(out)) for p in out.rglob("*") if p.is_file()) == [
-        "Cargo.toml", "src/lib.rs", "v2v_platoon.manifest.json"]
+        "Cargo.toml",
+        "src/lib.rs",
+        "v2v_platoon.manifest.json",
+    ]
     assert "exported v2v-platoon (rust, float)" in capsys.readouterr().out
     lib = (out / "src" / "lib.rs").read_text()
     assert "#![no_std]" in lib and "pub fn in_robust_region(gap: f32) -> bool" in lib

@@ -23,8 +23,21 @@ from .conftest import PER_SPEC, STRICT, a_reset, run, write, write_shim
 EXTRA = ["-Wshadow", "-Wconversion", "-Wdouble-promotion", "-Wcast-qual", "-Wstrict-prototypes"]
 
 # each coordinate takes every one of these; the thresholds and bounds are added per plan
-SPECIAL = ["NAN", "-NAN", "INFINITY", "-INFINITY", "0.0", "-0.0", "{min}", "-{min}", "{true_min}", "{max}", "-{max}",
-           "1e30{suffix}", "-1e30{suffix}"]
+SPECIAL = [
+    "NAN",
+    "-NAN",
+    "INFINITY",
+    "-INFINITY",
+    "0.0",
+    "-0.0",
+    "{min}",
+    "-{min}",
+    "{true_min}",
+    "{max}",
+    "-{max}",
+    "1e30{suffix}",
+    "-1e30{suffix}",
+]
 
 HARNESS = """#include <float.h>
 #include <math.h>
@@ -84,8 +97,17 @@ def _harness(p, reset) -> str:
         schedule = f"    requests += {p.names.prefix}_next_request_tick(0xFFFFFFFFu) < {p.names.prefix}_next_request_tick(0u);\n"
     args = ", ".join(f"x{i}" for i in range(n))
     tests = " + ".join(f"(unsigned long){p.names.prefix}_in_{m.name}({args})" for m in p.tests)
-    return HARNESS.format(prefix=p.names.prefix, real=p.fmt.c_type, values=", ".join(values), n=n, picks=picks, tests=tests,
-                          unpack=unpack, args=args, schedule=schedule)
+    return HARNESS.format(
+        prefix=p.names.prefix,
+        real=p.fmt.c_type,
+        values=", ".join(values),
+        n=n,
+        picks=picks,
+        tests=tests,
+        unpack=unpack,
+        args=args,
+        schedule=schedule,
+    )
 
 
 @pytest.mark.parametrize("real", ["double", "float"])
@@ -101,8 +123,9 @@ def test_builds_strictly_links_from_the_header_alone_and_runs_under_sanitizers(n
     run([gcc, *flags, "-O2", *sources, "-lm", "-o", str(directory / "optimised")])
     sanitized = ["-g", "-O1", "-fsanitize=undefined,address", "-fno-sanitize-recover=all", "-fno-omit-frame-pointer"]
     run([gcc, *flags, *sanitized, *sources, "-lm", "-o", str(directory / "sanitized")])
-    outputs = {run([str(directory / exe)], env={"ASAN_OPTIONS": "detect_leaks=1"}).stdout
-               for exe in ("plain", "optimised", "sanitized")}
+    outputs = {
+        run([str(directory / exe)], env={"ASAN_OPTIONS": "detect_leaks=1"}).stdout for exe in ("plain", "optimised", "sanitized")
+    }
     assert len(outputs) == 1, f"optimisation or sanitizers changed the results: {outputs}"
     inside, requests = map(int, outputs.pop().split())
     assert inside > 0 and requests > 0  # the harness reached both answers
@@ -136,6 +159,5 @@ def test_fma_contraction_really_happens_in_the_contracted_build(gcc, plan_of, tm
 
 def test_fast_math_is_refused_at_compile_time(gcc, plan_of, tmp_path):
     source = write_shim(plan_of("v2v_platoon"), tmp_path)
-    done = subprocess.run([gcc, *STRICT, "-ffast-math", "-c", str(source), "-o", os.devnull],
-                          capture_output=True, text=True)
+    done = subprocess.run([gcc, *STRICT, "-ffast-math", "-c", str(source), "-o", os.devnull], capture_output=True, text=True)
     assert done.returncode != 0 and "-ffast-math reorders the evaluation" in done.stderr

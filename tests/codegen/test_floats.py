@@ -18,7 +18,7 @@ from cips_verify.codegen.floats import DOUBLE, FLOAT, hex_literal, round_to
 
 from .conftest import STRICT, run
 
-rationals = st.fractions(min_value=-10**12, max_value=10**12, max_denominator=10**9).filter(lambda q: q != 0)
+rationals = st.fractions(min_value=-(10**12), max_value=10**12, max_denominator=10**9).filter(lambda q: q != 0)
 tiny = st.fractions(min_value=Fraction(-1, 10**300), max_value=Fraction(1, 10**300), max_denominator=10**400)
 
 
@@ -81,8 +81,15 @@ def test_constants_outside_the_supported_class_are_refused():
 
 
 def test_c_reads_every_literal_as_the_value_it_stands_for(gcc, tmp_path):
-    values = [Fraction(32, 5), Fraction(3, 40), Fraction(-19, 20), Fraction(1, 3), Fraction(10**6), Fraction(1, 2**1074),
-              Fraction(2**1023) * (2 - Fraction(1, 2**52))]
+    values = [
+        Fraction(32, 5),
+        Fraction(3, 40),
+        Fraction(-19, 20),
+        Fraction(1, 3),
+        Fraction(10**6),
+        Fraction(1, 2**1074),
+        Fraction(2**1023) * (2 - Fraction(1, 2**52)),
+    ]
     lines = []
     for fmt, cast in ((DOUBLE, "double"), (FLOAT, "float")):
         for q in values:

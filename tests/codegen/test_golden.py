@@ -43,14 +43,17 @@ def test_generated_code_matches_its_golden_file(name, real, plan_of, report_of):
         assert path.exists(), f"no golden file {path.relative_to(ROOT)}; create it with: {REGENERATE}"
         assert as_golden(report_of(name), path.read_text()) == as_golden(report_of(name), text), (
             f"the generated {filename} ({real}) differs from {path.relative_to(ROOT)}; if the change is intended, "
-            f"regenerate with: {REGENERATE} and review the diff")
+            f"regenerate with: {REGENERATE} and review the diff"
+        )
 
 
 @pytest.mark.slow  # plans every exporting spec
 def test_no_stale_golden_files(plan_of):
     expected = {GOLDEN / real / f for real in REALS for name in PROVED for f in files(plan_of(name, real))}
     present = set(GOLDEN.glob("*/*"))
-    assert present <= expected, f"golden files without a spec that proves: {sorted(str(p.relative_to(ROOT)) for p in present - expected)}"
+    assert present <= expected, (
+        f"golden files without a spec that proves: {sorted(str(p.relative_to(ROOT)) for p in present - expected)}"
+    )
 
 
 # -- what the structure of an SDP-derived file pins, and what it leaves to the per-machine tests ----
@@ -102,14 +105,17 @@ def test_two_cpus_roundings_of_one_inner_set_have_one_structure():
     assert "(uint32_t)(<evaluation> <= CASSINI_PEANUT_ROBUST_4)" in structure(ONE_CPU)
 
 
-@pytest.mark.parametrize("change", [
-    ("CASSINI_PEANUT_ROBUST_4 0x", "CASSINI_PEANUT_ROBUST_5 0x"),  # a constant renamed
-    ("(x >= CASSINI_PEANUT_ROBUST_0)", "(x > CASSINI_PEANUT_ROBUST_0)"),  # a relation of an exact face
-    ("proved by erosion.sos and sampling.latency_safety", "proved by erosion.sos"),  # the proof named
-    ("(uint32_t)(x >= CASSINI_PEANUT_ROBUST_0)\n        & ", ""),  # a conjunct dropped
-    ("double x, double y", "float x, float y"),  # the parameters' type
-    ("<= 0.00417", ">= 0.00417"),  # the inner set's relation
-])
+@pytest.mark.parametrize(
+    "change",
+    [
+        ("CASSINI_PEANUT_ROBUST_4 0x", "CASSINI_PEANUT_ROBUST_5 0x"),  # a constant renamed
+        ("(x >= CASSINI_PEANUT_ROBUST_0)", "(x > CASSINI_PEANUT_ROBUST_0)"),  # a relation of an exact face
+        ("proved by erosion.sos and sampling.latency_safety", "proved by erosion.sos"),  # the proof named
+        ("(uint32_t)(x >= CASSINI_PEANUT_ROBUST_0)\n        & ", ""),  # a conjunct dropped
+        ("double x, double y", "float x, float y"),  # the parameters' type
+        ("<= 0.00417", ">= 0.00417"),  # the inner set's relation
+    ],
+)
 def test_the_structure_still_sees_what_the_printer_decides(change):
     """Each change is the printer's, not the solver's (a name, a relation, a proof, a conjunct,
     a type): masking the numbers must not hide it."""
@@ -122,9 +128,11 @@ def test_a_given_polynomial_and_its_evaluation_stay_as_written():
     """The admissible set's polynomial is the user's (integer coefficients, no fraction): a
     changed sign or operator is a change of the printer's output, seen with the numbers masked.
     Its threshold comment says "given", not erosion.sos, so its evaluation is not masked either."""
-    given = ("/* x**2 + y**2 <= 4 (admissible[0], given): C computes (x * x) + (y * y) with |computed - exact|"
-             " <= E = 0x1p-50 for every input. */\n#define D_ADMISSIBLE_0 0x1p+2\n"
-             "    return ((uint32_t)((x * x) + (y * y) <= D_ADMISSIBLE_0)) == 1u;\n")
+    given = (
+        "/* x**2 + y**2 <= 4 (admissible[0], given): C computes (x * x) + (y * y) with |computed - exact|"
+        " <= E = 0x1p-50 for every input. */\n#define D_ADMISSIBLE_0 0x1p+2\n"
+        "    return ((uint32_t)((x * x) + (y * y) <= D_ADMISSIBLE_0)) == 1u;\n"
+    )
     assert structure(given) == structure(given.replace("0x1p-50", "0x1.8p-51"))
     assert structure(given.replace("x**2 + y**2", "x**2 - y**2")) != structure(given)
     assert structure(given.replace("(x * x) + (y * y) <=", "(x * x) - (y * y) <=")) != structure(given)
@@ -134,15 +142,19 @@ def test_a_given_polynomial_and_its_evaluation_stay_as_written():
 def test_rust_literals_and_doc_lines_are_masked_and_joined():
     """Rust writes a float constant as f64::from_bits(0x...) (its bits in hex) and wraps `///`
     doc lines: both follow the SDP's numbers."""
-    one = ("/// 406409705*x**4/2717908992 + 6455459425*x**2*y**2/21743271936 <= 0.25 (robust_region[0], proved\n"
-           "/// by erosion.sos and sampling.latency_safety): threshold moved by the proven margin E <= 0x1p-14.\n"
-           "pub const ROBUST_4: f64 = f64::from_bits(0x41b5a81c70fff981);\n"
-           "    (y <= ROBUST_3)\n        & ((2601022112.0 * (x * x)) - (23115927276.0 * y) <= ROBUST_4)\n")
-    other = ("/// 812819411*x**4/5435817984 + 6455459425*x**2*y**2/21743271936 <= 0.25 (robust_region[0],\n"
-             "/// proved by erosion.sos and sampling.latency_safety): threshold moved by the proven margin E <=\n"
-             "/// 0x1.8p-15.\n"
-             "pub const ROBUST_4: f64 = 13005110576.0;\n"
-             "    (y <= ROBUST_3)\n        & ((f64::from_bits(0x41e8000000000000) * (x * x)) <= ROBUST_4)\n")
+    one = (
+        "/// 406409705*x**4/2717908992 + 6455459425*x**2*y**2/21743271936 <= 0.25 (robust_region[0], proved\n"
+        "/// by erosion.sos and sampling.latency_safety): threshold moved by the proven margin E <= 0x1p-14.\n"
+        "pub const ROBUST_4: f64 = f64::from_bits(0x41b5a81c70fff981);\n"
+        "    (y <= ROBUST_3)\n        & ((2601022112.0 * (x * x)) - (23115927276.0 * y) <= ROBUST_4)\n"
+    )
+    other = (
+        "/// 812819411*x**4/5435817984 + 6455459425*x**2*y**2/21743271936 <= 0.25 (robust_region[0],\n"
+        "/// proved by erosion.sos and sampling.latency_safety): threshold moved by the proven margin E <=\n"
+        "/// 0x1.8p-15.\n"
+        "pub const ROBUST_4: f64 = 13005110576.0;\n"
+        "    (y <= ROBUST_3)\n        & ((f64::from_bits(0x41e8000000000000) * (x * x)) <= ROBUST_4)\n"
+    )
     assert structure(one) == structure(other)
     assert "(y <= ROBUST_3)" in structure(one)
 
@@ -184,8 +196,16 @@ def test_the_perturbation_moves_each_sdp_answer_by_at_most_its_scale_and_is_undo
 
     import sdp_noise
 
-    sdp = blocks.BlockSdp(2, (2,), ((0, 0, 0, 0, 1.0), (0, 0, 1, 1, 1.0), (1, 0, 0, 1, 0.5), (1, 0, 1, 0, 0.5)),
-                          (), 0, np.array([2.0, 0.5]), np.zeros(0), None)
+    sdp = blocks.BlockSdp(
+        2,
+        (2,),
+        ((0, 0, 0, 0, 1.0), (0, 0, 1, 1, 1.0), (1, 0, 0, 1, 0.5), (1, 0, 1, 0, 0.5)),
+        (),
+        0,
+        np.array([2.0, 0.5]),
+        np.zeros(0),
+        None,
+    )
     with sdp_noise.perturbed(0):  # the plain answers, also under a whole-run CIPS_PERTURB_SDP
         plain = blocks.solve_blocks(sdp, tolerance=1e-10)
     with sdp_noise.perturbed(1e-3):

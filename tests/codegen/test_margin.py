@@ -55,11 +55,17 @@ coefficients = st.integers(-5, 5)
 centres = st.fractions(-10, 10, max_denominator=7)
 
 
-@given(st.lists(st.tuples(coefficients, coefficients, coefficients), min_size=1, max_size=3), centres, centres,
-       st.fractions(-50, 50, max_denominator=9))
+@given(
+    st.lists(st.tuples(coefficients, coefficients, coefficients), min_size=1, max_size=3),
+    centres,
+    centres,
+    st.fractions(-50, 50, max_denominator=9),
+)
 def test_a_form_is_the_constraint_it_came_from(rows, cx, cy, c):
     a, b, k = rows[0]
-    expr = sympy.expand(a * (x - cx) ** 2 + b * (y - cy) ** 2 + k * (x - cx) * (y - cy) + sum(r[0] * x + r[1] * y for r in rows[1:]) + c)
+    expr = sympy.expand(
+        a * (x - cx) ** 2 + b * (y - cy) ** 2 + k * (x - cx) * (y - cy) + sum(r[0] * x + r[1] * y for r in rows[1:]) + c
+    )
     if not expr.free_symbols or sympy.Poly(expr, x, y).total_degree() < 1:
         return
     f = form_of(expr, XY)
@@ -98,8 +104,16 @@ def _exact(node: Node, point: tuple[Fraction, ...]) -> Fraction:
 def test_the_error_bound_holds_on_every_input_tried(real, data):
     fmt = FORMATS[real]
     cx, cy = data.draw(centres), data.draw(centres)
-    expr = data.draw(st.sampled_from([(x - cx) ** 2 + (y - cy) ** 2 - 2, 3 * x - 7 * y + 1, (x - cx) ** 2 + 2 * y**2 + x * y - 5,
-                                      sympy.Rational(57, 2**38) * x**4 + sympy.Rational(757, 2**38) * x**2 * y**2 - y - 1]))
+    expr = data.draw(
+        st.sampled_from(
+            [
+                (x - cx) ** 2 + (y - cy) ** 2 - 2,
+                3 * x - 7 * y + 1,
+                (x - cx) ** 2 + 2 * y**2 + x * y - 5,
+                sympy.Rational(57, 2**38) * x**4 + sympy.Rational(757, 2**38) * x**2 * y**2 - y - 1,
+            ]
+        )
+    )
     tree = build(form_of(expr, XY), fmt)
     lo, width = data.draw(st.fractions(-1000, 1000, max_denominator=3)), data.draw(st.fractions(1, 2000, max_denominator=3))
     box = (Interval(lo, lo + width), Interval(-width, width))
@@ -172,8 +186,9 @@ def test_every_conjunct_evaluates_a_positive_multiple_of_the_constraint_the_chec
         assert sorted(map(str, (c.source.expr for c in m.conjuncts))) == sorted(map(str, proved))
         for c in m.conjuncts:
             sign = 1 if c.form.relation == ">=" else -1
-            ratio = sympy.nsimplify(sympy.cancel(sympy.expand(sign * (_symbolic(c.tree, symbols) - c.form.threshold))
-                                                 / sympy.expand(c.source.expr)))
+            ratio = sympy.nsimplify(
+                sympy.cancel(sympy.expand(sign * (_symbolic(c.tree, symbols) - c.form.threshold)) / sympy.expand(c.source.expr))
+            )
             assert ratio.is_Rational and ratio > 0, (name, c.form.text, ratio)
 
 

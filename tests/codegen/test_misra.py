@@ -41,16 +41,27 @@ CONDITIONAL_BRANCH = re.compile(r"^\s+j(?!mp\b)[a-z]+\s", re.MULTILINE)  # x86: 
 def cppcheck() -> str:
     path = misra.cppcheck()
     if path is None:
-        pytest.skip("cppcheck is not installed: the MISRA C:2012 check of the generated C did NOT run "
-                    "(apt-get install cppcheck; .ci/run installs it)")
+        pytest.skip(
+            "cppcheck is not installed: the MISRA C:2012 check of the generated C did NOT run "
+            "(apt-get install cppcheck; .ci/run installs it)"
+        )
     return path
 
 
 @pytest.fixture(scope="module")
 def one_sided(run_check, spec_text):
     """Two coordinates, a robust region that reads only y (weighted norm [[2, 1], [1, 1]], y <= 3)."""
-    report = run_check(spec_text(name="one-sided", coordinates=["x", "y"], norm={"weighted": [[2, 1], [1, 1]]},
-                                 admissible=["y <= 3"], lipschitz=1, reset={"x": 0, "y": 0}), timeout_s=60.0)
+    report = run_check(
+        spec_text(
+            name="one-sided",
+            coordinates=["x", "y"],
+            norm={"weighted": [[2, 1], [1, 1]]},
+            admissible=["y <= 3"],
+            lipschitz=1,
+            reset={"x": 0, "y": 0},
+        ),
+        timeout_s=60.0,
+    )
     return {real: plan(report, FORMATS[real]) for real in REALS}
 
 
@@ -102,8 +113,9 @@ def test_an_unread_coordinate_builds_with_every_warning_an_error(real, one_sided
 def test_membership_and_engine_step_have_no_conditional_branch(name, real, level, gcc, plan_of, tmp_path):
     p = plan_of(name, real)
     source = write_shim(p, tmp_path)
-    assembly = subprocess.run([gcc, *STRICT, level, "-S", "-o", "-", str(source)], capture_output=True, text=True,
-                              check=True).stdout
+    assembly = subprocess.run(
+        [gcc, *STRICT, level, "-S", "-o", "-", str(source)], capture_output=True, text=True, check=True
+    ).stdout
     # the whole unit: the wrappers and any static function the compiler chose not to inline (-Os)
     assert f"abi_{p.names.prefix}_engine_step:" in assembly
     branches = CONDITIONAL_BRANCH.findall(assembly)

@@ -43,7 +43,8 @@ def test_crate_matches_its_golden_files(name, real, plan_of, report_of):
             continue
         assert path.exists() and as_golden(report_of(name), path.read_text()) == as_golden(report_of(name), text), (
             f"the generated {filename} ({real}) differs from {path.relative_to(ROOT)}; if intended, regenerate with: "
-            "CIPS_UPDATE_GOLDEN=1 .venv/bin/python -m pytest tests/codegen/test_rust.py -k golden")
+            "CIPS_UPDATE_GOLDEN=1 .venv/bin/python -m pytest tests/codegen/test_rust.py -k golden"
+        )
 
 
 def test_rust_names_avoid_rust_keywords(plan_of):
@@ -103,8 +104,14 @@ def test_cargo_test_passes_on_the_boundary_points(name, real, report_of, plan_of
     (crate / "tests").mkdir()
     (crate / "tests" / "boundary.rs").write_text(boundary)
     target = tmp_path_factory.getbasetemp() / "cargo-target"  # shared: the crates have no dependencies to rebuild
-    done = subprocess.run([cargo, "test", "--offline", "--quiet"], cwd=crate, capture_output=True, text=True, timeout=600,
-                          env={**os.environ, "CARGO_TARGET_DIR": str(target), "RUSTFLAGS": "-D warnings"})
+    done = subprocess.run(
+        [cargo, "test", "--offline", "--quiet"],
+        cwd=crate,
+        capture_output=True,
+        text=True,
+        timeout=600,
+        env={**os.environ, "CARGO_TARGET_DIR": str(target), "RUSTFLAGS": "-D warnings"},
+    )
     assert done.returncode == 0, f"cargo test failed for {name} ({real}):\n{done.stdout[-4000:]}\n{done.stderr[-4000:]}"
     passed = [int(n) for n in RESULT.findall(done.stdout)]
     assert sum(passed) >= 3, f"expected the unit tests and the boundary test to run: {done.stdout[-2000:]}"

@@ -29,8 +29,10 @@ PROVED_GOALS = re.compile(r"Proved goals:\s+(\d+)\s*/\s*(\d+)")
 def why3_config(tmp_path_factory) -> Path:
     missing = [tool for tool in ("frama-c", "why3") if shutil.which(tool) is None]
     if missing:
-        pytest.skip(f"{' and '.join(missing)} not installed: the Frama-C WP proofs of the generated C did NOT run "
-                    "(apt-get install frama-c-base why3 z3 cvc4; .ci/run installs them)")
+        pytest.skip(
+            f"{' and '.join(missing)} not installed: the Frama-C WP proofs of the generated C did NOT run "
+            "(apt-get install frama-c-base why3 z3 cvc4; .ci/run installs them)"
+        )
     config = tmp_path_factory.mktemp("why3") / "why3.conf"
     subprocess.run(["why3", "--config", str(config), "config", "detect"], capture_output=True, text=True, check=True)
     if "[partial_prover]" not in config.read_text() and "[prover]" not in config.read_text():
@@ -42,11 +44,30 @@ def wp(header: Path, config: Path) -> tuple[int, int]:
     """(goals proved, goals) of frama-c -wp -wp-rte on a unit that includes `header`."""
     unit = header.parent / "wp_unit.c"
     unit.write_text(f'#include "{header.name}"\n')
-    done = subprocess.run(["frama-c", "-cpp-extra-args=-DFLT_EVAL_METHOD=0", "-warn-special-float", "none",
-                           "-wp", "-wp-rte", "-wp-prover", "z3,cvc4", "-wp-timeout", "60", "-wp-par", "1",
-                           "-wp-cache", "none", str(unit)],
-                          capture_output=True, text=True, timeout=900, cwd=header.parent,
-                          env={"PATH": "/usr/bin:/bin", "HOME": str(header.parent), "WHY3CONFIG": str(config)})
+    done = subprocess.run(
+        [
+            "frama-c",
+            "-cpp-extra-args=-DFLT_EVAL_METHOD=0",
+            "-warn-special-float",
+            "none",
+            "-wp",
+            "-wp-rte",
+            "-wp-prover",
+            "z3,cvc4",
+            "-wp-timeout",
+            "60",
+            "-wp-par",
+            "1",
+            "-wp-cache",
+            "none",
+            str(unit),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=900,
+        cwd=header.parent,
+        env={"PATH": "/usr/bin:/bin", "HOME": str(header.parent), "WHY3CONFIG": str(config)},
+    )
     match = PROVED_GOALS.search(done.stdout)
     assert match, f"frama-c reported no goals ({done.returncode}):\n{done.stdout[-3000:]}\n{done.stderr[-3000:]}"
     return int(match[1]), int(match[2])

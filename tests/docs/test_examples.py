@@ -28,8 +28,8 @@ def test_the_matcher_compares_every_shown_number():
     assert matches(("a: b", "  PROVED x 0.500s tau* = 2 s", "  verdict: PROVED (1 proved) in 1.2 s"), output)
     assert matches(("a: b", "...", "  verdict: PROVED (1 proved) in 1 s"), output)
     assert matches(("a: b", "  PROVED x ... tau* = 2 s", "..."), output)
-    assert not matches(("a: b", "  PROVED x 0.003s tau* = 3 s", "..."), output)        # another number
-    assert not matches(("a: b", "  verdict: PROVED (1 proved) in 0.05 s"), output)     # a line left out
+    assert not matches(("a: b", "  PROVED x 0.003s tau* = 3 s", "..."), output)  # another number
+    assert not matches(("a: b", "  verdict: PROVED (1 proved) in 0.05 s"), output)  # a line left out
     assert not matches(("a: b", "...", "  verdict: PROVED (2 proved) in 0.05 s"), output)
     assert not matches(("...", "extra"), output)
     assert not matches(("a: b", "...", "  verdict: REFUTED ... s"), output)
@@ -49,7 +49,9 @@ def test_a_spec_block_must_be_named_and_a_command_must_be_cips_verify(tmp_path):
         commands(page)
     page.write_text("```console\n$ cips-verify check a.yaml   # exits 1\nline\n$ cips-verify prove\n```\n")
     assert [(c.argv, c.shown, c.exit_code) for c in commands(page)] == [
-        (("cips-verify", "check", "a.yaml"), ("line",), 1), (("cips-verify", "prove"), (), 0)]
+        (("cips-verify", "check", "a.yaml"), ("line",), 1),
+        (("cips-verify", "prove"), (), 0),
+    ]
 
 
 def test_the_pages_have_examples_to_run():
@@ -75,8 +77,7 @@ def test_every_example_prints_what_its_page_shows(page, tmp_path):
         place = f"{where(page)}:{command.line}: {' '.join(command.argv)}"
         assert done.returncode == command.exit_code, f"{place} exited {done.returncode}\n{done.stdout}{done.stderr}"
         printed = done.stdout + done.stderr
-        assert matches(command.shown, printed), f"{place} printed\n{printed}\nwhere the page shows\n" + "\n".join(
-            command.shown)
+        assert matches(command.shown, printed), f"{place} printed\n{printed}\nwhere the page shows\n" + "\n".join(command.shown)
 
 
 def test_the_convention_is_documented_where_developers_look():

@@ -48,8 +48,14 @@ def site(tmp_path_factory) -> Path:
     pytest.importorskip("mkdocstrings", reason="the docs build needs mkdocstrings[python]: pip install -e '.[test]'")
     out = tmp_path_factory.mktemp("site")
     env = {**os.environ, "NO_MKDOCS_2_WARNING": "1"}
-    done = subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict", "--config-file", str(ROOT / "mkdocs.yml"),
-                           "--site-dir", str(out)], cwd=ROOT, env=env, capture_output=True, text=True, timeout=300)
+    done = subprocess.run(
+        [sys.executable, "-m", "mkdocs", "build", "--strict", "--config-file", str(ROOT / "mkdocs.yml"), "--site-dir", str(out)],
+        cwd=ROOT,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert done.returncode == 0, f"mkdocs build --strict failed:\n{done.stderr}"
     assert "WARNING" not in done.stderr, done.stderr
     return out
@@ -193,16 +199,28 @@ def test_every_docs_page_the_repository_names_exists():
     # Code, schemas, specs and tests cite pages ('docs/how-to/stochastic.md'); a cited page that
     # does not exist is a reference a reader cannot follow.
     cited = re.compile(r"(?<![\w/.])docs/[\w/.-]+?\.(?:md|py)\b")
-    places = [*CODE, ROOT / "schemas" / "spec.schema.json", *sorted((ROOT / "specs").glob("*.yaml")),
-              *sorted((ROOT / "tests").rglob("*.py"))]
-    missing = sorted({f"{m.group(0)} ({path.relative_to(ROOT)})" for path in places
-                      for m in cited.finditer(path.read_text(encoding="utf-8")) if not (ROOT / m.group(0)).exists()})
+    places = [
+        *CODE,
+        ROOT / "schemas" / "spec.schema.json",
+        *sorted((ROOT / "specs").glob("*.yaml")),
+        *sorted((ROOT / "tests").rglob("*.py")),
+    ]
+    missing = sorted(
+        {
+            f"{m.group(0)} ({path.relative_to(ROOT)})"
+            for path in places
+            for m in cited.finditer(path.read_text(encoding="utf-8"))
+            if not (ROOT / m.group(0)).exists()
+        }
+    )
     assert not missing, missing
 
 
 def _pages_text() -> dict[str, str]:
-    return {str(p.relative_to(ROOT)): p.read_text(encoding="utf-8")
-            for p in [*sorted((ROOT / "docs").rglob("*.md")), ROOT / "README.md"]}
+    return {
+        str(p.relative_to(ROOT)): p.read_text(encoding="utf-8")
+        for p in [*sorted((ROOT / "docs").rglob("*.md")), ROOT / "README.md"]
+    }
 
 
 def test_every_theorem_and_obligation_a_page_names_exists():
@@ -213,10 +231,16 @@ def test_every_theorem_and_obligation_a_page_names_exists():
     families = "|".join(HOOKS.FAMILIES)
     unknown = []
     for page, text in _pages_text().items():
-        unknown += [f"{page}: {m.group(1)}" for m in re.finditer(r"`((?:lem|thm|def|alg|cor|rem)-[\w.-]+)`", text)
-                    if m.group(1) not in theorems]
-        unknown += [f"{page}: {m.group(1)}" for m in re.finditer(rf"`((?:{families})(?:\.[a-z_]+)+)`", text)
-                    if m.group(1) not in obligations | _spec_keys() and not m.group(1).endswith(".py")]
+        unknown += [
+            f"{page}: {m.group(1)}"
+            for m in re.finditer(r"`((?:lem|thm|def|alg|cor|rem)-[\w.-]+)`", text)
+            if m.group(1) not in theorems
+        ]
+        unknown += [
+            f"{page}: {m.group(1)}"
+            for m in re.finditer(rf"`((?:{families})(?:\.[a-z_]+)+)`", text)
+            if m.group(1) not in obligations | _spec_keys() and not m.group(1).endswith(".py")
+        ]
     assert len(theorems) > 40 and len(obligations) > 20
     assert not unknown, unknown
 

@@ -51,7 +51,9 @@ def test_understated_drift_beside_dynamics_is_refuted_with_the_witness(backend):
     result = next(r for r in report.results if r.id == "drift.dynamics")
     assert result.verdict is Verdict.REFUTED
     values = {k: sympy.Rational(v) for k, v in result.witness}
-    assert values["c!v_l"] - values["c!v_f"] > sympy.Rational(84, 10) or values["c!v_f"] - values["c!v_l"] > sympy.Rational(84, 10)
+    assert values["c!v_l"] - values["c!v_f"] > sympy.Rational(84, 10) or values["c!v_f"] - values["c!v_l"] > sympy.Rational(
+        84, 10
+    )
     assert quantities(report)["drift_bound"]["used_as_drift"] is False
 
 
@@ -70,7 +72,7 @@ dynamics:
   state: [x, y]
   inputs: {inputs}
   flow: {flow}
-  operating: {{box: {box or '{x: [-1, 1], y: [-1, 1]}'}}}
+  operating: {{box: {box or "{x: [-1, 1], y: [-1, 1]}"}}}
 timing: {{sample_period: 0.001, latency: 0.001}}
 regeneration: {{reset: {{x: 0}}}}
 window: 10
@@ -93,8 +95,10 @@ def test_linear_dynamics_bracket_contains_the_closed_form(a, b, c, u):
 
 @pytest.mark.slow
 @settings(max_examples=25, deadline=None)
-@given(a=st.fractions(min_value=Fraction(1, 4), max_value=4, max_denominator=8),
-       m=st.fractions(min_value=-3, max_value=3, max_denominator=8))
+@given(
+    a=st.fractions(min_value=Fraction(1, 4), max_value=4, max_denominator=8),
+    m=st.fractions(min_value=-3, max_value=3, max_denominator=8),
+)
 def test_quadratic_dynamics_bracket_contains_the_closed_form(a, m):
     """dx/dt = -a (x - m)^2 + 1 over x in [-4, 4]: the range is [1 - a (4 + |m|)^2, 1], so
     sup |.| = max(1, a (4 + |m|)^2 - 1), whether or not the maximum 1 sits inside the box."""
@@ -108,8 +112,11 @@ def test_quadratic_dynamics_bracket_contains_the_closed_form(a, m):
 @pytest.mark.parametrize("norm, truth", [("max", 3), ("sum", 5), ("euclidean", sympy.sqrt(13))])
 def test_two_dimensional_rate_in_the_space_norm(norm, truth):
     """C = (x, y), dx/dt = 3 v, dy/dt = 2 w with |v|, |w| <= 1: |(3, 2)| in each norm."""
-    text = _spec("{x: '3*v', y: '2*w'}", "{v: [-1, 1], w: [-1, 1]}", coords="[x, y]", norm=norm).replace(
-        "reset: {x: 0}", "reset: {x: 0, y: 0}").replace("[x >= -1000]", "[x >= -1000, y >= -1000]")
+    text = (
+        _spec("{x: '3*v', y: '2*w'}", "{v: [-1, 1], w: [-1, 1]}", coords="[x, y]", norm=norm)
+        .replace("reset: {x: 0}", "reset: {x: 0, y: 0}")
+        .replace("[x >= -1000]", "[x >= -1000, y >= -1000]")
+    )
     bound = bound_of(load_spec_text(text))
     assert sympy.simplify(bound.upper - truth) == 0 and bound.exact
 
@@ -124,7 +131,11 @@ BAD = [
 
 @pytest.mark.parametrize("section, message", BAD)
 def test_bad_dynamics_is_one_located_error_with_exit_3(tmp_path, capsys, section, message):
-    text = (ROOT / "specs" / "v2v_platoon.yaml").read_text().replace("drift:\n  lipschitz: 8.5          # m/s, worst-case closing speed\n", section)
+    text = (
+        (ROOT / "specs" / "v2v_platoon.yaml")
+        .read_text()
+        .replace("drift:\n  lipschitz: 8.5          # m/s, worst-case closing speed\n", section)
+    )
     path = tmp_path / "bad.yaml"
     path.write_text(text)
     assert cli.main(["check", str(path)]) == 3

@@ -19,13 +19,19 @@ import pytest
 import yaml
 
 ROOT = Path(__file__).resolve().parents[2]
-GIT = {"GIT_AUTHOR_NAME": "cips-verify tests", "GIT_AUTHOR_EMAIL": "tests@invalid", "GIT_COMMITTER_NAME": "cips-verify tests",
-       "GIT_COMMITTER_EMAIL": "tests@invalid", "GIT_CONFIG_NOSYSTEM": "1"}
+GIT = {
+    "GIT_AUTHOR_NAME": "cips-verify tests",
+    "GIT_AUTHOR_EMAIL": "tests@invalid",
+    "GIT_COMMITTER_NAME": "cips-verify tests",
+    "GIT_COMMITTER_EMAIL": "tests@invalid",
+    "GIT_CONFIG_NOSYSTEM": "1",
+}
 
 
 def _git(repo: Path, *args: str) -> None:
-    subprocess.run(["git", "-c", "commit.gpgsign=false", *args], cwd=repo, check=True, capture_output=True,
-                   env={**os.environ, **GIT})
+    subprocess.run(
+        ["git", "-c", "commit.gpgsign=false", *args], cwd=repo, check=True, capture_output=True, env={**os.environ, **GIT}
+    )
 
 
 def _repository(tmp: Path, specs: dict[str, str], expected: str | None = None) -> Path:
@@ -65,10 +71,19 @@ def _step(name_part: str) -> str:
 
 @pytest.mark.slow
 def test_the_action_gates_on_verdicts_staleness_and_recheck(tmp_path: Path) -> None:
-    repo = _repository(tmp_path, {"good.yaml": "v2v_platoon.yaml", "bad.yaml": "v2v_platoon_published.yaml"},
-                       "bad.yaml refuted\n")
-    env = {**os.environ, **GIT, "CIPS_VERIFY": str(Path(sys.executable).parent / "cips-verify"), "SPECS": "specs/",
-           "EXPECT": "specs/EXPECTED", "CERTIFICATES": "certificates", "JOBS": "1", "SARIF": "out.sarif"}
+    repo = _repository(
+        tmp_path, {"good.yaml": "v2v_platoon.yaml", "bad.yaml": "v2v_platoon_published.yaml"}, "bad.yaml refuted\n"
+    )
+    env = {
+        **os.environ,
+        **GIT,
+        "CIPS_VERIFY": str(Path(sys.executable).parent / "cips-verify"),
+        "SPECS": "specs/",
+        "EXPECT": "specs/EXPECTED",
+        "CERTIFICATES": "certificates",
+        "JOBS": "1",
+        "SARIF": "out.sarif",
+    }
     check, recheck = _step("expected verdict"), _step("Re-check")
 
     def run(script: str, **extra: str) -> subprocess.CompletedProcess:
@@ -101,8 +116,14 @@ def test_pre_commit_try_repo_passes_a_good_spec_and_fails_a_bad_one(clean_clone:
     env = {**os.environ, **GIT, "PRE_COMMIT_HOME": str(tmp_path / "pre-commit-home")}
 
     def attempt(spec: str) -> subprocess.CompletedProcess:
-        return subprocess.run([sys.executable, "-m", "pre_commit", "try-repo", str(clean_clone), "cips-verify-check",
-                               "--files", f"specs/{spec}"], cwd=repo, env=env, capture_output=True, text=True, timeout=900)
+        return subprocess.run(
+            [sys.executable, "-m", "pre_commit", "try-repo", str(clean_clone), "cips-verify-check", "--files", f"specs/{spec}"],
+            cwd=repo,
+            env=env,
+            capture_output=True,
+            text=True,
+            timeout=900,
+        )
 
     good, bad = attempt("good.yaml"), attempt("bad.yaml")
     assert good.returncode == 0 and "Passed" in good.stdout, good.stdout + good.stderr

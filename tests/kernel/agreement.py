@@ -30,16 +30,16 @@ from fractions import Fraction as F
 
 import sympy
 
-EPS = F(1, 10 ** 9)
+EPS = F(1, 10**9)
 
 
 @dataclass(frozen=True, slots=True)
 class Case:
     name: str
     text: str
-    verdict: str                        # proved | refuted | invalid (refused, exit 3): check's verdict
+    verdict: str  # proved | refuted | invalid (refused, exit 3): check's verdict
     tau_star: sympy.Expr | None = None  # the exact horizon, where the family gives it
-    radius: sympy.Expr | None = None    # the exact erosion radius (one drift for every constraint)
+    radius: sympy.Expr | None = None  # the exact erosion radius (one drift for every constraint)
 
 
 def _q(x: F | int) -> str:
@@ -48,10 +48,22 @@ def _q(x: F | int) -> str:
     return str(x.numerator) if x.denominator == 1 else f"{x.numerator}/{x.denominator}"
 
 
-def _spec(name: str, coords: list[str], admissible: list[str], drift: str, dt: F, lreg: F, reset: str,
-          norm: str = "euclidean", claims: str = "", extra: str = "", takes: str = "on_completion") -> str:
+def _spec(
+    name: str,
+    coords: list[str],
+    admissible: list[str],
+    drift: str,
+    dt: F,
+    lreg: F,
+    reset: str,
+    norm: str = "euclidean",
+    claims: str = "",
+    extra: str = "",
+    takes: str = "on_completion",
+) -> str:
     lines = [
-        "cips: 1", f"name: {name}",
+        "cips: 1",
+        f"name: {name}",
         f"space: {{coordinates: [{', '.join(coords)}], norm: {norm}{extra}}}",
         "admissible: [" + ", ".join(f"'{c}'" for c in admissible) + "]",
         f"drift: {drift}",
@@ -78,13 +90,19 @@ def _trigger_claims(name: str, trigger: sympy.Expr, build) -> Iterator[Case]:
 
 def halfspaces_1d() -> Iterator[Case]:
     """x >= a, reset x0: d = x0 - a."""
-    for a, x0, L, dt, lreg in [(3, 20, F(17, 2), F(3, 10), F(1, 10)), (0, 10, 1, F(1, 10), F(1, 10)),
-                               (-5, 7, 3, F(1, 4), F(1, 2)), (1, 2, F(1, 3), F(1, 5), F(1, 5)),
-                               (100, 250, 7, F(1, 2), F(3, 2))]:
+    for a, x0, L, dt, lreg in [
+        (3, 20, F(17, 2), F(3, 10), F(1, 10)),
+        (0, 10, 1, F(1, 10), F(1, 10)),
+        (-5, 7, 3, F(1, 4), F(1, 2)),
+        (1, 2, F(1, 3), F(1, 5), F(1, 5)),
+        (100, 250, 7, F(1, 2), F(3, 2)),
+    ]:
         name = f"half1d-{a}-{x0}"
         r, tau = L * (dt + lreg), F(x0 - a) / L
+
         def build(claims: str, a=a, x0=x0, L=L, dt=dt, lreg=lreg, name=name) -> str:
             return _spec(name, ["x"], [f"x >= {a}"], f"{{lipschitz: {_q(L)}}}", dt, lreg, f"{{x: {x0}}}", claims=claims)
+
         yield Case(name, build(""), "proved", _exact(tau), _exact(r))
         yield from _trigger_claims(name, _exact(tau - lreg), build)
         bound = a + r
@@ -98,15 +116,21 @@ def intervals_1d() -> Iterator[Case]:
         dt, lreg = F(1, 10), F(1, 10)
         name = f"interval-{lo}-{hi}-{_q(x0).replace('/', 'o')}"
         tau = min(F(x0) - lo, hi - F(x0)) / L
+
         def build(claims: str, lo=lo, hi=hi, x0=x0, L=L, dt=dt, lreg=lreg, name=name) -> str:
-            return _spec(name, ["x"], [f"x >= {lo}", f"x <= {hi}"], f"{{lipschitz: {_q(L)}}}", dt, lreg,
-                         f"{{x: {_q(x0)}}}", claims=claims)
+            return _spec(
+                name, ["x"], [f"x >= {lo}", f"x <= {hi}"], f"{{lipschitz: {_q(L)}}}", dt, lreg, f"{{x: {_q(x0)}}}", claims=claims
+            )
+
         yield Case(name, build(""), "proved", _exact(tau), _exact(L * (dt + lreg)))
         yield from _trigger_claims(name, _exact(tau - lreg), build)
 
 
-DUAL = {"euclidean": lambda a: sympy.sqrt(sum(c * c for c in a)), "max": lambda a: sum(abs(c) for c in a),
-        "sum": lambda a: max(abs(c) for c in a)}
+DUAL = {
+    "euclidean": lambda a: sympy.sqrt(sum(c * c for c in a)),
+    "max": lambda a: sum(abs(c) for c in a),
+    "sum": lambda a: max(abs(c) for c in a),
+}
 
 
 def halfspaces_2d() -> Iterator[Case]:
@@ -116,8 +140,10 @@ def halfspaces_2d() -> Iterator[Case]:
         name = f"half2d-{norm}-{a[0]}-{a[1]}".replace("--", "-m")
         tau = sympy.Rational(a[0] * x0[0] + a[1] * x0[1] - c) / DUAL[norm](a)
         text = f"{a[0]}*x + {a[1]}*y >= {c}".replace("+ -", "- ")
+
         def build(claims: str, text=text, norm=norm, name=name) -> str:
             return _spec(name, ["x", "y"], [text], "{lipschitz: 1}", F(1, 10), F(1, 10), "{x: 1, y: 1}", norm, claims)
+
         yield Case(name, build(""), "proved", tau, sympy.Rational(1, 5))
         yield from _trigger_claims(name, tau - sympy.Rational(1, 10), build)
 
@@ -127,9 +153,12 @@ def disks() -> Iterator[Case]:
     for norm, R in itertools.product(DUAL, [2, 5]):
         name = f"disk-{norm}-{R}"
         d = R / sympy.sqrt(2) if norm == "max" else sympy.Integer(R)
+
         def build(claims: str, R=R, norm=norm, name=name) -> str:
-            return _spec(name, ["x", "y"], [f"x**2 + y**2 <= {R * R}"], "{lipschitz: 1}", F(1, 10), F(1, 10),
-                         "{x: 0, y: 0}", norm, claims)
+            return _spec(
+                name, ["x", "y"], [f"x**2 + y**2 <= {R * R}"], "{lipschitz: 1}", F(1, 10), F(1, 10), "{x: 0, y: 0}", norm, claims
+            )
+
         yield Case(name, build(""), "proved", d, sympy.Rational(1, 5))
         yield from _trigger_claims(name, d - sympy.Rational(1, 10), build)
 
@@ -140,9 +169,20 @@ def boxes() -> Iterator[Case]:
     for norm, (a, b, x0, y0) in itertools.product(DUAL, [(3, 2, 1, 0), (5, 5, -2, 3), (1, 4, 0, F(7, 2))]):
         name = f"box-{norm}-{a}-{b}"
         tau = _exact(min(a - abs(F(x0)), b - abs(F(y0))))
+
         def build(claims: str, a=a, b=b, x0=x0, y0=y0, norm=norm, name=name) -> str:
-            return _spec(name, ["x", "y"], [f"x >= -{a}", f"x <= {a}", f"y >= -{b}", f"y <= {b}"], "{lipschitz: 1}",
-                         F(1, 10), F(1, 10), f"{{x: {_q(x0)}, y: {_q(y0)}}}", norm, claims)
+            return _spec(
+                name,
+                ["x", "y"],
+                [f"x >= -{a}", f"x <= {a}", f"y >= -{b}", f"y <= {b}"],
+                "{lipschitz: 1}",
+                F(1, 10),
+                F(1, 10),
+                f"{{x: {_q(x0)}, y: {_q(y0)}}}",
+                norm,
+                claims,
+            )
+
         yield Case(name, build(""), "proved", tau, sympy.Rational(1, 5))
         yield from _trigger_claims(name, tau - sympy.Rational(1, 10), build)
 
@@ -152,9 +192,10 @@ def square_roots() -> Iterator[Case]:
     for sigma, x0, dt, lreg in [(1, 3, F(1, 10), F(3, 10)), (F(1, 2), 1, F(1, 4), F(1, 4)), (2, 10, F(1, 2), 1)]:
         name = f"sqrt-{_q(sigma).replace('/', 'o')}-{x0}"
         tau = (F(x0) / F(sigma)) ** 2
+
         def build(claims: str, sigma=sigma, x0=x0, dt=dt, lreg=lreg, name=name) -> str:
-            return _spec(name, ["x"], ["x >= 0"], f"{{modulus: {_q(sigma)}*sqrt(h)}}", dt, lreg, f"{{x: {x0}}}",
-                         claims=claims)
+            return _spec(name, ["x"], ["x >= 0"], f"{{modulus: {_q(sigma)}*sqrt(h)}}", dt, lreg, f"{{x: {x0}}}", claims=claims)
+
         yield Case(name, build(""), "proved", _exact(tau), _exact(sigma) * sympy.sqrt(_exact(dt + lreg)))
         yield from _trigger_claims(name, _exact(tau - lreg), build)
 
@@ -166,9 +207,12 @@ def next_samples() -> Iterator[Case]:
         tau = F(x0 - 3) / L
         trigger = math.floor(tau / dt) * dt - lreg
         r = L * (dt + math.ceil(lreg / dt) * dt)
+
         def build(claims: str, x0=x0, L=L, dt=dt, lreg=lreg, name=name) -> str:
-            return _spec(name, ["x"], ["x >= 3"], f"{{lipschitz: {_q(L)}}}", dt, lreg, f"{{x: {x0}}}", claims=claims,
-                         takes="next_sample")
+            return _spec(
+                name, ["x"], ["x >= 3"], f"{{lipschitz: {_q(L)}}}", dt, lreg, f"{{x: {x0}}}", claims=claims, takes="next_sample"
+            )
+
         yield Case(name, build(""), "proved", _exact(tau), _exact(r))
         yield from _trigger_claims(name, _exact(trigger), build)
 
@@ -179,10 +223,21 @@ def reset_sets() -> Iterator[Case]:
     for norm, (a, s) in itertools.product(DUAL, [(5, 1), (3, F(1, 2))]):
         name = f"resetbox-{norm}-{a}-{_q(s).replace('/', 'o')}"
         tau = _exact(a - F(s))
+
         def build(claims: str, a=a, s=s, norm=norm, name=name) -> str:
             reset = f"['x >= -{_q(s)}', 'x <= {_q(s)}', 'y >= -{_q(s)}', 'y <= {_q(s)}']"
-            return _spec(name, ["x", "y"], [f"x >= -{a}", f"x <= {a}", f"y >= -{a}", f"y <= {a}"], "{lipschitz: 1}",
-                         F(1, 10), F(1, 10), reset, norm, claims)
+            return _spec(
+                name,
+                ["x", "y"],
+                [f"x >= -{a}", f"x <= {a}", f"y >= -{a}", f"y <= {a}"],
+                "{lipschitz: 1}",
+                F(1, 10),
+                F(1, 10),
+                reset,
+                norm,
+                claims,
+            )
+
         yield Case(name, build(""), "proved", tau, sympy.Rational(1, 5))
         yield from _trigger_claims(name, tau - sympy.Rational(1, 10), build)
 
@@ -193,9 +248,19 @@ def claimed_regions_2d() -> Iterator[Case]:
     not (refuted); the square
     [-s, s]^2 is inside the radius-24/5 disk iff s sqrt(2) <= 24/5, i.e. s <= 3.3941...: 3.39 proved,
     3.4 refuted."""
+
     def build(claim: str, name: str) -> str:
-        return _spec(name, ["x", "y"], ["x**2 + y**2 <= 25"], "{lipschitz: 1}", F(1, 10), F(1, 10), "{x: 0, y: 0}",
-                     claims=f"robust_region: [{claim}]")
+        return _spec(
+            name,
+            ["x", "y"],
+            ["x**2 + y**2 <= 25"],
+            "{lipschitz: 1}",
+            F(1, 10),
+            F(1, 10),
+            "{x: 0, y: 0}",
+            claims=f"robust_region: [{claim}]",
+        )
+
     yield Case("claim-disk-in", build("'x**2 + y**2 <= 16'", "claim-disk-in"), "proved")
     yield Case("claim-disk-out", build(f"'x**2 + y**2 <= {_q(F(481, 100) ** 2)}'", "claim-disk-out"), "refuted")
     yield Case("claim-disk-edge", build(f"'x**2 + y**2 <= {_q(F(24, 5) ** 2 + EPS)}'", "claim-disk-edge"), "refuted")
@@ -211,16 +276,20 @@ def reset_shapes() -> Iterator[Case]:
     from (-1, 0) to (2, 0), m = 2; the triangle (0, 0), (2, 0), (0, 2), m = 4 at (0, 2); the disk
     x^2 + y^2 <= 1, m = sqrt(5) (Cauchy-Schwarz, at (1, 2)/sqrt(5)). ||(1, 2)||_* is sqrt(5)
     (euclidean), 3 (max: the dual is the sum), 2 (sum: the dual is the max)."""
-    shapes = {"point": (["x >= 1", "x <= 1", "y >= 1", "y <= 1"], sympy.Integer(3)),
-              "segment": (["x >= -1", "x <= 2", "y >= 0", "y <= 0"], sympy.Integer(2)),
-              "triangle": (["x >= 0", "y >= 0", "x + y <= 2"], sympy.Integer(4)),
-              "disk": (["x**2 + y**2 <= 1"], sympy.sqrt(5))}
+    shapes = {
+        "point": (["x >= 1", "x <= 1", "y >= 1", "y <= 1"], sympy.Integer(3)),
+        "segment": (["x >= -1", "x <= 2", "y >= 0", "y <= 0"], sympy.Integer(2)),
+        "triangle": (["x >= 0", "y >= 0", "x + y <= 2"], sympy.Integer(4)),
+        "disk": (["x**2 + y**2 <= 1"], sympy.sqrt(5)),
+    }
     for norm, (shape, (faces, m)) in itertools.product(DUAL, shapes.items()):
         name = f"resetshape-{norm}-{shape}"
         tau = (10 - m) / DUAL[norm]((1, 2))
+
         def build(claims: str, faces=faces, norm=norm, name=name) -> str:
             reset = "[" + ", ".join(f"'{f}'" for f in faces) + "]"
             return _spec(name, ["x", "y"], ["x + 2*y <= 10"], "{lipschitz: 1}", F(1, 10), F(1, 10), reset, norm, claims)
+
         yield Case(name, build(""), "proved", sympy.nsimplify(tau), sympy.Rational(1, 5))
         yield from _trigger_claims(name, sympy.nsimplify(tau - sympy.Rational(1, 10)), build)
 
@@ -232,10 +301,11 @@ def reset_sets_in_disk() -> Iterator[Case]:
     for s in (1, 2):
         name = f"resetbox-disk-{s}"
         tau = 5 - s * sympy.sqrt(2)
+
         def build(claims: str, s=s, name=name) -> str:
             reset = f"['x >= -{s}', 'x <= {s}', 'y >= -{s}', 'y <= {s}']"
-            return _spec(name, ["x", "y"], ["x**2 + y**2 <= 25"], "{lipschitz: 1}", F(1, 10), F(1, 10), reset,
-                         claims=claims)
+            return _spec(name, ["x", "y"], ["x**2 + y**2 <= 25"], "{lipschitz: 1}", F(1, 10), F(1, 10), reset, claims=claims)
+
         yield Case(name, build(""), "proved", tau, sympy.Rational(1, 5))
 
 
@@ -248,14 +318,18 @@ def composite_drifts() -> Iterator[Case]:
     0.615.. from the reset, which w(0.3) = 0.165 + 0.95 sqrt(0.3) = 0.685.. passes: tau_dt = 0.3 s <
     L_reg = 0.35 s, refuted (with max: r = 0.637.., w(k/10) passes 0.862.. first at k = 9)."""
     text = _spec("composite-own", ["x"], [], "{lipschitz: 1}", F(1, 10), F(1, 10), "{x: 4}")
-    own = text.replace("admissible: []", "admissible:\n  - {constraint: 'x >= 0', drift: {lipschitz: 1/2}}\n"
-                       "  - {constraint: 'x <= 10', drift: {lipschitz: 3}}").replace("drift: {lipschitz: 1}\n", "")
+    own = text.replace(
+        "admissible: []",
+        "admissible:\n  - {constraint: 'x >= 0', drift: {lipschitz: 1/2}}\n  - {constraint: 'x <= 10', drift: {lipschitz: 3}}",
+    ).replace("drift: {lipschitz: 1}\n", "")
     yield Case("composite-own", own, "proved", sympy.Integer(2))
     for how, tau, verdict in (("max", sympy.Rational(900, 361), "proved"), ("sum", sympy.Integer(1), "refuted")):
         drift = f"{{combine: {how}, sources: [{{lipschitz: 0.55}}, {{modulus: 0.95*sqrt(h)}}]}}"
         name = f"composite-{how}"
+
         def build(claims: str, drift=drift, name=name) -> str:
             return _spec(name, ["e"], ["e <= 1.5"], drift, F(1, 10), F(35, 100), "{e: 0}", claims=claims)
+
         yield Case(name, build(""), verdict, tau)
         if verdict == "proved":
             yield from _trigger_claims(name, tau - sympy.Rational(35, 100), build)
@@ -268,12 +342,25 @@ def domains() -> Iterator[Case]:
     complement inside it is on x = 0: (0, 4), the least (x - 1)^2 + (x + 3)^2 over x >= 0, d =
     sqrt(1 + 9) = sqrt(10). A face the domain never lets fail
     (x >= -1 in x >= 0) has no horizon; with it x <= 7 binds, d = 6."""
-    for name, faces, tau in (("domain-recedes", ["x + y <= 10"], 4 * sympy.sqrt(2)),
-                             ("domain-cut", ["y - x <= 4"], sympy.sqrt(10)),
-                             ("domain-never", ["x >= -1", "x <= 7"], sympy.Integer(6))):
+    for name, faces, tau in (
+        ("domain-recedes", ["x + y <= 10"], 4 * sympy.sqrt(2)),
+        ("domain-cut", ["y - x <= 4"], sympy.sqrt(10)),
+        ("domain-never", ["x >= -1", "x <= 7"], sympy.Integer(6)),
+    ):
+
         def build(claims: str, faces=faces, name=name) -> str:
-            return _spec(name, ["x", "y"], faces, "{lipschitz: 1}", F(1, 10), F(1, 10), "{x: 1, y: 1}", claims=claims,
-                         extra=", domain: ['x >= 0', 'y >= 0']")
+            return _spec(
+                name,
+                ["x", "y"],
+                faces,
+                "{lipschitz: 1}",
+                F(1, 10),
+                F(1, 10),
+                "{x: 1, y: 1}",
+                claims=claims,
+                extra=", domain: ['x >= 0', 'y >= 0']",
+            )
+
         yield Case(name, build(""), "proved", tau, sympy.Rational(1, 5))
         yield from _trigger_claims(name, tau - sympy.Rational(1, 10), build)
 
@@ -290,10 +377,20 @@ def peanuts() -> Iterator[Case]:
     is refuted."""
     for norm in DUAL:
         name = f"peanut-{norm}"
+
         def build(claims: str, norm=norm, name=name) -> str:
-            return _spec(name, ["x", "y"], ["((x - 1)**2 + y**2)*((x + 1)**2 + y**2) <= 1.21"], "{lipschitz: 0.4}",
-                         F(1, 10), F(15, 100), "{x: 1, y: 0}", norm, claims) + (
-                "sos: {degree: 4, box: {x: [-1.5, 1.5], y: [-0.6, 0.6]}}\n")
+            return _spec(
+                name,
+                ["x", "y"],
+                ["((x - 1)**2 + y**2)*((x + 1)**2 + y**2) <= 1.21"],
+                "{lipschitz: 0.4}",
+                F(1, 10),
+                F(15, 100),
+                "{x: 1, y: 0}",
+                norm,
+                claims,
+            ) + ("sos: {degree: 4, box: {x: [-1.5, 1.5], y: [-0.6, 0.6]}}\n")
+
         yield Case(name, build(""), "proved")
         yield Case(f"{name}-trigger", build("trigger_time: 0.5"), "proved")
         if norm != "max":
@@ -304,9 +401,12 @@ def quartic() -> Iterator[Case]:
     """x^4 - 6x^2 + 4 <= 0 on the line: x^2 = 3 -+ sqrt(5), so the positive part of A is
     [sqrt(3 - sqrt 5), sqrt(3 + sqrt 5)] = [0.874.., 2.288..]. From the reset 3/2 (L = 1) the
     lower end is nearer (0.626 < 0.788): tau* = 3/2 - sqrt(3 - sqrt(5)) = 0.6260..."""
+
     def build(claims: str) -> str:
-        return _spec("quartic", ["x"], ["x**4 - 6*x**2 + 4 <= 0"], "{lipschitz: 1}", F(1, 100), F(1, 100), "{x: 3/2}",
-                     claims=claims)
+        return _spec(
+            "quartic", ["x"], ["x**4 - 6*x**2 + 4 <= 0"], "{lipschitz: 1}", F(1, 100), F(1, 100), "{x: 3/2}", claims=claims
+        )
+
     yield Case("quartic", build(""), "proved", sympy.Rational(3, 2) - sympy.sqrt(3 - sympy.sqrt(5)))
     yield Case("quartic-trigger", build("trigger_time: 0.6"), "proved")
     yield Case("quartic-trigger-late", build("trigger_time: 0.62"), "refuted")
@@ -316,9 +416,19 @@ def claimed_regions_3d() -> Iterator[Case]:
     """The ball x^2 + y^2 + z^2 <= 25 eroded by r = 1/5 (euclidean) is the ball of radius 24/5: a
     ball claim of radius 4 is inside it, the cube [-s, s]^3 iff s sqrt(3) <= 24/5, s <= 2.7712..:
     2.7 proved, 2.8 refuted."""
+
     def build(claim: str, name: str) -> str:
-        return _spec(name, ["x", "y", "z"], ["x**2 + y**2 + z**2 <= 25"], "{lipschitz: 1}", F(1, 10), F(1, 10),
-                     "{x: 0, y: 0, z: 0}", claims=f"robust_region: [{claim}]")
+        return _spec(
+            name,
+            ["x", "y", "z"],
+            ["x**2 + y**2 + z**2 <= 25"],
+            "{lipschitz: 1}",
+            F(1, 10),
+            F(1, 10),
+            "{x: 0, y: 0, z: 0}",
+            claims=f"robust_region: [{claim}]",
+        )
+
     yield Case("claim3d-ball-in", build("'x**2 + y**2 + z**2 <= 16'", "claim3d-ball-in"), "proved")
     for s, verdict in [(F(27, 10), "proved"), (F(28, 10), "refuted")]:
         cube = ", ".join(f"'{v} >= -{_q(s)}', '{v} <= {_q(s)}'" for v in "xyz")
@@ -334,12 +444,14 @@ def degenerate() -> Iterator[Case]:
     the boundary of A itself, x0 = 0, is refuted."""
     one = lambda name, faces, x0: _spec(name, ["x"], faces, "{lipschitz: 1}", F(1, 10), F(1, 10), f"{{x: {x0}}}")  # noqa: E731
     yield Case("equality-1d", one("equality-1d", ["x == 0"], 0), "invalid")
-    yield Case("equality-2d", _spec("equality-2d", ["x", "y"], ["x == 0", "y <= 3"], "{lipschitz: 1}", F(1, 10),
-                                    F(1, 10), "{x: 0, y: 0}"), "invalid")
+    yield Case(
+        "equality-2d",
+        _spec("equality-2d", ["x", "y"], ["x == 0", "y <= 3"], "{lipschitz: 1}", F(1, 10), F(1, 10), "{x: 0, y: 0}"),
+        "invalid",
+    )
     yield Case("empty-a", one("empty-a", ["x >= 1", "x <= 0"], 0), "refuted")
     yield Case("reset-robust-edge", one("reset-robust-edge", ["x >= 0"], "1/5"), "refuted")
-    yield Case("reset-inside-edge", one("reset-inside-edge", ["x >= 0"], _q(F(1, 5) + EPS)), "proved",
-               _exact(F(1, 5) + EPS))
+    yield Case("reset-inside-edge", one("reset-inside-edge", ["x >= 0"], _q(F(1, 5) + EPS)), "proved", _exact(F(1, 5) + EPS))
     yield Case("reset-on-a", one("reset-on-a", ["x >= 0"], 0), "refuted")
 
 
@@ -354,18 +466,45 @@ def cassini_off_axis() -> Iterator[Case]:
     a little below tau* - 1/10 are proved, those whose request takes effect past tau* refuted."""
     for norm, early, late in (("euclidean", "1.85", "1.95"), ("max", "1.3", "1.35"), ("sum", "2.7", "2.75")):
         name = f"cassini-off-{norm}"
+
         def build(claims: str, norm=norm, name=name) -> str:
-            return _spec(name, ["x", "y"], ["((x - 1)**2 + (y - 1)**2)*((x + 1)**2 + (y + 1)**2) <= 9"],
-                         "{lipschitz: 1/2}", F(1, 10), F(1, 10), "{x: 0, y: 0}", norm, claims) + (
-                "sos: {degree: 4, box: {x: [-2.5, 2.5], y: [-2.5, 2.5]}}\n")
+            return _spec(
+                name,
+                ["x", "y"],
+                ["((x - 1)**2 + (y - 1)**2)*((x + 1)**2 + (y + 1)**2) <= 9"],
+                "{lipschitz: 1/2}",
+                F(1, 10),
+                F(1, 10),
+                "{x: 0, y: 0}",
+                norm,
+                claims,
+            ) + ("sos: {degree: 4, box: {x: [-2.5, 2.5], y: [-2.5, 2.5]}}\n")
+
         yield Case(name, build(""), "proved")
         yield Case(f"{name}-trigger", build(f"trigger_time: {early}"), "proved")
         yield Case(f"{name}-trigger-late", build(f"trigger_time: {late}"), "refuted")
 
 
-FAMILIES = (halfspaces_1d, intervals_1d, halfspaces_2d, disks, boxes, square_roots, next_samples, reset_sets,
-            claimed_regions_2d, reset_shapes, reset_sets_in_disk, composite_drifts, domains, peanuts, quartic,
-            claimed_regions_3d, degenerate, cassini_off_axis)
+FAMILIES = (
+    halfspaces_1d,
+    intervals_1d,
+    halfspaces_2d,
+    disks,
+    boxes,
+    square_roots,
+    next_samples,
+    reset_sets,
+    claimed_regions_2d,
+    reset_shapes,
+    reset_sets_in_disk,
+    composite_drifts,
+    domains,
+    peanuts,
+    quartic,
+    claimed_regions_3d,
+    degenerate,
+    cassini_off_axis,
+)
 
 
 def cases() -> list[Case]:
@@ -375,11 +514,11 @@ def cases() -> list[Case]:
 @dataclass(frozen=True, slots=True)
 class Outcome:
     case: Case
-    verdict: str              # check's verdict
-    tau_star: str | None      # check's exact tau*, as it prints it
-    radius: str | None        # check's exact erosion radius
-    recheck: str              # RE-VERIFIED, UNDECIDED, FAILED, ...: the first word recheck prints after the path
-    why: str                  # recheck's line, for an outcome other than RE-VERIFIED
+    verdict: str  # check's verdict
+    tau_star: str | None  # check's exact tau*, as it prints it
+    radius: str | None  # check's exact erosion radius
+    recheck: str  # RE-VERIFIED, UNDECIDED, FAILED, ...: the first word recheck prints after the path
+    why: str  # recheck's line, for an outcome other than RE-VERIFIED
     details: tuple[str, ...] = ()  # recheck's UNDECIDED and FAILED lines, one per statement
 
     @property
@@ -418,8 +557,7 @@ def run(case: Case, where) -> Outcome:
     spec, report, certs = where / f"{case.name}.yaml", where / f"{case.name}.json", where / "certs"
     spec.write_text(case.text, encoding="utf-8")
     with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()) as err:
-        main(["check", "--format", "json", "--output", str(report), "--certificates", str(certs), "--timeout", "30",
-              str(spec)])
+        main(["check", "--format", "json", "--output", str(report), "--certificates", str(certs), "--timeout", "30", str(spec)])
     if not report.exists():
         return Outcome(case, "invalid", None, None, "-", err.getvalue().strip())
     data = json.loads(report.read_text(encoding="utf-8"))
@@ -430,6 +568,12 @@ def run(case: Case, where) -> Outcome:
     lines = out.getvalue().strip().splitlines() or [""]
     word = lines[0].split(": ", 1)[1].split()[0] if ": " in lines[0] else "?"
     details = tuple(x.strip() for x in lines[1:] if x.strip().startswith(("UNDECIDED", "FAILED")))
-    return Outcome(case, data["verdict"], (quantities.get("tau_star") or {}).get("exact"),
-                   (quantities.get("erosion_radius") or {}).get("exact"), word, "" if word == "RE-VERIFIED" else lines[0],
-                   details)
+    return Outcome(
+        case,
+        data["verdict"],
+        (quantities.get("tau_star") or {}).get("exact"),
+        (quantities.get("erosion_radius") or {}).get("exact"),
+        word,
+        "" if word == "RE-VERIFIED" else lines[0],
+        details,
+    )

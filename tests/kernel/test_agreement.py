@@ -50,8 +50,9 @@ def test_check_and_recheck_agree(case, tmp_path):
     flipped = out.decided and case.verdict in ("proved", "refuted") and out.verdict != case.verdict
     assert not flipped, f"check says {out.verdict}, the truth is {case.verdict}"
     if case.name in KNOWN:
-        assert out.wrong or (out.decided and out.recheck != "RE-VERIFIED"), \
+        assert out.wrong or (out.decided and out.recheck != "RE-VERIFIED"), (
             f"{case.name} now agrees and re-verifies: remove it from KNOWN"
+        )
         assert out.recheck != "FAILED" or KNOWN[case.name] == "failed", out.why
         return
     assert out.wrong == []

@@ -44,8 +44,10 @@ def test_the_rate_is_the_chain_rule_of_the_spec_polynomials(name):
     for c, got in zip(spec.coordinates, spec.dynamics.rate):
         cert = sympy.sympify(str(certificate[c]), locals=symbols)
         want = sympy.expand(sum(sympy.diff(cert, symbols[x]) * f for x, f in zip(data["state"], flow)))
-        mine = sum(sympy.Rational(v.numerator, v.denominator) * sympy.Mul(*[symbols[n] ** e for n, e in
-                   zip(spec.dynamics.names, m)]) for m, v in got.items())
+        mine = sum(
+            sympy.Rational(v.numerator, v.denominator) * sympy.Mul(*[symbols[n] ** e for n, e in zip(spec.dynamics.names, m)])
+            for m, v in got.items()
+        )
         assert sympy.expand(mine - want) == 0
 
 
@@ -53,9 +55,14 @@ box_side = st.tuples(st.fractions(-3, 3, max_denominator=4), st.fractions(Fracti
 
 
 @settings(max_examples=40, deadline=None)
-@given(st.dictionaries(st.tuples(st.integers(0, 3), st.integers(0, 2)), st.fractions(-5, 5, max_denominator=6),
-                       min_size=1, max_size=5), box_side, box_side,
-       st.tuples(st.fractions(0, 1, max_denominator=5), st.fractions(0, 1, max_denominator=5)))
+@given(
+    st.dictionaries(
+        st.tuples(st.integers(0, 3), st.integers(0, 2)), st.fractions(-5, 5, max_denominator=6), min_size=1, max_size=5
+    ),
+    box_side,
+    box_side,
+    st.tuples(st.fractions(0, 1, max_denominator=5), st.fractions(0, 1, max_denominator=5)),
+)
 def test_bernstein_coefficients_enclose_the_polynomial_and_meet_it_at_the_corners(poly, side_x, side_y, t):
     box = ((side_x[0], side_x[0] + side_x[1]), (side_y[0], side_y[0] + side_y[1]))
     poly = {m: c for m, c in poly.items() if c} or {(0, 0): Fraction(1)}
@@ -79,8 +86,7 @@ def test_the_pendulum_bound_is_proved_from_both_ends():
 
 def test_a_bound_below_the_rate_at_its_witness_is_refused():
     spec = _spec("pendulum_energy")
-    bound = dynamics.derive(spec.dynamics, spec.norm, spec.weights, Fraction(7, 2),
-                            _values(WITNESS["pendulum_energy"]), None)
+    bound = dynamics.derive(spec.dynamics, spec.norm, spec.weights, Fraction(7, 2), _values(WITNESS["pendulum_energy"]), None)
     assert bound.value is None and bound.below is not None and "7/2" in bound.below
 
 
@@ -112,7 +118,8 @@ def test_fresh_dynamics_certificates_re_derive_in_full(tmp_path, name):
     assert verdict.refused == [] and verdict.undecided == []
     assert {o["id"] for o in certificate["obligations"]} - {"wellformed.space"} <= set(verdict.rederived)
     assert "drift.dynamics" in verdict.rederived
-    certificate["body"]["quantities"]["drift_bound"]["exact"] = str(Fraction(certificate["body"]["quantities"]
-                                                                             ["drift_bound"]["exact"]) * 9 / 10)
+    certificate["body"]["quantities"]["drift_bound"]["exact"] = str(
+        Fraction(certificate["body"]["quantities"]["drift_bound"]["exact"]) * 9 / 10
+    )
     forged = judge.judge(certificate, (SPECS / f"{name}.yaml").read_text())
     assert any(where == "quantities.drift_bound" for where, _ in forged.refused)

@@ -17,10 +17,21 @@ from cips_kernel.statements import derive
 
 
 def _spec(admissible: list[str], reset: str = "{x: 0}"):
-    return read("\n".join([
-        "cips: 1", "name: e", "space: {coordinates: [x]}",
-        "admissible: [" + ", ".join(f"'{a}'" for a in admissible) + "]", "drift: {lipschitz: 1}",
-        "timing: {sample_period: 1/10, latency: 1/10}", f"regeneration: {{reset: {reset}}}", "window: 100"]) + "\n")
+    return read(
+        "\n".join(
+            [
+                "cips: 1",
+                "name: e",
+                "space: {coordinates: [x]}",
+                "admissible: [" + ", ".join(f"'{a}'" for a in admissible) + "]",
+                "drift: {lipschitz: 1}",
+                "timing: {sample_period: 1/10, latency: 1/10}",
+                f"regeneration: {{reset: {reset}}}",
+                "window: 100",
+            ]
+        )
+        + "\n"
+    )
 
 
 def _polys(texts: list[str], names=("x", "y")):

@@ -84,10 +84,12 @@ FORGED = {  # quantity edited -> the statement the kernel refuses, and a word of
     "tau* one grid step up": (lambda q: q["tau_star"].update(exact="4.6922721"), "quantities.tau_star", "not sound"),
     "tau* lowered by 2e-6": (lambda q: q["tau_star"].update(exact="4.69227"), "quantities.tau_star", "not tight"),
     "tau* off the grid": (lambda q: q["tau_star"].update(exact="4.692272000001"), "quantities.tau_star", "grid"),
-    "rho one grid step down": (lambda q: q["erosion_radii"][0].update(exact="3.8962683"), "quantities.erosion_radii",
-                               "not sound"),
-    "rho widened by 3e-6": (lambda q: q["erosion_radii"][0].update(exact="3.8962714"), "quantities.erosion_radii",
-                              "not tight"),
+    "rho one grid step down": (
+        lambda q: q["erosion_radii"][0].update(exact="3.8962683"),
+        "quantities.erosion_radii",
+        "not sound",
+    ),
+    "rho widened by 3e-6": (lambda q: q["erosion_radii"][0].update(exact="3.8962714"), "quantities.erosion_radii", "not tight"),
     "tau_dt a sample later": (lambda q: q["tau_dt"].update(exact="3"), "quantities.tau_dt", "sample after"),
     "trigger moved": (lambda q: q["trigger_time"].update(exact="4.5"), "quantities.trigger_time", "138821/31250"),
     "binding renamed": (lambda q: q["tau_star"].update(binding="x >= 1"), "quantities.tau_star.binding", "x >= 0"),
@@ -112,14 +114,17 @@ def test_a_flipped_chance_verdict_is_refused(pair, line):
     assert "chance.claims.robust_region" in _refusals(_outcome(pair, where, forged))
 
 
-@pytest.mark.parametrize("claims, verdicts", [
-    # the request at 4.5 s takes effect at 4.75 s > tau*, where P(4.75) = 0.0109 > 0.01 (exact law)
-    ("{trigger_time: 4.5}", {"chance.claims.trigger_time": "refuted"}),
-    # x = -1 is a point of the claim outside A: the noise leaves at once
-    ("{robust_region: ['x >= -1']}", {"chance.claims.robust_region": "refuted"}),
-    # x <= 12 and x >= 5: bounded, margin 5 on the face; P_0.75(5) is far below 0.01/42
-    ("{robust_region: ['x >= 5', 'x <= 12']}", {"chance.claims.robust_region": "proved"}),
-])
+@pytest.mark.parametrize(
+    "claims, verdicts",
+    [
+        # the request at 4.5 s takes effect at 4.75 s > tau*, where P(4.75) = 0.0109 > 0.01 (exact law)
+        ("{trigger_time: 4.5}", {"chance.claims.trigger_time": "refuted"}),
+        # x = -1 is a point of the claim outside A: the noise leaves at once
+        ("{robust_region: ['x >= -1']}", {"chance.claims.robust_region": "refuted"}),
+        # x <= 12 and x >= 5: bounded, margin 5 on the face; P_0.75(5) is far below 0.01/42
+        ("{robust_region: ['x >= 5', 'x <= 12']}", {"chance.claims.robust_region": "proved"}),
+    ],
+)
 def test_claims_under_noise_re_verify_with_check_s_verdict(pair, tmp_path, claims, verdicts):
     text = LINE.replace("claims: {trigger_time: 4.4, robust_region: ['x >= 6']}", f"claims: {claims}")
     certificate = _certificate(tmp_path, text)
@@ -133,8 +138,9 @@ def test_a_reset_inside_the_robust_band_has_no_axiom(pair, tmp_path):
     """Reset x = 3.5 < rho = 3.8962684: check leaves chance.axiom unknown (its union bound is only
     sufficient); the kernel finds the margin at most rho exactly, so a certificate recording it
     proved is refused."""
-    text = LINE.replace("reset: {x: 10}", "reset: {x: 3.5}").replace("claims: {trigger_time: 4.4, robust_region: "
-                                                                      "['x >= 6']}\n", "")
+    text = LINE.replace("reset: {x: 10}", "reset: {x: 3.5}").replace(
+        "claims: {trigger_time: 4.4, robust_region: ['x >= 6']}\n", ""
+    )
     certificate = _certificate(tmp_path, text)
     assert obligation(certificate, "chance.axiom")["verdict"] == "unknown"
     assert _outcome(pair, tmp_path, certificate).code != recheck.REFUTED
@@ -177,24 +183,27 @@ def test_point_holds_the_three_tests_by_hand():
 
 NOISY = {  # spec body after `cips: 1` and a name; each check's certificate must re-verify
     # a diagonal face under the euclidean norm: |k|_* = |k|_2 = sqrt 2, an irrational shift
-    "diagonal-euclidean": ("space: {coordinates: [x, y], norm: euclidean}\nadmissible: ['x + y >= 0', 'x <= 4']\n"
-                           "regeneration: {reset: {x: 1, y: 1}}"),
+    "diagonal-euclidean": (
+        "space: {coordinates: [x, y], norm: euclidean}\nadmissible: ['x + y >= 0', 'x <= 4']\nregeneration: {reset: {x: 1, y: 1}}"
+    ),
     # the same faces under the sum norm (|k|_* = max |k_i| = 1) and the max norm (sum |k_i| = 2)
     "diagonal-sum": "space: {coordinates: [x, y], norm: sum}\nadmissible: ['x + y >= 0', 'x <= 4']\n"
-                    "regeneration: {reset: {x: 1, y: 1}}",
+    "regeneration: {reset: {x: 1, y: 1}}",
     "diagonal-max": "space: {coordinates: [x, y], norm: max}\nadmissible: ['x + y >= 0', 'x <= 4']\n"
-                    "regeneration: {reset: {x: 1, y: 1}}",
+    "regeneration: {reset: {x: 1, y: 1}}",
     # a 3-D ball off its centre: margin 2 - sqrt(1/4 + 1/4) = 2 - sqrt(1/2), irrational
     "ball-3d": "space: {coordinates: [x, y, z], norm: euclidean}\nadmissible: ['x**2 + y**2 + z**2 <= 4']\n"
-               "regeneration: {reset: {x: 0.5, y: 0.5, z: 0}}",
+    "regeneration: {reset: {x: 0.5, y: 0.5, z: 0}}",
 }
 
 
 @pytest.mark.parametrize("name", sorted(NOISY))
 def test_noisy_specs_of_every_decided_shape_re_verify(pair, tmp_path, name):
-    text = (f"cips: 1\nname: {name}\n{NOISY[name]}\ndrift: {{combine: sum, sources: [{{lipschitz: 0.5}}, "
-            "{brownian: 0.2}]}\nrisk: 0.001\ntiming: {sample_period: 0.1, latency: 0.2, takes_effect: next_sample}\n"
-            "window: 10\n")
+    text = (
+        f"cips: 1\nname: {name}\n{NOISY[name]}\ndrift: {{combine: sum, sources: [{{lipschitz: 0.5}}, "
+        "{brownian: 0.2}]}\nrisk: 0.001\ntiming: {sample_period: 0.1, latency: 0.2, takes_effect: next_sample}\n"
+        "window: 10\n"
+    )
     certificate = _certificate(tmp_path, text)
     assert obligation(certificate, "chance.horizon")["verdict"] == "proved"
     outcome = _outcome(pair, tmp_path, certificate)

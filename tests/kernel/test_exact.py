@@ -107,17 +107,21 @@ def test_a_query_with_a_larger_radius_than_the_certificate_is_rejected(pair, tmp
     query["smt2"] = query["smt2"].replace(bound, "(* u_pz u_pz)) (/ 1.0 16.0))", 1)
     outcome = _run(pair, resign(certificate), tmp_path)
     refuted = _findings(outcome, recheck.REFUTED)
-    assert any(f.where.startswith("erosion.soundness") and "does not imply the claim's |u| <= 1/5" in f.message
-               for f in refuted), refuted
+    assert any(
+        f.where.startswith("erosion.soundness") and "does not imply the claim's |u| <= 1/5" in f.message for f in refuted
+    ), refuted
 
 
-@pytest.mark.parametrize("atoms, rho2, implied", [
-    ([("d", ">="), ("2/5 - d", ">="), ("d**2/16 - u**2 - v**2", ">=")], "1/100", True),  # |u|^2 <= d^2/16 <= 1/100
-    ([("d", ">="), ("1/2 - d", ">="), ("d**2/16 - u**2 - v**2", ">=")], "1/100", False),  # d/4 up to 1/8 > 1/10
-    ([("2/5 - d", ">="), ("d**2/16 - u**2 - v**2", ">=")], "1/100", False),  # d unbounded below: d^2 unbounded
-    ([("1/25 - u**2 - v**2", ">")], "1/25", True),
-    ([("1/16 - u**2 - v**2", ">=")], "1/25", False),  # a larger ball than the claim's
-])
+@pytest.mark.parametrize(
+    "atoms, rho2, implied",
+    [
+        ([("d", ">="), ("2/5 - d", ">="), ("d**2/16 - u**2 - v**2", ">=")], "1/100", True),  # |u|^2 <= d^2/16 <= 1/100
+        ([("d", ">="), ("1/2 - d", ">="), ("d**2/16 - u**2 - v**2", ">=")], "1/100", False),  # d/4 up to 1/8 > 1/10
+        ([("2/5 - d", ">="), ("d**2/16 - u**2 - v**2", ">=")], "1/100", False),  # d unbounded below: d^2 unbounded
+        ([("1/25 - u**2 - v**2", ">")], "1/25", True),
+        ([("1/16 - u**2 - v**2", ">=")], "1/25", False),  # a larger ball than the claim's
+    ],
+)
 def test_a_ball_premise_follows_from_one_atom_and_a_variables_bounds_exactly(atoms, rho2, implied):
     """The exact shortcut before a residual query (`sos._implied`): sound both ways on the
     shapes the writer emits (a ball of radius delta/k with delta in [0, rho'])."""

@@ -30,8 +30,7 @@ def _named(findings: list[recheck.Finding], where: str) -> bool:
 
 def test_a_robust_region_edited_to_the_published_threshold(pair, tmp_path):
     certificate = load("v2v_platoon.json")
-    certificate["body"]["quantities"]["robust_region"]["constraints"][0] = {"exact": "gap - 111/20 >= 0",
-                                                                            "text": "gap >= 5.55"}
+    certificate["body"]["quantities"]["robust_region"]["constraints"][0] = {"exact": "gap - 111/20 >= 0", "text": "gap >= 5.55"}
     for q in obligation(certificate, "sampling.latency_safety")["queries"]:
         q["smt2"] = q["smt2"].replace("(/ 32.0 5.0)", "(/ 111.0 20.0)")
     assert _named(_refused(pair, certificate, tmp_path), "quantities.robust_region")

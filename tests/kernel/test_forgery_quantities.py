@@ -143,10 +143,13 @@ def test_a_bracketed_tau_star_is_stated_at_its_certified_lower_end(pair, cassini
     assert _bracket_recheck(pair, where, certificate).code == recheck.OK
 
 
-@pytest.mark.parametrize("tau, trigger", [
-    ("1.32182476696960", "1.22182476696960"),  # inside the bracket, 2e-11 above the truth
-    (None, "1.2218247669"),  # tau* at the lower end, the trigger 1e-10 s later than it allows
-])
+@pytest.mark.parametrize(
+    "tau, trigger",
+    [
+        ("1.32182476696960", "1.22182476696960"),  # inside the bracket, 2e-11 above the truth
+        (None, "1.2218247669"),  # tau* at the lower end, the trigger 1e-10 s later than it allows
+    ],
+)
 def test_a_number_inside_the_bracket_but_past_its_lower_end_is_refused(pair, cassini, tau, trigger):
     where, certificate = cassini
     q = copy.deepcopy(certificate)

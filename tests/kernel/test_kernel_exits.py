@@ -27,7 +27,7 @@ def exit_of(query: dict, spec=PEANUT):
 @given(value, value)
 def test_the_exit_field_gives_the_point_and_its_size_and_a_reason_text_gives_nothing(a, b):
     structured = exit_of({"exit": {"u": [str(a), str(b)], "from": None}})
-    assert structured.point == (1 + a, b) and structured.size ** 2 == a * a + b * b
+    assert structured.point == (1 + a, b) and structured.size**2 == a * a + b * b
     assert exit_of({"reason": f"u = ({a}, {b}), |u| <= 3: -1 < 0 at the reset + u"}) is None
 
 
@@ -35,8 +35,11 @@ def test_an_exit_must_start_at_a_reset():
     assert exit_of({"exit": {"u": ["1", "0"], "from": ["0", "0"]}}) is None  # the spec's reset is a point
     assert exit_of({"exit": {"u": ["1"], "from": None}}) is None  # one value for two coordinates
     assert exit_of({"exit": {"u": ["1", "x"], "from": None}}) is None
-    inside = next(p for p in ((Fraction(k, 10), Fraction(0), Fraction(0)) for k in range(-20, 21))
-                  if all(brackets.evaluate(q, p) >= 0 for q in RESET_SET.reset_set))
+    inside = next(
+        p
+        for p in ((Fraction(k, 10), Fraction(0), Fraction(0)) for k in range(-20, 21))
+        if all(brackets.evaluate(q, p) >= 0 for q in RESET_SET.reset_set)
+    )
     assert exit_of({"exit": {"u": ["0", "0", "1"], "from": [str(v) for v in inside]}}, RESET_SET) is not None
     far = ["100", "0", "0"]  # outside the reset set: no evidence
     assert exit_of({"exit": {"u": ["0", "0", "1"], "from": far}}, RESET_SET) is None

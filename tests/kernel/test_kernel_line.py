@@ -31,8 +31,11 @@ def _distance(p: sympy.Expr, x0: Fraction) -> sympy.Expr | None:
     rational point of each gap between them (None: p is never negative)."""
     roots = sorted(set(sympy.Poly(p, X).real_roots()), key=lambda r: r.evalf(60))
     values = [sympy.Rational(str(r.evalf(60))) for r in roots]
-    points = ([values[0] - 1] if values else [sympy.Integer(0)]) + [
-        (a + b) / 2 for a, b in zip(values, values[1:])] + ([values[-1] + 1] if values else [])
+    points = (
+        ([values[0] - 1] if values else [sympy.Integer(0)])
+        + [(a + b) / 2 for a, b in zip(values, values[1:])]
+        + ([values[-1] + 1] if values else [])
+    )
     point, ends = sympy.Rational(x0.numerator, x0.denominator), [None, *roots, None]
     found = []
     for k, t in enumerate(points):
@@ -43,8 +46,11 @@ def _distance(p: sympy.Expr, x0: Fraction) -> sympy.Expr | None:
     return min(found, key=lambda d: d.evalf(60)) if found else None
 
 
-@given(st.lists(st.integers(-6, 6), min_size=2, max_size=5).filter(lambda c: c[-1] != 0),
-       st.lists(st.integers(-3, 3), max_size=2), st.fractions(-4, 4, max_denominator=4))
+@given(
+    st.lists(st.integers(-6, 6), min_size=2, max_size=5).filter(lambda c: c[-1] != 0),
+    st.lists(st.integers(-3, 3), max_size=2),
+    st.fractions(-4, 4, max_denominator=4),
+)
 def test_the_distance_is_never_above_the_true_one_and_exact_at_a_rational_root(coefficients, rational_roots, x0):
     """p = (a polynomial) * prod (x - r) over a few rational roots, so exact roots do occur."""
     p = sympy.expand(sum(c * X**i for i, c in enumerate(coefficients)) * sympy.prod([X - r for r in rational_roots]))
@@ -63,12 +69,15 @@ def test_the_distance_is_never_above_the_true_one_and_exact_at_a_rational_root(c
         assert sympy.Rational(found.numerator, found.denominator) == true
 
 
-@pytest.mark.parametrize("coefficients, x0, wanted", [
-    ({4: -1, 2: 5, 0: -4}, Fraction(3, 2), Fraction(1, 2)),  # -(x^2 - 1)(x^2 - 4) >= 0 from 1.5: both ends 0.5 away
-    ({4: -1, 2: 5, 0: -4}, Fraction(1), Fraction(0)),  # on the boundary: p < 0 just left of 1
-    ({3: 1, 2: -2, 1: 1}, Fraction(1, 2), Fraction(1, 2)),  # x (x - 1)^2 >= 0: the double root 1 is no exit
-    ({2: 1}, Fraction(1), None),  # x^2 >= 0 is never violated
-])
+@pytest.mark.parametrize(
+    "coefficients, x0, wanted",
+    [
+        ({4: -1, 2: 5, 0: -4}, Fraction(3, 2), Fraction(1, 2)),  # -(x^2 - 1)(x^2 - 4) >= 0 from 1.5: both ends 0.5 away
+        ({4: -1, 2: 5, 0: -4}, Fraction(1), Fraction(0)),  # on the boundary: p < 0 just left of 1
+        ({3: 1, 2: -2, 1: 1}, Fraction(1, 2), Fraction(1, 2)),  # x (x - 1)^2 >= 0: the double root 1 is no exit
+        ({2: 1}, Fraction(1), None),  # x^2 >= 0 is never violated
+    ],
+)
 def test_hand_derived_distances(coefficients, x0, wanted):
     assert line.lower({(k,): Fraction(v) for k, v in coefficients.items()}, x0) == wanted
 

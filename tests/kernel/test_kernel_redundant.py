@@ -100,7 +100,8 @@ def test_own_drifts_a_domain_or_a_curve_keep_every_face():
 def _quantities(report: dict) -> dict:
     q = report["quantities"]
     return {k: q[k]["exact"] for k in ("tau_star", "tau_dt", "trigger_time", "min_inter_request")} | {
-        "region": sorted(c["exact"] for c in q["robust_region"]["constraints"])}
+        "region": sorted(c["exact"] for c in q["robust_region"]["constraints"])
+    }
 
 
 @pytest.fixture(scope="module")
@@ -112,8 +113,9 @@ def written(tmp_path_factory):
             path = out / f"{key}_{norm}.yaml"
             path.write_text(spec_text(faces, norm).replace("name: faces", f"name: {key}_{norm}"))
             paths[key, norm] = path
-    run = check_here("check", *map(str, paths.values()), "--certificates", str(out / "c"), "--format", "json",
-              "--output", str(out / "r.json"))
+    run = check_here(
+        "check", *map(str, paths.values()), "--certificates", str(out / "c"), "--format", "json", "--output", str(out / "r.json")
+    )
     assert run.returncode == 0, run.stdout + run.stderr
     reports = {r["spec"]["name"]: r for r in json.loads((out / "r.json").read_text())["reports"]}
     return paths, reports, {k: json.loads((out / "c" / f"{p.stem}.json").read_text()) for k, p in paths.items()}
@@ -134,12 +136,15 @@ def test_looser_copies_change_no_quantity_and_the_certificate_re_derives_in_full
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("edit, statement", [
-    # the robust region with a looser face's erosion in place of the binding one
-    (lambda q: q["robust_region"]["constraints"][0].update(exact="-x + 10.3 >= 0"), "quantities.robust_region"),
-    # tau* from the looser copy 2x <= 21 (10.5 s), as if the binding face had been left out
-    (lambda q: q["tau_star"].update(exact="21/2"), "quantities.tau_star"),
-])
+@pytest.mark.parametrize(
+    "edit, statement",
+    [
+        # the robust region with a looser face's erosion in place of the binding one
+        (lambda q: q["robust_region"]["constraints"][0].update(exact="-x + 10.3 >= 0"), "quantities.robust_region"),
+        # tau* from the looser copy 2x <= 21 (10.5 s), as if the binding face had been left out
+        (lambda q: q["tau_star"].update(exact="21/2"), "quantities.tau_star"),
+    ],
+)
 def test_a_certificate_built_on_a_looser_face_is_refused(written, edit, statement):
     paths, _, certificates = written
     forged = copy.deepcopy(certificates["loose", "euclidean"])
@@ -181,11 +186,19 @@ claims: {{trigger_time: {claim}}}
 
 
 @pytest.mark.slow
-@given(st.sampled_from(["euclidean", "max", "sum"]), st.lists(st.tuples(face, st.integers(1, 3), st.fractions(0, 2, max_denominator=4)),
-                                                        min_size=1, max_size=3),
-       st.sampled_from(["1", "2", "1/2"]), st.sampled_from(["0.1", "0.25"]), st.sampled_from(["on_completion", "next_sample"]),
-       st.fractions(-1, 1, max_denominator=2), st.fractions(-1, 1, max_denominator=2), st.sampled_from(["1", "1.5", "4"]))
-def test_looser_parallel_copies_change_no_verdict_and_no_quantity(run_check, norm, faces, lipschitz, latency, effect, rx, ry, claim):
+@given(
+    st.sampled_from(["euclidean", "max", "sum"]),
+    st.lists(st.tuples(face, st.integers(1, 3), st.fractions(0, 2, max_denominator=4)), min_size=1, max_size=3),
+    st.sampled_from(["1", "2", "1/2"]),
+    st.sampled_from(["0.1", "0.25"]),
+    st.sampled_from(["on_completion", "next_sample"]),
+    st.fractions(-1, 1, max_denominator=2),
+    st.fractions(-1, 1, max_denominator=2),
+    st.sampled_from(["1", "1.5", "4"]),
+)
+def test_looser_parallel_copies_change_no_verdict_and_no_quantity(
+    run_check, norm, faces, lipschitz, latency, effect, rx, ry, claim
+):
     """A spec and the same spec with a looser parallel copy of each face (scaled by k, its
     offset grown by d >= 0) give the same verdict per obligation and the same quantities: the
     closed box |x|, |y| <= 5 keeps A bounded, the faces drawn cut it anywhere."""
@@ -194,16 +207,26 @@ def test_looser_parallel_copies_change_no_verdict_and_no_quantity(run_check, nor
     copies = [f"{k * a}*x + {k * b}*y + {k * c + d} >= 0" for (a, b, c), k, d in faces]
 
     def run(admissible):
-        text = PROPERTY.format(norm=norm, admissible=", ".join(f"'{f}'" for f in admissible), lipschitz=lipschitz,
-                               latency=latency, effect=effect, rx=rx, ry=ry, claim=claim)
+        text = PROPERTY.format(
+            norm=norm,
+            admissible=", ".join(f"'{f}'" for f in admissible),
+            lipschitz=lipschitz,
+            latency=latency,
+            effect=effect,
+            rx=rx,
+            ry=ry,
+            claim=claim,
+        )
         try:
             report = run_check(text)
         except SpecError as refused:  # a latency past tau*: refused alike, with the same message
             return str(refused)
         q = report.quantities
-        return ([(r.id, r.verdict) for r in report.results],
-                (q.radii[0], q.tau_star and q.tau_star.crossing.exact, q.tau_dt, q.trigger_time),
-                sorted(map(str, (_unit(e, report.model.symbols) for e in q.robust_region or ()))))
+        return (
+            [(r.id, r.verdict) for r in report.results],
+            (q.radii[0], q.tau_star and q.tau_star.crossing.exact, q.tau_dt, q.trigger_time),
+            sorted(map(str, (_unit(e, report.model.symbols) for e in q.robust_region or ()))),
+        )
 
     plain, padded = run(box + drawn), run(copies[::-1] + box + drawn)  # copies first: a later face is kept
     assert padded == plain

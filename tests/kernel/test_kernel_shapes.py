@@ -23,8 +23,11 @@ from cips_kernel.reader import read
 from .conftest import ROOT, check_here, obligation, resign
 
 HERE = ROOT / "tests" / "certificates" / "specs"
-SPECS = {"slab": ROOT / "tests" / "corpus" / "slab_from_quadric.yaml", "complement": HERE / "slab_complement.yaml",
-         "domain": HERE / "uav_domain_face.yaml"}
+SPECS = {
+    "slab": ROOT / "tests" / "corpus" / "slab_from_quadric.yaml",
+    "complement": HERE / "slab_complement.yaml",
+    "domain": HERE / "uav_domain_face.yaml",
+}
 PLANE = """cips: 1
 name: plane
 space: {{coordinates: [x, y], norm: max{domain}}}
@@ -81,9 +84,15 @@ def test_a_face_dropped_in_the_domain_holds_on_the_domain(a, b, c, d1, e1, f1, d
         assert evaluate(spec.constraints[0].g, (x, y)) >= 0
 
 
-@pytest.mark.parametrize("face, domain, never", [("x + y >= -1", "x >= 0, y >= 0", True),  # two rows: 1*x + 1*y + 1
-                                                 ("x - y >= -1", "x >= 0, y >= 0", False),
-                                                 ("x >= -1", "x >= 0", True), ("x >= 1", "x >= 0", False)])
+@pytest.mark.parametrize(
+    "face, domain, never",
+    [
+        ("x + y >= -1", "x >= 0, y >= 0", True),  # two rows: 1*x + 1*y + 1
+        ("x - y >= -1", "x >= 0, y >= 0", False),
+        ("x >= -1", "x >= 0", True),
+        ("x >= 1", "x >= 0", False),
+    ],
+)
 def test_a_face_is_dropped_exactly_when_the_domain_never_violates_it(face, domain, never):
     spec = plane(face, domain)
     assert rules._never(spec.constraints[0].g, spec) is never
@@ -118,17 +127,26 @@ def test_a_true_certificate_of_a_slab_or_a_domain_is_re_derived_in_full(written,
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("key, edit, statement", [
-    ("complement", lambda c: c["body"]["quantities"]["robust_region"]["constraints"][0].update(
-        exact="(1.1 - x)*(-x - 1.1) >= 0"), "quantities.robust_region"),
-    ("complement", lambda c: c["body"]["quantities"]["tau_star"].update(exact="3"), "quantities.tau_star"),
-    ("slab", lambda c: c["body"]["quantities"]["tau_dt"].update(exact="3/2"), "quantities.tau_dt"),
-    # the R^n horizon of the dropped face e >= -1 (1 / 0.55), not the spec's
-    ("domain", lambda c: c["body"]["quantities"]["tau_star"].update(exact="20/11"), "quantities.tau_star"),
-    ("domain", lambda c: c["body"]["quantities"]["robust_region"]["constraints"].append(
-        {"exact": "e >= -0.7525"}), "quantities.robust_region"),
-    ("domain", lambda c: obligation(c, "regeneration.latency").update(verdict="refuted"), "regeneration.latency"),
-])
+@pytest.mark.parametrize(
+    "key, edit, statement",
+    [
+        (
+            "complement",
+            lambda c: c["body"]["quantities"]["robust_region"]["constraints"][0].update(exact="(1.1 - x)*(-x - 1.1) >= 0"),
+            "quantities.robust_region",
+        ),
+        ("complement", lambda c: c["body"]["quantities"]["tau_star"].update(exact="3"), "quantities.tau_star"),
+        ("slab", lambda c: c["body"]["quantities"]["tau_dt"].update(exact="3/2"), "quantities.tau_dt"),
+        # the R^n horizon of the dropped face e >= -1 (1 / 0.55), not the spec's
+        ("domain", lambda c: c["body"]["quantities"]["tau_star"].update(exact="20/11"), "quantities.tau_star"),
+        (
+            "domain",
+            lambda c: c["body"]["quantities"]["robust_region"]["constraints"].append({"exact": "e >= -0.7525"}),
+            "quantities.robust_region",
+        ),
+        ("domain", lambda c: obligation(c, "regeneration.latency").update(verdict="refuted"), "regeneration.latency"),
+    ],
+)
 def test_a_forged_slab_or_domain_certificate_is_refused(written, key, edit, statement):
     forged = copy.deepcopy(written[key])
     edit(forged)

@@ -72,7 +72,7 @@ def test_a_coordinate_named_like_an_internal_constant_is_read_as_the_coordinate(
     query's bad event at the bare name first, took the blind time for the coordinate `delta` and
     failed every true certificate of such a spec (sampling.latency_safety: no bad event)."""
     spec = tmp_path / "named.yaml"
-    spec.write_text(SPACED.replace("\" gap \"", name).replace("gap", name))
+    spec.write_text(SPACED.replace('" gap "', name).replace("gap", name))
     run = check_here("check", str(spec), "--certificate", str(tmp_path / "named.json"))
     assert run.returncode == 0, run.stdout + run.stderr
     verdict = judge(json.loads((tmp_path / "named.json").read_text()), spec.read_text())

@@ -105,8 +105,11 @@ def test_the_horizon_is_the_least_root_of_w_equal_d(m, d):
 
 
 @settings(max_examples=60, deadline=None)
-@given(moduli(), st.fractions(min_value=0, max_value=20, max_denominator=10),
-       st.fractions(min_value=0, max_value=60, max_denominator=10))
+@given(
+    moduli(),
+    st.fractions(min_value=0, max_value=20, max_denominator=10),
+    st.fractions(min_value=0, max_value=60, max_denominator=10),
+)
 def test_w_is_at_most_d_exactly_up_to_the_horizon(m, d, s):
     """Against the definition: for a rational s, w(s) <= d iff s <= sup{s : w(s) <= d}."""
     form = modulus.parse(m[0])
@@ -115,13 +118,16 @@ def test_w_is_at_most_d_exactly_up_to_the_horizon(m, d, s):
     assert (compare(modulus.value(form, s), d) <= 0) == (compare(s, sup) <= 0)
 
 
-@pytest.mark.parametrize("source, d, want", [
-    ("0.4*h", Fraction(2), Fraction(5)),  # a Lipschitz bound: d / L
-    ("max(0.55*h, 0.95*sqrt(h))", Fraction(0), Fraction(0)),  # d = 0: the horizon is 0
-    ("2*sqrt(h)", Fraction(3), Fraction(9, 4)),  # (d / sigma)^2
-    ("h + sqrt(h)", Fraction(2), Fraction(1)),  # t^2 + t = 2 at t = 1
-    ("max(h, 4*h)", Fraction(2), Fraction(1, 2)),  # the steeper term binds
-])
+@pytest.mark.parametrize(
+    "source, d, want",
+    [
+        ("0.4*h", Fraction(2), Fraction(5)),  # a Lipschitz bound: d / L
+        ("max(0.55*h, 0.95*sqrt(h))", Fraction(0), Fraction(0)),  # d = 0: the horizon is 0
+        ("2*sqrt(h)", Fraction(3), Fraction(9, 4)),  # (d / sigma)^2
+        ("h + sqrt(h)", Fraction(2), Fraction(1)),  # t^2 + t = 2 at t = 1
+        ("max(h, 4*h)", Fraction(2), Fraction(1, 2)),  # the steeper term binds
+    ],
+)
 def test_hand_derived_horizons(source, d, want):
     assert modulus.inverse(modulus.parse(source), d) == want
 
@@ -140,8 +146,11 @@ def brute_first(e: sympy.Expr, dt: Fraction, below: Fraction | Surd) -> int:
 
 
 @settings(max_examples=60, deadline=None)
-@given(moduli(1), st.fractions(min_value=1, max_value=10, max_denominator=1).map(lambda k: 1 / k),
-       st.fractions(min_value=-1, max_value=10, max_denominator=10))
+@given(
+    moduli(1),
+    st.fractions(min_value=1, max_value=10, max_denominator=1).map(lambda k: 1 / k),
+    st.fractions(min_value=-1, max_value=10, max_denominator=10),
+)
 def test_the_first_unsafe_sample_is_the_least_k_with_w_above(m, dt, below):
     form = modulus.parse(m[0])
     assume(compare(modulus.value(form, 100 * dt), below) > 0)  # the caller's premise, within a short scan
@@ -156,20 +165,23 @@ def test_a_sample_exactly_at_the_bound_is_still_safe(k):
     at = modulus.value(form, k * dt)  # an irrational w(k dt): the bound itself
     e = sympy.Max(sympy.Rational(11, 20) * H, sympy.Rational(19, 20) * sympy.sqrt(H))
     assert modulus.first_sample(form, dt, at, 100) == k + 1 == brute_first(e, dt, at)
-    assert modulus.first_sample(form, dt, at - Fraction(1, 10 ** 9), 100) == k
+    assert modulus.first_sample(form, dt, at - Fraction(1, 10**9), 100) == k
 
 
-@pytest.mark.parametrize("source", [
-    "h - 0.1*h",  # a minus sign
-    "h + 1",  # w(0) would not be 0
-    "h*h",  # a product of two h terms
-    "sqrt(h + sqrt(h))",  # sqrt of anything but c*h
-    "sqrt(2*h)",  # an irrational coefficient
-    "h / h",  # division by something other than a number
-    "exp(h)",  # a function the kernel does not read
-    "3",  # a constant
-    "max(h, 1)",  # max of a constant
-])
+@pytest.mark.parametrize(
+    "source",
+    [
+        "h - 0.1*h",  # a minus sign
+        "h + 1",  # w(0) would not be 0
+        "h*h",  # a product of two h terms
+        "sqrt(h + sqrt(h))",  # sqrt of anything but c*h
+        "sqrt(2*h)",  # an irrational coefficient
+        "h / h",  # division by something other than a number
+        "exp(h)",  # a function the kernel does not read
+        "3",  # a constant
+        "max(h, 1)",  # max of a constant
+    ],
+)
 def test_moduli_outside_the_normal_form_are_refused(source):
     with pytest.raises(Unsupported):
         modulus.parse(source)

@@ -28,8 +28,18 @@ from .test_rules_claims import CASES as CLAIMS, text as claim_text
 KERNEL = ROOT / "cips_kernel"
 # the statement builders: what the kernel derives from a spec and how it decides it
 MUTATED = ("statements.py", "shapes.py", "rules.py", "horizons.py", "trajectory.py", "claims.py", "resets.py")
-FLIP = {ast.Lt: ast.GtE, ast.GtE: ast.Lt, ast.Gt: ast.LtE, ast.LtE: ast.Gt, ast.Eq: ast.NotEq, ast.NotEq: ast.Eq,
-        ast.In: ast.NotIn, ast.NotIn: ast.In, ast.Is: ast.IsNot, ast.IsNot: ast.Is}
+FLIP = {
+    ast.Lt: ast.GtE,
+    ast.GtE: ast.Lt,
+    ast.Gt: ast.LtE,
+    ast.LtE: ast.Gt,
+    ast.Eq: ast.NotEq,
+    ast.NotEq: ast.Eq,
+    ast.In: ast.NotIn,
+    ast.NotIn: ast.In,
+    ast.Is: ast.IsNot,
+    ast.IsNot: ast.Is,
+}
 NORMS = ("euclidean", "max", "sum", "weighted")
 KNOWN_SURVIVORS = 0  # every mutant is caught (29 of 199 survived before the specs and forgeries below)
 TEST_SPECS = ROOT / "tests" / "certificates" / "specs"  # weighted norms; a euclidean disk under max and sum
@@ -83,17 +93,21 @@ def generated() -> dict[str, str]:
         "v2v_past_region": V2V.replace("robust_region: [gap >= 6.4]", "robust_region: [gap >= 6.39]"),
         "v2v_past_trigger": V2V.replace("trigger_time: 1.9", "trigger_time: 1.91"),
         "uav_refuted_envelope": UAV.replace("lipschitz: 0.55", 'modulus: "max(0.5*h, 0.9*sqrt(h))"'),
-        "peanut_waist": (SPECS / "cassini_peanut.yaml").read_text().replace("reset: {x: 1, y: 0}", "reset: {x: 0, y: 0}")
+        "peanut_waist": (SPECS / "cassini_peanut.yaml")
+        .read_text()
+        .replace("reset: {x: 1, y: 0}", "reset: {x: 0, y: 0}")
         .replace("lipschitz: 0.4", "lipschitz: 2"),  # Axiom 1 refuted through an SOS share by a recorded drift
         "uav_sum": UAV.replace("lipschitz: 0.55", "combine: sum\n  sources: [{lipschitz: 0.55}, {modulus: 0.95*sqrt(h)}]"),
         # max(0.5 h, 0.9 sqrt(h)) reaches e = -1 at 100/81 (tau*), C reaches 1.5 at (30/19)^2 = 900/361
         "uav_two_faces": UAV.replace("lipschitz: 0.55", 'modulus: "max(0.5*h, 0.9*sqrt(h))"')
-        .replace("  - e <= 1.5\n", "  - e <= 1.5\n  - e >= -1\n").replace("  domain: [e >= 0]\n", ""),
+        .replace("  - e <= 1.5\n", "  - e <= 1.5\n  - e >= -1\n")
+        .replace("  domain: [e >= 0]\n", ""),
         # the wall x <= 3 is 2 away: the peanut's bracket (tau* ~ 1.12 s) binds
         "peanut_wall": (SPECS / "cassini_peanut.yaml").read_text().replace("<= 1.21\n", "<= 1.21\n  - x <= 3\n"),
         # r = 0.4 shrinks x^2 <= 25 to x^2 <= 21.16: the claim x <= 100 is refuted by check, not read here
-        "ball_1d": UPPER.format(tag="ball", norm="euclidean", effect="on_completion", region="x <= 100", trigger="1.9")
-        .replace("[x <= 5, x >= -5]", "[x**2 <= 25]"),
+        "ball_1d": UPPER.format(tag="ball", norm="euclidean", effect="on_completion", region="x <= 100", trigger="1.9").replace(
+            "[x <= 5, x >= -5]", "[x**2 <= 25]"
+        ),
     }
     out["slab_corpus"] = (ROOT / "tests" / "corpus" / "slab_from_quadric.yaml").read_text()
     # a 1-D SOS constraint: tau* = 5 s from the kernel's own distance on the line (`_below`), the
@@ -109,12 +123,14 @@ def generated() -> dict[str, str]:
     # recedes in x - y >= -10 (e_y and -e_x do not); x + y >= -1's, (-1, -1) under max, leaves x >= 0
     # (not re-derived), nor is that face never violated there; a disk's 5-ball stays in x >= -10 and
     # leaves x >= -1 (check's horizon is then unknown)
-    for tag, norm, domain, admissible in [("max_cone", "max", "-x + 2*y >= -10, 2*x - y >= -10", "x + y <= 4"),
-                                          ("sum_strip", "sum", "y <= 10", "x + y <= 4"),
-                                          ("sum_tilted", "sum", "x - y >= -10", "2*x + y <= 8"),
-                                          ("max_cut", "max", "x >= 0", "x + y >= -1"),
-                                          ("disk_domain", "euclidean", "x >= -10", "x**2 + y**2 <= 25"),
-                                          ("disk_cut", "euclidean", "x >= -1", "x**2 + y**2 <= 25")]:
+    for tag, norm, domain, admissible in [
+        ("max_cone", "max", "-x + 2*y >= -10, 2*x - y >= -10", "x + y <= 4"),
+        ("sum_strip", "sum", "y <= 10", "x + y <= 4"),
+        ("sum_tilted", "sum", "x - y >= -10", "2*x + y <= 8"),
+        ("max_cut", "max", "x >= 0", "x + y >= -1"),
+        ("disk_domain", "euclidean", "x >= -10", "x**2 + y**2 <= 25"),
+        ("disk_cut", "euclidean", "x >= -1", "x**2 + y**2 <= 25"),
+    ]:
         out[tag] = DOMAIN.format(tag=tag, norm=norm, domain=domain, admissible=admissible)
     # claimed regions above 1-D (the hand-derived cases of test_rules_claims), then a box claim in
     # the square |x|, |y| <= 5 (share |x|, |y| <= 4) inside the domain x >= 0: the vertex (4.5, 1)
@@ -123,18 +139,23 @@ def generated() -> dict[str, str]:
     for i, (admissible, claim, norm, n, _) in enumerate(CLAIMS):
         out[f"claim_{i}"] = claim_text(admissible, claim, norm, n)
     for tag, claim in [("inside", "x >= 1, x <= 4.5, y >= -1, y <= 1"), ("outside", "x >= -4.5, x <= 1, y >= -1, y <= 1")]:
-        out[f"claim_domain_{tag}"] = claim_text("x <= 5, x >= -5, y <= 5, y >= -5", claim).replace(
-            "norm: euclidean", "norm: euclidean, domain: [x >= 0]").replace("{x: 0, y: 0}", "{x: 0.5, y: 0}")
+        out[f"claim_domain_{tag}"] = (
+            claim_text("x <= 5, x >= -5, y <= 5, y >= -5", claim)
+            .replace("norm: euclidean", "norm: euclidean, domain: [x >= 0]")
+            .replace("{x: 0, y: 0}", "{x: 0.5, y: 0}")
+        )
     peanut = (SPECS / "cassini_peanut.yaml").read_text()
     for tag, claim in [("small", "x >= 0.9, x <= 1.1, y >= -0.05, y <= 0.05"), ("large", "x >= -1, x <= 1, y >= -1, y <= 1")]:
         out[f"claim_sos_{tag}"] = peanut.replace("window:", f"claims: {{robust_region: [{claim}]}}\nwindow:", 1)
     for norm, vx, vy in [("max", "0.8", "-0.8"), ("euclidean", "0.8", "0.8"), ("sum", "0.6", "0.6")]:
         out[f"linear_{norm}"] = LINEAR.format(norm=norm, vx=vx, vy=vy)
     # x <= 5 from x = 1 under L = 2: r = 0.4, the share [-4.6, 4.6], tau* = 2 s, trigger 1.9 s
-    for tag, norm, effect, region, trigger in [("at", "euclidean", "on_completion", "x <= 4.6, x >= -4.6", "1.9"),
-                                               ("past_hi", "max", "on_completion", "x <= 4.61, x >= -4.6", "1.9"),
-                                               ("past_lo", "sum", "next_sample", "x <= 4.6, x >= -4.61", "1.95"),
-                                               ("next", "euclidean", "next_sample", "x <= 4.5", "1.8")]:
+    for tag, norm, effect, region, trigger in [
+        ("at", "euclidean", "on_completion", "x <= 4.6, x >= -4.6", "1.9"),
+        ("past_hi", "max", "on_completion", "x <= 4.61, x >= -4.6", "1.9"),
+        ("past_lo", "sum", "next_sample", "x <= 4.6, x >= -4.61", "1.95"),
+        ("next", "euclidean", "next_sample", "x <= 4.5", "1.8"),
+    ]:
         out[f"upper_{tag}"] = UPPER.format(tag=tag, norm=norm, effect=effect, region=region, trigger=trigger)
     out.update(_reset_sets())
     return out
@@ -160,45 +181,62 @@ def _reset_sets() -> dict[str, str]:
     convex: no vertex rule); a point reset on A's boundary (no horizon); the peanut under the sum
     norm (an SOS query with |u|_1 written by ite)."""
     triangle = "x >= 0, y >= 0, x + y <= 2"
-    out = {f"reset_triangle_{norm}": RESET.format(tag=f"triangle-{norm}", names="x, y", norm=norm,
-                                                  admissible="x + 2*y <= 10", reset=triangle)
-           for norm in ("euclidean", "max", "sum")}
+    out = {
+        f"reset_triangle_{norm}": RESET.format(
+            tag=f"triangle-{norm}", names="x, y", norm=norm, admissible="x + 2*y <= 10", reset=triangle
+        )
+        for norm in ("euclidean", "max", "sum")
+    }
     out["reset_vertex_out"] = RESET.format(tag="out", names="x, y", norm="max", admissible="x <= 1.9", reset=triangle)
-    out["reset_box_disk"] = RESET.format(tag="box", names="x, y", norm="euclidean", admissible="x**2 + y**2 <= 25",
-                                         reset="x >= -1, x <= 1, y >= -1, y <= 1")
-    out["reset_cube"] = RESET.format(tag="cube", names="x, y, z", norm="euclidean",
-                                     admissible="x**2 + y**2 + z**2 <= 25",
-                                     reset="y >= -1, x >= -1, z >= -1, y <= 1, x <= 1, z <= 1")
-    out["reset_disk"] = RESET.format(tag="disk", names="x, y", norm="euclidean", admissible="x + 2*y <= 10",
-                                     reset="x**2 + y**2 <= 1")
-    out["reset_segment_ring"] = RESET.format(tag="ring", names="x, y", norm="euclidean", admissible="x**2 + y**2 >= 1",
-                                             reset="x >= -2, x <= 2, y >= 2, y <= 2")
-    out["reset_on_boundary"] = RESET.format(tag="edge", names="x", norm="euclidean", admissible="x >= 0",
-                                            reset="x >= 0, x <= 0")
+    out["reset_box_disk"] = RESET.format(
+        tag="box", names="x, y", norm="euclidean", admissible="x**2 + y**2 <= 25", reset="x >= -1, x <= 1, y >= -1, y <= 1"
+    )
+    out["reset_cube"] = RESET.format(
+        tag="cube",
+        names="x, y, z",
+        norm="euclidean",
+        admissible="x**2 + y**2 + z**2 <= 25",
+        reset="y >= -1, x >= -1, z >= -1, y <= 1, x <= 1, z <= 1",
+    )
+    out["reset_disk"] = RESET.format(
+        tag="disk", names="x, y", norm="euclidean", admissible="x + 2*y <= 10", reset="x**2 + y**2 <= 1"
+    )
+    out["reset_segment_ring"] = RESET.format(
+        tag="ring", names="x, y", norm="euclidean", admissible="x**2 + y**2 >= 1", reset="x >= -2, x <= 2, y >= 2, y <= 2"
+    )
+    out["reset_on_boundary"] = RESET.format(tag="edge", names="x", norm="euclidean", admissible="x >= 0", reset="x >= 0, x <= 0")
     # an empty A (x >= 1 and x <= 0 combine to -1) and a thin one whose share x >= 1/5, x <= 0 has
     # no interior (they combine to -1/5): Farkas and Gordan
-    out["empty_a"] = RESET.format(tag="empty", names="x", norm="euclidean", admissible="x >= 1, x <= 0",
-                                  reset="x >= 0, x <= 0")
-    out["thin_a"] = RESET.format(tag="thin", names="x", norm="euclidean", admissible="x >= 0, x <= 0.2",
-                                 reset="x >= 0.1, x <= 0.1")
+    out["empty_a"] = RESET.format(tag="empty", names="x", norm="euclidean", admissible="x >= 1, x <= 0", reset="x >= 0, x <= 0")
+    out["thin_a"] = RESET.format(
+        tag="thin", names="x", norm="euclidean", admissible="x >= 0, x <= 0.2", reset="x >= 0.1, x <= 0.1"
+    )
     # the reset set x <= -1, 1 <= y <= 2 is unbounded along -e_x (a ray found only with the sign -1)
     # and leaves x >= -10: no vertex rule; a ball of W = diag(4, 1), 4x^2 + y^2 <= 1, is 5 / (1/2) - 1 = 9
     # from x <= 5; a reset 0.49 outside the share [0.4999, 0.5001] of [0, 1] (r = 0.4999), whose interior
     # is not empty (it combines to 2/10000 > 0), though no point is found near the reset
-    out["reset_unbounded"] = RESET.format(tag="unbounded", names="x, y", norm="max", admissible="x >= -10",
-                                          reset="x <= -1, y >= 1, y <= 2")
+    out["reset_unbounded"] = RESET.format(
+        tag="unbounded", names="x, y", norm="max", admissible="x >= -10", reset="x <= -1, y >= 1, y <= 2"
+    )
     # the strip x <= y <= x + 1 cut by x <= -1 is unbounded along (-1, -1), a ray with two non-zero
     # components (from the face y - x >= 0: u = (1, 1), either way along it)
-    out["reset_diagonal"] = RESET.format(tag="diagonal", names="x, y", norm="max", admissible="x + y >= -100",
-                                         reset="y >= x, y <= x + 1, x <= -1")
-    out["reset_weighted_ball"] = RESET.format(tag="weighted", names="x, y", norm="{weighted: [[4, 0], [0, 1]]}",
-                                              admissible="x <= 5", reset="4*x**2 + y**2 <= 1")
-    out["narrow_share"] = UPPER.format(tag="narrow", norm="euclidean", effect="on_completion", region="x >= 0.4",
-                                       trigger="0").replace("[x <= 5, x >= -5]", "[x >= 0, x <= 1]").replace(
-        "lipschitz: 2", "lipschitz: 1").replace("latency: 0.1", "latency: 0.3999").replace("{x: 1}", "{x: 0.49}").replace(
-        "claims: {robust_region: [x >= 0.4], trigger_time: 0}\n", "")
-    out["peanut_sum"] = (SPECS / "cassini_peanut.yaml").read_text().replace("  coordinates: [x, y]\n",
-                                                                            "  coordinates: [x, y]\n  norm: sum\n")
+    out["reset_diagonal"] = RESET.format(
+        tag="diagonal", names="x, y", norm="max", admissible="x + y >= -100", reset="y >= x, y <= x + 1, x <= -1"
+    )
+    out["reset_weighted_ball"] = RESET.format(
+        tag="weighted", names="x, y", norm="{weighted: [[4, 0], [0, 1]]}", admissible="x <= 5", reset="4*x**2 + y**2 <= 1"
+    )
+    out["narrow_share"] = (
+        UPPER.format(tag="narrow", norm="euclidean", effect="on_completion", region="x >= 0.4", trigger="0")
+        .replace("[x <= 5, x >= -5]", "[x >= 0, x <= 1]")
+        .replace("lipschitz: 2", "lipschitz: 1")
+        .replace("latency: 0.1", "latency: 0.3999")
+        .replace("{x: 1}", "{x: 0.49}")
+        .replace("claims: {robust_region: [x >= 0.4], trigger_time: 0}\n", "")
+    )
+    out["peanut_sum"] = (
+        (SPECS / "cassini_peanut.yaml").read_text().replace("  coordinates: [x, y]\n", "  coordinates: [x, y]\n  norm: sum\n")
+    )
     return out
 
 
@@ -278,8 +316,18 @@ def test_every_mutant_of_the_statement_builders_is_caught(tmp_path):
     (tmp_path / "specs").mkdir()
     for stem, text in generated().items():
         (tmp_path / "specs" / f"{stem}.yaml").write_text(text)
-    written = cli("check", "specs/", str(TEST_SPECS), str(tmp_path / "specs"), "--jobs", "2", "--timeout", "5",
-                  "--certificates", str(tmp_path / "certs"))
+    written = cli(
+        "check",
+        "specs/",
+        str(TEST_SPECS),
+        str(tmp_path / "specs"),
+        "--jobs",
+        "2",
+        "--timeout",
+        "5",
+        "--certificates",
+        str(tmp_path / "certs"),
+    )
     assert written.returncode in (0, 1, 2), written.stdout + written.stderr
     cases = []
     for path in sorted((tmp_path / "certs").glob("*.json")):
@@ -290,8 +338,11 @@ def test_every_mutant_of_the_statement_builders_is_caught(tmp_path):
     weighted = next(c for c, text in cases if c["body"]["spec"]["name"] == "weighted-obstacle")
     obstacle = (TEST_SPECS / "weighted_obstacle.yaml").read_text()
     indefinite = obstacle.replace("[[4, 0], [0, 1]]", "[[4, 0], [0, -1]]")
-    last_pivot = (obstacle.replace("[x, y]", "[x, y, z]").replace("[[4, 0], [0, 1]]", "[[4, 0, 0], [0, 1, 0], [0, 0, -1]]")
-                  .replace("{x: 0, y: 0}", "{x: 0, y: 0, z: 0}"))  # pivots 4, 1, -1
+    last_pivot = (
+        obstacle.replace("[x, y]", "[x, y, z]")
+        .replace("[[4, 0], [0, 1]]", "[[4, 0, 0], [0, 1, 0], [0, 0, -1]]")
+        .replace("{x: 0, y: 0}", "{x: 0, y: 0, z: 0}")
+    )  # pivots 4, 1, -1
     sys.path.insert(0, str(tmp_path))
     try:
         shutil.copytree(KERNEL, tmp_path / "original")
@@ -307,9 +358,12 @@ def test_every_mutant_of_the_statement_builders_is_caught(tmp_path):
         held = [(weighted, indefinite), (weighted, last_pivot)] + [(forged(c), text) for c, text in cases]
         cases += held
         truth = _judgements("original", cases)
-        assert all(refused for refused, _, _ in truth[-len(held):]), truth
-        found = [(module, f"{module}: {what}", mutant) for module in MUTATED
-                 for what, mutant in mutants(ast.parse((KERNEL / module).read_text()))]
+        assert all(refused for refused, _, _ in truth[-len(held) :]), truth
+        found = [
+            (module, f"{module}: {what}", mutant)
+            for module in MUTATED
+            for what, mutant in mutants(ast.parse((KERNEL / module).read_text()))
+        ]
         survivors = []
         signal.signal(signal.SIGALRM, _timeout)
         order = list(range(len(cases)))

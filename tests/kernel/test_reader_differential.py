@@ -31,8 +31,9 @@ from cips_verify.spec.loader import load_spec_text
 from .conftest import ROOT
 
 NUMBERS = st.sampled_from(["8.5", "1", "0.3", "0.1", "20", "3.01", "17/5", "2.5e-1", "+4", "-1", ".5"])
-TAGS = st.sampled_from(["", "", "", "!!str ", "!!float ", "!!int ", "! ", "!!timestamp ", "!!null ", "!x ",
-                        "!!python/float ", "!!seq "])
+TAGS = st.sampled_from(
+    ["", "", "", "!!str ", "!!float ", "!!int ", "! ", "!!timestamp ", "!!null ", "!x ", "!!python/float ", "!!seq "]
+)
 QUOTES = st.sampled_from(["plain", "plain", "single", "double"])
 
 
@@ -47,8 +48,27 @@ def scalar(draw, value: str | None = None) -> str:
 @st.composite
 def spec_text(draw) -> str:
     """A v2v-like spec, rendered with the features the readers must agree on."""
-    features = draw(st.sets(st.sampled_from(["duplicate", "anchor", "alias", "merge", "date", "null", "unknown",
-                                             "flow", "document", "key_tag", "version", "missing", "two"])))
+    features = draw(
+        st.sets(
+            st.sampled_from(
+                [
+                    "duplicate",
+                    "anchor",
+                    "alias",
+                    "merge",
+                    "date",
+                    "null",
+                    "unknown",
+                    "flow",
+                    "document",
+                    "key_tag",
+                    "version",
+                    "missing",
+                    "two",
+                ]
+            )
+        )
+    )
     timing = {"sample_period": draw(scalar()), "latency": draw(scalar())}
     if "date" in features:
         timing["latency"] = "2001-01-01"
@@ -56,8 +76,15 @@ def spec_text(draw) -> str:
         timing["sample_period"] = draw(st.sampled_from(["~", "null", ""]))
     if "anchor" in features:
         timing["latency"] = "&a " + timing["latency"]
-    lines = ["cips: " + ("2" if "version" in features else "1"), "name: v2v", "space:", "  coordinates: [gap]",
-             "  norm: " + draw(st.sampled_from(["euclidean", "max", "' max '"])), "admissible:", "  - gap >= 3"]
+    lines = [
+        "cips: " + ("2" if "version" in features else "1"),
+        "name: v2v",
+        "space:",
+        "  coordinates: [gap]",
+        "  norm: " + draw(st.sampled_from(["euclidean", "max", "' max '"])),
+        "admissible:",
+        "  - gap >= 3",
+    ]
     if "two" in features:
         lines.append("  - {constraint: gap <= 40, drift: {lipschitz: 2}}")
     drift = draw(scalar())
@@ -91,9 +118,18 @@ def check_meaning(text: str) -> tuple | None:
     except SpecError:
         return None
     trigger = next((c.value for c in spec.claims if c.kind == "trigger_time"), None)
-    return (spec.name, spec.space.coordinates, spec.space.norm.kind, tuple(e.constraint.text for e in spec.admissible),
-            spec.drift.lipschitz if spec.drift else None, spec.timing.sample_period, spec.timing.latency,
-            spec.timing.takes_effect == "next_sample", spec.reset.point, trigger)
+    return (
+        spec.name,
+        spec.space.coordinates,
+        spec.space.norm.kind,
+        tuple(e.constraint.text for e in spec.admissible),
+        spec.drift.lipschitz if spec.drift else None,
+        spec.timing.sample_period,
+        spec.timing.latency,
+        spec.timing.takes_effect == "next_sample",
+        spec.reset.point,
+        trigger,
+    )
 
 
 def kernel_meaning(text: str) -> tuple | None:
@@ -102,8 +138,18 @@ def kernel_meaning(text: str) -> tuple | None:
     except (Refused, Unsupported, KeyError, TypeError, ValueError):
         return None
     drift = spec.drift[0][0] if spec.drift and len(spec.drift) == 1 and spec.drift[0][1] == 0 else None
-    return (spec.name, spec.coordinates, spec.norm, tuple(c.text.strip() for c in spec.constraints), drift, spec.dt,
-            spec.latency, spec.next_sample, spec.reset, spec.claimed_trigger)
+    return (
+        spec.name,
+        spec.coordinates,
+        spec.norm,
+        tuple(c.text.strip() for c in spec.constraints),
+        drift,
+        spec.dt,
+        spec.latency,
+        spec.next_sample,
+        spec.reset,
+        spec.claimed_trigger,
+    )
 
 
 @settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -112,14 +158,17 @@ def test_both_readers_refuse_or_read_the_same_values(text):
     assert kernel_meaning(text) == check_meaning(text), text
 
 
-@pytest.mark.parametrize("text, why", [
-    ("drift: {lipschitz: 8.5}\ndrift: {lipschitz: 1}\n", "duplicate key 'drift'"),
-    ("a: &x 1\n", "anchor '&x'"),
-    ("a: {<<: {b: 1}}\n", "not a name"),
-    ("a: !!python/object/apply:os.system ['true']\n", "tag"),
-    ("a: 1\n---\na: 2\n", "second YAML document"),
-    ("\ufeff\ufeffa: 1\n", "key"),
-])
+@pytest.mark.parametrize(
+    "text, why",
+    [
+        ("drift: {lipschitz: 8.5}\ndrift: {lipschitz: 1}\n", "duplicate key 'drift'"),
+        ("a: &x 1\n", "anchor '&x'"),
+        ("a: {<<: {b: 1}}\n", "not a name"),
+        ("a: !!python/object/apply:os.system ['true']\n", "tag"),
+        ("a: 1\n---\na: 2\n", "second YAML document"),
+        ("\ufeff\ufeffa: 1\n", "key"),
+    ],
+)
 def test_what_check_refuses_at_the_yaml_level_the_kernel_refuses_and_says_where(text, why):
     """Each text breaks one of check's YAML rules (yaml_nodes.py, and the top level's keys):
     check refuses it, and the kernel's refusal is one line naming the same rule."""
@@ -133,9 +182,22 @@ def test_what_check_refuses_at_the_yaml_level_the_kernel_refuses_and_says_where(
 def test_a_bom_and_crlf_change_nothing_the_kernel_reads():
     """One BOM (the YAML scanner skips it) and CRLF line endings: the same spec to both readers,
     with latency 1/10 and drift 17/2 exactly (v2v_platoon's values)."""
-    text = "\ufeff" + "\r\n".join(["cips: 1", "name: v2v", "space: {coordinates: [gap]}", "admissible: [gap >= 3]",
-                                  "drift: {lipschitz: 8.5}", "timing: {sample_period: 0.3, latency: 0.1}",
-                                  "regeneration: {reset: {gap: 20}}", "window: 100"]) + "\r\n"
+    text = (
+        "\ufeff"
+        + "\r\n".join(
+            [
+                "cips: 1",
+                "name: v2v",
+                "space: {coordinates: [gap]}",
+                "admissible: [gap >= 3]",
+                "drift: {lipschitz: 8.5}",
+                "timing: {sample_period: 0.3, latency: 0.1}",
+                "regeneration: {reset: {gap: 20}}",
+                "window: 100",
+            ]
+        )
+        + "\r\n"
+    )
     meaning = kernel_meaning(text)
     assert meaning == check_meaning(text) and meaning[4] == Fraction(17, 2) and meaning[6] == Fraction(1, 10)
 
@@ -143,12 +205,15 @@ def test_a_bom_and_crlf_change_nothing_the_kernel_reads():
 NOISY = (ROOT / "specs" / "v2v_platoon_brownian.yaml").read_text()
 
 
-@pytest.mark.parametrize("text, why", [
-    (NOISY.replace("risk: 1e-6", ""), "no 'risk'"),
-    ((ROOT / "specs" / "v2v_platoon.yaml").read_text() + "risk: 0.01\n", "'risk' without a brownian source"),
-    (NOISY.replace("combine: sum", "combine: max"), "not the one noise"),
-    (NOISY.replace("risk: 1e-6", "risk: 1"), "0 < risk < 1"),
-])
+@pytest.mark.parametrize(
+    "text, why",
+    [
+        (NOISY.replace("risk: 1e-6", ""), "no 'risk'"),
+        ((ROOT / "specs" / "v2v_platoon.yaml").read_text() + "risk: 0.01\n", "'risk' without a brownian source"),
+        (NOISY.replace("combine: sum", "combine: max"), "not the one noise"),
+        (NOISY.replace("risk: 1e-6", "risk: 1"), "0 < risk < 1"),
+    ],
+)
 def test_what_check_refuses_of_noise_the_kernel_refuses(text, why):
     """check's rules for a brownian source (one, in a sum, with a risk in (0, 1)) are the kernel's."""
     with pytest.raises(SpecError):

@@ -14,10 +14,21 @@ from cips_kernel.surd import Surd
 
 
 def _spec(admissible: list[str], reset: str, norm: str = "euclidean", domain: str = ""):
-    return read("\n".join([
-        "cips: 1", "name: r", f"space: {{coordinates: [x, y], norm: {norm}{domain}}}",
-        "admissible: [" + ", ".join(f"'{a}'" for a in admissible) + "]", "drift: {lipschitz: 1}",
-        "timing: {sample_period: 1/10, latency: 1/10}", f"regeneration: {{reset: {reset}}}", "window: 100"]) + "\n")
+    return read(
+        "\n".join(
+            [
+                "cips: 1",
+                "name: r",
+                f"space: {{coordinates: [x, y], norm: {norm}{domain}}}",
+                "admissible: [" + ", ".join(f"'{a}'" for a in admissible) + "]",
+                "drift: {lipschitz: 1}",
+                "timing: {sample_period: 1/10, latency: 1/10}",
+                f"regeneration: {{reset: {reset}}}",
+                "window: 100",
+            ]
+        )
+        + "\n"
+    )
 
 
 TRIANGLE = "['x >= 0', 'y >= 0', 'x + y <= 2']"

@@ -34,8 +34,9 @@ DISK, SQUARE = "x**2 + y**2 <= 25", "x <= 5, x >= -5, y <= 5, y >= -5"
 
 def text(admissible: str, claim: str, norm: str = "euclidean", n: int = 2) -> str:
     names = ("x", "y", "z")[:n]
-    return SPEC.format(coordinates=", ".join(names), norm=norm, admissible=admissible, claim=claim,
-                       reset=", ".join(f"{c}: 0" for c in names))
+    return SPEC.format(
+        coordinates=", ".join(names), norm=norm, admissible=admissible, claim=claim, reset=", ".join(f"{c}: 0" for c in names)
+    )
 
 
 def box(a: object, n: int = 2) -> str:
@@ -106,8 +107,9 @@ def test_no_rule_no_verdict():
 
 
 @pytest.mark.parametrize("admissible, claim, norm, n, truth", [CASES[1], CASES[3], CASES[6], CASES[8], CASES[12]])
-def test_checks_certificate_of_a_claim_re_verifies_and_a_flipped_verdict_is_refused(tmp_path, pair, admissible,
-                                                                                      claim, norm, n, truth):
+def test_checks_certificate_of_a_claim_re_verifies_and_a_flipped_verdict_is_refused(
+    tmp_path, pair, admissible, claim, norm, n, truth
+):
     spec = tmp_path / "claimed.yaml"
     spec.write_text(text(admissible, claim, norm, n))
     run = check_here("check", str(spec), "--certificate", str(tmp_path / "c.json"))

@@ -22,8 +22,9 @@ from cips_kernel.expressions import polynomial
 from cips_kernel.surd import Nested, Surd, compare, sign3
 
 small = st.fractions(min_value=-20, max_value=20, max_denominator=12)
-radicand = st.one_of(st.fractions(min_value=0, max_value=30, max_denominator=9),
-                     st.integers(0, 12).map(lambda k: Fraction(k * k, 4)))  # perfect squares too
+radicand = st.one_of(
+    st.fractions(min_value=0, max_value=30, max_denominator=9), st.integers(0, 12).map(lambda k: Fraction(k * k, 4))
+)  # perfect squares too
 
 
 def exact(x: Fraction | Surd) -> sympy.Expr:
@@ -54,11 +55,14 @@ def test_a_surd_is_the_number_a_plus_b_sqrt_m(a, b, m):
         assert s.b == b and s.m == m
 
 
-@pytest.mark.parametrize("a, b, m, kept", [
-    (Fraction(1), Fraction(0), Fraction(7), Fraction(1)),  # b = 0: the radicand is dropped
-    (Fraction(-1), Fraction(3), Fraction(9, 4), Fraction(7, 2)),  # a perfect square
-    (Fraction(2), Fraction(-5), Fraction(0), Fraction(2)),  # sqrt(0)
-])
+@pytest.mark.parametrize(
+    "a, b, m, kept",
+    [
+        (Fraction(1), Fraction(0), Fraction(7), Fraction(1)),  # b = 0: the radicand is dropped
+        (Fraction(-1), Fraction(3), Fraction(9, 4), Fraction(7, 2)),  # a perfect square
+        (Fraction(2), Fraction(-5), Fraction(0), Fraction(2)),  # sqrt(0)
+    ],
+)
 def test_a_surd_with_a_rational_value_is_that_rational(a, b, m, kept):
     s = Surd(a, b, m)
     assert s.b == 0 and s.m == 0 and s.exact() == kept and hash(s) == hash(kept)
@@ -82,16 +86,19 @@ def test_sign3_is_the_sign_of_a_plus_two_roots(a, b, m, c, n):
     assert sign3(a, b, m, c, n) == sign(truth(a, b, m) + rational(c) * sympy.sqrt(rational(n)))
 
 
-@pytest.mark.parametrize("x, y, want", [
-    (Surd(Fraction(0), Fraction(1), Fraction(8)), Surd(Fraction(0), Fraction(2), Fraction(2)), 0),  # one number
-    (Surd(Fraction(1), Fraction(1), Fraction(2)), Surd(Fraction(1), Fraction(1), Fraction(2)), 0),
-    (Surd(Fraction(3), Fraction(-2), Fraction(2)), Surd(Fraction(0), Fraction(1), Fraction(3)), -1),  # 0.17 < 1.73
-    (Surd(Fraction(-3), Fraction(2), Fraction(2)), Fraction(0), -1),  # -0.17: negative a, positive b
-    (Surd(Fraction(3), Fraction(-2), Fraction(2)), Fraction(0), 1),  # 0.17: positive a, negative b
-    (Surd(Fraction(-2), Fraction(1), Fraction(4)), Fraction(0), 0),  # m a perfect square: -2 + 2
-    (Surd(Fraction(0), Fraction(1), Fraction(2)), Fraction(99, 70), -1),  # sqrt(2) = 1.41421.. < 1.41428..
-    (Surd(Fraction(0), Fraction(-1), Fraction(2)), Surd(Fraction(0), Fraction(-1), Fraction(3)), 1),  # negative b
-])
+@pytest.mark.parametrize(
+    "x, y, want",
+    [
+        (Surd(Fraction(0), Fraction(1), Fraction(8)), Surd(Fraction(0), Fraction(2), Fraction(2)), 0),  # one number
+        (Surd(Fraction(1), Fraction(1), Fraction(2)), Surd(Fraction(1), Fraction(1), Fraction(2)), 0),
+        (Surd(Fraction(3), Fraction(-2), Fraction(2)), Surd(Fraction(0), Fraction(1), Fraction(3)), -1),  # 0.17 < 1.73
+        (Surd(Fraction(-3), Fraction(2), Fraction(2)), Fraction(0), -1),  # -0.17: negative a, positive b
+        (Surd(Fraction(3), Fraction(-2), Fraction(2)), Fraction(0), 1),  # 0.17: positive a, negative b
+        (Surd(Fraction(-2), Fraction(1), Fraction(4)), Fraction(0), 0),  # m a perfect square: -2 + 2
+        (Surd(Fraction(0), Fraction(1), Fraction(2)), Fraction(99, 70), -1),  # sqrt(2) = 1.41421.. < 1.41428..
+        (Surd(Fraction(0), Fraction(-1), Fraction(2)), Surd(Fraction(0), Fraction(-1), Fraction(3)), 1),  # negative b
+    ],
+)
 def test_edge_comparisons(x, y, want):
     assert compare(x, y) == sign(exact(x) - exact(y)) == want
 
@@ -111,7 +118,7 @@ def test_field_arithmetic_in_one_radicand(a, b, c, d, m):
     assert sympy.expand(exact(x - y) - (ex - ey)) == 0
     assert sympy.expand(exact(x * y) - ex * ey) == 0
     assert sympy.expand(exact(-x) + ex) == 0
-    assert sympy.expand(exact(x ** 3) - ex ** 3) == 0
+    assert sympy.expand(exact(x**3) - ex**3) == 0
     assert sign(exact(abs(x)) - sympy.Abs(ex)) == 0
     if sign(ey) != 0:
         assert sign(exact(x / y) - ex / ey) == 0
@@ -134,7 +141,7 @@ def test_two_fields_are_refused_in_one_number():
         Surd.sqrt(Fraction(2)) * Surd(Fraction(1), Fraction(1), Fraction(3))
 
 
-@given(small, st.fractions(min_value=-10 ** 6, max_value=10 ** 6, max_denominator=7), radicand)
+@given(small, st.fractions(min_value=-(10**6), max_value=10**6, max_denominator=7), radicand)
 def test_floor_and_ceil_are_exact(a, b, m):
     s = Surd(a, b, m)
     assert math.floor(s) == sympy.floor(exact(s)) and math.ceil(s) == sympy.ceiling(exact(s))

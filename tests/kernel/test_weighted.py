@@ -60,8 +60,13 @@ def test_positive_definiteness_is_sylvesters_criterion(w):
     assert is_definite(w) == all(m[:k, :k].det() > 0 for k in range(1, len(w) + 1)) == m.is_positive_definite
 
 
-@pytest.mark.parametrize("w", [((Fraction(1), Fraction(2)), (Fraction(3), Fraction(1))),  # not symmetric
-                               ((Fraction(1), Fraction(0)),)])  # not square
+@pytest.mark.parametrize(
+    "w",
+    [
+        ((Fraction(1), Fraction(2)), (Fraction(3), Fraction(1))),  # not symmetric
+        ((Fraction(1), Fraction(0)),),
+    ],
+)  # not square
 def test_a_matrix_that_is_not_square_and_symmetric_has_no_pivots(w):
     assert shapes.pivots(w) is None
 
@@ -75,8 +80,14 @@ def test_the_dual_norm_is_sqrt_of_a_w_inverse_a(w, data):
     m, vector = sympy.Matrix([[rational(v) for v in row] for row in w]), sympy.Matrix([rational(v) for v in a])
     want = sympy.sqrt((vector.T * m.inv() * vector)[0, 0])
     got = shapes.dual(a, spec)
-    assert sympy.expand(rational(got) - want if isinstance(got, Fraction) else
-                        rational(got.a) + rational(got.b) * sympy.sqrt(rational(got.m)) - want) == 0
+    assert (
+        sympy.expand(
+            rational(got) - want
+            if isinstance(got, Fraction)
+            else rational(got.a) + rational(got.b) * sympy.sqrt(rational(got.m)) - want
+        )
+        == 0
+    )
 
 
 @given(definite(), st.data())
@@ -99,9 +110,11 @@ def test_a_ball_of_the_norm_is_recognised_with_its_center_and_radius(w, data):
 def _spec(coordinates: str, w, constraint_text: str, name: str = "weighted") -> str:
     rows = ", ".join("[" + ", ".join(str(v) for v in row) + "]" for row in w)
     reset = ", ".join(f"{c}: 0" for c in coordinates.strip("[]").split(", "))
-    return (f"cips: 1\nname: {name}\nspace:\n  coordinates: {coordinates}\n  norm: {{weighted: [{rows}]}}\n"
-            f"admissible: ['{constraint_text}']\ndrift: {{lipschitz: 1}}\n"
-            f"timing: {{sample_period: 0.1, latency: 0.1}}\nregeneration:\n  reset: {{{reset}}}\nwindow: 10\n")
+    return (
+        f"cips: 1\nname: {name}\nspace:\n  coordinates: {coordinates}\n  norm: {{weighted: [{rows}]}}\n"
+        f"admissible: ['{constraint_text}']\ndrift: {{lipschitz: 1}}\n"
+        f"timing: {{sample_period: 0.1, latency: 0.1}}\nregeneration:\n  reset: {{{reset}}}\nwindow: 10\n"
+    )
 
 
 @pytest.mark.parametrize("w, definite_", [([[2, 1], [1, 2]], True), ([[1, 2], [2, 1]], False), ([[0, 0], [0, 1]], False)])
@@ -144,11 +157,14 @@ def test_a_weighted_certificate_is_re_derived_in_full(certificates, pair, tmp_pa
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name, key, forged", [
-    ("weighted_tilted.yaml", "tau_star", "3*sqrt(6) + 1/10"),
-    ("weighted_tilted.yaml", "trigger_time", "3*sqrt(6)"),
-    ("weighted_obstacle.yaml", "tau_star", "41/10"),
-])
+@pytest.mark.parametrize(
+    "name, key, forged",
+    [
+        ("weighted_tilted.yaml", "tau_star", "3*sqrt(6) + 1/10"),
+        ("weighted_tilted.yaml", "trigger_time", "3*sqrt(6)"),
+        ("weighted_obstacle.yaml", "tau_star", "41/10"),
+    ],
+)
 def test_a_forged_horizon_is_refused(certificates, pair, tmp_path, name, key, forged):
     certificate = json.loads(json.dumps(certificates[name]))
     certificate["body"]["quantities"][key]["exact"] = forged
@@ -158,11 +174,14 @@ def test_a_forged_horizon_is_refused(certificates, pair, tmp_path, name, key, fo
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name, old, new", [
-    ("weighted_tilted.yaml", "-x - y - sqrt(6)/20 + 3 >= 0", "-x - y - sqrt(6)/40 + 3 >= 0"),  # the face moved by r/2
-    ("weighted_tilted.yaml", "(3 - 3*sqrt(2)/40)**2", "(3 - 3*sqrt(2)/80)**2"),  # the ball shrunk by r/2
-    ("weighted_obstacle.yaml", "121/100", "1"),  # the obstacle not grown
-])
+@pytest.mark.parametrize(
+    "name, old, new",
+    [
+        ("weighted_tilted.yaml", "-x - y - sqrt(6)/20 + 3 >= 0", "-x - y - sqrt(6)/40 + 3 >= 0"),  # the face moved by r/2
+        ("weighted_tilted.yaml", "(3 - 3*sqrt(2)/40)**2", "(3 - 3*sqrt(2)/80)**2"),  # the ball shrunk by r/2
+        ("weighted_obstacle.yaml", "121/100", "1"),  # the obstacle not grown
+    ],
+)
 def test_a_forged_threshold_is_refused(certificates, pair, tmp_path, name, old, new):
     certificate = json.loads(json.dumps(certificates[name]))
     region = certificate["body"]["quantities"]["robust_region"]["constraints"]

@@ -52,7 +52,7 @@ def witness_escapes(result, admissible, radius) -> tuple[bool, list]:
     caller to place in the claim."""
     values = [sympy.Rational(v) for _, v in result.witness]
     n = (len(values) - 1) // 2
-    x, u = values[:n], values[n:2 * n]
+    x, u = values[:n], values[n : 2 * n]
     symbols = sorted(admissible.free_symbols, key=lambda s: "xyz".index(s.name))
     y = dict(zip(symbols, (a + b for a, b in zip(x, u))))
     return bool(sum(v * v for v in u) <= radius**2 and admissible.subs(y) < 0), x
@@ -74,10 +74,13 @@ def test_a_3d_ball_claim_a_little_too_large_is_refuted_with_a_checked_drift(run_
     assert ok and sum(v * v for v in sample) <= sympy.Rational(33, 2)
 
 
-@pytest.mark.parametrize("top, verdict", [
-    ("2.4", Verdict.PROVED),   # corner 2^2 + 2^2 + 2.4^2 = 13.76 <= 16
-    ("2.9", Verdict.REFUTED),  # corner 4 + 4 + 8.41 = 16.41 > 16
-])
+@pytest.mark.parametrize(
+    "top, verdict",
+    [
+        ("2.4", Verdict.PROVED),  # corner 2^2 + 2^2 + 2.4^2 = 13.76 <= 16
+        ("2.9", Verdict.REFUTED),  # corner 4 + 4 + 8.41 = 16.41 > 16
+    ],
+)
 def test_a_3d_box_claim_is_decided_by_its_farthest_corner(run_check, top, verdict):
     claim = f"x >= -2, x <= 2, y >= -2, y <= 2, z >= -{top}, z <= {top}"
     result = claim_result(run_check, BALL.format(claim=claim))
@@ -100,10 +103,13 @@ claims: {{robust_region: [x**2 + y**2 <= 1]}}
 """
 
 
-@pytest.mark.parametrize("c, verdict", [
-    ("3", Verdict.PROVED),     # max of x + y on the unit disk is sqrt 2, and sqrt 2 + r sqrt 2 = 2.83 <= 3
-    ("2.8", Verdict.REFUTED),  # 2 sqrt 2 = 2.828 > 2.8: the sample near (0.707, 0.707), drift along (1, 1)
-])
+@pytest.mark.parametrize(
+    "c, verdict",
+    [
+        ("3", Verdict.PROVED),  # max of x + y on the unit disk is sqrt 2, and sqrt 2 + r sqrt 2 = 2.83 <= 3
+        ("2.8", Verdict.REFUTED),  # 2 sqrt 2 = 2.828 > 2.8: the sample near (0.707, 0.707), drift along (1, 1)
+    ],
+)
 def test_a_disk_claim_against_a_halfplane_uses_the_least_value_on_the_face(run_check, c, verdict):
     # r = 1 and the dual norm of (1, 1) is sqrt 2: the share is x + y <= c - sqrt 2
     result = claim_result(run_check, HALFPLANE.format(c=c))

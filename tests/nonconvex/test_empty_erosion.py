@@ -40,8 +40,14 @@ window: 10
 
 
 def within(v, r) -> bool:
-    return truth(EUCLIDEAN.within(tuple(sympy.Rational(c.numerator, c.denominator) for c in v),
-                                  sympy.Rational(r.numerator, r.denominator))) is True
+    return (
+        truth(
+            EUCLIDEAN.within(
+                tuple(sympy.Rational(c.numerator, c.denominator) for c in v), sympy.Rational(r.numerator, r.denominator)
+            )
+        )
+        is True
+    )
 
 
 def box_of(g):
@@ -56,8 +62,10 @@ def recheck(found, g, r: F) -> bool:
     (x0, x1), (y0, y1) = found.box
     area = sum((c[0][1] - c[0][0]) * (c[1][1] - c[1][0]) for c, _ in found.cells)
     inside = all(x0 <= c[0][0] and c[0][1] <= x1 and y0 <= c[1][0] and c[1][1] <= y1 for c, _ in found.cells)
-    served = all(value(terms, y) < 0 and all((a - y[0]) ** 2 + (b - y[1]) ** 2 <= r * r for a in c[0] for b in c[1])
-                 for c, y in found.cells)
+    served = all(
+        value(terms, y) < 0 and all((a - y[0]) ** 2 + (b - y[1]) ** 2 <= r * r for a in c[0] for b in c[1])
+        for c, y in found.cells
+    )
     return area == (x1 - x0) * (y1 - y0) and inside and served
 
 

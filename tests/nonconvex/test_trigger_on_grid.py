@@ -31,6 +31,8 @@ from cips_verify.spec import load_spec_text
 from tests.conftest import quartic_text
 
 Q = sympy.Rational
+
+
 def g(x: sympy.Expr) -> sympy.Expr:
     return x**4 - 5 * x**2 + 4  # A = {g <= 0}
 
@@ -54,17 +56,25 @@ def bracketed(model, q: Quantities, lo: sympy.Rational | None = None, hi: sympy.
     found = dataclasses.replace(h.admissible, exact=None, **{k: v for k, v in ends.items() if v is not None})
     tau = Binding(found.crossing, h.index)
     trigger = latest_request(model, tau.crossing.exact)
-    return dataclasses.replace(q, sos_horizons=(dataclasses.replace(h, admissible=found),), tau_star=tau,
-                               tau_pieces=(found.crossing,), trigger_time=trigger,
-                               trigger_sample=model.sample_period * sympy.floor(trigger / model.sample_period))
+    return dataclasses.replace(
+        q,
+        sos_horizons=(dataclasses.replace(h, admissible=found),),
+        tau_star=tau,
+        tau_pieces=(found.crossing,),
+        trigger_time=trigger,
+        trigger_sample=model.sample_period * sympy.floor(trigger / model.sample_period),
+    )
 
 
-@pytest.mark.parametrize(("x", "tau", "trigger", "sample"), [
-    ("1.5", Q(5), Q(49, 10), Q(49, 10)),  # both ends 0.5 away; tau* on the grid
-    ("1.3", Q(3), Q(29, 10), Q(29, 10)),  # the lower end binds; on the grid
-    ("1.73", Q(27, 10), Q(26, 10), Q(26, 10)),  # the upper end binds; on the grid
-    ("1.234", Q(234, 100), Q(224, 100), Q(22, 10)),  # off the grid: the latest sample is below the trigger
-])
+@pytest.mark.parametrize(
+    ("x", "tau", "trigger", "sample"),
+    [
+        ("1.5", Q(5), Q(49, 10), Q(49, 10)),  # both ends 0.5 away; tau* on the grid
+        ("1.3", Q(3), Q(29, 10), Q(29, 10)),  # the lower end binds; on the grid
+        ("1.73", Q(27, 10), Q(26, 10), Q(26, 10)),  # the upper end binds; on the grid
+        ("1.234", Q(234, 100), Q(224, 100), Q(22, 10)),  # off the grid: the latest sample is below the trigger
+    ],
+)
 def test_the_trigger_is_the_one_derived_by_hand(run_check, x, tau, trigger, sample):
     report = run_check(quartic_text(x), timeout_s=60.0)
     q, v = report.quantities, {r.id: r for r in report.results}

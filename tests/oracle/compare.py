@@ -77,7 +77,7 @@ def _witness_point(spec: OSpec, witness: dict[str, str]) -> tuple[Point, Point, 
     if len(witness) != 2 * n + 1:
         return None
     values = [parse(v) for v in witness.values()]
-    return tuple(values[:n]), tuple(values[n:2 * n]), values[2 * n]
+    return tuple(values[:n]), tuple(values[n : 2 * n]), values[2 * n]
 
 
 def _tool_region_holds(region: tuple[sympy.Expr, ...], coords: tuple[str, ...]):
@@ -154,8 +154,13 @@ BRACKET = re.compile(r"bracket \[([0-9./]+), ([0-9./]+)\]")
 
 def _quantities(spec: OSpec, t: Truth, tool: ToolResult) -> list[Disagreement]:
     q = tool.quantities
-    want = {"tau_star": t.tau_star, "tau_dt": t.tau_dt, "trigger_time": t.trigger_time,
-            "trigger_sample": t.trigger_sample, "min_inter_request": t.min_inter_request}
+    want = {
+        "tau_star": t.tau_star,
+        "tau_dt": t.tau_dt,
+        "trigger_time": t.trigger_time,
+        "trigger_sample": t.trigger_sample,
+        "min_inter_request": t.min_inter_request,
+    }
     out = []
     for key, value in want.items():
         if key == "min_inter_request" and value is None:
@@ -168,8 +173,11 @@ def _quantities(spec: OSpec, t: Truth, tool: ToolResult) -> list[Disagreement]:
             out.append(Disagreement(f"quantity:{key}", f"{q[key]}, the truth is {value}"))
     for summary in tool.summaries.get("horizon.continuous", []):
         found = BRACKET.search(summary)
-        if found and t.tau_star is not None and not (
-                exact.le(Fraction(found[1]), t.tau_star) and exact.le(t.tau_star, Fraction(found[2]))):
+        if (
+            found
+            and t.tau_star is not None
+            and not (exact.le(Fraction(found[1]), t.tau_star) and exact.le(t.tau_star, Fraction(found[2])))
+        ):
             out.append(Disagreement("quantity:tau_star_bracket", f"[{found[1]}, {found[2]}] misses the truth {t.tau_star}"))
     if t.binding and tool.binding is not None:
         names = {set_text(spec.entries[i].set, spec.coords) for i in t.binding}
@@ -196,8 +204,10 @@ def _rays(spec: OSpec) -> list[tuple[float, ...]]:
 
 def _crossing(inside, start: tuple[float, ...], ray: tuple[float, ...]) -> float | None:
     """The float step along ray at which `inside` turns false (a hint only), None if it never does."""
+
     def at(lam: float) -> bool:
         return inside(tuple(s + lam * r for s, r in zip(start, ray)))
+
     hi = 1.0
     while at(hi):
         hi *= 2

@@ -19,7 +19,14 @@ _X = sympy.Symbol("x_oracle_sign")
 # what the checker's exact strings may contain: numbers, arithmetic, sqrt, root objects, and Max/Min
 # (a halfspace eroded relative to a domain is one Max/Min constraint)
 _EXACT_TEXT = re.compile(r"[0-9+\-*/(). ,a-zA-Z_]*")
-_EXACT_NAMES = {"sqrt": sympy.sqrt, "Max": sympy.Max, "Min": sympy.Min, "CRootOf": sympy.CRootOf, "Rational": sympy.Rational, "oo": sympy.oo}
+_EXACT_NAMES = {
+    "sqrt": sympy.sqrt,
+    "Max": sympy.Max,
+    "Min": sympy.Min,
+    "CRootOf": sympy.CRootOf,
+    "Rational": sympy.Rational,
+    "oo": sympy.oo,
+}
 
 
 def Q(value: Number) -> sympy.Expr:
@@ -95,5 +102,8 @@ def parse(text: str, names: dict[str, sympy.Symbol] | None = None) -> sympy.Expr
     for word in re.findall(r"[A-Za-z_][A-Za-z0-9_]*", text):
         if word not in allowed:
             raise ValueError(f"unexpected name {word!r} in exact value {text!r}")
-    return sympy.parse_expr(text, local_dict=dict(allowed), global_dict={"Integer": sympy.Integer, "Float": sympy.Float,
-                                                                          "Symbol": sympy.Symbol, **_EXACT_NAMES})
+    return sympy.parse_expr(
+        text,
+        local_dict=dict(allowed),
+        global_dict={"Integer": sympy.Integer, "Float": sympy.Float, "Symbol": sympy.Symbol, **_EXACT_NAMES},
+    )

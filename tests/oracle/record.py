@@ -15,8 +15,10 @@ FIRST: dict[str, str] = {}  # disagreement kind -> the first spec that showed it
 def summary() -> list[str]:
     if not CASES:
         return []
-    lines = [f"oracle: {sum(CASES.values())} generated specs checked ({', '.join(f'{k} {v}' for k, v in sorted(CASES.items()))})",
-             f"oracle: run verdicts {dict(sorted(VERDICTS.items()))}"]
+    lines = [
+        f"oracle: {sum(CASES.values())} generated specs checked ({', '.join(f'{k} {v}' for k, v in sorted(CASES.items()))})",
+        f"oracle: run verdicts {dict(sorted(VERDICTS.items()))}",
+    ]
     lines.append(f"oracle: disagreements {dict(sorted(FOUND.items())) or 'none'}")
     if UNDECIDED:
         lines.append(f"oracle: claims the oracle left undecided {dict(sorted(UNDECIDED.items()))}")

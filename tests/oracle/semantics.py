@@ -286,18 +286,21 @@ class Truth:
     @cached_property
     def reset_in_robust(self) -> bool:
         return self.in_domain(tuple(Q(v) for v in self.spec.reset)) and all(
-            d is None or exact.le(self.radius(e), d) for d, e in zip(self.reset_dists, self.spec.entries))
+            d is None or exact.le(self.radius(e), d) for d, e in zip(self.reset_dists, self.spec.entries)
+        )
 
     @cached_property
     def axiom(self) -> bool:
         """The reset is strictly inside every eroded constraint (relative interior, E6)."""
         return self.in_domain(tuple(Q(v) for v in self.spec.reset)) and all(
-            d is None or exact.lt(self.radius(e), d) for d, e in zip(self.reset_dists, self.spec.entries))
+            d is None or exact.lt(self.radius(e), d) for d, e in zip(self.reset_dists, self.spec.entries)
+        )
 
     @cached_property
     def tau_robust(self) -> sympy.Expr | None:
-        return self._least([None if d is None else (d - self.radius(e)) / self.rate(e)
-                            for d, e in zip(self.reset_dists, self.spec.entries)])
+        return self._least(
+            [None if d is None else (d - self.radius(e)) / self.rate(e) for d, e in zip(self.reset_dists, self.spec.entries)]
+        )
 
     @cached_property
     def tau_dt(self) -> sympy.Rational | None:
@@ -342,8 +345,7 @@ class Truth:
     @cached_property
     def feasible(self) -> bool:
         """Some request lands in time: not (trigger < 0 while the horizon is positive)."""
-        return not (self.trigger_time is not None and exact.sign(self.trigger_time) < 0
-                    and exact.sign(self.tau_star) > 0)
+        return not (self.trigger_time is not None and exact.sign(self.trigger_time) < 0 and exact.sign(self.tau_star) > 0)
 
     @cached_property
     def latency_fits(self) -> bool:
@@ -397,16 +399,19 @@ class Truth:
         if norm.kind in ("euclidean", "weighted"):
             size = sympy.sqrt(quadratic(shape, offset))
             return exact.le(size + rho1, rho - r) if s.inside else exact.le(rho + r, size - rho1)
-        return all(exact.le(sympy.sqrt(sum((o + r * v) ** 2 for o, v in zip(offset, vert))) + rho1, rho)
-                   for vert in vertices(norm, n))
+        return all(
+            exact.le(sympy.sqrt(sum((o + r * v) ** 2 for o, v in zip(offset, vert))) + rho1, rho) for vert in vertices(norm, n)
+        )
 
     def escapes(self, region_holds, x: Point, u: Point, delta: sympy.Expr) -> tuple[int, ...]:
         """The constraints an escape witness (sample x, drift u over delta) leaves, exactly:
         0 <= delta <= dt + L_eff, x in D and in the region, x + u in D, |u| <= w_i(delta) and
         x + u outside A_i. Empty when the witness shows nothing."""
         y = tuple(a + b for a, b in zip(x, u))
-        if not (exact.le(0, delta) and exact.le(delta, self.blind) and self.in_domain(x) and region_holds(x)
-                and self.in_domain(y)):
+        if not (
+            exact.le(0, delta) and exact.le(delta, self.blind) and self.in_domain(x) and region_holds(x) and self.in_domain(y)
+        ):
             return ()
-        return tuple(i for i, e in enumerate(self.spec.entries)
-                     if within(self.spec.norm, u, self.rate(e) * delta) and not holds(e.set, y))
+        return tuple(
+            i for i, e in enumerate(self.spec.entries) if within(self.spec.norm, u, self.rate(e) * delta) and not holds(e.set, y)
+        )

@@ -153,10 +153,15 @@ def text(spec: OSpec, name: str = "oracle-case") -> str:
             lines.append(f"  - {{constraint: {body}, drift: {{lipschitz: {number(e.lipschitz)}}}}}")
     if spec.lipschitz is not None:
         lines.append(f"drift: {{lipschitz: {number(spec.lipschitz)}}}")
-    lines += ["timing:", f"  sample_period: {number(spec.dt)}", f"  latency: {number(spec.latency)}",
-              f"  takes_effect: {spec.takes_effect}", "regeneration:",
-              "  reset: {" + ", ".join(f"{x}: {number(v)}" for x, v in zip(names, spec.reset)) + "}",
-              f"window: {number(spec.window)}"]
+    lines += [
+        "timing:",
+        f"  sample_period: {number(spec.dt)}",
+        f"  latency: {number(spec.latency)}",
+        f"  takes_effect: {spec.takes_effect}",
+        "regeneration:",
+        "  reset: {" + ", ".join(f"{x}: {number(v)}" for x, v in zip(names, spec.reset)) + "}",
+        f"window: {number(spec.window)}",
+    ]
     if spec.claim_region is not None or spec.claim_trigger is not None:
         lines.append("claims:")
         if spec.claim_region is not None:

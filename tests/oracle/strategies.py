@@ -40,15 +40,21 @@ def norms(draw, n: int, kinds: tuple[str, ...] = ("euclidean", "max", "sum", "we
     if kind != "weighted":
         return Norm(kind)
     # M = L L^T with L lower triangular, positive diagonal: positive definite, rational
-    low = [[F(draw(st.integers(1, 2))) if i == j else (F(draw(st.integers(-1, 1))) if j < i else F(0))
-            for j in range(n)] for i in range(n)]
+    low = [
+        [F(draw(st.integers(1, 2))) if i == j else (F(draw(st.integers(-1, 1))) if j < i else F(0)) for j in range(n)]
+        for i in range(n)
+    ]
     m = tuple(tuple(sum(low[i][k] * low[j][k] for k in range(n)) for j in range(n)) for i in range(n))
     return Norm("weighted", m)
 
 
 @st.composite
 def timing(draw) -> tuple[Fraction, Fraction, str]:
-    return draw(st.sampled_from(PERIODS)), draw(st.sampled_from(LATENCIES)), draw(st.sampled_from(("on_completion", "next_sample")))
+    return (
+        draw(st.sampled_from(PERIODS)),
+        draw(st.sampled_from(LATENCIES)),
+        draw(st.sampled_from(("on_completion", "next_sample"))),
+    )
 
 
 def _l1(a: Vector) -> Fraction:
@@ -174,7 +180,11 @@ def ball_specs(draw) -> OSpec:
     # z3's nlsat times out (unknown after the whole budget: never wrong, but slow) on erosion
     # soundness of a disk under the sum norm (x^2 + y^2 <= 4, reset (1/2, 0), r = 0.2), on weighted
     # ball complements and on 3-D balls under max and sum: those are drawn in 1-D only
-    norm = draw(norms(n, {1: ("euclidean", "max", "sum", "weighted"), 2: ("euclidean", "max", "weighted")}.get(n, ("euclidean", "weighted"))))
+    norm = draw(
+        norms(
+            n, {1: ("euclidean", "max", "sum", "weighted"), 2: ("euclidean", "max", "weighted")}.get(n, ("euclidean", "weighted"))
+        )
+    )
     reset = tuple(draw(halves) for _ in range(n))
     shape = _shape(norm, n)
     m = sympy.Matrix([[exact.Q(v) for v in row] for row in shape])

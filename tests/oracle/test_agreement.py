@@ -25,7 +25,6 @@ from .specs import OSpec, text
 from .strategies import ball_specs, domain_specs, halfspace_specs
 
 
-
 def agree(family: str, spec: OSpec, backend) -> None:
     truth = Truth(spec)
     source = text(spec)

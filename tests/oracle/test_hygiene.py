@@ -31,12 +31,48 @@ PACKAGE = Path(__file__).resolve().parents[2] / "cips_verify"
 # never meet a spec's names. sqrt!{i} cannot be spelled in a spec ('!' is refused), and s, h are
 # reserved words of the spec grammar (refused with a message), so neither is drawn below.
 INTERNAL = {
-    "r", "u", "t", "a", "b", "s1", "s2", "delta", "lam", "x_sign", "s", "h",
-    "u_{c}", "sqrt!{i}", "nu{i}", "y{i}", "w{i}", "x{i}", "u{i}",
+    "r",
+    "u",
+    "t",
+    "a",
+    "b",
+    "s1",
+    "s2",
+    "delta",
+    "lam",
+    "x_sign",
+    "s",
+    "h",
+    "u_{c}",
+    "sqrt!{i}",
+    "nu{i}",
+    "y{i}",
+    "w{i}",
+    "x{i}",
+    "u{i}",
+    "v{i}",
 }
 UNREACHABLE = {"s", "h", "sqrt!{i}"}
-SMT_WORDS = ["and", "or", "not", "let", "forall", "exists", "ite", "distinct", "as", "true", "false", "par",
-             "xor", "match", "assert", "Real", "Int", "Bool"]
+SMT_WORDS = [
+    "and",
+    "or",
+    "not",
+    "let",
+    "forall",
+    "exists",
+    "ite",
+    "distinct",
+    "as",
+    "true",
+    "false",
+    "par",
+    "xor",
+    "match",
+    "assert",
+    "Real",
+    "Int",
+    "Bool",
+]
 NEUTRAL = ("p", "q", "v")
 
 
@@ -83,7 +119,7 @@ def named(draw) -> tuple[OSpec, OSpec]:
     names = list(draw(st.lists(st.sampled_from(pool), min_size=spec.n, max_size=spec.n, unique=True)))
     if spec.n > 1 and draw(st.booleans()):  # the name capture: coordinates [x, u_x]
         names[1] = f"u_{names[0]}"
-    return spec.renamed(NEUTRAL[:spec.n]), spec.renamed(tuple(names))
+    return spec.renamed(NEUTRAL[: spec.n]), spec.renamed(tuple(names))
 
 
 def observed(spec: OSpec, backend) -> dict:
@@ -92,7 +128,10 @@ def observed(spec: OSpec, backend) -> dict:
     if result.raw is None:
         return {"invalid": result.invalid is not None, "crash": result.crash}
     q = result.raw["quantities"]
-    out = {"verdicts": result.verdicts, "quantities": {k: v["exact"] for k, v in q.items() if isinstance(v, dict) and "exact" in v}}
+    out = {
+        "verdicts": result.verdicts,
+        "quantities": {k: v["exact"] for k, v in q.items() if isinstance(v, dict) and "exact" in v},
+    }
     region = q.get("robust_region", {}).get("constraints", [])
     positions = {name: sympy.Symbol(f"pos{i}", real=True) for i, name in enumerate(spec.coords)}
     renamed = []
@@ -116,9 +155,17 @@ def test_names_never_change_verdicts_or_quantities(pair: tuple[OSpec, OSpec], ba
 def issue_example(second: str) -> OSpec:
     """Name hygiene: A = {x >= 3, second >= 0}, L 8.5, dt 0.3, L_reg 0.1, reset (20, 20)."""
     e = (F(1), F(0)), (F(0), F(1))
-    return OSpec(("x", second), Norm("euclidean"), (Entry(Half(e[0], F(-3))), Entry(Half(e[1], F(0)))), F(17, 2),
-                 F(3, 10), F(1, 10), "on_completion", (F(20), F(20)),
-                 claim_region=(Half(e[0], F(-111, 20)), Half(e[1], F(-17, 5))))
+    return OSpec(
+        ("x", second),
+        Norm("euclidean"),
+        (Entry(Half(e[0], F(-3))), Entry(Half(e[1], F(0)))),
+        F(17, 2),
+        F(3, 10),
+        F(1, 10),
+        "on_completion",
+        (F(20), F(20)),
+        claim_region=(Half(e[0], F(-111, 20)), Half(e[1], F(-17, 5))),
+    )
 
 
 @pytest.mark.slow

@@ -21,8 +21,16 @@ Q = sympy.Rational
 
 def v2v(**change) -> OSpec:
     """correction E1's V2V platoon: gap >= 3, L = 8.5, dt = 0.3, L_reg = 0.1, reset 20."""
-    base = dict(coords=("gap",), norm=Norm("euclidean"), entries=(Entry(Half((F(1),), F(-3))),), lipschitz=F(17, 2),
-                dt=F(3, 10), latency=F(1, 10), takes_effect="on_completion", reset=(F(20),))
+    base = dict(
+        coords=("gap",),
+        norm=Norm("euclidean"),
+        entries=(Entry(Half((F(1),), F(-3))),),
+        lipschitz=F(17, 2),
+        dt=F(3, 10),
+        latency=F(1, 10),
+        takes_effect="on_completion",
+        reset=(F(20),),
+    )
     return OSpec(**{**base, **change})
 
 
@@ -51,18 +59,38 @@ def test_alg2_as_printed_erodes_to_8_1_and_lands_on_the_next_tick() -> None:
 def test_domain_half_disk_horizon_is_one() -> None:
     """The semantics of time and domains: domain x >= 0, A = {y - x <= 1}, euclidean, L 1, reset (0, 0): the nearest
     point of D minus A is (0, 1), so tau* = 1 (not sqrt(2)/2, the distance in R^2)."""
-    spec = OSpec(("x", "y"), Norm("euclidean"), (Entry(Half((F(1), F(-1)), F(1))),), F(1), F(1, 10), F(1, 10),
-                 "on_completion", (F(0), F(0)), domain=(Half((F(1), F(0)), F(0)),))
+    spec = OSpec(
+        ("x", "y"),
+        Norm("euclidean"),
+        (Entry(Half((F(1), F(-1)), F(1))),),
+        F(1),
+        F(1, 10),
+        F(1, 10),
+        "on_completion",
+        (F(0), F(0)),
+        domain=(Half((F(1), F(0)), F(0)),),
+    )
     t = Truth(spec)
     assert t.tau_star == 1
     assert t.tau_dt == Q(9, 10)  # tau_rob = 1 - 0.2 = 0.8: the sample after it is 0.9
-    assert Truth(spec.__class__(**{**{f: getattr(spec, f) for f in spec.__dataclass_fields__}, "domain": ()})).tau_star == sympy.sqrt(2) / 2
+    assert (
+        Truth(spec.__class__(**{**{f: getattr(spec, f) for f in spec.__dataclass_fields__}, "domain": ()})).tau_star
+        == sympy.sqrt(2) / 2
+    )
 
 
 def test_composition_takes_the_least_per_constraint_horizon() -> None:
     """tests/corpus/composition.yaml: tau = min(10/0.5, 5/3), binding c2 <= 5 (correction E5)."""
-    spec = OSpec(("c1", "c2"), Norm("max"), (Entry(Half((F(1), F(0)), F(0)), F(1, 2)), Entry(Half((F(0), F(-1)), F(5)), F(3))),
-                 None, F(1, 10), F(1, 20), "on_completion", (F(10), F(0)))
+    spec = OSpec(
+        ("c1", "c2"),
+        Norm("max"),
+        (Entry(Half((F(1), F(0)), F(0)), F(1, 2)), Entry(Half((F(0), F(-1)), F(5)), F(3))),
+        None,
+        F(1, 10),
+        F(1, 20),
+        "on_completion",
+        (F(10), F(0)),
+    )
     t = Truth(spec)
     assert t.tau_pieces == (20, Q(5, 3)) and t.tau_star == Q(5, 3) and t.binding == (1,)
 
@@ -74,8 +102,16 @@ def test_dual_norms() -> None:
 
 
 def ball_spec(norm: str, reset) -> OSpec:
-    return OSpec(("x", "y"), Norm(norm), (Entry(Ball((F(0), F(0)), F(25), True, identity(2))),), F(1), F(1, 10), F(0),
-                 "on_completion", reset)
+    return OSpec(
+        ("x", "y"),
+        Norm(norm),
+        (Entry(Ball((F(0), F(0)), F(25), True, identity(2))),),
+        F(1),
+        F(1, 10),
+        F(0),
+        "on_completion",
+        reset,
+    )
 
 
 def test_ball_distances_under_polyhedral_norms_touch_at_a_vertex() -> None:
@@ -115,8 +151,10 @@ def test_escape_witness_recheck() -> None:
 
 @pytest.mark.slow
 @settings(max_examples=200)
-@given(rows=st.lists(st.tuples(st.integers(-3, 3), st.integers(-3, 3), st.integers(-6, 6)), max_size=5),
-       c=st.tuples(st.integers(-3, 3), st.integers(-3, 3)))
+@given(
+    rows=st.lists(st.tuples(st.integers(-3, 3), st.integers(-3, 3), st.integers(-6, 6)), max_size=5),
+    c=st.tuples(st.integers(-3, 3), st.integers(-3, 3)),
+)
 def test_simplex_agrees_with_vertex_enumeration(rows, c) -> None:
     """The oracle's exact LP against brute force on boxed 2-D programs: every vertex is the
     intersection of two constraint lines; the least objective over the feasible ones."""

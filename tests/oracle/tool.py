@@ -69,5 +69,14 @@ def read(data: dict, coords: tuple[str, ...]) -> ToolResult:
             region = tuple(parse(t, names) for t in texts)
         except (ValueError, SyntaxError, TypeError) as exc:  # e.g. a coordinate named like a Python keyword
             region_error = f"{texts}: {exc}"
-    return ToolResult(verdict=data["verdict"], verdicts=verdicts, witnesses=witnesses, summaries=summaries,
-                      quantities=quantities, robust_region=region, region_error=region_error, binding=q.get("tau_star", {}).get("binding"), raw=data)
+    return ToolResult(
+        verdict=data["verdict"],
+        verdicts=verdicts,
+        witnesses=witnesses,
+        summaries=summaries,
+        quantities=quantities,
+        robust_region=region,
+        region_error=region_error,
+        binding=q.get("tau_star", {}).get("binding"),
+        raw=data,
+    )

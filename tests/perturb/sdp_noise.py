@@ -47,8 +47,9 @@ def _noisy(x):
 def _solve_blocks(original):
     def solve_blocks(*args, **kwargs):
         found = original(*args, **kwargs)
-        return replace(found, blocks=tuple(_noisy(b) for b in found.blocks), free=_noisy(found.free),
-                       margin=float(_noisy(found.margin)))
+        return replace(
+            found, blocks=tuple(_noisy(b) for b in found.blocks), free=_noisy(found.free), margin=float(_noisy(found.margin))
+        )
 
     solve_blocks.perturbed = original
     return solve_blocks
@@ -59,8 +60,12 @@ def _cvxpy(original):
         numeric = original(*args, **kwargs)
         if numeric.q is None:
             return numeric
-        return replace(numeric, q=_noisy(numeric.q), sigma=tuple(_noisy(s) for s in numeric.sigma),
-                       multipliers=tuple(tuple(_noisy(g) for g in m) for m in numeric.multipliers))
+        return replace(
+            numeric,
+            q=_noisy(numeric.q),
+            sigma=tuple(_noisy(s) for s in numeric.sigma),
+            multipliers=tuple(tuple(_noisy(g) for g in m) for m in numeric.multipliers),
+        )
 
     cvxpy.perturbed = original
     return cvxpy

@@ -77,9 +77,15 @@ class Params:
         return self.dt * (math.floor((self.reset - self.theta) / self.L / self.dt) + 1)
 
     def spec(self, spec_text, **extra) -> str:
-        return spec_text(admissible=[f"gap >= {self.d_min}"], lipschitz=self.L, sample_period=self.dt,
-                         latency=self.lreg, takes_effect="next_sample" if self.next_sample else None,
-                         reset={"gap": self.reset}, **extra)
+        return spec_text(
+            admissible=[f"gap >= {self.d_min}"],
+            lipschitz=self.L,
+            sample_period=self.dt,
+            latency=self.lreg,
+            takes_effect="next_sample" if self.next_sample else None,
+            reset={"gap": self.reset},
+            **extra,
+        )
 
 
 TIMINGS = st.booleans()  # with next_sample, or on completion
@@ -113,8 +119,9 @@ def q(v: Fraction) -> sympy.Rational:
 # -- the closed-loop engine, exactly ---------------------------------------------------------------
 
 
-def simulate(p: Params, threshold: Fraction, adversary: str, rng: random.Random | None = None,
-             cycles: int = 3, substeps: int = 3) -> Fraction:
+def simulate(
+    p: Params, threshold: Fraction, adversary: str, rng: random.Random | None = None, cycles: int = 3, substeps: int = 3
+) -> Fraction:
     """Minimum of the certificate over a run of the engine, in exact rationals.
 
     Samples every dt (tick k at k*dt); a sample below `threshold` with no regeneration in
@@ -133,8 +140,13 @@ def simulate(p: Params, threshold: Fraction, adversary: str, rng: random.Random 
         event = sample_at if pending is None else min(sample_at, pending)
         span = event - t
         if span > 0:
-            if (adversary == "exploit" and not exploited and pending is None and event == sample_at
-                    and c - p.L * span < threshold <= c):
+            if (
+                adversary == "exploit"
+                and not exploited
+                and pending is None
+                and event == sample_at
+                and c - p.L * span < threshold <= c
+            ):
                 rates, exploited = [(c - threshold) / span] * substeps, True
             elif adversary == "random":
                 rates = [p.L * F(rng.randint(-10, 10), 10) for _ in range(substeps)]
@@ -190,10 +202,13 @@ WITNESS_Y = re.compile(r"reached gap = ([-0-9./]+)")
 @given(p=params(), extra=fr(0, 5, 10))
 def test_claims_at_the_bound_are_proved_and_just_below_refuted(p, extra, run_check, spec_text, exact):
     # at (or beyond) the sound values, both claims are proved
-    sound = run_check(p.spec(spec_text, claims={"robust_region": [f"gap >= {p.theta + extra}"],
-                                                "trigger_time": max(p.trigger - extra, F(0))}))
+    sound = run_check(
+        p.spec(spec_text, claims={"robust_region": [f"gap >= {p.theta + extra}"], "trigger_time": max(p.trigger - extra, F(0))})
+    )
     assert {r.id: r.verdict for r in sound.results if r.id.startswith("claims.")} == {
-        "claims.robust_region": Verdict.PROVED, "claims.trigger_time": Verdict.PROVED}
+        "claims.robust_region": Verdict.PROVED,
+        "claims.trigger_time": Verdict.PROVED,
+    }
     # one part in 10^6 on the unsafe side, both are refuted
     theta_c = p.theta - max(abs(p.theta), F(1)) / 10**6
     late = p.trigger + max(p.trigger, F(1)) / 10**6

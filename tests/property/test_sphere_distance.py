@@ -31,7 +31,8 @@ EUCLIDEAN = Norm("euclidean", 2)
 
 small = st.integers(-3, 3)
 rows = st.lists(st.tuples(st.tuples(small, small), st.integers(-4, 4)), min_size=1, max_size=2).filter(
-    lambda rs: all(a != (0, 0) for a, _ in rs))
+    lambda rs: all(a != (0, 0) for a, _ in rs)
+)
 points = st.tuples(st.fractions(-3, 3, max_denominator=4), st.fractions(-3, 3, max_denominator=4))
 
 
@@ -39,15 +40,22 @@ def _inside(rs, p, strict=False):
     return all(a[0] * p[0] + a[1] * p[1] + b > (1e-12 if strict else -1e-12) for a, b in rs)
 
 
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])  # the cases are drawn, then kept where they meet the premise
+@settings(
+    max_examples=60, deadline=None, suppress_health_check=[HealthCheck.filter_too_much]
+)  # the cases are drawn, then kept where they meet the premise
 @given(rows, points, points, st.integers(1, 4), st.booleans())
 def test_sphere_distance_agrees_with_the_sampled_circle(rs, centre, x0, radius, leaving):
     gap = math.dist(centre, x0)
     assume(gap < radius - 0.05 if leaving else gap > radius + 0.05)
     assume(_inside(rs, x0, strict=True))
-    found = sphere_distance(EUCLIDEAN, tuple(sympy.Rational(v) for v in x0), tuple(sympy.Rational(v) for v in centre),
-                            sympy.Integer(radius), [(tuple(sympy.Integer(v) for v in a), sympy.Integer(b)) for a, b in rs],
-                            leaving)
+    found = sphere_distance(
+        EUCLIDEAN,
+        tuple(sympy.Rational(v) for v in x0),
+        tuple(sympy.Rational(v) for v in centre),
+        sympy.Integer(radius),
+        [(tuple(sympy.Integer(v) for v in a), sympy.Integer(b)) for a, b in rs],
+        leaving,
+    )
     samples = []
     for k in range(N):
         angle = 2 * math.pi * k / N

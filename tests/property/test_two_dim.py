@@ -68,12 +68,27 @@ def exact_floor(v, exact) -> int:
 
 
 def spec_for(spec_text, *, norm, admissible, L, dt, lreg, reset):
-    return spec_text(coordinates=["x", "y"], norm=norm, admissible=admissible, lipschitz=L, sample_period=dt,
-                     latency=lreg, reset={"x": reset[0], "y": reset[1]}, window=50)
+    return spec_text(
+        coordinates=["x", "y"],
+        norm=norm,
+        admissible=admissible,
+        lipschitz=L,
+        sample_period=dt,
+        latency=lreg,
+        reset={"x": reset[0], "y": reset[1]},
+        window=50,
+    )
 
 
-ALWAYS = ("erosion.soundness", "erosion.interior", "sampling.latency_safety", "regeneration.axiom",
-          "horizon.continuous", "horizon.sampled", "horizon.trigger")
+ALWAYS = (
+    "erosion.soundness",
+    "erosion.interior",
+    "sampling.latency_safety",
+    "regeneration.axiom",
+    "horizon.continuous",
+    "horizon.sampled",
+    "horizon.trigger",
+)
 
 
 @st.composite
@@ -97,8 +112,17 @@ def boxes(draw):
 def test_boxes_under_max_and_sum_norms(box, run_check, spec_text, exact):
     (a1, a2), (b1, b2), c, r, L, dual = box["a"], box["b"], box["c"], box["r"], box["L"], box["dual"]
     admissible = [f"x >= {text(a1)}", f"x <= {text(b1)}", f"y >= {text(a2)}", f"y <= {text(b2)}", f"x + y <= {text(c)}"]
-    report = run_check(spec_for(spec_text, norm=box["norm"], admissible=admissible, L=text(L), dt=text(box["dt"]),
-                                lreg=text(box["lreg"]), reset=tuple(map(text, box["reset"]))))
+    report = run_check(
+        spec_for(
+            spec_text,
+            norm=box["norm"],
+            admissible=admissible,
+            L=text(L),
+            dt=text(box["dt"]),
+            lreg=text(box["lreg"]),
+            reset=tuple(map(text, box["reset"])),
+        )
+    )
     q = report.quantities
     expected_region = [x - (a1 + r), (b1 - r) - x, y - (a2 + r), (b2 - r) - y, (c - dual * r) - x - y]
     assert match_region(q.robust_region, expected_region), q.robust_region
@@ -133,11 +157,18 @@ def arenas(draw):
 
 def arena_spec(spec_text, arena, with_obstacle: bool) -> str:
     (cx, cy), (ox, oy), (x0, y0) = arena["centre"], arena["obstacle"], arena["reset"]
-    admissible = [f"(x - {text(cx)})**2 + (y - {text(cy)})**2 <= {text(arena['rho']**2)}"]
+    admissible = [f"(x - {text(cx)})**2 + (y - {text(cy)})**2 <= {text(arena['rho'] ** 2)}"]
     if with_obstacle:
-        admissible.append(f"(x - {text(ox)})**2 + (y - {text(oy)})**2 >= {text(arena['rho_o']**2)}")
-    return spec_for(spec_text, norm="euclidean", admissible=admissible, L=text(arena["L"]), dt=text(arena["dt"]),
-                    lreg=text(arena["lreg"]), reset=(text(x0), text(y0)))
+        admissible.append(f"(x - {text(ox)})**2 + (y - {text(oy)})**2 >= {text(arena['rho_o'] ** 2)}")
+    return spec_for(
+        spec_text,
+        norm="euclidean",
+        admissible=admissible,
+        L=text(arena["L"]),
+        dt=text(arena["dt"]),
+        lreg=text(arena["lreg"]),
+        reset=(text(x0), text(y0)),
+    )
 
 
 def check_arena_quantities(q, arena, with_obstacle: bool, exact) -> None:
@@ -186,8 +217,12 @@ def test_an_arena_with_an_obstacle_quantities(arena, spec_text, exact):
 
 
 @settings(max_examples=10)
-@given(rho=fr(2, 8, 2), L=positive(Fraction(1, 4), 2, 4), offset=st.tuples(fr(-3, 3, 4), fr(-3, 3, 4)),
-       norm=st.sampled_from(["max", "sum"]))
+@given(
+    rho=fr(2, 8, 2),
+    L=positive(Fraction(1, 4), 2, 4),
+    offset=st.tuples(fr(-3, 3, 4), fr(-3, 3, 4)),
+    norm=st.sampled_from(["max", "sum"]),
+)
 def test_a_euclidean_disk_under_polyhedral_norms(rho, L, offset, norm, run_check, spec_text, exact):
     """The worst drift from x0 is toward the farthest vertex of the polyhedral ball: under the
     max norm the corner (|dx| + Ls, |dy| + Ls), under the sum norm the larger of the two axis
@@ -209,8 +244,15 @@ def test_a_euclidean_disk_under_polyhedral_norms(rho, L, offset, norm, run_check
     assume(edge_r < rho**2)  # the reset inside the robust region
     roots = [v for a, b in vertices for v in sympy.solve(sympy.Eq(a**2 + b**2, rho**2), s)]
     tau = min(roots, key=lambda v: sympy.N(v, 50))
-    text_ = spec_for(spec_text, norm=norm, admissible=[f"x**2 + y**2 <= {text(rho**2)}"], L=text(L), dt=text(dt),
-                     lreg=text(lreg), reset=tuple(map(text, offset)))
+    text_ = spec_for(
+        spec_text,
+        norm=norm,
+        admissible=[f"x**2 + y**2 <= {text(rho**2)}"],
+        L=text(L),
+        dt=text(dt),
+        lreg=text(lreg),
+        reset=tuple(map(text, offset)),
+    )
     if norm == "sum":
         q = derive(build(load_spec_text(text_)))
         assert exact.eq(q.tau_star.crossing.exact, tau)
@@ -247,8 +289,9 @@ def rotated_faces(draw):
 
 @settings(max_examples=25, deadline=None)
 @given(face=rotated_faces(), below=st.booleans(), next_sample=st.booleans())
-def test_a_rotated_face_under_each_norm_and_a_trigger_claim_either_side_of_the_sound_one(face, below, next_sample,
-                                                                                        run_check, spec_text, exact):
+def test_a_rotated_face_under_each_norm_and_a_trigger_claim_either_side_of_the_sound_one(
+    face, below, next_sample, run_check, spec_text, exact
+):
     # on completion the regeneration lands at t + L_reg, so the latest request is tau* - L_reg;
     # on the next sample it lands at the first sample from t + L_reg: the robust region is eroded
     # for dt + ceil(L_reg/dt) dt and the latest request is floor(tau*/dt) dt - L_reg
@@ -259,10 +302,18 @@ def test_a_rotated_face_under_each_norm_and_a_trigger_claim_either_side_of_the_s
     assume(exact.le(blind * L * face["dual"] * 2, b))
     nudge = Q(1, 10**6)
     claim = exact_floor(trigger * 10**6, exact) * nudge if below else (exact_floor(trigger * 10**6, exact) + 1) * nudge
-    spec = spec_text(coordinates=["x", "y"], norm=face["norm"], admissible=[f"{a[0]}*x + {a[1]}*y <= {b}"],
-                     lipschitz=text(L), sample_period=text(dt), latency=text(lreg), reset={"x": 0, "y": 0}, window=50,
-                     takes_effect="next_sample" if next_sample else "on_completion",
-                     claims={"trigger_time": text(claim)})
+    spec = spec_text(
+        coordinates=["x", "y"],
+        norm=face["norm"],
+        admissible=[f"{a[0]}*x + {a[1]}*y <= {b}"],
+        lipschitz=text(L),
+        sample_period=text(dt),
+        latency=text(lreg),
+        reset={"x": 0, "y": 0},
+        window=50,
+        takes_effect="next_sample" if next_sample else "on_completion",
+        claims={"trigger_time": text(claim)},
+    )
     report = run_check(spec, 20)
     verdicts = {r.id: r.verdict for r in report.results}
     assert all(verdicts[k] is Verdict.PROVED for k in ALWAYS), {k: verdicts[k] for k in ALWAYS}

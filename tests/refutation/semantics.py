@@ -18,7 +18,9 @@ import yaml
 H = sympy.Symbol("h", nonnegative=True)  # the elapsed time of a modulus w(h)
 S = sympy.Symbol("s", nonnegative=True)  # the time since the reset, in trajectories
 FUNCTIONS = {"sqrt": sympy.sqrt, "abs": sympy.Abs, "min": sympy.Min, "max": sympy.Max}
-TOKEN = re.compile(r"\s*(?:(\d+(?:\.\d*)?(?:[eE][-+]?\d+)?|\.\d+(?:[eE][-+]?\d+)?)|([A-Za-z_][A-Za-z0-9_]*)|(\*\*|<=|>=|==|[-+*/(),]))")
+TOKEN = re.compile(
+    r"\s*(?:(\d+(?:\.\d*)?(?:[eE][-+]?\d+)?|\.\d+(?:[eE][-+]?\d+)?)|([A-Za-z_][A-Za-z0-9_]*)|(\*\*|<=|>=|==|[-+*/(),]))"
+)
 
 
 def parse(text: str, names: dict[str, sympy.Symbol]) -> sympy.Expr:
@@ -148,8 +150,23 @@ class Semantics:
         trigger = sympy.Rational(claims["trigger_time"]) if "trigger_time" in claims else None
         trajectory = data.get("trajectory")
         path = tuple(parse(trajectory[n], {**names, "s": S}) for n in space["coordinates"]) if trajectory else None
-        return Semantics(exact, xs, norm, admissible, [constraint(d, names)[0] for d in space.get("domain", [])],
-                         dt, latency, point, reset_set, region, path, w, completion, next_sample, trigger)
+        return Semantics(
+            exact,
+            xs,
+            norm,
+            admissible,
+            [constraint(d, names)[0] for d in space.get("domain", [])],
+            dt,
+            latency,
+            point,
+            reset_set,
+            region,
+            path,
+            w,
+            completion,
+            next_sample,
+            trigger,
+        )
 
     # -- exact judgements ----------------------------------------------------------------------
 
@@ -188,8 +205,11 @@ class Semantics:
         if self.outside(index, point):
             return True
         gradient = [self.at(sympy.diff(g, x), point) for x in self.coordinates]
-        return (self.exact.sign(self.at(g, point)) == 0 and any(self.exact.sign(d) != 0 for d in gradient)
-                and self.in_domain(point, strict=True))
+        return (
+            self.exact.sign(self.at(g, point)) == 0
+            and any(self.exact.sign(d) != 0 for d in gradient)
+            and self.in_domain(point, strict=True)
+        )
 
     def effect(self, request: sympy.Rational) -> sympy.Rational:
         """When a regeneration requested `request` seconds after the reset takes effect: at its

@@ -23,8 +23,7 @@ SPECS = sorted((ROOT / "specs").glob("*.yaml"))
 EXPECTED = gate.load(str(ROOT / "specs" / "EXPECTED"))
 
 # specs whose check takes seconds here (measured 2-9 s): the SOS path
-SLOW = {"peanut_3d_reset_set", "peanut_6d", "peanut_4d", "peanut_3d", "cassini_peanut", "cassini_two_lobes",
-        "annulus_max_norm"}
+SLOW = {"peanut_3d_reset_set", "peanut_6d", "peanut_4d", "peanut_3d", "cassini_peanut", "cassini_two_lobes", "annulus_max_norm"}
 
 
 def _marks(path: Path):
@@ -36,8 +35,10 @@ def _pointwise(path: Path) -> bool:
     return not re.search(r"^risk:", path.read_text(encoding="utf-8"), re.M)
 
 
-@pytest.mark.parametrize("path", [pytest.param(p, marks=_marks(p), id=p.stem) for p in SPECS
-                                  if EXPECTED.expected(p).check == "refuted" and _pointwise(p)])  # the others have no REFUTED
+@pytest.mark.parametrize(
+    "path",
+    [pytest.param(p, marks=_marks(p), id=p.stem) for p in SPECS if EXPECTED.expected(p).check == "refuted" and _pointwise(p)],
+)  # the others have no REFUTED
 def test_every_refutation_has_an_exactly_checked_witness(path, tmp_path, capsys, exact):
     out = tmp_path / "report.json"
     main(["check", "--format", "json", "--output", str(out), "--timeout", "30", str(path)])

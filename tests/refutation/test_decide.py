@@ -33,7 +33,9 @@ def predicate(a, b, c):
 @pytest.mark.slow
 @given(small, small, st.fractions(min_value=0, max_value=5, max_denominator=50), small, small)
 def test_a_witness_is_returned_exactly_when_one_is_near(a, b, c, x, u):
-    decision = decide(predicate(a, b, c), {X: sympy.Rational(x.numerator, x.denominator), U: sympy.Rational(u.numerator, u.denominator)})
+    decision = decide(
+        predicate(a, b, c), {X: sympy.Rational(x.numerator, x.denominator), U: sympy.Rational(u.numerator, u.denominator)}
+    )
     if own(a, b, c, x, u):
         assert decision.witness is not None  # the candidate itself is one
     if decision.witness is not None:  # whatever was returned, rounded or simplified, is one
@@ -73,9 +75,14 @@ def test_the_tests_checker_rejects_a_wrong_axiom_witness(u, exact):
         axiom(_sem("reset_on_robust_boundary.yaml", exact), {"u_gap": u}, exact)
 
 
-@pytest.mark.parametrize("witness", [{"c!gap": "111/20", "u_gap": "-17/5", "delta": "1/2"},  # delta beyond dt + L_reg
-                                     {"c!gap": "5", "u_gap": "-17/5", "delta": "2/5"},  # x not in the claim
-                                     {"c!gap": "111/20", "u_gap": "-2", "delta": "2/5"}])  # stays in A
+@pytest.mark.parametrize(
+    "witness",
+    [
+        {"c!gap": "111/20", "u_gap": "-17/5", "delta": "1/2"},  # delta beyond dt + L_reg
+        {"c!gap": "5", "u_gap": "-17/5", "delta": "2/5"},  # x not in the claim
+        {"c!gap": "111/20", "u_gap": "-2", "delta": "2/5"},
+    ],
+)  # stays in A
 def test_the_tests_checker_rejects_a_wrong_claim_trace(witness, exact):
     sem = _sem("published_threshold.yaml", exact)
     claimed_region(sem, {"c!gap": "111/20", "u_gap": "-17/5", "delta": "2/5"}, exact)  # the real one passes

@@ -113,9 +113,14 @@ def test_an_undecided_direct_query_leaves_both_unknown_never_refuted(backend):
     assert axiom_.counterexample is None and axiom_.witness == ()
 
 
-@pytest.mark.parametrize("model", [(("u_x", "-1/100"), ("u_y", "0")),  # a drift that stays inside A
-                                   (("u_x", "-13/20"),),  # a value missing
-                                   (("u_x", "-1"), ("u_y", "0"))])  # outside A, but longer than r
+@pytest.mark.parametrize(
+    "model",
+    [
+        (("u_x", "-1/100"), ("u_y", "0")),  # a drift that stays inside A
+        (("u_x", "-13/20"),),  # a value missing
+        (("u_x", "-1"), ("u_y", "0")),
+    ],
+)  # outside A, but longer than r
 def test_a_solver_model_that_fails_the_exact_recheck_is_unknown_with_the_reason(backend, model):
     stub = Stub(backend, Answer("sat", 0.0, "", "stub", model))
     ctx = dataclasses.replace(context(backend, inner=empty_inner(context(backend).model)), backend=stub)
@@ -138,8 +143,9 @@ def test_a_reset_outside_the_true_erosion_is_refuted_with_a_checked_witness(back
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize(("x", "y", "axiom_verdicts"), [("0.7", "0", {Verdict.PROVED, Verdict.UNKNOWN}),
-                                                         ("0", "0", {Verdict.REFUTED})])
+@pytest.mark.parametrize(
+    ("x", "y", "axiom_verdicts"), [("0.7", "0", {Verdict.PROVED, Verdict.UNKNOWN}), ("0", "0", {Verdict.REFUTED})]
+)
 def test_the_peanut_end_to_end_with_its_sos_inner_set(run_check, exact, x, y, axiom_verdicts):
     text = PEANUT.format(x=x, y=y, sos=SOS)
     report = run_check(text, timeout_s=30.0)

@@ -80,7 +80,8 @@ def axiom(sem: Semantics, w: dict, exact) -> None:
         return
     y = _add(start, u)
     assert any(sem.within(u, sem.radius(i)) and sem.touches_outside(i, y) for i in range(len(sem.admissible))), (
-        f"reset {start} + u {u} = {y}: no constraint is violated within its radius")
+        f"reset {start} + u {u} = {y}: no constraint is violated within its radius"
+    )
 
 
 def latency(sem: Semantics, w: dict, exact) -> None:
@@ -91,8 +92,10 @@ def latency(sem: Semantics, w: dict, exact) -> None:
     assert k.is_integer and k >= 0, f"{s} is not a sample instant"
     assert exact.lt(s, sem.latency), f"the sample {s} is not before the latency {sem.latency} ends"
     z = _add(sem.reset, _point(sem, w, "u_"))
-    assert any(sem.within(_point(sem, w, "u_"), wi.subs(H, s) + sem.radius(i)) and sem.outside(i, z)
-               for i, (_, wi) in enumerate(sem.admissible)), f"{z} is inside A"
+    assert any(
+        sem.within(_point(sem, w, "u_"), wi.subs(H, s) + sem.radius(i)) and sem.outside(i, z)
+        for i, (_, wi) in enumerate(sem.admissible)
+    ), f"{z} is inside A"
 
 
 def claimed_region(sem: Semantics, w: dict, exact) -> None:
@@ -110,7 +113,8 @@ def claimed_trigger(sem: Semantics, w: dict, exact) -> None:
     u = _point(sem, w, "u_")
     y = _add(sem.reset, u)
     assert any(sem.within(u, wi.subs(H, lands)) and sem.outside(i, y) for i, (_, wi) in enumerate(sem.admissible)), (
-        f"reset {sem.reset} + u {u} = {y} at {lands} s: inside A or beyond the drift bound")
+        f"reset {sem.reset} + u {u} = {y} at {lands} s: inside A or beyond the drift bound"
+    )
 
 
 def sampled_at_reset(sem: Semantics, w: dict, exact) -> None:
@@ -119,7 +123,8 @@ def sampled_at_reset(sem: Semantics, w: dict, exact) -> None:
     u = _point(sem, w, "u_")
     y = _add(sem.reset, u)
     assert any(sem.within(u, sem.radius(i)) and sem.outside(i, y) for i in range(len(sem.admissible))), (
-        f"reset {sem.reset} + u {u} = {y}: no constraint is violated within its radius")
+        f"reset {sem.reset} + u {u} = {y}: no constraint is violated within its radius"
+    )
 
 
 def _not_real(expr: sympy.Expr) -> bool:
@@ -167,9 +172,15 @@ def empty_interior(sem: Semantics, ob: dict, exact) -> None:
     assert all(a.is_finite and b.is_finite and not exact.lt(a, b) for a, b in _eroded(sem)), _eroded(sem)
 
 
-WITH_WITNESS = {"regeneration.axiom": axiom, "regeneration.latency": latency, "claims.robust_region": claimed_region,
-                "drift.modulus": drift_modulus, "drift.trajectory": drift_trajectory, "claims.trigger_time": claimed_trigger,
-                "horizon.sampled": sampled_at_reset}
+WITH_WITNESS = {
+    "regeneration.axiom": axiom,
+    "regeneration.latency": latency,
+    "claims.robust_region": claimed_region,
+    "drift.modulus": drift_modulus,
+    "drift.trajectory": drift_trajectory,
+    "claims.trigger_time": claimed_trigger,
+    "horizon.sampled": sampled_at_reset,
+}
 UNIVERSAL = {"wellformed.region": wellformed_region, "erosion.interior": empty_interior}
 
 

@@ -63,8 +63,9 @@ def _region_paths(svg: str, fill: str) -> list[str]:
 
 def _annulus(n: int, centre: tuple[float, float], big: float, small: float) -> np.ndarray:
     xs, ys = np.meshgrid(np.linspace(-1, 1, n), np.linspace(-1, 1, n))
-    return np.minimum(big**2 - (xs - centre[0]) ** 2 - (ys - centre[1]) ** 2,
-                      (xs - centre[0]) ** 2 + (ys - centre[1]) ** 2 - small**2)
+    return np.minimum(
+        big**2 - (xs - centre[0]) ** 2 - (ys - centre[1]) ** 2, (xs - centre[0]) ** 2 + (ys - centre[1]) ** 2 - small**2
+    )
 
 
 @settings(max_examples=25, deadline=None)
@@ -118,7 +119,10 @@ def test_the_disk_obstacle_is_a_hole_of_its_area_in_a_vector_path(tmp_path):
     (a,) = _region_paths(svg, "#cfe3ff")
     (robust,) = _region_paths(svg, "#8fd19e")
     assert len(_subpaths(a)) == 2 and len(_subpaths(robust)) == 2  # arena and obstacle
-    ticks = {t: float(x) for x, t in re.findall(r'<text x="([-\d.]+)" y="[-\d.]+" font-size="11" text-anchor="middle">(-?\d+)</text>', svg)}
+    ticks = {
+        t: float(x)
+        for x, t in re.findall(r'<text x="([-\d.]+)" y="[-\d.]+" font-size="11" text-anchor="middle">(-?\d+)</text>', svg)
+    }
     per_metre = (ticks["5"] - ticks["0"]) / 5
     hole = min(_subpaths(a), key=lambda p: abs(signed_area(p)))
     assert abs(abs(signed_area(hole)) / per_metre**2 - 4 * math.pi) < 0.02 * 4 * math.pi

@@ -26,8 +26,9 @@ from cips_verify.report.quantities import readable
 ROOT = Path(__file__).resolve().parents[2]
 SPECS = ROOT / "specs"
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
-needs_chromium = pytest.mark.skipif(CHROMIUM is None, reason="CHROMIUM IS NOT INSTALLED: the HTML report was not rendered "
-                                    "(Debian: apt-get install -y chromium)")
+needs_chromium = pytest.mark.skipif(
+    CHROMIUM is None, reason="CHROMIUM IS NOT INSTALLED: the HTML report was not rendered (Debian: apt-get install -y chromium)"
+)
 
 
 def _page(tmp_path: Path, *specs: str) -> str:
@@ -64,8 +65,11 @@ def test_the_1d_figure_marks_the_exact_trigger_landing_and_horizon(tmp_path: Pat
     from cips_verify.quantities.derive import takes_effect
 
     landing = takes_effect(report.checked.model, q.trigger_time)
-    for text in (f"trigger t_r = {show(q.trigger_time)} s", f"lands at e(t_r) = {show(landing)} s",
-                 f"tau* = {show(q.tau_star.crossing.exact)} s"):
+    for text in (
+        f"trigger t_r = {show(q.trigger_time)} s",
+        f"lands at e(t_r) = {show(landing)} s",
+        f"tau* = {show(q.tau_star.crossing.exact)} s",
+    ):
         assert escape(text) in page
     assert page.count("<svg") == 1 and "trajectory" in page
 
@@ -91,11 +95,27 @@ def _chromium(page: Path, shot: Path) -> str:
     """Render page in a fresh headless Chromium; its stderr log (console messages included)."""
     with tempfile.TemporaryDirectory() as profile:
         done = subprocess.run(
-            [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-             "--disable-background-networking", "--disable-component-update", "--disable-sync",
-             f"--user-data-dir={profile}", "--enable-logging=stderr", "--v=0", "--window-size=1000,900",
-             f"--screenshot={shot}", page.as_uri()],
-            capture_output=True, text=True, timeout=180)
+            [
+                CHROMIUM,
+                "--headless",
+                "--no-sandbox",
+                "--disable-gpu",
+                "--disable-quic",
+                "--no-first-run",
+                "--disable-background-networking",
+                "--disable-component-update",
+                "--disable-sync",
+                f"--user-data-dir={profile}",
+                "--enable-logging=stderr",
+                "--v=0",
+                "--window-size=1000,900",
+                f"--screenshot={shot}",
+                page.as_uri(),
+            ],
+            capture_output=True,
+            text=True,
+            timeout=180,
+        )
     assert shot.exists(), done.stderr[-2000:]
     return done.stderr
 

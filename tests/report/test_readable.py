@@ -19,7 +19,7 @@ SPECS = Path(__file__).resolve().parents[2] / "specs"
 def _rows(capsys, name: str) -> str:
     main(["check", str(SPECS / name)])
     out = capsys.readouterr().out
-    return out[out.index("quantities (exact):"):]
+    return out[out.index("quantities (exact):") :]
 
 
 def test_a_noisy_spec_labels_its_radius_and_horizon_as_chance_constrained(capsys):

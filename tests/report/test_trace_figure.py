@@ -44,7 +44,11 @@ def _trace(capsys, spec: str) -> list[dict]:
 def test_the_published_v2v_counterexample_is_the_hand_derived_trace(capsys):
     trace = _trace(capsys, PUBLISHED)
     assert [(s["t"]["exact"], s["state"]["gap"]["exact"], s["outside_A"]) for s in trace] == [
-        ("0", "81/10", False), ("3/10", "111/20", False), ("3/5", "3", False), ("7/10", "43/20", True)]
+        ("0", "81/10", False),
+        ("3/10", "111/20", False),
+        ("3/5", "3", False),
+        ("7/10", "43/20", True),
+    ]
     assert trace[2]["note"] == "request sent" and trace[3]["note"] == "when the regeneration lands"
 
 
@@ -120,4 +124,4 @@ def test_with_a_docs_address_the_reports_link_their_ids(tmp_path, capsys):
     rules = json.loads(sarif.read_text())["runs"][0]["tool"]["driver"]["rules"]
     assert all(r["helpUri"] == f"{base}/reference/obligations/#{r['id']}" for r in rules)
     main(["check", PUBLISHED, "--format", "html", "-o", str(page)])
-    assert "docs.example.org" not in page.read_text() and "<a href=\"http" not in page.read_text()
+    assert "docs.example.org" not in page.read_text() and '<a href="http' not in page.read_text()

@@ -15,8 +15,12 @@ from cips_verify.cli import main as cli
 
 ROOT = Path(__file__).resolve().parents[2]
 # a proved, a refuted, an unknown (horizons from a quartic reset set in 2-D) and an invalid spec
-MIXED = ["specs/v2v_platoon.yaml", "specs/uav_slam_published.yaml", "tests/corpus/reset_set_quartic.yaml",
-         "tests/corpus/strict_inequality.yaml"]
+MIXED = [
+    "specs/v2v_platoon.yaml",
+    "specs/uav_slam_published.yaml",
+    "tests/corpus/reset_set_quartic.yaml",
+    "tests/corpus/strict_inequality.yaml",
+]
 
 
 def _run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str]:
@@ -40,9 +44,14 @@ def test_check_reports_of_every_verdict_validate(several: dict, schema_errors) -
 
 def test_a_broken_report_does_not_validate(several: dict, schema_errors) -> None:
     proved = next(r for r in several["reports"] if r["verdict"] == "proved")
-    for breaking in (lambda r: r.pop("quantities"), lambda r: r.update(verdict="passed"),
-                     lambda r: r["obligations"][0].pop("queries"), lambda r: r.update(exit_code=3),
-                     lambda r: r["quantities"]["tau_star"].pop("exact"), lambda r: r.update(extra=1)):
+    for breaking in (
+        lambda r: r.pop("quantities"),
+        lambda r: r.update(verdict="passed"),
+        lambda r: r["obligations"][0].pop("queries"),
+        lambda r: r.update(exit_code=3),
+        lambda r: r["quantities"]["tau_star"].pop("exact"),
+        lambda r: r.update(extra=1),
+    ):
         broken = copy.deepcopy(proved)
         breaking(broken)
         assert schema_errors("check", broken), broken
@@ -54,16 +63,38 @@ def test_committed_and_fresh_certificates_validate(tmp_path: Path, schema_errors
     for path in committed:
         assert schema_errors("certificate", json.loads(path.read_text())) == [], path.name
     fresh = tmp_path / "fresh.json"
-    assert cli.main(["check", str(ROOT / "specs" / "uav_slam_published.yaml"), "--format", "json", "--output",
-                     str(tmp_path / "r.json"), "--certificate", str(fresh), "--timeout", "60"]) == 1
+    assert (
+        cli.main(
+            [
+                "check",
+                str(ROOT / "specs" / "uav_slam_published.yaml"),
+                "--format",
+                "json",
+                "--output",
+                str(tmp_path / "r.json"),
+                "--certificate",
+                str(fresh),
+                "--timeout",
+                "60",
+            ]
+        )
+        == 1
+    )
     data = json.loads(fresh.read_text())
     assert schema_errors("certificate", data) == []
     data["body"]["quantities"]["tau_star"]["value"] = 2.49  # a certificate carries no doubles
     assert schema_errors("certificate", data)
 
 
-@pytest.mark.parametrize("options", [["--mode", "exact"], ["--mode", "float", "--rate", "25", "--threshold", "gap >= 6.2"],
-                                     ["--scenario", "random", "--seeds", "3"]], ids=["exact", "float", "sweep"])
+@pytest.mark.parametrize(
+    "options",
+    [
+        ["--mode", "exact"],
+        ["--mode", "float", "--rate", "25", "--threshold", "gap >= 6.2"],
+        ["--scenario", "random", "--seeds", "3"],
+    ],
+    ids=["exact", "float", "sweep"],
+)
 def test_simulate_tables_validate(options: list[str], capsys: pytest.CaptureFixture[str], schema_errors) -> None:
     code, out = _run(capsys, "simulate", str(ROOT / "specs" / "v2v_platoon.yaml"), "--window", "10", "--format", "json", *options)
     assert code == 0

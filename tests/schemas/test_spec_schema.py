@@ -68,6 +68,7 @@ def _base() -> dict:
 
 def _set(path: str, value: object) -> Callable[[dict], None]:
     """A mutation: set (or, with value ..., delete) the key at a dotted path."""
+
     def apply(spec: dict) -> None:
         *parents, last = path.split(".")
         node = spec
@@ -77,17 +78,25 @@ def _set(path: str, value: object) -> Callable[[dict], None]:
             node.pop(last, None)
         else:
             node[last] = copy.deepcopy(value)
+
     return apply
 
 
 MUTATIONS: dict[str, Callable[[dict], None]] = {
-    **{f"no {key}": _set(key, ...) for key in ("cips", "name", "space", "admissible", "timing", "regeneration", "window", "drift")},
+    **{
+        f"no {key}": _set(key, ...)
+        for key in ("cips", "name", "space", "admissible", "timing", "regeneration", "window", "drift")
+    },
     "unknown top key": _set("colour", "blue"),
     "newer version": _set("cips", 2),
     "name starts with a digit": _set("name", "1platoon"),
     "name with a space": _set("name", "v2v platoon"),
     "no coordinates": _set("space.coordinates", []),
-    "reserved coordinate": lambda s: (s["space"].update(coordinates=["s"], units={}), s.update(admissible=["s >= 3"], regeneration={"reset": {"s": 20}}), s.pop("claims")),
+    "reserved coordinate": lambda s: (
+        s["space"].update(coordinates=["s"], units={}),
+        s.update(admissible=["s >= 3"], regeneration={"reset": {"s": 20}}),
+        s.pop("claims"),
+    ),
     "coordinate listed twice": _set("space.coordinates", ["gap", "gap"]),
     "coordinate with a dash": _set("space.coordinates", ["gap-1"]),
     "unknown norm": _set("space.norm", "manhattan"),
@@ -102,7 +111,10 @@ MUTATIONS: dict[str, Callable[[dict], None]] = {
     "a number as a constraint": _set("admissible", [3]),
     "entry with its own drift": _set("admissible", [{"constraint": "gap >= 3", "drift": {"lipschitz": 1}}]),
     "entry without constraint": _set("admissible", [{"drift": {"lipschitz": 1}}]),
-    "every entry has its drift, no top drift": lambda s: (s.pop("drift"), s.update(admissible=[{"constraint": "gap >= 3", "drift": {"lipschitz": 8.5}}])),
+    "every entry has its drift, no top drift": lambda s: (
+        s.pop("drift"),
+        s.update(admissible=[{"constraint": "gap >= 3", "drift": {"lipschitz": 8.5}}]),
+    ),
     "empty drift": _set("drift", {}),
     "zero lipschitz": _set("drift", {"lipschitz": 0}),
     "negative lipschitz": _set("drift", {"lipschitz": -1}),
@@ -164,4 +176,3 @@ def test_the_rules_only_the_loader_checks(name: str, schema_errors) -> None:
     spec = _base()
     LOADER_ONLY[name](spec)
     assert not _accepted(yaml.safe_dump(spec)) and schema_errors("spec", spec) == []
-

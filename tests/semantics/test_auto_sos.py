@@ -32,8 +32,15 @@ from cips_verify.spec import load_spec_text
 
 X, Y = sympy.symbols("x y", real=True)
 PLANE = dict(coordinates=["x", "y"], lipschitz=1, sample_period="0.1", latency="0.1", reset={"x": 0, "y": 0}, window=20)
-PEANUT = dict(coordinates=["x", "y"], admissible=["((x - 1)**2 + y**2)*((x + 1)**2 + y**2) <= 1.21"], lipschitz="0.4",
-              sample_period="0.1", latency="0.15", reset={"x": 1, "y": 0}, window=60)
+PEANUT = dict(
+    coordinates=["x", "y"],
+    admissible=["((x - 1)**2 + y**2)*((x + 1)**2 + y**2) <= 1.21"],
+    lipschitz="0.4",
+    sample_period="0.1",
+    latency="0.15",
+    reset={"x": 1, "y": 0},
+    window=60,
+)
 
 
 def results(report) -> dict:
@@ -85,8 +92,20 @@ def test_a_bounded_constraint_bounds_a_region_with_an_unbounded_one(spec_text):
 small = st.fractions(min_value=-3, max_value=3, max_denominator=4)
 
 
-RAYS = ((1, 0), (0, 1), (-1, 0), (0, -1), (1, 1), (-1, 1), (1, -1), (-1, -1),
-        (F(3, 5), F(4, 5)), (F(-4, 5), F(3, 5)), (F(12, 13), F(-5, 13)), (F(-15, 17), F(-8, 17)))
+RAYS = (
+    (1, 0),
+    (0, 1),
+    (-1, 0),
+    (0, -1),
+    (1, 1),
+    (-1, 1),
+    (1, -1),
+    (-1, -1),
+    (F(3, 5), F(4, 5)),
+    (F(-4, 5), F(3, 5)),
+    (F(12, 13), F(-5, 13)),
+    (F(-15, 17), F(-8, 17)),
+)
 T = sympy.Symbol("t", real=True)
 
 
@@ -110,8 +129,13 @@ def test_every_point_of_a_bounded_quartic_lies_in_its_box(c, a, b, d, e, f):
 
 @pytest.mark.slow
 @settings(max_examples=40, deadline=None)
-@given(st.fractions(min_value=F(1, 4), max_value=4, max_denominator=8), st.fractions(min_value=F(1, 4), max_value=4, max_denominator=8),
-       small, small, st.fractions(min_value=F(1, 4), max_value=9, max_denominator=4))
+@given(
+    st.fractions(min_value=F(1, 4), max_value=4, max_denominator=8),
+    st.fractions(min_value=F(1, 4), max_value=4, max_denominator=8),
+    small,
+    small,
+    st.fractions(min_value=F(1, 4), max_value=9, max_denominator=4),
+)
 def test_an_ellipse_box_is_its_support_function_rounded_out(p, q, cx, cy, rho2):
     g = sympy.expand(rho2 - p * (X - cx) ** 2 - q * (Y - cy) ** 2)
     (x_lo, x_hi), (y_lo, y_hi) = bounding_box(g, (X, Y))

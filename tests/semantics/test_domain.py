@@ -38,8 +38,15 @@ def verdicts(report) -> dict[str, Verdict]:
     return {r.id: r.verdict for r in report.results}
 
 
-PLANE = dict(coordinates=["x", "y"], domain=["x >= 0"], admissible=["y - x <= 1"], lipschitz=1,
-             sample_period="0.1", latency="0.1", reset={"x": 0, "y": 0})
+PLANE = dict(
+    coordinates=["x", "y"],
+    domain=["x >= 0"],
+    admissible=["y - x <= 1"],
+    lipschitz=1,
+    sample_period="0.1",
+    latency="0.1",
+    reset={"x": 0, "y": 0},
+)
 # |(-1, 1)|_* per norm: the face of y - x <= 1 moves by r times it
 NORMS = {"euclidean": SQRT2, "max": 2, "sum": 1, "weighted": sympy.sqrt(sympy.Rational(5, 4))}
 
@@ -80,8 +87,9 @@ def test_half_plane_in_a_domain_every_norm(norm, takes_effect, run_check, spec_t
 
 
 def test_an_unreachable_face_never_binds(run_check, spec_text):
-    report = run_check(spec_text(coordinates=["x"], domain=["x <= 10"], admissible=["x >= 0", "x <= 11"],
-                                 lipschitz=1, reset={"x": 9}))
+    report = run_check(
+        spec_text(coordinates=["x"], domain=["x <= 10"], admissible=["x >= 0", "x <= 11"], lipschitz=1, reset={"x": 9})
+    )
     q = report.quantities
     assert q.tau_star.crossing.exact == 9 and q.tau_star.piece == 0
     assert q.tau_pieces[1].infinite
@@ -89,14 +97,29 @@ def test_an_unreachable_face_never_binds(run_check, spec_text):
 
 
 def test_a_domain_behind_the_reset_changes_nothing(run_check, spec_text):
-    report = run_check(spec_text(coordinates=["e"], domain=["e >= 0"], admissible=["e <= 1.5"], lipschitz=1,
-                                 sample_period="0.1", latency="0.1", reset={"e": 0}))
+    report = run_check(
+        spec_text(
+            coordinates=["e"],
+            domain=["e >= 0"],
+            admissible=["e <= 1.5"],
+            lipschitz=1,
+            sample_period="0.1",
+            latency="0.1",
+            reset={"e": 0},
+        )
+    )
     assert report.quantities.tau_star.crossing.exact == sympy.Rational(3, 2)
     assert verdicts(report)["horizon.continuous"] is Verdict.PROVED
 
 
-DISK = dict(coordinates=["x", "y"], admissible=["x**2 + y**2 <= 4"], lipschitz=1,
-            sample_period="0.1", latency="0.1", reset={"x": 0, "y": 0})
+DISK = dict(
+    coordinates=["x", "y"],
+    admissible=["x**2 + y**2 <= 4"],
+    lipschitz=1,
+    sample_period="0.1",
+    latency="0.1",
+    reset={"x": 0, "y": 0},
+)
 
 
 def test_a_disk_whose_ball_the_domain_does_not_cut(run_check, spec_text):
@@ -166,16 +189,30 @@ small = st.integers(-3, 3)
 
 @pytest.mark.slow
 @settings(max_examples=25)
-@given(a=st.tuples(small, small).filter(any), c=st.tuples(small, small).filter(any), da=small, oc=small,
-       lipschitz=st.sampled_from([F(1), F(2), F(1, 2)]))
+@given(
+    a=st.tuples(small, small).filter(any),
+    c=st.tuples(small, small).filter(any),
+    da=small,
+    oc=small,
+    lipschitz=st.sampled_from([F(1), F(2), F(1, 2)]),
+)
 def test_two_half_planes_against_the_oracle(a, c, da, oc, lipschitz, run_check, spec_text):
     # the reset (0, 0) lies in the domain and in A with some room: da <= -1, oc >= 1
     da, oc = min(da, -1), max(oc, 1)
     domain = f"{a[0]}*x + {a[1]}*y >= {da}"
     admissible = f"{c[0]}*x + {c[1]}*y <= {oc}"
-    report = run_check(spec_text(coordinates=["x", "y"], domain=[domain], admissible=[admissible],
-                                 lipschitz=lipschitz, sample_period="0.001", latency="0",
-                                 reset={"x": 0, "y": 0}), timeout_s=30)
+    report = run_check(
+        spec_text(
+            coordinates=["x", "y"],
+            domain=[domain],
+            admissible=[admissible],
+            lipschitz=lipschitz,
+            sample_period="0.001",
+            latency="0",
+            reset={"x": 0, "y": 0},
+        ),
+        timeout_s=30,
+    )
     d2 = oracle_distance2((F(0), F(0)), ((F(a[0]), F(a[1])), F(da)), ((F(c[0]), F(c[1])), F(oc)))
     tau = report.quantities.tau_star.crossing
     if d2 is None:

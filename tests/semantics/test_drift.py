@@ -29,11 +29,19 @@ EPS = "0.000000001"
 
 def composition(spec_text, c1: str, c2: str, top: dict | None = None) -> str:
     return spec_text(
-        coordinates=["c1", "c2"], norm="max", drift=top,
-        admissible=[{"constraint": "c1 >= 0", "drift": {"lipschitz": "0.5"}},
-                    {"constraint": "c2 <= 5", "drift": {"lipschitz": 3}}],
-        sample_period="0.1", latency="0.05", reset={"c1": 1, "c2": 0},
-        trajectory={"c1": c1, "c2": c2}, window=2)
+        coordinates=["c1", "c2"],
+        norm="max",
+        drift=top,
+        admissible=[
+            {"constraint": "c1 >= 0", "drift": {"lipschitz": "0.5"}},
+            {"constraint": "c2 <= 5", "drift": {"lipschitz": 3}},
+        ],
+        sample_period="0.1",
+        latency="0.05",
+        reset={"c1": 1, "c2": 0},
+        trajectory={"c1": c1, "c2": c2},
+        window=2,
+    )
 
 
 def trajectory_result(report):
@@ -45,10 +53,14 @@ def test_each_coordinate_at_its_own_bound_is_proved(run_check, spec_text):
     assert trajectory_result(run_check(composition(spec_text, "1 - s/2", "3*s"))).verdict is Verdict.PROVED
 
 
-@pytest.mark.parametrize("c1,c2,rate,index", [
-    (f"1 - (0.5 + {EPS})*s", "3*s", F(1, 2), 0),
-    ("1 - s/2", f"(3 + {EPS})*s", F(3), 1),
-], ids=["c1 too fast", "c2 too fast"])
+@pytest.mark.parametrize(
+    "c1,c2,rate,index",
+    [
+        (f"1 - (0.5 + {EPS})*s", "3*s", F(1, 2), 0),
+        ("1 - s/2", f"(3 + {EPS})*s", F(3), 1),
+    ],
+    ids=["c1 too fast", "c2 too fast"],
+)
 def test_one_part_in_a_billion_above_is_refuted_with_a_witness(c1, c2, rate, index, run_check, spec_text):
     r = trajectory_result(run_check(composition(spec_text, c1, c2)))
     assert r.verdict is Verdict.REFUTED
@@ -71,18 +83,35 @@ def test_the_top_level_drift_bounds_the_whole_vector(run_check, spec_text):
 
 def test_a_weighted_norm_uses_the_quotient_norm(run_check, spec_text):
     def spec(rate: str) -> str:
-        return spec_text(coordinates=["x", "y"], norm={"weighted": [[2, 1], [1, 1]]}, drift=None,
-                         admissible=[{"constraint": "x >= 0", "drift": {"lipschitz": 2}}],
-                         reset={"x": 10, "y": 0}, trajectory={"x": f"10 - {rate}*s", "y": "5*s"}, window=2)
+        return spec_text(
+            coordinates=["x", "y"],
+            norm={"weighted": [[2, 1], [1, 1]]},
+            drift=None,
+            admissible=[{"constraint": "x >= 0", "drift": {"lipschitz": 2}}],
+            reset={"x": 10, "y": 0},
+            trajectory={"x": f"10 - {rate}*s", "y": "5*s"},
+            window=2,
+        )
+
     assert trajectory_result(run_check(spec("2"))).verdict is Verdict.PROVED
     assert trajectory_result(run_check(spec(f"(2 + {EPS})"))).verdict is Verdict.REFUTED
 
 
 # -- moduli undefined somewhere on [0, inf): refused with file:line:col, never a traceback -------
 
-UNDEFINED = ["sqrt(h - 1)", "sqrt(h-2)", "sqrt(h - 1) + h", "max(h, sqrt(h - 1))", "abs(sqrt(h-1))",
-             "sqrt(h**2 - 1)", "sqrt(-h)", "sqrt(1 - h)", "sqrt(h*(h-1))", "sqrt(sqrt(h+1) - 2)",
-             "sqrt(h - h**2)"]
+UNDEFINED = [
+    "sqrt(h - 1)",
+    "sqrt(h-2)",
+    "sqrt(h - 1) + h",
+    "max(h, sqrt(h - 1))",
+    "abs(sqrt(h-1))",
+    "sqrt(h**2 - 1)",
+    "sqrt(-h)",
+    "sqrt(1 - h)",
+    "sqrt(h*(h-1))",
+    "sqrt(sqrt(h+1) - 2)",
+    "sqrt(h - h**2)",
+]
 
 
 @pytest.mark.parametrize("modulus", UNDEFINED)
@@ -93,7 +122,7 @@ def test_an_undefined_modulus_is_a_spec_error(modulus, spec_text):
     error = caught.value
     assert error.location is not None and error.location.file == "m.yaml"
     line = text.splitlines()[error.location.line - 1]
-    assert modulus.split("(")[0] in line[error.location.column - 1:]
+    assert modulus.split("(")[0] in line[error.location.column - 1 :]
     assert "undefined" in error.message and error.hint
 
 

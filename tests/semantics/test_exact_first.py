@@ -33,13 +33,33 @@ from cips_verify.obligations.queries import DELTA, argued, escape
 from cips_verify.obligations.refutation import sign
 from cips_verify.spec import load_spec_text
 
-UAV = dict(coordinates=["x", "y"], admissible=["x**2 + y**2 <= 2.25"],
-           drift={"combine": "sum", "sources": [{"lipschitz": "0.55"}, {"modulus": "0.95*sqrt(h)"}]},
-           sample_period="0.1", latency="0.35", reset={"x": 0, "y": 0})
-ANNULUS = dict(coordinates=["x", "y"], admissible=["x**2 + y**2 >= 1", "x**2 + y**2 <= 16"], lipschitz=1,
-               sample_period="0.1", latency="0.1", reset={"x": "2.5", "y": 0}, window=20)
-BALL5 = dict(coordinates=list("abcde"), norm="sum", admissible=["a**2 + b**2 + c**2 + d**2 + e**2 <= 4"],
-             lipschitz=1, sample_period="0.1", latency="0.1", reset=dict.fromkeys("abcde", 0), window=20)
+UAV = dict(
+    coordinates=["x", "y"],
+    admissible=["x**2 + y**2 <= 2.25"],
+    drift={"combine": "sum", "sources": [{"lipschitz": "0.55"}, {"modulus": "0.95*sqrt(h)"}]},
+    sample_period="0.1",
+    latency="0.35",
+    reset={"x": 0, "y": 0},
+)
+ANNULUS = dict(
+    coordinates=["x", "y"],
+    admissible=["x**2 + y**2 >= 1", "x**2 + y**2 <= 16"],
+    lipschitz=1,
+    sample_period="0.1",
+    latency="0.1",
+    reset={"x": "2.5", "y": 0},
+    window=20,
+)
+BALL5 = dict(
+    coordinates=list("abcde"),
+    norm="sum",
+    admissible=["a**2 + b**2 + c**2 + d**2 + e**2 <= 4"],
+    lipschitz=1,
+    sample_period="0.1",
+    latency="0.1",
+    reset=dict.fromkeys("abcde", 0),
+    window=20,
+)
 EXACT_ONLY = ("erosion.soundness", "sampling.latency_safety")
 
 
@@ -104,8 +124,7 @@ def test_no_rule_for_a_disk_complement_under_a_polyhedral_norm(spec_text):
     # the vertex rule needs a convex set: the sum-ball of radius 1 around (1.05, 1.05) has its
     # four vertices outside the hole x^2 + y^2 < 1 (the nearest, (0.05, 1.05), at 1.105 > 1),
     # but its edge point (0.55, 0.55) is inside the hole (0.605 < 1)
-    model = model_of(spec_text, coordinates=["x", "y"], norm="sum", admissible=["x**2 + y**2 >= 1"],
-                     reset={"x": 2, "y": 0})
+    model = model_of(spec_text, coordinates=["x", "y"], norm="sum", admissible=["x**2 + y**2 >= 1"], reset={"x": 2, "y": 0})
     x, y = model.symbols
     g, centre = x**2 + y**2 - 1, (sympy.Rational(21, 20), sympy.Rational(21, 20))
     assert all(g.subs({x: centre[0] + v[0], y: centre[1] + v[1]}) > 0 for v in ((1, 0), (-1, 0), (0, 1), (0, -1)))
@@ -136,8 +155,20 @@ def test_the_escape_query_has_no_free_blind_time(spec_text):
 # --- a property: the exact rules never prove a ball inside a constraint it leaves --------------
 
 NORMS = ("euclidean", "max", "sum")
-DIRECTIONS = ((1, 0), (0, 1), (-1, 0), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1),
-              (F(3, 5), F(4, 5)), (F(-4, 5), F(3, 5)), (F(5, 13), F(-12, 13)), (F(-8, 17), F(-15, 17)))
+DIRECTIONS = (
+    (1, 0),
+    (0, 1),
+    (-1, 0),
+    (0, -1),
+    (1, 1),
+    (1, -1),
+    (-1, 1),
+    (-1, -1),
+    (F(3, 5), F(4, 5)),
+    (F(-4, 5), F(3, 5)),
+    (F(5, 13), F(-12, 13)),
+    (F(-8, 17), F(-15, 17)),
+)
 
 
 def norm_of(v, kind: str) -> sympy.Expr:
@@ -163,11 +194,13 @@ def constraints(draw):
     rho = draw(positive)
     if kind == "halfspace" and (a, b) == (0, 0):
         a = F(1)
-    text = {"halfspace": f"{a}*x + {b}*y + {c} >= 0",
-            "disk": f"(x - {a})**2 + (y - {b})**2 <= {rho * rho}",
-            "complement": f"(x - {a})**2 + (y - {b})**2 >= {rho * rho}",
-            "slab": f"(x - {a})*(x - {a} - {rho}) <= 0",
-            "gap": f"(x + y - {a})*(x + y - {a} - {rho}) >= 0"}[kind]
+    text = {
+        "halfspace": f"{a}*x + {b}*y + {c} >= 0",
+        "disk": f"(x - {a})**2 + (y - {b})**2 <= {rho * rho}",
+        "complement": f"(x - {a})**2 + (y - {b})**2 >= {rho * rho}",
+        "slab": f"(x - {a})*(x - {a} - {rho}) <= 0",
+        "gap": f"(x + y - {a})*(x + y - {a} - {rho}) >= 0",
+    }[kind]
     return kind, text, (a, b, c)
 
 

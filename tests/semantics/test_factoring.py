@@ -40,25 +40,30 @@ def faces_of(shape: Slab) -> list[sympy.Expr]:
 
 def same_set(faces: list[sympy.Expr], wanted: list[sympy.Expr]) -> bool:
     """Each face is a positive multiple of one wanted halfspace, and the other way round."""
+
     def multiple(a, b):
         k = sympy.cancel(a / b)
         return k.is_number and k > 0
+
     return all(any(multiple(f, w) for w in wanted) for f in faces) and all(any(multiple(f, w) for f in faces) for w in wanted)
 
 
-@pytest.mark.parametrize("expr, wanted", [
-    (1 - X**2, [X + 1, 1 - X]),
-    (-(X - 1) * (X + 2), [X + 2, 1 - X]),
-    (4 - (2 * X - Y + 1) ** 2, [2 * X - Y + 3, 1 - 2 * X + Y]),
-    (2 - X**2, [X + sympy.sqrt(2), sympy.sqrt(2) - X]),
-])
+@pytest.mark.parametrize(
+    "expr, wanted",
+    [
+        (1 - X**2, [X + 1, 1 - X]),
+        (-(X - 1) * (X + 2), [X + 2, 1 - X]),
+        (4 - (2 * X - Y + 1) ** 2, [2 * X - Y + 3, 1 - 2 * X + Y]),
+        (2 - X**2, [X + sympy.sqrt(2), sympy.sqrt(2) - X]),
+    ],
+)
 def test_a_factoring_quadric_is_its_slab(expr, wanted):
     shape = classify(sympy.expand(expr), (X, Y))
     assert isinstance(shape, Slab)
     assert same_set(faces_of(shape), wanted)
 
 
-@pytest.mark.parametrize("expr", [-X**2, X**2 + 1, Y - X**2, -(X - Y) * (X + Y)])
+@pytest.mark.parametrize("expr", [-(X**2), X**2 + 1, Y - X**2, -(X - Y) * (X + Y)])
 def test_other_quadrics_are_not_slabs(expr):
     assert not isinstance(classify(sympy.expand(expr), (X, Y)), Slab)
 
@@ -79,9 +84,15 @@ coefficient = st.fractions(min_value=-4, max_value=4, max_denominator=6)
 
 @pytest.mark.slow
 @settings(max_examples=80, deadline=None)
-@given(coefficient, coefficient, coefficient, st.fractions(min_value=F(1, 6), max_value=4, max_denominator=6),
-       st.fractions(min_value=F(1, 4), max_value=3, max_denominator=4), st.booleans(),
-       st.lists(st.tuples(coefficient, coefficient), min_size=8, max_size=8))
+@given(
+    coefficient,
+    coefficient,
+    coefficient,
+    st.fractions(min_value=F(1, 6), max_value=4, max_denominator=6),
+    st.fractions(min_value=F(1, 4), max_value=3, max_denominator=4),
+    st.booleans(),
+    st.lists(st.tuples(coefficient, coefficient), min_size=8, max_size=8),
+)
 def test_a_random_factored_quadric_is_exactly_its_slab(a, b, t1, width, k, inside, points):
     if (a, b) == (0, 0):
         a = F(1)

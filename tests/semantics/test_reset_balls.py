@@ -63,8 +63,9 @@ def test_ball_in_ball_trigger_claims(claim, verdict, run_check, spec_text):
     drifting along +x by 1.500000001 reaches 2.000000001 > 2. The refutation's pair is
     re-checked here against the spec's own text."""
     admissible, reset, norm, _ = CASES["ball in ball"]
-    report = run_check(spec_text(**TIMING, norm=norm, admissible=admissible, reset=reset, claims={"trigger_time": claim}),
-                       timeout_s=60)
+    report = run_check(
+        spec_text(**TIMING, norm=norm, admissible=admissible, reset=reset, claims={"trigger_time": claim}), timeout_s=60
+    )
     result = next(r for r in report.results if r.id == "claims.trigger_time")
     assert result.verdict is verdict, result.summary
     if verdict is Verdict.REFUTED:

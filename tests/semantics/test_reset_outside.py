@@ -66,8 +66,9 @@ def holds(text: str, point: dict[str, sympy.Rational]) -> bool:
     return bool(rel.subs({sympy.Symbol(n): v for n, v in point.items()}))
 
 
-@pytest.mark.parametrize("drift, latency", [({"modulus": "0.3*sqrt(h)"}, "0.05"), ({"lipschitz": "0.5"}, "0.1"),
-                                            ({"modulus": "0.3*sqrt(h)"}, "0.1")])
+@pytest.mark.parametrize(
+    "drift, latency", [({"modulus": "0.3*sqrt(h)"}, "0.05"), ({"lipschitz": "0.5"}, "0.1"), ({"modulus": "0.3*sqrt(h)"}, "0.1")]
+)
 def test_a_reset_outside_a(drift, latency, run_check, spec_text):
     """30 > 25: the reset itself fails 'temp <= 25' (by 5); no drift is needed to say so."""
     report = run_check(spec_text(**ONE_D, drift=drift, latency=latency, reset={"temp": 30}))
@@ -104,8 +105,16 @@ def test_a_reset_just_inside_keeps_its_horizons(run_check, spec_text):
 def test_an_empty_a(run_check, spec_text):
     """temp >= 25 and temp <= 15 have no common point: wellformed.region says A is empty, the
     reset 20 fails 'temp >= 25', and the horizons name the empty A."""
-    report = run_check(spec_text(coordinates=["temp"], admissible=["temp >= 25", "temp <= 15"], lipschitz="0.5",
-                                 sample_period="0.1", latency="0.1", reset={"temp": 20}))
+    report = run_check(
+        spec_text(
+            coordinates=["temp"],
+            admissible=["temp >= 25", "temp <= 15"],
+            lipschitz="0.5",
+            sample_period="0.1",
+            latency="0.1",
+            reset={"temp": 20},
+        )
+    )
     found = by_id(report)
     assert found["wellformed.region"].verdict is Verdict.REFUTED
     assert found["wellformed.region"].summary.startswith("A is empty")
@@ -115,23 +124,36 @@ def test_an_empty_a(run_check, spec_text):
 
 def test_a_reset_outside_the_domain(run_check, spec_text):
     """Domain x >= 0, reset -1: not a point of the space; the horizons say so."""
-    report = run_check(spec_text(coordinates=["x"], domain=["x >= 0"], admissible=["x <= 5"], lipschitz=1,
-                                 sample_period="0.1", latency="0.1", reset={"x": -1}))
+    report = run_check(
+        spec_text(
+            coordinates=["x"],
+            domain=["x >= 0"],
+            admissible=["x <= 5"],
+            lipschitz=1,
+            sample_period="0.1",
+            latency="0.1",
+            reset={"x": -1},
+        )
+    )
     assert by_id(report)["regeneration.axiom"].verdict is Verdict.REFUTED
     assert_not_applicable(report, "the reset x = -1 is outside the space's domain")
 
 
-@pytest.mark.parametrize("admissible, reset, failing, outside", [
-    (BOX_A, ["x >= 0", "x <= 2", "y >= 0", "y <= 1/2"], "x <= 1", True),
-    (BOX_A, ["x >= 0", "x <= 1", "y >= 0", "y <= 1/2"], "x <= 1", False),
-    (["x**2 + y**2 <= 4"], ["x >= 1", "x <= 3", "y >= 0", "y <= 1"], "x**2 + y**2 <= 4", True),
-    (["x**2 >= 1"], ["x >= -2", "x <= 2", "y >= 0", "y <= 1"], "x**2 >= 1", True),
-])
+@pytest.mark.parametrize(
+    "admissible, reset, failing, outside",
+    [
+        (BOX_A, ["x >= 0", "x <= 2", "y >= 0", "y <= 1/2"], "x <= 1", True),
+        (BOX_A, ["x >= 0", "x <= 1", "y >= 0", "y <= 1/2"], "x <= 1", False),
+        (["x**2 + y**2 <= 4"], ["x >= 1", "x <= 3", "y >= 0", "y <= 1"], "x**2 + y**2 <= 4", True),
+        (["x**2 >= 1"], ["x >= -2", "x <= 2", "y >= 0", "y <= 1"], "x**2 >= 1", True),
+    ],
+)
 def test_a_reset_set_partly_outside_a(admissible, reset, failing, outside, run_check, spec_text):
     """Some point of the set is outside A (or on its boundary, the second box): the axiom's
     witness is that point, a member of the set that fails (or meets) the constraint exactly."""
-    report = run_check(spec_text(coordinates=["x", "y"], admissible=admissible, lipschitz=1, sample_period="0.1",
-                                 latency="0.1", reset=reset))
+    report = run_check(
+        spec_text(coordinates=["x", "y"], admissible=admissible, lipschitz=1, sample_period="0.1", latency="0.1", reset=reset)
+    )
     axiom = by_id(report)["regeneration.axiom"]
     assert axiom.verdict is Verdict.REFUTED, axiom.summary
     point = witness_point(axiom, ["x", "y"])

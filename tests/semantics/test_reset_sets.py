@@ -104,12 +104,15 @@ def test_disk_from_a_box_the_farthest_vertex(norm, tau, spec_text):
 OUTSIDE_BOX = ["x >= 2", "x <= 3", "y >= 0", "y <= 1"]
 
 
-@pytest.mark.parametrize("admissible, reset, norm", [
-    ("(x - 1)**2 + y**2 <= 25", DISK_BOX, "euclidean"),
-    ("(x - 1)**2 + y**2 <= 25", DISK_BOX, "max"),
-    ("x**2 + y**2 >= 1", OUTSIDE_BOX, "euclidean"),
-    ("x**2 >= 1", OUTSIDE_BOX, "euclidean"),
-])
+@pytest.mark.parametrize(
+    "admissible, reset, norm",
+    [
+        ("(x - 1)**2 + y**2 <= 25", DISK_BOX, "euclidean"),
+        ("(x - 1)**2 + y**2 <= 25", DISK_BOX, "max"),
+        ("x**2 + y**2 >= 1", OUTSIDE_BOX, "euclidean"),
+        ("x**2 >= 1", OUTSIDE_BOX, "euclidean"),
+    ],
+)
 def test_the_curved_shapes_from_a_box_are_proved(admissible, reset, norm, run_check, spec_text):
     """The brackets from a free reset of the set, and the trigger, proved by the solver."""
     report = run_check(spec_text(**TIMING, norm=norm, admissible=[admissible], reset=reset), timeout_s=60)
@@ -136,8 +139,12 @@ def test_the_pair_past_tau_star_is_a_checked_witness(spec_text, backend):
     assert decision.witness is not None
     start = decision.witness.point(model.symbols)
     assert all(c.expr.subs(dict(zip(model.symbols, start))) >= 0 for c in model.reset_set)
-    assert reach_from_reset(model, piece.modulus(sympy.Rational(3, 2)), (piece.expr,), "at tau*", "sat").formula.xreplace(
-        dict(decision.witness.values)) is not sympy.true
+    assert (
+        reach_from_reset(model, piece.modulus(sympy.Rational(3, 2)), (piece.expr,), "at tau*", "sat").formula.xreplace(
+            dict(decision.witness.values)
+        )
+        is not sympy.true
+    )
 
 
 def test_a_model_that_fails_the_recheck_makes_the_horizon_unknown(spec_text):
@@ -146,8 +153,7 @@ def test_a_model_that_fails_the_recheck_makes_the_horizon_unknown(spec_text):
     piece = model.pieces[0]
     query = reach_from_reset(model, piece.modulus(sympy.Integer(2)), (piece.expr,), "past tau*", "sat")
     names = {s: smt_name(s) for s in query.variables}
-    outside = Answer("sat", 0.0, "", "test", tuple((names[s], v) for s, v in
-                                                     zip(query.variables, ("5", "5", "0", "0"))))
+    outside = Answer("sat", 0.0, "", "test", tuple((names[s], v) for s, v in zip(query.variables, ("5", "5", "0", "0"))))
     inside = dataclasses.replace(outside, model=tuple((names[s], v) for s, v in zip(query.variables, ("1", "1", "0", "2"))))
     for answer, verdict in ((outside, Verdict.UNKNOWN), (inside, Verdict.PROVED)):
         outcome = Outcome(Verdict.PROVED, answers=[answer])
@@ -156,15 +162,20 @@ def test_a_model_that_fails_the_recheck_makes_the_horizon_unknown(spec_text):
 
 
 def test_a_trigger_claim_just_past_the_true_one_is_refuted(run_check, spec_text):
-    report = run_check(spec_text(**TIMING, norm="sum", admissible=["x + 2*y <= 6"], reset=BOX,
-                                 claims={"trigger_time": "1.400000001"}), timeout_s=60)
+    report = run_check(
+        spec_text(**TIMING, norm="sum", admissible=["x + 2*y <= 6"], reset=BOX, claims={"trigger_time": "1.400000001"}),
+        timeout_s=60,
+    )
     assert verdicts(report)["claims.trigger_time"] is Verdict.REFUTED
 
 
-@pytest.mark.parametrize("reset, why", [
-    (["x**2 + 4*y**2 <= 1"], "not linear"),  # an ellipse, not a ball of the norm (tests/semantics/test_reset_balls.py)
-    (["x >= 0", "x <= -1"], "empty"),
-])
+@pytest.mark.parametrize(
+    "reset, why",
+    [
+        (["x**2 + 4*y**2 <= 1"], "not linear"),  # an ellipse, not a ball of the norm (tests/semantics/test_reset_balls.py)
+        (["x >= 0", "x <= -1"], "empty"),
+    ],
+)
 def test_what_is_not_computed_says_why(reset, why, spec_text):
     model = model_of(spec_text(**TIMING, admissible=["x + 2*y <= 6"], reset=reset))
     with pytest.raises(InexactDistance, match=why):
@@ -172,10 +183,13 @@ def test_what_is_not_computed_says_why(reset, why, spec_text):
     assert derive(model).tau_star is None
 
 
-@pytest.mark.parametrize("box, tau", [
-    (["x >= 2", "x <= 3", "y >= 0", "y <= 1"], sympy.Integer(1)),  # all above the slab, nearest x = 2
-    (["x >= -5", "x <= -3", "y >= 0", "y <= 1"], sympy.Integer(2)),  # all below, nearest x = -3
-])
+@pytest.mark.parametrize(
+    "box, tau",
+    [
+        (["x >= 2", "x <= 3", "y >= 0", "y <= 1"], sympy.Integer(1)),  # all above the slab, nearest x = 2
+        (["x >= -5", "x <= -3", "y >= 0", "y <= 1"], sympy.Integer(2)),  # all below, nearest x = -3
+    ],
+)
 def test_outside_a_slab_the_nearest_end(box, tau, spec_text):
     """x**2 >= 1 in 2-D is the complement of the open slab -1 < x < 1 (L = 1, Euclidean)."""
     assert derive(model_of(spec_text(**TIMING, admissible=["x**2 >= 1"], reset=box))).tau_star.crossing.exact == tau
@@ -198,9 +212,15 @@ def test_a_shape_without_a_rule_says_why(spec_text):
 
 
 @settings(max_examples=20, deadline=None, derandomize=True)
-@given(st.sampled_from(["euclidean", "max", "sum"]),
-       st.tuples(*[st.integers(-3, 3)] * 2).filter(lambda a: a != (0, 0)),
-       st.integers(-2, 2), st.integers(1, 3), st.integers(-2, 2), st.integers(1, 3), st.integers(8, 20))
+@given(
+    st.sampled_from(["euclidean", "max", "sum"]),
+    st.tuples(*[st.integers(-3, 3)] * 2).filter(lambda a: a != (0, 0)),
+    st.integers(-2, 2),
+    st.integers(1, 3),
+    st.integers(-2, 2),
+    st.integers(1, 3),
+    st.integers(8, 20),
+)
 def test_the_set_horizon_is_the_least_corner_horizon(spec_text, norm, normal, x0, w, y0, h, offset):
     """Oracle: the minimum over the box's four corners of each corner's point horizon."""
     constraint = f"{normal[0]}*x + {normal[1]}*y + {offset} >= 0"
@@ -208,8 +228,9 @@ def test_the_set_horizon_is_the_least_corner_horizon(spec_text, norm, normal, x0
     points = [(cx, cy) for cx in (x0, x0 + w) for cy in (y0, y0 + h)]
     assume(min(normal[0] * cx + normal[1] * cy + offset for cx, cy in points) >= 2)  # inside the robust region
     got = derive(model_of(spec_text(**TIMING, norm=norm, admissible=[constraint], reset=box)))
-    corners = [derive(model_of(spec_text(**TIMING, norm=norm, admissible=[constraint], reset={"x": cx, "y": cy})))
-               for cx, cy in points]
+    corners = [
+        derive(model_of(spec_text(**TIMING, norm=norm, admissible=[constraint], reset={"x": cx, "y": cy}))) for cx, cy in points
+    ]
     want = min((c.tau_star.crossing.exact for c in corners), key=lambda v: v.evalf(60))
     assert same(got.tau_star.crossing.exact, want)
     assert got.tau_dt == min(c.tau_dt for c in corners)

@@ -18,8 +18,9 @@ HERE = Path(__file__).parent
 
 def test_the_issue_spec_is_refused_by_the_command_line():
     spec = HERE / "trajectory_elsewhere.yaml"
-    done = subprocess.run([sys.executable, "-m", "cips_verify.cli.main", "check", spec.name], cwd=HERE,
-                          capture_output=True, text=True, timeout=600)
+    done = subprocess.run(
+        [sys.executable, "-m", "cips_verify.cli.main", "check", spec.name], cwd=HERE, capture_output=True, text=True, timeout=600
+    )
     assert done.returncode == ExitCode.INVALID
     assert "trajectory_elsewhere.yaml:14:3: trajectory: C(0) is gap = 10, not the reset gap = 20" in done.stderr
     assert "Traceback" not in done.stderr

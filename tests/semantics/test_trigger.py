@@ -31,23 +31,36 @@ def line(latency: F, reset: F, next_sample: bool) -> Line:
 
 
 def text(spec_text, p: Line, claim: F | None = None) -> str:
-    return spec_text(latency=p.latency, reset={"gap": p.reset},
-                     takes_effect="next_sample" if p.next_sample else None,
-                     claims={"trigger_time": claim} if claim is not None else None)
+    return spec_text(
+        latency=p.latency,
+        reset={"gap": p.reset},
+        takes_effect="next_sample" if p.next_sample else None,
+        claims={"trigger_time": claim} if claim is not None else None,
+    )
 
 
 def claims_for(p: Line) -> dict[str, F]:
     """On-grid and off-grid requests around the sound trigger."""
     trigger = p.trigger()
     tick = p.dt * math.floor(trigger / p.dt)
-    return {"the trigger": trigger, "1e-9 inside": trigger - EPS, "1e-9 outside": trigger + EPS,
-            "the latest tick not after it": tick, "the next tick": tick + p.dt,
-            "off-grid, half a tick before": trigger - p.dt / 2, "off-grid, a third of a tick after": trigger + p.dt / 3}
+    return {
+        "the trigger": trigger,
+        "1e-9 inside": trigger - EPS,
+        "1e-9 outside": trigger + EPS,
+        "the latest tick not after it": tick,
+        "the next tick": tick + p.dt,
+        "off-grid, half a tick before": trigger - p.dt / 2,
+        "off-grid, a third of a tick after": trigger + p.dt / 3,
+    }
 
 
-CASES = [(mode, lat, res, claim)
-         for mode in (False, True) for lat in LATENCIES for res in RESETS
-         for claim in claims_for(line(LATENCIES[lat], RESETS[res], mode))]
+CASES = [
+    (mode, lat, res, claim)
+    for mode in (False, True)
+    for lat in LATENCIES
+    for res in RESETS
+    for claim in claims_for(line(LATENCIES[lat], RESETS[res], mode))
+]
 
 
 def test_the_oracle_trigger_is_the_largest_safe_request():
@@ -86,8 +99,9 @@ def test_derived_trigger_and_its_obligation(next_sample, latency, reset, run_che
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("next_sample,latency,reset,claim", CASES,
-                         ids=[f"{'next' if m else 'completion'}-{lat}-{res}-{c}" for m, lat, res, c in CASES])
+@pytest.mark.parametrize(
+    "next_sample,latency,reset,claim", CASES, ids=[f"{'next' if m else 'completion'}-{lat}-{res}-{c}" for m, lat, res, c in CASES]
+)
 def test_claimed_trigger_matches_the_oracle(next_sample, latency, reset, claim, run_check, spec_text):
     p = line(LATENCIES[latency], RESETS[reset], next_sample)
     value = claims_for(p)[claim]

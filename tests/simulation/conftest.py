@@ -20,20 +20,36 @@ def example(name: str) -> Setup:
     return prepare(load_spec(SPECS / f"{name}.yaml"))
 
 
-def one_dim(*, bound: str, lipschitz: Fraction, dt: Fraction, latency: Fraction, reset: Fraction,
-            window: Fraction, next_sample: bool = False) -> str:
+def one_dim(
+    *,
+    bound: str,
+    lipschitz: Fraction,
+    dt: Fraction,
+    latency: Fraction,
+    reset: Fraction,
+    window: Fraction,
+    next_sample: bool = False,
+) -> str:
     """A small 1-D spec: a certificate x in A = {bound}, reset to a point."""
 
     def num(v: Fraction) -> str:
         return f"{v.numerator}/{v.denominator}" if v.denominator != 1 else str(v.numerator)
 
-    return "\n".join([
-        "cips: 1", "name: random-1d", "summary: a random 1-D spec of the simulation tests",
-        "space: {coordinates: [x]}", f"admissible: ['{bound}']", f"drift: {{lipschitz: {num(lipschitz)}}}",
-        f"timing: {{sample_period: {num(dt)}, latency: {num(latency)}"
-        + (", takes_effect: next_sample}" if next_sample else "}"),
-        f"regeneration: {{reset: {{x: {num(reset)}}}}}", f"window: {num(window)}", "",
-    ])
+    return "\n".join(
+        [
+            "cips: 1",
+            "name: random-1d",
+            "summary: a random 1-D spec of the simulation tests",
+            "space: {coordinates: [x]}",
+            f"admissible: ['{bound}']",
+            f"drift: {{lipschitz: {num(lipschitz)}}}",
+            f"timing: {{sample_period: {num(dt)}, latency: {num(latency)}"
+            + (", takes_effect: next_sample}" if next_sample else "}"),
+            f"regeneration: {{reset: {{x: {num(reset)}}}}}",
+            f"window: {num(window)}",
+            "",
+        ]
+    )
 
 
 def load_text(text: str) -> Setup:

@@ -37,8 +37,24 @@ def test_json_is_exact_and_machine_readable(capsys):
 
 
 def test_float_mode_reports_where_doubles_differ(capsys):
-    assert main([V2V, "--mode", "float", "--window", "10", "--policies", "heuristic", "--threshold", "gap >= 6.2",
-                 "--format", "markdown"]) == 0
+    assert (
+        main(
+            [
+                V2V,
+                "--mode",
+                "float",
+                "--window",
+                "10",
+                "--policies",
+                "heuristic",
+                "--threshold",
+                "gap >= 6.2",
+                "--format",
+                "markdown",
+            ]
+        )
+        == 0
+    )
     out = capsys.readouterr().out
     assert out.startswith("**v2v-platoon: adversary, [0, 10) s, float**")
     assert "doubles alone decide 4 of them differently (first: the region at t = 1.8 s)" in out
@@ -57,14 +73,17 @@ def test_exit_1_when_a_guaranteed_policy_leaves_a_because_the_drift_claim_is_fal
     assert main([spec, "--scenario", "trajectory", "--window", "10", "--policies", "self-triggered"]) == 1
 
 
-@pytest.mark.parametrize("argv, message", [
-    (["--threshold", "gap > 6.2"], "strict inequality"),
-    (["--rate", "fast"], "--rate 'fast' is not a number"),
-    (["--policies", "magic"], "choose from periodic"),
-    (["--policies", "heuristic"], "needs its region"),
-    (["--scenario", "trajectory"], "needs a 'trajectory:' section"),
-    (["--severity", "2"], "a factor in (0, 1]"),
-])
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["--threshold", "gap > 6.2"], "strict inequality"),
+        (["--rate", "fast"], "--rate 'fast' is not a number"),
+        (["--policies", "magic"], "choose from periodic"),
+        (["--policies", "heuristic"], "needs its region"),
+        (["--scenario", "trajectory"], "needs a 'trajectory:' section"),
+        (["--severity", "2"], "a factor in (0, 1]"),
+    ],
+)
 def test_bad_input_is_one_line_and_exit_3(capsys, argv, message):
     assert main([V2V, *argv]) == 3
     err = capsys.readouterr().err
@@ -102,8 +121,13 @@ def test_a_trace_with_a_time_column_replays_as_without_it(tmp_path, capsys):
     assert outputs[0] == outputs[1]
 
 
-@pytest.mark.parametrize("rows, line, expected", [("0,20\n0.3,11.5\n0.7,6.4\n", 4, "3/5"),  # jitter
-                                                  ("0,20\n0.6,11.5\n", 3, "3/10")])  # a missing sample
+@pytest.mark.parametrize(
+    "rows, line, expected",
+    [
+        ("0,20\n0.3,11.5\n0.7,6.4\n", 4, "3/5"),  # jitter
+        ("0,20\n0.6,11.5\n", 3, "3/10"),
+    ],
+)  # a missing sample
 def test_a_time_column_off_the_sample_grid_is_refused_with_its_line(tmp_path, capsys, rows, line, expected):
     trace = tmp_path / "off.csv"
     trace.write_text("time gap\n" + rows, encoding="utf-8")
@@ -123,15 +147,36 @@ def test_a_bad_trace_line_is_located(tmp_path, capsys):
 def test_plots_one_figure_per_policy_in_png_and_svg(tmp_path, capsys):
     assert main([V2V, "--window", "8", "--policies", "canonical,published", "--plot", str(tmp_path)]) == 0
     names = sorted(p.name for p in tmp_path.iterdir())
-    assert names == ["v2v-platoon-adversary-canonical.png", "v2v-platoon-adversary-canonical.svg",
-                     "v2v-platoon-adversary-published.png", "v2v-platoon-adversary-published.svg"]
+    assert names == [
+        "v2v-platoon-adversary-canonical.png",
+        "v2v-platoon-adversary-canonical.svg",
+        "v2v-platoon-adversary-published.png",
+        "v2v-platoon-adversary-published.svg",
+    ]
     assert (tmp_path / names[1]).read_text(encoding="utf-8").lstrip().startswith("<?xml")
     assert (tmp_path / names[0]).read_bytes()[:4] == b"\x89PNG"
 
 
 def test_a_sweep_over_seeds_aggregates_and_draws_progress(capsys):
-    assert main([V2V, "--scenario", "random", "--seeds", "4", "--mode", "float", "--window", "30",
-                 "--policies", "canonical", "--progress"]) == 0
+    assert (
+        main(
+            [
+                V2V,
+                "--scenario",
+                "random",
+                "--seeds",
+                "4",
+                "--mode",
+                "float",
+                "--window",
+                "30",
+                "--policies",
+                "canonical",
+                "--progress",
+            ]
+        )
+        == 0
+    )
     captured = capsys.readouterr()
     assert "4/4 seeds" in captured.err
     assert "random (seed 0), [0, 30) s, float, 4 runs" in captured.out

@@ -70,8 +70,11 @@ def test_the_closed_loop_makes_exactly_the_core_decisions_on_what_it_read(name, 
 
 
 def test_with_zero_latency_and_a_reset_outside_the_region_every_sample_requests_once():
-    setup = load_text(one_dim(bound="x >= 3", lipschitz=Fraction(1), dt=Fraction(1, 2), latency=Fraction(0),
-                              reset=Fraction(10), window=Fraction(5)))
+    setup = load_text(
+        one_dim(
+            bound="x >= 3", lipschitz=Fraction(1), dt=Fraction(1, 2), latency=Fraction(0), reset=Fraction(10), window=Fraction(5)
+        )
+    )
     policy = heuristic(setup.model, (setup.model.symbols[0] - 100,))  # the reset itself is outside
     clock = clock_for(setup, [policy])
     world = SCENARIOS["worst-case"][0](setup, clock, policy, 0, Fraction(1))
@@ -88,9 +91,12 @@ def test_periodic_packets_are_pipelined_and_counted_on_the_half_open_window():
     assert r.starts[1] - r.starts[0] == clock.latency  # the first packet lands after L_reg
 
 
-@given(dt=st.sampled_from([Fraction(1, 10), Fraction(3, 10), Fraction(1, 2)]),
-       latency=st.fractions(Fraction(0), Fraction(1), max_denominator=20),
-       request=st.fractions(Fraction(0), Fraction(5), max_denominator=20), next_sample=st.booleans())
+@given(
+    dt=st.sampled_from([Fraction(1, 10), Fraction(3, 10), Fraction(1, 2)]),
+    latency=st.fractions(Fraction(0), Fraction(1), max_denominator=20),
+    request=st.fractions(Fraction(0), Fraction(5), max_denominator=20),
+    next_sample=st.booleans(),
+)
 def test_a_request_takes_effect_at_completion_or_at_the_first_sample_at_or_after_it(dt, latency, request, next_sample):
     """On or off the sample grid: t + L_reg, or ceil((t + L_reg)/dt)*dt with next_sample (never
     t + ceil(L_reg/dt)*dt, which is later for a request between samples)."""
@@ -105,8 +111,17 @@ def test_a_request_takes_effect_at_completion_or_at_the_first_sample_at_or_after
 def test_the_self_triggered_regeneration_lands_at_the_last_sample_not_after_tau_star():
     # tau* = 0.2/0.5 = 0.4 s; next_sample: trigger floor(0.4/0.1)*0.1 - 0.05 = 0.35 s completes
     # at 0.4 s, a sample, and takes effect there (t + ceil(L_reg/dt)*dt would say 0.45 s > tau*)
-    setup = load_text(one_dim(bound="x >= 0", lipschitz=Fraction(1, 2), dt=Fraction(1, 10), latency=Fraction(1, 20),
-                              reset=Fraction(1, 5), window=Fraction(2), next_sample=True))
+    setup = load_text(
+        one_dim(
+            bound="x >= 0",
+            lipschitz=Fraction(1, 2),
+            dt=Fraction(1, 10),
+            latency=Fraction(1, 20),
+            reset=Fraction(1, 5),
+            window=Fraction(2),
+            next_sample=True,
+        )
+    )
     opened = [p for p in policies(setup, Fraction(1)) if isinstance(p, SelfTriggered)]
     clock = clock_for(setup, opened)
     r = run(opened[0], SCENARIOS["worst-case"][0](setup, clock, opened[0], 0, Fraction(1)), setup.admissible, clock, EXACT)

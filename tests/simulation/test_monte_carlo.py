@@ -56,14 +56,17 @@ def rate(exits) -> Rate:
     return Rate(exits.leaves, exits.paths, SURE)
 
 
-@pytest.mark.parametrize("mu, sigma, a, t, steps, upward, truth", [
-    # Phi(0) + e^2 Phi(-2) = 0.5 + 7.38906 * 0.0227501 = 0.66810
-    (1.0, 1.0, 1.0, 1.0, 4, False, 0.66810),
-    # Phi(-0.25) + e^0.75 Phi(-1.25) = 0.401294 + 2.117000 * 0.105650 = 0.624956
-    (0.5, 2.0, 3.0, 4.0, 8, True, 0.624956),
-    # Phi(-3) + e^8 Phi(-5) = 0.0013499 + 2980.96 * 2.8665e-7 = 0.0022044: a rare exit, about 44 of 2e4
-    (1.0, 1.0, 4.0, 1.0, 16, False, 0.0022044),
-])
+@pytest.mark.parametrize(
+    "mu, sigma, a, t, steps, upward, truth",
+    [
+        # Phi(0) + e^2 Phi(-2) = 0.5 + 7.38906 * 0.0227501 = 0.66810
+        (1.0, 1.0, 1.0, 1.0, 4, False, 0.66810),
+        # Phi(-0.25) + e^0.75 Phi(-1.25) = 0.401294 + 2.117000 * 0.105650 = 0.624956
+        (0.5, 2.0, 3.0, 4.0, 8, True, 0.624956),
+        # Phi(-3) + e^8 Phi(-5) = 0.0013499 + 2980.96 * 2.8665e-7 = 0.0022044: a rare exit, about 44 of 2e4
+        (1.0, 1.0, 4.0, 1.0, 16, False, 0.0022044),
+    ],
+)
 def test_a_halfspace_exit_rate_agrees_with_the_first_passage_law(mu, sigma, a, t, steps, upward, truth):
     """With the bridge the grid may be coarse (4 steps): the indicator is exact for a halfspace."""
     assert passage(mu, sigma, a, t) == pytest.approx(truth, rel=1e-4)  # the hand figures above
@@ -71,10 +74,13 @@ def test_a_halfspace_exit_rate_agrees_with_the_first_passage_law(mu, sigma, a, t
     assert found.contains(truth, truth), (found.value, found.interval, truth)
 
 
-@pytest.mark.parametrize("a, sigma, t, truth", [
-    (1.6448536, 1.0, 1.0, 0.1),  # a = z_0.05: 2 * 0.05, the pointwise tube's level crossed twice as often
-    (2.0, 0.5, 9.0, 0.182422),  # 2 Q(2 / 1.5) = 2 * 0.0912112
-])
+@pytest.mark.parametrize(
+    "a, sigma, t, truth",
+    [
+        (1.6448536, 1.0, 1.0, 0.1),  # a = z_0.05: 2 * 0.05, the pointwise tube's level crossed twice as often
+        (2.0, 0.5, 9.0, 0.182422),  # 2 Q(2 / 1.5) = 2 * 0.0912112
+    ],
+)
 def test_zero_drift_is_the_reflection_principle(a, sigma, t, truth):
     """P(sup_{s<=t} sigma B_s >= a) = 2 P(sigma B_t >= a) = 2 Q(a / (sigma sqrt t))."""
     assert 2 * norm.sf(a / (sigma * math.sqrt(t))) == pytest.approx(truth, rel=1e-5)
@@ -116,8 +122,7 @@ def test_the_closed_loop_ends_each_life_at_its_regeneration():
     sample below 5 is at 1.8 s (gap 4.7), the effect at 1.9 s (3.85 > 3): no life leaves A.
     With rho = 0.5 the first sample below 3.5 is at 2.1 s, gap 2.15: outside A, every life
     leaves. With a window of 1.5 s no sample before it is outside either region: all cut."""
-    worst = Worst(np.array([20.0]), np.array([-8.5]), 1e-6,
-                  Faces(np.array([[1.0]]), np.array([-3.0]), np.ones(1)), None, 0)
+    worst = Worst(np.array([20.0]), np.array([-8.5]), 1e-6, Faces(np.array([[1.0]]), np.array([-3.0]), np.ones(1)), None, 0)
     rng = np.random.default_rng(0)
     steps = (0.1, 0.1, 0.1)
     assert closed_loop(worst, Loop(2.0, steps, 1, 1000), 500, rng).leaves == 0
@@ -126,17 +131,20 @@ def test_the_closed_loop_ends_each_life_at_its_regeneration():
     assert cut.unended == 500 and cut.leaves == 0
 
 
-@pytest.mark.parametrize("dt, delay, window, fine, period, landing, end", [
-    # 0.1 s after a sample the effect lands: the period is cut there; 333 periods are 99.9 s, and
-    # one more step of 0.1 s ends at 100 s
-    ("3/10", "1/10", "100", 1, ("1/10", "1/5"), 1, 667),
-    # a latency without a small common divisor with dt is still two pieces
-    ("3/10", "1234567/10000000", "3/10", 1, ("1234567/10000000", "1765433/10000000"), 1, 2),
-    # next_sample: the effect lands on a sample, 0.3 s after the request
-    ("3/10", "3/10", "1", 1, ("3/10",), 1, 3),
-    # a ball's grid, 16 steps a period: 0.35 s is 3 periods of 0.1 s and 8 steps of 0.05/8
-    ("1/10", "7/20", "1", 16, ("1/160",) * 16, 56, 160),
-])
+@pytest.mark.parametrize(
+    "dt, delay, window, fine, period, landing, end",
+    [
+        # 0.1 s after a sample the effect lands: the period is cut there; 333 periods are 99.9 s, and
+        # one more step of 0.1 s ends at 100 s
+        ("3/10", "1/10", "100", 1, ("1/10", "1/5"), 1, 667),
+        # a latency without a small common divisor with dt is still two pieces
+        ("3/10", "1234567/10000000", "3/10", 1, ("1234567/10000000", "1765433/10000000"), 1, 2),
+        # next_sample: the effect lands on a sample, 0.3 s after the request
+        ("3/10", "3/10", "1", 1, ("3/10",), 1, 3),
+        # a ball's grid, 16 steps a period: 0.35 s is 3 periods of 0.1 s and 8 steps of 0.05/8
+        ("1/10", "7/20", "1", 16, ("1/160",) * 16, 56, 160),
+    ],
+)
 def test_the_engine_grid_lands_every_sample_and_effect_on_a_step(dt, delay, window, fine, period, landing, end):
     loop = chance.engine_grid(Fraction(dt), Fraction(delay), Fraction(window), 0.0, fine)
     assert loop.period == tuple(float(Fraction(h)) for h in period)
@@ -191,12 +199,24 @@ def test_a_diagonal_face_under_the_max_norm_is_driven_at_by_the_dual_point():
     direction is u = (1, 1) (|u|_max = 1, k.u = |k|_1 = 2), so the face's value is
     4 - 2 s - sqrt(2) B_s and crossing it is F(2, sqrt 2, 4, t). A euclidean unit (1, 1)/sqrt 2
     would move it at sqrt 2 only, and the rate would fall short of the exact law."""
-    spec = load_spec_text("\n".join([
-        "cips: 1", "name: diagonal", "summary: a diagonal face under the max norm",
-        "space: {coordinates: [x, y], norm: max}", "admissible: ['x + y <= 4']",
-        "drift: {combine: sum, sources: [{lipschitz: 1}, {brownian: 1}]}", "risk: 0.01",
-        "timing: {sample_period: 0.1, latency: 0.1}", "regeneration: {reset: {x: 0, y: 0}}", "window: 100", ""]),
-        "<monte-carlo-test>")
+    spec = load_spec_text(
+        "\n".join(
+            [
+                "cips: 1",
+                "name: diagonal",
+                "summary: a diagonal face under the max norm",
+                "space: {coordinates: [x, y], norm: max}",
+                "admissible: ['x + y <= 4']",
+                "drift: {combine: sum, sources: [{lipschitz: 1}, {brownian: 1}]}",
+                "risk: 0.01",
+                "timing: {sample_period: 0.1, latency: 0.1}",
+                "regeneration: {reset: {x: 0, y: 0}}",
+                "window: 100",
+                "",
+            ]
+        ),
+        "<monte-carlo-test>",
+    )
     c = chance_case.case(build(spec))
     assert list(c.worst.velocity) == [1.0, 1.0]
     t, p = chance_case.measurable_time(c.reference)
@@ -238,11 +258,24 @@ def test_a_disk_with_the_reset_inside_its_region_runs_the_closed_loop_and_leaves
     runs, on 16 steps a period with the effect landing half way (0.05 s). Leaving the tangent
     halfspace leaves the disk, so pathwise every path that crosses the reference face leaves A:
     leaves >= reference in every run, whatever the draw."""
-    spec = load_spec_text("\n".join([
-        "cips: 1", "name: disk", "summary: a disk with noise", "space: {coordinates: [y, z], norm: euclidean}",
-        "admissible: ['y**2 + z**2 <= 9']", "drift: {combine: sum, sources: [{lipschitz: 1}, {brownian: 0.2}]}",
-        "risk: 0.01", "timing: {sample_period: 0.1, latency: 0.05}", "regeneration: {reset: {y: 1, z: 0}}",
-        "window: 100", ""]), "<monte-carlo-test>")
+    spec = load_spec_text(
+        "\n".join(
+            [
+                "cips: 1",
+                "name: disk",
+                "summary: a disk with noise",
+                "space: {coordinates: [y, z], norm: euclidean}",
+                "admissible: ['y**2 + z**2 <= 9']",
+                "drift: {combine: sum, sources: [{lipschitz: 1}, {brownian: 0.2}]}",
+                "risk: 0.01",
+                "timing: {sample_period: 0.1, latency: 0.05}",
+                "regeneration: {reset: {y: 1, z: 0}}",
+                "window: 100",
+                "",
+            ]
+        ),
+        "<monte-carlo-test>",
+    )
     c = chance_case.case(build(spec))
     assert list(c.worst.velocity) == [1.0, 0.0]  # radially out through the reset
     closed = chance.check_closed(c, 5000, np.random.default_rng(11), SURE)
@@ -278,12 +311,15 @@ def test_a_deterministic_spec_is_refused_with_exit_3(capsys):
     assert len(err.splitlines()) == 1 and "has none (no 'brownian' drift source" in err and "Traceback" not in err
 
 
-@pytest.mark.parametrize("argv, message", [
-    (["--window", "3"], "not --window"),
-    (["--format", "json"], "not --format"),  # the engine's table formats: not silently text
-    (["--paths", "0"], "--paths 0: give at least 1"),
-    (["--plot", "figure.pdf"], "ending in .png or .svg"),
-])
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["--window", "3"], "not --window"),
+        (["--format", "json"], "not --format"),  # the engine's table formats: not silently text
+        (["--paths", "0"], "--paths 0: give at least 1"),
+        (["--plot", "figure.pdf"], "ending in .png or .svg"),
+    ],
+)
 def test_bad_monte_carlo_options_are_one_line_and_exit_3(capsys, argv, message):
     assert main([str(SPECS / "v2v_platoon_brownian.yaml"), "--monte-carlo", *argv]) == 3
     err = capsys.readouterr().err
@@ -316,7 +352,20 @@ def test_the_command_prints_the_three_checks_and_exits_0(capsys):
 @pytest.mark.slow
 def test_the_figure_is_written_in_the_format_its_suffix_names(tmp_path, capsys):
     for name in ("mc.svg", "mc.png"):
-        assert main([str(SPECS / "v2v_platoon_brownian.yaml"), "--monte-carlo", "--paths", "500", "--steps", "8",
-                     "--plot", str(tmp_path / name)]) == 0
+        assert (
+            main(
+                [
+                    str(SPECS / "v2v_platoon_brownian.yaml"),
+                    "--monte-carlo",
+                    "--paths",
+                    "500",
+                    "--steps",
+                    "8",
+                    "--plot",
+                    str(tmp_path / name),
+                ]
+            )
+            == 0
+        )
     assert (tmp_path / "mc.svg").read_text(encoding="utf-8").lstrip().startswith("<?xml")
     assert (tmp_path / "mc.png").read_bytes()[:4] == b"\x89PNG"

@@ -38,8 +38,7 @@ from cips_verify.spec import load_spec_text
 from .conftest import SPECS, example, load_text, one_dim
 
 F = Fraction
-RUN = settings(deadline=None, max_examples=12, derandomize=True, database=None,
-               suppress_health_check=[HealthCheck.too_slow])
+RUN = settings(deadline=None, max_examples=12, derandomize=True, database=None, suppress_health_check=[HealthCheck.too_slow])
 
 
 @st.composite
@@ -55,8 +54,15 @@ def small_specs(draw: st.DrawFn) -> dict:
     edge = draw(st.fractions(F(-5), F(5), max_denominator=4))
     upper = draw(st.booleans())
     reset = edge - margin if upper else edge + margin
-    return dict(bound=f"x {'<=' if upper else '>='} {edge}", lipschitz=lipschitz, dt=dt, latency=latency,
-                reset=reset, window=draw(st.sampled_from([F(10), F(25)])), next_sample=next_sample)
+    return dict(
+        bound=f"x {'<=' if upper else '>='} {edge}",
+        lipschitz=lipschitz,
+        dt=dt,
+        latency=latency,
+        reset=reset,
+        window=draw(st.sampled_from([F(10), F(25)])),
+        next_sample=next_sample,
+    )
 
 
 def _proved(z3, text: str) -> bool:
@@ -79,16 +85,26 @@ def test_the_canonical_policy_never_leaves_a_for_specs_check_proves(z3, params, 
     assert tight.interventions == 0 or tight.safety.clearance == 0  # E1 is tight in 1-D
 
 
-@pytest.mark.parametrize("name", ["v2v_platoon", *(pytest.param(name, marks=pytest.mark.slow) for name in (
-    "v2v_alg2_as_printed", "box_max_norm", "polytope_corridor", "disk_obstacle", "composition", "uav_slam"))])
+@pytest.mark.parametrize(
+    "name",
+    [
+        "v2v_platoon",
+        *(
+            pytest.param(name, marks=pytest.mark.slow)
+            for name in ("v2v_alg2_as_printed", "box_max_norm", "polytope_corridor", "disk_obstacle", "composition", "uav_slam")
+        ),
+    ],
+)
 def test_the_canonical_policy_never_leaves_a_on_the_proved_example_specs(z3, name):
     # a generous budget: the obstacle's erosion takes seconds, and longer on a loaded machine
     assert check(load_spec_text((SPECS / f"{name}.yaml").read_text(), name), z3, 60.0).verdict is Verdict.PROVED
     setup = example(name)
     policy = canonical(setup.model, setup.quantities)
     window = F(20) if name == "uav_slam" else F(60)
-    runs = [simulate(setup, [policy], s, EXACT, seed=seed, window=window)[0]
-            for s, seed in [("adversary", 0), ("worst-case", 0), ("random", 1), ("random", 2)]]
+    runs = [
+        simulate(setup, [policy], s, EXACT, seed=seed, window=window)[0]
+        for s, seed in [("adversary", 0), ("worst-case", 0), ("random", 1), ("random", 2)]
+    ]
     assert all(r.safety.violations == 0 for r in runs)
     assert runs[0].interventions > 0
 
@@ -105,8 +121,9 @@ PURE = Arith(exact=False, tie_band=0.0)  # doubles alone: no tie is re-decided
 
 @pytest.mark.slow
 @RUN
-@given(st.sampled_from(["v2v_platoon", "box_max_norm", "disk_obstacle", "polytope_corridor", "composition"]),
-       st.integers(0, 2**16))
+@given(
+    st.sampled_from(["v2v_platoon", "box_max_norm", "disk_obstacle", "polytope_corridor", "composition"]), st.integers(0, 2**16)
+)
 def test_float_agrees_with_exact_and_doubles_alone_agree_away_from_ties(name, seed):
     setup = example(name)
     policies = [canonical(setup.model, setup.quantities), published(setup.model)]
@@ -140,7 +157,9 @@ def test_counts_are_the_minimal_counts_of_errata_e11_in_the_engine_terms(params)
     setup = load_text(one_dim(**params))
     q, model = setup.quantities, setup.model
     tau_dt, tau_r = F(str(q.tau_dt)), F(str(q.min_inter_request))
-    assert tau_r == model.sample_period * (math.floor((model.effective_latency + q.tau_robust.crossing.exact) / model.sample_period) + 1)
+    assert tau_r == model.sample_period * (
+        math.floor((model.effective_latency + q.tau_robust.crossing.exact) / model.sample_period) + 1
+    )
     closed, opened = simulate(setup, [canonical(model, q), self_triggered(model, q)], "worst-case", EXACT)
     window = F(str(model.window))
     seconds = [F(int(t)) * closed.clock.quantum for t in closed.requests]
@@ -158,7 +177,8 @@ def test_counts_are_the_minimal_counts_of_errata_e11_in_the_engine_terms(params)
 
 def test_e11_holds_for_the_uav_envelope_with_its_sqrt_modulus():
     setup = example("uav_slam")  # tau_dt = 0.9 s, tau_R = 1.2 s; tau* = 900/361 s
-    closed, opened = simulate(setup, [canonical(setup.model, setup.quantities), self_triggered(setup.model, setup.quantities)],
-                              "trajectory", FLOAT)
+    closed, opened = simulate(
+        setup, [canonical(setup.model, setup.quantities), self_triggered(setup.model, setup.quantities)], "trajectory", FLOAT
+    )
     assert closed.interventions == _e11(F(100), F(9, 10), F(6, 5)) == 83
     assert opened.interventions == _e11(F(100), F(15473, 7220), F(900, 361)) == 40  # the 40 wake-ups of docs/case-studies.md

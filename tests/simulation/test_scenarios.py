@@ -56,7 +56,9 @@ def test_random_drift_is_admissible_and_reproducible():
     # piecewise linear between ticks, so tick-to-tick speeds bound every |x(t) - x(s)| / |t - s|
     speeds = [abs(b - a) / clock.quantum for a, b in zip(x[:-1], x[1:])]
     assert max(speeds) == F(17, 2)  # admissible, and at the full bound (towards the exit) at times
-    again = random_drift(setup.model, setup.quantities, clock, seed=11).positions(np.zeros(len(ticks), dtype=np.int64), ticks, FLOAT)[0]
+    again = random_drift(setup.model, setup.quantities, clock, seed=11).positions(
+        np.zeros(len(ticks), dtype=np.int64), ticks, FLOAT
+    )[0]
     assert np.allclose(again, x.floats(), rtol=0, atol=1e-9)
 
 

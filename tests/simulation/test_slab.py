@@ -22,8 +22,11 @@ regeneration: {reset: {x: -0.5, y: 3}}
 window: 10
 """
 # -2 <= x <= 1 from x = -0.5: 1.5 to either face, tau* = 1.5 s
-OUTSIDE = INSIDE.replace("slab-inside", "slab-outside").replace("'(x - 1)*(x + 2) <= 0'", "'x**2 >= 1'") \
+OUTSIDE = (
+    INSIDE.replace("slab-inside", "slab-outside")
+    .replace("'(x - 1)*(x + 2) <= 0'", "'x**2 >= 1'")
     .replace("{x: -0.5, y: 3}", "{x: 3, y: 3}")
+)
 # x <= -1 or x >= 1 from x = 3: 2 to the face x = 1, tau* = 2 s
 
 

@@ -93,7 +93,6 @@ def test_a_tiny_limit_gives_no_reset_set_lower_end_with_the_reason():
     g = sympy.Rational(3, 2) - ((x[0] - 1) ** 2 + x[1] ** 2 + x[2] ** 2) * ((x[0] + 1) ** 2 + x[1] ** 2 + x[2] ** 2)
     ball = sympy.Rational(1, 100) - (x[0] - 1) ** 2 - x[1] ** 2 - x[2] ** 2
     box = ((F(-3, 2), F(3, 2)), (F(-13, 20), F(13, 20)), (F(-13, 20), F(13, 20)))
-    found = set_bracket(to_terms(g, x), (to_terms(ball, x),), Space(("x", "y", "z"), "euclidean"), box, 4, 6.0,
-                        memory=100)
+    found = set_bracket(to_terms(g, x), (to_terms(ball, x),), Space(("x", "y", "z"), "euclidean"), box, 4, 6.0, memory=100)
     assert found.inside is None and found.pair is not None
     assert "above the memory limit" in found.refused and "GiB" in found.refused

@@ -72,8 +72,9 @@ def test_a_bounded_quartic_takes_the_sos_path_without_a_key(backend):
     """x^4 + y^4 <= 16 lies in |x| <= 32^(1/4) ~ 2.378 (x^4 + y^4 >= (x^2 + y^2)^2 / 2). From the
     origin the nearest boundary points are (+-2, 0), (0, +-2) (on the circle of radius rho the
     largest x^4 + y^4 is rho^4, on an axis): tau* = 2 / 1 = 2 s, trigger 1.9 s."""
-    text = SPEC.replace("x**4 + y**4 <= 1", "x**4 + y**4 <= 16").replace("sample_period: 0.05, latency: 0.05",
-                                                                          "sample_period: 0.1, latency: 0.1")
+    text = SPEC.replace("x**4 + y**4 <= 1", "x**4 + y**4 <= 16").replace(
+        "sample_period: 0.05, latency: 0.05", "sample_period: 0.1, latency: 0.1"
+    )
     report = check(load_spec_text(text, "quartic.yaml"), backend, 10.0)
     assert results(report)["erosion.sos"].verdict is Verdict.PROVED
     assert report.quantities.trigger_time == sympy.Rational(19, 10)
@@ -94,19 +95,24 @@ def test_an_irrational_radius_is_rounded_up_and_the_bound_proved(backend):
 
 @pytest.mark.slow
 def test_check_on_a_1d_spec_does_not_import_cvxpy_or_casadi():
-    code = ("import sys; from cips_verify.cli.main import main; "
-            f"main(['check', {str(SPECS / 'v2v_platoon.yaml')!r}, '--format', 'json', '--output', '/dev/null']); "
-            "print(sorted(m for m in ('cvxpy', 'casadi', 'clarabel') if m in sys.modules))")
+    code = (
+        "import sys; from cips_verify.cli.main import main; "
+        f"main(['check', {str(SPECS / 'v2v_platoon.yaml')!r}, '--format', 'json', '--output', '/dev/null']); "
+        "print(sorted(m for m in ('cvxpy', 'casadi', 'clarabel') if m in sys.modules))"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert out.stdout.strip().splitlines()[-1] == "[]", out.stderr
 
 
-@pytest.mark.parametrize("extra, message", [
-    ("sos: {degree: 5, box: {x: [-1, 1], y: [-1, 1]}}", "not a supported SOS degree"),
-    ("sos: {box: {x: [1, -1], y: [-1, 1]}}", "is empty or a point"),
-    ("sos: {degre: 4, box: {x: [-1, 1], y: [-1, 1]}}", "Did you mean 'degree'"),
-    ("sos: {box: {x: [-1, 1]}}", "missing required key 'y'"),
-])
+@pytest.mark.parametrize(
+    "extra, message",
+    [
+        ("sos: {degree: 5, box: {x: [-1, 1], y: [-1, 1]}}", "not a supported SOS degree"),
+        ("sos: {box: {x: [1, -1], y: [-1, 1]}}", "is empty or a point"),
+        ("sos: {degre: 4, box: {x: [-1, 1], y: [-1, 1]}}", "Did you mean 'degree'"),
+        ("sos: {box: {x: [-1, 1]}}", "missing required key 'y'"),
+    ],
+)
 def test_the_sos_key_is_validated_with_locations(extra, message):
     from cips_verify.foundation.errors import SpecError
 

@@ -18,7 +18,7 @@ X, Y = sympy.symbols("x y")
 def test_odd_powers_keep_one_factor_and_even_powers_drop():
     # -(x^2 + y^2 - 4)^3 >= 0 is 4 - x^2 - y^2 >= 0; (x - 3)^2 (1 - x^2 - y^2) >= 0 is the disk
     # and the line x = 3, whose complement's closure is the disk's (the line has no interior)
-    assert sympy.expand(reduced(-(X**2 + Y**2 - 4) ** 3, (X, Y)) - (4 - X**2 - Y**2)) == 0
+    assert sympy.expand(reduced(-((X**2 + Y**2 - 4) ** 3), (X, Y)) - (4 - X**2 - Y**2)) == 0
     assert sympy.expand(reduced((X - 3) ** 2 * (1 - X**2 - Y**2), (X, Y)) - (1 - X**2 - Y**2)) == 0
     assert reduced(1 - X**2 - Y**2, (X, Y)) is None
     assert reduced((1 - X) * (X + 2), (X, Y)) is None  # two distinct factors: square-free already
@@ -61,8 +61,9 @@ def test_a_cubic_constraint_gets_a_verified_inner_set():
     from cips_verify.sos.problem import ErosionProblem
     from cips_verify.sos.verify import verify
 
-    problem = ErosionProblem(("x", "y"), to_terms(1 - X**3 - Y**2, (X, Y)), "euclidean", F(1, 50),
-                             (F(-1), F(-1)), (F(1), F(1)), 4)
+    problem = ErosionProblem(
+        ("x", "y"), to_terms(1 - X**3 - Y**2, (X, Y)), "euclidean", F(1, 50), (F(-1), F(-1)), (F(1), F(1)), 4
+    )
     found = inner_set(problem)
     assert found.certificate is not None, found.describe()
     assert verify(found.certificate)

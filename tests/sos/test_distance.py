@@ -115,9 +115,10 @@ def test_a_tampered_certificate_is_refused():
     moved = replace(cert, center=(F(11, 10), F(0)))
     assert failure(moved) is not None  # pinned at another reset
     first = cert.multipliers[0]
-    negative = Multiplier(first.premises, (Block(first.blocks[0].basis, tuple(tuple(-v for v in row)
-                                                                              for row in first.blocks[0].gram)),
-                                           *first.blocks[1:]))
+    negative = Multiplier(
+        first.premises,
+        (Block(first.blocks[0].basis, tuple(tuple(-v for v in row) for row in first.blocks[0].gram)), *first.blocks[1:]),
+    )
     assert failure(replace(cert, multipliers=(negative, *cert.multipliers[1:]))) is not None
 
 
@@ -137,8 +138,13 @@ sos: {{degree: 4, box: {{x: [-2, 2], y: [-1, 1]}}}}
 
 @pytest.mark.slow
 @settings(max_examples=6, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(peanuts, st.fractions(F(1, 2), F(3, 2), max_denominator=8), st.sampled_from([F(1, 10), F(1, 5)]),
-       st.sampled_from([F(1, 20), F(1, 10)]), st.fractions(F(1, 5), F(2), max_denominator=5))
+@given(
+    peanuts,
+    st.fractions(F(1, 2), F(3, 2), max_denominator=8),
+    st.sampled_from([F(1, 10), F(1, 5)]),
+    st.sampled_from([F(1, 20), F(1, 10)]),
+    st.fractions(F(1, 5), F(2), max_denominator=5),
+)
 def test_the_trigger_never_lands_after_the_worst_case_leaves_a(z3, shape, px, dt, lat, lip):
     a, c = shape
     text = SPEC.format(a=a, c=c * a**4, lip=lip, dt=dt, lat=lat, px=px, py=0)

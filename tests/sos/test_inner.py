@@ -70,11 +70,25 @@ def test_symmetry_is_detected_not_assumed():
     shifted = dataclasses.replace(peanut(2), lo=(F(-1), F(-13, 20)), hi=(F(2), F(13, 20)))
     assert len(compile_program(shifted).group) == 1  # the box breaks the x flip; y survives
     xs = sympy.symbols("x0:2")
-    tilted = ErosionProblem(("x0", "x1"), to_terms(1 - xs[0] ** 4 - xs[1] ** 4 - xs[0] * xs[1] ** 2, xs), "euclidean",
-                            F(1, 10), (F(-1), F(-1)), (F(1), F(1)), 4)
+    tilted = ErosionProblem(
+        ("x0", "x1"),
+        to_terms(1 - xs[0] ** 4 - xs[1] ** 4 - xs[0] * xs[1] ** 2, xs),
+        "euclidean",
+        F(1, 10),
+        (F(-1), F(-1)),
+        (F(1), F(1)),
+        4,
+    )
     assert len(compile_program(tilted).group) == 1  # x1 -> -x1 only
-    point = ErosionProblem(("x0", "x1"), to_terms(1 - xs[0] ** 4 - xs[1] ** 4 - xs[0] * xs[1], xs), "euclidean",
-                           F(1, 10), (F(-1), F(-1)), (F(1), F(1)), 4)
+    point = ErosionProblem(
+        ("x0", "x1"),
+        to_terms(1 - xs[0] ** 4 - xs[1] ** 4 - xs[0] * xs[1], xs),
+        "euclidean",
+        F(1, 10),
+        (F(-1), F(-1)),
+        (F(1), F(1)),
+        4,
+    )
     assert compile_program(point).group == ((1, 1),)  # only the joint flip (x, y) -> (-x, -y)
 
 
@@ -82,8 +96,15 @@ def test_an_empty_erosion_gives_no_inner_set():
     """A ring 1 <= |x|^2 <= 1.21 eroded by 0.2 is empty: no box point may be certified."""
     xs = sympy.symbols("x0:2")
     rho2 = xs[0] ** 2 + xs[1] ** 2
-    ring = ErosionProblem(("x0", "x1"), to_terms((rho2 - 1) * (sympy.Rational(121, 100) - rho2), xs), "euclidean",
-                          F(1, 5), (F(-6, 5), F(-6, 5)), (F(6, 5), F(6, 5)), 4)
+    ring = ErosionProblem(
+        ("x0", "x1"),
+        to_terms((rho2 - 1) * (sympy.Rational(121, 100) - rho2), xs),
+        "euclidean",
+        F(1, 5),
+        (F(-6, 5), F(-6, 5)),
+        (F(6, 5), F(6, 5)),
+        4,
+    )
     result = inner_set(ring)
     if result.certificate is None:
         return  # no certificate at all is an honest answer too

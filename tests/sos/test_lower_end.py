@@ -28,6 +28,7 @@ def certifier(limit: Fraction, calls: list):
     def certify(rho: Fraction) -> Inside | None:
         calls.append(rho)
         return Inside(rho, None) if rho <= limit else None  # a stand-in: no certificate is read here
+
     return certify
 
 

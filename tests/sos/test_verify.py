@@ -80,15 +80,18 @@ def test_a_negative_multiplier_is_not_psd():
     assert not verify(dataclasses.replace(cert, multipliers=(cert.multipliers[0], negative)))
 
 
-@pytest.mark.parametrize("matrix, psd", [
-    ([[1, 0], [0, 0]], True),
-    ([[0, 0], [0, 0]], True),
-    ([[1, 1], [1, 1]], True),
-    ([[0, 1], [1, 0]], False),  # a zero pivot with a non-zero row
-    ([[1, 2], [2, 1]], False),
-    ([[F(1, 3), F(1, 6), 0], [F(1, 6), F(1, 12), 0], [0, 0, F(1, 7)]], True),  # rank 2
-    ([[F(1, 3), F(1, 6)], [F(1, 6), F(1, 12) - F(1, 10**30)]], False),
-])
+@pytest.mark.parametrize(
+    "matrix, psd",
+    [
+        ([[1, 0], [0, 0]], True),
+        ([[0, 0], [0, 0]], True),
+        ([[1, 1], [1, 1]], True),
+        ([[0, 1], [1, 0]], False),  # a zero pivot with a non-zero row
+        ([[1, 2], [2, 1]], False),
+        ([[F(1, 3), F(1, 6), 0], [F(1, 6), F(1, 12), 0], [0, 0, F(1, 7)]], True),  # rank 2
+        ([[F(1, 3), F(1, 6)], [F(1, 6), F(1, 12) - F(1, 10**30)]], False),
+    ],
+)
 def test_exact_psd(matrix, psd):
     assert is_psd([[F(v) for v in row] for row in matrix]) is psd
 
@@ -154,8 +157,12 @@ def _nudged(cert: Certificate, where: int, i: int, j: int, delta: F) -> Certific
 
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
-@given(st.integers(0, 10**6), st.integers(0, 50), st.integers(0, 50),
-       st.fractions(F(-1, 10**6), F(1, 10**6), max_denominator=10**30).filter(lambda d: d != 0))
+@given(
+    st.integers(0, 10**6),
+    st.integers(0, 50),
+    st.integers(0, 50),
+    st.fractions(F(-1, 10**6), F(1, 10**6), max_denominator=10**30).filter(lambda d: d != 0),
+)
 def test_a_nudged_certificate_is_refused_after_the_true_one_was_accepted(ball_certificate, where, i, j, delta):
     """The memory of verdicts must not carry the accepted certificate's verdict to a nudged one."""
     assert failure(ball_certificate) is None

@@ -22,9 +22,7 @@ LOC = Location("f.yaml", 7, 5)
 
 
 def parse(text: str, variables=VARS, polynomial: bool = False, **kwargs) -> sympy.Expr:
-    return parse_expression(
-        text, variables, location=LOC, path="p", polynomial=polynomial, **kwargs
-    )
+    return parse_expression(text, variables, location=LOC, path="p", polynomial=polynomial, **kwargs)
 
 
 def refused(text: str, variables=VARS, polynomial: bool = False, **kwargs) -> SpecError:
@@ -143,9 +141,7 @@ def test_symbols_are_the_given_objects() -> None:
         ("gap @ e", 5 + 4, "'@'"),
     ],
 )
-def test_characters_outside_the_grammar_are_refused_with_their_column(
-    text: str, column: int, fragment: str
-) -> None:
+def test_characters_outside_the_grammar_are_refused_with_their_column(text: str, column: int, fragment: str) -> None:
     error = refused(text)
     assert error.location == Location("f.yaml", 7, column)
     assert fragment in str(error)
@@ -311,16 +307,12 @@ def test_constraints_are_normalised() -> None:
 def test_strict_inequalities_are_refused_because_regions_are_closed() -> None:
     error = constraint_refused("gap > 3")
     assert str(error) == (
-        "f.yaml:7:5: admissible[0]: 'gap > 3' is a strict inequality; the admissible region "
-        "must be closed. Write 'gap >= 3'."
+        "f.yaml:7:5: admissible[0]: 'gap > 3' is a strict inequality; the admissible region must be closed. Write 'gap >= 3'."
     )
     error = constraint_refused("e < 1.5", path="claims.robust_region[0]")
     assert "the robust region must be closed" in error.message
     assert error.hint == "Write 'e <= 1.5'."
-    assert (
-        "the domain of the space must be closed"
-        in constraint_refused("e>0", "space.domain[0]").message
-    )
+    assert "the domain of the space must be closed" in constraint_refused("e>0", "space.domain[0]").message
     assert constraint_refused("e>0", "space.domain[0]").hint == "Write 'e>=0'."
     error = constraint_refused("gap != 3")
     assert "open set" in error.message and "must be closed" in error.message
@@ -357,12 +349,7 @@ def test_the_parser_never_calls_an_interpreter_of_strings(source: Path) -> None:
     tree = ast.parse(source.read_text(encoding="utf-8"))
     used = {node.id for node in ast.walk(tree) if isinstance(node, ast.Name)}
     used |= {node.attr for node in ast.walk(tree) if isinstance(node, ast.Attribute)}
-    imported = {
-        alias.name
-        for node in ast.walk(tree)
-        if isinstance(node, (ast.Import, ast.ImportFrom))
-        for alias in node.names
-    }
+    imported = {alias.name for node in ast.walk(tree) if isinstance(node, (ast.Import, ast.ImportFrom)) for alias in node.names}
     assert not (used | imported) & FORBIDDEN
     names = {node.id for node in ast.walk(tree) if isinstance(node, ast.Name)}
     assert "compile" not in names  # re.compile is an attribute, the builtin would be a Name

@@ -32,8 +32,9 @@ def test_check_help_describes_the_command_and_the_timeout() -> None:
 
 def _refused(text: str) -> SpecError:
     with pytest.raises(SpecError) as err:
-        parse_constraint(text, {"gap": Coordinate("gap"), "x": Coordinate("x")},
-                         location=Location("f.yaml", 7, 5), path="admissible[0]")
+        parse_constraint(
+            text, {"gap": Coordinate("gap"), "x": Coordinate("x")}, location=Location("f.yaml", 7, 5), path="admissible[0]"
+        )
     return err.value
 
 
@@ -45,7 +46,7 @@ def test_reversed_comparisons_suggest_the_right_one() -> None:
     assert "chains 2 comparisons" in _refused("0 <= gap <= 1").message  # a real chain is still one
 
 
-@given(st.sampled_from(["gap", "x"]), st.integers(-10**6, 10**6), st.sampled_from(["=>", "=<"]))
+@given(st.sampled_from(["gap", "x"]), st.integers(-(10**6), 10**6), st.sampled_from(["=>", "=<"]))
 def test_every_reversed_comparison_is_fixed_in_place(name: str, bound: int, written: str) -> None:
     error = _refused(f"{name} {written} {bound}")
     fixed = f"{name} {written[::-1]} {bound}"
@@ -54,8 +55,12 @@ def test_every_reversed_comparison_is_fixed_in_place(name: str, bound: int, writ
 
 
 SPECIAL = [".nan", ".NaN", ".inf", "-.inf", "+.Inf", ".INF"]
-FIELDS = {"drift.lipschitz": ("lipschitz: 17/2", "lipschitz: {}"), "timing.latency": ("latency: 1/10", "latency: {}"),
-          "window": ("window: 100", "window: {}"), "regeneration.reset.gap": ("gap: 20", "gap: {}")}
+FIELDS = {
+    "drift.lipschitz": ("lipschitz: 17/2", "lipschitz: {}"),
+    "timing.latency": ("latency: 1/10", "latency: {}"),
+    "window": ("window: 100", "window: {}"),
+    "regeneration.reset.gap": ("gap: 20", "gap: {}"),
+}
 
 
 @pytest.mark.parametrize("value", SPECIAL)

@@ -142,12 +142,8 @@ def test_the_full_example_loads_into_the_expected_spec() -> None:
     assert spec.window == Fraction(100)
     robust, trigger = spec.claims
     assert robust.kind == "robust_region"
-    assert [(c.expr, c.relation) for c in robust.constraints] == [
-        (GAP - sympy.Rational(111, 20), ">=")
-    ]
-    assert trigger == Claim(
-        "trigger_time", value=Fraction(19, 10), location=Location("specs/v2v.yaml", 22, 17)
-    )
+    assert [(c.expr, c.relation) for c in robust.constraints] == [(GAP - sympy.Rational(111, 20), ">=")]
+    assert trigger == Claim("trigger_time", value=Fraction(19, 10), location=Location("specs/v2v.yaml", 22, 17))
     for number in (spec.timing.sample_period, spec.timing.latency, spec.window, trigger.value):
         assert type(number) is Fraction
 
@@ -173,16 +169,12 @@ def test_uav_with_a_modulus_and_a_sqrt_trajectory() -> None:
     e = Coordinate("e")
     assert spec.source == "<string>"
     assert spec.drift is not None and spec.drift.lipschitz is None
-    assert spec.drift.modulus == sympy.Max(
-        sympy.Rational(11, 20) * H, sympy.Rational(19, 20) * sympy.sqrt(H)
-    )
+    assert spec.drift.modulus == sympy.Max(sympy.Rational(11, 20) * H, sympy.Rational(19, 20) * sympy.sqrt(H))
     assert spec.drift.text == "max(0.55*h, 0.95*sqrt(h))"
     assert spec.admissible[0].constraint.expr == sympy.Rational(3, 2) - e
     assert spec.timing.latency == Fraction(7, 20)
     assert spec.trajectory is not None
-    assert spec.trajectory.components[0] == sympy.Max(
-        sympy.Rational(11, 20) * S, sympy.Rational(19, 20) * sympy.sqrt(S)
-    )
+    assert spec.trajectory.components[0] == sympy.Max(sympy.Rational(11, 20) * S, sympy.Rational(19, 20) * sympy.sqrt(S))
 
 
 def test_per_entry_drifts_weighted_norm_reset_set_and_constant_expressions() -> None:
@@ -194,9 +186,7 @@ def test_per_entry_drifts_weighted_norm_reset_set_and_constant_expressions() -> 
     assert second.drift is not None and second.drift.lipschitz is None
     assert second.drift.modulus == sympy.sqrt((3 * H) ** 2 + (2 * sympy.sqrt(H)) ** 2)
     assert second.drift.text == "orthogonal(lipschitz 3, 2*sqrt(h))"
-    assert spec.space.norm == NormSpec(
-        "weighted", ((Fraction(2), Fraction(1, 2)), (Fraction(1, 2), Fraction(1)))
-    )
+    assert spec.space.norm == NormSpec("weighted", ((Fraction(2), Fraction(1, 2)), (Fraction(1, 2), Fraction(1))))
     assert spec.reset.point is None
     assert [(c.expr, c.relation) for c in spec.reset.constraints] == [
         (c1 - 1, ">="),
@@ -228,11 +218,7 @@ def test_combined_drifts(kind: str, modulus: sympy.Expr) -> None:
 def test_optional_parts_default() -> None:
     spec = load_spec_text(MINIMAL)
     assert spec.summary == "" and spec.trajectory is None and spec.claims == ()
-    assert (
-        spec.space.norm == NormSpec("euclidean")
-        and spec.space.units == ()
-        and spec.space.domain == ()
-    )
+    assert spec.space.norm == NormSpec("euclidean") and spec.space.units == () and spec.space.domain == ()
     assert spec.timing.takes_effect == "on_completion"
     empty = load_spec_text(MINIMAL + "claims:\nsummary:\n")
     assert empty.claims == () and empty.summary == ""
@@ -257,9 +243,7 @@ def test_unknown_keys_get_a_suggestion_and_the_allowed_list() -> None:
     assert error.message == "unknown key 'latncy' in timing"
     assert error.path == "timing.latncy"
     assert error.location == at(6, 30)
-    assert (
-        error.hint == "Did you mean 'latency'? Allowed keys: sample_period, latency, takes_effect."
-    )
+    assert error.hint == "Did you mean 'latency'? Allowed keys: sample_period, latency, takes_effect."
     top = refused(MINIMAL + "windoww: 3\n")
     assert "Did you mean 'window'?" in str(top) and top.location == at(9, 1)
     assert "Allowed keys: cips, name, summary" in str(refused(MINIMAL + "zzz: 1\n"))
@@ -307,9 +291,7 @@ def test_bad_names(name: str) -> None:
 def test_top_level_shapes_are_explained() -> None:
     assert (
         "expected a mapping of keys, found a list"
-        in refused(
-            MINIMAL.replace("timing: {sample_period: 0.3, latency: 0.1}", "timing: [0.3, 0.1]")
-        ).message
+        in refused(MINIMAL.replace("timing: {sample_period: 0.3, latency: 0.1}", "timing: [0.3, 0.1]")).message
     )
     assert "has no value" in refused(MINIMAL.replace("window: 100", "window:")).message
     assert "expected a single value, found a list" in refused(MINIMAL + "summary: [a]\n").message
@@ -366,17 +348,13 @@ def test_bad_norms(norm: str, fragment: str) -> None:
 
 
 def test_symmetry_error_points_at_the_entry() -> None:
-    text = MINIMAL.replace(
-        "{coordinates: [gap]}", "{coordinates: [gap, v], norm: {weighted: [[1, 2], [3, 1]]}}"
-    )
+    text = MINIMAL.replace("{coordinates: [gap]}", "{coordinates: [gap, v], norm: {weighted: [[1, 2], [3, 1]]}}")
     error = refused(text)
     assert error.path == "space.norm.weighted[1][0]" and error.location == at(3, 59)
 
 
 def test_domain_constraints_are_closed_and_polynomial() -> None:
-    error = refused(
-        MINIMAL.replace("{coordinates: [gap]}", "{coordinates: [gap], domain: [gap > 0]}")
-    )
+    error = refused(MINIMAL.replace("{coordinates: [gap]}", "{coordinates: [gap], domain: [gap > 0]}"))
     assert "the domain of the space must be closed" in error.message
     assert error.path == "space.domain[0]" and error.location == at(3, 38)
 
@@ -387,8 +365,7 @@ def test_domain_constraints_are_closed_and_polynomial() -> None:
 def test_strict_admissible_constraint_message_matches_the_style_guide() -> None:
     text = MINIMAL.replace("admissible: [gap >= 3]", "admissible:\n  - gap > 3")
     assert str(refused(text)) == (
-        "f.yaml:5:5: admissible[0]: 'gap > 3' is a strict inequality; the admissible region "
-        "must be closed. Write 'gap >= 3'."
+        "f.yaml:5:5: admissible[0]: 'gap > 3' is a strict inequality; the admissible region must be closed. Write 'gap >= 3'."
     )
 
 
@@ -487,8 +464,7 @@ def test_bad_timing(timing: str, message: str, path: str) -> None:
 def test_sample_period_message_names_the_value_and_the_fix() -> None:
     error = refused(MINIMAL.replace("sample_period: 0.3", "sample_period: 0"))
     assert str(error) == (
-        "f.yaml:6:25: timing.sample_period: 0 is not a positive duration. Write the sampling "
-        "period in seconds, e.g. 0.3."
+        "f.yaml:6:25: timing.sample_period: 0 is not a positive duration. Write the sampling period in seconds, e.g. 0.3."
     )
 
 
@@ -520,9 +496,7 @@ def test_reset_point_needs_every_coordinate_once() -> None:
     assert error.message == "missing required key 'c2' in regeneration.reset"
     spec = load_spec_text(text.replace("{c1: 1}", "{c2: 2.5, c1: 1}"))
     assert spec.reset.point == (Fraction(1), Fraction(5, 2))  # coordinate order, not file order
-    assert "missing required key 'reset'" in str(
-        refused(MINIMAL.replace("{reset: {gap: 20}}", "{}"))
-    )
+    assert "missing required key 'reset'" in str(refused(MINIMAL.replace("{reset: {gap: 20}}", "{}")))
 
 
 @pytest.mark.parametrize(

@@ -116,17 +116,20 @@ def test_the_box_joins_its_faces_by_the_union_bound(run_check, specs_dir) -> Non
     assert 4 * passage(1, 1, 5, tau + sympy.Rational(1, 10**6)) > mpmath.mpf("0.01")
 
 
-@pytest.mark.parametrize("text, where", [
-    # columns by hand on line 7, '  sources: [{lipschitz: 1}, {brownian: 1}]': '[' at 12, the
-    # second source's '{' at 29, its value at 40; a third source starts at 44
-    (line().replace("risk: 0.01\n", ""), (6, 3)),  # the drift mapping (its first key)
-    (line().replace("{brownian: 1}", "{lipschitz: 2}"), (8, 7)),  # risk without noise
-    (line().replace("combine: sum", "combine: max"), (7, 29)),  # noise under max: the brownian source
-    (line().replace("{brownian: 1}]", "{brownian: 1}, {brownian: 2}]"), (7, 44)),  # two noises: the second
-    (line().replace("risk: 0.01", "risk: 1"), (8, 7)),
-    (line().replace("risk: 0.01", "risk: 0"), (8, 7)),
-    (line().replace("{brownian: 1}", "{brownian: -1}"), (7, 40)),
-])
+@pytest.mark.parametrize(
+    "text, where",
+    [
+        # columns by hand on line 7, '  sources: [{lipschitz: 1}, {brownian: 1}]': '[' at 12, the
+        # second source's '{' at 29, its value at 40; a third source starts at 44
+        (line().replace("risk: 0.01\n", ""), (6, 3)),  # the drift mapping (its first key)
+        (line().replace("{brownian: 1}", "{lipschitz: 2}"), (8, 7)),  # risk without noise
+        (line().replace("combine: sum", "combine: max"), (7, 29)),  # noise under max: the brownian source
+        (line().replace("{brownian: 1}]", "{brownian: 1}, {brownian: 2}]"), (7, 44)),  # two noises: the second
+        (line().replace("risk: 0.01", "risk: 1"), (8, 7)),
+        (line().replace("risk: 0.01", "risk: 0"), (8, 7)),
+        (line().replace("{brownian: 1}", "{brownian: -1}"), (7, 40)),
+    ],
+)
 def test_bad_stochastic_input_names_the_place(text: str, where: tuple[int, int]) -> None:
     with pytest.raises(SpecError) as raised:
         load_spec_text(text, "s.yaml")

@@ -47,8 +47,7 @@ def test_outside_the_class_is_unknown_never_proved(run_check) -> None:
     """A disk cut by a halfspace is neither a polyhedron nor a lone ball: no bound on its exit
     probability is implemented, so chance.class is unknown with the reason, nothing else is
     claimed, and the verdict is unknown."""
-    text = line().replace("coordinates: [x]", "coordinates: [x, y]").replace(
-        "[x >= 0]", '["x**2 + y**2 <= 100", "x >= -5"]')
+    text = line().replace("coordinates: [x]", "coordinates: [x, y]").replace("[x >= 0]", '["x**2 + y**2 <= 100", "x >= -5"]')
     text = text.replace("reset: {x: 10}", "reset: {x: 0, y: 0}")
     report = run_check(text)
     assert by_id(report, "chance.class")[0].verdict is Verdict.UNKNOWN

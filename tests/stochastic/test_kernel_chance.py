@@ -93,8 +93,10 @@ def test_the_kernel_re_derives_the_uav_ball_horizon(run_check, specs_dir) -> Non
 
 
 @settings(max_examples=30)
-@given(st.fractions(min_value=Fraction(1, 10), max_value=5, max_denominator=100),
-       st.fractions(min_value=Fraction(1, 100), max_value=2, max_denominator=100))
+@given(
+    st.fractions(min_value=Fraction(1, 10), max_value=5, max_denominator=100),
+    st.fractions(min_value=Fraction(1, 100), max_value=2, max_denominator=100),
+)
 def test_the_ball_bound_is_above_the_tangent_face(a: Fraction, t: Fraction) -> None:
     """Leaving the tangent halfspace leaves the ball, so Doob's upper bound can never be below
     the tangent face's exact law (with L 0.55, sigma 0.95, n = 2 and 3)."""

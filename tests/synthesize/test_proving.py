@@ -24,13 +24,16 @@ from cips_verify.cli.synthesize import NOT_SHOWN, _text, main
 from cips_verify.synthesize.search import Trial, trial
 
 
-def _spec(*, dt="1", latency="1", mode="on_completion", reset="10", rate="1", claim: str | None = None,
-          trigger: str | None = None) -> str:
+def _spec(
+    *, dt="1", latency="1", mode="on_completion", reset="10", rate="1", claim: str | None = None, trigger: str | None = None
+) -> str:
     parts = ([f"robust_region: [x >= {claim}]"] if claim else []) + ([f"trigger_time: {trigger}"] if trigger else [])
     claims = f"claims: {{{', '.join(parts)}}}\n" if parts else ""
-    return (f"cips: 1\nname: t\nspace: {{coordinates: [x]}}\nadmissible: [x >= 0]\ndrift: {{lipschitz: {rate}}}\n"
-            f"timing: {{sample_period: {dt}, latency: {latency}, takes_effect: {mode}}}\n"
-            f"regeneration: {{reset: {{x: {reset}}}}}\nwindow: 100\n{claims}")
+    return (
+        f"cips: 1\nname: t\nspace: {{coordinates: [x]}}\nadmissible: [x >= 0]\ndrift: {{lipschitz: {rate}}}\n"
+        f"timing: {{sample_period: {dt}, latency: {latency}, takes_effect: {mode}}}\n"
+        f"regeneration: {{reset: {{x: {reset}}}}}\nwindow: 100\n{claims}"
+    )
 
 
 @pytest.fixture(scope="module")
@@ -109,8 +112,10 @@ def test_json_fields(tmp_path, capsys):
     data = json.loads(out)
     assert code == 0 and data["method"] == "piecewise" and data["attained"] is False
     assert data["supremum"]["exact"] == "6" and data["supremum"]["value"] == 6.0
-    assert [(i["lo"]["exact"], i["hi"]["exact"], i["lo_closed"], i["hi_closed"]) for i in data["proving_set"]] == \
-        [("0", "3", False, True), ("4", "6", True, False)]
+    assert [(i["lo"]["exact"], i["hi"]["exact"], i["lo_closed"], i["hi_closed"]) for i in data["proving_set"]] == [
+        ("0", "3", False, True),
+        ("4", "6", True, False),
+    ]
     assert 4 <= F(data["value"]["exact"]) < 6
     # 3 and 4 were each decided by check as a piece of their own: 3 proves, 7/2 (in (3, 4)) not
     verdicts = {F(p["value"]["exact"]): p["verdict"] for p in data["pieces"]}
@@ -125,10 +130,13 @@ def test_next_sample_text(tmp_path, capsys):
     assert code == 0 and "dt in (0, 2/3] u {1} " in out and "dt = 1: the extreme (the supremum, attained)" in out
 
 
-@pytest.mark.parametrize("text, args, attained", [
-    (_spec(dt="1/2", mode="next_sample", claim="2"), ("--for", "dt"), True),
-    (_spec(latency="4"), ("--for", "dt"), False),
-])
+@pytest.mark.parametrize(
+    "text, args, attained",
+    [
+        (_spec(dt="1/2", mode="next_sample", claim="2"), ("--for", "dt"), True),
+        (_spec(latency="4"), ("--for", "dt"), False),
+    ],
+)
 def test_extreme_only_when_attained(tmp_path, capsys, text, args, attained):
     """'extreme' is said only of an exact supremum that a proving value equals (derived above)."""
     code, out = _cli(tmp_path, capsys, text, *args)
@@ -166,8 +174,7 @@ def test_a_disagreement_is_never_exact():
 def test_no_value_proves_is_exit_1(tmp_path, capsys):
     """L_reg 6 against tau* = 10 (on completion): tau_dt = dt floor(4/dt) <= 4 < 6 for every dt,
     so no dt proves: an exact, empty proving set, exit 1 (refuted), no value written."""
-    code, out = _cli(tmp_path, capsys, _spec(latency="6"), "--for", "dt", "--format", "json", "-o",
-                     str(tmp_path / "out.yaml"))
+    code, out = _cli(tmp_path, capsys, _spec(latency="6"), "--for", "dt", "--format", "json", "-o", str(tmp_path / "out.yaml"))
     data = json.loads(out)
     assert code == 1 and data["method"] == "piecewise" and data["proving_set"] == [] and data["value"] is None
     assert not (tmp_path / "out.yaml").exists()
@@ -188,8 +195,9 @@ def test_starting_drift_that_fails_on_the_command_line(tmp_path, capsys):
     """The same Lipschitz case through the command line: exit 0 with (0, 5/4], not exit 3, and
     the spec written with 5/4 proves when checked again."""
     out_spec = tmp_path / "out.yaml"
-    code, out = _cli(tmp_path, capsys, _spec(latency="4", rate="3"), "--for", "lipschitz", "--format", "json",
-                     "-o", str(out_spec))
+    code, out = _cli(
+        tmp_path, capsys, _spec(latency="4", rate="3"), "--for", "lipschitz", "--format", "json", "-o", str(out_spec)
+    )
     data = json.loads(out)
     assert code == 0 and data["supremum"]["exact"] == "5/4" and data["attained"] is True
     assert data["written"]["verdict"] == "proved" and "lipschitz: 5/4}" in out_spec.read_text()
@@ -201,17 +209,33 @@ inside = st.integers(1, 99).map(lambda k: F(k, 100))
 
 @pytest.mark.slow
 @settings(max_examples=8, deadline=None)
-@given(rate=st.sampled_from(["1/2", "1", "2"]), dt=rational, latency=rational, reset=st.integers(2, 12),
-       mode=st.sampled_from(["on_completion", "next_sample"]), claim=st.one_of(st.none(), st.integers(1, 6)),
-       trigger=st.one_of(st.none(), rational), u=inside)
+@given(
+    rate=st.sampled_from(["1/2", "1", "2"]),
+    dt=rational,
+    latency=rational,
+    reset=st.integers(2, 12),
+    mode=st.sampled_from(["on_completion", "next_sample"]),
+    claim=st.one_of(st.none(), st.integers(1, 6)),
+    trigger=st.one_of(st.none(), rational),
+    u=inside,
+)
 def test_reported_set_agrees_with_check_everywhere(backend, rate, dt, latency, reset, mode, claim, trigger, u):
     """For a 1-D halfspace x >= 0 with random L, dt, L_reg, reset and claims: at a point a random
     fraction u of the way through each reported interval check proves, at each closed end it
     proves, at each open end above 0 it does not, and at the same fraction of each gap (between
     two intervals, below the first, above the last) it does not. None of these points is one the
     search decided (u of the way, not a third), so the breakpoints are tested, not repeated."""
-    spec = load_spec_text(_spec(dt=str(dt), latency=str(latency), mode=mode, reset=str(reset), rate=rate,
-                                claim=None if claim is None else str(claim), trigger=None if trigger is None else str(trigger)))
+    spec = load_spec_text(
+        _spec(
+            dt=str(dt),
+            latency=str(latency),
+            mode=mode,
+            reset=str(reset),
+            rate=rate,
+            claim=None if claim is None else str(claim),
+            trigger=None if trigger is None else str(trigger),
+        )
+    )
     found = proving_set(spec, "dt", backend, 10)
     if not found.exact:
         assert found.inexact  # says why

@@ -35,13 +35,18 @@ def test_v2v_latency(capsys, tmp_path):
     out_spec = tmp_path / "v2v_latency.yaml"
     code, out = _run(capsys, "--for", "latency", "-o", str(out_spec))
     assert code == 0 and out["method"] == "piecewise" and out["attained"] and out["supremum"]["exact"] == "1/10"
-    assert [(i["lo"]["exact"], i["hi"]["exact"], i["lo_closed"], i["hi_closed"]) for i in out["proving_set"]] == \
-        [("0", "1/10", True, True)]
+    assert [(i["lo"]["exact"], i["hi"]["exact"], i["lo_closed"], i["hi_closed"]) for i in out["proving_set"]] == [
+        ("0", "1/10", True, True)
+    ]
     assert out["written"]["verdict"] == "proved"
     before, after = Path(V2V).read_text().splitlines(), out_spec.read_text().splitlines()
     changed = [(a, b) for a, b in zip(before, after) if a != b]
-    assert len(before) == len(after) and changed == [("  latency: 0.1            # s, from request to the packet taking effect",
-                                                       "  latency: 1/10            # s, from request to the packet taking effect")]
+    assert len(before) == len(after) and changed == [
+        (
+            "  latency: 0.1            # s, from request to the packet taking effect",
+            "  latency: 1/10            # s, from request to the packet taking effect",
+        )
+    ]
     backend = Z3Backend()
     try:
         assert check(load_spec(str(out_spec)), backend, 10).verdict.value == "proved"
@@ -56,15 +61,21 @@ def test_v2v_sample_period(capsys):
     supremum attained; the piece just above, decided by check, is refuted."""
     code, out = _run(capsys, "--for", "dt")
     assert code == 0 and out["method"] == "piecewise" and out["attained"] and out["supremum"]["exact"] == "3/10"
-    assert [(i["lo"]["exact"], i["hi"]["exact"], i["lo_closed"], i["hi_closed"]) for i in out["proving_set"]] == \
-        [("0", "3/10", False, True)]
+    assert [(i["lo"]["exact"], i["hi"]["exact"], i["lo_closed"], i["hi_closed"]) for i in out["proving_set"]] == [
+        ("0", "3/10", False, True)
+    ]
     above = [p for p in out["pieces"] if p["piece"].startswith("(3/10,")]
     assert len(above) == 1 and above[0]["verdict"] == "refuted"
 
 
-@pytest.mark.parametrize("lo, hi, want", [(Fraction(299, 1000), Fraction(301, 1000), Fraction(3, 10)),
-                                          (Fraction(1, 3), Fraction(1, 3), Fraction(1, 3)),
-                                          (Fraction(7, 5), Fraction(3, 2), Fraction(3, 2))])
+@pytest.mark.parametrize(
+    "lo, hi, want",
+    [
+        (Fraction(299, 1000), Fraction(301, 1000), Fraction(3, 10)),
+        (Fraction(1, 3), Fraction(1, 3), Fraction(1, 3)),
+        (Fraction(7, 5), Fraction(3, 2), Fraction(3, 2)),
+    ],
+)
 def test_simplest_rational_in_a_bracket(lo, hi, want):
     assert simplest(lo, hi) == want and lo <= simplest(lo, hi) <= hi
 
@@ -80,8 +91,10 @@ def test_v2v_threshold_and_sweep(capsys):
     assert [(i["lo"]["exact"], i["hi"], i["lo_closed"]) for i in out["proving_set"]] == [("32/5", None, True)]
     rows = out["sweep"]
     assert [Fraction(r["value"]["exact"]) for r in rows] == [Fraction(32, 5), Fraction(48, 5)]
-    assert all(r["verdict"] == "proved" and Fraction(r["trigger_time"]["exact"]) == Fraction(19, 10)
-               and r["requests"] == 50 for r in rows)
+    assert all(
+        r["verdict"] == "proved" and Fraction(r["trigger_time"]["exact"]) == Fraction(19, 10) and r["requests"] == 50
+        for r in rows
+    )
 
 
 def test_lipschitz_suggestion_names_the_specs_drift(capsys):

@@ -61,5 +61,5 @@ def test_a_theorem_past_its_limit_is_killed_and_unknown_never_proved(monkeypatch
     # nothing else is given a verdict it should not have; a theorem slowed past the deadline by
     # a loaded machine may be unknown too, but the group goes on after the victim
     assert all(got[t.id].ok or got[t.id].verdict == "unknown" for t in CHOSEN)
-    after = CHOSEN[CHOSEN.index(victim) + GROUPS::GROUPS]
+    after = CHOSEN[CHOSEN.index(victim) + GROUPS :: GROUPS]
     assert after and any(got[t.id].ok for t in after)

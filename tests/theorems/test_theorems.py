@@ -169,9 +169,7 @@ def run_engine(points: list[tuple[Fraction, Fraction]], threshold: Fraction) -> 
     raise AssertionError("the engine never triggers on this trajectory")
 
 
-def check_v2v_run(
-    cex: dict[str, str], threshold: Fraction, gaps: list[Fraction], landing_gap: Fraction
-) -> None:
+def check_v2v_run(cex: dict[str, str], threshold: Fraction, gaps: list[Fraction], landing_gap: Fraction) -> None:
     pts = samples(cex)
     assert lipschitz(pts, F(17, 2))
     assert pl(pts, F(0)) > threshold  # Axiom 1: the reset point is inside the robust region

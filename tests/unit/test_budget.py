@@ -175,8 +175,6 @@ def test_the_regeneration_axiom_shares_one_budget(clock, backend):
     assert found.verdict is not Verdict.PROVED
 
 
-
-
 def _concrete_imports(path) -> set[str]:
     """The solver modules a file imports: the z3 backend or z3 itself."""
     tree = ast.parse(path.read_text())
@@ -191,6 +189,10 @@ def _concrete_imports(path) -> set[str]:
 
 def test_obligations_and_sos_reach_solvers_only_through_the_backend_protocol():
     package = Path(cips_verify.__file__).parent
-    importing = {str(p.relative_to(package)) for folder in ("obligations", "sos") for p in (package / folder).glob("*.py")
-                 if _concrete_imports(p)}
+    importing = {
+        str(p.relative_to(package))
+        for folder in ("obligations", "sos")
+        for p in (package / folder).glob("*.py")
+        if _concrete_imports(p)
+    }
     assert importing == set(), f"{sorted(importing)} import a concrete solver; record exact evidence with base.decided"

@@ -60,8 +60,16 @@ def test_reset_on_the_robust_boundary_refutes_the_axiom(run_check, spec_text):
 
 def test_a_ball_smaller_than_the_radius_leaves_nothing(run_check, spec_text):
     # a unit disk eroded by r = 10 (0.1 + 0.1) = 2 is empty: the reset cannot be inside it
-    report = run_check(spec_text(coordinates=["x", "y"], admissible=["x**2 + y**2 <= 1"], lipschitz=10,
-                                 sample_period="0.1", latency="0.1", reset={"x": 0, "y": 0}))
+    report = run_check(
+        spec_text(
+            coordinates=["x", "y"],
+            admissible=["x**2 + y**2 <= 1"],
+            lipschitz=10,
+            sample_period="0.1",
+            latency="0.1",
+            reset={"x": 0, "y": 0},
+        )
+    )
     v = verdicts(report)
     assert v["erosion.interior"] is Verdict.REFUTED
     assert v["regeneration.axiom"] is Verdict.REFUTED
@@ -130,8 +138,14 @@ def test_a_reset_set_partly_outside_the_robust_region_is_refuted(run_check, spec
 
 # C(s) = 30 (s - 1)(s - 1 - 1e-25) / (1 + 1e-25) starts at the reset 30 and is negative only on
 # (1, 1 + 1e-25): it leaves A at 1; its slope on [0, 2] is at most 30 * 2 / (1 + 1e-25) < 60
-CLOSE_ROOTS = dict(coordinates=["x"], admissible=["x >= 0"], reset={"x": 30}, lipschitz=60,
-                   trajectory={"x": "30*(s - 1)*(s - 1 - 1e-15*1e-10)/(1 + 1e-15*1e-10)"}, window=2)
+CLOSE_ROOTS = dict(
+    coordinates=["x"],
+    admissible=["x >= 0"],
+    reset={"x": 30},
+    lipschitz=60,
+    trajectory={"x": "30*(s - 1)*(s - 1 - 1e-15*1e-10)/(1 + 1e-15*1e-10)"},
+    window=2,
+)
 
 
 def test_trajectory_exit_between_two_close_roots(run_check, spec_text):
@@ -145,8 +159,15 @@ def test_trajectory_exit_between_two_close_roots_is_proved(run_check, spec_text)
     assert verdicts(report)["drift.trajectory"] is Verdict.PROVED
 
 
-BOUNDED = dict(coordinates=["x"], admissible=["x >= 0"], reset={"x": 5}, drift={"modulus": "min(h, 1)"},
-               sample_period="0.1", latency="0.1", window=10)
+BOUNDED = dict(
+    coordinates=["x"],
+    admissible=["x >= 0"],
+    reset={"x": 5},
+    drift={"modulus": "min(h, 1)"},
+    sample_period="0.1",
+    latency="0.1",
+    window=10,
+)
 
 
 def test_a_bounded_modulus_never_leaves(run_check, spec_text):

@@ -37,7 +37,14 @@ class Scripted:
         if self.delay:
             time.sleep(self.delay)
         status = self.statuses[len(self.asked) - 1]
-        return Answer(status, self.delay, "(check-sat)", "scripted", (("x", "1/2"),) if status == "sat" else (), "why" if status in ("unknown", "error") else "")
+        return Answer(
+            status,
+            self.delay,
+            "(check-sat)",
+            "scripted",
+            (("x", "1/2"),) if status == "sat" else (),
+            "why" if status in ("unknown", "error") else "",
+        )
 
     def close(self) -> None:
         pass

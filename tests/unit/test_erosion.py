@@ -67,14 +67,16 @@ def test_classify_ellipse_normalises_the_matrix():
     assert shape.matrix == sympy.ImmutableMatrix([[1, 0], [0, Q(1, 2)]]) and shape.radius_squared == 2
 
 
-@pytest.mark.parametrize("expr", [x**2 - y**2 - 1, x * y - 1, x**4 + y**4 - 1, sympy.Integer(2), (x - y) ** 2 + 1],
-                         ids=["saddle", "hyperbola", "quartic", "constant", "degenerate"])  # (x - y)**2 - 1 is a slab
+@pytest.mark.parametrize(
+    "expr",
+    [x**2 - y**2 - 1, x * y - 1, x**4 + y**4 - 1, sympy.Integer(2), (x - y) ** 2 + 1],
+    ids=["saddle", "hyperbola", "quartic", "constant", "degenerate"],
+)  # (x - y)**2 - 1 is a slab
 def test_classify_other(expr):
     assert isinstance(classify(expr, XY), Other)
 
 
-@pytest.mark.parametrize("expr", [x**2 + y**2 + 1, -(x**2) - y**2 - 1, -(x**2) - y**2],
-                         ids=["everything", "empty", "a-point"])
+@pytest.mark.parametrize("expr", [x**2 + y**2 + 1, -(x**2) - y**2 - 1, -(x**2) - y**2], ids=["everything", "empty", "a-point"])
 def test_quadrics_without_a_real_ellipsoid_are_not_ellipsoids(expr):
     # x^2 + y^2 + 1 >= 0 is the whole plane and -x^2 - y^2 - 1 >= 0 is empty: calling them
     # ellipsoids gives an imaginary radius (a crash later); they are left to the SOS path
@@ -138,8 +140,13 @@ def test_halfspace_erosion_is_sound_and_tight(kind, a, b, r, t, exact):
 # -- balls ---------------------------------------------------------------------------------------
 
 
-@given(rho=st.integers(1, 12), r=radii, t=st.fractions(min_value=-3, max_value=3, max_denominator=9),
-       cx=st.integers(-5, 5), cy=st.integers(-5, 5))
+@given(
+    rho=st.integers(1, 12),
+    r=radii,
+    t=st.fractions(min_value=-3, max_value=3, max_denominator=9),
+    cx=st.integers(-5, 5),
+    cy=st.integers(-5, 5),
+)
 def test_euclidean_ball_erodes_to_the_concentric_ball(rho, r, t, cx, cy, exact):
     norm = Norm("euclidean", 2)
     g = rho**2 - (x - cx) ** 2 - (y - cy) ** 2
@@ -192,9 +199,13 @@ def test_weighted_norm_ball_shrinks_in_its_own_norm(exact):
 
 
 @pytest.mark.parametrize("kind", ["max", "sum"])
-@given(rho=st.integers(2, 10), r=st.fractions(min_value=0, max_value=1, max_denominator=10),
-       p=st.tuples(st.fractions(min_value=-8, max_value=8, max_denominator=4),
-                   st.fractions(min_value=-8, max_value=8, max_denominator=4)))
+@given(
+    rho=st.integers(2, 10),
+    r=st.fractions(min_value=0, max_value=1, max_denominator=10),
+    p=st.tuples(
+        st.fractions(min_value=-8, max_value=8, max_denominator=4), st.fractions(min_value=-8, max_value=8, max_denominator=4)
+    ),
+)
 def test_euclidean_ball_under_polyhedral_norms_keeps_every_vertex_inside(kind, rho, r, p, exact):
     norm = Norm(kind, 2)
     r = Q(r.numerator, r.denominator)
@@ -205,19 +216,20 @@ def test_euclidean_ball_under_polyhedral_norms_keeps_every_vertex_inside(kind, r
     eroded = holds_all([e.subs(R, r) for e in erosion.constraints], p)
     # independent: the polyhedral ball B_r(p) is in the disk iff its farthest point is; the
     # farthest point of a polytope from the centre is a vertex, so test points of its boundary
-    ball_inside = all(
-        exact.le(sum((pc + r * uc) ** 2 for pc, uc in zip(p, u)), rho**2) for u in unit_directions(norm)
-    )
+    ball_inside = all(exact.le(sum((pc + r * uc) ** 2 for pc, uc in zip(p, u)), rho**2) for u in unit_directions(norm))
     assert eroded == ball_inside
 
 
-@pytest.mark.parametrize(("norm", "expr"), [
-    (Norm("max", 2), 4 - 2 * x**2 - y**2),  # an ellipse under the max norm
-    (Norm("max", 2), x**2 + y**2 - 4),  # a ball complement under the max norm
-    (Norm("sum", 2), x**2 + y**2 - 4),
-    (Norm("weighted", 2, sympy.ImmutableMatrix([[2, 0], [0, 1]])), 4 - x**2 - y**2),  # a disk, not the norm's ball
-    (Norm("euclidean", 2), x**4 + y**4 - 1),
-])
+@pytest.mark.parametrize(
+    ("norm", "expr"),
+    [
+        (Norm("max", 2), 4 - 2 * x**2 - y**2),  # an ellipse under the max norm
+        (Norm("max", 2), x**2 + y**2 - 4),  # a ball complement under the max norm
+        (Norm("sum", 2), x**2 + y**2 - 4),
+        (Norm("weighted", 2, sympy.ImmutableMatrix([[2, 0], [0, 1]])), 4 - x**2 - y**2),  # a disk, not the norm's ball
+        (Norm("euclidean", 2), x**4 + y**4 - 1),
+    ],
+)
 def test_no_exact_rule_is_not_exact(norm, expr):
     result = erode(classify(expr, XY), norm, XY, R)
     assert isinstance(result, NotExact)

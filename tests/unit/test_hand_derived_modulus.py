@@ -35,9 +35,13 @@ regeneration: {reset: {x: 0}}
 window: 100
 """
 TAU_STAR, TAU_DT, TRIGGER = Q(961, 100), Q(23, 4), Q(37, 4)
-CLAIMS = {"the trigger": ("9.25", "proved"), "1e-7 before it": ("9.2499999", "proved"),
-          "1e-7 after it": ("9.2500001", "refuted"), "on_completion's trigger": ("9.36", "refuted"),
-          "the sample after it": ("9.5", "refuted")}
+CLAIMS = {
+    "the trigger": ("9.25", "proved"),
+    "1e-7 before it": ("9.2499999", "proved"),
+    "1e-7 after it": ("9.2500001", "refuted"),
+    "on_completion's trigger": ("9.36", "refuted"),
+    "the sample after it": ("9.5", "refuted"),
+}
 
 
 def _text(claim: str | None = None) -> str:
@@ -61,7 +65,10 @@ def test_each_claim_gets_its_hand_derived_verdict_from_check_and_the_kernel(name
     kernel = derive(read(_text(claim)), {})
     assert kernel.decisions["claims.trigger_time"].verdict == want, kernel.decisions["claims.trigger_time"].reason
     assert (kernel.quantities["tau_star"], kernel.quantities["tau_dt"], kernel.quantities["trigger_time"]) == (
-        TAU_STAR, TAU_DT, TRIGGER)
+        TAU_STAR,
+        TAU_DT,
+        TRIGGER,
+    )
     if want == "refuted":  # off the grid it waits for the next sample; on it, that sample is the next one
         said = results["claims.trigger_time"].counterexample
-        assert ("takes effect at the next sample, 9.75 s" in said or "takes effect at 9.75 s" in said), said
+        assert "takes effect at the next sample, 9.75 s" in said or "takes effect at 9.75 s" in said, said

@@ -64,8 +64,11 @@ def test_abs_piece_crossing_on_the_far_side():
     assert first_crossing(2 - sympy.Abs(s - 1), s).exact == 3
 
 
-@pytest.mark.parametrize("f", [1 + s, (s - 1) ** 2, sympy.Integer(0), 1 - 2 * sympy.sqrt(s) + s, sympy.Max(1 - s, 0)],
-                         ids=["increasing", "touches-zero", "zero", "square-of-1-minus-sqrt", "max-with-zero"])
+@pytest.mark.parametrize(
+    "f",
+    [1 + s, (s - 1) ** 2, sympy.Integer(0), 1 - 2 * sympy.sqrt(s) + s, sympy.Max(1 - s, 0)],
+    ids=["increasing", "touches-zero", "zero", "square-of-1-minus-sqrt", "max-with-zero"],
+)
 def test_never_negative_is_infinite(f):
     # a function that touches 0 without going below it never crosses: A is closed
     c = first_crossing(f, s)
@@ -73,8 +76,11 @@ def test_never_negative_is_infinite(f):
     assert c.lo is None and c.hi is None
 
 
-@pytest.mark.parametrize("f", [-1 - s, s - 1, -s, s - 2 * sympy.sqrt(s), 1 - sympy.Abs(s - 3)],
-                         ids=["negative", "negative-then-positive", "zero-then-negative", "sqrt-dip", "abs"])
+@pytest.mark.parametrize(
+    "f",
+    [-1 - s, s - 1, -s, s - 2 * sympy.sqrt(s), 1 - sympy.Abs(s - 3)],
+    ids=["negative", "negative-then-positive", "zero-then-negative", "sqrt-dip", "abs"],
+)
 def test_negative_at_or_right_after_zero_is_zero(f, exact):
     c = first_crossing(f, s)
     assert c.exact == 0
@@ -118,13 +124,16 @@ def test_outside_the_supported_class_is_none():
     assert first_crossing(1 - sympy.sqrt(s - 1), s) is None  # sqrt of a shifted variable
 
 
-@pytest.mark.parametrize(("f", "want"), [
-    (5 - s ** Q(1, 4), 625),  # s^(1/4) = 5 at s = 5^4: with s = k^4, 5 - k < 0 iff k > 5
-    (1 - s ** Q(1, 3), 1),  # k^3 = s: 1 - k < 0 iff k > 1
-    # s = k^4: 5 - k - k^2 = 0 at k = (sqrt(21) - 1)/2, so s = k^4 = (71 - 11 sqrt(21))/2 ~ 10.30
-    (5 - s ** Q(1, 4) - sympy.sqrt(s), (71 - 11 * sympy.sqrt(21)) / 2),
-    (2 - s ** Q(3, 4), 2 * sympy.cbrt(2)),  # k^3 = 2 at k = cbrt(2): s = k^4 = 2 cbrt(2)
-])
+@pytest.mark.parametrize(
+    ("f", "want"),
+    [
+        (5 - s ** Q(1, 4), 625),  # s^(1/4) = 5 at s = 5^4: with s = k^4, 5 - k < 0 iff k > 5
+        (1 - s ** Q(1, 3), 1),  # k^3 = s: 1 - k < 0 iff k > 1
+        # s = k^4: 5 - k - k^2 = 0 at k = (sqrt(21) - 1)/2, so s = k^4 = (71 - 11 sqrt(21))/2 ~ 10.30
+        (5 - s ** Q(1, 4) - sympy.sqrt(s), (71 - 11 * sympy.sqrt(21)) / 2),
+        (2 - s ** Q(3, 4), 2 * sympy.cbrt(2)),  # k^3 = 2 at k = cbrt(2): s = k^4 = 2 cbrt(2)
+    ],
+)
 def test_roots_of_any_degree_cross_where_the_polynomial_statement_does(f, want, exact):
     c = first_crossing(f, s)
     assert exact.eq(c.exact, want)
@@ -143,8 +152,17 @@ def test_a_tiny_scale_does_not_hide_the_sign():
     assert c is not None and c.exact == 1
 
 
-@pytest.mark.parametrize("value", [Q(0), Q(1, 3), Q(900, 361), sympy.sqrt(2), Q(21249, 7220) - 18 * sympy.sqrt(5) / 19,
-                                   sympy.CRootOf(sympy.Symbol("x") ** 3 - 3 * sympy.Symbol("x") + 1, 2)])
+@pytest.mark.parametrize(
+    "value",
+    [
+        Q(0),
+        Q(1, 3),
+        Q(900, 361),
+        sympy.sqrt(2),
+        Q(21249, 7220) - 18 * sympy.sqrt(5) / 19,
+        sympy.CRootOf(sympy.Symbol("x") ** 3 - 3 * sympy.Symbol("x") + 1, 2),
+    ],
+)
 def test_bracket_holds_every_kind_of_value(value, exact):
     lo, hi = bracket(value)
     assert exact.le(lo, value) and exact.le(value, hi)

@@ -23,18 +23,23 @@ from cips_verify.obligations import Verdict
 # declares; tests/oracle/test_hygiene.py fails when the source declares one not listed there.
 DECLARED = {
     "r",  # model.model.R: the symbolic erosion radius
-    "s", "h",  # spec.types: time since the reset, elapsed time (refused as coordinates)
+    "s",
+    "h",  # spec.types: time since the reset, elapsed time (refused as coordinates)
     "lam",  # simulate.scenarios: a line search parameter
     "x_sign",  # simulate.arith: sign tests
     "u",  # horizon.py (distance), sos.volume (casadi)
     "p",  # sos.volume (casadi)
     "nu0:{n}",  # horizon.py: multipliers of a polyhedral distance (sympy Dummies, never sent to a solver)
-    "u0:{n}", "y0:{n}", "w0:{n}", "x0:{n}",  # sos: scaled variables over exponent tuples
+    "u0:{n}",
+    "y0:{n}",
+    "w0:{n}",
+    "x0:{n}",  # sos: scaled variables over exponent tuples
     "sqrt!{n}",  # backends.z3_translate: roots introduced for sqrt
     "t",  # obligations.horizons: time
     "delta",  # obligations.queries: the blind time
     "u_{coordinate}",  # obligations.queries: the displacement of a coordinate
-    "a b", "s1 s2",  # obligations.drift: interval ends
+    "a b",
+    "s1 s2",  # obligations.drift: interval ends
 }
 
 

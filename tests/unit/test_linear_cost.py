@@ -51,7 +51,7 @@ def test_decided_comparisons_still_evaluate() -> None:
     # p > 0 and a square are signed: the shortcut must not keep these as open relations
     assert at_least(P + 1) is sympy.true
     assert below(X**2 + 1) is sympy.false
-    assert at_least(-X**2 - 1) is sympy.false
+    assert at_least(-(X**2) - 1) is sympy.false
     assert isinstance(at_least(X + 1), sympy.GreaterThan)
 
 
@@ -72,9 +72,15 @@ def _dual(norm: str, a: Fraction, b: Fraction) -> Fraction:
     return {"max": abs(a) + abs(b), "sum": max(abs(a), abs(b))}[norm]
 
 
-@given(st.sampled_from(["max", "sum"]),
-       st.fractions(min_value=1, max_value=9, max_denominator=7), rationals, rationals,
-       rationals, rationals, st.fractions(min_value=0, max_value=30, max_denominator=9))
+@given(
+    st.sampled_from(["max", "sum"]),
+    st.fractions(min_value=1, max_value=9, max_denominator=7),
+    rationals,
+    rationals,
+    rationals,
+    rationals,
+    st.fractions(min_value=0, max_value=30, max_denominator=9),
+)
 def test_hoelder_rule_at_a_ground_centre_is_the_hand_computed_slack(norm, a, b, c, x0, y0, r) -> None:
     """B_r((x0, y0)) lies in {a x + b y >= c} iff a x0 + b y0 - c - r |(a, b)|_* >= 0, computed
     here in Fractions; the cached rule must decide the same, at every drawn radius."""

@@ -71,9 +71,11 @@ small = st.integers(-3, 3)
 
 
 @settings(max_examples=150, deadline=None)
-@given(st.integers(1, 3).flatmap(lambda n: st.tuples(
-    st.tuples(*[small] * n),
-    st.lists(st.tuples(st.tuples(*[small] * n), small), min_size=1, max_size=6))))
+@given(
+    st.integers(1, 3).flatmap(
+        lambda n: st.tuples(st.tuples(*[small] * n), st.lists(st.tuples(st.tuples(*[small] * n), small), min_size=1, max_size=6))
+    )
+)
 def test_agrees_with_z3_optimize(problem) -> None:
     cost, rows = problem
     assert linear_program(cost, rows) == _z3_optimum(cost, rows)

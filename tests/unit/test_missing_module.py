@@ -41,8 +41,9 @@ def declared(package: str) -> str:
 
 def without(package: str, *argv: str, body: str | None = None) -> subprocess.CompletedProcess:
     body = body or f"from cips_verify.cli.main import main\nraise SystemExit(main({list(argv)!r}))"
-    return subprocess.run([sys.executable, "-c", BLOCKED.format(package=package, body=body)], cwd=ROOT,
-                          capture_output=True, text=True, timeout=300)
+    return subprocess.run(
+        [sys.executable, "-c", BLOCKED.format(package=package, body=body)], cwd=ROOT, capture_output=True, text=True, timeout=300
+    )
 
 
 def said(done: subprocess.CompletedProcess, purpose: str, package: str) -> None:
@@ -64,8 +65,7 @@ def test_the_pip_line_is_the_requirement_pyproject_declares():
 def test_optional_names_the_package_and_the_purpose():
     with pytest.raises(MissingModule) as caught:
         optional("no_such_package_here.sub", "a test")
-    assert str(caught.value) == ("a test needs no_such_package_here, which is not installed: "
-                                 "pip install 'no_such_package_here'")
+    assert str(caught.value) == ("a test needs no_such_package_here, which is not installed: pip install 'no_such_package_here'")
     assert optional("json", "a test") is sys.modules["json"]
 
 
@@ -78,6 +78,7 @@ def test_a_missing_module_of_our_own_is_a_bug_not_a_missing_package():
 def test_an_import_outside_optional_is_caught_by_the_command_line(monkeypatch, capsys, name, code):
     """A package missing anywhere (here raised where the command starts) is exit 3 with its pip
     line; a module of cips-verify missing is a bug of ours, exit 4."""
+
     def dispatch(argv, debug):
         raise ModuleNotFoundError(f"No module named {name!r}", name=name)
 
@@ -101,15 +102,20 @@ def test_check_volume_without_casadi():
 
 
 def test_recheck_without_cvc5_from_the_api():
-    body = ("import cips_verify\ntry:\n    cips_verify.recheck('certificates/v2v_platoon.json')\n"
-            "except cips_verify.foundation.errors.MissingModule as exc:\n    print(exc)\n    raise SystemExit(3)")
+    body = (
+        "import cips_verify\ntry:\n    cips_verify.recheck('certificates/v2v_platoon.json')\n"
+        "except cips_verify.foundation.errors.MissingModule as exc:\n    print(exc)\n    raise SystemExit(3)"
+    )
     said(without("cvc5", body=body), "recheck (the second solver)", "cvc5")
 
 
 @pytest.mark.slow  # a simulation of v2v_platoon: about 3 s
 def test_simulate_plot_without_matplotlib(tmp_path):
-    said(without("matplotlib", "simulate", "specs/v2v_platoon.yaml", "--plot", str(tmp_path / "figures")),
-         "simulate --plot", "matplotlib")
+    said(
+        without("matplotlib", "simulate", "specs/v2v_platoon.yaml", "--plot", str(tmp_path / "figures")),
+        "simulate --plot",
+        "matplotlib",
+    )
     assert not (tmp_path / "figures").exists() or not any((tmp_path / "figures").iterdir())
 
 

@@ -33,12 +33,15 @@ def truth(formula) -> bool:
     return formula is sympy.true
 
 
-@pytest.mark.parametrize(("norm", "a", "dual"), [
-    (Norm("max", 3), (3, -4, 1), 8),  # the dual of max is the sum norm
-    (Norm("sum", 3), (3, -4, 1), 4),  # the dual of sum is the max norm
-    (Norm("euclidean", 2), (3, -4), 5),
-    (Norm("weighted", 2, sympy.ImmutableMatrix([[4, 0], [0, 1]])), (2, 3), sympy.sqrt(10)),  # sqrt(a' W^-1 a) = sqrt(1 + 9)
-])
+@pytest.mark.parametrize(
+    ("norm", "a", "dual"),
+    [
+        (Norm("max", 3), (3, -4, 1), 8),  # the dual of max is the sum norm
+        (Norm("sum", 3), (3, -4, 1), 4),  # the dual of sum is the max norm
+        (Norm("euclidean", 2), (3, -4), 5),
+        (Norm("weighted", 2, sympy.ImmutableMatrix([[4, 0], [0, 1]])), (2, 3), sympy.sqrt(10)),  # sqrt(a' W^-1 a) = sqrt(1 + 9)
+    ],
+)
 def test_dual_norm_values(norm, a, dual, exact):
     assert exact.eq(norm.dual(tuple(map(sympy.Integer, a))), dual)
 
@@ -105,13 +108,21 @@ def test_unit_ball_vertices():
     assert Norm("max", MAX_VERTEX_DIMENSION + 1).unit_ball_vertices() is None
 
 
-@pytest.mark.parametrize(("matrix", "definite"), [
-    ([[2, 0], [0, 1]], True), ([[2, 1], [1, 3]], True), ([[1, 2], [2, 1]], False), ([[0, 0], [0, 1]], False),
-    ([[1, 0], [0, -1]], False), ([[Fraction(1, 3)]], True),
-])
+@pytest.mark.parametrize(
+    ("matrix", "definite"),
+    [
+        ([[2, 0], [0, 1]], True),
+        ([[2, 1], [1, 3]], True),
+        ([[1, 2], [2, 1]], False),
+        ([[0, 0], [0, 1]], False),
+        ([[1, 0], [0, -1]], False),
+        ([[Fraction(1, 3)]], True),
+    ],
+)
 def test_positive_definite_by_sylvester(matrix, definite):
-    m = sympy.ImmutableMatrix([[sympy.Rational(x.numerator, x.denominator) if isinstance(x, Fraction) else x for x in row]
-                               for row in matrix])
+    m = sympy.ImmutableMatrix(
+        [[sympy.Rational(x.numerator, x.denominator) if isinstance(x, Fraction) else x for x in row] for row in matrix]
+    )
     assert is_positive_definite(m) is definite
     # cross-check with the eigenvalues (exact for 2x2 symmetric matrices)
     assert all(ev > 0 for ev in m.eigenvals()) is definite

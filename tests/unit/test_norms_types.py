@@ -185,8 +185,9 @@ def test_floats_agree_with_the_exact_value(data, norm):
     u = data.draw(vectors(norm.dimension))
     assert float(norm.magnitudes(u)) == pytest.approx(float(norm.value(u)), rel=1e-12, abs=1e-12)
     matrix = np.array(norm.matrix.tolist(), dtype=float) if norm.is_quadratic else None
-    assert float(norm_type(norm.kind).numeric(np.array(u, dtype=float), matrix)) == \
-        pytest.approx(float(norm.value(u)), rel=1e-12, abs=1e-12)
+    assert float(norm_type(norm.kind).numeric(np.array(u, dtype=float), matrix)) == pytest.approx(
+        float(norm.value(u)), rel=1e-12, abs=1e-12
+    )
 
 
 @given(norm=norms())
@@ -203,8 +204,10 @@ def test_only_a_weighted_norm_records_weights_in_an_sos_claim(norm):
 
 def test_an_indefinite_weight_matrix_is_not_a_norm():
     assert not Norm("weighted", 2, sympy.ImmutableMatrix([[1, 2], [2, 1]])).is_definite()
-    assert Norm("weighted", 2, sympy.ImmutableMatrix([[2, 1], [1, 3]])).describe() == \
-        "weighted euclidean, W = [['2', '1'], ['1', '3']]"
+    assert (
+        Norm("weighted", 2, sympy.ImmutableMatrix([[2, 1], [1, 3]])).describe()
+        == "weighted euclidean, W = [['2', '1'], ['1', '3']]"
+    )
     assert [Norm(k, 2).describe() for k in ("euclidean", "max", "sum")] == ["euclidean", "max", "sum"]
 
 

@@ -25,22 +25,33 @@ Q = sympy.Rational
 gap, e = sympy.symbols("gap e", real=True)
 
 
-@pytest.mark.parametrize(("q", "text"), [(Q(111, 20), "5.55"), (Q(-5, 4), "-1.25"), (Q(3), "3"), (Q(0), "0"),
-                                         (Q(1, 1024), "0.0009765625"), (Q(-1, 8), "-0.125"), (Q(32, 5), "6.4")])
+@pytest.mark.parametrize(
+    ("q", "text"),
+    [
+        (Q(111, 20), "5.55"),
+        (Q(-5, 4), "-1.25"),
+        (Q(3), "3"),
+        (Q(0), "0"),
+        (Q(1, 1024), "0.0009765625"),
+        (Q(-1, 8), "-0.125"),
+        (Q(32, 5), "6.4"),
+    ],
+)
 def test_decimal_is_the_exact_expansion(q, text):
     assert decimal(q) == text
     assert Q(text) == q
 
 
-@given(st.integers(-10**9, 10**9), st.integers(0, 12), st.integers(0, 12))
+@given(st.integers(-(10**9), 10**9), st.integers(0, 12), st.integers(0, 12))
 def test_decimal_round_trips_every_terminating_rational(n, twos, fives):
     q = Q(n, 2**twos * 5**fives)
     assert is_terminating(q)
     assert Q(decimal(q)) == q
 
 
-@pytest.mark.parametrize(("q", "terminating"), [(Q(1, 3), False), (Q(7, 40), True), (Q(900, 361), False), (Q(5), True),
-                                                (Q(1, 6), False)])
+@pytest.mark.parametrize(
+    ("q", "terminating"), [(Q(1, 3), False), (Q(7, 40), True), (Q(900, 361), False), (Q(5), True), (Q(1, 6), False)]
+)
 def test_is_terminating(q, terminating):
     assert is_terminating(q) is terminating
 
@@ -61,8 +72,10 @@ def test_expr_text_uses_decimals_and_lower_case_max():
     assert "Max" not in expr_text(sympy.Min(gap, 1))
 
 
-@pytest.mark.parametrize(("text", "value"), [("111/20", Q(111, 20)), ("-3/4", Q(-3, 4)), ("7", Q(7)), ("0", Q(0)),
-                                             ("~1.25", Q(5, 4)), ("~-1.4142", Q(-14142, 10000))])
+@pytest.mark.parametrize(
+    ("text", "value"),
+    [("111/20", Q(111, 20)), ("-3/4", Q(-3, 4)), ("7", Q(7)), ("0", Q(0)), ("~1.25", Q(5, 4)), ("~-1.4142", Q(-14142, 10000))],
+)
 def test_from_model_reads_exact_and_approximate_values(text, value):
     got = from_model(text)
     assert got == value
@@ -91,7 +104,7 @@ def _is_nearest(d: float, value, exact) -> bool:
     return True
 
 
-@given(q=st.fractions(min_value=-10**6, max_value=10**6, max_denominator=10**9))
+@given(q=st.fractions(min_value=-(10**6), max_value=10**6, max_denominator=10**9))
 def test_nearest_double_of_a_rational(q, exact):
     value = Q(q.numerator, q.denominator)
     d = nearest_double(value)
@@ -99,8 +112,9 @@ def test_nearest_double_of_a_rational(q, exact):
     assert _is_nearest(d, value, exact)
 
 
-@pytest.mark.parametrize("value", [Q(900, 361), sympy.sqrt(2), Q(15473, 7220), 57 * sympy.sqrt(5) / 200,
-                                   Q(21249, 7220) - 18 * sympy.sqrt(5) / 19])
+@pytest.mark.parametrize(
+    "value", [Q(900, 361), sympy.sqrt(2), Q(15473, 7220), 57 * sympy.sqrt(5) / 200, Q(21249, 7220) - 18 * sympy.sqrt(5) / 19]
+)
 def test_nearest_double_of_the_paper_numbers(value, exact):
     d = nearest_double(value)
     assert _is_nearest(d, value, exact)

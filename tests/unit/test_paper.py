@@ -134,11 +134,18 @@ def test_uav_published_lipschitz_claim_is_refuted_with_a_witness_interval(paper,
 
 def test_composition_sum_of_bias_and_noise(run_check, spec_text):
     """correction E5: errors that add have the horizon of the sum, 1 s, not 900/361 s."""
-    report = run_check(spec_text(
-        coordinates=["e"], domain=["e >= 0"], admissible=["e <= 1.5"], reset={"e": 0},
-        drift={"combine": "sum", "sources": [{"lipschitz": "0.55"}, {"modulus": "0.95*sqrt(h)"}]},
-        sample_period="0.1", latency="0.35", window=100,
-    ))
+    report = run_check(
+        spec_text(
+            coordinates=["e"],
+            domain=["e >= 0"],
+            admissible=["e <= 1.5"],
+            reset={"e": 0},
+            drift={"combine": "sum", "sources": [{"lipschitz": "0.55"}, {"modulus": "0.95*sqrt(h)"}]},
+            sample_period="0.1",
+            latency="0.35",
+            window=100,
+        )
+    )
     q = report.quantities
     assert q.tau_star.crossing.exact == 1
     assert q.trigger_time == Q(13, 20)
@@ -150,12 +157,17 @@ def test_composition_sum_of_bias_and_noise(run_check, spec_text):
     assert report.verdict is Verdict.REFUTED
 
 
-@pytest.mark.parametrize(("name", "tau", "binding"), [
-    ("box_max_norm", Q(5, 2), "ey <= 0.5"),  # 0.5 / 0.2
-    ("composition", Q(5, 3), "c2 <= 5"),  # min(10/0.5, 5/3)
-    pytest.param("disk_obstacle", Q(5, 2), "(x - 4)**2 + y**2 >= 4", marks=pytest.mark.slow),  # (|(-3,0) - (4,0)| - 2)/2 < (10 - 3)/2
-    ("polytope_corridor", Q(4, 3), "y >= 0"),  # min(2, 2, (24 - 8)/5)/1.5, first listed
-])
+@pytest.mark.parametrize(
+    ("name", "tau", "binding"),
+    [
+        ("box_max_norm", Q(5, 2), "ey <= 0.5"),  # 0.5 / 0.2
+        ("composition", Q(5, 3), "c2 <= 5"),  # min(10/0.5, 5/3)
+        pytest.param(
+            "disk_obstacle", Q(5, 2), "(x - 4)**2 + y**2 >= 4", marks=pytest.mark.slow
+        ),  # (|(-3,0) - (4,0)| - 2)/2 < (10 - 3)/2
+        ("polytope_corridor", Q(4, 3), "y >= 0"),  # min(2, 2, (24 - 8)/5)/1.5, first listed
+    ],
+)
 def test_example_shapes_horizons(paper, name, tau, binding):
     report = paper(name)
     assert report.verdict is Verdict.PROVED

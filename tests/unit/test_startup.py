@@ -27,8 +27,10 @@ NOT_ON_THE_CHECK_PATH = ("cips_verify.certificates.writer", "z3", "cvxpy", "casa
 def _imported_by(argv: list[str]) -> tuple[int, list[str]]:
     """Exit code of `cips-verify ARGV` run in a fresh interpreter, and which of the modules above
     it imported (the last line it prints)."""
-    code = (f"import sys; from cips_verify.cli.main import main; code = main({argv!r}); "
-            f"print('imported:', *[m for m in {NOT_ON_THE_CHECK_PATH!r} if m in sys.modules]); raise SystemExit(code)")
+    code = (
+        f"import sys; from cips_verify.cli.main import main; code = main({argv!r}); "
+        f"print('imported:', *[m for m in {NOT_ON_THE_CHECK_PATH!r} if m in sys.modules]); raise SystemExit(code)"
+    )
     done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=300)
     last = done.stdout.strip().splitlines()[-1].split()
     assert last[0] == "imported:", done.stdout + done.stderr
@@ -55,8 +57,9 @@ def test_the_worker_is_running_before_the_first_query_and_answers_it():
 def test_the_worker_module_imports_neither_z3_nor_sympy():
     # the command line forks the worker before it imports sympy, so that z3 loads in the worker
     # meanwhile: that holds only while importing the worker imports neither of them
-    code = ("import sys; from cips_verify.backends.z3_worker import Worker; "
-            "print(*[m for m in ('sympy', 'z3') if m in sys.modules])")
+    code = (
+        "import sys; from cips_verify.backends.z3_worker import Worker; print(*[m for m in ('sympy', 'z3') if m in sys.modules])"
+    )
     done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=60)
     assert done.returncode == 0, done.stderr
     assert done.stdout.split() == []
@@ -88,8 +91,10 @@ def test_the_collector_off_for_the_imports_is_on_again_or_collects_between_specs
     # import time) and every subcommand freezes what the imports made; prove and recheck turn it
     # back on, a sequential check keeps it off and collects between specs (none after the last);
     # as a library (main alone) the collector is left as it was
-    probe = ("import gc; from cips_verify.cli import main as cli; {off}before = gc.get_stats()[2]['collections']; cli.main({argv!r}); "
-             "print(gc.isenabled(), gc.get_freeze_count() > 0, gc.get_stats()[2]['collections'] - before)")
+    probe = (
+        "import gc; from cips_verify.cli import main as cli; {off}before = gc.get_stats()[2]['collections']; cli.main({argv!r}); "
+        "print(gc.isenabled(), gc.get_freeze_count() > 0, gc.get_stats()[2]['collections'] - before)"
+    )
     two = ["specs/v2v_platoon.yaml", "specs/box_max_norm.yaml"]
     cases = [
         (["prove", "--only", "lem-4.2"], "gc.disable(); ", "True True"),
@@ -99,8 +104,9 @@ def test_the_collector_off_for_the_imports_is_on_again_or_collects_between_specs
         (["check", *two], "", "True False"),
     ]
     for argv, off, expected in cases:
-        done = subprocess.run([sys.executable, "-c", probe.format(off=off, argv=argv)], cwd=ROOT, capture_output=True,
-                              text=True, timeout=300)
+        done = subprocess.run(
+            [sys.executable, "-c", probe.format(off=off, argv=argv)], cwd=ROOT, capture_output=True, text=True, timeout=300
+        )
         assert done.returncode == 0, done.stderr
         got = done.stdout.splitlines()[-1].split()
-        assert got[:len(expected.split())] == expected.split(), (argv, off, done.stdout)
+        assert got[: len(expected.split())] == expected.split(), (argv, off, done.stdout)

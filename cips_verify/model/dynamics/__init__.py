@@ -52,8 +52,9 @@ class DriftBound:
     def drift(self) -> Drift:
         """The drift the rest of the pipeline uses: w(h) = upper * h."""
         lipschitz = Fraction(int(self.upper.p), int(self.upper.q)) if self.upper.is_Rational else None
-        return Drift(self.upper * H, lipschitz, f"lipschitz {sympy.sstr(self.upper)} (derived from the dynamics)",
-                     self.problem.location)
+        return Drift(
+            self.upper * H, lipschitz, f"lipschitz {sympy.sstr(self.upper)} (derived from the dynamics)", self.problem.location
+        )
 
 
 def _root(value: Fraction, squared: bool) -> sympy.Expr:
@@ -62,8 +63,13 @@ def _root(value: Fraction, squared: bool) -> sympy.Expr:
 
 
 @lru_cache(maxsize=16)  # the spec stage and drift.dynamics ask for the same bound
-def derive(dynamics: DynamicsSpec, admissible: tuple[Constraint, ...], norm: NormSpec,
-           coordinates: tuple[sympy.Symbol, ...], reset: tuple[Fraction, ...] | None) -> DriftBound:
+def derive(
+    dynamics: DynamicsSpec,
+    admissible: tuple[Constraint, ...],
+    norm: NormSpec,
+    coordinates: tuple[sympy.Symbol, ...],
+    reset: tuple[Fraction, ...] | None,
+) -> DriftBound:
     """Bracket L over the operating set; raises SpecError when a needed variable is unbounded."""
     p = problem(dynamics, admissible, norm, coordinates, reset)
     best: tuple[Fraction, bernstein.Point] | None = None  # the largest attained value and where

@@ -50,7 +50,7 @@ def coefficients(poly: Poly, box: Box, degree: tuple[int, ...]) -> dict[tuple[in
         for exps, c in scaled.items():
             e = exps[i]
             for k in range(e + 1):
-                key = exps[:i] + (k,) + exps[i + 1:]
+                key = exps[:i] + (k,) + exps[i + 1 :]
                 out[key] = out.get(key, Fraction(0)) + c * comb(e, k) * lo ** (e - k) * width**k
         scaled = {k: v for k, v in out.items() if v}
     grid = dict(scaled)
@@ -59,7 +59,7 @@ def coefficients(poly: Poly, box: Box, degree: tuple[int, ...]) -> dict[tuple[in
         for exps, c in grid.items():
             j = exps[i]
             for k in range(j, d + 1):
-                key = exps[:i] + (k,) + exps[i + 1:]
+                key = exps[:i] + (k,) + exps[i + 1 :]
                 out[key] = out.get(key, Fraction(0)) + c * Fraction(comb(k, j), comb(d, j))
         grid = out
     full = {k: grid.get(k, Fraction(0)) for k in itertools.product(*(range(d + 1) for d in degree))}
@@ -110,11 +110,12 @@ def split(box: Box, degree: tuple[int, ...]) -> tuple[Box, Box]:
     i = max((j for j, d in enumerate(degree) if d > 0), key=lambda j: box[j][1] - box[j][0], default=0)
     lo, hi = box[i]
     mid = (lo + hi) / 2
-    return box[:i] + ((lo, mid),) + box[i + 1:], box[:i] + ((mid, hi),) + box[i + 1:]
+    return box[:i] + ((lo, mid),) + box[i + 1 :], box[:i] + ((mid, hi),) + box[i + 1 :]
 
 
-def maximise(poly: Poly, box: Box, feasible: Callable[[Point], bool], empty: Callable[[Box], bool],
-             max_boxes: int = MAX_BOXES) -> Maximum:
+def maximise(
+    poly: Poly, box: Box, feasible: Callable[[Point], bool], empty: Callable[[Box], bool], max_boxes: int = MAX_BOXES
+) -> Maximum:
     """Branch and bound: the best feasible corner value below, the largest open coefficient above.
 
     `feasible(point)` decides exactly whether a point lies in the operating set; `empty(box)`
@@ -135,8 +136,13 @@ def maximise(poly: Poly, box: Box, feasible: Callable[[Point], bool], empty: Cal
             return
         coeffs = coefficients(poly, b, degree)
         top = max(coeffs.values())
-        corners = [(v, c) for k, v in coeffs.items() if v > (lower if lower is not None else v - 1)
-                   for c in corners_of(b, k, degree) if feasible(c)]
+        corners = [
+            (v, c)
+            for k, v in coeffs.items()
+            if v > (lower if lower is not None else v - 1)
+            for c in corners_of(b, k, degree)
+            if feasible(c)
+        ]
         centre = tuple((lo + hi) / 2 for lo, hi in b)
         if feasible(centre):
             corners.append((evaluate(poly, centre), centre))

@@ -30,8 +30,10 @@ def to_poly(expr: sympy.Expr, variables: tuple[sympy.Symbol, ...]) -> bernstein.
 
 def rate(dynamics: DynamicsSpec) -> tuple[sympy.Expr, ...]:
     """g_i = sum_j dC_i/dx_j f_j: how fast each coordinate moves (the chain rule)."""
-    return tuple(sympy.expand(sum((sympy.diff(c, x) * f for x, f in zip(dynamics.state, dynamics.flow)), sympy.Integer(0)))
-                 for c in dynamics.certificate)
+    return tuple(
+        sympy.expand(sum((sympy.diff(c, x) * f for x, f in zip(dynamics.state, dynamics.flow)), sympy.Integer(0)))
+        for c in dynamics.certificate
+    )
 
 
 def norm_targets(g: tuple[sympy.Expr, ...], norm: NormSpec) -> tuple[tuple[sympy.Expr, ...], bool]:
@@ -109,8 +111,13 @@ class Problem:
         return max(_frac(sympy.Rational(t)) for t in targets)
 
 
-def problem(dynamics: DynamicsSpec, admissible: tuple[Constraint, ...], norm: NormSpec,
-            coordinates: tuple[sympy.Symbol, ...], reset: tuple[Fraction, ...] | None) -> Problem:
+def problem(
+    dynamics: DynamicsSpec,
+    admissible: tuple[Constraint, ...],
+    norm: NormSpec,
+    coordinates: tuple[sympy.Symbol, ...],
+    reset: tuple[Fraction, ...] | None,
+) -> Problem:
     g = rate(dynamics)
     targets, squared = norm_targets(g, norm)
     on_state = dict(zip(coordinates, dynamics.certificate))
@@ -135,11 +142,17 @@ def problem(dynamics: DynamicsSpec, admissible: tuple[Constraint, ...], norm: No
             raise SpecError(
                 f"the certificate's rate DC(x) f = {', '.join(sympy.sstr(e) for e in g)} depends on the state "
                 f"variable '{x.name}', which the operating set does not bound {side}, so the drift bound may be infinite",
-                dynamics.location, "dynamics.operating.box",
-                f"Bound it in the operating box, e.g. 'operating: {{box: {{{x.name}: [0, 30]}}}}'.")
+                dynamics.location,
+                "dynamics.operating.box",
+                f"Bound it in the operating box, e.g. 'operating: {{box: {{{x.name}: [0, 30]}}}}'.",
+            )
         if lo is not None and hi is not None and lo > hi:
-            raise SpecError(f"the operating set is empty: '{x.name}' must lie in [{lo}, {hi}]", dynamics.location,
-                            "dynamics.operating", "Widen the operating box or fix A.")
+            raise SpecError(
+                f"the operating set is empty: '{x.name}' must lie in [{lo}, {hi}]",
+                dynamics.location,
+                "dynamics.operating",
+                "Widen the operating box or fix A.",
+            )
     state_box = {x: (lo, hi) for x, (lo, hi) in bounds.items() if lo is not None and hi is not None}
     boxed = tuple(x for x in dynamics.state if x in state_box)
     ranged = dynamics.inputs + dynamics.disturbances
@@ -147,7 +160,20 @@ def problem(dynamics: DynamicsSpec, admissible: tuple[Constraint, ...], norm: No
     box = tuple(state_box[x] for x in boxed) + tuple((b.lo, b.hi) for b in ranged)
     start = dict(zip(coordinates, reset)) if reset is not None else {}
     filler = tuple((x, start.get(x, Fraction(0))) for x in dynamics.state if x not in boxed)
-    names = tuple((x, "state") for x in dynamics.state) + tuple((b.symbol, "input") for b in dynamics.inputs) \
+    names = (
+        tuple((x, "state") for x in dynamics.state)
+        + tuple((b.symbol, "input") for b in dynamics.inputs)
         + tuple((b.symbol, "disturbance") for b in dynamics.disturbances)
-    return Problem(variables, box, tuple(to_poly(t, variables) for t in targets), squared, g, tuple(constraints),
-                   filler, norm, names, dynamics.location)
+    )
+    return Problem(
+        variables,
+        box,
+        tuple(to_poly(t, variables) for t in targets),
+        squared,
+        g,
+        tuple(constraints),
+        filler,
+        norm,
+        names,
+        dynamics.location,
+    )

@@ -62,8 +62,7 @@ def parse_constraint(
     if not expr.free_symbols:
         allowed = ", ".join(sorted(variables)) or "(none)"
         raise SpecError(
-            f"{_quote(text)} does not depend on any coordinate; it is always true or always "
-            "false",
+            f"{_quote(text)} does not depend on any coordinate; it is always true or always false",
             whole,
             path or None,
             f"A constraint restricts the coordinates ({allowed}); remove it or fix the names.",

@@ -129,9 +129,7 @@ class _Parser:
                     self.current,
                     "Write an expression on both sides, e.g. 'gap >= 3'.",
                 )
-            raise self.error(
-                "the expression is empty", self.current, "Write a number or a formula."
-            )
+            raise self.error("the expression is empty", self.current, "Write a number or a formula.")
         value = self.expr()
         token = self.current
         if token.kind != "end":
@@ -178,9 +176,7 @@ class _Parser:
             op = self.advance()
             right = self.unary()
             if op.text == "*":
-                value = self._checked(
-                    _Value(value.expr * right.expr, value.degree + right.degree), op
-                )
+                value = self._checked(_Value(value.expr * right.expr, value.degree + right.degree), op)
             else:
                 value = self._divide(value, right, op)
         return value
@@ -247,9 +243,7 @@ class _Parser:
         )
         if self.current.kind == "end":
             raise self.error(f"this '(' in {_quote(self.text)} is never closed", opening, hint)
-        raise self.error(
-            f"expected ')' or an operator, found {self.current.text!r}", self.current, hint
-        )
+        raise self.error(f"expected ')' or an operator, found {self.current.text!r}", self.current, hint)
 
     def name(self, token: Token) -> _Value:
         if token.text in self.variables:
@@ -266,9 +260,7 @@ class _Parser:
         if name == "s":
             return "'s' (the time since the last reset) is only allowed in trajectories"
         if name == "h":
-            return (
-                "'h' (the elapsed time of a modulus of continuity) is only allowed in drift moduli"
-            )
+            return "'h' (the elapsed time of a modulus of continuity) is only allowed in drift moduli"
         return f"unknown name {name!r}"
 
     def _unknown_hint(self, name: str) -> str:
@@ -315,13 +307,10 @@ class _Parser:
         if fn in ("sqrt", "abs") and count != 1:
             raise self.error(f"{fn} takes one argument, got {count}", name, f"Write '{fn}(x)'.")
         if fn in ("max", "min") and count < 2:
-            raise self.error(
-                f"{fn} takes at least two arguments, got {count}", name, f"Write '{fn}(a, b)'."
-            )
+            raise self.error(f"{fn} takes at least two arguments, got {count}", name, f"Write '{fn}(a, b)'.")
         if self.polynomial and any(not a.constant for a in args):
             raise self.error(
-                f"{fn}(...) of a coordinate is not allowed here: constraints must be polynomial "
-                "in the coordinates",
+                f"{fn}(...) of a coordinate is not allowed here: constraints must be polynomial in the coordinates",
                 name,
                 "Rewrite without sqrt/abs/max/min, e.g. 'abs(x) <= 1' as two constraints "
                 "'x <= 1' and 'x >= -1', or square both sides of a sqrt.",
@@ -369,8 +358,7 @@ class _Parser:
         divisor = right.expr
         if not right.constant:
             raise self.error(
-                f"division by an expression is not supported; divide by a number (the divisor "
-                f"here is {_short(divisor)})",
+                f"division by an expression is not supported; divide by a number (the divisor here is {_short(divisor)})",
                 op,
                 "Multiply both sides out, or write the constant divisor, e.g. 'x/2'.",
             )
@@ -403,8 +391,7 @@ class _Parser:
         if not base.constant:
             if value.denominator != 1 or value < 0:
                 raise self.error(
-                    f"the exponent of an expression with names must be an integer from 0 to "
-                    f"{MAX_EXPONENT}, not {_short(value)}",
+                    f"the exponent of an expression with names must be an integer from 0 to {MAX_EXPONENT}, not {_short(value)}",
                     op,
                     "For a square root write 'sqrt(x)'; a negative exponent would divide by an "
                     "expression, which is not supported.",
@@ -422,9 +409,7 @@ class _Parser:
                     "Use a non-negative base.",
                 )
             if b.is_nonnegative is not True:
-                raise self.error(
-                    f"cannot decide that {_short(b)} is non-negative", op, "Simplify the base."
-                )
+                raise self.error(f"cannot decide that {_short(b)} is non-negative", op, "Simplify the base.")
         if b.is_Rational:
             bits = max(int(b.p).bit_length(), int(b.q).bit_length()) * abs(value)
             if bits > MAX_CONSTANT_BITS:
@@ -449,15 +434,19 @@ class _Parser:
     def _finish(self, value: _Value) -> _Value:
         expr = value.expr
         if expr.has(sympy.zoo, sympy.oo, -sympy.oo, sympy.nan, sympy.I):
-            raise self.origin.error(
-                f"{_quote(self.text)} is not a finite real value", 0, "Check the formula."
-            )
+            raise self.origin.error(f"{_quote(self.text)} is not a finite real value", 0, "Check the formula.")
         return value
 
 
 # a time unit written after a number (`500 ms`): its length in seconds
-TIME_UNITS = {"s": Fraction(1), "sec": Fraction(1), "ms": Fraction(1, 1000), "us": Fraction(1, 10**6),
-              "min": Fraction(60), "h": Fraction(3600)}
+TIME_UNITS = {
+    "s": Fraction(1),
+    "sec": Fraction(1),
+    "ms": Fraction(1, 1000),
+    "us": Fraction(1, 10**6),
+    "min": Fraction(60),
+    "h": Fraction(3600),
+}
 
 
 def _seconds(number: Token, unit: Token) -> str | None:
@@ -466,4 +455,3 @@ def _seconds(number: Token, unit: Token) -> str | None:
         return None
     value = sympy.Rational(Fraction(number.text) * TIME_UNITS[unit.text])
     return decimal(value) if is_terminating(value) else str(value)
-

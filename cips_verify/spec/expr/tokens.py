@@ -111,9 +111,7 @@ def tokenize(text: str, origin: _Origin) -> list[Token]:
             raise origin.error(
                 f"unexpected character {shown} in {_quote(text)}",
                 position,
-                _CHARACTER_HINTS.get(
-                    char, "Expressions use numbers, names, + - * / **, parentheses and commas."
-                ),
+                _CHARACTER_HINTS.get(char, "Expressions use numbers, names, + - * / **, parentheses and commas."),
             )
         kind = match.lastgroup or ""
         if kind != "space":
@@ -138,8 +136,7 @@ def number_value(literal: str, origin: _Origin, offset: int) -> Fraction:
         return Fraction(0)
     if len(digits.rstrip("0")) > MAX_SIGNIFICANT_DIGITS:
         raise origin.error(
-            f"the number {_quote(literal)} has more than {MAX_SIGNIFICANT_DIGITS} significant "
-            "digits",
+            f"the number {_quote(literal)} has more than {MAX_SIGNIFICANT_DIGITS} significant digits",
             offset,
             "Round it; no measured quantity is known that precisely.",
         )

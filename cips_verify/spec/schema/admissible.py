@@ -14,9 +14,7 @@ from .nodes import _check_keys, _Context, _optional, _sequence
 from .values import _constraint
 
 
-def _admissible(
-    node: YNode, variables: Mapping[str, sympy.Symbol], ctx: _Context
-) -> tuple[AdmissibleEntry, ...]:
+def _admissible(node: YNode, variables: Mapping[str, sympy.Symbol], ctx: _Context) -> tuple[AdmissibleEntry, ...]:
     first = next(iter(variables))
     items = _sequence(node, "admissible", f"admissible: [{first} >= 0]").items
     if not items:
@@ -33,9 +31,7 @@ def _admissible(
             entries.append(AdmissibleEntry(_constraint(item, path, variables, ctx)))
             continue
         ctx.visit(path, item)
-        _check_keys(
-            item, path, ("constraint", "drift"), {"constraint": f"constraint: {first} >= 0"}
-        )
+        _check_keys(item, path, ("constraint", "drift"), {"constraint": f"constraint: {first} >= 0"})
         constraint_node = item.get("constraint")
         assert constraint_node is not None
         constraint = _constraint(constraint_node, f"{path}.constraint", variables, ctx)

@@ -83,8 +83,7 @@ def _summary(top: YMap, ctx: _Context) -> str:
     return _scalar(node, "summary", "summary: what this system is").text.strip()
 
 
-def _derived(dynamics: DynamicsSpec, admissible: tuple[AdmissibleEntry, ...], space: SpaceSpec,
-             reset: ResetSpec) -> Drift:
+def _derived(dynamics: DynamicsSpec, admissible: tuple[AdmissibleEntry, ...], space: SpaceSpec, reset: ResetSpec) -> Drift:
     """Without `drift:`, the drift is the bound the dynamics imply, so that every
     later stage (erosion, horizons, export, simulate) reads one drift. The bound is exact
     arithmetic on the spec alone (`model.dynamics`, imported here so that a spec without

@@ -29,8 +29,7 @@ def _drift(node: YNode, path: str, ctx: _Context) -> Drift:
     if len(forms) != 1:
         found = "none of them" if not forms else " and ".join(repr(f) for f in forms)
         raise SpecError(
-            "a drift bound gives exactly one of 'lipschitz', 'modulus' or 'combine', found "
-            f"{found}",
+            f"a drift bound gives exactly one of 'lipschitz', 'modulus' or 'combine', found {found}",
             drift.location,
             path,
             "Write e.g. '{lipschitz: 8.5}' or '{modulus: \"max(0.55*h, 0.95*sqrt(h))\"}'.",
@@ -62,8 +61,7 @@ def _drift(node: YNode, path: str, ctx: _Context) -> Drift:
                 f"the modulus {quoted(text)} does not depend on h",
                 value.location,
                 f"{path}.modulus",
-                f"A modulus w(h) bounds the change over a time h; for a constant rate write "
-                f"'{{lipschitz: {text}}}'.",
+                f"A modulus w(h) bounds the change over a time h; for a constant rate write '{{lipschitz: {text}}}'.",
             )
         _require_defined(modulus, text, value.location, f"{path}.modulus")
         return Drift(modulus, None, text, drift.location)
@@ -101,8 +99,11 @@ def _require_defined(modulus: sympy.Expr, text: str, location, path: str) -> Non
 
 def _sqrt_arguments(expr: sympy.Expr) -> list[sympy.Expr]:
     """Arguments of every square root (and power p/2) in w, innermost first."""
-    found = [p.base for p in sympy.postorder_traversal(expr)
-             if isinstance(p, sympy.Pow) and p.exp.is_Rational and p.exp.q == 2 and p.base.has(H)]
+    found = [
+        p.base
+        for p in sympy.postorder_traversal(expr)
+        if isinstance(p, sympy.Pow) and p.exp.is_Rational and p.exp.q == 2 and p.base.has(H)
+    ]
     return list(dict.fromkeys(found))
 
 

@@ -28,11 +28,20 @@ _EXAMPLE = "dynamics: {state: [gap, v], flow: {gap: v, v: a}, inputs: {a: [-8, 2
 def _name(node: YNode, path: str, taken: set[str]) -> str:
     name = _scalar(node, path, "v").text.strip()
     if not COORDINATE_PATTERN.fullmatch(name) or name in RESERVED_NAMES:
-        raise SpecError(f"{quoted(name)} is not a valid variable name (a letter, then letters, digits and '_'; "
-                        "not s, h, sqrt, max, min or abs)", node.location, path, "Write e.g. 'v_f'.")
+        raise SpecError(
+            f"{quoted(name)} is not a valid variable name (a letter, then letters, digits and '_'; "
+            "not s, h, sqrt, max, min or abs)",
+            node.location,
+            path,
+            "Write e.g. 'v_f'.",
+        )
     if name in taken:
-        raise SpecError(f"the name {name!r} is used twice in dynamics", node.location, path,
-                        "Give every state variable, input and disturbance its own name.")
+        raise SpecError(
+            f"the name {name!r} is used twice in dynamics",
+            node.location,
+            path,
+            "Give every state variable, input and disturbance its own name.",
+        )
     taken.add(name)
     return name
 
@@ -40,13 +49,18 @@ def _name(node: YNode, path: str, taken: set[str]) -> str:
 def _interval(node: YNode, path: str, ctx: _Context) -> tuple:
     pair = _sequence(node, path, "[-1, 1]")
     if len(pair.items) != 2:
-        raise SpecError(f"expected [lo, hi], found {len(pair.items)} values", pair.location, path,
-                        "Write the bounds as two numbers, e.g. [-1, 1]; an unbounded quantity has no drift bound.")
+        raise SpecError(
+            f"expected [lo, hi], found {len(pair.items)} values",
+            pair.location,
+            path,
+            "Write the bounds as two numbers, e.g. [-1, 1]; an unbounded quantity has no drift bound.",
+        )
     lo, lo_text = _number(pair.items[0], f"{path}[0]", "-1")
     hi, hi_text = _number(pair.items[1], f"{path}[1]", "1")
     if lo > hi:
-        raise SpecError(f"the interval [{_shown(lo_text, lo)}, {_shown(hi_text, hi)}] is empty", pair.location,
-                        path, "Write lo <= hi.")
+        raise SpecError(
+            f"the interval [{_shown(lo_text, lo)}, {_shown(hi_text, hi)}] is empty", pair.location, path, "Write lo <= hi."
+        )
     ctx.visit(path, node)
     return lo, hi
 
@@ -65,13 +79,23 @@ def _boxes(node: YNode | None, path: str, taken: set[str], ctx: _Context) -> tup
 
 def _polynomial(node: YNode, path: str, variables: Mapping[str, sympy.Symbol], example: str) -> sympy.Expr:
     scalar = _expression_scalar(node, path, example)
-    expr = parse_expression(scalar.text, variables, location=scalar.text_location or scalar.location, path=path,
-                            polynomial=True, exact_columns=scalar.text_location is not None)
+    expr = parse_expression(
+        scalar.text,
+        variables,
+        location=scalar.text_location or scalar.location,
+        path=path,
+        polynomial=True,
+        exact_columns=scalar.text_location is not None,
+    )
     coefficients = sympy.Poly(sympy.expand(expr), *variables.values()).coeffs()
     if not all(c.is_Rational for c in coefficients):
-        raise SpecError(f"{quoted(scalar.text.strip())} has an irrational coefficient; the dynamics must be a "
-                        "polynomial with rational coefficients", scalar.location, path,
-                        "Round the coefficient to a decimal, e.g. 1.4142 for sqrt(2), on the safe side.")
+        raise SpecError(
+            f"{quoted(scalar.text.strip())} has an irrational coefficient; the dynamics must be a "
+            "polynomial with rational coefficients",
+            scalar.location,
+            path,
+            "Round the coefficient to a decimal, e.g. 1.4142 for sqrt(2), on the safe side.",
+        )
     return expr
 
 
@@ -116,20 +140,26 @@ def _dynamics(node: YNode, coordinates: tuple[str, ...], ctx: _Context) -> Dynam
     flow_node = _required(dynamics, "flow", "dynamics.flow", ctx)
     flow = _mapping(flow_node, "dynamics.flow", "flow: {gap: v, v: a}")
     _check_keys(flow, "dynamics.flow", tuple(state), {x: f"{x}: 0" for x in state})
-    rates = tuple(_polynomial(_required(flow, x, f"dynamics.flow.{x}", ctx), f"dynamics.flow.{x}", variables, "v - a")
-                  for x in state)
+    rates = tuple(
+        _polynomial(_required(flow, x, f"dynamics.flow.{x}", ctx), f"dynamics.flow.{x}", variables, "v - a") for x in state
+    )
     certificate_node = _optional(dynamics, "certificate")
     if certificate_node is None:
         missing = [c for c in coordinates if c not in state]
         if missing:
-            raise SpecError(f"the coordinate {missing[0]!r} is not a state variable, so the certificate is not the "
-                            "state itself", node.location, "dynamics.certificate",
-                            f"Give C(x) per coordinate, e.g. 'certificate: {{{missing[0]}: <polynomial in the state>}}'.")
+            raise SpecError(
+                f"the coordinate {missing[0]!r} is not a state variable, so the certificate is not the state itself",
+                node.location,
+                "dynamics.certificate",
+                f"Give C(x) per coordinate, e.g. 'certificate: {{{missing[0]}: <polynomial in the state>}}'.",
+            )
         certificate = tuple(state[c] for c in coordinates)
     else:
         mapping = _mapping(certificate_node, "dynamics.certificate", f"certificate: {{{coordinates[0]}: x}}")
         _check_keys(mapping, "dynamics.certificate", coordinates, {c: f"{c}: x" for c in coordinates})
-        certificate = tuple(_polynomial(_required(mapping, c, f"dynamics.certificate.{c}", ctx), f"dynamics.certificate.{c}",
-                                        state, "x") for c in coordinates)
+        certificate = tuple(
+            _polynomial(_required(mapping, c, f"dynamics.certificate.{c}", ctx), f"dynamics.certificate.{c}", state, "x")
+            for c in coordinates
+        )
     box, invariant = _operating(_optional(dynamics, "operating"), state, ctx)
     return DynamicsSpec(tuple(state.values()), inputs, disturbances, rates, certificate, box, invariant, node.location)

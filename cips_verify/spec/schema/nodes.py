@@ -61,9 +61,7 @@ def _join(path: str, key: str) -> str:
     return f"{path}.{key}" if path else key
 
 
-def _check_keys(
-    node: YMap, path: str, allowed: tuple[str, ...], required: Mapping[str, str]
-) -> None:
+def _check_keys(node: YMap, path: str, allowed: tuple[str, ...], required: Mapping[str, str]) -> None:
     """Refuse unknown keys (with a suggestion) and name the first missing required key."""
     for key, _ in node.items:
         if key.text in allowed:

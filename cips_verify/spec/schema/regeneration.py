@@ -42,9 +42,7 @@ def _reset(node: YNode, variables: Mapping[str, sympy.Symbol], ctx: _Context) ->
 def _trajectory(node: YNode, coordinates: tuple[str, ...], ctx: _Context) -> TrajectorySpec:
     example = "{" + ", ".join(f'{c}: "20 - 8.5*s"' for c in coordinates) + "}"
     trajectory = _mapping(node, "trajectory", f"trajectory: {example}")
-    _check_keys(
-        trajectory, "trajectory", coordinates, {c: f'{c}: "20 - 8.5*s"' for c in coordinates}
-    )
+    _check_keys(trajectory, "trajectory", coordinates, {c: f'{c}: "20 - 8.5*s"' for c in coordinates})
     components, texts = [], []
     for coordinate in coordinates:
         path = f"trajectory.{coordinate}"

@@ -46,16 +46,13 @@ def _coordinates(node: YNode, ctx: _Context) -> tuple[str, ...]:
             )
         if name in RESERVED_NAMES:
             raise SpecError(
-                f"{name!r} is reserved (s: time since reset, h: elapsed time, and the functions "
-                "sqrt, abs, max, min)",
+                f"{name!r} is reserved (s: time since reset, h: elapsed time, and the functions sqrt, abs, max, min)",
                 item.location,
                 item_path,
                 f"Rename the coordinate, e.g. '{name}_'.",
             )
         if name in names:
-            raise SpecError(
-                f"coordinate {name!r} is listed twice", item.location, item_path, "List it once."
-            )
+            raise SpecError(f"coordinate {name!r} is listed twice", item.location, item_path, "List it once.")
         names.append(name)
     return tuple(names)
 
@@ -84,13 +81,7 @@ def _norm(space: YMap, coordinates: tuple[str, ...], ctx: _Context) -> NormSpec:
     path = "space.norm"
     ctx.visit(path, node)
     n = len(coordinates)
-    identity = (
-        "["
-        + ", ".join(
-            "[" + ", ".join("1" if i == j else "0" for j in range(n)) + "]" for i in range(n)
-        )
-        + "]"
-    )
+    identity = "[" + ", ".join("[" + ", ".join("1" if i == j else "0" for j in range(n)) + "]" for i in range(n)) + "]"
     if isinstance(node, YScalar):
         kind = node.text.strip()
         named = next((k for k in NORMS if k == kind), None)  # the kind as the NormKind it names
@@ -111,9 +102,7 @@ def _norm(space: YMap, coordinates: tuple[str, ...], ctx: _Context) -> NormSpec:
         )
     norm = _mapping(node, path, f"norm: {{weighted: {identity}}}")
     _check_keys(norm, path, ("weighted",), {"weighted": f"weighted: {identity}"})
-    return NormSpec(
-        "weighted", _matrix(_required(norm, "weighted", f"{path}.weighted", ctx), n, identity, ctx)
-    )
+    return NormSpec("weighted", _matrix(_required(norm, "weighted", f"{path}.weighted", ctx), n, identity, ctx))
 
 
 def _matrix(node: YNode, n: int, identity: str, ctx: _Context) -> tuple[tuple[Fraction, ...], ...]:
@@ -145,8 +134,7 @@ def _matrix(node: YNode, n: int, identity: str, ctx: _Context) -> tuple[tuple[Fr
         for j in range(i + 1, n):
             if matrix[i][j] != matrix[j][i]:
                 raise SpecError(
-                    f"the matrix is not symmetric: entry [{i}][{j}] is {matrix[i][j]} but "
-                    f"[{j}][{i}] is {matrix[j][i]}",
+                    f"the matrix is not symmetric: entry [{i}][{j}] is {matrix[i][j]} but [{j}][{i}] is {matrix[j][i]}",
                     places[j][i].location,
                     f"{path}[{j}][{i}]",
                     "A weighted norm sqrt(x'Wx) uses a symmetric W; make the two entries equal.",

@@ -38,8 +38,7 @@ def _timing(node: YNode, ctx: _Context) -> TimingSpec:
             f"{_shown(text, latency)} is a negative latency",
             latency_node.location,
             "timing.latency",
-            "Write the time from a regeneration request to its effect in seconds (0 or more), "
-            "e.g. 0.1.",
+            "Write the time from a regeneration request to its effect in seconds (0 or more), e.g. 0.1.",
         )
     takes_effect: TakesEffect = "on_completion"
     effect_node = _optional(timing, "takes_effect")

@@ -32,9 +32,7 @@ def _expression_scalar(node: YNode, path: str, example: str) -> YScalar:
     return scalar
 
 
-def _expression(
-    node: YNode, path: str, variables: Mapping[str, sympy.Symbol], example: str
-) -> tuple[sympy.Expr, str]:
+def _expression(node: YNode, path: str, variables: Mapping[str, sympy.Symbol], example: str) -> tuple[sympy.Expr, str]:
     scalar = _expression_scalar(node, path, example)
     location = scalar.text_location or scalar.location
     expr = parse_expression(
@@ -69,9 +67,7 @@ def _shown(text: str, value: Fraction) -> str:
     return text if _LITERAL.fullmatch(text) or text == str(value) else f"{text} (= {value})"
 
 
-def _constraint(
-    node: YNode, path: str, variables: Mapping[str, sympy.Symbol], ctx: _Context
-) -> Constraint:
+def _constraint(node: YNode, path: str, variables: Mapping[str, sympy.Symbol], ctx: _Context) -> Constraint:
     first = next(iter(variables), "x")
     scalar = _expression_scalar(node, path, f"{first} >= 0")
     ctx.visit(path, scalar)
@@ -90,7 +86,5 @@ def _constraints(
     first = next(iter(variables), "x")
     items = _sequence(node, path, f"[{first} >= 0]").items
     if not items and not empty:
-        raise SpecError(
-            "the list of constraints is empty", node.location, path, f"Write e.g. '[{first} >= 0]'."
-        )
+        raise SpecError("the list of constraints is empty", node.location, path, f"Write e.g. '[{first} >= 0]'.")
     return tuple(_constraint(item, f"{path}[{i}]", variables, ctx) for i, item in enumerate(items))
