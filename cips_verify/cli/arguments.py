@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import math
 import sys
+from typing import NoReturn
 
 from ..foundation.errors import ExitCode
 
@@ -16,7 +17,7 @@ from ..foundation.errors import ExitCode
 class Parser(argparse.ArgumentParser):
     """argparse with this tool's exit code for usage errors; every subcommand uses it."""
 
-    def error(self, message: str) -> None:  # argparse would exit 2, which means "unknown" here
+    def error(self, message: str) -> NoReturn:  # argparse would exit 2, which means "unknown" here
         self.print_usage(sys.stderr)
         sys.stderr.write(f"{self.prog}: error: {message}\n")
         raise SystemExit(ExitCode.INVALID)
