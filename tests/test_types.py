@@ -24,8 +24,6 @@ ROOT = Path(__file__).resolve().parents[1]
 # Still to be typed: mypy has findings in each. Their owners type them and take them out of this
 # tuple; it is to end empty.
 NOT_YET_TYPED = (
-    "cips_verify/cli/arguments.py",
-    "cips_verify/obligations/chance.py",
     "cips_verify/quantities/sos.py",
     "cips_verify/simulation/arith.py",
     "cips_verify/simulation/geometry.py",
@@ -49,8 +47,6 @@ NOT_YET_TYPED = (
     "cips_verify/sos/sdp.py",
     "cips_verify/sos/verify.py",
     "cips_verify/sos/volume.py",
-    "cips_verify/stochastic/linear.py",
-    "cips_verify/stochastic/model.py",
 )
 
 FINDING = re.compile(r"^(?P<path>[^:\s]+\.py):\d+(?::\d+)?: error: ")

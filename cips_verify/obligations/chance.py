@@ -20,12 +20,13 @@ from fractions import Fraction
 import sympy
 
 from ..foundation.numbers import show
+from ..model.shapes import Halfspace
 from ..quantities.derive import latest_request, takes_effect
 from ..quantities.horizon import linear_program
 from ..stochastic.envelope import Boundary, Chance
 from ..stochastic.gauss import exact
 from ..stochastic.laws import Ball, Polyhedron
-from ..stochastic.model import Outside, chance_of, rational
+from ..stochastic.model import Outside, chance_of, noise, rational
 from ..stochastic.passage import Enclosure
 from .base import Context, Meta, Result, Verdict, result
 
@@ -68,7 +69,7 @@ def check_class(ctx: Context) -> Result:
         return result(CLASS, None, Verdict.REFUTED, chance.reason, seconds=time.monotonic() - start, counterexample=chance.reason)
     if isinstance(chance, Outside):
         return result(CLASS, None, Verdict.UNKNOWN, f"not decided: {chance.reason}", seconds=time.monotonic() - start)
-    sigma = ctx.model.spec.drift.brownian
+    sigma, _ = noise(ctx.model)
     shape = "a euclidean ball" if isinstance(chance.law, Ball) else "polyhedral"
     return result(
         CLASS,
@@ -232,7 +233,9 @@ def check_claims(ctx: Context) -> list[Result] | None:
     return out
 
 
-def _trigger_claim(ctx: Context, chance: Chance, claimed: Fraction):
+def _trigger_claim(ctx: Context, chance: Chance, claimed: Fraction | None):
+    if claimed is None:  # not from the parser, which gives every trigger_time claim its value
+        raise ValueError("a trigger_time claim without its value")
     model = ctx.model
     value = rational(claimed)
     effect = takes_effect(model, value)
@@ -283,6 +286,8 @@ def _region_claim(ctx: Context, chance: Chance, constraints) -> tuple:
     margins = []
     for line in chance.law.lines:
         face = model.pieces[line.index].shape
+        if not isinstance(face, Halfspace):  # `linear.law` builds a Polyhedron's lines from halfspaces only
+            raise ValueError(f"piece {line.index} is no halfspace, so no face of a polyhedron")
         status, least = linear_program(face.normal, rows)
         if status == "infeasible":
             return (Verdict.UNKNOWN, f"robust region [{text}] is empty", {})

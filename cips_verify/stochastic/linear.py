@@ -23,7 +23,7 @@ from fractions import Fraction
 
 import sympy
 
-from ..model import Model
+from ..model import Model, Piece
 from ..model.shapes import Ellipsoid, Halfspace
 from ..spec.types import H
 from .laws import Ball, Line, Polyhedron
@@ -35,7 +35,10 @@ class OutsideClass(Exception):
 
 def lipschitz(model: Model) -> sympy.Rational:
     """L of the deterministic part: its modulus must be L h (0 when there is none)."""
-    modulus = sympy.expand(model.spec.drift.modulus)
+    drift = model.spec.drift
+    if drift is None:
+        raise OutsideClass("no global drift bound: only a drift of the whole state beside Brownian noise is decided")
+    modulus = sympy.expand(drift.modulus)
     rate = sympy.simplify(modulus / H) if modulus != 0 else sympy.Integer(0)
     if not (isinstance(rate, sympy.Rational) and rate >= 0):
         raise OutsideClass(
@@ -57,10 +60,11 @@ def law(model: Model, sigma: Fraction) -> Polyhedron | Ball:
     rate = lipschitz(model)
     noise = sympy.Rational(sigma.numerator, sigma.denominator)
     out = []
-    if model.reset_point is None:
+    reset = model.reset_point
+    if reset is None:
         raise OutsideClass("a reset set: the horizon from its worst point is not decided under noise")
-    if len(model.pieces) == 1 and isinstance(model.pieces[0].shape, Ellipsoid):
-        return _ball(model, model.pieces[0], rate, noise)
+    if len(model.pieces) == 1 and isinstance(shape := model.pieces[0].shape, Ellipsoid):
+        return _ball(model, model.pieces[0], shape, reset, rate, noise)
     for piece in model.pieces:
         if not isinstance(piece.shape, Halfspace):
             raise OutsideClass(
@@ -70,16 +74,16 @@ def law(model: Model, sigma: Fraction) -> Polyhedron | Ball:
         normal = tuple(sympy.Rational(v) for v in piece.shape.normal)
         dual = sympy.radsimp(model.norm.dual(normal))
         scale = sympy.sqrt(sum(v * v for v in normal))
-        start = None
-        if model.reset_point is not None:
-            start = sympy.Rational(piece.expr.xreplace(dict(zip(model.symbols, model.reset_point))))
+        start = sympy.Rational(piece.expr.xreplace(dict(zip(model.symbols, reset))))
         out.append(Line(piece.index, piece.constraint.text, rate * dual, noise * scale, dual, start))
     return Polyhedron(tuple(out))
 
 
-def _ball(model: Model, piece, rate: sympy.Rational, noise: sympy.Rational) -> Ball:
-    """|x - c| <= R in the euclidean norm (the matrix of the quadric a multiple of I)."""
-    shape = piece.shape
+def _ball(
+    model: Model, piece: Piece, shape: Ellipsoid, reset: tuple[sympy.Rational, ...], rate: sympy.Rational, noise: sympy.Rational
+) -> Ball:
+    """|x - c| <= R in the euclidean norm (the matrix of the quadric a multiple of I); `shape`
+    is the piece's, already known to be an ellipsoid."""
     n = len(model.symbols)
     if (
         not shape.inside
@@ -95,5 +99,5 @@ def _ball(model: Model, piece, rate: sympy.Rational, noise: sympy.Rational) -> B
             else f"'{piece.constraint.text}' is not a ball of the euclidean norm (an ellipsoid or a complement)"
         )
     radius = sympy.sqrt(sympy.Rational(shape.radius_squared / shape.matrix[0, 0]))
-    distance = sympy.sqrt(sum((p - c) ** 2 for p, c in zip(model.reset_point, shape.center)))
+    distance = sympy.sqrt(sum((p - c) ** 2 for p, c in zip(reset, shape.center)))
     return Ball(rate, noise, sympy.radsimp(radius), sympy.radsimp(radius - distance), n, piece.index, piece.constraint.text)

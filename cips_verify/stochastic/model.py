@@ -19,6 +19,7 @@ from fractions import Fraction
 import sympy
 
 from ..model import Model
+from ..model.shapes import Ellipsoid
 from ..quantities.derive import Binding, Quantities, latest_request
 from ..quantities.horizon import Crossing
 from .envelope import Chance, derive
@@ -40,17 +41,31 @@ def rational(value: Fraction) -> sympy.Rational:
     return sympy.Rational(value.numerator, value.denominator)
 
 
+def noise(model: Model) -> tuple[Fraction, Fraction]:
+    """sigma of the spec's brownian source and its risk. The parser gives a spec a risk exactly
+    when its drift has a brownian source, and only such a spec reaches the chance quantities, so
+    a model without them here is a caller's error, never a spec's."""
+    drift = model.spec.drift
+    sigma = None if drift is None else drift.brownian
+    risk = model.spec.risk
+    if sigma is None or risk is None:
+        raise ValueError(f"{model.spec.source}: no brownian source with a risk, so no chance quantity applies")
+    return sigma, risk
+
+
 @functools.lru_cache(maxsize=16)
 def chance_of(model: Model) -> Chance | Outside:
     """The chance quantities of a model with a brownian source (computed once per model: every
     chance obligation reads them)."""
-    spec = model.spec
+    sigma, risk = noise(model)
     try:
-        found = law(model, spec.drift.brownian)
+        found = law(model, sigma)
     except OutsideClass as why:
         return Outside(str(why))
     starts = [(found.start, found.text)] if isinstance(found, Ball) else [(line.start, line.text) for line in found.lines]
     for start, text in starts:
+        if start is None:  # only a reset set has no margin, and `law` refuses one before any face
+            raise ValueError(f"'{text}' has no margin at the reset")
         if not start > 0:
             return Outside(
                 f"the reset is {'on the boundary of' if start == 0 else 'outside'} '{text}' (margin "
@@ -59,7 +74,7 @@ def chance_of(model: Model) -> Chance | Outside:
             )
     try:
         return derive(
-            found, spec.risk, Fraction(str(model.window)), Fraction(str(model.sample_period)), Fraction(str(model.blind_time))
+            found, risk, Fraction(str(model.window)), Fraction(str(model.sample_period)), Fraction(str(model.blind_time))
         )
     except ValueError as why:  # the risk is spent before any grid time the search reaches
         return Outside(str(why))
@@ -113,7 +128,10 @@ def robust_region(model: Model, law: Polyhedron | Ball, rho: sympy.Rational) -> 
     if isinstance(law, Ball):
         if not law.radius > rho:
             return (sympy.Integer(-1),)  # nothing is left: -1 >= 0, as model.robust_region writes it
-        center = model.pieces[law.index].shape.center
+        shape = model.pieces[law.index].shape
+        if not isinstance(shape, Ellipsoid):  # `linear.law` builds a Ball from an ellipsoid piece only
+            raise ValueError(f"piece {law.index} is no ellipsoid, so no ball's centre")
+        center = shape.center
         return (sympy.expand((law.radius - rho) ** 2 - sum((x - c) ** 2 for x, c in zip(model.symbols, center))),)
     return tuple(sympy.expand(model.pieces[line.index].expr - rho * line.dual) for line in law.lines)
 
