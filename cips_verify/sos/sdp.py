@@ -22,6 +22,7 @@ from fractions import Fraction
 import numpy as np
 
 from ..foundation.errors import optional
+from . import isolated
 from .blocks import PURPOSE, BlockSdp, Size, estimate, refusal, solve_blocks
 from .certificate import Monomial
 from .polys import power_of_two
@@ -62,7 +63,7 @@ def solve(program: Program, margin: float, solvers: tuple[str, ...] = SOLVERS) -
     last = None
     for name in solvers:
         last = _clarabel(program, sdp) if name == "CLARABEL" else _cvxpy(program, sdp, name)
-        if last.ok:
+        if last.ok or last.status.startswith("crashed"):  # a crash (an abort) would recur in the fallback, in this process
             return last
     return last
 
@@ -118,8 +119,12 @@ def _numeric(
 
 
 def _clarabel(program: Program, sdp: BlockSdp) -> Numeric:
-    """The block SDP handed to Clarabel directly (`blocks.py`: no cvxpy import on the way)."""
-    found = solve_blocks(sdp, tolerance=1e-8)
+    """The block SDP handed to Clarabel directly (`blocks.py`: no cvxpy import on the way), in a
+    child process when it is large (`isolated`: an interrupt ends it at once, an abort is a failure)."""
+    try:
+        found = isolated.run(solve_blocks, sdp, 1e-8, estimate=estimate(sdp.sizes, sdp.rows, len(sdp.entries)).bytes)
+    except isolated.Crashed as why:
+        return Numeric("CLARABEL", f"crashed: {why}", 0.0, None, (), ())
     status = (
         "optimal"
         if found.status == "Solved"
