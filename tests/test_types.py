@@ -34,19 +34,7 @@ NOT_YET_TYPED = (
     "cips_verify/simulation/replay.py",
     "cips_verify/simulation/safety.py",
     "cips_verify/simulation/scenarios.py",
-    "cips_verify/sos/blocks.py",
-    "cips_verify/sos/containment.py",
-    "cips_verify/sos/distance.py",
-    "cips_verify/sos/escape.py",
-    "cips_verify/sos/identity.py",
-    "cips_verify/sos/nearest.py",
-    "cips_verify/sos/polys.py",
-    "cips_verify/sos/problem.py",
-    "cips_verify/sos/region_distance.py",
-    "cips_verify/sos/rounding.py",
     "cips_verify/sos/sdp.py",
-    "cips_verify/sos/verify.py",
-    "cips_verify/sos/volume.py",
 )
 
 FINDING = re.compile(r"^(?P<path>[^:\s]+\.py):\d+(?::\d+)?: error: ")

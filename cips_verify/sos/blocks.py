@@ -134,7 +134,8 @@ def solve_blocks(sdp: BlockSdp, tolerance: float = 1e-10, memory: int | None = N
         offsets.append(k)
         k += size * (size + 1) // 2
     first_free = k
-    t_index = first_free + sdp.nfree if sdp.margin is None else None
+    fixed = sdp.margin  # None exactly when the margin t is a variable, at t_index
+    t_index = first_free + sdp.nfree if fixed is None else None
     nvars = first_free + sdp.nfree + (1 if t_index is not None else 0)
 
     def slot(block: int, i: int, j: int) -> int:
@@ -166,7 +167,7 @@ def solve_blocks(sdp: BlockSdp, tolerance: float = 1e-10, memory: int | None = N
                 rows.append(at)
                 cols.append(t_index)
                 vals.append(diagonal)
-            b.append(-sdp.margin * diagonal if t_index is None else 0.0)
+            b.append(-fixed * diagonal if fixed is not None else 0.0)
             at += 1
         cones.append(cone)
     q = np.zeros(nvars)
@@ -196,7 +197,7 @@ def solve_blocks(sdp: BlockSdp, tolerance: float = 1e-10, memory: int | None = N
                 v = x[slot(block, i, j)]
                 m[i, j] = m[j, i] = v if i == j else v / ROOT2
         blocks.append(m)
-    margin = float(x[t_index]) if t_index is not None else float(sdp.margin)
+    margin = float(fixed) if fixed is not None else float(x[t_index])
     return BlockSolution(
         str(found.status), time.perf_counter() - start, tuple(blocks), x[first_free : first_free + sdp.nfree], margin
     )

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import sympy
 
-from ..model.norms import Norm
+from ..model.norms import Norm, Quadratic
 from ..model.shapes import Ellipsoid, Halfspace, classify
 
 MOST_COMBINATIONS = 20_000  # vertex enumeration tries this many n-subsets of the faces at most
@@ -49,8 +49,9 @@ Claimed = Polytope | Ball
 def read(exprs: tuple[sympy.Expr, ...], symbols: tuple[sympy.Symbol, ...], norm: Norm) -> Claimed | None:
     """The claim {e >= 0 for e in exprs} as a bounded polytope or a ball of the norm; None else."""
     shapes = [classify(e, symbols) for e in exprs]
-    if all(isinstance(s, Halfspace) for s in shapes):
-        return _polytope(shapes, len(symbols))
+    faces = [s for s in shapes if isinstance(s, Halfspace)]
+    if len(faces) == len(shapes):
+        return _polytope(faces, len(symbols))
     if len(shapes) == 1 and isinstance(shapes[0], Ellipsoid):
         return _ball(shapes[0], norm)
     return None
@@ -87,7 +88,7 @@ def _ball(shape: Ellipsoid, norm: Norm) -> Ball | None:
 
 def _proportion(matrix: sympy.Matrix, norm: Norm) -> sympy.Expr | None:
     """k with matrix = k * the norm's matrix, for a quadratic norm; None else."""
-    if not norm.is_quadratic:
+    if not isinstance(norm, Quadratic):
         return None
     m = norm.matrix
     k = matrix[0, 0] / m[0, 0]

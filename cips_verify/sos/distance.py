@@ -26,7 +26,7 @@ rho_hi / rho_lo - 1 ~ 1e-6 when the SOS relaxation is tight at that degree, wide
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -72,7 +72,7 @@ class Space:
         if self.norm == "max":
             return max(abs(v) for v in u)
         if self.norm == "sum":
-            return sum(abs(v) for v in u)
+            return sum((abs(v) for v in u), Fraction(0))
         square = _quadratic(self, u)
         value = decimal(math.sqrt(float(square)), up=True)
         while value * value < square:
@@ -264,7 +264,7 @@ def contained(
 
 
 def gram_sdp(
-    programs: list[tuple[dict[Monomial, Fraction], tuple[Monomial, ...]]],
+    programs: Sequence[tuple[dict[Monomial, Fraction], Sequence[Monomial]]],
     target: dict[Monomial, float],
     memory: int | None = None,
 ) -> list[np.ndarray] | None:
@@ -298,7 +298,7 @@ def gram_sdp(
 
 
 def rounded(
-    gram: np.ndarray, basis: list[Monomial], poly: dict[Monomial, Fraction], residual: dict[Monomial, Fraction]
+    gram: np.ndarray, basis: Sequence[Monomial], poly: dict[Monomial, Fraction], residual: dict[Monomial, Fraction]
 ) -> list[list[Fraction]]:
     """`gram` symmetrised and rounded to the dyadic grid, exactly; its product with the premise
     `poly` is taken off `residual` (what the last SOS term must then match, `project`)."""
@@ -362,8 +362,8 @@ def _quadratic(space: Space, u: tuple[Fraction, ...]) -> Fraction:
     n = len(u)
     w = space.weights if space.norm == "weighted" else None
     if w is None:
-        return sum(v * v for v in u)
-    return sum(u[i] * w[i][j] * u[j] for i in range(n) for j in range(n))
+        return sum((v * v for v in u), Fraction(0))
+    return sum((u[i] * w[i][j] * u[j] for i in range(n) for j in range(n)), Fraction(0))
 
 
 def decimal(x: float, up: bool) -> Fraction:

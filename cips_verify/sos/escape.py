@@ -17,7 +17,7 @@ from fractions import Fraction
 
 import sympy
 
-from ..model.norms import Norm
+from ..model.norms import Norm, Quadratic
 from .certificate import Terms
 from .containment import grid
 
@@ -36,7 +36,7 @@ def _sizes(norm: Norm):
     """|v| in floats for a stack of vectors (coordinates along axis 0), the norm's matrix read once."""
     import numpy as np
 
-    if not norm.is_quadratic:
+    if not isinstance(norm, Quadratic):
         return norm.magnitudes
     matrix = np.array(norm.matrix.evalf(20).tolist(), dtype=float)
     return lambda vectors: norm.numeric(np.asarray(vectors, dtype=float), matrix)

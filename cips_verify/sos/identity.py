@@ -45,14 +45,16 @@ def identity_certificate(
     r = rational(radius)
     region = tuple(e for e in eroded if e.free_symbols)  # constants are decided exactly elsewhere
     g = to_terms(expr, symbols)
-    region_terms = tuple(to_terms(e, symbols) for e in region)
-    if r is None or r <= 0 or g is None or any(t is None for t in region_terms) or len(region) != 1:
+    read = [to_terms(e, symbols) for e in region]
+    region_terms = tuple(t for t in read if t is not None)
+    if r is None or r <= 0 or g is None or len(region_terms) != len(read) or len(region) != 1:
         return None
     claim = ErosionClaim(tuple(s.name for s in symbols), g, region_terms, norm.kind, r, norm.sos_weights())
     weights = norm.rational_matrix()  # a quadratic norm's N(v) = v'Wv, exactly; None otherwise
     if isinstance(shape, Halfspace):
-        a = [rational(v) for v in shape.normal]
-        if any(v is None for v in a):
+        read_normal = [rational(v) for v in shape.normal]
+        a = [v for v in read_normal if v is not None]
+        if len(a) != len(read_normal):
             return None
         if isinstance(norm, Max):
             return _max_halfspace(claim, a, r)
@@ -108,8 +110,9 @@ def _halfspace(claim: ErosionClaim, a: list[Fraction], d: Fraction | None, weigh
 def _ball(claim: ErosionClaim, shape: Ellipsoid, weights, r: Fraction) -> Certificate | None:
     """g = sigma (rho^2 - N(x - c)) inside, sigma (N(x - c) - rho^2) outside; sigma, rho read off g."""
     n = len(claim.coordinates)
-    center = [rational(c) for c in shape.center]
-    if any(c is None for c in center):
+    read = [rational(c) for c in shape.center]
+    center = [c for c in read if c is not None]
+    if len(center) != len(read):
         return None
     sign = 1 if shape.inside else -1  # g = sign * sigma * (rho^2 - N)
     norm_sq = _quadratic_form(weights, center)
@@ -119,9 +122,11 @@ def _ball(claim: ErosionClaim, shape: Ellipsoid, weights, r: Fraction) -> Certif
     if sigma <= 0:
         return None
     rho = _sqrt(sign * _value(g, center) / sigma)
-    edge = None if rho is None else (rho - r if shape.inside else rho + r)  # a inside, b outside
+    if rho is None:
+        return None
+    edge = rho - r if shape.inside else rho + r  # a inside, b outside
     kappa = -sign * e.get(square, Fraction(0)) / weights[0][0]
-    if rho is None or edge <= 0 or kappa <= 0:
+    if edge <= 0 or kappa <= 0:
         return None
     if not (_proportional(g, sign * sigma, rho * rho, norm_sq) and _proportional(e, sign * kappa, edge * edge, norm_sq)):
         return None

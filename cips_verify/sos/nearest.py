@@ -45,8 +45,8 @@ def evaluator(p: Terms):
     width = max((len(f) for f in factors), default=0)
     variable = np.zeros((len(p), width), dtype=int)
     exponent = np.zeros((len(p), width), dtype=int)  # exponent 0 picks the ones: an empty slot
-    for k, f in enumerate(factors):
-        for slot, (i, e) in enumerate(f):
+    for k, factor in enumerate(factors):
+        for slot, (i, e) in enumerate(factor):
             variable[k, slot], exponent[k, slot] = i, e
     coefficients = np.array([float(c) for _, c in p])
 

@@ -118,6 +118,8 @@ def ball_premises(
     if norm == "max":
         return [({zero: Fraction(1), unit(nvars, first + i, 2): Fraction(-1)}, (2 * i, 2 * i + 1)) for i in range(n)]
     w = weights if norm == "weighted" else tuple(tuple(Fraction(int(i == j)) for j in range(n)) for i in range(n))
+    if w is None:
+        raise ValueError("the weighted norm's ball needs its weight matrix")
     ball = {zero: Fraction(1)}
     for i in range(n):
         for j in range(n):

@@ -98,7 +98,7 @@ def compile_program(problem: ErosionProblem) -> Program:
     w_degree += w_degree % 2
     half = degree // 2
     directions = bases.functionals(n)
-    premises = []
+    premises: list[tuple[Poly, tuple[int, ...], Fraction, int]] = []
     for i in range(n):  # box: (x_i - lo_i)(hi_i - x_i) = h_i^2 (1 - y_i^2), certificate premises 1 + 2i, 2 + 2i
         box = {unit(2 * n, i, 2): Fraction(-1), (0,) * (2 * n): Fraction(1)}
         premises.append((box, (1 + 2 * i, 2 + 2 * i), problem.halfwidth[i] ** 2, w_degree))

@@ -27,7 +27,7 @@ import numpy as np
 import sympy
 
 from .basis import monomials
-from .certificate import Block, Certificate, ErosionClaim, Multiplier, Terms
+from .certificate import Block, Certificate, ErosionClaim, Monomial, Multiplier, Terms
 from . import polys
 from .polys import power_of_two, substituted
 from .blocks import estimate as sdp_size, refusal
@@ -91,11 +91,15 @@ def _top(degree: int, degrees: list[int]) -> int:
     return top + top % 2
 
 
-def _programs(degrees: list[int], space: Space, n: int, top: int) -> list[tuple[object, tuple[int, ...], list]]:
+def _programs(
+    degrees: list[int], space: Space, n: int, top: int
+) -> list[tuple[int | dict[Monomial, Fraction], tuple[int, ...], list[Monomial]]]:
     """(premise index or ball polynomial, certificate premises, basis) of each multiplier: the
     region's constraints (by index k), then the balls; dense bases over (y, w)."""
     balls = polys.ball_premises(space.norm, space.weights, 2 * n, n)  # over (y, w): the w part
-    out: list = [(k, (k,), monomials(2 * n, (top - d) // 2)) for k, d in enumerate(degrees)]
+    out: list[tuple[int | dict[Monomial, Fraction], tuple[int, ...], list[Monomial]]] = [
+        (k, (k,), monomials(2 * n, (top - d) // 2)) for k, d in enumerate(degrees)
+    ]
     out += [(poly, tuple(len(degrees) + i for i in indices), monomials(2 * n, top // 2 - 1)) for poly, indices in balls]
     return out
 

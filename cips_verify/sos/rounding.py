@@ -36,6 +36,8 @@ def _matrix(x: np.ndarray) -> list[list[Fraction]]:
 def candidate(program: Program, numeric: Numeric) -> tuple[Certificate | None, str]:
     """The exact certificate this numeric solution rounds to, or why there is none."""
     n = program.problem.n
+    if numeric.q is None:  # `Numeric.ok` is false without coefficients, and only an ok solution is rounded
+        return None, "the numeric solution has no coefficients of q"
     q = [dyadic(v) for v in numeric.q]
     residual = dict(program.target)
     for m, c in zip(program.q_monomials, q):

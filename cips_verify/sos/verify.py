@@ -155,6 +155,8 @@ def _displacement(c: Certificate, n: int) -> list[Poly]:
     weights = (
         claim.weights if claim.norm == "weighted" else tuple(tuple(Fraction(int(i == j)) for j in range(n)) for i in range(n))
     )
+    if weights is None:  # `_shape_error` refuses a weighted claim without its matrix before this
+        raise ValueError("a weighted claim without its weight matrix")
     ball: Poly = {zero: r * r}
     for i in range(n):
         for j in range(n):

@@ -144,6 +144,7 @@ class _Oracle:
         u, p = ca.SX.sym("u", n), ca.SX.sym("p", n)
         y = [p[i] + u[i] for i in range(n)]
         f = sum(float(c) * _monomial(y, m) for m, c in claim.constraint)
+        self._bounds: dict[str, float | list[float]]  # casadi's bounds of u (max) or of u'Wu
         if claim.norm == "max":
             self._bounds = {"lbx": [-r] * n, "ubx": [r] * n}
             nlp = {"x": u, "p": p, "f": f}
@@ -188,7 +189,7 @@ class _Oracle:
             if self.claim.weights is None
             else sympy.ImmutableMatrix([[sympy.Rational(v) for v in row] for row in self.claim.weights])
         )
-        norm = Norm(self.claim.norm, self.n, weights)
+        norm = Norm(self.claim.norm, self.n, weights)  # type: ignore[abstract, call-arg]  # Norm's metaclass builds the kind's concrete type
         radius = sympy.Rational(self.claim.radius)
         answer = self._solve(Query("leaves", conjunction(norm.within(us, radius), g < 0), "unsat", us), self.timeout_s)
         return {"unsat": True, "sat": False}.get(answer.status)
