@@ -95,6 +95,9 @@ def sign(value: sympy.Expr) -> int | None:
         return int(v.p > 0) - int(v.p < 0)
     if not v.is_number:
         return None
+    enclosed = _enclosed_sign(v)
+    if enclosed is not None:
+        return enclosed
     try:
         poly = sympy.minimal_polynomial(v, polys=True)
         if poly.degree() == 1 and poly.nth(0) == 0:
@@ -105,6 +108,21 @@ def sign(value: sympy.Expr) -> int | None:
     if not approx.is_Float:
         return None
     return 1 if approx > 0 else -1
+
+
+def _enclosed_sign(v: sympy.Expr) -> int | None:
+    """The sign of a sum of products of rationals and square roots from an interval enclosure
+    (`stochastic.laws.interval`, outward-rounded at 40 digits) that excludes 0: a proof, and a
+    cheap one (a 1024-facet polygon's irrational face shifts spent 36-40 ms a facet in the
+    minimal polynomial). None when the enclosure holds 0 or the expression has another form."""
+    from ..stochastic.gauss import ends
+    from ..stochastic.laws import interval
+
+    try:
+        lo, hi = ends(interval(v))
+    except ValueError:
+        return None
+    return 1 if lo > 0 else -1 if hi < 0 else None
 
 
 def satisfied(predicate: sympy.Boolean, values: Mapping[sympy.Symbol, sympy.Expr]) -> bool:

@@ -454,8 +454,9 @@ def _start_outside(model: Model) -> StartOutside | None:
         rows = _rows(model, (*model.domain, *(p.expr for p in model.pieces)))
     except InexactDistance:
         rows = None  # a non-linear constraint: emptiness is wellformed.region's alone
-    if rows is not None and linear_program((0,) * len(model.symbols), rows)[0] == "infeasible":
-        return StartOutside("empty")
+    inside = model.reset_point is not None and rows is not None and all(row_value(r, model.reset_point) >= 0 for r in rows)
+    if rows is not None and not inside and linear_program((0,) * len(model.symbols), rows)[0] == "infeasible":
+        return StartOutside("empty")  # (a reset point inside every row is a point of A: no program needed)
     if model.reset_point is None:
         return None
     subs = dict(zip(model.symbols, model.reset_point))

@@ -7,7 +7,7 @@ from fractions import Fraction
 
 import pytest
 import sympy
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from cips_verify.obligations.refutation import decide, sign, truth
@@ -88,3 +88,25 @@ def test_the_tests_checker_rejects_a_wrong_claim_trace(witness, exact):
     claimed_region(sem, {"c!gap": "111/20", "u_gap": "-17/5", "delta": "2/5"}, exact)  # the real one passes
     with pytest.raises(AssertionError):
         claimed_region(sem, witness, exact)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(1, 50), st.integers(1, 50), st.integers(2, 60))
+def test_the_sign_of_a_surd_difference_is_decided_by_its_square(a: int, b: int, p: int) -> None:
+    """sign(a sqrt(p) - b) is sign(a^2 p - b^2) (both sides positive), whether the enclosure or
+    the minimal polynomial decides it; a zero (p a square times b^2/a^2) is never given a sign."""
+    expected = (a * a * p > b * b) - (a * a * p < b * b)
+    assert sign(a * sympy.sqrt(p) - b) == expected
+
+
+def test_an_exact_zero_in_surds_is_zero_though_its_enclosure_holds_0(monkeypatch) -> None:
+    """sqrt(2) + sqrt(3) - sqrt(5 + 2 sqrt(6)) = 0 (square the sum); sympy does not simplify it, the
+    interval straddles 0, and the minimal polynomial says 0. With the minimal polynomial unavailable
+    the sign is undecided, never guessed."""
+    from cips_verify.obligations import refutation
+
+    zero = sympy.sqrt(2) + sympy.sqrt(3) - sympy.sqrt(5 + 2 * sympy.sqrt(6))
+    assert refutation.sign(zero) == 0
+    monkeypatch.setattr(sympy, "minimal_polynomial", lambda *a, **k: (_ for _ in ()).throw(NotImplementedError))
+    assert refutation.sign(zero) is None
+    assert refutation.sign(sympy.sqrt(2) - sympy.Rational(141421356, 10**8)) == 1  # the enclosure alone decides it
