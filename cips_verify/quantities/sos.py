@@ -27,7 +27,7 @@ import sympy
 
 from .horizon import Crossing, exact_sign, first_crossing
 from ..model import Model, Piece
-from ..spec.types import S
+from ..spec.types import S, SosSpec
 from ..sos.polys import reduced, to_terms
 
 if TYPE_CHECKING:  # numpy comes with the distance programs: loaded when a spec has an SOS share
@@ -71,6 +71,14 @@ class SosHorizon:
     robust: Exit | str | None  # the exit from the inner set; None without an inner set
 
 
+def settings(model: Model) -> SosSpec:
+    """The spec's `sos:` section: only a spec with one reaches the SOS horizons (`derive`)."""
+    found = model.spec.sos
+    if found is None:
+        raise ValueError(f"{model.spec.source}: no 'sos' section, so no SOS horizon")
+    return found
+
+
 def space_of(model: Model) -> Space:
     from ..sos.distance import Space
 
@@ -93,9 +101,10 @@ def _exit(model: Model, piece: Piece, g: sympy.Expr, faces: tuple[sympy.Expr, ..
         return "the constraint has irrational coefficients"
     if model.domain:
         return "the distance to a non-linear constraint within a domain is not certified"
-    if model.reset_point is None:
+    reset = model.reset_point
+    if reset is None:
         return _set_exit(model, piece, terms, faces)
-    x0 = tuple(Fraction(int(v.p), int(v.q)) for v in model.reset_point)
+    x0 = tuple(Fraction(int(v.p), int(v.q)) for v in reset)
     if value(terms, x0) <= 0:
         return "the reset is not strictly inside it (for an SOS inner set: an under-approximation, so no verdict)"
     simple = reduced(g, model.symbols)
@@ -103,11 +112,11 @@ def _exit(model: Model, piece: Piece, g: sympy.Expr, faces: tuple[sympy.Expr, ..
         terms,
         x0,
         space_of(model),
-        model.spec.sos.degree,
+        settings(model).degree,
         _reach(model),
         None if simple is None else to_terms(simple, model.symbols),
     )
-    face = _nearest_face(model, faces)
+    face = _nearest_face(model, reset, faces)
     repeated = (
         ""
         if simple is None
@@ -121,7 +130,7 @@ def _exit(model: Model, piece: Piece, g: sympy.Expr, faces: tuple[sympy.Expr, ..
     if found.inside is None:
         return (
             f"no SOS certificate of a ball around the reset inside it was found at degree "
-            f"{model.spec.sos.degree}, down to half the distance to the nearest point outside found"
+            f"{settings(model).degree}, down to half the distance to the nearest point outside found"
             + (repeated or "; raise sos.degree")
         )
     lo = _q(found.inside.radius)
@@ -132,21 +141,23 @@ def _exit(model: Model, piece: Piece, g: sympy.Expr, faces: tuple[sympy.Expr, ..
         return Exit(
             low, hi, invert(piece, low, down=True), invert(piece, face, down=False), found.inside, found.outside, face=face
         )
-    exact = _exact(model, piece, g, lo, hi) if not faces else None
+    exact = _exact(model, reset, piece, g, lo, hi) if not faces else None
     return Exit(lo, hi, invert(piece, lo, down=True), invert(piece, hi, down=False), found.inside, found.outside, exact=exact)
 
 
-def _exact(model: Model, piece: Piece, g: sympy.Expr, lo: sympy.Rational, hi: sympy.Rational) -> Crossing | None:
+def _exact(
+    model: Model, reset: tuple[sympy.Rational, ...], piece: Piece, g: sympy.Expr, lo: sympy.Rational, hi: sympy.Rational
+) -> Crossing | None:
     """The exact exit time in 1-D (`_line_distance`) or in 2-D under a quadratic norm
     (`lagrange.exact_distance`), when the exact distance is the one candidate value in the
     certified bracket and w inverts exactly. Without it tau* is the bracket's lower end, and a
     trigger whose next sample lands exactly on tau* (tau* = 5 on a 0.1 s grid) is undecided."""
     if len(model.symbols) == 1:
-        d = _line_distance(model, g, lo, hi)
+        d = _line_distance(model, reset, g, lo, hi)
     elif len(model.symbols) == 2 and model.norm.is_quadratic:
         from ..sos.lagrange import exact_distance
 
-        d = exact_distance(g, model.symbols, model.reset_point, space_of(model).weights, lo, hi)
+        d = exact_distance(g, model.symbols, reset, space_of(model).weights, lo, hi)
     else:
         return None
     if d is None:
@@ -155,13 +166,15 @@ def _exact(model: Model, piece: Piece, g: sympy.Expr, lo: sympy.Rational, hi: sy
     return None if found is None or found.infinite else found
 
 
-def _line_distance(model: Model, g: sympy.Expr, lo: sympy.Rational, hi: sympy.Rational) -> sympy.Expr | None:
+def _line_distance(
+    model: Model, reset: tuple[sympy.Rational, ...], g: sympy.Expr, lo: sympy.Rational, hi: sympy.Rational
+) -> sympy.Expr | None:
     """dist(x0, {g < 0}) on a line, exactly: g(x0) > 0, so the nearest point of the closure of
     {g < 0} is a real root of g, and the distance is |root - x0| in the norm (any norm on R is a
     multiple of |.|). It is the one such value in the certified bracket [lo, hi]; two or more
     there (or none) give None, and the bracket stands. A root where g only touches 0 is a
     candidate too, which can only make the answer None, never wrong."""
-    (x,), (x0,) = model.symbols, model.reset_point
+    (x,), (x0,) = model.symbols, reset
     try:
         roots = sympy.Poly(g, x).real_roots()
     except (sympy.PolynomialError, NotImplementedError):  # no exact roots: the certified SOS bracket stands
@@ -183,10 +196,11 @@ def _set_exit(model: Model, piece: Piece, terms, faces: tuple[sympy.Expr, ...]) 
 
     if any(c.relation != ">=" for c in model.reset_set):
         return "a reset set with an equality constraint is not certified"
-    region = tuple(to_terms(c.expr, model.symbols) for c in model.reset_set)
-    if any(r is None for r in region):
+    read = [to_terms(c.expr, model.symbols) for c in model.reset_set]
+    region = tuple(r for r in read if r is not None)
+    if len(region) != len(read):
         return "the reset set has irrational coefficients"
-    space, box, degree = space_of(model), model.spec.sos.box, model.spec.sos.degree
+    space, box, degree = space_of(model), settings(model).box, settings(model).degree
     found = set_bracket(terms, region, space, box, degree, _reach(model))
     if found.pair is None:
         return "no reset of the set with a drift outside it was found (an infinite horizon is not certified)"
@@ -196,7 +210,10 @@ def _set_exit(model: Model, piece: Piece, terms, faces: tuple[sympy.Expr, ...]) 
         return "no SOS certificate that the set's balls stay inside it was found"
     certified = []
     for face in faces:
-        inside = set_contained(to_terms(face, model.symbols), region, space, box, found.inside.radius, 2)
+        face_terms = to_terms(face, model.symbols)
+        if face_terms is None:  # a face of the rational box: only a malformed inner set has one
+            return f"the box face {face} >= 0 has irrational coefficients"
+        inside = set_contained(face_terms, region, space, box, found.inside.radius, 2)
         if inside is None:
             return f"the box face {face} >= 0 may be nearer to the reset set than the exit (not certified)"
         certified.append(inside)
@@ -221,16 +238,16 @@ def invert(piece: Piece, radius: sympy.Expr, down: bool) -> sympy.Expr:
     """sup{s : w(s) <= radius}, exactly when rational, else the end of its bracket on the safe
     side (`down` for a lower bound)."""
     found = first_crossing(sympy.expand(radius - piece.modulus(S)), S)
-    if found is None or found.infinite:
+    if found is None or found.exact is None:  # None or infinite
         raise ValueError(f"w(s) = {piece.modulus(S)} cannot be inverted at {radius}")
     if found.exact.is_Rational:
         return found.exact
     return found.lo if down else found.hi
 
 
-def _nearest_face(model: Model, faces: tuple[sympy.Expr, ...]) -> sympy.Expr | None:
-    """min over the box faces a.x + b >= 0 of (a.x0 + b) / |a|_*, exactly."""
-    subs = dict(zip(model.symbols, model.reset_point))
+def _nearest_face(model: Model, reset: tuple[sympy.Rational, ...], faces: tuple[sympy.Expr, ...]) -> sympy.Expr | None:
+    """min over the box faces a.x + b >= 0 of (a.x0 + b) / |a|_*, exactly (x0 = `reset`)."""
+    subs = dict(zip(model.symbols, reset))
     best = None
     for face in faces:
         poly = sympy.Poly(face, *model.symbols)
@@ -242,7 +259,7 @@ def _nearest_face(model: Model, faces: tuple[sympy.Expr, ...]) -> sympy.Expr | N
 
 
 def _reach(model: Model) -> float:
-    box = model.spec.sos.box
+    box = settings(model).box
     diagonal = sum(float(hi - lo) ** 2 for lo, hi in box) ** 0.5
     return REACH * diagonal
 
