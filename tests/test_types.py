@@ -24,15 +24,6 @@ ROOT = Path(__file__).resolve().parents[1]
 # Still to be typed: mypy has findings in each. Their owners type them and take them out of this
 # tuple; it is to end empty.
 NOT_YET_TYPED = (
-    "cips_verify/simulation/arith.py",
-    "cips_verify/simulation/geometry.py",
-    "cips_verify/simulation/harness.py",
-    "cips_verify/simulation/plots.py",
-    "cips_verify/simulation/policies.py",
-    "cips_verify/simulation/rationals.py",
-    "cips_verify/simulation/replay.py",
-    "cips_verify/simulation/safety.py",
-    "cips_verify/simulation/scenarios.py",
     "cips_verify/sos/sdp.py",
 )
 

@@ -141,8 +141,10 @@ def _objects(x: Any) -> Any:
 def _rationals(x: Any) -> Rationals | None:
     if isinstance(x, Rationals):
         return x
-    if isinstance(x, (int, np.integer, Fraction)):
-        return Rationals.of(Fraction(x))
+    if isinstance(x, Fraction):
+        return Rationals.of(x)
+    if isinstance(x, (int, np.integer)):
+        return Rationals.of(Fraction(int(x)))  # int(): a numpy integer's numerator would stay fixed-width
     return None
 
 

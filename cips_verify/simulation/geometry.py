@@ -24,6 +24,7 @@ import sympy
 
 from ..foundation.errors import SpecError
 from ..model import Model, Piece
+from ..model.norms import Quadratic
 from ..model.shapes import Ellipsoid, Halfspace, Slab
 from .arith import Arith, evaluate, exact_sign, rational, number
 
@@ -79,26 +80,33 @@ def admissible(model: Model) -> Admissible:
     )
 
 
-def _matches_norm(model: Model, shape: Ellipsoid) -> sympy.Expr | None:
+def reset_of(model: Model) -> tuple[sympy.Rational, ...]:
+    """The model's reset point: `harness.prepare` refuses a reset set before any scenario, policy
+    or direction asks for it."""
+    if model.reset_point is None:
+        raise ValueError("the simulation needs a reset point, and this model has a reset set")
+    return model.reset_point
+
+
+def _matches_norm(norm: Quadratic, shape: Ellipsoid) -> sympy.Expr | None:
     """k with shape.matrix = k * the norm's matrix, or None (no closed-form distance then)."""
-    if not model.norm.is_quadratic:
-        return None
-    k = shape.matrix[0, 0] / model.norm.matrix[0, 0]
-    return k if (shape.matrix - k * model.norm.matrix).is_zero_matrix else None
+    k = shape.matrix[0, 0] / norm.matrix[0, 0]
+    return k if (shape.matrix - k * norm.matrix).is_zero_matrix else None
 
 
 def _signed_distance(model: Model, piece: Piece) -> sympy.Expr:
     x = model.symbols
     shape = piece.shape
+    quadratic = model.norm if isinstance(model.norm, Quadratic) else None  # only its balls have a closed form
     if isinstance(shape, Halfspace):
         return piece.expr / model.norm.dual(shape.normal)
     if isinstance(shape, Slab):  # parallel faces: the nearer one inside, the farther one's overshoot outside
         faces = [_face(f, x) / model.norm.dual(f.normal) for f in shape.faces]
         return sympy.Min(*faces) if shape.inside else sympy.Max(*[-f for f in faces])
-    if isinstance(shape, Ellipsoid) and (k := _matches_norm(model, shape)) is not None:
+    if isinstance(shape, Ellipsoid) and quadratic is not None and (k := _matches_norm(quadratic, shape)) is not None:
         offset = tuple(s - c for s, c in zip(x, shape.center))
         radius = sympy.sqrt(shape.radius_squared)
-        norm = sympy.sqrt(model.norm.quadratic(offset) * k)
+        norm = sympy.sqrt(quadratic.quadratic(offset) * k)
         return (radius - norm if shape.inside else norm - radius) / sympy.sqrt(k)
     raise SpecError(
         f"'{piece.constraint.text}' has no closed-form distance to its boundary in the "
@@ -111,7 +119,7 @@ def _signed_distance(model: Model, piece: Piece) -> sympy.Expr:
 
 def exit_direction(model: Model, piece: Piece) -> tuple[Fraction, ...]:
     """A rational u with |u| <= 1 along which the reset point leaves `piece` fastest."""
-    x0 = model.reset_point
+    x0 = reset_of(model)
     shape = piece.shape
     norm = model.norm
     if isinstance(shape, Halfspace):

@@ -8,6 +8,7 @@ runs each against its scenario on a shared clock (so every policy sees the same 
 
 from __future__ import annotations
 
+import functools
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -26,7 +27,7 @@ from ..spec.types import Spec
 from .arith import EXACT, Arith
 from .clock import Clock
 from .engine import Run, requests, run
-from .geometry import Admissible, admissible
+from .geometry import Admissible, Region, admissible
 from .policies import ClosedLoop, Periodic, Policy, SelfTriggered, canonical, heuristic, periodic, published, self_triggered
 from .safety import Ties, assess
 from .rationals import Rationals
@@ -152,6 +153,10 @@ class Recorded:
         return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
 
 
+def _inside(region: Region, x: tuple[Fraction, ...]) -> bool:
+    return bool(region.inside(x, EXACT))
+
+
 def replay(setup: Setup, chosen: Sequence[Policy], samples: Sequence[tuple[Fraction, ...]], name: str) -> list[Run]:
     """Closed-loop policies on a recorded trace, exactly, through the engine core `requests`."""
     window = setup.model.sample_period * len(samples)
@@ -163,9 +168,7 @@ def replay(setup: Setup, chosen: Sequence[Policy], samples: Sequence[tuple[Fract
             continue
         began = time.perf_counter()
         region = policy.region
-        found = np.array(
-            requests(samples, lambda x, region=region: bool(region.inside(x, EXACT)), clock.sample, clock.latency), dtype=np.int64
-        )
+        found = np.array(requests(samples, functools.partial(_inside, region), clock.sample, clock.latency), dtype=np.int64)
         starts = np.concatenate([[0], clock.lands(found)]).astype(np.int64)
         safety, _ = assess(trace, setup.admissible, clock, starts, EXACT)
         out.append(Run(policy, trace, clock, EXACT.name, found, starts, safety, Ties(0, ()), time.perf_counter() - began))

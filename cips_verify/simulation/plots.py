@@ -32,7 +32,8 @@ def _levels(model: Model, constraints: tuple[sympy.Expr, ...]) -> list[float]:
 
 def _curve(run: Run, a: Admissible, until: int, one_d: bool) -> tuple[np.ndarray, np.ndarray]:
     step = max(1, until // _POINTS)
-    ts, ys = [], []
+    ts: list[np.ndarray | list[float]] = []
+    ys: list[np.ndarray | list[float]] = []
     starts = run.starts[run.starts < until]
     ends = np.append(run.starts[1:], run.clock.window)[: len(starts)]
     for start, end in zip(starts, np.minimum(ends, until)):

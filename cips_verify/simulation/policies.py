@@ -27,7 +27,7 @@ from ..model import Model
 from ..foundation.numbers import listing, show
 from ..quantities.derive import Quantities, trigger_rule
 from .arith import exact_sign, number
-from .geometry import Region, region
+from .geometry import Region, region, reset_of
 
 
 @dataclass(frozen=True, slots=True)
@@ -109,7 +109,7 @@ def canonical(model: Model, q: Quantities) -> ClosedLoop:
             "the canonical policy needs an exact robust region, and this spec has none "
             "(some constraint needs SOS under-approximation)"
         )
-    subs = dict(zip(model.symbols, model.reset_point))
+    subs = dict(zip(model.symbols, reset_of(model)))
     axiom = all(exact_sign(c.subs(subs)) >= 0 for c in q.robust_region)
     return closed_loop(model, "canonical", "Canonical closed loop", q.robust_region, axiom)
 

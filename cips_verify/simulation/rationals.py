@@ -110,7 +110,7 @@ class Rationals:
 
     def __truediv__(self, other: Any) -> Any:
         if isinstance(other, (int, np.integer, Fraction)):
-            other = Fraction(other)
+            other = other if isinstance(other, Fraction) else Fraction(int(other))  # as `_pair`: a Python int
             sign = -1 if other < 0 else 1
             return Rationals(self.num * (sign * other.denominator), self.den * abs(other.numerator))
         return self.objects() / other

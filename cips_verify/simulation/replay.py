@@ -12,6 +12,7 @@ exact: the trace's numbers are the report's exact strings.
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 from dataclasses import dataclass
@@ -105,9 +106,7 @@ def replay(model: Model, robust: tuple[sympy.Expr, ...] | None, path: Path) -> l
         # the engine reads the samples; the trace's last instant is where the escape ends (outside
         # A, at or before a landing), never a reading
         samples = [(t, x) for t, x in zip(times[:-1], states[:-1]) if (t / dt).denominator == 1]
-        asked = requests(
-            [x for _, x in samples], lambda x, region=region: _holds(region, model, x), int(dt / unit), int(latency / unit)
-        )
+        asked = requests([x for _, x in samples], functools.partial(_holds, region, model), int(dt / unit), int(latency / unit))
         requested = {samples[0][0] + k * unit for k in asked} if samples else set()
         landing = min(requested) + latency if requested else None
         pieces = tuple(p.expr for p in model.pieces)

@@ -17,7 +17,7 @@ within the tie band of a constraint is re-decided exactly and recorded as a `Tie
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 
@@ -112,7 +112,9 @@ def readings(scenario: Scenario, clock: Clock, starts: np.ndarray) -> tuple[np.n
     return _merge((owner, ticks), (starts[alive], ends[alive]), "left")
 
 
-def _merge(a: tuple[np.ndarray, np.ndarray], b: tuple[np.ndarray, np.ndarray], side: str) -> tuple[np.ndarray, np.ndarray]:
+def _merge(
+    a: tuple[np.ndarray, np.ndarray], b: tuple[np.ndarray, np.ndarray], side: Literal["left", "right"]
+) -> tuple[np.ndarray, np.ndarray]:
     """Merge b into a (both in time order); at equal ticks b goes first with side='left'."""
     if not len(b[1]):
         return a
@@ -184,6 +186,8 @@ def _exact_minimum(a: Admissible, values: tuple[Any, ...], slacks: list[Any], ar
         d = a.distance(j, point, EXACT)
         if best is None or exact_sign(best[0] - d) > 0:
             best = (d, i, j)
+    if best is None:  # A has at least one constraint, so one slack per constraint
+        raise ValueError("no constraint to take the minimum distance over")
     return best
 
 

@@ -41,7 +41,7 @@ from ..spec.types import H, S
 from .arith import Arith, evaluate, exact_sign, rational
 from .clock import Clock
 from .rationals import Rationals
-from .geometry import exit_direction
+from .geometry import exit_direction, reset_of
 from .policies import ClosedLoop, Policy
 
 Pairs = tuple[np.ndarray, np.ndarray]
@@ -49,7 +49,8 @@ _NONE: Pairs = (np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64))
 
 
 class Scenario(Protocol):
-    name: str
+    @property
+    def name(self) -> str: ...  # read-only: the scenarios are frozen dataclasses
 
     def positions(self, starts: np.ndarray, at: np.ndarray, arith: Arith) -> tuple[Any, ...]: ...
 
@@ -94,7 +95,7 @@ def ray(model: Model, q: Quantities) -> Ray:
                 f"admissible[{other.index}]",
                 "Simulate per-constraint drift bounds only for constraints on separate coordinates",
             )
-    return Ray(tuple(rational(v) for v in model.reset_point), u, piece.drift.modulus)
+    return Ray(tuple(rational(v) for v in reset_of(model)), u, piece.drift.modulus)
 
 
 @dataclass(frozen=True, slots=True)
@@ -140,8 +141,9 @@ def adversary(model: Model, q: Quantities, clock: Clock, policy: Policy) -> Wors
         return WorstCase("adversary", clock, path)
     lam = sympy.Symbol("lam", real=True)
     point = {x: o + lam * u for x, o, u in zip(model.symbols, map(_sym, path.origin), map(_sym, path.direction))}
-    exits = [first_crossing(sympy.expand(c.subs(point)), lam) for c in policy.region.constraints]
-    if any(e is None for e in exits):
+    found = [first_crossing(sympy.expand(c.subs(point)), lam) for c in policy.region.constraints]
+    exits = [e for e in found if e is not None]
+    if len(exits) != len(found):
         raise SpecError("the adversary cannot locate the policy's region boundary along its exit direction exactly")
     finite = [e.exact for e in exits if not e.infinite]
     if not finite:
@@ -371,7 +373,7 @@ def v2v(model: Model, clock: Clock) -> V2VBraking:
     return V2VBraking(
         "V2V hard braking at 0.6 s",
         clock,
-        rational(model.reset_point[0]),
+        rational(reset_of(model)[0]),
         Fraction(25),
         Fraction(3, 5),
         Fraction(8),
