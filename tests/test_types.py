@@ -5,8 +5,8 @@ here, not in a spec that reaches that line.
 
 mypy follows the package's imports into cips_kernel; the kernel is typed (strictly) on its own,
 so only findings in cips_verify count here. The modules in NOT_YET_TYPED are
-still to be typed: their findings are left to their owners, who remove an entry once mypy finds
-nothing in it. Every other module of cips_verify is checked in full.
+still to be typed: their findings are left to their owners, and an entry in which mypy finds
+nothing fails the test until it is removed. Every other module of cips_verify is checked in full.
 """
 
 from __future__ import annotations
@@ -23,21 +23,18 @@ ROOT = Path(__file__).resolve().parents[1]
 
 # Still to be typed: mypy has findings in each. Their owners type them and take them out of this
 # tuple; it is to end empty.
-NOT_YET_TYPED = (
-    "cips_verify/sos/sdp.py",
-)
+NOT_YET_TYPED = ("cips_verify/sos/sdp.py",)
 
 FINDING = re.compile(r"^(?P<path>[^:\s]+\.py):\d+(?::\d+)?: error: ")
 
 
-def _counted(path: str) -> bool:
-    return path.startswith("cips_verify/") and path not in NOT_YET_TYPED
-
-
-def counted_findings(output: str) -> list[str]:
-    """The error lines of mypy's output that this test holds against the package."""
+def counted_findings(output: str, untyped: tuple[str, ...] = NOT_YET_TYPED) -> list[str]:
+    """The error lines of mypy's output that this test holds against the package: those in
+    cips_verify outside the `untyped` modules."""
     found = (FINDING.match(line) for line in output.splitlines())
-    return [m.string for m in found if m is not None and _counted(m.group("path"))]
+    return [
+        m.string for m in found if m is not None and m.group("path").startswith("cips_verify/") and m.group("path") not in untyped
+    ]
 
 
 def test_the_filter_counts_a_typed_module_and_leaves_the_rest():
@@ -53,7 +50,8 @@ def test_the_filter_counts_a_typed_module_and_leaves_the_rest():
             "cips_kernel/rules.py:9: error: Missing type parameters  [type-arg]",
         ]
     )
-    assert counted_findings(output) == [
+    listed = ("cips_verify/quantities/sos.py", "cips_verify/sos/identity.py")  # a stand-in tuple: the real one empties
+    assert counted_findings(output, listed) == [
         "cips_verify/model/build.py:12: error: Argument 1 has incompatible type  [arg-type]",
         'cips_verify/sos/lagrange.py:1: error: Name "x" is not defined  [name-defined]',
     ]
@@ -85,3 +83,7 @@ def test_mypy_finds_nothing_in_the_typed_modules(tmp_path):
     assert done.returncode == 0 or reported, done.stdout + done.stderr  # a failure it printed in no form read here
     findings = counted_findings(done.stdout)
     assert not findings, f"{len(findings)} mypy finding(s) in typed modules:\n" + "\n".join(findings)
+    # an entry outlives its reason no more than a `# type: ignore` does (warn_unused_ignores)
+    untyped = {m.group("path") for m in map(FINDING.match, done.stdout.splitlines()) if m is not None}
+    clean = [path for path in NOT_YET_TYPED if path not in untyped]
+    assert not clean, f"mypy finds nothing in {', '.join(clean)}: take it out of NOT_YET_TYPED"
