@@ -28,6 +28,7 @@ negative at its point.
 
 from __future__ import annotations
 
+from typing import Any
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -94,12 +95,12 @@ def norm(v: tuple[Fraction, ...], spec: Spec) -> Fraction | Surd | None:
     if spec.norm == "max":
         return max(abs(x) for x in v)
     if spec.norm == "sum":
-        return sum(abs(x) for x in v)
+        return sum((abs(x) for x in v), Fraction(0))
     w = spec.weights or identity(len(v))
-    return Surd.sqrt(sum(w[i][j] * v[i] * v[j] for i in range(len(v)) for j in range(len(v)))).exact()
+    return Surd.sqrt(sum((w[i][j] * v[i] * v[j] for i in range(len(v)) for j in range(len(v))), Fraction(0))).exact()
 
 
-def _exit(query: dict, spec: Spec) -> Exit | None:
+def _exit(query: dict[str, Any], spec: Spec) -> Exit | None:
     """The exit a sat query records: its `exit` field {"u": [...], "from": [...] | null} (exact
     strings; "from" is the reset of the set it starts at, null for the spec's reset point)."""
     n = len(spec.coordinates)
@@ -113,17 +114,17 @@ def _exit(query: dict, spec: Spec) -> Exit | None:
         x0 = spec.reset if start is None else None
     else:
         x0 = _numbers(start, n) if spec.reset_set is not None else None
-        if x0 is not None and not all(evaluate(p, x0) >= 0 for p in spec.reset_set):
+        if x0 is not None and spec.reset_set is not None and not all(evaluate(p, x0) >= 0 for p in spec.reset_set):
             x0 = None  # not a reset: no evidence
     size = None if x0 is None else norm(u, spec)
-    return None if size is None else Exit(tuple(a + b for a, b in zip(x0, u)), size)
+    return None if size is None or x0 is None else Exit(tuple(a + b for a, b in zip(x0, u)), size)
 
 
-def _conjuncts(term) -> list:
+def _conjuncts(term: smtlib.Term) -> list[smtlib.Term]:
     return [t for arg in term[1:] for t in _conjuncts(arg)] if isinstance(term, tuple) and term[:1] == ("and",) else [term]
 
 
-def _held(query: dict, spec: Spec) -> Ball | None:
+def _held(query: dict[str, Any], spec: Spec) -> Ball | None:
     """The ball an unsat query states (module docstring), or None when it states anything else."""
     try:
         script = smtlib.parse(query.get("smt2", ""))
@@ -172,7 +173,7 @@ def _held(query: dict, spec: Spec) -> Ball | None:
     return None if radius is None or bad is None else Ball(bad, radius)
 
 
-def collect(certificate: dict, spec: Spec) -> Evidence:
+def collect(certificate: dict[str, Any], spec: Spec) -> Evidence:
     """Every ball, held query and exit of the certificate that survives the kernel's own checks."""
     balls, exits, queries = [], [], []
     for ob in certificate.get("obligations", []):

@@ -22,9 +22,11 @@ cover that needs more than `MAX_BOXES`) is not re-derived.
 from __future__ import annotations
 
 import itertools
+from collections.abc import Callable
 from dataclasses import dataclass
 from fractions import Fraction
 from math import comb
+from typing import Any
 
 from .poly import Poly, Unsupported, compose, evaluate, identity, interval, number, plus, times, total
 from .expressions import constraint, polynomial
@@ -56,7 +58,7 @@ def _range(entry: object) -> tuple[Fraction, Fraction]:
     return number(entry[0]), number(entry[1])
 
 
-def read(data: dict, coordinates: tuple[str, ...], admissible: tuple[Poly, ...]) -> Dynamics:
+def read(data: dict[str, Any], coordinates: tuple[str, ...], admissible: tuple[Poly, ...]) -> Dynamics:
     """The `dynamics:` block as polynomials (raises Unsupported on what the kernel does not read)."""
     state = tuple(data["state"])
     inputs = data.get("inputs", {}) or {}
@@ -80,10 +82,10 @@ def read(data: dict, coordinates: tuple[str, ...], admissible: tuple[Poly, ...])
     return Dynamics(names, ranges, rate, tuple(kept))
 
 
-def targets(d: Dynamics, norm: str, weights) -> tuple[tuple[Poly, ...], bool]:
+def targets(d: Dynamics, norm: str, weights: tuple[tuple[Fraction, ...], ...] | None) -> tuple[tuple[Poly, ...], bool]:
     """Polynomials whose largest supremum is sup |g| (or |g|^2 for a quadratic norm: True)."""
     g = d.rate
-    neg = lambda p: {m: -c for m, c in p.items()}  # noqa: E731
+    neg: Callable[[Poly], Poly] = lambda p: {m: -c for m, c in p.items()}  # noqa: E731
     if norm == "max" or (norm == "euclidean" and len(g) == 1):
         return tuple(q for p in g for q in (p, neg(p))), False
     if norm == "sum":
@@ -175,7 +177,12 @@ class Bound:
 
 
 def derive(
-    d: Dynamics, norm: str, weights, claimed: Fraction | Surd | None, witness: dict[str, Fraction], stated: Fraction | None
+    d: Dynamics,
+    norm: str,
+    weights: tuple[tuple[Fraction, ...], ...] | None,
+    claimed: Fraction | Surd | None,
+    witness: dict[str, Fraction],
+    stated: Fraction | None,
 ) -> Bound:
     """sup |g| = claimed, proved from both ends; and drift.dynamics for the stated drift (if any)."""
     if claimed is None:

@@ -28,6 +28,7 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from fractions import Fraction
+from typing import Any
 
 from . import chance
 from .chance import Interval, Line, enclose
@@ -150,7 +151,7 @@ def point(
     return None
 
 
-def decide(spec: Spec, stated: dict, out: Derived) -> None:
+def decide(spec: Spec, stated: dict[str, Any], out: Derived) -> None:
     """Every chance statement, from the spec and the stated rho, tau* and tau_dt (`point`)."""
     found = law(spec)
     if isinstance(found, str):

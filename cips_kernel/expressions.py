@@ -83,7 +83,7 @@ class _Parser(Tokens):
             if self.names and not isinstance(radicand, Fraction):
                 raise Unsupported("a nested radical in an expression of the coordinates")
             value = Nested.sqrt(radicand)  # a recorded number may be a nested radical
-            return {self.zero: value} if value else {}
+            return {self.zero: value} if value else {}  # type: ignore[dict-item]  # a surd coefficient: Poly's +, *, / and signs are exact on it too
         raise Unsupported(f"{token!r} is not a coordinate, a number or an operator the kernel reads")
 
 

@@ -80,6 +80,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+from typing import Any
 
 FORMAT = "cips-verify/certificate"
 VERSION = 1
@@ -97,13 +98,13 @@ QUANTITIES = {
 REGION = ("exact", "inner")  # the fields of a robust region's constraint
 
 
-def project(quantities: dict) -> dict:
+def project(quantities: dict[str, Any]) -> dict[str, Any]:
     """The quantities a certificate states: those of QUANTITIES, with their fields only."""
 
-    def keep(value: dict, fields: tuple[str, ...]) -> dict:
+    def keep(value: dict[str, Any], fields: tuple[str, ...]) -> dict[str, Any]:
         return {k: v for k, v in value.items() if k in fields}
 
-    out = {}
+    out: dict[str, Any] = {}
     for key, fields in QUANTITIES.items():
         value = quantities.get(key)
         if key == "erosion_radii" and value is not None:
@@ -124,7 +125,7 @@ def digest(data: object) -> str:
     return hashlib.sha256(canonical(data)).hexdigest()
 
 
-def dumps(certificate: dict) -> str:
+def dumps(certificate: dict[str, Any]) -> str:
     """The file's text: the canonical content, indented for people and diffs."""
     return json.dumps(certificate, sort_keys=True, indent=1, ensure_ascii=True) + "\n"
 

@@ -11,6 +11,7 @@ from exact numbers (Fraction or `Surd`) and compared exactly.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -34,7 +35,7 @@ def takes_effect(t: Fraction, spec: Spec) -> Fraction:
     return math.ceil((t + spec.latency) / spec.dt) * spec.dt if spec.next_sample else t + spec.latency
 
 
-def request(tau, spec: Spec) -> tuple:
+def request(tau: Fraction | Surd, spec: Spec) -> tuple[Fraction | Surd, Fraction]:
     """The trigger from tau*: tau* - L_reg on completion, floor(tau*/dt) dt - L_reg on the next
     sample (Thm 4.8, E1), and the trigger sample on the grid below it."""
     base = math.floor(tau / spec.dt) * spec.dt if spec.next_sample else tau
@@ -55,8 +56,9 @@ class Span:
 def _face(p: Poly, spec: Spec) -> Fraction | Surd | None:
     """The exact distance from the reset point to {p < 0} for a linear p (Hoelder), else None."""
     lin = linear(p, len(spec.coordinates))
-    size = None if lin is None or spec.reset is None else dual(lin[0], spec)
-    return None if not size else exactly(lambda: evaluate(p, spec.reset) / size)
+    x0 = spec.reset
+    size = None if lin is None or x0 is None else dual(lin[0], spec)
+    return None if not size or x0 is None else exactly(lambda: evaluate(p, x0) / size)
 
 
 def _span(c: Constraint, s: Share | None, spec: Spec, evidence: Evidence) -> Span:
@@ -67,7 +69,8 @@ def _span(c: Constraint, s: Share | None, spec: Spec, evidence: Evidence) -> Spa
     if s is None:
         return Span(lo, hi, None, None)
     ends = [_face(p, spec) if _face(p, spec) is not None else _below(p, spec, evidence) for p in s.polys]
-    return Span(lo, hi, None if None in ends else smallest(ends), brackets.upper(s.polys, evidence))
+    known = [e for e in ends if e is not None]
+    return Span(lo, hi, None if len(known) < len(ends) else smallest(known), brackets.upper(s.polys, evidence))
 
 
 def _below(p: Poly, spec: Spec, evidence: Evidence) -> Fraction | Surd | None:
@@ -78,8 +81,8 @@ def _below(p: Poly, spec: Spec, evidence: Evidence) -> Fraction | Surd | None:
     if len(spec.coordinates) == 1 and spec.reset is not None:
         d = line.lower(p, spec.reset[0])
         ends.append(None if d is None else brackets.norm((d,), spec))
-    ends = [e for e in ends if e is not None]
-    return biggest(ends) if ends else None
+    found = [e for e in ends if e is not None]
+    return biggest(found) if found else None
 
 
 def _time(w: modulus.Form, d: Fraction | Surd | None) -> Fraction | Surd | None:
@@ -105,11 +108,12 @@ def decide(
     ends meet; tau_dt the first sample past the lower ends of the shares, proved when the binding
     share's exit is reached there (Thm 4.1); the trigger lands by the lower end of tau* and the next
     sample's request after its upper end (Thm 4.8, E1, E10)."""
-    no = lambda why: Decision(None, why)  # noqa: E731
+    no: Callable[[str], Decision] = lambda why: Decision(None, why)  # noqa: E731
     spans = [_span(c, s, spec, evidence) for c, s in zip(constraints, shares)]
     lows = [_time(w, sp.lo) for sp, w in zip(spans, drift)]
     highs = [_time(w, sp.hi) for sp, w in zip(spans, drift)]
-    if (spec.reset is None and not spec.reset_set) or None in lows or all(h is None for h in highs) or not spans:
+    known = [t for t in lows if t is not None]
+    if (spec.reset is None and not spec.reset_set) or len(known) < len(lows) or all(h is None for h in highs) or not spans:
         for oid in (
             "horizon.continuous",
             "horizon.sampled",
@@ -133,10 +137,11 @@ def decide(
                 "constraint's complement), so there is no horizon to derive"
             )
         return
-    lo, hi = smallest(lows), smallest([h for h in highs if h is not None])
-    binding = next(k for k, t in enumerate(lows) if t == lo)
+    lo, hi = smallest(known), smallest([h for h in highs if h is not None])
+    binding = next(k for k, t in enumerate(known) if t == lo)
     exact = compare(lo, hi) == 0
-    if highs[binding] is not None and all(j == binding or compare(highs[binding], t) < 0 or exact for j, t in enumerate(lows)):
+    tau: Fraction | Surd | None
+    if highs[binding] is not None and all(j == binding or compare(highs[binding], t) < 0 or exact for j, t in enumerate(known)):
         out.binding = constraints[binding].text
     if exact:
         out.quantities["tau_star"] = tau = lo
@@ -190,6 +195,7 @@ def _sampled(spec: Spec, spans: list[Span], drift: list[modulus.Form], out: Deri
     samples = [
         modulus.first_sample(w, spec.dt, sp.rlo, None if b is None else math.floor(b / spec.dt) + 1)
         for sp, w, b in zip(spans, drift, bounds)
+        if sp.rlo is not None  # every one (checked above)
     ]
     k = min(samples)
     binding = samples.index(k)

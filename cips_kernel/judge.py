@@ -15,8 +15,10 @@ does not follow. Where the kernel builds no statement, the obligation is `not re
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from fractions import Fraction
+from typing import Any
 
 from . import brackets, dynamics, smtlib, sos
 from .format import QUANTITIES, REGION, TIMES
@@ -71,7 +73,7 @@ def expected(spec: Spec, derived: Derived, decided_class: bool = True) -> list[s
     return ids
 
 
-def _claims(certificate: dict) -> dict[int, sos.Embedded]:
+def _claims(certificate: dict[str, Any]) -> dict[int, sos.Embedded]:
     out = {}
     for ob in certificate.get("obligations", []):
         for q in ob.get("queries", []):
@@ -84,7 +86,7 @@ def _claims(certificate: dict) -> dict[int, sos.Embedded]:
     return out
 
 
-def _rate(spec: Spec, certificate: dict) -> tuple[Spec, dynamics.Bound | None]:
+def _rate(spec: Spec, certificate: dict[str, Any]) -> tuple[Spec, dynamics.Bound | None]:
     """A `dynamics:` spec with the drift bound the kernel proves (`dynamics.derive`) as its drift
     when the spec states none; the certificate's bound and witness are the evidence."""
     if spec.dynamics is None:
@@ -98,10 +100,10 @@ def _rate(spec: Spec, certificate: dict) -> tuple[Spec, dynamics.Bound | None]:
     return spec, bound
 
 
-def _escape(certificate: dict, oid: str = "regeneration.axiom") -> dict[str, Fraction]:
+def _escape(certificate: dict[str, Any], oid: str = "regeneration.axiom") -> dict[str, Fraction]:
     """The values of an obligation's recorded counterexample or witness (evidence: the axiom's is
     checked by `statements._axiom`, the drift bound's by `dynamics.at_witness`)."""
-    ob = next((o for o in certificate.get("obligations", []) if o.get("id") == oid), {})
+    ob: dict[str, Any] = next((o for o in certificate.get("obligations", []) if o.get("id") == oid), {})
     values = (ob.get("witness") or {}).get("values", {})
     out = {}
     for name, value in values.items() if isinstance(values, dict) else ():
@@ -117,7 +119,7 @@ def _index(name: str) -> int | None:
     return int(match.group(1)) if match else None
 
 
-def _number(data: dict, key: str) -> Fraction | Surd | None:
+def _number(data: dict[str, Any], key: str) -> Fraction | Surd | None:
     return _exact(data.get(key))
 
 
@@ -131,7 +133,7 @@ def _exact(value: object) -> Fraction | Surd | None:
         return None
 
 
-def _quantities(spec: Spec, derived: Derived, q: dict, claims: dict[int, sos.Embedded], out: Judgement) -> None:
+def _quantities(spec: Spec, derived: Derived, q: dict[str, Any], claims: dict[int, sos.Embedded], out: Judgement) -> None:
     """Every stated quantity against the kernel's (the inventory in `format`): a field outside
     the format is refused, a value that differs is refused, a value the kernel does not derive
     for this spec leaves the certificate undecided (never re-verified)."""
@@ -153,7 +155,7 @@ def _quantities(spec: Spec, derived: Derived, q: dict, claims: dict[int, sos.Emb
             return
     _radii(spec, derived, q, out)
     _region(spec, derived, q, claims, out)
-    underived = lambda key, why: out.undecided.append((f"quantities.{key}", f"stated, but {why}"))  # noqa: E731
+    underived: Callable[[str, str], None] = lambda key, why: out.undecided.append((f"quantities.{key}", f"stated, but {why}"))  # noqa: E731
     for key in ("tau_star",) + TIMES + ("drift_bound",):
         recorded = _number(q, key)
         if key in derived.brackets:
@@ -180,7 +182,7 @@ def _quantities(spec: Spec, derived: Derived, q: dict, claims: dict[int, sos.Emb
     binding = q.get("tau_star", {}).get("binding")
     if binding is not None and derived.binding is None:
         underived("tau_star.binding", "the kernel derives no binding constraint for this spec")
-    elif binding is not None and str(binding).strip() != derived.binding.strip():
+    elif binding is not None and derived.binding is not None and str(binding).strip() != derived.binding.strip():
         out.refused.append(
             (
                 "quantities.tau_star.binding",
@@ -193,7 +195,7 @@ def _said(value: object) -> str:
     return "nothing" if value is None else str(value)
 
 
-def _radii(spec: Spec, derived: Derived, q: dict, out: Judgement) -> None:
+def _radii(spec: Spec, derived: Derived, q: dict[str, Any], out: Judgement) -> None:
     """erosion_radii: each constraint's text and r_k = w_k(dt + L_eff)."""
     radii = q.get("erosion_radii", [])
     if not derived.radii or None in derived.radii:
@@ -219,7 +221,7 @@ def _radii(spec: Spec, derived: Derived, q: dict, out: Judgement) -> None:
         )
 
 
-def _region(spec: Spec, derived: Derived, q: dict, claims: dict[int, sos.Embedded], out: Judgement) -> None:
+def _region(spec: Spec, derived: Derived, q: dict[str, Any], claims: dict[int, sos.Embedded], out: Judgement) -> None:
     """robust_region: the same set as the kernel's shares, each SOS inner set the one its
     certificate claims."""
     stated = q.get("robust_region", {}).get("constraints", []) if isinstance(q.get("robust_region"), dict) else []
@@ -283,7 +285,7 @@ SHIFTED = (
 )
 
 
-def _either(term):
+def _either(term: smtlib.Term) -> smtlib.Term:
     """The term with each `or` read as `and`: every disjunct's atoms count as stated (the vertex
     rule's bad event is a disjunction over the vertices). For matching a query to its statement
     only, never for deciding it."""
@@ -334,7 +336,9 @@ def relevant(spec: Spec, derived: Derived, k: int, text: str) -> bool:
     return False
 
 
-def _statements(certificate: dict, spec_text: str, claimed_tau: Fraction | Surd | None):
+def _statements(
+    certificate: dict[str, Any], spec_text: str, claimed_tau: Fraction | Surd | None
+) -> tuple[Spec, Derived, dynamics.Bound | None]:
     """The spec as the kernel reads it, what it derives (with the certificate's evidence), and
     the drift bound of a `dynamics:` spec (None without one)."""
     spec, bound = _rate(binding(read(spec_text)), certificate)
@@ -355,12 +359,12 @@ def _statements(certificate: dict, spec_text: str, claimed_tau: Fraction | Surd 
     return spec, derived, bound
 
 
-def restated(certificate: dict, spec_text: str) -> dict:
+def restated(certificate: dict[str, Any], spec_text: str) -> dict[str, Any]:
     """The certificate's quantities with tau* and the times built from it (trigger, trigger
     sample) restated from the certified lower end where the kernel only brackets tau*: what a
     certificate may state there (`check --certificates` writes these). Unchanged where the
     kernel derives tau* exactly, or cannot read the spec."""
-    q = certificate["body"]["quantities"]
+    q: dict[str, Any] = certificate["body"]["quantities"]
     try:
         bracket = _statements(certificate, spec_text, None)[1].brackets.get("tau_star")
         if bracket is None or "tau_star" not in q:
@@ -375,7 +379,7 @@ def restated(certificate: dict, spec_text: str) -> dict:
     return out
 
 
-def judge(certificate: dict, spec_text: str) -> Judgement:
+def judge(certificate: dict[str, Any], spec_text: str) -> Judgement:
     out = Judgement()
     try:
         claimed_tau = _number(certificate.get("body", {}).get("quantities", {}), "tau_star")
@@ -426,9 +430,9 @@ def judge(certificate: dict, spec_text: str) -> Judgement:
             q.get("name", "")
             for q in ob.get("queries", [])
             if oid in SHIFTED
-            and _index(q.get("name", "")) is not None
+            and (k := _index(q.get("name", ""))) is not None
             and q.get("status") == "unsat"
-            and not relevant(spec, derived, _index(q["name"]), q.get("smt2", ""))
+            and not relevant(spec, derived, k, q.get("smt2", ""))
         ]
         if bad:
             out.refused.append(

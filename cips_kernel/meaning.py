@@ -21,11 +21,13 @@ This module imports nothing from cips_verify outside this package's format and e
 
 from __future__ import annotations
 
+from typing import Any
+
 from . import sos as exact
 from .format import digest
 
 
-def _quantities(quantities: dict) -> dict:
+def _quantities(quantities: dict[str, Any]) -> dict[str, Any]:
     out = dict(quantities)
     region = out.get("robust_region")
     if isinstance(region, dict) and isinstance(region.get("constraints"), list):
@@ -36,7 +38,7 @@ def _quantities(quantities: dict) -> dict:
     return out
 
 
-def _obligation(ob: dict) -> dict:
+def _obligation(ob: dict[str, Any]) -> dict[str, Any]:
     return {
         "id": ob.get("id"),
         "paper": ob.get("paper"),
@@ -55,7 +57,7 @@ def _obligation(ob: dict) -> dict:
     }
 
 
-def statement(certificate: dict) -> dict:
+def statement(certificate: dict[str, Any]) -> dict[str, Any]:
     """The spec-derived content of a certificate (evidence excluded)."""
     body = certificate.get("body", {})
     return {
@@ -69,12 +71,12 @@ def statement(certificate: dict) -> dict:
     }
 
 
-def statement_digest(certificate: dict) -> str:
+def statement_digest(certificate: dict[str, Any]) -> str:
     """sha256 of the canonical statement: equal digests, equal meaning."""
     return digest(statement(certificate))
 
 
-def intact(certificate: dict) -> bool:
+def intact(certificate: dict[str, Any]) -> bool:
     """The digests match and every embedded exact certificate proves its claim (exactly).
 
     This is the cheap part of re-verification that `check` can afford on every run; the full
@@ -97,6 +99,6 @@ def intact(certificate: dict) -> bool:
     return True
 
 
-def still_fresh(existing: dict, new: dict) -> bool:
+def still_fresh(existing: dict[str, Any], new: dict[str, Any]) -> bool:
     """Keep `existing` instead of writing `new`: same meaning, and still intact."""
     return statement_digest(existing) == statement_digest(new) and intact(existing)

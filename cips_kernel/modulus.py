@@ -11,16 +11,21 @@ product of two h terms) raises `Unsupported` and the kernel builds no statement 
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from fractions import Fraction
+from typing import TypeVar
 
 from .poly import Tokens, Unsupported, number
 from .surd import Surd, compare
 
 Form = tuple[tuple[Fraction, Fraction], ...]  # ((A_i, B_i), ...): max_i (A_i h + B_i sqrt(h))
 Value = Fraction | Surd
+Terms = tuple[tuple[Fraction, Value], ...]  # a Form as parsed, before `parse` refuses an irrational B_i
+N = TypeVar("N", Fraction, Value)  # the kind of number `smallest` and `biggest` return: that of their list
+T = TypeVar("T", Form, Terms)  # a sum of two Forms is a Form
 
 
-def _sum(p: Form, q: Form) -> Form:
+def _sum(p: T, q: T) -> T:
     return tuple((a + c, b + d) for a, b in p for c, d in q)
 
 
@@ -33,7 +38,7 @@ class _Parser(Tokens):
         super().__init__(text)
         self.var = var
 
-    def expr(self) -> Fraction | Form:
+    def expr(self) -> Fraction | Terms:
         out = self.term()
         while self.peek() == "+":
             self.take()
@@ -43,7 +48,7 @@ class _Parser(Tokens):
             out = _sum(out, right)
         return out
 
-    def term(self) -> Fraction | Form:
+    def term(self) -> Fraction | Terms:
         out = self.factor()
         while self.peek() in ("*", "/"):
             op, right = self.take(), self.factor()
@@ -51,16 +56,16 @@ class _Parser(Tokens):
                 if not isinstance(right, Fraction) or right <= 0:
                     raise Unsupported("a modulus divided by something other than a positive number")
                 right = 1 / right
-            if isinstance(out, Fraction) and isinstance(right, Fraction):
-                out = out * right
-            elif isinstance(out, Fraction) or isinstance(right, Fraction):
-                k, form = (out, right) if isinstance(out, Fraction) else (right, out)
-                out = tuple((k * a, k * b) for a, b in form)
-            else:
-                raise Unsupported("a product of two terms in h")
+            match out, right:
+                case Fraction(), Fraction():
+                    out = out * right
+                case (Fraction() as k, tuple() as form) | (tuple() as form, Fraction() as k):
+                    out = tuple((k * a, k * b) for a, b in form)
+                case _:
+                    raise Unsupported("a product of two terms in h")
         return out
 
-    def factor(self) -> Fraction | Form:
+    def factor(self) -> Fraction | Terms:
         token = self.take()
         if token == "(":
             out = self.expr()
@@ -77,11 +82,12 @@ class _Parser(Tokens):
                 self.take()
                 args.append(self.expr())
             self.take(")")
-            if any(isinstance(a, Fraction) for a in args):
+            forms = [a for a in args if not isinstance(a, Fraction)]
+            if len(forms) < len(args):
                 raise Unsupported(f"{token} of a constant in a modulus")
             if token == "max":
-                return tuple(pair for form in args for pair in form)
-            [(pairs)] = args
+                return tuple(pair for form in forms for pair in form)
+            [(pairs)] = forms
             if len(pairs) != 1 or pairs[0][1] != 0:
                 raise Unsupported("sqrt of anything but c*h in a modulus")
             return ((Fraction(0), Surd.sqrt(pairs[0][0]).exact()),)
@@ -93,9 +99,10 @@ def parse(text: str, var: str = "h") -> Form:
     out = parser.expr()
     if parser.peek() is not None or isinstance(out, Fraction):
         raise Unsupported(f"the modulus {text!r} is not a function of {var} the kernel reads")
-    if any(isinstance(b, Surd) for _, b in out):  # sqrt(c h) with c not a rational square
+    form = tuple((a, b) for a, b in out if isinstance(b, Fraction))
+    if len(form) < len(out):  # sqrt(c h) with c not a rational square
         raise Unsupported(f"an irrational coefficient in the modulus {text!r}")
-    return out
+    return form
 
 
 def combine(kind: str, sources: list[Form]) -> Form:
@@ -109,14 +116,14 @@ def combine(kind: str, sources: list[Form]) -> Form:
     raise Unsupported(f"a {kind!r} combination of drifts")
 
 
-def smallest(values: list[Value]) -> Value:
+def smallest(values: Sequence[N]) -> N:
     out = values[0]
     for v in values[1:]:
         out = v if compare(v, out) < 0 else out
     return out
 
 
-def biggest(values: list[Value]) -> Value:
+def biggest(values: Sequence[N]) -> N:
     return -smallest([-v for v in values])
 
 
@@ -126,9 +133,9 @@ def value(form: Form, h: Fraction) -> Value:
     return biggest([a * h + b * root for a, b in form])
 
 
-def inverse(form: Form, d: Fraction) -> Value | None:
+def inverse(form: Form, d: Value) -> Value | None:
     """sup{s >= 0 : w(s) <= d} for d >= 0 (None: w is 0, the sup is infinite)."""
-    roots = []
+    roots: list[Value] = []
     for a, b in form:
         if a == 0 and b == 0:
             continue
@@ -137,7 +144,10 @@ def inverse(form: Form, d: Fraction) -> Value | None:
         elif b == 0:
             roots.append(d / a)
         else:  # t = sqrt(s) solves a t^2 + b t = d
-            t = Surd(-b / (2 * a), 1 / (2 * a), b * b + 4 * a * d)
+            discriminant = b * b + 4 * a * d
+            if not isinstance(discriminant, Fraction):
+                raise Unsupported(f"w^-1({d}) through a term in both h and sqrt(h): a nested radical")
+            t = Surd(-b / (2 * a), 1 / (2 * a), discriminant)
             roots.append(t * t)
     return smallest(roots) if roots else None
 

@@ -10,6 +10,7 @@ raises for an input it does not read: the kernel then builds no statement from i
 from __future__ import annotations
 
 import re
+from collections.abc import Iterable
 from fractions import Fraction
 
 
@@ -40,7 +41,7 @@ class Tokens:
         text = text.strip()
         while pos < len(text):
             match = _TOKEN.match(text, pos)
-            if match is None or match.end() == pos:
+            if match is None or match.end() == pos or match.lastindex is None:  # a token group always matches
                 raise Unsupported(f"cannot read {text!r} at {text[pos:]!r}")
             self.tokens.append(match.group(match.lastindex))
             pos = match.end()
@@ -80,7 +81,7 @@ def plus(a: Poly, b: Poly, k: Fraction = Fraction(1)) -> Poly:
     return {m: c for m, c in out.items() if c}
 
 
-def total(polys) -> Poly:
+def total(polys: Iterable[Poly]) -> Poly:
     out: Poly = {}
     for p in polys:
         out = plus(out, p)
@@ -128,7 +129,7 @@ def multiple(p: Poly, q: Poly) -> bool:
 
 
 def interval(
-    polys, i: int, n: int, lo: Fraction | None = None, hi: Fraction | None = None
+    polys: Iterable[Poly], i: int, n: int, lo: Fraction | None = None, hi: Fraction | None = None
 ) -> tuple[Fraction | None, Fraction | None]:
     """[lo, hi] narrowed by each p >= 0 of `polys` that is a + b v_i (b != 0) in the variable i alone
     (None: unbounded on that side)."""

@@ -26,6 +26,7 @@ text the user wrote; one YAML reads as a date is no number (check refuses it in 
 
 from __future__ import annotations
 
+from typing import Any
 from dataclasses import dataclass
 from fractions import Fraction
 
@@ -34,6 +35,7 @@ from yaml.events import (
     AliasEvent,
     CollectionStartEvent,
     DocumentStartEvent,
+    Event,
     MappingEndEvent,
     MappingStartEvent,
     NodeEvent,
@@ -70,7 +72,7 @@ class _Text:
     text: str
 
 
-def _at(event) -> str:
+def _at(event: Event) -> str:
     return f"at line {event.start_mark.line + 1}, column {event.start_mark.column + 1}"
 
 
@@ -85,10 +87,10 @@ def _value(item: object) -> object:
 class _Open:
     """A mapping or sequence being built; a mapping's key waits for its value."""
 
-    value: dict | list
+    value: dict[str, Any] | list[Any]
     key: str | None = None
 
-    def add(self, item: object, event) -> None:
+    def add(self, item: object, event: Event) -> None:
         if isinstance(self.value, list):
             self.value.append(_value(item))
         elif self.key is not None:  # an empty value stays None until `_nulls` reads it
@@ -102,7 +104,7 @@ class _Open:
             self.key = item.text
 
 
-def _event(event, depth: int) -> None:
+def _event(event: Event, depth: int) -> None:
     """Refuse what check's composer refuses at this event."""
     if isinstance(event, AliasEvent):
         raise Refused(f"an alias '*{event.anchor}' {_at(event)} (check refuses anchors and aliases)")
@@ -165,11 +167,13 @@ def _nulls(node: object, where: str) -> None:
             _nulls(item, f"{where}[]")
 
 
-def document(text: str) -> dict:
+def document(text: str) -> dict[str, Any]:
     """The spec's YAML as a tree of dicts, lists, texts and None, read as check reads it."""
     if len(text) > MAX_CHARACTERS:
         raise Refused(f"the text has more than {MAX_CHARACTERS} characters")
-    resolver, stack, documents, root = yaml.resolver.Resolver(), [], 0, None
+    stack: list[_Open] = []
+    item: dict[str, Any] | list[Any] | _Text
+    resolver, documents, root = yaml.resolver.Resolver(), 0, None
     try:
         for event in yaml.parse(text, Loader=yaml.SafeLoader):
             documents += isinstance(event, DocumentStartEvent)
@@ -206,7 +210,7 @@ def document(text: str) -> dict:
 class Constraint:
     text: str
     g: Poly  # the constraint is g >= 0
-    drift: tuple | None  # its own drift bound (correction E5) as a `modulus.Form`; None: the spec's, or unread
+    drift: modulus.Form | None  # its own drift bound (correction E5) as a `modulus.Form`; None: the spec's, or unread
     own: bool = False  # the entry has a drift of its own (then a None `drift` is one the kernel does not read)
 
 
@@ -218,7 +222,7 @@ class Spec:
     weights: tuple[tuple[Fraction, ...], ...] | None
     domain: tuple[Poly, ...]
     constraints: tuple[Constraint, ...]
-    drift: tuple | None  # a `modulus.Form`; None: per constraint (E5) or not read by the kernel
+    drift: modulus.Form | None  # None: per constraint (E5) or not read by the kernel
     several_drifts: bool
     dt: Fraction
     latency: Fraction
@@ -226,11 +230,11 @@ class Spec:
     reset: tuple[Fraction, ...] | None
     reset_set: tuple[Poly, ...] | None  # a reset set's constraints (each p >= 0), when the reset is not a point
     trajectory: tuple[Poly, ...] | None  # each coordinate as a polynomial in s (one variable)
-    trajectory_forms: tuple[tuple, ...] | None  # or each as a `modulus.Form` in s (C(0) = 0)
+    trajectory_forms: tuple[modulus.Form, ...] | None  # or each as a `modulus.Form` in s (C(0) = 0)
     has_trajectory: bool
     claimed_region: tuple[str, ...] | None
     claimed_trigger: Fraction | None
-    dynamics: object = None  # a `dynamics.Dynamics`: the drift bound is derived from it (check's drift.dynamics)
+    dynamics: dynamics.Dynamics | None = None  # the drift bound is derived from it (check's drift.dynamics)
     noise: Fraction | None = None  # sigma of the top-level drift's brownian source (then `drift` is the rest)
     risk: Fraction | None = None  # the allowed probability that one life leaves A, with noise only
     window: Fraction | None = None  # the operational window T (bounds a closed-loop life's samples under noise)
@@ -250,7 +254,7 @@ def _number(text: object) -> Fraction:
         return value.get((), Fraction(0))
 
 
-def _drift(drift: object) -> tuple | None:
+def _drift(drift: object) -> modulus.Form | None:
     """A drift bound as a `modulus.Form` (None: a form the kernel does not read)."""
     if not isinstance(drift, dict) or set(drift) not in ({"lipschitz"}, {"modulus"}, {"combine", "sources"}, {"brownian"}):
         raise Refused(f"the drift {drift!r} (check requires exactly one of lipschitz, modulus, or combine with sources)")
@@ -265,18 +269,19 @@ def _drift(drift: object) -> tuple | None:
             return modulus.parse(drift["modulus"])
         if isinstance(drift, dict) and set(drift) == {"combine", "sources"} and isinstance(drift["sources"], list):
             sources = [_drift(source) for source in drift["sources"]]
-            return None if None in sources else modulus.combine(_word(drift["combine"]), sources)
+            forms = [form for form in sources if form is not None]
+            return None if len(forms) < len(sources) else modulus.combine(_word(drift["combine"]), forms)
     except Unsupported:
         return None
     return None
 
 
-def _noise(drift: object) -> tuple[tuple | None, Fraction | None]:
+def _noise(drift: object) -> tuple[modulus.Form | None, Fraction | None]:
     """The top-level drift's deterministic part (a `modulus.Form`) and the scale sigma of its
     brownian source, as check reads them: one source of noise, in a sum, positive."""
     sources = drift.get("sources") if isinstance(drift, dict) and set(drift) == {"combine", "sources"} else None
     noisy = [x for x in sources if isinstance(x, dict) and "brownian" in x] if isinstance(sources, list) else []
-    if not noisy:
+    if not noisy or not isinstance(drift, dict) or not isinstance(sources, list):  # noisy: drift is a dict of sources
         return _drift(drift), None
     if _word(drift["combine"]) != "sum" or len(noisy) > 1 or set(noisy[0]) != {"brownian"}:
         raise Refused("a brownian source that is not the one noise of a 'combine: sum' drift (check refuses it)")
@@ -287,7 +292,7 @@ def _noise(drift: object) -> tuple[tuple | None, Fraction | None]:
     return (_drift({"combine": "sum", "sources": rest}) if rest else ((Fraction(0), Fraction(0)),)), sigma
 
 
-def _risk(data: dict, noise: Fraction | None) -> Fraction | None:
+def _risk(data: dict[str, Any], noise: Fraction | None) -> Fraction | None:
     """`risk`, required with noise and refused without it, strictly between 0 and 1 (check's rules)."""
     if "risk" not in data:
         if noise is not None:
@@ -428,7 +433,7 @@ def read(text: str) -> Spec:
     )
 
 
-def _forms(texts: list[str]) -> tuple[tuple, ...] | None:
+def _forms(texts: list[str]) -> tuple[modulus.Form, ...] | None:
     try:
         return tuple(modulus.parse(t, "s") for t in texts)
     except Unsupported:

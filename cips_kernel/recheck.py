@@ -39,6 +39,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from fractions import Fraction
 from pathlib import Path
+from typing import Any, TextIO
 
 from . import smtlib
 from .judge import judge as kernel_judge
@@ -97,14 +98,14 @@ def worst(codes: list[int]) -> int:
 # -- reading ----------------------------------------------------------------------------------
 
 
-def _need(obj: dict, key: str, kind: type | tuple, where: str):
+def _need(obj: dict[str, Any], key: str, kind: type | tuple[type, ...], where: str) -> Any:
     if not isinstance(obj, dict) or key not in obj or not isinstance(obj[key], kind):
         name = kind.__name__ if isinstance(kind, type) else " or ".join(k.__name__ for k in kind)
         raise InvalidCertificate(f"{where}.{key}: missing or not a {name}")
     return obj[key]
 
 
-def load(path: Path) -> dict:
+def load(path: Path) -> dict[str, Any]:
     try:
         if not stat.S_ISREG(path.stat().st_mode):
             raise InvalidCertificate("not a regular file (a FIFO, device or directory is not read)")
@@ -155,7 +156,7 @@ def load(path: Path) -> dict:
 # -- the checks -------------------------------------------------------------------------------
 
 
-def _integrity(data: dict, out: RecheckReport) -> None:
+def _integrity(data: dict[str, Any], out: RecheckReport) -> None:
     """Digests: the body as a whole, then each obligation against the signed manifest."""
     body = data["body"]
     if digest(body) != data["digest"]:
@@ -168,7 +169,7 @@ def _integrity(data: dict, out: RecheckReport) -> None:
     manifest = body["manifest"]["obligations"]
     if body["manifest"]["count"] != len(manifest):
         out.add(REFUTED, "certificate", f"the manifest counts {body['manifest']['count']} obligations but lists {len(manifest)}")
-    present: dict[str, dict] = {}
+    present: dict[str, dict[str, Any]] = {}
     for ob in data["obligations"]:
         if ob["id"] in present:
             out.add(REFUTED, ob["id"], "appears twice in the certificate")
@@ -190,7 +191,7 @@ def _integrity(data: dict, out: RecheckReport) -> None:
             out.add(REFUTED, name, "is not in the signed manifest (added after the certificate was written)")
 
 
-def _spec(data: dict, path: str, root: Path, given: Path | None, out: RecheckReport) -> str | None:
+def _spec(data: dict[str, Any], path: str, root: Path, given: Path | None, out: RecheckReport) -> str | None:
     """The spec's text (None when it cannot be read): the recorded relative path, or `given`."""
     spec = data["body"]["spec"]
     regenerate = f"regenerate it with: cips-verify check {spec['file']} --certificate {path}"
@@ -223,7 +224,7 @@ def _spec(data: dict, path: str, root: Path, given: Path | None, out: RecheckRep
         return None
 
 
-def _kernel(data: dict, text: str, out: RecheckReport, pair: Pair, timeout_s: float) -> set[str]:
+def _kernel(data: dict[str, Any], text: str, out: RecheckReport, pair: Pair, timeout_s: float) -> set[str]:
     """The kernel's judgement (`judge`): the obligations it re-derived from the spec, and the
     held queries that judgement rests on, each re-solved: both solvers unsat, or not re-verified."""
     verdict = kernel_judge(data, text)
@@ -255,11 +256,11 @@ def _reset(text: str | None) -> Reset:
         return None
 
 
-def answered(queries: list[dict]) -> list[tuple[str, str]]:
+def answered(queries: list[dict[str, Any]]) -> list[tuple[str, str]]:
     """(status, expect) per distinct formula: the same text asked twice (an exact certificate
     and a solver's cross-check) counts once, by its decided answer; two different decided
     answers to one text are an error."""
-    groups: dict[str, list[dict]] = {}
+    groups: dict[str, list[dict[str, Any]]] = {}
     for q in queries:
         groups.setdefault(q["smt2"], []).append(q)
     out = []
@@ -275,7 +276,7 @@ def answered(queries: list[dict]) -> list[tuple[str, str]]:
     return out
 
 
-def expected_verdict(queries: list[dict]) -> str | None:
+def expected_verdict(queries: list[dict[str, Any]]) -> str | None:
     """The verdict an obligation's answers imply (None: no queries, nothing to infer).
 
     Proved when every answer is the expected one; a decided answer that is not refutes it;
@@ -309,10 +310,10 @@ def follows(recorded: str, implied: str) -> bool:
     )
 
 
-def _exact_model(script: smtlib.Script, model: tuple) -> bool | None:
+def _exact_model(script: smtlib.Script, model: tuple[tuple[str, Fraction | None], ...]) -> bool | None:
     """Does the solver's model satisfy the formula exactly? None: irrational values, undecidable here."""
-    values = dict(model)
-    if any(values.get(c) is None for c in script.constants):
+    values = {name: v for name, v in model if v is not None}
+    if any(c not in values for c in script.constants):
         return None
     try:
         return smtlib.holds(script, values)
@@ -320,7 +321,7 @@ def _exact_model(script: smtlib.Script, model: tuple) -> bool | None:
         return None
 
 
-def _query(pair: Pair, ob: dict, j: int, q: dict, timeout_s: float, out: RecheckReport, reset: Reset) -> None:
+def _query(pair: Pair, ob: dict[str, Any], j: int, q: dict[str, Any], timeout_s: float, out: RecheckReport, reset: Reset) -> None:
     where = f"{ob['id']}: query {j} '{q['name']}'"
     try:
         script = smtlib.parse(q["smt2"])
@@ -365,7 +366,7 @@ def _query(pair: Pair, ob: dict, j: int, q: dict, timeout_s: float, out: Recheck
 
 
 def _certified(
-    pair: Pair, where: str, q: dict, script: smtlib.Script, timeout_s: float, out: RecheckReport, reset: Reset
+    pair: Pair, where: str, q: dict[str, Any], script: smtlib.Script, timeout_s: float, out: RecheckReport, reset: Reset
 ) -> None:
     """A query decided by an exact erosion certificate: check the certificate ourselves.
 
@@ -411,7 +412,7 @@ def _certified(
     out.certified += 1
 
 
-def _evidence(pair: Pair, ob: dict, timeout_s: float, out: RecheckReport, reset: Reset) -> None:
+def _evidence(pair: Pair, ob: dict[str, Any], timeout_s: float, out: RecheckReport, reset: Reset) -> None:
     """The exact certificates of an obligation the kernel re-derived: each must prove its claim
     and its claim must cover the query it is filed under (`_certified`), so evidence that was
     edited or swapped is refused even where the kernel did not need it."""
@@ -427,7 +428,7 @@ def _evidence(pair: Pair, ob: dict, timeout_s: float, out: RecheckReport, reset:
         _certified(pair, where, q, script, timeout_s, out, reset)
 
 
-def _witness(pair: Pair, ob: dict, timeout_s: float, out: RecheckReport) -> None:
+def _witness(pair: Pair, ob: dict[str, Any], timeout_s: float, out: RecheckReport) -> None:
     """A recorded counterexample must satisfy its query: exactly, or by substitution."""
     witness = ob.get("witness")
     if witness is None or witness["query"] is None:
@@ -553,7 +554,7 @@ def run(
     files: list[str],
     root: str,
     timeout_s: float,
-    stream=None,
+    stream: TextIO | None = None,
     judge: Callable[[RecheckReport], int] = lambda outcome: outcome.code,
     spec: str | None = None,
 ) -> int:

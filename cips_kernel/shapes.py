@@ -10,12 +10,16 @@ shape exactly; anything else is left to an SOS certificate.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from fractions import Fraction
+from typing import TypeVar
 
 from .poly import Poly, Unsupported, identity, plus, times, unit
 from .reader import Spec
 from .surd import Surd
+
+R = TypeVar("R")  # what the function `exactly` runs returns
 
 
 def linear(g: Poly, n: int) -> tuple[list[Fraction], Fraction] | None:
@@ -51,7 +55,7 @@ def matrix(spec: Spec) -> Matrix | None:
     n = len(spec.coordinates)
     if spec.norm != "weighted":
         return identity(n)
-    d = pivots(spec.weights)
+    d = None if spec.weights is None else pivots(spec.weights)
     return spec.weights if d is not None and len(d) == n and d[-1] > 0 else None
 
 
@@ -69,7 +73,7 @@ def solve(w: Matrix, b: list[Fraction]) -> list[Fraction]:
 
 def form(w: Matrix, v: list[Fraction]) -> Fraction:
     """v' W v."""
-    return sum(w[i][j] * v[i] * v[j] for i in range(len(v)) for j in range(len(v)))
+    return sum((w[i][j] * v[i] * v[j] for i in range(len(v)) for j in range(len(v))), Fraction(0))
 
 
 def quadratic(g: Poly, n: int) -> list[list[Fraction]]:
@@ -80,7 +84,10 @@ def quadratic(g: Poly, n: int) -> list[list[Fraction]]:
     ]
 
 
-def ball(g: Poly, n: int, w: Matrix | None) -> tuple[bool, list[Fraction], Fraction] | None:
+BallShape = tuple[bool, list[Fraction], Fraction]  # (inside, centre, rho^2): a ball of W, or its complement
+
+
+def ball(g: Poly, n: int, w: Matrix | None) -> BallShape | None:
     """g = lam (rho^2 - (x - c)' W (x - c)) (a ball of W, True) or lam ((x - c)' W (x - c) - rho^2)
     (its complement, False), lam > 0: the quadratic part x' Q x of g is a non-zero multiple mu W."""
     if w is None or any(sum(m) > 2 for m in g):
@@ -135,13 +142,13 @@ def slab(g: Poly, n: int) -> Slab | None:
         return None
     t1, t2 = (Surd(mu / (2 * lam), s / (2 * abs(lam)), discriminant).exact() for s in (-1, 1))
     ax = {unit(n, i): v for i, v in enumerate(a) if v}
-    return Slab(lam > 0, a, (plus(ax, {(0,) * n: t1}, Fraction(-1)), plus({(0,) * n: t2}, ax, Fraction(-1))), mu / (2 * lam))
+    return Slab(lam > 0, a, (plus(ax, {(0,) * n: t1}, Fraction(-1)), plus({(0,) * n: t2}, ax, Fraction(-1))), mu / (2 * lam))  # type: ignore[dict-item]  # the roots may be surds: plus is exact on them too
 
 
 HALFSPACE, SLAB, BALL, VERTEX, SOS = "halfspace", "slab", "ball", "vertex", "certified SOS inner set"
 
 
-def rule(g: Poly, spec: Spec) -> tuple[str, object]:
+def rule(g: Poly, spec: Spec) -> tuple[str, Slab | BallShape | None]:
     """Which erosion rule the constraint g >= 0 has under the spec's norm (`share`): a halfspace's
     dual norm, each face's for a slab (Hoelder on the normal for its complement), the triangle
     inequality for a ball or ball complement of a quadratic norm, the vertex rule for a euclidean
@@ -165,11 +172,11 @@ def exact_shape(g: Poly, spec: Spec) -> bool:
 def dual(a: list[Fraction], spec: Spec) -> Fraction | Surd | None:
     """||a||_* of the space's norm, exactly: sum |a_i|, max |a_i|, sqrt(a.a), sqrt(a' W^-1 a) (Def 3.2)."""
     if spec.norm == "max":
-        return sum(abs(v) for v in a)
+        return sum((abs(v) for v in a), Fraction(0))
     if spec.norm == "sum":
         return max(abs(v) for v in a)
     w = matrix(spec)
-    return None if w is None else Surd.sqrt(sum(p * q for p, q in zip(a, solve(w, a)))).exact()
+    return None if w is None else Surd.sqrt(sum((p * q for p, q in zip(a, solve(w, a))), Fraction(0))).exact()
 
 
 def sphere(center: list[Fraction], rho2: Fraction | Surd, sign: int, w: Matrix, shift: list[Fraction] | None = None) -> Poly:
@@ -178,14 +185,14 @@ def sphere(center: list[Fraction], rho2: Fraction | Surd, sign: int, w: Matrix, 
     offsets = [
         {m: v for m, v in ((unit(n, i), Fraction(1)), ((0,) * n, (shift[i] if shift else 0) - center[i])) if v} for i in range(n)
     ]
-    out: Poly = {(0,) * n: rho2}
+    out: Poly = {(0,) * n: rho2}  # type: ignore[dict-item]  # rho^2 may be a surd: plus and times are exact on it too
     for i in range(n):
         for j in range(n):
             out = plus(out, times(offsets[i], offsets[j]), -w[i][j])
     return {m: c * sign for m, c in out.items() if c}
 
 
-def exactly(f):
+def exactly(f: Callable[[], R]) -> R | None:
     """f(), or None where it needs two radicands in one number (`surd.Unsupported`)."""
     try:
         return f()
@@ -206,7 +213,7 @@ def norm_value(v: list[Fraction], spec: Spec) -> tuple[Fraction, bool]:
     if spec.norm == "max":
         return max(abs(x) for x in v), False
     if spec.norm == "sum":
-        return sum(abs(x) for x in v), False
+        return sum((abs(x) for x in v), Fraction(0)), False
     w = matrix(spec)
     if w is None:
         raise Unsupported("a weight matrix that is not positive definite")

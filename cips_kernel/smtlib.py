@@ -13,10 +13,13 @@ This module imports nothing from cips_verify.
 from __future__ import annotations
 
 import re
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from fractions import Fraction
 
-Term = str | Fraction | tuple  # a symbol, a constant, or (head, *arguments)
+Term = str | Fraction | tuple["Term", ...]  # a symbol, a constant, or (head, *arguments)
+Value = bool | Fraction  # what a term evaluates to: a formula's truth or a number
+Env = Mapping[str, Value]
 
 _TOKEN = re.compile(r"\s+|;[^\n]*|\(|\)|\|[^|]*\||\"(?:[^\"]|\"\")*\"|[^\s()|\";]+")
 _NUMBER = re.compile(r"[0-9]+(\.[0-9]+)?")
@@ -71,9 +74,15 @@ def parse(text: str) -> Script:
         if not isinstance(command, tuple) or not command:
             raise SmtError(f"expected a command, got {command!r}")
         head = command[0]
-        if head == "declare-fun" and len(command) == 4 and command[2] == () and command[3] == "Real":
+        if (
+            head == "declare-fun"
+            and len(command) == 4
+            and command[2] == ()
+            and command[3] == "Real"
+            and isinstance(command[1], str)
+        ):
             constants.append(command[1])
-        elif head == "declare-const" and len(command) == 3 and command[2] == "Real":
+        elif head == "declare-const" and len(command) == 3 and command[2] == "Real" and isinstance(command[1], str):
             constants.append(command[1])
         elif head == "assert" and len(command) == 2:
             assertions.append(command[1])
@@ -90,21 +99,21 @@ def holds(script: Script, values: dict[str, Fraction]) -> bool:
     return all(_bool(a, dict(values)) for a in script.assertions)
 
 
-def _bool(term: Term, env: dict) -> bool:
+def _bool(term: Term, env: Env) -> bool:
     value = _eval(term, env)
     if not isinstance(value, bool):
         raise SmtError(f"expected a formula, got the number {value}")
     return value
 
 
-def _num(term: Term, env: dict) -> Fraction:
+def _num(term: Term, env: Env) -> Fraction:
     value = _eval(term, env)
     if isinstance(value, bool):
         raise SmtError("expected a number, got a formula")
     return value
 
 
-def _chain(op, args: tuple, env: dict) -> bool:
+def _chain(op: Callable[[Fraction, Fraction], bool], args: tuple[Term, ...], env: Env) -> bool:
     values = [_num(a, env) for a in args]
     return all(op(a, b) for a, b in zip(values, values[1:]))
 
@@ -112,7 +121,7 @@ def _chain(op, args: tuple, env: dict) -> bool:
 _COMPARE = {"<=": Fraction.__le__, ">=": Fraction.__ge__, "<": Fraction.__lt__, ">": Fraction.__gt__}
 
 
-def _eval(term: Term, env: dict) -> bool | Fraction:
+def _eval(term: Term, env: Env) -> Value:
     if isinstance(term, Fraction):
         return term
     if isinstance(term, str):
@@ -122,10 +131,14 @@ def _eval(term: Term, env: dict) -> bool | Fraction:
             raise SmtError(f"unknown symbol '{term}'")
         return env[term]
     head, args = term[0], term[1:]
-    if head == "let":
+    if head == "let" and isinstance(args[0], tuple):
         inner = dict(env)
-        for name, bound in args[0]:
-            inner[name] = _eval(bound, env)  # let binds in parallel
+        for binding in args[0]:
+            match binding:
+                case (str() as name, bound):
+                    inner[name] = _eval(bound, env)  # let binds in parallel
+                case _:
+                    raise SmtError(f"the let binding {binding!r} is not (symbol term)")
         return _eval(args[1], inner)
     if head == "and":
         return all(_bool(a, env) for a in args)
@@ -139,12 +152,12 @@ def _eval(term: Term, env: dict) -> bool | Fraction:
     if head == "ite" and len(args) == 3:
         return _eval(args[1] if _bool(args[0], env) else args[2], env)
     if head == "=":
-        values = [_eval(a, env) for a in args]
-        return all(a == b for a, b in zip(values, values[1:]))
+        items = [_eval(a, env) for a in args]
+        return all(a == b for a, b in zip(items, items[1:]))
     if head == "distinct":
-        values = [_eval(a, env) for a in args]
-        return len(set(values)) == len(values)
-    if head in _COMPARE:
+        items = [_eval(a, env) for a in args]
+        return len(set(items)) == len(items)
+    if isinstance(head, str) and head in _COMPARE:
         return _chain(_COMPARE[head], args, env)
     if head == "+":
         return sum((_num(a, env) for a in args), Fraction(0))

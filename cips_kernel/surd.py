@@ -55,6 +55,8 @@ class _Radical(abc.ABC):
     """a + b sqrt(r) ordered, tested and floored by `compare` (Surd: r = m; Nested: r = x)."""
 
     __slots__ = ()
+    a: Fraction  # the slots of each subclass
+    b: Fraction
 
     @abc.abstractmethod
     def _radicand(self) -> Fraction | Surd:
@@ -224,9 +226,9 @@ class Nested(_Radical):
         return Surd.sqrt(x).exact() if isinstance(x, (int, Fraction)) else Nested(Fraction(0), Fraction(1), x).exact()
 
     def exact(self) -> Fraction | Surd | Nested:
-        if isinstance(self.x, Fraction) or self.b == 0:
-            return self.a + self.b * Surd.sqrt(Fraction(self.x)).exact() if self.b else self.a
-        return self
+        if self.b == 0:
+            return self.a
+        return self.a + self.b * Surd.sqrt(self.x).exact() if isinstance(self.x, Fraction) else self
 
     def _rational(self, other: object) -> Fraction:
         if not isinstance(other, (int, Fraction)):
@@ -247,13 +249,13 @@ class Nested(_Radical):
     def __rsub__(self, other: object) -> Nested:
         return -self + other
 
-    def __mul__(self, other: object) -> Nested | Fraction:
+    def __mul__(self, other: object) -> Fraction | Surd | Nested:
         k = self._rational(other)
         return Nested(self.a * k, self.b * k, self.x).exact()
 
     __rmul__ = __mul__
 
-    def __truediv__(self, other: object) -> Nested | Fraction:
+    def __truediv__(self, other: object) -> Fraction | Surd | Nested:
         return self * (1 / self._rational(other))
 
     def _radicand(self) -> Fraction | Surd:
@@ -261,6 +263,9 @@ class Nested(_Radical):
 
     def __hash__(self) -> int:
         return hash((self.a, self.b * abs(self.b), hash(self.x)))
+
+
+Exact = Fraction | Surd | Nested  # a number the kernel derives: rational, a surd, or a nested radical
 
 
 def _nested_sign(n: Nested, y: Fraction | Surd) -> int:
@@ -285,8 +290,8 @@ def compare(x: object, y: object) -> int:
             raise Unsupported(f"sqrt({x.x}) and sqrt({y.x}) compared")
         return _nested_sign(Nested(x.a - y.a, x.b - y.b, x.x), Fraction(0))
     if isinstance(x, Nested):
-        return _nested_sign(x, y)
+        return _nested_sign(x, Surd.of(y))
     if isinstance(y, Nested):
-        return -_nested_sign(y, x)
+        return -_nested_sign(y, Surd.of(x))
     p, q = Surd.of(x), Surd.of(y)
     return sign3(p.a - q.a, p.b, p.m, -q.b, q.m)

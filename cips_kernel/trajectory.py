@@ -8,6 +8,7 @@ roots; an exit from a non-linear constraint is not decided.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from fractions import Fraction
 
 from . import modulus
@@ -23,10 +24,10 @@ def decide(spec: Spec, drift: list[modulus.Form], out: Derived) -> None:
     if len(set(drift)) != 1:
         return _untraced(out, "a trajectory under several drifts")
     if spec.trajectory_forms is not None:
-        _envelope(spec, drift[0], out)
+        _envelope(spec, spec.trajectory_forms, drift[0], out)
         return
-    lines = None if spec.trajectory is None else [linear(p, 1) for p in spec.trajectory]
-    if lines is None or any(line is None for line in lines):
+    lines = [line for p in spec.trajectory or () if (line := linear(p, 1)) is not None]
+    if spec.trajectory is None or len(lines) < len(spec.trajectory):
         return _untraced(out, "the trajectory is not linear in s nor a modulus in s")
     velocity, start = [a[0] for a, _ in lines], [c for _, c in lines]
     size, squared = norm_value(velocity, spec)
@@ -47,10 +48,10 @@ def _untraced(out: Derived, why: str) -> None:
     out.decisions["drift.trajectory"] = out.decisions["horizon.trajectory"] = Decision(None, why)
 
 
-def _exits(spec: Spec, out: Derived, exit_time, how: str) -> None:
+def _exits(spec: Spec, out: Derived, exit_time: Callable[[list[Fraction], Fraction], modulus.Value | None], how: str) -> None:
     """horizon.trajectory: the first exit of C through a halfspace a.x + const >= 0 (`exit_time`,
     None where C never crosses it); an exit from a non-linear constraint is not decided."""
-    exits = []
+    exits: list[modulus.Value] = []
     for c in spec.constraints:
         lin = linear(c.g, len(spec.coordinates))
         if lin is None:
@@ -66,7 +67,7 @@ def _exits(spec: Spec, out: Derived, exit_time, how: str) -> None:
 WITNESS_TIMES = tuple(Fraction(1, 10**k) ** 2 for k in range(4)) + (Fraction(100), Fraction(10**4))
 
 
-def _envelope(spec: Spec, w: modulus.Form, out: Derived) -> None:
+def _envelope(spec: Spec, forms: tuple[modulus.Form, ...], w: modulus.Form, out: Derived) -> None:
     """A 1-D trajectory C(s) = max_j (a_j s + b_j sqrt(s)) from the reset 0 (the worst-case envelope).
 
     Each term is non-decreasing and subadditive, so |C(s2) - C(s1)| <= C(s2 - s1); when each term
@@ -74,9 +75,9 @@ def _envelope(spec: Spec, w: modulus.Form, out: Derived) -> None:
     refutation is an exact witness C(s) - C(0) > w(s) at a square s (sqrt(s) rational). The
     exit from a 1-D halfspace x <= b is sup{s : C(s) <= b}, by `modulus.inverse`.
     """
-    if len(spec.trajectory_forms) != 1 or spec.reset != (Fraction(0),):
+    if len(forms) != 1 or spec.reset != (Fraction(0),):
         return _untraced(out, "a non-linear trajectory above 1-D or away from 0")
-    [c] = spec.trajectory_forms
+    [c] = forms
     if all(any(a <= big_a and b <= big_b for big_a, big_b in w) for a, b in c):
         out.decisions["drift.trajectory"] = Decision(
             "proved", "each term of C is below a term of w: |C(s2) - C(s1)| <= C(s2 - s1) <= w(s2 - s1)"
