@@ -1,7 +1,7 @@
 """The `cips-verify` command line.
 
     cips-verify [--debug] check SPEC_OR_DIR... [--format text|json|junit|sarif|html] [--output FILE]
-                      [--timeout S] [--jobs N] [--progress] [--volume] [--certificate FILE | --certificates [DIR]]
+                      [--timeout S] [--jobs N] [--executor local|dask|dask://HOST:PORT] [--progress] [--volume] [--certificate FILE | --certificates [DIR]]
                       [--fail-on unknown|refuted | --expect MANIFEST]
     cips-verify recheck CERTIFICATE... [--timeout S] [--root DIR] [--expect MANIFEST] [--spec SPEC]
     cips-verify prove [--timeout S] [--write-smt2 DIR] [--only ID]
@@ -43,6 +43,7 @@ from ..report.unchecked import Unchecked
 
 if TYPE_CHECKING:  # the pipeline is imported only by the subcommand that runs it
     from . import runner
+    from .executors import Executor
     from .gate import Manifest
     from ..obligations import Result
     from ..report import console
@@ -81,6 +82,13 @@ def _parser() -> argparse.ArgumentParser:
         "--quiet", "-q", action="store_true", help="text report: one verdict line per spec (and the run's summary)"
     )
     check.add_argument("--jobs", "-j", type=int, default=1, help="check specs in N parallel processes (default 1)")
+    check.add_argument(
+        "--executor",
+        default="local",
+        metavar="local|dask|dask://HOST:PORT",
+        help="where --jobs runs the specs: forked processes (local, the default), a Dask LocalCluster of --jobs "
+        "workers (dask), or the Dask scheduler at HOST:PORT (needs the dask extra)",
+    )
     check.add_argument("--progress", action="store_true", help="show progress on stderr (default: when it is a terminal)")
     check.add_argument(
         "--volume",
@@ -207,10 +215,11 @@ def _report_stream(output: str | None) -> Iterator[console.TextOut]:
 
 
 def _check(args: argparse.Namespace) -> int:
-    from . import gate
+    from . import executors, gate
 
     if args.jobs < 1:
         raise UsageError(f"--jobs {args.jobs}: give a number of processes, 1 or more")
+    executor = executors.parse(args.executor, args.jobs)
     files = spec_files(args.paths)
     certificates = _certificate_paths(args, files)
     manifest = gate.load(args.expect) if args.expect else None
@@ -223,20 +232,25 @@ def _check(args: argparse.Namespace) -> int:
     if args.certificates is not None:  # made (one level) only once nothing else is wrong
         io.ensure_directory(Path(args.certificates), "--certificates")
     with _report_stream(args.output) as out:
-        return int(_run(args, files, certificates, manifest, out))
+        return int(_run(args, files, certificates, manifest, out, executor))
 
 
 def _run(
-    args: argparse.Namespace, files: list[Path], certificates: dict[Path, Path], manifest: "Manifest | None", out: console.TextOut
+    args: argparse.Namespace,
+    files: list[Path],
+    certificates: dict[Path, Path],
+    manifest: "Manifest | None",
+    out: console.TextOut,
+    executor: "Executor | None",
 ) -> ExitCode:
     from ..backends.z3_worker import Worker
 
-    worker = Worker() if args.jobs == 1 else None  # forked first: z3 loads while sympy does (for speed)
+    worker = Worker() if executor is None else None  # forked first: z3 loads while sympy does (for speed)
     from . import runner
     from ..report import console, summary
 
     importlib.import_module("sympy.tensor.tensor")  # what sympy's first Add imports: here, uncollected
-    _imported(keep_off=args.jobs == 1)
+    _imported(keep_off=executor is None)
 
     screen = (
         console.Console(out, timings=not args.no_timings, quiet=args.quiet, repeat_errors=bool(args.output), timeout=args.timeout)
@@ -249,28 +263,31 @@ def _run(
     # text report itself, stderr when stdout carries a machine-readable report
     log = sys.stdout if args.output or screen else sys.stderr
     outcomes, codes, start = [], [], time.monotonic()
-    for n, done in enumerate(runner.run(files, args.timeout, args.jobs, listener, volume=args.volume, worker=worker), 1):
-        outcome = done.outcome
-        outcomes.append(outcome)
-        codes.append(_spec_code(done, args, manifest))
-        if isinstance(outcome, Unchecked):
-            sys.stderr.write(f"{outcome.message}\n")
-            if args.debug and done.trace:
-                sys.stderr.write(done.trace)
-            if screen:
-                screen.unchecked(outcome)
-        else:
-            if screen:
-                screen.footer(outcome)
-            if done.path in certificates:
-                codes.append(_certify(outcome, certificates[done.path]))
-        if args.output:
-            log.write(summary.verdict_line(str(done.path), done.outcome, not args.no_timings) + "\n")
-        if progress:
-            own = f" ({done.report.seconds:.1f} s)" if done.report is not None else ""
-            sys.stderr.write(f"cips-verify: [{n}/{len(files)}] {done.path}: {done.outcome.verdict}{own}\n")
-        if n < len(files) and not gc.isenabled():  # kept off while checking (`_imported`): between specs
-            gc.collect()
+    checked = runner.run(files, args.timeout, listener, executor=executor, volume=args.volume, worker=worker)
+    # closed however the loop ends, so an interrupt cancels the executor's work at once
+    with contextlib.closing(checked):
+        for n, done in enumerate(checked, 1):
+            outcome = done.outcome
+            outcomes.append(outcome)
+            codes.append(_spec_code(done, args, manifest))
+            if isinstance(outcome, Unchecked):
+                sys.stderr.write(f"{outcome.message}\n")
+                if args.debug and done.trace:
+                    sys.stderr.write(done.trace)
+                if screen:
+                    screen.unchecked(outcome)
+            else:
+                if screen:
+                    screen.footer(outcome)
+                if done.path in certificates:
+                    codes.append(_certify(outcome, certificates[done.path]))
+            if args.output:
+                log.write(summary.verdict_line(str(done.path), done.outcome, not args.no_timings) + "\n")
+            if progress:
+                own = f" ({done.report.seconds:.1f} s)" if done.report is not None else ""
+                sys.stderr.write(f"cips-verify: [{n}/{len(files)}] {done.path}: {done.outcome.verdict}{own}\n")
+            if n < len(files) and not gc.isenabled():  # kept off while checking (`_imported`): between specs
+                gc.collect()
     if not screen:
         out.write(_render(args.format, outcomes, args.fail_on == "unknown", combined(codes), len(files) > 1, args.docs_url))
     if len(files) > 1:

@@ -1,8 +1,8 @@
 """Check many specs, one after another or in parallel processes, reporting in input order.
 
-`--jobs N` runs each spec in a worker process (forked) with its own z3 backend; reports come
-back (they pickle) and are shown in the order the specs were given, so the output of
-`--jobs 2` is the output of `--jobs 1` but for timings.
+`--jobs N` runs each spec in a worker process (forked, or a Dask worker's: `executors`) with its
+own z3 backend; reports come back (they pickle) and are shown in the order the specs were given,
+so the output of `--jobs 2` is the output of `--jobs 1` but for timings, wherever it ran.
 
 A spec that cannot be checked never stops the others: invalid input becomes an `Unchecked`
 with exit code 3, any other exception that escapes the pipeline (a bug of ours) one with exit
@@ -12,14 +12,13 @@ process is reported like a crash in the main one.
 
 from __future__ import annotations
 
-import os
 import traceback
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Generator
 from dataclasses import dataclass
+from functools import partial
 from typing import TYPE_CHECKING
 from pathlib import Path
 
-from ..backends.lifetime import die_with_parent
 from ..backends.z3_backend import Z3Backend
 from ..backends.z3_worker import Worker
 from ..foundation.errors import CipsError, ExitCode, InternalError, SolverError, SpecError
@@ -29,6 +28,7 @@ from ..spec import load_spec
 
 if TYPE_CHECKING:
     from ..pipeline import Report
+    from .executors import Executor
 
 
 @dataclass(frozen=True, slots=True)
@@ -69,7 +69,7 @@ def invalid(path: Path, exc: CipsError) -> Checked:
 
 def internal(path: Path, exc: BaseException) -> Checked:
     message = str(InternalError(str(path), exc))
-    return Checked(path, None, Unchecked(str(path), message, ExitCode.INTERNAL), traceback.format_exc())
+    return Checked(path, None, Unchecked(str(path), message, ExitCode.INTERNAL), "".join(traceback.format_exception(exc)))
 
 
 def _one(path: Path, backend: Z3Backend, timeout_s: float, listener: Listener, volume: bool) -> Checked:
@@ -96,11 +96,19 @@ def _isolated(path: Path, timeout_s: float, volume: bool) -> Checked:
 
 
 def run(
-    files: list[Path], timeout_s: float, jobs: int, listener: Listener, *, volume: bool = False, worker: Worker | None = None
-) -> Iterator[Checked]:
-    """Each spec's `Checked`, in input order; `volume` as `check.check`'s (`check --volume`);
-    `worker`, a z3 worker forked earlier, solves a sequential run's queries (and is closed)."""
-    if jobs == 1:
+    files: list[Path],
+    timeout_s: float,
+    listener: Listener,
+    *,
+    executor: Executor | None = None,
+    volume: bool = False,
+    worker: Worker | None = None,
+) -> Generator[Checked, None, None]:
+    """Each spec's `Checked`, in input order; `volume` as `check.check`'s (`check --volume`).
+    Without an `executor`, the specs are checked here one after another and `worker`, a z3
+    worker forked earlier, solves their queries (and is closed); with one, each spec is checked
+    by `_isolated` where the executor runs it, and what a sequential run streams is replayed."""
+    if executor is None:
         backend = Z3Backend(worker)
         try:
             for path in files:
@@ -108,21 +116,14 @@ def run(
         finally:
             backend.close()
         return
-    import multiprocessing as mp
-    from concurrent.futures import ProcessPoolExecutor  # only for --jobs N (start-up cost)
-
-    workers = min(jobs, len(files))
-    with ProcessPoolExecutor(
-        max_workers=workers, mp_context=mp.get_context("fork"), initializer=die_with_parent, initargs=(os.getpid(),)
-    ) as pool:
-        futures = [pool.submit(_isolated, path, timeout_s, volume) for path in files]
-        for path, future in zip(files, futures):
-            try:
-                done = future.result()
-            except Exception as exc:  # noqa: BLE001 - a worker that died (killed, out of memory)
-                done = internal(path, exc)
+    outcomes = executor.map(partial(_isolated, timeout_s=timeout_s, volume=volume), files)
+    try:
+        for path, outcome in zip(files, outcomes):
+            done = internal(path, outcome) if isinstance(outcome, Exception) else outcome
             if done.report is not None:  # replay, in input order, what a sequential run streams
                 listener.started(done.path, done.report.spec.name)
                 for result in done.report.results:
                     listener.obligation(result)
             yield done
+    finally:  # closed early (interrupted): the executor cancels what is left
+        outcomes.close()
