@@ -4,9 +4,7 @@ needed, an attribute of the wrong member of a union or a call with the wrong arg
 here, not in a spec that reaches that line.
 
 mypy follows the package's imports into cips_kernel; the kernel is typed (strictly) on its own,
-so only findings in cips_verify count here. The modules in NOT_YET_TYPED are
-still to be typed: their findings are left to their owners, and an entry in which mypy finds
-nothing fails the test until it is removed. Every other module of cips_verify is checked in full.
+so only findings in cips_verify count here; every module of cips_verify is checked in full.
 """
 
 from __future__ import annotations
@@ -21,25 +19,18 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 
-# Still to be typed: mypy has findings in each. Their owners type them and take them out of this
-# tuple; it is to end empty.
-NOT_YET_TYPED = ("cips_verify/sos/sdp.py",)
-
 FINDING = re.compile(r"^(?P<path>[^:\s]+\.py):\d+(?::\d+)?: error: ")
 
 
-def counted_findings(output: str, untyped: tuple[str, ...] = NOT_YET_TYPED) -> list[str]:
-    """The error lines of mypy's output that this test holds against the package: those in
-    cips_verify outside the `untyped` modules."""
+def counted_findings(output: str) -> list[str]:
+    """The error lines of mypy's output that this test holds against the package: those in cips_verify."""
     found = (FINDING.match(line) for line in output.splitlines())
-    return [
-        m.string for m in found if m is not None and m.group("path").startswith("cips_verify/") and m.group("path") not in untyped
-    ]
+    return [m.string for m in found if m is not None and m.group("path").startswith("cips_verify/")]
 
 
-def test_the_filter_counts_a_typed_module_and_leaves_the_rest():
-    """By hand: a finding in a module outside NOT_YET_TYPED counts, also beside listed modules of
-    the same package; one in a listed module or in the kernel does not; a note is never a finding."""
+def test_the_filter_counts_the_package_and_leaves_the_kernel():
+    """By hand: a finding in a module of cips_verify counts; one in the kernel does not; a note is
+    never a finding."""
     output = "\n".join(
         [
             "cips_verify/model/build.py:12: error: Argument 1 has incompatible type  [arg-type]",
@@ -50,15 +41,16 @@ def test_the_filter_counts_a_typed_module_and_leaves_the_rest():
             "cips_kernel/rules.py:9: error: Missing type parameters  [type-arg]",
         ]
     )
-    listed = ("cips_verify/quantities/sos.py", "cips_verify/sos/identity.py")  # a stand-in tuple: the real one empties
-    assert counted_findings(output, listed) == [
+    assert counted_findings(output) == [
         "cips_verify/model/build.py:12: error: Argument 1 has incompatible type  [arg-type]",
+        "cips_verify/quantities/sos.py:3: error: Item None has no attribute  [union-attr]",
+        "cips_verify/sos/identity.py:7:5: error: Unsupported operand  [operator]",
         'cips_verify/sos/lagrange.py:1: error: Name "x" is not defined  [name-defined]',
     ]
 
 
 @pytest.mark.slow
-def test_mypy_finds_nothing_in_the_typed_modules(tmp_path):
+def test_mypy_finds_nothing_in_the_package(tmp_path):
     if importlib.util.find_spec("mypy") is None:
         pytest.skip("mypy is not installed (the test extra installs it)")
     # a cache of its own: nothing written into the checkout, and no stale cache to trust
@@ -82,8 +74,4 @@ def test_mypy_finds_nothing_in_the_typed_modules(tmp_path):
     reported = [line for line in done.stdout.splitlines() if FINDING.match(line)]
     assert done.returncode == 0 or reported, done.stdout + done.stderr  # a failure it printed in no form read here
     findings = counted_findings(done.stdout)
-    assert not findings, f"{len(findings)} mypy finding(s) in typed modules:\n" + "\n".join(findings)
-    # an entry outlives its reason no more than a `# type: ignore` does (warn_unused_ignores)
-    untyped = {m.group("path") for m in map(FINDING.match, done.stdout.splitlines()) if m is not None}
-    clean = [path for path in NOT_YET_TYPED if path not in untyped]
-    assert not clean, f"mypy finds nothing in {', '.join(clean)}: take it out of NOT_YET_TYPED"
+    assert not findings, f"{len(findings)} mypy finding(s) in cips_verify:\n" + "\n".join(findings)

@@ -60,7 +60,7 @@ def solve(program: Program, margin: float, solvers: tuple[str, ...] = SOLVERS) -
     why = refusal(estimate(sdp.sizes, sdp.rows, len(sdp.entries)))
     if why is not None:
         return Numeric("none", f"too large: {why}", 0.0, None, (), ())
-    last = None
+    last = Numeric("none", "no solver named", 0.0, None, (), ())
     for name in solvers:
         last = _clarabel(program, sdp) if name == "CLARABEL" else _cvxpy(program, sdp, name)
         if last.ok or last.status.startswith("crashed"):  # a crash (an abort) would recur in the fallback, in this process
@@ -81,7 +81,7 @@ def block_sdp(program: Program, margin: float) -> BlockSdp:
 
     zero = (0,) * (2 * program.problem.n)
     grams = [(block, premise.poly) for premise in program.premises for block in premise.blocks]
-    grams += [(block, {zero: 1}) for block in program.sigma]
+    grams += [(block, {zero: Fraction(1)}) for block in program.sigma]
     entries = [
         (row(tuple(a + b + p for a, b, p in zip(za, zb, pm))), k, i, j, float(c))
         for k, (block, poly) in enumerate(grams)
@@ -145,20 +145,22 @@ def _cvxpy(program: Program, sdp: BlockSdp, solver: str) -> Numeric:
     sp = optional("scipy.sparse", PURPOSE)
 
     start = time.perf_counter()
+    if sdp.margin is None:  # block_sdp always fixes the margin; a maximised one is distance.py's alone
+        raise ValueError("the cvxpy fallback solves a block SDP of fixed margin only")
     per_block: list[list[tuple[int, int, float]]] = [[] for _ in sdp.sizes]
     for row, k, i, j, c in sdp.entries:
         per_block[k].append((row, i + j * sdp.sizes[k], c))
     variables, lhs, constraints = [], 0, []
     for size, entries in zip(sdp.sizes, per_block):
         x = cp.Variable((size, size), symmetric=True)
-        r, c, v = zip(*entries)
-        a = sp.csr_matrix((np.array(v), (r, c)), shape=(sdp.rows, size * size))
+        rows, cols, values = zip(*entries)
+        a = sp.csr_matrix((np.array(values), (rows, cols)), shape=(sdp.rows, size * size))
         lhs = lhs + a @ cp.vec(x, order="F")
         constraints.append(x >> sdp.margin * np.eye(size))
         variables.append(x)
     q = cp.Variable(sdp.nfree)
-    r, c, v = zip(*sdp.free)
-    constraints.append(lhs + sp.csr_matrix((v, (r, c)), shape=(sdp.rows, sdp.nfree)) @ q == sdp.b)
+    rows, cols, values = zip(*sdp.free)
+    constraints.append(lhs + sp.csr_matrix((values, (rows, cols)), shape=(sdp.rows, sdp.nfree)) @ q == sdp.b)
     problem = cp.Problem(cp.Maximize(sdp.objective @ q), constraints)
     try:
         problem.solve(solver=solver)
