@@ -46,7 +46,7 @@ class Printer:
     conjuncts, so the query's own variables are declared first, in their order (coordinates by
     position, then displacements, then time), the rest in first-use order, and the arguments
     of and/or are sorted by their text with those variables written by position: a spec's
-    witnesses do not depend on what its coordinates are called (tests/unit/test_hygiene.py)."""
+    witnesses do not depend on what its coordinates are called (tests/foundation/test_names.py)."""
 
     def __init__(self, declare: tuple[sympy.Symbol, ...] = ()) -> None:
         self.constants: dict[str, None] = dict.fromkeys(smt_name(v) for v in declare)

@@ -427,7 +427,7 @@ def linear_program(cost: tuple[sympy.Expr, ...], rows: list[Row]) -> tuple[str, 
     unbounded. An optimum is reported only with its certificate: a feasible y and a feasible
     lambda of equal value (weak duality makes both optimal), checked exactly; a mismatch, which
     would be a bug here, raises instead of returning a number. Replaces sympy's `lpmin`, which
-    (sympy 1.14) answers some of these small LPs wrongly (tests/unit/test_linear_program.py).
+    (sympy 1.14) answers some of these small LPs wrongly (tests/quantities/test_linear_program.py).
     """
     a = [[_fraction(v) for v in normal] for normal, _ in rows]
     b = [-_fraction(offset) for _, offset in rows]
