@@ -127,7 +127,7 @@ def _parser() -> argparse.ArgumentParser:
 
 # subcommands whose own argument parsing lives with their stage: (module, function, help)
 DELEGATED = {
-    "prove": ("cips_verify.theorems", "prove_main", "machine-check the paper's theorems (corrected and published forms)"),
+    "prove": ("cips_verify.cli.theorems", "prove_main", "machine-check the paper's theorems (corrected and published forms)"),
     "simulate": ("cips_verify.cli.simulate", "main", "run the runtime engine and baseline policies on scenarios"),
     "export": ("cips_verify.cli.export", "main", "export a fully proved spec as C or Rust for embedded targets"),
     "synthesize": (

@@ -9,7 +9,8 @@ Thm 4.9, Thm 4.10, Alg 2), each exposing `THEOREMS`. Ids are stable: the correct
 
     run_all(timeout_s)   decide every theorem (unknown is never a pass)
     write_smt2(dir)      one <id>.smt2 per theorem, re-checkable by any SMT-LIB2 solver
-    prove_main(argv)     the `cips-verify prove` subcommand
+
+The `cips-verify prove` subcommand that runs them is cips_verify/cli/theorems.py.
 """
 
 from __future__ import annotations
@@ -19,7 +20,6 @@ from pathlib import Path
 
 from . import alg_2, def_3_2, lem_4_2, lem_4_3, lem_4_4, thm_4_1, thm_4_5, thm_4_7, thm_4_8, thm_4_9, thm_4_10
 from .base import NegatedStatement, Theorem, TheoremResult
-from ..cli.theorems import format_table, prove_main
 from .runner import run_many, run_theorem
 from .smt2 import smt2_text, write_smt2_files
 
@@ -69,8 +69,6 @@ __all__ = [
     "THEOREMS",
     "Theorem",
     "TheoremResult",
-    "format_table",
-    "prove_main",
     "run_all",
     "run_theorem",
     "select",

@@ -17,17 +17,15 @@ from pathlib import Path
 import pytest
 import z3
 
+from cips_verify.cli.theorems import exit_code, format_table, prove_main
 from cips_verify.theorems import (
     BY_ID,
     THEOREMS,
     TheoremResult,
-    format_table,
-    prove_main,
     run_all,
     run_theorem,
     write_smt2,
 )
-from cips_verify.cli.theorems import exit_code
 from cips_verify.theorems.readme import render_readme
 from cips_verify.theorems.smt2 import smt2_text
 
