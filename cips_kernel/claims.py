@@ -21,10 +21,12 @@ refutes, and with a domain only a vertex inside the domain does (check asks abou
 from __future__ import annotations
 
 import itertools
+from collections.abc import Sequence
 from fractions import Fraction
 
 from .decision import Decision, Derived
 from .expressions import constraint
+from .modulus import Form
 from .poly import Poly, Unsupported, evaluate, identity, interval, unit
 from .reader import Spec
 from .rules import Share, combination
@@ -37,7 +39,7 @@ UNDECIDED = (
 )
 
 
-def decide(spec: Spec, shares: list[Share | None], drift: list[Fraction], out: Derived) -> None:
+def decide(spec: Spec, shares: list[Share | None], drift: list[Form], out: Derived) -> None:
     """claims.robust_region: the 1-D interval rule where it applies, else the polytope or ball rule."""
     if spec.claimed_region is None:
         return
@@ -46,16 +48,18 @@ def decide(spec: Spec, shares: list[Share | None], drift: list[Fraction], out: D
     except Unsupported as exc:
         out.decisions["claims.robust_region"] = Decision(None, f"the claimed region is not read: {exc}")
         return
+    known = [s for s in shares if s is not None]
     if (
         len(spec.coordinates) == 1
         and all(linear(g, 1) is not None for g in claimed)
-        and all(s is not None and (s.never or (len(s.polys) == 1 and linear(s.polys[0], 1) is not None)) for s in shares)
+        and len(known) == len(shares)
+        and all(s.never or (len(s.polys) == 1 and linear(s.polys[0], 1) is not None) for s in known)
     ):
-        out.decisions["claims.robust_region"] = _interval(spec, claimed, shares)
-    elif None in shares:
+        out.decisions["claims.robust_region"] = _interval(spec, claimed, known)
+    elif len(known) < len(shares):
         out.decisions["claims.robust_region"] = Decision(None, UNDECIDED)
     else:
-        out.decisions["claims.robust_region"] = _bounded(spec, claimed, shares) or Decision(None, UNDECIDED)
+        out.decisions["claims.robust_region"] = _bounded(spec, claimed, known) or Decision(None, UNDECIDED)
 
 
 def _interval(spec: Spec, claimed: list[Poly], shares: list[Share]) -> Decision:
@@ -70,7 +74,7 @@ def _interval(spec: Spec, claimed: list[Poly], shares: list[Share]) -> Decision:
         if low or (shi is not None and (hi is None or hi > shi)):
             return Decision(
                 "refuted",
-                f"{', '.join(spec.claimed_region)!s} is not inside A (-) r for {c.text!r}: "
+                f"{', '.join(spec.claimed_region or ())!s} is not inside A (-) r for {c.text!r}: "
                 f"{spec.coordinates[0]} = {_end(lo, '-oo') if low else _end(hi, 'oo')} is claimed, the sound region is "
                 f"[{_end(slo, '-oo')}, {_end(shi, 'oo')}]",
             )
@@ -93,11 +97,11 @@ def _bounded(spec: Spec, claimed: list[Poly], shares: list[Share]) -> Decision |
     undecided = False
     for s, c in zip(shares, spec.constraints):
         for p in () if s.never else s.polys:
-            got = _polytope(p, corners, spec) if corners is not None else _ball(p, disk, n)
+            got = _polytope(p, corners, spec) if corners is not None else _ball(p, disk, n) if disk is not None else None
             if got is None or (isinstance(got, str) and (s.rule == SOS or (spec.domain and corners is None))):
                 undecided = True
             elif isinstance(got, str):
-                return Decision("refuted", f"{', '.join(spec.claimed_region)} is not inside A (-) r for {c.text!r}: {got}")
+                return Decision("refuted", f"{', '.join(spec.claimed_region or ())} is not inside A (-) r for {c.text!r}: {got}")
     return (
         None
         if undecided
@@ -116,8 +120,8 @@ def vertices(claimed: list[Poly], n: int) -> list[tuple[Fraction, ...]] | None:
     elimination). Bounded because each coordinate has a finite lower and upper end among the
     one-variable constraints (`interval`), so the polytope is the convex hull of its vertices.
     None: not such a polytope, or empty (no vertex)."""
-    rows = [linear(g, n) for g in claimed]
-    if None in rows or any(None in interval(claimed, i, n) for i in range(n)):
+    rows = [row for g in claimed if (row := linear(g, n)) is not None]
+    if len(rows) < len(claimed) or any(None in interval(claimed, i, n) for i in range(n)):
         return None
     out = set()
     for subset in itertools.combinations(rows, n):
@@ -152,7 +156,7 @@ def _claimed_ball(claimed: list[Poly], spec: Spec) -> tuple[Matrix, list[Fractio
         return None
     for m in (identity(n), matrix(spec)):
         shape = ball(claimed[0], n, m)
-        if shape is not None and shape[0]:
+        if shape is not None and shape[0] and m is not None:
             return m, shape[1], shape[2]
     return None
 
@@ -184,5 +188,5 @@ def _ball(p: Poly, disk: tuple[Matrix, list[Fraction], Fraction], n: int) -> boo
     return f"the claimed ball reaches past the share's ball of centre {_point(centre)}"
 
 
-def _point(x) -> str:
+def _point(x: Sequence[Fraction]) -> str:
     return f"({', '.join(map(str, x))})"

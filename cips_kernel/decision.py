@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 
 from .poly import Poly
+from .surd import Exact, Surd
 
 
 @dataclass(frozen=True, slots=True)
@@ -21,12 +22,13 @@ class Decision:
 
 @dataclass(slots=True)
 class Derived:
-    radii: list[Fraction | None] = field(default_factory=list)
+    radii: list[Fraction | Surd] = field(default_factory=list)
     region: list[tuple[Poly, str]] = field(default_factory=list)  # (share >= 0, where from)
-    quantities: dict[str, Fraction] = field(default_factory=dict)
+    quantities: dict[str, Exact] = field(default_factory=dict)
     binding: str | None = None
     decisions: dict[str, Decision] = field(default_factory=dict)
-    brackets: dict[str, tuple] = field(default_factory=dict)  # quantity: (lo, hi) when only bracketed
+    # quantity: (lo, hi) when only bracketed
+    brackets: dict[str, tuple[Fraction | Surd, Fraction | Surd]] = field(default_factory=dict)
     unshared: list[int] = field(default_factory=list)  # constraints without a robust share
     never: list[int] = field(default_factory=list)  # constraints the domain never lets the certificate violate
     refused: list[tuple[str, str]] = field(default_factory=list)  # (stated quantity, why it does not follow)

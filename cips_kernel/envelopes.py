@@ -36,7 +36,7 @@ from .decision import Decision, Derived
 from .horizons import effective_latency, request, takes_effect
 from .claims import vertices
 from .expressions import constraint
-from .poly import evaluate, identity, interval
+from .poly import Poly, evaluate, identity, interval
 from .reader import Spec
 from .shapes import ball, dual, linear, sphere
 from .surd import Surd, compare
@@ -96,12 +96,12 @@ def law(spec: Spec) -> Law | str:
         if w is None or len(w) != 1 or w[0][1] != 0
         else None
     )
-    if why:
+    if why or spec.reset is None or w is None or spec.noise is None:  # why names the first two; noise: `decide`'s spec
         return f"{why} beside Brownian noise: no chance law is derived for it"
-    rate, sigma = w[0][0], spec.noise
+    rate, sigma, reset = w[0][0], spec.noise, spec.reset
     shape = ball(spec.constraints[0].g, n, identity(n)) if len(spec.constraints) == 1 else None
     if shape is not None and shape[0] and spec.norm == "euclidean":
-        far = Surd.sqrt(sum((p - c) ** 2 for p, c in zip(spec.reset, shape[1]))).exact()
+        far = Surd.sqrt(sum(((p - c) ** 2 for p, c in zip(reset, shape[1])), Fraction(0))).exact()
         return Law(
             (Line(Interval.of(rate), Interval.of(sigma)),),
             ((Surd.sqrt(shape[2]).exact(), far),),
@@ -113,11 +113,11 @@ def law(spec: Spec) -> Law | str:
     lines, starts, duals = [], [], []
     for c in spec.constraints:
         face = linear(c.g, n)
-        if face is None:
+        size = None if face is None else dual(face[0], spec)  # not None: the norm is not weighted
+        if face is None or size is None:
             return f"'{c.text}' is neither linear nor the one euclidean ball of A: no chance law is derived for it"
-        size = dual(face[0], spec)
         lines.append(Line(enclose(size).scale(rate), chance.sqrt(Interval.of(sum(v * v for v in face[0]))).scale(sigma)))
-        starts.append((sum(a * x for a, x in zip(face[0], spec.reset)) + face[1], Fraction(0)))
+        starts.append((sum((a * x for a, x in zip(face[0], reset)), Fraction(0)) + face[1], Fraction(0)))
         duals.append(size)
     return Law(tuple(lines), tuple(starts), tuple(duals), tuple(c.text for c in spec.constraints))
 
@@ -153,9 +153,9 @@ def point(
 
 def decide(spec: Spec, stated: dict[str, Any], out: Derived) -> None:
     """Every chance statement, from the spec and the stated rho, tau* and tau_dt (`point`)."""
-    found = law(spec)
-    if isinstance(found, str):
-        out.decisions.update({oid: Decision(None, found) for oid in IDS})
+    found, risk, window = law(spec), spec.risk, spec.window
+    if isinstance(found, str) or risk is None or window is None:  # a noisy spec states both (`reader`)
+        out.decisions.update({oid: Decision(None, found if isinstance(found, str) else "no risk or window") for oid in IDS})
         return
     outside = [t for (v, s), t in zip(found.starts, found.texts) if compare(v, s) <= 0]
     if outside:
@@ -166,16 +166,16 @@ def decide(spec: Spec, stated: dict[str, Any], out: Derived) -> None:
     out.decisions["chance.class"] = Decision(
         "proved", "A is a ball of the euclidean norm" if found.dimension else "A is a polyhedron (the union bound over its faces)"
     )
-    risk, dt = spec.risk, spec.dt
-    windows = math.floor(spec.window / dt) + 2
+    dt = spec.dt
+    windows = math.floor(window / dt) + 2
     blind = dt + effective_latency(spec)
     rho, tau, tau_dt = stated.get("radius"), stated.get("tau_star"), stated.get("tau_dt")
     bad = point(
         rho, "rho", lambda r: found.upper(tuple(enclose(d).scale(r) for d in found.duals), blind), risk / windows, grows=False
     )
-    if bad:
+    if bad is not None:
         out.refused.append(("quantities.erosion_radii", bad))
-    else:
+    elif isinstance(rho, Fraction):  # always, when `point` finds nothing wrong with it
         out.radii = [rho] * len(spec.constraints)
         out.region = [(p, "chance") for p in _robust(spec, found, rho)]
         out.decisions["chance.robust_region"] = Decision(
@@ -187,30 +187,34 @@ def decide(spec: Spec, stated: dict[str, Any], out: Derived) -> None:
             "every margin at the reset exceeds rho |k|_*" if inside else "a margin at the reset is at most rho |k|_*",
         )
         if inside and tau_dt is not None:
-            _sampled(found, found.margins(rho), tau_dt, spec, out)
+            _sampled(found, found.margins(rho), tau_dt, spec, risk, out)
     if spec.claimed_region is not None:
         out.decisions["chance.claims.robust_region"] = _claimed(spec, found, blind, risk / windows)
     bad = point(tau, "tau*", lambda t: found.upper(found.margins(Fraction(0)), t), risk, grows=True)
-    if bad:
+    if bad is not None:
         out.refused.append(("quantities.tau_star", bad))
+    if bad is not None or not isinstance(tau, Fraction):  # a rational, when `point` finds nothing wrong with it
         return
     out.quantities["tau_star"] = tau
     out.binding = min(zip(found.starts, found.duals, found.texts), key=functools.cmp_to_key(_nearer))[2]
     out.decisions["chance.horizon"] = Decision("proved", f"P(leave A by {tau}) <= risk {risk}")
     trigger, sample = request(tau, spec)
     out.quantities["trigger_time"], out.quantities["trigger_sample"] = trigger, sample
-    out.decisions["chance.trigger"] = _lands(found, trigger if trigger >= 0 else Fraction(0), tau, spec, trigger < 0)
+    out.decisions["chance.trigger"] = _lands(found, trigger if trigger >= 0 else Fraction(0), tau, spec, risk, trigger < 0)
     if spec.claimed_trigger is not None:
-        out.decisions["chance.claims.trigger_time"] = _lands(found, spec.claimed_trigger, tau, spec, False)
+        out.decisions["chance.claims.trigger_time"] = _lands(found, spec.claimed_trigger, tau, spec, risk, False)
 
 
-def _nearer(x: tuple, y: tuple) -> int:
+def _nearer(
+    x: tuple[tuple[Fraction | Surd, Fraction | Surd], Fraction | Surd, str],
+    y: tuple[tuple[Fraction | Surd, Fraction | Surd], Fraction | Surd, str],
+) -> int:
     """The order of two faces by start / |k|_* (a polyhedron's starts subtract nothing): check
     names the least as binding."""
     return compare(x[0][0] * y[1], y[0][0] * x[1])
 
 
-def _robust(spec: Spec, found: Law, rho: Fraction) -> list:
+def _robust(spec: Spec, found: Law, rho: Fraction) -> list[Poly]:
     """R = A (-) rho: each face moved in by rho |k|_*, or the ball's radius less rho."""
     if found.dimension:
         radius = found.starts[0][0] - rho
@@ -220,17 +224,19 @@ def _robust(spec: Spec, found: Law, rho: Fraction) -> list:
             else [{(0,) * found.dimension: Fraction(-1)}]
         )
     n = len(spec.coordinates)
-    return [{**c.g, (0,) * n: c.g.get((0,) * n, Fraction(0)) - rho * d} for c, d in zip(spec.constraints, found.duals)]
+    return [{**c.g, (0,) * n: c.g.get((0,) * n, Fraction(0)) - rho * d} for c, d in zip(spec.constraints, found.duals)]  # type: ignore[dict-item]  # a surd |k|_*
 
 
-def _sampled(found: Law, margins: tuple[Interval, ...], tau_dt: Fraction | Surd, spec: Spec, out: Derived) -> None:
+def _sampled(
+    found: Law, margins: tuple[Interval, ...], tau_dt: Fraction | Surd, spec: Spec, risk: Fraction, out: Derived
+) -> None:
     """tau_dt = (k + 1) dt: leaving R from the reset by k dt is within the risk, and (k + 1) dt is
     tight (a grid step past it is not)."""
     k = tau_dt / spec.dt - 1 if isinstance(tau_dt, Fraction) else Fraction(1, 2)
-    upper = lambda t: found.upper(margins, t)  # noqa: E731
+    upper: Callable[[Fraction], Fraction] = lambda t: found.upper(margins, t)  # noqa: E731
     at = (k + 1) * spec.dt
     reach = at + 2 * Fraction(10) ** (_exponent(at) - 6)
-    if k.denominator != 1 or k < 0 or (k > 0 and upper(k * spec.dt) > spec.risk) or upper(reach) <= spec.risk:
+    if k.denominator != 1 or k < 0 or (k > 0 and upper(k * spec.dt) > risk) or upper(reach) <= risk:
         out.refused.append(
             ("quantities.tau_dt", f"tau_dt = {tau_dt} is not the sample after the proved time to leave R from the reset")
         )
@@ -238,7 +244,7 @@ def _sampled(found: Law, margins: tuple[Interval, ...], tau_dt: Fraction | Surd,
         out.quantities["tau_dt"] = tau_dt
 
 
-def _lands(found: Law, at: Fraction, tau: Fraction, spec: Spec, late: bool) -> Decision:
+def _lands(found: Law, at: Fraction, tau: Fraction, spec: Spec, risk: Fraction, late: bool) -> Decision:
     """A request at `at` is safe when it takes effect by tau*; refuted when even its effect comes
     after the worst case has left A with probability above the risk (lower end); else undecided."""
     effect = takes_effect(at, spec)
@@ -250,7 +256,7 @@ def _lands(found: Law, at: Fraction, tau: Fraction, spec: Spec, late: bool) -> D
             "refuted",
             f"a request at {at} takes effect at {effect}, when the worst case has left A with probability >= {p} > risk",
         )
-        if p > spec.risk
+        if p > risk
         else Decision(
             None, f"the effect at {effect} lies past tau* = {tau}, but the probability there is not shown above the risk"
         )
@@ -262,7 +268,7 @@ def _claimed(spec: Spec, found: Law, blind: Fraction, budget: Fraction) -> Decis
     boundary or outside refutes (the noise leaves A at once from there), else proved when one
     blind window from those margins is within risk/N, and undecided when it is not shown."""
     n = len(spec.coordinates)
-    claimed = [constraint(text, spec.coordinates) for text in spec.claimed_region]
+    claimed = [constraint(text, spec.coordinates) for text in spec.claimed_region or ()]
     if found.dimension or any(linear(g, n) is None for g in claimed):
         return Decision(None, "a claimed region is decided under noise for a polyhedral A and claim only")
     least = _least(spec, claimed)
@@ -283,7 +289,7 @@ def _claimed(spec: Spec, found: Law, blind: Fraction, budget: Fraction) -> Decis
     )
 
 
-def _least(spec: Spec, claimed: list) -> list[tuple[Fraction, tuple[Fraction, ...]]] | str:
+def _least(spec: Spec, claimed: list[Poly]) -> list[tuple[Fraction, tuple[Fraction, ...]]] | str:
     """Each face's least value on the claim and a point of the claim attaining it (or, where the
     claim is unbounded toward the face, a point where the face is <= 0): the ends of a 1-D
     interval, the vertices of a bounded polytope (a linear function's least is at one)."""
@@ -296,7 +302,7 @@ def _least(spec: Spec, claimed: list) -> list[tuple[Fraction, tuple[Fraction, ..
     lo, hi = interval(claimed, 0, 1)
     if lo is not None and hi is not None and lo > hi:
         return "the claimed interval is empty"
-    out = []
+    out: list[tuple[Fraction, tuple[Fraction, ...]]] = []
     for c in spec.constraints:
         a, b = c.g.get((1,), Fraction(0)), c.g.get((0,), Fraction(0))
         end, other = (lo, hi) if a > 0 else (hi, lo)

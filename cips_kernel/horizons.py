@@ -18,7 +18,7 @@ from fractions import Fraction
 from . import brackets, line, modulus
 from .brackets import Evidence
 from .decision import Decision, Derived
-from .modulus import biggest, smallest
+from .modulus import N, biggest, smallest
 from .poly import Poly, Unsupported, evaluate
 from .reader import Constraint, Spec
 from .rules import Share
@@ -35,7 +35,7 @@ def takes_effect(t: Fraction, spec: Spec) -> Fraction:
     return math.ceil((t + spec.latency) / spec.dt) * spec.dt if spec.next_sample else t + spec.latency
 
 
-def request(tau: Fraction | Surd, spec: Spec) -> tuple[Fraction | Surd, Fraction]:
+def request(tau: N, spec: Spec) -> tuple[N, Fraction]:
     """The trigger from tau*: tau* - L_reg on completion, floor(tau*/dt) dt - L_reg on the next
     sample (Thm 4.8, E1), and the trigger sample on the grid below it."""
     base = math.floor(tau / spec.dt) * spec.dt if spec.next_sample else tau

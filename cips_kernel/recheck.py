@@ -547,7 +547,7 @@ def parser() -> argparse.ArgumentParser:
     return p
 
 
-INSTALL = "pip install 'cvc5==1.4.2'"  # pyproject.toml's pin (tests/unit/test_missing_module.py holds them equal)
+INSTALL = "pip install 'cvc5==1.4.2'"  # pyproject.toml's pin (tests/foundation/test_errors.py holds them equal)
 
 
 def run(

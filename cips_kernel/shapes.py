@@ -10,7 +10,7 @@ shape exactly; anything else is left to an SOS certificate.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import TypeVar
@@ -179,7 +179,9 @@ def dual(a: list[Fraction], spec: Spec) -> Fraction | Surd | None:
     return None if w is None else Surd.sqrt(sum((p * q for p, q in zip(a, solve(w, a))), Fraction(0))).exact()
 
 
-def sphere(center: list[Fraction], rho2: Fraction | Surd, sign: int, w: Matrix, shift: list[Fraction] | None = None) -> Poly:
+def sphere(
+    center: list[Fraction], rho2: Fraction | Surd, sign: int, w: Matrix, shift: Sequence[Fraction | Surd] | None = None
+) -> Poly:
     """sign (rho^2 - (x + shift - c)' W (x + shift - c)) as a polynomial."""
     n = len(center)
     offsets = [
@@ -188,7 +190,7 @@ def sphere(center: list[Fraction], rho2: Fraction | Surd, sign: int, w: Matrix, 
     out: Poly = {(0,) * n: rho2}  # type: ignore[dict-item]  # rho^2 may be a surd: plus and times are exact on it too
     for i in range(n):
         for j in range(n):
-            out = plus(out, times(offsets[i], offsets[j]), -w[i][j])
+            out = plus(out, times(offsets[i], offsets[j]), -w[i][j])  # type: ignore[arg-type]  # a surd shift (the vertex rule's r)
     return {m: c * sign for m, c in out.items() if c}
 
 
@@ -200,7 +202,7 @@ def exactly(f: Callable[[], R]) -> R | None:
         return None
 
 
-def vertices(r: Fraction, spec: Spec) -> list[list[Fraction]]:
+def vertices(r: Fraction | Surd, spec: Spec) -> list[list[Fraction | Surd]]:
     """The vertices of the norm's r-ball: (+-r, ..., +-r) for max, +-r e_i for sum."""
     n = len(spec.coordinates)
     if spec.norm == "max":

@@ -16,7 +16,10 @@ import multiprocessing as mp
 import time
 from dataclasses import dataclass
 from fractions import Fraction
+from collections.abc import Callable
 from multiprocessing.connection import Connection, wait
+from multiprocessing.process import BaseProcess
+from typing import Any
 
 GRACE_S = 1.0  # time a worker may take beyond the solver's own limit before it is killed
 
@@ -39,7 +42,8 @@ def _z3(text: str, timeout_ms: int) -> SolverAnswer:
     ctx = z3.Context()
     assertions = z3.parse_smt2_string(text, ctx=ctx)
     start, reason = time.monotonic(), "timeout"
-    for make in (lambda: z3.Tactic("qfnra-nlsat", ctx).solver(), lambda: z3.Solver(ctx=ctx)):
+    makers: tuple[Callable[[], Any], ...] = (lambda: z3.Tactic("qfnra-nlsat", ctx).solver(), lambda: z3.Solver(ctx=ctx))
+    for make in makers:
         left = timeout_ms - int((time.monotonic() - start) * 1000)
         if left <= 0:
             break
@@ -117,11 +121,11 @@ def _serve(conn: Connection, strategy: str) -> None:
 class _Worker:
     def __init__(self, strategy: str) -> None:
         self.strategy = strategy
-        self._process: mp.Process | None = None
+        self._process: BaseProcess | None = None
         self.conn: Connection | None = None
 
     def start(self, text: str, timeout_s: float) -> None:
-        if self._process is None or not self._process.is_alive():
+        if self._process is None or not self._process.is_alive() or self.conn is None:  # both are None or neither
             parent, child = mp.get_context("fork").Pipe()
             self._process = mp.get_context("fork").Process(target=_serve, args=(child, self.strategy), daemon=True)
             self._process.start()
@@ -130,7 +134,7 @@ class _Worker:
 
     def close(self, kill: bool = False) -> None:
         if self._process is not None:
-            if not kill and self._process.is_alive():
+            if not kill and self._process.is_alive() and self.conn is not None:
                 self.conn.send(None)
                 self._process.join(timeout=1)
             self._process.kill()
@@ -141,10 +145,10 @@ class _Worker:
 def _first_decided(solver: str, workers: list[_Worker], deadline: float) -> SolverAnswer:
     """The first sat/unsat among a solver's strategies; the others are killed (their late
     answers would otherwise be read as the next query's)."""
-    pending, answers = list(workers), []
+    pending, answers = list(workers), list[SolverAnswer]()
     while pending and (left := deadline - time.monotonic()) > 0:
-        for conn in wait([w.conn for w in pending], timeout=left):
-            worker = next(w for w in pending if w.conn is conn)
+        ready = wait([w.conn for w in pending if w.conn is not None], timeout=left)  # each started: its pipe
+        for worker, conn in [(w, w.conn) for c in ready for w in pending if w.conn is c and w.conn is not None]:
             pending.remove(worker)
             answers.append(conn.recv())
         if any(a.status in ("sat", "unsat") for a in answers):

@@ -37,7 +37,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 
 from .poly import Mono, Poly, compose, const, evaluate, identity, interval, multiple, plus, times, total, var
-from .smtlib import literal
+from .smtlib import Term, literal
 
 FORMAT = "cips-verify/erosion-certificate/1"
 NORMS = ("euclidean", "weighted", "max", "sum")
@@ -223,7 +223,7 @@ def _displacement(c: Embedded, u: list[Poly], nv: int) -> list[tuple[str, Poly]]
             for i, name in enumerate(c.coordinates)
             for sign in (-1, 1)
         ]
-    w = c.weights if c.norm == "weighted" else identity(len(u))
+    w = c.weights if c.norm == "weighted" and c.weights is not None else identity(len(u))  # `failure`: weighted has W
     ball = plus(
         const(nv, c.radius * c.radius),
         total({m: v * w[i][j] for m, v in times(u[i], u[j]).items()} for i in range(len(u)) for j in range(len(u))),
@@ -260,7 +260,7 @@ def _failure(c: Embedded) -> str | None:
         return f"the scale {c.scale} is not positive"
     if c.displacement == 0 or any(h == 0 for h in c.halfwidth):
         return "the change of variables is not invertible (a zero scale factor)"
-    if c.norm == "weighted" and not psd(c.weights):
+    if c.norm == "weighted" and (c.weights is None or not psd(c.weights)):
         return "the weight matrix of the norm is not positive semidefinite"
     facts = premises(c)
     shifted = [plus(plus(const(nv, c.center[i]), var(nv, i, c.halfwidth[i])), var(nv, n + i, c.displacement)) for i in range(n)]
@@ -299,9 +299,10 @@ def _failure(c: Embedded) -> str | None:
 # and the premise negated, which must be unsat.
 
 Atom = tuple[Poly, str]  # (P, ">") or (P, ">="): P > 0, P >= 0
+Env = dict[str, Poly | list[Atom]]  # a let-bound name: its polynomial, or the atoms its formula asserts
 
 
-def _as_poly(term, env: dict, index: dict[str, int], nv: int) -> Poly | None:
+def _as_poly(term: Term, env: Env, index: dict[str, int], nv: int) -> Poly | None:
     if isinstance(term, Fraction):
         return const(nv, term) if term else {}
     if isinstance(term, str):
@@ -312,8 +313,9 @@ def _as_poly(term, env: dict, index: dict[str, int], nv: int) -> Poly | None:
     head, args = term[0], term[1:]
     if head == "let":
         return _as_poly(args[1], _bind(args[0], env, index, nv), index, nv)
-    values = [_as_poly(a, env, index, nv) for a in args]
-    if any(v is None for v in values) or not values:
+    parts = [_as_poly(a, env, index, nv) for a in args]
+    values = [v for v in parts if v is not None]
+    if len(values) < len(parts) or not values:
         return None
     if head == "+":
         return total(values)
@@ -334,18 +336,20 @@ def _as_poly(term, env: dict, index: dict[str, int], nv: int) -> Poly | None:
     return None
 
 
-def _bind(bindings, env: dict, index: dict[str, int], nv: int) -> dict:
+def _bind(bindings: Term, env: Env, index: dict[str, int], nv: int) -> Env:
     inner = dict(env)
-    for name, bound in bindings:  # parallel binding
-        value = _as_poly(bound, env, index, nv)
-        inner[name] = value if value is not None else as_atoms(bound, env, index, nv)
+    for binding in bindings if isinstance(bindings, tuple) else ():  # parallel binding
+        match binding:
+            case (str() as name, bound):  # anything else binds nothing: its name then reads as no polynomial
+                value = _as_poly(bound, env, index, nv)
+                inner[name] = value if value is not None else as_atoms(bound, env, index, nv)
     return inner
 
 
 _REL = {">": (">", 1), ">=": (">=", 1), "<": (">", -1), "<=": (">=", -1)}
 
 
-def as_atoms(term, env: dict, index: dict[str, int], nv: int) -> list[Atom]:
+def as_atoms(term: Term, env: Env, index: dict[str, int], nv: int) -> list[Atom]:
     """The atoms a conjunct asserts (an unreadable conjunct asserts none we use)."""
     if isinstance(term, str):
         value = env.get(term)
@@ -357,19 +361,20 @@ def as_atoms(term, env: dict, index: dict[str, int], nv: int) -> list[Atom]:
         return as_atoms(args[1], _bind(args[0], env, index, nv), index, nv)
     if head == "and":
         return [a for arg in args for a in as_atoms(arg, env, index, nv)]
-    if head in _REL and len(args) >= 2:
+    if isinstance(head, str) and head in _REL and len(args) >= 2:
         rel, sign = _REL[head]
-        sides = [_as_poly(a, env, index, nv) for a in args]
-        if any(s is None for s in sides) and len(args) == 2:
+        read = [_as_poly(a, env, index, nv) for a in args]
+        sides = [s for s in read if s is not None]
+        if len(sides) < len(read) and len(args) == 2:
             small, big = args if sign < 0 else args[::-1]
             return _bounded_sum(small, big, rel, env, index, nv)
-        if any(s is None for s in sides):
+        if len(sides) < len(read):
             return []
         return [({m: c * sign for m, c in plus(a, b, Fraction(-1)).items() if c}, rel) for a, b in zip(sides, sides[1:])]
     return []
 
 
-def _absolute(term, env: dict, index: dict[str, int], nv: int) -> Poly | None:
+def _absolute(term: Term, env: Env, index: dict[str, int], nv: int) -> Poly | None:
     """v for the term (ite (>= v 0) v (- v)), i.e. |v| as a query writes it (the sum norm); else None."""
     if not (isinstance(term, tuple) and len(term) == 4 and term[0] == "ite"):
         return None
@@ -379,7 +384,7 @@ def _absolute(term, env: dict, index: dict[str, int], nv: int) -> Poly | None:
     return None
 
 
-def _bounded_sum(small, big, rel: str, env: dict, index: dict[str, int], nv: int) -> list[Atom]:
+def _bounded_sum(small: Term, big: Term, rel: str, env: Env, index: dict[str, int], nv: int) -> list[Atom]:
     """Atoms implied by small <= big (or <) where small is a sum of terms |v_i| and polynomials:
     s.v + rest <= big for every sign vector s, since s_i v_i <= |v_i|. Together they are the same
     set (|u|_1 <= r is the meet of the 2^n halfspaces s.u <= r), so the sum norm's ball is read
@@ -387,8 +392,9 @@ def _bounded_sum(small, big, rel: str, env: dict, index: dict[str, int], nv: int
     bound = _as_poly(big, env, index, nv)
     parts = small[1:] if isinstance(small, tuple) and small[:1] == ("+",) else (small,)
     absolutes = [v for v in (_absolute(t, env, index, nv) for t in parts) if v is not None]
-    rest = [_as_poly(t, env, index, nv) for t in parts if _absolute(t, env, index, nv) is None]
-    if bound is None or None in rest or not absolutes or len(absolutes) > 8:
+    others = [_as_poly(t, env, index, nv) for t in parts if _absolute(t, env, index, nv) is None]
+    rest = [p for p in others if p is not None]
+    if bound is None or len(rest) < len(others) or not absolutes or len(absolutes) > 8:
         return []
     base = plus(bound, total(rest), Fraction(-1))
     out = []
@@ -464,7 +470,9 @@ def _used(p: Poly, nv: int) -> set[int]:
     return {i for m in p for i in range(nv) if m[i]}
 
 
-def cover(c: Embedded, constants: tuple[str, ...], assertions: tuple, reset: tuple[Fraction, ...] | None = None) -> Cover:
+def cover(
+    c: Embedded, constants: tuple[str, ...], assertions: tuple[Term, ...], reset: tuple[Fraction, ...] | None = None
+) -> Cover:
     """How the proved claim makes the query (its parsed SMT-LIB2) unsat, or why it does not.
 
     A query from the reset point has no coordinate constants: x is the spec's reset (`reset`, read
@@ -483,14 +491,14 @@ def cover(c: Embedded, constants: tuple[str, ...], assertions: tuple, reset: tup
             f"has no constant {', '.join(missing)}: it is a certificate of another claim",
             (),
         )
-    if pinned and not holds_at(c, reset):
+    if pinned and reset is not None and not holds_at(c, reset):
         return Cover(
             f"the query starts at the spec's reset {tuple(map(str, reset))}, which is outside the "
             "certificate's region: it is a certificate about another point",
             (),
         )
     atoms = [a for t in assertions for a in as_atoms(t, {}, index, nv)]
-    x = [const(nv, v) for v in reset] if pinned else [var(nv, index[name]) for name in xs]
+    x = [const(nv, v) for v in reset] if pinned and reset is not None else [var(nv, index[name]) for name in xs]
     u = [var(nv, index[name]) for name in us]
     target = compose(c.constraint, [plus(a, b) for a, b in zip(x, u)], nv)
     negated = {m: -v for m, v in target.items()}

@@ -27,7 +27,9 @@ A reset set's worst reset comes from `resets` (its vertices, or a ball of the no
 from __future__ import annotations
 
 import itertools
+from collections.abc import Callable
 from fractions import Fraction
+from typing import Any
 
 from . import claims as claimed, envelopes, horizons, modulus, resets, sos, trajectory
 from .brackets import Evidence
@@ -52,7 +54,7 @@ def anchor(spec: Spec) -> tuple[Fraction, ...] | None:
         if shape is not None and shape[0] and all(evaluate(q, tuple(shape[1])) >= 0 for q in spec.reset_set):
             return tuple(shape[1])
     points = resets.corners(spec)
-    return None if points is None else tuple(sum(v) / len(points) for v in zip(*points))
+    return None if points is None else tuple(sum(v, Fraction(0)) / len(points) for v in zip(*points))
 
 
 def same_region(a: list[Poly], b: list[Poly]) -> bool:
@@ -62,7 +64,7 @@ def same_region(a: list[Poly], b: list[Poly]) -> bool:
 NO_EVIDENCE = Evidence()  # a certificate without balls or exits (immutable: one serves every call)
 
 
-def _modulus(drift: list[tuple]) -> Decision:
+def _modulus(drift: list[modulus.Form]) -> Decision:
     """drift.modulus: each w a max of A h + B sqrt(h) terms with A, B >= 0."""
     return (
         Decision("proved", "w(h) = max_i (A_i h + B_i sqrt(h)) with A_i, B_i >= 0 is non-decreasing, subadditive, 0 at 0")
@@ -77,7 +79,7 @@ def derive(
     escape: dict[str, Fraction] | None = None,
     evidence: Evidence = NO_EVIDENCE,
     claimed_tau: Fraction | Surd | None = None,
-    stated: dict | None = None,
+    stated: dict[str, Any] | None = None,
 ) -> Derived:
     """Every statement the kernel can build for this spec, decided; None where it cannot.
 
@@ -87,14 +89,14 @@ def derive(
     the trigger only when tau* is a bracket and it lies inside (Thm 4.8 from tau*'s value).
     `stated` holds a noisy spec's stated rho, tau* and tau_dt, each held to `envelopes.point`."""
     out = Derived()
-    no = lambda why: Decision(None, why)  # noqa: E731
+    no: Callable[[str], Decision] = lambda why: Decision(None, why)  # noqa: E731
     if spec.noise is not None:  # a chance-constrained spec: its horizons and regions are probabilities
         out.decisions.update(_wellformed(spec))
-        out.decisions["drift.modulus"] = _modulus([spec.drift])
+        out.decisions["drift.modulus"] = _modulus([spec.drift])  # type: ignore[list-item]  # None: a noisy spec's drift not read (a TypeError here, as before)
         envelopes.decide(spec, stated or {}, out)
         return out
-    drift = [c.drift if c.own else spec.drift for c in spec.constraints]  # an own drift not read: None, never the spec's
-    if any(w is None for w in drift):
+    drifts = [c.drift if c.own else spec.drift for c in spec.constraints]  # an own drift not read: None, never the spec's
+    if any(w is None for w in drifts):
         for oid in (
             "erosion.soundness",
             "erosion.sos",
@@ -118,6 +120,7 @@ def derive(
             )
         out.decisions.update(_wellformed(spec))
         return out
+    drift = [w for w in drifts if w is not None]  # every one
     latency = effective_latency(spec)
     out.radii = [modulus.value(w, spec.dt + latency) for w in drift]
     shares = [share(k, c, r, spec, claims) for k, (c, r) in enumerate(zip(spec.constraints, out.radii))]
@@ -158,15 +161,15 @@ def derive(
             else no("no interior point found")
         )
         if spec.reset:
-            out.decisions["regeneration.axiom"] = _axiom(spec, out, escape or {})
-        elif resets.outside(spec, out.region) is not None:
+            out.decisions["regeneration.axiom"] = _axiom(spec, spec.reset, out, escape or {})
+        elif (bad := resets.outside(spec, out.region)) is not None:
             out.decisions["regeneration.axiom"] = Decision(
                 "refuted",
-                f"the reset {_show(resets.outside(spec, out.region))} of the set is not in the interior of an exact share",
+                f"the reset {_show(bad)} of the set is not in the interior of an exact share",
             )
     if exact_rule:
         out.decisions["erosion.soundness"] = Decision(
-            "proved", "by the exact rules: " + ", ".join(sorted({shares[k].rule for k in exact_rule}))
+            "proved", "by the exact rules: " + ", ".join(sorted({s.rule for s in shares if s is not None and s.rule != SOS}))
         )
     if sos_rule:
         out.decisions["erosion.sos"] = Decision("proved", "the SOS certificates are exact and about these constraints")
@@ -179,20 +182,21 @@ def derive(
     return out
 
 
-def _axiom(spec: Spec, out: Derived, escape: dict[str, Fraction]) -> Decision:
+def _axiom(spec: Spec, reset: tuple[Fraction, ...], out: Derived, escape: dict[str, Fraction]) -> Decision:
     """Axiom 1 at the reset (E6). An exact share is A_k (-) r_k itself, so a reset outside it is
     refuted; an SOS share only under-approximates it, so there a refutation needs a drift u with
     ||u|| <= r_k and g_k(reset + u) < 0, checked exactly (the certificate's counterexample)."""
-    outside = [(p, rule) for p, rule in out.region if evaluate(p, spec.reset) <= 0]
+    outside = [(p, rule) for p, rule in out.region if evaluate(p, reset) <= 0]
     if not outside:
         return Decision("proved", "every share is positive at the reset")
     exact = [rule for _, rule in outside if rule != SOS]
     if exact:
         return Decision("refuted", f"the reset is not in the interior of a share ({exact[0]}), which is A_k (-) r_k")
-    u = [escape.get(f"u_{c}", escape.get(f"u!{c}")) for c in spec.coordinates]
-    if None not in u:
+    given = [escape.get(f"u_{c}", escape.get(f"u!{c}")) for c in spec.coordinates]
+    u = [v for v in given if v is not None]
+    if len(u) == len(given):
         size, squared = norm_value(u, spec)
-        moved = tuple(x + d for x, d in zip(spec.reset, u))
+        moved = tuple(x + d for x, d in zip(reset, u))
         for c, r in zip(spec.constraints, out.radii):
             if size <= (r * r if squared else r) and evaluate(c.g, moved) < 0:
                 return Decision(
@@ -207,7 +211,7 @@ def _axiom(spec: Spec, out: Derived, escape: dict[str, Fraction]) -> Decision:
 
 def _wellformed(spec: Spec) -> dict[str, Decision]:
     out = {}
-    d = pivots(spec.weights) if spec.norm == "weighted" else None
+    d = pivots(spec.weights) if spec.norm == "weighted" and spec.weights is not None else None
     if spec.norm == "weighted" and matrix(spec) is None:
         out["wellformed.space"] = Decision(
             "refuted",
@@ -254,7 +258,7 @@ def _definite(d: list[Fraction] | None) -> str:
     return "" if d is None else f"; W is symmetric with the positive pivots {', '.join(map(str, d))} (Sylvester)"
 
 
-def _search(spec: Spec, wanted, at_start: bool = False) -> tuple[Fraction, ...] | None:
+def _search(spec: Spec, wanted: Callable[[tuple[Fraction, ...]], bool], at_start: bool = False) -> tuple[Fraction, ...] | None:
     """A witness point near the reset (`anchor`; the anchor itself first when `at_start`), along
     an axis, or the reset moved along a slab's normal onto its middle plane (a finite, exact
     search)."""
