@@ -35,6 +35,18 @@ R = TypeVar("R")
 
 SCHEME = "dask://"
 CONNECT_S = 10.0  # how long a scheduler address may take to answer before the run is refused
+LOCAL_CONFIG = {  # the LocalCluster's (`_local_cluster`); a scheduler at an address keeps its own
+    "distributed.worker.daemon": False,
+    "distributed.worker.multiprocessing-method": "fork",
+    # a fleet of short specs on two cores: what the workers and the in-process scheduler do on a
+    # timer besides the specs is CPU the specs lack (for speed; 200 platoons on a loaded machine:
+    # 31-39 s of CPU without these, 30-32 s with them, the pool's 24-25 s); none changes a result
+    "distributed.worker.profile.enabled": False,  # stack samples every 10 ms
+    "distributed.scheduler.work-stealing": False,  # two equal workers, a queue kept full by the scheduler
+    "distributed.admin.system-monitor.interval": "5s",
+    "distributed.admin.tick.interval": "500ms",
+    "distributed.worker.memory.monitor-interval": "1s",
+}
 
 
 class Executor(Protocol):
@@ -135,7 +147,7 @@ def _local_cluster(distributed: ModuleType, workers: int) -> Any:
     read it when they start their workers, after `LocalCluster` returns."""
     import dask
 
-    dask.config.set({"distributed.worker.daemon": False, "distributed.worker.multiprocessing-method": "fork"})
+    dask.config.set(LOCAL_CONFIG)
     return distributed.LocalCluster(
         n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0", silence_logs=logging.ERROR
     )

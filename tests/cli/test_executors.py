@@ -105,10 +105,10 @@ def test_closing_the_run_cancels_its_tasks_on_the_cluster(cluster, client):
     """Taking the first outcome and closing (what Ctrl-C does through `contextlib.closing` in
     `_run`) leaves none of the run's tasks on the scheduler, though each would sleep for 30 s."""
     mapper = executors.Dask(cluster.scheduler_address, 2, "dask")
-    outcomes = mapper.map(_slow, range(6))
+    outcomes = mapper.map(_slow, range(6))  # 1..5 would take 30 s each
     assert next(outcomes) == 0
     running = client.run_on_scheduler(lambda dask_scheduler: [str(key) for key in dask_scheduler.tasks])
-    assert sum(key.startswith("cips-verify-") for key in running) == 5
+    assert sum(key.startswith("cips-verify-") for key in running) >= 5  # 1..5 sleep; 0 may be released already
     outcomes.close()
     left = client.run_on_scheduler(lambda dask_scheduler: [str(key) for key in dask_scheduler.tasks])
     assert [key for key in left if key.startswith("cips-verify-")] == []
