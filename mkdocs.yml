@@ -77,6 +77,7 @@ nav:
       - Export to C: how-to/export-c.md
       - Export to Rust: how-to/export-rust.md
       - The CI gate: how-to/ci-gate.md
+      - Fleets on a Dask cluster: how-to/fleets.md
   - Reference:
       - Spec format: reference/spec.md
       - Input limits: reference/limits.md
