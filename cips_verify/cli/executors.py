@@ -10,7 +10,8 @@ every executor, so the reports and certificates of a run do not depend on where 
 `--executor local` (the default) is a pool of forked processes; `--executor dask` a
 `distributed.LocalCluster` of `--jobs` single-threaded worker processes; `--executor
 dask://HOST:PORT` the Dask scheduler at that address (its workers must read the specs at the
-same paths: the run's directory on a shared file system). Dask is the optional `dask` extra,
+same paths, the run's directory on a shared file system: `runner._same_copy` refuses a spec
+whose worker reads other bytes). Dask is the optional `dask` extra,
 imported only here and only when asked for. Each task's key is the run's token and the spec's
 index, so a task that Dask reruns after losing its worker still gives exactly one outcome,
 taken once, by index.

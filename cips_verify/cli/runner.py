@@ -12,6 +12,7 @@ process is reported like a crash in the main one.
 
 from __future__ import annotations
 
+import hashlib
 import traceback
 from collections.abc import Callable, Generator
 from dataclasses import dataclass
@@ -21,10 +22,12 @@ from pathlib import Path
 
 from ..backends.z3_backend import Z3Backend
 from ..backends.z3_worker import Worker
+from ..foundation.files import read_bytes
 from ..foundation.errors import CipsError, ExitCode, InternalError, SolverError, SpecError
 from ..obligations import Result
 from ..report.unchecked import Unchecked
 from ..spec import load_spec
+from ..spec.loader import MAX_SPEC_BYTES
 
 if TYPE_CHECKING:
     from ..pipeline import Report
@@ -95,6 +98,32 @@ def _isolated(path: Path, timeout_s: float, volume: bool) -> Checked:
         backend.close()
 
 
+def _digest(path: Path) -> str | None:
+    """The sha256 of the spec file's bytes; None where it cannot be read (the check says why)."""
+    try:
+        return hashlib.sha256(read_bytes(path, MAX_SPEC_BYTES, "spec file")).hexdigest()
+    except CipsError:
+        return None
+
+
+def _same_copy(item: tuple[Path, str | None], timeout_s: float, volume: bool) -> Checked:
+    """`_isolated`, where the worker may be another machine's: its copy of the spec must be the
+    bytes this process read (`item`: the path and their sha256). The certificate this process
+    writes names its own copy's hash, so a worker that read other bytes (a cluster without the
+    shared file system, an edit during the run) would certify what it did not check: refused,
+    exit 3."""
+    path, expected = item
+    found = _digest(path)
+    if expected is not None and found != expected:
+        seen = f"sha256 {found[:12]}" if found else "none it could read"
+        message = (
+            f"{path}: the worker read other bytes ({seen}) than this run's copy (sha256 {expected[:12]}): "
+            "every worker must read the same files (a shared file system, the same directory)"
+        )
+        return Checked(path, None, Unchecked(str(path), message, ExitCode.INVALID))
+    return _isolated(path, timeout_s, volume)
+
+
 def run(
     files: list[Path],
     timeout_s: float,
@@ -107,7 +136,8 @@ def run(
     """Each spec's `Checked`, in input order; `volume` as `check.check`'s (`check --volume`).
     Without an `executor`, the specs are checked here one after another and `worker`, a z3
     worker forked earlier, solves their queries (and is closed); with one, each spec is checked
-    by `_isolated` where the executor runs it, and what a sequential run streams is replayed."""
+    by `_isolated` where the executor runs it (on the bytes this process sees, `_same_copy`),
+    and what a sequential run streams is replayed."""
     if executor is None:
         backend = Z3Backend(worker)
         try:
@@ -116,7 +146,7 @@ def run(
         finally:
             backend.close()
         return
-    outcomes = executor.map(partial(_isolated, timeout_s=timeout_s, volume=volume), files)
+    outcomes = executor.map(partial(_same_copy, timeout_s=timeout_s, volume=volume), [(path, _digest(path)) for path in files])
     try:
         for path, outcome in zip(files, outcomes):
             done = internal(path, outcome) if isinstance(outcome, Exception) else outcome

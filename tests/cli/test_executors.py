@@ -10,14 +10,16 @@ region), so the run's code is 1, refuted outranking proved. A run's bytes are co
 
 from __future__ import annotations
 
+import hashlib
 import os
 import sys
 import time
+from functools import partial
 from pathlib import Path
 
 import pytest
 
-from cips_verify.cli import executors
+from cips_verify.cli import executors, runner
 from cips_verify.cli.main import main
 from cips_verify.foundation.errors import ExitCode
 
@@ -112,6 +114,24 @@ def test_closing_the_run_cancels_its_tasks_on_the_cluster(cluster, client):
     outcomes.close()
     left = client.run_on_scheduler(lambda dask_scheduler: [str(key) for key in dask_scheduler.tasks])
     assert [key for key in left if key.startswith("cips-verify-")] == []
+
+
+@pytest.mark.slow
+def test_a_worker_that_reads_other_bytes_than_this_run_is_refused(cluster, tmp_path):
+    """The certificate hashes this process's copy of the spec, so a worker's verdict counts only
+    for those bytes: given the hash of other bytes (as a worker without the shared file system
+    would find), the spec is invalid (exit 3) and never checked; given the file's own hash, it
+    proves (the platoon: 13 obligations)."""
+    spec = tmp_path / "platoon.yaml"
+    spec.write_bytes(Path(SPECS[0]).read_bytes())
+    other, own = hashlib.sha256(b"another copy").hexdigest(), hashlib.sha256(spec.read_bytes()).hexdigest()
+    mapper = executors.Dask(cluster.scheduler_address, 2, "dask")
+    refused, proved = mapper.map(partial(runner._same_copy, timeout_s=10.0, volume=False), [(spec, other), (spec, own)])
+    assert refused.report is None and refused.outcome.exit_code == ExitCode.INVALID
+    assert (
+        f"the worker read other bytes (sha256 {own[:12]}) than this run's copy (sha256 {other[:12]})" in refused.outcome.message
+    )
+    assert str(proved.outcome.verdict) == "proved" and len(proved.report.results) == 13
 
 
 def test_without_the_extra_it_is_one_line_naming_it(monkeypatch, capsys):
