@@ -8,6 +8,11 @@ reports are the same bytes, as they must be.
 Each variant keeps the platoon's shape (gap >= 3 m, dt = 0.3 s, reset to 20 m) with a latency
 of 0.05-0.25 s and a closing speed of 6-10.5 m/s, and states no claims (the claimed threshold
 and trigger time are the platoon's own), so every variant proves.
+
+Measured at N = 200 on the shared 2-core machine (load average 2.4-5.7 from other work): --jobs 2
+22.3 s, dask 24.3 s (1.09x); again 24.1 s both (1.00x); the reports the same bytes each time.
+Before the local cluster's profiler was turned off and its timers slowed
+(`executors.LOCAL_CONFIG`): 11.6 s and 14.7 s (1.27x).
 """
 
 from __future__ import annotations
