@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import hashlib
 import os
+import signal
+import subprocess
 import sys
 import time
 from functools import partial
@@ -132,6 +134,30 @@ def test_a_worker_that_reads_other_bytes_than_this_run_is_refused(cluster, tmp_p
         f"the worker read other bytes (sha256 {own[:12]}) than this run's copy (sha256 {other[:12]})" in refused.outcome.message
     )
     assert str(proved.outcome.verdict) == "proved" and len(proved.report.results) == 13
+
+
+@pytest.mark.slow
+def test_sigterm_ends_the_run_and_leaves_no_task_on_the_cluster(cluster, client, tmp_path):
+    """A run of 40 platoons (about 0.25 s each, two workers: seconds of work left) is sent
+    SIGTERM once its first spec is reported: exit 143, the one stop line, and none of its tasks
+    left on the scheduler, which keeps running for others."""
+    for index in range(40):
+        (tmp_path / f"platoon_{index:02d}.yaml").write_bytes(Path(SPECS[0]).read_bytes())
+    argv = [sys.executable, "-m", "cips_verify.cli.main", "check", str(tmp_path), "-q", "--progress"]
+    with subprocess.Popen(
+        [*argv, "--executor", address(cluster)], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True
+    ) as run:
+        assert run.stderr is not None
+        first = ""
+        while "[1/40]" not in first and (first := run.stderr.readline()):
+            pass  # lines before the first spec's (a scheduler's warning) are not this test's
+        assert "[1/40]" in first
+        run.send_signal(signal.SIGTERM)
+        rest = run.stderr.read()
+    assert run.returncode == ExitCode.TERMINATED
+    assert rest.splitlines()[-1] == "cips-verify: stopped by SIGTERM; every worker process was ended"
+    left = client.run_on_scheduler(lambda dask_scheduler: [str(key) for key in dask_scheduler.tasks])
+    assert [key for key in left if key.startswith("cips-verify-")] == []
 
 
 def test_without_the_extra_it_is_one_line_naming_it(monkeypatch, capsys):
