@@ -11,10 +11,9 @@ every executor, so the reports and certificates of a run do not depend on where 
 `distributed.LocalCluster` of `--jobs` single-threaded worker processes; `--executor
 dask://HOST:PORT` the Dask scheduler at that address (its workers must read the specs at the
 same paths, the run's directory on a shared file system: `runner._same_copy` refuses a spec
-whose worker reads other bytes). Dask is the optional `dask` extra,
-imported only here and only when asked for. Each task's key is the run's token and the spec's
-index, so a task that Dask reruns after losing its worker still gives exactly one outcome,
-taken once, by index.
+whose worker reads other bytes). Dask is the optional `dask` extra, imported only here and only
+when asked for. Each task's key is the run's token and the spec's index, so a task that Dask
+reruns after losing its worker still gives exactly one outcome, taken once, by index.
 """
 
 from __future__ import annotations
@@ -121,11 +120,13 @@ class Dask:
                 yield outcome
         finally:  # stopped early: no remote task goes on for a run that is over
             pending = [future for future in futures if future is not None]
-            if pending:
-                client.cancel(pending, force=True)
-            client.close()
-            if cluster is not None:
-                cluster.close()
+            try:
+                if pending:
+                    client.cancel(pending, force=True)
+            finally:  # a scheduler gone meanwhile: the connection and the local cluster still close
+                client.close()
+                if cluster is not None:
+                    cluster.close()
 
     def _client(self, distributed: ModuleType, cluster: Any) -> Any:
         if cluster is not None:
