@@ -1,4 +1,4 @@
-"""End-to-end speed of `cips-verify check` and `prove`, against the import floor (issue 13).
+"""End-to-end speed of `cips-verify check` and `prove`, against the import floor.
 
 The floor is `python -c "import z3, sympy"`: no run of the command can be faster. Each round
 runs the floor and every command once, in an order that rotates from round to round, and

@@ -7,7 +7,7 @@ at -O2 over 2^20 inputs drawn around the threshold, in 15 passes. Each pass time
 hand-written comparison and the inlined test back to back, in an order that alternates from pass
 to pass, and the ratio is the median over the passes of inline / hand within a pass: an unpaired
 best-of in a fixed order puts a slow moment of a shared machine on one side only, and reported
-"NOT met" for a test that compiles to the hand-written comparison (issue 13). The ns columns are
+"NOT met" for a test that compiles to the hand-written comparison. The ns columns are
 medians over the passes. Then bytes of code and static data (`size`) of the unit of external
 wrappers (c_printer.abi_unit: every function of the header, once) and of the engine state
 (sizeof), also for every other spec in specs/ that exports. Target: the inlined test within 1.5x of the hand-written comparison.

@@ -1,4 +1,4 @@
-"""How `check` scales with the number of constraints (issue 13): the per-constraint curve.
+"""How `check` scales with the number of constraints: the per-constraint curve.
 
 Generates a 2-D regular polygon with m facets (rational normals on the unit circle, every facet
 at distance 10 from the centre) and a 1-D spec with n bounds, runs `cips-verify check` on each

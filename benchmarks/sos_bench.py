@@ -1,6 +1,6 @@
 """SOS under-approximation: solve + exact check times, volume ratios, and a peer toolkit.
 
-Targets (issue 4, this 2-core machine, solve plus exact check, cvxpy already imported):
+Targets (this 2-core machine, solve plus exact check, cvxpy already imported):
 2-D degree 4 under 0.5 s with volume ratio >= 0.95; 3-D degree 4 under 2 s with >= 0.90;
 4-D degree 4 under 20 s; 3-D degree 6 under 60 s. The sets are the Cassini peanuts of
 specs/peanut_3d.yaml (product of squared distances to (+-1, 0, ...) at most 1.5, r = 0.1, the

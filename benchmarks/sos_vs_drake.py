@@ -1,4 +1,4 @@
-"""SOS inner sets against Drake on the same programs: solve time and volume ratio (issue 13).
+"""SOS inner sets against Drake on the same programs: solve time and volume ratio.
 
 For the Cassini peanuts of `sos_bench.py` (2-D, 3-D and 4-D at degree 4, 3-D at degree 6) this
 compiles the project's SOS program (`cips_verify/sos/problem.py`: in y = scaled x and w = u / r,

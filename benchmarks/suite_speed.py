@@ -1,5 +1,5 @@
 """The test suite's wall time: the inner loop (`pytest -m "not slow"`, goal under 60 s on the
-shared 2-core machine) and, with --full, the whole suite that CI runs (issue 13).
+shared 2-core machine) and, with --full, the whole suite that CI runs.
 
 Each round times the import floor (`python -c "import z3, sympy"`, as check_speed.py) and then
 the inner loop, so that a slow host shows as a slow floor in the same round: the suite's time
