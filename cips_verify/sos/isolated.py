@@ -70,7 +70,7 @@ def run(work: Callable[..., T], *args: object, estimate: int) -> T:
         pid = 0
         if status != 0 or not chunks:
             raise Crashed(_ended(status))
-        return pickle.loads(b"".join(chunks))
+        return pickle.loads(b"".join(chunks))  # the answer of our own forked child, never bytes a user gave
     finally:
         os.close(read)
         if pid:
