@@ -79,7 +79,8 @@ def substituted(p: Terms, images: list[sympy.Expr], variables) -> dict[Monomial,
     sympy's polynomial ring over QQ: 0.2 s for the 24-D peanut at (x0 + y + rho w), against
     10 s through `sympy.expand`. The powers of each image are computed once."""
     field, *_ = ring(list(variables), QQ)
-    converted = [field.from_expr(sympy.sympify(image)) for image in images]
+    # images are the program's own expressions (a 0 may come as a Python int): never a user's string
+    converted = [field.from_expr(image if isinstance(image, sympy.Basic) else sympy.Integer(image)) for image in images]
     powers: list[list] = [[field.one] for _ in converted]
     total = field.zero
     for mono, coeff in p:
