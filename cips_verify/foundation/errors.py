@@ -105,7 +105,7 @@ class MissingModule(CipsError):
         super().__init__(f"{purpose} needs {module}, which is not installed: pip install '{requirement(package)}'")
 
 
-DISTRIBUTIONS = {"yaml": "pyyaml", "z3": "z3-solver"}  # import name -> pip's name, where they differ
+DISTRIBUTIONS = {"yaml": "pyyaml", "z3": "z3-solver", "distributed": "dask"}  # import name -> pip's name, where they differ
 
 
 def requirement(distribution: str) -> str:

@@ -180,7 +180,9 @@ def check_law(case_: Case, paths: int, steps: int, rng: np.random.Generator, con
 
 
 @dataclass(frozen=True, slots=True)
-class Report:
+class MonteCarlo:
+    """The Monte Carlo runs of one stochastic spec (the pipeline's `Report` is check's)."""
+
     case: Case
     paths: int
     seed: int
@@ -192,7 +194,7 @@ class Report:
         return all(f.agrees for f in self.findings)
 
 
-def run(case_: Case, paths: int, seed: int, steps: int, confidence: float = 0.95) -> Report:
+def run(case_: Case, paths: int, seed: int, steps: int, confidence: float = 0.95) -> MonteCarlo:
     for option, value, least in (("--paths", paths, 1), ("--steps", steps, 1), ("--seed", seed, 0)):
         if value < least:
             raise UsageError(f"{option} {value}: give at least {least}")
@@ -201,14 +203,14 @@ def run(case_: Case, paths: int, seed: int, steps: int, confidence: float = 0.95
     loop = check_closed(case_, paths, closed, confidence)
     found += [loop] if loop is not None else []
     found += check_law(case_, paths, steps, law, confidence)
-    return Report(case_, paths, seed, steps, tuple(found))
+    return MonteCarlo(case_, paths, seed, steps, tuple(found))
 
 
 def figure_stream(seed: int) -> np.random.Generator:
     return _streams(seed)[3]
 
 
-def render(report: Report) -> str:
+def render(report: MonteCarlo) -> str:
     c = report.case
     sigma = show(rational(c.sigma))
     lines = [

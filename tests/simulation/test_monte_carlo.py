@@ -178,7 +178,7 @@ def test_a_trigger_later_than_the_proof_allows_is_caught():
     wrong = dataclasses.replace(c, chance=dataclasses.replace(c.chance, horizon=Boundary(Point(t, p), None)))
     opened = chance.check_open(wrong, PATHS, 16, np.random.default_rng(13), SURE)
     assert not opened.agrees and opened.rate.lower > 1e-3 and "SHOWN ABOVE" in opened.against
-    report = chance.Report(wrong, PATHS, 13, 16, (opened,))
+    report = chance.MonteCarlo(wrong, PATHS, 13, 16, (opened,))
     assert chance.render(report).splitlines()[-1].startswith("  verdict: NOT consistent with the proof")
 
 
