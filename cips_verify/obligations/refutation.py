@@ -87,21 +87,28 @@ def sign(value: sympy.Expr) -> int | None:
     """-1, 0 or 1 for a real number given as a ground expression; None if not decided exactly.
 
     Rationals (the usual case: rational values in polynomial constraints) are compared exactly.
-    An algebraic number (a sqrt in a modulus) is zero only if its minimal polynomial is x; a
-    non-zero one has the sign of a strict high-precision evaluation, which sympy raises on
-    rather than guess."""
+    A sum of products of rationals and square roots is signed by an outward-rounded interval
+    enclosure that excludes 0 (a proof); one whose enclosure holds 0 is zero exactly when its
+    minimal polynomial is x, and otherwise, being non-zero, is enclosed again at more digits
+    until the enclosure excludes 0. Only a form the enclosure has no rule for (a CRootOf, a cube
+    root) is signed by sympy's strict evaluation, after the minimal polynomial has shown it
+    non-zero."""
     v = sympy.expand(value.doit())
     if v.is_Rational:
         return int(v.p > 0) - int(v.p < 0)
     if not v.is_number:
         return None
-    enclosed = _enclosed_sign(v)
+    enclosed = _enclosed_sign(v, 40)
     if enclosed is not None:
         return enclosed
     try:
         poly = sympy.minimal_polynomial(v, polys=True)
         if poly.degree() == 1 and poly.nth(0) == 0:
             return 0
+        for digits in (80, 160, 320, 640):
+            enclosed = _enclosed_sign(v, digits)
+            if enclosed is not None:
+                return enclosed
         approx = v.evalf(30, strict=True)
     except (NotImplementedError, ValueError, ArithmeticError, sympy.polys.polyerrors.BasePolynomialError):  # no minimal
         return None  # polynomial or no certified digits: no witness, so the verdict is unknown, never refuted
@@ -110,18 +117,24 @@ def sign(value: sympy.Expr) -> int | None:
     return 1 if approx > 0 else -1
 
 
-def _enclosed_sign(v: sympy.Expr) -> int | None:
-    """The sign of a sum of products of rationals and square roots from an interval enclosure
-    (`stochastic.laws.interval`, outward-rounded at 40 digits) that excludes 0: a proof, and a
+def _enclosed_sign(v: sympy.Expr, digits: int) -> int | None:
+    """The sign of a sum of products of rationals and square roots from an interval enclosure at
+    `digits` digits (`stochastic.laws.interval`, outward-rounded) that excludes 0: a proof, and a
     cheap one (a 1024-facet polygon's irrational face shifts spent 36-40 ms a facet in the
     minimal polynomial). None when the enclosure holds 0 or the expression has another form."""
+    from mpmath import iv
+
     from ..stochastic.gauss import ends
     from ..stochastic.laws import interval
 
+    saved = iv.dps
+    iv.dps = digits
     try:
         lo, hi = ends(interval(v))
     except ValueError:
         return None
+    finally:
+        iv.dps = saved
     return 1 if lo > 0 else -1 if hi < 0 else None
 
 

@@ -38,10 +38,11 @@ def depth(z: float) -> int:
 
 @contextmanager
 def precise() -> Iterator[None]:
-    """iv's working precision at PRECISION digits for a computation, restored after (iv has
-    no workdps of its own)."""
+    """iv's working precision at PRECISION digits for a computation (or more, where a caller has
+    set more: `obligations.refutation` refines a sign), restored after (iv has no workdps of its
+    own)."""
     saved = iv.dps
-    iv.dps = PRECISION
+    iv.dps = max(saved, PRECISION)
     try:
         yield
     finally:

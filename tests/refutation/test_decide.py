@@ -110,3 +110,12 @@ def test_an_exact_zero_in_surds_is_zero_though_its_enclosure_holds_0(monkeypatch
     monkeypatch.setattr(sympy, "minimal_polynomial", lambda *a, **k: (_ for _ in ()).throw(NotImplementedError))
     assert refutation.sign(zero) is None
     assert refutation.sign(sympy.sqrt(2) - sympy.Rational(141421356, 10**8)) == 1  # the enclosure alone decides it
+
+
+def test_a_surd_that_agrees_with_a_rational_to_40_digits_is_signed_at_more_digits() -> None:
+    """sqrt(2) - q with q its first 76 digits: the 40-digit enclosure holds 0, the minimal
+    polynomial shows it non-zero, and the 80-digit enclosure gives its sign (positive: q is the
+    truncation); the negation is negative."""
+    q = sympy.Rational(14142135623730950488016887242096980785696718753769480731766797379907324784621, 10**76)
+    assert sign(sympy.sqrt(2) - q) == 1
+    assert sign(q - sympy.sqrt(2)) == -1
