@@ -22,10 +22,42 @@ ROOT = Path(__file__).resolve().parents[1]
 FINDING = re.compile(r"^(?P<path>[^:\s]+\.py):\d+(?::\d+)?: error: ")
 
 
+def findings_under(output: str, prefix: str) -> list[str]:
+    """The error lines of mypy's output about files under `prefix` (a package's folder)."""
+    found = (FINDING.match(line) for line in output.splitlines())
+    return [m.string for m in found if m is not None and m.group("path").startswith(prefix)]
+
+
 def counted_findings(output: str) -> list[str]:
     """The error lines of mypy's output that this test holds against the package: those in cips_verify."""
-    found = (FINDING.match(line) for line in output.splitlines())
-    return [m.string for m in found if m is not None and m.group("path").startswith("cips_verify/")]
+    return findings_under(output, "cips_verify/")
+
+
+def mypy_findings(tmp_path: Path, prefix: str, *arguments: str) -> list[str]:
+    """mypy run on `arguments` in a cache of its own (nothing written into the checkout, no stale
+    cache to trust), and its findings under `prefix`; also the kernel's strict test's runner."""
+    if importlib.util.find_spec("mypy") is None:
+        pytest.skip("mypy is not installed (the test extra installs it)")
+    done = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "mypy",
+            *arguments,
+            "--cache-dir",
+            str(tmp_path / "mypy"),
+            "--no-color-output",
+            "--no-error-summary",
+        ],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert done.returncode in (0, 1), done.stdout + done.stderr  # 2: mypy could not run (a bad config, a syntax error)
+    reported = [line for line in done.stdout.splitlines() if FINDING.match(line)]
+    assert done.returncode == 0 or reported, done.stdout + done.stderr  # a failure it printed in no form read here
+    return findings_under(done.stdout, prefix)
 
 
 def test_the_filter_counts_the_package_and_leaves_the_kernel():
@@ -51,27 +83,5 @@ def test_the_filter_counts_the_package_and_leaves_the_kernel():
 
 @pytest.mark.slow
 def test_mypy_finds_nothing_in_the_package(tmp_path):
-    if importlib.util.find_spec("mypy") is None:
-        pytest.skip("mypy is not installed (the test extra installs it)")
-    # a cache of its own: nothing written into the checkout, and no stale cache to trust
-    done = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "mypy",
-            "cips_verify",
-            "--cache-dir",
-            str(tmp_path / "mypy"),
-            "--no-color-output",
-            "--no-error-summary",
-        ],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        check=False,
-    )
-    assert done.returncode in (0, 1), done.stdout + done.stderr  # 2: mypy could not run (a bad config, a syntax error)
-    reported = [line for line in done.stdout.splitlines() if FINDING.match(line)]
-    assert done.returncode == 0 or reported, done.stdout + done.stderr  # a failure it printed in no form read here
-    findings = counted_findings(done.stdout)
+    findings = mypy_findings(tmp_path, "cips_verify/", "cips_verify")
     assert not findings, f"{len(findings)} mypy finding(s) in cips_verify:\n" + "\n".join(findings)

@@ -10,23 +10,9 @@ Every module of cips_kernel is checked in full.
 
 from __future__ import annotations
 
-import importlib.util
-import re
-import subprocess
-import sys
-from pathlib import Path
-
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
-
-FINDING = re.compile(r"^(?P<path>[^:\s]+\.py):\d+(?::\d+)?: error: ")
-
-
-def kernel_findings(output: str) -> list[str]:
-    """The error lines of mypy's output that are about the kernel."""
-    found = (FINDING.match(line) for line in output.splitlines())
-    return [m.string for m in found if m is not None and m.group("path").startswith("cips_kernel/")]
+from tests.test_types import findings_under, mypy_findings
 
 
 def test_the_filter_keeps_the_kernel_s_errors_only():
@@ -41,7 +27,7 @@ def test_the_filter_keeps_the_kernel_s_errors_only():
             "Found 3 errors in 3 files (checked 27 source files)",
         ]
     )
-    assert kernel_findings(output) == [
+    assert findings_under(output, "cips_kernel/") == [
         "cips_kernel/poly.py:12: error: Argument 1 has incompatible type  [arg-type]",
         "cips_kernel/surd.py:7:5: error: Returning Any  [no-any-return]",
     ]
@@ -49,28 +35,5 @@ def test_the_filter_keeps_the_kernel_s_errors_only():
 
 @pytest.mark.slow  # a mypy run of its own, without a cache: about 2 s of CPU, 6 s on a shared machine
 def test_mypy_strict_finds_nothing_in_the_kernel(tmp_path):
-    if importlib.util.find_spec("mypy") is None:
-        pytest.skip("mypy is not installed (the test extra installs it)")
-    # a cache of its own: nothing written into the checkout, and no stale cache to trust
-    done = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "mypy",
-            "--strict",
-            "cips_kernel",
-            "--cache-dir",
-            str(tmp_path / "mypy"),
-            "--no-color-output",
-            "--no-error-summary",
-        ],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        check=False,
-    )
-    assert done.returncode in (0, 1), done.stdout + done.stderr  # 2: mypy could not run (a bad config, a syntax error)
-    reported = [line for line in done.stdout.splitlines() if FINDING.match(line)]
-    assert done.returncode == 0 or reported, done.stdout + done.stderr  # a failure it printed in no form read here
-    findings = kernel_findings(done.stdout)
+    findings = mypy_findings(tmp_path, "cips_kernel/", "--strict", "cips_kernel")
     assert not findings, f"{len(findings)} mypy --strict finding(s) in the kernel:\n" + "\n".join(findings)
